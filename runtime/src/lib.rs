@@ -54,48 +54,37 @@ extern crate self as screwgen;
 
 pub use nalgebra;
 
-mod adjoint;
+mod analysis;
 mod chain;
-mod error;
-mod ik;
-mod inverse_velocity;
-mod joint;
-mod lanes;
-mod poe;
-mod real;
-mod se3;
-#[cfg(feature = "serde")]
-mod serialization;
-mod so3;
-mod statics;
-mod svd;
+mod geometry;
+mod scalar;
 #[cfg(test)]
 mod test_util;
-mod trig;
-mod twist;
-mod velocity;
 
-pub use chain::{Chain, PoseAndJacobians};
-pub use error::{ChainError, PoseError};
-pub use ik::{solve_ik, IkError, IkMethod, IkOptions, IkSolution, IkStatus};
-pub use inverse_velocity::{
+pub use analysis::error::{IkError, JacobianError};
+pub use analysis::ik::{solve_ik, IkMethod, IkOptions, IkSolution, IkStatus};
+pub use analysis::inverse_velocity::{
     damped_inverse_velocity, inverse_velocity, redundant_inverse_velocity, DampedVelocity, Damping,
 };
-pub use joint::{Joint, JointKind};
+pub use analysis::statics::{joint_torques, wrench_from_joint_torques};
+pub use analysis::svd::{JacobianSvd, LostDirections};
+pub use analysis::velocity::{body_twist_from_poses, point_velocity, spatial_twist_from_poses};
 #[cfg(feature = "simd")]
-pub use lanes::{forward_kinematics_batch, spatial_jacobian_batch, BatchLengthError};
-pub use lanes::{LaneChain, LanePose, SimdReal};
-pub use poe::PoeChain;
-pub use real::Real;
-pub use se3::Se3;
-pub use so3::{so3_exp, so3_hat, so3_log, so3_vee};
-pub use statics::{joint_torques, wrench_from_joint_torques};
-pub use svd::{JacobianError, JacobianSvd, LostDirections};
-pub use twist::{se3_hat, se3_vee, Twist, Wrench};
-pub use velocity::{
-    body_twist_from_poses, hybrid_jacobian_from_spatial, point_jacobian_from_spatial,
-    point_velocity, spatial_twist_from_poses,
-};
+pub use chain::batch::{forward_kinematics_batch, spatial_jacobian_batch};
+pub use chain::chain_trait::{Chain, PoseAndJacobians};
+#[cfg(feature = "simd")]
+pub use chain::error::BatchLengthError;
+pub use chain::error::ChainError;
+pub use chain::joint::{Joint, JointKind};
+pub use chain::lane_chain::{LaneChain, LanePose};
+pub use chain::poe::PoeChain;
+pub use chain::point_jacobian::{hybrid_jacobian_from_spatial, point_jacobian_from_spatial};
+pub use geometry::error::PoseError;
+pub use geometry::se3::Se3;
+pub use geometry::so3::{so3_exp, so3_hat, so3_log, so3_vee};
+pub use geometry::twist::{se3_hat, se3_vee, Twist, Wrench};
+pub use scalar::real::Real;
+pub use scalar::simd_real::SimdReal;
 
 #[cfg(feature = "derive")]
 pub use screwgen_macros::Kinematics;
@@ -103,14 +92,15 @@ pub use screwgen_macros::Kinematics;
 /// Items the generated code names. Not public API: no stability promise.
 #[doc(hidden)]
 pub mod __private {
-    pub use crate::chain::{Chain, PoseAndJacobians};
-    pub use crate::error::ChainError;
-    pub use crate::joint::Joint;
-    pub use crate::lanes::{LaneChain, LanePose, SimdReal};
-    pub use crate::poe::PoeChain;
-    pub use crate::real::Real;
-    pub use crate::se3::Se3;
-    pub use crate::twist::Twist;
+    pub use crate::chain::chain_trait::{Chain, PoseAndJacobians};
+    pub use crate::chain::error::ChainError;
+    pub use crate::chain::joint::Joint;
+    pub use crate::chain::lane_chain::{LaneChain, LanePose};
+    pub use crate::chain::poe::PoeChain;
+    pub use crate::geometry::se3::Se3;
+    pub use crate::geometry::twist::Twist;
+    pub use crate::scalar::real::Real;
+    pub use crate::scalar::simd_real::SimdReal;
     pub use nalgebra::convert;
     pub use nalgebra::{ArrayStorage, Matrix3, Matrix6, SMatrix, Vector3, Vector6};
 }

@@ -2,7 +2,8 @@
 
 use nalgebra::{Matrix3, Matrix4, Quaternion, SMatrix, UnitQuaternion, Vector3};
 
-use crate::{Se3, Twist};
+use crate::geometry::se3::Se3;
+use crate::geometry::twist::Twist;
 
 /// A small deterministic generator (Knuth's MMIX LCG), so tests need no crate.
 pub(crate) struct Lcg(u64);
@@ -110,4 +111,39 @@ pub(crate) fn ulps(a: f64, b: f64) -> f64 {
     }
     let ulp = f64::from_bits(b.abs().to_bits() + 1) - b.abs();
     ((a - b) / ulp).abs()
+}
+
+/// A fixed-capacity string, to test `Display` without the heap.
+pub(crate) struct Buffer {
+    bytes: [u8; 256],
+    len: usize,
+}
+
+impl Buffer {
+    pub(crate) fn as_str(&self) -> &str {
+        core::str::from_utf8(&self.bytes[..self.len]).unwrap()
+    }
+}
+
+impl core::fmt::Write for Buffer {
+    fn write_str(&mut self, s: &str) -> core::fmt::Result {
+        let end = self.len + s.len();
+        if end > self.bytes.len() {
+            return Err(core::fmt::Error);
+        }
+        self.bytes[self.len..end].copy_from_slice(s.as_bytes());
+        self.len = end;
+        Ok(())
+    }
+}
+
+/// `value` as its `Display` writes it.
+pub(crate) fn displayed(value: &dyn core::fmt::Display) -> Buffer {
+    use core::fmt::Write;
+    let mut buffer = Buffer {
+        bytes: [0; 256],
+        len: 0,
+    };
+    write!(buffer, "{value}").unwrap();
+    buffer
 }

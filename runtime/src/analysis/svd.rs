@@ -3,131 +3,16 @@
 //! the tool cannot move in.
 
 use core::cmp::Ordering;
-use core::fmt;
 
 use nalgebra::{SMatrix, SVector};
 
-use crate::real::{constant, epsilon, to_f64};
-use crate::Real;
+use crate::analysis::error::JacobianError;
+use crate::scalar::real::{constant, epsilon, to_f64, Real};
 
 /// The most sweeps the Jacobi iteration may take. It converges
 /// quadratically, in 6 to 10 sweeps for a 6 x N Jacobian; the cap only
 /// bounds the time spent on input it cannot handle.
 const MAX_SWEEPS: usize = 64;
-
-/// Why a Jacobian could not be decomposed, inverted or used: returned by
-/// [`JacobianSvd::new`], the statics ([`wrench_from_joint_torques`]) and the
-/// inverse velocity kinematics ([`inverse_velocity`],
-/// [`damped_inverse_velocity`], [`redundant_inverse_velocity`]).
-///
-/// Values are given as `f64` whatever the scalar type.
-///
-/// [`wrench_from_joint_torques`]: crate::wrench_from_joint_torques
-/// [`inverse_velocity`]: crate::inverse_velocity
-/// [`damped_inverse_velocity`]: crate::damped_inverse_velocity
-/// [`redundant_inverse_velocity`]: crate::redundant_inverse_velocity
-///
-/// # Example
-///
-/// ```
-/// use screwgen::{inverse_velocity, JacobianError};
-/// use screwgen::nalgebra::{Matrix2, Vector2};
-///
-/// // The planar arm's coordinate Jacobian at θ2 = 0 (stretched out): singular.
-/// let jacobian = Matrix2::new(0.0, 0.0, 1.5, 0.5);
-/// let error = inverse_velocity(&jacobian, &Vector2::new(1.0, 0.0)).unwrap_err();
-/// assert!(matches!(error, JacobianError::Singular { .. }));
-/// assert!(error.to_string().starts_with("the jacobian is singular"));
-/// ```
-#[derive(Clone, Copy, Debug, PartialEq)]
-#[non_exhaustive]
-pub enum JacobianError {
-    /// An entry of the Jacobian is NaN or infinite (for example because θ
-    /// was).
-    NotFinite {
-        /// Its row, from 0.
-        row: usize,
-        /// Its column (the joint), from 0.
-        column: usize,
-        /// The value found.
-        value: f64,
-    },
-    /// An entry of another input (the twist, the torques, a null-space
-    /// velocity) is NaN or infinite.
-    NotFiniteInput {
-        /// What it is: `"twist"`, `"torques"` or `"null-space velocity"`.
-        name: &'static str,
-        /// The entry, from 0.
-        index: usize,
-        /// The value found.
-        value: f64,
-    },
-    /// The exact inverse J⁻¹ was asked of a Jacobian that is not square.
-    NotSquare {
-        /// Rows of the Jacobian.
-        rows: usize,
-        /// Columns (joints) of the Jacobian.
-        columns: usize,
-    },
-    /// The Jacobian is singular: its smallest singular value (of the first
-    /// min(rows, columns)) is at most the tolerance.
-    Singular {
-        /// The smallest singular value.
-        smallest_singular_value: f64,
-        /// The tolerance it does not exceed.
-        tolerance: f64,
-    },
-    /// The Jacobi iteration did not converge (it always does on finite
-    /// input; this bounds the time spent if it does not).
-    NoConvergence {
-        /// The sweeps taken.
-        sweeps: usize,
-    },
-    /// A parameter (a tolerance or a damping setting) is negative or not
-    /// finite.
-    InvalidParameter {
-        /// Its name.
-        name: &'static str,
-        /// The value found.
-        value: f64,
-    },
-}
-
-impl fmt::Display for JacobianError {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        match *self {
-            JacobianError::NotFinite { row, column, value } => write!(
-                f,
-                "jacobian entry ({row}, {column}) must be finite, found {value}"
-            ),
-            JacobianError::NotFiniteInput { name, index, value } => {
-                write!(f, "{name} entry {index} must be finite, found {value}")
-            }
-            JacobianError::NotSquare { rows, columns } => write!(
-                f,
-                "the exact inverse needs a square jacobian, found {rows} x {columns} \
-                 (use least squares or damped least squares)"
-            ),
-            JacobianError::Singular {
-                smallest_singular_value,
-                tolerance,
-            } => write!(
-                f,
-                "the jacobian is singular: its smallest singular value {smallest_singular_value:e} \
-                 is at most the tolerance {tolerance:e}"
-            ),
-            JacobianError::NoConvergence { sweeps } => write!(
-                f,
-                "the singular value decomposition did not converge in {sweeps} sweeps"
-            ),
-            JacobianError::InvalidParameter { name, value } => {
-                write!(f, "{name} must be finite and not negative, found {value}")
-            }
-        }
-    }
-}
-
-impl core::error::Error for JacobianError {}
 
 /// The singular value decomposition J = U Σ Vᵀ of an M x N Jacobian
 /// (6 x N for J^s, J^b or the hybrid Jacobian, 3 x N for a point Jacobian),

@@ -19,15 +19,23 @@ const REDUCTION_LIMIT: f64 = 1.0e5;
 const TINY: f64 = 1.0e-9;
 /// 32/π.
 const THIRTY_TWO_OVER_PI: f64 = 10.185_916_357_881_302;
-// π/32 = PIO32_1 + PIO32_2 + PIO32_3 + PIO32_4 to about 200 bits; the first two
-// have 33 significant bits.
-const PIO32_1: f64 = 1.570_796_326_734_125_6 / 16.0;
-const PIO32_2: f64 = 6.077_100_506_303_966e-11 / 16.0;
-const PIO32_3: f64 = 2.022_266_248_711_166_5e-21 / 16.0;
-const PIO32_4: f64 = 8.478_427_660_368_9e-32 / 16.0;
+/// π/2 in four parts (Cody–Waite), their sum π/2 to about 200 bits; the first
+/// two have 33 significant bits, so n · part is exact for |n| < 2^20. The
+/// scalar kernel reduces by π/32 = these / 16 (exact: a power of two), the
+/// lane kernel by π/2 with the first three.
+pub(crate) const PIO2_PARTS: [f64; 4] = [
+    1.570_796_326_734_125_6,
+    6.077_100_506_303_966e-11,
+    2.022_266_248_711_166_5e-21,
+    8.478_427_660_368_9e-32,
+];
+const PIO32_1: f64 = PIO2_PARTS[0] / 16.0;
+const PIO32_2: f64 = PIO2_PARTS[1] / 16.0;
+const PIO32_3: f64 = PIO2_PARTS[2] / 16.0;
+const PIO32_4: f64 = PIO2_PARTS[3] / 16.0;
 /// 1.5 · 2^52: adding and subtracting it rounds to the nearest integer, and the
 /// low bits of the sum are that integer modulo a power of two.
-const ROUNDER: f64 = 6_755_399_441_055_744.0;
+pub(crate) const ROUNDER: f64 = 6_755_399_441_055_744.0;
 const TABLE_SIZE: usize = 64;
 
 /// [sin head, sin tail, cos head, cos tail] of jπ/32, j = 0..64 (computed with

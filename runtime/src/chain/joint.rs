@@ -2,11 +2,11 @@
 
 use nalgebra::{Matrix3, Vector3};
 
-use crate::error::ChainError;
-use crate::real::{to_f64, tolerance};
-use crate::so3::so3_hat;
-use crate::twist::{from_parts, Twist};
-use crate::{Real, Se3};
+use crate::chain::error::ChainError;
+use crate::geometry::se3::Se3;
+use crate::geometry::so3::so3_hat;
+use crate::geometry::twist::{from_parts, Twist};
+use crate::scalar::real::{to_f64, tolerance, Real};
 
 /// How a joint moves: the shape of its twist ξ = [v; ω].
 ///
@@ -299,8 +299,8 @@ impl<T: Real> Joint<T> {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::geometry::twist::se3_hat;
     use crate::test_util::{expm4, random_unit, Lcg};
-    use crate::twist::se3_hat;
 
     fn joints(rng: &mut Lcg) -> [Joint<f64>; 3] {
         [

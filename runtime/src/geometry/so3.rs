@@ -2,7 +2,7 @@
 
 use nalgebra::{Matrix3, Vector3};
 
-use crate::real::{constant, epsilon, is_double_precision, Real};
+use crate::scalar::real::{constant, epsilon, is_double_precision, Real};
 
 /// The hat map so(3): ω ↦ ω^, the skew-symmetric 3 x 3 matrix with
 /// ω^ x = ω × x.

@@ -2,9 +2,10 @@
 
 use nalgebra::Matrix6;
 
-use crate::so3::so3_hat;
-use crate::twist::{angular, from_parts, linear, Twist, Wrench};
-use crate::{Real, Se3};
+use crate::geometry::se3::Se3;
+use crate::geometry::so3::so3_hat;
+use crate::geometry::twist::{angular, from_parts, linear, Twist, Wrench};
+use crate::scalar::real::Real;
 
 impl<T: Real> Se3<T> {
     /// The adjoint Ad_g, a 6 x 6 matrix on twists [v; ω]:
@@ -144,8 +145,8 @@ impl<T: Real> Se3<T> {
 
 #[cfg(test)]
 mod tests {
+    use crate::geometry::twist::se3_hat;
     use crate::test_util::Lcg;
-    use crate::twist::se3_hat;
 
     #[test]
     fn adjoint_of_product_is_product_of_adjoints() {

@@ -2,9 +2,11 @@
 
 use nalgebra::SMatrix;
 
-use crate::error::ChainError;
-use crate::joint::Joint;
-use crate::{Chain, PoseAndJacobians, Real, Se3};
+use crate::chain::chain_trait::{Chain, PoseAndJacobians};
+use crate::chain::error::ChainError;
+use crate::chain::joint::Joint;
+use crate::geometry::se3::Se3;
+use crate::scalar::real::Real;
 
 /// A serial chain of `N` joints in product-of-exponentials form, given at run
 /// time and evaluated with loops (the reference the generated code is
@@ -253,9 +255,9 @@ impl<T: Real, const N: usize> Chain<N> for PoeChain<T, N> {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::geometry::twist::se3_vee;
+    use crate::geometry::twist::Twist;
     use crate::test_util::{random_unit, Lcg};
-    use crate::twist::se3_vee;
-    use crate::Twist;
     use nalgebra::{Matrix3, Matrix4, Vector3};
 
     /// A random chain of revolute, prismatic and helical joints and a random
@@ -353,8 +355,8 @@ mod tests {
 
     #[test]
     fn forward_kinematics_is_the_product_of_matrix_exponentials() {
+        use crate::geometry::twist::se3_hat;
         use crate::test_util::expm4;
-        use crate::twist::se3_hat;
         let mut rng = Lcg::new(56);
         for _ in 0..10 {
             let chain = random_chain::<4>(&mut rng);
@@ -413,7 +415,7 @@ mod tests {
             // Errata 1: ṗ = (J^s θ̇)^ [p; 1] is the coordinate Jacobian times θ̇.
             let rates = [rng.uniform(-1.0, 1.0), rng.uniform(-1.0, 1.0)];
             let twist = all.spatial_jacobian * nalgebra::Vector2::new(rates[0], rates[1]);
-            let velocity = crate::twist::se3_hat(&twist) * p.push(1.0);
+            let velocity = crate::geometry::twist::se3_hat(&twist) * p.push(1.0);
             let expected_velocity = Vector3::new(
                 -l1 * s1 * rates[0] - l2 * s12 * (rates[0] + rates[1]),
                 l1 * c1 * rates[0] + l2 * c12 * (rates[0] + rates[1]),
@@ -509,11 +511,17 @@ mod tests {
         let mut joints32 = [Joint::prismatic(Vector3::<f32>::x()); 6];
         for (joint32, joint) in joints32.iter_mut().zip(chain.joints()) {
             joint32.kind = match joint.kind {
-                crate::JointKind::Helical { pitch } => crate::JointKind::Helical {
-                    pitch: pitch as f32,
-                },
-                crate::JointKind::Revolute => crate::JointKind::Revolute,
-                crate::JointKind::Prismatic => crate::JointKind::Prismatic,
+                crate::chain::joint::JointKind::Helical { pitch } => {
+                    crate::chain::joint::JointKind::Helical {
+                        pitch: pitch as f32,
+                    }
+                }
+                crate::chain::joint::JointKind::Revolute => {
+                    crate::chain::joint::JointKind::Revolute
+                }
+                crate::chain::joint::JointKind::Prismatic => {
+                    crate::chain::joint::JointKind::Prismatic
+                }
             };
             joint32.axis = joint.axis.cast();
             joint32.point = joint.point.cast();
@@ -554,18 +562,20 @@ mod tests {
         );
         assert_eq!(
             PoeChain::new([good], reflected),
-            Err(ChainError::HomePose(crate::PoseError::Reflection {
-                determinant: -1.0
-            }))
+            Err(ChainError::HomePose(
+                crate::geometry::error::PoseError::Reflection { determinant: -1.0 }
+            ))
         );
         let far = Se3::from_parts(Matrix3::identity(), Vector3::new(f64::NAN, 0.0, 0.0));
         assert!(matches!(
             PoeChain::new([good], far),
-            Err(ChainError::HomePose(crate::PoseError::NotFinite {
-                row: 0,
-                column: 3,
-                ..
-            }))
+            Err(ChainError::HomePose(
+                crate::geometry::error::PoseError::NotFinite {
+                    row: 0,
+                    column: 3,
+                    ..
+                }
+            ))
         ));
     }
 }

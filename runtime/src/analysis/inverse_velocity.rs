@@ -2,9 +2,9 @@
 
 use nalgebra::{SMatrix, SVector};
 
-use crate::real::{constant, to_f64};
-use crate::svd::{check_finite_input, JacobianError, JacobianSvd};
-use crate::Real;
+use crate::analysis::error::JacobianError;
+use crate::analysis::svd::{check_finite_input, JacobianSvd};
+use crate::scalar::real::{constant, to_f64, Real};
 
 /// θ̇ = J⁻¹ ξ for a square, regular Jacobian (the seed's θ̇ = J^s⁻¹ ξ^s).
 ///
@@ -279,8 +279,10 @@ pub fn redundant_inverse_velocity<T: Real, const M: usize, const N: usize>(
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::chain::chain_trait::Chain;
+    use crate::chain::joint::Joint;
+    use crate::chain::poe::PoeChain;
     use crate::test_util::{random_unit, Lcg};
-    use crate::{Chain, Joint, PoeChain};
     use nalgebra::{Matrix2, Vector2};
 
     fn random_chain<const N: usize>(rng: &mut Lcg) -> PoeChain<f64, N> {

@@ -2,8 +2,8 @@
 
 use nalgebra::{Matrix3, Matrix4, Vector3, Vector6};
 
-use crate::so3::{so3_hat, so3_vee};
-use crate::Real;
+use crate::geometry::so3::{so3_hat, so3_vee};
+use crate::scalar::real::Real;
 
 /// A twist ξ = [v; ω] in se(3), linear part first: `v` is the rows 0..3,
 /// `ω` the rows 3..6.

@@ -16,7 +16,7 @@ impl Real for f64 {
     /// 2 ulp of `f64::sin_cos` (tested) and about a third faster.
     #[inline(always)]
     fn sin_cos_of(self) -> (Self, Self) {
-        crate::trig::sin_cos(self)
+        crate::scalar::trig::sin_cos(self)
     }
 }
 

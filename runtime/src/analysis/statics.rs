@@ -2,9 +2,11 @@
 
 use nalgebra::{SMatrix, SVector};
 
-use crate::svd::{JacobianError, JacobianSvd};
-use crate::twist::Wrench;
-use crate::Real;
+use crate::analysis::error::JacobianError;
+
+use crate::analysis::svd::JacobianSvd;
+use crate::geometry::twist::Wrench;
+use crate::scalar::real::Real;
 
 /// The joint torques τ = Jᵀ F (N entries; forces for prismatic joints) that
 /// balance the wrench F = [f; m] the tool applies to its environment.
@@ -108,8 +110,12 @@ pub fn wrench_from_joint_torques<T: Real, const N: usize>(
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::chain::chain_trait::Chain;
+    use crate::chain::joint::Joint;
+    use crate::chain::poe::PoeChain;
+    use crate::geometry::se3::Se3;
+    use crate::geometry::twist::Twist;
     use crate::test_util::{random_unit, Lcg};
-    use crate::{Chain, Joint, PoeChain, Se3, Twist};
     use nalgebra::{Matrix3, Vector3};
 
     fn random_chain<const N: usize>(rng: &mut Lcg) -> PoeChain<f64, N> {
@@ -149,7 +155,8 @@ mod tests {
         let h = 1e-6;
         let at =
             |t: f64| chain.forward_kinematics(&core::array::from_fn(|i| theta[i] + rate[i] * t));
-        let twist: Twist<f64> = crate::spatial_twist_from_poses(&at(-h), &at(h), 2.0 * h);
+        let twist: Twist<f64> =
+            crate::analysis::velocity::spatial_twist_from_poses(&at(-h), &at(h), 2.0 * h);
         let wrench = rng.twist(1.0);
         let tau = joint_torques(&chain.spatial_jacobian(&theta), &wrench);
         assert!((tau.dot(&SVector::from(rate)) - wrench.dot(&twist)).abs() < 1e-8);

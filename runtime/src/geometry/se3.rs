@@ -6,11 +6,10 @@ use nalgebra::{
     Isometry3, Matrix3, Matrix4, Point3, Rotation3, Translation3, UnitQuaternion, Vector3,
 };
 
-use crate::error::PoseError;
-use crate::real::{constant, to_f64, tolerance};
-use crate::so3::{exp_coefficients, polynomial, series_threshold, so3_hat, so3_log};
-use crate::twist::{angular, from_parts, linear, Twist};
-use crate::Real;
+use crate::geometry::error::PoseError;
+use crate::geometry::so3::{exp_coefficients, polynomial, series_threshold, so3_hat, so3_log};
+use crate::geometry::twist::{angular, from_parts, linear, Twist};
+use crate::scalar::real::{constant, to_f64, tolerance, Real};
 
 /// A rigid-body pose g = (R, p) in SE(3): rotation `R` (3 x 3, orthonormal,
 /// det +1) and translation `p`, acting on points as x ↦ R x + p.
@@ -471,8 +470,8 @@ impl<T: Real> approx::UlpsEq for Se3<T> {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::geometry::twist::se3_hat;
     use crate::test_util::{expm4, random_unit, Lcg};
-    use crate::twist::se3_hat;
     use approx::assert_relative_eq;
     use core::f64::consts::PI;
 

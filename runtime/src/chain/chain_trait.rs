@@ -2,8 +2,9 @@
 
 use nalgebra::{SMatrix, Vector3};
 
-use crate::velocity::{hybrid_jacobian_from_spatial, point_jacobian_from_spatial};
-use crate::{Real, Se3};
+use crate::chain::point_jacobian::{hybrid_jacobian_from_spatial, point_jacobian_from_spatial};
+use crate::geometry::se3::Se3;
+use crate::scalar::real::Real;
 
 /// The pose of the tool and both manipulator Jacobians at one configuration,
 /// as returned by [`Chain::kinematics`].

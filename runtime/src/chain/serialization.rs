@@ -12,9 +12,10 @@ use serde::de::{self, DeserializeSeed, Deserializer, IgnoredAny, MapAccess, SeqA
 use serde::ser::{SerializeMap, SerializeSeq, Serializer};
 use serde::{Deserialize, Serialize};
 
-use crate::joint::{Joint, JointKind};
-use crate::poe::PoeChain;
-use crate::{Real, Se3};
+use crate::chain::joint::{Joint, JointKind};
+use crate::chain::poe::PoeChain;
+use crate::geometry::se3::Se3;
+use crate::scalar::real::Real;
 
 // ---------------------------------------------------------------- keys
 
@@ -419,8 +420,9 @@ mod tests {
     extern crate std;
 
     use super::*;
+    use crate::chain::chain_trait::Chain;
+    use crate::chain::error::ChainError;
     use crate::test_util::Lcg;
-    use crate::{Chain, ChainError};
     use std::format;
     use std::string::{String, ToString};
 

@@ -1,0 +1,373 @@
+//! Inverse kinematics of a pose: Newton–Raphson on the body or spatial
+//! twist (Modern Robotics' `IKinBody`, `IKinSpace`) and Levenberg–Marquardt,
+//! inside the joint limits, with random restarts.
+//!
+//! `mod.rs` holds the public interface and checks the input; `solver.rs`
+//! runs the attempts and restarts; `step.rs` holds one step strategy per
+//! [`IkMethod`], chosen once in [`solve_ik`].
+
+use core::cmp::Ordering;
+use core::fmt;
+
+use crate::analysis::error::IkError;
+use crate::chain::chain_trait::Chain;
+use crate::geometry::se3::Se3;
+use crate::scalar::real::{constant, is_double_precision, to_f64, Real};
+
+mod solver;
+mod step;
+#[cfg(test)]
+mod tests;
+
+use solver::Problem;
+use step::{LevenbergMarquardt, NewtonRaphsonBody, NewtonRaphsonSpace};
+
+/// The iteration [`solve_ik`] runs.
+///
+/// # Example
+///
+/// ```
+/// use screwgen::{IkMethod, IkOptions};
+///
+/// let options = IkOptions::<f64> { method: IkMethod::NewtonRaphsonBody, ..IkOptions::default() };
+/// assert_eq!(options.method, IkMethod::NewtonRaphsonBody);
+/// assert_eq!(IkOptions::<f64>::default().method, IkMethod::LevenbergMarquardt);
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+#[non_exhaustive]
+pub enum IkMethod {
+    /// Modern Robotics' `IKinBody`: the body twist of the error
+    /// V_b = log(g_e(θ)⁻¹ g_d)^∨ and θ ← θ + J^b(θ)⁺ V_b, with the
+    /// pseudo-inverse truncated at the numerical rank tolerance. Quadratic
+    /// convergence near a regular solution, no safeguard far from one.
+    NewtonRaphsonBody,
+    /// Modern Robotics' `IKinSpace`: V_s = Ad_{g_e} V_b and
+    /// θ ← θ + J^s(θ)⁺ V_s (the same step as the body form for a square
+    /// J, a different least-squares step otherwise).
+    NewtonRaphsonSpace,
+    /// Levenberg–Marquardt on the error e = [p_d − p; log(R_d Rᵀ)^∨] (position
+    /// and rotation errors, base axes) with the hybrid Jacobian:
+    /// (Jᵀ J + λ I) Δθ = Jᵀ e with λ = μ (½‖e‖² + 10⁻¹²) (Sugihara 2011's
+    /// choice λ ∝ ½‖e‖², which converges quadratically, scaled by μ: a step
+    /// that does not lower ‖e‖ is refused and μ grows tenfold, an accepted
+    /// one shrinks it). Robust far from the solution and at singularities.
+    LevenbergMarquardt,
+}
+
+/// Options of [`solve_ik`]. The defaults (`IkOptions::default()`) are
+/// Levenberg–Marquardt to 10⁻⁶ m and 10⁻⁶ rad (10⁻⁴ in `f32`), at most
+/// a patience of 20 iterations per attempt, 2000 iterations in all and 100
+/// random restarts.
+///
+/// # Example
+///
+/// Modern Robotics' settings for its `IKinBody` example: pure Newton,
+/// 20 iterations, no restarts.
+///
+/// ```
+/// use screwgen::{IkMethod, IkOptions};
+///
+/// let options = IkOptions {
+///     method: IkMethod::NewtonRaphsonBody,
+///     position_tolerance: 0.001,
+///     orientation_tolerance: 0.01,
+///     max_iterations: 20,
+///     patience: 20,
+///     max_restarts: 0,
+///     ..IkOptions::default()
+/// };
+/// assert_eq!(options.random_seed, IkOptions::<f64>::default().random_seed);
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct IkOptions<T> {
+    /// The iteration.
+    pub method: IkMethod,
+    /// Converged when the tool origin is within this distance of the
+    /// target's (metres, or the chain's unit of length).
+    pub position_tolerance: T,
+    /// ... and the rotation from the tool's orientation to the target's is
+    /// at most this angle (radians).
+    pub orientation_tolerance: T,
+    /// Iterations in all, over every attempt: this bounds the time (one
+    /// iteration is one forward kinematics and at most one Jacobian and
+    /// one N x N or 6 x N solve).
+    pub max_iterations: usize,
+    /// Iterations an attempt may take without halving its error ½‖e‖²
+    /// before the solver gives up on it and restarts from a random
+    /// configuration. An attempt that keeps converging (even slowly, as
+    /// near a singularity) goes on; one that wanders or creeps is cut short.
+    pub patience: usize,
+    /// Random restarts after the first attempt (from the initial guess);
+    /// zero for none.
+    pub max_restarts: usize,
+    /// Seed of the restarts' pseudo-random generator (SplitMix64): the same
+    /// seed gives the same restarts, so results are reproducible.
+    pub random_seed: u64,
+}
+
+impl<T: Real> Default for IkOptions<T> {
+    fn default() -> Self {
+        let tolerance = if is_double_precision::<T>() {
+            1e-6
+        } else {
+            1e-4
+        };
+        IkOptions {
+            method: IkMethod::LevenbergMarquardt,
+            position_tolerance: constant(tolerance),
+            orientation_tolerance: constant(tolerance),
+            max_iterations: 2000,
+            patience: 20,
+            max_restarts: 100,
+            random_seed: 0x2545_f491_4f6c_dd1d,
+        }
+    }
+}
+
+/// How [`solve_ik`] ended: converged, or why not.
+///
+/// When no attempt converged, the status is that of the attempt that came
+/// closest.
+///
+/// # Example
+///
+/// ```
+/// use screwgen::IkStatus;
+///
+/// assert_eq!(IkStatus::JointLimit { joint: 2 }.to_string(), "stuck against the limit of joint 3");
+/// assert!(IkStatus::Converged.is_converged());
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[non_exhaustive]
+pub enum IkStatus {
+    /// Within both tolerances.
+    Converged,
+    /// `max_iterations` ran out while the last attempt was still making
+    /// progress.
+    IterationLimit,
+    /// The attempt stopped making progress (a stationary point of the
+    /// error, or `patience` iterations without halving it) with the error
+    /// mostly along directions whose singular values are weak (at most
+    /// 0.05 σ_1 of the Jacobian over the free joints): at or creeping
+    /// towards a singularity, as where the arm stretches out towards a
+    /// target out of reach.
+    Singular {
+        /// The smallest singular value of that Jacobian.
+        smallest_singular_value: f64,
+    },
+    /// The attempt stopped making progress with a joint held at one of its
+    /// limits: the target may need that joint beyond its range.
+    JointLimit {
+        /// The first such joint, from 0.
+        joint: usize,
+    },
+    /// The attempt stopped making progress at a regular configuration: a
+    /// local minimum of the error (a chain of fewer than six joints cannot
+    /// reach most poses; its best fit ends here).
+    LocalMinimum,
+}
+
+impl IkStatus {
+    /// Whether this is [`IkStatus::Converged`].
+    ///
+    /// # Example
+    ///
+    /// ```
+    /// assert!(!screwgen::IkStatus::IterationLimit.is_converged());
+    /// ```
+    pub fn is_converged(&self) -> bool {
+        matches!(self, IkStatus::Converged)
+    }
+}
+
+impl fmt::Display for IkStatus {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match *self {
+            IkStatus::Converged => f.write_str("converged"),
+            IkStatus::IterationLimit => f.write_str("hit the iteration cap"),
+            IkStatus::Singular {
+                smallest_singular_value,
+            } => write!(
+                f,
+                "stuck at a singularity (smallest singular value {smallest_singular_value:e})"
+            ),
+            IkStatus::JointLimit { joint } => {
+                write!(f, "stuck against the limit of joint {}", joint + 1)
+            }
+            IkStatus::LocalMinimum => f.write_str("stuck in a local minimum of the error"),
+        }
+    }
+}
+
+/// The result of [`solve_ik`]: the joint values, how the solver ended, and
+/// the remaining error.
+///
+/// # Example
+///
+/// ```
+/// use screwgen::{solve_ik, Chain, IkOptions, Joint, PoeChain, Se3};
+/// use screwgen::nalgebra::Vector3;
+///
+/// let slide = PoeChain::new([Joint::prismatic(Vector3::x())], Se3::identity())?;
+/// let target = slide.forward_kinematics(&[0.25f64]);
+/// let solution = solve_ik(&slide, &target, &[0.0], &IkOptions::default())?;
+/// assert!(solution.status.is_converged());
+/// assert!((solution.theta[0] - 0.25).abs() <= 1e-6);
+/// assert!(solution.position_error <= 1e-6);
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct IkSolution<T: Real, const N: usize> {
+    /// The joint values found, within the joint limits.
+    pub theta: [T; N],
+    /// Converged, or why not.
+    pub status: IkStatus,
+    /// ‖p_d − p(θ)‖, the distance of the tool origin from the target's.
+    pub position_error: T,
+    /// The angle of the rotation R(θ)ᵀ R_d (radians).
+    pub orientation_error: T,
+    /// Iterations taken, over all attempts.
+    pub iterations: usize,
+    /// Random restarts taken.
+    pub restarts: usize,
+}
+
+/// Joint values θ with g_e(θ) = `target`, from `initial_guess`.
+///
+/// The method, tolerances, iteration caps and restarts are in `options`
+/// (see [`IkMethod`] and [`IkOptions`]). The first attempt starts from
+/// `initial_guess` (moved into the joint limits if it is outside them); each
+/// restart from a configuration drawn uniformly within the limits (a joint
+/// without limits within ±π of its initial value), as TRAC-IK does. The
+/// solver returns as soon as an attempt converges; otherwise, after the
+/// restarts or the iterations run out, the attempt that came closest.
+///
+/// **Joint limits** ([`Chain::joint_limits`]) are kept inside the
+/// iteration, by a projected step with an active set: a joint at a limit
+/// whose error gradient pushes it outward is held fixed (its column is taken
+/// out of the step's system), every other step is solved without it, and
+/// the new θ is projected onto the limits. Every iterate, and so the
+/// answer, lies within the limits.
+///
+/// No heap, no panic; each iteration costs one forward kinematics, at most
+/// one Jacobian and one small solve, so `max_iterations` bounds the time.
+///
+/// Errors (invalid input only): [`IkError::Target`] if `target` is not a
+/// proper pose, [`IkError::NotFiniteInitialGuess`],
+/// [`IkError::InvalidLimits`], [`IkError::InvalidOption`]. Whether it
+/// converged is in [`IkSolution::status`].
+///
+/// # Example
+///
+/// A target made from a known configuration, solved from another initial
+/// guess:
+///
+/// ```
+/// use screwgen::{solve_ik, Chain, IkOptions, Joint, PoeChain, Se3};
+/// use screwgen::nalgebra::{Matrix3, Vector3};
+///
+/// // A 6R arm (an elbow manipulator with a spherical wrist).
+/// let arm = PoeChain::new(
+///     [
+///         Joint::revolute(Vector3::z(), Vector3::zeros()),
+///         Joint::revolute(Vector3::y(), Vector3::new(0.0, 0.0, 0.3)),
+///         Joint::revolute(Vector3::y(), Vector3::new(0.4, 0.0, 0.3)),
+///         Joint::revolute(Vector3::x(), Vector3::new(0.8, 0.0, 0.3)),
+///         Joint::revolute(Vector3::y(), Vector3::new(0.8, 0.0, 0.3)),
+///         Joint::revolute(Vector3::x(), Vector3::new(0.8, 0.0, 0.3)),
+///     ],
+///     Se3::from_parts(Matrix3::identity(), Vector3::new(0.9, 0.0, 0.3)),
+/// )?;
+/// let target = arm.forward_kinematics(&[0.3, -0.5, 0.8, 0.2, -0.6, 1.0]);
+/// let solution = solve_ik(&arm, &target, &[0.0; 6], &IkOptions::default())?;
+/// assert!(solution.status.is_converged(), "{}", solution.status);
+/// let reached = arm.forward_kinematics(&solution.theta);
+/// assert!((reached.translation - target.translation).norm() <= 1e-6);
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
+pub fn solve_ik<C, T, const N: usize>(
+    chain: &C,
+    target: &Se3<T>,
+    initial_guess: &[T; N],
+    options: &IkOptions<T>,
+) -> Result<IkSolution<T, N>, IkError>
+where
+    C: Chain<N, Scalar = T> + ?Sized,
+    T: Real,
+{
+    let target =
+        Se3::try_from_parts(target.rotation, target.translation).map_err(IkError::Target)?;
+    check_tolerances(options)?;
+    check_initial_guess(initial_guess)?;
+    let (lower, upper) = limits(chain)?;
+    let problem = Problem {
+        chain,
+        target,
+        lower,
+        upper,
+        options,
+    };
+    // The one place the method is chosen.
+    Ok(match options.method {
+        IkMethod::LevenbergMarquardt => problem.solve(LevenbergMarquardt::new(), initial_guess),
+        IkMethod::NewtonRaphsonBody => problem.solve(NewtonRaphsonBody, initial_guess),
+        IkMethod::NewtonRaphsonSpace => problem.solve(NewtonRaphsonSpace, initial_guess),
+    })
+}
+
+/// Both tolerances are numbers ≥ 0 (NaN is refused).
+fn check_tolerances<T: Real>(options: &IkOptions<T>) -> Result<(), IkError> {
+    for (name, value) in [
+        ("position_tolerance", options.position_tolerance),
+        ("orientation_tolerance", options.orientation_tolerance),
+    ] {
+        if !matches!(
+            value.partial_cmp(&T::zero()),
+            Some(Ordering::Greater | Ordering::Equal)
+        ) {
+            return Err(IkError::InvalidOption {
+                name,
+                value: to_f64(value),
+            });
+        }
+    }
+    Ok(())
+}
+
+fn check_initial_guess<T: Real, const N: usize>(initial_guess: &[T; N]) -> Result<(), IkError> {
+    match initial_guess.iter().position(|value| !value.is_finite()) {
+        Some(index) => Err(IkError::NotFiniteInitialGuess {
+            index,
+            value: to_f64(initial_guess[index]),
+        }),
+        None => Ok(()),
+    }
+}
+
+/// The chain's limits as lower and upper bounds (±∞ where unbounded),
+/// refusing limits that are NaN or not ordered.
+fn limits<C, T, const N: usize>(chain: &C) -> Result<([T; N], [T; N]), IkError>
+where
+    C: Chain<N, Scalar = T> + ?Sized,
+    T: Real,
+{
+    let mut lower = [constant::<T>(f64::NEG_INFINITY); N];
+    let mut upper = [constant::<T>(f64::INFINITY); N];
+    for (index, limit) in chain.joint_limits().iter().enumerate() {
+        if let Some([low, high]) = *limit {
+            if !matches!(
+                low.partial_cmp(&high),
+                Some(Ordering::Less | Ordering::Equal)
+            ) {
+                return Err(IkError::InvalidLimits {
+                    index,
+                    lower: to_f64(low),
+                    upper: to_f64(high),
+                });
+            }
+            lower[index] = low;
+            upper[index] = high;
+        }
+    }
+    Ok((lower, upper))
+}

@@ -1,0 +1,360 @@
+//! Inverse kinematics against published examples, round trips on random
+//! arms, the joint limits and every way an attempt can end.
+
+use super::*;
+use crate::analysis::error::IkError;
+use crate::chain::joint::Joint;
+use crate::chain::poe::PoeChain;
+use crate::geometry::error::PoseError;
+use crate::geometry::so3::so3_log;
+use crate::test_util::{random_unit, Lcg};
+use nalgebra::{Matrix3, SMatrix, Vector3};
+
+/// The chain of Modern Robotics' `IKinBody` / `IKinSpace` examples (Lynch
+/// and Park, `modern_robotics/core.py`, docstrings). MR writes screws
+/// (ω; v); converted by hand as in `tests/tests/modern_robotics.rs`:
+/// Slist (0,0,1; 4,0,0), (0,0,0; 0,1,0), (0,0,-1; -6,0,-0.1) is a revolute
+/// joint about z through (0, 4, 0), a slide along y and a helical joint
+/// about -z through (0, 6, 0) with pitch 0.1; M is g0. The example's Blist
+/// (0,0,-1; 2,0,0), (0,0,0; 0,1,0), (0,0,1; 0,0,0.1) is the same chain in
+/// body form (B_i = Ad_M⁻¹ S_i).
+fn modern_robotics_chain() -> PoeChain<f64, 3> {
+    PoeChain::new(
+        [
+            Joint::revolute(Vector3::z(), Vector3::new(0.0, 4.0, 0.0)),
+            Joint::prismatic(Vector3::y()),
+            Joint::helical(-Vector3::z(), Vector3::new(0.0, 6.0, 0.0), 0.1),
+        ],
+        Se3::from_parts(
+            Matrix3::new(-1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, -1.0),
+            Vector3::new(0.0, 6.0, 2.0),
+        ),
+    )
+    .unwrap()
+}
+
+/// T of the examples.
+fn modern_robotics_target() -> Se3<f64> {
+    Se3::from_parts(
+        Matrix3::new(0.0, 1.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, -1.0),
+        Vector3::new(-5.0, 4.0, 1.6858),
+    )
+}
+
+/// eomg = 0.01, ev = 0.001, maxiterations = 20, no restarts.
+fn modern_robotics_options(method: IkMethod) -> IkOptions<f64> {
+    IkOptions {
+        method,
+        position_tolerance: 0.001,
+        orientation_tolerance: 0.01,
+        max_iterations: 20,
+        patience: 20,
+        max_restarts: 0,
+        ..IkOptions::default()
+    }
+}
+
+#[test]
+fn ikinbody_published_example() {
+    // Published: (np.array([1.57073819, 2.999667, 3.14153913]), True).
+    let solution = solve_ik(
+        &modern_robotics_chain(),
+        &modern_robotics_target(),
+        &[1.5, 2.5, 3.0],
+        &modern_robotics_options(IkMethod::NewtonRaphsonBody),
+    )
+    .unwrap();
+    assert!(solution.status.is_converged());
+    let published = [1.57073819, 2.999667, 3.14153913];
+    for (ours, theirs) in solution.theta.iter().zip(published) {
+        assert!((ours - theirs).abs() < 1e-6, "{:?}", solution.theta);
+    }
+    assert_eq!(solution.restarts, 0);
+}
+
+#[test]
+fn ikinspace_published_example() {
+    // Published: (np.array([1.57073783, 2.99966384, 3.1415342]), True).
+    let solution = solve_ik(
+        &modern_robotics_chain(),
+        &modern_robotics_target(),
+        &[1.5, 2.5, 3.0],
+        &modern_robotics_options(IkMethod::NewtonRaphsonSpace),
+    )
+    .unwrap();
+    assert!(solution.status.is_converged());
+    let published = [1.57073783, 2.99966384, 3.1415342];
+    for (ours, theirs) in solution.theta.iter().zip(published) {
+        assert!((ours - theirs).abs() < 1e-7, "{:?}", solution.theta);
+    }
+}
+
+#[test]
+fn modern_robotics_example_solved_tightly_by_every_method() {
+    // The exact solution is (π/2, 3, π): FK there is T (to the 4 digits
+    // of 1.6858 = 2 - 0.1 π).
+    let chain = modern_robotics_chain();
+    let exact =
+        chain.forward_kinematics(&[core::f64::consts::FRAC_PI_2, 3.0, core::f64::consts::PI]);
+    assert!((exact.translation - modern_robotics_target().translation).norm() < 1e-4);
+    for method in [
+        IkMethod::NewtonRaphsonBody,
+        IkMethod::NewtonRaphsonSpace,
+        IkMethod::LevenbergMarquardt,
+    ] {
+        let options = IkOptions {
+            method,
+            position_tolerance: 1e-10,
+            orientation_tolerance: 1e-10,
+            ..IkOptions::default()
+        };
+        let solution = solve_ik(&chain, &exact, &[1.5, 2.5, 3.0], &options).unwrap();
+        assert!(
+            solution.status.is_converged(),
+            "{method:?}: {}",
+            solution.status
+        );
+        assert!((solution.theta[0] - core::f64::consts::FRAC_PI_2).abs() < 1e-9);
+        assert!((solution.theta[1] - 3.0).abs() < 1e-9);
+        assert!((solution.theta[2] - core::f64::consts::PI).abs() < 1e-9);
+    }
+}
+
+fn random_arm(rng: &mut Lcg, limits: Option<f64>) -> PoeChain<f64, 6> {
+    let joints = core::array::from_fn(|_| {
+        let joint = Joint::revolute(random_unit(rng), rng.vector3(0.5));
+        match limits {
+            Some(limit) => joint.with_limits(-limit, limit),
+            None => joint,
+        }
+    });
+    PoeChain::new(joints, rng.pose()).unwrap()
+}
+
+#[test]
+fn round_trips_on_random_arms() {
+    let mut rng = Lcg::new(51);
+    for method in [
+        IkMethod::LevenbergMarquardt,
+        IkMethod::NewtonRaphsonBody,
+        IkMethod::NewtonRaphsonSpace,
+    ] {
+        let mut solved = 0;
+        for _ in 0..40 {
+            let arm = random_arm(&mut rng, None);
+            let truth: [f64; 6] = core::array::from_fn(|_| rng.uniform(-3.0, 3.0));
+            let target = arm.forward_kinematics(&truth);
+            let initial_guess: [f64; 6] = core::array::from_fn(|_| rng.uniform(-3.0, 3.0));
+            let options = IkOptions {
+                method,
+                ..IkOptions::default()
+            };
+            let solution = solve_ik(&arm, &target, &initial_guess, &options).unwrap();
+            let reached = arm.forward_kinematics(&solution.theta);
+            let position = (reached.translation - target.translation).norm();
+            let angle = so3_log(&(reached.rotation.transpose() * target.rotation)).norm();
+            assert!((position - solution.position_error).abs() < 1e-12);
+            assert!((angle - solution.orientation_error).abs() < 1e-12);
+            if solution.status.is_converged() {
+                assert!(position <= 1e-6 && angle <= 1e-6);
+                solved += 1;
+            }
+        }
+        assert!(solved >= 39, "{method:?}: {solved} of 40");
+    }
+}
+
+#[test]
+fn limits_are_kept_inside_the_solver() {
+    // Random arms with limits ±1.2 rad, targets from configurations
+    // within them, initial guesses elsewhere within them: every answer is within
+    // the limits and exact (a solution clamped after the fact would not be).
+    let mut rng = Lcg::new(52);
+    let mut solved = 0;
+    for _ in 0..40 {
+        let arm = random_arm(&mut rng, Some(1.2));
+        let truth: [f64; 6] = core::array::from_fn(|_| rng.uniform(-1.2, 1.2));
+        let target = arm.forward_kinematics(&truth);
+        let initial_guess: [f64; 6] = core::array::from_fn(|_| rng.uniform(-1.2, 1.2));
+        let solution = solve_ik(&arm, &target, &initial_guess, &IkOptions::default()).unwrap();
+        assert!(arm.within_limits(&solution.theta), "{:?}", solution.theta);
+        if solution.status.is_converged() {
+            solved += 1;
+        }
+    }
+    assert!(solved >= 39, "{solved} of 40");
+}
+
+#[test]
+fn a_target_beyond_a_limit_is_reported_at_the_limit() {
+    let arm = PoeChain::<f64, 1>::new(
+        [Joint::revolute(Vector3::z(), Vector3::zeros()).with_limits(0.0, 1.0)],
+        Se3::from_parts(Matrix3::identity(), Vector3::x()),
+    )
+    .unwrap();
+    let unconstrained = PoeChain::new(
+        [Joint::revolute(Vector3::z(), Vector3::zeros())],
+        Se3::from_parts(Matrix3::identity(), Vector3::x()),
+    )
+    .unwrap();
+    let target = unconstrained.forward_kinematics(&[1.5]);
+    let options = IkOptions {
+        max_restarts: 3,
+        ..IkOptions::default()
+    };
+    let solution = solve_ik(&arm, &target, &[0.5], &options).unwrap();
+    assert_eq!(solution.status, IkStatus::JointLimit { joint: 0 });
+    assert_eq!(solution.theta, [1.0]);
+    assert!((solution.orientation_error - 0.5).abs() < 1e-12);
+}
+
+/// The elbow arm with a spherical wrist of `solve_ik`'s example, reach 0.9 m.
+fn elbow_arm() -> PoeChain<f64, 6> {
+    PoeChain::new(
+        [
+            Joint::revolute(Vector3::z(), Vector3::zeros()),
+            Joint::revolute(Vector3::y(), Vector3::new(0.0, 0.0, 0.3)),
+            Joint::revolute(Vector3::y(), Vector3::new(0.4, 0.0, 0.3)),
+            Joint::revolute(Vector3::x(), Vector3::new(0.8, 0.0, 0.3)),
+            Joint::revolute(Vector3::y(), Vector3::new(0.8, 0.0, 0.3)),
+            Joint::revolute(Vector3::x(), Vector3::new(0.8, 0.0, 0.3)),
+        ],
+        Se3::from_parts(Matrix3::identity(), Vector3::new(0.9, 0.0, 0.3)),
+    )
+    .unwrap()
+}
+
+#[test]
+fn a_target_out_of_reach_is_singular() {
+    // 2 m from the shoulder: the arm stretches towards it and stops there.
+    let arm = elbow_arm();
+    let target = Se3::from_parts(Matrix3::identity(), Vector3::new(2.0, 0.0, 0.3));
+    // (Levenberg-Marquardt: pure Newton has no safeguard here and wanders off.)
+    let options = IkOptions {
+        max_restarts: 2,
+        ..IkOptions::default()
+    };
+    let solution = solve_ik(&arm, &target, &[0.1, 0.2, -0.3, 0.1, 0.2, 0.1], &options).unwrap();
+    assert!(
+        matches!(solution.status, IkStatus::Singular { .. }),
+        "{}, {:?}",
+        solution.status,
+        solution.theta
+    );
+    // Stretched out: 0.9 m of reach, 1.1 m short of the target.
+    assert!(
+        (solution.position_error - 1.1).abs() < 1e-3,
+        "{}",
+        solution.position_error
+    );
+}
+
+#[test]
+fn the_iteration_cap_is_reported() {
+    let mut rng = Lcg::new(53);
+    let arm = random_arm(&mut rng, None);
+    let target = arm.forward_kinematics(&[1.0, -1.0, 2.0, 0.5, -2.0, 1.5]);
+    let options = IkOptions {
+        max_iterations: 2,
+        max_restarts: 0,
+        ..IkOptions::default()
+    };
+    let solution = solve_ik(&arm, &target, &[0.0; 6], &options).unwrap();
+    assert_eq!(solution.status, IkStatus::IterationLimit);
+    assert_eq!(solution.iterations, 2);
+    assert_eq!(solution.status.to_string(), "hit the iteration cap");
+}
+
+#[test]
+fn restarts_are_reproducible() {
+    let mut rng = Lcg::new(54);
+    let arm = random_arm(&mut rng, Some(3.0));
+    let target = arm.forward_kinematics(&[1.0, -1.0, 2.0, 0.5, -2.0, 1.5]);
+    let options = IkOptions {
+        patience: 3,
+        ..IkOptions::default()
+    };
+    let first = solve_ik(&arm, &target, &[0.0; 6], &options).unwrap();
+    let second = solve_ik(&arm, &target, &[0.0; 6], &options).unwrap();
+    assert!(first.restarts > 0);
+    assert_eq!(first, second);
+}
+
+/// A chain whose limits are not ordered: `joint_limits` is user code.
+struct Disordered;
+
+impl Chain<1> for Disordered {
+    type Scalar = f64;
+    fn forward_kinematics(&self, _: &[f64; 1]) -> Se3<f64> {
+        Se3::identity()
+    }
+    fn spatial_jacobian(&self, _: &[f64; 1]) -> SMatrix<f64, 6, 1> {
+        SMatrix::zeros()
+    }
+    fn body_jacobian(&self, _: &[f64; 1]) -> SMatrix<f64, 6, 1> {
+        SMatrix::zeros()
+    }
+    fn joint_limits(&self) -> [Option<[f64; 2]>; 1] {
+        [Some([1.0, -1.0])]
+    }
+}
+
+#[test]
+fn invalid_input_is_an_error_that_says_why() {
+    let chain = modern_robotics_chain();
+    let options = IkOptions::default();
+    let skewed = Se3::from_parts(
+        Matrix3::new(1.0, 0.5, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0),
+        Vector3::zeros(),
+    );
+    let error = solve_ik(&chain, &skewed, &[0.0; 3], &options).unwrap_err();
+    assert!(matches!(
+        error,
+        IkError::Target(PoseError::NotOrthonormal { .. })
+    ));
+    assert!(error
+        .to_string()
+        .starts_with("target is not a pose: rotation is not orthonormal"));
+    let error = solve_ik(
+        &chain,
+        &Se3::identity(),
+        &[0.0, f64::INFINITY, 0.0],
+        &options,
+    )
+    .unwrap_err();
+    assert_eq!(
+        error.to_string(),
+        "initial guess entry 1 (joint 2) must be finite, found inf"
+    );
+    let bad = IkOptions {
+        position_tolerance: -1.0,
+        ..options
+    };
+    let error = solve_ik(&chain, &Se3::identity(), &[0.0; 3], &bad).unwrap_err();
+    assert_eq!(
+        error.to_string(),
+        "option position_tolerance must be a non-negative number, found -1"
+    );
+    let error = solve_ik(&Disordered, &Se3::identity(), &[0.0], &options).unwrap_err();
+    assert_eq!(
+        error.to_string(),
+        "joint 1: limits must be ordered lower <= upper and not NaN, found [1, -1]"
+    );
+}
+
+#[test]
+fn works_in_f32() {
+    let arm = PoeChain::<f32, 2>::new(
+        [
+            Joint::revolute(Vector3::z(), Vector3::zeros()),
+            Joint::prismatic(Vector3::x()),
+        ],
+        Se3::from_parts(Matrix3::identity(), Vector3::x()),
+    )
+    .unwrap();
+    let target = arm.forward_kinematics(&[0.5, 0.25]);
+    // Two joints cannot meet a general 6-D pose, but this one is reachable.
+    let solution = solve_ik(&arm, &target, &[0.0, 0.0], &IkOptions::default()).unwrap();
+    assert!(solution.status.is_converged(), "{}", solution.status);
+    assert!((solution.theta[0] - 0.5).abs() < 1e-3 && (solution.theta[1] - 0.25).abs() < 1e-3);
+}

@@ -1,0 +1,15 @@
+//! The chain layer: the `Chain` trait, joints, the run-time evaluator
+//! `PoeChain`, its serialization, and chains evaluated in SIMD lanes.
+//!
+//! Imports from `scalar` and `geometry`, never from `analysis`.
+
+#[cfg(feature = "simd")]
+pub(crate) mod batch;
+pub(crate) mod chain_trait;
+pub(crate) mod error;
+pub(crate) mod joint;
+pub(crate) mod lane_chain;
+pub(crate) mod poe;
+pub(crate) mod point_jacobian;
+#[cfg(feature = "serde")]
+pub(crate) mod serialization;

@@ -1,0 +1,74 @@
+//! The point and hybrid Jacobians of a point on the tool, from J^s: the
+//! reference point of J^s moved from the base origin to the point.
+
+use nalgebra::{SMatrix, Vector3};
+
+use crate::scalar::real::Real;
+
+/// The coordinate Jacobian ∂p/∂θ (3 x N) of a point moving with the tool,
+/// from J^s and the point's current base-frame coordinates p^s: column i is
+/// v_i + ω_i × p^s for the column ξ'_i = [v_i; ω_i] of J^s.
+///
+/// This is the seed's first Jacobian (for the planar arm its top two rows
+/// are the 2 x 2 coordinate Jacobian); [`Chain::point_jacobian`] computes it
+/// from θ.
+///
+/// [`Chain::point_jacobian`]: crate::Chain::point_jacobian
+///
+/// # Example
+///
+/// ```
+/// use screwgen::point_jacobian_from_spatial;
+/// use screwgen::nalgebra::{Matrix6x1, Vector3};
+///
+/// // A turn about z through the origin moves the point (1, 0, 0) along y.
+/// let js = Matrix6x1::new(0.0, 0.0, 0.0, 0.0, 0.0, 1.0);
+/// let jp = point_jacobian_from_spatial(&js, &Vector3::x());
+/// assert_eq!(jp.column(0), Vector3::y());
+/// ```
+pub fn point_jacobian_from_spatial<T: Real, const N: usize>(
+    spatial_jacobian: &SMatrix<T, 6, N>,
+    point: &Vector3<T>,
+) -> SMatrix<T, 3, N> {
+    let mut jacobian = SMatrix::<T, 3, N>::zeros();
+    for i in 0..N {
+        let column = spatial_jacobian.column(i);
+        let v: Vector3<T> = column.fixed_rows::<3>(0).into_owned();
+        let omega: Vector3<T> = column.fixed_rows::<3>(3).into_owned();
+        jacobian.set_column(i, &(v + omega.cross(point)));
+    }
+    jacobian
+}
+
+/// The hybrid Jacobian (6 x N, rows [v; ω]) of a point moving with the tool,
+/// from J^s and the point's base-frame coordinates p^s: the linear rows are
+/// the point's velocity ṗ^s (the coordinate Jacobian), the angular rows the
+/// tool's angular velocity, both in base axes. It is J^s with its reference
+/// point moved from the base origin to p^s:
+/// [[I, −p̂^s], [0, I]] J^s.
+///
+/// This is Pinocchio's `LOCAL_WORLD_ALIGNED` frame Jacobian, KDL's
+/// `ChainJntToJacSolver` and the `k` crate's `jacobian` (see
+/// [`Chain::hybrid_jacobian`] for the table of peers).
+///
+/// [`Chain::hybrid_jacobian`]: crate::Chain::hybrid_jacobian
+///
+/// # Example
+///
+/// ```
+/// use screwgen::hybrid_jacobian_from_spatial;
+/// use screwgen::nalgebra::{Matrix6x1, Vector3};
+///
+/// let js = Matrix6x1::new(0.0, 0.0, 0.0, 0.0, 0.0, 1.0);
+/// let hybrid = hybrid_jacobian_from_spatial(&js, &Vector3::x());
+/// assert_eq!(hybrid, Matrix6x1::new(0.0, 1.0, 0.0, 0.0, 0.0, 1.0));
+/// ```
+pub fn hybrid_jacobian_from_spatial<T: Real, const N: usize>(
+    spatial_jacobian: &SMatrix<T, 6, N>,
+    point: &Vector3<T>,
+) -> SMatrix<T, 6, N> {
+    let mut jacobian = *spatial_jacobian;
+    let linear = point_jacobian_from_spatial(spatial_jacobian, point);
+    jacobian.fixed_rows_mut::<3>(0).copy_from(&linear);
+    jacobian
+}

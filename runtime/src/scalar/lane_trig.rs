@@ -1,0 +1,154 @@
+//! sin and cos of simba's SIMD lane types (`WideF64x4`, `WideF32x4`,
+//! `WideF32x8`), computed in registers.
+
+use simba::simd::{SimdBool, SimdValue, WideF32x4, WideF32x8, WideF64x4};
+
+use crate::scalar::simd_real::SimdReal;
+use crate::scalar::trig::{PIO2_PARTS, ROUNDER};
+
+/// sin and cos in lanes: x = n π/2 + r (three-part Cody–Waite reduction,
+/// n rounded with the 1.5 · 2^52 trick so that no lane leaves the
+/// registers), minimax polynomials on [−π/4, π/4], and the quadrant chosen
+/// by masks. Lanes with |x| > 1e5 (or NaN) are recomputed one by one with
+/// the scalar kernel.
+#[inline(always)]
+fn lanes_sin_cos<T>(x: T, reduction: &Reduction) -> (T, T)
+where
+    T: SimdReal + SimdValue,
+    T::Element: SimdReal + Copy,
+{
+    let c = |v: f64| -> T { nalgebra::convert(v) };
+    let rounder = c(reduction.rounder);
+    let (limit, reduction) = (reduction.limit, reduction.parts);
+    let n = (x * c(core::f64::consts::FRAC_2_PI) + rounder) - rounder;
+    let r = ((x - n * c(reduction[0])) - n * c(reduction[1])) - n * c(reduction[2]);
+    let z = r * r;
+    let sin = r + r
+        * z
+        * (c(-0.16666666666666632)
+            + z * (c(0.00833333333332249)
+                + z * (c(-0.0001984126982985795)
+                    + z * (c(2.755731370707007e-06)
+                        + z * (c(-2.5050760253406863e-08) + z * c(1.58969099521155e-10))))));
+    let cos = c(1.0) - c(0.5) * z
+        + z * z
+            * (c(0.0416666666666666)
+                + z * (c(-0.001388888888887411)
+                    + z * (c(2.480158728947673e-05)
+                        + z * (c(-2.7557314351390663e-07)
+                            + z * (c(2.087572321298175e-09) + z * c(-1.1359647557788195e-11))))));
+    // The quadrant n mod 4 as q = n − 4 round(n / 4) ∈ {−2, −1, 0, 1, 2}.
+    let q = n - c(4.0) * ((n * c(0.25) + rounder) - rounder);
+    let odd = q.simd_abs().simd_eq(c(1.0));
+    let sin_negative = q.simd_ge(c(2.0)) | q.simd_le(c(-1.0));
+    let cos_negative = q.simd_abs().simd_eq(c(2.0)) | q.simd_eq(c(1.0));
+    let s = cos.select(odd, sin);
+    let k = sin.select(odd, cos);
+    let mut s = (-s).select(sin_negative, s);
+    let mut k = (-k).select(cos_negative, k);
+    if !x.simd_abs().simd_le(c(limit)).all() {
+        for lane in 0..T::LANES {
+            let (ls, lc) = x.extract(lane).simd_sin_cos_of();
+            s.replace(lane, ls);
+            k.replace(lane, lc);
+        }
+    }
+    (s, k)
+}
+
+/// The range reduction of one precision.
+struct Reduction {
+    /// π/2 in three parts, the leading ones short enough that n · part is exact.
+    parts: [f64; 3],
+    /// 1.5 · 2^(mantissa bits): adding and subtracting it rounds to an integer.
+    rounder: f64,
+    /// The largest |x| the parts reduce accurately.
+    limit: f64,
+}
+
+const REDUCTION_F64: Reduction = Reduction {
+    parts: [PIO2_PARTS[0], PIO2_PARTS[1], PIO2_PARTS[2]],
+    rounder: ROUNDER,
+    limit: 1e5,
+};
+const REDUCTION_F32: Reduction = Reduction {
+    parts: [
+        1.570_312_5,
+        4.837_512_969_970_703e-4,
+        7.549_789_954_891_882e-8,
+    ],
+    rounder: 12_582_912.0,
+    limit: 1e3,
+};
+
+impl SimdReal for WideF64x4 {
+    #[inline(always)]
+    fn simd_sin_cos_of(self) -> (Self, Self) {
+        lanes_sin_cos(self, &REDUCTION_F64)
+    }
+}
+
+impl SimdReal for WideF32x4 {
+    #[inline(always)]
+    fn simd_sin_cos_of(self) -> (Self, Self) {
+        lanes_sin_cos(self, &REDUCTION_F32)
+    }
+}
+
+impl SimdReal for WideF32x8 {
+    #[inline(always)]
+    fn simd_sin_cos_of(self) -> (Self, Self) {
+        lanes_sin_cos(self, &REDUCTION_F32)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::scalar::real::Real;
+    use crate::test_util::ulps;
+
+    #[test]
+    fn lanes_sin_cos_within_two_ulp_of_std() {
+        let mut worst: f64 = 0.0;
+        let mut state = 0x1234_5678_9abc_def1u64;
+        for round in 0..200_000 {
+            let xs: [f64; 4] = core::array::from_fn(|_| {
+                state ^= state << 13;
+                state ^= state >> 7;
+                state ^= state << 17;
+                let u = (state >> 11) as f64 / (1u64 << 53) as f64;
+                let width = [1.0, 7.0, 100.0, 2e5][round % 4];
+                (2.0 * u - 1.0) * width
+            });
+            let (s, c) = WideF64x4(wide::f64x4::new(xs)).simd_sin_cos_of();
+            for (k, &x) in xs.iter().enumerate() {
+                let (es, ec) = x.sin_cos();
+                worst = worst
+                    .max(ulps(s.extract(k), es))
+                    .max(ulps(c.extract(k), ec));
+            }
+        }
+        assert!(worst <= 2.0, "worst {worst} ulp");
+    }
+
+    #[test]
+    fn f32_lanes_sin_cos_are_accurate() {
+        let xs = [-3.0f32, -0.5, 0.0, 0.25, 1.0, 2.0, 3.1, 6.2];
+        let (s, c) = WideF32x8(wide::f32x8::new(xs)).simd_sin_cos_of();
+        for (k, &x) in xs.iter().enumerate() {
+            let (es, ec) = (f64::from(x).sin(), f64::from(x).cos());
+            assert!((f64::from(s.extract(k)) - es).abs() < 3e-7, "sin {x}");
+            assert!((f64::from(c.extract(k)) - ec).abs() < 3e-7, "cos {x}");
+        }
+    }
+
+    #[test]
+    fn special_lanes_fall_back() {
+        let x = WideF64x4(wide::f64x4::new([f64::NAN, 1e9, 0.5, -2.0]));
+        let (s, c) = x.simd_sin_cos_of();
+        assert!(s.extract(0).is_nan());
+        assert_eq!(s.extract(1), 1e9f64.sin_cos_of().0);
+        assert_eq!(c.extract(3), (-2.0f64).sin_cos_of().1);
+    }
+}

@@ -1,0 +1,9 @@
+//! The bottom layer: the scalar types a chain computes in, and sin/cos.
+//!
+//! Imports nothing from the other layers.
+
+#[cfg(feature = "simd")]
+pub(crate) mod lane_trig;
+pub(crate) mod real;
+pub(crate) mod simd_real;
+pub(crate) mod trig;
