@@ -2,6 +2,8 @@
 
 use nalgebra::{Matrix3, Matrix4, Quaternion, SMatrix, UnitQuaternion, Vector3};
 
+use crate::chain::joint::Joint;
+use crate::chain::poe::PoeChain;
 use crate::geometry::se3::Se3;
 use crate::geometry::twist::Twist;
 
@@ -73,6 +75,41 @@ pub(crate) fn random_unit(rng: &mut Lcg) -> Vector3<f64> {
             return v.normalize();
         }
     }
+}
+
+/// The kind of each joint of a [`random_chain`].
+#[derive(Clone, Copy)]
+pub(crate) enum Kind {
+    Revolute,
+    Prismatic,
+    Helical,
+    /// One of the three, drawn at random.
+    Any,
+}
+
+/// A random joint of `kind`: a random unit axis (or direction), a point on
+/// it in [−1, 1]³, a pitch in [−0.3, 0.3].
+pub(crate) fn random_joint(rng: &mut Lcg, kind: Kind) -> Joint<f64> {
+    match kind {
+        Kind::Revolute => Joint::revolute(random_unit(rng), rng.vector3(1.0)),
+        Kind::Prismatic => Joint::prismatic(random_unit(rng)),
+        Kind::Helical => Joint::helical(random_unit(rng), rng.vector3(1.0), rng.uniform(-0.3, 0.3)),
+        Kind::Any => {
+            let kind = match (rng.next_f64() * 3.0) as u32 {
+                0 => Kind::Revolute,
+                1 => Kind::Prismatic,
+                _ => Kind::Helical,
+            };
+            random_joint(rng, kind)
+        }
+    }
+}
+
+/// A random chain with a random home pose; joint i is of kind
+/// `pattern[i % pattern.len()]`.
+pub(crate) fn random_chain<const N: usize>(rng: &mut Lcg, pattern: &[Kind]) -> PoeChain<f64, N> {
+    let joints = core::array::from_fn(|i| random_joint(rng, pattern[i % pattern.len()]));
+    PoeChain::new(joints, rng.pose()).unwrap()
 }
 
 /// The matrix exponential by its Taylor series Σ Mᵏ/k!, truncated at 30

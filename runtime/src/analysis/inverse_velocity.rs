@@ -280,15 +280,8 @@ pub fn redundant_inverse_velocity<T: Real, const M: usize, const N: usize>(
 mod tests {
     use super::*;
     use crate::chain::chain_trait::Chain;
-    use crate::chain::joint::Joint;
-    use crate::chain::poe::PoeChain;
-    use crate::test_util::{random_unit, Lcg};
+    use crate::test_util::{random_chain, Kind, Lcg};
     use nalgebra::{Matrix2, Vector2};
-
-    fn random_chain<const N: usize>(rng: &mut Lcg) -> PoeChain<f64, N> {
-        let joints = core::array::from_fn(|_| Joint::revolute(random_unit(rng), rng.vector3(1.0)));
-        PoeChain::new(joints, rng.pose()).unwrap()
-    }
 
     /// The planar arm's coordinate Jacobian (the seed's closed form).
     fn planar(l1: f64, l2: f64, t1: f64, t2: f64) -> Matrix2<f64> {
@@ -361,7 +354,7 @@ mod tests {
         // (Jᵀ J + λ² I) θ̇ = Jᵀ ξ, solved by nalgebra's Cholesky: independent.
         let mut rng = Lcg::new(41);
         for _ in 0..20 {
-            let chain = random_chain::<7>(&mut rng);
+            let chain = random_chain::<7>(&mut rng, &[Kind::Revolute]);
             let theta: [f64; 7] = core::array::from_fn(|_| rng.uniform(-2.0, 2.0));
             let j = chain.body_jacobian(&theta);
             let xi = rng.twist(1.0);
@@ -402,7 +395,7 @@ mod tests {
     fn null_space_term_does_not_move_the_tool() {
         let mut rng = Lcg::new(42);
         for _ in 0..20 {
-            let chain = random_chain::<7>(&mut rng);
+            let chain = random_chain::<7>(&mut rng, &[Kind::Revolute]);
             let theta: [f64; 7] = core::array::from_fn(|_| rng.uniform(-2.0, 2.0));
             let j = chain.spatial_jacobian(&theta);
             let xi = rng.twist(0.5);

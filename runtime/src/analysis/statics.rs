@@ -3,13 +3,16 @@
 use nalgebra::{SMatrix, SVector};
 
 use crate::analysis::error::JacobianError;
-
 use crate::analysis::svd::JacobianSvd;
-use crate::geometry::twist::Wrench;
 use crate::scalar::real::Real;
 
 /// The joint torques τ = Jᵀ F (N entries; forces for prismatic joints) that
 /// balance the wrench F = [f; m] the tool applies to its environment.
+///
+/// J is M x N: 6 x N (J^s, J^b or the hybrid Jacobian) with F a [`Wrench`](crate::Wrench)
+/// [f; m], or a coordinate Jacobian (3 x N from
+/// [`Chain::point_jacobian`](crate::Chain::point_jacobian), or the planar
+/// arm's 2 x 2) with F the force alone, in the same coordinates.
 ///
 /// Jacobian and wrench must be written in the same frame, with the moment
 /// about the Jacobian's reference point: τ = J^{sT} F^s = J^{bT} F^b, with
@@ -50,24 +53,24 @@ use crate::scalar::real::Real;
 /// # Ok::<(), screwgen::ChainError>(())
 /// ```
 #[inline]
-pub fn joint_torques<T: Real, const N: usize>(
-    jacobian: &SMatrix<T, 6, N>,
-    wrench: &Wrench<T>,
+pub fn joint_torques<T: Real, const M: usize, const N: usize>(
+    jacobian: &SMatrix<T, M, N>,
+    wrench: &SVector<T, M>,
 ) -> SVector<T, N> {
     jacobian.tr_mul(wrench)
 }
 
 /// The tool wrench F that joint torques τ balance: F = J^{−T} τ for a
-/// square, regular Jacobian (erratum 2 of the seed: J^{−T}, not J^{−1}),
-/// in the Jacobian's frame (see [`joint_torques`]).
+/// square, regular Jacobian (the errata's J^{−T}, not J^{−1}), in the
+/// Jacobian's frame and coordinates (M x N, see [`joint_torques`]).
 ///
-/// Otherwise the least-squares, least-norm F = (Jᵀ)⁺ τ: with fewer than 6
+/// Otherwise the least-squares, least-norm F = (Jᵀ)⁺ τ: with fewer than M
 /// joints Jᵀ F = τ has many solutions (wrenches along the directions the
 /// arm cannot move in are held by its structure) and this is the smallest;
-/// with more than 6 joints the torques that drive self-motion balance no
+/// with more than M joints the torques that drive self-motion balance no
 /// wrench, and this is the F whose Jᵀ F is nearest τ.
 ///
-/// Errors: [`JacobianError::Singular`] when σ_min(6, N) of J is at most
+/// Errors: [`JacobianError::Singular`] when σ_min(M, N) of J is at most
 /// the numerical rank tolerance ([`JacobianSvd::default_tolerance`]): some
 /// wrench is then balanced by the structure alone and F is not determined
 /// (use [`JacobianSvd::solve_transposed`] for a tolerance of your own);
@@ -99,10 +102,10 @@ pub fn joint_torques<T: Real, const N: usize>(
 /// assert!((back - wrench).norm() < 1e-14);
 /// # Ok::<(), Box<dyn std::error::Error>>(())
 /// ```
-pub fn wrench_from_joint_torques<T: Real, const N: usize>(
-    jacobian: &SMatrix<T, 6, N>,
+pub fn wrench_from_joint_torques<T: Real, const M: usize, const N: usize>(
+    jacobian: &SMatrix<T, M, N>,
     torques: &SVector<T, N>,
-) -> Result<Wrench<T>, JacobianError> {
+) -> Result<SVector<T, M>, JacobianError> {
     let svd = JacobianSvd::new(jacobian)?;
     svd.solve_transposed(torques, svd.default_tolerance())
 }
@@ -115,26 +118,23 @@ mod tests {
     use crate::chain::poe::PoeChain;
     use crate::geometry::se3::Se3;
     use crate::geometry::twist::Twist;
-    use crate::test_util::{random_unit, Lcg};
-    use nalgebra::{Matrix3, Vector3};
+    use crate::test_util::{random_chain, Kind, Lcg};
 
-    fn random_chain<const N: usize>(rng: &mut Lcg) -> PoeChain<f64, N> {
-        let joints = core::array::from_fn(|i| {
-            if i % 4 == 1 {
-                Joint::prismatic(random_unit(rng))
-            } else {
-                Joint::revolute(random_unit(rng), rng.vector3(1.0))
-            }
-        });
-        PoeChain::new(joints, rng.pose()).unwrap()
-    }
+    /// Every fourth joint from the second a slide, the others revolute.
+    const PATTERN: [Kind; 4] = [
+        Kind::Revolute,
+        Kind::Prismatic,
+        Kind::Revolute,
+        Kind::Revolute,
+    ];
+    use nalgebra::{Matrix2, Matrix3, Vector2, Vector3};
 
     #[test]
     fn spatial_and_body_wrenches_give_the_same_torques() {
         // The same physical wrench in two frames: F^s = Ad_{g⁻¹}ᵀ F^b.
         let mut rng = Lcg::new(31);
         for _ in 0..20 {
-            let chain = random_chain::<5>(&mut rng);
+            let chain = random_chain::<5>(&mut rng, &PATTERN);
             let theta: [f64; 5] = core::array::from_fn(|_| rng.uniform(-2.0, 2.0));
             let all = chain.kinematics(&theta);
             let body_wrench = rng.twist(1.0);
@@ -149,7 +149,7 @@ mod tests {
     fn torques_do_the_work_of_the_wrench() {
         // Virtual work against finite differences of the poses: τᵀ θ̇ = Fᵀ ξ.
         let mut rng = Lcg::new(32);
-        let chain = random_chain::<4>(&mut rng);
+        let chain = random_chain::<4>(&mut rng, &PATTERN);
         let theta: [f64; 4] = core::array::from_fn(|_| rng.uniform(-2.0, 2.0));
         let rate: [f64; 4] = core::array::from_fn(|_| rng.uniform(-1.0, 1.0));
         let h = 1e-6;
@@ -166,7 +166,7 @@ mod tests {
     fn square_jacobian_inverts_with_the_transpose() {
         let mut rng = Lcg::new(33);
         for _ in 0..20 {
-            let chain = random_chain::<6>(&mut rng);
+            let chain = random_chain::<6>(&mut rng, &PATTERN);
             let theta: [f64; 6] = core::array::from_fn(|_| rng.uniform(-2.0, 2.0));
             let js = chain.spatial_jacobian(&theta);
             let tau = SVector::<f64, 6>::from_fn(|_, _| rng.uniform(-1.0, 1.0));
@@ -184,7 +184,7 @@ mod tests {
     #[test]
     fn redundant_and_deficient_arms_use_least_squares() {
         let mut rng = Lcg::new(34);
-        let chain = random_chain::<7>(&mut rng);
+        let chain = random_chain::<7>(&mut rng, &PATTERN);
         let theta: [f64; 7] = core::array::from_fn(|_| rng.uniform(-2.0, 2.0));
         let js = chain.spatial_jacobian(&theta);
         let tau = SVector::<f64, 7>::from_fn(|_, _| rng.uniform(-1.0, 1.0));
@@ -192,7 +192,7 @@ mod tests {
         // Normal equations of min ‖Jᵀ F − τ‖: J (Jᵀ F − τ) = 0.
         assert!((js * (js.transpose() * wrench - tau)).norm() < 1e-10);
 
-        let short = random_chain::<3>(&mut rng);
+        let short = random_chain::<3>(&mut rng, &PATTERN);
         let js = short.spatial_jacobian(&[0.1, 0.2, 0.3]);
         let tau = SVector::<f64, 3>::new(0.5, -0.2, 0.1);
         let wrench = wrench_from_joint_torques(&js, &tau).unwrap();
@@ -218,6 +218,47 @@ mod tests {
             &SVector::<f64, 2>::new(1.0, 0.0),
         )
         .unwrap_err();
+        assert!(matches!(error, JacobianError::Singular { .. }));
+    }
+
+    #[test]
+    fn planar_coordinate_jacobian_statics_in_closed_form() {
+        // The planar RR example's 2 x 2 coordinate Jacobian. τ = Jᵀ f: τ1 is
+        // the moment of the tip force about the shoulder, τ2 about the elbow.
+        // f = J^{-T} τ from the 2 x 2 inverse, adj / det with det = l1 l2 sin θ2.
+        let (l1, l2) = (1.0, 0.5);
+        let mut rng = Lcg::new(35);
+        for _ in 0..50 {
+            let (t1, t2) = (rng.uniform(-3.0, 3.0), rng.uniform(0.2, 2.9));
+            let (s1, c1, s12, c12) = (t1.sin(), t1.cos(), (t1 + t2).sin(), (t1 + t2).cos());
+            let jacobian =
+                Matrix2::new(-l1 * s1 - l2 * s12, -l2 * s12, l1 * c1 + l2 * c12, l2 * c12);
+            let force = Vector2::new(rng.uniform(-2.0, 2.0), rng.uniform(-2.0, 2.0));
+            let tau = joint_torques(&jacobian, &force);
+            let (x, y) = (l1 * c1 + l2 * c12, l1 * s1 + l2 * s12);
+            let moment = |rx: f64, ry: f64| rx * force.y - ry * force.x;
+            assert!((tau[0] - moment(x, y)).abs() < 1e-14);
+            assert!((tau[1] - moment(x - l1 * c1, y - l1 * s1)).abs() < 1e-14);
+
+            let torques = Vector2::new(rng.uniform(-2.0, 2.0), rng.uniform(-2.0, 2.0));
+            let det = l1 * l2 * t2.sin();
+            let (a, b, c, d) = (
+                jacobian[(0, 0)],
+                jacobian[(0, 1)],
+                jacobian[(1, 0)],
+                jacobian[(1, 1)],
+            );
+            // Jᵀ = [[a, c], [b, d]], so J^{-T} = [[d, -c], [-b, a]] / det.
+            let expected = Vector2::new(
+                d * torques[0] - c * torques[1],
+                -b * torques[0] + a * torques[1],
+            ) / det;
+            let wrench = wrench_from_joint_torques(&jacobian, &torques).unwrap();
+            assert!((wrench - expected).norm() < 1e-12 * (1.0 + expected.norm()));
+        }
+        // Stretched out (θ2 = 0) no force is determined.
+        let straight = Matrix2::new(0.0, 0.0, l1 + l2, l2);
+        let error = wrench_from_joint_torques(&straight, &Vector2::new(1.0, 0.0)).unwrap_err();
         assert!(matches!(error, JacobianError::Singular { .. }));
     }
 }

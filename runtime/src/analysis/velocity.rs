@@ -112,27 +112,18 @@ pub fn body_twist_from_poses<T: Real>(before: &Se3<T>, after: &Se3<T>, dt: T) ->
 mod tests {
     use super::*;
     use crate::chain::chain_trait::Chain;
-    use crate::chain::joint::Joint;
-    use crate::chain::poe::PoeChain;
-    use crate::test_util::{random_unit, Lcg};
-    use nalgebra::SVector;
+    use crate::test_util::{random_chain, Kind, Lcg};
 
-    /// A random 5-joint chain of every joint kind.
-    fn random_chain(rng: &mut Lcg) -> PoeChain<f64, 5> {
-        let joints = core::array::from_fn(|i| match i % 3 {
-            0 => Joint::revolute(random_unit(rng), rng.vector3(1.0)),
-            1 => Joint::prismatic(random_unit(rng)),
-            _ => Joint::helical(random_unit(rng), rng.vector3(1.0), rng.uniform(-0.3, 0.3)),
-        });
-        PoeChain::new(joints, rng.pose()).unwrap()
-    }
+    /// Every joint kind in turn.
+    const PATTERN: [Kind; 3] = [Kind::Revolute, Kind::Prismatic, Kind::Helical];
+    use nalgebra::SVector;
 
     #[test]
     fn point_jacobian_is_the_derivative_of_the_point() {
         // Central differences of p(θ) = g_e(θ) p^b, an independent route.
         let mut rng = Lcg::new(21);
         for _ in 0..20 {
-            let chain = random_chain(&mut rng);
+            let chain = random_chain::<5>(&mut rng, &PATTERN);
             let theta: [f64; 5] = core::array::from_fn(|_| rng.uniform(-2.0, 2.0));
             let point = rng.vector3(0.5);
             let jacobian = chain.point_jacobian(&theta, &point);
@@ -155,7 +146,7 @@ mod tests {
     fn hybrid_jacobian_gives_point_velocity_and_angular_velocity() {
         let mut rng = Lcg::new(22);
         for _ in 0..20 {
-            let chain = random_chain(&mut rng);
+            let chain = random_chain::<5>(&mut rng, &PATTERN);
             let theta: [f64; 5] = core::array::from_fn(|_| rng.uniform(-2.0, 2.0));
             let rate = SVector::<f64, 5>::from_fn(|_, _| rng.uniform(-1.0, 1.0));
             let point = rng.vector3(0.5);
@@ -182,7 +173,7 @@ mod tests {
     #[test]
     fn body_twist_from_poses_matches_the_body_jacobian() {
         let mut rng = Lcg::new(23);
-        let chain = random_chain(&mut rng);
+        let chain = random_chain::<5>(&mut rng, &PATTERN);
         let theta: [f64; 5] = core::array::from_fn(|_| rng.uniform(-2.0, 2.0));
         let rate = SVector::<f64, 5>::from_fn(|_, _| rng.uniform(-1.0, 1.0));
         let h = 1e-6;

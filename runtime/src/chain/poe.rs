@@ -257,22 +257,8 @@ mod tests {
     use super::*;
     use crate::geometry::twist::se3_vee;
     use crate::geometry::twist::Twist;
-    use crate::test_util::{random_unit, Lcg};
+    use crate::test_util::{random_chain, Kind, Lcg};
     use nalgebra::{Matrix3, Matrix4, Vector3};
-
-    /// A random chain of revolute, prismatic and helical joints and a random
-    /// home pose.
-    fn random_chain<const N: usize>(rng: &mut Lcg) -> PoeChain<f64, N> {
-        let mut joints = [Joint::prismatic(Vector3::x()); N];
-        for joint in joints.iter_mut() {
-            *joint = match (rng.next_f64() * 3.0) as u32 {
-                0 => Joint::revolute(random_unit(rng), rng.vector3(1.0)),
-                1 => Joint::prismatic(random_unit(rng)),
-                _ => Joint::helical(random_unit(rng), rng.vector3(1.0), rng.uniform(-0.3, 0.3)),
-            };
-        }
-        PoeChain::new(joints, rng.pose()).unwrap()
-    }
 
     fn random_theta<const N: usize>(rng: &mut Lcg) -> [f64; N] {
         let mut theta = [0.0; N];
@@ -300,7 +286,7 @@ mod tests {
     fn check_against_finite_differences<const N: usize>(seed: u64) {
         let mut rng = Lcg::new(seed);
         for _ in 0..10 {
-            let chain = random_chain::<N>(&mut rng);
+            let chain = random_chain::<N>(&mut rng, &[Kind::Any]);
             let theta = random_theta::<N>(&mut rng);
             let g = chain.forward_kinematics(&theta).to_homogeneous();
             let g_inverse = g.try_inverse().unwrap();
@@ -331,7 +317,7 @@ mod tests {
     fn spatial_is_adjoint_of_body() {
         let mut rng = Lcg::new(54);
         for _ in 0..20 {
-            let chain = random_chain::<6>(&mut rng);
+            let chain = random_chain::<6>(&mut rng, &[Kind::Any]);
             let theta = random_theta::<6>(&mut rng);
             let g = chain.forward_kinematics(&theta);
             let spatial = chain.spatial_jacobian(&theta);
@@ -344,7 +330,7 @@ mod tests {
     fn kinematics_agrees_with_the_separate_methods() {
         let mut rng = Lcg::new(55);
         for _ in 0..20 {
-            let chain = random_chain::<5>(&mut rng);
+            let chain = random_chain::<5>(&mut rng, &[Kind::Any]);
             let theta = random_theta::<5>(&mut rng);
             let all = chain.kinematics(&theta);
             assert_eq!(all.pose, chain.forward_kinematics(&theta));
@@ -359,7 +345,7 @@ mod tests {
         use crate::test_util::expm4;
         let mut rng = Lcg::new(56);
         for _ in 0..10 {
-            let chain = random_chain::<4>(&mut rng);
+            let chain = random_chain::<4>(&mut rng, &[Kind::Any]);
             let theta = random_theta::<4>(&mut rng);
             let mut expected = Matrix4::identity();
             for (joint, angle) in chain.joints().iter().zip(theta) {
@@ -506,7 +492,7 @@ mod tests {
     #[test]
     fn f32_chain_agrees_with_f64() {
         let mut rng = Lcg::new(58);
-        let chain = random_chain::<6>(&mut rng);
+        let chain = random_chain::<6>(&mut rng, &[Kind::Any]);
         let theta = random_theta::<6>(&mut rng);
         let mut joints32 = [Joint::prismatic(Vector3::<f32>::x()); 6];
         for (joint32, joint) in joints32.iter_mut().zip(chain.joints()) {
