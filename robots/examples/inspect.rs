@@ -1,6 +1,10 @@
 //! Pose, J^s and J^b of a catalog arm at a configuration, the check
 //! J^s = Ad_{g_e} J^b, and the speed of the generated code against the
-//! run-time evaluator.
+//! run-time evaluator, timed on the benchmark's inputs (1024 configurations
+//! uniform within the joint limits, the same seed as `benches/kinematics.rs`):
+//! the time of one fixed θ depends on how its angles fall in sin/cos's
+//! ranges and on a branch predictor trained by repeating it, so it is not
+//! what the benchmark reports.
 //!
 //! ```text
 //! cargo run --release -p screwgen-robots --example inspect -- ur5 0.1 -0.5 0.9 0.2 1.1 -0.3
@@ -16,6 +20,14 @@ use std::time::Instant;
 use screwgen::{Chain, PoeChain};
 use screwgen_robots::{CobraS600, LbrIiwa14R820, Panda, PlanarRR, StanfordArm, Ur10, Ur5};
 
+#[path = "../tests/support/mod.rs"]
+mod support;
+use support::Sampler;
+
+/// The benchmark's batch: its size and seed (`benches/kinematics.rs`).
+const BATCH: usize = 1024;
+const BENCH_SEED: u64 = 0x2545_f491_4f6c_dd1d;
+
 fn main() -> ExitCode {
     let args: Vec<String> = std::env::args().skip(1).collect();
     let name = args.first().map(String::as_str).unwrap_or("ur5");
@@ -28,7 +40,7 @@ fn main() -> ExitCode {
         "planar" => {
             let arm = PlanarRR { l1: 0.7, l2: 0.45 };
             inspect(
-                "seed planar RR (l1 = 0.7, l2 = 0.45)",
+                "planar RR example (l1 = 0.7, l2 = 0.45)",
                 &arm,
                 arm.to_poe_chain(),
                 &values,
@@ -37,7 +49,7 @@ fn main() -> ExitCode {
         "stanford" => {
             let arm = StanfordArm { l0: 0.5, l1: 0.3 };
             inspect(
-                "seed Stanford RRPRRR (l0 = 0.5, l1 = 0.3)",
+                "Stanford arm example, RRPRRR (l0 = 0.5, l1 = 0.3)",
                 &arm,
                 arm.to_poe_chain(),
                 &values,
@@ -101,14 +113,23 @@ fn inspect<const N: usize>(
         .max((reference.pose.to_homogeneous() - all.pose.to_homogeneous()).amax());
     println!("check: max |generated − run-time evaluator| = {difference:.2e}\n");
 
-    let generated = median_ns(|| black_box(arm.kinematics(black_box(&theta))));
-    let looped = median_ns(|| black_box(evaluator.kinematics(black_box(&theta))));
-    let floor = median_ns(|| {
-        for &angle in black_box(&theta) {
+    let mut rng = Sampler::new(BENCH_SEED);
+    let limits = arm.joint_limits();
+    let batch: Vec<[f64; N]> = (0..BATCH).map(|_| rng.within(&limits)).collect();
+    let generated = median_ns(&batch, |theta| black_box(arm.kinematics(black_box(theta))));
+    let looped = median_ns(&batch, |theta| {
+        black_box(evaluator.kinematics(black_box(theta)))
+    });
+    let floor = median_ns(&batch, |theta| {
+        for &angle in black_box(theta) {
             black_box(angle.sin_cos());
         }
     });
-    println!("g_e + J^s + J^b, median of 15 runs (a quick look; `cargo bench` measures properly):");
+    println!(
+        "g_e + J^s + J^b per configuration, median of 15 runs over the benchmark's {BATCH} \
+         configurations within the joint limits (not the θ above; a quick look, \
+         `cargo bench` measures properly):"
+    );
     println!(
         "  generated code      {generated:7.1} ns   ({:.2}× the floor)",
         generated / floor
@@ -128,21 +149,21 @@ fn inspect<const N: usize>(
     Ok(())
 }
 
-/// Median time per call over 15 runs of 20 000 calls.
-fn median_ns<T>(mut f: impl FnMut() -> T) -> f64 {
-    const CALLS: u32 = 20_000;
-    for _ in 0..CALLS {
-        black_box(f());
-    }
-    let mut runs: Vec<f64> = (0..15)
-        .map(|_| {
-            let start = Instant::now();
-            for _ in 0..CALLS {
-                black_box(f());
+/// Median time per call over 15 runs through `batch` (after one warm-up run),
+/// each run calling `f` on every configuration of the batch 20 times.
+fn median_ns<const N: usize, T>(batch: &[[f64; N]], mut f: impl FnMut(&[f64; N]) -> T) -> f64 {
+    const PASSES: usize = 20;
+    let mut run = || {
+        let start = Instant::now();
+        for _ in 0..PASSES {
+            for theta in batch {
+                black_box(f(theta));
             }
-            start.elapsed().as_nanos() as f64 / f64::from(CALLS)
-        })
-        .collect();
+        }
+        start.elapsed().as_nanos() as f64 / (PASSES * batch.len()) as f64
+    };
+    run();
+    let mut runs: Vec<f64> = (0..15).map(|_| run()).collect();
     runs.sort_by(f64::total_cmp);
     runs[runs.len() / 2]
 }

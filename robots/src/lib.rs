@@ -78,8 +78,6 @@ mod stanford;
 mod ur10;
 mod ur5;
 
-pub mod sampling;
-
 pub use cobra_s600::CobraS600;
 pub use lbr_iiwa_14_r820::LbrIiwa14R820;
 pub use panda::Panda;
