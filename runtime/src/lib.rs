@@ -21,7 +21,9 @@
 //!
 //! Features: `std` (default), `libm` (sin/cos without `std`), `derive`
 //! (default, `#[derive(Kinematics)]`), `serde` (poses, joints and chains; the
-//! schema is documented on [`PoeChain`]).
+//! schema is documented on [`PoeChain`]), `simd` (simba's SIMD lane types for
+//! [`LaneChain`], and the batch API `forward_kinematics_batch` and
+//! `spatial_jacobian_batch`).
 //!
 //! # Example
 //!

@@ -6,7 +6,7 @@ use crate::analysis::error::JacobianError;
 use crate::analysis::svd::{check_finite_input, JacobianSvd};
 use crate::scalar::real::{constant, to_f64, Real};
 
-/// θ̇ = J⁻¹ ξ for a square, regular Jacobian (the seed's θ̇ = J^s⁻¹ ξ^s).
+/// θ̇ = J⁻¹ ξ for a square, regular Jacobian (the lecture notes' θ̇ = J^s⁻¹ ξ^s).
 ///
 /// `jacobian` is M x N (6 x 6 for a six-joint arm's J^s, J^b or hybrid
 /// Jacobian; 2 x 2 or 3 x 3 for a point Jacobian) and `twist` the desired
@@ -188,7 +188,7 @@ pub struct DampedVelocity<T: Real, const N: usize> {
 ///
 /// # Example
 ///
-/// The seed's planar arm stretched out (θ2 = 0), asked to move its tip
+/// The planar RR example stretched out (θ2 = 0), asked to move its tip
 /// along the arm, which it cannot: the exact inverse fails, damped least
 /// squares gives a bounded answer.
 ///
@@ -283,7 +283,7 @@ mod tests {
     use crate::test_util::{random_chain, Kind, Lcg};
     use nalgebra::{Matrix2, Vector2};
 
-    /// The planar arm's coordinate Jacobian (the seed's closed form).
+    /// The planar arm's coordinate Jacobian (the example's closed form).
     fn planar(l1: f64, l2: f64, t1: f64, t2: f64) -> Matrix2<f64> {
         let (s1, c1, s12, c12) = (t1.sin(), t1.cos(), (t1 + t2).sin(), (t1 + t2).cos());
         Matrix2::new(-l1 * s1 - l2 * s12, -l2 * s12, l1 * c1 + l2 * c12, l2 * c12)

@@ -23,7 +23,7 @@ use crate::scalar::real::Real;
 ///
 /// # Example
 ///
-/// The seed's planar arm pushing with force f at its tip: τ_1 is the
+/// The planar RR example pushing with force f at its tip: τ_1 is the
 /// moment of f about the shoulder, τ_2 about the elbow.
 ///
 /// ```
@@ -175,7 +175,7 @@ mod tests {
             let expected = js.transpose().lu().solve(&tau).unwrap();
             let scale = 1.0 + expected.norm();
             assert!((wrench - expected).norm() < 1e-9 * scale);
-            // The seed's slip J⁻¹ τ is a different wrench.
+            // The notes' slip J⁻¹ τ is a different wrench.
             let slip = js.lu().solve(&tau).unwrap();
             assert!((slip - expected).norm() > 1e-3);
         }

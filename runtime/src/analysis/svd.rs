@@ -39,7 +39,7 @@ const MAX_SWEEPS: usize = 64;
 ///
 /// # Example
 ///
-/// The seed's planar arm: its coordinate Jacobian (the top two rows of the
+/// The planar RR example: its coordinate Jacobian (the top two rows of the
 /// point Jacobian of the tip) loses rank at θ2 = 0.
 ///
 /// ```

@@ -8,7 +8,7 @@ use crate::geometry::twist::{angular, linear, Twist};
 use crate::scalar::real::Real;
 
 /// The velocity ṗ = ω × p + v of the point p moving with the twist
-/// ξ = [v; ω]: the seed's ṗ = ξ^ p in homogeneous coordinates.
+/// ξ = [v; ω]: the lecture notes' ṗ = ξ^ p in homogeneous coordinates.
 ///
 /// Both frames work, as long as twist and point share one:
 /// - ṗ^s = (J^s θ̇)^ p^s: the spatial twist and the point's coordinates in
@@ -18,7 +18,7 @@ use crate::scalar::real::Real;
 ///
 /// # Example
 ///
-/// The seed's planar arm, tip velocity from J^s (erratum 1: it equals the
+/// The planar RR example, tip velocity from J^s (erratum 1: it equals the
 /// coordinate Jacobian times θ̇).
 ///
 /// ```

@@ -180,7 +180,7 @@ pub trait Chain<const N: usize> {
     ///
     /// # Example
     ///
-    /// The seed's planar arm: the top two rows are its coordinate Jacobian
+    /// The planar RR example: the top two rows are its coordinate Jacobian
     /// [[−l1 s1 − l2 s12, −l2 s12], [l1 c1 + l2 c12, l2 c12]].
     ///
     /// ```
@@ -244,7 +244,7 @@ pub trait Chain<const N: usize> {
     /// | Modern Robotics `JacobianBody` | J^b | [ω; v] | `body_jacobian`, row blocks swapped |
     /// | Robotics Toolbox `jacob0` | ṗ_e and ω in base axes | [v; ω] | `hybrid_jacobian(θ, &Vector3::zeros())` |
     /// | Robotics Toolbox `jacobe` | Rᵀ ṗ_e and Rᵀ ω, i.e. J^b | [v; ω] | [`Chain::body_jacobian`] |
-    /// | a textbook's ∂p/∂θ (the seed's first example) | ṗ of one point | v | [`Chain::point_jacobian`] |
+    /// | a textbook's ∂p/∂θ (the planar RR example) | ṗ of one point | v | [`Chain::point_jacobian`] |
     ///
     /// The three are related by J^s = Ad_{g_e} J^b and
     /// J_h = [[I, −p̂_e], [0, I]] J^s = [[R, 0], [0, R]] J^b: the angular rows

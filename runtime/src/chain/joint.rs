@@ -311,10 +311,10 @@ mod tests {
     }
 
     #[test]
-    fn twists_follow_the_seed_convention() {
+    fn twists_follow_the_notes_convention() {
         let omega = Vector3::new(0.0, 0.0, 1.0);
         let q = Vector3::new(0.0, 0.0, 2.0);
-        // The seed's ξ_1 = [−ω × q; ω] with q on the axis: no linear part.
+        // The lecture notes' ξ_1 = [−ω × q; ω] with q on the axis: no linear part.
         assert_eq!(
             Joint::revolute(omega, q).twist(),
             Twist::new(0.0, 0.0, 0.0, 0.0, 0.0, 1.0)

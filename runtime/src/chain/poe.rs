@@ -58,7 +58,7 @@ use crate::scalar::real::Real;
 ///
 /// # Example
 ///
-/// The seed's planar RR arm, links L1 = 1 and L2 = 0.5 along x:
+/// The planar RR example, links L1 = 1 and L2 = 0.5 along x:
 ///
 /// ```
 /// use screwgen::{Chain, Joint, PoeChain, Se3};
@@ -191,11 +191,12 @@ impl<T: Real, const N: usize> PoeChain<T, N> {
 impl<T: Real, const N: usize> Chain<N> for PoeChain<T, N> {
     type Scalar = T;
 
-    /// g_e(θ) = exp(ξ_1 θ_1) ... exp(ξ_N θ_N) g0, a left-to-right product.
+    /// The limits given with [`Joint::with_limits`], `None` where none were.
     fn joint_limits(&self) -> [Option<[T; 2]>; N] {
         self.joints.map(|joint| joint.limits)
     }
 
+    /// g_e(θ) = exp(ξ_1 θ_1) ... exp(ξ_N θ_N) g0, a left-to-right product.
     fn forward_kinematics(&self, theta: &[T; N]) -> Se3<T> {
         let mut pose = Se3::identity();
         for (joint, &angle) in self.joints.iter().zip(theta) {
@@ -368,7 +369,7 @@ mod tests {
     }
 
     #[test]
-    fn seed_planar_rr_arm_in_closed_form() {
+    fn planar_rr_example_in_closed_form() {
         let (l1, l2) = (0.7, 0.4);
         let arm = planar_rr(l1, l2);
         let mut rng = Lcg::new(57);
@@ -382,7 +383,7 @@ mod tests {
             assert!((p - Vector3::new(l1 * c1 + l2 * c12, l1 * s1 + l2 * s12, 0.0)).norm() < 1e-15);
             let r = Matrix3::new(c12, -s12, 0.0, s12, c12, 0.0, 0.0, 0.0, 1.0);
             assert!((all.pose.rotation - r).amax() < 1e-15);
-            // The seed's example revisited: J^s = [ξ_1 ξ_2'].
+            // The planar RR example revisited: J^s = [ξ_1 ξ_2'].
             let expected = SMatrix::<f64, 6, 2>::from_row_slice(&[
                 0.0,
                 l1 * s1, //
@@ -430,8 +431,8 @@ mod tests {
     }
 
     #[test]
-    fn seed_stanford_arm_current_axes() {
-        // The seed's example 2 with the errata's twists at θ = 0.
+    fn stanford_arm_example_current_axes() {
+        // The Stanford arm example with the errata's twists at θ = 0.
         let (l0, l1) = (0.8, 0.5);
         let q_wrist = Vector3::new(0.0, l1, l0);
         let chain = PoeChain::new(

@@ -9,7 +9,7 @@ use crate::scalar::real::Real;
 /// from J^s and the point's current base-frame coordinates p^s: column i is
 /// v_i + ω_i × p^s for the column ξ'_i = [v_i; ω_i] of J^s.
 ///
-/// This is the seed's first Jacobian (for the planar arm its top two rows
+/// This is the planar RR example's Jacobian (for that arm its top two rows
 /// are the 2 x 2 coordinate Jacobian); [`Chain::point_jacobian`] computes it
 /// from θ.
 ///
