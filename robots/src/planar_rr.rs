@@ -1,7 +1,8 @@
 //! The planar two-link (RR) arm of the lecture notes' first example.
 //!
-//! Source: the project's lecture notes on manipulator Jacobians
-//! (`manipulator-jacobians.txt`, "Example" and "Example Revisited"), which give
+//! Source: the planar RR example of the lecture notes "Manipulator
+//! Jacobians" (cited in ARCHITECTURE.md; "Example" and "Example Revisited"),
+//! which give
 //! x = l1 cos θ1 + l2 cos(θ1 + θ2), y = l1 sin θ1 + l2 sin(θ1 + θ2) and
 //! J^s = [[0, l1 s1], [0, -l1 c1], [0, 0], [0, 0], [0, 0], [1, 1]]
 //! (the tip-velocity vector of "Example Revisited" is corrected by erratum 1).

@@ -1,9 +1,9 @@
 //! The Stanford-type RRPRRR arm of the lecture notes' second example.
 //!
-//! Source: the project's lecture notes on manipulator Jacobians
-//! (`manipulator-jacobians.txt`, "Example 2") with the corrections of
-//! `ERRATA.md` item 3: the twists and g0 are taken at θ = 0, so the wrist
-//! point is (0, l1, l0) (not l1 + θ3), and ξ_2 = [0, -l0, 0, -1, 0, 0].
+//! Source: the Stanford arm example of the lecture notes "Manipulator
+//! Jacobians" (cited in ARCHITECTURE.md), with the errata's correction: the
+//! twists and g0 are taken at θ = 0, so the wrist point is (0, l1, l0) (not
+//! l1 + θ3), and ξ_2 = [0, -l0, 0, -1, 0, 0].
 //! The zero-configuration twists [v; ω] are
 //!
 //! | joint | kind | ω | q (point on the axis) | ξ |
