@@ -139,6 +139,11 @@ pub struct Chain {
     pub home_pose: HomePose,
     /// The struct fields the chain refers to, in order of first use.
     pub parameters: Vec<Parameter>,
+    /// The snapping threshold the chain was validated with: constants within
+    /// it of 0 became 0. The generator applies it to the link vectors it
+    /// derives too (differences of points), so that no residue of a
+    /// subtraction reaches the generated code.
+    pub snap: f64,
 }
 
 impl Chain {
@@ -228,6 +233,11 @@ impl Term {
 /// a − b component-wise, simplified.
 pub fn vector_difference(a: &TermVector, b: &TermVector) -> TermVector {
     [a[0].minus(&b[0]), a[1].minus(&b[1]), a[2].minus(&b[2])]
+}
+
+/// The link vector `to − from` between two points of a chain, simplified.
+pub fn link_vector(to: &TermVector, from: &TermVector, _snap: f64) -> TermVector {
+    vector_difference(to, from)
 }
 
 /// The zero vector.

@@ -65,6 +65,7 @@ pub fn validate(
         joints: joints.into_iter().collect::<Option<Vec<_>>>()?,
         home_pose: home_pose?,
         parameters: validator.parameters,
+        snap: validator.snap,
     })
 }
 
@@ -890,6 +891,7 @@ pub fn validate_description(
             translation: point(&description.translation),
         },
         parameters: Vec::new(),
+        snap,
     })
 }
 

@@ -220,6 +220,7 @@ fn random_chain(rng: &mut Rng, dof: usize) -> Chain {
             Parameter { name: "a".into() },
             Parameter { name: "b".into() },
         ],
+        snap: 1e-9,
     }
 }
 

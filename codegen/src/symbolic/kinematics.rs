@@ -8,7 +8,7 @@
 //!   with a_{N+1} = p0, so g_e = (R̄_N R0, o_{N+1}): rotations applied to
 //!   constant link vectors, as in a DH chain, instead of full pose products;
 //! - J^s column i = Ad_{E_1 ⋯ E_{i−1}} ξ_i = [o_i × ω'_i + h ω'_i; ω'_i] with
-//!   ω'_i = R̄_{i−1} ω_i (the seed's current-configuration axes), or
+//!   ω'_i = R̄_{i−1} ω_i (the current-configuration axes of the lecture notes), or
 //!   [R̄_{i−1} v_i; 0] for a prismatic joint;
 //! - J^b column i = Ad⁻¹_{E_{i+1} ⋯ E_N g0} ξ_i (E_i fixes ξ_i), by the suffix
 //!   rotations Q_i = R_{i+1} ⋯ R_N R0 and lever arms u_i = t_i − a_i
@@ -21,7 +21,7 @@
 
 use super::graph::{Graph, NodeId, OpCount};
 use super::lie::{transpose, Matrix, Pose, Twist, Vector};
-use crate::model::{vector_difference, zero_vector, Chain, Motion, Term, TermVector};
+use crate::model::{link_vector, zero_vector, Chain, Motion, Term, TermVector};
 
 /// How g_e is computed.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -86,190 +86,32 @@ enum TwistKind {
 }
 
 impl Kinematics {
-    /// Works out the kinematics of `chain` in `graph`.
+    /// Works out the kinematics of `chain` in `graph`: every route, in the
+    /// order prefix (g_e, J^s, J^b by the adjoint, the hybrid Jacobian),
+    /// suffix, tool-frame suffix.
     pub fn build(graph: &mut Graph, chain: &Chain) -> Self {
-        let parameters: Vec<NodeId> = (0..chain.parameters.len())
-            .map(|i| graph.parameter(i))
-            .collect();
-        let n = chain.dof();
-        let joints = joint_nodes(graph, chain, &parameters);
-        let lower = |graph: &mut Graph, v: &TermVector| -> Vector {
-            [0, 1, 2].map(|i| lower_term(graph, &parameters, &v[i]))
+        let lowering = Lowering::new(graph, chain);
+        let joints = joint_nodes(graph, chain, &lowering.parameters);
+        let home = Home {
+            rotation: graph.constant_matrix(chain.home_pose.rotation),
+            translation: &chain.home_pose.translation,
         };
-        let home_rotation = graph.constant_matrix(chain.home_pose.rotation);
-        let home_translation = &chain.home_pose.translation;
-        // a_{N+1} = p0: the tool origin is the last "anchor".
-        let next_anchor = |k: usize| -> &TermVector {
-            if k + 1 < n {
-                &joints[k + 1].anchor
-            } else {
-                home_translation
-            }
-        };
-
-        // Prefix side.
-        let identity = graph.identity_pose().rotation;
-        let mut prefix = vec![identity];
-        for joint in &joints {
-            let next = graph.mat_mat(prefix.last().expect("non-empty"), &joint.rotation);
-            prefix.push(next);
-        }
-        let mut anchors = vec![lower(graph, &joints[0].anchor)];
-        for (k, joint) in joints.iter().enumerate() {
-            let mut point = anchors[k];
-            if let Some(d) = joint.displacement {
-                let moved = graph.mat_vec(&prefix[k], d);
-                point = graph.add_vectors(point, moved);
-            }
-            let link = lower(graph, &vector_difference(next_anchor(k), &joint.anchor));
-            let link = graph.mat_vec(&prefix[k + 1], link);
-            anchors.push(graph.add_vectors(point, link));
-        }
-        let pose_from_prefix = Pose {
-            rotation: graph.mat_mat(&prefix[n], &home_rotation),
-            translation: anchors[n],
-        };
-        let spatial: Vec<Twist> = joints
-            .iter()
-            .enumerate()
-            .map(|(k, joint)| match joint.kind {
-                TwistKind::Prismatic(direction) => Twist {
-                    linear: graph.mat_vec(&prefix[k], direction),
-                    angular: graph.constant_vector([0.0; 3]),
-                },
-                TwistKind::Revolute | TwistKind::Helical(_) => {
-                    let angular = graph.mat_vec(&prefix[k], joint.axis);
-                    let mut linear = graph.cross(anchors[k], angular);
-                    if let TwistKind::Helical(pitch) = joint.kind {
-                        let screw = graph.scale(pitch, angular);
-                        linear = graph.add_vectors(linear, screw);
-                    }
-                    Twist { linear, angular }
-                }
-            })
-            .collect();
+        let prefix = prefix_route(graph, &lowering, &joints, &home);
+        let spatial = spatial_columns(graph, &joints, &prefix);
         let body_from_spatial = spatial
             .iter()
-            .map(|column| graph.inverse_adjoint(&pose_from_prefix, column))
+            .map(|column| graph.inverse_adjoint(&prefix.pose, column))
             .collect();
-
-        // The hybrid Jacobian of a tool point given at run time.
-        let tool_point = [graph.input(0), graph.input(1), graph.input(2)];
-        let rotated = graph.mat_vec(&pose_from_prefix.rotation, tool_point);
-        let point = graph.add_vectors(rotated, pose_from_prefix.translation);
-        let hybrid = joints
-            .iter()
-            .enumerate()
-            .map(|(k, joint)| match joint.kind {
-                TwistKind::Prismatic(_) => spatial[k],
-                TwistKind::Revolute | TwistKind::Helical(_) => {
-                    let angular = spatial[k].angular;
-                    let lever = graph.sub_vectors(point, anchors[k]);
-                    let mut linear = graph.cross(angular, lever);
-                    if let TwistKind::Helical(pitch) = joint.kind {
-                        let screw = graph.scale(pitch, angular);
-                        linear = graph.add_vectors(linear, screw);
-                    }
-                    Twist { linear, angular }
-                }
-            })
-            .collect();
-
-        // Suffix side, from the tool inwards.
-        let mut suffix_rotation = home_rotation;
-        let mut lever = lower(
-            graph,
-            &vector_difference(home_translation, &joints[n - 1].anchor),
-        );
-        let mut body_from_suffix = vec![None; n];
-        for k in (0..n).rev() {
-            let joint = &joints[k];
-            let column = match joint.kind {
-                TwistKind::Prismatic(direction) => Twist {
-                    linear: graph.mat_t_vec(&suffix_rotation, direction),
-                    angular: graph.constant_vector([0.0; 3]),
-                },
-                TwistKind::Revolute | TwistKind::Helical(_) => {
-                    let angular = graph.mat_t_vec(&suffix_rotation, joint.axis);
-                    let moment = graph.cross(joint.axis, lever);
-                    let mut linear = graph.mat_t_vec(&suffix_rotation, moment);
-                    if let TwistKind::Helical(pitch) = joint.kind {
-                        let screw = graph.scale(pitch, angular);
-                        linear = graph.add_vectors(linear, screw);
-                    }
-                    Twist { linear, angular }
-                }
-            };
-            body_from_suffix[k] = Some(column);
-            // Step inwards over joint k: Q_{k−1} = R_k Q_k, u_{k−1} = R_k u_k + d_k + a_k − a_{k−1}.
-            let previous_anchor = if k > 0 {
-                joints[k - 1].anchor.clone()
-            } else {
-                zero_vector()
-            };
-            suffix_rotation = graph.mat_mat(&joint.rotation, &suffix_rotation);
-            let mut next = graph.mat_vec(&joint.rotation, lever);
-            if let Some(d) = joint.displacement {
-                next = graph.add_vectors(next, d);
-            }
-            let step = lower(graph, &vector_difference(&joint.anchor, &previous_anchor));
-            lever = graph.add_vectors(next, step);
-        }
-        let pose_from_suffix = Pose {
-            rotation: suffix_rotation,
-            translation: lever,
-        };
-
-        // The suffix side in tool coordinates: W_k = Q_kᵀ and the anchors seen from
-        // the tool, b_k = W_k (a_k − t_k): b_{k−1} = b_k + W_{k−1} (a_{k−1} − a_k − d_k),
-        // W_{k−1} = W_k R_kᵀ, and J^b column k = [b_k × ω^b_k + h ω^b_k; ω^b_k] with
-        // ω^b_k = W_k ω_k, so each column costs a cross product and a sparse step.
-        let mut to_tool = transpose(&home_rotation);
-        let anchor_in_tool = lower(
-            graph,
-            &vector_difference(&joints[n - 1].anchor, home_translation),
-        );
-        let mut anchor_in_tool = graph.mat_vec(&to_tool, anchor_in_tool);
-        let mut body_in_tool = vec![None; n];
-        for k in (0..n).rev() {
-            let joint = &joints[k];
-            let column = match joint.kind {
-                TwistKind::Prismatic(direction) => Twist {
-                    linear: graph.mat_vec(&to_tool, direction),
-                    angular: graph.constant_vector([0.0; 3]),
-                },
-                TwistKind::Revolute | TwistKind::Helical(_) => {
-                    let angular = graph.mat_vec(&to_tool, joint.axis);
-                    let mut linear = graph.cross(anchor_in_tool, angular);
-                    if let TwistKind::Helical(pitch) = joint.kind {
-                        let screw = graph.scale(pitch, angular);
-                        linear = graph.add_vectors(linear, screw);
-                    }
-                    Twist { linear, angular }
-                }
-            };
-            body_in_tool[k] = Some(column);
-            if k > 0 {
-                to_tool = graph.mat_mat(&to_tool, &transpose(&joint.rotation));
-                let mut step = lower(
-                    graph,
-                    &vector_difference(&joints[k - 1].anchor, &joint.anchor),
-                );
-                if let Some(d) = joint.displacement {
-                    step = graph.sub_vectors(step, d);
-                }
-                let moved = graph.mat_vec(&to_tool, step);
-                anchor_in_tool = graph.add_vectors(anchor_in_tool, moved);
-            }
-        }
-
+        let hybrid = hybrid_columns(graph, &joints, &prefix);
+        let (body_from_suffix, pose_from_suffix) = suffix_route(graph, &lowering, &joints, &home);
+        let body_in_tool_frame = tool_frame_suffix_route(graph, &lowering, &joints, &home);
         Self {
-            pose_from_prefix,
+            pose_from_prefix: prefix.pose,
             pose_from_suffix,
             spatial,
             body_from_spatial,
-            body_from_suffix: body_from_suffix.into_iter().flatten().collect(),
-            body_in_tool_frame: body_in_tool.into_iter().flatten().collect(),
+            body_from_suffix,
+            body_in_tool_frame,
             hybrid,
         }
     }
@@ -319,6 +161,237 @@ impl Kinematics {
 
 fn columns(twists: &[Twist]) -> Vec<NodeId> {
     twists.iter().flat_map(Twist::entries).collect()
+}
+
+/// Terms of the model as graph nodes.
+struct Lowering {
+    /// The node of each parameter.
+    parameters: Vec<NodeId>,
+    /// The chain's snapping threshold.
+    snap: f64,
+}
+
+impl Lowering {
+    fn new(graph: &mut Graph, chain: &Chain) -> Self {
+        let parameters = (0..chain.parameters.len())
+            .map(|i| graph.parameter(i))
+            .collect();
+        Self {
+            parameters,
+            snap: chain.snap,
+        }
+    }
+
+    /// A point of the chain.
+    fn point(&self, graph: &mut Graph, point: &TermVector) -> Vector {
+        [0, 1, 2].map(|i| lower_term(graph, &self.parameters, &point[i]))
+    }
+
+    /// The link vector `to − from` between two points of the chain,
+    /// simplified symbolically and snapped like every other constant: the
+    /// difference of two constants keeps only the digits the constants had
+    /// (see [`tidy_difference`](crate::model::tidy_difference)).
+    fn link(&self, graph: &mut Graph, to: &TermVector, from: &TermVector) -> Vector {
+        let link = link_vector(to, from, self.snap);
+        [0, 1, 2].map(|i| lower_term(graph, &self.parameters, &link[i]))
+    }
+}
+
+/// g0, with its rotation as nodes.
+struct Home<'a> {
+    rotation: Matrix,
+    translation: &'a TermVector,
+}
+
+/// The prefix route: rotations R̄_k and current anchors o_k.
+struct Prefix {
+    /// R̄_0 = I, R̄_1, …, R̄_N.
+    rotations: Vec<Matrix>,
+    /// o_1, …, o_{N+1} (o_{N+1} the tool origin), indexed from 0.
+    anchors: Vec<Vector>,
+    /// g_e = (R̄_N R0, o_{N+1}).
+    pose: Pose,
+}
+
+/// The twist of `joint` after the rotation `rotate` moved its axis (or its
+/// direction, for a prismatic joint): [rotated v; 0], or [m + h ω'; ω'] with
+/// ω' the rotated axis and m = `moment(ω')`. Every Jacobian column of every
+/// route is one of these.
+fn joint_column(
+    graph: &mut Graph,
+    joint: &JointNodes,
+    rotate: impl Fn(&mut Graph, Vector) -> Vector,
+    moment: impl FnOnce(&mut Graph, Vector) -> Vector,
+) -> Twist {
+    match joint.kind {
+        TwistKind::Prismatic(direction) => Twist {
+            linear: rotate(graph, direction),
+            angular: graph.constant_vector([0.0; 3]),
+        },
+        TwistKind::Revolute | TwistKind::Helical(_) => {
+            let angular = rotate(graph, joint.axis);
+            let mut linear = moment(graph, angular);
+            if let TwistKind::Helical(pitch) = joint.kind {
+                let screw = graph.scale(pitch, angular);
+                linear = graph.add_vectors(linear, screw);
+            }
+            Twist { linear, angular }
+        }
+    }
+}
+
+/// From the base outwards: R̄_k = R̄_{k−1} R_k and
+/// o_{k+1} = o_k + R̄_{k−1} d_k + R̄_k (a_{k+1} − a_k), with a_{N+1} = p0.
+fn prefix_route(
+    graph: &mut Graph,
+    lowering: &Lowering,
+    joints: &[JointNodes],
+    home: &Home,
+) -> Prefix {
+    let n = joints.len();
+    let mut rotations = vec![graph.identity_pose().rotation];
+    for joint in joints {
+        let next = graph.mat_mat(rotations.last().expect("non-empty"), &joint.rotation);
+        rotations.push(next);
+    }
+    let mut anchors = vec![lowering.point(graph, &joints[0].anchor)];
+    for (k, joint) in joints.iter().enumerate() {
+        let mut point = anchors[k];
+        if let Some(d) = joint.displacement {
+            let moved = graph.mat_vec(&rotations[k], d);
+            point = graph.add_vectors(point, moved);
+        }
+        // The tool origin is the last "anchor".
+        let next_anchor = joints.get(k + 1).map_or(home.translation, |next| &next.anchor);
+        let link = lowering.link(graph, next_anchor, &joint.anchor);
+        let link = graph.mat_vec(&rotations[k + 1], link);
+        anchors.push(graph.add_vectors(point, link));
+    }
+    let pose = Pose {
+        rotation: graph.mat_mat(&rotations[n], &home.rotation),
+        translation: anchors[n],
+    };
+    Prefix {
+        rotations,
+        anchors,
+        pose,
+    }
+}
+
+/// J^s column k = [o_k × ω'_k + h ω'_k; ω'_k], ω'_k = R̄_{k−1} ω_k.
+fn spatial_columns(graph: &mut Graph, joints: &[JointNodes], prefix: &Prefix) -> Vec<Twist> {
+    joints
+        .iter()
+        .enumerate()
+        .map(|(k, joint)| {
+            joint_column(
+                graph,
+                joint,
+                |graph, v| graph.mat_vec(&prefix.rotations[k], v),
+                |graph, angular| graph.cross(prefix.anchors[k], angular),
+            )
+        })
+        .collect()
+}
+
+/// The hybrid Jacobian of the tool point p^b (the function's input):
+/// column k = [ω'_k × (p^s − o_k) + h ω'_k; ω'_k] with p^s = g_e p^b.
+fn hybrid_columns(graph: &mut Graph, joints: &[JointNodes], prefix: &Prefix) -> Vec<Twist> {
+    let tool_point = [graph.input(0), graph.input(1), graph.input(2)];
+    let rotated = graph.mat_vec(&prefix.pose.rotation, tool_point);
+    let point = graph.add_vectors(rotated, prefix.pose.translation);
+    joints
+        .iter()
+        .enumerate()
+        .map(|(k, joint)| {
+            joint_column(
+                graph,
+                joint,
+                |graph, v| graph.mat_vec(&prefix.rotations[k], v),
+                |graph, angular| {
+                    let lever = graph.sub_vectors(point, prefix.anchors[k]);
+                    graph.cross(angular, lever)
+                },
+            )
+        })
+        .collect()
+}
+
+/// From the tool inwards, with Q_N = R0 and u_N = p0 − a_N: J^b column k =
+/// [Q_kᵀ (ω_k × u_k) + h ω^b_k; ω^b_k], then Q_{k−1} = R_k Q_k and
+/// u_{k−1} = R_k u_k + d_k + a_k − a_{k−1}; g_e = (Q_0, u_0) with a_0 = 0.
+fn suffix_route(
+    graph: &mut Graph,
+    lowering: &Lowering,
+    joints: &[JointNodes],
+    home: &Home,
+) -> (Vec<Twist>, Pose) {
+    let n = joints.len();
+    let mut rotation = home.rotation;
+    let mut lever = lowering.link(graph, home.translation, &joints[n - 1].anchor);
+    let mut body = vec![None; n];
+    for (k, joint) in joints.iter().enumerate().rev() {
+        body[k] = Some(joint_column(
+            graph,
+            joint,
+            |graph, v| graph.mat_t_vec(&rotation, v),
+            |graph, _| {
+                let moment = graph.cross(joint.axis, lever);
+                graph.mat_t_vec(&rotation, moment)
+            },
+        ));
+        let previous_anchor = match k {
+            0 => zero_vector(),
+            _ => joints[k - 1].anchor.clone(),
+        };
+        rotation = graph.mat_mat(&joint.rotation, &rotation);
+        let mut next = graph.mat_vec(&joint.rotation, lever);
+        if let Some(d) = joint.displacement {
+            next = graph.add_vectors(next, d);
+        }
+        let step = lowering.link(graph, &joint.anchor, &previous_anchor);
+        lever = graph.add_vectors(next, step);
+    }
+    let pose = Pose {
+        rotation,
+        translation: lever,
+    };
+    (body.into_iter().flatten().collect(), pose)
+}
+
+/// The suffix side in tool coordinates: W_k = Q_kᵀ and the anchors seen from
+/// the tool, b_k = W_k (a_k − t_k): b_{k−1} = b_k + W_{k−1} (a_{k−1} − a_k − d_k),
+/// W_{k−1} = W_k R_kᵀ, and J^b column k = [b_k × ω^b_k + h ω^b_k; ω^b_k] with
+/// ω^b_k = W_k ω_k, so each column costs a cross product and a sparse step.
+fn tool_frame_suffix_route(
+    graph: &mut Graph,
+    lowering: &Lowering,
+    joints: &[JointNodes],
+    home: &Home,
+) -> Vec<Twist> {
+    let n = joints.len();
+    let mut to_tool = transpose(&home.rotation);
+    let anchor = lowering.link(graph, &joints[n - 1].anchor, home.translation);
+    let mut anchor = graph.mat_vec(&to_tool, anchor);
+    let mut body = vec![None; n];
+    for (k, joint) in joints.iter().enumerate().rev() {
+        body[k] = Some(joint_column(
+            graph,
+            joint,
+            |graph, v| graph.mat_vec(&to_tool, v),
+            |graph, angular| graph.cross(anchor, angular),
+        ));
+        if k > 0 {
+            to_tool = graph.mat_mat(&to_tool, &transpose(&joint.rotation));
+            let mut step = lowering.link(graph, &joints[k - 1].anchor, &joint.anchor);
+            if let Some(d) = joint.displacement {
+                step = graph.sub_vectors(step, d);
+            }
+            let moved = graph.mat_vec(&to_tool, step);
+            anchor = graph.add_vectors(anchor, moved);
+        }
+    }
+    body.into_iter().flatten().collect()
 }
 
 /// A term of the model as a graph node.
