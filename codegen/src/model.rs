@@ -1,8 +1,8 @@
 //! The validated chain: what the generator knows after parsing and checking.
 //!
 //! Nothing here refers to syn: a chain read from a URDF or TOML file is the same
-//! model. Every value is in SI units (metres, radians); twists follow the seed's
-//! ordering [v; ω].
+//! model. Every value is in SI units (metres, radians); twists follow the ordering
+//! [v; ω] of the lecture notes.
 
 /// The scalar type the generated code computes in.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -224,6 +224,20 @@ impl Term {
         sum.unwrap_or(Term::Const(0.0))
     }
 
+    /// The same term with every constant within `snap` of 0 replaced by 0.
+    pub fn snapped(self, snap: f64) -> Term {
+        let map = |t: Box<Term>| Box::new(t.snapped(snap));
+        match self {
+            Term::Const(value) if value.abs() <= snap => Term::Const(0.0),
+            Term::Const(_) | Term::Parameter(_) => self,
+            Term::Neg(a) => Term::Neg(map(a)),
+            Term::Add(a, b) => Term::Add(map(a), map(b)),
+            Term::Sub(a, b) => Term::Sub(map(a), map(b)),
+            Term::Mul(a, b) => Term::Mul(map(a), map(b)),
+            Term::Div(a, b) => Term::Div(map(a), map(b)),
+        }
+    }
+
     /// a − b, simplified.
     pub fn minus(&self, other: &Term) -> Term {
         Term::Sub(Box::new(self.clone()), Box::new(other.clone())).simplified()
@@ -235,12 +249,63 @@ pub fn vector_difference(a: &TermVector, b: &TermVector) -> TermVector {
     [a[0].minus(&b[0]), a[1].minus(&b[1]), a[2].minus(&b[2])]
 }
 
-/// The link vector `to − from` between two points of a chain, simplified.
-pub fn link_vector(to: &TermVector, from: &TermVector, _snap: f64) -> TermVector {
-    vector_difference(to, from)
+/// The link vector `to − from` between two points of a chain, simplified,
+/// with its constants snapped like every other constant of the chain: within
+/// `snap` of 0 they become 0, and the difference of two constants is written
+/// with the digits they had ([`tidy_difference`]).
+pub fn link_vector(to: &TermVector, from: &TermVector, snap: f64) -> TermVector {
+    [0, 1, 2].map(|i| match (to[i].constant(), from[i].constant()) {
+        (Some(a), Some(b)) => Term::Const(tidy_difference(a, b, snap)),
+        _ => to[i].minus(&from[i]).snapped(snap),
+    })
 }
+
+/// `a − b` without the residue of the subtraction. Within `snap` of 0 it is
+/// 0 (URDF UR5's wrist offsets differ by 5.2e−18, not by 0); otherwise it is
+/// the shortest decimal within the rounding error that `a` and `b` carry
+/// (half an ulp each), so 0.81725 − 0.425 is 0.39225, not 0.39225000000000004.
+pub fn tidy_difference(a: f64, b: f64, snap: f64) -> f64 {
+    let difference = a - b;
+    if difference.abs() <= snap {
+        return 0.0;
+    }
+    let tolerance = f64::EPSILON * a.abs().max(b.abs());
+    (1..17)
+        .map(|digits| {
+            format!("{difference:.*e}", digits - 1)
+                .parse::<f64>()
+                .expect("a formatted f64 parses")
+        })
+        .find(|candidate| (candidate - difference).abs() <= tolerance)
+        .unwrap_or(difference)
+}
+
 
 /// The zero vector.
 pub fn zero_vector() -> TermVector {
     [Term::Const(0.0), Term::Const(0.0), Term::Const(0.0)]
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn link_vectors_keep_the_digits_of_their_ends() {
+        // The UR5's wrist_1 anchor (−0.425 − 0.39225, folded) less the elbow's.
+        assert_eq!(-0.81725f64 - -0.425, -0.39225000000000004);
+        assert_eq!(tidy_difference(-0.81725, -0.425, 1e-9), -0.39225);
+        // A residue is snapped with the chain's threshold, and kept without one.
+        let (a, b) = (-0.005490999999999991, -0.005490999999999996);
+        assert_eq!(tidy_difference(a, b, 1e-9), 0.0);
+        assert_ne!(tidy_difference(a, b, 0.0), 0.0);
+        // Real geometry is not rounded.
+        assert_eq!(tidy_difference(0.3, 0.1000001, 1e-9), 0.3 - 0.1000001);
+        let to = [Term::Parameter(0), Term::Const(0.7), Term::Const(1e-12)];
+        let from = [Term::Parameter(0), Term::Const(0.2), Term::Const(0.0)];
+        assert_eq!(
+            link_vector(&to, &from, 1e-9),
+            [Term::Const(0.0), Term::Const(0.5), Term::Const(0.0)]
+        );
+    }
 }

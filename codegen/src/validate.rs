@@ -332,7 +332,8 @@ impl Validator<'_, '_> {
     /// An arithmetic expression of numbers and fields, folded and snapped.
     fn term(&mut self, expr: &Expr) -> Option<Term> {
         let term = self.raw_term(expr)?;
-        Some(snap_term(fold(term), self.snap))
+        // Constants within `snap` of 0 become 0 (positions, pitches).
+        Some(fold(term).snapped(self.snap))
     }
 
     fn raw_term(&mut self, expr: &Expr) -> Option<Term> {
@@ -564,19 +565,6 @@ fn fold(term: Term) -> Term {
     }
 }
 
-/// Constants within `snap` of 0 become 0 (positions, pitches).
-fn snap_term(term: Term, snap: f64) -> Term {
-    let map = |t: Box<Term>| Box::new(snap_term(*t, snap));
-    match term {
-        Term::Const(value) if value.abs() <= snap => Term::Const(0.0),
-        Term::Neg(a) => Term::Neg(map(a)),
-        Term::Add(a, b) => Term::Add(map(a), map(b)),
-        Term::Sub(a, b) => Term::Sub(map(a), map(b)),
-        Term::Mul(a, b) => Term::Mul(map(a), map(b)),
-        Term::Div(a, b) => Term::Div(map(a), map(b)),
-        other => other,
-    }
-}
 
 /// Components within `snap` of 0 become 0; then, if one component is left and
 /// it is within `snap` of ±1, it becomes ±1. A vector with two non-zero

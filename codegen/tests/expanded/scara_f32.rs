@@ -65,10 +65,7 @@ const _: () = {
             let k0: T = ::screwgen::__private::convert::<f64, T>(0f64);
             let k6: T = ::screwgen::__private::convert::<f64, T>(-1f64);
             let k40: T = ::screwgen::__private::convert::<f64, T>(0.325f64);
-            let k43: T = ::screwgen::__private::convert::<
-                f64,
-                T,
-            >(0.27499999999999997f64);
+            let k43: T = ::screwgen::__private::convert::<f64, T>(0.275f64);
             let [th1, th2, th3, th4] = *theta;
             let (s1, c1) = ::screwgen::__private::SimdReal::simd_sin_cos_of(th1);
             let (s2, c2) = ::screwgen::__private::SimdReal::simd_sin_cos_of(th2);
@@ -106,10 +103,7 @@ const _: () = {
             let k1: T = ::screwgen::__private::convert::<f64, T>(1f64);
             let k6: T = ::screwgen::__private::convert::<f64, T>(-1f64);
             let k40: T = ::screwgen::__private::convert::<f64, T>(0.325f64);
-            let k43: T = ::screwgen::__private::convert::<
-                f64,
-                T,
-            >(0.27499999999999997f64);
+            let k43: T = ::screwgen::__private::convert::<f64, T>(0.275f64);
             let [th1, th2, _, _] = *theta;
             let (s1, c1) = ::screwgen::__private::SimdReal::simd_sin_cos_of(th1);
             let (s2, c2) = ::screwgen::__private::SimdReal::simd_sin_cos_of(th2);
@@ -144,10 +138,7 @@ const _: () = {
             let k1: T = ::screwgen::__private::convert::<f64, T>(1f64);
             let k6: T = ::screwgen::__private::convert::<f64, T>(-1f64);
             let k40: T = ::screwgen::__private::convert::<f64, T>(0.325f64);
-            let k43: T = ::screwgen::__private::convert::<
-                f64,
-                T,
-            >(0.27499999999999997f64);
+            let k43: T = ::screwgen::__private::convert::<f64, T>(0.275f64);
             let [_, th2, _, th4] = *theta;
             let (s2, c2) = ::screwgen::__private::SimdReal::simd_sin_cos_of(th2);
             let (s4, c4) = ::screwgen::__private::SimdReal::simd_sin_cos_of(th4);

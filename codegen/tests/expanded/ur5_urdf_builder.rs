@@ -111,20 +111,10 @@ const _: () = {
         ) -> ::screwgen::__private::LanePose<T> {
             let k137: T = ::screwgen::__private::convert::<f64, T>(0.089159f64);
             let k139: T = ::screwgen::__private::convert::<f64, T>(0.425f64);
-            let k148: T = ::screwgen::__private::convert::<
-                f64,
-                T,
-            >(0.39225000000000004f64);
+            let k148: T = ::screwgen::__private::convert::<f64, T>(0.39225f64);
             let k161: T = ::screwgen::__private::convert::<f64, T>(0.10915f64);
             let k170: T = ::screwgen::__private::convert::<f64, T>(0.09465f64);
-            let k181: T = ::screwgen::__private::convert::<
-                f64,
-                T,
-            >(0.000000000000000005204170427930421f64);
-            let k182: T = ::screwgen::__private::convert::<
-                f64,
-                T,
-            >(0.08230000000000001f64);
+            let k181: T = ::screwgen::__private::convert::<f64, T>(0.0823f64);
             let [th1, th2, th3, th4, th5, th6] = *theta;
             let (s1, c1) = ::screwgen::__private::SimdReal::simd_sin_cos_of(th1);
             let (s2, c2) = ::screwgen::__private::SimdReal::simd_sin_cos_of(th2);
@@ -154,28 +144,22 @@ const _: () = {
             let t107 = s5 * t79 + c1 * c5;
             let t108 = c5 * t88;
             let t109 = s5 * t88;
-            let t118 = s6 * t96 + c6 * t74;
-            let t128 = s6 * t104 + c6 * t84;
-            let t136 = c6 * t92 - s6 * t108;
             ::screwgen::__private::LanePose {
                 rotation: ::screwgen::__private::Matrix3::new(
                     c6 * t96 - s6 * t74,
-                    -t118,
+                    -(s6 * t96 + c6 * t74),
                     -t100,
                     c6 * t104 - s6 * t84,
-                    -t128,
+                    -(s6 * t104 + c6 * t84),
                     -t107,
                     c6 * t108 + s6 * t92,
-                    t136,
+                    c6 * t92 - s6 * t108,
                     -t109,
                 ),
                 translation: ::screwgen::__private::Vector3::new(
-                    s1 * k161 - (t33 * k139 + t42 * k148) + t74 * k170
-                        - (t100 * k182 + t118 * k181),
-                    t84 * k170 - (t36 * k139 + t52 * k148 + c1 * k161)
-                        - (t107 * k182 + t128 * k181),
-                    k137 - s2 * k139 - t61 * k148 - t92 * k170
-                        + (t136 * k181 - t109 * k182),
+                    s1 * k161 - (t33 * k139 + t42 * k148) + t74 * k170 - t100 * k181,
+                    t84 * k170 - (t36 * k139 + t52 * k148 + c1 * k161) - t107 * k181,
+                    k137 - s2 * k139 - t61 * k148 - t92 * k170 - t109 * k181,
                 ),
             }
         }
@@ -188,10 +172,7 @@ const _: () = {
             let k1: T = ::screwgen::__private::convert::<f64, T>(1f64);
             let k137: T = ::screwgen::__private::convert::<f64, T>(0.089159f64);
             let k139: T = ::screwgen::__private::convert::<f64, T>(0.425f64);
-            let k148: T = ::screwgen::__private::convert::<
-                f64,
-                T,
-            >(0.39225000000000004f64);
+            let k148: T = ::screwgen::__private::convert::<f64, T>(0.39225f64);
             let k161: T = ::screwgen::__private::convert::<f64, T>(0.10915f64);
             let k170: T = ::screwgen::__private::convert::<f64, T>(0.09465f64);
             let [th1, th2, th3, th4, th5, _] = *theta;
@@ -263,62 +244,40 @@ const _: () = {
         ) -> ::screwgen::__private::SMatrix<T, 6, 6usize> {
             let k0: T = ::screwgen::__private::convert::<f64, T>(0f64);
             let k1: T = ::screwgen::__private::convert::<f64, T>(1f64);
-            let k137: T = ::screwgen::__private::convert::<f64, T>(0.089159f64);
-            let k139: T = ::screwgen::__private::convert::<f64, T>(0.425f64);
-            let k148: T = ::screwgen::__private::convert::<
-                f64,
-                T,
-            >(0.39225000000000004f64);
-            let k161: T = ::screwgen::__private::convert::<f64, T>(0.10915f64);
+            let k138: T = ::screwgen::__private::convert::<f64, T>(-0.425f64);
+            let k147: T = ::screwgen::__private::convert::<f64, T>(-0.39225f64);
+            let k160: T = ::screwgen::__private::convert::<f64, T>(-0.10915f64);
             let k170: T = ::screwgen::__private::convert::<f64, T>(0.09465f64);
-            let k180: T = ::screwgen::__private::convert::<
-                f64,
-                T,
-            >(-0.08230000000000001f64);
-            let k182: T = ::screwgen::__private::convert::<
-                f64,
-                T,
-            >(0.08230000000000001f64);
-            let k601: T = ::screwgen::__private::convert::<
-                f64,
-                T,
-            >(-0.000000000000000005204170427930421f64);
+            let k181: T = ::screwgen::__private::convert::<f64, T>(0.0823f64);
             let [_, th2, th3, th4, th5, th6] = *theta;
             let (s2, c2) = ::screwgen::__private::SimdReal::simd_sin_cos_of(th2);
             let (s3, c3) = ::screwgen::__private::SimdReal::simd_sin_cos_of(th3);
             let (s4, c4) = ::screwgen::__private::SimdReal::simd_sin_cos_of(th4);
             let (s5, c5) = ::screwgen::__private::SimdReal::simd_sin_cos_of(th5);
             let (s6, c6) = ::screwgen::__private::SimdReal::simd_sin_cos_of(th6);
-            let t610 = c5 * c6;
-            let t611 = c5 * s6;
-            let t613 = s5 * c6;
-            let t615 = s5 * s6;
-            let t646 = c4 * t610 - s4 * s6;
-            let t651 = c4 * t611 + s4 * c6;
-            let t653 = c4 * s5;
-            let t657 = s4 * t610 + c4 * s6;
-            let t661 = c4 * c6 - s4 * t611;
-            let t662 = s4 * s5;
-            let t693 = c3 * t646 - s3 * t657;
-            let t698 = c3 * t651 + s3 * t661;
-            let t704 = s3 * t662 - c3 * t653;
-            let t758 = s2 * t693 + c2 * (s3 * t646 + c3 * t657);
-            let t762 = c2 * (c3 * t661 - s3 * t651) - s2 * t698;
-            let t766 = s2 * t704 - c2 * (s3 * t653 + c3 * t662);
-            let t822 = s6 * k170;
-            let t824 = k601 + c6 * k170;
-            let t835 = t822 - k161 * t613;
-            let t836 = t824 + k161 * t615;
-            let t837 = k180 - c5 * k161;
-            let t857 = t835 + k148 * t646;
-            let t858 = t836 - k148 * t651;
-            let t859 = t837 - k148 * t653;
-            let t878 = t857 + k139 * t693;
-            let t879 = t858 - k139 * t698;
-            let t880 = t859 + k139 * t704;
-            let t901 = t878 - k137 * t758;
-            let t902 = t879 - k137 * t762;
-            let t903 = t880 - k137 * t766;
+            let t594 = c5 * c6;
+            let t595 = c5 * s6;
+            let t597 = s5 * c6;
+            let t599 = s5 * s6;
+            let t601 = s5 * k181;
+            let t605 = k160 - c5 * k181;
+            let t621 = c4 * t594 - s4 * s6;
+            let t626 = c4 * t595 + s4 * c6;
+            let t628 = c4 * s5;
+            let t632 = s4 * t594 + c4 * s6;
+            let t636 = c4 * c6 - s4 * t595;
+            let t637 = s4 * s5;
+            let t648 = s4 * t601 + c4 * k170;
+            let t650 = k147 + (s4 * k170 - c4 * t601);
+            let t668 = c3 * t621 - s3 * t632;
+            let t673 = c3 * t626 + s3 * t636;
+            let t679 = s3 * t637 - c3 * t628;
+            let t682 = s3 * t621 + c3 * t632;
+            let t686 = c3 * t636 - s3 * t626;
+            let t691 = s3 * t628 + c3 * t637;
+            let t700 = s3 * t650 - c3 * t648;
+            let t701 = k138 + (c3 * t650 + s3 * t648);
+            let t746 = c2 * t701 - s2 * t700;
             ::screwgen::__private::SMatrix::<
                 T,
                 6,
@@ -326,49 +285,49 @@ const _: () = {
             >::from_array_storage(
                 ::screwgen::__private::ArrayStorage([
                     [
-                        t766 * t902 - t762 * t903,
-                        t758 * t903 - t766 * t901,
-                        t762 * t901 - t758 * t902,
-                        t758,
-                        t762,
-                        t766,
+                        -(t605 * (c2 * t668 - s2 * t682) + t597 * t746),
+                        t605 * (c2 * t673 + s2 * t686) + t599 * t746,
+                        -(t605 * (c2 * t679 + s2 * t691) + c5 * t746),
+                        s2 * t668 + c2 * t682,
+                        c2 * t686 - s2 * t673,
+                        s2 * t679 - c2 * t691,
                     ],
                     [
-                        c5 * t879 + t615 * t880,
-                        t613 * t880 - c5 * t878,
-                        -(t615 * t878 + t613 * t879),
-                        t613,
-                        -t615,
+                        t682 * t701 - t668 * t700,
+                        t673 * t700 + t686 * t701,
+                        -(t679 * t700 + t691 * t701),
+                        t597,
+                        -t599,
                         c5,
                     ],
                     [
-                        c5 * t858 + t615 * t859,
-                        t613 * t859 - c5 * t857,
-                        -(t615 * t857 + t613 * t858),
-                        t613,
-                        -t615,
+                        t621 * t648 + t632 * t650,
+                        t636 * t650 - t626 * t648,
+                        -(t628 * t648 + t637 * t650),
+                        t597,
+                        -t599,
                         c5,
                     ],
                     [
-                        c5 * t836 + t615 * t837,
-                        t613 * t837 - c5 * t835,
-                        -(t615 * t835 + t613 * t836),
-                        t613,
-                        -t615,
+                        k170 * t594 - s6 * t601,
+                        -(k170 * t595 + c6 * t601),
+                        -(s5 * k170),
+                        t597,
+                        -t599,
                         c5,
                     ],
-                    [-(c6 * k182), s6 * k182, s6 * t824 - c6 * t822, -s6, -c6, k0],
-                    [k601, k0, k0, k0, k0, k1],
+                    [-(c6 * k181), s6 * k181, k0, -s6, -c6, k0],
+                    [k0, k0, k0, k0, k0, k1],
                 ]),
             )
         }
     }
-    /// Generated by screwgen from a 6-joint product-of-exponentials chain. Operation counts: forward_kinematics 6 sin_cos, 67 multiplications, 37 additions; spatial_jacobian 5 sin_cos, 66 multiplications, 31 additions; body_jacobian 5 sin_cos, 74 multiplications, 39 additions; kinematics 6 sin_cos, 161 multiplications, 79 additions.
+    /// Generated by screwgen from a 6-joint product-of-exponentials chain. Operation counts: forward_kinematics 6 sin_cos, 64 multiplications, 34 additions; spatial_jacobian 5 sin_cos, 66 multiplications, 31 additions; body_jacobian 5 sin_cos, 75 multiplications, 35 additions; kinematics 6 sin_cos, 157 multiplications, 76 additions.
     #[allow(clippy::approx_constant, clippy::excessive_precision)]
     #[automatically_derived]
     impl ::screwgen::__private::Chain<6usize> for Ur5 {
         type Scalar = f64;
-        /// g_e(θ), generated: 6 sin_cos, 67 multiplications, 37 additions.
+        /// g_e(θ), generated: 6 sin_cos, 64 multiplications, 34 additions.
         #[inline]
         fn forward_kinematics(
             &self,
@@ -403,35 +362,26 @@ const _: () = {
             let t107 = s5 * t79 + c1 * c5;
             let t108 = c5 * t88;
             let t109 = s5 * t88;
-            let t118 = s6 * t96 + c6 * t74;
-            let t128 = s6 * t104 + c6 * t84;
-            let t136 = c6 * t92 - s6 * t108;
             ::screwgen::__private::Se3::from_parts(
                 ::screwgen::__private::Matrix3::new(
                     c6 * t96 - s6 * t74,
-                    -t118,
+                    -(s6 * t96 + c6 * t74),
                     -t100,
                     c6 * t104 - s6 * t84,
-                    -t128,
+                    -(s6 * t104 + c6 * t84),
                     -t107,
                     c6 * t108 + s6 * t92,
-                    t136,
+                    c6 * t92 - s6 * t108,
                     -t109,
                 ),
                 ::screwgen::__private::Vector3::new(
-                    s1 * 0.10915f64 - (t33 * 0.425f64 + t42 * 0.39225000000000004f64)
-                        + t74 * 0.09465f64
-                        - (t100 * 0.08230000000000001f64
-                            + t118 * 0.000000000000000005204170427930421f64),
+                    s1 * 0.10915f64 - (t33 * 0.425f64 + t42 * 0.39225f64)
+                        + t74 * 0.09465f64 - t100 * 0.0823f64,
                     t84 * 0.09465f64
-                        - (t36 * 0.425f64 + t52 * 0.39225000000000004f64
-                            + c1 * 0.10915f64)
-                        - (t107 * 0.08230000000000001f64
-                            + t128 * 0.000000000000000005204170427930421f64),
-                    0.089159f64 - s2 * 0.425f64 - t61 * 0.39225000000000004f64
-                        - t92 * 0.09465f64
-                        + (t136 * 0.000000000000000005204170427930421f64
-                            - t109 * 0.08230000000000001f64),
+                        - (t36 * 0.425f64 + t52 * 0.39225f64 + c1 * 0.10915f64)
+                        - t107 * 0.0823f64,
+                    0.089159f64 - s2 * 0.425f64 - t61 * 0.39225f64 - t92 * 0.09465f64
+                        - t109 * 0.0823f64,
                 ),
             )
         }
@@ -466,9 +416,9 @@ const _: () = {
             let t140 = t33 * 0.425f64;
             let t142 = t36 * 0.425f64;
             let t146 = 0.089159f64 - s2 * 0.425f64;
-            let t155 = t140 + t42 * 0.39225000000000004f64;
-            let t157 = t142 + t52 * 0.39225000000000004f64;
-            let t159 = t146 - t61 * 0.39225000000000004f64;
+            let t155 = t140 + t42 * 0.39225f64;
+            let t157 = t142 + t52 * 0.39225f64;
+            let t159 = t146 - t61 * 0.39225f64;
             let t166 = s1 * 0.10915f64 - t155;
             let t167 = t157 + c1 * 0.10915f64;
             let t177 = t166 + t74 * 0.09465f64;
@@ -503,7 +453,7 @@ const _: () = {
                 ]),
             )
         }
-        /// J^b(θ), generated: 5 sin_cos, 74 multiplications, 39 additions.
+        /// J^b(θ), generated: 5 sin_cos, 75 multiplications, 35 additions.
         #[inline]
         fn body_jacobian(
             &self,
@@ -515,36 +465,29 @@ const _: () = {
             let (s4, c4) = ::screwgen::__private::Real::sin_cos_of(th4);
             let (s5, c5) = ::screwgen::__private::Real::sin_cos_of(th5);
             let (s6, c6) = ::screwgen::__private::Real::sin_cos_of(th6);
-            let t610 = c5 * c6;
-            let t611 = c5 * s6;
-            let t613 = s5 * c6;
-            let t615 = s5 * s6;
-            let t646 = c4 * t610 - s4 * s6;
-            let t651 = c4 * t611 + s4 * c6;
-            let t653 = c4 * s5;
-            let t657 = s4 * t610 + c4 * s6;
-            let t661 = c4 * c6 - s4 * t611;
-            let t662 = s4 * s5;
-            let t693 = c3 * t646 - s3 * t657;
-            let t698 = c3 * t651 + s3 * t661;
-            let t704 = s3 * t662 - c3 * t653;
-            let t758 = s2 * t693 + c2 * (s3 * t646 + c3 * t657);
-            let t762 = c2 * (c3 * t661 - s3 * t651) - s2 * t698;
-            let t766 = s2 * t704 - c2 * (s3 * t653 + c3 * t662);
-            let t822 = s6 * 0.09465f64;
-            let t824 = c6 * 0.09465f64 - 0.000000000000000005204170427930421f64;
-            let t835 = t822 - 0.10915f64 * t613;
-            let t836 = t824 + 0.10915f64 * t615;
-            let t837 = -0.08230000000000001f64 - c5 * 0.10915f64;
-            let t857 = t835 + 0.39225000000000004f64 * t646;
-            let t858 = t836 - 0.39225000000000004f64 * t651;
-            let t859 = t837 - 0.39225000000000004f64 * t653;
-            let t878 = t857 + 0.425f64 * t693;
-            let t879 = t858 - 0.425f64 * t698;
-            let t880 = t859 + 0.425f64 * t704;
-            let t901 = t878 - 0.089159f64 * t758;
-            let t902 = t879 - 0.089159f64 * t762;
-            let t903 = t880 - 0.089159f64 * t766;
+            let t594 = c5 * c6;
+            let t595 = c5 * s6;
+            let t597 = s5 * c6;
+            let t599 = s5 * s6;
+            let t601 = s5 * 0.0823f64;
+            let t605 = -0.10915f64 - c5 * 0.0823f64;
+            let t621 = c4 * t594 - s4 * s6;
+            let t626 = c4 * t595 + s4 * c6;
+            let t628 = c4 * s5;
+            let t632 = s4 * t594 + c4 * s6;
+            let t636 = c4 * c6 - s4 * t595;
+            let t637 = s4 * s5;
+            let t648 = s4 * t601 + c4 * 0.09465f64;
+            let t650 = s4 * 0.09465f64 - c4 * t601 - 0.39225f64;
+            let t668 = c3 * t621 - s3 * t632;
+            let t673 = c3 * t626 + s3 * t636;
+            let t679 = s3 * t637 - c3 * t628;
+            let t682 = s3 * t621 + c3 * t632;
+            let t686 = c3 * t636 - s3 * t626;
+            let t691 = s3 * t628 + c3 * t637;
+            let t700 = s3 * t650 - c3 * t648;
+            let t701 = c3 * t650 + s3 * t648 - 0.425f64;
+            let t746 = c2 * t701 - s2 * t700;
             ::screwgen::__private::SMatrix::<
                 f64,
                 6,
@@ -552,57 +495,43 @@ const _: () = {
             >::from_array_storage(
                 ::screwgen::__private::ArrayStorage([
                     [
-                        t766 * t902 - t762 * t903,
-                        t758 * t903 - t766 * t901,
-                        t762 * t901 - t758 * t902,
-                        t758,
-                        t762,
-                        t766,
+                        -(t605 * (c2 * t668 - s2 * t682) + t597 * t746),
+                        t605 * (c2 * t673 + s2 * t686) + t599 * t746,
+                        -(t605 * (c2 * t679 + s2 * t691) + c5 * t746),
+                        s2 * t668 + c2 * t682,
+                        c2 * t686 - s2 * t673,
+                        s2 * t679 - c2 * t691,
                     ],
                     [
-                        c5 * t879 + t615 * t880,
-                        t613 * t880 - c5 * t878,
-                        -(t615 * t878 + t613 * t879),
-                        t613,
-                        -t615,
+                        t682 * t701 - t668 * t700,
+                        t673 * t700 + t686 * t701,
+                        -(t679 * t700 + t691 * t701),
+                        t597,
+                        -t599,
                         c5,
                     ],
                     [
-                        c5 * t858 + t615 * t859,
-                        t613 * t859 - c5 * t857,
-                        -(t615 * t857 + t613 * t858),
-                        t613,
-                        -t615,
+                        t621 * t648 + t632 * t650,
+                        t636 * t650 - t626 * t648,
+                        -(t628 * t648 + t637 * t650),
+                        t597,
+                        -t599,
                         c5,
                     ],
                     [
-                        c5 * t836 + t615 * t837,
-                        t613 * t837 - c5 * t835,
-                        -(t615 * t835 + t613 * t836),
-                        t613,
-                        -t615,
+                        0.09465f64 * t594 - s6 * t601,
+                        -(0.09465f64 * t595 + c6 * t601),
+                        -(s5 * 0.09465f64),
+                        t597,
+                        -t599,
                         c5,
                     ],
-                    [
-                        -(c6 * 0.08230000000000001f64),
-                        s6 * 0.08230000000000001f64,
-                        s6 * t824 - c6 * t822,
-                        -s6,
-                        -c6,
-                        0f64,
-                    ],
-                    [
-                        -0.000000000000000005204170427930421f64,
-                        0f64,
-                        0f64,
-                        0f64,
-                        0f64,
-                        1f64,
-                    ],
+                    [-(c6 * 0.0823f64), s6 * 0.0823f64, 0f64, -s6, -c6, 0f64],
+                    [0f64, 0f64, 0f64, 0f64, 0f64, 1f64],
                 ]),
             )
         }
-        /// The hybrid Jacobian of the tool point, generated: 6 sin_cos, 100 multiplications, 67 additions.
+        /// The hybrid Jacobian of the tool point, generated: 6 sin_cos, 97 multiplications, 64 additions.
         #[inline]
         fn hybrid_jacobian(
             &self,
@@ -638,76 +567,70 @@ const _: () = {
             let t107 = s5 * t79 + c1 * c5;
             let t108 = c5 * t88;
             let t109 = s5 * t88;
-            let t118 = s6 * t96 + c6 * t74;
-            let t128 = s6 * t104 + c6 * t84;
-            let t136 = c6 * t92 - s6 * t108;
             let t140 = t33 * 0.425f64;
             let t142 = t36 * 0.425f64;
             let t146 = 0.089159f64 - s2 * 0.425f64;
-            let t155 = t140 + t42 * 0.39225000000000004f64;
-            let t157 = t142 + t52 * 0.39225000000000004f64;
-            let t159 = t146 - t61 * 0.39225000000000004f64;
+            let t155 = t140 + t42 * 0.39225f64;
+            let t157 = t142 + t52 * 0.39225f64;
+            let t159 = t146 - t61 * 0.39225f64;
             let t166 = s1 * 0.10915f64 - t155;
             let t167 = t157 + c1 * 0.10915f64;
             let t177 = t166 + t74 * 0.09465f64;
             let t178 = t84 * 0.09465f64 - t167;
             let t179 = t159 - t92 * 0.09465f64;
-            let t525 = t177
-                - (t100 * 0.08230000000000001f64
-                    + t118 * 0.000000000000000005204170427930421f64)
-                + ((c6 * t96 - s6 * t74) * point.x - t118 * point.y - t100 * point.z);
-            let t526 = t178
-                - (t107 * 0.08230000000000001f64
-                    + t128 * 0.000000000000000005204170427930421f64)
-                + ((c6 * t104 - s6 * t84) * point.x - t128 * point.y - t107 * point.z);
-            let t527 = t179
-                + (t136 * 0.000000000000000005204170427930421f64
-                    - t109 * 0.08230000000000001f64)
-                + ((c6 * t108 + s6 * t92) * point.x + t136 * point.y - t109 * point.z);
-            let t530 = t527 - 0.089159f64;
-            let t542 = t527 - t146;
-            let t554 = t527 - t159;
-            let t564 = t525 - t166;
-            let t565 = t167 + t526;
-            let t581 = t525 - t177;
-            let t583 = t526 - t178;
-            let t585 = t527 - t179;
+            let t514 = t177 - t100 * 0.0823f64
+                + ((c6 * t96 - s6 * t74) * point.x - (s6 * t96 + c6 * t74) * point.y
+                    - t100 * point.z);
+            let t515 = t178 - t107 * 0.0823f64
+                + ((c6 * t104 - s6 * t84) * point.x - (s6 * t104 + c6 * t84) * point.y
+                    - t107 * point.z);
+            let t516 = t179 - t109 * 0.0823f64
+                + ((c6 * t108 + s6 * t92) * point.x + (c6 * t92 - s6 * t108) * point.y
+                    - t109 * point.z);
+            let t519 = t516 - 0.089159f64;
+            let t531 = t516 - t146;
+            let t543 = t516 - t159;
+            let t553 = t514 - t166;
+            let t554 = t167 + t515;
+            let t570 = t514 - t177;
+            let t572 = t515 - t178;
+            let t574 = t516 - t179;
             ::screwgen::__private::SMatrix::<
                 f64,
                 6,
                 6usize,
             >::from_array_storage(
                 ::screwgen::__private::ArrayStorage([
-                    [-t526, t525, 0f64, 0f64, 0f64, 1f64],
-                    [-(c1 * t530), -(s1 * t530), s1 * t526 + c1 * t525, s1, -c1, 0f64],
+                    [-t515, t514, 0f64, 0f64, 0f64, 1f64],
+                    [-(c1 * t519), -(s1 * t519), s1 * t515 + c1 * t514, s1, -c1, 0f64],
                     [
-                        -(c1 * t542),
-                        -(s1 * t542),
-                        s1 * (t142 + t526) + c1 * (t140 + t525),
+                        -(c1 * t531),
+                        -(s1 * t531),
+                        s1 * (t142 + t515) + c1 * (t140 + t514),
                         s1,
                         -c1,
                         0f64,
                     ],
                     [
-                        -(c1 * t554),
-                        -(s1 * t554),
-                        s1 * (t157 + t526) + c1 * (t155 + t525),
+                        -(c1 * t543),
+                        -(s1 * t543),
+                        s1 * (t157 + t515) + c1 * (t155 + t514),
                         s1,
                         -c1,
                         0f64,
                     ],
                     [
-                        t84 * t554 + t92 * t565,
-                        -(t92 * t564 + t74 * t554),
-                        t74 * t565 - t84 * t564,
+                        t84 * t543 + t92 * t554,
+                        -(t92 * t553 + t74 * t543),
+                        t74 * t554 - t84 * t553,
                         t74,
                         t84,
                         -t92,
                     ],
                     [
-                        t109 * t583 - t107 * t585,
-                        t100 * t585 - t109 * t581,
-                        t107 * t581 - t100 * t583,
+                        t109 * t572 - t107 * t574,
+                        t100 * t574 - t109 * t570,
+                        t107 * t570 - t100 * t572,
                         -t100,
                         -t107,
                         -t109,
@@ -715,7 +638,7 @@ const _: () = {
                 ]),
             )
         }
-        /// The coordinate Jacobian ∂p/∂θ of the tool point, generated: 6 sin_cos, 100 multiplications, 67 additions.
+        /// The coordinate Jacobian ∂p/∂θ of the tool point, generated: 6 sin_cos, 97 multiplications, 64 additions.
         #[inline]
         fn point_jacobian(
             &self,
@@ -751,67 +674,61 @@ const _: () = {
             let t107 = s5 * t79 + c1 * c5;
             let t108 = c5 * t88;
             let t109 = s5 * t88;
-            let t118 = s6 * t96 + c6 * t74;
-            let t128 = s6 * t104 + c6 * t84;
-            let t136 = c6 * t92 - s6 * t108;
             let t140 = t33 * 0.425f64;
             let t142 = t36 * 0.425f64;
             let t146 = 0.089159f64 - s2 * 0.425f64;
-            let t155 = t140 + t42 * 0.39225000000000004f64;
-            let t157 = t142 + t52 * 0.39225000000000004f64;
-            let t159 = t146 - t61 * 0.39225000000000004f64;
+            let t155 = t140 + t42 * 0.39225f64;
+            let t157 = t142 + t52 * 0.39225f64;
+            let t159 = t146 - t61 * 0.39225f64;
             let t166 = s1 * 0.10915f64 - t155;
             let t167 = t157 + c1 * 0.10915f64;
             let t177 = t166 + t74 * 0.09465f64;
             let t178 = t84 * 0.09465f64 - t167;
             let t179 = t159 - t92 * 0.09465f64;
-            let t525 = t177
-                - (t100 * 0.08230000000000001f64
-                    + t118 * 0.000000000000000005204170427930421f64)
-                + ((c6 * t96 - s6 * t74) * point.x - t118 * point.y - t100 * point.z);
-            let t526 = t178
-                - (t107 * 0.08230000000000001f64
-                    + t128 * 0.000000000000000005204170427930421f64)
-                + ((c6 * t104 - s6 * t84) * point.x - t128 * point.y - t107 * point.z);
-            let t527 = t179
-                + (t136 * 0.000000000000000005204170427930421f64
-                    - t109 * 0.08230000000000001f64)
-                + ((c6 * t108 + s6 * t92) * point.x + t136 * point.y - t109 * point.z);
-            let t530 = t527 - 0.089159f64;
-            let t542 = t527 - t146;
-            let t554 = t527 - t159;
-            let t564 = t525 - t166;
-            let t565 = t167 + t526;
-            let t581 = t525 - t177;
-            let t583 = t526 - t178;
-            let t585 = t527 - t179;
+            let t514 = t177 - t100 * 0.0823f64
+                + ((c6 * t96 - s6 * t74) * point.x - (s6 * t96 + c6 * t74) * point.y
+                    - t100 * point.z);
+            let t515 = t178 - t107 * 0.0823f64
+                + ((c6 * t104 - s6 * t84) * point.x - (s6 * t104 + c6 * t84) * point.y
+                    - t107 * point.z);
+            let t516 = t179 - t109 * 0.0823f64
+                + ((c6 * t108 + s6 * t92) * point.x + (c6 * t92 - s6 * t108) * point.y
+                    - t109 * point.z);
+            let t519 = t516 - 0.089159f64;
+            let t531 = t516 - t146;
+            let t543 = t516 - t159;
+            let t553 = t514 - t166;
+            let t554 = t167 + t515;
+            let t570 = t514 - t177;
+            let t572 = t515 - t178;
+            let t574 = t516 - t179;
             ::screwgen::__private::SMatrix::<
                 f64,
                 3,
                 6usize,
             >::from_array_storage(
                 ::screwgen::__private::ArrayStorage([
-                    [-t526, t525, 0f64],
-                    [-(c1 * t530), -(s1 * t530), s1 * t526 + c1 * t525],
+                    [-t515, t514, 0f64],
+                    [-(c1 * t519), -(s1 * t519), s1 * t515 + c1 * t514],
                     [
-                        -(c1 * t542),
-                        -(s1 * t542),
-                        s1 * (t142 + t526) + c1 * (t140 + t525),
+                        -(c1 * t531),
+                        -(s1 * t531),
+                        s1 * (t142 + t515) + c1 * (t140 + t514),
                     ],
                     [
-                        -(c1 * t554),
-                        -(s1 * t554),
-                        s1 * (t157 + t526) + c1 * (t155 + t525),
+                        -(c1 * t543),
+                        -(s1 * t543),
+                        s1 * (t157 + t515) + c1 * (t155 + t514),
                     ],
                     [
-                        t84 * t554 + t92 * t565,
-                        -(t92 * t564 + t74 * t554),
-                        t74 * t565 - t84 * t564,
+                        t84 * t543 + t92 * t554,
+                        -(t92 * t553 + t74 * t543),
+                        t74 * t554 - t84 * t553,
                     ],
                     [
-                        t109 * t583 - t107 * t585,
-                        t100 * t585 - t109 * t581,
-                        t107 * t581 - t100 * t583,
+                        t109 * t572 - t107 * t574,
+                        t100 * t574 - t109 * t570,
+                        t107 * t570 - t100 * t572,
                     ],
                 ]),
             )
@@ -845,7 +762,7 @@ const _: () = {
                 ]),
             ]
         }
-        /// g_e, J^s and J^b together, generated: 6 sin_cos, 161 multiplications, 79 additions.
+        /// g_e, J^s and J^b together, generated: 6 sin_cos, 157 multiplications, 76 additions.
         #[inline]
         fn kinematics(
             &self,
@@ -879,62 +796,60 @@ const _: () = {
             let t140 = t33 * 0.425f64;
             let t142 = t36 * 0.425f64;
             let t146 = 0.089159f64 - s2 * 0.425f64;
-            let t155 = t140 + t42 * 0.39225000000000004f64;
-            let t157 = t142 + t52 * 0.39225000000000004f64;
-            let t159 = t146 - t61 * 0.39225000000000004f64;
+            let t155 = t140 + t42 * 0.39225f64;
+            let t157 = t142 + t52 * 0.39225f64;
+            let t159 = t146 - t61 * 0.39225f64;
             let t166 = s1 * 0.10915f64 - t155;
             let t167 = t157 + c1 * 0.10915f64;
             let t177 = t166 + t74 * 0.09465f64;
             let t178 = t84 * 0.09465f64 - t167;
             let t179 = t159 - t92 * 0.09465f64;
-            let t602 = s6 * 0.000000000000000005204170427930421f64;
-            let t605 = c6 * 0.000000000000000005204170427930421f64 - 0.09465f64;
-            let t610 = c5 * c6;
-            let t611 = c5 * s6;
-            let t613 = s5 * c6;
-            let t615 = s5 * s6;
-            let t621 = c5 * t602 + s5 * 0.08230000000000001f64;
-            let t628 = s5 * t602 - c5 * 0.08230000000000001f64 - 0.10915f64;
-            let t646 = c4 * t610 - s4 * s6;
-            let t651 = c4 * t611 + s4 * c6;
-            let t653 = c4 * s5;
-            let t657 = s4 * t610 + c4 * s6;
-            let t661 = c4 * c6 - s4 * t611;
-            let t662 = s4 * s5;
-            let t673 = c4 * t605 - s4 * t621;
-            let t674 = -0.39225000000000004f64 - (c4 * t621 + s4 * t605);
-            let t693 = c3 * t646 - s3 * t657;
-            let t698 = c3 * t651 + s3 * t661;
-            let t704 = s3 * t662 - c3 * t653;
-            let t707 = s3 * t646 + c3 * t657;
-            let t711 = c3 * t661 - s3 * t651;
-            let t716 = s3 * t653 + c3 * t662;
-            let t724 = s3 * t674 + c3 * t673;
-            let t725 = c3 * t674 - s3 * t673 - 0.425f64;
-            let t745 = c2 * t693 - s2 * t707;
-            let t750 = c2 * t698 + s2 * t711;
-            let t755 = c2 * t704 + s2 * t716;
-            let t758 = s2 * t693 + c2 * t707;
-            let t762 = c2 * t711 - s2 * t698;
-            let t766 = s2 * t704 - c2 * t716;
-            let t770 = c2 * t725 - s2 * t724;
+            let t594 = c5 * c6;
+            let t595 = c5 * s6;
+            let t597 = s5 * c6;
+            let t599 = s5 * s6;
+            let t601 = s5 * 0.0823f64;
+            let t605 = -0.10915f64 - c5 * 0.0823f64;
+            let t621 = c4 * t594 - s4 * s6;
+            let t626 = c4 * t595 + s4 * c6;
+            let t628 = c4 * s5;
+            let t632 = s4 * t594 + c4 * s6;
+            let t636 = c4 * c6 - s4 * t595;
+            let t637 = s4 * s5;
+            let t648 = s4 * t601 + c4 * 0.09465f64;
+            let t650 = s4 * 0.09465f64 - c4 * t601 - 0.39225f64;
+            let t668 = c3 * t621 - s3 * t632;
+            let t673 = c3 * t626 + s3 * t636;
+            let t679 = s3 * t637 - c3 * t628;
+            let t682 = s3 * t621 + c3 * t632;
+            let t686 = c3 * t636 - s3 * t626;
+            let t691 = s3 * t628 + c3 * t637;
+            let t700 = s3 * t650 - c3 * t648;
+            let t701 = c3 * t650 + s3 * t648 - 0.425f64;
+            let t721 = c2 * t668 - s2 * t682;
+            let t726 = c2 * t673 + s2 * t686;
+            let t731 = c2 * t679 + s2 * t691;
+            let t734 = s2 * t668 + c2 * t682;
+            let t738 = c2 * t686 - s2 * t673;
+            let t742 = s2 * t679 - c2 * t691;
+            let t746 = c2 * t701 - s2 * t700;
             ::screwgen::__private::PoseAndJacobians {
                 pose: ::screwgen::__private::Se3::from_parts(
                     ::screwgen::__private::Matrix3::new(
-                        c1 * t745 + s1 * t613,
-                        -(c1 * t750 + s1 * t615),
-                        t98 + c1 * t755,
-                        s1 * t745 - c1 * t613,
-                        c1 * t615 - s1 * t750,
-                        s1 * t755 - t106,
-                        t758,
-                        t762,
-                        t766,
+                        c1 * t721 + s1 * t597,
+                        -(c1 * t726 + s1 * t599),
+                        t98 + c1 * t731,
+                        s1 * t721 - c1 * t597,
+                        c1 * t599 - s1 * t726,
+                        s1 * t731 - t106,
+                        t734,
+                        t738,
+                        t742,
                     ),
                     ::screwgen::__private::Vector3::new(
-                        c1 * t770 - s1 * t628,
-                        s1 * t770 + c1 * t628,
-                        0.089159f64 + (s2 * t725 + c2 * t724),
+                        c1 * t746 - s1 * t605,
+                        s1 * t746 + c1 * t605,
+                        0.089159f64 + (s2 * t701 + c2 * t700),
                     ),
                 ),
                 spatial_jacobian: ::screwgen::__private::SMatrix::<
@@ -972,53 +887,39 @@ const _: () = {
                 >::from_array_storage(
                     ::screwgen::__private::ArrayStorage([
                         [
-                            -(t628 * t745 + t613 * t770),
-                            t628 * t750 + t615 * t770,
-                            -(t628 * t755 + c5 * t770),
-                            t758,
-                            t762,
-                            t766,
+                            -(t605 * t721 + t597 * t746),
+                            t605 * t726 + t599 * t746,
+                            -(t605 * t731 + c5 * t746),
+                            t734,
+                            t738,
+                            t742,
                         ],
                         [
-                            t707 * t725 - t693 * t724,
-                            t698 * t724 + t711 * t725,
-                            -(t704 * t724 + t716 * t725),
-                            t613,
-                            -t615,
+                            t682 * t701 - t668 * t700,
+                            t673 * t700 + t686 * t701,
+                            -(t679 * t700 + t691 * t701),
+                            t597,
+                            -t599,
                             c5,
                         ],
                         [
-                            t657 * t674 - t646 * t673,
-                            t651 * t673 + t661 * t674,
-                            t653 * t673 - t662 * t674,
-                            t613,
-                            -t615,
+                            t621 * t648 + t632 * t650,
+                            t636 * t650 - t626 * t648,
+                            -(t628 * t648 + t637 * t650),
+                            t597,
+                            -t599,
                             c5,
                         ],
                         [
-                            -(t605 * t610 + s6 * t621),
-                            t605 * t611 - c6 * t621,
-                            s5 * t605,
-                            t613,
-                            -t615,
+                            0.09465f64 * t594 - s6 * t601,
+                            -(0.09465f64 * t595 + c6 * t601),
+                            -(s5 * 0.09465f64),
+                            t597,
+                            -t599,
                             c5,
                         ],
-                        [
-                            -(c6 * 0.08230000000000001f64),
-                            s6 * 0.08230000000000001f64,
-                            -t602,
-                            -s6,
-                            -c6,
-                            0f64,
-                        ],
-                        [
-                            -0.000000000000000005204170427930421f64,
-                            0f64,
-                            0f64,
-                            0f64,
-                            0f64,
-                            1f64,
-                        ],
+                        [-(c6 * 0.0823f64), s6 * 0.0823f64, 0f64, -s6, -c6, 0f64],
+                        [0f64, 0f64, 0f64, 0f64, 0f64, 1f64],
                     ]),
                 ),
             }
