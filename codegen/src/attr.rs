@@ -104,14 +104,17 @@ pub fn suggest<'a>(found: &str, candidates: &[&'a str]) -> Option<&'a str> {
         .map(|(_, candidate)| candidate)
 }
 
-/// `a, b or c`.
-pub fn list(items: &[&str]) -> String {
-    match items {
-        [] => String::new(),
-        [one] => format!("`{one}`"),
-        [init @ .., last] => {
-            let init: Vec<String> = init.iter().map(|item| format!("`{item}`")).collect();
-            format!("{} or `{last}`", init.join(", "))
-        }
+/// The back-quoted `items`, the last one after `last`: `` `a`, `b` or `c` ``
+/// for alternatives (`last` = `" or "`), `` `a`, `b`, `c` `` for an
+/// enumeration (`last` = `", "`).
+pub fn list<S: AsRef<str>>(items: &[S], last: &str) -> String {
+    let quoted: Vec<String> = items
+        .iter()
+        .map(|item| format!("`{}`", item.as_ref()))
+        .collect();
+    match quoted.split_last() {
+        None => String::new(),
+        Some((only, [])) => only.clone(),
+        Some((final_item, init)) => format!("{}{last}{final_item}", init.join(", ")),
     }
 }

@@ -302,7 +302,7 @@ fn toml_joint(
             Some(meant) => format!("{label}: unknown joint type `{kind}`; did you mean `{meant}`?"),
             None => format!(
                 "{label}: unknown joint type `{kind}`; expected {}",
-                attr::list(JOINT_TYPES)
+                attr::list(JOINT_TYPES, " or ")
             ),
         };
         diagnostics.push(Diagnostic::in_file(at(joint.kind.span()), message));
@@ -326,7 +326,7 @@ fn toml_joint(
                     at(span.clone()),
                     format!(
                         "{label}: a {kind} joint has no key `{key}`; expected {}",
-                        attr::list(&expected)
+                        attr::list(&expected, " or ")
                     ),
                 ));
                 complete = false;

@@ -52,59 +52,22 @@ pub fn function_body(
     let live = graph.live(outputs.iter().copied());
     let cost = graph.cost(&live);
     let uses = count_uses(graph, &live, outputs);
+    let names = number_names(graph, &live, &uses, numbers);
     let renderer = Renderer {
         graph,
         chain,
         uses: &uses,
+        names: &names,
         numbers,
     };
-
     let mut statements = TokenStream::new();
     if numbers == Numbers::Lanes {
-        statements.extend(lane_constants(graph, chain, &live));
+        statements.extend(renderer.lane_constants(&live));
     }
-    let dof = chain.dof();
-    let mut angle_used = vec![false; dof];
-    let mut trig_used = vec![false; dof];
-    for (index, node) in (0..graph.len()).map(|i| (i, graph.node(graph.id_at(i)))) {
-        if !live[index] {
-            continue;
-        }
-        match node {
-            Node::Angle(j) => angle_used[j] = true,
-            Node::Sin(j) | Node::Cos(j) => trig_used[j] = true,
-            _ => {}
-        }
-    }
-    let any_angle = angle_used.iter().zip(&trig_used).any(|(a, t)| *a || *t);
-    if any_angle {
-        let bindings = (0..dof).map(|j| {
-            if angle_used[j] || trig_used[j] {
-                let name = angle_name(j);
-                quote!(#name)
-            } else {
-                quote!(_)
-            }
-        });
-        statements.extend(quote!(let [#(#bindings),*] = *theta;));
-    } else {
-        statements.extend(quote!(let _ = theta;));
-    }
-    for j in (0..dof).filter(|&j| trig_used[j]) {
-        let (angle, sin, cos) = (angle_name(j), sin_name(j), cos_name(j));
-        statements.extend(match numbers {
-            Numbers::Scalar => quote! {
-                let (#sin, #cos) = ::screwgen::__private::Real::sin_cos_of(#angle);
-            },
-            Numbers::Lanes => quote! {
-                let (#sin, #cos) = ::screwgen::__private::SimdReal::simd_sin_cos_of(#angle);
-            },
-        });
-    }
-    for (index, _) in live.iter().enumerate().filter(|(_, &is_live)| is_live) {
-        let id = graph.id_at(index);
+    statements.extend(renderer.angles(&live));
+    for id in live_ids(graph, &live) {
         if renderer.is_bound(id) {
-            let name = temporary_name(id);
+            let name = renderer.temporary_name(id);
             let (value, _) = renderer.expression(id);
             statements.extend(quote!(let #name = #value;));
         }
@@ -117,10 +80,17 @@ pub fn function_body(
     }
 }
 
+/// The live nodes, in creation (so dependency) order.
+fn live_ids<'a>(graph: &'a Graph, live: &'a [bool]) -> impl Iterator<Item = NodeId> + 'a {
+    (0..graph.len())
+        .filter(|&index| live[index])
+        .map(|index| graph.id_at(index))
+}
+
 /// How often each live node is read. A negation is free and written inline, so
 /// its operand is read as often as the negation is.
 fn count_uses(graph: &Graph, live: &[bool], outputs: &[NodeId]) -> Vec<usize> {
-    let mut uses = vec![0usize; graph.len()];
+    let mut uses = vec![0; graph.len()];
     for id in outputs {
         uses[id.index()] += 1;
     }
@@ -140,53 +110,128 @@ fn count_uses(graph: &Graph, live: &[bool], outputs: &[NodeId]) -> Vec<usize> {
     uses
 }
 
-/// `let k…: T = convert(…);` for every live constant and `let p_…` for every
-/// live field, so that the lane code converts each number once.
-fn lane_constants(graph: &Graph, chain: &Chain, live: &[bool]) -> TokenStream {
-    let mut statements = TokenStream::new();
-    for (index, _) in live.iter().enumerate().filter(|(_, &is_live)| is_live) {
-        let id = graph.id_at(index);
-        match graph.node(id) {
-            Node::Const(_) => {
-                let name = constant_name(id);
-                let value = Literal::f64_suffixed(graph.as_constant(id).unwrap_or_default());
-                statements.extend(quote! {
-                    let #name: T = ::screwgen::__private::convert::<f64, T>(#value);
-                });
-            }
-            Node::Parameter(p) => {
-                let name = parameter_name(chain, p);
-                let field = Ident::new(&chain.parameters[p].name, Span::call_site());
-                statements.extend(quote! {
-                    let #name: T = ::screwgen::__private::convert::<f64, T>(f64::from(self.#field));
-                });
-            }
-            _ => {}
-        }
+/// An arithmetic node read more than once gets a name.
+fn is_bound(graph: &Graph, uses: &[usize], id: NodeId) -> bool {
+    matches!(
+        graph.node(id),
+        Node::Add(..) | Node::Mul(..) | Node::Div(..)
+    ) && uses[id.index()] > 1
+}
+
+/// The number in the name of each named node, in the order the names are
+/// bound: temporaries `t0, t1, ..` and, in lane code, constants `k0, k1, ..`.
+fn number_names(graph: &Graph, live: &[bool], uses: &[usize], numbers: Numbers) -> Vec<u32> {
+    let (mut temporaries, mut constants) = (0, 0);
+    let mut names = vec![u32::MAX; graph.len()];
+    for id in live_ids(graph, live) {
+        let counter = match graph.node(id) {
+            Node::Const(_) if numbers == Numbers::Lanes => &mut constants,
+            _ if is_bound(graph, uses, id) => &mut temporaries,
+            _ => continue,
+        };
+        names[id.index()] = *counter;
+        *counter += 1;
     }
-    statements
+    names
 }
 
 struct Renderer<'a> {
     graph: &'a Graph,
     chain: &'a Chain,
     uses: &'a [usize],
+    names: &'a [u32],
     numbers: Numbers,
 }
 
 impl Renderer<'_> {
-    /// An arithmetic node read more than once gets a name.
     fn is_bound(&self, id: NodeId) -> bool {
-        matches!(
-            self.graph.node(id),
-            Node::Add(..) | Node::Mul(..) | Node::Div(..)
-        ) && self.uses[id.index()] > 1
+        is_bound(self.graph, self.uses, id)
+    }
+
+    fn temporary_name(&self, id: NodeId) -> Ident {
+        format_ident!("t{}", self.names[id.index()])
+    }
+
+    fn constant_name(&self, id: NodeId) -> Ident {
+        format_ident!("k{}", self.names[id.index()])
+    }
+
+    /// `let [th1, _, ..] = *theta;` and one `sin_cos` per joint whose sine
+    /// or cosine is used.
+    fn angles(&self, live: &[bool]) -> TokenStream {
+        let dof = self.chain.dof();
+        let mut angle_used = vec![false; dof];
+        let mut trig_used = vec![false; dof];
+        for id in live_ids(self.graph, live) {
+            match self.graph.node(id) {
+                Node::Angle(j) => angle_used[j] = true,
+                Node::Sin(j) | Node::Cos(j) => trig_used[j] = true,
+                _ => {}
+            }
+        }
+        let used: Vec<bool> = (0..dof).map(|j| angle_used[j] || trig_used[j]).collect();
+        let mut statements = if used.contains(&true) {
+            let bindings = used.iter().enumerate().map(|(j, &used)| {
+                let name = angle_name(j);
+                if used {
+                    quote!(#name)
+                } else {
+                    quote!(_)
+                }
+            });
+            quote!(let [#(#bindings),*] = *theta;)
+        } else {
+            quote!(let _ = theta;)
+        };
+        for j in (0..dof).filter(|&j| trig_used[j]) {
+            let (angle, sin, cos) = (angle_name(j), sin_name(j), cos_name(j));
+            statements.extend(match self.numbers {
+                Numbers::Scalar => quote!(let (#sin, #cos) = sg::Real::sin_cos_of(#angle);),
+                Numbers::Lanes => quote!(let (#sin, #cos) = sg::SimdReal::simd_sin_cos_of(#angle);),
+            });
+        }
+        statements
+    }
+
+    /// `let k…: T = …;` for every live constant and `let p_…` for every live
+    /// field, so that the lane code converts each number once.
+    fn lane_constants(&self, live: &[bool]) -> TokenStream {
+        let mut statements = TokenStream::new();
+        for id in live_ids(self.graph, live) {
+            match self.graph.node(id) {
+                Node::Const(_) => {
+                    let name = self.constant_name(id);
+                    let value = self.graph.as_constant(id).unwrap_or_default();
+                    let value = match value {
+                        0.0 => quote!(T::zero()),
+                        1.0 => quote!(T::one()),
+                        -1.0 => quote!(-T::one()),
+                        _ => {
+                            let literal = Literal::f64_unsuffixed(value);
+                            quote!(sg::convert::<f64, T>(#literal))
+                        }
+                    };
+                    statements.extend(quote!(let #name: T = #value;));
+                }
+                Node::Parameter(p) => {
+                    let name = parameter_name(self.chain, p);
+                    let field = Ident::new(&self.chain.parameters[p].name, Span::call_site());
+                    let value = match self.chain.scalar {
+                        ScalarType::F64 => quote!(self.#field),
+                        ScalarType::F32 => quote!(f64::from(self.#field)),
+                    };
+                    statements.extend(quote!(let #name: T = sg::convert::<f64, T>(#value);));
+                }
+                _ => {}
+            }
+        }
+        statements
     }
 
     /// `id` as an operand: its name if bound, else its expression.
     fn operand(&self, id: NodeId) -> (TokenStream, Precedence) {
         if self.is_bound(id) {
-            let name = temporary_name(id);
+            let name = self.temporary_name(id);
             return (quote!(#name), Precedence::Atom);
         }
         self.expression(id)
@@ -207,7 +252,7 @@ impl Renderer<'_> {
     fn expression(&self, id: NodeId) -> (TokenStream, Precedence) {
         match self.graph.node(id) {
             Node::Const(_) if self.numbers == Numbers::Lanes => {
-                let name = constant_name(id);
+                let name = self.constant_name(id);
                 (quote!(#name), Precedence::Atom)
             }
             Node::Parameter(index) if self.numbers == Numbers::Lanes => {
@@ -232,10 +277,14 @@ impl Renderer<'_> {
                 (quote!(#name), Precedence::Atom)
             }
             Node::Input(i) => {
-                let component = [quote!(point.x), quote!(point.y), quote!(point.z)]
-                    .into_iter()
-                    .nth(i)
-                    .unwrap_or_else(|| quote!(point.x));
+                let component = match i {
+                    0 => quote!(point.x),
+                    1 => quote!(point.y),
+                    2 => quote!(point.z),
+                    _ => {
+                        unreachable!("input {i}: the only input is the 3-vector of the tool point")
+                    }
+                };
                 (component, Precedence::Atom)
             }
             Node::Sin(j) => {
@@ -247,6 +296,16 @@ impl Renderer<'_> {
                 (quote!(#name), Precedence::Atom)
             }
             Node::Neg(inner) => {
+                // −(x − y) is written y − x (the same value, exactly).
+                if let (Node::Add(a, b), false) = (self.graph.node(inner), self.is_bound(inner)) {
+                    for (minuend, subtrahend) in [(a, b), (b, a)] {
+                        if let Some(y) = self.negated(subtrahend) {
+                            let y = parenthesize(y, Precedence::Sum);
+                            let x = self.wrapped(minuend, Precedence::Product);
+                            return (quote!(#y - #x), Precedence::Sum);
+                        }
+                    }
+                }
                 let x = self.wrapped(inner, Precedence::Unary);
                 (quote!(-#x), Precedence::Unary)
             }
@@ -288,11 +347,12 @@ impl Renderer<'_> {
     }
 }
 
-/// The non-negative `magnitude` as a literal of `scalar` (`0.425f64`).
+/// The non-negative `magnitude` as an unsuffixed literal of `scalar`, in its
+/// shortest round-trip form (`0.425`; the type is known where it is used).
 pub(crate) fn unsigned_literal(scalar: ScalarType, magnitude: f64) -> TokenStream {
     let literal = match scalar {
-        ScalarType::F64 => Literal::f64_suffixed(magnitude),
-        ScalarType::F32 => Literal::f32_suffixed(magnitude as f32),
+        ScalarType::F64 => Literal::f64_unsuffixed(magnitude),
+        ScalarType::F32 => Literal::f32_unsuffixed(magnitude as f32),
     };
     quote!(#literal)
 }
@@ -308,16 +368,8 @@ fn parenthesize(
     }
 }
 
-fn constant_name(id: NodeId) -> Ident {
-    format_ident!("k{}", id.index())
-}
-
 fn parameter_name(chain: &Chain, index: usize) -> Ident {
     format_ident!("p_{}", chain.parameters[index].name)
-}
-
-fn temporary_name(id: NodeId) -> Ident {
-    format_ident!("t{}", id.index())
 }
 
 fn angle_name(joint: usize) -> Ident {

@@ -43,7 +43,7 @@ pub mod urdf;
 pub mod validate;
 
 #[cfg(feature = "builder")]
-pub use builder::{Builder, Error};
+pub use builder::{unparse, Builder, Error};
 pub use model::ScalarType;
 
 use std::path::Path;

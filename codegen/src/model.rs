@@ -1,8 +1,8 @@
 //! The validated chain: what the generator knows after parsing and checking.
 //!
 //! Nothing here refers to syn: a chain read from a URDF or TOML file is the same
-//! model. Every value is in SI units (metres, radians); twists follow the ordering
-//! [v; ω] of the lecture notes.
+//! model. Every value is in SI units (metres, radians); twists are [v; ω],
+//! linear part first.
 
 /// The scalar type the generated code computes in.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -279,7 +279,6 @@ pub fn tidy_difference(a: f64, b: f64, snap: f64) -> f64 {
         .find(|candidate| (candidate - difference).abs() <= tolerance)
         .unwrap_or(difference)
 }
-
 
 /// The zero vector.
 pub fn zero_vector() -> TermVector {

@@ -162,7 +162,7 @@ fn unknown(ctxt: &Ctxt, ident: &syn::Ident, what: &str, expected: &[&str]) {
         Some(suggestion) => format!("unknown {what} `{found}`; did you mean `{suggestion}`?"),
         None => format!(
             "unknown {what} `{found}`; expected {}",
-            attr::list(expected)
+            attr::list(expected, " or ")
         ),
     };
     ctxt.error_spanned_by(ident, message);
@@ -262,7 +262,7 @@ fn parse_joint(
                     format!(
                         "a {} joint has no key `{found}`; expected {}",
                         kind.keyword(),
-                        attr::list(&expected)
+                        attr::list(&expected, " or ")
                     ),
                 );
             } else if let Some(meant) = attr::synonym(found).filter(|k| expected.contains(k)) {

@@ -112,14 +112,7 @@ pub(crate) fn chain_from_attribute(
         FileSource::Toml { .. } => Format::Toml,
         FileSource::Urdf { .. } => {
             let (Some(base), Some(tip)) = (base, tip) else {
-                let links = urdf::links(&file.text)
-                    .ok()
-                    .filter(|links| !links.is_empty())
-                    .map(|links| {
-                        let links: Vec<String> = links.iter().map(|l| format!("`{l}`")).collect();
-                        format!("; its links are {}", links.join(", "))
-                    })
-                    .unwrap_or_default();
+                let links = urdf::links_hint(&file.text);
                 for (key, given, what) in [("base", base, "starts at"), ("tip", tip, "ends at")] {
                     if given.is_none() {
                         ctxt.error_spanned_by(

@@ -181,14 +181,6 @@ fn child<'a, 'input>(node: Node<'a, 'input>, tag: &str) -> Option<Node<'a, 'inpu
         .find(|c| c.is_element() && c.has_tag_name(tag))
 }
 
-fn list(names: &[&str]) -> String {
-    names
-        .iter()
-        .map(|name| format!("`{name}`"))
-        .collect::<Vec<_>>()
-        .join(", ")
-}
-
 /// The links of a URDF, in the order written.
 ///
 /// # Errors
@@ -201,6 +193,16 @@ pub fn links(text: &str) -> Result<Vec<String>, Vec<Diagnostic>> {
         .filter(|c| c.is_element() && c.has_tag_name("link"))
         .filter_map(|link| link.attribute("name").map(str::to_string))
         .collect())
+}
+
+/// `; its links are `a`, `b`` for a message that needs a link of the URDF
+/// `text`, or nothing when it has none (or is not a URDF).
+pub fn links_hint(text: &str) -> String {
+    links(text)
+        .ok()
+        .filter(|links| !links.is_empty())
+        .map(|links| format!("; its links are {}", crate::attr::list(&links, ", ")))
+        .unwrap_or_default()
 }
 
 fn parse(text: &str) -> Result<Document<'_>, Vec<Diagnostic>> {
@@ -315,7 +317,7 @@ pub fn from_urdf(text: &str, base: &str, tip: &str) -> Result<Description, Vec<D
                 location: None,
                 message: format!(
                     "no link `{link}` in the URDF{suggestion}; its links are {}",
-                    list(&link_names)
+                    crate::attr::list(&link_names, ", ")
                 ),
             });
             missing = true;

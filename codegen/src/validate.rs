@@ -1,15 +1,21 @@
 //! Stage 2: the raw model into a checked [`Chain`].
 //!
 //! One `check_*` function per rule. Every error is collected in the context;
-//! after this stage nothing can fail for a reason the user caused.
+//! after this stage nothing can fail for a reason the user caused. This module
+//! checks the attribute syntax; [`file`] checks a chain read from a URDF or
+//! TOML file, with the same rule functions (the `*_problem` functions and the
+//! snapping below).
 
 use syn::{BinOp, Expr, ExprArray, Lit, UnOp};
 
 use crate::attr;
 use crate::ctxt::Ctxt;
-use crate::description::{Description, Diagnostic, Location, MotionDescription};
 use crate::model::{Chain, HomePose, Joint, Motion, Parameter, ScalarType, Term, TermVector};
 use crate::parse::{JointKind, KeyValue, RawChain, RawHomePose, RawJoint};
+
+pub mod file;
+
+pub use file::{validate_description, Settings};
 
 /// A field of the robot struct.
 pub struct Field<'a> {
@@ -89,9 +95,10 @@ struct Validator<'c, 'f> {
     checked_fields: Vec<String>,
 }
 
-fn joint_label(index: usize, joint: &RawJoint) -> String {
-    match &joint.name {
-        Some(name) => format!("joint {} (`{}`)", index + 1, name.value.value()),
+/// How messages name joint `index` (from 0): `joint 2` or ``joint 2 (`elbow`)``.
+fn joint_label(index: usize, name: Option<&str>) -> String {
+    match name {
+        Some(name) => format!("joint {} (`{name}`)", index + 1),
         None => format!("joint {}", index + 1),
     }
 }
@@ -111,7 +118,7 @@ impl Validator<'_, '_> {
                     &scalar.value,
                     format!(
                         "unknown scalar type; expected {}",
-                        attr::list(attr::SCALARS)
+                        attr::list(attr::SCALARS, " or ")
                     ),
                 );
                 None
@@ -131,7 +138,8 @@ impl Validator<'_, '_> {
     }
 
     fn joint(&mut self, index: usize, joint: &RawJoint) -> Option<Joint> {
-        let label = joint_label(index, joint);
+        let name = joint.name.as_ref().map(|name| name.value.value());
+        let label = joint_label(index, name.as_deref());
         let (required, _) = attr::joint_keys(joint.kind.keyword());
         let present = |key: &str| match key {
             attr::OMEGA => joint.omega.is_some(),
@@ -429,7 +437,7 @@ impl Validator<'_, '_> {
                 }
                 None => format!(
                     "unknown field `{name}`; the struct has {}",
-                    attr::list(&names)
+                    attr::list(&names, " or ")
                 ),
             };
             self.ctxt.error_spanned_by(ident, message);
@@ -565,7 +573,6 @@ fn fold(term: Term) -> Term {
     }
 }
 
-
 /// Components within `snap` of 0 become 0; then, if one component is left and
 /// it is within `snap` of ±1, it becomes ±1. A vector with two non-zero
 /// components is real geometry and keeps them as written.
@@ -623,25 +630,6 @@ fn determinant(m: &[[f64; 3]; 3]) -> f64 {
     m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1])
         - m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0])
         + m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0])
-}
-
-/// The scalar type and snapping threshold of a chain read from a file: the
-/// file holds the geometry, the place that uses it chooses these.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Settings {
-    /// The scalar type of the generated code.
-    pub scalar: ScalarType,
-    /// Constants this close to 0 (or to ±1, see [`snap_unit_vector`]) are snapped.
-    pub snap: f64,
-}
-
-impl Default for Settings {
-    fn default() -> Self {
-        Settings {
-            scalar: ScalarType::F64,
-            snap: attr::DEFAULT_SNAP,
-        }
-    }
 }
 
 /// `scalar = ..` and `snap = ..` of the attribute, checked as for a chain
@@ -765,122 +753,6 @@ pub fn check_file_source<'a>(ctxt: &Ctxt, raw: &'a RawChain) -> Option<FileSourc
         (None, Some(path)) => Some(FileSource::Toml { path }),
         (None, None) => None,
     }
-}
-
-/// Checks and snaps a chain read from a file: the rules of the attribute
-/// syntax, and every number finite. All problems are reported, each with
-/// where it is written.
-///
-/// # Errors
-/// The problems found.
-pub fn validate_description(
-    description: &Description,
-    settings: Settings,
-) -> Result<Chain, Vec<Diagnostic>> {
-    let mut diagnostics = Vec::new();
-    let snap = settings.snap;
-    let mut problem = |location: Option<Location>, message: String| {
-        diagnostics.push(Diagnostic::in_file(location, message));
-    };
-    if description.joints.is_empty() {
-        problem(
-            None,
-            "the chain has no joints; list them base to tool under `joints`".to_string(),
-        );
-    }
-    let constant = |x: f64| Term::Const(if x.abs() <= snap { 0.0 } else { x });
-    let point = |v: &[f64; 3]| v.map(constant);
-    let mut joints = Vec::new();
-    for (index, joint) in description.joints.iter().enumerate() {
-        let label = match &joint.name {
-            Some(name) => format!("joint {} (`{name}`)", index + 1),
-            None => format!("joint {}", index + 1),
-        };
-        let mut finite = |key: &str, values: &[f64], location: Option<Location>| match values
-            .iter()
-            .find(|x| !x.is_finite())
-        {
-            Some(bad) => {
-                problem(
-                    location,
-                    format!("{label}: {key} must be finite, found {bad}"),
-                );
-                false
-            }
-            None => true,
-        };
-        let (axis_key, axis, point_values, pitch) = match &joint.motion {
-            MotionDescription::Revolute { omega, q } => (attr::OMEGA, omega, Some(q), None),
-            MotionDescription::Prismatic { v } => (attr::V, v, None, None),
-            MotionDescription::Helical { omega, q, pitch } => {
-                (attr::OMEGA, omega, Some(q), Some(*pitch))
-            }
-        };
-        let mut ok = finite(axis_key, axis, joint.axis_location.or(joint.location));
-        ok &= point_values.is_none_or(|q| finite(attr::Q, q, joint.location));
-        ok &= pitch.is_none_or(|h| finite(attr::PITCH, &[h], joint.location));
-        ok &= joint.limits.is_none_or(|limits| {
-            finite(
-                attr::LIMITS,
-                &limits,
-                joint.limits_location.or(joint.location),
-            )
-        });
-        if !ok {
-            continue;
-        }
-        if let Some(message) = unit_vector_problem(&label, axis_key, axis) {
-            problem(joint.axis_location.or(joint.location), message);
-            continue;
-        }
-        if let Some([lower, upper]) = joint.limits {
-            if let Some(message) = limits_problem(&label, lower, upper) {
-                problem(joint.limits_location.or(joint.location), message);
-                continue;
-            }
-        }
-        let axis = snap_unit_vector(*axis, snap);
-        let motion = match &joint.motion {
-            MotionDescription::Revolute { q, .. } => Motion::Revolute {
-                axis,
-                point: point(q),
-            },
-            MotionDescription::Prismatic { .. } => Motion::Prismatic { direction: axis },
-            MotionDescription::Helical { q, pitch, .. } => Motion::Helical {
-                axis,
-                point: point(q),
-                pitch: constant(*pitch),
-            },
-        };
-        joints.push(Joint {
-            name: joint.name.clone(),
-            motion,
-            limits: joint.limits.map(|limits| limits.map(constant)),
-        });
-    }
-    let at = description.home_pose_location;
-    let rotation = &description.rotation;
-    if let Some(bad) = rotation.iter().flatten().find(|x| !x.is_finite()) {
-        problem(at, format!("g0: rotation must be finite, found {bad}"));
-    } else if let Some(message) = rotation_problem(rotation) {
-        problem(at, message);
-    }
-    if let Some(bad) = description.translation.iter().find(|x| !x.is_finite()) {
-        problem(at, format!("g0: translation must be finite, found {bad}"));
-    }
-    if !diagnostics.is_empty() {
-        return Err(diagnostics);
-    }
-    Ok(Chain {
-        scalar: settings.scalar,
-        joints,
-        home_pose: HomePose {
-            rotation: snap_rotation(*rotation, snap),
-            translation: point(&description.translation),
-        },
-        parameters: Vec::new(),
-        snap,
-    })
 }
 
 #[cfg(test)]

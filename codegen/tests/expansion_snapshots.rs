@@ -2,13 +2,14 @@
 //! in `tests/expanded/`, so that every change to the generator shows in review
 //! as a diff of the code users get. A stale snapshot fails; regenerate with
 //! `SCREWGEN_BLESS=1 cargo test -p screwgen-codegen --test expansion_snapshots`.
+#![cfg(feature = "builder")]
 
 use std::path::PathBuf;
 
 fn expand(input: syn::DeriveInput) -> String {
     let tokens = screwgen_codegen::derive_kinematics(&input);
     let file: syn::File = syn::parse2(tokens).expect("the expansion is valid Rust");
-    prettyplease::unparse(&file)
+    screwgen_codegen::unparse(&file)
 }
 
 fn check(name: &str, input: syn::DeriveInput) {
@@ -80,7 +81,6 @@ fn helical_and_snapped_urdf_values() {
     );
 }
 
-#[cfg(feature = "builder")]
 #[test]
 fn ur5_from_its_urdf_by_the_builder() {
     // What build.rs generation writes (and `screwgen-expand` prints) for the

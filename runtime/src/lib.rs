@@ -103,6 +103,7 @@ pub use screwgen_macros::Kinematics;
 /// Items the generated code names. Not public API: no stability promise.
 #[doc(hidden)]
 pub mod __private {
+    pub use crate::__simd_lanes as simd_lanes;
     pub use crate::chain::{Chain, PoseAndJacobians};
     pub use crate::error::ChainError;
     pub use crate::joint::Joint;
@@ -113,4 +114,22 @@ pub mod __private {
     pub use crate::twist::Twist;
     pub use nalgebra::convert;
     pub use nalgebra::{ArrayStorage, Matrix3, Matrix6, SMatrix, Vector3, Vector6};
+}
+
+/// The generated `impl LaneChain<N>`, kept: screwgen has its `simd` feature
+/// (the user's crate cannot see screwgen's features, so the gate is here).
+#[cfg(feature = "simd")]
+#[doc(hidden)]
+#[macro_export]
+macro_rules! __simd_lanes {
+    ($($items:tt)*) => { $($items)* };
+}
+
+/// The generated `impl LaneChain<N>`, dropped: screwgen is built without its
+/// `simd` feature.
+#[cfg(not(feature = "simd"))]
+#[doc(hidden)]
+#[macro_export]
+macro_rules! __simd_lanes {
+    ($($items:tt)*) => {};
 }

@@ -1,7 +1,7 @@
 #![deny(warnings)]
 use screwgen::{Chain, Kinematics};
 
-/// The seed's planar two-link arm.
+/// The planar RR example: a two-link arm in the plane.
 #[derive(Kinematics)]
 #[chain(
     revolute(omega = [0, 0, 1], q = [0, 0, 0]),

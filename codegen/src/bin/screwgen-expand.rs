@@ -143,12 +143,7 @@ fn run(arguments: &Arguments) -> Result<String, Vec<String>> {
             (Some(base), Some(tip)) => Builder::from_urdf(file, base, tip),
             _ => {
                 let links = std::fs::read_to_string(file)
-                    .ok()
-                    .and_then(|text| screwgen_codegen::urdf::links(&text).ok())
-                    .map(|links| {
-                        let links: Vec<String> = links.iter().map(|l| format!("`{l}`")).collect();
-                        format!("; its links are {}", links.join(", "))
-                    })
+                    .map(|text| screwgen_codegen::urdf::links_hint(&text))
                     .unwrap_or_default();
                 return Err(vec![format!(
                     "a URDF needs `--base <LINK>` and `--tip <LINK>`{links}"
@@ -260,7 +255,7 @@ fn expand_rust_file(path: &Path) -> Result<String, Vec<String>> {
                     "// #[derive(Kinematics)] on `{}` ({})\n\n{}\n",
                     input.ident,
                     path.display(),
-                    prettyplease::unparse(&expanded)
+                    screwgen_codegen::unparse(&expanded)
                 ));
             }
             Err(found) => errors.extend(

@@ -2,8 +2,9 @@
 //!
 //! Every node is created through the constructors of [`Graph`], which fold
 //! constants, drop additions of 0 and multiplications by 0 and ±1, pull signs
-//! out of products and order operands canonically, so that equal
-//! subexpressions are one node (common-subexpression elimination for free).
+//! out of products, keep a difference and its negation as one node and order
+//! operands canonically, so that equal subexpressions are one node
+//! (common-subexpression elimination for free).
 //! Node ids grow in creation order, which is a topological order.
 
 use std::collections::HashMap;
@@ -190,6 +191,17 @@ impl Graph {
             let sum = self.add(x, y);
             return self.neg(sum);
         }
+        // A difference x − y is one node with its negation y − x: it is kept
+        // as x − y when x was created first, and as −(y − x) otherwise.
+        for (minuend, subtrahend) in [(a, b), (b, a)] {
+            if let Some(y) = self.negated(subtrahend) {
+                if y < minuend {
+                    let minus_minuend = self.neg(minuend);
+                    let difference = self.add(y, minus_minuend);
+                    return self.neg(difference);
+                }
+            }
+        }
         let (a, b) = if a <= b { (a, b) } else { (b, a) };
         self.intern(Node::Add(a, b))
     }
@@ -364,13 +376,19 @@ impl OpCount {
 
 impl std::fmt::Display for OpCount {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        let count = |n: usize, what: &str| match n {
+            1 => format!("1 {what}"),
+            _ => format!("{n} {what}s"),
+        };
         write!(
             f,
-            "{} sin_cos, {} multiplications, {} additions",
-            self.sin_cos, self.multiplications, self.additions
+            "{} sin_cos, {}, {}",
+            self.sin_cos,
+            count(self.multiplications, "multiplication"),
+            count(self.additions, "addition")
         )?;
         if self.divisions > 0 {
-            write!(f, ", {} divisions", self.divisions)?;
+            write!(f, ", {}", count(self.divisions, "division"))?;
         }
         Ok(())
     }
@@ -418,6 +436,18 @@ mod tests {
     }
 
     #[test]
+    fn a_difference_and_its_negation_are_one_node() {
+        let mut g = Graph::new();
+        let (a, b) = (g.sin(0), g.cos(1));
+        let a_minus_b = g.sub(a, b);
+        let b_minus_a = g.sub(b, a);
+        assert_eq!(g.neg(a_minus_b), b_minus_a);
+        assert_eq!(g.node(b_minus_a), Node::Neg(a_minus_b));
+        let values = g.evaluate_all(&[], &[0.3, 0.4]);
+        assert_eq!(values[b_minus_a.index()], 0.4f64.cos() - 0.3f64.sin());
+    }
+
+    #[test]
     fn evaluates_numerically() {
         let mut g = Graph::new();
         let (s, c, l) = (g.sin(0), g.cos(0), g.parameter(0));
@@ -442,5 +472,6 @@ mod tests {
         assert_eq!(cost.multiplications, 1);
         assert_eq!(cost.additions, 0);
         assert_eq!(cost.sin_cos, 2);
+        assert_eq!(cost.to_string(), "2 sin_cos, 1 multiplication, 0 additions");
     }
 }

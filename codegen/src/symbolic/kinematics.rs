@@ -8,7 +8,7 @@
 //!   with a_{N+1} = p0, so g_e = (R̄_N R0, o_{N+1}): rotations applied to
 //!   constant link vectors, as in a DH chain, instead of full pose products;
 //! - J^s column i = Ad_{E_1 ⋯ E_{i−1}} ξ_i = [o_i × ω'_i + h ω'_i; ω'_i] with
-//!   ω'_i = R̄_{i−1} ω_i (the current-configuration axes of the lecture notes), or
+//!   ω'_i = R̄_{i−1} ω_i (the axes in the current configuration), or
 //!   [R̄_{i−1} v_i; 0] for a prismatic joint;
 //! - J^b column i = Ad⁻¹_{E_{i+1} ⋯ E_N g0} ξ_i (E_i fixes ξ_i), by the suffix
 //!   rotations Q_i = R_{i+1} ⋯ R_N R0 and lever arms u_i = t_i − a_i
@@ -262,7 +262,9 @@ fn prefix_route(
             point = graph.add_vectors(point, moved);
         }
         // The tool origin is the last "anchor".
-        let next_anchor = joints.get(k + 1).map_or(home.translation, |next| &next.anchor);
+        let next_anchor = joints
+            .get(k + 1)
+            .map_or(home.translation, |next| &next.anchor);
         let link = lowering.link(graph, next_anchor, &joint.anchor);
         let link = graph.mat_vec(&rotations[k + 1], link);
         anchors.push(graph.add_vectors(point, link));
@@ -280,18 +282,9 @@ fn prefix_route(
 
 /// J^s column k = [o_k × ω'_k + h ω'_k; ω'_k], ω'_k = R̄_{k−1} ω_k.
 fn spatial_columns(graph: &mut Graph, joints: &[JointNodes], prefix: &Prefix) -> Vec<Twist> {
-    joints
-        .iter()
-        .enumerate()
-        .map(|(k, joint)| {
-            joint_column(
-                graph,
-                joint,
-                |graph, v| graph.mat_vec(&prefix.rotations[k], v),
-                |graph, angular| graph.cross(prefix.anchors[k], angular),
-            )
-        })
-        .collect()
+    prefix_columns(graph, joints, prefix, |graph, k, angular| {
+        graph.cross(prefix.anchors[k], angular)
+    })
 }
 
 /// The hybrid Jacobian of the tool point p^b (the function's input):
@@ -300,6 +293,20 @@ fn hybrid_columns(graph: &mut Graph, joints: &[JointNodes], prefix: &Prefix) -> 
     let tool_point = [graph.input(0), graph.input(1), graph.input(2)];
     let rotated = graph.mat_vec(&prefix.pose.rotation, tool_point);
     let point = graph.add_vectors(rotated, prefix.pose.translation);
+    prefix_columns(graph, joints, prefix, |graph, k, angular| {
+        let lever = graph.sub_vectors(point, prefix.anchors[k]);
+        graph.cross(angular, lever)
+    })
+}
+
+/// The columns of a Jacobian in base axes: each joint's axis turned by the
+/// prefix rotation R̄_{k−1}, with the moment `moment(k, ω'_k)`.
+fn prefix_columns(
+    graph: &mut Graph,
+    joints: &[JointNodes],
+    prefix: &Prefix,
+    moment: impl Fn(&mut Graph, usize, Vector) -> Vector,
+) -> Vec<Twist> {
     joints
         .iter()
         .enumerate()
@@ -308,10 +315,7 @@ fn hybrid_columns(graph: &mut Graph, joints: &[JointNodes], prefix: &Prefix) -> 
                 graph,
                 joint,
                 |graph, v| graph.mat_vec(&prefix.rotations[k], v),
-                |graph, angular| {
-                    let lever = graph.sub_vectors(point, prefix.anchors[k]);
-                    graph.cross(angular, lever)
-                },
+                |graph, angular| moment(graph, k, angular),
             )
         })
         .collect()

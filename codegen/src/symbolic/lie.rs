@@ -1,6 +1,6 @@
 //! SE(3) algebra over graph nodes: rotations, poses and twists whose entries
-//! are expressions. Conventions as in the seed: g = (R, p) acts as x ↦ R x + p;
-//! twists are [v; ω].
+//! are expressions. The conventions of ARCHITECTURE.md: g = (R, p) acts as
+//! x ↦ R x + p; twists are [v; ω].
 
 use super::graph::{Graph, NodeId};
 

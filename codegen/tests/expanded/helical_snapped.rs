@@ -1,14 +1,11 @@
 const _: () = {
+    use ::screwgen::__private as sg;
     #[allow(clippy::approx_constant, clippy::excessive_precision)]
     impl Snapped {
         /// The joints' names, base to tool (`joint_i` where the chain gives none).
-        pub const JOINT_NAMES: [&'static str; 3usize] = [
-            "joint_1",
-            "joint_2",
-            "joint_3",
-        ];
+        pub const JOINT_NAMES: [&'static str; 3] = ["joint_1", "joint_2", "joint_3"];
         /// The number of joints, N.
-        pub const DOF: usize = 3usize;
+        pub const DOF: usize = 3;
         /// The same chain as the run-time product-of-exponentials evaluator
         /// ([`screwgen::PoeChain`]), with this struct's parameter values.
         ///
@@ -16,374 +13,309 @@ const _: () = {
         /// When a parameter makes the chain invalid (a non-finite length, say).
         pub fn to_poe_chain(
             &self,
-        ) -> ::core::result::Result<
-            ::screwgen::__private::PoeChain<f64, 3usize>,
-            ::screwgen::__private::ChainError,
-        > {
-            ::screwgen::__private::PoeChain::new(
+        ) -> ::core::result::Result<sg::PoeChain<f64, 3>, sg::ChainError> {
+            sg::PoeChain::new(
                 [
-                    ::screwgen::__private::Joint::revolute(
-                        ::screwgen::__private::Vector3::new(0f64, 0f64, 1f64),
-                        ::screwgen::__private::Vector3::new(0f64, 0f64, 0.1f64),
+                    sg::Joint::revolute(
+                        sg::Vector3::new(0.0, 0.0, 1.0),
+                        sg::Vector3::new(0.0, 0.0, 0.1),
                     ),
-                    ::screwgen::__private::Joint::helical(
-                        ::screwgen::__private::Vector3::new(0f64, 1f64, 0f64),
-                        ::screwgen::__private::Vector3::new(0.2f64, 0f64, 0f64),
+                    sg::Joint::helical(
+                        sg::Vector3::new(0.0, 1.0, 0.0),
+                        sg::Vector3::new(0.2, 0.0, 0.0),
                         self.h,
                     ),
-                    ::screwgen::__private::Joint::revolute(
-                        ::screwgen::__private::Vector3::new(
-                            0f64,
-                            0.999999999993f64,
-                            -0.00000367f64,
-                        ),
-                        ::screwgen::__private::Vector3::new(0f64, 0f64, 0.3f64),
+                    sg::Joint::revolute(
+                        sg::Vector3::new(0.0, 0.999999999993, -0.00000367),
+                        sg::Vector3::new(0.0, 0.0, 0.3),
                     ),
                 ],
-                ::screwgen::__private::Se3::from_parts(
-                    ::screwgen::__private::Matrix3::new(
-                        1f64,
-                        0f64,
-                        0f64,
-                        0f64,
-                        0f64,
-                        -1f64,
-                        0f64,
-                        1f64,
-                        0f64,
-                    ),
-                    ::screwgen::__private::Vector3::new(0f64, 0f64, 0f64),
+                sg::Se3::from_parts(
+                    sg::Matrix3::new(1.0, 0.0, 0.0, 0.0, 0.0, -1.0, 0.0, 1.0, 0.0),
+                    sg::Vector3::new(0.0, 0.0, 0.0),
                 ),
             )
         }
     }
-    #[allow(clippy::approx_constant, clippy::excessive_precision)]
-    #[automatically_derived]
-    impl ::screwgen::__private::LaneChain<3usize> for Snapped {
-        #[inline]
-        fn forward_kinematics_lanes<T: ::screwgen::__private::SimdReal>(
-            &self,
-            theta: &[T; 3usize],
-        ) -> ::screwgen::__private::LanePose<T> {
-            let p_h: T = ::screwgen::__private::convert::<f64, T>(f64::from(self.h));
-            let k2: T = ::screwgen::__private::convert::<f64, T>(1f64);
-            let k16: T = ::screwgen::__private::convert::<f64, T>(0.999999999993f64);
-            let k22: T = ::screwgen::__private::convert::<f64, T>(0.00000367f64);
-            let k26: T = ::screwgen::__private::convert::<f64, T>(0.9999999999860001f64);
-            let k27: T = ::screwgen::__private::convert::<
-                f64,
-                T,
-            >(0.000000000013999912340523224f64);
-            let k31: T = ::screwgen::__private::convert::<
-                f64,
-                T,
-            >(0.0000036699999999743104f64);
-            let k36: T = ::screwgen::__private::convert::<f64, T>(0.0000000000134689f64);
-            let k37: T = ::screwgen::__private::convert::<f64, T>(0.9999999999865311f64);
-            let k99: T = ::screwgen::__private::convert::<f64, T>(0.2f64);
-            let k107: T = ::screwgen::__private::convert::<f64, T>(-0.2f64);
-            let k108: T = ::screwgen::__private::convert::<f64, T>(0.3f64);
-            let k352: T = ::screwgen::__private::convert::<f64, T>(0.2999999999979f64);
-            let k355: T = ::screwgen::__private::convert::<
-                f64,
-                T,
-            >(0.000001100999999992293f64);
-            let [th1, th2, th3] = *theta;
-            let (s1, c1) = ::screwgen::__private::SimdReal::simd_sin_cos_of(th1);
-            let (s2, c2) = ::screwgen::__private::SimdReal::simd_sin_cos_of(th2);
-            let (s3, c3) = ::screwgen::__private::SimdReal::simd_sin_cos_of(th3);
-            let t21 = k2 - c3;
-            let t23 = s3 * k22;
-            let t24 = k16 * s3;
-            let t29 = k26 + c3 * k27;
-            let t32 = t21 * k31;
-            let t39 = k36 + c3 * k37;
-            let t85 = c2 * t24;
-            let t95 = s2 * t24;
-            let t360 = k107 - s3 * k352;
-            let t361 = k108 - t39 * k108;
-            let t388 = c2 * c3 - t95;
-            let t390 = t85 + s2 * t39;
-            let t394 = s2 * t32 - c2 * t23;
-            let t402 = p_h * th2 + t21 * k355;
-            let t403 = k99 + (c2 * t360 + s2 * t361);
-            ::screwgen::__private::LanePose {
-                rotation: ::screwgen::__private::Matrix3::new(
-                    s1 * t23 + c1 * t388,
-                    s1 * t32 + c1 * t390,
-                    s1 * t29 + c1 * t394,
-                    s1 * t388 - c1 * t23,
-                    s1 * t390 - c1 * t32,
-                    s1 * t394 - c1 * t29,
-                    -(s2 * c3 + t85),
-                    c2 * t39 - t95,
-                    s2 * t23 + c2 * t32,
-                ),
-                translation: ::screwgen::__private::Vector3::new(
-                    c1 * t403 - s1 * t402,
-                    s1 * t403 + c1 * t402,
-                    c2 * t361 - s2 * t360,
-                ),
+    sg::simd_lanes! {
+        #[allow(clippy::approx_constant, clippy::excessive_precision)]
+        #[automatically_derived]
+        impl sg::LaneChain<3> for Snapped {
+            #[inline]
+            fn forward_kinematics_lanes<T: sg::SimdReal>(
+                &self,
+                theta: &[T; 3],
+            ) -> sg::LanePose<T> {
+                let p_h: T = sg::convert::<f64, T>(self.h);
+                let k0: T = T::one();
+                let k1: T = sg::convert::<f64, T>(0.999999999993);
+                let k2: T = sg::convert::<f64, T>(0.00000367);
+                let k3: T = sg::convert::<f64, T>(0.9999999999860001);
+                let k4: T = sg::convert::<f64, T>(0.000000000013999912340523224);
+                let k5: T = sg::convert::<f64, T>(0.0000036699999999743104);
+                let k6: T = sg::convert::<f64, T>(0.0000000000134689);
+                let k7: T = sg::convert::<f64, T>(0.9999999999865311);
+                let k8: T = sg::convert::<f64, T>(0.2);
+                let k9: T = sg::convert::<f64, T>(-0.2);
+                let k10: T = sg::convert::<f64, T>(0.3);
+                let k11: T = sg::convert::<f64, T>(0.2999999999979);
+                let k12: T = sg::convert::<f64, T>(0.000001100999999992293);
+                let [th1, th2, th3] = *theta;
+                let (s1, c1) = sg::SimdReal::simd_sin_cos_of(th1);
+                let (s2, c2) = sg::SimdReal::simd_sin_cos_of(th2);
+                let (s3, c3) = sg::SimdReal::simd_sin_cos_of(th3);
+                let t0 = k0 - c3;
+                let t1 = s3 * k2;
+                let t2 = k1 * s3;
+                let t3 = k3 + c3 * k4;
+                let t4 = t0 * k5;
+                let t5 = k6 + c3 * k7;
+                let t6 = c2 * t2;
+                let t7 = s2 * t2;
+                let t8 = k9 - s3 * k11;
+                let t9 = k10 - t5 * k10;
+                let t10 = t7 - c2 * c3;
+                let t11 = t6 + s2 * t5;
+                let t12 = c2 * t1 - s2 * t4;
+                let t13 = p_h * th2 + t0 * k12;
+                let t14 = k8 + (c2 * t8 + s2 * t9);
+                sg::LanePose {
+                    rotation: sg::Matrix3::new(
+                        s1 * t1 - c1 * t10,
+                        s1 * t4 + c1 * t11,
+                        s1 * t3 - c1 * t12,
+                        -(c1 * t1 + s1 * t10),
+                        s1 * t11 - c1 * t4,
+                        -(c1 * t3 + s1 * t12),
+                        -(s2 * c3 + t6),
+                        c2 * t5 - t7,
+                        s2 * t1 + c2 * t4,
+                    ),
+                    translation: sg::Vector3::new(
+                        c1 * t14 - s1 * t13,
+                        s1 * t14 + c1 * t13,
+                        c2 * t9 - s2 * t8,
+                    ),
+                }
             }
-        }
-        #[inline]
-        fn spatial_jacobian_lanes<T: ::screwgen::__private::SimdReal>(
-            &self,
-            theta: &[T; 3usize],
-        ) -> ::screwgen::__private::SMatrix<T, 6, 3usize> {
-            let p_h: T = ::screwgen::__private::convert::<f64, T>(f64::from(self.h));
-            let k1: T = ::screwgen::__private::convert::<f64, T>(0f64);
-            let k2: T = ::screwgen::__private::convert::<f64, T>(1f64);
-            let k16: T = ::screwgen::__private::convert::<f64, T>(0.999999999993f64);
-            let k22: T = ::screwgen::__private::convert::<f64, T>(0.00000367f64);
-            let k99: T = ::screwgen::__private::convert::<f64, T>(0.2f64);
-            let k108: T = ::screwgen::__private::convert::<f64, T>(0.3f64);
-            let [th1, th2, _] = *theta;
-            let (s1, c1) = ::screwgen::__private::SimdReal::simd_sin_cos_of(th1);
-            let (s2, c2) = ::screwgen::__private::SimdReal::simd_sin_cos_of(th2);
-            let t10 = p_h * th2;
-            let t41 = c1 * s2;
-            let t43 = s1 * s2;
-            let t100 = c1 * k99;
-            let t101 = s1 * k99;
-            let t120 = s2 * k99 + c2 * k108;
-            let t121 = t100 - s1 * t10 + (t41 * k108 - c1 * c2 * k99);
-            let t122 = t101 + c1 * t10 + (t43 * k108 - s1 * c2 * k99);
-            let t146 = s1 * k16 + k22 * t41;
-            let t151 = c1 * k16 - k22 * t43;
-            let t152 = c2 * k22;
-            ::screwgen::__private::SMatrix::<
-                T,
-                6,
-                3usize,
-            >::from_array_storage(
-                ::screwgen::__private::ArrayStorage([
-                    [k1, k1, k1, k1, k1, k2],
-                    [-(p_h * s1), p_h * c1, c1 * t100 + s1 * t101, -s1, c1, k1],
-                    [
-                        -(t122 * t152 + t120 * t151),
-                        t121 * t152 - t120 * t146,
-                        t121 * t151 + t122 * t146,
-                        -t146,
-                        t151,
-                        -t152,
-                    ],
-                ]),
-            )
-        }
-        #[inline]
-        fn body_jacobian_lanes<T: ::screwgen::__private::SimdReal>(
-            &self,
-            theta: &[T; 3usize],
-        ) -> ::screwgen::__private::SMatrix<T, 6, 3usize> {
-            let p_h: T = ::screwgen::__private::convert::<f64, T>(f64::from(self.h));
-            let k1: T = ::screwgen::__private::convert::<f64, T>(0f64);
-            let k2: T = ::screwgen::__private::convert::<f64, T>(1f64);
-            let k16: T = ::screwgen::__private::convert::<f64, T>(0.999999999993f64);
-            let k17: T = ::screwgen::__private::convert::<f64, T>(-0.00000367f64);
-            let k22: T = ::screwgen::__private::convert::<f64, T>(0.00000367f64);
-            let k26: T = ::screwgen::__private::convert::<f64, T>(0.9999999999860001f64);
-            let k27: T = ::screwgen::__private::convert::<
-                f64,
-                T,
-            >(0.000000000013999912340523224f64);
-            let k31: T = ::screwgen::__private::convert::<
-                f64,
-                T,
-            >(0.0000036699999999743104f64);
-            let k34: T = ::screwgen::__private::convert::<f64, T>(-0.999999999993f64);
-            let k36: T = ::screwgen::__private::convert::<f64, T>(0.0000000000134689f64);
-            let k37: T = ::screwgen::__private::convert::<f64, T>(0.9999999999865311f64);
-            let k99: T = ::screwgen::__private::convert::<f64, T>(0.2f64);
-            let k107: T = ::screwgen::__private::convert::<f64, T>(-0.2f64);
-            let k108: T = ::screwgen::__private::convert::<f64, T>(0.3f64);
-            let k350: T = ::screwgen::__private::convert::<f64, T>(-0.2999999999979f64);
-            let k352: T = ::screwgen::__private::convert::<f64, T>(0.2999999999979f64);
-            let k355: T = ::screwgen::__private::convert::<
-                f64,
-                T,
-            >(0.000001100999999992293f64);
-            let [_, th2, th3] = *theta;
-            let (s2, c2) = ::screwgen::__private::SimdReal::simd_sin_cos_of(th2);
-            let (s3, c3) = ::screwgen::__private::SimdReal::simd_sin_cos_of(th3);
-            let t21 = k2 - c3;
-            let t23 = s3 * k22;
-            let t24 = k16 * s3;
-            let t29 = k26 + c3 * k27;
-            let t32 = t21 * k31;
-            let t39 = k36 + c3 * k37;
-            let t85 = c2 * t24;
-            let t95 = s2 * t24;
-            let t360 = k107 - s3 * k352;
-            let t361 = k108 - t39 * k108;
-            let t402 = p_h * th2 + t21 * k355;
-            let t403 = k99 + (c2 * t360 + s2 * t361);
-            ::screwgen::__private::SMatrix::<
-                T,
-                6,
-                3usize,
-            >::from_array_storage(
-                ::screwgen::__private::ArrayStorage([
-                    [
-                        -((c2 * c3 - t95) * t402 + t23 * t403),
-                        -((t85 + s2 * t39) * t402 + t32 * t403),
-                        -((s2 * t32 - c2 * t23) * t402 + t29 * t403),
-                        -(s2 * c3 + t85),
-                        c2 * t39 - t95,
-                        s2 * t23 + c2 * t32,
-                    ],
-                    [
-                        c3 * t361 + t24 * t360 - p_h * t23,
-                        t24 * t361 - t39 * t360 - p_h * t32,
-                        -(t23 * t361 + t32 * t360 + p_h * t29),
-                        -t23,
-                        -t32,
-                        -t29,
-                    ],
-                    [k350, k1, k1, k1, k17, k34],
-                ]),
-            )
+            #[inline]
+            fn spatial_jacobian_lanes<T: sg::SimdReal>(
+                &self,
+                theta: &[T; 3],
+            ) -> sg::SMatrix<T, 6, 3> {
+                let p_h: T = sg::convert::<f64, T>(self.h);
+                let k0: T = T::zero();
+                let k1: T = T::one();
+                let k2: T = sg::convert::<f64, T>(0.999999999993);
+                let k3: T = sg::convert::<f64, T>(0.00000367);
+                let k4: T = sg::convert::<f64, T>(0.2);
+                let k5: T = sg::convert::<f64, T>(0.3);
+                let [th1, th2, _] = *theta;
+                let (s1, c1) = sg::SimdReal::simd_sin_cos_of(th1);
+                let (s2, c2) = sg::SimdReal::simd_sin_cos_of(th2);
+                let t0 = p_h * th2;
+                let t1 = c1 * s2;
+                let t2 = s1 * s2;
+                let t3 = c1 * k4;
+                let t4 = s1 * k4;
+                let t5 = s2 * k4 + c2 * k5;
+                let t6 = t3 - s1 * t0 - (c1 * c2 * k4 - t1 * k5);
+                let t7 = t4 + c1 * t0 - (s1 * c2 * k4 - t2 * k5);
+                let t8 = s1 * k2 + k3 * t1;
+                let t9 = c1 * k2 - k3 * t2;
+                let t10 = c2 * k3;
+                sg::SMatrix::from_array_storage(
+                    sg::ArrayStorage([
+                        [k0, k0, k0, k0, k0, k1],
+                        [-(p_h * s1), p_h * c1, c1 * t3 + s1 * t4, -s1, c1, k0],
+                        [
+                            -(t7 * t10 + t5 * t9),
+                            t6 * t10 - t5 * t8,
+                            t6 * t9 + t7 * t8,
+                            -t8,
+                            t9,
+                            -t10,
+                        ],
+                    ]),
+                )
+            }
+            #[inline]
+            fn body_jacobian_lanes<T: sg::SimdReal>(
+                &self,
+                theta: &[T; 3],
+            ) -> sg::SMatrix<T, 6, 3> {
+                let p_h: T = sg::convert::<f64, T>(self.h);
+                let k0: T = T::zero();
+                let k1: T = T::one();
+                let k2: T = sg::convert::<f64, T>(0.999999999993);
+                let k3: T = sg::convert::<f64, T>(-0.00000367);
+                let k4: T = sg::convert::<f64, T>(0.00000367);
+                let k5: T = sg::convert::<f64, T>(0.9999999999860001);
+                let k6: T = sg::convert::<f64, T>(0.000000000013999912340523224);
+                let k7: T = sg::convert::<f64, T>(0.0000036699999999743104);
+                let k8: T = sg::convert::<f64, T>(-0.999999999993);
+                let k9: T = sg::convert::<f64, T>(0.0000000000134689);
+                let k10: T = sg::convert::<f64, T>(0.9999999999865311);
+                let k11: T = sg::convert::<f64, T>(0.2);
+                let k12: T = sg::convert::<f64, T>(-0.2);
+                let k13: T = sg::convert::<f64, T>(0.3);
+                let k14: T = sg::convert::<f64, T>(-0.2999999999979);
+                let k15: T = sg::convert::<f64, T>(0.2999999999979);
+                let k16: T = sg::convert::<f64, T>(0.000001100999999992293);
+                let [_, th2, th3] = *theta;
+                let (s2, c2) = sg::SimdReal::simd_sin_cos_of(th2);
+                let (s3, c3) = sg::SimdReal::simd_sin_cos_of(th3);
+                let t0 = k1 - c3;
+                let t1 = s3 * k4;
+                let t2 = k2 * s3;
+                let t3 = k5 + c3 * k6;
+                let t4 = t0 * k7;
+                let t5 = k9 + c3 * k10;
+                let t6 = c2 * t2;
+                let t7 = s2 * t2;
+                let t8 = k12 - s3 * k15;
+                let t9 = k13 - t5 * k13;
+                let t10 = p_h * th2 + t0 * k16;
+                let t11 = k11 + (c2 * t8 + s2 * t9);
+                sg::SMatrix::from_array_storage(
+                    sg::ArrayStorage([
+                        [
+                            (t7 - c2 * c3) * t10 - t1 * t11,
+                            -((t6 + s2 * t5) * t10 + t4 * t11),
+                            (c2 * t1 - s2 * t4) * t10 - t3 * t11,
+                            -(s2 * c3 + t6),
+                            c2 * t5 - t7,
+                            s2 * t1 + c2 * t4,
+                        ],
+                        [
+                            c3 * t9 + t2 * t8 - p_h * t1,
+                            t2 * t9 - t5 * t8 - p_h * t4,
+                            -(t1 * t9 + t4 * t8 + p_h * t3),
+                            -t1,
+                            -t4,
+                            -t3,
+                        ],
+                        [k14, k0, k0, k0, k3, k8],
+                    ]),
+                )
+            }
         }
     }
     /// Generated by screwgen from a 3-joint product-of-exponentials chain. Operation counts: forward_kinematics 3 sin_cos, 39 multiplications, 23 additions; spatial_jacobian 2 sin_cos, 30 multiplications, 13 additions; body_jacobian 2 sin_cos, 36 multiplications, 23 additions; kinematics 3 sin_cos, 83 multiplications, 45 additions.
     #[allow(clippy::approx_constant, clippy::excessive_precision)]
     #[automatically_derived]
-    impl ::screwgen::__private::Chain<3usize> for Snapped {
+    impl sg::Chain<3> for Snapped {
         type Scalar = f64;
         /// g_e(θ), generated: 3 sin_cos, 39 multiplications, 23 additions.
         #[inline]
-        fn forward_kinematics(
-            &self,
-            theta: &[f64; 3usize],
-        ) -> ::screwgen::__private::Se3<f64> {
+        fn forward_kinematics(&self, theta: &[f64; 3]) -> sg::Se3<f64> {
             let [th1, th2, th3] = *theta;
-            let (s1, c1) = ::screwgen::__private::Real::sin_cos_of(th1);
-            let (s2, c2) = ::screwgen::__private::Real::sin_cos_of(th2);
-            let (s3, c3) = ::screwgen::__private::Real::sin_cos_of(th3);
-            let t21 = 1f64 - c3;
-            let t23 = s3 * 0.00000367f64;
-            let t24 = 0.999999999993f64 * s3;
-            let t29 = 0.9999999999860001f64 + c3 * 0.000000000013999912340523224f64;
-            let t32 = t21 * 0.0000036699999999743104f64;
-            let t39 = 0.0000000000134689f64 + c3 * 0.9999999999865311f64;
-            let t85 = c2 * t24;
-            let t95 = s2 * t24;
-            let t360 = -0.2f64 - s3 * 0.2999999999979f64;
-            let t361 = 0.3f64 - t39 * 0.3f64;
-            let t388 = c2 * c3 - t95;
-            let t390 = t85 + s2 * t39;
-            let t394 = s2 * t32 - c2 * t23;
-            let t402 = self.h * th2 + t21 * 0.000001100999999992293f64;
-            let t403 = 0.2f64 + (c2 * t360 + s2 * t361);
-            ::screwgen::__private::Se3::from_parts(
-                ::screwgen::__private::Matrix3::new(
-                    s1 * t23 + c1 * t388,
-                    s1 * t32 + c1 * t390,
-                    s1 * t29 + c1 * t394,
-                    s1 * t388 - c1 * t23,
-                    s1 * t390 - c1 * t32,
-                    s1 * t394 - c1 * t29,
-                    -(s2 * c3 + t85),
-                    c2 * t39 - t95,
-                    s2 * t23 + c2 * t32,
+            let (s1, c1) = sg::Real::sin_cos_of(th1);
+            let (s2, c2) = sg::Real::sin_cos_of(th2);
+            let (s3, c3) = sg::Real::sin_cos_of(th3);
+            let t0 = 1.0 - c3;
+            let t1 = s3 * 0.00000367;
+            let t2 = 0.999999999993 * s3;
+            let t3 = 0.9999999999860001 + c3 * 0.000000000013999912340523224;
+            let t4 = t0 * 0.0000036699999999743104;
+            let t5 = 0.0000000000134689 + c3 * 0.9999999999865311;
+            let t6 = c2 * t2;
+            let t7 = s2 * t2;
+            let t8 = -0.2 - s3 * 0.2999999999979;
+            let t9 = 0.3 - t5 * 0.3;
+            let t10 = t7 - c2 * c3;
+            let t11 = t6 + s2 * t5;
+            let t12 = c2 * t1 - s2 * t4;
+            let t13 = self.h * th2 + t0 * 0.000001100999999992293;
+            let t14 = 0.2 + (c2 * t8 + s2 * t9);
+            sg::Se3::from_parts(
+                sg::Matrix3::new(
+                    s1 * t1 - c1 * t10,
+                    s1 * t4 + c1 * t11,
+                    s1 * t3 - c1 * t12,
+                    -(c1 * t1 + s1 * t10),
+                    s1 * t11 - c1 * t4,
+                    -(c1 * t3 + s1 * t12),
+                    -(s2 * c3 + t6),
+                    c2 * t5 - t7,
+                    s2 * t1 + c2 * t4,
                 ),
-                ::screwgen::__private::Vector3::new(
-                    c1 * t403 - s1 * t402,
-                    s1 * t403 + c1 * t402,
-                    c2 * t361 - s2 * t360,
+                sg::Vector3::new(
+                    c1 * t14 - s1 * t13,
+                    s1 * t14 + c1 * t13,
+                    c2 * t9 - s2 * t8,
                 ),
             )
         }
         /// J^s(θ), generated: 2 sin_cos, 30 multiplications, 13 additions.
         #[inline]
-        fn spatial_jacobian(
-            &self,
-            theta: &[f64; 3usize],
-        ) -> ::screwgen::__private::SMatrix<f64, 6, 3usize> {
+        fn spatial_jacobian(&self, theta: &[f64; 3]) -> sg::SMatrix<f64, 6, 3> {
             let [th1, th2, _] = *theta;
-            let (s1, c1) = ::screwgen::__private::Real::sin_cos_of(th1);
-            let (s2, c2) = ::screwgen::__private::Real::sin_cos_of(th2);
-            let t10 = self.h * th2;
-            let t41 = c1 * s2;
-            let t43 = s1 * s2;
-            let t100 = c1 * 0.2f64;
-            let t101 = s1 * 0.2f64;
-            let t120 = s2 * 0.2f64 + c2 * 0.3f64;
-            let t121 = t100 - s1 * t10 + (t41 * 0.3f64 - c1 * c2 * 0.2f64);
-            let t122 = t101 + c1 * t10 + (t43 * 0.3f64 - s1 * c2 * 0.2f64);
-            let t146 = s1 * 0.999999999993f64 + 0.00000367f64 * t41;
-            let t151 = c1 * 0.999999999993f64 - 0.00000367f64 * t43;
-            let t152 = c2 * 0.00000367f64;
-            ::screwgen::__private::SMatrix::<
-                f64,
-                6,
-                3usize,
-            >::from_array_storage(
-                ::screwgen::__private::ArrayStorage([
-                    [0f64, 0f64, 0f64, 0f64, 0f64, 1f64],
-                    [-(self.h * s1), self.h * c1, c1 * t100 + s1 * t101, -s1, c1, 0f64],
+            let (s1, c1) = sg::Real::sin_cos_of(th1);
+            let (s2, c2) = sg::Real::sin_cos_of(th2);
+            let t0 = self.h * th2;
+            let t1 = c1 * s2;
+            let t2 = s1 * s2;
+            let t3 = c1 * 0.2;
+            let t4 = s1 * 0.2;
+            let t5 = s2 * 0.2 + c2 * 0.3;
+            let t6 = t3 - s1 * t0 - (c1 * c2 * 0.2 - t1 * 0.3);
+            let t7 = t4 + c1 * t0 - (s1 * c2 * 0.2 - t2 * 0.3);
+            let t8 = s1 * 0.999999999993 + 0.00000367 * t1;
+            let t9 = c1 * 0.999999999993 - 0.00000367 * t2;
+            let t10 = c2 * 0.00000367;
+            sg::SMatrix::from_array_storage(
+                sg::ArrayStorage([
+                    [0.0, 0.0, 0.0, 0.0, 0.0, 1.0],
+                    [-(self.h * s1), self.h * c1, c1 * t3 + s1 * t4, -s1, c1, 0.0],
                     [
-                        -(t122 * t152 + t120 * t151),
-                        t121 * t152 - t120 * t146,
-                        t121 * t151 + t122 * t146,
-                        -t146,
-                        t151,
-                        -t152,
+                        -(t7 * t10 + t5 * t9),
+                        t6 * t10 - t5 * t8,
+                        t6 * t9 + t7 * t8,
+                        -t8,
+                        t9,
+                        -t10,
                     ],
                 ]),
             )
         }
         /// J^b(θ), generated: 2 sin_cos, 36 multiplications, 23 additions.
         #[inline]
-        fn body_jacobian(
-            &self,
-            theta: &[f64; 3usize],
-        ) -> ::screwgen::__private::SMatrix<f64, 6, 3usize> {
+        fn body_jacobian(&self, theta: &[f64; 3]) -> sg::SMatrix<f64, 6, 3> {
             let [_, th2, th3] = *theta;
-            let (s2, c2) = ::screwgen::__private::Real::sin_cos_of(th2);
-            let (s3, c3) = ::screwgen::__private::Real::sin_cos_of(th3);
-            let t21 = 1f64 - c3;
-            let t23 = s3 * 0.00000367f64;
-            let t24 = 0.999999999993f64 * s3;
-            let t29 = 0.9999999999860001f64 + c3 * 0.000000000013999912340523224f64;
-            let t32 = t21 * 0.0000036699999999743104f64;
-            let t39 = 0.0000000000134689f64 + c3 * 0.9999999999865311f64;
-            let t85 = c2 * t24;
-            let t95 = s2 * t24;
-            let t360 = -0.2f64 - s3 * 0.2999999999979f64;
-            let t361 = 0.3f64 - t39 * 0.3f64;
-            let t402 = self.h * th2 + t21 * 0.000001100999999992293f64;
-            let t403 = 0.2f64 + (c2 * t360 + s2 * t361);
-            ::screwgen::__private::SMatrix::<
-                f64,
-                6,
-                3usize,
-            >::from_array_storage(
-                ::screwgen::__private::ArrayStorage([
+            let (s2, c2) = sg::Real::sin_cos_of(th2);
+            let (s3, c3) = sg::Real::sin_cos_of(th3);
+            let t0 = 1.0 - c3;
+            let t1 = s3 * 0.00000367;
+            let t2 = 0.999999999993 * s3;
+            let t3 = 0.9999999999860001 + c3 * 0.000000000013999912340523224;
+            let t4 = t0 * 0.0000036699999999743104;
+            let t5 = 0.0000000000134689 + c3 * 0.9999999999865311;
+            let t6 = c2 * t2;
+            let t7 = s2 * t2;
+            let t8 = -0.2 - s3 * 0.2999999999979;
+            let t9 = 0.3 - t5 * 0.3;
+            let t10 = self.h * th2 + t0 * 0.000001100999999992293;
+            let t11 = 0.2 + (c2 * t8 + s2 * t9);
+            sg::SMatrix::from_array_storage(
+                sg::ArrayStorage([
                     [
-                        -((c2 * c3 - t95) * t402 + t23 * t403),
-                        -((t85 + s2 * t39) * t402 + t32 * t403),
-                        -((s2 * t32 - c2 * t23) * t402 + t29 * t403),
-                        -(s2 * c3 + t85),
-                        c2 * t39 - t95,
-                        s2 * t23 + c2 * t32,
+                        (t7 - c2 * c3) * t10 - t1 * t11,
+                        -((t6 + s2 * t5) * t10 + t4 * t11),
+                        (c2 * t1 - s2 * t4) * t10 - t3 * t11,
+                        -(s2 * c3 + t6),
+                        c2 * t5 - t7,
+                        s2 * t1 + c2 * t4,
                     ],
                     [
-                        c3 * t361 + t24 * t360 - self.h * t23,
-                        t24 * t361 - t39 * t360 - self.h * t32,
-                        -(t23 * t361 + t32 * t360 + self.h * t29),
-                        -t23,
-                        -t32,
-                        -t29,
+                        c3 * t9 + t2 * t8 - self.h * t1,
+                        t2 * t9 - t5 * t8 - self.h * t4,
+                        -(t1 * t9 + t4 * t8 + self.h * t3),
+                        -t1,
+                        -t4,
+                        -t3,
                     ],
-                    [
-                        -0.2999999999979f64,
-                        0f64,
-                        0f64,
-                        0f64,
-                        -0.00000367f64,
-                        -0.999999999993f64,
-                    ],
+                    [-0.2999999999979, 0.0, 0.0, 0.0, -0.00000367, -0.999999999993],
                 ]),
             )
         }
@@ -391,138 +323,79 @@ const _: () = {
         #[inline]
         fn hybrid_jacobian(
             &self,
-            theta: &[f64; 3usize],
-            point: &::screwgen::__private::Vector3<f64>,
-        ) -> ::screwgen::__private::SMatrix<f64, 6, 3usize> {
+            theta: &[f64; 3],
+            point: &sg::Vector3<f64>,
+        ) -> sg::SMatrix<f64, 6, 3> {
             let [th1, th2, th3] = *theta;
-            let (s1, c1) = ::screwgen::__private::Real::sin_cos_of(th1);
-            let (s2, c2) = ::screwgen::__private::Real::sin_cos_of(th2);
-            let (s3, c3) = ::screwgen::__private::Real::sin_cos_of(th3);
-            let t10 = self.h * th2;
-            let t23 = s3 * 0.00000367f64;
-            let t24 = 0.999999999993f64 * s3;
-            let t29 = 0.9999999999860001f64 + c3 * 0.000000000013999912340523224f64;
-            let t32 = (1f64 - c3) * 0.0000036699999999743104f64;
-            let t39 = 0.0000000000134689f64 + c3 * 0.9999999999865311f64;
-            let t40 = c1 * c2;
-            let t41 = c1 * s2;
-            let t42 = s1 * c2;
-            let t43 = s1 * s2;
-            let t63 = t24 * t40 + s1 * t32 + t39 * t41;
-            let t82 = t24 * t42 - c1 * t32 + t39 * t43;
-            let t98 = c2 * t39 - s2 * t24;
-            let t100 = c1 * 0.2f64;
-            let t101 = s1 * 0.2f64;
-            let t120 = s2 * 0.2f64 + c2 * 0.3f64;
-            let t121 = t100 - s1 * t10 + (t41 * 0.3f64 - t40 * 0.2f64);
-            let t122 = t101 + c1 * t10 + (t43 * 0.3f64 - t42 * 0.2f64);
-            let t146 = s1 * 0.999999999993f64 + 0.00000367f64 * t41;
-            let t151 = c1 * 0.999999999993f64 - 0.00000367f64 * t43;
-            let t152 = c2 * 0.00000367f64;
-            let t310 = t121 - t63 * 0.3f64
-                + ((c3 * t40 + s1 * t23 - t24 * t41) * point.x + t63 * point.y
-                    - (t23 * t40 - s1 * t29 - t32 * t41) * point.z);
-            let t311 = t122 - t82 * 0.3f64
-                + ((c3 * t42 - c1 * t23 - t24 * t43) * point.x + t82 * point.y
-                    - (t23 * t42 + c1 * t29 - t32 * t43) * point.z);
-            let t312 = t120 - t98 * 0.3f64
-                + (t98 * point.y - (s2 * c3 + c2 * t24) * point.x
-                    + (s2 * t23 + c2 * t32) * point.z);
-            let t330 = t310 - t121;
-            let t332 = t311 - t122;
-            let t334 = t312 - t120;
-            ::screwgen::__private::SMatrix::<
-                f64,
-                6,
-                3usize,
-            >::from_array_storage(
-                ::screwgen::__private::ArrayStorage([
-                    [-t311, t310, 0f64, 0f64, 0f64, 1f64],
+            let (s1, c1) = sg::Real::sin_cos_of(th1);
+            let (s2, c2) = sg::Real::sin_cos_of(th2);
+            let (s3, c3) = sg::Real::sin_cos_of(th3);
+            let t0 = self.h * th2;
+            let t1 = s3 * 0.00000367;
+            let t2 = 0.999999999993 * s3;
+            let t3 = 0.9999999999860001 + c3 * 0.000000000013999912340523224;
+            let t4 = (1.0 - c3) * 0.0000036699999999743104;
+            let t5 = 0.0000000000134689 + c3 * 0.9999999999865311;
+            let t6 = c1 * c2;
+            let t7 = c1 * s2;
+            let t8 = s1 * c2;
+            let t9 = s1 * s2;
+            let t10 = t2 * t6 + s1 * t4 + t5 * t7;
+            let t11 = t2 * t8 - c1 * t4 + t5 * t9;
+            let t12 = s2 * t2 - c2 * t5;
+            let t13 = c1 * 0.2;
+            let t14 = s1 * 0.2;
+            let t15 = s2 * 0.2 + c2 * 0.3;
+            let t16 = t13 - s1 * t0 - (t6 * 0.2 - t7 * 0.3);
+            let t17 = t14 + c1 * t0 - (t8 * 0.2 - t9 * 0.3);
+            let t18 = s1 * 0.999999999993 + 0.00000367 * t7;
+            let t19 = c1 * 0.999999999993 - 0.00000367 * t9;
+            let t20 = c2 * 0.00000367;
+            let t21 = t16 - t10 * 0.3
+                + ((c3 * t6 + s1 * t1 - t2 * t7) * point.x + t10 * point.y
+                    - (t1 * t6 - s1 * t3 - t4 * t7) * point.z);
+            let t22 = t17 - t11 * 0.3
+                + ((c3 * t8 - c1 * t1 - t2 * t9) * point.x + t11 * point.y
+                    - (t1 * t8 + c1 * t3 - t4 * t9) * point.z);
+            let t23 = t15 + t12 * 0.3
+                - ((s2 * c3 + c2 * t2) * point.x + t12 * point.y
+                    - (s2 * t1 + c2 * t4) * point.z);
+            let t24 = t16 - t21;
+            let t25 = t17 - t22;
+            let t26 = t15 - t23;
+            sg::SMatrix::from_array_storage(
+                sg::ArrayStorage([
+                    [-t22, t21, 0.0, 0.0, 0.0, 1.0],
                     [
-                        c1 * t312 - self.h * s1,
-                        self.h * c1 + s1 * t312,
-                        -(s1 * (t311 - t101) + c1 * (t310 - t100)),
+                        c1 * t23 - self.h * s1,
+                        self.h * c1 + s1 * t23,
+                        s1 * (t14 - t22) + c1 * (t13 - t21),
                         -s1,
                         c1,
-                        0f64,
+                        0.0,
                     ],
                     [
-                        t151 * t334 + t152 * t332,
-                        t146 * t334 - t152 * t330,
-                        -(t146 * t332 + t151 * t330),
-                        -t146,
-                        t151,
-                        -t152,
+                        -(t19 * t26 + t20 * t25),
+                        t20 * t24 - t18 * t26,
+                        t18 * t25 + t19 * t24,
+                        -t18,
+                        t19,
+                        -t20,
                     ],
                 ]),
             )
         }
-        /// The coordinate Jacobian ∂p/∂θ of the tool point, generated: 3 sin_cos, 73 multiplications, 50 additions.
+        /// The coordinate Jacobian ∂p/∂θ of the tool point: the linear rows of `hybrid_jacobian` (3 sin_cos, 73 multiplications, 50 additions; its angular rows cost nothing more).
         #[inline]
         fn point_jacobian(
             &self,
-            theta: &[f64; 3usize],
-            point: &::screwgen::__private::Vector3<f64>,
-        ) -> ::screwgen::__private::SMatrix<f64, 3, 3usize> {
-            let [th1, th2, th3] = *theta;
-            let (s1, c1) = ::screwgen::__private::Real::sin_cos_of(th1);
-            let (s2, c2) = ::screwgen::__private::Real::sin_cos_of(th2);
-            let (s3, c3) = ::screwgen::__private::Real::sin_cos_of(th3);
-            let t10 = self.h * th2;
-            let t23 = s3 * 0.00000367f64;
-            let t24 = 0.999999999993f64 * s3;
-            let t29 = 0.9999999999860001f64 + c3 * 0.000000000013999912340523224f64;
-            let t32 = (1f64 - c3) * 0.0000036699999999743104f64;
-            let t39 = 0.0000000000134689f64 + c3 * 0.9999999999865311f64;
-            let t40 = c1 * c2;
-            let t41 = c1 * s2;
-            let t42 = s1 * c2;
-            let t43 = s1 * s2;
-            let t63 = t24 * t40 + s1 * t32 + t39 * t41;
-            let t82 = t24 * t42 - c1 * t32 + t39 * t43;
-            let t98 = c2 * t39 - s2 * t24;
-            let t100 = c1 * 0.2f64;
-            let t101 = s1 * 0.2f64;
-            let t120 = s2 * 0.2f64 + c2 * 0.3f64;
-            let t121 = t100 - s1 * t10 + (t41 * 0.3f64 - t40 * 0.2f64);
-            let t122 = t101 + c1 * t10 + (t43 * 0.3f64 - t42 * 0.2f64);
-            let t146 = s1 * 0.999999999993f64 + 0.00000367f64 * t41;
-            let t151 = c1 * 0.999999999993f64 - 0.00000367f64 * t43;
-            let t152 = c2 * 0.00000367f64;
-            let t310 = t121 - t63 * 0.3f64
-                + ((c3 * t40 + s1 * t23 - t24 * t41) * point.x + t63 * point.y
-                    - (t23 * t40 - s1 * t29 - t32 * t41) * point.z);
-            let t311 = t122 - t82 * 0.3f64
-                + ((c3 * t42 - c1 * t23 - t24 * t43) * point.x + t82 * point.y
-                    - (t23 * t42 + c1 * t29 - t32 * t43) * point.z);
-            let t312 = t120 - t98 * 0.3f64
-                + (t98 * point.y - (s2 * c3 + c2 * t24) * point.x
-                    + (s2 * t23 + c2 * t32) * point.z);
-            let t330 = t310 - t121;
-            let t332 = t311 - t122;
-            let t334 = t312 - t120;
-            ::screwgen::__private::SMatrix::<
-                f64,
-                3,
-                3usize,
-            >::from_array_storage(
-                ::screwgen::__private::ArrayStorage([
-                    [-t311, t310, 0f64],
-                    [
-                        c1 * t312 - self.h * s1,
-                        self.h * c1 + s1 * t312,
-                        -(s1 * (t311 - t101) + c1 * (t310 - t100)),
-                    ],
-                    [
-                        t151 * t334 + t152 * t332,
-                        t146 * t334 - t152 * t330,
-                        -(t146 * t332 + t151 * t330),
-                    ],
-                ]),
-            )
+            theta: &[f64; 3],
+            point: &sg::Vector3<f64>,
+        ) -> sg::SMatrix<f64, 3, 3> {
+            self.hybrid_jacobian(theta, point).fixed_rows::<3>(0).into_owned()
         }
         #[inline]
-        fn joint_limits(&self) -> [::core::option::Option<[f64; 2]>; 3usize] {
+        fn joint_limits(&self) -> [::core::option::Option<[f64; 2]>; 3] {
             [
                 ::core::option::Option::None,
                 ::core::option::Option::None,
@@ -531,117 +404,92 @@ const _: () = {
         }
         /// g_e, J^s and J^b together, generated: 3 sin_cos, 83 multiplications, 45 additions.
         #[inline]
-        fn kinematics(
-            &self,
-            theta: &[f64; 3usize],
-        ) -> ::screwgen::__private::PoseAndJacobians<f64, 3usize> {
+        fn kinematics(&self, theta: &[f64; 3]) -> sg::PoseAndJacobians<f64, 3> {
             let [th1, th2, th3] = *theta;
-            let (s1, c1) = ::screwgen::__private::Real::sin_cos_of(th1);
-            let (s2, c2) = ::screwgen::__private::Real::sin_cos_of(th2);
-            let (s3, c3) = ::screwgen::__private::Real::sin_cos_of(th3);
-            let t10 = self.h * th2;
-            let t21 = 1f64 - c3;
-            let t23 = s3 * 0.00000367f64;
-            let t24 = 0.999999999993f64 * s3;
-            let t29 = 0.9999999999860001f64 + c3 * 0.000000000013999912340523224f64;
-            let t32 = t21 * 0.0000036699999999743104f64;
-            let t39 = 0.0000000000134689f64 + c3 * 0.9999999999865311f64;
-            let t41 = c1 * s2;
-            let t43 = s1 * s2;
-            let t85 = c2 * t24;
-            let t87 = s2 * c3 + t85;
-            let t93 = s2 * t23 + c2 * t32;
-            let t95 = s2 * t24;
-            let t98 = c2 * t39 - t95;
-            let t100 = c1 * 0.2f64;
-            let t101 = s1 * 0.2f64;
-            let t120 = s2 * 0.2f64 + c2 * 0.3f64;
-            let t121 = t100 - s1 * t10 + (t41 * 0.3f64 - c1 * c2 * 0.2f64);
-            let t122 = t101 + c1 * t10 + (t43 * 0.3f64 - s1 * c2 * 0.2f64);
-            let t146 = s1 * 0.999999999993f64 + 0.00000367f64 * t41;
-            let t151 = c1 * 0.999999999993f64 - 0.00000367f64 * t43;
-            let t152 = c2 * 0.00000367f64;
-            let t360 = -0.2f64 - s3 * 0.2999999999979f64;
-            let t361 = 0.3f64 - t39 * 0.3f64;
-            let t388 = c2 * c3 - t95;
-            let t390 = t85 + s2 * t39;
-            let t394 = s2 * t32 - c2 * t23;
-            let t402 = t10 + t21 * 0.000001100999999992293f64;
-            let t403 = 0.2f64 + (c2 * t360 + s2 * t361);
-            ::screwgen::__private::PoseAndJacobians {
-                pose: ::screwgen::__private::Se3::from_parts(
-                    ::screwgen::__private::Matrix3::new(
-                        s1 * t23 + c1 * t388,
-                        s1 * t32 + c1 * t390,
-                        s1 * t29 + c1 * t394,
-                        s1 * t388 - c1 * t23,
-                        s1 * t390 - c1 * t32,
-                        s1 * t394 - c1 * t29,
-                        -t87,
-                        t98,
-                        t93,
+            let (s1, c1) = sg::Real::sin_cos_of(th1);
+            let (s2, c2) = sg::Real::sin_cos_of(th2);
+            let (s3, c3) = sg::Real::sin_cos_of(th3);
+            let t0 = self.h * th2;
+            let t1 = 1.0 - c3;
+            let t2 = s3 * 0.00000367;
+            let t3 = 0.999999999993 * s3;
+            let t4 = 0.9999999999860001 + c3 * 0.000000000013999912340523224;
+            let t5 = t1 * 0.0000036699999999743104;
+            let t6 = 0.0000000000134689 + c3 * 0.9999999999865311;
+            let t7 = c1 * s2;
+            let t8 = s1 * s2;
+            let t9 = c2 * t3;
+            let t10 = s2 * c3 + t9;
+            let t11 = s2 * t2 + c2 * t5;
+            let t12 = s2 * t3;
+            let t13 = t12 - c2 * t6;
+            let t14 = c1 * 0.2;
+            let t15 = s1 * 0.2;
+            let t16 = s2 * 0.2 + c2 * 0.3;
+            let t17 = t14 - s1 * t0 - (c1 * c2 * 0.2 - t7 * 0.3);
+            let t18 = t15 + c1 * t0 - (s1 * c2 * 0.2 - t8 * 0.3);
+            let t19 = s1 * 0.999999999993 + 0.00000367 * t7;
+            let t20 = c1 * 0.999999999993 - 0.00000367 * t8;
+            let t21 = c2 * 0.00000367;
+            let t22 = -0.2 - s3 * 0.2999999999979;
+            let t23 = 0.3 - t6 * 0.3;
+            let t24 = t12 - c2 * c3;
+            let t25 = t9 + s2 * t6;
+            let t26 = c2 * t2 - s2 * t5;
+            let t27 = t0 + t1 * 0.000001100999999992293;
+            let t28 = 0.2 + (c2 * t22 + s2 * t23);
+            sg::PoseAndJacobians {
+                pose: sg::Se3::from_parts(
+                    sg::Matrix3::new(
+                        s1 * t2 - c1 * t24,
+                        s1 * t5 + c1 * t25,
+                        s1 * t4 - c1 * t26,
+                        -(c1 * t2 + s1 * t24),
+                        s1 * t25 - c1 * t5,
+                        -(c1 * t4 + s1 * t26),
+                        -t10,
+                        -t13,
+                        t11,
                     ),
-                    ::screwgen::__private::Vector3::new(
-                        c1 * t403 - s1 * t402,
-                        s1 * t403 + c1 * t402,
-                        c2 * t361 - s2 * t360,
+                    sg::Vector3::new(
+                        c1 * t28 - s1 * t27,
+                        s1 * t28 + c1 * t27,
+                        c2 * t23 - s2 * t22,
                     ),
                 ),
-                spatial_jacobian: ::screwgen::__private::SMatrix::<
-                    f64,
-                    6,
-                    3usize,
-                >::from_array_storage(
-                    ::screwgen::__private::ArrayStorage([
-                        [0f64, 0f64, 0f64, 0f64, 0f64, 1f64],
+                spatial_jacobian: sg::SMatrix::from_array_storage(
+                    sg::ArrayStorage([
+                        [0.0, 0.0, 0.0, 0.0, 0.0, 1.0],
+                        [-(self.h * s1), self.h * c1, c1 * t14 + s1 * t15, -s1, c1, 0.0],
                         [
-                            -(self.h * s1),
-                            self.h * c1,
-                            c1 * t100 + s1 * t101,
-                            -s1,
-                            c1,
-                            0f64,
-                        ],
-                        [
-                            -(t122 * t152 + t120 * t151),
-                            t121 * t152 - t120 * t146,
-                            t121 * t151 + t122 * t146,
-                            -t146,
-                            t151,
-                            -t152,
+                            -(t18 * t21 + t16 * t20),
+                            t17 * t21 - t16 * t19,
+                            t17 * t20 + t18 * t19,
+                            -t19,
+                            t20,
+                            -t21,
                         ],
                     ]),
                 ),
-                body_jacobian: ::screwgen::__private::SMatrix::<
-                    f64,
-                    6,
-                    3usize,
-                >::from_array_storage(
-                    ::screwgen::__private::ArrayStorage([
+                body_jacobian: sg::SMatrix::from_array_storage(
+                    sg::ArrayStorage([
                         [
-                            -(t388 * t402 + t23 * t403),
-                            -(t390 * t402 + t32 * t403),
-                            -(t394 * t402 + t29 * t403),
-                            -t87,
-                            t98,
-                            t93,
+                            t24 * t27 - t2 * t28,
+                            -(t25 * t27 + t5 * t28),
+                            t26 * t27 - t4 * t28,
+                            -t10,
+                            -t13,
+                            t11,
                         ],
                         [
-                            c3 * t361 + t24 * t360 - self.h * t23,
-                            t24 * t361 - t39 * t360 - self.h * t32,
-                            -(t23 * t361 + t32 * t360 + self.h * t29),
-                            -t23,
-                            -t32,
-                            -t29,
+                            c3 * t23 + t3 * t22 - self.h * t2,
+                            t3 * t23 - t6 * t22 - self.h * t5,
+                            -(t2 * t23 + t5 * t22 + self.h * t4),
+                            -t2,
+                            -t5,
+                            -t4,
                         ],
-                        [
-                            -0.2999999999979f64,
-                            0f64,
-                            0f64,
-                            0f64,
-                            -0.00000367f64,
-                            -0.999999999993f64,
-                        ],
+                        [-0.2999999999979, 0.0, 0.0, 0.0, -0.00000367, -0.999999999993],
                     ]),
                 ),
             }

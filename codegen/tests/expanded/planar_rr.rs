@@ -1,10 +1,11 @@
 const _: () = {
+    use ::screwgen::__private as sg;
     #[allow(clippy::approx_constant, clippy::excessive_precision)]
     impl PlanarRR {
         /// The joints' names, base to tool (`joint_i` where the chain gives none).
-        pub const JOINT_NAMES: [&'static str; 2usize] = ["joint_1", "joint_2"];
+        pub const JOINT_NAMES: [&'static str; 2] = ["joint_1", "joint_2"];
         /// The number of joints, N.
-        pub const DOF: usize = 2usize;
+        pub const DOF: usize = 2;
         /// The same chain as the run-time product-of-exponentials evaluator
         /// ([`screwgen::PoeChain`]), with this struct's parameter values.
         ///
@@ -12,188 +13,132 @@ const _: () = {
         /// When a parameter makes the chain invalid (a non-finite length, say).
         pub fn to_poe_chain(
             &self,
-        ) -> ::core::result::Result<
-            ::screwgen::__private::PoeChain<f64, 2usize>,
-            ::screwgen::__private::ChainError,
-        > {
-            ::screwgen::__private::PoeChain::new(
+        ) -> ::core::result::Result<sg::PoeChain<f64, 2>, sg::ChainError> {
+            sg::PoeChain::new(
                 [
-                    ::screwgen::__private::Joint::revolute(
-                        ::screwgen::__private::Vector3::new(0f64, 0f64, 1f64),
-                        ::screwgen::__private::Vector3::new(0f64, 0f64, 0f64),
+                    sg::Joint::revolute(
+                        sg::Vector3::new(0.0, 0.0, 1.0),
+                        sg::Vector3::new(0.0, 0.0, 0.0),
                     ),
-                    ::screwgen::__private::Joint::revolute(
-                        ::screwgen::__private::Vector3::new(0f64, 0f64, 1f64),
-                        ::screwgen::__private::Vector3::new(self.l1, 0f64, 0f64),
+                    sg::Joint::revolute(
+                        sg::Vector3::new(0.0, 0.0, 1.0),
+                        sg::Vector3::new(self.l1, 0.0, 0.0),
                     ),
                 ],
-                ::screwgen::__private::Se3::from_parts(
-                    ::screwgen::__private::Matrix3::new(
-                        1f64,
-                        0f64,
-                        0f64,
-                        0f64,
-                        1f64,
-                        0f64,
-                        0f64,
-                        0f64,
-                        1f64,
-                    ),
-                    ::screwgen::__private::Vector3::new((self.l1 + self.l2), 0f64, 0f64),
+                sg::Se3::from_parts(
+                    sg::Matrix3::new(1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0),
+                    sg::Vector3::new(self.l1 + self.l2, 0.0, 0.0),
                 ),
             )
         }
     }
-    #[allow(clippy::approx_constant, clippy::excessive_precision)]
-    #[automatically_derived]
-    impl ::screwgen::__private::LaneChain<2usize> for PlanarRR {
-        #[inline]
-        fn forward_kinematics_lanes<T: ::screwgen::__private::SimdReal>(
-            &self,
-            theta: &[T; 2usize],
-        ) -> ::screwgen::__private::LanePose<T> {
-            let p_l1: T = ::screwgen::__private::convert::<f64, T>(f64::from(self.l1));
-            let p_l2: T = ::screwgen::__private::convert::<f64, T>(f64::from(self.l2));
-            let k2: T = ::screwgen::__private::convert::<f64, T>(0f64);
-            let k3: T = ::screwgen::__private::convert::<f64, T>(1f64);
-            let [th1, th2] = *theta;
-            let (s1, c1) = ::screwgen::__private::SimdReal::simd_sin_cos_of(th1);
-            let (s2, c2) = ::screwgen::__private::SimdReal::simd_sin_cos_of(th2);
-            let t18 = c1 * c2 - s1 * s2;
-            let t23 = c1 * s2 + s1 * c2;
-            ::screwgen::__private::LanePose {
-                rotation: ::screwgen::__private::Matrix3::new(
-                    t18,
-                    -t23,
-                    k2,
-                    t23,
-                    t18,
-                    k2,
-                    k2,
-                    k2,
-                    k3,
-                ),
-                translation: ::screwgen::__private::Vector3::new(
-                    p_l1 * c1 + p_l2 * t18,
-                    p_l1 * s1 + p_l2 * t23,
-                    k2,
-                ),
+    sg::simd_lanes! {
+        #[allow(clippy::approx_constant, clippy::excessive_precision)]
+        #[automatically_derived]
+        impl sg::LaneChain<2> for PlanarRR {
+            #[inline]
+            fn forward_kinematics_lanes<T: sg::SimdReal>(
+                &self,
+                theta: &[T; 2],
+            ) -> sg::LanePose<T> {
+                let p_l1: T = sg::convert::<f64, T>(self.l1);
+                let p_l2: T = sg::convert::<f64, T>(self.l2);
+                let k0: T = T::zero();
+                let k1: T = T::one();
+                let [th1, th2] = *theta;
+                let (s1, c1) = sg::SimdReal::simd_sin_cos_of(th1);
+                let (s2, c2) = sg::SimdReal::simd_sin_cos_of(th2);
+                let t0 = c1 * c2 - s1 * s2;
+                let t1 = c1 * s2 + s1 * c2;
+                sg::LanePose {
+                    rotation: sg::Matrix3::new(t0, -t1, k0, t1, t0, k0, k0, k0, k1),
+                    translation: sg::Vector3::new(
+                        p_l1 * c1 + p_l2 * t0,
+                        p_l1 * s1 + p_l2 * t1,
+                        k0,
+                    ),
+                }
+            }
+            #[inline]
+            fn spatial_jacobian_lanes<T: sg::SimdReal>(
+                &self,
+                theta: &[T; 2],
+            ) -> sg::SMatrix<T, 6, 2> {
+                let p_l1: T = sg::convert::<f64, T>(self.l1);
+                let k0: T = T::zero();
+                let k1: T = T::one();
+                let [th1, _] = *theta;
+                let (s1, c1) = sg::SimdReal::simd_sin_cos_of(th1);
+                sg::SMatrix::from_array_storage(
+                    sg::ArrayStorage([
+                        [k0, k0, k0, k0, k0, k1],
+                        [p_l1 * s1, -(p_l1 * c1), k0, k0, k0, k1],
+                    ]),
+                )
+            }
+            #[inline]
+            fn body_jacobian_lanes<T: sg::SimdReal>(
+                &self,
+                theta: &[T; 2],
+            ) -> sg::SMatrix<T, 6, 2> {
+                let p_l1: T = sg::convert::<f64, T>(self.l1);
+                let p_l2: T = sg::convert::<f64, T>(self.l2);
+                let k0: T = T::zero();
+                let k1: T = T::one();
+                let [_, th2] = *theta;
+                let (s2, c2) = sg::SimdReal::simd_sin_cos_of(th2);
+                sg::SMatrix::from_array_storage(
+                    sg::ArrayStorage([
+                        [p_l1 * s2, p_l2 + p_l1 * c2, k0, k0, k0, k1],
+                        [k0, p_l2, k0, k0, k0, k1],
+                    ]),
+                )
             }
         }
-        #[inline]
-        fn spatial_jacobian_lanes<T: ::screwgen::__private::SimdReal>(
-            &self,
-            theta: &[T; 2usize],
-        ) -> ::screwgen::__private::SMatrix<T, 6, 2usize> {
-            let p_l1: T = ::screwgen::__private::convert::<f64, T>(f64::from(self.l1));
-            let k2: T = ::screwgen::__private::convert::<f64, T>(0f64);
-            let k3: T = ::screwgen::__private::convert::<f64, T>(1f64);
-            let [th1, _] = *theta;
-            let (s1, c1) = ::screwgen::__private::SimdReal::simd_sin_cos_of(th1);
-            ::screwgen::__private::SMatrix::<
-                T,
-                6,
-                2usize,
-            >::from_array_storage(
-                ::screwgen::__private::ArrayStorage([
-                    [k2, k2, k2, k2, k2, k3],
-                    [p_l1 * s1, -(p_l1 * c1), k2, k2, k2, k3],
-                ]),
-            )
-        }
-        #[inline]
-        fn body_jacobian_lanes<T: ::screwgen::__private::SimdReal>(
-            &self,
-            theta: &[T; 2usize],
-        ) -> ::screwgen::__private::SMatrix<T, 6, 2usize> {
-            let p_l1: T = ::screwgen::__private::convert::<f64, T>(f64::from(self.l1));
-            let p_l2: T = ::screwgen::__private::convert::<f64, T>(f64::from(self.l2));
-            let k2: T = ::screwgen::__private::convert::<f64, T>(0f64);
-            let k3: T = ::screwgen::__private::convert::<f64, T>(1f64);
-            let [_, th2] = *theta;
-            let (s2, c2) = ::screwgen::__private::SimdReal::simd_sin_cos_of(th2);
-            ::screwgen::__private::SMatrix::<
-                T,
-                6,
-                2usize,
-            >::from_array_storage(
-                ::screwgen::__private::ArrayStorage([
-                    [p_l1 * s2, p_l2 + p_l1 * c2, k2, k2, k2, k3],
-                    [k2, p_l2, k2, k2, k2, k3],
-                ]),
-            )
-        }
     }
-    /// Generated by screwgen from a 2-joint product-of-exponentials chain. Operation counts: forward_kinematics 2 sin_cos, 8 multiplications, 4 additions; spatial_jacobian 1 sin_cos, 2 multiplications, 0 additions; body_jacobian 1 sin_cos, 2 multiplications, 1 additions; kinematics 2 sin_cos, 10 multiplications, 5 additions.
+    /// Generated by screwgen from a 2-joint product-of-exponentials chain. Operation counts: forward_kinematics 2 sin_cos, 8 multiplications, 4 additions; spatial_jacobian 1 sin_cos, 2 multiplications, 0 additions; body_jacobian 1 sin_cos, 2 multiplications, 1 addition; kinematics 2 sin_cos, 10 multiplications, 5 additions.
     #[allow(clippy::approx_constant, clippy::excessive_precision)]
     #[automatically_derived]
-    impl ::screwgen::__private::Chain<2usize> for PlanarRR {
+    impl sg::Chain<2> for PlanarRR {
         type Scalar = f64;
         /// g_e(θ), generated: 2 sin_cos, 8 multiplications, 4 additions.
         #[inline]
-        fn forward_kinematics(
-            &self,
-            theta: &[f64; 2usize],
-        ) -> ::screwgen::__private::Se3<f64> {
+        fn forward_kinematics(&self, theta: &[f64; 2]) -> sg::Se3<f64> {
             let [th1, th2] = *theta;
-            let (s1, c1) = ::screwgen::__private::Real::sin_cos_of(th1);
-            let (s2, c2) = ::screwgen::__private::Real::sin_cos_of(th2);
-            let t18 = c1 * c2 - s1 * s2;
-            let t23 = c1 * s2 + s1 * c2;
-            ::screwgen::__private::Se3::from_parts(
-                ::screwgen::__private::Matrix3::new(
-                    t18,
-                    -t23,
-                    0f64,
-                    t23,
-                    t18,
-                    0f64,
-                    0f64,
-                    0f64,
-                    1f64,
-                ),
-                ::screwgen::__private::Vector3::new(
-                    self.l1 * c1 + self.l2 * t18,
-                    self.l1 * s1 + self.l2 * t23,
-                    0f64,
+            let (s1, c1) = sg::Real::sin_cos_of(th1);
+            let (s2, c2) = sg::Real::sin_cos_of(th2);
+            let t0 = c1 * c2 - s1 * s2;
+            let t1 = c1 * s2 + s1 * c2;
+            sg::Se3::from_parts(
+                sg::Matrix3::new(t0, -t1, 0.0, t1, t0, 0.0, 0.0, 0.0, 1.0),
+                sg::Vector3::new(
+                    self.l1 * c1 + self.l2 * t0,
+                    self.l1 * s1 + self.l2 * t1,
+                    0.0,
                 ),
             )
         }
         /// J^s(θ), generated: 1 sin_cos, 2 multiplications, 0 additions.
         #[inline]
-        fn spatial_jacobian(
-            &self,
-            theta: &[f64; 2usize],
-        ) -> ::screwgen::__private::SMatrix<f64, 6, 2usize> {
+        fn spatial_jacobian(&self, theta: &[f64; 2]) -> sg::SMatrix<f64, 6, 2> {
             let [th1, _] = *theta;
-            let (s1, c1) = ::screwgen::__private::Real::sin_cos_of(th1);
-            ::screwgen::__private::SMatrix::<
-                f64,
-                6,
-                2usize,
-            >::from_array_storage(
-                ::screwgen::__private::ArrayStorage([
-                    [0f64, 0f64, 0f64, 0f64, 0f64, 1f64],
-                    [self.l1 * s1, -(self.l1 * c1), 0f64, 0f64, 0f64, 1f64],
+            let (s1, c1) = sg::Real::sin_cos_of(th1);
+            sg::SMatrix::from_array_storage(
+                sg::ArrayStorage([
+                    [0.0, 0.0, 0.0, 0.0, 0.0, 1.0],
+                    [self.l1 * s1, -(self.l1 * c1), 0.0, 0.0, 0.0, 1.0],
                 ]),
             )
         }
-        /// J^b(θ), generated: 1 sin_cos, 2 multiplications, 1 additions.
+        /// J^b(θ), generated: 1 sin_cos, 2 multiplications, 1 addition.
         #[inline]
-        fn body_jacobian(
-            &self,
-            theta: &[f64; 2usize],
-        ) -> ::screwgen::__private::SMatrix<f64, 6, 2usize> {
+        fn body_jacobian(&self, theta: &[f64; 2]) -> sg::SMatrix<f64, 6, 2> {
             let [_, th2] = *theta;
-            let (s2, c2) = ::screwgen::__private::Real::sin_cos_of(th2);
-            ::screwgen::__private::SMatrix::<
-                f64,
-                6,
-                2usize,
-            >::from_array_storage(
-                ::screwgen::__private::ArrayStorage([
-                    [self.l1 * s2, self.l2 + self.l1 * c2, 0f64, 0f64, 0f64, 1f64],
-                    [0f64, self.l2, 0f64, 0f64, 0f64, 1f64],
+            let (s2, c2) = sg::Real::sin_cos_of(th2);
+            sg::SMatrix::from_array_storage(
+                sg::ArrayStorage([
+                    [self.l1 * s2, self.l2 + self.l1 * c2, 0.0, 0.0, 0.0, 1.0],
+                    [0.0, self.l2, 0.0, 0.0, 0.0, 1.0],
                 ]),
             )
         }
@@ -201,110 +146,63 @@ const _: () = {
         #[inline]
         fn hybrid_jacobian(
             &self,
-            theta: &[f64; 2usize],
-            point: &::screwgen::__private::Vector3<f64>,
-        ) -> ::screwgen::__private::SMatrix<f64, 6, 2usize> {
+            theta: &[f64; 2],
+            point: &sg::Vector3<f64>,
+        ) -> sg::SMatrix<f64, 6, 2> {
             let [th1, th2] = *theta;
-            let (s1, c1) = ::screwgen::__private::Real::sin_cos_of(th1);
-            let (s2, c2) = ::screwgen::__private::Real::sin_cos_of(th2);
-            let t18 = c1 * c2 - s1 * s2;
-            let t23 = c1 * s2 + s1 * c2;
-            let t25 = self.l1 * c1;
-            let t26 = self.l1 * s1;
-            let t61 = t25 + self.l2 * t18 + (t18 * point.x - t23 * point.y);
-            let t62 = t26 + self.l2 * t23 + (t23 * point.x + t18 * point.y);
-            ::screwgen::__private::SMatrix::<
-                f64,
-                6,
-                2usize,
-            >::from_array_storage(
-                ::screwgen::__private::ArrayStorage([
-                    [-t62, t61, 0f64, 0f64, 0f64, 1f64],
-                    [-(t62 - t26), t61 - t25, 0f64, 0f64, 0f64, 1f64],
+            let (s1, c1) = sg::Real::sin_cos_of(th1);
+            let (s2, c2) = sg::Real::sin_cos_of(th2);
+            let t0 = c1 * c2 - s1 * s2;
+            let t1 = c1 * s2 + s1 * c2;
+            let t2 = self.l1 * c1;
+            let t3 = self.l1 * s1;
+            let t4 = t2 + self.l2 * t0 + (t0 * point.x - t1 * point.y);
+            let t5 = t3 + self.l2 * t1 + (t1 * point.x + t0 * point.y);
+            sg::SMatrix::from_array_storage(
+                sg::ArrayStorage([
+                    [-t5, t4, 0.0, 0.0, 0.0, 1.0],
+                    [t3 - t5, t4 - t2, 0.0, 0.0, 0.0, 1.0],
                 ]),
             )
         }
-        /// The coordinate Jacobian ∂p/∂θ of the tool point, generated: 2 sin_cos, 12 multiplications, 10 additions.
+        /// The coordinate Jacobian ∂p/∂θ of the tool point: the linear rows of `hybrid_jacobian` (2 sin_cos, 12 multiplications, 10 additions; its angular rows cost nothing more).
         #[inline]
         fn point_jacobian(
             &self,
-            theta: &[f64; 2usize],
-            point: &::screwgen::__private::Vector3<f64>,
-        ) -> ::screwgen::__private::SMatrix<f64, 3, 2usize> {
-            let [th1, th2] = *theta;
-            let (s1, c1) = ::screwgen::__private::Real::sin_cos_of(th1);
-            let (s2, c2) = ::screwgen::__private::Real::sin_cos_of(th2);
-            let t18 = c1 * c2 - s1 * s2;
-            let t23 = c1 * s2 + s1 * c2;
-            let t25 = self.l1 * c1;
-            let t26 = self.l1 * s1;
-            let t61 = t25 + self.l2 * t18 + (t18 * point.x - t23 * point.y);
-            let t62 = t26 + self.l2 * t23 + (t23 * point.x + t18 * point.y);
-            ::screwgen::__private::SMatrix::<
-                f64,
-                3,
-                2usize,
-            >::from_array_storage(
-                ::screwgen::__private::ArrayStorage([
-                    [-t62, t61, 0f64],
-                    [-(t62 - t26), t61 - t25, 0f64],
-                ]),
-            )
+            theta: &[f64; 2],
+            point: &sg::Vector3<f64>,
+        ) -> sg::SMatrix<f64, 3, 2> {
+            self.hybrid_jacobian(theta, point).fixed_rows::<3>(0).into_owned()
         }
         #[inline]
-        fn joint_limits(&self) -> [::core::option::Option<[f64; 2]>; 2usize] {
+        fn joint_limits(&self) -> [::core::option::Option<[f64; 2]>; 2] {
             [::core::option::Option::None, ::core::option::Option::None]
         }
         /// g_e, J^s and J^b together, generated: 2 sin_cos, 10 multiplications, 5 additions.
         #[inline]
-        fn kinematics(
-            &self,
-            theta: &[f64; 2usize],
-        ) -> ::screwgen::__private::PoseAndJacobians<f64, 2usize> {
+        fn kinematics(&self, theta: &[f64; 2]) -> sg::PoseAndJacobians<f64, 2> {
             let [th1, th2] = *theta;
-            let (s1, c1) = ::screwgen::__private::Real::sin_cos_of(th1);
-            let (s2, c2) = ::screwgen::__private::Real::sin_cos_of(th2);
-            let t18 = c1 * c2 - s1 * s2;
-            let t23 = c1 * s2 + s1 * c2;
-            let t25 = self.l1 * c1;
-            let t26 = self.l1 * s1;
-            ::screwgen::__private::PoseAndJacobians {
-                pose: ::screwgen::__private::Se3::from_parts(
-                    ::screwgen::__private::Matrix3::new(
-                        t18,
-                        -t23,
-                        0f64,
-                        t23,
-                        t18,
-                        0f64,
-                        0f64,
-                        0f64,
-                        1f64,
-                    ),
-                    ::screwgen::__private::Vector3::new(
-                        t25 + self.l2 * t18,
-                        t26 + self.l2 * t23,
-                        0f64,
-                    ),
+            let (s1, c1) = sg::Real::sin_cos_of(th1);
+            let (s2, c2) = sg::Real::sin_cos_of(th2);
+            let t0 = c1 * c2 - s1 * s2;
+            let t1 = c1 * s2 + s1 * c2;
+            let t2 = self.l1 * c1;
+            let t3 = self.l1 * s1;
+            sg::PoseAndJacobians {
+                pose: sg::Se3::from_parts(
+                    sg::Matrix3::new(t0, -t1, 0.0, t1, t0, 0.0, 0.0, 0.0, 1.0),
+                    sg::Vector3::new(t2 + self.l2 * t0, t3 + self.l2 * t1, 0.0),
                 ),
-                spatial_jacobian: ::screwgen::__private::SMatrix::<
-                    f64,
-                    6,
-                    2usize,
-                >::from_array_storage(
-                    ::screwgen::__private::ArrayStorage([
-                        [0f64, 0f64, 0f64, 0f64, 0f64, 1f64],
-                        [t26, -t25, 0f64, 0f64, 0f64, 1f64],
+                spatial_jacobian: sg::SMatrix::from_array_storage(
+                    sg::ArrayStorage([
+                        [0.0, 0.0, 0.0, 0.0, 0.0, 1.0],
+                        [t3, -t2, 0.0, 0.0, 0.0, 1.0],
                     ]),
                 ),
-                body_jacobian: ::screwgen::__private::SMatrix::<
-                    f64,
-                    6,
-                    2usize,
-                >::from_array_storage(
-                    ::screwgen::__private::ArrayStorage([
-                        [self.l1 * s2, self.l2 + self.l1 * c2, 0f64, 0f64, 0f64, 1f64],
-                        [0f64, self.l2, 0f64, 0f64, 0f64, 1f64],
+                body_jacobian: sg::SMatrix::from_array_storage(
+                    sg::ArrayStorage([
+                        [self.l1 * s2, self.l2 + self.l1 * c2, 0.0, 0.0, 0.0, 1.0],
+                        [0.0, self.l2, 0.0, 0.0, 0.0, 1.0],
                     ]),
                 ),
             }

@@ -6,11 +6,12 @@
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
 pub struct Ur5;
 const _: () = {
+    use ::screwgen::__private as sg;
     #[allow(clippy::approx_constant, clippy::excessive_precision)]
     #[allow(dead_code, clippy::wrong_self_convention)]
     impl Ur5 {
         /// The joints' names, base to tool (`joint_i` where the chain gives none).
-        pub const JOINT_NAMES: [&'static str; 6usize] = [
+        pub const JOINT_NAMES: [&'static str; 6] = [
             "shoulder_pan_joint",
             "shoulder_lift_joint",
             "elbow_joint",
@@ -19,7 +20,7 @@ const _: () = {
             "wrist_3_joint",
         ];
         /// The number of joints, N.
-        pub const DOF: usize = 6usize;
+        pub const DOF: usize = 6;
         /// The same chain as the run-time product-of-exponentials evaluator
         /// ([`screwgen::PoeChain`]), with this struct's parameter values.
         ///
@@ -27,507 +28,446 @@ const _: () = {
         /// When a parameter makes the chain invalid (a non-finite length, say).
         pub fn to_poe_chain(
             &self,
-        ) -> ::core::result::Result<
-            ::screwgen::__private::PoeChain<f64, 6usize>,
-            ::screwgen::__private::ChainError,
-        > {
-            ::screwgen::__private::PoeChain::new(
+        ) -> ::core::result::Result<sg::PoeChain<f64, 6>, sg::ChainError> {
+            sg::PoeChain::new(
                 [
-                    ::screwgen::__private::Joint::revolute(
-                            ::screwgen::__private::Vector3::new(0f64, 0f64, 1f64),
-                            ::screwgen::__private::Vector3::new(0f64, 0f64, 0f64),
+                    sg::Joint::revolute(
+                            sg::Vector3::new(0.0, 0.0, 1.0),
+                            sg::Vector3::new(0.0, 0.0, 0.0),
                         )
-                        .with_limits(-6.283185307179586f64, 6.283185307179586f64),
-                    ::screwgen::__private::Joint::revolute(
-                            ::screwgen::__private::Vector3::new(0f64, -1f64, 0f64),
-                            ::screwgen::__private::Vector3::new(0f64, 0f64, 0.089159f64),
+                        .with_limits(-6.283185307179586, 6.283185307179586),
+                    sg::Joint::revolute(
+                            sg::Vector3::new(0.0, -1.0, 0.0),
+                            sg::Vector3::new(0.0, 0.0, 0.089159),
                         )
-                        .with_limits(-6.283185307179586f64, 6.283185307179586f64),
-                    ::screwgen::__private::Joint::revolute(
-                            ::screwgen::__private::Vector3::new(0f64, -1f64, 0f64),
-                            ::screwgen::__private::Vector3::new(
-                                -0.425f64,
-                                0f64,
-                                0.089159f64,
+                        .with_limits(-6.283185307179586, 6.283185307179586),
+                    sg::Joint::revolute(
+                            sg::Vector3::new(0.0, -1.0, 0.0),
+                            sg::Vector3::new(-0.425, 0.0, 0.089159),
+                        )
+                        .with_limits(-6.283185307179586, 6.283185307179586),
+                    sg::Joint::revolute(
+                            sg::Vector3::new(0.0, -1.0, 0.0),
+                            sg::Vector3::new(-0.81725, 0.0, 0.089159),
+                        )
+                        .with_limits(-6.283185307179586, 6.283185307179586),
+                    sg::Joint::revolute(
+                            sg::Vector3::new(0.0, 0.0, -1.0),
+                            sg::Vector3::new(-0.81725, -0.10915, 0.089159),
+                        )
+                        .with_limits(-6.283185307179586, 6.283185307179586),
+                    sg::Joint::revolute(
+                            sg::Vector3::new(0.0, -1.0, 0.0),
+                            sg::Vector3::new(
+                                -0.81725,
+                                -0.10915000000000001,
+                                -0.005490999999999996,
                             ),
                         )
-                        .with_limits(-6.283185307179586f64, 6.283185307179586f64),
-                    ::screwgen::__private::Joint::revolute(
-                            ::screwgen::__private::Vector3::new(0f64, -1f64, 0f64),
-                            ::screwgen::__private::Vector3::new(
-                                -0.81725f64,
-                                0f64,
-                                0.089159f64,
-                            ),
-                        )
-                        .with_limits(-6.283185307179586f64, 6.283185307179586f64),
-                    ::screwgen::__private::Joint::revolute(
-                            ::screwgen::__private::Vector3::new(0f64, 0f64, -1f64),
-                            ::screwgen::__private::Vector3::new(
-                                -0.81725f64,
-                                -0.10915f64,
-                                0.089159f64,
-                            ),
-                        )
-                        .with_limits(-6.283185307179586f64, 6.283185307179586f64),
-                    ::screwgen::__private::Joint::revolute(
-                            ::screwgen::__private::Vector3::new(0f64, -1f64, 0f64),
-                            ::screwgen::__private::Vector3::new(
-                                -0.81725f64,
-                                -0.10915000000000001f64,
-                                -0.005490999999999996f64,
-                            ),
-                        )
-                        .with_limits(-6.283185307179586f64, 6.283185307179586f64),
+                        .with_limits(-6.283185307179586, 6.283185307179586),
                 ],
-                ::screwgen::__private::Se3::from_parts(
-                    ::screwgen::__private::Matrix3::new(
-                        1f64,
-                        0f64,
-                        0f64,
-                        0f64,
-                        0f64,
-                        -1f64,
-                        0f64,
-                        1f64,
-                        0f64,
-                    ),
-                    ::screwgen::__private::Vector3::new(
-                        -0.81725f64,
-                        -0.19145f64,
-                        -0.005490999999999991f64,
-                    ),
+                sg::Se3::from_parts(
+                    sg::Matrix3::new(1.0, 0.0, 0.0, 0.0, 0.0, -1.0, 0.0, 1.0, 0.0),
+                    sg::Vector3::new(-0.81725, -0.19145, -0.005490999999999991),
                 ),
             )
         }
     }
-    #[allow(clippy::approx_constant, clippy::excessive_precision)]
-    #[automatically_derived]
-    impl ::screwgen::__private::LaneChain<6usize> for Ur5 {
-        #[inline]
-        fn forward_kinematics_lanes<T: ::screwgen::__private::SimdReal>(
-            &self,
-            theta: &[T; 6usize],
-        ) -> ::screwgen::__private::LanePose<T> {
-            let k137: T = ::screwgen::__private::convert::<f64, T>(0.089159f64);
-            let k139: T = ::screwgen::__private::convert::<f64, T>(0.425f64);
-            let k148: T = ::screwgen::__private::convert::<f64, T>(0.39225f64);
-            let k161: T = ::screwgen::__private::convert::<f64, T>(0.10915f64);
-            let k170: T = ::screwgen::__private::convert::<f64, T>(0.09465f64);
-            let k181: T = ::screwgen::__private::convert::<f64, T>(0.0823f64);
-            let [th1, th2, th3, th4, th5, th6] = *theta;
-            let (s1, c1) = ::screwgen::__private::SimdReal::simd_sin_cos_of(th1);
-            let (s2, c2) = ::screwgen::__private::SimdReal::simd_sin_cos_of(th2);
-            let (s3, c3) = ::screwgen::__private::SimdReal::simd_sin_cos_of(th3);
-            let (s4, c4) = ::screwgen::__private::SimdReal::simd_sin_cos_of(th4);
-            let (s5, c5) = ::screwgen::__private::SimdReal::simd_sin_cos_of(th5);
-            let (s6, c6) = ::screwgen::__private::SimdReal::simd_sin_cos_of(th6);
-            let t33 = c1 * c2;
-            let t34 = c1 * s2;
-            let t36 = s1 * c2;
-            let t37 = s1 * s2;
-            let t42 = c3 * t33 - s3 * t34;
-            let t47 = s3 * t33 + c3 * t34;
-            let t52 = c3 * t36 - s3 * t37;
-            let t57 = s3 * t36 + c3 * t37;
-            let t61 = s2 * c3 + c2 * s3;
-            let t65 = c2 * c3 - s2 * s3;
-            let t69 = c4 * t42 - s4 * t47;
-            let t74 = s4 * t42 + c4 * t47;
-            let t79 = c4 * t52 - s4 * t57;
-            let t84 = s4 * t52 + c4 * t57;
-            let t88 = c4 * t61 + s4 * t65;
-            let t92 = c4 * t65 - s4 * t61;
-            let t96 = c5 * t69 + s1 * s5;
-            let t100 = s5 * t69 - s1 * c5;
-            let t104 = c5 * t79 - c1 * s5;
-            let t107 = s5 * t79 + c1 * c5;
-            let t108 = c5 * t88;
-            let t109 = s5 * t88;
-            ::screwgen::__private::LanePose {
-                rotation: ::screwgen::__private::Matrix3::new(
-                    c6 * t96 - s6 * t74,
-                    -(s6 * t96 + c6 * t74),
-                    -t100,
-                    c6 * t104 - s6 * t84,
-                    -(s6 * t104 + c6 * t84),
-                    -t107,
-                    c6 * t108 + s6 * t92,
-                    c6 * t92 - s6 * t108,
-                    -t109,
-                ),
-                translation: ::screwgen::__private::Vector3::new(
-                    s1 * k161 - (t33 * k139 + t42 * k148) + t74 * k170 - t100 * k181,
-                    t84 * k170 - (t36 * k139 + t52 * k148 + c1 * k161) - t107 * k181,
-                    k137 - s2 * k139 - t61 * k148 - t92 * k170 - t109 * k181,
-                ),
+    sg::simd_lanes! {
+        #[allow(clippy::approx_constant, clippy::excessive_precision)]
+        #[automatically_derived]
+        impl sg::LaneChain<6> for Ur5 {
+            #[inline]
+            fn forward_kinematics_lanes<T: sg::SimdReal>(
+                &self,
+                theta: &[T; 6],
+            ) -> sg::LanePose<T> {
+                let k0: T = sg::convert::<f64, T>(0.089159);
+                let k1: T = sg::convert::<f64, T>(0.425);
+                let k2: T = sg::convert::<f64, T>(0.39225);
+                let k3: T = sg::convert::<f64, T>(0.10915);
+                let k4: T = sg::convert::<f64, T>(0.09465);
+                let k5: T = sg::convert::<f64, T>(0.0823);
+                let [th1, th2, th3, th4, th5, th6] = *theta;
+                let (s1, c1) = sg::SimdReal::simd_sin_cos_of(th1);
+                let (s2, c2) = sg::SimdReal::simd_sin_cos_of(th2);
+                let (s3, c3) = sg::SimdReal::simd_sin_cos_of(th3);
+                let (s4, c4) = sg::SimdReal::simd_sin_cos_of(th4);
+                let (s5, c5) = sg::SimdReal::simd_sin_cos_of(th5);
+                let (s6, c6) = sg::SimdReal::simd_sin_cos_of(th6);
+                let t0 = c1 * c2;
+                let t1 = c1 * s2;
+                let t2 = s1 * c2;
+                let t3 = s1 * s2;
+                let t4 = c3 * t0 - s3 * t1;
+                let t5 = s3 * t0 + c3 * t1;
+                let t6 = c3 * t2 - s3 * t3;
+                let t7 = s3 * t2 + c3 * t3;
+                let t8 = s2 * c3 + c2 * s3;
+                let t9 = s2 * s3 - c2 * c3;
+                let t10 = c4 * t4 - s4 * t5;
+                let t11 = s4 * t4 + c4 * t5;
+                let t12 = c4 * t6 - s4 * t7;
+                let t13 = s4 * t6 + c4 * t7;
+                let t14 = c4 * t8 - s4 * t9;
+                let t15 = s4 * t8 + c4 * t9;
+                let t16 = c5 * t10 + s1 * s5;
+                let t17 = s5 * t10 - s1 * c5;
+                let t18 = c5 * t12 - c1 * s5;
+                let t19 = s5 * t12 + c1 * c5;
+                let t20 = c5 * t14;
+                let t21 = s5 * t14;
+                sg::LanePose {
+                    rotation: sg::Matrix3::new(
+                        c6 * t16 - s6 * t11,
+                        -(s6 * t16 + c6 * t11),
+                        -t17,
+                        c6 * t18 - s6 * t13,
+                        -(s6 * t18 + c6 * t13),
+                        -t19,
+                        c6 * t20 - s6 * t15,
+                        -(s6 * t20 + c6 * t15),
+                        -t21,
+                    ),
+                    translation: sg::Vector3::new(
+                        -(t0 * k1 + t4 * k2 - s1 * k3 - t11 * k4 + t17 * k5),
+                        -(t2 * k1 + t6 * k2 + c1 * k3 - t13 * k4 + t19 * k5),
+                        k0 - s2 * k1 - t8 * k2 + t15 * k4 - t21 * k5,
+                    ),
+                }
             }
-        }
-        #[inline]
-        fn spatial_jacobian_lanes<T: ::screwgen::__private::SimdReal>(
-            &self,
-            theta: &[T; 6usize],
-        ) -> ::screwgen::__private::SMatrix<T, 6, 6usize> {
-            let k0: T = ::screwgen::__private::convert::<f64, T>(0f64);
-            let k1: T = ::screwgen::__private::convert::<f64, T>(1f64);
-            let k137: T = ::screwgen::__private::convert::<f64, T>(0.089159f64);
-            let k139: T = ::screwgen::__private::convert::<f64, T>(0.425f64);
-            let k148: T = ::screwgen::__private::convert::<f64, T>(0.39225f64);
-            let k161: T = ::screwgen::__private::convert::<f64, T>(0.10915f64);
-            let k170: T = ::screwgen::__private::convert::<f64, T>(0.09465f64);
-            let [th1, th2, th3, th4, th5, _] = *theta;
-            let (s1, c1) = ::screwgen::__private::SimdReal::simd_sin_cos_of(th1);
-            let (s2, c2) = ::screwgen::__private::SimdReal::simd_sin_cos_of(th2);
-            let (s3, c3) = ::screwgen::__private::SimdReal::simd_sin_cos_of(th3);
-            let (s4, c4) = ::screwgen::__private::SimdReal::simd_sin_cos_of(th4);
-            let (s5, c5) = ::screwgen::__private::SimdReal::simd_sin_cos_of(th5);
-            let t33 = c1 * c2;
-            let t34 = c1 * s2;
-            let t36 = s1 * c2;
-            let t37 = s1 * s2;
-            let t42 = c3 * t33 - s3 * t34;
-            let t47 = s3 * t33 + c3 * t34;
-            let t52 = c3 * t36 - s3 * t37;
-            let t57 = s3 * t36 + c3 * t37;
-            let t61 = s2 * c3 + c2 * s3;
-            let t65 = c2 * c3 - s2 * s3;
-            let t74 = s4 * t42 + c4 * t47;
-            let t84 = s4 * t52 + c4 * t57;
-            let t92 = c4 * t65 - s4 * t61;
-            let t100 = s5 * (c4 * t42 - s4 * t47) - s1 * c5;
-            let t107 = s5 * (c4 * t52 - s4 * t57) + c1 * c5;
-            let t109 = s5 * (c4 * t61 + s4 * t65);
-            let t140 = t33 * k139;
-            let t142 = t36 * k139;
-            let t146 = k137 - s2 * k139;
-            let t155 = t140 + t42 * k148;
-            let t157 = t142 + t52 * k148;
-            let t159 = t146 - t61 * k148;
-            let t166 = s1 * k161 - t155;
-            let t167 = t157 + c1 * k161;
-            let t177 = t166 + t74 * k170;
-            let t178 = t84 * k170 - t167;
-            let t179 = t159 - t92 * k170;
-            ::screwgen::__private::SMatrix::<
-                T,
-                6,
-                6usize,
-            >::from_array_storage(
-                ::screwgen::__private::ArrayStorage([
-                    [k0, k0, k0, k0, k0, k1],
-                    [c1 * k137, s1 * k137, k0, s1, -c1, k0],
-                    [c1 * t146, s1 * t146, c1 * t140 + s1 * t142, s1, -c1, k0],
-                    [c1 * t159, s1 * t159, c1 * t155 + s1 * t157, s1, -c1, k0],
-                    [
-                        t92 * t167 - t84 * t159,
-                        t74 * t159 + t92 * t166,
-                        t84 * t166 + t74 * t167,
-                        t74,
-                        t84,
-                        -t92,
-                    ],
-                    [
-                        t107 * t179 - t109 * t178,
-                        t109 * t177 - t100 * t179,
-                        t100 * t178 - t107 * t177,
-                        -t100,
-                        -t107,
-                        -t109,
-                    ],
-                ]),
-            )
-        }
-        #[inline]
-        fn body_jacobian_lanes<T: ::screwgen::__private::SimdReal>(
-            &self,
-            theta: &[T; 6usize],
-        ) -> ::screwgen::__private::SMatrix<T, 6, 6usize> {
-            let k0: T = ::screwgen::__private::convert::<f64, T>(0f64);
-            let k1: T = ::screwgen::__private::convert::<f64, T>(1f64);
-            let k138: T = ::screwgen::__private::convert::<f64, T>(-0.425f64);
-            let k147: T = ::screwgen::__private::convert::<f64, T>(-0.39225f64);
-            let k160: T = ::screwgen::__private::convert::<f64, T>(-0.10915f64);
-            let k170: T = ::screwgen::__private::convert::<f64, T>(0.09465f64);
-            let k181: T = ::screwgen::__private::convert::<f64, T>(0.0823f64);
-            let [_, th2, th3, th4, th5, th6] = *theta;
-            let (s2, c2) = ::screwgen::__private::SimdReal::simd_sin_cos_of(th2);
-            let (s3, c3) = ::screwgen::__private::SimdReal::simd_sin_cos_of(th3);
-            let (s4, c4) = ::screwgen::__private::SimdReal::simd_sin_cos_of(th4);
-            let (s5, c5) = ::screwgen::__private::SimdReal::simd_sin_cos_of(th5);
-            let (s6, c6) = ::screwgen::__private::SimdReal::simd_sin_cos_of(th6);
-            let t594 = c5 * c6;
-            let t595 = c5 * s6;
-            let t597 = s5 * c6;
-            let t599 = s5 * s6;
-            let t601 = s5 * k181;
-            let t605 = k160 - c5 * k181;
-            let t621 = c4 * t594 - s4 * s6;
-            let t626 = c4 * t595 + s4 * c6;
-            let t628 = c4 * s5;
-            let t632 = s4 * t594 + c4 * s6;
-            let t636 = c4 * c6 - s4 * t595;
-            let t637 = s4 * s5;
-            let t648 = s4 * t601 + c4 * k170;
-            let t650 = k147 + (s4 * k170 - c4 * t601);
-            let t668 = c3 * t621 - s3 * t632;
-            let t673 = c3 * t626 + s3 * t636;
-            let t679 = s3 * t637 - c3 * t628;
-            let t682 = s3 * t621 + c3 * t632;
-            let t686 = c3 * t636 - s3 * t626;
-            let t691 = s3 * t628 + c3 * t637;
-            let t700 = s3 * t650 - c3 * t648;
-            let t701 = k138 + (c3 * t650 + s3 * t648);
-            let t746 = c2 * t701 - s2 * t700;
-            ::screwgen::__private::SMatrix::<
-                T,
-                6,
-                6usize,
-            >::from_array_storage(
-                ::screwgen::__private::ArrayStorage([
-                    [
-                        -(t605 * (c2 * t668 - s2 * t682) + t597 * t746),
-                        t605 * (c2 * t673 + s2 * t686) + t599 * t746,
-                        -(t605 * (c2 * t679 + s2 * t691) + c5 * t746),
-                        s2 * t668 + c2 * t682,
-                        c2 * t686 - s2 * t673,
-                        s2 * t679 - c2 * t691,
-                    ],
-                    [
-                        t682 * t701 - t668 * t700,
-                        t673 * t700 + t686 * t701,
-                        -(t679 * t700 + t691 * t701),
-                        t597,
-                        -t599,
-                        c5,
-                    ],
-                    [
-                        t621 * t648 + t632 * t650,
-                        t636 * t650 - t626 * t648,
-                        -(t628 * t648 + t637 * t650),
-                        t597,
-                        -t599,
-                        c5,
-                    ],
-                    [
-                        k170 * t594 - s6 * t601,
-                        -(k170 * t595 + c6 * t601),
-                        -(s5 * k170),
-                        t597,
-                        -t599,
-                        c5,
-                    ],
-                    [-(c6 * k181), s6 * k181, k0, -s6, -c6, k0],
-                    [k0, k0, k0, k0, k0, k1],
-                ]),
-            )
+            #[inline]
+            fn spatial_jacobian_lanes<T: sg::SimdReal>(
+                &self,
+                theta: &[T; 6],
+            ) -> sg::SMatrix<T, 6, 6> {
+                let k0: T = T::zero();
+                let k1: T = T::one();
+                let k2: T = sg::convert::<f64, T>(0.089159);
+                let k3: T = sg::convert::<f64, T>(0.425);
+                let k4: T = sg::convert::<f64, T>(0.39225);
+                let k5: T = sg::convert::<f64, T>(0.10915);
+                let k6: T = sg::convert::<f64, T>(0.09465);
+                let [th1, th2, th3, th4, th5, _] = *theta;
+                let (s1, c1) = sg::SimdReal::simd_sin_cos_of(th1);
+                let (s2, c2) = sg::SimdReal::simd_sin_cos_of(th2);
+                let (s3, c3) = sg::SimdReal::simd_sin_cos_of(th3);
+                let (s4, c4) = sg::SimdReal::simd_sin_cos_of(th4);
+                let (s5, c5) = sg::SimdReal::simd_sin_cos_of(th5);
+                let t0 = c1 * c2;
+                let t1 = c1 * s2;
+                let t2 = s1 * c2;
+                let t3 = s1 * s2;
+                let t4 = c3 * t0 - s3 * t1;
+                let t5 = s3 * t0 + c3 * t1;
+                let t6 = c3 * t2 - s3 * t3;
+                let t7 = s3 * t2 + c3 * t3;
+                let t8 = s2 * c3 + c2 * s3;
+                let t9 = s2 * s3 - c2 * c3;
+                let t10 = s4 * t4 + c4 * t5;
+                let t11 = s4 * t6 + c4 * t7;
+                let t12 = s4 * t8 + c4 * t9;
+                let t13 = s5 * (c4 * t4 - s4 * t5) - s1 * c5;
+                let t14 = s5 * (c4 * t6 - s4 * t7) + c1 * c5;
+                let t15 = s5 * (c4 * t8 - s4 * t9);
+                let t16 = t0 * k3;
+                let t17 = t2 * k3;
+                let t18 = k2 - s2 * k3;
+                let t19 = t16 + t4 * k4;
+                let t20 = t17 + t6 * k4;
+                let t21 = t18 - t8 * k4;
+                let t22 = t19 - s1 * k5;
+                let t23 = t20 + c1 * k5;
+                let t24 = t22 - t10 * k6;
+                let t25 = t23 - t11 * k6;
+                let t26 = t21 + t12 * k6;
+                sg::SMatrix::from_array_storage(
+                    sg::ArrayStorage([
+                        [k0, k0, k0, k0, k0, k1],
+                        [c1 * k2, s1 * k2, k0, s1, -c1, k0],
+                        [c1 * t18, s1 * t18, c1 * t16 + s1 * t17, s1, -c1, k0],
+                        [c1 * t21, s1 * t21, c1 * t19 + s1 * t20, s1, -c1, k0],
+                        [
+                            -(t12 * t23 + t11 * t21),
+                            t10 * t21 + t12 * t22,
+                            t10 * t23 - t11 * t22,
+                            t10,
+                            t11,
+                            t12,
+                        ],
+                        [
+                            t15 * t25 + t14 * t26,
+                            -(t13 * t26 + t15 * t24),
+                            t14 * t24 - t13 * t25,
+                            -t13,
+                            -t14,
+                            -t15,
+                        ],
+                    ]),
+                )
+            }
+            #[inline]
+            fn body_jacobian_lanes<T: sg::SimdReal>(
+                &self,
+                theta: &[T; 6],
+            ) -> sg::SMatrix<T, 6, 6> {
+                let k0: T = T::zero();
+                let k1: T = T::one();
+                let k2: T = sg::convert::<f64, T>(-0.425);
+                let k3: T = sg::convert::<f64, T>(-0.39225);
+                let k4: T = sg::convert::<f64, T>(-0.10915);
+                let k5: T = sg::convert::<f64, T>(0.09465);
+                let k6: T = sg::convert::<f64, T>(0.0823);
+                let [_, th2, th3, th4, th5, th6] = *theta;
+                let (s2, c2) = sg::SimdReal::simd_sin_cos_of(th2);
+                let (s3, c3) = sg::SimdReal::simd_sin_cos_of(th3);
+                let (s4, c4) = sg::SimdReal::simd_sin_cos_of(th4);
+                let (s5, c5) = sg::SimdReal::simd_sin_cos_of(th5);
+                let (s6, c6) = sg::SimdReal::simd_sin_cos_of(th6);
+                let t0 = c5 * c6;
+                let t1 = c5 * s6;
+                let t2 = s5 * c6;
+                let t3 = s5 * s6;
+                let t4 = s5 * k6;
+                let t5 = k4 - c5 * k6;
+                let t6 = c4 * t0 - s4 * s6;
+                let t7 = c4 * t1 + s4 * c6;
+                let t8 = c4 * s5;
+                let t9 = s4 * t0 + c4 * s6;
+                let t10 = s4 * t1 - c4 * c6;
+                let t11 = s4 * s5;
+                let t12 = s4 * t4 + c4 * k5;
+                let t13 = k3 - (c4 * t4 - s4 * k5);
+                let t14 = c3 * t6 - s3 * t9;
+                let t15 = c3 * t7 - s3 * t10;
+                let t16 = c3 * t8 - s3 * t11;
+                let t17 = s3 * t6 + c3 * t9;
+                let t18 = s3 * t7 + c3 * t10;
+                let t19 = s3 * t8 + c3 * t11;
+                let t20 = s3 * t13 - c3 * t12;
+                let t21 = k2 + (c3 * t13 + s3 * t12);
+                let t22 = c2 * t21 - s2 * t20;
+                sg::SMatrix::from_array_storage(
+                    sg::ArrayStorage([
+                        [
+                            -(t5 * (c2 * t14 - s2 * t17) + t2 * t22),
+                            t5 * (c2 * t15 - s2 * t18) + t3 * t22,
+                            t5 * (c2 * t16 - s2 * t19) - c5 * t22,
+                            s2 * t14 + c2 * t17,
+                            -(s2 * t15 + c2 * t18),
+                            -(s2 * t16 + c2 * t19),
+                        ],
+                        [
+                            t17 * t21 - t14 * t20,
+                            t15 * t20 - t18 * t21,
+                            t16 * t20 - t19 * t21,
+                            t2,
+                            -t3,
+                            c5,
+                        ],
+                        [
+                            t6 * t12 + t9 * t13,
+                            -(t7 * t12 + t10 * t13),
+                            -(t8 * t12 + t11 * t13),
+                            t2,
+                            -t3,
+                            c5,
+                        ],
+                        [k5 * t0 - s6 * t4, -(k5 * t1 + c6 * t4), -(s5 * k5), t2, -t3, c5],
+                        [-(c6 * k6), s6 * k6, k0, -s6, -c6, k0],
+                        [k0, k0, k0, k0, k0, k1],
+                    ]),
+                )
+            }
         }
     }
     /// Generated by screwgen from a 6-joint product-of-exponentials chain. Operation counts: forward_kinematics 6 sin_cos, 64 multiplications, 34 additions; spatial_jacobian 5 sin_cos, 66 multiplications, 31 additions; body_jacobian 5 sin_cos, 75 multiplications, 35 additions; kinematics 6 sin_cos, 157 multiplications, 76 additions.
     #[allow(clippy::approx_constant, clippy::excessive_precision)]
     #[automatically_derived]
-    impl ::screwgen::__private::Chain<6usize> for Ur5 {
+    impl sg::Chain<6> for Ur5 {
         type Scalar = f64;
         /// g_e(θ), generated: 6 sin_cos, 64 multiplications, 34 additions.
         #[inline]
-        fn forward_kinematics(
-            &self,
-            theta: &[f64; 6usize],
-        ) -> ::screwgen::__private::Se3<f64> {
+        fn forward_kinematics(&self, theta: &[f64; 6]) -> sg::Se3<f64> {
             let [th1, th2, th3, th4, th5, th6] = *theta;
-            let (s1, c1) = ::screwgen::__private::Real::sin_cos_of(th1);
-            let (s2, c2) = ::screwgen::__private::Real::sin_cos_of(th2);
-            let (s3, c3) = ::screwgen::__private::Real::sin_cos_of(th3);
-            let (s4, c4) = ::screwgen::__private::Real::sin_cos_of(th4);
-            let (s5, c5) = ::screwgen::__private::Real::sin_cos_of(th5);
-            let (s6, c6) = ::screwgen::__private::Real::sin_cos_of(th6);
-            let t33 = c1 * c2;
-            let t34 = c1 * s2;
-            let t36 = s1 * c2;
-            let t37 = s1 * s2;
-            let t42 = c3 * t33 - s3 * t34;
-            let t47 = s3 * t33 + c3 * t34;
-            let t52 = c3 * t36 - s3 * t37;
-            let t57 = s3 * t36 + c3 * t37;
-            let t61 = s2 * c3 + c2 * s3;
-            let t65 = c2 * c3 - s2 * s3;
-            let t69 = c4 * t42 - s4 * t47;
-            let t74 = s4 * t42 + c4 * t47;
-            let t79 = c4 * t52 - s4 * t57;
-            let t84 = s4 * t52 + c4 * t57;
-            let t88 = c4 * t61 + s4 * t65;
-            let t92 = c4 * t65 - s4 * t61;
-            let t96 = c5 * t69 + s1 * s5;
-            let t100 = s5 * t69 - s1 * c5;
-            let t104 = c5 * t79 - c1 * s5;
-            let t107 = s5 * t79 + c1 * c5;
-            let t108 = c5 * t88;
-            let t109 = s5 * t88;
-            ::screwgen::__private::Se3::from_parts(
-                ::screwgen::__private::Matrix3::new(
-                    c6 * t96 - s6 * t74,
-                    -(s6 * t96 + c6 * t74),
-                    -t100,
-                    c6 * t104 - s6 * t84,
-                    -(s6 * t104 + c6 * t84),
-                    -t107,
-                    c6 * t108 + s6 * t92,
-                    c6 * t92 - s6 * t108,
-                    -t109,
+            let (s1, c1) = sg::Real::sin_cos_of(th1);
+            let (s2, c2) = sg::Real::sin_cos_of(th2);
+            let (s3, c3) = sg::Real::sin_cos_of(th3);
+            let (s4, c4) = sg::Real::sin_cos_of(th4);
+            let (s5, c5) = sg::Real::sin_cos_of(th5);
+            let (s6, c6) = sg::Real::sin_cos_of(th6);
+            let t0 = c1 * c2;
+            let t1 = c1 * s2;
+            let t2 = s1 * c2;
+            let t3 = s1 * s2;
+            let t4 = c3 * t0 - s3 * t1;
+            let t5 = s3 * t0 + c3 * t1;
+            let t6 = c3 * t2 - s3 * t3;
+            let t7 = s3 * t2 + c3 * t3;
+            let t8 = s2 * c3 + c2 * s3;
+            let t9 = s2 * s3 - c2 * c3;
+            let t10 = c4 * t4 - s4 * t5;
+            let t11 = s4 * t4 + c4 * t5;
+            let t12 = c4 * t6 - s4 * t7;
+            let t13 = s4 * t6 + c4 * t7;
+            let t14 = c4 * t8 - s4 * t9;
+            let t15 = s4 * t8 + c4 * t9;
+            let t16 = c5 * t10 + s1 * s5;
+            let t17 = s5 * t10 - s1 * c5;
+            let t18 = c5 * t12 - c1 * s5;
+            let t19 = s5 * t12 + c1 * c5;
+            let t20 = c5 * t14;
+            let t21 = s5 * t14;
+            sg::Se3::from_parts(
+                sg::Matrix3::new(
+                    c6 * t16 - s6 * t11,
+                    -(s6 * t16 + c6 * t11),
+                    -t17,
+                    c6 * t18 - s6 * t13,
+                    -(s6 * t18 + c6 * t13),
+                    -t19,
+                    c6 * t20 - s6 * t15,
+                    -(s6 * t20 + c6 * t15),
+                    -t21,
                 ),
-                ::screwgen::__private::Vector3::new(
-                    s1 * 0.10915f64 - (t33 * 0.425f64 + t42 * 0.39225f64)
-                        + t74 * 0.09465f64 - t100 * 0.0823f64,
-                    t84 * 0.09465f64
-                        - (t36 * 0.425f64 + t52 * 0.39225f64 + c1 * 0.10915f64)
-                        - t107 * 0.0823f64,
-                    0.089159f64 - s2 * 0.425f64 - t61 * 0.39225f64 - t92 * 0.09465f64
-                        - t109 * 0.0823f64,
+                sg::Vector3::new(
+                    -(t0 * 0.425 + t4 * 0.39225 - s1 * 0.10915 - t11 * 0.09465
+                        + t17 * 0.0823),
+                    -(t2 * 0.425 + t6 * 0.39225 + c1 * 0.10915 - t13 * 0.09465
+                        + t19 * 0.0823),
+                    0.089159 - s2 * 0.425 - t8 * 0.39225 + t15 * 0.09465 - t21 * 0.0823,
                 ),
             )
         }
         /// J^s(θ), generated: 5 sin_cos, 66 multiplications, 31 additions.
         #[inline]
-        fn spatial_jacobian(
-            &self,
-            theta: &[f64; 6usize],
-        ) -> ::screwgen::__private::SMatrix<f64, 6, 6usize> {
+        fn spatial_jacobian(&self, theta: &[f64; 6]) -> sg::SMatrix<f64, 6, 6> {
             let [th1, th2, th3, th4, th5, _] = *theta;
-            let (s1, c1) = ::screwgen::__private::Real::sin_cos_of(th1);
-            let (s2, c2) = ::screwgen::__private::Real::sin_cos_of(th2);
-            let (s3, c3) = ::screwgen::__private::Real::sin_cos_of(th3);
-            let (s4, c4) = ::screwgen::__private::Real::sin_cos_of(th4);
-            let (s5, c5) = ::screwgen::__private::Real::sin_cos_of(th5);
-            let t33 = c1 * c2;
-            let t34 = c1 * s2;
-            let t36 = s1 * c2;
-            let t37 = s1 * s2;
-            let t42 = c3 * t33 - s3 * t34;
-            let t47 = s3 * t33 + c3 * t34;
-            let t52 = c3 * t36 - s3 * t37;
-            let t57 = s3 * t36 + c3 * t37;
-            let t61 = s2 * c3 + c2 * s3;
-            let t65 = c2 * c3 - s2 * s3;
-            let t74 = s4 * t42 + c4 * t47;
-            let t84 = s4 * t52 + c4 * t57;
-            let t92 = c4 * t65 - s4 * t61;
-            let t100 = s5 * (c4 * t42 - s4 * t47) - s1 * c5;
-            let t107 = s5 * (c4 * t52 - s4 * t57) + c1 * c5;
-            let t109 = s5 * (c4 * t61 + s4 * t65);
-            let t140 = t33 * 0.425f64;
-            let t142 = t36 * 0.425f64;
-            let t146 = 0.089159f64 - s2 * 0.425f64;
-            let t155 = t140 + t42 * 0.39225f64;
-            let t157 = t142 + t52 * 0.39225f64;
-            let t159 = t146 - t61 * 0.39225f64;
-            let t166 = s1 * 0.10915f64 - t155;
-            let t167 = t157 + c1 * 0.10915f64;
-            let t177 = t166 + t74 * 0.09465f64;
-            let t178 = t84 * 0.09465f64 - t167;
-            let t179 = t159 - t92 * 0.09465f64;
-            ::screwgen::__private::SMatrix::<
-                f64,
-                6,
-                6usize,
-            >::from_array_storage(
-                ::screwgen::__private::ArrayStorage([
-                    [0f64, 0f64, 0f64, 0f64, 0f64, 1f64],
-                    [c1 * 0.089159f64, s1 * 0.089159f64, 0f64, s1, -c1, 0f64],
-                    [c1 * t146, s1 * t146, c1 * t140 + s1 * t142, s1, -c1, 0f64],
-                    [c1 * t159, s1 * t159, c1 * t155 + s1 * t157, s1, -c1, 0f64],
+            let (s1, c1) = sg::Real::sin_cos_of(th1);
+            let (s2, c2) = sg::Real::sin_cos_of(th2);
+            let (s3, c3) = sg::Real::sin_cos_of(th3);
+            let (s4, c4) = sg::Real::sin_cos_of(th4);
+            let (s5, c5) = sg::Real::sin_cos_of(th5);
+            let t0 = c1 * c2;
+            let t1 = c1 * s2;
+            let t2 = s1 * c2;
+            let t3 = s1 * s2;
+            let t4 = c3 * t0 - s3 * t1;
+            let t5 = s3 * t0 + c3 * t1;
+            let t6 = c3 * t2 - s3 * t3;
+            let t7 = s3 * t2 + c3 * t3;
+            let t8 = s2 * c3 + c2 * s3;
+            let t9 = s2 * s3 - c2 * c3;
+            let t10 = s4 * t4 + c4 * t5;
+            let t11 = s4 * t6 + c4 * t7;
+            let t12 = s4 * t8 + c4 * t9;
+            let t13 = s5 * (c4 * t4 - s4 * t5) - s1 * c5;
+            let t14 = s5 * (c4 * t6 - s4 * t7) + c1 * c5;
+            let t15 = s5 * (c4 * t8 - s4 * t9);
+            let t16 = t0 * 0.425;
+            let t17 = t2 * 0.425;
+            let t18 = 0.089159 - s2 * 0.425;
+            let t19 = t16 + t4 * 0.39225;
+            let t20 = t17 + t6 * 0.39225;
+            let t21 = t18 - t8 * 0.39225;
+            let t22 = t19 - s1 * 0.10915;
+            let t23 = t20 + c1 * 0.10915;
+            let t24 = t22 - t10 * 0.09465;
+            let t25 = t23 - t11 * 0.09465;
+            let t26 = t21 + t12 * 0.09465;
+            sg::SMatrix::from_array_storage(
+                sg::ArrayStorage([
+                    [0.0, 0.0, 0.0, 0.0, 0.0, 1.0],
+                    [c1 * 0.089159, s1 * 0.089159, 0.0, s1, -c1, 0.0],
+                    [c1 * t18, s1 * t18, c1 * t16 + s1 * t17, s1, -c1, 0.0],
+                    [c1 * t21, s1 * t21, c1 * t19 + s1 * t20, s1, -c1, 0.0],
                     [
-                        t92 * t167 - t84 * t159,
-                        t74 * t159 + t92 * t166,
-                        t84 * t166 + t74 * t167,
-                        t74,
-                        t84,
-                        -t92,
+                        -(t12 * t23 + t11 * t21),
+                        t10 * t21 + t12 * t22,
+                        t10 * t23 - t11 * t22,
+                        t10,
+                        t11,
+                        t12,
                     ],
                     [
-                        t107 * t179 - t109 * t178,
-                        t109 * t177 - t100 * t179,
-                        t100 * t178 - t107 * t177,
-                        -t100,
-                        -t107,
-                        -t109,
+                        t15 * t25 + t14 * t26,
+                        -(t13 * t26 + t15 * t24),
+                        t14 * t24 - t13 * t25,
+                        -t13,
+                        -t14,
+                        -t15,
                     ],
                 ]),
             )
         }
         /// J^b(θ), generated: 5 sin_cos, 75 multiplications, 35 additions.
         #[inline]
-        fn body_jacobian(
-            &self,
-            theta: &[f64; 6usize],
-        ) -> ::screwgen::__private::SMatrix<f64, 6, 6usize> {
+        fn body_jacobian(&self, theta: &[f64; 6]) -> sg::SMatrix<f64, 6, 6> {
             let [_, th2, th3, th4, th5, th6] = *theta;
-            let (s2, c2) = ::screwgen::__private::Real::sin_cos_of(th2);
-            let (s3, c3) = ::screwgen::__private::Real::sin_cos_of(th3);
-            let (s4, c4) = ::screwgen::__private::Real::sin_cos_of(th4);
-            let (s5, c5) = ::screwgen::__private::Real::sin_cos_of(th5);
-            let (s6, c6) = ::screwgen::__private::Real::sin_cos_of(th6);
-            let t594 = c5 * c6;
-            let t595 = c5 * s6;
-            let t597 = s5 * c6;
-            let t599 = s5 * s6;
-            let t601 = s5 * 0.0823f64;
-            let t605 = -0.10915f64 - c5 * 0.0823f64;
-            let t621 = c4 * t594 - s4 * s6;
-            let t626 = c4 * t595 + s4 * c6;
-            let t628 = c4 * s5;
-            let t632 = s4 * t594 + c4 * s6;
-            let t636 = c4 * c6 - s4 * t595;
-            let t637 = s4 * s5;
-            let t648 = s4 * t601 + c4 * 0.09465f64;
-            let t650 = s4 * 0.09465f64 - c4 * t601 - 0.39225f64;
-            let t668 = c3 * t621 - s3 * t632;
-            let t673 = c3 * t626 + s3 * t636;
-            let t679 = s3 * t637 - c3 * t628;
-            let t682 = s3 * t621 + c3 * t632;
-            let t686 = c3 * t636 - s3 * t626;
-            let t691 = s3 * t628 + c3 * t637;
-            let t700 = s3 * t650 - c3 * t648;
-            let t701 = c3 * t650 + s3 * t648 - 0.425f64;
-            let t746 = c2 * t701 - s2 * t700;
-            ::screwgen::__private::SMatrix::<
-                f64,
-                6,
-                6usize,
-            >::from_array_storage(
-                ::screwgen::__private::ArrayStorage([
+            let (s2, c2) = sg::Real::sin_cos_of(th2);
+            let (s3, c3) = sg::Real::sin_cos_of(th3);
+            let (s4, c4) = sg::Real::sin_cos_of(th4);
+            let (s5, c5) = sg::Real::sin_cos_of(th5);
+            let (s6, c6) = sg::Real::sin_cos_of(th6);
+            let t0 = c5 * c6;
+            let t1 = c5 * s6;
+            let t2 = s5 * c6;
+            let t3 = s5 * s6;
+            let t4 = s5 * 0.0823;
+            let t5 = -0.10915 - c5 * 0.0823;
+            let t6 = c4 * t0 - s4 * s6;
+            let t7 = c4 * t1 + s4 * c6;
+            let t8 = c4 * s5;
+            let t9 = s4 * t0 + c4 * s6;
+            let t10 = s4 * t1 - c4 * c6;
+            let t11 = s4 * s5;
+            let t12 = s4 * t4 + c4 * 0.09465;
+            let t13 = -0.39225 - (c4 * t4 - s4 * 0.09465);
+            let t14 = c3 * t6 - s3 * t9;
+            let t15 = c3 * t7 - s3 * t10;
+            let t16 = c3 * t8 - s3 * t11;
+            let t17 = s3 * t6 + c3 * t9;
+            let t18 = s3 * t7 + c3 * t10;
+            let t19 = s3 * t8 + c3 * t11;
+            let t20 = s3 * t13 - c3 * t12;
+            let t21 = c3 * t13 + s3 * t12 - 0.425;
+            let t22 = c2 * t21 - s2 * t20;
+            sg::SMatrix::from_array_storage(
+                sg::ArrayStorage([
                     [
-                        -(t605 * (c2 * t668 - s2 * t682) + t597 * t746),
-                        t605 * (c2 * t673 + s2 * t686) + t599 * t746,
-                        -(t605 * (c2 * t679 + s2 * t691) + c5 * t746),
-                        s2 * t668 + c2 * t682,
-                        c2 * t686 - s2 * t673,
-                        s2 * t679 - c2 * t691,
+                        -(t5 * (c2 * t14 - s2 * t17) + t2 * t22),
+                        t5 * (c2 * t15 - s2 * t18) + t3 * t22,
+                        t5 * (c2 * t16 - s2 * t19) - c5 * t22,
+                        s2 * t14 + c2 * t17,
+                        -(s2 * t15 + c2 * t18),
+                        -(s2 * t16 + c2 * t19),
                     ],
                     [
-                        t682 * t701 - t668 * t700,
-                        t673 * t700 + t686 * t701,
-                        -(t679 * t700 + t691 * t701),
-                        t597,
-                        -t599,
+                        t17 * t21 - t14 * t20,
+                        t15 * t20 - t18 * t21,
+                        t16 * t20 - t19 * t21,
+                        t2,
+                        -t3,
                         c5,
                     ],
                     [
-                        t621 * t648 + t632 * t650,
-                        t636 * t650 - t626 * t648,
-                        -(t628 * t648 + t637 * t650),
-                        t597,
-                        -t599,
+                        t6 * t12 + t9 * t13,
+                        -(t7 * t12 + t10 * t13),
+                        -(t8 * t12 + t11 * t13),
+                        t2,
+                        -t3,
                         c5,
                     ],
                     [
-                        0.09465f64 * t594 - s6 * t601,
-                        -(0.09465f64 * t595 + c6 * t601),
-                        -(s5 * 0.09465f64),
-                        t597,
-                        -t599,
+                        0.09465 * t0 - s6 * t4,
+                        -(0.09465 * t1 + c6 * t4),
+                        -(s5 * 0.09465),
+                        t2,
+                        -t3,
                         c5,
                     ],
-                    [-(c6 * 0.0823f64), s6 * 0.0823f64, 0f64, -s6, -c6, 0f64],
-                    [0f64, 0f64, 0f64, 0f64, 0f64, 1f64],
+                    [-(c6 * 0.0823), s6 * 0.0823, 0.0, -s6, -c6, 0.0],
+                    [0.0, 0.0, 0.0, 0.0, 0.0, 1.0],
                 ]),
             )
         }
@@ -535,391 +475,272 @@ const _: () = {
         #[inline]
         fn hybrid_jacobian(
             &self,
-            theta: &[f64; 6usize],
-            point: &::screwgen::__private::Vector3<f64>,
-        ) -> ::screwgen::__private::SMatrix<f64, 6, 6usize> {
+            theta: &[f64; 6],
+            point: &sg::Vector3<f64>,
+        ) -> sg::SMatrix<f64, 6, 6> {
             let [th1, th2, th3, th4, th5, th6] = *theta;
-            let (s1, c1) = ::screwgen::__private::Real::sin_cos_of(th1);
-            let (s2, c2) = ::screwgen::__private::Real::sin_cos_of(th2);
-            let (s3, c3) = ::screwgen::__private::Real::sin_cos_of(th3);
-            let (s4, c4) = ::screwgen::__private::Real::sin_cos_of(th4);
-            let (s5, c5) = ::screwgen::__private::Real::sin_cos_of(th5);
-            let (s6, c6) = ::screwgen::__private::Real::sin_cos_of(th6);
-            let t33 = c1 * c2;
-            let t34 = c1 * s2;
-            let t36 = s1 * c2;
-            let t37 = s1 * s2;
-            let t42 = c3 * t33 - s3 * t34;
-            let t47 = s3 * t33 + c3 * t34;
-            let t52 = c3 * t36 - s3 * t37;
-            let t57 = s3 * t36 + c3 * t37;
-            let t61 = s2 * c3 + c2 * s3;
-            let t65 = c2 * c3 - s2 * s3;
-            let t69 = c4 * t42 - s4 * t47;
-            let t74 = s4 * t42 + c4 * t47;
-            let t79 = c4 * t52 - s4 * t57;
-            let t84 = s4 * t52 + c4 * t57;
-            let t88 = c4 * t61 + s4 * t65;
-            let t92 = c4 * t65 - s4 * t61;
-            let t96 = c5 * t69 + s1 * s5;
-            let t100 = s5 * t69 - s1 * c5;
-            let t104 = c5 * t79 - c1 * s5;
-            let t107 = s5 * t79 + c1 * c5;
-            let t108 = c5 * t88;
-            let t109 = s5 * t88;
-            let t140 = t33 * 0.425f64;
-            let t142 = t36 * 0.425f64;
-            let t146 = 0.089159f64 - s2 * 0.425f64;
-            let t155 = t140 + t42 * 0.39225f64;
-            let t157 = t142 + t52 * 0.39225f64;
-            let t159 = t146 - t61 * 0.39225f64;
-            let t166 = s1 * 0.10915f64 - t155;
-            let t167 = t157 + c1 * 0.10915f64;
-            let t177 = t166 + t74 * 0.09465f64;
-            let t178 = t84 * 0.09465f64 - t167;
-            let t179 = t159 - t92 * 0.09465f64;
-            let t514 = t177 - t100 * 0.0823f64
-                + ((c6 * t96 - s6 * t74) * point.x - (s6 * t96 + c6 * t74) * point.y
-                    - t100 * point.z);
-            let t515 = t178 - t107 * 0.0823f64
-                + ((c6 * t104 - s6 * t84) * point.x - (s6 * t104 + c6 * t84) * point.y
-                    - t107 * point.z);
-            let t516 = t179 - t109 * 0.0823f64
-                + ((c6 * t108 + s6 * t92) * point.x + (c6 * t92 - s6 * t108) * point.y
-                    - t109 * point.z);
-            let t519 = t516 - 0.089159f64;
-            let t531 = t516 - t146;
-            let t543 = t516 - t159;
-            let t553 = t514 - t166;
-            let t554 = t167 + t515;
-            let t570 = t514 - t177;
-            let t572 = t515 - t178;
-            let t574 = t516 - t179;
-            ::screwgen::__private::SMatrix::<
-                f64,
-                6,
-                6usize,
-            >::from_array_storage(
-                ::screwgen::__private::ArrayStorage([
-                    [-t515, t514, 0f64, 0f64, 0f64, 1f64],
-                    [-(c1 * t519), -(s1 * t519), s1 * t515 + c1 * t514, s1, -c1, 0f64],
+            let (s1, c1) = sg::Real::sin_cos_of(th1);
+            let (s2, c2) = sg::Real::sin_cos_of(th2);
+            let (s3, c3) = sg::Real::sin_cos_of(th3);
+            let (s4, c4) = sg::Real::sin_cos_of(th4);
+            let (s5, c5) = sg::Real::sin_cos_of(th5);
+            let (s6, c6) = sg::Real::sin_cos_of(th6);
+            let t0 = c1 * c2;
+            let t1 = c1 * s2;
+            let t2 = s1 * c2;
+            let t3 = s1 * s2;
+            let t4 = c3 * t0 - s3 * t1;
+            let t5 = s3 * t0 + c3 * t1;
+            let t6 = c3 * t2 - s3 * t3;
+            let t7 = s3 * t2 + c3 * t3;
+            let t8 = s2 * c3 + c2 * s3;
+            let t9 = s2 * s3 - c2 * c3;
+            let t10 = c4 * t4 - s4 * t5;
+            let t11 = s4 * t4 + c4 * t5;
+            let t12 = c4 * t6 - s4 * t7;
+            let t13 = s4 * t6 + c4 * t7;
+            let t14 = c4 * t8 - s4 * t9;
+            let t15 = s4 * t8 + c4 * t9;
+            let t16 = c5 * t10 + s1 * s5;
+            let t17 = s5 * t10 - s1 * c5;
+            let t18 = c5 * t12 - c1 * s5;
+            let t19 = s5 * t12 + c1 * c5;
+            let t20 = c5 * t14;
+            let t21 = s5 * t14;
+            let t22 = t0 * 0.425;
+            let t23 = t2 * 0.425;
+            let t24 = 0.089159 - s2 * 0.425;
+            let t25 = t22 + t4 * 0.39225;
+            let t26 = t23 + t6 * 0.39225;
+            let t27 = t24 - t8 * 0.39225;
+            let t28 = t25 - s1 * 0.10915;
+            let t29 = t26 + c1 * 0.10915;
+            let t30 = t28 - t11 * 0.09465;
+            let t31 = t29 - t13 * 0.09465;
+            let t32 = t27 + t15 * 0.09465;
+            let t33 = t30 + t17 * 0.0823
+                - ((c6 * t16 - s6 * t11) * point.x - (s6 * t16 + c6 * t11) * point.y
+                    - t17 * point.z);
+            let t34 = t31 + t19 * 0.0823
+                - ((c6 * t18 - s6 * t13) * point.x - (s6 * t18 + c6 * t13) * point.y
+                    - t19 * point.z);
+            let t35 = t32 - t21 * 0.0823
+                + ((c6 * t20 - s6 * t15) * point.x - (s6 * t20 + c6 * t15) * point.y
+                    - t21 * point.z);
+            let t36 = t35 - 0.089159;
+            let t37 = t24 - t35;
+            let t38 = t27 - t35;
+            let t39 = t28 - t33;
+            let t40 = t29 - t34;
+            let t41 = t30 - t33;
+            let t42 = t31 - t34;
+            let t43 = t32 - t35;
+            sg::SMatrix::from_array_storage(
+                sg::ArrayStorage([
+                    [t34, -t33, 0.0, 0.0, 0.0, 1.0],
+                    [-(c1 * t36), -(s1 * t36), -(s1 * t34 + c1 * t33), s1, -c1, 0.0],
                     [
-                        -(c1 * t531),
-                        -(s1 * t531),
-                        s1 * (t142 + t515) + c1 * (t140 + t514),
+                        c1 * t37,
+                        s1 * t37,
+                        s1 * (t23 - t34) + c1 * (t22 - t33),
                         s1,
                         -c1,
-                        0f64,
+                        0.0,
                     ],
                     [
-                        -(c1 * t543),
-                        -(s1 * t543),
-                        s1 * (t157 + t515) + c1 * (t155 + t514),
+                        c1 * t38,
+                        s1 * t38,
+                        s1 * (t26 - t34) + c1 * (t25 - t33),
                         s1,
                         -c1,
-                        0f64,
+                        0.0,
                     ],
                     [
-                        t84 * t543 + t92 * t554,
-                        -(t92 * t553 + t74 * t543),
-                        t74 * t554 - t84 * t553,
-                        t74,
-                        t84,
-                        -t92,
+                        -(t13 * t38 + t15 * t40),
+                        t15 * t39 + t11 * t38,
+                        t11 * t40 - t13 * t39,
+                        t11,
+                        t13,
+                        t15,
                     ],
                     [
-                        t109 * t572 - t107 * t574,
-                        t100 * t574 - t109 * t570,
-                        t107 * t570 - t100 * t572,
-                        -t100,
-                        -t107,
-                        -t109,
+                        t19 * t43 + t21 * t42,
+                        -(t21 * t41 + t17 * t43),
+                        t19 * t41 - t17 * t42,
+                        -t17,
+                        -t19,
+                        -t21,
                     ],
                 ]),
             )
         }
-        /// The coordinate Jacobian ∂p/∂θ of the tool point, generated: 6 sin_cos, 97 multiplications, 64 additions.
+        /// The coordinate Jacobian ∂p/∂θ of the tool point: the linear rows of `hybrid_jacobian` (6 sin_cos, 97 multiplications, 64 additions; its angular rows cost nothing more).
         #[inline]
         fn point_jacobian(
             &self,
-            theta: &[f64; 6usize],
-            point: &::screwgen::__private::Vector3<f64>,
-        ) -> ::screwgen::__private::SMatrix<f64, 3, 6usize> {
-            let [th1, th2, th3, th4, th5, th6] = *theta;
-            let (s1, c1) = ::screwgen::__private::Real::sin_cos_of(th1);
-            let (s2, c2) = ::screwgen::__private::Real::sin_cos_of(th2);
-            let (s3, c3) = ::screwgen::__private::Real::sin_cos_of(th3);
-            let (s4, c4) = ::screwgen::__private::Real::sin_cos_of(th4);
-            let (s5, c5) = ::screwgen::__private::Real::sin_cos_of(th5);
-            let (s6, c6) = ::screwgen::__private::Real::sin_cos_of(th6);
-            let t33 = c1 * c2;
-            let t34 = c1 * s2;
-            let t36 = s1 * c2;
-            let t37 = s1 * s2;
-            let t42 = c3 * t33 - s3 * t34;
-            let t47 = s3 * t33 + c3 * t34;
-            let t52 = c3 * t36 - s3 * t37;
-            let t57 = s3 * t36 + c3 * t37;
-            let t61 = s2 * c3 + c2 * s3;
-            let t65 = c2 * c3 - s2 * s3;
-            let t69 = c4 * t42 - s4 * t47;
-            let t74 = s4 * t42 + c4 * t47;
-            let t79 = c4 * t52 - s4 * t57;
-            let t84 = s4 * t52 + c4 * t57;
-            let t88 = c4 * t61 + s4 * t65;
-            let t92 = c4 * t65 - s4 * t61;
-            let t96 = c5 * t69 + s1 * s5;
-            let t100 = s5 * t69 - s1 * c5;
-            let t104 = c5 * t79 - c1 * s5;
-            let t107 = s5 * t79 + c1 * c5;
-            let t108 = c5 * t88;
-            let t109 = s5 * t88;
-            let t140 = t33 * 0.425f64;
-            let t142 = t36 * 0.425f64;
-            let t146 = 0.089159f64 - s2 * 0.425f64;
-            let t155 = t140 + t42 * 0.39225f64;
-            let t157 = t142 + t52 * 0.39225f64;
-            let t159 = t146 - t61 * 0.39225f64;
-            let t166 = s1 * 0.10915f64 - t155;
-            let t167 = t157 + c1 * 0.10915f64;
-            let t177 = t166 + t74 * 0.09465f64;
-            let t178 = t84 * 0.09465f64 - t167;
-            let t179 = t159 - t92 * 0.09465f64;
-            let t514 = t177 - t100 * 0.0823f64
-                + ((c6 * t96 - s6 * t74) * point.x - (s6 * t96 + c6 * t74) * point.y
-                    - t100 * point.z);
-            let t515 = t178 - t107 * 0.0823f64
-                + ((c6 * t104 - s6 * t84) * point.x - (s6 * t104 + c6 * t84) * point.y
-                    - t107 * point.z);
-            let t516 = t179 - t109 * 0.0823f64
-                + ((c6 * t108 + s6 * t92) * point.x + (c6 * t92 - s6 * t108) * point.y
-                    - t109 * point.z);
-            let t519 = t516 - 0.089159f64;
-            let t531 = t516 - t146;
-            let t543 = t516 - t159;
-            let t553 = t514 - t166;
-            let t554 = t167 + t515;
-            let t570 = t514 - t177;
-            let t572 = t515 - t178;
-            let t574 = t516 - t179;
-            ::screwgen::__private::SMatrix::<
-                f64,
-                3,
-                6usize,
-            >::from_array_storage(
-                ::screwgen::__private::ArrayStorage([
-                    [-t515, t514, 0f64],
-                    [-(c1 * t519), -(s1 * t519), s1 * t515 + c1 * t514],
-                    [
-                        -(c1 * t531),
-                        -(s1 * t531),
-                        s1 * (t142 + t515) + c1 * (t140 + t514),
-                    ],
-                    [
-                        -(c1 * t543),
-                        -(s1 * t543),
-                        s1 * (t157 + t515) + c1 * (t155 + t514),
-                    ],
-                    [
-                        t84 * t543 + t92 * t554,
-                        -(t92 * t553 + t74 * t543),
-                        t74 * t554 - t84 * t553,
-                    ],
-                    [
-                        t109 * t572 - t107 * t574,
-                        t100 * t574 - t109 * t570,
-                        t107 * t570 - t100 * t572,
-                    ],
-                ]),
-            )
+            theta: &[f64; 6],
+            point: &sg::Vector3<f64>,
+        ) -> sg::SMatrix<f64, 3, 6> {
+            self.hybrid_jacobian(theta, point).fixed_rows::<3>(0).into_owned()
         }
         #[inline]
-        fn joint_limits(&self) -> [::core::option::Option<[f64; 2]>; 6usize] {
+        fn joint_limits(&self) -> [::core::option::Option<[f64; 2]>; 6] {
             [
-                ::core::option::Option::Some([
-                    -6.283185307179586f64,
-                    6.283185307179586f64,
-                ]),
-                ::core::option::Option::Some([
-                    -6.283185307179586f64,
-                    6.283185307179586f64,
-                ]),
-                ::core::option::Option::Some([
-                    -6.283185307179586f64,
-                    6.283185307179586f64,
-                ]),
-                ::core::option::Option::Some([
-                    -6.283185307179586f64,
-                    6.283185307179586f64,
-                ]),
-                ::core::option::Option::Some([
-                    -6.283185307179586f64,
-                    6.283185307179586f64,
-                ]),
-                ::core::option::Option::Some([
-                    -6.283185307179586f64,
-                    6.283185307179586f64,
-                ]),
+                ::core::option::Option::Some([-6.283185307179586, 6.283185307179586]),
+                ::core::option::Option::Some([-6.283185307179586, 6.283185307179586]),
+                ::core::option::Option::Some([-6.283185307179586, 6.283185307179586]),
+                ::core::option::Option::Some([-6.283185307179586, 6.283185307179586]),
+                ::core::option::Option::Some([-6.283185307179586, 6.283185307179586]),
+                ::core::option::Option::Some([-6.283185307179586, 6.283185307179586]),
             ]
         }
         /// g_e, J^s and J^b together, generated: 6 sin_cos, 157 multiplications, 76 additions.
         #[inline]
-        fn kinematics(
-            &self,
-            theta: &[f64; 6usize],
-        ) -> ::screwgen::__private::PoseAndJacobians<f64, 6usize> {
+        fn kinematics(&self, theta: &[f64; 6]) -> sg::PoseAndJacobians<f64, 6> {
             let [th1, th2, th3, th4, th5, th6] = *theta;
-            let (s1, c1) = ::screwgen::__private::Real::sin_cos_of(th1);
-            let (s2, c2) = ::screwgen::__private::Real::sin_cos_of(th2);
-            let (s3, c3) = ::screwgen::__private::Real::sin_cos_of(th3);
-            let (s4, c4) = ::screwgen::__private::Real::sin_cos_of(th4);
-            let (s5, c5) = ::screwgen::__private::Real::sin_cos_of(th5);
-            let (s6, c6) = ::screwgen::__private::Real::sin_cos_of(th6);
-            let t33 = c1 * c2;
-            let t34 = c1 * s2;
-            let t36 = s1 * c2;
-            let t37 = s1 * s2;
-            let t42 = c3 * t33 - s3 * t34;
-            let t47 = s3 * t33 + c3 * t34;
-            let t52 = c3 * t36 - s3 * t37;
-            let t57 = s3 * t36 + c3 * t37;
-            let t61 = s2 * c3 + c2 * s3;
-            let t65 = c2 * c3 - s2 * s3;
-            let t74 = s4 * t42 + c4 * t47;
-            let t84 = s4 * t52 + c4 * t57;
-            let t92 = c4 * t65 - s4 * t61;
-            let t98 = s1 * c5;
-            let t100 = s5 * (c4 * t42 - s4 * t47) - t98;
-            let t106 = c1 * c5;
-            let t107 = s5 * (c4 * t52 - s4 * t57) + t106;
-            let t109 = s5 * (c4 * t61 + s4 * t65);
-            let t140 = t33 * 0.425f64;
-            let t142 = t36 * 0.425f64;
-            let t146 = 0.089159f64 - s2 * 0.425f64;
-            let t155 = t140 + t42 * 0.39225f64;
-            let t157 = t142 + t52 * 0.39225f64;
-            let t159 = t146 - t61 * 0.39225f64;
-            let t166 = s1 * 0.10915f64 - t155;
-            let t167 = t157 + c1 * 0.10915f64;
-            let t177 = t166 + t74 * 0.09465f64;
-            let t178 = t84 * 0.09465f64 - t167;
-            let t179 = t159 - t92 * 0.09465f64;
-            let t594 = c5 * c6;
-            let t595 = c5 * s6;
-            let t597 = s5 * c6;
-            let t599 = s5 * s6;
-            let t601 = s5 * 0.0823f64;
-            let t605 = -0.10915f64 - c5 * 0.0823f64;
-            let t621 = c4 * t594 - s4 * s6;
-            let t626 = c4 * t595 + s4 * c6;
-            let t628 = c4 * s5;
-            let t632 = s4 * t594 + c4 * s6;
-            let t636 = c4 * c6 - s4 * t595;
-            let t637 = s4 * s5;
-            let t648 = s4 * t601 + c4 * 0.09465f64;
-            let t650 = s4 * 0.09465f64 - c4 * t601 - 0.39225f64;
-            let t668 = c3 * t621 - s3 * t632;
-            let t673 = c3 * t626 + s3 * t636;
-            let t679 = s3 * t637 - c3 * t628;
-            let t682 = s3 * t621 + c3 * t632;
-            let t686 = c3 * t636 - s3 * t626;
-            let t691 = s3 * t628 + c3 * t637;
-            let t700 = s3 * t650 - c3 * t648;
-            let t701 = c3 * t650 + s3 * t648 - 0.425f64;
-            let t721 = c2 * t668 - s2 * t682;
-            let t726 = c2 * t673 + s2 * t686;
-            let t731 = c2 * t679 + s2 * t691;
-            let t734 = s2 * t668 + c2 * t682;
-            let t738 = c2 * t686 - s2 * t673;
-            let t742 = s2 * t679 - c2 * t691;
-            let t746 = c2 * t701 - s2 * t700;
-            ::screwgen::__private::PoseAndJacobians {
-                pose: ::screwgen::__private::Se3::from_parts(
-                    ::screwgen::__private::Matrix3::new(
-                        c1 * t721 + s1 * t597,
-                        -(c1 * t726 + s1 * t599),
-                        t98 + c1 * t731,
-                        s1 * t721 - c1 * t597,
-                        c1 * t599 - s1 * t726,
-                        s1 * t731 - t106,
-                        t734,
-                        t738,
-                        t742,
+            let (s1, c1) = sg::Real::sin_cos_of(th1);
+            let (s2, c2) = sg::Real::sin_cos_of(th2);
+            let (s3, c3) = sg::Real::sin_cos_of(th3);
+            let (s4, c4) = sg::Real::sin_cos_of(th4);
+            let (s5, c5) = sg::Real::sin_cos_of(th5);
+            let (s6, c6) = sg::Real::sin_cos_of(th6);
+            let t0 = c1 * c2;
+            let t1 = c1 * s2;
+            let t2 = s1 * c2;
+            let t3 = s1 * s2;
+            let t4 = c3 * t0 - s3 * t1;
+            let t5 = s3 * t0 + c3 * t1;
+            let t6 = c3 * t2 - s3 * t3;
+            let t7 = s3 * t2 + c3 * t3;
+            let t8 = s2 * c3 + c2 * s3;
+            let t9 = s2 * s3 - c2 * c3;
+            let t10 = s4 * t4 + c4 * t5;
+            let t11 = s4 * t6 + c4 * t7;
+            let t12 = s4 * t8 + c4 * t9;
+            let t13 = s1 * c5;
+            let t14 = s5 * (c4 * t4 - s4 * t5) - t13;
+            let t15 = c1 * c5;
+            let t16 = s5 * (c4 * t6 - s4 * t7) + t15;
+            let t17 = s5 * (c4 * t8 - s4 * t9);
+            let t18 = t0 * 0.425;
+            let t19 = t2 * 0.425;
+            let t20 = 0.089159 - s2 * 0.425;
+            let t21 = t18 + t4 * 0.39225;
+            let t22 = t19 + t6 * 0.39225;
+            let t23 = t20 - t8 * 0.39225;
+            let t24 = t21 - s1 * 0.10915;
+            let t25 = t22 + c1 * 0.10915;
+            let t26 = t24 - t10 * 0.09465;
+            let t27 = t25 - t11 * 0.09465;
+            let t28 = t23 + t12 * 0.09465;
+            let t29 = c5 * c6;
+            let t30 = c5 * s6;
+            let t31 = s5 * c6;
+            let t32 = s5 * s6;
+            let t33 = s5 * 0.0823;
+            let t34 = -0.10915 - c5 * 0.0823;
+            let t35 = c4 * t29 - s4 * s6;
+            let t36 = c4 * t30 + s4 * c6;
+            let t37 = c4 * s5;
+            let t38 = s4 * t29 + c4 * s6;
+            let t39 = s4 * t30 - c4 * c6;
+            let t40 = s4 * s5;
+            let t41 = s4 * t33 + c4 * 0.09465;
+            let t42 = -0.39225 - (c4 * t33 - s4 * 0.09465);
+            let t43 = c3 * t35 - s3 * t38;
+            let t44 = c3 * t36 - s3 * t39;
+            let t45 = c3 * t37 - s3 * t40;
+            let t46 = s3 * t35 + c3 * t38;
+            let t47 = s3 * t36 + c3 * t39;
+            let t48 = s3 * t37 + c3 * t40;
+            let t49 = s3 * t42 - c3 * t41;
+            let t50 = c3 * t42 + s3 * t41 - 0.425;
+            let t51 = c2 * t43 - s2 * t46;
+            let t52 = c2 * t44 - s2 * t47;
+            let t53 = c2 * t45 - s2 * t48;
+            let t54 = s2 * t43 + c2 * t46;
+            let t55 = s2 * t44 + c2 * t47;
+            let t56 = s2 * t45 + c2 * t48;
+            let t57 = c2 * t50 - s2 * t49;
+            sg::PoseAndJacobians {
+                pose: sg::Se3::from_parts(
+                    sg::Matrix3::new(
+                        c1 * t51 + s1 * t31,
+                        -(c1 * t52 + s1 * t32),
+                        t13 - c1 * t53,
+                        s1 * t51 - c1 * t31,
+                        c1 * t32 - s1 * t52,
+                        -(t15 + s1 * t53),
+                        t54,
+                        -t55,
+                        -t56,
                     ),
-                    ::screwgen::__private::Vector3::new(
-                        c1 * t746 - s1 * t605,
-                        s1 * t746 + c1 * t605,
-                        0.089159f64 + (s2 * t701 + c2 * t700),
+                    sg::Vector3::new(
+                        c1 * t57 - s1 * t34,
+                        s1 * t57 + c1 * t34,
+                        0.089159 + (s2 * t50 + c2 * t49),
                     ),
                 ),
-                spatial_jacobian: ::screwgen::__private::SMatrix::<
-                    f64,
-                    6,
-                    6usize,
-                >::from_array_storage(
-                    ::screwgen::__private::ArrayStorage([
-                        [0f64, 0f64, 0f64, 0f64, 0f64, 1f64],
-                        [c1 * 0.089159f64, s1 * 0.089159f64, 0f64, s1, -c1, 0f64],
-                        [c1 * t146, s1 * t146, c1 * t140 + s1 * t142, s1, -c1, 0f64],
-                        [c1 * t159, s1 * t159, c1 * t155 + s1 * t157, s1, -c1, 0f64],
+                spatial_jacobian: sg::SMatrix::from_array_storage(
+                    sg::ArrayStorage([
+                        [0.0, 0.0, 0.0, 0.0, 0.0, 1.0],
+                        [c1 * 0.089159, s1 * 0.089159, 0.0, s1, -c1, 0.0],
+                        [c1 * t20, s1 * t20, c1 * t18 + s1 * t19, s1, -c1, 0.0],
+                        [c1 * t23, s1 * t23, c1 * t21 + s1 * t22, s1, -c1, 0.0],
                         [
-                            t92 * t167 - t84 * t159,
-                            t74 * t159 + t92 * t166,
-                            t84 * t166 + t74 * t167,
-                            t74,
-                            t84,
-                            -t92,
+                            -(t12 * t25 + t11 * t23),
+                            t10 * t23 + t12 * t24,
+                            t10 * t25 - t11 * t24,
+                            t10,
+                            t11,
+                            t12,
                         ],
                         [
-                            t107 * t179 - t109 * t178,
-                            t109 * t177 - t100 * t179,
-                            t100 * t178 - t107 * t177,
-                            -t100,
-                            -t107,
-                            -t109,
+                            t17 * t27 + t16 * t28,
+                            -(t14 * t28 + t17 * t26),
+                            t16 * t26 - t14 * t27,
+                            -t14,
+                            -t16,
+                            -t17,
                         ],
                     ]),
                 ),
-                body_jacobian: ::screwgen::__private::SMatrix::<
-                    f64,
-                    6,
-                    6usize,
-                >::from_array_storage(
-                    ::screwgen::__private::ArrayStorage([
+                body_jacobian: sg::SMatrix::from_array_storage(
+                    sg::ArrayStorage([
                         [
-                            -(t605 * t721 + t597 * t746),
-                            t605 * t726 + t599 * t746,
-                            -(t605 * t731 + c5 * t746),
-                            t734,
-                            t738,
-                            t742,
+                            -(t34 * t51 + t31 * t57),
+                            t34 * t52 + t32 * t57,
+                            t34 * t53 - c5 * t57,
+                            t54,
+                            -t55,
+                            -t56,
                         ],
                         [
-                            t682 * t701 - t668 * t700,
-                            t673 * t700 + t686 * t701,
-                            -(t679 * t700 + t691 * t701),
-                            t597,
-                            -t599,
+                            t46 * t50 - t43 * t49,
+                            t44 * t49 - t47 * t50,
+                            t45 * t49 - t48 * t50,
+                            t31,
+                            -t32,
                             c5,
                         ],
                         [
-                            t621 * t648 + t632 * t650,
-                            t636 * t650 - t626 * t648,
-                            -(t628 * t648 + t637 * t650),
-                            t597,
-                            -t599,
+                            t35 * t41 + t38 * t42,
+                            -(t36 * t41 + t39 * t42),
+                            -(t37 * t41 + t40 * t42),
+                            t31,
+                            -t32,
                             c5,
                         ],
                         [
-                            0.09465f64 * t594 - s6 * t601,
-                            -(0.09465f64 * t595 + c6 * t601),
-                            -(s5 * 0.09465f64),
-                            t597,
-                            -t599,
+                            0.09465 * t29 - s6 * t33,
+                            -(0.09465 * t30 + c6 * t33),
+                            -(s5 * 0.09465),
+                            t31,
+                            -t32,
                             c5,
                         ],
-                        [-(c6 * 0.0823f64), s6 * 0.0823f64, 0f64, -s6, -c6, 0f64],
-                        [0f64, 0f64, 0f64, 0f64, 0f64, 1f64],
+                        [-(c6 * 0.0823), s6 * 0.0823, 0.0, -s6, -c6, 0.0],
+                        [0.0, 0.0, 0.0, 0.0, 0.0, 1.0],
                     ]),
                 ),
             }

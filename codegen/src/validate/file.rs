@@ -1,0 +1,203 @@
+//! Stage 2 for a chain read from a URDF or TOML file: the
+//! [`Description`] into a checked [`Chain`], with the rules and the snapping
+//! of the attribute syntax and one more rule, every number finite. Every
+//! problem is collected, each with where in the file it is written.
+
+use super::{
+    joint_label, limits_problem, rotation_problem, snap_rotation, snap_unit_vector,
+    unit_vector_problem,
+};
+use crate::attr;
+use crate::description::{Description, Diagnostic, JointDescription, Location, MotionDescription};
+use crate::model::{Chain, HomePose, Joint, Motion, ScalarType, Term, TermVector};
+
+/// The scalar type and snapping threshold of a chain read from a file: the
+/// file holds the geometry, the place that uses it chooses these.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Settings {
+    /// The scalar type of the generated code.
+    pub scalar: ScalarType,
+    /// Constants this close to 0 (or to ±1, see [`snap_unit_vector`]) are snapped.
+    pub snap: f64,
+}
+
+impl Default for Settings {
+    fn default() -> Self {
+        Settings {
+            scalar: ScalarType::F64,
+            snap: attr::DEFAULT_SNAP,
+        }
+    }
+}
+
+/// Checks and snaps a chain read from a file: the rules of the attribute
+/// syntax, and every number finite. All problems are reported, each with
+/// where it is written.
+///
+/// # Errors
+/// The problems found.
+pub fn validate_description(
+    description: &Description,
+    settings: Settings,
+) -> Result<Chain, Vec<Diagnostic>> {
+    let mut validator = FileValidator {
+        snap: settings.snap,
+        diagnostics: Vec::new(),
+    };
+    validator.check_has_joints(description);
+    let joints: Vec<Joint> = (description.joints.iter().enumerate())
+        .filter_map(|(index, joint)| validator.joint(index, joint))
+        .collect();
+    let home_pose = validator.home_pose(description);
+    match home_pose {
+        Some(home_pose) if validator.diagnostics.is_empty() => Ok(Chain {
+            scalar: settings.scalar,
+            joints,
+            home_pose,
+            parameters: Vec::new(),
+            snap: settings.snap,
+        }),
+        _ => Err(validator.diagnostics),
+    }
+}
+
+/// The problems found so far, and the snapping threshold.
+struct FileValidator {
+    snap: f64,
+    diagnostics: Vec<Diagnostic>,
+}
+
+impl FileValidator {
+    fn problem(&mut self, location: Option<Location>, message: String) {
+        self.diagnostics
+            .push(Diagnostic::in_file(location, message));
+    }
+
+    /// A chain needs at least one joint: with none there is no Jacobian to generate.
+    fn check_has_joints(&mut self, description: &Description) {
+        if description.joints.is_empty() {
+            self.problem(
+                None,
+                "the chain has no joints; list them base to tool under `joints`".to_string(),
+            );
+        }
+    }
+
+    /// Every number must be finite: a NaN or ∞ from a file would reach the
+    /// generated code as a literal that does not compile, or worse, one that does.
+    fn check_finite(
+        &mut self,
+        label: &str,
+        key: &str,
+        values: &[f64],
+        location: Option<Location>,
+    ) -> bool {
+        match values.iter().find(|x| !x.is_finite()) {
+            Some(bad) => {
+                self.problem(
+                    location,
+                    format!("{label}: {key} must be finite, found {bad}"),
+                );
+                false
+            }
+            None => true,
+        }
+    }
+
+    /// Joint `index`, checked and snapped; `None` (and the problems recorded)
+    /// when it breaks a rule.
+    fn joint(&mut self, index: usize, joint: &JointDescription) -> Option<Joint> {
+        let label = joint_label(index, joint.name.as_deref());
+        if !self.check_joint_is_finite(&label, joint) {
+            return None;
+        }
+        let (axis_key, axis) = match &joint.motion {
+            MotionDescription::Revolute { omega, .. }
+            | MotionDescription::Helical { omega, .. } => (attr::OMEGA, omega),
+            MotionDescription::Prismatic { v } => (attr::V, v),
+        };
+        if let Some(message) = unit_vector_problem(&label, axis_key, axis) {
+            self.problem(joint.axis_location.or(joint.location), message);
+            return None;
+        }
+        if let Some([lower, upper]) = joint.limits {
+            if let Some(message) = limits_problem(&label, lower, upper) {
+                self.problem(joint.limits_location.or(joint.location), message);
+                return None;
+            }
+        }
+        let axis = snap_unit_vector(*axis, self.snap);
+        let motion = match &joint.motion {
+            MotionDescription::Revolute { q, .. } => Motion::Revolute {
+                axis,
+                point: self.point(q),
+            },
+            MotionDescription::Prismatic { .. } => Motion::Prismatic { direction: axis },
+            MotionDescription::Helical { q, pitch, .. } => Motion::Helical {
+                axis,
+                point: self.point(q),
+                pitch: self.constant(*pitch),
+            },
+        };
+        Some(Joint {
+            name: joint.name.clone(),
+            motion,
+            limits: joint.limits.map(|limits| limits.map(|x| self.constant(x))),
+        })
+    }
+
+    /// Every number of the joint finite, each key reported where it is written.
+    fn check_joint_is_finite(&mut self, label: &str, joint: &JointDescription) -> bool {
+        let (axis_key, axis, point, pitch) = match &joint.motion {
+            MotionDescription::Revolute { omega, q } => (attr::OMEGA, omega, Some(q), None),
+            MotionDescription::Prismatic { v } => (attr::V, v, None, None),
+            MotionDescription::Helical { omega, q, pitch } => {
+                (attr::OMEGA, omega, Some(q), Some(*pitch))
+            }
+        };
+        let axis_at = joint.axis_location.or(joint.location);
+        let mut ok = self.check_finite(label, axis_key, axis, axis_at);
+        if let Some(q) = point {
+            ok &= self.check_finite(label, attr::Q, q, joint.location);
+        }
+        if let Some(h) = pitch {
+            ok &= self.check_finite(label, attr::PITCH, &[h], joint.location);
+        }
+        if let Some(limits) = joint.limits {
+            let limits_at = joint.limits_location.or(joint.location);
+            ok &= self.check_finite(label, attr::LIMITS, &limits, limits_at);
+        }
+        ok
+    }
+
+    /// g0, checked (finite, a proper rotation) and snapped.
+    fn home_pose(&mut self, description: &Description) -> Option<HomePose> {
+        let at = description.home_pose_location;
+        let rotation = &description.rotation;
+        let mut ok = true;
+        if let Some(bad) = rotation.iter().flatten().find(|x| !x.is_finite()) {
+            self.problem(at, format!("g0: rotation must be finite, found {bad}"));
+            ok = false;
+        } else if let Some(message) = rotation_problem(rotation) {
+            self.problem(at, message);
+            ok = false;
+        }
+        if let Some(bad) = description.translation.iter().find(|x| !x.is_finite()) {
+            self.problem(at, format!("g0: translation must be finite, found {bad}"));
+            ok = false;
+        }
+        ok.then(|| HomePose {
+            rotation: snap_rotation(*rotation, self.snap),
+            translation: self.point(&description.translation),
+        })
+    }
+
+    /// A number of the file as a term, 0 when within `snap` of 0.
+    fn constant(&self, value: f64) -> Term {
+        Term::Const(value).snapped(self.snap)
+    }
+
+    fn point(&self, point: &[f64; 3]) -> TermVector {
+        point.map(|x| self.constant(x))
+    }
+}
