@@ -9,41 +9,12 @@
 
 use std::fmt::Write as _;
 
-struct Rng(u64);
+// The tests' generator (one per crate).
+#[path = "tests/common/rng.rs"]
+#[allow(dead_code)]
+mod rng;
 
-impl Rng {
-    fn next(&mut self) -> f64 {
-        self.0 ^= self.0 << 13;
-        self.0 ^= self.0 >> 7;
-        self.0 ^= self.0 << 17;
-        (self.0 >> 11) as f64 / (1u64 << 53) as f64
-    }
-    fn range(&mut self, lo: f64, hi: f64) -> f64 {
-        lo + (hi - lo) * self.next()
-    }
-    fn pick(&mut self, n: usize) -> usize {
-        ((self.next() * n as f64) as usize).min(n - 1)
-    }
-    /// A unit vector: axis-aligned half the time (structural zeros), else general.
-    fn unit(&mut self) -> [f64; 3] {
-        if self.next() < 0.5 {
-            let mut v = [0.0; 3];
-            v[self.pick(3)] = if self.next() < 0.5 { -1.0 } else { 1.0 };
-            return v;
-        }
-        loop {
-            let v = [
-                self.range(-1.0, 1.0),
-                self.range(-1.0, 1.0),
-                self.range(-1.0, 1.0),
-            ];
-            let n = (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt();
-            if n > 0.2 {
-                return v.map(|x| x / n);
-            }
-        }
-    }
-}
+use rng::Rng;
 
 /// A coordinate: 0, a constant, or an expression of the fields `a` and `b`.
 /// Returns (attribute syntax, Rust expression over the struct value `s`).
@@ -53,7 +24,7 @@ fn coordinate(rng: &mut Rng) -> (String, String) {
         1 => ("a".into(), "s.a".into()),
         2 => ("b * 0.5 - a".into(), "s.b * 0.5 - s.a".into()),
         _ => {
-            let x = rng.range(-0.8, 0.8);
+            let x = rng.uniform(-0.8, 0.8);
             (format!("{x:?}"), format!("{x:?}"))
         }
     }
@@ -64,9 +35,11 @@ fn vector(v: [f64; 3]) -> String {
 }
 
 fn main() {
-    let mut rng = Rng(0x9e37_79b9_7f4a_7c15);
+    let mut rng = Rng::new(0x9e37_79b9_7f4a_7c15);
     let mut out = String::new();
     let mut list = String::new();
+    // Joints of each kind drawn: prismatic, helical, revolute.
+    let mut kinds = [0usize; 3];
     for index in 0..24 {
         let dof = 1 + index % 7;
         let mut attribute = Vec::new();
@@ -75,9 +48,11 @@ fn main() {
             let q: Vec<(String, String)> = (0..3).map(|_| coordinate(&mut rng)).collect();
             let q_attr = format!("[{}, {}, {}]", q[0].0, q[1].0, q[2].0);
             let q_rust = format!("Vector3::new({}, {}, {})", q[0].1, q[1].1, q[2].1);
-            match rng.pick(3) {
+            let kind = rng.pick(3);
+            kinds[kind] += 1;
+            match kind {
                 0 => {
-                    let v = rng.unit();
+                    let v = rng.unit_vector();
                     attribute.push(format!("prismatic(v = {})", vector(v)));
                     joints.push(format!(
                         "Joint::prismatic(Vector3::new({:?}, {:?}, {:?}))",
@@ -85,7 +60,7 @@ fn main() {
                     ));
                 }
                 1 => {
-                    let w = rng.unit();
+                    let w = rng.unit_vector();
                     attribute.push(format!(
                         "helical(omega = {}, q = {q_attr}, pitch = b * 0.2)",
                         vector(w)
@@ -96,7 +71,7 @@ fn main() {
                     ));
                 }
                 _ => {
-                    let w = rng.unit();
+                    let w = rng.unit_vector();
                     attribute.push(format!("revolute(omega = {}, q = {q_attr})", vector(w)));
                     joints.push(format!(
                         "Joint::revolute(Vector3::new({:?}, {:?}, {:?}), {q_rust})",
@@ -105,7 +80,7 @@ fn main() {
                 }
             }
         }
-        let (s, c) = rng.range(-3.0, 3.0).sin_cos();
+        let (s, c) = rng.uniform(-3.0, 3.0).sin_cos();
         let p: Vec<(String, String)> = (0..3).map(|_| coordinate(&mut rng)).collect();
         attribute.push(format!(
             "g0(rotation = [[{c:?}, 0, {s:?}], [0, 1, 0], [{:?}, 0, {c:?}]], translation = [{}, {}, {}])",
@@ -135,9 +110,14 @@ fn main() {
         "/// Calls `$check!(Type, dof)` for every random chain.\nmacro_rules! for_each_random_chain {{\n    ($check:ident) => {{\n{list}    }};\n}}"
     )
     .unwrap();
+    assert!(
+        kinds.iter().all(|&count| count >= 5),
+        "the random chains must mix revolute, prismatic and helical joints, drew {kinds:?}"
+    );
     let out_dir = std::path::PathBuf::from(std::env::var("OUT_DIR").unwrap());
     std::fs::write(out_dir.join("random_chains.rs"), out).unwrap();
     println!("cargo:rerun-if-changed=build.rs");
+    println!("cargo:rerun-if-changed=tests/common/rng.rs");
 
     // The generator as a library, as a user's build.rs calls it (the files'
     // `cargo:rerun-if-changed` lines are printed by `write_to`).

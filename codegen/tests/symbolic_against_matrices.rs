@@ -5,6 +5,8 @@
 // Matrix code reads best indexed.
 #![allow(clippy::needless_range_loop)]
 
+use rand_xoshiro::rand_core::{Rng as _, SeedableRng};
+use rand_xoshiro::Xoshiro256PlusPlus;
 use screwgen_codegen::model::{Chain, HomePose, Joint, Motion, Parameter, ScalarType, Term};
 use screwgen_codegen::symbolic::{BodyJacobianRoute, Graph, Kinematics, PoseRoute};
 
@@ -146,15 +148,16 @@ fn jacobians_by_differences(
     (spatial, body)
 }
 
-/// A small deterministic generator (xorshift), so the test needs no dependency.
-struct Rng(u64);
+/// Seeded random numbers, so every run checks the same chains.
+struct Rng(Xoshiro256PlusPlus);
 
 impl Rng {
+    fn new(seed: u64) -> Self {
+        Self(Xoshiro256PlusPlus::seed_from_u64(seed))
+    }
+    /// Uniform in [0, 1).
     fn next(&mut self) -> f64 {
-        self.0 ^= self.0 << 13;
-        self.0 ^= self.0 >> 7;
-        self.0 ^= self.0 << 17;
-        (self.0 >> 11) as f64 / (1u64 << 53) as f64
+        (self.0.next_u64() >> 11) as f64 / (1u64 << 53) as f64
     }
     fn range(&mut self, lo: f64, hi: f64) -> f64 {
         lo + (hi - lo) * self.next()
@@ -233,7 +236,7 @@ fn assert_close(what: &str, found: f64, expected: f64, tolerance: f64) {
 
 #[test]
 fn every_route_matches_the_matrix_exponential_product() {
-    let mut rng = Rng(0x5eed_1234_abcd_ef01);
+    let mut rng = Rng::new(0x5eed_1234_abcd_ef01);
     for case in 0..60 {
         let dof = 1 + case % 7;
         let chain = random_chain(&mut rng, dof);

@@ -2,7 +2,7 @@
 //! definitions and independent of screwgen's own math: Denavit–Hartenberg
 //! forward kinematics (standard and modified), the se(3) hat and vee maps,
 //! the adjoint, the published DH tables of the catalog's real arms, and a
-//! small seeded random number generator.
+//! seeded random number generator.
 //!
 //! Every test binary uses a different subset of this module.
 #![allow(dead_code)]
@@ -11,45 +11,9 @@ use std::f64::consts::{FRAC_PI_2, PI};
 
 use nalgebra::{Matrix3, Matrix4, Matrix6, SMatrix, Vector3, Vector6};
 
-// ---------------------------------------------------------------------------
-// Random configurations
+mod rng;
 
-/// SplitMix64: a tiny, fully deterministic generator, so every run of the
-/// tests checks the same configurations.
-pub struct Rng(u64);
-
-impl Rng {
-    pub fn new(seed: u64) -> Self {
-        Self(seed)
-    }
-
-    pub fn next_u64(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9e37_79b9_7f4a_7c15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
-        z ^ (z >> 31)
-    }
-
-    /// Uniform in [0, 1).
-    pub fn unit(&mut self) -> f64 {
-        (self.next_u64() >> 11) as f64 * (1.0 / (1u64 << 53) as f64)
-    }
-
-    /// Uniform in [lo, hi).
-    pub fn uniform(&mut self, lo: f64, hi: f64) -> f64 {
-        lo + (hi - lo) * self.unit()
-    }
-
-    /// A configuration with joint i uniform in `ranges[i]`.
-    pub fn config<const N: usize>(&mut self, ranges: &[(f64, f64); N]) -> [f64; N] {
-        let mut theta = [0.0; N];
-        for (value, &(lo, hi)) in theta.iter_mut().zip(ranges) {
-            *value = self.uniform(lo, hi);
-        }
-        theta
-    }
-}
+pub use rng::Rng;
 
 // ---------------------------------------------------------------------------
 // Comparisons
