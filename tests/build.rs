@@ -95,7 +95,7 @@ fn main() {
         .unwrap();
         writeln!(
             out,
-            "impl {name} {{\n    /// The same chain built by hand for the run-time evaluator.\n    pub fn reference(s: &Self) -> PoeChain<f64, {dof}> {{\n        let home = Se3::from_parts(Matrix3::new({c:?}, 0.0, {s:?}, 0.0, 1.0, 0.0, {:?}, 0.0, {c:?}), Vector3::new({}, {}, {}));\n        PoeChain::new([{}], home).expect(\"a valid chain\")\n    }}\n}}\n",
+            "impl {name} {{\n    /// The same chain built by hand for the run-time evaluator.\n    #[allow(unused_variables)] // a chain of constants reads no field of `s`\n    pub fn reference(s: &Self) -> PoeChain<f64, {dof}> {{\n        let home = Se3::from_parts(Matrix3::new({c:?}, 0.0, {s:?}, 0.0, 1.0, 0.0, {:?}, 0.0, {c:?}), Vector3::new({}, {}, {}));\n        PoeChain::new([{}], home).expect(\"a valid chain\")\n    }}\n}}\n",
             -s,
             p[0].1,
             p[1].1,

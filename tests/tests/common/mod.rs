@@ -13,6 +13,7 @@ use nalgebra::{Matrix3, Matrix4, Matrix6, SMatrix, Vector3, Vector6};
 
 mod rng;
 
+#[allow(unused_imports)] // not every test binary draws numbers
 pub use rng::Rng;
 
 // ---------------------------------------------------------------------------
