@@ -2,7 +2,7 @@
 //!
 //! One `check_*` function per rule. Every error is collected in the context;
 //! after this stage nothing can fail for a reason the user caused. This module
-//! checks the attribute syntax; [`file`] checks a chain read from a URDF or
+//! checks the attribute syntax; [`file`](mod@file) checks a chain read from a URDF or
 //! TOML file, with the same rule functions (the `*_problem` functions and the
 //! snapping below).
 
