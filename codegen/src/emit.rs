@@ -53,13 +53,15 @@ pub fn function_body(
     let cost = graph.cost(&live);
     let uses = count_uses(graph, &live, outputs);
     let names = number_names(graph, &live, &uses, numbers);
-    let renderer = Renderer {
+    let mut renderer = Renderer {
         graph,
         chain,
         uses: &uses,
         names: &names,
+        flipped: vec![false; graph.len()],
         numbers,
     };
+    renderer.flip_differences(&live, outputs);
     let mut statements = TokenStream::new();
     if numbers == Numbers::Lanes {
         statements.extend(renderer.lane_constants(&live));
@@ -68,7 +70,12 @@ pub fn function_body(
     for id in live_ids(graph, &live) {
         if renderer.is_bound(id) {
             let name = renderer.temporary_name(id);
-            let (value, _) = renderer.expression(id);
+            let (value, _) = match renderer.flipped[id.index()] {
+                true => renderer
+                    .reversed_difference(id)
+                    .expect("only differences flip"),
+                false => renderer.expression(id),
+            };
             statements.extend(quote!(let #name = #value;));
         }
     }
@@ -140,12 +147,70 @@ struct Renderer<'a> {
     chain: &'a Chain,
     uses: &'a [usize],
     names: &'a [u32],
+    /// The bound differences x − y whose name holds y − x instead: every
+    /// read of them is a negation, which then costs nothing.
+    flipped: Vec<bool>,
     numbers: Numbers,
 }
 
 impl Renderer<'_> {
     fn is_bound(&self, id: NodeId) -> bool {
         is_bound(self.graph, self.uses, id)
+    }
+
+    /// A bound difference t = x − y is flipped (its name holds y − x) when it
+    /// is read only negated and that saves run-time negations: an output −t
+    /// then costs none, while an output −(z − t), written t − z before, would
+    /// cost one (in every other place both forms are free).
+    fn flip_differences(&mut self, live: &[bool], outputs: &[NodeId]) {
+        let mut read_directly = vec![false; self.graph.len()];
+        for id in outputs {
+            read_directly[id.index()] = true;
+        }
+        for id in live_ids(self.graph, live) {
+            if let Node::Add(a, b) | Node::Mul(a, b) | Node::Div(a, b) = self.graph.node(id) {
+                read_directly[a.index()] = true;
+                read_directly[b.index()] = true;
+            }
+        }
+        // Per node: outputs that would lose a negation or gain one if it flipped.
+        let (mut saved, mut added) = (vec![0; self.graph.len()], vec![0; self.graph.len()]);
+        for &output in outputs {
+            let Node::Neg(inner) = self.graph.node(output) else {
+                continue;
+            };
+            saved[inner.index()] += 1;
+            if let (Node::Add(a, b), false) = (self.graph.node(inner), self.is_bound(inner)) {
+                for operand in [a, b] {
+                    if let Node::Neg(negated) = self.graph.node(operand) {
+                        added[negated.index()] += 1;
+                    }
+                }
+            }
+        }
+        // In creation order: whether x − y is a difference depends on
+        // whether y, a negation, reads a flipped name.
+        for id in live_ids(self.graph, live) {
+            let index = id.index();
+            self.flipped[index] = !read_directly[index]
+                && saved[index] > added[index]
+                && self.is_bound(id)
+                && self.reversed_difference(id).is_some();
+        }
+    }
+
+    /// y − x for the difference `id` = x − y (`None` if it is no difference).
+    fn reversed_difference(&self, id: NodeId) -> Option<(TokenStream, Precedence)> {
+        let Node::Add(a, b) = self.graph.node(id) else {
+            return None;
+        };
+        [(a, b), (b, a)]
+            .into_iter()
+            .find_map(|(minuend, subtrahend)| {
+                let y = parenthesize(self.negated(subtrahend)?, Precedence::Sum);
+                let x = self.wrapped(minuend, Precedence::Product);
+                Some((quote!(#y - #x), Precedence::Sum))
+            })
     }
 
     fn temporary_name(&self, id: NodeId) -> Ident {
@@ -240,6 +305,8 @@ impl Renderer<'_> {
     /// `−x` for a negation or a negative constant, as its magnitude `x`.
     fn negated(&self, id: NodeId) -> Option<(TokenStream, Precedence)> {
         match self.graph.node(id) {
+            // A flipped name holds −inner itself.
+            Node::Neg(inner) if self.flipped[inner.index()] => None,
             Node::Neg(inner) => Some(self.operand(inner)),
             Node::Const(_) if self.numbers == Numbers::Scalar => {
                 let value = self.graph.as_constant(id)?;
@@ -295,15 +362,15 @@ impl Renderer<'_> {
                 let name = cos_name(j);
                 (quote!(#name), Precedence::Atom)
             }
+            Node::Neg(inner) if self.flipped[inner.index()] => {
+                let name = self.temporary_name(inner);
+                (quote!(#name), Precedence::Atom)
+            }
             Node::Neg(inner) => {
                 // −(x − y) is written y − x (the same value, exactly).
-                if let (Node::Add(a, b), false) = (self.graph.node(inner), self.is_bound(inner)) {
-                    for (minuend, subtrahend) in [(a, b), (b, a)] {
-                        if let Some(y) = self.negated(subtrahend) {
-                            let y = parenthesize(y, Precedence::Sum);
-                            let x = self.wrapped(minuend, Precedence::Product);
-                            return (quote!(#y - #x), Precedence::Sum);
-                        }
+                if !self.is_bound(inner) {
+                    if let Some(reversed) = self.reversed_difference(inner) {
+                        return reversed;
                     }
                 }
                 let x = self.wrapped(inner, Precedence::Unary);

@@ -60,9 +60,9 @@ const _: () = {
                 let t0 = c1 * c2 - s1 * s2;
                 let t1 = c1 * s2 + s1 * c2;
                 let t2 = c4 * t0 + s4 * t1;
-                let t3 = s4 * t0 - c4 * t1;
+                let t3 = c4 * t1 - s4 * t0;
                 sg::LanePose {
-                    rotation: sg::Matrix3::new(t2, -t3, k0, -t3, -t2, k0, k0, k0, k1),
+                    rotation: sg::Matrix3::new(t2, t3, k0, t3, -t2, k0, k0, k0, k1),
                     translation: sg::Vector3::new(c1 * k2 + t0 * k3, s1 * k2 + t1 * k3, -th3),
                 }
             }
@@ -145,9 +145,9 @@ const _: () = {
             let t0 = c1 * c2 - s1 * s2;
             let t1 = c1 * s2 + s1 * c2;
             let t2 = c4 * t0 + s4 * t1;
-            let t3 = s4 * t0 - c4 * t1;
+            let t3 = c4 * t1 - s4 * t0;
             sg::Se3::from_parts(
-                sg::Matrix3::new(t2, -t3, 0.0, -t3, -t2, 0.0, 0.0, 0.0, -1.0),
+                sg::Matrix3::new(t2, t3, 0.0, t3, -t2, 0.0, 0.0, 0.0, -1.0),
                 sg::Vector3::new(c1 * 0.325 + t0 * 0.275, s1 * 0.325 + t1 * 0.275, -th3),
             )
         }
@@ -257,7 +257,7 @@ const _: () = {
             let t0 = c1 * c2 - s1 * s2;
             let t1 = c1 * s2 + s1 * c2;
             let t2 = c4 * t0 + s4 * t1;
-            let t3 = s4 * t0 - c4 * t1;
+            let t3 = c4 * t1 - s4 * t0;
             let t4 = c1 * 0.325;
             let t5 = s1 * 0.325;
             let t6 = t4 + t0 * 0.275;
@@ -266,7 +266,7 @@ const _: () = {
             let t9 = c4 * 0.275;
             sg::PoseAndJacobians {
                 pose: sg::Se3::from_parts(
-                    sg::Matrix3::new(t2, -t3, 0.0, -t3, -t2, 0.0, 0.0, 0.0, -1.0),
+                    sg::Matrix3::new(t2, t3, 0.0, t3, -t2, 0.0, 0.0, 0.0, -1.0),
                     sg::Vector3::new(t6, t7, -th3),
                 ),
                 spatial_jacobian: sg::SMatrix::from_array_storage(
