@@ -52,60 +52,30 @@ pub fn function_body(
     let live = graph.live(outputs.iter().copied());
     let cost = graph.cost(&live);
     let uses = count_uses(graph, &live, outputs);
-    let renderer = Renderer {
+    let names = number_names(graph, &live, &uses, numbers);
+    let mut renderer = Renderer {
         graph,
         chain,
         uses: &uses,
+        names: &names,
+        flipped: vec![false; graph.len()],
         numbers,
     };
-
+    renderer.flip_differences(&live, outputs);
     let mut statements = TokenStream::new();
     if numbers == Numbers::Lanes {
-        statements.extend(lane_constants(graph, chain, &live));
+        statements.extend(renderer.lane_constants(&live));
     }
-    let dof = chain.dof();
-    let mut angle_used = vec![false; dof];
-    let mut trig_used = vec![false; dof];
-    for (index, node) in (0..graph.len()).map(|i| (i, graph.node(graph.id_at(i)))) {
-        if !live[index] {
-            continue;
-        }
-        match node {
-            Node::Angle(j) => angle_used[j] = true,
-            Node::Sin(j) | Node::Cos(j) => trig_used[j] = true,
-            _ => {}
-        }
-    }
-    let any_angle = angle_used.iter().zip(&trig_used).any(|(a, t)| *a || *t);
-    if any_angle {
-        let bindings = (0..dof).map(|j| {
-            if angle_used[j] || trig_used[j] {
-                let name = angle_name(j);
-                quote!(#name)
-            } else {
-                quote!(_)
-            }
-        });
-        statements.extend(quote!(let [#(#bindings),*] = *theta;));
-    } else {
-        statements.extend(quote!(let _ = theta;));
-    }
-    for j in (0..dof).filter(|&j| trig_used[j]) {
-        let (angle, sin, cos) = (angle_name(j), sin_name(j), cos_name(j));
-        statements.extend(match numbers {
-            Numbers::Scalar => quote! {
-                let (#sin, #cos) = ::screwgen::__private::Real::sin_cos_of(#angle);
-            },
-            Numbers::Lanes => quote! {
-                let (#sin, #cos) = ::screwgen::__private::SimdReal::simd_sin_cos_of(#angle);
-            },
-        });
-    }
-    for (index, _) in live.iter().enumerate().filter(|(_, &is_live)| is_live) {
-        let id = graph.id_at(index);
+    statements.extend(renderer.angles(&live));
+    for id in live_ids(graph, &live) {
         if renderer.is_bound(id) {
-            let name = temporary_name(id);
-            let (value, _) = renderer.expression(id);
+            let name = renderer.temporary_name(id);
+            let (value, _) = match renderer.flipped[id.index()] {
+                true => renderer
+                    .reversed_difference(id)
+                    .expect("only differences flip"),
+                false => renderer.expression(id),
+            };
             statements.extend(quote!(let #name = #value;));
         }
     }
@@ -117,10 +87,17 @@ pub fn function_body(
     }
 }
 
+/// The live nodes, in creation (so dependency) order.
+fn live_ids<'a>(graph: &'a Graph, live: &'a [bool]) -> impl Iterator<Item = NodeId> + 'a {
+    (0..graph.len())
+        .filter(|&index| live[index])
+        .map(|index| graph.id_at(index))
+}
+
 /// How often each live node is read. A negation is free and written inline, so
 /// its operand is read as often as the negation is.
 fn count_uses(graph: &Graph, live: &[bool], outputs: &[NodeId]) -> Vec<usize> {
-    let mut uses = vec![0usize; graph.len()];
+    let mut uses = vec![0; graph.len()];
     for id in outputs {
         uses[id.index()] += 1;
     }
@@ -140,53 +117,186 @@ fn count_uses(graph: &Graph, live: &[bool], outputs: &[NodeId]) -> Vec<usize> {
     uses
 }
 
-/// `let k…: T = convert(…);` for every live constant and `let p_…` for every
-/// live field, so that the lane code converts each number once.
-fn lane_constants(graph: &Graph, chain: &Chain, live: &[bool]) -> TokenStream {
-    let mut statements = TokenStream::new();
-    for (index, _) in live.iter().enumerate().filter(|(_, &is_live)| is_live) {
-        let id = graph.id_at(index);
-        match graph.node(id) {
-            Node::Const(_) => {
-                let name = constant_name(id);
-                let value = Literal::f64_suffixed(graph.as_constant(id).unwrap_or_default());
-                statements.extend(quote! {
-                    let #name: T = ::screwgen::__private::convert::<f64, T>(#value);
-                });
-            }
-            Node::Parameter(p) => {
-                let name = parameter_name(chain, p);
-                let field = Ident::new(&chain.parameters[p].name, Span::call_site());
-                statements.extend(quote! {
-                    let #name: T = ::screwgen::__private::convert::<f64, T>(f64::from(self.#field));
-                });
-            }
-            _ => {}
-        }
+/// An arithmetic node read more than once gets a name.
+fn is_bound(graph: &Graph, uses: &[usize], id: NodeId) -> bool {
+    matches!(
+        graph.node(id),
+        Node::Add(..) | Node::Mul(..) | Node::Div(..)
+    ) && uses[id.index()] > 1
+}
+
+/// The number in the name of each named node, in the order the names are
+/// bound: temporaries `t0, t1, ..` and, in lane code, constants `k0, k1, ..`.
+fn number_names(graph: &Graph, live: &[bool], uses: &[usize], numbers: Numbers) -> Vec<u32> {
+    let (mut temporaries, mut constants) = (0, 0);
+    let mut names = vec![u32::MAX; graph.len()];
+    for id in live_ids(graph, live) {
+        let counter = match graph.node(id) {
+            Node::Const(_) if numbers == Numbers::Lanes => &mut constants,
+            _ if is_bound(graph, uses, id) => &mut temporaries,
+            _ => continue,
+        };
+        names[id.index()] = *counter;
+        *counter += 1;
     }
-    statements
+    names
 }
 
 struct Renderer<'a> {
     graph: &'a Graph,
     chain: &'a Chain,
     uses: &'a [usize],
+    names: &'a [u32],
+    /// The bound differences x − y whose name holds y − x instead: every
+    /// read of them is a negation, which then costs nothing.
+    flipped: Vec<bool>,
     numbers: Numbers,
 }
 
 impl Renderer<'_> {
-    /// An arithmetic node read more than once gets a name.
     fn is_bound(&self, id: NodeId) -> bool {
-        matches!(
-            self.graph.node(id),
-            Node::Add(..) | Node::Mul(..) | Node::Div(..)
-        ) && self.uses[id.index()] > 1
+        is_bound(self.graph, self.uses, id)
+    }
+
+    /// A bound difference t = x − y is flipped (its name holds y − x) when it
+    /// is read only negated and that saves run-time negations: an output −t
+    /// then costs none, while an output −(z − t), written t − z before, would
+    /// cost one (in every other place both forms are free).
+    fn flip_differences(&mut self, live: &[bool], outputs: &[NodeId]) {
+        let mut read_directly = vec![false; self.graph.len()];
+        for id in outputs {
+            read_directly[id.index()] = true;
+        }
+        for id in live_ids(self.graph, live) {
+            if let Node::Add(a, b) | Node::Mul(a, b) | Node::Div(a, b) = self.graph.node(id) {
+                read_directly[a.index()] = true;
+                read_directly[b.index()] = true;
+            }
+        }
+        // Per node: outputs that would lose a negation or gain one if it flipped.
+        let (mut saved, mut added) = (vec![0; self.graph.len()], vec![0; self.graph.len()]);
+        for &output in outputs {
+            let Node::Neg(inner) = self.graph.node(output) else {
+                continue;
+            };
+            saved[inner.index()] += 1;
+            if let (Node::Add(a, b), false) = (self.graph.node(inner), self.is_bound(inner)) {
+                for operand in [a, b] {
+                    if let Node::Neg(negated) = self.graph.node(operand) {
+                        added[negated.index()] += 1;
+                    }
+                }
+            }
+        }
+        // In creation order: whether x − y is a difference depends on
+        // whether y, a negation, reads a flipped name.
+        for id in live_ids(self.graph, live) {
+            let index = id.index();
+            self.flipped[index] = !read_directly[index]
+                && saved[index] > added[index]
+                && self.is_bound(id)
+                && self.reversed_difference(id).is_some();
+        }
+    }
+
+    /// y − x for the difference `id` = x − y (`None` if it is no difference).
+    fn reversed_difference(&self, id: NodeId) -> Option<(TokenStream, Precedence)> {
+        let Node::Add(a, b) = self.graph.node(id) else {
+            return None;
+        };
+        [(a, b), (b, a)]
+            .into_iter()
+            .find_map(|(minuend, subtrahend)| {
+                let y = parenthesize(self.negated(subtrahend)?, Precedence::Sum);
+                let x = self.wrapped(minuend, Precedence::Product);
+                Some((quote!(#y - #x), Precedence::Sum))
+            })
+    }
+
+    fn temporary_name(&self, id: NodeId) -> Ident {
+        format_ident!("t{}", self.names[id.index()])
+    }
+
+    fn constant_name(&self, id: NodeId) -> Ident {
+        format_ident!("k{}", self.names[id.index()])
+    }
+
+    /// `let [th1, _, ..] = *theta;` and one `sin_cos` per joint whose sine
+    /// or cosine is used.
+    fn angles(&self, live: &[bool]) -> TokenStream {
+        let dof = self.chain.dof();
+        let mut angle_used = vec![false; dof];
+        let mut trig_used = vec![false; dof];
+        for id in live_ids(self.graph, live) {
+            match self.graph.node(id) {
+                Node::Angle(j) => angle_used[j] = true,
+                Node::Sin(j) | Node::Cos(j) => trig_used[j] = true,
+                _ => {}
+            }
+        }
+        let used: Vec<bool> = (0..dof).map(|j| angle_used[j] || trig_used[j]).collect();
+        let mut statements = if used.contains(&true) {
+            let bindings = used.iter().enumerate().map(|(j, &used)| {
+                let name = angle_name(j);
+                if used {
+                    quote!(#name)
+                } else {
+                    quote!(_)
+                }
+            });
+            quote!(let [#(#bindings),*] = *theta;)
+        } else {
+            quote!(let _ = theta;)
+        };
+        for j in (0..dof).filter(|&j| trig_used[j]) {
+            let (angle, sin, cos) = (angle_name(j), sin_name(j), cos_name(j));
+            statements.extend(match self.numbers {
+                Numbers::Scalar => quote!(let (#sin, #cos) = sg::Real::sin_cos_of(#angle);),
+                Numbers::Lanes => quote!(let (#sin, #cos) = sg::SimdReal::simd_sin_cos_of(#angle);),
+            });
+        }
+        statements
+    }
+
+    /// `let k…: T = …;` for every live constant and `let p_…` for every live
+    /// field, so that the lane code converts each number once.
+    fn lane_constants(&self, live: &[bool]) -> TokenStream {
+        let mut statements = TokenStream::new();
+        for id in live_ids(self.graph, live) {
+            match self.graph.node(id) {
+                Node::Const(_) => {
+                    let name = self.constant_name(id);
+                    let value = self.graph.as_constant(id).unwrap_or_default();
+                    let value = match value {
+                        0.0 => quote!(T::zero()),
+                        1.0 => quote!(T::one()),
+                        -1.0 => quote!(-T::one()),
+                        _ => {
+                            let literal = Literal::f64_unsuffixed(value);
+                            quote!(sg::convert::<f64, T>(#literal))
+                        }
+                    };
+                    statements.extend(quote!(let #name: T = #value;));
+                }
+                Node::Parameter(p) => {
+                    let name = parameter_name(self.chain, p);
+                    let field = Ident::new(&self.chain.parameters[p].name, Span::call_site());
+                    let value = match self.chain.scalar {
+                        ScalarType::F64 => quote!(self.#field),
+                        ScalarType::F32 => quote!(f64::from(self.#field)),
+                    };
+                    statements.extend(quote!(let #name: T = sg::convert::<f64, T>(#value);));
+                }
+                _ => {}
+            }
+        }
+        statements
     }
 
     /// `id` as an operand: its name if bound, else its expression.
     fn operand(&self, id: NodeId) -> (TokenStream, Precedence) {
         if self.is_bound(id) {
-            let name = temporary_name(id);
+            let name = self.temporary_name(id);
             return (quote!(#name), Precedence::Atom);
         }
         self.expression(id)
@@ -195,6 +305,8 @@ impl Renderer<'_> {
     /// `−x` for a negation or a negative constant, as its magnitude `x`.
     fn negated(&self, id: NodeId) -> Option<(TokenStream, Precedence)> {
         match self.graph.node(id) {
+            // A flipped name holds −inner itself.
+            Node::Neg(inner) if self.flipped[inner.index()] => None,
             Node::Neg(inner) => Some(self.operand(inner)),
             Node::Const(_) if self.numbers == Numbers::Scalar => {
                 let value = self.graph.as_constant(id)?;
@@ -207,7 +319,7 @@ impl Renderer<'_> {
     fn expression(&self, id: NodeId) -> (TokenStream, Precedence) {
         match self.graph.node(id) {
             Node::Const(_) if self.numbers == Numbers::Lanes => {
-                let name = constant_name(id);
+                let name = self.constant_name(id);
                 (quote!(#name), Precedence::Atom)
             }
             Node::Parameter(index) if self.numbers == Numbers::Lanes => {
@@ -232,10 +344,14 @@ impl Renderer<'_> {
                 (quote!(#name), Precedence::Atom)
             }
             Node::Input(i) => {
-                let component = [quote!(point.x), quote!(point.y), quote!(point.z)]
-                    .into_iter()
-                    .nth(i)
-                    .unwrap_or_else(|| quote!(point.x));
+                let component = match i {
+                    0 => quote!(point.x),
+                    1 => quote!(point.y),
+                    2 => quote!(point.z),
+                    _ => {
+                        unreachable!("input {i}: the only input is the 3-vector of the tool point")
+                    }
+                };
                 (component, Precedence::Atom)
             }
             Node::Sin(j) => {
@@ -246,7 +362,17 @@ impl Renderer<'_> {
                 let name = cos_name(j);
                 (quote!(#name), Precedence::Atom)
             }
+            Node::Neg(inner) if self.flipped[inner.index()] => {
+                let name = self.temporary_name(inner);
+                (quote!(#name), Precedence::Atom)
+            }
             Node::Neg(inner) => {
+                // −(x − y) is written y − x (the same value, exactly).
+                if !self.is_bound(inner) {
+                    if let Some(reversed) = self.reversed_difference(inner) {
+                        return reversed;
+                    }
+                }
                 let x = self.wrapped(inner, Precedence::Unary);
                 (quote!(-#x), Precedence::Unary)
             }
@@ -288,11 +414,12 @@ impl Renderer<'_> {
     }
 }
 
-/// The non-negative `magnitude` as a literal of `scalar` (`0.425f64`).
+/// The non-negative `magnitude` as an unsuffixed literal of `scalar`, in its
+/// shortest round-trip form (`0.425`; the type is known where it is used).
 pub(crate) fn unsigned_literal(scalar: ScalarType, magnitude: f64) -> TokenStream {
     let literal = match scalar {
-        ScalarType::F64 => Literal::f64_suffixed(magnitude),
-        ScalarType::F32 => Literal::f32_suffixed(magnitude as f32),
+        ScalarType::F64 => Literal::f64_unsuffixed(magnitude),
+        ScalarType::F32 => Literal::f32_unsuffixed(magnitude as f32),
     };
     quote!(#literal)
 }
@@ -308,16 +435,8 @@ fn parenthesize(
     }
 }
 
-fn constant_name(id: NodeId) -> Ident {
-    format_ident!("k{}", id.index())
-}
-
 fn parameter_name(chain: &Chain, index: usize) -> Ident {
     format_ident!("p_{}", chain.parameters[index].name)
-}
-
-fn temporary_name(id: NodeId) -> Ident {
-    format_ident!("t{}", id.index())
 }
 
 fn angle_name(joint: usize) -> Ident {

@@ -94,6 +94,7 @@ pub use screwgen_macros::Kinematics;
 /// Items the generated code names. Not public API: no stability promise.
 #[doc(hidden)]
 pub mod __private {
+    pub use crate::__simd_lanes as simd_lanes;
     pub use crate::chain::chain_trait::{Chain, PoseAndJacobians};
     pub use crate::chain::error::ChainError;
     pub use crate::chain::joint::Joint;
@@ -105,4 +106,22 @@ pub mod __private {
     pub use crate::scalar::simd_real::SimdReal;
     pub use nalgebra::convert;
     pub use nalgebra::{ArrayStorage, Matrix3, Matrix6, SMatrix, Vector3, Vector6};
+}
+
+/// The generated `impl LaneChain<N>`, kept: screwgen has its `simd` feature
+/// (the user's crate cannot see screwgen's features, so the gate is here).
+#[cfg(feature = "simd")]
+#[doc(hidden)]
+#[macro_export]
+macro_rules! __simd_lanes {
+    ($($items:tt)*) => { $($items)* };
+}
+
+/// The generated `impl LaneChain<N>`, dropped: screwgen is built without its
+/// `simd` feature.
+#[cfg(not(feature = "simd"))]
+#[doc(hidden)]
+#[macro_export]
+macro_rules! __simd_lanes {
+    ($($items:tt)*) => {};
 }
