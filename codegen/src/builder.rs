@@ -48,7 +48,7 @@ use crate::validate::{self, Settings};
 /// The source itself, from the catalog's UR5 URDF:
 ///
 /// ```
-/// let code = screwgen_codegen::Builder::from_urdf("../robots/urdf/ur5.urdf", "base_link", "tool0")
+/// let code = screwgen_codegen::Builder::from_urdf("urdf/ur5.urdf", "base_link", "tool0")
 ///     .struct_name("Ur5")
 ///     .generate()?;
 /// assert!(code.contains("pub struct Ur5;"));

@@ -1,0 +1,63 @@
+//! The arms of the firmware example and the entry points whose code size the
+//! README reports: `f32` UR5 and Panda generated from the catalog's URDFs.
+//!
+//! `#![no_std]`, no allocator; sin/cos through `libm` (one `sincosf` per joint).
+#![no_std]
+
+use screwgen::{Chain, Kinematics, PoseAndJacobians};
+
+/// The catalog's UR5 (`robots/urdf/ur5.urdf`), base flange to tool flange, in `f32`.
+#[derive(Kinematics)]
+#[chain(
+    urdf = "../../robots/urdf/ur5.urdf",
+    base = "base_link",
+    tip = "tool0",
+    scalar = f32
+)]
+pub struct Ur5;
+
+/// The catalog's Franka Emika Panda (`robots/urdf/panda.urdf`), link 0 to the
+/// flange, in `f32`.
+#[derive(Kinematics)]
+#[chain(
+    urdf = "../../robots/urdf/panda.urdf",
+    base = "panda_link0",
+    tip = "panda_link8",
+    scalar = f32
+)]
+pub struct Panda;
+
+/// `Ur5.kinematics(theta)` behind a symbol of its own, so its code can be
+/// measured (`arm-none-eabi-nm -S`) and disassembled.
+#[inline(never)]
+#[no_mangle]
+pub fn ur5_kinematics(theta: &[f32; 6]) -> PoseAndJacobians<f32, 6> {
+    Ur5.kinematics(theta)
+}
+
+/// `Panda.kinematics(theta)` behind a symbol of its own.
+#[inline(never)]
+#[no_mangle]
+pub fn panda_kinematics(theta: &[f32; 7]) -> PoseAndJacobians<f32, 7> {
+    Panda.kinematics(theta)
+}
+
+/// The UR5 configurations the example evaluates (radians).
+pub const UR5_CONFIGURATIONS: [[f32; 6]; 4] = [
+    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+    [0.1, -0.5, 0.9, 0.2, 1.1, -0.3],
+    [-2.7, 1.3, -2.2, 3.0, -0.8, 5.9],
+    [1.5707964, -1.5707964, 1.5707964, -1.5707964, 1.5707964, 3.1415927],
+];
+
+/// The Panda configurations the example evaluates (radians, within its limits).
+pub const PANDA_CONFIGURATIONS: [[f32; 7]; 3] = [
+    [0.0, 0.0, 0.0, -1.5, 0.0, 1.6, 0.8],
+    [0.4, -0.6, 0.3, -2.2, 0.5, 2.1, -1.2],
+    [-2.5, 1.5, -2.0, -0.3, 2.6, 3.5, 2.5],
+];
+
+/// The inverse kinematics problem: reach the UR5 pose at `IK_TARGET` from `IK_START`.
+pub const IK_TARGET: [f32; 6] = [0.3, -1.1, 1.4, -0.6, 1.2, 0.4];
+/// The seed of the solver.
+pub const IK_START: [f32; 6] = [0.0, -1.0, 1.0, 0.0, 1.0, 0.0];

@@ -1,0 +1,1 @@
+../../robots/urdf/ur5.urdf
