@@ -5,7 +5,8 @@
 /// It is nalgebra's [`RealField`](nalgebra::RealField) plus `Copy`, with a
 /// `sin_cos` that works with `std` and, without it, through `libm`. For `f64`
 /// it is screwgen's own fused kernel (one shared range reduction, within 2 ulp
-/// of `f64::sin_cos`), for `f32` the platform's `sinf`/`cosf`.
+/// of `f64::sin_cos`); for `f32` it is std's `sin_cos`, or without std libm's
+/// fused `sincosf` (one range reduction for both, within 1 ulp, tested).
 pub trait Real: nalgebra::RealField + Copy {
     /// `(sin x, cos x)`.
     fn sin_cos_of(self) -> (Self, Self);
@@ -29,13 +30,23 @@ impl Real for f32 {
         }
         #[cfg(all(not(feature = "std"), feature = "libm"))]
         {
-            (libm::sinf(self), libm::cosf(self))
+            libm_sin_cos(self)
         }
         #[cfg(not(any(feature = "std", feature = "libm")))]
         {
             <Self as nalgebra::ComplexField>::sin_cos(self)
         }
     }
+}
+
+/// `(sin x, cos x)` from libm's fused `sincosf`: one range reduction and one
+/// call per joint on an MCU, where separate `sinf` and `cosf` reduce twice.
+/// Within 1 ulp of the exact values (tested over random, huge and
+/// near-multiple-of-π/2 arguments).
+#[cfg(any(test, all(not(feature = "std"), feature = "libm")))]
+#[inline(always)]
+fn libm_sin_cos(x: f32) -> (f32, f32) {
+    libm::sincosf(x)
 }
 
 /// The constant `value` in `T`.
@@ -98,6 +109,49 @@ mod tests {
             let (s, c) = (x as f32).sin_cos_of();
             assert!((s - sin as f32).abs() < 1e-6 && (c - cos as f32).abs() < 1e-6);
         }
+    }
+
+    /// |value − exact| in ulps of `f32` at `exact`.
+    fn f32_ulps(value: f32, exact: f64) -> f64 {
+        let magnitude = (exact.abs() as f32).max(f32::MIN_POSITIVE);
+        let ulp = f64::from(f32::from_bits(magnitude.to_bits() + 1) - magnitude);
+        (f64::from(value) - exact).abs() / ulp
+    }
+
+    #[test]
+    fn libm_sin_cos_is_within_one_ulp_of_std_in_f64() {
+        // The oracle: std's f64 sin and cos of the same (exactly widened)
+        // argument, accurate to about 1e-16 relative, far below an f32 ulp.
+        let mut worst = 0.0f64;
+        let mut check = |x: f32| {
+            let (sin, cos) = libm_sin_cos(x);
+            let (exact_sin, exact_cos) = f64::from(x).sin_cos();
+            let error = f32_ulps(sin, exact_sin).max(f32_ulps(cos, exact_cos));
+            assert!(error <= 1.0, "x = {x:e}: {error} ulp");
+            worst = worst.max(error);
+        };
+        let mut rng = crate::test_util::Lcg::new(9);
+        for range in [1.0, 10.0, 1e4, 1e8, 1e30, f64::from(f32::MAX)] {
+            for _ in 0..200_000 {
+                check(rng.uniform(-range, range) as f32);
+            }
+        }
+        // Around multiples of π/2, where one of the two nearly vanishes and a
+        // sloppy range reduction loses every digit: each nearest f32 and its
+        // 16 neighbours on each side.
+        for k in -20_000i32..=20_000 {
+            let centre = (f64::from(k) * core::f64::consts::FRAC_PI_2) as f32;
+            for step in -16i64..=16 {
+                let bits = i64::from(centre.abs().to_bits()) + step;
+                if let Ok(bits) = u32::try_from(bits) {
+                    check(f32::from_bits(bits).copysign(centre));
+                }
+            }
+        }
+        for x in [0.0, -0.0, f32::MIN_POSITIVE, 1e-30, 1e-6] {
+            check(x);
+        }
+        assert!(worst > 0.0, "the oracle is not the same function");
     }
 
     #[test]

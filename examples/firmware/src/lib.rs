@@ -4,6 +4,8 @@
 //! `#![no_std]`, no allocator; sin/cos through `libm` (one `sincosf` per joint).
 #![no_std]
 
+use core::f32::consts::{FRAC_PI_2, PI};
+
 use screwgen::{Chain, Kinematics, PoseAndJacobians};
 
 /// The catalog's UR5 (`robots/urdf/ur5.urdf`), base flange to tool flange, in `f32`.
@@ -47,7 +49,7 @@ pub const UR5_CONFIGURATIONS: [[f32; 6]; 4] = [
     [0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
     [0.1, -0.5, 0.9, 0.2, 1.1, -0.3],
     [-2.7, 1.3, -2.2, 3.0, -0.8, 5.9],
-    [1.5707964, -1.5707964, 1.5707964, -1.5707964, 1.5707964, 3.1415927],
+    [FRAC_PI_2, -FRAC_PI_2, FRAC_PI_2, -FRAC_PI_2, FRAC_PI_2, PI],
 ];
 
 /// The Panda configurations the example evaluates (radians, within its limits).

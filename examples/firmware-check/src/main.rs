@@ -1,0 +1,57 @@
+//! `screwgen-firmware-check < qemu-output.txt`: checks the firmware's output
+//! against the f64 oracle (exit status 1 if it is off).
+//! `screwgen-firmware-check measure`: the f32 error over 10⁴ random
+//! configurations per arm, as in the README.
+
+use std::io::Read;
+use std::process::ExitCode;
+
+use screwgen_firmware_check::{
+    check_output, measure, Panda, PandaF32, Ur5, Ur5F32, JACOBIAN_BOUND, POSE_BOUND,
+};
+
+/// Configurations per arm for `measure`.
+const SAMPLES: usize = 10_000;
+
+fn main() -> ExitCode {
+    if std::env::args().nth(1).as_deref() == Some("measure") {
+        let ur5 = measure(&Ur5F32, &Ur5, SAMPLES, 1);
+        let panda = measure(&PandaF32, &Panda, SAMPLES, 2);
+        println!("largest |f32 - f64| over {SAMPLES} random configurations within the limits:");
+        println!(
+            "UR5:   g_e {:.2e}, J^s and J^b {:.2e}",
+            ur5.pose, ur5.jacobian
+        );
+        println!(
+            "Panda: g_e {:.2e}, J^s and J^b {:.2e}",
+            panda.pose, panda.jacobian
+        );
+        println!("bounds: g_e {POSE_BOUND:e}, Jacobians {JACOBIAN_BOUND:e}");
+        return ExitCode::SUCCESS;
+    }
+    let mut output = String::new();
+    if let Err(error) = std::io::stdin().read_to_string(&mut output) {
+        eprintln!("firmware check: cannot read standard input: {error}");
+        return ExitCode::FAILURE;
+    }
+    match check_output(&output) {
+        Ok(report) => {
+            println!(
+                "firmware check: {} UR5 and {} Panda configurations within the bounds \
+                 (largest |f32 - f64|: g_e {:.2e} <= {POSE_BOUND:e}, Jacobians {:.2e} <= {JACOBIAN_BOUND:e}); \
+                 IK solution {:.2e} rad, {:.2e} m from its target in f64",
+                report.configurations.0,
+                report.configurations.1,
+                report.deviation.pose,
+                report.deviation.jacobian,
+                report.ik_error.0,
+                report.ik_error.1,
+            );
+            ExitCode::SUCCESS
+        }
+        Err(error) => {
+            eprintln!("firmware check failed: {error}");
+            ExitCode::FAILURE
+        }
+    }
+}

@@ -1,0 +1,59 @@
+//! The link-time proof that the generated kinematics have no panic path.
+//!
+//! The panic handler calls `screwgen_kinematics_panic_path_survived`, a
+//! function that exists nowhere. This image calls only the generated
+//! `kinematics`, `forward_kinematics`, `spatial_jacobian` and `body_jacobian`
+//! of the f32 UR5 and Panda (and `sincosf` through them) on inputs the
+//! optimiser cannot see (`black_box`), so if any panic (an index out of
+//! bounds, an overflow check, an `unwrap`) survives optimisation in them, the
+//! handler is reachable, the linker must resolve that symbol, and the build
+//! fails with `undefined symbol: screwgen_kinematics_panic_path_survived`.
+//!
+//! What it proves: for this target and the release profile of this crate
+//! (opt-level `s`, LTO), the optimised code of those functions contains no
+//! call that can reach `panic`. It says nothing about other profiles, and
+//! nothing about NaN or infinite results, which are not panics.
+//!
+//! With `--features deliberate-panic` the image also indexes an array with an
+//! index the optimiser cannot bound, and CI checks that this build fails to
+//! link: the mechanism catches a real panic path.
+#![no_std]
+#![no_main]
+
+use core::hint::black_box;
+
+use cortex_m_rt::entry;
+use screwgen::Chain;
+use screwgen_firmware::{Panda, Ur5, PANDA_CONFIGURATIONS, UR5_CONFIGURATIONS};
+
+extern "C" {
+    /// Defined nowhere: referencing it from a reachable place fails the link.
+    fn screwgen_kinematics_panic_path_survived() -> !;
+}
+
+#[panic_handler]
+fn panic(_: &core::panic::PanicInfo) -> ! {
+    // SAFETY: never runs; the image links only if this call is unreachable.
+    unsafe { screwgen_kinematics_panic_path_survived() }
+}
+
+#[entry]
+fn main() -> ! {
+    loop {
+        let theta = black_box(UR5_CONFIGURATIONS[1]);
+        black_box(Ur5.kinematics(&theta));
+        black_box(Ur5.forward_kinematics(&theta));
+        black_box(Ur5.spatial_jacobian(&theta));
+        black_box(Ur5.body_jacobian(&theta));
+        let theta = black_box(PANDA_CONFIGURATIONS[1]);
+        black_box(Panda.kinematics(&theta));
+        black_box(Panda.forward_kinematics(&theta));
+        black_box(Panda.spatial_jacobian(&theta));
+        black_box(Panda.body_jacobian(&theta));
+        #[cfg(feature = "deliberate-panic")]
+        {
+            // A bounds check on an index only known at run time.
+            black_box(theta[black_box(7usize)]);
+        }
+    }
+}
