@@ -8,7 +8,12 @@ use std::process::Command;
 
 use serde_json::Value;
 
-const PUBLISHED: [&str; 4] = ["screwgen", "screwgen-codegen", "screwgen-macros", "screwgen-robots"];
+const PUBLISHED: [&str; 4] = [
+    "screwgen",
+    "screwgen-codegen",
+    "screwgen-macros",
+    "screwgen-robots",
+];
 
 /// `"1.89"` or `"1.89.0"` as (major, minor, patch).
 fn version(text: &str) -> (u64, u64, u64) {
@@ -21,11 +26,21 @@ fn version(text: &str) -> (u64, u64, u64) {
 fn no_dependency_of_a_published_crate_needs_a_newer_rust_than_the_declared_msrv() {
     let root = concat!(env!("CARGO_MANIFEST_DIR"), "/../Cargo.toml");
     let output = Command::new(std::env::var("CARGO").unwrap_or_else(|_| "cargo".into()))
-        .args(["metadata", "--format-version", "1", "--all-features", "--locked"])
+        .args([
+            "metadata",
+            "--format-version",
+            "1",
+            "--all-features",
+            "--locked",
+        ])
         .args(["--manifest-path", root])
         .output()
         .unwrap();
-    assert!(output.status.success(), "{}", String::from_utf8_lossy(&output.stderr));
+    assert!(
+        output.status.success(),
+        "{}",
+        String::from_utf8_lossy(&output.stderr)
+    );
     let metadata: Value = serde_json::from_slice(&output.stdout).unwrap();
     let packages = metadata["packages"].as_array().unwrap();
     let package = |id: &str| packages.iter().find(|p| p["id"] == id).unwrap();
@@ -75,7 +90,10 @@ fn no_dependency_of_a_published_crate_needs_a_newer_rust_than_the_declared_msrv(
             }
         }
     }
-    assert!(too_new.is_empty(), "declared MSRV {declared:?}, but {too_new:?}");
+    assert!(
+        too_new.is_empty(),
+        "declared MSRV {declared:?}, but {too_new:?}"
+    );
     // Not vacuous: nalgebra (which sets the floor) declares its rust-version.
     assert!(checked.iter().any(|name| name == "nalgebra"), "{checked:?}");
 }
