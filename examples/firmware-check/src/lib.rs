@@ -15,16 +15,6 @@ use screwgen_robots::sampling::SplitMix64;
 #[chain(urdf = "../../robots/urdf/ur5.urdf", base = "base_link", tip = "tool0")]
 pub struct Ur5;
 
-/// The catalog's UR5 URDF in `f32`, as the firmware derives it.
-#[derive(Kinematics)]
-#[chain(
-    urdf = "../../robots/urdf/ur5.urdf",
-    base = "base_link",
-    tip = "tool0",
-    scalar = f32
-)]
-pub struct Ur5F32;
-
 /// The catalog's Panda URDF in `f64`: the oracle.
 #[derive(Kinematics)]
 #[chain(
@@ -34,15 +24,10 @@ pub struct Ur5F32;
 )]
 pub struct Panda;
 
-/// The catalog's Panda URDF in `f32`, as the firmware derives it.
-#[derive(Kinematics)]
-#[chain(
-    urdf = "../../robots/urdf/panda.urdf",
-    base = "panda_link0",
-    tip = "panda_link8",
-    scalar = f32
-)]
-pub struct PandaF32;
+/// The firmware's own `f32` arms (`examples/firmware/src/arms.rs`, the same
+/// file): `single::Ur5` and `single::Panda`.
+#[path = "../../firmware/src/arms.rs"]
+pub mod single;
 
 /// Bound on |f32 − f64| of each entry of g_e (the rotation, and the
 /// translation in metres) for UR5 and Panda: about three times the largest

@@ -7,7 +7,7 @@ use std::io::Read;
 use std::process::ExitCode;
 
 use screwgen_firmware_check::{
-    check_output, measure, Panda, PandaF32, Ur5, Ur5F32, JACOBIAN_BOUND, POSE_BOUND,
+    check_output, measure, single, Panda, Ur5, JACOBIAN_BOUND, POSE_BOUND,
 };
 
 /// Configurations per arm for `measure`.
@@ -15,8 +15,8 @@ const SAMPLES: usize = 10_000;
 
 fn main() -> ExitCode {
     if std::env::args().nth(1).as_deref() == Some("measure") {
-        let ur5 = measure(&Ur5F32, &Ur5, SAMPLES, 1);
-        let panda = measure(&PandaF32, &Panda, SAMPLES, 2);
+        let ur5 = measure(&single::Ur5, &Ur5, SAMPLES, 1);
+        let panda = measure(&single::Panda, &Panda, SAMPLES, 2);
         println!("largest |f32 - f64| over {SAMPLES} random configurations within the limits:");
         println!(
             "UR5:   g_e {:.2e}, J^s and J^b {:.2e}",

@@ -3,7 +3,7 @@
 //! and corrupted.
 
 use screwgen_firmware_check::{
-    check_output, measure, Panda, PandaF32, Ur5, Ur5F32, JACOBIAN_BOUND, POSE_BOUND,
+    check_output, measure, single, Panda, Ur5, JACOBIAN_BOUND, POSE_BOUND,
 };
 
 const RECORDED: &str = include_str!("data/qemu-output.txt");
@@ -11,8 +11,8 @@ const RECORDED: &str = include_str!("data/qemu-output.txt");
 #[test]
 fn f32_error_over_random_configurations_is_within_the_stated_bounds() {
     for (name, deviation) in [
-        ("UR5", measure(&Ur5F32, &Ur5, 10_000, 1)),
-        ("Panda", measure(&PandaF32, &Panda, 10_000, 2)),
+        ("UR5", measure(&single::Ur5, &Ur5, 10_000, 1)),
+        ("Panda", measure(&single::Panda, &Panda, 10_000, 2)),
     ] {
         assert!(deviation.is_within_bounds(), "{name}: {deviation:?}");
         // The measurement sees real f32 rounding (a few ulps of 1), so it is

@@ -6,28 +6,11 @@
 
 use core::f32::consts::{FRAC_PI_2, PI};
 
-use screwgen::{Chain, Kinematics, PoseAndJacobians};
+use screwgen::{Chain, PoseAndJacobians};
 
-/// The catalog's UR5 (`robots/urdf/ur5.urdf`), base flange to tool flange, in `f32`.
-#[derive(Kinematics)]
-#[chain(
-    urdf = "../../robots/urdf/ur5.urdf",
-    base = "base_link",
-    tip = "tool0",
-    scalar = f32
-)]
-pub struct Ur5;
+mod arms;
 
-/// The catalog's Franka Emika Panda (`robots/urdf/panda.urdf`), link 0 to the
-/// flange, in `f32`.
-#[derive(Kinematics)]
-#[chain(
-    urdf = "../../robots/urdf/panda.urdf",
-    base = "panda_link0",
-    tip = "panda_link8",
-    scalar = f32
-)]
-pub struct Panda;
+pub use arms::{Panda, Ur5};
 
 /// `Ur5.kinematics(theta)` behind a symbol of its own, so its code can be
 /// measured (`arm-none-eabi-nm -S`) and disassembled.

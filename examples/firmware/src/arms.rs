@@ -1,0 +1,27 @@
+//! The firmware's arms: the catalog's UR5 and Panda from their URDFs, in
+//! `f32`. The host check (`examples/firmware-check`) compiles this same file
+//! (`#[path]`), so both evaluate the same derive; both manifests are two
+//! levels below the repository root, so the URDF paths resolve alike.
+
+use screwgen::Kinematics;
+
+/// The catalog's UR5 (`robots/urdf/ur5.urdf`), base flange to tool flange, in `f32`.
+#[derive(Kinematics)]
+#[chain(
+    urdf = "../../robots/urdf/ur5.urdf",
+    base = "base_link",
+    tip = "tool0",
+    scalar = f32
+)]
+pub struct Ur5;
+
+/// The catalog's Franka Emika Panda (`robots/urdf/panda.urdf`), link 0 to the
+/// flange, in `f32`.
+#[derive(Kinematics)]
+#[chain(
+    urdf = "../../robots/urdf/panda.urdf",
+    base = "panda_link0",
+    tip = "panda_link8",
+    scalar = f32
+)]
+pub struct Panda;
