@@ -43,6 +43,19 @@ pub const JACOBIAN_BOUND: f64 = 1.0e-6;
 pub const IK_TOLERANCE: f64 = 1.0e-4;
 
 /// The largest |f32 − f64| of the entries of g_e and of J^s and J^b.
+///
+/// # Example
+///
+/// ```
+/// use screwgen_firmware_check::{Deviation, POSE_BOUND};
+///
+/// let a = Deviation { pose: 1e-7, jacobian: 3e-7 };
+/// let b = Deviation { pose: 2e-7, jacobian: 1e-7 };
+/// assert_eq!(a.max(b), Deviation { pose: 2e-7, jacobian: 3e-7 });
+/// assert!(a.is_within_bounds());
+/// assert!(!Deviation { pose: 2.0 * POSE_BOUND, jacobian: 0.0 }.is_within_bounds());
+/// assert!(!Deviation { pose: f64::NAN, jacobian: 0.0 }.is_within_bounds());
+/// ```
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct Deviation {
     /// Over the 9 rotation and 3 translation entries of g_e.
@@ -68,7 +81,7 @@ impl Deviation {
 }
 
 /// g_e as the firmware prints it: R by rows, then p.
-pub fn pose_numbers<T: screwgen::Real + Into<f64>>(pose: &Se3<T>) -> [f64; 12] {
+fn pose_numbers<T: screwgen::Real + Into<f64>>(pose: &Se3<T>) -> [f64; 12] {
     core::array::from_fn(|k| {
         if k < 9 {
             pose.rotation[(k / 3, k % 3)].into()
@@ -100,7 +113,7 @@ fn largest_difference(values: &[f64], reference: impl IntoIterator<Item = f64>) 
 
 /// The deviation of printed numbers (g_e as [`pose_numbers`], J^s and J^b
 /// column by column) from the `f64` results.
-pub fn deviation_of_numbers<const N: usize>(
+fn deviation_of_numbers<const N: usize>(
     pose: &[f64],
     spatial_jacobian: &[f64],
     body_jacobian: &[f64],
@@ -129,7 +142,7 @@ pub fn deviation_of_numbers<const N: usize>(
 }
 
 /// The deviation of an `f32` evaluation from the `f64` one.
-pub fn deviation<const N: usize>(
+fn deviation<const N: usize>(
     single: &PoseAndJacobians<f32, N>,
     reference: &PoseAndJacobians<f64, N>,
 ) -> Deviation {
@@ -145,6 +158,16 @@ pub fn deviation<const N: usize>(
 /// The largest deviation of `single.kinematics` from `reference.kinematics`
 /// over `samples` configurations drawn within `reference`'s limits (seeded),
 /// each rounded to `f32` first so both see the same θ.
+///
+/// # Example
+///
+/// ```
+/// use screwgen_firmware_check::{measure, single, Ur5};
+///
+/// let deviation = measure(&single::Ur5, &Ur5, 100, 1);
+/// assert!(deviation.is_within_bounds());
+/// assert!(deviation.pose > 0.0); // f32 is not f64
+/// ```
 pub fn measure<const N: usize>(
     single: &impl Chain<N, Scalar = f32>,
     reference: &impl Chain<N, Scalar = f64>,
@@ -167,13 +190,13 @@ pub fn measure<const N: usize>(
 
 /// The angle of the rotation between the orientations of `a` and `b` and the
 /// distance between their origins.
-pub fn pose_distance(a: &Se3<f64>, b: &Se3<f64>) -> (f64, f64) {
+fn pose_distance(a: &Se3<f64>, b: &Se3<f64>) -> (f64, f64) {
     let relative = a.rotation.transpose() * b.rotation;
     let cos = ((relative.trace() - 1.0) / 2.0).clamp(-1.0, 1.0);
     (cos.acos(), (a.translation - b.translation).norm())
 }
 
-/// What [`check_output`] found.
+/// What [`check_output`] found (see there for an example).
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct Report {
     /// `kinematics` lines checked, per arm: (UR5, Panda).
@@ -218,6 +241,15 @@ fn check_kinematics<const N: usize>(
 /// of the `f64` oracle at the same θ, at least one line per arm, the `ik`
 /// line converged with its solution's f64 pose within the solver's
 /// tolerance (plus the f32 error) of the target's, and the final `done`.
+///
+/// # Example
+///
+/// ```
+/// use screwgen_firmware_check::check_output;
+///
+/// let error = check_output("screwgen firmware example\n").unwrap_err();
+/// assert!(error.contains("both arms"));
+/// ```
 pub fn check_output(output: &str) -> Result<Report, String> {
     let mut report = Report::default();
     let mut ik_checked = false;
