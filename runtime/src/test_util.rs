@@ -2,7 +2,10 @@
 
 use nalgebra::{Matrix3, Matrix4, Quaternion, SMatrix, UnitQuaternion, Vector3};
 
-use crate::{Se3, Twist};
+use crate::chain::joint::Joint;
+use crate::chain::poe::PoeChain;
+use crate::geometry::se3::Se3;
+use crate::geometry::twist::Twist;
 
 /// A small deterministic generator (Knuth's MMIX LCG), so tests need no crate.
 pub(crate) struct Lcg(u64);
@@ -74,6 +77,41 @@ pub(crate) fn random_unit(rng: &mut Lcg) -> Vector3<f64> {
     }
 }
 
+/// The kind of each joint of a [`random_chain`].
+#[derive(Clone, Copy)]
+pub(crate) enum Kind {
+    Revolute,
+    Prismatic,
+    Helical,
+    /// One of the three, drawn at random.
+    Any,
+}
+
+/// A random joint of `kind`: a random unit axis (or direction), a point on
+/// it in [−1, 1]³, a pitch in [−0.3, 0.3].
+pub(crate) fn random_joint(rng: &mut Lcg, kind: Kind) -> Joint<f64> {
+    match kind {
+        Kind::Revolute => Joint::revolute(random_unit(rng), rng.vector3(1.0)),
+        Kind::Prismatic => Joint::prismatic(random_unit(rng)),
+        Kind::Helical => Joint::helical(random_unit(rng), rng.vector3(1.0), rng.uniform(-0.3, 0.3)),
+        Kind::Any => {
+            let kind = match (rng.next_f64() * 3.0) as u32 {
+                0 => Kind::Revolute,
+                1 => Kind::Prismatic,
+                _ => Kind::Helical,
+            };
+            random_joint(rng, kind)
+        }
+    }
+}
+
+/// A random chain with a random home pose; joint i is of kind
+/// `pattern[i % pattern.len()]`.
+pub(crate) fn random_chain<const N: usize>(rng: &mut Lcg, pattern: &[Kind]) -> PoeChain<f64, N> {
+    let joints = core::array::from_fn(|i| random_joint(rng, pattern[i % pattern.len()]));
+    PoeChain::new(joints, rng.pose()).unwrap()
+}
+
 /// The matrix exponential by its Taylor series Σ Mᵏ/k!, truncated at 30
 /// terms, with scaling and squaring so the series is taken for ‖M‖ ≤ 1/2.
 fn expm<const D: usize>(matrix: &SMatrix<f64, D, D>) -> SMatrix<f64, D, D> {
@@ -110,4 +148,39 @@ pub(crate) fn ulps(a: f64, b: f64) -> f64 {
     }
     let ulp = f64::from_bits(b.abs().to_bits() + 1) - b.abs();
     ((a - b) / ulp).abs()
+}
+
+/// A fixed-capacity string, to test `Display` without the heap.
+pub(crate) struct Buffer {
+    bytes: [u8; 256],
+    len: usize,
+}
+
+impl Buffer {
+    pub(crate) fn as_str(&self) -> &str {
+        core::str::from_utf8(&self.bytes[..self.len]).unwrap()
+    }
+}
+
+impl core::fmt::Write for Buffer {
+    fn write_str(&mut self, s: &str) -> core::fmt::Result {
+        let end = self.len + s.len();
+        if end > self.bytes.len() {
+            return Err(core::fmt::Error);
+        }
+        self.bytes[self.len..end].copy_from_slice(s.as_bytes());
+        self.len = end;
+        Ok(())
+    }
+}
+
+/// `value` as its `Display` writes it.
+pub(crate) fn displayed(value: &dyn core::fmt::Display) -> Buffer {
+    use core::fmt::Write;
+    let mut buffer = Buffer {
+        bytes: [0; 256],
+        len: 0,
+    };
+    write!(buffer, "{value}").unwrap();
+    buffer
 }

@@ -2,9 +2,11 @@
 
 use nalgebra::SMatrix;
 
-use crate::error::ChainError;
-use crate::joint::Joint;
-use crate::{Chain, PoseAndJacobians, Real, Se3};
+use crate::chain::chain_trait::{Chain, PoseAndJacobians};
+use crate::chain::error::ChainError;
+use crate::chain::joint::Joint;
+use crate::geometry::se3::Se3;
+use crate::scalar::real::Real;
 
 /// A serial chain of `N` joints in product-of-exponentials form, given at run
 /// time and evaluated with loops (the reference the generated code is
@@ -56,7 +58,7 @@ use crate::{Chain, PoseAndJacobians, Real, Se3};
 ///
 /// # Example
 ///
-/// The seed's planar RR arm, links L1 = 1 and L2 = 0.5 along x:
+/// The planar RR example, links L1 = 1 and L2 = 0.5 along x:
 ///
 /// ```
 /// use screwgen::{Chain, Joint, PoeChain, Se3};
@@ -189,11 +191,12 @@ impl<T: Real, const N: usize> PoeChain<T, N> {
 impl<T: Real, const N: usize> Chain<N> for PoeChain<T, N> {
     type Scalar = T;
 
-    /// g_e(θ) = exp(ξ_1 θ_1) ... exp(ξ_N θ_N) g0, a left-to-right product.
+    /// The limits given with [`Joint::with_limits`], `None` where none were.
     fn joint_limits(&self) -> [Option<[T; 2]>; N] {
         self.joints.map(|joint| joint.limits)
     }
 
+    /// g_e(θ) = exp(ξ_1 θ_1) ... exp(ξ_N θ_N) g0, a left-to-right product.
     fn forward_kinematics(&self, theta: &[T; N]) -> Se3<T> {
         let mut pose = Se3::identity();
         for (joint, &angle) in self.joints.iter().zip(theta) {
@@ -253,24 +256,10 @@ impl<T: Real, const N: usize> Chain<N> for PoeChain<T, N> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::test_util::{random_unit, Lcg};
-    use crate::twist::se3_vee;
-    use crate::Twist;
+    use crate::geometry::twist::se3_vee;
+    use crate::geometry::twist::Twist;
+    use crate::test_util::{random_chain, Kind, Lcg};
     use nalgebra::{Matrix3, Matrix4, Vector3};
-
-    /// A random chain of revolute, prismatic and helical joints and a random
-    /// home pose.
-    fn random_chain<const N: usize>(rng: &mut Lcg) -> PoeChain<f64, N> {
-        let mut joints = [Joint::prismatic(Vector3::x()); N];
-        for joint in joints.iter_mut() {
-            *joint = match (rng.next_f64() * 3.0) as u32 {
-                0 => Joint::revolute(random_unit(rng), rng.vector3(1.0)),
-                1 => Joint::prismatic(random_unit(rng)),
-                _ => Joint::helical(random_unit(rng), rng.vector3(1.0), rng.uniform(-0.3, 0.3)),
-            };
-        }
-        PoeChain::new(joints, rng.pose()).unwrap()
-    }
 
     fn random_theta<const N: usize>(rng: &mut Lcg) -> [f64; N] {
         let mut theta = [0.0; N];
@@ -298,7 +287,7 @@ mod tests {
     fn check_against_finite_differences<const N: usize>(seed: u64) {
         let mut rng = Lcg::new(seed);
         for _ in 0..10 {
-            let chain = random_chain::<N>(&mut rng);
+            let chain = random_chain::<N>(&mut rng, &[Kind::Any]);
             let theta = random_theta::<N>(&mut rng);
             let g = chain.forward_kinematics(&theta).to_homogeneous();
             let g_inverse = g.try_inverse().unwrap();
@@ -329,7 +318,7 @@ mod tests {
     fn spatial_is_adjoint_of_body() {
         let mut rng = Lcg::new(54);
         for _ in 0..20 {
-            let chain = random_chain::<6>(&mut rng);
+            let chain = random_chain::<6>(&mut rng, &[Kind::Any]);
             let theta = random_theta::<6>(&mut rng);
             let g = chain.forward_kinematics(&theta);
             let spatial = chain.spatial_jacobian(&theta);
@@ -342,7 +331,7 @@ mod tests {
     fn kinematics_agrees_with_the_separate_methods() {
         let mut rng = Lcg::new(55);
         for _ in 0..20 {
-            let chain = random_chain::<5>(&mut rng);
+            let chain = random_chain::<5>(&mut rng, &[Kind::Any]);
             let theta = random_theta::<5>(&mut rng);
             let all = chain.kinematics(&theta);
             assert_eq!(all.pose, chain.forward_kinematics(&theta));
@@ -353,11 +342,11 @@ mod tests {
 
     #[test]
     fn forward_kinematics_is_the_product_of_matrix_exponentials() {
+        use crate::geometry::twist::se3_hat;
         use crate::test_util::expm4;
-        use crate::twist::se3_hat;
         let mut rng = Lcg::new(56);
         for _ in 0..10 {
-            let chain = random_chain::<4>(&mut rng);
+            let chain = random_chain::<4>(&mut rng, &[Kind::Any]);
             let theta = random_theta::<4>(&mut rng);
             let mut expected = Matrix4::identity();
             for (joint, angle) in chain.joints().iter().zip(theta) {
@@ -380,7 +369,7 @@ mod tests {
     }
 
     #[test]
-    fn seed_planar_rr_arm_in_closed_form() {
+    fn planar_rr_example_in_closed_form() {
         let (l1, l2) = (0.7, 0.4);
         let arm = planar_rr(l1, l2);
         let mut rng = Lcg::new(57);
@@ -394,7 +383,7 @@ mod tests {
             assert!((p - Vector3::new(l1 * c1 + l2 * c12, l1 * s1 + l2 * s12, 0.0)).norm() < 1e-15);
             let r = Matrix3::new(c12, -s12, 0.0, s12, c12, 0.0, 0.0, 0.0, 1.0);
             assert!((all.pose.rotation - r).amax() < 1e-15);
-            // The seed's example revisited: J^s = [ξ_1 ξ_2'].
+            // The planar RR example revisited: J^s = [ξ_1 ξ_2'].
             let expected = SMatrix::<f64, 6, 2>::from_row_slice(&[
                 0.0,
                 l1 * s1, //
@@ -413,7 +402,7 @@ mod tests {
             // Errata 1: ṗ = (J^s θ̇)^ [p; 1] is the coordinate Jacobian times θ̇.
             let rates = [rng.uniform(-1.0, 1.0), rng.uniform(-1.0, 1.0)];
             let twist = all.spatial_jacobian * nalgebra::Vector2::new(rates[0], rates[1]);
-            let velocity = crate::twist::se3_hat(&twist) * p.push(1.0);
+            let velocity = crate::geometry::twist::se3_hat(&twist) * p.push(1.0);
             let expected_velocity = Vector3::new(
                 -l1 * s1 * rates[0] - l2 * s12 * (rates[0] + rates[1]),
                 l1 * c1 * rates[0] + l2 * c12 * (rates[0] + rates[1]),
@@ -442,8 +431,8 @@ mod tests {
     }
 
     #[test]
-    fn seed_stanford_arm_current_axes() {
-        // The seed's example 2 with the errata's twists at θ = 0.
+    fn stanford_arm_example_current_axes() {
+        // The Stanford arm example with the errata's twists at θ = 0.
         let (l0, l1) = (0.8, 0.5);
         let q_wrist = Vector3::new(0.0, l1, l0);
         let chain = PoeChain::new(
@@ -504,16 +493,22 @@ mod tests {
     #[test]
     fn f32_chain_agrees_with_f64() {
         let mut rng = Lcg::new(58);
-        let chain = random_chain::<6>(&mut rng);
+        let chain = random_chain::<6>(&mut rng, &[Kind::Any]);
         let theta = random_theta::<6>(&mut rng);
         let mut joints32 = [Joint::prismatic(Vector3::<f32>::x()); 6];
         for (joint32, joint) in joints32.iter_mut().zip(chain.joints()) {
             joint32.kind = match joint.kind {
-                crate::JointKind::Helical { pitch } => crate::JointKind::Helical {
-                    pitch: pitch as f32,
-                },
-                crate::JointKind::Revolute => crate::JointKind::Revolute,
-                crate::JointKind::Prismatic => crate::JointKind::Prismatic,
+                crate::chain::joint::JointKind::Helical { pitch } => {
+                    crate::chain::joint::JointKind::Helical {
+                        pitch: pitch as f32,
+                    }
+                }
+                crate::chain::joint::JointKind::Revolute => {
+                    crate::chain::joint::JointKind::Revolute
+                }
+                crate::chain::joint::JointKind::Prismatic => {
+                    crate::chain::joint::JointKind::Prismatic
+                }
             };
             joint32.axis = joint.axis.cast();
             joint32.point = joint.point.cast();
@@ -554,18 +549,20 @@ mod tests {
         );
         assert_eq!(
             PoeChain::new([good], reflected),
-            Err(ChainError::HomePose(crate::PoseError::Reflection {
-                determinant: -1.0
-            }))
+            Err(ChainError::HomePose(
+                crate::geometry::error::PoseError::Reflection { determinant: -1.0 }
+            ))
         );
         let far = Se3::from_parts(Matrix3::identity(), Vector3::new(f64::NAN, 0.0, 0.0));
         assert!(matches!(
             PoeChain::new([good], far),
-            Err(ChainError::HomePose(crate::PoseError::NotFinite {
-                row: 0,
-                column: 3,
-                ..
-            }))
+            Err(ChainError::HomePose(
+                crate::geometry::error::PoseError::NotFinite {
+                    row: 0,
+                    column: 3,
+                    ..
+                }
+            ))
         ));
     }
 }

@@ -1,13 +1,14 @@
 //! Velocities of points on the tool, the point and hybrid Jacobians, and
 //! twists measured from two poses.
 
-use nalgebra::{SMatrix, Vector3};
+use nalgebra::Vector3;
 
-use crate::twist::{angular, linear, Twist};
-use crate::{Real, Se3};
+use crate::geometry::se3::Se3;
+use crate::geometry::twist::{angular, linear, Twist};
+use crate::scalar::real::Real;
 
 /// The velocity ṗ = ω × p + v of the point p moving with the twist
-/// ξ = [v; ω]: the seed's ṗ = ξ^ p in homogeneous coordinates.
+/// ξ = [v; ω]: the lecture notes' ṗ = ξ^ p in homogeneous coordinates.
 ///
 /// Both frames work, as long as twist and point share one:
 /// - ṗ^s = (J^s θ̇)^ p^s: the spatial twist and the point's coordinates in
@@ -17,7 +18,7 @@ use crate::{Real, Se3};
 ///
 /// # Example
 ///
-/// The seed's planar arm, tip velocity from J^s (erratum 1: it equals the
+/// The planar RR example, tip velocity from J^s (erratum 1: it equals the
 /// coordinate Jacobian times θ̇).
 ///
 /// ```
@@ -107,97 +108,22 @@ pub fn body_twist_from_poses<T: Real>(before: &Se3<T>, after: &Se3<T>, dt: T) ->
     (before.inverse() * after).log() / dt
 }
 
-/// The coordinate Jacobian ∂p/∂θ (3 x N) of a point moving with the tool,
-/// from J^s and the point's current base-frame coordinates p^s: column i is
-/// v_i + ω_i × p^s for the column ξ'_i = [v_i; ω_i] of J^s.
-///
-/// This is the seed's first Jacobian (for the planar arm its top two rows
-/// are the 2 x 2 coordinate Jacobian); [`Chain::point_jacobian`] computes it
-/// from θ.
-///
-/// [`Chain::point_jacobian`]: crate::Chain::point_jacobian
-///
-/// # Example
-///
-/// ```
-/// use screwgen::point_jacobian_from_spatial;
-/// use screwgen::nalgebra::{Matrix6x1, Vector3};
-///
-/// // A turn about z through the origin moves the point (1, 0, 0) along y.
-/// let js = Matrix6x1::new(0.0, 0.0, 0.0, 0.0, 0.0, 1.0);
-/// let jp = point_jacobian_from_spatial(&js, &Vector3::x());
-/// assert_eq!(jp.column(0), Vector3::y());
-/// ```
-pub fn point_jacobian_from_spatial<T: Real, const N: usize>(
-    spatial_jacobian: &SMatrix<T, 6, N>,
-    point: &Vector3<T>,
-) -> SMatrix<T, 3, N> {
-    let mut jacobian = SMatrix::<T, 3, N>::zeros();
-    for i in 0..N {
-        let column = spatial_jacobian.column(i);
-        let v: Vector3<T> = column.fixed_rows::<3>(0).into_owned();
-        let omega: Vector3<T> = column.fixed_rows::<3>(3).into_owned();
-        jacobian.set_column(i, &(v + omega.cross(point)));
-    }
-    jacobian
-}
-
-/// The hybrid Jacobian (6 x N, rows [v; ω]) of a point moving with the tool,
-/// from J^s and the point's base-frame coordinates p^s: the linear rows are
-/// the point's velocity ṗ^s (the coordinate Jacobian), the angular rows the
-/// tool's angular velocity, both in base axes. It is J^s with its reference
-/// point moved from the base origin to p^s:
-/// [[I, −p̂^s], [0, I]] J^s.
-///
-/// This is Pinocchio's `LOCAL_WORLD_ALIGNED` frame Jacobian, KDL's
-/// `ChainJntToJacSolver` and the `k` crate's `jacobian` (see
-/// [`Chain::hybrid_jacobian`] for the table of peers).
-///
-/// [`Chain::hybrid_jacobian`]: crate::Chain::hybrid_jacobian
-///
-/// # Example
-///
-/// ```
-/// use screwgen::hybrid_jacobian_from_spatial;
-/// use screwgen::nalgebra::{Matrix6x1, Vector3};
-///
-/// let js = Matrix6x1::new(0.0, 0.0, 0.0, 0.0, 0.0, 1.0);
-/// let hybrid = hybrid_jacobian_from_spatial(&js, &Vector3::x());
-/// assert_eq!(hybrid, Matrix6x1::new(0.0, 1.0, 0.0, 0.0, 0.0, 1.0));
-/// ```
-pub fn hybrid_jacobian_from_spatial<T: Real, const N: usize>(
-    spatial_jacobian: &SMatrix<T, 6, N>,
-    point: &Vector3<T>,
-) -> SMatrix<T, 6, N> {
-    let mut jacobian = *spatial_jacobian;
-    let linear = point_jacobian_from_spatial(spatial_jacobian, point);
-    jacobian.fixed_rows_mut::<3>(0).copy_from(&linear);
-    jacobian
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::test_util::{random_unit, Lcg};
-    use crate::{Chain, Joint, PoeChain};
-    use nalgebra::SVector;
+    use crate::chain::chain_trait::Chain;
+    use crate::test_util::{random_chain, Kind, Lcg};
 
-    /// A random 5-joint chain of every joint kind.
-    fn random_chain(rng: &mut Lcg) -> PoeChain<f64, 5> {
-        let joints = core::array::from_fn(|i| match i % 3 {
-            0 => Joint::revolute(random_unit(rng), rng.vector3(1.0)),
-            1 => Joint::prismatic(random_unit(rng)),
-            _ => Joint::helical(random_unit(rng), rng.vector3(1.0), rng.uniform(-0.3, 0.3)),
-        });
-        PoeChain::new(joints, rng.pose()).unwrap()
-    }
+    /// Every joint kind in turn.
+    const PATTERN: [Kind; 3] = [Kind::Revolute, Kind::Prismatic, Kind::Helical];
+    use nalgebra::SVector;
 
     #[test]
     fn point_jacobian_is_the_derivative_of_the_point() {
         // Central differences of p(θ) = g_e(θ) p^b, an independent route.
         let mut rng = Lcg::new(21);
         for _ in 0..20 {
-            let chain = random_chain(&mut rng);
+            let chain = random_chain::<5>(&mut rng, &PATTERN);
             let theta: [f64; 5] = core::array::from_fn(|_| rng.uniform(-2.0, 2.0));
             let point = rng.vector3(0.5);
             let jacobian = chain.point_jacobian(&theta, &point);
@@ -220,7 +146,7 @@ mod tests {
     fn hybrid_jacobian_gives_point_velocity_and_angular_velocity() {
         let mut rng = Lcg::new(22);
         for _ in 0..20 {
-            let chain = random_chain(&mut rng);
+            let chain = random_chain::<5>(&mut rng, &PATTERN);
             let theta: [f64; 5] = core::array::from_fn(|_| rng.uniform(-2.0, 2.0));
             let rate = SVector::<f64, 5>::from_fn(|_, _| rng.uniform(-1.0, 1.0));
             let point = rng.vector3(0.5);
@@ -247,7 +173,7 @@ mod tests {
     #[test]
     fn body_twist_from_poses_matches_the_body_jacobian() {
         let mut rng = Lcg::new(23);
-        let chain = random_chain(&mut rng);
+        let chain = random_chain::<5>(&mut rng, &PATTERN);
         let theta: [f64; 5] = core::array::from_fn(|_| rng.uniform(-2.0, 2.0));
         let rate = SVector::<f64, 5>::from_fn(|_, _| rng.uniform(-1.0, 1.0));
         let h = 1e-6;

@@ -2,11 +2,11 @@
 
 use nalgebra::{Matrix3, Vector3};
 
-use crate::error::ChainError;
-use crate::real::{to_f64, tolerance};
-use crate::so3::so3_hat;
-use crate::twist::{from_parts, Twist};
-use crate::{Real, Se3};
+use crate::chain::error::ChainError;
+use crate::geometry::se3::Se3;
+use crate::geometry::so3::so3_hat;
+use crate::geometry::twist::{from_parts, Twist};
+use crate::scalar::real::{to_f64, tolerance, Real};
 
 /// How a joint moves: the shape of its twist ξ = [v; ω].
 ///
@@ -299,8 +299,8 @@ impl<T: Real> Joint<T> {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::geometry::twist::se3_hat;
     use crate::test_util::{expm4, random_unit, Lcg};
-    use crate::twist::se3_hat;
 
     fn joints(rng: &mut Lcg) -> [Joint<f64>; 3] {
         [
@@ -311,10 +311,10 @@ mod tests {
     }
 
     #[test]
-    fn twists_follow_the_seed_convention() {
+    fn twists_follow_the_notes_convention() {
         let omega = Vector3::new(0.0, 0.0, 1.0);
         let q = Vector3::new(0.0, 0.0, 2.0);
-        // The seed's ξ_1 = [−ω × q; ω] with q on the axis: no linear part.
+        // The lecture notes' ξ_1 = [−ω × q; ω] with q on the axis: no linear part.
         assert_eq!(
             Joint::revolute(omega, q).twist(),
             Twist::new(0.0, 0.0, 0.0, 0.0, 0.0, 1.0)

@@ -2,11 +2,11 @@
 
 use nalgebra::{SMatrix, SVector};
 
-use crate::real::{constant, to_f64};
-use crate::svd::{check_finite_input, JacobianError, JacobianSvd};
-use crate::Real;
+use crate::analysis::error::JacobianError;
+use crate::analysis::svd::{check_finite_input, JacobianSvd};
+use crate::scalar::real::{constant, to_f64, Real};
 
-/// θ̇ = J⁻¹ ξ for a square, regular Jacobian (the seed's θ̇ = J^s⁻¹ ξ^s).
+/// θ̇ = J⁻¹ ξ for a square, regular Jacobian (the lecture notes' θ̇ = J^s⁻¹ ξ^s).
 ///
 /// `jacobian` is M x N (6 x 6 for a six-joint arm's J^s, J^b or hybrid
 /// Jacobian; 2 x 2 or 3 x 3 for a point Jacobian) and `twist` the desired
@@ -188,7 +188,7 @@ pub struct DampedVelocity<T: Real, const N: usize> {
 ///
 /// # Example
 ///
-/// The seed's planar arm stretched out (θ2 = 0), asked to move its tip
+/// The planar RR example stretched out (θ2 = 0), asked to move its tip
 /// along the arm, which it cannot: the exact inverse fails, damped least
 /// squares gives a bounded answer.
 ///
@@ -279,16 +279,11 @@ pub fn redundant_inverse_velocity<T: Real, const M: usize, const N: usize>(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::test_util::{random_unit, Lcg};
-    use crate::{Chain, Joint, PoeChain};
+    use crate::chain::chain_trait::Chain;
+    use crate::test_util::{random_chain, Kind, Lcg};
     use nalgebra::{Matrix2, Vector2};
 
-    fn random_chain<const N: usize>(rng: &mut Lcg) -> PoeChain<f64, N> {
-        let joints = core::array::from_fn(|_| Joint::revolute(random_unit(rng), rng.vector3(1.0)));
-        PoeChain::new(joints, rng.pose()).unwrap()
-    }
-
-    /// The planar arm's coordinate Jacobian (the seed's closed form).
+    /// The planar arm's coordinate Jacobian (the example's closed form).
     fn planar(l1: f64, l2: f64, t1: f64, t2: f64) -> Matrix2<f64> {
         let (s1, c1, s12, c12) = (t1.sin(), t1.cos(), (t1 + t2).sin(), (t1 + t2).cos());
         Matrix2::new(-l1 * s1 - l2 * s12, -l2 * s12, l1 * c1 + l2 * c12, l2 * c12)
@@ -359,7 +354,7 @@ mod tests {
         // (Jᵀ J + λ² I) θ̇ = Jᵀ ξ, solved by nalgebra's Cholesky: independent.
         let mut rng = Lcg::new(41);
         for _ in 0..20 {
-            let chain = random_chain::<7>(&mut rng);
+            let chain = random_chain::<7>(&mut rng, &[Kind::Revolute]);
             let theta: [f64; 7] = core::array::from_fn(|_| rng.uniform(-2.0, 2.0));
             let j = chain.body_jacobian(&theta);
             let xi = rng.twist(1.0);
@@ -400,7 +395,7 @@ mod tests {
     fn null_space_term_does_not_move_the_tool() {
         let mut rng = Lcg::new(42);
         for _ in 0..20 {
-            let chain = random_chain::<7>(&mut rng);
+            let chain = random_chain::<7>(&mut rng, &[Kind::Revolute]);
             let theta: [f64; 7] = core::array::from_fn(|_| rng.uniform(-2.0, 2.0));
             let j = chain.spatial_jacobian(&theta);
             let xi = rng.twist(0.5);
