@@ -8,7 +8,12 @@
 //! arithmetic and sin/cos are measured.
 
 use screwgen::{Chain, Kinematics, PoseAndJacobians, Se3};
-use screwgen_robots::sampling::SplitMix64;
+
+/// The catalog's seeded configuration sampler, shared with its tests,
+/// benchmarks and examples.
+#[path = "../../../robots/tests/support/mod.rs"]
+mod support;
+use support::Sampler;
 
 /// The catalog's UR5 URDF in `f64`: the oracle.
 #[derive(Kinematics)]
@@ -31,12 +36,12 @@ pub mod single;
 
 /// Bound on |f32 − f64| of each entry of g_e (the rotation, and the
 /// translation in metres) for UR5 and Panda: about three times the largest
-/// deviation [`measure`] finds (2.7e−7, Panda; the README has the table).
+/// deviation [`measure`] finds (2.4e−7, Panda; the README has the table).
 pub const POSE_BOUND: f64 = 1.0e-6;
 
 /// Bound on |f32 − f64| of each entry of J^s and J^b (linear rows in metres
 /// per radian, angular rows dimensionless): about three times the largest
-/// deviation [`measure`] finds (3.4e−7, Panda).
+/// deviation [`measure`] finds (2.9e−7, Panda).
 pub const JACOBIAN_BOUND: f64 = 1.0e-6;
 
 /// `IkOptions::<f32>::default()`'s position and orientation tolerance.
@@ -174,7 +179,7 @@ pub fn measure<const N: usize>(
     samples: usize,
     seed: u64,
 ) -> Deviation {
-    let mut rng = SplitMix64::new(seed);
+    let mut rng = Sampler::new(seed);
     let limits = reference.joint_limits();
     let mut largest = Deviation::default();
     for _ in 0..samples {
