@@ -1,0 +1,48 @@
+//! The arms of the firmware example and the entry points whose code size the
+//! README reports: `f32` UR5 and Panda generated from the catalog's URDFs.
+//!
+//! `#![no_std]`, no allocator; sin/cos through `libm` (one `sincosf` per joint).
+#![no_std]
+
+use core::f32::consts::{FRAC_PI_2, PI};
+
+use screwgen::{Chain, PoseAndJacobians};
+
+mod arms;
+
+pub use arms::{Panda, Ur5};
+
+/// `Ur5.kinematics(theta)` behind a symbol of its own, so its code can be
+/// measured (`arm-none-eabi-nm -S`) and disassembled.
+#[inline(never)]
+#[no_mangle]
+pub fn ur5_kinematics(theta: &[f32; 6]) -> PoseAndJacobians<f32, 6> {
+    Ur5.kinematics(theta)
+}
+
+/// `Panda.kinematics(theta)` behind a symbol of its own.
+#[inline(never)]
+#[no_mangle]
+pub fn panda_kinematics(theta: &[f32; 7]) -> PoseAndJacobians<f32, 7> {
+    Panda.kinematics(theta)
+}
+
+/// The UR5 configurations the example evaluates (radians).
+pub const UR5_CONFIGURATIONS: [[f32; 6]; 4] = [
+    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+    [0.1, -0.5, 0.9, 0.2, 1.1, -0.3],
+    [-2.7, 1.3, -2.2, 3.0, -0.8, 5.9],
+    [FRAC_PI_2, -FRAC_PI_2, FRAC_PI_2, -FRAC_PI_2, FRAC_PI_2, PI],
+];
+
+/// The Panda configurations the example evaluates (radians, within its limits).
+pub const PANDA_CONFIGURATIONS: [[f32; 7]; 3] = [
+    [0.0, 0.0, 0.0, -1.5, 0.0, 1.6, 0.8],
+    [0.4, -0.6, 0.3, -2.2, 0.5, 2.1, -1.2],
+    [-2.5, 1.5, -2.0, -0.3, 2.6, 3.5, 2.5],
+];
+
+/// The inverse kinematics problem: reach the UR5 pose at `IK_TARGET` from `IK_START`.
+pub const IK_TARGET: [f32; 6] = [0.3, -1.1, 1.4, -0.6, 1.2, 0.4];
+/// The seed of the solver.
+pub const IK_START: [f32; 6] = [0.0, -1.0, 1.0, 0.0, 1.0, 0.0];
