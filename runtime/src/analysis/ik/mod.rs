@@ -88,17 +88,25 @@ pub struct IkOptions<T> {
     /// ... and the rotation from the tool's orientation to the target's is
     /// at most this angle (radians).
     pub orientation_tolerance: T,
-    /// Iterations in all, over every attempt: this bounds the time (one
-    /// iteration is one forward kinematics and at most one Jacobian and
-    /// one N x N or 6 x N solve).
+    /// Iterations in all, over every attempt: this bounds the time,
+    /// whatever the other options (one iteration is at most one Jacobian,
+    /// one N x N or 6 x N solve and one forward kinematics; every attempt
+    /// that is not converged at its start takes at least one, the one that
+    /// finds it stuck). So `solve_ik` evaluates at most `max_iterations`
+    /// Jacobians and `3 max_iterations + 2` forward kinematics; with
+    /// `max_iterations == 0` it only checks whether the initial guess is
+    /// already a solution.
     pub max_iterations: usize,
     /// Iterations an attempt may take without halving its error ½‖e‖²
     /// before the solver gives up on it and restarts from a random
     /// configuration. An attempt that keeps converging (even slowly, as
     /// near a singularity) goes on; one that wanders or creeps is cut short.
+    /// Zero is allowed: every attempt then stops at its first iteration
+    /// (which counts), so the solver only samples restart points.
     pub patience: usize,
     /// Random restarts after the first attempt (from the initial guess);
-    /// zero for none.
+    /// zero for none. Restarts also end when `max_iterations` runs out, so
+    /// a huge value is safe.
     pub max_restarts: usize,
     /// Seed of the restarts' pseudo-random generator (SplitMix64): the same
     /// seed gives the same restarts, so results are reproducible.

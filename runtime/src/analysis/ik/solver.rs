@@ -112,18 +112,24 @@ impl<C: Chain<N, Scalar = T> + ?Sized, T: Real, const N: usize> Problem<'_, C, T
             if self.converged(&current.pose) {
                 return self.finish(current.theta, IkStatus::Converged);
             }
+            if *iterations >= self.options.max_iterations {
+                return self.finish(current.theta, IkStatus::IterationLimit);
+            }
+            // One pass is one iteration, whether it steps or ends the
+            // attempt: at most one Jacobian, one solve and one forward
+            // kinematics. So every attempt that does any work counts, and
+            // `max_iterations` bounds the Jacobians over all attempts (even
+            // with `patience == 0`, where every attempt stops at its first
+            // pass).
+            *iterations += 1;
             let linear = *cached.get_or_insert_with(|| self.linearize(&method, &current));
             if is_stationary(&linear.jacobian, &current.error) {
                 return self.stuck(current.theta, &linear, &current.error);
-            }
-            if *iterations >= self.options.max_iterations {
-                return self.finish(current.theta, IkStatus::IterationLimit);
             }
             if taken >= self.options.patience {
                 return self.stuck(current.theta, &linear, &current.error);
             }
             taken += 1;
-            *iterations += 1;
             let Some(step) = method.step(&linear.jacobian, &current.error, current.cost) else {
                 return self.stuck(current.theta, &linear, &current.error);
             };

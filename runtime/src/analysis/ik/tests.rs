@@ -358,3 +358,112 @@ fn works_in_f32() {
     assert!(solution.status.is_converged(), "{}", solution.status);
     assert!((solution.theta[0] - 0.5).abs() < 1e-3 && (solution.theta[1] - 0.25).abs() < 1e-3);
 }
+
+/// A chain that counts the evaluations `solve_ik` asks of it.
+struct Counting<'a> {
+    chain: &'a PoeChain<f64, 6>,
+    poses: core::cell::Cell<usize>,
+    jacobians: core::cell::Cell<usize>,
+}
+
+impl Chain<6> for Counting<'_> {
+    type Scalar = f64;
+    fn forward_kinematics(&self, theta: &[f64; 6]) -> Se3<f64> {
+        self.poses.set(self.poses.get() + 1);
+        self.chain.forward_kinematics(theta)
+    }
+    fn spatial_jacobian(&self, theta: &[f64; 6]) -> SMatrix<f64, 6, 6> {
+        self.jacobians.set(self.jacobians.get() + 1);
+        self.chain.spatial_jacobian(theta)
+    }
+    fn body_jacobian(&self, theta: &[f64; 6]) -> SMatrix<f64, 6, 6> {
+        self.jacobians.set(self.jacobians.get() + 1);
+        self.chain.body_jacobian(theta)
+    }
+    fn joint_limits(&self) -> [Option<[f64; 2]>; 6] {
+        self.chain.joint_limits()
+    }
+}
+
+/// Issue 14, item 1: with `patience = 0` every attempt stopped before its
+/// first step and counted nothing, so a huge `max_restarts` never ended.
+/// Now `max_iterations` bounds the Jacobians (and 3 max_iterations + 2 the
+/// poses) for every combination of options, counted by the chain itself.
+#[test]
+fn max_iterations_bounds_the_work_for_every_option() {
+    let mut rng = Lcg::new(57);
+    let free = random_arm(&mut rng, None);
+    let limited = random_arm(&mut rng, Some(0.5));
+    // Out of reach for both: no attempt converges, the budget is all spent.
+    let far = Se3::from_parts(Matrix3::identity(), Vector3::new(50.0, 0.0, 0.0));
+    let near = free.forward_kinematics(&[0.3, -0.2, 0.4, 0.1, 0.2, -0.3]);
+    for arm in [&free, &limited] {
+        for target in [&far, &near] {
+            for method in [
+                IkMethod::LevenbergMarquardt,
+                IkMethod::NewtonRaphsonBody,
+                IkMethod::NewtonRaphsonSpace,
+            ] {
+                for max_iterations in [0, 1, 2, 7, 50] {
+                    for patience in [0, 1, 3, usize::MAX] {
+                        for max_restarts in [0, 1, 5, usize::MAX] {
+                            let counting = Counting {
+                                chain: arm,
+                                poses: core::cell::Cell::new(0),
+                                jacobians: core::cell::Cell::new(0),
+                            };
+                            let options = IkOptions {
+                                method,
+                                max_iterations,
+                                patience,
+                                max_restarts,
+                                ..IkOptions::default()
+                            };
+                            let solution =
+                                solve_ik(&counting, target, &[0.0; 6], &options).unwrap();
+                            let case = (method, max_iterations, patience, max_restarts);
+                            assert!(solution.iterations <= max_iterations, "{case:?}");
+                            assert!(
+                                counting.jacobians.get() <= max_iterations,
+                                "{case:?}: {} Jacobians",
+                                counting.jacobians.get()
+                            );
+                            assert!(
+                                counting.poses.get() <= 3 * max_iterations + 2,
+                                "{case:?}: {} poses",
+                                counting.poses.get()
+                            );
+                            if core::ptr::eq(target, &far) {
+                                assert!(!solution.status.is_converged(), "{case:?}");
+                                // Either the budget or the restarts ran out.
+                                assert!(
+                                    solution.iterations == max_iterations
+                                        || solution.restarts == max_restarts,
+                                    "{case:?}: {solution:?}"
+                                );
+                            }
+                        }
+                    }
+                }
+            }
+        }
+    }
+}
+
+#[test]
+fn patience_zero_samples_restart_points_and_ends() {
+    let mut rng = Lcg::new(58);
+    let arm = random_arm(&mut rng, None);
+    let far = Se3::from_parts(Matrix3::identity(), Vector3::new(50.0, 0.0, 0.0));
+    let options = IkOptions {
+        patience: 0,
+        max_iterations: 40,
+        max_restarts: usize::MAX,
+        ..IkOptions::default()
+    };
+    let solution = solve_ik(&arm, &far, &[0.0; 6], &options).unwrap();
+    // One iteration per attempt: the first and 39 restarts.
+    assert_eq!(solution.iterations, 40);
+    assert_eq!(solution.restarts, 39);
+    assert!(!solution.status.is_converged());
+}
