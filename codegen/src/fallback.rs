@@ -1,45 +1,185 @@
-//! What is emitted next to the errors of a bad chain: an impl of `Chain<M>`
-//! for every `M`, so that the user's own calls still type-check and the only
-//! errors shown are the real ones.
+//! What is emitted next to the errors of a bad chain: impls of `Chain<M>`
+//! and `LaneChain<M>` for every `M` and the inherent items (`DOF`, `JOINT_NAMES`,
+//! `to_poe_chain`), so that the user's own uses of the struct still
+//! type-check and the only errors shown are the real ones.
 
-use proc_macro2::TokenStream;
+use std::path::Path;
+
+use proc_macro2::{Literal, TokenStream};
 use quote::quote;
+use syn::DeriveInput;
 
-use crate::expand::Target;
+use crate::ctxt::Ctxt;
+use crate::expand::{scalar_type, Target};
+use crate::model::ScalarType;
+use crate::source::Format;
+use crate::validate::FileSource;
+use crate::{description, parse, source, urdf, validate};
 
-/// The errors and a stub impl.
-pub fn with_errors(target: Option<&Target>, errors: Vec<syn::Error>) -> TokenStream {
+/// What the stub can know of a chain that failed: its scalar, and its
+/// number of joints if the joints could be counted (the attribute's joint
+/// list, or the file's joints once it parsed).
+struct Shape {
+    scalar: ScalarType,
+    dof: Option<usize>,
+}
+
+/// The errors and the stub items.
+pub fn with_errors(
+    input: &DeriveInput,
+    manifest_dir: &Path,
+    target: Option<&Target>,
+    errors: Vec<syn::Error>,
+) -> TokenStream {
     let errors = errors.into_iter().map(|error| error.to_compile_error());
-    let stub = target.map(stub_impl);
+    let stub = target.map(|target| {
+        let shape = shape(input, manifest_dir);
+        let chain = stub_impl(target, &shape);
+        let inherent = stub_inherent_items(target, &shape);
+        quote!(#chain #inherent)
+    });
     quote! {
         #(#errors)*
         #stub
     }
 }
 
-fn stub_impl(target: &Target) -> TokenStream {
+/// The shape, found again on a scratch context (its errors were reported).
+fn shape(input: &DeriveInput, manifest_dir: &Path) -> Shape {
+    let ctxt = Ctxt::new();
+    let raw = parse::parse_chain(&ctxt, &input.attrs);
+    let scalar = validate::settings(&ctxt, &raw).scalar;
+    let dof = if raw.is_from_file() {
+        file_dof(&ctxt, &raw, manifest_dir)
+    } else {
+        (!raw.has_unknown_items).then_some(raw.joints.len())
+    };
+    Shape { scalar, dof }
+}
+
+/// The joints of the file's chain, if the file reads and parses.
+fn file_dof(ctxt: &Ctxt, raw: &parse::RawChain, manifest_dir: &Path) -> Option<usize> {
+    let (path, format) = match validate::check_file_source(ctxt, raw)? {
+        FileSource::Urdf {
+            path,
+            base: Some(base),
+            tip: Some(tip),
+        } => (
+            path,
+            Format::Urdf {
+                base: base.value(),
+                tip: tip.value(),
+            },
+        ),
+        FileSource::Urdf { .. } => return None,
+        FileSource::Toml { path } => (path, Format::Toml),
+    };
+    let file = source::read(Path::new(&path.value()), manifest_dir).ok()?;
+    let description = match format {
+        Format::Urdf { base, tip } => urdf::from_urdf(&file.text, &base, &tip).ok()?,
+        Format::Toml => description::from_toml(&file.text).ok()?,
+    };
+    Some(description.joints.len())
+}
+
+/// `Chain<N>` and `LaneChain<N>` for the known N, else for every N (so
+/// that calls type-check whatever array they pass).
+fn stub_impl(target: &Target, shape: &Shape) -> TokenStream {
     let ident = target.ident;
     let mut generics = target.generics.clone();
-    generics
-        .params
-        .push(syn::parse_quote!(const __SCREWGEN_DOF: usize));
+    let dof = match shape.dof {
+        Some(count) => {
+            let count = Literal::usize_unsuffixed(count);
+            quote!(#count)
+        }
+        None => {
+            generics
+                .params
+                .push(syn::parse_quote!(const __SCREWGEN_DOF: usize));
+            quote!(__SCREWGEN_DOF)
+        }
+    };
     let (impl_generics, _, _) = generics.split_for_impl();
     let (_, type_generics, where_clause) = target.generics.split_for_impl();
     let private = quote!(::screwgen::__private);
-    let dof = quote!(__SCREWGEN_DOF);
+    let scalar = scalar_type(shape.scalar);
     quote! {
         #[automatically_derived]
         impl #impl_generics #private::Chain<#dof> for #ident #type_generics #where_clause {
-            type Scalar = f64;
-            fn forward_kinematics(&self, _: &[f64; #dof]) -> #private::Se3<f64> {
+            type Scalar = #scalar;
+            fn forward_kinematics(&self, _: &[#scalar; #dof]) -> #private::Se3<#scalar> {
                 ::core::unreachable!()
             }
-            fn spatial_jacobian(&self, _: &[f64; #dof]) -> #private::SMatrix<f64, 6, #dof> {
+            fn spatial_jacobian(&self, _: &[#scalar; #dof]) -> #private::SMatrix<#scalar, 6, #dof> {
                 ::core::unreachable!()
             }
-            fn body_jacobian(&self, _: &[f64; #dof]) -> #private::SMatrix<f64, 6, #dof> {
+            fn body_jacobian(&self, _: &[#scalar; #dof]) -> #private::SMatrix<#scalar, 6, #dof> {
                 ::core::unreachable!()
             }
+        }
+
+        #private::simd_lanes! {
+            #[automatically_derived]
+            impl #impl_generics #private::LaneChain<#dof> for #ident #type_generics #where_clause {
+                fn forward_kinematics_lanes<T: #private::SimdReal>(&self, _: &[T; #dof]) -> #private::LanePose<T> {
+                    ::core::unreachable!()
+                }
+                fn spatial_jacobian_lanes<T: #private::SimdReal>(&self, _: &[T; #dof]) -> #private::SMatrix<T, 6, #dof> {
+                    ::core::unreachable!()
+                }
+                fn body_jacobian_lanes<T: #private::SimdReal>(&self, _: &[T; #dof]) -> #private::SMatrix<T, 6, #dof> {
+                    ::core::unreachable!()
+                }
+            }
+        }
+    }
+}
+
+/// `DOF`, `JOINT_NAMES` and `to_poe_chain` with the types of the real ones.
+/// With the joint count known, exactly those types. Without it, `DOF` is 0,
+/// `JOINT_NAMES` a slice (it indexes, iterates and has a `len` like the
+/// array) and `to_poe_chain` generic over N (inferred from its use).
+fn stub_inherent_items(target: &Target, shape: &Shape) -> TokenStream {
+    let ident = target.ident;
+    let (impl_generics, type_generics, where_clause) = target.generics.split_for_impl();
+    let private = quote!(::screwgen::__private);
+    let scalar = scalar_type(shape.scalar);
+    let result = |dof: &TokenStream| quote!(::core::result::Result<#private::PoeChain<#scalar, #dof>, #private::ChainError>);
+    let (names, dof, to_poe_chain) = match shape.dof {
+        Some(count) => {
+            let dof = Literal::usize_unsuffixed(count);
+            let result = result(&quote!(#dof));
+            let names = core::iter::repeat_n("", count);
+            (
+                quote!(pub const JOINT_NAMES: [&'static str; #dof] = [#(#names),*];),
+                quote!(pub const DOF: usize = #dof;),
+                quote!(pub fn to_poe_chain(&self) -> #result { ::core::unreachable!() }),
+            )
+        }
+        None => {
+            let result = result(&quote!(__SCREWGEN_DOF));
+            (
+                quote!(
+                    pub const JOINT_NAMES: &'static [&'static str] = &[];
+                ),
+                quote!(
+                    pub const DOF: usize = 0;
+                ),
+                quote!(
+                    pub fn to_poe_chain<const __SCREWGEN_DOF: usize>(&self) -> #result {
+                        ::core::unreachable!()
+                    }
+                ),
+            )
+        }
+    };
+    quote! {
+        #[automatically_derived]
+        #[allow(dead_code)]
+        impl #impl_generics #ident #type_generics #where_clause {
+            #names
+            #dof
+            #to_poe_chain
         }
     }
 }

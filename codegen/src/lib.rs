@@ -72,7 +72,7 @@ pub fn derive_kinematics_in(input: &DeriveInput, manifest_dir: &Path) -> TokenSt
                 generics: &input.generics,
             };
             let is_struct = matches!(input.data, Data::Struct(_));
-            fallback::with_errors(is_struct.then_some(&target), errors)
+            fallback::with_errors(input, manifest_dir, is_struct.then_some(&target), errors)
         }
     }
 }

@@ -334,14 +334,45 @@ impl Validator<'_, '_> {
             );
             return None;
         }
-        term.constant()
+        let value = term.constant()?;
+        self.check_in_range(expr, &Term::Const(value))
+            .then_some(value)
     }
 
     /// An arithmetic expression of numbers and fields, folded and snapped.
     fn term(&mut self, expr: &Expr) -> Option<Term> {
-        let term = self.raw_term(expr)?;
+        let term = fold(self.raw_term(expr)?);
+        if !self.check_in_range(expr, &term) {
+            return None;
+        }
         // Constants within `snap` of 0 become 0 (positions, pitches).
-        Some(fold(term).snapped(self.snap))
+        Some(term.snapped(self.snap))
+    }
+
+    /// Constant arithmetic of finite numbers can still overflow
+    /// (`1e308 * 10`): the folded constants must be finite, and within the
+    /// range of the chain's scalar, or the generated code would hold ∞.
+    fn check_in_range(&self, expr: &Expr, term: &Term) -> bool {
+        let largest = match self.scalar {
+            ScalarType::F64 => f64::MAX,
+            ScalarType::F32 => f64::from(f32::MAX),
+        };
+        let Some(value) =
+            first_constant(term, &|value: f64| value.is_nan() || value.abs() > largest)
+        else {
+            return true;
+        };
+        let written = quote::ToTokens::to_token_stream(expr).to_string();
+        let scalar = self.scalar.name();
+        let message = if value.is_nan() {
+            format!("`{written}` is not a number (it overflows {scalar}, giving ∞ − ∞ or ∞ / ∞)")
+        } else if value.is_finite() {
+            format!("`{written}` is not finite in {scalar} (it overflows {scalar})")
+        } else {
+            format!("`{written}` is not finite (it overflows {scalar})")
+        };
+        self.ctxt.error_spanned_by(expr, message);
+        false
     }
 
     fn raw_term(&mut self, expr: &Expr) -> Option<Term> {
@@ -554,6 +585,18 @@ fn first_field(expr: &Expr) -> Option<&syn::Ident> {
         Expr::Unary(unary) => first_field(&unary.expr),
         Expr::Binary(binary) => first_field(&binary.left).or_else(|| first_field(&binary.right)),
         _ => None,
+    }
+}
+
+/// The first constant of `term` for which `predicate` holds.
+fn first_constant(term: &Term, predicate: &dyn Fn(f64) -> bool) -> Option<f64> {
+    match term {
+        Term::Const(value) => predicate(*value).then_some(*value),
+        Term::Parameter(_) => None,
+        Term::Neg(a) => first_constant(a, predicate),
+        Term::Add(a, b) | Term::Sub(a, b) | Term::Mul(a, b) | Term::Div(a, b) => {
+            first_constant(a, predicate).or_else(|| first_constant(b, predicate))
+        }
     }
 }
 

@@ -81,6 +81,16 @@ pub enum JacobianError {
         /// The value found.
         value: f64,
     },
+    /// The result has an entry beyond the largest finite value of the
+    /// scalar (finite input, as a twist of 1e308 through a Jacobian with
+    /// entries above 1): the solves scale internally, so this is reported
+    /// only when the exact answer itself is out of range.
+    NotRepresentable {
+        /// What was computed (`"joint velocity"`, `"wrench"`, …).
+        name: &'static str,
+        /// The first such entry.
+        index: usize,
+    },
 }
 
 impl fmt::Display for JacobianError {
@@ -113,6 +123,10 @@ impl fmt::Display for JacobianError {
             JacobianError::InvalidParameter { name, value } => {
                 write!(f, "{name} must be finite and not negative, found {value}")
             }
+            JacobianError::NotRepresentable { name, index } => write!(
+                f,
+                "{name} entry {index} is out of the range of the scalar type (it overflows)"
+            ),
         }
     }
 }

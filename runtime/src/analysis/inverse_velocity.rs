@@ -3,7 +3,7 @@
 use nalgebra::{SMatrix, SVector};
 
 use crate::analysis::error::JacobianError;
-use crate::analysis::svd::{check_finite_input, JacobianSvd};
+use crate::analysis::svd::{check_finite_input, check_representable, JacobianSvd};
 use crate::scalar::real::{constant, to_f64, Real};
 
 /// θ̇ = J⁻¹ ξ for a square, regular Jacobian (the lecture notes' θ̇ = J^s⁻¹ ξ^s).
@@ -18,7 +18,10 @@ use crate::scalar::real::{constant, to_f64, Real};
 /// [`JacobianError::Singular`] when σ_min is at most the numerical rank
 /// tolerance ([`JacobianSvd::default_tolerance`]) — near a singularity the
 /// exact inverse is huge and [`damped_inverse_velocity`] is the one to use;
-/// [`JacobianError::NotFinite`], [`JacobianError::NotFiniteInput`].
+/// [`JacobianError::NotFinite`], [`JacobianError::NotFiniteInput`];
+/// [`JacobianError::NotRepresentable`] if the joint velocity is beyond the
+/// range of the scalar (the solve is scaled, so a finite twist of 1e308
+/// gives a finite answer whenever it is in range).
 ///
 /// # Example
 ///
@@ -57,7 +60,17 @@ pub fn inverse_velocity<T: Real, const M: usize, const N: usize>(
     }
     let svd = JacobianSvd::new(jacobian)?;
     svd.solve(twist, svd.default_tolerance())
+        .map_err(|error| match error {
+            JacobianError::NotRepresentable { index, .. } => JacobianError::NotRepresentable {
+                name: JOINT_VELOCITY,
+                index,
+            },
+            other => other,
+        })
 }
+
+/// The name of the result in [`JacobianError::NotRepresentable`].
+const JOINT_VELOCITY: &str = "joint velocity";
 
 /// How damped least squares damps near a singularity: the numerical
 /// filtering of Maciejewski and Klein (1988) as used by Chiaverini (1997),
@@ -184,7 +197,10 @@ pub struct DampedVelocity<T: Real, const N: usize> {
 ///
 /// Errors: [`JacobianError::InvalidParameter`] for a negative or
 /// non-finite damping setting; [`JacobianError::NotFinite`] and
-/// [`JacobianError::NotFiniteInput`].
+/// [`JacobianError::NotFiniteInput`]; [`JacobianError::NotRepresentable`]
+/// if the joint velocity is beyond the range of the scalar (the solve is
+/// scaled: a finite twist of 1e308 gives a finite answer whenever it is
+/// in range).
 ///
 /// # Example
 ///
@@ -217,7 +233,7 @@ pub fn damped_inverse_velocity<T: Real, const M: usize, const N: usize>(
     let smallest = svd.smallest_singular_value();
     let lambda = damping.lambda(smallest);
     Ok(DampedVelocity {
-        joint_velocity: svd.solve_damped(twist, lambda),
+        joint_velocity: check_representable(JOINT_VELOCITY, &svd.solve_damped(twist, lambda))?,
         damping: lambda,
         smallest_singular_value: smallest,
     })
@@ -270,7 +286,7 @@ pub fn redundant_inverse_velocity<T: Real, const M: usize, const N: usize>(
     let primary = svd.solve_damped(twist, lambda);
     let secondary = svd.project_to_null_space(null_space_velocity, svd.default_tolerance());
     Ok(DampedVelocity {
-        joint_velocity: primary + secondary,
+        joint_velocity: check_representable(JOINT_VELOCITY, &(primary + secondary))?,
         damping: lambda,
         smallest_singular_value: smallest,
     })
@@ -416,5 +432,62 @@ mod tests {
             }
             assert!((difference.dot(&(z - difference))).abs() < 1e-10);
         }
+    }
+
+    /// Issue 14, item 3: a twist of 1e308 through a Jacobian of 2 I gave
+    /// ∞ (the dot products overflowed) with `Ok`. Now the solves are scaled:
+    /// finite when the answer is in range, an error when it is not.
+    #[test]
+    fn extreme_finite_twists_give_the_answer_or_an_error() {
+        use nalgebra::{Matrix1x2, Matrix6, Vector6};
+        let twist = Vector6::repeat(1e308);
+        let doubled = Matrix6::<f64>::identity() * 2.0;
+        let exact = inverse_velocity(&doubled, &twist).unwrap();
+        assert_eq!(exact, Vector6::repeat(5e307));
+        let damped = damped_inverse_velocity(&doubled, &twist, &Damping::default()).unwrap();
+        assert_eq!(damped.joint_velocity, Vector6::repeat(5e307));
+        // σ = 1e200: σ² would overflow in σ / (σ² + λ²).
+        let huge = Matrix6::<f64>::identity() * 1e200;
+        let damped = damped_inverse_velocity(&huge, &twist, &Damping::default()).unwrap();
+        assert_eq!(damped.joint_velocity, Vector6::repeat(1e108));
+        // The other side: 2e308 is out of range.
+        let halved = Matrix6::<f64>::identity() * 0.5;
+        let expected = JacobianError::NotRepresentable {
+            name: "joint velocity",
+            index: 0,
+        };
+        assert_eq!(inverse_velocity(&halved, &twist).unwrap_err(), expected);
+        let error = damped_inverse_velocity(&halved, &twist, &Damping::default()).unwrap_err();
+        assert_eq!(error, expected);
+        assert_eq!(
+            error.to_string(),
+            "joint velocity entry 0 is out of the range of the scalar type (it overflows)"
+        );
+        // The null-space term: z − (z·v) v with z·v = 2.1e308 overflowing.
+        let row = Matrix1x2::new(1.0, 1.0);
+        let z = Vector2::new(1.5e308, 1.5e308);
+        let redundant =
+            redundant_inverse_velocity(&row, &nalgebra::Vector1::new(0.0), &Damping::default(), &z)
+                .unwrap();
+        assert!(
+            redundant.joint_velocity.amax() <= 1e293,
+            "{}",
+            redundant.joint_velocity
+        );
+        let z = Vector2::new(1.5e308, -1.5e308);
+        let error = redundant_inverse_velocity(
+            &row,
+            &nalgebra::Vector1::new(1e308),
+            &Damping::default(),
+            &z,
+        );
+        // 1.5e308 + 0.5e308 along the first joint.
+        assert_eq!(
+            error.unwrap_err(),
+            JacobianError::NotRepresentable {
+                name: "joint velocity",
+                index: 0
+            }
+        );
     }
 }

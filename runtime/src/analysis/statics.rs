@@ -3,7 +3,7 @@
 use nalgebra::{SMatrix, SVector};
 
 use crate::analysis::error::JacobianError;
-use crate::analysis::svd::JacobianSvd;
+use crate::analysis::svd::{scaled, JacobianSvd};
 use crate::scalar::real::Real;
 
 /// The joint torques τ = Jᵀ F (N entries; forces for prismatic joints) that
@@ -20,6 +20,13 @@ use crate::scalar::real::Real;
 /// tool frame (moment about the tool origin); with the hybrid Jacobian,
 /// F in base axes with its moment about the tool point. It follows from
 /// the power balance τᵀ θ̇ = Fᵀ ξ.
+///
+/// Extreme finite input (a wrench of 1e308) gives finite torques whenever
+/// the exact torques are in range: if the plain product overflows, it is
+/// redone on J and F scaled by powers of two. Only torques that are
+/// themselves beyond the range of the scalar come out infinite (this
+/// function has no error to return; [`wrench_from_joint_torques`] and the
+/// inverse velocity functions report it).
 ///
 /// # Example
 ///
@@ -57,7 +64,20 @@ pub fn joint_torques<T: Real, const M: usize, const N: usize>(
     jacobian: &SMatrix<T, M, N>,
     wrench: &SVector<T, M>,
 ) -> SVector<T, N> {
-    jacobian.tr_mul(wrench)
+    let torques = jacobian.tr_mul(wrench);
+    if torques.iter().all(|value| value.is_finite())
+        || !wrench
+            .iter()
+            .chain(jacobian.iter())
+            .all(|value| value.is_finite())
+    {
+        return torques;
+    }
+    // Finite input whose products or sums overflowed: Jᵀ F = s_J s_F
+    // (J / s_J)ᵀ (F / s_F), with every entry of the scaled ones below 2.
+    let (wrench_scale, wrench) = scaled(wrench);
+    let (jacobian_scale, _) = scaled(&SVector::<T, 1>::new(jacobian.amax()));
+    (jacobian / jacobian_scale).tr_mul(&wrench) * jacobian_scale * wrench_scale
 }
 
 /// The tool wrench F that joint torques τ balance: F = J^{−T} τ for a
@@ -75,7 +95,9 @@ pub fn joint_torques<T: Real, const M: usize, const N: usize>(
 /// wrench is then balanced by the structure alone and F is not determined
 /// (use [`JacobianSvd::solve_transposed`] for a tolerance of your own);
 /// [`JacobianError::NotFinite`] / [`JacobianError::NotFiniteInput`] for
-/// NaN or infinite entries.
+/// NaN or infinite entries; [`JacobianError::NotRepresentable`] if the
+/// wrench is beyond the range of the scalar (finite torques of 1e308 give
+/// a finite wrench whenever it is in range: the solve is scaled).
 ///
 /// # Example
 ///
@@ -260,5 +282,41 @@ mod tests {
         let straight = Matrix2::new(0.0, 0.0, l1 + l2, l2);
         let error = wrench_from_joint_torques(&straight, &Vector2::new(1.0, 0.0)).unwrap_err();
         assert!(matches!(error, JacobianError::Singular { .. }));
+    }
+
+    /// Issue 14, item 3: torques of 1e308 gave an infinite wrench with
+    /// `Ok`, and the torques of a wrench of 1e308 overflowed in the sums.
+    #[test]
+    fn extreme_finite_input_gives_the_answer_or_an_error() {
+        use nalgebra::{Matrix2x1, Matrix6, Vector1, Vector6};
+        let torques = Vector6::repeat(1e308);
+        let doubled = Matrix6::<f64>::identity() * 2.0;
+        assert_eq!(
+            wrench_from_joint_torques(&doubled, &torques).unwrap(),
+            Vector6::repeat(5e307)
+        );
+        let halved = Matrix6::<f64>::identity() * 0.5;
+        let error = wrench_from_joint_torques(&halved, &torques).unwrap_err();
+        assert_eq!(
+            error,
+            JacobianError::NotRepresentable {
+                name: "wrench",
+                index: 0
+            }
+        );
+        // 2 · 1e308 − 1e308 = 1e308: in range, though 2 · 1e308 is not.
+        let jacobian = Matrix2x1::new(2.0, -1.0);
+        let wrench = Vector2::new(1e308, 1e308);
+        assert_eq!(joint_torques(&jacobian, &wrench), Vector1::new(1e308));
+        // 1e300 · 3e8 − 1e300 · 2e8 was ∞ − ∞ = NaN; it is 1e308.
+        let jacobian = Matrix2x1::new(1e300, -1e300);
+        let torque: f64 = joint_torques(&jacobian, &Vector2::new(3e8, 2e8))[0];
+        assert!((torque / 1e308 - 1.0).abs() < 1e-15, "{torque:e}");
+        // Beyond the range: ∞ (no error to return), not NaN.
+        let jacobian = Matrix2x1::new(2.0, 2.0);
+        assert_eq!(
+            joint_torques(&jacobian, &wrench),
+            Vector1::new(f64::INFINITY)
+        );
     }
 }

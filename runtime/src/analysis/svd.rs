@@ -7,7 +7,7 @@ use core::cmp::Ordering;
 use nalgebra::{SMatrix, SVector};
 
 use crate::analysis::error::JacobianError;
-use crate::scalar::real::{constant, epsilon, to_f64, Real};
+use crate::scalar::real::{constant, epsilon, is_double_precision, to_f64, Real};
 
 /// The most sweeps the Jacobi iteration may take. It converges
 /// quadratically, in 6 to 10 sweeps for a 6 x N Jacobian; the cap only
@@ -35,7 +35,12 @@ const MAX_SWEEPS: usize = 64;
 ///
 /// Computed by one-sided Jacobi rotations (Hestenes) on Jᵀ, which gives
 /// small singular values to high relative accuracy, works for any M and N,
-/// needs no heap, and stops after at most 64 sweeps.
+/// needs no heap, and stops after at most 64 sweeps. It holds at every
+/// scale: J is scaled exactly (by a power of two) so its largest entry is
+/// about 1, and rows so much smaller that their squares would underflow
+/// are rescaled before squaring (as LAPACK does), so rows of J up to
+/// ~1e306 apart in norm (rows graded from 1e150 to 1e-150) keep that
+/// accuracy; rows smaller still count as zero.
 ///
 /// # Example
 ///
@@ -107,15 +112,22 @@ impl<T: Real, const M: usize, const N: usize> JacobianSvd<T, M, N> {
                 scale = scale.max(value.abs());
             }
         }
-        // a_j, the columns of Jᵀ (the rows of J), scaled so the largest
-        // entry is 1: no overflow or underflow in the dot products.
+        // a_j, the columns of Jᵀ (the rows of J), scaled exactly (by a
+        // power of two) so the largest entry is in [1, 2): no overflow in
+        // the dot products. Columns far smaller than the largest are
+        // rescaled where their squares would underflow (`pair`), as LAPACK
+        // does, so their singular values keep their relative accuracy.
+        let scale = power_of_two_below(scale);
         let mut columns: SMatrix<T, N, M> = jacobian.transpose();
         let mut left = SMatrix::<T, M, M>::identity();
         if scale > zero {
             columns /= scale;
             let eps = epsilon::<T>();
             let orthogonal = eps * constant::<T>(M.max(N) as f64);
-            let negligible = eps * columns.norm();
+            // Below this norm (~4e-307 of the largest entry in f64) a
+            // column is within reach of the subnormal range, where no
+            // relative accuracy is left to keep: it is not rotated.
+            let negligible = smallest_normal::<T>() * constant(16.0);
             let mut converged = false;
             for _ in 0..MAX_SWEEPS {
                 let mut rotated = false;
@@ -136,7 +148,7 @@ impl<T: Real, const M: usize, const N: usize> JacobianSvd<T, M, N> {
         // Jᵀ U = B with orthogonal columns b_j = σ_j v_j: J = U Σ Vᵀ.
         let mut norms = SVector::<T, M>::zeros();
         for j in 0..M {
-            norms[j] = columns.column(j).norm();
+            norms[j] = scaled_norm(&columns, j);
         }
         // Sort descending (selection sort: M ≤ 6 in practice).
         for i in 0..M {
@@ -323,7 +335,24 @@ impl<T: Real, const M: usize, const N: usize> JacobianSvd<T, M, N> {
     /// # Ok::<(), screwgen::JacobianError>(())
     /// ```
     pub fn manipulability(&self) -> T {
-        (0..M.min(N)).fold(T::one(), |product, i| product * self.singular_values[i])
+        let count = M.min(N);
+        if self.smallest_singular_value() == T::zero() {
+            // Not ∞ · 0 = NaN when the others overflow.
+            return T::zero();
+        }
+        // The largest times the smallest, the next pair, …: the partial
+        // products stay in range whenever the answer does for ≤ 4 values
+        // (and mostly beyond).
+        let mut product = T::one();
+        for i in 0..count.div_ceil(2) {
+            let pair = if i == count - 1 - i {
+                self.singular_values[i]
+            } else {
+                self.singular_values[i] * self.singular_values[count - 1 - i]
+            };
+            product *= pair;
+        }
+        product
     }
 
     /// The condition number σ_1 / σ_min(M, N) (≥ 1), infinite at a
@@ -404,12 +433,13 @@ impl<T: Real, const M: usize, const N: usize> JacobianSvd<T, M, N> {
     pub fn solve(&self, b: &SVector<T, M>, tolerance: T) -> Result<SVector<T, N>, JacobianError> {
         check_finite_input("twist", b)?;
         self.check_regular(tolerance)?;
+        let (scale, b) = scaled(b);
         let mut x = SVector::<T, N>::zeros();
         for i in 0..M.min(N) {
-            let coefficient = self.left.column(i).dot(b) / self.singular_values[i];
+            let coefficient = self.left.column(i).dot(&b) / self.singular_values[i];
             x += self.right.column(i) * coefficient;
         }
-        Ok(x)
+        check_representable("solution", &(x * scale))
     }
 
     /// The truncated pseudo-inverse solution x = Σ v_i (u_iᵀ b) / σ_i over
@@ -431,14 +461,15 @@ impl<T: Real, const M: usize, const N: usize> JacobianSvd<T, M, N> {
     /// # Ok::<(), screwgen::JacobianError>(())
     /// ```
     pub fn solve_truncated(&self, b: &SVector<T, M>, tolerance: T) -> SVector<T, N> {
+        let (scale, b) = scaled(b);
         let mut x = SVector::<T, N>::zeros();
         for i in 0..M.min(N) {
             if self.singular_values[i] > tolerance {
-                let coefficient = self.left.column(i).dot(b) / self.singular_values[i];
+                let coefficient = self.left.column(i).dot(&b) / self.singular_values[i];
                 x += self.right.column(i) * coefficient;
             }
         }
-        x
+        x * scale
     }
 
     /// The damped least-squares solution
@@ -460,17 +491,24 @@ impl<T: Real, const M: usize, const N: usize> JacobianSvd<T, M, N> {
     /// # Ok::<(), screwgen::JacobianError>(())
     /// ```
     pub fn solve_damped(&self, b: &SVector<T, M>, damping: T) -> SVector<T, N> {
-        let lambda_squared = damping * damping;
+        let (scale, b) = scaled(b);
+        let lambda = damping.abs();
+        let zero = T::zero();
         let mut x = SVector::<T, N>::zeros();
         for i in 0..M.min(N) {
             let sigma = self.singular_values[i];
-            let denominator = sigma * sigma + lambda_squared;
-            if denominator > T::zero() {
-                let coefficient = self.left.column(i).dot(b) * sigma / denominator;
-                x += self.right.column(i) * coefficient;
-            }
+            // σ / (σ² + λ²) without squaring either (σ may be 1e200).
+            let gain = if sigma >= lambda && sigma > zero {
+                T::one() / (sigma + lambda * (lambda / sigma))
+            } else if lambda > zero {
+                let ratio = sigma / lambda;
+                ratio / (lambda + lambda * ratio * ratio)
+            } else {
+                continue;
+            };
+            x += self.right.column(i) * (self.left.column(i).dot(&b) * gain);
         }
-        x
+        x * scale
     }
 
     /// The least-squares, least-norm solution y = (Jᵀ)⁺ c = Σ u_i (v_iᵀ c) / σ_i
@@ -499,12 +537,13 @@ impl<T: Real, const M: usize, const N: usize> JacobianSvd<T, M, N> {
     ) -> Result<SVector<T, M>, JacobianError> {
         check_finite_input("torques", c)?;
         self.check_regular(tolerance)?;
+        let (scale, c) = scaled(c);
         let mut y = SVector::<T, M>::zeros();
         for i in 0..M.min(N) {
-            let coefficient = self.right.column(i).dot(c) / self.singular_values[i];
+            let coefficient = self.right.column(i).dot(&c) / self.singular_values[i];
             y += self.left.column(i) * coefficient;
         }
-        Ok(y)
+        check_representable("wrench", &(y * scale))
     }
 
     /// The part of the joint-space vector z that J does not see:
@@ -527,14 +566,15 @@ impl<T: Real, const M: usize, const N: usize> JacobianSvd<T, M, N> {
     /// # Ok::<(), screwgen::JacobianError>(())
     /// ```
     pub fn project_to_null_space(&self, z: &SVector<T, N>, tolerance: T) -> SVector<T, N> {
-        let mut projected = *z;
+        let (scale, z) = scaled(z);
+        let mut projected = z;
         for i in 0..M.min(N) {
             if self.singular_values[i] > tolerance {
                 let v = self.right.column(i);
-                projected -= v * v.dot(z);
+                projected -= v * v.dot(&z);
             }
         }
-        projected
+        projected * scale
     }
 
     fn check_regular(&self, tolerance: T) -> Result<(), JacobianError> {
@@ -568,12 +608,44 @@ fn rotate<T: Real, const M: usize, const N: usize>(
         beta += b * b;
         gamma += a * b;
     }
-    let (norm_p, norm_q) = (alpha.sqrt(), beta.sqrt());
-    if norm_p <= negligible || norm_q <= negligible || gamma.abs() <= orthogonal * norm_p * norm_q {
+    // ζ = (‖b‖² − ‖a‖²) / (2 a·b) = (ρ − 1/ρ) / (2 cos), ρ = ‖b‖ / ‖a‖.
+    // Squares of this size are normal numbers with room to spare.
+    let normal_squares = smallest_normal::<T>() / epsilon::<T>();
+    let zeta = if alpha >= normal_squares && beta >= normal_squares {
+        let (norm_p, norm_q) = (alpha.sqrt(), beta.sqrt());
+        if gamma.abs() <= orthogonal * norm_p * norm_q {
+            return false;
+        }
+        (beta - alpha) / (gamma + gamma)
+    } else {
+        // A column so small that its squares underflow (entries below
+        // ~1e-154 in f64): the same quantities from the columns scaled by
+        // their largest entries.
+        let (scale_p, scale_q) = (column_amax(columns, p), column_amax(columns, q));
+        let (norm_p, norm_q) = (
+            scaled_norm(columns, p) / scale_p,
+            scaled_norm(columns, q) / scale_q,
+        );
+        if norm_p * scale_p <= negligible || norm_q * scale_q <= negligible {
+            return false;
+        }
+        let mut dot = T::zero();
+        for r in 0..N {
+            dot += (columns[(r, p)] / scale_p) * (columns[(r, q)] / scale_q);
+        }
+        let cosine = dot / (norm_p * norm_q);
+        if cosine.abs() <= orthogonal {
+            return false;
+        }
+        let ratio = (norm_q * scale_q) / (norm_p * scale_p);
+        (ratio - one / ratio) / (cosine + cosine)
+    };
+    if !zeta.is_finite() {
+        // The columns differ in norm by more than the range of T: the
+        // rotation that orthogonalizes them is the identity in T.
         return false;
     }
     // tan of the rotation angle: the smaller root of t² + 2ζt − 1 = 0.
-    let zeta = (beta - alpha) / (gamma + gamma);
     let magnitude = zeta.abs();
     let root = if magnitude > one / epsilon::<T>() {
         magnitude
@@ -594,6 +666,77 @@ fn rotate<T: Real, const M: usize, const N: usize>(
         left[(r, q)] = s * a + c * b;
     }
     true
+}
+
+/// `vector` = scale · scaled, scale a power of two (exact) and the scaled
+/// vector's largest entry in [1, 2), so sums of its products with unit
+/// vectors cannot overflow; scale 1 for a zero or non-finite vector.
+pub(crate) fn scaled<T: Real, const D: usize>(vector: &SVector<T, D>) -> (T, SVector<T, D>) {
+    let largest = column_amax(vector, 0);
+    if largest == T::zero() || !largest.is_finite() {
+        return (T::one(), *vector);
+    }
+    let scale = power_of_two_below(largest);
+    (scale, vector / scale)
+}
+
+/// `vector` if every entry is finite; else the first that is not, as
+/// [`JacobianError::NotRepresentable`].
+pub(crate) fn check_representable<T: Real, const D: usize>(
+    name: &'static str,
+    vector: &SVector<T, D>,
+) -> Result<SVector<T, D>, JacobianError> {
+    match vector.iter().position(|value| !value.is_finite()) {
+        Some(index) => Err(JacobianError::NotRepresentable { name, index }),
+        None => Ok(*vector),
+    }
+}
+
+/// The largest |entry| of column `j`.
+fn column_amax<T: Real, const R: usize, const C: usize>(matrix: &SMatrix<T, R, C>, j: usize) -> T {
+    matrix
+        .column(j)
+        .iter()
+        .fold(T::zero(), |largest, value| largest.max(value.abs()))
+}
+
+/// ‖column j‖ without underflow or overflow: scaled by its largest entry
+/// before squaring.
+fn scaled_norm<T: Real, const R: usize, const C: usize>(matrix: &SMatrix<T, R, C>, j: usize) -> T {
+    let largest = column_amax(matrix, j);
+    if largest == T::zero() {
+        return largest;
+    }
+    let sum = matrix.column(j).iter().fold(T::zero(), |sum, &value| {
+        sum + (value / largest) * (value / largest)
+    });
+    sum.sqrt() * largest
+}
+
+/// The largest power of two ≤ `value` (> 0, finite), so that dividing by
+/// it is exact; `value` itself if it is 0.
+fn power_of_two_below<T: Real>(value: T) -> T {
+    let value = to_f64(value);
+    if value <= 0.0 {
+        return constant(value);
+    }
+    let bits = value.to_bits();
+    let power = if bits >> 52 == 0 {
+        // Subnormal: the highest set bit of the significand.
+        f64::from_bits(1 << (63 - bits.leading_zeros()))
+    } else {
+        f64::from_bits(bits & 0x7ff0_0000_0000_0000)
+    };
+    constant(power)
+}
+
+/// The smallest positive normal number of `T`.
+fn smallest_normal<T: Real>() -> T {
+    if is_double_precision::<T>() {
+        constant(f64::MIN_POSITIVE)
+    } else {
+        constant(f64::from(f32::MIN_POSITIVE))
+    }
 }
 
 /// The first entry of `vector` that is NaN or infinite, as an error.
@@ -759,6 +902,113 @@ mod tests {
         assert_eq!(svd.singular_values().as_slice(), &[1e300, 1e299]);
         let tiny = Matrix2::new(1e-300, 1e-300, 0.0, 1e-300);
         check_decomposition(&tiny);
+    }
+
+    /// ‖row i of (U Σ Vᵀ − J)‖ relative to ‖row i of J‖, the largest over i:
+    /// the one-sided Jacobi guarantee for a matrix with graded rows.
+    fn row_wise_error<const M: usize, const N: usize>(
+        jacobian: &SMatrix<f64, M, N>,
+        svd: &JacobianSvd<f64, M, N>,
+    ) -> f64 {
+        // Products in a scaled copy: Σ itself may be near the overflow.
+        let mut worst: f64 = 0.0;
+        for i in 0..M {
+            let row_scale = jacobian.row(i).amax();
+            let mut row = jacobian.row(i) / -row_scale;
+            for k in 0..M.min(N) {
+                let weight = svd.left_singular_vectors()[(i, k)] * svd.singular_values()[k];
+                row += svd.right_singular_vectors().column(k).transpose() * (weight / row_scale);
+            }
+            worst = worst.max(row.norm());
+        }
+        worst
+    }
+
+    /// Issue 14, item 4: the entries were scaled to at most 1 and then
+    /// squared, so columns below ~1e-154 of the largest lost digits
+    /// (diag(1e160, 1, …) gave σ = 0.99999443) and a rank-one 1e300 matrix
+    /// had NaN manipulability.
+    #[test]
+    fn extreme_scales_keep_relative_accuracy() {
+        let mut diagonal = Matrix6::<f64>::identity();
+        diagonal[(0, 0)] = 1e160;
+        let svd = JacobianSvd::new(&diagonal).unwrap();
+        assert_eq!(svd.largest_singular_value(), 1e160);
+        for i in 1..6 {
+            assert!((svd.singular_values()[i] - 1.0).abs() <= 4.0 * f64::EPSILON);
+        }
+        for scale in [1e-300, 1e-200, 1e300, 1e-310] {
+            let svd = JacobianSvd::new(&(Matrix6::<f64>::identity() * scale)).unwrap();
+            for i in 0..6 {
+                assert!(
+                    (svd.singular_values()[i] / scale - 1.0).abs() <= 4.0 * f64::EPSILON,
+                    "{scale:e}: {}",
+                    svd.singular_values()[i]
+                );
+            }
+        }
+        // Random matrices scaled by 1e±300 against nalgebra's SVD of the
+        // unscaled matrix (an independent algorithm, accurate at scale 1).
+        let mut rng = Lcg::new(13);
+        for _ in 0..20 {
+            let a = random::<6, 6>(&mut rng);
+            let mut expected = a.svd(false, false).singular_values;
+            expected
+                .as_mut_slice()
+                .sort_by(|a, b| b.partial_cmp(a).unwrap());
+            for scale in [1e300, 1e-300] {
+                let svd = JacobianSvd::new(&(a * scale)).unwrap();
+                for i in 0..6 {
+                    let relative = svd.singular_values()[i] / scale / expected[i] - 1.0;
+                    assert!(relative.abs() < 1e-12, "{scale:e}: {relative:e}");
+                }
+            }
+        }
+        // A rank-one matrix of 1e300: one σ, the rest exactly 0.
+        let u = SVector::<f64, 6>::from_fn(|i, _| 1.0 + i as f64 * 0.1);
+        let v = SVector::<f64, 6>::from_fn(|i, _| 1.0 - i as f64 * 0.1);
+        let rank_one = u * v.transpose() * 1e300;
+        let svd = JacobianSvd::new(&rank_one).unwrap();
+        // Its other σ are rounding noise, ~1e284: their product overflows,
+        // but it is not ∞ · 0.
+        assert!(!svd.manipulability().is_nan());
+        let sigma = u.norm() * v.norm();
+        assert!((svd.largest_singular_value() / 1e300 / sigma - 1.0).abs() < 1e-14);
+        assert_eq!(svd.rank(svd.default_tolerance()), 1);
+        // Partial products stay in range when the answer does ...
+        let spread = Matrix6::from_diagonal(&SVector::<f64, 6>::from([
+            1e160, 1e-140, 1e160, 1e-140, 1e160, 1e-140,
+        ]));
+        let relative = JacobianSvd::new(&spread).unwrap().manipulability() / 1e60 - 1.0;
+        assert!(relative.abs() < 1e-14, "{relative:e}");
+        // ... and a zero singular value gives 0, not ∞ · 0 = NaN.
+        let singular = Matrix6::from_diagonal(&SVector::from([1e300, 1e300, 1e300, 1.0, 0.0, 1.0]));
+        assert_eq!(JacobianSvd::new(&singular).unwrap().manipulability(), 0.0);
+    }
+
+    /// Rows graded from 1e150 to 1e-150 (D A with A well conditioned): the
+    /// singular values, 300 orders of magnitude apart, multiply to
+    /// |det D| |det A| (nalgebra's LU determinant of A, an independent
+    /// oracle), and each row of J is reconstructed to its own scale.
+    #[test]
+    fn graded_rows_keep_relative_accuracy() {
+        let mut rng = Lcg::new(17);
+        let grades = [1e150, 1e90, 1e30, 1e-30, 1e-90, 1e-150];
+        for _ in 0..20 {
+            let a = random::<6, 6>(&mut rng) + Matrix6::identity() * 3.0;
+            let jacobian = Matrix6::from_fn(|i, j| a[(i, j)] * grades[i]);
+            let svd = JacobianSvd::new(&jacobian).unwrap();
+            let u = svd.left_singular_vectors();
+            let v = svd.right_singular_vectors();
+            assert!((u.transpose() * u - Matrix6::identity()).amax() < 1e-14);
+            assert!((v.transpose() * v - Matrix6::identity()).amax() < 1e-14);
+            // Π d_i = 1: the determinant is det A's.
+            let relative = svd.manipulability() / a.determinant().abs() - 1.0;
+            assert!(relative.abs() < 1e-12, "{relative:e}");
+            assert!(row_wise_error(&jacobian, &svd) < 1e-13);
+            let smallest = svd.smallest_singular_value();
+            assert!(smallest > 1e-151 && smallest < 1e-148, "{smallest:e}");
+        }
     }
 
     #[test]

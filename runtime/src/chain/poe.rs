@@ -218,14 +218,19 @@ impl<T: Real, const N: usize> Chain<N> for PoeChain<T, N> {
     }
 
     /// J^b(θ), 6 x N: column i is Ad⁻¹_{S_i} ξ_i, with the suffix products
-    /// S_i = exp(ξ_i θ_i) ... exp(ξ_N θ_N) g0 built from the tool back.
+    /// S_i = exp(ξ_i θ_i) ... exp(ξ_N θ_N) g0 built from the tool back,
+    /// computed as Ad⁻¹_{S_{i+1}} ξ_i (the same, as Ad_{exp(ξ_i θ_i)} ξ_i = ξ_i):
+    /// column i reads only θ_{i+1} … θ_N, as in the generated code.
     fn body_jacobian(&self, theta: &[T; N]) -> SMatrix<T, 6, N> {
         let mut jacobian = SMatrix::<T, 6, N>::zeros();
         let mut suffix = self.home_pose;
         for index in (0..N).rev() {
             let joint = &self.joints[index];
-            suffix = joint.exp(theta[index]) * suffix;
+            // Ad⁻¹ of exp(ξ_i θ_i) leaves ξ_i as it is: column i is
+            // Ad⁻¹_{exp(ξ_{i+1}θ_{i+1})⋯g0} ξ_i, which does not read θ_i (nor,
+            // like the generated code, θ_1 … θ_{i−1}).
             jacobian.set_column(index, &suffix.inverse_adjoint_apply(&joint.twist()));
+            suffix = joint.exp(theta[index]) * suffix;
         }
         jacobian
     }

@@ -17,6 +17,81 @@ use crate::chain::poe::PoeChain;
 use crate::geometry::se3::Se3;
 use crate::scalar::real::Real;
 
+// ---------------------------------------------------------------- arrays
+
+/// The next map value as exactly `K` elements, with an error that names the
+/// key and the counts (`omega: expected 3 components, found 4`) instead of
+/// the deserializer's position of the first one too many.
+/// (`filler` only initializes the array.)
+fn fixed<'de, A, E, const K: usize>(
+    map: &mut A,
+    name: &'static str,
+    what: &'static str,
+    filler: E,
+) -> Result<[E; K], A::Error>
+where
+    A: MapAccess<'de>,
+    E: Deserialize<'de> + Copy,
+{
+    map.next_value_seed(Fixed { name, what, filler })
+}
+
+/// [`fixed`] for the 3 components of a vector.
+fn components<'de, A, T>(map: &mut A, name: &'static str) -> Result<[T; 3], A::Error>
+where
+    A: MapAccess<'de>,
+    T: Real + Deserialize<'de>,
+{
+    fixed(map, name, "components", T::zero())
+}
+
+/// `K` elements of type `E` under the key `name`.
+struct Fixed<E, const K: usize> {
+    name: &'static str,
+    what: &'static str,
+    filler: E,
+}
+
+impl<'de, E: Deserialize<'de> + Copy, const K: usize> DeserializeSeed<'de> for Fixed<E, K> {
+    type Value = [E; K];
+
+    fn deserialize<D: Deserializer<'de>>(self, deserializer: D) -> Result<[E; K], D::Error> {
+        deserializer.deserialize_seq(self)
+    }
+}
+
+impl<'de, E: Deserialize<'de> + Copy, const K: usize> Visitor<'de> for Fixed<E, K> {
+    type Value = [E; K];
+
+    fn expecting(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "{}: an array of {K} {}", self.name, self.what)
+    }
+
+    fn visit_seq<A: SeqAccess<'de>>(self, mut seq: A) -> Result<[E; K], A::Error> {
+        let mut values = [self.filler; K];
+        let mut found = 0;
+        while found < K {
+            match seq.next_element()? {
+                Some(value) => values[found] = value,
+                None => break,
+            }
+            found += 1;
+        }
+        if found == K {
+            while seq.next_element::<IgnoredAny>()?.is_some() {
+                found += 1;
+            }
+        }
+        if found != K {
+            return Err(de::Error::custom(format_args!(
+                "{}: expected {K} {}, found {found}",
+                self.name, self.what
+            )));
+        }
+        Ok(values)
+    }
+}
+
 // ---------------------------------------------------------------- keys
 
 /// The keys of a pose map.
@@ -137,8 +212,16 @@ impl<'de, T: Real + Deserialize<'de>> Visitor<'de> for PoseVisitor<T> {
             fields: POSE_FIELDS,
         })? {
             match key {
-                0 => set_once(&mut rotation, map.next_value()?, "rotation")?,
-                _ => set_once(&mut translation, map.next_value()?, "translation")?,
+                0 => set_once(
+                    &mut rotation,
+                    fixed(&mut map, "rotation", "rows", [T::zero(); 3])?,
+                    "rotation",
+                )?,
+                _ => set_once(
+                    &mut translation,
+                    components(&mut map, "translation")?,
+                    "translation",
+                )?,
             }
         }
         let rotation = match rotation {
@@ -272,11 +355,15 @@ impl<'de, T: Real + Deserialize<'de>> Visitor<'de> for JointVisitor<T> {
             match JOINT_FIELDS[key] {
                 "type" => set_once(&mut kind, map.next_value()?, "type")?,
                 "name" => set_once(&mut name, map.next_value()?, "name")?,
-                "omega" => set_once(&mut omega, map.next_value()?, "omega")?,
-                "q" => set_once(&mut q, map.next_value()?, "q")?,
-                "v" => set_once(&mut v, map.next_value()?, "v")?,
+                "omega" => set_once(&mut omega, components(&mut map, "omega")?, "omega")?,
+                "q" => set_once(&mut q, components(&mut map, "q")?, "q")?,
+                "v" => set_once(&mut v, components(&mut map, "v")?, "v")?,
                 "pitch" => set_once(&mut pitch, map.next_value()?, "pitch")?,
-                _ => set_once(&mut limits, map.next_value()?, "limits")?,
+                _ => set_once(
+                    &mut limits,
+                    fixed(&mut map, "limits", "values", T::zero())?,
+                    "limits",
+                )?,
             }
         }
         let kind = kind.ok_or_else(|| de::Error::missing_field("type"))?;
@@ -487,7 +574,10 @@ mod tests {
             "{message}"
         );
         let message = error_of::<Se3<f64>>(r#"{ "translation": [1, 2] }"#);
-        assert!(message.contains("invalid length 2"), "{message}");
+        assert!(
+            message.starts_with("translation: expected 3 components, found 2"),
+            "{message}"
+        );
         let message =
             error_of::<Se3<f64>>(r#"{ "translation": [1, 2, 3], "translation": [1, 2, 3] }"#);
         assert!(
@@ -593,7 +683,7 @@ mod tests {
             ),
             (
                 r#"{ "type": "prismatic", "v": [1, 0, 0], "limits": [0] }"#,
-                "invalid length 1",
+                "limits: expected 2 values, found 1",
             ),
             (
                 r#"{ "type": "prismatic", "type": "revolute" }"#,
@@ -721,5 +811,38 @@ mod tests {
             }
         );
         assert!(error_of::<PoeChain<f64, 1>>(json).starts_with(&expected.to_string()));
+    }
+
+    /// Issue 14, item 8: a four-component ω said "trailing characters at
+    /// line 1 column 50". Every fixed-size array names its key and counts.
+    #[test]
+    fn arrays_of_the_wrong_length_say_which_and_how_long() {
+        for (json, expected) in [
+            (
+                r#"{ "type": "revolute", "omega": [0, 0, 1, 0], "q": [0, 0, 0] }"#,
+                "omega: expected 3 components, found 4",
+            ),
+            (
+                r#"{ "type": "revolute", "omega": [0, 0, 1], "q": [0] }"#,
+                "q: expected 3 components, found 1",
+            ),
+            (
+                r#"{ "type": "prismatic", "v": [] }"#,
+                "v: expected 3 components, found 0",
+            ),
+            (
+                r#"{ "type": "prismatic", "v": [1, 0, 0], "limits": [0, 1, 2] }"#,
+                "limits: expected 2 values, found 3",
+            ),
+        ] {
+            let message = error_of::<Joint<f64>>(json);
+            assert!(message.starts_with(expected), "{json}: {message}");
+        }
+        let message =
+            error_of::<Se3<f64>>(r#"{ "rotation": [[1, 0, 0], [0, 1, 0], [0, 0, 1], [0, 0, 0]] }"#);
+        assert!(
+            message.starts_with("rotation: expected 3 rows, found 4"),
+            "{message}"
+        );
     }
 }
