@@ -74,6 +74,7 @@ pub use analysis::velocity::{body_twist_from_poses, point_velocity, spatial_twis
 #[cfg(feature = "simd")]
 pub use chain::batch::{forward_kinematics_batch, spatial_jacobian_batch};
 pub use chain::chain_trait::{Chain, PoseAndJacobians};
+pub use chain::derivatives::PointAcceleration;
 #[cfg(feature = "simd")]
 pub use chain::error::BatchLengthError;
 pub use chain::error::ChainError;
@@ -81,6 +82,7 @@ pub use chain::joint::{Joint, JointKind};
 pub use chain::lane_chain::{LaneChain, LanePose};
 pub use chain::poe::PoeChain;
 pub use chain::point_jacobian::{hybrid_jacobian_from_spatial, point_jacobian_from_spatial};
+pub use geometry::bracket::{se3_ad, se3_bracket};
 pub use geometry::error::PoseError;
 pub use geometry::se3::Se3;
 pub use geometry::so3::{so3_exp, so3_hat, so3_log, so3_vee};
@@ -96,6 +98,7 @@ pub use screwgen_macros::Kinematics;
 pub mod __private {
     pub use crate::__simd_lanes as simd_lanes;
     pub use crate::chain::chain_trait::{Chain, PoseAndJacobians};
+    pub use crate::chain::derivatives::PointAcceleration;
     pub use crate::chain::error::ChainError;
     pub use crate::chain::joint::Joint;
     pub use crate::chain::lane_chain::{LaneChain, LanePose};

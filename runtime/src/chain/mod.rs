@@ -6,6 +6,7 @@
 #[cfg(feature = "simd")]
 pub(crate) mod batch;
 pub(crate) mod chain_trait;
+pub(crate) mod derivatives;
 pub(crate) mod error;
 pub(crate) mod joint;
 pub(crate) mod lane_chain;

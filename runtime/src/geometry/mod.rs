@@ -3,6 +3,7 @@
 //! Imports only from `scalar`.
 
 pub(crate) mod adjoint;
+pub(crate) mod bracket;
 pub(crate) mod error;
 pub(crate) mod se3;
 pub(crate) mod so3;
