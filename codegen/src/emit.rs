@@ -11,7 +11,7 @@ use proc_macro2::{Ident, Literal, Span, TokenStream};
 use quote::{format_ident, quote};
 
 use crate::model::{Chain, ScalarType};
-use crate::symbolic::{Graph, Node, NodeId, OpCount};
+use crate::symbolic::{Graph, Node, NodeId, OpCount, FIRST_RATE};
 
 /// Operator precedence of a rendered expression.
 #[derive(Clone, Copy, PartialEq, Eq, PartialOrd, Ord)]
@@ -40,6 +40,8 @@ pub struct FunctionBody {
     pub outputs: Vec<TokenStream>,
     /// What the function costs.
     pub cost: OpCount,
+    /// Whether it reads a joint rate θ̇_j.
+    pub reads_rates: bool,
 }
 
 /// Renders the nodes `outputs` need into one function body.
@@ -79,11 +81,13 @@ pub fn function_body(
             statements.extend(quote!(let #name = #value;));
         }
     }
+    let reads_rates = graph.reads_rates(outputs);
     let outputs = outputs.iter().map(|&id| renderer.operand(id).0).collect();
     FunctionBody {
         statements,
         outputs,
         cost,
+        reads_rates,
     }
 }
 
@@ -349,7 +353,9 @@ impl Renderer<'_> {
                     1 => quote!(point.y),
                     2 => quote!(point.z),
                     _ => {
-                        unreachable!("input {i}: the only input is the 3-vector of the tool point")
+                        // The joint rates follow the tool point.
+                        let joint = Literal::usize_unsuffixed(i - FIRST_RATE);
+                        quote!(theta_dot[#joint])
                     }
                 };
                 (component, Precedence::Atom)

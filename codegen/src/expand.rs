@@ -5,7 +5,9 @@ use quote::quote;
 
 use crate::emit::{function_body, unsigned_literal, FunctionBody, Numbers};
 use crate::model::{Chain, Motion, ScalarType, Term, TermVector};
-use crate::symbolic::{BodyJacobianRoute, Graph, Kinematics, NodeId, PoseRoute};
+use crate::symbolic::{
+    column_nodes, BodyJacobianRoute, Derivatives, Graph, Kinematics, NodeId, PoseRoute,
+};
 
 /// The type the impl is for.
 pub struct Target<'a> {
@@ -36,6 +38,71 @@ pub struct Functions {
     pub spatial_lanes: FunctionBody,
     /// `body_jacobian_lanes`.
     pub body_lanes: FunctionBody,
+    /// The derivatives: `spatial_jacobian_derivative` and the rest.
+    pub derivatives: DerivativeFunctions,
+}
+
+/// The generated bodies of the Jacobians' derivatives and Hessians (θ̇ a
+/// run-time input).
+pub struct DerivativeFunctions {
+    /// `spatial_jacobian_derivative`.
+    pub spatial: FunctionBody,
+    /// `spatial_jacobian_and_derivative`: J^s, then d/dt J^s.
+    pub spatial_and_derivative: FunctionBody,
+    /// `body_jacobian_derivative`, on the cheapest J^b route.
+    pub body: FunctionBody,
+    /// `hybrid_jacobian_derivative`.
+    pub hybrid: FunctionBody,
+    /// `spatial_acceleration_bias`.
+    pub spatial_bias: FunctionBody,
+    /// `body_acceleration_bias`, on the cheapest J^b route.
+    pub body_bias: FunctionBody,
+    /// `spatial_jacobian_hessian`: ∂J^s/∂θ_k for k = 1..N, one after the other.
+    pub spatial_hessian: FunctionBody,
+    /// `body_jacobian_hessian`, on the cheapest J^b route.
+    pub body_hessian: FunctionBody,
+}
+
+impl DerivativeFunctions {
+    fn of(graph: &mut Graph, chain: &Chain, kinematics: &Kinematics) -> Self {
+        let derivatives = Derivatives::build(graph, kinematics);
+        let graph = &*graph;
+        let hessian_nodes = |entries: &[Vec<crate::symbolic::lie::Twist>]| -> Vec<NodeId> {
+            entries
+                .iter()
+                .flat_map(|entry| column_nodes(entry))
+                .collect()
+        };
+        let spatial = column_nodes(&derivatives.spatial);
+        let mut spatial_and_derivative = kinematics.spatial_outputs();
+        spatial_and_derivative.extend(&spatial);
+        let body_candidates = derivatives
+            .body
+            .iter()
+            .map(|(columns, _)| column_nodes(columns));
+        let (body, _) = Kinematics::cheapest(graph, body_candidates.collect());
+        let bias_candidates = derivatives
+            .body
+            .iter()
+            .map(|(_, bias)| bias.entries().to_vec());
+        let (body_bias, _) = Kinematics::cheapest(graph, bias_candidates.collect());
+        let hessian_candidates = derivatives
+            .body_hessian
+            .iter()
+            .map(|entries| hessian_nodes(entries));
+        let (body_hessian, _) = Kinematics::cheapest(graph, hessian_candidates.collect());
+        let render = |outputs: &[NodeId]| function_body(graph, chain, outputs, Numbers::Scalar);
+        Self {
+            spatial: render(&spatial),
+            spatial_and_derivative: render(&spatial_and_derivative),
+            body: render(&body),
+            hybrid: render(&column_nodes(&derivatives.hybrid)),
+            spatial_bias: render(&derivatives.spatial_bias.entries()),
+            body_bias: render(&body_bias),
+            spatial_hessian: render(&hessian_nodes(&derivatives.spatial_hessian)),
+            body_hessian: render(&body_hessian),
+        }
+    }
 }
 
 impl Functions {
@@ -67,7 +134,9 @@ impl Functions {
             ],
         );
         let hybrid = kinematics.hybrid_outputs();
+        let derivatives = DerivativeFunctions::of(&mut graph, chain, &kinematics);
         Self {
+            derivatives,
             hybrid: function_body(&graph, chain, &hybrid, Numbers::Scalar),
             forward: function_body(&graph, chain, &pose, Numbers::Scalar),
             spatial: function_body(&graph, chain, &spatial, Numbers::Scalar),
@@ -144,6 +213,7 @@ pub fn chain_impl(target: &Target, chain: &Chain) -> TokenStream {
         functions.all.cost
     );
 
+    let derivative_items = derivative_items(chain, &functions.derivatives);
     let inherent = inherent_items(target, chain);
     let lanes = lanes_impl(target, chain, &functions);
     let limits = chain.joints.iter().map(|joint| match &joint.limits {
@@ -223,6 +293,150 @@ pub fn chain_impl(target: &Target, chain: &Chain) -> TokenStream {
                     body_jacobian: #all_body_jacobian,
                 }
             }
+
+            #derivative_items
+        }
+    }
+}
+
+/// The generated derivative methods of `Chain<N>`.
+fn derivative_items(chain: &Chain, functions: &DerivativeFunctions) -> TokenStream {
+    let dof = dof_literal(chain);
+    let scalar = scalar_type(chain.scalar);
+    let n = chain.dof();
+    let jacobian = |outputs: &[TokenStream]| matrix_tokens(6, outputs);
+    let hessian = |outputs: &[TokenStream]| {
+        let entries = outputs.chunks(6 * n).map(jacobian);
+        quote!([#(#entries),*])
+    };
+    let twist = |outputs: &[TokenStream]| quote!(sg::Twist::new(#(#outputs),*));
+    let doc = |what: &str, body: &FunctionBody| format!(" {what}, generated: {}.", body.cost);
+    // `let _ = theta_dot;` where no output reads a rate (a one-joint chain's J̇^s).
+    let rates = |body: &FunctionBody| {
+        if body.reads_rates {
+            quote!()
+        } else {
+            quote!(let _ = theta_dot;)
+        }
+    };
+
+    let spatial_doc = doc("d/dt J^s at θ̇", &functions.spatial);
+    let (spatial_body, spatial_rates) = (&functions.spatial.statements, rates(&functions.spatial));
+    let spatial_value = jacobian(&functions.spatial.outputs);
+    let both = &functions.spatial_and_derivative;
+    let both_doc = doc("J^s and d/dt J^s together", both);
+    let (both_body, both_rates) = (&both.statements, rates(both));
+    let (both_spatial, both_derivative) = both.outputs.split_at(6 * n);
+    let (both_spatial, both_derivative) = (jacobian(both_spatial), jacobian(both_derivative));
+    let body_doc = doc("d/dt J^b at θ̇", &functions.body);
+    let (body_body, body_rates) = (&functions.body.statements, rates(&functions.body));
+    let body_value = jacobian(&functions.body.outputs);
+    let hybrid_doc = doc(
+        "d/dt of the hybrid Jacobian of the tool point at θ̇",
+        &functions.hybrid,
+    );
+    let (hybrid_body, hybrid_rates) = (&functions.hybrid.statements, rates(&functions.hybrid));
+    let hybrid_value = jacobian(&functions.hybrid.outputs);
+    let spatial_bias_doc = doc("J̇^s θ̇", &functions.spatial_bias);
+    let spatial_bias_body = &functions.spatial_bias.statements;
+    let spatial_bias_rates = rates(&functions.spatial_bias);
+    let spatial_bias_value = twist(&functions.spatial_bias.outputs);
+    let body_bias_doc = doc("J̇^b θ̇", &functions.body_bias);
+    let (body_bias_body, body_bias_rates) =
+        (&functions.body_bias.statements, rates(&functions.body_bias));
+    let body_bias_value = twist(&functions.body_bias.outputs);
+    let spatial_hessian_doc = doc("∂J^s/∂θ_k for every k", &functions.spatial_hessian);
+    let spatial_hessian_body = &functions.spatial_hessian.statements;
+    let spatial_hessian_value = hessian(&functions.spatial_hessian.outputs);
+    let body_hessian_doc = doc("∂J^b/∂θ_k for every k", &functions.body_hessian);
+    let body_hessian_body = &functions.body_hessian.statements;
+    let body_hessian_value = hessian(&functions.body_hessian.outputs);
+    quote! {
+        #[doc = #spatial_doc]
+        #[inline]
+        fn spatial_jacobian_derivative(
+            &self,
+            theta: &[#scalar; #dof],
+            theta_dot: &[#scalar; #dof],
+        ) -> sg::SMatrix<#scalar, 6, #dof> {
+            #spatial_rates
+            #spatial_body
+            #spatial_value
+        }
+
+        #[doc = #both_doc]
+        #[inline]
+        fn spatial_jacobian_and_derivative(
+            &self,
+            theta: &[#scalar; #dof],
+            theta_dot: &[#scalar; #dof],
+        ) -> (sg::SMatrix<#scalar, 6, #dof>, sg::SMatrix<#scalar, 6, #dof>) {
+            #both_rates
+            #both_body
+            (#both_spatial, #both_derivative)
+        }
+
+        #[doc = #body_doc]
+        #[inline]
+        fn body_jacobian_derivative(
+            &self,
+            theta: &[#scalar; #dof],
+            theta_dot: &[#scalar; #dof],
+        ) -> sg::SMatrix<#scalar, 6, #dof> {
+            #body_rates
+            #body_body
+            #body_value
+        }
+
+        #[doc = #hybrid_doc]
+        #[inline]
+        fn hybrid_jacobian_derivative(
+            &self,
+            theta: &[#scalar; #dof],
+            theta_dot: &[#scalar; #dof],
+            point: &sg::Vector3<#scalar>,
+        ) -> sg::SMatrix<#scalar, 6, #dof> {
+            #hybrid_rates
+            #hybrid_body
+            #hybrid_value
+        }
+
+        #[doc = #spatial_bias_doc]
+        #[inline]
+        fn spatial_acceleration_bias(
+            &self,
+            theta: &[#scalar; #dof],
+            theta_dot: &[#scalar; #dof],
+        ) -> sg::Twist<#scalar> {
+            #spatial_bias_rates
+            #spatial_bias_body
+            #spatial_bias_value
+        }
+
+        #[doc = #body_bias_doc]
+        #[inline]
+        fn body_acceleration_bias(
+            &self,
+            theta: &[#scalar; #dof],
+            theta_dot: &[#scalar; #dof],
+        ) -> sg::Twist<#scalar> {
+            #body_bias_rates
+            #body_bias_body
+            #body_bias_value
+        }
+
+        #[doc = #spatial_hessian_doc]
+        #[inline]
+        fn spatial_jacobian_hessian(&self, theta: &[#scalar; #dof]) -> [sg::SMatrix<#scalar, 6, #dof>; #dof] {
+            #spatial_hessian_body
+            #spatial_hessian_value
+        }
+
+        #[doc = #body_hessian_doc]
+        #[inline]
+        fn body_jacobian_hessian(&self, theta: &[#scalar; #dof]) -> [sg::SMatrix<#scalar, 6, #dof>; #dof] {
+            #body_hessian_body
+            #body_hessian_value
         }
     }
 }

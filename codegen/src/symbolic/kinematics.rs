@@ -146,6 +146,15 @@ impl Kinematics {
         }
     }
 
+    /// The columns of J^b by `route`.
+    pub fn body_columns(&self, route: BodyJacobianRoute) -> &[Twist] {
+        match route {
+            BodyJacobianRoute::InverseAdjointOfSpatial => &self.body_from_spatial,
+            BodyJacobianRoute::SuffixProducts => &self.body_from_suffix,
+            BodyJacobianRoute::ToolFrameSuffix => &self.body_in_tool_frame,
+        }
+    }
+
     /// Of several candidate output sets, the one whose live nodes cost least.
     pub fn cheapest(graph: &Graph, candidates: Vec<Vec<NodeId>>) -> (Vec<NodeId>, OpCount) {
         candidates

@@ -2,11 +2,13 @@
 //!
 //! [`graph`] is the expression graph, [`lie`] the SE(3) algebra over it and
 //! [`kinematics`] the product of exponentials and both Jacobians written once
-//! over that algebra.
+//! over that algebra; [`derivatives`] their time derivatives and Hessians.
 
+pub mod derivatives;
 pub mod graph;
 pub mod kinematics;
 pub mod lie;
 
+pub use derivatives::{column_nodes, Derivatives, BODY_ROUTES, FIRST_RATE};
 pub use graph::{Graph, Node, NodeId, OpCount};
 pub use kinematics::{BodyJacobianRoute, Kinematics, PoseRoute};

@@ -494,5 +494,501 @@ const _: () = {
                 ),
             }
         }
+        /// d/dt J^s at θ̇, generated: 2 sin_cos, 57 multiplications, 25 additions.
+        #[inline]
+        fn spatial_jacobian_derivative(
+            &self,
+            theta: &[f64; 3],
+            theta_dot: &[f64; 3],
+        ) -> sg::SMatrix<f64, 6, 3> {
+            let [th1, th2, _] = *theta;
+            let (s1, c1) = sg::Real::sin_cos_of(th1);
+            let (s2, c2) = sg::Real::sin_cos_of(th2);
+            let t0 = self.h * th2;
+            let t1 = c1 * s2;
+            let t2 = s1 * s2;
+            let t3 = c1 * 0.2;
+            let t4 = s1 * 0.2;
+            let t5 = s2 * 0.2 + c2 * 0.3;
+            let t6 = t3 - s1 * t0 - (c1 * c2 * 0.2 - t1 * 0.3);
+            let t7 = t4 + c1 * t0 - (s1 * c2 * 0.2 - t2 * 0.3);
+            let t8 = self.h * s1;
+            let t9 = self.h * c1;
+            let t10 = s1 * 0.999999999993 + 0.00000367 * t1;
+            let t11 = c1 * 0.999999999993 - 0.00000367 * t2;
+            let t12 = c2 * 0.00000367;
+            let t13 = t7 * t12 + t5 * t11;
+            let t14 = t5 * t10 - t6 * t12;
+            let t15 = t6 * t11 + t7 * t10;
+            let t16 = t8 * theta_dot[1];
+            let t17 = t9 * theta_dot[1];
+            let t18 = (c1 * t3 + s1 * t4) * theta_dot[1];
+            let t19 = s1 * theta_dot[1];
+            let t20 = c1 * theta_dot[1];
+            sg::SMatrix::from_array_storage(
+                sg::ArrayStorage([
+                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+                    [
+                        -(t9 * theta_dot[0]),
+                        -(t8 * theta_dot[0]),
+                        0.0,
+                        -(c1 * theta_dot[0]),
+                        -(s1 * theta_dot[0]),
+                        0.0,
+                    ],
+                    [
+                        t15 * t20 + t14 * theta_dot[0] - (t12 * t17 + t11 * t18),
+                        -(t13 * theta_dot[0] - t15 * t19 + (t10 * t18 + t12 * t16)),
+                        t14 * t19 + t13 * t20 - (t11 * t16 - t10 * t17),
+                        -(t12 * t20 + t11 * theta_dot[0]),
+                        -(t10 * theta_dot[0] + t12 * t19),
+                        t10 * t20 - t11 * t19,
+                    ],
+                ]),
+            )
+        }
+        /// J^s and d/dt J^s together, generated: 2 sin_cos, 57 multiplications, 25 additions.
+        #[inline]
+        fn spatial_jacobian_and_derivative(
+            &self,
+            theta: &[f64; 3],
+            theta_dot: &[f64; 3],
+        ) -> (sg::SMatrix<f64, 6, 3>, sg::SMatrix<f64, 6, 3>) {
+            let [th1, th2, _] = *theta;
+            let (s1, c1) = sg::Real::sin_cos_of(th1);
+            let (s2, c2) = sg::Real::sin_cos_of(th2);
+            let t0 = self.h * th2;
+            let t1 = c1 * s2;
+            let t2 = s1 * s2;
+            let t3 = c1 * 0.2;
+            let t4 = s1 * 0.2;
+            let t5 = s2 * 0.2 + c2 * 0.3;
+            let t6 = t3 - s1 * t0 - (c1 * c2 * 0.2 - t1 * 0.3);
+            let t7 = t4 + c1 * t0 - (s1 * c2 * 0.2 - t2 * 0.3);
+            let t8 = c1 * t3 + s1 * t4;
+            let t9 = self.h * s1;
+            let t10 = self.h * c1;
+            let t11 = s1 * 0.999999999993 + 0.00000367 * t1;
+            let t12 = c1 * 0.999999999993 - 0.00000367 * t2;
+            let t13 = c2 * 0.00000367;
+            let t14 = t7 * t13 + t5 * t12;
+            let t15 = t5 * t11 - t6 * t13;
+            let t16 = t6 * t12 + t7 * t11;
+            let t17 = t9 * theta_dot[1];
+            let t18 = t10 * theta_dot[1];
+            let t19 = t8 * theta_dot[1];
+            let t20 = s1 * theta_dot[1];
+            let t21 = c1 * theta_dot[1];
+            (
+                sg::SMatrix::from_array_storage(
+                    sg::ArrayStorage([
+                        [0.0, 0.0, 0.0, 0.0, 0.0, 1.0],
+                        [-t9, t10, t8, -s1, c1, 0.0],
+                        [-t14, -t15, t16, -t11, t12, -t13],
+                    ]),
+                ),
+                sg::SMatrix::from_array_storage(
+                    sg::ArrayStorage([
+                        [0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+                        [
+                            -(t10 * theta_dot[0]),
+                            -(t9 * theta_dot[0]),
+                            0.0,
+                            -(c1 * theta_dot[0]),
+                            -(s1 * theta_dot[0]),
+                            0.0,
+                        ],
+                        [
+                            t16 * t21 + t15 * theta_dot[0] - (t13 * t18 + t12 * t19),
+                            -(t14 * theta_dot[0] - t16 * t20 + (t11 * t19 + t13 * t17)),
+                            t15 * t20 + t14 * t21 - (t12 * t17 - t11 * t18),
+                            -(t13 * t21 + t12 * theta_dot[0]),
+                            -(t11 * theta_dot[0] + t13 * t20),
+                            t11 * t21 - t12 * t20,
+                        ],
+                    ]),
+                ),
+            )
+        }
+        /// d/dt J^b at θ̇, generated: 2 sin_cos, 73 multiplications, 42 additions.
+        #[inline]
+        fn body_jacobian_derivative(
+            &self,
+            theta: &[f64; 3],
+            theta_dot: &[f64; 3],
+        ) -> sg::SMatrix<f64, 6, 3> {
+            let [_, th2, th3] = *theta;
+            let (s2, c2) = sg::Real::sin_cos_of(th2);
+            let (s3, c3) = sg::Real::sin_cos_of(th3);
+            let t0 = 1.0 - c3;
+            let t1 = s3 * 0.00000367;
+            let t2 = 0.999999999993 * s3;
+            let t3 = 0.9999999999860001 + c3 * 0.000000000013999912340523224;
+            let t4 = t0 * 0.0000036699999999743104;
+            let t5 = 0.0000000000134689 + c3 * 0.9999999999865311;
+            let t6 = c2 * t2;
+            let t7 = s2 * c3 + t6;
+            let t8 = s2 * t1 + c2 * t4;
+            let t9 = s2 * t2;
+            let t10 = t9 - c2 * t5;
+            let t11 = -0.2 - s3 * 0.2999999999979;
+            let t12 = 0.3 - t5 * 0.3;
+            let t13 = c3 * t12 + t2 * t11 - self.h * t1;
+            let t14 = t2 * t12 - t5 * t11 - self.h * t4;
+            let t15 = t1 * t12 + t4 * t11 + self.h * t3;
+            let t16 = self.h * th2 + t0 * 0.000001100999999992293;
+            let t17 = 0.2 + (c2 * t11 + s2 * t12);
+            let t18 = (t9 - c2 * c3) * t16 - t1 * t17;
+            let t19 = (t6 + s2 * t5) * t16 + t4 * t17;
+            let t20 = (c2 * t1 - s2 * t4) * t16 - t3 * t17;
+            let t21 = 0.2999999999979 * theta_dot[2];
+            let t22 = 0.00000367 * theta_dot[2];
+            let t23 = 0.999999999993 * theta_dot[2];
+            let t24 = t14 * theta_dot[1];
+            let t25 = t15 * theta_dot[1];
+            let t26 = t1 * theta_dot[1];
+            let t27 = t21 - t13 * theta_dot[1];
+            let t28 = t22 + t4 * theta_dot[1];
+            let t29 = t23 + t3 * theta_dot[1];
+            sg::SMatrix::from_array_storage(
+                sg::ArrayStorage([
+                    [
+                        t10 * t25 - t8 * t24 + (t19 * t29 + t20 * t28),
+                        -(t8 * t27 + t7 * t25 + (t20 * t26 - t18 * t29)),
+                        -(t7 * t24 + t10 * t27 + (t18 * t28 + t19 * t26)),
+                        t10 * t29 + t8 * t28,
+                        -(t8 * t26 + t7 * t29),
+                        t7 * t28 - t10 * t26,
+                    ],
+                    [
+                        -(t14 * t23 + t15 * t22),
+                        t3 * t21 + t13 * t23,
+                        -(t4 * t21 + t13 * t22),
+                        t4 * t23 - t3 * t22,
+                        -(t1 * t23),
+                        t1 * t22,
+                    ],
+                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+                ]),
+            )
+        }
+        /// d/dt of the hybrid Jacobian of the tool point at θ̇, generated: 3 sin_cos, 109 multiplications, 70 additions.
+        #[inline]
+        fn hybrid_jacobian_derivative(
+            &self,
+            theta: &[f64; 3],
+            theta_dot: &[f64; 3],
+            point: &sg::Vector3<f64>,
+        ) -> sg::SMatrix<f64, 6, 3> {
+            let [th1, th2, th3] = *theta;
+            let (s1, c1) = sg::Real::sin_cos_of(th1);
+            let (s2, c2) = sg::Real::sin_cos_of(th2);
+            let (s3, c3) = sg::Real::sin_cos_of(th3);
+            let t0 = self.h * th2;
+            let t1 = s3 * 0.00000367;
+            let t2 = 0.999999999993 * s3;
+            let t3 = 0.9999999999860001 + c3 * 0.000000000013999912340523224;
+            let t4 = (1.0 - c3) * 0.0000036699999999743104;
+            let t5 = 0.0000000000134689 + c3 * 0.9999999999865311;
+            let t6 = c1 * c2;
+            let t7 = c1 * s2;
+            let t8 = s1 * c2;
+            let t9 = s1 * s2;
+            let t10 = t2 * t6 + s1 * t4 + t5 * t7;
+            let t11 = t2 * t8 - c1 * t4 + t5 * t9;
+            let t12 = s2 * t2 - c2 * t5;
+            let t13 = c1 * 0.2;
+            let t14 = s1 * 0.2;
+            let t15 = s2 * 0.2 + c2 * 0.3;
+            let t16 = t13 - s1 * t0 - (t6 * 0.2 - t7 * 0.3);
+            let t17 = t14 + c1 * t0 - (t8 * 0.2 - t9 * 0.3);
+            let t18 = s1 * 0.999999999993 + 0.00000367 * t7;
+            let t19 = c1 * 0.999999999993 - 0.00000367 * t9;
+            let t20 = c2 * 0.00000367;
+            let t21 = t16 - t10 * 0.3
+                + ((c3 * t6 + s1 * t1 - t2 * t7) * point.x + t10 * point.y
+                    - (t1 * t6 - s1 * t3 - t4 * t7) * point.z);
+            let t22 = t17 - t11 * 0.3
+                + ((c3 * t8 - c1 * t1 - t2 * t9) * point.x + t11 * point.y
+                    - (t1 * t8 + c1 * t3 - t4 * t9) * point.z);
+            let t23 = t15 + t12 * 0.3
+                - ((s2 * c3 + c2 * t2) * point.x + t12 * point.y
+                    - (s2 * t1 + c2 * t4) * point.z);
+            let t24 = s1 * (t14 - t22) + c1 * (t13 - t21);
+            let t25 = self.h * s1 - c1 * t23;
+            let t26 = self.h * c1 + s1 * t23;
+            let t27 = t16 - t21;
+            let t28 = t17 - t22;
+            let t29 = t15 - t23;
+            let t30 = t19 * t29 + t20 * t28;
+            let t31 = t20 * t27 - t18 * t29;
+            let t32 = t18 * t28 + t19 * t27;
+            let t33 = s1 * theta_dot[1];
+            let t34 = c1 * theta_dot[1];
+            let t35 = t33 + t18 * theta_dot[2];
+            let t36 = t34 + t19 * theta_dot[2];
+            let t37 = theta_dot[0] - t20 * theta_dot[2];
+            let t38 = t30 * theta_dot[2];
+            let t39 = t31 * theta_dot[2];
+            let t40 = t32 * theta_dot[2];
+            sg::SMatrix::from_array_storage(
+                sg::ArrayStorage([
+                    [
+                        -(t39 + t26 * theta_dot[1] + t21 * theta_dot[0]),
+                        -(t38 + t25 * theta_dot[1] + t22 * theta_dot[0]),
+                        0.0,
+                        0.0,
+                        0.0,
+                        0.0,
+                    ],
+                    [
+                        t24 * t34 - t26 * theta_dot[0] + c1 * t40,
+                        s1 * t40 - (t25 * theta_dot[0] - t24 * t33),
+                        -(t26 * t33 - t25 * t34 + (s1 * t39 - c1 * t38)),
+                        -(c1 * theta_dot[0]),
+                        -(s1 * theta_dot[0]),
+                        0.0,
+                    ],
+                    [
+                        t32 * t36 - t31 * t37,
+                        t32 * t35 - t30 * t37,
+                        t30 * t36 - t31 * t35,
+                        -(t20 * t34 + t19 * theta_dot[0]),
+                        -(t18 * theta_dot[0] + t20 * t33),
+                        t18 * t34 - t19 * t33,
+                    ],
+                ]),
+            )
+        }
+        /// J̇^s θ̇, generated: 2 sin_cos, 67 multiplications, 29 additions.
+        #[inline]
+        fn spatial_acceleration_bias(
+            &self,
+            theta: &[f64; 3],
+            theta_dot: &[f64; 3],
+        ) -> sg::Twist<f64> {
+            let [th1, th2, _] = *theta;
+            let (s1, c1) = sg::Real::sin_cos_of(th1);
+            let (s2, c2) = sg::Real::sin_cos_of(th2);
+            let t0 = self.h * th2;
+            let t1 = c1 * s2;
+            let t2 = s1 * s2;
+            let t3 = c1 * 0.2;
+            let t4 = s1 * 0.2;
+            let t5 = s2 * 0.2 + c2 * 0.3;
+            let t6 = t3 - s1 * t0 - (c1 * c2 * 0.2 - t1 * 0.3);
+            let t7 = t4 + c1 * t0 - (s1 * c2 * 0.2 - t2 * 0.3);
+            let t8 = self.h * s1;
+            let t9 = self.h * c1;
+            let t10 = s1 * 0.999999999993 + 0.00000367 * t1;
+            let t11 = c1 * 0.999999999993 - 0.00000367 * t2;
+            let t12 = c2 * 0.00000367;
+            let t13 = t7 * t12 + t5 * t11;
+            let t14 = t5 * t10 - t6 * t12;
+            let t15 = t6 * t11 + t7 * t10;
+            let t16 = t8 * theta_dot[1];
+            let t17 = t9 * theta_dot[1];
+            let t18 = (c1 * t3 + s1 * t4) * theta_dot[1];
+            let t19 = s1 * theta_dot[1];
+            let t20 = c1 * theta_dot[1];
+            sg::Twist::new(
+                (t15 * t20 + t14 * theta_dot[0] - (t12 * t17 + t11 * t18)) * theta_dot[2]
+                    - t9 * theta_dot[0] * theta_dot[1],
+                -(t8 * theta_dot[0] * theta_dot[1]
+                    + (t13 * theta_dot[0] - t15 * t19 + (t10 * t18 + t12 * t16))
+                        * theta_dot[2]),
+                (t14 * t19 + t13 * t20 - (t11 * t16 - t10 * t17)) * theta_dot[2],
+                -(c1 * theta_dot[0] * theta_dot[1]
+                    + (t12 * t20 + t11 * theta_dot[0]) * theta_dot[2]),
+                -(s1 * theta_dot[0] * theta_dot[1]
+                    + (t10 * theta_dot[0] + t12 * t19) * theta_dot[2]),
+                -((t11 * t19 - t10 * t20) * theta_dot[2]),
+            )
+        }
+        /// J̇^b θ̇, generated: 2 sin_cos, 85 multiplications, 48 additions.
+        #[inline]
+        fn body_acceleration_bias(
+            &self,
+            theta: &[f64; 3],
+            theta_dot: &[f64; 3],
+        ) -> sg::Twist<f64> {
+            let [_, th2, th3] = *theta;
+            let (s2, c2) = sg::Real::sin_cos_of(th2);
+            let (s3, c3) = sg::Real::sin_cos_of(th3);
+            let t0 = 1.0 - c3;
+            let t1 = s3 * 0.00000367;
+            let t2 = 0.999999999993 * s3;
+            let t3 = 0.9999999999860001 + c3 * 0.000000000013999912340523224;
+            let t4 = t0 * 0.0000036699999999743104;
+            let t5 = 0.0000000000134689 + c3 * 0.9999999999865311;
+            let t6 = c2 * t2;
+            let t7 = s2 * c3 + t6;
+            let t8 = s2 * t1 + c2 * t4;
+            let t9 = s2 * t2;
+            let t10 = t9 - c2 * t5;
+            let t11 = -0.2 - s3 * 0.2999999999979;
+            let t12 = 0.3 - t5 * 0.3;
+            let t13 = c3 * t12 + t2 * t11 - self.h * t1;
+            let t14 = t2 * t12 - t5 * t11 - self.h * t4;
+            let t15 = t1 * t12 + t4 * t11 + self.h * t3;
+            let t16 = self.h * th2 + t0 * 0.000001100999999992293;
+            let t17 = 0.2 + (c2 * t11 + s2 * t12);
+            let t18 = (t9 - c2 * c3) * t16 - t1 * t17;
+            let t19 = (t6 + s2 * t5) * t16 + t4 * t17;
+            let t20 = (c2 * t1 - s2 * t4) * t16 - t3 * t17;
+            let t21 = 0.2999999999979 * theta_dot[2];
+            let t22 = 0.00000367 * theta_dot[2];
+            let t23 = 0.999999999993 * theta_dot[2];
+            let t24 = t14 * theta_dot[1];
+            let t25 = t15 * theta_dot[1];
+            let t26 = t1 * theta_dot[1];
+            let t27 = t21 - t13 * theta_dot[1];
+            let t28 = t22 + t4 * theta_dot[1];
+            let t29 = t23 + t3 * theta_dot[1];
+            sg::Twist::new(
+                theta_dot[0] * (t10 * t25 - t8 * t24 + (t19 * t29 + t20 * t28))
+                    - theta_dot[1] * (t14 * t23 + t15 * t22),
+                theta_dot[1] * (t3 * t21 + t13 * t23)
+                    - theta_dot[0] * (t8 * t27 + t7 * t25 + (t20 * t26 - t18 * t29)),
+                -(theta_dot[1] * (t4 * t21 + t13 * t22)
+                    + theta_dot[0] * (t7 * t24 + t10 * t27 + (t18 * t28 + t19 * t26))),
+                theta_dot[1] * (t4 * t23 - t3 * t22)
+                    + theta_dot[0] * (t10 * t29 + t8 * t28),
+                -(theta_dot[1] * (t1 * t23) + theta_dot[0] * (t8 * t26 + t7 * t29)),
+                theta_dot[1] * (t1 * t22) + theta_dot[0] * (t7 * t28 - t10 * t26),
+            )
+        }
+        /// ∂J^s/∂θ_k for every k, generated: 2 sin_cos, 44 multiplications, 21 additions.
+        #[inline]
+        fn spatial_jacobian_hessian(
+            &self,
+            theta: &[f64; 3],
+        ) -> [sg::SMatrix<f64, 6, 3>; 3] {
+            let [th1, th2, _] = *theta;
+            let (s1, c1) = sg::Real::sin_cos_of(th1);
+            let (s2, c2) = sg::Real::sin_cos_of(th2);
+            let t0 = self.h * th2;
+            let t1 = c1 * s2;
+            let t2 = s1 * s2;
+            let t3 = c1 * 0.2;
+            let t4 = s1 * 0.2;
+            let t5 = s2 * 0.2 + c2 * 0.3;
+            let t6 = t3 - s1 * t0 - (c1 * c2 * 0.2 - t1 * 0.3);
+            let t7 = t4 + c1 * t0 - (s1 * c2 * 0.2 - t2 * 0.3);
+            let t8 = c1 * t3 + s1 * t4;
+            let t9 = self.h * s1;
+            let t10 = self.h * c1;
+            let t11 = s1 * 0.999999999993 + 0.00000367 * t1;
+            let t12 = c1 * 0.999999999993 - 0.00000367 * t2;
+            let t13 = c2 * 0.00000367;
+            let t14 = t7 * t13 + t5 * t12;
+            let t15 = t5 * t11 - t6 * t13;
+            let t16 = t6 * t12 + t7 * t11;
+            [
+                sg::SMatrix::from_array_storage(
+                    sg::ArrayStorage([
+                        [0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+                        [-t10, -t9, 0.0, -c1, -s1, 0.0],
+                        [t15, -t14, 0.0, -t12, -t11, 0.0],
+                    ]),
+                ),
+                sg::SMatrix::from_array_storage(
+                    sg::ArrayStorage([
+                        [0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+                        [0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+                        [
+                            c1 * t16 - (t10 * t13 + t8 * t12),
+                            s1 * t16 - (t8 * t11 + t9 * t13),
+                            s1 * t15 + c1 * t14 - (t9 * t12 - t10 * t11),
+                            -(c1 * t13),
+                            -(s1 * t13),
+                            c1 * t11 - s1 * t12,
+                        ],
+                    ]),
+                ),
+                sg::SMatrix::from_array_storage(
+                    sg::ArrayStorage([
+                        [0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+                        [0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+                        [0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+                    ]),
+                ),
+            ]
+        }
+        /// ∂J^b/∂θ_k for every k, generated: 2 sin_cos, 74 multiplications, 43 additions.
+        #[inline]
+        fn body_jacobian_hessian(
+            &self,
+            theta: &[f64; 3],
+        ) -> [sg::SMatrix<f64, 6, 3>; 3] {
+            let [_, th2, th3] = *theta;
+            let (s2, c2) = sg::Real::sin_cos_of(th2);
+            let (s3, c3) = sg::Real::sin_cos_of(th3);
+            let t0 = 1.0 - c3;
+            let t1 = s3 * 0.00000367;
+            let t2 = 0.999999999993 * s3;
+            let t3 = 0.9999999999860001 + c3 * 0.000000000013999912340523224;
+            let t4 = t0 * 0.0000036699999999743104;
+            let t5 = 0.0000000000134689 + c3 * 0.9999999999865311;
+            let t6 = c2 * t2;
+            let t7 = s2 * c3 + t6;
+            let t8 = s2 * t1 + c2 * t4;
+            let t9 = s2 * t2;
+            let t10 = t9 - c2 * t5;
+            let t11 = -0.2 - s3 * 0.2999999999979;
+            let t12 = 0.3 - t5 * 0.3;
+            let t13 = c3 * t12 + t2 * t11 - self.h * t1;
+            let t14 = t2 * t12 - t5 * t11 - self.h * t4;
+            let t15 = t1 * t12 + t4 * t11 + self.h * t3;
+            let t16 = self.h * th2 + t0 * 0.000001100999999992293;
+            let t17 = 0.2 + (c2 * t11 + s2 * t12);
+            let t18 = (t9 - c2 * c3) * t16 - t1 * t17;
+            let t19 = (t6 + s2 * t5) * t16 + t4 * t17;
+            let t20 = (c2 * t1 - s2 * t4) * t16 - t3 * t17;
+            [
+                sg::SMatrix::from_array_storage(
+                    sg::ArrayStorage([
+                        [0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+                        [0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+                        [0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+                    ]),
+                ),
+                sg::SMatrix::from_array_storage(
+                    sg::ArrayStorage([
+                        [
+                            t10 * t15 - t8 * t14 + (t3 * t19 + t4 * t20),
+                            t8 * t13 - t7 * t15 - (t1 * t20 - t3 * t18),
+                            -(t7 * t14 - t10 * t13 + (t4 * t18 + t1 * t19)),
+                            t3 * t10 + t4 * t8,
+                            -(t1 * t8 + t3 * t7),
+                            t4 * t7 - t1 * t10,
+                        ],
+                        [0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+                        [0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+                    ]),
+                ),
+                sg::SMatrix::from_array_storage(
+                    sg::ArrayStorage([
+                        [
+                            0.999999999993 * t19 + 0.00000367 * t20,
+                            0.999999999993 * t18 - t8 * 0.2999999999979,
+                            -(t10 * 0.2999999999979 + 0.00000367 * t18),
+                            0.999999999993 * t10 + 0.00000367 * t8,
+                            -(0.999999999993 * t7),
+                            0.00000367 * t7,
+                        ],
+                        [
+                            -(0.999999999993 * t14 + 0.00000367 * t15),
+                            t3 * 0.2999999999979 + 0.999999999993 * t13,
+                            -(t0 * 0.000001100999999984586 + 0.00000367 * t13),
+                            t0 * 0.0000036699999999486207 - 0.00000367 * t3,
+                            -(s3 * 0.0000036699999999743104),
+                            s3 * 0.0000000000134689,
+                        ],
+                        [0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+                    ]),
+                ),
+            ]
+        }
     }
 };

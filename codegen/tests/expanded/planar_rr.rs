@@ -207,5 +207,202 @@ const _: () = {
                 ),
             }
         }
+        /// d/dt J^s at θ̇, generated: 1 sin_cos, 4 multiplications, 0 additions.
+        #[inline]
+        fn spatial_jacobian_derivative(
+            &self,
+            theta: &[f64; 2],
+            theta_dot: &[f64; 2],
+        ) -> sg::SMatrix<f64, 6, 2> {
+            let [th1, _] = *theta;
+            let (s1, c1) = sg::Real::sin_cos_of(th1);
+            sg::SMatrix::from_array_storage(
+                sg::ArrayStorage([
+                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+                    [
+                        self.l1 * c1 * theta_dot[0],
+                        self.l1 * s1 * theta_dot[0],
+                        0.0,
+                        0.0,
+                        0.0,
+                        0.0,
+                    ],
+                ]),
+            )
+        }
+        /// J^s and d/dt J^s together, generated: 1 sin_cos, 4 multiplications, 0 additions.
+        #[inline]
+        fn spatial_jacobian_and_derivative(
+            &self,
+            theta: &[f64; 2],
+            theta_dot: &[f64; 2],
+        ) -> (sg::SMatrix<f64, 6, 2>, sg::SMatrix<f64, 6, 2>) {
+            let [th1, _] = *theta;
+            let (s1, c1) = sg::Real::sin_cos_of(th1);
+            let t0 = self.l1 * c1;
+            let t1 = self.l1 * s1;
+            (
+                sg::SMatrix::from_array_storage(
+                    sg::ArrayStorage([
+                        [0.0, 0.0, 0.0, 0.0, 0.0, 1.0],
+                        [t1, -t0, 0.0, 0.0, 0.0, 1.0],
+                    ]),
+                ),
+                sg::SMatrix::from_array_storage(
+                    sg::ArrayStorage([
+                        [0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+                        [t0 * theta_dot[0], t1 * theta_dot[0], 0.0, 0.0, 0.0, 0.0],
+                    ]),
+                ),
+            )
+        }
+        /// d/dt J^b at θ̇, generated: 1 sin_cos, 5 multiplications, 2 additions.
+        #[inline]
+        fn body_jacobian_derivative(
+            &self,
+            theta: &[f64; 2],
+            theta_dot: &[f64; 2],
+        ) -> sg::SMatrix<f64, 6, 2> {
+            let [_, th2] = *theta;
+            let (s2, c2) = sg::Real::sin_cos_of(th2);
+            sg::SMatrix::from_array_storage(
+                sg::ArrayStorage([
+                    [
+                        (self.l2 + self.l1 * c2) * theta_dot[1] - self.l2 * theta_dot[1],
+                        -(self.l1 * s2 * theta_dot[1]),
+                        0.0,
+                        0.0,
+                        0.0,
+                        0.0,
+                    ],
+                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+                ]),
+            )
+        }
+        /// d/dt of the hybrid Jacobian of the tool point at θ̇, generated: 2 sin_cos, 18 multiplications, 13 additions.
+        #[inline]
+        fn hybrid_jacobian_derivative(
+            &self,
+            theta: &[f64; 2],
+            theta_dot: &[f64; 2],
+            point: &sg::Vector3<f64>,
+        ) -> sg::SMatrix<f64, 6, 2> {
+            let [th1, th2] = *theta;
+            let (s1, c1) = sg::Real::sin_cos_of(th1);
+            let (s2, c2) = sg::Real::sin_cos_of(th2);
+            let t0 = c1 * c2 - s1 * s2;
+            let t1 = c1 * s2 + s1 * c2;
+            let t2 = self.l1 * c1;
+            let t3 = self.l1 * s1;
+            let t4 = t2 + self.l2 * t0 + (t0 * point.x - t1 * point.y);
+            let t5 = t3 + self.l2 * t1 + (t1 * point.x + t0 * point.y);
+            let t6 = t2 - t4;
+            let t7 = t3 - t5;
+            let t8 = theta_dot[0] + theta_dot[1];
+            sg::SMatrix::from_array_storage(
+                sg::ArrayStorage([
+                    [
+                        t6 * theta_dot[1] - t4 * theta_dot[0],
+                        t7 * theta_dot[1] - t5 * theta_dot[0],
+                        0.0,
+                        0.0,
+                        0.0,
+                        0.0,
+                    ],
+                    [t6 * t8, t7 * t8, 0.0, 0.0, 0.0, 0.0],
+                ]),
+            )
+        }
+        /// J̇^s θ̇, generated: 1 sin_cos, 6 multiplications, 0 additions.
+        #[inline]
+        fn spatial_acceleration_bias(
+            &self,
+            theta: &[f64; 2],
+            theta_dot: &[f64; 2],
+        ) -> sg::Twist<f64> {
+            let [th1, _] = *theta;
+            let (s1, c1) = sg::Real::sin_cos_of(th1);
+            sg::Twist::new(
+                self.l1 * c1 * theta_dot[0] * theta_dot[1],
+                self.l1 * s1 * theta_dot[0] * theta_dot[1],
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+            )
+        }
+        /// J̇^b θ̇, generated: 1 sin_cos, 7 multiplications, 2 additions.
+        #[inline]
+        fn body_acceleration_bias(
+            &self,
+            theta: &[f64; 2],
+            theta_dot: &[f64; 2],
+        ) -> sg::Twist<f64> {
+            let [_, th2] = *theta;
+            let (s2, c2) = sg::Real::sin_cos_of(th2);
+            sg::Twist::new(
+                -(theta_dot[0]
+                    * (self.l2 * theta_dot[1]
+                        - (self.l2 + self.l1 * c2) * theta_dot[1])),
+                -(theta_dot[0] * (self.l1 * s2 * theta_dot[1])),
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+            )
+        }
+        /// ∂J^s/∂θ_k for every k, generated: 1 sin_cos, 2 multiplications, 0 additions.
+        #[inline]
+        fn spatial_jacobian_hessian(
+            &self,
+            theta: &[f64; 2],
+        ) -> [sg::SMatrix<f64, 6, 2>; 2] {
+            let [th1, _] = *theta;
+            let (s1, c1) = sg::Real::sin_cos_of(th1);
+            [
+                sg::SMatrix::from_array_storage(
+                    sg::ArrayStorage([
+                        [0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+                        [self.l1 * c1, self.l1 * s1, 0.0, 0.0, 0.0, 0.0],
+                    ]),
+                ),
+                sg::SMatrix::from_array_storage(
+                    sg::ArrayStorage([
+                        [0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+                        [0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+                    ]),
+                ),
+            ]
+        }
+        /// ∂J^b/∂θ_k for every k, generated: 1 sin_cos, 2 multiplications, 2 additions.
+        #[inline]
+        fn body_jacobian_hessian(
+            &self,
+            theta: &[f64; 2],
+        ) -> [sg::SMatrix<f64, 6, 2>; 2] {
+            let [_, th2] = *theta;
+            let (s2, c2) = sg::Real::sin_cos_of(th2);
+            [
+                sg::SMatrix::from_array_storage(
+                    sg::ArrayStorage([
+                        [0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+                        [0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+                    ]),
+                ),
+                sg::SMatrix::from_array_storage(
+                    sg::ArrayStorage([
+                        [
+                            self.l2 + self.l1 * c2 - self.l2,
+                            -(self.l1 * s2),
+                            0.0,
+                            0.0,
+                            0.0,
+                            0.0,
+                        ],
+                        [0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+                    ]),
+                ),
+            ]
+        }
     }
 };

@@ -294,5 +294,298 @@ const _: () = {
                 ),
             }
         }
+        /// d/dt J^s at θ̇, generated: 2 sin_cos, 14 multiplications, 7 additions.
+        #[inline]
+        fn spatial_jacobian_derivative(
+            &self,
+            theta: &[f32; 4],
+            theta_dot: &[f32; 4],
+        ) -> sg::SMatrix<f32, 6, 4> {
+            let [th1, th2, _, _] = *theta;
+            let (s1, c1) = sg::Real::sin_cos_of(th1);
+            let (s2, c2) = sg::Real::sin_cos_of(th2);
+            let t0 = c1 * 0.325;
+            let t1 = s1 * 0.325;
+            let t2 = theta_dot[0] + theta_dot[1];
+            sg::SMatrix::from_array_storage(
+                sg::ArrayStorage([
+                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+                    [t0 * theta_dot[0], t1 * theta_dot[0], 0.0, 0.0, 0.0, 0.0],
+                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+                    [
+                        t0 * theta_dot[1] - (t0 + (c1 * c2 - s1 * s2) * 0.275) * t2,
+                        t1 * theta_dot[1] - (t1 + (c1 * s2 + s1 * c2) * 0.275) * t2,
+                        0.0,
+                        0.0,
+                        0.0,
+                        0.0,
+                    ],
+                ]),
+            )
+        }
+        /// J^s and d/dt J^s together, generated: 2 sin_cos, 14 multiplications, 7 additions.
+        #[inline]
+        fn spatial_jacobian_and_derivative(
+            &self,
+            theta: &[f32; 4],
+            theta_dot: &[f32; 4],
+        ) -> (sg::SMatrix<f32, 6, 4>, sg::SMatrix<f32, 6, 4>) {
+            let [th1, th2, _, _] = *theta;
+            let (s1, c1) = sg::Real::sin_cos_of(th1);
+            let (s2, c2) = sg::Real::sin_cos_of(th2);
+            let t0 = c1 * 0.325;
+            let t1 = s1 * 0.325;
+            let t2 = t0 + (c1 * c2 - s1 * s2) * 0.275;
+            let t3 = t1 + (c1 * s2 + s1 * c2) * 0.275;
+            let t4 = theta_dot[0] + theta_dot[1];
+            (
+                sg::SMatrix::from_array_storage(
+                    sg::ArrayStorage([
+                        [0.0, 0.0, 0.0, 0.0, 0.0, 1.0],
+                        [t1, -t0, 0.0, 0.0, 0.0, 1.0],
+                        [0.0, 0.0, -1.0, 0.0, 0.0, 0.0],
+                        [-t3, t2, 0.0, 0.0, 0.0, -1.0],
+                    ]),
+                ),
+                sg::SMatrix::from_array_storage(
+                    sg::ArrayStorage([
+                        [0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+                        [t0 * theta_dot[0], t1 * theta_dot[0], 0.0, 0.0, 0.0, 0.0],
+                        [0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+                        [
+                            t0 * theta_dot[1] - t2 * t4,
+                            t1 * theta_dot[1] - t3 * t4,
+                            0.0,
+                            0.0,
+                            0.0,
+                            0.0,
+                        ],
+                    ]),
+                ),
+            )
+        }
+        /// d/dt J^b at θ̇, generated: 2 sin_cos, 14 multiplications, 7 additions.
+        #[inline]
+        fn body_jacobian_derivative(
+            &self,
+            theta: &[f32; 4],
+            theta_dot: &[f32; 4],
+        ) -> sg::SMatrix<f32, 6, 4> {
+            let [_, th2, _, th4] = *theta;
+            let (s2, c2) = sg::Real::sin_cos_of(th2);
+            let (s4, c4) = sg::Real::sin_cos_of(th4);
+            let t0 = s4 * 0.275;
+            let t1 = c4 * 0.275;
+            let t2 = theta_dot[1] - theta_dot[3];
+            sg::SMatrix::from_array_storage(
+                sg::ArrayStorage([
+                    [
+                        (t1 + 0.325 * (c2 * c4 + s2 * s4)) * t2 - t1 * theta_dot[1],
+                        t0 * theta_dot[1] - (t0 + 0.325 * (c2 * s4 - s2 * c4)) * t2,
+                        0.0,
+                        0.0,
+                        0.0,
+                        0.0,
+                    ],
+                    [-(t1 * theta_dot[3]), t0 * theta_dot[3], 0.0, 0.0, 0.0, 0.0],
+                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+                ]),
+            )
+        }
+        /// d/dt of the hybrid Jacobian of the tool point at θ̇, generated: 3 sin_cos, 26 multiplications, 22 additions.
+        #[inline]
+        fn hybrid_jacobian_derivative(
+            &self,
+            theta: &[f32; 4],
+            theta_dot: &[f32; 4],
+            point: &sg::Vector3<f32>,
+        ) -> sg::SMatrix<f32, 6, 4> {
+            let [th1, th2, _, th4] = *theta;
+            let (s1, c1) = sg::Real::sin_cos_of(th1);
+            let (s2, c2) = sg::Real::sin_cos_of(th2);
+            let (s4, c4) = sg::Real::sin_cos_of(th4);
+            let t0 = c1 * c2 - s1 * s2;
+            let t1 = c1 * s2 + s1 * c2;
+            let t2 = c4 * t0 + s4 * t1;
+            let t3 = s4 * t0 - c4 * t1;
+            let t4 = c1 * 0.325;
+            let t5 = s1 * 0.325;
+            let t6 = t4 + t0 * 0.275;
+            let t7 = t5 + t1 * 0.275;
+            let t8 = t6 + (t2 * point.x - t3 * point.y);
+            let t9 = t7 - (t3 * point.x + t2 * point.y);
+            let t10 = t4 - t8;
+            let t11 = t5 - t9;
+            let t12 = t6 - t8;
+            let t13 = t7 - t9;
+            let t14 = theta_dot[0] + theta_dot[1];
+            let t15 = t14 - theta_dot[3];
+            let t16 = t13 * theta_dot[3];
+            let t17 = t12 * theta_dot[3];
+            sg::SMatrix::from_array_storage(
+                sg::ArrayStorage([
+                    [
+                        -(t17 - t10 * theta_dot[1] + t8 * theta_dot[0]),
+                        -(t16 - t11 * theta_dot[1] + t9 * theta_dot[0]),
+                        0.0,
+                        0.0,
+                        0.0,
+                        0.0,
+                    ],
+                    [t10 * t14 - t17, t11 * t14 - t16, 0.0, 0.0, 0.0, 0.0],
+                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+                    [-(t12 * t15), -(t13 * t15), 0.0, 0.0, 0.0, 0.0],
+                ]),
+            )
+        }
+        /// J̇^s θ̇, generated: 2 sin_cos, 18 multiplications, 9 additions.
+        #[inline]
+        fn spatial_acceleration_bias(
+            &self,
+            theta: &[f32; 4],
+            theta_dot: &[f32; 4],
+        ) -> sg::Twist<f32> {
+            let [th1, th2, _, _] = *theta;
+            let (s1, c1) = sg::Real::sin_cos_of(th1);
+            let (s2, c2) = sg::Real::sin_cos_of(th2);
+            let t0 = c1 * 0.325;
+            let t1 = s1 * 0.325;
+            let t2 = theta_dot[0] + theta_dot[1];
+            sg::Twist::new(
+                t0 * theta_dot[0] * theta_dot[1]
+                    + (t0 * theta_dot[1] - (t0 + (c1 * c2 - s1 * s2) * 0.275) * t2)
+                        * theta_dot[3],
+                t1 * theta_dot[0] * theta_dot[1]
+                    + (t1 * theta_dot[1] - (t1 + (c1 * s2 + s1 * c2) * 0.275) * t2)
+                        * theta_dot[3],
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+            )
+        }
+        /// J̇^b θ̇, generated: 2 sin_cos, 18 multiplications, 9 additions.
+        #[inline]
+        fn body_acceleration_bias(
+            &self,
+            theta: &[f32; 4],
+            theta_dot: &[f32; 4],
+        ) -> sg::Twist<f32> {
+            let [_, th2, _, th4] = *theta;
+            let (s2, c2) = sg::Real::sin_cos_of(th2);
+            let (s4, c4) = sg::Real::sin_cos_of(th4);
+            let t0 = s4 * 0.275;
+            let t1 = c4 * 0.275;
+            let t2 = theta_dot[1] - theta_dot[3];
+            sg::Twist::new(
+                -(theta_dot[1] * (t1 * theta_dot[3])
+                    + theta_dot[0]
+                        * (t1 * theta_dot[1] - (t1 + 0.325 * (c2 * c4 + s2 * s4)) * t2)),
+                theta_dot[1] * (t0 * theta_dot[3])
+                    + theta_dot[0]
+                        * (t0 * theta_dot[1] - (t0 + 0.325 * (c2 * s4 - s2 * c4)) * t2),
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+            )
+        }
+        /// ∂J^s/∂θ_k for every k, generated: 2 sin_cos, 8 multiplications, 6 additions.
+        #[inline]
+        fn spatial_jacobian_hessian(
+            &self,
+            theta: &[f32; 4],
+        ) -> [sg::SMatrix<f32, 6, 4>; 4] {
+            let [th1, th2, _, _] = *theta;
+            let (s1, c1) = sg::Real::sin_cos_of(th1);
+            let (s2, c2) = sg::Real::sin_cos_of(th2);
+            let t0 = c1 * 0.325;
+            let t1 = s1 * 0.325;
+            let t2 = t0 + (c1 * c2 - s1 * s2) * 0.275;
+            let t3 = t1 + (c1 * s2 + s1 * c2) * 0.275;
+            [
+                sg::SMatrix::from_array_storage(
+                    sg::ArrayStorage([
+                        [0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+                        [t0, t1, 0.0, 0.0, 0.0, 0.0],
+                        [0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+                        [-t2, -t3, 0.0, 0.0, 0.0, 0.0],
+                    ]),
+                ),
+                sg::SMatrix::from_array_storage(
+                    sg::ArrayStorage([
+                        [0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+                        [0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+                        [0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+                        [t0 - t2, t1 - t3, 0.0, 0.0, 0.0, 0.0],
+                    ]),
+                ),
+                sg::SMatrix::from_array_storage(
+                    sg::ArrayStorage([
+                        [0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+                        [0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+                        [0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+                        [0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+                    ]),
+                ),
+                sg::SMatrix::from_array_storage(
+                    sg::ArrayStorage([
+                        [0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+                        [0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+                        [0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+                        [0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+                    ]),
+                ),
+            ]
+        }
+        /// ∂J^b/∂θ_k for every k, generated: 2 sin_cos, 8 multiplications, 6 additions.
+        #[inline]
+        fn body_jacobian_hessian(
+            &self,
+            theta: &[f32; 4],
+        ) -> [sg::SMatrix<f32, 6, 4>; 4] {
+            let [_, th2, _, th4] = *theta;
+            let (s2, c2) = sg::Real::sin_cos_of(th2);
+            let (s4, c4) = sg::Real::sin_cos_of(th4);
+            let t0 = s4 * 0.275;
+            let t1 = c4 * 0.275;
+            let t2 = t1 + 0.325 * (c2 * c4 + s2 * s4);
+            let t3 = t0 + 0.325 * (c2 * s4 - s2 * c4);
+            [
+                sg::SMatrix::from_array_storage(
+                    sg::ArrayStorage([
+                        [0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+                        [0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+                        [0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+                        [0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+                    ]),
+                ),
+                sg::SMatrix::from_array_storage(
+                    sg::ArrayStorage([
+                        [t2 - t1, t0 - t3, 0.0, 0.0, 0.0, 0.0],
+                        [0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+                        [0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+                        [0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+                    ]),
+                ),
+                sg::SMatrix::from_array_storage(
+                    sg::ArrayStorage([
+                        [0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+                        [0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+                        [0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+                        [0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+                    ]),
+                ),
+                sg::SMatrix::from_array_storage(
+                    sg::ArrayStorage([
+                        [-t2, t3, 0.0, 0.0, 0.0, 0.0],
+                        [-t1, t0, 0.0, 0.0, 0.0, 0.0],
+                        [0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+                        [0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+                    ]),
+                ),
+            ]
+        }
     }
 };

@@ -745,5 +745,1105 @@ const _: () = {
                 ),
             }
         }
+        /// d/dt J^s at θ̇, generated: 5 sin_cos, 148 multiplications, 84 additions.
+        #[inline]
+        fn spatial_jacobian_derivative(
+            &self,
+            theta: &[f64; 6],
+            theta_dot: &[f64; 6],
+        ) -> sg::SMatrix<f64, 6, 6> {
+            let [th1, th2, th3, th4, th5, _] = *theta;
+            let (s1, c1) = sg::Real::sin_cos_of(th1);
+            let (s2, c2) = sg::Real::sin_cos_of(th2);
+            let (s3, c3) = sg::Real::sin_cos_of(th3);
+            let (s4, c4) = sg::Real::sin_cos_of(th4);
+            let (s5, c5) = sg::Real::sin_cos_of(th5);
+            let t0 = c1 * c2;
+            let t1 = c1 * s2;
+            let t2 = s1 * c2;
+            let t3 = s1 * s2;
+            let t4 = c3 * t0 - s3 * t1;
+            let t5 = s3 * t0 + c3 * t1;
+            let t6 = c3 * t2 - s3 * t3;
+            let t7 = s3 * t2 + c3 * t3;
+            let t8 = s2 * c3 + c2 * s3;
+            let t9 = s2 * s3 - c2 * c3;
+            let t10 = s4 * t4 + c4 * t5;
+            let t11 = s4 * t6 + c4 * t7;
+            let t12 = s4 * t8 + c4 * t9;
+            let t13 = s5 * (c4 * t4 - s4 * t5) - s1 * c5;
+            let t14 = s5 * (c4 * t6 - s4 * t7) + c1 * c5;
+            let t15 = s5 * (c4 * t8 - s4 * t9);
+            let t16 = t0 * 0.425;
+            let t17 = t2 * 0.425;
+            let t18 = 0.089159 - s2 * 0.425;
+            let t19 = t16 + t4 * 0.39225;
+            let t20 = t17 + t6 * 0.39225;
+            let t21 = t18 - t8 * 0.39225;
+            let t22 = t19 - s1 * 0.10915;
+            let t23 = t20 + c1 * 0.10915;
+            let t24 = t22 - t10 * 0.09465;
+            let t25 = t23 - t11 * 0.09465;
+            let t26 = t21 + t12 * 0.09465;
+            let t27 = c1 * 0.089159;
+            let t28 = s1 * 0.089159;
+            let t29 = c1 * t18;
+            let t30 = s1 * t18;
+            let t31 = c1 * t16 + s1 * t17;
+            let t32 = c1 * t21;
+            let t33 = s1 * t21;
+            let t34 = c1 * t19 + s1 * t20;
+            let t35 = t12 * t23 + t11 * t21;
+            let t36 = t10 * t21 + t12 * t22;
+            let t37 = t11 * t22 - t10 * t23;
+            let t38 = t15 * t25 + t14 * t26;
+            let t39 = t13 * t26 + t15 * t24;
+            let t40 = t14 * t24 - t13 * t25;
+            let t41 = c1 * theta_dot[0];
+            let t42 = s1 * theta_dot[0];
+            let t43 = t27 * theta_dot[1];
+            let t44 = t28 * theta_dot[1];
+            let t45 = s1 * theta_dot[1];
+            let t46 = c1 * theta_dot[1];
+            let t47 = t31 * theta_dot[2];
+            let t48 = t43 + t29 * theta_dot[2];
+            let t49 = t44 + t30 * theta_dot[2];
+            let t50 = t45 + s1 * theta_dot[2];
+            let t51 = t46 + c1 * theta_dot[2];
+            let t52 = t48 + t32 * theta_dot[3];
+            let t53 = t49 + t33 * theta_dot[3];
+            let t54 = t47 + t34 * theta_dot[3];
+            let t55 = t50 + s1 * theta_dot[3];
+            let t56 = t51 + c1 * theta_dot[3];
+            let t57 = t52 - t35 * theta_dot[4];
+            let t58 = t53 + t36 * theta_dot[4];
+            let t59 = t54 - t37 * theta_dot[4];
+            let t60 = t55 + t10 * theta_dot[4];
+            let t61 = t56 - t11 * theta_dot[4];
+            let t62 = theta_dot[0] + t12 * theta_dot[4];
+            sg::SMatrix::from_array_storage(
+                sg::ArrayStorage([
+                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+                    [-(t28 * theta_dot[0]), t27 * theta_dot[0], 0.0, t41, t42, 0.0],
+                    [
+                        -(t31 * t46 + t30 * theta_dot[0]),
+                        t29 * theta_dot[0] - t31 * t45,
+                        t30 * t45 + t29 * t46 - (c1 * t43 + s1 * t44),
+                        t41,
+                        t42,
+                        s1 * t46 - c1 * t45,
+                    ],
+                    [
+                        c1 * t47 - (t34 * t51 + t33 * theta_dot[0]),
+                        t32 * theta_dot[0] - t34 * t50 + s1 * t47,
+                        t33 * t50 + t32 * t51 - (c1 * t48 + s1 * t49),
+                        t41,
+                        t42,
+                        s1 * t51 - c1 * t50,
+                    ],
+                    [
+                        t37 * t56 - t36 * theta_dot[0] + (t12 * t53 - t11 * t54),
+                        t10 * t54 - t12 * t52 - (t35 * theta_dot[0] - t37 * t55),
+                        t36 * t55 - t35 * t56 + (t11 * t52 - t10 * t53),
+                        -(t12 * t56 + t11 * theta_dot[0]),
+                        t10 * theta_dot[0] - t12 * t55,
+                        t11 * t55 + t10 * t56,
+                    ],
+                    [
+                        -(t40 * t61 - t39 * t62 + (t15 * t58 - t14 * t59)),
+                        t38 * t62 - t40 * t60 - (t13 * t59 - t15 * t57),
+                        -(t39 * t60 - t38 * t61 + (t14 * t57 - t13 * t58)),
+                        t15 * t61 + t14 * t62,
+                        t15 * t60 - t13 * t62,
+                        -(t14 * t60 + t13 * t61),
+                    ],
+                ]),
+            )
+        }
+        /// J^s and d/dt J^s together, generated: 5 sin_cos, 148 multiplications, 84 additions.
+        #[inline]
+        fn spatial_jacobian_and_derivative(
+            &self,
+            theta: &[f64; 6],
+            theta_dot: &[f64; 6],
+        ) -> (sg::SMatrix<f64, 6, 6>, sg::SMatrix<f64, 6, 6>) {
+            let [th1, th2, th3, th4, th5, _] = *theta;
+            let (s1, c1) = sg::Real::sin_cos_of(th1);
+            let (s2, c2) = sg::Real::sin_cos_of(th2);
+            let (s3, c3) = sg::Real::sin_cos_of(th3);
+            let (s4, c4) = sg::Real::sin_cos_of(th4);
+            let (s5, c5) = sg::Real::sin_cos_of(th5);
+            let t0 = c1 * c2;
+            let t1 = c1 * s2;
+            let t2 = s1 * c2;
+            let t3 = s1 * s2;
+            let t4 = c3 * t0 - s3 * t1;
+            let t5 = s3 * t0 + c3 * t1;
+            let t6 = c3 * t2 - s3 * t3;
+            let t7 = s3 * t2 + c3 * t3;
+            let t8 = s2 * c3 + c2 * s3;
+            let t9 = s2 * s3 - c2 * c3;
+            let t10 = s4 * t4 + c4 * t5;
+            let t11 = s4 * t6 + c4 * t7;
+            let t12 = s4 * t8 + c4 * t9;
+            let t13 = s5 * (c4 * t4 - s4 * t5) - s1 * c5;
+            let t14 = s5 * (c4 * t6 - s4 * t7) + c1 * c5;
+            let t15 = s5 * (c4 * t8 - s4 * t9);
+            let t16 = t0 * 0.425;
+            let t17 = t2 * 0.425;
+            let t18 = 0.089159 - s2 * 0.425;
+            let t19 = t16 + t4 * 0.39225;
+            let t20 = t17 + t6 * 0.39225;
+            let t21 = t18 - t8 * 0.39225;
+            let t22 = t19 - s1 * 0.10915;
+            let t23 = t20 + c1 * 0.10915;
+            let t24 = t22 - t10 * 0.09465;
+            let t25 = t23 - t11 * 0.09465;
+            let t26 = t21 + t12 * 0.09465;
+            let t27 = c1 * 0.089159;
+            let t28 = s1 * 0.089159;
+            let t29 = c1 * t18;
+            let t30 = s1 * t18;
+            let t31 = c1 * t16 + s1 * t17;
+            let t32 = c1 * t21;
+            let t33 = s1 * t21;
+            let t34 = c1 * t19 + s1 * t20;
+            let t35 = t12 * t23 + t11 * t21;
+            let t36 = t10 * t21 + t12 * t22;
+            let t37 = t11 * t22 - t10 * t23;
+            let t38 = t15 * t25 + t14 * t26;
+            let t39 = t13 * t26 + t15 * t24;
+            let t40 = t14 * t24 - t13 * t25;
+            let t41 = c1 * theta_dot[0];
+            let t42 = s1 * theta_dot[0];
+            let t43 = t27 * theta_dot[1];
+            let t44 = t28 * theta_dot[1];
+            let t45 = s1 * theta_dot[1];
+            let t46 = c1 * theta_dot[1];
+            let t47 = t31 * theta_dot[2];
+            let t48 = t43 + t29 * theta_dot[2];
+            let t49 = t44 + t30 * theta_dot[2];
+            let t50 = t45 + s1 * theta_dot[2];
+            let t51 = t46 + c1 * theta_dot[2];
+            let t52 = t48 + t32 * theta_dot[3];
+            let t53 = t49 + t33 * theta_dot[3];
+            let t54 = t47 + t34 * theta_dot[3];
+            let t55 = t50 + s1 * theta_dot[3];
+            let t56 = t51 + c1 * theta_dot[3];
+            let t57 = t52 - t35 * theta_dot[4];
+            let t58 = t53 + t36 * theta_dot[4];
+            let t59 = t54 - t37 * theta_dot[4];
+            let t60 = t55 + t10 * theta_dot[4];
+            let t61 = t56 - t11 * theta_dot[4];
+            let t62 = theta_dot[0] + t12 * theta_dot[4];
+            (
+                sg::SMatrix::from_array_storage(
+                    sg::ArrayStorage([
+                        [0.0, 0.0, 0.0, 0.0, 0.0, 1.0],
+                        [t27, t28, 0.0, s1, -c1, 0.0],
+                        [t29, t30, t31, s1, -c1, 0.0],
+                        [t32, t33, t34, s1, -c1, 0.0],
+                        [-t35, t36, -t37, t10, t11, t12],
+                        [t38, -t39, t40, -t13, -t14, -t15],
+                    ]),
+                ),
+                sg::SMatrix::from_array_storage(
+                    sg::ArrayStorage([
+                        [0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+                        [-(t28 * theta_dot[0]), t27 * theta_dot[0], 0.0, t41, t42, 0.0],
+                        [
+                            -(t31 * t46 + t30 * theta_dot[0]),
+                            t29 * theta_dot[0] - t31 * t45,
+                            t30 * t45 + t29 * t46 - (c1 * t43 + s1 * t44),
+                            t41,
+                            t42,
+                            s1 * t46 - c1 * t45,
+                        ],
+                        [
+                            c1 * t47 - (t34 * t51 + t33 * theta_dot[0]),
+                            t32 * theta_dot[0] - t34 * t50 + s1 * t47,
+                            t33 * t50 + t32 * t51 - (c1 * t48 + s1 * t49),
+                            t41,
+                            t42,
+                            s1 * t51 - c1 * t50,
+                        ],
+                        [
+                            t37 * t56 - t36 * theta_dot[0] + (t12 * t53 - t11 * t54),
+                            t10 * t54 - t12 * t52 - (t35 * theta_dot[0] - t37 * t55),
+                            t36 * t55 - t35 * t56 + (t11 * t52 - t10 * t53),
+                            -(t12 * t56 + t11 * theta_dot[0]),
+                            t10 * theta_dot[0] - t12 * t55,
+                            t11 * t55 + t10 * t56,
+                        ],
+                        [
+                            -(t40 * t61 - t39 * t62 + (t15 * t58 - t14 * t59)),
+                            t38 * t62 - t40 * t60 - (t13 * t59 - t15 * t57),
+                            -(t39 * t60 - t38 * t61 + (t14 * t57 - t13 * t58)),
+                            t15 * t61 + t14 * t62,
+                            t15 * t60 - t13 * t62,
+                            -(t14 * t60 + t13 * t61),
+                        ],
+                    ]),
+                ),
+            )
+        }
+        /// d/dt J^b at θ̇, generated: 5 sin_cos, 171 multiplications, 98 additions.
+        #[inline]
+        fn body_jacobian_derivative(
+            &self,
+            theta: &[f64; 6],
+            theta_dot: &[f64; 6],
+        ) -> sg::SMatrix<f64, 6, 6> {
+            let [_, th2, th3, th4, th5, th6] = *theta;
+            let (s2, c2) = sg::Real::sin_cos_of(th2);
+            let (s3, c3) = sg::Real::sin_cos_of(th3);
+            let (s4, c4) = sg::Real::sin_cos_of(th4);
+            let (s5, c5) = sg::Real::sin_cos_of(th5);
+            let (s6, c6) = sg::Real::sin_cos_of(th6);
+            let t0 = c6 * 0.0823;
+            let t1 = s6 * 0.0823;
+            let t2 = c5 * c6;
+            let t3 = c5 * s6;
+            let t4 = s5 * c6;
+            let t5 = s5 * s6;
+            let t6 = s5 * 0.0823;
+            let t7 = -0.10915 - c5 * 0.0823;
+            let t8 = 0.09465 * t2 - s6 * t6;
+            let t9 = 0.09465 * t3 + c6 * t6;
+            let t10 = s5 * 0.09465;
+            let t11 = c4 * t2 - s4 * s6;
+            let t12 = c4 * t3 + s4 * c6;
+            let t13 = c4 * s5;
+            let t14 = s4 * t2 + c4 * s6;
+            let t15 = s4 * t3 - c4 * c6;
+            let t16 = s4 * s5;
+            let t17 = s4 * t6 + c4 * 0.09465;
+            let t18 = -0.39225 - (c4 * t6 - s4 * 0.09465);
+            let t19 = t11 * t17 + t14 * t18;
+            let t20 = t12 * t17 + t15 * t18;
+            let t21 = t13 * t17 + t16 * t18;
+            let t22 = c3 * t11 - s3 * t14;
+            let t23 = c3 * t12 - s3 * t15;
+            let t24 = c3 * t13 - s3 * t16;
+            let t25 = s3 * t11 + c3 * t14;
+            let t26 = s3 * t12 + c3 * t15;
+            let t27 = s3 * t13 + c3 * t16;
+            let t28 = s3 * t18 - c3 * t17;
+            let t29 = c3 * t18 + s3 * t17 - 0.425;
+            let t30 = t22 * t28 - t25 * t29;
+            let t31 = t23 * t28 - t26 * t29;
+            let t32 = t24 * t28 - t27 * t29;
+            let t33 = s2 * t22 + c2 * t25;
+            let t34 = s2 * t23 + c2 * t26;
+            let t35 = s2 * t24 + c2 * t27;
+            let t36 = c2 * t29 - s2 * t28;
+            let t37 = t7 * (c2 * t22 - s2 * t25) + t4 * t36;
+            let t38 = t7 * (c2 * t23 - s2 * t26) + t5 * t36;
+            let t39 = t7 * (c2 * t24 - s2 * t27) - c5 * t36;
+            let t40 = t0 * theta_dot[4];
+            let t41 = t1 * theta_dot[4];
+            let t42 = s6 * theta_dot[4];
+            let t43 = c6 * theta_dot[4];
+            let t44 = t10 * theta_dot[3];
+            let t45 = t40 - t8 * theta_dot[3];
+            let t46 = t41 - t9 * theta_dot[3];
+            let t47 = t42 - t4 * theta_dot[3];
+            let t48 = t43 + t5 * theta_dot[3];
+            let t49 = theta_dot[5] + c5 * theta_dot[3];
+            let t50 = t45 - t19 * theta_dot[2];
+            let t51 = t46 - t20 * theta_dot[2];
+            let t52 = t44 + t21 * theta_dot[2];
+            let t53 = t47 - t4 * theta_dot[2];
+            let t54 = t48 + t5 * theta_dot[2];
+            let t55 = t49 + c5 * theta_dot[2];
+            let t56 = t50 + t30 * theta_dot[1];
+            let t57 = t51 + t31 * theta_dot[1];
+            let t58 = t52 - t32 * theta_dot[1];
+            let t59 = t53 - t4 * theta_dot[1];
+            let t60 = t54 + t5 * theta_dot[1];
+            let t61 = t55 + c5 * theta_dot[1];
+            sg::SMatrix::from_array_storage(
+                sg::ArrayStorage([
+                    [
+                        t34 * t58 + t35 * t57 + (t38 * t61 + t39 * t60),
+                        t35 * t56 + t33 * t58 - (t39 * t59 - t37 * t61),
+                        t33 * t57 - t34 * t56 + (t37 * t60 + t38 * t59),
+                        -(t34 * t61 + t35 * t60),
+                        t35 * t59 - t33 * t61,
+                        -(t33 * t60 + t34 * t59),
+                    ],
+                    [
+                        t5 * t52 - c5 * t51 + (t31 * t55 + t32 * t54),
+                        -(c5 * t50 - t4 * t52 + (t32 * t53 - t30 * t55)),
+                        t4 * t51 - t5 * t50 + (t30 * t54 + t31 * t53),
+                        c5 * t54 - t5 * t55,
+                        -(c5 * t53 + t4 * t55),
+                        -(t4 * t54 + t5 * t53),
+                    ],
+                    [
+                        t5 * t44 - c5 * t46 - (t20 * t49 + t21 * t48),
+                        t21 * t47 - t19 * t49 - (c5 * t45 - t4 * t44),
+                        t4 * t46 - t5 * t45 - (t19 * t48 + t20 * t47),
+                        c5 * t48 - t5 * t49,
+                        -(c5 * t47 + t4 * t49),
+                        -(t4 * t48 + t5 * t47),
+                    ],
+                    [
+                        -(c5 * t41 + (t9 * theta_dot[5] + t10 * t43)),
+                        t10 * t42 - t8 * theta_dot[5] - c5 * t40,
+                        t4 * t41 - t5 * t40 - (t8 * t43 + t9 * t42),
+                        c5 * t43 - t5 * theta_dot[5],
+                        -(c5 * t42 + t4 * theta_dot[5]),
+                        -(t4 * t43 + t5 * t42),
+                    ],
+                    [
+                        t1 * theta_dot[5],
+                        t0 * theta_dot[5],
+                        0.0,
+                        -(c6 * theta_dot[5]),
+                        s6 * theta_dot[5],
+                        0.0,
+                    ],
+                    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+                ]),
+            )
+        }
+        /// d/dt of the hybrid Jacobian of the tool point at θ̇, generated: 6 sin_cos, 191 multiplications, 128 additions.
+        #[inline]
+        fn hybrid_jacobian_derivative(
+            &self,
+            theta: &[f64; 6],
+            theta_dot: &[f64; 6],
+            point: &sg::Vector3<f64>,
+        ) -> sg::SMatrix<f64, 6, 6> {
+            let [th1, th2, th3, th4, th5, th6] = *theta;
+            let (s1, c1) = sg::Real::sin_cos_of(th1);
+            let (s2, c2) = sg::Real::sin_cos_of(th2);
+            let (s3, c3) = sg::Real::sin_cos_of(th3);
+            let (s4, c4) = sg::Real::sin_cos_of(th4);
+            let (s5, c5) = sg::Real::sin_cos_of(th5);
+            let (s6, c6) = sg::Real::sin_cos_of(th6);
+            let t0 = c1 * c2;
+            let t1 = c1 * s2;
+            let t2 = s1 * c2;
+            let t3 = s1 * s2;
+            let t4 = c3 * t0 - s3 * t1;
+            let t5 = s3 * t0 + c3 * t1;
+            let t6 = c3 * t2 - s3 * t3;
+            let t7 = s3 * t2 + c3 * t3;
+            let t8 = s2 * c3 + c2 * s3;
+            let t9 = s2 * s3 - c2 * c3;
+            let t10 = c4 * t4 - s4 * t5;
+            let t11 = s4 * t4 + c4 * t5;
+            let t12 = c4 * t6 - s4 * t7;
+            let t13 = s4 * t6 + c4 * t7;
+            let t14 = c4 * t8 - s4 * t9;
+            let t15 = s4 * t8 + c4 * t9;
+            let t16 = c5 * t10 + s1 * s5;
+            let t17 = s5 * t10 - s1 * c5;
+            let t18 = c5 * t12 - c1 * s5;
+            let t19 = s5 * t12 + c1 * c5;
+            let t20 = c5 * t14;
+            let t21 = s5 * t14;
+            let t22 = t0 * 0.425;
+            let t23 = t2 * 0.425;
+            let t24 = 0.089159 - s2 * 0.425;
+            let t25 = t22 + t4 * 0.39225;
+            let t26 = t23 + t6 * 0.39225;
+            let t27 = t24 - t8 * 0.39225;
+            let t28 = t25 - s1 * 0.10915;
+            let t29 = t26 + c1 * 0.10915;
+            let t30 = t28 - t11 * 0.09465;
+            let t31 = t29 - t13 * 0.09465;
+            let t32 = t27 + t15 * 0.09465;
+            let t33 = t30 + t17 * 0.0823
+                - ((c6 * t16 - s6 * t11) * point.x - (s6 * t16 + c6 * t11) * point.y
+                    - t17 * point.z);
+            let t34 = t31 + t19 * 0.0823
+                - ((c6 * t18 - s6 * t13) * point.x - (s6 * t18 + c6 * t13) * point.y
+                    - t19 * point.z);
+            let t35 = t32 - t21 * 0.0823
+                + ((c6 * t20 - s6 * t15) * point.x - (s6 * t20 + c6 * t15) * point.y
+                    - t21 * point.z);
+            let t36 = t35 - 0.089159;
+            let t37 = c1 * t36;
+            let t38 = s1 * t36;
+            let t39 = s1 * t34 + c1 * t33;
+            let t40 = t24 - t35;
+            let t41 = c1 * t40;
+            let t42 = s1 * t40;
+            let t43 = s1 * (t23 - t34) + c1 * (t22 - t33);
+            let t44 = t27 - t35;
+            let t45 = c1 * t44;
+            let t46 = s1 * t44;
+            let t47 = s1 * (t26 - t34) + c1 * (t25 - t33);
+            let t48 = t28 - t33;
+            let t49 = t29 - t34;
+            let t50 = t13 * t44 + t15 * t49;
+            let t51 = t15 * t48 + t11 * t44;
+            let t52 = t11 * t49 - t13 * t48;
+            let t53 = t30 - t33;
+            let t54 = t31 - t34;
+            let t55 = t32 - t35;
+            let t56 = t19 * t55 + t21 * t54;
+            let t57 = t21 * t53 + t17 * t55;
+            let t58 = t17 * t54 - t19 * t53;
+            let t59 = c1 * theta_dot[0];
+            let t60 = s1 * theta_dot[0];
+            let t61 = s1 * theta_dot[1];
+            let t62 = c1 * theta_dot[1];
+            let t63 = t61 + s1 * theta_dot[2];
+            let t64 = t62 + c1 * theta_dot[2];
+            let t65 = t63 + s1 * theta_dot[3];
+            let t66 = t64 + c1 * theta_dot[3];
+            let t67 = t65 + t11 * theta_dot[4];
+            let t68 = t66 - t13 * theta_dot[4];
+            let t69 = theta_dot[0] + t15 * theta_dot[4];
+            let t70 = t67 - t17 * theta_dot[5];
+            let t71 = t68 + t19 * theta_dot[5];
+            let t72 = t69 - t21 * theta_dot[5];
+            let t73 = t56 * theta_dot[5];
+            let t74 = t57 * theta_dot[5];
+            let t75 = t58 * theta_dot[5];
+            let t76 = t73 - t50 * theta_dot[4];
+            let t77 = t74 - t51 * theta_dot[4];
+            let t78 = t75 - t52 * theta_dot[4];
+            let t79 = t76 + t45 * theta_dot[3];
+            let t80 = t77 - t46 * theta_dot[3];
+            let t81 = t78 - t47 * theta_dot[3];
+            let t82 = t79 + t41 * theta_dot[2];
+            let t83 = t80 - t42 * theta_dot[2];
+            let t84 = t81 - t43 * theta_dot[2];
+            sg::SMatrix::from_array_storage(
+                sg::ArrayStorage([
+                    [
+                        t83 + t38 * theta_dot[1] + t33 * theta_dot[0],
+                        t82 - t37 * theta_dot[1] + t34 * theta_dot[0],
+                        0.0,
+                        0.0,
+                        0.0,
+                        0.0,
+                    ],
+                    [
+                        t39 * t62 + t38 * theta_dot[0] + c1 * t84,
+                        s1 * t84 - (t37 * theta_dot[0] - t39 * t61),
+                        -(t38 * t61 + t37 * t62 + (s1 * t83 - c1 * t82)),
+                        t59,
+                        t60,
+                        0.0,
+                    ],
+                    [
+                        c1 * t81 - (t43 * t64 + t42 * theta_dot[0]),
+                        t41 * theta_dot[0] - t43 * t63 + s1 * t81,
+                        t42 * t63 + t41 * t64 - (s1 * t80 - c1 * t79),
+                        t59,
+                        t60,
+                        s1 * t62 - c1 * t61,
+                    ],
+                    [
+                        c1 * t78 - (t47 * t66 + t46 * theta_dot[0]),
+                        t45 * theta_dot[0] - t47 * t65 + s1 * t78,
+                        t46 * t65 + t45 * t66 - (s1 * t77 - c1 * t76),
+                        t59,
+                        t60,
+                        s1 * t64 - c1 * t63,
+                    ],
+                    [
+                        -(t52 * t68 + t51 * t69 + (t13 * t75 - t15 * t74)),
+                        t15 * t73 + t11 * t75 - (t50 * t69 + t52 * t67),
+                        t51 * t67 - t50 * t68 - (t11 * t74 + t13 * t73),
+                        -(t15 * t66 + t13 * theta_dot[0]),
+                        t11 * theta_dot[0] - t15 * t65,
+                        t13 * t65 + t11 * t66,
+                    ],
+                    [
+                        t58 * t71 + t57 * t72,
+                        t56 * t72 + t58 * t70,
+                        t56 * t71 - t57 * t70,
+                        t21 * t68 + t19 * t69,
+                        t21 * t67 - t17 * t69,
+                        -(t19 * t67 + t17 * t68),
+                    ],
+                ]),
+            )
+        }
+        /// J̇^s θ̇, generated: 5 sin_cos, 176 multiplications, 106 additions.
+        #[inline]
+        fn spatial_acceleration_bias(
+            &self,
+            theta: &[f64; 6],
+            theta_dot: &[f64; 6],
+        ) -> sg::Twist<f64> {
+            let [th1, th2, th3, th4, th5, _] = *theta;
+            let (s1, c1) = sg::Real::sin_cos_of(th1);
+            let (s2, c2) = sg::Real::sin_cos_of(th2);
+            let (s3, c3) = sg::Real::sin_cos_of(th3);
+            let (s4, c4) = sg::Real::sin_cos_of(th4);
+            let (s5, c5) = sg::Real::sin_cos_of(th5);
+            let t0 = c1 * c2;
+            let t1 = c1 * s2;
+            let t2 = s1 * c2;
+            let t3 = s1 * s2;
+            let t4 = c3 * t0 - s3 * t1;
+            let t5 = s3 * t0 + c3 * t1;
+            let t6 = c3 * t2 - s3 * t3;
+            let t7 = s3 * t2 + c3 * t3;
+            let t8 = s2 * c3 + c2 * s3;
+            let t9 = s2 * s3 - c2 * c3;
+            let t10 = s4 * t4 + c4 * t5;
+            let t11 = s4 * t6 + c4 * t7;
+            let t12 = s4 * t8 + c4 * t9;
+            let t13 = s5 * (c4 * t4 - s4 * t5) - s1 * c5;
+            let t14 = s5 * (c4 * t6 - s4 * t7) + c1 * c5;
+            let t15 = s5 * (c4 * t8 - s4 * t9);
+            let t16 = t0 * 0.425;
+            let t17 = t2 * 0.425;
+            let t18 = 0.089159 - s2 * 0.425;
+            let t19 = t16 + t4 * 0.39225;
+            let t20 = t17 + t6 * 0.39225;
+            let t21 = t18 - t8 * 0.39225;
+            let t22 = t19 - s1 * 0.10915;
+            let t23 = t20 + c1 * 0.10915;
+            let t24 = t22 - t10 * 0.09465;
+            let t25 = t23 - t11 * 0.09465;
+            let t26 = t21 + t12 * 0.09465;
+            let t27 = c1 * 0.089159;
+            let t28 = s1 * 0.089159;
+            let t29 = c1 * t18;
+            let t30 = s1 * t18;
+            let t31 = c1 * t16 + s1 * t17;
+            let t32 = c1 * t21;
+            let t33 = s1 * t21;
+            let t34 = c1 * t19 + s1 * t20;
+            let t35 = t12 * t23 + t11 * t21;
+            let t36 = t10 * t21 + t12 * t22;
+            let t37 = t11 * t22 - t10 * t23;
+            let t38 = t15 * t25 + t14 * t26;
+            let t39 = t13 * t26 + t15 * t24;
+            let t40 = t14 * t24 - t13 * t25;
+            let t41 = c1 * theta_dot[0];
+            let t42 = s1 * theta_dot[0];
+            let t43 = t27 * theta_dot[1];
+            let t44 = t28 * theta_dot[1];
+            let t45 = s1 * theta_dot[1];
+            let t46 = c1 * theta_dot[1];
+            let t47 = t31 * theta_dot[2];
+            let t48 = t43 + t29 * theta_dot[2];
+            let t49 = t44 + t30 * theta_dot[2];
+            let t50 = t45 + s1 * theta_dot[2];
+            let t51 = t46 + c1 * theta_dot[2];
+            let t52 = t48 + t32 * theta_dot[3];
+            let t53 = t49 + t33 * theta_dot[3];
+            let t54 = t47 + t34 * theta_dot[3];
+            let t55 = t50 + s1 * theta_dot[3];
+            let t56 = t51 + c1 * theta_dot[3];
+            let t57 = t52 - t35 * theta_dot[4];
+            let t58 = t53 + t36 * theta_dot[4];
+            let t59 = t54 - t37 * theta_dot[4];
+            let t60 = t55 + t10 * theta_dot[4];
+            let t61 = t56 - t11 * theta_dot[4];
+            let t62 = theta_dot[0] + t12 * theta_dot[4];
+            sg::Twist::new(
+                -(t28 * theta_dot[0] * theta_dot[1]
+                    + (t31 * t46 + t30 * theta_dot[0]) * theta_dot[2]
+                    + (t34 * t51 + t33 * theta_dot[0] - c1 * t47) * theta_dot[3]
+                    - (t37 * t56 - t36 * theta_dot[0] + (t12 * t53 - t11 * t54))
+                        * theta_dot[4]
+                    + (t40 * t61 - t39 * t62 + (t15 * t58 - t14 * t59)) * theta_dot[5]),
+                t27 * theta_dot[0] * theta_dot[1]
+                    + (t29 * theta_dot[0] - t31 * t45) * theta_dot[2]
+                    + (t32 * theta_dot[0] - t34 * t50 + s1 * t47) * theta_dot[3]
+                    - (t35 * theta_dot[0] - t37 * t55 - (t10 * t54 - t12 * t52))
+                        * theta_dot[4]
+                    + (t38 * t62 - t40 * t60 - (t13 * t59 - t15 * t57)) * theta_dot[5],
+                (t30 * t45 + t29 * t46 - (c1 * t43 + s1 * t44)) * theta_dot[2]
+                    + (t33 * t50 + t32 * t51 - (c1 * t48 + s1 * t49)) * theta_dot[3]
+                    + (t36 * t55 - t35 * t56 + (t11 * t52 - t10 * t53)) * theta_dot[4]
+                    - (t39 * t60 - t38 * t61 + (t14 * t57 - t13 * t58)) * theta_dot[5],
+                t41 * theta_dot[1] + t41 * theta_dot[2] + t41 * theta_dot[3]
+                    - (t12 * t56 + t11 * theta_dot[0]) * theta_dot[4]
+                    + (t15 * t61 + t14 * t62) * theta_dot[5],
+                t42 * theta_dot[1] + t42 * theta_dot[2] + t42 * theta_dot[3]
+                    + (t10 * theta_dot[0] - t12 * t55) * theta_dot[4]
+                    - (t13 * t62 - t15 * t60) * theta_dot[5],
+                -((c1 * t45 - s1 * t46) * theta_dot[2]
+                    + (c1 * t50 - s1 * t51) * theta_dot[3]
+                    - (t11 * t55 + t10 * t56) * theta_dot[4]
+                    + (t14 * t60 + t13 * t61) * theta_dot[5]),
+            )
+        }
+        /// J̇^b θ̇, generated: 5 sin_cos, 199 multiplications, 120 additions.
+        #[inline]
+        fn body_acceleration_bias(
+            &self,
+            theta: &[f64; 6],
+            theta_dot: &[f64; 6],
+        ) -> sg::Twist<f64> {
+            let [_, th2, th3, th4, th5, th6] = *theta;
+            let (s2, c2) = sg::Real::sin_cos_of(th2);
+            let (s3, c3) = sg::Real::sin_cos_of(th3);
+            let (s4, c4) = sg::Real::sin_cos_of(th4);
+            let (s5, c5) = sg::Real::sin_cos_of(th5);
+            let (s6, c6) = sg::Real::sin_cos_of(th6);
+            let t0 = c6 * 0.0823;
+            let t1 = s6 * 0.0823;
+            let t2 = c5 * c6;
+            let t3 = c5 * s6;
+            let t4 = s5 * c6;
+            let t5 = s5 * s6;
+            let t6 = s5 * 0.0823;
+            let t7 = -0.10915 - c5 * 0.0823;
+            let t8 = 0.09465 * t2 - s6 * t6;
+            let t9 = 0.09465 * t3 + c6 * t6;
+            let t10 = s5 * 0.09465;
+            let t11 = c4 * t2 - s4 * s6;
+            let t12 = c4 * t3 + s4 * c6;
+            let t13 = c4 * s5;
+            let t14 = s4 * t2 + c4 * s6;
+            let t15 = s4 * t3 - c4 * c6;
+            let t16 = s4 * s5;
+            let t17 = s4 * t6 + c4 * 0.09465;
+            let t18 = -0.39225 - (c4 * t6 - s4 * 0.09465);
+            let t19 = t11 * t17 + t14 * t18;
+            let t20 = t12 * t17 + t15 * t18;
+            let t21 = t13 * t17 + t16 * t18;
+            let t22 = c3 * t11 - s3 * t14;
+            let t23 = c3 * t12 - s3 * t15;
+            let t24 = c3 * t13 - s3 * t16;
+            let t25 = s3 * t11 + c3 * t14;
+            let t26 = s3 * t12 + c3 * t15;
+            let t27 = s3 * t13 + c3 * t16;
+            let t28 = s3 * t18 - c3 * t17;
+            let t29 = c3 * t18 + s3 * t17 - 0.425;
+            let t30 = t22 * t28 - t25 * t29;
+            let t31 = t23 * t28 - t26 * t29;
+            let t32 = t24 * t28 - t27 * t29;
+            let t33 = s2 * t22 + c2 * t25;
+            let t34 = s2 * t23 + c2 * t26;
+            let t35 = s2 * t24 + c2 * t27;
+            let t36 = c2 * t29 - s2 * t28;
+            let t37 = t7 * (c2 * t22 - s2 * t25) + t4 * t36;
+            let t38 = t7 * (c2 * t23 - s2 * t26) + t5 * t36;
+            let t39 = t7 * (c2 * t24 - s2 * t27) - c5 * t36;
+            let t40 = t0 * theta_dot[4];
+            let t41 = t1 * theta_dot[4];
+            let t42 = s6 * theta_dot[4];
+            let t43 = c6 * theta_dot[4];
+            let t44 = t10 * theta_dot[3];
+            let t45 = t40 - t8 * theta_dot[3];
+            let t46 = t41 - t9 * theta_dot[3];
+            let t47 = t42 - t4 * theta_dot[3];
+            let t48 = t43 + t5 * theta_dot[3];
+            let t49 = theta_dot[5] + c5 * theta_dot[3];
+            let t50 = t45 - t19 * theta_dot[2];
+            let t51 = t46 - t20 * theta_dot[2];
+            let t52 = t44 + t21 * theta_dot[2];
+            let t53 = t47 - t4 * theta_dot[2];
+            let t54 = t48 + t5 * theta_dot[2];
+            let t55 = t49 + c5 * theta_dot[2];
+            let t56 = t50 + t30 * theta_dot[1];
+            let t57 = t51 + t31 * theta_dot[1];
+            let t58 = t52 - t32 * theta_dot[1];
+            let t59 = t53 - t4 * theta_dot[1];
+            let t60 = t54 + t5 * theta_dot[1];
+            let t61 = t55 + c5 * theta_dot[1];
+            sg::Twist::new(
+                theta_dot[4] * (t1 * theta_dot[5])
+                    - theta_dot[3] * (c5 * t41 + (t9 * theta_dot[5] + t10 * t43))
+                    + theta_dot[2] * (t5 * t44 - c5 * t46 - (t20 * t49 + t21 * t48))
+                    + theta_dot[1] * (t5 * t52 - c5 * t51 + (t31 * t55 + t32 * t54))
+                    + theta_dot[0] * (t34 * t58 + t35 * t57 + (t38 * t61 + t39 * t60)),
+                theta_dot[4] * (t0 * theta_dot[5])
+                    - theta_dot[3] * (c5 * t40 - (t10 * t42 - t8 * theta_dot[5]))
+                    - theta_dot[2] * (c5 * t45 - t4 * t44 - (t21 * t47 - t19 * t49))
+                    - theta_dot[1] * (c5 * t50 - t4 * t52 + (t32 * t53 - t30 * t55))
+                    + theta_dot[0] * (t35 * t56 + t33 * t58 - (t39 * t59 - t37 * t61)),
+                theta_dot[3] * (t4 * t41 - t5 * t40 - (t8 * t43 + t9 * t42))
+                    + theta_dot[2] * (t4 * t46 - t5 * t45 - (t19 * t48 + t20 * t47))
+                    + theta_dot[1] * (t4 * t51 - t5 * t50 + (t30 * t54 + t31 * t53))
+                    + theta_dot[0] * (t33 * t57 - t34 * t56 + (t37 * t60 + t38 * t59)),
+                -(theta_dot[4] * (c6 * theta_dot[5])
+                    + theta_dot[3] * (t5 * theta_dot[5] - c5 * t43)
+                    + theta_dot[2] * (t5 * t49 - c5 * t48)
+                    + theta_dot[1] * (t5 * t55 - c5 * t54)
+                    + theta_dot[0] * (t34 * t61 + t35 * t60)),
+                theta_dot[4] * (s6 * theta_dot[5])
+                    - theta_dot[3] * (c5 * t42 + t4 * theta_dot[5])
+                    - theta_dot[2] * (c5 * t47 + t4 * t49)
+                    - theta_dot[1] * (c5 * t53 + t4 * t55)
+                    + theta_dot[0] * (t35 * t59 - t33 * t61),
+                -(theta_dot[3] * (t4 * t43 + t5 * t42)
+                    + theta_dot[2] * (t4 * t48 + t5 * t47)
+                    + theta_dot[1] * (t4 * t54 + t5 * t53)
+                    + theta_dot[0] * (t33 * t60 + t34 * t59)),
+            )
+        }
+        /// ∂J^s/∂θ_k for every k, generated: 5 sin_cos, 142 multiplications, 87 additions.
+        #[inline]
+        fn spatial_jacobian_hessian(
+            &self,
+            theta: &[f64; 6],
+        ) -> [sg::SMatrix<f64, 6, 6>; 6] {
+            let [th1, th2, th3, th4, th5, _] = *theta;
+            let (s1, c1) = sg::Real::sin_cos_of(th1);
+            let (s2, c2) = sg::Real::sin_cos_of(th2);
+            let (s3, c3) = sg::Real::sin_cos_of(th3);
+            let (s4, c4) = sg::Real::sin_cos_of(th4);
+            let (s5, c5) = sg::Real::sin_cos_of(th5);
+            let t0 = c1 * c2;
+            let t1 = c1 * s2;
+            let t2 = s1 * c2;
+            let t3 = s1 * s2;
+            let t4 = c3 * t0 - s3 * t1;
+            let t5 = s3 * t0 + c3 * t1;
+            let t6 = c3 * t2 - s3 * t3;
+            let t7 = s3 * t2 + c3 * t3;
+            let t8 = s2 * c3 + c2 * s3;
+            let t9 = s2 * s3 - c2 * c3;
+            let t10 = s4 * t4 + c4 * t5;
+            let t11 = s4 * t6 + c4 * t7;
+            let t12 = s4 * t8 + c4 * t9;
+            let t13 = s5 * (c4 * t4 - s4 * t5) - s1 * c5;
+            let t14 = s5 * (c4 * t6 - s4 * t7) + c1 * c5;
+            let t15 = s5 * (c4 * t8 - s4 * t9);
+            let t16 = t0 * 0.425;
+            let t17 = t2 * 0.425;
+            let t18 = 0.089159 - s2 * 0.425;
+            let t19 = t16 + t4 * 0.39225;
+            let t20 = t17 + t6 * 0.39225;
+            let t21 = t18 - t8 * 0.39225;
+            let t22 = t19 - s1 * 0.10915;
+            let t23 = t20 + c1 * 0.10915;
+            let t24 = t22 - t10 * 0.09465;
+            let t25 = t23 - t11 * 0.09465;
+            let t26 = t21 + t12 * 0.09465;
+            let t27 = c1 * 0.089159;
+            let t28 = s1 * 0.089159;
+            let t29 = c1 * t18;
+            let t30 = s1 * t18;
+            let t31 = c1 * t16 + s1 * t17;
+            let t32 = c1 * t21;
+            let t33 = s1 * t21;
+            let t34 = c1 * t19 + s1 * t20;
+            let t35 = t12 * t23 + t11 * t21;
+            let t36 = t10 * t21 + t12 * t22;
+            let t37 = t11 * t22 - t10 * t23;
+            let t38 = t15 * t25 + t14 * t26;
+            let t39 = t13 * t26 + t15 * t24;
+            let t40 = t14 * t24 - t13 * t25;
+            let t41 = c1 * t31;
+            let t42 = s1 * t31;
+            let t43 = s1 * t30 + c1 * t29;
+            let t44 = c1 * t27 + s1 * t28;
+            let t45 = c1 * t34;
+            let t46 = s1 * t34;
+            let t47 = s1 * t33 + c1 * t32;
+            let t48 = c1 * t37;
+            let t49 = s1 * t37;
+            let t50 = s1 * t36 - c1 * t35;
+            let t51 = c1 * t12;
+            let t52 = s1 * t12;
+            let t53 = s1 * t11 + c1 * t10;
+            let t54 = c1 * t40;
+            let t55 = s1 * t40;
+            let t56 = s1 * t39 - c1 * t38;
+            let t57 = c1 * t15;
+            let t58 = s1 * t15;
+            let t59 = s1 * t14 + c1 * t13;
+            [
+                sg::SMatrix::from_array_storage(
+                    sg::ArrayStorage([
+                        [0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+                        [-t28, t27, 0.0, c1, s1, 0.0],
+                        [-t30, t29, 0.0, c1, s1, 0.0],
+                        [-t33, t32, 0.0, c1, s1, 0.0],
+                        [-t36, -t35, 0.0, -t11, t10, 0.0],
+                        [t39, t38, 0.0, t14, -t13, 0.0],
+                    ]),
+                ),
+                sg::SMatrix::from_array_storage(
+                    sg::ArrayStorage([
+                        [0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+                        [0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+                        [-t41, -t42, t43 - t44, 0.0, 0.0, 0.0],
+                        [-t45, -t46, t47 - t44, 0.0, 0.0, 0.0],
+                        [
+                            t48 + t12 * t28,
+                            t49 - t12 * t27,
+                            t50 + (t11 * t27 - t10 * t28),
+                            -t51,
+                            -t52,
+                            t53,
+                        ],
+                        [
+                            -(t54 + t15 * t28),
+                            t15 * t27 - t55,
+                            -(t56 + (t14 * t27 - t13 * t28)),
+                            t57,
+                            t58,
+                            -t59,
+                        ],
+                    ]),
+                ),
+                sg::SMatrix::from_array_storage(
+                    sg::ArrayStorage([
+                        [0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+                        [0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+                        [0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+                        [t41 - t45, t42 - t46, t47 - t43, 0.0, 0.0, 0.0],
+                        [
+                            t48 + (t12 * t30 - t11 * t31),
+                            t49 + (t10 * t31 - t12 * t29),
+                            t50 + (t11 * t29 - t10 * t30),
+                            -t51,
+                            -t52,
+                            t53,
+                        ],
+                        [
+                            -(t54 + (t15 * t30 - t14 * t31)),
+                            -(t55 + (t13 * t31 - t15 * t29)),
+                            -(t56 + (t14 * t29 - t13 * t30)),
+                            t57,
+                            t58,
+                            -t59,
+                        ],
+                    ]),
+                ),
+                sg::SMatrix::from_array_storage(
+                    sg::ArrayStorage([
+                        [0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+                        [0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+                        [0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+                        [0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+                        [
+                            t48 + (t12 * t33 - t11 * t34),
+                            t49 + (t10 * t34 - t12 * t32),
+                            t50 + (t11 * t32 - t10 * t33),
+                            -t51,
+                            -t52,
+                            t53,
+                        ],
+                        [
+                            -(t54 + (t15 * t33 - t14 * t34)),
+                            -(t55 + (t13 * t34 - t15 * t32)),
+                            -(t56 + (t14 * t32 - t13 * t33)),
+                            t57,
+                            t58,
+                            -t59,
+                        ],
+                    ]),
+                ),
+                sg::SMatrix::from_array_storage(
+                    sg::ArrayStorage([
+                        [0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+                        [0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+                        [0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+                        [0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+                        [0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+                        [
+                            t11 * t40 + t12 * t39 - (t15 * t36 + t14 * t37),
+                            t12 * t38 - t10 * t40 + (t13 * t37 - t15 * t35),
+                            t14 * t35 + t13 * t36 - (t10 * t39 + t11 * t38),
+                            t12 * t14 - t11 * t15,
+                            t10 * t15 - t12 * t13,
+                            t11 * t13 - t10 * t14,
+                        ],
+                    ]),
+                ),
+                sg::SMatrix::from_array_storage(
+                    sg::ArrayStorage([
+                        [0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+                        [0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+                        [0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+                        [0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+                        [0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+                        [0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+                    ]),
+                ),
+            ]
+        }
+        /// ∂J^b/∂θ_k for every k, generated: 5 sin_cos, 153 multiplications, 97 additions.
+        #[inline]
+        fn body_jacobian_hessian(
+            &self,
+            theta: &[f64; 6],
+        ) -> [sg::SMatrix<f64, 6, 6>; 6] {
+            let [_, th2, th3, th4, th5, th6] = *theta;
+            let (s2, c2) = sg::Real::sin_cos_of(th2);
+            let (s3, c3) = sg::Real::sin_cos_of(th3);
+            let (s4, c4) = sg::Real::sin_cos_of(th4);
+            let (s5, c5) = sg::Real::sin_cos_of(th5);
+            let (s6, c6) = sg::Real::sin_cos_of(th6);
+            let t0 = c6 * 0.0823;
+            let t1 = s6 * 0.0823;
+            let t2 = c5 * c6;
+            let t3 = c5 * s6;
+            let t4 = s5 * c6;
+            let t5 = s5 * s6;
+            let t6 = s5 * 0.0823;
+            let t7 = -0.10915 - c5 * 0.0823;
+            let t8 = 0.09465 * t2 - s6 * t6;
+            let t9 = 0.09465 * t3 + c6 * t6;
+            let t10 = s5 * 0.09465;
+            let t11 = c4 * t2 - s4 * s6;
+            let t12 = c4 * t3 + s4 * c6;
+            let t13 = c4 * s5;
+            let t14 = s4 * t2 + c4 * s6;
+            let t15 = s4 * t3 - c4 * c6;
+            let t16 = s4 * s5;
+            let t17 = s4 * t6 + c4 * 0.09465;
+            let t18 = -0.39225 - (c4 * t6 - s4 * 0.09465);
+            let t19 = t11 * t17 + t14 * t18;
+            let t20 = t12 * t17 + t15 * t18;
+            let t21 = t13 * t17 + t16 * t18;
+            let t22 = c3 * t11 - s3 * t14;
+            let t23 = c3 * t12 - s3 * t15;
+            let t24 = c3 * t13 - s3 * t16;
+            let t25 = s3 * t11 + c3 * t14;
+            let t26 = s3 * t12 + c3 * t15;
+            let t27 = s3 * t13 + c3 * t16;
+            let t28 = s3 * t18 - c3 * t17;
+            let t29 = c3 * t18 + s3 * t17 - 0.425;
+            let t30 = t22 * t28 - t25 * t29;
+            let t31 = t23 * t28 - t26 * t29;
+            let t32 = t24 * t28 - t27 * t29;
+            let t33 = s2 * t22 + c2 * t25;
+            let t34 = s2 * t23 + c2 * t26;
+            let t35 = s2 * t24 + c2 * t27;
+            let t36 = c2 * t29 - s2 * t28;
+            let t37 = t7 * (c2 * t22 - s2 * t25) + t4 * t36;
+            let t38 = t7 * (c2 * t23 - s2 * t26) + t5 * t36;
+            let t39 = t7 * (c2 * t24 - s2 * t27) - c5 * t36;
+            let t40 = c5 * t38 + t5 * t39;
+            let t41 = t4 * t39 + c5 * t37;
+            let t42 = t5 * t37 - t4 * t38;
+            let t43 = c5 * t34 + t5 * t35;
+            let t44 = t4 * t35 + c5 * t33;
+            let t45 = t4 * t34 - t5 * t33;
+            let t46 = t5 * t21 + c5 * t20;
+            let t47 = c5 * t19 + t4 * t21;
+            let t48 = t4 * t20 - t5 * t19;
+            let t49 = c5 * t31 + t5 * t32;
+            let t50 = t4 * t32 + c5 * t30;
+            let t51 = t5 * t30 - t4 * t31;
+            let t52 = t5 * t10 + c5 * t9;
+            let t53 = c5 * t8 + t4 * t10;
+            let t54 = t4 * t9 - t5 * t8;
+            let t55 = c5 * t1;
+            let t56 = c5 * t0;
+            let t57 = t1 * t4 - t0 * t5;
+            let t58 = c6 * t4 + s6 * t5;
+            [
+                sg::SMatrix::from_array_storage(
+                    sg::ArrayStorage([
+                        [0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+                        [0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+                        [0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+                        [0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+                        [0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+                        [0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+                    ]),
+                ),
+                sg::SMatrix::from_array_storage(
+                    sg::ArrayStorage([
+                        [
+                            t40 - (t32 * t34 - t31 * t35),
+                            t30 * t35 - t32 * t33 + t41,
+                            t31 * t33 - t30 * t34 + t42,
+                            -t43,
+                            -t44,
+                            t45,
+                        ],
+                        [0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+                        [0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+                        [0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+                        [0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+                        [0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+                    ]),
+                ),
+                sg::SMatrix::from_array_storage(
+                    sg::ArrayStorage([
+                        [
+                            t40 + (t21 * t34 - t20 * t35),
+                            t41 - (t19 * t35 - t21 * t33),
+                            t42 - (t20 * t33 - t19 * t34),
+                            -t43,
+                            -t44,
+                            t45,
+                        ],
+                        [t46 + t49, t47 + t50, t51 - t48, 0.0, 0.0, 0.0],
+                        [0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+                        [0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+                        [0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+                        [0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+                    ]),
+                ),
+                sg::SMatrix::from_array_storage(
+                    sg::ArrayStorage([
+                        [
+                            t40 + (t10 * t34 - t9 * t35),
+                            t41 - (t8 * t35 - t10 * t33),
+                            t42 - (t9 * t33 - t8 * t34),
+                            -t43,
+                            -t44,
+                            t45,
+                        ],
+                        [t49 + t52, t50 + t53, t51 - t54, 0.0, 0.0, 0.0],
+                        [t52 - t46, t53 - t47, t48 - t54, 0.0, 0.0, 0.0],
+                        [0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+                        [0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+                        [0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+                    ]),
+                ),
+                sg::SMatrix::from_array_storage(
+                    sg::ArrayStorage([
+                        [
+                            t1 * t35 + c6 * t39,
+                            t0 * t35 - s6 * t39,
+                            t1 * t33 - t0 * t34 + (c6 * t37 + s6 * t38),
+                            -(c6 * t35),
+                            s6 * t35,
+                            -(c6 * t33 + s6 * t34),
+                        ],
+                        [
+                            c6 * t32 - t55,
+                            -(t56 + s6 * t32),
+                            t57 + (c6 * t30 + s6 * t31),
+                            t2,
+                            -t3,
+                            -t58,
+                        ],
+                        [
+                            -(t55 + c6 * t21),
+                            s6 * t21 - t56,
+                            t57 - (c6 * t19 + s6 * t20),
+                            t2,
+                            -t3,
+                            -t58,
+                        ],
+                        [
+                            -(t55 + c6 * t10),
+                            s6 * t10 - t56,
+                            t57 - (c6 * t8 + s6 * t9),
+                            t2,
+                            -t3,
+                            -t58,
+                        ],
+                        [0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+                        [0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+                    ]),
+                ),
+                sg::SMatrix::from_array_storage(
+                    sg::ArrayStorage([
+                        [t38, t37, 0.0, -t34, -t33, 0.0],
+                        [t31, t30, 0.0, -t5, -t4, 0.0],
+                        [-t20, -t19, 0.0, -t5, -t4, 0.0],
+                        [-t9, -t8, 0.0, -t5, -t4, 0.0],
+                        [t1, t0, 0.0, -c6, s6, 0.0],
+                        [0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+                    ]),
+                ),
+            ]
+        }
     }
 };
