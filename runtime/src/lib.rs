@@ -63,10 +63,14 @@ mod scalar;
 #[cfg(test)]
 mod test_util;
 
-pub use analysis::error::{IkError, JacobianError};
+pub use analysis::error::{IkError, JacobianError, RepresentationSingularity};
 pub use analysis::ik::{solve_ik, IkMethod, IkOptions, IkSolution, IkStatus};
 pub use analysis::inverse_velocity::{
     damped_inverse_velocity, inverse_velocity, redundant_inverse_velocity, DampedVelocity, Damping,
+};
+pub use analysis::orientation::{
+    analytic_jacobian, quaternion_jacobian, AnalyticJacobian, OrientationCoordinates,
+    QuaternionJacobian,
 };
 pub use analysis::statics::{joint_torques, wrench_from_joint_torques};
 pub use analysis::svd::{JacobianSvd, LostDirections};

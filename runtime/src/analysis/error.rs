@@ -3,6 +3,7 @@
 
 use core::fmt;
 
+use crate::analysis::orientation::OrientationCoordinates;
 use crate::geometry::error::PoseError;
 
 /// Why a Jacobian could not be decomposed, inverted or used: returned by
@@ -230,3 +231,42 @@ impl core::error::Error for IkError {
         }
     }
 }
+
+/// An orientation representation is singular at the current pose: E(φ),
+/// which maps the representation's rates to the angular velocity
+/// (ω = E(φ) φ̇), has |det E(φ)| ≤ √ε, so J_a = blockdiag(I, E(φ)⁻¹) J_h
+/// does not exist there (gimbal lock for Euler angles). Returned by
+/// [`analytic_jacobian`](crate::analytic_jacobian).
+///
+/// # Example
+///
+/// ```
+/// use screwgen::{analytic_jacobian, Chain, Joint, OrientationCoordinates, PoeChain, Se3};
+/// use screwgen::nalgebra::Vector3;
+///
+/// // ZYZ Euler angles at the identity: the two z rotations are one.
+/// let arm = PoeChain::new([Joint::revolute(Vector3::x(), Vector3::zeros())], Se3::identity())?;
+/// let error = analytic_jacobian(&arm, &[0.0], OrientationCoordinates::EulerZyz).unwrap_err();
+/// assert_eq!(error.coordinates, OrientationCoordinates::EulerZyz);
+/// assert!(error.to_string().starts_with("euler angles zyz are singular"));
+/// # Ok::<(), screwgen::ChainError>(())
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct RepresentationSingularity {
+    /// The representation.
+    pub coordinates: OrientationCoordinates,
+    /// det E(φ), as `f64` whatever the scalar type.
+    pub determinant: f64,
+}
+
+impl fmt::Display for RepresentationSingularity {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(
+            f,
+            "{} are singular at this pose: det E = {:e}",
+            self.coordinates, self.determinant
+        )
+    }
+}
+
+impl core::error::Error for RepresentationSingularity {}
