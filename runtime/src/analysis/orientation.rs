@@ -215,7 +215,9 @@ pub fn analytic_jacobian<C: Chain<N>, const N: usize>(
         determinant: to_f64(determinant),
     };
     // A NaN determinant (from a NaN θ) is singular too.
-    if determinant != determinant || determinant.abs() <= epsilon::<C::Scalar>().sqrt() {
+    let tolerance = epsilon::<C::Scalar>().sqrt();
+    let regular = determinant.abs().partial_cmp(&tolerance) == Some(core::cmp::Ordering::Greater);
+    if !regular {
         return Err(singular);
     }
     let inverse = e.try_inverse().ok_or(singular)?;
