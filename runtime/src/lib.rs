@@ -63,10 +63,14 @@ mod scalar;
 #[cfg(test)]
 mod test_util;
 
-pub use analysis::error::{IkError, JacobianError};
+pub use analysis::error::{IkError, JacobianError, RepresentationSingularity};
 pub use analysis::ik::{solve_ik, IkMethod, IkOptions, IkSolution, IkStatus};
 pub use analysis::inverse_velocity::{
     damped_inverse_velocity, inverse_velocity, redundant_inverse_velocity, DampedVelocity, Damping,
+};
+pub use analysis::orientation::{
+    analytic_jacobian, quaternion_jacobian, AnalyticJacobian, OrientationCoordinates,
+    QuaternionJacobian,
 };
 pub use analysis::statics::{joint_torques, wrench_from_joint_torques};
 pub use analysis::svd::{JacobianSvd, LostDirections};
@@ -74,6 +78,7 @@ pub use analysis::velocity::{body_twist_from_poses, point_velocity, spatial_twis
 #[cfg(feature = "simd")]
 pub use chain::batch::{forward_kinematics_batch, spatial_jacobian_batch};
 pub use chain::chain_trait::{Chain, PoseAndJacobians};
+pub use chain::derivatives::PointAcceleration;
 #[cfg(feature = "simd")]
 pub use chain::error::BatchLengthError;
 pub use chain::error::ChainError;
@@ -81,6 +86,7 @@ pub use chain::joint::{Joint, JointKind};
 pub use chain::lane_chain::{LaneChain, LanePose};
 pub use chain::poe::PoeChain;
 pub use chain::point_jacobian::{hybrid_jacobian_from_spatial, point_jacobian_from_spatial};
+pub use geometry::bracket::{se3_ad, se3_bracket};
 pub use geometry::error::PoseError;
 pub use geometry::se3::Se3;
 pub use geometry::so3::{so3_exp, so3_hat, so3_log, so3_vee};
@@ -96,6 +102,7 @@ pub use screwgen_macros::Kinematics;
 pub mod __private {
     pub use crate::__simd_lanes as simd_lanes;
     pub use crate::chain::chain_trait::{Chain, PoseAndJacobians};
+    pub use crate::chain::derivatives::PointAcceleration;
     pub use crate::chain::error::ChainError;
     pub use crate::chain::joint::Joint;
     pub use crate::chain::lane_chain::{LaneChain, LanePose};
