@@ -76,11 +76,13 @@ pub use chain::batch::{forward_kinematics_batch, spatial_jacobian_batch};
 pub use chain::chain_trait::{Chain, PoseAndJacobians};
 #[cfg(feature = "simd")]
 pub use chain::error::BatchLengthError;
-pub use chain::error::ChainError;
+pub use chain::error::{ChainError, TreeError};
 pub use chain::joint::{Joint, JointKind};
 pub use chain::lane_chain::{LaneChain, LanePose};
 pub use chain::poe::PoeChain;
+pub use chain::poe_tree::{Mimic, PoeTree, TreeFrame, TreeJoint};
 pub use chain::point_jacobian::{hybrid_jacobian_from_spatial, point_jacobian_from_spatial};
+pub use chain::tree_trait::{FrameChain, Tree};
 pub use geometry::error::PoseError;
 pub use geometry::se3::Se3;
 pub use geometry::so3::{so3_exp, so3_hat, so3_log, so3_vee};
@@ -100,6 +102,8 @@ pub mod __private {
     pub use crate::chain::joint::Joint;
     pub use crate::chain::lane_chain::{LaneChain, LanePose};
     pub use crate::chain::poe::PoeChain;
+    pub use crate::chain::poe_tree::{Mimic, PoeTree, TreeFrame, TreeJoint};
+    pub use crate::chain::tree_trait::{FrameChain, Tree};
     pub use crate::geometry::se3::Se3;
     pub use crate::geometry::twist::Twist;
     pub use crate::scalar::real::Real;

@@ -118,6 +118,144 @@ impl From<PoseError> for ChainError {
     }
 }
 
+/// Why [`PoeTree::new`](crate::PoeTree::new) (or deserializing a
+/// [`PoeTree`](crate::PoeTree)) rejected a tree.
+///
+/// `index` is a joint's index in the tree's `joints` array (every physical
+/// joint, mimic ones included) and `frame` a frame's index in `frames`, both
+/// from 0; messages number them from 1, as [`ChainError`] does.
+///
+/// # Example
+///
+/// ```
+/// use screwgen::{Joint, PoeTree, Se3, TreeError, TreeFrame, TreeJoint};
+/// use screwgen::nalgebra::Vector3;
+///
+/// let slide = Joint::prismatic(Vector3::x());
+/// // Joint 1's parent is joint 2, which comes after it.
+/// let joints = [TreeJoint::new(slide, Some(1)), TreeJoint::new(slide, None)];
+/// let frames = [TreeFrame::new(Some(0), Se3::identity())];
+/// let error = PoeTree::<f64, 2, 1>::new(joints, frames).unwrap_err();
+/// assert_eq!(error, TreeError::ParentNotBefore { index: 0, parent: 1 });
+/// assert_eq!(error.to_string(), "joint 1: parent joint 2 must come before it");
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[non_exhaustive]
+pub enum TreeError {
+    /// A joint's own values are wrong (its `index` is in `joints`).
+    Joint(ChainError),
+    /// A joint's parent is not an earlier joint: parents come before their
+    /// children, which also rules out cycles.
+    ParentNotBefore {
+        /// The joint's index, from 0.
+        index: usize,
+        /// The parent given.
+        parent: usize,
+    },
+    /// A mimic joint's master is itself or not a joint of the tree.
+    MimicMaster {
+        /// The mimic joint's index, from 0.
+        index: usize,
+        /// The master given.
+        master: usize,
+    },
+    /// Following a mimic joint's masters never reaches a joint that is not
+    /// a mimic: they run in a loop.
+    MimicLoop {
+        /// The index, from 0, of the first such joint.
+        index: usize,
+    },
+    /// A mimic joint's multiplier or offset is NaN or infinite.
+    MimicNotFinite {
+        /// The mimic joint's index, from 0.
+        index: usize,
+        /// `"multiplier"` or `"offset"`.
+        key: &'static str,
+        /// The value found.
+        value: f64,
+    },
+    /// The number of joints that are not mimic joints is not the tree's N.
+    IndependentJoints {
+        /// N, the length of θ.
+        expected: usize,
+        /// The joints without a mimic.
+        found: usize,
+    },
+    /// A frame's parent is not a joint of the tree.
+    FrameParent {
+        /// The frame's index, from 0.
+        frame: usize,
+        /// The parent given.
+        parent: usize,
+    },
+    /// A frame's home pose g0 is not a proper rigid transformation.
+    FrameHomePose {
+        /// The frame's index, from 0.
+        frame: usize,
+        /// What is wrong with it.
+        error: PoseError,
+    },
+}
+
+impl fmt::Display for TreeError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match *self {
+            TreeError::Joint(error) => error.fmt(f),
+            TreeError::ParentNotBefore { index, parent } => write!(
+                f,
+                "joint {}: parent joint {} must come before it",
+                index + 1,
+                parent + 1
+            ),
+            TreeError::MimicMaster { index, master } => write!(
+                f,
+                "joint {}: mimic master joint {} is not another joint of the tree",
+                index + 1,
+                master + 1
+            ),
+            TreeError::MimicLoop { index } => write!(
+                f,
+                "joint {}: its mimic masters run in a loop",
+                index + 1
+            ),
+            TreeError::MimicNotFinite { index, key, value } => write!(
+                f,
+                "joint {}: mimic {key} must be finite, found {value}",
+                index + 1
+            ),
+            TreeError::IndependentJoints { expected, found } => write!(
+                f,
+                "expected {expected} joints that are not mimic joints (the length of theta), found {found}"
+            ),
+            TreeError::FrameParent { frame, parent } => write!(
+                f,
+                "frame {}: parent joint {} is not a joint of the tree",
+                frame + 1,
+                parent + 1
+            ),
+            TreeError::FrameHomePose { frame, error } => {
+                write!(f, "frame {}: g0: {error}", frame + 1)
+            }
+        }
+    }
+}
+
+impl core::error::Error for TreeError {
+    fn source(&self) -> Option<&(dyn core::error::Error + 'static)> {
+        match self {
+            TreeError::Joint(error) => Some(error),
+            TreeError::FrameHomePose { error, .. } => Some(error),
+            _ => None,
+        }
+    }
+}
+
+impl From<ChainError> for TreeError {
+    fn from(error: ChainError) -> Self {
+        TreeError::Joint(error)
+    }
+}
+
 #[cfg(feature = "simd")]
 /// The lengths of the input and output slices of a batch differ.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]

@@ -1,5 +1,7 @@
 //! The chain layer: the `Chain` trait, joints, the run-time evaluator
-//! `PoeChain`, its serialization, and chains evaluated in SIMD lanes.
+//! `PoeChain`, its serialization, chains evaluated in SIMD lanes, and
+//! kinematic trees (the `Tree` trait, its frame views, the `PoeTree`
+//! evaluator).
 //!
 //! Imports from `scalar` and `geometry`, never from `analysis`.
 
@@ -10,6 +12,10 @@ pub(crate) mod error;
 pub(crate) mod joint;
 pub(crate) mod lane_chain;
 pub(crate) mod poe;
+pub(crate) mod poe_tree;
 pub(crate) mod point_jacobian;
 #[cfg(feature = "serde")]
 pub(crate) mod serialization;
+#[cfg(feature = "serde")]
+pub(crate) mod tree_serialization;
+pub(crate) mod tree_trait;

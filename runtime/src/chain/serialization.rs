@@ -34,8 +34,8 @@ const JOINT_TYPES: &[&str] = &["revolute", "prismatic", "helical"];
 
 /// Reads a map key as one of `fields`, by index; anything else is an
 /// unknown-field error listing them.
-struct Key {
-    fields: &'static [&'static str],
+pub(crate) struct Key {
+    pub(crate) fields: &'static [&'static str],
 }
 
 impl<'de> DeserializeSeed<'de> for Key {
@@ -69,7 +69,11 @@ impl<'de> Visitor<'de> for Key {
 }
 
 /// Stores `value` in `slot`, or fails if the key was already seen.
-fn set_once<T, E: de::Error>(slot: &mut Option<T>, value: T, key: &'static str) -> Result<(), E> {
+pub(crate) fn set_once<T, E: de::Error>(
+    slot: &mut Option<T>,
+    value: T,
+    key: &'static str,
+) -> Result<(), E> {
     if slot.is_some() {
         return Err(E::duplicate_field(key));
     }
@@ -111,7 +115,7 @@ impl<'de, T: Real + Deserialize<'de>> Deserialize<'de> for Se3<T> {
 }
 
 /// A pose read without checks (the chain checks g0 itself, naming it).
-struct UncheckedPose<T: Real>(Se3<T>);
+pub(crate) struct UncheckedPose<T: Real>(pub(crate) Se3<T>);
 
 impl<'de, T: Real + Deserialize<'de>> Deserialize<'de> for UncheckedPose<T> {
     fn deserialize<D: Deserializer<'de>>(deserializer: D) -> Result<Self, D::Error> {
@@ -158,29 +162,47 @@ impl<'de, T: Real + Deserialize<'de>> Visitor<'de> for PoseVisitor<T> {
 /// `"limits": [lower, upper]` when the joint has limits.
 impl<T: Real + Serialize> Serialize for Joint<T> {
     fn serialize<S: Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
-        let (name, entries) = match self.kind {
-            JointKind::Revolute => ("revolute", 3),
-            JointKind::Prismatic => ("prismatic", 2),
-            JointKind::Helical { .. } => ("helical", 4),
-        };
-        let mut map =
-            serializer.serialize_map(Some(entries + usize::from(self.limits.is_some())))?;
-        map.serialize_entry("type", name)?;
-        match self.kind {
-            JointKind::Prismatic => map.serialize_entry("v", &to_array(&self.axis))?,
-            JointKind::Revolute | JointKind::Helical { .. } => {
-                map.serialize_entry("omega", &to_array(&self.axis))?;
-                map.serialize_entry("q", &to_array(&self.point))?;
-            }
-        }
-        if let JointKind::Helical { pitch } = self.kind {
-            map.serialize_entry("pitch", &pitch)?;
-        }
-        if let Some(limits) = &self.limits {
-            map.serialize_entry("limits", limits)?;
-        }
+        let mut map = serializer.serialize_map(Some(joint_entries(self)))?;
+        serialize_joint_entries(self, &mut map)?;
         map.end()
     }
+}
+
+/// The number of entries `serialize_joint_entries` writes.
+pub(crate) fn joint_entries<T: Real>(joint: &Joint<T>) -> usize {
+    let entries = match joint.kind {
+        JointKind::Revolute => 3,
+        JointKind::Prismatic => 2,
+        JointKind::Helical { .. } => 4,
+    };
+    entries + usize::from(joint.limits.is_some())
+}
+
+/// A joint's entries, into a map that may hold more (a tree joint's).
+pub(crate) fn serialize_joint_entries<T: Real + Serialize, M: SerializeMap>(
+    joint: &Joint<T>,
+    map: &mut M,
+) -> Result<(), M::Error> {
+    let name = match joint.kind {
+        JointKind::Revolute => "revolute",
+        JointKind::Prismatic => "prismatic",
+        JointKind::Helical { .. } => "helical",
+    };
+    map.serialize_entry("type", name)?;
+    match joint.kind {
+        JointKind::Prismatic => map.serialize_entry("v", &to_array(&joint.axis))?,
+        JointKind::Revolute | JointKind::Helical { .. } => {
+            map.serialize_entry("omega", &to_array(&joint.axis))?;
+            map.serialize_entry("q", &to_array(&joint.point))?;
+        }
+    }
+    if let JointKind::Helical { pitch } = joint.kind {
+        map.serialize_entry("pitch", &pitch)?;
+    }
+    if let Some(limits) = &joint.limits {
+        map.serialize_entry("limits", limits)?;
+    }
+    Ok(())
 }
 
 /// The map written by `Serialize`, plus an optional `"name"` string that is
@@ -227,7 +249,7 @@ impl<'de> Deserialize<'de> for JointType {
 }
 
 /// A joint's `name`: any string, not kept (no heap to keep it in).
-struct Name;
+pub(crate) struct Name;
 
 impl<'de> Deserialize<'de> for Name {
     fn deserialize<D: Deserializer<'de>>(deserializer: D) -> Result<Self, D::Error> {
@@ -258,63 +280,80 @@ impl<'de, T: Real + Deserialize<'de>> Visitor<'de> for JointVisitor<T> {
         f.write_str("a joint map with a `type` (\"revolute\", \"prismatic\" or \"helical\")")
     }
 
-    fn visit_map<A: MapAccess<'de>>(self, mut map: A) -> Result<Joint<T>, A::Error> {
-        let mut kind: Option<JointType> = None;
-        let mut name: Option<Name> = None;
-        let mut omega: Option<[T; 3]> = None;
-        let mut q: Option<[T; 3]> = None;
-        let mut v: Option<[T; 3]> = None;
-        let mut pitch: Option<T> = None;
-        let mut limits: Option<[T; 2]> = None;
-        while let Some(key) = map.next_key_seed(Key {
-            fields: JOINT_FIELDS,
-        })? {
-            match JOINT_FIELDS[key] {
-                "type" => set_once(&mut kind, map.next_value()?, "type")?,
-                "name" => set_once(&mut name, map.next_value()?, "name")?,
-                "omega" => set_once(&mut omega, map.next_value()?, "omega")?,
-                "q" => set_once(&mut q, map.next_value()?, "q")?,
-                "v" => set_once(&mut v, map.next_value()?, "v")?,
-                "pitch" => set_once(&mut pitch, map.next_value()?, "pitch")?,
-                _ => set_once(&mut limits, map.next_value()?, "limits")?,
-            }
-        }
-        let kind = kind.ok_or_else(|| de::Error::missing_field("type"))?;
-        let fields = match kind {
-            JointType::Revolute => REVOLUTE_FIELDS,
-            JointType::Prismatic => PRISMATIC_FIELDS,
-            JointType::Helical => HELICAL_FIELDS,
-        };
-        // A key of another joint type is unknown to this one.
-        let present = [
-            ("omega", omega.is_some()),
-            ("q", q.is_some()),
-            ("v", v.is_some()),
-            ("pitch", pitch.is_some()),
-        ];
-        if let Some((key, _)) = present
-            .iter()
-            .find(|(key, present)| *present && !fields.contains(key))
-        {
-            return Err(de::Error::unknown_field(key, fields));
-        }
-        let required = |value: Option<[T; 3]>, key: &'static str| {
-            value
-                .map(Vector3::from)
-                .ok_or_else(|| de::Error::missing_field(key))
-        };
-        let mut joint = match kind {
-            JointType::Revolute => Joint::revolute(required(omega, "omega")?, required(q, "q")?),
-            JointType::Prismatic => Joint::prismatic(required(v, "v")?),
-            JointType::Helical => Joint::helical(
-                required(omega, "omega")?,
-                required(q, "q")?,
-                pitch.ok_or_else(|| de::Error::missing_field("pitch"))?,
-            ),
-        };
-        joint.limits = limits;
-        Ok(joint)
+    fn visit_map<A: MapAccess<'de>>(self, map: A) -> Result<Joint<T>, A::Error> {
+        read_joint(map, JOINT_FIELDS, |key, _| {
+            Err(de::Error::unknown_field(key, JOINT_FIELDS))
+        })
     }
+}
+
+/// Reads a joint map whose keys are `fields`: a chain joint's, and any
+/// others (a tree joint's `parent`, `mimic`) handed to `extra` with the map
+/// positioned at their value.
+pub(crate) fn read_joint<'de, T, A, X>(
+    mut map: A,
+    fields: &'static [&'static str],
+    mut extra: X,
+) -> Result<Joint<T>, A::Error>
+where
+    T: Real + Deserialize<'de>,
+    A: MapAccess<'de>,
+    X: FnMut(&'static str, &mut A) -> Result<(), A::Error>,
+{
+    let mut kind: Option<JointType> = None;
+    let mut name: Option<Name> = None;
+    let mut omega: Option<[T; 3]> = None;
+    let mut q: Option<[T; 3]> = None;
+    let mut v: Option<[T; 3]> = None;
+    let mut pitch: Option<T> = None;
+    let mut limits: Option<[T; 2]> = None;
+    while let Some(key) = map.next_key_seed(Key { fields })? {
+        match fields[key] {
+            "type" => set_once(&mut kind, map.next_value()?, "type")?,
+            "name" => set_once(&mut name, map.next_value()?, "name")?,
+            "omega" => set_once(&mut omega, map.next_value()?, "omega")?,
+            "q" => set_once(&mut q, map.next_value()?, "q")?,
+            "v" => set_once(&mut v, map.next_value()?, "v")?,
+            "pitch" => set_once(&mut pitch, map.next_value()?, "pitch")?,
+            "limits" => set_once(&mut limits, map.next_value()?, "limits")?,
+            other => extra(other, &mut map)?,
+        }
+    }
+    let kind = kind.ok_or_else(|| de::Error::missing_field("type"))?;
+    let fields = match kind {
+        JointType::Revolute => REVOLUTE_FIELDS,
+        JointType::Prismatic => PRISMATIC_FIELDS,
+        JointType::Helical => HELICAL_FIELDS,
+    };
+    // A key of another joint type is unknown to this one.
+    let present = [
+        ("omega", omega.is_some()),
+        ("q", q.is_some()),
+        ("v", v.is_some()),
+        ("pitch", pitch.is_some()),
+    ];
+    if let Some((key, _)) = present
+        .iter()
+        .find(|(key, present)| *present && !fields.contains(key))
+    {
+        return Err(de::Error::unknown_field(key, fields));
+    }
+    let required = |value: Option<[T; 3]>, key: &'static str| {
+        value
+            .map(Vector3::from)
+            .ok_or_else(|| de::Error::missing_field(key))
+    };
+    let mut joint = match kind {
+        JointType::Revolute => Joint::revolute(required(omega, "omega")?, required(q, "q")?),
+        JointType::Prismatic => Joint::prismatic(required(v, "v")?),
+        JointType::Helical => Joint::helical(
+            required(omega, "omega")?,
+            required(q, "q")?,
+            pitch.ok_or_else(|| de::Error::missing_field("pitch"))?,
+        ),
+    };
+    joint.limits = limits;
+    Ok(joint)
 }
 
 // ---------------------------------------------------------------- PoeChain

@@ -1,0 +1,1025 @@
+//! The reference tree evaluator: a kinematic tree given at run time,
+//! evaluated with loops.
+
+use nalgebra::SMatrix;
+
+use crate::chain::chain_trait::PoseAndJacobians;
+use crate::chain::error::TreeError;
+use crate::chain::joint::Joint;
+use crate::chain::tree_trait::Tree;
+use crate::geometry::se3::Se3;
+use crate::geometry::twist::Twist;
+use crate::scalar::real::{to_f64, Real};
+
+/// θ_mimic = multiplier · θ_master + offset: a joint driven by another.
+///
+/// `master` is the index of the driving joint in the tree's `joints` (from
+/// 0); it may itself be a mimic joint, in which case the couplings compose
+/// down to the first joint that is not (the root master).
+///
+/// # Example
+///
+/// ```
+/// use screwgen::Mimic;
+///
+/// let finger = Mimic::new(0, -1.0, 0.0);
+/// assert_eq!((finger.master, finger.multiplier, finger.offset), (0, -1.0, 0.0));
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Mimic<T> {
+    /// The index in `joints` of the joint it follows.
+    pub master: usize,
+    /// The factor on the master's θ.
+    pub multiplier: T,
+    /// The offset added (radians or metres).
+    pub offset: T,
+}
+
+impl<T> Mimic<T> {
+    /// θ = `multiplier` · θ_`master` + `offset`.
+    ///
+    /// # Example
+    ///
+    /// ```
+    /// use screwgen::Mimic;
+    ///
+    /// assert_eq!(Mimic::new(2, 0.5, 0.1).master, 2);
+    /// ```
+    pub fn new(master: usize, multiplier: T, offset: T) -> Self {
+        Self {
+            master,
+            multiplier,
+            offset,
+        }
+    }
+}
+
+/// A joint of a [`PoeTree`]: a [`Joint`] (its twist at θ = 0 in the base
+/// frame, as in a chain), the index of its parent joint in the tree's
+/// `joints` (`None` on the base), and, for a mimic joint, what it follows.
+///
+/// # Example
+///
+/// ```
+/// use screwgen::{Joint, Mimic, TreeJoint};
+/// use screwgen::nalgebra::Vector3;
+///
+/// // Two fingers on joint 4, the second following the first.
+/// let left = TreeJoint::new(Joint::prismatic(Vector3::<f64>::y()), Some(3));
+/// let right = TreeJoint::new(Joint::prismatic(-Vector3::y()), Some(3)).mimicking(Mimic::new(4, 1.0, 0.0));
+/// assert_eq!(left.parent, Some(3));
+/// assert_eq!(right.mimic.map(|mimic| mimic.master), Some(4));
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct TreeJoint<T: Real> {
+    /// The joint's motion.
+    pub joint: Joint<T>,
+    /// The index of the joint it is mounted on, `None` for the base.
+    pub parent: Option<usize>,
+    /// What it follows, if it is a mimic joint (it then has no entry in θ).
+    pub mimic: Option<Mimic<T>>,
+}
+
+impl<T: Real> TreeJoint<T> {
+    /// `joint` mounted on joint `parent` (`None`: on the base), independent.
+    ///
+    /// # Example
+    ///
+    /// ```
+    /// use screwgen::{Joint, TreeJoint};
+    /// use screwgen::nalgebra::Vector3;
+    ///
+    /// let waist = TreeJoint::new(Joint::revolute(Vector3::<f64>::z(), Vector3::zeros()), None);
+    /// assert!(waist.parent.is_none() && waist.mimic.is_none());
+    /// ```
+    pub fn new(joint: Joint<T>, parent: Option<usize>) -> Self {
+        Self {
+            joint,
+            parent,
+            mimic: None,
+        }
+    }
+
+    /// The same joint, driven by `mimic` instead of an entry of θ.
+    ///
+    /// # Example
+    ///
+    /// ```
+    /// use screwgen::{Joint, Mimic, TreeJoint};
+    /// use screwgen::nalgebra::Vector3;
+    ///
+    /// let joint = TreeJoint::new(Joint::prismatic(Vector3::x()), Some(0)).mimicking(Mimic::new(0, 2.0, 0.0));
+    /// assert_eq!(joint.mimic, Some(Mimic::new(0, 2.0, 0.0)));
+    /// ```
+    pub fn mimicking(mut self, mimic: Mimic<T>) -> Self {
+        self.mimic = Some(mimic);
+        self
+    }
+}
+
+/// A frame of a [`PoeTree`]: the joint it is fixed behind (`None`: the
+/// base) and its pose g0 at θ = 0 in the base frame.
+///
+/// # Example
+///
+/// ```
+/// use screwgen::{Se3, TreeFrame};
+///
+/// let hand = TreeFrame::new(Some(6), Se3::<f64>::identity());
+/// assert_eq!(hand.parent, Some(6));
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct TreeFrame<T: Real> {
+    /// The index of the joint the frame moves with, `None` for the base.
+    pub parent: Option<usize>,
+    /// g0, the frame's pose at θ = 0 in the base frame.
+    pub home_pose: Se3<T>,
+}
+
+impl<T: Real> TreeFrame<T> {
+    /// The frame behind joint `parent` with pose `home_pose` at θ = 0.
+    ///
+    /// # Example
+    ///
+    /// ```
+    /// use screwgen::{Se3, TreeFrame};
+    ///
+    /// let base = TreeFrame::new(None, Se3::<f32>::identity());
+    /// assert!(base.parent.is_none());
+    /// ```
+    pub fn new(parent: Option<usize>, home_pose: Se3<T>) -> Self {
+        Self { parent, home_pose }
+    }
+}
+
+/// A kinematic tree of `J` physical joints (`N` independent ones and
+/// `J − N` mimic joints) and `F` frames, given at run time and evaluated with
+/// loops: the reference the generated trees are checked against.
+///
+/// Joints are listed parents first (a joint's parent has a smaller index),
+/// each with its twist ξ_j at θ = 0 in the base frame; θ holds the
+/// independent joints in the order they are listed. With path(k) the joints
+/// from the base to frame k, g_k(θ) = Π_{j ∈ path(k)} exp(ξ_j θ_j) g0_k,
+/// and the Jacobians are those of [`Tree`]. The evaluator computes every
+/// joint's prefix product once (its parent's times its own exponential) and
+/// each frame's pose and columns from the prefixes on its path. No heap: the
+/// tree is `J` joints and `F` frames; evaluating uses arrays of `J` poses on
+/// the stack.
+///
+/// # Serialized form
+///
+/// With the `serde` feature, a tree reads and writes as the chain map of
+/// [`PoeChain`](crate::PoeChain) with `frames` in place of `g0`, and two
+/// more keys on a joint:
+///
+/// ```json
+/// {
+///   "joints": [
+///     { "type": "revolute", "name": "waist", "omega": [0, 0, 1], "q": [0, 0, 0] },
+///     { "type": "prismatic", "name": "left", "parent": 0, "v": [0, 1, 0], "limits": [0, 0.04] },
+///     { "type": "prismatic", "name": "right", "parent": 0, "v": [0, -1, 0],
+///       "mimic": { "joint": 1, "multiplier": 1, "offset": 0 } }
+///   ],
+///   "frames": [
+///     { "name": "left_finger", "parent": 1, "g0": { "translation": [0, 0.1, 0] } },
+///     { "name": "right_finger", "parent": 2, "g0": { "translation": [0, -0.1, 0] } }
+///   ]
+/// }
+/// ```
+///
+/// - `joints`: exactly `J` joints, parents first, with the keys of a chain's
+///   joints plus `parent` (the index, from 0, of the joint it is mounted on;
+///   absent on the base) and `mimic` (`joint`, the index of the master;
+///   `multiplier`, optional, 1; `offset`, optional, 0).
+/// - `frames`: exactly `F` frames, each with an optional `parent` (absent:
+///   the base), an optional `g0` (identity) and an optional `name` (accepted
+///   and not kept).
+///
+/// Indices, not names, link joints and frames: without a heap the names
+/// cannot be kept to look them up. Deserializing runs the checks of
+/// [`PoeTree::new`].
+///
+/// # Example
+///
+/// A waist and two arms of one slide each, the right one mirroring the left:
+///
+/// ```
+/// use screwgen::{Joint, Mimic, PoeTree, Se3, Tree, TreeFrame, TreeJoint};
+/// use screwgen::nalgebra::{Matrix3, Vector3};
+///
+/// let at = |y: f64| Se3::from_parts(Matrix3::identity(), Vector3::new(0.0, y, 0.0));
+/// let tree = PoeTree::<f64, 2, 2, 3>::new(
+///     [
+///         TreeJoint::new(Joint::revolute(Vector3::z(), Vector3::zeros()), None),
+///         TreeJoint::new(Joint::prismatic(Vector3::y()), Some(0)),
+///         TreeJoint::new(Joint::prismatic(-Vector3::y()), Some(0)).mimicking(Mimic::new(1, 1.0, 0.0)),
+///     ],
+///     [TreeFrame::new(Some(1), at(0.1)), TreeFrame::new(Some(2), at(-0.1))],
+/// )?;
+/// let [left, right] = tree.frame_poses(&[0.0, 0.02]);
+/// assert!((left.translation.y - 0.12).abs() < 1e-15);
+/// assert!((right.translation.y + 0.12).abs() < 1e-15);
+/// // The mimic's column is added to its master's: θ_2 moves both fingers.
+/// let [_, right_jacobian] = tree.frame_spatial_jacobians(&[0.0, 0.02]);
+/// assert_eq!(right_jacobian.column(1).as_slice(), &[0.0, -1.0, 0.0, 0.0, 0.0, 0.0]);
+/// # Ok::<(), screwgen::TreeError>(())
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct PoeTree<T: Real, const N: usize, const F: usize, const J: usize = N> {
+    joints: [TreeJoint<T>; J],
+    frames: [TreeFrame<T>; F],
+    /// For each joint, θ_j = multiplier · θ[coordinate] + offset with the
+    /// root master's index in θ (multiplier 1, offset 0 for an independent
+    /// joint).
+    couplings: [Coupling<T>; J],
+}
+
+/// How a physical joint's angle follows θ.
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct Coupling<T> {
+    coordinate: usize,
+    multiplier: T,
+    offset: T,
+    mimic: bool,
+}
+
+impl<T: Real, const N: usize, const F: usize, const J: usize> PoeTree<T, N, F, J> {
+    /// The tree of `joints` (parents first) and `frames`, after checking
+    /// them.
+    ///
+    /// The checks: every joint as by [`PoeChain::new`](crate::PoeChain::new)
+    /// (finite values, unit axes, ordered limits); each joint's parent an
+    /// earlier joint (so the joints form a tree, never a cycle); each mimic's
+    /// master another joint, its multiplier and offset finite, and its
+    /// masters not a loop; exactly `N` joints without a mimic; each frame's
+    /// parent a joint and its g0 a proper rigid transformation.
+    ///
+    /// # Errors
+    ///
+    /// The [`TreeError`] of the first problem found: joints in order, then
+    /// mimics, then the count, then frames.
+    ///
+    /// # Example
+    ///
+    /// ```
+    /// use screwgen::{Joint, Mimic, PoeTree, Se3, TreeError, TreeFrame, TreeJoint};
+    /// use screwgen::nalgebra::Vector3;
+    ///
+    /// let slide = Joint::prismatic(Vector3::x());
+    /// let frames = [TreeFrame::new(Some(1), Se3::identity())];
+    /// // Two mimic joints following each other.
+    /// let looped = [
+    ///     TreeJoint::new(slide, None).mimicking(Mimic::new(1, 1.0, 0.0)),
+    ///     TreeJoint::new(slide, Some(0)).mimicking(Mimic::new(0, 1.0, 0.0)),
+    /// ];
+    /// assert_eq!(
+    ///     PoeTree::<f64, 0, 1, 2>::new(looped, frames).unwrap_err(),
+    ///     TreeError::MimicLoop { index: 0 }
+    /// );
+    /// ```
+    pub fn new(joints: [TreeJoint<T>; J], frames: [TreeFrame<T>; F]) -> Result<Self, TreeError> {
+        for (index, joint) in joints.iter().enumerate() {
+            joint.joint.check(index)?;
+            if let Some(parent) = joint.parent {
+                if parent >= index {
+                    return Err(TreeError::ParentNotBefore { index, parent });
+                }
+            }
+        }
+        let mut coordinates = [0; J];
+        let mut found = 0;
+        for (index, joint) in joints.iter().enumerate() {
+            match joint.mimic {
+                None => {
+                    coordinates[index] = found;
+                    found += 1;
+                }
+                Some(mimic) => {
+                    if mimic.master >= J || mimic.master == index {
+                        return Err(TreeError::MimicMaster {
+                            index,
+                            master: mimic.master,
+                        });
+                    }
+                    for (key, value) in [("multiplier", mimic.multiplier), ("offset", mimic.offset)]
+                    {
+                        if !value.is_finite() {
+                            return Err(TreeError::MimicNotFinite {
+                                index,
+                                key,
+                                value: to_f64(value),
+                            });
+                        }
+                    }
+                }
+            }
+        }
+        let mut couplings = [Coupling {
+            coordinate: 0,
+            multiplier: T::one(),
+            offset: T::zero(),
+            mimic: false,
+        }; J];
+        for (index, coupling) in couplings.iter_mut().enumerate() {
+            // Compose θ_j = a θ_m + b down the masters; more than J steps is a loop.
+            let (mut multiplier, mut offset) = (T::one(), T::zero());
+            let mut current = index;
+            let mut steps = 0;
+            while let Some(mimic) = joints[current].mimic {
+                if steps == J {
+                    return Err(TreeError::MimicLoop { index });
+                }
+                offset += multiplier * mimic.offset;
+                multiplier *= mimic.multiplier;
+                current = mimic.master;
+                steps += 1;
+            }
+            *coupling = Coupling {
+                coordinate: coordinates[current],
+                multiplier,
+                offset,
+                mimic: steps > 0,
+            };
+        }
+        if found != N {
+            return Err(TreeError::IndependentJoints { expected: N, found });
+        }
+        for (frame, tree_frame) in frames.iter().enumerate() {
+            if let Some(parent) = tree_frame.parent {
+                if parent >= J {
+                    return Err(TreeError::FrameParent { frame, parent });
+                }
+            }
+            let pose = &tree_frame.home_pose;
+            Se3::try_from_parts(pose.rotation, pose.translation)
+                .map_err(|error| TreeError::FrameHomePose { frame, error })?;
+        }
+        Ok(Self {
+            joints,
+            frames,
+            couplings,
+        })
+    }
+
+    /// The joints, parents first.
+    ///
+    /// # Example
+    ///
+    /// ```
+    /// use screwgen::{Joint, PoeTree, Se3, TreeFrame, TreeJoint};
+    /// use screwgen::nalgebra::Vector3;
+    ///
+    /// let joint = TreeJoint::new(Joint::prismatic(Vector3::<f64>::x()), None);
+    /// let tree = PoeTree::<f64, 1, 0>::new([joint], [])?;
+    /// assert_eq!(tree.joints(), &[joint]);
+    /// # Ok::<(), screwgen::TreeError>(())
+    /// ```
+    pub fn joints(&self) -> &[TreeJoint<T>; J] {
+        &self.joints
+    }
+
+    /// The frames, in order.
+    ///
+    /// # Example
+    ///
+    /// ```
+    /// use screwgen::{PoeTree, Se3, TreeFrame};
+    ///
+    /// let frame = TreeFrame::new(None, Se3::<f64>::identity());
+    /// let tree = PoeTree::<f64, 0, 1, 0>::new([], [frame])?;
+    /// assert_eq!(tree.frames(), &[frame]);
+    /// # Ok::<(), screwgen::TreeError>(())
+    /// ```
+    pub fn frames(&self) -> &[TreeFrame<T>; F] {
+        &self.frames
+    }
+
+    /// The angle of every physical joint at θ: θ itself for the
+    /// independent joints, multiplier · θ_master + offset (composed down to
+    /// the root master) for the mimic ones.
+    ///
+    /// # Example
+    ///
+    /// ```
+    /// use screwgen::{Joint, Mimic, PoeTree, TreeJoint};
+    /// use screwgen::nalgebra::Vector3;
+    ///
+    /// let slide = Joint::prismatic(Vector3::x());
+    /// let tree = PoeTree::<f64, 1, 0, 3>::new(
+    ///     [
+    ///         TreeJoint::new(slide, None),
+    ///         TreeJoint::new(slide, Some(0)).mimicking(Mimic::new(0, 2.0, 0.5)),
+    ///         TreeJoint::new(slide, Some(1)).mimicking(Mimic::new(1, -1.0, 0.0)),
+    ///     ],
+    ///     [],
+    /// )?;
+    /// assert_eq!(tree.joint_angles(&[1.0]), [1.0, 2.5, -2.5]);
+    /// # Ok::<(), screwgen::TreeError>(())
+    /// ```
+    pub fn joint_angles(&self, theta: &[T; N]) -> [T; J] {
+        core::array::from_fn(|j| {
+            let coupling = &self.couplings[j];
+            let angle = theta[coupling.coordinate];
+            if coupling.mimic {
+                coupling.multiplier * angle + coupling.offset
+            } else {
+                angle
+            }
+        })
+    }
+
+    /// Every joint's prefix product P_j = P_parent(j) exp(ξ_j θ_j) and its
+    /// twist in the current configuration, Ad_{P_parent(j)} ξ_j.
+    fn prefixes(&self, theta: &[T; N]) -> ([Se3<T>; J], [Twist<T>; J]) {
+        let angles = self.joint_angles(theta);
+        let mut prefixes = [Se3::identity(); J];
+        let mut twists = [Twist::zeros(); J];
+        for (j, tree_joint) in self.joints.iter().enumerate() {
+            let parent = self.parent_prefix(&prefixes, tree_joint.parent);
+            twists[j] = parent.adjoint_apply(&tree_joint.joint.twist());
+            prefixes[j] = parent * tree_joint.joint.exp(angles[j]);
+        }
+        (prefixes, twists)
+    }
+
+    fn parent_prefix(&self, prefixes: &[Se3<T>; J], parent: Option<usize>) -> Se3<T> {
+        parent.map_or_else(Se3::identity, |parent| prefixes[parent])
+    }
+
+    /// Adds `twist_of(j)` times joint j's multiplier to the column of its
+    /// coordinate, for every joint j on the path from `parent` to the base.
+    fn path_columns(
+        &self,
+        parent: Option<usize>,
+        mut twist_of: impl FnMut(usize) -> Twist<T>,
+    ) -> SMatrix<T, 6, N> {
+        let mut jacobian = SMatrix::<T, 6, N>::zeros();
+        let mut current = parent;
+        while let Some(j) = current {
+            let coupling = &self.couplings[j];
+            let twist = twist_of(j);
+            let mut column = jacobian.column_mut(coupling.coordinate);
+            if coupling.mimic {
+                column += twist * coupling.multiplier;
+            } else {
+                column += twist;
+            }
+            current = self.joints[j].parent;
+        }
+        jacobian
+    }
+
+    /// The joints from the base to `parent`, as (length, indices base first).
+    fn path(&self, parent: Option<usize>) -> (usize, [usize; J]) {
+        let mut path = [0; J];
+        let mut length = 0;
+        let mut current = parent;
+        while let Some(j) = current {
+            path[length] = j;
+            length += 1;
+            current = self.joints[j].parent;
+        }
+        path[..length].reverse();
+        (length, path)
+    }
+
+    /// The body Jacobian of the frame behind `parent` with pose `home`,
+    /// from its suffix products S_j = exp(ξ_j θ_j) ⋯ g0 built from the frame
+    /// back to the base: column += multiplier · Ad⁻¹_{S_j} ξ_j.
+    fn body_columns(
+        &self,
+        angles: &[T; J],
+        parent: Option<usize>,
+        home: &Se3<T>,
+    ) -> SMatrix<T, 6, N> {
+        let mut suffix = *home;
+        self.path_columns(parent, |j| {
+            let joint = &self.joints[j].joint;
+            suffix = joint.exp(angles[j]) * suffix;
+            suffix.inverse_adjoint_apply(&joint.twist())
+        })
+    }
+}
+
+impl<T: Real, const N: usize, const F: usize, const J: usize> Tree<N, F> for PoeTree<T, N, F, J> {
+    type Scalar = T;
+
+    /// P_parent(k) g0_k from the prefix products.
+    fn frame_poses(&self, theta: &[T; N]) -> [Se3<T>; F] {
+        let (prefixes, _) = self.prefixes(theta);
+        self.frames
+            .map(|frame| self.parent_prefix(&prefixes, frame.parent) * frame.home_pose)
+    }
+
+    /// Ad_{P_parent(j)} ξ_j summed into the columns of each frame's path.
+    fn frame_spatial_jacobians(&self, theta: &[T; N]) -> [SMatrix<T, 6, N>; F] {
+        let (_, twists) = self.prefixes(theta);
+        self.frames
+            .map(|frame| self.path_columns(frame.parent, |j| twists[j]))
+    }
+
+    /// Ad⁻¹_{S_j} ξ_j from each frame's suffix products (not from J^s).
+    fn frame_body_jacobians(&self, theta: &[T; N]) -> [SMatrix<T, 6, N>; F] {
+        let angles = self.joint_angles(theta);
+        self.frames
+            .map(|frame| self.body_columns(&angles, frame.parent, &frame.home_pose))
+    }
+
+    /// The prefix products once, then J^b_k = Ad⁻¹_{g_k} J^s_k column by column.
+    fn frame_kinematics(&self, theta: &[T; N]) -> [PoseAndJacobians<T, N>; F] {
+        let (prefixes, twists) = self.prefixes(theta);
+        self.frames.map(|frame| {
+            let pose = self.parent_prefix(&prefixes, frame.parent) * frame.home_pose;
+            let spatial_jacobian = self.path_columns(frame.parent, |j| twists[j]);
+            let mut body_jacobian = SMatrix::<T, 6, N>::zeros();
+            for i in 0..N {
+                let column = spatial_jacobian.column(i).into_owned();
+                body_jacobian.set_column(i, &pose.inverse_adjoint_apply(&column));
+            }
+            PoseAndJacobians {
+                pose,
+                spatial_jacobian,
+                body_jacobian,
+            }
+        })
+    }
+
+    /// The product along the frame's path only.
+    fn pose_of(&self, frame: usize, theta: &[T; N]) -> Se3<T> {
+        let frame = &self.frames[frame];
+        let angles = self.joint_angles(theta);
+        let (length, path) = self.path(frame.parent);
+        let mut pose = Se3::identity();
+        for &j in &path[..length] {
+            pose = pose * self.joints[j].joint.exp(angles[j]);
+        }
+        pose * frame.home_pose
+    }
+
+    /// The prefix products along the frame's path only.
+    fn spatial_jacobian_of(&self, frame: usize, theta: &[T; N]) -> SMatrix<T, 6, N> {
+        self.kinematics_of(frame, theta).spatial_jacobian
+    }
+
+    /// The suffix products along the frame's path only.
+    fn body_jacobian_of(&self, frame: usize, theta: &[T; N]) -> SMatrix<T, 6, N> {
+        let frame = &self.frames[frame];
+        self.body_columns(&self.joint_angles(theta), frame.parent, &frame.home_pose)
+    }
+
+    /// The prefix products along the frame's path, then J^b = Ad⁻¹_{g_k} J^s.
+    fn kinematics_of(&self, frame: usize, theta: &[T; N]) -> PoseAndJacobians<T, N> {
+        let frame = &self.frames[frame];
+        let angles = self.joint_angles(theta);
+        let (length, path) = self.path(frame.parent);
+        let mut spatial_jacobian = SMatrix::<T, 6, N>::zeros();
+        let mut prefix = Se3::identity();
+        for &j in &path[..length] {
+            let joint = &self.joints[j].joint;
+            let coupling = &self.couplings[j];
+            let twist = prefix.adjoint_apply(&joint.twist());
+            let mut column = spatial_jacobian.column_mut(coupling.coordinate);
+            if coupling.mimic {
+                column += twist * coupling.multiplier;
+            } else {
+                column += twist;
+            }
+            prefix = prefix * joint.exp(angles[j]);
+        }
+        let pose = prefix * frame.home_pose;
+        let mut body_jacobian = SMatrix::<T, 6, N>::zeros();
+        for i in 0..N {
+            let column = spatial_jacobian.column(i).into_owned();
+            body_jacobian.set_column(i, &pose.inverse_adjoint_apply(&column));
+        }
+        PoseAndJacobians {
+            pose,
+            spatial_jacobian,
+            body_jacobian,
+        }
+    }
+
+    /// The limits of the independent joints, in the order of θ.
+    fn joint_limits(&self) -> [Option<[T; 2]>; N] {
+        let mut limits = [None; N];
+        for (tree_joint, coupling) in self.joints.iter().zip(&self.couplings) {
+            if !coupling.mimic {
+                limits[coupling.coordinate] = tree_joint.joint.limits;
+            }
+        }
+        limits
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::chain::chain_trait::Chain;
+    use crate::chain::error::ChainError;
+    use crate::chain::poe::PoeChain;
+    use crate::geometry::error::PoseError;
+    use crate::geometry::twist::{se3_hat, se3_vee};
+    use crate::test_util::{expm4, random_joint, Kind, Lcg};
+    use nalgebra::{Matrix3, Matrix4, Vector3};
+
+    /// A random tree: joint j hangs on the base or on a random earlier
+    /// joint (so it branches); `J − N` joints after the first are mimic
+    /// joints of a random earlier joint (itself perhaps a mimic); frames sit
+    /// on random joints or the base, at random poses.
+    fn random_tree<const N: usize, const F: usize, const J: usize>(
+        rng: &mut Lcg,
+    ) -> PoeTree<f64, N, F, J> {
+        let mut mimic = [false; J];
+        let mut left = J - N;
+        while left > 0 {
+            let j = 1 + (rng.next_f64() * (J - 1) as f64) as usize;
+            if !mimic[j] {
+                mimic[j] = true;
+                left -= 1;
+            }
+        }
+        let joints = core::array::from_fn(|j| {
+            let pick = rng.next_f64() * (j + 1) as f64;
+            let parent = (pick as usize).checked_sub(1);
+            let joint = TreeJoint::new(random_joint(rng, Kind::Any), parent);
+            if mimic[j] {
+                let master = (rng.next_f64() * j as f64) as usize;
+                joint.mimicking(Mimic::new(
+                    master,
+                    rng.uniform(-2.0, 2.0),
+                    rng.uniform(-0.5, 0.5),
+                ))
+            } else {
+                joint
+            }
+        });
+        let frames = core::array::from_fn(|_| {
+            let pick = (rng.next_f64() * (J + 1) as f64) as usize;
+            TreeFrame::new(pick.checked_sub(1), rng.pose())
+        });
+        PoeTree::new(joints, frames).unwrap()
+    }
+
+    fn random_theta<const N: usize>(rng: &mut Lcg) -> [f64; N] {
+        core::array::from_fn(|_| rng.uniform(-3.0, 3.0))
+    }
+
+    /// The oracle: each joint's angle from its own walk down the masters,
+    /// and the frame's pose as a product of 4 x 4 matrix exponentials along
+    /// the path found from the parents.
+    fn pose_by_matrices<const N: usize, const F: usize, const J: usize>(
+        tree: &PoeTree<f64, N, F, J>,
+        frame: usize,
+        theta: &[f64; N],
+    ) -> Matrix4<f64> {
+        let joints = tree.joints();
+        let angle = |mut j: usize| {
+            let (mut scale, mut shift) = (1.0, 0.0);
+            while let Some(mimic) = joints[j].mimic {
+                shift += scale * mimic.offset;
+                scale *= mimic.multiplier;
+                j = mimic.master;
+            }
+            let coordinate = joints[..j]
+                .iter()
+                .filter(|joint| joint.mimic.is_none())
+                .count();
+            scale * theta[coordinate] + shift
+        };
+        let mut pose = tree.frames()[frame].home_pose.to_homogeneous();
+        let mut current = tree.frames()[frame].parent;
+        while let Some(j) = current {
+            pose = expm4(&(se3_hat(&joints[j].joint.twist()) * angle(j))) * pose;
+            current = joints[j].parent;
+        }
+        pose
+    }
+
+    /// The θ entries whose joint (or a mimic of it) lies on frame's path.
+    fn moving_coordinates<const N: usize, const F: usize, const J: usize>(
+        tree: &PoeTree<f64, N, F, J>,
+        frame: usize,
+    ) -> [bool; N] {
+        let mut moving = [false; N];
+        let mut current = tree.frames()[frame].parent;
+        while let Some(mut j) = current {
+            current = tree.joints()[j].parent;
+            while let Some(mimic) = tree.joints()[j].mimic {
+                j = mimic.master;
+            }
+            let joints = &tree.joints()[..j];
+            moving[joints.iter().filter(|joint| joint.mimic.is_none()).count()] = true;
+        }
+        moving
+    }
+
+    fn check_random_trees<const N: usize, const F: usize, const J: usize>(seed: u64) {
+        let mut rng = Lcg::new(seed);
+        for _ in 0..10 {
+            let tree = random_tree::<N, F, J>(&mut rng);
+            let theta = random_theta::<N>(&mut rng);
+            let poses = tree.frame_poses(&theta);
+            let spatial = tree.frame_spatial_jacobians(&theta);
+            let body = tree.frame_body_jacobians(&theta);
+            let all = tree.frame_kinematics(&theta);
+            for k in 0..F {
+                let g = pose_by_matrices(&tree, k, &theta);
+                assert!((poses[k].to_homogeneous() - g).amax() < 1e-10, "pose {k}");
+                assert!((spatial[k] - poses[k].adjoint() * body[k]).amax() < 1e-10);
+                let g_inverse = g.try_inverse().unwrap();
+                let moving = moving_coordinates(&tree, k);
+                for i in 0..N {
+                    // Central differences of the oracle, coupling applied.
+                    let h = 1e-6;
+                    let (mut plus, mut minus) = (theta, theta);
+                    plus[i] += h;
+                    minus[i] -= h;
+                    let dg = (pose_by_matrices(&tree, k, &plus)
+                        - pose_by_matrices(&tree, k, &minus))
+                        / (2.0 * h);
+                    let column = spatial[k].column(i).into_owned();
+                    assert!(
+                        (column - se3_vee(&(dg * g_inverse))).norm() < 1e-6,
+                        "J^s {k} {i}"
+                    );
+                    let column = body[k].column(i).into_owned();
+                    assert!(
+                        (column - se3_vee(&(g_inverse * dg))).norm() < 1e-6,
+                        "J^b {k} {i}"
+                    );
+                    if !moving[i] {
+                        assert_eq!(spatial[k].column(i).amax(), 0.0);
+                        assert_eq!(body[k].column(i).amax(), 0.0);
+                        assert_eq!(all[k].body_jacobian.column(i).amax(), 0.0);
+                    }
+                }
+                // The combined call and the one-frame calls agree.
+                assert_eq!(all[k].pose, poses[k]);
+                assert_eq!(all[k].spatial_jacobian, spatial[k]);
+                assert!((all[k].body_jacobian - body[k]).amax() < 1e-10);
+                assert!((tree.pose_of(k, &theta).to_homogeneous() - g).amax() < 1e-10);
+                assert!((tree.spatial_jacobian_of(k, &theta) - spatial[k]).amax() < 1e-10);
+                assert_eq!(tree.body_jacobian_of(k, &theta), body[k]);
+                let one = tree.kinematics_of(k, &theta);
+                assert!((one.body_jacobian - body[k]).amax() < 1e-10);
+            }
+        }
+    }
+
+    #[test]
+    fn random_trees_match_matrix_exponentials_and_finite_differences() {
+        check_random_trees::<1, 1, 1>(70);
+        check_random_trees::<4, 3, 4>(71);
+        check_random_trees::<5, 4, 8>(72);
+        check_random_trees::<7, 6, 10>(73);
+    }
+
+    #[test]
+    fn a_serial_tree_is_its_chain() {
+        let mut rng = Lcg::new(74);
+        for _ in 0..10 {
+            let joints: [Joint<f64>; 6] =
+                core::array::from_fn(|_| random_joint(&mut rng, Kind::Any));
+            let home = rng.pose();
+            let chain = PoeChain::new(joints, home).unwrap();
+            let tree = PoeTree::<f64, 6, 2>::new(
+                core::array::from_fn(|j| TreeJoint::new(joints[j], j.checked_sub(1))),
+                [TreeFrame::new(Some(5), home), TreeFrame::new(Some(2), home)],
+            )
+            .unwrap();
+            let theta = random_theta::<6>(&mut rng);
+            let tip = tree.frame(0);
+            let expected = chain.kinematics(&theta);
+            let found = tip.kinematics(&theta);
+            assert!((found.pose.to_homogeneous() - expected.pose.to_homogeneous()).amax() < 1e-12);
+            assert!((found.spatial_jacobian - expected.spatial_jacobian).amax() < 1e-12);
+            assert!((found.body_jacobian - expected.body_jacobian).amax() < 1e-12);
+            assert!((tip.body_jacobian(&theta) - chain.body_jacobian(&theta)).amax() < 1e-12);
+            // The middle frame is the chain of the first three joints.
+            let short = PoeChain::new([joints[0], joints[1], joints[2]], home).unwrap();
+            let middle = tree.frame(1).spatial_jacobian(&theta);
+            let expected = short.spatial_jacobian(&[theta[0], theta[1], theta[2]]);
+            assert!((middle.fixed_columns::<3>(0) - expected).amax() < 1e-12);
+            assert_eq!(middle.fixed_columns::<3>(3).amax(), 0.0);
+        }
+    }
+
+    #[test]
+    fn a_mimic_joint_moves_with_its_master() {
+        // A slide and, on it, a revolute joint following twice the slide's
+        // θ plus 0.1: the frame's motion is that of the chain with θ_2 set.
+        let slide = Joint::prismatic(Vector3::x());
+        let turn = Joint::revolute(Vector3::z(), Vector3::new(0.5, 0.0, 0.0));
+        let home = Se3::from_parts(Matrix3::identity(), Vector3::new(1.0, 0.0, 0.0));
+        let tree = PoeTree::<f64, 1, 1, 2>::new(
+            [
+                TreeJoint::new(slide, None),
+                TreeJoint::new(turn, Some(0)).mimicking(Mimic::new(0, 2.0, 0.1)),
+            ],
+            [TreeFrame::new(Some(1), home)],
+        )
+        .unwrap();
+        let chain = PoeChain::new([slide, turn], home).unwrap();
+        let theta = 0.3;
+        let coupled = [theta, 2.0 * theta + 0.1];
+        assert_eq!(tree.joint_angles(&[theta]), coupled);
+        let [pose] = tree.frame_poses(&[theta]);
+        assert!(
+            (pose.to_homogeneous() - chain.forward_kinematics(&coupled).to_homogeneous()).amax()
+                < 1e-15
+        );
+        // dg/dθ = ∂g/∂θ_1 + 2 ∂g/∂θ_2.
+        let js = chain.spatial_jacobian(&coupled);
+        let expected = js.column(0) + js.column(1) * 2.0;
+        let [found] = tree.frame_spatial_jacobians(&[theta]);
+        assert!((found.column(0) - expected).amax() < 1e-15);
+        assert_eq!(Tree::joint_limits(&tree), [None]);
+    }
+
+    #[test]
+    fn new_reports_each_problem() {
+        let slide = Joint::prismatic(Vector3::x());
+        let frame = [TreeFrame::new(Some(0), Se3::identity())];
+        let bad = Joint::prismatic(Vector3::new(2.0, 0.0, 0.0));
+        assert_eq!(
+            PoeTree::<f64, 2, 1>::new(
+                [TreeJoint::new(slide, None), TreeJoint::new(bad, Some(0))],
+                frame
+            ),
+            Err(TreeError::Joint(ChainError::NotUnit {
+                index: 1,
+                key: "v",
+                norm: 2.0,
+                tolerance: 1e-9
+            }))
+        );
+        assert_eq!(
+            PoeTree::<f64, 1, 1>::new([TreeJoint::new(slide, Some(0))], frame),
+            Err(TreeError::ParentNotBefore {
+                index: 0,
+                parent: 0
+            })
+        );
+        let mimic = |master| TreeJoint::new(slide, Some(0)).mimicking(Mimic::new(master, 1.0, 0.0));
+        assert_eq!(
+            PoeTree::<f64, 1, 1, 2>::new([TreeJoint::new(slide, None), mimic(1)], frame),
+            Err(TreeError::MimicMaster {
+                index: 1,
+                master: 1
+            })
+        );
+        assert_eq!(
+            PoeTree::<f64, 1, 1, 2>::new([TreeJoint::new(slide, None), mimic(7)], frame),
+            Err(TreeError::MimicMaster {
+                index: 1,
+                master: 7
+            })
+        );
+        // 2 → 3 → 2, with the independent joint 1 apart.
+        assert_eq!(
+            PoeTree::<f64, 1, 1, 3>::new([TreeJoint::new(slide, None), mimic(2), mimic(1)], frame),
+            Err(TreeError::MimicLoop { index: 1 })
+        );
+        let nan = TreeJoint::new(slide, Some(0)).mimicking(Mimic::new(0, 1.0, f64::NAN));
+        assert!(matches!(
+            PoeTree::<f64, 1, 1, 2>::new([TreeJoint::new(slide, None), nan], frame),
+            Err(TreeError::MimicNotFinite {
+                index: 1,
+                key: "offset",
+                ..
+            })
+        ));
+        assert_eq!(
+            PoeTree::<f64, 2, 1, 2>::new([TreeJoint::new(slide, None), mimic(0)], frame),
+            Err(TreeError::IndependentJoints {
+                expected: 2,
+                found: 1
+            })
+        );
+        assert_eq!(
+            PoeTree::<f64, 1, 1>::new(
+                [TreeJoint::new(slide, None)],
+                [TreeFrame::new(Some(1), Se3::identity())]
+            ),
+            Err(TreeError::FrameParent {
+                frame: 0,
+                parent: 1
+            })
+        );
+        let reflected = Se3::from_parts(
+            Matrix3::from_diagonal(&Vector3::new(1.0, 1.0, -1.0)),
+            Vector3::zeros(),
+        );
+        assert_eq!(
+            PoeTree::<f64, 1, 1>::new(
+                [TreeJoint::new(slide, None)],
+                [TreeFrame::new(None, reflected)]
+            ),
+            Err(TreeError::FrameHomePose {
+                frame: 0,
+                error: PoseError::Reflection { determinant: -1.0 }
+            })
+        );
+    }
+
+    #[test]
+    fn tree_errors_name_the_joint_or_frame() {
+        use crate::test_util::displayed;
+        let cases: [(TreeError, &str); 6] = [
+            (
+                TreeError::MimicMaster {
+                    index: 1,
+                    master: 1,
+                },
+                "joint 2: mimic master joint 2 is not another joint of the tree",
+            ),
+            (
+                TreeError::MimicLoop { index: 0 },
+                "joint 1: its mimic masters run in a loop",
+            ),
+            (
+                TreeError::MimicNotFinite {
+                    index: 2,
+                    key: "multiplier",
+                    value: f64::INFINITY,
+                },
+                "joint 3: mimic multiplier must be finite, found inf",
+            ),
+            (
+                TreeError::IndependentJoints {
+                    expected: 3,
+                    found: 2,
+                },
+                "expected 3 joints that are not mimic joints (the length of theta), found 2",
+            ),
+            (
+                TreeError::FrameParent {
+                    frame: 0,
+                    parent: 4,
+                },
+                "frame 1: parent joint 5 is not a joint of the tree",
+            ),
+            (
+                TreeError::FrameHomePose {
+                    frame: 1,
+                    error: PoseError::Reflection { determinant: -1.0 },
+                },
+                "frame 2: g0: rotation has determinant -1, expected +1 (it is a reflection)",
+            ),
+        ];
+        for (error, expected) in cases {
+            assert_eq!(displayed(&error).as_str(), expected);
+        }
+    }
+
+    #[test]
+    fn f32_tree_agrees_with_f64() {
+        let mut rng = Lcg::new(75);
+        let tree = random_tree::<4, 3, 5>(&mut rng);
+        let joints = tree.joints().map(|joint| {
+            let mut cast = TreeJoint::new(
+                Joint {
+                    kind: match joint.joint.kind {
+                        crate::chain::joint::JointKind::Helical { pitch } => {
+                            crate::chain::joint::JointKind::Helical {
+                                pitch: pitch as f32,
+                            }
+                        }
+                        crate::chain::joint::JointKind::Revolute => {
+                            crate::chain::joint::JointKind::Revolute
+                        }
+                        crate::chain::joint::JointKind::Prismatic => {
+                            crate::chain::joint::JointKind::Prismatic
+                        }
+                    },
+                    axis: joint.joint.axis.cast(),
+                    point: joint.joint.point.cast(),
+                    limits: None,
+                },
+                joint.parent,
+            );
+            cast.mimic = joint
+                .mimic
+                .map(|m| Mimic::new(m.master, m.multiplier as f32, m.offset as f32));
+            cast
+        });
+        let frames = tree.frames().map(|frame| {
+            let home = Se3::from_parts(
+                frame.home_pose.rotation.cast(),
+                frame.home_pose.translation.cast(),
+            );
+            TreeFrame::new(frame.parent, home)
+        });
+        let tree32 = PoeTree::<f32, 4, 3, 5>::new(joints, frames).unwrap();
+        let theta = random_theta::<4>(&mut rng);
+        let all = tree.frame_kinematics(&theta);
+        let all32 = tree32.frame_kinematics(&theta.map(|angle| angle as f32));
+        for (one, one32) in all.iter().zip(&all32) {
+            assert!(
+                (one32.pose.to_homogeneous().cast::<f64>() - one.pose.to_homogeneous()).amax()
+                    < 1e-3
+            );
+            assert!((one32.spatial_jacobian.cast::<f64>() - one.spatial_jacobian).amax() < 1e-3);
+        }
+    }
+}
