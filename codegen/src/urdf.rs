@@ -174,6 +174,77 @@ impl<'a, 'input> Reader<'a, 'input> {
             rpy.unwrap_or(Some([0.0; 3]))?,
         ))
     }
+
+    /// The moving joint `joint` whose frame at θ = 0 in the base frame is
+    /// `frame`: its axis (or direction) in the base frame, its frame's origin
+    /// as the point q, its limits.
+    fn moving_joint(
+        &mut self,
+        joint: &UrdfJoint<'a, 'input>,
+        frame: &Transform,
+    ) -> Option<JointDescription> {
+        let what = format!("joint `{}`", joint.name);
+        let start = joint.node.range().start;
+        let axis_node = child(joint.node, "axis");
+        let axis = match axis_node {
+            Some(node) if node.has_attribute("xyz") => {
+                self.numbers::<3>(node, "xyz", &format!("{what}: axis"))?
+            }
+            _ => [1.0, 0.0, 0.0],
+        };
+        let norm = axis.iter().map(|x| x * x).sum::<f64>().sqrt();
+        if (norm - 1.0).abs() > crate::attr::UNIT_TOLERANCE {
+            let found = if norm == 0.0 {
+                "the zero vector".to_string()
+            } else {
+                format!("norm {norm:.9}")
+            };
+            let offset = axis_node.map_or(start, |n| n.range().start);
+            self.error(
+                offset,
+                format!(
+                    "{what}: axis xyz must be a unit vector, found {found} \
+                     (screwgen does not normalize axes: write the digits)"
+                ),
+            );
+            return None;
+        }
+        let limit = child(joint.node, "limit").filter(|_| joint.kind != "continuous");
+        let limits = match limit {
+            Some(limit) => {
+                let lower = limit
+                    .has_attribute("lower")
+                    .then(|| self.numbers::<1>(limit, "lower", &format!("{what}: limit")));
+                let upper = limit
+                    .has_attribute("upper")
+                    .then(|| self.numbers::<1>(limit, "upper", &format!("{what}: limit")));
+                // URDF: lower and upper default to 0.
+                let (Some(lower), Some(upper)) =
+                    (lower.unwrap_or(Some([0.0])), upper.unwrap_or(Some([0.0])))
+                else {
+                    return None;
+                };
+                Some([lower[0], upper[0]])
+            }
+            None => None,
+        };
+        let direction = frame.rotate(axis);
+        let motion = match joint.kind {
+            "prismatic" => MotionDescription::Prismatic { v: direction },
+            _ => MotionDescription::Revolute {
+                omega: direction,
+                q: frame.translation,
+            },
+        };
+        Some(JointDescription {
+            name: Some(joint.name.to_string()),
+            motion,
+            limits,
+            location: self.at(start),
+            axis_location: axis_node.and_then(|n| self.at(n.range().start)),
+            limits_location: limit.and_then(|n| self.at(n.range().start)),
+        })
+    }
 }
 
 fn child<'a, 'input>(node: Node<'a, 'input>, tag: &str) -> Option<Node<'a, 'input>> {
@@ -238,6 +309,112 @@ fn parse(text: &str) -> Result<Document<'_>, Vec<Diagnostic>> {
     Ok(document)
 }
 
+/// A URDF's links and joints, read and checked as a tree.
+struct Robot<'a, 'input> {
+    /// The links, in the order written.
+    link_names: Vec<&'a str>,
+    /// The joints, in the order written.
+    joints: Vec<UrdfJoint<'a, 'input>>,
+    /// The joint above each link (the root has none).
+    parent_joint: HashMap<&'a str, usize>,
+}
+
+/// The links and joints of the document, or `None` with the problems in
+/// `reader`: a missing attribute; a link or joint name written twice (a name
+/// must say which one it means); a link that is the child of two joints; a
+/// cycle of joints (every link on it has a parent, so no walk up ends).
+fn read_robot<'a, 'input>(reader: &mut Reader<'a, 'input>) -> Option<Robot<'a, 'input>> {
+    let robot = reader.document.root_element();
+    let mut link_names: Vec<&str> = Vec::new();
+    for link in robot
+        .children()
+        .filter(|c| c.is_element() && c.has_tag_name("link"))
+    {
+        if let Some(name) = reader.required(link, "name", "a `<link>`") {
+            if link_names.contains(&name) {
+                reader.error(
+                    link.range().start,
+                    format!("link `{name}` is defined twice; link names must be unique"),
+                );
+            }
+            link_names.push(name);
+        }
+    }
+    let mut joints: Vec<UrdfJoint> = Vec::new();
+    for node in robot
+        .children()
+        .filter(|c| c.is_element() && c.has_tag_name("joint"))
+    {
+        let name = reader.required(node, "name", "a `<joint>`");
+        let what = format!("joint `{}`", name.unwrap_or("?"));
+        let kind = reader.required(node, "type", &what);
+        let parent = reader.link_of(node, "parent", &what);
+        let child = reader.link_of(node, "child", &what);
+        if let (Some(name), Some(kind), Some(parent), Some(child)) = (name, kind, parent, child) {
+            if joints.iter().any(|joint| joint.name == name) {
+                reader.error(
+                    node.range().start,
+                    format!("joint `{name}` is defined twice; joint names must be unique"),
+                );
+            }
+            joints.push(UrdfJoint {
+                node,
+                name,
+                kind,
+                parent,
+                child,
+            });
+        }
+    }
+    if !reader.diagnostics.is_empty() {
+        return None;
+    }
+    // The joint above each link; a link with two is not a tree.
+    let mut parent_joint: HashMap<&str, usize> = HashMap::new();
+    for (index, joint) in joints.iter().enumerate() {
+        if let Some(&other) = parent_joint.get(joint.child) {
+            let message = format!(
+                "link `{}` is the child of both joint `{}` and joint `{}`; a URDF is a tree",
+                joint.child, joints[other].name, joint.name
+            );
+            reader.error(joint.node.range().start, message);
+            return None;
+        }
+        parent_joint.insert(joint.child, index);
+    }
+    // Walking up from any link must end at a root within as many steps as
+    // there are joints.
+    for (index, joint) in joints.iter().enumerate() {
+        let mut cycle = vec![index];
+        let mut link = joint.parent;
+        while let Some(&above) = parent_joint.get(link) {
+            if above == index {
+                let names: Vec<String> = cycle
+                    .iter()
+                    .rev()
+                    .map(|&j| format!("`{}`", joints[j].name))
+                    .collect();
+                let message = format!(
+                    "the joints {} form a cycle; a URDF is a tree with one root link",
+                    names.join(" → ")
+                );
+                reader.error(joint.node.range().start, message);
+                return None;
+            }
+            if cycle.len() > joints.len() {
+                break;
+            }
+            cycle.push(above);
+            link = joints[above].parent;
+        }
+    }
+    Some(Robot {
+        link_names,
+        joints,
+        parent_joint,
+    })
+}
+
 /// The serial chain of the URDF `text` from link `base` to link `tip`.
 ///
 /// # Errors
@@ -276,36 +453,14 @@ pub fn from_urdf(text: &str, base: &str, tip: &str) -> Result<Description, Vec<D
         document: &document,
         diagnostics: Vec::new(),
     };
-    let robot = document.root_element();
-    let link_names: Vec<&str> = robot
-        .children()
-        .filter(|c| c.is_element() && c.has_tag_name("link"))
-        .filter_map(|link| reader.required(link, "name", "a `<link>`"))
-        .collect();
-    let mut joints = Vec::new();
-    for node in robot
-        .children()
-        .filter(|c| c.is_element() && c.has_tag_name("joint"))
-    {
-        let name = reader.required(node, "name", "a `<joint>`");
-        let what = format!("joint `{}`", name.unwrap_or("?"));
-        let kind = reader.required(node, "type", &what);
-        let parent = reader.link_of(node, "parent", &what);
-        let child = reader.link_of(node, "child", &what);
-        if let (Some(name), Some(kind), Some(parent), Some(child)) = (name, kind, parent, child) {
-            joints.push(UrdfJoint {
-                node,
-                name,
-                kind,
-                parent,
-                child,
-            });
-        }
-    }
-    if !reader.diagnostics.is_empty() {
+    let Some(robot) = read_robot(&mut reader) else {
         return Err(reader.diagnostics);
-    }
-
+    };
+    let Robot {
+        link_names,
+        joints,
+        parent_joint,
+    } = robot;
     let mut missing = false;
     for (subject, link) in [(Subject::Base, base), (Subject::Tip, tip)] {
         if !link_names.contains(&link) {
@@ -327,19 +482,6 @@ pub fn from_urdf(text: &str, base: &str, tip: &str) -> Result<Description, Vec<D
         return Err(reader.diagnostics);
     }
 
-    // The joint above each link; a link with two is not a tree.
-    let mut parent_joint: HashMap<&str, usize> = HashMap::new();
-    for (index, joint) in joints.iter().enumerate() {
-        if let Some(&other) = parent_joint.get(joint.child) {
-            let message = format!(
-                "link `{}` is the child of both joint `{}` and joint `{}`; a URDF is a tree",
-                joint.child, joints[other].name, joint.name
-            );
-            reader.error(joint.node.range().start, message);
-            return Err(reader.diagnostics);
-        }
-        parent_joint.insert(joint.child, index);
-    }
     let mut path = Vec::new();
     let mut link = tip;
     while link != base {
@@ -397,7 +539,9 @@ pub fn from_urdf(text: &str, base: &str, tip: &str) -> Result<Description, Vec<D
             reader.error(start, message);
             continue;
         }
-        if let Some(mimic) = child(joint.node, "mimic") {
+        // A fixed joint with a leftover `<mimic>` (TALOS) is fixed.
+        let mimic = child(joint.node, "mimic").filter(|_| joint.kind != "fixed");
+        if let Some(mimic) = mimic {
             let of = mimic.attribute("joint").unwrap_or("another joint");
             let message = format!(
                 "{what} mimics `{of}`: mimic joints are not supported; a product-of-exponentials \
@@ -413,68 +557,9 @@ pub fn from_urdf(text: &str, base: &str, tip: &str) -> Result<Description, Vec<D
         if joint.kind == "fixed" {
             continue;
         }
-        let axis_node = child(joint.node, "axis");
-        let axis = match axis_node {
-            Some(node) if node.has_attribute("xyz") => {
-                let Some(axis) = reader.numbers::<3>(node, "xyz", &format!("{what}: axis")) else {
-                    continue;
-                };
-                axis
-            }
-            _ => [1.0, 0.0, 0.0],
-        };
-        let norm = axis.iter().map(|x| x * x).sum::<f64>().sqrt();
-        if (norm - 1.0).abs() > crate::attr::UNIT_TOLERANCE {
-            let found = if norm == 0.0 {
-                "the zero vector".to_string()
-            } else {
-                format!("norm {norm:.9}")
-            };
-            let offset = axis_node.map_or(start, |n| n.range().start);
-            reader.error(
-                offset,
-                format!(
-                    "{what}: axis xyz must be a unit vector, found {found} \
-                     (screwgen does not normalize axes: write the digits)"
-                ),
-            );
-            continue;
+        if let Some(joint) = reader.moving_joint(joint, &frame) {
+            description.push(joint);
         }
-        let limit = child(joint.node, "limit").filter(|_| joint.kind != "continuous");
-        let limits = match limit {
-            Some(limit) => {
-                let lower = limit
-                    .has_attribute("lower")
-                    .then(|| reader.numbers::<1>(limit, "lower", &format!("{what}: limit")));
-                let upper = limit
-                    .has_attribute("upper")
-                    .then(|| reader.numbers::<1>(limit, "upper", &format!("{what}: limit")));
-                // URDF: lower and upper default to 0.
-                let (Some(lower), Some(upper)) =
-                    (lower.unwrap_or(Some([0.0])), upper.unwrap_or(Some([0.0])))
-                else {
-                    continue;
-                };
-                Some([lower[0], upper[0]])
-            }
-            None => None,
-        };
-        let direction = frame.rotate(axis);
-        let motion = match joint.kind {
-            "prismatic" => MotionDescription::Prismatic { v: direction },
-            _ => MotionDescription::Revolute {
-                omega: direction,
-                q: frame.translation,
-            },
-        };
-        description.push(JointDescription {
-            name: Some(joint.name.to_string()),
-            motion,
-            limits,
-            location: reader.at(start),
-            axis_location: axis_node.and_then(|n| reader.at(n.range().start)),
-            limits_location: limit.and_then(|n| reader.at(n.range().start)),
-        });
     }
     if !reader.diagnostics.is_empty() {
         return Err(reader.diagnostics);
@@ -646,5 +731,49 @@ mod tests {
              `l1`, `l2`, `l3`, `tool`, `finger`"
         );
         assert_eq!(errors[1].subject, Subject::Tip);
+    }
+    #[test]
+    fn duplicate_names_and_cycles_are_errors() {
+        let joint = |name: &str, parent: &str, child: &str| {
+            format!(
+                r#"<joint name="{name}" type="continuous"><parent link="{parent}"/><child link="{child}"/><axis xyz="0 0 1"/></joint>"#
+            )
+        };
+        let robot = |body: String| format!(r#"<robot name="r">{body}</robot>"#);
+        let links = r#"<link name="l1"/><link name="l2"/><link name="l3"/>"#;
+        // l1 → l2 → l3 → l1: no root, even with the base on the cycle.
+        let cyclic = robot(format!(
+            "{links}{}{}{}",
+            joint("a", "l1", "l2"),
+            joint("b", "l2", "l3"),
+            joint("c", "l3", "l1")
+        ));
+        assert_eq!(
+            messages(&cyclic, "l2", "l1"),
+            ["arm.urdf:1:68: the joints `b` → `c` → `a` form a cycle; a URDF is a tree with one root link"]
+        );
+        let twice = robot(format!(
+            r#"{links}<link name="l2"/>{}{}"#,
+            joint("a", "l1", "l2"),
+            joint("a", "l2", "l3")
+        ));
+        assert_eq!(
+            messages(&twice, "l1", "l3"),
+            [
+                "arm.urdf:1:68: link `l2` is defined twice; link names must be unique",
+                "arm.urdf:1:183: joint `a` is defined twice; joint names must be unique"
+            ]
+        );
+    }
+
+    #[test]
+    fn a_fixed_joint_with_a_leftover_mimic_is_fixed() {
+        let urdf = r#"<robot name="r"><link name="a"/><link name="b"/><link name="c"/>
+            <joint name="j" type="continuous"><parent link="a"/><child link="b"/></joint>
+            <joint name="f" type="fixed"><parent link="b"/><child link="c"/>
+              <origin xyz="0 0 1"/><mimic joint="j" multiplier="1"/></joint></robot>"#;
+        let chain = from_urdf(urdf, "a", "c").unwrap();
+        assert_eq!(chain.joints.len(), 1);
+        assert_eq!(chain.translation, [0.0, 0.0, 1.0]);
     }
 }
