@@ -46,7 +46,9 @@ fn track(with_bias: bool) -> (f64, f64) {
         let jacobian = arm.hybrid_jacobian(&theta, &Vector3::zeros());
         let twist = jacobian * SVector::from(rates);
         let mut error = Vector6::zeros();
-        error.fixed_rows_mut::<3>(0).copy_from(&(position - pose.translation));
+        error
+            .fixed_rows_mut::<3>(0)
+            .copy_from(&(position - pose.translation));
         let turn = so3_log(&(start.rotation * pose.rotation.transpose()));
         error.fixed_rows_mut::<3>(3).copy_from(&turn);
         let mut desired_twist = Vector6::zeros();
