@@ -28,7 +28,11 @@ pub struct LanePose<T: Scalar> {
 ///
 /// # Example
 ///
-/// ```
+/// The derive emits this impl when screwgen has its `simd` feature (the
+/// example runs only then).
+///
+#[cfg_attr(feature = "simd", doc = "```")]
+#[cfg_attr(not(feature = "simd"), doc = "```ignore")]
 /// use screwgen::{Chain, Kinematics, LaneChain};
 ///
 /// #[derive(Kinematics)]
