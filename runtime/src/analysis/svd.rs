@@ -78,6 +78,8 @@ impl<T: Real, const M: usize, const N: usize> JacobianSvd<T, M, N> {
     /// The decomposition of `jacobian`.
     ///
     /// Errors: [`JacobianError::NotFinite`] for a NaN or infinite entry,
+    /// [`JacobianError::NotRepresentable`] if a singular value is beyond the
+    /// range of the scalar (entries near it, as two of 1.5e308 in a row),
     /// [`JacobianError::NoConvergence`] if the iteration did not converge
     /// (not seen on finite input).
     ///
@@ -118,16 +120,16 @@ impl<T: Real, const M: usize, const N: usize> JacobianSvd<T, M, N> {
         // rescaled where their squares would underflow (`pair`), as LAPACK
         // does, so their singular values keep their relative accuracy.
         let scale = power_of_two_below(scale);
+        // Below this norm (~4e-307 of the largest entry in f64) a column
+        // is within reach of the subnormal range, where no relative
+        // accuracy is left to keep: it is not rotated, and counts as zero.
+        let negligible = smallest_normal::<T>() * constant(16.0);
         let mut columns: SMatrix<T, N, M> = jacobian.transpose();
         let mut left = SMatrix::<T, M, M>::identity();
         if scale > zero {
             columns /= scale;
             let eps = epsilon::<T>();
             let orthogonal = eps * constant::<T>(M.max(N) as f64);
-            // Below this norm (~4e-307 of the largest entry in f64) a
-            // column is within reach of the subnormal range, where no
-            // relative accuracy is left to keep: it is not rotated.
-            let negligible = smallest_normal::<T>() * constant(16.0);
             let mut converged = false;
             for _ in 0..MAX_SWEEPS {
                 let mut rotated = false;
@@ -167,11 +169,14 @@ impl<T: Real, const M: usize, const N: usize> JacobianSvd<T, M, N> {
         let mut singular_values = SVector::<T, M>::zeros();
         let mut right = SMatrix::<T, N, M>::zeros();
         for i in 0..M.min(N) {
-            if norms[i] > zero {
+            if norms[i] > negligible {
                 singular_values[i] = norms[i] * scale;
                 right.set_column(i, &(columns.column(i) / norms[i]));
             }
         }
+        // Finite entries near the top of the range can have a σ beyond it
+        // (two entries of 1.5e308 in a row).
+        check_representable("singular value", &singular_values)?;
         Ok(Self {
             singular_values,
             left,
@@ -647,12 +652,19 @@ fn rotate<T: Real, const M: usize, const N: usize>(
     }
     // tan of the rotation angle: the smaller root of t² + 2ζt − 1 = 0.
     let magnitude = zeta.abs();
-    let root = if magnitude > one / epsilon::<T>() {
-        magnitude
+    let sign = if zeta < T::zero() { -one } else { one };
+    // For |ζ| beyond 1/ε, t = 1 / (2|ζ|) (not 1 / (|ζ| + |ζ|), which
+    // overflows to a zero t near the top of the range).
+    let t = if magnitude > one / epsilon::<T>() {
+        sign * (constant::<T>(0.5) / magnitude)
     } else {
-        (one + zeta * zeta).sqrt()
+        sign / (magnitude + (one + zeta * zeta).sqrt())
     };
-    let t = if zeta < T::zero() { -one } else { one } / (magnitude + root);
+    if t == T::zero() {
+        // A rotation by an angle below the smallest subnormal: the columns
+        // are orthogonal to the precision of T.
+        return false;
+    }
     let c = one / (one + t * t).sqrt();
     let s = c * t;
     for r in 0..N {
@@ -981,6 +993,20 @@ mod tests {
         ]));
         let relative = JacobianSvd::new(&spread).unwrap().manipulability() / 1e60 - 1.0;
         assert!(relative.abs() < 1e-14, "{relative:e}");
+        // A σ beyond the range is an error, not ∞ (found by the fuzzer).
+        let error = JacobianSvd::new(&Matrix2::new(1.5e308, 1.5e308, 0.0, 1.0)).unwrap_err();
+        assert_eq!(
+            error,
+            JacobianError::NotRepresentable {
+                name: "singular value",
+                index: 0
+            }
+        );
+        // Rows in the subnormal range relative to the largest count as zero
+        // (found by the `svd` fuzz target: their V columns were not unit).
+        let svd = JacobianSvd::new(&Matrix2::new(1.0, 0.0, 1e-320, 3e-321)).unwrap();
+        assert_eq!(svd.singular_values().as_slice(), &[1.0, 0.0]);
+        assert_eq!(svd.right_singular_vectors().column(1).amax(), 0.0);
         // ... and a zero singular value gives 0, not ∞ · 0 = NaN.
         let singular = Matrix6::from_diagonal(&SVector::from([1e300, 1e300, 1e300, 1.0, 0.0, 1.0]));
         assert_eq!(JacobianSvd::new(&singular).unwrap().manipulability(), 0.0);
@@ -1009,6 +1035,40 @@ mod tests {
             let smallest = svd.smallest_singular_value();
             assert!(smallest > 1e-151 && smallest < 1e-148, "{smallest:e}");
         }
+    }
+
+    /// Found by the `solve` fuzz target: a row of 1e-306 against one of 1:
+    /// the rotation's ζ was near the top of the range, |ζ| + |ζ| overflowed,
+    /// t came out 0 and the same no-op rotation repeated for 64 sweeps
+    /// (`NoConvergence` on finite input).
+    #[test]
+    fn rotations_near_the_ends_of_the_range_converge() {
+        let mut jacobian = Matrix6::<f64>::zeros();
+        jacobian[(0, 0)] = 0.5;
+        for column in 2..6 {
+            jacobian[(0, column)] = 0.000_476_792_279_411_764_7;
+        }
+        jacobian[(1, 0)] = 1.738_175_343_586_802e-307;
+        jacobian[(2, 1)] = 4.753_270_571_76e-312;
+        jacobian[(3, 3)] = 3.469_887_517_386_4e-310;
+        jacobian[(4, 0)] = 3.395_193_265_54e-313;
+        jacobian[(4, 5)] = 1.802_266_366_917_034e-306;
+        jacobian[(5, 2)] = 4.778_309_726_736_481e-299;
+        let svd = JacobianSvd::new(&jacobian).unwrap();
+        let u = svd.left_singular_vectors();
+        assert!((u.transpose() * u - Matrix6::identity()).amax() < 1e-14);
+        // Row by row: the tiny rows are reconstructed to their own scale
+        // where they are normal numbers.
+        let product = u
+            * Matrix6::from_diagonal(svd.singular_values())
+            * svd.right_singular_vectors().transpose();
+        assert!((product - jacobian).amax() < 1e-16);
+        // Row 6 against row 1 (cos ≈ 9.5e-4): σ_2 = 4.778e-299 · sin, to
+        // relative accuracy.
+        let row = jacobian.row(0);
+        let cosine = row[2] / row.norm();
+        let expected = 4.778_309_726_736_481e-299 * (1.0 - cosine * cosine).sqrt();
+        assert!((svd.singular_values()[1] / expected - 1.0).abs() < 1e-12);
     }
 
     #[test]
