@@ -43,6 +43,23 @@ pub struct PoseAndJacobians<T: Real, const N: usize> {
     pub body_jacobian: SMatrix<T, 6, N>,
 }
 
+impl<T: Real, const N: usize> PoseAndJacobians<T, N> {
+    /// The three from g_e and J^s, with J^b = Ad⁻¹_{g_e} J^s column by
+    /// column (the run-time evaluators' route).
+    pub(crate) fn from_spatial(pose: Se3<T>, spatial_jacobian: SMatrix<T, 6, N>) -> Self {
+        let mut body_jacobian = SMatrix::<T, 6, N>::zeros();
+        for index in 0..N {
+            let column = spatial_jacobian.column(index).into_owned();
+            body_jacobian.set_column(index, &pose.inverse_adjoint_apply(&column));
+        }
+        Self {
+            pose,
+            spatial_jacobian,
+            body_jacobian,
+        }
+    }
+}
+
 /// A serial chain of `N` one-degree-of-freedom joints in product-of-exponentials form.
 ///
 /// With ξ_i the twist [v; ω] of joint i at θ = 0 in the base frame and g0

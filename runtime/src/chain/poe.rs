@@ -245,16 +245,7 @@ impl<T: Real, const N: usize> Chain<N> for PoeChain<T, N> {
             prefix = prefix * joint.exp(angle);
         }
         let pose = prefix * self.home_pose;
-        let mut body_jacobian = SMatrix::<T, 6, N>::zeros();
-        for index in 0..N {
-            let column = spatial_jacobian.column(index).into_owned();
-            body_jacobian.set_column(index, &pose.inverse_adjoint_apply(&column));
-        }
-        PoseAndJacobians {
-            pose,
-            spatial_jacobian,
-            body_jacobian,
-        }
+        PoseAndJacobians::from_spatial(pose, spatial_jacobian)
     }
 }
 

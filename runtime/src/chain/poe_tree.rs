@@ -587,16 +587,7 @@ impl<T: Real, const N: usize, const F: usize, const J: usize> Tree<N, F> for Poe
             prefix = prefix * joint.exp(angles[j]);
         }
         let pose = prefix * frame.home_pose;
-        let mut body_jacobian = SMatrix::<T, 6, N>::zeros();
-        for i in 0..N {
-            let column = spatial_jacobian.column(i).into_owned();
-            body_jacobian.set_column(i, &pose.inverse_adjoint_apply(&column));
-        }
-        PoseAndJacobians {
-            pose,
-            spatial_jacobian,
-            body_jacobian,
-        }
+        PoseAndJacobians::from_spatial(pose, spatial_jacobian)
     }
 
     /// The limits of the independent joints, in the order of θ.
