@@ -184,3 +184,20 @@ pub(crate) fn displayed(value: &dyn core::fmt::Display) -> Buffer {
     write!(buffer, "{value}").unwrap();
     buffer
 }
+
+/// `joint` in `f32`, without limits (the f32-against-f64 tests).
+pub(crate) fn joint_as_f32(joint: &Joint<f64>) -> Joint<f32> {
+    use crate::chain::joint::JointKind;
+    Joint {
+        kind: match joint.kind {
+            JointKind::Helical { pitch } => JointKind::Helical {
+                pitch: pitch as f32,
+            },
+            JointKind::Revolute => JointKind::Revolute,
+            JointKind::Prismatic => JointKind::Prismatic,
+        },
+        axis: joint.axis.cast(),
+        point: joint.point.cast(),
+        limits: None,
+    }
+}

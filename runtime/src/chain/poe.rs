@@ -491,24 +491,7 @@ mod tests {
         let mut rng = Lcg::new(58);
         let chain = random_chain::<6>(&mut rng, &[Kind::Any]);
         let theta = random_theta::<6>(&mut rng);
-        let mut joints32 = [Joint::prismatic(Vector3::<f32>::x()); 6];
-        for (joint32, joint) in joints32.iter_mut().zip(chain.joints()) {
-            joint32.kind = match joint.kind {
-                crate::chain::joint::JointKind::Helical { pitch } => {
-                    crate::chain::joint::JointKind::Helical {
-                        pitch: pitch as f32,
-                    }
-                }
-                crate::chain::joint::JointKind::Revolute => {
-                    crate::chain::joint::JointKind::Revolute
-                }
-                crate::chain::joint::JointKind::Prismatic => {
-                    crate::chain::joint::JointKind::Prismatic
-                }
-            };
-            joint32.axis = joint.axis.cast();
-            joint32.point = joint.point.cast();
-        }
+        let joints32 = core::array::from_fn(|i| crate::test_util::joint_as_f32(&chain.joints()[i]));
         let home = chain.home_pose();
         let home32 = Se3::from_parts(home.rotation.cast(), home.translation.cast());
         let chain32 = PoeChain::new(joints32, home32).unwrap();

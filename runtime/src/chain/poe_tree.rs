@@ -968,27 +968,8 @@ mod tests {
         let mut rng = Lcg::new(75);
         let tree = random_tree::<4, 3, 5>(&mut rng);
         let joints = tree.joints().map(|joint| {
-            let mut cast = TreeJoint::new(
-                Joint {
-                    kind: match joint.joint.kind {
-                        crate::chain::joint::JointKind::Helical { pitch } => {
-                            crate::chain::joint::JointKind::Helical {
-                                pitch: pitch as f32,
-                            }
-                        }
-                        crate::chain::joint::JointKind::Revolute => {
-                            crate::chain::joint::JointKind::Revolute
-                        }
-                        crate::chain::joint::JointKind::Prismatic => {
-                            crate::chain::joint::JointKind::Prismatic
-                        }
-                    },
-                    axis: joint.joint.axis.cast(),
-                    point: joint.joint.point.cast(),
-                    limits: None,
-                },
-                joint.parent,
-            );
+            let mut cast =
+                TreeJoint::new(crate::test_util::joint_as_f32(&joint.joint), joint.parent);
             cast.mimic = joint
                 .mimic
                 .map(|m| Mimic::new(m.master, m.multiplier as f32, m.offset as f32));
