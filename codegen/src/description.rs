@@ -191,25 +191,53 @@ struct JointTable {
     kind: Spanned<String>,
     #[serde(default)]
     name: Option<String>,
+    // Vectors are read at any length and counted afterwards, so that a
+    // wrong length names its key and the count (serde's fixed-size arrays
+    // would say "invalid length 2, expected an array of length 3").
     #[serde(default)]
-    omega: Option<Spanned<[f64; 3]>>,
+    omega: Option<Spanned<Vec<f64>>>,
     #[serde(default)]
-    q: Option<Spanned<[f64; 3]>>,
+    q: Option<Spanned<Vec<f64>>>,
     #[serde(default)]
-    v: Option<Spanned<[f64; 3]>>,
+    v: Option<Spanned<Vec<f64>>>,
     #[serde(default)]
     pitch: Option<Spanned<f64>>,
     #[serde(default)]
-    limits: Option<Spanned<[f64; 2]>>,
+    limits: Option<Spanned<Vec<f64>>>,
 }
 
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
 struct PoseTable {
     #[serde(default)]
-    rotation: Option<[[f64; 3]; 3]>,
+    rotation: Option<Spanned<Vec<Spanned<Vec<f64>>>>>,
     #[serde(default)]
-    translation: Option<[f64; 3]>,
+    translation: Option<Spanned<Vec<f64>>>,
+}
+
+/// The `K` numbers of a vector written under `key`, or an error at the
+/// vector naming the key and both counts.
+fn components<const K: usize>(
+    text: &str,
+    label: &str,
+    key: &str,
+    value: &Spanned<Vec<f64>>,
+    diagnostics: &mut Vec<Diagnostic>,
+) -> Option<[f64; K]> {
+    let numbers = value.get_ref();
+    match <[f64; K]>::try_from(numbers.as_slice()) {
+        Ok(array) => Some(array),
+        Err(_) => {
+            diagnostics.push(Diagnostic::in_file(
+                Some(Location::of(text, value.span().start)),
+                format!(
+                    "{label}`{key}` needs {K} components, found {}",
+                    numbers.len()
+                ),
+            ));
+            None
+        }
+    }
 }
 
 /// The joint types of the schema.
@@ -265,11 +293,14 @@ pub fn from_toml(text: &str) -> Result<Description, Vec<Diagnostic>> {
         Some(pose) => {
             let location = at(pose.span());
             let pose = pose.into_inner();
-            (
-                pose.rotation.unwrap_or(IDENTITY),
-                pose.translation.unwrap_or([0.0; 3]),
-                location,
-            )
+            let rotation = pose.rotation.map_or(IDENTITY, |rows| {
+                rotation_rows(text, &rows, &mut diagnostics).unwrap_or(IDENTITY)
+            });
+            let translation = pose.translation.map_or([0.0; 3], |translation| {
+                components(text, "g0: ", "translation", &translation, &mut diagnostics)
+                    .unwrap_or([0.0; 3])
+            });
+            (rotation, translation, location)
         }
         None => (IDENTITY, [0.0; 3], None),
     };
@@ -282,6 +313,34 @@ pub fn from_toml(text: &str) -> Result<Description, Vec<Diagnostic>> {
         translation,
         home_pose_location,
     })
+}
+
+/// g0's rotation by rows: three rows of three numbers.
+fn rotation_rows(
+    text: &str,
+    rows: &Spanned<Vec<Spanned<Vec<f64>>>>,
+    diagnostics: &mut Vec<Diagnostic>,
+) -> Option<[[f64; 3]; 3]> {
+    let Ok(rows) = <&[Spanned<Vec<f64>>; 3]>::try_from(rows.get_ref().as_slice()) else {
+        diagnostics.push(Diagnostic::in_file(
+            Some(Location::of(text, rows.span().start)),
+            format!(
+                "g0: `rotation` needs 3 rows, found {}",
+                rows.get_ref().len()
+            ),
+        ));
+        return None;
+    };
+    let mut matrix = IDENTITY;
+    let mut complete = true;
+    for (index, row) in rows.iter().enumerate() {
+        let label = format!("g0: row {} of ", index + 1);
+        match components(text, &label, "rotation", row, diagnostics) {
+            Some(row) => matrix[index] = row,
+            None => complete = false,
+        }
+    }
+    complete.then_some(matrix)
 }
 
 fn toml_joint(
@@ -341,24 +400,36 @@ fn toml_joint(
             _ => {}
         }
     }
-    if !complete {
+    let label = format!("{label}: ");
+    let mut vector = |key: &str, value: &Option<Spanned<Vec<f64>>>| {
+        value.as_ref().map_or(Some([0.0; 3]), |value| {
+            components::<3>(text, &label, key, value, diagnostics)
+        })
+    };
+    let (omega, q, v) = (
+        vector(attr::OMEGA, &joint.omega),
+        vector(attr::Q, &joint.q),
+        vector(attr::V, &joint.v),
+    );
+    let limits = match &joint.limits {
+        Some(limits) => components::<2>(text, &label, "limits", limits, diagnostics).map(Some),
+        None => Some(None),
+    };
+    let (Some(omega), Some(q), Some(v), Some(limits), true) = (omega, q, v, limits, complete)
+    else {
         return None;
-    }
-    let value = |v: Option<Spanned<[f64; 3]>>| v.map_or([0.0; 3], Spanned::into_inner);
+    };
     let axis_location = joint
         .omega
         .as_ref()
         .or(joint.v.as_ref())
         .and_then(|v| at(v.span()));
     let motion = match kind {
-        attr::REVOLUTE => MotionDescription::Revolute {
-            omega: value(joint.omega),
-            q: value(joint.q),
-        },
-        attr::PRISMATIC => MotionDescription::Prismatic { v: value(joint.v) },
+        attr::REVOLUTE => MotionDescription::Revolute { omega, q },
+        attr::PRISMATIC => MotionDescription::Prismatic { v },
         _ => MotionDescription::Helical {
-            omega: value(joint.omega),
-            q: value(joint.q),
+            omega,
+            q,
             pitch: joint.pitch.map_or(0.0, Spanned::into_inner),
         },
     };
@@ -366,7 +437,7 @@ fn toml_joint(
         name: joint.name,
         motion,
         limits_location: joint.limits.as_ref().and_then(|l| at(l.span())),
-        limits: joint.limits.map(Spanned::into_inner),
+        limits,
         location,
         axis_location,
     })
@@ -447,7 +518,27 @@ mod tests {
         );
         assert_eq!(
             errors("[[joints]]\ntype = \"revolute\"\nomega = [0, 1]\nq = [0, 0, 0]\n"),
-            ["arm.toml:3:9: invalid length 2, expected an array of length 3"]
+            ["arm.toml:3:9: joint 1: `omega` needs 3 components, found 2"]
+        );
+        // Every wrong length of one file, each at its vector.
+        assert_eq!(
+            errors(
+                "[[joints]]\ntype = \"revolute\"\nomega = [0, 0, 1, 0]\nq = [0]\nlimits = [1]\n\n\
+                 [g0]\nrotation = [[1, 0, 0], [0, 1], [0, 0, 1]]\ntranslation = []\n"
+            ),
+            [
+                "arm.toml:3:9: joint 1: `omega` needs 3 components, found 4",
+                "arm.toml:4:5: joint 1: `q` needs 3 components, found 1",
+                "arm.toml:5:10: joint 1: `limits` needs 2 components, found 1",
+                "arm.toml:8:24: g0: row 2 of `rotation` needs 3 components, found 2",
+                "arm.toml:9:15: g0: `translation` needs 3 components, found 0",
+            ]
+        );
+        assert_eq!(
+            errors(
+                "[[joints]]\ntype = \"prismatic\"\nv = [0, 0, 1]\n[g0]\nrotation = [[1, 0, 0]]\n"
+            ),
+            ["arm.toml:5:12: g0: `rotation` needs 3 rows, found 1"]
         );
         assert_eq!(
             errors("[[joints]]\ntype = \"revolute\"\nomega = [0, 0, 1]\n"),
