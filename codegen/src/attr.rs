@@ -23,6 +23,10 @@ pub const BASE: &str = "base";
 pub const TIP: &str = "tip";
 /// `file = "arm.toml"`: the chain from a TOML file in the run-time evaluator's schema.
 pub const FILE: &str = "file";
+/// `normalize_axes`: axes whose norm is within [`NORMALIZE_TOLERANCE`] of 1
+/// are divided by their norm instead of refused (URDFs written with four
+/// significant digits, `0.7071 0.7071 0`).
+pub const NORMALIZE_AXES: &str = "normalize_axes";
 
 /// The unit axis ω of a revolute or helical joint.
 pub const OMEGA: &str = "omega";
@@ -43,7 +47,17 @@ pub const TRANSLATION: &str = "translation";
 
 /// The items the chain list may hold.
 pub const CHAIN_ITEMS: &[&str] = &[
-    REVOLUTE, PRISMATIC, HELICAL, G0, SCALAR, SNAP, URDF, BASE, TIP, FILE,
+    REVOLUTE,
+    PRISMATIC,
+    HELICAL,
+    G0,
+    SCALAR,
+    SNAP,
+    NORMALIZE_AXES,
+    URDF,
+    BASE,
+    TIP,
+    FILE,
 ];
 /// The items that name a file describing the chain.
 pub const FILE_ITEMS: &[&str] = &[URDF, BASE, TIP, FILE];
@@ -91,6 +105,10 @@ pub fn describe(key: &str) -> &'static str {
 pub const DEFAULT_SNAP: f64 = 1e-9;
 /// How far from 1 the norm of an axis may be.
 pub const UNIT_TOLERANCE: f64 = 1e-9;
+/// How far from 1 the norm of an axis may be with `normalize_axes`: enough
+/// for axes written with three significant digits (`0.707 0.707 0` has norm
+/// 0.99985), far too little to hide a wrong axis.
+pub const NORMALIZE_TOLERANCE: f64 = 1e-3;
 /// How far from orthonormal, with determinant +1, a rotation may be.
 pub const ROTATION_TOLERANCE: f64 = 1e-9;
 

@@ -144,6 +144,33 @@ impl Builder {
         self
     }
 
+    /// Whether axes whose norm is within 1e-3 of 1 are divided by it instead
+    /// of refused (default `false`: an axis must be a unit vector to 1e-9);
+    /// the attribute's `normalize_axes`. For files written with a few
+    /// significant digits, such as a URDF axis `0.7071 0.7071 0`.
+    ///
+    /// # Example
+    ///
+    /// ```
+    /// use screwgen_codegen::Builder;
+    ///
+    /// let dir = std::env::temp_dir().join("screwgen-normalize-axes-doc");
+    /// std::fs::create_dir_all(&dir).unwrap();
+    /// let file = dir.join("diagonal.toml");
+    /// std::fs::write(
+    ///     &file,
+    ///     "[[joints]]\ntype = \"revolute\"\nomega = [0.7071, 0.7071, 0]\nq = [0, 0, 0]\n",
+    /// )
+    /// .unwrap();
+    /// let strict = Builder::from_toml(&file).chain().unwrap_err();
+    /// assert!(strict.messages()[0].contains("add `normalize_axes`"));
+    /// assert!(Builder::from_toml(&file).normalize_axes(true).chain().is_ok());
+    /// ```
+    pub fn normalize_axes(mut self, normalize: bool) -> Self {
+        self.settings.normalize_axes = normalize;
+        self
+    }
+
     /// The struct's doc comment (by default, which file and links it was
     /// generated from).
     pub fn doc(mut self, doc: impl Into<String>) -> Self {

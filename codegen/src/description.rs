@@ -269,8 +269,10 @@ const JOINT_TYPES: &[&str] = &[attr::REVOLUTE, attr::PRISMATIC, attr::HELICAL];
 /// assert_eq!(chain.joints.len(), 1);
 /// assert_eq!(chain.translation, [1.0, 0.0, 0.0]);
 ///
-/// let error = from_toml("[[joints]]\ntype = \"revolute\"\nomega = [0, 1]\n").unwrap_err();
+/// let error = from_toml("[[joints]]\ntype = \"revolute\"\nomega = [0, 1]\nq = [0, 0, 0]\n")
+///     .unwrap_err();
 /// assert_eq!(error[0].location.unwrap().line, 3);
+/// assert_eq!(error[0].message, "joint 1: `omega` needs 3 components, found 2");
 /// ```
 pub fn from_toml(text: &str) -> Result<Description, Vec<Diagnostic>> {
     let at = |span: Range<usize>| Some(Location::of(text, span.start));

@@ -92,6 +92,8 @@ pub struct RawChain {
     pub scalar: Option<KeyValue<Expr>>,
     /// `snap = ..`.
     pub snap: Option<KeyValue<Expr>>,
+    /// `normalize_axes`: nearly unit axes are normalized instead of refused.
+    pub normalize_axes: Option<syn::Ident>,
     /// `urdf = ".."`: the chain is read from a URDF file.
     pub urdf: Option<KeyValue<Expr>>,
     /// `base = ".."`: the URDF link the chain starts at.
@@ -204,6 +206,20 @@ fn parse_item(ctxt: &Ctxt, chain: &mut RawChain, meta: ParseNestedMeta) -> syn::
                         chain.home_pose = Some(home_pose);
                     }
                 }
+            }
+        }
+        attr::NORMALIZE_AXES => {
+            if meta.input.peek(syn::Token![=]) || meta.input.peek(syn::token::Paren) {
+                ctxt.error_spanned_by(
+                    &ident,
+                    format!("`{name}` is a flag: write `{name}` alone, without a value"),
+                );
+                return skip(&meta);
+            }
+            if chain.normalize_axes.is_some() {
+                ctxt.error_spanned_by(&ident, format!("duplicate `{name}`"));
+            } else {
+                chain.normalize_axes = Some(ident);
             }
         }
         attr::SCALAR | attr::SNAP | attr::URDF | attr::BASE | attr::TIP | attr::FILE => {

@@ -192,23 +192,9 @@ impl<'a, 'input> Reader<'a, 'input> {
             }
             _ => [1.0, 0.0, 0.0],
         };
-        let norm = axis.iter().map(|x| x * x).sum::<f64>().sqrt();
-        if (norm - 1.0).abs() > crate::attr::UNIT_TOLERANCE {
-            let found = if norm == 0.0 {
-                "the zero vector".to_string()
-            } else {
-                format!("norm {norm:.9}")
-            };
-            let offset = axis_node.map_or(start, |n| n.range().start);
-            self.error(
-                offset,
-                format!(
-                    "{what}: axis xyz must be a unit vector, found {found} \
-                     (screwgen does not normalize axes: write the digits)"
-                ),
-            );
-            return None;
-        }
+        // Whether the axis is a unit vector is checked with every other
+        // rule by `validate_description` (rotating it keeps its norm), where
+        // `normalize_axes` applies.
         let limit = child(joint.node, "limit").filter(|_| joint.kind != "continuous");
         let limits = match limit {
             Some(limit) => {
@@ -705,12 +691,6 @@ mod tests {
             messages(&bad_axis, "base", "tool"),
             ["arm.urdf:27:16: joint `j3`: axis: `xyz` must be 3 numbers, found \"1 0\""]
         );
-        let long_axis = ARM.replace("<axis xyz=\"1 0 0\"/>", "<axis xyz=\"0.7071 0.7071 0\"/>");
-        assert_eq!(
-            messages(&long_axis, "base", "tool"),
-            ["arm.urdf:27:5: joint `j3`: axis xyz must be a unit vector, found norm 0.999990410 \
-              (screwgen does not normalize axes: write the digits)"]
-        );
         assert_eq!(
             messages("<robot><link name=\"a\"></robot>", "a", "a"),
             ["arm.urdf:1:23: not well-formed XML: expected 'link' tag, not 'robot'"]
@@ -732,6 +712,65 @@ mod tests {
         );
         assert_eq!(errors[1].subject, Subject::Tip);
     }
+    /// The chain between `base` and `tip`, validated as the derive does.
+    fn validated(text: &str, normalize_axes: bool) -> Result<crate::model::Chain, Vec<String>> {
+        let settings = crate::validate::Settings {
+            normalize_axes,
+            ..Default::default()
+        };
+        let format = crate::source::Format::Urdf {
+            base: "base".into(),
+            tip: "tool".into(),
+        };
+        crate::source::chain_from_text(text, &format, settings)
+            .map_err(|errors| errors.iter().map(|d| d.render("arm.urdf")).collect())
+    }
+
+    #[test]
+    fn axes_of_four_digits_are_refused_unless_normalized() {
+        let four_digits = ARM.replace("<axis xyz=\"1 0 0\"/>", "<axis xyz=\"0.7071 0.7071 0\"/>");
+        assert_eq!(
+            validated(&four_digits, false).unwrap_err(),
+            [
+                "arm.urdf:27:5: joint 3 (`j3`): v must be a unit vector, found norm 0.999990410 \
+              (axes are not normalized by default: write more digits, or add `normalize_axes` to \
+              accept norms within 1e-3 of 1)"
+            ]
+        );
+        let chain = validated(&four_digits, true).unwrap();
+        let crate::model::Motion::Prismatic { direction: axis } = &chain.joints[2].motion else {
+            panic!("j3 is prismatic");
+        };
+        // Divided by its norm: the direction of the axis written out in full.
+        let full = ARM.replace(
+            "<axis xyz=\"1 0 0\"/>",
+            "<axis xyz=\"0.7071067811865476 0.7071067811865476 0\"/>",
+        );
+        let exact = validated(&full, false).unwrap();
+        let crate::model::Motion::Prismatic {
+            direction: expected,
+        } = &exact.joints[2].motion
+        else {
+            panic!("j3 is prismatic");
+        };
+        for (got, want) in axis.iter().zip(expected) {
+            assert!((got - want).abs() < 1e-15, "{axis:?} against {expected:?}");
+        }
+        // A wrong axis stays wrong with the flag.
+        let wrong = ARM.replace("<axis xyz=\"1 0 0\"/>", "<axis xyz=\"0.9 0 0\"/>");
+        assert_eq!(
+            validated(&wrong, true).unwrap_err(),
+            [
+                "arm.urdf:27:5: joint 3 (`j3`): v must be a unit vector, found norm 0.900 \
+              (`normalize_axes` accepts norms within 1e-3 of 1)"
+            ]
+        );
+        assert_eq!(
+            validated(&wrong, false).unwrap_err(),
+            ["arm.urdf:27:5: joint 3 (`j3`): v must be a unit vector, found norm 0.900"]
+        );
+    }
+
     #[test]
     fn duplicate_names_and_cycles_are_errors() {
         let joint = |name: &str, parent: &str, child: &str| {

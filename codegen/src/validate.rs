@@ -38,6 +38,7 @@ pub fn validate(
         fields,
         scalar: ScalarType::F64,
         snap: attr::DEFAULT_SNAP,
+        normalize_axes: raw.normalize_axes.is_some(),
         parameters: Vec::new(),
         checked_fields: Vec::new(),
     };
@@ -91,6 +92,8 @@ struct Validator<'c, 'f> {
     fields: &'f [Field<'f>],
     scalar: ScalarType,
     snap: f64,
+    /// `normalize_axes`: see [`unit_axis`].
+    normalize_axes: bool,
     parameters: Vec<Parameter>,
     checked_fields: Vec<String>,
 }
@@ -287,11 +290,13 @@ impl Validator<'_, '_> {
         if !ok {
             return None;
         }
-        if let Some(problem) = unit_vector_problem(label, &key, &vector) {
-            self.ctxt.error_spanned_by(array, problem);
-            return None;
+        match unit_axis(label, &key, &vector, self.normalize_axes) {
+            Ok(unit) => Some(snap_unit_vector(unit, self.snap)),
+            Err(problem) => {
+                self.ctxt.error_spanned_by(array, problem);
+                None
+            }
         }
-        Some(snap_unit_vector(vector, self.snap))
     }
 
     fn vector(&mut self, label: &str, kv: &KeyValue<Expr>) -> Option<TermVector> {
@@ -523,18 +528,53 @@ pub fn check_snap_value(value: f64) -> Result<f64, String> {
 
 /// Axes and directions must be unit vectors: the exponential formulas assume
 /// it, and a scaled axis would silently scale the joint's speed.
-fn unit_vector_problem(label: &str, key: &str, vector: &[f64; 3]) -> Option<String> {
+///
+/// Strict by default: the norm within [`attr::UNIT_TOLERANCE`] (1e-9) of 1,
+/// the vector kept as written. With `normalize` (the `normalize_axes` flag)
+/// a norm within [`attr::NORMALIZE_TOLERANCE`] (1e-3) of 1 is accepted and
+/// the vector divided by it, for files written with a few significant
+/// digits; anything further from 1 is still refused, as a wrong axis.
+///
+/// # Errors
+/// The message, which says how far the norm is and what the flag would do.
+fn unit_axis(
+    label: &str,
+    key: &str,
+    vector: &[f64; 3],
+    normalize: bool,
+) -> Result<[f64; 3], String> {
     let norm = vector.iter().map(|x| x * x).sum::<f64>().sqrt();
-    if (norm - 1.0).abs() <= attr::UNIT_TOLERANCE {
-        return None;
+    let deviation = (norm - 1.0).abs();
+    if deviation <= attr::UNIT_TOLERANCE {
+        return Ok(*vector);
+    }
+    if normalize && deviation <= attr::NORMALIZE_TOLERANCE {
+        return Ok(vector.map(|x| x / norm));
     }
     let found = if norm == 0.0 {
         "the zero vector".to_string()
+    } else if deviation < 1e-3 {
+        // Enough digits to see how far from 1 a nearly unit axis is.
+        format!("norm {norm:.9}")
     } else {
         format!("norm {norm:.3}")
     };
-    Some(format!(
-        "{label}: {key} must be a unit vector, found {found}"
+    let hint = match (normalize, deviation <= attr::NORMALIZE_TOLERANCE) {
+        (false, true) => format!(
+            " (axes are not normalized by default: write more digits, or add `{}` to \
+             accept norms within {:e} of 1)",
+            attr::NORMALIZE_AXES,
+            attr::NORMALIZE_TOLERANCE
+        ),
+        (true, _) => format!(
+            " (`{}` accepts norms within {:e} of 1)",
+            attr::NORMALIZE_AXES,
+            attr::NORMALIZE_TOLERANCE
+        ),
+        (false, false) => String::new(),
+    };
+    Err(format!(
+        "{label}: {key} must be a unit vector, found {found}{hint}"
     ))
 }
 
@@ -683,10 +723,14 @@ pub fn settings(ctxt: &Ctxt, raw: &RawChain) -> Settings {
         fields: &[],
         scalar: ScalarType::F64,
         snap: attr::DEFAULT_SNAP,
+        normalize_axes: false,
         parameters: Vec::new(),
         checked_fields: Vec::new(),
     };
-    let mut settings = Settings::default();
+    let mut settings = Settings {
+        normalize_axes: raw.normalize_axes.is_some(),
+        ..Settings::default()
+    };
     if let Some(scalar) = &raw.scalar {
         settings.scalar = validator.check_scalar(scalar).unwrap_or(ScalarType::F64);
     }

@@ -94,6 +94,7 @@ struct Chain {
     g0: Option<(Array, Array, Array, Array)>,
     scalar: Option<u8>,
     snap: Option<Value>,
+    normalize_axes: bool,
     f32_fields: bool,
 }
 
@@ -110,6 +111,9 @@ impl Chain {
             out.push_str("    snap = ");
             snap.write(&mut out, 0);
             out.push_str(",\n");
+        }
+        if self.normalize_axes {
+            out.push_str("    normalize_axes,\n");
         }
         for joint in self.joints.iter().take(8) {
             let kind = match joint.kind {

@@ -33,6 +33,7 @@ options (URDF and TOML):
     --name <NAME>      the struct's name (default: the file's name in UpperCamelCase)
     --scalar <f32|f64> the scalar type (default f64)
     --snap <X>         the snapping threshold (default 1e-9; 0 turns snapping off)
+    --normalize-axes   divide axes whose norm is within 1e-3 of 1 by it (default: refuse them)
     -h, --help         this text";
 
 struct Arguments {
@@ -42,6 +43,7 @@ struct Arguments {
     name: Option<String>,
     scalar: Option<ScalarType>,
     snap: Option<f64>,
+    normalize_axes: bool,
 }
 
 fn arguments() -> Result<Option<Arguments>, String> {
@@ -53,6 +55,7 @@ fn arguments() -> Result<Option<Arguments>, String> {
         name: None,
         scalar: None,
         snap: None,
+        normalize_axes: false,
     };
     let mut args = std::env::args().skip(1);
     while let Some(arg) = args.next() {
@@ -79,6 +82,7 @@ fn arguments() -> Result<Option<Arguments>, String> {
                         .map_err(|_| format!("`--snap` needs a number, found `{text}`"))?,
                 );
             }
+            "--normalize-axes" => parsed.normalize_axes = true,
             option if option.starts_with('-') => return Err(format!("unknown option `{option}`")),
             path if file.is_none() => file = Some(PathBuf::from(path)),
             extra => return Err(format!("one file at a time; found a second, `{extra}`")),
@@ -131,6 +135,7 @@ fn run(arguments: &Arguments) -> Result<String, Vec<String>> {
                 ("--name", arguments.name.is_some()),
                 ("--scalar", arguments.scalar.is_some()),
                 ("--snap", arguments.snap.is_some()),
+                ("--normalize-axes", arguments.normalize_axes),
             ];
             if let Some((option, _)) = options.iter().find(|(_, given)| *given) {
                 return Err(vec![format!(
@@ -175,6 +180,7 @@ fn run(arguments: &Arguments) -> Result<String, Vec<String>> {
     if let Some(snap) = arguments.snap {
         builder = builder.snap(snap);
     }
+    builder = builder.normalize_axes(arguments.normalize_axes);
     builder
         .generate()
         .map_err(|error| error.messages().to_vec())

@@ -4,8 +4,7 @@
 //! problem is collected, each with where in the file it is written.
 
 use super::{
-    joint_label, limits_problem, rotation_problem, snap_rotation, snap_unit_vector,
-    unit_vector_problem,
+    joint_label, limits_problem, rotation_problem, snap_rotation, snap_unit_vector, unit_axis,
 };
 use crate::attr;
 use crate::description::{Description, Diagnostic, JointDescription, Location, MotionDescription};
@@ -19,6 +18,9 @@ pub struct Settings {
     pub scalar: ScalarType,
     /// Constants this close to 0 (or to ±1, see [`snap_unit_vector`]) are snapped.
     pub snap: f64,
+    /// Axes whose norm is within [`attr::NORMALIZE_TOLERANCE`] of 1 are
+    /// normalized instead of refused (`normalize_axes`); off by default.
+    pub normalize_axes: bool,
 }
 
 impl Default for Settings {
@@ -26,6 +28,7 @@ impl Default for Settings {
         Settings {
             scalar: ScalarType::F64,
             snap: attr::DEFAULT_SNAP,
+            normalize_axes: false,
         }
     }
 }
@@ -42,6 +45,7 @@ pub fn validate_description(
 ) -> Result<Chain, Vec<Diagnostic>> {
     let mut validator = FileValidator {
         snap: settings.snap,
+        normalize_axes: settings.normalize_axes,
         diagnostics: Vec::new(),
     };
     validator.check_has_joints(description);
@@ -64,6 +68,7 @@ pub fn validate_description(
 /// The problems found so far, and the snapping threshold.
 struct FileValidator {
     snap: f64,
+    normalize_axes: bool,
     diagnostics: Vec<Diagnostic>,
 }
 
@@ -116,17 +121,20 @@ impl FileValidator {
             | MotionDescription::Helical { omega, .. } => (attr::OMEGA, omega),
             MotionDescription::Prismatic { v } => (attr::V, v),
         };
-        if let Some(message) = unit_vector_problem(&label, axis_key, axis) {
-            self.problem(joint.axis_location.or(joint.location), message);
-            return None;
-        }
+        let axis = match unit_axis(&label, axis_key, axis, self.normalize_axes) {
+            Ok(axis) => axis,
+            Err(message) => {
+                self.problem(joint.axis_location.or(joint.location), message);
+                return None;
+            }
+        };
         if let Some([lower, upper]) = joint.limits {
             if let Some(message) = limits_problem(&label, lower, upper) {
                 self.problem(joint.limits_location.or(joint.location), message);
                 return None;
             }
         }
-        let axis = snap_unit_vector(*axis, self.snap);
+        let axis = snap_unit_vector(axis, self.snap);
         let motion = match &joint.motion {
             MotionDescription::Revolute { q, .. } => Motion::Revolute {
                 axis,
