@@ -66,7 +66,8 @@ mod test_util;
 pub use analysis::error::{IkError, JacobianError, RepresentationSingularity};
 pub use analysis::ik::{solve_ik, IkMethod, IkOptions, IkSolution, IkStatus};
 pub use analysis::inverse_velocity::{
-    damped_inverse_velocity, inverse_velocity, redundant_inverse_velocity, DampedVelocity, Damping,
+    damped_inverse_velocity, inverse_velocity, redundant_inverse_velocity,
+    scale_to_velocity_limits, DampedVelocity, Damping, LimitedVelocity,
 };
 pub use analysis::orientation::{
     analytic_jacobian, quaternion_jacobian, AnalyticJacobian, OrientationCoordinates,

@@ -198,6 +198,8 @@ pub(crate) fn joint_as_f32(joint: &Joint<f64>) -> Joint<f32> {
         },
         axis: joint.axis.cast(),
         point: joint.point.cast(),
+        velocity_limit: None,
+        effort_limit: None,
         limits: None,
     }
 }

@@ -292,6 +292,96 @@ pub fn redundant_inverse_velocity<T: Real, const M: usize, const N: usize>(
     })
 }
 
+/// A joint-velocity command scaled into the joints' velocity limits: see
+/// [`scale_to_velocity_limits`].
+///
+/// # Example
+///
+/// ```
+/// use screwgen::scale_to_velocity_limits;
+/// use screwgen::nalgebra::Vector2;
+///
+/// let limited = scale_to_velocity_limits(&Vector2::new(4.0, 1.0), &[Some(2.0), None])?;
+/// assert_eq!(limited.scale, 0.5);
+/// assert_eq!(limited.joint_velocity, Vector2::new(2.0, 0.5));
+/// # Ok::<(), screwgen::JacobianError>(())
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct LimitedVelocity<T: Real, const N: usize> {
+    /// s θ̇: every |θ̇_i| within its limit (to rounding: the binding joint
+    /// may land an ulp off it), the direction of θ̇ kept.
+    pub joint_velocity: SVector<T, N>,
+    /// s, in (0, 1]: 1 when the command was within the limits already.
+    pub scale: T,
+}
+
+/// θ̇ scaled uniformly, s θ̇ with the largest s ≤ 1 such that
+/// |s θ̇_i| ≤ `limits[i]` for every bounded joint: s = min(1, min_i
+/// limit_i / |θ̇_i|). Every joint slows by the same factor, so the command
+/// keeps its direction in joint space, and the tool its path (J s θ̇ = s ξ:
+/// the same twist, slower), unlike clipping each joint on its own, which
+/// turns the motion. `None` is an unbounded joint.
+///
+/// Use it on the output of [`inverse_velocity`], [`damped_inverse_velocity`]
+/// or [`redundant_inverse_velocity`] with [`Chain::joint_velocity_limits`]
+/// (a URDF's `<limit velocity>`).
+///
+/// Errors: [`JacobianError::NotFiniteInput`] for a non-finite rate (named
+/// `"joint velocity"`); [`JacobianError::InvalidParameter`] for a limit that
+/// is not positive (named `"velocity limit"`; +∞ is unbounded).
+///
+/// [`Chain::joint_velocity_limits`]: crate::Chain::joint_velocity_limits
+///
+/// # Example
+///
+/// The planar RR arm asked for a fast tip velocity near its stretched pose:
+/// the exact joint rates exceed the 2 rad/s limits, and scaled they keep the
+/// tip moving the same way, slower.
+///
+/// ```
+/// use screwgen::{inverse_velocity, scale_to_velocity_limits};
+/// use screwgen::nalgebra::{Matrix2, Vector2};
+///
+/// let (l1, l2, t1, t2): (f64, f64, f64, f64) = (1.0, 0.5, 0.3, 0.2);
+/// let (s1, c1, s12, c12) = (t1.sin(), t1.cos(), (t1 + t2).sin(), (t1 + t2).cos());
+/// let jacobian = Matrix2::new(-l1 * s1 - l2 * s12, -l2 * s12, l1 * c1 + l2 * c12, l2 * c12);
+/// let tip_velocity = Vector2::new(0.5, 0.2);
+/// let rates = inverse_velocity(&jacobian, &tip_velocity)?;
+/// let limited = scale_to_velocity_limits(&rates, &[Some(2.0), Some(2.0)])?;
+/// assert!(limited.scale < 1.0);
+/// assert!(limited.joint_velocity.amax() <= 2.0);
+/// // The same tip direction, at `scale` times the speed.
+/// let tip = jacobian * limited.joint_velocity;
+/// assert!((tip - tip_velocity * limited.scale).norm() < 1e-14);
+/// # Ok::<(), screwgen::JacobianError>(())
+/// ```
+pub fn scale_to_velocity_limits<T: Real, const N: usize>(
+    joint_velocity: &SVector<T, N>,
+    limits: &[Option<T>; N],
+) -> Result<LimitedVelocity<T, N>, JacobianError> {
+    check_finite_input(JOINT_VELOCITY, joint_velocity)?;
+    let mut scale = T::one();
+    for (&rate, limit) in joint_velocity.iter().zip(limits) {
+        let Some(limit) = *limit else { continue };
+        // `!(limit > 0)` also refuses NaN.
+        if !(limit > T::zero()) {
+            return Err(JacobianError::InvalidParameter {
+                name: "velocity limit",
+                value: to_f64(limit),
+            });
+        }
+        // |rate| · scale > limit, without forming limit / |rate| when the
+        // rate is within its limit (a zero rate, a huge limit).
+        if rate.abs() * scale > limit {
+            scale = limit / rate.abs();
+        }
+    }
+    Ok(LimitedVelocity {
+        joint_velocity: joint_velocity * scale,
+        scale,
+    })
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -303,6 +393,80 @@ mod tests {
     fn planar(l1: f64, l2: f64, t1: f64, t2: f64) -> Matrix2<f64> {
         let (s1, c1, s12, c12) = (t1.sin(), t1.cos(), (t1 + t2).sin(), (t1 + t2).cos());
         Matrix2::new(-l1 * s1 - l2 * s12, -l2 * s12, l1 * c1 + l2 * c12, l2 * c12)
+    }
+
+    #[test]
+    fn velocity_limits_scale_every_joint_alike() {
+        let mut rng = Lcg::new(17);
+        for _ in 0..500 {
+            let rates = nalgebra::SVector::<f64, 4>::from_fn(|_, _| rng.uniform(-10.0, 10.0));
+            let limits: [Option<f64>; 4] = core::array::from_fn(|_| {
+                (rng.uniform(0.0, 1.0) < 0.7).then(|| rng.uniform(0.1, 5.0))
+            });
+            let limited = scale_to_velocity_limits(&rates, &limits).unwrap();
+            // Within every limit, and tight on one of them unless untouched.
+            let mut tight = false;
+            for i in 0..4 {
+                if let Some(limit) = limits[i] {
+                    assert!(limited.joint_velocity[i].abs() <= limit * (1.0 + 1e-15));
+                    tight |= (limited.joint_velocity[i].abs() - limit).abs() <= 1e-12 * limit;
+                }
+            }
+            assert!(tight || limited.scale == 1.0);
+            assert!(limited.scale > 0.0 && limited.scale <= 1.0);
+            // The direction kept: parallel and the same sense.
+            assert_eq!(limited.joint_velocity, rates * limited.scale);
+            // The oracle: the largest s of a bisection on "all within limits".
+            let within = |s: f64| {
+                (0..4).all(|i| limits[i].is_none_or(|limit| (rates[i] * s).abs() <= limit))
+            };
+            let (mut lo, mut hi) = (0.0, 1.0);
+            if within(1.0) {
+                lo = 1.0;
+            } else {
+                for _ in 0..80 {
+                    let mid = 0.5 * (lo + hi);
+                    if within(mid) {
+                        lo = mid;
+                    } else {
+                        hi = mid;
+                    }
+                }
+            }
+            assert!(
+                (limited.scale - lo).abs() <= 1e-14,
+                "{} vs {lo}",
+                limited.scale
+            );
+        }
+    }
+
+    #[test]
+    fn velocity_limits_refuse_bad_input() {
+        let rates = Vector2::new(1.0, f64::NAN);
+        assert!(matches!(
+            scale_to_velocity_limits(&rates, &[None, None]),
+            Err(JacobianError::NotFiniteInput { index: 1, .. })
+        ));
+        for bad in [0.0, -1.0, f64::NAN] {
+            assert!(matches!(
+                scale_to_velocity_limits(&Vector2::new(1.0, 1.0), &[Some(1.0), Some(bad)]),
+                Err(JacobianError::InvalidParameter {
+                    name: "velocity limit",
+                    ..
+                })
+            ));
+        }
+        // +∞ is unbounded; tiny and huge rates stay finite.
+        let limited = scale_to_velocity_limits(
+            &Vector2::new(1e308, 1e-300),
+            &[Some(1.0), Some(f64::INFINITY)],
+        )
+        .unwrap();
+        assert!((limited.joint_velocity[0] - 1.0).abs() <= 2.0 * f64::EPSILON);
+        assert!(limited.joint_velocity[1] >= 0.0 && limited.joint_velocity[1].is_finite());
+        let zero = scale_to_velocity_limits(&Vector2::zeros(), &[Some(1e-300), Some(1.0)]).unwrap();
+        assert_eq!(zero.scale, 1.0);
     }
 
     #[test]

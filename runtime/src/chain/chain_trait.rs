@@ -191,6 +191,55 @@ pub trait Chain<const N: usize> {
         [None; N]
     }
 
+    /// The largest |θ̇| of each joint (rad/s, or m/s for a prismatic joint),
+    /// `None` where a joint is unbounded. The default is unbounded
+    /// everywhere; the derive returns a URDF's `<limit velocity>` and the
+    /// attribute's `velocity_limit`.
+    /// [`scale_to_velocity_limits`](crate::scale_to_velocity_limits) keeps a
+    /// joint-rate command within them.
+    ///
+    /// # Example
+    ///
+    /// ```
+    /// use screwgen::{Chain, Joint, PoeChain, Se3};
+    /// use screwgen::nalgebra::Vector3;
+    ///
+    /// let arm = PoeChain::new(
+    ///     [
+    ///         Joint::revolute(Vector3::z(), Vector3::zeros()).with_velocity_limit(3.15),
+    ///         Joint::prismatic(Vector3::x()),
+    ///     ],
+    ///     Se3::identity(),
+    /// )?;
+    /// assert_eq!(arm.joint_velocity_limits(), [Some(3.15), None]);
+    /// # Ok::<(), screwgen::ChainError>(())
+    /// ```
+    fn joint_velocity_limits(&self) -> [Option<Self::Scalar>; N] {
+        [None; N]
+    }
+
+    /// The largest |τ| of each joint (N·m, or N for a prismatic joint),
+    /// `None` where a joint is unbounded. The default is unbounded
+    /// everywhere; the derive returns a URDF's `<limit effort>` and the
+    /// attribute's `effort_limit`.
+    ///
+    /// # Example
+    ///
+    /// ```
+    /// use screwgen::{Chain, Joint, PoeChain, Se3};
+    /// use screwgen::nalgebra::Vector3;
+    ///
+    /// let arm = PoeChain::new(
+    ///     [Joint::revolute(Vector3::z(), Vector3::zeros()).with_effort_limit(150.0)],
+    ///     Se3::identity(),
+    /// )?;
+    /// assert_eq!(arm.joint_effort_limits(), [Some(150.0)]);
+    /// # Ok::<(), screwgen::ChainError>(())
+    /// ```
+    fn joint_effort_limits(&self) -> [Option<Self::Scalar>; N] {
+        [None; N]
+    }
+
     /// The coordinate Jacobian ∂p/∂θ (3 x N) of the point fixed on the tool
     /// at `point` (tool-frame coordinates p^b; zero for the tool origin):
     /// ṗ^s = J_p θ̇ is its velocity in the base frame. Column i is

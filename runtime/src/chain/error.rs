@@ -65,6 +65,16 @@ pub enum ChainError {
         /// The upper limit found.
         upper: f64,
     },
+    /// A joint's velocity or effort limit is zero or negative (a bound on
+    /// a magnitude; leave it out for unbounded).
+    NonPositiveLimit {
+        /// The joint's index, from 0.
+        index: usize,
+        /// `"velocity_limit"` or `"effort_limit"`.
+        key: &'static str,
+        /// The value found.
+        value: f64,
+    },
     /// The home pose g0 is not a proper rigid transformation.
     HomePose(PoseError),
 }
@@ -96,6 +106,11 @@ impl fmt::Display for ChainError {
             } => write!(
                 f,
                 "joint {}: limits must satisfy lower <= upper, found [{lower}, {upper}]",
+                index + 1
+            ),
+            ChainError::NonPositiveLimit { index, key, value } => write!(
+                f,
+                "joint {}: {key} must be positive (leave it out for unbounded), found {value}",
                 index + 1
             ),
             ChainError::HomePose(error) => write!(f, "g0: {error}"),

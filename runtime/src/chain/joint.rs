@@ -42,14 +42,17 @@ pub enum JointKind<T> {
 /// of a revolute or helical joint (any point of the line gives the same
 /// twist); a prismatic joint ignores it. `limits` are the lower and upper
 /// bounds of θ (radians, or metres for a prismatic joint), if any; screwgen
-/// carries them but does not clamp to them. Nothing is checked here:
+/// carries them but does not clamp to them. `velocity_limit` bounds |θ̇|
+/// (rad/s, or m/s) and `effort_limit` the joint's torque or force (N·m, or
+/// N), as a URDF's `<limit velocity effort>`; `None` is unbounded. Nothing is checked here:
 /// [`PoeChain::new`](crate::PoeChain::new) checks every joint.
 ///
 /// With the `serde` feature a joint is the map
 /// `{ "type": "revolute", "omega": [..], "q": [..] }`,
 /// `{ "type": "prismatic", "v": [..] }` or
 /// `{ "type": "helical", "omega": [..], "q": [..], "pitch": h }`, each with an
-/// optional `"limits": [lower, upper]` and, when reading, an optional
+/// optional `"limits": [lower, upper]`, optional `"velocity_limit": v` and
+/// `"effort_limit": e`, and, when reading, an optional
 /// `"name"` that is not kept (see [`PoeChain`](crate::PoeChain)).
 ///
 /// # Example
@@ -74,6 +77,10 @@ pub struct Joint<T: Real> {
     pub point: Vector3<T>,
     /// `[lower, upper]` bounds of θ, if any.
     pub limits: Option<[T; 2]>,
+    /// The largest |θ̇| (rad/s, or m/s for a prismatic joint), if bounded.
+    pub velocity_limit: Option<T>,
+    /// The largest |τ| (N·m, or N for a prismatic joint), if bounded.
+    pub effort_limit: Option<T>,
 }
 
 impl<T: Real> Joint<T> {
@@ -95,6 +102,8 @@ impl<T: Real> Joint<T> {
             axis,
             point,
             limits: None,
+            velocity_limit: None,
+            effort_limit: None,
         }
     }
 
@@ -116,6 +125,8 @@ impl<T: Real> Joint<T> {
             axis: direction,
             point: Vector3::zeros(),
             limits: None,
+            velocity_limit: None,
+            effort_limit: None,
         }
     }
 
@@ -138,6 +149,8 @@ impl<T: Real> Joint<T> {
             axis,
             point,
             limits: None,
+            velocity_limit: None,
+            effort_limit: None,
         }
     }
 
@@ -154,6 +167,40 @@ impl<T: Real> Joint<T> {
     /// ```
     pub fn with_limits(mut self, lower: T, upper: T) -> Self {
         self.limits = Some([lower, upper]);
+        self
+    }
+
+    /// The same joint with |θ̇| ≤ `limit` (rad/s, or m/s for a prismatic
+    /// joint), a URDF's `<limit velocity>`.
+    ///
+    /// # Example
+    ///
+    /// ```
+    /// use screwgen::Joint;
+    /// use screwgen::nalgebra::Vector3;
+    ///
+    /// let joint = Joint::revolute(Vector3::z(), Vector3::zeros()).with_velocity_limit(3.15);
+    /// assert_eq!(joint.velocity_limit, Some(3.15));
+    /// ```
+    pub fn with_velocity_limit(mut self, limit: T) -> Self {
+        self.velocity_limit = Some(limit);
+        self
+    }
+
+    /// The same joint with |τ| ≤ `limit` (N·m, or N for a prismatic joint),
+    /// a URDF's `<limit effort>`.
+    ///
+    /// # Example
+    ///
+    /// ```
+    /// use screwgen::Joint;
+    /// use screwgen::nalgebra::Vector3;
+    ///
+    /// let joint = Joint::prismatic(Vector3::z()).with_effort_limit(200.0);
+    /// assert_eq!(joint.effort_limit, Some(200.0));
+    /// ```
+    pub fn with_effort_limit(mut self, limit: T) -> Self {
+        self.effort_limit = Some(limit);
         self
     }
 
@@ -247,7 +294,7 @@ impl<T: Real> Joint<T> {
     }
 
     /// Checks the joint at `index` of a chain: finite values, a unit axis,
-    /// ordered limits.
+    /// ordered limits, positive velocity and effort limits.
     pub(crate) fn check(&self, index: usize) -> Result<(), ChainError> {
         let not_finite = |key: &'static str, value: T| ChainError::NotFinite {
             index,
@@ -280,6 +327,25 @@ impl<T: Real> Joint<T> {
                     lower: to_f64(lower),
                     upper: to_f64(upper),
                 });
+            }
+        }
+        for (key, limit) in [
+            ("velocity_limit", self.velocity_limit),
+            ("effort_limit", self.effort_limit),
+        ] {
+            match limit {
+                Some(value) if value.partial_cmp(&T::zero()).is_none() => {
+                    return Err(not_finite(key, value))
+                }
+                // +∞ is a bound that never binds: unbounded, written out.
+                Some(value) if value <= T::zero() => {
+                    return Err(ChainError::NonPositiveLimit {
+                        index,
+                        key,
+                        value: to_f64(value),
+                    })
+                }
+                _ => {}
             }
         }
         let norm = self.axis.norm();

@@ -196,6 +196,14 @@ impl<T: Real, const N: usize> Chain<N> for PoeChain<T, N> {
         self.joints.map(|joint| joint.limits)
     }
 
+    fn joint_velocity_limits(&self) -> [Option<T>; N] {
+        self.joints.map(|joint| joint.velocity_limit)
+    }
+
+    fn joint_effort_limits(&self) -> [Option<T>; N] {
+        self.joints.map(|joint| joint.effort_limit)
+    }
+
     /// g_e(θ) = exp(ξ_1 θ_1) ... exp(ξ_N θ_N) g0, a left-to-right product.
     fn forward_kinematics(&self, theta: &[T; N]) -> Se3<T> {
         let mut pose = Se3::identity();

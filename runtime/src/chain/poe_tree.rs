@@ -600,6 +600,39 @@ impl<T: Real, const N: usize, const F: usize, const J: usize> Tree<N, F> for Poe
         }
         limits
     }
+
+    /// Each independent joint's own limit, and each mimic's limit over
+    /// |multiplier| (θ̇_mimic = multiplier · θ̇_master): the smallest.
+    fn joint_velocity_limits(&self) -> [Option<T>; N] {
+        let mut limits: [Option<T>; N] = [None; N];
+        for (tree_joint, coupling) in self.joints.iter().zip(&self.couplings) {
+            let Some(limit) = tree_joint.joint.velocity_limit else {
+                continue;
+            };
+            let bound = if coupling.mimic {
+                if coupling.multiplier == T::zero() {
+                    continue; // a mimic that never moves bounds nothing
+                }
+                limit / coupling.multiplier.abs()
+            } else {
+                limit
+            };
+            let slot = &mut limits[coupling.coordinate];
+            *slot = Some(slot.map_or(bound, |current| current.min(bound)));
+        }
+        limits
+    }
+
+    /// The independent joints' own effort limits, in the order of θ.
+    fn joint_effort_limits(&self) -> [Option<T>; N] {
+        let mut limits = [None; N];
+        for (tree_joint, coupling) in self.joints.iter().zip(&self.couplings) {
+            if !coupling.mimic {
+                limits[coupling.coordinate] = tree_joint.joint.effort_limit;
+            }
+        }
+        limits
+    }
 }
 
 #[cfg(test)]

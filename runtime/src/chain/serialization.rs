@@ -99,11 +99,45 @@ const POSE_FIELDS: &[&str] = &["rotation", "translation"];
 /// The keys of a chain map.
 const CHAIN_FIELDS: &[&str] = &["joints", "g0"];
 /// Every key a joint map may have.
-const JOINT_FIELDS: &[&str] = &["type", "name", "omega", "q", "v", "pitch", "limits"];
+const JOINT_FIELDS: &[&str] = &[
+    "type",
+    "name",
+    "omega",
+    "q",
+    "v",
+    "pitch",
+    "limits",
+    "velocity_limit",
+    "effort_limit",
+];
 /// The keys of each joint type.
-const REVOLUTE_FIELDS: &[&str] = &["type", "name", "omega", "q", "limits"];
-const PRISMATIC_FIELDS: &[&str] = &["type", "name", "v", "limits"];
-const HELICAL_FIELDS: &[&str] = &["type", "name", "omega", "q", "pitch", "limits"];
+const REVOLUTE_FIELDS: &[&str] = &[
+    "type",
+    "name",
+    "omega",
+    "q",
+    "limits",
+    "velocity_limit",
+    "effort_limit",
+];
+const PRISMATIC_FIELDS: &[&str] = &[
+    "type",
+    "name",
+    "v",
+    "limits",
+    "velocity_limit",
+    "effort_limit",
+];
+const HELICAL_FIELDS: &[&str] = &[
+    "type",
+    "name",
+    "omega",
+    "q",
+    "pitch",
+    "limits",
+    "velocity_limit",
+    "effort_limit",
+];
 /// The values of `type`.
 const JOINT_TYPES: &[&str] = &["revolute", "prismatic", "helical"];
 
@@ -242,7 +276,8 @@ impl<'de, T: Real + Deserialize<'de>> Visitor<'de> for PoseVisitor<T> {
 /// An internally tagged map: `{ "type": "revolute", "omega": [..], "q": [..] }`,
 /// `{ "type": "prismatic", "v": [..] }` or
 /// `{ "type": "helical", "omega": [..], "q": [..], "pitch": h }`, with
-/// `"limits": [lower, upper]` when the joint has limits.
+/// `"limits": [lower, upper]`, `"velocity_limit": v` and `"effort_limit": e`
+/// when the joint has them.
 impl<T: Real + Serialize> Serialize for Joint<T> {
     fn serialize<S: Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
         let mut map = serializer.serialize_map(Some(joint_entries(self)))?;
@@ -258,7 +293,10 @@ pub(crate) fn joint_entries<T: Real>(joint: &Joint<T>) -> usize {
         JointKind::Prismatic => 2,
         JointKind::Helical { .. } => 4,
     };
-    entries + usize::from(joint.limits.is_some())
+    entries
+        + usize::from(joint.limits.is_some())
+        + usize::from(joint.velocity_limit.is_some())
+        + usize::from(joint.effort_limit.is_some())
 }
 
 /// A joint's entries, into a map that may hold more (a tree joint's).
@@ -284,6 +322,12 @@ pub(crate) fn serialize_joint_entries<T: Real + Serialize, M: SerializeMap>(
     }
     if let Some(limits) = &joint.limits {
         map.serialize_entry("limits", limits)?;
+    }
+    if let Some(limit) = &joint.velocity_limit {
+        map.serialize_entry("velocity_limit", limit)?;
+    }
+    if let Some(limit) = &joint.effort_limit {
+        map.serialize_entry("effort_limit", limit)?;
     }
     Ok(())
 }
@@ -390,6 +434,8 @@ where
     let mut v: Option<[T; 3]> = None;
     let mut pitch: Option<T> = None;
     let mut limits: Option<[T; 2]> = None;
+    let mut velocity_limit: Option<T> = None;
+    let mut effort_limit: Option<T> = None;
     while let Some(key) = map.next_key_seed(Key { fields })? {
         match fields[key] {
             "type" => set_once(&mut kind, map.next_value()?, "type")?,
@@ -403,6 +449,8 @@ where
                 fixed(&mut map, "limits", "values", T::zero())?,
                 "limits",
             )?,
+            "velocity_limit" => set_once(&mut velocity_limit, map.next_value()?, "velocity_limit")?,
+            "effort_limit" => set_once(&mut effort_limit, map.next_value()?, "effort_limit")?,
             other => extra(other, &mut map)?,
         }
     }
@@ -440,6 +488,8 @@ where
         ),
     };
     joint.limits = limits;
+    joint.velocity_limit = velocity_limit;
+    joint.effort_limit = effort_limit;
     Ok(joint)
 }
 
@@ -621,6 +671,46 @@ mod tests {
             error_of::<Se3<f64>>(r#"{ "translation": [1, 2, 3], "translation": [1, 2, 3] }"#);
         assert!(
             message.starts_with("duplicate field `translation`"),
+            "{message}"
+        );
+    }
+
+    #[test]
+    fn velocity_and_effort_limits_round_trip() {
+        let joint = Joint::revolute(Vector3::z(), Vector3::zeros())
+            .with_limits(-3.0, 3.0)
+            .with_velocity_limit(3.15)
+            .with_effort_limit(150.0);
+        let text = serde_json::to_string(&joint).unwrap();
+        assert_eq!(
+            text,
+            r#"{"type":"revolute","omega":[0.0,0.0,1.0],"q":[0.0,0.0,0.0],"limits":[-3.0,3.0],"velocity_limit":3.15,"effort_limit":150.0}"#
+        );
+        assert_eq!(serde_json::from_str::<Joint<f64>>(&text).unwrap(), joint);
+        // Either alone, on a prismatic joint.
+        let slide: Joint<f64> = serde_json::from_str(
+            r#"{ "type": "prismatic", "v": [1, 0, 0], "effort_limit": 2000 }"#,
+        )
+        .unwrap();
+        assert_eq!(
+            (slide.velocity_limit, slide.effort_limit),
+            (None, Some(2000.0))
+        );
+        // A chain checks them: positive, or left out.
+        let message = error_of::<PoeChain<f64, 1>>(
+            r#"{ "joints": [{ "type": "prismatic", "v": [1, 0, 0], "velocity_limit": 0 }] }"#,
+        );
+        assert!(
+            message.starts_with(
+                "joint 1: velocity_limit must be positive (leave it out for unbounded), found 0"
+            ),
+            "{message}"
+        );
+        let message = error_of::<Joint<f64>>(
+            r#"{ "type": "prismatic", "v": [1, 0, 0], "velocity_limit": 1, "velocity_limit": 2 }"#,
+        );
+        assert!(
+            message.starts_with("duplicate field `velocity_limit`"),
             "{message}"
         );
     }

@@ -23,7 +23,17 @@ use crate::scalar::real::Real;
 const TREE_FIELDS: &[&str] = &["joints", "frames"];
 /// Every key a tree joint map may have: a chain joint's, `parent`, `mimic`.
 const TREE_JOINT_FIELDS: &[&str] = &[
-    "type", "name", "omega", "q", "v", "pitch", "limits", "parent", "mimic",
+    "type",
+    "name",
+    "omega",
+    "q",
+    "v",
+    "pitch",
+    "limits",
+    "velocity_limit",
+    "effort_limit",
+    "parent",
+    "mimic",
 ];
 /// The keys of a mimic map.
 const MIMIC_FIELDS: &[&str] = &["joint", "multiplier", "offset"];

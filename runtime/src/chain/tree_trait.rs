@@ -331,6 +331,57 @@ pub trait Tree<const N: usize, const F: usize> {
         [None; N]
     }
 
+    /// The largest |θ̇| of each independent joint (rad/s, or m/s), `None`
+    /// where unbounded (the default: unbounded everywhere). A mimic joint's
+    /// own limit bounds its master's rate too, divided by |multiplier|:
+    /// [`PoeTree`](crate::PoeTree) reports the smaller of the two.
+    ///
+    /// # Example
+    ///
+    /// ```
+    /// use screwgen::{Joint, Mimic, PoeTree, Se3, Tree, TreeFrame, TreeJoint};
+    /// use screwgen::nalgebra::Vector3;
+    ///
+    /// let finger = Joint::prismatic(Vector3::y()).with_velocity_limit(0.2);
+    /// let tree = PoeTree::<f64, 1, 2, 2>::new(
+    ///     [
+    ///         TreeJoint::new(finger, None),
+    ///         // The second finger follows at twice the rate, at most 0.3 m/s.
+    ///         TreeJoint::new(Joint::prismatic(-Vector3::y()).with_velocity_limit(0.3), None)
+    ///             .mimicking(Mimic::new(0, 2.0, 0.0)),
+    ///     ],
+    ///     [TreeFrame::new(Some(0), Se3::identity()), TreeFrame::new(Some(1), Se3::identity())],
+    /// )?;
+    /// assert_eq!(Tree::joint_velocity_limits(&tree), [Some(0.15)]);
+    /// # Ok::<(), screwgen::TreeError>(())
+    /// ```
+    fn joint_velocity_limits(&self) -> [Option<Self::Scalar>; N] {
+        [None; N]
+    }
+
+    /// The largest |τ| of each independent joint (N·m, or N), `None` where
+    /// unbounded (the default: unbounded everywhere). A mimic joint's
+    /// effort limit is its own actuator's and is not folded into its
+    /// master's.
+    ///
+    /// # Example
+    ///
+    /// ```
+    /// use screwgen::{Joint, PoeTree, Se3, Tree, TreeFrame, TreeJoint};
+    /// use screwgen::nalgebra::Vector3;
+    ///
+    /// let lift = Joint::prismatic(Vector3::z()).with_effort_limit(2000.0);
+    /// let tree = PoeTree::<f64, 1, 1>::new(
+    ///     [TreeJoint::new(lift, None)],
+    ///     [TreeFrame::new(Some(0), Se3::identity())],
+    /// )?;
+    /// assert_eq!(Tree::joint_effort_limits(&tree), [Some(2000.0)]);
+    /// # Ok::<(), screwgen::TreeError>(())
+    /// ```
+    fn joint_effort_limits(&self) -> [Option<Self::Scalar>; N] {
+        [None; N]
+    }
+
     /// Frame `frame` of the tree as a serial [`Chain<N>`] over the whole θ:
     /// its forward kinematics is g_k, its Jacobians J^s_k and J^b_k (zero
     /// columns for joints off its path), its limits the tree's. Nothing is
@@ -473,5 +524,13 @@ impl<R: Tree<N, F>, const N: usize, const F: usize> Chain<N> for FrameChain<'_, 
 
     fn joint_limits(&self) -> [Option<[R::Scalar; 2]>; N] {
         self.tree.joint_limits()
+    }
+
+    fn joint_velocity_limits(&self) -> [Option<R::Scalar>; N] {
+        self.tree.joint_velocity_limits()
+    }
+
+    fn joint_effort_limits(&self) -> [Option<R::Scalar>; N] {
+        self.tree.joint_effort_limits()
     }
 }
