@@ -363,8 +363,8 @@ pub fn scale_to_velocity_limits<T: Real, const N: usize>(
     let mut scale = T::one();
     for (&rate, limit) in joint_velocity.iter().zip(limits) {
         let Some(limit) = *limit else { continue };
-        // `!(limit > 0)` also refuses NaN.
-        if !(limit > T::zero()) {
+        // Not greater than zero, NaN included.
+        if limit.partial_cmp(&T::zero()) != Some(core::cmp::Ordering::Greater) {
             return Err(JacobianError::InvalidParameter {
                 name: "velocity limit",
                 value: to_f64(limit),
@@ -406,10 +406,10 @@ mod tests {
             let limited = scale_to_velocity_limits(&rates, &limits).unwrap();
             // Within every limit, and tight on one of them unless untouched.
             let mut tight = false;
-            for i in 0..4 {
-                if let Some(limit) = limits[i] {
-                    assert!(limited.joint_velocity[i].abs() <= limit * (1.0 + 1e-15));
-                    tight |= (limited.joint_velocity[i].abs() - limit).abs() <= 1e-12 * limit;
+            for (rate, limit) in limited.joint_velocity.iter().zip(&limits) {
+                if let Some(limit) = *limit {
+                    assert!(rate.abs() <= limit * (1.0 + 1e-15));
+                    tight |= (rate.abs() - limit).abs() <= 1e-12 * limit;
                 }
             }
             assert!(tight || limited.scale == 1.0);
