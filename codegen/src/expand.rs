@@ -57,10 +57,10 @@ pub struct DerivativeFunctions {
     pub spatial_bias: FunctionBody,
     /// `body_acceleration_bias`, on the cheapest J^b route.
     pub body_bias: FunctionBody,
-    /// `spatial_jacobian_hessian`: ∂J^s/∂θ_k for k = 1..N, one after the other.
-    pub spatial_hessian: FunctionBody,
-    /// `body_jacobian_hessian`, on the cheapest J^b route.
-    pub body_hessian: FunctionBody,
+    /// `spatial_jacobian_hessian` (∂J^s/∂θ_k for k = 1..N, one after the
+    /// other) and `body_jacobian_hessian` (on the cheapest J^b route), for
+    /// chains of at most [`crate::symbolic::MAX_HESSIAN_JOINTS`] joints.
+    pub hessians: Option<(FunctionBody, FunctionBody)>,
 }
 
 impl DerivativeFunctions {
@@ -86,12 +86,12 @@ impl DerivativeFunctions {
             .iter()
             .map(|(_, bias)| bias.entries().to_vec());
         let (body_bias, _) = Kinematics::cheapest(graph, bias_candidates.collect());
-        let hessian_candidates = derivatives
-            .body_hessian
-            .iter()
-            .map(|entries| hessian_nodes(entries));
-        let (body_hessian, _) = Kinematics::cheapest(graph, hessian_candidates.collect());
         let render = |outputs: &[NodeId]| function_body(graph, chain, outputs, Numbers::Scalar);
+        let hessians = derivatives.hessians.as_ref().map(|hessians| {
+            let candidates = hessians.body.iter().map(|entries| hessian_nodes(entries));
+            let (body, _) = Kinematics::cheapest(graph, candidates.collect());
+            (render(&hessian_nodes(&hessians.spatial)), render(&body))
+        });
         Self {
             spatial: render(&spatial),
             spatial_and_derivative: render(&spatial_and_derivative),
@@ -99,8 +99,7 @@ impl DerivativeFunctions {
             hybrid: render(&column_nodes(&derivatives.hybrid)),
             spatial_bias: render(&derivatives.spatial_bias.entries()),
             body_bias: render(&body_bias),
-            spatial_hessian: render(&hessian_nodes(&derivatives.spatial_hessian)),
-            body_hessian: render(&body_hessian),
+            hessians,
         }
     }
 }
@@ -345,12 +344,28 @@ fn derivative_items(chain: &Chain, functions: &DerivativeFunctions) -> TokenStre
     let (body_bias_body, body_bias_rates) =
         (&functions.body_bias.statements, rates(&functions.body_bias));
     let body_bias_value = twist(&functions.body_bias.outputs);
-    let spatial_hessian_doc = doc("∂J^s/∂θ_k for every k", &functions.spatial_hessian);
-    let spatial_hessian_body = &functions.spatial_hessian.statements;
-    let spatial_hessian_value = hessian(&functions.spatial_hessian.outputs);
-    let body_hessian_doc = doc("∂J^b/∂θ_k for every k", &functions.body_hessian);
-    let body_hessian_body = &functions.body_hessian.statements;
-    let body_hessian_value = hessian(&functions.body_hessian.outputs);
+    // Longer chains keep the trait's default Hessians (see `MAX_HESSIAN_JOINTS`).
+    let hessian_items = functions.hessians.as_ref().map(|(spatial, body)| {
+        let spatial_doc = doc("∂J^s/∂θ_k for every k", spatial);
+        let (spatial_body, spatial_value) = (&spatial.statements, hessian(&spatial.outputs));
+        let body_doc = doc("∂J^b/∂θ_k for every k", body);
+        let (body_body, body_value) = (&body.statements, hessian(&body.outputs));
+        quote! {
+            #[doc = #spatial_doc]
+            #[inline]
+            fn spatial_jacobian_hessian(&self, theta: &[#scalar; #dof]) -> [sg::SMatrix<#scalar, 6, #dof>; #dof] {
+                #spatial_body
+                #spatial_value
+            }
+
+            #[doc = #body_doc]
+            #[inline]
+            fn body_jacobian_hessian(&self, theta: &[#scalar; #dof]) -> [sg::SMatrix<#scalar, 6, #dof>; #dof] {
+                #body_body
+                #body_value
+            }
+        }
+    });
     quote! {
         #[doc = #spatial_doc]
         #[inline]
@@ -425,19 +440,7 @@ fn derivative_items(chain: &Chain, functions: &DerivativeFunctions) -> TokenStre
             #body_bias_value
         }
 
-        #[doc = #spatial_hessian_doc]
-        #[inline]
-        fn spatial_jacobian_hessian(&self, theta: &[#scalar; #dof]) -> [sg::SMatrix<#scalar, 6, #dof>; #dof] {
-            #spatial_hessian_body
-            #spatial_hessian_value
-        }
-
-        #[doc = #body_hessian_doc]
-        #[inline]
-        fn body_jacobian_hessian(&self, theta: &[#scalar; #dof]) -> [sg::SMatrix<#scalar, 6, #dof>; #dof] {
-            #body_hessian_body
-            #body_hessian_value
-        }
+        #hessian_items
     }
 }
 

@@ -70,3 +70,50 @@ fn says_what_is_wrong() {
     assert!(!ok);
     assert!(errors.contains("`--scalar` is for URDF and TOML files"));
 }
+
+/// A chain of `n` revolute joints about z, y, x in turn, as TOML.
+fn long_chain(n: usize) -> std::path::PathBuf {
+    let axes = ["[0, 0, 1]", "[0, 1, 0]", "[1, 0, 0]"];
+    let joints: String = (0..n)
+        .map(|i| {
+            format!(
+                "[[joints]]\ntype = \"revolute\"\nomega = {}\nq = [0, 0, {}]\n\n",
+                axes[i % 3],
+                0.1 * i as f64
+            )
+        })
+        .collect();
+    let file = std::env::temp_dir().join(format!("screwgen-long-{n}-{}.toml", std::process::id()));
+    std::fs::write(&file, joints).unwrap();
+    file
+}
+
+/// The Hessians are unrolled up to `MAX_HESSIAN_JOINTS` joints (their code
+/// grows with N²); longer chains keep the trait's default, and every other
+/// function is still generated.
+#[test]
+fn hessians_are_generated_up_to_sixteen_joints() {
+    use screwgen_codegen::symbolic::MAX_HESSIAN_JOINTS;
+    assert_eq!(MAX_HESSIAN_JOINTS, 16);
+    for (n, generated) in [(16, true), (17, false)] {
+        let code = screwgen_codegen::Builder::from_toml(long_chain(n))
+            .struct_name("Long")
+            .generate()
+            .unwrap();
+        assert_eq!(
+            code.contains("fn spatial_jacobian_hessian("),
+            generated,
+            "{n} joints"
+        );
+        assert_eq!(
+            code.contains("fn body_jacobian_hessian("),
+            generated,
+            "{n} joints"
+        );
+        assert!(
+            code.contains("fn spatial_jacobian_derivative("),
+            "{n} joints"
+        );
+        assert!(code.contains("fn kinematics("), "{n} joints");
+    }
+}

@@ -217,3 +217,72 @@ macro_rules! check_random {
 fn random_chain_derivatives_match_differences_and_the_defaults() {
     for_each_random_chain!(check_random);
 }
+
+/// Sixteen joints: Hessians generated (`MAX_HESSIAN_JOINTS`).
+#[derive(Kinematics)]
+#[chain(
+    revolute(omega = [0, 0, 1], q = [0, 0, 0.0]),
+    revolute(omega = [0, 1, 0], q = [0, 0, 0.1]),
+    revolute(omega = [1, 0, 0], q = [0, 0, 0.2]),
+    revolute(omega = [0, 0, 1], q = [0, 0, 0.3]),
+    revolute(omega = [0, 1, 0], q = [0, 0, 0.4]),
+    revolute(omega = [1, 0, 0], q = [0, 0, 0.5]),
+    revolute(omega = [0, 0, 1], q = [0, 0, 0.6]),
+    revolute(omega = [0, 1, 0], q = [0, 0, 0.7]),
+    revolute(omega = [1, 0, 0], q = [0, 0, 0.8]),
+    revolute(omega = [0, 0, 1], q = [0, 0, 0.9]),
+    revolute(omega = [0, 1, 0], q = [0, 0, 1.0]),
+    revolute(omega = [1, 0, 0], q = [0, 0, 1.1]),
+    revolute(omega = [0, 0, 1], q = [0, 0, 1.2]),
+    revolute(omega = [0, 1, 0], q = [0, 0, 1.3]),
+    revolute(omega = [1, 0, 0], q = [0, 0, 1.4]),
+    revolute(omega = [0, 0, 1], q = [0, 0, 1.5]),
+    g0(translation = [0, 0, 1.6])
+)]
+struct Sixteen;
+
+/// Seventeen joints: the trait's default Hessians over the generated Jacobians.
+#[derive(Kinematics)]
+#[chain(
+    revolute(omega = [0, 0, 1], q = [0, 0, 0.0]),
+    revolute(omega = [0, 1, 0], q = [0, 0, 0.1]),
+    revolute(omega = [1, 0, 0], q = [0, 0, 0.2]),
+    revolute(omega = [0, 0, 1], q = [0, 0, 0.3]),
+    revolute(omega = [0, 1, 0], q = [0, 0, 0.4]),
+    revolute(omega = [1, 0, 0], q = [0, 0, 0.5]),
+    revolute(omega = [0, 0, 1], q = [0, 0, 0.6]),
+    revolute(omega = [0, 1, 0], q = [0, 0, 0.7]),
+    revolute(omega = [1, 0, 0], q = [0, 0, 0.8]),
+    revolute(omega = [0, 0, 1], q = [0, 0, 0.9]),
+    revolute(omega = [0, 1, 0], q = [0, 0, 1.0]),
+    revolute(omega = [1, 0, 0], q = [0, 0, 1.1]),
+    revolute(omega = [0, 0, 1], q = [0, 0, 1.2]),
+    revolute(omega = [0, 1, 0], q = [0, 0, 1.3]),
+    revolute(omega = [1, 0, 0], q = [0, 0, 1.4]),
+    revolute(omega = [0, 0, 1], q = [0, 0, 1.5]),
+    revolute(omega = [0, 1, 0], q = [0, 0, 1.6]),
+    g0(translation = [0, 0, 1.7])
+)]
+struct Seventeen;
+
+#[test]
+fn long_chains_on_either_side_of_the_generated_hessians() {
+    for seed in 0..4 {
+        let (theta, rates) = configuration::<16>(seed);
+        check(
+            "16 joints",
+            &Sixteen,
+            &Sixteen.to_poe_chain().unwrap(),
+            &theta,
+            &rates,
+        );
+        let (theta, rates) = configuration::<17>(seed);
+        check(
+            "17 joints",
+            &Seventeen,
+            &Seventeen.to_poe_chain().unwrap(),
+            &theta,
+            &rates,
+        );
+    }
+}

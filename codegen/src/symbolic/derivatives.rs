@@ -107,11 +107,29 @@ pub struct Derivatives {
     pub body: Vec<(Vec<Twist>, Twist)>,
     /// The columns of d/dt of the hybrid Jacobian of the tool point.
     pub hybrid: Vec<Twist>,
-    /// ∂J^s/∂θ_k, k by k, column by column.
-    pub spatial_hessian: Vec<Vec<Twist>>,
-    /// ∂J^b/∂θ_k on every J^b route.
-    pub body_hessian: Vec<Vec<Vec<Twist>>>,
+    /// The Hessians, for chains of at most [`MAX_HESSIAN_JOINTS`] joints.
+    pub hessians: Option<Hessians>,
 }
+
+/// ∂J^s/∂θ_k and ∂J^b/∂θ_k for every k.
+#[derive(Clone, Debug)]
+pub struct Hessians {
+    /// ∂J^s/∂θ_k, k by k, column by column.
+    pub spatial: Vec<Vec<Twist>>,
+    /// ∂J^b/∂θ_k on every J^b route.
+    pub body: Vec<Vec<Vec<Twist>>>,
+}
+
+/// The longest chain whose Hessians are generated as straight-line code.
+///
+/// The Hessians have 6 N² entries (N (N − 1) / 2 brackets each), so their
+/// unrolled code grows with N² while every other function grows with N: at
+/// 100 joints they were three quarters of the expansion (92 000 of 122 000
+/// lines) and most of its build time. Beyond this length the trait's
+/// default, a loop of the same brackets over the generated J^s (or J^b), is
+/// as many operations and compiles in no time. Every real arm is far
+/// shorter; 16 leaves room for long serial mechanisms.
+pub const MAX_HESSIAN_JOINTS: usize = 16;
 
 /// The J^b routes, in the order [`Derivatives::body`] holds them.
 pub const BODY_ROUTES: [BodyJacobianRoute; 3] = [
@@ -130,24 +148,25 @@ impl Derivatives {
             .map(|columns| bracket_derivative(graph, columns, false))
             .collect();
         let hybrid = hybrid_derivative(graph, &kinematics.hybrid);
-        let spatial_hessian = hessian(graph, &kinematics.spatial, |graph, k, i, columns| {
-            (k < i).then(|| graph.bracket(&columns[k], &columns[i]))
-        });
-        let body_hessian = body_columns
-            .iter()
-            .map(|columns| {
-                hessian(graph, columns, |graph, k, i, columns| {
-                    (k > i).then(|| graph.bracket(&columns[i], &columns[k]))
+        let hessians = (kinematics.spatial.len() <= MAX_HESSIAN_JOINTS).then(|| Hessians {
+            spatial: hessian(graph, &kinematics.spatial, |graph, k, i, columns| {
+                (k < i).then(|| graph.bracket(&columns[k], &columns[i]))
+            }),
+            body: body_columns
+                .iter()
+                .map(|columns| {
+                    hessian(graph, columns, |graph, k, i, columns| {
+                        (k > i).then(|| graph.bracket(&columns[i], &columns[k]))
+                    })
                 })
-            })
-            .collect();
+                .collect(),
+        });
         Self {
             spatial,
             spatial_bias,
             body,
             hybrid,
-            spatial_hessian,
-            body_hessian,
+            hessians,
         }
     }
 }

@@ -9,6 +9,8 @@ pub mod graph;
 pub mod kinematics;
 pub mod lie;
 
-pub use derivatives::{column_nodes, Derivatives, BODY_ROUTES, FIRST_RATE};
+pub use derivatives::{
+    column_nodes, Derivatives, Hessians, BODY_ROUTES, FIRST_RATE, MAX_HESSIAN_JOINTS,
+};
 pub use graph::{Graph, Node, NodeId, OpCount};
 pub use kinematics::{BodyJacobianRoute, Kinematics, PoseRoute};
