@@ -63,6 +63,8 @@ mod scalar;
 #[cfg(test)]
 mod test_util;
 
+pub use analysis::analytic_ik::solutions::{Branch, IkSolutionEntry, IkSolutions, MAX_SOLUTIONS};
+pub use analysis::analytic_ik::AnalyticIk;
 pub use analysis::error::{IkError, JacobianError, RepresentationSingularity};
 pub use analysis::ik::{solve_ik, IkMethod, IkOptions, IkSolution, IkStatus};
 pub use analysis::inverse_velocity::{
@@ -103,6 +105,11 @@ pub use screwgen_macros::Kinematics;
 #[doc(hidden)]
 pub mod __private {
     pub use crate::__simd_lanes as simd_lanes;
+    pub use crate::analysis::analytic_ik::classes::{
+        holding_joint, spherical_wrist, three_parallel, with_held_joint, Shoulder,
+    };
+    pub use crate::analysis::analytic_ik::solutions::IkSolutions;
+    pub use crate::analysis::analytic_ik::AnalyticIk;
     pub use crate::chain::chain_trait::{Chain, PoseAndJacobians};
     pub use crate::chain::derivatives::PointAcceleration;
     pub use crate::chain::error::ChainError;

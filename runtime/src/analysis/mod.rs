@@ -5,6 +5,7 @@
 //!
 //! Imports from every layer below; nothing imports from it.
 
+pub(crate) mod analytic_ik;
 pub(crate) mod error;
 pub(crate) mod ik;
 pub(crate) mod inverse_velocity;
