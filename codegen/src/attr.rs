@@ -23,6 +23,11 @@ pub const BASE: &str = "base";
 pub const TIP: &str = "tip";
 /// `file = "arm.toml"`: the chain from a TOML file in the run-time evaluator's schema.
 pub const FILE: &str = "file";
+/// `analytic_ik` or `analytic_ik(free = ["joint", ..])`: generate the
+/// closed-form inverse kinematics (`impl AnalyticIk`).
+pub const ANALYTIC_IK: &str = "analytic_ik";
+/// `free = ["joint", ..]` inside `analytic_ik(..)`: the joints held at given values.
+pub const FREE: &str = "free";
 
 /// The unit axis ω of a revolute or helical joint.
 pub const OMEGA: &str = "omega";
@@ -43,7 +48,17 @@ pub const TRANSLATION: &str = "translation";
 
 /// The items the chain list may hold.
 pub const CHAIN_ITEMS: &[&str] = &[
-    REVOLUTE, PRISMATIC, HELICAL, G0, SCALAR, SNAP, URDF, BASE, TIP, FILE,
+    REVOLUTE,
+    PRISMATIC,
+    HELICAL,
+    G0,
+    SCALAR,
+    SNAP,
+    URDF,
+    BASE,
+    TIP,
+    FILE,
+    ANALYTIC_IK,
 ];
 /// The items that name a file describing the chain.
 pub const FILE_ITEMS: &[&str] = &[URDF, BASE, TIP, FILE];

@@ -588,7 +588,7 @@ fn constant_tokens(scalar: ScalarType, value: f64) -> TokenStream {
 
 /// A term as an expression over `self`'s fields, each operation's operands
 /// parenthesized as written.
-fn term_tokens(chain: &Chain, term: &Term) -> TokenStream {
+pub(crate) fn term_tokens(chain: &Chain, term: &Term) -> TokenStream {
     let operand = |t: &Term| {
         let tokens = term_tokens(chain, t);
         match t {

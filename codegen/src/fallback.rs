@@ -36,7 +36,9 @@ pub fn with_errors(
         let shape = shape(input, manifest_dir);
         let chain = stub_impl(target, &shape);
         let inherent = stub_inherent_items(target, &shape);
-        quote!(#chain #inherent)
+        let raw = parse::parse_chain(&Ctxt::new(), &input.attrs);
+        let analytic_ik = crate::analytic_ik::stub(&raw, target, shape.scalar, shape.dof);
+        quote!(#chain #inherent #analytic_ik)
     });
     quote! {
         #(#errors)*

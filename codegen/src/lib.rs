@@ -27,6 +27,7 @@
 //! cargo run -p screwgen-codegen --bin screwgen-expand -- robots/urdf/ur5.urdf --base base_link --tip tool0
 //! ```
 
+pub mod analytic_ik;
 pub mod attr;
 #[cfg(feature = "builder")]
 mod builder;
@@ -138,7 +139,13 @@ pub fn try_derive(
     };
     match chain {
         Some(chain) if !ctxt.has_errors() => {
-            let tokens = expand::chain_impl(&target, &chain);
+            let mut tokens = expand::chain_impl(&target, &chain);
+            if let Some(request) = &raw.analytic_ik {
+                match analytic_ik::expand(&target, &chain, request) {
+                    Ok(ik) => tokens.extend(ik),
+                    Err(error) => return Err(vec![error]),
+                }
+            }
             // Cargo rebuilds a crate when a file it includes changes: so
             // editing the description file regenerates the code.
             let tracked = tracked

@@ -100,6 +100,17 @@ pub struct RawChain {
     pub tip: Option<KeyValue<Expr>>,
     /// `file = ".."`: the chain is read from a TOML file.
     pub file: Option<KeyValue<Expr>>,
+    /// `analytic_ik` or `analytic_ik(free = [..])`.
+    pub analytic_ik: Option<RawAnalyticIk>,
+}
+
+/// `analytic_ik` as written.
+#[derive(Clone)]
+pub struct RawAnalyticIk {
+    /// The `analytic_ik` keyword (errors about the chain's class point here).
+    pub key: syn::Ident,
+    /// The names listed in `free = [..]`, in order.
+    pub free: Vec<LitStr>,
 }
 
 impl RawChain {
@@ -204,6 +215,14 @@ fn parse_item(ctxt: &Ctxt, chain: &mut RawChain, meta: ParseNestedMeta) -> syn::
                         chain.home_pose = Some(home_pose);
                     }
                 }
+            }
+        }
+        attr::ANALYTIC_IK => {
+            let request = crate::analytic_ik::parse_request(ctxt, ident, &meta)?;
+            if chain.analytic_ik.is_some() {
+                ctxt.error_spanned_by(&request.key, "duplicate `analytic_ik`");
+            } else {
+                chain.analytic_ik = Some(request);
             }
         }
         attr::SCALAR | attr::SNAP | attr::URDF | attr::BASE | attr::TIP | attr::FILE => {

@@ -94,5 +94,6 @@ use screwgen::Kinematics;
         rotation = [[1, 0, 0], [0, 1, 0], [0, 0, 1]],
         translation = [0, 0, 0.36 + 0.42 + 0.4 + 0.126],
     ),
+    analytic_ik(free = ["a3"]),
 )]
 pub struct LbrIiwa14R820;

@@ -52,6 +52,7 @@ use screwgen::Kinematics;
     revolute(omega = [-1, 0, 0], q = [0, l1, l0], name = "wrist_pitch"),
     revolute(omega = [0, 1, 0], q = [0, l1, l0], name = "wrist_yaw"),
     g0(rotation = [[1, 0, 0], [0, 1, 0], [0, 0, 1]], translation = [0, l1, l0]),
+    analytic_ik,
 )]
 pub struct StanfordArm {
     /// Height of the shoulder (the first two axes' intersection) above the base (m).

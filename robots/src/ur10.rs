@@ -84,5 +84,6 @@ use screwgen::Kinematics;
         rotation = [[1, 0, 0], [0, 0, -1], [0, 1, 0]],
         translation = [-0.612 - 0.5723, -0.163941 - 0.0922, 0.1273 - 0.1157],
     ),
+    analytic_ik,
 )]
 pub struct Ur10;

@@ -84,5 +84,6 @@ use screwgen::Kinematics;
         rotation = [[1, 0, 0], [0, 0, -1], [0, 1, 0]],
         translation = [-0.425 - 0.39225, -0.10915 - 0.0823, 0.089159 - 0.09465],
     ),
+    analytic_ik,
 )]
 pub struct Ur5;

@@ -1,0 +1,280 @@
+//! The generated closed-form inverse kinematics of the catalog's arms,
+//! against the arms' own forward kinematics (the oracle: the solver never
+//! calls it), the numerical `solve_ik`, and `JacobianSvd` at the singular
+//! configurations the generated docs name.
+
+use screwgen::{solve_ik, AnalyticIk, Chain, IkOptions, JacobianSvd, Se3};
+use screwgen_robots::{LbrIiwa14R820, StanfordArm, Ur10, Ur5};
+
+#[path = "support/mod.rs"]
+mod support;
+use support::Sampler;
+
+const STANFORD: StanfordArm = StanfordArm { l0: 1.0, l1: 0.5 };
+
+fn pose_error(a: &Se3<f64>, b: &Se3<f64>) -> f64 {
+    (a.to_homogeneous() - b.to_homogeneous()).amax()
+}
+
+/// a − b for a revolute joint (modulo 2π) or a prismatic one.
+fn joint_difference(a: f64, b: f64, revolute: bool) -> f64 {
+    if revolute {
+        let turn = core::f64::consts::TAU;
+        (a - b) - turn * ((a - b) / turn).round()
+    } else {
+        a - b
+    }
+}
+
+/// Whether `theta` is among the solutions (to 1e-8, modulo 2π for revolute joints).
+fn contains<const N: usize>(
+    solutions: &screwgen::IkSolutions<f64, N>,
+    theta: &[f64; N],
+    revolute: &[bool; N],
+) -> bool {
+    solutions
+        .iter()
+        .any(|s| (0..N).all(|i| joint_difference(s[i], theta[i], revolute[i]).abs() < 1e-8))
+}
+
+/// 1000 configurations, half within the limits and half beyond (±2π, or
+/// ±1.5 m for a slide): every exact solution reaches the target to 1e-10,
+/// the source is among the solutions, and the counts are tallied.
+fn check<C, const N: usize>(
+    arm: &C,
+    free: &[usize],
+    revolute: [bool; N],
+    mut draw: impl FnMut(&mut Sampler, bool) -> [f64; N],
+) -> [usize; 17]
+where
+    C: AnalyticIk<N, Scalar = f64>,
+{
+    let mut rng = Sampler::new(1515);
+    let mut counts = [0; 17];
+    for sample in 0..1000 {
+        let theta = draw(&mut rng, sample % 2 == 0);
+        let target = arm.forward_kinematics(&theta);
+        let held: Vec<f64> = free.iter().map(|&i| theta[i]).collect();
+        let solutions = arm.analytic_ik(&target, &held);
+        counts[solutions.exact_count()] += 1;
+        for entry in solutions.entries() {
+            let error = pose_error(&arm.forward_kinematics(&entry.theta), &target);
+            if entry.exact {
+                assert!(error < 1e-10, "{theta:?} -> {:?}: {error:e}", entry.theta);
+            }
+            for (value, &is_revolute) in entry.theta.iter().zip(&revolute) {
+                if is_revolute {
+                    assert!(*value > -core::f64::consts::PI && *value <= core::f64::consts::PI);
+                }
+            }
+        }
+        // Exact first, then least squares.
+        let flags: Vec<bool> = solutions.entries().iter().map(|e| e.exact).collect();
+        assert!(flags.windows(2).all(|w| w[0] || !w[1]), "{flags:?}");
+        assert!(
+            contains(&solutions, &theta, &revolute),
+            "{theta:?} not among {solutions:?}"
+        );
+    }
+    counts
+}
+
+fn draw_revolute<const N: usize>(
+    limits: [Option<[f64; 2]>; N],
+) -> impl FnMut(&mut Sampler, bool) -> [f64; N] {
+    move |rng, within| {
+        if within {
+            rng.within(&limits)
+        } else {
+            core::array::from_fn(|_| rng.uniform(-core::f64::consts::TAU, core::f64::consts::TAU))
+        }
+    }
+}
+
+#[test]
+fn ur5_solutions_reach_the_target_and_include_the_source() {
+    let counts = check(&Ur5, &[], [true; 6], draw_revolute(Ur5.joint_limits()));
+    // 8 where every branch reaches; in pairs otherwise (the other shoulder's
+    // or wrist's elbow out of reach).
+    assert!(counts[8] > 700, "{counts:?}");
+    assert!(
+        counts.iter().skip(1).step_by(2).all(|&c| c == 0),
+        "{counts:?}"
+    );
+}
+
+#[test]
+fn ur10_solutions_reach_the_target_and_include_the_source() {
+    let counts = check(&Ur10, &[], [true; 6], draw_revolute(Ur10.joint_limits()));
+    assert!(counts[8] > 700, "{counts:?}");
+}
+
+#[test]
+fn stanford_arm_has_eight_solutions_everywhere() {
+    let revolute = [true, true, false, true, true, true];
+    let counts = check(&STANFORD, &[], revolute, |rng, within| {
+        let span = if within {
+            core::f64::consts::PI
+        } else {
+            core::f64::consts::TAU
+        };
+        core::array::from_fn(|i| {
+            if i == 2 {
+                rng.uniform(-1.5, 1.5)
+            } else {
+                rng.uniform(-span, span)
+            }
+        })
+    });
+    // The boom takes both signs of l1 + θ3: every branch always reaches.
+    assert_eq!(counts[8], 1000, "{counts:?}");
+}
+
+#[test]
+fn iiwa_with_joint_3_held_reaches_the_target() {
+    let counts = check(
+        &LbrIiwa14R820,
+        &[2],
+        [true; 7],
+        draw_revolute(LbrIiwa14R820.joint_limits()),
+    );
+    assert!(counts[8] > 500, "{counts:?}");
+}
+
+#[test]
+fn a_target_out_of_reach_gets_least_squares_solutions_only() {
+    let mut target = Ur5.forward_kinematics(&[0.1; 6]);
+    target.translation.x += 3.0;
+    let solutions = Ur5.analytic_ik(&target, &[]);
+    assert!(!solutions.is_empty());
+    assert_eq!(solutions.exact_count(), 0);
+}
+
+/// Near each singularity the generated docs name (within 1e-7 of it), the
+/// solutions next to the source are flagged least squares, and `JacobianSvd`
+/// confirms the singularity: a singular value below 1e-6.
+#[test]
+fn near_singularities_the_solver_says_so() {
+    let base = [0.3, -0.9, 1.1, -0.4, 0.8, 0.6];
+    // UR5: wrist θ5 = 0 (axis 6 parallel to axes 2-4), elbow θ3 = 0 (stretched).
+    for (joint, value) in [(4, 0.0), (4, core::f64::consts::PI), (2, 0.0)] {
+        let mut theta = base;
+        theta[joint] = value + 1e-7;
+        let svd = JacobianSvd::new(&Ur5.spatial_jacobian(&theta)).unwrap();
+        assert!(svd.smallest_singular_value() < 1e-6, "joint {joint}");
+        let solutions = Ur5.analytic_ik(&Ur5.forward_kinematics(&theta), &[]);
+        let near: Vec<_> = solutions
+            .entries()
+            .iter()
+            .filter(|e| (0..6).all(|i| joint_difference(e.theta[i], theta[i], true).abs() < 1e-3))
+            .collect();
+        assert!(!near.is_empty(), "joint {joint}: {solutions:?}");
+        assert!(near.iter().all(|e| !e.exact), "joint {joint}: {near:?}");
+        // Whatever is marked exact still reaches the target.
+        for entry in solutions.entries().iter().filter(|e| e.exact) {
+            let error = pose_error(
+                &Ur5.forward_kinematics(&entry.theta),
+                &Ur5.forward_kinematics(&theta),
+            );
+            assert!(error < 1e-10);
+        }
+    }
+    // Stanford: θ5 = ±π/2 (wrist), θ3 = −l1 (wrist centre at the shoulder),
+    // θ2 = ±π/2 (wrist centre on axis 1).
+    let base = [0.3, -0.6, 0.2, 0.7, -0.4, 0.9];
+    let revolute = [true, true, false, true, true, true];
+    for (joint, value) in [
+        (4, core::f64::consts::FRAC_PI_2),
+        (4, -core::f64::consts::FRAC_PI_2),
+        (2, -STANFORD.l1),
+        (1, core::f64::consts::FRAC_PI_2),
+    ] {
+        let mut theta = base;
+        theta[joint] = value + 1e-7;
+        let svd = JacobianSvd::new(&STANFORD.spatial_jacobian(&theta)).unwrap();
+        assert!(svd.smallest_singular_value() < 1e-6, "joint {joint}");
+        let solutions = STANFORD.analytic_ik(&STANFORD.forward_kinematics(&theta), &[]);
+        let near: Vec<_> = solutions
+            .entries()
+            .iter()
+            .filter(|e| {
+                (0..6).all(|i| joint_difference(e.theta[i], theta[i], revolute[i]).abs() < 1e-3)
+            })
+            .collect();
+        assert!(!near.is_empty(), "joint {joint}: {solutions:?}");
+        assert!(near.iter().all(|e| !e.exact), "joint {joint}: {near:?}");
+    }
+}
+
+/// The numerical solver from the zero configuration lands on one of the
+/// closed-form solutions (or fails): within its own accuracy (its pose
+/// residual over the smallest singular value), every time.
+#[test]
+fn solve_ik_answers_are_closed_form_solutions() {
+    let mut rng = Sampler::new(77);
+    let (mut matched, mut converged) = (0, 0);
+    for _ in 0..200 {
+        let theta = rng.within(&Ur5.joint_limits());
+        let target = Ur5.forward_kinematics(&theta);
+        let solutions = Ur5.analytic_ik(&target, &[]);
+        if let Ok(numerical) = solve_ik(&Ur5, &target, &[0.0; 6], &IkOptions::default()) {
+            converged += 1;
+            let distance = solutions
+                .iter()
+                .map(|s| {
+                    (0..6)
+                        .map(|i| joint_difference(s[i], numerical.theta[i], true).abs())
+                        .fold(0.0, f64::max)
+                })
+                .fold(f64::INFINITY, f64::min);
+            // The numerical answer is only as exact as its tolerance: its
+            // pose error over the smallest singular value bounds its angles'.
+            let svd = JacobianSvd::new(&Ur5.spatial_jacobian(&numerical.theta)).unwrap();
+            let residual = pose_error(&Ur5.forward_kinematics(&numerical.theta), &target);
+            if distance <= 1e-8 + 10.0 * residual / svd.smallest_singular_value() {
+                matched += 1;
+            }
+        }
+    }
+    assert!(converged > 150, "{converged}");
+    assert_eq!(
+        matched, converged,
+        "every converged numerical answer is a closed-form one"
+    );
+}
+
+#[test]
+fn f32_solutions_reach_the_target_within_the_stated_bound() {
+    // The UR5 in f32 through the same generated closed form.
+    #[derive(screwgen::Kinematics)]
+    #[chain(
+        revolute(omega = [0, 0, 1], q = [0, 0, 0]),
+        revolute(omega = [0, -1, 0], q = [0, 0, 0.089159]),
+        revolute(omega = [0, -1, 0], q = [-0.425, 0, 0.089159]),
+        revolute(omega = [0, -1, 0], q = [-0.81725, 0, 0.089159]),
+        revolute(omega = [0, 0, -1], q = [-0.81725, -0.10915, 0]),
+        revolute(omega = [0, -1, 0], q = [-0.81725, 0, -0.005491]),
+        g0(rotation = [[1, 0, 0], [0, 0, -1], [0, 1, 0]], translation = [-0.81725, -0.1913, -0.005491]),
+        scalar = f32,
+        analytic_ik,
+    )]
+    struct Ur5f32;
+
+    let mut rng = Sampler::new(32);
+    let mut worst = 0.0f32;
+    let mut exact = 0;
+    for _ in 0..1000 {
+        let theta: [f32; 6] = core::array::from_fn(|_| rng.uniform(-3.1, 3.1) as f32);
+        let target = Ur5f32.forward_kinematics(&theta);
+        let solutions = Ur5f32.analytic_ik(&target, &[]);
+        for entry in solutions.entries().iter().filter(|e| e.exact) {
+            exact += 1;
+            let reached = Ur5f32.forward_kinematics(&entry.theta);
+            let error = (reached.to_homogeneous() - target.to_homogeneous()).amax();
+            worst = worst.max(error);
+        }
+    }
+    assert!(exact > 6000, "{exact}");
+    // The stated bound: 1e-4 (pose entries, metres and rotation entries).
+    assert!(worst < 1e-4, "{worst:e}");
+}
