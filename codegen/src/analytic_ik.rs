@@ -368,7 +368,7 @@ pub fn singular_conditions(class: Class, lines: &[Line; 6]) -> Vec<String> {
     let angles = |roots: Vec<f64>| {
         roots
             .iter()
-            .map(|r| format!("{r:.6}"))
+            .map(|r| format!("{:.6}", r + 0.0)) // no "-0.000000"
             .collect::<Vec<_>>()
             .join(" or ")
     };
@@ -388,8 +388,8 @@ pub fn singular_conditions(class: Class, lines: &[Line; 6]) -> Vec<String> {
             if amplitude > TOLERANCE && cosine.abs() <= 1.0 + 1e-12 {
                 let half = cosine.clamp(-1.0, 1.0).acos();
                 for root in [centre + half, centre - half] {
-                    let wrapped = (root + std::f64::consts::PI).rem_euclid(std::f64::consts::TAU)
-                        - std::f64::consts::PI;
+                    let wrapped = std::f64::consts::PI
+                        - (std::f64::consts::PI - root).rem_euclid(std::f64::consts::TAU);
                     if !roots.iter().any(|r: &f64| (r - wrapped).abs() < 1e-9) {
                         roots.push(wrapped);
                     }
@@ -690,6 +690,96 @@ mod tests {
             direction,
             point,
         }
+    }
+
+    fn urdf_chain(file: &str, base: &str, tip: &str) -> Chain {
+        let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+            .join("../robots/urdf")
+            .join(file);
+        let text = std::fs::read_to_string(path).expect("the catalog's URDF");
+        let format = crate::source::Format::Urdf {
+            base: base.into(),
+            tip: tip.into(),
+        };
+        crate::source::chain_from_text(&text, &format, crate::validate::Settings::default())
+            .unwrap_or_else(|_| panic!("{file} reads"))
+    }
+
+    #[test]
+    fn the_catalogs_urdfs_classify() {
+        let ur5 = urdf_chain("ur5.urdf", "base_link", "tool0");
+        assert_eq!(classify_chain(&ur5, None).unwrap().0, Class::ThreeParallel);
+        let iiwa = urdf_chain("iiwa14.urdf", "iiwa_link_0", "iiwa_link_ee");
+        assert_eq!(
+            classify_chain(&iiwa, Some(2)).unwrap().0,
+            Class::SphericalWristIntersecting
+        );
+        // Holding joint 1 leaves 2-3 meeting and the spherical wrist 5-6-7.
+        assert_eq!(
+            classify_chain(&iiwa, Some(0)).unwrap().0,
+            Class::SphericalWristIntersecting
+        );
+    }
+
+    /// The Panda has no spherical wrist (axis 7 is 88 mm off axes 5 and 6) and
+    /// no three parallel axes: no joint held leaves a closed-form class.
+    #[test]
+    fn no_panda_joint_held_gives_a_closed_form() {
+        let panda = urdf_chain("panda.urdf", "panda_link0", "panda_link8");
+        assert_eq!(panda.dof(), 7);
+        for held in 0..7 {
+            let message = classify_chain(&panda, Some(held)).unwrap_err();
+            assert!(
+                message.contains("found no closed form"),
+                "{held}: {message}"
+            );
+        }
+    }
+
+    /// Classification and emission of a 6-joint arm take well under the
+    /// 10 ms budget (printed; asserted against a loose 100 ms for a loaded
+    /// machine and an unoptimized test build).
+    #[test]
+    fn classification_and_emission_are_fast() {
+        let ur5 = urdf_chain("ur5.urdf", "base_link", "tool0");
+        let ident: syn::Ident = syn::parse_quote!(Ur5);
+        let generics = syn::Generics::default();
+        let target = Target {
+            ident: &ident,
+            generics: &generics,
+        };
+        let request = RawAnalyticIk {
+            key: syn::parse_quote!(analytic_ik),
+            free: Vec::new(),
+        };
+        let runs = 100;
+        let start = std::time::Instant::now();
+        for _ in 0..runs {
+            let tokens = expand(&target, &ur5, &request).unwrap();
+            assert!(!tokens.is_empty());
+        }
+        let each = start.elapsed() / runs;
+        println!("classification and emission of the UR5: {each:?} a run");
+        assert!(each < std::time::Duration::from_millis(100), "{each:?}");
+    }
+
+    #[test]
+    fn the_ur5_singular_conditions_are_its_known_ones() {
+        let ur5 = urdf_chain("ur5.urdf", "base_link", "tool0");
+        let (class, lines) = classify_chain(&ur5, None).unwrap();
+        let conditions = singular_conditions(class, &lines);
+        assert!(
+            conditions[0].contains("θ5 = 0.000000 or 3.141593"),
+            "{}",
+            conditions[0]
+        );
+        assert!(
+            conditions[1].contains("θ3 = 0.000000 or 3.141593"),
+            "{}",
+            conditions[1]
+        );
+        // The shoulder offset d4 = 0.10915 m (wrist 1 to the base axis).
+        assert!(conditions[2].contains("0.109150 m"), "{}", conditions[2]);
     }
 
     #[test]
