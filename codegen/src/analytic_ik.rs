@@ -618,10 +618,24 @@ fn emit(
     );
     doc.push_str(" Singular where:");
     for condition in singular_conditions(class, lines) {
+        // The values hold for the constants; with fields they would be those
+        // of the sample values the chain was classified at: words only.
+        let condition = match condition.split_once(", θ") {
+            Some((words, _)) if !chain.parameters.is_empty() => words.to_string(),
+            _ => condition,
+        };
+        let condition = match condition.split_once(" at distance ") {
+            Some((words, _)) if !chain.parameters.is_empty() => {
+                format!("{words} at its offset from axis 1")
+            }
+            _ => condition,
+        };
         doc.push_str(&format!(" {condition};"));
     }
-    if !chain.parameters.is_empty() || held.is_some() {
-        doc.push_str(" (angles at the chain's zero configuration for sample field values)");
+    if held.is_some() {
+        doc.push_str(
+            " (joints numbered in the 6-joint chain left by the held one, values at the held joint = 0)",
+        );
     }
     quote! {
         #[doc = #doc]

@@ -95,13 +95,16 @@ fn perpendicular_to<T: Real>(axis: &Vector3<T>) -> Vector3<T> {
     axis.cross(&other).normalize()
 }
 
+/// Up to two (θ4, θ5, θ6, branch) triples, how many, and whether exact.
+type WristTriples<T> = ([(T, T, T, i8); 2], usize, bool);
+
 /// The wrist angles (θ4, θ5, θ6) for the rotation `wrist` = R4 R5 R6 of
 /// three axes through one point: up to two triples.
 fn wrist_angles<T: Real>(
     joints: &[Joint<T>; 6],
     wrist: &Matrix3<T>,
     tolerances: &Tolerances<T>,
-) -> ([(T, T, T, i8); 2], usize, bool) {
+) -> WristTriples<T> {
     let (axis4, axis5, axis6) = (joints[3].axis, joints[4].axis, joints[5].axis);
     let (pairs, count, mut exact) =
         two_rotations(&axis4, &axis5, &axis6, &(wrist * axis6), tolerances);

@@ -1,0 +1,212 @@
+//! Closed-form inverse kinematics: the generated `analytic_ik` against the
+//! `ik-geo` crate (0.1.2, IK-Geo's Rust implementation) on the same arm and
+//! targets, and against the numerical `solve_ik`.
+//!
+//! `cargo bench -p screwgen-robots --bench analytic_ik` (ik-geo's nlopt
+//! dependency needs `cmake`)
+//!
+//! 256 targets per arm, each the pose of a configuration drawn within the
+//! joint limits; each iteration solves the next. ik-geo gets the same
+//! geometry as its h (axes) and p (link vectors) from our product of
+//! exponentials, and the target with g0's rotation taken off; before timing,
+//! every solution it calls exact is checked to reach the target by our
+//! forward kinematics. Arms: the UR5 (ik-geo's three-parallel-two-intersecting
+//! solver) and the iiwa with joint 3 held at 0 (a spherical wrist after two
+//! intersecting axes: ik-geo's spherical-two-intersecting solver on the
+//! reduced chain; ours solves the 7-joint chain with the held value).
+//! It also prints how often `solve_ik` (from θ = 0) lands on one of the
+//! closed-form solutions.
+
+use std::hint::black_box;
+
+use criterion::{criterion_group, criterion_main, Criterion};
+use ik_geo::nalgebra as ng;
+use ik_geo::robot::IKSolver;
+use screwgen::{solve_ik, AnalyticIk, Chain, IkOptions, Joint, Se3};
+use screwgen_robots::{LbrIiwa14R820, Ur5};
+
+#[path = "../tests/support/mod.rs"]
+mod support;
+use support::Sampler;
+
+const TARGETS: usize = 256;
+
+/// ik-geo's arm for six of our joints and home pose: h the axes, p the
+/// vectors from a point on one axis to one on the next (base first, tool last).
+fn ik_geo_robot(
+    joints: &[Joint<f64>],
+    home_pose: &Se3<f64>,
+    build: fn(ng::Matrix3x6<f64>, ng::Matrix3x7<f64>) -> ik_geo::robot::Robot,
+) -> ik_geo::robot::Robot {
+    let h = ng::Matrix3x6::from_fn(|r, c| joints[c].axis[r]);
+    let mut points: Vec<[f64; 3]> = vec![[0.0; 3]];
+    points.extend(joints.iter().map(|j| [j.point.x, j.point.y, j.point.z]));
+    let t = home_pose.translation;
+    points.push([t.x, t.y, t.z]);
+    let p = ng::Matrix3x7::from_fn(|r, c| points[c + 1][r] - points[c][r]);
+    build(h, p)
+}
+
+/// The target for ik-geo: rotation R_d R0ᵀ (its tool frame is frame 6 at
+/// the zero configuration), translation as is.
+fn ik_geo_target(target: &Se3<f64>, home_pose: &Se3<f64>) -> (ng::Matrix3<f64>, ng::Vector3<f64>) {
+    let rotation = target.rotation * home_pose.rotation.transpose();
+    (
+        ng::Matrix3::from_fn(|r, c| rotation[(r, c)]),
+        ng::Vector3::new(
+            target.translation.x,
+            target.translation.y,
+            target.translation.z,
+        ),
+    )
+}
+
+fn pose_error(a: &Se3<f64>, b: &Se3<f64>) -> f64 {
+    (a.to_homogeneous() - b.to_homogeneous()).amax()
+}
+
+fn bench(c: &mut Criterion) {
+    let mut rng = Sampler::new(0x1515);
+
+    // UR5.
+    let ur5 = Ur5.to_poe_chain().expect("the UR5 is a valid chain");
+    let ur5_ik_geo = ik_geo_robot(
+        ur5.joints(),
+        ur5.home_pose(),
+        ik_geo::robot::three_parallel_two_intersecting,
+    );
+    let configurations: Vec<[f64; 6]> = (0..TARGETS)
+        .map(|_| rng.within(&Ur5.joint_limits()))
+        .collect();
+    let targets: Vec<Se3<f64>> = configurations
+        .iter()
+        .map(|theta| Ur5.forward_kinematics(theta))
+        .collect();
+    let ik_geo_targets: Vec<_> = targets
+        .iter()
+        .map(|t| ik_geo_target(t, ur5.home_pose()))
+        .collect();
+    let (mut ours, mut theirs, mut numerical_matches, mut numerical_converged) = (0, 0, 0, 0);
+    for (target, (rotation, translation)) in targets.iter().zip(&ik_geo_targets) {
+        let solutions = Ur5.analytic_ik(target, &[]);
+        ours += solutions.exact_count();
+        for (q, least_squares) in ur5_ik_geo.ik(*rotation, *translation) {
+            if !least_squares {
+                theirs += 1;
+                let theta: [f64; 6] = core::array::from_fn(|i| q[i]);
+                let error = pose_error(&Ur5.forward_kinematics(&theta), target);
+                assert!(
+                    error < 1e-8,
+                    "ik-geo's solution misses our target by {error:e}"
+                );
+            }
+        }
+        if let Ok(numerical) = solve_ik(&Ur5, target, &[0.0; 6], &IkOptions::default()) {
+            numerical_converged += 1;
+            let turn = core::f64::consts::TAU;
+            if solutions.iter().any(|s| {
+                (0..6).all(|i| {
+                    let d = s[i] - numerical.theta[i];
+                    (d - turn * (d / turn).round()).abs() < 1e-4
+                })
+            }) {
+                numerical_matches += 1;
+            }
+        }
+    }
+    println!(
+        "UR5, {TARGETS} targets: {ours} exact solutions from analytic_ik, {theirs} from ik-geo; \
+         solve_ik converged {numerical_converged} times, {numerical_matches} on a closed-form solution (1e-4 rad)"
+    );
+
+    let mut group = c.benchmark_group("analytic_ik/ur5");
+    let mut next = 0;
+    group.bench_function("screwgen analytic_ik (all solutions)", |b| {
+        b.iter(|| {
+            next = (next + 1) % TARGETS;
+            black_box(Ur5.analytic_ik(black_box(&targets[next]), &[]))
+        })
+    });
+    group.bench_function("ik-geo 0.1.2 (all solutions)", |b| {
+        b.iter(|| {
+            next = (next + 1) % TARGETS;
+            let (rotation, translation) = ik_geo_targets[next];
+            black_box(ur5_ik_geo.ik(black_box(rotation), black_box(translation)))
+        })
+    });
+    group.bench_function("screwgen solve_ik (one solution, from 0)", |b| {
+        b.iter(|| {
+            next = (next + 1) % TARGETS;
+            black_box(solve_ik(
+                &Ur5,
+                black_box(&targets[next]),
+                &[0.0; 6],
+                &IkOptions::default(),
+            ))
+        })
+    });
+    group.finish();
+
+    // iiwa with joint 3 held at 0.
+    let iiwa = LbrIiwa14R820
+        .to_poe_chain()
+        .expect("the iiwa is a valid chain");
+    let reduced: Vec<Joint<f64>> = iiwa
+        .joints()
+        .iter()
+        .enumerate()
+        .filter(|(i, _)| *i != 2)
+        .map(|(_, j)| *j)
+        .collect();
+    let iiwa_ik_geo = ik_geo_robot(
+        &reduced,
+        iiwa.home_pose(),
+        ik_geo::robot::spherical_two_intersecting,
+    );
+    let targets: Vec<Se3<f64>> = (0..TARGETS)
+        .map(|_| {
+            let mut theta = rng.within(&LbrIiwa14R820.joint_limits());
+            theta[2] = 0.0;
+            LbrIiwa14R820.forward_kinematics(&theta)
+        })
+        .collect();
+    let ik_geo_targets: Vec<_> = targets
+        .iter()
+        .map(|t| ik_geo_target(t, iiwa.home_pose()))
+        .collect();
+    let (mut ours, mut theirs) = (0, 0);
+    for (target, (rotation, translation)) in targets.iter().zip(&ik_geo_targets) {
+        ours += LbrIiwa14R820.analytic_ik(target, &[0.0]).exact_count();
+        for (q, least_squares) in iiwa_ik_geo.ik(*rotation, *translation) {
+            if !least_squares {
+                theirs += 1;
+                let theta = [q[0], q[1], 0.0, q[2], q[3], q[4], q[5]];
+                let error = pose_error(&LbrIiwa14R820.forward_kinematics(&theta), target);
+                assert!(
+                    error < 1e-8,
+                    "ik-geo's solution misses our target by {error:e}"
+                );
+            }
+        }
+    }
+    println!("iiwa (a3 = 0), {TARGETS} targets: {ours} exact solutions from analytic_ik, {theirs} from ik-geo");
+
+    let mut group = c.benchmark_group("analytic_ik/iiwa a3 held");
+    group.bench_function("screwgen analytic_ik (all solutions)", |b| {
+        b.iter(|| {
+            next = (next + 1) % TARGETS;
+            black_box(LbrIiwa14R820.analytic_ik(black_box(&targets[next]), &[0.0]))
+        })
+    });
+    group.bench_function("ik-geo 0.1.2 (all solutions)", |b| {
+        b.iter(|| {
+            next = (next + 1) % TARGETS;
+            let (rotation, translation) = ik_geo_targets[next];
+            black_box(iiwa_ik_geo.ik(black_box(rotation), black_box(translation)))
+        })
+    });
+    group.finish();
+}
+
+criterion_group!(benches, bench);
+criterion_main!(benches);
