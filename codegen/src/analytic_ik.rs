@@ -664,19 +664,7 @@ pub(crate) fn stub(
         return TokenStream::new();
     }
     let ident = target.ident;
-    let mut generics = target.generics.clone();
-    let dof = match dof {
-        Some(count) => {
-            let count = Literal::usize_unsuffixed(count);
-            quote!(#count)
-        }
-        None => {
-            generics
-                .params
-                .push(syn::parse_quote!(const __SCREWGEN_DOF: usize));
-            quote!(__SCREWGEN_DOF)
-        }
-    };
+    let (generics, dof) = crate::fallback::stub_generics(target, dof);
     let (impl_generics, _, _) = generics.split_for_impl();
     let (_, type_generics, where_clause) = target.generics.split_for_impl();
     let scalar = scalar_type(scalar);

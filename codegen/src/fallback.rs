@@ -84,12 +84,11 @@ fn file_dof(ctxt: &Ctxt, raw: &parse::RawChain, manifest_dir: &Path) -> Option<u
     Some(description.joints.len())
 }
 
-/// `Chain<N>` and `LaneChain<N>` for the known N, else for every N (so
-/// that calls type-check whatever array they pass).
-fn stub_impl(target: &Target, shape: &Shape) -> TokenStream {
-    let ident = target.ident;
+/// The generics of a stub impl and its N: the known joint count, else a
+/// const parameter `__SCREWGEN_DOF` added to the struct's generics.
+pub(crate) fn stub_generics(target: &Target, dof: Option<usize>) -> (syn::Generics, TokenStream) {
     let mut generics = target.generics.clone();
-    let dof = match shape.dof {
+    let dof = match dof {
         Some(count) => {
             let count = Literal::usize_unsuffixed(count);
             quote!(#count)
@@ -101,6 +100,14 @@ fn stub_impl(target: &Target, shape: &Shape) -> TokenStream {
             quote!(__SCREWGEN_DOF)
         }
     };
+    (generics, dof)
+}
+
+/// `Chain<N>` and `LaneChain<N>` for the known N, else for every N (so
+/// that calls type-check whatever array they pass).
+fn stub_impl(target: &Target, shape: &Shape) -> TokenStream {
+    let ident = target.ident;
+    let (generics, dof) = stub_generics(target, shape.dof);
     let (impl_generics, _, _) = generics.split_for_impl();
     let (_, type_generics, where_clause) = target.generics.split_for_impl();
     let private = quote!(::screwgen::__private);

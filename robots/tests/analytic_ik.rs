@@ -206,6 +206,65 @@ fn near_singularities_the_solver_says_so() {
     }
 }
 
+/// The UR5's shoulder singularity as the generated docs state it: the point
+/// where axes 5 and 6 meet at distance d4 = 0.10915 m from axis 1, its
+/// least (found by bisection on θ4). `JacobianSvd` confirms it; the solver flags the
+/// solutions there.
+#[test]
+fn ur5_shoulder_singularity_is_where_the_docs_say() {
+    let home = Ur5.forward_kinematics(&[0.0; 6]);
+    let wrist_base = screwgen::nalgebra::Point3::new(-0.81725, -0.10915, -0.005491);
+    let wrist_tool = home.inverse().transform_point(&wrist_base);
+    // The wrist point's reach along the arm's plane (base axis to p56,
+    // perpendicular to the parallel axes): zero where it is d4 from axis 1.
+    let offset = |theta: &[f64; 6]| {
+        let p = Ur5.forward_kinematics(theta).transform_point(&wrist_tool);
+        let (sin, cos) = theta[0].sin_cos();
+        cos * p.x + sin * p.y
+    };
+    let mut theta = [0.4, -1.57, 3.0, 0.0, 0.7, 0.3];
+    // A sign change of the reach over θ4, then bisection.
+    let steps = 200;
+    let at = |t: f64| {
+        let mut q = theta;
+        q[3] = t;
+        offset(&q)
+    };
+    let (mut low, mut high) = (0..steps)
+        .map(|i| {
+            let t = -3.1 + 6.2 * i as f64 / steps as f64;
+            (t, t + 6.2 / steps as f64)
+        })
+        .find(|(a, b)| at(*a) * at(*b) < 0.0)
+        .expect("the wrist point crosses the base axis's plane");
+    for _ in 0..80 {
+        let middle = 0.5 * (low + high);
+        if at(low) * at(middle) <= 0.0 {
+            high = middle;
+        } else {
+            low = middle;
+        }
+    }
+    theta[3] = 0.5 * (low + high);
+    assert!(offset(&theta).abs() < 1e-12);
+    let svd = JacobianSvd::new(&Ur5.spatial_jacobian(&theta)).unwrap();
+    assert!(
+        svd.smallest_singular_value() < 1e-9,
+        "{}",
+        svd.smallest_singular_value()
+    );
+    let solutions = Ur5.analytic_ik(&Ur5.forward_kinematics(&theta), &[]);
+    let near: Vec<_> = solutions
+        .entries()
+        .iter()
+        .filter(|e| (0..6).all(|i| joint_difference(e.theta[i], theta[i], true).abs() < 1e-4))
+        .collect();
+    assert!(
+        !near.is_empty() && near.iter().all(|e| !e.exact),
+        "{solutions:?}"
+    );
+}
+
 /// The numerical solver from the zero configuration lands on one of the
 /// closed-form solutions (or fails): within its own accuracy (its pose
 /// residual over the smallest singular value), every time.

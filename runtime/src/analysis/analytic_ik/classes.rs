@@ -95,6 +95,27 @@ fn perpendicular_to<T: Real>(axis: &Vector3<T>) -> Vector3<T> {
     axis.cross(&other).normalize()
 }
 
+/// θ1 placing `point` (which joints 2, 3, ... turn about axes parallel to
+/// `direction`) at `target`: ω2 · exp(−ξ1 θ1) target = ω2 · point
+/// (subproblem 4 in −θ1).
+fn shoulder_roots<T: Real>(
+    first: &Joint<T>,
+    direction: &Vector3<T>,
+    point: &Vector3<T>,
+    target: &Vector3<T>,
+    tolerances: &Tolerances<T>,
+) -> Roots<T> {
+    let mut roots = rotation_to_height(
+        &first.axis,
+        &(target - first.point),
+        direction,
+        direction.dot(&(point - first.point)),
+        tolerances,
+    );
+    roots.values = roots.values.map(|value| -value);
+    roots
+}
+
 /// Up to two (θ4, θ5, θ6, branch) triples, how many, and whether exact.
 type WristTriples<T> = ([(T, T, T, i8); 2], usize, bool);
 
@@ -137,16 +158,8 @@ pub fn three_parallel<T: Real>(
     let sign4 = direction.dot(&j4.axis).signum();
     let wrist_point = meeting_point(j5, j6);
     let target_point = g.rotation * wrist_point + g.translation;
-    // ω2 · exp(−ξ1 θ1) p = ω2 · p56: subproblem 4 in −θ1.
-    let shoulders = rotation_to_height(
-        &j1.axis,
-        &(target_point - j1.point),
-        &direction,
-        direction.dot(&(wrist_point - j1.point)),
-        &tolerances,
-    );
-    for (minus_theta1, shoulder) in shoulders.iter() {
-        let theta1 = -minus_theta1;
+    let shoulders = shoulder_roots(j1, &direction, &wrist_point, &target_point, &tolerances);
+    for (theta1, shoulder) in shoulders.iter() {
         let rotation1 = rotation(j1, theta1);
         let reduced = rotation1.transpose() * g.rotation;
         let wrists = rotation_to_height(
@@ -265,15 +278,9 @@ pub fn spherical_wrist<T: Real>(
         }
         Shoulder::ParallelElbow => {
             let direction = j2.axis;
-            let shoulders = rotation_to_height(
-                &j1.axis,
-                &(target_point - j1.point),
-                &direction,
-                direction.dot(&(wrist_point - j1.point)),
-                &tolerances,
-            );
-            for (minus_theta1, branch) in shoulders.iter() {
-                let theta1 = -minus_theta1;
+            let shoulders =
+                shoulder_roots(j1, &direction, &wrist_point, &target_point, &tolerances);
+            for (theta1, branch) in shoulders.iter() {
                 let placed = move_point(j1, -theta1, &target_point);
                 let elbows = rotation_to_distance(
                     &j3.axis,
