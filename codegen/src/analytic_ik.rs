@@ -428,8 +428,8 @@ pub fn singular_conditions(class: Class, lines: &[Line; 6]) -> Vec<String> {
                     angles(elbow)
                 ),
                 format!(
-                    "shoulder: the point where axes 5 and 6 meet at distance {:.6} m from axis 1 \
-                     (its offset along the parallel axes)",
+                    "shoulder: the point where axes 5 and 6 meet at distance {:.6} m from axis 1, \
+                     its least (the offset along the parallel axes)",
                     dot(lines[1].direction, sub(centre, lines[0].point)).abs()
                 ),
             ]
