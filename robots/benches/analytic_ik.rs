@@ -16,6 +16,12 @@
 //! reduced chain; ours solves the 7-joint chain with the held value).
 //! It also prints how often `solve_ik` (from θ = 0) lands on one of the
 //! closed-form solutions.
+//!
+//! Instruction counts (deterministic, for a loaded machine): with
+//! `SCREWGEN_IK_COUNT=1` the bench runs each solver once over the 256 UR5
+//! targets in its own non-inlined function and exits, so that
+//! `valgrind --tool=callgrind --toggle-collect='*count_*' <bench binary>`
+//! and `callgrind_annotate` give each function's instructions (÷ 256 a solve).
 
 use std::hint::black_box;
 
@@ -119,6 +125,13 @@ fn bench(c: &mut Criterion) {
          solve_ik converged {numerical_converged} times, {numerical_matches} on a closed-form solution (1e-4 rad)"
     );
 
+    if std::env::var_os("SCREWGEN_IK_COUNT").is_some() {
+        count_screwgen_ur5(&targets);
+        count_ik_geo_ur5(&ur5_ik_geo, &ik_geo_targets);
+        count_solve_ik_ur5(&targets);
+        std::process::exit(0);
+    }
+
     let mut group = c.benchmark_group("analytic_ik/ur5");
     let mut next = 0;
     group.bench_function("screwgen analytic_ik (all solutions)", |b| {
@@ -206,6 +219,30 @@ fn bench(c: &mut Criterion) {
         })
     });
     group.finish();
+}
+
+#[inline(never)]
+fn count_screwgen_ur5(targets: &[Se3<f64>]) {
+    for target in targets {
+        black_box(Ur5.analytic_ik(black_box(target), &[]));
+    }
+}
+
+#[inline(never)]
+fn count_ik_geo_ur5(
+    robot: &ik_geo::robot::Robot,
+    targets: &[(ng::Matrix3<f64>, ng::Vector3<f64>)],
+) {
+    for (rotation, translation) in targets {
+        black_box(robot.ik(black_box(*rotation), black_box(*translation)));
+    }
+}
+
+#[inline(never)]
+fn count_solve_ik_ur5(targets: &[Se3<f64>]) {
+    for target in targets {
+        black_box(solve_ik(&Ur5, black_box(target), &[0.0; 6], &IkOptions::default()).ok());
+    }
 }
 
 criterion_group!(benches, bench);

@@ -3,6 +3,12 @@
 use crate::scalar::real::{constant, Real};
 
 /// At most this many solutions: 8 for the 6-joint classes, with room to spare.
+///
+/// # Example
+///
+/// ```
+/// assert!(screwgen::MAX_SOLUTIONS >= 8);
+/// ```
 pub const MAX_SOLUTIONS: usize = 16;
 
 /// Which root each stage of a closed-form solution took: +1 for the `+`
@@ -39,6 +45,15 @@ pub struct Branch {
 }
 
 /// One solution: the joint values, whether it is exact, its branch.
+///
+/// # Example
+///
+/// ```
+/// use screwgen::{Branch, IkSolutionEntry};
+///
+/// let entry = IkSolutionEntry { theta: [0.5, -0.25], exact: true, branch: Branch::default() };
+/// assert!(entry.exact && entry.theta[1] < 0.0);
+/// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct IkSolutionEntry<T, const N: usize> {
     /// θ, revolute angles wrapped to (−π, π].
