@@ -26,6 +26,7 @@
 use std::hint::black_box;
 
 use criterion::{criterion_group, criterion_main, Criterion};
+use ik_geo::inverse_kinematics::auxiliary::Matrix3x7;
 use ik_geo::nalgebra as ng;
 use ik_geo::robot::IKSolver;
 use screwgen::{solve_ik, AnalyticIk, Chain, IkOptions, Joint, Se3};
@@ -37,19 +38,42 @@ use support::Sampler;
 
 const TARGETS: usize = 256;
 
+/// Where two axes meet, if they do (within 1e-9).
+fn meeting(a: &Joint<f64>, b: &Joint<f64>) -> Option<screwgen::nalgebra::Vector3<f64>> {
+    let (u, v, w) = (a.axis, b.axis, a.point - b.point);
+    let (c, d, e) = (u.dot(&v), u.dot(&w), v.dot(&w));
+    let denominator = 1.0 - c * c;
+    if denominator < 1e-12 {
+        return None;
+    }
+    let (s, t) = ((c * e - d) / denominator, (e - c * d) / denominator);
+    let (on_a, on_b) = (a.point + u * s, b.point + v * t);
+    ((on_a - on_b).norm() < 1e-9).then(|| (on_a + on_b) / 2.0)
+}
+
 /// ik-geo's arm for six of our joints and home pose: h the axes, p the
-/// vectors from a point on one axis to one on the next (base first, tool last).
+/// vectors from a point on one axis to one on the next (base first, tool
+/// last). Where an axis meets the next (else the previous), its point is the
+/// meeting point: ik-geo's decompositions read intersecting axes from a
+/// zero p (a spherical wrist's three points are its centre).
 fn ik_geo_robot(
     joints: &[Joint<f64>],
     home_pose: &Se3<f64>,
-    build: fn(ng::Matrix3x6<f64>, ng::Matrix3x7<f64>) -> ik_geo::robot::Robot,
+    build: fn(ng::Matrix3x6<f64>, Matrix3x7<f64>) -> ik_geo::robot::Robot,
 ) -> ik_geo::robot::Robot {
     let h = ng::Matrix3x6::from_fn(|r, c| joints[c].axis[r]);
     let mut points: Vec<[f64; 3]> = vec![[0.0; 3]];
-    points.extend(joints.iter().map(|j| [j.point.x, j.point.y, j.point.z]));
+    for (i, joint) in joints.iter().enumerate() {
+        let point = [joints.get(i + 1), i.checked_sub(1).map(|p| &joints[p])]
+            .into_iter()
+            .flatten()
+            .find_map(|other| meeting(joint, other))
+            .unwrap_or(joint.point);
+        points.push([point.x, point.y, point.z]);
+    }
     let t = home_pose.translation;
     points.push([t.x, t.y, t.z]);
-    let p = ng::Matrix3x7::from_fn(|r, c| points[c + 1][r] - points[c][r]);
+    let p = Matrix3x7::from_fn(|r, c| points[c + 1][r] - points[c][r]);
     build(h, p)
 }
 

@@ -183,9 +183,11 @@ pub fn three_parallel<T: Real>(
             let (theta234, exact234) =
                 rotation_to_point(&direction, &probe, &(rotation234 * probe), &tolerances);
             // A point of axis 4 where exp(ξ2 θ2) exp(ξ3 θ3) puts it.
-            let back5 = move_point(j5, -theta5, &j4.point);
-            let back6 = move_point(j6, -theta6, &back5);
-            let placed = move_point(j1, -theta1, &(g.rotation * back6 + g.translation));
+            // exp(−ξ θ) x = q + Rᵀ (x − q), with the rotations at hand.
+            let back5 = j5.point + rotation5.transpose() * (j4.point - j5.point);
+            let back6 = j6.point + rotation6.transpose() * (back5 - j6.point);
+            let placed =
+                j1.point + rotation1.transpose() * (g.rotation * back6 + g.translation - j1.point);
             let elbows = rotation_to_distance(
                 &j3.axis,
                 &(j4.point - j3.point),
