@@ -27,6 +27,11 @@ pub const FILE: &str = "file";
 /// are divided by their norm instead of refused (URDFs written with four
 /// significant digits, `0.7071 0.7071 0`).
 pub const NORMALIZE_AXES: &str = "normalize_axes";
+/// `analytic_ik` or `analytic_ik(free = ["joint", ..])`: generate the
+/// closed-form inverse kinematics (`impl AnalyticIk`).
+pub const ANALYTIC_IK: &str = "analytic_ik";
+/// `free = ["joint", ..]` inside `analytic_ik(..)`: the joints held at given values.
+pub const FREE: &str = "free";
 
 /// The unit axis ω of a revolute or helical joint.
 pub const OMEGA: &str = "omega";
@@ -58,6 +63,7 @@ pub const CHAIN_ITEMS: &[&str] = &[
     BASE,
     TIP,
     FILE,
+    ANALYTIC_IK,
 ];
 /// The items that name a file describing the chain.
 pub const FILE_ITEMS: &[&str] = &[URDF, BASE, TIP, FILE];
