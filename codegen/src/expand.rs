@@ -444,6 +444,11 @@ fn derivative_items(chain: &Chain, functions: &DerivativeFunctions) -> TokenStre
 /// `impl LaneChain<N>`: the same functions generic over a lane type `T`,
 /// inside `sg::simd_lanes! { .. }`, which keeps them only when screwgen has
 /// its `simd` feature (the user's crate cannot see screwgen's features).
+///
+/// The functions are `#[inline(always)]`: screwgen's batch API calls them
+/// from `#[target_feature(enable = "avx2,fma")]` (and AVX-512) kernels, and
+/// only code inlined into such a kernel is compiled for its instructions; an
+/// out-of-line copy would run with the baseline (SSE2) instructions.
 fn lanes_impl(target: &Target, chain: &Chain, functions: &Functions) -> TokenStream {
     let ident = target.ident;
     let (impl_generics, type_generics, where_clause) = target.generics.split_for_impl();
@@ -460,7 +465,7 @@ fn lanes_impl(target: &Target, chain: &Chain, functions: &Functions) -> TokenStr
         #[allow(clippy::approx_constant, clippy::excessive_precision)]
         #[automatically_derived]
         impl #impl_generics #private::LaneChain<#dof> for #ident #type_generics #where_clause {
-            #[inline]
+            #[inline(always)]
             fn forward_kinematics_lanes<T: #private::SimdReal>(&self, theta: &[T; #dof]) -> #private::LanePose<T> {
                 #forward_body
                 #private::LanePose {
@@ -469,13 +474,13 @@ fn lanes_impl(target: &Target, chain: &Chain, functions: &Functions) -> TokenStr
                 }
             }
 
-            #[inline]
+            #[inline(always)]
             fn spatial_jacobian_lanes<T: #private::SimdReal>(&self, theta: &[T; #dof]) -> #private::SMatrix<T, 6, #dof> {
                 #spatial_body
                 #spatial_value
             }
 
-            #[inline]
+            #[inline(always)]
             fn body_jacobian_lanes<T: #private::SimdReal>(&self, theta: &[T; #dof]) -> #private::SMatrix<T, 6, #dof> {
                 #body_body
                 #body_value

@@ -76,7 +76,10 @@ pub use analysis::statics::{joint_torques, wrench_from_joint_torques};
 pub use analysis::svd::{JacobianSvd, LostDirections};
 pub use analysis::velocity::{body_twist_from_poses, point_velocity, spatial_twist_from_poses};
 #[cfg(feature = "simd")]
-pub use chain::batch::{forward_kinematics_batch, spatial_jacobian_batch};
+pub use chain::batch::{
+    forward_kinematics_batch, forward_kinematics_batch_with, spatial_jacobian_batch,
+    spatial_jacobian_batch_with,
+};
 pub use chain::chain_trait::{Chain, PoseAndJacobians};
 pub use chain::derivatives::PointAcceleration;
 #[cfg(feature = "simd")]
@@ -94,6 +97,8 @@ pub use geometry::se3::Se3;
 pub use geometry::so3::{so3_exp, so3_hat, so3_log, so3_vee};
 pub use geometry::twist::{se3_hat, se3_vee, Twist, Wrench};
 pub use scalar::real::Real;
+#[cfg(feature = "simd")]
+pub use scalar::simd_level::SimdLevel;
 pub use scalar::simd_real::SimdReal;
 
 #[cfg(feature = "derive")]

@@ -6,7 +6,8 @@
 use proptest::prelude::*;
 use screwgen::nalgebra::{Matrix3, Vector3};
 use screwgen::{
-    forward_kinematics_batch, spatial_jacobian_batch, Chain, Joint, Kinematics, PoeChain, Se3,
+    forward_kinematics_batch_with, spatial_jacobian_batch_with, Chain, Joint, Kinematics, PoeChain,
+    Se3, SimdLevel,
 };
 
 include!(concat!(env!("OUT_DIR"), "/random_chains.rs"));
@@ -86,17 +87,33 @@ fn assert_same<const N: usize>(
     }
 }
 
-/// The lane code (four configurations in `WideF64x4`, and `f64` as one lane)
-/// against the scalar code.
+/// The lane code (the batch API at every lane width this CPU runs, and `f64`
+/// as one lane) against the scalar code.
 fn assert_lanes_agree<const N: usize>(
     name: &str,
     chain: &(impl Chain<N, Scalar = f64> + screwgen::LaneChain<N>),
     thetas: &[[f64; N]],
 ) {
+    let levels = [
+        Some(SimdLevel::PORTABLE),
+        SimdLevel::avx2(),
+        SimdLevel::avx512(),
+    ];
+    for level in levels.into_iter().flatten() {
+        assert_level_agrees(name, level, chain, thetas);
+    }
+}
+
+fn assert_level_agrees<const N: usize>(
+    name: &str,
+    level: SimdLevel,
+    chain: &(impl Chain<N, Scalar = f64> + screwgen::LaneChain<N>),
+    thetas: &[[f64; N]],
+) {
     let mut poses = vec![Se3::identity(); thetas.len()];
     let mut jacobians = vec![screwgen::nalgebra::SMatrix::<f64, 6, N>::zeros(); thetas.len()];
-    forward_kinematics_batch(chain, thetas, &mut poses).unwrap();
-    spatial_jacobian_batch(chain, thetas, &mut jacobians).unwrap();
+    forward_kinematics_batch_with(level, chain, thetas, &mut poses).unwrap();
+    spatial_jacobian_batch_with(level, chain, thetas, &mut jacobians).unwrap();
     for (k, theta) in thetas.iter().enumerate() {
         let pose = chain.forward_kinematics(theta);
         let one_lane = chain.forward_kinematics_lanes(theta);
@@ -107,7 +124,8 @@ fn assert_lanes_agree<const N: usize>(
             .max((chain.body_jacobian_lanes(theta) - chain.body_jacobian(theta)).amax());
         assert!(
             error < 1e-13,
-            "{name}: lanes differ by {error} at θ = {theta:?}"
+            "{name} at {}: lanes differ by {error} at θ = {theta:?}",
+            level.name()
         );
     }
 }

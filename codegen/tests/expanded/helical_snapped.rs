@@ -41,7 +41,7 @@ const _: () = {
         #[allow(clippy::approx_constant, clippy::excessive_precision)]
         #[automatically_derived]
         impl sg::LaneChain<3> for Snapped {
-            #[inline]
+            #[inline(always)]
             fn forward_kinematics_lanes<T: sg::SimdReal>(
                 &self,
                 theta: &[T; 3],
@@ -98,7 +98,7 @@ const _: () = {
                     ),
                 }
             }
-            #[inline]
+            #[inline(always)]
             fn spatial_jacobian_lanes<T: sg::SimdReal>(
                 &self,
                 theta: &[T; 3],
@@ -139,7 +139,7 @@ const _: () = {
                     ]),
                 )
             }
-            #[inline]
+            #[inline(always)]
             fn body_jacobian_lanes<T: sg::SimdReal>(
                 &self,
                 theta: &[T; 3],

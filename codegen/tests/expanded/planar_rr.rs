@@ -36,7 +36,7 @@ const _: () = {
         #[allow(clippy::approx_constant, clippy::excessive_precision)]
         #[automatically_derived]
         impl sg::LaneChain<2> for PlanarRR {
-            #[inline]
+            #[inline(always)]
             fn forward_kinematics_lanes<T: sg::SimdReal>(
                 &self,
                 theta: &[T; 2],
@@ -59,7 +59,7 @@ const _: () = {
                     ),
                 }
             }
-            #[inline]
+            #[inline(always)]
             fn spatial_jacobian_lanes<T: sg::SimdReal>(
                 &self,
                 theta: &[T; 2],
@@ -76,7 +76,7 @@ const _: () = {
                     ]),
                 )
             }
-            #[inline]
+            #[inline(always)]
             fn body_jacobian_lanes<T: sg::SimdReal>(
                 &self,
                 theta: &[T; 2],

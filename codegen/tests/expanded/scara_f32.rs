@@ -44,7 +44,7 @@ const _: () = {
         #[allow(clippy::approx_constant, clippy::excessive_precision)]
         #[automatically_derived]
         impl sg::LaneChain<4> for Scara {
-            #[inline]
+            #[inline(always)]
             fn forward_kinematics_lanes<T: sg::SimdReal>(
                 &self,
                 theta: &[T; 4],
@@ -66,7 +66,7 @@ const _: () = {
                     translation: sg::Vector3::new(c1 * k2 + t0 * k3, s1 * k2 + t1 * k3, -th3),
                 }
             }
-            #[inline]
+            #[inline(always)]
             fn spatial_jacobian_lanes<T: sg::SimdReal>(
                 &self,
                 theta: &[T; 4],
@@ -97,7 +97,7 @@ const _: () = {
                     ]),
                 )
             }
-            #[inline]
+            #[inline(always)]
             fn body_jacobian_lanes<T: sg::SimdReal>(
                 &self,
                 theta: &[T; 4],

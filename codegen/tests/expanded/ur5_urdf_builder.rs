@@ -77,7 +77,7 @@ const _: () = {
         #[allow(clippy::approx_constant, clippy::excessive_precision)]
         #[automatically_derived]
         impl sg::LaneChain<6> for Ur5 {
-            #[inline]
+            #[inline(always)]
             fn forward_kinematics_lanes<T: sg::SimdReal>(
                 &self,
                 theta: &[T; 6],
@@ -136,7 +136,7 @@ const _: () = {
                     ),
                 }
             }
-            #[inline]
+            #[inline(always)]
             fn spatial_jacobian_lanes<T: sg::SimdReal>(
                 &self,
                 theta: &[T; 6],
@@ -206,7 +206,7 @@ const _: () = {
                     ]),
                 )
             }
-            #[inline]
+            #[inline(always)]
             fn body_jacobian_lanes<T: sg::SimdReal>(
                 &self,
                 theta: &[T; 6],

@@ -1,7 +1,14 @@
-//! sin and cos of simba's SIMD lane types (`WideF64x4`, `WideF32x4`,
-//! `WideF32x8`), computed in registers.
+//! sin and cos of simba's SIMD lane types, computed in registers: the `wide`
+//! ones (`WideF64x4`, `WideF32x4`, `WideF32x8`), whose instructions are chosen
+//! when screwgen is compiled, and the plain-array ones (`AutoF64x4`,
+//! `AutoF64x8`, `AutoF32x8`, `AutoF32x16`), which the compiler vectorises for
+//! the instruction set of the function they are inlined into (the batch
+//! API's AVX2 and AVX-512 kernels).
 
-use simba::simd::{SimdBool, SimdValue, WideF32x4, WideF32x8, WideF64x4};
+use simba::simd::{
+    AutoF32x16, AutoF32x8, AutoF64x4, AutoF64x8, SimdBool, SimdValue, WideF32x4, WideF32x8,
+    WideF64x4,
+};
 
 use crate::scalar::simd_real::SimdReal;
 use crate::scalar::trig::{PIO2_PARTS, ROUNDER};
@@ -44,14 +51,29 @@ where
     let cos_negative = q.simd_abs().simd_eq(c(2.0)) | q.simd_eq(c(1.0));
     let s = cos.select(odd, sin);
     let k = sin.select(odd, cos);
-    let mut s = (-s).select(sin_negative, s);
-    let mut k = (-k).select(cos_negative, k);
-    if !x.simd_abs().simd_le(c(limit)).all() {
-        for lane in 0..T::LANES {
-            let (ls, lc) = x.extract(lane).simd_sin_cos_of();
-            s.replace(lane, ls);
-            k.replace(lane, lc);
-        }
+    let s = (-s).select(sin_negative, s);
+    let k = (-k).select(cos_negative, k);
+    if x.simd_abs().simd_le(c(limit)).all() {
+        (s, k)
+    } else {
+        lane_by_lane(x)
+    }
+}
+
+/// sin and cos of every lane with the scalar kernel: the rare path, kept out
+/// of line so that the kernels it would be inlined into stay small.
+#[cold]
+#[inline(never)]
+fn lane_by_lane<T>(x: T) -> (T, T)
+where
+    T: SimdReal + SimdValue,
+    T::Element: SimdReal + Copy,
+{
+    let (mut s, mut k) = (x, x);
+    for lane in 0..T::LANES {
+        let (ls, lc) = x.extract(lane).simd_sin_cos_of();
+        s.replace(lane, ls);
+        k.replace(lane, lc);
     }
     (s, k)
 }
@@ -81,26 +103,20 @@ const REDUCTION_F32: Reduction = Reduction {
     limit: 1e3,
 };
 
-impl SimdReal for WideF64x4 {
-    #[inline(always)]
-    fn simd_sin_cos_of(self) -> (Self, Self) {
-        lanes_sin_cos(self, &REDUCTION_F64)
-    }
+/// `impl SimdReal` for lane types of one precision.
+macro_rules! lanes_sin_cos_impls {
+    ($reduction:ident: $($lanes:ty),*) => {$(
+        impl SimdReal for $lanes {
+            #[inline(always)]
+            fn simd_sin_cos_of(self) -> (Self, Self) {
+                lanes_sin_cos(self, &$reduction)
+            }
+        }
+    )*};
 }
 
-impl SimdReal for WideF32x4 {
-    #[inline(always)]
-    fn simd_sin_cos_of(self) -> (Self, Self) {
-        lanes_sin_cos(self, &REDUCTION_F32)
-    }
-}
-
-impl SimdReal for WideF32x8 {
-    #[inline(always)]
-    fn simd_sin_cos_of(self) -> (Self, Self) {
-        lanes_sin_cos(self, &REDUCTION_F32)
-    }
-}
+lanes_sin_cos_impls!(REDUCTION_F64: WideF64x4, AutoF64x4, AutoF64x8);
+lanes_sin_cos_impls!(REDUCTION_F32: WideF32x4, WideF32x8, AutoF32x8, AutoF32x16);
 
 #[cfg(test)]
 mod tests {

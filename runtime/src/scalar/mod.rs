@@ -5,5 +5,7 @@
 #[cfg(feature = "simd")]
 pub(crate) mod lane_trig;
 pub(crate) mod real;
+#[cfg(feature = "simd")]
+pub(crate) mod simd_level;
 pub(crate) mod simd_real;
 pub(crate) mod trig;

@@ -1,0 +1,167 @@
+//! The batch API at every lane width this CPU runs (the portable `wide`
+//! lanes forced, AVX2 + FMA, AVX-512F), and the lane code in f32 lanes,
+//! against the run-time loop evaluator `PoeChain` (an independent oracle: no
+//! generated code) on configurations within the joint limits, for batch
+//! lengths that leave every possible remainder.
+
+mod support;
+
+use screwgen::nalgebra::SMatrix;
+use screwgen::{
+    forward_kinematics_batch, forward_kinematics_batch_with, spatial_jacobian_batch,
+    spatial_jacobian_batch_with, Chain, LaneChain, PoeChain, Se3, SimdLevel,
+};
+use screwgen_robots::{CobraS600, LbrIiwa14R820, Panda, StanfordArm, Ur10, Ur5};
+use support::Sampler;
+
+/// Every level this CPU runs, the portable one first.
+fn levels() -> Vec<SimdLevel> {
+    [
+        Some(SimdLevel::PORTABLE),
+        SimdLevel::avx2(),
+        SimdLevel::avx512(),
+    ]
+    .into_iter()
+    .flatten()
+    .collect()
+}
+
+/// Lengths with every remainder modulo 4 and 8, and an empty batch.
+const LENGTHS: [usize; 9] = [0, 1, 3, 4, 5, 7, 8, 9, 203];
+
+fn configurations<const N: usize>(evaluator: &PoeChain<f64, N>, count: usize) -> Vec<[f64; N]> {
+    let mut rng = Sampler::new(0x9e37_79b9_7f4a_7c15 ^ count as u64);
+    let limits = evaluator.joint_limits();
+    (0..count).map(|_| rng.within(&limits)).collect()
+}
+
+/// The batch of `level` agrees with `evaluator` to 1e-12 in every entry of
+/// g_e and J^s of every configuration.
+fn assert_batch_agrees<const N: usize>(
+    name: &str,
+    level: SimdLevel,
+    chain: &impl LaneChain<N>,
+    evaluator: &PoeChain<f64, N>,
+) {
+    for count in LENGTHS {
+        let thetas = configurations(evaluator, count);
+        let mut poses = vec![Se3::identity(); count];
+        let mut jacobians = vec![SMatrix::<f64, 6, N>::zeros(); count];
+        forward_kinematics_batch_with(level, chain, &thetas, &mut poses).unwrap();
+        spatial_jacobian_batch_with(level, chain, &thetas, &mut jacobians).unwrap();
+        for (k, theta) in thetas.iter().enumerate() {
+            let expected = evaluator.kinematics(theta);
+            let pose_error = (poses[k].to_homogeneous() - expected.pose.to_homogeneous()).amax();
+            let jacobian_error = (jacobians[k] - expected.spatial_jacobian).amax();
+            assert!(
+                pose_error < 1e-12 && jacobian_error < 1e-12,
+                "{name} at {} ({count} configurations, #{k}): g_e off by {pose_error:e}, J^s by {jacobian_error:e}",
+                level.name()
+            );
+        }
+    }
+}
+
+fn assert_every_level_agrees<const N: usize>(
+    name: &str,
+    chain: &impl LaneChain<N>,
+    evaluator: Result<PoeChain<f64, N>, screwgen::ChainError>,
+) {
+    let evaluator = evaluator.expect("a catalog chain is valid");
+    for level in levels() {
+        assert_batch_agrees(name, level, chain, &evaluator);
+    }
+}
+
+#[test]
+fn every_level_agrees_with_the_evaluator() {
+    assert_every_level_agrees("UR5", &Ur5, Ur5.to_poe_chain());
+    assert_every_level_agrees("UR10", &Ur10, Ur10.to_poe_chain());
+    assert_every_level_agrees("Panda", &Panda, Panda.to_poe_chain());
+    let iiwa = LbrIiwa14R820;
+    assert_every_level_agrees("iiwa14", &iiwa, iiwa.to_poe_chain());
+    let stanford = StanfordArm { l0: 0.7, l1: 0.4 };
+    assert_every_level_agrees("Stanford arm", &stanford, stanford.to_poe_chain());
+    assert_every_level_agrees("Cobra s600", &CobraS600, CobraS600.to_poe_chain());
+}
+
+#[test]
+fn the_dispatching_entry_points_agree_with_the_evaluator() {
+    let evaluator = Ur5.to_poe_chain().unwrap();
+    let thetas = configurations(&evaluator, 37);
+    let mut poses = vec![Se3::identity(); 37];
+    let mut jacobians = vec![SMatrix::<f64, 6, 6>::zeros(); 37];
+    forward_kinematics_batch(&Ur5, &thetas, &mut poses).unwrap();
+    spatial_jacobian_batch(&Ur5, &thetas, &mut jacobians).unwrap();
+    for (k, theta) in thetas.iter().enumerate() {
+        let expected = evaluator.kinematics(theta);
+        assert!((poses[k].to_homogeneous() - expected.pose.to_homogeneous()).amax() < 1e-12);
+        assert!((jacobians[k] - expected.spatial_jacobian).amax() < 1e-12);
+    }
+}
+
+/// The levels named are those `std` reports for this CPU: a CPU with AVX2
+/// and FMA gets its 4-lane kernel, with AVX-512F the 8-lane one.
+#[cfg(target_arch = "x86_64")]
+#[test]
+fn detect_follows_the_cpu() {
+    let avx2 = is_x86_feature_detected!("avx2") && is_x86_feature_detected!("fma");
+    let avx512 = avx2 && is_x86_feature_detected!("avx512f");
+    assert_eq!(SimdLevel::avx2().is_some(), avx2);
+    assert_eq!(SimdLevel::avx512().is_some(), avx512);
+    let expected = if avx512 { 8 } else { 4 };
+    assert_eq!(SimdLevel::detect().lanes(), expected);
+}
+
+#[test]
+fn mismatched_lengths_are_an_error() {
+    for level in levels() {
+        let thetas = [[0.0; 6]; 5];
+        let mut poses = [Se3::identity(); 4];
+        let error = forward_kinematics_batch_with(level, &Ur5, &thetas, &mut poses).unwrap_err();
+        assert_eq!((error.configurations, error.outputs), (5, 4));
+        let mut jacobians = [SMatrix::<f64, 6, 6>::zeros(); 6];
+        let error = spatial_jacobian_batch_with(level, &Ur5, &thetas, &mut jacobians).unwrap_err();
+        assert_eq!((error.configurations, error.outputs), (5, 6));
+    }
+}
+
+/// The lane code in f32 lanes (`wide`'s and simba's plain-array ones, 4 to 16
+/// lanes) against the f64 evaluator, to f32 accuracy.
+#[test]
+fn f32_lanes_agree_with_the_evaluator() {
+    use simba::simd::{AutoF32x16, AutoF32x8, SimdValue, WideF32x8};
+
+    fn check<T: screwgen::SimdReal + SimdValue<Element = f32>>(
+        make: impl Fn([f32; 16]) -> T,
+        evaluator: &PoeChain<f64, 6>,
+    ) {
+        let thetas = configurations(evaluator, 16);
+        let lanes: [T; 6] =
+            core::array::from_fn(|joint| make(core::array::from_fn(|k| thetas[k][joint] as f32)));
+        let pose = Ur5.forward_kinematics_lanes(&lanes);
+        let jacobian = Ur5.spatial_jacobian_lanes(&lanes);
+        for (k, theta) in thetas.iter().enumerate().take(T::LANES) {
+            let expected = evaluator.kinematics(theta);
+            for (found, want) in pose
+                .translation
+                .iter()
+                .zip(expected.pose.translation.iter())
+            {
+                assert!((f64::from(found.extract(k)) - *want).abs() < 1e-5);
+            }
+            for (found, want) in pose.rotation.iter().zip(expected.pose.rotation.iter()) {
+                assert!((f64::from(found.extract(k)) - *want).abs() < 1e-5);
+            }
+            for (found, want) in jacobian.iter().zip(expected.spatial_jacobian.iter()) {
+                assert!((f64::from(found.extract(k)) - *want).abs() < 1e-5);
+            }
+        }
+    }
+
+    let evaluator = Ur5.to_poe_chain().unwrap();
+    let first_eight = |x: [f32; 16]| -> [f32; 8] { core::array::from_fn(|k| x[k]) };
+    check(|x| WideF32x8(wide::f32x8::new(first_eight(x))), &evaluator);
+    check(|x| AutoF32x8::from(first_eight(x)), &evaluator);
+    check(AutoF32x16::from, &evaluator);
+}
