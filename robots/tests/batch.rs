@@ -165,3 +165,38 @@ fn f32_lanes_agree_with_the_evaluator() {
     check(|x| AutoF32x8::from(first_eight(x)), &evaluator);
     check(AutoF32x16::from, &evaluator);
 }
+
+/// Panda's seven link frames and flange (a run-time tree) in lanes at every
+/// level against the tree's scalar evaluator, and its flange against the
+/// generated chain.
+#[test]
+fn tree_batches_agree_at_every_level() {
+    let chain = Panda.to_poe_chain().unwrap();
+    let tree: screwgen::PoeTree<f64, 7, 8> = support::link_frames(&chain);
+    for level in levels() {
+        for count in LENGTHS {
+            let thetas = configurations(&chain, count);
+            let mut poses = vec![[Se3::identity(); 8]; count];
+            let mut jacobians = vec![[SMatrix::<f64, 6, 7>::zeros(); 8]; count];
+            screwgen::frame_poses_batch_with(level, &tree, &thetas, &mut poses).unwrap();
+            screwgen::frame_spatial_jacobians_batch_with(level, &tree, &thetas, &mut jacobians)
+                .unwrap();
+            for (c, theta) in thetas.iter().enumerate() {
+                let expected = screwgen::Tree::frame_kinematics(&tree, theta);
+                for (k, frame) in expected.iter().enumerate() {
+                    let pose_error =
+                        (poses[c][k].to_homogeneous() - frame.pose.to_homogeneous()).amax();
+                    let jacobian_error = (jacobians[c][k] - frame.spatial_jacobian).amax();
+                    assert!(
+                        pose_error < 1e-12 && jacobian_error < 1e-12,
+                        "{} frame {k}: g off by {pose_error:e}, J^s by {jacobian_error:e}",
+                        level.name()
+                    );
+                }
+                let flange = Panda.forward_kinematics(theta);
+                assert!((poses[c][7].to_homogeneous() - flange.to_homogeneous()).amax() < 1e-12);
+                assert!((jacobians[c][7] - Panda.spatial_jacobian(theta)).amax() < 1e-12);
+            }
+        }
+    }
+}

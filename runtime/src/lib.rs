@@ -77,8 +77,14 @@ pub use analysis::svd::{JacobianSvd, LostDirections};
 pub use analysis::velocity::{body_twist_from_poses, point_velocity, spatial_twist_from_poses};
 #[cfg(feature = "simd")]
 pub use chain::batch::{
-    forward_kinematics_batch, forward_kinematics_batch_with, spatial_jacobian_batch,
-    spatial_jacobian_batch_with,
+    forward_kinematics_batch, forward_kinematics_batch_with, frame_poses_batch,
+    frame_poses_batch_with, frame_spatial_jacobians_batch, frame_spatial_jacobians_batch_with,
+    spatial_jacobian_batch, spatial_jacobian_batch_with,
+};
+#[cfg(feature = "rayon")]
+pub use chain::batch_parallel::{
+    forward_kinematics_batch_par, frame_poses_batch_par, frame_spatial_jacobians_batch_par,
+    spatial_jacobian_batch_par,
 };
 pub use chain::chain_trait::{Chain, PoseAndJacobians};
 pub use chain::derivatives::PointAcceleration;
@@ -87,6 +93,7 @@ pub use chain::error::BatchLengthError;
 pub use chain::error::{ChainError, TreeError};
 pub use chain::joint::{Joint, JointKind};
 pub use chain::lane_chain::{LaneChain, LanePose};
+pub use chain::lane_tree::LaneTree;
 pub use chain::poe::PoeChain;
 pub use chain::poe_tree::{Mimic, PoeTree, TreeFrame, TreeJoint};
 pub use chain::point_jacobian::{hybrid_jacobian_from_spatial, point_jacobian_from_spatial};
@@ -113,6 +120,7 @@ pub mod __private {
     pub use crate::chain::error::ChainError;
     pub use crate::chain::joint::Joint;
     pub use crate::chain::lane_chain::{LaneChain, LanePose};
+    pub use crate::chain::lane_tree::LaneTree;
     pub use crate::chain::poe::PoeChain;
     pub use crate::chain::poe_tree::{Mimic, PoeTree, TreeFrame, TreeJoint};
     pub use crate::chain::tree_trait::{FrameChain, Tree};

@@ -7,11 +7,14 @@
 
 #[cfg(feature = "simd")]
 pub(crate) mod batch;
+#[cfg(feature = "rayon")]
+pub(crate) mod batch_parallel;
 pub(crate) mod chain_trait;
 pub(crate) mod derivatives;
 pub(crate) mod error;
 pub(crate) mod joint;
 pub(crate) mod lane_chain;
+pub(crate) mod lane_tree;
 pub(crate) mod poe;
 pub(crate) mod poe_tree;
 pub(crate) mod point_jacobian;

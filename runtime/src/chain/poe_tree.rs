@@ -428,6 +428,16 @@ impl<T: Real, const N: usize, const F: usize, const J: usize> PoeTree<T, N, F, J
         })
     }
 
+    /// Joint j's index in θ, and for a mimic joint its (multiplier, offset):
+    /// θ_j = multiplier · θ[coordinate] + offset.
+    pub(crate) fn coupling(&self, j: usize) -> (usize, Option<(T, T)>) {
+        let coupling = &self.couplings[j];
+        let mimic = coupling
+            .mimic
+            .then_some((coupling.multiplier, coupling.offset));
+        (coupling.coordinate, mimic)
+    }
+
     /// Every joint's prefix product P_j = P_parent(j) exp(ξ_j θ_j) and its
     /// twist in the current configuration, Ad_{P_parent(j)} ξ_j.
     fn prefixes(&self, theta: &[T; N]) -> ([Se3<T>; J], [Twist<T>; J]) {

@@ -1,0 +1,161 @@
+//! The batch API over threads: blocks of configurations spread over rayon's
+//! pool, each block evaluated in SIMD lanes by the serial batch kernels.
+
+use nalgebra::SMatrix;
+use rayon::prelude::*;
+
+use crate::chain::batch::{dispatch, ChainJacobians, ChainPoses, Job, TreeJacobians, TreePoses};
+use crate::chain::error::BatchLengthError;
+use crate::chain::lane_chain::LaneChain;
+use crate::chain::lane_tree::LaneTree;
+use crate::geometry::se3::Se3;
+use crate::scalar::simd_level::SimdLevel;
+
+/// Configurations per task: a multiple of every lane width, large enough that
+/// a task (tens of microseconds) outweighs rayon's scheduling.
+const BLOCK: usize = 512;
+
+/// `job` over blocks of `BLOCK` configurations on rayon's pool.
+fn dispatch_parallel<J, const N: usize>(
+    job: &J,
+    thetas: &[[f64; N]],
+    outputs: &mut [J::Output],
+) -> Result<(), BatchLengthError>
+where
+    J: Job<N> + Sync,
+    J::Output: Send,
+{
+    crate::chain::batch::check(thetas.len(), outputs.len())?;
+    let level = SimdLevel::detect();
+    thetas
+        .par_chunks(BLOCK)
+        .zip(outputs.par_chunks_mut(BLOCK))
+        .try_for_each(|(thetas, outputs)| dispatch(level, job, thetas, outputs))
+}
+
+/// [`forward_kinematics_batch`](crate::forward_kinematics_batch) over rayon's
+/// threads, blocks of 512 configurations a task: for batches of many
+/// thousands.
+///
+/// # Errors
+/// When `thetas` and `poses` differ in length.
+///
+/// # Example
+///
+/// ```
+/// use screwgen::{forward_kinematics_batch_par, Chain, Kinematics, Se3};
+///
+/// #[derive(Kinematics)]
+/// #[chain(revolute(omega = [0, 0, 1], q = [0, 0, 0]), g0(translation = [1, 0, 0]))]
+/// struct Link;
+///
+/// let thetas: Vec<[f64; 1]> = (0..5000).map(|i| [1e-3 * i as f64]).collect();
+/// let mut poses = vec![Se3::identity(); 5000];
+/// forward_kinematics_batch_par(&Link, &thetas, &mut poses)?;
+/// let expected = Link.forward_kinematics(&thetas[4321]);
+/// assert!((poses[4321].translation - expected.translation).norm() < 1e-15);
+/// # Ok::<(), screwgen::BatchLengthError>(())
+/// ```
+pub fn forward_kinematics_batch_par<C: LaneChain<N> + Sync + ?Sized, const N: usize>(
+    chain: &C,
+    thetas: &[[f64; N]],
+    poses: &mut [Se3<f64>],
+) -> Result<(), BatchLengthError> {
+    dispatch_parallel(&ChainPoses(chain), thetas, poses)
+}
+
+/// [`spatial_jacobian_batch`](crate::spatial_jacobian_batch) over rayon's
+/// threads, blocks of 512 configurations a task.
+///
+/// # Errors
+/// When `thetas` and `jacobians` differ in length.
+///
+/// # Example
+///
+/// ```
+/// use screwgen::{spatial_jacobian_batch_par, Chain, Kinematics};
+/// use screwgen::nalgebra::SMatrix;
+///
+/// #[derive(Kinematics)]
+/// #[chain(revolute(omega = [0, 0, 1], q = [0, 0, 0]), revolute(omega = [0, 0, 1], q = [1, 0, 0]))]
+/// struct Planar;
+///
+/// let thetas: Vec<[f64; 2]> = (0..3000).map(|i| [1e-3 * i as f64, 0.2]).collect();
+/// let mut jacobians = vec![SMatrix::<f64, 6, 2>::zeros(); 3000];
+/// spatial_jacobian_batch_par(&Planar, &thetas, &mut jacobians)?;
+/// assert!((jacobians[2999] - Planar.spatial_jacobian(&thetas[2999])).amax() < 1e-15);
+/// # Ok::<(), screwgen::BatchLengthError>(())
+/// ```
+pub fn spatial_jacobian_batch_par<C: LaneChain<N> + Sync + ?Sized, const N: usize>(
+    chain: &C,
+    thetas: &[[f64; N]],
+    jacobians: &mut [SMatrix<f64, 6, N>],
+) -> Result<(), BatchLengthError> {
+    dispatch_parallel(&ChainJacobians(chain), thetas, jacobians)
+}
+
+/// [`frame_poses_batch`](crate::frame_poses_batch) over rayon's threads,
+/// blocks of 512 configurations a task.
+///
+/// # Errors
+/// When `thetas` and `poses` differ in length.
+///
+/// # Example
+///
+/// ```
+/// use screwgen::{frame_poses_batch_par, Joint, PoeTree, Se3, Tree, TreeFrame, TreeJoint};
+/// use screwgen::nalgebra::Vector3;
+///
+/// let slide = PoeTree::<f64, 1, 1>::new(
+///     [TreeJoint::new(Joint::prismatic(Vector3::x()), None)],
+///     [TreeFrame::new(Some(0), Se3::identity())],
+/// )?;
+/// let thetas: Vec<[f64; 1]> = (0..2000).map(|i| [1e-3 * i as f64]).collect();
+/// let mut poses = vec![[Se3::identity(); 1]; 2000];
+/// frame_poses_batch_par(&slide, &thetas, &mut poses)?;
+/// assert!((poses[1500][0].translation.x - 1.5).abs() < 1e-15);
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
+pub fn frame_poses_batch_par<R, const N: usize, const F: usize>(
+    tree: &R,
+    thetas: &[[f64; N]],
+    poses: &mut [[Se3<f64>; F]],
+) -> Result<(), BatchLengthError>
+where
+    R: LaneTree<N, F> + Sync + ?Sized,
+{
+    dispatch_parallel(&TreePoses(tree), thetas, poses)
+}
+
+/// [`frame_spatial_jacobians_batch`](crate::frame_spatial_jacobians_batch)
+/// over rayon's threads, blocks of 512 configurations a task.
+///
+/// # Errors
+/// When `thetas` and `jacobians` differ in length.
+///
+/// # Example
+///
+/// ```
+/// use screwgen::{frame_spatial_jacobians_batch_par, Joint, PoeTree, Se3, TreeFrame, TreeJoint};
+/// use screwgen::nalgebra::{SMatrix, Vector3};
+///
+/// let slide = PoeTree::<f64, 1, 1>::new(
+///     [TreeJoint::new(Joint::prismatic(Vector3::x()), None)],
+///     [TreeFrame::new(Some(0), Se3::identity())],
+/// )?;
+/// let thetas: Vec<[f64; 1]> = (0..2000).map(|i| [1e-3 * i as f64]).collect();
+/// let mut jacobians = vec![[SMatrix::<f64, 6, 1>::zeros(); 1]; 2000];
+/// frame_spatial_jacobians_batch_par(&slide, &thetas, &mut jacobians)?;
+/// assert_eq!(jacobians[1999][0].as_slice(), &[1.0, 0.0, 0.0, 0.0, 0.0, 0.0]);
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
+pub fn frame_spatial_jacobians_batch_par<R, const N: usize, const F: usize>(
+    tree: &R,
+    thetas: &[[f64; N]],
+    jacobians: &mut [[SMatrix<f64, 6, N>; F]],
+) -> Result<(), BatchLengthError>
+where
+    R: LaneTree<N, F> + Sync + ?Sized,
+{
+    dispatch_parallel(&TreeJacobians(tree), thetas, jacobians)
+}

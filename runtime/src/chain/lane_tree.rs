@@ -1,0 +1,332 @@
+//! Trees evaluated in SIMD lanes: every frame of many configurations per
+//! call, and [`PoeTree`]'s lane evaluator.
+
+use nalgebra::{Matrix3, SMatrix, Vector3};
+
+use crate::chain::joint::JointKind;
+use crate::chain::lane_chain::LanePose;
+use crate::chain::poe_tree::PoeTree;
+use crate::geometry::se3::Se3;
+use crate::scalar::real::{to_f64, Real};
+use crate::scalar::simd_real::SimdReal;
+
+/// A tree that evaluates in SIMD lanes, one configuration per lane: the
+/// lane form of [`Tree`], as [`LaneChain`](crate::LaneChain) is of
+/// [`Chain`](crate::Chain).
+///
+/// The formulas are [`Tree`]'s: g_k(θ) = Π_{j ∈ path(k)} exp(ξ_j θ_j) g0_k
+/// and J^s_k (6 x N, rows [v; ω], exactly zero columns for joints off the
+/// path), here with every number a lane type `T` holding one configuration
+/// per lane. [`PoeTree`] implements it with loops over its joints (one
+/// `sin_cos` per joint in lanes, then the prefix products); generated trees
+/// implement it with unrolled code. With the `simd` feature,
+/// `frame_poses_batch` and `frame_spatial_jacobians_batch` evaluate slices of
+/// configurations in lanes at the widest width the CPU runs.
+///
+/// # Example
+///
+/// ```
+/// use screwgen::{Joint, LaneTree, PoeTree, Se3, Tree, TreeFrame, TreeJoint};
+/// use screwgen::nalgebra::{Matrix3, Vector3};
+///
+/// let tree = PoeTree::<f64, 1, 1>::new(
+///     [TreeJoint::new(Joint::revolute(Vector3::z(), Vector3::zeros()), None)],
+///     [TreeFrame::new(Some(0), Se3::from_parts(Matrix3::identity(), Vector3::x()))],
+/// )?;
+/// // f64 is a lane type of width one.
+/// let [tip] = tree.frame_poses_lanes(&[0.5f64]);
+/// assert!((tip.translation - tree.frame_poses(&[0.5])[0].translation).norm() < 1e-15);
+/// # Ok::<(), screwgen::TreeError>(())
+/// ```
+pub trait LaneTree<const N: usize, const F: usize> {
+    /// g_k(θ) for every frame k in every lane, in the order of the frames.
+    fn frame_poses_lanes<T: SimdReal>(&self, theta: &[T; N]) -> [LanePose<T>; F];
+
+    /// J^s_k(θ) for every frame k in every lane, each 6 x N with rows
+    /// [v; ω]; the column of a joint that does not move frame k is zero.
+    ///
+    /// # Example
+    ///
+    /// ```
+    /// use screwgen::{Joint, LaneTree, PoeTree, Se3, Tree, TreeFrame, TreeJoint};
+    /// use screwgen::nalgebra::Vector3;
+    ///
+    /// let tree = PoeTree::<f64, 2, 2>::new(
+    ///     [
+    ///         TreeJoint::new(Joint::prismatic(Vector3::x()), None),
+    ///         TreeJoint::new(Joint::revolute(Vector3::z(), Vector3::y()), Some(0)),
+    ///     ],
+    ///     [TreeFrame::new(Some(0), Se3::identity()), TreeFrame::new(Some(1), Se3::identity())],
+    /// )?;
+    /// let theta = [0.2, -0.4];
+    /// let lanes = tree.frame_spatial_jacobians_lanes(&theta);
+    /// let scalar = tree.frame_spatial_jacobians(&theta);
+    /// assert!((lanes[1] - scalar[1]).amax() < 1e-15);
+    /// assert_eq!(lanes[0].column(1).amax(), 0.0);
+    /// # Ok::<(), screwgen::TreeError>(())
+    /// ```
+    fn frame_spatial_jacobians_lanes<T: SimdReal>(&self, theta: &[T; N]) -> [SMatrix<T, 6, N>; F];
+}
+
+/// `value` in lanes (every lane the same).
+#[inline(always)]
+fn splat<S: Real, T: SimdReal>(value: S) -> T {
+    nalgebra::convert(to_f64(value))
+}
+
+/// a · b of two poses in lanes: (R_a R_b, R_a p_b + p_a).
+#[inline(always)]
+fn compose<T: SimdReal>(a: &LanePose<T>, b: &LanePose<T>) -> LanePose<T> {
+    let rotation = Matrix3::from_fn(|i, j| {
+        a.rotation[(i, 0)] * b.rotation[(0, j)]
+            + a.rotation[(i, 1)] * b.rotation[(1, j)]
+            + a.rotation[(i, 2)] * b.rotation[(2, j)]
+    });
+    let translation = Vector3::from_fn(|i, _| {
+        a.rotation[(i, 0)] * b.translation[0]
+            + a.rotation[(i, 1)] * b.translation[1]
+            + a.rotation[(i, 2)] * b.translation[2]
+            + a.translation[i]
+    });
+    LanePose {
+        rotation,
+        translation,
+    }
+}
+
+/// A pose given in `S` as lanes.
+#[inline(always)]
+fn splat_pose<S: Real, T: SimdReal>(pose: &Se3<S>) -> LanePose<T> {
+    LanePose {
+        rotation: pose.rotation.map(splat),
+        translation: pose.translation.map(splat),
+    }
+}
+
+impl<S: Real, const N: usize, const F: usize, const J: usize> PoeTree<S, N, F, J> {
+    /// Every joint's angle in lanes: θ[coordinate], or for a mimic joint
+    /// multiplier · θ[coordinate] + offset.
+    #[inline(always)]
+    fn lane_angles<T: SimdReal>(&self, theta: &[T; N]) -> [T; J] {
+        core::array::from_fn(|j| {
+            let (coordinate, mimic) = self.coupling(j);
+            match mimic {
+                Some((multiplier, offset)) => {
+                    theta[coordinate] * splat(multiplier) + splat::<S, T>(offset)
+                }
+                None => theta[coordinate],
+            }
+        })
+    }
+
+    /// Joint j's motion exp(ξ_j θ_j) in lanes, as [`Joint::exp`](crate::Joint::exp):
+    /// R = I + sin θ ω^ + (1 − cos θ) ω^², p = q − R q (+ h θ ω);
+    /// (I, θ v) for a prismatic joint.
+    #[inline(always)]
+    fn lane_exp<T: SimdReal>(&self, j: usize, angle: T) -> LanePose<T> {
+        let joint = &self.joints()[j].joint;
+        let axis: Vector3<T> = joint.axis.map(splat);
+        let pitch = match joint.kind {
+            JointKind::Prismatic => {
+                return LanePose {
+                    rotation: Matrix3::identity(),
+                    translation: axis * angle,
+                };
+            }
+            JointKind::Revolute => None,
+            JointKind::Helical { pitch } => Some(pitch),
+        };
+        let (sin, cos) = angle.simd_sin_cos_of();
+        let versine = T::one() - cos;
+        let hat = crate::geometry::so3::so3_hat(&joint.axis);
+        let hat_squared = hat * hat;
+        let rotation = Matrix3::from_fn(|r, c| {
+            let identity: T = if r == c { T::one() } else { T::zero() };
+            identity
+                + splat::<S, T>(hat[(r, c)]) * sin
+                + splat::<S, T>(hat_squared[(r, c)]) * versine
+        });
+        let point: Vector3<T> = joint.point.map(splat);
+        let mut translation = point - rotation * point;
+        if let Some(pitch) = pitch {
+            translation += axis * (angle * splat(pitch));
+        }
+        LanePose {
+            rotation,
+            translation,
+        }
+    }
+
+    /// Every joint's prefix product P_j = P_parent(j) exp(ξ_j θ_j) in lanes.
+    #[inline(always)]
+    fn lane_prefixes<T: SimdReal>(&self, angles: &[T; J]) -> [LanePose<T>; J] {
+        let mut prefixes = [LanePose {
+            rotation: Matrix3::identity(),
+            translation: Vector3::zeros(),
+        }; J];
+        for j in 0..J {
+            let motion = self.lane_exp(j, angles[j]);
+            prefixes[j] = match self.joints()[j].parent {
+                Some(parent) => compose(&prefixes[parent], &motion),
+                None => motion,
+            };
+        }
+        prefixes
+    }
+}
+
+impl<S: Real, const N: usize, const F: usize, const J: usize> LaneTree<N, F>
+    for PoeTree<S, N, F, J>
+{
+    /// P_parent(k) g0_k from the prefix products in lanes.
+    fn frame_poses_lanes<T: SimdReal>(&self, theta: &[T; N]) -> [LanePose<T>; F] {
+        let prefixes = self.lane_prefixes(&self.lane_angles(theta));
+        core::array::from_fn(|k| {
+            let frame = &self.frames()[k];
+            let home = splat_pose(&frame.home_pose);
+            match frame.parent {
+                Some(parent) => compose(&prefixes[parent], &home),
+                None => home,
+            }
+        })
+    }
+
+    /// Ad_{P_parent(j)} ξ_j = [R v + p × R ω; R ω] summed into the columns
+    /// of each frame's path.
+    fn frame_spatial_jacobians_lanes<T: SimdReal>(&self, theta: &[T; N]) -> [SMatrix<T, 6, N>; F] {
+        let prefixes = self.lane_prefixes(&self.lane_angles(theta));
+        let twists: [[T; 6]; J] = core::array::from_fn(|j| {
+            let twist = self.joints()[j].joint.twist();
+            let linear: Vector3<T> = Vector3::from_fn(|i, _| splat(twist[i]));
+            let angular: Vector3<T> = Vector3::from_fn(|i, _| splat(twist[i + 3]));
+            let (linear, angular) = match self.joints()[j].parent {
+                Some(parent) => {
+                    let prefix = &prefixes[parent];
+                    let angular = prefix.rotation * angular;
+                    let linear = prefix.rotation * linear + prefix.translation.cross(&angular);
+                    (linear, angular)
+                }
+                None => (linear, angular),
+            };
+            [
+                linear[0], linear[1], linear[2], angular[0], angular[1], angular[2],
+            ]
+        });
+        core::array::from_fn(|k| {
+            let mut jacobian = SMatrix::<T, 6, N>::from_element(T::zero());
+            let mut current = self.frames()[k].parent;
+            while let Some(j) = current {
+                let (coordinate, mimic) = self.coupling(j);
+                let weight: Option<T> = mimic.map(|(multiplier, _)| splat(multiplier));
+                for (row, &entry) in twists[j].iter().enumerate() {
+                    let entry = weight.map_or(entry, |weight| entry * weight);
+                    jacobian[(row, coordinate)] += entry;
+                }
+                current = self.joints()[j].parent;
+            }
+            jacobian
+        })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::chain::joint::Joint;
+    use crate::chain::poe_tree::{Mimic, TreeFrame, TreeJoint};
+    use crate::chain::tree_trait::Tree;
+    use crate::test_util::Lcg;
+
+    /// A branched tree with every joint kind, a mimic joint and a frame on
+    /// the base: a waist, a helical and a revolute joint on it, a slide on
+    /// the revolute one, and a slide mirroring that slide.
+    fn branched() -> PoeTree<f64, 4, 5, 5> {
+        let unit = |x: f64, y: f64, z: f64| Vector3::new(x, y, z).normalize();
+        let at = |x: f64, y: f64, z: f64| {
+            Se3::from_parts(
+                crate::geometry::so3::so3_exp(&Vector3::new(0.3, -0.2, 0.5)),
+                Vector3::new(x, y, z),
+            )
+        };
+        PoeTree::new(
+            [
+                TreeJoint::new(Joint::revolute(Vector3::z(), Vector3::zeros()), None),
+                TreeJoint::new(
+                    Joint::helical(unit(1.0, 0.2, 0.1), Vector3::new(0.1, 0.4, 0.3), 0.05),
+                    Some(0),
+                ),
+                TreeJoint::new(
+                    Joint::revolute(unit(0.0, 1.0, 0.3), Vector3::new(0.5, 0.0, 0.2)),
+                    Some(0),
+                ),
+                TreeJoint::new(Joint::prismatic(unit(0.2, 0.1, 1.0)), Some(2)),
+                TreeJoint::new(Joint::prismatic(unit(-0.2, 0.1, -1.0)), Some(2))
+                    .mimicking(Mimic::new(3, -1.5, 0.1)),
+            ],
+            [
+                TreeFrame::new(None, at(0.0, 0.0, 0.1)),
+                TreeFrame::new(Some(1), at(0.2, 0.5, 0.3)),
+                TreeFrame::new(Some(2), at(0.6, 0.0, 0.2)),
+                TreeFrame::new(Some(3), at(0.6, 0.1, 0.4)),
+                TreeFrame::new(Some(4), at(0.6, -0.1, 0.4)),
+            ],
+        )
+        .unwrap()
+    }
+
+    #[test]
+    fn one_lane_agrees_with_the_scalar_tree() {
+        let tree = branched();
+        let mut rng = Lcg::new(17);
+        for _ in 0..200 {
+            let theta: [f64; 4] = core::array::from_fn(|_| rng.uniform(-3.0, 3.0));
+            let expected = tree.frame_kinematics(&theta);
+            let poses = tree.frame_poses_lanes(&theta);
+            let jacobians = tree.frame_spatial_jacobians_lanes(&theta);
+            for k in 0..5 {
+                assert!((poses[k].rotation - expected[k].pose.rotation).amax() < 1e-14);
+                assert!((poses[k].translation - expected[k].pose.translation).amax() < 1e-14);
+                assert!((jacobians[k] - expected[k].spatial_jacobian).amax() < 1e-14);
+            }
+        }
+    }
+
+    #[cfg(feature = "simd")]
+    #[test]
+    fn wide_lanes_agree_with_the_scalar_tree() {
+        use simba::simd::{SimdValue, WideF64x4};
+        let tree = branched();
+        let mut rng = Lcg::new(29);
+        for _ in 0..50 {
+            let thetas: [[f64; 4]; 4] =
+                core::array::from_fn(|_| core::array::from_fn(|_| rng.uniform(-3.0, 3.0)));
+            let lanes: [WideF64x4; 4] = core::array::from_fn(|joint| {
+                WideF64x4(wide::f64x4::new(core::array::from_fn(|k| thetas[k][joint])))
+            });
+            let poses = tree.frame_poses_lanes(&lanes);
+            let jacobians = tree.frame_spatial_jacobians_lanes(&lanes);
+            for (lane, theta) in thetas.iter().enumerate() {
+                let expected = tree.frame_kinematics(theta);
+                for k in 0..5 {
+                    let pose = &poses[k];
+                    for (found, want) in pose.rotation.iter().zip(expected[k].pose.rotation.iter())
+                    {
+                        assert!((found.extract(lane) - want).abs() < 1e-14);
+                    }
+                    for (found, want) in pose
+                        .translation
+                        .iter()
+                        .zip(expected[k].pose.translation.iter())
+                    {
+                        assert!((found.extract(lane) - want).abs() < 1e-14);
+                    }
+                    for (found, want) in
+                        jacobians[k].iter().zip(expected[k].spatial_jacobian.iter())
+                    {
+                        assert!((found.extract(lane) - want).abs() < 1e-14);
+                    }
+                }
+            }
+        }
+    }
+}
