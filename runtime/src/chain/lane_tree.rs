@@ -179,6 +179,7 @@ impl<S: Real, const N: usize, const F: usize, const J: usize> LaneTree<N, F>
     for PoeTree<S, N, F, J>
 {
     /// P_parent(k) g0_k from the prefix products in lanes.
+    #[inline(always)]
     fn frame_poses_lanes<T: SimdReal>(&self, theta: &[T; N]) -> [LanePose<T>; F] {
         let prefixes = self.lane_prefixes(&self.lane_angles(theta));
         core::array::from_fn(|k| {
@@ -193,6 +194,7 @@ impl<S: Real, const N: usize, const F: usize, const J: usize> LaneTree<N, F>
 
     /// Ad_{P_parent(j)} ξ_j = [R v + p × R ω; R ω] summed into the columns
     /// of each frame's path.
+    #[inline(always)]
     fn frame_spatial_jacobians_lanes<T: SimdReal>(&self, theta: &[T; N]) -> [SMatrix<T, 6, N>; F] {
         let prefixes = self.lane_prefixes(&self.lane_angles(theta));
         let twists: [[T; 6]; J] = core::array::from_fn(|j| {

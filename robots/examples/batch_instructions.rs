@@ -1,0 +1,119 @@
+//! One workload of the batch benchmarks, run once over 1024 configurations,
+//! for instruction counts with callgrind (deterministic, unlike times on a
+//! shared machine):
+//!
+//! ```text
+//! cargo build --release -p screwgen-robots --example batch_instructions
+//! valgrind --tool=callgrind --callgrind-out-file=/dev/null \
+//!     --toggle-collect='batch_instructions::measured' \
+//!     target/release/examples/batch_instructions ur5-fk avx2
+//! ```
+//!
+//! Workloads: `ur5-fk`, `ur5-js`, `panda-fk`, `panda-js`, `panda-frames`;
+//! levels: `scalar` (the generated `Chain` code, or `PoeTree::frame_poses`
+//! for `panda-frames`, one configuration at a time), `portable`, `avx2`,
+//! `avx512` (valgrind does not run AVX-512, so under it `avx512` is refused).
+//! "Ir" in callgrind's summary divided by 1024 is instructions per
+//! configuration.
+
+use std::hint::black_box;
+
+use screwgen::nalgebra::SMatrix;
+use screwgen::{
+    forward_kinematics_batch_with, frame_poses_batch_with, spatial_jacobian_batch_with, Chain,
+    LaneChain, PoeTree, Se3, SimdLevel, Tree,
+};
+use screwgen_robots::{Panda, Ur5};
+
+#[path = "../tests/support/mod.rs"]
+mod support;
+
+const BATCH: usize = 1024;
+
+fn configurations<const N: usize>(limits: &[Option<[f64; 2]>; N]) -> Vec<[f64; N]> {
+    let mut rng = support::Sampler::new(0x2545_f491_4f6c_dd1d);
+    (0..BATCH).map(|_| rng.within(limits)).collect()
+}
+
+/// The workload whose instructions are counted.
+#[inline(never)]
+fn measured(run: &mut dyn FnMut()) {
+    run();
+}
+
+fn chain<'a, const N: usize>(
+    robot: &'a (impl Chain<N, Scalar = f64> + LaneChain<N>),
+    what: &str,
+    level: Option<SimdLevel>,
+) -> Box<dyn FnMut() + 'a> {
+    let thetas = configurations(&robot.joint_limits());
+    let mut poses = vec![Se3::identity(); BATCH];
+    let mut jacobians = vec![SMatrix::<f64, 6, N>::zeros(); BATCH];
+    match (what, level) {
+        ("fk", None) => Box::new(move || {
+            for (theta, pose) in thetas.iter().zip(&mut poses) {
+                *pose = robot.forward_kinematics(black_box(theta));
+            }
+            black_box(&poses);
+        }),
+        ("js", None) => Box::new(move || {
+            for (theta, jacobian) in thetas.iter().zip(&mut jacobians) {
+                *jacobian = robot.spatial_jacobian(black_box(theta));
+            }
+            black_box(&jacobians);
+        }),
+        ("fk", Some(level)) => Box::new(move || {
+            forward_kinematics_batch_with(level, robot, black_box(&thetas), &mut poses).unwrap();
+            black_box(&poses);
+        }),
+        ("js", Some(level)) => Box::new(move || {
+            spatial_jacobian_batch_with(level, robot, black_box(&thetas), &mut jacobians).unwrap();
+            black_box(&jacobians);
+        }),
+        _ => panic!("unknown workload {what}"),
+    }
+}
+
+fn frames(tree: &PoeTree<f64, 7, 8>, level: Option<SimdLevel>) -> Box<dyn FnMut() + '_> {
+    let thetas = configurations(&tree.joint_limits());
+    let mut poses = vec![[Se3::identity(); 8]; BATCH];
+    match level {
+        None => Box::new(move || {
+            for (theta, all) in thetas.iter().zip(&mut poses) {
+                *all = tree.frame_poses(black_box(theta));
+            }
+            black_box(&poses);
+        }),
+        Some(level) => Box::new(move || {
+            frame_poses_batch_with(level, tree, black_box(&thetas), &mut poses).unwrap();
+            black_box(&poses);
+        }),
+    }
+}
+
+fn main() {
+    let args: Vec<String> = std::env::args().collect();
+    let (workload, level) = match args.as_slice() {
+        [_, workload, level] => (workload.as_str(), level.as_str()),
+        _ => panic!("usage: batch_instructions <ur5-fk|ur5-js|panda-fk|panda-js|panda-frames> <scalar|portable|avx2|avx512>"),
+    };
+    let level = match level {
+        "scalar" => None,
+        "portable" => Some(SimdLevel::PORTABLE),
+        "avx2" => Some(SimdLevel::avx2().expect("this CPU has no AVX2 and FMA")),
+        "avx512" => Some(SimdLevel::avx512().expect("this CPU (or valgrind) has no AVX-512F")),
+        other => panic!("unknown level {other}"),
+    };
+    let tree: PoeTree<f64, 7, 8> = support::link_frames(&Panda.to_poe_chain().unwrap());
+    let mut run = match workload {
+        "ur5-fk" => chain(&Ur5, "fk", level),
+        "ur5-js" => chain(&Ur5, "js", level),
+        "panda-fk" => chain(&Panda, "fk", level),
+        "panda-js" => chain(&Panda, "js", level),
+        "panda-frames" => frames(&tree, level),
+        other => panic!("unknown workload {other}"),
+    };
+    // Once to warm up (the cached CPU check, first-touch of the outputs).
+    run();
+    measured(&mut *run);
+}
