@@ -22,8 +22,10 @@
 //! Features: `std` (default), `libm` (sin/cos without `std`), `derive`
 //! (default, `#[derive(Kinematics)]`), `serde` (poses, joints and chains; the
 //! schema is documented on [`PoeChain`]), `simd` (simba's SIMD lane types for
-//! [`LaneChain`], and the batch API `forward_kinematics_batch` and
-//! `spatial_jacobian_batch`).
+//! [`LaneChain`] and [`LaneTree`], and the batch API `forward_kinematics_batch`,
+//! `spatial_jacobian_batch`, `frame_poses_batch` and
+//! `frame_spatial_jacobians_batch`, dispatched at run time to AVX2 or
+//! AVX-512 where the CPU has them), `rayon` (the batch API over threads).
 //!
 //! # Example
 //!

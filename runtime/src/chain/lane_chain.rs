@@ -5,8 +5,8 @@
 //! `#[derive(Kinematics)]` implements [`LaneChain`] for every robot with code
 //! generic over any [`SimdReal`]; with the `simd` feature, the lane types of
 //! simba implement [`SimdReal`], and [`forward_kinematics_batch`] and
-//! [`spatial_jacobian_batch`] pack slices of configurations into `WideF64x4`
-//! lanes for you.
+//! [`spatial_jacobian_batch`] pack slices of configurations into lanes of the
+//! widest instruction set the CPU runs for you.
 
 use nalgebra::{Matrix3, SMatrix, Scalar, Vector3};
 
