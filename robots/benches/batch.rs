@@ -18,15 +18,13 @@
 //! the throughput ratio to `scalar` is printed.
 
 use std::hint::black_box;
-use std::path::PathBuf;
 
 use criterion::{Criterion, Throughput};
 use screwgen::nalgebra::SMatrix;
 use screwgen::{
     forward_kinematics_batch, forward_kinematics_batch_par, forward_kinematics_batch_with,
     frame_poses_batch, frame_poses_batch_par, frame_poses_batch_with, spatial_jacobian_batch,
-    spatial_jacobian_batch_par, spatial_jacobian_batch_with, Chain, LaneChain, PoeTree, Se3,
-    SimdLevel, Tree,
+    spatial_jacobian_batch_par, spatial_jacobian_batch_with, Chain, LaneChain, PoeTree, Se3, Tree,
 };
 use screwgen_robots::{Panda, Ur5};
 
@@ -39,18 +37,6 @@ const LARGE: usize = 65536;
 fn configurations<const N: usize>(limits: &[Option<[f64; 2]>; N], count: usize) -> Vec<[f64; N]> {
     let mut rng = support::Sampler::new(0x2545_f491_4f6c_dd1d);
     (0..count).map(|_| rng.within(limits)).collect()
-}
-
-/// Every level this CPU runs.
-fn levels() -> Vec<SimdLevel> {
-    [
-        Some(SimdLevel::PORTABLE),
-        SimdLevel::avx2(),
-        SimdLevel::avx512(),
-    ]
-    .into_iter()
-    .flatten()
-    .collect()
 }
 
 fn bench_chain<const N: usize>(
@@ -77,7 +63,7 @@ fn bench_chain<const N: usize>(
             }
         })
     });
-    for level in levels() {
+    for level in support::levels() {
         group.bench_function(format!("g_e/{}", level.name()), |b| {
             b.iter(|| forward_kinematics_batch_with(level, robot, black_box(&thetas), &mut poses))
         });
@@ -119,7 +105,7 @@ fn bench_frames(c: &mut Criterion, tree: &PoeTree<f64, 7, 8>) {
             }
         })
     });
-    for level in levels() {
+    for level in support::levels() {
         group.bench_function(format!("frames/{}", level.name()), |b| {
             b.iter(|| frame_poses_batch_with(level, tree, black_box(&thetas), &mut poses))
         });
@@ -141,27 +127,7 @@ fn bench_frames(c: &mut Criterion, tree: &PoeTree<f64, 7, 8>) {
 
 /// The median of one benchmark, in ns per configuration.
 fn median_ns(group: &str, id: &str, count: usize) -> Option<f64> {
-    // Criterion's directory for an id: `/` and `^` become `_`.
-    let directory: String = id
-        .chars()
-        .map(|c| if matches!(c, '/' | '^') { '_' } else { c })
-        .collect();
-    let target = std::env::var_os("CARGO_TARGET_DIR")
-        .map(PathBuf::from)
-        .or_else(|| {
-            let exe = std::env::current_exe().ok()?;
-            exe.ancestors().nth(3).map(PathBuf::from)
-        })
-        .unwrap_or_else(|| PathBuf::from("target"));
-    let path = target
-        .join("criterion")
-        .join(group)
-        .join(directory)
-        .join("new/estimates.json");
-    let text = std::fs::read_to_string(path).ok()?;
-    let json: serde_json::Value = serde_json::from_str(&text).ok()?;
-    let value = json["median"]["point_estimate"].as_f64()?;
-    Some(value / count as f64)
+    Some(support::criterion_median_ns(group, id)? / count as f64)
 }
 
 fn print_table() {

@@ -237,31 +237,11 @@ const ROWS: [&str; 13] = [
 ];
 
 /// The median of one benchmark, in ns per call, from Criterion's estimates.
-fn median_ns(root: &std::path::Path, group: &str, id: &str) -> Option<f64> {
-    // Criterion's directory for an id: `/` and `^` become `_`.
-    let directory: String = id
-        .chars()
-        .map(|c| if matches!(c, '/' | '^') { '_' } else { c })
-        .collect();
-    let path = root.join(group).join(directory).join("new/estimates.json");
-    let text = std::fs::read_to_string(path).ok()?;
-    let json: serde_json::Value = serde_json::from_str(&text).ok()?;
-    Some(json["median"]["point_estimate"].as_f64()? / BATCH as f64)
-}
-
-fn criterion_root() -> PathBuf {
-    let target = std::env::var_os("CARGO_TARGET_DIR")
-        .map(PathBuf::from)
-        .or_else(|| {
-            let exe = std::env::current_exe().ok()?;
-            exe.ancestors().nth(3).map(PathBuf::from)
-        })
-        .unwrap_or_else(|| PathBuf::from("target"));
-    target.join("criterion")
+fn median_ns(group: &str, id: &str) -> Option<f64> {
+    Some(support::criterion_median_ns(group, id)? / BATCH as f64)
 }
 
 fn print_table(robots: &[&str]) {
-    let root = criterion_root();
     println!("\nmedians, ns per call (ratio to the floor of N sin_cos on the same inputs)\n");
     let header: Vec<String> = robots.iter().map(|r| r.to_string()).collect();
     println!("| what | {} |", header.join(" | "));
@@ -270,8 +250,8 @@ fn print_table(robots: &[&str]) {
         let cells: Vec<String> = robots
             .iter()
             .map(|robot| {
-                let floor = median_ns(&root, robot, "floor");
-                match (median_ns(&root, robot, row), floor) {
+                let floor = median_ns(robot, "floor");
+                match (median_ns(robot, row), floor) {
                     (Some(ns), Some(floor)) => format!("{ns:.1} ({:.2}×)", ns / floor),
                     (Some(ns), None) => format!("{ns:.1}"),
                     _ => "–".to_string(),

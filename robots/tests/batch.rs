@@ -12,19 +12,7 @@ use screwgen::{
     spatial_jacobian_batch_with, Chain, LaneChain, PoeChain, Se3, SimdLevel,
 };
 use screwgen_robots::{CobraS600, LbrIiwa14R820, Panda, StanfordArm, Ur10, Ur5};
-use support::Sampler;
-
-/// Every level this CPU runs, the portable one first.
-fn levels() -> Vec<SimdLevel> {
-    [
-        Some(SimdLevel::PORTABLE),
-        SimdLevel::avx2(),
-        SimdLevel::avx512(),
-    ]
-    .into_iter()
-    .flatten()
-    .collect()
-}
+use support::{levels, Sampler};
 
 /// Lengths with every remainder modulo 4 and 8, and an empty batch.
 const LENGTHS: [usize; 9] = [0, 1, 3, 4, 5, 7, 8, 9, 203];
