@@ -28,6 +28,10 @@ use screwgen::{
 };
 use screwgen_robots::{Panda, Ur5};
 
+#[path = "../tests/support/lanes.rs"]
+mod lanes;
+#[path = "support/median.rs"]
+mod median;
 #[path = "../tests/support/mod.rs"]
 mod support;
 
@@ -63,7 +67,7 @@ fn bench_chain<const N: usize>(
             }
         })
     });
-    for level in support::levels() {
+    for level in lanes::levels() {
         group.bench_function(format!("g_e/{}", level.name()), |b| {
             b.iter(|| forward_kinematics_batch_with(level, robot, black_box(&thetas), &mut poses))
         });
@@ -105,7 +109,7 @@ fn bench_frames(c: &mut Criterion, tree: &PoeTree<f64, 7, 8>) {
             }
         })
     });
-    for level in support::levels() {
+    for level in lanes::levels() {
         group.bench_function(format!("frames/{}", level.name()), |b| {
             b.iter(|| frame_poses_batch_with(level, tree, black_box(&thetas), &mut poses))
         });
@@ -127,7 +131,7 @@ fn bench_frames(c: &mut Criterion, tree: &PoeTree<f64, 7, 8>) {
 
 /// The median of one benchmark, in ns per configuration.
 fn median_ns(group: &str, id: &str, count: usize) -> Option<f64> {
-    Some(support::criterion_median_ns(group, id)? / count as f64)
+    Some(median::criterion_median_ns(group, id)? / count as f64)
 }
 
 fn print_table() {
@@ -179,7 +183,7 @@ fn print_table() {
 fn main() {
     let mut criterion = Criterion::default().configure_from_args();
     let tree: PoeTree<f64, 7, 8> =
-        support::link_frames(&Panda.to_poe_chain().expect("Panda is a valid chain"));
+        lanes::link_frames(&Panda.to_poe_chain().expect("Panda is a valid chain"));
     bench_chain(&mut criterion, "UR5", &Ur5);
     bench_chain(&mut criterion, "Panda", &Panda);
     bench_frames(&mut criterion, &tree);

@@ -25,6 +25,8 @@ use screwgen::nalgebra::SMatrix;
 use screwgen::{forward_kinematics_batch, spatial_jacobian_batch, Chain, LaneChain, PoeChain, Se3};
 use screwgen_robots::{LbrIiwa14R820, Panda, Ur5};
 
+#[path = "support/median.rs"]
+mod median;
 #[path = "../tests/support/mod.rs"]
 mod support;
 use support::Sampler;
@@ -238,7 +240,7 @@ const ROWS: [&str; 13] = [
 
 /// The median of one benchmark, in ns per call, from Criterion's estimates.
 fn median_ns(group: &str, id: &str) -> Option<f64> {
-    Some(support::criterion_median_ns(group, id)? / BATCH as f64)
+    Some(median::criterion_median_ns(group, id)? / BATCH as f64)
 }
 
 fn print_table(robots: &[&str]) {

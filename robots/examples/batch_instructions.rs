@@ -25,6 +25,8 @@ use screwgen::{
 };
 use screwgen_robots::{Panda, Ur5};
 
+#[path = "../tests/support/lanes.rs"]
+mod lanes;
 #[path = "../tests/support/mod.rs"]
 mod support;
 
@@ -104,7 +106,7 @@ fn main() {
         "avx512" => Some(SimdLevel::avx512().expect("this CPU (or valgrind) has no AVX-512F")),
         other => panic!("unknown level {other}"),
     };
-    let tree: PoeTree<f64, 7, 8> = support::link_frames(&Panda.to_poe_chain().unwrap());
+    let tree: PoeTree<f64, 7, 8> = lanes::link_frames(&Panda.to_poe_chain().unwrap());
     let mut run = match workload {
         "ur5-fk" => chain(&Ur5, "fk", level),
         "ur5-js" => chain(&Ur5, "js", level),
