@@ -11,12 +11,12 @@ use crate::scalar::real::{to_f64, Real};
 use crate::scalar::simd_real::SimdReal;
 
 /// A tree that evaluates in SIMD lanes, one configuration per lane: the
-/// lane form of [`Tree`], as [`LaneChain`](crate::LaneChain) is of
-/// [`Chain`](crate::Chain).
+/// lane form of [`Tree`](crate::Tree), as [`LaneChain`](crate::LaneChain)
+/// is of [`Chain`](crate::Chain).
 ///
-/// The formulas are [`Tree`]'s: g_k(θ) = Π_{j ∈ path(k)} exp(ξ_j θ_j) g0_k
-/// and J^s_k (6 x N, rows [v; ω], exactly zero columns for joints off the
-/// path), here with every number a lane type `T` holding one configuration
+/// The formulas are those of [`Tree`](crate::Tree):
+/// g_k(θ) = Π_{j ∈ path(k)} exp(ξ_j θ_j) g0_k and J^s_k (6 x N, rows
+/// [v; ω], exactly zero columns for joints off the path), here with every number a lane type `T` holding one configuration
 /// per lane. [`PoeTree`] implements it with loops over its joints (one
 /// `sin_cos` per joint in lanes, then the prefix products); generated trees
 /// implement it with unrolled code. With the `simd` feature,
