@@ -5,8 +5,8 @@
 //! - `floor`: N `f64::sin_cos` calls, the least any implementation must do;
 //! - `generated/*`: the derive's `forward_kinematics`, `spatial_jacobian`,
 //!   `body_jacobian`, and `kinematics` (all three);
-//! - `lanes f64x4/*`: the batch API, four configurations per call in
-//!   `WideF64x4` lanes (time per configuration);
+//! - `batch/*`: the batch API at the widest `SimdLevel` this CPU runs (time
+//!   per configuration; `benches/batch.rs` times each level);
 //! - `evaluator/all`: the run-time `PoeChain` computing all three;
 //! - `k/*`: the `k` crate (0.32) on the catalog's URDF of the same robot,
 //!   forward kinematics and its (hybrid) Jacobian, checked to agree with ours
@@ -180,11 +180,11 @@ fn bench_robot<const N: usize, R: Chain<N, Scalar = f64> + LaneChain<N>>(
         })
     });
     let mut poses = vec![Se3::identity(); BATCH];
-    group.bench_function("lanes f64x4/forward_kinematics", |b| {
+    group.bench_function("batch/forward_kinematics", |b| {
         b.iter(|| forward_kinematics_batch(robot, black_box(&inputs), &mut poses))
     });
     let mut jacobians = vec![SMatrix::<f64, 6, N>::zeros(); BATCH];
-    group.bench_function("lanes f64x4/spatial_jacobian", |b| {
+    group.bench_function("batch/spatial_jacobian", |b| {
         b.iter(|| spatial_jacobian_batch(robot, black_box(&inputs), &mut jacobians))
     });
     group.bench_function("k/forward_kinematics", |b| {
@@ -231,8 +231,8 @@ const ROWS: [&str; 13] = [
     "generated/forward_kinematics + spatial_jacobian",
     "generated/hybrid_jacobian",
     "default hybrid_jacobian (from FK + J^s)",
-    "lanes f64x4/forward_kinematics",
-    "lanes f64x4/spatial_jacobian",
+    "batch/forward_kinematics",
+    "batch/spatial_jacobian",
     "evaluator/all",
     "k/forward_kinematics",
     "k/forward_kinematics + jacobian",
