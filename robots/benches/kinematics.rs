@@ -5,8 +5,8 @@
 //! - `floor`: N `f64::sin_cos` calls, the least any implementation must do;
 //! - `generated/*`: the derive's `forward_kinematics`, `spatial_jacobian`,
 //!   `body_jacobian`, and `kinematics` (all three);
-//! - `lanes f64x4/*`: the batch API, four configurations per call in
-//!   `WideF64x4` lanes (time per configuration);
+//! - `batch/*`: the batch API at the widest `SimdLevel` this CPU runs (time
+//!   per configuration; `benches/batch.rs` times each level);
 //! - `evaluator/all`: the run-time `PoeChain` computing all three;
 //! - `k/*`: the `k` crate (0.32) on the catalog's URDF of the same robot,
 //!   forward kinematics and its (hybrid) Jacobian, checked to agree with ours
@@ -25,6 +25,8 @@ use screwgen::nalgebra::SMatrix;
 use screwgen::{forward_kinematics_batch, spatial_jacobian_batch, Chain, LaneChain, PoeChain, Se3};
 use screwgen_robots::{LbrIiwa14R820, Panda, Ur5};
 
+#[path = "support/median.rs"]
+mod median;
 #[path = "../tests/support/mod.rs"]
 mod support;
 use support::Sampler;
@@ -178,11 +180,11 @@ fn bench_robot<const N: usize, R: Chain<N, Scalar = f64> + LaneChain<N>>(
         })
     });
     let mut poses = vec![Se3::identity(); BATCH];
-    group.bench_function("lanes f64x4/forward_kinematics", |b| {
+    group.bench_function("batch/forward_kinematics", |b| {
         b.iter(|| forward_kinematics_batch(robot, black_box(&inputs), &mut poses))
     });
     let mut jacobians = vec![SMatrix::<f64, 6, N>::zeros(); BATCH];
-    group.bench_function("lanes f64x4/spatial_jacobian", |b| {
+    group.bench_function("batch/spatial_jacobian", |b| {
         b.iter(|| spatial_jacobian_batch(robot, black_box(&inputs), &mut jacobians))
     });
     group.bench_function("k/forward_kinematics", |b| {
@@ -229,39 +231,19 @@ const ROWS: [&str; 13] = [
     "generated/forward_kinematics + spatial_jacobian",
     "generated/hybrid_jacobian",
     "default hybrid_jacobian (from FK + J^s)",
-    "lanes f64x4/forward_kinematics",
-    "lanes f64x4/spatial_jacobian",
+    "batch/forward_kinematics",
+    "batch/spatial_jacobian",
     "evaluator/all",
     "k/forward_kinematics",
     "k/forward_kinematics + jacobian",
 ];
 
 /// The median of one benchmark, in ns per call, from Criterion's estimates.
-fn median_ns(root: &std::path::Path, group: &str, id: &str) -> Option<f64> {
-    // Criterion's directory for an id: `/` and `^` become `_`.
-    let directory: String = id
-        .chars()
-        .map(|c| if matches!(c, '/' | '^') { '_' } else { c })
-        .collect();
-    let path = root.join(group).join(directory).join("new/estimates.json");
-    let text = std::fs::read_to_string(path).ok()?;
-    let json: serde_json::Value = serde_json::from_str(&text).ok()?;
-    Some(json["median"]["point_estimate"].as_f64()? / BATCH as f64)
-}
-
-fn criterion_root() -> PathBuf {
-    let target = std::env::var_os("CARGO_TARGET_DIR")
-        .map(PathBuf::from)
-        .or_else(|| {
-            let exe = std::env::current_exe().ok()?;
-            exe.ancestors().nth(3).map(PathBuf::from)
-        })
-        .unwrap_or_else(|| PathBuf::from("target"));
-    target.join("criterion")
+fn median_ns(group: &str, id: &str) -> Option<f64> {
+    Some(median::criterion_median_ns(group, id)? / BATCH as f64)
 }
 
 fn print_table(robots: &[&str]) {
-    let root = criterion_root();
     println!("\nmedians, ns per call (ratio to the floor of N sin_cos on the same inputs)\n");
     let header: Vec<String> = robots.iter().map(|r| r.to_string()).collect();
     println!("| what | {} |", header.join(" | "));
@@ -270,8 +252,8 @@ fn print_table(robots: &[&str]) {
         let cells: Vec<String> = robots
             .iter()
             .map(|robot| {
-                let floor = median_ns(&root, robot, "floor");
-                match (median_ns(&root, robot, row), floor) {
+                let floor = median_ns(robot, "floor");
+                match (median_ns(robot, row), floor) {
                     (Some(ns), Some(floor)) => format!("{ns:.1} ({:.2}×)", ns / floor),
                     (Some(ns), None) => format!("{ns:.1}"),
                     _ => "–".to_string(),

@@ -22,8 +22,10 @@
 //! Features: `std` (default), `libm` (sin/cos without `std`), `derive`
 //! (default, `#[derive(Kinematics)]`), `serde` (poses, joints and chains; the
 //! schema is documented on [`PoeChain`]), `simd` (simba's SIMD lane types for
-//! [`LaneChain`], and the batch API `forward_kinematics_batch` and
-//! `spatial_jacobian_batch`).
+//! [`LaneChain`] and [`LaneTree`], and the batch API `forward_kinematics_batch`,
+//! `spatial_jacobian_batch`, `frame_poses_batch` and
+//! `frame_spatial_jacobians_batch`, dispatched at run time to AVX2 or
+//! AVX-512 where the CPU has them), `rayon` (the batch API over threads).
 //!
 //! # Example
 //!
@@ -79,7 +81,16 @@ pub use analysis::statics::{joint_torques, wrench_from_joint_torques};
 pub use analysis::svd::{JacobianSvd, LostDirections};
 pub use analysis::velocity::{body_twist_from_poses, point_velocity, spatial_twist_from_poses};
 #[cfg(feature = "simd")]
-pub use chain::batch::{forward_kinematics_batch, spatial_jacobian_batch};
+pub use chain::batch::{
+    forward_kinematics_batch, forward_kinematics_batch_with, frame_poses_batch,
+    frame_poses_batch_with, frame_spatial_jacobians_batch, frame_spatial_jacobians_batch_with,
+    spatial_jacobian_batch, spatial_jacobian_batch_with,
+};
+#[cfg(feature = "rayon")]
+pub use chain::batch_parallel::{
+    forward_kinematics_batch_par, frame_poses_batch_par, frame_spatial_jacobians_batch_par,
+    spatial_jacobian_batch_par,
+};
 pub use chain::chain_trait::{Chain, PoseAndJacobians};
 pub use chain::derivatives::PointAcceleration;
 #[cfg(feature = "simd")]
@@ -87,6 +98,7 @@ pub use chain::error::BatchLengthError;
 pub use chain::error::{ChainError, TreeError};
 pub use chain::joint::{Joint, JointKind};
 pub use chain::lane_chain::{LaneChain, LanePose};
+pub use chain::lane_tree::LaneTree;
 pub use chain::poe::PoeChain;
 pub use chain::poe_tree::{Mimic, PoeTree, TreeFrame, TreeJoint};
 pub use chain::point_jacobian::{hybrid_jacobian_from_spatial, point_jacobian_from_spatial};
@@ -97,6 +109,8 @@ pub use geometry::se3::Se3;
 pub use geometry::so3::{so3_exp, so3_hat, so3_log, so3_vee};
 pub use geometry::twist::{se3_hat, se3_vee, Twist, Wrench};
 pub use scalar::real::Real;
+#[cfg(feature = "simd")]
+pub use scalar::simd_level::SimdLevel;
 pub use scalar::simd_real::SimdReal;
 
 #[cfg(feature = "derive")]
@@ -116,6 +130,7 @@ pub mod __private {
     pub use crate::chain::error::ChainError;
     pub use crate::chain::joint::Joint;
     pub use crate::chain::lane_chain::{LaneChain, LanePose};
+    pub use crate::chain::lane_tree::LaneTree;
     pub use crate::chain::poe::PoeChain;
     pub use crate::chain::poe_tree::{Mimic, PoeTree, TreeFrame, TreeJoint};
     pub use crate::chain::tree_trait::{FrameChain, Tree};
