@@ -21,6 +21,9 @@ pub const URDF: &str = "urdf";
 pub const BASE: &str = "base";
 /// `tip = "tool0"`: the URDF link the chain ends at (its frame is the tool frame).
 pub const TIP: &str = "tip";
+/// `frames = ["left_hand", "head"]`: the URDF links of a tree's frames (with
+/// `base`, in place of `tip`).
+pub const FRAMES: &str = "frames";
 /// `file = "arm.toml"`: the chain from a TOML file in the run-time evaluator's schema.
 pub const FILE: &str = "file";
 
@@ -43,10 +46,10 @@ pub const TRANSLATION: &str = "translation";
 
 /// The items the chain list may hold.
 pub const CHAIN_ITEMS: &[&str] = &[
-    REVOLUTE, PRISMATIC, HELICAL, G0, SCALAR, SNAP, URDF, BASE, TIP, FILE,
+    REVOLUTE, PRISMATIC, HELICAL, G0, SCALAR, SNAP, URDF, BASE, TIP, FRAMES, FILE,
 ];
 /// The items that name a file describing the chain.
-pub const FILE_ITEMS: &[&str] = &[URDF, BASE, TIP, FILE];
+pub const FILE_ITEMS: &[&str] = &[URDF, BASE, TIP, FRAMES, FILE];
 /// The keys of g0.
 pub const G0_KEYS: &[&str] = &[ROTATION, TRANSLATION];
 /// The scalar types.

@@ -79,6 +79,8 @@ pub enum Subject {
     Base,
     /// The `tip` link asked for.
     Tip,
+    /// Entry `i` (from 0) of the `frames` asked for.
+    Frame(usize),
 }
 
 /// One problem with a description file.
@@ -166,6 +168,59 @@ pub struct Description {
     pub translation: [f64; 3],
     /// Where g0 is written.
     pub home_pose_location: Option<Location>,
+}
+
+/// How a mimic joint of a [`TreeDescription`] follows an independent joint:
+/// θ = multiplier · θ_master + offset.
+#[derive(Clone, Debug, PartialEq)]
+pub struct MimicDescription {
+    /// The index in [`TreeDescription::joints`] of the root master (a joint
+    /// without a mimic of its own).
+    pub master: usize,
+    /// The factor on the master's θ.
+    pub multiplier: f64,
+    /// The offset added.
+    pub offset: f64,
+    /// Where the `<mimic>` is written.
+    pub location: Option<Location>,
+}
+
+/// One joint of a tree as read.
+#[derive(Clone, Debug, PartialEq)]
+pub struct TreeJointDescription {
+    /// The joint.
+    pub joint: JointDescription,
+    /// The index in [`TreeDescription::joints`] of its parent (smaller),
+    /// `None` on the base.
+    pub parent: Option<usize>,
+    /// What drives it, for a mimic joint.
+    pub mimic: Option<MimicDescription>,
+}
+
+/// One frame of a tree as read.
+#[derive(Clone, Debug, PartialEq)]
+pub struct FrameDescription {
+    /// Its name.
+    pub name: String,
+    /// The index in [`TreeDescription::joints`] of the joint it moves
+    /// with, `None` on the base.
+    pub parent: Option<usize>,
+    /// g0's rotation, by rows, in the base frame.
+    pub rotation: [[f64; 3]; 3],
+    /// g0's translation.
+    pub translation: [f64; 3],
+    /// Where the frame is written.
+    pub location: Option<Location>,
+}
+
+/// A kinematic tree as read from a file: joints parents first, frames in
+/// the order asked for.
+#[derive(Clone, Debug, PartialEq)]
+pub struct TreeDescription {
+    /// The joints, parents first.
+    pub joints: Vec<TreeJointDescription>,
+    /// The frames.
+    pub frames: Vec<FrameDescription>,
 }
 
 /// The identity rotation.

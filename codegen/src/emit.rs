@@ -10,8 +10,8 @@
 use proc_macro2::{Ident, Literal, Span, TokenStream};
 use quote::{format_ident, quote};
 
-use crate::model::{Chain, ScalarType};
-use crate::symbolic::{Graph, Node, NodeId, OpCount, FIRST_RATE};
+use crate::model::{Chain, Parameter, ScalarType, Tree};
+use crate::symbolic::{Graph, MimicAngle, Node, NodeId, OpCount, FIRST_RATE};
 
 /// Operator precedence of a rendered expression.
 #[derive(Clone, Copy, PartialEq, Eq, PartialOrd, Ord)]
@@ -44,10 +44,57 @@ pub struct FunctionBody {
     pub reads_rates: bool,
 }
 
+/// What the rendered code knows of the model: the scalar type, the length
+/// of θ, the struct's fields and the angle slots beyond θ (mimic joints).
+#[derive(Clone, Copy)]
+pub struct Signature<'a> {
+    /// The scalar type.
+    pub scalar: ScalarType,
+    /// N, the length of θ.
+    pub dof: usize,
+    /// The struct fields, by parameter index.
+    pub parameters: &'a [Parameter],
+    /// Angle slot N + k holds `mimic_angles[k]`.
+    pub mimic_angles: &'a [MimicAngle],
+}
+
+impl<'a> Signature<'a> {
+    /// Of a serial chain.
+    pub fn of_chain(chain: &'a Chain) -> Self {
+        Signature {
+            scalar: chain.scalar,
+            dof: chain.dof(),
+            parameters: &chain.parameters,
+            mimic_angles: &[],
+        }
+    }
+
+    /// Of a tree whose mimic joints need the angle slots `mimic_angles`.
+    pub fn of_tree(tree: &'a Tree, mimic_angles: &'a [MimicAngle]) -> Self {
+        Signature {
+            scalar: tree.scalar,
+            dof: tree.dof(),
+            parameters: &tree.parameters,
+            mimic_angles,
+        }
+    }
+}
+
 /// Renders the nodes `outputs` need into one function body.
 pub fn function_body(
     graph: &Graph,
     chain: &Chain,
+    outputs: &[NodeId],
+    numbers: Numbers,
+) -> FunctionBody {
+    render_body(graph, Signature::of_chain(chain), outputs, numbers)
+}
+
+/// Renders the nodes `outputs` need into one function body, for the model
+/// described by `signature`.
+pub fn render_body(
+    graph: &Graph,
+    signature: Signature,
     outputs: &[NodeId],
     numbers: Numbers,
 ) -> FunctionBody {
@@ -57,7 +104,7 @@ pub fn function_body(
     let names = number_names(graph, &live, &uses, numbers);
     let mut renderer = Renderer {
         graph,
-        chain,
+        signature,
         uses: &uses,
         names: &names,
         flipped: vec![false; graph.len()],
@@ -148,7 +195,7 @@ fn number_names(graph: &Graph, live: &[bool], uses: &[usize], numbers: Numbers) 
 
 struct Renderer<'a> {
     graph: &'a Graph,
-    chain: &'a Chain,
+    signature: Signature<'a>,
     uses: &'a [usize],
     names: &'a [u32],
     /// The bound differences x − y whose name holds y − x instead: every
@@ -228,14 +275,21 @@ impl Renderer<'_> {
     /// `let [th1, _, ..] = *theta;` and one `sin_cos` per joint whose sine
     /// or cosine is used.
     fn angles(&self, live: &[bool]) -> TokenStream {
-        let dof = self.chain.dof();
+        let dof = self.signature.dof;
+        let slots = dof + self.signature.mimic_angles.len();
         let mut angle_used = vec![false; dof];
-        let mut trig_used = vec![false; dof];
+        let mut trig_used = vec![false; slots];
         for id in live_ids(self.graph, live) {
             match self.graph.node(id) {
                 Node::Angle(j) => angle_used[j] = true,
                 Node::Sin(j) | Node::Cos(j) => trig_used[j] = true,
                 _ => {}
+            }
+        }
+        // A mimic angle a θ_m + b reads θ_m.
+        for (k, mimic) in self.signature.mimic_angles.iter().enumerate() {
+            if trig_used[dof + k] {
+                angle_used[mimic.master] = true;
             }
         }
         let used: Vec<bool> = (0..dof).map(|j| angle_used[j] || trig_used[j]).collect();
@@ -252,8 +306,31 @@ impl Renderer<'_> {
         } else {
             quote!(let _ = theta;)
         };
-        for j in (0..dof).filter(|&j| trig_used[j]) {
-            let (angle, sin, cos) = (angle_name(j), sin_name(j), cos_name(j));
+        for j in (0..slots).filter(|&j| trig_used[j]) {
+            let (angle, sin, cos) = (self.angle_name(j), self.sin_name(j), self.cos_name(j));
+            if let Some(mimic) = j.checked_sub(dof).map(|k| self.signature.mimic_angles[k]) {
+                let master = angle_name(mimic.master);
+                let number = |value: f64| match self.numbers {
+                    Numbers::Scalar => self.literal(value),
+                    Numbers::Lanes => {
+                        let literal = Literal::f64_unsuffixed(value);
+                        quote!(sg::convert::<f64, T>(#literal))
+                    }
+                };
+                let factor = number(mimic.multiplier.abs());
+                let mut value = match mimic.multiplier < 0.0 {
+                    true => quote!(-(#factor * #master)),
+                    false => quote!(#factor * #master),
+                };
+                if mimic.offset != 0.0 {
+                    let offset = number(mimic.offset.abs());
+                    value = match mimic.offset < 0.0 {
+                        true => quote!(#value - #offset),
+                        false => quote!(#value + #offset),
+                    };
+                }
+                statements.extend(quote!(let #angle = #value;));
+            }
             statements.extend(match self.numbers {
                 Numbers::Scalar => quote!(let (#sin, #cos) = sg::Real::sin_cos_of(#angle);),
                 Numbers::Lanes => quote!(let (#sin, #cos) = sg::SimdReal::simd_sin_cos_of(#angle);),
@@ -283,9 +360,9 @@ impl Renderer<'_> {
                     statements.extend(quote!(let #name: T = #value;));
                 }
                 Node::Parameter(p) => {
-                    let name = parameter_name(self.chain, p);
-                    let field = Ident::new(&self.chain.parameters[p].name, Span::call_site());
-                    let value = match self.chain.scalar {
+                    let name = parameter_name(self.signature.parameters, p);
+                    let field = Ident::new(&self.signature.parameters[p].name, Span::call_site());
+                    let value = match self.signature.scalar {
                         ScalarType::F64 => quote!(self.#field),
                         ScalarType::F32 => quote!(f64::from(self.#field)),
                     };
@@ -327,7 +404,7 @@ impl Renderer<'_> {
                 (quote!(#name), Precedence::Atom)
             }
             Node::Parameter(index) if self.numbers == Numbers::Lanes => {
-                let name = parameter_name(self.chain, index);
+                let name = parameter_name(self.signature.parameters, index);
                 (quote!(#name), Precedence::Atom)
             }
             Node::Const(_) => {
@@ -340,11 +417,11 @@ impl Renderer<'_> {
                 }
             }
             Node::Parameter(index) => {
-                let field = Ident::new(&self.chain.parameters[index].name, Span::call_site());
+                let field = Ident::new(&self.signature.parameters[index].name, Span::call_site());
                 (quote!(self.#field), Precedence::Atom)
             }
             Node::Angle(j) => {
-                let name = angle_name(j);
+                let name = self.angle_name(j);
                 (quote!(#name), Precedence::Atom)
             }
             Node::Input(i) => {
@@ -361,11 +438,11 @@ impl Renderer<'_> {
                 (component, Precedence::Atom)
             }
             Node::Sin(j) => {
-                let name = sin_name(j);
+                let name = self.sin_name(j);
                 (quote!(#name), Precedence::Atom)
             }
             Node::Cos(j) => {
-                let name = cos_name(j);
+                let name = self.cos_name(j);
                 (quote!(#name), Precedence::Atom)
             }
             Node::Neg(inner) if self.flipped[inner.index()] => {
@@ -416,7 +493,31 @@ impl Renderer<'_> {
     }
 
     fn literal(&self, value: f64) -> TokenStream {
-        unsigned_literal(self.chain.scalar, value)
+        unsigned_literal(self.signature.scalar, value)
+    }
+
+    /// `th3` for θ_3, `thm1` for the first mimic angle slot.
+    fn angle_name(&self, slot: usize) -> Ident {
+        match slot.checked_sub(self.signature.dof) {
+            Some(k) => format_ident!("thm{}", k + 1),
+            None => angle_name(slot),
+        }
+    }
+
+    /// `s3`, or `sm1` for a mimic angle slot.
+    fn sin_name(&self, slot: usize) -> Ident {
+        match slot.checked_sub(self.signature.dof) {
+            Some(k) => format_ident!("sm{}", k + 1),
+            None => sin_name(slot),
+        }
+    }
+
+    /// `c3`, or `cm1` for a mimic angle slot.
+    fn cos_name(&self, slot: usize) -> Ident {
+        match slot.checked_sub(self.signature.dof) {
+            Some(k) => format_ident!("cm{}", k + 1),
+            None => cos_name(slot),
+        }
     }
 }
 
@@ -441,8 +542,8 @@ fn parenthesize(
     }
 }
 
-fn parameter_name(chain: &Chain, index: usize) -> Ident {
-    format_ident!("p_{}", chain.parameters[index].name)
+fn parameter_name(parameters: &[Parameter], index: usize) -> Ident {
+    format_ident!("p_{}", parameters[index].name)
 }
 
 fn angle_name(joint: usize) -> Ident {

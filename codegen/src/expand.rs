@@ -3,8 +3,12 @@
 use proc_macro2::{Literal, TokenStream};
 use quote::quote;
 
+mod tree;
+
+pub use tree::tree_impl;
+
 use crate::emit::{function_body, unsigned_literal, FunctionBody, Numbers};
-use crate::model::{Chain, Motion, ScalarType, Term, TermVector};
+use crate::model::{Chain, Joint, Motion, Parameter, ScalarType, Term, TermVector};
 use crate::symbolic::{
     column_nodes, BodyJacobianRoute, Derivatives, Graph, Kinematics, NodeId, PoseRoute,
 };
@@ -500,45 +504,21 @@ fn inherent_items(target: &Target, chain: &Chain) -> TokenStream {
             Some(name) => name.clone(),
             None => format!("joint_{}", index + 1),
         });
-    let vector = |v: &[f64; 3]| {
-        let [x, y, z] = v.map(|x| constant_tokens(chain.scalar, x));
-        quote!(#private::Vector3::new(#x, #y, #z))
-    };
-    let term_vector = |v: &TermVector| {
-        let [x, y, z] = [0, 1, 2].map(|i| term_tokens(chain, &v[i]));
-        quote!(#private::Vector3::new(#x, #y, #z))
-    };
-    let joints = chain.joints.iter().map(|joint| {
-        let base = match &joint.motion {
-            Motion::Revolute { axis, point } => {
-                let (axis, point) = (vector(axis), term_vector(point));
-                quote!(#private::Joint::revolute(#axis, #point))
-            }
-            Motion::Prismatic { direction } => {
-                let direction = vector(direction);
-                quote!(#private::Joint::prismatic(#direction))
-            }
-            Motion::Helical { axis, point, pitch } => {
-                let (axis, point, pitch) =
-                    (vector(axis), term_vector(point), term_tokens(chain, pitch));
-                quote!(#private::Joint::helical(#axis, #point, #pitch))
-            }
-        };
-        match &joint.limits {
-            Some([lower, upper]) => {
-                let (lower, upper) = (term_tokens(chain, lower), term_tokens(chain, upper));
-                quote!(#base.with_limits(#lower, #upper))
-            }
-            None => base,
-        }
-    });
+    let joints = chain
+        .joints
+        .iter()
+        .map(|joint| poe_joint_tokens(chain.scalar, &chain.parameters, joint));
     let rotation = chain
         .home_pose
         .rotation
         .iter()
         .flatten()
         .map(|&x| constant_tokens(chain.scalar, x));
-    let translation = term_vector(&chain.home_pose.translation);
+    let translation = vector_tokens(
+        chain.scalar,
+        &chain.parameters,
+        &chain.home_pose.translation,
+    );
     quote! {
         // The numbers are the user's, as written: not ours to round.
         #[allow(clippy::approx_constant, clippy::excessive_precision)]
@@ -562,6 +542,45 @@ fn inherent_items(target: &Target, chain: &Chain) -> TokenStream {
             }
         }
     }
+}
+
+/// `sg::Joint::revolute(..)` (or `prismatic`, `helical`) with its limits,
+/// for the run-time evaluators.
+fn poe_joint_tokens(scalar: ScalarType, parameters: &[Parameter], joint: &Joint) -> TokenStream {
+    let private = quote!(sg);
+    let vector = |v: &[f64; 3]| {
+        let [x, y, z] = v.map(|x| constant_tokens(scalar, x));
+        quote!(#private::Vector3::new(#x, #y, #z))
+    };
+    let term_vector = |v: &TermVector| vector_tokens(scalar, parameters, v);
+    let term = |t: &Term| terms_tokens(scalar, parameters, t);
+    let base = match &joint.motion {
+        Motion::Revolute { axis, point } => {
+            let (axis, point) = (vector(axis), term_vector(point));
+            quote!(#private::Joint::revolute(#axis, #point))
+        }
+        Motion::Prismatic { direction } => {
+            let direction = vector(direction);
+            quote!(#private::Joint::prismatic(#direction))
+        }
+        Motion::Helical { axis, point, pitch } => {
+            let (axis, point, pitch) = (vector(axis), term_vector(point), term(pitch));
+            quote!(#private::Joint::helical(#axis, #point, #pitch))
+        }
+    };
+    match &joint.limits {
+        Some([lower, upper]) => {
+            let (lower, upper) = (term(lower), term(upper));
+            quote!(#base.with_limits(#lower, #upper))
+        }
+        None => base,
+    }
+}
+
+/// `sg::Vector3::new(..)` of three terms.
+fn vector_tokens(scalar: ScalarType, parameters: &[Parameter], v: &TermVector) -> TokenStream {
+    let [x, y, z] = [0, 1, 2].map(|i| terms_tokens(scalar, parameters, &v[i]));
+    quote!(sg::Vector3::new(#x, #y, #z))
 }
 
 /// An `SMatrix` (of the shape and element type its place expects) built
@@ -589,8 +608,13 @@ fn constant_tokens(scalar: ScalarType, value: f64) -> TokenStream {
 /// A term as an expression over `self`'s fields, each operation's operands
 /// parenthesized as written.
 fn term_tokens(chain: &Chain, term: &Term) -> TokenStream {
+    terms_tokens(chain.scalar, &chain.parameters, term)
+}
+
+/// [`term_tokens`] for a model with the scalar `scalar` and the fields `parameters`.
+fn terms_tokens(scalar: ScalarType, parameters: &[Parameter], term: &Term) -> TokenStream {
     let operand = |t: &Term| {
-        let tokens = term_tokens(chain, t);
+        let tokens = terms_tokens(scalar, parameters, t);
         match t {
             Term::Const(value) if *value >= 0.0 => tokens,
             Term::Parameter(_) => tokens,
@@ -598,12 +622,10 @@ fn term_tokens(chain: &Chain, term: &Term) -> TokenStream {
         }
     };
     match term {
-        Term::Const(value) => constant_tokens(chain.scalar, *value),
+        Term::Const(value) => constant_tokens(scalar, *value),
         Term::Parameter(index) => {
-            let field = proc_macro2::Ident::new(
-                &chain.parameters[*index].name,
-                proc_macro2::Span::call_site(),
-            );
+            let field =
+                proc_macro2::Ident::new(&parameters[*index].name, proc_macro2::Span::call_site());
             quote!(self.#field)
         }
         Term::Neg(a) => {

@@ -64,6 +64,7 @@ fn file_dof(ctxt: &Ctxt, raw: &parse::RawChain, manifest_dir: &Path) -> Option<u
             path,
             base: Some(base),
             tip: Some(tip),
+            frames: None,
         } => (
             path,
             Format::Urdf {

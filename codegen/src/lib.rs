@@ -127,6 +127,16 @@ pub fn try_derive(
              e.g. #[chain(revolute(omega = [0, 0, 1], q = [0, 0, 0]))]",
         );
     }
+    if raw.frames.is_some() {
+        return match source::tree_from_attribute(&ctxt, &raw, manifest_dir) {
+            Some((tree, path)) if !ctxt.has_errors() => {
+                let tokens = expand::tree_impl(&target, &tree);
+                let tracked = tracked_file(Some(path));
+                Ok(quote::quote!(const _: () = { #tracked #tokens };))
+            }
+            _ => Err(ctxt.into_errors()),
+        };
+    }
     let (chain, tracked) = if raw.is_from_file() {
         match source::chain_from_attribute(&ctxt, &raw, manifest_dir) {
             Some((chain, path)) => (Some(chain), Some(path)),
@@ -139,18 +149,21 @@ pub fn try_derive(
     match chain {
         Some(chain) if !ctxt.has_errors() => {
             let tokens = expand::chain_impl(&target, &chain);
-            // Cargo rebuilds a crate when a file it includes changes: so
-            // editing the description file regenerates the code.
-            let tracked = tracked
-                .and_then(|path| std::path::absolute(path).ok())
-                .and_then(|path| path.to_str().map(str::to_string))
-                .map(|path| {
-                    quote::quote!(
-                        const _: &[u8] = ::core::include_bytes!(#path);
-                    )
-                });
+            let tracked = tracked_file(tracked);
             Ok(quote::quote!(const _: () = { #tracked #tokens };))
         }
         _ => Err(ctxt.into_errors()),
     }
+}
+
+/// `include_bytes!` of the description file: Cargo rebuilds a crate when a
+/// file it includes changes, so editing the file regenerates the code.
+fn tracked_file(path: Option<std::path::PathBuf>) -> Option<TokenStream> {
+    path.and_then(|path| std::path::absolute(path).ok())
+        .and_then(|path| path.to_str().map(str::to_string))
+        .map(|path| {
+            quote::quote!(
+                const _: &[u8] = ::core::include_bytes!(#path);
+            )
+        })
 }

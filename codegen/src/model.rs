@@ -153,6 +153,143 @@ impl Chain {
     }
 }
 
+/// How a mimic joint follows an independent one: θ = multiplier · θ_master + offset.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Coupling {
+    /// The index in [`Tree::joints`] of the independent joint it follows
+    /// (a mimic of a mimic is resolved to the root master when read).
+    pub master: usize,
+    /// The factor on the master's θ.
+    pub multiplier: f64,
+    /// The offset added (radians or metres).
+    pub offset: f64,
+}
+
+/// One joint of a tree: its motion at θ = 0 in the base frame, the joint it
+/// is mounted on and, for a mimic joint, what drives it.
+#[derive(Clone, Debug, PartialEq)]
+pub struct TreeJoint {
+    /// The joint.
+    pub joint: Joint,
+    /// The index in [`Tree::joints`] of its parent joint (always smaller),
+    /// `None` on the base.
+    pub parent: Option<usize>,
+    /// The coupling of a mimic joint (which then has no entry in θ).
+    pub mimic: Option<Coupling>,
+}
+
+/// A frame of a tree: the joint it moves with and its pose at θ = 0.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Frame {
+    /// Its name (the URDF link, or the attribute's `name`).
+    pub name: String,
+    /// The index in [`Tree::joints`] of the joint it is fixed behind, `None`
+    /// on the base.
+    pub parent: Option<usize>,
+    /// g0 of the frame, in the base frame.
+    pub home_pose: HomePose,
+}
+
+/// A validated kinematic tree: joints parents first, each frame behind one
+/// of them. A serial chain is the tree with one frame and no branch
+/// ([`Tree::from_chain`]).
+///
+/// θ holds the independent joints (those without a [`Coupling`]) in the
+/// order of [`Tree::joints`]; a URDF tree lists its joints depth-first from
+/// the base, children in the order the file writes them.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Tree {
+    /// The scalar type of the generated code.
+    pub scalar: ScalarType,
+    /// The joints, parents first; never empty.
+    pub joints: Vec<TreeJoint>,
+    /// The frames, in the order asked for; never empty.
+    pub frames: Vec<Frame>,
+    /// The struct fields the tree refers to, in order of first use.
+    pub parameters: Vec<Parameter>,
+    /// The snapping threshold (see [`Chain::snap`]).
+    pub snap: f64,
+}
+
+impl Tree {
+    /// The serial `chain` as a tree: each joint on the one before, one frame
+    /// named `frame` behind the last.
+    pub fn from_chain(chain: &Chain, frame: &str) -> Tree {
+        let joints = chain
+            .joints
+            .iter()
+            .enumerate()
+            .map(|(index, joint)| TreeJoint {
+                joint: joint.clone(),
+                parent: index.checked_sub(1),
+                mimic: None,
+            })
+            .collect();
+        Tree {
+            scalar: chain.scalar,
+            joints,
+            frames: vec![Frame {
+                name: frame.to_string(),
+                parent: chain.dof().checked_sub(1),
+                home_pose: chain.home_pose.clone(),
+            }],
+            parameters: chain.parameters.clone(),
+            snap: chain.snap,
+        }
+    }
+
+    /// The number of independent joints, N (the length of θ).
+    pub fn dof(&self) -> usize {
+        self.joints.iter().filter(|j| j.mimic.is_none()).count()
+    }
+
+    /// The number of frames, F.
+    pub fn frame_count(&self) -> usize {
+        self.frames.len()
+    }
+
+    /// The index in θ of each joint: its own for an independent joint, its
+    /// master's for a mimic joint.
+    pub fn coordinates(&self) -> Vec<usize> {
+        let mut own = Vec::with_capacity(self.joints.len());
+        let mut next = 0;
+        for joint in &self.joints {
+            own.push(next);
+            if joint.mimic.is_none() {
+                next += 1;
+            }
+        }
+        self.joints
+            .iter()
+            .enumerate()
+            .map(|(index, joint)| match &joint.mimic {
+                Some(coupling) => own[coupling.master],
+                None => own[index],
+            })
+            .collect()
+    }
+
+    /// The joints from the base to joint `joint`, base first, `joint` last.
+    pub fn path_to(&self, joint: Option<usize>) -> Vec<usize> {
+        let mut path = Vec::new();
+        let mut at = joint;
+        while let Some(index) = at {
+            path.push(index);
+            at = self.joints[index].parent;
+        }
+        path.reverse();
+        path
+    }
+
+    /// The independent joints, in the order of θ.
+    pub fn independent_joints(&self) -> impl Iterator<Item = (usize, &TreeJoint)> {
+        self.joints
+            .iter()
+            .enumerate()
+            .filter(|(_, joint)| joint.mimic.is_none())
+    }
+}
+
 /// A polynomial in the parameters: monomial (sorted parameter indices) to
 /// coefficient. The normal form that makes `(l1 + l2) − l1` equal `l2`.
 type Polynomial = std::collections::BTreeMap<Vec<usize>, f64>;

@@ -98,6 +98,8 @@ pub struct RawChain {
     pub base: Option<KeyValue<Expr>>,
     /// `tip = ".."`: the URDF link the chain ends at.
     pub tip: Option<KeyValue<Expr>>,
+    /// `frames = [".."]`: the URDF links of a tree's frames.
+    pub frames: Option<KeyValue<Expr>>,
     /// `file = ".."`: the chain is read from a TOML file.
     pub file: Option<KeyValue<Expr>>,
 }
@@ -106,7 +108,11 @@ impl RawChain {
     /// Whether the chain names a description file (`urdf` or `file`, or the
     /// `base`/`tip` links of one) rather than listing its joints.
     pub fn is_from_file(&self) -> bool {
-        self.urdf.is_some() || self.file.is_some() || self.base.is_some() || self.tip.is_some()
+        self.urdf.is_some()
+            || self.file.is_some()
+            || self.base.is_some()
+            || self.tip.is_some()
+            || self.frames.is_some()
     }
 }
 
@@ -206,7 +212,13 @@ fn parse_item(ctxt: &Ctxt, chain: &mut RawChain, meta: ParseNestedMeta) -> syn::
                 }
             }
         }
-        attr::SCALAR | attr::SNAP | attr::URDF | attr::BASE | attr::TIP | attr::FILE => {
+        attr::SCALAR
+        | attr::SNAP
+        | attr::URDF
+        | attr::BASE
+        | attr::TIP
+        | attr::FRAMES
+        | attr::FILE => {
             if !meta.input.peek(syn::Token![=]) {
                 ctxt.error_spanned_by(&ident, format!("expected `{name} = ...`"));
                 return skip(&meta);
@@ -218,6 +230,7 @@ fn parse_item(ctxt: &Ctxt, chain: &mut RawChain, meta: ParseNestedMeta) -> syn::
                 attr::URDF => &mut chain.urdf,
                 attr::BASE => &mut chain.base,
                 attr::TIP => &mut chain.tip,
+                attr::FRAMES => &mut chain.frames,
                 _ => &mut chain.file,
             };
             set_once(ctxt, slot, ident, value);

@@ -6,7 +6,7 @@ use std::path::{Path, PathBuf};
 
 use crate::ctxt::Ctxt;
 use crate::description::{self, Diagnostic, Subject};
-use crate::model::Chain;
+use crate::model::{Chain, Tree};
 use crate::parse::RawChain;
 use crate::urdf;
 use crate::validate::{self, FileSource, Settings};
@@ -79,6 +79,75 @@ pub fn chain_from_text(
     validate::validate_description(&description, settings)
 }
 
+/// The tree of the URDF `text` from link `base` to the links `frames`,
+/// checked and snapped with `settings`.
+///
+/// # Errors
+/// Every problem found; [`Diagnostic::render`] names the file and the line.
+pub fn tree_from_text(
+    text: &str,
+    base: &str,
+    frames: &[&str],
+    settings: Settings,
+) -> Result<Tree, Vec<Diagnostic>> {
+    let description = urdf::from_urdf_tree(text, base, frames)?;
+    validate::validate_tree_description(&description, settings)
+}
+
+/// The tree an attribute's `urdf = "..", base = "..", frames = [..]`
+/// describes, and the file it was read from. Errors point at the
+/// attribute's value tokens: the path for the file's problems, `base` or
+/// the `frames` entry for a link that is not there.
+pub(crate) fn tree_from_attribute(
+    ctxt: &Ctxt,
+    raw: &RawChain,
+    manifest_dir: &Path,
+) -> Option<(Tree, PathBuf)> {
+    let settings = validate::settings(ctxt, raw);
+    let FileSource::Urdf {
+        path,
+        base,
+        frames: Some(frames),
+        ..
+    } = validate::check_file_source(ctxt, raw)?
+    else {
+        return None;
+    };
+    let written = path.value();
+    let file = match read(Path::new(&written), manifest_dir) {
+        Ok(file) => file,
+        Err(message) => {
+            ctxt.error_spanned_by(path, message);
+            return None;
+        }
+    };
+    let Some(base) = base else {
+        let links = urdf::links_hint(&file.text);
+        ctxt.error_spanned_by(
+            path,
+            format!("`urdf` needs `base = \"...\"`, the link the tree starts at{links}"),
+        );
+        return None;
+    };
+    let names: Vec<String> = frames.iter().map(|f| f.value()).collect();
+    let names: Vec<&str> = names.iter().map(String::as_str).collect();
+    match tree_from_text(&file.text, &base.value(), &names, settings) {
+        Ok(tree) => (!ctxt.has_errors()).then_some((tree, file.path)),
+        Err(diagnostics) => {
+            for diagnostic in diagnostics {
+                match diagnostic.subject {
+                    Subject::Base => ctxt.error_spanned_by(base, diagnostic.message),
+                    Subject::Frame(i) if i < frames.len() => {
+                        ctxt.error_spanned_by(frames[i], diagnostic.message);
+                    }
+                    _ => ctxt.error_spanned_by(path, diagnostic.render(&written)),
+                }
+            }
+            None
+        }
+    }
+}
+
 /// The directory the paths of `urdf = ".."` and `file = ".."` are relative
 /// to: the crate's `CARGO_MANIFEST_DIR` (the current directory outside Cargo).
 pub fn manifest_dir() -> PathBuf {
@@ -97,7 +166,9 @@ pub(crate) fn chain_from_attribute(
     let settings = validate::settings(ctxt, raw);
     let source = validate::check_file_source(ctxt, raw)?;
     let (path, base, tip) = match source {
-        FileSource::Urdf { path, base, tip } => (path, base, tip),
+        FileSource::Urdf {
+            path, base, tip, ..
+        } => (path, base, tip),
         FileSource::Toml { path } => (path, None, None),
     };
     let written = path.value();

@@ -22,6 +22,10 @@ use crate::description::{
     Description, Diagnostic, JointDescription, Location, MotionDescription, Subject,
 };
 
+mod tree;
+
+pub use tree::from_urdf_tree;
+
 type Rotation = [[f64; 3]; 3];
 
 /// A rigid transform (R, p).

@@ -15,7 +15,7 @@ use crate::parse::{JointKind, KeyValue, RawChain, RawHomePose, RawJoint};
 
 pub mod file;
 
-pub use file::{validate_description, Settings};
+pub use file::{validate_description, validate_tree_description, Settings};
 
 /// A field of the robot struct.
 pub struct Field<'a> {
@@ -696,6 +696,52 @@ pub fn settings(ctxt: &Ctxt, raw: &RawChain) -> Settings {
     settings
 }
 
+/// `frames = ["link", ..]` is a non-empty array of string literals, each
+/// link once.
+fn check_frames<'a>(ctxt: &Ctxt, kv: &'a KeyValue<Expr>) -> Option<Vec<&'a syn::LitStr>> {
+    let example = "e.g. `frames = [\"left_hand\", \"right_hand\"]`";
+    let Some(array) = as_array(&kv.value) else {
+        ctxt.error_spanned_by(
+            &kv.value,
+            format!("`frames` must be an array of link names, {example}"),
+        );
+        return None;
+    };
+    if array.elems.is_empty() {
+        ctxt.error_spanned_by(
+            &kv.value,
+            format!("`frames` lists no link; name at least one, {example}"),
+        );
+        return None;
+    }
+    let mut links: Vec<&syn::LitStr> = Vec::new();
+    let mut ok = true;
+    for element in &array.elems {
+        match element {
+            Expr::Lit(syn::ExprLit {
+                lit: Lit::Str(lit), ..
+            }) => {
+                if links.iter().any(|seen| seen.value() == lit.value()) {
+                    ctxt.error_spanned_by(
+                        lit,
+                        format!("link `{}` is listed twice in `frames`", lit.value()),
+                    );
+                    ok = false;
+                }
+                links.push(lit);
+            }
+            other => {
+                ctxt.error_spanned_by(
+                    other,
+                    format!("`frames` lists link names as string literals, {example}"),
+                );
+                ok = false;
+            }
+        }
+    }
+    ok.then_some(links)
+}
+
 /// The description file an attribute names, with the links of a URDF.
 pub enum FileSource<'a> {
     /// `urdf = "..", base = "..", tip = ".."`.
@@ -706,6 +752,8 @@ pub enum FileSource<'a> {
         base: Option<&'a syn::LitStr>,
         /// `tip`, if given.
         tip: Option<&'a syn::LitStr>,
+        /// The links of `frames = [..]`, if given (a tree; then `tip` is not).
+        frames: Option<Vec<&'a syn::LitStr>>,
     },
     /// `file = ".."`.
     Toml {
@@ -752,9 +800,18 @@ pub fn check_file_source<'a>(ctxt: &Ctxt, raw: &'a RawChain) -> Option<FileSourc
         string(&raw.base),
         string(&raw.tip),
     );
+    let frames = raw.frames.as_ref().map(|kv| check_frames(ctxt, kv));
     let mut ok = true;
+    if let (Some(_), Some(frames)) = (&raw.tip, &raw.frames) {
+        ctxt.error_spanned_by(
+            &frames.key,
+            "`frames` and `tip` both name where the chain ends; keep `tip` for one serial \
+             chain, or `frames` for a tree of frames",
+        );
+        ok = false;
+    }
     if raw.urdf.is_none() {
-        for kv in [&raw.base, &raw.tip].into_iter().flatten() {
+        for kv in [&raw.base, &raw.tip, &raw.frames].into_iter().flatten() {
             ctxt.error_spanned_by(
                 &kv.key,
                 format!(
@@ -792,6 +849,10 @@ pub fn check_file_source<'a>(ctxt: &Ctxt, raw: &'a RawChain) -> Option<FileSourc
             path,
             base: base?,
             tip: tip?,
+            frames: match frames {
+                Some(frames) => Some(frames?),
+                None => None,
+            },
         }),
         (None, Some(path)) => Some(FileSource::Toml { path }),
         (None, None) => None,

@@ -105,7 +105,7 @@ pub mod __private {
     pub use crate::__simd_lanes as simd_lanes;
     pub use crate::chain::chain_trait::{Chain, PoseAndJacobians};
     pub use crate::chain::derivatives::PointAcceleration;
-    pub use crate::chain::error::ChainError;
+    pub use crate::chain::error::{ChainError, TreeError};
     pub use crate::chain::joint::Joint;
     pub use crate::chain::lane_chain::{LaneChain, LanePose};
     pub use crate::chain::poe::PoeChain;

@@ -65,21 +65,21 @@ pub struct Kinematics {
 }
 
 /// One joint's data as graph nodes.
-struct JointNodes {
+pub(super) struct JointNodes {
     /// ω (zero for a prismatic joint).
-    axis: Vector,
+    pub(super) axis: Vector,
     /// a, as terms (so that differences of anchors simplify symbolically).
-    anchor: TermVector,
+    pub(super) anchor: TermVector,
     /// R.
-    rotation: Matrix,
+    pub(super) rotation: Matrix,
     /// d, if the joint translates.
-    displacement: Option<Vector>,
+    pub(super) displacement: Option<Vector>,
     /// The joint's kind of twist.
-    kind: TwistKind,
+    pub(super) kind: TwistKind,
 }
 
 #[derive(Clone, Copy)]
-enum TwistKind {
+pub(super) enum TwistKind {
     Revolute,
     Helical(NodeId),
     Prismatic(Vector),
@@ -173,26 +173,26 @@ fn columns(twists: &[Twist]) -> Vec<NodeId> {
 }
 
 /// Terms of the model as graph nodes.
-struct Lowering {
+pub(super) struct Lowering {
     /// The node of each parameter.
-    parameters: Vec<NodeId>,
+    pub(super) parameters: Vec<NodeId>,
     /// The chain's snapping threshold.
     snap: f64,
 }
 
 impl Lowering {
     fn new(graph: &mut Graph, chain: &Chain) -> Self {
-        let parameters = (0..chain.parameters.len())
-            .map(|i| graph.parameter(i))
-            .collect();
-        Self {
-            parameters,
-            snap: chain.snap,
-        }
+        Self::with(graph, chain.parameters.len(), chain.snap)
+    }
+
+    /// `count` parameters and the snapping threshold `snap`.
+    pub(super) fn with(graph: &mut Graph, count: usize, snap: f64) -> Self {
+        let parameters = (0..count).map(|i| graph.parameter(i)).collect();
+        Self { parameters, snap }
     }
 
     /// A point of the chain.
-    fn point(&self, graph: &mut Graph, point: &TermVector) -> Vector {
+    pub(super) fn point(&self, graph: &mut Graph, point: &TermVector) -> Vector {
         [0, 1, 2].map(|i| lower_term(graph, &self.parameters, &point[i]))
     }
 
@@ -200,7 +200,7 @@ impl Lowering {
     /// simplified symbolically and snapped like every other constant: the
     /// difference of two constants keeps only the digits the constants had
     /// (see [`tidy_difference`](crate::model::tidy_difference)).
-    fn link(&self, graph: &mut Graph, to: &TermVector, from: &TermVector) -> Vector {
+    pub(super) fn link(&self, graph: &mut Graph, to: &TermVector, from: &TermVector) -> Vector {
         let link = link_vector(to, from, self.snap);
         [0, 1, 2].map(|i| lower_term(graph, &self.parameters, &link[i]))
     }
@@ -226,7 +226,7 @@ struct Prefix {
 /// direction, for a prismatic joint): [rotated v; 0], or [m + h ω'; ω'] with
 /// ω' the rotated axis and m = `moment(ω')`. Every Jacobian column of every
 /// route is one of these.
-fn joint_column(
+pub(super) fn joint_column(
     graph: &mut Graph,
     joint: &JointNodes,
     rotate: impl Fn(&mut Graph, Vector) -> Vector,
@@ -487,7 +487,11 @@ fn joint_nodes(graph: &mut Graph, chain: &Chain, parameters: &[NodeId]) -> Vec<J
 /// a_i − a_{i−1} perpendicular to the axis and short (UR5's and Panda's
 /// consecutive joints then differ by one or two published lengths). Other axes
 /// keep the point as given (moving it would round it).
-fn anchor_on_axis(axis: &[f64; 3], point: &TermVector, previous: &TermVector) -> TermVector {
+pub(super) fn anchor_on_axis(
+    axis: &[f64; 3],
+    point: &TermVector,
+    previous: &TermVector,
+) -> TermVector {
     let along: Vec<usize> = (0..3).filter(|&i| axis[i] != 0.0).collect();
     match along[..] {
         [k] => {
@@ -504,6 +508,17 @@ fn anchor_on_axis(axis: &[f64; 3], point: &TermVector, previous: &TermVector) ->
 /// so an axis-aligned ω leaves only ±sin, ±cos, 0 and 1.
 fn rodrigues(graph: &mut Graph, joint: usize, axis: [f64; 3]) -> Matrix {
     let (sin, cos) = (graph.sin(joint), graph.cos(joint));
+    rotation_about(graph, sin, cos, axis)
+}
+
+/// exp(ω̂ θ) for a constant unit ω from the nodes of sin θ and cos θ (a
+/// mimic joint's angle is an affine function of its master's).
+pub(super) fn rotation_about(
+    graph: &mut Graph,
+    sin: NodeId,
+    cos: NodeId,
+    axis: [f64; 3],
+) -> Matrix {
     let one = graph.one();
     let one_minus_cos = graph.sub(one, cos);
     let hat = [

@@ -8,7 +8,9 @@ pub mod derivatives;
 pub mod graph;
 pub mod kinematics;
 pub mod lie;
+pub mod tree;
 
 pub use derivatives::{column_nodes, Derivatives, BODY_ROUTES, FIRST_RATE};
 pub use graph::{Graph, Node, NodeId, OpCount};
 pub use kinematics::{BodyJacobianRoute, Kinematics, PoseRoute};
+pub use tree::{MimicAngle, TreeKinematics};

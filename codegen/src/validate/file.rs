@@ -8,8 +8,12 @@ use super::{
     unit_vector_problem,
 };
 use crate::attr;
-use crate::description::{Description, Diagnostic, JointDescription, Location, MotionDescription};
-use crate::model::{Chain, HomePose, Joint, Motion, ScalarType, Term, TermVector};
+use crate::description::{
+    Description, Diagnostic, JointDescription, Location, MotionDescription, TreeDescription,
+};
+use crate::model::{
+    Chain, Coupling, Frame, HomePose, Joint, Motion, ScalarType, Term, TermVector, Tree, TreeJoint,
+};
 
 /// The scalar type and snapping threshold of a chain read from a file: the
 /// file holds the geometry, the place that uses it chooses these.
@@ -59,6 +63,74 @@ pub fn validate_description(
         }),
         _ => Err(validator.diagnostics),
     }
+}
+
+/// Checks and snaps a tree read from a file: each joint and each frame's g0
+/// as for a chain, each mimic's multiplier and offset finite. All problems
+/// are reported, each with where it is written.
+///
+/// # Errors
+/// The problems found.
+pub fn validate_tree_description(
+    description: &TreeDescription,
+    settings: Settings,
+) -> Result<Tree, Vec<Diagnostic>> {
+    let mut validator = FileValidator {
+        snap: settings.snap,
+        diagnostics: Vec::new(),
+    };
+    let mut joints = Vec::with_capacity(description.joints.len());
+    for (index, tree_joint) in description.joints.iter().enumerate() {
+        let joint = validator.joint(index, &tree_joint.joint);
+        let mimic = tree_joint.mimic.as_ref().and_then(|mimic| {
+            let label = joint_label(index, tree_joint.joint.name.as_deref());
+            let numbers = [mimic.multiplier, mimic.offset];
+            validator
+                .check_finite(&label, "mimic", &numbers, mimic.location)
+                .then(|| Coupling {
+                    master: mimic.master,
+                    multiplier: mimic.multiplier,
+                    offset: Term::Const(mimic.offset)
+                        .snapped(settings.snap)
+                        .constant()
+                        .unwrap_or(0.0),
+                })
+        });
+        if let Some(joint) = joint {
+            joints.push(TreeJoint {
+                joint,
+                parent: tree_joint.parent,
+                mimic,
+            });
+        }
+    }
+    let frames: Vec<Option<Frame>> = description
+        .frames
+        .iter()
+        .map(|frame| {
+            let home_pose = validator.pose(
+                &format!("frame `{}`: g0", frame.name),
+                &frame.rotation,
+                &frame.translation,
+                frame.location,
+            )?;
+            Some(Frame {
+                name: frame.name.clone(),
+                parent: frame.parent,
+                home_pose,
+            })
+        })
+        .collect();
+    if !validator.diagnostics.is_empty() {
+        return Err(validator.diagnostics);
+    }
+    Ok(Tree {
+        scalar: settings.scalar,
+        joints,
+        frames: frames.into_iter().flatten().collect(),
+        parameters: Vec::new(),
+        snap: settings.snap,
+    })
 }
 
 /// The problems found so far, and the snapping threshold.
@@ -172,23 +244,45 @@ impl FileValidator {
 
     /// g0, checked (finite, a proper rotation) and snapped.
     fn home_pose(&mut self, description: &Description) -> Option<HomePose> {
-        let at = description.home_pose_location;
-        let rotation = &description.rotation;
+        self.pose(
+            "g0",
+            &description.rotation,
+            &description.translation,
+            description.home_pose_location,
+        )
+    }
+
+    /// A pose (`what`: how messages name it), checked (finite, a proper
+    /// rotation) and snapped.
+    fn pose(
+        &mut self,
+        what: &str,
+        rotation: &[[f64; 3]; 3],
+        translation: &[f64; 3],
+        at: Option<Location>,
+    ) -> Option<HomePose> {
         let mut ok = true;
         if let Some(bad) = rotation.iter().flatten().find(|x| !x.is_finite()) {
-            self.problem(at, format!("g0: rotation must be finite, found {bad}"));
+            self.problem(at, format!("{what}: rotation must be finite, found {bad}"));
             ok = false;
         } else if let Some(message) = rotation_problem(rotation) {
+            let message = match what {
+                "g0" => message,
+                _ => format!("{what}: {message}"),
+            };
             self.problem(at, message);
             ok = false;
         }
-        if let Some(bad) = description.translation.iter().find(|x| !x.is_finite()) {
-            self.problem(at, format!("g0: translation must be finite, found {bad}"));
+        if let Some(bad) = translation.iter().find(|x| !x.is_finite()) {
+            self.problem(
+                at,
+                format!("{what}: translation must be finite, found {bad}"),
+            );
             ok = false;
         }
         ok.then(|| HomePose {
             rotation: snap_rotation(*rotation, self.snap),
-            translation: self.point(&description.translation),
+            translation: self.point(translation),
         })
     }
 

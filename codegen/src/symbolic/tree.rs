@@ -1,0 +1,327 @@
+//! Every frame of a kinematic tree, sharing the trunk.
+//!
+//! The prefix route of [`super::kinematics`] on a tree: each joint j's
+//! prefix rotation R̄_j = R̄_{p(j)} R_j (p(j) its parent) and the current
+//! position o_j of its anchor a_j are computed once, from its parent's,
+//! and every joint and frame behind it reuses them. With
+//! b_j = o_j + R̄_{p(j)} d_j (where the joint's own motion leaves its anchor):
+//! - o_c = b_j + R̄_j (a_c − a_j) for a child c of j (o_j = a_j on the base);
+//! - frame k behind j: g_k = (R̄_j R0_k, b_j + R̄_j (p0_k − a_j));
+//! - joint i's spatial column [o_i × ω'_i + h ω'_i; ω'_i], ω'_i = R̄_{p(i)} ω_i
+//!   (or [R̄_{p(i)} v_i; 0]), is the same for every frame behind it: J^s_k
+//!   gathers the columns of the joints on k's path, a mimic's column times
+//!   its multiplier added to its master's; the others stay the constant 0;
+//! - J^b_k = Ad⁻¹_{g_k} J^s_k column by column (a zero column stays 0).
+//!
+//! A mimic joint turns by θ = a θ_m + b: with a = ±1 its sine and cosine
+//! follow from the master's by the angle-sum formulas (no `sin_cos` of its
+//! own); any other multiplier gets an angle slot N + k of the graph, whose
+//! value the generated code computes as a θ_m + b ([`MimicAngle`]).
+
+use super::graph::{Graph, NodeId};
+use super::kinematics::{
+    anchor_on_axis, joint_column, lower_term, rotation_about, JointNodes, Lowering, TwistKind,
+};
+use super::lie::{Matrix, Pose, Twist, Vector};
+use crate::model::{zero_vector, Motion, Tree};
+
+/// The angle of a mimic joint that has its own `sin_cos`: slot N + k of the
+/// graph's angles holds multiplier · θ_master + offset.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct MimicAngle {
+    /// The master's index in θ.
+    pub master: usize,
+    /// The factor on θ_master.
+    pub multiplier: f64,
+    /// The offset.
+    pub offset: f64,
+}
+
+/// Every frame's pose and both Jacobians, as graph nodes.
+#[derive(Clone, Debug)]
+pub struct TreeKinematics {
+    /// g_k of each frame.
+    pub poses: Vec<Pose>,
+    /// The N columns of J^s_k of each frame.
+    pub spatial: Vec<Vec<Twist>>,
+    /// The N columns of J^b_k of each frame.
+    pub body: Vec<Vec<Twist>>,
+    /// The angle slots beyond θ, in order.
+    pub mimic_angles: Vec<MimicAngle>,
+}
+
+impl TreeKinematics {
+    /// Works out every frame of `tree` in `graph`.
+    pub fn build(graph: &mut Graph, tree: &Tree) -> Self {
+        let lowering = Lowering::with(graph, tree.parameters.len(), tree.snap);
+        let coordinates = tree.coordinates();
+        let dof = tree.dof();
+        let mut mimic_angles = Vec::new();
+        let mut nodes: Vec<JointNodes> = Vec::with_capacity(tree.joints.len());
+        for (index, tree_joint) in tree.joints.iter().enumerate() {
+            let angle = JointAngle::of(
+                graph,
+                tree,
+                index,
+                coordinates[index],
+                dof,
+                &mut mimic_angles,
+            );
+            let previous = tree_joint
+                .parent
+                .map_or_else(zero_vector, |parent| nodes[parent].anchor.clone());
+            nodes.push(joint_nodes(
+                graph,
+                &lowering,
+                &tree_joint.joint.motion,
+                &angle,
+                &previous,
+            ));
+        }
+
+        // Prefix rotations R̄_j, anchors o_j and b_j = o_j + R̄_{p(j)} d_j.
+        let identity = graph.identity_pose().rotation;
+        let mut rotations: Vec<Matrix> = Vec::with_capacity(nodes.len());
+        let mut anchors: Vec<Vector> = Vec::with_capacity(nodes.len());
+        let mut moved: Vec<Vector> = Vec::with_capacity(nodes.len());
+        for (index, joint) in nodes.iter().enumerate() {
+            let parent = tree.joints[index].parent;
+            let above = parent.map_or(identity, |p| rotations[p]);
+            let anchor = match parent {
+                None => lowering.point(graph, &joint.anchor),
+                Some(p) => {
+                    let link = lowering.link(graph, &joint.anchor, &nodes[p].anchor);
+                    let link = graph.mat_vec(&rotations[p], link);
+                    graph.add_vectors(moved[p], link)
+                }
+            };
+            let after = match joint.displacement {
+                Some(d) => {
+                    let d = graph.mat_vec(&above, d);
+                    graph.add_vectors(anchor, d)
+                }
+                None => anchor,
+            };
+            rotations.push(graph.mat_mat(&above, &joint.rotation));
+            anchors.push(anchor);
+            moved.push(after);
+        }
+
+        // Each joint's spatial column, once, scaled for a mimic.
+        let columns: Vec<Twist> = nodes
+            .iter()
+            .enumerate()
+            .map(|(index, joint)| {
+                let above = tree.joints[index].parent.map_or(identity, |p| rotations[p]);
+                let column = joint_column(
+                    graph,
+                    joint,
+                    |graph, v| graph.mat_vec(&above, v),
+                    |graph, angular| graph.cross(anchors[index], angular),
+                );
+                match &tree.joints[index].mimic {
+                    Some(coupling) => {
+                        let factor = graph.constant(coupling.multiplier);
+                        Twist {
+                            linear: graph.scale(factor, column.linear),
+                            angular: graph.scale(factor, column.angular),
+                        }
+                    }
+                    None => column,
+                }
+            })
+            .collect();
+
+        let zero = graph.constant_vector([0.0; 3]);
+        let zero_twist = Twist {
+            linear: zero,
+            angular: zero,
+        };
+        let mut poses = Vec::with_capacity(tree.frames.len());
+        let mut spatial = Vec::with_capacity(tree.frames.len());
+        let mut body = Vec::with_capacity(tree.frames.len());
+        for frame in &tree.frames {
+            let home_rotation = graph.constant_matrix(frame.home_pose.rotation);
+            let pose = match frame.parent {
+                None => Pose {
+                    rotation: home_rotation,
+                    translation: lowering.point(graph, &frame.home_pose.translation),
+                },
+                Some(j) => {
+                    let link = lowering.link(graph, &frame.home_pose.translation, &nodes[j].anchor);
+                    let link = graph.mat_vec(&rotations[j], link);
+                    Pose {
+                        rotation: graph.mat_mat(&rotations[j], &home_rotation),
+                        translation: graph.add_vectors(moved[j], link),
+                    }
+                }
+            };
+            let mut frame_columns = vec![zero_twist; dof];
+            for joint in tree.path_to(frame.parent) {
+                let sum = &mut frame_columns[coordinates[joint]];
+                *sum = Twist {
+                    linear: graph.add_vectors(sum.linear, columns[joint].linear),
+                    angular: graph.add_vectors(sum.angular, columns[joint].angular),
+                };
+            }
+            let frame_body = frame_columns
+                .iter()
+                .map(|column| graph.inverse_adjoint(&pose, column))
+                .collect();
+            poses.push(pose);
+            spatial.push(frame_columns);
+            body.push(frame_body);
+        }
+        Self {
+            poses,
+            spatial,
+            body,
+            mimic_angles,
+        }
+    }
+
+    /// The nodes of every frame's pose: R by rows, then p, frame after frame.
+    pub fn pose_outputs(&self) -> Vec<NodeId> {
+        self.poses
+            .iter()
+            .flat_map(|pose| {
+                let mut out: Vec<NodeId> = pose.rotation.iter().flatten().copied().collect();
+                out.extend(pose.translation);
+                out
+            })
+            .collect()
+    }
+
+    /// The nodes of every frame's J^s, column by column, frame after frame.
+    pub fn spatial_outputs(&self) -> Vec<NodeId> {
+        self.spatial
+            .iter()
+            .flatten()
+            .flat_map(Twist::entries)
+            .collect()
+    }
+
+    /// The nodes of every frame's J^b, column by column, frame after frame.
+    pub fn body_outputs(&self) -> Vec<NodeId> {
+        self.body
+            .iter()
+            .flatten()
+            .flat_map(Twist::entries)
+            .collect()
+    }
+}
+
+/// A joint's angle θ, sin θ and cos θ as nodes.
+struct JointAngle {
+    angle: NodeId,
+    sin: NodeId,
+    cos: NodeId,
+}
+
+impl JointAngle {
+    /// Of joint `index`, at `coordinate` in θ (its master's for a mimic).
+    fn of(
+        graph: &mut Graph,
+        tree: &Tree,
+        index: usize,
+        coordinate: usize,
+        dof: usize,
+        mimic_angles: &mut Vec<MimicAngle>,
+    ) -> Self {
+        let theta = graph.angle(coordinate);
+        let Some(coupling) = &tree.joints[index].mimic else {
+            return JointAngle {
+                angle: theta,
+                sin: graph.sin(coordinate),
+                cos: graph.cos(coordinate),
+            };
+        };
+        let (a, b) = (coupling.multiplier, coupling.offset);
+        let factor = graph.constant(a);
+        let scaled = graph.mul(factor, theta);
+        let shift = graph.constant(b);
+        let angle = graph.add(scaled, shift);
+        let revolves = !matches!(tree.joints[index].joint.motion, Motion::Prismatic { .. });
+        if !revolves {
+            return JointAngle {
+                angle,
+                sin: theta,
+                cos: theta,
+            };
+        }
+        if a.abs() == 1.0 {
+            // sin(±θ + b) = ±sin θ cos b + cos θ sin b, cos(±θ + b) = cos θ cos b ∓ sin θ sin b.
+            let master_sin = graph.sin(coordinate);
+            let sin = if a < 0.0 {
+                graph.neg(master_sin)
+            } else {
+                master_sin
+            };
+            let cos = graph.cos(coordinate);
+            if b == 0.0 {
+                return JointAngle { angle, sin, cos };
+            }
+            let (sb, cb) = b.sin_cos();
+            let (sb, cb) = (graph.constant(sb), graph.constant(cb));
+            let (sin_cb, cos_sb) = (graph.mul(sin, cb), graph.mul(cos, sb));
+            let (cos_cb, sin_sb) = (graph.mul(cos, cb), graph.mul(sin, sb));
+            return JointAngle {
+                angle,
+                sin: graph.add(sin_cb, cos_sb),
+                cos: graph.sub(cos_cb, sin_sb),
+            };
+        }
+        let slot = dof + mimic_angles.len();
+        mimic_angles.push(MimicAngle {
+            master: coordinate,
+            multiplier: a,
+            offset: b,
+        });
+        JointAngle {
+            angle,
+            sin: graph.sin(slot),
+            cos: graph.cos(slot),
+        }
+    }
+}
+
+/// One joint's nodes, its anchor chosen against its parent's `previous`.
+fn joint_nodes(
+    graph: &mut Graph,
+    lowering: &Lowering,
+    motion: &Motion,
+    angle: &JointAngle,
+    previous: &crate::model::TermVector,
+) -> JointNodes {
+    match motion {
+        Motion::Prismatic { direction } => {
+            let direction = graph.constant_vector(*direction);
+            JointNodes {
+                axis: graph.constant_vector([0.0; 3]),
+                anchor: previous.clone(),
+                rotation: graph.identity_pose().rotation,
+                displacement: Some(graph.scale(angle.angle, direction)),
+                kind: TwistKind::Prismatic(direction),
+            }
+        }
+        Motion::Revolute { axis, point } => JointNodes {
+            axis: graph.constant_vector(*axis),
+            anchor: anchor_on_axis(axis, point, previous),
+            rotation: rotation_about(graph, angle.sin, angle.cos, *axis),
+            displacement: None,
+            kind: TwistKind::Revolute,
+        },
+        Motion::Helical { axis, point, pitch } => {
+            let pitch = lower_term(graph, &lowering.parameters, pitch);
+            let advance = graph.mul(pitch, angle.angle);
+            let omega = graph.constant_vector(*axis);
+            JointNodes {
+                axis: omega,
+                anchor: anchor_on_axis(axis, point, previous),
+                rotation: rotation_about(graph, angle.sin, angle.cos, *axis),
+                displacement: Some(graph.scale(advance, omega)),
+                kind: TwistKind::Helical(pitch),
+            }
+        }
+    }
+}
