@@ -212,3 +212,83 @@ fn each_frame_of_the_tree_is_its_generated_chain() {
         ["waist_yaw_joint", "waist_roll_joint", "waist_pitch_joint"]
     );
 }
+
+/// The whole G1 generated at once: the five frames sharing the waist.
+#[derive(Kinematics)]
+#[chain(
+    urdf = "urdf/g1_29dof.urdf",
+    base = "pelvis",
+    frames = [
+        "left_rubber_hand",
+        "right_rubber_hand",
+        "left_ankle_roll_link",
+        "right_ankle_roll_link",
+        "head_link"
+    ]
+)]
+struct G1;
+
+#[test]
+fn the_generated_tree_is_the_run_time_tree() {
+    let (tree, names) = g1();
+    assert_eq!(G1::FRAME_NAMES, FRAMES);
+    assert_eq!(G1::DOF, 29);
+    // θ is depth-first from the pelvis in file order: the legs, then the
+    // waist and the arms behind it.
+    assert_eq!(G1::JOINT_NAMES[0], "left_hip_pitch_joint");
+    assert_eq!(G1::JOINT_NAMES[6], "right_hip_pitch_joint");
+    assert_eq!(G1::JOINT_NAMES[12], "waist_yaw_joint");
+    assert_eq!(G1::JOINT_NAMES[15], "left_shoulder_pitch_joint");
+    // Generated θ index → the hand-built tree's index.
+    let order: [usize; 29] =
+        core::array::from_fn(|i| names.iter().position(|n| *n == G1::JOINT_NAMES[i]).unwrap());
+    for seed in 0..5 {
+        let theta = theta(&tree, seed);
+        let local: [f64; 29] = core::array::from_fn(|i| theta[order[i]]);
+        let expected = tree.frame_kinematics(&theta);
+        let poses = G1.frame_poses(&local);
+        let spatial = G1.frame_spatial_jacobians(&local);
+        let body = G1.frame_body_jacobians(&local);
+        let all = G1.frame_kinematics(&local);
+        for k in 0..5 {
+            let pose_error = |found: &Se3<f64>| {
+                (found.to_homogeneous() - expected[k].pose.to_homogeneous()).amax()
+            };
+            assert!(pose_error(&poses[k]) < 1e-12, "frame {k}");
+            assert!(pose_error(&all[k].pose) < 1e-12, "frame {k}");
+            for (i, &j) in order.iter().enumerate() {
+                let reference = expected[k].spatial_jacobian.column(j);
+                for found in [&spatial[k], &all[k].spatial_jacobian] {
+                    assert!((found.column(i) - reference).amax() < 1e-12, "J^s {k} {i}");
+                    // Off the frame's path: exactly zero, as in the reference.
+                    assert_eq!(found.column(i).amax() == 0.0, reference.amax() == 0.0);
+                }
+                let reference = expected[k].body_jacobian.column(j);
+                for found in [&body[k], &all[k].body_jacobian] {
+                    assert!((found.column(i) - reference).amax() < 1e-12, "J^b {k} {i}");
+                    assert_eq!(found.column(i).amax() == 0.0, reference.amax() == 0.0);
+                }
+            }
+        }
+    }
+    // to_poe_tree is the same tree, in the generated order.
+    let own = G1.to_poe_tree().unwrap();
+    let theta = theta(&tree, 3);
+    let local: [f64; 29] = core::array::from_fn(|i| theta[order[i]]);
+    let [hand, ..] = own.frame_poses(&local);
+    assert!((hand.to_homogeneous() - tree.frame_poses(&theta)[0].to_homogeneous()).amax() < 1e-12);
+}
+
+#[test]
+fn one_frame_of_the_generated_tree_is_a_chain() {
+    let (tree, names) = g1();
+    let order: [usize; 29] =
+        core::array::from_fn(|i| names.iter().position(|n| *n == G1::JOINT_NAMES[i]).unwrap());
+    let theta = theta(&tree, 11);
+    let local: [f64; 29] = core::array::from_fn(|i| theta[order[i]]);
+    let head = G1.frame(4);
+    let expected = Head.forward_kinematics(&[theta[0], theta[1], theta[2]]);
+    assert_eq!(&names[..3], &Head::JOINT_NAMES);
+    let found = head.forward_kinematics(&local);
+    assert!((found.to_homogeneous() - expected.to_homogeneous()).amax() < 1e-12);
+}
