@@ -1,7 +1,9 @@
 //! What is emitted next to the errors of a bad chain: impls of `Chain<M>`
 //! and `LaneChain<M>` for every `M` and the inherent items (`DOF`, `JOINT_NAMES`,
 //! `to_poe_chain`), so that the user's own uses of the struct still
-//! type-check and the only errors shown are the real ones.
+//! type-check and the only errors shown are the real ones. For a bad tree
+//! (`frames = [..]`), `Tree<N, F>` and its inherent items (`DOF`,
+//! `JOINT_NAMES`, `FRAME_NAMES`, `to_poe_tree`) in the same way.
 
 use std::path::Path;
 
@@ -33,6 +35,9 @@ pub fn with_errors(
 ) -> TokenStream {
     let errors = errors.into_iter().map(|error| error.to_compile_error());
     let stub = target.map(|target| {
+        if let Some(shape) = tree_shape(input, manifest_dir) {
+            return tree_stub(target, &shape);
+        }
         let shape = shape(input, manifest_dir);
         let chain = stub_impl(target, &shape);
         let inherent = stub_inherent_items(target, &shape);
@@ -181,6 +186,164 @@ fn stub_inherent_items(target: &Target, shape: &Shape) -> TokenStream {
             #names
             #dof
             #to_poe_chain
+        }
+    }
+}
+
+/// What the stub can know of a tree that failed: its scalar, its frames'
+/// names if `frames` is an array of strings, and its joint counts (N and
+/// all joints) if the file's tree could be read.
+struct TreeShape {
+    scalar: ScalarType,
+    frames: Option<Vec<String>>,
+    joints: Option<(usize, usize)>,
+}
+
+/// The shape of a tree, if the attribute describes one (`frames = [..]`).
+fn tree_shape(input: &DeriveInput, manifest_dir: &Path) -> Option<TreeShape> {
+    let ctxt = Ctxt::new();
+    let raw = parse::parse_chain(&ctxt, &input.attrs);
+    let frames_value = &raw.frames.as_ref()?.value;
+    let scalar = validate::settings(&ctxt, &raw).scalar;
+    let frames = match frames_value {
+        syn::Expr::Array(array) => array
+            .elems
+            .iter()
+            .map(|element| match element {
+                syn::Expr::Lit(syn::ExprLit {
+                    lit: syn::Lit::Str(lit),
+                    ..
+                }) => Some(lit.value()),
+                _ => None,
+            })
+            .collect::<Option<Vec<String>>>(),
+        _ => None,
+    };
+    let joints = (|| {
+        let FileSource::Urdf {
+            path,
+            base: Some(base),
+            frames: Some(frames),
+            ..
+        } = validate::check_file_source(&ctxt, &raw)?
+        else {
+            return None;
+        };
+        let file = source::read(Path::new(&path.value()), manifest_dir).ok()?;
+        let names: Vec<String> = frames.iter().map(|f| f.value()).collect();
+        let names: Vec<&str> = names.iter().map(String::as_str).collect();
+        let tree = urdf::from_urdf_tree(&file.text, &base.value(), &names).ok()?;
+        let independent = tree.joints.iter().filter(|j| j.mimic.is_none()).count();
+        Some((independent, tree.joints.len()))
+    })();
+    Some(TreeShape {
+        scalar,
+        frames,
+        joints,
+    })
+}
+
+/// `Tree<N, F>` and the inherent items of a tree, with the counts known,
+/// else generic over them (so that calls type-check whatever they pass).
+fn tree_stub(target: &Target, shape: &TreeShape) -> TokenStream {
+    let ident = target.ident;
+    let private = quote!(::screwgen::__private);
+    let scalar = scalar_type(shape.scalar);
+    let (dof, joints) = match shape.joints {
+        Some((dof, joints)) => {
+            let (dof, joints) = (
+                Literal::usize_unsuffixed(dof),
+                Literal::usize_unsuffixed(joints),
+            );
+            (quote!(#dof), quote!(#joints))
+        }
+        None => (quote!(__SCREWGEN_DOF), quote!(__SCREWGEN_JOINTS)),
+    };
+    let frames = match &shape.frames {
+        Some(names) => {
+            let count = Literal::usize_unsuffixed(names.len());
+            quote!(#count)
+        }
+        None => quote!(__SCREWGEN_FRAMES),
+    };
+    let mut trait_generics = target.generics.clone();
+    if shape.joints.is_none() {
+        trait_generics
+            .params
+            .push(syn::parse_quote!(const __SCREWGEN_DOF: usize));
+    }
+    if shape.frames.is_none() {
+        trait_generics
+            .params
+            .push(syn::parse_quote!(const __SCREWGEN_FRAMES: usize));
+    }
+    let (impl_generics, _, _) = trait_generics.split_for_impl();
+    let (_, type_generics, where_clause) = target.generics.split_for_impl();
+    let (inherent_generics, _, _) = target.generics.split_for_impl();
+    let tree_impl = quote! {
+        #[automatically_derived]
+        impl #impl_generics #private::Tree<#dof, #frames> for #ident #type_generics #where_clause {
+            type Scalar = #scalar;
+            fn frame_poses(&self, _: &[#scalar; #dof]) -> [#private::Se3<#scalar>; #frames] {
+                ::core::unreachable!()
+            }
+            fn frame_spatial_jacobians(&self, _: &[#scalar; #dof]) -> [#private::SMatrix<#scalar, 6, #dof>; #frames] {
+                ::core::unreachable!()
+            }
+            fn frame_body_jacobians(&self, _: &[#scalar; #dof]) -> [#private::SMatrix<#scalar, 6, #dof>; #frames] {
+                ::core::unreachable!()
+            }
+        }
+    };
+    let frame_names = match &shape.frames {
+        Some(names) => quote!(pub const FRAME_NAMES: [&'static str; #frames] = [#(#names),*];),
+        None => quote!(
+            pub const FRAME_NAMES: &'static [&'static str] = &[];
+        ),
+    };
+    let (joint_names, dof_const) = match shape.joints {
+        Some((count, _)) => {
+            let names = core::iter::repeat_n("", count);
+            (
+                quote!(pub const JOINT_NAMES: [&'static str; #dof] = [#(#names),*];),
+                quote!(pub const DOF: usize = #dof;),
+            )
+        }
+        None => (
+            quote!(
+                pub const JOINT_NAMES: &'static [&'static str] = &[];
+            ),
+            quote!(
+                pub const DOF: usize = 0;
+            ),
+        ),
+    };
+    // to_poe_tree is generic over whatever is not known.
+    let mut method_params: Vec<TokenStream> = Vec::new();
+    if shape.joints.is_none() {
+        method_params.push(quote!(const __SCREWGEN_DOF: usize));
+        method_params.push(quote!(const __SCREWGEN_JOINTS: usize));
+    }
+    if shape.frames.is_none() {
+        method_params.push(quote!(const __SCREWGEN_FRAMES: usize));
+    }
+    let method_generics = if method_params.is_empty() {
+        quote!()
+    } else {
+        quote!(<#(#method_params),*>)
+    };
+    quote! {
+        #tree_impl
+
+        #[automatically_derived]
+        #[allow(dead_code)]
+        impl #inherent_generics #ident #type_generics #where_clause {
+            #joint_names
+            #frame_names
+            #dof_const
+            pub fn to_poe_tree #method_generics(&self) -> ::core::result::Result<#private::PoeTree<#scalar, #dof, #frames, #joints>, #private::TreeError> {
+                ::core::unreachable!()
+            }
         }
     }
 }

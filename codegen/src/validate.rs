@@ -815,8 +815,13 @@ pub fn check_file_source<'a>(ctxt: &Ctxt, raw: &'a RawChain) -> Option<FileSourc
             ctxt.error_spanned_by(
                 &kv.key,
                 format!(
-                    "`{}` names a link of a URDF; it needs `urdf = \"...\"`",
-                    kv.key
+                    "`{}` names {} of a URDF; it needs `urdf = \"...\"`",
+                    kv.key,
+                    if kv.key == attr::FRAMES {
+                        "links"
+                    } else {
+                        "a link"
+                    }
                 ),
             );
             ok = false;

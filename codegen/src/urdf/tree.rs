@@ -364,7 +364,18 @@ impl<'a, 'input> Builder<'_, 'a, 'input> {
                 self.reader.error(start, message);
                 return;
             };
-            if chain.contains(&next) {
+            if let Some(start_of_loop) = chain.iter().position(|&j| j == next) {
+                // One error per loop: at the first of its joints on the
+                // tree when this joint is on it, else at this joint.
+                let members = &chain[start_of_loop..];
+                let first_on_tree = members
+                    .iter()
+                    .copied()
+                    .filter(|&j| self.output_index[j].is_some())
+                    .min();
+                if start_of_loop == 0 && first_on_tree != Some(index) {
+                    return;
+                }
                 chain.push(next);
                 let names: Vec<String> = chain
                     .iter()
@@ -374,7 +385,7 @@ impl<'a, 'input> Builder<'_, 'a, 'input> {
                     "the mimic joints {} form a loop; a mimic follows a joint that is not one",
                     names.join(" → ")
                 );
-                self.reader.error(start, message);
+                self.reader.error(first.range().start, message);
                 return;
             }
             if joints[next].kind == "fixed" {
@@ -416,5 +427,109 @@ impl<'a, 'input> Builder<'_, 'a, 'input> {
             offset,
             location,
         });
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const TREE: &str = include_str!("../../../tests/ui/fixtures/tree.urdf");
+
+    fn messages(base: &str, frames: &[&str]) -> Vec<String> {
+        from_urdf_tree(TREE, base, frames)
+            .unwrap_err()
+            .iter()
+            .map(|d| d.render("tree.urdf"))
+            .collect()
+    }
+
+    #[test]
+    fn orders_joints_depth_first_and_folds_fixed_joints() {
+        let tree = from_urdf_tree(TREE, "base", &["pad", "right", "torso", "base"]).unwrap();
+        let names: Vec<_> = tree
+            .joints
+            .iter()
+            .map(|j| j.joint.name.clone().unwrap())
+            .collect();
+        assert_eq!(names, ["waist", "left_arm", "right_arm"]);
+        assert_eq!(
+            tree.joints.iter().map(|j| j.parent).collect::<Vec<_>>(),
+            [None, Some(0), Some(0)]
+        );
+        let mimic = tree.joints[2].mimic.as_ref().unwrap();
+        assert_eq!(
+            (mimic.master, mimic.multiplier, mimic.offset),
+            (1, -1.0, 0.0)
+        );
+        // The pad: behind the fixed joint (its leftover <mimic> ignored), on left_arm.
+        assert_eq!(tree.frames[0].parent, Some(1));
+        assert_eq!(tree.frames[0].translation, [0.0, 0.2, 0.2]);
+        assert_eq!(tree.frames[2].parent, Some(0));
+        assert_eq!(tree.frames[3].parent, None);
+        assert_eq!(tree.frames[3].translation, [0.0; 3]);
+    }
+
+    #[test]
+    fn a_mimic_of_a_mimic_composes_to_the_root_master() {
+        let chained = TREE.replace(
+            r#"<mimic joint="side_joint" multiplier="2" offset="0.1"/>"#,
+            r#"<mimic joint="right_arm" multiplier="2" offset="0.1"/>"#,
+        );
+        let tree = from_urdf_tree(&chained, "base", &["follower", "left"]).unwrap();
+        let follower = tree
+            .joints
+            .iter()
+            .find(|j| j.joint.name.as_deref() == Some("follower_joint"))
+            .unwrap();
+        // θ_f = 2 θ_right + 0.1 = 2 (−θ_left) + 0.1.
+        let mimic = follower.mimic.as_ref().unwrap();
+        assert_eq!((mimic.multiplier, mimic.offset), (-2.0, 0.1));
+        assert_eq!(
+            tree.joints[mimic.master].joint.name.as_deref(),
+            Some("left_arm")
+        );
+    }
+
+    #[test]
+    fn explains_what_is_wrong_and_where() {
+        assert_eq!(
+            messages("base", &["loop_b"]),
+            [
+                "tree.urdf:41:5: the mimic joints `loop_a_joint` → `loop_b_joint` → \
+              `loop_a_joint` form a loop; a mimic follows a joint that is not one"
+            ]
+        );
+        assert_eq!(
+            messages("base", &["follower"]),
+            [
+                "tree.urdf:58:5: joint `follower_joint` mimics `side_joint`, which is not on \
+              the tree: it moves none of the listed frames; list a link behind it in `frames`"
+            ]
+        );
+        let errors = from_urdf_tree(TREE, "base", &["left", "rihgt", "left"]).unwrap_err();
+        assert_eq!(errors[0].subject, Subject::Frame(1));
+        assert!(errors[0]
+            .message
+            .starts_with("no link `rihgt` in the URDF (did you mean `right`?); its links are"));
+        assert_eq!(errors[1].subject, Subject::Frame(2));
+        assert_eq!(errors[1].message, "link `left` is listed twice in `frames`");
+        let errors = from_urdf_tree(TREE, "torso", &["left", "side"]).unwrap_err();
+        assert_eq!(errors[0].subject, Subject::Frame(1));
+        assert_eq!(
+            errors[0].message,
+            "link `side` is not below link `torso`; the links from the root to it are \
+             `base` → `side`"
+        );
+        let unknown = TREE.replace(r#"joint="left_arm" multiplier="-1""#, r#"joint="left_ram""#);
+        assert_eq!(
+            from_urdf_tree(&unknown, "base", &["right"]).unwrap_err()[0].message,
+            "joint `right_arm` mimics `left_ram`, which is not a joint of the URDF (did you \
+             mean `left_arm`?)"
+        );
+        assert_eq!(
+            messages("base", &["base"]),
+            ["tree.urdf: no moving joint between link `base` and the links `base`"]
+        );
     }
 }
