@@ -24,6 +24,15 @@
 //! | [`LbrIiwa14R820`] | 7R | KUKA LBR iiwa 14 R820 specification |
 //! | [`CobraS600`] | RRPR | Omron/Adept Cobra s600 specifications |
 //!
+//! And whole robots, kinematic trees with several frames at once
+//! (`screwgen::Tree`), generated from URDF files with `frames = [..]`:
+//!
+//! | type | joints | frames | source |
+//! |---|---|---|---|
+//! | [`G1`] | 29R | both hands, both feet, head | Unitree `g1_29dof.urdf` |
+//! | [`PandaLinks`] | 7R | `panda_link1` to `panda_link8` | `urdf/panda.urdf` |
+//! | [`Robotiq2f85`] | 1R + 5 mimic | both pads, both spring links | `google-research/ravens` |
+//!
 //! ```
 //! use screwgen::Chain;
 //! use screwgen_robots::Ur5;
@@ -75,6 +84,7 @@ mod lbr_iiwa_14_r820;
 mod panda;
 mod planar_rr;
 mod stanford;
+mod trees;
 mod ur10;
 mod ur5;
 
@@ -83,5 +93,6 @@ pub use lbr_iiwa_14_r820::LbrIiwa14R820;
 pub use panda::Panda;
 pub use planar_rr::PlanarRR;
 pub use stanford::StanfordArm;
+pub use trees::{PandaLinks, Robotiq2f85, G1};
 pub use ur10::Ur10;
 pub use ur5::Ur5;

@@ -5,6 +5,7 @@
 //! from the URDF itself, and against each generated serial chain.
 
 use screwgen::{Chain, Joint, Kinematics, PoeTree, Se3, Tree, TreeFrame, TreeJoint};
+use screwgen_robots::G1;
 
 const URDF: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/urdf/g1_29dof.urdf");
 
@@ -212,21 +213,6 @@ fn each_frame_of_the_tree_is_its_generated_chain() {
         ["waist_yaw_joint", "waist_roll_joint", "waist_pitch_joint"]
     );
 }
-
-/// The whole G1 generated at once: the five frames sharing the waist.
-#[derive(Kinematics)]
-#[chain(
-    urdf = "urdf/g1_29dof.urdf",
-    base = "pelvis",
-    frames = [
-        "left_rubber_hand",
-        "right_rubber_hand",
-        "left_ankle_roll_link",
-        "right_ankle_roll_link",
-        "head_link"
-    ]
-)]
-struct G1;
 
 #[test]
 fn the_generated_tree_is_the_run_time_tree() {
