@@ -250,3 +250,46 @@ fn inherent_items(target: &Target, tree: &Tree) -> TokenStream {
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::source::{chain_from_text, tree_from_text, Format};
+    use crate::validate::Settings;
+
+    const G1: &str = include_str!("../../../robots/urdf/g1_29dof.urdf");
+    const FRAMES: [&str; 5] = [
+        "left_rubber_hand",
+        "right_rubber_hand",
+        "left_ankle_roll_link",
+        "right_ankle_roll_link",
+        "head_link",
+    ];
+
+    #[test]
+    fn the_frames_share_the_trunk() {
+        let tree = tree_from_text(G1, "pelvis", &FRAMES, Settings::default()).unwrap();
+        let functions = TreeFunctions::of(&tree);
+        // Each frame alone, as a serial chain: what five derives would cost.
+        let mut serial = crate::symbolic::OpCount::default();
+        for frame in FRAMES {
+            let format = Format::Urdf {
+                base: "pelvis".to_string(),
+                tip: frame.to_string(),
+            };
+            let chain = chain_from_text(G1, &format, Settings::default()).unwrap();
+            let one = crate::expand::Functions::of(&chain);
+            serial.multiplications += one.all.cost.multiplications;
+            serial.additions += one.all.cost.additions;
+            serial.sin_cos += one.all.cost.sin_cos;
+        }
+        println!("G1 tree: poses {}", functions.poses.cost);
+        println!("G1 tree: J^s {}", functions.spatial.cost);
+        println!("G1 tree: all {}", functions.all.cost);
+        println!("G1 five serial chains: all {serial}");
+        // One sin_cos per joint: the waist's three are not computed twice.
+        assert_eq!(functions.all.cost.sin_cos, 29);
+        assert_eq!(serial.sin_cos, 29 + 2 * 3);
+        assert!(functions.all.cost.flops() < serial.flops());
+    }
+}

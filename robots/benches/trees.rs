@@ -1,0 +1,120 @@
+//! Whole robots: every frame of a tree at once, against the sin/cos floor
+//! and the run-time tree evaluator.
+//!
+//! `cargo bench -p screwgen-robots --bench trees` times, on the same 1024
+//! configurations drawn within the joint limits:
+//! - G1 (29 joints, five frames): `floor`, 29 `f64::sin_cos` calls; the
+//!   generated `frame_poses`, `frame_spatial_jacobians`,
+//!   `frame_poses + frame_spatial_jacobians` and `frame_kinematics` (poses,
+//!   J^s and J^b); the run-time `PoeTree` computing all three;
+//! - Panda: all eight link frames' poses (`PandaLinks::frame_poses`) against
+//!   the tool pose alone (the serial chain of the same URDF to
+//!   `panda_link8`), and the floor of 7 `sin_cos`.
+//!
+//! Times on a loaded machine are not final: compare instruction counts
+//! (`examples/tree_instructions.rs` under callgrind) or op counts (the
+//! generated impl's docs).
+
+use std::hint::black_box;
+
+use criterion::{Criterion, Throughput};
+use screwgen::{Chain, Kinematics, PoeTree, Tree};
+use screwgen_robots::{PandaLinks, G1};
+
+#[path = "../tests/support/mod.rs"]
+mod support;
+use support::Sampler;
+
+const BATCH: usize = 1024;
+
+/// The Panda's tool pose alone, from the same URDF.
+#[derive(Kinematics)]
+#[chain(urdf = "urdf/panda.urdf", base = "panda_link0", tip = "panda_link8")]
+struct PandaTool;
+
+fn configurations<const N: usize>(limits: &[Option<[f64; 2]>; N]) -> Vec<[f64; N]> {
+    let mut rng = Sampler::new(0x2545_f491_4f6c_dd1d);
+    (0..BATCH).map(|_| rng.within(limits)).collect()
+}
+
+fn floor<const N: usize>(inputs: &[[f64; N]]) {
+    for theta in inputs {
+        for &angle in black_box(theta) {
+            black_box(angle.sin_cos());
+        }
+    }
+}
+
+fn g1(c: &mut Criterion) {
+    let inputs = configurations(&Tree::joint_limits(&G1));
+    let evaluator: PoeTree<f64, 29, 5> = G1.to_poe_tree().expect("a valid tree");
+    let mut group = c.benchmark_group("G1");
+    group.throughput(Throughput::Elements(BATCH as u64));
+    group.bench_function("floor", |b| b.iter(|| floor(&inputs)));
+    group.bench_function("generated/frame_poses", |b| {
+        b.iter(|| {
+            for theta in &inputs {
+                black_box(G1.frame_poses(black_box(theta)));
+            }
+        })
+    });
+    group.bench_function("generated/frame_spatial_jacobians", |b| {
+        b.iter(|| {
+            for theta in &inputs {
+                black_box(G1.frame_spatial_jacobians(black_box(theta)));
+            }
+        })
+    });
+    group.bench_function("generated/frame_poses + frame_spatial_jacobians", |b| {
+        b.iter(|| {
+            for theta in &inputs {
+                black_box(G1.frame_poses(black_box(theta)));
+                black_box(G1.frame_spatial_jacobians(black_box(theta)));
+            }
+        })
+    });
+    group.bench_function("generated/frame_kinematics", |b| {
+        b.iter(|| {
+            for theta in &inputs {
+                black_box(G1.frame_kinematics(black_box(theta)));
+            }
+        })
+    });
+    group.bench_function("evaluator/frame_kinematics", |b| {
+        b.iter(|| {
+            for theta in &inputs {
+                black_box(evaluator.frame_kinematics(black_box(theta)));
+            }
+        })
+    });
+    group.finish();
+}
+
+fn panda(c: &mut Criterion) {
+    let inputs = configurations(&Tree::joint_limits(&PandaLinks));
+    let mut group = c.benchmark_group("Panda links");
+    group.throughput(Throughput::Elements(BATCH as u64));
+    group.bench_function("floor", |b| b.iter(|| floor(&inputs)));
+    group.bench_function("generated/tool pose", |b| {
+        b.iter(|| {
+            for theta in &inputs {
+                black_box(PandaTool.forward_kinematics(black_box(theta)));
+            }
+        })
+    });
+    group.bench_function("generated/eight link poses", |b| {
+        b.iter(|| {
+            for theta in &inputs {
+                black_box(PandaLinks.frame_poses(black_box(theta)));
+            }
+        })
+    });
+    group.finish();
+}
+
+fn main() {
+    let mut criterion = Criterion::default().configure_from_args();
+    g1(&mut criterion);
+    panda(&mut criterion);
+    criterion.final_summary();
+}
