@@ -11,6 +11,13 @@ pub const PRISMATIC: &str = "prismatic";
 pub const HELICAL: &str = "helical";
 /// `g0(rotation = [[..], [..], [..]], translation = [..])`.
 pub const G0: &str = "g0";
+/// `frame(name = "hand", parent = "wrist", g0(..))`: a frame of a tree
+/// written in the attribute.
+pub const FRAME: &str = "frame";
+/// `parent = "joint"`: the joint a tree's joint or frame is mounted on.
+pub const PARENT: &str = "parent";
+/// The keys of a frame.
+pub const FRAME_KEYS: &[&str] = &[NAME, PARENT, G0];
 /// `scalar = f32`.
 pub const SCALAR: &str = "scalar";
 /// `snap = 1e-9`.
@@ -46,7 +53,7 @@ pub const TRANSLATION: &str = "translation";
 
 /// The items the chain list may hold.
 pub const CHAIN_ITEMS: &[&str] = &[
-    REVOLUTE, PRISMATIC, HELICAL, G0, SCALAR, SNAP, URDF, BASE, TIP, FRAMES, FILE,
+    REVOLUTE, PRISMATIC, HELICAL, G0, FRAME, SCALAR, SNAP, URDF, BASE, TIP, FRAMES, FILE,
 ];
 /// The items that name a file describing the chain.
 pub const FILE_ITEMS: &[&str] = &[URDF, BASE, TIP, FRAMES, FILE];

@@ -203,6 +203,25 @@ struct TreeShape {
 fn tree_shape(input: &DeriveInput, manifest_dir: &Path) -> Option<TreeShape> {
     let ctxt = Ctxt::new();
     let raw = parse::parse_chain(&ctxt, &input.attrs);
+    if !raw.tree_frames.is_empty() && !raw.is_from_file() {
+        // A tree in the attribute: its joints and frames can be counted.
+        let names = raw
+            .tree_frames
+            .iter()
+            .map(|frame| {
+                frame
+                    .name
+                    .as_ref()
+                    .map_or_else(String::new, |kv| kv.value.value())
+            })
+            .collect();
+        let joints = (!raw.has_unknown_items).then_some((raw.joints.len(), raw.joints.len()));
+        return Some(TreeShape {
+            scalar: validate::settings(&ctxt, &raw).scalar,
+            frames: Some(names),
+            joints,
+        });
+    }
     let frames_value = &raw.frames.as_ref()?.value;
     let scalar = validate::settings(&ctxt, &raw).scalar;
     let frames = match frames_value {

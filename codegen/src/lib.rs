@@ -127,6 +127,16 @@ pub fn try_derive(
              e.g. #[chain(revolute(omega = [0, 0, 1], q = [0, 0, 0]))]",
         );
     }
+    if !raw.tree_frames.is_empty() && !raw.is_from_file() {
+        let call_site = proc_macro2::Span::call_site();
+        return match validate::validate_tree(&ctxt, &raw, &fields, call_site) {
+            Some(tree) if !ctxt.has_errors() => {
+                let tokens = expand::tree_impl(&target, &tree);
+                Ok(quote::quote!(const _: () = { #tokens };))
+            }
+            _ => Err(ctxt.into_errors()),
+        };
+    }
     if raw.frames.is_some() {
         return match source::tree_from_attribute(&ctxt, &raw, manifest_dir) {
             Some((tree, path)) if !ctxt.has_errors() => {

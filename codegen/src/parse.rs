@@ -62,8 +62,23 @@ pub struct RawJoint {
     pub name: Option<KeyValue<LitStr>>,
     /// `limits = [lo, hi]`.
     pub limits: Option<KeyValue<Expr>>,
+    /// `parent = ".."`: the joint it is mounted on, in a tree.
+    pub parent: Option<KeyValue<LitStr>>,
     /// Whether a key was reported as unknown (so a missing key would be a follow-on error).
     pub has_unknown_keys: bool,
+}
+
+/// `frame(...)` as written: a frame of a tree.
+#[derive(Clone)]
+pub struct RawFrame {
+    /// The `frame` keyword's span.
+    pub span: Span,
+    /// `name = ".."`.
+    pub name: Option<KeyValue<LitStr>>,
+    /// `parent = ".."`: the joint it is fixed behind (absent: the base).
+    pub parent: Option<KeyValue<LitStr>>,
+    /// `g0(...)`: its pose at θ = 0 (absent: the identity).
+    pub home_pose: Option<RawHomePose>,
 }
 
 /// `g0(...)` as written.
@@ -88,6 +103,8 @@ pub struct RawChain {
     pub joints: Vec<RawJoint>,
     /// `g0(...)`, if present.
     pub home_pose: Option<RawHomePose>,
+    /// The `frame(...)` items of a tree written in the attribute.
+    pub tree_frames: Vec<RawFrame>,
     /// `scalar = ..`.
     pub scalar: Option<KeyValue<Expr>>,
     /// `snap = ..`.
@@ -192,6 +209,17 @@ fn parse_item(ctxt: &Ctxt, chain: &mut RawChain, meta: ParseNestedMeta) -> syn::
         _ => None,
     };
     match name.as_str() {
+        attr::FRAME => {
+            if !meta.input.peek(syn::token::Paren) {
+                ctxt.error_spanned_by(
+                    &ident,
+                    "expected `frame(name = \"..\", parent = \"..\", g0(..))`",
+                );
+                return skip(&meta);
+            }
+            let frame = parse_frame(ctxt, &ident, &meta)?;
+            chain.tree_frames.push(frame);
+        }
         _ if kind.is_some() || name == attr::G0 => {
             if !meta.input.peek(syn::token::Paren) {
                 ctxt.error_spanned_by(&ident, format!("expected `{name}(...)` with its keys"));
@@ -259,6 +287,7 @@ fn parse_joint(
         pitch: None,
         name: None,
         limits: None,
+        parent: None,
         has_unknown_keys: false,
     };
     let (required, optional) = attr::joint_keys(kind.keyword());
@@ -266,6 +295,11 @@ fn parse_joint(
     meta.parse_nested_meta(|key_meta| {
         let key = ident_of(&key_meta)?;
         let key_name = key.to_string();
+        if key_name == attr::PARENT {
+            let value: LitStr = key_meta.value()?.parse()?;
+            set_once(ctxt, &mut joint.parent, key, value);
+            return Ok(());
+        }
         if !expected.contains(&key_name.as_str()) {
             let found = key_name.as_str();
             let is_other_kinds_key = [attr::OMEGA, attr::Q, attr::V, attr::PITCH].contains(&found);
@@ -348,4 +382,48 @@ fn parse_home_pose(
         Ok(())
     })?;
     Ok(home_pose)
+}
+
+fn parse_frame(ctxt: &Ctxt, ident: &syn::Ident, meta: &ParseNestedMeta) -> syn::Result<RawFrame> {
+    let mut frame = RawFrame {
+        span: ident.span(),
+        name: None,
+        parent: None,
+        home_pose: None,
+    };
+    meta.parse_nested_meta(|key_meta| {
+        let key = ident_of(&key_meta)?;
+        match key.to_string().as_str() {
+            attr::G0 => {
+                if !key_meta.input.peek(syn::token::Paren) {
+                    ctxt.error_spanned_by(&key, "expected `g0(...)` with its keys");
+                    return skip(&key_meta);
+                }
+                let home_pose = parse_home_pose(ctxt, &key, &key_meta)?;
+                if frame.home_pose.is_some() {
+                    ctxt.error_spanned_by(&key, "duplicate `g0`");
+                } else {
+                    frame.home_pose = Some(home_pose);
+                }
+            }
+            attr::NAME | attr::PARENT => {
+                if !key_meta.input.peek(syn::Token![=]) {
+                    ctxt.error_spanned_by(&key, format!("expected `{key} = \"...\"`"));
+                    return skip(&key_meta);
+                }
+                let value: LitStr = key_meta.value()?.parse()?;
+                let slot = match key.to_string().as_str() {
+                    attr::NAME => &mut frame.name,
+                    _ => &mut frame.parent,
+                };
+                set_once(ctxt, slot, key, value);
+            }
+            _ => {
+                unknown(ctxt, &key, "frame key", attr::FRAME_KEYS);
+                skip(&key_meta)?;
+            }
+        }
+        Ok(())
+    })?;
+    Ok(frame)
 }

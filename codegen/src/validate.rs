@@ -14,8 +14,10 @@ use crate::model::{Chain, HomePose, Joint, Motion, Parameter, ScalarType, Term, 
 use crate::parse::{JointKind, KeyValue, RawChain, RawHomePose, RawJoint};
 
 pub mod file;
+pub mod tree;
 
 pub use file::{validate_description, validate_tree_description, Settings};
+pub use tree::validate_tree;
 
 /// A field of the robot struct.
 pub struct Field<'a> {
@@ -50,6 +52,7 @@ pub fn validate(
     if raw.span.is_some() && !raw.has_unknown_items {
         check_has_joints(ctxt, raw, call_site);
     }
+    check_no_parent_in_a_chain(ctxt, raw);
     let joints: Vec<Option<Joint>> = raw
         .joints
         .iter()
@@ -86,6 +89,20 @@ fn check_has_joints(ctxt: &Ctxt, raw: &RawChain, call_site: proc_macro2::Span) {
     }
 }
 
+/// `parent = ".."` mounts a joint in a tree: without `frame(..)` items
+/// there is no tree, and a chain's joints follow each other.
+fn check_no_parent_in_a_chain(ctxt: &Ctxt, raw: &RawChain) {
+    for joint in &raw.joints {
+        if let Some(parent) = &joint.parent {
+            ctxt.error_spanned_by(
+                &parent.key,
+                "`parent` mounts a joint in a tree; list the tree's frames with \
+                 `frame(name = \"..\", parent = \"..\", g0(..))`, or remove `parent`",
+            );
+        }
+    }
+}
+
 struct Validator<'c, 'f> {
     ctxt: &'c Ctxt,
     fields: &'f [Field<'f>],
@@ -100,6 +117,30 @@ fn joint_label(index: usize, name: Option<&str>) -> String {
     match name {
         Some(name) => format!("joint {} (`{name}`)", index + 1),
         None => format!("joint {}", index + 1),
+    }
+}
+
+impl<'c, 'f> Validator<'c, 'f> {
+    /// A validator with the default scalar and snapping threshold.
+    fn new(ctxt: &'c Ctxt, fields: &'f [Field<'f>]) -> Self {
+        Validator {
+            ctxt,
+            fields,
+            scalar: ScalarType::F64,
+            snap: attr::DEFAULT_SNAP,
+            parameters: Vec::new(),
+            checked_fields: Vec::new(),
+        }
+    }
+
+    /// `scalar = ..` and `snap = ..` of `raw`, checked.
+    fn settings(&mut self, raw: &RawChain) {
+        if let Some(scalar) = &raw.scalar {
+            self.scalar = self.check_scalar(scalar).unwrap_or(ScalarType::F64);
+        }
+        if let Some(snap) = &raw.snap {
+            self.snap = self.check_snap(snap).unwrap_or(attr::DEFAULT_SNAP);
+        }
     }
 }
 
@@ -835,7 +876,7 @@ pub fn check_file_source<'a>(ctxt: &Ctxt, raw: &'a RawChain) -> Option<FileSourc
         );
         ok = false;
     }
-    if !raw.joints.is_empty() || raw.home_pose.is_some() {
+    if !raw.joints.is_empty() || raw.home_pose.is_some() || !raw.tree_frames.is_empty() {
         ctxt.error_spanned_by(
             &named.value,
             format!(
