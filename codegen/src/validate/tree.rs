@@ -63,7 +63,13 @@ pub fn validate_tree(
             }
         };
         let parent = match &frame.parent {
-            Some(kv) => find_joint(ctxt, &names, kv, "frame"),
+            Some(kv) => {
+                let label = match &name {
+                    Some(name) => format!("frame `{name}`: parent"),
+                    None => "frame: parent".to_string(),
+                };
+                find_joint(ctxt, &names, kv, &label)
+            }
             None => Some(None),
         };
         let home_pose = match &frame.home_pose {
@@ -132,7 +138,7 @@ fn check_unique<'a>(
         if seen.contains(&name) {
             ctxt.error_spanned_by(
                 &kv.value,
-                format!("duplicate {what} name `{name}`; a parent names one joint and FRAME_NAMES one frame"),
+                format!("duplicate {what} name `{name}`; a name says which {what} it means"),
             );
         }
         seen.push(name);
@@ -145,7 +151,7 @@ fn find_joint(
     ctxt: &Ctxt,
     names: &[Option<String>],
     kv: &KeyValue<syn::LitStr>,
-    what: &str,
+    label: &str,
 ) -> Option<Option<usize>> {
     let wanted = kv.value.value();
     if let Some(index) = names
@@ -156,14 +162,12 @@ fn find_joint(
     }
     let known: Vec<&str> = names.iter().flatten().map(String::as_str).collect();
     let message = match attr::suggest(&wanted, &known) {
-        Some(meant) => {
-            format!("the {what}'s parent `{wanted}` is no joint; did you mean `{meant}`?")
+        Some(meant) => format!("{label}: no joint `{wanted}`; did you mean `{meant}`?"),
+        None if known.is_empty() => {
+            format!("{label}: no joint `{wanted}`; no joint has a name (`name = \"..\"`)")
         }
-        None if known.is_empty() => format!(
-            "the {what}'s parent `{wanted}` is no joint; no joint has a name (`name = \"..\"`)"
-        ),
         None => format!(
-            "the {what}'s parent `{wanted}` is no joint; the named joints are {}",
+            "{label}: no joint `{wanted}`; the named joints are {}",
             attr::list(&known, ", ")
         ),
     };
@@ -184,14 +188,14 @@ fn resolve_joint_parent(
     let Some(kv) = parent else {
         return Some(None);
     };
-    let found = find_joint(ctxt, names, kv, "joint")?;
+    let label = super::joint_label(index, names[index].as_deref());
+    let found = find_joint(ctxt, names, kv, &format!("{label}: parent"))?;
     let Some(found) = found else {
         return Some(None);
     };
     if found < index {
         return Some(Some(found));
     }
-    let label = super::joint_label(index, names[index].as_deref());
     // Walk up from the parent: back to this joint is a cycle.
     let lookup = |j: usize| -> Option<usize> {
         let name = joints[j].parent.as_ref()?.value.value();

@@ -1,0 +1,1 @@
+../../robots/urdf/g1_29dof.urdf
