@@ -427,6 +427,258 @@ fn toml_joint(
     })
 }
 
+// ------------------------------------------------------------- TOML trees
+
+/// Whether the TOML `text` describes a tree (it has `frames`) rather than a
+/// chain. Text that is not TOML is read as a chain, whose reader reports it.
+pub fn is_toml_tree(text: &str) -> bool {
+    toml::from_str::<toml::Table>(text).is_ok_and(|table| table.contains_key("frames"))
+}
+
+/// The top level of the tree schema.
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct TreeTable {
+    joints: Vec<Spanned<TreeJointTable>>,
+    frames: Vec<Spanned<FrameTable>>,
+}
+
+/// A chain joint's keys plus `parent` and `mimic`.
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct TreeJointTable {
+    #[serde(rename = "type")]
+    kind: Spanned<String>,
+    #[serde(default)]
+    name: Option<String>,
+    #[serde(default)]
+    omega: Option<Spanned<[f64; 3]>>,
+    #[serde(default)]
+    q: Option<Spanned<[f64; 3]>>,
+    #[serde(default)]
+    v: Option<Spanned<[f64; 3]>>,
+    #[serde(default)]
+    pitch: Option<Spanned<f64>>,
+    #[serde(default)]
+    limits: Option<Spanned<[f64; 2]>>,
+    #[serde(default)]
+    parent: Option<Spanned<usize>>,
+    #[serde(default)]
+    mimic: Option<Spanned<MimicTable>>,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct MimicTable {
+    joint: usize,
+    #[serde(default)]
+    multiplier: Option<f64>,
+    #[serde(default)]
+    offset: Option<f64>,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct FrameTable {
+    #[serde(default)]
+    name: Option<String>,
+    #[serde(default)]
+    parent: Option<Spanned<usize>>,
+    #[serde(default)]
+    g0: Option<PoseTable>,
+}
+
+/// Reads a tree written in the run-time tree schema (`screwgen::PoeTree`'s
+/// serde form) as TOML: the chain schema's joints with `parent` (the index,
+/// from 0, of an earlier joint; absent: the base) and `mimic = { joint,
+/// multiplier, offset }`, and `[[frames]]` with `name`, `parent` and `g0`.
+///
+/// # Errors
+/// The problems found, each with its line and column: those of a chain,
+/// a parent that is not an earlier joint, a mimic whose master is not a
+/// joint or loops back, a frame's parent that is not a joint.
+///
+/// # Example
+///
+/// ```
+/// use screwgen_codegen::description::tree_from_toml;
+///
+/// let tree = tree_from_toml(
+///     r#"
+///     [[joints]]
+///     type = "revolute"
+///     omega = [0, 0, 1]
+///     q = [0, 0, 0]
+///
+///     [[joints]]
+///     type = "prismatic"
+///     parent = 0
+///     v = [1, 0, 0]
+///     mimic = { joint = 0, multiplier = 0.1 }
+///
+///     [[frames]]
+///     name = "tip"
+///     parent = 1
+///     "#,
+/// )
+/// .unwrap();
+/// assert_eq!(tree.joints[1].mimic.as_ref().unwrap().multiplier, 0.1);
+/// assert_eq!(tree.frames[0].parent, Some(1));
+/// ```
+pub fn tree_from_toml(text: &str) -> Result<TreeDescription, Vec<Diagnostic>> {
+    let at = |span: Range<usize>| Some(Location::of(text, span.start));
+    let table: TreeTable = toml::from_str(text).map_err(|error| {
+        vec![Diagnostic::in_file(
+            error.span().and_then(at),
+            error.message().trim_end_matches('\n').to_string(),
+        )]
+    })?;
+    let mut diagnostics = Vec::new();
+    let count = table.joints.len();
+    let mut joints = Vec::new();
+    let mut couplings = Vec::new();
+    for (index, spanned) in table.joints.into_iter().enumerate() {
+        let location = at(spanned.span());
+        let tree_joint = spanned.into_inner();
+        let label = match &tree_joint.name {
+            Some(name) => format!("joint {} (`{name}`)", index + 1),
+            None => format!("joint {}", index + 1),
+        };
+        let parent = match tree_joint.parent {
+            Some(parent) if *parent.get_ref() >= index => {
+                diagnostics.push(Diagnostic::in_file(
+                    at(parent.span()),
+                    format!(
+                        "{label}: parent {} is not an earlier joint; list joints parents first \
+                         (indices from 0)",
+                        parent.get_ref()
+                    ),
+                ));
+                None
+            }
+            Some(parent) => Some(parent.into_inner()),
+            None => None,
+        };
+        couplings.push(tree_joint.mimic.map(|mimic| {
+            let location = at(mimic.span());
+            let mimic = mimic.into_inner();
+            (
+                mimic.joint,
+                mimic.multiplier.unwrap_or(1.0),
+                mimic.offset.unwrap_or(0.0),
+                location,
+            )
+        }));
+        let joint = JointTable {
+            kind: tree_joint.kind,
+            name: tree_joint.name,
+            omega: tree_joint.omega,
+            q: tree_joint.q,
+            v: tree_joint.v,
+            pitch: tree_joint.pitch,
+            limits: tree_joint.limits,
+        };
+        if let Some(joint) = toml_joint(text, index, location, joint, &mut diagnostics) {
+            joints.push(TreeJointDescription {
+                joint,
+                parent,
+                mimic: None,
+            });
+        }
+    }
+    // Mimics resolved to their root master, the couplings composed.
+    let mut mimics = Vec::with_capacity(couplings.len());
+    for (index, coupling) in couplings.iter().enumerate() {
+        let Some((_, _, _, location)) = coupling else {
+            mimics.push(None);
+            continue;
+        };
+        let (mut multiplier, mut offset) = (1.0, 0.0);
+        let mut at_joint = index;
+        let mut seen = vec![index];
+        let root = loop {
+            let Some((master, a, b, _)) = couplings[at_joint] else {
+                break Some(at_joint);
+            };
+            offset += multiplier * b;
+            multiplier *= a;
+            if master >= count {
+                diagnostics.push(Diagnostic::in_file(
+                    *location,
+                    format!(
+                        "joint {}: mimic joint {master} is not a joint (indices from 0, {count} joints)",
+                        at_joint + 1
+                    ),
+                ));
+                break None;
+            }
+            if seen.contains(&master) {
+                if seen[0] == index && master == index {
+                    diagnostics.push(Diagnostic::in_file(
+                        *location,
+                        format!(
+                            "joint {}: its mimic masters loop back to it; a mimic follows a joint that is not one",
+                            index + 1
+                        ),
+                    ));
+                }
+                break None;
+            }
+            seen.push(master);
+            at_joint = master;
+        };
+        mimics.push(root.map(|master| MimicDescription {
+            master,
+            multiplier,
+            offset,
+            location: *location,
+        }));
+    }
+    let mut frames = Vec::new();
+    for (index, spanned) in table.frames.into_iter().enumerate() {
+        let location = at(spanned.span());
+        let frame = spanned.into_inner();
+        let name = frame.name.unwrap_or_else(|| format!("frame_{}", index + 1));
+        let parent = match frame.parent {
+            Some(parent) if *parent.get_ref() >= count => {
+                diagnostics.push(Diagnostic::in_file(
+                    at(parent.span()),
+                    format!(
+                        "frame `{name}`: parent {} is not a joint (indices from 0, {count} joints)",
+                        parent.get_ref()
+                    ),
+                ));
+                None
+            }
+            parent => parent.map(Spanned::into_inner),
+        };
+        let pose = frame.g0.unwrap_or(PoseTable {
+            rotation: None,
+            translation: None,
+        });
+        frames.push(FrameDescription {
+            name,
+            parent,
+            rotation: pose.rotation.unwrap_or(IDENTITY),
+            translation: pose.translation.unwrap_or([0.0; 3]),
+            location,
+        });
+    }
+    if frames.is_empty() {
+        diagnostics.push(Diagnostic::in_file(
+            None,
+            "the tree has no frames; list them under `[[frames]]`".to_string(),
+        ));
+    }
+    if !diagnostics.is_empty() {
+        return Err(diagnostics);
+    }
+    for (joint, mimic) in joints.iter_mut().zip(mimics) {
+        joint.mimic = mimic;
+    }
+    Ok(TreeDescription { joints, frames })
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -222,6 +222,27 @@ fn tree_shape(input: &DeriveInput, manifest_dir: &Path) -> Option<TreeShape> {
             joints,
         });
     }
+    if source::names_a_toml_tree(&raw, manifest_dir) {
+        let tree = (|| {
+            let FileSource::Toml { path } = validate::check_file_source(&ctxt, &raw)? else {
+                return None;
+            };
+            let file = source::read(Path::new(&path.value()), manifest_dir).ok()?;
+            description::tree_from_toml(&file.text).ok()
+        })();
+        let frames = tree
+            .as_ref()
+            .map(|tree| tree.frames.iter().map(|f| f.name.clone()).collect());
+        let joints = tree.map(|tree| {
+            let independent = tree.joints.iter().filter(|j| j.mimic.is_none()).count();
+            (independent, tree.joints.len())
+        });
+        return Some(TreeShape {
+            scalar: validate::settings(&ctxt, &raw).scalar,
+            frames,
+            joints,
+        });
+    }
     let frames_value = &raw.frames.as_ref()?.value;
     let scalar = validate::settings(&ctxt, &raw).scalar;
     let frames = match frames_value {

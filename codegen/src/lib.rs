@@ -137,7 +137,7 @@ pub fn try_derive(
             _ => Err(ctxt.into_errors()),
         };
     }
-    if raw.frames.is_some() {
+    if raw.frames.is_some() || source::names_a_toml_tree(&raw, manifest_dir) {
         return match source::tree_from_attribute(&ctxt, &raw, manifest_dir) {
             Some((tree, path)) if !ctxt.has_errors() => {
                 let tokens = expand::tree_impl(&target, &tree);

@@ -104,14 +104,17 @@ pub(crate) fn tree_from_attribute(
     manifest_dir: &Path,
 ) -> Option<(Tree, PathBuf)> {
     let settings = validate::settings(ctxt, raw);
-    let FileSource::Urdf {
-        path,
-        base,
-        frames: Some(frames),
-        ..
-    } = validate::check_file_source(ctxt, raw)?
-    else {
-        return None;
+    let (path, base, frames) = match validate::check_file_source(ctxt, raw)? {
+        FileSource::Urdf {
+            path,
+            base,
+            frames: Some(frames),
+            ..
+        } => (path, base, frames),
+        FileSource::Urdf { .. } => return None,
+        FileSource::Toml { path } => {
+            return toml_tree_from_attribute(ctxt, path, manifest_dir, settings)
+        }
     };
     let written = path.value();
     let file = match read(Path::new(&written), manifest_dir) {
@@ -142,6 +145,51 @@ pub(crate) fn tree_from_attribute(
                     }
                     _ => ctxt.error_spanned_by(path, diagnostic.render(&written)),
                 }
+            }
+            None
+        }
+    }
+}
+
+/// Whether the attribute names a TOML file (`file = ".."`) that describes
+/// a tree (it has `[[frames]]`).
+pub(crate) fn names_a_toml_tree(raw: &RawChain, manifest_dir: &Path) -> bool {
+    let Some(file) = &raw.file else {
+        return false;
+    };
+    let syn::Expr::Lit(syn::ExprLit {
+        lit: syn::Lit::Str(path),
+        ..
+    }) = &file.value
+    else {
+        return false;
+    };
+    read(Path::new(&path.value()), manifest_dir)
+        .is_ok_and(|file| description::is_toml_tree(&file.text))
+}
+
+/// The tree of a TOML file in the run-time tree schema.
+fn toml_tree_from_attribute(
+    ctxt: &Ctxt,
+    path: &syn::LitStr,
+    manifest_dir: &Path,
+    settings: Settings,
+) -> Option<(Tree, PathBuf)> {
+    let written = path.value();
+    let file = match read(Path::new(&written), manifest_dir) {
+        Ok(file) => file,
+        Err(message) => {
+            ctxt.error_spanned_by(path, message);
+            return None;
+        }
+    };
+    let tree = description::tree_from_toml(&file.text)
+        .and_then(|description| validate::validate_tree_description(&description, settings));
+    match tree {
+        Ok(tree) => (!ctxt.has_errors()).then_some((tree, file.path)),
+        Err(diagnostics) => {
+            for diagnostic in diagnostics {
+                ctxt.error_spanned_by(path, diagnostic.render(&written));
             }
             None
         }
