@@ -435,6 +435,25 @@ pub fn is_toml_tree(text: &str) -> bool {
     toml::from_str::<toml::Table>(text).is_ok_and(|table| table.contains_key("frames"))
 }
 
+/// The frames' names of a TOML tree, as far as the text says them (for the
+/// stub items of a tree that failed): `frame_i` where a frame has no name.
+pub fn toml_frame_names(text: &str) -> Option<Vec<String>> {
+    let table = toml::from_str::<toml::Table>(text).ok()?;
+    let frames = table.get("frames")?.as_array()?;
+    Some(
+        frames
+            .iter()
+            .enumerate()
+            .map(|(i, frame)| {
+                frame
+                    .get("name")
+                    .and_then(toml::Value::as_str)
+                    .map_or_else(|| format!("frame_{}", i + 1), str::to_string)
+            })
+            .collect(),
+    )
+}
+
 /// The top level of the tree schema.
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -535,6 +554,10 @@ pub fn tree_from_toml(text: &str) -> Result<TreeDescription, Vec<Diagnostic>> {
     })?;
     let mut diagnostics = Vec::new();
     let count = table.joints.len();
+    let joints_text = match count {
+        1 => "1 joint".to_string(),
+        n => format!("{n} joints"),
+    };
     let mut joints = Vec::new();
     let mut couplings = Vec::new();
     for (index, spanned) in table.joints.into_iter().enumerate() {
@@ -606,14 +629,16 @@ pub fn tree_from_toml(text: &str) -> Result<TreeDescription, Vec<Diagnostic>> {
                 diagnostics.push(Diagnostic::in_file(
                     *location,
                     format!(
-                        "joint {}: mimic joint {master} is not a joint (indices from 0, {count} joints)",
+                        "joint {}: mimic joint {master} is not a joint (indices from 0, {joints_text})",
                         at_joint + 1
                     ),
                 ));
                 break None;
             }
             if seen.contains(&master) {
-                if seen[0] == index && master == index {
+                // One error per loop: at its first joint.
+                let first = seen.iter().copied().min() == Some(index);
+                if master == index && first {
                     diagnostics.push(Diagnostic::in_file(
                         *location,
                         format!(
@@ -644,7 +669,7 @@ pub fn tree_from_toml(text: &str) -> Result<TreeDescription, Vec<Diagnostic>> {
                 diagnostics.push(Diagnostic::in_file(
                     at(parent.span()),
                     format!(
-                        "frame `{name}`: parent {} is not a joint (indices from 0, {count} joints)",
+                        "frame `{name}`: parent {} is not a joint (indices from 0, {joints_text})",
                         parent.get_ref()
                     ),
                 ));
@@ -771,6 +796,53 @@ mod tests {
         assert_eq!(
             errors("[[joints]\n"),
             ["arm.toml:1:10: unclosed array table, expected `]`"]
+        );
+    }
+
+    fn tree_errors(text: &str) -> Vec<String> {
+        tree_from_toml(text)
+            .unwrap_err()
+            .iter()
+            .map(|d| d.render("tree.toml"))
+            .collect()
+    }
+
+    #[test]
+    fn reads_trees_and_names_their_mistakes() {
+        let joint = |extra: &str| {
+            format!("[[joints]]\ntype = \"revolute\"\nomega = [0, 0, 1]\nq = [0, 0, 0]\n{extra}\n")
+        };
+        let frame = "[[frames]]\nparent = 1\n";
+        let text = format!(
+            "{}{}{}{frame}",
+            joint(""),
+            joint("parent = 0\nmimic = { joint = 2, multiplier = 2 }"),
+            joint("parent = 0\nmimic = { joint = 0, multiplier = -1, offset = 0.5 }")
+        );
+        let tree = tree_from_toml(&text).unwrap();
+        // θ_1 = 2 θ_2 = 2 (−θ_0 + 0.5): resolved to the root master 0.
+        let mimic = tree.joints[1].mimic.as_ref().unwrap();
+        assert_eq!(
+            (mimic.master, mimic.multiplier, mimic.offset),
+            (0, -2.0, 1.0)
+        );
+        assert_eq!(tree.frames[0].name, "frame_1");
+        let looped = format!(
+            "{}{}{frame}",
+            joint("mimic = { joint = 1 }"),
+            joint("parent = 0\nmimic = { joint = 0 }")
+        );
+        assert_eq!(
+            tree_errors(&looped),
+            ["tree.toml:5:9: joint 1: its mimic masters loop back to it; a mimic follows a joint that is not one"]
+        );
+        let later = format!("{}{frame}", joint("parent = 3"));
+        assert_eq!(
+            tree_errors(&later),
+            [
+                "tree.toml:5:10: joint 1: parent 3 is not an earlier joint; list joints parents first (indices from 0)",
+                "tree.toml:7:10: frame `frame_1`: parent 1 is not a joint (indices from 0, 1 joint)"
+            ]
         );
     }
 }

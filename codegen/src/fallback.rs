@@ -223,16 +223,18 @@ fn tree_shape(input: &DeriveInput, manifest_dir: &Path) -> Option<TreeShape> {
         });
     }
     if source::names_a_toml_tree(&raw, manifest_dir) {
-        let tree = (|| {
+        let text = (|| {
             let FileSource::Toml { path } = validate::check_file_source(&ctxt, &raw)? else {
                 return None;
             };
-            let file = source::read(Path::new(&path.value()), manifest_dir).ok()?;
-            description::tree_from_toml(&file.text).ok()
+            Some(
+                source::read(Path::new(&path.value()), manifest_dir)
+                    .ok()?
+                    .text,
+            )
         })();
-        let frames = tree
-            .as_ref()
-            .map(|tree| tree.frames.iter().map(|f| f.name.clone()).collect());
+        let frames = text.as_deref().and_then(description::toml_frame_names);
+        let tree = text.and_then(|text| description::tree_from_toml(&text).ok());
         let joints = tree.map(|tree| {
             let independent = tree.joints.iter().filter(|j| j.mimic.is_none()).count();
             (independent, tree.joints.len())

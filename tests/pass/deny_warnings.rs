@@ -1,7 +1,7 @@
 //! Generated code is warning-free: every lint denied, rustc's and clippy's.
 #![deny(warnings, clippy::all)]
 
-use screwgen::{Chain, Kinematics};
+use screwgen::{Chain, Kinematics, Tree};
 
 /// A UR5-like chain with parameters, a helical and a prismatic joint.
 #[derive(Kinematics)]
@@ -25,7 +25,36 @@ pub struct Arm {
 #[chain(scalar = f32, revolute(omega = [0, 0, 1], q = [0.1, 0, 0]), g0(translation = [0.2, 0, 0]))]
 pub struct Small;
 
+/// A tree with mimic joints (multiplier −1, and 2 with an offset: its own
+/// `sin_cos`), a fixed joint with a leftover mimic, and a frame on the base.
+#[derive(Kinematics)]
+#[chain(
+    urdf = "fixtures/tree.urdf",
+    base = "base",
+    frames = ["pad", "right", "follower", "side", "base"]
+)]
+pub struct Fixture;
+
+/// A tree in the attribute, with a field, in f32.
+#[derive(Kinematics)]
+#[chain(
+    scalar = f32,
+    revolute(name = "waist", omega = [0, 0, 1], q = [0, 0, 0]),
+    prismatic(name = "slide", parent = "waist", v = [1, 0, 0]),
+    frame(name = "tip", parent = "slide", g0(translation = [reach, 0, 0])),
+    frame(name = "floor"),
+)]
+pub struct Slider {
+    /// The reach.
+    pub reach: f32,
+}
+
 fn main() {
+    let _ = Fixture.frame_kinematics(&[0.1, 0.2, 0.3]);
+    let _ = Fixture.frame_poses(&[0.1, 0.2, 0.3]);
+    let _ = Fixture::FRAME_NAMES;
+    let _ = Fixture.to_poe_tree();
+    let _ = Slider { reach: 0.5 }.frame_kinematics(&[0.1, 0.2]);
     let arm = Arm { d1: 0.089, a2: 0.425 };
     let theta = [0.1, 0.2, 0.3, 0.4, 0.5];
     let _ = arm.kinematics(&theta);

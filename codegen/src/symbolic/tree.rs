@@ -58,6 +58,7 @@ impl TreeKinematics {
         let dof = tree.dof();
         let mut mimic_angles = Vec::new();
         let mut nodes: Vec<JointNodes> = Vec::with_capacity(tree.joints.len());
+        let mut angles: Vec<JointAngle> = Vec::with_capacity(tree.joints.len());
         for (index, tree_joint) in tree.joints.iter().enumerate() {
             let angle = JointAngle::of(
                 graph,
@@ -77,32 +78,56 @@ impl TreeKinematics {
                 &angle,
                 &previous,
             ));
+            angles.push(angle);
         }
+        let frames_at_zero = JointFrames::of(tree);
 
-        // Prefix rotations R̄_j, anchors o_j and b_j = o_j + R̄_{p(j)} d_j.
+        // M_j = M_{p(j)} L_j Rot_k(θ_j), the current axis ω'_j (column k of
+        // M_{p(j)} L_j), the anchors o_j and b_j = o_j + R̄_{p(j)} d_j.
         let identity = graph.identity_pose().rotation;
         let mut rotations: Vec<Matrix> = Vec::with_capacity(nodes.len());
+        let mut axes: Vec<Vector> = Vec::with_capacity(nodes.len());
         let mut anchors: Vec<Vector> = Vec::with_capacity(nodes.len());
         let mut moved: Vec<Vector> = Vec::with_capacity(nodes.len());
         for (index, joint) in nodes.iter().enumerate() {
             let parent = tree.joints[index].parent;
             let above = parent.map_or(identity, |p| rotations[p]);
+            let local = graph.constant_matrix(frames_at_zero.local[index]);
+            let turned = graph.mat_mat(&above, &local);
+            let k = frames_at_zero.axis[index];
+            let axis = [turned[0][k], turned[1][k], turned[2][k]];
             let anchor = match parent {
                 None => lowering.point(graph, &joint.anchor),
                 Some(p) => {
                     let link = lowering.link(graph, &joint.anchor, &nodes[p].anchor);
+                    let link = frames_at_zero.to_local(graph, p, link, tree.snap);
                     let link = graph.mat_vec(&rotations[p], link);
                     graph.add_vectors(moved[p], link)
                 }
             };
-            let after = match joint.displacement {
-                Some(d) => {
-                    let d = graph.mat_vec(&above, d);
+            let after = match displacement(
+                graph,
+                &lowering,
+                &tree.joints[index].joint.motion,
+                &angles[index],
+            ) {
+                Some(distance) => {
+                    let d = graph.scale(distance, axis);
                     graph.add_vectors(anchor, d)
                 }
                 None => anchor,
             };
-            rotations.push(graph.mat_mat(&above, &joint.rotation));
+            let rotation = match tree.joints[index].joint.motion {
+                Motion::Prismatic { .. } => turned,
+                _ => {
+                    let mut unit = [0.0; 3];
+                    unit[k] = 1.0;
+                    let about = rotation_about(graph, angles[index].sin, angles[index].cos, unit);
+                    graph.mat_mat(&turned, &about)
+                }
+            };
+            rotations.push(rotation);
+            axes.push(axis);
             anchors.push(anchor);
             moved.push(after);
         }
@@ -112,11 +137,10 @@ impl TreeKinematics {
             .iter()
             .enumerate()
             .map(|(index, joint)| {
-                let above = tree.joints[index].parent.map_or(identity, |p| rotations[p]);
                 let column = joint_column(
                     graph,
                     joint,
-                    |graph, v| graph.mat_vec(&above, v),
+                    |_, _| axes[index],
                     |graph, angular| graph.cross(anchors[index], angular),
                 );
                 match &tree.joints[index].mimic {
@@ -141,17 +165,20 @@ impl TreeKinematics {
         let mut spatial = Vec::with_capacity(tree.frames.len());
         let mut body = Vec::with_capacity(tree.frames.len());
         for frame in &tree.frames {
-            let home_rotation = graph.constant_matrix(frame.home_pose.rotation);
             let pose = match frame.parent {
                 None => Pose {
-                    rotation: home_rotation,
+                    rotation: graph.constant_matrix(frame.home_pose.rotation),
                     translation: lowering.point(graph, &frame.home_pose.translation),
                 },
                 Some(j) => {
                     let link = lowering.link(graph, &frame.home_pose.translation, &nodes[j].anchor);
+                    let link = frames_at_zero.to_local(graph, j, link, tree.snap);
                     let link = graph.mat_vec(&rotations[j], link);
+                    let local =
+                        frames_at_zero.rotation_to_local(j, &frame.home_pose.rotation, tree.snap);
+                    let local = graph.constant_matrix(local);
                     Pose {
-                        rotation: graph.mat_mat(&rotations[j], &home_rotation),
+                        rotation: graph.mat_mat(&rotations[j], &local),
                         translation: graph.add_vectors(moved[j], link),
                     }
                 }
@@ -324,4 +351,133 @@ fn joint_nodes(
             }
         }
     }
+}
+
+/// The distance a joint's own motion moves its anchor along its axis:
+/// θ for a prismatic joint, h θ for a helical one.
+fn displacement(
+    graph: &mut Graph,
+    lowering: &Lowering,
+    motion: &Motion,
+    angle: &JointAngle,
+) -> Option<NodeId> {
+    match motion {
+        Motion::Prismatic { .. } => Some(angle.angle),
+        Motion::Helical { pitch, .. } => {
+            let pitch = lower_term(graph, &lowering.parameters, pitch);
+            Some(graph.mul(pitch, angle.angle))
+        }
+        Motion::Revolute { .. } => None,
+    }
+}
+
+type Rotation = [[f64; 3]; 3];
+
+fn transpose(m: &Rotation) -> Rotation {
+    core::array::from_fn(|i| core::array::from_fn(|j| m[j][i]))
+}
+
+fn product(a: &Rotation, b: &Rotation) -> Rotation {
+    core::array::from_fn(|i| core::array::from_fn(|j| (0..3).map(|k| a[i][k] * b[k][j]).sum()))
+}
+
+/// Each joint's frame at θ = 0, C_j, a rotation that takes the coordinate
+/// axis e_k (k = `axis[j]`) to the joint's axis (or direction) in the base
+/// frame, chosen so that C_j = C_{p(j)} L_j with L_j (`local[j]`) the
+/// identity or a sign flip whenever the axis is a coordinate axis of the
+/// parent's frame (most URDF joints), otherwise the shortest rotation that
+/// tilts it there. Then exp(ω̂_j θ) = C_j Rot_k(θ) C_jᵀ, and composing
+/// M_j = R̄_j C_j = M_{p(j)} L_j Rot_k(θ) costs a rotation about a
+/// coordinate axis (12 multiplications) instead of a product of two
+/// general rotations (27).
+struct JointFrames {
+    frames: Vec<Rotation>,
+    local: Vec<Rotation>,
+    axis: Vec<usize>,
+}
+
+impl JointFrames {
+    fn of(tree: &Tree) -> Self {
+        let identity = crate::description::IDENTITY;
+        let (mut frames, mut local, mut axis) = (Vec::new(), Vec::new(), Vec::new());
+        for joint in &tree.joints {
+            let parent = joint.parent.map_or(identity, |p| frames[p]);
+            let direction = match &joint.joint.motion {
+                Motion::Revolute { axis, .. } | Motion::Helical { axis, .. } => *axis,
+                Motion::Prismatic { direction } => *direction,
+            };
+            let seen = transpose(&parent);
+            let u = crate::validate::snap_unit_vector(
+                core::array::from_fn(|i| (0..3).map(|k| seen[i][k] * direction[k]).sum()),
+                tree.snap,
+            );
+            let k = (0..3)
+                .max_by(|&a, &b| u[a].abs().total_cmp(&u[b].abs()))
+                .expect("three components");
+            let turn = if u[k].abs() == 1.0 && u.iter().filter(|x| **x != 0.0).count() == 1 {
+                let mut flip = identity;
+                if u[k] < 0.0 {
+                    // A half turn about the next axis: e_k → −e_k.
+                    let m = (k + 1) % 3;
+                    flip[k][k] = -1.0;
+                    flip[m][m] = -1.0;
+                }
+                flip
+            } else if u[k] < 0.0 {
+                // Tilt from −e_k (well conditioned): F S e_k = F (F u) = u.
+                let m = (k + 1) % 3;
+                let mut flip = identity;
+                flip[k][k] = -1.0;
+                flip[m][m] = -1.0;
+                let flipped = core::array::from_fn(|i| flip[i][i] * u[i]);
+                product(&flip, &shortest_rotation(k, flipped))
+            } else {
+                shortest_rotation(k, u)
+            };
+            frames.push(product(&parent, &turn));
+            local.push(turn);
+            axis.push(k);
+        }
+        Self {
+            frames,
+            local,
+            axis,
+        }
+    }
+
+    /// C_jᵀ v for a vector of the base frame at θ = 0, its constants snapped.
+    fn to_local(&self, graph: &mut Graph, joint: usize, v: Vector, snap: f64) -> Vector {
+        let seen = graph.constant_matrix(transpose(&self.frames[joint]));
+        let local = graph.mat_vec(&seen, v);
+        local.map(|x| match graph.as_constant(x) {
+            Some(value) if value.abs() <= snap => graph.zero(),
+            _ => x,
+        })
+    }
+
+    /// C_jᵀ R for a rotation of the base frame at θ = 0, snapped.
+    fn rotation_to_local(&self, joint: usize, rotation: &Rotation, snap: f64) -> Rotation {
+        crate::validate::snap_rotation(product(&transpose(&self.frames[joint]), rotation), snap)
+    }
+}
+
+/// The shortest rotation taking e_k to the unit vector u (u ≠ −e_k):
+/// R = I + [v]× + [v]×² / (1 + c) with v = e_k × u, c = u_k.
+fn shortest_rotation(k: usize, u: [f64; 3]) -> Rotation {
+    let mut e = [0.0; 3];
+    e[k] = 1.0;
+    let v = [
+        e[1] * u[2] - e[2] * u[1],
+        e[2] * u[0] - e[0] * u[2],
+        e[0] * u[1] - e[1] * u[0],
+    ];
+    let hat = [[0.0, -v[2], v[1]], [v[2], 0.0, -v[0]], [-v[1], v[0], 0.0]];
+    let square = product(&hat, &hat);
+    let c = u[k];
+    core::array::from_fn(|i| {
+        core::array::from_fn(|j| {
+            let identity = if i == j { 1.0 } else { 0.0 };
+            identity + hat[i][j] + square[i][j] / (1.0 + c)
+        })
+    })
 }
