@@ -462,7 +462,9 @@ struct TreeTable {
     frames: Vec<Spanned<FrameTable>>,
 }
 
-/// A chain joint's keys plus `parent` and `mimic`.
+/// A chain joint's keys plus `parent` and `mimic` (a table of its own, not
+/// `JointTable` with two more optional keys: a chain's joint must reject
+/// them with serde's list of the keys it has).
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
 struct TreeJointTable {

@@ -117,13 +117,7 @@ pub(crate) fn tree_from_attribute(
         }
     };
     let written = path.value();
-    let file = match read(Path::new(&written), manifest_dir) {
-        Ok(file) => file,
-        Err(message) => {
-            ctxt.error_spanned_by(path, message);
-            return None;
-        }
-    };
+    let file = read_or_report(ctxt, path, manifest_dir)?;
     let Some(base) = base else {
         let links = urdf::links_hint(&file.text);
         ctxt.error_spanned_by(
@@ -176,13 +170,7 @@ fn toml_tree_from_attribute(
     settings: Settings,
 ) -> Option<(Tree, PathBuf)> {
     let written = path.value();
-    let file = match read(Path::new(&written), manifest_dir) {
-        Ok(file) => file,
-        Err(message) => {
-            ctxt.error_spanned_by(path, message);
-            return None;
-        }
-    };
+    let file = read_or_report(ctxt, path, manifest_dir)?;
     let tree = description::tree_from_toml(&file.text)
         .and_then(|description| validate::validate_tree_description(&description, settings));
     match tree {
@@ -191,6 +179,17 @@ fn toml_tree_from_attribute(
             for diagnostic in diagnostics {
                 ctxt.error_spanned_by(path, diagnostic.render(&written));
             }
+            None
+        }
+    }
+}
+
+/// The file `path` names, or `None` with the reason reported at `path`.
+fn read_or_report(ctxt: &Ctxt, path: &syn::LitStr, manifest_dir: &Path) -> Option<SourceFile> {
+    match read(Path::new(&path.value()), manifest_dir) {
+        Ok(file) => Some(file),
+        Err(message) => {
+            ctxt.error_spanned_by(path, message);
             None
         }
     }
@@ -220,13 +219,7 @@ pub(crate) fn chain_from_attribute(
         FileSource::Toml { path } => (path, None, None),
     };
     let written = path.value();
-    let file = match read(Path::new(&written), manifest_dir) {
-        Ok(file) => file,
-        Err(message) => {
-            ctxt.error_spanned_by(path, message);
-            return None;
-        }
-    };
+    let file = read_or_report(ctxt, path, manifest_dir)?;
     let format = match source {
         FileSource::Toml { .. } => Format::Toml,
         FileSource::Urdf { .. } => {

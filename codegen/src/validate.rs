@@ -35,20 +35,8 @@ pub fn validate(
     fields: &[Field],
     call_site: proc_macro2::Span,
 ) -> Option<Chain> {
-    let mut validator = Validator {
-        ctxt,
-        fields,
-        scalar: ScalarType::F64,
-        snap: attr::DEFAULT_SNAP,
-        parameters: Vec::new(),
-        checked_fields: Vec::new(),
-    };
-    if let Some(scalar) = &raw.scalar {
-        validator.scalar = validator.check_scalar(scalar).unwrap_or(ScalarType::F64);
-    }
-    if let Some(snap) = &raw.snap {
-        validator.snap = validator.check_snap(snap).unwrap_or(attr::DEFAULT_SNAP);
-    }
+    let mut validator = Validator::new(ctxt, fields);
+    validator.settings(raw);
     if raw.span.is_some() && !raw.has_unknown_items {
         check_has_joints(ctxt, raw, call_site);
     }
@@ -719,22 +707,12 @@ fn determinant(m: &[[f64; 3]; 3]) -> f64 {
 /// `scalar = ..` and `snap = ..` of the attribute, checked as for a chain
 /// written in the attribute.
 pub fn settings(ctxt: &Ctxt, raw: &RawChain) -> Settings {
-    let mut validator = Validator {
-        ctxt,
-        fields: &[],
-        scalar: ScalarType::F64,
-        snap: attr::DEFAULT_SNAP,
-        parameters: Vec::new(),
-        checked_fields: Vec::new(),
-    };
-    let mut settings = Settings::default();
-    if let Some(scalar) = &raw.scalar {
-        settings.scalar = validator.check_scalar(scalar).unwrap_or(ScalarType::F64);
+    let mut validator = Validator::new(ctxt, &[]);
+    validator.settings(raw);
+    Settings {
+        scalar: validator.scalar,
+        snap: validator.snap,
     }
-    if let Some(snap) = &raw.snap {
-        settings.snap = validator.check_snap(snap).unwrap_or(attr::DEFAULT_SNAP);
-    }
-    settings
 }
 
 /// `frames = ["link", ..]` is a non-empty array of string literals, each
