@@ -91,3 +91,20 @@ fn ur5_from_its_urdf_by_the_builder() {
             .expect("the catalog URDF is valid");
     check_text("ur5_urdf_builder", &generated);
 }
+
+#[test]
+fn a_tree_with_two_branches() {
+    check(
+        "two_arm_tree",
+        syn::parse_quote! {
+            #[chain(
+                revolute(name = "waist", omega = [0, 0, 1], q = [0, 0, 0]),
+                revolute(name = "left", parent = "waist", omega = [0, 1, 0], q = [0, 0.2, 1]),
+                prismatic(name = "slide", parent = "waist", v = [1, 0, 0]),
+                frame(name = "left_hand", parent = "left", g0(translation = [length, 0.2, 1])),
+                frame(name = "tool", parent = "slide", g0(translation = [0, 0, 1])),
+            )]
+            pub struct TwoArms { pub length: f64 }
+        },
+    );
+}

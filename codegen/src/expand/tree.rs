@@ -22,6 +22,7 @@ struct TreeFunctions {
 impl TreeFunctions {
     fn of(tree: &Tree) -> Self {
         let mut graph = Graph::new();
+        graph.fold_pythagorean();
         let kinematics = TreeKinematics::build(&mut graph, tree);
         let signature = Signature::of_tree(tree, &kinematics.mimic_angles);
         let poses = kinematics.pose_outputs();

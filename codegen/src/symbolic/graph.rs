@@ -50,12 +50,22 @@ pub enum Node {
 pub struct Graph {
     nodes: Vec<Node>,
     lookup: HashMap<Node, NodeId>,
+    /// Whether sin² θ + cos² θ folds to 1 ([`Graph::fold_pythagorean`]).
+    pythagorean: bool,
 }
 
 impl Graph {
     /// An empty graph.
     pub fn new() -> Self {
         Self::default()
+    }
+
+    /// From now on, sin² θ_j + cos² θ_j is the constant 1. The trees' J^b
+    /// (Ad⁻¹_{g_k} J^s_k) meets it where a frame's rotation meets a joint's
+    /// axis; serial chains take other routes and leave it off, so that their
+    /// generated code stays as it was.
+    pub fn fold_pythagorean(&mut self) {
+        self.pythagorean = true;
     }
 
     /// The node behind `id`.
@@ -175,6 +185,9 @@ impl Graph {
         if self.negated(a) == Some(b) || self.negated(b) == Some(a) {
             return self.zero();
         }
+        if self.pythagorean && self.is_sin_cos_square_pair(a, b) {
+            return self.one();
+        }
         // Constants gather: (x + c1) + c2 = x + (c1 + c2), folded at compile time
         // (a reassociation: the sum may differ from the written one in the last bit).
         for (constant, other) in [(a, b), (b, a)] {
@@ -204,6 +217,18 @@ impl Graph {
         }
         let (a, b) = if a <= b { (a, b) } else { (b, a) };
         self.intern(Node::Add(a, b))
+    }
+
+    /// Whether {a, b} is {sin θ_j · sin θ_j, cos θ_j · cos θ_j}.
+    fn is_sin_cos_square_pair(&self, a: NodeId, b: NodeId) -> bool {
+        let square = |id: NodeId| match self.node(id) {
+            Node::Mul(x, y) if x == y => Some(self.node(x)),
+            _ => None,
+        };
+        matches!(
+            (square(a), square(b)),
+            (Some(Node::Sin(i)), Some(Node::Cos(j))) | (Some(Node::Cos(i)), Some(Node::Sin(j))) if i == j
+        )
     }
 
     /// a − b.
@@ -445,6 +470,22 @@ mod tests {
         assert_eq!(g.node(b_minus_a), Node::Neg(a_minus_b));
         let values = g.evaluate_all(&[], &[0.3, 0.4]);
         assert_eq!(values[b_minus_a.index()], 0.4f64.cos() - 0.3f64.sin());
+    }
+
+    #[test]
+    fn folds_sin_squared_plus_cos_squared_when_asked() {
+        let mut g = Graph::new();
+        let (s, c) = (g.sin(2), g.cos(2));
+        let (ss, cc) = (g.mul(s, s), g.mul(c, c));
+        let mut plain = g.clone();
+        let sum = plain.add(ss, cc);
+        assert!(plain.as_constant(sum).is_none());
+        g.fold_pythagorean();
+        assert_eq!(g.add(cc, ss), g.one());
+        let other = g.cos(1);
+        let mixed = g.mul(other, other);
+        let sum = g.add(ss, mixed);
+        assert!(g.as_constant(sum).is_none());
     }
 
     #[test]
