@@ -11,5 +11,5 @@ fn main() {
     let _ = names;
     let theta = [0.0; Looped::DOF];
     let _ = Looped.frame_poses(&theta);
-    let _ = Looped.to_poe_tree();
+    let _: Result<screwgen::PoeTree<f64, 0, 1, 2>, _> = Looped.to_poe_tree();
 }
