@@ -16,9 +16,10 @@ use screwgen::Kinematics;
 /// use screwgen::Tree;
 /// use screwgen_robots::G1;
 ///
-/// let [left_hand, _, left_foot, _, head] = G1.frame_poses(&[0.0; 29]);
-/// assert!(head.translation.z > left_hand.translation.z);
-/// assert!(left_foot.translation.z < -0.6);
+/// let [left_hand, _, left_foot, _, _] = G1.frame_poses(&[0.0; 29]);
+/// // Standing straight: the feet 0.76 m below the pelvis, the hands level with it.
+/// assert!((left_foot.translation.z + 0.7569).abs() < 1e-4);
+/// assert!(left_hand.translation.z > 0.0);
 /// assert_eq!(G1::FRAME_NAMES[4], "head_link");
 /// // The head does not move with the legs: their columns are exactly zero.
 /// let [.., head_jacobian] = G1.frame_spatial_jacobians(&[0.1; 29]);
