@@ -11,6 +11,13 @@ pub const PRISMATIC: &str = "prismatic";
 pub const HELICAL: &str = "helical";
 /// `g0(rotation = [[..], [..], [..]], translation = [..])`.
 pub const G0: &str = "g0";
+/// `frame(name = "hand", parent = "wrist", g0(..))`: a frame of a tree
+/// written in the attribute.
+pub const FRAME: &str = "frame";
+/// `parent = "joint"`: the joint a tree's joint or frame is mounted on.
+pub const PARENT: &str = "parent";
+/// The keys of a frame.
+pub const FRAME_KEYS: &[&str] = &[NAME, PARENT, G0];
 /// `scalar = f32`.
 pub const SCALAR: &str = "scalar";
 /// `snap = 1e-9`.
@@ -21,6 +28,9 @@ pub const URDF: &str = "urdf";
 pub const BASE: &str = "base";
 /// `tip = "tool0"`: the URDF link the chain ends at (its frame is the tool frame).
 pub const TIP: &str = "tip";
+/// `frames = ["left_hand", "head"]`: the URDF links of a tree's frames (with
+/// `base`, in place of `tip`).
+pub const FRAMES: &str = "frames";
 /// `file = "arm.toml"`: the chain from a TOML file in the run-time evaluator's schema.
 pub const FILE: &str = "file";
 /// `normalize_axes`: axes whose norm is within [`NORMALIZE_TOLERANCE`] of 1
@@ -56,17 +66,19 @@ pub const CHAIN_ITEMS: &[&str] = &[
     PRISMATIC,
     HELICAL,
     G0,
+    FRAME,
     SCALAR,
     SNAP,
     NORMALIZE_AXES,
     URDF,
     BASE,
     TIP,
+    FRAMES,
     FILE,
     ANALYTIC_IK,
 ];
 /// The items that name a file describing the chain.
-pub const FILE_ITEMS: &[&str] = &[URDF, BASE, TIP, FILE];
+pub const FILE_ITEMS: &[&str] = &[URDF, BASE, TIP, FRAMES, FILE];
 /// The keys of g0.
 pub const G0_KEYS: &[&str] = &[ROTATION, TRANSLATION];
 /// The scalar types.

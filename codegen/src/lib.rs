@@ -128,6 +128,26 @@ pub fn try_derive(
              e.g. #[chain(revolute(omega = [0, 0, 1], q = [0, 0, 0]))]",
         );
     }
+    if !raw.tree_frames.is_empty() && !raw.is_from_file() {
+        let call_site = proc_macro2::Span::call_site();
+        return match validate::validate_tree(&ctxt, &raw, &fields, call_site) {
+            Some(tree) if !ctxt.has_errors() => {
+                let tokens = expand::tree_impl(&target, &tree);
+                Ok(quote::quote!(const _: () = { #tokens };))
+            }
+            _ => Err(ctxt.into_errors()),
+        };
+    }
+    if raw.frames.is_some() || source::names_a_toml_tree(&raw, manifest_dir) {
+        return match source::tree_from_attribute(&ctxt, &raw, manifest_dir) {
+            Some((tree, path)) if !ctxt.has_errors() => {
+                let tokens = expand::tree_impl(&target, &tree);
+                let tracked = tracked_file(Some(path));
+                Ok(quote::quote!(const _: () = { #tracked #tokens };))
+            }
+            _ => Err(ctxt.into_errors()),
+        };
+    }
     let (chain, tracked) = if raw.is_from_file() {
         match source::chain_from_attribute(&ctxt, &raw, manifest_dir) {
             Some((chain, path)) => (Some(chain), Some(path)),
@@ -146,18 +166,21 @@ pub fn try_derive(
                     Err(error) => return Err(vec![error]),
                 }
             }
-            // Cargo rebuilds a crate when a file it includes changes: so
-            // editing the description file regenerates the code.
-            let tracked = tracked
-                .and_then(|path| std::path::absolute(path).ok())
-                .and_then(|path| path.to_str().map(str::to_string))
-                .map(|path| {
-                    quote::quote!(
-                        const _: &[u8] = ::core::include_bytes!(#path);
-                    )
-                });
+            let tracked = tracked_file(tracked);
             Ok(quote::quote!(const _: () = { #tracked #tokens };))
         }
         _ => Err(ctxt.into_errors()),
     }
+}
+
+/// `include_bytes!` of the description file: Cargo rebuilds a crate when a
+/// file it includes changes, so editing the file regenerates the code.
+fn tracked_file(path: Option<std::path::PathBuf>) -> Option<TokenStream> {
+    path.and_then(|path| std::path::absolute(path).ok())
+        .and_then(|path| path.to_str().map(str::to_string))
+        .map(|path| {
+            quote::quote!(
+                const _: &[u8] = ::core::include_bytes!(#path);
+            )
+        })
 }

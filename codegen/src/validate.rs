@@ -14,8 +14,10 @@ use crate::model::{Chain, HomePose, Joint, Motion, Parameter, ScalarType, Term, 
 use crate::parse::{JointKind, KeyValue, RawChain, RawHomePose, RawJoint};
 
 pub mod file;
+pub mod tree;
 
-pub use file::{validate_description, Settings};
+pub use file::{validate_description, validate_tree_description, Settings};
+pub use tree::validate_tree;
 
 /// A field of the robot struct.
 pub struct Field<'a> {
@@ -33,24 +35,12 @@ pub fn validate(
     fields: &[Field],
     call_site: proc_macro2::Span,
 ) -> Option<Chain> {
-    let mut validator = Validator {
-        ctxt,
-        fields,
-        scalar: ScalarType::F64,
-        snap: attr::DEFAULT_SNAP,
-        normalize_axes: raw.normalize_axes.is_some(),
-        parameters: Vec::new(),
-        checked_fields: Vec::new(),
-    };
-    if let Some(scalar) = &raw.scalar {
-        validator.scalar = validator.check_scalar(scalar).unwrap_or(ScalarType::F64);
-    }
-    if let Some(snap) = &raw.snap {
-        validator.snap = validator.check_snap(snap).unwrap_or(attr::DEFAULT_SNAP);
-    }
+    let mut validator = Validator::new(ctxt, fields);
+    validator.settings(raw);
     if raw.span.is_some() && !raw.has_unknown_items {
         check_has_joints(ctxt, raw, call_site);
     }
+    check_no_parent_in_a_chain(ctxt, raw);
     let joints: Vec<Option<Joint>> = raw
         .joints
         .iter()
@@ -87,6 +77,20 @@ fn check_has_joints(ctxt: &Ctxt, raw: &RawChain, call_site: proc_macro2::Span) {
     }
 }
 
+/// `parent = ".."` mounts a joint in a tree: without `frame(..)` items
+/// there is no tree, and a chain's joints follow each other.
+fn check_no_parent_in_a_chain(ctxt: &Ctxt, raw: &RawChain) {
+    for joint in &raw.joints {
+        if let Some(parent) = &joint.parent {
+            ctxt.error_spanned_by(
+                &parent.key,
+                "`parent` mounts a joint in a tree; list the tree's frames with \
+                 `frame(name = \"..\", parent = \"..\", g0(..))`, or remove `parent`",
+            );
+        }
+    }
+}
+
 struct Validator<'c, 'f> {
     ctxt: &'c Ctxt,
     fields: &'f [Field<'f>],
@@ -103,6 +107,32 @@ fn joint_label(index: usize, name: Option<&str>) -> String {
     match name {
         Some(name) => format!("joint {} (`{name}`)", index + 1),
         None => format!("joint {}", index + 1),
+    }
+}
+
+impl<'c, 'f> Validator<'c, 'f> {
+    /// A validator with the default scalar and snapping threshold.
+    fn new(ctxt: &'c Ctxt, fields: &'f [Field<'f>]) -> Self {
+        Validator {
+            ctxt,
+            fields,
+            scalar: ScalarType::F64,
+            snap: attr::DEFAULT_SNAP,
+            normalize_axes: false,
+            parameters: Vec::new(),
+            checked_fields: Vec::new(),
+        }
+    }
+
+    /// `scalar = ..`, `snap = ..` and `normalize_axes` of `raw`, checked.
+    fn settings(&mut self, raw: &RawChain) {
+        self.normalize_axes = raw.normalize_axes.is_some();
+        if let Some(scalar) = &raw.scalar {
+            self.scalar = self.check_scalar(scalar).unwrap_or(ScalarType::F64);
+        }
+        if let Some(snap) = &raw.snap {
+            self.snap = self.check_snap(snap).unwrap_or(attr::DEFAULT_SNAP);
+        }
     }
 }
 
@@ -718,26 +748,59 @@ fn determinant(m: &[[f64; 3]; 3]) -> f64 {
 /// `scalar = ..` and `snap = ..` of the attribute, checked as for a chain
 /// written in the attribute.
 pub fn settings(ctxt: &Ctxt, raw: &RawChain) -> Settings {
-    let mut validator = Validator {
-        ctxt,
-        fields: &[],
-        scalar: ScalarType::F64,
-        snap: attr::DEFAULT_SNAP,
-        normalize_axes: false,
-        parameters: Vec::new(),
-        checked_fields: Vec::new(),
-    };
-    let mut settings = Settings {
-        normalize_axes: raw.normalize_axes.is_some(),
-        ..Settings::default()
-    };
-    if let Some(scalar) = &raw.scalar {
-        settings.scalar = validator.check_scalar(scalar).unwrap_or(ScalarType::F64);
+    let mut validator = Validator::new(ctxt, &[]);
+    validator.settings(raw);
+    Settings {
+        scalar: validator.scalar,
+        snap: validator.snap,
+        normalize_axes: validator.normalize_axes,
     }
-    if let Some(snap) = &raw.snap {
-        settings.snap = validator.check_snap(snap).unwrap_or(attr::DEFAULT_SNAP);
+}
+
+/// `frames = ["link", ..]` is a non-empty array of string literals, each
+/// link once.
+fn check_frames<'a>(ctxt: &Ctxt, kv: &'a KeyValue<Expr>) -> Option<Vec<&'a syn::LitStr>> {
+    let example = "e.g. `frames = [\"left_hand\", \"right_hand\"]`";
+    let Some(array) = as_array(&kv.value) else {
+        ctxt.error_spanned_by(
+            &kv.value,
+            format!("`frames` must be an array of link names, {example}"),
+        );
+        return None;
+    };
+    if array.elems.is_empty() {
+        ctxt.error_spanned_by(
+            &kv.value,
+            format!("`frames` lists no link; name at least one, {example}"),
+        );
+        return None;
     }
-    settings
+    let mut links: Vec<&syn::LitStr> = Vec::new();
+    let mut ok = true;
+    for element in &array.elems {
+        match element {
+            Expr::Lit(syn::ExprLit {
+                lit: Lit::Str(lit), ..
+            }) => {
+                if links.iter().any(|seen| seen.value() == lit.value()) {
+                    ctxt.error_spanned_by(
+                        lit,
+                        format!("link `{}` is listed twice in `frames`", lit.value()),
+                    );
+                    ok = false;
+                }
+                links.push(lit);
+            }
+            other => {
+                ctxt.error_spanned_by(
+                    other,
+                    format!("`frames` lists link names as string literals, {example}"),
+                );
+                ok = false;
+            }
+        }
+    }
+    ok.then_some(links)
 }
 
 /// The description file an attribute names, with the links of a URDF.
@@ -750,6 +813,8 @@ pub enum FileSource<'a> {
         base: Option<&'a syn::LitStr>,
         /// `tip`, if given.
         tip: Option<&'a syn::LitStr>,
+        /// The links of `frames = [..]`, if given (a tree; then `tip` is not).
+        frames: Option<Vec<&'a syn::LitStr>>,
     },
     /// `file = ".."`.
     Toml {
@@ -796,14 +861,28 @@ pub fn check_file_source<'a>(ctxt: &Ctxt, raw: &'a RawChain) -> Option<FileSourc
         string(&raw.base),
         string(&raw.tip),
     );
+    let frames = raw.frames.as_ref().map(|kv| check_frames(ctxt, kv));
     let mut ok = true;
+    if let (Some(_), Some(frames)) = (&raw.tip, &raw.frames) {
+        ctxt.error_spanned_by(
+            &frames.key,
+            "`frames` and `tip` both name where the chain ends; keep `tip` for one serial \
+             chain, or `frames` for a tree of frames",
+        );
+        ok = false;
+    }
     if raw.urdf.is_none() {
-        for kv in [&raw.base, &raw.tip].into_iter().flatten() {
+        for kv in [&raw.base, &raw.tip, &raw.frames].into_iter().flatten() {
             ctxt.error_spanned_by(
                 &kv.key,
                 format!(
-                    "`{}` names a link of a URDF; it needs `urdf = \"...\"`",
-                    kv.key
+                    "`{}` names {} of a URDF; it needs `urdf = \"...\"`",
+                    kv.key,
+                    if kv.key == attr::FRAMES {
+                        "links"
+                    } else {
+                        "a link"
+                    }
                 ),
             );
             ok = false;
@@ -817,7 +896,7 @@ pub fn check_file_source<'a>(ctxt: &Ctxt, raw: &'a RawChain) -> Option<FileSourc
         );
         ok = false;
     }
-    if !raw.joints.is_empty() || raw.home_pose.is_some() {
+    if !raw.joints.is_empty() || raw.home_pose.is_some() || !raw.tree_frames.is_empty() {
         ctxt.error_spanned_by(
             &named.value,
             format!(
@@ -836,6 +915,10 @@ pub fn check_file_source<'a>(ctxt: &Ctxt, raw: &'a RawChain) -> Option<FileSourc
             path,
             base: base?,
             tip: tip?,
+            frames: match frames {
+                Some(frames) => Some(frames?),
+                None => None,
+            },
         }),
         (None, Some(path)) => Some(FileSource::Toml { path }),
         (None, None) => None,

@@ -8,9 +8,11 @@ pub mod derivatives;
 pub mod graph;
 pub mod kinematics;
 pub mod lie;
+pub mod tree;
 
 pub use derivatives::{
     column_nodes, Derivatives, Hessians, BODY_ROUTES, FIRST_RATE, MAX_HESSIAN_JOINTS,
 };
 pub use graph::{Graph, Node, NodeId, OpCount};
 pub use kinematics::{BodyJacobianRoute, Kinematics, PoseRoute};
+pub use tree::{MimicAngle, TreeKinematics};
