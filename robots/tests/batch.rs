@@ -152,7 +152,7 @@ fn f32_lanes_agree_with_the_evaluator() {
 
     let evaluator = Ur5.to_poe_chain().unwrap();
     let first_eight = |x: [f32; 16]| -> [f32; 8] { core::array::from_fn(|k| x[k]) };
-    check(|x| WideF32x8(wide::f32x8::new(first_eight(x))), &evaluator);
+    check(|x| WideF32x8(wide::f32x8::from(first_eight(x))), &evaluator);
     check(|x| AutoF32x8::from(first_eight(x)), &evaluator);
     check(AutoF32x16::from, &evaluator);
 }

@@ -33,7 +33,7 @@ pub(crate) trait BatchLanes: SimdReal + SimdValue<Element = f64> {
 impl BatchLanes for WideF64x4 {
     #[inline(always)]
     fn gather(lane: impl Fn(usize) -> f64) -> Self {
-        WideF64x4(wide::f64x4::new(core::array::from_fn(lane)))
+        WideF64x4(wide::f64x4::from(core::array::from_fn(lane)))
     }
 }
 

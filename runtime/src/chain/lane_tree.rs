@@ -303,7 +303,9 @@ mod tests {
             let thetas: [[f64; 4]; 4] =
                 core::array::from_fn(|_| core::array::from_fn(|_| rng.uniform(-3.0, 3.0)));
             let lanes: [WideF64x4; 4] = core::array::from_fn(|joint| {
-                WideF64x4(wide::f64x4::new(core::array::from_fn(|k| thetas[k][joint])))
+                WideF64x4(wide::f64x4::from(core::array::from_fn(|k| {
+                    thetas[k][joint]
+                })))
             });
             let poses = tree.frame_poses_lanes(&lanes);
             let jacobians = tree.frame_spatial_jacobians_lanes(&lanes);

@@ -137,7 +137,7 @@ mod tests {
                 let width = [1.0, 7.0, 100.0, 2e5][round % 4];
                 (2.0 * u - 1.0) * width
             });
-            let (s, c) = WideF64x4(wide::f64x4::new(xs)).simd_sin_cos_of();
+            let (s, c) = WideF64x4(wide::f64x4::from(xs)).simd_sin_cos_of();
             for (k, &x) in xs.iter().enumerate() {
                 let (es, ec) = x.sin_cos();
                 worst = worst
@@ -151,7 +151,7 @@ mod tests {
     #[test]
     fn f32_lanes_sin_cos_are_accurate() {
         let xs = [-3.0f32, -0.5, 0.0, 0.25, 1.0, 2.0, 3.1, 6.2];
-        let (s, c) = WideF32x8(wide::f32x8::new(xs)).simd_sin_cos_of();
+        let (s, c) = WideF32x8(wide::f32x8::from(xs)).simd_sin_cos_of();
         for (k, &x) in xs.iter().enumerate() {
             let (es, ec) = (f64::from(x).sin(), f64::from(x).cos());
             assert!((f64::from(s.extract(k)) - es).abs() < 3e-7, "sin {x}");
@@ -161,7 +161,7 @@ mod tests {
 
     #[test]
     fn special_lanes_fall_back() {
-        let x = WideF64x4(wide::f64x4::new([f64::NAN, 1e9, 0.5, -2.0]));
+        let x = WideF64x4(wide::f64x4::from([f64::NAN, 1e9, 0.5, -2.0]));
         let (s, c) = x.simd_sin_cos_of();
         assert!(s.extract(0).is_nan());
         assert_eq!(s.extract(1), 1e9f64.sin_cos_of().0);
