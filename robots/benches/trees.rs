@@ -5,8 +5,10 @@
 //! configurations drawn within the joint limits:
 //! - G1 (29 joints, five frames): `floor`, 29 `f64::sin_cos` calls; the
 //!   generated `frame_poses`, `frame_spatial_jacobians`,
-//!   `frame_poses + frame_spatial_jacobians` and `frame_kinematics` (poses,
-//!   J^s and J^b); the run-time `PoeTree` computing all three;
+//!   `frame_poses_and_spatial_jacobians` (both in one pass),
+//!   `frame_poses + frame_spatial_jacobians` (two calls) and
+//!   `frame_kinematics` (poses, J^s and J^b); the run-time `PoeTree`
+//!   computing all three;
 //! - Panda: all eight link frames' poses (`PandaLinks::frame_poses`) against
 //!   the tool pose alone (the serial chain of the same URDF to
 //!   `panda_link8`), and the floor of 7 `sin_cos`.
@@ -62,6 +64,13 @@ fn g1(c: &mut Criterion) {
         b.iter(|| {
             for theta in &inputs {
                 black_box(G1.frame_spatial_jacobians(black_box(theta)));
+            }
+        })
+    });
+    group.bench_function("generated/frame_poses_and_spatial_jacobians", |b| {
+        b.iter(|| {
+            for theta in &inputs {
+                black_box(G1.frame_poses_and_spatial_jacobians(black_box(theta)));
             }
         })
     });

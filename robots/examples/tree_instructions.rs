@@ -3,7 +3,7 @@
 //!
 //! ```sh
 //! cargo build --release -p screwgen-robots --example tree_instructions
-//! for what in none floor poses spatial poses+spatial all evaluator panda-tool panda-links; do
+//! for what in none floor poses spatial poses-and-spatial poses+spatial all evaluator panda-tool panda-links; do
 //!   valgrind --tool=callgrind --callgrind-out-file=/dev/null \
 //!     target/release/examples/tree_instructions $what 2>&1 | grep "Collected"
 //! done
@@ -53,6 +53,7 @@ fn main() {
                 black_box(G1.frame_poses(theta));
                 black_box(G1.frame_spatial_jacobians(theta));
             }
+            "poses-and-spatial" => drop(black_box(G1.frame_poses_and_spatial_jacobians(theta))),
             "all" => drop(black_box(G1.frame_kinematics(theta))),
             "evaluator" => drop(black_box(evaluator.frame_kinematics(theta))),
             "panda-tool" => drop(black_box(PandaTool.forward_kinematics(panda))),

@@ -119,11 +119,24 @@ fn check<T, const N: usize, const F: usize>(
         tree.frame_spatial_jacobians(theta),
         tree.frame_body_jacobians(theta),
     );
+    let (both_poses, both_spatial) = tree.frame_poses_and_spatial_jacobians(theta);
     for k in 0..F {
         let what = |s: &str| format!("frame {k}: {s}");
         let g = all[k].pose.to_homogeneous();
         assert_close(&g, &expected[k].pose.to_homogeneous(), 1e-12, &what("pose"));
         assert_close(&poses[k].to_homogeneous(), &g, 1e-15, &what("frame_poses"));
+        assert_close(
+            &both_poses[k].to_homogeneous(),
+            &g,
+            1e-15,
+            &what("frame_poses_and_spatial_jacobians: pose"),
+        );
+        assert_close(
+            &both_spatial[k],
+            &expected[k].spatial_jacobian,
+            1e-12,
+            &what("frame_poses_and_spatial_jacobians: J^s"),
+        );
         assert_close(
             &all[k].spatial_jacobian,
             &expected[k].spatial_jacobian,

@@ -201,6 +201,39 @@ pub trait Tree<const N: usize, const F: usize> {
         })
     }
 
+    /// g_k(θ) and J^s_k(θ) of every frame in one pass: what a controller or a
+    /// planner's collision and reach checks use, without the J^b of
+    /// [`Tree::frame_kinematics`]. The default calls [`Tree::frame_poses`]
+    /// and [`Tree::frame_spatial_jacobians`]; the derive computes both
+    /// together, sharing every prefix product.
+    ///
+    /// # Example
+    ///
+    /// ```
+    /// use screwgen::{Joint, PoeTree, Se3, Tree, TreeFrame, TreeJoint};
+    /// use screwgen::nalgebra::Vector3;
+    ///
+    /// let tree = PoeTree::<f64, 1, 2>::new(
+    ///     [TreeJoint::new(Joint::revolute(Vector3::z(), Vector3::zeros()), None)],
+    ///     [
+    ///         TreeFrame::new(Some(0), Se3::identity()),
+    ///         TreeFrame::new(None, Se3::identity()),
+    ///     ],
+    /// )?;
+    /// let (poses, spatial) = tree.frame_poses_and_spatial_jacobians(&[0.4]);
+    /// assert_eq!(poses, tree.frame_poses(&[0.4]));
+    /// assert_eq!(spatial, tree.frame_spatial_jacobians(&[0.4]));
+    /// // The second frame sits on the base: no joint moves it.
+    /// assert_eq!(spatial[1].amax(), 0.0);
+    /// # Ok::<(), screwgen::TreeError>(())
+    /// ```
+    fn frame_poses_and_spatial_jacobians(
+        &self,
+        theta: &[Self::Scalar; N],
+    ) -> ([Se3<Self::Scalar>; F], [SMatrix<Self::Scalar, 6, N>; F]) {
+        (self.frame_poses(theta), self.frame_spatial_jacobians(theta))
+    }
+
     /// g_k(θ) of frame `frame` alone. The default takes it from
     /// [`Tree::frame_poses`]; implementations compute only its path.
     ///
