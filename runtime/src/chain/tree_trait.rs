@@ -227,6 +227,8 @@ pub trait Tree<const N: usize, const F: usize> {
     /// assert_eq!(spatial[1].amax(), 0.0);
     /// # Ok::<(), screwgen::TreeError>(())
     /// ```
+    // The pair reads plainer than an alias named for it.
+    #[allow(clippy::type_complexity)]
     fn frame_poses_and_spatial_jacobians(
         &self,
         theta: &[Self::Scalar; N],
