@@ -93,6 +93,6 @@ pub use lbr_iiwa_14_r820::LbrIiwa14R820;
 pub use panda::Panda;
 pub use planar_rr::PlanarRR;
 pub use stanford::StanfordArm;
-pub use trees::{PandaLinks, Robotiq2f85, G1};
+pub use trees::{Baxter, PandaLinks, Robotiq2f85, G1};
 pub use ur10::Ur10;
 pub use ur5::Ur5;

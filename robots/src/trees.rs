@@ -98,3 +98,30 @@ pub struct PandaLinks;
     ]
 )]
 pub struct Robotiq2f85;
+
+/// Baxter (Rethink Robotics), a dual-arm robot: both grippers and the head
+/// on one torso, 15 joints (`head_pan`, then the right arm's seven, then the
+/// left arm's, in file order), from `urdf/baxter.urdf` (a kinematics-only
+/// extract of `RethinkRobotics/baxter_common`, BSD). The arms share no
+/// joint, so each gripper's Jacobian is zero in the other arm's columns and
+/// in the head's: the two hands can be driven as one stacked system (see
+/// [`screwgen::Tree`]).
+///
+/// ```
+/// use screwgen::Tree;
+/// use screwgen_robots::Baxter;
+///
+/// assert_eq!(Baxter::DOF, 15);
+/// assert_eq!(Baxter::JOINT_NAMES[0], "head_pan");
+/// let [right, left, _head] = Baxter.frame_spatial_jacobians(&[0.2; 15]);
+/// // Column 1 is right_s0, column 8 left_s0.
+/// assert!(right.column(1).amax() > 0.0 && right.column(8).amax() == 0.0);
+/// assert!(left.column(8).amax() > 0.0 && left.column(1).amax() == 0.0);
+/// ```
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash, Kinematics)]
+#[chain(
+    urdf = "urdf/baxter.urdf",
+    base = "base",
+    frames = ["right_gripper", "left_gripper", "head"]
+)]
+pub struct Baxter;

@@ -6,8 +6,9 @@
 
   Extracted from ravens/environments/assets/ur5/gripper/robotiq_2f_85.urdf of
   the repository google-research/ravens (https://github.com/google-research/ravens),
-  commit f15778f57a7cc17236bfa2585db01c1fe84d9ff3, Apache-2.0 license,
-  Copyright Google LLC (itself generated from a Robotiq xacro). Joint and link
+  commit f15778f57a7cc17236bfa2585db01c1fe84d9ff3, under the repository's
+  Apache-2.0 license (its source files read "Copyright 2021 The Ravens
+  Authors"); the model itself was generated from a Robotiq xacro. Joint and link
   names, the order of the elements, and every number are as published.
 
   One actuated joint, robotiq_2f_85_right_driver_joint; the five other moving
