@@ -345,6 +345,18 @@ fn tree_stub(target: &Target, shape: &TreeShape) -> TokenStream {
                 ::core::unreachable!()
             }
         }
+
+        #private::simd_lanes! {
+            #[automatically_derived]
+            impl #impl_generics #private::LaneTree<#dof, #frames> for #ident #type_generics #where_clause {
+                fn frame_poses_lanes<T: #private::SimdReal>(&self, _: &[T; #dof]) -> [#private::LanePose<T>; #frames] {
+                    ::core::unreachable!()
+                }
+                fn frame_spatial_jacobians_lanes<T: #private::SimdReal>(&self, _: &[T; #dof]) -> [#private::SMatrix<T, 6, #dof>; #frames] {
+                    ::core::unreachable!()
+                }
+            }
+        }
     };
     let frame_names = match &shape.frames {
         Some(names) => quote!(pub const FRAME_NAMES: [&'static str; #frames] = [#(#names),*];),

@@ -7,7 +7,8 @@
 //!   at a time (`scalar`), and `forward_kinematics_batch_with` /
 //!   `spatial_jacobian_batch_with` at every `SimdLevel` this CPU runs
 //!   (`portable`: `wide`'s f64x4 as compiled, `avx2`, `avx512`);
-//! - Panda's seven link frames and flange (a run-time `PoeTree`):
+//! - Panda's seven link frames and flange, as a run-time `PoeTree` and as
+//!   the generated `PandaLinks` (`panda_link1` to `panda_link8`):
 //!   `Tree::frame_poses` one configuration at a time and `frame_poses_batch_with`
 //!   at every level;
 //! - the rayon variants (`_par`) on 65536 configurations against the serial
@@ -97,10 +98,13 @@ fn bench_chain<const N: usize>(
     group.finish();
 }
 
-fn bench_frames(c: &mut Criterion, tree: &PoeTree<f64, 7, 8>) {
+fn bench_frames<R>(c: &mut Criterion, name: &str, tree: &R)
+where
+    R: screwgen::LaneTree<7, 8> + Tree<7, 8, Scalar = f64> + Sync,
+{
     let thetas = configurations(&tree.joint_limits(), BATCH);
     let mut poses = vec![[Se3::identity(); 8]; BATCH];
-    let mut group = c.benchmark_group("Panda frames");
+    let mut group = c.benchmark_group(name);
     group.throughput(Throughput::Elements(BATCH as u64));
     group.bench_function("frames/scalar", |b| {
         b.iter(|| {
@@ -118,7 +122,7 @@ fn bench_frames(c: &mut Criterion, tree: &PoeTree<f64, 7, 8>) {
 
     let thetas = configurations(&tree.joint_limits(), LARGE);
     let mut poses = vec![[Se3::identity(); 8]; LARGE];
-    let mut group = c.benchmark_group("Panda frames threads");
+    let mut group = c.benchmark_group(format!("{name} threads"));
     group.throughput(Throughput::Elements(LARGE as u64));
     group.bench_function("frames/serial", |b| {
         b.iter(|| frame_poses_batch(tree, black_box(&thetas), &mut poses))
@@ -144,6 +148,7 @@ fn print_table() {
         ("Panda", "g_e"),
         ("Panda", "J^s"),
         ("Panda frames", "frames"),
+        ("PandaLinks frames", "frames"),
     ] {
         let scalar = median_ns(group, &format!("{what}/scalar"), BATCH);
         let cells: Vec<String> = ["scalar", "portable", "avx2", "avx512"]
@@ -167,6 +172,7 @@ fn print_table() {
         ("Panda threads", "g_e"),
         ("Panda threads", "J^s"),
         ("Panda frames threads", "frames"),
+        ("PandaLinks frames threads", "frames"),
     ] {
         let cell = |id: &str| {
             median_ns(group, &format!("{what}/{id}"), LARGE)
@@ -186,7 +192,12 @@ fn main() {
         lanes::link_frames(&Panda.to_poe_chain().expect("Panda is a valid chain"));
     bench_chain(&mut criterion, "UR5", &Ur5);
     bench_chain(&mut criterion, "Panda", &Panda);
-    bench_frames(&mut criterion, &tree);
+    bench_frames(&mut criterion, "Panda frames", &tree);
+    bench_frames(
+        &mut criterion,
+        "PandaLinks frames",
+        &screwgen_robots::PandaLinks,
+    );
     criterion.final_summary();
     print_table();
 }

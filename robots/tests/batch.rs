@@ -191,3 +191,82 @@ fn tree_batches_agree_at_every_level() {
         }
     }
 }
+
+/// Every frame of a generated tree in lanes, at every level, against the
+/// same tree's generated scalar code (to 1e-12: the same expressions, other
+/// instructions and the lane sin/cos) and against the run-time `PoeTree` the
+/// derive also builds (`to_poe_tree`: the loop evaluator, to 1e-10: its
+/// products run in another order, which a 15-joint Baxter arm of 1.2 m
+/// shows at 1e-11); `theta` drawn in ±π.
+fn generated_tree_agrees<R, const N: usize, const F: usize, const J: usize>(
+    name: &str,
+    tree: &R,
+    reference: &screwgen::PoeTree<f64, N, F, J>,
+) where
+    R: screwgen::LaneTree<N, F> + screwgen::Tree<N, F, Scalar = f64>,
+{
+    let mut state = 0x9e37_79b9_u64;
+    let mut next = || {
+        state = state
+            .wrapping_mul(6_364_136_223_846_793_005)
+            .wrapping_add(1_442_695_040_888_963_407);
+        ((state >> 11) as f64 / (1u64 << 53) as f64 - 0.5) * 2.0 * std::f64::consts::PI
+    };
+    for level in levels() {
+        for count in LENGTHS {
+            let thetas: Vec<[f64; N]> = (0..count)
+                .map(|_| core::array::from_fn(|_| next()))
+                .collect();
+            let mut poses = vec![[Se3::identity(); F]; count];
+            let mut jacobians = vec![[SMatrix::<f64, 6, N>::zeros(); F]; count];
+            screwgen::frame_poses_batch_with(level, tree, &thetas, &mut poses).unwrap();
+            screwgen::frame_spatial_jacobians_batch_with(level, tree, &thetas, &mut jacobians)
+                .unwrap();
+            for (c, theta) in thetas.iter().enumerate() {
+                let scalar = screwgen::Tree::frame_poses_and_spatial_jacobians(tree, theta);
+                let independent = screwgen::Tree::frame_kinematics(reference, theta);
+                for k in 0..F {
+                    let pose = poses[c][k].to_homogeneous();
+                    let errors = [
+                        (pose - scalar.0[k].to_homogeneous()).amax(),
+                        (jacobians[c][k] - scalar.1[k]).amax(),
+                    ];
+                    assert!(
+                        errors.iter().all(|&e| e < 1e-12),
+                        "{name} at {}, frame {k}: off the scalar code by {errors:?}",
+                        level.name()
+                    );
+                    let errors = [
+                        (pose - independent[k].pose.to_homogeneous()).amax(),
+                        (jacobians[c][k] - independent[k].spatial_jacobian).amax(),
+                    ];
+                    assert!(
+                        errors.iter().all(|&e| e < 1e-10),
+                        "{name} at {}, frame {k}: off the PoeTree by {errors:?}",
+                        level.name()
+                    );
+                }
+            }
+        }
+    }
+}
+
+/// The derive's `LaneTree` for whole robots: the Panda's eight link frames,
+/// the G1's five frames, Baxter's two grippers and head, and the Robotiq
+/// gripper's mimic joints (multipliers ±1 in lanes).
+#[test]
+fn generated_trees_in_lanes_agree_at_every_level() {
+    use screwgen_robots::{Baxter, PandaLinks, Robotiq2f85, G1};
+    generated_tree_agrees(
+        "PandaLinks",
+        &PandaLinks,
+        &PandaLinks.to_poe_tree().unwrap(),
+    );
+    generated_tree_agrees("G1", &G1, &G1.to_poe_tree().unwrap());
+    generated_tree_agrees("Baxter", &Baxter, &Baxter.to_poe_tree().unwrap());
+    generated_tree_agrees(
+        "Robotiq2f85",
+        &Robotiq2f85,
+        &Robotiq2f85.to_poe_tree().unwrap(),
+    );
+}

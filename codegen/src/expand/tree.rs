@@ -19,6 +19,9 @@ struct TreeFunctions {
     poses_and_spatial: FunctionBody,
     body: FunctionBody,
     all: FunctionBody,
+    /// `frame_poses_lanes` and `frame_spatial_jacobians_lanes` (`LaneTree`).
+    poses_lanes: FunctionBody,
+    spatial_lanes: FunctionBody,
 }
 
 impl TreeFunctions {
@@ -35,12 +38,17 @@ impl TreeFunctions {
         let render = |outputs: &[crate::symbolic::NodeId]| {
             render_body(&graph, signature, outputs, Numbers::Scalar)
         };
+        let lanes = |outputs: &[crate::symbolic::NodeId]| {
+            render_body(&graph, signature, outputs, Numbers::Lanes)
+        };
         Self {
             poses: render(&poses),
             spatial: render(&spatial),
             poses_and_spatial: render(&poses_and_spatial),
             body: render(&body),
             all: render(&all),
+            poses_lanes: lanes(&poses),
+            spatial_lanes: lanes(&spatial),
         }
     }
 }
@@ -139,6 +147,39 @@ pub fn tree_impl(target: &Target, tree: &Tree) -> TokenStream {
         functions.all.cost
     );
     let inherent = inherent_items(target, tree);
+    let poses_lanes_body = &functions.poses_lanes.statements;
+    let poses_lanes_value = functions.poses_lanes.outputs.chunks(12).map(|outputs| {
+        let (rotation, translation) = outputs.split_at(9);
+        quote! {
+            sg::LanePose {
+                rotation: sg::Matrix3::new(#(#rotation),*),
+                translation: sg::Vector3::new(#(#translation),*),
+            }
+        }
+    });
+    let spatial_lanes_body = &functions.spatial_lanes.statements;
+    let spatial_lanes_value = jacobians(&functions.spatial_lanes.outputs);
+    // Kept only when screwgen has `simd`; `inline(always)` so that each
+    // batch kernel compiles them for its own instructions (AVX2, AVX-512).
+    let lanes = quote! {
+        sg::simd_lanes! {
+            #[allow(clippy::approx_constant, clippy::excessive_precision)]
+            #[automatically_derived]
+            impl #impl_generics sg::LaneTree<#dof, #frames> for #ident #type_generics #where_clause {
+                #[inline(always)]
+                fn frame_poses_lanes<T: sg::SimdReal>(&self, theta: &[T; #dof]) -> [sg::LanePose<T>; #frames] {
+                    #poses_lanes_body
+                    [#(#poses_lanes_value),*]
+                }
+
+                #[inline(always)]
+                fn frame_spatial_jacobians_lanes<T: sg::SimdReal>(&self, theta: &[T; #dof]) -> [sg::SMatrix<T, 6, #dof>; #frames] {
+                    #spatial_lanes_body
+                    [#(#spatial_lanes_value),*]
+                }
+            }
+        }
+    };
     quote! {
         use ::screwgen::__private as sg;
 
@@ -193,6 +234,8 @@ pub fn tree_impl(target: &Target, tree: &Tree) -> TokenStream {
                 [#(#limits),*]
             }
         }
+
+        #lanes
     }
 }
 
