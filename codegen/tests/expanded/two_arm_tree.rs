@@ -308,4 +308,75 @@ const _: () = {
             ]
         }
     }
+    sg::simd_lanes! {
+        #[allow(clippy::approx_constant, clippy::excessive_precision)]
+        #[automatically_derived]
+        impl sg::LaneTree<3, 2> for TwoArms {
+            #[inline(always)]
+            fn frame_poses_lanes<T: sg::SimdReal>(
+                &self,
+                theta: &[T; 3],
+            ) -> [sg::LanePose<T>; 2] {
+                let p_length: T = sg::convert::<f64, T>(self.length);
+                let k0: T = T::zero();
+                let k1: T = T::one();
+                let k2: T = sg::convert::<f64, T>(0.2);
+                let [th1, th2, th3] = *theta;
+                let (s1, c1) = sg::SimdReal::simd_sin_cos_of(th1);
+                let (s2, c2) = sg::SimdReal::simd_sin_cos_of(th2);
+                let t0 = c1 * c2;
+                let t1 = s1 * c2;
+                [
+                    sg::LanePose {
+                        rotation: sg::Matrix3::new(
+                            t0,
+                            -s1,
+                            c1 * s2,
+                            t1,
+                            c1,
+                            s1 * s2,
+                            -s2,
+                            k0,
+                            c2,
+                        ),
+                        translation: sg::Vector3::new(
+                            p_length * t0 - s1 * k2,
+                            p_length * t1 + c1 * k2,
+                            k1 - p_length * s2,
+                        ),
+                    },
+                    sg::LanePose {
+                        rotation: sg::Matrix3::new(c1, -s1, k0, s1, c1, k0, k0, k0, k1),
+                        translation: sg::Vector3::new(c1 * th3, s1 * th3, k1),
+                    },
+                ]
+            }
+            #[inline(always)]
+            fn frame_spatial_jacobians_lanes<T: sg::SimdReal>(
+                &self,
+                theta: &[T; 3],
+            ) -> [sg::SMatrix<T, 6, 3>; 2] {
+                let k0: T = T::zero();
+                let k1: T = T::one();
+                let [th1, _, _] = *theta;
+                let (s1, c1) = sg::SimdReal::simd_sin_cos_of(th1);
+                [
+                    sg::SMatrix::from_array_storage(
+                        sg::ArrayStorage([
+                            [k0, k0, k0, k0, k0, k1],
+                            [-c1, -s1, k0, -s1, c1, k0],
+                            [k0, k0, k0, k0, k0, k0],
+                        ]),
+                    ),
+                    sg::SMatrix::from_array_storage(
+                        sg::ArrayStorage([
+                            [k0, k0, k0, k0, k0, k1],
+                            [k0, k0, k0, k0, k0, k0],
+                            [c1, s1, k0, k0, k0, k0],
+                        ]),
+                    ),
+                ]
+            }
+        }
+    }
 };
