@@ -205,17 +205,12 @@ fn generated_tree_agrees<R, const N: usize, const F: usize, const J: usize>(
 ) where
     R: screwgen::LaneTree<N, F> + screwgen::Tree<N, F, Scalar = f64>,
 {
-    let mut state = 0x9e37_79b9_u64;
-    let mut next = || {
-        state = state
-            .wrapping_mul(6_364_136_223_846_793_005)
-            .wrapping_add(1_442_695_040_888_963_407);
-        ((state >> 11) as f64 / (1u64 << 53) as f64 - 0.5) * 2.0 * std::f64::consts::PI
-    };
+    let mut rng = Sampler::new(0x9e37_79b9);
+    let pi = std::f64::consts::PI;
     for level in levels() {
         for count in LENGTHS {
             let thetas: Vec<[f64; N]> = (0..count)
-                .map(|_| core::array::from_fn(|_| next()))
+                .map(|_| core::array::from_fn(|_| rng.uniform(-pi, pi)))
                 .collect();
             let mut poses = vec![[Se3::identity(); F]; count];
             let mut jacobians = vec![[SMatrix::<f64, 6, N>::zeros(); F]; count];
