@@ -55,6 +55,10 @@ pub const PITCH: &str = "pitch";
 pub const NAME: &str = "name";
 /// A joint's limits `[lower, upper]`.
 pub const LIMITS: &str = "limits";
+/// A joint's largest |θ̇| (rad/s, or m/s): `velocity_limit = v`.
+pub const VELOCITY_LIMIT: &str = "velocity_limit";
+/// A joint's largest |τ| (N·m, or N): `effort_limit = e`.
+pub const EFFORT_LIMIT: &str = "effort_limit";
 /// The rotation of g0, by rows.
 pub const ROTATION: &str = "rotation";
 /// The translation of g0.
@@ -84,12 +88,15 @@ pub const G0_KEYS: &[&str] = &[ROTATION, TRANSLATION];
 /// The scalar types.
 pub const SCALARS: &[&str] = &["f64", "f32"];
 
+/// The optional keys of every joint kind.
+const OPTIONAL_JOINT_KEYS: &[&str] = &[NAME, LIMITS, VELOCITY_LIMIT, EFFORT_LIMIT];
+
 /// The keys of each joint kind: required first, then optional.
 pub fn joint_keys(kind: &str) -> (&'static [&'static str], &'static [&'static str]) {
     match kind {
-        REVOLUTE => (&[OMEGA, Q], &[NAME, LIMITS]),
-        PRISMATIC => (&[V], &[NAME, LIMITS]),
-        HELICAL => (&[OMEGA, Q, PITCH], &[NAME, LIMITS]),
+        REVOLUTE => (&[OMEGA, Q], OPTIONAL_JOINT_KEYS),
+        PRISMATIC => (&[V], OPTIONAL_JOINT_KEYS),
+        HELICAL => (&[OMEGA, Q, PITCH], OPTIONAL_JOINT_KEYS),
         _ => (&[], &[]),
     }
 }
@@ -102,6 +109,8 @@ pub fn synonym(found: &str) -> Option<&'static str> {
         "direction" | "dir" => Some(V),
         "h" | "lead" => Some(PITCH),
         "limit" | "range" | "bounds" => Some(LIMITS),
+        "velocity" | "max_velocity" | "speed_limit" => Some(VELOCITY_LIMIT),
+        "effort" | "max_effort" | "torque_limit" | "force_limit" => Some(EFFORT_LIMIT),
         _ => None,
     }
 }
@@ -115,6 +124,8 @@ pub fn describe(key: &str) -> &'static str {
         PITCH => "pitch (metres per radian)",
         NAME => "joint's name",
         LIMITS => "joint's limits",
+        VELOCITY_LIMIT => "joint's velocity limit",
+        EFFORT_LIMIT => "joint's effort limit",
         _ => "key",
     }
 }

@@ -21,6 +21,8 @@
 //! omega = [0, 0, 1]          # unit axis ω (revolute, helical)
 //! q = [0, 0, 0]              # a point on the axis (revolute, helical)
 //! limits = [-3.14, 3.14]     # optional: [lower, upper]
+//! velocity_limit = 3.15      # optional: largest |θ̇|, rad/s (m/s if prismatic)
+//! effort_limit = 150         # optional: largest |τ|, N·m (N if prismatic)
 //!
 //! [[joints]]
 //! type = "prismatic"
@@ -149,12 +151,22 @@ pub struct JointDescription {
     pub motion: MotionDescription,
     /// `[lower, upper]`, if given.
     pub limits: Option<[f64; 2]>,
+    /// The largest |θ̇| (rad/s, or m/s), if given: TOML `velocity_limit`,
+    /// URDF `<limit velocity="..">`.
+    pub velocity_limit: Option<f64>,
+    /// The largest |τ| (N·m, or N), if given: TOML `effort_limit`, URDF
+    /// `<limit effort="..">`.
+    pub effort_limit: Option<f64>,
     /// Where the joint is written.
     pub location: Option<Location>,
     /// Where its axis or direction is written.
     pub axis_location: Option<Location>,
     /// Where its limits are written.
     pub limits_location: Option<Location>,
+    /// Where its velocity limit is written (`None`: where its limits are).
+    pub velocity_limit_location: Option<Location>,
+    /// Where its effort limit is written (`None`: where its limits are).
+    pub effort_limit_location: Option<Location>,
 }
 
 /// A chain as read from a file, base to tool.
@@ -259,6 +271,10 @@ struct JointTable {
     pitch: Option<Spanned<f64>>,
     #[serde(default)]
     limits: Option<Spanned<Vec<f64>>>,
+    #[serde(default)]
+    velocity_limit: Option<Spanned<f64>>,
+    #[serde(default)]
+    effort_limit: Option<Spanned<f64>>,
 }
 
 #[derive(Deserialize)]
@@ -495,6 +511,10 @@ fn toml_joint(
         motion,
         limits_location: joint.limits.as_ref().and_then(|l| at(l.span())),
         limits,
+        velocity_limit_location: joint.velocity_limit.as_ref().and_then(|l| at(l.span())),
+        velocity_limit: joint.velocity_limit.map(Spanned::into_inner),
+        effort_limit_location: joint.effort_limit.as_ref().and_then(|l| at(l.span())),
+        effort_limit: joint.effort_limit.map(Spanned::into_inner),
         location,
         axis_location,
     })
@@ -555,6 +575,10 @@ struct TreeJointTable {
     pitch: Option<Spanned<f64>>,
     #[serde(default)]
     limits: Option<Spanned<Vec<f64>>>,
+    #[serde(default)]
+    velocity_limit: Option<Spanned<f64>>,
+    #[serde(default)]
+    effort_limit: Option<Spanned<f64>>,
     #[serde(default)]
     parent: Option<Spanned<usize>>,
     #[serde(default)]
@@ -675,6 +699,8 @@ pub fn tree_from_toml(text: &str) -> Result<TreeDescription, Vec<Diagnostic>> {
             v: tree_joint.v,
             pitch: tree_joint.pitch,
             limits: tree_joint.limits,
+            velocity_limit: tree_joint.velocity_limit,
+            effort_limit: tree_joint.effort_limit,
         };
         if let Some(joint) = toml_joint(text, index, location, joint, &mut diagnostics) {
             joints.push(TreeJointDescription {
@@ -858,7 +884,7 @@ mod tests {
     fn names_the_line_and_what_is_wrong() {
         assert_eq!(
             errors("[[joints]]\ntype = \"revolute\"\nomega = [0, 0, 1]\nq = [0, 0, 0]\nlimit = [0, 1]\n"),
-            ["arm.toml:5:1: unknown field `limit`, expected one of `type`, `name`, `omega`, `q`, `v`, `pitch`, `limits`"]
+            ["arm.toml:5:1: unknown field `limit`, expected one of `type`, `name`, `omega`, `q`, `v`, `pitch`, `limits`, `velocity_limit`, `effort_limit`"]
         );
         assert_eq!(
             errors("[[joints]]\ntype = \"revolute\"\nomega = [0, 1]\nq = [0, 0, 0]\n"),
@@ -890,7 +916,7 @@ mod tests {
         );
         assert_eq!(
             errors("[[joints]]\ntype = \"prismatic\"\nv = [0, 0, 1]\nq = [0, 0, 0]\n"),
-            ["arm.toml:4:5: joint 1: a prismatic joint has no key `q`; expected `type`, `v`, `name` or `limits`"]
+            ["arm.toml:4:5: joint 1: a prismatic joint has no key `q`; expected `type`, `v`, `name`, `limits`, `velocity_limit` or `effort_limit`"]
         );
         assert_eq!(
             errors("[[joints]]\ntype = \"revolut\"\n"),

@@ -226,6 +226,17 @@ pub fn chain_impl(target: &Target, chain: &Chain) -> TokenStream {
         }
         None => quote!(::core::option::Option::None),
     });
+    let term = |term: &Option<Term>| term.as_ref().map(|term| term_tokens(chain, term));
+    let velocity_limits = bounds_method(
+        "joint_velocity_limits",
+        chain.scalar,
+        chain.joints.iter().map(|joint| term(&joint.velocity_limit)),
+    );
+    let effort_limits = bounds_method(
+        "joint_effort_limits",
+        chain.scalar,
+        chain.joints.iter().map(|joint| term(&joint.effort_limit)),
+    );
     quote! {
         use ::screwgen::__private as sg;
 
@@ -286,6 +297,10 @@ pub fn chain_impl(target: &Target, chain: &Chain) -> TokenStream {
                 [#(#limits),*]
             }
 
+            #velocity_limits
+
+            #effort_limits
+
             #[doc = #all_doc]
             #[inline]
             fn kinematics(&self, theta: &[#scalar; #dof]) -> #private::PoseAndJacobians<#scalar, #dof> {
@@ -298,6 +313,34 @@ pub fn chain_impl(target: &Target, chain: &Chain) -> TokenStream {
             }
 
             #derivative_items
+        }
+    }
+}
+
+/// `fn joint_velocity_limits` or `fn joint_effort_limits` (`method`) of
+/// `Chain<N>` or `Tree<N, F>`, returning `bounds` (an expression for each
+/// entry of θ, `None` where unbounded); nothing when every entry is
+/// unbounded, the trait's default.
+fn bounds_method(
+    method: &str,
+    scalar: ScalarType,
+    bounds: impl IntoIterator<Item = Option<TokenStream>>,
+) -> TokenStream {
+    let bounds: Vec<Option<TokenStream>> = bounds.into_iter().collect();
+    let dof = Literal::usize_unsuffixed(bounds.len());
+    if bounds.iter().all(Option::is_none) {
+        return TokenStream::new();
+    }
+    let method = proc_macro2::Ident::new(method, proc_macro2::Span::call_site());
+    let scalar = scalar_type(scalar);
+    let entries = bounds.iter().map(|bound| match bound {
+        Some(bound) => quote!(::core::option::Option::Some(#bound)),
+        None => quote!(::core::option::Option::None),
+    });
+    quote! {
+        #[inline]
+        fn #method(&self) -> [::core::option::Option<#scalar>; #dof] {
+            [#(#entries),*]
         }
     }
 }
@@ -552,8 +595,8 @@ fn inherent_items(target: &Target, chain: &Chain) -> TokenStream {
     }
 }
 
-/// `sg::Joint::revolute(..)` (or `prismatic`, `helical`) with its limits,
-/// for the run-time evaluators.
+/// `sg::Joint::revolute(..)` (or `prismatic`, `helical`) with its limits
+/// (position, velocity, effort), for the run-time evaluators.
 fn poe_joint_tokens(scalar: ScalarType, parameters: &[Parameter], joint: &Joint) -> TokenStream {
     let private = quote!(sg);
     let vector = |v: &[f64; 3]| {
@@ -576,13 +619,19 @@ fn poe_joint_tokens(scalar: ScalarType, parameters: &[Parameter], joint: &Joint)
             quote!(#private::Joint::helical(#axis, #point, #pitch))
         }
     };
-    match &joint.limits {
-        Some([lower, upper]) => {
-            let (lower, upper) = (term(lower), term(upper));
-            quote!(#base.with_limits(#lower, #upper))
-        }
-        None => base,
-    }
+    let limits = joint.limits.as_ref().map(|[lower, upper]| {
+        let (lower, upper) = (term(lower), term(upper));
+        quote!(.with_limits(#lower, #upper))
+    });
+    let velocity_limit = joint.velocity_limit.as_ref().map(|limit| {
+        let limit = term(limit);
+        quote!(.with_velocity_limit(#limit))
+    });
+    let effort_limit = joint.effort_limit.as_ref().map(|limit| {
+        let limit = term(limit);
+        quote!(.with_effort_limit(#limit))
+    });
+    quote!(#base #limits #velocity_limit #effort_limit)
 }
 
 /// `sg::Vector3::new(..)` of three terms.

@@ -110,6 +110,10 @@ pub struct Joint {
     pub motion: Motion,
     /// Lower and upper limit of θ (radians or metres), if given.
     pub limits: Option<[Term; 2]>,
+    /// The largest |θ̇| (rad/s, or m/s), if given; positive.
+    pub velocity_limit: Option<Term>,
+    /// The largest |τ| (N·m, or N), if given; positive.
+    pub effort_limit: Option<Term>,
 }
 
 /// The tool pose at the zero configuration, g0 = (R0, p0).

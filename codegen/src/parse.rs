@@ -62,6 +62,10 @@ pub struct RawJoint {
     pub name: Option<KeyValue<LitStr>>,
     /// `limits = [lo, hi]`.
     pub limits: Option<KeyValue<Expr>>,
+    /// `velocity_limit = v`.
+    pub velocity_limit: Option<KeyValue<Expr>>,
+    /// `effort_limit = e`.
+    pub effort_limit: Option<KeyValue<Expr>>,
     /// `parent = ".."`: the joint it is mounted on, in a tree.
     pub parent: Option<KeyValue<LitStr>>,
     /// Whether a key was reported as unknown (so a missing key would be a follow-on error).
@@ -322,6 +326,8 @@ fn parse_joint(
         pitch: None,
         name: None,
         limits: None,
+        velocity_limit: None,
+        effort_limit: None,
         parent: None,
         has_unknown_keys: false,
     };
@@ -378,6 +384,8 @@ fn parse_joint(
                     attr::Q => &mut joint.q,
                     attr::V => &mut joint.v,
                     attr::PITCH => &mut joint.pitch,
+                    attr::VELOCITY_LIMIT => &mut joint.velocity_limit,
+                    attr::EFFORT_LIMIT => &mut joint.effort_limit,
                     _ => &mut joint.limits,
                 };
                 set_once(ctxt, slot, key, value);

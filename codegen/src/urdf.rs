@@ -233,6 +233,10 @@ impl<'a, 'input> Reader<'a, 'input> {
             location: self.at(start),
             axis_location: axis_node.and_then(|n| self.at(n.range().start)),
             limits_location: limit.and_then(|n| self.at(n.range().start)),
+            velocity_limit: None,
+            effort_limit: None,
+            velocity_limit_location: None,
+            effort_limit_location: None,
         })
     }
 }

@@ -203,6 +203,13 @@ impl Validator<'_, '_> {
         if joint.limits.is_some() && limits.is_none() {
             complete = false;
         }
+        let [velocity_limit, effort_limit] =
+            [&joint.velocity_limit, &joint.effort_limit].map(|kv| {
+                let kv = kv.as_ref()?;
+                let bound = self.bound(&label, kv);
+                complete &= bound.is_some();
+                bound
+            });
         let motion = match joint.kind {
             JointKind::Revolute => Motion::Revolute {
                 axis: axis?,
@@ -221,7 +228,26 @@ impl Validator<'_, '_> {
             name: joint.name.as_ref().map(|kv| kv.value.value()),
             motion,
             limits,
+            velocity_limit,
+            effort_limit,
         })
+    }
+
+    /// `velocity_limit` and `effort_limit` bound a magnitude: a constant one
+    /// must be positive. It is not snapped (a small bound is a real one).
+    fn bound(&mut self, label: &str, kv: &KeyValue<Expr>) -> Option<Term> {
+        let term = fold(self.raw_term(&kv.value)?);
+        if !self.check_in_range(&kv.value, &term) {
+            return None;
+        }
+        if let Some(problem) = term
+            .constant()
+            .and_then(|value| bound_problem(label, &kv.key.to_string(), value))
+        {
+            self.ctxt.error_spanned_by(&kv.value, problem);
+            return None;
+        }
+        Some(term)
     }
 
     /// Limits are `[lower, upper]`; constant ones must be ordered.
@@ -633,6 +659,13 @@ fn limits_problem(label: &str, lower: f64, upper: f64) -> Option<String> {
             "{label}: limits must be `[lower, upper]` with lower ≤ upper, found [{lower}, {upper}]"
         )
     })
+}
+
+/// A velocity or effort limit bounds a magnitude: zero or less bounds
+/// nothing a joint could do (an unbounded joint leaves the key out).
+fn bound_problem(label: &str, key: &str, value: f64) -> Option<String> {
+    (value.is_nan() || value <= 0.0)
+        .then(|| format!("{label}: {key} must be positive, found {value}"))
 }
 
 const UNSUPPORTED_EXPRESSION: &str =

@@ -208,6 +208,8 @@ fn random_chain(rng: &mut Rng, dof: usize) -> Chain {
                 name: None,
                 motion,
                 limits: None,
+                velocity_limit: None,
+                effort_limit: None,
             }
         })
         .collect();

@@ -4,11 +4,11 @@ use proc_macro2::{Literal, TokenStream};
 use quote::quote;
 
 use super::{
-    constant_tokens, matrix_tokens, poe_joint_tokens, scalar_type, terms_tokens, vector_tokens,
-    Target,
+    bounds_method, constant_tokens, matrix_tokens, poe_joint_tokens, scalar_type, terms_tokens,
+    vector_tokens, Target,
 };
 use crate::emit::{render_body, FunctionBody, Numbers, Signature};
-use crate::model::{HomePose, Tree};
+use crate::model::{HomePose, Term, Tree};
 use crate::symbolic::{Graph, TreeKinematics};
 
 /// The four generated function bodies of a tree.
@@ -114,6 +114,20 @@ pub fn tree_impl(target: &Target, tree: &Tree) -> TokenStream {
             }
             None => quote!(::core::option::Option::None),
         });
+    let term = |term: &Term| terms_tokens(tree.scalar, &tree.parameters, term);
+    let velocity_limits = bounds_method(
+        "joint_velocity_limits",
+        tree.scalar,
+        velocity_bounds(tree)
+            .into_iter()
+            .map(|bounds| smallest(bounds, &term)),
+    );
+    let effort_limits = bounds_method(
+        "joint_effort_limits",
+        tree.scalar,
+        tree.independent_joints()
+            .map(|(_, joint)| joint.joint.effort_limit.as_ref().map(term)),
+    );
     let poses_doc = format!(
         " g_k(θ) of every frame, generated: {}.",
         functions.poses.cost
@@ -233,10 +247,63 @@ pub fn tree_impl(target: &Target, tree: &Tree) -> TokenStream {
             fn joint_limits(&self) -> [::core::option::Option<[#scalar; 2]>; #dof] {
                 [#(#limits),*]
             }
+
+            #velocity_limits
+
+            #effort_limits
         }
 
         #lanes
     }
+}
+
+/// The bounds on each entry of θ̇, as `PoeTree::joint_velocity_limits`
+/// folds them: an independent joint's own velocity limit, and each of its
+/// mimics' over |multiplier| (θ̇_mimic = multiplier · θ̇_master; a mimic
+/// that never moves bounds nothing).
+fn velocity_bounds(tree: &Tree) -> Vec<Vec<Term>> {
+    let mut bounds = vec![Vec::new(); tree.dof()];
+    for (joint, coordinate) in tree.joints.iter().zip(tree.coordinates()) {
+        let Some(limit) = &joint.joint.velocity_limit else {
+            continue;
+        };
+        let bound = match &joint.mimic {
+            None => limit.clone(),
+            Some(coupling) if coupling.multiplier == 0.0 => continue,
+            Some(coupling) if coupling.multiplier.abs() == 1.0 => limit.clone(),
+            Some(coupling) => Term::Div(
+                Box::new(limit.clone()),
+                Box::new(Term::Const(coupling.multiplier.abs())),
+            ),
+        };
+        bounds[coordinate].push(bound);
+    }
+    bounds
+}
+
+/// The smallest of `bounds`, `None` if there is none: the constant ones
+/// folded into one number, the others (struct fields) compared at run time
+/// with `min`, field first (`self.v_max.min(0.5)`).
+fn smallest(bounds: Vec<Term>, term: &dyn Fn(&Term) -> TokenStream) -> Option<TokenStream> {
+    let (constants, fields): (Vec<Term>, Vec<Term>) =
+        bounds.into_iter().partition(|b| b.constant().is_some());
+    let constant = (constants.iter())
+        .filter_map(Term::constant)
+        .reduce(f64::min)
+        .map(Term::Const);
+    let mut operands = fields.into_iter().chain(constant);
+    let first = operands.next()?;
+    let first = match first {
+        Term::Parameter(_) | Term::Const(_) => term(&first),
+        _ => {
+            let tokens = term(&first);
+            quote!((#tokens))
+        }
+    };
+    Some(operands.fold(first, |smallest, bound| {
+        let bound = term(&bound);
+        quote!(#smallest.min(#bound))
+    }))
 }
 
 /// `JOINT_NAMES`, `FRAME_NAMES`, `DOF` and `to_poe_tree`.

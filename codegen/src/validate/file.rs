@@ -4,7 +4,8 @@
 //! problem is collected, each with where in the file it is written.
 
 use super::{
-    joint_label, limits_problem, rotation_problem, snap_rotation, snap_unit_vector, unit_axis,
+    bound_problem, joint_label, limits_problem, rotation_problem, snap_rotation, snap_unit_vector,
+    unit_axis,
 };
 use crate::attr;
 use crate::description::{
@@ -138,6 +139,24 @@ pub fn validate_tree_description(
     })
 }
 
+/// The velocity and effort limits of `joint`, each with its key and where
+/// it is written (a URDF writes both in `<limit>`, with the position limits).
+fn bounds(joint: &JointDescription) -> [(&'static str, Option<f64>, Option<Location>); 2] {
+    let at = |own: Option<Location>| own.or(joint.limits_location).or(joint.location);
+    [
+        (
+            attr::VELOCITY_LIMIT,
+            joint.velocity_limit,
+            at(joint.velocity_limit_location),
+        ),
+        (
+            attr::EFFORT_LIMIT,
+            joint.effort_limit,
+            at(joint.effort_limit_location),
+        ),
+    ]
+}
+
 /// The problems found so far, and the snapping threshold.
 struct FileValidator {
     snap: f64,
@@ -207,6 +226,16 @@ impl FileValidator {
                 return None;
             }
         }
+        let mut bounded = true;
+        for (key, bound, at) in bounds(joint) {
+            if let Some(message) = bound.and_then(|value| bound_problem(&label, key, value)) {
+                self.problem(at, message);
+                bounded = false;
+            }
+        }
+        if !bounded {
+            return None;
+        }
         let axis = snap_unit_vector(axis, self.snap);
         let motion = match &joint.motion {
             MotionDescription::Revolute { q, .. } => Motion::Revolute {
@@ -224,6 +253,8 @@ impl FileValidator {
             name: joint.name.clone(),
             motion,
             limits: joint.limits.map(|limits| limits.map(|x| self.constant(x))),
+            velocity_limit: joint.velocity_limit.map(Term::Const),
+            effort_limit: joint.effort_limit.map(Term::Const),
         })
     }
 
@@ -247,6 +278,11 @@ impl FileValidator {
         if let Some(limits) = joint.limits {
             let limits_at = joint.limits_location.or(joint.location);
             ok &= self.check_finite(label, attr::LIMITS, &limits, limits_at);
+        }
+        for (key, bound, at) in bounds(joint) {
+            if let Some(value) = bound {
+                ok &= self.check_finite(label, key, &[value], at);
+            }
         }
         ok
     }
