@@ -66,6 +66,23 @@ fn scara_f32_with_limits() {
 }
 
 #[test]
+fn velocity_and_effort_limits() {
+    // `joint_velocity_limits` and `joint_effort_limits` are generated only
+    // for a chain that has them; `to_poe_chain` carries them.
+    check(
+        "velocity_effort_limits",
+        syn::parse_quote! {
+            #[chain(
+                revolute(omega = [0, 0, 1], q = [0, 0, 0], limits = [-2.9, 2.9], velocity_limit = 2.175, effort_limit = 87),
+                prismatic(v = [1, 0, 0], velocity_limit = v_max),
+                g0(translation = [0.5, 0, 0]),
+            )]
+            pub struct Limited { pub v_max: f64 }
+        },
+    );
+}
+
+#[test]
 fn helical_and_snapped_urdf_values() {
     check(
         "helical_snapped",

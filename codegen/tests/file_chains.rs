@@ -198,6 +198,20 @@ fn file_values_are_checked_like_attribute_values() {
         messages("[[joints]]\ntype = \"helical\"\nomega = [0, 0, 1]\nq = [0, 0, 0]\npitch = nan\n"),
         ["arm.toml:1:1: joint 1: pitch must be finite, found NaN"]
     );
+    // Both bounds of a joint, each at its own line.
+    assert_eq!(
+        messages(
+            "[[joints]]\ntype = \"prismatic\"\nv = [0, 0, 1]\nvelocity_limit = 0\neffort_limit = -5\n"
+        ),
+        [
+            "arm.toml:4:18: joint 1: velocity_limit must be positive, found 0",
+            "arm.toml:5:16: joint 1: effort_limit must be positive, found -5",
+        ]
+    );
+    assert_eq!(
+        messages("[[joints]]\ntype = \"prismatic\"\nv = [0, 0, 1]\nvelocity_limit = inf\n"),
+        ["arm.toml:4:18: joint 1: velocity_limit must be finite, found inf"]
+    );
     assert_eq!(
         messages("joints = []\n[g0]\nrotation = [[1, 0, 0], [0, 1, 0], [0, 0, -1]]\n"),
         [

@@ -6,7 +6,7 @@ use screwgen::{Chain, Kinematics, Tree};
 /// A UR5-like chain with parameters, a helical and a prismatic joint.
 #[derive(Kinematics)]
 #[chain(
-    revolute(omega = [0, 0, 1], q = [0, 0, 0], name = "base", limits = [-6.28, 6.28]),
+    revolute(omega = [0, 0, 1], q = [0, 0, 0], name = "base", limits = [-6.28, 6.28], velocity_limit = 3.15, effort_limit = 150),
     revolute(omega = [0, -1, 0], q = [0, 0, d1]),
     helical(omega = [0, 1, 0], q = [a2, 0, d1], pitch = 0.01),
     prismatic(v = [1, 0, 0]),
@@ -39,8 +39,8 @@ pub struct Fixture;
 #[derive(Kinematics)]
 #[chain(
     scalar = f32,
-    revolute(name = "waist", omega = [0, 0, 1], q = [0, 0, 0]),
-    prismatic(name = "slide", parent = "waist", v = [1, 0, 0]),
+    revolute(name = "waist", omega = [0, 0, 1], q = [0, 0, 0], effort_limit = 40),
+    prismatic(name = "slide", parent = "waist", v = [1, 0, 0], velocity_limit = reach * 2),
     frame(name = "tip", parent = "slide", g0(translation = [reach, 0, 0])),
     frame(name = "floor"),
 )]
@@ -55,6 +55,8 @@ fn main() {
     let _ = Fixture::FRAME_NAMES;
     let _ = Fixture.to_poe_tree();
     let _ = Slider { reach: 0.5 }.frame_kinematics(&[0.1, 0.2]);
+    let _ = Tree::joint_velocity_limits(&Slider { reach: 0.5 });
+    let _ = Tree::joint_effort_limits(&Slider { reach: 0.5 });
     let arm = Arm { d1: 0.089, a2: 0.425 };
     let theta = [0.1, 0.2, 0.3, 0.4, 0.5];
     let _ = arm.kinematics(&theta);
@@ -62,5 +64,7 @@ fn main() {
     let _ = arm.spatial_jacobian(&theta);
     let _ = arm.body_jacobian(&theta);
     let _ = Arm::JOINT_NAMES;
+    let _ = arm.joint_velocity_limits();
+    let _ = arm.joint_effort_limits();
     let _ = Small.forward_kinematics(&[0.5]);
 }

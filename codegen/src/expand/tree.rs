@@ -291,14 +291,13 @@ fn smallest(bounds: Vec<Term>, term: &dyn Fn(&Term) -> TokenStream) -> Option<To
         .filter_map(Term::constant)
         .reduce(f64::min)
         .map(Term::Const);
-    let mut operands = fields.into_iter().chain(constant);
+    let mut operands = fields.into_iter().chain(constant).peekable();
     let first = operands.next()?;
+    let tokens = term(&first);
     let first = match first {
-        Term::Parameter(_) | Term::Const(_) => term(&first),
-        _ => {
-            let tokens = term(&first);
-            quote!((#tokens))
-        }
+        Term::Parameter(_) | Term::Const(_) => tokens,
+        _ if operands.peek().is_none() => tokens,
+        _ => quote!((#tokens)),
     };
     Some(operands.fold(first, |smallest, bound| {
         let bound = term(&bound);
@@ -399,6 +398,34 @@ mod tests {
         "right_ankle_roll_link",
         "head_link",
     ];
+
+    #[test]
+    fn the_smallest_bound_folds_constants_and_compares_fields_at_run_time() {
+        let parameters = [crate::model::Parameter {
+            name: "v_max".to_string(),
+        }];
+        let term = |term: &Term| terms_tokens(crate::model::ScalarType::F64, &parameters, term);
+        let render = |bounds: Vec<Term>| smallest(bounds, &term).map(|t| t.to_string());
+        assert_eq!(render(vec![]), None);
+        let half = Term::Div(Box::new(Term::Const(2.4)), Box::new(Term::Const(2.0)));
+        assert_eq!(
+            render(vec![Term::Const(1.5), half.clone()]).as_deref(),
+            Some("1.2")
+        );
+        assert_eq!(
+            render(vec![Term::Const(1.5), Term::Parameter(0), half]).as_deref(),
+            Some("self . v_max . min (1.2)")
+        );
+        let scaled = Term::Div(Box::new(Term::Parameter(0)), Box::new(Term::Const(4.0)));
+        assert_eq!(
+            render(vec![scaled.clone()]).as_deref(),
+            Some("self . v_max / 4.0")
+        );
+        assert_eq!(
+            render(vec![scaled, Term::Const(0.5)]).as_deref(),
+            Some("(self . v_max / 4.0) . min (0.5)")
+        );
+    }
 
     #[test]
     fn the_frames_share_the_trunk() {

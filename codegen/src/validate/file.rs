@@ -340,3 +340,61 @@ impl FileValidator {
         point.map(|x| self.constant(x))
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A revolute joint about z with the given velocity and effort limits,
+    /// its `<limit>` at line 7 (as a URDF writes them, with no location of
+    /// their own).
+    fn urdf_joint(velocity: Option<f64>, effort: Option<f64>) -> Description {
+        let at = |line| Some(Location { line, column: 3 });
+        Description {
+            joints: vec![JointDescription {
+                name: Some("elbow".to_string()),
+                motion: MotionDescription::Revolute {
+                    omega: [0.0, 0.0, 1.0],
+                    q: [0.0; 3],
+                },
+                limits: Some([-1.0, 1.0]),
+                velocity_limit: velocity,
+                effort_limit: effort,
+                location: at(4),
+                axis_location: at(6),
+                limits_location: at(7),
+                velocity_limit_location: None,
+                effort_limit_location: None,
+            }],
+            rotation: crate::description::IDENTITY,
+            translation: [0.0; 3],
+            home_pose_location: None,
+        }
+    }
+
+    #[test]
+    fn velocity_and_effort_limits_reach_the_model_unsnapped() {
+        let chain = validate_description(&urdf_joint(Some(3.15), Some(1e-10)), Settings::default())
+            .unwrap();
+        assert_eq!(chain.joints[0].velocity_limit, Some(Term::Const(3.15)));
+        // Below the snapping threshold, and still a bound.
+        assert_eq!(chain.joints[0].effort_limit, Some(Term::Const(1e-10)));
+        let chain = validate_description(&urdf_joint(None, None), Settings::default()).unwrap();
+        assert_eq!(chain.joints[0].velocity_limit, None);
+        assert_eq!(chain.joints[0].effort_limit, None);
+    }
+
+    #[test]
+    fn a_bound_without_a_location_of_its_own_is_reported_at_the_limits() {
+        let errors = validate_description(&urdf_joint(Some(-2.0), Some(0.0)), Settings::default())
+            .unwrap_err();
+        let rendered: Vec<String> = errors.iter().map(|d| d.render("arm.urdf")).collect();
+        assert_eq!(
+            rendered,
+            [
+                "arm.urdf:7:3: joint 1 (`elbow`): velocity_limit must be positive, found -2",
+                "arm.urdf:7:3: joint 1 (`elbow`): effort_limit must be positive, found 0",
+            ]
+        );
+    }
+}
