@@ -17,7 +17,9 @@
 //! | 7 | 0.088 | 0 | π/2 | θ7 |
 //! | flange | 0 | 0.107 | 0 | 0 |
 //!
-//! Joint limits: q_min / q_max of the same page (Panda joint-space limits).
+//! Joint limits: q_min / q_max of the same page (Panda joint-space limits);
+//! velocity limits its q̇_max (2.175 rad/s for joints 1-4, 2.61 rad/s for
+//! 5-7) and effort limits its τ_j,max (87 N·m for joints 1-4, 12 N·m for 5-7).
 //!
 //! Frames: the base frame is the DH frame 0 (Franka's `O`, the robot base,
 //! z up along joint 1); the tool frame is the flange frame `F` (DH row
@@ -47,26 +49,67 @@ use screwgen::Kinematics;
 /// let pose = Panda.forward_kinematics(&[0.0; 7]);
 /// assert!((pose.translation.z - 0.926).abs() < 1e-12);
 /// assert_eq!(Panda::JOINT_NAMES[6], "joint7");
+/// assert_eq!(Panda.joint_velocity_limits()[4], Some(2.61));
+/// assert_eq!(Panda.joint_effort_limits()[0], Some(87.0));
 /// ```
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash, Kinematics)]
 #[chain(
-    revolute(omega = [0, 0, 1], q = [0, 0, 0], name = "joint1", limits = [-2.8973, 2.8973]),
-    revolute(omega = [0, 1, 0], q = [0, 0, 0.333], name = "joint2", limits = [-1.7628, 1.7628]),
-    revolute(omega = [0, 0, 1], q = [0, 0, 0], name = "joint3", limits = [-2.8973, 2.8973]),
+    revolute(
+        omega = [0, 0, 1],
+        q = [0, 0, 0],
+        name = "joint1",
+        limits = [-2.8973, 2.8973],
+        velocity_limit = 2.175,
+        effort_limit = 87,
+    ),
+    revolute(
+        omega = [0, 1, 0],
+        q = [0, 0, 0.333],
+        name = "joint2",
+        limits = [-1.7628, 1.7628],
+        velocity_limit = 2.175,
+        effort_limit = 87,
+    ),
+    revolute(
+        omega = [0, 0, 1],
+        q = [0, 0, 0],
+        name = "joint3",
+        limits = [-2.8973, 2.8973],
+        velocity_limit = 2.175,
+        effort_limit = 87,
+    ),
     revolute(
         omega = [0, -1, 0],
         q = [0.0825, 0, 0.333 + 0.316],
         name = "joint4",
         limits = [-3.0718, -0.0698],
+        velocity_limit = 2.175,
+        effort_limit = 87,
     ),
-    revolute(omega = [0, 0, 1], q = [0, 0, 0], name = "joint5", limits = [-2.8973, 2.8973]),
+    revolute(
+        omega = [0, 0, 1],
+        q = [0, 0, 0],
+        name = "joint5",
+        limits = [-2.8973, 2.8973],
+        velocity_limit = 2.61,
+        effort_limit = 12,
+    ),
     revolute(
         omega = [0, -1, 0],
         q = [0, 0, 0.333 + 0.316 + 0.384],
         name = "joint6",
         limits = [-0.0175, 3.7525],
+        velocity_limit = 2.61,
+        effort_limit = 12,
     ),
-    revolute(omega = [0, 0, -1], q = [0.088, 0, 0], name = "joint7", limits = [-2.8973, 2.8973]),
+    revolute(
+        omega = [0, 0, -1],
+        q = [0.088, 0, 0],
+        name = "joint7",
+        limits = [-2.8973, 2.8973],
+        velocity_limit = 2.61,
+        effort_limit = 12,
+    ),
     g0(
         rotation = [[1, 0, 0], [0, -1, 0], [0, 0, -1]],
         translation = [0.088, 0, 0.333 + 0.316 + 0.384 - 0.107],
