@@ -119,38 +119,8 @@ pub fn describe(key: &str) -> &'static str {
     }
 }
 
-/// The snapping threshold when the chain sets none.
-pub const DEFAULT_SNAP: f64 = 1e-9;
-/// How far from 1 the norm of an axis may be.
-pub const UNIT_TOLERANCE: f64 = 1e-9;
-/// How far from 1 the norm of an axis may be with `normalize_axes`: enough
-/// for axes written with three significant digits (`0.707 0.707 0` has norm
-/// 0.99985), far too little to hide a wrong axis.
-pub const NORMALIZE_TOLERANCE: f64 = 1e-3;
-/// How far from orthonormal, with determinant +1, a rotation may be.
-pub const ROTATION_TOLERANCE: f64 = 1e-9;
-
-/// The closest of `candidates` to `found`, if it is close enough to be a typo.
-pub fn suggest<'a>(found: &str, candidates: &[&'a str]) -> Option<&'a str> {
-    candidates
-        .iter()
-        .map(|&candidate| (strsim::damerau_levenshtein(found, candidate), candidate))
-        .filter(|&(distance, candidate)| distance <= (candidate.len().max(found.len()) / 3).max(1))
-        .min_by_key(|&(distance, _)| distance)
-        .map(|(_, candidate)| candidate)
-}
-
-/// The back-quoted `items`, the last one after `last`: `` `a`, `b` or `c` ``
-/// for alternatives (`last` = `" or "`), `` `a`, `b`, `c` `` for an
-/// enumeration (`last` = `", "`).
-pub fn list<S: AsRef<str>>(items: &[S], last: &str) -> String {
-    let quoted: Vec<String> = items
-        .iter()
-        .map(|item| format!("`{}`", item.as_ref()))
-        .collect();
-    match quoted.split_last() {
-        None => String::new(),
-        Some((only, [])) => only.clone(),
-        Some((final_item, init)) => format!("{}{last}{final_item}", init.join(", ")),
-    }
-}
+// The tolerances and the message helpers are the URDF reader's, shared
+// with the run-time loader so that both front ends apply the same rules.
+pub use screwgen_urdf::rules::{
+    list, suggest, DEFAULT_SNAP, NORMALIZE_TOLERANCE, ROTATION_TOLERANCE, UNIT_TOLERANCE,
+};

@@ -365,8 +365,8 @@ impl Term {
     pub fn snapped(self, snap: f64) -> Term {
         let map = |t: Box<Term>| Box::new(t.snapped(snap));
         match self {
-            Term::Const(value) if value.abs() <= snap => Term::Const(0.0),
-            Term::Const(_) | Term::Parameter(_) => self,
+            Term::Const(value) => Term::Const(screwgen_urdf::rules::snap_constant(value, snap)),
+            Term::Parameter(_) => self,
             Term::Neg(a) => Term::Neg(map(a)),
             Term::Add(a, b) => Term::Add(map(a), map(b)),
             Term::Sub(a, b) => Term::Sub(map(a), map(b)),

@@ -1,22 +1,17 @@
 //! The serial chain of a URDF between two links, as a [`Description`].
 //!
-//! The conversion is numeric and done once: walking from `base` to `tip`,
-//! each joint's frame in the base frame at θ = 0 is the product of the
-//! `<origin>`s so far (`xyz`, then `rpy` as R = R_z(yaw) R_y(pitch)
-//! R_x(roll)). A moving joint contributes its axis in the base frame (ω, or v
-//! for a prismatic joint) and its frame's origin as the point q; a fixed
-//! joint only moves the frames after it; the tip link's frame is g0.
-//! `continuous` joints are revolute joints without limits; the `lower` and
-//! `upper` of a `revolute` or `prismatic` joint's `<limit>` become its
-//! limits. Joints off the chain (a gripper's fingers, say) are not looked at.
+//! The reading is [`screwgen_urdf`]'s, the one reader the run-time loader
+//! (`screwgen`'s `urdf` feature) uses too, so the two cannot disagree: the
+//! conversion to numbers in the base frame is documented there
+//! ([`screwgen_urdf::read_chain`]). This module turns its model into a
+//! [`Description`] and its errors into [`Diagnostic`]s.
 //!
 //! The result is validated and snapped like the attribute syntax
-//! ([`crate::validate::validate_description`]): a URDF that writes π/2 as
-//! 1.57079632679 gives axes with 4.9e−12 where a 0 belongs, which snap.
+//! ([`crate::validate::validate_description`], with the rules of
+//! [`screwgen_urdf::rules`]): a URDF that writes π/2 as 1.57079632679 gives
+//! axes with 4.9e−12 where a 0 belongs, which snap.
 
-use std::collections::HashMap;
-
-use roxmltree::{Document, Node};
+use screwgen_urdf::{Position, UrdfError, UrdfJoint};
 
 use crate::description::{
     Description, Diagnostic, JointDescription, Location, MotionDescription, Subject,
@@ -26,383 +21,36 @@ mod tree;
 
 pub use tree::from_urdf_tree;
 
-type Rotation = [[f64; 3]; 3];
-
-/// A rigid transform (R, p).
-#[derive(Clone, Copy)]
-struct Transform {
-    rotation: Rotation,
-    translation: [f64; 3],
-}
-
-impl Transform {
-    const IDENTITY: Transform = Transform {
-        rotation: crate::description::IDENTITY,
-        translation: [0.0; 3],
-    };
-
-    fn rotate(&self, v: [f64; 3]) -> [f64; 3] {
-        let r = &self.rotation;
-        [0, 1, 2].map(|i| r[i][0] * v[0] + r[i][1] * v[1] + r[i][2] * v[2])
-    }
-
-    fn then(&self, next: &Transform) -> Transform {
-        let mut rotation = [[0.0; 3]; 3];
-        for (i, row) in rotation.iter_mut().enumerate() {
-            for (j, entry) in row.iter_mut().enumerate() {
-                *entry = (0..3)
-                    .map(|k| self.rotation[i][k] * next.rotation[k][j])
-                    .sum();
-            }
-        }
-        let moved = self.rotate(next.translation);
-        Transform {
-            rotation,
-            translation: [0, 1, 2].map(|i| self.translation[i] + moved[i]),
-        }
-    }
-
-    /// Trans(xyz) Rot(rpy), with Rot(rpy) = R_z(yaw) R_y(pitch) R_x(roll).
-    fn from_xyz_rpy(xyz: [f64; 3], [roll, pitch, yaw]: [f64; 3]) -> Transform {
-        let (sr, cr) = roll.sin_cos();
-        let (sp, cp) = pitch.sin_cos();
-        let (sy, cy) = yaw.sin_cos();
-        Transform {
-            rotation: [
-                [cy * cp, cy * sp * sr - sy * cr, cy * sp * cr + sy * sr],
-                [sy * cp, sy * sp * sr + cy * cr, sy * sp * cr - cy * sr],
-                [-sp, cp * sr, cp * cr],
-            ],
-            translation: xyz,
-        }
-    }
-}
-
-/// A URDF joint as read, before we know whether it is on the chain.
-struct UrdfJoint<'a, 'input> {
-    node: Node<'a, 'input>,
-    name: &'a str,
-    kind: &'a str,
-    parent: &'a str,
-    child: &'a str,
-}
-
-/// The URDF joint types a serial product-of-exponentials chain can hold.
-const SUPPORTED: &[&str] = &["revolute", "continuous", "prismatic", "fixed"];
-
-struct Reader<'a, 'input> {
-    document: &'a Document<'input>,
-    diagnostics: Vec<Diagnostic>,
-}
-
-impl<'a, 'input> Reader<'a, 'input> {
-    fn at(&self, offset: usize) -> Option<Location> {
-        let position = self.document.text_pos_at(offset);
-        Some(Location {
-            line: position.row as usize,
-            column: position.col as usize,
-        })
-    }
-
-    fn error(&mut self, offset: usize, message: String) {
-        let location = self.at(offset);
-        self.diagnostics
-            .push(Diagnostic::in_file(location, message));
-    }
-
-    /// An attribute that must be there.
-    fn required(&mut self, node: Node<'a, 'input>, key: &str, what: &str) -> Option<&'a str> {
-        let value = node.attribute(key);
-        if value.is_none() {
-            self.error(
-                node.range().start,
-                format!("{what} needs the attribute `{key}`"),
-            );
-        }
-        value
-    }
-
-    /// The link named by a joint's `<parent>` or `<child>`.
-    fn link_of(&mut self, joint: Node<'a, 'input>, tag: &str, what: &str) -> Option<&'a str> {
-        let Some(element) = child(joint, tag) else {
-            self.error(joint.range().start, format!("{what} needs a `<{tag}>`"));
-            return None;
-        };
-        self.required(element, "link", &format!("{what}: `<{tag}>`"))
-    }
-
-    /// `n` numbers separated by whitespace, in attribute `key` of `node`.
-    fn numbers<const N: usize>(
-        &mut self,
-        node: Node<'a, 'input>,
-        key: &str,
-        what: &str,
-    ) -> Option<[f64; N]> {
-        let attribute = node.attribute_node(key)?;
-        let text = attribute.value();
-        let parsed: Vec<Option<f64>> = text
-            .split_whitespace()
-            .map(|word| word.parse::<f64>().ok().filter(|x| x.is_finite()))
-            .collect();
-        let count = if N == 1 {
-            String::from("a number")
-        } else {
-            format!("{N} numbers")
-        };
-        match <[Option<f64>; N]>::try_from(parsed) {
-            Ok(values) if values.iter().all(Option::is_some) => Some(values.map(Option::unwrap)),
-            _ => {
-                self.error(
-                    attribute.range_value().start,
-                    format!("{what}: `{key}` must be {count}, found \"{text}\""),
-                );
-                None
-            }
-        }
-    }
-
-    /// A joint's `<origin>` as a transform (identity when absent).
-    fn origin(&mut self, joint: Node<'a, 'input>, what: &str) -> Option<Transform> {
-        let Some(origin) = child(joint, "origin") else {
-            return Some(Transform::IDENTITY);
-        };
-        let what = format!("{what}: origin");
-        let xyz = origin
-            .has_attribute("xyz")
-            .then(|| self.numbers(origin, "xyz", &what));
-        let rpy = origin
-            .has_attribute("rpy")
-            .then(|| self.numbers(origin, "rpy", &what));
-        Some(Transform::from_xyz_rpy(
-            xyz.unwrap_or(Some([0.0; 3]))?,
-            rpy.unwrap_or(Some([0.0; 3]))?,
-        ))
-    }
-
-    /// The moving joint `joint` whose frame at θ = 0 in the base frame is
-    /// `frame`: its axis (or direction) in the base frame, its frame's origin
-    /// as the point q, its limits.
-    fn moving_joint(
-        &mut self,
-        joint: &UrdfJoint<'a, 'input>,
-        frame: &Transform,
-    ) -> Option<JointDescription> {
-        let what = format!("joint `{}`", joint.name);
-        let start = joint.node.range().start;
-        let axis_node = child(joint.node, "axis");
-        let axis = match axis_node {
-            Some(node) if node.has_attribute("xyz") => {
-                self.numbers::<3>(node, "xyz", &format!("{what}: axis"))?
-            }
-            _ => [1.0, 0.0, 0.0],
-        };
-        // Whether the axis is a unit vector is checked with every other
-        // rule by `validate_description` (rotating it keeps its norm), where
-        // `normalize_axes` applies.
-        let limit = child(joint.node, "limit").filter(|_| joint.kind != "continuous");
-        let limits = match limit {
-            Some(limit) => {
-                let lower = limit
-                    .has_attribute("lower")
-                    .then(|| self.numbers::<1>(limit, "lower", &format!("{what}: limit")));
-                let upper = limit
-                    .has_attribute("upper")
-                    .then(|| self.numbers::<1>(limit, "upper", &format!("{what}: limit")));
-                // URDF: lower and upper default to 0.
-                let (Some(lower), Some(upper)) =
-                    (lower.unwrap_or(Some([0.0])), upper.unwrap_or(Some([0.0])))
-                else {
-                    return None;
-                };
-                Some([lower[0], upper[0]])
-            }
-            None => None,
-        };
-        let direction = frame.rotate(axis);
-        let motion = match joint.kind {
-            "prismatic" => MotionDescription::Prismatic { v: direction },
-            _ => MotionDescription::Revolute {
-                omega: direction,
-                q: frame.translation,
-            },
-        };
-        Some(JointDescription {
-            name: Some(joint.name.to_string()),
-            motion,
-            limits,
-            location: self.at(start),
-            axis_location: axis_node.and_then(|n| self.at(n.range().start)),
-            limits_location: limit.and_then(|n| self.at(n.range().start)),
-        })
-    }
-}
-
-fn child<'a, 'input>(node: Node<'a, 'input>, tag: &str) -> Option<Node<'a, 'input>> {
-    node.children()
-        .find(|c| c.is_element() && c.has_tag_name(tag))
-}
-
 /// The links of a URDF, in the order written.
 ///
 /// # Errors
 /// When the text is not well-formed XML or has no `<robot>` root.
+///
+/// # Example
+///
+/// ```
+/// use screwgen_codegen::urdf::links;
+///
+/// let urdf = r#"<robot name="r"><link name="base"/><link name="tool"/></robot>"#;
+/// assert_eq!(links(urdf).unwrap(), ["base", "tool"]);
+/// ```
 pub fn links(text: &str) -> Result<Vec<String>, Vec<Diagnostic>> {
-    let document = parse(text)?;
-    Ok(document
-        .root_element()
-        .children()
-        .filter(|c| c.is_element() && c.has_tag_name("link"))
-        .filter_map(|link| link.attribute("name").map(str::to_string))
-        .collect())
+    screwgen_urdf::links(text).map_err(diagnostics)
 }
 
 /// `; its links are `a`, `b`` for a message that needs a link of the URDF
 /// `text`, or nothing when it has none (or is not a URDF).
+///
+/// # Example
+///
+/// ```
+/// use screwgen_codegen::urdf::links_hint;
+///
+/// let urdf = r#"<robot name="r"><link name="base"/></robot>"#;
+/// assert_eq!(links_hint(urdf), "; its links are `base`");
+/// ```
 pub fn links_hint(text: &str) -> String {
-    links(text)
-        .ok()
-        .filter(|links| !links.is_empty())
-        .map(|links| format!("; its links are {}", crate::attr::list(&links, ", ")))
-        .unwrap_or_default()
-}
-
-fn parse(text: &str) -> Result<Document<'_>, Vec<Diagnostic>> {
-    let options = roxmltree::ParsingOptions {
-        allow_dtd: true,
-        ..roxmltree::ParsingOptions::default()
-    };
-    let document = Document::parse_with_options(text, options).map_err(|error| {
-        let position = error.pos();
-        let message = error.to_string();
-        let message = message
-            .strip_suffix(&format!(" at {position}"))
-            .unwrap_or(&message);
-        vec![Diagnostic::in_file(
-            Some(Location {
-                line: position.row as usize,
-                column: position.col as usize,
-            }),
-            format!("not well-formed XML: {message}"),
-        )]
-    })?;
-    let root = document.root_element();
-    if !root.has_tag_name("robot") {
-        let location = Some(Location::of(text, root.range().start));
-        return Err(vec![Diagnostic::in_file(
-            location,
-            format!(
-                "a URDF's root element is `<robot>`, found `<{}>`",
-                root.tag_name().name()
-            ),
-        )]);
-    }
-    Ok(document)
-}
-
-/// A URDF's links and joints, read and checked as a tree.
-struct Robot<'a, 'input> {
-    /// The links, in the order written.
-    link_names: Vec<&'a str>,
-    /// The joints, in the order written.
-    joints: Vec<UrdfJoint<'a, 'input>>,
-    /// The joint above each link (the root has none).
-    parent_joint: HashMap<&'a str, usize>,
-}
-
-/// The links and joints of the document, or `None` with the problems in
-/// `reader`: a missing attribute; a link or joint name written twice (a name
-/// must say which one it means); a link that is the child of two joints; a
-/// cycle of joints (every link on it has a parent, so no walk up ends).
-fn read_robot<'a, 'input>(reader: &mut Reader<'a, 'input>) -> Option<Robot<'a, 'input>> {
-    let robot = reader.document.root_element();
-    let mut link_names: Vec<&str> = Vec::new();
-    for link in robot
-        .children()
-        .filter(|c| c.is_element() && c.has_tag_name("link"))
-    {
-        if let Some(name) = reader.required(link, "name", "a `<link>`") {
-            if link_names.contains(&name) {
-                reader.error(
-                    link.range().start,
-                    format!("link `{name}` is defined twice; link names must be unique"),
-                );
-            }
-            link_names.push(name);
-        }
-    }
-    let mut joints: Vec<UrdfJoint> = Vec::new();
-    for node in robot
-        .children()
-        .filter(|c| c.is_element() && c.has_tag_name("joint"))
-    {
-        let name = reader.required(node, "name", "a `<joint>`");
-        let what = format!("joint `{}`", name.unwrap_or("?"));
-        let kind = reader.required(node, "type", &what);
-        let parent = reader.link_of(node, "parent", &what);
-        let child = reader.link_of(node, "child", &what);
-        if let (Some(name), Some(kind), Some(parent), Some(child)) = (name, kind, parent, child) {
-            if joints.iter().any(|joint| joint.name == name) {
-                reader.error(
-                    node.range().start,
-                    format!("joint `{name}` is defined twice; joint names must be unique"),
-                );
-            }
-            joints.push(UrdfJoint {
-                node,
-                name,
-                kind,
-                parent,
-                child,
-            });
-        }
-    }
-    if !reader.diagnostics.is_empty() {
-        return None;
-    }
-    // The joint above each link; a link with two is not a tree.
-    let mut parent_joint: HashMap<&str, usize> = HashMap::new();
-    for (index, joint) in joints.iter().enumerate() {
-        if let Some(&other) = parent_joint.get(joint.child) {
-            let message = format!(
-                "link `{}` is the child of both joint `{}` and joint `{}`; a URDF is a tree",
-                joint.child, joints[other].name, joint.name
-            );
-            reader.error(joint.node.range().start, message);
-            return None;
-        }
-        parent_joint.insert(joint.child, index);
-    }
-    // Walking up from any link must end at a root within as many steps as
-    // there are joints.
-    for (index, joint) in joints.iter().enumerate() {
-        let mut cycle = vec![index];
-        let mut link = joint.parent;
-        while let Some(&above) = parent_joint.get(link) {
-            if above == index {
-                let names: Vec<String> = cycle
-                    .iter()
-                    .rev()
-                    .map(|&j| format!("`{}`", joints[j].name))
-                    .collect();
-                let message = format!(
-                    "the joints {} form a cycle; a URDF is a tree with one root link",
-                    names.join(" → ")
-                );
-                reader.error(joint.node.range().start, message);
-                return None;
-            }
-            if cycle.len() > joints.len() {
-                break;
-            }
-            cycle.push(above);
-            link = joints[above].parent;
-        }
-    }
-    Some(Robot {
-        link_names,
-        joints,
-        parent_joint,
-    })
+    screwgen_urdf::links_hint(text)
 }
 
 /// The serial chain of the URDF `text` from link `base` to link `tip`.
@@ -438,135 +86,58 @@ fn read_robot<'a, 'input>(reader: &mut Reader<'a, 'input>) -> Option<Robot<'a, '
 /// );
 /// ```
 pub fn from_urdf(text: &str, base: &str, tip: &str) -> Result<Description, Vec<Diagnostic>> {
-    let document = parse(text)?;
-    let mut reader = Reader {
-        document: &document,
-        diagnostics: Vec::new(),
-    };
-    let Some(robot) = read_robot(&mut reader) else {
-        return Err(reader.diagnostics);
-    };
-    let Robot {
-        link_names,
-        joints,
-        parent_joint,
-    } = robot;
-    let mut missing = false;
-    for (subject, link) in [(Subject::Base, base), (Subject::Tip, tip)] {
-        if !link_names.contains(&link) {
-            let suggestion = crate::attr::suggest(link, &link_names)
-                .map(|meant| format!(" (did you mean `{meant}`?)"))
-                .unwrap_or_default();
-            reader.diagnostics.push(Diagnostic {
-                subject,
-                location: None,
-                message: format!(
-                    "no link `{link}` in the URDF{suggestion}; its links are {}",
-                    crate::attr::list(&link_names, ", ")
-                ),
-            });
-            missing = true;
-        }
-    }
-    if missing {
-        return Err(reader.diagnostics);
-    }
-
-    let mut path = Vec::new();
-    let mut link = tip;
-    while link != base {
-        let Some(&index) = parent_joint.get(link) else {
-            let mut above: Vec<&str> = vec![tip];
-            let mut l = tip;
-            while let Some(&i) = parent_joint.get(l) {
-                l = joints[i].parent;
-                above.push(l);
-            }
-            above.reverse();
-            reader.diagnostics.push(Diagnostic {
-                subject: Subject::Tip,
-                location: None,
-                message: format!(
-                    "link `{tip}` is not below link `{base}`; the links from the root to it are {}",
-                    above
-                        .iter()
-                        .map(|l| format!("`{l}`"))
-                        .collect::<Vec<_>>()
-                        .join(" → ")
-                ),
-            });
-            return Err(reader.diagnostics);
-        };
-        if path.contains(&index) {
-            let message = format!("the joints above link `{link}` form a cycle");
-            reader.error(joints[index].node.range().start, message);
-            return Err(reader.diagnostics);
-        }
-        path.push(index);
-        link = joints[index].parent;
-    }
-    path.reverse();
-
-    let mut frame = Transform::IDENTITY;
-    let mut description = Vec::new();
-    for &index in &path {
-        let joint = &joints[index];
-        let what = format!("joint `{}`", joint.name);
-        let start = joint.node.range().start;
-        if !SUPPORTED.contains(&joint.kind) {
-            let message = match joint.kind {
-                "floating" | "planar" => format!(
-                    "{what} is {}: it has more than one degree of freedom; a serial \
-                     product-of-exponentials chain has revolute, continuous, prismatic \
-                     and fixed joints",
-                    joint.kind
-                ),
-                other => format!(
-                    "{what} has the unknown type `{other}`; expected `revolute`, `continuous`, \
-                     `prismatic`, `fixed`, `floating` or `planar`"
-                ),
-            };
-            reader.error(start, message);
-            continue;
-        }
-        // A fixed joint with a leftover `<mimic>` (TALOS) is fixed.
-        let mimic = child(joint.node, "mimic").filter(|_| joint.kind != "fixed");
-        if let Some(mimic) = mimic {
-            let of = mimic.attribute("joint").unwrap_or("another joint");
-            let message = format!(
-                "{what} mimics `{of}`: mimic joints are not supported; a product-of-exponentials \
-                 chain has one independent variable per joint"
-            );
-            reader.error(mimic.range().start, message);
-            continue;
-        }
-        let Some(origin) = reader.origin(joint.node, &what) else {
-            continue;
-        };
-        frame = frame.then(&origin);
-        if joint.kind == "fixed" {
-            continue;
-        }
-        if let Some(joint) = reader.moving_joint(joint, &frame) {
-            description.push(joint);
-        }
-    }
-    if !reader.diagnostics.is_empty() {
-        return Err(reader.diagnostics);
-    }
-    if description.is_empty() {
-        return Err(vec![Diagnostic {
-            subject: Subject::Tip,
-            location: None,
-            message: format!("no moving joint between link `{base}` and link `{tip}`"),
-        }]);
-    }
+    let chain = screwgen_urdf::read_chain(text, base, tip).map_err(diagnostics)?;
     Ok(Description {
-        joints: description,
-        rotation: frame.rotation,
-        translation: frame.translation,
+        joints: chain.joints.iter().map(joint_description).collect(),
+        rotation: chain.home_pose.rotation,
+        translation: chain.home_pose.translation,
         home_pose_location: None,
     })
+}
+
+/// A joint of the reader's model as a [`JointDescription`].
+fn joint_description(joint: &UrdfJoint) -> JointDescription {
+    let motion = if joint.kind.is_revolute() {
+        MotionDescription::Revolute {
+            omega: joint.axis,
+            q: joint.point,
+        }
+    } else {
+        MotionDescription::Prismatic { v: joint.axis }
+    };
+    JointDescription {
+        name: Some(joint.name.clone()),
+        motion,
+        limits: joint.limits,
+        location: joint.position.as_ref().map(location),
+        axis_location: joint.axis_position.as_ref().map(location),
+        limits_location: joint.limits_position.as_ref().map(location),
+    }
+}
+
+fn location(position: &Position) -> Location {
+    Location {
+        line: position.line,
+        column: position.column,
+    }
+}
+
+/// The reader's problems as [`Diagnostic`]s.
+fn diagnostics(error: UrdfError) -> Vec<Diagnostic> {
+    error
+        .into_diagnostics()
+        .into_iter()
+        .map(|diagnostic| Diagnostic {
+            subject: match diagnostic.subject {
+                screwgen_urdf::Subject::File => Subject::File,
+                screwgen_urdf::Subject::Base => Subject::Base,
+                screwgen_urdf::Subject::Tip => Subject::Tip,
+                screwgen_urdf::Subject::Frame(index) => Subject::Frame(index),
+            },
+            location: diagnostic.position.as_ref().map(location),
+            message: diagnostic.message,
+        })
+        .collect()
 }
 
 #[cfg(test)]

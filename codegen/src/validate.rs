@@ -17,6 +17,9 @@ pub mod file;
 pub mod tree;
 
 pub use file::{validate_description, validate_tree_description, Settings};
+pub use screwgen_urdf::rules::{snap_rotation, snap_unit_vector};
+
+use screwgen_urdf::rules::{joint_label, limits_problem, rotation_problem};
 pub use tree::validate_tree;
 
 /// A field of the robot struct.
@@ -100,14 +103,6 @@ struct Validator<'c, 'f> {
     normalize_axes: bool,
     parameters: Vec<Parameter>,
     checked_fields: Vec<String>,
-}
-
-/// How messages name joint `index` (from 0): `joint 2` or ``joint 2 (`elbow`)``.
-fn joint_label(index: usize, name: Option<&str>) -> String {
-    match name {
-        Some(name) => format!("joint {} (`{name}`)", index + 1),
-        None => format!("joint {}", index + 1),
-    }
 }
 
 impl<'c, 'f> Validator<'c, 'f> {
@@ -556,83 +551,16 @@ pub fn check_snap_value(value: f64) -> Result<f64, String> {
     }
 }
 
-/// Axes and directions must be unit vectors: the exponential formulas assume
-/// it, and a scaled axis would silently scale the joint's speed.
-///
-/// Strict by default: the norm within [`attr::UNIT_TOLERANCE`] (1e-9) of 1,
-/// the vector kept as written. With `normalize` (the `normalize_axes` flag)
-/// a norm within [`attr::NORMALIZE_TOLERANCE`] (1e-3) of 1 is accepted and
-/// the vector divided by it, for files written with a few significant
-/// digits; anything further from 1 is still refused, as a wrong axis.
-///
-/// # Errors
-/// The message, which says how far the norm is and what the flag would do.
+/// Axes and directions must be unit vectors: the reader's rule
+/// ([`screwgen_urdf::rules::unit_axis`]), its hint naming the attribute's
+/// `normalize_axes`.
 fn unit_axis(
     label: &str,
     key: &str,
     vector: &[f64; 3],
     normalize: bool,
 ) -> Result<[f64; 3], String> {
-    let norm = vector.iter().map(|x| x * x).sum::<f64>().sqrt();
-    let deviation = (norm - 1.0).abs();
-    if deviation <= attr::UNIT_TOLERANCE {
-        return Ok(*vector);
-    }
-    if normalize && deviation <= attr::NORMALIZE_TOLERANCE {
-        return Ok(vector.map(|x| x / norm));
-    }
-    let found = if norm == 0.0 {
-        "the zero vector".to_string()
-    } else if deviation < 1e-3 {
-        // Enough digits to see how far from 1 a nearly unit axis is.
-        format!("norm {norm:.9}")
-    } else {
-        format!("norm {norm:.3}")
-    };
-    let hint = match (normalize, deviation <= attr::NORMALIZE_TOLERANCE) {
-        (false, true) => format!(
-            " (axes are not normalized by default: write more digits, or add `{}` to \
-             accept norms within {:e} of 1)",
-            attr::NORMALIZE_AXES,
-            attr::NORMALIZE_TOLERANCE
-        ),
-        (true, _) => format!(
-            " (`{}` accepts norms within {:e} of 1)",
-            attr::NORMALIZE_AXES,
-            attr::NORMALIZE_TOLERANCE
-        ),
-        (false, false) => String::new(),
-    };
-    Err(format!(
-        "{label}: {key} must be a unit vector, found {found}{hint}"
-    ))
-}
-
-/// A rotation must be orthonormal with determinant +1: anything else is not
-/// a rigid motion, and its "inverse" would not be its transpose.
-fn rotation_problem(matrix: &[[f64; 3]; 3]) -> Option<String> {
-    let deviation = orthonormality_deviation(matrix);
-    if deviation > attr::ROTATION_TOLERANCE {
-        return Some(format!(
-            "g0: rotation must be orthonormal, found max |RᵀR − I| = {deviation:.3e}"
-        ));
-    }
-    let det = determinant(matrix);
-    if det < 0.0 {
-        return Some(format!(
-            "g0: rotation must have determinant +1, found {det:.3} (a reflection)"
-        ));
-    }
-    None
-}
-
-/// Limits are ordered: a joint cannot move in an empty range.
-fn limits_problem(label: &str, lower: f64, upper: f64) -> Option<String> {
-    (lower > upper).then(|| {
-        format!(
-            "{label}: limits must be `[lower, upper]` with lower ≤ upper, found [{lower}, {upper}]"
-        )
-    })
+    screwgen_urdf::rules::unit_axis(label, key, vector, normalize, Some(attr::NORMALIZE_AXES))
 }
 
 const UNSUPPORTED_EXPRESSION: &str =
@@ -684,65 +612,6 @@ fn fold(term: Term) -> Term {
         Term::Div(a, b) => Term::Div(map(a), map(b)),
         leaf => leaf,
     }
-}
-
-/// Components within `snap` of 0 become 0; then, if one component is left and
-/// it is within `snap` of ±1, it becomes ±1. A vector with two non-zero
-/// components is real geometry and keeps them as written.
-pub fn snap_unit_vector(mut vector: [f64; 3], snap: f64) -> [f64; 3] {
-    for x in &mut vector {
-        if x.abs() <= snap {
-            *x = 0.0;
-        }
-    }
-    let nonzero: Vec<usize> = (0..3).filter(|&i| vector[i] != 0.0).collect();
-    if let [i] = nonzero[..] {
-        if (vector[i].abs() - 1.0).abs() <= snap {
-            vector[i] = vector[i].signum();
-        }
-    }
-    vector
-}
-
-/// Entries within `snap` of 0 become 0; an entry within `snap` of ±1 becomes
-/// ±1 when the rest of its row and column are zero.
-pub fn snap_rotation(mut matrix: [[f64; 3]; 3], snap: f64) -> [[f64; 3]; 3] {
-    for row in &mut matrix {
-        for x in row.iter_mut() {
-            if x.abs() <= snap {
-                *x = 0.0;
-            }
-        }
-    }
-    let snapped = matrix;
-    for i in 0..3 {
-        for j in 0..3 {
-            let alone = (0..3)
-                .all(|k| (k == j || snapped[i][k] == 0.0) && (k == i || snapped[k][j] == 0.0));
-            if alone && (snapped[i][j].abs() - 1.0).abs() <= snap {
-                matrix[i][j] = snapped[i][j].signum();
-            }
-        }
-    }
-    matrix
-}
-
-fn orthonormality_deviation(m: &[[f64; 3]; 3]) -> f64 {
-    let mut worst: f64 = 0.0;
-    for i in 0..3 {
-        for j in 0..3 {
-            let dot: f64 = (0..3).map(|k| m[k][i] * m[k][j]).sum();
-            let expected = if i == j { 1.0 } else { 0.0 };
-            worst = worst.max((dot - expected).abs());
-        }
-    }
-    worst
-}
-
-fn determinant(m: &[[f64; 3]; 3]) -> f64 {
-    m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1])
-        - m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0])
-        + m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0])
 }
 
 /// `scalar = ..` and `snap = ..` of the attribute, checked as for a chain

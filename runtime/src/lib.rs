@@ -25,7 +25,9 @@
 //! [`LaneChain`] and [`LaneTree`], and the batch API `forward_kinematics_batch`,
 //! `spatial_jacobian_batch`, `frame_poses_batch` and
 //! `frame_spatial_jacobians_batch`, dispatched at run time to AVX2 or
-//! AVX-512 where the CPU has them), `rayon` (the batch API over threads).
+//! AVX-512 where the CPU has them), `rayon` (the batch API over threads),
+//! `urdf` (with `std`: chains and trees read from a URDF at run time by the
+//! derive's reader, the `screwgen-urdf` crate; errors are `UrdfError`).
 //!
 //! # Example
 //!
@@ -112,6 +114,10 @@ pub use scalar::real::Real;
 #[cfg(feature = "simd")]
 pub use scalar::simd_level::SimdLevel;
 pub use scalar::simd_real::SimdReal;
+/// What is wrong with a URDF read at run time (the `urdf` feature): every
+/// problem, each with its line and column, as the derive reports them.
+#[cfg(feature = "urdf")]
+pub use screwgen_urdf::UrdfError;
 
 #[cfg(feature = "derive")]
 pub use screwgen_macros::Kinematics;

@@ -3,9 +3,12 @@
 //! of the attribute syntax and one more rule, every number finite. Every
 //! problem is collected, each with where in the file it is written.
 
-use super::{
-    joint_label, limits_problem, rotation_problem, snap_rotation, snap_unit_vector, unit_axis,
+use screwgen_urdf::rules::{
+    finite_problem, joint_label, limits_problem, rotation_problem, snap_constant, snap_rotation,
+    snap_unit_vector,
 };
+
+use super::unit_axis;
 use crate::attr;
 use crate::description::{
     Description, Diagnostic, JointDescription, Location, MotionDescription, TreeDescription,
@@ -95,10 +98,7 @@ pub fn validate_tree_description(
                 .then(|| Coupling {
                     master: mimic.master,
                     multiplier: mimic.multiplier,
-                    offset: Term::Const(mimic.offset)
-                        .snapped(settings.snap)
-                        .constant()
-                        .unwrap_or(0.0),
+                    offset: snap_constant(mimic.offset, settings.snap),
                 })
         });
         if let Some(joint) = joint {
@@ -170,12 +170,9 @@ impl FileValidator {
         values: &[f64],
         location: Option<Location>,
     ) -> bool {
-        match values.iter().find(|x| !x.is_finite()) {
-            Some(bad) => {
-                self.problem(
-                    location,
-                    format!("{label}: {key} must be finite, found {bad}"),
-                );
+        match finite_problem(label, key, values) {
+            Some(message) => {
+                self.problem(location, message);
                 false
             }
             None => true,
@@ -271,8 +268,8 @@ impl FileValidator {
         at: Option<Location>,
     ) -> Option<HomePose> {
         let mut ok = true;
-        if let Some(bad) = rotation.iter().flatten().find(|x| !x.is_finite()) {
-            self.problem(at, format!("{what}: rotation must be finite, found {bad}"));
+        if let Some(message) = finite_problem(what, "rotation", rotation.as_flattened()) {
+            self.problem(at, message);
             ok = false;
         } else if let Some(message) = rotation_problem(rotation) {
             let message = match what {
@@ -282,13 +279,7 @@ impl FileValidator {
             self.problem(at, message);
             ok = false;
         }
-        if let Some(bad) = translation.iter().find(|x| !x.is_finite()) {
-            self.problem(
-                at,
-                format!("{what}: translation must be finite, found {bad}"),
-            );
-            ok = false;
-        }
+        ok &= self.check_finite(what, "translation", translation, at);
         ok.then(|| HomePose {
             rotation: snap_rotation(*rotation, self.snap),
             translation: self.point(translation),
@@ -297,7 +288,7 @@ impl FileValidator {
 
     /// A number of the file as a term, 0 when within `snap` of 0.
     fn constant(&self, value: f64) -> Term {
-        Term::Const(value).snapped(self.snap)
+        Term::Const(snap_constant(value, self.snap))
     }
 
     fn point(&self, point: &[f64; 3]) -> TermVector {

@@ -1,7 +1,8 @@
 //! The chain layer: the `Chain` trait, joints, the run-time evaluator
 //! `PoeChain`, its serialization, chains evaluated in SIMD lanes, and
 //! kinematic trees (the `Tree` trait, its frame views, the `PoeTree`
-//! evaluator).
+//! evaluator), and with the `urdf` feature chains and trees read from a
+//! URDF.
 //!
 //! Imports from `scalar` and `geometry`, never from `analysis`.
 
@@ -23,3 +24,5 @@ pub(crate) mod serialization;
 #[cfg(feature = "serde")]
 pub(crate) mod tree_serialization;
 pub(crate) mod tree_trait;
+#[cfg(feature = "urdf")]
+pub(crate) mod urdf;

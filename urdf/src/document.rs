@@ -1,0 +1,551 @@
+//! The URDF document: parsing, links and joints read and checked as a
+//! tree, origins, axes and limits, with the position of every problem.
+
+use std::collections::HashMap;
+use std::ops::Range;
+
+use roxmltree::{Document, Node};
+
+use crate::error::{Diagnostic, Position, UrdfError};
+use crate::model::{JointKind, UrdfJoint, IDENTITY};
+use crate::rules::list;
+
+type Rotation = [[f64; 3]; 3];
+
+/// A rigid transform (R, p).
+#[derive(Clone, Copy)]
+pub(crate) struct Transform {
+    pub(crate) rotation: Rotation,
+    pub(crate) translation: [f64; 3],
+}
+
+impl Transform {
+    pub(crate) const IDENTITY: Transform = Transform {
+        rotation: IDENTITY,
+        translation: [0.0; 3],
+    };
+
+    fn rotate(&self, v: [f64; 3]) -> [f64; 3] {
+        let r = &self.rotation;
+        [0, 1, 2].map(|i| r[i][0] * v[0] + r[i][1] * v[1] + r[i][2] * v[2])
+    }
+
+    /// This transform followed by `next` (expressed in this one's frame).
+    pub(crate) fn then(&self, next: &Transform) -> Transform {
+        let mut rotation = [[0.0; 3]; 3];
+        for (i, row) in rotation.iter_mut().enumerate() {
+            for (j, entry) in row.iter_mut().enumerate() {
+                *entry = (0..3)
+                    .map(|k| self.rotation[i][k] * next.rotation[k][j])
+                    .sum();
+            }
+        }
+        let moved = self.rotate(next.translation);
+        Transform {
+            rotation,
+            translation: [0, 1, 2].map(|i| self.translation[i] + moved[i]),
+        }
+    }
+
+    /// Trans(xyz) Rot(rpy), with Rot(rpy) = R_z(yaw) R_y(pitch) R_x(roll).
+    fn from_xyz_rpy(xyz: [f64; 3], [roll, pitch, yaw]: [f64; 3]) -> Transform {
+        let (sr, cr) = roll.sin_cos();
+        let (sp, cp) = pitch.sin_cos();
+        let (sy, cy) = yaw.sin_cos();
+        Transform {
+            rotation: [
+                [cy * cp, cy * sp * sr - sy * cr, cy * sp * cr + sy * sr],
+                [sy * cp, sy * sp * sr + cy * cr, sy * sp * cr - cy * sr],
+                [-sp, cp * sr, cp * cr],
+            ],
+            translation: xyz,
+        }
+    }
+
+    pub(crate) fn pose(&self) -> crate::model::Pose {
+        crate::model::Pose {
+            rotation: self.rotation,
+            translation: self.translation,
+        }
+    }
+}
+
+/// A URDF joint as written, before we know whether it is on the chain.
+pub(crate) struct JointNode<'a, 'input> {
+    pub(crate) node: Node<'a, 'input>,
+    pub(crate) name: &'a str,
+    pub(crate) kind: &'a str,
+    pub(crate) parent: &'a str,
+    pub(crate) child: &'a str,
+}
+
+/// The URDF joint types a product of exponentials can hold.
+pub(crate) const SUPPORTED: &[&str] = &["revolute", "continuous", "prismatic", "fixed"];
+
+/// The message for a joint whose type is not in [`SUPPORTED`]; `what` is
+/// how the message names the kinematics (`serial product-of-exponentials
+/// chain`).
+pub(crate) fn unsupported(joint: &JointNode, what: &str) -> String {
+    match joint.kind {
+        "floating" | "planar" => format!(
+            "joint `{}` is {}: it has more than one degree of freedom; a {what} has revolute, \
+             continuous, prismatic and fixed joints",
+            joint.name, joint.kind
+        ),
+        other => format!(
+            "joint `{}` has the unknown type `{other}`; expected `revolute`, `continuous`, \
+             `prismatic`, `fixed`, `floating` or `planar`",
+            joint.name
+        ),
+    }
+}
+
+/// The document being read and the problems found so far.
+pub(crate) struct Reader<'a, 'input> {
+    pub(crate) document: &'a Document<'input>,
+    pub(crate) diagnostics: Vec<Diagnostic>,
+}
+
+impl<'a, 'input> Reader<'a, 'input> {
+    pub(crate) fn new(document: &'a Document<'input>) -> Self {
+        Reader {
+            document,
+            diagnostics: Vec::new(),
+        }
+    }
+
+    /// The position of the bytes `range` of the document.
+    pub(crate) fn at(&self, range: Range<usize>) -> Position {
+        let position = self.document.text_pos_at(range.start);
+        Position {
+            line: position.row as usize,
+            column: position.col as usize,
+            range,
+        }
+    }
+
+    pub(crate) fn error(&mut self, range: Range<usize>, message: String) {
+        let position = self.at(range);
+        self.diagnostics
+            .push(Diagnostic::in_file(Some(position), message));
+    }
+
+    /// The problems found, as the error of a reading that stops here.
+    pub(crate) fn failure(self) -> UrdfError {
+        UrdfError::new(self.diagnostics)
+    }
+
+    /// An attribute that must be there.
+    pub(crate) fn required(
+        &mut self,
+        node: Node<'a, 'input>,
+        key: &str,
+        what: &str,
+    ) -> Option<&'a str> {
+        let value = node.attribute(key);
+        if value.is_none() {
+            self.error(node.range(), format!("{what} needs the attribute `{key}`"));
+        }
+        value
+    }
+
+    /// The link named by a joint's `<parent>` or `<child>`.
+    fn link_of(&mut self, joint: Node<'a, 'input>, tag: &str, what: &str) -> Option<&'a str> {
+        let Some(element) = child(joint, tag) else {
+            self.error(joint.range(), format!("{what} needs a `<{tag}>`"));
+            return None;
+        };
+        self.required(element, "link", &format!("{what}: `<{tag}>`"))
+    }
+
+    /// `N` numbers separated by whitespace, in attribute `key` of `node`.
+    pub(crate) fn numbers<const N: usize>(
+        &mut self,
+        node: Node<'a, 'input>,
+        key: &str,
+        what: &str,
+    ) -> Option<[f64; N]> {
+        let attribute = node.attribute_node(key)?;
+        let text = attribute.value();
+        let parsed: Vec<Option<f64>> = text
+            .split_whitespace()
+            .map(|word| word.parse::<f64>().ok().filter(|x| x.is_finite()))
+            .collect();
+        let count = if N == 1 {
+            String::from("a number")
+        } else {
+            format!("{N} numbers")
+        };
+        match <[Option<f64>; N]>::try_from(parsed) {
+            Ok(values) if values.iter().all(Option::is_some) => Some(values.map(Option::unwrap)),
+            _ => {
+                self.error(
+                    attribute.range_value(),
+                    format!("{what}: `{key}` must be {count}, found \"{text}\""),
+                );
+                None
+            }
+        }
+    }
+
+    /// The number in attribute `key` of `node`, `default` when absent;
+    /// `None` (and the problem recorded) when it is not a number.
+    pub(crate) fn number_or(
+        &mut self,
+        node: Node<'a, 'input>,
+        key: &str,
+        default: f64,
+        what: &str,
+    ) -> Option<f64> {
+        if node.has_attribute(key) {
+            self.numbers::<1>(node, key, what).map(|[x]| x)
+        } else {
+            Some(default)
+        }
+    }
+
+    /// A joint's `<origin>` as a transform (identity when absent).
+    pub(crate) fn origin(&mut self, joint: Node<'a, 'input>, what: &str) -> Option<Transform> {
+        let Some(origin) = child(joint, "origin") else {
+            return Some(Transform::IDENTITY);
+        };
+        let what = format!("{what}: origin");
+        let xyz = self.number_triple_or_zero(origin, "xyz", &what);
+        let rpy = self.number_triple_or_zero(origin, "rpy", &what);
+        Some(Transform::from_xyz_rpy(xyz?, rpy?))
+    }
+
+    fn number_triple_or_zero(
+        &mut self,
+        node: Node<'a, 'input>,
+        key: &str,
+        what: &str,
+    ) -> Option<[f64; 3]> {
+        if node.has_attribute(key) {
+            self.numbers(node, key, what)
+        } else {
+            Some([0.0; 3])
+        }
+    }
+
+    /// `<limit velocity>` or `<limit effort>`: a positive number, or 0 or
+    /// absent for none (URDF exporters write 0 when they do not know).
+    /// `Err` when it is anything else.
+    fn rate(&mut self, limit: Node<'a, 'input>, key: &str, what: &str) -> Result<Option<f64>, ()> {
+        let Some(attribute) = limit.attribute_node(key) else {
+            return Ok(None);
+        };
+        let [value] = self.numbers::<1>(limit, key, what).ok_or(())?;
+        if value < 0.0 {
+            self.error(
+                attribute.range_value(),
+                format!(
+                    "{what}: `{key}` must be a positive number (or 0 for unknown), found \"{}\"",
+                    attribute.value()
+                ),
+            );
+            return Err(());
+        }
+        Ok((value > 0.0).then_some(value))
+    }
+
+    /// The moving joint `joint` whose frame at θ = 0 in the base frame is
+    /// `frame`: its axis (or direction) in the base frame, its frame's origin
+    /// as the point q, its limits.
+    pub(crate) fn moving_joint(
+        &mut self,
+        joint: &JointNode<'a, 'input>,
+        frame: &Transform,
+    ) -> Option<UrdfJoint> {
+        let what = format!("joint `{}`", joint.name);
+        let kind = match joint.kind {
+            "revolute" => JointKind::Revolute,
+            "continuous" => JointKind::Continuous,
+            _ => JointKind::Prismatic,
+        };
+        let axis_node = child(joint.node, "axis");
+        let axis = match axis_node {
+            Some(node) if node.has_attribute("xyz") => {
+                self.numbers::<3>(node, "xyz", &format!("{what}: axis"))?
+            }
+            _ => [1.0, 0.0, 0.0],
+        };
+        // Whether the axis is a unit vector is checked with the other rules
+        // (rules::unit_axis) by the front end: rotating it keeps its norm.
+        let limit_node = child(joint.node, "limit");
+        let limit_what = format!("{what}: limit");
+        let position_limit = limit_node.filter(|_| kind != JointKind::Continuous);
+        let limits = match position_limit {
+            Some(limit) => {
+                // URDF: lower and upper default to 0.
+                let lower = self.number_or(limit, "lower", 0.0, &limit_what);
+                let upper = self.number_or(limit, "upper", 0.0, &limit_what);
+                Some(lower.zip(upper).map(|(lower, upper)| [lower, upper]))
+            }
+            None => None,
+        };
+        let (velocity, effort) = match limit_node {
+            Some(limit) => (
+                self.rate(limit, "velocity", &limit_what),
+                self.rate(limit, "effort", &limit_what),
+            ),
+            None => (Ok(None), Ok(None)),
+        };
+        let limits = match limits {
+            Some(parsed) => Some(parsed?),
+            None => None,
+        };
+        let (velocity, effort) = (velocity.ok()?, effort.ok()?);
+        Some(UrdfJoint {
+            name: joint.name.to_string(),
+            kind,
+            axis: frame.rotate(axis),
+            point: frame.translation,
+            limits,
+            velocity,
+            effort,
+            position: Some(self.at(joint.node.range())),
+            axis_position: axis_node.map(|n| self.at(n.range())),
+            limits_position: position_limit.map(|n| self.at(n.range())),
+        })
+    }
+}
+
+/// The first child element of `node` named `tag`.
+pub(crate) fn child<'a, 'input>(node: Node<'a, 'input>, tag: &str) -> Option<Node<'a, 'input>> {
+    node.children()
+        .find(|c| c.is_element() && c.has_tag_name(tag))
+}
+
+/// The byte offset of line `line`, column `column` (both from 1, the column
+/// in characters) of `text`.
+fn offset_of(text: &str, line: usize, column: usize) -> usize {
+    let line_start: usize = text
+        .split_inclusive('\n')
+        .take(line.saturating_sub(1))
+        .map(str::len)
+        .sum();
+    let rest = &text[line_start.min(text.len())..];
+    line_start
+        + rest
+            .char_indices()
+            .nth(column.saturating_sub(1))
+            .map_or(rest.len(), |(i, _)| i)
+}
+
+/// The document of `text`, whose root must be `<robot>`.
+pub(crate) fn parse(text: &str) -> Result<Document<'_>, UrdfError> {
+    let options = roxmltree::ParsingOptions {
+        allow_dtd: true,
+        ..roxmltree::ParsingOptions::default()
+    };
+    let document = Document::parse_with_options(text, options).map_err(|error| {
+        let position = error.pos();
+        let message = error.to_string();
+        let message = message
+            .strip_suffix(&format!(" at {position}"))
+            .unwrap_or(&message);
+        let (line, column) = (position.row as usize, position.col as usize);
+        let offset = offset_of(text, line, column);
+        UrdfError::new(vec![Diagnostic::in_file(
+            Some(Position {
+                line,
+                column,
+                range: offset..offset,
+            }),
+            format!("not well-formed XML: {message}"),
+        )])
+    })?;
+    let root = document.root_element();
+    if !root.has_tag_name("robot") {
+        return Err(UrdfError::new(vec![Diagnostic::in_file(
+            Some(Position::of(text, root.range())),
+            format!(
+                "a URDF's root element is `<robot>`, found `<{}>`",
+                root.tag_name().name()
+            ),
+        )]));
+    }
+    Ok(document)
+}
+
+/// The links of the URDF `text`, in the order written.
+///
+/// # Errors
+///
+/// When the text is not well-formed XML or has no `<robot>` root.
+///
+/// # Example
+///
+/// ```
+/// use screwgen_urdf::links;
+///
+/// let urdf = r#"<robot name="r"><link name="base"/><link name="tool"/></robot>"#;
+/// assert_eq!(links(urdf).unwrap(), ["base", "tool"]);
+/// ```
+pub fn links(text: &str) -> Result<Vec<String>, UrdfError> {
+    let document = parse(text)?;
+    Ok(document
+        .root_element()
+        .children()
+        .filter(|c| c.is_element() && c.has_tag_name("link"))
+        .filter_map(|link| link.attribute("name").map(str::to_string))
+        .collect())
+}
+
+/// `; its links are `a`, `b`` for a message that needs a link of the URDF
+/// `text`, or nothing when it has none (or is not a URDF).
+///
+/// # Example
+///
+/// ```
+/// use screwgen_urdf::links_hint;
+///
+/// let urdf = r#"<robot name="r"><link name="base"/><link name="tool"/></robot>"#;
+/// assert_eq!(links_hint(urdf), "; its links are `base`, `tool`");
+/// assert_eq!(links_hint("not xml"), "");
+/// ```
+pub fn links_hint(text: &str) -> String {
+    links(text)
+        .ok()
+        .filter(|links| !links.is_empty())
+        .map(|links| format!("; its links are {}", list(&links, ", ")))
+        .unwrap_or_default()
+}
+
+/// A URDF's links and joints, read and checked as a tree.
+pub(crate) struct Robot<'a, 'input> {
+    /// The links, in the order written.
+    pub(crate) link_names: Vec<&'a str>,
+    /// The joints, in the order written.
+    pub(crate) joints: Vec<JointNode<'a, 'input>>,
+    /// The joint above each link (the root has none).
+    pub(crate) parent_joint: HashMap<&'a str, usize>,
+}
+
+impl<'a> Robot<'a, '_> {
+    /// The message for a `link` asked for that is not a link of the URDF,
+    /// with the closest one suggested.
+    pub(crate) fn no_link(&self, link: &str) -> String {
+        let suggestion = crate::rules::suggest(link, &self.link_names)
+            .map(|meant| format!(" (did you mean `{meant}`?)"))
+            .unwrap_or_default();
+        format!(
+            "no link `{link}` in the URDF{suggestion}; its links are {}",
+            list(&self.link_names, ", ")
+        )
+    }
+
+    /// The message for a `link` that is not below `base`, naming the links
+    /// from the root to it.
+    pub(crate) fn not_below(&self, link: &'a str, base: &str) -> String {
+        let mut above = vec![link];
+        let mut at = link;
+        while let Some(&joint) = self.parent_joint.get(at) {
+            at = self.joints[joint].parent;
+            above.push(at);
+        }
+        above.reverse();
+        let chain: Vec<String> = above.iter().map(|l| format!("`{l}`")).collect();
+        format!(
+            "link `{link}` is not below link `{base}`; the links from the root to it are {}",
+            chain.join(" → ")
+        )
+    }
+}
+
+/// The links and joints of the document, or `None` with the problems in
+/// `reader`: a missing attribute; a link or joint name written twice (a name
+/// must say which one it means); a link that is the child of two joints; a
+/// cycle of joints (every link on it has a parent, so no walk up ends).
+pub(crate) fn read_robot<'a, 'input>(reader: &mut Reader<'a, 'input>) -> Option<Robot<'a, 'input>> {
+    let robot = reader.document.root_element();
+    let mut link_names: Vec<&str> = Vec::new();
+    for link in robot
+        .children()
+        .filter(|c| c.is_element() && c.has_tag_name("link"))
+    {
+        if let Some(name) = reader.required(link, "name", "a `<link>`") {
+            if link_names.contains(&name) {
+                reader.error(
+                    link.range(),
+                    format!("link `{name}` is defined twice; link names must be unique"),
+                );
+            }
+            link_names.push(name);
+        }
+    }
+    let mut joints: Vec<JointNode> = Vec::new();
+    for node in robot
+        .children()
+        .filter(|c| c.is_element() && c.has_tag_name("joint"))
+    {
+        let name = reader.required(node, "name", "a `<joint>`");
+        let what = format!("joint `{}`", name.unwrap_or("?"));
+        let kind = reader.required(node, "type", &what);
+        let parent = reader.link_of(node, "parent", &what);
+        let child = reader.link_of(node, "child", &what);
+        if let (Some(name), Some(kind), Some(parent), Some(child)) = (name, kind, parent, child) {
+            if joints.iter().any(|joint| joint.name == name) {
+                reader.error(
+                    node.range(),
+                    format!("joint `{name}` is defined twice; joint names must be unique"),
+                );
+            }
+            joints.push(JointNode {
+                node,
+                name,
+                kind,
+                parent,
+                child,
+            });
+        }
+    }
+    if !reader.diagnostics.is_empty() {
+        return None;
+    }
+    // The joint above each link; a link with two is not a tree.
+    let mut parent_joint: HashMap<&str, usize> = HashMap::new();
+    for (index, joint) in joints.iter().enumerate() {
+        if let Some(&other) = parent_joint.get(joint.child) {
+            let message = format!(
+                "link `{}` is the child of both joint `{}` and joint `{}`; a URDF is a tree",
+                joint.child, joints[other].name, joint.name
+            );
+            reader.error(joint.node.range(), message);
+            return None;
+        }
+        parent_joint.insert(joint.child, index);
+    }
+    // Walking up from any link must end at a root within as many steps as
+    // there are joints.
+    for (index, joint) in joints.iter().enumerate() {
+        let mut cycle = vec![index];
+        let mut link = joint.parent;
+        while let Some(&above) = parent_joint.get(link) {
+            if above == index {
+                let names: Vec<String> = cycle
+                    .iter()
+                    .rev()
+                    .map(|&j| format!("`{}`", joints[j].name))
+                    .collect();
+                let message = format!(
+                    "the joints {} form a cycle; a URDF is a tree with one root link",
+                    names.join(" → ")
+                );
+                reader.error(joint.node.range(), message);
+                return None;
+            }
+            if cycle.len() > joints.len() {
+                break;
+            }
+            cycle.push(above);
+            link = joints[above].parent;
+        }
+    }
+    Some(Robot {
+        link_names,
+        joints,
+        parent_joint,
+    })
+}
