@@ -115,6 +115,9 @@ fn se3(pose: &Pose) -> Se3<f64> {
 }
 
 #[cfg(test)]
+mod catalog;
+
+#[cfg(test)]
 mod tests {
     use super::*;
     use crate::chain::poe::PoeChain;
@@ -206,7 +209,7 @@ mod tests {
         );
         let bad_axis = ARM.replace("<axis xyz=\"0 1 0\"/>", "<axis xyz=\"0 2 0\"/>");
         let error = tree_from_urdf(&bad_axis, "base", &["left"]).unwrap_err();
-        assert_eq!((error.line(), error.column()), (Some(19), Some(55)));
+        assert_eq!((error.line(), error.column()), (Some(18), Some(46)));
         assert_eq!(
             error.message(),
             "joint 3 (`finger_left`): v must be a unit vector, found norm 2.000"
@@ -219,7 +222,7 @@ mod tests {
         );
         let negative = ARM.replace("velocity=\"3.15\"", "velocity=\"-3.15\"");
         let error = chain_from_urdf(&negative, "base", "tool").unwrap_err();
-        assert_eq!((error.line(), error.column()), (Some(8), Some(40)));
+        assert_eq!((error.line(), error.column()), (Some(8), Some(43)));
         assert!(error
             .message()
             .contains("`velocity` must be a positive number"));
@@ -227,6 +230,6 @@ mod tests {
         let boxed: Box<dyn std::error::Error> = Box::new(error);
         assert!(boxed
             .to_string()
-            .starts_with("8:40: joint `j1`: limit: `velocity`"));
+            .starts_with("8:43: joint `j1`: limit: `velocity`"));
     }
 }

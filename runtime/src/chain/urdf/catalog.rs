@@ -1,0 +1,368 @@
+//! One reader, two front ends: every URDF of the catalog derived with
+//! `#[chain(urdf = ..)]` and loaded at run time by [`chain_from_urdf`] and
+//! [`tree_from_urdf`] gives the same numbers (axes, points, limits, g0,
+//! parents, mimics: exactly) and so the same poses and Jacobians (the
+//! generated code against a `PoeChain`/`PoeTree` of the loaded parts, at
+//! random configurations, to 1e-12).
+
+use core::f64::consts::PI;
+
+use nalgebra::SMatrix;
+
+use super::{chain_from_urdf, tree_from_urdf};
+use crate::chain::chain_trait::Chain;
+use crate::chain::joint::Joint;
+use crate::chain::poe::PoeChain;
+use crate::chain::poe_tree::PoeTree;
+use crate::chain::tree_trait::Tree;
+use crate::geometry::se3::Se3;
+use crate::test_util::Lcg;
+use crate::Kinematics;
+
+const CONFIGURATIONS: usize = 100;
+const TOLERANCE: f64 = 1e-12;
+
+#[derive(Kinematics)]
+#[chain(urdf = "../robots/urdf/ur5.urdf", base = "base_link", tip = "tool0")]
+struct Ur5;
+
+#[derive(Kinematics)]
+#[chain(urdf = "urdf/ur5.urdf", base = "base_link", tip = "tool0")]
+struct RuntimeUr5;
+
+#[derive(Kinematics)]
+#[chain(urdf = "../robots/urdf/ur10.urdf", base = "base_link", tip = "tool0")]
+struct Ur10;
+
+#[derive(Kinematics)]
+#[chain(
+    urdf = "../robots/urdf/panda.urdf",
+    base = "panda_link0",
+    tip = "panda_link8"
+)]
+struct Panda;
+
+#[derive(Kinematics)]
+#[chain(
+    urdf = "../robots/urdf/iiwa14.urdf",
+    base = "iiwa_link_0",
+    tip = "iiwa_link_ee"
+)]
+struct Iiwa14;
+
+#[derive(Kinematics)]
+#[chain(
+    urdf = "../robots/urdf/cobra_s600.urdf",
+    base = "base_link",
+    tip = "tool0"
+)]
+struct CobraS600;
+
+#[derive(Kinematics)]
+#[chain(
+    urdf = "../robots/urdf/g1_29dof.urdf",
+    base = "pelvis",
+    tip = "left_rubber_hand"
+)]
+struct G1LeftArm;
+
+#[derive(Kinematics)]
+#[chain(
+    urdf = "../robots/urdf/baxter.urdf",
+    base = "base",
+    tip = "left_gripper"
+)]
+struct BaxterLeftArm;
+
+// The catalog's trees (screwgen-robots' `trees.rs`), with the same attributes.
+
+#[derive(Kinematics)]
+#[chain(
+    urdf = "../robots/urdf/g1_29dof.urdf",
+    base = "pelvis",
+    frames = [
+        "left_rubber_hand",
+        "right_rubber_hand",
+        "left_ankle_roll_link",
+        "right_ankle_roll_link",
+        "head_link"
+    ]
+)]
+struct G1;
+
+#[derive(Kinematics)]
+#[chain(
+    urdf = "urdf/g1_29dof.urdf",
+    base = "pelvis",
+    frames = ["left_rubber_hand", "right_ankle_roll_link", "head_link"]
+)]
+struct RuntimeG1;
+
+#[derive(Kinematics)]
+#[chain(
+    urdf = "../robots/urdf/panda.urdf",
+    base = "panda_link0",
+    frames = [
+        "panda_link1",
+        "panda_link2",
+        "panda_link3",
+        "panda_link4",
+        "panda_link5",
+        "panda_link6",
+        "panda_link7",
+        "panda_link8"
+    ]
+)]
+struct PandaLinks;
+
+#[derive(Kinematics)]
+#[chain(
+    urdf = "../robots/urdf/robotiq_2f_85.urdf",
+    base = "base_link",
+    frames = [
+        "robotiq_2f_85_right_pad",
+        "robotiq_2f_85_left_pad",
+        "robotiq_2f_85_right_spring_link",
+        "robotiq_2f_85_left_spring_link"
+    ]
+)]
+struct Robotiq2f85;
+
+#[derive(Kinematics)]
+#[chain(
+    urdf = "../robots/urdf/baxter.urdf",
+    base = "base",
+    frames = ["right_gripper", "left_gripper", "head"]
+)]
+struct Baxter;
+
+fn read(path: &str) -> String {
+    let path = format!("{}/{path}", env!("CARGO_MANIFEST_DIR"));
+    std::fs::read_to_string(&path).unwrap_or_else(|error| panic!("{path}: {error}"))
+}
+
+fn max_difference<const R: usize, const C: usize>(
+    a: &SMatrix<f64, R, C>,
+    b: &SMatrix<f64, R, C>,
+) -> f64 {
+    (a - b).amax()
+}
+
+fn pose_difference(a: &Se3<f64>, b: &Se3<f64>) -> f64 {
+    max_difference(&a.to_homogeneous(), &b.to_homogeneous())
+}
+
+/// The numbers both front ends must agree on exactly (the derive carries
+/// no velocity or effort limits yet).
+fn geometry(joint: &Joint<f64>) -> impl PartialEq + core::fmt::Debug {
+    (joint.kind, joint.axis, joint.point, joint.limits)
+}
+
+/// Random θ in [−π, π] (kinematics needs no limits).
+fn configuration<const N: usize>(random: &mut Lcg) -> [f64; N] {
+    core::array::from_fn(|_| random.uniform(-PI, PI))
+}
+
+/// The chain of `path` from `base` to `tip`, derived (`derived`, with its
+/// `JOINT_NAMES` and its own `PoeChain`) and loaded.
+fn compare_chain<const N: usize>(
+    derived: &impl Chain<N, Scalar = f64>,
+    derived_poe: &PoeChain<f64, N>,
+    joint_names: &[&str; N],
+    (path, base, tip): (&str, &str, &str),
+) {
+    let (names, joints, home_pose) = chain_from_urdf(&read(path), base, tip).unwrap();
+    assert_eq!(names, joint_names, "{path}");
+    for (index, (loaded, derived)) in joints.iter().zip(derived_poe.joints()).enumerate() {
+        assert_eq!(geometry(loaded), geometry(derived), "{path}: joint {index}");
+    }
+    assert_eq!(&home_pose, derived_poe.home_pose(), "{path}: g0");
+    let loaded = PoeChain::<f64, N>::new(joints.try_into().unwrap(), home_pose).unwrap();
+    assert_eq!(loaded.joint_limits(), derived.joint_limits(), "{path}");
+    let mut random = Lcg::new(N as u64 + path.len() as u64);
+    for _ in 0..CONFIGURATIONS {
+        let theta = configuration::<N>(&mut random);
+        let (got, want) = (loaded.kinematics(&theta), derived.kinematics(&theta));
+        let pose = pose_difference(&got.pose, &want.pose);
+        let spatial = max_difference(&got.spatial_jacobian, &want.spatial_jacobian);
+        let body = max_difference(&got.body_jacobian, &want.body_jacobian);
+        assert!(
+            pose.max(spatial).max(body) < TOLERANCE,
+            "{path} at {theta:?}: pose {pose:e}, J^s {spatial:e}, J^b {body:e}"
+        );
+    }
+}
+
+/// The tree of `path` from `base` to `frame_names`, derived and loaded;
+/// the generated code and the loaded tree agree to `tolerance`.
+fn compare_tree<const N: usize, const F: usize, const J: usize>(
+    derived: &impl Tree<N, F, Scalar = f64>,
+    derived_poe: &PoeTree<f64, N, F, J>,
+    (joint_names, frame_names): (&[&str; N], &[&str; F]),
+    (path, base): (&str, &str),
+    tolerance: f64,
+) {
+    let (names, joints, frames_read, frames) =
+        tree_from_urdf(&read(path), base, frame_names).unwrap();
+    assert_eq!(frames_read, frame_names, "{path}");
+    let independent: Vec<&String> = (names.iter().zip(&joints))
+        .filter(|(_, joint)| joint.mimic.is_none())
+        .map(|(name, _)| name)
+        .collect();
+    assert_eq!(independent, joint_names, "{path}: θ's joints");
+    assert_eq!(joints.len(), J, "{path}: joints");
+    for (index, (loaded, derived)) in joints.iter().zip(derived_poe.joints()).enumerate() {
+        assert_eq!(
+            geometry(&loaded.joint),
+            geometry(&derived.joint),
+            "{path}: {index}"
+        );
+        assert_eq!(
+            loaded.parent, derived.parent,
+            "{path}: joint {index}'s parent"
+        );
+        assert_eq!(loaded.mimic, derived.mimic, "{path}: joint {index}'s mimic");
+    }
+    for (loaded, derived) in frames.iter().zip(derived_poe.frames()) {
+        assert_eq!(loaded, derived, "{path}: frame");
+    }
+    let loaded =
+        PoeTree::<f64, N, F, J>::new(joints.try_into().unwrap(), frames.try_into().unwrap())
+            .unwrap();
+    assert_eq!(loaded.joint_limits(), derived.joint_limits(), "{path}");
+    let mut random = Lcg::new(J as u64 + path.len() as u64);
+    for _ in 0..CONFIGURATIONS {
+        let theta = configuration::<N>(&mut random);
+        let poses = loaded
+            .frame_poses(&theta)
+            .into_iter()
+            .zip(derived.frame_poses(&theta));
+        for (frame, (got, want)) in poses.enumerate() {
+            let difference = pose_difference(&got, &want);
+            assert!(
+                difference < tolerance,
+                "{path} frame {frame}: {difference:e}"
+            );
+        }
+        let spatial = loaded.frame_spatial_jacobians(&theta);
+        let body = loaded.frame_body_jacobians(&theta);
+        let expected_spatial = derived.frame_spatial_jacobians(&theta);
+        let expected_body = derived.frame_body_jacobians(&theta);
+        for frame in 0..F {
+            let s = max_difference(&spatial[frame], &expected_spatial[frame]);
+            let b = max_difference(&body[frame], &expected_body[frame]);
+            assert!(
+                s.max(b) < tolerance,
+                "{path} frame {frame}: J^s {s:e}, J^b {b:e}"
+            );
+        }
+    }
+}
+
+#[test]
+fn every_catalog_chain_loads_as_it_is_derived() {
+    macro_rules! chain {
+        ($robot:ident, $path:literal, $base:literal, $tip:literal) => {
+            compare_chain(
+                &$robot,
+                &$robot.to_poe_chain().unwrap(),
+                &$robot::JOINT_NAMES,
+                ($path, $base, $tip),
+            )
+        };
+    }
+    chain!(Ur5, "../robots/urdf/ur5.urdf", "base_link", "tool0");
+    chain!(RuntimeUr5, "urdf/ur5.urdf", "base_link", "tool0");
+    chain!(Ur10, "../robots/urdf/ur10.urdf", "base_link", "tool0");
+    chain!(
+        Panda,
+        "../robots/urdf/panda.urdf",
+        "panda_link0",
+        "panda_link8"
+    );
+    chain!(
+        Iiwa14,
+        "../robots/urdf/iiwa14.urdf",
+        "iiwa_link_0",
+        "iiwa_link_ee"
+    );
+    chain!(
+        CobraS600,
+        "../robots/urdf/cobra_s600.urdf",
+        "base_link",
+        "tool0"
+    );
+    chain!(
+        G1LeftArm,
+        "../robots/urdf/g1_29dof.urdf",
+        "pelvis",
+        "left_rubber_hand"
+    );
+    chain!(
+        BaxterLeftArm,
+        "../robots/urdf/baxter.urdf",
+        "base",
+        "left_gripper"
+    );
+}
+
+#[test]
+fn every_catalog_tree_loads_as_it_is_derived() {
+    macro_rules! tree {
+        ($robot:ident, $path:literal, $base:literal, $tolerance:expr) => {
+            compare_tree(
+                &$robot,
+                &$robot.to_poe_tree().unwrap(),
+                (&$robot::JOINT_NAMES, &$robot::FRAME_NAMES),
+                ($path, $base),
+                $tolerance,
+            )
+        };
+    }
+    tree!(G1, "../robots/urdf/g1_29dof.urdf", "pelvis", TOLERANCE);
+    tree!(RuntimeG1, "urdf/g1_29dof.urdf", "pelvis", TOLERANCE);
+    tree!(
+        PandaLinks,
+        "../robots/urdf/panda.urdf",
+        "panda_link0",
+        TOLERANCE
+    );
+    tree!(
+        Robotiq2f85,
+        "../robots/urdf/robotiq_2f_85.urdf",
+        "base_link",
+        TOLERANCE
+    );
+    // Baxter's URDF writes π/2 as 1.57079632679 on tilted joints: the
+    // loaded numbers are exactly the derive's (its `to_poe_tree`, checked
+    // above), but the generated code also snaps each axis and g0 in its
+    // parent joint's frame (codegen's symbolic tree), where those residues
+    // are 4.9e-12 entries; over seven joints the generated poses differ from
+    // the derive's own PoeTree by up to 1e-11 (screwgen-robots' baxter test
+    // allows 1e-10 against k for the same reason).
+    tree!(Baxter, "../robots/urdf/baxter.urdf", "base", 1e-10);
+}
+
+#[test]
+fn the_catalog_carries_velocity_and_effort_limits() {
+    // The UR5's URDF: 150 N·m and 3.15 rad/s on the shoulder and elbow, 28
+    // N·m and 3.2 rad/s on the wrist.
+    let (_, joints, _) =
+        chain_from_urdf(&read("../robots/urdf/ur5.urdf"), "base_link", "tool0").unwrap();
+    let velocities: Vec<Option<f64>> = joints.iter().map(|j| j.velocity_limit).collect();
+    let efforts: Vec<Option<f64>> = joints.iter().map(|j| j.effort_limit).collect();
+    assert_eq!(velocities[0], Some(3.15));
+    assert_eq!(velocities[5], Some(3.2));
+    assert_eq!(efforts[0], Some(150.0));
+    assert_eq!(efforts[5], Some(28.0));
+    // The Cobra S600's exporter wrote 0 for unknown: unbounded.
+    let (_, joints, _) = chain_from_urdf(
+        &read("../robots/urdf/cobra_s600.urdf"),
+        "base_link",
+        "tool0",
+    )
+    .unwrap();
+    assert!(joints
+        .iter()
+        .all(|j| j.velocity_limit.is_none() && j.effort_limit.is_none()));
+}
