@@ -70,3 +70,8 @@ pub use model::{
     JointKind, Pose, UrdfChain, UrdfFrame, UrdfJoint, UrdfMimic, UrdfTree, UrdfTreeJoint, IDENTITY,
 };
 pub use tree::read_tree;
+
+/// The README's example, run as a doctest.
+#[cfg(doctest)]
+#[doc = include_str!("../README.md")]
+struct ReadmeDoctests;

@@ -367,3 +367,68 @@ impl<'a, 'input> Builder<'_, 'a, 'input> {
         });
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::Rules;
+
+    const GRIPPER: &str = r#"<robot name="gripper">
+  <link name="palm"/> <link name="left"/> <link name="right"/> <link name="tip"/>
+  <joint name="left_slide" type="prismatic">
+    <parent link="palm"/> <child link="left"/> <axis xyz="0 1 0"/>
+    <limit lower="0" upper="0.04" effort="20" velocity="0.05"/>
+  </joint>
+  <joint name="right_slide" type="prismatic">
+    <parent link="palm"/> <child link="right"/> <axis xyz="0 -1 0"/>
+    <limit lower="0" upper="0.04" effort="20" velocity="0.05"/>
+    <mimic joint="left_slide" multiplier="1" offset="1e-12"/>
+  </joint>
+  <joint name="pad" type="fixed">
+    <parent link="right"/> <child link="tip"/> <origin xyz="0 -0.01 0.1"/>
+  </joint>
+</robot>"#;
+
+    #[test]
+    fn mimic_joints_keep_their_own_limits_and_position() {
+        let tree = read_tree(GRIPPER, "palm", &["tip", "left"]).unwrap();
+        let right = &tree.joints[1];
+        assert_eq!(
+            (right.joint.velocity, right.joint.effort),
+            (Some(0.05), Some(20.0))
+        );
+        let mimic = right.mimic.as_ref().unwrap();
+        assert_eq!((mimic.master, mimic.offset), (0, 1e-12));
+        let at = mimic.position.as_ref().unwrap();
+        assert!(GRIPPER[at.range.clone()].starts_with("<mimic joint=\"left_slide\""));
+        assert_eq!((at.line, at.column), (10, 5));
+        // The pad behind the fixed joint moves with the right slide.
+        assert_eq!(tree.frames[0].parent, Some(1));
+        assert_eq!(tree.frames[0].home_pose.translation, [0.0, -0.01, 0.1]);
+        // Checked: the offset of 1e-12 snaps to 0, the rest is kept.
+        let checked = tree.checked(Rules::default()).unwrap();
+        assert_eq!(checked.joints[1].mimic.as_ref().unwrap().offset, 0.0);
+        assert_eq!(checked.joints[1].joint, tree.joints[1].joint);
+    }
+
+    #[test]
+    fn checking_reports_every_problem_where_it_is_written() {
+        let bad = GRIPPER
+            .replace("<axis xyz=\"0 1 0\"/>", "<axis xyz=\"0 1 1\"/>")
+            .replace(
+                "<limit lower=\"0\" upper=\"0.04\" effort=\"20\" velocity=\"0.05\"/>\n    <mimic",
+                "<limit lower=\"0.04\" upper=\"0\"/>\n    <mimic",
+            );
+        let error = read_tree(&bad, "palm", &["tip", "left"])
+            .unwrap()
+            .checked(Rules::default())
+            .unwrap_err()
+            .with_file("gripper.urdf");
+        assert_eq!(
+            error.to_string(),
+            "gripper.urdf:4:48: joint 1 (`left_slide`): v must be a unit vector, found norm 1.414\n\
+             gripper.urdf:9:5: joint 2 (`right_slide`): limits must be `[lower, upper]` with \
+             lower ≤ upper, found [0.04, 0]"
+        );
+    }
+}

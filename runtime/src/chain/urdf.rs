@@ -114,7 +114,7 @@ fn se3(pose: &Pose) -> Se3<f64> {
     Se3::from_parts(rotation, Vector3::from(pose.translation))
 }
 
-#[cfg(test)]
+#[cfg(all(test, feature = "derive"))]
 mod catalog;
 
 #[cfg(test)]

@@ -8,6 +8,7 @@
 use core::f64::consts::PI;
 
 use nalgebra::SMatrix;
+use screwgen_macros::Kinematics;
 
 use super::{chain_from_urdf, tree_from_urdf};
 use crate::chain::chain_trait::Chain;
@@ -17,7 +18,6 @@ use crate::chain::poe_tree::PoeTree;
 use crate::chain::tree_trait::Tree;
 use crate::geometry::se3::Se3;
 use crate::test_util::Lcg;
-use crate::Kinematics;
 
 const CONFIGURATIONS: usize = 100;
 const TOLERANCE: f64 = 1e-12;
