@@ -120,10 +120,10 @@ mod catalog;
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::chain::chain_trait::Chain;
     use crate::chain::poe::PoeChain;
     use crate::chain::poe_tree::PoeTree;
     use crate::chain::tree_trait::Tree;
-    use crate::Chain;
 
     /// An arm whose second joint's frame is turned by a rounded π/2, and a
     /// gripper of two mimicking fingers on it.
