@@ -67,7 +67,7 @@ pub use check::Rules;
 pub use document::{links, links_hint};
 pub use error::{Diagnostic, Position, Subject, UrdfError};
 pub use model::{
-    JointKind, Pose, UrdfChain, UrdfFrame, UrdfJoint, UrdfMimic, UrdfTree, UrdfTreeJoint, IDENTITY,
+    JointKind, Pose, UrdfChain, UrdfFrame, UrdfJoint, UrdfMimic, UrdfTree, UrdfTreeJoint,
 };
 pub use tree::read_tree;
 

@@ -4,15 +4,7 @@
 use crate::error::Position;
 
 /// The identity rotation, by rows.
-///
-/// # Example
-///
-/// ```
-/// use screwgen_urdf::IDENTITY;
-///
-/// assert_eq!(IDENTITY[2], [0.0, 0.0, 1.0]);
-/// ```
-pub const IDENTITY: [[f64; 3]; 3] = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]];
+pub(crate) const IDENTITY: [[f64; 3]; 3] = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]];
 
 /// A rigid transform at θ = 0 in the base frame: a rotation by rows and a
 /// translation (metres).
