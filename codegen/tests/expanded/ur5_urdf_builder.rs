@@ -35,27 +35,37 @@ const _: () = {
                             sg::Vector3::new(0.0, 0.0, 1.0),
                             sg::Vector3::new(0.0, 0.0, 0.0),
                         )
-                        .with_limits(-6.283185307179586, 6.283185307179586),
+                        .with_limits(-6.283185307179586, 6.283185307179586)
+                        .with_velocity_limit(3.15)
+                        .with_effort_limit(150.0),
                     sg::Joint::revolute(
                             sg::Vector3::new(0.0, -1.0, 0.0),
                             sg::Vector3::new(0.0, 0.0, 0.089159),
                         )
-                        .with_limits(-6.283185307179586, 6.283185307179586),
+                        .with_limits(-6.283185307179586, 6.283185307179586)
+                        .with_velocity_limit(3.15)
+                        .with_effort_limit(150.0),
                     sg::Joint::revolute(
                             sg::Vector3::new(0.0, -1.0, 0.0),
                             sg::Vector3::new(-0.425, 0.0, 0.089159),
                         )
-                        .with_limits(-6.283185307179586, 6.283185307179586),
+                        .with_limits(-6.283185307179586, 6.283185307179586)
+                        .with_velocity_limit(3.15)
+                        .with_effort_limit(150.0),
                     sg::Joint::revolute(
                             sg::Vector3::new(0.0, -1.0, 0.0),
                             sg::Vector3::new(-0.81725, 0.0, 0.089159),
                         )
-                        .with_limits(-6.283185307179586, 6.283185307179586),
+                        .with_limits(-6.283185307179586, 6.283185307179586)
+                        .with_velocity_limit(3.2)
+                        .with_effort_limit(28.0),
                     sg::Joint::revolute(
                             sg::Vector3::new(0.0, 0.0, -1.0),
                             sg::Vector3::new(-0.81725, -0.10915, 0.089159),
                         )
-                        .with_limits(-6.283185307179586, 6.283185307179586),
+                        .with_limits(-6.283185307179586, 6.283185307179586)
+                        .with_velocity_limit(3.2)
+                        .with_effort_limit(28.0),
                     sg::Joint::revolute(
                             sg::Vector3::new(0.0, -1.0, 0.0),
                             sg::Vector3::new(
@@ -64,7 +74,9 @@ const _: () = {
                                 -0.005490999999999996,
                             ),
                         )
-                        .with_limits(-6.283185307179586, 6.283185307179586),
+                        .with_limits(-6.283185307179586, 6.283185307179586)
+                        .with_velocity_limit(3.2)
+                        .with_effort_limit(28.0),
                 ],
                 sg::Se3::from_parts(
                     sg::Matrix3::new(1.0, 0.0, 0.0, 0.0, 0.0, -1.0, 0.0, 1.0, 0.0),
@@ -592,6 +604,28 @@ const _: () = {
                 ::core::option::Option::Some([-6.283185307179586, 6.283185307179586]),
                 ::core::option::Option::Some([-6.283185307179586, 6.283185307179586]),
                 ::core::option::Option::Some([-6.283185307179586, 6.283185307179586]),
+            ]
+        }
+        #[inline]
+        fn joint_velocity_limits(&self) -> [::core::option::Option<f64>; 6] {
+            [
+                ::core::option::Option::Some(3.15),
+                ::core::option::Option::Some(3.15),
+                ::core::option::Option::Some(3.15),
+                ::core::option::Option::Some(3.2),
+                ::core::option::Option::Some(3.2),
+                ::core::option::Option::Some(3.2),
+            ]
+        }
+        #[inline]
+        fn joint_effort_limits(&self) -> [::core::option::Option<f64>; 6] {
+            [
+                ::core::option::Option::Some(150.0),
+                ::core::option::Option::Some(150.0),
+                ::core::option::Option::Some(150.0),
+                ::core::option::Option::Some(28.0),
+                ::core::option::Option::Some(28.0),
+                ::core::option::Option::Some(28.0),
             ]
         }
         /// g_e, J^s and J^b together, generated: 6 sin_cos, 157 multiplications, 76 additions.
