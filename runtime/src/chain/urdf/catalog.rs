@@ -152,10 +152,16 @@ fn pose_difference(a: &Se3<f64>, b: &Se3<f64>) -> f64 {
     max_difference(&a.to_homogeneous(), &b.to_homogeneous())
 }
 
-/// The numbers both front ends must agree on exactly (the derive carries
-/// no velocity or effort limits yet).
+/// The numbers both front ends must agree on exactly.
 fn geometry(joint: &Joint<f64>) -> impl PartialEq + core::fmt::Debug {
-    (joint.kind, joint.axis, joint.point, joint.limits)
+    (
+        joint.kind,
+        joint.axis,
+        joint.point,
+        joint.limits,
+        joint.velocity_limit,
+        joint.effort_limit,
+    )
 }
 
 /// Random θ in [−π, π] (kinematics needs no limits).
@@ -179,6 +185,16 @@ fn compare_chain<const N: usize>(
     assert_eq!(&home_pose, derived_poe.home_pose(), "{path}: g0");
     let loaded = PoeChain::<f64, N>::new(joints.try_into().unwrap(), home_pose).unwrap();
     assert_eq!(loaded.joint_limits(), derived.joint_limits(), "{path}");
+    assert_eq!(
+        loaded.joint_velocity_limits(),
+        derived.joint_velocity_limits(),
+        "{path}"
+    );
+    assert_eq!(
+        loaded.joint_effort_limits(),
+        derived.joint_effort_limits(),
+        "{path}"
+    );
     let mut random = Lcg::new(N as u64 + path.len() as u64);
     for _ in 0..CONFIGURATIONS {
         let theta = configuration::<N>(&mut random);
@@ -230,6 +246,16 @@ fn compare_tree<const N: usize, const F: usize, const J: usize>(
         PoeTree::<f64, N, F, J>::new(joints.try_into().unwrap(), frames.try_into().unwrap())
             .unwrap();
     assert_eq!(loaded.joint_limits(), derived.joint_limits(), "{path}");
+    assert_eq!(
+        loaded.joint_velocity_limits(),
+        derived.joint_velocity_limits(),
+        "{path}"
+    );
+    assert_eq!(
+        loaded.joint_effort_limits(),
+        derived.joint_effort_limits(),
+        "{path}"
+    );
     let mut random = Lcg::new(J as u64 + path.len() as u64);
     for _ in 0..CONFIGURATIONS {
         let theta = configuration::<N>(&mut random);
