@@ -1,7 +1,7 @@
 //! The URDF document: parsing, links and joints read and checked as a
 //! tree, origins, axes and limits, with the position of every problem.
 
-use std::collections::HashMap;
+use std::collections::{HashMap, HashSet};
 use std::ops::Range;
 
 use roxmltree::{Document, Node};
@@ -390,6 +390,60 @@ pub fn links(text: &str) -> Result<Vec<String>, UrdfError> {
         .children()
         .filter(|c| c.is_element() && c.has_tag_name("link"))
         .filter_map(|link| link.attribute("name").map(str::to_string))
+        .collect())
+}
+
+/// The links of the URDF `text` that are no joint's child (a robot has
+/// one: its base), in the order written.
+///
+/// # Errors
+///
+/// When the text is not well-formed XML or has no `<robot>` root.
+///
+/// # Example
+///
+/// ```
+/// use screwgen_urdf::{leaf_links, root_links};
+///
+/// let urdf = r#"<robot name="r">
+///   <link name="base"/><link name="arm"/><link name="tool"/><link name="camera"/>
+///   <joint name="a" type="fixed"><parent link="base"/><child link="arm"/></joint>
+///   <joint name="b" type="fixed"><parent link="arm"/><child link="tool"/></joint>
+///   <joint name="c" type="fixed"><parent link="arm"/><child link="camera"/></joint>
+/// </robot>"#;
+/// assert_eq!(root_links(urdf).unwrap(), ["base"]);
+/// assert_eq!(leaf_links(urdf).unwrap(), ["tool", "camera"]);
+/// ```
+pub fn root_links(text: &str) -> Result<Vec<String>, UrdfError> {
+    links_not_named_by(text, "child")
+}
+
+/// The links of the URDF `text` that are no joint's parent (the tips of
+/// its branches), in the order written. Example: [`root_links`].
+///
+/// # Errors
+///
+/// When the text is not well-formed XML or has no `<robot>` root.
+pub fn leaf_links(text: &str) -> Result<Vec<String>, UrdfError> {
+    links_not_named_by(text, "parent")
+}
+
+/// The links no joint names as its `<role link="..">` (`parent` or `child`).
+fn links_not_named_by(text: &str, role: &str) -> Result<Vec<String>, UrdfError> {
+    let document = parse(text)?;
+    let elements = |tag: &'static str| {
+        document
+            .root_element()
+            .children()
+            .filter(move |c| c.is_element() && c.has_tag_name(tag))
+    };
+    let named: HashSet<&str> = elements("joint")
+        .filter_map(|joint| child(joint, role)?.attribute("link"))
+        .collect();
+    Ok(elements("link")
+        .filter_map(|link| link.attribute("name"))
+        .filter(|name| !named.contains(name))
+        .map(str::to_string)
         .collect())
 }
 

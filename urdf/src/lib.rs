@@ -64,7 +64,7 @@ mod tree;
 
 pub use chain::read_chain;
 pub use check::Rules;
-pub use document::{links, links_hint};
+pub use document::{leaf_links, links, links_hint, root_links};
 pub use error::{Diagnostic, Position, Subject, UrdfError};
 pub use model::{
     JointKind, Pose, UrdfChain, UrdfFrame, UrdfJoint, UrdfMimic, UrdfTree, UrdfTreeJoint,
