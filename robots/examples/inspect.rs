@@ -12,12 +12,25 @@
 //! The first argument names the arm (planar, stanford, ur5, ur10, panda, iiwa,
 //! cobra); the joint values (radians, metres for prismatic joints) default to
 //! a fixed configuration.
+//!
+//! Or any URDF, loaded at run time into a [`DynTree`]: each frame's pose, J^s
+//! and J^b, the check J^s = Ad_{g_e} J^b and J^s against central finite
+//! differences of the poses, and the evaluator's speed:
+//!
+//! ```text
+//! cargo run --release -p screwgen-robots --example inspect -- \
+//!     robots/urdf/g1_29dof.urdf --base pelvis --frames left_rubber_hand,head_link -- 0.1 0.2
+//! ```
+//! `--base` defaults to the URDF's root link and `--frames` (comma-separated
+//! links) to its leaf links; the joint values after `--` are θ in
+//! [`DynTree::joint_names`] order, missing ones 0.
 
 use std::hint::black_box;
 use std::process::ExitCode;
 use std::time::Instant;
 
-use screwgen::{Chain, PoeChain};
+use screwgen::nalgebra::DMatrix;
+use screwgen::{se3_vee, Chain, DynTree, PoeChain};
 use screwgen_robots::{CobraS600, LbrIiwa14R820, Panda, PlanarRR, StanfordArm, Ur10, Ur5};
 
 #[path = "../tests/support/mod.rs"]
@@ -31,6 +44,9 @@ const BENCH_SEED: u64 = 0x2545_f491_4f6c_dd1d;
 fn main() -> ExitCode {
     let args: Vec<String> = std::env::args().skip(1).collect();
     let name = args.first().map(String::as_str).unwrap_or("ur5");
+    if name.ends_with(".urdf") {
+        return report(inspect_urdf(name, &args[1..]));
+    }
     let values: Result<Vec<f64>, _> = args.iter().skip(1).map(|a| a.parse::<f64>()).collect();
     let Ok(values) = values else {
         eprintln!("joint values must be numbers, found {:?}", &args[1..]);
@@ -71,9 +87,14 @@ fn main() -> ExitCode {
             &values,
         ),
         other => Err(format!(
-            "unknown arm `{other}`; expected planar, stanford, ur5, ur10, panda, iiwa or cobra"
+            "unknown arm `{other}`; expected planar, stanford, ur5, ur10, panda, iiwa, cobra \
+             or the path of a `.urdf` file"
         )),
     };
+    report(result)
+}
+
+fn report(result: Result<(), String>) -> ExitCode {
     match result {
         Ok(()) => ExitCode::SUCCESS,
         Err(message) => {
@@ -151,7 +172,7 @@ fn inspect<const N: usize>(
 
 /// Median time per call over 15 runs through `batch` (after one warm-up run),
 /// each run calling `f` on every configuration of the batch 20 times.
-fn median_ns<const N: usize, T>(batch: &[[f64; N]], mut f: impl FnMut(&[f64; N]) -> T) -> f64 {
+fn median_ns<B, T>(batch: &[B], mut f: impl FnMut(&B) -> T) -> f64 {
     const PASSES: usize = 20;
     let mut run = || {
         let start = Instant::now();
@@ -166,4 +187,184 @@ fn median_ns<const N: usize, T>(batch: &[[f64; N]], mut f: impl FnMut(&[f64; N])
     let mut runs: Vec<f64> = (0..15).map(|_| run()).collect();
     runs.sort_by(f64::total_cmp);
     runs[runs.len() / 2]
+}
+
+/// What follows the URDF's path on the command line.
+struct UrdfArguments {
+    base: Option<String>,
+    frames: Vec<String>,
+    values: Vec<f64>,
+}
+
+const URDF_USAGE: &str = "usage: inspect ROBOT.urdf [--base LINK] [--frames LINK,LINK,..] [-- θ..]";
+
+fn urdf_arguments(args: &[String]) -> Result<UrdfArguments, String> {
+    let mut parsed = UrdfArguments {
+        base: None,
+        frames: Vec::new(),
+        values: Vec::new(),
+    };
+    let mut args = args.iter();
+    while let Some(arg) = args.next() {
+        let mut value = |flag: &str| {
+            args.next()
+                .cloned()
+                .ok_or(format!("`{flag}` needs a value; {URDF_USAGE}"))
+        };
+        match arg.as_str() {
+            "--base" => parsed.base = Some(value("--base")?),
+            "--frames" => {
+                let frames = value("--frames")?;
+                parsed
+                    .frames
+                    .extend(frames.split(',').filter(|f| !f.is_empty()).map(String::from));
+            }
+            "--" => {
+                parsed.values = args
+                    .by_ref()
+                    .map(|v| {
+                        v.parse::<f64>()
+                            .map_err(|_| format!("joint values must be numbers, found `{v}`"))
+                    })
+                    .collect::<Result<_, _>>()?;
+            }
+            other => return Err(format!("unexpected argument `{other}`; {URDF_USAGE}")),
+        }
+    }
+    Ok(parsed)
+}
+
+fn inspect_urdf(path: &str, args: &[String]) -> Result<(), String> {
+    let arguments = urdf_arguments(args)?;
+    let text = std::fs::read_to_string(path).map_err(|e| format!("{path}: {e}"))?;
+    let in_file = |e: screwgen::UrdfError| e.with_file(path).to_string();
+    let base = match arguments.base {
+        Some(base) => base,
+        None => match screwgen_urdf::root_links(&text).map_err(in_file)?.as_slice() {
+            [root] => root.clone(),
+            roots => {
+                return Err(format!(
+                    "{path}: choose the base with `--base`: the URDF has {} root links {roots:?}",
+                    roots.len()
+                ))
+            }
+        },
+    };
+    let frames = if arguments.frames.is_empty() {
+        screwgen_urdf::leaf_links(&text).map_err(in_file)?
+    } else {
+        arguments.frames
+    };
+    let frame_refs: Vec<&str> = frames.iter().map(String::as_str).collect();
+    let tree = DynTree::<f64>::from_urdf(&text, &base, &frame_refs).map_err(in_file)?;
+    let dof = tree.dof();
+    if arguments.values.len() > dof {
+        return Err(format!(
+            "{path} from `{base}` to {frames:?} has {dof} joints, found {} values",
+            arguments.values.len()
+        ));
+    }
+    let mut theta = arguments.values;
+    theta.resize(dof, 0.0);
+
+    println!("{path}: {dof} joints from `{base}`, θ =");
+    for (name, value) in tree.joint_names().iter().zip(&theta) {
+        println!("  {name:<32} {value:9.5}");
+    }
+    let poses = tree.frame_poses(&theta);
+    let spatial = tree.frame_spatial_jacobians(&theta);
+    let body = tree.frame_body_jacobians(&theta);
+    let differenced = finite_difference_jacobians(&tree, &theta);
+    let mut worst: f64 = 0.0;
+    for (index, name) in tree.frame_names().iter().enumerate() {
+        let (pose, spatial, body) = (&poses[index], &spatial[index], &body[index]);
+        println!("\nframe `{name}`: g(θ) ={:.6}", pose.to_homogeneous());
+        println!("J^s and J^b columns of the joints that move it, [v; ω]:");
+        for (joint, name) in tree.joint_names().iter().enumerate() {
+            let (s, b) = (spatial.column(joint), body.column(joint));
+            if s.amax() > 0.0 || b.amax() > 0.0 {
+                println!("  {name:<32} J^s {:9.5}", Row(s.iter()));
+                println!("  {:<32} J^b {:9.5}", "", Row(b.iter()));
+            }
+        }
+        let adjoint = (pose.adjoint() * body - spatial).amax();
+        let finite = (&differenced[index] - spatial).amax();
+        println!("check: max |J^s − Ad_g J^b| = {adjoint:.2e}");
+        println!("check: max |J^s − central differences of g(θ)| = {finite:.2e}");
+        worst = worst.max(adjoint).max(finite / 1e3);
+    }
+
+    let mut rng = Sampler::new(BENCH_SEED);
+    let limits = tree.joint_limits();
+    let batch: Vec<Vec<f64>> = (0..BATCH).map(|_| rng.within_slice(&limits)).collect();
+    let poses_ns = median_ns(&batch, |theta| black_box(tree.frame_poses(black_box(theta))));
+    let jacobians_ns = median_ns(&batch, |theta| {
+        black_box(tree.frame_spatial_jacobians(black_box(theta)))
+    });
+    let floor = median_ns(&batch, |theta| {
+        for &angle in black_box(theta) {
+            black_box(angle.sin_cos());
+        }
+    });
+    println!(
+        "\nthe run-time evaluator, per configuration, median of 15 runs over {BATCH} \
+         configurations within the joint limits (a quick look; `cargo bench --bench \
+         dyn_chain` measures properly):"
+    );
+    println!(
+        "  {} frame poses        {poses_ns:8.1} ns   ({:.2}× the floor)",
+        frames.len(),
+        poses_ns / floor
+    );
+    println!(
+        "  {} frames' J^s        {jacobians_ns:8.1} ns   ({:.2}× the floor)",
+        frames.len(),
+        jacobians_ns / floor
+    );
+    println!("  {dof} × sin_cos floor   {floor:8.1} ns");
+    if worst > 1e-9 {
+        return Err("a check failed".into());
+    }
+    Ok(())
+}
+
+/// Each frame's J^s from central differences of its pose: column i is
+/// ((g(θ + h e_i) − g(θ − h e_i)) / 2h · g(θ)⁻¹)^∨, an oracle independent of
+/// the evaluator's Jacobian code (truncation error O(h²) ≈ 1e-10).
+fn finite_difference_jacobians(tree: &DynTree<f64>, theta: &[f64]) -> Vec<DMatrix<f64>> {
+    const H: f64 = 1e-5;
+    let inverses: Vec<_> = tree
+        .frame_poses(theta)
+        .iter()
+        .map(|pose| pose.inverse().to_homogeneous())
+        .collect();
+    let mut jacobians = vec![DMatrix::zeros(6, theta.len()); inverses.len()];
+    let mut shifted = theta.to_vec();
+    for joint in 0..theta.len() {
+        shifted[joint] = theta[joint] + H;
+        let ahead = tree.frame_poses(&shifted);
+        shifted[joint] = theta[joint] - H;
+        let behind = tree.frame_poses(&shifted);
+        shifted[joint] = theta[joint];
+        for (frame, jacobian) in jacobians.iter_mut().enumerate() {
+            let derivative = (ahead[frame].to_homogeneous() - behind[frame].to_homogeneous())
+                / (2.0 * H);
+            let twist = se3_vee(&(derivative * inverses[frame]));
+            jacobian.column_mut(joint).copy_from(&twist);
+        }
+    }
+    jacobians
+}
+
+/// Six numbers on one line.
+struct Row<I>(I);
+
+impl<'a, I: Iterator<Item = &'a f64> + Clone> std::fmt::Display for Row<I> {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        for value in self.0.clone() {
+            std::fmt::Display::fmt(value, f)?;
+            f.write_str(" ")?;
+        }
+        Ok(())
+    }
 }

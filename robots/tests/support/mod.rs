@@ -28,9 +28,17 @@ impl Sampler {
     /// A configuration uniform within `limits` (as `Chain::joint_limits`
     /// returns them); an unbounded joint is drawn from [−π, π).
     pub fn within<const N: usize>(&mut self, limits: &[Option<[f64; 2]>; N]) -> [f64; N] {
-        core::array::from_fn(|i| {
-            let [low, high] = limits[i].unwrap_or([-core::f64::consts::PI, core::f64::consts::PI]);
-            self.uniform(low, high)
-        })
+        core::array::from_fn(|i| self.within_one(limits[i]))
+    }
+
+    /// [`Sampler::within`] for joint counts known at run time.
+    pub fn within_slice(&mut self, limits: &[Option<[f64; 2]>]) -> Vec<f64> {
+        limits.iter().map(|&limit| self.within_one(limit)).collect()
+    }
+
+    /// Uniform within one joint's limit, [−π, π) if it has none.
+    fn within_one(&mut self, limit: Option<[f64; 2]>) -> f64 {
+        let [low, high] = limit.unwrap_or([-core::f64::consts::PI, core::f64::consts::PI]);
+        self.uniform(low, high)
     }
 }
