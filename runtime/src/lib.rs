@@ -93,6 +93,12 @@ pub use chain::batch_parallel::{
 };
 pub use chain::chain_trait::{Chain, PoseAndJacobians};
 pub use chain::derivatives::PointAcceleration;
+#[cfg(feature = "std")]
+pub use chain::dyn_chain::DynChain;
+#[cfg(feature = "std")]
+pub use chain::dyn_tree::DynTree;
+#[cfg(feature = "std")]
+pub use chain::error::ThetaLengthError;
 #[cfg(feature = "simd")]
 pub use chain::error::BatchLengthError;
 pub use chain::error::{ChainError, TreeError};

@@ -4,6 +4,7 @@ use nalgebra::{Matrix3, Matrix4, Quaternion, SMatrix, UnitQuaternion, Vector3};
 
 use crate::chain::joint::Joint;
 use crate::chain::poe::PoeChain;
+use crate::chain::poe_tree::{Mimic, PoeTree, TreeFrame, TreeJoint};
 use crate::geometry::se3::Se3;
 use crate::geometry::twist::Twist;
 
@@ -110,6 +111,44 @@ pub(crate) fn random_joint(rng: &mut Lcg, kind: Kind) -> Joint<f64> {
 pub(crate) fn random_chain<const N: usize>(rng: &mut Lcg, pattern: &[Kind]) -> PoeChain<f64, N> {
     let joints = core::array::from_fn(|i| random_joint(rng, pattern[i % pattern.len()]));
     PoeChain::new(joints, rng.pose()).unwrap()
+}
+
+/// A random tree: joint j hangs on the base or on a random earlier
+/// joint (so it branches); `J − N` joints after the first are mimic
+/// joints of a random earlier joint (itself perhaps a mimic); frames sit
+/// on random joints or the base, at random poses.
+pub(crate) fn random_tree<const N: usize, const F: usize, const J: usize>(
+    rng: &mut Lcg,
+) -> PoeTree<f64, N, F, J> {
+    let mut mimic = [false; J];
+    let mut left = J - N;
+    while left > 0 {
+        let j = 1 + (rng.next_f64() * (J - 1) as f64) as usize;
+        if !mimic[j] {
+            mimic[j] = true;
+            left -= 1;
+        }
+    }
+    let joints = core::array::from_fn(|j| {
+        let pick = rng.next_f64() * (j + 1) as f64;
+        let parent = (pick as usize).checked_sub(1);
+        let joint = TreeJoint::new(random_joint(rng, Kind::Any), parent);
+        if mimic[j] {
+            let master = (rng.next_f64() * j as f64) as usize;
+            joint.mimicking(Mimic::new(
+                master,
+                rng.uniform(-2.0, 2.0),
+                rng.uniform(-0.5, 0.5),
+            ))
+        } else {
+            joint
+        }
+    });
+    let frames = core::array::from_fn(|_| {
+        let pick = (rng.next_f64() * (J + 1) as f64) as usize;
+        TreeFrame::new(pick.checked_sub(1), rng.pose())
+    });
+    PoeTree::new(joints, frames).unwrap()
 }
 
 /// The matrix exponential by its Taylor series Σ Mᵏ/k!, truncated at 30

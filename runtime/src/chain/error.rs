@@ -295,6 +295,70 @@ impl fmt::Display for BatchLengthError {
 #[cfg(feature = "simd")]
 impl core::error::Error for BatchLengthError {}
 
+/// A θ whose length is not the number of joints (the degrees of freedom) of
+/// a [`DynChain`](crate::DynChain) or [`DynTree`](crate::DynTree): what the
+/// `try_` methods return where the others panic.
+///
+/// # Example
+///
+/// ```
+/// use screwgen::{DynChain, Joint, Se3, ThetaLengthError};
+/// use screwgen::nalgebra::Vector3;
+///
+/// let chain = DynChain::new(vec![Joint::prismatic(Vector3::<f64>::x()); 3], Se3::identity())?;
+/// let error = chain.try_forward_kinematics(&[0.0, 0.1]).unwrap_err();
+/// assert_eq!(error, ThetaLengthError { expected: 3, found: 2 });
+/// assert_eq!(error.to_string(), "theta has 2 values, expected 3 (one per degree of freedom)");
+/// # Ok::<(), screwgen::ChainError>(())
+/// ```
+#[cfg(feature = "std")]
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct ThetaLengthError {
+    /// The degrees of freedom, `dof()`.
+    pub expected: usize,
+    /// The length of the θ given.
+    pub found: usize,
+}
+
+#[cfg(feature = "std")]
+impl ThetaLengthError {
+    /// `Ok` if `theta` has `expected` values.
+    #[inline]
+    pub(crate) fn check<T>(theta: &[T], expected: usize) -> Result<(), Self> {
+        if theta.len() == expected {
+            Ok(())
+        } else {
+            Err(Self {
+                expected,
+                found: theta.len(),
+            })
+        }
+    }
+
+    /// Panics with this error's message unless `theta` has `expected` values.
+    #[inline]
+    #[track_caller]
+    pub(crate) fn assert<T>(theta: &[T], expected: usize) {
+        if let Err(error) = Self::check(theta, expected) {
+            panic!("{error}");
+        }
+    }
+}
+
+#[cfg(feature = "std")]
+impl fmt::Display for ThetaLengthError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(
+            f,
+            "theta has {} values, expected {} (one per degree of freedom)",
+            self.found, self.expected
+        )
+    }
+}
+
+#[cfg(feature = "std")]
+impl core::error::Error for ThetaLengthError {}
+
 #[cfg(test)]
 mod tests {
     use super::*;

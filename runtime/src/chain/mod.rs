@@ -11,6 +11,10 @@ pub(crate) mod batch;
 pub(crate) mod batch_parallel;
 pub(crate) mod chain_trait;
 pub(crate) mod derivatives;
+#[cfg(feature = "std")]
+pub(crate) mod dyn_chain;
+#[cfg(feature = "std")]
+pub(crate) mod dyn_tree;
 pub(crate) mod error;
 pub(crate) mod joint;
 pub(crate) mod lane_chain;

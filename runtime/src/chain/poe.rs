@@ -6,6 +6,7 @@ use crate::chain::chain_trait::{Chain, PoseAndJacobians};
 use crate::chain::error::ChainError;
 use crate::chain::joint::Joint;
 use crate::geometry::se3::Se3;
+use crate::geometry::twist::Twist;
 use crate::scalar::real::Real;
 
 /// A serial chain of `N` joints in product-of-exponentials form, given at run
@@ -125,10 +126,7 @@ impl<T: Real, const N: usize> PoeChain<T, N> {
     /// );
     /// ```
     pub fn new(joints: [Joint<T>; N], home_pose: Se3<T>) -> Result<Self, ChainError> {
-        for (index, joint) in joints.iter().enumerate() {
-            joint.check(index)?;
-        }
-        let home_pose = Se3::try_from_parts(home_pose.rotation, home_pose.translation)?;
+        let home_pose = check_chain(&joints, &home_pose)?;
         Ok(Self { joints, home_pose })
     }
 
@@ -206,22 +204,16 @@ impl<T: Real, const N: usize> Chain<N> for PoeChain<T, N> {
 
     /// g_e(θ) = exp(ξ_1 θ_1) ... exp(ξ_N θ_N) g0, a left-to-right product.
     fn forward_kinematics(&self, theta: &[T; N]) -> Se3<T> {
-        let mut pose = Se3::identity();
-        for (joint, &angle) in self.joints.iter().zip(theta) {
-            pose = pose * joint.exp(angle);
-        }
-        pose * self.home_pose
+        product_of_exponentials(&self.joints, theta) * self.home_pose
     }
 
     /// J^s(θ), 6 x N: column i is Ad_{P_{i−1}} ξ_i, with the prefix products
     /// P_{i−1} = exp(ξ_1 θ_1) ... exp(ξ_{i−1} θ_{i−1}) built as it goes.
     fn spatial_jacobian(&self, theta: &[T; N]) -> SMatrix<T, 6, N> {
         let mut jacobian = SMatrix::<T, 6, N>::zeros();
-        let mut prefix = Se3::identity();
-        for (index, (joint, &angle)) in self.joints.iter().zip(theta).enumerate() {
-            jacobian.set_column(index, &prefix.adjoint_apply(&joint.twist()));
-            prefix = prefix * joint.exp(angle);
-        }
+        spatial_columns(&self.joints, theta, |index, column| {
+            jacobian.set_column(index, &column);
+        });
         jacobian
     }
 
@@ -231,15 +223,9 @@ impl<T: Real, const N: usize> Chain<N> for PoeChain<T, N> {
     /// column i reads only θ_{i+1} … θ_N, as in the generated code.
     fn body_jacobian(&self, theta: &[T; N]) -> SMatrix<T, 6, N> {
         let mut jacobian = SMatrix::<T, 6, N>::zeros();
-        let mut suffix = self.home_pose;
-        for index in (0..N).rev() {
-            let joint = &self.joints[index];
-            // Ad⁻¹ of exp(ξ_i θ_i) leaves ξ_i as it is: column i is
-            // Ad⁻¹_{exp(ξ_{i+1}θ_{i+1})⋯g0} ξ_i, which does not read θ_i (nor,
-            // like the generated code, θ_1 … θ_{i−1}).
-            jacobian.set_column(index, &suffix.inverse_adjoint_apply(&joint.twist()));
-            suffix = joint.exp(theta[index]) * suffix;
-        }
+        body_columns(&self.joints, theta, &self.home_pose, |index, column| {
+            jacobian.set_column(index, &column);
+        });
         jacobian
     }
 
@@ -247,13 +233,77 @@ impl<T: Real, const N: usize> Chain<N> for PoeChain<T, N> {
     /// then J^b = Ad⁻¹_{g_e} J^s column by column.
     fn kinematics(&self, theta: &[T; N]) -> PoseAndJacobians<T, N> {
         let mut spatial_jacobian = SMatrix::<T, 6, N>::zeros();
-        let mut prefix = Se3::identity();
-        for (index, (joint, &angle)) in self.joints.iter().zip(theta).enumerate() {
-            spatial_jacobian.set_column(index, &prefix.adjoint_apply(&joint.twist()));
-            prefix = prefix * joint.exp(angle);
-        }
+        let prefix = spatial_columns(&self.joints, theta, |index, column| {
+            spatial_jacobian.set_column(index, &column);
+        });
         let pose = prefix * self.home_pose;
         PoseAndJacobians::from_spatial(pose, spatial_jacobian)
+    }
+}
+
+// The checks and the loops over joints, on slices: `PoeChain` and `DynChain`
+// both run these (one product of exponentials, written once). θ is as long
+// as `joints`.
+
+/// The checks of [`PoeChain::new`]; returns g0 as checked.
+pub(crate) fn check_chain<T: Real>(
+    joints: &[Joint<T>],
+    home_pose: &Se3<T>,
+) -> Result<Se3<T>, ChainError> {
+    for (index, joint) in joints.iter().enumerate() {
+        joint.check(index)?;
+    }
+    Ok(Se3::try_from_parts(
+        home_pose.rotation,
+        home_pose.translation,
+    )?)
+}
+
+/// exp(ξ_1 θ_1) ⋯ exp(ξ_n θ_n), a left-to-right product (g_e without g0).
+#[inline]
+pub(crate) fn product_of_exponentials<T: Real>(joints: &[Joint<T>], theta: &[T]) -> Se3<T> {
+    let mut pose = Se3::identity();
+    for (joint, &angle) in joints.iter().zip(theta) {
+        pose = pose * joint.exp(angle);
+    }
+    pose
+}
+
+/// Hands `column(i, Ad_{P_{i−1}} ξ_i)` each column of J^s, with the prefix
+/// products P_{i−1} = exp(ξ_1 θ_1) ⋯ exp(ξ_{i−1} θ_{i−1}) built as it goes,
+/// and returns the last prefix, P_n (g_e without g0).
+#[inline]
+pub(crate) fn spatial_columns<T: Real>(
+    joints: &[Joint<T>],
+    theta: &[T],
+    mut column: impl FnMut(usize, Twist<T>),
+) -> Se3<T> {
+    let mut prefix = Se3::identity();
+    for (index, (joint, &angle)) in joints.iter().zip(theta).enumerate() {
+        column(index, prefix.adjoint_apply(&joint.twist()));
+        prefix = prefix * joint.exp(angle);
+    }
+    prefix
+}
+
+/// Hands `column(i, Ad⁻¹_{S_{i+1}} ξ_i)` each column of J^b, last first,
+/// with the suffix products S_i = exp(ξ_i θ_i) ⋯ exp(ξ_n θ_n) g0 built
+/// from the tool back (Ad_{exp(ξ_i θ_i)} ξ_i = ξ_i, so S_{i+1} gives the
+/// column of S_i).
+#[inline]
+pub(crate) fn body_columns<T: Real>(
+    joints: &[Joint<T>],
+    theta: &[T],
+    home_pose: &Se3<T>,
+    mut column: impl FnMut(usize, Twist<T>),
+) {
+    let mut suffix = *home_pose;
+    for (index, (joint, &angle)) in joints.iter().zip(theta).enumerate().rev() {
+        // Ad⁻¹ of exp(ξ_i θ_i) leaves ξ_i as it is: column i is
+        // Ad⁻¹_{exp(ξ_{i+1}θ_{i+1})⋯g0} ξ_i, which does not read θ_i (nor,
+        // like the generated code, θ_1 … θ_{i−1}).
+        column(index, suffix.inverse_adjoint_apply(&joint.twist()));
+        suffix = joint.exp(angle) * suffix;
     }
 }
 

@@ -236,7 +236,7 @@ pub struct PoeTree<T: Real, const N: usize, const F: usize, const J: usize = N> 
 
 /// How a physical joint's angle follows θ.
 #[derive(Clone, Copy, Debug, PartialEq)]
-struct Coupling<T> {
+pub(crate) struct Coupling<T> {
     coordinate: usize,
     multiplier: T,
     offset: T,
@@ -278,82 +278,12 @@ impl<T: Real, const N: usize, const F: usize, const J: usize> PoeTree<T, N, F, J
     /// );
     /// ```
     pub fn new(joints: [TreeJoint<T>; J], frames: [TreeFrame<T>; F]) -> Result<Self, TreeError> {
-        for (index, joint) in joints.iter().enumerate() {
-            joint.joint.check(index)?;
-            if let Some(parent) = joint.parent {
-                if parent >= index {
-                    return Err(TreeError::ParentNotBefore { index, parent });
-                }
-            }
-        }
-        let mut coordinates = [0; J];
-        let mut found = 0;
-        for (index, joint) in joints.iter().enumerate() {
-            match joint.mimic {
-                None => {
-                    coordinates[index] = found;
-                    found += 1;
-                }
-                Some(mimic) => {
-                    if mimic.master >= J || mimic.master == index {
-                        return Err(TreeError::MimicMaster {
-                            index,
-                            master: mimic.master,
-                        });
-                    }
-                    for (key, value) in [("multiplier", mimic.multiplier), ("offset", mimic.offset)]
-                    {
-                        if !value.is_finite() {
-                            return Err(TreeError::MimicNotFinite {
-                                index,
-                                key,
-                                value: to_f64(value),
-                            });
-                        }
-                    }
-                }
-            }
-        }
-        let mut couplings = [Coupling {
-            coordinate: 0,
-            multiplier: T::one(),
-            offset: T::zero(),
-            mimic: false,
-        }; J];
-        for (index, coupling) in couplings.iter_mut().enumerate() {
-            // Compose θ_j = a θ_m + b down the masters; more than J steps is a loop.
-            let (mut multiplier, mut offset) = (T::one(), T::zero());
-            let mut current = index;
-            let mut steps = 0;
-            while let Some(mimic) = joints[current].mimic {
-                if steps == J {
-                    return Err(TreeError::MimicLoop { index });
-                }
-                offset += multiplier * mimic.offset;
-                multiplier *= mimic.multiplier;
-                current = mimic.master;
-                steps += 1;
-            }
-            *coupling = Coupling {
-                coordinate: coordinates[current],
-                multiplier,
-                offset,
-                mimic: steps > 0,
-            };
-        }
+        let mut couplings = [Coupling::independent(0); J];
+        let found = check_joints(&joints, &mut couplings)?;
         if found != N {
             return Err(TreeError::IndependentJoints { expected: N, found });
         }
-        for (frame, tree_frame) in frames.iter().enumerate() {
-            if let Some(parent) = tree_frame.parent {
-                if parent >= J {
-                    return Err(TreeError::FrameParent { frame, parent });
-                }
-            }
-            let pose = &tree_frame.home_pose;
-            Se3::try_from_parts(pose.rotation, pose.translation)
-                .map_err(|error| TreeError::FrameHomePose { frame, error })?;
-        }
+        check_frames(&frames, J)?;
         Ok(Self {
             joints,
             frames,
@@ -417,25 +347,18 @@ impl<T: Real, const N: usize, const F: usize, const J: usize> PoeTree<T, N, F, J
     /// # Ok::<(), screwgen::TreeError>(())
     /// ```
     pub fn joint_angles(&self, theta: &[T; N]) -> [T; J] {
-        core::array::from_fn(|j| {
-            let coupling = &self.couplings[j];
-            let angle = theta[coupling.coordinate];
-            if coupling.mimic {
-                coupling.multiplier * angle + coupling.offset
-            } else {
-                angle
-            }
-        })
+        core::array::from_fn(|j| self.couplings[j].angle(theta))
+    }
+
+    /// Every joint's coupling to θ.
+    pub(crate) fn couplings(&self) -> &[Coupling<T>; J] {
+        &self.couplings
     }
 
     /// Joint j's index in θ, and for a mimic joint its (multiplier, offset):
     /// θ_j = multiplier · θ[coordinate] + offset.
     pub(crate) fn coupling(&self, j: usize) -> (usize, Option<(T, T)>) {
-        let coupling = &self.couplings[j];
-        let mimic = coupling
-            .mimic
-            .then_some((coupling.multiplier, coupling.offset));
-        (coupling.coordinate, mimic)
+        self.couplings[j].parts()
     }
 
     /// Every joint's prefix product P_j = P_parent(j) exp(ξ_j θ_j) and its
@@ -444,38 +367,22 @@ impl<T: Real, const N: usize, const F: usize, const J: usize> PoeTree<T, N, F, J
         let angles = self.joint_angles(theta);
         let mut prefixes = [Se3::identity(); J];
         let mut twists = [Twist::zeros(); J];
-        for (j, tree_joint) in self.joints.iter().enumerate() {
-            let parent = self.parent_prefix(&prefixes, tree_joint.parent);
-            twists[j] = parent.adjoint_apply(&tree_joint.joint.twist());
-            prefixes[j] = parent * tree_joint.joint.exp(angles[j]);
-        }
+        fill_prefixes(&self.joints, |j| angles[j], &mut prefixes, Some(&mut twists));
         (prefixes, twists)
     }
 
-    fn parent_prefix(&self, prefixes: &[Se3<T>; J], parent: Option<usize>) -> Se3<T> {
-        parent.map_or_else(Se3::identity, |parent| prefixes[parent])
-    }
-
-    /// Adds `twist_of(j)` times joint j's multiplier to the column of its
-    /// coordinate, for every joint j on the path from `parent` to the base.
+    /// The columns of joints on the path from `parent` to the base,
+    /// `twist_of(j)` times joint j's multiplier added to its coordinate's.
     fn path_columns(
         &self,
         parent: Option<usize>,
-        mut twist_of: impl FnMut(usize) -> Twist<T>,
+        twist_of: impl FnMut(usize) -> Twist<T>,
     ) -> SMatrix<T, 6, N> {
         let mut jacobian = SMatrix::<T, 6, N>::zeros();
-        let mut current = parent;
-        while let Some(j) = current {
-            let coupling = &self.couplings[j];
-            let twist = twist_of(j);
-            let mut column = jacobian.column_mut(coupling.coordinate);
-            if coupling.mimic {
-                column += twist * coupling.multiplier;
-            } else {
-                column += twist;
-            }
-            current = self.joints[j].parent;
-        }
+        path_columns(&self.joints, &self.couplings, parent, twist_of, |i, twist| {
+            let mut column = jacobian.column_mut(i);
+            column += twist;
+        });
         jacobian
     }
 
@@ -493,21 +400,27 @@ impl<T: Real, const N: usize, const F: usize, const J: usize> PoeTree<T, N, F, J
         (length, path)
     }
 
-    /// The body Jacobian of the frame behind `parent` with pose `home`,
-    /// from its suffix products S_j = exp(ξ_j θ_j) ⋯ g0 built from the frame
-    /// back to the base: column += multiplier · Ad⁻¹_{S_j} ξ_j.
+    /// The body Jacobian of the frame behind `parent` with pose `home`
+    /// (see [`body_columns`]).
     fn body_columns(
         &self,
         angles: &[T; J],
         parent: Option<usize>,
         home: &Se3<T>,
     ) -> SMatrix<T, 6, N> {
-        let mut suffix = *home;
-        self.path_columns(parent, |j| {
-            let joint = &self.joints[j].joint;
-            suffix = joint.exp(angles[j]) * suffix;
-            suffix.inverse_adjoint_apply(&joint.twist())
-        })
+        let mut jacobian = SMatrix::<T, 6, N>::zeros();
+        body_columns(
+            &self.joints,
+            &self.couplings,
+            |j| angles[j],
+            parent,
+            home,
+            |i, twist| {
+                let mut column = jacobian.column_mut(i);
+                column += twist;
+            },
+        );
+        jacobian
     }
 }
 
@@ -518,7 +431,7 @@ impl<T: Real, const N: usize, const F: usize, const J: usize> Tree<N, F> for Poe
     fn frame_poses(&self, theta: &[T; N]) -> [Se3<T>; F] {
         let (prefixes, _) = self.prefixes(theta);
         self.frames
-            .map(|frame| self.parent_prefix(&prefixes, frame.parent) * frame.home_pose)
+            .map(|frame| parent_prefix(&prefixes, frame.parent) * frame.home_pose)
     }
 
     /// Ad_{P_parent(j)} ξ_j summed into the columns of each frame's path.
@@ -539,7 +452,7 @@ impl<T: Real, const N: usize, const F: usize, const J: usize> Tree<N, F> for Poe
     fn frame_kinematics(&self, theta: &[T; N]) -> [PoseAndJacobians<T, N>; F] {
         let (prefixes, twists) = self.prefixes(theta);
         self.frames.map(|frame| {
-            let pose = self.parent_prefix(&prefixes, frame.parent) * frame.home_pose;
+            let pose = parent_prefix(&prefixes, frame.parent) * frame.home_pose;
             let spatial_jacobian = self.path_columns(frame.parent, |j| twists[j]);
             let mut body_jacobian = SMatrix::<T, 6, N>::zeros();
             for i in 0..N {
@@ -586,14 +499,9 @@ impl<T: Real, const N: usize, const F: usize, const J: usize> Tree<N, F> for Poe
         let mut prefix = Se3::identity();
         for &j in &path[..length] {
             let joint = &self.joints[j].joint;
-            let coupling = &self.couplings[j];
-            let twist = prefix.adjoint_apply(&joint.twist());
-            let mut column = spatial_jacobian.column_mut(coupling.coordinate);
-            if coupling.mimic {
-                column += twist * coupling.multiplier;
-            } else {
-                column += twist;
-            }
+            let (i, twist) = self.couplings[j].column(prefix.adjoint_apply(&joint.twist()));
+            let mut column = spatial_jacobian.column_mut(i);
+            column += twist;
             prefix = prefix * joint.exp(angles[j]);
         }
         let pose = prefix * frame.home_pose;
@@ -603,45 +511,275 @@ impl<T: Real, const N: usize, const F: usize, const J: usize> Tree<N, F> for Poe
     /// The limits of the independent joints, in the order of θ.
     fn joint_limits(&self) -> [Option<[T; 2]>; N] {
         let mut limits = [None; N];
-        for (tree_joint, coupling) in self.joints.iter().zip(&self.couplings) {
-            if !coupling.mimic {
-                limits[coupling.coordinate] = tree_joint.joint.limits;
-            }
-        }
+        fill_joint_limits(&self.joints, &self.couplings, &mut limits);
         limits
     }
 
     /// Each independent joint's own limit, and each mimic's limit over
     /// |multiplier| (θ̇_mimic = multiplier · θ̇_master): the smallest.
     fn joint_velocity_limits(&self) -> [Option<T>; N] {
-        let mut limits: [Option<T>; N] = [None; N];
-        for (tree_joint, coupling) in self.joints.iter().zip(&self.couplings) {
-            let Some(limit) = tree_joint.joint.velocity_limit else {
-                continue;
-            };
-            let bound = if coupling.mimic {
-                if coupling.multiplier == T::zero() {
-                    continue; // a mimic that never moves bounds nothing
-                }
-                limit / coupling.multiplier.abs()
-            } else {
-                limit
-            };
-            let slot = &mut limits[coupling.coordinate];
-            *slot = Some(slot.map_or(bound, |current| current.min(bound)));
-        }
+        let mut limits = [None; N];
+        fill_velocity_limits(&self.joints, &self.couplings, &mut limits);
         limits
     }
 
     /// The independent joints' own effort limits, in the order of θ.
     fn joint_effort_limits(&self) -> [Option<T>; N] {
         let mut limits = [None; N];
-        for (tree_joint, coupling) in self.joints.iter().zip(&self.couplings) {
-            if !coupling.mimic {
-                limits[coupling.coordinate] = tree_joint.joint.effort_limit;
+        fill_effort_limits(&self.joints, &self.couplings, &mut limits);
+        limits
+    }
+}
+
+// The checks and the loops over joints, on slices: `PoeTree` and `DynTree`
+// both run these (written once).
+
+impl<T: Real> Coupling<T> {
+    /// An independent joint at `coordinate` of θ.
+    pub(crate) fn independent(coordinate: usize) -> Self {
+        Self {
+            coordinate,
+            multiplier: T::one(),
+            offset: T::zero(),
+            mimic: false,
+        }
+    }
+
+    /// The joint's angle at θ.
+    #[inline]
+    pub(crate) fn angle(&self, theta: &[T]) -> T {
+        let angle = theta[self.coordinate];
+        if self.mimic {
+            self.multiplier * angle + self.offset
+        } else {
+            angle
+        }
+    }
+
+    /// The joint's contribution `twist` to the Jacobian, as (the column of
+    /// its coordinate, the twist times its multiplier).
+    #[inline]
+    pub(crate) fn column(&self, twist: Twist<T>) -> (usize, Twist<T>) {
+        if self.mimic {
+            (self.coordinate, twist * self.multiplier)
+        } else {
+            (self.coordinate, twist)
+        }
+    }
+
+    /// Joint j's index in θ, and for a mimic joint its (multiplier, offset).
+    pub(crate) fn parts(&self) -> (usize, Option<(T, T)>) {
+        (
+            self.coordinate,
+            self.mimic.then_some((self.multiplier, self.offset)),
+        )
+    }
+}
+
+/// The checks of [`PoeTree::new`] on the joints (each joint as a chain's,
+/// parents first, mimic masters other joints with finite couplings and no
+/// loop), filling `couplings` (as long as `joints`); returns the number of
+/// independent joints.
+pub(crate) fn check_joints<T: Real>(
+    joints: &[TreeJoint<T>],
+    couplings: &mut [Coupling<T>],
+) -> Result<usize, TreeError> {
+    for (index, joint) in joints.iter().enumerate() {
+        joint.joint.check(index)?;
+        if let Some(parent) = joint.parent {
+            if parent >= index {
+                return Err(TreeError::ParentNotBefore { index, parent });
             }
         }
-        limits
+    }
+    let count = joints.len();
+    let mut found = 0;
+    for (index, joint) in joints.iter().enumerate() {
+        match joint.mimic {
+            None => {
+                // Read back below for the joints that mimic this one.
+                couplings[index] = Coupling::independent(found);
+                found += 1;
+            }
+            Some(mimic) => {
+                if mimic.master >= count || mimic.master == index {
+                    return Err(TreeError::MimicMaster {
+                        index,
+                        master: mimic.master,
+                    });
+                }
+                for (key, value) in [("multiplier", mimic.multiplier), ("offset", mimic.offset)] {
+                    if !value.is_finite() {
+                        return Err(TreeError::MimicNotFinite {
+                            index,
+                            key,
+                            value: to_f64(value),
+                        });
+                    }
+                }
+            }
+        }
+    }
+    for index in 0..count {
+        // Compose θ_j = a θ_m + b down the masters; more than J steps is a loop.
+        let (mut multiplier, mut offset) = (T::one(), T::zero());
+        let mut current = index;
+        let mut steps = 0;
+        while let Some(mimic) = joints[current].mimic {
+            if steps == count {
+                return Err(TreeError::MimicLoop { index });
+            }
+            offset += multiplier * mimic.offset;
+            multiplier *= mimic.multiplier;
+            current = mimic.master;
+            steps += 1;
+        }
+        // `current` is independent: its coupling, set above, is final.
+        couplings[index] = Coupling {
+            coordinate: couplings[current].coordinate,
+            multiplier,
+            offset,
+            mimic: steps > 0,
+        };
+    }
+    Ok(found)
+}
+
+/// The checks of [`PoeTree::new`] on the frames: each parent one of the
+/// `joint_count` joints, each g0 a proper rigid transformation.
+pub(crate) fn check_frames<T: Real>(
+    frames: &[TreeFrame<T>],
+    joint_count: usize,
+) -> Result<(), TreeError> {
+    for (frame, tree_frame) in frames.iter().enumerate() {
+        if let Some(parent) = tree_frame.parent {
+            if parent >= joint_count {
+                return Err(TreeError::FrameParent { frame, parent });
+            }
+        }
+        let pose = &tree_frame.home_pose;
+        Se3::try_from_parts(pose.rotation, pose.translation)
+            .map_err(|error| TreeError::FrameHomePose { frame, error })?;
+    }
+    Ok(())
+}
+
+/// P_parent, the identity for the base.
+#[inline]
+pub(crate) fn parent_prefix<T: Real>(prefixes: &[Se3<T>], parent: Option<usize>) -> Se3<T> {
+    parent.map_or_else(Se3::identity, |parent| prefixes[parent])
+}
+
+/// Every joint's prefix product P_j = P_parent(j) exp(ξ_j θ_j) into
+/// `prefixes`, and, if asked, its twist in the current configuration,
+/// Ad_{P_parent(j)} ξ_j, into `twists` (both as long as `joints`).
+#[inline]
+pub(crate) fn fill_prefixes<T: Real>(
+    joints: &[TreeJoint<T>],
+    angle: impl Fn(usize) -> T,
+    prefixes: &mut [Se3<T>],
+    mut twists: Option<&mut [Twist<T>]>,
+) {
+    for (j, tree_joint) in joints.iter().enumerate() {
+        let parent = parent_prefix(prefixes, tree_joint.parent);
+        if let Some(twists) = twists.as_deref_mut() {
+            twists[j] = parent.adjoint_apply(&tree_joint.joint.twist());
+        }
+        prefixes[j] = parent * tree_joint.joint.exp(angle(j));
+    }
+}
+
+/// For every joint j on the path from `parent` to the base, hands
+/// `add(i, multiplier · twist_of(j))` with i its coordinate in θ.
+#[inline]
+pub(crate) fn path_columns<T: Real>(
+    joints: &[TreeJoint<T>],
+    couplings: &[Coupling<T>],
+    parent: Option<usize>,
+    mut twist_of: impl FnMut(usize) -> Twist<T>,
+    mut add: impl FnMut(usize, Twist<T>),
+) {
+    let mut current = parent;
+    while let Some(j) = current {
+        let (i, twist) = couplings[j].column(twist_of(j));
+        add(i, twist);
+        current = joints[j].parent;
+    }
+}
+
+/// The body Jacobian of the frame behind `parent` with pose `home`, from
+/// its suffix products S_j = exp(ξ_j θ_j) ⋯ g0 built from the frame back to
+/// the base: hands `add(i, multiplier · Ad⁻¹_{S_j} ξ_j)`.
+#[inline]
+pub(crate) fn body_columns<T: Real>(
+    joints: &[TreeJoint<T>],
+    couplings: &[Coupling<T>],
+    angle: impl Fn(usize) -> T,
+    parent: Option<usize>,
+    home: &Se3<T>,
+    add: impl FnMut(usize, Twist<T>),
+) {
+    let mut suffix = *home;
+    path_columns(
+        joints,
+        couplings,
+        parent,
+        |j| {
+            let joint = &joints[j].joint;
+            suffix = joint.exp(angle(j)) * suffix;
+            suffix.inverse_adjoint_apply(&joint.twist())
+        },
+        add,
+    );
+}
+
+/// The position limits of the independent joints, into `limits` (θ order).
+pub(crate) fn fill_joint_limits<T: Real>(
+    joints: &[TreeJoint<T>],
+    couplings: &[Coupling<T>],
+    limits: &mut [Option<[T; 2]>],
+) {
+    for (tree_joint, coupling) in joints.iter().zip(couplings) {
+        if !coupling.mimic {
+            limits[coupling.coordinate] = tree_joint.joint.limits;
+        }
+    }
+}
+
+/// Each independent joint's velocity limit and each mimic's over
+/// |multiplier|, the smallest, into `limits` (θ order, all `None` on entry).
+pub(crate) fn fill_velocity_limits<T: Real>(
+    joints: &[TreeJoint<T>],
+    couplings: &[Coupling<T>],
+    limits: &mut [Option<T>],
+) {
+    for (tree_joint, coupling) in joints.iter().zip(couplings) {
+        let Some(limit) = tree_joint.joint.velocity_limit else {
+            continue;
+        };
+        let bound = if coupling.mimic {
+            if coupling.multiplier == T::zero() {
+                continue; // a mimic that never moves bounds nothing
+            }
+            limit / coupling.multiplier.abs()
+        } else {
+            limit
+        };
+        let slot = &mut limits[coupling.coordinate];
+        *slot = Some(slot.map_or(bound, |current| current.min(bound)));
+    }
+}
+
+/// The independent joints' effort limits, into `limits` (θ order).
+pub(crate) fn fill_effort_limits<T: Real>(
+    joints: &[TreeJoint<T>],
+    couplings: &[Coupling<T>],
+    limits: &mut [Option<T>],
+) {
+    for (tree_joint, coupling) in joints.iter().zip(couplings) {
+        if !coupling.mimic {
+            limits[coupling.coordinate] = tree_joint.joint.effort_limit;
+        }
     }
 }
 
@@ -653,46 +791,8 @@ mod tests {
     use crate::chain::poe::PoeChain;
     use crate::geometry::error::PoseError;
     use crate::geometry::twist::{se3_hat, se3_vee};
-    use crate::test_util::{expm4, random_joint, Kind, Lcg};
+    use crate::test_util::{expm4, random_joint, random_tree, Kind, Lcg};
     use nalgebra::{Matrix3, Matrix4, Vector3};
-
-    /// A random tree: joint j hangs on the base or on a random earlier
-    /// joint (so it branches); `J − N` joints after the first are mimic
-    /// joints of a random earlier joint (itself perhaps a mimic); frames sit
-    /// on random joints or the base, at random poses.
-    fn random_tree<const N: usize, const F: usize, const J: usize>(
-        rng: &mut Lcg,
-    ) -> PoeTree<f64, N, F, J> {
-        let mut mimic = [false; J];
-        let mut left = J - N;
-        while left > 0 {
-            let j = 1 + (rng.next_f64() * (J - 1) as f64) as usize;
-            if !mimic[j] {
-                mimic[j] = true;
-                left -= 1;
-            }
-        }
-        let joints = core::array::from_fn(|j| {
-            let pick = rng.next_f64() * (j + 1) as f64;
-            let parent = (pick as usize).checked_sub(1);
-            let joint = TreeJoint::new(random_joint(rng, Kind::Any), parent);
-            if mimic[j] {
-                let master = (rng.next_f64() * j as f64) as usize;
-                joint.mimicking(Mimic::new(
-                    master,
-                    rng.uniform(-2.0, 2.0),
-                    rng.uniform(-0.5, 0.5),
-                ))
-            } else {
-                joint
-            }
-        });
-        let frames = core::array::from_fn(|_| {
-            let pick = (rng.next_f64() * (J + 1) as f64) as usize;
-            TreeFrame::new(pick.checked_sub(1), rng.pose())
-        });
-        PoeTree::new(joints, frames).unwrap()
-    }
 
     fn random_theta<const N: usize>(rng: &mut Lcg) -> [f64; N] {
         core::array::from_fn(|_| rng.uniform(-3.0, 3.0))

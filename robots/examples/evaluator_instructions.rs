@@ -1,0 +1,53 @@
+//! Instruction counts of the run-time evaluators, for callgrind (times on a
+//! loaded machine mean little; instructions are deterministic):
+//!
+//! ```sh
+//! cargo build --release -p screwgen-robots --example evaluator_instructions
+//! for what in none chain-fk chain-js chain-jb chain-all tree-poses tree-spatial tree-body tree-all; do
+//!   valgrind --tool=callgrind --callgrind-out-file=/dev/null \
+//!     target/release/examples/evaluator_instructions $what 2>&1 | grep "Collected"
+//! done
+//! ```
+//!
+//! Each run evaluates `what` on the same 1000 configurations (the Panda's
+//! [`PoeChain`] for `chain-*`, the G1's [`PoeTree`] for `tree-*`); (its
+//! count − the count of `none`) / 1000 is the cost of one call.
+
+use std::hint::black_box;
+
+use screwgen::{Chain, PoeChain, PoeTree, Tree};
+use screwgen_robots::{Panda, G1};
+
+const CALLS: usize = 1000;
+
+fn inputs<const N: usize>() -> Vec<[f64; N]> {
+    (0..CALLS)
+        .map(|call| core::array::from_fn(|i| ((call * 31 + i * 7) as f64 * 0.013).sin()))
+        .collect()
+}
+
+fn main() {
+    let what = std::env::args()
+        .nth(1)
+        .unwrap_or_else(|| "none".to_string());
+    let g1_inputs = inputs::<29>();
+    let panda_inputs = inputs::<7>();
+    let chain: PoeChain<f64, 7> = Panda.to_poe_chain().expect("a valid chain");
+    let tree: PoeTree<f64, 29, 5> = G1.to_poe_tree().expect("a valid tree");
+    for (theta, panda) in g1_inputs.iter().zip(&panda_inputs) {
+        let theta = black_box(theta);
+        let panda = black_box(panda);
+        match what.as_str() {
+            "none" => {}
+            "chain-fk" => drop(black_box(chain.forward_kinematics(panda))),
+            "chain-js" => drop(black_box(chain.spatial_jacobian(panda))),
+            "chain-jb" => drop(black_box(chain.body_jacobian(panda))),
+            "chain-all" => drop(black_box(chain.kinematics(panda))),
+            "tree-poses" => drop(black_box(tree.frame_poses(theta))),
+            "tree-spatial" => drop(black_box(tree.frame_spatial_jacobians(theta))),
+            "tree-body" => drop(black_box(tree.frame_body_jacobians(theta))),
+            "tree-all" => drop(black_box(tree.frame_kinematics(theta))),
+            other => panic!("unknown `{other}`"),
+        }
+    }
+}

@@ -1,0 +1,651 @@
+//! A kinematic tree whose joint and frame counts are known only at run time
+//! (feature `std`): the loops of [`PoeTree`] over `Vec`s.
+
+use std::string::String;
+use std::vec;
+use std::vec::Vec;
+
+use nalgebra::DMatrix;
+
+use crate::chain::dyn_chain::{assert_names, default_names};
+use crate::chain::error::{ThetaLengthError, TreeError};
+use crate::chain::poe_tree::{
+    body_columns, check_frames, check_joints, fill_effort_limits, fill_joint_limits,
+    fill_prefixes, fill_velocity_limits, parent_prefix, path_columns, Coupling, PoeTree,
+    TreeFrame, TreeJoint,
+};
+use crate::geometry::se3::Se3;
+use crate::geometry::twist::Twist;
+use crate::scalar::real::Real;
+
+/// A kinematic tree of J physical joints (n independent ones and J − n mimic
+/// joints) and F frames, with n, J and F known only at run time: a whole
+/// robot loaded from a file the program has never seen.
+///
+/// The conventions are those of [`Tree`](crate::Tree) and [`PoeTree`], and so is the
+/// code (the same loops, on `Vec`s): joints listed parents first, each with
+/// its twist ξ_j at θ = 0 in the base frame; θ holds the n independent
+/// joints in the order they are listed (a mimic joint has no entry in θ, its
+/// column is added, times its multiplier, to its master's); with path(k) the
+/// joints from the base to frame k, g_k(θ) = Π_{j ∈ path(k)} exp(ξ_j θ_j) g0_k;
+/// J^s_k and J^b_k are 6 x n, rows [v; ω], the column of a joint that does
+/// not move frame k exactly zero.
+///
+/// θ is a slice of n = [`DynTree::dof`] values. A θ of another length is a
+/// programmer error: the methods panic with a message giving both lengths,
+/// and each has a `try_` form that returns a [`ThetaLengthError`] instead.
+/// Evaluating allocates its result and a scratch array of J prefix
+/// products (twists too, for J^s), never per joint.
+///
+/// Names, as given to [`DynTree::with_joint_names`] and
+/// [`DynTree::with_frame_names`] or by default `joint_1` … `joint_n` (the
+/// independent joints, in θ order, like the generated `JOINT_NAMES`) and
+/// `frame_1` … `frame_F`.
+///
+/// # Serialized form
+///
+/// With the `serde` feature, the schema of [`PoeTree`] with any number of
+/// joints and frames: a JSON written for a `PoeTree<T, N, F, J>` reads as a
+/// `DynTree<T>` and the other way round. Names are kept and written
+/// (`name` on the independent joints and on the frames).
+///
+/// # Example
+///
+/// A waist and two arms of one slide each, the right one mirroring the left:
+///
+/// ```
+/// use screwgen::{DynTree, Joint, Mimic, Se3, TreeFrame, TreeJoint};
+/// use screwgen::nalgebra::{Matrix3, Vector3};
+///
+/// let at = |y: f64| Se3::from_parts(Matrix3::identity(), Vector3::new(0.0, y, 0.0));
+/// let tree = DynTree::new(
+///     vec![
+///         TreeJoint::new(Joint::revolute(Vector3::z(), Vector3::zeros()), None),
+///         TreeJoint::new(Joint::prismatic(Vector3::y()), Some(0)),
+///         TreeJoint::new(Joint::prismatic(-Vector3::y()), Some(0)).mimicking(Mimic::new(1, 1.0, 0.0)),
+///     ],
+///     vec![TreeFrame::new(Some(1), at(0.1)), TreeFrame::new(Some(2), at(-0.1))],
+/// )?;
+/// assert_eq!(tree.dof(), 2);
+/// let poses = tree.frame_poses(&[0.0, 0.02]);
+/// assert!((poses[0].translation.y - 0.12).abs() < 1e-15);
+/// assert!((poses[1].translation.y + 0.12).abs() < 1e-15);
+/// // The mimic's column is added to its master's: θ_2 moves both fingers.
+/// let jacobians = tree.frame_spatial_jacobians(&[0.0, 0.02]);
+/// assert_eq!(jacobians[1].column(1).as_slice(), &[0.0, -1.0, 0.0, 0.0, 0.0, 0.0]);
+/// # Ok::<(), screwgen::TreeError>(())
+/// ```
+#[derive(Clone, Debug, PartialEq)]
+pub struct DynTree<T: Real> {
+    joints: Vec<TreeJoint<T>>,
+    frames: Vec<TreeFrame<T>>,
+    /// As [`PoeTree`]'s: each joint's coordinate in θ and coupling.
+    couplings: Vec<Coupling<T>>,
+    dof: usize,
+    joint_names: Vec<String>,
+    frame_names: Vec<String>,
+}
+
+impl<T: Real> DynTree<T> {
+    /// The tree of `joints` (parents first) and `frames`, after the checks
+    /// of [`PoeTree::new`] (all but the count of independent joints, which
+    /// is whatever it is), with the default names.
+    ///
+    /// # Errors
+    ///
+    /// The [`TreeError`] of the first problem found: joints in order, then
+    /// mimics, then frames.
+    ///
+    /// # Example
+    ///
+    /// ```
+    /// use screwgen::{DynTree, Joint, Se3, TreeError, TreeFrame, TreeJoint};
+    /// use screwgen::nalgebra::Vector3;
+    ///
+    /// let slide = Joint::prismatic(Vector3::<f64>::x());
+    /// let frames = vec![TreeFrame::new(Some(1), Se3::identity())];
+    /// assert_eq!(
+    ///     DynTree::new(vec![TreeJoint::new(slide, None)], frames).unwrap_err(),
+    ///     TreeError::FrameParent { frame: 0, parent: 1 }
+    /// );
+    /// ```
+    pub fn new(joints: Vec<TreeJoint<T>>, frames: Vec<TreeFrame<T>>) -> Result<Self, TreeError> {
+        let mut couplings = vec![Coupling::independent(0); joints.len()];
+        let dof = check_joints(&joints, &mut couplings)?;
+        check_frames(&frames, joints.len())?;
+        Ok(Self {
+            joint_names: default_names("joint", dof),
+            frame_names: default_names("frame", frames.len()),
+            joints,
+            frames,
+            couplings,
+            dof,
+        })
+    }
+
+    /// The same tree with these names of its independent joints, in θ order.
+    ///
+    /// # Panics
+    ///
+    /// If there is not one name per independent joint ([`DynTree::dof`]).
+    ///
+    /// # Example
+    ///
+    /// ```
+    /// use screwgen::{DynTree, Joint, Se3, TreeFrame, TreeJoint};
+    /// use screwgen::nalgebra::Vector3;
+    ///
+    /// let slide = TreeJoint::new(Joint::prismatic(Vector3::<f64>::x()), None);
+    /// let tree = DynTree::new(vec![slide], vec![])?.with_joint_names(vec!["lift".into()]);
+    /// assert_eq!(tree.joint_names(), ["lift"]);
+    /// # Ok::<(), screwgen::TreeError>(())
+    /// ```
+    #[track_caller]
+    pub fn with_joint_names(mut self, joint_names: Vec<String>) -> Self {
+        assert_names(&joint_names, self.dof, "joint");
+        self.joint_names = joint_names;
+        self
+    }
+
+    /// The same tree with these frame names, in the order of the frames.
+    ///
+    /// # Panics
+    ///
+    /// If there is not one name per frame.
+    ///
+    /// # Example
+    ///
+    /// ```
+    /// use screwgen::{DynTree, Se3, TreeFrame};
+    ///
+    /// let base = TreeFrame::new(None, Se3::<f64>::identity());
+    /// let tree = DynTree::new(vec![], vec![base])?.with_frame_names(vec!["pelvis".into()]);
+    /// assert_eq!(tree.frame_names(), ["pelvis"]);
+    /// # Ok::<(), screwgen::TreeError>(())
+    /// ```
+    #[track_caller]
+    pub fn with_frame_names(mut self, frame_names: Vec<String>) -> Self {
+        assert_names(&frame_names, self.frames.len(), "frame");
+        self.frame_names = frame_names;
+        self
+    }
+
+    /// n, the number of independent joints: the length of θ and the number
+    /// of Jacobian columns.
+    ///
+    /// # Example
+    ///
+    /// ```
+    /// use screwgen::{DynTree, Joint, Mimic, TreeJoint};
+    /// use screwgen::nalgebra::Vector3;
+    ///
+    /// let slide = Joint::prismatic(Vector3::<f64>::x());
+    /// let tree = DynTree::new(
+    ///     vec![
+    ///         TreeJoint::new(slide, None),
+    ///         TreeJoint::new(slide, Some(0)).mimicking(Mimic::new(0, 1.0, 0.0)),
+    ///     ],
+    ///     vec![],
+    /// )?;
+    /// assert_eq!((tree.joints().len(), tree.dof()), (2, 1));
+    /// # Ok::<(), screwgen::TreeError>(())
+    /// ```
+    pub fn dof(&self) -> usize {
+        self.dof
+    }
+
+    /// The names of the independent joints, in θ order.
+    ///
+    /// # Example
+    ///
+    /// ```
+    /// use screwgen::{DynTree, Joint, TreeJoint};
+    /// use screwgen::nalgebra::Vector3;
+    ///
+    /// let slide = TreeJoint::new(Joint::prismatic(Vector3::<f64>::x()), None);
+    /// assert_eq!(DynTree::new(vec![slide; 2], vec![])?.joint_names(), ["joint_1", "joint_2"]);
+    /// # Ok::<(), screwgen::TreeError>(())
+    /// ```
+    pub fn joint_names(&self) -> &[String] {
+        &self.joint_names
+    }
+
+    /// The frames' names, in the order of the frames.
+    ///
+    /// # Example
+    ///
+    /// ```
+    /// use screwgen::{DynTree, Se3, TreeFrame};
+    ///
+    /// let base = TreeFrame::new(None, Se3::<f64>::identity());
+    /// assert_eq!(DynTree::new(vec![], vec![base])?.frame_names(), ["frame_1"]);
+    /// # Ok::<(), screwgen::TreeError>(())
+    /// ```
+    pub fn frame_names(&self) -> &[String] {
+        &self.frame_names
+    }
+
+    /// The joints, parents first (mimic joints included).
+    ///
+    /// # Example
+    ///
+    /// ```
+    /// use screwgen::{DynTree, Joint, TreeJoint};
+    /// use screwgen::nalgebra::Vector3;
+    ///
+    /// let joint = TreeJoint::new(Joint::prismatic(Vector3::<f64>::x()), None);
+    /// assert_eq!(DynTree::new(vec![joint], vec![])?.joints(), &[joint]);
+    /// # Ok::<(), screwgen::TreeError>(())
+    /// ```
+    pub fn joints(&self) -> &[TreeJoint<T>] {
+        &self.joints
+    }
+
+    /// The frames, in order.
+    ///
+    /// # Example
+    ///
+    /// ```
+    /// use screwgen::{DynTree, Se3, TreeFrame};
+    ///
+    /// let frame = TreeFrame::new(None, Se3::<f64>::identity());
+    /// assert_eq!(DynTree::new(vec![], vec![frame])?.frames(), &[frame]);
+    /// # Ok::<(), screwgen::TreeError>(())
+    /// ```
+    pub fn frames(&self) -> &[TreeFrame<T>] {
+        &self.frames
+    }
+
+    /// The angle of every physical joint at θ (as [`PoeTree::joint_angles`]).
+    ///
+    /// # Panics
+    ///
+    /// If `theta.len()` is not [`DynTree::dof`].
+    ///
+    /// # Example
+    ///
+    /// ```
+    /// use screwgen::{DynTree, Joint, Mimic, TreeJoint};
+    /// use screwgen::nalgebra::Vector3;
+    ///
+    /// let slide = Joint::prismatic(Vector3::x());
+    /// let tree = DynTree::new(
+    ///     vec![
+    ///         TreeJoint::new(slide, None),
+    ///         TreeJoint::new(slide, Some(0)).mimicking(Mimic::new(0, 2.0, 0.5)),
+    ///     ],
+    ///     vec![],
+    /// )?;
+    /// assert_eq!(tree.joint_angles(&[1.0]), [1.0, 2.5]);
+    /// # Ok::<(), screwgen::TreeError>(())
+    /// ```
+    #[track_caller]
+    pub fn joint_angles(&self, theta: &[T]) -> Vec<T> {
+        ThetaLengthError::assert(theta, self.dof);
+        self.couplings
+            .iter()
+            .map(|coupling| coupling.angle(theta))
+            .collect()
+    }
+
+    /// The limits of the independent joints, in θ order.
+    ///
+    /// # Example
+    ///
+    /// ```
+    /// use screwgen::{DynTree, Joint, TreeJoint};
+    /// use screwgen::nalgebra::Vector3;
+    ///
+    /// let slide = Joint::prismatic(Vector3::x()).with_limits(0.0, 0.1);
+    /// let tree = DynTree::new(vec![TreeJoint::new(slide, None)], vec![])?;
+    /// assert_eq!(tree.joint_limits(), [Some([0.0, 0.1])]);
+    /// # Ok::<(), screwgen::TreeError>(())
+    /// ```
+    pub fn joint_limits(&self) -> Vec<Option<[T; 2]>> {
+        let mut limits = vec![None; self.dof];
+        fill_joint_limits(&self.joints, &self.couplings, &mut limits);
+        limits
+    }
+
+    /// Each independent joint's velocity limit, lowered by its mimics'
+    /// (a mimic's limit over |multiplier|), in θ order (as [`PoeTree`]'s
+    /// [`Tree::joint_velocity_limits`](crate::Tree::joint_velocity_limits)).
+    ///
+    /// # Example
+    ///
+    /// ```
+    /// use screwgen::{DynTree, Joint, Mimic, TreeJoint};
+    /// use screwgen::nalgebra::Vector3;
+    ///
+    /// let slide = Joint::prismatic(Vector3::x()).with_velocity_limit(1.0);
+    /// let tree = DynTree::new(
+    ///     vec![
+    ///         TreeJoint::new(slide, None),
+    ///         TreeJoint::new(slide, Some(0)).mimicking(Mimic::new(0, 4.0, 0.0)),
+    ///     ],
+    ///     vec![],
+    /// )?;
+    /// assert_eq!(tree.joint_velocity_limits(), [Some(0.25)]);
+    /// # Ok::<(), screwgen::TreeError>(())
+    /// ```
+    pub fn joint_velocity_limits(&self) -> Vec<Option<T>> {
+        let mut limits = vec![None; self.dof];
+        fill_velocity_limits(&self.joints, &self.couplings, &mut limits);
+        limits
+    }
+
+    /// The independent joints' effort limits, in θ order.
+    ///
+    /// # Example
+    ///
+    /// ```
+    /// use screwgen::{DynTree, Joint, TreeJoint};
+    /// use screwgen::nalgebra::Vector3;
+    ///
+    /// let slide = Joint::prismatic(Vector3::x()).with_effort_limit(20.0);
+    /// let tree = DynTree::new(vec![TreeJoint::new(slide, None)], vec![])?;
+    /// assert_eq!(tree.joint_effort_limits(), [Some(20.0)]);
+    /// # Ok::<(), screwgen::TreeError>(())
+    /// ```
+    pub fn joint_effort_limits(&self) -> Vec<Option<T>> {
+        let mut limits = vec![None; self.dof];
+        fill_effort_limits(&self.joints, &self.couplings, &mut limits);
+        limits
+    }
+
+    /// Whether every physical joint, mimic joints included, is within its
+    /// limits at θ (see [`crate::Joint::within_limits`]).
+    ///
+    /// # Panics
+    ///
+    /// If `theta.len()` is not [`DynTree::dof`].
+    ///
+    /// # Example
+    ///
+    /// ```
+    /// use screwgen::{DynTree, Joint, Mimic, TreeJoint};
+    /// use screwgen::nalgebra::Vector3;
+    ///
+    /// let slide = Joint::prismatic(Vector3::x()).with_limits(0.0, 1.0);
+    /// let tree = DynTree::new(
+    ///     vec![
+    ///         TreeJoint::new(slide, None),
+    ///         TreeJoint::new(slide, Some(0)).mimicking(Mimic::new(0, 2.0, 0.0)),
+    ///     ],
+    ///     vec![],
+    /// )?;
+    /// assert!(tree.within_limits(&[0.5]));
+    /// assert!(!tree.within_limits(&[0.75])); // the mimic is at 1.5
+    /// # Ok::<(), screwgen::TreeError>(())
+    /// ```
+    #[track_caller]
+    pub fn within_limits(&self, theta: &[T]) -> bool {
+        ThetaLengthError::assert(theta, self.dof);
+        self.joints
+            .iter()
+            .zip(&self.couplings)
+            .all(|(joint, coupling)| joint.joint.within_limits(coupling.angle(theta)))
+    }
+
+    /// Every joint's prefix product, and its current twist if asked.
+    fn prefixes(&self, theta: &[T], twists: Option<&mut [Twist<T>]>) -> Vec<Se3<T>> {
+        let mut prefixes = vec![Se3::identity(); self.joints.len()];
+        let couplings = &self.couplings;
+        fill_prefixes(
+            &self.joints,
+            |j| couplings[j].angle(theta),
+            &mut prefixes,
+            twists,
+        );
+        prefixes
+    }
+
+    /// g_k(θ) for every frame k, in the order of the frames, each in the
+    /// base frame.
+    ///
+    /// # Panics
+    ///
+    /// If `theta.len()` is not [`DynTree::dof`], with a message giving both
+    /// lengths; [`DynTree::try_frame_poses`] returns the error instead.
+    ///
+    /// # Example
+    ///
+    /// ```
+    /// use screwgen::{DynTree, Joint, Se3, TreeFrame, TreeJoint};
+    /// use screwgen::nalgebra::Vector3;
+    ///
+    /// let slide = TreeJoint::new(Joint::prismatic(Vector3::x()), None);
+    /// let tree = DynTree::new(
+    ///     vec![slide],
+    ///     vec![TreeFrame::new(None, Se3::identity()), TreeFrame::new(Some(0), Se3::identity())],
+    /// )?;
+    /// let poses = tree.frame_poses(&[0.5]);
+    /// assert_eq!(poses[0].translation, Vector3::zeros());
+    /// assert_eq!(poses[1].translation, Vector3::new(0.5, 0.0, 0.0));
+    /// # Ok::<(), screwgen::TreeError>(())
+    /// ```
+    #[track_caller]
+    pub fn frame_poses(&self, theta: &[T]) -> Vec<Se3<T>> {
+        ThetaLengthError::assert(theta, self.dof);
+        let prefixes = self.prefixes(theta, None);
+        self.frames
+            .iter()
+            .map(|frame| parent_prefix(&prefixes, frame.parent) * frame.home_pose)
+            .collect()
+    }
+
+    /// [`DynTree::frame_poses`], or the error if `theta.len()` is not
+    /// [`DynTree::dof`].
+    ///
+    /// # Errors
+    ///
+    /// [`ThetaLengthError`] with both lengths.
+    ///
+    /// # Example
+    ///
+    /// ```
+    /// use screwgen::{DynTree, Joint, ThetaLengthError, TreeJoint};
+    /// use screwgen::nalgebra::Vector3;
+    ///
+    /// let slide = TreeJoint::new(Joint::prismatic(Vector3::<f64>::x()), None);
+    /// let tree = DynTree::new(vec![slide], vec![])?;
+    /// assert_eq!(tree.try_frame_poses(&[]), Err(ThetaLengthError { expected: 1, found: 0 }));
+    /// # Ok::<(), screwgen::TreeError>(())
+    /// ```
+    pub fn try_frame_poses(&self, theta: &[T]) -> Result<Vec<Se3<T>>, ThetaLengthError> {
+        ThetaLengthError::check(theta, self.dof)?;
+        Ok(self.frame_poses(theta))
+    }
+
+    /// J^s_k(θ) for every frame k, each 6 x n with rows [v; ω]; the column
+    /// of a joint that does not move frame k is exactly zero.
+    ///
+    /// # Panics
+    ///
+    /// If `theta.len()` is not [`DynTree::dof`], with a message giving both
+    /// lengths; [`DynTree::try_frame_spatial_jacobians`] returns the error
+    /// instead.
+    ///
+    /// # Example
+    ///
+    /// ```
+    /// use screwgen::{DynTree, Joint, Se3, TreeFrame, TreeJoint};
+    /// use screwgen::nalgebra::Vector3;
+    ///
+    /// // Two slides on the base, one frame on each.
+    /// let tree = DynTree::new(
+    ///     vec![
+    ///         TreeJoint::new(Joint::prismatic(Vector3::x()), None),
+    ///         TreeJoint::new(Joint::prismatic(Vector3::y()), None),
+    ///     ],
+    ///     vec![TreeFrame::new(Some(0), Se3::identity()), TreeFrame::new(Some(1), Se3::identity())],
+    /// )?;
+    /// let jacobians = tree.frame_spatial_jacobians(&[0.1, 0.2]);
+    /// assert_eq!(jacobians[0].column(0).as_slice(), &[1.0, 0.0, 0.0, 0.0, 0.0, 0.0]);
+    /// assert_eq!(jacobians[0].column(1).amax(), 0.0);
+    /// assert_eq!(jacobians[1].column(0).amax(), 0.0);
+    /// # Ok::<(), screwgen::TreeError>(())
+    /// ```
+    #[track_caller]
+    pub fn frame_spatial_jacobians(&self, theta: &[T]) -> Vec<DMatrix<T>> {
+        ThetaLengthError::assert(theta, self.dof);
+        let mut twists = vec![Twist::zeros(); self.joints.len()];
+        self.prefixes(theta, Some(&mut twists));
+        self.frames
+            .iter()
+            .map(|frame| self.path_columns(frame.parent, |j| twists[j]))
+            .collect()
+    }
+
+    /// [`DynTree::frame_spatial_jacobians`], or the error if `theta.len()`
+    /// is not [`DynTree::dof`].
+    ///
+    /// # Errors
+    ///
+    /// [`ThetaLengthError`] with both lengths.
+    ///
+    /// # Example
+    ///
+    /// ```
+    /// use screwgen::{DynTree, Joint, Se3, TreeFrame, TreeJoint};
+    /// use screwgen::nalgebra::Vector3;
+    ///
+    /// let slide = TreeJoint::new(Joint::prismatic(Vector3::<f64>::x()), None);
+    /// let tree = DynTree::new(vec![slide], vec![TreeFrame::new(Some(0), Se3::identity())])?;
+    /// assert_eq!(tree.try_frame_spatial_jacobians(&[0.0]).unwrap()[0].shape(), (6, 1));
+    /// assert!(tree.try_frame_spatial_jacobians(&[0.0, 1.0]).is_err());
+    /// # Ok::<(), screwgen::TreeError>(())
+    /// ```
+    pub fn try_frame_spatial_jacobians(
+        &self,
+        theta: &[T],
+    ) -> Result<Vec<DMatrix<T>>, ThetaLengthError> {
+        ThetaLengthError::check(theta, self.dof)?;
+        Ok(self.frame_spatial_jacobians(theta))
+    }
+
+    /// J^b_k(θ) for every frame k, each 6 x n with rows [v; ω], in frame
+    /// k's own axes, from each frame's suffix products (not from J^s).
+    ///
+    /// # Panics
+    ///
+    /// If `theta.len()` is not [`DynTree::dof`], with a message giving both
+    /// lengths; [`DynTree::try_frame_body_jacobians`] returns the error
+    /// instead.
+    ///
+    /// # Example
+    ///
+    /// ```
+    /// use screwgen::{DynTree, Joint, Se3, TreeFrame, TreeJoint};
+    /// use screwgen::nalgebra::{Matrix3, Vector3};
+    ///
+    /// // A link of length 1 about z: in its own frame the tip moves along y.
+    /// let tree = DynTree::new(
+    ///     vec![TreeJoint::new(Joint::revolute(Vector3::z(), Vector3::zeros()), None)],
+    ///     vec![TreeFrame::new(Some(0), Se3::from_parts(Matrix3::identity(), Vector3::x()))],
+    /// )?;
+    /// let body = &tree.frame_body_jacobians(&[0.7])[0];
+    /// let expected = [0.0, 1.0, 0.0, 0.0, 0.0, 1.0];
+    /// assert!(body.iter().zip(expected).all(|(found, expected)| (found - expected).abs() < 1e-15));
+    /// # Ok::<(), screwgen::TreeError>(())
+    /// ```
+    #[track_caller]
+    pub fn frame_body_jacobians(&self, theta: &[T]) -> Vec<DMatrix<T>> {
+        ThetaLengthError::assert(theta, self.dof);
+        let couplings = &self.couplings;
+        self.frames
+            .iter()
+            .map(|frame| {
+                let mut jacobian = DMatrix::zeros(6, self.dof);
+                body_columns(
+                    &self.joints,
+                    couplings,
+                    |j| couplings[j].angle(theta),
+                    frame.parent,
+                    &frame.home_pose,
+                    |i, twist| {
+                        let mut column = jacobian.column_mut(i);
+                        column += twist;
+                    },
+                );
+                jacobian
+            })
+            .collect()
+    }
+
+    /// [`DynTree::frame_body_jacobians`], or the error if `theta.len()` is
+    /// not [`DynTree::dof`].
+    ///
+    /// # Errors
+    ///
+    /// [`ThetaLengthError`] with both lengths.
+    ///
+    /// # Example
+    ///
+    /// ```
+    /// use screwgen::{DynTree, Joint, Se3, ThetaLengthError, TreeFrame, TreeJoint};
+    /// use screwgen::nalgebra::Vector3;
+    ///
+    /// let slide = TreeJoint::new(Joint::prismatic(Vector3::<f64>::x()), None);
+    /// let tree = DynTree::new(vec![slide; 2], vec![TreeFrame::new(Some(1), Se3::identity())])?;
+    /// assert_eq!(
+    ///     tree.try_frame_body_jacobians(&[0.0]).unwrap_err(),
+    ///     ThetaLengthError { expected: 2, found: 1 }
+    /// );
+    /// # Ok::<(), screwgen::TreeError>(())
+    /// ```
+    pub fn try_frame_body_jacobians(
+        &self,
+        theta: &[T],
+    ) -> Result<Vec<DMatrix<T>>, ThetaLengthError> {
+        ThetaLengthError::check(theta, self.dof)?;
+        Ok(self.frame_body_jacobians(theta))
+    }
+
+    /// The 6 x n Jacobian of the joints on the path from `parent` to the
+    /// base, `twist_of(j)` times joint j's multiplier in its coordinate's
+    /// column.
+    fn path_columns(
+        &self,
+        parent: Option<usize>,
+        twist_of: impl FnMut(usize) -> Twist<T>,
+    ) -> DMatrix<T> {
+        let mut jacobian = DMatrix::zeros(6, self.dof);
+        path_columns(&self.joints, &self.couplings, parent, twist_of, |i, twist| {
+            let mut column = jacobian.column_mut(i);
+            column += twist;
+        });
+        jacobian
+    }
+}
+
+/// The same tree with n = N independent joints and the default names.
+///
+/// # Example
+///
+/// ```
+/// use screwgen::{DynTree, Joint, PoeTree, Se3, Tree, TreeFrame, TreeJoint};
+/// use screwgen::nalgebra::Vector3;
+///
+/// let fixed = PoeTree::<f64, 1, 1>::new(
+///     [TreeJoint::new(Joint::revolute(Vector3::z(), Vector3::x()), None)],
+///     [TreeFrame::new(Some(0), Se3::identity())],
+/// )?;
+/// let dynamic = DynTree::from(fixed);
+/// assert_eq!(dynamic.frame_poses(&[0.3]), fixed.frame_poses(&[0.3]));
+/// # Ok::<(), screwgen::TreeError>(())
+/// ```
+impl<T: Real, const N: usize, const F: usize, const J: usize> From<PoeTree<T, N, F, J>>
+    for DynTree<T>
+{
+    fn from(tree: PoeTree<T, N, F, J>) -> Self {
+        Self {
+            joints: tree.joints().to_vec(),
+            frames: tree.frames().to_vec(),
+            couplings: tree.couplings().to_vec(),
+            dof: N,
+            joint_names: default_names("joint", N),
+            frame_names: default_names("frame", F),
+        }
+    }
+}
