@@ -502,3 +502,181 @@ impl<T: Real, const N: usize> From<PoeChain<T, N>> for DynChain<T> {
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::chain::chain_trait::Chain;
+    use crate::geometry::twist::{se3_hat, se3_vee};
+    use crate::test_util::{expm4, random_chain, random_joint, Kind, Lcg};
+    use nalgebra::Matrix4;
+
+    fn random_dyn_chain(rng: &mut Lcg, joints: usize) -> DynChain<f64> {
+        let joints = (0..joints).map(|_| random_joint(rng, Kind::Any)).collect();
+        DynChain::new(joints, rng.pose()).unwrap()
+    }
+
+    /// g_e as a product of 4 x 4 matrix exponentials (Taylor series).
+    fn pose_by_matrices(chain: &DynChain<f64>, theta: &[f64]) -> Matrix4<f64> {
+        let mut pose = Matrix4::<f64>::identity();
+        for (joint, &angle) in chain.joints().iter().zip(theta) {
+            pose *= expm4(&(se3_hat(&joint.twist()) * angle));
+        }
+        pose * chain.home_pose().to_homogeneous()
+    }
+
+    #[test]
+    fn a_30_joint_chain_matches_matrix_exponentials_and_finite_differences() {
+        let mut rng = Lcg::new(90);
+        for _ in 0..3 {
+            let chain = random_dyn_chain(&mut rng, 30);
+            // Small angles keep the 30-fold product's rounding well below the tolerances.
+            let theta: Vec<f64> = (0..30).map(|_| rng.uniform(-1.0, 1.0)).collect();
+            let g = pose_by_matrices(&chain, &theta);
+            let pose = chain.forward_kinematics(&theta);
+            assert!((pose.to_homogeneous() - g).amax() < 1e-10);
+            let spatial = chain.spatial_jacobian(&theta);
+            let body = chain.body_jacobian(&theta);
+            assert_eq!(spatial.shape(), (6, 30));
+            assert!((&spatial - pose.adjoint() * &body).amax() < 1e-10);
+            let g_inverse = g.try_inverse().unwrap();
+            for i in 0..30 {
+                let h = 1e-6;
+                let (mut plus, mut minus) = (theta.clone(), theta.clone());
+                plus[i] += h;
+                minus[i] -= h;
+                let dg = (pose_by_matrices(&chain, &plus) - pose_by_matrices(&chain, &minus))
+                    / (2.0 * h);
+                let expected = se3_vee(&(dg * g_inverse));
+                assert!((spatial.column(i) - expected).norm() < 1e-6, "J^s {i}");
+                let expected = se3_vee(&(g_inverse * dg));
+                assert!((body.column(i) - expected).norm() < 1e-6, "J^b {i}");
+            }
+        }
+    }
+
+    #[test]
+    fn agrees_with_the_fixed_size_chain() {
+        let mut rng = Lcg::new(91);
+        for _ in 0..20 {
+            let fixed = random_chain::<7>(&mut rng, &[Kind::Any]);
+            let dynamic = DynChain::from(fixed);
+            let theta: [f64; 7] = core::array::from_fn(|_| rng.uniform(-3.0, 3.0));
+            // The same code on the same numbers: the same bits.
+            assert_eq!(
+                dynamic.forward_kinematics(&theta),
+                fixed.forward_kinematics(&theta)
+            );
+            assert_eq!(
+                dynamic.spatial_jacobian(&theta).as_slice(),
+                fixed.spatial_jacobian(&theta).as_slice()
+            );
+            assert_eq!(
+                dynamic.body_jacobian(&theta).as_slice(),
+                fixed.body_jacobian(&theta).as_slice()
+            );
+            assert_eq!(dynamic.joint_limits(), fixed.joint_limits());
+        }
+    }
+
+    #[test]
+    fn limits_and_names_are_carried() {
+        let mut rng = Lcg::new(92);
+        let joints = vec![
+            random_joint(&mut rng, Kind::Revolute)
+                .with_limits(-1.0, 1.0)
+                .with_velocity_limit(2.0),
+            random_joint(&mut rng, Kind::Prismatic).with_effort_limit(30.0),
+        ];
+        let chain = DynChain::new(joints, Se3::identity()).unwrap();
+        assert_eq!(chain.joint_names(), ["joint_1", "joint_2"]);
+        assert_eq!(chain.joint_limits(), [Some([-1.0, 1.0]), None]);
+        assert_eq!(chain.joint_velocity_limits(), [Some(2.0), None]);
+        assert_eq!(chain.joint_effort_limits(), [None, Some(30.0)]);
+        assert!(chain.within_limits(&[0.5, 7.0]));
+        assert!(!chain.within_limits(&[1.5, 7.0]));
+        let named = chain.with_joint_names(vec!["a".into(), "b".into()]);
+        assert_eq!(named.joint_names(), ["a", "b"]);
+    }
+
+    #[test]
+    fn new_runs_the_checks_of_poe_chain() {
+        let bad = Joint::revolute(nalgebra::Vector3::new(0.0, 0.0, 0.5), nalgebra::Vector3::zeros());
+        let good = Joint::prismatic(nalgebra::Vector3::x());
+        assert_eq!(
+            DynChain::new(vec![good, bad], Se3::identity()).unwrap_err(),
+            PoeChain::new([good, bad], Se3::identity()).unwrap_err()
+        );
+        assert!(matches!(
+            DynChain::new(vec![good, bad], Se3::identity()),
+            Err(ChainError::NotUnit { index: 1, .. })
+        ));
+    }
+
+    #[test]
+    fn try_forms_return_both_lengths() {
+        let mut rng = Lcg::new(93);
+        let chain = random_dyn_chain(&mut rng, 4);
+        let short = [0.0; 3];
+        let expected = ThetaLengthError {
+            expected: 4,
+            found: 3,
+        };
+        assert_eq!(chain.try_forward_kinematics(&short), Err(expected));
+        assert_eq!(chain.try_spatial_jacobian(&short), Err(expected));
+        assert_eq!(chain.try_body_jacobian(&[0.0; 5]).unwrap_err().found, 5);
+        let theta = [0.1, 0.2, 0.3, 0.4];
+        assert_eq!(
+            chain.try_forward_kinematics(&theta),
+            Ok(chain.forward_kinematics(&theta))
+        );
+        assert_eq!(
+            chain.try_spatial_jacobian(&theta),
+            Ok(chain.spatial_jacobian(&theta))
+        );
+        assert_eq!(
+            chain.try_body_jacobian(&theta),
+            Ok(chain.body_jacobian(&theta))
+        );
+        let source: &dyn core::error::Error = &expected;
+        assert!(source.source().is_none());
+    }
+
+    #[test]
+    #[should_panic(expected = "theta has 3 values, expected 4 (one per degree of freedom)")]
+    fn forward_kinematics_panics_on_a_short_theta() {
+        let mut rng = Lcg::new(94);
+        random_dyn_chain(&mut rng, 4).forward_kinematics(&[0.0; 3]);
+    }
+
+    #[test]
+    #[should_panic(expected = "theta has 5 values, expected 4 (one per degree of freedom)")]
+    fn spatial_jacobian_panics_on_a_long_theta() {
+        let mut rng = Lcg::new(95);
+        random_dyn_chain(&mut rng, 4).spatial_jacobian(&[0.0; 5]);
+    }
+
+    #[test]
+    #[should_panic(expected = "theta has 0 values, expected 4 (one per degree of freedom)")]
+    fn body_jacobian_panics_on_an_empty_theta() {
+        let mut rng = Lcg::new(96);
+        random_dyn_chain(&mut rng, 4).body_jacobian(&[]);
+    }
+
+    #[test]
+    #[should_panic(expected = "1 joint names given, expected 4")]
+    fn names_must_match_the_joints() {
+        let mut rng = Lcg::new(97);
+        let _ = random_dyn_chain(&mut rng, 4).with_joint_names(vec!["one".into()]);
+    }
+
+    #[test]
+    fn an_empty_chain_is_its_home_pose() {
+        let mut rng = Lcg::new(98);
+        let home = rng.pose();
+        let chain = DynChain::new(vec![], home).unwrap();
+        assert_eq!(chain.forward_kinematics(&[]), home);
+        assert_eq!(chain.spatial_jacobian(&[]).shape(), (6, 0));
+        assert_eq!(chain.body_jacobian(&[]).shape(), (6, 0));
+    }
+}

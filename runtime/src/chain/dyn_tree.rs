@@ -649,3 +649,143 @@ impl<T: Real, const N: usize, const F: usize, const J: usize> From<PoeTree<T, N,
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::chain::joint::Joint;
+    use crate::chain::poe_tree::Mimic;
+    use crate::chain::tree_trait::Tree;
+    use crate::geometry::twist::se3_vee;
+    use crate::test_util::{random_joint, random_tree, Kind, Lcg};
+
+    fn check_against_poe_tree<const N: usize, const F: usize, const J: usize>(seed: u64) {
+        let mut rng = Lcg::new(seed);
+        for _ in 0..10 {
+            let fixed = random_tree::<N, F, J>(&mut rng);
+            let dynamic = DynTree::from(fixed);
+            assert_eq!(DynTree::new(fixed.joints().to_vec(), fixed.frames().to_vec()), Ok(dynamic.clone()));
+            let theta: [f64; N] = core::array::from_fn(|_| rng.uniform(-3.0, 3.0));
+            assert_eq!(dynamic.dof(), N);
+            assert_eq!(dynamic.joint_angles(&theta), fixed.joint_angles(&theta));
+            // The same code on the same numbers: the same bits.
+            assert_eq!(dynamic.frame_poses(&theta), fixed.frame_poses(&theta));
+            let spatial = dynamic.frame_spatial_jacobians(&theta);
+            let body = dynamic.frame_body_jacobians(&theta);
+            let (fixed_spatial, fixed_body) = (
+                fixed.frame_spatial_jacobians(&theta),
+                fixed.frame_body_jacobians(&theta),
+            );
+            assert_eq!((spatial.len(), body.len()), (F, F));
+            for k in 0..F {
+                assert_eq!(spatial[k].as_slice(), fixed_spatial[k].as_slice());
+                assert_eq!(body[k].as_slice(), fixed_body[k].as_slice());
+            }
+            assert_eq!(dynamic.joint_limits(), fixed.joint_limits());
+            assert_eq!(dynamic.joint_velocity_limits(), fixed.joint_velocity_limits());
+            assert_eq!(dynamic.joint_effort_limits(), fixed.joint_effort_limits());
+        }
+    }
+
+    #[test]
+    fn agrees_with_the_fixed_size_tree() {
+        check_against_poe_tree::<1, 1, 1>(100);
+        check_against_poe_tree::<4, 3, 4>(101);
+        check_against_poe_tree::<5, 4, 8>(102);
+        check_against_poe_tree::<7, 6, 10>(103);
+    }
+
+    /// A tree of `count` joints, each on a random earlier one, every third
+    /// a mimic of a random earlier joint, a frame on every joint.
+    fn random_dyn_tree(rng: &mut Lcg, count: usize) -> DynTree<f64> {
+        let joints = (0..count)
+            .map(|j| {
+                let parent = ((rng.next_f64() * (j + 1) as f64) as usize).checked_sub(1);
+                let joint = TreeJoint::new(random_joint(rng, Kind::Any), parent);
+                if j % 3 == 2 {
+                    let master = (rng.next_f64() * j as f64) as usize;
+                    joint.mimicking(Mimic::new(master, rng.uniform(-2.0, 2.0), rng.uniform(-0.5, 0.5)))
+                } else {
+                    joint
+                }
+            })
+            .collect();
+        let frames = (0..count).map(|j| TreeFrame::new(Some(j), rng.pose())).collect();
+        DynTree::new(joints, frames).unwrap()
+    }
+
+    #[test]
+    fn a_30_joint_tree_matches_finite_differences() {
+        let mut rng = Lcg::new(104);
+        let tree = random_dyn_tree(&mut rng, 30);
+        assert_eq!(tree.dof(), 20);
+        let theta: Vec<f64> = (0..20).map(|_| rng.uniform(-1.0, 1.0)).collect();
+        let poses = tree.frame_poses(&theta);
+        let spatial = tree.frame_spatial_jacobians(&theta);
+        let body = tree.frame_body_jacobians(&theta);
+        for k in 0..30 {
+            assert!((&spatial[k] - poses[k].adjoint() * &body[k]).amax() < 1e-10);
+            let g_inverse = poses[k].inverse().to_homogeneous();
+            for i in 0..20 {
+                let h = 1e-6;
+                let (mut plus, mut minus) = (theta.clone(), theta.clone());
+                plus[i] += h;
+                minus[i] -= h;
+                let dg = (tree.frame_poses(&plus)[k].to_homogeneous()
+                    - tree.frame_poses(&minus)[k].to_homogeneous())
+                    / (2.0 * h);
+                assert!((spatial[k].column(i) - se3_vee(&(dg * g_inverse))).norm() < 1e-6);
+                assert!((body[k].column(i) - se3_vee(&(g_inverse * dg))).norm() < 1e-6);
+            }
+        }
+    }
+
+    #[test]
+    fn new_runs_the_checks_of_poe_tree() {
+        let slide = Joint::prismatic(nalgebra::Vector3::x());
+        let looped = vec![
+            TreeJoint::new(slide, None).mimicking(Mimic::new(1, 1.0, 0.0)),
+            TreeJoint::new(slide, Some(0)).mimicking(Mimic::new(0, 1.0, 0.0)),
+        ];
+        assert_eq!(
+            DynTree::new(looped, vec![]).unwrap_err(),
+            TreeError::MimicLoop { index: 0 }
+        );
+        let backwards = vec![TreeJoint::new(slide, Some(0))];
+        assert_eq!(
+            DynTree::new(backwards, vec![]).unwrap_err(),
+            TreeError::ParentNotBefore { index: 0, parent: 0 }
+        );
+    }
+
+    #[test]
+    fn try_forms_and_panics_give_both_lengths() {
+        let mut rng = Lcg::new(105);
+        let tree = random_dyn_tree(&mut rng, 6);
+        let expected = ThetaLengthError {
+            expected: 4,
+            found: 2,
+        };
+        assert_eq!(tree.try_frame_poses(&[0.0; 2]), Err(expected));
+        assert_eq!(tree.try_frame_spatial_jacobians(&[0.0; 2]), Err(expected));
+        assert_eq!(tree.try_frame_body_jacobians(&[0.0; 2]), Err(expected));
+        let theta = [0.1; 4];
+        assert_eq!(tree.try_frame_poses(&theta), Ok(tree.frame_poses(&theta)));
+        let result = std::panic::catch_unwind(|| tree.frame_spatial_jacobians(&[0.0; 7]));
+        let message = *result.unwrap_err().downcast::<String>().unwrap();
+        assert_eq!(message, "theta has 7 values, expected 4 (one per degree of freedom)");
+    }
+
+    #[test]
+    fn names_default_and_can_be_given() {
+        let mut rng = Lcg::new(106);
+        let tree = random_dyn_tree(&mut rng, 3);
+        assert_eq!(tree.joint_names(), ["joint_1", "joint_2"]);
+        assert_eq!(tree.frame_names(), ["frame_1", "frame_2", "frame_3"]);
+        let tree = tree
+            .with_joint_names(vec!["a".into(), "b".into()])
+            .with_frame_names(vec!["x".into(), "y".into(), "z".into()]);
+        assert_eq!(tree.joint_names(), ["a", "b"]);
+        assert_eq!(tree.frame_names(), ["x", "y", "z"]);
+    }
+}

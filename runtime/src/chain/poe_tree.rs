@@ -701,8 +701,13 @@ pub(crate) fn path_columns<T: Real>(
 ) {
     let mut current = parent;
     while let Some(j) = current {
-        let (i, twist) = couplings[j].column(twist_of(j));
-        add(i, twist);
+        let coupling = &couplings[j];
+        let twist = twist_of(j);
+        if coupling.mimic {
+            add(coupling.coordinate, twist * coupling.multiplier);
+        } else {
+            add(coupling.coordinate, twist);
+        }
         current = joints[j].parent;
     }
 }
@@ -717,20 +722,22 @@ pub(crate) fn body_columns<T: Real>(
     angle: impl Fn(usize) -> T,
     parent: Option<usize>,
     home: &Se3<T>,
-    add: impl FnMut(usize, Twist<T>),
+    mut add: impl FnMut(usize, Twist<T>),
 ) {
     let mut suffix = *home;
-    path_columns(
-        joints,
-        couplings,
-        parent,
-        |j| {
-            let joint = &joints[j].joint;
-            suffix = joint.exp(angle(j)) * suffix;
-            suffix.inverse_adjoint_apply(&joint.twist())
-        },
-        add,
-    );
+    let mut current = parent;
+    while let Some(j) = current {
+        let tree_joint = &joints[j];
+        suffix = tree_joint.joint.exp(angle(j)) * suffix;
+        let twist = suffix.inverse_adjoint_apply(&tree_joint.joint.twist());
+        let coupling = &couplings[j];
+        if coupling.mimic {
+            add(coupling.coordinate, twist * coupling.multiplier);
+        } else {
+            add(coupling.coordinate, twist);
+        }
+        current = tree_joint.parent;
+    }
 }
 
 /// The position limits of the independent joints, into `limits` (θ order).
