@@ -97,10 +97,10 @@ pub use chain::derivatives::PointAcceleration;
 pub use chain::dyn_chain::DynChain;
 #[cfg(feature = "std")]
 pub use chain::dyn_tree::DynTree;
-#[cfg(feature = "std")]
-pub use chain::error::ThetaLengthError;
 #[cfg(feature = "simd")]
 pub use chain::error::BatchLengthError;
+#[cfg(feature = "std")]
+pub use chain::error::ThetaLengthError;
 pub use chain::error::{ChainError, TreeError};
 pub use chain::joint::{Joint, JointKind};
 pub use chain::lane_chain::{LaneChain, LanePose};

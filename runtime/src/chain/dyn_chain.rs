@@ -254,7 +254,10 @@ impl<T: Real> DynChain<T> {
     /// # Ok::<(), screwgen::ChainError>(())
     /// ```
     pub fn joint_velocity_limits(&self) -> Vec<Option<T>> {
-        self.joints.iter().map(|joint| joint.velocity_limit).collect()
+        self.joints
+            .iter()
+            .map(|joint| joint.velocity_limit)
+            .collect()
     }
 
     /// The largest |τ| of each joint (N·m, or N for a prismatic joint),
@@ -601,7 +604,10 @@ mod tests {
 
     #[test]
     fn new_runs_the_checks_of_poe_chain() {
-        let bad = Joint::revolute(nalgebra::Vector3::new(0.0, 0.0, 0.5), nalgebra::Vector3::zeros());
+        let bad = Joint::revolute(
+            nalgebra::Vector3::new(0.0, 0.0, 0.5),
+            nalgebra::Vector3::zeros(),
+        );
         let good = Joint::prismatic(nalgebra::Vector3::x());
         assert_eq!(
             DynChain::new(vec![good, bad], Se3::identity()).unwrap_err(),

@@ -10,9 +10,8 @@ use nalgebra::DMatrix;
 use crate::chain::dyn_chain::{assert_names, default_names};
 use crate::chain::error::{ThetaLengthError, TreeError};
 use crate::chain::poe_tree::{
-    body_columns, check_frames, check_joints, fill_effort_limits, fill_joint_limits,
-    fill_prefixes, fill_velocity_limits, parent_prefix, path_columns, Coupling, PoeTree,
-    TreeFrame, TreeJoint,
+    body_columns, check_frames, check_joints, fill_effort_limits, fill_joint_limits, fill_prefixes,
+    fill_velocity_limits, parent_prefix, path_columns, Coupling, PoeTree, TreeFrame, TreeJoint,
 };
 use crate::geometry::se3::Se3;
 use crate::geometry::twist::Twist;
@@ -611,10 +610,16 @@ impl<T: Real> DynTree<T> {
         twist_of: impl FnMut(usize) -> Twist<T>,
     ) -> DMatrix<T> {
         let mut jacobian = DMatrix::zeros(6, self.dof);
-        path_columns(&self.joints, &self.couplings, parent, twist_of, |i, twist| {
-            let mut column = jacobian.column_mut(i);
-            column += twist;
-        });
+        path_columns(
+            &self.joints,
+            &self.couplings,
+            parent,
+            twist_of,
+            |i, twist| {
+                let mut column = jacobian.column_mut(i);
+                column += twist;
+            },
+        );
         jacobian
     }
 }
@@ -664,7 +669,10 @@ mod tests {
         for _ in 0..10 {
             let fixed = random_tree::<N, F, J>(&mut rng);
             let dynamic = DynTree::from(fixed);
-            assert_eq!(DynTree::new(fixed.joints().to_vec(), fixed.frames().to_vec()), Ok(dynamic.clone()));
+            assert_eq!(
+                DynTree::new(fixed.joints().to_vec(), fixed.frames().to_vec()),
+                Ok(dynamic.clone())
+            );
             let theta: [f64; N] = core::array::from_fn(|_| rng.uniform(-3.0, 3.0));
             assert_eq!(dynamic.dof(), N);
             assert_eq!(dynamic.joint_angles(&theta), fixed.joint_angles(&theta));
@@ -682,7 +690,10 @@ mod tests {
                 assert_eq!(body[k].as_slice(), fixed_body[k].as_slice());
             }
             assert_eq!(dynamic.joint_limits(), fixed.joint_limits());
-            assert_eq!(dynamic.joint_velocity_limits(), fixed.joint_velocity_limits());
+            assert_eq!(
+                dynamic.joint_velocity_limits(),
+                fixed.joint_velocity_limits()
+            );
             assert_eq!(dynamic.joint_effort_limits(), fixed.joint_effort_limits());
         }
     }
@@ -704,13 +715,19 @@ mod tests {
                 let joint = TreeJoint::new(random_joint(rng, Kind::Any), parent);
                 if j % 3 == 2 {
                     let master = (rng.next_f64() * j as f64) as usize;
-                    joint.mimicking(Mimic::new(master, rng.uniform(-2.0, 2.0), rng.uniform(-0.5, 0.5)))
+                    joint.mimicking(Mimic::new(
+                        master,
+                        rng.uniform(-2.0, 2.0),
+                        rng.uniform(-0.5, 0.5),
+                    ))
                 } else {
                     joint
                 }
             })
             .collect();
-        let frames = (0..count).map(|j| TreeFrame::new(Some(j), rng.pose())).collect();
+        let frames = (0..count)
+            .map(|j| TreeFrame::new(Some(j), rng.pose()))
+            .collect();
         DynTree::new(joints, frames).unwrap()
     }
 
@@ -754,7 +771,10 @@ mod tests {
         let backwards = vec![TreeJoint::new(slide, Some(0))];
         assert_eq!(
             DynTree::new(backwards, vec![]).unwrap_err(),
-            TreeError::ParentNotBefore { index: 0, parent: 0 }
+            TreeError::ParentNotBefore {
+                index: 0,
+                parent: 0
+            }
         );
     }
 
@@ -773,7 +793,10 @@ mod tests {
         assert_eq!(tree.try_frame_poses(&theta), Ok(tree.frame_poses(&theta)));
         let result = std::panic::catch_unwind(|| tree.frame_spatial_jacobians(&[0.0; 7]));
         let message = *result.unwrap_err().downcast::<String>().unwrap();
-        assert_eq!(message, "theta has 7 values, expected 4 (one per degree of freedom)");
+        assert_eq!(
+            message,
+            "theta has 7 values, expected 4 (one per degree of freedom)"
+        );
     }
 
     #[test]

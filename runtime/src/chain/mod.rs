@@ -13,6 +13,8 @@ pub(crate) mod chain_trait;
 pub(crate) mod derivatives;
 #[cfg(feature = "std")]
 pub(crate) mod dyn_chain;
+#[cfg(all(feature = "serde", feature = "std"))]
+pub(crate) mod dyn_serialization;
 #[cfg(feature = "std")]
 pub(crate) mod dyn_tree;
 pub(crate) mod error;

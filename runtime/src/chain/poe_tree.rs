@@ -367,7 +367,12 @@ impl<T: Real, const N: usize, const F: usize, const J: usize> PoeTree<T, N, F, J
         let angles = self.joint_angles(theta);
         let mut prefixes = [Se3::identity(); J];
         let mut twists = [Twist::zeros(); J];
-        fill_prefixes(&self.joints, |j| angles[j], &mut prefixes, Some(&mut twists));
+        fill_prefixes(
+            &self.joints,
+            |j| angles[j],
+            &mut prefixes,
+            Some(&mut twists),
+        );
         (prefixes, twists)
     }
 
@@ -379,10 +384,16 @@ impl<T: Real, const N: usize, const F: usize, const J: usize> PoeTree<T, N, F, J
         twist_of: impl FnMut(usize) -> Twist<T>,
     ) -> SMatrix<T, 6, N> {
         let mut jacobian = SMatrix::<T, 6, N>::zeros();
-        path_columns(&self.joints, &self.couplings, parent, twist_of, |i, twist| {
-            let mut column = jacobian.column_mut(i);
-            column += twist;
-        });
+        path_columns(
+            &self.joints,
+            &self.couplings,
+            parent,
+            twist_of,
+            |i, twist| {
+                let mut column = jacobian.column_mut(i);
+                column += twist;
+            },
+        );
         jacobian
     }
 

@@ -97,9 +97,9 @@ impl<'de, E: Deserialize<'de> + Copy, const K: usize> Visitor<'de> for Fixed<E, 
 /// The keys of a pose map.
 const POSE_FIELDS: &[&str] = &["rotation", "translation"];
 /// The keys of a chain map.
-const CHAIN_FIELDS: &[&str] = &["joints", "g0"];
+pub(crate) const CHAIN_FIELDS: &[&str] = &["joints", "g0"];
 /// Every key a joint map may have.
-const JOINT_FIELDS: &[&str] = &[
+pub(crate) const JOINT_FIELDS: &[&str] = &[
     "type",
     "name",
     "omega",
@@ -375,8 +375,9 @@ impl<'de> Deserialize<'de> for JointType {
     }
 }
 
-/// A joint's `name`: any string, not kept (no heap to keep it in).
-pub(crate) struct Name;
+/// A joint's or frame's `name`: any string, kept with `std` (for the
+/// run-time chains and trees), dropped without (no heap to keep it in).
+pub(crate) struct Name(#[cfg(feature = "std")] pub(crate) std::string::String);
 
 impl<'de> Deserialize<'de> for Name {
     fn deserialize<D: Deserializer<'de>>(deserializer: D) -> Result<Self, D::Error> {
@@ -389,8 +390,11 @@ impl<'de> Deserialize<'de> for Name {
                 f.write_str("a joint name (a string)")
             }
 
-            fn visit_str<E: de::Error>(self, _: &str) -> Result<Name, E> {
-                Ok(Name)
+            fn visit_str<E: de::Error>(self, _value: &str) -> Result<Name, E> {
+                Ok(Name(
+                    #[cfg(feature = "std")]
+                    std::string::String::from(_value),
+                ))
             }
         }
 
@@ -411,17 +415,18 @@ impl<'de, T: Real + Deserialize<'de>> Visitor<'de> for JointVisitor<T> {
         read_joint(map, JOINT_FIELDS, |key, _| {
             Err(de::Error::unknown_field(key, JOINT_FIELDS))
         })
+        .map(|(joint, _)| joint)
     }
 }
 
 /// Reads a joint map whose keys are `fields`: a chain joint's, and any
 /// others (a tree joint's `parent`, `mimic`) handed to `extra` with the map
-/// positioned at their value.
+/// positioned at their value. Returns the joint and its name, if it has one.
 pub(crate) fn read_joint<'de, T, A, X>(
     mut map: A,
     fields: &'static [&'static str],
     mut extra: X,
-) -> Result<Joint<T>, A::Error>
+) -> Result<(Joint<T>, Option<Name>), A::Error>
 where
     T: Real + Deserialize<'de>,
     A: MapAccess<'de>,
@@ -490,7 +495,7 @@ where
     joint.limits = limits;
     joint.velocity_limit = velocity_limit;
     joint.effort_limit = effort_limit;
-    Ok(joint)
+    Ok((joint, name))
 }
 
 // ---------------------------------------------------------------- PoeChain

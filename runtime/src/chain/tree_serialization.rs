@@ -20,7 +20,7 @@ use crate::geometry::se3::Se3;
 use crate::scalar::real::Real;
 
 /// The keys of a tree map.
-const TREE_FIELDS: &[&str] = &["joints", "frames"];
+pub(crate) const TREE_FIELDS: &[&str] = &["joints", "frames"];
 /// Every key a tree joint map may have: a chain joint's, `parent`, `mimic`.
 const TREE_JOINT_FIELDS: &[&str] = &[
     "type",
@@ -95,19 +95,32 @@ impl<'de, T: Real + Deserialize<'de>> Deserialize<'de> for Mimic<T> {
 /// A chain joint's map with `parent` and `mimic` when the joint has them.
 impl<T: Real + Serialize> Serialize for TreeJoint<T> {
     fn serialize<S: Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
-        let entries = joint_entries(&self.joint)
-            + usize::from(self.parent.is_some())
-            + usize::from(self.mimic.is_some());
-        let mut map = serializer.serialize_map(Some(entries))?;
-        serialize_joint_entries(&self.joint, &mut map)?;
-        if let Some(parent) = &self.parent {
-            map.serialize_entry("parent", parent)?;
-        }
-        if let Some(mimic) = &self.mimic {
-            map.serialize_entry("mimic", mimic)?;
-        }
-        map.end()
+        serialize_tree_joint(self, None, serializer)
     }
+}
+
+/// A tree joint's map, with `name` first if it has one.
+pub(crate) fn serialize_tree_joint<T: Real + Serialize, S: Serializer>(
+    joint: &TreeJoint<T>,
+    name: Option<&str>,
+    serializer: S,
+) -> Result<S::Ok, S::Error> {
+    let entries = joint_entries(&joint.joint)
+        + usize::from(name.is_some())
+        + usize::from(joint.parent.is_some())
+        + usize::from(joint.mimic.is_some());
+    let mut map = serializer.serialize_map(Some(entries))?;
+    if let Some(name) = name {
+        map.serialize_entry("name", name)?;
+    }
+    serialize_joint_entries(&joint.joint, &mut map)?;
+    if let Some(parent) = &joint.parent {
+        map.serialize_entry("parent", parent)?;
+    }
+    if let Some(mimic) = &joint.mimic {
+        map.serialize_entry("mimic", mimic)?;
+    }
+    map.end()
 }
 
 /// A chain joint's map plus optional `parent` (an index) and `mimic`.
@@ -125,20 +138,7 @@ impl<'de, T: Real + Deserialize<'de>> Deserialize<'de> for TreeJoint<T> {
             }
 
             fn visit_map<A: MapAccess<'de>>(self, map: A) -> Result<TreeJoint<T>, A::Error> {
-                let mut parent: Option<usize> = None;
-                let mut mimic: Option<Mimic<T>> = None;
-                let joint = read_joint(map, TREE_JOINT_FIELDS, |key, map: &mut A| {
-                    if key == "parent" {
-                        set_once(&mut parent, map.next_value()?, "parent")
-                    } else {
-                        set_once(&mut mimic, map.next_value()?, "mimic")
-                    }
-                })?;
-                Ok(TreeJoint {
-                    joint,
-                    parent,
-                    mimic,
-                })
+                read_tree_joint(map).map(|(joint, _)| joint)
             }
         }
 
@@ -146,18 +146,72 @@ impl<'de, T: Real + Deserialize<'de>> Deserialize<'de> for TreeJoint<T> {
     }
 }
 
+/// Reads a tree joint's map; returns the joint and its name, if it has one.
+pub(crate) fn read_tree_joint<'de, T: Real + Deserialize<'de>, A: MapAccess<'de>>(
+    map: A,
+) -> Result<(TreeJoint<T>, Option<Name>), A::Error> {
+    let mut parent: Option<usize> = None;
+    let mut mimic: Option<Mimic<T>> = None;
+    let (joint, name) = read_joint(map, TREE_JOINT_FIELDS, |key, map: &mut A| {
+        if key == "parent" {
+            set_once(&mut parent, map.next_value()?, "parent")
+        } else {
+            set_once(&mut mimic, map.next_value()?, "mimic")
+        }
+    })?;
+    let joint = TreeJoint {
+        joint,
+        parent,
+        mimic,
+    };
+    Ok((joint, name))
+}
+
 // ---------------------------------------------------------------- TreeFrame
 
 /// `{ "parent": j, "g0": { .. } }`, `parent` left out for a frame on the base.
 impl<T: Real + Serialize> Serialize for TreeFrame<T> {
     fn serialize<S: Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
-        let mut map = serializer.serialize_map(Some(1 + usize::from(self.parent.is_some())))?;
-        if let Some(parent) = &self.parent {
-            map.serialize_entry("parent", parent)?;
-        }
-        map.serialize_entry("g0", &self.home_pose)?;
-        map.end()
+        serialize_frame(self, None, serializer)
     }
+}
+
+/// A frame's map, with `name` first if it has one.
+pub(crate) fn serialize_frame<T: Real + Serialize, S: Serializer>(
+    frame: &TreeFrame<T>,
+    name: Option<&str>,
+    serializer: S,
+) -> Result<S::Ok, S::Error> {
+    let entries = 1 + usize::from(name.is_some()) + usize::from(frame.parent.is_some());
+    let mut map = serializer.serialize_map(Some(entries))?;
+    if let Some(name) = name {
+        map.serialize_entry("name", name)?;
+    }
+    if let Some(parent) = &frame.parent {
+        map.serialize_entry("parent", parent)?;
+    }
+    map.serialize_entry("g0", &frame.home_pose)?;
+    map.end()
+}
+
+/// Reads a frame's map; returns the frame and its name, if it has one.
+pub(crate) fn read_frame<'de, T: Real + Deserialize<'de>, A: MapAccess<'de>>(
+    mut map: A,
+) -> Result<(TreeFrame<T>, Option<Name>), A::Error> {
+    let mut name: Option<Name> = None;
+    let mut parent: Option<usize> = None;
+    let mut home_pose: Option<UncheckedPose<T>> = None;
+    while let Some(key) = map.next_key_seed(Key {
+        fields: FRAME_FIELDS,
+    })? {
+        match key {
+            0 => set_once(&mut name, map.next_value()?, "name")?,
+            1 => set_once(&mut parent, map.next_value()?, "parent")?,
+            _ => set_once(&mut home_pose, map.next_value()?, "g0")?,
+        }
+    }
+    let home_pose = home_pose.map_or_else(Se3::identity, |pose| pose.0);
+    Ok((TreeFrame::new(parent, home_pose), name))
 }
 
 /// Optional `name` (not kept), `parent` (the base) and `g0` (identity); g0
@@ -173,21 +227,8 @@ impl<'de, T: Real + Deserialize<'de>> Deserialize<'de> for TreeFrame<T> {
                 f.write_str("a frame map with optional `name`, `parent` and `g0`")
             }
 
-            fn visit_map<A: MapAccess<'de>>(self, mut map: A) -> Result<TreeFrame<T>, A::Error> {
-                let mut name: Option<Name> = None;
-                let mut parent: Option<usize> = None;
-                let mut home_pose: Option<UncheckedPose<T>> = None;
-                while let Some(key) = map.next_key_seed(Key {
-                    fields: FRAME_FIELDS,
-                })? {
-                    match key {
-                        0 => set_once(&mut name, map.next_value()?, "name")?,
-                        1 => set_once(&mut parent, map.next_value()?, "parent")?,
-                        _ => set_once(&mut home_pose, map.next_value()?, "g0")?,
-                    }
-                }
-                let home_pose = home_pose.map_or_else(Se3::identity, |pose| pose.0);
-                Ok(TreeFrame::new(parent, home_pose))
+            fn visit_map<A: MapAccess<'de>>(self, map: A) -> Result<TreeFrame<T>, A::Error> {
+                read_frame(map).map(|(frame, _)| frame)
             }
         }
 
@@ -198,7 +239,7 @@ impl<'de, T: Real + Deserialize<'de>> Deserialize<'de> for TreeFrame<T> {
 // ---------------------------------------------------------------- PoeTree
 
 /// Writes `items` as a sequence.
-struct Items<'a, X>(&'a [X]);
+pub(crate) struct Items<'a, X>(pub(crate) &'a [X]);
 
 impl<X: Serialize> Serialize for Items<'_, X> {
     fn serialize<S: Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
