@@ -3,19 +3,21 @@
 //!
 //! ```sh
 //! cargo build --release -p screwgen-robots --example evaluator_instructions
-//! for what in none chain-fk chain-js chain-jb chain-all tree-poses tree-spatial tree-body tree-all; do
+//! for what in none chain-fk chain-js chain-jb chain-all tree-poses tree-spatial tree-body tree-all \
+//!     dyn-chain-fk dyn-chain-js dyn-chain-jb dyn-tree-poses dyn-tree-spatial dyn-tree-body; do
 //!   valgrind --tool=callgrind --callgrind-out-file=/dev/null \
 //!     target/release/examples/evaluator_instructions $what 2>&1 | grep "Collected"
 //! done
 //! ```
 //!
 //! Each run evaluates `what` on the same 1000 configurations (the Panda's
-//! [`PoeChain`] for `chain-*`, the G1's [`PoeTree`] for `tree-*`); (its
-//! count − the count of `none`) / 1000 is the cost of one call.
+//! [`PoeChain`] for `chain-*`, the G1's [`PoeTree`] for `tree-*`, the same
+//! robots as [`DynChain`] and [`DynTree`] for `dyn-*`); (its count − the
+//! count of `none`) / 1000 is the cost of one call.
 
 use std::hint::black_box;
 
-use screwgen::{Chain, PoeChain, PoeTree, Tree};
+use screwgen::{Chain, DynChain, DynTree, PoeChain, PoeTree, Tree};
 use screwgen_robots::{Panda, G1};
 
 const CALLS: usize = 1000;
@@ -34,6 +36,8 @@ fn main() {
     let panda_inputs = inputs::<7>();
     let chain: PoeChain<f64, 7> = Panda.to_poe_chain().expect("a valid chain");
     let tree: PoeTree<f64, 29, 5> = G1.to_poe_tree().expect("a valid tree");
+    let dyn_chain = DynChain::from(chain);
+    let dyn_tree = DynTree::from(tree);
     for (theta, panda) in g1_inputs.iter().zip(&panda_inputs) {
         let theta = black_box(theta);
         let panda = black_box(panda);
@@ -47,6 +51,12 @@ fn main() {
             "tree-spatial" => drop(black_box(tree.frame_spatial_jacobians(theta))),
             "tree-body" => drop(black_box(tree.frame_body_jacobians(theta))),
             "tree-all" => drop(black_box(tree.frame_kinematics(theta))),
+            "dyn-chain-fk" => drop(black_box(dyn_chain.forward_kinematics(panda))),
+            "dyn-chain-js" => drop(black_box(dyn_chain.spatial_jacobian(panda))),
+            "dyn-chain-jb" => drop(black_box(dyn_chain.body_jacobian(panda))),
+            "dyn-tree-poses" => drop(black_box(dyn_tree.frame_poses(theta))),
+            "dyn-tree-spatial" => drop(black_box(dyn_tree.frame_spatial_jacobians(theta))),
+            "dyn-tree-body" => drop(black_box(dyn_tree.frame_body_jacobians(theta))),
             other => panic!("unknown `{other}`"),
         }
     }

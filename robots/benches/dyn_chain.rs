@@ -1,0 +1,133 @@
+//! Joint counts known only at run time: `DynChain` and `DynTree` beside the
+//! fixed-size evaluators (`PoeChain`, `PoeTree`) and the generated code.
+//!
+//! `cargo bench -p screwgen-robots --bench dyn_chain` times, on the same
+//! 1024 configurations drawn within the joint limits:
+//! - UR5 and Panda: g_e and J^s from the generated code, the `PoeChain`
+//!   and the `DynChain` of the same robot;
+//! - G1 (29 joints, five frames): every frame's pose from the generated
+//!   code, the `PoeTree` and the `DynTree`.
+//!
+//! Times on a loaded machine are not final: compare instruction counts
+//! (`examples/evaluator_instructions.rs` under callgrind).
+
+use std::hint::black_box;
+
+use criterion::{Criterion, Throughput};
+use screwgen::{Chain, DynChain, DynTree, PoeChain, PoeTree, Tree};
+use screwgen_robots::{Panda, Ur5, G1};
+
+#[path = "../tests/support/mod.rs"]
+mod support;
+use support::Sampler;
+
+const BATCH: usize = 1024;
+
+fn configurations<const N: usize>(limits: &[Option<[f64; 2]>; N]) -> Vec<[f64; N]> {
+    let mut rng = Sampler::new(0x2545_f491_4f6c_dd1d);
+    (0..BATCH).map(|_| rng.within(limits)).collect()
+}
+
+/// g_e and J^s of `generated`, its `PoeChain` and its `DynChain`.
+fn chain<C: Chain<N, Scalar = f64>, const N: usize>(
+    c: &mut Criterion,
+    name: &str,
+    generated: &C,
+    fixed: PoeChain<f64, N>,
+) {
+    let inputs = configurations(&generated.joint_limits());
+    let dynamic = DynChain::from(fixed);
+    let mut group = c.benchmark_group(name);
+    group.throughput(Throughput::Elements(BATCH as u64));
+    group.bench_function("generated/forward_kinematics", |b| {
+        b.iter(|| {
+            for theta in &inputs {
+                black_box(generated.forward_kinematics(black_box(theta)));
+            }
+        })
+    });
+    group.bench_function("PoeChain/forward_kinematics", |b| {
+        b.iter(|| {
+            for theta in &inputs {
+                black_box(fixed.forward_kinematics(black_box(theta)));
+            }
+        })
+    });
+    group.bench_function("DynChain/forward_kinematics", |b| {
+        b.iter(|| {
+            for theta in &inputs {
+                black_box(dynamic.forward_kinematics(black_box(theta)));
+            }
+        })
+    });
+    group.bench_function("generated/spatial_jacobian", |b| {
+        b.iter(|| {
+            for theta in &inputs {
+                black_box(generated.spatial_jacobian(black_box(theta)));
+            }
+        })
+    });
+    group.bench_function("PoeChain/spatial_jacobian", |b| {
+        b.iter(|| {
+            for theta in &inputs {
+                black_box(fixed.spatial_jacobian(black_box(theta)));
+            }
+        })
+    });
+    group.bench_function("DynChain/spatial_jacobian", |b| {
+        b.iter(|| {
+            for theta in &inputs {
+                black_box(dynamic.spatial_jacobian(black_box(theta)));
+            }
+        })
+    });
+    group.finish();
+}
+
+fn g1(c: &mut Criterion) {
+    let inputs = configurations(&Tree::joint_limits(&G1));
+    let fixed: PoeTree<f64, 29, 5> = G1.to_poe_tree().expect("a valid tree");
+    let dynamic = DynTree::from(fixed);
+    let mut group = c.benchmark_group("G1");
+    group.throughput(Throughput::Elements(BATCH as u64));
+    group.bench_function("generated/frame_poses", |b| {
+        b.iter(|| {
+            for theta in &inputs {
+                black_box(G1.frame_poses(black_box(theta)));
+            }
+        })
+    });
+    group.bench_function("PoeTree/frame_poses", |b| {
+        b.iter(|| {
+            for theta in &inputs {
+                black_box(fixed.frame_poses(black_box(theta)));
+            }
+        })
+    });
+    group.bench_function("DynTree/frame_poses", |b| {
+        b.iter(|| {
+            for theta in &inputs {
+                black_box(dynamic.frame_poses(black_box(theta)));
+            }
+        })
+    });
+    group.finish();
+}
+
+fn main() {
+    let mut criterion = Criterion::default().configure_from_args();
+    chain(
+        &mut criterion,
+        "UR5",
+        &Ur5,
+        Ur5.to_poe_chain().expect("a valid chain"),
+    );
+    chain(
+        &mut criterion,
+        "Panda",
+        &Panda,
+        Panda.to_poe_chain().expect("a valid chain"),
+    );
+    g1(&mut criterion);
+    criterion.final_summary();
+}
