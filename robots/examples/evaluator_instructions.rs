@@ -4,7 +4,8 @@
 //! ```sh
 //! cargo build --release -p screwgen-robots --example evaluator_instructions
 //! for what in none chain-fk chain-js chain-jb chain-all tree-poses tree-spatial tree-body tree-all \
-//!     dyn-chain-fk dyn-chain-js dyn-chain-jb dyn-tree-poses dyn-tree-spatial dyn-tree-body; do
+//!     dyn-chain-fk dyn-chain-js dyn-chain-jb dyn-tree-poses dyn-tree-spatial dyn-tree-body \
+//!     svd damped torques; do
 //!   valgrind --tool=callgrind --callgrind-out-file=/dev/null \
 //!     target/release/examples/evaluator_instructions $what 2>&1 | grep "Collected"
 //! done
@@ -13,11 +14,17 @@
 //! Each run evaluates `what` on the same 1000 configurations (the Panda's
 //! [`PoeChain`] for `chain-*`, the G1's [`PoeTree`] for `tree-*`, the same
 //! robots as [`DynChain`] and [`DynTree`] for `dyn-*`); (its count − the
-//! count of `none`) / 1000 is the cost of one call.
+//! count of `none`) / 1000 is the cost of one call. `svd`, `damped` and
+//! `torques` are the analysis on the Panda's J^s at θ = 0 (computed once):
+//! the decomposition, damped inverse velocity and Jᵀ F.
 
 use std::hint::black_box;
 
-use screwgen::{Chain, DynChain, DynTree, PoeChain, PoeTree, Tree};
+use screwgen::nalgebra::Vector6;
+use screwgen::{
+    damped_inverse_velocity, joint_torques, Chain, Damping, DynChain, DynTree, JacobianSvd,
+    PoeChain, PoeTree, Tree,
+};
 use screwgen_robots::{Panda, G1};
 
 const CALLS: usize = 1000;
@@ -37,6 +44,8 @@ fn main() {
     let chain: PoeChain<f64, 7> = Panda.to_poe_chain().expect("a valid chain");
     let tree: PoeTree<f64, 29, 5> = G1.to_poe_tree().expect("a valid tree");
     let dyn_chain = DynChain::from(chain);
+    let jacobian = chain.spatial_jacobian(&[0.0; 7]);
+    let twist = Vector6::new(0.1, -0.2, 0.3, 0.01, 0.02, -0.03);
     let dyn_tree = DynTree::from(tree);
     for (theta, panda) in g1_inputs.iter().zip(&panda_inputs) {
         let theta = black_box(theta);
@@ -57,6 +66,13 @@ fn main() {
             "dyn-tree-poses" => drop(black_box(dyn_tree.frame_poses(theta))),
             "dyn-tree-spatial" => drop(black_box(dyn_tree.frame_spatial_jacobians(theta))),
             "dyn-tree-body" => drop(black_box(dyn_tree.frame_body_jacobians(theta))),
+            "svd" => drop(black_box(JacobianSvd::new(black_box(&jacobian)))),
+            "damped" => drop(black_box(damped_inverse_velocity(
+                black_box(&jacobian),
+                &twist,
+                &Damping::default(),
+            ))),
+            "torques" => drop(black_box(joint_torques(black_box(&jacobian), &twist))),
             other => panic!("unknown `{other}`"),
         }
     }

@@ -149,3 +149,117 @@ fn a_catalog_chain_written_as_json_loads_at_run_time() {
         assert!((found.to_homogeneous() - expected.to_homogeneous()).amax() < 1e-10);
     }
 }
+
+/// The analysis on a `DynChain`'s `DMatrix` Jacobians is the fixed-size
+/// analysis on the `PoeChain`'s (the same code on the same numbers: the
+/// same bits).
+#[test]
+fn the_analysis_on_run_time_sizes_is_the_fixed_size_analysis() {
+    use screwgen::nalgebra::{DVector, SVector};
+    use screwgen::{
+        damped_inverse_velocity, inverse_velocity, joint_torques, redundant_inverse_velocity,
+        scale_to_velocity_limits, wrench_from_joint_torques, Damping, DynJacobianSvd, JacobianSvd,
+    };
+    let fixed = Panda.to_poe_chain().unwrap();
+    let dynamic = DynChain::from(fixed);
+    // Tight enough to scale every command (the catalog's Panda has none).
+    let limits = [Some(0.05), None, Some(0.02), Some(0.05), None, Some(0.1), Some(0.05)];
+    let mut rng = Sampler::new(0x81);
+    for _ in 0..20 {
+        let theta = rng.within(&Panda.joint_limits());
+        let (j, dj) = (
+            fixed.spatial_jacobian(&theta),
+            dynamic.spatial_jacobian(&theta),
+        );
+        let svd = JacobianSvd::new(&j).unwrap();
+        let dsvd = DynJacobianSvd::new(&dj).unwrap();
+        assert_eq!(
+            dsvd.singular_values().as_slice(),
+            svd.singular_values().as_slice()
+        );
+        assert_eq!(
+            dsvd.left_singular_vectors().as_slice(),
+            svd.left_singular_vectors().as_slice()
+        );
+        assert_eq!(
+            dsvd.right_singular_vectors().as_slice(),
+            svd.right_singular_vectors().as_slice()
+        );
+        let tolerance = svd.default_tolerance();
+        assert_eq!(dsvd.default_tolerance(), tolerance);
+        assert_eq!(dsvd.rank(tolerance), svd.rank(tolerance));
+        assert_eq!(dsvd.manipulability(), svd.manipulability());
+        assert_eq!(dsvd.condition_number(), svd.condition_number());
+        assert_eq!(
+            dsvd.lost_directions(1e-3).count(),
+            svd.lost_directions(1e-3).count()
+        );
+        let twist: SVector<f64, 6> = SVector::from_fn(|_, _| rng.uniform(-1.0, 1.0));
+        let dtwist = DVector::from_column_slice(twist.as_slice());
+        let x = svd.solve(&twist, tolerance).unwrap();
+        assert_eq!(
+            dsvd.solve(&dtwist, tolerance).unwrap().as_slice(),
+            x.as_slice()
+        );
+        // The oracle for the least-norm solve: it reproduces the twist.
+        assert!((j * x - twist).norm() < 1e-9);
+        let damped = damped_inverse_velocity(&j, &twist, &Damping::default()).unwrap();
+        let ddamped = damped_inverse_velocity(&dj, &dtwist, &Damping::default()).unwrap();
+        assert_eq!(
+            ddamped.joint_velocity.as_slice(),
+            damped.joint_velocity.as_slice()
+        );
+        assert_eq!(ddamped.damping, damped.damping);
+        let z: SVector<f64, 7> = SVector::from_fn(|_, _| rng.uniform(-1.0, 1.0));
+        let dz = DVector::from_column_slice(z.as_slice());
+        let redundant = redundant_inverse_velocity(&j, &twist, &Damping::default(), &z).unwrap();
+        let dredundant =
+            redundant_inverse_velocity(&dj, &dtwist, &Damping::default(), &dz).unwrap();
+        assert_eq!(
+            dredundant.joint_velocity.as_slice(),
+            redundant.joint_velocity.as_slice()
+        );
+        let projected = dsvd.project_to_null_space(&dz, tolerance);
+        assert!(
+            (&dj * &projected).norm() < 1e-12,
+            "null-space motion moves the tool"
+        );
+        let limited = scale_to_velocity_limits(&redundant.joint_velocity, &limits).unwrap();
+        let dlimits = limits.to_vec();
+        let dlimited = scale_to_velocity_limits(&dredundant.joint_velocity, &dlimits).unwrap();
+        assert!(limited.scale < 1.0);
+        assert_eq!(
+            dlimited.joint_velocity.as_slice(),
+            limited.joint_velocity.as_slice()
+        );
+        assert_eq!(dlimited.scale, limited.scale);
+        let torques = joint_torques(&j, &twist);
+        assert_eq!(joint_torques(&dj, &dtwist).as_slice(), torques.as_slice());
+        let wrench = wrench_from_joint_torques(&j, &torques).unwrap();
+        let dtorques = DVector::from_column_slice(torques.as_slice());
+        assert_eq!(
+            wrench_from_joint_torques(&dj, &dtorques)
+                .unwrap()
+                .as_slice(),
+            wrench.as_slice()
+        );
+    }
+    // The square case: a 6-joint arm.
+    let fixed = Ur5.to_poe_chain().unwrap();
+    let dynamic = DynChain::from(fixed);
+    let theta = rng.within(&Ur5.joint_limits());
+    let twist = SVector::<f64, 6>::new(0.1, 0.0, -0.1, 0.0, 0.2, 0.0);
+    let x = inverse_velocity(&fixed.body_jacobian(&theta), &twist).unwrap();
+    let dx = inverse_velocity(
+        &dynamic.body_jacobian(&theta),
+        &DVector::from_column_slice(twist.as_slice()),
+    )
+    .unwrap();
+    assert_eq!(dx.as_slice(), x.as_slice());
+    // Limits of the wrong length are an error, not a silent zip.
+    let error = scale_to_velocity_limits(&dx, &[Some(1.0); 5]).unwrap_err();
+    assert_eq!(
+        error.to_string(),
+        "velocity limits: expected 6 entries, found 5"
+    );
+}

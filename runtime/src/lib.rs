@@ -71,14 +71,17 @@ pub use analysis::error::{IkError, JacobianError, RepresentationSingularity};
 pub use analysis::ik::{solve_ik, IkMethod, IkOptions, IkSolution, IkStatus};
 pub use analysis::inverse_velocity::{
     damped_inverse_velocity, inverse_velocity, redundant_inverse_velocity,
-    scale_to_velocity_limits, DampedVelocity, Damping, LimitedVelocity,
+    scale_to_velocity_limits, DampedVelocity, DampedVelocityOf, Damping, LimitedVelocity,
+    LimitedVelocityOf,
 };
 pub use analysis::orientation::{
     analytic_jacobian, quaternion_jacobian, AnalyticJacobian, OrientationCoordinates,
     QuaternionJacobian,
 };
 pub use analysis::statics::{joint_torques, wrench_from_joint_torques};
-pub use analysis::svd::{JacobianSvd, LostDirections};
+#[cfg(feature = "std")]
+pub use analysis::svd::DynJacobianSvd;
+pub use analysis::svd::{JacobianSvd, JacobianSvdOf, LostDirections, LostDirectionsOf};
 pub use analysis::velocity::{body_twist_from_poses, point_velocity, spatial_twist_from_poses};
 #[cfg(feature = "simd")]
 pub use chain::batch::{

@@ -92,6 +92,16 @@ pub enum JacobianError {
         /// The first such entry.
         index: usize,
     },
+    /// An input of sizes known only at run time (a `DVector`, a slice) has
+    /// not one entry per joint (or per row).
+    WrongLength {
+        /// What was given (`"velocity limits"`, …).
+        name: &'static str,
+        /// The entries needed.
+        expected: usize,
+        /// The entries given.
+        found: usize,
+    },
 }
 
 impl fmt::Display for JacobianError {
@@ -128,6 +138,11 @@ impl fmt::Display for JacobianError {
                 f,
                 "{name} entry {index} is out of the range of the scalar type (it overflows)"
             ),
+            JacobianError::WrongLength {
+                name,
+                expected,
+                found,
+            } => write!(f, "{name}: expected {expected} entries, found {found}"),
         }
     }
 }

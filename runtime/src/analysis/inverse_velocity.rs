@@ -1,9 +1,10 @@
 //! Inverse velocity kinematics: joint velocities for a desired twist.
 
-use nalgebra::{SMatrix, SVector};
+use nalgebra::allocator::Allocator;
+use nalgebra::{Const, DefaultAllocator, Dim, OMatrix, OVector};
 
 use crate::analysis::error::JacobianError;
-use crate::analysis::svd::{check_finite_input, check_representable, JacobianSvd};
+use crate::analysis::svd::{check_finite_input, check_representable, JacobianSvdOf};
 use crate::scalar::real::{constant, to_f64, Real};
 
 /// θ̇ = J⁻¹ ξ for a square, regular Jacobian (the lecture notes' θ̇ = J^s⁻¹ ξ^s).
@@ -48,17 +49,21 @@ use crate::scalar::real::{constant, to_f64, Real};
 /// assert!((js * rate - wanted).norm() < 1e-14);
 /// # Ok::<(), Box<dyn std::error::Error>>(())
 /// ```
-pub fn inverse_velocity<T: Real, const M: usize, const N: usize>(
-    jacobian: &SMatrix<T, M, N>,
-    twist: &SVector<T, M>,
-) -> Result<SVector<T, N>, JacobianError> {
-    if M != N {
+pub fn inverse_velocity<T: Real, R: Dim, C: Dim>(
+    jacobian: &OMatrix<T, R, C>,
+    twist: &OVector<T, R>,
+) -> Result<OVector<T, C>, JacobianError>
+where
+    DefaultAllocator:
+        Allocator<R> + Allocator<C> + Allocator<R, R> + Allocator<C, R> + Allocator<R, C>,
+{
+    if jacobian.nrows() != jacobian.ncols() {
         return Err(JacobianError::NotSquare {
-            rows: M,
-            columns: N,
+            rows: jacobian.nrows(),
+            columns: jacobian.ncols(),
         });
     }
-    let svd = JacobianSvd::new(jacobian)?;
+    let svd = JacobianSvdOf::new(jacobian)?;
     svd.solve(twist, svd.default_tolerance())
         .map_err(|error| match error {
             JacobianError::NotRepresentable { index, .. } => JacobianError::NotRepresentable {
@@ -175,15 +180,24 @@ impl<T: Real> Damping<T> {
 /// assert!(solution.joint_velocity[1] < 1.0);
 /// # Ok::<(), screwgen::JacobianError>(())
 /// ```
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct DampedVelocity<T: Real, const N: usize> {
+pub type DampedVelocity<T, const N: usize> = DampedVelocityOf<T, Const<N>>;
+
+/// [`DampedVelocity`] for N of any nalgebra dimension (`Dyn` for a
+/// [`DynChain`](crate::DynChain)'s Jacobians, with `std`).
+#[derive(Clone, Debug, PartialEq)]
+pub struct DampedVelocityOf<T: Real, C: Dim>
+where
+    DefaultAllocator: Allocator<C>,
+{
     /// θ̇.
-    pub joint_velocity: SVector<T, N>,
+    pub joint_velocity: OVector<T, C>,
     /// The λ used (zero away from singularities).
     pub damping: T,
     /// σ_min(M, N) of the Jacobian.
     pub smallest_singular_value: T,
 }
+
+impl<T: Real, const N: usize> Copy for DampedVelocity<T, N> {}
 
 /// θ̇ by damped least squares: θ̇ = Σ σ_i / (σ_i² + λ²) v_i u_iᵀ ξ,
 /// which minimizes ‖J θ̇ − ξ‖² + λ² ‖θ̇‖², with λ chosen from σ_min by
@@ -222,17 +236,21 @@ pub struct DampedVelocity<T: Real, const N: usize> {
 /// assert_eq!(solution.damping, 0.04);
 /// # Ok::<(), screwgen::JacobianError>(())
 /// ```
-pub fn damped_inverse_velocity<T: Real, const M: usize, const N: usize>(
-    jacobian: &SMatrix<T, M, N>,
-    twist: &SVector<T, M>,
+pub fn damped_inverse_velocity<T: Real, R: Dim, C: Dim>(
+    jacobian: &OMatrix<T, R, C>,
+    twist: &OVector<T, R>,
     damping: &Damping<T>,
-) -> Result<DampedVelocity<T, N>, JacobianError> {
+) -> Result<DampedVelocityOf<T, C>, JacobianError>
+where
+    DefaultAllocator:
+        Allocator<R> + Allocator<C> + Allocator<R, R> + Allocator<C, R> + Allocator<R, C>,
+{
     damping.check()?;
     check_finite_input("twist", twist)?;
-    let svd = JacobianSvd::new(jacobian)?;
+    let svd = JacobianSvdOf::new(jacobian)?;
     let smallest = svd.smallest_singular_value();
     let lambda = damping.lambda(smallest);
-    Ok(DampedVelocity {
+    Ok(DampedVelocityOf {
         joint_velocity: check_representable(JOINT_VELOCITY, &svd.solve_damped(twist, lambda))?,
         damping: lambda,
         smallest_singular_value: smallest,
@@ -271,21 +289,25 @@ pub fn damped_inverse_velocity<T: Real, const M: usize, const N: usize>(
 /// assert!((solution.joint_velocity - plain.joint_velocity).norm() > 0.1);
 /// # Ok::<(), screwgen::JacobianError>(())
 /// ```
-pub fn redundant_inverse_velocity<T: Real, const M: usize, const N: usize>(
-    jacobian: &SMatrix<T, M, N>,
-    twist: &SVector<T, M>,
+pub fn redundant_inverse_velocity<T: Real, R: Dim, C: Dim>(
+    jacobian: &OMatrix<T, R, C>,
+    twist: &OVector<T, R>,
     damping: &Damping<T>,
-    null_space_velocity: &SVector<T, N>,
-) -> Result<DampedVelocity<T, N>, JacobianError> {
+    null_space_velocity: &OVector<T, C>,
+) -> Result<DampedVelocityOf<T, C>, JacobianError>
+where
+    DefaultAllocator:
+        Allocator<R> + Allocator<C> + Allocator<R, R> + Allocator<C, R> + Allocator<R, C>,
+{
     damping.check()?;
     check_finite_input("twist", twist)?;
     check_finite_input("null-space velocity", null_space_velocity)?;
-    let svd = JacobianSvd::new(jacobian)?;
+    let svd = JacobianSvdOf::new(jacobian)?;
     let smallest = svd.smallest_singular_value();
     let lambda = damping.lambda(smallest);
     let primary = svd.solve_damped(twist, lambda);
     let secondary = svd.project_to_null_space(null_space_velocity, svd.default_tolerance());
-    Ok(DampedVelocity {
+    Ok(DampedVelocityOf {
         joint_velocity: check_representable(JOINT_VELOCITY, &(primary + secondary))?,
         damping: lambda,
         smallest_singular_value: smallest,
@@ -306,14 +328,23 @@ pub fn redundant_inverse_velocity<T: Real, const M: usize, const N: usize>(
 /// assert_eq!(limited.joint_velocity, Vector2::new(2.0, 0.5));
 /// # Ok::<(), screwgen::JacobianError>(())
 /// ```
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct LimitedVelocity<T: Real, const N: usize> {
+pub type LimitedVelocity<T, const N: usize> = LimitedVelocityOf<T, Const<N>>;
+
+/// [`LimitedVelocity`] for N of any nalgebra dimension (`Dyn` for a
+/// [`DynChain`](crate::DynChain)'s joint rates, with `std`).
+#[derive(Clone, Debug, PartialEq)]
+pub struct LimitedVelocityOf<T: Real, C: Dim>
+where
+    DefaultAllocator: Allocator<C>,
+{
     /// s θ̇: every |θ̇_i| within its limit (to rounding: the binding joint
     /// may land an ulp off it), the direction of θ̇ kept.
-    pub joint_velocity: SVector<T, N>,
+    pub joint_velocity: OVector<T, C>,
     /// s, in (0, 1]: 1 when the command was within the limits already.
     pub scale: T,
 }
+
+impl<T: Real, const N: usize> Copy for LimitedVelocity<T, N> {}
 
 /// θ̇ scaled uniformly, s θ̇ with the largest s ≤ 1 such that
 /// |s θ̇_i| ≤ `limits[i]` for every bounded joint: s = min(1, min_i
@@ -328,7 +359,10 @@ pub struct LimitedVelocity<T: Real, const N: usize> {
 ///
 /// Errors: [`JacobianError::NotFiniteInput`] for a non-finite rate (named
 /// `"joint velocity"`); [`JacobianError::InvalidParameter`] for a limit that
-/// is not positive (named `"velocity limit"`; +∞ is unbounded).
+/// is not positive (named `"velocity limit"`; +∞ is unbounded);
+/// [`JacobianError::WrongLength`] if `limits` has not one entry per joint
+/// (only possible for sizes known at run time: an array `&[Option<T>; N]`
+/// for an `SVector<T, N>` always has).
 ///
 /// [`Chain::joint_velocity_limits`]: crate::Chain::joint_velocity_limits
 ///
@@ -355,11 +389,21 @@ pub struct LimitedVelocity<T: Real, const N: usize> {
 /// assert!((tip - tip_velocity * limited.scale).norm() < 1e-14);
 /// # Ok::<(), screwgen::JacobianError>(())
 /// ```
-pub fn scale_to_velocity_limits<T: Real, const N: usize>(
-    joint_velocity: &SVector<T, N>,
-    limits: &[Option<T>; N],
-) -> Result<LimitedVelocity<T, N>, JacobianError> {
+pub fn scale_to_velocity_limits<T: Real, C: Dim>(
+    joint_velocity: &OVector<T, C>,
+    limits: &[Option<T>],
+) -> Result<LimitedVelocityOf<T, C>, JacobianError>
+where
+    DefaultAllocator: Allocator<C>,
+{
     check_finite_input(JOINT_VELOCITY, joint_velocity)?;
+    if limits.len() != joint_velocity.len() {
+        return Err(JacobianError::WrongLength {
+            name: "velocity limits",
+            expected: joint_velocity.len(),
+            found: limits.len(),
+        });
+    }
     let mut scale = T::one();
     for (&rate, limit) in joint_velocity.iter().zip(limits) {
         let Some(limit) = *limit else { continue };
@@ -376,7 +420,7 @@ pub fn scale_to_velocity_limits<T: Real, const N: usize>(
             scale = limit / rate.abs();
         }
     }
-    Ok(LimitedVelocity {
+    Ok(LimitedVelocityOf {
         joint_velocity: joint_velocity * scale,
         scale,
     })

@@ -1,9 +1,10 @@
 //! Statics: joint torques from a tool wrench and back.
 
-use nalgebra::{SMatrix, SVector};
+use nalgebra::allocator::Allocator;
+use nalgebra::{DefaultAllocator, Dim, OMatrix, OVector, SVector};
 
 use crate::analysis::error::JacobianError;
-use crate::analysis::svd::{scaled, JacobianSvd};
+use crate::analysis::svd::{scaled, JacobianSvdOf};
 use crate::scalar::real::Real;
 
 /// The joint torques τ = Jᵀ F (N entries; forces for prismatic joints) that
@@ -60,10 +61,13 @@ use crate::scalar::real::Real;
 /// # Ok::<(), screwgen::ChainError>(())
 /// ```
 #[inline]
-pub fn joint_torques<T: Real, const M: usize, const N: usize>(
-    jacobian: &SMatrix<T, M, N>,
-    wrench: &SVector<T, M>,
-) -> SVector<T, N> {
+pub fn joint_torques<T: Real, R: Dim, C: Dim>(
+    jacobian: &OMatrix<T, R, C>,
+    wrench: &OVector<T, R>,
+) -> OVector<T, C>
+where
+    DefaultAllocator: Allocator<R> + Allocator<C> + Allocator<R, C>,
+{
     let torques = jacobian.tr_mul(wrench);
     if torques.iter().all(|value| value.is_finite())
         || !wrench
@@ -124,11 +128,15 @@ pub fn joint_torques<T: Real, const M: usize, const N: usize>(
 /// assert!((back - wrench).norm() < 1e-14);
 /// # Ok::<(), Box<dyn std::error::Error>>(())
 /// ```
-pub fn wrench_from_joint_torques<T: Real, const M: usize, const N: usize>(
-    jacobian: &SMatrix<T, M, N>,
-    torques: &SVector<T, N>,
-) -> Result<SVector<T, M>, JacobianError> {
-    let svd = JacobianSvd::new(jacobian)?;
+pub fn wrench_from_joint_torques<T: Real, R: Dim, C: Dim>(
+    jacobian: &OMatrix<T, R, C>,
+    torques: &OVector<T, C>,
+) -> Result<OVector<T, R>, JacobianError>
+where
+    DefaultAllocator:
+        Allocator<R> + Allocator<C> + Allocator<R, R> + Allocator<C, R> + Allocator<R, C>,
+{
+    let svd = JacobianSvdOf::new(jacobian)?;
     svd.solve_transposed(torques, svd.default_tolerance())
 }
 

@@ -4,7 +4,10 @@
 
 use core::cmp::Ordering;
 
-use nalgebra::{SMatrix, SVector};
+use nalgebra::allocator::Allocator;
+#[cfg(feature = "std")]
+use nalgebra::Dyn;
+use nalgebra::{Const, DefaultAllocator, Dim, Matrix, OMatrix, OVector, RawStorage, U1};
 
 use crate::analysis::error::JacobianError;
 use crate::scalar::real::{constant, epsilon, is_double_precision, to_f64, Real};
@@ -67,14 +70,52 @@ const MAX_SWEEPS: usize = 64;
 /// assert!((lost.x.abs() - 0.3f64.cos()).abs() < 1e-12);
 /// # Ok::<(), screwgen::JacobianError>(())
 /// ```
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct JacobianSvd<T: Real, const M: usize, const N: usize> {
-    singular_values: SVector<T, M>,
-    left: SMatrix<T, M, M>,
-    right: SMatrix<T, N, M>,
+pub type JacobianSvd<T, const M: usize, const N: usize> = JacobianSvdOf<T, Const<M>, Const<N>>;
+
+/// The [`JacobianSvd`] of a Jacobian whose sizes are known only at run
+/// time: a `DMatrix` such as [`DynChain::spatial_jacobian`](crate::DynChain::spatial_jacobian)
+/// returns (feature `std`). The same code and the same methods, on
+/// `DMatrix` and `DVector`.
+///
+/// # Example
+///
+/// ```
+/// use screwgen::DynJacobianSvd;
+/// use screwgen::nalgebra::{DMatrix, DVector};
+///
+/// // Two joints that both move the tool along x (rows x, y, z).
+/// let jacobian = DMatrix::from_row_slice(3, 2, &[1.0, 2.0, 0.0, 0.0, 0.0, 0.0]);
+/// let svd = DynJacobianSvd::new(&jacobian)?;
+/// assert_eq!(svd.rank(1e-12), 1);
+/// assert_eq!(svd.lost_directions(1e-12).count(), 2);
+/// let x = svd.solve_truncated(&DVector::from_row_slice(&[5.0, 1.0, 0.0]), 1e-12);
+/// assert!((x - DVector::from_row_slice(&[1.0, 2.0])).norm() < 1e-15);
+/// # Ok::<(), screwgen::JacobianError>(())
+/// ```
+#[cfg(feature = "std")]
+pub type DynJacobianSvd<T> = JacobianSvdOf<T, Dyn, Dyn>;
+
+/// The singular value decomposition of an M x N Jacobian with M and N of
+/// any nalgebra dimension: [`JacobianSvd`] (`Const` sizes, no heap) and
+/// [`DynJacobianSvd`] (sizes known at run time, feature `std`) are this
+/// type, documented on [`JacobianSvd`].
+#[derive(Clone, Debug, PartialEq)]
+pub struct JacobianSvdOf<T: Real, R: Dim, C: Dim>
+where
+    DefaultAllocator: Allocator<R> + Allocator<R, R> + Allocator<C, R>,
+{
+    singular_values: OVector<T, R>,
+    left: OMatrix<T, R, R>,
+    right: OMatrix<T, C, R>,
 }
 
-impl<T: Real, const M: usize, const N: usize> JacobianSvd<T, M, N> {
+impl<T: Real, const M: usize, const N: usize> Copy for JacobianSvd<T, M, N> {}
+
+impl<T: Real, R: Dim, C: Dim> JacobianSvdOf<T, R, C>
+where
+    DefaultAllocator:
+        Allocator<R> + Allocator<C> + Allocator<R, R> + Allocator<C, R> + Allocator<R, C>,
+{
     /// The decomposition of `jacobian`.
     ///
     /// Errors: [`JacobianError::NotFinite`] for a NaN or infinite entry,
@@ -98,11 +139,13 @@ impl<T: Real, const M: usize, const N: usize> JacobianSvd<T, M, N> {
     /// assert!((product - jacobian).amax() < 1e-15);
     /// # Ok::<(), screwgen::JacobianError>(())
     /// ```
-    pub fn new(jacobian: &SMatrix<T, M, N>) -> Result<Self, JacobianError> {
+    pub fn new(jacobian: &OMatrix<T, R, C>) -> Result<Self, JacobianError> {
+        let (r, c) = jacobian.shape_generic();
+        let (m, n) = (r.value(), c.value());
         let zero = T::zero();
         let mut scale = zero;
-        for column in 0..N {
-            for row in 0..M {
+        for column in 0..n {
+            for row in 0..m {
                 let value = jacobian[(row, column)];
                 if !value.is_finite() {
                     return Err(JacobianError::NotFinite {
@@ -124,17 +167,17 @@ impl<T: Real, const M: usize, const N: usize> JacobianSvd<T, M, N> {
         // is within reach of the subnormal range, where no relative
         // accuracy is left to keep: it is not rotated, and counts as zero.
         let negligible = smallest_normal::<T>() * constant(16.0);
-        let mut columns: SMatrix<T, N, M> = jacobian.transpose();
-        let mut left = SMatrix::<T, M, M>::identity();
+        let mut columns: OMatrix<T, C, R> = jacobian.transpose();
+        let mut left = OMatrix::<T, R, R>::identity_generic(r, r);
         if scale > zero {
             columns /= scale;
             let eps = epsilon::<T>();
-            let orthogonal = eps * constant::<T>(M.max(N) as f64);
+            let orthogonal = eps * constant::<T>(m.max(n) as f64);
             let mut converged = false;
             for _ in 0..MAX_SWEEPS {
                 let mut rotated = false;
-                for p in 0..M {
-                    for q in p + 1..M {
+                for p in 0..m {
+                    for q in p + 1..m {
                         rotated |= rotate(&mut columns, &mut left, p, q, orthogonal, negligible);
                     }
                 }
@@ -148,14 +191,14 @@ impl<T: Real, const M: usize, const N: usize> JacobianSvd<T, M, N> {
             }
         }
         // Jᵀ U = B with orthogonal columns b_j = σ_j v_j: J = U Σ Vᵀ.
-        let mut norms = SVector::<T, M>::zeros();
-        for j in 0..M {
+        let mut norms = OVector::<T, R>::zeros_generic(r, U1);
+        for j in 0..m {
             norms[j] = scaled_norm(&columns, j);
         }
         // Sort descending (selection sort: M ≤ 6 in practice).
-        for i in 0..M {
+        for i in 0..m {
             let mut largest = i;
-            for j in i + 1..M {
+            for j in i + 1..m {
                 if norms[j] > norms[largest] {
                     largest = j;
                 }
@@ -166,9 +209,9 @@ impl<T: Real, const M: usize, const N: usize> JacobianSvd<T, M, N> {
                 left.swap_columns(i, largest);
             }
         }
-        let mut singular_values = SVector::<T, M>::zeros();
-        let mut right = SMatrix::<T, N, M>::zeros();
-        for i in 0..M.min(N) {
+        let mut singular_values = OVector::<T, R>::zeros_generic(r, U1);
+        let mut right = OMatrix::<T, C, R>::zeros_generic(c, r);
+        for i in 0..m.min(n) {
             if norms[i] > negligible {
                 singular_values[i] = norms[i] * scale;
                 right.set_column(i, &(columns.column(i) / norms[i]));
@@ -197,7 +240,7 @@ impl<T: Real, const M: usize, const N: usize> JacobianSvd<T, M, N> {
     /// assert_eq!(svd.singular_values().as_slice(), &[2.0, 1.0, 0.0]);
     /// # Ok::<(), screwgen::JacobianError>(())
     /// ```
-    pub fn singular_values(&self) -> &SVector<T, M> {
+    pub fn singular_values(&self) -> &OVector<T, R> {
         &self.singular_values
     }
 
@@ -214,7 +257,7 @@ impl<T: Real, const M: usize, const N: usize> JacobianSvd<T, M, N> {
     /// assert!((u.transpose() * u - Matrix3::identity()).amax() < 1e-15);
     /// # Ok::<(), screwgen::JacobianError>(())
     /// ```
-    pub fn left_singular_vectors(&self) -> &SMatrix<T, M, M> {
+    pub fn left_singular_vectors(&self) -> &OMatrix<T, R, R> {
         &self.left
     }
 
@@ -236,7 +279,7 @@ impl<T: Real, const M: usize, const N: usize> JacobianSvd<T, M, N> {
     /// }
     /// # Ok::<(), screwgen::JacobianError>(())
     /// ```
-    pub fn right_singular_vectors(&self) -> &SMatrix<T, N, M> {
+    pub fn right_singular_vectors(&self) -> &OMatrix<T, C, R> {
         &self.right
     }
 
@@ -253,7 +296,7 @@ impl<T: Real, const M: usize, const N: usize> JacobianSvd<T, M, N> {
     /// # Ok::<(), screwgen::JacobianError>(())
     /// ```
     pub fn largest_singular_value(&self) -> T {
-        if M == 0 {
+        if self.rows() == 0 {
             T::zero()
         } else {
             self.singular_values[0]
@@ -274,7 +317,7 @@ impl<T: Real, const M: usize, const N: usize> JacobianSvd<T, M, N> {
     /// # Ok::<(), screwgen::JacobianError>(())
     /// ```
     pub fn smallest_singular_value(&self) -> T {
-        let count = M.min(N);
+        let count = self.rank_bound();
         if count == 0 {
             T::zero()
         } else {
@@ -298,7 +341,9 @@ impl<T: Real, const M: usize, const N: usize> JacobianSvd<T, M, N> {
     /// # Ok::<(), screwgen::JacobianError>(())
     /// ```
     pub fn default_tolerance(&self) -> T {
-        epsilon::<T>() * constant::<T>(M.max(N) as f64) * self.largest_singular_value()
+        epsilon::<T>()
+            * constant::<T>(self.rows().max(self.columns()) as f64)
+            * self.largest_singular_value()
     }
 
     /// The rank at `tolerance`: how many singular values exceed it (an
@@ -317,7 +362,7 @@ impl<T: Real, const M: usize, const N: usize> JacobianSvd<T, M, N> {
     /// # Ok::<(), screwgen::JacobianError>(())
     /// ```
     pub fn rank(&self, tolerance: T) -> usize {
-        (0..M.min(N))
+        (0..self.rank_bound())
             .filter(|&i| self.singular_values[i] > tolerance)
             .count()
     }
@@ -340,7 +385,7 @@ impl<T: Real, const M: usize, const N: usize> JacobianSvd<T, M, N> {
     /// # Ok::<(), screwgen::JacobianError>(())
     /// ```
     pub fn manipulability(&self) -> T {
-        let count = M.min(N);
+        let count = self.rank_bound();
         if self.smallest_singular_value() == T::zero() {
             // Not ∞ · 0 = NaN when the others overflow.
             return T::zero();
@@ -406,8 +451,8 @@ impl<T: Real, const M: usize, const N: usize> JacobianSvd<T, M, N> {
     /// assert!((first.cross(&second).norm() - 1.0).abs() < 1e-15);
     /// # Ok::<(), screwgen::JacobianError>(())
     /// ```
-    pub fn lost_directions(&self, tolerance: T) -> LostDirections<'_, T, M, N> {
-        LostDirections {
+    pub fn lost_directions(&self, tolerance: T) -> LostDirectionsOf<'_, T, R, C> {
+        LostDirectionsOf {
             svd: self,
             next: self.rank(tolerance),
         }
@@ -435,12 +480,12 @@ impl<T: Real, const M: usize, const N: usize> JacobianSvd<T, M, N> {
     /// assert!((x - Vector2::new(1.0, 1.0)).norm() < 1e-15);
     /// # Ok::<(), screwgen::JacobianError>(())
     /// ```
-    pub fn solve(&self, b: &SVector<T, M>, tolerance: T) -> Result<SVector<T, N>, JacobianError> {
+    pub fn solve(&self, b: &OVector<T, R>, tolerance: T) -> Result<OVector<T, C>, JacobianError> {
         check_finite_input("twist", b)?;
         self.check_regular(tolerance)?;
         let (scale, b) = scaled(b);
-        let mut x = SVector::<T, N>::zeros();
-        for i in 0..M.min(N) {
+        let mut x = self.joint_zeros();
+        for i in 0..self.rank_bound() {
             let coefficient = self.left.column(i).dot(&b) / self.singular_values[i];
             x += self.right.column(i) * coefficient;
         }
@@ -465,10 +510,10 @@ impl<T: Real, const M: usize, const N: usize> JacobianSvd<T, M, N> {
     /// assert_eq!(x, Vector2::new(0.5, 0.0));
     /// # Ok::<(), screwgen::JacobianError>(())
     /// ```
-    pub fn solve_truncated(&self, b: &SVector<T, M>, tolerance: T) -> SVector<T, N> {
+    pub fn solve_truncated(&self, b: &OVector<T, R>, tolerance: T) -> OVector<T, C> {
         let (scale, b) = scaled(b);
-        let mut x = SVector::<T, N>::zeros();
-        for i in 0..M.min(N) {
+        let mut x = self.joint_zeros();
+        for i in 0..self.rank_bound() {
             if self.singular_values[i] > tolerance {
                 let coefficient = self.left.column(i).dot(&b) / self.singular_values[i];
                 x += self.right.column(i) * coefficient;
@@ -495,12 +540,12 @@ impl<T: Real, const M: usize, const N: usize> JacobianSvd<T, M, N> {
     /// assert!((x - Vector2::new(1.0 / 1.01, 0.0)).norm() < 1e-15);
     /// # Ok::<(), screwgen::JacobianError>(())
     /// ```
-    pub fn solve_damped(&self, b: &SVector<T, M>, damping: T) -> SVector<T, N> {
+    pub fn solve_damped(&self, b: &OVector<T, R>, damping: T) -> OVector<T, C> {
         let (scale, b) = scaled(b);
         let lambda = damping.abs();
         let zero = T::zero();
-        let mut x = SVector::<T, N>::zeros();
-        for i in 0..M.min(N) {
+        let mut x = self.joint_zeros();
+        for i in 0..self.rank_bound() {
             let sigma = self.singular_values[i];
             // σ / (σ² + λ²) without squaring either (σ may be 1e200).
             let gain = if sigma >= lambda && sigma > zero {
@@ -537,14 +582,14 @@ impl<T: Real, const M: usize, const N: usize> JacobianSvd<T, M, N> {
     /// ```
     pub fn solve_transposed(
         &self,
-        c: &SVector<T, N>,
+        c: &OVector<T, C>,
         tolerance: T,
-    ) -> Result<SVector<T, M>, JacobianError> {
+    ) -> Result<OVector<T, R>, JacobianError> {
         check_finite_input("torques", c)?;
         self.check_regular(tolerance)?;
         let (scale, c) = scaled(c);
-        let mut y = SVector::<T, M>::zeros();
-        for i in 0..M.min(N) {
+        let mut y = OVector::<T, R>::zeros_generic(self.left.shape_generic().0, U1);
+        for i in 0..self.rank_bound() {
             let coefficient = self.right.column(i).dot(&c) / self.singular_values[i];
             y += self.left.column(i) * coefficient;
         }
@@ -570,10 +615,10 @@ impl<T: Real, const M: usize, const N: usize> JacobianSvd<T, M, N> {
     /// assert!((jacobian * z).norm() < 1e-15);
     /// # Ok::<(), screwgen::JacobianError>(())
     /// ```
-    pub fn project_to_null_space(&self, z: &SVector<T, N>, tolerance: T) -> SVector<T, N> {
+    pub fn project_to_null_space(&self, z: &OVector<T, C>, tolerance: T) -> OVector<T, C> {
         let (scale, z) = scaled(z);
-        let mut projected = z;
-        for i in 0..M.min(N) {
+        let mut projected = z.clone();
+        for i in 0..self.rank_bound() {
             if self.singular_values[i] > tolerance {
                 let v = self.right.column(i);
                 projected -= v * v.dot(&z);
@@ -585,7 +630,9 @@ impl<T: Real, const M: usize, const N: usize> JacobianSvd<T, M, N> {
     fn check_regular(&self, tolerance: T) -> Result<(), JacobianError> {
         let smallest = self.smallest_singular_value();
         // A NaN tolerance is refused too.
-        if M.min(N) > 0 && !matches!(smallest.partial_cmp(&tolerance), Some(Ordering::Greater)) {
+        if self.rank_bound() > 0
+            && !matches!(smallest.partial_cmp(&tolerance), Some(Ordering::Greater))
+        {
             return Err(JacobianError::Singular {
                 smallest_singular_value: to_f64(smallest),
                 tolerance: to_f64(tolerance),
@@ -593,21 +640,45 @@ impl<T: Real, const M: usize, const N: usize> JacobianSvd<T, M, N> {
         }
         Ok(())
     }
+
+    /// M, the Jacobian's rows.
+    fn rows(&self) -> usize {
+        self.left.nrows()
+    }
+
+    /// N, the Jacobian's columns.
+    fn columns(&self) -> usize {
+        self.right.nrows()
+    }
+
+    /// min(M, N), the most singular values that can be non-zero.
+    fn rank_bound(&self) -> usize {
+        self.rows().min(self.columns())
+    }
+
+    /// A zero joint-space vector (N entries).
+    fn joint_zeros(&self) -> OVector<T, C> {
+        OVector::<T, C>::zeros_generic(self.right.shape_generic().0, U1)
+    }
 }
 
 /// One Jacobi rotation of columns `p` and `q` of `columns` (and of `left`)
 /// that makes them orthogonal; `false` if they already were.
-fn rotate<T: Real, const M: usize, const N: usize>(
-    columns: &mut SMatrix<T, N, M>,
-    left: &mut SMatrix<T, M, M>,
+fn rotate<T: Real, R: Dim, C: Dim>(
+    columns: &mut OMatrix<T, C, R>,
+    left: &mut OMatrix<T, R, R>,
     p: usize,
     q: usize,
     orthogonal: T,
     negligible: T,
-) -> bool {
+) -> bool
+where
+    DefaultAllocator: Allocator<C, R> + Allocator<R, R>,
+{
     let one = T::one();
+    let (n, m) = (columns.nrows(), left.nrows());
     let (mut alpha, mut beta, mut gamma) = (T::zero(), T::zero(), T::zero());
-    for r in 0..N {
+    for r in 0..n {
         let (a, b) = (columns[(r, p)], columns[(r, q)]);
         alpha += a * a;
         beta += b * b;
@@ -635,7 +706,7 @@ fn rotate<T: Real, const M: usize, const N: usize>(
             return false;
         }
         let mut dot = T::zero();
-        for r in 0..N {
+        for r in 0..n {
             dot += (columns[(r, p)] / scale_p) * (columns[(r, q)] / scale_q);
         }
         let cosine = dot / (norm_p * norm_q);
@@ -667,12 +738,12 @@ fn rotate<T: Real, const M: usize, const N: usize>(
     }
     let c = one / (one + t * t).sqrt();
     let s = c * t;
-    for r in 0..N {
+    for r in 0..n {
         let (a, b) = (columns[(r, p)], columns[(r, q)]);
         columns[(r, p)] = c * a - s * b;
         columns[(r, q)] = s * a + c * b;
     }
-    for r in 0..M {
+    for r in 0..m {
         let (a, b) = (left[(r, p)], left[(r, q)]);
         left[(r, p)] = c * a - s * b;
         left[(r, q)] = s * a + c * b;
@@ -683,10 +754,13 @@ fn rotate<T: Real, const M: usize, const N: usize>(
 /// `vector` = scale · scaled, scale a power of two (exact) and the scaled
 /// vector's largest entry in [1, 2), so sums of its products with unit
 /// vectors cannot overflow; scale 1 for a zero or non-finite vector.
-pub(crate) fn scaled<T: Real, const D: usize>(vector: &SVector<T, D>) -> (T, SVector<T, D>) {
+pub(crate) fn scaled<T: Real, D: Dim>(vector: &OVector<T, D>) -> (T, OVector<T, D>)
+where
+    DefaultAllocator: Allocator<D>,
+{
     let largest = column_amax(vector, 0);
     if largest == T::zero() || !largest.is_finite() {
-        return (T::one(), *vector);
+        return (T::one(), vector.clone());
     }
     let scale = power_of_two_below(largest);
     (scale, vector / scale)
@@ -694,18 +768,24 @@ pub(crate) fn scaled<T: Real, const D: usize>(vector: &SVector<T, D>) -> (T, SVe
 
 /// `vector` if every entry is finite; else the first that is not, as
 /// [`JacobianError::NotRepresentable`].
-pub(crate) fn check_representable<T: Real, const D: usize>(
+pub(crate) fn check_representable<T: Real, D: Dim>(
     name: &'static str,
-    vector: &SVector<T, D>,
-) -> Result<SVector<T, D>, JacobianError> {
+    vector: &OVector<T, D>,
+) -> Result<OVector<T, D>, JacobianError>
+where
+    DefaultAllocator: Allocator<D>,
+{
     match vector.iter().position(|value| !value.is_finite()) {
         Some(index) => Err(JacobianError::NotRepresentable { name, index }),
-        None => Ok(*vector),
+        None => Ok(vector.clone()),
     }
 }
 
 /// The largest |entry| of column `j`.
-fn column_amax<T: Real, const R: usize, const C: usize>(matrix: &SMatrix<T, R, C>, j: usize) -> T {
+fn column_amax<T: Real, R: Dim, C: Dim, S: RawStorage<T, R, C>>(
+    matrix: &Matrix<T, R, C, S>,
+    j: usize,
+) -> T {
     matrix
         .column(j)
         .iter()
@@ -714,7 +794,10 @@ fn column_amax<T: Real, const R: usize, const C: usize>(matrix: &SMatrix<T, R, C
 
 /// ‖column j‖ without underflow or overflow: scaled by its largest entry
 /// before squaring.
-fn scaled_norm<T: Real, const R: usize, const C: usize>(matrix: &SMatrix<T, R, C>, j: usize) -> T {
+fn scaled_norm<T: Real, R: Dim, C: Dim, S: RawStorage<T, R, C>>(
+    matrix: &Matrix<T, R, C, S>,
+    j: usize,
+) -> T {
     let largest = column_amax(matrix, j);
     if largest == T::zero() {
         return largest;
@@ -752,9 +835,9 @@ fn smallest_normal<T: Real>() -> T {
 }
 
 /// The first entry of `vector` that is NaN or infinite, as an error.
-pub(crate) fn check_finite_input<T: Real, const D: usize>(
+pub(crate) fn check_finite_input<T: Real, D: Dim, S: RawStorage<T, D>>(
     name: &'static str,
-    vector: &SVector<T, D>,
+    vector: &Matrix<T, D, U1, S>,
 ) -> Result<(), JacobianError> {
     match vector.iter().position(|value| !value.is_finite()) {
         Some(index) => Err(JacobianError::NotFiniteInput {
@@ -780,17 +863,28 @@ pub(crate) fn check_finite_input<T: Real, const D: usize>(
 /// assert_eq!(svd.lost_directions(1e-12).count(), 1);
 /// # Ok::<(), screwgen::JacobianError>(())
 /// ```
+pub type LostDirections<'a, T, const M: usize, const N: usize> =
+    LostDirectionsOf<'a, T, Const<M>, Const<N>>;
+
+/// [`LostDirections`] for a [`JacobianSvdOf`] of any dimensions (a
+/// [`DynJacobianSvd`]'s yields `DVector`s).
 #[derive(Clone, Debug)]
-pub struct LostDirections<'a, T: Real, const M: usize, const N: usize> {
-    svd: &'a JacobianSvd<T, M, N>,
+pub struct LostDirectionsOf<'a, T: Real, R: Dim, C: Dim>
+where
+    DefaultAllocator: Allocator<R> + Allocator<R, R> + Allocator<C, R>,
+{
+    svd: &'a JacobianSvdOf<T, R, C>,
     next: usize,
 }
 
-impl<T: Real, const M: usize, const N: usize> Iterator for LostDirections<'_, T, M, N> {
-    type Item = SVector<T, M>;
+impl<T: Real, R: Dim, C: Dim> Iterator for LostDirectionsOf<'_, T, R, C>
+where
+    DefaultAllocator: Allocator<R> + Allocator<R, R> + Allocator<C, R>,
+{
+    type Item = OVector<T, R>;
 
     fn next(&mut self) -> Option<Self::Item> {
-        if self.next < M {
+        if self.next < self.svd.left.nrows() {
             self.next += 1;
             Some(self.svd.left.column(self.next - 1).into_owned())
         } else {
@@ -799,18 +893,22 @@ impl<T: Real, const M: usize, const N: usize> Iterator for LostDirections<'_, T,
     }
 
     fn size_hint(&self) -> (usize, Option<usize>) {
-        let left = M - self.next.min(M);
+        let rows = self.svd.left.nrows();
+        let left = rows - self.next.min(rows);
         (left, Some(left))
     }
 }
 
-impl<T: Real, const M: usize, const N: usize> ExactSizeIterator for LostDirections<'_, T, M, N> {}
+impl<T: Real, R: Dim, C: Dim> ExactSizeIterator for LostDirectionsOf<'_, T, R, C> where
+    DefaultAllocator: Allocator<R> + Allocator<R, R> + Allocator<C, R>
+{
+}
 
 #[cfg(test)]
 mod tests {
     use super::*;
     use crate::test_util::Lcg;
-    use nalgebra::{Matrix2, Matrix6, SMatrix};
+    use nalgebra::{Matrix2, Matrix6, SMatrix, SVector};
 
     fn random<const M: usize, const N: usize>(rng: &mut Lcg) -> SMatrix<f64, M, N> {
         SMatrix::from_fn(|_, _| rng.uniform(-1.0, 1.0))
