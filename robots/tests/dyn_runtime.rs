@@ -163,7 +163,15 @@ fn the_analysis_on_run_time_sizes_is_the_fixed_size_analysis() {
     let fixed = Panda.to_poe_chain().unwrap();
     let dynamic = DynChain::from(fixed);
     // Tight enough to scale every command (the catalog's Panda has none).
-    let limits = [Some(0.05), None, Some(0.02), Some(0.05), None, Some(0.1), Some(0.05)];
+    let limits = [
+        Some(0.05),
+        None,
+        Some(0.02),
+        Some(0.05),
+        None,
+        Some(0.1),
+        Some(0.05),
+    ];
     let mut rng = Sampler::new(0x81);
     for _ in 0..20 {
         let theta = rng.within(&Panda.joint_limits());

@@ -17,7 +17,11 @@
 //! so(3) and se(3) hat, vee, exp and log, the adjoint), the [`Chain`] trait
 //! that `#[derive(Kinematics)]` implements with unrolled code, and
 //! [`PoeChain`], a chain given at run time and evaluated with loops. It is
-//! `no_std` and never allocates.
+//! `no_std` and never allocates; with `std`, [`DynChain`] and [`DynTree`]
+//! evaluate robots whose joint counts are known only at run time (a `Vec`
+//! of joints, `DMatrix` Jacobians), by the same code, and the analysis
+//! ([`JacobianSvdOf`], inverse velocity, statics) takes their `DMatrix`
+//! Jacobians as it takes fixed-size ones.
 //!
 //! Features: `std` (default), `libm` (sin/cos without `std`), `derive`
 //! (default, `#[derive(Kinematics)]`), `serde` (poses, joints and chains; the

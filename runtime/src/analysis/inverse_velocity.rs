@@ -184,6 +184,25 @@ pub type DampedVelocity<T, const N: usize> = DampedVelocityOf<T, Const<N>>;
 
 /// [`DampedVelocity`] for N of any nalgebra dimension (`Dyn` for a
 /// [`DynChain`](crate::DynChain)'s Jacobians, with `std`).
+///
+/// # Example
+///
+/// ```
+/// use screwgen::{damped_inverse_velocity, Damping, DynChain, Joint, Se3};
+/// use screwgen::nalgebra::{DVector, Vector3};
+///
+/// // Three slides along x: the twist [1, 0, 0; 0, 0, 0] shared equally. The
+/// // tool cannot move along y, z or turn (σ_min = 0): fully damped, λ = 0.04,
+/// // each rate σ/(σ² + λ²) · (1/√3) with σ = √3.
+/// let slides = DynChain::new(vec![Joint::prismatic(Vector3::x()); 3], Se3::identity())?;
+/// let jacobian = slides.spatial_jacobian(&[0.0; 3]);
+/// let twist = DVector::from_row_slice(&[1.0, 0.0, 0.0, 0.0, 0.0, 0.0]);
+/// let solution = damped_inverse_velocity(&jacobian, &twist, &Damping::default()).unwrap();
+/// assert_eq!((solution.smallest_singular_value, solution.damping), (0.0, 0.04));
+/// let rate = 1.0 / (3.0 + 0.04 * 0.04);
+/// assert!(solution.joint_velocity.add_scalar(-rate).amax() < 1e-15);
+/// # Ok::<(), screwgen::ChainError>(())
+/// ```
 #[derive(Clone, Debug, PartialEq)]
 pub struct DampedVelocityOf<T: Real, C: Dim>
 where
@@ -332,6 +351,19 @@ pub type LimitedVelocity<T, const N: usize> = LimitedVelocityOf<T, Const<N>>;
 
 /// [`LimitedVelocity`] for N of any nalgebra dimension (`Dyn` for a
 /// [`DynChain`](crate::DynChain)'s joint rates, with `std`).
+///
+/// # Example
+///
+/// ```
+/// use screwgen::scale_to_velocity_limits;
+/// use screwgen::nalgebra::DVector;
+///
+/// let rates = DVector::from_row_slice(&[2.0, -1.0, 0.5]);
+/// let limited = scale_to_velocity_limits(&rates, &[Some(1.0), None, Some(1.0)]).unwrap();
+/// assert_eq!(limited.scale, 0.5);
+/// assert_eq!(limited.joint_velocity.as_slice(), &[1.0, -0.5, 0.25]);
+/// # Ok::<(), screwgen::JacobianError>(())
+/// ```
 #[derive(Clone, Debug, PartialEq)]
 pub struct LimitedVelocityOf<T: Real, C: Dim>
 where
@@ -431,7 +463,7 @@ mod tests {
     use super::*;
     use crate::chain::chain_trait::Chain;
     use crate::test_util::{random_chain, Kind, Lcg};
-    use nalgebra::{Matrix2, Vector2};
+    use nalgebra::{Matrix2, SVector, Vector2};
 
     /// The planar arm's coordinate Jacobian (the example's closed form).
     fn planar(l1: f64, l2: f64, t1: f64, t2: f64) -> Matrix2<f64> {

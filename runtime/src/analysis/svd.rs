@@ -99,6 +99,26 @@ pub type DynJacobianSvd<T> = JacobianSvdOf<T, Dyn, Dyn>;
 /// any nalgebra dimension: [`JacobianSvd`] (`Const` sizes, no heap) and
 /// [`DynJacobianSvd`] (sizes known at run time, feature `std`) are this
 /// type, documented on [`JacobianSvd`].
+///
+/// # Example
+///
+/// Sizes of either kind in one generic function:
+///
+/// ```
+/// use screwgen::{JacobianSvd, JacobianSvdOf, DynJacobianSvd};
+/// use screwgen::nalgebra::{allocator::Allocator, DMatrix, DefaultAllocator, Dim, Matrix2};
+///
+/// fn rank<R: Dim, C: Dim>(svd: &JacobianSvdOf<f64, R, C>) -> usize
+/// where
+///     DefaultAllocator: Allocator<R> + Allocator<C> + Allocator<R, R> + Allocator<C, R> + Allocator<R, C>,
+/// {
+///     svd.rank(svd.default_tolerance())
+/// }
+/// let fixed = JacobianSvd::new(&Matrix2::new(1.0, 2.0, 2.0, 4.0))?;
+/// let dynamic = DynJacobianSvd::new(&DMatrix::from_row_slice(2, 2, &[1.0, 2.0, 2.0, 4.0]))?;
+/// assert_eq!((rank(&fixed), rank(&dynamic)), (1, 1));
+/// # Ok::<(), screwgen::JacobianError>(())
+/// ```
 #[derive(Clone, Debug, PartialEq)]
 pub struct JacobianSvdOf<T: Real, R: Dim, C: Dim>
 where
@@ -868,6 +888,19 @@ pub type LostDirections<'a, T, const M: usize, const N: usize> =
 
 /// [`LostDirections`] for a [`JacobianSvdOf`] of any dimensions (a
 /// [`DynJacobianSvd`]'s yields `DVector`s).
+///
+/// # Example
+///
+/// ```
+/// use screwgen::DynJacobianSvd;
+/// use screwgen::nalgebra::DMatrix;
+///
+/// let svd = DynJacobianSvd::new(&DMatrix::from_row_slice(2, 2, &[1.0, 0.0, 0.0, 0.0]))?;
+/// let lost: Vec<_> = svd.lost_directions(1e-12).collect();
+/// assert_eq!(lost.len(), 1);
+/// assert_eq!(lost[0].abs().as_slice(), &[0.0, 1.0]);
+/// # Ok::<(), screwgen::JacobianError>(())
+/// ```
 #[derive(Clone, Debug)]
 pub struct LostDirectionsOf<'a, T: Real, R: Dim, C: Dim>
 where

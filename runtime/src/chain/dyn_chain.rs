@@ -443,7 +443,7 @@ impl<T: Real> DynChain<T> {
     ///     Se3::from_parts(Matrix3::identity(), Vector3::x()),
     /// )?;
     /// let jb = arm.body_jacobian(&[0.7]);
-    /// let expected = [0.0, 1.0, 0.0, 0.0, 0.0, 1.0];
+    /// let expected = [0.0, 1.0, 0.0, 0.0, 0.0, 1.0f64];
     /// assert!(jb.iter().zip(expected).all(|(found, expected)| (found - expected).abs() < 1e-15));
     /// # Ok::<(), screwgen::ChainError>(())
     /// ```

@@ -5,13 +5,14 @@ use std::string::String;
 use std::vec;
 use std::vec::Vec;
 
-use nalgebra::DMatrix;
+use nalgebra::{DMatrix, Dyn};
 
 use crate::chain::dyn_chain::{assert_names, default_names};
 use crate::chain::error::{ThetaLengthError, TreeError};
 use crate::chain::poe_tree::{
-    body_columns, check_frames, check_joints, fill_effort_limits, fill_joint_limits, fill_prefixes,
-    fill_velocity_limits, parent_prefix, path_columns, Coupling, PoeTree, TreeFrame, TreeJoint,
+    body_jacobian, check_frames, check_joints, fill_effort_limits, fill_joint_limits,
+    fill_prefixes, fill_velocity_limits, parent_prefix, path_jacobian, Coupling, PoeTree,
+    TreeFrame, TreeJoint,
 };
 use crate::geometry::se3::Se3;
 use crate::geometry::twist::Twist;
@@ -544,7 +545,7 @@ impl<T: Real> DynTree<T> {
     ///     vec![TreeFrame::new(Some(0), Se3::from_parts(Matrix3::identity(), Vector3::x()))],
     /// )?;
     /// let body = &tree.frame_body_jacobians(&[0.7])[0];
-    /// let expected = [0.0, 1.0, 0.0, 0.0, 0.0, 1.0];
+    /// let expected = [0.0, 1.0, 0.0, 0.0, 0.0, 1.0f64];
     /// assert!(body.iter().zip(expected).all(|(found, expected)| (found - expected).abs() < 1e-15));
     /// # Ok::<(), screwgen::TreeError>(())
     /// ```
@@ -555,19 +556,11 @@ impl<T: Real> DynTree<T> {
         self.frames
             .iter()
             .map(|frame| {
-                let mut jacobian = DMatrix::zeros(6, self.dof);
-                body_columns(
-                    &self.joints,
-                    couplings,
-                    |j| couplings[j].angle(theta),
-                    frame.parent,
-                    &frame.home_pose,
-                    |i, twist| {
-                        let mut column = jacobian.column_mut(i);
-                        column += twist;
-                    },
-                );
-                jacobian
+                let angle = |j: usize| couplings[j].angle(theta);
+                let (parent, home) = (frame.parent, &frame.home_pose);
+                let jacobian =
+                    body_jacobian(&self.joints, couplings, angle, parent, home, Dyn(self.dof));
+                jacobian.reshape_generic(Dyn(6), Dyn(self.dof))
             })
             .collect()
     }
@@ -609,18 +602,9 @@ impl<T: Real> DynTree<T> {
         parent: Option<usize>,
         twist_of: impl FnMut(usize) -> Twist<T>,
     ) -> DMatrix<T> {
-        let mut jacobian = DMatrix::zeros(6, self.dof);
-        path_columns(
-            &self.joints,
-            &self.couplings,
-            parent,
-            twist_of,
-            |i, twist| {
-                let mut column = jacobian.column_mut(i);
-                column += twist;
-            },
-        );
-        jacobian
+        let columns = Dyn(self.dof);
+        path_jacobian(&self.joints, &self.couplings, parent, columns, twist_of)
+            .reshape_generic(Dyn(6), columns)
     }
 }
 

@@ -1,7 +1,8 @@
 //! The reference tree evaluator: a kinematic tree given at run time,
 //! evaluated with loops.
 
-use nalgebra::SMatrix;
+use nalgebra::allocator::Allocator;
+use nalgebra::{Const, DefaultAllocator, Dim, OMatrix, SMatrix, U6};
 
 use crate::chain::chain_trait::PoseAndJacobians;
 use crate::chain::error::TreeError;
@@ -376,25 +377,14 @@ impl<T: Real, const N: usize, const F: usize, const J: usize> PoeTree<T, N, F, J
         (prefixes, twists)
     }
 
-    /// The columns of joints on the path from `parent` to the base,
-    /// `twist_of(j)` times joint j's multiplier added to its coordinate's.
+    /// The columns of joints on the path from `parent` to the base (see
+    /// [`path_jacobian`]).
     fn path_columns(
         &self,
         parent: Option<usize>,
         twist_of: impl FnMut(usize) -> Twist<T>,
     ) -> SMatrix<T, 6, N> {
-        let mut jacobian = SMatrix::<T, 6, N>::zeros();
-        path_columns(
-            &self.joints,
-            &self.couplings,
-            parent,
-            twist_of,
-            |i, twist| {
-                let mut column = jacobian.column_mut(i);
-                column += twist;
-            },
-        );
-        jacobian
+        path_jacobian(&self.joints, &self.couplings, parent, Const::<N>, twist_of)
     }
 
     /// The joints from the base to `parent`, as (length, indices base first).
@@ -412,26 +402,22 @@ impl<T: Real, const N: usize, const F: usize, const J: usize> PoeTree<T, N, F, J
     }
 
     /// The body Jacobian of the frame behind `parent` with pose `home`
-    /// (see [`body_columns`]).
+    /// (see [`body_jacobian`]).
     fn body_columns(
         &self,
         angles: &[T; J],
         parent: Option<usize>,
         home: &Se3<T>,
     ) -> SMatrix<T, 6, N> {
-        let mut jacobian = SMatrix::<T, 6, N>::zeros();
-        body_columns(
+        let angle = |j: usize| angles[j];
+        body_jacobian(
             &self.joints,
             &self.couplings,
-            |j| angles[j],
+            angle,
             parent,
             home,
-            |i, twist| {
-                let mut column = jacobian.column_mut(i);
-                column += twist;
-            },
-        );
-        jacobian
+            Const::<N>,
+        )
     }
 }
 
@@ -700,55 +686,58 @@ pub(crate) fn fill_prefixes<T: Real>(
     }
 }
 
-/// For every joint j on the path from `parent` to the base, hands
-/// `add(i, multiplier · twist_of(j))` with i its coordinate in θ.
-#[inline]
-pub(crate) fn path_columns<T: Real>(
+/// The 6 x `columns` Jacobian of the joints on the path from `parent` to
+/// the base: `twist_of(j)` times joint j's multiplier added to the column of
+/// its coordinate in θ, for every joint j on the path. (Not inlined: the
+/// loop compiles best on its own, 5 % fewer instructions for G1's J^b.)
+#[inline(never)]
+pub(crate) fn path_jacobian<T: Real, C: Dim>(
     joints: &[TreeJoint<T>],
     couplings: &[Coupling<T>],
     parent: Option<usize>,
+    columns: C,
     mut twist_of: impl FnMut(usize) -> Twist<T>,
-    mut add: impl FnMut(usize, Twist<T>),
-) {
+) -> OMatrix<T, U6, C>
+where
+    DefaultAllocator: Allocator<U6, C>,
+{
+    let mut jacobian = OMatrix::<T, U6, C>::zeros_generic(U6, columns);
     let mut current = parent;
     while let Some(j) = current {
         let coupling = &couplings[j];
         let twist = twist_of(j);
+        let mut column = jacobian.column_mut(coupling.coordinate);
         if coupling.mimic {
-            add(coupling.coordinate, twist * coupling.multiplier);
+            column += twist * coupling.multiplier;
         } else {
-            add(coupling.coordinate, twist);
+            column += twist;
         }
         current = joints[j].parent;
     }
+    jacobian
 }
 
-/// The body Jacobian of the frame behind `parent` with pose `home`, from
-/// its suffix products S_j = exp(ξ_j θ_j) ⋯ g0 built from the frame back to
-/// the base: hands `add(i, multiplier · Ad⁻¹_{S_j} ξ_j)`.
+/// The body Jacobian (6 x `columns`) of the frame behind `parent` with pose
+/// `home`, from its suffix products S_j = exp(ξ_j θ_j) ⋯ g0 built from the
+/// frame back to the base: column += multiplier · Ad⁻¹_{S_j} ξ_j.
 #[inline]
-pub(crate) fn body_columns<T: Real>(
+pub(crate) fn body_jacobian<T: Real, C: Dim>(
     joints: &[TreeJoint<T>],
     couplings: &[Coupling<T>],
     angle: impl Fn(usize) -> T,
     parent: Option<usize>,
     home: &Se3<T>,
-    mut add: impl FnMut(usize, Twist<T>),
-) {
+    columns: C,
+) -> OMatrix<T, U6, C>
+where
+    DefaultAllocator: Allocator<U6, C>,
+{
     let mut suffix = *home;
-    let mut current = parent;
-    while let Some(j) = current {
-        let tree_joint = &joints[j];
-        suffix = tree_joint.joint.exp(angle(j)) * suffix;
-        let twist = suffix.inverse_adjoint_apply(&tree_joint.joint.twist());
-        let coupling = &couplings[j];
-        if coupling.mimic {
-            add(coupling.coordinate, twist * coupling.multiplier);
-        } else {
-            add(coupling.coordinate, twist);
-        }
-        current = tree_joint.parent;
-    }
+    path_jacobian(joints, couplings, parent, columns, |j| {
+        let joint = &joints[j].joint;
+        suffix = joint.exp(angle(j)) * suffix;
+        suffix.inverse_adjoint_apply(&joint.twist())
+    })
 }
 
 /// The position limits of the independent joints, into `limits` (θ order).
