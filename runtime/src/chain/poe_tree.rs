@@ -351,7 +351,8 @@ impl<T: Real, const N: usize, const F: usize, const J: usize> PoeTree<T, N, F, J
         core::array::from_fn(|j| self.couplings[j].angle(theta))
     }
 
-    /// Every joint's coupling to θ.
+    /// Every joint's coupling to θ (for `DynTree::from`).
+    #[cfg(feature = "std")]
     pub(crate) fn couplings(&self) -> &[Coupling<T>; J] {
         &self.couplings
     }
