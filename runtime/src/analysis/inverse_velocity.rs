@@ -15,9 +15,9 @@ use crate::scalar::real::{constant, to_f64, Real};
 /// SVD, so the error says how close to singular J is.
 ///
 /// Errors: [`JacobianError::NotSquare`] when M ≠ N (use
-/// [`damped_inverse_velocity`] or [`JacobianSvd::solve`]);
+/// [`damped_inverse_velocity`] or [`JacobianSvd::solve`](crate::JacobianSvd::solve));
 /// [`JacobianError::Singular`] when σ_min is at most the numerical rank
-/// tolerance ([`JacobianSvd::default_tolerance`]) — near a singularity the
+/// tolerance ([`JacobianSvd::default_tolerance`](crate::JacobianSvd::default_tolerance)) — near a singularity the
 /// exact inverse is huge and [`damped_inverse_velocity`] is the one to use;
 /// [`JacobianError::NotFinite`], [`JacobianError::NotFiniteInput`];
 /// [`JacobianError::NotRepresentable`] if the joint velocity is beyond the

@@ -95,9 +95,9 @@ where
 /// wrench, and this is the F whose Jᵀ F is nearest τ.
 ///
 /// Errors: [`JacobianError::Singular`] when σ_min(M, N) of J is at most
-/// the numerical rank tolerance ([`JacobianSvd::default_tolerance`]): some
+/// the numerical rank tolerance ([`JacobianSvd::default_tolerance`](crate::JacobianSvd::default_tolerance)): some
 /// wrench is then balanced by the structure alone and F is not determined
-/// (use [`JacobianSvd::solve_transposed`] for a tolerance of your own);
+/// (use [`JacobianSvd::solve_transposed`](crate::JacobianSvd::solve_transposed) for a tolerance of your own);
 /// [`JacobianError::NotFinite`] / [`JacobianError::NotFiniteInput`] for
 /// NaN or infinite entries; [`JacobianError::NotRepresentable`] if the
 /// wrench is beyond the range of the scalar (finite torques of 1e308 give
