@@ -425,9 +425,11 @@ impl<T: Real, const N: usize, const F: usize, const J: usize> PoeTree<T, N, F, J
 impl<T: Real, const N: usize, const F: usize, const J: usize> Tree<N, F> for PoeTree<T, N, F, J> {
     type Scalar = T;
 
-    /// P_parent(k) g0_k from the prefix products.
+    /// P_parent(k) g0_k from the prefix products (without the twists).
     fn frame_poses(&self, theta: &[T; N]) -> [Se3<T>; F] {
-        let (prefixes, _) = self.prefixes(theta);
+        let angles = self.joint_angles(theta);
+        let mut prefixes = [Se3::identity(); J];
+        fill_prefixes(&self.joints, |j| angles[j], &mut prefixes, None);
         self.frames
             .map(|frame| parent_prefix(&prefixes, frame.parent) * frame.home_pose)
     }
