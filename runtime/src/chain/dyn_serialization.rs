@@ -18,13 +18,11 @@ use crate::chain::dyn_tree::DynTree;
 use crate::chain::joint::Joint;
 use crate::chain::poe_tree::{TreeFrame, TreeJoint};
 use crate::chain::serialization::{
-    joint_entries, read_joint, serialize_joint_entries, set_once, Key, Name, UncheckedPose,
-    CHAIN_FIELDS, JOINT_FIELDS,
+    joint_entries, read_chain, read_joint, serialize_joint_entries, Name, JOINT_FIELDS,
 };
 use crate::chain::tree_serialization::{
-    read_frame, read_tree_joint, serialize_frame, serialize_tree_joint, TREE_FIELDS,
+    read_frame, read_tree, read_tree_joint, serialize_frame, serialize_tree_joint,
 };
-use crate::geometry::se3::Se3;
 use crate::scalar::real::Real;
 
 // ---------------------------------------------------------------- names
@@ -147,19 +145,8 @@ impl<'de, T: Real + Deserialize<'de>> Deserialize<'de> for DynChain<T> {
                 f.write_str("a chain map with `joints` and an optional `g0`")
             }
 
-            fn visit_map<A: MapAccess<'de>>(self, mut map: A) -> Result<DynChain<T>, A::Error> {
-                let mut joints: Option<Vec<Named<Joint<T>>>> = None;
-                let mut home_pose: Option<UncheckedPose<T>> = None;
-                while let Some(key) = map.next_key_seed(Key {
-                    fields: CHAIN_FIELDS,
-                })? {
-                    match key {
-                        0 => set_once(&mut joints, map.next_value()?, "joints")?,
-                        _ => set_once(&mut home_pose, map.next_value()?, "g0")?,
-                    }
-                }
-                let joints = joints.ok_or_else(|| de::Error::missing_field("joints"))?;
-                let home_pose = home_pose.map_or_else(Se3::identity, |pose| pose.0);
+            fn visit_map<A: MapAccess<'de>>(self, map: A) -> Result<DynChain<T>, A::Error> {
+                let (joints, home_pose) = read_chain::<A, Vec<Named<Joint<T>>>, T>(map)?;
                 let (joints, names): (Vec<_>, Vec<_>) = joints
                     .into_iter()
                     .enumerate()
@@ -256,19 +243,9 @@ impl<'de, T: Real + Deserialize<'de>> Deserialize<'de> for DynTree<T> {
                 f.write_str("a tree map with `joints` and `frames`")
             }
 
-            fn visit_map<A: MapAccess<'de>>(self, mut map: A) -> Result<DynTree<T>, A::Error> {
-                let mut joints: Option<Vec<Named<TreeJoint<T>>>> = None;
-                let mut frames: Option<Vec<Named<TreeFrame<T>>>> = None;
-                while let Some(key) = map.next_key_seed(Key {
-                    fields: TREE_FIELDS,
-                })? {
-                    match key {
-                        0 => set_once(&mut joints, map.next_value()?, "joints")?,
-                        _ => set_once(&mut frames, map.next_value()?, "frames")?,
-                    }
-                }
-                let joints = joints.ok_or_else(|| de::Error::missing_field("joints"))?;
-                let frames = frames.ok_or_else(|| de::Error::missing_field("frames"))?;
+            fn visit_map<A: MapAccess<'de>>(self, map: A) -> Result<DynTree<T>, A::Error> {
+                let (joints, frames) =
+                    read_tree::<A, Vec<Named<TreeJoint<T>>>, Vec<Named<TreeFrame<T>>>>(map)?;
                 let mut joint_names = Vec::new();
                 let joints = joints
                     .into_iter()
@@ -303,6 +280,7 @@ mod tests {
     use super::*;
     use crate::chain::poe::PoeChain;
     use crate::chain::poe_tree::PoeTree;
+    use crate::geometry::se3::Se3;
     use crate::test_util::{random_chain, random_tree, Kind, Lcg};
     use std::string::ToString;
 

@@ -97,7 +97,7 @@ impl<'de, E: Deserialize<'de> + Copy, const K: usize> Visitor<'de> for Fixed<E, 
 /// The keys of a pose map.
 const POSE_FIELDS: &[&str] = &["rotation", "translation"];
 /// The keys of a chain map.
-pub(crate) const CHAIN_FIELDS: &[&str] = &["joints", "g0"];
+const CHAIN_FIELDS: &[&str] = &["joints", "g0"];
 /// Every key a joint map may have.
 pub(crate) const JOINT_FIELDS: &[&str] = &[
     "type",
@@ -543,21 +543,32 @@ impl<'de, T: Real + Deserialize<'de>, const N: usize> Visitor<'de> for ChainVisi
         )
     }
 
-    fn visit_map<A: MapAccess<'de>>(self, mut map: A) -> Result<PoeChain<T, N>, A::Error> {
-        let mut joints: Option<JointArray<T, N>> = None;
-        let mut home_pose: Option<UncheckedPose<T>> = None;
-        while let Some(key) = map.next_key_seed(Key {
-            fields: CHAIN_FIELDS,
-        })? {
-            match key {
-                0 => set_once(&mut joints, map.next_value()?, "joints")?,
-                _ => set_once(&mut home_pose, map.next_value()?, "g0")?,
-            }
-        }
-        let joints = joints.ok_or_else(|| de::Error::missing_field("joints"))?;
-        let home_pose = home_pose.map_or_else(Se3::identity, |pose| pose.0);
+    fn visit_map<A: MapAccess<'de>>(self, map: A) -> Result<PoeChain<T, N>, A::Error> {
+        let (joints, home_pose) = read_chain::<A, JointArray<T, N>, T>(map)?;
         PoeChain::new(joints.0, home_pose).map_err(de::Error::custom)
     }
+}
+
+/// Reads a chain map's `joints` (required, as `J`) and `g0` (optional,
+/// identity; unchecked, the chain checks it).
+pub(crate) fn read_chain<'de, A, J, T>(mut map: A) -> Result<(J, Se3<T>), A::Error>
+where
+    A: MapAccess<'de>,
+    J: Deserialize<'de>,
+    T: Real + Deserialize<'de>,
+{
+    let mut joints: Option<J> = None;
+    let mut home_pose: Option<UncheckedPose<T>> = None;
+    while let Some(key) = map.next_key_seed(Key {
+        fields: CHAIN_FIELDS,
+    })? {
+        match key {
+            0 => set_once(&mut joints, map.next_value()?, "joints")?,
+            _ => set_once(&mut home_pose, map.next_value()?, "g0")?,
+        }
+    }
+    let joints = joints.ok_or_else(|| de::Error::missing_field("joints"))?;
+    Ok((joints, home_pose.map_or_else(Se3::identity, |pose| pose.0)))
 }
 
 /// Exactly `N` joints, read into an array on the stack.

@@ -20,7 +20,7 @@ use crate::geometry::se3::Se3;
 use crate::scalar::real::Real;
 
 /// The keys of a tree map.
-pub(crate) const TREE_FIELDS: &[&str] = &["joints", "frames"];
+const TREE_FIELDS: &[&str] = &["joints", "frames"];
 /// Every key a tree joint map may have: a chain joint's, `parent`, `mimic`.
 const TREE_JOINT_FIELDS: &[&str] = &[
     "type",
@@ -288,21 +288,34 @@ impl<'de, T: Real + Deserialize<'de>, const N: usize, const F: usize, const J: u
         )
     }
 
-    fn visit_map<A: MapAccess<'de>>(self, mut map: A) -> Result<PoeTree<T, N, F, J>, A::Error> {
-        let mut joints: Option<Exactly<TreeJoint<T>, J>> = None;
-        let mut frames: Option<Exactly<TreeFrame<T>, F>> = None;
-        while let Some(key) = map.next_key_seed(Key {
-            fields: TREE_FIELDS,
-        })? {
-            match key {
-                0 => set_once(&mut joints, map.next_value()?, "joints")?,
-                _ => set_once(&mut frames, map.next_value()?, "frames")?,
-            }
-        }
-        let joints = joints.ok_or_else(|| de::Error::missing_field("joints"))?;
-        let frames = frames.ok_or_else(|| de::Error::missing_field("frames"))?;
+    fn visit_map<A: MapAccess<'de>>(self, map: A) -> Result<PoeTree<T, N, F, J>, A::Error> {
+        let (joints, frames) =
+            read_tree::<A, Exactly<TreeJoint<T>, J>, Exactly<TreeFrame<T>, F>>(map)?;
         PoeTree::new(joints.0, frames.0).map_err(de::Error::custom)
     }
+}
+
+/// Reads a tree map's `joints` (as `J`) and `frames` (as `F`), both
+/// required.
+pub(crate) fn read_tree<'de, A, J, F>(mut map: A) -> Result<(J, F), A::Error>
+where
+    A: MapAccess<'de>,
+    J: Deserialize<'de>,
+    F: Deserialize<'de>,
+{
+    let mut joints: Option<J> = None;
+    let mut frames: Option<F> = None;
+    while let Some(key) = map.next_key_seed(Key {
+        fields: TREE_FIELDS,
+    })? {
+        match key {
+            0 => set_once(&mut joints, map.next_value()?, "joints")?,
+            _ => set_once(&mut frames, map.next_value()?, "frames")?,
+        }
+    }
+    let joints = joints.ok_or_else(|| de::Error::missing_field("joints"))?;
+    let frames = frames.ok_or_else(|| de::Error::missing_field("frames"))?;
+    Ok((joints, frames))
 }
 
 /// A placeholder to fill arrays before reading into them.
