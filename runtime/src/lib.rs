@@ -17,7 +17,11 @@
 //! so(3) and se(3) hat, vee, exp and log, the adjoint), the [`Chain`] trait
 //! that `#[derive(Kinematics)]` implements with unrolled code, and
 //! [`PoeChain`], a chain given at run time and evaluated with loops. It is
-//! `no_std` and never allocates.
+//! `no_std` and never allocates; with `std`, [`DynChain`] and [`DynTree`]
+//! evaluate robots whose joint counts are known only at run time (a `Vec`
+//! of joints, `DMatrix` Jacobians), by the same code, and the analysis
+//! ([`JacobianSvdOf`], inverse velocity, statics) takes their `DMatrix`
+//! Jacobians as it takes fixed-size ones.
 //!
 //! Features: `std` (default), `libm` (sin/cos without `std`), `derive`
 //! (default, `#[derive(Kinematics)]`), `serde` (poses, joints and chains; the
@@ -73,14 +77,17 @@ pub use analysis::error::{IkError, JacobianError, RepresentationSingularity};
 pub use analysis::ik::{solve_ik, IkMethod, IkOptions, IkSolution, IkStatus};
 pub use analysis::inverse_velocity::{
     damped_inverse_velocity, inverse_velocity, redundant_inverse_velocity,
-    scale_to_velocity_limits, DampedVelocity, Damping, LimitedVelocity,
+    scale_to_velocity_limits, DampedVelocity, DampedVelocityOf, Damping, LimitedVelocity,
+    LimitedVelocityOf,
 };
 pub use analysis::orientation::{
     analytic_jacobian, quaternion_jacobian, AnalyticJacobian, OrientationCoordinates,
     QuaternionJacobian,
 };
 pub use analysis::statics::{joint_torques, wrench_from_joint_torques};
-pub use analysis::svd::{JacobianSvd, LostDirections};
+#[cfg(feature = "std")]
+pub use analysis::svd::DynJacobianSvd;
+pub use analysis::svd::{JacobianSvd, JacobianSvdOf, LostDirections, LostDirectionsOf};
 pub use analysis::velocity::{body_twist_from_poses, point_velocity, spatial_twist_from_poses};
 #[cfg(feature = "simd")]
 pub use chain::batch::{
@@ -95,8 +102,14 @@ pub use chain::batch_parallel::{
 };
 pub use chain::chain_trait::{Chain, PoseAndJacobians};
 pub use chain::derivatives::PointAcceleration;
+#[cfg(feature = "std")]
+pub use chain::dyn_chain::DynChain;
+#[cfg(feature = "std")]
+pub use chain::dyn_tree::DynTree;
 #[cfg(feature = "simd")]
 pub use chain::error::BatchLengthError;
+#[cfg(feature = "std")]
+pub use chain::error::ThetaLengthError;
 pub use chain::error::{ChainError, TreeError};
 pub use chain::joint::{Joint, JointKind};
 pub use chain::lane_chain::{LaneChain, LanePose};

@@ -1,9 +1,10 @@
 //! Inverse velocity kinematics: joint velocities for a desired twist.
 
-use nalgebra::{SMatrix, SVector};
+use nalgebra::allocator::Allocator;
+use nalgebra::{Const, DefaultAllocator, Dim, OMatrix, OVector};
 
 use crate::analysis::error::JacobianError;
-use crate::analysis::svd::{check_finite_input, check_representable, JacobianSvd};
+use crate::analysis::svd::{check_finite_input, check_representable, JacobianSvdOf};
 use crate::scalar::real::{constant, to_f64, Real};
 
 /// θ̇ = J⁻¹ ξ for a square, regular Jacobian (the lecture notes' θ̇ = J^s⁻¹ ξ^s).
@@ -14,9 +15,9 @@ use crate::scalar::real::{constant, to_f64, Real};
 /// SVD, so the error says how close to singular J is.
 ///
 /// Errors: [`JacobianError::NotSquare`] when M ≠ N (use
-/// [`damped_inverse_velocity`] or [`JacobianSvd::solve`]);
+/// [`damped_inverse_velocity`] or [`JacobianSvd::solve`](crate::JacobianSvd::solve));
 /// [`JacobianError::Singular`] when σ_min is at most the numerical rank
-/// tolerance ([`JacobianSvd::default_tolerance`]) — near a singularity the
+/// tolerance ([`JacobianSvd::default_tolerance`](crate::JacobianSvd::default_tolerance)) — near a singularity the
 /// exact inverse is huge and [`damped_inverse_velocity`] is the one to use;
 /// [`JacobianError::NotFinite`], [`JacobianError::NotFiniteInput`];
 /// [`JacobianError::NotRepresentable`] if the joint velocity is beyond the
@@ -48,17 +49,21 @@ use crate::scalar::real::{constant, to_f64, Real};
 /// assert!((js * rate - wanted).norm() < 1e-14);
 /// # Ok::<(), Box<dyn std::error::Error>>(())
 /// ```
-pub fn inverse_velocity<T: Real, const M: usize, const N: usize>(
-    jacobian: &SMatrix<T, M, N>,
-    twist: &SVector<T, M>,
-) -> Result<SVector<T, N>, JacobianError> {
-    if M != N {
+pub fn inverse_velocity<T: Real, R: Dim, C: Dim>(
+    jacobian: &OMatrix<T, R, C>,
+    twist: &OVector<T, R>,
+) -> Result<OVector<T, C>, JacobianError>
+where
+    DefaultAllocator:
+        Allocator<R> + Allocator<C> + Allocator<R, R> + Allocator<C, R> + Allocator<R, C>,
+{
+    if jacobian.nrows() != jacobian.ncols() {
         return Err(JacobianError::NotSquare {
-            rows: M,
-            columns: N,
+            rows: jacobian.nrows(),
+            columns: jacobian.ncols(),
         });
     }
-    let svd = JacobianSvd::new(jacobian)?;
+    let svd = JacobianSvdOf::new(jacobian)?;
     svd.solve(twist, svd.default_tolerance())
         .map_err(|error| match error {
             JacobianError::NotRepresentable { index, .. } => JacobianError::NotRepresentable {
@@ -175,15 +180,43 @@ impl<T: Real> Damping<T> {
 /// assert!(solution.joint_velocity[1] < 1.0);
 /// # Ok::<(), screwgen::JacobianError>(())
 /// ```
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct DampedVelocity<T: Real, const N: usize> {
+pub type DampedVelocity<T, const N: usize> = DampedVelocityOf<T, Const<N>>;
+
+/// [`DampedVelocity`] for N of any nalgebra dimension (`Dyn` for a
+/// [`DynChain`](crate::DynChain)'s Jacobians, with `std`).
+///
+/// # Example
+///
+/// ```
+/// use screwgen::{damped_inverse_velocity, Damping, DynChain, Joint, Se3};
+/// use screwgen::nalgebra::{DVector, Vector3};
+///
+/// // Three slides along x: the twist [1, 0, 0; 0, 0, 0] shared equally. The
+/// // tool cannot move along y, z or turn (σ_min = 0): fully damped, λ = 0.04,
+/// // each rate σ/(σ² + λ²) · (1/√3) with σ = √3.
+/// let slides = DynChain::new(vec![Joint::prismatic(Vector3::x()); 3], Se3::identity())?;
+/// let jacobian = slides.spatial_jacobian(&[0.0; 3]);
+/// let twist = DVector::from_row_slice(&[1.0, 0.0, 0.0, 0.0, 0.0, 0.0]);
+/// let solution = damped_inverse_velocity(&jacobian, &twist, &Damping::default()).unwrap();
+/// assert_eq!((solution.smallest_singular_value, solution.damping), (0.0, 0.04));
+/// let rate = 1.0 / (3.0 + 0.04 * 0.04);
+/// assert!(solution.joint_velocity.add_scalar(-rate).amax() < 1e-15);
+/// # Ok::<(), screwgen::ChainError>(())
+/// ```
+#[derive(Clone, Debug, PartialEq)]
+pub struct DampedVelocityOf<T: Real, C: Dim>
+where
+    DefaultAllocator: Allocator<C>,
+{
     /// θ̇.
-    pub joint_velocity: SVector<T, N>,
+    pub joint_velocity: OVector<T, C>,
     /// The λ used (zero away from singularities).
     pub damping: T,
     /// σ_min(M, N) of the Jacobian.
     pub smallest_singular_value: T,
 }
+
+impl<T: Real, const N: usize> Copy for DampedVelocity<T, N> {}
 
 /// θ̇ by damped least squares: θ̇ = Σ σ_i / (σ_i² + λ²) v_i u_iᵀ ξ,
 /// which minimizes ‖J θ̇ − ξ‖² + λ² ‖θ̇‖², with λ chosen from σ_min by
@@ -222,17 +255,21 @@ pub struct DampedVelocity<T: Real, const N: usize> {
 /// assert_eq!(solution.damping, 0.04);
 /// # Ok::<(), screwgen::JacobianError>(())
 /// ```
-pub fn damped_inverse_velocity<T: Real, const M: usize, const N: usize>(
-    jacobian: &SMatrix<T, M, N>,
-    twist: &SVector<T, M>,
+pub fn damped_inverse_velocity<T: Real, R: Dim, C: Dim>(
+    jacobian: &OMatrix<T, R, C>,
+    twist: &OVector<T, R>,
     damping: &Damping<T>,
-) -> Result<DampedVelocity<T, N>, JacobianError> {
+) -> Result<DampedVelocityOf<T, C>, JacobianError>
+where
+    DefaultAllocator:
+        Allocator<R> + Allocator<C> + Allocator<R, R> + Allocator<C, R> + Allocator<R, C>,
+{
     damping.check()?;
     check_finite_input("twist", twist)?;
-    let svd = JacobianSvd::new(jacobian)?;
+    let svd = JacobianSvdOf::new(jacobian)?;
     let smallest = svd.smallest_singular_value();
     let lambda = damping.lambda(smallest);
-    Ok(DampedVelocity {
+    Ok(DampedVelocityOf {
         joint_velocity: check_representable(JOINT_VELOCITY, &svd.solve_damped(twist, lambda))?,
         damping: lambda,
         smallest_singular_value: smallest,
@@ -271,21 +308,25 @@ pub fn damped_inverse_velocity<T: Real, const M: usize, const N: usize>(
 /// assert!((solution.joint_velocity - plain.joint_velocity).norm() > 0.1);
 /// # Ok::<(), screwgen::JacobianError>(())
 /// ```
-pub fn redundant_inverse_velocity<T: Real, const M: usize, const N: usize>(
-    jacobian: &SMatrix<T, M, N>,
-    twist: &SVector<T, M>,
+pub fn redundant_inverse_velocity<T: Real, R: Dim, C: Dim>(
+    jacobian: &OMatrix<T, R, C>,
+    twist: &OVector<T, R>,
     damping: &Damping<T>,
-    null_space_velocity: &SVector<T, N>,
-) -> Result<DampedVelocity<T, N>, JacobianError> {
+    null_space_velocity: &OVector<T, C>,
+) -> Result<DampedVelocityOf<T, C>, JacobianError>
+where
+    DefaultAllocator:
+        Allocator<R> + Allocator<C> + Allocator<R, R> + Allocator<C, R> + Allocator<R, C>,
+{
     damping.check()?;
     check_finite_input("twist", twist)?;
     check_finite_input("null-space velocity", null_space_velocity)?;
-    let svd = JacobianSvd::new(jacobian)?;
+    let svd = JacobianSvdOf::new(jacobian)?;
     let smallest = svd.smallest_singular_value();
     let lambda = damping.lambda(smallest);
     let primary = svd.solve_damped(twist, lambda);
     let secondary = svd.project_to_null_space(null_space_velocity, svd.default_tolerance());
-    Ok(DampedVelocity {
+    Ok(DampedVelocityOf {
         joint_velocity: check_representable(JOINT_VELOCITY, &(primary + secondary))?,
         damping: lambda,
         smallest_singular_value: smallest,
@@ -306,14 +347,36 @@ pub fn redundant_inverse_velocity<T: Real, const M: usize, const N: usize>(
 /// assert_eq!(limited.joint_velocity, Vector2::new(2.0, 0.5));
 /// # Ok::<(), screwgen::JacobianError>(())
 /// ```
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct LimitedVelocity<T: Real, const N: usize> {
+pub type LimitedVelocity<T, const N: usize> = LimitedVelocityOf<T, Const<N>>;
+
+/// [`LimitedVelocity`] for N of any nalgebra dimension (`Dyn` for a
+/// [`DynChain`](crate::DynChain)'s joint rates, with `std`).
+///
+/// # Example
+///
+/// ```
+/// use screwgen::scale_to_velocity_limits;
+/// use screwgen::nalgebra::DVector;
+///
+/// let rates = DVector::from_row_slice(&[2.0, -1.0, 0.5]);
+/// let limited = scale_to_velocity_limits(&rates, &[Some(1.0), None, Some(1.0)]).unwrap();
+/// assert_eq!(limited.scale, 0.5);
+/// assert_eq!(limited.joint_velocity.as_slice(), &[1.0, -0.5, 0.25]);
+/// # Ok::<(), screwgen::JacobianError>(())
+/// ```
+#[derive(Clone, Debug, PartialEq)]
+pub struct LimitedVelocityOf<T: Real, C: Dim>
+where
+    DefaultAllocator: Allocator<C>,
+{
     /// s θ̇: every |θ̇_i| within its limit (to rounding: the binding joint
     /// may land an ulp off it), the direction of θ̇ kept.
-    pub joint_velocity: SVector<T, N>,
+    pub joint_velocity: OVector<T, C>,
     /// s, in (0, 1]: 1 when the command was within the limits already.
     pub scale: T,
 }
+
+impl<T: Real, const N: usize> Copy for LimitedVelocity<T, N> {}
 
 /// θ̇ scaled uniformly, s θ̇ with the largest s ≤ 1 such that
 /// |s θ̇_i| ≤ `limits[i]` for every bounded joint: s = min(1, min_i
@@ -328,7 +391,10 @@ pub struct LimitedVelocity<T: Real, const N: usize> {
 ///
 /// Errors: [`JacobianError::NotFiniteInput`] for a non-finite rate (named
 /// `"joint velocity"`); [`JacobianError::InvalidParameter`] for a limit that
-/// is not positive (named `"velocity limit"`; +∞ is unbounded).
+/// is not positive (named `"velocity limit"`; +∞ is unbounded);
+/// [`JacobianError::WrongLength`] if `limits` has not one entry per joint
+/// (only possible for sizes known at run time: an array `&[Option<T>; N]`
+/// for an `SVector<T, N>` always has).
 ///
 /// [`Chain::joint_velocity_limits`]: crate::Chain::joint_velocity_limits
 ///
@@ -355,11 +421,21 @@ pub struct LimitedVelocity<T: Real, const N: usize> {
 /// assert!((tip - tip_velocity * limited.scale).norm() < 1e-14);
 /// # Ok::<(), screwgen::JacobianError>(())
 /// ```
-pub fn scale_to_velocity_limits<T: Real, const N: usize>(
-    joint_velocity: &SVector<T, N>,
-    limits: &[Option<T>; N],
-) -> Result<LimitedVelocity<T, N>, JacobianError> {
+pub fn scale_to_velocity_limits<T: Real, C: Dim>(
+    joint_velocity: &OVector<T, C>,
+    limits: &[Option<T>],
+) -> Result<LimitedVelocityOf<T, C>, JacobianError>
+where
+    DefaultAllocator: Allocator<C>,
+{
     check_finite_input(JOINT_VELOCITY, joint_velocity)?;
+    if limits.len() != joint_velocity.len() {
+        return Err(JacobianError::WrongLength {
+            name: "velocity limits",
+            expected: joint_velocity.len(),
+            found: limits.len(),
+        });
+    }
     let mut scale = T::one();
     for (&rate, limit) in joint_velocity.iter().zip(limits) {
         let Some(limit) = *limit else { continue };
@@ -376,7 +452,7 @@ pub fn scale_to_velocity_limits<T: Real, const N: usize>(
             scale = limit / rate.abs();
         }
     }
-    Ok(LimitedVelocity {
+    Ok(LimitedVelocityOf {
         joint_velocity: joint_velocity * scale,
         scale,
     })
@@ -387,7 +463,7 @@ mod tests {
     use super::*;
     use crate::chain::chain_trait::Chain;
     use crate::test_util::{random_chain, Kind, Lcg};
-    use nalgebra::{Matrix2, Vector2};
+    use nalgebra::{Matrix2, SVector, Vector2};
 
     /// The planar arm's coordinate Jacobian (the example's closed form).
     fn planar(l1: f64, l2: f64, t1: f64, t2: f64) -> Matrix2<f64> {

@@ -99,7 +99,7 @@ const POSE_FIELDS: &[&str] = &["rotation", "translation"];
 /// The keys of a chain map.
 const CHAIN_FIELDS: &[&str] = &["joints", "g0"];
 /// Every key a joint map may have.
-const JOINT_FIELDS: &[&str] = &[
+pub(crate) const JOINT_FIELDS: &[&str] = &[
     "type",
     "name",
     "omega",
@@ -375,8 +375,9 @@ impl<'de> Deserialize<'de> for JointType {
     }
 }
 
-/// A joint's `name`: any string, not kept (no heap to keep it in).
-pub(crate) struct Name;
+/// A joint's or frame's `name`: any string, kept with `std` (for the
+/// run-time chains and trees), dropped without (no heap to keep it in).
+pub(crate) struct Name(#[cfg(feature = "std")] pub(crate) std::string::String);
 
 impl<'de> Deserialize<'de> for Name {
     fn deserialize<D: Deserializer<'de>>(deserializer: D) -> Result<Self, D::Error> {
@@ -389,8 +390,11 @@ impl<'de> Deserialize<'de> for Name {
                 f.write_str("a joint name (a string)")
             }
 
-            fn visit_str<E: de::Error>(self, _: &str) -> Result<Name, E> {
-                Ok(Name)
+            fn visit_str<E: de::Error>(self, _value: &str) -> Result<Name, E> {
+                Ok(Name(
+                    #[cfg(feature = "std")]
+                    std::string::String::from(_value),
+                ))
             }
         }
 
@@ -411,17 +415,18 @@ impl<'de, T: Real + Deserialize<'de>> Visitor<'de> for JointVisitor<T> {
         read_joint(map, JOINT_FIELDS, |key, _| {
             Err(de::Error::unknown_field(key, JOINT_FIELDS))
         })
+        .map(|(joint, _)| joint)
     }
 }
 
 /// Reads a joint map whose keys are `fields`: a chain joint's, and any
 /// others (a tree joint's `parent`, `mimic`) handed to `extra` with the map
-/// positioned at their value.
+/// positioned at their value. Returns the joint and its name, if it has one.
 pub(crate) fn read_joint<'de, T, A, X>(
     mut map: A,
     fields: &'static [&'static str],
     mut extra: X,
-) -> Result<Joint<T>, A::Error>
+) -> Result<(Joint<T>, Option<Name>), A::Error>
 where
     T: Real + Deserialize<'de>,
     A: MapAccess<'de>,
@@ -490,7 +495,7 @@ where
     joint.limits = limits;
     joint.velocity_limit = velocity_limit;
     joint.effort_limit = effort_limit;
-    Ok(joint)
+    Ok((joint, name))
 }
 
 // ---------------------------------------------------------------- PoeChain
@@ -538,21 +543,32 @@ impl<'de, T: Real + Deserialize<'de>, const N: usize> Visitor<'de> for ChainVisi
         )
     }
 
-    fn visit_map<A: MapAccess<'de>>(self, mut map: A) -> Result<PoeChain<T, N>, A::Error> {
-        let mut joints: Option<JointArray<T, N>> = None;
-        let mut home_pose: Option<UncheckedPose<T>> = None;
-        while let Some(key) = map.next_key_seed(Key {
-            fields: CHAIN_FIELDS,
-        })? {
-            match key {
-                0 => set_once(&mut joints, map.next_value()?, "joints")?,
-                _ => set_once(&mut home_pose, map.next_value()?, "g0")?,
-            }
-        }
-        let joints = joints.ok_or_else(|| de::Error::missing_field("joints"))?;
-        let home_pose = home_pose.map_or_else(Se3::identity, |pose| pose.0);
+    fn visit_map<A: MapAccess<'de>>(self, map: A) -> Result<PoeChain<T, N>, A::Error> {
+        let (joints, home_pose) = read_chain::<A, JointArray<T, N>, T>(map)?;
         PoeChain::new(joints.0, home_pose).map_err(de::Error::custom)
     }
+}
+
+/// Reads a chain map's `joints` (required, as `J`) and `g0` (optional,
+/// identity; unchecked, the chain checks it).
+pub(crate) fn read_chain<'de, A, J, T>(mut map: A) -> Result<(J, Se3<T>), A::Error>
+where
+    A: MapAccess<'de>,
+    J: Deserialize<'de>,
+    T: Real + Deserialize<'de>,
+{
+    let mut joints: Option<J> = None;
+    let mut home_pose: Option<UncheckedPose<T>> = None;
+    while let Some(key) = map.next_key_seed(Key {
+        fields: CHAIN_FIELDS,
+    })? {
+        match key {
+            0 => set_once(&mut joints, map.next_value()?, "joints")?,
+            _ => set_once(&mut home_pose, map.next_value()?, "g0")?,
+        }
+    }
+    let joints = joints.ok_or_else(|| de::Error::missing_field("joints"))?;
+    Ok((joints, home_pose.map_or_else(Se3::identity, |pose| pose.0)))
 }
 
 /// Exactly `N` joints, read into an array on the stack.
