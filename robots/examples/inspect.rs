@@ -215,9 +215,12 @@ fn urdf_arguments(args: &[String]) -> Result<UrdfArguments, String> {
             "--base" => parsed.base = Some(value("--base")?),
             "--frames" => {
                 let frames = value("--frames")?;
-                parsed
-                    .frames
-                    .extend(frames.split(',').filter(|f| !f.is_empty()).map(String::from));
+                parsed.frames.extend(
+                    frames
+                        .split(',')
+                        .filter(|f| !f.is_empty())
+                        .map(String::from),
+                );
             }
             "--" => {
                 parsed.values = args
@@ -240,7 +243,10 @@ fn inspect_urdf(path: &str, args: &[String]) -> Result<(), String> {
     let in_file = |e: screwgen::UrdfError| e.with_file(path).to_string();
     let base = match arguments.base {
         Some(base) => base,
-        None => match screwgen_urdf::root_links(&text).map_err(in_file)?.as_slice() {
+        None => match screwgen_urdf::root_links(&text)
+            .map_err(in_file)?
+            .as_slice()
+        {
             [root] => root.clone(),
             roots => {
                 return Err(format!(
@@ -297,7 +303,9 @@ fn inspect_urdf(path: &str, args: &[String]) -> Result<(), String> {
     let mut rng = Sampler::new(BENCH_SEED);
     let limits = tree.joint_limits();
     let batch: Vec<Vec<f64>> = (0..BATCH).map(|_| rng.within_slice(&limits)).collect();
-    let poses_ns = median_ns(&batch, |theta| black_box(tree.frame_poses(black_box(theta))));
+    let poses_ns = median_ns(&batch, |theta| {
+        black_box(tree.frame_poses(black_box(theta)))
+    });
     let jacobians_ns = median_ns(&batch, |theta| {
         black_box(tree.frame_spatial_jacobians(black_box(theta)))
     });
@@ -347,8 +355,8 @@ fn finite_difference_jacobians(tree: &DynTree<f64>, theta: &[f64]) -> Vec<DMatri
         let behind = tree.frame_poses(&shifted);
         shifted[joint] = theta[joint];
         for (frame, jacobian) in jacobians.iter_mut().enumerate() {
-            let derivative = (ahead[frame].to_homogeneous() - behind[frame].to_homogeneous())
-                / (2.0 * H);
+            let derivative =
+                (ahead[frame].to_homogeneous() - behind[frame].to_homogeneous()) / (2.0 * H);
             let twist = se3_vee(&(derivative * inverses[frame]));
             jacobian.column_mut(joint).copy_from(&twist);
         }

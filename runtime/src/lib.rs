@@ -74,7 +74,9 @@ mod test_util;
 pub use analysis::analytic_ik::solutions::{Branch, IkSolutionEntry, IkSolutions, MAX_SOLUTIONS};
 pub use analysis::analytic_ik::AnalyticIk;
 pub use analysis::error::{IkError, JacobianError, RepresentationSingularity};
-pub use analysis::ik::{solve_ik, IkMethod, IkOptions, IkSolution, IkStatus};
+#[cfg(feature = "std")]
+pub use analysis::ik::DynIkSolution;
+pub use analysis::ik::{solve_ik, IkMethod, IkOptions, IkSolution, IkSolutionOf, IkStatus};
 pub use analysis::inverse_velocity::{
     damped_inverse_velocity, inverse_velocity, redundant_inverse_velocity,
     scale_to_velocity_limits, DampedVelocity, DampedVelocityOf, Damping, LimitedVelocity,

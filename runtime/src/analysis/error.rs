@@ -177,6 +177,15 @@ pub enum IkError {
         /// The value found.
         value: f64,
     },
+    /// The initial guess has not one value per joint (only a
+    /// [`DynChain`](crate::DynChain)'s, whose joint count is known at run
+    /// time, can).
+    InitialGuessLength {
+        /// The degrees of freedom, `dof()`.
+        expected: usize,
+        /// The values given.
+        found: usize,
+    },
     /// [`Chain::joint_limits`](crate::Chain::joint_limits) gave limits that are NaN or not ordered.
     InvalidLimits {
         /// The joint, from 0.
@@ -219,6 +228,13 @@ impl PartialEq for IkError {
                 },
             ) => index == i && same(lower, l) && same(upper, u),
             (
+                IkError::InitialGuessLength { expected, found },
+                IkError::InitialGuessLength {
+                    expected: e,
+                    found: f,
+                },
+            ) => expected == e && found == f,
+            (
                 IkError::InvalidOption { name, value },
                 IkError::InvalidOption { name: n, value: v },
             ) => name == n && same(value, v),
@@ -235,6 +251,10 @@ impl fmt::Display for IkError {
                 f,
                 "initial guess entry {index} (joint {}) must be finite, found {value}",
                 index + 1
+            ),
+            IkError::InitialGuessLength { expected, found } => write!(
+                f,
+                "initial guess has {found} values, expected {expected} (one per degree of freedom)"
             ),
             IkError::InvalidLimits {
                 index,

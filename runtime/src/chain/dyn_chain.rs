@@ -5,7 +5,7 @@ use std::format;
 use std::string::String;
 use std::vec::Vec;
 
-use nalgebra::DMatrix;
+use nalgebra::{DMatrix, Dyn, Matrix6xX};
 
 use crate::chain::error::{ChainError, ThetaLengthError};
 use crate::chain::joint::Joint;
@@ -391,7 +391,14 @@ impl<T: Real> DynChain<T> {
     #[track_caller]
     pub fn spatial_jacobian(&self, theta: &[T]) -> DMatrix<T> {
         ThetaLengthError::assert(theta, self.dof());
-        let mut jacobian = DMatrix::zeros(6, self.dof());
+        self.spatial_jacobian_6xn(theta)
+            .reshape_generic(Dyn(6), Dyn(self.dof()))
+    }
+
+    /// J^s(θ) with its six rows fixed in the type (what the analysis
+    /// solves with); `theta` has `dof()` values.
+    pub(crate) fn spatial_jacobian_6xn(&self, theta: &[T]) -> Matrix6xX<T> {
+        let mut jacobian = Matrix6xX::zeros(self.dof());
         spatial_columns(&self.joints, theta, |index, column| {
             jacobian.set_column(index, &column);
         });
@@ -450,7 +457,14 @@ impl<T: Real> DynChain<T> {
     #[track_caller]
     pub fn body_jacobian(&self, theta: &[T]) -> DMatrix<T> {
         ThetaLengthError::assert(theta, self.dof());
-        let mut jacobian = DMatrix::zeros(6, self.dof());
+        self.body_jacobian_6xn(theta)
+            .reshape_generic(Dyn(6), Dyn(self.dof()))
+    }
+
+    /// J^b(θ) with its six rows fixed in the type; `theta` has `dof()`
+    /// values.
+    pub(crate) fn body_jacobian_6xn(&self, theta: &[T]) -> Matrix6xX<T> {
+        let mut jacobian = Matrix6xX::zeros(self.dof());
         body_columns(&self.joints, theta, &self.home_pose, |index, column| {
             jacobian.set_column(index, &column);
         });

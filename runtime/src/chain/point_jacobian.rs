@@ -1,7 +1,8 @@
 //! The point and hybrid Jacobians of a point on the tool, from J^s: the
 //! reference point of J^s moved from the base origin to the point.
 
-use nalgebra::{SMatrix, Vector3};
+use nalgebra::storage::{Storage, StorageMut};
+use nalgebra::{Dim, Matrix, SMatrix, Vector3, U1, U6};
 
 use crate::scalar::real::Real;
 
@@ -32,12 +33,32 @@ pub fn point_jacobian_from_spatial<T: Real, const N: usize>(
 ) -> SMatrix<T, 3, N> {
     let mut jacobian = SMatrix::<T, 3, N>::zeros();
     for i in 0..N {
-        let column = spatial_jacobian.column(i);
-        let v: Vector3<T> = column.fixed_rows::<3>(0).into_owned();
-        let omega: Vector3<T> = column.fixed_rows::<3>(3).into_owned();
-        jacobian.set_column(i, &(v + omega.cross(point)));
+        jacobian.set_column(i, &point_velocity(&spatial_jacobian.column(i), point));
     }
     jacobian
+}
+
+/// v + ω × p for a column [v; ω] of J^s: the velocity of the point p
+/// moving with that joint's twist.
+fn point_velocity<T: Real, S: Storage<T, U6>>(
+    column: &Matrix<T, U6, U1, S>,
+    point: &Vector3<T>,
+) -> Vector3<T> {
+    let v: Vector3<T> = column.fixed_rows::<3>(0).into_owned();
+    let omega: Vector3<T> = column.fixed_rows::<3>(3).into_owned();
+    v + omega.cross(point)
+}
+
+/// [`hybrid_jacobian_from_spatial`] in place, for a 6 x n J^s with n of any
+/// nalgebra dimension (`Dyn` for a [`DynChain`](crate::DynChain)).
+pub(crate) fn hybrid_in_place<T: Real, C: Dim, S: StorageMut<T, U6, C>>(
+    jacobian: &mut Matrix<T, U6, C, S>,
+    point: &Vector3<T>,
+) {
+    for i in 0..jacobian.ncols() {
+        let linear = point_velocity(&jacobian.column(i), point);
+        jacobian.fixed_view_mut::<3, 1>(0, i).copy_from(&linear);
+    }
 }
 
 /// The hybrid Jacobian (6 x N, rows [v; ω]) of a point moving with the tool,
@@ -68,7 +89,6 @@ pub fn hybrid_jacobian_from_spatial<T: Real, const N: usize>(
     point: &Vector3<T>,
 ) -> SMatrix<T, 6, N> {
     let mut jacobian = *spatial_jacobian;
-    let linear = point_jacobian_from_spatial(spatial_jacobian, point);
-    jacobian.fixed_rows_mut::<3>(0).copy_from(&linear);
+    hybrid_in_place(&mut jacobian, point);
     jacobian
 }

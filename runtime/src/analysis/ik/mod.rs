@@ -4,21 +4,33 @@
 //!
 //! `mod.rs` holds the public interface and checks the input; `solver.rs`
 //! runs the attempts and restarts; `step.rs` holds one step strategy per
-//! [`IkMethod`], chosen once in [`solve_ik`].
+//! [`IkMethod`], chosen once in [`solve`]; `joint_space.rs` is what they
+//! ask of a chain, for joint vectors of any nalgebra dimension, so one
+//! solver serves [`Chain<N>`] (arrays, no heap) and
+//! [`DynChain`](crate::DynChain) (`DVector`s).
 
 use core::cmp::Ordering;
 use core::fmt;
+
+use nalgebra::allocator::Allocator;
+use nalgebra::{DefaultAllocator, Dim, OVector, SVector, U1, U6};
 
 use crate::analysis::error::IkError;
 use crate::chain::chain_trait::Chain;
 use crate::geometry::se3::Se3;
 use crate::scalar::real::{constant, is_double_precision, to_f64, Real};
 
+#[cfg(feature = "std")]
+mod dyn_chain;
+mod joint_space;
 mod solver;
 mod step;
 #[cfg(test)]
 mod tests;
 
+#[cfg(feature = "std")]
+pub use dyn_chain::DynIkSolution;
+use joint_space::JointSpace;
 use solver::Problem;
 use step::{LevenbergMarquardt, NewtonRaphsonBody, NewtonRaphsonSpace};
 
@@ -207,8 +219,8 @@ impl fmt::Display for IkStatus {
     }
 }
 
-/// The result of [`solve_ik`]: the joint values, how the solver ended, and
-/// the remaining error.
+/// The result of [`solve_ik`] for a [`Chain<N>`]: [`IkSolutionOf`] with
+/// the joint values in an `[T; N]`.
 ///
 /// # Example
 ///
@@ -224,10 +236,35 @@ impl fmt::Display for IkStatus {
 /// assert!(solution.position_error <= 1e-6);
 /// # Ok::<(), Box<dyn std::error::Error>>(())
 /// ```
+pub type IkSolution<T, const N: usize> = IkSolutionOf<T, [T; N]>;
+
+/// The result of inverse kinematics: the joint values, how the solver
+/// ended, and the remaining error; with the joint values `J` an `[T; N]`
+/// ([`IkSolution`], from [`solve_ik`]) or a `Vec<T>` ([`DynIkSolution`],
+/// from [`DynChain::solve_ik`](crate::DynChain::solve_ik), feature `std`).
+///
+/// # Example
+///
+/// ```
+/// use screwgen::{IkSolution, IkSolutionOf, IkStatus};
+///
+/// fn joints<J: AsRef<[f64]>>(solution: &IkSolutionOf<f64, J>) -> usize {
+///     solution.theta.as_ref().len()
+/// }
+/// let solution: IkSolution<f64, 2> = IkSolutionOf {
+///     theta: [0.1, 0.2],
+///     status: IkStatus::Converged,
+///     position_error: 0.0,
+///     orientation_error: 0.0,
+///     iterations: 3,
+///     restarts: 0,
+/// };
+/// assert_eq!(joints(&solution), 2);
+/// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct IkSolution<T: Real, const N: usize> {
+pub struct IkSolutionOf<T: Real, J> {
     /// The joint values found, within the joint limits.
-    pub theta: [T; N],
+    pub theta: J,
     /// Converged, or why not.
     pub status: IkStatus,
     /// ‖p_d − p(θ)‖, the distance of the tool origin from the target's.
@@ -303,11 +340,54 @@ where
     C: Chain<N, Scalar = T> + ?Sized,
     T: Real,
 {
+    let initial_guess = SVector::from(*initial_guess);
+    let solution = solve(
+        chain,
+        target,
+        &initial_guess,
+        &chain.joint_limits(),
+        options,
+    )?;
+    Ok(solution.map_theta(|theta| {
+        let [theta] = theta.data.0;
+        theta
+    }))
+}
+
+impl<T: Real, J> IkSolutionOf<T, J> {
+    /// The same solution with its joint values converted by `convert`.
+    fn map_theta<K>(self, convert: impl FnOnce(J) -> K) -> IkSolutionOf<T, K> {
+        IkSolutionOf {
+            theta: convert(self.theta),
+            status: self.status,
+            position_error: self.position_error,
+            orientation_error: self.orientation_error,
+            iterations: self.iterations,
+            restarts: self.restarts,
+        }
+    }
+}
+
+/// The solver for `chain` of any joint dimension, from `initial_guess` and the chain's `limits` (one per joint): checks the
+/// rest of the input and runs the method chosen.
+fn solve<K, T, D>(
+    chain: &K,
+    target: &Se3<T>,
+    initial_guess: &OVector<T, D>,
+    limits: &[Option<[T; 2]>],
+    options: &IkOptions<T>,
+) -> Result<IkSolutionOf<T, OVector<T, D>>, IkError>
+where
+    K: JointSpace<T, D> + ?Sized,
+    T: Real,
+    D: Dim,
+    DefaultAllocator: Allocator<D> + Allocator<U6, D> + Allocator<D, U6> + Allocator<D, D>,
+{
     let target =
         Se3::try_from_parts(target.rotation, target.translation).map_err(IkError::Target)?;
     check_tolerances(options)?;
-    check_initial_guess(initial_guess)?;
-    let (lower, upper) = limits(chain)?;
+    check_initial_guess(initial_guess.as_slice())?;
+    let (lower, upper) = bounds(chain.dimension(), limits)?;
     let problem = Problem {
         chain,
         target,
@@ -342,26 +422,43 @@ fn check_tolerances<T: Real>(options: &IkOptions<T>) -> Result<(), IkError> {
     Ok(())
 }
 
-fn check_initial_guess<T: Real, const N: usize>(initial_guess: &[T; N]) -> Result<(), IkError> {
-    match initial_guess.iter().position(|value| !value.is_finite()) {
-        Some(index) => Err(IkError::NotFiniteInitialGuess {
+fn check_initial_guess<T: Real>(initial_guess: &[T]) -> Result<(), IkError> {
+    match initial_guess
+        .iter()
+        .enumerate()
+        .find(|(_, value)| !value.is_finite())
+    {
+        Some((index, &value)) => Err(IkError::NotFiniteInitialGuess {
             index,
-            value: to_f64(initial_guess[index]),
+            value: to_f64(value),
         }),
         None => Ok(()),
     }
 }
 
+/// The initial guess has one value per joint.
+#[cfg(feature = "std")]
+fn check_initial_guess_length<T>(initial_guess: &[T], dof: usize) -> Result<(), IkError> {
+    if initial_guess.len() == dof {
+        Ok(())
+    } else {
+        Err(IkError::InitialGuessLength {
+            expected: dof,
+            found: initial_guess.len(),
+        })
+    }
+}
+
 /// The chain's limits as lower and upper bounds (±∞ where unbounded),
 /// refusing limits that are NaN or not ordered.
-fn limits<C, T, const N: usize>(chain: &C) -> Result<([T; N], [T; N]), IkError>
+fn bounds<T: Real, D: Dim>(
+    dimension: D,
+    limits: &[Option<[T; 2]>],
+) -> Result<(OVector<T, D>, OVector<T, D>), IkError>
 where
-    C: Chain<N, Scalar = T> + ?Sized,
-    T: Real,
+    DefaultAllocator: Allocator<D>,
 {
-    let mut lower = [constant::<T>(f64::NEG_INFINITY); N];
-    let mut upper = [constant::<T>(f64::INFINITY); N];
-    for (index, limit) in chain.joint_limits().iter().enumerate() {
+    for (index, limit) in limits.iter().enumerate() {
         if let Some([low, high]) = *limit {
             if !matches!(
                 low.partial_cmp(&high),
@@ -373,9 +470,15 @@ where
                     upper: to_f64(high),
                 });
             }
-            lower[index] = low;
-            upper[index] = high;
         }
     }
+    let lower = OVector::from_fn_generic(dimension, U1, |i, _| match limits.get(i) {
+        Some(Some([low, _])) => *low,
+        _ => constant(f64::NEG_INFINITY),
+    });
+    let upper = OVector::from_fn_generic(dimension, U1, |i, _| match limits.get(i) {
+        Some(Some([_, high])) => *high,
+        _ => constant(f64::INFINITY),
+    });
     Ok((lower, upper))
 }

@@ -4,12 +4,13 @@
 
 use core::cmp::Ordering;
 
-use nalgebra::{SMatrix, SVector, Vector3};
+use nalgebra::allocator::Allocator;
+use nalgebra::{DefaultAllocator, Dim, OMatrix, OVector, Vector3, U1, U6};
 
+use super::joint_space::JointSpace;
 use super::step::{Method, Verdict};
-use super::{IkOptions, IkSolution, IkStatus};
-use crate::analysis::svd::JacobianSvd;
-use crate::chain::chain_trait::Chain;
+use super::{IkOptions, IkSolutionOf, IkStatus};
+use crate::analysis::svd::JacobianSvdOf;
 use crate::geometry::se3::Se3;
 use crate::geometry::so3::so3_log;
 use crate::geometry::twist::Twist;
@@ -22,33 +23,45 @@ const STATIONARY: f64 = 1e-12;
 /// whose error lies mostly along weak directions is called singular.
 const WEAK: f64 = 0.05;
 
-/// One problem: the chain, the target, the limits and the options.
-pub(super) struct Problem<'a, C: Chain<N, Scalar = T> + ?Sized, T: Real, const N: usize> {
-    pub(super) chain: &'a C,
+/// One problem: the chain (of D joints), the target, the limits and the
+/// options.
+pub(super) struct Problem<'a, K: ?Sized, T: Real, D: Dim>
+where
+    DefaultAllocator: Allocator<D>,
+{
+    pub(super) chain: &'a K,
     pub(super) target: Se3<T>,
-    pub(super) lower: [T; N],
-    pub(super) upper: [T; N],
+    pub(super) lower: OVector<T, D>,
+    pub(super) upper: OVector<T, D>,
     pub(super) options: &'a IkOptions<T>,
 }
 
 /// Where one attempt ended.
-struct Attempt<T: Real, const N: usize> {
-    theta: [T; N],
+struct Attempt<T: Real, D: Dim>
+where
+    DefaultAllocator: Allocator<D>,
+{
+    theta: OVector<T, D>,
     status: IkStatus,
     position_error: T,
     orientation_error: T,
 }
 
-impl<T: Real, const N: usize> Attempt<T, N> {
+impl<T: Real, D: Dim> Attempt<T, D>
+where
+    DefaultAllocator: Allocator<D>,
+{
     fn cost(&self) -> T {
         self.position_error * self.position_error + self.orientation_error * self.orientation_error
     }
 }
 
 /// A configuration with its pose, the method's error there and the cost ½‖e‖².
-#[derive(Clone, Copy)]
-struct Iterate<T: Real, const N: usize> {
-    theta: [T; N],
+struct Iterate<T: Real, D: Dim>
+where
+    DefaultAllocator: Allocator<D>,
+{
+    theta: OVector<T, D>,
     pose: Se3<T>,
     error: Twist<T>,
     cost: T,
@@ -56,20 +69,26 @@ struct Iterate<T: Real, const N: usize> {
 
 /// The Jacobian at an iterate with the held joints' columns zeroed, and
 /// which joints are held.
-#[derive(Clone, Copy)]
-struct Linearization<T: Real, const N: usize> {
-    jacobian: SMatrix<T, 6, N>,
-    held: [bool; N],
+struct Linearization<T: Real, D: Dim>
+where
+    DefaultAllocator: Allocator<D> + Allocator<U6, D>,
+{
+    jacobian: OMatrix<T, U6, D>,
+    held: OVector<bool, D>,
 }
 
-impl<C: Chain<N, Scalar = T> + ?Sized, T: Real, const N: usize> Problem<'_, C, T, N> {
+impl<K, T: Real, D: Dim> Problem<'_, K, T, D>
+where
+    K: JointSpace<T, D> + ?Sized,
+    DefaultAllocator: Allocator<D> + Allocator<U6, D> + Allocator<D, U6> + Allocator<D, D>,
+{
     /// The first attempt from `initial_guess`, then random restarts until one
     /// converges or the restarts or iterations run out; the best attempt.
-    pub(super) fn solve<M: Method<T, N>>(
+    pub(super) fn solve<M: Method<T, D>>(
         &self,
         method: M,
-        initial_guess: &[T; N],
-    ) -> IkSolution<T, N> {
+        initial_guess: &OVector<T, D>,
+    ) -> IkSolutionOf<T, OVector<T, D>> {
         let mut rng = SplitMix64(self.options.random_seed);
         let mut iterations = 0;
         let mut restarts = 0;
@@ -85,7 +104,7 @@ impl<C: Chain<N, Scalar = T> + ?Sized, T: Real, const N: usize> Problem<'_, C, T
                 best = attempt;
             }
         }
-        IkSolution {
+        IkSolutionOf {
             theta: best.theta,
             status: best.status,
             position_error: best.position_error,
@@ -96,15 +115,15 @@ impl<C: Chain<N, Scalar = T> + ?Sized, T: Real, const N: usize> Problem<'_, C, T
     }
 
     /// One attempt from `theta`, counting into `iterations`.
-    fn attempt<M: Method<T, N>>(
+    fn attempt<M: Method<T, D>>(
         &self,
         mut method: M,
-        theta: [T; N],
+        theta: OVector<T, D>,
         iterations: &mut usize,
-    ) -> Attempt<T, N> {
+    ) -> Attempt<T, D> {
         let mut current = self.iterate(&method, theta);
         // Valid until θ moves.
-        let mut cached: Option<Linearization<T, N>> = None;
+        let mut cached: Option<Linearization<T, D>> = None;
         // Iterations since ½‖e‖² was last halved, and its value then.
         let mut taken = 0;
         let mut reference = current.cost;
@@ -122,19 +141,19 @@ impl<C: Chain<N, Scalar = T> + ?Sized, T: Real, const N: usize> Problem<'_, C, T
             // with `patience == 0`, where every attempt stops at its first
             // pass).
             *iterations += 1;
-            let linear = *cached.get_or_insert_with(|| self.linearize(&method, &current));
+            let linear = &*cached.get_or_insert_with(|| self.linearize(&method, &current));
             if is_stationary(&linear.jacobian, &current.error) {
-                return self.stuck(current.theta, &linear, &current.error);
+                return self.stuck(current.theta, linear, &current.error);
             }
             if taken >= self.options.patience {
-                return self.stuck(current.theta, &linear, &current.error);
+                return self.stuck(current.theta, linear, &current.error);
             }
             taken += 1;
             let Some(step) = method.step(&linear.jacobian, &current.error, current.cost) else {
-                return self.stuck(current.theta, &linear, &current.error);
+                return self.stuck(current.theta, linear, &current.error);
             };
             let Some(theta) = self.projected_move(&current.theta, &step) else {
-                return self.stuck(current.theta, &linear, &current.error);
+                return self.stuck(current.theta, linear, &current.error);
             };
             let candidate = self.iterate(&method, theta);
             match method.judge(current.cost, candidate.cost) {
@@ -143,7 +162,7 @@ impl<C: Chain<N, Scalar = T> + ?Sized, T: Real, const N: usize> Problem<'_, C, T
                     cached = None;
                 }
                 Verdict::Refuse => {}
-                Verdict::Stuck => return self.stuck(current.theta, &linear, &current.error),
+                Verdict::Stuck => return self.stuck(current.theta, linear, &current.error),
             }
             if current.cost <= reference * constant(0.5) {
                 reference = current.cost;
@@ -152,8 +171,8 @@ impl<C: Chain<N, Scalar = T> + ?Sized, T: Real, const N: usize> Problem<'_, C, T
         }
     }
 
-    fn iterate<M: Method<T, N>>(&self, method: &M, theta: [T; N]) -> Iterate<T, N> {
-        let pose = self.chain.forward_kinematics(&theta);
+    fn iterate<M: Method<T, D>>(&self, method: &M, theta: OVector<T, D>) -> Iterate<T, D> {
+        let pose = self.chain.pose(&theta);
         let error = method.residual(&self.target, &pose);
         let cost = error.norm_squared() * constant(0.5);
         Iterate {
@@ -166,7 +185,7 @@ impl<C: Chain<N, Scalar = T> + ?Sized, T: Real, const N: usize> Problem<'_, C, T
 
     /// The method's Jacobian at `at`, with the joints held at their limits
     /// taken out.
-    fn linearize<M: Method<T, N>>(&self, method: &M, at: &Iterate<T, N>) -> Linearization<T, N> {
+    fn linearize<M: Method<T, D>>(&self, method: &M, at: &Iterate<T, D>) -> Linearization<T, D> {
         let mut jacobian = method.jacobian(self.chain, &at.theta, &at.pose);
         let held = self.held_joints(&at.theta, &jacobian.tr_mul(&at.error));
         for (index, &is_held) in held.iter().enumerate() {
@@ -179,10 +198,10 @@ impl<C: Chain<N, Scalar = T> + ?Sized, T: Real, const N: usize> Problem<'_, C, T
 
     /// θ + Δθ projected onto the limits; `None` if no joint moves (beyond
     /// rounding) or a value is not finite.
-    fn projected_move(&self, theta: &[T; N], step: &SVector<T, N>) -> Option<[T; N]> {
+    fn projected_move(&self, theta: &OVector<T, D>, step: &OVector<T, D>) -> Option<OVector<T, D>> {
         let one = T::one();
         let mut moved = false;
-        let candidate: [T; N] = core::array::from_fn(|i| {
+        let candidate = OVector::from_fn_generic(self.chain.dimension(), U1, |i, _| {
             let next = clamp(theta[i] + step[i], self.lower[i], self.upper[i]);
             if (next - theta[i]).abs()
                 > constant::<T>(4.0) * epsilon::<T>() * (one + theta[i].abs())
@@ -197,9 +216,9 @@ impl<C: Chain<N, Scalar = T> + ?Sized, T: Real, const N: usize> Problem<'_, C, T
     /// The joints at a limit that a descent step would push outward: the
     /// gradient direction Jᵀ e of the error's decrease points out of the
     /// box there. They are held fixed for this step (the active set).
-    fn held_joints(&self, theta: &[T; N], descent: &SVector<T, N>) -> [bool; N] {
+    fn held_joints(&self, theta: &OVector<T, D>, descent: &OVector<T, D>) -> OVector<bool, D> {
         let zero = T::zero();
-        core::array::from_fn(|i| {
+        OVector::from_fn_generic(self.chain.dimension(), U1, |i, _| {
             (theta[i] <= self.lower[i] && descent[i] < zero)
                 || (theta[i] >= self.upper[i] && descent[i] > zero)
         })
@@ -221,10 +240,10 @@ impl<C: Chain<N, Scalar = T> + ?Sized, T: Real, const N: usize> Problem<'_, C, T
     /// An attempt that can make no more progress: why.
     fn stuck(
         &self,
-        theta: [T; N],
-        linear: &Linearization<T, N>,
+        theta: OVector<T, D>,
+        linear: &Linearization<T, D>,
         error: &Twist<T>,
-    ) -> Attempt<T, N> {
+    ) -> Attempt<T, D> {
         let status = match linear.held.iter().position(|&is_held| is_held) {
             Some(joint) => IkStatus::JointLimit { joint },
             None => classify_stationary(&linear.jacobian, error),
@@ -232,9 +251,8 @@ impl<C: Chain<N, Scalar = T> + ?Sized, T: Real, const N: usize> Problem<'_, C, T
         self.finish(theta, status)
     }
 
-    fn finish(&self, theta: [T; N], status: IkStatus) -> Attempt<T, N> {
-        let (position_error, orientation_error) =
-            self.errors(&self.chain.forward_kinematics(&theta));
+    fn finish(&self, theta: OVector<T, D>, status: IkStatus) -> Attempt<T, D> {
+        let (position_error, orientation_error) = self.errors(&self.chain.pose(&theta));
         Attempt {
             theta,
             status,
@@ -243,14 +261,20 @@ impl<C: Chain<N, Scalar = T> + ?Sized, T: Real, const N: usize> Problem<'_, C, T
         }
     }
 
-    fn project(&self, theta: &[T; N]) -> [T; N] {
-        core::array::from_fn(|i| clamp(theta[i], self.lower[i], self.upper[i]))
+    fn project(&self, theta: &OVector<T, D>) -> OVector<T, D> {
+        OVector::from_fn_generic(self.chain.dimension(), U1, |i, _| {
+            clamp(theta[i], self.lower[i], self.upper[i])
+        })
     }
 
     /// Uniform within the limits; within ±π of the initial guess for a
     /// joint without.
-    fn random_configuration(&self, initial_guess: &[T; N], rng: &mut SplitMix64) -> [T; N] {
-        core::array::from_fn(|i| {
+    fn random_configuration(
+        &self,
+        initial_guess: &OVector<T, D>,
+        rng: &mut SplitMix64,
+    ) -> OVector<T, D> {
+        OVector::from_fn_generic(self.chain.dimension(), U1, |i, _| {
             let u = constant::<T>(rng.next_unit());
             let (low, high) = (self.lower[i], self.upper[i]);
             if low.is_finite() && high.is_finite() {
@@ -265,7 +289,10 @@ impl<C: Chain<N, Scalar = T> + ?Sized, T: Real, const N: usize> Problem<'_, C, T
 
 /// Whether the error is out of reach of the free joints: ‖Jᵀ e‖ / (‖J‖ ‖e‖),
 /// zero at a stationary point of ‖e‖, is at most [`STATIONARY`] (or NaN).
-fn is_stationary<T: Real, const N: usize>(jacobian: &SMatrix<T, 6, N>, error: &Twist<T>) -> bool {
+fn is_stationary<T: Real, D: Dim>(jacobian: &OMatrix<T, U6, D>, error: &Twist<T>) -> bool
+where
+    DefaultAllocator: Allocator<D> + Allocator<U6, D>,
+{
     let reach = jacobian.tr_mul(error).norm() / (jacobian.norm() * error.norm());
     !matches!(
         reach.partial_cmp(&constant(STATIONARY)),
@@ -277,11 +304,12 @@ fn is_stationary<T: Real, const N: usize>(jacobian: &SMatrix<T, 6, N>, error: &T
 /// lies, along the directions of the singular values that are weak (at most
 /// WEAK · σ_1), the regular ones, or the ones no N joints span at all
 /// (i ≥ N).
-fn classify_stationary<T: Real, const N: usize>(
-    jacobian: &SMatrix<T, 6, N>,
-    error: &Twist<T>,
-) -> IkStatus {
-    let Ok(svd) = JacobianSvd::new(jacobian) else {
+fn classify_stationary<T: Real, D: Dim>(jacobian: &OMatrix<T, U6, D>, error: &Twist<T>) -> IkStatus
+where
+    DefaultAllocator: Allocator<D> + Allocator<U6, D> + Allocator<D, U6>,
+{
+    let joints = jacobian.ncols();
+    let Ok(svd) = JacobianSvdOf::<T, U6, D>::new(jacobian) else {
         return IkStatus::Singular {
             smallest_singular_value: f64::NAN,
         };
@@ -290,7 +318,7 @@ fn classify_stationary<T: Real, const N: usize>(
     let (mut along_weak, mut along_regular, mut structural) = (T::zero(), T::zero(), T::zero());
     for i in 0..6 {
         let part = svd.left_singular_vectors().column(i).dot(error).powi(2);
-        if i >= N {
+        if i >= joints {
             structural += part;
         } else if svd.singular_values()[i] <= weak {
             along_weak += part;

@@ -1,11 +1,12 @@
 //! One step strategy per [`IkMethod`](super::IkMethod): the error it drives
 //! to zero, that error's Jacobian, the step Δθ, and whether to take it.
 
-use nalgebra::{SMatrix, SVector};
+use nalgebra::allocator::Allocator;
+use nalgebra::{DefaultAllocator, Dim, OMatrix, OVector, U6};
 
-use crate::analysis::svd::JacobianSvd;
-use crate::chain::chain_trait::Chain;
-use crate::chain::point_jacobian::hybrid_jacobian_from_spatial;
+use super::joint_space::JointSpace;
+use crate::analysis::svd::JacobianSvdOf;
+use crate::chain::point_jacobian::hybrid_in_place;
 use crate::geometry::se3::Se3;
 use crate::geometry::so3::so3_log;
 use crate::geometry::twist::Twist;
@@ -27,20 +28,28 @@ pub(super) enum Verdict {
     Stuck,
 }
 
-/// An iteration of inverse kinematics. A fresh copy runs each attempt.
-pub(super) trait Method<T: Real, const N: usize>: Copy {
+/// An iteration of inverse kinematics, for D joints. A fresh copy runs each
+/// attempt.
+pub(super) trait Method<T: Real, D: Dim>: Copy
+where
+    DefaultAllocator: Allocator<D> + Allocator<U6, D> + Allocator<D, U6> + Allocator<D, D>,
+{
     /// The error e the method drives to zero (6 entries, rows [v; ω]).
     fn residual(&self, target: &Se3<T>, pose: &Se3<T>) -> Twist<T>;
 
     /// The Jacobian of e with respect to θ, up to sign (∂e/∂θ = −J).
-    fn jacobian<C>(&self, chain: &C, theta: &[T; N], pose: &Se3<T>) -> SMatrix<T, 6, N>
+    fn jacobian<K>(&self, chain: &K, theta: &OVector<T, D>, pose: &Se3<T>) -> OMatrix<T, U6, D>
     where
-        C: Chain<N, Scalar = T> + ?Sized;
+        K: JointSpace<T, D> + ?Sized;
 
     /// The step Δθ from the Jacobian (the held joints' columns zeroed), the
     /// error and its cost ½‖e‖²; `None` when the system cannot be solved.
-    fn step(&self, jacobian: &SMatrix<T, 6, N>, error: &Twist<T>, cost: T)
-        -> Option<SVector<T, N>>;
+    fn step(
+        &self,
+        jacobian: &OMatrix<T, U6, D>,
+        error: &Twist<T>,
+        cost: T,
+    ) -> Option<OVector<T, D>>;
 
     /// Whether to move from an iterate of cost `cost` to a candidate of cost
     /// `candidate`.
@@ -63,7 +72,10 @@ impl<T: Real> LevenbergMarquardt<T> {
     }
 }
 
-impl<T: Real, const N: usize> Method<T, N> for LevenbergMarquardt<T> {
+impl<T: Real, D: Dim> Method<T, D> for LevenbergMarquardt<T>
+where
+    DefaultAllocator: Allocator<D> + Allocator<U6, D> + Allocator<D, U6> + Allocator<D, D>,
+{
     fn residual(&self, target: &Se3<T>, pose: &Se3<T>) -> Twist<T> {
         let position = target.translation - pose.translation;
         let rotation = so3_log(&(target.rotation * pose.rotation.transpose()));
@@ -72,22 +84,24 @@ impl<T: Real, const N: usize> Method<T, N> for LevenbergMarquardt<T> {
         )
     }
 
-    fn jacobian<C>(&self, chain: &C, theta: &[T; N], pose: &Se3<T>) -> SMatrix<T, 6, N>
+    fn jacobian<K>(&self, chain: &K, theta: &OVector<T, D>, pose: &Se3<T>) -> OMatrix<T, U6, D>
     where
-        C: Chain<N, Scalar = T> + ?Sized,
+        K: JointSpace<T, D> + ?Sized,
     {
-        hybrid_jacobian_from_spatial(&chain.spatial_jacobian(theta), &pose.translation)
+        let mut jacobian = chain.spatial(theta);
+        hybrid_in_place(&mut jacobian, &pose.translation);
+        jacobian
     }
 
     fn step(
         &self,
-        jacobian: &SMatrix<T, 6, N>,
+        jacobian: &OMatrix<T, U6, D>,
         error: &Twist<T>,
         cost: T,
-    ) -> Option<SVector<T, N>> {
+    ) -> Option<OVector<T, D>> {
         let lambda = self.multiplier * (cost + constant(DAMPING_FLOOR));
         let mut normal = jacobian.tr_mul(jacobian);
-        for i in 0..N {
+        for i in 0..jacobian.ncols() {
             normal[(i, i)] += lambda;
         }
         normal
@@ -116,19 +130,22 @@ impl<T: Real, const N: usize> Method<T, N> for LevenbergMarquardt<T> {
 #[derive(Clone, Copy)]
 pub(super) struct NewtonRaphsonBody;
 
-impl<T: Real, const N: usize> Method<T, N> for NewtonRaphsonBody {
+impl<T: Real, D: Dim> Method<T, D> for NewtonRaphsonBody
+where
+    DefaultAllocator: Allocator<D> + Allocator<U6, D> + Allocator<D, U6> + Allocator<D, D>,
+{
     fn residual(&self, target: &Se3<T>, pose: &Se3<T>) -> Twist<T> {
         (pose.inverse() * target).log()
     }
 
-    fn jacobian<C>(&self, chain: &C, theta: &[T; N], _: &Se3<T>) -> SMatrix<T, 6, N>
+    fn jacobian<K>(&self, chain: &K, theta: &OVector<T, D>, _: &Se3<T>) -> OMatrix<T, U6, D>
     where
-        C: Chain<N, Scalar = T> + ?Sized,
+        K: JointSpace<T, D> + ?Sized,
     {
-        chain.body_jacobian(theta)
+        chain.body(theta)
     }
 
-    fn step(&self, jacobian: &SMatrix<T, 6, N>, error: &Twist<T>, _: T) -> Option<SVector<T, N>> {
+    fn step(&self, jacobian: &OMatrix<T, U6, D>, error: &Twist<T>, _: T) -> Option<OVector<T, D>> {
         newton_step(jacobian, error)
     }
 
@@ -142,19 +159,22 @@ impl<T: Real, const N: usize> Method<T, N> for NewtonRaphsonBody {
 #[derive(Clone, Copy)]
 pub(super) struct NewtonRaphsonSpace;
 
-impl<T: Real, const N: usize> Method<T, N> for NewtonRaphsonSpace {
+impl<T: Real, D: Dim> Method<T, D> for NewtonRaphsonSpace
+where
+    DefaultAllocator: Allocator<D> + Allocator<U6, D> + Allocator<D, U6> + Allocator<D, D>,
+{
     fn residual(&self, target: &Se3<T>, pose: &Se3<T>) -> Twist<T> {
         pose.adjoint_apply(&(pose.inverse() * target).log())
     }
 
-    fn jacobian<C>(&self, chain: &C, theta: &[T; N], _: &Se3<T>) -> SMatrix<T, 6, N>
+    fn jacobian<K>(&self, chain: &K, theta: &OVector<T, D>, _: &Se3<T>) -> OMatrix<T, U6, D>
     where
-        C: Chain<N, Scalar = T> + ?Sized,
+        K: JointSpace<T, D> + ?Sized,
     {
-        chain.spatial_jacobian(theta)
+        chain.spatial(theta)
     }
 
-    fn step(&self, jacobian: &SMatrix<T, 6, N>, error: &Twist<T>, _: T) -> Option<SVector<T, N>> {
+    fn step(&self, jacobian: &OMatrix<T, U6, D>, error: &Twist<T>, _: T) -> Option<OVector<T, D>> {
         newton_step(jacobian, error)
     }
 
@@ -165,11 +185,14 @@ impl<T: Real, const N: usize> Method<T, N> for NewtonRaphsonSpace {
 }
 
 /// J⁺ e, the pseudo-inverse truncated at the numerical rank tolerance.
-fn newton_step<T: Real, const N: usize>(
-    jacobian: &SMatrix<T, 6, N>,
+fn newton_step<T: Real, D: Dim>(
+    jacobian: &OMatrix<T, U6, D>,
     error: &Twist<T>,
-) -> Option<SVector<T, N>> {
-    JacobianSvd::new(jacobian)
+) -> Option<OVector<T, D>>
+where
+    DefaultAllocator: Allocator<D> + Allocator<U6, D> + Allocator<D, U6>,
+{
+    JacobianSvdOf::<T, U6, D>::new(jacobian)
         .ok()
         .map(|svd| svd.solve_truncated(error, svd.default_tolerance()))
 }
