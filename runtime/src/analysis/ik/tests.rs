@@ -467,3 +467,189 @@ fn patience_zero_samples_restart_points_and_ends() {
     assert_eq!(solution.restarts, 39);
     assert!(!solution.status.is_converged());
 }
+
+/// [`DynChain::solve_ik`](crate::DynChain::solve_ik): the same solver on
+/// joint counts known at run time.
+#[cfg(feature = "std")]
+mod dyn_chain {
+    use super::*;
+    use crate::chain::dyn_chain::DynChain;
+    use crate::test_util::{displayed, random_chain, random_joint, Kind};
+    use std::vec::Vec;
+
+    const METHODS: [IkMethod; 3] = [
+        IkMethod::LevenbergMarquardt,
+        IkMethod::NewtonRaphsonBody,
+        IkMethod::NewtonRaphsonSpace,
+    ];
+
+    /// The option sets that end attempts every way: converging, capped,
+    /// without patience, without restarts.
+    fn option_sets(method: IkMethod) -> [IkOptions<f64>; 4] {
+        let default = IkOptions {
+            method,
+            ..IkOptions::default()
+        };
+        [
+            default,
+            IkOptions {
+                max_iterations: 3,
+                max_restarts: 0,
+                ..default
+            },
+            IkOptions {
+                patience: 0,
+                max_iterations: 40,
+                ..default
+            },
+            IkOptions {
+                max_restarts: 0,
+                ..default
+            },
+        ]
+    }
+
+    /// The `PoeChain` and the `DynChain` made from it give the same
+    /// solution, bit for bit, for every method and option set; the status
+    /// of each (so that the comparison covers more than one way to end).
+    fn same_as_fixed<const N: usize>(
+        fixed: &PoeChain<f64, N>,
+        target: &Se3<f64>,
+        initial_guess: &[f64; N],
+    ) -> Vec<IkStatus> {
+        let dynamic = DynChain::from(*fixed);
+        let mut statuses = Vec::new();
+        for method in METHODS {
+            for options in option_sets(method) {
+                let expected = solve_ik(fixed, target, initial_guess, &options).unwrap();
+                let found = dynamic.solve_ik(target, initial_guess, &options).unwrap();
+                assert_eq!(
+                    found,
+                    expected.map_theta(|theta| theta.to_vec()),
+                    "{options:?}"
+                );
+                statuses.push(expected.status);
+            }
+        }
+        statuses
+    }
+
+    #[test]
+    fn a_dyn_chain_solves_as_its_poe_chain_does() {
+        let mut rng = Lcg::new(61);
+        let mut statuses = Vec::new();
+        for _ in 0..10 {
+            // A random 6R arm with limits.
+            let arm = random_arm(&mut rng, Some(1.5));
+            let truth: [f64; 6] = core::array::from_fn(|_| rng.uniform(-1.5, 1.5));
+            let guess: [f64; 6] = core::array::from_fn(|_| rng.uniform(-1.5, 1.5));
+            statuses.extend(same_as_fixed(&arm, &arm.forward_kinematics(&truth), &guess));
+            // Three joints of any kind cannot reach most poses.
+            let short: PoeChain<f64, 3> = random_chain(&mut rng, &[Kind::Any]);
+            let guess: [f64; 3] = core::array::from_fn(|_| rng.uniform(-1.0, 1.0));
+            statuses.extend(same_as_fixed(&short, &rng.pose(), &guess));
+            let long: PoeChain<f64, 7> = random_chain(&mut rng, &[Kind::Revolute]);
+            let truth: [f64; 7] = core::array::from_fn(|_| rng.uniform(-2.0, 2.0));
+            statuses.extend(same_as_fixed(
+                &long,
+                &long.forward_kinematics(&truth),
+                &[0.0; 7],
+            ));
+        }
+        // Out of reach (singular) and against a limit.
+        let target = Se3::from_parts(Matrix3::identity(), Vector3::new(2.0, 0.0, 0.3));
+        statuses.extend(same_as_fixed(&elbow_arm(), &target, &[0.1; 6]));
+        let stop = PoeChain::<f64, 1>::new(
+            [Joint::revolute(Vector3::z(), Vector3::zeros()).with_limits(0.0, 1.0)],
+            Se3::from_parts(Matrix3::identity(), Vector3::x()),
+        )
+        .unwrap();
+        let beyond = Se3::from_parts(
+            Matrix3::new(0.0, -1.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0),
+            Vector3::y(),
+        );
+        statuses.extend(same_as_fixed(&stop, &beyond, &[0.5]));
+        for expected in [
+            IkStatus::Converged,
+            IkStatus::IterationLimit,
+            IkStatus::LocalMinimum,
+            IkStatus::JointLimit { joint: 0 },
+        ] {
+            assert!(statuses.contains(&expected), "no {expected:?}");
+        }
+        assert!(statuses
+            .iter()
+            .any(|status| matches!(status, IkStatus::Singular { .. })));
+    }
+
+    #[test]
+    fn a_30_joint_chain_reaches_reachable_targets() {
+        let mut rng = Lcg::new(62);
+        for round in 0..4 {
+            let joints: Vec<Joint<f64>> = (0..30)
+                .map(|i| {
+                    let joint = random_joint(&mut rng, Kind::Any);
+                    if i % 3 == 0 {
+                        joint.with_limits(-2.0, 2.0)
+                    } else {
+                        joint
+                    }
+                })
+                .collect();
+            let chain = DynChain::new(joints, rng.pose()).unwrap();
+            let truth: Vec<f64> = (0..30).map(|_| rng.uniform(-2.0, 2.0)).collect();
+            let target = chain.forward_kinematics(&truth);
+            let guess: Vec<f64> = (0..30).map(|_| rng.uniform(-2.0, 2.0)).collect();
+            let method = METHODS[round % 3];
+            let options = IkOptions {
+                method,
+                ..IkOptions::default()
+            };
+            let solution = chain.solve_ik(&target, &guess, &options).unwrap();
+            assert!(
+                solution.status.is_converged(),
+                "{method:?}: {}",
+                solution.status
+            );
+            assert_eq!(solution.theta.len(), 30);
+            assert!(chain.within_limits(&solution.theta));
+            // The oracle: the chain's own forward kinematics of the answer.
+            let reached = chain.forward_kinematics(&solution.theta);
+            let position = (reached.translation - target.translation).norm();
+            let angle = so3_log(&(reached.rotation.transpose() * target.rotation)).norm();
+            assert!(
+                position <= 1e-6 && angle <= 1e-6,
+                "{method:?}: {position}, {angle}"
+            );
+        }
+    }
+
+    #[test]
+    fn an_initial_guess_of_another_length_is_an_error() {
+        let chain =
+            DynChain::new(vec![Joint::prismatic(Vector3::x()); 3], Se3::identity()).unwrap();
+        let target = chain.forward_kinematics(&[0.1, 0.2, 0.3]);
+        for found in [0, 2, 4] {
+            let guess = vec![0.0; found];
+            assert_eq!(
+                chain.solve_ik(&target, &guess, &IkOptions::default()),
+                Err(IkError::InitialGuessLength { expected: 3, found })
+            );
+        }
+        let error = chain
+            .solve_ik(&target, &[0.0; 2], &IkOptions::default())
+            .unwrap_err();
+        assert_eq!(
+            displayed(&error).as_str(),
+            "initial guess has 2 values, expected 3 (one per degree of freedom)"
+        );
+        // The other checks are those of the fixed-size solver.
+        assert_eq!(
+            chain.solve_ik(&target, &[0.0, f64::NAN, 0.0], &IkOptions::default()),
+            Err(IkError::NotFiniteInitialGuess {
+                index: 1,
+                value: f64::NAN
+            })
+        );
+    }
+}
