@@ -215,9 +215,12 @@ fn urdf_arguments(args: &[String]) -> Result<UrdfArguments, String> {
             "--base" => parsed.base = Some(value("--base")?),
             "--frames" => {
                 let frames = value("--frames")?;
-                parsed
-                    .frames
-                    .extend(frames.split(',').filter(|f| !f.is_empty()).map(String::from));
+                parsed.frames.extend(
+                    frames
+                        .split(',')
+                        .filter(|f| !f.is_empty())
+                        .map(String::from),
+                );
             }
             "--" => {
                 parsed.values = args
@@ -240,7 +243,10 @@ fn inspect_urdf(path: &str, args: &[String]) -> Result<(), String> {
     let in_file = |e: screwgen::UrdfError| e.with_file(path).to_string();
     let base = match arguments.base {
         Some(base) => base,
-        None => match screwgen_urdf::root_links(&text).map_err(in_file)?.as_slice() {
+        None => match screwgen_urdf::root_links(&text)
+            .map_err(in_file)?
+            .as_slice()
+        {
             [root] => root.clone(),
             roots => {
                 return Err(format!(
@@ -279,13 +285,18 @@ fn inspect_urdf(path: &str, args: &[String]) -> Result<(), String> {
     for (index, name) in tree.frame_names().iter().enumerate() {
         let (pose, spatial, body) = (&poses[index], &spatial[index], &body[index]);
         println!("\nframe `{name}`: g(θ) ={:.6}", pose.to_homogeneous());
-        println!("J^s and J^b columns of the joints that move it, [v; ω]:");
-        for (joint, name) in tree.joint_names().iter().enumerate() {
-            let (s, b) = (spatial.column(joint), body.column(joint));
-            if s.amax() > 0.0 || b.amax() > 0.0 {
-                println!("  {name:<32} J^s {:9.5}", Row(s.iter()));
-                println!("  {:<32} J^b {:9.5}", "", Row(b.iter()));
-            }
+        let moving: Vec<usize> = (0..dof)
+            .filter(|&joint| spatial.column(joint).amax() > 0.0)
+            .collect();
+        if moving.is_empty() {
+            println!("J^s = J^b = 0: no joint moves it");
+        } else {
+            println!("J^s and J^b columns of the joints that move it, [v; ω]:");
+        }
+        for joint in moving {
+            let name = &tree.joint_names()[joint];
+            println!("  {name:<32} J^s {:9.5}", Row(spatial.column(joint).iter()));
+            println!("  {:<32} J^b {:9.5}", "", Row(body.column(joint).iter()));
         }
         let adjoint = (pose.adjoint() * body - spatial).amax();
         let finite = (&differenced[index] - spatial).amax();
@@ -297,7 +308,9 @@ fn inspect_urdf(path: &str, args: &[String]) -> Result<(), String> {
     let mut rng = Sampler::new(BENCH_SEED);
     let limits = tree.joint_limits();
     let batch: Vec<Vec<f64>> = (0..BATCH).map(|_| rng.within_slice(&limits)).collect();
-    let poses_ns = median_ns(&batch, |theta| black_box(tree.frame_poses(black_box(theta))));
+    let poses_ns = median_ns(&batch, |theta| {
+        black_box(tree.frame_poses(black_box(theta)))
+    });
     let jacobians_ns = median_ns(&batch, |theta| {
         black_box(tree.frame_spatial_jacobians(black_box(theta)))
     });
@@ -347,8 +360,8 @@ fn finite_difference_jacobians(tree: &DynTree<f64>, theta: &[f64]) -> Vec<DMatri
         let behind = tree.frame_poses(&shifted);
         shifted[joint] = theta[joint];
         for (frame, jacobian) in jacobians.iter_mut().enumerate() {
-            let derivative = (ahead[frame].to_homogeneous() - behind[frame].to_homogeneous())
-                / (2.0 * H);
+            let derivative =
+                (ahead[frame].to_homogeneous() - behind[frame].to_homogeneous()) / (2.0 * H);
             let twist = se3_vee(&(derivative * inverses[frame]));
             jacobian.column_mut(joint).copy_from(&twist);
         }
@@ -361,9 +374,11 @@ struct Row<I>(I);
 
 impl<'a, I: Iterator<Item = &'a f64> + Clone> std::fmt::Display for Row<I> {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        for value in self.0.clone() {
+        for (index, value) in self.0.clone().enumerate() {
+            if index > 0 {
+                f.write_str(" ")?;
+            }
             std::fmt::Display::fmt(value, f)?;
-            f.write_str(" ")?;
         }
         Ok(())
     }

@@ -4,12 +4,189 @@
 //! reader and one set of rules, so a URDF loaded at run time gives the
 //! numbers `#[chain(urdf = ..)]` compiles in.
 
-use nalgebra::{Matrix3, Vector3};
-use screwgen_urdf::{Pose, Rules, UrdfError, UrdfJoint};
+use std::path::Path;
 
+use nalgebra::{Matrix3, Vector3};
+use screwgen_urdf::{Diagnostic, Pose, Rules, UrdfError, UrdfJoint};
+
+use crate::chain::dyn_chain::DynChain;
+use crate::chain::dyn_tree::DynTree;
 use crate::chain::joint::Joint;
 use crate::chain::poe_tree::{Mimic, TreeFrame, TreeJoint};
 use crate::geometry::se3::Se3;
+
+impl DynChain<f64> {
+    /// The serial chain of the URDF `text` from link `base` to link `tip`:
+    /// the joints on the way (fixed joints folded into the frames after
+    /// them), named as in the file, with their position, velocity and
+    /// effort limits, and g0 the tip link's pose at θ = 0 in the base frame.
+    ///
+    /// It is the reader of `#[chain(urdf = "..", base = "..", tip = "..")]`
+    /// with the same checks and snapping, so the two give the same numbers.
+    ///
+    /// # Errors
+    ///
+    /// Every problem found (malformed XML, a missing link or joint element,
+    /// an unsupported joint type, a link not on a path from `base`, a
+    /// non-unit axis, ...), each with its line and column; see
+    /// [`DynChain::from_urdf_file`] for errors that also name the file.
+    ///
+    /// # Example
+    ///
+    /// ```
+    /// use screwgen::DynChain;
+    ///
+    /// let urdf = r#"<robot name="pendulum">
+    ///   <link name="base"/> <link name="arm"/> <link name="tip"/>
+    ///   <joint name="hinge" type="revolute">
+    ///     <parent link="base"/> <child link="arm"/> <axis xyz="0 0 1"/>
+    ///     <limit lower="-1.5" upper="1.5" velocity="2" effort="30"/>
+    ///   </joint>
+    ///   <joint name="end" type="fixed">
+    ///     <parent link="arm"/> <child link="tip"/> <origin xyz="0.5 0 0"/>
+    ///   </joint>
+    /// </robot>"#;
+    /// let arm = DynChain::<f64>::from_urdf(urdf, "base", "tip")?;
+    /// assert_eq!(arm.joint_names(), ["hinge"]);
+    /// assert_eq!(arm.joint_velocity_limits(), [Some(2.0)]);
+    /// let tip = arm.forward_kinematics(&[0.3]).translation;
+    /// assert!((tip.y - 0.5 * f64::sin(0.3)).abs() < 1e-15);
+    ///
+    /// let error = DynChain::<f64>::from_urdf(urdf, "base", "tool").unwrap_err();
+    /// assert!(error.to_string().contains("`tool`"), "{error}");
+    /// # Ok::<(), screwgen::UrdfError>(())
+    /// ```
+    pub fn from_urdf(text: &str, base: &str, tip: &str) -> Result<Self, UrdfError> {
+        let (names, joints, home_pose) = chain_from_urdf(text, base, tip)?;
+        let chain = DynChain::new(joints, home_pose).map_err(unexpected)?;
+        Ok(chain.with_joint_names(names))
+    }
+
+    /// [`DynChain::from_urdf`] of the file at `path`; every error names the
+    /// file (`path:line:column: what is wrong`).
+    ///
+    /// # Errors
+    ///
+    /// Those of [`DynChain::from_urdf`], and a file that cannot be read.
+    ///
+    /// # Example
+    ///
+    /// ```
+    /// use screwgen::DynChain;
+    ///
+    /// let missing = DynChain::<f64>::from_urdf_file("no/such.urdf", "base", "tip");
+    /// assert!(missing.unwrap_err().to_string().starts_with("no/such.urdf: "));
+    /// ```
+    pub fn from_urdf_file(
+        path: impl AsRef<Path>,
+        base: &str,
+        tip: &str,
+    ) -> Result<Self, UrdfError> {
+        let (text, file) = read(path.as_ref())?;
+        Self::from_urdf(&text, base, tip).map_err(|error| error.with_file(file))
+    }
+}
+
+impl DynTree<f64> {
+    /// The tree of the URDF `text` from link `base` to the links `frames`
+    /// (every frame at once, sharing their common joints), named as in the
+    /// file; θ holds the joints without a `<mimic>`, parents first, and a
+    /// mimic joint follows its master (θ_mimic = multiplier θ_master +
+    /// offset).
+    ///
+    /// It is the reader of `#[chain(urdf = "..", base = "..", frames =
+    /// [..])]` with the same checks and snapping, so the two give the same
+    /// numbers.
+    ///
+    /// # Errors
+    ///
+    /// Every problem found, each with its line and column (or the entry of
+    /// `frames` it is about); see [`DynTree::from_urdf_file`].
+    ///
+    /// # Example
+    ///
+    /// ```
+    /// use screwgen::DynTree;
+    ///
+    /// let urdf = r#"<robot name="gripper">
+    ///   <link name="palm"/> <link name="left"/> <link name="right"/>
+    ///   <joint name="left_slide" type="prismatic">
+    ///     <parent link="palm"/> <child link="left"/> <axis xyz="0 1 0"/>
+    ///     <limit lower="0" upper="0.04" velocity="0.1" effort="20"/>
+    ///   </joint>
+    ///   <joint name="right_slide" type="prismatic">
+    ///     <parent link="palm"/> <child link="right"/> <axis xyz="0 1 0"/>
+    ///     <limit lower="-0.04" upper="0" velocity="0.1" effort="20"/>
+    ///     <mimic joint="left_slide" multiplier="-1"/>
+    ///   </joint>
+    /// </robot>"#;
+    /// let gripper = DynTree::<f64>::from_urdf(urdf, "palm", &["left", "right"])?;
+    /// assert_eq!(gripper.joint_names(), ["left_slide"]);
+    /// let poses = gripper.frame_poses(&[0.03]);
+    /// assert_eq!(poses[0].translation.y, 0.03);
+    /// assert_eq!(poses[1].translation.y, -0.03);
+    /// # Ok::<(), screwgen::UrdfError>(())
+    /// ```
+    pub fn from_urdf(text: &str, base: &str, frames: &[&str]) -> Result<Self, UrdfError> {
+        let (names, joints, frame_names, frames) = tree_from_urdf(text, base, frames)?;
+        // θ's names: the joints that follow no master, in order.
+        let independent = names
+            .into_iter()
+            .zip(&joints)
+            .filter(|(_, joint)| joint.mimic.is_none())
+            .map(|(name, _)| name)
+            .collect();
+        let tree = DynTree::new(joints, frames).map_err(unexpected)?;
+        Ok(tree
+            .with_joint_names(independent)
+            .with_frame_names(frame_names))
+    }
+
+    /// [`DynTree::from_urdf`] of the file at `path`; every error names the
+    /// file (`path:line:column: what is wrong`).
+    ///
+    /// # Errors
+    ///
+    /// Those of [`DynTree::from_urdf`], and a file that cannot be read.
+    ///
+    /// # Example
+    ///
+    /// ```
+    /// use screwgen::DynTree;
+    ///
+    /// let missing = DynTree::<f64>::from_urdf_file("no/such.urdf", "base", &["tip"]);
+    /// assert!(missing.unwrap_err().to_string().starts_with("no/such.urdf: "));
+    /// ```
+    pub fn from_urdf_file(
+        path: impl AsRef<Path>,
+        base: &str,
+        frames: &[&str],
+    ) -> Result<Self, UrdfError> {
+        let (text, file) = read(path.as_ref())?;
+        Self::from_urdf(&text, base, frames).map_err(|error| error.with_file(file))
+    }
+}
+
+/// The text of the file at `path` and its name for messages.
+fn read(path: &Path) -> Result<(String, String), UrdfError> {
+    let file = path.display().to_string();
+    match std::fs::read_to_string(path) {
+        Ok(text) => Ok((text, file)),
+        Err(error) => {
+            Err(UrdfError::new(vec![Diagnostic::in_file(None, error.to_string())]).with_file(file))
+        }
+    }
+}
+
+/// A chain or tree the reader accepted that the evaluator's own checks
+/// refuse: the reader's rules include the evaluator's, so this is a bug,
+/// reported as an error rather than a panic.
+fn unexpected(error: impl core::fmt::Display) -> UrdfError {
+    UrdfError::new(vec![Diagnostic::in_file(
+        None,
+        format!("the checked URDF was refused by the evaluator (a screwgen bug): {error}"),
+    )])
+}
 
 /// A serial chain read from a URDF: the joints' names (θ's order), the
 /// joints base to tip, and g0 (the tip link's pose at θ = 0 in the base
@@ -34,8 +211,6 @@ pub(crate) type TreeParts = (
 ///
 /// Every problem found, each with its line and column; the caller names the
 /// file with [`UrdfError::with_file`].
-// `DynChain::from_urdf` is built on it.
-#[cfg_attr(not(test), allow(dead_code))]
 pub(crate) fn chain_from_urdf(text: &str, base: &str, tip: &str) -> Result<ChainParts, UrdfError> {
     let chain = screwgen_urdf::read_chain(text, base, tip)?.checked(Rules::default())?;
     let names = chain
@@ -54,8 +229,6 @@ pub(crate) fn chain_from_urdf(text: &str, base: &str, tip: &str) -> Result<Chain
 ///
 /// Every problem found, each with its line and column (or the entry of
 /// `frames` it is about).
-// `DynTree::from_urdf` is built on it.
-#[cfg_attr(not(test), allow(dead_code))]
 pub(crate) fn tree_from_urdf(
     text: &str,
     base: &str,
