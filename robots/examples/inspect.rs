@@ -285,13 +285,18 @@ fn inspect_urdf(path: &str, args: &[String]) -> Result<(), String> {
     for (index, name) in tree.frame_names().iter().enumerate() {
         let (pose, spatial, body) = (&poses[index], &spatial[index], &body[index]);
         println!("\nframe `{name}`: g(θ) ={:.6}", pose.to_homogeneous());
-        println!("J^s and J^b columns of the joints that move it, [v; ω]:");
-        for (joint, name) in tree.joint_names().iter().enumerate() {
-            let (s, b) = (spatial.column(joint), body.column(joint));
-            if s.amax() > 0.0 || b.amax() > 0.0 {
-                println!("  {name:<32} J^s {:9.5}", Row(s.iter()));
-                println!("  {:<32} J^b {:9.5}", "", Row(b.iter()));
-            }
+        let moving: Vec<usize> = (0..dof)
+            .filter(|&joint| spatial.column(joint).amax() > 0.0)
+            .collect();
+        if moving.is_empty() {
+            println!("J^s = J^b = 0: no joint moves it");
+        } else {
+            println!("J^s and J^b columns of the joints that move it, [v; ω]:");
+        }
+        for joint in moving {
+            let name = &tree.joint_names()[joint];
+            println!("  {name:<32} J^s {:9.5}", Row(spatial.column(joint).iter()));
+            println!("  {:<32} J^b {:9.5}", "", Row(body.column(joint).iter()));
         }
         let adjoint = (pose.adjoint() * body - spatial).amax();
         let finite = (&differenced[index] - spatial).amax();
@@ -369,9 +374,11 @@ struct Row<I>(I);
 
 impl<'a, I: Iterator<Item = &'a f64> + Clone> std::fmt::Display for Row<I> {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        for value in self.0.clone() {
+        for (index, value) in self.0.clone().enumerate() {
+            if index > 0 {
+                f.write_str(" ")?;
+            }
             std::fmt::Display::fmt(value, f)?;
-            f.write_str(" ")?;
         }
         Ok(())
     }
