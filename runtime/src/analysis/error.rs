@@ -149,7 +149,8 @@ impl fmt::Display for JacobianError {
 
 impl core::error::Error for JacobianError {}
 
-/// Why [`solve_ik`](crate::solve_ik) could not start: its input is invalid.
+/// Why [`solve_ik`](crate::solve_ik) (or `DynChain::solve_ik`) could not
+/// start: its input is invalid.
 /// (Not converging is not an error: see [`IkStatus`](crate::IkStatus).)
 ///
 /// # Example

@@ -297,10 +297,14 @@ pub struct IkSolutionOf<T: Real, J> {
 /// No heap, no panic; each iteration costs one forward kinematics, at most
 /// one Jacobian and one small solve, so `max_iterations` bounds the time.
 ///
+/// For a chain whose joint count is known only at run time,
+/// [`DynChain::solve_ik`](crate::DynChain::solve_ik) (feature `std`) runs
+/// this same solver, with the same options and results.
+///
 /// Errors (invalid input only): [`IkError::Target`] if `target` is not a
 /// proper pose, [`IkError::NotFiniteInitialGuess`],
 /// [`IkError::InvalidLimits`], [`IkError::InvalidOption`]. Whether it
-/// converged is in [`IkSolution::status`].
+/// converged is in [`IkSolutionOf::status`].
 ///
 /// # Example
 ///
