@@ -391,7 +391,9 @@ where
         Se3::try_from_parts(target.rotation, target.translation).map_err(IkError::Target)?;
     check_tolerances(options)?;
     check_initial_guess(initial_guess.as_slice())?;
-    let (lower, upper) = bounds(chain.dimension(), limits)?;
+    check_limits(limits)?;
+    let lower = bound(chain.dimension(), limits, |[low, _]| low, f64::NEG_INFINITY);
+    let upper = bound(chain.dimension(), limits, |[_, high]| high, f64::INFINITY);
     let problem = Problem {
         chain,
         target,
@@ -453,15 +455,8 @@ fn check_initial_guess_length<T>(initial_guess: &[T], dof: usize) -> Result<(), 
     }
 }
 
-/// The chain's limits as lower and upper bounds (±∞ where unbounded),
-/// refusing limits that are NaN or not ordered.
-fn bounds<T: Real, D: Dim>(
-    dimension: D,
-    limits: &[Option<[T; 2]>],
-) -> Result<(OVector<T, D>, OVector<T, D>), IkError>
-where
-    DefaultAllocator: Allocator<D>,
-{
+/// The chain's limits are ordered and not NaN.
+fn check_limits<T: Real>(limits: &[Option<[T; 2]>]) -> Result<(), IkError> {
     for (index, limit) in limits.iter().enumerate() {
         if let Some([low, high]) = *limit {
             if !matches!(
@@ -476,13 +471,22 @@ where
             }
         }
     }
-    let lower = OVector::from_fn_generic(dimension, U1, |i, _| match limits.get(i) {
-        Some(Some([low, _])) => *low,
-        _ => constant(f64::NEG_INFINITY),
-    });
-    let upper = OVector::from_fn_generic(dimension, U1, |i, _| match limits.get(i) {
-        Some(Some([_, high])) => *high,
-        _ => constant(f64::INFINITY),
-    });
-    Ok((lower, upper))
+    Ok(())
+}
+
+/// One side of the limits, `side` of each pair, as a vector of `dimension`
+/// entries (`unbounded` where a joint has none).
+fn bound<T: Real, D: Dim>(
+    dimension: D,
+    limits: &[Option<[T; 2]>],
+    side: fn([T; 2]) -> T,
+    unbounded: f64,
+) -> OVector<T, D>
+where
+    DefaultAllocator: Allocator<D>,
+{
+    OVector::from_fn_generic(dimension, U1, |i, _| match limits.get(i) {
+        Some(&Some(pair)) => side(pair),
+        _ => constant(unbounded),
+    })
 }
