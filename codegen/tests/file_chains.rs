@@ -52,6 +52,8 @@ name = "shoulder"
 omega = [0, 0, 1]
 q = [0, 0, 0]
 limits = [-3, 3]
+velocity_limit = 1
+effort_limit = 1
 
 [[joints]]
 type = "revolute"
@@ -86,7 +88,14 @@ fn attribute_toml_and_urdf_generate_the_same_code() {
     let dir = crate_dir("same", &[("arm.toml", TOML), ("arm.urdf", URDF)]);
     let attribute: syn::DeriveInput = syn::parse_quote! {
         #[chain(
-            revolute(omega = [0, 0, 1], q = [0, 0, 0], name = "shoulder", limits = [-3, 3]),
+            revolute(
+                omega = [0, 0, 1],
+                q = [0, 0, 0],
+                name = "shoulder",
+                limits = [-3, 3],
+                velocity_limit = 1,
+                effort_limit = 1,
+            ),
             revolute(omega = [0, -1, 0], q = [0, 0, 0.3], name = "elbow"),
             g0(rotation = [[1, 0, 0], [0, 0, -1], [0, 1, 0]], translation = [0.25, 0, 0.3]),
         )]
