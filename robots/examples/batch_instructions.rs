@@ -9,9 +9,11 @@
 //!     target/release/examples/batch_instructions ur5-fk avx2
 //! ```
 //!
-//! Workloads: `ur5-fk`, `ur5-js`, `panda-fk`, `panda-js`, `panda-frames`;
-//! levels: `scalar` (the generated `Chain` code, or `PoeTree::frame_poses`
-//! for `panda-frames`, one configuration at a time), `portable`, `avx2`,
+//! Workloads: `ur5-fk`, `ur5-js`, `panda-fk`, `panda-js`, `panda-frames`
+//! (Panda's link frames as a run-time `PoeTree`), `panda-links` (the
+//! generated `PandaLinks`); levels: `scalar` (the generated `Chain` code, or
+//! `Tree::frame_poses` for the frames, one configuration at a time),
+//! `portable`, `avx2`,
 //! `avx512` (valgrind does not run AVX-512, so under it `avx512` is refused).
 //! "Ir" in callgrind's summary divided by 1024 is instructions per
 //! configuration.
@@ -21,9 +23,9 @@ use std::hint::black_box;
 use screwgen::nalgebra::SMatrix;
 use screwgen::{
     forward_kinematics_batch_with, frame_poses_batch_with, spatial_jacobian_batch_with, Chain,
-    LaneChain, PoeTree, Se3, SimdLevel, Tree,
+    LaneChain, LaneTree, PoeTree, Se3, SimdLevel, Tree,
 };
-use screwgen_robots::{Panda, Ur5};
+use screwgen_robots::{Panda, PandaLinks, Ur5};
 
 #[path = "../tests/support/lanes.rs"]
 mod lanes;
@@ -76,7 +78,10 @@ fn chain<'a, const N: usize>(
     }
 }
 
-fn frames(tree: &PoeTree<f64, 7, 8>, level: Option<SimdLevel>) -> Box<dyn FnMut() + '_> {
+fn frames<R>(tree: &R, level: Option<SimdLevel>) -> Box<dyn FnMut() + '_>
+where
+    R: LaneTree<7, 8> + Tree<7, 8, Scalar = f64>,
+{
     let thetas = configurations(&tree.joint_limits());
     let mut poses = vec![[Se3::identity(); 8]; BATCH];
     match level {
@@ -97,7 +102,7 @@ fn main() {
     let args: Vec<String> = std::env::args().collect();
     let (workload, level) = match args.as_slice() {
         [_, workload, level] => (workload.as_str(), level.as_str()),
-        _ => panic!("usage: batch_instructions <ur5-fk|ur5-js|panda-fk|panda-js|panda-frames> <scalar|portable|avx2|avx512>"),
+        _ => panic!("usage: batch_instructions <ur5-fk|ur5-js|panda-fk|panda-js|panda-frames|panda-links> <scalar|portable|avx2|avx512>"),
     };
     let level = match level {
         "scalar" => None,
@@ -113,6 +118,7 @@ fn main() {
         "panda-fk" => chain(&Panda, "fk", level),
         "panda-js" => chain(&Panda, "js", level),
         "panda-frames" => frames(&tree, level),
+        "panda-links" => frames(&PandaLinks, level),
         other => panic!("unknown workload {other}"),
     };
     // Once to warm up (the cached CPU check, first-touch of the outputs).

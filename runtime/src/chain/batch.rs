@@ -17,7 +17,7 @@ use simba::simd::{SimdValue, WideF64x4};
 
 use crate::chain::error::BatchLengthError;
 use crate::chain::lane_chain::{LaneChain, LanePose};
-use crate::chain::lane_tree::LaneTree;
+use crate::chain::lane_tree::{inlined_array, LaneTree};
 use crate::geometry::se3::Se3;
 #[cfg(any(target_arch = "x86", target_arch = "x86_64"))]
 use crate::scalar::simd_level::Level;
@@ -26,15 +26,127 @@ use crate::scalar::simd_real::SimdReal;
 
 /// A lane type the batch kernels pack `f64` configurations into.
 pub(crate) trait BatchLanes: SimdReal + SimdValue<Element = f64> {
+    /// Whether [`pack`] reads configurations four joints at a time with
+    /// [`gather_block`](Self::gather_block) (faster where that is a register
+    /// transpose) rather than joint by joint.
+    const PACK_BLOCKS: bool = true;
+
     /// The value whose lane k is `lane(k)`.
     fn gather(lane: impl Fn(usize) -> f64) -> Self;
+
+    /// `block` transposed: `row(k, [lane k of block[0], .., of block[3]])`
+    /// for every lane k, computed with shuffles of whole registers (not one
+    /// extract and one store per number).
+    ///
+    /// # Safety
+    /// The CPU runs the instructions of this lane type's kernel: AVX for
+    /// `AutoF64x4` and `AutoF64x8` (the AVX2 and AVX-512 kernels call it).
+    unsafe fn transpose(block: [Self; 4], row: impl FnMut(usize, [f64; 4]));
+
+    /// The inverse of [`transpose`](Self::transpose): lane k of entry e is
+    /// `row(k)[e]`.
+    ///
+    /// # Safety
+    /// As [`transpose`](Self::transpose).
+    unsafe fn gather_block(row: impl Fn(usize) -> [f64; 4]) -> [Self; 4];
+}
+
+/// One configuration at a time: the kernels' path for batches shorter than
+/// their lane width.
+impl BatchLanes for f64 {
+    #[inline(always)]
+    fn gather(lane: impl Fn(usize) -> f64) -> Self {
+        lane(0)
+    }
+
+    #[inline(always)]
+    unsafe fn transpose(block: [Self; 4], mut row: impl FnMut(usize, [f64; 4])) {
+        row(0, block);
+    }
+
+    #[inline(always)]
+    unsafe fn gather_block(row: impl Fn(usize) -> [f64; 4]) -> [Self; 4] {
+        row(0)
+    }
 }
 
 impl BatchLanes for WideF64x4 {
+    // `wide`'s SSE2 pairs gain nothing from the blocks (callgrind counts 10 %
+    // more instructions with them).
+    const PACK_BLOCKS: bool = false;
+
     #[inline(always)]
     fn gather(lane: impl Fn(usize) -> f64) -> Self {
         WideF64x4(wide::f64x4::from(core::array::from_fn(lane)))
     }
+
+    #[inline(always)]
+    unsafe fn transpose(block: [Self; 4], mut row: impl FnMut(usize, [f64; 4])) {
+        let [a, b, c, d] = block.map(|lanes| lanes.0.to_array());
+        for k in 0..4 {
+            row(k, [a[k], b[k], c[k], d[k]]);
+        }
+    }
+
+    #[inline(always)]
+    unsafe fn gather_block(row: impl Fn(usize) -> [f64; 4]) -> [Self; 4] {
+        let rows = [row(0), row(1), row(2), row(3)];
+        [0, 1, 2, 3].map(|e| Self::gather(|k| rows[k][e]))
+    }
+}
+
+/// The 4 x 4 transpose of four lanes of four `f64` in AVX registers: two
+/// unpacks and two 128-bit permutes per pair of rows.
+///
+/// Written in `asm!`, which the optimiser cannot see into: with intrinsics
+/// (or plain indexing) it folds the shuffles into the lanes' arithmetic, and
+/// then vectorises that arithmetic across entries (the wrong way, mostly
+/// scalar) instead of across lanes.
+///
+/// # Safety
+/// The CPU has AVX.
+#[cfg(any(target_arch = "x86", target_arch = "x86_64"))]
+#[target_feature(enable = "avx")]
+#[inline]
+unsafe fn transpose_avx(block: [[f64; 4]; 4]) -> [[f64; 4]; 4] {
+    #[cfg(target_arch = "x86")]
+    use core::arch::x86::__m256d;
+    #[cfg(target_arch = "x86_64")]
+    use core::arch::x86_64::__m256d;
+    // SAFETY: `__m256d` and `[f64; 4]` have the same size and every bit
+    // pattern is valid for both.
+    let [a, b, c, d] =
+        block.map(|lanes| unsafe { core::mem::transmute::<[f64; 4], __m256d>(lanes) });
+    let (r0, r1, r2, r3): (__m256d, __m256d, __m256d, __m256d);
+    // SAFETY: register-only AVX instructions (the caller's CPU has AVX), no
+    // memory, stack or flags.
+    unsafe {
+        core::arch::asm!(
+            "vunpcklpd {ab_even}, {a}, {b}",
+            "vunpckhpd {ab_odd}, {a}, {b}",
+            "vunpcklpd {cd_even}, {c}, {d}",
+            "vunpckhpd {cd_odd}, {c}, {d}",
+            "vperm2f128 {r0}, {ab_even}, {cd_even}, 0x20",
+            "vperm2f128 {r1}, {ab_odd}, {cd_odd}, 0x20",
+            "vperm2f128 {r2}, {ab_even}, {cd_even}, 0x31",
+            "vperm2f128 {r3}, {ab_odd}, {cd_odd}, 0x31",
+            a = in(ymm_reg) a,
+            b = in(ymm_reg) b,
+            c = in(ymm_reg) c,
+            d = in(ymm_reg) d,
+            ab_even = out(ymm_reg) _,
+            ab_odd = out(ymm_reg) _,
+            cd_even = out(ymm_reg) _,
+            cd_odd = out(ymm_reg) _,
+            r0 = lateout(ymm_reg) r0,
+            r1 = lateout(ymm_reg) r1,
+            r2 = lateout(ymm_reg) r2,
+            r3 = lateout(ymm_reg) r3,
+            options(pure, nomem, nostack, preserves_flags),
+        );
+    }
+    // SAFETY: as above.
+    [r0, r1, r2, r3].map(|lanes| unsafe { core::mem::transmute::<__m256d, [f64; 4]>(lanes) })
 }
 
 #[cfg(any(target_arch = "x86", target_arch = "x86_64"))]
@@ -42,6 +154,21 @@ impl BatchLanes for simba::simd::AutoF64x4 {
     #[inline(always)]
     fn gather(lane: impl Fn(usize) -> f64) -> Self {
         simba::simd::AutoSimd(core::array::from_fn(lane))
+    }
+
+    #[inline(always)]
+    unsafe fn transpose(block: [Self; 4], mut row: impl FnMut(usize, [f64; 4])) {
+        // SAFETY: the caller's CPU has AVX.
+        let rows = unsafe { transpose_avx(block.map(|lanes| lanes.0)) };
+        for (k, lanes) in rows.into_iter().enumerate() {
+            row(k, lanes);
+        }
+    }
+
+    #[inline(always)]
+    unsafe fn gather_block(row: impl Fn(usize) -> [f64; 4]) -> [Self; 4] {
+        // SAFETY: the caller's CPU has AVX.
+        unsafe { transpose_avx([row(0), row(1), row(2), row(3)]) }.map(simba::simd::AutoSimd)
     }
 }
 
@@ -51,21 +178,100 @@ impl BatchLanes for simba::simd::AutoF64x8 {
     fn gather(lane: impl Fn(usize) -> f64) -> Self {
         simba::simd::AutoSimd(core::array::from_fn(lane))
     }
+
+    #[inline(always)]
+    unsafe fn transpose(block: [Self; 4], mut row: impl FnMut(usize, [f64; 4])) {
+        // Lanes 0..4 and 4..8 as two 4 x 4 transposes.
+        let half = |start: usize| block.map(|lanes| core::array::from_fn(|k| lanes.0[start + k]));
+        // SAFETY: the caller's CPU has AVX (AVX-512F implies it).
+        let rows = unsafe { [transpose_avx(half(0)), transpose_avx(half(4))] };
+        for (k, lanes) in rows.into_iter().flatten().enumerate() {
+            row(k, lanes);
+        }
+    }
+
+    #[inline(always)]
+    unsafe fn gather_block(row: impl Fn(usize) -> [f64; 4]) -> [Self; 4] {
+        // SAFETY: the caller's CPU has AVX (AVX-512F implies it).
+        let [low, high] = unsafe {
+            [
+                transpose_avx([row(0), row(1), row(2), row(3)]),
+                transpose_avx([row(4), row(5), row(6), row(7)]),
+            ]
+        };
+        [0, 1, 2, 3].map(|e| {
+            let (low, high) = (low[e], high[e]);
+            simba::simd::AutoSimd([
+                low[0], low[1], low[2], low[3], high[0], high[1], high[2], high[3],
+            ])
+        })
+    }
 }
 
-/// Up to `T::LANES` configurations as lanes: joint i of configuration k in
-/// lane k of entry i. A short last chunk repeats its last configuration.
+/// `T::LANES` configurations as lanes: joint i of configuration k in lane k
+/// of entry i, four joints at a time transposed in registers (the last four
+/// overlapping the ones before when N is not a multiple of four).
+///
+/// # Safety
+/// As [`BatchLanes::transpose`]: the CPU runs `T`'s instructions.
 #[inline(always)]
-pub(crate) fn pack<T: BatchLanes, const N: usize>(chunk: &[[f64; N]]) -> [T; N] {
-    core::array::from_fn(|joint| T::gather(|k| chunk[k.min(chunk.len() - 1)][joint]))
+pub(crate) unsafe fn pack<T: BatchLanes, const N: usize>(chunk: &[[f64; N]]) -> [T; N] {
+    let chunk = &chunk[..T::LANES];
+    if N < 4 || !T::PACK_BLOCKS {
+        return inlined_array(T::zero(), |joint| T::gather(|k| chunk[k][joint]));
+    }
+    let mut lanes = [T::zero(); N];
+    let mut start = 0;
+    loop {
+        let row = |k: usize| {
+            let theta = &chunk[k];
+            [
+                theta[start],
+                theta[start + 1],
+                theta[start + 2],
+                theta[start + 3],
+            ]
+        };
+        // SAFETY: the caller's CPU runs `T`'s instructions.
+        let block = unsafe { T::gather_block(row) };
+        lanes[start..start + 4].copy_from_slice(&block);
+        if start + 4 == N {
+            return lanes;
+        }
+        start = (start + 4).min(N - 4);
+    }
 }
 
-/// Entry e of lane k into entry e of output k, one entry (all lanes) at a time.
+/// Entry e of lane k into `entries(outputs[k])[e]` for the `T::LANES`
+/// outputs: four entries (all lanes) at a time transposed in registers and
+/// stored as one row of four per output, the last one to three entries lane
+/// by lane.
+///
+/// # Safety
+/// As [`BatchLanes::transpose`]: the CPU runs `T`'s instructions.
 #[inline(always)]
-pub(crate) fn unpack<'a, T: BatchLanes>(lanes: &[T], outputs: impl Iterator<Item = &'a mut [f64]>) {
-    for (k, output) in outputs.enumerate() {
-        for (slot, lane) in output.iter_mut().zip(lanes) {
-            // SAFETY: `outputs` come from chunks of at most `T::LANES` items.
+pub(crate) unsafe fn unpack<T: BatchLanes, O>(
+    lanes: &[T],
+    outputs: &mut [O],
+    entries: impl Fn(&mut O) -> &mut [f64],
+) {
+    let outputs = &mut outputs[..T::LANES];
+    let blocks = lanes.chunks_exact(4);
+    let rest = blocks.remainder();
+    for (index, block) in blocks.enumerate() {
+        let start = 4 * index;
+        let block = [block[0], block[1], block[2], block[3]];
+        // SAFETY: the caller's CPU runs `T`'s instructions.
+        unsafe {
+            T::transpose(block, |k, row| {
+                entries(&mut outputs[k])[start..start + 4].copy_from_slice(&row);
+            });
+        }
+    }
+    let start = lanes.len() - rest.len();
+    for (k, output) in outputs.iter_mut().enumerate() {
+        for (slot, lane) in entries(output)[start..].iter_mut().zip(rest) {
+            // SAFETY: k < `T::LANES`.
             *slot = unsafe { lane.extract_unchecked(k) };
         }
     }
@@ -88,8 +294,12 @@ pub(crate) fn check(configurations: usize, outputs: usize) -> Result<(), BatchLe
 pub(crate) trait Job<const N: usize> {
     /// What one configuration gives (a pose, a Jacobian, every frame's ...).
     type Output;
-    /// `chunk` in lanes of `T` into `outputs` (as long as `chunk`).
-    fn run<T: BatchLanes>(&self, chunk: &[[f64; N]], outputs: &mut [Self::Output]);
+    /// `chunk` (`T::LANES` configurations) in lanes of `T` into `outputs`
+    /// (as long as `chunk`).
+    ///
+    /// # Safety
+    /// As [`BatchLanes::transpose`]: the CPU runs `T`'s instructions.
+    unsafe fn run<T: BatchLanes>(&self, chunk: &[[f64; N]], outputs: &mut [Self::Output]);
 }
 
 /// g_e of a chain.
@@ -98,9 +308,13 @@ pub(crate) struct ChainPoses<'a, C: ?Sized>(pub(crate) &'a C);
 impl<C: LaneChain<N> + ?Sized, const N: usize> Job<N> for ChainPoses<'_, C> {
     type Output = Se3<f64>;
     #[inline(always)]
-    fn run<T: BatchLanes>(&self, chunk: &[[f64; N]], outputs: &mut [Se3<f64>]) {
-        let lanes = self.0.forward_kinematics_lanes(&pack::<T, N>(chunk));
-        unpack_pose(&lanes, outputs, |pose| pose);
+    unsafe fn run<T: BatchLanes>(&self, chunk: &[[f64; N]], outputs: &mut [Se3<f64>]) {
+        // SAFETY: the caller's CPU runs `T`'s instructions.
+        let lanes = self
+            .0
+            .forward_kinematics_lanes(&unsafe { pack::<T, N>(chunk) });
+        // SAFETY: the caller's CPU runs `T`'s instructions.
+        unsafe { unpack_pose(&lanes, outputs, |pose| pose) };
     }
 }
 
@@ -110,12 +324,14 @@ pub(crate) struct ChainJacobians<'a, C: ?Sized>(pub(crate) &'a C);
 impl<C: LaneChain<N> + ?Sized, const N: usize> Job<N> for ChainJacobians<'_, C> {
     type Output = SMatrix<f64, 6, N>;
     #[inline(always)]
-    fn run<T: BatchLanes>(&self, chunk: &[[f64; N]], outputs: &mut [SMatrix<f64, 6, N>]) {
-        let lanes = self.0.spatial_jacobian_lanes(&pack::<T, N>(chunk));
-        unpack(
-            lanes.as_slice(),
-            outputs.iter_mut().map(|j| j.as_mut_slice()),
-        );
+    unsafe fn run<T: BatchLanes>(&self, chunk: &[[f64; N]], outputs: &mut [SMatrix<f64, 6, N>]) {
+        // SAFETY: the caller's CPU runs `T`'s instructions.
+        let lanes = self
+            .0
+            .spatial_jacobian_lanes(&unsafe { pack::<T, N>(chunk) });
+        unpack(lanes.as_slice(), outputs, |jacobian| {
+            jacobian.as_mut_slice()
+        });
     }
 }
 
@@ -125,10 +341,12 @@ pub(crate) struct TreePoses<'a, R: ?Sized, const F: usize>(pub(crate) &'a R);
 impl<R: LaneTree<N, F> + ?Sized, const N: usize, const F: usize> Job<N> for TreePoses<'_, R, F> {
     type Output = [Se3<f64>; F];
     #[inline(always)]
-    fn run<T: BatchLanes>(&self, chunk: &[[f64; N]], outputs: &mut [[Se3<f64>; F]]) {
-        let lanes = self.0.frame_poses_lanes(&pack::<T, N>(chunk));
+    unsafe fn run<T: BatchLanes>(&self, chunk: &[[f64; N]], outputs: &mut [[Se3<f64>; F]]) {
+        // SAFETY: the caller's CPU runs `T`'s instructions.
+        let lanes = self.0.frame_poses_lanes(&unsafe { pack::<T, N>(chunk) });
         for (frame, lane_pose) in lanes.iter().enumerate() {
-            unpack_pose(lane_pose, outputs, |poses| &mut poses[frame]);
+            // SAFETY: the caller's CPU runs `T`'s instructions.
+            unsafe { unpack_pose(lane_pose, outputs, |poses| &mut poses[frame]) };
         }
     }
 }
@@ -141,45 +359,85 @@ impl<R: LaneTree<N, F> + ?Sized, const N: usize, const F: usize> Job<N>
 {
     type Output = [SMatrix<f64, 6, N>; F];
     #[inline(always)]
-    fn run<T: BatchLanes>(&self, chunk: &[[f64; N]], outputs: &mut [[SMatrix<f64, 6, N>; F]]) {
-        let lanes = self.0.frame_spatial_jacobians_lanes(&pack::<T, N>(chunk));
+    unsafe fn run<T: BatchLanes>(
+        &self,
+        chunk: &[[f64; N]],
+        outputs: &mut [[SMatrix<f64, 6, N>; F]],
+    ) {
+        // SAFETY: the caller's CPU runs `T`'s instructions.
+        let lanes = self
+            .0
+            .frame_spatial_jacobians_lanes(&unsafe { pack::<T, N>(chunk) });
         for (frame, jacobian) in lanes.iter().enumerate() {
-            unpack(
-                jacobian.as_slice(),
-                outputs.iter_mut().map(|all| all[frame].as_mut_slice()),
-            );
+            unpack(jacobian.as_slice(), outputs, |all| {
+                all[frame].as_mut_slice()
+            });
         }
     }
 }
 
-/// A pose in lanes into `pose(output)` of one output per lane.
+/// A pose in lanes into `pose(outputs[k])` for the `T::LANES` outputs: R's
+/// nine entries (column-major) and p's three as three blocks of four, the
+/// third `[R_22, p_0, p_1, p_2]`.
+///
+/// # Safety
+/// As [`BatchLanes::transpose`]: the CPU runs `T`'s instructions.
 #[inline(always)]
-fn unpack_pose<T: BatchLanes, O>(
+unsafe fn unpack_pose<T: BatchLanes, O>(
     lanes: &LanePose<T>,
     outputs: &mut [O],
     pose: impl Fn(&mut O) -> &mut Se3<f64>,
 ) {
-    unpack(
-        lanes.rotation.as_slice(),
-        outputs.iter_mut().map(|o| pose(o).rotation.as_mut_slice()),
-    );
-    unpack(
-        lanes.translation.as_slice(),
-        outputs
-            .iter_mut()
-            .map(|o| pose(o).translation.as_mut_slice()),
-    );
+    let outputs = &mut outputs[..T::LANES];
+    let r = lanes.rotation.as_slice();
+    let p = lanes.translation.as_slice();
+    // SAFETY: the caller's CPU runs `T`'s instructions.
+    unsafe {
+        T::transpose([r[0], r[1], r[2], r[3]], |k, row| {
+            pose(&mut outputs[k]).rotation.as_mut_slice()[..4].copy_from_slice(&row);
+        });
+        T::transpose([r[4], r[5], r[6], r[7]], |k, row| {
+            pose(&mut outputs[k]).rotation.as_mut_slice()[4..8].copy_from_slice(&row);
+        });
+        T::transpose([r[8], p[0], p[1], p[2]], |k, [last, x, y, z]| {
+            let pose = pose(&mut outputs[k]);
+            pose.rotation.as_mut_slice()[8] = last;
+            pose.translation = nalgebra::Vector3::new(x, y, z);
+        });
+    }
 }
 
-/// `job` over every chunk of `T::LANES` configurations.
+/// `job` over every chunk of `T::LANES` configurations. When the length is
+/// not a multiple of the width, the last chunk overlaps the one before (its
+/// first configurations are evaluated again, to the same outputs), so that
+/// every chunk is whole; a batch shorter than one chunk runs one
+/// configuration at a time, in `f64`.
+///
+/// # Safety
+/// As [`BatchLanes::transpose`]: the CPU runs `T`'s instructions.
 #[inline(always)]
-fn run_in<T: BatchLanes, J: Job<N> + ?Sized, const N: usize>(
+unsafe fn run_in<T: BatchLanes, J: Job<N> + ?Sized, const N: usize>(
     job: &J,
     thetas: &[[f64; N]],
     outputs: &mut [J::Output],
 ) {
-    for (chunk, out) in thetas.chunks(T::LANES).zip(outputs.chunks_mut(T::LANES)) {
-        job.run::<T>(chunk, out);
+    let (length, width) = (thetas.len().min(outputs.len()), T::LANES);
+    if length < width {
+        for (theta, output) in thetas.chunks(1).zip(outputs.chunks_mut(1)) {
+            // SAFETY: `f64` needs no instructions beyond the compiled ones.
+            unsafe { job.run::<f64>(theta, output) };
+        }
+        return;
+    }
+    let mut start = 0;
+    loop {
+        let end = start + width;
+        // SAFETY: the caller's CPU runs `T`'s instructions.
+        unsafe { job.run::<T>(&thetas[start..end], &mut outputs[start..end]) };
+        if end == length {
+            break;
+        }
+        start = end.min(length - width);
     }
 }
 
@@ -197,7 +455,8 @@ mod x86 {
         thetas: &[[f64; N]],
         outputs: &mut [J::Output],
     ) {
-        run_in::<AutoF64x4, J, N>(job, thetas, outputs)
+        // SAFETY: this function runs only where the CPU has AVX2 (and so AVX).
+        unsafe { run_in::<AutoF64x4, J, N>(job, thetas, outputs) }
     }
 
     /// `job` in 8 lanes, compiled with AVX-512F.
@@ -207,7 +466,8 @@ mod x86 {
         thetas: &[[f64; N]],
         outputs: &mut [J::Output],
     ) {
-        run_in::<AutoF64x8, J, N>(job, thetas, outputs)
+        // SAFETY: this function runs only where the CPU has AVX-512F (and so AVX).
+        unsafe { run_in::<AutoF64x8, J, N>(job, thetas, outputs) }
     }
 }
 
@@ -228,7 +488,8 @@ pub(crate) fn dispatch<J: Job<N> + ?Sized, const N: usize>(
         #[cfg(any(target_arch = "x86", target_arch = "x86_64"))]
         // SAFETY: as above.
         Level::Avx512 => unsafe { x86::avx512(job, thetas, outputs) },
-        _ => run_in::<WideF64x4, J, N>(job, thetas, outputs),
+        // SAFETY: `WideF64x4` runs the instructions screwgen was compiled for.
+        _ => unsafe { run_in::<WideF64x4, J, N>(job, thetas, outputs) },
     }
     Ok(())
 }

@@ -74,23 +74,46 @@ fn splat<S: Real, T: SimdReal>(value: S) -> T {
     nalgebra::convert(to_f64(value))
 }
 
-/// a · b of two poses in lanes: (R_a R_b, R_a p_b + p_a).
+/// `[f(0), f(1), ..]` built with a loop that is always inlined: unlike
+/// `core::array::from_fn`, whose closure the compiler may keep out of line,
+/// compiled without the `#[target_feature]`s of the batch kernel it is
+/// called from (and so in SSE2 inside the AVX2 kernel).
+#[inline(always)]
+pub(crate) fn inlined_array<E: Copy, const M: usize>(
+    first: E,
+    mut f: impl FnMut(usize) -> E,
+) -> [E; M] {
+    let mut array = [first; M];
+    for (index, slot) in array.iter_mut().enumerate() {
+        *slot = f(index);
+    }
+    array
+}
+
+/// a · b of two poses in lanes: (R_a R_b, R_a p_b + p_a), written out entry
+/// by entry (nalgebra's `from_fn` may stay out of line, compiled without the
+/// batch kernel's `#[target_feature]`s).
 #[inline(always)]
 fn compose<T: SimdReal>(a: &LanePose<T>, b: &LanePose<T>) -> LanePose<T> {
-    let rotation = Matrix3::from_fn(|i, j| {
-        a.rotation[(i, 0)] * b.rotation[(0, j)]
-            + a.rotation[(i, 1)] * b.rotation[(1, j)]
-            + a.rotation[(i, 2)] * b.rotation[(2, j)]
-    });
-    let translation = Vector3::from_fn(|i, _| {
-        a.rotation[(i, 0)] * b.translation[0]
-            + a.rotation[(i, 1)] * b.translation[1]
-            + a.rotation[(i, 2)] * b.translation[2]
-            + a.translation[i]
-    });
+    let (ra, rb, pb) = (&a.rotation, &b.rotation, &b.translation);
+    let r = |i: usize, j: usize| {
+        ra[(i, 0)] * rb[(0, j)] + ra[(i, 1)] * rb[(1, j)] + ra[(i, 2)] * rb[(2, j)]
+    };
+    let p =
+        |i: usize| ra[(i, 0)] * pb[0] + ra[(i, 1)] * pb[1] + ra[(i, 2)] * pb[2] + a.translation[i];
     LanePose {
-        rotation,
-        translation,
+        rotation: Matrix3::new(
+            r(0, 0),
+            r(0, 1),
+            r(0, 2),
+            r(1, 0),
+            r(1, 1),
+            r(1, 2),
+            r(2, 0),
+            r(2, 1),
+            r(2, 2),
+        ),
+        translation: Vector3::new(p(0), p(1), p(2)),
     }
 }
 
@@ -108,7 +131,7 @@ impl<S: Real, const N: usize, const F: usize, const J: usize> PoeTree<S, N, F, J
     /// multiplier · θ[coordinate] + offset.
     #[inline(always)]
     fn lane_angles<T: SimdReal>(&self, theta: &[T; N]) -> [T; J] {
-        core::array::from_fn(|j| {
+        inlined_array(T::zero(), |j| {
             let (coordinate, mimic) = self.coupling(j);
             match mimic {
                 Some((multiplier, offset)) => {
@@ -140,12 +163,23 @@ impl<S: Real, const N: usize, const F: usize, const J: usize> PoeTree<S, N, F, J
         let versine = T::one() - cos;
         let hat = crate::geometry::so3::so3_hat(&joint.axis);
         let hat_squared = hat * hat;
-        let rotation = Matrix3::from_fn(|r, c| {
+        let entry = |r: usize, c: usize| {
             let identity: T = if r == c { T::one() } else { T::zero() };
             identity
                 + splat::<S, T>(hat[(r, c)]) * sin
                 + splat::<S, T>(hat_squared[(r, c)]) * versine
-        });
+        };
+        let rotation = Matrix3::new(
+            entry(0, 0),
+            entry(0, 1),
+            entry(0, 2),
+            entry(1, 0),
+            entry(1, 1),
+            entry(1, 2),
+            entry(2, 0),
+            entry(2, 1),
+            entry(2, 2),
+        );
         let point: Vector3<T> = joint.point.map(splat);
         let mut translation = point - rotation * point;
         if let Some(pitch) = pitch {
@@ -182,7 +216,11 @@ impl<S: Real, const N: usize, const F: usize, const J: usize> LaneTree<N, F>
     #[inline(always)]
     fn frame_poses_lanes<T: SimdReal>(&self, theta: &[T; N]) -> [LanePose<T>; F] {
         let prefixes = self.lane_prefixes(&self.lane_angles(theta));
-        core::array::from_fn(|k| {
+        let origin = LanePose {
+            rotation: Matrix3::identity(),
+            translation: Vector3::zeros(),
+        };
+        inlined_array(origin, |k| {
             let frame = &self.frames()[k];
             let home = splat_pose(&frame.home_pose);
             match frame.parent {
@@ -197,10 +235,12 @@ impl<S: Real, const N: usize, const F: usize, const J: usize> LaneTree<N, F>
     #[inline(always)]
     fn frame_spatial_jacobians_lanes<T: SimdReal>(&self, theta: &[T; N]) -> [SMatrix<T, 6, N>; F] {
         let prefixes = self.lane_prefixes(&self.lane_angles(theta));
-        let twists: [[T; 6]; J] = core::array::from_fn(|j| {
+        let twists: [[T; 6]; J] = inlined_array([T::zero(); 6], |j| {
             let twist = self.joints()[j].joint.twist();
-            let linear: Vector3<T> = Vector3::from_fn(|i, _| splat(twist[i]));
-            let angular: Vector3<T> = Vector3::from_fn(|i, _| splat(twist[i + 3]));
+            let linear: Vector3<T> =
+                Vector3::new(splat(twist[0]), splat(twist[1]), splat(twist[2]));
+            let angular: Vector3<T> =
+                Vector3::new(splat(twist[3]), splat(twist[4]), splat(twist[5]));
             let (linear, angular) = match self.joints()[j].parent {
                 Some(parent) => {
                     let prefix = &prefixes[parent];
@@ -214,8 +254,9 @@ impl<S: Real, const N: usize, const F: usize, const J: usize> LaneTree<N, F>
                 linear[0], linear[1], linear[2], angular[0], angular[1], angular[2],
             ]
         });
-        core::array::from_fn(|k| {
-            let mut jacobian = SMatrix::<T, 6, N>::from_element(T::zero());
+        let zero = SMatrix::<T, 6, N>::from_element(T::zero());
+        inlined_array(zero, |k| {
+            let mut jacobian = zero;
             let mut current = self.frames()[k].parent;
             while let Some(j) = current {
                 let (coordinate, mimic) = self.coupling(j);

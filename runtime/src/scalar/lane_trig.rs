@@ -5,10 +5,9 @@
 //! the instruction set of the function they are inlined into (the batch
 //! API's AVX2 and AVX-512 kernels).
 
-use simba::simd::{
-    AutoF32x16, AutoF32x8, AutoF64x4, AutoF64x8, SimdBool, SimdValue, WideF32x4, WideF32x8,
-    WideF64x4,
-};
+use simba::simd::{AutoF32x16, AutoF32x8, SimdBool, SimdValue, WideF32x4, WideF32x8, WideF64x4};
+#[cfg(not(any(target_arch = "x86", target_arch = "x86_64")))]
+use simba::simd::{AutoF64x4, AutoF64x8};
 
 use crate::scalar::simd_real::SimdReal;
 use crate::scalar::trig::{PIO2_PARTS, ROUNDER};
@@ -24,26 +23,53 @@ where
     T: SimdReal + SimdValue,
     T::Element: SimdReal + Copy,
 {
+    lanes_sin_cos_with(x, reduction, |a, b, c| a * b + c)
+}
+
+/// [`lanes_sin_cos`] with the polynomials' steps a · b + c computed by
+/// `mul_add` (fused, where the CPU has FMA: one rounding instead of two).
+#[inline(always)]
+fn lanes_sin_cos_with<T>(x: T, reduction: &Reduction, mul_add: impl Fn(T, T, T) -> T) -> (T, T)
+where
+    T: SimdReal + SimdValue,
+    T::Element: SimdReal + Copy,
+{
     let c = |v: f64| -> T { nalgebra::convert(v) };
     let rounder = c(reduction.rounder);
     let (limit, reduction) = (reduction.limit, reduction.parts);
     let n = (x * c(core::f64::consts::FRAC_2_PI) + rounder) - rounder;
     let r = ((x - n * c(reduction[0])) - n * c(reduction[1])) - n * c(reduction[2]);
     let z = r * r;
-    let sin = r + r
-        * z
-        * (c(-0.16666666666666632)
-            + z * (c(0.00833333333332249)
-                + z * (c(-0.0001984126982985795)
-                    + z * (c(2.755731370707007e-06)
-                        + z * (c(-2.5050760253406863e-08) + z * c(1.58969099521155e-10))))));
-    let cos = c(1.0) - c(0.5) * z
-        + z * z
-            * (c(0.0416666666666666)
-                + z * (c(-0.001388888888887411)
-                    + z * (c(2.480158728947673e-05)
-                        + z * (c(-2.7557314351390663e-07)
-                            + z * (c(2.087572321298175e-09) + z * c(-1.1359647557788195e-11))))));
+    // Horner's rule, highest coefficient first: p ← z · p + c.
+    let horner = |coefficients: [f64; 6]| {
+        coefficients[1..]
+            .iter()
+            .fold(c(coefficients[0]), |p, &k| mul_add(z, p, c(k)))
+    };
+    let sin = mul_add(
+        r * z,
+        horner([
+            1.58969099521155e-10,
+            -2.5050760253406863e-08,
+            2.755731370707007e-06,
+            -0.0001984126982985795,
+            0.00833333333332249,
+            -0.16666666666666632,
+        ]),
+        r,
+    );
+    let cos = mul_add(
+        z * z,
+        horner([
+            -1.1359647557788195e-11,
+            2.087572321298175e-09,
+            -2.7557314351390663e-07,
+            2.480158728947673e-05,
+            -0.001388888888887411,
+            0.0416666666666666,
+        ]),
+        c(1.0) - c(0.5) * z,
+    );
     // The quadrant n mod 4 as q = n − 4 round(n / 4) ∈ {−2, −1, 0, 1, 2}.
     let q = n - c(4.0) * ((n * c(0.25) + rounder) - rounder);
     let odd = q.simd_abs().simd_eq(c(1.0));
@@ -115,8 +141,123 @@ macro_rules! lanes_sin_cos_impls {
     )*};
 }
 
-lanes_sin_cos_impls!(REDUCTION_F64: WideF64x4, AutoF64x4, AutoF64x8);
+lanes_sin_cos_impls!(REDUCTION_F64: WideF64x4);
+#[cfg(not(any(target_arch = "x86", target_arch = "x86_64")))]
+lanes_sin_cos_impls!(REDUCTION_F64: AutoF64x4, AutoF64x8);
 lanes_sin_cos_impls!(REDUCTION_F32: WideF32x4, WideF32x8, AutoF32x8, AutoF32x16);
+
+/// The plain-array `f64` lanes on x86, which the batch API's AVX2 and
+/// AVX-512 kernels compute in: the polynomials with FMA when the CPU has it
+/// (asked once, then one cached test per call), else as elsewhere.
+#[cfg(any(target_arch = "x86", target_arch = "x86_64"))]
+mod x86 {
+    use simba::simd::{AutoF64x4, AutoF64x8, AutoSimd};
+
+    #[cfg(target_arch = "x86")]
+    use core::arch::x86::{__m256d, _mm256_fmadd_pd};
+    #[cfg(target_arch = "x86_64")]
+    use core::arch::x86_64::{__m256d, _mm256_fmadd_pd};
+
+    use super::{lanes_sin_cos, lanes_sin_cos_with, REDUCTION_F64};
+    use crate::scalar::simd_real::SimdReal;
+
+    /// Whether the CPU has FMA: compiled in, or reported by it.
+    #[inline(always)]
+    fn has_fma() -> bool {
+        #[cfg(feature = "std")]
+        {
+            cfg!(target_feature = "fma") || std::is_x86_feature_detected!("fma")
+        }
+        #[cfg(not(feature = "std"))]
+        {
+            cfg!(target_feature = "fma")
+        }
+    }
+
+    /// a · b + c of four lanes, fused.
+    ///
+    /// # Safety
+    /// The CPU has FMA.
+    #[target_feature(enable = "avx,fma")]
+    #[inline]
+    unsafe fn fused(a: [f64; 4], b: [f64; 4], c: [f64; 4]) -> [f64; 4] {
+        // SAFETY: `__m256d` and `[f64; 4]` have the same size and every bit
+        // pattern is valid for both.
+        unsafe {
+            let [a, b, c] = [a, b, c].map(|v| core::mem::transmute::<[f64; 4], __m256d>(v));
+            core::mem::transmute::<__m256d, [f64; 4]>(_mm256_fmadd_pd(a, b, c))
+        }
+    }
+
+    /// sin and cos of four lanes with FMA.
+    ///
+    /// # Safety
+    /// The CPU has FMA.
+    #[target_feature(enable = "avx,fma")]
+    #[inline]
+    unsafe fn sin_cos_x4(x: AutoF64x4) -> (AutoF64x4, AutoF64x4) {
+        // SAFETY: the caller's CPU has FMA.
+        lanes_sin_cos_with(x, &REDUCTION_F64, |a, b, c| {
+            AutoSimd(unsafe { fused(a.0, b.0, c.0) })
+        })
+    }
+
+    /// sin and cos of eight lanes with FMA, as two halves of four.
+    ///
+    /// # Safety
+    /// The CPU has FMA.
+    #[target_feature(enable = "avx,fma")]
+    #[inline]
+    unsafe fn sin_cos_x8(x: AutoF64x8) -> (AutoF64x8, AutoF64x8) {
+        lanes_sin_cos_with(x, &REDUCTION_F64, |a, b, c| {
+            let half = |v: &AutoF64x8, start: usize| -> [f64; 4] {
+                core::array::from_fn(|k| v.0[start + k])
+            };
+            // SAFETY: the caller's CPU has FMA.
+            let [low, high] = [0, 4]
+                .map(|start| unsafe { fused(half(&a, start), half(&b, start), half(&c, start)) });
+            AutoSimd(core::array::from_fn(|k| {
+                if k < 4 {
+                    low[k]
+                } else {
+                    high[k - 4]
+                }
+            }))
+        })
+    }
+
+    /// Without FMA: kept out of line, so that the kernels, which run only
+    /// where the CPU has FMA, stay small.
+    #[cold]
+    #[inline(never)]
+    fn unfused<T: SimdReal + simba::simd::SimdValue<Element = f64>>(x: T) -> (T, T) {
+        lanes_sin_cos(x, &REDUCTION_F64)
+    }
+
+    impl SimdReal for AutoF64x4 {
+        #[inline(always)]
+        fn simd_sin_cos_of(self) -> (Self, Self) {
+            if has_fma() {
+                // SAFETY: the CPU has FMA.
+                unsafe { sin_cos_x4(self) }
+            } else {
+                unfused(self)
+            }
+        }
+    }
+
+    impl SimdReal for AutoF64x8 {
+        #[inline(always)]
+        fn simd_sin_cos_of(self) -> (Self, Self) {
+            if has_fma() {
+                // SAFETY: the CPU has FMA.
+                unsafe { sin_cos_x8(self) }
+            } else {
+                unfused(self)
+            }
+        }
+    }
+}
 
 #[cfg(test)]
 mod tests {
@@ -124,8 +265,9 @@ mod tests {
     use crate::scalar::real::Real;
     use crate::test_util::ulps;
 
-    #[test]
-    fn lanes_sin_cos_within_two_ulp_of_std() {
+    /// The worst error in ulp of `sin_cos` on 800 000 arguments up to 2e5
+    /// (beyond 1e5 the scalar kernel's lane-by-lane path).
+    fn worst_ulps(sin_cos: impl Fn([f64; 4]) -> ([f64; 4], [f64; 4])) -> f64 {
         let mut worst: f64 = 0.0;
         let mut state = 0x1234_5678_9abc_def1u64;
         for round in 0..200_000 {
@@ -137,15 +279,55 @@ mod tests {
                 let width = [1.0, 7.0, 100.0, 2e5][round % 4];
                 (2.0 * u - 1.0) * width
             });
-            let (s, c) = WideF64x4(wide::f64x4::from(xs)).simd_sin_cos_of();
+            let (s, c) = sin_cos(xs);
             for (k, &x) in xs.iter().enumerate() {
                 let (es, ec) = x.sin_cos();
-                worst = worst
-                    .max(ulps(s.extract(k), es))
-                    .max(ulps(c.extract(k), ec));
+                worst = worst.max(ulps(s[k], es)).max(ulps(c[k], ec));
             }
         }
+        worst
+    }
+
+    #[test]
+    fn lanes_sin_cos_within_two_ulp_of_std() {
+        let worst = worst_ulps(|xs| {
+            let (s, c) = WideF64x4(wide::f64x4::from(xs)).simd_sin_cos_of();
+            (s.0.to_array(), c.0.to_array())
+        });
         assert!(worst <= 2.0, "worst {worst} ulp");
+    }
+
+    /// The plain-array lanes, fused where this CPU has FMA (and through the
+    /// unfused kernel in either case).
+    #[test]
+    fn auto_lanes_sin_cos_within_two_ulp_of_std() {
+        use simba::simd::{AutoF64x4, AutoF64x8, AutoSimd};
+        let four = worst_ulps(|xs| {
+            let (s, c) = AutoF64x4::from(xs).simd_sin_cos_of();
+            (s.0, c.0)
+        });
+        let eight = worst_ulps(|xs| {
+            let x = AutoSimd(core::array::from_fn(|k| {
+                xs[k % 4] * if k < 4 { 1.0 } else { -1.0 }
+            }));
+            let (s, c): (AutoF64x8, AutoF64x8) = x.simd_sin_cos_of();
+            for k in 0..4 {
+                assert_eq!(s.0[k + 4], -s.0[k], "sin is odd");
+                assert_eq!(c.0[k + 4], c.0[k], "cos is even");
+            }
+            (
+                core::array::from_fn(|k| s.0[k]),
+                core::array::from_fn(|k| c.0[k]),
+            )
+        });
+        let unfused = worst_ulps(|xs| {
+            let (s, c) = lanes_sin_cos(AutoF64x4::from(xs), &REDUCTION_F64);
+            (s.0, c.0)
+        });
+        assert!(
+            four <= 2.0 && eight <= 2.0 && unfused <= 2.0,
+            "worst {four}, {eight}, {unfused} ulp"
+        );
     }
 
     #[test]
