@@ -234,29 +234,24 @@ mod x86 {
         lanes_sin_cos(x, &REDUCTION_F64)
     }
 
-    impl SimdReal for AutoF64x4 {
-        #[inline(always)]
-        fn simd_sin_cos_of(self) -> (Self, Self) {
-            if has_fma() {
-                // SAFETY: the CPU has FMA.
-                unsafe { sin_cos_x4(self) }
-            } else {
-                unfused(self)
+    /// `impl SimdReal` for plain-array lanes with `fused` as their FMA kernel.
+    macro_rules! fused_or_not {
+        ($($lanes:ty: $fused:ident),*) => {$(
+            impl SimdReal for $lanes {
+                #[inline(always)]
+                fn simd_sin_cos_of(self) -> (Self, Self) {
+                    if has_fma() {
+                        // SAFETY: the CPU has FMA.
+                        unsafe { $fused(self) }
+                    } else {
+                        unfused(self)
+                    }
+                }
             }
-        }
+        )*};
     }
 
-    impl SimdReal for AutoF64x8 {
-        #[inline(always)]
-        fn simd_sin_cos_of(self) -> (Self, Self) {
-            if has_fma() {
-                // SAFETY: the CPU has FMA.
-                unsafe { sin_cos_x8(self) }
-            } else {
-                unfused(self)
-            }
-        }
-    }
+    fused_or_not!(AutoF64x4: sin_cos_x4, AutoF64x8: sin_cos_x8);
 }
 
 #[cfg(test)]
