@@ -182,7 +182,17 @@ impl BatchLanes for simba::simd::AutoF64x8 {
     #[inline(always)]
     unsafe fn transpose(block: [Self; 4], mut row: impl FnMut(usize, [f64; 4])) {
         // Lanes 0..4 and 4..8 as two 4 x 4 transposes.
-        let half = |start: usize| block.map(|lanes| core::array::from_fn(|k| lanes.0[start + k]));
+        // Written out: `core::array::from_fn` and `<[_; N]>::map` may stay
+        // out of line, compiled without the kernel's features.
+        let half = |s: usize| {
+            let lane = |v: &Self| [v.0[s], v.0[s + 1], v.0[s + 2], v.0[s + 3]];
+            [
+                lane(&block[0]),
+                lane(&block[1]),
+                lane(&block[2]),
+                lane(&block[3]),
+            ]
+        };
         // SAFETY: the caller's CPU has AVX (AVX-512F implies it).
         let rows = unsafe { [transpose_avx(half(0)), transpose_avx(half(4))] };
         for (k, lanes) in rows.into_iter().flatten().enumerate() {
@@ -199,12 +209,13 @@ impl BatchLanes for simba::simd::AutoF64x8 {
                 transpose_avx([row(4), row(5), row(6), row(7)]),
             ]
         };
-        [0, 1, 2, 3].map(|e| {
+        let entry = |e: usize| {
             let (low, high) = (low[e], high[e]);
             simba::simd::AutoSimd([
                 low[0], low[1], low[2], low[3], high[0], high[1], high[2], high[3],
             ])
-        })
+        };
+        [entry(0), entry(1), entry(2), entry(3)]
     }
 }
 

@@ -202,30 +202,6 @@ mod x86 {
         })
     }
 
-    /// sin and cos of eight lanes with FMA, as two halves of four.
-    ///
-    /// # Safety
-    /// The CPU has FMA.
-    #[target_feature(enable = "avx,fma")]
-    #[inline]
-    unsafe fn sin_cos_x8(x: AutoF64x8) -> (AutoF64x8, AutoF64x8) {
-        lanes_sin_cos_with(x, &REDUCTION_F64, |a, b, c| {
-            let half = |v: &AutoF64x8, start: usize| -> [f64; 4] {
-                core::array::from_fn(|k| v.0[start + k])
-            };
-            // SAFETY: the caller's CPU has FMA.
-            let [low, high] = [0, 4]
-                .map(|start| unsafe { fused(half(&a, start), half(&b, start), half(&c, start)) });
-            AutoSimd(core::array::from_fn(|k| {
-                if k < 4 {
-                    low[k]
-                } else {
-                    high[k - 4]
-                }
-            }))
-        })
-    }
-
     /// Without FMA: kept out of line, so that the kernels, which run only
     /// where the CPU has FMA, stay small.
     #[cold]
@@ -234,7 +210,7 @@ mod x86 {
         lanes_sin_cos(x, &REDUCTION_F64)
     }
 
-    /// `impl SimdReal` for plain-array lanes with `fused` as their FMA kernel.
+    /// `impl SimdReal` for plain-array lanes with `$fused` as their FMA kernel.
     macro_rules! fused_or_not {
         ($($lanes:ty: $fused:ident),*) => {$(
             impl SimdReal for $lanes {
@@ -251,7 +227,16 @@ mod x86 {
         )*};
     }
 
-    fused_or_not!(AutoF64x4: sin_cos_x4, AutoF64x8: sin_cos_x8);
+    fused_or_not!(AutoF64x4: sin_cos_x4);
+
+    // Eight lanes stay unfused: two halves of four with FMA were not inlined
+    // into the AVX-512 kernel, which then ran 5x slower (timed).
+    impl SimdReal for AutoF64x8 {
+        #[inline(always)]
+        fn simd_sin_cos_of(self) -> (Self, Self) {
+            lanes_sin_cos(self, &REDUCTION_F64)
+        }
+    }
 }
 
 #[cfg(test)]
