@@ -147,8 +147,9 @@ lanes_sin_cos_impls!(REDUCTION_F64: AutoF64x4, AutoF64x8);
 lanes_sin_cos_impls!(REDUCTION_F32: WideF32x4, WideF32x8, AutoF32x8, AutoF32x16);
 
 /// The plain-array `f64` lanes on x86, which the batch API's AVX2 and
-/// AVX-512 kernels compute in: the polynomials with FMA when the CPU has it
-/// (asked once, then one cached test per call), else as elsewhere.
+/// AVX-512 kernels compute in: `AutoF64x4`'s polynomials with FMA when the
+/// CPU has it (asked once, then one cached test per call), else as
+/// elsewhere; `AutoF64x8` as elsewhere.
 #[cfg(any(target_arch = "x86", target_arch = "x86_64"))]
 mod x86 {
     use simba::simd::{AutoF64x4, AutoF64x8, AutoSimd};
