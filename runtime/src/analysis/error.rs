@@ -149,7 +149,8 @@ impl fmt::Display for JacobianError {
 
 impl core::error::Error for JacobianError {}
 
-/// Why [`solve_ik`](crate::solve_ik) could not start: its input is invalid.
+/// Why [`solve_ik`](crate::solve_ik) (or `DynChain::solve_ik`) could not
+/// start: its input is invalid.
 /// (Not converging is not an error: see [`IkStatus`](crate::IkStatus).)
 ///
 /// # Example
@@ -176,6 +177,15 @@ pub enum IkError {
         index: usize,
         /// The value found.
         value: f64,
+    },
+    /// The initial guess has not one value per joint (only a
+    /// [`DynChain`](crate::DynChain)'s, whose joint count is known at run
+    /// time, can).
+    InitialGuessLength {
+        /// The degrees of freedom, `dof()`.
+        expected: usize,
+        /// The values given.
+        found: usize,
     },
     /// [`Chain::joint_limits`](crate::Chain::joint_limits) gave limits that are NaN or not ordered.
     InvalidLimits {
@@ -219,6 +229,13 @@ impl PartialEq for IkError {
                 },
             ) => index == i && same(lower, l) && same(upper, u),
             (
+                IkError::InitialGuessLength { expected, found },
+                IkError::InitialGuessLength {
+                    expected: e,
+                    found: f,
+                },
+            ) => expected == e && found == f,
+            (
                 IkError::InvalidOption { name, value },
                 IkError::InvalidOption { name: n, value: v },
             ) => name == n && same(value, v),
@@ -235,6 +252,10 @@ impl fmt::Display for IkError {
                 f,
                 "initial guess entry {index} (joint {}) must be finite, found {value}",
                 index + 1
+            ),
+            IkError::InitialGuessLength { expected, found } => write!(
+                f,
+                "initial guess has {found} values, expected {expected} (one per degree of freedom)"
             ),
             IkError::InvalidLimits {
                 index,
