@@ -6,7 +6,10 @@
 //! - UR5 and Panda: g_e and J^s from the generated code, the `PoeChain`
 //!   and the `DynChain` of the same robot;
 //! - G1 (29 joints, five frames): every frame's pose from the generated
-//!   code, the `PoeTree` and the `DynTree`.
+//!   code, the `PoeTree` and the `DynTree`;
+//! - UR5 and Panda: pose IK (`solve_ik` on the `PoeChain`,
+//!   `DynChain::solve_ik`; the same solver, the same answers) on 64 of those
+//!   configurations' poses, each solved from the next configuration.
 //!
 //! Times on a loaded machine are not final: compare instruction counts
 //! (`examples/evaluator_instructions.rs` under callgrind).
@@ -14,7 +17,7 @@
 use std::hint::black_box;
 
 use criterion::{Criterion, Throughput};
-use screwgen::{Chain, DynChain, DynTree, PoeChain, PoeTree, Tree};
+use screwgen::{solve_ik, Chain, DynChain, DynTree, IkOptions, PoeChain, PoeTree, Tree};
 use screwgen_robots::{Panda, Ur5, G1};
 
 #[path = "../tests/support/mod.rs"]
@@ -22,6 +25,9 @@ mod support;
 use support::Sampler;
 
 const BATCH: usize = 1024;
+
+/// How many of the configurations' poses the IK group solves.
+const IK_TARGETS: usize = 64;
 
 fn configurations<const N: usize>(limits: &[Option<[f64; 2]>; N]) -> Vec<[f64; N]> {
     let mut rng = Sampler::new(0x2545_f491_4f6c_dd1d);
@@ -78,6 +84,31 @@ fn chain<C: Chain<N, Scalar = f64>, const N: usize>(
         b.iter(|| {
             for theta in &inputs {
                 black_box(dynamic.spatial_jacobian(black_box(theta)));
+            }
+        })
+    });
+    group.finish();
+
+    // Targets and guesses: pose k from configuration k + 1.
+    let targets: Vec<_> = inputs[..IK_TARGETS]
+        .iter()
+        .map(|theta| fixed.forward_kinematics(theta))
+        .collect();
+    let guesses = &inputs[1..=IK_TARGETS];
+    let options = IkOptions::default();
+    let mut group = c.benchmark_group(format!("{name}/ik"));
+    group.throughput(Throughput::Elements(IK_TARGETS as u64));
+    group.bench_function("PoeChain/solve_ik", |b| {
+        b.iter(|| {
+            for (target, guess) in targets.iter().zip(guesses) {
+                black_box(solve_ik(&fixed, black_box(target), guess, &options).ok());
+            }
+        })
+    });
+    group.bench_function("DynChain/solve_ik", |b| {
+        b.iter(|| {
+            for (target, guess) in targets.iter().zip(guesses) {
+                black_box(dynamic.solve_ik(black_box(target), guess, &options).ok());
             }
         })
     });
