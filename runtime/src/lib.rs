@@ -144,6 +144,10 @@ pub mod __private {
     pub use crate::analysis::analytic_ik::classes::{
         holding_joint, spherical_wrist, three_parallel, with_held_joint, Shoulder,
     };
+    pub use crate::analysis::analytic_ik::kernels::{
+        DistanceConstants, ElbowConstants, HeightConstants, ShoulderConstants,
+        SphericalWristConstants, ThreeParallelConstants, Turned,
+    };
     pub use crate::analysis::analytic_ik::solutions::IkSolutions;
     pub use crate::analysis::analytic_ik::AnalyticIk;
     pub use crate::chain::chain_trait::{Chain, PoseAndJacobians};

@@ -2,6 +2,7 @@
 //!
 //! Imports nothing from the other layers.
 
+pub(crate) mod atan;
 #[cfg(feature = "simd")]
 pub(crate) mod lane_trig;
 pub(crate) mod real;

@@ -10,6 +10,22 @@
 pub trait Real: nalgebra::RealField + Copy {
     /// `(sin x, cos x)`.
     fn sin_cos_of(self) -> (Self, Self);
+
+    /// atan2(self, x): the angle of the point (x, self) in [−π, π]. For
+    /// `f64` screwgen's table kernel (within 2 ulp of `f64::atan2`, tested,
+    /// about a quarter of glibc's instructions); otherwise nalgebra's `atan2`.
+    ///
+    /// # Example
+    ///
+    /// ```
+    /// use screwgen::Real;
+    ///
+    /// assert!((1.0f64.atan2_of(-1.0) - 0.75 * core::f64::consts::PI).abs() < 1e-15);
+    /// ```
+    #[inline(always)]
+    fn atan2_of(self, x: Self) -> Self {
+        nalgebra::RealField::atan2(self, x)
+    }
 }
 
 impl Real for f64 {
@@ -18,6 +34,11 @@ impl Real for f64 {
     #[inline(always)]
     fn sin_cos_of(self) -> (Self, Self) {
         crate::scalar::trig::sin_cos(self)
+    }
+
+    #[inline(always)]
+    fn atan2_of(self, x: Self) -> Self {
+        crate::scalar::atan::atan2(self, x)
     }
 }
 

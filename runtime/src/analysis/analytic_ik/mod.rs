@@ -2,6 +2,7 @@
 //! set, the class solvers the derive calls, and the [`AnalyticIk`] trait.
 
 pub(crate) mod classes;
+pub(crate) mod kernels;
 pub(crate) mod solutions;
 pub(crate) mod subproblems;
 

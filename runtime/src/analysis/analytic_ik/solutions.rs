@@ -145,6 +145,34 @@ impl<T: Real, const N: usize> IkSolutions<T, N> {
         self.count += 1;
     }
 
+    /// Adds a solution whose revolute angles are already within [−π, π]
+    /// (−π is moved to π); exact solutions are kept before the
+    /// least-squares ones. A full set ignores the rest.
+    #[inline(always)]
+    pub(crate) fn push_wrapped(&mut self, mut theta: [T; N], exact: bool, branch: Branch) {
+        if self.count == MAX_SOLUTIONS {
+            return;
+        }
+        for (value, revolute) in theta.iter_mut().zip(&self.revolute) {
+            if *revolute && *value <= -T::pi() {
+                *value = far_wrap(*value);
+            }
+        }
+        let mut at = self.count;
+        if exact {
+            while at > 0 && !self.entries[at - 1].exact {
+                self.entries[at] = self.entries[at - 1];
+                at -= 1;
+            }
+        }
+        self.entries[at] = IkSolutionEntry {
+            theta,
+            exact,
+            branch,
+        };
+        self.count += 1;
+    }
+
     /// The number of solutions.
     ///
     /// # Example
@@ -421,6 +449,14 @@ impl<T: Real, const N: usize> IkSolutions<T, N> {
         }
         expanded
     }
+}
+
+/// [`wrap`] out of line: inlined, the compiler evaluates its `round`
+/// speculatively wherever an angle might need it.
+#[cold]
+#[inline(never)]
+pub(crate) fn far_wrap<T: Real>(angle: T) -> T {
+    wrap(angle)
 }
 
 /// An angle wrapped to (−π, π].

@@ -1,0 +1,853 @@
+//! The closed forms of the classes as straight-line kernels over a chain's
+//! constants: what the derive's `analytic_ik` runs.
+//!
+//! Each class has a struct of the numbers its closed form needs that do not
+//! depend on the target ([`ThreeParallelConstants`],
+//! [`SphericalWristConstants`]): axes, points, the home pose folded into
+//! tool-frame vectors, and the parts of the subproblems that are fixed by the
+//! geometry (radii, centre angles and their sines and cosines, the
+//! coefficients of the height equations). The derive computes them at compile
+//! time for a chain of constants and writes them as literals; for a chain
+//! with fields, or with a held joint, `new` computes them at run time from
+//! the joints. The kernels then take the target only.
+//!
+//! Why a kernel over literal constants rather than fully expanded code: the
+//! closed form has loops over the branch roots and tests that decide
+//! exactness; written once here it is read, tested and proved once for every
+//! chain, and the generated code holds only the chain's own numbers. The
+//! kernels are `#[inline]`, so the literals fold into them.
+//!
+//! What makes them cheaper than the generic class solvers in
+//! [`classes`](super::classes) (which stay as the independent oracle):
+//! - the sine and cosine of every solved angle come from the subproblem's own
+//!   algebra (the atan2 arguments, or the addition formulas for
+//!   centre ± half-width), never from a sin/cos call, and no rotation matrix
+//!   is formed: a vector is turned by Rodrigues with the known sine and
+//!   cosine;
+//! - a root pair centre ± δ costs one atan2, and centres fixed by the
+//!   geometry (the wrist's, the elbow's) cost none;
+//! - every angle is produced within (−π, π] (atan2, or one conditional turn),
+//!   so the solution set stores them without a `round`.
+//!
+//! The exactness tests, the tolerances, the branch order and the labels are
+//! those of the generic solvers, term by term.
+
+use nalgebra::{Matrix3, Vector3};
+
+use crate::analysis::analytic_ik::classes::Shoulder;
+use crate::analysis::analytic_ik::solutions::{far_wrap, Branch, IkSolutions};
+use crate::analysis::analytic_ik::subproblems::Tolerances;
+use crate::chain::joint::{Joint, JointKind};
+use crate::geometry::se3::Se3;
+use crate::scalar::real::{constant, Real};
+
+/// A vector turned about a fixed axis by an angle θ, as
+/// `fixed + cos θ · cosine + sin θ · sine`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Turned<T: Real> {
+    /// The part that does not turn (with any fixed offset added).
+    pub fixed: Vector3<T>,
+    /// The coefficient of cos θ.
+    pub cosine: Vector3<T>,
+    /// The coefficient of sin θ.
+    pub sine: Vector3<T>,
+}
+
+impl<T: Real> Turned<T> {
+    /// v turned by +θ (`sign` = 1) or −θ (`sign` = −1) about the unit `axis`,
+    /// then mapped by `map`, plus `offset`.
+    fn of(
+        axis: &Vector3<T>,
+        v: &Vector3<T>,
+        sign: T,
+        map: &Matrix3<T>,
+        offset: &Vector3<T>,
+    ) -> Self {
+        let along = axis * axis.dot(v);
+        Self {
+            fixed: map * along + offset,
+            cosine: map * (v - along),
+            sine: map * axis.cross(v) * sign,
+        }
+    }
+
+    #[inline(always)]
+    fn at(&self, sin: T, cos: T) -> Vector3<T> {
+        self.fixed + self.cosine * cos + self.sine * sin
+    }
+}
+
+/// v turned about the unit `axis` by the angle whose sine and cosine are given.
+#[inline(always)]
+fn turn<T: Real>(axis: &Vector3<T>, sin: T, cos: T, v: &Vector3<T>) -> Vector3<T> {
+    v * cos + axis.cross(v) * sin + axis * (axis.dot(v) * (T::one() - cos))
+}
+
+/// An angle within (−3π, 3π] moved into (−π, π] (the generic wrap otherwise).
+#[inline(always)]
+fn wrapped<T: Real>(angle: T) -> T {
+    let (pi, turn): (T, T) = (T::pi(), constant(core::f64::consts::TAU));
+    let once = if angle > pi {
+        angle - turn
+    } else if angle <= -pi {
+        angle + turn
+    } else {
+        angle
+    };
+    if once > pi || once <= -pi {
+        far_wrap(angle)
+    } else {
+        once
+    }
+}
+
+/// Up to two roots of a one-angle subproblem with their sines and cosines:
+/// `angle[..count]`, the `+` root first.
+#[derive(Clone, Copy, Debug)]
+struct Roots<T> {
+    angle: [T; 2],
+    sin: [T; 2],
+    cos: [T; 2],
+    count: usize,
+    exact: bool,
+}
+
+impl<T: Real> Roots<T> {
+    fn one(angle: T, sin: T, cos: T, exact: bool) -> Self {
+        Self {
+            angle: [angle; 2],
+            sin: [sin; 2],
+            cos: [cos; 2],
+            count: 1,
+            exact,
+        }
+    }
+
+    /// (θ, sin θ, cos θ, branch) of each root.
+    #[inline(always)]
+    fn iter(&self) -> impl Iterator<Item = (T, T, T, i8)> + '_ {
+        let signs: [i8; 2] = if self.count == 2 { [1, -1] } else { [0, 0] };
+        (0..self.count).map(move |i| (self.angle[i], self.sin[i], self.cos[i], signs[i]))
+    }
+
+    /// The roots of −θ.
+    #[inline(always)]
+    fn negated(mut self) -> Self {
+        for i in 0..2 {
+            self.angle[i] = wrapped(-self.angle[i]);
+            self.sin[i] = -self.sin[i];
+        }
+        self
+    }
+}
+
+/// The roots θ = centre ± δ of cos(θ − centre) = `cosine`, given the centre
+/// with its sine and cosine (the generic `cosine_roots`).
+#[inline(always)]
+fn cosine_roots<T: Real>(
+    centre: T,
+    centre_sin: T,
+    centre_cos: T,
+    cosine: T,
+    tolerances: &Tolerances<T>,
+) -> Roots<T> {
+    let one = T::one();
+    if cosine.abs() > one {
+        return if cosine > T::zero() {
+            Roots::one(centre, centre_sin, centre_cos, false)
+        } else {
+            Roots::one(wrapped(centre + T::pi()), -centre_sin, -centre_cos, false)
+        };
+    }
+    let sine = (one - cosine * cosine).sqrt();
+    let half_width = sine.atan2_of(cosine);
+    Roots {
+        angle: [wrapped(centre + half_width), wrapped(centre - half_width)],
+        sin: [
+            centre_sin * cosine + centre_cos * sine,
+            centre_sin * cosine - centre_cos * sine,
+        ],
+        cos: [
+            centre_cos * cosine - centre_sin * sine,
+            centre_cos * cosine + centre_sin * sine,
+        ],
+        count: 2,
+        exact: sine > tolerances.singular,
+    }
+}
+
+/// Subproblem 1, θ with rotate(k, θ, p) = q: (θ, sin θ, cos θ, exact), with
+/// the generic solver's tests.
+#[inline(always)]
+fn rotation_to_point<T: Real>(
+    axis: &Vector3<T>,
+    p: &Vector3<T>,
+    q: &Vector3<T>,
+    tolerances: &Tolerances<T>,
+) -> (T, T, T, bool) {
+    let (p_along, q_along) = (axis.dot(p), axis.dot(q));
+    let (p_perp, q_perp) = (p - axis * p_along, q - axis * q_along);
+    let y = axis.dot(&p_perp.cross(&q_perp));
+    let x = p_perp.dot(&q_perp);
+    let scale = p.norm_squared().max(q.norm_squared()).sqrt();
+    let (p_radius, q_radius) = (p_perp.norm(), q_perp.norm());
+    let exact = p_radius > tolerances.singular * scale
+        && (p_radius - q_radius).abs() <= tolerances.reach * scale
+        && (p_along - q_along).abs() <= tolerances.reach * scale;
+    let length = (x * x + y * y).sqrt();
+    let (sin, cos) = if length > T::zero() {
+        (y / length, x / length)
+    } else {
+        (T::zero(), T::one())
+    };
+    (y.atan2_of(x), sin, cos, exact)
+}
+
+/// The fixed part of subproblem 4 for one axis, one vector and one
+/// direction: d · rotate(k, θ, p) = cos θ · `cosine` + sin θ · `sine` + `fixed`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct HeightConstants<T: Real> {
+    /// The coefficient of cos θ.
+    pub cosine: T,
+    /// The coefficient of sin θ.
+    pub sine: T,
+    /// The part that does not turn.
+    pub fixed: T,
+    /// |p|, for the tolerance's scale.
+    pub length: T,
+    /// hypot(cosine, sine).
+    pub amplitude: T,
+    /// atan2(sine, cosine).
+    pub centre: T,
+}
+
+impl<T: Real> HeightConstants<T> {
+    fn new(axis: &Vector3<T>, p: &Vector3<T>, direction: &Vector3<T>) -> Self {
+        let p_perp = p - axis * axis.dot(p);
+        let cosine = direction.dot(&p_perp);
+        let sine = direction.dot(&axis.cross(&p_perp));
+        Self {
+            cosine,
+            sine,
+            fixed: direction.dot(&(p - p_perp)),
+            length: p.norm(),
+            amplitude: cosine.hypot(sine),
+            centre: sine.atan2_of(cosine),
+        }
+    }
+
+    /// θ with the height `height` (the generic `rotation_to_height`).
+    #[inline(always)]
+    fn roots(&self, height: T, tolerances: &Tolerances<T>) -> Roots<T> {
+        let scale = self.length.max(height.abs());
+        if self.amplitude <= tolerances.singular * scale {
+            return Roots::one(T::zero(), T::zero(), T::one(), false);
+        }
+        let (sin, cos) = (self.sine / self.amplitude, self.cosine / self.amplitude);
+        cosine_roots(
+            self.centre,
+            sin,
+            cos,
+            (height - self.fixed) / self.amplitude,
+            tolerances,
+        )
+    }
+}
+
+/// The fixed part of subproblem 3 for one axis and two vectors p, q:
+/// θ with |rotate(k, θ, p) − q| = d.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct DistanceConstants<T: Real> {
+    /// max(|p|, |q|).
+    pub length: T,
+    /// |p⊥| |q⊥|.
+    pub radii: T,
+    /// |p⊥|² + |q⊥|² + (k · (p − q))².
+    pub squares: T,
+    /// The angle from p⊥ to q⊥, with its sine and cosine.
+    pub centre: T,
+    /// sin of the centre.
+    pub centre_sin: T,
+    /// cos of the centre.
+    pub centre_cos: T,
+}
+
+impl<T: Real> DistanceConstants<T> {
+    fn new(axis: &Vector3<T>, p: &Vector3<T>, q: &Vector3<T>) -> Self {
+        let (p_perp, q_perp) = (p - axis * axis.dot(p), q - axis * axis.dot(q));
+        let along = axis.dot(&(p - q));
+        let (p_radius, q_radius) = (p_perp.norm(), q_perp.norm());
+        let (y, x) = (axis.dot(&p_perp.cross(&q_perp)), p_perp.dot(&q_perp));
+        let length = (x * x + y * y).sqrt();
+        let (centre_sin, centre_cos) = if length > T::zero() {
+            (y / length, x / length)
+        } else {
+            (T::zero(), T::one())
+        };
+        Self {
+            length: p.norm().max(q.norm()),
+            radii: p_radius * q_radius,
+            squares: p_radius * p_radius + q_radius * q_radius + along * along,
+            centre: y.atan2_of(x),
+            centre_sin,
+            centre_cos,
+        }
+    }
+
+    /// θ at the squared distance `distance_squared` (the generic
+    /// `rotation_to_distance`).
+    #[inline(always)]
+    fn roots(&self, distance_squared: T, tolerances: &Tolerances<T>) -> Roots<T> {
+        let scale = self.length.max(distance_squared.sqrt());
+        if self.radii <= tolerances.singular * scale * scale {
+            return Roots::one(T::zero(), T::zero(), T::one(), false);
+        }
+        let two: T = constant(2.0);
+        let cosine = (self.squares - distance_squared) / (two * self.radii);
+        cosine_roots(
+            self.centre,
+            self.centre_sin,
+            self.centre_cos,
+            cosine,
+            tolerances,
+        )
+    }
+}
+
+/// The fixed part of the shoulder's subproblem 4: θ1 with
+/// k · exp(−ξ1 θ1) x = k · p for the target point x (the generic
+/// `shoulder_roots`).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ShoulderConstants<T: Real> {
+    /// ω1.
+    pub axis: Vector3<T>,
+    /// q1.
+    pub point: Vector3<T>,
+    /// k − (k · ω1) ω1: the cos coefficient is this · (x − q1).
+    pub cosine: Vector3<T>,
+    /// k × ω1: the sin coefficient is this · (x − q1).
+    pub sine: Vector3<T>,
+    /// k · ω1.
+    pub tilt: T,
+    /// k · (p − q1).
+    pub height: T,
+}
+
+impl<T: Real> ShoulderConstants<T> {
+    fn new(first: &Joint<T>, direction: &Vector3<T>, point: &Vector3<T>) -> Self {
+        let tilt = direction.dot(&first.axis);
+        Self {
+            axis: first.axis,
+            point: first.point,
+            cosine: direction - first.axis * tilt,
+            sine: direction.cross(&first.axis),
+            tilt,
+            height: direction.dot(&(point - first.point)),
+        }
+    }
+
+    #[inline(always)]
+    fn roots(&self, target_point: &Vector3<T>, tolerances: &Tolerances<T>) -> Roots<T> {
+        let v = target_point - self.point;
+        let (cosine, sine) = (self.cosine.dot(&v), self.sine.dot(&v));
+        let amplitude = cosine.hypot(sine);
+        let scale = v.norm().max(self.height.abs());
+        if amplitude <= tolerances.singular * scale {
+            return Roots::one(T::zero(), T::zero(), T::one(), false);
+        }
+        let fixed = self.tilt * self.axis.dot(&v);
+        let (centre_sin, centre_cos) = (sine / amplitude, cosine / amplitude);
+        cosine_roots(
+            sine.atan2_of(cosine),
+            centre_sin,
+            centre_cos,
+            (self.height - fixed) / amplitude,
+            tolerances,
+        )
+        .negated()
+    }
+}
+
+/// A unit vector perpendicular to the unit `axis` (the generic solvers' probe).
+fn perpendicular_to<T: Real>(axis: &Vector3<T>) -> Vector3<T> {
+    let (x, y, z) = (axis.x.abs(), axis.y.abs(), axis.z.abs());
+    let other = if x <= y && x <= z {
+        Vector3::x()
+    } else if y <= z {
+        Vector3::y()
+    } else {
+        Vector3::z()
+    };
+    axis.cross(&other).normalize()
+}
+
+/// Where two (meeting) axes come closest: the midpoint of their common
+/// perpendicular.
+fn meeting_point<T: Real>(first: &Joint<T>, second: &Joint<T>) -> Vector3<T> {
+    let (u, v, w) = (first.axis, second.axis, first.point - second.point);
+    let (b, d, e) = (u.dot(&v), u.dot(&w), v.dot(&w));
+    let denominator = T::one() - b * b;
+    let s = (b * e - d) / denominator;
+    let t = (e - b * d) / denominator;
+    (first.point + u * s + second.point + v * t) * constant::<T>(0.5)
+}
+
+/// The constants of the three-parallel class (axes 2, 3, 4 parallel to k,
+/// axes 5 and 6 meeting at p56, all revolute). Vectors named `tool_*` are
+/// in the home tool frame: R0ᵀ (v − t0) for points, R0ᵀ v for directions,
+/// so that R v + t = R_d v_tool + t_d for g = g_d g0⁻¹.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ThreeParallelConstants<T: Real> {
+    /// θ1 from the height of p56 along k.
+    pub shoulder: ShoulderConstants<T>,
+    /// p56 in the tool frame.
+    pub tool_wrist_point: Vector3<T>,
+    /// ω6 in the tool frame.
+    pub tool_last_axis: Vector3<T>,
+    /// R1 k, turned by θ1.
+    pub lifted: Turned<T>,
+    /// θ5 from k · R5 ω6 = k · R1ᵀ R ω6.
+    pub wrist: HeightConstants<T>,
+    /// R0ᵀ R5ᵀ k, turned by θ5.
+    pub tool_back_direction: Turned<T>,
+    /// The probe ⊥ k that θ2 + θ3 + θ4 turns.
+    pub probe: Vector3<T>,
+    /// R0ᵀ R5ᵀ probe, turned by θ5.
+    pub tool_back_probe: Turned<T>,
+    /// R0ᵀ (q6 − t0).
+    pub tool_last_point: Vector3<T>,
+    /// R0ᵀ (q5 − q6 + R5ᵀ (q4 − q5)), turned by θ5.
+    pub tool_back_elbow: Turned<T>,
+    /// q1 − q2.
+    pub first_to_second: Vector3<T>,
+    /// θ3 from the distance of the placed point of axis 4 from axis 2.
+    pub elbow: DistanceConstants<T>,
+    /// q3 − q2 + rotate(ω3, θ3, q4 − q3), turned by θ3.
+    pub moved: Turned<T>,
+    /// k = ω2.
+    pub direction: Vector3<T>,
+    /// k · ω3 (±1).
+    pub sign3: T,
+    /// k · ω4 (±1).
+    pub sign4: T,
+}
+
+impl<T: Real> ThreeParallelConstants<T> {
+    /// The constants of a chain in the class.
+    #[inline(always)]
+    pub fn new(joints: &[Joint<T>; 6], home_pose: &Se3<T>) -> Self {
+        let [j1, j2, j3, j4, j5, j6] = joints;
+        let one = T::one();
+        let identity = Matrix3::identity();
+        let zero = Vector3::zeros();
+        let direction = j2.axis;
+        let to_tool = home_pose.rotation.transpose();
+        let wrist_point = meeting_point(j5, j6);
+        let probe = perpendicular_to(&direction);
+        Self {
+            shoulder: ShoulderConstants::new(j1, &direction, &wrist_point),
+            tool_wrist_point: to_tool * (wrist_point - home_pose.translation),
+            tool_last_axis: to_tool * j6.axis,
+            lifted: Turned::of(&j1.axis, &direction, one, &identity, &zero),
+            wrist: HeightConstants::new(&j5.axis, &j6.axis, &direction),
+            tool_back_direction: Turned::of(&j5.axis, &direction, -one, &to_tool, &zero),
+            probe,
+            tool_back_probe: Turned::of(&j5.axis, &probe, -one, &to_tool, &zero),
+            tool_last_point: to_tool * (j6.point - home_pose.translation),
+            tool_back_elbow: Turned::of(
+                &j5.axis,
+                &(j4.point - j5.point),
+                -one,
+                &to_tool,
+                &(to_tool * (j5.point - j6.point)),
+            ),
+            first_to_second: j1.point - j2.point,
+            elbow: DistanceConstants::new(&j3.axis, &(j4.point - j3.point), &(j2.point - j3.point)),
+            moved: Turned::of(
+                &j3.axis,
+                &(j4.point - j3.point),
+                one,
+                &identity,
+                &(j3.point - j2.point),
+            ),
+            direction,
+            sign3: direction.dot(&j3.axis).signum(),
+            sign4: direction.dot(&j4.axis).signum(),
+        }
+    }
+
+    /// Every solution for the tool pose `target` (the same set, order,
+    /// flags and labels as [`three_parallel`](super::classes::three_parallel)).
+    #[inline]
+    pub fn solve(&self, target: &Se3<T>) -> IkSolutions<T, 6> {
+        let tolerances = Tolerances::of_scalar();
+        let mut solutions = IkSolutions::empty([true; 6]);
+        let (rotation, translation) = (&target.rotation, &target.translation);
+        let target_point = rotation * self.tool_wrist_point + translation;
+        let last_axis = rotation * self.tool_last_axis;
+        let first_axis = &self.shoulder.axis;
+        let shoulders = self.shoulder.roots(&target_point, &tolerances);
+        for (theta1, sin1, cos1, shoulder) in shoulders.iter() {
+            let lifted = self.lifted.at(sin1, cos1);
+            let wrists = self.wrist.roots(lifted.dot(&last_axis), &tolerances);
+            // R_dᵀ R1 k: the direction θ6 turns onto R0ᵀ R5ᵀ k.
+            let tool_lifted = rotation.tr_mul(&lifted);
+            for (theta5, sin5, cos5, wrist) in wrists.iter() {
+                let (theta6, sin6, cos6, exact6) = rotation_to_point(
+                    &self.tool_last_axis,
+                    &tool_lifted,
+                    &self.tool_back_direction.at(sin5, cos5),
+                    &tolerances,
+                );
+                let back = |v: Vector3<T>| turn(&self.tool_last_axis, -sin6, cos6, &v);
+                // R1ᵀ R R6ᵀ R5ᵀ probe: θ2 + θ3 + θ4 turns the probe onto it.
+                let turned_probe = turn(
+                    first_axis,
+                    -sin1,
+                    cos1,
+                    &(rotation * back(self.tool_back_probe.at(sin5, cos5))),
+                );
+                let (theta234, _, _, exact234) =
+                    rotation_to_point(&self.direction, &self.probe, &turned_probe, &tolerances);
+                // Where exp(ξ2 θ2) exp(ξ3 θ3) puts the point q4 of axis 4, from q2.
+                let placed = self.first_to_second
+                    + turn(
+                        first_axis,
+                        -sin1,
+                        cos1,
+                        &(rotation
+                            * (self.tool_last_point + back(self.tool_back_elbow.at(sin5, cos5)))
+                            + translation
+                            - self.shoulder.point),
+                    );
+                let elbows = self.elbow.roots(placed.norm_squared(), &tolerances);
+                for (theta3, sin3, cos3, elbow) in elbows.iter() {
+                    let (theta2, _, _, exact2) = rotation_to_point(
+                        &self.direction,
+                        &self.moved.at(sin3, cos3),
+                        &placed,
+                        &tolerances,
+                    );
+                    let theta4 = wrapped(self.sign4 * (theta234 - theta2 - self.sign3 * theta3));
+                    let exact = shoulders.exact
+                        && wrists.exact
+                        && exact6
+                        && exact234
+                        && elbows.exact
+                        && exact2;
+                    solutions.push_wrapped(
+                        [theta1, theta2, theta3, theta4, theta5, theta6],
+                        exact,
+                        Branch {
+                            shoulder,
+                            elbow,
+                            wrist,
+                        },
+                    );
+                }
+            }
+        }
+        solutions
+    }
+}
+
+/// How joint 3 of a spherical-wrist arm moves the wrist centre.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum ElbowConstants<T: Real> {
+    /// A revolute joint 3: the distance subproblem, and the wrist centre
+    /// relative to the shoulder point (q2 for the parallel shoulder) turned
+    /// by θ3.
+    Revolute {
+        /// θ3 from the distance of the wrist centre from the shoulder point.
+        distance: DistanceConstants<T>,
+        /// The wrist centre moved by θ3, from the shoulder point.
+        moved: Turned<T>,
+    },
+    /// A prismatic joint 3 along `direction`: the slide to a distance.
+    Prismatic {
+        /// v3.
+        direction: Vector3<T>,
+        /// p_w − the shoulder point.
+        offset: Vector3<T>,
+        /// v3 · offset.
+        half_b: T,
+        /// |offset|².
+        offset_squared: T,
+    },
+}
+
+/// The constants of the spherical-wrist classes (axes 4, 5, 6 meeting at
+/// the wrist centre p_w, revolute), placed by the shoulder joints 1 to 3.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SphericalWristConstants<T: Real> {
+    /// ω1 to ω6.
+    pub axes: [Vector3<T>; 6],
+    /// Joint 3 revolute.
+    pub revolute3: bool,
+    /// p_w in the tool frame.
+    pub tool_wrist_point: Vector3<T>,
+    /// The shoulder point: where axes 1 and 2 meet, or q2 (parallel shoulder).
+    pub shoulder_point: Vector3<T>,
+    /// θ1 from the height along ω2 (parallel shoulder only).
+    pub shoulder: Option<ShoulderConstants<T>>,
+    /// How joint 3 moves the wrist centre.
+    pub elbow: ElbowConstants<T>,
+    /// ω6 in the tool frame.
+    pub tool_last_axis: Vector3<T>,
+    /// The probe ⊥ ω6 that θ6 turns.
+    pub probe: Vector3<T>,
+    /// The probe in the tool frame.
+    pub tool_probe: Vector3<T>,
+}
+
+impl<T: Real> SphericalWristConstants<T> {
+    /// The constants of a chain in the class with this `shoulder`.
+    #[inline(always)]
+    pub fn new(joints: &[Joint<T>; 6], home_pose: &Se3<T>, shoulder: Shoulder) -> Self {
+        let [j1, j2, j3, ..] = joints;
+        let to_tool = home_pose.rotation.transpose();
+        let wrist_point = meeting_point(&joints[3], &joints[4]);
+        let (shoulder_point, shoulder_constants) = match shoulder {
+            Shoulder::Intersecting => (meeting_point(j1, j2), None),
+            Shoulder::ParallelElbow => (
+                j2.point,
+                Some(ShoulderConstants::new(j1, &j2.axis, &wrist_point)),
+            ),
+        };
+        let revolute3 = matches!(j3.kind, JointKind::Revolute);
+        let elbow = if revolute3 {
+            ElbowConstants::Revolute {
+                distance: DistanceConstants::new(
+                    &j3.axis,
+                    &(wrist_point - j3.point),
+                    &(shoulder_point - j3.point),
+                ),
+                moved: Turned::of(
+                    &j3.axis,
+                    &(wrist_point - j3.point),
+                    T::one(),
+                    &Matrix3::identity(),
+                    &(j3.point - shoulder_point),
+                ),
+            }
+        } else {
+            let offset = wrist_point - shoulder_point;
+            ElbowConstants::Prismatic {
+                direction: j3.axis,
+                offset,
+                half_b: j3.axis.dot(&offset),
+                offset_squared: offset.norm_squared(),
+            }
+        };
+        let probe = perpendicular_to(&joints[5].axis);
+        Self {
+            axes: core::array::from_fn(|i| joints[i].axis),
+            revolute3,
+            tool_wrist_point: to_tool * (wrist_point - home_pose.translation),
+            shoulder_point,
+            shoulder: shoulder_constants,
+            elbow,
+            tool_last_axis: to_tool * joints[5].axis,
+            probe,
+            tool_probe: to_tool * probe,
+        }
+    }
+
+    /// θ3 at the squared distance of the wrist centre from the shoulder
+    /// point, and the wrist centre moved by it (from the shoulder point).
+    #[inline(always)]
+    fn elbows(&self, distance_squared: T, tolerances: &Tolerances<T>) -> Roots<T> {
+        match &self.elbow {
+            ElbowConstants::Revolute { distance, .. } => {
+                distance.roots(distance_squared, tolerances)
+            }
+            ElbowConstants::Prismatic {
+                half_b,
+                offset_squared,
+                ..
+            } => {
+                let discriminant = *half_b * *half_b - (*offset_squared - distance_squared);
+                let scale = offset_squared.sqrt().max(distance_squared.sqrt());
+                let (zero, one) = (T::zero(), T::one());
+                if discriminant < zero {
+                    return Roots::one(-*half_b, zero, one, false);
+                }
+                let root = discriminant.sqrt();
+                Roots {
+                    angle: [-*half_b + root, -*half_b - root],
+                    sin: [zero; 2],
+                    cos: [one; 2],
+                    count: 2,
+                    exact: root > tolerances.singular * scale,
+                }
+            }
+        }
+    }
+
+    #[inline(always)]
+    fn moved(&self, theta3: T, sin3: T, cos3: T) -> Vector3<T> {
+        match &self.elbow {
+            ElbowConstants::Revolute { moved, .. } => moved.at(sin3, cos3),
+            ElbowConstants::Prismatic {
+                direction, offset, ..
+            } => offset + direction * theta3,
+        }
+    }
+
+    /// Every solution for the tool pose `target` (the same set, order,
+    /// flags and labels as [`spherical_wrist`](super::classes::spherical_wrist)).
+    #[inline]
+    pub fn solve(&self, target: &Se3<T>) -> IkSolutions<T, 6> {
+        let tolerances = Tolerances::of_scalar();
+        let mut revolute = [true; 6];
+        revolute[2] = self.revolute3;
+        let mut solutions = IkSolutions::empty(revolute);
+        let (rotation, translation) = (&target.rotation, &target.translation);
+        let [axis1, axis2, axis3, axis4, axis5, axis6] = &self.axes;
+        let target_point = rotation * self.tool_wrist_point + translation;
+        // (θ1, θ2, θ3, their sines and cosines, exact, shoulder, elbow), up to four.
+        let zero = T::zero();
+        let mut positions = [([zero; 3], [zero; 3], [zero; 3], false, 0i8, 0i8); 4];
+        let mut count = 0;
+        match &self.shoulder {
+            None => {
+                let reach = target_point - self.shoulder_point;
+                let elbows = self.elbows(reach.norm_squared(), &tolerances);
+                for (theta3, sin3, cos3, elbow) in elbows.iter() {
+                    let moved = self.moved(theta3, sin3, cos3);
+                    let (pairs, pair_count, exact) =
+                        two_rotations(axis1, axis2, &moved, &reach, &tolerances);
+                    for (first, second, branch) in &pairs[..pair_count] {
+                        positions[count] = (
+                            [first.0, second.0, theta3],
+                            [first.1, second.1, sin3],
+                            [first.2, second.2, cos3],
+                            exact && elbows.exact,
+                            *branch,
+                            elbow,
+                        );
+                        count += 1;
+                    }
+                }
+            }
+            Some(shoulder) => {
+                let shoulders = shoulder.roots(&target_point, &tolerances);
+                for (theta1, sin1, cos1, branch) in shoulders.iter() {
+                    let placed = shoulder.point
+                        + turn(axis1, -sin1, cos1, &(target_point - shoulder.point))
+                        - self.shoulder_point;
+                    let elbows = self.elbows(placed.norm_squared(), &tolerances);
+                    for (theta3, sin3, cos3, elbow) in elbows.iter() {
+                        let moved = self.moved(theta3, sin3, cos3);
+                        let (theta2, sin2, cos2, exact2) =
+                            rotation_to_point(axis2, &moved, &placed, &tolerances);
+                        positions[count] = (
+                            [theta1, theta2, theta3],
+                            [sin1, sin2, sin3],
+                            [cos1, cos2, cos3],
+                            shoulders.exact && elbows.exact && exact2,
+                            branch,
+                            elbow,
+                        );
+                        count += 1;
+                    }
+                }
+            }
+        }
+        let last_axis = rotation * self.tool_last_axis;
+        let probe = rotation * self.tool_probe;
+        for (theta, sin, cos, position_exact, shoulder, elbow) in &positions[..count] {
+            // (R1 R2 R3)ᵀ v.
+            let back = |v: &Vector3<T>| {
+                let v = turn(axis1, -sin[0], cos[0], v);
+                let v = turn(axis2, -sin[1], cos[1], &v);
+                if self.revolute3 {
+                    turn(axis3, -sin[2], cos[2], &v)
+                } else {
+                    v
+                }
+            };
+            let (wrist_axis, wrist_probe) = (back(&last_axis), back(&probe));
+            let (pairs, pair_count, mut wrist_exact) =
+                two_rotations(axis4, axis5, axis6, &wrist_axis, &tolerances);
+            let mut triples = [(zero, zero, zero, 0i8); 2];
+            for (slot, (fourth, fifth, branch)) in triples.iter_mut().zip(&pairs[..pair_count]) {
+                let rest = turn(
+                    axis5,
+                    -fifth.1,
+                    fifth.2,
+                    &turn(axis4, -fourth.1, fourth.2, &wrist_probe),
+                );
+                let (theta6, _, _, exact6) =
+                    rotation_to_point(axis6, &self.probe, &rest, &tolerances);
+                wrist_exact &= exact6;
+                *slot = (fourth.0, fifth.0, theta6, *branch);
+            }
+            for (theta4, theta5, theta6, wrist_branch) in &triples[..pair_count] {
+                solutions.push_wrapped(
+                    [theta[0], theta[1], theta[2], *theta4, *theta5, *theta6],
+                    *position_exact && wrist_exact,
+                    Branch {
+                        shoulder: *shoulder,
+                        elbow: *elbow,
+                        wrist: *wrist_branch,
+                    },
+                );
+            }
+        }
+        solutions
+    }
+}
+
+/// (θ, sin θ, cos θ) of one angle.
+type Angle<T> = (T, T, T);
+
+/// Up to two (first, second, branch) pairs of subproblem 2, how many, and
+/// whether exact.
+type AnglePairs<T> = ([(Angle<T>, Angle<T>, i8); 2], usize, bool);
+
+/// Subproblem 2 (the generic `two_rotations`): (θ1, θ2) with
+/// rotate(k1, θ1, rotate(k2, θ2, p)) = q, each angle with its sine and cosine.
+#[inline(always)]
+fn two_rotations<T: Real>(
+    first_axis: &Vector3<T>,
+    second_axis: &Vector3<T>,
+    p: &Vector3<T>,
+    q: &Vector3<T>,
+    tolerances: &Tolerances<T>,
+) -> AnglePairs<T> {
+    let cross = first_axis.cross(second_axis);
+    let cosine = first_axis.dot(second_axis);
+    let sine_squared = cross.norm_squared();
+    let (along_first, along_second) = (first_axis.dot(q), second_axis.dot(p));
+    let alpha = (along_first - cosine * along_second) / sine_squared;
+    let beta = (along_second - cosine * along_first) / sine_squared;
+    let two: T = constant(2.0);
+    let (p_norm, q_norm) = (p.norm(), q.norm());
+    let scale = p_norm.max(q_norm);
+    let rest = p.norm_squared() - alpha * alpha - beta * beta - two * alpha * beta * cosine;
+    let gamma_squared = rest / sine_squared;
+    let mut exact = (p_norm - q_norm).abs() <= tolerances.reach * scale;
+    let gamma = if gamma_squared >= T::zero() {
+        gamma_squared.sqrt()
+    } else {
+        exact = false;
+        T::zero()
+    };
+    if gamma * sine_squared.sqrt() <= tolerances.singular * scale {
+        exact = false;
+    }
+    let in_plane = first_axis * alpha + second_axis * beta;
+    let zero = (T::zero(), T::zero(), T::one());
+    let mut pairs = [(zero, zero, 0i8); 2];
+    let count = if gamma > T::zero() { 2 } else { 1 };
+    for (index, sign) in [(0usize, T::one()), (1, -T::one())].into_iter().take(count) {
+        let c = in_plane + cross * (sign * gamma);
+        let (second, sin2, cos2, second_exact) = rotation_to_point(second_axis, p, &c, tolerances);
+        let (first, sin1, cos1, first_exact) = rotation_to_point(first_axis, &c, q, tolerances);
+        exact &= second_exact && first_exact;
+        let branch = if count == 2 { [1, -1][index] } else { 0 };
+        pairs[index] = ((first, sin1, cos1), (second, sin2, cos2), branch);
+    }
+    (pairs, count, exact)
+}
