@@ -581,22 +581,20 @@ fn emit(
             .clone()
             .map(|t| term_tokens(chain, &t)),
     );
-    let solve = |joints: TokenStream, home: TokenStream| match class {
-        Class::ThreeParallel => {
-            quote!(sg::ThreeParallelConstants::new(&#joints, &#home).solve(target))
-        }
+    // The class constants computed at run time (a chain with fields, or
+    // with a held joint).
+    let constants = |joints: TokenStream, home: TokenStream| match class {
+        Class::ThreeParallel => quote!(sg::ThreeParallelConstants::new(&#joints, &#home)),
         Class::SphericalWristIntersecting => quote!(sg::SphericalWristConstants::new(
             &#joints,
             &#home,
             sg::Shoulder::Intersecting
-        )
-        .solve(target)),
+        )),
         Class::SphericalWristParallel => quote!(sg::SphericalWristConstants::new(
             &#joints,
             &#home,
             sg::Shoulder::ParallelElbow
-        )
-        .solve(target)),
+        )),
     };
     let screws = quote! {
         let joints = [#(#joints),*];
@@ -633,22 +631,23 @@ fn emit(
             }
         }
         None => {
-            let solve = solve(quote!(joints), quote!(home_pose));
+            let constants = constants(quote!(joints), quote!(home_pose));
             quote! {
                 ::core::assert!(free.is_empty(), "this chain has no free joint");
                 #screws
-                #solve
+                #constants.solve(target)
             }
         }
         Some(index) => {
+            let revolute = matches!(chain.joints[index].motion, Motion::Revolute { .. });
             let index = Literal::usize_unsuffixed(index);
-            let solve = solve(quote!(reduced), quote!(reduced_home));
+            let constants = constants(quote!(reduced), quote!(reduced_home));
             quote! {
                 ::core::assert!(free.len() == 1, "one value for the free joint");
                 #screws
+                // The six other joints, those after the held one moved by its motion.
                 let (reduced, reduced_home) = sg::holding_joint(&joints, &home_pose, #index, free[0]);
-                let solutions = #solve;
-                sg::with_held_joint(&solutions, &joints, #index, free[0])
+                #constants.solve_holding(target, ::core::option::Option::Some(sg::HeldJoint::new(#index, free[0], #revolute)))
             }
         }
     };

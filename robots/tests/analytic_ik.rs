@@ -337,3 +337,142 @@ fn f32_solutions_reach_the_target_within_the_stated_bound() {
     // The stated bound: 1e-4 (pose entries, metres and rotation entries).
     assert!(worst < 1e-4, "{worst:e}");
 }
+
+/// A spherical-wrist arm after parallel axes 2 and 3, of numbers only (its
+/// class constants are literals in the generated code).
+#[derive(screwgen::Kinematics)]
+#[chain(
+    revolute(omega = [0, 0, 1], q = [0, 0, 0]),
+    revolute(omega = [0, 1, 0], q = [0.15, 0, 0.45]),
+    revolute(omega = [0, 1, 0], q = [0.15, 0, 1.05]),
+    revolute(omega = [1, 0, 0], q = [0, 0, 1.25]),
+    revolute(omega = [0, 1, 0], q = [0.95, 0, 1.25]),
+    revolute(omega = [1, 0, 0], q = [0, 0, 1.25]),
+    g0(rotation = [[0, 0, 1], [0, 1, 0], [-1, 0, 0]], translation = [1.05, 0, 1.25]),
+    analytic_ik,
+)]
+struct Industrial;
+
+/// A spherical wrist after intersecting axes 1 and 2, of numbers only.
+#[derive(screwgen::Kinematics)]
+#[chain(
+    revolute(omega = [0, 0, 1], q = [0, 0, 0.3]),
+    revolute(omega = [0, 1, 0], q = [0, 0, 0.3]),
+    revolute(omega = [1, 0, 0], q = [0, 0, 0.7]),
+    revolute(omega = [0, 1, 0], q = [0, 0.45, 0.7]),
+    revolute(omega = [0, 0, 1], q = [0, 0.45, 0.7]),
+    revolute(omega = [0, 1, 0], q = [0, 0.45, 0.7]),
+    g0(translation = [0, 0.55, 0.7]),
+    analytic_ik,
+)]
+struct Intersecting;
+
+/// Whether two solution sets are the same: the same count and exact count,
+/// and entry by entry the same branch, flag and angles (to 1e-9, modulo 2π
+/// for revolute joints).
+fn same_sets<const N: usize>(
+    generated: &screwgen::IkSolutions<f64, N>,
+    generic: &screwgen::IkSolutions<f64, N>,
+    revolute: &[bool; N],
+) -> bool {
+    generated.len() == generic.len()
+        && generated.exact_count() == generic.exact_count()
+        && generated
+            .entries()
+            .iter()
+            .zip(generic.entries())
+            .all(|(a, b)| {
+                a.branch == b.branch
+                    && a.exact == b.exact
+                    && (0..N)
+                        .all(|i| joint_difference(a.theta[i], b.theta[i], revolute[i]).abs() < 1e-9)
+            })
+}
+
+/// 1000 random targets of `arm` (every tenth moved 5 m out of reach): the
+/// generated solutions are the `generic` solver's. Returns how many exact
+/// solutions were compared.
+fn agrees_with<C: AnalyticIk<N, Scalar = f64>, const N: usize>(
+    arm: &C,
+    free: &[usize],
+    revolute: [bool; N],
+    generic: impl Fn(&Se3<f64>, &[f64]) -> screwgen::IkSolutions<f64, N>,
+) -> usize {
+    let mut rng = Sampler::new(4242);
+    let mut compared = 0;
+    for i in 0..1000 {
+        let theta: [f64; N] = core::array::from_fn(|j| {
+            if revolute[j] {
+                rng.uniform(-3.1, 3.1)
+            } else {
+                rng.uniform(-1.5, 1.5)
+            }
+        });
+        let mut target = arm.forward_kinematics(&theta);
+        if i % 10 == 9 {
+            target.translation.x += 5.0;
+        }
+        let held: Vec<f64> = free.iter().map(|&j| theta[j]).collect();
+        let (generated, expected) = (arm.analytic_ik(&target, &held), generic(&target, &held));
+        assert!(
+            same_sets(&generated, &expected, &revolute),
+            "{theta:?}\n{generated:?}\n{expected:?}"
+        );
+        compared += generated.exact_count();
+    }
+    compared
+}
+
+fn six_joints(chain: screwgen::PoeChain<f64, 6>) -> ([screwgen::Joint<f64>; 6], Se3<f64>) {
+    (
+        core::array::from_fn(|i| chain.joints()[i]),
+        *chain.home_pose(),
+    )
+}
+
+/// The generated closed form (straight-line kernels over the chain's
+/// constants: literals for the UR5, UR10 and the two arms of numbers above,
+/// computed at run time for the Stanford arm's fields and the iiwa's held
+/// joint) against the generic runtime class solvers, an independent
+/// implementation of the same decomposition: the same solution sets, in the
+/// same order, with the same flags and branch labels.
+#[test]
+fn generated_solutions_are_the_generic_solvers_ones() {
+    use screwgen::__private::{
+        holding_joint, spherical_wrist, three_parallel, with_held_joint, Shoulder,
+    };
+    let (joints, home) = six_joints(Ur5.to_poe_chain().unwrap());
+    let compared = agrees_with(&Ur5, &[], [true; 6], |t, _| {
+        three_parallel(&joints, &home, t)
+    });
+    assert!(compared > 5000, "{compared}");
+    let (joints, home) = six_joints(Ur10.to_poe_chain().unwrap());
+    agrees_with(&Ur10, &[], [true; 6], |t, _| {
+        three_parallel(&joints, &home, t)
+    });
+    let (joints, home) = six_joints(Industrial.to_poe_chain().unwrap());
+    let compared = agrees_with(&Industrial, &[], [true; 6], |t, _| {
+        spherical_wrist(&joints, &home, t, Shoulder::ParallelElbow)
+    });
+    assert!(compared > 3000, "{compared}");
+    let (joints, home) = six_joints(Intersecting.to_poe_chain().unwrap());
+    let compared = agrees_with(&Intersecting, &[], [true; 6], |t, _| {
+        spherical_wrist(&joints, &home, t, Shoulder::Intersecting)
+    });
+    assert!(compared > 3000, "{compared}");
+    let (joints, home) = six_joints(STANFORD.to_poe_chain().unwrap());
+    let revolute = [true, true, false, true, true, true];
+    let compared = agrees_with(&STANFORD, &[], revolute, |t, _| {
+        spherical_wrist(&joints, &home, t, Shoulder::Intersecting)
+    });
+    assert!(compared > 5000, "{compared}");
+    let chain = LbrIiwa14R820.to_poe_chain().unwrap();
+    let joints: [screwgen::Joint<f64>; 7] = core::array::from_fn(|i| chain.joints()[i]);
+    let home = *chain.home_pose();
+    let compared = agrees_with(&LbrIiwa14R820, &[2], [true; 7], |t, free| {
+        let (reduced, reduced_home) = holding_joint(&joints, &home, 2, free[0]);
+        let solutions = spherical_wrist(&reduced, &reduced_home, t, Shoulder::Intersecting);
+        with_held_joint(&solutions, &joints, 2, free[0])
+    });
+    assert!(compared > 3000, "{compared}");
+}

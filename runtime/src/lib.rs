@@ -71,7 +71,9 @@ mod scalar;
 #[cfg(test)]
 mod test_util;
 
-pub use analysis::analytic_ik::solutions::{Branch, IkSolutionEntry, IkSolutions, MAX_SOLUTIONS};
+pub use analysis::analytic_ik::solutions::{
+    Branch, HeldJoint, IkSolutionEntry, IkSolutions, MAX_SOLUTIONS,
+};
 pub use analysis::analytic_ik::AnalyticIk;
 pub use analysis::error::{IkError, JacobianError, RepresentationSingularity};
 #[cfg(feature = "std")]
@@ -148,7 +150,7 @@ pub mod __private {
         DistanceConstants, ElbowConstants, HeightConstants, ShoulderConstants,
         SphericalWristConstants, ThreeParallelConstants, Turned,
     };
-    pub use crate::analysis::analytic_ik::solutions::IkSolutions;
+    pub use crate::analysis::analytic_ik::solutions::{HeldJoint, IkSolutions};
     pub use crate::analysis::analytic_ik::AnalyticIk;
     pub use crate::chain::chain_trait::{Chain, PoseAndJacobians};
     pub use crate::chain::derivatives::PointAcceleration;

@@ -4,13 +4,15 @@
 //! table point, atan t = atan c + atan r with r = (t − c) / (1 + t c),
 //! |r| ≤ 1/64, where the odd Taylor polynomial to r⁹ is exact below 1e−21;
 //! atan c comes from a table (head + tail, computed with 60-digit
-//! arithmetic), and the octant is restored with π/2 and π in two parts.
+//! arithmetic), and the octant is restored with π/2 and π (each with its
+//! rounding error added back).
 //! Zeros, infinities and NaN go to the platform's `atan2`. About a quarter
 //! of the instructions of glibc's (which rounds correctly, at a higher cost);
 //! the closed-form inverse kinematics calls it a few dozen times a solve.
 
-/// [head, tail] of atan(j/32), j = 0..=32.
-const TABLE: [[f64; 2]; 33] = [
+/// [head, tail] of atan(j/32), j = 0..=32, padded with zeros to 64 rows
+/// (a power of two: the index is masked, never checked).
+const TABLE: [[f64; 2]; 64] = [
     [0.0, 0.0],
     [0.031239833430268277, -1.188442711587748e-18],
     [0.06241880999595735, -1.5490756308295046e-18],
@@ -44,6 +46,37 @@ const TABLE: [[f64; 2]; 33] = [
     [0.7531512809621944, -2.4256934659182068e-17],
     [0.7695264804056583, -3.704991905602721e-17],
     [core::f64::consts::FRAC_PI_4, 3.061616997868383e-17],
+    [0.0, 0.0],
+    [0.0, 0.0],
+    [0.0, 0.0],
+    [0.0, 0.0],
+    [0.0, 0.0],
+    [0.0, 0.0],
+    [0.0, 0.0],
+    [0.0, 0.0],
+    [0.0, 0.0],
+    [0.0, 0.0],
+    [0.0, 0.0],
+    [0.0, 0.0],
+    [0.0, 0.0],
+    [0.0, 0.0],
+    [0.0, 0.0],
+    [0.0, 0.0],
+    [0.0, 0.0],
+    [0.0, 0.0],
+    [0.0, 0.0],
+    [0.0, 0.0],
+    [0.0, 0.0],
+    [0.0, 0.0],
+    [0.0, 0.0],
+    [0.0, 0.0],
+    [0.0, 0.0],
+    [0.0, 0.0],
+    [0.0, 0.0],
+    [0.0, 0.0],
+    [0.0, 0.0],
+    [0.0, 0.0],
+    [0.0, 0.0],
 ];
 
 /// π/2 as head + tail.
@@ -51,37 +84,43 @@ const FRAC_PI_2: [f64; 2] = [core::f64::consts::FRAC_PI_2, 6.123233995736766e-17
 /// π as head + tail.
 const PI: [f64; 2] = [core::f64::consts::PI, 1.2246467991473532e-16];
 
+/// 1.5 · 2^52: adding it rounds a value in [0, 2^51) to an integer, which
+/// is then the low bits of the sum.
+const ROUNDER: f64 = 6_755_399_441_055_744.0;
+
 /// atan2(y, x): the angle of (x, y) in [−π, π].
 #[inline(always)]
 pub fn atan2(y: f64, x: f64) -> f64 {
     let (ax, ay) = (x.abs(), y.abs());
-    // Zeros, infinities and NaN (which fails every comparison): the platform.
-    if !(ax > 0.0 && ay > 0.0 && ax < f64::INFINITY && ay < f64::INFINITY) {
-        return platform_atan2(y, x);
-    }
     let swap = ay > ax;
     let (low, high) = if swap { (ax, ay) } else { (ay, ax) };
+    // Zeros, infinities and NaN (which fails every comparison, and with
+    // `swap` false lands in `low` or `high`): the platform.
+    if !((low > 0.0) & (high < f64::INFINITY)) {
+        return platform_atan2(y, x);
+    }
     let t = low / high;
-    // t ∈ (0, 1]: the nearest of 0, 1/32, ..., 1 (the cast truncates t·32 + ½).
-    let j = (t * 32.0 + 0.5) as usize;
-    let c = j as f64 * (1.0 / 32.0);
+    // t ∈ (0, 1]: j = round(32 t) ∈ 0..=32, in the low bits of the sum.
+    let shifted = t * 32.0 + ROUNDER;
+    let j = (shifted.to_bits() as usize) & (TABLE.len() - 1);
+    let c = (shifted - ROUNDER) * (1.0 / 32.0);
     let r = (low - c * high) / (high + c * low);
     let z = r * r;
     let atan_r = r - r * z * (1.0 / 3.0 - z * (1.0 / 5.0 - z * (1.0 / 7.0 - z * (1.0 / 9.0))));
-    let [head, tail] = TABLE[j.min(32)];
-    let (mut hi, mut lo) = (head, tail + atan_r);
-    if swap {
-        (hi, lo) = (FRAC_PI_2[0] - hi, FRAC_PI_2[1] - lo);
-    }
-    if x < 0.0 {
-        (hi, lo) = (PI[0] - hi, PI[1] - lo);
-    }
-    let angle = hi + lo;
-    if y < 0.0 {
-        -angle
+    let [head, tail] = TABLE[j];
+    let angle = head + (tail + atan_r);
+    let angle = if swap {
+        FRAC_PI_2[0] - angle + FRAC_PI_2[1]
     } else {
         angle
-    }
+    };
+    let angle = if x < 0.0 {
+        PI[0] - angle + PI[1]
+    } else {
+        angle
+    };
+    // y is neither zero nor NaN here.
+    angle.copysign(y)
 }
 
 #[cfg(feature = "std")]

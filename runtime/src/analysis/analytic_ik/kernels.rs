@@ -35,7 +35,7 @@
 use nalgebra::{Matrix3, Vector3};
 
 use crate::analysis::analytic_ik::classes::Shoulder;
-use crate::analysis::analytic_ik::solutions::{far_wrap, Branch, IkSolutions};
+use crate::analysis::analytic_ik::solutions::{far_wrap, Branch, HeldJoint, IkSolutions};
 use crate::analysis::analytic_ik::subproblems::Tolerances;
 use crate::chain::joint::{Joint, JointKind};
 use crate::geometry::se3::Se3;
@@ -123,11 +123,12 @@ impl<T: Real> Roots<T> {
         }
     }
 
-    /// (θ, sin θ, cos θ, branch) of each root.
+    /// (θ, sin θ, cos θ, branch) of root `i` (branch +1 for the `+` root,
+    /// −1 for the `−` root, 0 when there is only one).
     #[inline(always)]
-    fn iter(&self) -> impl Iterator<Item = (T, T, T, i8)> + '_ {
-        let signs: [i8; 2] = if self.count == 2 { [1, -1] } else { [0, 0] };
-        (0..self.count).map(move |i| (self.angle[i], self.sin[i], self.cos[i], signs[i]))
+    fn get(&self, i: usize) -> (T, T, T, i8) {
+        let branch = if self.count == 2 { 1 - 2 * i as i8 } else { 0 };
+        (self.angle[i], self.sin[i], self.cos[i], branch)
     }
 
     /// The roots of −θ.
@@ -350,7 +351,7 @@ impl<T: Real> ShoulderConstants<T> {
     fn roots(&self, target_point: &Vector3<T>, tolerances: &Tolerances<T>) -> Roots<T> {
         let v = target_point - self.point;
         let (cosine, sine) = (self.cosine.dot(&v), self.sine.dot(&v));
-        let amplitude = cosine.hypot(sine);
+        let amplitude = (cosine * cosine + sine * sine).sqrt();
         let scale = v.norm().max(self.height.abs());
         if amplitude <= tolerances.singular * scale {
             return Roots::one(T::zero(), T::zero(), T::one(), false);
@@ -480,19 +481,33 @@ impl<T: Real> ThreeParallelConstants<T> {
     /// flags and labels as [`three_parallel`](super::classes::three_parallel)).
     #[inline]
     pub fn solve(&self, target: &Se3<T>) -> IkSolutions<T, 6> {
+        self.solve_holding(target, None)
+    }
+
+    /// [`solve`](Self::solve) for the six joints left by a `held` one of a
+    /// 7-joint chain (N = 7; the constants are those of the six, moved by
+    /// the held joint), the held value inserted in each solution.
+    #[inline]
+    pub fn solve_holding<const N: usize>(
+        &self,
+        target: &Se3<T>,
+        held: Option<HeldJoint<T>>,
+    ) -> IkSolutions<T, N> {
         let tolerances = Tolerances::of_scalar();
-        let mut solutions = IkSolutions::empty([true; 6]);
+        let mut solutions = IkSolutions::empty_holding([true; 6], &held);
         let (rotation, translation) = (&target.rotation, &target.translation);
         let target_point = rotation * self.tool_wrist_point + translation;
         let last_axis = rotation * self.tool_last_axis;
         let first_axis = &self.shoulder.axis;
         let shoulders = self.shoulder.roots(&target_point, &tolerances);
-        for (theta1, sin1, cos1, shoulder) in shoulders.iter() {
+        for i1 in 0..shoulders.count {
+            let (theta1, sin1, cos1, shoulder) = shoulders.get(i1);
             let lifted = self.lifted.at(sin1, cos1);
             let wrists = self.wrist.roots(lifted.dot(&last_axis), &tolerances);
             // R_dᵀ R1 k: the direction θ6 turns onto R0ᵀ R5ᵀ k.
             let tool_lifted = rotation.tr_mul(&lifted);
-            for (theta5, sin5, cos5, wrist) in wrists.iter() {
+            for i5 in 0..wrists.count {
+                let (theta5, sin5, cos5, wrist) = wrists.get(i5);
                 let (theta6, sin6, cos6, exact6) = rotation_to_point(
                     &self.tool_last_axis,
                     &tool_lifted,
@@ -521,7 +536,8 @@ impl<T: Real> ThreeParallelConstants<T> {
                             - self.shoulder.point),
                     );
                 let elbows = self.elbow.roots(placed.norm_squared(), &tolerances);
-                for (theta3, sin3, cos3, elbow) in elbows.iter() {
+                for i3 in 0..elbows.count {
+                    let (theta3, sin3, cos3, elbow) = elbows.get(i3);
                     let (theta2, _, _, exact2) = rotation_to_point(
                         &self.direction,
                         &self.moved.at(sin3, cos3),
@@ -535,7 +551,7 @@ impl<T: Real> ThreeParallelConstants<T> {
                         && exact234
                         && elbows.exact
                         && exact2;
-                    solutions.push_wrapped(
+                    solutions.push_holding(
                         [theta1, theta2, theta3, theta4, theta5, theta6],
                         exact,
                         Branch {
@@ -543,6 +559,7 @@ impl<T: Real> ThreeParallelConstants<T> {
                             elbow,
                             wrist,
                         },
+                        &held,
                     );
                 }
             }
@@ -698,10 +715,22 @@ impl<T: Real> SphericalWristConstants<T> {
     /// flags and labels as [`spherical_wrist`](super::classes::spherical_wrist)).
     #[inline]
     pub fn solve(&self, target: &Se3<T>) -> IkSolutions<T, 6> {
+        self.solve_holding(target, None)
+    }
+
+    /// [`solve`](Self::solve) for the six joints left by a `held` one of a
+    /// 7-joint chain (N = 7; the constants are those of the six, moved by
+    /// the held joint), the held value inserted in each solution.
+    #[inline]
+    pub fn solve_holding<const N: usize>(
+        &self,
+        target: &Se3<T>,
+        held: Option<HeldJoint<T>>,
+    ) -> IkSolutions<T, N> {
         let tolerances = Tolerances::of_scalar();
         let mut revolute = [true; 6];
         revolute[2] = self.revolute3;
-        let mut solutions = IkSolutions::empty(revolute);
+        let mut solutions = IkSolutions::empty_holding(revolute, &held);
         let (rotation, translation) = (&target.rotation, &target.translation);
         let [axis1, axis2, axis3, axis4, axis5, axis6] = &self.axes;
         let target_point = rotation * self.tool_wrist_point + translation;
@@ -713,7 +742,8 @@ impl<T: Real> SphericalWristConstants<T> {
             None => {
                 let reach = target_point - self.shoulder_point;
                 let elbows = self.elbows(reach.norm_squared(), &tolerances);
-                for (theta3, sin3, cos3, elbow) in elbows.iter() {
+                for i3 in 0..elbows.count {
+                    let (theta3, sin3, cos3, elbow) = elbows.get(i3);
                     let moved = self.moved(theta3, sin3, cos3);
                     let (pairs, pair_count, exact) =
                         two_rotations(axis1, axis2, &moved, &reach, &tolerances);
@@ -732,12 +762,14 @@ impl<T: Real> SphericalWristConstants<T> {
             }
             Some(shoulder) => {
                 let shoulders = shoulder.roots(&target_point, &tolerances);
-                for (theta1, sin1, cos1, branch) in shoulders.iter() {
+                for i1 in 0..shoulders.count {
+                    let (theta1, sin1, cos1, branch) = shoulders.get(i1);
                     let placed = shoulder.point
                         + turn(axis1, -sin1, cos1, &(target_point - shoulder.point))
                         - self.shoulder_point;
                     let elbows = self.elbows(placed.norm_squared(), &tolerances);
-                    for (theta3, sin3, cos3, elbow) in elbows.iter() {
+                    for i3 in 0..elbows.count {
+                        let (theta3, sin3, cos3, elbow) = elbows.get(i3);
                         let moved = self.moved(theta3, sin3, cos3);
                         let (theta2, sin2, cos2, exact2) =
                             rotation_to_point(axis2, &moved, &placed, &tolerances);
@@ -784,7 +816,7 @@ impl<T: Real> SphericalWristConstants<T> {
                 *slot = (fourth.0, fifth.0, theta6, *branch);
             }
             for (theta4, theta5, theta6, wrist_branch) in &triples[..pair_count] {
-                solutions.push_wrapped(
+                solutions.push_holding(
                     [theta[0], theta[1], theta[2], *theta4, *theta5, *theta6],
                     *position_exact && wrist_exact,
                     Branch {
@@ -792,6 +824,7 @@ impl<T: Real> SphericalWristConstants<T> {
                         elbow: *elbow,
                         wrist: *wrist_branch,
                     },
+                    &held,
                 );
             }
         }

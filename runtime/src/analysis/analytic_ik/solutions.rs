@@ -67,6 +67,38 @@ pub struct IkSolutionEntry<T, const N: usize> {
     pub branch: Branch,
 }
 
+/// A joint held at a value while the six others are solved: its place in
+/// the chain, its value (wrapped once if revolute), and its kind.
+///
+/// # Example
+///
+/// ```
+/// use screwgen::HeldJoint;
+///
+/// let held = HeldJoint::new(2, 7.0, true);
+/// assert!((held.value - (7.0 - core::f64::consts::TAU)).abs() < 1e-15);
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct HeldJoint<T> {
+    /// The joint's index in the chain.
+    pub index: usize,
+    /// Its value, revolute angles wrapped to (−π, π].
+    pub value: T,
+    /// Whether it is revolute.
+    pub revolute: bool,
+}
+
+impl<T: Real> HeldJoint<T> {
+    /// The joint `index` held at `value`.
+    pub fn new(index: usize, value: T, revolute: bool) -> Self {
+        Self {
+            index,
+            value: if revolute { wrap(value) } else { value },
+            revolute,
+        }
+    }
+}
+
 /// Every closed-form inverse kinematics solution of a target: a
 /// fixed-capacity set (at most [`MAX_SOLUTIONS`]), allocation-free, exact
 /// solutions first, then the least-squares ones. Revolute angles are wrapped
@@ -143,6 +175,38 @@ impl<T: Real, const N: usize> IkSolutions<T, N> {
         }
         self.entries[at] = entry;
         self.count += 1;
+    }
+
+    /// An empty set for six solved joints of kinds `solved` and, for N = 7,
+    /// the `held` one inserted at its place.
+    #[inline(always)]
+    pub(crate) fn empty_holding(solved: [bool; 6], held: &Option<HeldJoint<T>>) -> Self {
+        Self::empty(Self::inserted(solved, held.map(|h| (h.index, h.revolute))))
+    }
+
+    /// The six solved values with the held one inserted (N = 6 without one,
+    /// N = 7 with one).
+    #[inline(always)]
+    fn inserted<V: Copy>(solved: [V; 6], held: Option<(usize, V)>) -> [V; N] {
+        core::array::from_fn(|i| match held {
+            Some((index, value)) if i == index => value,
+            Some((index, _)) if i > index => solved[i - 1],
+            _ => solved[i],
+        })
+    }
+
+    /// [`push_wrapped`](Self::push_wrapped) of six solved values and the
+    /// `held` one.
+    #[inline(always)]
+    pub(crate) fn push_holding(
+        &mut self,
+        theta: [T; 6],
+        exact: bool,
+        branch: Branch,
+        held: &Option<HeldJoint<T>>,
+    ) {
+        let theta = Self::inserted(theta, held.map(|h| (h.index, h.value)));
+        self.push_wrapped(theta, exact, branch);
     }
 
     /// Adds a solution whose revolute angles are already within [−π, π]
@@ -440,12 +504,14 @@ impl<T: Real, const N: usize> IkSolutions<T, N> {
             mask[slot] = self.revolute[source];
         }
         let mut expanded = IkSolutions::empty(mask);
+        // The solved angles are wrapped already: only the held one needs it.
+        let value = if revolute { wrap(value) } else { value };
         for entry in self.entries() {
             let mut theta = [value; M];
             for (slot, source) in (0..M).filter(|&i| i != index).zip(0..N) {
                 theta[slot] = entry.theta[source];
             }
-            expanded.push(theta, entry.exact, entry.branch);
+            expanded.push_wrapped(theta, entry.exact, entry.branch);
         }
         expanded
     }
