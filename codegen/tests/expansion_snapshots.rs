@@ -125,3 +125,42 @@ fn a_tree_with_two_branches() {
         },
     );
 }
+
+/// `analytic_ik` of a chain of numbers: the class constants (three parallel
+/// axes, two intersecting) as literals and one call of the class kernel; of
+/// a spherical-wrist arm with a field: the constants computed at run time.
+#[test]
+fn analytic_ik_constants() {
+    check(
+        "analytic_ik_three_parallel",
+        syn::parse_quote! {
+            #[chain(
+                revolute(omega = [0, 0, 1], q = [0, 0, 0]),
+                revolute(omega = [0, 1, 0], q = [0, 0, 0.1]),
+                revolute(omega = [0, 1, 0], q = [0.4, 0, 0.1]),
+                revolute(omega = [0, 1, 0], q = [0.8, 0, 0.1]),
+                revolute(omega = [0, 0, -1], q = [0.8, 0.1, 0]),
+                revolute(omega = [0, 1, 0], q = [0.8, 0, 0.02]),
+                g0(rotation = [[1, 0, 0], [0, 1, 0], [0, 0, 1]], translation = [0.8, 0.2, 0.02]),
+                analytic_ik,
+            )]
+            pub struct Arm;
+        },
+    );
+    check(
+        "analytic_ik_spherical_wrist_field",
+        syn::parse_quote! {
+            #[chain(
+                revolute(omega = [0, 0, 1], q = [0, 0, d1]),
+                revolute(omega = [0, 1, 0], q = [0, 0, d1]),
+                revolute(omega = [1, 0, 0], q = [0, 0, 0.7]),
+                revolute(omega = [0, 1, 0], q = [0, 0.45, 0.7]),
+                revolute(omega = [0, 0, 1], q = [0, 0.45, 0.7]),
+                revolute(omega = [0, 1, 0], q = [0, 0.45, 0.7]),
+                g0(translation = [0, 0.55, 0.7]),
+                analytic_ik,
+            )]
+            pub struct Arm { pub d1: f64 }
+        },
+    );
+}

@@ -13,13 +13,15 @@
 //! forward kinematics. Arms: the UR5 (ik-geo's three-parallel-two-intersecting
 //! solver) and the iiwa with joint 3 held at 0 (a spherical wrist after two
 //! intersecting axes: ik-geo's spherical-two-intersecting solver on the
-//! reduced chain; ours solves the 7-joint chain with the held value).
+//! reduced chain; ours solves the 7-joint chain with the held value, and the
+//! reduced chain written as a 6-joint arm of numbers, `IiwaSix`).
 //! It also prints how often `solve_ik` (from θ = 0) lands on one of the
 //! closed-form solutions.
 //!
 //! Instruction counts (deterministic, for a loaded machine): with
 //! `SCREWGEN_IK_COUNT=1` the bench runs each solver once over the 256 UR5
-//! targets in its own non-inlined function and exits, so that
+//! targets, then the 256 iiwa targets, each in its own non-inlined function,
+//! and exits, so that
 //! `valgrind --tool=callgrind --toggle-collect='*count_*' <bench binary>`
 //! and `callgrind_annotate` give each function's instructions (÷ 256 a solve).
 
@@ -37,6 +39,23 @@ mod support;
 use support::Sampler;
 
 const TARGETS: usize = 256;
+
+/// The iiwa with joint 3 at 0 as a 6-joint arm of numbers (joints a1, a2,
+/// a4 to a7): a spherical wrist after intersecting axes 1 and 2, whose class
+/// constants the derive writes as literals; ik-geo's arm for the held case
+/// is this one.
+#[derive(screwgen::Kinematics)]
+#[chain(
+    revolute(omega = [0, 0, 1], q = [0, 0, 0]),
+    revolute(omega = [0, 1, 0], q = [0, 0, 0.36]),
+    revolute(omega = [0, -1, 0], q = [0, 0, 0.78]),
+    revolute(omega = [0, 0, 1], q = [0, 0, 0]),
+    revolute(omega = [0, 1, 0], q = [0, 0, 1.18]),
+    revolute(omega = [0, 0, 1], q = [0, 0, 0]),
+    g0(rotation = [[1, 0, 0], [0, 1, 0], [0, 0, 1]], translation = [0, 0, 1.306]),
+    analytic_ik,
+)]
+struct IiwaSix;
 
 /// Where two axes meet, if they do (within 1e-9).
 fn meeting(a: &Joint<f64>, b: &Joint<f64>) -> Option<screwgen::nalgebra::Vector3<f64>> {
@@ -153,36 +172,38 @@ fn bench(c: &mut Criterion) {
         count_screwgen_ur5(&targets);
         count_ik_geo_ur5(&ur5_ik_geo, &ik_geo_targets);
         count_solve_ik_ur5(&targets);
-        std::process::exit(0);
     }
 
-    let mut group = c.benchmark_group("analytic_ik/ur5");
+    let counting = std::env::var_os("SCREWGEN_IK_COUNT").is_some();
     let mut next = 0;
-    group.bench_function("screwgen analytic_ik (all solutions)", |b| {
-        b.iter(|| {
-            next = (next + 1) % TARGETS;
-            black_box(Ur5.analytic_ik(black_box(&targets[next]), &[]))
-        })
-    });
-    group.bench_function("ik-geo 0.1.2 (all solutions)", |b| {
-        b.iter(|| {
-            next = (next + 1) % TARGETS;
-            let (rotation, translation) = ik_geo_targets[next];
-            black_box(ur5_ik_geo.ik(black_box(rotation), black_box(translation)))
-        })
-    });
-    group.bench_function("screwgen solve_ik (one solution, from 0)", |b| {
-        b.iter(|| {
-            next = (next + 1) % TARGETS;
-            black_box(solve_ik(
-                &Ur5,
-                black_box(&targets[next]),
-                &[0.0; 6],
-                &IkOptions::default(),
-            ))
-        })
-    });
-    group.finish();
+    if !counting {
+        let mut group = c.benchmark_group("analytic_ik/ur5");
+        group.bench_function("screwgen analytic_ik (all solutions)", |b| {
+            b.iter(|| {
+                next = (next + 1) % TARGETS;
+                black_box(Ur5.analytic_ik(black_box(&targets[next]), &[]))
+            })
+        });
+        group.bench_function("ik-geo 0.1.2 (all solutions)", |b| {
+            b.iter(|| {
+                next = (next + 1) % TARGETS;
+                let (rotation, translation) = ik_geo_targets[next];
+                black_box(ur5_ik_geo.ik(black_box(rotation), black_box(translation)))
+            })
+        });
+        group.bench_function("screwgen solve_ik (one solution, from 0)", |b| {
+            b.iter(|| {
+                next = (next + 1) % TARGETS;
+                black_box(solve_ik(
+                    &Ur5,
+                    black_box(&targets[next]),
+                    &[0.0; 6],
+                    &IkOptions::default(),
+                ))
+            })
+        });
+        group.finish();
+    }
 
     // iiwa with joint 3 held at 0.
     let iiwa = LbrIiwa14R820
@@ -226,7 +247,19 @@ fn bench(c: &mut Criterion) {
             }
         }
     }
+    let six: usize = targets
+        .iter()
+        .map(|t| IiwaSix.analytic_ik(t, &[]).exact_count())
+        .sum();
+    assert_eq!(six, ours, "the 6-joint iiwa solves the same targets");
     println!("iiwa (a3 = 0), {TARGETS} targets: {ours} exact solutions from analytic_ik, {theirs} from ik-geo");
+
+    if std::env::var_os("SCREWGEN_IK_COUNT").is_some() {
+        count_screwgen_iiwa_held(&targets);
+        count_screwgen_iiwa_six(&targets);
+        count_ik_geo_iiwa(&iiwa_ik_geo, &ik_geo_targets);
+        std::process::exit(0);
+    }
 
     let mut group = c.benchmark_group("analytic_ik/iiwa a3 held");
     group.bench_function("screwgen analytic_ik (all solutions)", |b| {
@@ -242,7 +275,41 @@ fn bench(c: &mut Criterion) {
             black_box(iiwa_ik_geo.ik(black_box(rotation), black_box(translation)))
         })
     });
+    group.bench_function(
+        "screwgen analytic_ik, as a 6-joint arm (all solutions)",
+        |b| {
+            b.iter(|| {
+                next = (next + 1) % TARGETS;
+                black_box(IiwaSix.analytic_ik(black_box(&targets[next]), &[]))
+            })
+        },
+    );
     group.finish();
+}
+
+#[inline(never)]
+fn count_screwgen_iiwa_held(targets: &[Se3<f64>]) {
+    for target in targets {
+        black_box(LbrIiwa14R820.analytic_ik(black_box(target), &[0.0]));
+    }
+}
+
+#[inline(never)]
+fn count_screwgen_iiwa_six(targets: &[Se3<f64>]) {
+    for target in targets {
+        black_box(IiwaSix.analytic_ik(black_box(target), &[]));
+    }
+}
+
+#[inline(never)]
+fn count_ik_geo_iiwa(
+    robot: &ik_geo::robot::Robot,
+    targets: &[(ng::Matrix3<f64>, ng::Vector3<f64>)],
+) {
+    // In reverse, so that the linker does not fold this into `count_ik_geo_ur5`.
+    for (rotation, translation) in targets.iter().rev() {
+        black_box(robot.ik(black_box(*rotation), black_box(*translation)));
+    }
 }
 
 #[inline(never)]

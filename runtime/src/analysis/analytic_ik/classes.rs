@@ -1,6 +1,8 @@
 //! The closed-form solvers of the chain classes, written once over the
-//! joints' screw data; the derive calls them with the chain's constants
-//! (inlined, so the compiler folds them).
+//! joints' screw data. The derive calls the straight-line kernels of
+//! [`kernels`](super::kernels) instead (the same decomposition over
+//! precomputed constants); these stay as the independent implementation the
+//! tests compare them with.
 //!
 //! With g = g_d g0⁻¹ = exp(ξ_1 θ_1) ... exp(ξ_6 θ_6), each class splits g
 //! into subproblems:

@@ -1,5 +1,7 @@
 //! Closed-form inverse kinematics: the canonical subproblems, the solution
-//! set, the class solvers the derive calls, and the [`AnalyticIk`] trait.
+//! set, the generic class solvers (over a chain's joints; the tests' oracle),
+//! the straight-line class kernels the derive calls (over the class's
+//! constants, literals for a chain of numbers), and the [`AnalyticIk`] trait.
 
 pub(crate) mod classes;
 pub(crate) mod kernels;
