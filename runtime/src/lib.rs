@@ -71,9 +71,7 @@ mod scalar;
 #[cfg(test)]
 mod test_util;
 
-pub use analysis::analytic_ik::solutions::{
-    Branch, HeldJoint, IkSolutionEntry, IkSolutions, MAX_SOLUTIONS,
-};
+pub use analysis::analytic_ik::solutions::{Branch, IkSolutionEntry, IkSolutions, MAX_SOLUTIONS};
 pub use analysis::analytic_ik::AnalyticIk;
 pub use analysis::error::{IkError, JacobianError, RepresentationSingularity};
 #[cfg(feature = "std")]

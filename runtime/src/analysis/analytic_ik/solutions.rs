@@ -68,16 +68,8 @@ pub struct IkSolutionEntry<T, const N: usize> {
 }
 
 /// A joint held at a value while the six others are solved: its place in
-/// the chain, its value (wrapped once if revolute), and its kind.
-///
-/// # Example
-///
-/// ```
-/// use screwgen::HeldJoint;
-///
-/// let held = HeldJoint::new(2, 7.0, true);
-/// assert!((held.value - (7.0 - core::f64::consts::TAU)).abs() < 1e-15);
-/// ```
+/// the chain, its value (wrapped once if revolute), and its kind. Named by
+/// the generated code of a chain with a `free` joint (not public API).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct HeldJoint<T> {
     /// The joint's index in the chain.
@@ -574,6 +566,23 @@ mod tests {
         // −3.1 is 0.18 from 3.0 across the ±π seam, 3.1 from 0.
         let nearest = set.nearest(&[-3.1, 0.0]).unwrap();
         assert!((nearest[0] - (3.0 - core::f64::consts::TAU)).abs() < 1e-12);
+    }
+
+    #[test]
+    fn a_held_joint_value_is_wrapped_once() {
+        let held = HeldJoint::new(2, 7.0, true);
+        assert!((held.value - (7.0 - core::f64::consts::TAU)).abs() < 1e-15);
+        assert_eq!(HeldJoint::new(2, 7.0, false).value, 7.0);
+        let mut set = IkSolutions::<f64, 7>::empty_holding([true; 6], &Some(held));
+        set.push_holding(
+            [0.1, 0.2, 0.3, 0.4, 0.5, 0.6],
+            true,
+            Branch::default(),
+            &Some(held),
+        );
+        assert_eq!(set.entries()[0].theta[..2], [0.1, 0.2]);
+        assert_eq!(set.entries()[0].theta[2], held.value);
+        assert_eq!(set.entries()[0].theta[3..], [0.3, 0.4, 0.5, 0.6]);
     }
 
     #[test]
