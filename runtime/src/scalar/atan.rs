@@ -6,8 +6,8 @@
 //! atan c comes from a table (head + tail, computed with 60-digit
 //! arithmetic), and the octant is restored with π/2 and π (each with its
 //! rounding error added back).
-//! Zeros, infinities and NaN go to the platform's `atan2`. About a quarter
-//! of the instructions of glibc's (which rounds correctly, at a higher cost);
+//! Zeros, infinities and NaN go to the platform's `atan2`. About 60
+//! instructions against glibc's 140 (which rounds correctly, at that cost);
 //! the closed-form inverse kinematics calls it a few dozen times a solve.
 
 /// [head, tail] of atan(j/32), j = 0..=32, padded with zeros to 64 rows

@@ -13,7 +13,7 @@ pub trait Real: nalgebra::RealField + Copy {
 
     /// atan2(self, x): the angle of the point (x, self) in [−π, π]. For
     /// `f64` screwgen's table kernel (within 2 ulp of `f64::atan2`, tested,
-    /// about a quarter of glibc's instructions); otherwise nalgebra's `atan2`.
+    /// about 60 instructions against glibc's 140); otherwise nalgebra's `atan2`.
     ///
     /// # Example
     ///

@@ -26,8 +26,8 @@
 //!   cosine;
 //! - a root pair centre ± δ costs one atan2, and centres fixed by the
 //!   geometry (the wrist's, the elbow's) cost none; for `f64` the atan2 is
-//!   screwgen's table kernel ([`Real::atan2_of`], within 2 ulp), about a
-//!   third of glibc's instructions;
+//!   screwgen's table kernel ([`Real::atan2_of`], within 2 ulp), about 60
+//!   instructions against glibc's 140;
 //! - a held joint's value is inserted by the kernel as it pushes each
 //!   solution (no second solution set);
 //! - every angle is produced within (−π, π] (atan2, or one conditional turn),
