@@ -67,6 +67,30 @@ pub struct IkSolutionEntry<T, const N: usize> {
     pub branch: Branch,
 }
 
+/// A joint held at a value while the six others are solved: its place in
+/// the chain, its value (wrapped once if revolute), and its kind. Named by
+/// the generated code of a chain with a `free` joint (not public API).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct HeldJoint<T> {
+    /// The joint's index in the chain.
+    pub index: usize,
+    /// Its value, revolute angles wrapped to (−π, π].
+    pub value: T,
+    /// Whether it is revolute.
+    pub revolute: bool,
+}
+
+impl<T: Real> HeldJoint<T> {
+    /// The joint `index` held at `value`.
+    pub fn new(index: usize, value: T, revolute: bool) -> Self {
+        Self {
+            index,
+            value: if revolute { wrap(value) } else { value },
+            revolute,
+        }
+    }
+}
+
 /// Every closed-form inverse kinematics solution of a target: a
 /// fixed-capacity set (at most [`MAX_SOLUTIONS`]), allocation-free, exact
 /// solutions first, then the least-squares ones. Revolute angles are wrapped
@@ -142,6 +166,66 @@ impl<T: Real, const N: usize> IkSolutions<T, N> {
             }
         }
         self.entries[at] = entry;
+        self.count += 1;
+    }
+
+    /// An empty set for six solved joints of kinds `solved` and, for N = 7,
+    /// the `held` one inserted at its place.
+    #[inline(always)]
+    pub(crate) fn empty_holding(solved: [bool; 6], held: &Option<HeldJoint<T>>) -> Self {
+        Self::empty(Self::inserted(solved, held.map(|h| (h.index, h.revolute))))
+    }
+
+    /// The six solved values with the held one inserted (N = 6 without one,
+    /// N = 7 with one).
+    #[inline(always)]
+    fn inserted<V: Copy>(solved: [V; 6], held: Option<(usize, V)>) -> [V; N] {
+        core::array::from_fn(|i| match held {
+            Some((index, value)) if i == index => value,
+            Some((index, _)) if i > index => solved[i - 1],
+            _ => solved[i],
+        })
+    }
+
+    /// [`push_wrapped`](Self::push_wrapped) of six solved values and the
+    /// `held` one.
+    #[inline(always)]
+    pub(crate) fn push_holding(
+        &mut self,
+        theta: [T; 6],
+        exact: bool,
+        branch: Branch,
+        held: &Option<HeldJoint<T>>,
+    ) {
+        let theta = Self::inserted(theta, held.map(|h| (h.index, h.value)));
+        self.push_wrapped(theta, exact, branch);
+    }
+
+    /// Adds a solution whose revolute angles are already within [−π, π]
+    /// (−π is moved to π); exact solutions are kept before the
+    /// least-squares ones. A full set ignores the rest.
+    #[inline(always)]
+    pub(crate) fn push_wrapped(&mut self, mut theta: [T; N], exact: bool, branch: Branch) {
+        if self.count == MAX_SOLUTIONS {
+            return;
+        }
+        for (value, revolute) in theta.iter_mut().zip(&self.revolute) {
+            if *revolute && *value <= -T::pi() {
+                *value = far_wrap(*value);
+            }
+        }
+        let mut at = self.count;
+        if exact {
+            while at > 0 && !self.entries[at - 1].exact {
+                self.entries[at] = self.entries[at - 1];
+                at -= 1;
+            }
+        }
+        self.entries[at] = IkSolutionEntry {
+            theta,
+            exact,
+            branch,
+        };
         self.count += 1;
     }
 
@@ -412,15 +496,25 @@ impl<T: Real, const N: usize> IkSolutions<T, N> {
             mask[slot] = self.revolute[source];
         }
         let mut expanded = IkSolutions::empty(mask);
+        // The solved angles are wrapped already: only the held one needs it.
+        let value = if revolute { wrap(value) } else { value };
         for entry in self.entries() {
             let mut theta = [value; M];
             for (slot, source) in (0..M).filter(|&i| i != index).zip(0..N) {
                 theta[slot] = entry.theta[source];
             }
-            expanded.push(theta, entry.exact, entry.branch);
+            expanded.push_wrapped(theta, entry.exact, entry.branch);
         }
         expanded
     }
+}
+
+/// [`wrap`] out of line: inlined, the compiler evaluates its `round`
+/// speculatively wherever an angle might need it.
+#[cold]
+#[inline(never)]
+pub(crate) fn far_wrap<T: Real>(angle: T) -> T {
+    wrap(angle)
 }
 
 /// An angle wrapped to (−π, π].
@@ -472,6 +566,23 @@ mod tests {
         // −3.1 is 0.18 from 3.0 across the ±π seam, 3.1 from 0.
         let nearest = set.nearest(&[-3.1, 0.0]).unwrap();
         assert!((nearest[0] - (3.0 - core::f64::consts::TAU)).abs() < 1e-12);
+    }
+
+    #[test]
+    fn a_held_joint_value_is_wrapped_once() {
+        let held = HeldJoint::new(2, 7.0, true);
+        assert!((held.value - (7.0 - core::f64::consts::TAU)).abs() < 1e-15);
+        assert_eq!(HeldJoint::new(2, 7.0, false).value, 7.0);
+        let mut set = IkSolutions::<f64, 7>::empty_holding([true; 6], &Some(held));
+        set.push_holding(
+            [0.1, 0.2, 0.3, 0.4, 0.5, 0.6],
+            true,
+            Branch::default(),
+            &Some(held),
+        );
+        assert_eq!(set.entries()[0].theta[..2], [0.1, 0.2]);
+        assert_eq!(set.entries()[0].theta[2], held.value);
+        assert_eq!(set.entries()[0].theta[3..], [0.3, 0.4, 0.5, 0.6]);
     }
 
     #[test]
