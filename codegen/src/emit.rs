@@ -460,6 +460,9 @@ impl Renderer<'_> {
                 (quote!(-#x), Precedence::Unary)
             }
             Node::Add(a, b) => {
+                if let Some(fused) = self.fused(a, b) {
+                    return fused;
+                }
                 if let Some(y) = self.negated(b) {
                     let x = self.wrapped(a, Precedence::Sum);
                     let y = parenthesize(y, Precedence::Product);
@@ -485,6 +488,44 @@ impl Renderer<'_> {
                 (quote!(#x / #y), Precedence::Product)
             }
         }
+    }
+
+    /// In lane code, a sum with a product read once as one of its terms:
+    /// x · y + c as `lane_mul_add(x, y, c)` and c − x · y as
+    /// `lane_neg_mul_add(x, y, c)`, one FMA instruction in the batch API's
+    /// AVX2 and AVX-512 kernels (a rounding fewer than the scalar code's
+    /// product and sum, well within 1e-12 of it).
+    fn fused(&self, a: NodeId, b: NodeId) -> Option<(TokenStream, Precedence)> {
+        if self.numbers != Numbers::Lanes {
+            return None;
+        }
+        // The product x · y of `id` if it is one written in place, and
+        // whether it is negated (−(x · y)).
+        let product = |id: NodeId| -> Option<(NodeId, NodeId, bool)> {
+            let (inner, negated) = match self.graph.node(id) {
+                Node::Neg(inner) if !self.flipped[inner.index()] => (inner, true),
+                _ => (id, false),
+            };
+            if self.is_bound(inner) {
+                return None;
+            }
+            match self.graph.node(inner) {
+                Node::Mul(x, y) => Some((x, y, negated)),
+                _ => None,
+            }
+        };
+        let ((x, y, negated), addend) = match (product(b), product(a)) {
+            (Some(product), _) => (product, a),
+            (None, Some(product)) => (product, b),
+            (None, None) => return None,
+        };
+        let (x, y) = (self.operand(x).0, self.operand(y).0);
+        let c = self.operand(addend).0;
+        let function = match negated {
+            false => quote!(sg::SimdReal::lane_mul_add),
+            true => quote!(sg::SimdReal::lane_neg_mul_add),
+        };
+        Some((quote!(#function(#x, #y, #c)), Precedence::Atom))
     }
 
     /// `id` as an operand, parenthesized unless it binds at least as tightly as `at_least`.

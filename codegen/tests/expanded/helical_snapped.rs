@@ -67,33 +67,33 @@ const _: () = {
                 let t0 = k0 - c3;
                 let t1 = s3 * k2;
                 let t2 = k1 * s3;
-                let t3 = k3 + c3 * k4;
+                let t3 = sg::SimdReal::lane_mul_add(c3, k4, k3);
                 let t4 = t0 * k5;
-                let t5 = k6 + c3 * k7;
+                let t5 = sg::SimdReal::lane_mul_add(c3, k7, k6);
                 let t6 = c2 * t2;
                 let t7 = s2 * t2;
-                let t8 = k9 - s3 * k11;
-                let t9 = k10 - t5 * k10;
-                let t10 = t7 - c2 * c3;
-                let t11 = t6 + s2 * t5;
-                let t12 = c2 * t1 - s2 * t4;
-                let t13 = p_h * th2 + t0 * k12;
-                let t14 = k8 + (c2 * t8 + s2 * t9);
+                let t8 = sg::SimdReal::lane_neg_mul_add(s3, k11, k9);
+                let t9 = sg::SimdReal::lane_neg_mul_add(t5, k10, k10);
+                let t10 = sg::SimdReal::lane_neg_mul_add(c2, c3, t7);
+                let t11 = sg::SimdReal::lane_mul_add(s2, t5, t6);
+                let t12 = sg::SimdReal::lane_neg_mul_add(s2, t4, c2 * t1);
+                let t13 = sg::SimdReal::lane_mul_add(t0, k12, p_h * th2);
+                let t14 = k8 + sg::SimdReal::lane_mul_add(s2, t9, c2 * t8);
                 sg::LanePose {
                     rotation: sg::Matrix3::new(
-                        s1 * t1 - c1 * t10,
-                        s1 * t4 + c1 * t11,
-                        s1 * t3 - c1 * t12,
-                        -(c1 * t1 + s1 * t10),
+                        sg::SimdReal::lane_neg_mul_add(c1, t10, s1 * t1),
+                        sg::SimdReal::lane_mul_add(c1, t11, s1 * t4),
+                        sg::SimdReal::lane_neg_mul_add(c1, t12, s1 * t3),
+                        -sg::SimdReal::lane_mul_add(s1, t10, c1 * t1),
                         s1 * t11 - c1 * t4,
-                        -(c1 * t3 + s1 * t12),
-                        -(s2 * c3 + t6),
+                        -sg::SimdReal::lane_mul_add(s1, t12, c1 * t3),
+                        -sg::SimdReal::lane_mul_add(s2, c3, t6),
                         c2 * t5 - t7,
-                        s2 * t1 + c2 * t4,
+                        sg::SimdReal::lane_mul_add(c2, t4, s2 * t1),
                     ),
                     translation: sg::Vector3::new(
-                        c1 * t14 - s1 * t13,
-                        s1 * t14 + c1 * t13,
+                        sg::SimdReal::lane_neg_mul_add(s1, t13, c1 * t14),
+                        sg::SimdReal::lane_mul_add(c1, t13, s1 * t14),
                         c2 * t9 - s2 * t8,
                     ),
                 }
@@ -118,20 +118,29 @@ const _: () = {
                 let t2 = s1 * s2;
                 let t3 = c1 * k4;
                 let t4 = s1 * k4;
-                let t5 = s2 * k4 + c2 * k5;
-                let t6 = t3 - s1 * t0 - (c1 * c2 * k4 - t1 * k5);
-                let t7 = t4 + c1 * t0 - (s1 * c2 * k4 - t2 * k5);
-                let t8 = s1 * k2 + k3 * t1;
-                let t9 = c1 * k2 - k3 * t2;
+                let t5 = sg::SimdReal::lane_mul_add(c2, k5, s2 * k4);
+                let t6 = sg::SimdReal::lane_neg_mul_add(s1, t0, t3)
+                    - sg::SimdReal::lane_neg_mul_add(t1, k5, c1 * c2 * k4);
+                let t7 = sg::SimdReal::lane_mul_add(c1, t0, t4)
+                    - sg::SimdReal::lane_neg_mul_add(t2, k5, s1 * c2 * k4);
+                let t8 = sg::SimdReal::lane_mul_add(k3, t1, s1 * k2);
+                let t9 = sg::SimdReal::lane_neg_mul_add(k3, t2, c1 * k2);
                 let t10 = c2 * k3;
                 sg::SMatrix::from_array_storage(
                     sg::ArrayStorage([
                         [k0, k0, k0, k0, k0, k1],
-                        [-(p_h * s1), p_h * c1, c1 * t3 + s1 * t4, -s1, c1, k0],
                         [
-                            -(t7 * t10 + t5 * t9),
+                            -(p_h * s1),
+                            p_h * c1,
+                            sg::SimdReal::lane_mul_add(s1, t4, c1 * t3),
+                            -s1,
+                            c1,
+                            k0,
+                        ],
+                        [
+                            -sg::SimdReal::lane_mul_add(t5, t9, t7 * t10),
                             t6 * t10 - t5 * t8,
-                            t6 * t9 + t7 * t8,
+                            sg::SimdReal::lane_mul_add(t7, t8, t6 * t9),
                             -t8,
                             t9,
                             -t10,
@@ -168,29 +177,53 @@ const _: () = {
                 let t0 = k1 - c3;
                 let t1 = s3 * k4;
                 let t2 = k2 * s3;
-                let t3 = k5 + c3 * k6;
+                let t3 = sg::SimdReal::lane_mul_add(c3, k6, k5);
                 let t4 = t0 * k7;
-                let t5 = k9 + c3 * k10;
+                let t5 = sg::SimdReal::lane_mul_add(c3, k10, k9);
                 let t6 = c2 * t2;
                 let t7 = s2 * t2;
-                let t8 = k12 - s3 * k15;
-                let t9 = k13 - t5 * k13;
-                let t10 = p_h * th2 + t0 * k16;
-                let t11 = k11 + (c2 * t8 + s2 * t9);
+                let t8 = sg::SimdReal::lane_neg_mul_add(s3, k15, k12);
+                let t9 = sg::SimdReal::lane_neg_mul_add(t5, k13, k13);
+                let t10 = sg::SimdReal::lane_mul_add(t0, k16, p_h * th2);
+                let t11 = k11 + sg::SimdReal::lane_mul_add(s2, t9, c2 * t8);
                 sg::SMatrix::from_array_storage(
                     sg::ArrayStorage([
                         [
-                            (t7 - c2 * c3) * t10 - t1 * t11,
-                            -((t6 + s2 * t5) * t10 + t4 * t11),
-                            (c2 * t1 - s2 * t4) * t10 - t3 * t11,
-                            -(s2 * c3 + t6),
+                            sg::SimdReal::lane_neg_mul_add(
+                                t1,
+                                t11,
+                                sg::SimdReal::lane_neg_mul_add(c2, c3, t7) * t10,
+                            ),
+                            -sg::SimdReal::lane_mul_add(
+                                t4,
+                                t11,
+                                sg::SimdReal::lane_mul_add(s2, t5, t6) * t10,
+                            ),
+                            sg::SimdReal::lane_neg_mul_add(
+                                t3,
+                                t11,
+                                sg::SimdReal::lane_neg_mul_add(s2, t4, c2 * t1) * t10,
+                            ),
+                            -sg::SimdReal::lane_mul_add(s2, c3, t6),
                             c2 * t5 - t7,
-                            s2 * t1 + c2 * t4,
+                            sg::SimdReal::lane_mul_add(c2, t4, s2 * t1),
                         ],
                         [
-                            c3 * t9 + t2 * t8 - p_h * t1,
-                            t2 * t9 - t5 * t8 - p_h * t4,
-                            -(t1 * t9 + t4 * t8 + p_h * t3),
+                            sg::SimdReal::lane_neg_mul_add(
+                                p_h,
+                                t1,
+                                sg::SimdReal::lane_mul_add(t2, t8, c3 * t9),
+                            ),
+                            sg::SimdReal::lane_neg_mul_add(
+                                p_h,
+                                t4,
+                                sg::SimdReal::lane_neg_mul_add(t5, t8, t2 * t9),
+                            ),
+                            -sg::SimdReal::lane_mul_add(
+                                p_h,
+                                t3,
+                                sg::SimdReal::lane_mul_add(t4, t8, t1 * t9),
+                            ),
                             -t1,
                             -t4,
                             -t3,

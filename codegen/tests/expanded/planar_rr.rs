@@ -48,13 +48,13 @@ const _: () = {
                 let [th1, th2] = *theta;
                 let (s1, c1) = sg::SimdReal::simd_sin_cos_of(th1);
                 let (s2, c2) = sg::SimdReal::simd_sin_cos_of(th2);
-                let t0 = c1 * c2 - s1 * s2;
-                let t1 = c1 * s2 + s1 * c2;
+                let t0 = sg::SimdReal::lane_neg_mul_add(s1, s2, c1 * c2);
+                let t1 = sg::SimdReal::lane_mul_add(s1, c2, c1 * s2);
                 sg::LanePose {
                     rotation: sg::Matrix3::new(t0, -t1, k0, t1, t0, k0, k0, k0, k1),
                     translation: sg::Vector3::new(
-                        p_l1 * c1 + p_l2 * t0,
-                        p_l1 * s1 + p_l2 * t1,
+                        sg::SimdReal::lane_mul_add(p_l2, t0, p_l1 * c1),
+                        sg::SimdReal::lane_mul_add(p_l2, t1, p_l1 * s1),
                         k0,
                     ),
                 }
@@ -89,7 +89,7 @@ const _: () = {
                 let (s2, c2) = sg::SimdReal::simd_sin_cos_of(th2);
                 sg::SMatrix::from_array_storage(
                     sg::ArrayStorage([
-                        [p_l1 * s2, p_l2 + p_l1 * c2, k0, k0, k0, k1],
+                        [p_l1 * s2, sg::SimdReal::lane_mul_add(p_l1, c2, p_l2), k0, k0, k0, k1],
                         [k0, p_l2, k0, k0, k0, k1],
                     ]),
                 )

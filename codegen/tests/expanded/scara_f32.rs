@@ -57,13 +57,17 @@ const _: () = {
                 let (s1, c1) = sg::SimdReal::simd_sin_cos_of(th1);
                 let (s2, c2) = sg::SimdReal::simd_sin_cos_of(th2);
                 let (s4, c4) = sg::SimdReal::simd_sin_cos_of(th4);
-                let t0 = c1 * c2 - s1 * s2;
-                let t1 = c1 * s2 + s1 * c2;
-                let t2 = c4 * t0 + s4 * t1;
+                let t0 = sg::SimdReal::lane_neg_mul_add(s1, s2, c1 * c2);
+                let t1 = sg::SimdReal::lane_mul_add(s1, c2, c1 * s2);
+                let t2 = sg::SimdReal::lane_mul_add(s4, t1, c4 * t0);
                 let t3 = c4 * t1 - s4 * t0;
                 sg::LanePose {
                     rotation: sg::Matrix3::new(t2, t3, k0, t3, -t2, k0, k0, k0, k1),
-                    translation: sg::Vector3::new(c1 * k2 + t0 * k3, s1 * k2 + t1 * k3, -th3),
+                    translation: sg::Vector3::new(
+                        sg::SimdReal::lane_mul_add(t0, k3, c1 * k2),
+                        sg::SimdReal::lane_mul_add(t1, k3, s1 * k2),
+                        -th3,
+                    ),
                 }
             }
             #[inline(always)]
@@ -87,8 +91,16 @@ const _: () = {
                         [t1, -t0, k0, k0, k0, k1],
                         [k0, k0, k2, k0, k0, k0],
                         [
-                            -(t1 + (c1 * s2 + s1 * c2) * k4),
-                            t0 + (c1 * c2 - s1 * s2) * k4,
+                            -sg::SimdReal::lane_mul_add(
+                                sg::SimdReal::lane_mul_add(s1, c2, c1 * s2),
+                                k4,
+                                t1,
+                            ),
+                            sg::SimdReal::lane_mul_add(
+                                sg::SimdReal::lane_neg_mul_add(s1, s2, c1 * c2),
+                                k4,
+                                t0,
+                            ),
                             k0,
                             k0,
                             k0,
@@ -115,8 +127,16 @@ const _: () = {
                 sg::SMatrix::from_array_storage(
                     sg::ArrayStorage([
                         [
-                            -(t0 + k3 * (c2 * s4 - s2 * c4)),
-                            -(t1 + k3 * (c2 * c4 + s2 * s4)),
+                            -sg::SimdReal::lane_mul_add(
+                                k3,
+                                sg::SimdReal::lane_neg_mul_add(s2, c4, c2 * s4),
+                                t0,
+                            ),
+                            -sg::SimdReal::lane_mul_add(
+                                k3,
+                                sg::SimdReal::lane_mul_add(s2, s4, c2 * c4),
+                                t1,
+                            ),
                             k0,
                             k0,
                             k0,

@@ -340,9 +340,9 @@ const _: () = {
                             c2,
                         ),
                         translation: sg::Vector3::new(
-                            p_length * t0 - s1 * k2,
-                            p_length * t1 + c1 * k2,
-                            k1 - p_length * s2,
+                            sg::SimdReal::lane_neg_mul_add(s1, k2, p_length * t0),
+                            sg::SimdReal::lane_mul_add(c1, k2, p_length * t1),
+                            sg::SimdReal::lane_neg_mul_add(p_length, s2, k1),
                         ),
                     },
                     sg::LanePose {

@@ -91,16 +91,23 @@ pub(crate) fn inlined_array<E: Copy, const M: usize>(
 }
 
 /// a · b of two poses in lanes: (R_a R_b, R_a p_b + p_a), written out entry
-/// by entry (nalgebra's `from_fn` may stay out of line, compiled without the
-/// batch kernel's `#[target_feature]`s).
+/// by entry with [`SimdReal::lane_mul_add`] (nalgebra's `from_fn` may stay
+/// out of line, compiled without the batch kernel's `#[target_feature]`s).
 #[inline(always)]
 fn compose<T: SimdReal>(a: &LanePose<T>, b: &LanePose<T>) -> LanePose<T> {
     let (ra, rb, pb) = (&a.rotation, &b.rotation, &b.translation);
+    // The sums in the order of the scalar code, as `lane_mul_add`s (fused in
+    // the batch kernels' lane types).
     let r = |i: usize, j: usize| {
-        ra[(i, 0)] * rb[(0, j)] + ra[(i, 1)] * rb[(1, j)] + ra[(i, 2)] * rb[(2, j)]
+        let first = ra[(i, 0)] * rb[(0, j)];
+        let second = ra[(i, 1)].lane_mul_add(rb[(1, j)], first);
+        ra[(i, 2)].lane_mul_add(rb[(2, j)], second)
     };
-    let p =
-        |i: usize| ra[(i, 0)] * pb[0] + ra[(i, 1)] * pb[1] + ra[(i, 2)] * pb[2] + a.translation[i];
+    let p = |i: usize| {
+        let first = ra[(i, 0)] * pb[0];
+        let second = ra[(i, 1)].lane_mul_add(pb[1], first);
+        ra[(i, 2)].lane_mul_add(pb[2], second) + a.translation[i]
+    };
     LanePose {
         rotation: Matrix3::new(
             r(0, 0),

@@ -177,13 +177,20 @@ mod x86 {
 
     /// a · b + c of four lanes, fused.
     ///
+    /// Always inlined and without a `#[target_feature]` of its own: only the
+    /// intrinsic carries `fma`, so that inlined into the batch API's AVX2 +
+    /// FMA kernel the whole lane sin/cos is inlined too and `vfmadd`s are
+    /// emitted in place (a `#[target_feature]` function can only be
+    /// `#[inline]`, and LLVM kept the fused sin/cos out of line, its calls
+    /// spilling every live register). Elsewhere the intrinsic is called out
+    /// of line.
+    ///
     /// # Safety
     /// The CPU has FMA.
-    #[target_feature(enable = "avx,fma")]
-    #[inline]
+    #[inline(always)]
     unsafe fn fused(a: [f64; 4], b: [f64; 4], c: [f64; 4]) -> [f64; 4] {
         // SAFETY: `__m256d` and `[f64; 4]` have the same size and every bit
-        // pattern is valid for both.
+        // pattern is valid for both; the caller's CPU has FMA (and so AVX).
         unsafe {
             let [a, b, c] = [a, b, c].map(|v| core::mem::transmute::<[f64; 4], __m256d>(v));
             core::mem::transmute::<__m256d, [f64; 4]>(_mm256_fmadd_pd(a, b, c))
@@ -194,8 +201,7 @@ mod x86 {
     ///
     /// # Safety
     /// The CPU has FMA.
-    #[target_feature(enable = "avx,fma")]
-    #[inline]
+    #[inline(always)]
     unsafe fn sin_cos_x4(x: AutoF64x4) -> (AutoF64x4, AutoF64x4) {
         // SAFETY: the caller's CPU has FMA.
         lanes_sin_cos_with(x, &REDUCTION_F64, |a, b, c| {
@@ -224,19 +230,60 @@ mod x86 {
                         unfused(self)
                     }
                 }
+
+                #[cfg(feature = "std")]
+                #[inline(always)]
+                fn lane_mul_add(self, b: Self, c: Self) -> Self {
+                    lanewise_mul_add(self, b, c)
+                }
+
+                #[cfg(feature = "std")]
+                #[inline(always)]
+                fn lane_neg_mul_add(self, b: Self, c: Self) -> Self {
+                    lanewise_mul_add(-self, b, c)
+                }
             }
         )*};
     }
 
     fused_or_not!(AutoF64x4: sin_cos_x4);
 
-    // Eight lanes stay unfused: two halves of four with FMA were not inlined
-    // into the AVX-512 kernel, which then ran 5x slower (timed).
+    // Eight lanes' sin/cos stays unfused: two halves of four with FMA were
+    // not inlined into the AVX-512 kernel, which then ran 5x slower (timed).
     impl SimdReal for AutoF64x8 {
         #[inline(always)]
         fn simd_sin_cos_of(self) -> (Self, Self) {
             lanes_sin_cos(self, &REDUCTION_F64)
         }
+
+        #[cfg(feature = "std")]
+        #[inline(always)]
+        fn lane_mul_add(self, b: Self, c: Self) -> Self {
+            lanewise_mul_add(self, b, c)
+        }
+
+        #[cfg(feature = "std")]
+        #[inline(always)]
+        fn lane_neg_mul_add(self, b: Self, c: Self) -> Self {
+            lanewise_mul_add(-self, b, c)
+        }
+    }
+
+    /// a · b + c lane by lane with `f64::mul_add`: inlined into the batch
+    /// kernels (compiled with FMA) the lanes become one `vfmadd` (or
+    /// `vfnmadd` for −a).
+    #[cfg(feature = "std")]
+    #[inline(always)]
+    fn lanewise_mul_add<const L: usize>(
+        a: AutoSimd<[f64; L]>,
+        b: AutoSimd<[f64; L]>,
+        c: AutoSimd<[f64; L]>,
+    ) -> AutoSimd<[f64; L]> {
+        let mut lanes = c.0;
+        for (k, lane) in lanes.iter_mut().enumerate() {
+            *lane = a.0[k].mul_add(b.0[k], *lane);
+        }
+        AutoSimd(lanes)
     }
 }
 
