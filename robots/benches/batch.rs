@@ -11,12 +11,15 @@
 //!   the generated `PandaLinks` (`panda_link1` to `panda_link8`):
 //!   `Tree::frame_poses` one configuration at a time and `frame_poses_batch_with`
 //!   at every level;
+//! - each of those batches also in structure-of-arrays blocks
+//!   (`forward_kinematics_blocks_with` ...: `ThetaBlock`s in, `PoseBlock`s /
+//!   `JacobianBlock`s out, no transposes), `blocks-<level>`;
 //! - the rayon variants (`_par`) on 65536 configurations against the serial
-//!   batch on the same input: run with `RAYON_NUM_THREADS=1` and `=2` to see
-//!   the scaling over the cores.
+//!   batch on the same input, in rayon pools of one and of two threads
+//!   (`rayon-1`, `rayon-2`), for both layouts.
 //!
-//! After Criterion's report, a table of medians in ns per configuration and
-//! the throughput ratio to `scalar` is printed.
+//! After Criterion's report, tables of medians in ns per configuration and
+//! the throughput ratio to `scalar` (to `serial` for the threads) are printed.
 
 use std::hint::black_box;
 
@@ -24,8 +27,12 @@ use criterion::{Criterion, Throughput};
 use screwgen::nalgebra::SMatrix;
 use screwgen::{
     forward_kinematics_batch, forward_kinematics_batch_par, forward_kinematics_batch_with,
-    frame_poses_batch, frame_poses_batch_par, frame_poses_batch_with, spatial_jacobian_batch,
-    spatial_jacobian_batch_par, spatial_jacobian_batch_with, Chain, LaneChain, PoeTree, Se3, Tree,
+    forward_kinematics_blocks, forward_kinematics_blocks_par, forward_kinematics_blocks_with,
+    frame_poses_batch, frame_poses_batch_par, frame_poses_batch_with, frame_poses_blocks,
+    frame_poses_blocks_par, frame_poses_blocks_with, spatial_jacobian_batch,
+    spatial_jacobian_batch_par, spatial_jacobian_batch_with, spatial_jacobian_blocks,
+    spatial_jacobian_blocks_par, spatial_jacobian_blocks_with, Chain, JacobianBlock, LaneChain,
+    PoeTree, PoseBlock, Se3, ThetaBlock, Tree,
 };
 use screwgen_robots::{Panda, Ur5};
 
@@ -42,6 +49,25 @@ const LARGE: usize = 65536;
 fn configurations<const N: usize>(limits: &[Option<[f64; 2]>; N], count: usize) -> Vec<[f64; N]> {
     let mut rng = support::Sampler::new(0x2545_f491_4f6c_dd1d);
     (0..count).map(|_| rng.within(limits)).collect()
+}
+
+/// The configurations as structure-of-arrays blocks of eight.
+fn blocks<const N: usize>(thetas: &[[f64; N]]) -> Vec<ThetaBlock<N>> {
+    thetas
+        .chunks(8)
+        .map(ThetaBlock::from_configurations)
+        .collect()
+}
+
+/// Rayon pools of one and two threads.
+fn pools() -> [(usize, rayon::ThreadPool); 2] {
+    [1, 2].map(|threads| {
+        let pool = rayon::ThreadPoolBuilder::new()
+            .num_threads(threads)
+            .build()
+            .expect("a rayon pool");
+        (threads, pool)
+    })
 }
 
 fn bench_chain<const N: usize>(
@@ -76,6 +102,31 @@ fn bench_chain<const N: usize>(
             b.iter(|| spatial_jacobian_batch_with(level, robot, black_box(&thetas), &mut jacobians))
         });
     }
+    let theta_blocks = blocks(&thetas);
+    let mut pose_blocks = vec![PoseBlock::default(); theta_blocks.len()];
+    let mut jacobian_blocks = vec![JacobianBlock::<N>::ZERO; theta_blocks.len()];
+    for level in lanes::levels() {
+        group.bench_function(format!("g_e/blocks-{}", level.name()), |b| {
+            b.iter(|| {
+                forward_kinematics_blocks_with(
+                    level,
+                    robot,
+                    black_box(&theta_blocks),
+                    &mut pose_blocks,
+                )
+            })
+        });
+        group.bench_function(format!("J^s/blocks-{}", level.name()), |b| {
+            b.iter(|| {
+                spatial_jacobian_blocks_with(
+                    level,
+                    robot,
+                    black_box(&theta_blocks),
+                    &mut jacobian_blocks,
+                )
+            })
+        });
+    }
     group.finish();
 
     let thetas = configurations(&robot.joint_limits(), LARGE);
@@ -86,15 +137,50 @@ fn bench_chain<const N: usize>(
     group.bench_function("g_e/serial", |b| {
         b.iter(|| forward_kinematics_batch(robot, black_box(&thetas), &mut poses))
     });
-    group.bench_function("g_e/rayon", |b| {
-        b.iter(|| forward_kinematics_batch_par(robot, black_box(&thetas), &mut poses))
-    });
     group.bench_function("J^s/serial", |b| {
         b.iter(|| spatial_jacobian_batch(robot, black_box(&thetas), &mut jacobians))
     });
-    group.bench_function("J^s/rayon", |b| {
-        b.iter(|| spatial_jacobian_batch_par(robot, black_box(&thetas), &mut jacobians))
+    let theta_blocks = blocks(&thetas);
+    let mut pose_blocks = vec![PoseBlock::default(); theta_blocks.len()];
+    let mut jacobian_blocks = vec![JacobianBlock::<N>::ZERO; theta_blocks.len()];
+    group.bench_function("g_e/blocks-serial", |b| {
+        b.iter(|| forward_kinematics_blocks(robot, black_box(&theta_blocks), &mut pose_blocks))
     });
+    group.bench_function("J^s/blocks-serial", |b| {
+        b.iter(|| spatial_jacobian_blocks(robot, black_box(&theta_blocks), &mut jacobian_blocks))
+    });
+    for (threads, pool) in pools() {
+        group.bench_function(format!("g_e/rayon-{threads}"), |b| {
+            b.iter(|| {
+                pool.install(|| forward_kinematics_batch_par(robot, black_box(&thetas), &mut poses))
+            })
+        });
+        group.bench_function(format!("J^s/rayon-{threads}"), |b| {
+            b.iter(|| {
+                pool.install(|| {
+                    spatial_jacobian_batch_par(robot, black_box(&thetas), &mut jacobians)
+                })
+            })
+        });
+        group.bench_function(format!("g_e/blocks-rayon-{threads}"), |b| {
+            b.iter(|| {
+                pool.install(|| {
+                    forward_kinematics_blocks_par(robot, black_box(&theta_blocks), &mut pose_blocks)
+                })
+            })
+        });
+        group.bench_function(format!("J^s/blocks-rayon-{threads}"), |b| {
+            b.iter(|| {
+                pool.install(|| {
+                    spatial_jacobian_blocks_par(
+                        robot,
+                        black_box(&theta_blocks),
+                        &mut jacobian_blocks,
+                    )
+                })
+            })
+        });
+    }
     group.finish();
 }
 
@@ -118,6 +204,15 @@ where
             b.iter(|| frame_poses_batch_with(level, tree, black_box(&thetas), &mut poses))
         });
     }
+    let theta_blocks = blocks(&thetas);
+    let mut pose_blocks = vec![[PoseBlock::default(); 8]; theta_blocks.len()];
+    for level in lanes::levels() {
+        group.bench_function(format!("frames/blocks-{}", level.name()), |b| {
+            b.iter(|| {
+                frame_poses_blocks_with(level, tree, black_box(&theta_blocks), &mut pose_blocks)
+            })
+        });
+    }
     group.finish();
 
     let thetas = configurations(&tree.joint_limits(), LARGE);
@@ -127,9 +222,23 @@ where
     group.bench_function("frames/serial", |b| {
         b.iter(|| frame_poses_batch(tree, black_box(&thetas), &mut poses))
     });
-    group.bench_function("frames/rayon", |b| {
-        b.iter(|| frame_poses_batch_par(tree, black_box(&thetas), &mut poses))
+    let theta_blocks = blocks(&thetas);
+    let mut pose_blocks = vec![[PoseBlock::default(); 8]; theta_blocks.len()];
+    group.bench_function("frames/blocks-serial", |b| {
+        b.iter(|| frame_poses_blocks(tree, black_box(&theta_blocks), &mut pose_blocks))
     });
+    for (threads, pool) in pools() {
+        group.bench_function(format!("frames/rayon-{threads}"), |b| {
+            b.iter(|| pool.install(|| frame_poses_batch_par(tree, black_box(&thetas), &mut poses)))
+        });
+        group.bench_function(format!("frames/blocks-rayon-{threads}"), |b| {
+            b.iter(|| {
+                pool.install(|| {
+                    frame_poses_blocks_par(tree, black_box(&theta_blocks), &mut pose_blocks)
+                })
+            })
+        });
+    }
     group.finish();
 }
 
@@ -139,9 +248,18 @@ fn median_ns(group: &str, id: &str, count: usize) -> Option<f64> {
 }
 
 fn print_table() {
+    const LEVELS: [&str; 7] = [
+        "scalar",
+        "portable",
+        "avx2",
+        "avx512",
+        "blocks-portable",
+        "blocks-avx2",
+        "blocks-avx512",
+    ];
     println!("\nmedians, ns per configuration (throughput ratio to scalar)\n");
-    println!("| what | scalar | portable | avx2 | avx512 |");
-    println!("|---|---|---|---|---|");
+    println!("| what | {} |", LEVELS.join(" | "));
+    println!("|---|---|---|---|---|---|---|---|");
     for (group, what) in [
         ("UR5", "g_e"),
         ("UR5", "J^s"),
@@ -151,7 +269,7 @@ fn print_table() {
         ("PandaLinks frames", "frames"),
     ] {
         let scalar = median_ns(group, &format!("{what}/scalar"), BATCH);
-        let cells: Vec<String> = ["scalar", "portable", "avx2", "avx512"]
+        let cells: Vec<String> = LEVELS
             .iter()
             .map(
                 |level| match (median_ns(group, &format!("{what}/{level}"), BATCH), scalar) {
@@ -162,10 +280,17 @@ fn print_table() {
             .collect();
         println!("| {group} {what} | {} |", cells.join(" | "));
     }
-    let threads = std::env::var("RAYON_NUM_THREADS").unwrap_or_else(|_| "all".into());
-    println!("\nthreads ({threads}), ns per configuration over {LARGE}\n");
-    println!("| what | serial | rayon |");
-    println!("|---|---|---|");
+    const THREADS: [&str; 6] = [
+        "serial",
+        "rayon-1",
+        "rayon-2",
+        "blocks-serial",
+        "blocks-rayon-1",
+        "blocks-rayon-2",
+    ];
+    println!("\nthreads, ns per configuration over {LARGE} (ratio to serial)\n");
+    println!("| what | {} |", THREADS.join(" | "));
+    println!("|---|---|---|---|---|---|---|");
     for (group, what) in [
         ("UR5 threads", "g_e"),
         ("UR5 threads", "J^s"),
@@ -174,15 +299,17 @@ fn print_table() {
         ("Panda frames threads", "frames"),
         ("PandaLinks frames threads", "frames"),
     ] {
-        let cell = |id: &str| {
-            median_ns(group, &format!("{what}/{id}"), LARGE)
-                .map_or("–".to_string(), |ns| format!("{ns:.2}"))
-        };
-        println!(
-            "| {group} {what} | {} | {} |",
-            cell("serial"),
-            cell("rayon")
-        );
+        let serial = median_ns(group, &format!("{what}/serial"), LARGE);
+        let cells: Vec<String> = THREADS
+            .iter()
+            .map(
+                |id| match (median_ns(group, &format!("{what}/{id}"), LARGE), serial) {
+                    (Some(ns), Some(serial)) => format!("{ns:.2} ({:.2}×)", serial / ns),
+                    _ => "–".to_string(),
+                },
+            )
+            .collect();
+        println!("| {group} {what} | {} |", cells.join(" | "));
     }
 }
 

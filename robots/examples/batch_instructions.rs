@@ -14,7 +14,9 @@
 //! generated `PandaLinks`); levels: `scalar` (the generated `Chain` code, or
 //! `Tree::frame_poses` for the frames, one configuration at a time),
 //! `portable`, `avx2`,
-//! `avx512` (valgrind does not run AVX-512, so under it `avx512` is refused).
+//! `avx512` (valgrind does not run AVX-512, so under it `avx512` is refused),
+//! and the same levels in structure-of-arrays blocks (`blocks-portable`,
+//! `blocks-avx2`, `blocks-avx512`: `forward_kinematics_blocks_with` ...).
 //! "Ir" in callgrind's summary divided by 1024 is instructions per
 //! configuration.
 
@@ -22,8 +24,9 @@ use std::hint::black_box;
 
 use screwgen::nalgebra::SMatrix;
 use screwgen::{
-    forward_kinematics_batch_with, frame_poses_batch_with, spatial_jacobian_batch_with, Chain,
-    LaneChain, LaneTree, PoeTree, Se3, SimdLevel, Tree,
+    forward_kinematics_batch_with, forward_kinematics_blocks_with, frame_poses_batch_with,
+    frame_poses_blocks_with, spatial_jacobian_batch_with, spatial_jacobian_blocks_with, Chain,
+    JacobianBlock, LaneChain, LaneTree, PoeTree, PoseBlock, Se3, SimdLevel, ThetaBlock, Tree,
 };
 use screwgen_robots::{Panda, PandaLinks, Ur5};
 
@@ -45,12 +48,38 @@ fn measured(run: &mut dyn FnMut()) {
     run();
 }
 
+/// The configurations as structure-of-arrays blocks of eight.
+fn blocks<const N: usize>(thetas: &[[f64; N]]) -> Vec<ThetaBlock<N>> {
+    thetas
+        .chunks(8)
+        .map(ThetaBlock::from_configurations)
+        .collect()
+}
+
 fn chain<'a, const N: usize>(
     robot: &'a (impl Chain<N, Scalar = f64> + LaneChain<N>),
     what: &str,
     level: Option<SimdLevel>,
+    in_blocks: bool,
 ) -> Box<dyn FnMut() + 'a> {
     let thetas = configurations(&robot.joint_limits());
+    if let (true, Some(level)) = (in_blocks, level) {
+        let thetas = blocks(&thetas);
+        let mut poses = vec![PoseBlock::default(); thetas.len()];
+        let mut jacobians = vec![JacobianBlock::<N>::ZERO; thetas.len()];
+        return match what {
+            "fk" => Box::new(move || {
+                forward_kinematics_blocks_with(level, robot, black_box(&thetas), &mut poses)
+                    .unwrap();
+                black_box(&poses);
+            }),
+            _ => Box::new(move || {
+                spatial_jacobian_blocks_with(level, robot, black_box(&thetas), &mut jacobians)
+                    .unwrap();
+                black_box(&jacobians);
+            }),
+        };
+    }
     let mut poses = vec![Se3::identity(); BATCH];
     let mut jacobians = vec![SMatrix::<f64, 6, N>::zeros(); BATCH];
     match (what, level) {
@@ -78,11 +107,19 @@ fn chain<'a, const N: usize>(
     }
 }
 
-fn frames<R>(tree: &R, level: Option<SimdLevel>) -> Box<dyn FnMut() + '_>
+fn frames<R>(tree: &R, level: Option<SimdLevel>, in_blocks: bool) -> Box<dyn FnMut() + '_>
 where
     R: LaneTree<7, 8> + Tree<7, 8, Scalar = f64>,
 {
     let thetas = configurations(&tree.joint_limits());
+    if let (true, Some(level)) = (in_blocks, level) {
+        let thetas = blocks(&thetas);
+        let mut poses = vec![[PoseBlock::default(); 8]; thetas.len()];
+        return Box::new(move || {
+            frame_poses_blocks_with(level, tree, black_box(&thetas), &mut poses).unwrap();
+            black_box(&poses);
+        });
+    }
     let mut poses = vec![[Se3::identity(); 8]; BATCH];
     match level {
         None => Box::new(move || {
@@ -102,7 +139,11 @@ fn main() {
     let args: Vec<String> = std::env::args().collect();
     let (workload, level) = match args.as_slice() {
         [_, workload, level] => (workload.as_str(), level.as_str()),
-        _ => panic!("usage: batch_instructions <ur5-fk|ur5-js|panda-fk|panda-js|panda-frames|panda-links> <scalar|portable|avx2|avx512>"),
+        _ => panic!("usage: batch_instructions <ur5-fk|ur5-js|panda-fk|panda-js|panda-frames|panda-links> <scalar|[blocks-]portable|[blocks-]avx2|[blocks-]avx512>"),
+    };
+    let (in_blocks, level) = match level.strip_prefix("blocks-") {
+        Some(level) => (true, level),
+        None => (false, level),
     };
     let level = match level {
         "scalar" => None,
@@ -113,12 +154,12 @@ fn main() {
     };
     let tree: PoeTree<f64, 7, 8> = lanes::link_frames(&Panda.to_poe_chain().unwrap());
     let mut run = match workload {
-        "ur5-fk" => chain(&Ur5, "fk", level),
-        "ur5-js" => chain(&Ur5, "js", level),
-        "panda-fk" => chain(&Panda, "fk", level),
-        "panda-js" => chain(&Panda, "js", level),
-        "panda-frames" => frames(&tree, level),
-        "panda-links" => frames(&PandaLinks, level),
+        "ur5-fk" => chain(&Ur5, "fk", level, in_blocks),
+        "ur5-js" => chain(&Ur5, "js", level, in_blocks),
+        "panda-fk" => chain(&Panda, "fk", level, in_blocks),
+        "panda-js" => chain(&Panda, "js", level, in_blocks),
+        "panda-frames" => frames(&tree, level, in_blocks),
+        "panda-links" => frames(&PandaLinks, level, in_blocks),
         other => panic!("unknown workload {other}"),
     };
     // Once to warm up (the cached CPU check, first-touch of the outputs).

@@ -265,3 +265,203 @@ fn generated_trees_in_lanes_agree_at_every_level() {
         &Robotiq2f85.to_poe_tree().unwrap(),
     );
 }
+
+/// The configurations as blocks of eight, the last padded with copies of the
+/// last configuration.
+fn theta_blocks<const N: usize>(thetas: &[[f64; N]]) -> Vec<screwgen::ThetaBlock<N>> {
+    thetas
+        .chunks(screwgen::BLOCK_LANES)
+        .map(screwgen::ThetaBlock::from_configurations)
+        .collect()
+}
+
+/// Configuration c of a batch padded to whole blocks: the padding lanes
+/// repeat the last configuration.
+fn padded<const N: usize>(thetas: &[[f64; N]], c: usize) -> [f64; N] {
+    thetas[c.min(thetas.len() - 1)]
+}
+
+/// The block batches of `level` (structure-of-arrays: no transposes) agree
+/// with `evaluator` (the run-time loop evaluator) and with the chain's own
+/// scalar code to 1e-12 in every entry of g_e and J^s, in every lane of
+/// every block, the padding lanes too.
+fn assert_blocks_agree<const N: usize>(
+    name: &str,
+    level: SimdLevel,
+    chain: &(impl LaneChain<N> + Chain<N, Scalar = f64>),
+    evaluator: &PoeChain<f64, N>,
+) {
+    use screwgen::{JacobianBlock, PoseBlock, BLOCK_LANES};
+    for count in LENGTHS {
+        let thetas = configurations(evaluator, count);
+        let blocks = theta_blocks(&thetas);
+        let mut poses = vec![PoseBlock::default(); blocks.len()];
+        let mut jacobians = vec![JacobianBlock::<N>::ZERO; blocks.len()];
+        screwgen::forward_kinematics_blocks_with(level, chain, &blocks, &mut poses).unwrap();
+        screwgen::spatial_jacobian_blocks_with(level, chain, &blocks, &mut jacobians).unwrap();
+        for c in 0..blocks.len() * BLOCK_LANES {
+            let (block, lane) = (c / BLOCK_LANES, c % BLOCK_LANES);
+            let theta = padded(&thetas, c);
+            assert_eq!(blocks[block].configuration(lane), theta);
+            let expected = evaluator.kinematics(&theta);
+            let pose = poses[block].pose(lane).to_homogeneous();
+            let jacobian = jacobians[block].jacobian(lane);
+            let errors = [
+                (pose - expected.pose.to_homogeneous()).amax(),
+                (jacobian - expected.spatial_jacobian).amax(),
+                (pose - chain.forward_kinematics(&theta).to_homogeneous()).amax(),
+                (jacobian - chain.spatial_jacobian(&theta)).amax(),
+            ];
+            assert!(
+                errors.iter().all(|&e| e < 1e-12),
+                "{name} blocks at {} ({count} configurations, #{c}): off by {errors:?}",
+                level.name()
+            );
+        }
+    }
+}
+
+#[test]
+fn every_level_agrees_in_blocks() {
+    fn check<const N: usize>(
+        name: &str,
+        chain: &(impl LaneChain<N> + Chain<N, Scalar = f64>),
+        evaluator: Result<PoeChain<f64, N>, screwgen::ChainError>,
+    ) {
+        let evaluator = evaluator.expect("a catalog chain is valid");
+        for level in levels() {
+            assert_blocks_agree(name, level, chain, &evaluator);
+        }
+    }
+    check("UR5", &Ur5, Ur5.to_poe_chain());
+    check("Panda", &Panda, Panda.to_poe_chain());
+    let iiwa = LbrIiwa14R820;
+    check("iiwa14", &iiwa, iiwa.to_poe_chain());
+    let stanford = StanfordArm { l0: 0.7, l1: 0.4 };
+    check("Stanford arm", &stanford, stanford.to_poe_chain());
+    check("Cobra s600", &CobraS600, CobraS600.to_poe_chain());
+}
+
+/// Every frame of a tree in blocks, at every level, against the tree's
+/// scalar code to 1e-12 (and, for the generated `PandaLinks`, its run-time
+/// `PoeTree` to 1e-10, as in `generated_tree_agrees`), the padding lanes
+/// too.
+fn tree_blocks_agree<R, const N: usize, const F: usize, const J: usize>(
+    name: &str,
+    tree: &R,
+    reference: &screwgen::PoeTree<f64, N, F, J>,
+) where
+    R: screwgen::LaneTree<N, F> + screwgen::Tree<N, F, Scalar = f64>,
+{
+    use screwgen::{JacobianBlock, PoseBlock, BLOCK_LANES};
+    let mut rng = Sampler::new(0x51_7cc1);
+    let pi = std::f64::consts::PI;
+    for level in levels() {
+        for count in LENGTHS {
+            let thetas: Vec<[f64; N]> = (0..count)
+                .map(|_| core::array::from_fn(|_| rng.uniform(-pi, pi)))
+                .collect();
+            let blocks = theta_blocks(&thetas);
+            let mut poses = vec![[PoseBlock::default(); F]; blocks.len()];
+            let mut jacobians = vec![[JacobianBlock::<N>::ZERO; F]; blocks.len()];
+            screwgen::frame_poses_blocks_with(level, tree, &blocks, &mut poses).unwrap();
+            screwgen::frame_spatial_jacobians_blocks_with(level, tree, &blocks, &mut jacobians)
+                .unwrap();
+            for c in 0..blocks.len() * BLOCK_LANES {
+                let (block, lane) = (c / BLOCK_LANES, c % BLOCK_LANES);
+                let theta = padded(&thetas, c);
+                let scalar = screwgen::Tree::frame_poses_and_spatial_jacobians(tree, &theta);
+                let independent = screwgen::Tree::frame_kinematics(reference, &theta);
+                for k in 0..F {
+                    let pose = poses[block][k].pose(lane).to_homogeneous();
+                    let jacobian = jacobians[block][k].jacobian(lane);
+                    let errors = [
+                        (pose - scalar.0[k].to_homogeneous()).amax(),
+                        (jacobian - scalar.1[k]).amax(),
+                    ];
+                    assert!(
+                        errors.iter().all(|&e| e < 1e-12),
+                        "{name} blocks at {}, #{c} frame {k}: off the scalar code by {errors:?}",
+                        level.name()
+                    );
+                    let errors = [
+                        (pose - independent[k].pose.to_homogeneous()).amax(),
+                        (jacobian - independent[k].spatial_jacobian).amax(),
+                    ];
+                    assert!(
+                        errors.iter().all(|&e| e < 1e-10),
+                        "{name} blocks at {}, #{c} frame {k}: off the PoeTree by {errors:?}",
+                        level.name()
+                    );
+                }
+            }
+        }
+    }
+}
+
+#[test]
+fn tree_blocks_agree_at_every_level() {
+    use screwgen_robots::{PandaLinks, Robotiq2f85};
+    tree_blocks_agree(
+        "PandaLinks",
+        &PandaLinks,
+        &PandaLinks.to_poe_tree().unwrap(),
+    );
+    tree_blocks_agree(
+        "Robotiq2f85",
+        &Robotiq2f85,
+        &Robotiq2f85.to_poe_tree().unwrap(),
+    );
+    // The run-time tree's own lane code against its scalar evaluator (and
+    // itself as the reference).
+    let tree: screwgen::PoeTree<f64, 7, 8> = lanes::link_frames(&Panda.to_poe_chain().unwrap());
+    tree_blocks_agree("Panda PoeTree", &tree, &tree);
+}
+
+#[test]
+fn mismatched_block_lengths_are_an_error() {
+    use screwgen::{JacobianBlock, PoseBlock, ThetaBlock};
+    for level in levels() {
+        let thetas = [ThetaBlock::<6>::ZERO; 3];
+        let mut poses = [PoseBlock::default(); 2];
+        let error =
+            screwgen::forward_kinematics_blocks_with(level, &Ur5, &thetas, &mut poses).unwrap_err();
+        assert_eq!((error.configurations, error.outputs), (3, 2));
+        let mut jacobians = [JacobianBlock::<6>::ZERO; 4];
+        let error = screwgen::spatial_jacobian_blocks_with(level, &Ur5, &thetas, &mut jacobians)
+            .unwrap_err();
+        assert_eq!((error.configurations, error.outputs), (3, 4));
+    }
+}
+
+/// The block batches over threads give the serial blocks' bits.
+#[test]
+fn parallel_blocks_match_the_serial_blocks() {
+    use screwgen::{JacobianBlock, PoseBlock};
+    let evaluator = Ur5.to_poe_chain().unwrap();
+    let thetas = configurations(&evaluator, 5000);
+    let blocks = theta_blocks(&thetas);
+    let mut serial = vec![PoseBlock::default(); blocks.len()];
+    let mut parallel = serial.clone();
+    screwgen::forward_kinematics_blocks(&Ur5, &blocks, &mut serial).unwrap();
+    screwgen::forward_kinematics_blocks_par(&Ur5, &blocks, &mut parallel).unwrap();
+    assert_eq!(serial, parallel);
+    let mut serial = vec![JacobianBlock::<6>::ZERO; blocks.len()];
+    let mut parallel = serial.clone();
+    screwgen::spatial_jacobian_blocks(&Ur5, &blocks, &mut serial).unwrap();
+    screwgen::spatial_jacobian_blocks_par(&Ur5, &blocks, &mut parallel).unwrap();
+    assert_eq!(serial, parallel);
+    let tree = screwgen_robots::PandaLinks;
+    let thetas: Vec<[f64; 7]> = configurations(&Panda.to_poe_chain().unwrap(), 3001);
+    let blocks = theta_blocks(&thetas);
+    let mut serial = vec![[PoseBlock::default(); 8]; blocks.len()];
+    let mut parallel = serial.clone();
+    screwgen::frame_poses_blocks(&tree, &blocks, &mut serial).unwrap();
+    screwgen::frame_poses_blocks_par(&tree, &blocks, &mut parallel).unwrap();
+    assert_eq!(serial, parallel);
+    let mut serial = vec![[JacobianBlock::<7>::ZERO; 8]; blocks.len()];
+    let mut parallel = serial.clone();
+    screwgen::frame_spatial_jacobians_blocks(&tree, &blocks, &mut serial).unwrap();
+    screwgen::frame_spatial_jacobians_blocks_par(&tree, &blocks, &mut parallel).unwrap();
+    assert_eq!(serial, parallel);
+}

@@ -97,10 +97,18 @@ pub use chain::batch::{
     frame_poses_batch_with, frame_spatial_jacobians_batch, frame_spatial_jacobians_batch_with,
     spatial_jacobian_batch, spatial_jacobian_batch_with,
 };
+#[cfg(feature = "simd")]
+pub use chain::batch_blocks::{
+    forward_kinematics_blocks, forward_kinematics_blocks_with, frame_poses_blocks,
+    frame_poses_blocks_with, frame_spatial_jacobians_blocks, frame_spatial_jacobians_blocks_with,
+    spatial_jacobian_blocks, spatial_jacobian_blocks_with, JacobianBlock, PoseBlock, ThetaBlock,
+    BLOCK_LANES,
+};
 #[cfg(feature = "rayon")]
 pub use chain::batch_parallel::{
-    forward_kinematics_batch_par, frame_poses_batch_par, frame_spatial_jacobians_batch_par,
-    spatial_jacobian_batch_par,
+    forward_kinematics_batch_par, forward_kinematics_blocks_par, frame_poses_batch_par,
+    frame_poses_blocks_par, frame_spatial_jacobians_batch_par, frame_spatial_jacobians_blocks_par,
+    spatial_jacobian_batch_par, spatial_jacobian_blocks_par,
 };
 pub use chain::chain_trait::{Chain, PoseAndJacobians};
 pub use chain::derivatives::PointAcceleration;

@@ -49,6 +49,14 @@ pub(crate) trait BatchLanes: SimdReal + SimdValue<Element = f64> {
     /// # Safety
     /// As [`transpose`](Self::transpose).
     unsafe fn gather_block(row: impl Fn(usize) -> [f64; 4]) -> [Self; 4];
+
+    /// Lane k from `lanes[k]` (`lanes` holds at least `LANES` numbers): one
+    /// vector load.
+    fn load_lanes(lanes: &[f64]) -> Self;
+
+    /// Lane k into `lanes[k]` (`lanes` holds at least `LANES` numbers): one
+    /// vector store.
+    fn store_lanes(self, lanes: &mut [f64]);
 }
 
 /// One configuration at a time: the kernels' path for batches shorter than
@@ -67,6 +75,16 @@ impl BatchLanes for f64 {
     #[inline(always)]
     unsafe fn gather_block(row: impl Fn(usize) -> [f64; 4]) -> [Self; 4] {
         row(0)
+    }
+
+    #[inline(always)]
+    fn load_lanes(lanes: &[f64]) -> Self {
+        lanes[0]
+    }
+
+    #[inline(always)]
+    fn store_lanes(self, lanes: &mut [f64]) {
+        lanes[0] = self;
     }
 }
 
@@ -92,6 +110,16 @@ impl BatchLanes for WideF64x4 {
     unsafe fn gather_block(row: impl Fn(usize) -> [f64; 4]) -> [Self; 4] {
         let rows = [row(0), row(1), row(2), row(3)];
         [0, 1, 2, 3].map(|e| Self::gather(|k| rows[k][e]))
+    }
+
+    #[inline(always)]
+    fn load_lanes(lanes: &[f64]) -> Self {
+        WideF64x4(wide::f64x4::from([lanes[0], lanes[1], lanes[2], lanes[3]]))
+    }
+
+    #[inline(always)]
+    fn store_lanes(self, lanes: &mut [f64]) {
+        lanes[..4].copy_from_slice(&self.0.to_array());
     }
 }
 
@@ -170,6 +198,16 @@ impl BatchLanes for simba::simd::AutoF64x4 {
         // SAFETY: the caller's CPU has AVX.
         unsafe { transpose_avx([row(0), row(1), row(2), row(3)]) }.map(simba::simd::AutoSimd)
     }
+
+    #[inline(always)]
+    fn load_lanes(lanes: &[f64]) -> Self {
+        simba::simd::AutoSimd([lanes[0], lanes[1], lanes[2], lanes[3]])
+    }
+
+    #[inline(always)]
+    fn store_lanes(self, lanes: &mut [f64]) {
+        lanes[..4].copy_from_slice(&self.0);
+    }
 }
 
 #[cfg(any(target_arch = "x86", target_arch = "x86_64"))]
@@ -216,6 +254,19 @@ impl BatchLanes for simba::simd::AutoF64x8 {
             ])
         };
         [entry(0), entry(1), entry(2), entry(3)]
+    }
+
+    #[inline(always)]
+    fn load_lanes(lanes: &[f64]) -> Self {
+        let lanes = &lanes[..8];
+        simba::simd::AutoSimd([
+            lanes[0], lanes[1], lanes[2], lanes[3], lanes[4], lanes[5], lanes[6], lanes[7],
+        ])
+    }
+
+    #[inline(always)]
+    fn store_lanes(self, lanes: &mut [f64]) {
+        lanes[..8].copy_from_slice(&self.0);
     }
 }
 

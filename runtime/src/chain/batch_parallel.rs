@@ -5,6 +5,10 @@ use nalgebra::SMatrix;
 use rayon::prelude::*;
 
 use crate::chain::batch::{dispatch, ChainJacobians, ChainPoses, Job, TreeJacobians, TreePoses};
+use crate::chain::batch_blocks::{
+    dispatch_blocks, BlockJob, ChainJacobianBlocks, ChainPoseBlocks, JacobianBlock, PoseBlock,
+    ThetaBlock, TreeJacobianBlocks, TreePoseBlocks, BLOCK_LANES,
+};
 use crate::chain::error::BatchLengthError;
 use crate::chain::lane_chain::LaneChain;
 use crate::chain::lane_tree::LaneTree;
@@ -158,4 +162,149 @@ where
     R: LaneTree<N, F> + Sync + ?Sized,
 {
     dispatch_parallel(&TreeJacobians(tree), thetas, jacobians)
+}
+
+/// `job` over tasks of `BLOCK / BLOCK_LANES` blocks on rayon's pool.
+fn dispatch_blocks_parallel<J, const N: usize>(
+    job: &J,
+    thetas: &[ThetaBlock<N>],
+    outputs: &mut [J::Output],
+) -> Result<(), BatchLengthError>
+where
+    J: BlockJob<N> + Sync,
+    J::Output: Send,
+{
+    crate::chain::batch::check(thetas.len(), outputs.len())?;
+    let level = SimdLevel::detect();
+    thetas
+        .par_chunks(BLOCK / BLOCK_LANES)
+        .zip(outputs.par_chunks_mut(BLOCK / BLOCK_LANES))
+        .try_for_each(|(thetas, outputs)| dispatch_blocks(level, job, thetas, outputs))
+}
+
+/// [`forward_kinematics_blocks`](crate::forward_kinematics_blocks) over
+/// rayon's threads, 64 blocks (512 configurations) a task.
+///
+/// # Errors
+/// When `thetas` and `poses` differ in length (counted in blocks).
+///
+/// # Example
+///
+/// ```
+/// use screwgen::{forward_kinematics_blocks_par, Chain, Kinematics, PoseBlock, ThetaBlock};
+///
+/// #[derive(Kinematics)]
+/// #[chain(revolute(omega = [0, 0, 1], q = [0, 0, 0]), g0(translation = [1, 0, 0]))]
+/// struct Link;
+///
+/// let configurations: Vec<[f64; 1]> = (0..5000).map(|i| [1e-3 * i as f64]).collect();
+/// let thetas: Vec<ThetaBlock<1>> =
+///     configurations.chunks(8).map(ThetaBlock::from_configurations).collect();
+/// let mut poses = vec![PoseBlock::default(); thetas.len()];
+/// forward_kinematics_blocks_par(&Link, &thetas, &mut poses)?;
+/// let expected = Link.forward_kinematics(&configurations[4321]);
+/// assert!((poses[4321 / 8].pose(4321 % 8).translation - expected.translation).norm() < 1e-15);
+/// # Ok::<(), screwgen::BatchLengthError>(())
+/// ```
+pub fn forward_kinematics_blocks_par<C: LaneChain<N> + Sync + ?Sized, const N: usize>(
+    chain: &C,
+    thetas: &[ThetaBlock<N>],
+    poses: &mut [PoseBlock],
+) -> Result<(), BatchLengthError> {
+    dispatch_blocks_parallel(&ChainPoseBlocks(chain), thetas, poses)
+}
+
+/// [`spatial_jacobian_blocks`](crate::spatial_jacobian_blocks) over rayon's
+/// threads, 64 blocks (512 configurations) a task.
+///
+/// # Errors
+/// When `thetas` and `jacobians` differ in length (counted in blocks).
+///
+/// # Example
+///
+/// ```
+/// use screwgen::{spatial_jacobian_blocks_par, JacobianBlock, Kinematics, ThetaBlock};
+///
+/// #[derive(Kinematics)]
+/// #[chain(prismatic(v = [0, 1, 0]))]
+/// struct Slide;
+///
+/// let thetas = vec![ThetaBlock::ZERO; 100];
+/// let mut jacobians = vec![JacobianBlock::ZERO; 100];
+/// spatial_jacobian_blocks_par(&Slide, &thetas, &mut jacobians)?;
+/// assert_eq!(jacobians[99].columns[0][1], [1.0; 8]);
+/// # Ok::<(), screwgen::BatchLengthError>(())
+/// ```
+pub fn spatial_jacobian_blocks_par<C: LaneChain<N> + Sync + ?Sized, const N: usize>(
+    chain: &C,
+    thetas: &[ThetaBlock<N>],
+    jacobians: &mut [JacobianBlock<N>],
+) -> Result<(), BatchLengthError> {
+    dispatch_blocks_parallel(&ChainJacobianBlocks(chain), thetas, jacobians)
+}
+
+/// [`frame_poses_blocks`](crate::frame_poses_blocks) over rayon's threads,
+/// 64 blocks (512 configurations) a task.
+///
+/// # Errors
+/// When `thetas` and `poses` differ in length (counted in blocks).
+///
+/// # Example
+///
+/// ```
+/// use screwgen::{frame_poses_blocks_par, Joint, PoeTree, PoseBlock, Se3, ThetaBlock, TreeFrame, TreeJoint};
+/// use screwgen::nalgebra::Vector3;
+///
+/// let slide = PoeTree::<f64, 1, 1>::new(
+///     [TreeJoint::new(Joint::prismatic(Vector3::x()), None)],
+///     [TreeFrame::new(Some(0), Se3::identity())],
+/// )?;
+/// let thetas = vec![ThetaBlock { joints: [[1.5; 8]] }; 300];
+/// let mut poses = vec![[PoseBlock::default()]; 300];
+/// frame_poses_blocks_par(&slide, &thetas, &mut poses)?;
+/// assert!((poses[299][0].translation[0][7] - 1.5).abs() < 1e-15);
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
+pub fn frame_poses_blocks_par<R, const N: usize, const F: usize>(
+    tree: &R,
+    thetas: &[ThetaBlock<N>],
+    poses: &mut [[PoseBlock; F]],
+) -> Result<(), BatchLengthError>
+where
+    R: LaneTree<N, F> + Sync + ?Sized,
+{
+    dispatch_blocks_parallel(&TreePoseBlocks(tree), thetas, poses)
+}
+
+/// [`frame_spatial_jacobians_blocks`](crate::frame_spatial_jacobians_blocks)
+/// over rayon's threads, 64 blocks (512 configurations) a task.
+///
+/// # Errors
+/// When `thetas` and `jacobians` differ in length (counted in blocks).
+///
+/// # Example
+///
+/// ```
+/// use screwgen::{frame_spatial_jacobians_blocks_par, JacobianBlock, Joint, PoeTree, Se3, ThetaBlock, TreeFrame, TreeJoint};
+/// use screwgen::nalgebra::Vector3;
+///
+/// let slide = PoeTree::<f64, 1, 1>::new(
+///     [TreeJoint::new(Joint::prismatic(Vector3::x()), None)],
+///     [TreeFrame::new(Some(0), Se3::identity())],
+/// )?;
+/// let mut jacobians = vec![[JacobianBlock::ZERO]; 3];
+/// let error = frame_spatial_jacobians_blocks_par(&slide, &[ThetaBlock::ZERO; 2], &mut jacobians)
+///     .unwrap_err();
+/// assert_eq!((error.configurations, error.outputs), (2, 3));
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
+pub fn frame_spatial_jacobians_blocks_par<R, const N: usize, const F: usize>(
+    tree: &R,
+    thetas: &[ThetaBlock<N>],
+    jacobians: &mut [[JacobianBlock<N>; F]],
+) -> Result<(), BatchLengthError>
+where
+    R: LaneTree<N, F> + Sync + ?Sized,
+{
+    dispatch_blocks_parallel(&TreeJacobianBlocks(tree), thetas, jacobians)
 }

@@ -8,6 +8,8 @@
 
 #[cfg(feature = "simd")]
 pub(crate) mod batch;
+#[cfg(feature = "simd")]
+pub(crate) mod batch_blocks;
 #[cfg(feature = "rayon")]
 pub(crate) mod batch_parallel;
 pub(crate) mod chain_trait;
