@@ -29,7 +29,9 @@
 //! [`LaneChain`] and [`LaneTree`], and the batch API `forward_kinematics_batch`,
 //! `spatial_jacobian_batch`, `frame_poses_batch` and
 //! `frame_spatial_jacobians_batch`, dispatched at run time to AVX2 or
-//! AVX-512 where the CPU has them), `rayon` (the batch API over threads),
+//! AVX-512 where the CPU has them, and its structure-of-arrays form
+//! `forward_kinematics_blocks` ... over `ThetaBlock`s, `PoseBlock`s and
+//! `JacobianBlock`s), `rayon` (the batch API over threads),
 //! `urdf` (with `std`: chains and trees read from a URDF at run time by the
 //! derive's reader, the `screwgen-urdf` crate; errors are `UrdfError`).
 //!
