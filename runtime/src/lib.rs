@@ -29,7 +29,9 @@
 //! [`LaneChain`] and [`LaneTree`], and the batch API `forward_kinematics_batch`,
 //! `spatial_jacobian_batch`, `frame_poses_batch` and
 //! `frame_spatial_jacobians_batch`, dispatched at run time to AVX2 or
-//! AVX-512 where the CPU has them), `rayon` (the batch API over threads),
+//! AVX-512 where the CPU has them, and its structure-of-arrays form
+//! `forward_kinematics_blocks` ... over `ThetaBlock`s, `PoseBlock`s and
+//! `JacobianBlock`s), `rayon` (the batch API over threads),
 //! `urdf` (with `std`: chains and trees read from a URDF at run time by the
 //! derive's reader, the `screwgen-urdf` crate; errors are `UrdfError`).
 //!
@@ -97,10 +99,18 @@ pub use chain::batch::{
     frame_poses_batch_with, frame_spatial_jacobians_batch, frame_spatial_jacobians_batch_with,
     spatial_jacobian_batch, spatial_jacobian_batch_with,
 };
+#[cfg(feature = "simd")]
+pub use chain::batch_blocks::{
+    forward_kinematics_blocks, forward_kinematics_blocks_with, frame_poses_blocks,
+    frame_poses_blocks_with, frame_spatial_jacobians_blocks, frame_spatial_jacobians_blocks_with,
+    spatial_jacobian_blocks, spatial_jacobian_blocks_with, JacobianBlock, PoseBlock, ThetaBlock,
+    BLOCK_LANES,
+};
 #[cfg(feature = "rayon")]
 pub use chain::batch_parallel::{
-    forward_kinematics_batch_par, frame_poses_batch_par, frame_spatial_jacobians_batch_par,
-    spatial_jacobian_batch_par,
+    forward_kinematics_batch_par, forward_kinematics_blocks_par, frame_poses_batch_par,
+    frame_poses_blocks_par, frame_spatial_jacobians_batch_par, frame_spatial_jacobians_blocks_par,
+    spatial_jacobian_batch_par, spatial_jacobian_blocks_par,
 };
 pub use chain::chain_trait::{Chain, PoseAndJacobians};
 pub use chain::derivatives::PointAcceleration;
