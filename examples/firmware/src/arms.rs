@@ -5,13 +5,15 @@
 
 use screwgen::Kinematics;
 
-/// The catalog's UR5 (`robots/urdf/ur5.urdf`), base flange to tool flange, in `f32`.
+/// The catalog's UR5 (`robots/urdf/ur5.urdf`), base flange to tool flange, in
+/// `f32`, with its closed-form inverse kinematics (`screwgen::AnalyticIk`).
 #[derive(Kinematics)]
 #[chain(
     urdf = "../../robots/urdf/ur5.urdf",
     base = "base_link",
     tip = "tool0",
-    scalar = f32
+    scalar = f32,
+    analytic_ik
 )]
 pub struct Ur5;
 

@@ -6,7 +6,7 @@
 
 use core::f32::consts::{FRAC_PI_2, PI};
 
-use screwgen::{Chain, PoseAndJacobians};
+use screwgen::{AnalyticIk, Chain, IkSolutions, PoseAndJacobians, Se3};
 
 mod arms;
 
@@ -25,6 +25,14 @@ pub fn ur5_kinematics(theta: &[f32; 6]) -> PoseAndJacobians<f32, 6> {
 #[no_mangle]
 pub fn panda_kinematics(theta: &[f32; 7]) -> PoseAndJacobians<f32, 7> {
     Panda.kinematics(theta)
+}
+
+/// `Ur5.analytic_ik(target, &[])` (every closed-form solution) behind a
+/// symbol of its own.
+#[inline(never)]
+#[no_mangle]
+pub fn ur5_analytic_ik(target: &Se3<f32>) -> IkSolutions<f32, 6> {
+    Ur5.analytic_ik(target, &[])
 }
 
 /// The UR5 configurations the example evaluates (radians).
@@ -46,3 +54,14 @@ pub const PANDA_CONFIGURATIONS: [[f32; 7]; 3] = [
 pub const IK_TARGET: [f32; 6] = [0.3, -1.1, 1.4, -0.6, 1.2, 0.4];
 /// The seed of the solver.
 pub const IK_START: [f32; 6] = [0.0, -1.0, 1.0, 0.0, 1.0, 0.0];
+
+/// The closed-form inverse kinematics problems: the UR5 poses of these
+/// configurations (radians; none at a singularity), all of whose solutions
+/// the example prints.
+pub const ANALYTIC_IK_CONFIGURATIONS: [[f32; 6]; 3] =
+    [UR5_CONFIGURATIONS[1], UR5_CONFIGURATIONS[2], IK_TARGET];
+
+/// ... and one out of reach: the orientation of `UR5_CONFIGURATIONS[1]`'s
+/// pose at this position (metres; 1.28 m from the shoulder, whose reach is
+/// about 0.95 m), whose solutions are least-squares ones.
+pub const ANALYTIC_IK_OUT_OF_REACH: [f32; 3] = [1.1, 0.4, 0.6];

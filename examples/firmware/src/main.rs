@@ -1,5 +1,6 @@
 //! screwgen on an emulated Cortex-M4F: `f32` kinematics of the catalog's UR5
-//! and Panda and one `solve_ik`, printed over semihosting for the host to
+//! and Panda, one `solve_ik`, and every closed-form (`analytic_ik`) UR5
+//! solution of four targets, printed over semihosting for the host to
 //! check against `f64` (`examples/firmware-check`), then a semihosting exit
 //! with the status.
 //!
@@ -13,8 +14,8 @@ use cortex_m_rt::entry;
 use cortex_m_semihosting::{debug, hio};
 use screwgen::{solve_ik, Chain, IkOptions, PoseAndJacobians, Se3};
 use screwgen_firmware::{
-    panda_kinematics, ur5_kinematics, Ur5, IK_START, IK_TARGET, PANDA_CONFIGURATIONS,
-    UR5_CONFIGURATIONS,
+    panda_kinematics, ur5_analytic_ik, ur5_kinematics, Ur5, ANALYTIC_IK_CONFIGURATIONS,
+    ANALYTIC_IK_OUT_OF_REACH, IK_START, IK_TARGET, PANDA_CONFIGURATIONS, UR5_CONFIGURATIONS,
 };
 
 /// A panic prints where, then exits with failure: CI sees a non-zero status.
@@ -63,6 +64,27 @@ fn pose_numbers(pose: &Se3<f32>) -> impl Iterator<Item = f32> + '_ {
         .chain(pose.translation.iter().copied())
 }
 
+/// Every closed-form solution of `target`: `analytic ur5 <k> <count> | g_e`
+/// (R by rows, then p), then per solution, in the solver's order,
+/// `solution ur5 <k> <exact> <shoulder> <elbow> <wrist> | θ`.
+fn report_analytic(out: &mut impl Write, k: usize, target: &Se3<f32>) -> core::fmt::Result {
+    let solutions = ur5_analytic_ik(target);
+    write!(out, "analytic ur5 {k} {} |", solutions.len())?;
+    numbers(out, pose_numbers(target))?;
+    writeln!(out)?;
+    for entry in solutions.entries() {
+        let branch = entry.branch;
+        write!(
+            out,
+            "solution ur5 {k} {} {} {} {} |",
+            entry.exact, branch.shoulder, branch.elbow, branch.wrist
+        )?;
+        numbers(out, entry.theta)?;
+        writeln!(out)?;
+    }
+    Ok(())
+}
+
 fn run(out: &mut impl Write) -> Result<bool, core::fmt::Error> {
     writeln!(out, "screwgen firmware example: f32 on a Cortex-M4F")?;
     for theta in &UR5_CONFIGURATIONS {
@@ -91,6 +113,12 @@ fn run(out: &mut impl Write) -> Result<bool, core::fmt::Error> {
             false
         }
     };
+    for (k, theta) in ANALYTIC_IK_CONFIGURATIONS.iter().enumerate() {
+        report_analytic(out, k, &Ur5.forward_kinematics(theta))?;
+    }
+    let mut far = Ur5.forward_kinematics(&ANALYTIC_IK_CONFIGURATIONS[0]);
+    far.translation = ANALYTIC_IK_OUT_OF_REACH.into();
+    report_analytic(out, ANALYTIC_IK_CONFIGURATIONS.len(), &far)?;
     writeln!(out, "done")?;
     Ok(converged)
 }
