@@ -7,7 +7,7 @@
 //! with both evaluations at the same (f32-representable) θ, so only the f32
 //! arithmetic and sin/cos are measured.
 
-use screwgen::{Chain, Kinematics, PoseAndJacobians, Se3};
+use screwgen::{AnalyticIk, Branch, Chain, IkSolutionEntry, Kinematics, PoseAndJacobians, Se3};
 
 /// The catalog's seeded configuration sampler, shared with its tests,
 /// benchmarks and examples.
@@ -15,9 +15,15 @@ use screwgen::{Chain, Kinematics, PoseAndJacobians, Se3};
 mod support;
 use support::Sampler;
 
-/// The catalog's UR5 URDF in `f64`: the oracle.
+/// The catalog's UR5 URDF in `f64`, with its closed-form inverse
+/// kinematics: the oracle.
 #[derive(Kinematics)]
-#[chain(urdf = "../../robots/urdf/ur5.urdf", base = "base_link", tip = "tool0")]
+#[chain(
+    urdf = "../../robots/urdf/ur5.urdf",
+    base = "base_link",
+    tip = "tool0",
+    analytic_ik
+)]
 pub struct Ur5;
 
 /// The catalog's Panda URDF in `f64`: the oracle.
@@ -201,6 +207,280 @@ fn pose_distance(a: &Se3<f64>, b: &Se3<f64>) -> (f64, f64) {
     (cos.acos(), (a.translation - b.translation).norm())
 }
 
+/// Bound on |θ_f32 − θ_f64| × σ_min (radians, modulo 2π) of every joint of
+/// every closed-form UR5 solution, the `f32` one matched to the `f64` one of
+/// the same target by its branch, where σ_min is the smallest singular value
+/// of J^s at the `f64` solution (mixed units, as J^s): the angle error grows
+/// as 1/σ_min towards a singularity (θ5 = 0, a stretched elbow, the wrist
+/// centre on axis 1), where either precision divides by a small number.
+/// About four times the largest [`measure_analytic`] finds (2.6e−7).
+pub const ANALYTIC_ANGLE_SCALE: f64 = 1.0e-6;
+
+/// Bound on the pose error of a closed-form `f32` UR5 solution: the rotation
+/// angle (rad) and the distance (m) between the `f64` forward kinematics of
+/// its angles and of the matched `f64` solution's (for an exact solution,
+/// the target itself to 1e−10). About 2.7 times the largest
+/// [`measure_analytic`] finds (1.9e−5).
+pub const ANALYTIC_POSE_BOUND: f64 = 5.0e-5;
+
+/// How far `f32` closed-form solutions are from their `f64` ones.
+///
+/// # Example
+///
+/// ```
+/// use screwgen_firmware_check::AnalyticDeviation;
+///
+/// let a = AnalyticDeviation { angle: 1e-3, scaled_angle: 3e-7, pose: 3e-6 };
+/// assert!(a.is_within_bounds());
+/// assert!(!AnalyticDeviation { scaled_angle: 1e-5, ..a }.is_within_bounds());
+/// assert!(!AnalyticDeviation { pose: f64::NAN, ..a }.is_within_bounds());
+/// ```
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct AnalyticDeviation {
+    /// The largest |θ_f32 − θ_f64| over the joints (rad, modulo 2π).
+    pub angle: f64,
+    /// The largest |θ_f32 − θ_f64| × σ_min(J^s(θ_f64)).
+    pub scaled_angle: f64,
+    /// The larger of the rotation angle (rad) and the distance (m) between
+    /// the poses the two solutions reach (by `f64` forward kinematics).
+    pub pose: f64,
+}
+
+/// The larger, NaN if either is.
+fn larger(a: f64, b: f64) -> f64 {
+    if a.is_nan() || b.is_nan() {
+        f64::NAN
+    } else {
+        a.max(b)
+    }
+}
+
+impl AnalyticDeviation {
+    /// The entry-wise larger of the two (NaN wins).
+    pub fn max(self, other: AnalyticDeviation) -> AnalyticDeviation {
+        AnalyticDeviation {
+            angle: larger(self.angle, other.angle),
+            scaled_angle: larger(self.scaled_angle, other.scaled_angle),
+            pose: larger(self.pose, other.pose),
+        }
+    }
+
+    /// Whether the scaled angle and the pose are within
+    /// [`ANALYTIC_ANGLE_SCALE`] and [`ANALYTIC_POSE_BOUND`] (false for NaN).
+    pub fn is_within_bounds(&self) -> bool {
+        self.scaled_angle <= ANALYTIC_ANGLE_SCALE && self.pose <= ANALYTIC_POSE_BOUND
+    }
+}
+
+/// |a − b| modulo 2π.
+fn angle_difference(a: f64, b: f64) -> f64 {
+    let turn = core::f64::consts::TAU;
+    let difference = a - b;
+    (difference - turn * (difference / turn).round()).abs()
+}
+
+/// Matches every `f32` solution (widened) to the `f64` solution of the same
+/// target with its branch: the same number of solutions, each branch once,
+/// the same exact/least-squares flag; then how far apart they are.
+///
+/// # Example
+///
+/// ```
+/// use screwgen::{AnalyticIk, Branch, Chain};
+/// use screwgen_firmware_check::{compare_solutions, Ur5};
+///
+/// let target = Ur5.forward_kinematics(&[0.3, -1.1, 1.4, -0.6, 1.2, 0.4]);
+/// let solutions = Ur5.analytic_ik(&target, &[]);
+/// let same = compare_solutions(solutions.entries(), solutions.entries()).unwrap();
+/// assert_eq!(same.angle, 0.0);
+/// let mut moved = solutions.entries().to_vec();
+/// moved[0].theta[5] += 1e-3;
+/// assert!(!compare_solutions(&moved, solutions.entries()).unwrap().is_within_bounds());
+/// assert!(compare_solutions(&solutions.entries()[1..], solutions.entries()).is_err());
+/// ```
+pub fn compare_solutions(
+    single: &[IkSolutionEntry<f64, 6>],
+    reference: &[IkSolutionEntry<f64, 6>],
+) -> Result<AnalyticDeviation, String> {
+    Ok(matched_deviations(single, reference)?
+        .into_iter()
+        .fold(AnalyticDeviation::default(), |a, (b, _)| a.max(b)))
+}
+
+/// [`compare_solutions`] per solution: its deviation and the matched `f64` one.
+fn matched_deviations<'a>(
+    single: &[IkSolutionEntry<f64, 6>],
+    reference: &'a [IkSolutionEntry<f64, 6>],
+) -> Result<Vec<(AnalyticDeviation, &'a IkSolutionEntry<f64, 6>)>, String> {
+    if single.len() != reference.len() {
+        return Err(format!(
+            "{} solutions in f32, {} in f64",
+            single.len(),
+            reference.len()
+        ));
+    }
+    let mut used = vec![false; reference.len()];
+    let mut found = Vec::with_capacity(single.len());
+    for entry in single {
+        let Some(k) =
+            (0..reference.len()).find(|&k| !used[k] && reference[k].branch == entry.branch)
+        else {
+            return Err(format!(
+                "branch {:?} not among the f64 solutions",
+                entry.branch
+            ));
+        };
+        used[k] = true;
+        let matched = &reference[k];
+        if matched.exact != entry.exact {
+            return Err(format!(
+                "branch {:?}: exact {} in f32, {} in f64",
+                entry.branch, entry.exact, matched.exact
+            ));
+        }
+        let angle = (0..6)
+            .map(|i| angle_difference(entry.theta[i], matched.theta[i]))
+            .fold(0.0, larger);
+        let sigma = Ur5.spatial_jacobian(&matched.theta).singular_values().min();
+        let (rotation, distance) = pose_distance(
+            &Ur5.forward_kinematics(&entry.theta),
+            &Ur5.forward_kinematics(&matched.theta),
+        );
+        found.push((
+            AnalyticDeviation {
+                angle,
+                scaled_angle: angle * sigma,
+                pose: larger(rotation, distance),
+            },
+            matched,
+        ));
+    }
+    Ok(found)
+}
+
+/// The `f64` target for `f32` pose numbers: the rotation projected onto the
+/// nearest rotation matrix (the `f32` one is orthonormal to about 1e−7 only,
+/// and the `f64` closed form would call every solution of it least-squares),
+/// the translation as is.
+///
+/// # Example
+///
+/// ```
+/// use screwgen::nalgebra::{Matrix3, Vector3};
+/// use screwgen::Se3;
+/// use screwgen_firmware_check::oracle_target;
+///
+/// let almost = Se3::from_parts(Matrix3::identity() * (1.0 + 1e-7), Vector3::x());
+/// let target = oracle_target(&almost);
+/// assert!((target.rotation - Matrix3::identity()).amax() < 1e-12);
+/// assert_eq!(target.translation, Vector3::x());
+/// ```
+pub fn oracle_target(pose: &Se3<f64>) -> Se3<f64> {
+    let rotation = screwgen::nalgebra::Rotation3::from_matrix_eps(
+        &pose.rotation,
+        1e-15,
+        100,
+        screwgen::nalgebra::Rotation3::identity(),
+    );
+    Se3::from_parts(rotation.into_inner(), pose.translation)
+}
+
+/// The `f64` entries of `f32` solutions.
+fn widen_entries(entries: &[IkSolutionEntry<f32, 6>]) -> Vec<IkSolutionEntry<f64, 6>> {
+    entries
+        .iter()
+        .map(|e| IkSolutionEntry {
+            theta: e.theta.map(f64::from),
+            exact: e.exact,
+            branch: e.branch,
+        })
+        .collect()
+}
+
+/// What [`measure_analytic`] found.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct AnalyticMeasurement {
+    /// Targets solved.
+    pub targets: usize,
+    /// Solutions compared.
+    pub solutions: usize,
+    /// Targets whose `f32` and `f64` solution sets did not match (count,
+    /// branches or flags: a target within rounding of a singularity).
+    pub mismatched: usize,
+    /// The largest, over the unmatched targets, of the smallest σ_min(J^s)
+    /// of their `f64` solutions: how close to a singularity they all are.
+    pub mismatched_smallest_singular_value: f64,
+    /// The largest deviation over the matched targets.
+    pub deviation: AnalyticDeviation,
+    /// The largest pose deviation of an exact solution and of a
+    /// least-squares one.
+    pub pose_exact_and_least_squares: (f64, f64),
+    /// The largest angle deviations, sorted descending (the ten worst).
+    pub worst_angles: Vec<f64>,
+}
+
+/// The closed-form UR5 solutions in `f32` (`single::Ur5`) against `f64`
+/// ([`Ur5`]) over `samples` targets: the poses (in `f32`) of configurations
+/// drawn within the limits (seeded), each solved in both precisions from
+/// the same `f32` numbers.
+///
+/// # Example
+///
+/// ```
+/// use screwgen_firmware_check::measure_analytic;
+///
+/// let found = measure_analytic(100, 15);
+/// assert!(found.solutions >= 700);
+/// assert!(found.deviation.pose > 0.0); // f32 is not f64
+/// ```
+pub fn measure_analytic(samples: usize, seed: u64) -> AnalyticMeasurement {
+    let mut rng = Sampler::new(seed);
+    let limits = Ur5.joint_limits();
+    let mut found = AnalyticMeasurement::default();
+    let mut angles = Vec::new();
+    for _ in 0..samples {
+        let theta32 = rng.within(&limits).map(|angle| angle as f32);
+        let target32 = single::Ur5.forward_kinematics(&theta32);
+        let target64 = oracle_target(&Se3::from_parts(
+            target32.rotation.cast(),
+            target32.translation.cast(),
+        ));
+        let solutions32 = single::Ur5.analytic_ik(&target32, &[]);
+        let solutions64 = Ur5.analytic_ik(&target64, &[]);
+        found.targets += 1;
+        match matched_deviations(&widen_entries(solutions32.entries()), solutions64.entries()) {
+            Ok(matched) => {
+                found.solutions += matched.len();
+                let mut largest = AnalyticDeviation::default();
+                for (deviation, entry) in matched {
+                    largest = largest.max(deviation);
+                    let pose = if entry.exact {
+                        &mut found.pose_exact_and_least_squares.0
+                    } else {
+                        &mut found.pose_exact_and_least_squares.1
+                    };
+                    *pose = pose.max(deviation.pose);
+                }
+                found.deviation = found.deviation.max(largest);
+                angles.push(largest.angle);
+            }
+            Err(_) => {
+                found.mismatched += 1;
+                let sigma = solutions64
+                    .iter()
+                    .map(|theta| Ur5.spatial_jacobian(theta).singular_values().min())
+                    .fold(f64::INFINITY, f64::min);
+                found.mismatched_smallest_singular_value =
+                    found.mismatched_smallest_singular_value.max(sigma);
+            }
+        }
+    }
+    angles.sort_by(|a, b| b.total_cmp(a));
+    angles.truncate(10);
+    found.worst_angles = angles;
+    found
+}
+
 /// What [`check_output`] found (see there for an example).
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct Report {
@@ -210,6 +490,66 @@ pub struct Report {
     pub deviation: Deviation,
     /// The f64 pose error (angle, distance) of the IK solution from its target.
     pub ik_error: (f64, f64),
+    /// `analytic` targets and `solution` lines checked.
+    pub analytic: (usize, usize),
+    /// The largest deviation of their solutions from the `f64` ones.
+    pub analytic_deviation: AnalyticDeviation,
+}
+
+/// One `analytic` target as printed: its line, its pose numbers, the count
+/// it announced, and its `solution` lines.
+struct PrintedTarget {
+    line: usize,
+    pose: Vec<f64>,
+    count: usize,
+    solutions: Vec<IkSolutionEntry<f64, 6>>,
+}
+
+/// `true` or `false`.
+fn parse_flag(text: &str) -> Result<bool, String> {
+    text.parse()
+        .map_err(|_| format!("not `true` or `false`: `{text}`"))
+}
+
+/// A branch stage's root: `1`, `-1` or `0`.
+fn parse_root(text: &str) -> Result<i8, String> {
+    match text.parse() {
+        Ok(root @ -1..=1) => Ok(root),
+        _ => Err(format!("not a branch root: `{text}`")),
+    }
+}
+
+/// Checks one printed target's solutions against the `f64` closed form of
+/// the same pose.
+fn check_analytic(target: &PrintedTarget) -> Result<AnalyticDeviation, String> {
+    let context = |error: String| format!("the analytic target on line {}: {error}", target.line);
+    let numbers: [f64; 12] = target.pose.as_slice().try_into().map_err(|_| {
+        context(format!(
+            "expected 12 pose numbers, found {}",
+            target.pose.len()
+        ))
+    })?;
+    if target.solutions.len() != target.count {
+        return Err(context(format!(
+            "announced {} solutions, printed {}",
+            target.count,
+            target.solutions.len()
+        )));
+    }
+    let pose = Se3::from_parts(
+        screwgen::nalgebra::Matrix3::from_row_slice(&numbers[..9]),
+        screwgen::nalgebra::Vector3::from_column_slice(&numbers[9..]),
+    );
+    let reference = Ur5.analytic_ik(&oracle_target(&pose), &[]);
+    let found = compare_solutions(&target.solutions, reference.entries()).map_err(context)?;
+    if !found.is_within_bounds() {
+        return Err(context(format!(
+            "f32 solutions {:e} rad from the f64 ones ({:e} times σ_min, bound {ANALYTIC_ANGLE_SCALE:e}), \
+             reaching {:e} (rad and m) from them (bound {ANALYTIC_POSE_BOUND:e})",
+            found.angle, found.scaled_angle, found.pose
+        )));
+    }
+    Ok(found)
 }
 
 fn parse_numbers(text: &str) -> Result<Vec<f64>, String> {
@@ -245,7 +585,10 @@ fn check_kinematics<const N: usize>(
 /// Checks the firmware's output: every `kinematics` line within the bounds
 /// of the `f64` oracle at the same θ, at least one line per arm, the `ik`
 /// line converged with its solution's f64 pose within the solver's
-/// tolerance (plus the f32 error) of the target's, and the final `done`.
+/// tolerance (plus the f32 error) of the target's, every `analytic` target's
+/// `solution` lines matched to the `f64` closed form of the same pose
+/// within [`ANALYTIC_ANGLE_SCALE`] and [`ANALYTIC_POSE_BOUND`] (exact and
+/// least-squares ones among them), and the final `done`.
 ///
 /// # Example
 ///
@@ -259,6 +602,7 @@ pub fn check_output(output: &str) -> Result<Report, String> {
     let mut report = Report::default();
     let mut ik_checked = false;
     let mut done = false;
+    let mut targets: Vec<PrintedTarget> = Vec::new();
     for (number, line) in output.lines().enumerate() {
         let context = |error: String| format!("line {}: {error}: {line}", number + 1);
         let sections: Vec<&str> = line.split('|').collect();
@@ -310,6 +654,38 @@ pub fn check_output(output: &str) -> Result<Report, String> {
                 report.ik_error = (angle, distance);
                 ik_checked = true;
             }
+            ["analytic", "ur5", _k, count] => {
+                let count = count
+                    .parse()
+                    .map_err(|_| context(format!("not a count: `{count}`")))?;
+                let pose =
+                    parse_numbers(sections.get(1).copied().unwrap_or_default()).map_err(context)?;
+                targets.push(PrintedTarget {
+                    line: number + 1,
+                    pose,
+                    count,
+                    solutions: Vec::new(),
+                });
+            }
+            ["solution", "ur5", _k, exact, shoulder, elbow, wrist] => {
+                let Some(target) = targets.last_mut() else {
+                    return Err(context("a solution before any `analytic` line".into()));
+                };
+                let branch = Branch {
+                    shoulder: parse_root(shoulder).map_err(context)?,
+                    elbow: parse_root(elbow).map_err(context)?,
+                    wrist: parse_root(wrist).map_err(context)?,
+                };
+                let theta: [f64; 6] = parse_numbers(sections.get(1).copied().unwrap_or_default())
+                    .map_err(context)?
+                    .try_into()
+                    .map_err(|_| context("expected 6 joint values".into()))?;
+                target.solutions.push(IkSolutionEntry {
+                    theta,
+                    exact: parse_flag(exact).map_err(context)?,
+                    branch,
+                });
+            }
             ["done"] => done = true,
             _ => {}
         }
@@ -318,6 +694,22 @@ pub fn check_output(output: &str) -> Result<Report, String> {
         return Err(format!(
             "expected kinematics lines for both arms, found {} (UR5) and {} (Panda)",
             report.configurations.0, report.configurations.1
+        ));
+    }
+    for target in &targets {
+        report.analytic_deviation = report.analytic_deviation.max(check_analytic(target)?);
+        report.analytic.0 += 1;
+        report.analytic.1 += target.solutions.len();
+    }
+    let least_squares = targets
+        .iter()
+        .flat_map(|t| &t.solutions)
+        .filter(|s| !s.exact)
+        .count();
+    if report.analytic.1 == 0 || least_squares == 0 || least_squares == report.analytic.1 {
+        return Err(format!(
+            "expected exact and least-squares analytic solutions, found {} in all, {least_squares} least-squares",
+            report.analytic.1
         ));
     }
     if !ik_checked {

@@ -1,13 +1,15 @@
 //! `screwgen-firmware-check < qemu-output.txt`: checks the firmware's output
 //! against the f64 oracle (exit status 1 if it is off).
 //! `screwgen-firmware-check measure`: the f32 error over 10⁴ random
-//! configurations per arm, as in the README.
+//! configurations per arm and of the closed-form UR5 IK over 10⁴ targets, as
+//! in the README.
 
 use std::io::Read;
 use std::process::ExitCode;
 
 use screwgen_firmware_check::{
-    check_output, measure, single, Panda, Ur5, JACOBIAN_BOUND, POSE_BOUND,
+    check_output, measure, measure_analytic, single, Panda, Ur5, ANALYTIC_ANGLE_SCALE,
+    ANALYTIC_POSE_BOUND, JACOBIAN_BOUND, POSE_BOUND,
 };
 
 /// Configurations per arm for `measure`.
@@ -27,6 +29,32 @@ fn main() -> ExitCode {
             panda.pose, panda.jacobian
         );
         println!("bounds: g_e {POSE_BOUND:e}, Jacobians {JACOBIAN_BOUND:e}");
+        let analytic = measure_analytic(SAMPLES, 15);
+        println!(
+            "UR5 analytic_ik over {} targets ({} solutions; {} targets with unmatched sets):",
+            analytic.targets, analytic.solutions, analytic.mismatched
+        );
+        println!(
+            "  largest |θ_f32 - θ_f64| {:.2e} rad (times σ_min(J^s): {:.2e}), pose {:.2e} (rad and m; exact {:.2e}, least-squares {:.2e})",
+            analytic.deviation.angle,
+            analytic.deviation.scaled_angle,
+            analytic.deviation.pose,
+            analytic.pose_exact_and_least_squares.0,
+            analytic.pose_exact_and_least_squares.1,
+        );
+        let worst: Vec<String> = analytic
+            .worst_angles
+            .iter()
+            .map(|a| format!("{a:.1e}"))
+            .collect();
+        println!(
+            "  the unmatched targets: each has an f64 solution with σ_min(J^s) <= {:.2e}",
+            analytic.mismatched_smallest_singular_value
+        );
+        println!("  the ten worst angles: {}", worst.join(" "));
+        println!(
+            "bounds: angle times σ_min {ANALYTIC_ANGLE_SCALE:e}, pose {ANALYTIC_POSE_BOUND:e}"
+        );
         return ExitCode::SUCCESS;
     }
     let mut output = String::new();
@@ -46,6 +74,16 @@ fn main() -> ExitCode {
                 report.deviation.jacobian,
                 report.ik_error.0,
                 report.ik_error.1,
+            );
+            println!(
+                "firmware check: {} analytic_ik targets, {} solutions matched to f64 by branch \
+                 (largest |θ_f32 - θ_f64| {:.2e} rad, times σ_min {:.2e} <= {ANALYTIC_ANGLE_SCALE:e}; \
+                 pose {:.2e} <= {ANALYTIC_POSE_BOUND:e})",
+                report.analytic.0,
+                report.analytic.1,
+                report.analytic_deviation.angle,
+                report.analytic_deviation.scaled_angle,
+                report.analytic_deviation.pose,
             );
             ExitCode::SUCCESS
         }

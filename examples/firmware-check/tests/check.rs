@@ -3,7 +3,8 @@
 //! and corrupted.
 
 use screwgen_firmware_check::{
-    check_output, measure, single, Panda, Ur5, JACOBIAN_BOUND, POSE_BOUND,
+    check_output, measure, measure_analytic, single, Panda, Ur5, ANALYTIC_ANGLE_SCALE,
+    ANALYTIC_POSE_BOUND, JACOBIAN_BOUND, POSE_BOUND,
 };
 
 const RECORDED: &str = include_str!("data/qemu-output.txt");
@@ -27,11 +28,69 @@ fn f32_error_over_random_configurations_is_within_the_stated_bounds() {
 }
 
 #[test]
+fn f32_closed_form_ik_over_random_targets_is_within_the_stated_bounds() {
+    let found = measure_analytic(10_000, 15);
+    assert!(found.deviation.is_within_bounds(), "{found:?}");
+    // Real f32 error, bounds not more than 10x loose.
+    assert!(
+        found.deviation.scaled_angle > 0.1 * ANALYTIC_ANGLE_SCALE,
+        "{found:?}"
+    );
+    assert!(
+        found.deviation.pose > 0.1 * ANALYTIC_POSE_BOUND,
+        "{found:?}"
+    );
+    // The sets match (count, branches, flags) but within rounding of a
+    // singularity, as the README states: at most 0.5 % of the targets, each
+    // with an f64 solution where σ_min(J^s) < 1e-3.
+    assert!(found.mismatched <= 50, "{found:?}");
+    assert!(found.mismatched_smallest_singular_value < 1e-3, "{found:?}");
+    assert!(found.solutions > 70_000, "{found:?}");
+}
+
+#[test]
 fn the_recorded_firmware_output_passes() {
     let report = check_output(RECORDED).unwrap();
     assert_eq!(report.configurations, (4, 3));
     assert!(report.deviation.is_within_bounds());
     assert!(report.ik_error.1 < 1e-4);
+    // Three reachable targets with 8 exact solutions, one out of reach with 4
+    // least-squares ones.
+    assert_eq!(report.analytic, (4, 28));
+    assert!(report.analytic_deviation.is_within_bounds());
+}
+
+#[test]
+fn a_closed_form_solution_off_missing_or_mislabelled_fails() {
+    // The target's own configuration (IK_TARGET) among its solutions, θ2 moved by 1e-4.
+    let from = "solution ur5 2 true -1 -1 1 | 0.29999995 -1.0999999";
+    let error =
+        check_output(&corrupted(from, &from.replace("-1.0999999", "-1.0998999"))).unwrap_err();
+    assert!(error.contains("f32 solutions"), "{error}");
+    // One solution dropped.
+    let line = RECORDED
+        .lines()
+        .find(|l| l.starts_with("solution ur5 1 true -1 -1 -1"))
+        .unwrap();
+    let error = check_output(&corrupted(&format!("{line}\n"), "")).unwrap_err();
+    assert!(
+        error.contains("announced 8 solutions, printed 7"),
+        "{error}"
+    );
+    // A branch label swapped: the angles belong to another branch.
+    let error = check_output(&corrupted(
+        "solution ur5 0 true 1 1 1 |",
+        "solution ur5 0 true 1 -1 1 |",
+    ))
+    .unwrap_err();
+    assert!(error.contains("not among the f64 solutions"), "{error}");
+    // A least-squares solution called exact.
+    let error = check_output(&corrupted(
+        "solution ur5 3 false 1 0 1 |",
+        "solution ur5 3 true 1 0 1 |",
+    ))
+    .unwrap_err();
+    assert!(error.contains("exact true in f32, false in f64"), "{error}");
 }
 
 /// `RECORDED` with the first occurrence of `from` replaced by `to`.
