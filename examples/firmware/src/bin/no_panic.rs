@@ -3,8 +3,9 @@
 //! The panic handler calls `screwgen_kinematics_panic_path_survived`, a
 //! function that exists nowhere. This image calls only the generated
 //! `kinematics`, `forward_kinematics`, `spatial_jacobian` and `body_jacobian`
-//! of the f32 UR5 and Panda (and `sincosf` through them) on inputs the
-//! optimiser cannot see (`black_box`), so if any panic (an index out of
+//! of the f32 UR5 and Panda and the UR5's closed-form `analytic_ik` (and
+//! `sincosf`, `atan2f` and `sqrtf` through them) on inputs the optimiser
+//! cannot see (`black_box`), so if any panic (an index out of
 //! bounds, an overflow check, an `unwrap`) survives optimisation in them, the
 //! handler is reachable, the linker must resolve that symbol, and the build
 //! fails with `undefined symbol: screwgen_kinematics_panic_path_survived`.
@@ -12,7 +13,10 @@
 //! What it proves: for this target and the release profile of this crate
 //! (opt-level `s`, LTO), the optimised code of those functions contains no
 //! call that can reach `panic`. It says nothing about other profiles, and
-//! nothing about NaN or infinite results, which are not panics.
+//! nothing about NaN or infinite results, which are not panics. The target of
+//! `analytic_ik` is unseen, its `free` slice the literal `&[]`: a slice of the
+//! wrong length is the interface's documented panic (`AnalyticIk`), outside
+//! the proof.
 //!
 //! With `--features deliberate-panic` the image also indexes an array with an
 //! index the optimiser cannot bound, and CI checks that this build fails to
@@ -23,7 +27,7 @@
 use core::hint::black_box;
 
 use cortex_m_rt::entry;
-use screwgen::Chain;
+use screwgen::{AnalyticIk, Chain};
 use screwgen_firmware::{Panda, Ur5, PANDA_CONFIGURATIONS, UR5_CONFIGURATIONS};
 
 extern "C" {
@@ -45,6 +49,10 @@ fn main() -> ! {
         black_box(Ur5.forward_kinematics(&theta));
         black_box(Ur5.spatial_jacobian(&theta));
         black_box(Ur5.body_jacobian(&theta));
+        let target = black_box(Ur5.forward_kinematics(&theta));
+        // `free` as a literal: a slice of the wrong length is a documented
+        // panic of the interface (`AnalyticIk::analytic_ik`), not of the kernel.
+        black_box(Ur5.analytic_ik(&target, &[]));
         let theta = black_box(PANDA_CONFIGURATIONS[1]);
         black_box(Panda.kinematics(&theta));
         black_box(Panda.forward_kinematics(&theta));

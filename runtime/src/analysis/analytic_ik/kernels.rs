@@ -127,8 +127,17 @@ impl<T: Real> Roots<T> {
         }
     }
 
+    /// The roots' indices, `0..count`, bounded by 2 where the optimiser
+    /// sees it: [`get`](Self::get) of them has no bounds check (a panic
+    /// path the firmware's no-panic proof would find), and costs nothing.
+    #[inline(always)]
+    fn indices(&self) -> core::ops::Range<usize> {
+        0..self.count.min(2)
+    }
+
     /// (θ, sin θ, cos θ, branch) of root `i` (branch +1 for the `+` root,
     /// −1 for the `−` root, 0 when there is only one).
+    /// `i` from [`indices`](Self::indices): no bounds check survives.
     #[inline(always)]
     fn get(&self, i: usize) -> (T, T, T, i8) {
         let branch = if self.count == 2 { 1 - 2 * i as i8 } else { 0 };
@@ -504,13 +513,13 @@ impl<T: Real> ThreeParallelConstants<T> {
         let last_axis = rotation * self.tool_last_axis;
         let first_axis = &self.shoulder.axis;
         let shoulders = self.shoulder.roots(&target_point, &tolerances);
-        for i1 in 0..shoulders.count {
+        for i1 in shoulders.indices() {
             let (theta1, sin1, cos1, shoulder) = shoulders.get(i1);
             let lifted = self.lifted.at(sin1, cos1);
             let wrists = self.wrist.roots(lifted.dot(&last_axis), &tolerances);
             // R_dᵀ R1 k: the direction θ6 turns onto R0ᵀ R5ᵀ k.
             let tool_lifted = rotation.tr_mul(&lifted);
-            for i5 in 0..wrists.count {
+            for i5 in wrists.indices() {
                 let (theta5, sin5, cos5, wrist) = wrists.get(i5);
                 let (theta6, sin6, cos6, exact6) = rotation_to_point(
                     &self.tool_last_axis,
@@ -540,7 +549,7 @@ impl<T: Real> ThreeParallelConstants<T> {
                             - self.shoulder.point),
                     );
                 let elbows = self.elbow.roots(placed.norm_squared(), &tolerances);
-                for i3 in 0..elbows.count {
+                for i3 in elbows.indices() {
                     let (theta3, sin3, cos3, elbow) = elbows.get(i3);
                     let (theta2, _, _, exact2) = rotation_to_point(
                         &self.direction,
@@ -746,7 +755,7 @@ impl<T: Real> SphericalWristConstants<T> {
             None => {
                 let reach = target_point - self.shoulder_point;
                 let elbows = self.elbows(reach.norm_squared(), &tolerances);
-                for i3 in 0..elbows.count {
+                for i3 in elbows.indices() {
                     let (theta3, sin3, cos3, elbow) = elbows.get(i3);
                     let moved = self.moved(theta3, sin3, cos3);
                     let (pairs, pair_count, exact) =
@@ -766,13 +775,13 @@ impl<T: Real> SphericalWristConstants<T> {
             }
             Some(shoulder) => {
                 let shoulders = shoulder.roots(&target_point, &tolerances);
-                for i1 in 0..shoulders.count {
+                for i1 in shoulders.indices() {
                     let (theta1, sin1, cos1, branch) = shoulders.get(i1);
                     let placed = shoulder.point
                         + turn(axis1, -sin1, cos1, &(target_point - shoulder.point))
                         - self.shoulder_point;
                     let elbows = self.elbows(placed.norm_squared(), &tolerances);
-                    for i3 in 0..elbows.count {
+                    for i3 in elbows.indices() {
                         let (theta3, sin3, cos3, elbow) = elbows.get(i3);
                         let moved = self.moved(theta3, sin3, cos3);
                         let (theta2, sin2, cos2, exact2) =

@@ -145,7 +145,9 @@ impl<T: Real, const N: usize> IkSolutions<T, N> {
     /// Adds a solution, wrapping its revolute angles; exact solutions are
     /// kept before the least-squares ones. A full set ignores the rest.
     pub(crate) fn push(&mut self, mut theta: [T; N], exact: bool, branch: Branch) {
-        if self.count == MAX_SOLUTIONS {
+        // `>=`, not `==`: the optimiser then knows `at` < MAX_SOLUTIONS
+        // below, and no bounds check survives.
+        if self.count >= MAX_SOLUTIONS {
             return;
         }
         for (value, revolute) in theta.iter_mut().zip(&self.revolute) {
@@ -165,8 +167,11 @@ impl<T: Real, const N: usize> IkSolutions<T, N> {
                 at -= 1;
             }
         }
-        self.entries[at] = entry;
-        self.count += 1;
+        // `get_mut`: the optimiser loses `at` < MAX_SOLUTIONS in the loop.
+        if let Some(slot) = self.entries.get_mut(at) {
+            *slot = entry;
+            self.count += 1;
+        }
     }
 
     /// An empty set for six solved joints of kinds `solved` and, for N = 7,
@@ -178,13 +183,24 @@ impl<T: Real, const N: usize> IkSolutions<T, N> {
 
     /// The six solved values with the held one inserted (N = 6 without one,
     /// N = 7 with one).
+    ///
+    /// Index-free (the six are taken in order from an iterator), so no
+    /// bounds check survives: the firmware's no-panic proof covers it.
     #[inline(always)]
     fn inserted<V: Copy>(solved: [V; 6], held: Option<(usize, V)>) -> [V; N] {
-        core::array::from_fn(|i| match held {
-            Some((index, value)) if i == index => value,
-            Some((index, _)) if i > index => solved[i - 1],
-            _ => solved[i],
-        })
+        let [first, ..] = solved;
+        let mut rest = solved.into_iter();
+        let mut out = [first; N];
+        for (i, slot) in out.iter_mut().enumerate() {
+            let value = match held {
+                Some((index, value)) if i == index => Some(value),
+                _ => rest.next(),
+            };
+            if let Some(value) = value {
+                *slot = value;
+            }
+        }
+        out
     }
 
     /// [`push_wrapped`](Self::push_wrapped) of six solved values and the
@@ -206,7 +222,9 @@ impl<T: Real, const N: usize> IkSolutions<T, N> {
     /// least-squares ones. A full set ignores the rest.
     #[inline(always)]
     pub(crate) fn push_wrapped(&mut self, mut theta: [T; N], exact: bool, branch: Branch) {
-        if self.count == MAX_SOLUTIONS {
+        // `>=`, not `==`: the optimiser then knows `at` < MAX_SOLUTIONS
+        // below, and no bounds check survives.
+        if self.count >= MAX_SOLUTIONS {
             return;
         }
         for (value, revolute) in theta.iter_mut().zip(&self.revolute) {
@@ -221,12 +239,15 @@ impl<T: Real, const N: usize> IkSolutions<T, N> {
                 at -= 1;
             }
         }
-        self.entries[at] = IkSolutionEntry {
-            theta,
-            exact,
-            branch,
-        };
-        self.count += 1;
+        // `get_mut`: the optimiser loses `at` < MAX_SOLUTIONS in the loop.
+        if let Some(slot) = self.entries.get_mut(at) {
+            *slot = IkSolutionEntry {
+                theta,
+                exact,
+                branch,
+            };
+            self.count += 1;
+        }
     }
 
     /// The number of solutions.
