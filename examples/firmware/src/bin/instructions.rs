@@ -14,9 +14,10 @@ use core::hint::black_box;
 use cortex_m::peripheral::{syst::SystClkSource, SYST};
 use cortex_m_rt::entry;
 use cortex_m_semihosting::{debug, hio};
-use screwgen::Real;
+use screwgen::{Chain, Real};
 use screwgen_firmware::{
-    panda_kinematics, ur5_kinematics, PANDA_CONFIGURATIONS, UR5_CONFIGURATIONS,
+    panda_kinematics, ur5_analytic_ik, ur5_kinematics, Ur5, ANALYTIC_IK_CONFIGURATIONS,
+    PANDA_CONFIGURATIONS, UR5_CONFIGURATIONS,
 };
 
 #[panic_handler]
@@ -85,8 +86,25 @@ fn main() -> ! {
     let panda = per_call(instructions_per_tick, || {
         black_box(panda_kinematics(&black_box(PANDA_CONFIGURATIONS[1])));
     });
+    // A generic target (8 exact solutions), and the three of the example.
+    let target = Ur5.forward_kinematics(&ANALYTIC_IK_CONFIGURATIONS[0]);
+    let analytic = per_call(instructions_per_tick, || {
+        black_box(ur5_analytic_ik(&black_box(target)));
+    });
+    let targets = ANALYTIC_IK_CONFIGURATIONS.map(|theta| Ur5.forward_kinematics(&theta));
+    let analytic_three = per_call(instructions_per_tick, || {
+        for target in &targets {
+            black_box(ur5_analytic_ik(&black_box(*target)));
+        }
+    }) / targets.len() as f32;
     let sincos = per_call(instructions_per_tick, || {
         black_box(black_box(0.7f32).sin_cos_of());
+    });
+    let sqrt = per_call(instructions_per_tick, || {
+        black_box(screwgen::nalgebra::ComplexField::sqrt(black_box(0.7f32)));
+    });
+    let atan2 = per_call(instructions_per_tick, || {
+        black_box(black_box(0.7f32).atan2_of(black_box(-0.4f32)));
     });
     if let Ok(mut out) = hio::hstdout() {
         let _ = writeln!(
@@ -95,7 +113,14 @@ fn main() -> ! {
         );
         let _ = writeln!(out, "UR5 kinematics() {ur5:.0}");
         let _ = writeln!(out, "Panda kinematics() {panda:.0}");
+        let _ = writeln!(out, "UR5 analytic_ik() {analytic:.0} (8 solutions)");
+        let _ = writeln!(
+            out,
+            "UR5 analytic_ik() {analytic_three:.0} (mean of the example's three targets)"
+        );
         let _ = writeln!(out, "sincosf {sincos:.0}");
+        let _ = writeln!(out, "sqrtf {sqrt:.0}");
+        let _ = writeln!(out, "atan2f {atan2:.0}");
     }
     debug::exit(debug::EXIT_SUCCESS);
     loop {
