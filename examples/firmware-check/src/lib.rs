@@ -5,7 +5,9 @@
 //! The bound comes from [`measure`]: the largest |f32 − f64| of every entry of
 //! g_e, J^s and J^b over 10⁴ random configurations within the joint limits,
 //! with both evaluations at the same (f32-representable) θ, so only the f32
-//! arithmetic and sin/cos are measured.
+//! arithmetic and sin/cos are measured. The closed-form UR5 IK's bound comes
+//! from [`measure_analytic`]: every `f32` solution of 10⁴ targets against the
+//! `f64` one of its branch.
 
 use screwgen::{AnalyticIk, Branch, Chain, IkSolutionEntry, Kinematics, PoseAndJacobians, Se3};
 

@@ -1,6 +1,6 @@
-//! The f32 bound against a fresh measurement, and the output check against a
-//! real QEMU run of the firmware (`tests/data/qemu-output.txt`), unchanged
-//! and corrupted.
+//! The f32 bounds (kinematics and closed-form IK) against a fresh
+//! measurement, and the output check against a real QEMU run of the firmware
+//! (`tests/data/qemu-output.txt`), unchanged and corrupted.
 
 use screwgen_firmware_check::{
     check_output, measure, measure_analytic, single, Panda, Ur5, ANALYTIC_ANGLE_SCALE,
