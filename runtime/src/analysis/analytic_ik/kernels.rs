@@ -136,8 +136,8 @@ impl<T: Real> Roots<T> {
     }
 
     /// (θ, sin θ, cos θ, branch) of root `i` (branch +1 for the `+` root,
-    /// −1 for the `−` root, 0 when there is only one).
-    /// `i` from [`indices`](Self::indices): no bounds check survives.
+    /// −1 for the `−` root, 0 when there is only one). With `i` from
+    /// [`indices`](Self::indices), no bounds check survives.
     #[inline(always)]
     fn get(&self, i: usize) -> (T, T, T, i8) {
         let branch = if self.count == 2 { 1 - 2 * i as i8 } else { 0 };
