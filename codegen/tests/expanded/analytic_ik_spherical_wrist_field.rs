@@ -79,41 +79,57 @@ const _: () = {
                 let t1 = c1 * s2;
                 let t2 = s1 * c2;
                 let t3 = s1 * s2;
-                let t4 = s1 * c3 - s3 * t1;
-                let t5 = s1 * s3 + c3 * t1;
-                let t6 = c1 * c3 + s3 * t3;
-                let t7 = c1 * s3 - c3 * t3;
+                let t4 = sg::SimdReal::lane_neg_mul_add(s3, t1, s1 * c3);
+                let t5 = sg::SimdReal::lane_mul_add(c3, t1, s1 * s3);
+                let t6 = sg::SimdReal::lane_mul_add(s3, t3, c1 * c3);
+                let t7 = sg::SimdReal::lane_neg_mul_add(c3, t3, c1 * s3);
                 let t8 = c2 * s3;
                 let t9 = c2 * c3;
-                let t10 = c4 * t0 - s4 * t5;
-                let t11 = s4 * t0 + c4 * t5;
-                let t12 = c4 * t2 + s4 * t7;
-                let t13 = s4 * t2 - c4 * t7;
-                let t14 = s2 * c4 + s4 * t9;
-                let t15 = s2 * s4 - c4 * t9;
-                let t16 = c5 * t10 - s5 * t4;
-                let t17 = s5 * t10 + c5 * t4;
-                let t18 = c5 * t12 + s5 * t6;
-                let t19 = s5 * t12 - c5 * t6;
-                let t20 = c5 * t14 - s5 * t8;
-                let t21 = s5 * t14 + c5 * t8;
+                let t10 = sg::SimdReal::lane_neg_mul_add(s4, t5, c4 * t0);
+                let t11 = sg::SimdReal::lane_mul_add(c4, t5, s4 * t0);
+                let t12 = sg::SimdReal::lane_mul_add(s4, t7, c4 * t2);
+                let t13 = sg::SimdReal::lane_neg_mul_add(c4, t7, s4 * t2);
+                let t14 = sg::SimdReal::lane_mul_add(s4, t9, s2 * c4);
+                let t15 = sg::SimdReal::lane_neg_mul_add(c4, t9, s2 * s4);
+                let t16 = sg::SimdReal::lane_neg_mul_add(s5, t4, c5 * t10);
+                let t17 = sg::SimdReal::lane_mul_add(c5, t4, s5 * t10);
+                let t18 = sg::SimdReal::lane_mul_add(s5, t6, c5 * t12);
+                let t19 = sg::SimdReal::lane_neg_mul_add(c5, t6, s5 * t12);
+                let t20 = sg::SimdReal::lane_neg_mul_add(s5, t8, c5 * t14);
+                let t21 = sg::SimdReal::lane_mul_add(c5, t8, s5 * t14);
                 let t22 = p_d1 + k0;
                 sg::LanePose {
                     rotation: sg::Matrix3::new(
-                        c6 * t16 - s6 * t11,
+                        sg::SimdReal::lane_neg_mul_add(s6, t11, c6 * t16),
                         -t17,
-                        s6 * t16 + c6 * t11,
-                        c6 * t18 - s6 * t13,
+                        sg::SimdReal::lane_mul_add(c6, t11, s6 * t16),
+                        sg::SimdReal::lane_neg_mul_add(s6, t13, c6 * t18),
                         -t19,
-                        s6 * t18 + c6 * t13,
+                        sg::SimdReal::lane_mul_add(c6, t13, s6 * t18),
                         s6 * t15 - c6 * t20,
                         t21,
-                        -(s6 * t20 + c6 * t15),
+                        -sg::SimdReal::lane_mul_add(c6, t15, s6 * t20),
                     ),
                     translation: sg::Vector3::new(
-                        -(t1 * t22 + t4 * k1 + t17 * k2),
-                        -(t3 * t22 - t6 * k1 + t19 * k2),
-                        p_d1 - c2 * t22 + t8 * k1 + t21 * k2,
+                        -sg::SimdReal::lane_mul_add(
+                            t17,
+                            k2,
+                            sg::SimdReal::lane_mul_add(t4, k1, t1 * t22),
+                        ),
+                        -sg::SimdReal::lane_mul_add(
+                            t19,
+                            k2,
+                            sg::SimdReal::lane_neg_mul_add(t6, k1, t3 * t22),
+                        ),
+                        sg::SimdReal::lane_mul_add(
+                            t21,
+                            k2,
+                            sg::SimdReal::lane_mul_add(
+                                t8,
+                                k1,
+                                sg::SimdReal::lane_neg_mul_add(c2, t22, p_d1),
+                            ),
+                        ),
                     ),
                 }
             }
@@ -137,48 +153,60 @@ const _: () = {
                 let t1 = c1 * s2;
                 let t2 = s1 * c2;
                 let t3 = s1 * s2;
-                let t4 = s1 * c3 - s3 * t1;
-                let t5 = s1 * s3 + c3 * t1;
-                let t6 = c1 * c3 + s3 * t3;
-                let t7 = c1 * s3 - c3 * t3;
+                let t4 = sg::SimdReal::lane_neg_mul_add(s3, t1, s1 * c3);
+                let t5 = sg::SimdReal::lane_mul_add(c3, t1, s1 * s3);
+                let t6 = sg::SimdReal::lane_mul_add(s3, t3, c1 * c3);
+                let t7 = sg::SimdReal::lane_neg_mul_add(c3, t3, c1 * s3);
                 let t8 = c2 * s3;
                 let t9 = c2 * c3;
-                let t10 = s4 * t0 + c4 * t5;
-                let t11 = s4 * t2 - c4 * t7;
-                let t12 = s2 * s4 - c4 * t9;
-                let t13 = s5 * (c4 * t0 - s4 * t5) + c5 * t4;
-                let t14 = s5 * (c4 * t2 + s4 * t7) - c5 * t6;
-                let t15 = s5 * (s2 * c4 + s4 * t9) + c5 * t8;
+                let t10 = sg::SimdReal::lane_mul_add(c4, t5, s4 * t0);
+                let t11 = sg::SimdReal::lane_neg_mul_add(c4, t7, s4 * t2);
+                let t12 = sg::SimdReal::lane_neg_mul_add(c4, t9, s2 * s4);
+                let t13 = sg::SimdReal::lane_mul_add(
+                    c5,
+                    t4,
+                    s5 * sg::SimdReal::lane_neg_mul_add(s4, t5, c4 * t0),
+                );
+                let t14 = sg::SimdReal::lane_neg_mul_add(
+                    c5,
+                    t6,
+                    s5 * sg::SimdReal::lane_mul_add(s4, t7, c4 * t2),
+                );
+                let t15 = sg::SimdReal::lane_mul_add(
+                    c5,
+                    t8,
+                    s5 * sg::SimdReal::lane_mul_add(s4, t9, s2 * c4),
+                );
                 let t16 = p_d1 + k2;
                 let t17 = t1 * t16;
                 let t18 = t3 * t16;
-                let t19 = p_d1 - c2 * t16;
-                let t20 = t17 + t4 * k3;
-                let t21 = t18 - t6 * k3;
-                let t22 = t19 + t8 * k3;
+                let t19 = sg::SimdReal::lane_neg_mul_add(c2, t16, p_d1);
+                let t20 = sg::SimdReal::lane_mul_add(t4, k3, t17);
+                let t21 = sg::SimdReal::lane_neg_mul_add(t6, k3, t18);
+                let t22 = sg::SimdReal::lane_mul_add(t8, k3, t19);
                 sg::SMatrix::from_array_storage(
                     sg::ArrayStorage([
                         [k0, k0, k0, k0, k0, k1],
                         [-(p_d1 * c1), -(p_d1 * s1), k0, -s1, c1, k0],
                         [
-                            s2 * t18 - t2 * t19,
-                            t0 * t19 - s2 * t17,
+                            sg::SimdReal::lane_neg_mul_add(t2, t19, s2 * t18),
+                            sg::SimdReal::lane_neg_mul_add(s2, t17, t0 * t19),
                             t0 * t18 - t2 * t17,
                             t0,
                             t2,
                             -s2,
                         ],
                         [
-                            -(t8 * t18 + t6 * t19),
+                            -sg::SimdReal::lane_mul_add(t6, t19, t8 * t18),
                             t8 * t17 - t4 * t19,
-                            -(t6 * t17 + t4 * t18),
+                            -sg::SimdReal::lane_mul_add(t4, t18, t6 * t17),
                             -t4,
                             t6,
                             t8,
                         ],
                         [
-                            t12 * t21 - t11 * t22,
-                            t10 * t22 - t12 * t20,
+                            sg::SimdReal::lane_neg_mul_add(t11, t22, t12 * t21),
+                            sg::SimdReal::lane_neg_mul_add(t12, t20, t10 * t22),
                             t10 * t21 - t11 * t20,
                             t10,
                             t11,
@@ -187,7 +215,7 @@ const _: () = {
                         [
                             t14 * t22 - t15 * t21,
                             t15 * t20 - t13 * t22,
-                            t14 * t20 - t13 * t21,
+                            sg::SimdReal::lane_neg_mul_add(t13, t21, t14 * t20),
                             -t13,
                             -t14,
                             t15,
@@ -218,60 +246,60 @@ const _: () = {
                 let t2 = c5 * s6;
                 let t3 = s5 * c6;
                 let t4 = s5 * s6;
-                let t5 = c4 * t1 - s4 * s6;
+                let t5 = sg::SimdReal::lane_neg_mul_add(s4, s6, c4 * t1);
                 let t6 = c4 * s5;
-                let t7 = c4 * t2 + s4 * c6;
-                let t8 = s4 * t1 + c4 * s6;
+                let t7 = sg::SimdReal::lane_mul_add(s4, c6, c4 * t2);
+                let t8 = sg::SimdReal::lane_mul_add(c4, s6, s4 * t1);
                 let t9 = s4 * s5;
-                let t10 = s4 * t2 - c4 * c6;
-                let t11 = c3 * t3 + s3 * t8;
-                let t12 = c3 * c5 - s3 * t9;
-                let t13 = c3 * t4 + s3 * t10;
-                let t14 = s3 * t3 - c3 * t8;
-                let t15 = s3 * c5 + c3 * t9;
-                let t16 = s3 * t4 - c3 * t10;
-                let t17 = s2 * t5 - c2 * t14;
-                let t18 = s2 * t6 + c2 * t15;
-                let t19 = s2 * t7 - c2 * t16;
+                let t10 = sg::SimdReal::lane_neg_mul_add(c4, c6, s4 * t2);
+                let t11 = sg::SimdReal::lane_mul_add(s3, t8, c3 * t3);
+                let t12 = sg::SimdReal::lane_neg_mul_add(s3, t9, c3 * c5);
+                let t13 = sg::SimdReal::lane_mul_add(s3, t10, c3 * t4);
+                let t14 = sg::SimdReal::lane_neg_mul_add(c3, t8, s3 * t3);
+                let t15 = sg::SimdReal::lane_mul_add(c3, t9, s3 * c5);
+                let t16 = sg::SimdReal::lane_neg_mul_add(c3, t10, s3 * t4);
+                let t17 = sg::SimdReal::lane_neg_mul_add(c2, t14, s2 * t5);
+                let t18 = sg::SimdReal::lane_mul_add(c2, t15, s2 * t6);
+                let t19 = sg::SimdReal::lane_neg_mul_add(c2, t16, s2 * t7);
                 let t20 = k3 * t3;
                 let t21 = k3 * t4;
-                let t22 = k5 - c5 * k3;
-                let t23 = t20 - t0 * t14;
-                let t24 = t22 + t0 * t15;
-                let t25 = t21 - t0 * t16;
-                let t26 = t23 - p_d1 * t17;
-                let t27 = t24 - p_d1 * t18;
-                let t28 = t25 - p_d1 * t19;
+                let t22 = sg::SimdReal::lane_neg_mul_add(c5, k3, k5);
+                let t23 = sg::SimdReal::lane_neg_mul_add(t0, t14, t20);
+                let t24 = sg::SimdReal::lane_mul_add(t0, t15, t22);
+                let t25 = sg::SimdReal::lane_neg_mul_add(t0, t16, t21);
+                let t26 = sg::SimdReal::lane_neg_mul_add(p_d1, t17, t23);
+                let t27 = sg::SimdReal::lane_neg_mul_add(p_d1, t18, t24);
+                let t28 = sg::SimdReal::lane_neg_mul_add(p_d1, t19, t25);
                 sg::SMatrix::from_array_storage(
                     sg::ArrayStorage([
                         [
                             t18 * t28 - t19 * t27,
-                            t17 * t28 - t19 * t26,
+                            sg::SimdReal::lane_neg_mul_add(t19, t26, t17 * t28),
                             t17 * t27 - t18 * t26,
                             -t17,
                             t18,
                             -t19,
                         ],
                         [
-                            t13 * t24 + t12 * t25,
+                            sg::SimdReal::lane_mul_add(t12, t25, t13 * t24),
                             t13 * t23 - t11 * t25,
-                            -(t12 * t23 + t11 * t24),
+                            -sg::SimdReal::lane_mul_add(t11, t24, t12 * t23),
                             t11,
                             t12,
                             t13,
                         ],
                         [
-                            t7 * t22 - t6 * t21,
+                            sg::SimdReal::lane_neg_mul_add(t6, t21, t7 * t22),
                             t7 * t20 - t5 * t21,
-                            t6 * t20 - t5 * t22,
+                            sg::SimdReal::lane_neg_mul_add(t5, t22, t6 * t20),
                             t5,
                             -t6,
                             t7,
                         ],
                         [
-                            t4 * t22 + c5 * t21,
+                            sg::SimdReal::lane_mul_add(c5, t21, t4 * t22),
                             t4 * t20 - t3 * t21,
-                            -(c5 * t20 + t3 * t22),
+                            -sg::SimdReal::lane_mul_add(t3, t22, c5 * t20),
                             t3,
                             c5,
                             t4,

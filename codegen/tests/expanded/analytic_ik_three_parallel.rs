@@ -78,40 +78,76 @@ const _: () = {
                 let t1 = c1 * s2;
                 let t2 = s1 * c2;
                 let t3 = s1 * s2;
-                let t4 = c3 * t0 - s3 * t1;
-                let t5 = s3 * t0 + c3 * t1;
-                let t6 = c3 * t2 - s3 * t3;
-                let t7 = s3 * t2 + c3 * t3;
-                let t8 = s2 * c3 + c2 * s3;
-                let t9 = s2 * s3 - c2 * c3;
-                let t10 = c4 * t4 - s4 * t5;
-                let t11 = s4 * t4 + c4 * t5;
-                let t12 = c4 * t6 - s4 * t7;
-                let t13 = s4 * t6 + c4 * t7;
-                let t14 = c4 * t8 - s4 * t9;
-                let t15 = s4 * t8 + c4 * t9;
-                let t16 = c5 * t10 + s1 * s5;
-                let t17 = s5 * t10 - s1 * c5;
-                let t18 = c5 * t12 - c1 * s5;
-                let t19 = s5 * t12 + c1 * c5;
+                let t4 = sg::SimdReal::lane_neg_mul_add(s3, t1, c3 * t0);
+                let t5 = sg::SimdReal::lane_mul_add(c3, t1, s3 * t0);
+                let t6 = sg::SimdReal::lane_neg_mul_add(s3, t3, c3 * t2);
+                let t7 = sg::SimdReal::lane_mul_add(c3, t3, s3 * t2);
+                let t8 = sg::SimdReal::lane_mul_add(c2, s3, s2 * c3);
+                let t9 = sg::SimdReal::lane_neg_mul_add(c2, c3, s2 * s3);
+                let t10 = sg::SimdReal::lane_neg_mul_add(s4, t5, c4 * t4);
+                let t11 = sg::SimdReal::lane_mul_add(c4, t5, s4 * t4);
+                let t12 = sg::SimdReal::lane_neg_mul_add(s4, t7, c4 * t6);
+                let t13 = sg::SimdReal::lane_mul_add(c4, t7, s4 * t6);
+                let t14 = sg::SimdReal::lane_neg_mul_add(s4, t9, c4 * t8);
+                let t15 = sg::SimdReal::lane_mul_add(c4, t9, s4 * t8);
+                let t16 = sg::SimdReal::lane_mul_add(s1, s5, c5 * t10);
+                let t17 = sg::SimdReal::lane_neg_mul_add(s1, c5, s5 * t10);
+                let t18 = sg::SimdReal::lane_neg_mul_add(c1, s5, c5 * t12);
+                let t19 = sg::SimdReal::lane_mul_add(c1, c5, s5 * t12);
                 let t20 = c5 * t14;
                 let t21 = s5 * t14;
                 sg::LanePose {
                     rotation: sg::Matrix3::new(
-                        c6 * t16 - s6 * t11,
+                        sg::SimdReal::lane_neg_mul_add(s6, t11, c6 * t16),
                         t17,
-                        s6 * t16 + c6 * t11,
-                        c6 * t18 - s6 * t13,
+                        sg::SimdReal::lane_mul_add(c6, t11, s6 * t16),
+                        sg::SimdReal::lane_neg_mul_add(s6, t13, c6 * t18),
                         t19,
-                        s6 * t18 + c6 * t13,
+                        sg::SimdReal::lane_mul_add(c6, t13, s6 * t18),
                         s6 * t15 - c6 * t20,
                         -t21,
-                        -(s6 * t20 + c6 * t15),
+                        -sg::SimdReal::lane_mul_add(c6, t15, s6 * t20),
                     ),
                     translation: sg::Vector3::new(
-                        t0 * k1 + t4 * k1 - s1 * k0 - t11 * k2 + t17 * k0,
-                        t2 * k1 + t6 * k1 + c1 * k0 - t13 * k2 + t19 * k0,
-                        k0 - s2 * k1 - t8 * k1 + t15 * k2 - t21 * k0,
+                        sg::SimdReal::lane_mul_add(
+                            t17,
+                            k0,
+                            sg::SimdReal::lane_neg_mul_add(
+                                t11,
+                                k2,
+                                sg::SimdReal::lane_neg_mul_add(
+                                    s1,
+                                    k0,
+                                    sg::SimdReal::lane_mul_add(t4, k1, t0 * k1),
+                                ),
+                            ),
+                        ),
+                        sg::SimdReal::lane_mul_add(
+                            t19,
+                            k0,
+                            sg::SimdReal::lane_neg_mul_add(
+                                t13,
+                                k2,
+                                sg::SimdReal::lane_mul_add(
+                                    c1,
+                                    k0,
+                                    sg::SimdReal::lane_mul_add(t6, k1, t2 * k1),
+                                ),
+                            ),
+                        ),
+                        sg::SimdReal::lane_neg_mul_add(
+                            t21,
+                            k0,
+                            sg::SimdReal::lane_mul_add(
+                                t15,
+                                k2,
+                                sg::SimdReal::lane_neg_mul_add(
+                                    t8,
+                                    k1,
+                                    sg::SimdReal::lane_neg_mul_add(s2, k1, k0),
+                                ),
+                            ),
+                        ),
                     ),
                 }
             }
@@ -135,49 +171,71 @@ const _: () = {
                 let t1 = c1 * s2;
                 let t2 = s1 * c2;
                 let t3 = s1 * s2;
-                let t4 = c3 * t0 - s3 * t1;
-                let t5 = s3 * t0 + c3 * t1;
-                let t6 = c3 * t2 - s3 * t3;
-                let t7 = s3 * t2 + c3 * t3;
-                let t8 = s2 * c3 + c2 * s3;
-                let t9 = s2 * s3 - c2 * c3;
-                let t10 = s4 * t4 + c4 * t5;
-                let t11 = s4 * t6 + c4 * t7;
-                let t12 = s4 * t8 + c4 * t9;
-                let t13 = s5 * (c4 * t4 - s4 * t5) - s1 * c5;
-                let t14 = s5 * (c4 * t6 - s4 * t7) + c1 * c5;
-                let t15 = s5 * (c4 * t8 - s4 * t9);
+                let t4 = sg::SimdReal::lane_neg_mul_add(s3, t1, c3 * t0);
+                let t5 = sg::SimdReal::lane_mul_add(c3, t1, s3 * t0);
+                let t6 = sg::SimdReal::lane_neg_mul_add(s3, t3, c3 * t2);
+                let t7 = sg::SimdReal::lane_mul_add(c3, t3, s3 * t2);
+                let t8 = sg::SimdReal::lane_mul_add(c2, s3, s2 * c3);
+                let t9 = sg::SimdReal::lane_neg_mul_add(c2, c3, s2 * s3);
+                let t10 = sg::SimdReal::lane_mul_add(c4, t5, s4 * t4);
+                let t11 = sg::SimdReal::lane_mul_add(c4, t7, s4 * t6);
+                let t12 = sg::SimdReal::lane_mul_add(c4, t9, s4 * t8);
+                let t13 = sg::SimdReal::lane_neg_mul_add(
+                    s1,
+                    c5,
+                    s5 * sg::SimdReal::lane_neg_mul_add(s4, t5, c4 * t4),
+                );
+                let t14 = sg::SimdReal::lane_mul_add(
+                    c1,
+                    c5,
+                    s5 * sg::SimdReal::lane_neg_mul_add(s4, t7, c4 * t6),
+                );
+                let t15 = s5 * sg::SimdReal::lane_neg_mul_add(s4, t9, c4 * t8);
                 let t16 = t0 * k3;
                 let t17 = t2 * k3;
-                let t18 = k2 - s2 * k3;
-                let t19 = t16 + t4 * k3;
-                let t20 = t17 + t6 * k3;
-                let t21 = t18 - t8 * k3;
+                let t18 = sg::SimdReal::lane_neg_mul_add(s2, k3, k2);
+                let t19 = sg::SimdReal::lane_mul_add(t4, k3, t16);
+                let t20 = sg::SimdReal::lane_mul_add(t6, k3, t17);
+                let t21 = sg::SimdReal::lane_neg_mul_add(t8, k3, t18);
                 let t22 = s1 * k2;
                 let t23 = c1 * k2;
                 let t24 = t19 - t22;
                 let t25 = t20 + t23;
-                let t26 = t24 - t10 * k4;
-                let t27 = t25 - t11 * k4;
-                let t28 = t21 + t12 * k4;
+                let t26 = sg::SimdReal::lane_neg_mul_add(t10, k4, t24);
+                let t27 = sg::SimdReal::lane_neg_mul_add(t11, k4, t25);
+                let t28 = sg::SimdReal::lane_mul_add(t12, k4, t21);
                 sg::SMatrix::from_array_storage(
                     sg::ArrayStorage([
                         [k0, k0, k0, k0, k0, k1],
                         [-t23, -t22, k0, -s1, c1, k0],
-                        [-(c1 * t18), -(s1 * t18), c1 * t16 + s1 * t17, -s1, c1, k0],
-                        [-(c1 * t21), -(s1 * t21), c1 * t19 + s1 * t20, -s1, c1, k0],
                         [
-                            t12 * t25 + t11 * t21,
-                            -(t10 * t21 + t12 * t24),
+                            -(c1 * t18),
+                            -(s1 * t18),
+                            sg::SimdReal::lane_mul_add(s1, t17, c1 * t16),
+                            -s1,
+                            c1,
+                            k0,
+                        ],
+                        [
+                            -(c1 * t21),
+                            -(s1 * t21),
+                            sg::SimdReal::lane_mul_add(s1, t20, c1 * t19),
+                            -s1,
+                            c1,
+                            k0,
+                        ],
+                        [
+                            sg::SimdReal::lane_mul_add(t11, t21, t12 * t25),
+                            -sg::SimdReal::lane_mul_add(t12, t24, t10 * t21),
                             t10 * t25 - t11 * t24,
                             -t10,
                             -t11,
                             t12,
                         ],
                         [
-                            -(t15 * t27 + t14 * t28),
-                            t13 * t28 + t15 * t26,
-                            t14 * t26 - t13 * t27,
+                            -sg::SimdReal::lane_mul_add(t14, t28, t15 * t27),
+                            sg::SimdReal::lane_mul_add(t15, t26, t13 * t28),
+                            sg::SimdReal::lane_neg_mul_add(t13, t27, t14 * t26),
                             t13,
                             t14,
                             -t15,
@@ -206,33 +264,41 @@ const _: () = {
                 let t2 = s5 * c6;
                 let t3 = s5 * s6;
                 let t4 = s5 * k2;
-                let t5 = k2 + c5 * k2;
-                let t6 = c4 * t0 - s4 * s6;
+                let t5 = sg::SimdReal::lane_mul_add(c5, k2, k2);
+                let t6 = sg::SimdReal::lane_neg_mul_add(s4, s6, c4 * t0);
                 let t7 = c4 * s5;
-                let t8 = c4 * t1 + s4 * c6;
-                let t9 = s4 * t0 + c4 * s6;
+                let t8 = sg::SimdReal::lane_mul_add(s4, c6, c4 * t1);
+                let t9 = sg::SimdReal::lane_mul_add(c4, s6, s4 * t0);
                 let t10 = s4 * s5;
-                let t11 = s4 * t1 - c4 * c6;
-                let t12 = s4 * t4 + c4 * k4;
-                let t13 = k3 + (c4 * t4 - s4 * k4);
-                let t14 = c3 * t6 - s3 * t9;
-                let t15 = c3 * t7 - s3 * t10;
-                let t16 = c3 * t8 - s3 * t11;
-                let t17 = s3 * t6 + c3 * t9;
-                let t18 = s3 * t7 + c3 * t10;
-                let t19 = s3 * t8 + c3 * t11;
-                let t20 = s3 * t13 + c3 * t12;
-                let t21 = k3 + (c3 * t13 - s3 * t12);
-                let t22 = c2 * t21 - s2 * t20;
+                let t11 = sg::SimdReal::lane_neg_mul_add(c4, c6, s4 * t1);
+                let t12 = sg::SimdReal::lane_mul_add(c4, k4, s4 * t4);
+                let t13 = k3 + sg::SimdReal::lane_neg_mul_add(s4, k4, c4 * t4);
+                let t14 = sg::SimdReal::lane_neg_mul_add(s3, t9, c3 * t6);
+                let t15 = sg::SimdReal::lane_neg_mul_add(s3, t10, c3 * t7);
+                let t16 = sg::SimdReal::lane_neg_mul_add(s3, t11, c3 * t8);
+                let t17 = sg::SimdReal::lane_mul_add(c3, t9, s3 * t6);
+                let t18 = sg::SimdReal::lane_mul_add(c3, t10, s3 * t7);
+                let t19 = sg::SimdReal::lane_mul_add(c3, t11, s3 * t8);
+                let t20 = sg::SimdReal::lane_mul_add(c3, t12, s3 * t13);
+                let t21 = k3 + sg::SimdReal::lane_neg_mul_add(s3, t12, c3 * t13);
+                let t22 = sg::SimdReal::lane_neg_mul_add(s2, t20, c2 * t21);
                 sg::SMatrix::from_array_storage(
                     sg::ArrayStorage([
                         [
-                            -(t5 * (c2 * t14 - s2 * t17) + t2 * t22),
-                            c5 * t22 - t5 * (c2 * t15 - s2 * t18),
-                            -(t5 * (c2 * t16 - s2 * t19) + t3 * t22),
-                            -(s2 * t14 + c2 * t17),
-                            -(s2 * t15 + c2 * t18),
-                            -(s2 * t16 + c2 * t19),
+                            -sg::SimdReal::lane_mul_add(
+                                t2,
+                                t22,
+                                t5 * sg::SimdReal::lane_neg_mul_add(s2, t17, c2 * t14),
+                            ),
+                            c5 * t22 - t5 * sg::SimdReal::lane_neg_mul_add(s2, t18, c2 * t15),
+                            -sg::SimdReal::lane_mul_add(
+                                t3,
+                                t22,
+                                t5 * sg::SimdReal::lane_neg_mul_add(s2, t19, c2 * t16),
+                            ),
+                            -sg::SimdReal::lane_mul_add(c2, t17, s2 * t14),
+                            -sg::SimdReal::lane_mul_add(c2, t18, s2 * t15),
+                            -sg::SimdReal::lane_mul_add(c2, t19, s2 * t16),
                         ],
                         [
                             t17 * t21 - t14 * t20,
@@ -250,7 +316,14 @@ const _: () = {
                             c5,
                             -t3,
                         ],
-                        [s6 * t4 - k4 * t0, -(s5 * k4), -(k4 * t1 + c6 * t4), -t2, c5, -t3],
+                        [
+                            s6 * t4 - k4 * t0,
+                            -(s5 * k4),
+                            -sg::SimdReal::lane_mul_add(c6, t4, k4 * t1),
+                            -t2,
+                            c5,
+                            -t3,
+                        ],
                         [c6 * k2, k0, s6 * k2, s6, k0, -c6],
                         [k0, k0, k0, k0, k1, k0],
                     ]),
