@@ -910,10 +910,27 @@ mod literal {
             map: &Matrix,
             offset: Vector,
         ) -> TokenStream {
+            self.turned_across(axis, v, sign, map, offset, None)
+        }
+
+        /// `Turned::of`, then `Turned::across` the unit `across` if given.
+        fn turned_across(
+            &self,
+            axis: Vector,
+            v: Vector,
+            sign: f64,
+            map: &Matrix,
+            offset: Vector,
+            across: Option<Vector>,
+        ) -> TokenStream {
+            let project = |u: Vector| match across {
+                Some(a) => sub(u, scaled(a, dot(a, u))),
+                None => u,
+            };
             let along = scaled(axis, dot(axis, v));
-            let fixed = self.vector(add(apply(map, along), offset));
-            let cosine = self.vector(apply(map, sub(v, along)));
-            let sine = self.vector(scaled(apply(map, cross(axis, v)), sign));
+            let fixed = self.vector(project(add(apply(map, along), offset)));
+            let cosine = self.vector(project(apply(map, sub(v, along))));
+            let sine = self.vector(project(scaled(apply(map, cross(axis, v)), sign)));
             quote!(sg::Turned { fixed: #fixed, cosine: #cosine, sine: #sine })
         }
 
@@ -1095,9 +1112,23 @@ mod literal {
         let tool_wrist_point = w.vector(apply(&to_tool, sub(wrist_point, translation)));
         let shoulder_point = w.vector(shoulder_point);
         let tool_last_axis = w.vector(apply(&to_tool, l6.direction));
-        let probe = perpendicular_to(l6.direction);
-        let tool_probe = w.vector(apply(&to_tool, probe));
-        let probe = w.vector(probe);
+        let wrist = w.height(l5.direction, l6.direction, l4.direction);
+        let fifth_last = w.turned_across(
+            l5.direction,
+            l6.direction,
+            1.0,
+            &IDENTITY,
+            [0.0; 3],
+            Some(l4.direction),
+        );
+        let tool_back_fourth = w.turned_across(
+            l5.direction,
+            l4.direction,
+            -1.0,
+            &to_tool,
+            [0.0; 3],
+            Some(apply(&to_tool, l6.direction)),
+        );
         quote! {
             sg::SphericalWristConstants {
                 axes: [#(#axes),*],
@@ -1107,8 +1138,9 @@ mod literal {
                 shoulder: #shoulder,
                 elbow: #elbow,
                 tool_last_axis: #tool_last_axis,
-                probe: #probe,
-                tool_probe: #tool_probe,
+                wrist: #wrist,
+                fifth_last: #fifth_last,
+                tool_back_fourth: #tool_back_fourth,
             }
         }
     }

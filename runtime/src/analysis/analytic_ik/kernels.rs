@@ -34,7 +34,15 @@
 //!   so the solution set stores them without a `round`.
 //!
 //! The exactness tests, the tolerances, the branch order and the labels are
-//! those of the generic solvers, term by term.
+//! those of the generic solvers, term by term, except in the spherical
+//! wrist: there θ5 comes from its height equation (ω4 · R5 ω6 = ω4 · R_w ω6,
+//! a centre fixed by the geometry, one atan2 for both roots) and θ4, θ6 from
+//! one subproblem 1 each on vectors ⊥ their axes, where the generic solver
+//! runs subproblem 2 (four subproblems 1) and two more subproblems 1. The
+//! two roots come in subproblem 2's order with its labels; the wrist is exact
+//! when the height's two roots are apart (sin δ above the singular
+//! tolerance) and R_w ω6 is off the axis ω4 (the singularity where axes 4
+//! and 6 line up), the radii and heights being equal by construction.
 
 use nalgebra::{Matrix3, Vector3};
 
@@ -72,6 +80,16 @@ impl<T: Real> Turned<T> {
             fixed: map * along + offset,
             cosine: map * (v - along),
             sine: map * axis.cross(v) * sign,
+        }
+    }
+
+    /// The part ⊥ the unit `axis`.
+    fn across(self, axis: &Vector3<T>) -> Self {
+        let across = |v: Vector3<T>| v - axis * axis.dot(&v);
+        Self {
+            fixed: across(self.fixed),
+            cosine: across(self.cosine),
+            sine: across(self.sine),
         }
     }
 
@@ -615,10 +633,13 @@ pub struct SphericalWristConstants<T: Real> {
     pub elbow: ElbowConstants<T>,
     /// ω6 in the tool frame.
     pub tool_last_axis: Vector3<T>,
-    /// The probe ⊥ ω6 that θ6 turns.
-    pub probe: Vector3<T>,
-    /// The probe in the tool frame.
-    pub tool_probe: Vector3<T>,
+    /// θ5 from ω4 · R5 ω6 = ω4 · R_w ω6 (R_w = R4 R5 R6, the wrist's rotation).
+    pub wrist: HeightConstants<T>,
+    /// R5 ω6 ⊥ ω4, turned by θ5 (θ4 turns it onto R_w ω6 ⊥ ω4).
+    pub fifth_last: Turned<T>,
+    /// R0ᵀ R5ᵀ ω4 ⊥ R0ᵀ ω6, turned by θ5 (θ6 turns R0ᵀ R_wᵀ ω4 ⊥ R0ᵀ ω6
+    /// onto it).
+    pub tool_back_fourth: Turned<T>,
 }
 
 impl<T: Real> SphericalWristConstants<T> {
@@ -660,7 +681,8 @@ impl<T: Real> SphericalWristConstants<T> {
                 offset_squared: offset.norm_squared(),
             }
         };
-        let probe = perpendicular_to(&joints[5].axis);
+        let (fourth, fifth, last) = (&joints[3].axis, &joints[4].axis, &joints[5].axis);
+        let (zero, identity) = (Vector3::zeros(), Matrix3::identity());
         Self {
             axes: core::array::from_fn(|i| joints[i].axis),
             revolute3,
@@ -668,9 +690,11 @@ impl<T: Real> SphericalWristConstants<T> {
             shoulder_point,
             shoulder: shoulder_constants,
             elbow,
-            tool_last_axis: to_tool * joints[5].axis,
-            probe,
-            tool_probe: to_tool * probe,
+            tool_last_axis: to_tool * last,
+            wrist: HeightConstants::new(fifth, last, fourth),
+            fifth_last: Turned::of(fifth, last, T::one(), &identity, &zero).across(fourth),
+            tool_back_fourth: Turned::of(fifth, fourth, -T::one(), &to_tool, &zero)
+                .across(&(to_tool * last)),
         }
     }
 
@@ -736,7 +760,7 @@ impl<T: Real> SphericalWristConstants<T> {
         revolute[2] = self.revolute3;
         let mut solutions = IkSolutions::empty_holding(revolute, &held);
         let (rotation, translation) = (&target.rotation, &target.translation);
-        let [axis1, axis2, axis3, axis4, axis5, axis6] = &self.axes;
+        let [axis1, axis2, axis3, axis4, _, _] = &self.axes;
         let target_point = rotation * self.tool_wrist_point + translation;
         // (θ1, θ2, θ3, their sines and cosines, exact, shoulder, elbow), up to four.
         let zero = T::zero();
@@ -791,11 +815,10 @@ impl<T: Real> SphericalWristConstants<T> {
             }
         }
         let last_axis = rotation * self.tool_last_axis;
-        let probe = rotation * self.tool_probe;
         for (theta, sin, cos, position_exact, shoulder, elbow) in &positions[..count] {
-            // (R1 R2 R3)ᵀ v.
-            let back = |v: &Vector3<T>| {
-                let v = turn(axis1, -sin[0], cos[0], v);
+            // R_w ω6 = (R1 R2 R3)ᵀ R ω6, and R0ᵀ R_wᵀ ω4 = R_dᵀ R1 R2 R3 ω4.
+            let wrist_axis = {
+                let v = turn(axis1, -sin[0], cos[0], &last_axis);
                 let v = turn(axis2, -sin[1], cos[1], &v);
                 if self.revolute3 {
                     turn(axis3, -sin[2], cos[2], &v)
@@ -803,30 +826,51 @@ impl<T: Real> SphericalWristConstants<T> {
                     v
                 }
             };
-            let (wrist_axis, wrist_probe) = (back(&last_axis), back(&probe));
-            let (pairs, pair_count, mut wrist_exact) =
-                two_rotations(axis4, axis5, axis6, &wrist_axis, &tolerances);
-            let mut triples = [(zero, zero, zero, 0i8); 2];
-            for (slot, (fourth, fifth, branch)) in triples.iter_mut().zip(&pairs[..pair_count]) {
-                let rest = turn(
-                    axis5,
-                    -fifth.1,
-                    fifth.2,
-                    &turn(axis4, -fourth.1, fourth.2, &wrist_probe),
-                );
-                let (theta6, _, _, exact6) =
-                    rotation_to_point(axis6, &self.probe, &rest, &tolerances);
-                wrist_exact &= exact6;
-                *slot = (fourth.0, fifth.0, theta6, *branch);
-            }
-            for (theta4, theta5, theta6, wrist_branch) in &triples[..pair_count] {
+            let tool_fourth = {
+                let v = if self.revolute3 {
+                    turn(axis3, sin[2], cos[2], axis4)
+                } else {
+                    *axis4
+                };
+                let v = turn(axis2, sin[1], cos[1], &v);
+                rotation.tr_mul(&turn(axis1, sin[0], cos[0], &v))
+            };
+            // θ5 from the height of R_w ω6 along ω4 (R4 keeps ω4); then θ4
+            // turns R5 ω6 onto R_w ω6 and θ6 turns R0ᵀ R_wᵀ ω4 onto
+            // R0ᵀ R5ᵀ ω4 (subproblem 1 on the parts ⊥ the axis, formed
+            // before any product, for the angles near the singularity),
+            // both with their heights equal by θ5, so that only the radius
+            // (the wrist's singularity) decides exactness.
+            let height = axis4.dot(&wrist_axis);
+            let fifths = self.wrist.roots(height, &tolerances);
+            let wrist_across = wrist_axis - axis4 * height;
+            let wrist_exact = fifths.exact
+                && wrist_across.norm_squared() > tolerances.singular * tolerances.singular;
+            let tool_last = &self.tool_last_axis;
+            let fourth_across = tool_fourth - tool_last * tool_last.dot(&tool_fourth);
+            // Subproblem 2's branch + (first) is the root c − δ of the height.
+            for i5 in (0..fifths.count).rev() {
+                let (theta5, sin5, cos5, _) = fifths.get(i5);
+                let wrist_branch = if fifths.count == 2 {
+                    2 * i5 as i8 - 1
+                } else {
+                    0
+                };
+                let p = self.fifth_last.at(sin5, cos5);
+                let theta4 = axis4
+                    .dot(&p.cross(&wrist_across))
+                    .atan2_of(p.dot(&wrist_across));
+                let q = self.tool_back_fourth.at(sin5, cos5);
+                let theta6 = tool_last
+                    .dot(&fourth_across.cross(&q))
+                    .atan2_of(fourth_across.dot(&q));
                 solutions.push_holding(
-                    [theta[0], theta[1], theta[2], *theta4, *theta5, *theta6],
+                    [theta[0], theta[1], theta[2], theta4, theta5, theta6],
                     *position_exact && wrist_exact,
                     Branch {
                         shoulder: *shoulder,
                         elbow: *elbow,
-                        wrist: *wrist_branch,
+                        wrist: wrist_branch,
                     },
                     &held,
                 );
