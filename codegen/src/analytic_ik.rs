@@ -1121,6 +1121,8 @@ mod literal {
             [0.0; 3],
             Some(l4.direction),
         );
+        let symmetric = dot(l5.direction, l4.direction).abs() < 1e-12
+            && dot(l5.direction, l6.direction).abs() < 1e-12;
         let tool_back_fourth = w.turned_across(
             l5.direction,
             l4.direction,
@@ -1140,6 +1142,7 @@ mod literal {
                 tool_last_axis: #tool_last_axis,
                 wrist: #wrist,
                 fifth_last: #fifth_last,
+                symmetric: #symmetric,
                 tool_back_fourth: #tool_back_fourth,
             }
         }

@@ -123,6 +123,16 @@ fn wrapped<T: Real>(angle: T) -> T {
     }
 }
 
+/// θ + π moved into (−π, π], for θ within it.
+#[inline(always)]
+fn half_turned<T: Real>(angle: T) -> T {
+    if angle > T::zero() {
+        angle - T::pi()
+    } else {
+        angle + T::pi()
+    }
+}
+
 /// Up to two roots of a one-angle subproblem with their sines and cosines:
 /// `angle[..count]`, the `+` root first.
 #[derive(Clone, Copy, Debug)]
@@ -637,6 +647,9 @@ pub struct SphericalWristConstants<T: Real> {
     pub wrist: HeightConstants<T>,
     /// R5 ω6 ⊥ ω4, turned by θ5 (θ4 turns it onto R_w ω6 ⊥ ω4).
     pub fifth_last: Turned<T>,
+    /// ω4 and ω6 both ⊥ ω5 (to 1e-12): the second root's θ4 and θ6 are
+    /// the first's plus π.
+    pub symmetric: bool,
     /// R0ᵀ R5ᵀ ω4 ⊥ R0ᵀ ω6, turned by θ5 (θ6 turns R0ᵀ R_wᵀ ω4 ⊥ R0ᵀ ω6
     /// onto it).
     pub tool_back_fourth: Turned<T>,
@@ -693,6 +706,8 @@ impl<T: Real> SphericalWristConstants<T> {
             tool_last_axis: to_tool * last,
             wrist: HeightConstants::new(fifth, last, fourth),
             fifth_last: Turned::of(fifth, last, T::one(), &identity, &zero).across(fourth),
+            symmetric: fifth.dot(fourth).abs() < constant(1e-12)
+                && fifth.dot(last).abs() < constant(1e-12),
             tool_back_fourth: Turned::of(fifth, fourth, -T::one(), &to_tool, &zero)
                 .across(&(to_tool * last)),
         }
@@ -849,28 +864,43 @@ impl<T: Real> SphericalWristConstants<T> {
             let tool_last = &self.tool_last_axis;
             let fourth_across = tool_fourth - tool_last * tool_last.dot(&tool_fourth);
             // Subproblem 2's branch + (first) is the root c − δ of the height.
-            for i5 in (0..fifths.count).rev() {
-                let (theta5, sin5, cos5, _) = fifths.get(i5);
-                let wrist_branch = if fifths.count == 2 {
-                    2 * i5 as i8 - 1
+            // Subproblem 2's branch + (first) is the root c − δ of the height.
+            let first = fifths.count - 1;
+            let mut triples = [(zero, zero, zero); 2];
+            for i in 0..fifths.count {
+                let (theta5, sin5, cos5, _) = fifths.get(first - i);
+                triples[i] = if i == 1 && self.symmetric {
+                    // ω4, ω6 ⊥ ω5: Rot(ω4, π) Rot(ω6, π) = Rot(ω5, 2c), so
+                    // (θ4 + π, 2c − θ5, θ6 + π) is the other root.
+                    let (theta4, _, theta6) = triples[0];
+                    (half_turned(theta4), theta5, half_turned(theta6))
+                } else {
+                    let p = self.fifth_last.at(sin5, cos5);
+                    let q = self.tool_back_fourth.at(sin5, cos5);
+                    (
+                        axis4
+                            .dot(&p.cross(&wrist_across))
+                            .atan2_of(p.dot(&wrist_across)),
+                        theta5,
+                        tool_last
+                            .dot(&fourth_across.cross(&q))
+                            .atan2_of(fourth_across.dot(&q)),
+                    )
+                };
+            }
+            for (i, (theta4, theta5, theta6)) in triples.iter().enumerate().take(fifths.count) {
+                let wrist = if fifths.count == 2 {
+                    1 - 2 * i as i8
                 } else {
                     0
                 };
-                let p = self.fifth_last.at(sin5, cos5);
-                let theta4 = axis4
-                    .dot(&p.cross(&wrist_across))
-                    .atan2_of(p.dot(&wrist_across));
-                let q = self.tool_back_fourth.at(sin5, cos5);
-                let theta6 = tool_last
-                    .dot(&fourth_across.cross(&q))
-                    .atan2_of(fourth_across.dot(&q));
                 solutions.push_holding(
-                    [theta[0], theta[1], theta[2], theta4, theta5, theta6],
+                    [theta[0], theta[1], theta[2], *theta4, *theta5, *theta6],
                     *position_exact && wrist_exact,
                     Branch {
                         shoulder: *shoulder,
                         elbow: *elbow,
-                        wrist: wrist_branch,
+                        wrist,
                     },
                     &held,
                 );
