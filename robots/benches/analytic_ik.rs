@@ -23,7 +23,10 @@
 //! targets, then the 256 iiwa targets, each in its own non-inlined function,
 //! and exits, so that
 //! `valgrind --tool=callgrind --toggle-collect='*count_*' <bench binary>`
-//! and `callgrind_annotate` give each function's instructions (÷ 256 a solve).
+//! and `callgrind_annotate` give each function's instructions (÷ 256 a solve);
+//! this mode also counts the Stanford arm (l0 = 1, l1 = 0.5: fields, so its
+//! class constants are computed at run time) and an industrial-type arm of
+//! numbers (`Industrial`), on 256 targets each.
 
 use std::hint::black_box;
 
@@ -32,7 +35,7 @@ use ik_geo::inverse_kinematics::auxiliary::Matrix3x7;
 use ik_geo::nalgebra as ng;
 use ik_geo::robot::IKSolver;
 use screwgen::{solve_ik, AnalyticIk, Chain, IkOptions, Joint, Se3};
-use screwgen_robots::{LbrIiwa14R820, Ur5};
+use screwgen_robots::{LbrIiwa14R820, StanfordArm, Ur5};
 
 #[path = "../tests/support/mod.rs"]
 mod support;
@@ -56,6 +59,21 @@ const TARGETS: usize = 256;
     analytic_ik,
 )]
 struct IiwaSix;
+
+/// A spherical-wrist arm after parallel axes 2 and 3 (the industrial type),
+/// of numbers only; counted, not timed (ik-geo is not run on it).
+#[derive(screwgen::Kinematics)]
+#[chain(
+    revolute(omega = [0, 0, 1], q = [0, 0, 0]),
+    revolute(omega = [0, 1, 0], q = [0.15, 0, 0.45]),
+    revolute(omega = [0, 1, 0], q = [0.15, 0, 1.05]),
+    revolute(omega = [1, 0, 0], q = [0, 0, 1.25]),
+    revolute(omega = [0, 1, 0], q = [0.95, 0, 1.25]),
+    revolute(omega = [1, 0, 0], q = [0, 0, 1.25]),
+    g0(rotation = [[0, 0, 1], [0, 1, 0], [-1, 0, 0]], translation = [1.05, 0, 1.25]),
+    analytic_ik,
+)]
+struct Industrial;
 
 /// Where two axes meet, if they do (within 1e-9).
 fn meeting(a: &Joint<f64>, b: &Joint<f64>) -> Option<screwgen::nalgebra::Vector3<f64>> {
@@ -258,6 +276,22 @@ fn bench(c: &mut Criterion) {
         count_screwgen_iiwa_held(&targets);
         count_screwgen_iiwa_six(&targets);
         count_ik_geo_iiwa(&iiwa_ik_geo, &ik_geo_targets);
+        let mut draw = |chain: &dyn Fn(&[f64; 6]) -> Se3<f64>, limits: [(f64, f64); 6]| {
+            (0..TARGETS)
+                .map(|_| {
+                    chain(&core::array::from_fn(|i| {
+                        rng.uniform(limits[i].0, limits[i].1)
+                    }))
+                })
+                .collect::<Vec<_>>()
+        };
+        let stanford = StanfordArm { l0: 1.0, l1: 0.5 };
+        let mut limits = [(-3.1, 3.1); 6];
+        limits[2] = (-0.4, 0.8);
+        let stanford_targets = draw(&|t| stanford.forward_kinematics(t), limits);
+        let industrial_targets = draw(&|t| Industrial.forward_kinematics(t), [(-3.1, 3.1); 6]);
+        count_screwgen_stanford(&stanford, &stanford_targets);
+        count_screwgen_industrial(&industrial_targets);
         std::process::exit(0);
     }
 
@@ -291,6 +325,20 @@ fn bench(c: &mut Criterion) {
 fn count_screwgen_iiwa_held(targets: &[Se3<f64>]) {
     for target in targets {
         black_box(LbrIiwa14R820.analytic_ik(black_box(target), &[0.0]));
+    }
+}
+
+#[inline(never)]
+fn count_screwgen_stanford(arm: &StanfordArm, targets: &[Se3<f64>]) {
+    for target in targets {
+        black_box(arm.analytic_ik(black_box(target), &[]));
+    }
+}
+
+#[inline(never)]
+fn count_screwgen_industrial(targets: &[Se3<f64>]) {
+    for target in targets {
+        black_box(Industrial.analytic_ik(black_box(target), &[]));
     }
 }
 

@@ -15,7 +15,10 @@
 //! closed form has loops over the branch roots and tests that decide
 //! exactness; written once here it is read, tested and proved once for every
 //! chain, and the generated code holds only the chain's own numbers. The
-//! kernels are `#[inline]`, so the literals fold into them.
+//! kernels are `#[inline]` (the spherical wrist's `#[inline(always)]`: with
+//! a second chain of the class in the same binary, `#[inline]` left it one
+//! shared function over constants in memory, about 1000 instructions a
+//! solve more), so the literals fold into them.
 //!
 //! What makes them cheaper than the generic class solvers in
 //! [`classes`](super::classes) (which stay as the independent oracle):
@@ -756,7 +759,7 @@ impl<T: Real> SphericalWristConstants<T> {
 
     /// Every solution for the tool pose `target` (the same set, order,
     /// flags and labels as [`spherical_wrist`](super::classes::spherical_wrist)).
-    #[inline]
+    #[inline(always)]
     pub fn solve(&self, target: &Se3<T>) -> IkSolutions<T, 6> {
         self.solve_holding(target, None)
     }
@@ -764,7 +767,7 @@ impl<T: Real> SphericalWristConstants<T> {
     /// [`solve`](Self::solve) for the six joints left by a `held` one of a
     /// 7-joint chain (N = 7; the constants are those of the six, moved by
     /// the held joint), the held value inserted in each solution.
-    #[inline]
+    #[inline(always)]
     pub fn solve_holding<const N: usize>(
         &self,
         target: &Se3<T>,
