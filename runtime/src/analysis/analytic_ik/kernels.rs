@@ -758,7 +758,8 @@ impl<T: Real> SphericalWristConstants<T> {
     }
 
     /// Every solution for the tool pose `target` (the same set, order,
-    /// flags and labels as [`spherical_wrist`](super::classes::spherical_wrist)).
+    /// flags and labels as [`spherical_wrist`](super::classes::spherical_wrist),
+    /// the wrist's exactness decided as the module docs say).
     #[inline(always)]
     pub fn solve(&self, target: &Se3<T>) -> IkSolutions<T, 6> {
         self.solve_holding(target, None)
@@ -866,7 +867,6 @@ impl<T: Real> SphericalWristConstants<T> {
                 && wrist_across.norm_squared() > tolerances.singular * tolerances.singular;
             let tool_last = &self.tool_last_axis;
             let fourth_across = tool_fourth - tool_last * tool_last.dot(&tool_fourth);
-            // Subproblem 2's branch + (first) is the root c − δ of the height.
             // Subproblem 2's branch + (first) is the root c − δ of the height.
             let first = fifths.count - 1;
             let mut triples = [(zero, zero, zero); 2];
