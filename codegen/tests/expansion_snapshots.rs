@@ -20,7 +20,9 @@ fn check_text(name: &str, expanded: &str) {
     let path = PathBuf::from(env!("CARGO_MANIFEST_DIR"))
         .join("tests/expanded")
         .join(format!("{name}.rs"));
-    if std::env::var_os("SCREWGEN_BLESS").is_some() {
+    // Only `1` blesses: an empty or other value (a shell that exported the
+    // name with nothing in it) must not rewrite the snapshots unseen.
+    if std::env::var_os("SCREWGEN_BLESS").is_some_and(|value| value == "1") {
         std::fs::write(&path, expanded).expect("write snapshot");
         return;
     }
