@@ -74,7 +74,7 @@ fn move_point<T: Real>(joint: &Joint<T>, theta: T, point: &Vector3<T>) -> Vector
 
 /// The point where two (meeting) axes come closest: the midpoint of their
 /// common perpendicular.
-fn meeting_point<T: Real>(first: &Joint<T>, second: &Joint<T>) -> Vector3<T> {
+pub(super) fn meeting_point<T: Real>(first: &Joint<T>, second: &Joint<T>) -> Vector3<T> {
     let (u, v, w) = (first.axis, second.axis, first.point - second.point);
     let (b, d, e) = (u.dot(&v), u.dot(&w), v.dot(&w));
     let denominator = T::one() - b * b;
@@ -85,7 +85,7 @@ fn meeting_point<T: Real>(first: &Joint<T>, second: &Joint<T>) -> Vector3<T> {
 }
 
 /// A unit vector perpendicular to the unit `axis`.
-fn perpendicular_to<T: Real>(axis: &Vector3<T>) -> Vector3<T> {
+pub(super) fn perpendicular_to<T: Real>(axis: &Vector3<T>) -> Vector3<T> {
     let (x, y, z) = (axis.x.abs(), axis.y.abs(), axis.z.abs());
     let other = if x <= y && x <= z {
         Vector3::x()

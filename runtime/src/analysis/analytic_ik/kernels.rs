@@ -49,7 +49,7 @@
 
 use nalgebra::{Matrix3, Vector3};
 
-use crate::analysis::analytic_ik::classes::Shoulder;
+use crate::analysis::analytic_ik::classes::{meeting_point, perpendicular_to, Shoulder};
 use crate::analysis::analytic_ik::solutions::{far_wrap, Branch, HeldJoint, IkSolutions};
 use crate::analysis::analytic_ik::subproblems::Tolerances;
 use crate::chain::joint::{Joint, JointKind};
@@ -411,30 +411,6 @@ impl<T: Real> ShoulderConstants<T> {
         )
         .negated()
     }
-}
-
-/// A unit vector perpendicular to the unit `axis` (the generic solvers' probe).
-fn perpendicular_to<T: Real>(axis: &Vector3<T>) -> Vector3<T> {
-    let (x, y, z) = (axis.x.abs(), axis.y.abs(), axis.z.abs());
-    let other = if x <= y && x <= z {
-        Vector3::x()
-    } else if y <= z {
-        Vector3::y()
-    } else {
-        Vector3::z()
-    };
-    axis.cross(&other).normalize()
-}
-
-/// Where two (meeting) axes come closest: the midpoint of their common
-/// perpendicular.
-fn meeting_point<T: Real>(first: &Joint<T>, second: &Joint<T>) -> Vector3<T> {
-    let (u, v, w) = (first.axis, second.axis, first.point - second.point);
-    let (b, d, e) = (u.dot(&v), u.dot(&w), v.dot(&w));
-    let denominator = T::one() - b * b;
-    let s = (b * e - d) / denominator;
-    let t = (e - b * d) / denominator;
-    (first.point + u * s + second.point + v * t) * constant::<T>(0.5)
 }
 
 /// The constants of the three-parallel class (axes 2, 3, 4 parallel to k,

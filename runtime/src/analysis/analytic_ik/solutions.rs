@@ -145,21 +145,23 @@ impl<T: Real, const N: usize> IkSolutions<T, N> {
     /// Adds a solution, wrapping its revolute angles; exact solutions are
     /// kept before the least-squares ones. A full set ignores the rest.
     pub(crate) fn push(&mut self, mut theta: [T; N], exact: bool, branch: Branch) {
-        // `>=`, not `==`: the optimiser then knows `at` < MAX_SOLUTIONS
-        // below, and no bounds check survives.
-        if self.count >= MAX_SOLUTIONS {
-            return;
-        }
         for (value, revolute) in theta.iter_mut().zip(&self.revolute) {
             if *revolute {
                 *value = wrap(*value);
             }
         }
-        let entry = IkSolutionEntry {
-            theta,
-            exact,
-            branch,
-        };
+        self.insert(theta, exact, branch);
+    }
+
+    /// Puts a solution in its place: exact ones before the least-squares
+    /// ones, each kind in the order pushed. A full set ignores the rest.
+    #[inline(always)]
+    fn insert(&mut self, theta: [T; N], exact: bool, branch: Branch) {
+        // `>=`, not `==`: the optimiser then knows `at` < MAX_SOLUTIONS
+        // below, and no bounds check survives.
+        if self.count >= MAX_SOLUTIONS {
+            return;
+        }
         let mut at = self.count;
         if exact {
             while at > 0 && !self.entries[at - 1].exact {
@@ -169,7 +171,11 @@ impl<T: Real, const N: usize> IkSolutions<T, N> {
         }
         // `get_mut`: the optimiser loses `at` < MAX_SOLUTIONS in the loop.
         if let Some(slot) = self.entries.get_mut(at) {
-            *slot = entry;
+            *slot = IkSolutionEntry {
+                theta,
+                exact,
+                branch,
+            };
             self.count += 1;
         }
     }
@@ -222,32 +228,12 @@ impl<T: Real, const N: usize> IkSolutions<T, N> {
     /// least-squares ones. A full set ignores the rest.
     #[inline(always)]
     pub(crate) fn push_wrapped(&mut self, mut theta: [T; N], exact: bool, branch: Branch) {
-        // `>=`, not `==`: the optimiser then knows `at` < MAX_SOLUTIONS
-        // below, and no bounds check survives.
-        if self.count >= MAX_SOLUTIONS {
-            return;
-        }
         for (value, revolute) in theta.iter_mut().zip(&self.revolute) {
             if *revolute && *value <= -T::pi() {
                 *value = far_wrap(*value);
             }
         }
-        let mut at = self.count;
-        if exact {
-            while at > 0 && !self.entries[at - 1].exact {
-                self.entries[at] = self.entries[at - 1];
-                at -= 1;
-            }
-        }
-        // `get_mut`: the optimiser loses `at` < MAX_SOLUTIONS in the loop.
-        if let Some(slot) = self.entries.get_mut(at) {
-            *slot = IkSolutionEntry {
-                theta,
-                exact,
-                branch,
-            };
-            self.count += 1;
-        }
+        self.insert(theta, exact, branch);
     }
 
     /// The number of solutions.
