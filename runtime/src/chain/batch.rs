@@ -503,33 +503,67 @@ unsafe fn run_in<T: BatchLanes, J: Job<N> + ?Sized, const N: usize>(
     }
 }
 
+/// A whole batch's work written once for any lane type `T`: what
+/// [`run_at_level`] compiles three times (portable, AVX2 + FMA, AVX-512F).
+/// The per-configuration batches and the blocks
+/// ([`batch_blocks`](super::batch_blocks)) both go through it.
+pub(crate) trait InLanes {
+    /// Does the work in lanes of `T`.
+    ///
+    /// # Safety
+    /// As [`BatchLanes::transpose`]: the CPU runs `T`'s instructions.
+    unsafe fn run_in<T: BatchLanes>(self);
+}
+
 /// The kernels compiled for AVX2 + FMA and for AVX-512F.
 #[cfg(any(target_arch = "x86", target_arch = "x86_64"))]
 mod x86 {
     use simba::simd::{AutoF64x4, AutoF64x8};
 
-    use super::{run_in, Job};
+    use super::InLanes;
 
-    /// `job` in 4 lanes, compiled with AVX2 and FMA.
+    /// `work` in 4 lanes, compiled with AVX2 and FMA.
     #[target_feature(enable = "avx2,fma")]
-    pub(super) fn avx2<J: Job<N> + ?Sized, const N: usize>(
-        job: &J,
-        thetas: &[[f64; N]],
-        outputs: &mut [J::Output],
-    ) {
+    pub(super) fn avx2<W: InLanes>(work: W) {
         // SAFETY: this function runs only where the CPU has AVX2 (and so AVX).
-        unsafe { run_in::<AutoF64x4, J, N>(job, thetas, outputs) }
+        unsafe { work.run_in::<AutoF64x4>() }
     }
 
-    /// `job` in 8 lanes, compiled with AVX-512F.
+    /// `work` in 8 lanes, compiled with AVX-512F.
     #[target_feature(enable = "avx512f,avx2,fma")]
-    pub(super) fn avx512<J: Job<N> + ?Sized, const N: usize>(
-        job: &J,
-        thetas: &[[f64; N]],
-        outputs: &mut [J::Output],
-    ) {
+    pub(super) fn avx512<W: InLanes>(work: W) {
         // SAFETY: this function runs only where the CPU has AVX-512F (and so AVX).
-        unsafe { run_in::<AutoF64x8, J, N>(job, thetas, outputs) }
+        unsafe { work.run_in::<AutoF64x8>() }
+    }
+}
+
+/// `work` with the kernel of `level`.
+pub(crate) fn run_at_level<W: InLanes>(level: SimdLevel, work: W) {
+    match level.0 {
+        #[cfg(any(target_arch = "x86", target_arch = "x86_64"))]
+        // SAFETY: a `SimdLevel` other than the portable one exists only when
+        // the CPU has its features (`SimdLevel::avx2`, `SimdLevel::avx512`).
+        Level::Avx2 => unsafe { x86::avx2(work) },
+        #[cfg(any(target_arch = "x86", target_arch = "x86_64"))]
+        // SAFETY: as above.
+        Level::Avx512 => unsafe { x86::avx512(work) },
+        // SAFETY: `WideF64x4` runs the instructions screwgen was compiled for.
+        _ => unsafe { work.run_in::<WideF64x4>() },
+    }
+}
+
+/// One output per configuration: [`run_in`] as [`InLanes`].
+struct Configurations<'a, J: Job<N> + ?Sized, const N: usize> {
+    job: &'a J,
+    thetas: &'a [[f64; N]],
+    outputs: &'a mut [J::Output],
+}
+
+impl<J: Job<N> + ?Sized, const N: usize> InLanes for Configurations<'_, J, N> {
+    #[inline(always)]
+    unsafe fn run_in<T: BatchLanes>(self) {
+        // SAFETY: the caller's CPU runs `T`'s instructions.
+        unsafe { run_in::<T, J, N>(self.job, self.thetas, self.outputs) }
     }
 }
 
@@ -542,17 +576,14 @@ pub(crate) fn dispatch<J: Job<N> + ?Sized, const N: usize>(
     outputs: &mut [J::Output],
 ) -> Result<(), BatchLengthError> {
     check(thetas.len(), outputs.len())?;
-    match level.0 {
-        #[cfg(any(target_arch = "x86", target_arch = "x86_64"))]
-        // SAFETY: a `SimdLevel` other than the portable one exists only when
-        // the CPU has its features (`SimdLevel::avx2`, `SimdLevel::avx512`).
-        Level::Avx2 => unsafe { x86::avx2(job, thetas, outputs) },
-        #[cfg(any(target_arch = "x86", target_arch = "x86_64"))]
-        // SAFETY: as above.
-        Level::Avx512 => unsafe { x86::avx512(job, thetas, outputs) },
-        // SAFETY: `WideF64x4` runs the instructions screwgen was compiled for.
-        _ => unsafe { run_in::<WideF64x4, J, N>(job, thetas, outputs) },
-    }
+    run_at_level(
+        level,
+        Configurations {
+            job,
+            thetas,
+            outputs,
+        },
+    );
     Ok(())
 }
 

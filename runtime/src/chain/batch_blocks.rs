@@ -21,15 +21,13 @@
 //! lanes and the collision checker consumes the link poses in lanes.
 
 use nalgebra::{Matrix3, SMatrix, Vector3};
-use simba::simd::WideF64x4;
 
-use crate::chain::batch::{check, BatchLanes};
+use crate::chain::batch::{check, run_at_level, BatchLanes, InLanes};
 use crate::chain::error::BatchLengthError;
 use crate::chain::lane_chain::{LaneChain, LanePose};
 use crate::chain::lane_tree::LaneTree;
 use crate::geometry::se3::Se3;
 #[cfg(any(target_arch = "x86", target_arch = "x86_64"))]
-use crate::scalar::simd_level::Level;
 use crate::scalar::simd_level::SimdLevel;
 
 /// Configurations per block of the block batch API: 8, the widest lane
@@ -403,33 +401,18 @@ unsafe fn run_blocks_in<T: BatchLanes, J: BlockJob<N> + ?Sized, const N: usize>(
     }
 }
 
-/// The block kernels compiled for AVX2 + FMA and for AVX-512F.
-#[cfg(any(target_arch = "x86", target_arch = "x86_64"))]
-mod x86 {
-    use simba::simd::{AutoF64x4, AutoF64x8};
+/// One output block per block of θ: [`run_blocks_in`] as [`InLanes`].
+struct Blocks<'a, J: BlockJob<N> + ?Sized, const N: usize> {
+    job: &'a J,
+    thetas: &'a [ThetaBlock<N>],
+    outputs: &'a mut [J::Output],
+}
 
-    use super::{run_blocks_in, BlockJob, ThetaBlock};
-
-    /// `job` in 4 lanes (two chunks a block), compiled with AVX2 and FMA.
-    #[target_feature(enable = "avx2,fma")]
-    pub(super) fn avx2<J: BlockJob<N> + ?Sized, const N: usize>(
-        job: &J,
-        thetas: &[ThetaBlock<N>],
-        outputs: &mut [J::Output],
-    ) {
-        // SAFETY: this function runs only where the CPU has AVX2 (and so AVX).
-        unsafe { run_blocks_in::<AutoF64x4, J, N>(job, thetas, outputs) }
-    }
-
-    /// `job` in 8 lanes (one chunk a block), compiled with AVX-512F.
-    #[target_feature(enable = "avx512f,avx2,fma")]
-    pub(super) fn avx512<J: BlockJob<N> + ?Sized, const N: usize>(
-        job: &J,
-        thetas: &[ThetaBlock<N>],
-        outputs: &mut [J::Output],
-    ) {
-        // SAFETY: this function runs only where the CPU has AVX-512F.
-        unsafe { run_blocks_in::<AutoF64x8, J, N>(job, thetas, outputs) }
+impl<J: BlockJob<N> + ?Sized, const N: usize> InLanes for Blocks<'_, J, N> {
+    #[inline(always)]
+    unsafe fn run_in<T: BatchLanes>(self) {
+        // SAFETY: the caller's CPU runs `T`'s instructions.
+        unsafe { run_blocks_in::<T, J, N>(self.job, self.thetas, self.outputs) }
     }
 }
 
@@ -442,17 +425,14 @@ pub(crate) fn dispatch_blocks<J: BlockJob<N> + ?Sized, const N: usize>(
     outputs: &mut [J::Output],
 ) -> Result<(), BatchLengthError> {
     check(thetas.len(), outputs.len())?;
-    match level.0 {
-        #[cfg(any(target_arch = "x86", target_arch = "x86_64"))]
-        // SAFETY: a `SimdLevel` other than the portable one exists only when
-        // the CPU has its features (`SimdLevel::avx2`, `SimdLevel::avx512`).
-        Level::Avx2 => unsafe { x86::avx2(job, thetas, outputs) },
-        #[cfg(any(target_arch = "x86", target_arch = "x86_64"))]
-        // SAFETY: as above.
-        Level::Avx512 => unsafe { x86::avx512(job, thetas, outputs) },
-        // SAFETY: `WideF64x4` runs the instructions screwgen was compiled for.
-        _ => unsafe { run_blocks_in::<WideF64x4, J, N>(job, thetas, outputs) },
-    }
+    run_at_level(
+        level,
+        Blocks {
+            job,
+            thetas,
+            outputs,
+        },
+    );
     Ok(())
 }
 
