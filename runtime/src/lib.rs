@@ -68,6 +68,7 @@ pub use nalgebra;
 
 mod analysis;
 mod chain;
+mod dynamics;
 mod geometry;
 mod scalar;
 #[cfg(test)]
@@ -130,8 +131,11 @@ pub use chain::poe::PoeChain;
 pub use chain::poe_tree::{Mimic, PoeTree, TreeFrame, TreeJoint};
 pub use chain::point_jacobian::{hybrid_jacobian_from_spatial, point_jacobian_from_spatial};
 pub use chain::tree_trait::{FrameChain, Tree};
+pub use dynamics::error::DynamicsError;
+pub use dynamics::traits::Dynamics;
 pub use geometry::bracket::{se3_ad, se3_bracket};
 pub use geometry::error::PoseError;
+pub use geometry::inertia::Inertial;
 pub use geometry::se3::Se3;
 pub use geometry::so3::{so3_exp, so3_hat, so3_log, so3_vee};
 pub use geometry::twist::{se3_hat, se3_vee, Twist, Wrench};
@@ -169,6 +173,9 @@ pub mod __private {
     pub use crate::chain::poe::PoeChain;
     pub use crate::chain::poe_tree::{Mimic, PoeTree, TreeFrame, TreeJoint};
     pub use crate::chain::tree_trait::{FrameChain, Tree};
+    pub use crate::dynamics::error::DynamicsError;
+    pub use crate::dynamics::traits::Dynamics;
+    pub use crate::geometry::inertia::Inertial;
     pub use crate::geometry::se3::Se3;
     pub use crate::geometry::twist::Twist;
     pub use crate::scalar::real::Real;

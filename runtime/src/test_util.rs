@@ -240,5 +240,7 @@ pub(crate) fn joint_as_f32(joint: &Joint<f64>) -> Joint<f32> {
         velocity_limit: None,
         effort_limit: None,
         limits: None,
+        inertial: crate::geometry::inertia::Inertial::massless(),
+        armature: 0.0,
     }
 }

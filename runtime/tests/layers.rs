@@ -1,11 +1,11 @@
 //! The runtime's layers hold: every `crate::` path in `src/<layer>/` names a
 //! module of its own layer or of one below it (scalar < geometry < chain <
-//! analysis), never an item through the crate root's re-exports.
+//! dynamics < analysis), never an item through the crate root's re-exports.
 
 use std::fs;
 use std::path::Path;
 
-const LAYERS: [&str; 4] = ["scalar", "geometry", "chain", "analysis"];
+const LAYERS: [&str; 5] = ["scalar", "geometry", "chain", "dynamics", "analysis"];
 
 /// The `crate::` paths of a file's code (comments and docs skipped), with
 /// their line numbers.

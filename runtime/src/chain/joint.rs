@@ -3,6 +3,7 @@
 use nalgebra::{Matrix3, Vector3};
 
 use crate::chain::error::ChainError;
+use crate::geometry::inertia::Inertial;
 use crate::geometry::se3::Se3;
 use crate::geometry::so3::so3_hat;
 use crate::geometry::twist::{from_parts, Twist};
@@ -81,6 +82,14 @@ pub struct Joint<T: Real> {
     pub velocity_limit: Option<T>,
     /// The largest |τ| (N·m, or N for a prismatic joint), if bounded.
     pub effort_limit: Option<T>,
+    /// The rigid body the joint moves (every link fixed behind it, merged):
+    /// mass, centre of mass and inertia in the base frame at θ = 0.
+    /// Massless unless given ([`Joint::with_inertial`]).
+    pub inertial: Inertial<T>,
+    /// The reflected rotor inertia (kg·m², or kg for a prismatic joint)
+    /// added to the mass matrix's diagonal entry of this joint; 0 unless
+    /// given ([`Joint::with_armature`]).
+    pub armature: T,
 }
 
 impl<T: Real> Joint<T> {
@@ -104,6 +113,8 @@ impl<T: Real> Joint<T> {
             limits: None,
             velocity_limit: None,
             effort_limit: None,
+            inertial: Inertial::massless(),
+            armature: T::zero(),
         }
     }
 
@@ -127,6 +138,8 @@ impl<T: Real> Joint<T> {
             limits: None,
             velocity_limit: None,
             effort_limit: None,
+            inertial: Inertial::massless(),
+            armature: T::zero(),
         }
     }
 
@@ -151,6 +164,8 @@ impl<T: Real> Joint<T> {
             limits: None,
             velocity_limit: None,
             effort_limit: None,
+            inertial: Inertial::massless(),
+            armature: T::zero(),
         }
     }
 
@@ -201,6 +216,41 @@ impl<T: Real> Joint<T> {
     /// ```
     pub fn with_effort_limit(mut self, limit: T) -> Self {
         self.effort_limit = Some(limit);
+        self
+    }
+
+    /// The same joint moving the rigid body `inertial` (mass, centre of
+    /// mass and inertia about it, in the base frame at θ = 0).
+    ///
+    /// # Example
+    ///
+    /// ```
+    /// use screwgen::{Inertial, Joint};
+    /// use screwgen::nalgebra::{Matrix3, Vector3};
+    ///
+    /// let body = Inertial::new(1.5, Vector3::new(0.2, 0.0, 0.0), Matrix3::identity() * 1e-3);
+    /// let joint = Joint::revolute(Vector3::z(), Vector3::zeros()).with_inertial(body);
+    /// assert_eq!(joint.inertial.mass, 1.5);
+    /// ```
+    pub fn with_inertial(mut self, inertial: Inertial<T>) -> Self {
+        self.inertial = inertial;
+        self
+    }
+
+    /// The same joint with reflected rotor inertia `armature` (kg·m², or kg
+    /// for a prismatic joint), added to M(θ)'s diagonal entry of the joint.
+    ///
+    /// # Example
+    ///
+    /// ```
+    /// use screwgen::Joint;
+    /// use screwgen::nalgebra::Vector3;
+    ///
+    /// let joint = Joint::revolute(Vector3::z(), Vector3::zeros()).with_armature(0.1);
+    /// assert_eq!(joint.armature, 0.1);
+    /// ```
+    pub fn with_armature(mut self, armature: T) -> Self {
+        self.armature = armature;
         self
     }
 

@@ -1,0 +1,126 @@
+//! The inertial of a rigid body: its mass, centre of mass and rotational
+//! inertia, in the base frame at θ = 0.
+
+use nalgebra::{Matrix3, Matrix6, Vector3};
+
+use crate::geometry::so3::so3_hat;
+use crate::scalar::real::Real;
+
+/// The mass properties of the rigid body a joint moves, all in the base
+/// frame at θ = 0 (the frame of the joint's ω and q):
+///
+/// - `mass` m (kg), m ≥ 0;
+/// - `center_of_mass` c (m), the centre of mass;
+/// - `inertia` I_c (kg·m²), the rotational inertia about the centre of mass,
+///   symmetric positive semi-definite and obeying the triangle inequality
+///   I_xx + I_yy ≥ I_zz (and its permutations, on its principal moments).
+///
+/// A body without `<inertial>` in its URDF, or a joint without mass keys, is
+/// massless: [`Inertial::massless`] (all zeros), the default.
+///
+/// Its spatial inertia about the base origin, for twists [v; ω] and wrenches
+/// [f; m] (linear parts first), is
+///
+/// ```text
+/// G = [ m 1        −m ĉ           ]
+///     [ m ĉ        I_c − m ĉ ĉ    ]
+/// ```
+///
+/// so that the body's momentum is G ξ for a spatial twist ξ.
+///
+/// # Example
+///
+/// ```
+/// use screwgen::Inertial;
+/// use screwgen::nalgebra::{Matrix3, Vector3};
+///
+/// // A 2 kg point mass at x = 0.5.
+/// let body = Inertial::new(2.0, Vector3::new(0.5, 0.0, 0.0), Matrix3::zeros());
+/// let g = body.spatial_inertia();
+/// // Its moment of inertia about the base z axis is m x² = 0.5.
+/// assert!((g[(5, 5)] - 0.5).abs() < 1e-15);
+/// assert_eq!(Inertial::<f64>::default(), Inertial::massless());
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Inertial<T: Real> {
+    /// m, in kg.
+    pub mass: T,
+    /// c, the centre of mass, in the base frame at θ = 0.
+    pub center_of_mass: Vector3<T>,
+    /// I_c, the inertia about the centre of mass, base-frame axes, θ = 0.
+    pub inertia: Matrix3<T>,
+}
+
+impl<T: Real> Inertial<T> {
+    /// No mass: every entry zero (the default).
+    ///
+    /// # Example
+    ///
+    /// ```
+    /// use screwgen::Inertial;
+    ///
+    /// assert_eq!(Inertial::<f64>::massless().mass, 0.0);
+    /// ```
+    pub fn massless() -> Self {
+        Self {
+            mass: T::zero(),
+            center_of_mass: Vector3::zeros(),
+            inertia: Matrix3::zeros(),
+        }
+    }
+
+    /// The body of `mass` m at `center_of_mass` c with `inertia` I_c about c
+    /// (unchecked here; chains check it when they are built).
+    ///
+    /// # Example
+    ///
+    /// ```
+    /// use screwgen::Inertial;
+    /// use screwgen::nalgebra::{Matrix3, Vector3};
+    ///
+    /// let rod = Inertial::new(1.0, Vector3::new(0.0, 0.0, 0.25), Matrix3::from_diagonal(
+    ///     &Vector3::new(1.0 / 48.0, 1.0 / 48.0, 0.0),
+    /// ));
+    /// assert_eq!(rod.mass, 1.0);
+    /// ```
+    pub fn new(mass: T, center_of_mass: Vector3<T>, inertia: Matrix3<T>) -> Self {
+        Self {
+            mass,
+            center_of_mass,
+            inertia,
+        }
+    }
+
+    /// The 6 × 6 spatial inertia G about the base origin (base-frame axes,
+    /// θ = 0), ordered [v; ω] × [f; m]; see the type's docs.
+    ///
+    /// # Example
+    ///
+    /// ```
+    /// use screwgen::Inertial;
+    /// use screwgen::nalgebra::{Matrix3, Vector3};
+    ///
+    /// let body = Inertial::new(3.0, Vector3::new(0.0, 0.2, 0.0), Matrix3::identity() * 0.01);
+    /// let g = body.spatial_inertia();
+    /// assert_eq!(g, g.transpose());
+    /// assert_eq!(g[(0, 0)], 3.0);
+    /// ```
+    pub fn spatial_inertia(&self) -> Matrix6<T> {
+        let hat = so3_hat(&self.center_of_mass);
+        let first_moment = hat * self.mass;
+        let rotational = self.inertia - first_moment * hat;
+        let mut g = Matrix6::zeros();
+        g.fixed_view_mut::<3, 3>(0, 0)
+            .copy_from(&(Matrix3::identity() * self.mass));
+        g.fixed_view_mut::<3, 3>(0, 3).copy_from(&(-first_moment));
+        g.fixed_view_mut::<3, 3>(3, 0).copy_from(&first_moment);
+        g.fixed_view_mut::<3, 3>(3, 3).copy_from(&rotational);
+        g
+    }
+}
+
+impl<T: Real> Default for Inertial<T> {
+    fn default() -> Self {
+        Self::massless()
+    }
+}
