@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Prints the README's size table: `.text` bytes of the f32 UR5 and Panda
+# Prints the size table of docs/performance.md: `.text` bytes of the f32 UR5 and Panda
 # `kinematics()` (the `#[inline(never)]` wrappers `ur5_kinematics` and
 # `panda_kinematics`, into which the generated code is inlined; the calls to
 # `sincosf` are not part of them), of the UR5's `analytic_ik()` (the wrapper

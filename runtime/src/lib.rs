@@ -151,6 +151,10 @@ pub use screwgen_urdf::UrdfError;
 #[cfg(feature = "derive")]
 pub use screwgen_macros::Kinematics;
 
+/// The guide's chapters, each example a doctest (`docs/guide/`).
+#[doc(hidden)]
+pub mod guide;
+
 /// Items the generated code names. Not public API: no stability promise.
 #[doc(hidden)]
 pub mod __private {

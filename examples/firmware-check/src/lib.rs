@@ -1,6 +1,6 @@
 //! The host side of the firmware example (`examples/firmware`): the same
 //! catalog arms in `f64` as the oracle, the bound on the `f32` error that the
-//! README states, and the check of what the firmware printed under QEMU.
+//! guide states (docs/guide/firmware.md), and the check of what the firmware printed under QEMU.
 //!
 //! The bound comes from [`measure`]: the largest |f32 − f64| of every entry of
 //! g_e, J^s and J^b over 10⁴ random configurations within the joint limits,
@@ -44,7 +44,7 @@ pub mod single;
 
 /// Bound on |f32 − f64| of each entry of g_e (the rotation, and the
 /// translation in metres) for UR5 and Panda: about three times the largest
-/// deviation [`measure`] finds (2.4e−7, Panda; the README has the table).
+/// deviation [`measure`] finds (2.4e−7, Panda; docs/guide/firmware.md has the table).
 pub const POSE_BOUND: f64 = 1.0e-6;
 
 /// Bound on |f32 − f64| of each entry of J^s and J^b (linear rows in metres

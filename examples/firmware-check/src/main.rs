@@ -2,7 +2,7 @@
 //! against the f64 oracle (exit status 1 if it is off).
 //! `screwgen-firmware-check measure`: the f32 error over 10⁴ random
 //! configurations per arm and of the closed-form UR5 IK over 10⁴ targets, as
-//! in the README.
+//! in docs/guide/firmware.md.
 
 use std::io::Read;
 use std::process::ExitCode;

@@ -41,7 +41,7 @@ fn f32_closed_form_ik_over_random_targets_is_within_the_stated_bounds() {
         "{found:?}"
     );
     // The sets match (count, branches, flags) but within rounding of a
-    // singularity, as the README states: at most 0.5 % of the targets, each
+    // singularity, as docs/guide/firmware.md states: at most 0.5 % of the targets, each
     // with an f64 solution where σ_min(J^s) < 1e-3.
     assert!(found.mismatched <= 50, "{found:?}");
     assert!(found.mismatched_smallest_singular_value < 1e-3, "{found:?}");

@@ -1,5 +1,5 @@
 //! The arms of the firmware example and the entry points whose code size the
-//! README reports: `f32` UR5 and Panda generated from the catalog's URDFs.
+//! performance page (docs/performance.md) reports: `f32` UR5 and Panda generated from the catalog's URDFs.
 //!
 //! `#![no_std]`, no allocator; sin/cos through `libm` (one `sincosf` per joint).
 #![no_std]

@@ -4,7 +4,7 @@
 use screwgen::{Chain, Kinematics};
 
 #[derive(Kinematics)]
-#[chain(urdf = "fixtures/no_such_arm.urdf", base = "base", tip = "tool")]
+#[chain(urdf = "/nonexistent/screwgen/no_such_arm.urdf", base = "base", tip = "tool")]
 struct Arm;
 
 fn main() {

@@ -1,4 +1,4 @@
-//! Instructions per call on the emulated core, for the README: run with
+//! Instructions per call on the emulated core, for docs/performance.md: run with
 //! `qemu-system-arm ... -icount shift=0`, where QEMU advances its virtual
 //! clock by exactly 1 ns per instruction executed, and SysTick counts that
 //! clock. The ticks per instruction are calibrated on a block of

@@ -2,8 +2,8 @@
 //! `ik-geo` crate (0.1.2, IK-Geo's Rust implementation) on the same arm and
 //! targets, and against the numerical `solve_ik`.
 //!
-//! `cargo bench -p screwgen-robots --bench analytic_ik` (ik-geo's nlopt
-//! dependency needs `cmake`)
+//! `cargo bench --manifest-path robots/ik-geo-bench/Cargo.toml` (ik-geo's
+//! nlopt dependency needs `cmake`, so this bench is a workspace of its own)
 //!
 //! 256 targets per arm, each the pose of a configuration drawn within the
 //! joint limits; each iteration solves the next. ik-geo gets the same
@@ -37,7 +37,7 @@ use ik_geo::robot::IKSolver;
 use screwgen::{solve_ik, AnalyticIk, Chain, IkOptions, Joint, Se3};
 use screwgen_robots::{LbrIiwa14R820, StanfordArm, Ur5};
 
-#[path = "../tests/support/mod.rs"]
+#[path = "../../tests/support/mod.rs"]
 mod support;
 use support::Sampler;
 

@@ -1,0 +1,1 @@
+//! Empty: the crate is its benchmark, `benches/analytic_ik.rs`.
