@@ -153,7 +153,7 @@ fn pose_difference(a: &Se3<f64>, b: &Se3<f64>) -> f64 {
 }
 
 /// The numbers both front ends must agree on exactly.
-fn geometry(joint: &Joint<f64>) -> impl PartialEq + core::fmt::Debug {
+fn geometry(joint: &Joint<f64>) -> impl PartialEq + core::fmt::Debug + use<> {
     (
         joint.kind,
         joint.axis,
@@ -335,7 +335,7 @@ fn every_catalog_chain_loads_as_it_is_derived() {
 #[test]
 fn every_catalog_tree_loads_as_it_is_derived() {
     macro_rules! tree {
-        ($robot:ident, $path:literal, $base:literal, $tolerance:expr) => {
+        ($robot:ident, $path:literal, $base:literal, $tolerance:expr_2021) => {
             compare_tree(
                 &$robot,
                 &$robot.to_poe_tree().unwrap(),
