@@ -33,7 +33,7 @@ pub const TIP: &str = "tip";
 pub const FRAMES: &str = "frames";
 /// `file = "arm.toml"`: the chain from a TOML file in the run-time evaluator's schema.
 pub const FILE: &str = "file";
-/// `normalize_axes`: axes whose norm is within [`NORMALIZE_TOLERANCE`] of 1
+/// `normalize_axes`: axes whose norm is within [`NORMALIZE_TOLERANCE`](screwgen_urdf::rules::NORMALIZE_TOLERANCE) of 1
 /// are divided by their norm instead of refused (URDFs written with four
 /// significant digits, `0.7071 0.7071 0`).
 pub const NORMALIZE_AXES: &str = "normalize_axes";
@@ -81,8 +81,6 @@ pub const CHAIN_ITEMS: &[&str] = &[
     FILE,
     ANALYTIC_IK,
 ];
-/// The items that name a file describing the chain.
-pub const FILE_ITEMS: &[&str] = &[URDF, BASE, TIP, FRAMES, FILE];
 /// The keys of g0.
 pub const G0_KEYS: &[&str] = &[ROTATION, TRANSLATION];
 /// The scalar types.
@@ -132,6 +130,4 @@ pub fn describe(key: &str) -> &'static str {
 
 // The tolerances and the message helpers are the URDF reader's, shared
 // with the run-time loader so that both front ends apply the same rules.
-pub use screwgen_urdf::rules::{
-    list, suggest, DEFAULT_SNAP, NORMALIZE_TOLERANCE, ROTATION_TOLERANCE, UNIT_TOLERANCE,
-};
+pub use screwgen_urdf::rules::{list, suggest, DEFAULT_SNAP};

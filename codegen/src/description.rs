@@ -50,6 +50,7 @@ use serde::Deserialize;
 use toml::Spanned;
 
 use crate::attr;
+use crate::model::IDENTITY;
 
 /// A position in a text file, both numbers from 1.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -235,8 +236,13 @@ pub struct TreeDescription {
     pub frames: Vec<FrameDescription>,
 }
 
-/// The identity rotation.
-pub const IDENTITY: [[f64; 3]; 3] = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]];
+impl TreeDescription {
+    /// The numbers of its independent joints (N) and of all its joints.
+    pub fn joint_counts(&self) -> (usize, usize) {
+        let independent = self.joints.iter().filter(|j| j.mimic.is_none()).count();
+        (independent, self.joints.len())
+    }
+}
 
 // ------------------------------------------------------------------ TOML
 
@@ -346,13 +352,12 @@ const JOINT_TYPES: &[&str] = &[attr::REVOLUTE, attr::PRISMATIC, attr::HELICAL];
 /// assert_eq!(error[0].message, "joint 1: `omega` needs 3 components, found 2");
 /// ```
 pub fn from_toml(text: &str) -> Result<Description, Vec<Diagnostic>> {
+    TomlFile::parse(text).chain()
+}
+
+/// The chain of the parsed TOML `text`.
+fn chain_from_table(text: &str, table: ChainTable) -> Result<Description, Vec<Diagnostic>> {
     let at = |span: Range<usize>| Some(Location::of(text, span.start));
-    let table: ChainTable = toml::from_str(text).map_err(|error| {
-        vec![Diagnostic::in_file(
-            error.span().and_then(at),
-            error.message().trim_end_matches('\n').to_string(),
-        )]
-    })?;
     let mut diagnostics = Vec::new();
     let mut joints = Vec::new();
     for (index, joint) in table.joints.into_iter().enumerate() {
@@ -522,29 +527,106 @@ fn toml_joint(
 
 // ------------------------------------------------------------- TOML trees
 
-/// Whether the TOML `text` describes a tree (it has `frames`) rather than a
-/// chain. Text that is not TOML is read as a chain, whose reader reports it.
-pub fn is_toml_tree(text: &str) -> bool {
-    toml::from_str::<toml::Table>(text).is_ok_and(|table| table.contains_key("frames"))
+/// A TOML description parsed once (the document with its spans), then read
+/// as a chain or, when it has `frames`, as a tree.
+///
+/// ```
+/// use screwgen_codegen::description::TomlFile;
+///
+/// let file = TomlFile::parse("[[joints]]\ntype = \"prismatic\"\nv = [1, 0, 0]\n");
+/// assert!(!file.is_tree());
+/// assert_eq!(file.chain().unwrap().joints.len(), 1);
+/// ```
+pub struct TomlFile<'a> {
+    text: &'a str,
+    document: Result<Spanned<toml::de::DeTable<'a>>, toml::de::Error>,
 }
 
-/// The frames' names of a TOML tree, as far as the text says them (for the
-/// stub items of a tree that failed): `frame_i` where a frame has no name.
-pub fn toml_frame_names(text: &str) -> Option<Vec<String>> {
-    let table = toml::from_str::<toml::Table>(text).ok()?;
-    let frames = table.get("frames")?.as_array()?;
-    Some(
-        frames
+impl<'a> TomlFile<'a> {
+    /// Parses `text` as TOML (its errors are reported when it is read).
+    pub fn parse(text: &'a str) -> Self {
+        Self {
+            text,
+            document: toml::de::DeTable::parse(text),
+        }
+    }
+
+    /// The value of the top-level key `key`.
+    fn get(&self, key: &str) -> Option<&toml::de::DeValue<'a>> {
+        let table = self.document.as_ref().ok()?.get_ref();
+        table
             .iter()
-            .enumerate()
-            .map(|(i, frame)| {
-                frame
-                    .get("name")
-                    .and_then(toml::Value::as_str)
-                    .map_or_else(|| format!("frame_{}", i + 1), str::to_string)
-            })
-            .collect(),
-    )
+            .find(|(k, _)| k.get_ref() == key)
+            .map(|(_, value)| value.get_ref())
+    }
+
+    /// Whether the file describes a tree (it has `frames`) rather than a
+    /// chain. Text that is not TOML is read as a chain, whose reader
+    /// reports it.
+    pub fn is_tree(&self) -> bool {
+        self.get("frames").is_some()
+    }
+
+    /// The frames' names of a tree, as far as the text says them (for the
+    /// stub items of a tree that failed): `frame_i` where a frame has no
+    /// name.
+    pub fn frame_names(&self) -> Option<Vec<String>> {
+        let toml::de::DeValue::Array(frames) = self.get("frames")? else {
+            return None;
+        };
+        let name = |frame: &toml::de::DeValue| {
+            let toml::de::DeValue::Table(frame) = frame else {
+                return None;
+            };
+            frame
+                .iter()
+                .find(|(k, _)| k.get_ref() == "name")
+                .and_then(|(_, value)| match value.get_ref() {
+                    toml::de::DeValue::String(name) => Some(name.to_string()),
+                    _ => None,
+                })
+        };
+        Some(
+            frames
+                .iter()
+                .enumerate()
+                .map(|(i, frame)| {
+                    name(frame.get_ref()).unwrap_or_else(|| format!("frame_{}", i + 1))
+                })
+                .collect(),
+        )
+    }
+
+    /// The chain the file describes ([`from_toml`]).
+    ///
+    /// # Errors
+    /// As [`from_toml`].
+    pub fn chain(self) -> Result<Description, Vec<Diagnostic>> {
+        let text = self.text;
+        chain_from_table(text, self.table()?)
+    }
+
+    /// The tree the file describes ([`tree_from_toml`]).
+    ///
+    /// # Errors
+    /// As [`tree_from_toml`].
+    pub fn tree(self) -> Result<TreeDescription, Vec<Diagnostic>> {
+        let text = self.text;
+        tree_from_table(text, self.table()?)
+    }
+
+    /// The document read into the schema's tables, or the TOML error.
+    fn table<T: serde::de::DeserializeOwned>(self) -> Result<T, Vec<Diagnostic>> {
+        let text = self.text;
+        let diagnostic = |error: toml::de::Error| {
+            vec![Diagnostic::in_file(
+                error.span().map(|span| Location::of(text, span.start)),
+                error.message().trim_end_matches('\n').to_string(),
+            )]
+        };
+        let document = self.document.map_err(diagnostic)?;
+        T::deserialize(toml::de::Deserializer::from(document)).map_err(diagnostic)
+    }
 }
 
 /// The top level of the tree schema.
@@ -644,13 +726,12 @@ struct FrameTable {
 /// assert_eq!(tree.frames[0].parent, Some(1));
 /// ```
 pub fn tree_from_toml(text: &str) -> Result<TreeDescription, Vec<Diagnostic>> {
+    TomlFile::parse(text).tree()
+}
+
+/// The tree of the parsed TOML `text`.
+fn tree_from_table(text: &str, table: TreeTable) -> Result<TreeDescription, Vec<Diagnostic>> {
     let at = |span: Range<usize>| Some(Location::of(text, span.start));
-    let table: TreeTable = toml::from_str(text).map_err(|error| {
-        vec![Diagnostic::in_file(
-            error.span().and_then(at),
-            error.message().trim_end_matches('\n').to_string(),
-        )]
-    })?;
     let mut diagnostics = Vec::new();
     let count = table.joints.len();
     let joints_text = match count {

@@ -715,3 +715,22 @@ pub fn scalar_type(scalar: ScalarType) -> TokenStream {
         ScalarType::F64 => quote!(f64),
     }
 }
+
+/// The generics of a stub impl and its N: the known joint count, else a
+/// const parameter `__SCREWGEN_DOF` added to the struct's generics.
+pub(crate) fn stub_generics(target: &Target, dof: Option<usize>) -> (syn::Generics, TokenStream) {
+    let mut generics = target.generics.clone();
+    let dof = match dof {
+        Some(count) => {
+            let count = Literal::usize_unsuffixed(count);
+            quote!(#count)
+        }
+        None => {
+            generics
+                .params
+                .push(syn::parse_quote!(const __SCREWGEN_DOF: usize));
+            quote!(__SCREWGEN_DOF)
+        }
+    };
+    (generics, dof)
+}

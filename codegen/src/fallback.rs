@@ -5,45 +5,58 @@
 //! (`frames = [..]`), `Tree<N, F>` and its inherent items (`DOF`,
 //! `JOINT_NAMES`, `FRAME_NAMES`, `to_poe_tree`) in the same way.
 
-use std::path::Path;
-
 use proc_macro2::{Literal, TokenStream};
 use quote::quote;
-use syn::DeriveInput;
 
-use crate::ctxt::Ctxt;
-use crate::expand::{scalar_type, Target};
+use crate::expand::{scalar_type, stub_generics, Target};
 use crate::model::ScalarType;
-use crate::source::Format;
-use crate::validate::FileSource;
-use crate::{description, parse, source, urdf, validate};
+use crate::parse;
+
+/// What the stub items of a derive that failed can know of its chain or
+/// tree, learned on the way to the errors (nothing is read again).
+pub(crate) enum Shape {
+    /// A serial chain.
+    Chain(ChainShape),
+    /// A tree (`frames = [..]`, `frame(..)` items or a TOML tree).
+    Tree(TreeShape),
+}
 
 /// What the stub can know of a chain that failed: its scalar, and its
 /// number of joints if the joints could be counted (the attribute's joint
 /// list, or the file's joints once it parsed).
-struct Shape {
-    scalar: ScalarType,
-    dof: Option<usize>,
+pub(crate) struct ChainShape {
+    pub scalar: ScalarType,
+    pub dof: Option<usize>,
+    /// Whether the attribute asks for `analytic_ik`.
+    pub analytic_ik: bool,
 }
 
-/// The errors and the stub items.
-pub fn with_errors(
-    input: &DeriveInput,
-    manifest_dir: &Path,
-    target: Option<&Target>,
+impl ChainShape {
+    /// The shape of a chain written in the attribute.
+    pub fn of_attribute(raw: &parse::RawChain, scalar: ScalarType) -> Self {
+        Self {
+            scalar,
+            dof: (!raw.has_unknown_items).then_some(raw.joints.len()),
+            analytic_ik: raw.analytic_ik.is_some(),
+        }
+    }
+}
+
+/// The errors and the stub items (none for an enum or a union).
+pub(crate) fn with_errors(
+    target: &Target,
     errors: Vec<syn::Error>,
+    shape: Option<&Shape>,
 ) -> TokenStream {
     let errors = errors.into_iter().map(|error| error.to_compile_error());
-    let stub = target.map(|target| {
-        if let Some(shape) = tree_shape(input, manifest_dir) {
-            return tree_stub(target, &shape);
+    let stub = shape.map(|shape| match shape {
+        Shape::Tree(shape) => tree_stub(target, shape),
+        Shape::Chain(shape) => {
+            let chain = stub_impl(target, shape);
+            let inherent = stub_inherent_items(target, shape);
+            let analytic_ik = analytic_ik_stub(target, shape);
+            quote!(#chain #inherent #analytic_ik)
         }
-        let shape = shape(input, manifest_dir);
-        let chain = stub_impl(target, &shape);
-        let inherent = stub_inherent_items(target, &shape);
-        let raw = parse::parse_chain(&Ctxt::new(), &input.attrs);
-        let analytic_ik = crate::analytic_ik::stub(&raw, target, shape.scalar, shape.dof);
-        quote!(#chain #inherent #analytic_ik)
     });
     quote! {
         #(#errors)*
@@ -51,67 +64,9 @@ pub fn with_errors(
     }
 }
 
-/// The shape, found again on a scratch context (its errors were reported).
-fn shape(input: &DeriveInput, manifest_dir: &Path) -> Shape {
-    let ctxt = Ctxt::new();
-    let raw = parse::parse_chain(&ctxt, &input.attrs);
-    let scalar = validate::settings(&ctxt, &raw).scalar;
-    let dof = if raw.is_from_file() {
-        file_dof(&ctxt, &raw, manifest_dir)
-    } else {
-        (!raw.has_unknown_items).then_some(raw.joints.len())
-    };
-    Shape { scalar, dof }
-}
-
-/// The joints of the file's chain, if the file reads and parses.
-fn file_dof(ctxt: &Ctxt, raw: &parse::RawChain, manifest_dir: &Path) -> Option<usize> {
-    let (path, format) = match validate::check_file_source(ctxt, raw)? {
-        FileSource::Urdf {
-            path,
-            base: Some(base),
-            tip: Some(tip),
-            frames: None,
-        } => (
-            path,
-            Format::Urdf {
-                base: base.value(),
-                tip: tip.value(),
-            },
-        ),
-        FileSource::Urdf { .. } => return None,
-        FileSource::Toml { path } => (path, Format::Toml),
-    };
-    let file = source::read(Path::new(&path.value()), manifest_dir).ok()?;
-    let description = match format {
-        Format::Urdf { base, tip } => urdf::from_urdf(&file.text, &base, &tip).ok()?,
-        Format::Toml => description::from_toml(&file.text).ok()?,
-    };
-    Some(description.joints.len())
-}
-
-/// The generics of a stub impl and its N: the known joint count, else a
-/// const parameter `__SCREWGEN_DOF` added to the struct's generics.
-pub(crate) fn stub_generics(target: &Target, dof: Option<usize>) -> (syn::Generics, TokenStream) {
-    let mut generics = target.generics.clone();
-    let dof = match dof {
-        Some(count) => {
-            let count = Literal::usize_unsuffixed(count);
-            quote!(#count)
-        }
-        None => {
-            generics
-                .params
-                .push(syn::parse_quote!(const __SCREWGEN_DOF: usize));
-            quote!(__SCREWGEN_DOF)
-        }
-    };
-    (generics, dof)
-}
-
 /// `Chain<N>` and `LaneChain<N>` for the known N, else for every N (so
 /// that calls type-check whatever array they pass).
-fn stub_impl(target: &Target, shape: &Shape) -> TokenStream {
+fn stub_impl(target: &Target, shape: &ChainShape) -> TokenStream {
     let ident = target.ident;
     let (generics, dof) = stub_generics(target, shape.dof);
     let (impl_generics, _, _) = generics.split_for_impl();
@@ -154,7 +109,7 @@ fn stub_impl(target: &Target, shape: &Shape) -> TokenStream {
 /// With the joint count known, exactly those types. Without it, `DOF` is 0,
 /// `JOINT_NAMES` a slice (it indexes, iterates and has a `len` like the
 /// array) and `to_poe_chain` generic over N (inferred from its use).
-fn stub_inherent_items(target: &Target, shape: &Shape) -> TokenStream {
+fn stub_inherent_items(target: &Target, shape: &ChainShape) -> TokenStream {
     let ident = target.ident;
     let (impl_generics, type_generics, where_clause) = target.generics.split_for_impl();
     let private = quote!(::screwgen::__private);
@@ -199,21 +154,44 @@ fn stub_inherent_items(target: &Target, shape: &Shape) -> TokenStream {
     }
 }
 
-/// What the stub can know of a tree that failed: its scalar, its frames'
-/// names if `frames` is an array of strings, and its joint counts (N and
-/// all joints) if the file's tree could be read.
-struct TreeShape {
-    scalar: ScalarType,
-    frames: Option<Vec<String>>,
-    joints: Option<(usize, usize)>,
+/// The stub `impl AnalyticIk` of a chain that failed, when it asked for one
+/// (so that its uses type-check and only the real errors show).
+fn analytic_ik_stub(target: &Target, shape: &ChainShape) -> TokenStream {
+    if !shape.analytic_ik {
+        return TokenStream::new();
+    }
+    let ident = target.ident;
+    let (generics, dof) = stub_generics(target, shape.dof);
+    let (impl_generics, _, _) = generics.split_for_impl();
+    let (_, type_generics, where_clause) = target.generics.split_for_impl();
+    let scalar = scalar_type(shape.scalar);
+    quote! {
+        #[automatically_derived]
+        impl #impl_generics ::screwgen::__private::AnalyticIk<#dof> for #ident #type_generics #where_clause {
+            fn analytic_ik(
+                &self,
+                _: &::screwgen::__private::Se3<#scalar>,
+                _: &[#scalar],
+            ) -> ::screwgen::__private::IkSolutions<#scalar, #dof> {
+                ::core::unreachable!()
+            }
+        }
+    }
 }
 
-/// The shape of a tree, if the attribute describes one (`frames = [..]`).
-fn tree_shape(input: &DeriveInput, manifest_dir: &Path) -> Option<TreeShape> {
-    let ctxt = Ctxt::new();
-    let raw = parse::parse_chain(&ctxt, &input.attrs);
-    if !raw.tree_frames.is_empty() && !raw.is_from_file() {
-        // A tree in the attribute: its joints and frames can be counted.
+/// What the stub can know of a tree that failed: its scalar, its frames'
+/// names if `frames` is an array of strings, and its joint counts (N and
+/// all joints) if they could be counted.
+pub(crate) struct TreeShape {
+    pub scalar: ScalarType,
+    pub frames: Option<Vec<String>>,
+    pub joints: Option<(usize, usize)>,
+}
+
+impl TreeShape {
+    /// The shape of a tree written in the attribute (`frame(..)` items):
+    /// its joints and frames can be counted.
+    pub fn of_attribute(raw: &parse::RawChain, scalar: ScalarType) -> Self {
         let names = raw
             .tree_frames
             .iter()
@@ -225,73 +203,30 @@ fn tree_shape(input: &DeriveInput, manifest_dir: &Path) -> Option<TreeShape> {
             })
             .collect();
         let joints = (!raw.has_unknown_items).then_some((raw.joints.len(), raw.joints.len()));
-        return Some(TreeShape {
-            scalar: validate::settings(&ctxt, &raw).scalar,
+        Self {
+            scalar,
             frames: Some(names),
             joints,
-        });
+        }
     }
-    if source::names_a_toml_tree(&raw, manifest_dir) {
-        let text = (|| {
-            let FileSource::Toml { path } = validate::check_file_source(&ctxt, &raw)? else {
-                return None;
-            };
-            Some(
-                source::read(Path::new(&path.value()), manifest_dir)
-                    .ok()?
-                    .text,
-            )
-        })();
-        let frames = text.as_deref().and_then(description::toml_frame_names);
-        let tree = text.and_then(|text| description::tree_from_toml(&text).ok());
-        let joints = tree.map(|tree| {
-            let independent = tree.joints.iter().filter(|j| j.mimic.is_none()).count();
-            (independent, tree.joints.len())
-        });
-        return Some(TreeShape {
-            scalar: validate::settings(&ctxt, &raw).scalar,
-            frames,
-            joints,
-        });
+
+    /// The frames' names of `frames = [..]`, if it is an array of strings.
+    pub fn attribute_frames(raw: &parse::RawChain) -> Option<Vec<String>> {
+        match &raw.frames.as_ref()?.value {
+            syn::Expr::Array(array) => array
+                .elems
+                .iter()
+                .map(|element| match element {
+                    syn::Expr::Lit(syn::ExprLit {
+                        lit: syn::Lit::Str(lit),
+                        ..
+                    }) => Some(lit.value()),
+                    _ => None,
+                })
+                .collect::<Option<Vec<String>>>(),
+            _ => None,
+        }
     }
-    let frames_value = &raw.frames.as_ref()?.value;
-    let scalar = validate::settings(&ctxt, &raw).scalar;
-    let frames = match frames_value {
-        syn::Expr::Array(array) => array
-            .elems
-            .iter()
-            .map(|element| match element {
-                syn::Expr::Lit(syn::ExprLit {
-                    lit: syn::Lit::Str(lit),
-                    ..
-                }) => Some(lit.value()),
-                _ => None,
-            })
-            .collect::<Option<Vec<String>>>(),
-        _ => None,
-    };
-    let joints = (|| {
-        let FileSource::Urdf {
-            path,
-            base: Some(base),
-            frames: Some(frames),
-            ..
-        } = validate::check_file_source(&ctxt, &raw)?
-        else {
-            return None;
-        };
-        let file = source::read(Path::new(&path.value()), manifest_dir).ok()?;
-        let names: Vec<String> = frames.iter().map(|f| f.value()).collect();
-        let names: Vec<&str> = names.iter().map(String::as_str).collect();
-        let tree = urdf::from_urdf_tree(&file.text, &base.value(), &names).ok()?;
-        let independent = tree.joints.iter().filter(|j| j.mimic.is_none()).count();
-        Some((independent, tree.joints.len()))
-    })();
-    Some(TreeShape {
-        scalar,
-        frames,
-        joints,
-    })
 }
 
 /// `Tree<N, F>` and the inherent items of a tree, with the counts known,

@@ -1,22 +1,26 @@
 //! The screwgen code generator as a library.
 //!
 //! `#[derive(Kinematics)]` (crate `screwgen-macros`) is a thin wrapper around
-//! [`derive_kinematics`]. The pipeline has four stages, each a pure function:
+//! [`derive_kinematics`]. The pipeline has four stages, each a pure function
+//! of the one before (the modules form no cycle; `tests/modules.rs` keeps it
+//! so):
 //!
-//! 1. [`parse`]: the `#[chain(...)]` attribute into a raw model with spans;
-//! 2. [`validate`]: the raw model into a checked [`model::Chain`], collecting
+//! 1. `parse`: the `#[chain(...)]` attribute into a raw model with spans;
+//! 2. `validate`: the raw model into a checked `model::Chain`, collecting
 //!    every error;
-//! 3. [`symbolic`]: the product of exponentials and both Jacobians over a
+//! 3. `symbolic`: the product of exponentials and both Jacobians over a
 //!    hash-consed expression graph (constant folding, structural zeros,
 //!    shared subexpressions);
-//! 4. [`emit`] and [`expand`]: the live part of the graph as straight-line Rust.
+//! 4. `emit` and `expand`: the live part of the graph as straight-line Rust
+//!    (`analytic_ik`: the closed-form inverse kinematics).
 //!
 //! A chain may also come from a file: `#[chain(urdf = "arm.urdf", base = "..",
-//! tip = "..")]` ([`urdf`]) or `#[chain(file = "arm.toml")]` (the run-time
-//! evaluator's schema, [`description`]). The file is read into a
-//! [`description::Description`] and validated by
-//! [`validate::validate_description`] with the rules and snapping of the
-//! attribute syntax, then goes through the same stages 3 and 4.
+//! tip = "..")]` (`urdf`) or `#[chain(file = "arm.toml")]` (the run-time
+//! evaluator's schema, `description`), read once by `source` into a
+//! `description::Description` and validated with the rules and snapping of
+//! the attribute syntax, then through the same stages 3 and 4. On error,
+//! `fallback` writes stub items next to the errors from what the stages
+//! learned of the chain's shape ([`Failure`]).
 //!
 //! With the feature `builder` (on by default; the proc-macro does without),
 //! [`Builder`] writes the generated code of a URDF or TOML file as a
@@ -27,20 +31,27 @@
 //! cargo run -p screwgen-codegen --bin screwgen-expand -- robots/urdf/ur5.urdf --base base_link --tip tool0
 //! ```
 
-pub mod analytic_ik;
-pub mod attr;
+mod analytic_ik;
+mod attr;
 #[cfg(feature = "builder")]
 mod builder;
 mod ctxt;
+#[doc(hidden)]
 pub mod description;
-pub mod emit;
+mod emit;
+#[doc(hidden)]
 pub mod expand;
 mod fallback;
+#[doc(hidden)]
 pub mod model;
-pub mod parse;
+mod parse;
+#[doc(hidden)]
 pub mod source;
+#[doc(hidden)]
 pub mod symbolic;
+#[doc(hidden)]
 pub mod urdf;
+#[doc(hidden)]
 pub mod validate;
 
 #[cfg(feature = "builder")]
@@ -53,6 +64,7 @@ use proc_macro2::TokenStream;
 use syn::{Data, DeriveInput, Fields};
 
 use crate::ctxt::Ctxt;
+use crate::description::TomlFile;
 use crate::expand::Target;
 use crate::validate::Field;
 
@@ -67,13 +79,38 @@ pub fn derive_kinematics(input: &DeriveInput) -> TokenStream {
 pub fn derive_kinematics_in(input: &DeriveInput, manifest_dir: &Path) -> TokenStream {
     match try_derive(input, manifest_dir) {
         Ok(tokens) => tokens,
-        Err(errors) => {
+        Err(failure) => {
             let target = Target {
                 ident: &input.ident,
                 generics: &input.generics,
             };
-            let is_struct = matches!(input.data, Data::Struct(_));
-            fallback::with_errors(input, manifest_dir, is_struct.then_some(&target), errors)
+            fallback::with_errors(&target, failure.errors, failure.shape.as_ref())
+        }
+    }
+}
+
+/// Why a derive failed: every error found, each spanning the smallest wrong
+/// token, and what was learned of the chain's shape on the way (for the
+/// stub items [`derive_kinematics`] emits next to the errors).
+pub struct Failure {
+    /// The compile errors.
+    pub errors: Vec<syn::Error>,
+    shape: Option<fallback::Shape>,
+}
+
+impl std::fmt::Debug for Failure {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("Failure")
+            .field("errors", &self.errors)
+            .finish_non_exhaustive()
+    }
+}
+
+impl Failure {
+    fn new(ctxt: Ctxt, shape: Option<fallback::Shape>) -> Self {
+        Self {
+            errors: ctxt.into_errors(),
+            shape,
         }
     }
 }
@@ -82,10 +119,19 @@ pub fn derive_kinematics_in(input: &DeriveInput, manifest_dir: &Path) -> TokenSt
 ///
 /// # Errors
 /// The compile errors of the input, each spanning the smallest wrong token.
-pub fn try_derive(
-    input: &DeriveInput,
-    manifest_dir: &Path,
-) -> Result<TokenStream, Vec<syn::Error>> {
+///
+/// # Example
+///
+/// ```
+/// let input: syn::DeriveInput = syn::parse_quote! {
+///     #[chain(revolute(omega = [0, 0, 2], q = [0, 0, 0]))]
+///     struct Arm;
+/// };
+/// let failure = screwgen_codegen::try_derive(&input, std::path::Path::new(".")).unwrap_err();
+/// assert_eq!(failure.errors.len(), 1);
+/// assert!(failure.errors[0].to_string().contains("unit"));
+/// ```
+pub fn try_derive(input: &DeriveInput, manifest_dir: &Path) -> Result<TokenStream, Failure> {
     let ctxt = Ctxt::new();
     let target = Target {
         ident: &input.ident,
@@ -110,14 +156,14 @@ pub fn try_derive(
                 data.enum_token,
                 "#[derive(Kinematics)] works on structs, not enums: a robot is a struct whose fields are its parameters",
             );
-            return Err(ctxt.into_errors());
+            return Err(Failure::new(ctxt, None));
         }
         Data::Union(data) => {
             ctxt.error_spanned_by(
                 data.union_token,
                 "#[derive(Kinematics)] works on structs, not unions: a robot is a struct whose fields are its parameters",
             );
-            return Err(ctxt.into_errors());
+            return Err(Failure::new(ctxt, None));
         }
     };
     let raw = parse::parse_chain(&ctxt, &input.attrs);
@@ -128,6 +174,9 @@ pub fn try_derive(
              e.g. #[chain(revolute(omega = [0, 0, 1], q = [0, 0, 0]))]",
         );
     }
+    // The scalar for the stub items, on a scratch context (validation
+    // reports the errors of the settings).
+    let scalar = validate::settings(&Ctxt::new(), &raw).scalar;
     if !raw.tree_frames.is_empty() && !raw.is_from_file() {
         let call_site = proc_macro2::Span::call_site();
         return match validate::validate_tree(&ctxt, &raw, &fields, call_site) {
@@ -135,41 +184,99 @@ pub fn try_derive(
                 let tokens = expand::tree_impl(&target, &tree);
                 Ok(quote::quote!(const _: () = { #tokens };))
             }
-            _ => Err(ctxt.into_errors()),
-        };
-    }
-    if raw.frames.is_some() || source::names_a_toml_tree(&raw, manifest_dir) {
-        return match source::tree_from_attribute(&ctxt, &raw, manifest_dir) {
-            Some((tree, path)) if !ctxt.has_errors() => {
-                let tokens = expand::tree_impl(&target, &tree);
-                let tracked = tracked_file(Some(path));
-                Ok(quote::quote!(const _: () = { #tracked #tokens };))
+            _ => {
+                let shape = fallback::TreeShape::of_attribute(&raw, scalar);
+                Err(Failure::new(ctxt, Some(fallback::Shape::Tree(shape))))
             }
-            _ => Err(ctxt.into_errors()),
         };
     }
+    // `file = ".."`, read and parsed once, for the tree and chain readers.
+    let toml_file = source::read_toml(&raw, manifest_dir);
+    let toml = toml_file.as_ref().map(|read| match read {
+        Ok(file) => Ok((file.path.as_path(), TomlFile::parse(&file.text))),
+        Err(message) => Err(message.as_str()),
+    });
+    let toml_tree = matches!(&toml, Some(Ok((_, file))) if file.is_tree());
+    if raw.frames.is_some() || toml_tree {
+        return derive_tree_from_file(&target, ctxt, &raw, manifest_dir, toml, scalar);
+    }
+    derive_chain(&target, ctxt, &raw, &fields, manifest_dir, toml, scalar)
+}
+
+/// The expansion of a tree read from a file (`urdf = "..", frames = [..]`
+/// or a TOML tree).
+fn derive_tree_from_file(
+    target: &Target,
+    ctxt: Ctxt,
+    raw: &parse::RawChain,
+    manifest_dir: &Path,
+    toml: Option<source::TomlRead>,
+    scalar: ScalarType,
+) -> Result<TokenStream, Failure> {
+    let is_toml = toml.is_some();
+    let mut file = source::FileTree::default();
+    match source::tree_from_attribute(&ctxt, raw, manifest_dir, toml, &mut file) {
+        Some((tree, path)) if !ctxt.has_errors() => {
+            let tokens = expand::tree_impl(target, &tree);
+            let tracked = tracked_file(Some(path));
+            Ok(quote::quote!(const _: () = { #tracked #tokens };))
+        }
+        _ => {
+            let frames = if is_toml {
+                file.frames
+            } else {
+                fallback::TreeShape::attribute_frames(raw)
+            };
+            let shape = fallback::TreeShape {
+                scalar,
+                frames,
+                joints: file.joints,
+            };
+            Err(Failure::new(ctxt, Some(fallback::Shape::Tree(shape))))
+        }
+    }
+}
+
+/// The expansion of a serial chain, written in the attribute or read from
+/// a file, with its `impl AnalyticIk` if asked for.
+fn derive_chain(
+    target: &Target,
+    ctxt: Ctxt,
+    raw: &parse::RawChain,
+    fields: &[Field],
+    manifest_dir: &Path,
+    toml: Option<source::TomlRead>,
+    scalar: ScalarType,
+) -> Result<TokenStream, Failure> {
+    let mut shape = fallback::ChainShape::of_attribute(raw, scalar);
     let (chain, tracked) = if raw.is_from_file() {
-        match source::chain_from_attribute(&ctxt, &raw, manifest_dir) {
+        let mut joints = None;
+        let read = source::chain_from_attribute(&ctxt, raw, manifest_dir, toml, &mut joints);
+        shape.dof = joints;
+        match read {
             Some((chain, path)) => (Some(chain), Some(path)),
             None => (None, None),
         }
     } else {
         let call_site = proc_macro2::Span::call_site();
-        (validate::validate(&ctxt, &raw, &fields, call_site), None)
+        (validate::validate(&ctxt, raw, fields, call_site), None)
     };
     match chain {
         Some(chain) if !ctxt.has_errors() => {
-            let mut tokens = expand::chain_impl(&target, &chain);
+            let mut tokens = expand::chain_impl(target, &chain);
             if let Some(request) = &raw.analytic_ik {
-                match analytic_ik::expand(&target, &chain, request) {
+                match analytic_ik::expand(target, &chain, request) {
                     Ok(ik) => tokens.extend(ik),
-                    Err(error) => return Err(vec![error]),
+                    Err(error) => {
+                        ctxt.syn_error(error);
+                        return Err(Failure::new(ctxt, Some(fallback::Shape::Chain(shape))));
+                    }
                 }
             }
             let tracked = tracked_file(tracked);
             Ok(quote::quote!(const _: () = { #tracked #tokens };))
         }
-        _ => Err(ctxt.into_errors()),
+        _ => Err(Failure::new(ctxt, Some(fallback::Shape::Chain(shape)))),
     }
 }
 

@@ -71,6 +71,9 @@ impl Term {
     }
 }
 
+/// The identity rotation.
+pub const IDENTITY: [[f64; 3]; 3] = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]];
+
 /// A point or vector whose components are terms.
 pub type TermVector = [Term; 3];
 

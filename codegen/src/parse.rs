@@ -6,6 +6,7 @@
 
 use proc_macro2::Span;
 use syn::meta::ParseNestedMeta;
+use syn::punctuated::Punctuated;
 use syn::spanned::Spanned;
 use syn::{Expr, LitStr};
 
@@ -272,7 +273,7 @@ fn parse_item(ctxt: &Ctxt, chain: &mut RawChain, meta: ParseNestedMeta) -> syn::
             }
         }
         attr::ANALYTIC_IK => {
-            let request = crate::analytic_ik::parse_request(ctxt, ident, &meta)?;
+            let request = parse_analytic_ik(ctxt, ident, &meta)?;
             if chain.analytic_ik.is_some() {
                 ctxt.error_spanned_by(&request.key, "duplicate `analytic_ik`");
             } else {
@@ -425,6 +426,48 @@ fn parse_home_pose(
         Ok(())
     })?;
     Ok(home_pose)
+}
+
+/// Reads `analytic_ik` or `analytic_ik(free = ["joint", ..])`.
+///
+/// # Errors
+/// A syntax error syn cannot recover from.
+fn parse_analytic_ik(
+    ctxt: &Ctxt,
+    key: syn::Ident,
+    meta: &ParseNestedMeta,
+) -> syn::Result<RawAnalyticIk> {
+    let mut request = RawAnalyticIk {
+        key,
+        free: Vec::new(),
+    };
+    if meta.input.peek(syn::Token![=]) {
+        ctxt.error_spanned_by(
+            &request.key,
+            "expected `analytic_ik` or `analytic_ik(free = [\"joint\", ..])`",
+        );
+        meta.value()?.parse::<syn::Expr>()?;
+        return Ok(request);
+    }
+    if !meta.input.peek(syn::token::Paren) {
+        return Ok(request);
+    }
+    meta.parse_nested_meta(|inner| {
+        if !inner.path.is_ident(attr::FREE) {
+            ctxt.error_spanned_by(&inner.path, "unknown `analytic_ik` key; expected `free`");
+            if inner.input.peek(syn::Token![=]) {
+                inner.value()?.parse::<syn::Expr>()?;
+            }
+            return Ok(());
+        }
+        let value = inner.value()?;
+        let content;
+        syn::bracketed!(content in value);
+        let names = Punctuated::<LitStr, syn::Token![,]>::parse_terminated(&content)?;
+        request.free.extend(names);
+        Ok(())
+    })?;
+    Ok(request)
 }
 
 fn parse_frame(ctxt: &Ctxt, ident: &syn::Ident, meta: &ParseNestedMeta) -> syn::Result<RawFrame> {

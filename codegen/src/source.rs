@@ -5,7 +5,7 @@
 use std::path::{Path, PathBuf};
 
 use crate::ctxt::Ctxt;
-use crate::description::{self, Diagnostic, Subject};
+use crate::description::{self, Diagnostic, Subject, TomlFile, TreeDescription};
 use crate::model::{Chain, Tree};
 use crate::parse::RawChain;
 use crate::urdf;
@@ -94,14 +94,46 @@ pub fn tree_from_text(
     validate::validate_tree_description(&description, settings)
 }
 
-/// The tree an attribute's `urdf = "..", base = "..", frames = [..]`
-/// describes, and the file it was read from. Errors point at the
-/// attribute's value tokens: the path for the file's problems, `base` or
-/// the `frames` entry for a link that is not there.
+/// A TOML file an attribute names, read and parsed once: where it was read
+/// from and its document, or why it cannot be read.
+pub(crate) type TomlRead<'a> = Result<(&'a Path, TomlFile<'a>), &'a str>;
+
+/// The file an attribute's `file = ".."` names, read once (`None` when
+/// there is no `file` or it is not a string, which validation reports).
+pub(crate) fn read_toml(raw: &RawChain, manifest_dir: &Path) -> Option<Result<SourceFile, String>> {
+    let Some(file) = &raw.file else {
+        return None;
+    };
+    let syn::Expr::Lit(syn::ExprLit {
+        lit: syn::Lit::Str(path),
+        ..
+    }) = &file.value
+    else {
+        return None;
+    };
+    Some(read(Path::new(&path.value()), manifest_dir))
+}
+
+/// What the file of a tree says of it as far as it reads: the frames'
+/// names of a TOML tree and the joint counts (independent, all).
+#[derive(Default)]
+pub(crate) struct FileTree {
+    pub frames: Option<Vec<String>>,
+    pub joints: Option<(usize, usize)>,
+}
+
+/// The tree an attribute's `urdf = "..", base = "..", frames = [..]` or
+/// `file = ".."` (a TOML tree, `toml` as read) describes, and the file it
+/// was read from. Errors point at the attribute's value tokens: the path for
+/// the file's problems, `base` or the `frames` entry for a link that is not
+/// there. What the file says of the tree is recorded in `shape` on the way,
+/// for the stub items of a failure.
 pub(crate) fn tree_from_attribute(
     ctxt: &Ctxt,
     raw: &RawChain,
     manifest_dir: &Path,
+    toml: Option<TomlRead>,
+    shape: &mut FileTree,
 ) -> Option<(Tree, PathBuf)> {
     let settings = validate::settings(ctxt, raw);
     let (path, base, frames) = match validate::check_file_source(ctxt, raw)? {
@@ -113,7 +145,7 @@ pub(crate) fn tree_from_attribute(
         } => (path, base, frames),
         FileSource::Urdf { .. } => return None,
         FileSource::Toml { path } => {
-            return toml_tree_from_attribute(ctxt, path, manifest_dir, settings)
+            return toml_tree_from_attribute(ctxt, path, toml?, settings, shape)
         }
     };
     let written = path.value();
@@ -128,7 +160,11 @@ pub(crate) fn tree_from_attribute(
     };
     let names: Vec<String> = frames.iter().map(|f| f.value()).collect();
     let names: Vec<&str> = names.iter().map(String::as_str).collect();
-    match tree_from_text(&file.text, &base.value(), &names, settings) {
+    let description = urdf::from_urdf_tree(&file.text, &base.value(), &names);
+    shape.joints = description.as_ref().ok().map(TreeDescription::joint_counts);
+    match description
+        .and_then(|description| validate::validate_tree_description(&description, settings))
+    {
         Ok(tree) => (!ctxt.has_errors()).then_some((tree, file.path)),
         Err(diagnostics) => {
             for diagnostic in diagnostics {
@@ -145,36 +181,23 @@ pub(crate) fn tree_from_attribute(
     }
 }
 
-/// Whether the attribute names a TOML file (`file = ".."`) that describes
-/// a tree (it has `[[frames]]`).
-pub(crate) fn names_a_toml_tree(raw: &RawChain, manifest_dir: &Path) -> bool {
-    let Some(file) = &raw.file else {
-        return false;
-    };
-    let syn::Expr::Lit(syn::ExprLit {
-        lit: syn::Lit::Str(path),
-        ..
-    }) = &file.value
-    else {
-        return false;
-    };
-    read(Path::new(&path.value()), manifest_dir)
-        .is_ok_and(|file| description::is_toml_tree(&file.text))
-}
-
 /// The tree of a TOML file in the run-time tree schema.
 fn toml_tree_from_attribute(
     ctxt: &Ctxt,
     path: &syn::LitStr,
-    manifest_dir: &Path,
+    toml: TomlRead,
     settings: Settings,
+    shape: &mut FileTree,
 ) -> Option<(Tree, PathBuf)> {
     let written = path.value();
-    let file = read_or_report(ctxt, path, manifest_dir)?;
-    let tree = description::tree_from_toml(&file.text)
+    let (file_path, file) = toml_or_report(ctxt, path, toml)?;
+    shape.frames = file.frame_names();
+    let description = file.tree();
+    shape.joints = description.as_ref().ok().map(TreeDescription::joint_counts);
+    let tree = description
         .and_then(|description| validate::validate_tree_description(&description, settings));
     match tree {
-        Ok(tree) => (!ctxt.has_errors()).then_some((tree, file.path)),
+        Ok(tree) => (!ctxt.has_errors()).then_some((tree, file_path.to_path_buf())),
         Err(diagnostics) => {
             for diagnostic in diagnostics {
                 ctxt.error_spanned_by(path, diagnostic.render(&written));
@@ -182,6 +205,17 @@ fn toml_tree_from_attribute(
             None
         }
     }
+}
+
+/// The TOML file as read, or `None` with the reason it cannot be read
+/// reported at `path`.
+fn toml_or_report<'a>(
+    ctxt: &Ctxt,
+    path: &syn::LitStr,
+    toml: TomlRead<'a>,
+) -> Option<(&'a Path, TomlFile<'a>)> {
+    toml.map_err(|message| ctxt.error_spanned_by(path, message))
+        .ok()
 }
 
 /// The file `path` names, or `None` with the reason reported at `path`.
@@ -201,14 +235,18 @@ pub fn manifest_dir() -> PathBuf {
     std::env::var_os("CARGO_MANIFEST_DIR").map_or_else(|| PathBuf::from("."), PathBuf::from)
 }
 
-/// The chain an attribute's `urdf = ".."` or `file = ".."` describes, and the
-/// file it was read from (for the expansion to track). Errors point at the
-/// attribute's value tokens: the path for the file's problems, `base` or
-/// `tip` for a link that is not there.
+/// The chain an attribute's `urdf = ".."` or `file = ".."` (`toml` as
+/// read) describes, and the file it was read from (for the expansion to
+/// track). Errors point at the attribute's value tokens: the path for the
+/// file's problems, `base` or `tip` for a link that is not there. `joints`
+/// is set to the number of the file's joints once its description reads,
+/// for the stub items of a failure.
 pub(crate) fn chain_from_attribute(
     ctxt: &Ctxt,
     raw: &RawChain,
     manifest_dir: &Path,
+    toml: Option<TomlRead>,
+    joints: &mut Option<usize>,
 ) -> Option<(Chain, PathBuf)> {
     let settings = validate::settings(ctxt, raw);
     let source = validate::check_file_source(ctxt, raw)?;
@@ -219,10 +257,13 @@ pub(crate) fn chain_from_attribute(
         FileSource::Toml { path } => (path, None, None),
     };
     let written = path.value();
-    let file = read_or_report(ctxt, path, manifest_dir)?;
-    let format = match source {
-        FileSource::Toml { .. } => Format::Toml,
+    let (description, file_path) = match source {
+        FileSource::Toml { .. } => {
+            let (file_path, file) = toml_or_report(ctxt, path, toml?)?;
+            (file.chain(), file_path.to_path_buf())
+        }
         FileSource::Urdf { .. } => {
+            let file = read_or_report(ctxt, path, manifest_dir)?;
             let (Some(base), Some(tip)) = (base, tip) else {
                 let links = urdf::links_hint(&file.text);
                 for (key, given, what) in [("base", base, "starts at"), ("tip", tip, "ends at")] {
@@ -237,14 +278,17 @@ pub(crate) fn chain_from_attribute(
                 }
                 return None;
             };
-            Format::Urdf {
-                base: base.value(),
-                tip: tip.value(),
-            }
+            let description = urdf::from_urdf(&file.text, &base.value(), &tip.value());
+            (description, file.path)
         }
     };
-    match chain_from_text(&file.text, &format, settings) {
-        Ok(chain) => (!ctxt.has_errors()).then_some((chain, file.path)),
+    *joints = description
+        .as_ref()
+        .ok()
+        .map(|description| description.joints.len());
+    match description.and_then(|description| validate::validate_description(&description, settings))
+    {
+        Ok(chain) => (!ctxt.has_errors()).then_some((chain, file_path)),
         Err(diagnostics) => {
             for diagnostic in diagnostics {
                 match (diagnostic.subject, base, tip) {

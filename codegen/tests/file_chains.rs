@@ -151,8 +151,9 @@ fn a_missing_file_names_the_path_it_resolved_to() {
         #[chain(file = "robots/arm.toml")]
         struct Arm;
     };
-    let errors =
-        screwgen_codegen::try_derive(&input, Path::new("/home/user/my-robot")).unwrap_err();
+    let errors = screwgen_codegen::try_derive(&input, Path::new("/home/user/my-robot"))
+        .unwrap_err()
+        .errors;
     assert_eq!(errors.len(), 1);
     assert_eq!(
         errors[0].to_string(),

@@ -26,7 +26,8 @@ pub fn check_derive(input: &syn::DeriveInput) {
         Ok(tokens) => {
             syn::parse2::<syn::File>(tokens).expect("the expansion is Rust items");
         }
-        Err(errors) => {
+        Err(failure) => {
+            let errors = failure.errors;
             assert!(!errors.is_empty(), "a failure with no error");
             for error in &errors {
                 let message = error.to_string();

@@ -266,6 +266,7 @@ fn expand_rust_file(path: &Path) -> Result<String, Vec<String>> {
             }
             Err(found) => errors.extend(
                 found
+                    .errors
                     .into_iter()
                     .map(|error| format!("`{}`: {error}", input.ident)),
             ),

@@ -398,7 +398,7 @@ struct JointFrames {
 
 impl JointFrames {
     fn of(tree: &Tree) -> Self {
-        let identity = crate::description::IDENTITY;
+        let identity = crate::model::IDENTITY;
         let (mut frames, mut local, mut axis) = (Vec::new(), Vec::new(), Vec::new());
         for joint in &tree.joints {
             let parent = joint.parent.map_or(identity, |p| frames[p]);
@@ -407,7 +407,7 @@ impl JointFrames {
                 Motion::Prismatic { direction } => *direction,
             };
             let seen = transpose(&parent);
-            let u = crate::validate::snap_unit_vector(
+            let u = screwgen_urdf::rules::snap_unit_vector(
                 core::array::from_fn(|i| (0..3).map(|k| seen[i][k] * direction[k]).sum()),
                 tree.snap,
             );
@@ -457,7 +457,10 @@ impl JointFrames {
 
     /// C_jᵀ R for a rotation of the base frame at θ = 0, snapped.
     fn rotation_to_local(&self, joint: usize, rotation: &Rotation, snap: f64) -> Rotation {
-        crate::validate::snap_rotation(product(&transpose(&self.frames[joint]), rotation), snap)
+        screwgen_urdf::rules::snap_rotation(
+            product(&transpose(&self.frames[joint]), rotation),
+            snap,
+        )
     }
 }
 

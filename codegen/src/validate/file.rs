@@ -25,7 +25,7 @@ pub struct Settings {
     pub scalar: ScalarType,
     /// Constants this close to 0 (or to ±1, see [`snap_unit_vector`]) are snapped.
     pub snap: f64,
-    /// Axes whose norm is within [`attr::NORMALIZE_TOLERANCE`] of 1 are
+    /// Axes whose norm is within [`NORMALIZE_TOLERANCE`](screwgen_urdf::rules::NORMALIZE_TOLERANCE) of 1 are
     /// normalized instead of refused (`normalize_axes`); off by default.
     pub normalize_axes: bool,
 }
@@ -356,7 +356,7 @@ mod tests {
                 velocity_limit_location: None,
                 effort_limit_location: None,
             }],
-            rotation: crate::description::IDENTITY,
+            rotation: crate::model::IDENTITY,
             translation: [0.0; 3],
             home_pose_location: None,
         }

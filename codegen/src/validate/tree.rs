@@ -75,7 +75,7 @@ pub fn validate_tree(
         let home_pose = match &frame.home_pose {
             Some(home_pose) => validator.home_pose(home_pose),
             None => Some(HomePose {
-                rotation: crate::description::IDENTITY,
+                rotation: crate::model::IDENTITY,
                 translation: [Term::Const(0.0), Term::Const(0.0), Term::Const(0.0)],
             }),
         };

@@ -1,0 +1,426 @@
+//! The chain's closed-form class, from the relations of its joints' lines
+//! (parallel, intersecting or neither, within [`TOLERANCE`]), and the
+//! class's singular conditions.
+
+use crate::model::{Chain, Motion};
+
+use super::TOLERANCE;
+
+pub(super) type Vector = [f64; 3];
+
+pub(super) fn sub(a: Vector, b: Vector) -> Vector {
+    [a[0] - b[0], a[1] - b[1], a[2] - b[2]]
+}
+
+pub(super) fn add(a: Vector, b: Vector) -> Vector {
+    [a[0] + b[0], a[1] + b[1], a[2] + b[2]]
+}
+
+pub(super) fn scaled(a: Vector, s: f64) -> Vector {
+    [a[0] * s, a[1] * s, a[2] * s]
+}
+
+pub(super) fn dot(a: Vector, b: Vector) -> f64 {
+    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
+}
+
+pub(super) fn cross(a: Vector, b: Vector) -> Vector {
+    [
+        a[1] * b[2] - a[2] * b[1],
+        a[2] * b[0] - a[0] * b[2],
+        a[0] * b[1] - a[1] * b[0],
+    ]
+}
+
+pub(super) fn norm(a: Vector) -> f64 {
+    dot(a, a).sqrt()
+}
+
+/// p turned by θ about the unit `axis` (Rodrigues).
+pub(super) fn rotate(axis: Vector, angle: f64, p: Vector) -> Vector {
+    let (sin, cos) = angle.sin_cos();
+    add(
+        add(scaled(p, cos), scaled(cross(axis, p), sin)),
+        scaled(axis, dot(axis, p) * (1.0 - cos)),
+    )
+}
+
+/// A joint's line in numbers: direction, a point on it, and its kind.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Line {
+    /// Revolute (a rotation axis) rather than prismatic (a direction only).
+    pub revolute: bool,
+    /// ω or v.
+    pub direction: Vector,
+    /// q (the origin for a prismatic joint).
+    pub point: Vector,
+}
+
+/// How two joint axes lie.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Relation {
+    /// Parallel directions.
+    Parallel,
+    /// Two revolute axes that meet.
+    Intersecting,
+    /// Neither.
+    Neither,
+}
+
+impl Relation {
+    pub(super) fn word(self) -> &'static str {
+        match self {
+            Relation::Parallel => "parallel",
+            Relation::Intersecting => "intersecting",
+            Relation::Neither => "neither",
+        }
+    }
+}
+
+/// The relation of two axes, with [`TOLERANCE`].
+pub fn relation(a: &Line, b: &Line) -> Relation {
+    let normal = cross(a.direction, b.direction);
+    let sine = norm(normal);
+    if sine <= TOLERANCE {
+        return Relation::Parallel;
+    }
+    if a.revolute && b.revolute && dot(sub(a.point, b.point), normal).abs() / sine <= TOLERANCE {
+        Relation::Intersecting
+    } else {
+        Relation::Neither
+    }
+}
+
+/// The distance of `point` from the line.
+pub(super) fn distance_to_line(line: &Line, point: Vector) -> f64 {
+    norm(cross(line.direction, sub(point, line.point)))
+}
+
+/// Where two intersecting axes meet.
+pub(super) fn meeting_point(a: &Line, b: &Line) -> Vector {
+    let (u, v, w) = (a.direction, b.direction, sub(a.point, b.point));
+    let (c, d, e) = (dot(u, v), dot(u, w), dot(v, w));
+    let denominator = 1.0 - c * c;
+    let s = (c * e - d) / denominator;
+    let t = (e - c * d) / denominator;
+    scaled(
+        add(add(a.point, scaled(u, s)), add(b.point, scaled(v, t))),
+        0.5,
+    )
+}
+
+/// The closed-form classes `analytic_ik` solves (6 joints).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Class {
+    /// Axes 2, 3, 4 parallel, axes 5 and 6 intersecting, all revolute.
+    ThreeParallel,
+    /// Axes 4, 5, 6 meeting in one point after intersecting axes 1 and 2.
+    SphericalWristIntersecting,
+    /// Axes 4, 5, 6 meeting in one point after parallel axes 2 and 3.
+    SphericalWristParallel,
+}
+
+impl Class {
+    pub(super) fn describe(self, lines: &[Line; 6]) -> String {
+        match self {
+            Class::ThreeParallel => {
+                "three parallel axes (2, 3, 4) and two intersecting ones (5, 6), the UR family"
+                    .to_string()
+            }
+            Class::SphericalWristIntersecting => {
+                format!(
+                "a spherical wrist (axes 4, 5, 6 meet) after intersecting axes 1 and 2, {} joint 3",
+                if lines[2].revolute { "revolute" } else { "prismatic" }
+            )
+            }
+            Class::SphericalWristParallel => {
+                "a spherical wrist (axes 4, 5, 6 meet) after parallel axes 2 and 3".to_string()
+            }
+        }
+    }
+}
+
+/// The class of six joints, if they have one.
+pub fn classify(lines: &[Line; 6]) -> Option<Class> {
+    use Relation::{Intersecting, Parallel};
+    let rel = |i: usize, j: usize| relation(&lines[i], &lines[j]);
+    let revolute = |range: core::ops::Range<usize>| range.into_iter().all(|i| lines[i].revolute);
+    if revolute(0..6)
+        && rel(1, 2) == Parallel
+        && rel(2, 3) == Parallel
+        && rel(4, 5) == Intersecting
+        && rel(0, 1) != Parallel
+        && rel(1, 4) != Parallel
+    {
+        return Some(Class::ThreeParallel);
+    }
+    let wrist = revolute(3..6)
+        && rel(3, 4) == Intersecting
+        && rel(4, 5) == Intersecting
+        && distance_to_line(&lines[5], meeting_point(&lines[3], &lines[4])) <= TOLERANCE;
+    if !wrist || !revolute(0..2) {
+        return None;
+    }
+    if rel(0, 1) == Intersecting {
+        let centre = meeting_point(&lines[0], &lines[1]);
+        let third_moves_the_wrist =
+            !lines[2].revolute || distance_to_line(&lines[2], centre) > TOLERANCE;
+        return third_moves_the_wrist.then_some(Class::SphericalWristIntersecting);
+    }
+    (lines[2].revolute && rel(1, 2) == Parallel && rel(0, 1) != Parallel)
+        .then_some(Class::SphericalWristParallel)
+}
+
+/// The joints' lines with the struct's fields at `parameters`; `None` for a
+/// helical joint (no closed form here).
+pub(super) fn lines_of(chain: &Chain, parameters: &[f64]) -> Option<Vec<Line>> {
+    chain
+        .joints
+        .iter()
+        .map(|joint| match &joint.motion {
+            Motion::Revolute { axis, point } => Some(Line {
+                revolute: true,
+                direction: *axis,
+                point: point.clone().map(|t| t.evaluate(parameters)),
+            }),
+            Motion::Prismatic { direction } => Some(Line {
+                revolute: false,
+                direction: *direction,
+                point: [0.0; 3],
+            }),
+            Motion::Helical { .. } => None,
+        })
+        .collect()
+}
+
+/// The six lines left with joint `held` at `value`: those after it moved by
+/// its motion.
+pub(super) fn holding(lines: &[Line], held: usize, value: f64) -> [Line; 6] {
+    let axis = lines[held];
+    let moved = |line: &Line| {
+        if axis.revolute {
+            Line {
+                direction: rotate(axis.direction, value, line.direction),
+                point: add(
+                    axis.point,
+                    rotate(axis.direction, value, sub(line.point, axis.point)),
+                ),
+                ..*line
+            }
+        } else {
+            Line {
+                point: add(line.point, scaled(axis.direction, value)),
+                ..*line
+            }
+        }
+    };
+    let rest: Vec<Line> = (0..lines.len())
+        .filter(|&i| i != held)
+        .map(|i| if i > held { moved(&lines[i]) } else { lines[i] })
+        .collect();
+    core::array::from_fn(|i| rest[i])
+}
+
+/// The relations the classes look at, as `1-2 intersecting, ...`.
+pub(super) fn relations_found(lines: &[Line; 6]) -> String {
+    [(0, 1), (1, 2), (2, 3), (3, 4), (4, 5), (3, 5), (1, 3)]
+        .iter()
+        .map(|&(i, j)| {
+            format!(
+                "{}-{} {}",
+                i + 1,
+                j + 1,
+                relation(&lines[i], &lines[j]).word()
+            )
+        })
+        .collect::<Vec<_>>()
+        .join(", ")
+}
+
+const CLASSES_NEEDED: &str = "axes 2, 3, 4 parallel and 5, 6 intersecting (three parallel, the UR \
+     family), or axes 4, 5, 6 meeting in one point after axes 1, 2 intersecting or 2, 3 parallel \
+     (spherical wrist)";
+
+/// Field values to classify a chain with parameters at: two unrelated sets.
+pub(super) fn parameter_samples(chain: &Chain) -> [Vec<f64>; 2] {
+    let count = chain.parameters.len();
+    [
+        (0..count).map(|i| 0.41 + 0.137 * i as f64).collect(),
+        (0..count).map(|i| 0.93 + 0.071 * i as f64).collect(),
+    ]
+}
+
+/// The chain's class with the `held` joints held, or the message saying why
+/// there is none (without the key).
+pub fn classify_chain(chain: &Chain, held: Option<usize>) -> Result<(Class, [Line; 6]), String> {
+    let mut found: Option<(Class, [Line; 6])> = None;
+    let held_values: &[f64] = match held {
+        Some(_) => &[0.0, 0.8, 2.1, -1.3],
+        None => &[0.0],
+    };
+    let held_note = held.map_or_else(String::new, |index| {
+        format!(" with joint {} held", joint_label(chain, index))
+    });
+    for parameters in parameter_samples(chain) {
+        let Some(all) = lines_of(chain, &parameters) else {
+            return Err("`analytic_ik` has no closed form for a chain with a helical joint".into());
+        };
+        for &value in held_values {
+            let lines: [Line; 6] = match held {
+                Some(index) => holding(&all, index, value),
+                None => core::array::from_fn(|i| all[i]),
+            };
+            let class = classify(&lines);
+            match (class, &found) {
+                (None, _) => {
+                    return Err(format!(
+                        "`analytic_ik` found no closed form for these axes{held_note}: {}; it needs {CLASSES_NEEDED}",
+                        relations_found(&lines)
+                    ));
+                }
+                (Some(class), Some((first, _))) if class != *first => {
+                    return Err(format!(
+                        "`analytic_ik`: the axis relations{held_note} change with the held joint \
+                         or the struct's fields ({} at first, {} later); it needs one class throughout",
+                        first.describe(&lines),
+                        class.describe(&lines)
+                    ));
+                }
+                (Some(class), None) => found = Some((class, lines)),
+                (Some(_), Some(_)) => {}
+            }
+        }
+    }
+    Ok(found.expect("at least one sample"))
+}
+
+pub(super) fn joint_label(chain: &Chain, index: usize) -> String {
+    match &chain.joints[index].name {
+        Some(name) => format!("{} (`{name}`)", index + 1),
+        None => format!("{}", index + 1),
+    }
+}
+
+/// The singular conditions of the class, in words and, where the class
+/// fixes them, in joint angles (at the first parameter sample).
+pub fn singular_conditions(class: Class, lines: &[Line; 6]) -> Vec<String> {
+    let angles = |roots: Vec<f64>| {
+        roots
+            .iter()
+            .map(|r| format!("{:.6}", r + 0.0)) // no "-0.000000"
+            .collect::<Vec<_>>()
+            .join(" or ")
+    };
+    // θ with d · rotate(k, θ, p) = ±1: a unit vector turned onto ±d.
+    let aligned = |k: Vector, p: Vector, d: Vector| {
+        let perpendicular = sub(p, scaled(k, dot(k, p)));
+        let (a, b, c) = (
+            dot(d, perpendicular),
+            dot(d, cross(k, perpendicular)),
+            dot(d, sub(p, perpendicular)),
+        );
+        let amplitude = a.hypot(b);
+        let centre = b.atan2(a);
+        let mut roots = Vec::new();
+        for target in [1.0, -1.0] {
+            let cosine = (target - c) / amplitude;
+            if amplitude > TOLERANCE && cosine.abs() <= 1.0 + 1e-12 {
+                let half = cosine.clamp(-1.0, 1.0).acos();
+                for root in [centre + half, centre - half] {
+                    let wrapped = std::f64::consts::PI
+                        - (std::f64::consts::PI - root).rem_euclid(std::f64::consts::TAU);
+                    if !roots.iter().any(|r: &f64| (r - wrapped).abs() < 1e-9) {
+                        roots.push(wrapped);
+                    }
+                }
+            }
+        }
+        roots.sort_by(f64::total_cmp);
+        roots
+    };
+    // θ3 where the point p of the link after joint 3 and the point c are
+    // farthest and nearest (a double root of the distance subproblem).
+    let stretched = |p: Vector, c: Vector| {
+        let k = lines[2].direction;
+        let q = lines[2].point;
+        let (p, c) = (sub(p, q), sub(c, q));
+        let (p, c) = (sub(p, scaled(k, dot(k, p))), sub(c, scaled(k, dot(k, c))));
+        let centre = dot(k, cross(p, c)).atan2(dot(p, c));
+        let opposite = if centre > 0.0 {
+            centre - std::f64::consts::PI
+        } else {
+            centre + std::f64::consts::PI
+        };
+        let mut roots = vec![centre, opposite];
+        roots.sort_by(f64::total_cmp);
+        roots
+    };
+    match class {
+        Class::ThreeParallel => {
+            let wrist = aligned(lines[4].direction, lines[5].direction, lines[1].direction);
+            let elbow = stretched(lines[3].point, lines[1].point);
+            let centre = meeting_point(&lines[4], &lines[5]);
+            vec![
+                format!("wrist: axis 6 parallel to axes 2-4, θ5 = {}", angles(wrist)),
+                format!(
+                    "elbow: axes 2, 3, 4 in one plane (arm stretched or folded), θ3 = {}",
+                    angles(elbow)
+                ),
+                format!(
+                    "shoulder: the point where axes 5 and 6 meet at distance {:.6} m from axis 1, \
+                     its least (the offset along the parallel axes)",
+                    dot(lines[1].direction, sub(centre, lines[0].point)).abs()
+                ),
+            ]
+        }
+        Class::SphericalWristIntersecting | Class::SphericalWristParallel => {
+            let wrist = aligned(lines[4].direction, lines[5].direction, lines[3].direction);
+            let centre = meeting_point(&lines[3], &lines[4]);
+            let shoulder_point = if class == Class::SphericalWristIntersecting {
+                meeting_point(&lines[0], &lines[1])
+            } else {
+                lines[1].point
+            };
+            let elbow = if lines[2].revolute {
+                format!(
+                    "elbow: the wrist centre, axis 3 and {} in one plane (arm stretched or folded), θ3 = {}",
+                    if class == Class::SphericalWristIntersecting {
+                        "the shoulder point"
+                    } else {
+                        "axis 2"
+                    },
+                    angles(stretched(centre, shoulder_point))
+                )
+            } else {
+                let slide = lines[2].direction;
+                let line = Line {
+                    revolute: false,
+                    direction: slide,
+                    point: centre,
+                };
+                if distance_to_line(&line, shoulder_point) <= TOLERANCE {
+                    format!(
+                        "elbow: the wrist centre at the shoulder point, θ3 = {:.6} m",
+                        dot(slide, sub(shoulder_point, centre))
+                    )
+                } else {
+                    "elbow: none (the slide never takes the wrist centre to the shoulder point)"
+                        .to_string()
+                }
+            };
+            let shoulder = if class == Class::SphericalWristIntersecting {
+                "shoulder: the wrist centre on axis 1".to_string()
+            } else {
+                format!(
+                    "shoulder: the wrist centre at distance {:.6} m from axis 1",
+                    dot(lines[1].direction, sub(centre, lines[0].point)).abs()
+                )
+            };
+            vec![
+                format!("wrist: axes 4 and 6 aligned, θ5 = {}", angles(wrist)),
+                elbow,
+                shoulder,
+            ]
+        }
+    }
+}

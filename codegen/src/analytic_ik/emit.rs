@@ -1,0 +1,172 @@
+//! The `impl AnalyticIk<N>` of a classified chain: its joints and home
+//! pose, the class constants (literals for a chain of numbers, computed at
+//! run time otherwise) and one call of the class's kernel.
+
+use proc_macro2::{Literal, TokenStream};
+use quote::quote;
+
+use crate::expand::{scalar_type, term_tokens, Target};
+use crate::model::{Chain, Motion};
+
+use super::classify::{joint_label, singular_conditions, Class, Line};
+use super::{constants, TOLERANCE};
+
+fn vector_tokens(value: [TokenStream; 3]) -> TokenStream {
+    let [x, y, z] = value;
+    quote!(sg::Vector3::new(#x, #y, #z))
+}
+
+pub(super) fn emit(
+    target: &Target,
+    chain: &Chain,
+    class: Class,
+    lines: &[Line; 6],
+    held: Option<usize>,
+) -> TokenStream {
+    let scalar = scalar_type(chain.scalar);
+    let dof = Literal::usize_unsuffixed(chain.dof());
+    let ident = target.ident;
+    let (impl_generics, type_generics, where_clause) = target.generics.split_for_impl();
+    let constant = |value: f64| term_tokens(chain, &crate::model::Term::Const(value));
+    let joints = chain.joints.iter().map(|joint| match &joint.motion {
+        Motion::Revolute { axis, point } => {
+            let axis = vector_tokens(axis.map(constant));
+            let point = vector_tokens(point.clone().map(|t| term_tokens(chain, &t)));
+            quote!(sg::Joint::revolute(#axis, #point))
+        }
+        Motion::Prismatic { direction } => {
+            let direction = vector_tokens(direction.map(constant));
+            quote!(sg::Joint::prismatic(#direction))
+        }
+        Motion::Helical { .. } => unreachable!("classification rejects helical joints"),
+    });
+    let rotation = chain
+        .home_pose
+        .rotation
+        .iter()
+        .flatten()
+        .map(|v| constant(*v));
+    let translation = vector_tokens(
+        chain
+            .home_pose
+            .translation
+            .clone()
+            .map(|t| term_tokens(chain, &t)),
+    );
+    // The class constants computed at run time (a chain with fields, or
+    // with a held joint).
+    let constants = |joints: TokenStream, home: TokenStream| match class {
+        Class::ThreeParallel => quote!(sg::ThreeParallelConstants::new(&#joints, &#home)),
+        Class::SphericalWristIntersecting => quote!(sg::SphericalWristConstants::new(
+            &#joints,
+            &#home,
+            sg::Shoulder::Intersecting
+        )),
+        Class::SphericalWristParallel => quote!(sg::SphericalWristConstants::new(
+            &#joints,
+            &#home,
+            sg::Shoulder::ParallelElbow
+        )),
+    };
+    let screws = quote! {
+        let joints = [#(#joints),*];
+        let home_pose = sg::Se3::from_parts(sg::Matrix3::new(#(#rotation),*), #translation);
+    };
+    let body = match held {
+        // A chain of numbers: the class constants as literals.
+        None if chain.parameters.is_empty() => {
+            let writer = constants::Writer {
+                constant: &constant,
+            };
+            let home_translation = chain.home_pose.translation.clone().map(|t| t.evaluate(&[]));
+            let constants = match class {
+                Class::ThreeParallel => constants::three_parallel(
+                    &writer,
+                    lines,
+                    &chain.home_pose.rotation,
+                    home_translation,
+                ),
+                Class::SphericalWristIntersecting | Class::SphericalWristParallel => {
+                    constants::spherical_wrist(
+                        &writer,
+                        lines,
+                        &chain.home_pose.rotation,
+                        home_translation,
+                        class == Class::SphericalWristIntersecting,
+                    )
+                }
+            };
+            quote! {
+                ::core::assert!(free.is_empty(), "this chain has no free joint");
+                let constants = #constants;
+                constants.solve(target)
+            }
+        }
+        None => {
+            let constants = constants(quote!(joints), quote!(home_pose));
+            quote! {
+                ::core::assert!(free.is_empty(), "this chain has no free joint");
+                #screws
+                #constants.solve(target)
+            }
+        }
+        Some(index) => {
+            let revolute = matches!(chain.joints[index].motion, Motion::Revolute { .. });
+            let index = Literal::usize_unsuffixed(index);
+            let constants = constants(quote!(reduced), quote!(reduced_home));
+            quote! {
+                ::core::assert!(free.len() == 1, "one value for the free joint");
+                #screws
+                // The six other joints, those after the held one moved by its motion.
+                let (reduced, reduced_home) = sg::holding_joint(&joints, &home_pose, #index, free[0]);
+                #constants.solve_holding(target, ::core::option::Option::Some(sg::HeldJoint::new(#index, free[0], #revolute)))
+            }
+        }
+    };
+    let mut doc =
+        format!(
+        " Closed-form inverse kinematics generated by screwgen. Class{}: {}; up to 8 solutions. \
+         Classified at compile time (parallel and intersecting within {TOLERANCE:e}); {}.",
+        held.map_or_else(String::new, |i| format!(" with joint {} held", joint_label(chain, i))),
+        class.describe(lines),
+        if held.is_none() && chain.parameters.is_empty() {
+            "the class constants computed at compile time, written below as literals, \
+             and solved by the class's straight-line kernel"
+        } else {
+            "the class constants computed at run time (from the struct's fields or the held \
+             joint's value), then solved by the class's straight-line kernel"
+        }
+    );
+    doc.push_str(" Singular where:");
+    for condition in singular_conditions(class, lines) {
+        // The values hold for the constants; with fields they would be those
+        // of the sample values the chain was classified at: words only.
+        let condition = match condition.split_once(", θ") {
+            Some((words, _)) if !chain.parameters.is_empty() => words.to_string(),
+            _ => condition,
+        };
+        let condition = match condition.split_once(" at distance ") {
+            Some((words, _)) if !chain.parameters.is_empty() => {
+                format!("{words} at its offset from axis 1")
+            }
+            _ => condition,
+        };
+        doc.push_str(&format!(" {condition};"));
+    }
+    if held.is_some() {
+        doc.push_str(
+            " (joints numbered in the 6-joint chain left by the held one, values at the held joint = 0)",
+        );
+    }
+    quote! {
+        #[doc = #doc]
+        #[allow(clippy::approx_constant, clippy::excessive_precision)]
+        #[automatically_derived]
+        impl #impl_generics sg::AnalyticIk<#dof> for #ident #type_generics #where_clause {
+            #[inline]
+            fn analytic_ik(&self, target: &sg::Se3<#scalar>, free: &[#scalar]) -> sg::IkSolutions<#scalar, #dof> {
+                #body
+            }
+        }
+    }
+}
