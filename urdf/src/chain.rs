@@ -9,7 +9,9 @@
 //! `continuous` joints are revolute joints without limits; the `lower` and
 //! `upper` of a `revolute` or `prismatic` joint's `<limit>` become its
 //! limits, and every moving joint's `velocity` and `effort` its rate limits.
-//! Joints off the chain (a gripper's fingers, say) are not looked at.
+//! Joints off the chain (a gripper's fingers, say) do not move: the links
+//! behind them are rigid mass at their zero position, merged into the body
+//! of the chain's joint they ride on (see [`UrdfJoint::inertial`](crate::UrdfJoint::inertial)).
 
 use crate::document::{child, parse, read_robot, unsupported, Reader, Robot, Transform, SUPPORTED};
 use crate::error::{Diagnostic, Subject, UrdfError};
@@ -72,6 +74,7 @@ pub fn read_chain(text: &str, base: &str, tip: &str) -> Result<UrdfChain, UrdfEr
 
     let mut frame = Transform::IDENTITY;
     let mut joints = Vec::new();
+    let mut moving = Vec::new();
     for &index in &path {
         let joint = &robot.joints[index];
         let what = format!("joint `{}`", joint.name);
@@ -100,10 +103,19 @@ pub fn read_chain(text: &str, base: &str, tip: &str) -> Result<UrdfChain, UrdfEr
         }
         if let Some(joint) = reader.moving_joint(joint, &frame) {
             joints.push(joint);
+            moving.push((index, frame));
         }
     }
     if !reader.diagnostics.is_empty() {
         return Err(reader.failure());
+    }
+    let bodies = crate::inertial::bodies(&mut reader, &robot, &moving);
+    if !reader.diagnostics.is_empty() {
+        return Err(reader.failure());
+    }
+    for (joint, (inertial, parts)) in joints.iter_mut().zip(bodies) {
+        joint.inertial = inertial;
+        joint.link_inertials = parts;
     }
     if joints.is_empty() {
         return Err(UrdfError::new(vec![Diagnostic::about(

@@ -3,10 +3,10 @@
 //! the order and with the messages of the derive's validation.
 
 use crate::error::{Diagnostic, Position, UrdfError};
-use crate::model::{Pose, UrdfChain, UrdfJoint, UrdfTree};
+use crate::model::{Pose, UrdfChain, UrdfInertial, UrdfJoint, UrdfTree};
 use crate::rules::{
-    finite_problem, joint_label, limits_problem, rotation_problem, snap_constant, snap_rotation,
-    snap_unit_vector, unit_axis, DEFAULT_SNAP,
+    finite_problem, inertia_problem, joint_label, limits_problem, mass_problem, rotation_problem,
+    snap_constant, snap_rotation, snap_unit_vector, unit_axis, DEFAULT_SNAP,
 };
 
 /// How the numbers of a file are checked and snapped: the snapping
@@ -89,6 +89,9 @@ impl Checker {
         if let Some(limits) = joint.limits {
             finite &= self.finite(&label, "limits", &limits, limits_at);
         }
+        for inertial in &joint.link_inertials {
+            finite &= self.inertial(inertial);
+        }
         if !finite {
             return None;
         }
@@ -114,6 +117,23 @@ impl Checker {
                 .map(|limits| limits.map(|x| snap_constant(x, snap))),
             ..joint.clone()
         })
+    }
+
+    /// A link's `<inertial>` (in the base frame), checked: a finite centre
+    /// of mass, a finite mass ≥ 0 and a physical inertia; one problem at
+    /// most, at the `<inertial>`.
+    fn inertial(&mut self, inertial: &UrdfInertial) -> bool {
+        let label = format!("link `{}`: inertial", inertial.link);
+        let problem = finite_problem(&label, "center of mass", &inertial.center_of_mass)
+            .or_else(|| mass_problem(&label, inertial.mass))
+            .or_else(|| inertia_problem(&label, inertial.mass, &inertial.inertia));
+        match problem {
+            Some(message) => {
+                self.problem(inertial.position.as_ref(), message);
+                false
+            }
+            None => true,
+        }
     }
 
     /// A pose (`what`: how messages name it), checked (finite, a proper
@@ -150,8 +170,11 @@ impl Checker {
 impl UrdfChain {
     /// The chain checked and snapped with `rules`, as the derive does: every
     /// number finite, each axis a unit vector (or normalized), limits
-    /// ordered, g0 a proper rotation; then axes, points, limits and g0
-    /// snapped. Velocity and effort limits are kept as read.
+    /// ordered, g0 a proper rotation, every `<inertial>` that counts
+    /// physical ([`mass_problem`](crate::rules::mass_problem),
+    /// [`inertia_problem`](crate::rules::inertia_problem)); then axes,
+    /// points, limits and g0 snapped. Velocity and effort limits and the
+    /// inertials are kept as read.
     ///
     /// # Errors
     ///

@@ -25,7 +25,7 @@ impl Transform {
         translation: [0.0; 3],
     };
 
-    fn rotate(&self, v: [f64; 3]) -> [f64; 3] {
+    pub(crate) fn rotate(&self, v: [f64; 3]) -> [f64; 3] {
         let r = &self.rotation;
         [0, 1, 2].map(|i| r[i][0] * v[0] + r[i][1] * v[1] + r[i][2] * v[2])
     }
@@ -48,7 +48,7 @@ impl Transform {
     }
 
     /// Trans(xyz) Rot(rpy), with Rot(rpy) = R_z(yaw) R_y(pitch) R_x(roll).
-    fn from_xyz_rpy(xyz: [f64; 3], [roll, pitch, yaw]: [f64; 3]) -> Transform {
+    pub(crate) fn from_xyz_rpy(xyz: [f64; 3], [roll, pitch, yaw]: [f64; 3]) -> Transform {
         let (sr, cr) = roll.sin_cos();
         let (sp, cp) = pitch.sin_cos();
         let (sy, cy) = yaw.sin_cos();
@@ -307,6 +307,9 @@ impl<'a, 'input> Reader<'a, 'input> {
             position: Some(self.at(joint.node.range())),
             axis_position: axis_node.map(|n| self.at(n.range())),
             limits_position: position_limit.map(|n| self.at(n.range())),
+            // Filled in by `inertial::bodies` once the chain or tree is known.
+            inertial: crate::model::UrdfInertial::massless(joint.child),
+            link_inertials: Vec::new(),
         })
     }
 }

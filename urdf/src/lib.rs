@@ -15,8 +15,10 @@
 //!
 //! Each moving joint ([`UrdfJoint`]) has its name, type, axis ω (or
 //! direction v) and a point q on it in the base frame, its position limits
-//! and its `velocity` and `effort` limits. Fixed joints are folded into the
-//! poses after them. [`rules`] holds the numeric rules and the snapping the
+//! and its `velocity` and `effort` limits, and the body it moves
+//! ([`UrdfInertial`]: its child link and everything rigidly attached behind
+//! it, merged, in the base frame at θ = 0; a link without `<inertial>` is
+//! massless). Fixed joints are folded into the poses after them. [`rules`] holds the numeric rules and the snapping the
 //! front ends apply (a unit axis, a proper rotation, ordered limits; numbers
 //! within 1e−9 of 0 or ±1 snapped), and [`UrdfChain::checked`] and
 //! [`UrdfTree::checked`] apply them all.
@@ -58,6 +60,7 @@ mod chain;
 mod check;
 mod document;
 mod error;
+mod inertial;
 mod model;
 pub mod rules;
 mod tree;
@@ -67,7 +70,8 @@ pub use check::Rules;
 pub use document::{leaf_links, links, links_hint, root_links};
 pub use error::{Diagnostic, Position, Subject, UrdfError};
 pub use model::{
-    JointKind, Pose, UrdfChain, UrdfFrame, UrdfJoint, UrdfMimic, UrdfTree, UrdfTreeJoint,
+    JointKind, Pose, UrdfChain, UrdfFrame, UrdfInertial, UrdfJoint, UrdfMimic, UrdfTree,
+    UrdfTreeJoint,
 };
 pub use tree::read_tree;
 

@@ -122,6 +122,140 @@ pub struct UrdfJoint {
     pub axis_position: Option<Position>,
     /// Where its `<limit>` is written.
     pub limits_position: Option<Position>,
+    /// The body the joint moves, merged: its child link and every link
+    /// rigidly attached behind it (through fixed joints, and through moving
+    /// joints that are not on the chain or tree, held at θ = 0), by the
+    /// parallel-axis theorem, in the base frame at θ = 0. Massless (all
+    /// zeros) when none of them has an `<inertial>`.
+    pub inertial: UrdfInertial,
+    /// The `<inertial>`s merged into [`inertial`](Self::inertial), each as
+    /// written but in the base frame at θ = 0, in the order the links are
+    /// reached (the joint's child link first): what the rules check, each at
+    /// the place it is written.
+    pub link_inertials: Vec<UrdfInertial>,
+}
+
+/// The mass properties of a rigid body in the base frame at θ = 0: the
+/// `<inertial>` of a link (its `<origin>`, `<mass value>` and `<inertia
+/// ixx ixy ixz iyy iyz izz>` turned into the base frame), or the merged
+/// body a joint moves ([`UrdfJoint::inertial`]).
+///
+/// - `mass` m (kg);
+/// - `center_of_mass` c (m), in the base frame;
+/// - `inertia` I_c (kg·m²) about the centre of mass, base-frame axes, by
+///   rows: R I Rᵀ of the file's inertia, R the rotation of the
+///   `<inertial>`'s frame in the base frame.
+///
+/// A link without `<inertial>` is massless: it contributes nothing.
+/// [`UrdfChain::checked`] applies the rules
+/// ([`rules::mass_problem`](crate::rules::mass_problem),
+/// [`rules::inertia_problem`](crate::rules::inertia_problem)) to every
+/// `<inertial>` that counts.
+///
+/// # Example
+///
+/// ```
+/// use screwgen_urdf::read_chain;
+///
+/// let urdf = r#"<robot name="r"><link name="a"/>
+///   <link name="b"><inertial><origin xyz="0.5 0 0"/><mass value="2"/>
+///     <inertia ixx="0.1" ixy="0" ixz="0" iyy="0.2" iyz="0" izz="0.25"/></inertial></link>
+///   <joint name="j" type="continuous"><parent link="a"/><child link="b"/>
+///     <origin xyz="0 0 1"/></joint></robot>"#;
+/// let body = &read_chain(urdf, "a", "b").unwrap().joints[0].inertial;
+/// assert_eq!(body.mass, 2.0);
+/// assert_eq!(body.center_of_mass, [0.5, 0.0, 1.0]);
+/// assert_eq!(body.inertia[2][2], 0.25);
+/// assert_eq!(body.link, "b");
+/// assert_eq!(body.position.as_ref().unwrap().line, 2);
+/// ```
+#[derive(Clone, Debug, PartialEq)]
+pub struct UrdfInertial {
+    /// The link whose `<inertial>` it is; for a merged body, the joint's
+    /// child link.
+    pub link: String,
+    /// m, in kg.
+    pub mass: f64,
+    /// c, in the base frame at θ = 0.
+    pub center_of_mass: [f64; 3],
+    /// I_c about c, base-frame axes, by rows.
+    pub inertia: [[f64; 3]; 3],
+    /// Where the `<inertial>` is written; for a merged body, the first one
+    /// merged (`None`: no link of the body has one).
+    pub position: Option<Position>,
+}
+
+impl UrdfInertial {
+    /// No mass (all zeros) for link `link`, at no place of the file.
+    ///
+    /// # Example
+    ///
+    /// ```
+    /// use screwgen_urdf::UrdfInertial;
+    ///
+    /// let nothing = UrdfInertial::massless("tool");
+    /// assert_eq!((nothing.mass, nothing.inertia), (0.0, [[0.0; 3]; 3]));
+    /// ```
+    pub fn massless(link: &str) -> Self {
+        UrdfInertial {
+            link: link.to_string(),
+            mass: 0.0,
+            center_of_mass: [0.0; 3],
+            inertia: [[0.0; 3]; 3],
+            position: None,
+        }
+    }
+
+    /// The rigid union of `self` and `other` (both in the same frame): the
+    /// masses added, the centre of mass their weighted mean, and the
+    /// inertia about it by the parallel-axis theorem,
+    /// I = Σ_k [I_k + m_k (‖d_k‖² 1 − d_k d_kᵀ)], d_k = c_k − c.
+    /// A massless sum keeps the centre of mass of `self`. The name and
+    /// position are those of `self` (or of `other` if `self` has none).
+    ///
+    /// # Example
+    ///
+    /// ```
+    /// use screwgen_urdf::UrdfInertial;
+    ///
+    /// let point = |x: f64| UrdfInertial {
+    ///     mass: 1.0,
+    ///     center_of_mass: [x, 0.0, 0.0],
+    ///     ..UrdfInertial::massless("p")
+    /// };
+    /// // Two unit masses at x = ±1: 2 kg at 0, I_yy = I_zz = 2.
+    /// let both = point(-1.0).merged(&point(1.0));
+    /// assert_eq!((both.mass, both.center_of_mass), (2.0, [0.0; 3]));
+    /// assert_eq!(both.inertia, [[0.0, 0.0, 0.0], [0.0, 2.0, 0.0], [0.0, 0.0, 2.0]]);
+    /// ```
+    pub fn merged(&self, other: &UrdfInertial) -> UrdfInertial {
+        let mass = self.mass + other.mass;
+        let center_of_mass = if mass > 0.0 {
+            [0, 1, 2].map(|i| {
+                (self.mass * self.center_of_mass[i] + other.mass * other.center_of_mass[i]) / mass
+            })
+        } else {
+            self.center_of_mass
+        };
+        let mut inertia = [[0.0; 3]; 3];
+        for body in [self, other] {
+            let d = [0, 1, 2].map(|i| body.center_of_mass[i] - center_of_mass[i]);
+            let squared: f64 = d.iter().map(|x| x * x).sum();
+            for (i, row) in inertia.iter_mut().enumerate() {
+                for (j, entry) in row.iter_mut().enumerate() {
+                    let identity = if i == j { squared } else { 0.0 };
+                    *entry += body.inertia[i][j] + body.mass * (identity - d[i] * d[j]);
+                }
+            }
+        }
+        UrdfInertial {
+            link: self.link.clone(),
+            mass,
+            center_of_mass,
+            inertia,
+            position: self.position.clone().or_else(|| other.position.clone()),
+        }
+    }
 }
 
 /// The serial chain of a URDF from a base link to a tip link: its moving

@@ -4,7 +4,8 @@
 //!
 //! The rules: an axis is a unit vector ([`unit_axis`]); a rotation is
 //! orthonormal with determinant +1 ([`rotation_problem`]); limits are
-//! ordered ([`limits_problem`]). The snapping, with [`DEFAULT_SNAP`]: a
+//! ordered ([`limits_problem`]); a body's mass is finite and ≥ 0
+//! ([`mass_problem`]) and its inertia is physical ([`inertia_problem`]). The snapping, with [`DEFAULT_SNAP`]: a
 //! constant within the threshold of 0 is 0 ([`snap_constant`]); an axis with
 //! one component left and near ±1 is exactly that axis ([`snap_unit_vector`]);
 //! the same for a rotation's entries ([`snap_rotation`]). A URDF that writes
@@ -201,6 +202,191 @@ pub fn limits_problem(label: &str, lower: f64, upper: f64) -> Option<String> {
             "{label}: limits must be `[lower, upper]` with lower ≤ upper, found [{lower}, {upper}]"
         )
     })
+}
+
+/// The relative tolerance of the inertia rules ([`inertia_problem`]):
+/// asymmetry, a negative principal moment or a broken triangle inequality
+/// smaller than this times the trace (the sum of the principal moments) is
+/// rounding, not a mistake. Inertias exported from CAD with six
+/// significant digits pass; a swapped or mistyped moment does not.
+///
+/// # Example
+///
+/// ```
+/// use screwgen_urdf::rules::{inertia_problem, INERTIA_TOLERANCE};
+///
+/// // A thin disc: I_xx + I_yy = I_zz exactly, written with a rounding error.
+/// let disc = [[0.25, 0.0, 0.0], [0.0, 0.25, 0.0], [0.0, 0.0, 0.5 + 1e-7]];
+/// assert_eq!(inertia_problem("link `disc`", 1.0, &disc), None);
+/// assert!(INERTIA_TOLERANCE <= 1e-6);
+/// ```
+pub const INERTIA_TOLERANCE: f64 = 1e-6;
+
+/// A body's mass must be finite and not negative (0 is a massless body).
+/// `None` when it is, else the message for the body `label`.
+///
+/// # Example
+///
+/// ```
+/// use screwgen_urdf::rules::mass_problem;
+///
+/// assert_eq!(mass_problem("link `arm`: inertial", 2.5), None);
+/// assert_eq!(mass_problem("link `arm`: inertial", 0.0), None);
+/// assert_eq!(
+///     mass_problem("link `arm`: inertial", -1.0).unwrap(),
+///     "link `arm`: inertial: mass must be ≥ 0 kg, found -1"
+/// );
+/// assert_eq!(
+///     mass_problem("link `arm`: inertial", f64::NAN).unwrap(),
+///     "link `arm`: inertial: mass must be finite, found NaN"
+/// );
+/// ```
+pub fn mass_problem(label: &str, mass: f64) -> Option<String> {
+    if !mass.is_finite() {
+        Some(format!("{label}: mass must be finite, found {mass}"))
+    } else if mass < 0.0 {
+        Some(format!("{label}: mass must be ≥ 0 kg, found {mass}"))
+    } else {
+        None
+    }
+}
+
+/// A rotational inertia I (about the centre of mass, by rows, kg·m²) of a
+/// body of `mass` must be what some rigid body has: finite, symmetric,
+/// positive semi-definite, obeying the triangle inequality on its principal
+/// moments I₁ ≤ I₂ ≤ I₃: I₁ + I₂ ≥ I₃ (mass is never farther from one axis
+/// than from the two others together), and zero on a massless body. Each
+/// within [`INERTIA_TOLERANCE`] of the trace. `None` when it is, else the
+/// first thing wrong, for the body `label`. The rules do not depend on the
+/// axes the inertia is written in (a rotation keeps the principal moments).
+///
+/// # Example
+///
+/// ```
+/// use screwgen_urdf::rules::inertia_problem;
+///
+/// let rod = [[1.0 / 12.0, 0.0, 0.0], [0.0, 1.0 / 12.0, 0.0], [0.0, 0.0, 0.0]];
+/// assert_eq!(inertia_problem("link `rod`: inertial", 1.0, &rod), None);
+/// let broken = [[0.1, 0.0, 0.0], [0.0, 0.1, 0.0], [0.0, 0.0, 0.3]];
+/// assert_eq!(
+///     inertia_problem("link `arm`: inertial", 1.0, &broken).unwrap(),
+///     "link `arm`: inertial: inertia breaks the triangle inequality: its principal moments \
+///      0.1 + 0.1 < 0.3 (no rigid body has them; is a moment mistyped?)"
+/// );
+/// let massless = [[0.1, 0.0, 0.0], [0.0, 0.1, 0.0], [0.0, 0.0, 0.1]];
+/// assert_eq!(
+///     inertia_problem("link `arm`: inertial", 0.0, &massless).unwrap(),
+///     "link `arm`: inertial: a massless body (mass 0) has no inertia, found one with \
+///      principal moments [0.1, 0.1, 0.1]"
+/// );
+/// ```
+pub fn inertia_problem(label: &str, mass: f64, inertia: &[[f64; 3]; 3]) -> Option<String> {
+    if let Some(message) = finite_problem(label, "inertia", inertia.as_flattened()) {
+        return Some(message);
+    }
+    let largest = inertia
+        .as_flattened()
+        .iter()
+        .fold(0.0_f64, |m, x| m.max(x.abs()));
+    for (i, j) in [(0, 1), (0, 2), (1, 2)] {
+        let (a, b) = (inertia[i][j], inertia[j][i]);
+        if (a - b).abs() > INERTIA_TOLERANCE * largest {
+            let axes = ["x", "y", "z"];
+            return Some(format!(
+                "{label}: inertia must be symmetric, found I_{0}{1} = {a} but I_{1}{0} = {b}",
+                axes[i], axes[j]
+            ));
+        }
+    }
+    let moments = principal_moments(inertia);
+    let [i1, i2, i3] = moments;
+    let shown = moments.map(|x| format!("{}", round_for_message(x)));
+    if mass == 0.0 && largest > 0.0 {
+        return Some(format!(
+            "{label}: a massless body (mass 0) has no inertia, found one with principal moments \
+             [{}]",
+            shown.join(", ")
+        ));
+    }
+    let scale = INERTIA_TOLERANCE * (i1.abs() + i2.abs() + i3.abs());
+    if i1 < -scale {
+        return Some(format!(
+            "{label}: inertia must be positive semi-definite, found the principal moments [{}]",
+            shown.join(", ")
+        ));
+    }
+    if i1 + i2 < i3 - scale {
+        return Some(format!(
+            "{label}: inertia breaks the triangle inequality: its principal moments {} + {} < {} \
+             (no rigid body has them; is a moment mistyped?)",
+            shown[0], shown[1], shown[2]
+        ));
+    }
+    None
+}
+
+/// The principal moments of a symmetric 3 × 3 inertia (its eigenvalues),
+/// smallest first; only the upper triangle is read.
+///
+/// # Example
+///
+/// ```
+/// use screwgen_urdf::rules::principal_moments;
+///
+/// // Rotated by 45° about z: diag(1, 3, 2).
+/// let i = [[2.0, 1.0, 0.0], [1.0, 2.0, 0.0], [0.0, 0.0, 2.0]];
+/// let [a, b, c] = principal_moments(&i);
+/// assert!((a - 1.0).abs() < 1e-12 && (b - 2.0).abs() < 1e-12 && (c - 3.0).abs() < 1e-12);
+/// ```
+pub fn principal_moments(inertia: &[[f64; 3]; 3]) -> [f64; 3] {
+    // Cyclic Jacobi rotations on the symmetric matrix: a few sweeps reach
+    // machine precision for 3 × 3.
+    let mut a = [
+        [inertia[0][0], inertia[0][1], inertia[0][2]],
+        [inertia[0][1], inertia[1][1], inertia[1][2]],
+        [inertia[0][2], inertia[1][2], inertia[2][2]],
+    ];
+    for _ in 0..32 {
+        let off = a[0][1].abs() + a[0][2].abs() + a[1][2].abs();
+        let diagonal = a[0][0].abs() + a[1][1].abs() + a[2][2].abs();
+        if off <= f64::EPSILON * f64::EPSILON * diagonal || off == 0.0 {
+            break;
+        }
+        for (p, q) in [(0, 1), (0, 2), (1, 2)] {
+            if a[p][q] == 0.0 {
+                continue;
+            }
+            // The rotation in the (p, q) plane that zeroes a[p][q].
+            let theta = (a[q][q] - a[p][p]) / (2.0 * a[p][q]);
+            let t = theta.signum() / (theta.abs() + (theta * theta + 1.0).sqrt());
+            let c = 1.0 / (t * t + 1.0).sqrt();
+            let s = t * c;
+            let mut rotated = a;
+            for k in 0..3 {
+                rotated[k][p] = c * a[k][p] - s * a[k][q];
+                rotated[k][q] = s * a[k][p] + c * a[k][q];
+            }
+            let columns = rotated;
+            for k in 0..3 {
+                rotated[p][k] = c * columns[p][k] - s * columns[q][k];
+                rotated[q][k] = s * columns[p][k] + c * columns[q][k];
+            }
+            a = rotated;
+        }
+    }
+    let mut moments = [a[0][0], a[1][1], a[2][2]];
+    moments.sort_by(f64::total_cmp);
+    moments
+}
+
+/// `x` with at most 6 significant digits, for messages.
+fn round_for_message(x: f64) -> f64 {
+    if x == 0.0 || !x.is_finite() {
+        return x;
+    }
+    let digits = 5 - x.abs().log10().floor() as i32;
+    let scale = 10f64.powi(digits);
+    (x * scale).round() / scale
 }
 
 /// 0 when `value` is within `snap` of 0, else `value`.

@@ -95,6 +95,7 @@ pub fn read_tree(text: &str, base: &str, frames: &[&str]) -> Result<UrdfTree, Ur
         moving_parent: HashMap::from([(base, None)]),
         output_index: vec![None; robot.joints.len()],
         joints: Vec::new(),
+        moving: Vec::new(),
     };
     for &index in &order {
         builder.joint(index);
@@ -103,14 +104,23 @@ pub fn read_tree(text: &str, base: &str, frames: &[&str]) -> Result<UrdfTree, Ur
         builder.mimic(index);
     }
     let Builder {
-        reader,
+        mut reader,
         link_pose,
         moving_parent,
-        joints,
+        mut joints,
+        moving,
         ..
     } = builder;
     if !reader.diagnostics.is_empty() {
         return Err(reader.failure());
+    }
+    let bodies = crate::inertial::bodies(&mut reader, &robot, &moving);
+    if !reader.diagnostics.is_empty() {
+        return Err(reader.failure());
+    }
+    for (tree_joint, (inertial, parts)) in joints.iter_mut().zip(bodies) {
+        tree_joint.joint.inertial = inertial;
+        tree_joint.joint.link_inertials = parts;
     }
     if joints.is_empty() {
         return Err(UrdfError::new(vec![Diagnostic::about(
@@ -225,6 +235,8 @@ struct Builder<'r, 'a, 'input> {
     /// The index in `joints` of each URDF joint that moves.
     output_index: Vec<Option<usize>>,
     joints: Vec<UrdfTreeJoint>,
+    /// The URDF index of each joint of `joints` and its child link's pose.
+    moving: Vec<(usize, Transform)>,
 }
 
 impl<'a, 'input> Builder<'_, 'a, 'input> {
@@ -252,6 +264,7 @@ impl<'a, 'input> Builder<'_, 'a, 'input> {
         }
         if let Some(moving) = self.reader.moving_joint(joint, &frame) {
             self.output_index[index] = Some(self.joints.len());
+            self.moving.push((index, frame));
             self.moving_parent
                 .insert(joint.child, Some(self.joints.len()));
             self.joints.push(UrdfTreeJoint {
