@@ -55,6 +55,9 @@
 //! ```
 #![cfg_attr(not(feature = "std"), no_std)]
 #![warn(missing_docs)]
+// Nested `if let`s, as in the workspace's edition-2021 crates (this crate is
+// 2024 for its merged doctests, where clippy would ask for let chains).
+#![allow(clippy::collapsible_if)]
 
 #[cfg(not(any(feature = "std", feature = "libm")))]
 compile_error!(

@@ -387,15 +387,16 @@ impl<C: LaneChain<N> + ?Sized, const N: usize> Job<N> for ChainJacobians<'_, C> 
     type Output = SMatrix<f64, 6, N>;
     #[inline(always)]
     unsafe fn run<T: BatchLanes>(&self, chunk: &[[f64; N]], outputs: &mut [SMatrix<f64, 6, N>]) {
+        // SAFETY: the caller's CPU runs `T`'s instructions.
+        let lanes = self
+            .0
+            .spatial_jacobian_lanes(&unsafe { pack::<T, N>(chunk) });
+        // SAFETY: the caller's CPU runs `T`'s instructions.
         unsafe {
-            // SAFETY: the caller's CPU runs `T`'s instructions.
-            let lanes = self
-                .0
-                .spatial_jacobian_lanes(&unsafe { pack::<T, N>(chunk) });
             unpack(lanes.as_slice(), outputs, |jacobian| {
                 jacobian.as_mut_slice()
-            });
-        }
+            })
+        };
     }
 }
 
@@ -428,16 +429,17 @@ impl<R: LaneTree<N, F> + ?Sized, const N: usize, const F: usize> Job<N>
         chunk: &[[f64; N]],
         outputs: &mut [[SMatrix<f64, 6, N>; F]],
     ) {
-        unsafe {
+        // SAFETY: the caller's CPU runs `T`'s instructions.
+        let lanes = self
+            .0
+            .frame_spatial_jacobians_lanes(&unsafe { pack::<T, N>(chunk) });
+        for (frame, jacobian) in lanes.iter().enumerate() {
             // SAFETY: the caller's CPU runs `T`'s instructions.
-            let lanes = self
-                .0
-                .frame_spatial_jacobians_lanes(&unsafe { pack::<T, N>(chunk) });
-            for (frame, jacobian) in lanes.iter().enumerate() {
+            unsafe {
                 unpack(jacobian.as_slice(), outputs, |all| {
                     all[frame].as_mut_slice()
-                });
-            }
+                })
+            };
         }
     }
 }
