@@ -40,6 +40,9 @@ pub const NORMALIZE_AXES: &str = "normalize_axes";
 /// `analytic_ik` or `analytic_ik(free = ["joint", ..])`: generate the
 /// closed-form inverse kinematics (`impl AnalyticIk`).
 pub const ANALYTIC_IK: &str = "analytic_ik";
+/// `dynamics`: generate the rigid-body dynamics (`impl Dynamics`) from the
+/// joints' inertials.
+pub const DYNAMICS: &str = "dynamics";
 /// `free = ["joint", ..]` inside `analytic_ik(..)`: the joints held at given values.
 pub const FREE: &str = "free";
 
@@ -59,6 +62,15 @@ pub const LIMITS: &str = "limits";
 pub const VELOCITY_LIMIT: &str = "velocity_limit";
 /// A joint's largest |τ| (N·m, or N): `effort_limit = e`.
 pub const EFFORT_LIMIT: &str = "effort_limit";
+/// The mass m (kg) of the body a joint moves: `mass = m`.
+pub const MASS: &str = "mass";
+/// Its centre of mass c (m), base frame at θ = 0: `com = [x, y, z]`.
+pub const COM: &str = "com";
+/// Its inertia about the centre of mass (kg·m²), base-frame axes at θ = 0, by
+/// rows: `inertia = [[ixx, ixy, ixz], [ixy, iyy, iyz], [ixz, iyz, izz]]`.
+pub const INERTIA: &str = "inertia";
+/// The reflected rotor inertia added to M's diagonal: `armature = a`.
+pub const ARMATURE: &str = "armature";
 /// The rotation of g0, by rows.
 pub const ROTATION: &str = "rotation";
 /// The translation of g0.
@@ -80,6 +92,7 @@ pub const CHAIN_ITEMS: &[&str] = &[
     FRAMES,
     FILE,
     ANALYTIC_IK,
+    DYNAMICS,
 ];
 /// The items that name a file describing the chain.
 pub const FILE_ITEMS: &[&str] = &[URDF, BASE, TIP, FRAMES, FILE];
@@ -89,7 +102,16 @@ pub const G0_KEYS: &[&str] = &[ROTATION, TRANSLATION];
 pub const SCALARS: &[&str] = &["f64", "f32"];
 
 /// The optional keys of every joint kind.
-const OPTIONAL_JOINT_KEYS: &[&str] = &[NAME, LIMITS, VELOCITY_LIMIT, EFFORT_LIMIT];
+const OPTIONAL_JOINT_KEYS: &[&str] = &[
+    NAME,
+    LIMITS,
+    VELOCITY_LIMIT,
+    EFFORT_LIMIT,
+    MASS,
+    COM,
+    INERTIA,
+    ARMATURE,
+];
 
 /// The keys of each joint kind: required first, then optional.
 pub fn joint_keys(kind: &str) -> (&'static [&'static str], &'static [&'static str]) {
@@ -111,6 +133,10 @@ pub fn synonym(found: &str) -> Option<&'static str> {
         "limit" | "range" | "bounds" => Some(LIMITS),
         "velocity" | "max_velocity" | "speed_limit" => Some(VELOCITY_LIMIT),
         "effort" | "max_effort" | "torque_limit" | "force_limit" => Some(EFFORT_LIMIT),
+        "m" | "weight" => Some(MASS),
+        "center_of_mass" | "centre_of_mass" | "cog" => Some(COM),
+        "inertia_tensor" | "i" => Some(INERTIA),
+        "rotor_inertia" | "reflected_inertia" => Some(ARMATURE),
         _ => None,
     }
 }
@@ -126,6 +152,10 @@ pub fn describe(key: &str) -> &'static str {
         LIMITS => "joint's limits",
         VELOCITY_LIMIT => "joint's velocity limit",
         EFFORT_LIMIT => "joint's effort limit",
+        MASS => "mass of the body the joint moves",
+        COM => "centre of mass of the body the joint moves",
+        INERTIA => "inertia about the centre of mass",
+        ARMATURE => "armature (reflected rotor inertia)",
         _ => "key",
     }
 }

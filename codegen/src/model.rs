@@ -114,6 +114,48 @@ pub struct Joint {
     pub velocity_limit: Option<Term>,
     /// The largest |τ| (N·m, or N), if given; positive.
     pub effort_limit: Option<Term>,
+    /// The rigid body the joint moves and its armature (massless unless given).
+    pub body: Body,
+}
+
+/// The mass properties of the rigid body a joint moves (every link fixed
+/// behind it merged), all in the base frame at θ = 0, and the joint's
+/// armature.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Body {
+    /// m (kg), m ≥ 0.
+    pub mass: Term,
+    /// c (m), the centre of mass.
+    pub center_of_mass: TermVector,
+    /// I_c (kg·m²), the inertia about the centre of mass, by rows; symmetric
+    /// positive semi-definite.
+    pub inertia: [TermVector; 3],
+    /// a (kg·m², or kg): the reflected rotor inertia added to M's diagonal.
+    pub armature: Term,
+}
+
+impl Body {
+    /// No mass, no armature.
+    pub fn massless() -> Self {
+        Body {
+            mass: Term::Const(0.0),
+            center_of_mass: zero_vector(),
+            inertia: [zero_vector(), zero_vector(), zero_vector()],
+            armature: Term::Const(0.0),
+        }
+    }
+
+    /// Whether the body is constant zero: no mass, inertia or armature.
+    pub fn is_massless(&self) -> bool {
+        let zero = |t: &Term| t.constant() == Some(0.0);
+        zero(&self.mass) && zero(&self.armature) && self.inertia.iter().flatten().all(zero)
+    }
+}
+
+impl Default for Body {
+    fn default() -> Self {
+        Self::massless()
+    }
 }
 
 /// The tool pose at the zero configuration, g0 = (R0, p0).

@@ -68,6 +68,14 @@ pub struct RawJoint {
     pub effort_limit: Option<KeyValue<Expr>>,
     /// `parent = ".."`: the joint it is mounted on, in a tree.
     pub parent: Option<KeyValue<LitStr>>,
+    /// `mass = m`: of the body the joint moves.
+    pub mass: Option<KeyValue<Expr>>,
+    /// `com = [x, y, z]`: its centre of mass.
+    pub com: Option<KeyValue<Expr>>,
+    /// `inertia = [[..], [..], [..]]`: its inertia about the centre of mass.
+    pub inertia: Option<KeyValue<Expr>>,
+    /// `armature = a`: the reflected rotor inertia.
+    pub armature: Option<KeyValue<Expr>>,
     /// Whether a key was reported as unknown (so a missing key would be a follow-on error).
     pub has_unknown_keys: bool,
 }
@@ -127,6 +135,8 @@ pub struct RawChain {
     pub file: Option<KeyValue<Expr>>,
     /// `analytic_ik` or `analytic_ik(free = [..])`.
     pub analytic_ik: Option<RawAnalyticIk>,
+    /// `dynamics`: generate `impl Dynamics`.
+    pub dynamics: Option<syn::Ident>,
 }
 
 /// `analytic_ik` as written.
@@ -257,7 +267,7 @@ fn parse_item(ctxt: &Ctxt, chain: &mut RawChain, meta: ParseNestedMeta) -> syn::
                 }
             }
         }
-        attr::NORMALIZE_AXES => {
+        attr::NORMALIZE_AXES | attr::DYNAMICS => {
             if meta.input.peek(syn::Token![=]) || meta.input.peek(syn::token::Paren) {
                 ctxt.error_spanned_by(
                     &ident,
@@ -265,10 +275,14 @@ fn parse_item(ctxt: &Ctxt, chain: &mut RawChain, meta: ParseNestedMeta) -> syn::
                 );
                 return skip(&meta);
             }
-            if chain.normalize_axes.is_some() {
+            let slot = match name.as_str() {
+                attr::DYNAMICS => &mut chain.dynamics,
+                _ => &mut chain.normalize_axes,
+            };
+            if slot.is_some() {
                 ctxt.error_spanned_by(&ident, format!("duplicate `{name}`"));
             } else {
-                chain.normalize_axes = Some(ident);
+                *slot = Some(ident);
             }
         }
         attr::ANALYTIC_IK => {
@@ -329,6 +343,10 @@ fn parse_joint(
         velocity_limit: None,
         effort_limit: None,
         parent: None,
+        mass: None,
+        com: None,
+        inertia: None,
+        armature: None,
         has_unknown_keys: false,
     };
     let (required, optional) = attr::joint_keys(kind.keyword());
@@ -386,6 +404,10 @@ fn parse_joint(
                     attr::PITCH => &mut joint.pitch,
                     attr::VELOCITY_LIMIT => &mut joint.velocity_limit,
                     attr::EFFORT_LIMIT => &mut joint.effort_limit,
+                    attr::MASS => &mut joint.mass,
+                    attr::COM => &mut joint.com,
+                    attr::INERTIA => &mut joint.inertia,
+                    attr::ARMATURE => &mut joint.armature,
                     _ => &mut joint.limits,
                 };
                 set_once(ctxt, slot, key, value);

@@ -13,6 +13,7 @@ use crate::ctxt::Ctxt;
 use crate::model::{Chain, HomePose, Joint, Motion, Parameter, ScalarType, Term, TermVector};
 use crate::parse::{JointKind, KeyValue, RawChain, RawHomePose, RawJoint};
 
+pub mod dynamics;
 pub mod file;
 pub mod tree;
 
@@ -60,13 +61,15 @@ pub fn validate(
     if ctxt.has_errors() {
         return None;
     }
-    Some(Chain {
+    let chain = Chain {
         scalar: validator.scalar,
         joints: joints.into_iter().collect::<Option<Vec<_>>>()?,
         home_pose: home_pose?,
         parameters: validator.parameters,
         snap: validator.snap,
-    })
+    };
+    dynamics::check_has_mass(ctxt, raw, &chain);
+    Some(chain)
 }
 
 /// A chain needs at least one joint: with none there is no Jacobian to generate.
@@ -205,6 +208,8 @@ impl Validator<'_, '_> {
                 complete &= bound.is_some();
                 bound
             });
+        let body = self.body(&label, joint);
+        complete &= body.is_some();
         let motion = match joint.kind {
             JointKind::Revolute => Motion::Revolute {
                 axis: axis?,
@@ -225,6 +230,7 @@ impl Validator<'_, '_> {
             limits,
             velocity_limit,
             effort_limit,
+            body: body.unwrap_or_default(),
         })
     }
 

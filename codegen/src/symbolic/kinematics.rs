@@ -181,7 +181,7 @@ pub(super) struct Lowering {
 }
 
 impl Lowering {
-    fn new(graph: &mut Graph, chain: &Chain) -> Self {
+    pub(super) fn new(graph: &mut Graph, chain: &Chain) -> Self {
         Self::with(graph, chain.parameters.len(), chain.snap)
     }
 
@@ -436,7 +436,11 @@ pub fn lower_term(graph: &mut Graph, parameters: &[NodeId], term: &Term) -> Node
     }
 }
 
-fn joint_nodes(graph: &mut Graph, chain: &Chain, parameters: &[NodeId]) -> Vec<JointNodes> {
+pub(super) fn joint_nodes(
+    graph: &mut Graph,
+    chain: &Chain,
+    parameters: &[NodeId],
+) -> Vec<JointNodes> {
     let mut previous_anchor = zero_vector();
     let mut joints = Vec::with_capacity(chain.dof());
     for (index, joint) in chain.joints.iter().enumerate() {

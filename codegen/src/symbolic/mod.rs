@@ -5,6 +5,7 @@
 //! over that algebra; [`derivatives`] their time derivatives and Hessians.
 
 pub mod derivatives;
+pub mod dynamics;
 pub mod graph;
 pub mod kinematics;
 pub mod lie;
@@ -13,6 +14,7 @@ pub mod tree;
 pub use derivatives::{
     column_nodes, Derivatives, Hessians, BODY_ROUTES, FIRST_RATE, MAX_HESSIAN_JOINTS,
 };
+pub use dynamics::{input_slot, Dynamics, InputSlot};
 pub use graph::{Graph, Node, NodeId, OpCount};
 pub use kinematics::{BodyJacobianRoute, Kinematics, PoseRoute};
 pub use tree::{MimicAngle, TreeKinematics};

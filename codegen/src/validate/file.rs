@@ -251,6 +251,7 @@ impl FileValidator {
             limits: joint.limits.map(|limits| limits.map(|x| self.constant(x))),
             velocity_limit: joint.velocity_limit.map(Term::Const),
             effort_limit: joint.effort_limit.map(Term::Const),
+            body: crate::model::Body::massless(),
         })
     }
 
