@@ -11,7 +11,7 @@ use proc_macro2::{Ident, Literal, Span, TokenStream};
 use quote::{format_ident, quote};
 
 use crate::model::{Chain, Parameter, ScalarType, Tree};
-use crate::symbolic::{Graph, MimicAngle, Node, NodeId, OpCount, FIRST_RATE};
+use crate::symbolic::{input_slot, Graph, InputSlot, MimicAngle, Node, NodeId, OpCount};
 
 /// Operator precedence of a rendered expression.
 #[derive(Clone, Copy, PartialEq, Eq, PartialOrd, Ord)]
@@ -424,19 +424,7 @@ impl Renderer<'_> {
                 let name = self.angle_name(j);
                 (quote!(#name), Precedence::Atom)
             }
-            Node::Input(i) => {
-                let component = match i {
-                    0 => quote!(point.x),
-                    1 => quote!(point.y),
-                    2 => quote!(point.z),
-                    _ => {
-                        // The joint rates follow the tool point.
-                        let joint = Literal::usize_unsuffixed(i - FIRST_RATE);
-                        quote!(theta_dot[#joint])
-                    }
-                };
-                (component, Precedence::Atom)
-            }
+            Node::Input(i) => (input_tokens(i, self.signature.dof), Precedence::Atom),
             Node::Sin(j) => {
                 let name = self.sin_name(j);
                 (quote!(#name), Precedence::Atom)
@@ -558,6 +546,39 @@ impl Renderer<'_> {
         match slot.checked_sub(self.signature.dof) {
             Some(k) => format_ident!("cm{}", k + 1),
             None => cos_name(slot),
+        }
+    }
+}
+
+/// Input `index` as the generated functions name it: the tool point, then
+/// (after `FIRST_RATE`) θ̇, θ̈, gravity and τ.
+fn input_tokens(index: usize, dof: usize) -> TokenStream {
+    let component = |k: usize| match k {
+        0 => quote!(x),
+        1 => quote!(y),
+        _ => quote!(z),
+    };
+    let at = Literal::usize_unsuffixed;
+    match input_slot(index, dof) {
+        InputSlot::Point(k) => {
+            let k = component(k);
+            quote!(point.#k)
+        }
+        InputSlot::Rate(j) => {
+            let j = at(j);
+            quote!(theta_dot[#j])
+        }
+        InputSlot::Acceleration(j) => {
+            let j = at(j);
+            quote!(theta_ddot[#j])
+        }
+        InputSlot::Gravity(k) => {
+            let k = component(k);
+            quote!(gravity.#k)
+        }
+        InputSlot::Torque(j) => {
+            let j = at(j);
+            quote!(tau[#j])
         }
     }
 }

@@ -3,8 +3,10 @@
 use proc_macro2::{Literal, TokenStream};
 use quote::quote;
 
+mod dynamics;
 mod tree;
 
+pub use dynamics::{dynamics_impl, stub as dynamics_stub, DynamicsFunctions};
 pub use tree::tree_impl;
 
 use crate::emit::{function_body, unsigned_literal, FunctionBody, Numbers};
@@ -631,7 +633,22 @@ fn poe_joint_tokens(scalar: ScalarType, parameters: &[Parameter], joint: &Joint)
         let limit = term(limit);
         quote!(.with_effort_limit(#limit))
     });
-    quote!(#base #limits #velocity_limit #effort_limit)
+    let body = &joint.body;
+    let inertial = (!body.is_massless()).then(|| {
+        let mass = term(&body.mass);
+        let center = term_vector(&body.center_of_mass);
+        let entries = body.inertia.iter().flatten().map(term);
+        let armature = term(&body.armature);
+        quote! {
+            .with_inertial(#private::Inertial::new(
+                #mass,
+                #center,
+                #private::Matrix3::new(#(#entries),*),
+            ))
+            .with_armature(#armature)
+        }
+    });
+    quote!(#base #limits #velocity_limit #effort_limit #inertial)
 }
 
 /// `sg::Vector3::new(..)` of three terms.

@@ -128,6 +128,14 @@ pub fn try_derive(
              e.g. #[chain(revolute(omega = [0, 0, 1], q = [0, 0, 0]))]",
         );
     }
+    let is_tree = !raw.tree_frames.is_empty() || raw.frames.is_some();
+    if let (true, Some(key)) = (is_tree, &raw.dynamics) {
+        ctxt.error_spanned_by(
+            key,
+            "`dynamics` is generated for serial chains only (base to `tip`); \
+             a tree's dynamics is not supported yet",
+        );
+    }
     if !raw.tree_frames.is_empty() && !raw.is_from_file() {
         let call_site = proc_macro2::Span::call_site();
         return match validate::validate_tree(&ctxt, &raw, &fields, call_site) {
@@ -157,9 +165,15 @@ pub fn try_derive(
         let call_site = proc_macro2::Span::call_site();
         (validate::validate(&ctxt, &raw, &fields, call_site), None)
     };
+    if let Some(chain) = &chain {
+        validate::dynamics::check_has_mass(&ctxt, &raw, chain);
+    }
     match chain {
         Some(chain) if !ctxt.has_errors() => {
             let mut tokens = expand::chain_impl(&target, &chain);
+            if raw.dynamics.is_some() {
+                tokens.extend(expand::dynamics_impl(&target, &chain));
+            }
             if let Some(request) = &raw.analytic_ik {
                 match analytic_ik::expand(&target, &chain, request) {
                     Ok(ik) => tokens.extend(ik),

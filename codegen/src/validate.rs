@@ -61,15 +61,13 @@ pub fn validate(
     if ctxt.has_errors() {
         return None;
     }
-    let chain = Chain {
+    Some(Chain {
         scalar: validator.scalar,
         joints: joints.into_iter().collect::<Option<Vec<_>>>()?,
         home_pose: home_pose?,
         parameters: validator.parameters,
         snap: validator.snap,
-    };
-    dynamics::check_has_mass(ctxt, raw, &chain);
-    Some(chain)
+    })
 }
 
 /// A chain needs at least one joint: with none there is no Jacobian to generate.

@@ -166,3 +166,22 @@ fn analytic_ik_constants() {
         },
     );
 }
+
+#[test]
+fn planar_rr_dynamics() {
+    // `dynamics`: the five functions of `impl Dynamics<2>`, and
+    // `to_poe_chain` with the inertials and the armature.
+    check(
+        "planar_rr_dynamics",
+        syn::parse_quote! {
+            #[chain(
+                revolute(omega = [0, 1, 0], q = [0, 0, 0], mass = 2, com = [0.35, 0, 0],
+                         inertia = [[0.001, 0, 0], [0, 0.08, 0], [0, 0, 0.08]], armature = 0.05),
+                revolute(omega = [0, 1, 0], q = [l1, 0, 0], mass = payload, com = [l1 + 0.2, 0, 0]),
+                g0(translation = [l1 + 0.45, 0, 0]),
+                dynamics,
+            )]
+            pub struct PlanarRR { pub l1: f64, pub payload: f64 }
+        },
+    );
+}
