@@ -273,6 +273,11 @@ fn parse_item(ctxt: &Ctxt, chain: &mut RawChain, meta: ParseNestedMeta) -> syn::
                     &ident,
                     format!("`{name}` is a flag: write `{name}` alone, without a value"),
                 );
+                // The stub `impl Dynamics` still follows, so that the
+                // user's calls type-check.
+                if name == attr::DYNAMICS {
+                    chain.dynamics = Some(ident);
+                }
                 return skip(&meta);
             }
             let slot = match name.as_str() {
