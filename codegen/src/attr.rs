@@ -102,16 +102,11 @@ pub const G0_KEYS: &[&str] = &[ROTATION, TRANSLATION];
 pub const SCALARS: &[&str] = &["f64", "f32"];
 
 /// The optional keys of every joint kind.
-const OPTIONAL_JOINT_KEYS: &[&str] = &[
-    NAME,
-    LIMITS,
-    VELOCITY_LIMIT,
-    EFFORT_LIMIT,
-    MASS,
-    COM,
-    INERTIA,
-    ARMATURE,
-];
+const OPTIONAL_JOINT_KEYS: &[&str] = &[NAME, LIMITS, VELOCITY_LIMIT, EFFORT_LIMIT];
+
+/// The inertial keys a joint of the attribute may carry (the TOML schema
+/// does not have them yet).
+pub const INERTIAL_KEYS: &[&str] = &[MASS, COM, INERTIA, ARMATURE];
 
 /// The keys of each joint kind: required first, then optional.
 pub fn joint_keys(kind: &str) -> (&'static [&'static str], &'static [&'static str]) {

@@ -167,6 +167,41 @@ pub struct JointDescription {
     pub velocity_limit_location: Option<Location>,
     /// Where its effort limit is written (`None`: where its limits are).
     pub effort_limit_location: Option<Location>,
+    /// The rigid body the joint moves, if the file gives inertials (a URDF's
+    /// `<inertial>`s); `None`: massless.
+    pub body: Option<BodyDescription>,
+}
+
+/// The body a joint moves, as read from a file: every link fixed behind it
+/// merged (parallel-axis theorem), base frame at θ = 0, and each
+/// `<inertial>` merged into it as written, to check where it is written.
+#[derive(Clone, Debug, PartialEq)]
+pub struct BodyDescription {
+    /// m (kg).
+    pub mass: f64,
+    /// c, the centre of mass.
+    pub center_of_mass: [f64; 3],
+    /// I_c about c, by rows.
+    pub inertia: [[f64; 3]; 3],
+    /// The armature (0 where the file has none).
+    pub armature: f64,
+    /// The inertials merged, each with its label and location.
+    pub parts: Vec<InertialDescription>,
+}
+
+/// One `<inertial>` as written (in the base frame at θ = 0).
+#[derive(Clone, Debug, PartialEq)]
+pub struct InertialDescription {
+    /// How messages name it: "link `forearm`: inertial".
+    pub label: String,
+    /// m (kg).
+    pub mass: f64,
+    /// c.
+    pub center_of_mass: [f64; 3],
+    /// I_c, by rows.
+    pub inertia: [[f64; 3]; 3],
+    /// Where it is written.
+    pub location: Option<Location>,
 }
 
 /// A chain as read from a file, base to tool.
@@ -517,6 +552,7 @@ fn toml_joint(
         effort_limit: joint.effort_limit.map(Spanned::into_inner),
         location,
         axis_location,
+        body: None,
     })
 }
 

@@ -43,9 +43,10 @@ pub fn with_errors(
         let inherent = stub_inherent_items(target, &shape);
         let raw = parse::parse_chain(&Ctxt::new(), &input.attrs);
         let analytic_ik = crate::analytic_ik::stub(&raw, target, shape.scalar, shape.dof);
-        let dynamics = raw.dynamics.is_some().then(|| {
-            crate::expand::dynamics_stub(target, scalar_type(shape.scalar), shape.dof)
-        });
+        let dynamics = raw
+            .dynamics
+            .is_some()
+            .then(|| crate::expand::dynamics_stub(target, scalar_type(shape.scalar), shape.dof));
         quote!(#chain #inherent #analytic_ik #dynamics)
     });
     quote! {

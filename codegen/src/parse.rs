@@ -355,7 +355,12 @@ fn parse_joint(
         has_unknown_keys: false,
     };
     let (required, optional) = attr::joint_keys(kind.keyword());
-    let expected: Vec<&str> = required.iter().chain(optional).copied().collect();
+    let expected: Vec<&str> = required
+        .iter()
+        .chain(optional)
+        .chain(attr::INERTIAL_KEYS)
+        .copied()
+        .collect();
     meta.parse_nested_meta(|key_meta| {
         let key = ident_of(&key_meta)?;
         let key_name = key.to_string();

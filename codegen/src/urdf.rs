@@ -11,10 +11,11 @@
 //! [`screwgen_urdf::rules`]): a URDF that writes π/2 as 1.57079632679 gives
 //! axes with 4.9e−12 where a 0 belongs, which snap.
 
-use screwgen_urdf::{Position, UrdfError, UrdfJoint};
+use screwgen_urdf::{Position, UrdfError, UrdfInertial, UrdfJoint};
 
 use crate::description::{
-    Description, Diagnostic, JointDescription, Location, MotionDescription, Subject,
+    BodyDescription, Description, Diagnostic, InertialDescription, JointDescription, Location,
+    MotionDescription, Subject,
 };
 
 mod tree;
@@ -116,7 +117,31 @@ fn joint_description(joint: &UrdfJoint) -> JointDescription {
         effort_limit: joint.effort,
         velocity_limit_location: joint.limits_position.as_ref().map(location),
         effort_limit_location: joint.limits_position.as_ref().map(location),
+        body: body_description(joint),
     }
+}
+
+/// The body a URDF joint moves, with each `<inertial>` merged into it;
+/// `None` when no link of it has an `<inertial>`.
+fn body_description(joint: &UrdfJoint) -> Option<BodyDescription> {
+    let part = |inertial: &UrdfInertial| InertialDescription {
+        label: format!("link `{}`: inertial", inertial.link),
+        mass: inertial.mass,
+        center_of_mass: inertial.center_of_mass,
+        inertia: inertial.inertia,
+        location: inertial.position.as_ref().map(location),
+    };
+    let parts: Vec<InertialDescription> = joint.link_inertials.iter().map(part).collect();
+    if parts.is_empty() {
+        return None;
+    }
+    Some(BodyDescription {
+        mass: joint.inertial.mass,
+        center_of_mass: joint.inertial.center_of_mass,
+        inertia: joint.inertial.inertia,
+        armature: 0.0,
+        parts,
+    })
 }
 
 fn location(position: &Position) -> Location {

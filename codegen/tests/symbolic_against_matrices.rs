@@ -210,6 +210,7 @@ fn random_chain(rng: &mut Rng, dof: usize) -> Chain {
                 limits: None,
                 velocity_limit: None,
                 effort_limit: None,
+                body: screwgen_codegen::model::Body::massless(),
             }
         })
         .collect();

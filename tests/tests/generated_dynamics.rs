@@ -48,7 +48,11 @@ fn norm<const N: usize>(v: &SVector<f64, N>) -> f64 {
 #[test]
 fn the_planar_arm_has_its_closed_form() {
     let (l1, l2, m1, m2) = (0.7, 0.45, 2.0, 1.3);
-    let arm = PlanarRR { l1, l2, payload: m2 };
+    let arm = PlanarRR {
+        l1,
+        l2,
+        payload: m2,
+    };
     let (th, thd, thdd): ([f64; 2], [f64; 2], [f64; 2]) = ([0.3, -1.2], [0.8, -0.4], [1.5, 0.6]);
     let g = Vector3::new(0.0, 0.0, -9.81);
     // ω along +y turns x towards −z: the links' heights are −l sin θ.
@@ -73,19 +77,27 @@ fn the_planar_arm_has_its_closed_form() {
     ];
     let found = arm.gravity_torques(&th, &g);
     for i in 0..2 {
-        assert!((found[i] - gravity[i]).abs() < 1e-12, "{found} against {gravity:?}");
+        assert!(
+            (found[i] - gravity[i]).abs() < 1e-12,
+            "{found} against {gravity:?}"
+        );
     }
     let tau = arm.inverse_dynamics(&th, &thd, &thdd, &g);
     for i in 0..2 {
         let expected = m.row(i).dot(&SVector::from(thdd).transpose()) + c[i] + gravity[i];
-        assert!((tau[i] - expected).abs() < 1e-12, "{tau} against {expected}");
+        assert!(
+            (tau[i] - expected).abs() < 1e-12,
+            "{tau} against {expected}"
+        );
     }
 }
 
 fn identities<K: Dynamics<N, Scalar = f64>, const N: usize>(arm: &K, seed: u64) {
     let mut state = seed;
     let mut next = || {
-        state = state.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+        state = state
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
         ((state >> 11) as f64 / (1u64 << 53) as f64) * 4.0 - 2.0
     };
     for _ in 0..20 {
@@ -103,7 +115,10 @@ fn identities<K: Dynamics<N, Scalar = f64>, const N: usize>(arm: &K, seed: u64) 
         let zero = [0.0; N];
         let hold = arm.gravity_torques(&th, &g);
         assert!(norm(&(arm.bias_torques(&th, &zero, &g) - hold)) <= 1e-12 * (1.0 + norm(&hold)));
-        assert!(norm(&(arm.inverse_dynamics(&th, &zero, &zero, &g) - hold)) <= 1e-12 * (1.0 + norm(&hold)));
+        assert!(
+            norm(&(arm.inverse_dynamics(&th, &zero, &zero, &g) - hold))
+                <= 1e-12 * (1.0 + norm(&hold))
+        );
         let tau_array: [f64; N] = tau.into();
         let back = arm.forward_dynamics(&th, &thd, &tau_array, &g).unwrap();
         assert!(norm(&(back - SVector::from(thdd))) <= 1e-9 * (1.0 + norm(&back)));
@@ -112,14 +127,25 @@ fn identities<K: Dynamics<N, Scalar = f64>, const N: usize>(arm: &K, seed: u64) 
 
 #[test]
 fn generated_dynamics_obey_their_identities() {
-    identities(&PlanarRR { l1: 0.7, l2: 0.45, payload: 1.3 }, 1);
+    identities(
+        &PlanarRR {
+            l1: 0.7,
+            l2: 0.45,
+            payload: 1.3,
+        },
+        1,
+    );
     identities(&Scara { payload: 0.4 }, 2);
 }
 
 #[test]
 fn a_massless_payload_makes_the_tip_joint_singular() {
     // The planar arm's tip joint moves only its payload.
-    let arm = PlanarRR { l1: 0.7, l2: 0.45, payload: 0.0 };
+    let arm = PlanarRR {
+        l1: 0.7,
+        l2: 0.45,
+        payload: 0.0,
+    };
     let found = arm.forward_dynamics(&[0.3, 0.2], &[0.0; 2], &[1.0, 1.0], &Vector3::zeros());
     assert_eq!(found, Err(DynamicsError::SingularMassMatrix { index: 1 }));
     let nan = arm.forward_dynamics(&[f64::NAN, 0.2], &[0.0; 2], &[1.0, 1.0], &Vector3::zeros());

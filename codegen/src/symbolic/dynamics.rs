@@ -15,18 +15,30 @@
 //! of axis-aligned joints vanish from the graph.
 //!
 //! **Newton–Euler.** Forward, from the base (w_0 = ẇ_0 = 0, the base's
-//! linear acceleration a_0 = −g): with w̃ = R_iᵀ w_{i−1},
-//! w_i = w̃ + ω_i θ̇_i, ẇ_i = R_iᵀ ẇ_{i−1} + ω_i θ̈_i + w̃ × ω_i θ̇_i,
-//! a_i = R_iᵀ (a_{i−1} + ẇ_{i−1} × p_i + w_{i−1} × (w_{i−1} × p_i))
-//! + 2 w̃ × u_i θ̇_i + u_i θ̈_i. Each body needs f_i = m_i a_i + ẇ_i × h_i +
-//! w_i × (w_i × h_i) and n_i = I_i ẇ_i + w_i × (I_i w_i) + h_i × a_i about its
-//! origin; backward, F_i = f_i + R_{i+1} F_{i+1} and N_i = n_i + R_{i+1} N_{i+1}
-//! + p_{i+1} × R_{i+1} F_{i+1}, and τ_i = ω_i · N_i + u_i · F_i + armature_i θ̈_i.
+//! linear acceleration a_0 = −g), with w̃ = R_iᵀ w_{i−1}:
+//!
+//! ```text
+//! w_i = w̃ + ω_i θ̇_i
+//! ẇ_i = R_iᵀ ẇ_{i−1} + ω_i θ̈_i + w̃ × ω_i θ̇_i
+//! a_i = R_iᵀ (a_{i−1} + ẇ_{i−1} × p_i + w_{i−1} × (w_{i−1} × p_i)) + 2 w̃ × u_i θ̇_i + u_i θ̈_i
+//! ```
+//!
+//! Each body's wrench about its origin is f_i = m_i a_i + ẇ_i × h_i +
+//! w_i × (w_i × h_i), n_i = I_i ẇ_i + w_i × (I_i w_i) + h_i × a_i; backward,
+//!
+//! ```text
+//! F_i = f_i + R_{i+1} F_{i+1}
+//! N_i = n_i + R_{i+1} N_{i+1} + p_{i+1} × R_{i+1} F_{i+1}
+//! τ_i = ω_i · N_i + u_i · F_i + armature_i θ̈_i
+//! ```
 //!
 //! **Gravity.** With θ̇ = θ̈ = 0 only the composite masses M_i and first
-//! moments H_i (about origin i, in frame i) remain: H_i = h_i + R_{i+1} H_{i+1}
-//! + M_{i+1} p_{i+1}, γ_i = R_iᵀ γ_{i−1} (γ_0 = g), and
-//! τ_i = −ω_i · (H_i × γ_i) − M_i u_i · γ_i.
+//! moments H_i (about origin i, in frame i) remain:
+//!
+//! ```text
+//! H_i = h_i + R_{i+1} H_{i+1} + M_{i+1} p_{i+1},   γ_i = R_iᵀ γ_{i−1} (γ_0 = g)
+//! τ_i = −ω_i · (H_i × γ_i) − M_i u_i · γ_i
+//! ```
 //!
 //! **Mass matrix.** The composite inertias (M_i, H_i, J_i) about origin i
 //! in frame i (J_i = I_i + R J_{i+1} Rᵀ shifted by p_{i+1}, parallel-axis
@@ -258,6 +270,7 @@ fn links(graph: &mut Graph, chain: &Chain) -> Vec<Link> {
 }
 
 /// A symmetric matrix from its upper triangle (`entry(i, j)`, i ≤ j).
+#[allow(clippy::needless_range_loop)]
 fn symmetric(mut entry: impl FnMut(usize, usize) -> NodeId) -> Matrix {
     let mut m = [[None; 3]; 3];
     for i in 0..3 {

@@ -99,7 +99,10 @@ fn pose(joints: &[Plain], theta: &[f64]) -> Pose {
         // E x = R (x − q) + q + d.
         let (r, d) = match joint.kind {
             Kind::Revolute => (rodrigues(joint.axis, angle), [0.0; 3]),
-            Kind::Helical(h) => (rodrigues(joint.axis, angle), joint.axis.map(|x| h * angle * x)),
+            Kind::Helical(h) => (
+                rodrigues(joint.axis, angle),
+                joint.axis.map(|x| h * angle * x),
+            ),
             Kind::Prismatic => (rodrigues(joint.axis, 0.0), joint.axis.map(|x| angle * x)),
         };
         let rq = mat_vec(&r, joint.point);
@@ -178,7 +181,11 @@ fn oracle_coriolis(joints: &[Plain], theta: &[f64], rate: &[f64]) -> Vec<f64> {
             oracle_mass_matrix(joints, &minus),
         );
         let d: Vec<Vec<f64>> = (0..n)
-            .map(|a| (0..n).map(|b| (mp[a][b] - mm[a][b]) / (2.0 * step)).collect())
+            .map(|a| {
+                (0..n)
+                    .map(|b| (mp[a][b] - mm[a][b]) / (2.0 * step))
+                    .collect()
+            })
             .collect();
         for a in 0..n {
             for b in 0..n {
@@ -199,7 +206,11 @@ fn unit(rng: &mut Xoshiro256PlusPlus, aligned: bool) -> V3 {
     if aligned {
         let mut v = [0.0; 3];
         let k = (rng.next_u32() % 3) as usize;
-        v[k] = if rng.next_u32() % 2 == 0 { 1.0 } else { -1.0 };
+        v[k] = if rng.next_u32().is_multiple_of(2) {
+            1.0
+        } else {
+            -1.0
+        };
         return v;
     }
     let v = [0; 3].map(|_| uniform(rng, -1.0, 1.0));
@@ -243,7 +254,7 @@ fn random_chain(rng: &mut Xoshiro256PlusPlus, n: usize) -> (Vec<Plain>, Chain, V
             1 => Kind::Helical(uniform(rng, -0.1, 0.1)),
             _ => Kind::Revolute,
         };
-        let aligned = rng.next_u32() % 3 != 0;
+        let aligned = !rng.next_u32().is_multiple_of(3);
         let axis = unit(rng, aligned);
         let mut point = [0; 3].map(|_| uniform(rng, -0.5, 0.5));
         let mut point_terms = constant(point);
@@ -259,8 +270,16 @@ fn random_chain(rng: &mut Xoshiro256PlusPlus, n: usize) -> (Vec<Plain>, Chain, V
             mass = parameters[0];
             mass_term = Term::Parameter(0);
         }
-        let inertia = if index == n - 1 { [[0.0; 3]; 3] } else { inertia };
-        let armature = if rng.next_u32() % 2 == 0 { uniform(rng, 0.0, 0.2) } else { 0.0 };
+        let inertia = if index == n - 1 {
+            [[0.0; 3]; 3]
+        } else {
+            inertia
+        };
+        let armature = if rng.next_u32().is_multiple_of(2) {
+            uniform(rng, 0.0, 0.2)
+        } else {
+            0.0
+        };
         let motion = match kind {
             Kind::Revolute => Motion::Revolute {
                 axis,
@@ -345,7 +364,10 @@ fn every_route_matches_the_lagrangian() {
         let (plain, chain, parameters) = random_chain(&mut rng, n);
         let mut graph = Graph::new();
         let dynamics = Dynamics::build(&mut graph, &chain);
-        assert_eq!(input_slot(input_index(InputSlot::Torque(n - 1), n), n), InputSlot::Torque(n - 1));
+        assert_eq!(
+            input_slot(input_index(InputSlot::Torque(n - 1), n), n),
+            InputSlot::Torque(n - 1)
+        );
         for _ in 0..3 {
             let random = |rng: &mut Xoshiro256PlusPlus, s: f64| -> Vec<f64> {
                 (0..n).map(|_| uniform(rng, -s, s)).collect()
@@ -359,7 +381,8 @@ fn every_route_matches_the_lagrangian() {
             };
             let values =
                 graph.evaluate_all_with_inputs(&parameters, &sample.theta, &sample.inputs());
-            let read = |ids: &[NodeId]| -> Vec<f64> { ids.iter().map(|id| values[id.index()]).collect() };
+            let read =
+                |ids: &[NodeId]| -> Vec<f64> { ids.iter().map(|id| values[id.index()]).collect() };
             let m = oracle_mass_matrix(&plain, &sample.theta);
             let found_m = read(&dynamics.mass_matrix);
             for a in 0..n {
@@ -380,15 +403,28 @@ fn every_route_matches_the_lagrangian() {
             let bias = read(&dynamics.bias);
             let bias_split = read(&dynamics.bias_split);
             for a in 0..n {
-                assert!(close(gravity[a], g[a], 1e-10), "trial {trial}: g[{a}] {} against {}", gravity[a], g[a]);
+                assert!(
+                    close(gravity[a], g[a], 1e-10),
+                    "trial {trial}: g[{a}] {} against {}",
+                    gravity[a],
+                    g[a]
+                );
                 let expected_bias = coriolis[a] + g[a];
-                assert!(close(bias[a], expected_bias, 1e-6), "trial {trial}: bias[{a}] {} against {expected_bias}", bias[a]);
+                assert!(
+                    close(bias[a], expected_bias, 1e-6),
+                    "trial {trial}: bias[{a}] {} against {expected_bias}",
+                    bias[a]
+                );
                 assert!(close(bias_split[a], bias[a], 1e-11));
                 let mut expected = expected_bias;
                 for b in 0..n {
                     expected += m[a][b] * sample.acceleration[b];
                 }
-                assert!(close(inverse[a], expected, 1e-6), "trial {trial}: τ[{a}] {} against {expected}", inverse[a]);
+                assert!(
+                    close(inverse[a], expected, 1e-6),
+                    "trial {trial}: τ[{a}] {} against {expected}",
+                    inverse[a]
+                );
                 assert!(close(inverse_split[a], inverse[a], 1e-11));
             }
             // Forward dynamics: M θ̈ = τ − bias, every pivot clear of its tolerance.
@@ -400,7 +436,10 @@ fn every_route_matches_the_lagrangian() {
             for a in 0..n {
                 let lhs: f64 = (0..n).map(|b| m[a][b] * acceleration[b]).sum();
                 let rhs = sample.torque[a] - bias[a];
-                assert!(close(lhs, rhs, 1e-8), "trial {trial}: (M θ̈)[{a}] {lhs} against {rhs}");
+                assert!(
+                    close(lhs, rhs, 1e-8),
+                    "trial {trial}: (M θ̈)[{a}] {lhs} against {rhs}"
+                );
             }
         }
     }
@@ -417,7 +456,12 @@ fn a_massless_tip_joint_has_a_vanishing_pivot() {
     let inputs = vec![0.0; 3 + 3 * 3 + 3];
     let values = graph.evaluate_all_with_inputs(&parameters, &[0.1, 0.2, 0.3], &inputs);
     let tolerance = values[dynamics.forward.tolerance.index()];
-    let pivots: Vec<f64> = dynamics.forward.pivots.iter().map(|id| values[id.index()]).collect();
+    let pivots: Vec<f64> = dynamics
+        .forward
+        .pivots
+        .iter()
+        .map(|id| values[id.index()])
+        .collect();
     assert!(pivots[0] > tolerance && pivots[1] > tolerance);
-    assert!(!(pivots[2] > tolerance), "{pivots:?} against {tolerance}");
+    assert!(pivots[2] <= tolerance, "{pivots:?} against {tolerance}");
 }

@@ -4,8 +4,8 @@
 //! problem is collected, each with where in the file it is written.
 
 use screwgen_urdf::rules::{
-    finite_problem, joint_label, limits_problem, rotation_problem, snap_constant, snap_rotation,
-    snap_unit_vector,
+    finite_problem, inertia_problem, joint_label, limits_problem, mass_problem, rotation_problem,
+    snap_constant, snap_rotation, snap_unit_vector,
 };
 
 use super::{bound_problem, unit_axis};
@@ -251,7 +251,38 @@ impl FileValidator {
             limits: joint.limits.map(|limits| limits.map(|x| self.constant(x))),
             velocity_limit: joint.velocity_limit.map(Term::Const),
             effort_limit: joint.effort_limit.map(Term::Const),
-            body: crate::model::Body::massless(),
+            body: self.body(index, joint)?,
+        })
+    }
+
+    /// The body `joint` moves, each `<inertial>` of it checked where it is
+    /// written by the reader's rules (a finite centre of mass, then
+    /// [`mass_problem`], then [`inertia_problem`]), one message each.
+    fn body(&mut self, index: usize, joint: &JointDescription) -> Option<crate::model::Body> {
+        let Some(body) = &joint.body else {
+            return Some(crate::model::Body::massless());
+        };
+        let mut ok = true;
+        for part in &body.parts {
+            let problem = finite_problem(&part.label, "center of mass", &part.center_of_mass)
+                .or_else(|| mass_problem(&part.label, part.mass))
+                .or_else(|| inertia_problem(&part.label, part.mass, &part.inertia));
+            if let Some(message) = problem {
+                self.problem(part.location.or(joint.location), message);
+                ok = false;
+            }
+        }
+        let label = joint_label(index, joint.name.as_deref());
+        let armature = crate::validate::dynamics::armature_problem(&label, body.armature);
+        if let Some(message) = armature {
+            self.problem(joint.location, message);
+            ok = false;
+        }
+        ok.then(|| crate::model::Body {
+            mass: Term::Const(body.mass),
+            center_of_mass: body.center_of_mass.map(Term::Const),
+            inertia: body.inertia.map(|row| row.map(Term::Const)),
+            armature: Term::Const(body.armature),
         })
     }
 
@@ -356,6 +387,7 @@ mod tests {
                 limits_location: at(7),
                 velocity_limit_location: None,
                 effort_limit_location: None,
+                body: None,
             }],
             rotation: crate::description::IDENTITY,
             translation: [0.0; 3],
