@@ -225,6 +225,11 @@ impl<T: Real> DynTree<T> {
         &self.frame_names
     }
 
+    /// How each joint follows θ (the dynamics reads it).
+    pub(crate) fn couplings(&self) -> &[Coupling<T>] {
+        &self.couplings
+    }
+
     /// The joints, parents first (mimic joints included).
     ///
     /// # Example

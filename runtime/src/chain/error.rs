@@ -77,6 +77,36 @@ pub enum ChainError {
     },
     /// The home pose g0 is not a proper rigid transformation.
     HomePose(PoseError),
+    /// A joint's body has a negative mass (non-finite values are
+    /// [`ChainError::NotFinite`] with key `"mass"`, `"com"` or
+    /// `"inertia"`).
+    NegativeMass {
+        /// The joint's index, from 0.
+        index: usize,
+        /// The mass found.
+        mass: f64,
+    },
+    /// A joint's body has an inertia no rigid body has: `reason` is
+    /// `"is not symmetric"`, `"is not positive semi-definite"`,
+    /// `"breaks the triangle inequality"` (principal moments
+    /// I₁ + I₂ < I₃) or `"is not zero on a massless body"`; the same rules
+    /// as the URDF reader's (`screwgen_urdf::rules::inertia_problem`),
+    /// within a tolerance of 1e-6 (1e-5 for `f32`) of the trace.
+    InvalidInertia {
+        /// The joint's index, from 0.
+        index: usize,
+        /// What is wrong.
+        reason: &'static str,
+        /// The principal moments found, smallest first.
+        principal_moments: [f64; 3],
+    },
+    /// A joint's armature (reflected rotor inertia) is negative.
+    NegativeArmature {
+        /// The joint's index, from 0.
+        index: usize,
+        /// The armature found.
+        armature: f64,
+    },
 }
 
 impl fmt::Display for ChainError {
@@ -114,6 +144,23 @@ impl fmt::Display for ChainError {
                 index + 1
             ),
             ChainError::HomePose(error) => write!(f, "g0: {error}"),
+            ChainError::NegativeMass { index, mass } => {
+                write!(f, "joint {}: mass must be >= 0, found {mass}", index + 1)
+            }
+            ChainError::InvalidInertia {
+                index,
+                reason,
+                principal_moments: [a, b, c],
+            } => write!(
+                f,
+                "joint {}: inertia {reason}, found principal moments [{a}, {b}, {c}]",
+                index + 1
+            ),
+            ChainError::NegativeArmature { index, armature } => write!(
+                f,
+                "joint {}: armature must be >= 0, found {armature}",
+                index + 1
+            ),
         }
     }
 }

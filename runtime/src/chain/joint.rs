@@ -7,7 +7,7 @@ use crate::geometry::inertia::Inertial;
 use crate::geometry::se3::Se3;
 use crate::geometry::so3::so3_hat;
 use crate::geometry::twist::{from_parts, Twist};
-use crate::scalar::real::{to_f64, tolerance, Real};
+use crate::scalar::real::{constant, is_double_precision, to_f64, tolerance, Real};
 
 /// How a joint moves: the shape of its twist ξ = [v; ω].
 ///
@@ -408,8 +408,80 @@ impl<T: Real> Joint<T> {
                 tolerance: to_f64(tolerance),
             });
         }
+        self.check_body(index)
+    }
+
+    /// The checks of the joint's body and armature: finite, mass ≥ 0,
+    /// armature ≥ 0, an inertia some rigid body has (the rules of
+    /// `screwgen_urdf::rules::inertia_problem`).
+    fn check_body(&self, index: usize) -> Result<(), ChainError> {
+        let not_finite = |key: &'static str, value: T| ChainError::NotFinite {
+            index,
+            key,
+            value: to_f64(value),
+        };
+        let body = &self.inertial;
+        let values = [
+            ("mass", core::slice::from_ref(&body.mass)),
+            ("com", body.center_of_mass.as_slice()),
+            ("inertia", body.inertia.as_slice()),
+            ("armature", core::slice::from_ref(&self.armature)),
+        ];
+        for (key, values) in values {
+            if let Some(&value) = values.iter().find(|value| !value.is_finite()) {
+                return Err(not_finite(key, value));
+            }
+        }
+        if body.mass < T::zero() {
+            return Err(ChainError::NegativeMass {
+                index,
+                mass: to_f64(body.mass),
+            });
+        }
+        if self.armature < T::zero() {
+            return Err(ChainError::NegativeArmature {
+                index,
+                armature: to_f64(self.armature),
+            });
+        }
+        if let Some(reason) = inertia_problem(body) {
+            return Err(ChainError::InvalidInertia {
+                index,
+                reason,
+                principal_moments: body.principal_moments().map(to_f64),
+            });
+        }
         Ok(())
     }
+}
+
+/// What is wrong with a body's (finite) inertia, if anything: the rules of
+/// `screwgen_urdf::rules::inertia_problem`, with its relative tolerance
+/// (1e-6 of the trace; 1e-5 for `f32`).
+fn inertia_problem<T: Real>(body: &Inertial<T>) -> Option<&'static str> {
+    let relative: T = if is_double_precision::<T>() {
+        constant(1e-6)
+    } else {
+        constant(1e-5)
+    };
+    let inertia = &body.inertia;
+    let largest = inertia.amax();
+    let asymmetry = (inertia - inertia.transpose()).amax();
+    if asymmetry > relative * largest {
+        return Some("is not symmetric");
+    }
+    if body.mass == T::zero() && largest > T::zero() {
+        return Some("is not zero on a massless body");
+    }
+    let [i1, i2, i3] = body.principal_moments();
+    let scale = relative * (i1.abs() + i2.abs() + i3.abs());
+    if i1 < -scale {
+        return Some("is not positive semi-definite");
+    }
+    if i1 + i2 < i3 - scale {
+        return Some("breaks the triangle inequality");
+    }
+    None
 }
 
 #[cfg(test)]

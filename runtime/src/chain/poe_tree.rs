@@ -238,10 +238,10 @@ pub struct PoeTree<T: Real, const N: usize, const F: usize, const J: usize = N> 
 /// How a physical joint's angle follows θ.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub(crate) struct Coupling<T> {
-    coordinate: usize,
-    multiplier: T,
-    offset: T,
-    mimic: bool,
+    pub(crate) coordinate: usize,
+    pub(crate) multiplier: T,
+    pub(crate) offset: T,
+    pub(crate) mimic: bool,
 }
 
 impl<T: Real, const N: usize, const F: usize, const J: usize> PoeTree<T, N, F, J> {
@@ -351,8 +351,7 @@ impl<T: Real, const N: usize, const F: usize, const J: usize> PoeTree<T, N, F, J
         core::array::from_fn(|j| self.couplings[j].angle(theta))
     }
 
-    /// Every joint's coupling to θ (for `DynTree::from`).
-    #[cfg(feature = "std")]
+    /// Every joint's coupling to θ (for `DynTree::from` and the dynamics).
     pub(crate) fn couplings(&self) -> &[Coupling<T>; J] {
         &self.couplings
     }

@@ -1,8 +1,20 @@
 //! The dynamics layer: what moving a chain costs. The [`Dynamics`] trait
 //! (inverse dynamics by recursive Newton–Euler, the mass matrix, gravity
-//! and bias torques, forward dynamics) and its error.
+//! and bias torques, forward dynamics), its error, and the run-time
+//! algorithms behind the evaluators' implementations (one concept per
+//! file: `bodies` the chain or tree as bodies, `newton_euler`,
+//! `mass_matrix`, `cholesky`; `chain` and `tree` the implementations).
 //!
 //! Imports from `scalar`, `geometry` and `chain`, never from `analysis`.
 
+pub(crate) mod bodies;
+pub(crate) mod chain;
+pub(crate) mod cholesky;
 pub(crate) mod error;
+pub(crate) mod mass_matrix;
+pub(crate) mod newton_euler;
 pub(crate) mod traits;
+pub(crate) mod tree;
+
+#[cfg(all(test, feature = "std"))]
+mod tests;

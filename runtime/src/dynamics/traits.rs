@@ -19,6 +19,36 @@ use crate::dynamics::error::DynamicsError;
 /// tool (base-frame coordinates, [f; m]) is balanced by the joint torques
 /// J^sᵀ F^s ([`joint_torques`](crate::joint_torques)), which add to τ.
 ///
+/// **Which mass counts**: every link whose pose depends on one of the
+/// chain's joints. Links attached through fixed joints are merged into the
+/// body they ride on (parallel-axis theorem); movable joints that are not
+/// part of the chain are held at zero, so a gripper's fingers count as
+/// rigid mass at their zero position, and an arm cut out of a humanoid
+/// carries its hand but not the other arm (what Pinocchio's
+/// `buildReducedModel` does). The base and what is fixed to it do not
+/// move and do not count. A link without `<inertial>` is massless; a chain
+/// whose last joint moves no mass (and has no armature) has a singular
+/// M, which [`forward_dynamics`](Self::forward_dynamics) reports.
+///
+/// The algorithms (run-time evaluators): recursive Newton–Euler with every
+/// quantity in the base frame (spatial twists and wrenches, gravity as the
+/// base accelerating at −g) for τ, g and the bias; the composite-rigid-body
+/// algorithm for M; a Cholesky factorization of M for θ̈.
+///
+/// # Example
+///
+/// ```
+/// use screwgen::{Dynamics, Inertial, Joint, PoeChain, Se3};
+/// use screwgen::nalgebra::{Matrix3, Vector3};
+///
+/// // A 1 kg point mass on a vertical slide: holding it takes m g upwards.
+/// let carriage = Inertial::new(1.0_f64, Vector3::zeros(), Matrix3::zeros());
+/// let lift = PoeChain::new([Joint::prismatic(Vector3::z()).with_inertial(carriage)], Se3::identity())?;
+/// let g = lift.gravity_torques(&[0.0], &Vector3::new(0.0, 0.0, -9.81));
+/// assert!((g[0] - 9.81).abs() < 1e-15);
+/// # Ok::<(), screwgen::ChainError>(())
+/// ```
+///
 /// Implemented by `#[derive(Kinematics)]` with the `dynamics` key (as
 /// straight-line code) and by the run-time evaluators.
 pub trait Dynamics<const N: usize>: Chain<N> {

@@ -3,6 +3,7 @@
 
 use nalgebra::{Matrix3, Matrix6, Vector3};
 
+use crate::geometry::se3::Se3;
 use crate::geometry::so3::so3_hat;
 use crate::scalar::real::Real;
 
@@ -116,6 +117,62 @@ impl<T: Real> Inertial<T> {
         g.fixed_view_mut::<3, 3>(3, 0).copy_from(&first_moment);
         g.fixed_view_mut::<3, 3>(3, 3).copy_from(&rotational);
         g
+    }
+}
+
+impl<T: Real> Inertial<T> {
+    /// The same body moved rigidly by `g` = (R, p): mass m, centre of mass
+    /// R c + p, inertia R I_c Rᵀ. With g = P_j(θ), the joint's prefix
+    /// product, it is the body at θ.
+    ///
+    /// # Example
+    ///
+    /// ```
+    /// use screwgen::{Inertial, Se3};
+    /// use screwgen::nalgebra::{Matrix3, Vector3};
+    ///
+    /// let rod = Inertial::new(1.0, Vector3::x(), Matrix3::from_diagonal(&Vector3::new(0.0, 1.0, 1.0)));
+    /// // A quarter turn about z: the rod points along y.
+    /// let quarter = Se3::from_parts(
+    ///     Matrix3::new(0.0, -1.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0),
+    ///     Vector3::zeros(),
+    /// );
+    /// let moved = rod.transformed(&quarter);
+    /// assert_eq!(moved.center_of_mass, Vector3::y());
+    /// assert_eq!(moved.inertia, Matrix3::from_diagonal(&Vector3::new(1.0, 0.0, 1.0)));
+    /// ```
+    pub fn transformed(&self, g: &Se3<T>) -> Self {
+        Self {
+            mass: self.mass,
+            center_of_mass: g.rotation * self.center_of_mass + g.translation,
+            inertia: g.rotation * self.inertia * g.rotation.transpose(),
+        }
+    }
+
+    /// The principal moments of the inertia (the eigenvalues of its
+    /// symmetric part), smallest first.
+    ///
+    /// # Example
+    ///
+    /// ```
+    /// use screwgen::Inertial;
+    /// use screwgen::nalgebra::{Matrix3, Vector3};
+    ///
+    /// let body = Inertial::new(1.0, Vector3::zeros(), Matrix3::new(
+    ///     2.0, 1.0, 0.0,
+    ///     1.0, 2.0, 0.0,
+    ///     0.0, 0.0, 2.0,
+    /// ));
+    /// let [a, b, c] = body.principal_moments();
+    /// assert!((a - 1.0).abs() < 1e-12 && (b - 2.0).abs() < 1e-12 && (c - 3.0).abs() < 1e-12);
+    /// ```
+    pub fn principal_moments(&self) -> [T; 3] {
+        let symmetric =
+            (self.inertia + self.inertia.transpose()) * crate::scalar::real::constant::<T>(0.5);
+        let values = symmetric.symmetric_eigenvalues();
+        let mut moments = [values[0], values[1], values[2]];
+        moments.sort_by(|a, b| a.partial_cmp(b).unwrap_or(core::cmp::Ordering::Equal));
+        moments
     }
 }
 
