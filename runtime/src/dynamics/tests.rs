@@ -5,6 +5,7 @@
 
 use nalgebra::{DMatrix, DVector, Matrix3, SMatrix, SVector, Vector3};
 
+use crate::chain::error::ChainError;
 use crate::chain::joint::Joint;
 use crate::chain::poe::PoeChain;
 use crate::chain::poe_tree::{PoeTree, TreeJoint};
@@ -13,7 +14,6 @@ use crate::dynamics::traits::Dynamics;
 use crate::geometry::inertia::Inertial;
 use crate::geometry::se3::Se3;
 use crate::test_util::{random_chain, random_tree, Kind, Lcg};
-use crate::ChainError;
 
 /// A physical body: three point masses around a random centre, plus a
 /// small solid sphere's inertia (never a triangle-inequality edge case by
@@ -324,7 +324,10 @@ fn a_tree_that_is_a_chain_has_the_chains_dynamics() {
         with_bodies(&mut rng, bare)
     };
     let joints = core::array::from_fn(|j| TreeJoint::new(chain.joints()[j], j.checked_sub(1)));
-    let frames = [crate::TreeFrame::new(Some(3), *chain.home_pose())];
+    let frames = [crate::chain::poe_tree::TreeFrame::new(
+        Some(3),
+        *chain.home_pose(),
+    )];
     let tree = PoeTree::<f64, 4, 1, 4>::new(joints, frames).unwrap();
     let (q, qd, qdd) = (
         random_vector(&mut rng, 2.0),
@@ -346,12 +349,12 @@ fn dyn_chain_and_dyn_tree_compute_what_the_fixed_size_ones_do() {
         let bare = random_chain(&mut rng, &[Kind::Any]);
         with_bodies(&mut rng, bare)
     };
-    let dynamic = crate::DynChain::from(chain);
+    let dynamic = crate::chain::dyn_chain::DynChain::from(chain);
     let tree: PoeTree<f64, 4, 2, 6> = {
         let bare = random_tree(&mut rng);
         tree_with_bodies(&mut rng, bare)
     };
-    let dynamic_tree = crate::DynTree::from(tree);
+    let dynamic_tree = crate::chain::dyn_tree::DynTree::from(tree);
     let g = Vector3::new(1.0, -2.0, -9.0);
     let (q, qd, qdd): ([f64; 5], [f64; 5], [f64; 5]) = (
         random_vector(&mut rng, 2.0),

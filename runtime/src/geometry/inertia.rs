@@ -36,7 +36,7 @@ use crate::scalar::real::Real;
 /// use screwgen::nalgebra::{Matrix3, Vector3};
 ///
 /// // A 2 kg point mass at x = 0.5.
-/// let body = Inertial::new(2.0, Vector3::new(0.5, 0.0, 0.0), Matrix3::zeros());
+/// let body = Inertial::new(2.0_f64, Vector3::new(0.5, 0.0, 0.0), Matrix3::zeros());
 /// let g = body.spatial_inertia();
 /// // Its moment of inertia about the base z axis is m x² = 0.5.
 /// assert!((g[(5, 5)] - 0.5).abs() < 1e-15);
@@ -158,7 +158,7 @@ impl<T: Real> Inertial<T> {
     /// use screwgen::Inertial;
     /// use screwgen::nalgebra::{Matrix3, Vector3};
     ///
-    /// let body = Inertial::new(1.0, Vector3::zeros(), Matrix3::new(
+    /// let body = Inertial::new(1.0_f64, Vector3::zeros(), Matrix3::new(
     ///     2.0, 1.0, 0.0,
     ///     1.0, 2.0, 0.0,
     ///     0.0, 0.0, 2.0,
