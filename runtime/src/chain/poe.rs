@@ -48,7 +48,11 @@ use crate::scalar::real::Real;
 ///   `"revolute"` with `omega` (unit axis ω) and `q` (a point on it);
 ///   `"prismatic"` with `v` (unit direction); `"helical"` with `omega`, `q`
 ///   and `pitch` (h, metres per radian). Optional on all: `limits`
-///   (`[lower, upper]`) and `name` (a string, accepted and not kept).
+///   (`[lower, upper]`) and `name` (a string, accepted and not kept);
+///   the body the joint moves, for the dynamics: `mass` (kg), `com`
+///   (`[x, y, z]`) and `inertia` (`[[..], [..], [..]]` by rows, about the
+///   centre of mass), all in the base frame at θ = 0, each zero when absent
+///   (massless), and `armature` (the reflected rotor inertia, 0).
 /// - `g0`: the tool pose at θ = 0, optional (identity). `rotation` is the
 ///   3 x 3 matrix by rows (optional, identity); `translation` is `[x, y, z]`
 ///   (optional, zero).

@@ -14,6 +14,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::chain::joint::{Joint, JointKind};
 use crate::chain::poe::PoeChain;
+use crate::geometry::inertia::Inertial;
 use crate::geometry::se3::Se3;
 use crate::scalar::real::Real;
 
@@ -109,6 +110,10 @@ pub(crate) const JOINT_FIELDS: &[&str] = &[
     "limits",
     "velocity_limit",
     "effort_limit",
+    "mass",
+    "com",
+    "inertia",
+    "armature",
 ];
 /// The keys of each joint type.
 const REVOLUTE_FIELDS: &[&str] = &[
@@ -119,6 +124,10 @@ const REVOLUTE_FIELDS: &[&str] = &[
     "limits",
     "velocity_limit",
     "effort_limit",
+    "mass",
+    "com",
+    "inertia",
+    "armature",
 ];
 const PRISMATIC_FIELDS: &[&str] = &[
     "type",
@@ -127,6 +136,10 @@ const PRISMATIC_FIELDS: &[&str] = &[
     "limits",
     "velocity_limit",
     "effort_limit",
+    "mass",
+    "com",
+    "inertia",
+    "armature",
 ];
 const HELICAL_FIELDS: &[&str] = &[
     "type",
@@ -137,6 +150,10 @@ const HELICAL_FIELDS: &[&str] = &[
     "limits",
     "velocity_limit",
     "effort_limit",
+    "mass",
+    "com",
+    "inertia",
+    "armature",
 ];
 /// The values of `type`.
 const JOINT_TYPES: &[&str] = &["revolute", "prismatic", "helical"];
@@ -277,7 +294,9 @@ impl<'de, T: Real + Deserialize<'de>> Visitor<'de> for PoseVisitor<T> {
 /// `{ "type": "prismatic", "v": [..] }` or
 /// `{ "type": "helical", "omega": [..], "q": [..], "pitch": h }`, with
 /// `"limits": [lower, upper]`, `"velocity_limit": v` and `"effort_limit": e`
-/// when the joint has them.
+/// when the joint has them, and its body when it has one: `"mass": m`,
+/// `"com": [x, y, z]` and `"inertia": [[..], [..], [..]]` (by rows, about
+/// the centre of mass; all in the base frame at θ = 0), `"armature": a`.
 impl<T: Real + Serialize> Serialize for Joint<T> {
     fn serialize<S: Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
         let mut map = serializer.serialize_map(Some(joint_entries(self)))?;
@@ -297,6 +316,14 @@ pub(crate) fn joint_entries<T: Real>(joint: &Joint<T>) -> usize {
         + usize::from(joint.limits.is_some())
         + usize::from(joint.velocity_limit.is_some())
         + usize::from(joint.effort_limit.is_some())
+        + 3 * usize::from(has_body(joint))
+        + usize::from(joint.armature != T::zero())
+}
+
+/// Whether the joint's body has mass or inertia (else `mass`, `com` and
+/// `inertia` are not written: massless is the default).
+fn has_body<T: Real>(joint: &Joint<T>) -> bool {
+    joint.inertial != crate::geometry::inertia::Inertial::massless()
 }
 
 /// A joint's entries, into a map that may hold more (a tree joint's).
@@ -328,6 +355,17 @@ pub(crate) fn serialize_joint_entries<T: Real + Serialize, M: SerializeMap>(
     }
     if let Some(limit) = &joint.effort_limit {
         map.serialize_entry("effort_limit", limit)?;
+    }
+    if has_body(joint) {
+        let body = &joint.inertial;
+        let rows: [[T; 3]; 3] =
+            core::array::from_fn(|i| core::array::from_fn(|j| body.inertia[(i, j)]));
+        map.serialize_entry("mass", &body.mass)?;
+        map.serialize_entry("com", &to_array(&body.center_of_mass))?;
+        map.serialize_entry("inertia", &rows)?;
+    }
+    if joint.armature != T::zero() {
+        map.serialize_entry("armature", &joint.armature)?;
     }
     Ok(())
 }
@@ -441,6 +479,10 @@ where
     let mut limits: Option<[T; 2]> = None;
     let mut velocity_limit: Option<T> = None;
     let mut effort_limit: Option<T> = None;
+    let mut mass: Option<T> = None;
+    let mut com: Option<[T; 3]> = None;
+    let mut inertia: Option<[[T; 3]; 3]> = None;
+    let mut armature: Option<T> = None;
     while let Some(key) = map.next_key_seed(Key { fields })? {
         match fields[key] {
             "type" => set_once(&mut kind, map.next_value()?, "type")?,
@@ -456,6 +498,14 @@ where
             )?,
             "velocity_limit" => set_once(&mut velocity_limit, map.next_value()?, "velocity_limit")?,
             "effort_limit" => set_once(&mut effort_limit, map.next_value()?, "effort_limit")?,
+            "mass" => set_once(&mut mass, map.next_value()?, "mass")?,
+            "com" => set_once(&mut com, components(&mut map, "com")?, "com")?,
+            "inertia" => set_once(
+                &mut inertia,
+                fixed(&mut map, "inertia", "rows", [T::zero(); 3])?,
+                "inertia",
+            )?,
+            "armature" => set_once(&mut armature, map.next_value()?, "armature")?,
             other => extra(other, &mut map)?,
         }
     }
@@ -495,6 +545,15 @@ where
     joint.limits = limits;
     joint.velocity_limit = velocity_limit;
     joint.effort_limit = effort_limit;
+    // Each body key defaults to zero: a mass alone is a point mass at the
+    // base origin's image, a `com` or `inertia` without `mass` a massless
+    // body (which the chain's checks refuse if it has inertia).
+    joint.inertial = Inertial::new(
+        mass.unwrap_or_else(T::zero),
+        com.map_or_else(Vector3::zeros, Vector3::from),
+        inertia.map_or_else(Matrix3::zeros, |rows| Matrix3::from_fn(|i, j| rows[i][j])),
+    );
+    joint.armature = armature.unwrap_or_else(T::zero);
     Ok((joint, name))
 }
 
@@ -758,6 +817,50 @@ mod tests {
             serde_json::to_string(&joints[2]).unwrap(),
             r#"{"type":"helical","omega":[1.0,0.0,0.0],"q":[0.0,1.0,0.0],"pitch":0.01,"limits":[-6.0,6.0]}"#
         );
+    }
+
+    #[test]
+    fn bodies_and_armatures_round_trip_under_their_keys() {
+        let body = Inertial::new(
+            2.5,
+            Vector3::new(0.1, 0.0, 0.3),
+            Matrix3::new(0.02, 0.001, 0.0, 0.001, 0.03, 0.0, 0.0, 0.0, 0.04),
+        );
+        let joint = Joint::revolute(Vector3::z(), Vector3::zeros())
+            .with_inertial(body)
+            .with_armature(0.2);
+        let text = serde_json::to_string(&joint).unwrap();
+        assert_eq!(
+            text,
+            r#"{"type":"revolute","omega":[0.0,0.0,1.0],"q":[0.0,0.0,0.0],"mass":2.5,"com":[0.1,0.0,0.3],"inertia":[[0.02,0.001,0.0],[0.001,0.03,0.0],[0.0,0.0,0.04]],"armature":0.2}"#
+        );
+        assert_eq!(serde_json::from_str::<Joint<f64>>(&text).unwrap(), joint);
+        // Each key alone; the rest zero.
+        let point: Joint<f64> =
+            serde_json::from_str(r#"{"type":"prismatic","v":[1,0,0],"mass":3}"#).unwrap();
+        assert_eq!(point.inertial.mass, 3.0);
+        assert_eq!(point.inertial.inertia, Matrix3::zeros());
+        assert_eq!(point.armature, 0.0);
+        let chain = PoeChain::new([joint], Se3::identity()).unwrap();
+        let text = serde_json::to_string(&chain).unwrap();
+        assert_eq!(
+            serde_json::from_str::<PoeChain<f64, 1>>(&text).unwrap(),
+            chain
+        );
+        // A chain's checks apply to its bodies.
+        let broken = text.replace("0.04]]", "0.4]]");
+        let error = serde_json::from_str::<PoeChain<f64, 1>>(&broken)
+            .unwrap_err()
+            .to_string();
+        assert!(
+            error.contains("inertia breaks the triangle inequality"),
+            "{error}"
+        );
+        let short = r#"{"type":"prismatic","v":[1,0,0],"inertia":[[1,0,0],[0,1,0]]}"#;
+        let error = serde_json::from_str::<Joint<f64>>(short)
+            .unwrap_err()
+            .to_string();
+        assert!(error.contains("inertia"), "{error}");
     }
 
     #[test]

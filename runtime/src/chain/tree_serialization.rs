@@ -32,6 +32,10 @@ const TREE_JOINT_FIELDS: &[&str] = &[
     "limits",
     "velocity_limit",
     "effort_limit",
+    "mass",
+    "com",
+    "inertia",
+    "armature",
     "parent",
     "mimic",
 ];

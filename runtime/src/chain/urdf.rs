@@ -13,13 +13,24 @@ use crate::chain::dyn_chain::DynChain;
 use crate::chain::dyn_tree::DynTree;
 use crate::chain::joint::Joint;
 use crate::chain::poe_tree::{Mimic, TreeFrame, TreeJoint};
+use crate::geometry::inertia::Inertial;
 use crate::geometry::se3::Se3;
 
 impl DynChain<f64> {
     /// The serial chain of the URDF `text` from link `base` to link `tip`:
     /// the joints on the way (fixed joints folded into the frames after
     /// them), named as in the file, with their position, velocity and
-    /// effort limits, and g0 the tip link's pose at θ = 0 in the base frame.
+    /// effort limits and the body each moves, and g0 the tip link's pose at
+    /// θ = 0 in the base frame.
+    ///
+    /// Each joint's [`Inertial`] is every link whose pose it is the
+    /// nearest chain joint above merged (parallel-axis theorem, base frame
+    /// at θ = 0): its child link, links behind fixed joints, and links
+    /// behind joints off the chain, held at zero (a gripper's fingers). The
+    /// base and what hangs off it do not count; a link without
+    /// `<inertial>` is massless. Bad inertials (negative mass, an inertia
+    /// that is not positive semi-definite or breaks the triangle
+    /// inequality, inertia without mass) are errors at their `<inertial>`.
     ///
     /// It is the reader of `#[chain(urdf = "..", base = "..", tip = "..")]`
     /// with the same checks and snapping, so the two give the same numbers.
@@ -275,7 +286,14 @@ fn joint(joint: &UrdfJoint) -> Joint<f64> {
     if let Some(effort) = joint.effort {
         built = built.with_effort_limit(effort);
     }
-    built
+    // The body it moves (merged by the reader, checked by its rules).
+    let body = &joint.inertial;
+    let rows = &body.inertia;
+    built.with_inertial(Inertial::new(
+        body.mass,
+        Vector3::from(body.center_of_mass),
+        Matrix3::from_fn(|i, j| rows[i][j]),
+    ))
 }
 
 /// A pose of the reader's model (checked: a proper rotation) as an [`Se3`].
@@ -325,6 +343,46 @@ mod tests {
     <mimic joint="finger_left" multiplier="1" offset="0"/>
   </joint>
 </robot>"#;
+
+    #[test]
+    fn loaded_chains_and_trees_carry_the_bodies_their_joints_move() {
+        let with_mass = ARM
+            .replace(
+                "<link name=\"l2\"/>",
+                "<link name=\"l2\"><inertial><origin xyz=\"0.2 0 0\"/><mass value=\"2\"/>\
+                 <inertia ixx=\"0.01\" ixy=\"0\" ixz=\"0\" iyy=\"0.02\" iyz=\"0\" izz=\"0.02\"/>\
+                 </inertial></link>",
+            )
+            .replace(
+                "<link name=\"left\"/>",
+                "<link name=\"left\"><inertial><mass value=\"0.5\"/>\
+                 <inertia ixx=\"0\" ixy=\"0\" ixz=\"0\" iyy=\"0\" iyz=\"0\" izz=\"0\"/>\
+                 </inertial></link>",
+            );
+        let chain = DynChain::from_urdf(&with_mass, "base", "tool").unwrap();
+        // l2 and the finger (off the chain, held at zero) ride on j2.
+        let body = &chain.joints()[1].inertial;
+        assert_eq!(body.mass, 2.5);
+        assert_eq!(chain.joints()[0].inertial.mass, 0.0);
+        // The finger at the tool (0.5, 0, 0.3) and l2's centre at (0.6, 0, 0.3).
+        let expected =
+            (Vector3::new(0.6, 0.0, 0.3) * 2.0 + Vector3::new(0.5, 0.0, 0.3) * 0.5) / 2.5;
+        assert!((body.center_of_mass - expected).norm() < 1e-12);
+        let tree = DynTree::from_urdf(&with_mass, "base", &["tool", "left"]).unwrap();
+        let masses: Vec<f64> = tree
+            .joints()
+            .iter()
+            .map(|j| j.joint.inertial.mass)
+            .collect();
+        assert_eq!(masses, [0.0, 2.0, 0.5]);
+        let bad = with_mass.replace("<mass value=\"2\"/>", "<mass value=\"-2\"/>");
+        let error = DynChain::from_urdf(&bad, "base", "tool").unwrap_err();
+        assert!(
+            error.message().contains("mass must be ≥ 0 kg, found -2"),
+            "{error}"
+        );
+        assert!(error.line().is_some());
+    }
 
     #[test]
     fn a_chain_is_its_joints_snapped_with_their_limits() {
