@@ -25,7 +25,7 @@ pub struct Settings {
     pub scalar: ScalarType,
     /// Constants this close to 0 (or to ±1, see [`snap_unit_vector`]) are snapped.
     pub snap: f64,
-    /// Axes whose norm is within [`attr::NORMALIZE_TOLERANCE`] of 1 are
+    /// Axes whose norm is within [`NORMALIZE_TOLERANCE`](screwgen_urdf::rules::NORMALIZE_TOLERANCE) of 1 are
     /// normalized instead of refused (`normalize_axes`); off by default.
     pub normalize_axes: bool,
 }
@@ -389,7 +389,7 @@ mod tests {
                 effort_limit_location: None,
                 body: None,
             }],
-            rotation: crate::description::IDENTITY,
+            rotation: crate::model::IDENTITY,
             translation: [0.0; 3],
             home_pose_location: None,
         }
