@@ -152,3 +152,81 @@ fn a_massless_payload_makes_the_tip_joint_singular() {
     assert!(nan.is_err());
     let _ = arm.forward_kinematics(&[0.0; 2]);
 }
+
+/// The generated functions against the run-time evaluator of the same
+/// chain (`to_poe_chain()`, its own Newton–Euler in base-frame spatial
+/// twists), entry by entry, relative to 1e-12.
+fn agrees_with_run_time<A, B, const N: usize>(generated: &A, run_time: &B, seed: u64)
+where
+    A: Dynamics<N, Scalar = f64>,
+    B: Dynamics<N, Scalar = f64>,
+{
+    let mut state = seed;
+    let mut next = || {
+        state = state
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
+        ((state >> 11) as f64 / (1u64 << 53) as f64) * 6.0 - 3.0
+    };
+    let close = |a: f64, b: f64, scale: f64| (a - b).abs() <= 1e-12 * scale.max(1.0);
+    for _ in 0..50 {
+        let th: [f64; N] = core::array::from_fn(|_| next());
+        let thd: [f64; N] = core::array::from_fn(|_| next());
+        let thdd: [f64; N] = core::array::from_fn(|_| next());
+        let tau: [f64; N] = core::array::from_fn(|_| 5.0 * next());
+        let g = Vector3::new(next(), next(), next()) * 4.0;
+        let pairs = [
+            (
+                generated.inverse_dynamics(&th, &thd, &thdd, &g),
+                run_time.inverse_dynamics(&th, &thd, &thdd, &g),
+            ),
+            (
+                generated.gravity_torques(&th, &g),
+                run_time.gravity_torques(&th, &g),
+            ),
+            (
+                generated.bias_torques(&th, &thd, &g),
+                run_time.bias_torques(&th, &thd, &g),
+            ),
+        ];
+        for (a, b) in pairs {
+            let scale = b.amax();
+            for i in 0..N {
+                assert!(
+                    close(a[i], b[i], scale),
+                    "generated {a} against run-time {b}"
+                );
+            }
+        }
+        let (a, b) = (generated.mass_matrix(&th), run_time.mass_matrix(&th));
+        for (x, y) in a.iter().zip(b.iter()) {
+            assert!(
+                close(*x, *y, b.amax()),
+                "generated M {a} against run-time {b}"
+            );
+        }
+        let (a, b) = (
+            generated.forward_dynamics(&th, &thd, &tau, &g).unwrap(),
+            run_time.forward_dynamics(&th, &thd, &tau, &g).unwrap(),
+        );
+        // M⁻¹ amplifies rounding by M's condition number.
+        for i in 0..N {
+            assert!(
+                (a[i] - b[i]).abs() <= 1e-9 * b.amax().max(1.0),
+                "generated θ̈ {a} against {b}"
+            );
+        }
+    }
+}
+
+#[test]
+fn generated_dynamics_equal_the_run_time_evaluator() {
+    let planar = PlanarRR {
+        l1: 0.7,
+        l2: 0.45,
+        payload: 1.3,
+    };
+    agrees_with_run_time(&planar, &planar.to_poe_chain().unwrap(), 3);
+    let scara = Scara { payload: 0.4 };
+    agrees_with_run_time(&scara, &scara.to_poe_chain().unwrap(), 4);
+}

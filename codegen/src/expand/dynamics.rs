@@ -19,8 +19,10 @@ pub struct DynamicsFunctions {
     pub gravity: FunctionBody,
     /// `bias_torques`.
     pub bias: FunctionBody,
-    /// `forward_dynamics`: the tolerance, the N pivots, then θ̈.
+    /// `forward_dynamics`: M's diagonal, the N pivots, then θ̈.
     pub forward: FunctionBody,
+    /// 4 N ε: the pivot tolerance over the largest diagonal entry.
+    tolerance_factor: f64,
     /// The inputs each function does not read, by parameter name.
     unused: [Vec<&'static str>; 5],
 }
@@ -39,7 +41,7 @@ impl DynamicsFunctions {
             &graph,
             vec![dynamics.bias.clone(), dynamics.bias_split.clone()],
         );
-        let mut forward = vec![dynamics.forward.tolerance];
+        let mut forward = dynamics.forward.diagonal.clone();
         forward.extend(&dynamics.forward.pivots);
         forward.extend(&dynamics.forward.acceleration);
         let dof = chain.dof();
@@ -60,6 +62,7 @@ impl DynamicsFunctions {
             gravity: render(&dynamics.gravity),
             bias: render(&bias),
             forward: render(&forward),
+            tolerance_factor: dynamics.forward.tolerance_factor,
         }
     }
 }
@@ -138,12 +141,15 @@ pub fn dynamics_impl(target: &Target, chain: &Chain) -> TokenStream {
         functions.bias.cost
     );
     let forward_body = &functions.forward.statements;
-    let (tolerance, rest) = functions
-        .forward
-        .outputs
-        .split_first()
-        .expect("the tolerance");
+    let (diagonal, rest) = functions.forward.outputs.split_at(n);
     let (pivots, acceleration) = rest.split_at(n);
+    let factor = crate::emit::unsigned_literal(chain.scalar, functions.tolerance_factor);
+    let first = &diagonal[0];
+    let others = &diagonal[1..];
+    let largest = quote! {
+        let largest = #first;
+        #(let largest = largest.max(#others);)*
+    };
     let checks = pivots.iter().enumerate().map(|(index, pivot)| {
         let index = Literal::usize_unsuffixed(index);
         quote! {
@@ -154,7 +160,7 @@ pub fn dynamics_impl(target: &Target, chain: &Chain) -> TokenStream {
     });
     let forward_value = vector(acceleration);
     let forward_doc = format!(
-        " θ̈ = M⁻¹ (τ − C θ̇ − g) by M = L D Lᵀ, a pivot at or below ε tr M an error, \
+        " θ̈ = M⁻¹ (τ − C θ̇ − g) by M = L D Lᵀ, a pivot at or below 4 N ε max M_ii an error, \
          generated: {}.",
         functions.forward.cost
     );
@@ -225,7 +231,9 @@ pub fn dynamics_impl(target: &Target, chain: &Chain) -> TokenStream {
             ) -> ::core::result::Result<sg::SMatrix<#scalar, #dof, 1>, sg::DynamicsError> {
                 #unused_forward
                 #forward_body
-                let tolerance = #tolerance;
+                // A pivot at or below 4 N ε max_i M_ii is rounding of a zero.
+                #largest
+                let tolerance = #factor * largest;
                 #(#checks)*
                 ::core::result::Result::Ok(#forward_value)
             }

@@ -48,8 +48,9 @@
 //!
 //! **Forward dynamics.** M = L D Lᵀ (L unit lower triangular, from joint 1),
 //! then θ̈ = L⁻ᵀ D⁻¹ L⁻¹ (τ − bias): one division per pivot. A pivot d_j
-//! at or below ε tr M (ε the scalar's machine epsilon) means M is singular
-//! there; the emitted code checks the pivots in order.
+//! at or below 4 N ε max_i M_ii (ε the scalar's machine epsilon, the
+//! run-time Cholesky's rule) means M is singular there; the emitted code
+//! checks the pivots in order.
 
 use super::derivatives::FIRST_RATE;
 use super::graph::{Graph, NodeId};
@@ -123,8 +124,11 @@ pub struct Dynamics {
 pub struct Forward {
     /// d_1, …, d_N.
     pub pivots: Vec<NodeId>,
-    /// ε tr M: a pivot at or below it is singular.
-    pub tolerance: NodeId,
+    /// M_11, …, M_NN: a pivot at or below [`Forward::tolerance_factor`]
+    /// times the largest is singular.
+    pub diagonal: Vec<NodeId>,
+    /// 4 N ε.
+    pub tolerance_factor: f64,
     /// θ̈ = M⁻¹ (τ − bias).
     pub acceleration: Vec<NodeId>,
 }
@@ -544,18 +548,14 @@ fn forward_dynamics(
         }
         x[i] = value;
     }
-    let mut trace = graph.zero();
-    for j in 0..n {
-        trace = graph.add(trace, at(j, j));
-    }
     let epsilon = match scalar {
         ScalarType::F64 => f64::EPSILON,
         ScalarType::F32 => f64::from(f32::EPSILON),
     };
-    let epsilon = graph.constant(epsilon);
     Forward {
         pivots,
-        tolerance: graph.mul(epsilon, trace),
+        diagonal: (0..n).map(|j| at(j, j)).collect(),
+        tolerance_factor: 4.0 * n as f64 * epsilon,
         acceleration: x,
     }
 }

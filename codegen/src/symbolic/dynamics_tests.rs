@@ -356,6 +356,14 @@ fn close(found: f64, expected: f64, tolerance: f64) -> bool {
     (found - expected).abs() <= tolerance * (1.0 + expected.abs())
 }
 
+fn tolerance(forward: &Forward, values: &[f64]) -> f64 {
+    let largest = forward
+        .diagonal
+        .iter()
+        .fold(0.0f64, |m, id| m.max(values[id.index()]));
+    forward.tolerance_factor * largest
+}
+
 #[test]
 fn every_route_matches_the_lagrangian() {
     let mut rng = Xoshiro256PlusPlus::seed_from_u64(22);
@@ -429,7 +437,7 @@ fn every_route_matches_the_lagrangian() {
             }
             // Forward dynamics: M θ̈ = τ − bias, every pivot clear of its tolerance.
             let acceleration = read(&dynamics.forward.acceleration);
-            let tolerance = values[dynamics.forward.tolerance.index()];
+            let tolerance = tolerance(&dynamics.forward, &values);
             for pivot in read(&dynamics.forward.pivots) {
                 assert!(pivot > tolerance);
             }
@@ -455,7 +463,7 @@ fn a_massless_tip_joint_has_a_vanishing_pivot() {
     let dynamics = Dynamics::build(&mut graph, &chain);
     let inputs = vec![0.0; 3 + 3 * 3 + 3];
     let values = graph.evaluate_all_with_inputs(&parameters, &[0.1, 0.2, 0.3], &inputs);
-    let tolerance = values[dynamics.forward.tolerance.index()];
+    let tolerance = tolerance(&dynamics.forward, &values);
     let pivots: Vec<f64> = dynamics
         .forward
         .pivots

@@ -560,7 +560,7 @@ const _: () = {
                 ]),
             )
         }
-        /// θ̈ = M⁻¹ (τ − C θ̇ − g) by M = L D Lᵀ, a pivot at or below ε tr M an error, generated: 2 sin_cos, 33 multiplications, 20 additions, 2 divisions.
+        /// θ̈ = M⁻¹ (τ − C θ̇ − g) by M = L D Lᵀ, a pivot at or below 4 N ε max M_ii an error, generated: 2 sin_cos, 32 multiplications, 19 additions, 2 divisions.
         #[inline]
         #[allow(clippy::neg_cmp_op_on_partial_ord)]
         fn forward_dynamics(
@@ -595,7 +595,9 @@ const _: () = {
                             * (s2 * (t4 * (t0 * t4) - self.payload * (s2 * t2 - c2 * t3))
                                 - c2 * (self.payload * t5))));
             let t14 = 1.0 / t12 * (tau[1] - t6 - t11 * t13);
-            let tolerance = (t1 + t9) * 0.0000000000000002220446049250313;
+            let largest = t9;
+            let largest = largest.max(t1);
+            let tolerance = 0.0000000000000017763568394002505 * largest;
             if !(t9 > tolerance) {
                 return ::core::result::Result::Err(sg::DynamicsError::SingularMassMatrix {
                     index: 0,
