@@ -40,25 +40,12 @@ pub struct SourceFile {
 /// A message naming the resolved path and why it cannot be read.
 pub fn read(path: &Path, base_dir: &Path) -> Result<SourceFile, String> {
     let resolved = base_dir.join(path);
-    match std::fs::read_to_string(&resolved) {
+    match screwgen_urdf::read_file(&resolved) {
         Ok(text) => Ok(SourceFile {
             path: resolved,
             text,
         }),
-        Err(error) => {
-            let why = match error.kind() {
-                std::io::ErrorKind::NotFound => "no such file".to_string(),
-                std::io::ErrorKind::InvalidData => "it is not UTF-8 text".to_string(),
-                _ => {
-                    let text = error.to_string();
-                    let mut chars = text.chars();
-                    chars.next().map_or_else(String::new, |first| {
-                        first.to_lowercase().chain(chars).collect()
-                    })
-                }
-            };
-            Err(format!("cannot read `{}`: {why}", resolved.display()))
-        }
+        Err(why) => Err(format!("cannot read `{}`: {why}", resolved.display())),
     }
 }
 

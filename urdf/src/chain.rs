@@ -56,10 +56,9 @@ pub fn read_chain(text: &str, base: &str, tip: &str) -> Result<UrdfChain, UrdfEr
         return Err(reader.failure());
     };
     for (subject, link) in [(Subject::Base, base), (Subject::Tip, tip)] {
-        if !robot.link_names.contains(&link) {
-            reader
-                .diagnostics
-                .push(Diagnostic::about(subject, robot.no_link(link)));
+        if !robot.link_set.contains(link) {
+            let message = robot.no_link(&mut reader, link);
+            reader.diagnostics.push(Diagnostic::about(subject, message));
         }
     }
     if !reader.diagnostics.is_empty() {
@@ -121,16 +120,17 @@ pub fn read_chain(text: &str, base: &str, tip: &str) -> Result<UrdfChain, UrdfEr
 /// problem in `reader` when `tip` is not below `base`.
 fn path(reader: &mut Reader, robot: &Robot, base: &str, tip: &str) -> Option<Vec<usize>> {
     let mut path = Vec::new();
+    let mut on_path = vec![false; robot.joints.len()];
     let mut link = tip;
     while link != base {
         let Some(&index) = robot.parent_joint.get(link) else {
-            let message = robot.not_below(tip, base);
+            let message = robot.not_below(tip, base, true);
             reader
                 .diagnostics
                 .push(Diagnostic::about(Subject::Tip, message));
             return None;
         };
-        if path.contains(&index) {
+        if std::mem::replace(&mut on_path[index], true) {
             let message = format!("the joints above link `{link}` form a cycle");
             reader.error(robot.joints[index].node.range(), message);
             return None;

@@ -100,28 +100,99 @@ pub(crate) fn unsupported(joint: &JointNode, what: &str) -> String {
     }
 }
 
+/// Line and column of byte offsets in constant time per lookup: the line
+/// and column at every [`Positions::STRIDE`]th byte, counted once, so
+/// that finding a position scans at most one stride (roxmltree's
+/// `text_pos_at` scans from the start: quadratic over a large file).
+pub(crate) struct Positions<'input> {
+    text: &'input str,
+    /// (byte offset, line, column) at each stride, offsets ascending.
+    marks: Vec<(usize, usize, usize)>,
+}
+
+impl<'input> Positions<'input> {
+    const STRIDE: usize = 1024;
+
+    pub(crate) fn new(text: &'input str) -> Self {
+        let mut marks = vec![(0, 1, 1)];
+        let (mut line, mut column) = (1, 1);
+        let mut next = Self::STRIDE;
+        for (offset, c) in text.char_indices() {
+            if offset >= next {
+                marks.push((offset, line, column));
+                next = offset + Self::STRIDE;
+            }
+            if c == '\n' {
+                (line, column) = (line + 1, 1);
+            } else {
+                column += 1;
+            }
+        }
+        Positions { text, marks }
+    }
+
+    /// The line and column (from 1; the column in characters) of byte
+    /// `offset`.
+    pub(crate) fn line_column(&self, offset: usize) -> (usize, usize) {
+        let offset = offset.min(self.text.len());
+        let mark = self.marks.partition_point(|&(at, _, _)| at <= offset) - 1;
+        let (start, mut line, mut column) = self.marks[mark];
+        for (at, c) in self.text[start..].char_indices() {
+            if start + at >= offset {
+                break;
+            }
+            if c == '\n' {
+                (line, column) = (line + 1, 1);
+            } else {
+                column += 1;
+            }
+        }
+        (line, column)
+    }
+}
+
 /// The document being read and the problems found so far.
 pub(crate) struct Reader<'a, 'input> {
     pub(crate) document: &'a Document<'input>,
     pub(crate) diagnostics: Vec<Diagnostic>,
+    positions: Positions<'input>,
+    /// How much edit-distance work suggestions may still do (see
+    /// [`Reader::suggest`]).
+    suggestion_budget: usize,
+    /// The links as [`Robot::no_link`] lists them, once built.
+    pub(crate) links_listed: Option<String>,
 }
 
 impl<'a, 'input> Reader<'a, 'input> {
+    /// The work the suggestions of one reading may do, in edit-distance
+    /// cells (a few tens of milliseconds): a file of 20,000 links with
+    /// 2,000 mistyped names gets its first suggestions, not minutes of them.
+    const SUGGESTION_BUDGET: usize = 20_000_000;
+
     pub(crate) fn new(document: &'a Document<'input>) -> Self {
         Reader {
             document,
             diagnostics: Vec::new(),
+            positions: Positions::new(document.input_text()),
+            suggestion_budget: Self::SUGGESTION_BUDGET,
+            links_listed: None,
         }
     }
 
     /// The position of the bytes `range` of the document.
     pub(crate) fn at(&self, range: Range<usize>) -> Position {
-        let position = self.document.text_pos_at(range.start);
+        let (line, column) = self.positions.line_column(range.start);
         Position {
-            line: position.row as usize,
-            column: position.col as usize,
+            line,
+            column,
             range,
         }
+    }
+
+    /// The candidate closest to `found` ([`crate::rules::suggest`]), while
+    /// the reading's budget of edit-distance work lasts.
+    pub(crate) fn suggest<'c>(&mut self, found: &str, candidates: &[&'c str]) -> Option<&'c str> {
+        crate::rules::suggest_within(found, candidates, &mut self.suggestion_budget)
     }
 
     pub(crate) fn error(&mut self, range: Range<usize>, message: String) {
@@ -335,11 +406,25 @@ fn offset_of(text: &str, line: usize, column: usize) -> usize {
 
 /// The document of `text`, whose root must be `<robot>`.
 pub(crate) fn parse(text: &str) -> Result<Document<'_>, UrdfError> {
+    // A DTD is refused: a URDF has no use for one, and its entities can
+    // expand a small file into gigabytes (an entity referenced 200 times by
+    // one referenced 10 times...).
     let options = roxmltree::ParsingOptions {
-        allow_dtd: true,
+        allow_dtd: false,
         ..roxmltree::ParsingOptions::default()
     };
     let document = Document::parse_with_options(text, options).map_err(|error| {
+        if let roxmltree::Error::DtdDetected = error {
+            let offset = text.find("<!DOCTYPE").unwrap_or(0);
+            return UrdfError::new(vec![Diagnostic::in_file(
+                Some(Position::of(
+                    text,
+                    offset..offset + "<!DOCTYPE".len().min(text.len() - offset),
+                )),
+                "a URDF must not have a DTD (`<!DOCTYPE ..>`): its entities can expand a small \
+                 file into gigabytes; remove it and write the values out",
+            )]);
+        }
         let position = error.pos();
         let message = error.to_string();
         let message = message
@@ -448,7 +533,8 @@ fn links_not_named_by(text: &str, role: &str) -> Result<Vec<String>, UrdfError> 
 }
 
 /// `; its links are `a`, `b`` for a message that needs a link of the URDF
-/// `text`, or nothing when it has none (or is not a URDF).
+/// `text`, or nothing when it has none (or is not a URDF); the first 20
+/// links and how many more of a larger URDF.
 ///
 /// # Example
 ///
@@ -463,7 +549,7 @@ pub fn links_hint(text: &str) -> String {
     links(text)
         .ok()
         .filter(|links| !links.is_empty())
-        .map(|links| format!("; its links are {}", list(&links, ", ")))
+        .map(|links| format!("; its links are {}", shortened(&links)))
         .unwrap_or_default()
 }
 
@@ -471,28 +557,72 @@ pub fn links_hint(text: &str) -> String {
 pub(crate) struct Robot<'a, 'input> {
     /// The links, in the order written.
     pub(crate) link_names: Vec<&'a str>,
+    /// The same, for lookups.
+    pub(crate) link_set: HashSet<&'a str>,
     /// The joints, in the order written.
     pub(crate) joints: Vec<JointNode<'a, 'input>>,
+    /// The index of each joint by name.
+    pub(crate) joint_index: HashMap<&'a str, usize>,
     /// The joint above each link (the root has none).
     pub(crate) parent_joint: HashMap<&'a str, usize>,
 }
 
+/// How many names a message lists before "… and 19,980 more".
+pub(crate) const LISTED: usize = 20;
+
+/// The back-quoted `items`, at most [`LISTED`] of them, then how many more:
+/// `` `a`, `b`, … `t` and 19,980 more ``.
+pub(crate) fn shortened<S: AsRef<str>>(items: &[S]) -> String {
+    if items.len() <= LISTED {
+        return list(items, ", ");
+    }
+    let more = items.len() - LISTED;
+    format!(
+        "{} and {} more",
+        list(&items[..LISTED], ", "),
+        thousands(more)
+    )
+}
+
+/// `n` with a comma every three digits: 19,980.
+pub(crate) fn thousands(n: usize) -> String {
+    let digits = n.to_string();
+    let mut out = String::new();
+    for (i, digit) in digits.chars().enumerate() {
+        if i > 0 && (digits.len() - i) % 3 == 0 {
+            out.push(',');
+        }
+        out.push(digit);
+    }
+    out
+}
+
 impl<'a> Robot<'a, '_> {
     /// The message for a `link` asked for that is not a link of the URDF,
-    /// with the closest one suggested.
-    pub(crate) fn no_link(&self, link: &str) -> String {
-        let suggestion = crate::rules::suggest(link, &self.link_names)
+    /// with the closest one suggested, and the links (the first
+    /// [`LISTED`] of them, the list built once per reading).
+    pub(crate) fn no_link(&self, reader: &mut Reader, link: &str) -> String {
+        let suggestion = reader
+            .suggest(link, &self.link_names)
             .map(|meant| format!(" (did you mean `{meant}`?)"))
             .unwrap_or_default();
-        format!(
-            "no link `{link}` in the URDF{suggestion}; its links are {}",
-            list(&self.link_names, ", ")
-        )
+        let links = reader.links_listed.get_or_insert_with(|| {
+            if self.link_names.is_empty() {
+                "; the URDF has no `<link>`".to_string()
+            } else {
+                format!("; its links are {}", shortened(&self.link_names))
+            }
+        });
+        format!("no link `{}` in the URDF{suggestion}{links}", clipped(link))
     }
 
     /// The message for a `link` that is not below `base`, naming the links
-    /// from the root to it.
-    pub(crate) fn not_below(&self, link: &'a str, base: &str) -> String {
+    /// from the root to it (the first and last few of a long path) if
+    /// `with_path`.
+    pub(crate) fn not_below(&self, link: &'a str, base: &str, with_path: bool) -> String {
+        if !with_path {
+            return format!("link `{link}` is not below link `{base}`");
+        }
         let mut above = vec![link];
         let mut at = link;
         while let Some(&joint) = self.parent_joint.get(at) {
@@ -500,11 +630,39 @@ impl<'a> Robot<'a, '_> {
             above.push(at);
         }
         above.reverse();
-        let chain: Vec<String> = above.iter().map(|l| format!("`{l}`")).collect();
+        let named = |links: &[&str]| {
+            let names: Vec<String> = links.iter().map(|l| format!("`{l}`")).collect();
+            names.join(" → ")
+        };
+        let path = if above.len() <= LISTED {
+            named(&above)
+        } else {
+            let half = LISTED / 2;
+            format!(
+                "{} → … ({} more) → {}",
+                named(&above[..half]),
+                thousands(above.len() - 2 * half),
+                named(&above[above.len() - half..])
+            )
+        };
         format!(
-            "link `{link}` is not below link `{base}`; the links from the root to it are {}",
-            chain.join(" → ")
+            "link `{link}` is not below link `{base}`; the links from the root to it are {path}"
         )
+    }
+}
+
+/// `name` as a message quotes it: whole, or its first 60 characters and
+/// how long it is.
+pub(crate) fn clipped(name: &str) -> std::borrow::Cow<'_, str> {
+    const SHOWN: usize = 60;
+    match name.char_indices().nth(SHOWN) {
+        None => name.into(),
+        Some((end, _)) => format!(
+            "{}… ({} characters)",
+            &name[..end],
+            thousands(name.chars().count())
+        )
+        .into(),
     }
 }
 
@@ -512,15 +670,17 @@ impl<'a> Robot<'a, '_> {
 /// `reader`: a missing attribute; a link or joint name written twice (a name
 /// must say which one it means); a link that is the child of two joints; a
 /// cycle of joints (every link on it has a parent, so no walk up ends).
+/// Linear in the number of links and joints.
 pub(crate) fn read_robot<'a, 'input>(reader: &mut Reader<'a, 'input>) -> Option<Robot<'a, 'input>> {
     let robot = reader.document.root_element();
     let mut link_names: Vec<&str> = Vec::new();
+    let mut link_set: HashSet<&str> = HashSet::new();
     for link in robot
         .children()
         .filter(|c| c.is_element() && c.has_tag_name("link"))
     {
         if let Some(name) = reader.required(link, "name", "a `<link>`") {
-            if link_names.contains(&name) {
+            if !link_set.insert(name) {
                 reader.error(
                     link.range(),
                     format!("link `{name}` is defined twice; link names must be unique"),
@@ -530,6 +690,7 @@ pub(crate) fn read_robot<'a, 'input>(reader: &mut Reader<'a, 'input>) -> Option<
         }
     }
     let mut joints: Vec<JointNode> = Vec::new();
+    let mut joint_index: HashMap<&str, usize> = HashMap::new();
     for node in robot
         .children()
         .filter(|c| c.is_element() && c.has_tag_name("joint"))
@@ -540,11 +701,13 @@ pub(crate) fn read_robot<'a, 'input>(reader: &mut Reader<'a, 'input>) -> Option<
         let parent = reader.link_of(node, "parent", &what);
         let child = reader.link_of(node, "child", &what);
         if let (Some(name), Some(kind), Some(parent), Some(child)) = (name, kind, parent, child) {
-            if joints.iter().any(|joint| joint.name == name) {
+            if joint_index.contains_key(name) {
                 reader.error(
                     node.range(),
                     format!("joint `{name}` is defined twice; joint names must be unique"),
                 );
+            } else {
+                joint_index.insert(name, joints.len());
             }
             joints.push(JointNode {
                 node,
@@ -571,35 +734,77 @@ pub(crate) fn read_robot<'a, 'input>(reader: &mut Reader<'a, 'input>) -> Option<
         }
         parent_joint.insert(joint.child, index);
     }
-    // Walking up from any link must end at a root within as many steps as
-    // there are joints.
-    for (index, joint) in joints.iter().enumerate() {
-        let mut cycle = vec![index];
-        let mut link = joint.parent;
-        while let Some(&above) = parent_joint.get(link) {
-            if above == index {
-                let names: Vec<String> = cycle
-                    .iter()
-                    .rev()
-                    .map(|&j| format!("`{}`", joints[j].name))
-                    .collect();
-                let message = format!(
-                    "the joints {} form a cycle; a URDF is a tree with one root link",
-                    names.join(" → ")
-                );
-                reader.error(joint.node.range(), message);
-                return None;
+    // Each joint has at most one joint above it, so the joints that never
+    // reach a root are cycles (and the joints leading into them). One walk
+    // up per joint, stopping at a joint already walked: linear. The cycle
+    // reported is the one with the first joint in file order, from it.
+    let above = |index: usize| parent_joint.get(joints[index].parent).copied();
+    let mut state = vec![Walk::New; joints.len()];
+    let mut first_on_cycle: Option<usize> = None;
+    for start in 0..joints.len() {
+        let mut path = Vec::new();
+        let mut at = Some(start);
+        while let Some(index) = at {
+            match state[index] {
+                Walk::Done => break,
+                Walk::OnPath(walk) if walk == start => {
+                    // A new cycle: `index` and the joints above it up to `index`.
+                    let mut member = index;
+                    loop {
+                        first_on_cycle = Some(first_on_cycle.map_or(member, |f| f.min(member)));
+                        match above(member) {
+                            Some(next) if next != index => member = next,
+                            _ => break,
+                        }
+                    }
+                    break;
+                }
+                Walk::OnPath(_) => break,
+                Walk::New => {
+                    state[index] = Walk::OnPath(start);
+                    path.push(index);
+                    at = above(index);
+                }
             }
-            if cycle.len() > joints.len() {
-                break;
-            }
-            cycle.push(above);
-            link = joints[above].parent;
         }
+        for index in path {
+            state[index] = Walk::Done;
+        }
+    }
+    if let Some(first) = first_on_cycle {
+        let mut cycle = vec![first];
+        let mut member = above(first);
+        while let Some(next) = member.filter(|&next| next != first) {
+            cycle.push(next);
+            member = above(next);
+        }
+        let names: Vec<String> = cycle
+            .iter()
+            .rev()
+            .map(|&j| format!("`{}`", joints[j].name))
+            .collect();
+        let message = format!(
+            "the joints {} form a cycle; a URDF is a tree with one root link",
+            names.join(" → ")
+        );
+        reader.error(joints[first].node.range(), message);
+        return None;
     }
     Some(Robot {
         link_names,
+        link_set,
         joints,
+        joint_index,
         parent_joint,
     })
+}
+
+/// Where the walk up from a joint stands.
+#[derive(Clone, Copy, PartialEq)]
+enum Walk {
+    New,
+    /// On the walk that started at this joint.
+    OnPath(usize),
+    /// Walked (reaches a root, or a cycle already found).
+    Done,
 }

@@ -58,6 +58,7 @@ mod chain;
 mod check;
 mod document;
 mod error;
+mod file;
 mod model;
 pub mod rules;
 mod tree;
@@ -66,6 +67,7 @@ pub use chain::read_chain;
 pub use check::Rules;
 pub use document::{leaf_links, links, links_hint, root_links};
 pub use error::{Diagnostic, Position, Subject, UrdfError};
+pub use file::{read_file, FileError, MAX_FILE_BYTES};
 pub use model::{
     JointKind, Pose, UrdfChain, UrdfFrame, UrdfJoint, UrdfMimic, UrdfTree, UrdfTreeJoint,
 };

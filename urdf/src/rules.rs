@@ -316,8 +316,24 @@ pub fn joint_label(index: usize, name: Option<&str>) -> String {
     }
 }
 
+/// The longest name (in bytes) a suggestion is looked for, or suggested:
+/// the edit distance costs the product of the two lengths, and a name
+/// longer than this is no typo of a name a person wrote.
+///
+/// # Example
+///
+/// ```
+/// use screwgen_urdf::rules::{suggest, SUGGEST_MAX_LEN};
+///
+/// let long = "x".repeat(SUGGEST_MAX_LEN + 1);
+/// assert_eq!(suggest(&long, &[&long[1..]]), None);
+/// ```
+pub const SUGGEST_MAX_LEN: usize = 128;
+
 /// The closest of `candidates` to `found`, if it is close enough to be a
 /// typo (Damerau–Levenshtein distance at most a third of the length).
+/// Names longer than [`SUGGEST_MAX_LEN`] get no suggestion and are none;
+/// the time is at most proportional to the number of candidates.
 ///
 /// # Example
 ///
@@ -328,10 +344,44 @@ pub fn joint_label(index: usize, name: Option<&str>) -> String {
 /// assert_eq!(suggest("elbow", &["base", "tool"]), None);
 /// ```
 pub fn suggest<'a>(found: &str, candidates: &[&'a str]) -> Option<&'a str> {
-    candidates
+    let mut unlimited = usize::MAX;
+    suggest_within(found, candidates, &mut unlimited)
+}
+
+/// [`suggest`], doing at most `budget` edit-distance cells of work (taken
+/// off `budget`); `None` when the work would exceed it.
+pub(crate) fn suggest_within<'a>(
+    found: &str,
+    candidates: &[&'a str],
+    budget: &mut usize,
+) -> Option<&'a str> {
+    if found.len() > SUGGEST_MAX_LEN {
+        return None;
+    }
+    let found_chars = found.chars().count();
+    let threshold = |candidate: &str| (candidate.len().max(found.len()) / 3).max(1);
+    // The distance is at least the difference of the lengths in characters.
+    let close: Vec<&'a str> = candidates
         .iter()
-        .map(|&candidate| (strsim::damerau_levenshtein(found, candidate), candidate))
-        .filter(|&(distance, candidate)| distance <= (candidate.len().max(found.len()) / 3).max(1))
+        .copied()
+        .filter(|candidate| {
+            candidate.len() <= SUGGEST_MAX_LEN
+                && candidate.chars().count().abs_diff(found_chars) <= threshold(candidate)
+        })
+        .collect();
+    let cost: usize = close
+        .iter()
+        .map(|candidate| (candidate.len() + 1) * (found.len() + 1))
+        .sum();
+    if cost > *budget {
+        *budget = 0;
+        return None;
+    }
+    *budget -= cost;
+    close
+        .into_iter()
+        .map(|candidate| (strsim::damerau_levenshtein(found, candidate), candidate))
+        .filter(|&(distance, candidate)| distance <= threshold(candidate))
         .min_by_key(|&(distance, _)| distance)
         .map(|(_, candidate)| candidate)
 }

@@ -26,11 +26,11 @@
 use std::collections::HashMap;
 
 use crate::document::{
-    child, parse, read_robot, unsupported, JointNode, Reader, Robot, Transform, SUPPORTED,
+    child, clipped, parse, read_robot, shortened, unsupported, JointNode, Reader, Robot, Transform,
+    LISTED, SUPPORTED,
 };
 use crate::error::{Diagnostic, Subject, UrdfError};
 use crate::model::{UrdfFrame, UrdfMimic, UrdfTree, UrdfTreeJoint};
-use crate::rules::{list, suggest};
 
 /// The tree of the URDF `text` from link `base` to the links `frames`.
 ///
@@ -94,6 +94,7 @@ pub fn read_tree(text: &str, base: &str, frames: &[&str]) -> Result<UrdfTree, Ur
         link_pose: HashMap::from([(base, Transform::IDENTITY)]),
         moving_parent: HashMap::from([(base, None)]),
         output_index: vec![None; robot.joints.len()],
+        resolution: vec![Resolution::Unknown; robot.joints.len()],
         joints: Vec::new(),
     };
     for &index in &order {
@@ -117,7 +118,7 @@ pub fn read_tree(text: &str, base: &str, frames: &[&str]) -> Result<UrdfTree, Ur
             Subject::Frame(0),
             format!(
                 "no moving joint between link `{base}` and the links {}",
-                list(frames, ", ")
+                shortened(frames)
             ),
         )]));
     }
@@ -137,18 +138,25 @@ pub fn read_tree(text: &str, base: &str, frames: &[&str]) -> Result<UrdfTree, Ur
 
 /// `base` and every frame must be a link, and a frame is listed once.
 fn check_links(reader: &mut Reader, robot: &Robot, base: &str, frames: &[&str]) {
+    if frames.is_empty() {
+        reader.diagnostics.push(Diagnostic::about(
+            Subject::Frame(0),
+            "`frames` is empty: list the links whose poses the tree computes",
+        ));
+        return;
+    }
     let asked = std::iter::once((Subject::Base, base)).chain(
         frames
             .iter()
             .enumerate()
             .map(|(i, &f)| (Subject::Frame(i), f)),
     );
+    let mut listed = std::collections::HashSet::new();
     for (index, (subject, link)) in asked.enumerate() {
-        if !robot.link_names.contains(&link) {
-            reader
-                .diagnostics
-                .push(Diagnostic::about(subject, robot.no_link(link)));
-        } else if index > 0 && frames[..index - 1].contains(&link) {
+        if !robot.link_set.contains(link) {
+            let message = robot.no_link(reader, link);
+            reader.diagnostics.push(Diagnostic::about(subject, message));
+        } else if index > 0 && !listed.insert(link) {
             reader.diagnostics.push(Diagnostic::about(
                 subject,
                 format!("link `{link}` is listed twice in `frames`"),
@@ -158,30 +166,43 @@ fn check_links(reader: &mut Reader, robot: &Robot, base: &str, frames: &[&str]) 
 }
 
 /// Which joints are on the path from `base` to a frame; a frame not below
-/// `base` is an error.
+/// `base` is an error. Each walk up stops at a joint an earlier walk found
+/// (on a path to `base`, or not): linear in the joints and frames.
 fn needed_joints(reader: &mut Reader, robot: &Robot, base: &str, frames: &[&str]) -> Vec<bool> {
     let mut needed = vec![false; robot.joints.len()];
+    let mut not_below = vec![false; robot.joints.len()];
+    // Only the first few messages name the path (each walks to the root).
+    let mut described = 0;
     for (i, &frame) in frames.iter().enumerate() {
         let mut link = frame;
         let mut path = Vec::new();
-        while link != base {
+        let below = loop {
+            if link == base {
+                break true;
+            }
             match robot.parent_joint.get(link) {
+                Some(&index) if needed[index] => break true,
+                Some(&index) if not_below[index] => break false,
                 Some(&index) => {
                     path.push(index);
                     link = robot.joints[index].parent;
                 }
-                None => {
-                    let message = robot.not_below(frame, base);
-                    reader
-                        .diagnostics
-                        .push(Diagnostic::about(Subject::Frame(i), message));
-                    path.clear();
-                    break;
-                }
+                None => break false,
             }
-        }
-        for index in path {
-            needed[index] = true;
+        };
+        if below {
+            for index in path {
+                needed[index] = true;
+            }
+        } else {
+            for index in path {
+                not_below[index] = true;
+            }
+            described += 1;
+            let message = robot.not_below(frame, base, described <= LISTED);
+            reader
+                .diagnostics
+                .push(Diagnostic::about(Subject::Frame(i), message));
         }
     }
     needed
@@ -224,6 +245,8 @@ struct Builder<'r, 'a, 'input> {
     moving_parent: HashMap<&'a str, Option<usize>>,
     /// The index in `joints` of each URDF joint that moves.
     output_index: Vec<Option<usize>>,
+    /// How far the mimic of each URDF joint is resolved.
+    resolution: Vec<Resolution>,
     joints: Vec<UrdfTreeJoint>,
 }
 
@@ -271,85 +294,34 @@ impl<'a, 'input> Builder<'_, 'a, 'input> {
         let Some(first) = child(joints[index].node, "mimic") else {
             return;
         };
-        let position = self.reader.at(first.range());
-        let (mut multiplier, mut offset) = (1.0, 0.0);
-        let mut chain = vec![index];
-        let mut at = index;
-        let root = loop {
-            let mimic = child(joints[at].node, "mimic").expect("a mimic joint");
-            let what = format!("joint `{}`: mimic", joints[at].name);
-            let Some(name) = self.reader.required(mimic, "joint", &what) else {
-                return;
-            };
-            let (Some(a), Some(b)) = (
-                self.reader.number_or(mimic, "multiplier", 1.0, &what),
-                self.reader.number_or(mimic, "offset", 0.0, &what),
-            ) else {
-                return;
-            };
-            // θ = m θ_at + o and θ_at = a θ_next + b: θ = m a θ_next + (m b + o).
-            offset += multiplier * b;
-            multiplier *= a;
-            let Some(next) = joints.iter().position(|j| j.name == name) else {
-                let names: Vec<&str> = joints.iter().map(|j| j.name).collect();
-                let suggestion = suggest(name, &names)
-                    .map(|meant| format!(" (did you mean `{meant}`?)"))
-                    .unwrap_or_default();
-                let message = format!(
-                    "joint `{}` mimics `{name}`, which is not a joint of the URDF{suggestion}",
-                    joints[at].name
-                );
-                self.reader.error(mimic.range(), message);
-                return;
-            };
-            if let Some(start_of_loop) = chain.iter().position(|&j| j == next) {
-                // One error per loop: at the first of its joints on the
-                // tree when this joint is on it, else at this joint.
-                let members = &chain[start_of_loop..];
-                let first_on_tree = members
-                    .iter()
-                    .copied()
-                    .filter(|&j| self.output_index[j].is_some())
-                    .min();
-                if start_of_loop == 0 && first_on_tree != Some(index) {
-                    return;
-                }
-                chain.push(next);
-                let names: Vec<String> = chain
-                    .iter()
-                    .map(|&j| format!("`{}`", joints[j].name))
-                    .collect();
-                let message = format!(
-                    "the mimic joints {} form a loop; a mimic follows a joint that is not one",
-                    names.join(" → ")
-                );
-                self.reader.error(first.range(), message);
-                return;
-            }
-            if joints[next].kind == "fixed" {
-                let message = format!(
-                    "joint `{}` mimics `{name}`, a fixed joint; a mimic follows a moving joint",
-                    joints[at].name
-                );
-                self.reader.error(mimic.range(), message);
-                return;
-            }
-            chain.push(next);
-            match child(joints[next].node, "mimic") {
-                Some(_) => at = next,
-                None => break next,
-            }
+        self.resolve(index);
+        let Resolution::Follows {
+            root,
+            multiplier,
+            offset,
+            ..
+        } = self.resolution[index]
+        else {
+            return;
         };
         let Some(master) = self.output_index[root] else {
-            let via = match chain.len() {
-                2 => String::new(),
-                _ => format!(" (through {})", {
-                    let names: Vec<String> = chain[1..chain.len() - 1]
-                        .iter()
-                        .map(|&j| format!("`{}`", joints[j].name))
-                        .collect();
-                    names.join(", ")
-                }),
+            // The joints between, the first few of a long chain.
+            let mut between = Vec::new();
+            let mut at = index;
+            while let Resolution::Follows { next, .. } = self.resolution[at] {
+                if next == root {
+                    break;
+                }
+                if between.len() == LISTED {
+                    between.push("…".to_string());
+                    break;
+                }
+                between.push(format!("`{}`", joints[next].name));
+                at = next;
+            }
+            let via = match between.is_empty() {
+                true => String::new(),
+                false => format!(" (through {})", between.join(", ")),
             };
             let message = format!(
                 "joint `{}` mimics `{}`{via}, which is not on the tree: it moves none of \
@@ -359,6 +331,7 @@ impl<'a, 'input> Builder<'_, 'a, 'input> {
             self.reader.error(first.range(), message);
             return;
         };
+        let position = self.reader.at(first.range());
         self.joints[output].mimic = Some(UrdfMimic {
             master,
             multiplier,
@@ -366,6 +339,174 @@ impl<'a, 'input> Builder<'_, 'a, 'input> {
             position: Some(position),
         });
     }
+
+    /// Resolves the mimic of URDF joint `index` (and of every joint its
+    /// chain of masters passes) to the root master, each joint once: linear
+    /// in the joints over all calls. A problem is reported once, at the
+    /// joint where it is written; the joints whose chain passes it are then
+    /// [`Resolution::Failed`] without a message of their own.
+    fn resolve(&mut self, index: usize) {
+        let joints = &self.robot.joints;
+        // The joints walked, each with its coupling θ = a θ_next + b.
+        let mut walk: Vec<(usize, f64, f64, usize)> = Vec::new();
+        let mut at = index;
+        let failed = loop {
+            match self.resolution[at] {
+                Resolution::Unknown => {}
+                Resolution::OnWalk => {
+                    self.report_loop(index, &walk, at);
+                    break true;
+                }
+                Resolution::Failed => break true,
+                Resolution::Root | Resolution::Follows { .. } => break false,
+            }
+            let Some(mimic) = child(joints[at].node, "mimic") else {
+                self.resolution[at] = Resolution::Root;
+                break false;
+            };
+            self.resolution[at] = Resolution::OnWalk;
+            let what = format!("joint `{}`: mimic", joints[at].name);
+            let Some(name) = self.reader.required(mimic, "joint", &what) else {
+                break true;
+            };
+            let (Some(a), Some(b)) = (
+                self.reader.number_or(mimic, "multiplier", 1.0, &what),
+                self.reader.number_or(mimic, "offset", 0.0, &what),
+            ) else {
+                break true;
+            };
+            let Some(&next) = self.robot.joint_index.get(name) else {
+                let names: Vec<&str> = joints.iter().map(|j| j.name).collect();
+                let suggestion = self
+                    .reader
+                    .suggest(name, &names)
+                    .map(|meant| format!(" (did you mean `{meant}`?)"))
+                    .unwrap_or_default();
+                let message = format!(
+                    "joint `{}` mimics `{}`, which is not a joint of the URDF{suggestion}",
+                    clipped(joints[at].name),
+                    clipped(name)
+                );
+                self.reader.error(mimic.range(), message);
+                break true;
+            };
+            if joints[next].kind == "fixed" {
+                let message = format!(
+                    "joint `{}` mimics `{name}`, a fixed joint; a mimic follows a moving joint",
+                    joints[at].name
+                );
+                self.reader.error(mimic.range(), message);
+                break true;
+            }
+            walk.push((at, a, b, next));
+            at = next;
+        };
+        if failed {
+            self.resolution[at] = match self.resolution[at] {
+                Resolution::OnWalk => Resolution::Failed,
+                other => other,
+            };
+            for &(joint, ..) in &walk {
+                self.resolution[joint] = Resolution::Failed;
+            }
+            return;
+        }
+        // Composed from the root master down: θ_joint = a θ_next + b and
+        // θ_next = m θ_root + o give θ_joint = a m θ_root + (a o + b).
+        let mut failed = false;
+        for &(joint, a, b, next) in walk.iter().rev() {
+            let (root, m, o) = match self.resolution[next] {
+                Resolution::Root => (next, 1.0, 0.0),
+                Resolution::Follows {
+                    root,
+                    multiplier,
+                    offset,
+                    ..
+                } => (root, multiplier, offset),
+                _ => (next, f64::NAN, f64::NAN),
+            };
+            let (multiplier, offset) = (a * m, a * o + b);
+            if failed {
+                self.resolution[joint] = Resolution::Failed;
+            } else if !(multiplier.is_finite() && offset.is_finite()) {
+                let mimic = child(joints[joint].node, "mimic").map(|m| m.range());
+                let message = format!(
+                    "joint `{}`: mimic: composed with the mimics of its masters, the coupling \
+                     to `{}` overflows: θ = {multiplier:e} · θ_master + {offset:e}; a \
+                     coupling's multiplier and offset must stay finite",
+                    joints[joint].name, joints[root].name
+                );
+                self.reader
+                    .error(mimic.unwrap_or(joints[joint].node.range()), message);
+                self.resolution[joint] = Resolution::Failed;
+                failed = true;
+            } else {
+                self.resolution[joint] = Resolution::Follows {
+                    next,
+                    root,
+                    multiplier,
+                    offset,
+                };
+            }
+        }
+    }
+
+    /// Reports the loop the walk from `index` (the joints `walk`) closed at
+    /// joint `at`: once per loop, at the first of its joints on the tree,
+    /// or at `index` (which leads into it) when none is.
+    fn report_loop(&mut self, index: usize, walk: &[(usize, f64, f64, usize)], at: usize) {
+        let joints = &self.robot.joints;
+        let start = walk.iter().position(|&(j, ..)| j == at).unwrap_or(0);
+        let members: Vec<usize> = walk[start..].iter().map(|&(j, ..)| j).collect();
+        let first_on_tree = (members.iter().copied())
+            .filter(|&j| self.output_index[j].is_some())
+            .min();
+        let chain: Vec<usize> = match first_on_tree {
+            Some(first) => {
+                let from = members.iter().position(|&j| j == first).unwrap_or(0);
+                let mut chain = [&members[from..], &members[..from]].concat();
+                chain.push(first);
+                chain
+            }
+            None => {
+                let mut chain: Vec<usize> = walk.iter().map(|&(j, ..)| j).collect();
+                chain.push(at);
+                chain
+            }
+        };
+        let reported = first_on_tree.unwrap_or(index);
+        let names: Vec<String> = chain
+            .iter()
+            .map(|&j| format!("`{}`", joints[j].name))
+            .collect();
+        let message = format!(
+            "the mimic joints {} form a loop; a mimic follows a joint that is not one",
+            names.join(" → ")
+        );
+        if let Some(mimic) = child(joints[reported].node, "mimic") {
+            self.reader.error(mimic.range(), message);
+        }
+    }
+}
+
+/// How far the mimic of a URDF joint is resolved.
+#[derive(Clone, Copy)]
+enum Resolution {
+    /// Not looked at yet.
+    Unknown,
+    /// On the walk being resolved.
+    OnWalk,
+    /// Not a mimic: a root master.
+    Root,
+    /// θ = multiplier θ_root + offset; `next` is the joint it names.
+    Follows {
+        next: usize,
+        root: usize,
+        multiplier: f64,
+        offset: f64,
+    },
+    /// A problem was reported on its chain of masters.
+    Failed,
 }
 
 #[cfg(test)]

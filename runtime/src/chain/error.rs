@@ -189,6 +189,18 @@ pub enum TreeError {
         /// The value found.
         value: f64,
     },
+    /// A mimic joint's coupling to its root master, its couplings and its
+    /// masters' composed (θ = multiplier θ_root + offset), is not finite
+    /// though each is: multipliers of 1e200 on a mimic of a mimic.
+    MimicOverflow {
+        /// The index, from 0, of the first joint whose composed coupling
+        /// overflows.
+        index: usize,
+        /// The composed multiplier.
+        multiplier: f64,
+        /// The composed offset.
+        offset: f64,
+    },
     /// The number of joints that are not mimic joints is not the tree's N.
     IndependentJoints {
         /// N, the length of θ.
@@ -236,6 +248,17 @@ impl fmt::Display for TreeError {
             TreeError::MimicNotFinite { index, key, value } => write!(
                 f,
                 "joint {}: mimic {key} must be finite, found {value}",
+                index + 1
+            ),
+            TreeError::MimicOverflow {
+                index,
+                multiplier,
+                offset,
+            } => write!(
+                f,
+                "joint {}: its mimic coupling composed with its masters' overflows \
+                 (θ = {multiplier:e} · θ_master + {offset:e}); the composed multiplier and \
+                 offset must be finite",
                 index + 1
             ),
             TreeError::IndependentJoints { expected, found } => write!(

@@ -620,27 +620,61 @@ pub(crate) fn check_joints<T: Real>(
             }
         }
     }
-    for index in 0..count {
-        // Compose θ_j = a θ_m + b down the masters; more than J steps is a loop.
-        let (mut multiplier, mut offset) = (T::one(), T::zero());
-        let mut current = index;
-        let mut steps = 0;
-        while let Some(mimic) = joints[current].mimic {
-            if steps == count {
-                return Err(TreeError::MimicLoop { index });
-            }
-            offset += multiplier * mimic.offset;
-            multiplier *= mimic.multiplier;
-            current = mimic.master;
-            steps += 1;
+    // Compose θ_j = a θ_m + b down the masters, each joint once (linear in
+    // J, without a heap): `coordinate` marks a mimic joint not yet resolved
+    // (UNRESOLVED) or on the walk being resolved (count + the joint the walk
+    // came from, 2 count for the first); a walk that meets itself is a loop.
+    const UNRESOLVED: usize = usize::MAX;
+    for (coupling, joint) in couplings.iter_mut().zip(joints) {
+        if joint.mimic.is_some() {
+            coupling.coordinate = UNRESOLVED;
         }
-        // `current` is independent: its coupling, set above, is final.
-        couplings[index] = Coupling {
-            coordinate: couplings[current].coordinate,
-            multiplier,
-            offset,
-            mimic: steps > 0,
-        };
+    }
+    for index in 0..count {
+        if couplings[index].coordinate != UNRESOLVED {
+            continue;
+        }
+        let mut previous = 2 * count;
+        let mut current = index;
+        while couplings[current].coordinate == UNRESOLVED {
+            couplings[current].coordinate = count + previous;
+            previous = current;
+            // Unresolved joints are mimic joints.
+            current = joints[current].mimic.map_or(current, |mimic| mimic.master);
+        }
+        if couplings[current].coordinate >= count {
+            return Err(TreeError::MimicLoop { index });
+        }
+        // Back along the walk from the resolved `current`.
+        let mut master = current;
+        let mut at = previous;
+        while at < count {
+            let from = couplings[at].coordinate - count;
+            let Some(mimic) = joints[at].mimic else {
+                break;
+            };
+            let resolved = couplings[master];
+            let (m, o) = match resolved.mimic {
+                true => (resolved.multiplier, resolved.offset),
+                false => (T::one(), T::zero()),
+            };
+            let (multiplier, offset) = (mimic.multiplier * m, mimic.multiplier * o + mimic.offset);
+            if !(multiplier.is_finite() && offset.is_finite()) {
+                return Err(TreeError::MimicOverflow {
+                    index: at,
+                    multiplier: to_f64(multiplier),
+                    offset: to_f64(offset),
+                });
+            }
+            couplings[at] = Coupling {
+                coordinate: resolved.coordinate,
+                multiplier,
+                offset,
+                mimic: true,
+            };
+            master = at;
+            at = from;
+        }
     }
     Ok(found)
 }

@@ -167,14 +167,17 @@ impl DynTree<f64> {
     }
 }
 
-/// The text of the file at `path` and its name for messages.
+/// The text of the file at `path` and its name for messages: a regular
+/// file of at most [`screwgen_urdf::MAX_FILE_BYTES`] (16 MiB), UTF-8.
 fn read(path: &Path) -> Result<(String, String), UrdfError> {
     let file = path.display().to_string();
-    match std::fs::read_to_string(path) {
+    match screwgen_urdf::read_file(path) {
         Ok(text) => Ok((text, file)),
-        Err(error) => {
-            Err(UrdfError::new(vec![Diagnostic::in_file(None, error.to_string())]).with_file(file))
-        }
+        Err(error) => Err(UrdfError::new(vec![Diagnostic::in_file(
+            None,
+            format!("cannot read the file: {error}"),
+        )])
+        .with_file(file)),
     }
 }
 
