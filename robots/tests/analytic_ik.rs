@@ -476,3 +476,49 @@ fn generated_solutions_are_the_generic_solvers_ones() {
     });
     assert!(compared > 3000, "{compared}");
 }
+
+/// An exact flag is a promise (issue 27): a mirrored rotation, a NaN or
+/// infinite target and a NaN held value get no solution, and `nearest`
+/// answers `None` (also for a NaN `current`).
+#[test]
+fn garbage_targets_get_no_solution() {
+    use screwgen::nalgebra::{Matrix3, Vector3};
+    let theta = [0.5, -0.4, 0.9, -0.3, 0.7, 0.2];
+    let pose = Ur5.forward_kinematics(&theta);
+    assert_eq!(Ur5.analytic_ik(&pose, &[]).exact_count(), 8);
+    let mirrored = Se3::from_parts(
+        pose.rotation * Matrix3::from_diagonal(&Vector3::new(1.0, 1.0, -1.0)),
+        pose.translation,
+    );
+    // What the solver used to call exact missed the target by 0.16 m.
+    assert!(Ur5.analytic_ik(&mirrored, &[]).is_empty());
+    assert!(solve_ik(&Ur5, &mirrored, &theta, &IkOptions::default()).is_err());
+    // Slightly skewed beyond Se3's tolerance of 1e-9: refused the same way.
+    let mut skewed = pose;
+    skewed.rotation[(0, 1)] += 1e-6;
+    assert!(Ur5.analytic_ik(&skewed, &[]).is_empty());
+    for bad in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
+        let mut target = pose;
+        target.translation.x = bad;
+        assert!(Ur5.analytic_ik(&target, &[]).is_empty(), "{bad}");
+        let mut target = pose;
+        target.rotation[(2, 2)] = bad;
+        let solutions = Ur5.analytic_ik(&target, &[]);
+        assert_eq!((solutions.len(), solutions.nearest(&theta)), (0, None));
+    }
+    let solutions = Ur5.analytic_ik(&pose, &[]);
+    assert!(solutions.nearest(&theta).is_some());
+    assert_eq!(solutions.nearest(&[f64::NAN; 6]), None);
+    assert_eq!(
+        solutions.nearest(&[0.0, 0.0, f64::INFINITY, 0.0, 0.0, 0.0]),
+        None
+    );
+    // The iiwa with joint 3 held at NaN.
+    let iiwa = LbrIiwa14R820;
+    let theta7 = [0.2, 0.5, -0.3, 1.1, 0.4, -0.6, 0.9];
+    let pose = iiwa.forward_kinematics(&theta7);
+    assert!(iiwa.analytic_ik(&pose, &[theta7[2]]).exact_count() > 0);
+    let held_nan = iiwa.analytic_ik(&pose, &[f64::NAN]);
+    assert_eq!((held_nan.len(), held_nan.nearest(&theta7)), (0, None));
+    assert!(iiwa.analytic_ik(&pose, &[f64::INFINITY]).is_empty());
+}

@@ -54,7 +54,29 @@ use crate::analysis::analytic_ik::solutions::{far_wrap, Branch, HeldJoint, IkSol
 use crate::analysis::analytic_ik::subproblems::Tolerances;
 use crate::chain::joint::{Joint, JointKind};
 use crate::geometry::se3::Se3;
-use crate::scalar::real::{constant, Real};
+use crate::scalar::real::{constant, tolerance, Real};
+
+/// Whether the kernels may solve for `target` with `held`: every entry
+/// finite, the rotation orthonormal with determinant +1 within
+/// [`Se3::try_from_parts`]'s tolerance (a mirrored rotation has solutions
+/// the kernels would call exact that miss the target by far), the held
+/// value finite. Otherwise the set is empty. Index-free, inside the
+/// firmware's no-panic proof.
+#[inline(always)]
+pub(crate) fn solvable<T: Real>(target: &Se3<T>, held: &Option<HeldJoint<T>>) -> bool {
+    let rotation = &target.rotation;
+    let finite = rotation
+        .iter()
+        .chain(target.translation.iter())
+        .all(|x| x.is_finite())
+        && held.is_none_or(|held| held.value.is_finite());
+    if !finite {
+        return false;
+    }
+    let tolerance = tolerance::<T>();
+    let gram = rotation.tr_mul(rotation) - Matrix3::identity();
+    gram.iter().all(|x| x.abs() <= tolerance) && rotation.determinant() > T::zero()
+}
 
 /// A vector turned about a fixed axis by an angle θ, as
 /// `fixed + cos θ · cosine + sin θ · sine`.
@@ -515,6 +537,9 @@ impl<T: Real> ThreeParallelConstants<T> {
     ) -> IkSolutions<T, N> {
         let tolerances = Tolerances::of_scalar();
         let mut solutions = IkSolutions::empty_holding([true; 6], &held);
+        if !solvable(target, &held) {
+            return solutions;
+        }
         let (rotation, translation) = (&target.rotation, &target.translation);
         let target_point = rotation * self.tool_wrist_point + translation;
         let last_axis = rotation * self.tool_last_axis;
@@ -763,6 +788,9 @@ impl<T: Real> SphericalWristConstants<T> {
         let mut revolute = [true; 6];
         revolute[2] = self.revolute3;
         let mut solutions = IkSolutions::empty_holding(revolute, &held);
+        if !solvable(target, &held) {
+            return solutions;
+        }
         let (rotation, translation) = (&target.rotation, &target.translation);
         let [axis1, axis2, axis3, axis4, _, _] = &self.axes;
         let target_point = rotation * self.tool_wrist_point + translation;

@@ -436,7 +436,8 @@ impl<T: Real, const N: usize> IkSolutions<T, N> {
     /// compared modulo 2π), each revolute angle moved by whole turns to
     /// within π of its value in `current`: the configuration to move to
     /// from `current` without a needless turn. Exact solutions are preferred
-    /// when there are any.
+    /// when there are any. `None` when the set is empty or `current` has a
+    /// NaN or infinite entry.
     ///
     /// # Example
     ///
@@ -465,6 +466,9 @@ impl<T: Real, const N: usize> IkSolutions<T, N> {
     /// assert!(nearest.iter().zip(&current).all(|(a, b)| (a - b).abs() < 1e-9));
     /// ```
     pub fn nearest(&self, current: &[T; N]) -> Option<[T; N]> {
+        if !current.iter().all(|x| x.is_finite()) {
+            return None;
+        }
         let exact = self.exact_count();
         let candidates = if exact > 0 {
             &self.entries[..exact]
@@ -481,7 +485,7 @@ impl<T: Real, const N: usize> IkSolutions<T, N> {
                 }
                 distance += (*value - *now) * (*value - *now);
             }
-            if best.as_ref().is_none_or(|(_, d)| distance < *d) {
+            if distance.is_finite() && best.as_ref().is_none_or(|(_, d)| distance < *d) {
                 best = Some((theta, distance));
             }
         }
