@@ -167,7 +167,7 @@ impl<'a, 'input> Reader<'a, 'input> {
     /// The work the suggestions of one reading may do, in edit-distance
     /// cells (a few tens of milliseconds): a file of 20,000 links with
     /// 2,000 mistyped names gets its first suggestions, not minutes of them.
-    const SUGGESTION_BUDGET: usize = 20_000_000;
+    const SUGGESTION_BUDGET: usize = 10_000_000;
 
     pub(crate) fn new(document: &'a Document<'input>) -> Self {
         Reader {

@@ -541,7 +541,7 @@ pub(crate) fn suggest_within<'a>(
     candidates: &[&'a str],
     budget: &mut usize,
 ) -> Option<&'a str> {
-    if found.len() > SUGGEST_MAX_LEN {
+    if found.len() > SUGGEST_MAX_LEN || *budget == 0 {
         return None;
     }
     let found_chars = found.chars().count();

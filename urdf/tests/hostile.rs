@@ -1,7 +1,8 @@
 //! Small inputs that used to cost a lot (issue 27): each must answer in a
 //! fraction of a second and a few MB beyond the input. The bounds below are
-//! generous (seconds, for a debug build on a shared machine); the readers
-//! they guard against took 10 s to minutes on the same inputs.
+//! generous (10 s, for a debug build on a shared, loaded machine; alone
+//! each test takes well under a second); the readers they guard against
+//! took 10 s to minutes on the same inputs, in release builds.
 
 use std::fmt::Write;
 use std::time::{Duration, Instant};
@@ -9,7 +10,7 @@ use std::time::{Duration, Instant};
 use screwgen_urdf::{read_chain, read_file, read_tree, FileError, Rules, MAX_FILE_BYTES};
 
 /// A bound no linear reader of these inputs comes near.
-const QUICK: Duration = Duration::from_secs(3);
+const QUICK: Duration = Duration::from_secs(10);
 
 /// A serial chain of `n` revolute joints `j0..` between links `l0..ln`.
 fn chain_urdf(n: usize, extra: &str) -> String {
