@@ -67,9 +67,11 @@ extern crate self as screwgen;
 pub use nalgebra;
 
 mod analysis;
+mod batch;
 mod chain;
 mod dynamics;
 mod geometry;
+mod io;
 mod scalar;
 #[cfg(test)]
 mod test_util;
@@ -95,42 +97,44 @@ pub use analysis::svd::DynJacobianSvd;
 pub use analysis::svd::{JacobianSvd, JacobianSvdOf, LostDirections, LostDirectionsOf};
 pub use analysis::velocity::{body_twist_from_poses, point_velocity, spatial_twist_from_poses};
 #[cfg(feature = "simd")]
-pub use chain::batch::{
-    forward_kinematics_batch, forward_kinematics_batch_with, frame_poses_batch,
-    frame_poses_batch_with, frame_spatial_jacobians_batch, frame_spatial_jacobians_batch_with,
-    spatial_jacobian_batch, spatial_jacobian_batch_with,
-};
-#[cfg(feature = "simd")]
-pub use chain::batch_blocks::{
+pub use batch::blocks::{
     forward_kinematics_blocks, forward_kinematics_blocks_with, frame_poses_blocks,
     frame_poses_blocks_with, frame_spatial_jacobians_blocks, frame_spatial_jacobians_blocks_with,
     spatial_jacobian_blocks, spatial_jacobian_blocks_with, JacobianBlock, PoseBlock, ThetaBlock,
     BLOCK_LANES,
 };
+#[cfg(feature = "simd")]
+pub use batch::configurations::{
+    forward_kinematics_batch, forward_kinematics_batch_with, frame_poses_batch,
+    frame_poses_batch_with, frame_spatial_jacobians_batch, frame_spatial_jacobians_batch_with,
+    spatial_jacobian_batch, spatial_jacobian_batch_with,
+};
 #[cfg(feature = "rayon")]
-pub use chain::batch_parallel::{
+pub use batch::parallel::{
     forward_kinematics_batch_par, forward_kinematics_blocks_par, frame_poses_batch_par,
     frame_poses_blocks_par, frame_spatial_jacobians_batch_par, frame_spatial_jacobians_blocks_par,
     spatial_jacobian_batch_par, spatial_jacobian_blocks_par,
 };
-pub use chain::chain_trait::{Chain, PoseAndJacobians};
-pub use chain::derivatives::PointAcceleration;
-#[cfg(feature = "std")]
-pub use chain::dyn_chain::DynChain;
-#[cfg(feature = "std")]
-pub use chain::dyn_tree::DynTree;
 #[cfg(feature = "simd")]
 pub use chain::error::BatchLengthError;
 #[cfg(feature = "std")]
 pub use chain::error::ThetaLengthError;
 pub use chain::error::{ChainError, TreeError};
 pub use chain::joint::{Joint, JointKind};
-pub use chain::lane_chain::{LaneChain, LanePose};
-pub use chain::lane_tree::LaneTree;
-pub use chain::poe::PoeChain;
-pub use chain::poe_tree::{Mimic, PoeTree, TreeFrame, TreeJoint};
-pub use chain::point_jacobian::{hybrid_jacobian_from_spatial, point_jacobian_from_spatial};
-pub use chain::tree_trait::{FrameChain, Tree};
+pub use chain::lanes::lane_chain::{LaneChain, LanePose};
+pub use chain::lanes::lane_tree::LaneTree;
+pub use chain::serial::chain_trait::{Chain, PoseAndJacobians};
+pub use chain::serial::derivatives::PointAcceleration;
+#[cfg(feature = "std")]
+pub use chain::serial::dyn_chain::DynChain;
+pub use chain::serial::poe::PoeChain;
+pub use chain::serial::point_jacobian::{
+    hybrid_jacobian_from_spatial, point_jacobian_from_spatial,
+};
+#[cfg(feature = "std")]
+pub use chain::tree::dyn_tree::DynTree;
+pub use chain::tree::poe_tree::{Mimic, PoeTree, TreeFrame, TreeJoint};
+pub use chain::tree::tree_trait::{FrameChain, Tree};
 pub use dynamics::error::DynamicsError;
 pub use dynamics::traits::Dynamics;
 pub use geometry::bracket::{se3_ad, se3_bracket};
@@ -164,15 +168,15 @@ pub mod __private {
     };
     pub use crate::analysis::analytic_ik::solutions::{HeldJoint, IkSolutions};
     pub use crate::analysis::analytic_ik::AnalyticIk;
-    pub use crate::chain::chain_trait::{Chain, PoseAndJacobians};
-    pub use crate::chain::derivatives::PointAcceleration;
     pub use crate::chain::error::{ChainError, TreeError};
     pub use crate::chain::joint::Joint;
-    pub use crate::chain::lane_chain::{LaneChain, LanePose};
-    pub use crate::chain::lane_tree::LaneTree;
-    pub use crate::chain::poe::PoeChain;
-    pub use crate::chain::poe_tree::{Mimic, PoeTree, TreeFrame, TreeJoint};
-    pub use crate::chain::tree_trait::{FrameChain, Tree};
+    pub use crate::chain::lanes::lane_chain::{LaneChain, LanePose};
+    pub use crate::chain::lanes::lane_tree::LaneTree;
+    pub use crate::chain::serial::chain_trait::{Chain, PoseAndJacobians};
+    pub use crate::chain::serial::derivatives::PointAcceleration;
+    pub use crate::chain::serial::poe::PoeChain;
+    pub use crate::chain::tree::poe_tree::{Mimic, PoeTree, TreeFrame, TreeJoint};
+    pub use crate::chain::tree::tree_trait::{FrameChain, Tree};
     pub use crate::dynamics::error::DynamicsError;
     pub use crate::dynamics::traits::Dynamics;
     pub use crate::geometry::inertia::Inertial;

@@ -3,8 +3,8 @@
 use nalgebra::{Matrix3, Matrix4, Quaternion, SMatrix, UnitQuaternion, Vector3};
 
 use crate::chain::joint::Joint;
-use crate::chain::poe::PoeChain;
-use crate::chain::poe_tree::{Mimic, PoeTree, TreeFrame, TreeJoint};
+use crate::chain::serial::poe::PoeChain;
+use crate::chain::tree::poe_tree::{Mimic, PoeTree, TreeFrame, TreeJoint};
 use crate::geometry::se3::Se3;
 use crate::geometry::twist::Twist;
 

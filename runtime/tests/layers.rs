@@ -1,11 +1,16 @@
 //! The runtime's layers hold: every `crate::` path in `src/<layer>/` names a
 //! module of its own layer or of one below it (scalar < geometry < chain <
-//! dynamics < analysis), never an item through the crate root's re-exports.
+//! dynamics < analysis < batch < io), never an item through the crate
+//! root's re-exports. `chain` has rooms of its own (`serial`, `tree`,
+//! `lanes`); batches and input/output (serde, URDF) sit on top, so that
+//! nothing below depends on them.
 
 use std::fs;
 use std::path::Path;
 
-const LAYERS: [&str; 5] = ["scalar", "geometry", "chain", "dynamics", "analysis"];
+const LAYERS: [&str; 7] = [
+    "scalar", "geometry", "chain", "dynamics", "analysis", "batch", "io",
+];
 
 /// The `crate::` paths of a file's code (comments and docs skipped), with
 /// their line numbers.

@@ -461,7 +461,7 @@ where
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::chain::chain_trait::Chain;
+    use crate::chain::serial::chain_trait::Chain;
     use crate::test_util::{random_chain, Kind, Lcg};
     use nalgebra::{Matrix2, SVector, Vector2};
 

@@ -11,7 +11,7 @@ use core::fmt;
 use nalgebra::{ComplexField, Matrix3, SMatrix, SVector, Vector3, Vector6};
 
 use crate::analysis::error::RepresentationSingularity;
-use crate::chain::chain_trait::Chain;
+use crate::chain::serial::chain_trait::Chain;
 use crate::geometry::so3::{so3_hat, so3_log};
 use crate::scalar::real::{constant, epsilon, to_f64, Real};
 
@@ -308,7 +308,8 @@ mod tests {
         let mut rng = Lcg::new(21);
         let mut checked = [0usize; 4];
         for _ in 0..60 {
-            let chain: crate::chain::poe::PoeChain<f64, 5> = random_chain(&mut rng, &[Kind::Any]);
+            let chain: crate::chain::serial::poe::PoeChain<f64, 5> =
+                random_chain(&mut rng, &[Kind::Any]);
             let theta: [f64; 5] = core::array::from_fn(|_| rng.uniform(-3.0, 3.0));
             for (c, &coordinates) in ALL.iter().enumerate() {
                 let Ok(analytic) = analytic_jacobian(&chain, &theta, coordinates) else {
@@ -345,7 +346,8 @@ mod tests {
     fn quaternion_jacobian_matches_differences() {
         let mut rng = Lcg::new(22);
         for _ in 0..20 {
-            let chain: crate::chain::poe::PoeChain<f64, 6> = random_chain(&mut rng, &[Kind::Any]);
+            let chain: crate::chain::serial::poe::PoeChain<f64, 6> =
+                random_chain(&mut rng, &[Kind::Any]);
             let theta: [f64; 6] = core::array::from_fn(|_| rng.uniform(-3.0, 3.0));
             let q = quaternion_jacobian(&chain, &theta);
             let h = 1e-6;
@@ -375,7 +377,7 @@ mod tests {
     #[test]
     fn gimbal_lock_is_an_error_not_infinity() {
         let wrist = |last: Vector3<f64>| {
-            crate::chain::poe::PoeChain::new(
+            crate::chain::serial::poe::PoeChain::new(
                 [
                     crate::chain::joint::Joint::revolute(Vector3::z(), Vector3::zeros()),
                     crate::chain::joint::Joint::revolute(Vector3::y(), Vector3::zeros()),

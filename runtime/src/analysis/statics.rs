@@ -143,9 +143,9 @@ where
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::chain::chain_trait::Chain;
     use crate::chain::joint::Joint;
-    use crate::chain::poe::PoeChain;
+    use crate::chain::serial::chain_trait::Chain;
+    use crate::chain::serial::poe::PoeChain;
     use crate::geometry::se3::Se3;
     use crate::geometry::twist::Twist;
     use crate::test_util::{random_chain, Kind, Lcg};

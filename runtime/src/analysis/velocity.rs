@@ -111,7 +111,7 @@ pub fn body_twist_from_poses<T: Real>(before: &Se3<T>, after: &Se3<T>, dt: T) ->
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::chain::chain_trait::Chain;
+    use crate::chain::serial::chain_trait::Chain;
     use crate::test_util::{random_chain, Kind, Lcg};
 
     /// Every joint kind in turn.

@@ -2,7 +2,7 @@
 
 use nalgebra::{SMatrix, SVector, Vector3};
 
-use crate::chain::chain_trait::Chain;
+use crate::chain::serial::chain_trait::Chain;
 use crate::dynamics::error::DynamicsError;
 
 /// The rigid-body dynamics of a chain whose joints carry inertials:

@@ -370,8 +370,8 @@ pub fn with_held_joint<T: Real>(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::chain::chain_trait::Chain;
-    use crate::chain::poe::PoeChain;
+    use crate::chain::serial::chain_trait::Chain;
+    use crate::chain::serial::poe::PoeChain;
     use crate::test_util::Lcg;
 
     fn ur5() -> ([Joint<f64>; 6], Se3<f64>) {

@@ -7,7 +7,7 @@ use nalgebra::DVector;
 
 use super::{check_initial_guess_length, solve, IkOptions, IkSolutionOf};
 use crate::analysis::error::IkError;
-use crate::chain::dyn_chain::DynChain;
+use crate::chain::serial::dyn_chain::DynChain;
 use crate::geometry::se3::Se3;
 use crate::scalar::real::Real;
 

@@ -5,7 +5,7 @@
 use nalgebra::allocator::Allocator;
 use nalgebra::{Const, DefaultAllocator, Dim, OMatrix, OVector, U6};
 
-use crate::chain::chain_trait::Chain;
+use crate::chain::serial::chain_trait::Chain;
 use crate::geometry::se3::Se3;
 use crate::scalar::real::Real;
 
@@ -63,7 +63,7 @@ mod dynamic {
     use nalgebra::{DVector, Dyn, Matrix6xX};
 
     use super::JointSpace;
-    use crate::chain::dyn_chain::DynChain;
+    use crate::chain::serial::dyn_chain::DynChain;
     use crate::geometry::se3::Se3;
     use crate::scalar::real::Real;
 

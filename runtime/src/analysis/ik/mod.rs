@@ -16,7 +16,7 @@ use nalgebra::allocator::Allocator;
 use nalgebra::{DefaultAllocator, Dim, OVector, SVector, U1, U6};
 
 use crate::analysis::error::IkError;
-use crate::chain::chain_trait::Chain;
+use crate::chain::serial::chain_trait::Chain;
 use crate::geometry::se3::Se3;
 use crate::scalar::real::{constant, is_double_precision, to_f64, Real};
 

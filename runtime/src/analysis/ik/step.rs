@@ -6,7 +6,7 @@ use nalgebra::{DefaultAllocator, Dim, OMatrix, OVector, U6};
 
 use super::joint_space::JointSpace;
 use crate::analysis::svd::JacobianSvdOf;
-use crate::chain::point_jacobian::hybrid_in_place;
+use crate::chain::serial::point_jacobian::hybrid_in_place;
 use crate::geometry::se3::Se3;
 use crate::geometry::so3::so3_log;
 use crate::geometry::twist::Twist;

@@ -4,7 +4,7 @@
 use super::*;
 use crate::analysis::error::IkError;
 use crate::chain::joint::Joint;
-use crate::chain::poe::PoeChain;
+use crate::chain::serial::poe::PoeChain;
 use crate::geometry::error::PoseError;
 use crate::geometry::so3::so3_log;
 use crate::test_util::{random_unit, Lcg};
@@ -473,7 +473,7 @@ fn patience_zero_samples_restart_points_and_ends() {
 #[cfg(feature = "std")]
 mod dyn_chain {
     use super::*;
-    use crate::chain::dyn_chain::DynChain;
+    use crate::chain::serial::dyn_chain::DynChain;
     use crate::test_util::{displayed, random_chain, random_joint, Kind};
     use std::vec::Vec;
 

@@ -4,10 +4,10 @@
 use nalgebra::allocator::Allocator;
 use nalgebra::{Const, DefaultAllocator, Dim, OMatrix, SMatrix, U6};
 
-use crate::chain::chain_trait::PoseAndJacobians;
 use crate::chain::error::TreeError;
 use crate::chain::joint::Joint;
-use crate::chain::tree_trait::Tree;
+use crate::chain::serial::chain_trait::PoseAndJacobians;
+use crate::chain::tree::tree_trait::Tree;
 use crate::geometry::se3::Se3;
 use crate::geometry::twist::Twist;
 use crate::scalar::real::{to_f64, Real};
@@ -796,9 +796,9 @@ pub(crate) fn fill_effort_limits<T: Real>(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::chain::chain_trait::Chain;
     use crate::chain::error::ChainError;
-    use crate::chain::poe::PoeChain;
+    use crate::chain::serial::chain_trait::Chain;
+    use crate::chain::serial::poe::PoeChain;
     use crate::geometry::error::PoseError;
     use crate::geometry::twist::{se3_hat, se3_vee};
     use crate::test_util::{expm4, random_joint, random_tree, Kind, Lcg};

@@ -2,13 +2,15 @@
 
 use nalgebra::{SMatrix, SVector, Vector3};
 
-use crate::chain::derivatives::{
+use crate::chain::serial::derivatives::{
     body_jacobian_derivative_from_body, body_jacobian_hessian_from_body,
     hybrid_jacobian_derivative_from_spatial, hybrid_jacobian_hessian_from_hybrid,
     point_acceleration_from_hybrid, spatial_jacobian_derivative_from_spatial,
     spatial_jacobian_hessian_from_spatial, PointAcceleration,
 };
-use crate::chain::point_jacobian::{hybrid_jacobian_from_spatial, point_jacobian_from_spatial};
+use crate::chain::serial::point_jacobian::{
+    hybrid_jacobian_from_spatial, point_jacobian_from_spatial,
+};
 use crate::geometry::se3::Se3;
 use crate::geometry::twist::Twist;
 use crate::scalar::real::Real;

@@ -1,23 +1,18 @@
 //! One reader, two front ends: every URDF of the catalog derived with
-//! `#[chain(urdf = ..)]` and loaded at run time by [`chain_from_urdf`] and
-//! [`tree_from_urdf`] gives the same numbers (axes, points, limits, g0,
+//! `#[chain(urdf = ..)]` and loaded at run time by `DynChain::from_urdf` and
+//! `DynTree::from_urdf` gives the same numbers (axes, points, limits, g0,
 //! parents, mimics: exactly) and so the same poses and Jacobians (the
 //! generated code against a `PoeChain`/`PoeTree` of the loaded parts, at
 //! random configurations, to 1e-12).
 
 use core::f64::consts::PI;
 
-use nalgebra::SMatrix;
-use screwgen_macros::Kinematics;
+use screwgen::nalgebra::SMatrix;
+use screwgen::{Chain, DynChain, DynTree, Joint, Kinematics, PoeChain, PoeTree, Se3, Tree};
 
-use super::{chain_from_urdf, tree_from_urdf};
-use crate::chain::chain_trait::Chain;
-use crate::chain::joint::Joint;
-use crate::chain::poe::PoeChain;
-use crate::chain::poe_tree::PoeTree;
-use crate::chain::tree_trait::Tree;
-use crate::geometry::se3::Se3;
-use crate::test_util::Lcg;
+#[path = "support/mod.rs"]
+mod support;
+use support::Sampler;
 
 const CONFIGURATIONS: usize = 100;
 const TOLERANCE: f64 = 1e-12;
@@ -27,7 +22,7 @@ const TOLERANCE: f64 = 1e-12;
 struct Ur5;
 
 #[derive(Kinematics)]
-#[chain(urdf = "urdf/ur5.urdf", base = "base_link", tip = "tool0")]
+#[chain(urdf = "../runtime/urdf/ur5.urdf", base = "base_link", tip = "tool0")]
 struct RuntimeUr5;
 
 #[derive(Kinematics)]
@@ -92,7 +87,7 @@ struct G1;
 
 #[derive(Kinematics)]
 #[chain(
-    urdf = "urdf/g1_29dof.urdf",
+    urdf = "../runtime/urdf/g1_29dof.urdf",
     base = "pelvis",
     frames = ["left_rubber_hand", "right_ankle_roll_link", "head_link"]
 )]
@@ -165,7 +160,7 @@ fn geometry(joint: &Joint<f64>) -> impl PartialEq + core::fmt::Debug {
 }
 
 /// Random θ in [−π, π] (kinematics needs no limits).
-fn configuration<const N: usize>(random: &mut Lcg) -> [f64; N] {
+fn configuration<const N: usize>(random: &mut Sampler) -> [f64; N] {
     core::array::from_fn(|_| random.uniform(-PI, PI))
 }
 
@@ -177,7 +172,12 @@ fn compare_chain<const N: usize>(
     joint_names: &[&str; N],
     (path, base, tip): (&str, &str, &str),
 ) {
-    let (names, joints, home_pose) = chain_from_urdf(&read(path), base, tip).unwrap();
+    let chain = DynChain::from_urdf(&read(path), base, tip).unwrap();
+    let (names, joints, home_pose) = (
+        chain.joint_names(),
+        chain.joints().to_vec(),
+        *chain.home_pose(),
+    );
     assert_eq!(names, joint_names, "{path}");
     for (index, (loaded, derived)) in joints.iter().zip(derived_poe.joints()).enumerate() {
         assert_eq!(geometry(loaded), geometry(derived), "{path}: joint {index}");
@@ -195,7 +195,7 @@ fn compare_chain<const N: usize>(
         derived.joint_effort_limits(),
         "{path}"
     );
-    let mut random = Lcg::new(N as u64 + path.len() as u64);
+    let mut random = Sampler::new(N as u64 + path.len() as u64);
     for _ in 0..CONFIGURATIONS {
         let theta = configuration::<N>(&mut random);
         let (got, want) = (loaded.kinematics(&theta), derived.kinematics(&theta));
@@ -218,14 +218,10 @@ fn compare_tree<const N: usize, const F: usize, const J: usize>(
     (path, base): (&str, &str),
     tolerance: f64,
 ) {
-    let (names, joints, frames_read, frames) =
-        tree_from_urdf(&read(path), base, frame_names).unwrap();
-    assert_eq!(frames_read, frame_names, "{path}");
-    let independent: Vec<&String> = (names.iter().zip(&joints))
-        .filter(|(_, joint)| joint.mimic.is_none())
-        .map(|(name, _)| name)
-        .collect();
-    assert_eq!(independent, joint_names, "{path}: θ's joints");
+    let tree = DynTree::from_urdf(&read(path), base, frame_names).unwrap();
+    let (joints, frames) = (tree.joints().to_vec(), tree.frames().to_vec());
+    assert_eq!(tree.frame_names(), frame_names, "{path}");
+    assert_eq!(tree.joint_names(), joint_names, "{path}: θ's joints");
     assert_eq!(joints.len(), J, "{path}: joints");
     for (index, (loaded, derived)) in joints.iter().zip(derived_poe.joints()).enumerate() {
         assert_eq!(
@@ -256,7 +252,7 @@ fn compare_tree<const N: usize, const F: usize, const J: usize>(
         derived.joint_effort_limits(),
         "{path}"
     );
-    let mut random = Lcg::new(J as u64 + path.len() as u64);
+    let mut random = Sampler::new(J as u64 + path.len() as u64);
     for _ in 0..CONFIGURATIONS {
         let theta = configuration::<N>(&mut random);
         let poses = loaded
@@ -298,7 +294,7 @@ fn every_catalog_chain_loads_as_it_is_derived() {
         };
     }
     chain!(Ur5, "../robots/urdf/ur5.urdf", "base_link", "tool0");
-    chain!(RuntimeUr5, "urdf/ur5.urdf", "base_link", "tool0");
+    chain!(RuntimeUr5, "../runtime/urdf/ur5.urdf", "base_link", "tool0");
     chain!(Ur10, "../robots/urdf/ur10.urdf", "base_link", "tool0");
     chain!(
         Panda,
@@ -346,7 +342,12 @@ fn every_catalog_tree_loads_as_it_is_derived() {
         };
     }
     tree!(G1, "../robots/urdf/g1_29dof.urdf", "pelvis", TOLERANCE);
-    tree!(RuntimeG1, "urdf/g1_29dof.urdf", "pelvis", TOLERANCE);
+    tree!(
+        RuntimeG1,
+        "../runtime/urdf/g1_29dof.urdf",
+        "pelvis",
+        TOLERANCE
+    );
     tree!(
         PandaLinks,
         "../robots/urdf/panda.urdf",
@@ -373,8 +374,8 @@ fn every_catalog_tree_loads_as_it_is_derived() {
 fn the_catalog_carries_velocity_and_effort_limits() {
     // The UR5's URDF: 150 N·m and 3.15 rad/s on the shoulder and elbow, 28
     // N·m and 3.2 rad/s on the wrist.
-    let (_, joints, _) =
-        chain_from_urdf(&read("../robots/urdf/ur5.urdf"), "base_link", "tool0").unwrap();
+    let ur5 = DynChain::from_urdf(&read("../robots/urdf/ur5.urdf"), "base_link", "tool0").unwrap();
+    let joints = ur5.joints();
     let velocities: Vec<Option<f64>> = joints.iter().map(|j| j.velocity_limit).collect();
     let efforts: Vec<Option<f64>> = joints.iter().map(|j| j.effort_limit).collect();
     assert_eq!(velocities[0], Some(3.15));
@@ -382,12 +383,13 @@ fn the_catalog_carries_velocity_and_effort_limits() {
     assert_eq!(efforts[0], Some(150.0));
     assert_eq!(efforts[5], Some(28.0));
     // The Cobra S600's exporter wrote 0 for unknown: unbounded.
-    let (_, joints, _) = chain_from_urdf(
+    let cobra = DynChain::from_urdf(
         &read("../robots/urdf/cobra_s600.urdf"),
         "base_link",
         "tool0",
     )
     .unwrap();
+    let joints = cobra.joints();
     assert!(joints
         .iter()
         .all(|j| j.velocity_limit.is_none() && j.effort_limit.is_none()));

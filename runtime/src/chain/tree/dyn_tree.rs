@@ -7,9 +7,9 @@ use std::vec::Vec;
 
 use nalgebra::{DMatrix, Dyn};
 
-use crate::chain::dyn_chain::{assert_names, default_names};
 use crate::chain::error::{ThetaLengthError, TreeError};
-use crate::chain::poe_tree::{
+use crate::chain::serial::dyn_chain::{assert_names, default_names};
+use crate::chain::tree::poe_tree::{
     body_jacobian, check_frames, check_joints, fill_effort_limits, fill_joint_limits,
     fill_prefixes, fill_velocity_limits, parent_prefix, path_jacobian, Coupling, PoeTree,
     TreeFrame, TreeJoint,
@@ -643,8 +643,8 @@ impl<T: Real, const N: usize, const F: usize, const J: usize> From<PoeTree<T, N,
 mod tests {
     use super::*;
     use crate::chain::joint::Joint;
-    use crate::chain::poe_tree::Mimic;
-    use crate::chain::tree_trait::Tree;
+    use crate::chain::tree::poe_tree::Mimic;
+    use crate::chain::tree::tree_trait::Tree;
     use crate::geometry::twist::se3_vee;
     use crate::test_util::{random_joint, random_tree, Kind, Lcg};
 

@@ -2,9 +2,9 @@
 
 use nalgebra::SMatrix;
 
-use crate::chain::chain_trait::{Chain, PoseAndJacobians};
 use crate::chain::error::ChainError;
 use crate::chain::joint::Joint;
+use crate::chain::serial::chain_trait::{Chain, PoseAndJacobians};
 use crate::geometry::se3::Se3;
 use crate::geometry::twist::Twist;
 use crate::scalar::real::Real;

@@ -13,14 +13,14 @@ use serde::de::{self, Deserializer, MapAccess, Visitor};
 use serde::ser::{SerializeMap, SerializeSeq, Serializer};
 use serde::{Deserialize, Serialize};
 
-use crate::chain::dyn_chain::DynChain;
-use crate::chain::dyn_tree::DynTree;
 use crate::chain::joint::Joint;
-use crate::chain::poe_tree::{TreeFrame, TreeJoint};
-use crate::chain::serialization::{
+use crate::chain::serial::dyn_chain::DynChain;
+use crate::chain::tree::dyn_tree::DynTree;
+use crate::chain::tree::poe_tree::{TreeFrame, TreeJoint};
+use crate::io::serialization::chain::{
     joint_entries, read_chain, read_joint, serialize_joint_entries, Name, JOINT_FIELDS,
 };
-use crate::chain::tree_serialization::{
+use crate::io::serialization::tree::{
     read_frame, read_tree, read_tree_joint, serialize_frame, serialize_tree_joint,
 };
 use crate::scalar::real::Real;
@@ -278,8 +278,8 @@ impl<'de, T: Real + Deserialize<'de>> Deserialize<'de> for DynTree<T> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::chain::poe::PoeChain;
-    use crate::chain::poe_tree::PoeTree;
+    use crate::chain::serial::poe::PoeChain;
+    use crate::chain::tree::poe_tree::PoeTree;
     use crate::geometry::se3::Se3;
     use crate::test_util::{random_chain, random_tree, Kind, Lcg};
     use std::string::ToString;

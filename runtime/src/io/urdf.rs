@@ -9,10 +9,10 @@ use std::path::Path;
 use nalgebra::{Matrix3, Vector3};
 use screwgen_urdf::{Diagnostic, Pose, Rules, UrdfError, UrdfJoint};
 
-use crate::chain::dyn_chain::DynChain;
-use crate::chain::dyn_tree::DynTree;
 use crate::chain::joint::Joint;
-use crate::chain::poe_tree::{Mimic, TreeFrame, TreeJoint};
+use crate::chain::serial::dyn_chain::DynChain;
+use crate::chain::tree::dyn_tree::DynTree;
+use crate::chain::tree::poe_tree::{Mimic, TreeFrame, TreeJoint};
 use crate::geometry::se3::Se3;
 
 impl DynChain<f64> {
@@ -287,16 +287,13 @@ fn se3(pose: &Pose) -> Se3<f64> {
     Se3::from_parts(rotation, Vector3::from(pose.translation))
 }
 
-#[cfg(all(test, feature = "derive"))]
-mod catalog;
-
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::chain::chain_trait::Chain;
-    use crate::chain::poe::PoeChain;
-    use crate::chain::poe_tree::PoeTree;
-    use crate::chain::tree_trait::Tree;
+    use crate::chain::serial::chain_trait::Chain;
+    use crate::chain::serial::poe::PoeChain;
+    use crate::chain::tree::poe_tree::PoeTree;
+    use crate::chain::tree::tree_trait::Tree;
 
     /// An arm whose second joint's frame is turned by a rounded π/2, and a
     /// gripper of two mimicking fingers on it.

@@ -13,7 +13,7 @@ use serde::ser::{SerializeMap, SerializeSeq, Serializer};
 use serde::{Deserialize, Serialize};
 
 use crate::chain::joint::{Joint, JointKind};
-use crate::chain::poe::PoeChain;
+use crate::chain::serial::poe::PoeChain;
 use crate::geometry::se3::Se3;
 use crate::scalar::real::Real;
 
@@ -612,8 +612,8 @@ mod tests {
     extern crate std;
 
     use super::*;
-    use crate::chain::chain_trait::Chain;
     use crate::chain::error::ChainError;
+    use crate::chain::serial::chain_trait::Chain;
     use crate::test_util::Lcg;
     use std::format;
     use std::string::{String, ToString};

@@ -195,8 +195,8 @@ pub(crate) fn point_acceleration_from_hybrid<T: Real, const N: usize>(
 
 #[cfg(test)]
 mod tests {
-    use crate::chain::chain_trait::Chain;
-    use crate::chain::poe::PoeChain;
+    use crate::chain::serial::chain_trait::Chain;
+    use crate::chain::serial::poe::PoeChain;
     use crate::geometry::bracket::se3_ad;
     use crate::test_util::{random_chain, Kind, Lcg};
     use nalgebra::{SMatrix, SVector, Vector3};

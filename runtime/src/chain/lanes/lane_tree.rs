@@ -4,8 +4,8 @@
 use nalgebra::{Matrix3, SMatrix, Vector3};
 
 use crate::chain::joint::JointKind;
-use crate::chain::lane_chain::LanePose;
-use crate::chain::poe_tree::PoeTree;
+use crate::chain::lanes::lane_chain::LanePose;
+use crate::chain::tree::poe_tree::PoeTree;
 use crate::geometry::se3::Se3;
 use crate::scalar::real::{to_f64, Real};
 use crate::scalar::simd_real::SimdReal;
@@ -283,8 +283,8 @@ impl<S: Real, const N: usize, const F: usize, const J: usize> LaneTree<N, F>
 mod tests {
     use super::*;
     use crate::chain::joint::Joint;
-    use crate::chain::poe_tree::{Mimic, TreeFrame, TreeJoint};
-    use crate::chain::tree_trait::Tree;
+    use crate::chain::tree::poe_tree::{Mimic, TreeFrame, TreeJoint};
+    use crate::chain::tree::tree_trait::Tree;
     use crate::test_util::Lcg;
 
     /// A branched tree with every joint kind, a mimic joint and a frame on

@@ -3,7 +3,7 @@
 
 use nalgebra::SMatrix;
 
-use crate::chain::chain_trait::{Chain, PoseAndJacobians};
+use crate::chain::serial::chain_trait::{Chain, PoseAndJacobians};
 use crate::geometry::se3::Se3;
 use crate::scalar::real::Real;
 

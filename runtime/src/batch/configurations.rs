@@ -16,8 +16,8 @@ use nalgebra::SMatrix;
 use simba::simd::{SimdValue, WideF64x4};
 
 use crate::chain::error::BatchLengthError;
-use crate::chain::lane_chain::{LaneChain, LanePose};
-use crate::chain::lane_tree::{inlined_array, LaneTree};
+use crate::chain::lanes::lane_chain::{LaneChain, LanePose};
+use crate::chain::lanes::lane_tree::{inlined_array, LaneTree};
 use crate::geometry::se3::Se3;
 #[cfg(any(target_arch = "x86", target_arch = "x86_64"))]
 use crate::scalar::simd_level::Level;
@@ -506,7 +506,7 @@ unsafe fn run_in<T: BatchLanes, J: Job<N> + ?Sized, const N: usize>(
 /// A whole batch's work written once for any lane type `T`: what
 /// [`run_at_level`] compiles three times (portable, AVX2 + FMA, AVX-512F).
 /// The per-configuration batches and the blocks
-/// ([`batch_blocks`](super::batch_blocks)) both go through it.
+/// ([`batch_blocks`](crate::batch::blocks)) both go through it.
 pub(crate) trait InLanes {
     /// Does the work in lanes of `T`.
     ///

@@ -4,14 +4,16 @@
 use nalgebra::SMatrix;
 use rayon::prelude::*;
 
-use crate::chain::batch::{dispatch, ChainJacobians, ChainPoses, Job, TreeJacobians, TreePoses};
-use crate::chain::batch_blocks::{
+use crate::batch::blocks::{
     dispatch_blocks, BlockJob, ChainJacobianBlocks, ChainPoseBlocks, JacobianBlock, PoseBlock,
     ThetaBlock, TreeJacobianBlocks, TreePoseBlocks, BLOCK_LANES,
 };
+use crate::batch::configurations::{
+    dispatch, ChainJacobians, ChainPoses, Job, TreeJacobians, TreePoses,
+};
 use crate::chain::error::BatchLengthError;
-use crate::chain::lane_chain::LaneChain;
-use crate::chain::lane_tree::LaneTree;
+use crate::chain::lanes::lane_chain::LaneChain;
+use crate::chain::lanes::lane_tree::LaneTree;
 use crate::geometry::se3::Se3;
 use crate::scalar::simd_level::SimdLevel;
 
@@ -29,7 +31,7 @@ where
     J: Job<N> + Sync,
     J::Output: Send,
 {
-    crate::chain::batch::check(thetas.len(), outputs.len())?;
+    crate::batch::configurations::check(thetas.len(), outputs.len())?;
     let level = SimdLevel::detect();
     thetas
         .par_chunks(BLOCK)
@@ -174,7 +176,7 @@ where
     J: BlockJob<N> + Sync,
     J::Output: Send,
 {
-    crate::chain::batch::check(thetas.len(), outputs.len())?;
+    crate::batch::configurations::check(thetas.len(), outputs.len())?;
     let level = SimdLevel::detect();
     thetas
         .par_chunks(BLOCK / BLOCK_LANES)

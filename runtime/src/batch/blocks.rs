@@ -22,10 +22,10 @@
 
 use nalgebra::{Matrix3, SMatrix, Vector3};
 
-use crate::chain::batch::{check, run_at_level, BatchLanes, InLanes};
+use crate::batch::configurations::{check, run_at_level, BatchLanes, InLanes};
 use crate::chain::error::BatchLengthError;
-use crate::chain::lane_chain::{LaneChain, LanePose};
-use crate::chain::lane_tree::LaneTree;
+use crate::chain::lanes::lane_chain::{LaneChain, LanePose};
+use crate::chain::lanes::lane_tree::LaneTree;
 use crate::geometry::se3::Se3;
 #[cfg(any(target_arch = "x86", target_arch = "x86_64"))]
 use crate::scalar::simd_level::SimdLevel;
@@ -311,8 +311,9 @@ impl<C: LaneChain<N> + ?Sized, const N: usize> BlockJob<N> for ChainPoseBlocks<'
     type Output = PoseBlock;
     #[inline(always)]
     unsafe fn run<T: BatchLanes>(&self, theta: &ThetaBlock<N>, offset: usize, out: &mut PoseBlock) {
-        let lanes: [T; N] =
-            crate::chain::lane_tree::inlined_array(T::zero(), |j| load(&theta.joints[j], offset));
+        let lanes: [T; N] = crate::chain::lanes::lane_tree::inlined_array(T::zero(), |j| {
+            load(&theta.joints[j], offset)
+        });
         store_pose(&self.0.forward_kinematics_lanes(&lanes), out, offset);
     }
 }
@@ -329,8 +330,9 @@ impl<C: LaneChain<N> + ?Sized, const N: usize> BlockJob<N> for ChainJacobianBloc
         offset: usize,
         out: &mut JacobianBlock<N>,
     ) {
-        let lanes: [T; N] =
-            crate::chain::lane_tree::inlined_array(T::zero(), |j| load(&theta.joints[j], offset));
+        let lanes: [T; N] = crate::chain::lanes::lane_tree::inlined_array(T::zero(), |j| {
+            load(&theta.joints[j], offset)
+        });
         store_jacobian(&self.0.spatial_jacobian_lanes(&lanes), out, offset);
     }
 }
@@ -349,8 +351,9 @@ impl<R: LaneTree<N, F> + ?Sized, const N: usize, const F: usize> BlockJob<N>
         offset: usize,
         out: &mut [PoseBlock; F],
     ) {
-        let lanes: [T; N] =
-            crate::chain::lane_tree::inlined_array(T::zero(), |j| load(&theta.joints[j], offset));
+        let lanes: [T; N] = crate::chain::lanes::lane_tree::inlined_array(T::zero(), |j| {
+            load(&theta.joints[j], offset)
+        });
         let poses = self.0.frame_poses_lanes(&lanes);
         for (pose, block) in poses.iter().zip(out.iter_mut()) {
             store_pose(pose, block, offset);
@@ -372,8 +375,9 @@ impl<R: LaneTree<N, F> + ?Sized, const N: usize, const F: usize> BlockJob<N>
         offset: usize,
         out: &mut [JacobianBlock<N>; F],
     ) {
-        let lanes: [T; N] =
-            crate::chain::lane_tree::inlined_array(T::zero(), |j| load(&theta.joints[j], offset));
+        let lanes: [T; N] = crate::chain::lanes::lane_tree::inlined_array(T::zero(), |j| {
+            load(&theta.joints[j], offset)
+        });
         let jacobians = self.0.frame_spatial_jacobians_lanes(&lanes);
         for (jacobian, block) in jacobians.iter().zip(out.iter_mut()) {
             store_jacobian(jacobian, block, offset);

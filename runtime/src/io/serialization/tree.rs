@@ -12,11 +12,11 @@ use serde::ser::{SerializeMap, SerializeSeq, Serializer};
 use serde::{Deserialize, Serialize};
 
 use crate::chain::joint::Joint;
-use crate::chain::poe_tree::{Mimic, PoeTree, TreeFrame, TreeJoint};
-use crate::chain::serialization::{
+use crate::chain::tree::poe_tree::{Mimic, PoeTree, TreeFrame, TreeJoint};
+use crate::geometry::se3::Se3;
+use crate::io::serialization::chain::{
     joint_entries, read_joint, serialize_joint_entries, set_once, Key, Name, UncheckedPose,
 };
-use crate::geometry::se3::Se3;
 use crate::scalar::real::Real;
 
 /// The keys of a tree map.
@@ -381,7 +381,7 @@ mod tests {
 
     use super::*;
     use crate::chain::error::TreeError;
-    use crate::chain::tree_trait::Tree;
+    use crate::chain::tree::tree_trait::Tree;
     use nalgebra::Matrix3;
     use std::string::{String, ToString};
 

@@ -9,7 +9,7 @@ use nalgebra::{DMatrix, Dyn, Matrix6xX};
 
 use crate::chain::error::{ChainError, ThetaLengthError};
 use crate::chain::joint::Joint;
-use crate::chain::poe::{
+use crate::chain::serial::poe::{
     body_columns, check_chain, product_of_exponentials, spatial_columns, PoeChain,
 };
 use crate::geometry::se3::Se3;
@@ -523,7 +523,7 @@ impl<T: Real, const N: usize> From<PoeChain<T, N>> for DynChain<T> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::chain::chain_trait::Chain;
+    use crate::chain::serial::chain_trait::Chain;
     use crate::geometry::twist::{se3_hat, se3_vee};
     use crate::test_util::{expm4, random_chain, random_joint, Kind, Lcg};
     use nalgebra::Matrix4;

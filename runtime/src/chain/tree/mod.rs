@@ -1,0 +1,8 @@
+//! Kinematic trees: the `Tree` trait and its frame views (`FrameChain`),
+//! the run-time evaluators `PoeTree` (const sizes) and `DynTree` (sizes
+//! known at run time).
+
+#[cfg(feature = "std")]
+pub(crate) mod dyn_tree;
+pub(crate) mod poe_tree;
+pub(crate) mod tree_trait;
