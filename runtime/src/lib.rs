@@ -61,6 +61,12 @@ compile_error!(
     "screwgen needs sin/cos: enable the `std` feature (on by default) or, without std, the `libm` feature"
 );
 
+/// The guide's dynamics chapter (docs/guide/dynamics.md), run as doctests
+/// (its URDF examples need the `urdf` feature).
+#[cfg(all(doctest, feature = "urdf"))]
+#[doc = include_str!("../../docs/guide/dynamics.md")]
+struct GuideDynamicsDoctests;
+
 // Lets the derive's `::screwgen::...` paths resolve inside this crate's own tests and doctests.
 extern crate self as screwgen;
 
