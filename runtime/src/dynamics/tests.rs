@@ -7,8 +7,8 @@ use nalgebra::{DMatrix, DVector, Matrix3, SMatrix, SVector, Vector3};
 
 use crate::chain::error::ChainError;
 use crate::chain::joint::Joint;
-use crate::chain::poe::PoeChain;
-use crate::chain::poe_tree::{PoeTree, TreeJoint};
+use crate::chain::serial::poe::PoeChain;
+use crate::chain::tree::poe_tree::{PoeTree, TreeJoint};
 use crate::dynamics::error::DynamicsError;
 use crate::dynamics::traits::Dynamics;
 use crate::geometry::inertia::Inertial;
@@ -324,7 +324,7 @@ fn a_tree_that_is_a_chain_has_the_chains_dynamics() {
         with_bodies(&mut rng, bare)
     };
     let joints = core::array::from_fn(|j| TreeJoint::new(chain.joints()[j], j.checked_sub(1)));
-    let frames = [crate::chain::poe_tree::TreeFrame::new(
+    let frames = [crate::chain::tree::poe_tree::TreeFrame::new(
         Some(3),
         *chain.home_pose(),
     )];
@@ -349,12 +349,12 @@ fn dyn_chain_and_dyn_tree_compute_what_the_fixed_size_ones_do() {
         let bare = random_chain(&mut rng, &[Kind::Any]);
         with_bodies(&mut rng, bare)
     };
-    let dynamic = crate::chain::dyn_chain::DynChain::from(chain);
+    let dynamic = crate::chain::serial::dyn_chain::DynChain::from(chain);
     let tree: PoeTree<f64, 4, 2, 6> = {
         let bare = random_tree(&mut rng);
         tree_with_bodies(&mut rng, bare)
     };
-    let dynamic_tree = crate::chain::dyn_tree::DynTree::from(tree);
+    let dynamic_tree = crate::chain::tree::dyn_tree::DynTree::from(tree);
     let g = Vector3::new(1.0, -2.0, -9.0);
     let (q, qd, qdd): ([f64; 5], [f64; 5], [f64; 5]) = (
         random_vector(&mut rng, 2.0),

@@ -9,7 +9,7 @@
 
 use nalgebra::{SMatrix, SVector, Vector3};
 
-use crate::chain::poe_tree::PoeTree;
+use crate::chain::tree::poe_tree::PoeTree;
 use crate::dynamics::bodies::{TreeBodies, Work};
 use crate::dynamics::cholesky::cholesky_solve;
 use crate::dynamics::error::DynamicsError;
@@ -152,8 +152,8 @@ mod dynamic {
 
     use nalgebra::{DMatrix, DVector, Vector3};
 
-    use crate::chain::dyn_tree::DynTree;
     use crate::chain::error::ThetaLengthError;
+    use crate::chain::tree::dyn_tree::DynTree;
     use crate::dynamics::bodies::{TreeBodies, Work};
     use crate::dynamics::cholesky::cholesky_solve;
     use crate::dynamics::error::DynamicsError;
