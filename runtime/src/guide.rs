@@ -23,5 +23,7 @@ pub mod runtime {}
 pub mod batches {}
 #[doc = include_str!("../guide/firmware.md")]
 pub mod firmware {}
-// Dynamics: `docs/guide/dynamics.md`, when it lands (a link in
-// `runtime/guide/` and a module here).
+/// Its URDF examples need the `urdf` feature.
+#[cfg(all(doctest, feature = "urdf"))]
+#[doc = include_str!("../guide/dynamics.md")]
+pub mod dynamics {}

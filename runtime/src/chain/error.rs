@@ -77,6 +77,36 @@ pub enum ChainError {
     },
     /// The home pose g0 is not a proper rigid transformation.
     HomePose(PoseError),
+    /// A joint's body has a negative mass (non-finite values are
+    /// [`ChainError::NotFinite`] with key `"mass"`, `"com"` or
+    /// `"inertia"`).
+    NegativeMass {
+        /// The joint's index, from 0.
+        index: usize,
+        /// The mass found.
+        mass: f64,
+    },
+    /// A joint's body has an inertia no rigid body has: `reason` is
+    /// `"is not symmetric"`, `"is not positive semi-definite"`,
+    /// `"breaks the triangle inequality"` (principal moments
+    /// I₁ + I₂ < I₃) or `"is not zero on a massless body"`; the same rules
+    /// as the URDF reader's (`screwgen_urdf::rules::inertia_problem`),
+    /// within a tolerance of 1e-6 (1e-5 for `f32`) of the trace.
+    InvalidInertia {
+        /// The joint's index, from 0.
+        index: usize,
+        /// What is wrong.
+        reason: &'static str,
+        /// The principal moments found, smallest first.
+        principal_moments: [f64; 3],
+    },
+    /// A joint's armature (reflected rotor inertia) is negative.
+    NegativeArmature {
+        /// The joint's index, from 0.
+        index: usize,
+        /// The armature found.
+        armature: f64,
+    },
 }
 
 impl fmt::Display for ChainError {
@@ -114,6 +144,23 @@ impl fmt::Display for ChainError {
                 index + 1
             ),
             ChainError::HomePose(error) => write!(f, "g0: {error}"),
+            ChainError::NegativeMass { index, mass } => {
+                write!(f, "joint {}: mass must be >= 0, found {mass}", index + 1)
+            }
+            ChainError::InvalidInertia {
+                index,
+                reason,
+                principal_moments: [a, b, c],
+            } => write!(
+                f,
+                "joint {}: inertia {reason}, found principal moments [{a}, {b}, {c}]",
+                index + 1
+            ),
+            ChainError::NegativeArmature { index, armature } => write!(
+                f,
+                "joint {}: armature must be >= 0, found {armature}",
+                index + 1
+            ),
         }
     }
 }
@@ -189,6 +236,18 @@ pub enum TreeError {
         /// The value found.
         value: f64,
     },
+    /// A mimic joint's coupling to its root master, its couplings and its
+    /// masters' composed (θ = multiplier θ_root + offset), is not finite
+    /// though each is: multipliers of 1e200 on a mimic of a mimic.
+    MimicOverflow {
+        /// The index, from 0, of the first joint whose composed coupling
+        /// overflows.
+        index: usize,
+        /// The composed multiplier.
+        multiplier: f64,
+        /// The composed offset.
+        offset: f64,
+    },
     /// The number of joints that are not mimic joints is not the tree's N.
     IndependentJoints {
         /// N, the length of θ.
@@ -236,6 +295,17 @@ impl fmt::Display for TreeError {
             TreeError::MimicNotFinite { index, key, value } => write!(
                 f,
                 "joint {}: mimic {key} must be finite, found {value}",
+                index + 1
+            ),
+            TreeError::MimicOverflow {
+                index,
+                multiplier,
+                offset,
+            } => write!(
+                f,
+                "joint {}: its mimic coupling composed with its masters' overflows \
+                 (θ = {multiplier:e} · θ_master + {offset:e}); the composed multiplier and \
+                 offset must be finite",
                 index + 1
             ),
             TreeError::IndependentJoints { expected, found } => write!(
