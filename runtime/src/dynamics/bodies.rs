@@ -9,7 +9,7 @@
 use nalgebra::{Matrix6, Vector3};
 
 use crate::chain::joint::Joint;
-use crate::chain::poe_tree::{Coupling, TreeJoint};
+use crate::chain::tree::poe_tree::{Coupling, TreeJoint};
 use crate::geometry::se3::Se3;
 use crate::geometry::twist::{Twist, Wrench};
 use crate::scalar::real::Real;

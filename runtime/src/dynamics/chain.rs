@@ -4,7 +4,7 @@
 
 use nalgebra::{SMatrix, SVector, Vector3};
 
-use crate::chain::poe::PoeChain;
+use crate::chain::serial::poe::PoeChain;
 use crate::dynamics::bodies::Work;
 use crate::dynamics::cholesky::cholesky_solve;
 use crate::dynamics::error::DynamicsError;
@@ -131,8 +131,8 @@ mod dynamic {
 
     use nalgebra::{DMatrix, DVector, Vector3};
 
-    use crate::chain::dyn_chain::DynChain;
     use crate::chain::error::ThetaLengthError;
+    use crate::chain::serial::dyn_chain::DynChain;
     use crate::dynamics::bodies::Work;
     use crate::dynamics::cholesky::cholesky_solve;
     use crate::dynamics::error::DynamicsError;
