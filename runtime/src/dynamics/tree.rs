@@ -55,7 +55,23 @@ impl<T: Real, const N: usize, const F: usize, const J: usize> PoeTree<T, N, F, J
     }
 
     /// τ = M(θ) θ̈ + C(θ, θ̇) θ̇ + g(θ) by recursive Newton–Euler, over
-    /// every joint of the tree (example: the `impl` block's).
+    /// every joint of the tree.
+    ///
+    /// # Example
+    ///
+    /// ```
+    /// use screwgen::{Inertial, Joint, PoeTree, Se3, TreeFrame, TreeJoint};
+    /// use screwgen::nalgebra::{Matrix3, Vector3};
+    ///
+    /// // A 2 kg carriage on a vertical slide.
+    /// let cart = Inertial::new(2.0_f64, Vector3::zeros(), Matrix3::zeros());
+    /// let lift = TreeJoint::new(Joint::prismatic(Vector3::z()).with_inertial(cart), None);
+    /// let tree = PoeTree::<f64, 1, 1, 1>::new([lift], [TreeFrame::new(Some(0), Se3::identity())])?;
+    /// let g = Vector3::new(0.0, 0.0, -9.81);
+    /// let tau = tree.inverse_dynamics(&[0.3], &[0.0], &[1.0], &g);
+    /// assert!((tau[0] - 2.0 * (1.0 + 9.81)).abs() < 1e-12);
+    /// # Ok::<(), Box<dyn std::error::Error>>(())
+    /// ```
     pub fn inverse_dynamics(
         &self,
         theta: &[T; N],
@@ -82,6 +98,22 @@ impl<T: Real, const N: usize, const F: usize, const J: usize> PoeTree<T, N, F, J
     /// M(θ), N × N, symmetric, by the composite-rigid-body algorithm
     /// (joints on different branches do not couple), armatures on the
     /// diagonal.
+    ///
+    /// # Example
+    ///
+    /// ```
+    /// use screwgen::{Inertial, Joint, PoeTree, Se3, TreeFrame, TreeJoint};
+    /// use screwgen::nalgebra::{Matrix3, Vector3};
+    ///
+    /// // A 2 kg carriage on a vertical slide.
+    /// let cart = Inertial::new(2.0_f64, Vector3::zeros(), Matrix3::zeros());
+    /// let lift = TreeJoint::new(Joint::prismatic(Vector3::z()).with_inertial(cart), None);
+    /// let tree = PoeTree::<f64, 1, 1, 1>::new([lift], [TreeFrame::new(Some(0), Se3::identity())])?;
+    /// let g = Vector3::new(0.0, 0.0, -9.81);
+    /// let m = tree.mass_matrix(&[0.3]);
+    /// assert_eq!(m[(0, 0)], 2.0);
+    /// # Ok::<(), Box<dyn std::error::Error>>(())
+    /// ```
     pub fn mass_matrix(&self, theta: &[T; N]) -> SMatrix<T, N, N> {
         let mut work = [Work::new(); J];
         let mut mass = SMatrix::<T, N, N>::zeros();
@@ -90,6 +122,22 @@ impl<T: Real, const N: usize, const F: usize, const J: usize> PoeTree<T, N, F, J
     }
 
     /// g(θ): the torques that hold the tree still against `gravity`.
+    ///
+    /// # Example
+    ///
+    /// ```
+    /// use screwgen::{Inertial, Joint, PoeTree, Se3, TreeFrame, TreeJoint};
+    /// use screwgen::nalgebra::{Matrix3, Vector3};
+    ///
+    /// // A 2 kg carriage on a vertical slide.
+    /// let cart = Inertial::new(2.0_f64, Vector3::zeros(), Matrix3::zeros());
+    /// let lift = TreeJoint::new(Joint::prismatic(Vector3::z()).with_inertial(cart), None);
+    /// let tree = PoeTree::<f64, 1, 1, 1>::new([lift], [TreeFrame::new(Some(0), Se3::identity())])?;
+    /// let g = Vector3::new(0.0, 0.0, -9.81);
+    /// let hold = tree.gravity_torques(&[0.3], &g);
+    /// assert!((hold[0] - 2.0 * 9.81).abs() < 1e-12);
+    /// # Ok::<(), Box<dyn std::error::Error>>(())
+    /// ```
     pub fn gravity_torques(&self, theta: &[T; N], gravity: &Vector3<T>) -> SVector<T, N> {
         let mut work = [Work::new(); J];
         let mut tau = SVector::<T, N>::zeros();
@@ -106,6 +154,22 @@ impl<T: Real, const N: usize, const F: usize, const J: usize> PoeTree<T, N, F, J
     }
 
     /// C(θ, θ̇) θ̇ + g(θ).
+    ///
+    /// # Example
+    ///
+    /// ```
+    /// use screwgen::{Inertial, Joint, PoeTree, Se3, TreeFrame, TreeJoint};
+    /// use screwgen::nalgebra::{Matrix3, Vector3};
+    ///
+    /// // A 2 kg carriage on a vertical slide.
+    /// let cart = Inertial::new(2.0_f64, Vector3::zeros(), Matrix3::zeros());
+    /// let lift = TreeJoint::new(Joint::prismatic(Vector3::z()).with_inertial(cart), None);
+    /// let tree = PoeTree::<f64, 1, 1, 1>::new([lift], [TreeFrame::new(Some(0), Se3::identity())])?;
+    /// let g = Vector3::new(0.0, 0.0, -9.81);
+    /// let bias = tree.bias_torques(&[0.3], &[1.0], &g);
+    /// assert!((bias[0] - 2.0 * 9.81).abs() < 1e-12);
+    /// # Ok::<(), Box<dyn std::error::Error>>(())
+    /// ```
     pub fn bias_torques(
         &self,
         theta: &[T; N],
@@ -132,6 +196,22 @@ impl<T: Real, const N: usize, const F: usize, const J: usize> PoeTree<T, N, F, J
     /// # Errors
     ///
     /// [`DynamicsError::SingularMassMatrix`] where M(θ) is singular.
+    ///
+    /// # Example
+    ///
+    /// ```
+    /// use screwgen::{Inertial, Joint, PoeTree, Se3, TreeFrame, TreeJoint};
+    /// use screwgen::nalgebra::{Matrix3, Vector3};
+    ///
+    /// // A 2 kg carriage on a vertical slide.
+    /// let cart = Inertial::new(2.0_f64, Vector3::zeros(), Matrix3::zeros());
+    /// let lift = TreeJoint::new(Joint::prismatic(Vector3::z()).with_inertial(cart), None);
+    /// let tree = PoeTree::<f64, 1, 1, 1>::new([lift], [TreeFrame::new(Some(0), Se3::identity())])?;
+    /// let g = Vector3::new(0.0, 0.0, -9.81);
+    /// let fall = tree.forward_dynamics(&[0.3], &[0.0], &[0.0], &g)?;
+    /// assert!((fall[0] + 9.81).abs() < 1e-12);
+    /// # Ok::<(), Box<dyn std::error::Error>>(())
+    /// ```
     pub fn forward_dynamics(
         &self,
         theta: &[T; N],
@@ -208,6 +288,22 @@ mod dynamic {
         /// # Panics
         ///
         /// If a slice is not [`DynTree::dof`] long.
+        ///
+        /// # Example
+        ///
+        /// ```
+        /// use screwgen::{DynTree, Inertial, Joint, Se3, TreeFrame, TreeJoint};
+        /// use screwgen::nalgebra::{Matrix3, Vector3};
+        ///
+        /// // A 2 kg carriage on a vertical slide.
+        /// let cart = Inertial::new(2.0_f64, Vector3::zeros(), Matrix3::zeros());
+        /// let lift = TreeJoint::new(Joint::prismatic(Vector3::z()).with_inertial(cart), None);
+        /// let tree = DynTree::new(vec![lift], vec![TreeFrame::new(Some(0), Se3::identity())])?;
+        /// let g = Vector3::new(0.0, 0.0, -9.81);
+        /// let tau = tree.inverse_dynamics(&[0.3], &[0.0], &[1.0], &g);
+        /// assert!((tau[0] - 2.0 * (1.0 + 9.81)).abs() < 1e-12);
+        /// # Ok::<(), Box<dyn std::error::Error>>(())
+        /// ```
         #[track_caller]
         pub fn inverse_dynamics(
             &self,
@@ -240,6 +336,22 @@ mod dynamic {
         /// # Errors
         ///
         /// [`ThetaLengthError`] with both lengths.
+        ///
+        /// # Example
+        ///
+        /// ```
+        /// use screwgen::{DynTree, Inertial, Joint, Se3, TreeFrame, TreeJoint};
+        /// use screwgen::nalgebra::{Matrix3, Vector3};
+        ///
+        /// // A 2 kg carriage on a vertical slide.
+        /// let cart = Inertial::new(2.0_f64, Vector3::zeros(), Matrix3::zeros());
+        /// let lift = TreeJoint::new(Joint::prismatic(Vector3::z()).with_inertial(cart), None);
+        /// let tree = DynTree::new(vec![lift], vec![TreeFrame::new(Some(0), Se3::identity())])?;
+        /// let g = Vector3::new(0.0, 0.0, -9.81);
+        /// let short = tree.try_inverse_dynamics(&[0.3], &[], &[1.0], &g);
+        /// assert!(short.is_err());
+        /// # Ok::<(), Box<dyn std::error::Error>>(())
+        /// ```
         pub fn try_inverse_dynamics(
             &self,
             theta: &[T],
@@ -258,6 +370,22 @@ mod dynamic {
         /// # Panics
         ///
         /// If `theta` is not [`DynTree::dof`] long.
+        ///
+        /// # Example
+        ///
+        /// ```
+        /// use screwgen::{DynTree, Inertial, Joint, Se3, TreeFrame, TreeJoint};
+        /// use screwgen::nalgebra::{Matrix3, Vector3};
+        ///
+        /// // A 2 kg carriage on a vertical slide.
+        /// let cart = Inertial::new(2.0_f64, Vector3::zeros(), Matrix3::zeros());
+        /// let lift = TreeJoint::new(Joint::prismatic(Vector3::z()).with_inertial(cart), None);
+        /// let tree = DynTree::new(vec![lift], vec![TreeFrame::new(Some(0), Se3::identity())])?;
+        /// let g = Vector3::new(0.0, 0.0, -9.81);
+        /// let m = tree.mass_matrix(&[0.3]);
+        /// assert_eq!(m[(0, 0)], 2.0);
+        /// # Ok::<(), Box<dyn std::error::Error>>(())
+        /// ```
         #[track_caller]
         pub fn mass_matrix(&self, theta: &[T]) -> DMatrix<T> {
             ThetaLengthError::assert(theta, self.dof());
@@ -272,6 +400,22 @@ mod dynamic {
         /// # Errors
         ///
         /// [`ThetaLengthError`] with both lengths.
+        ///
+        /// # Example
+        ///
+        /// ```
+        /// use screwgen::{DynTree, Inertial, Joint, Se3, TreeFrame, TreeJoint};
+        /// use screwgen::nalgebra::{Matrix3, Vector3};
+        ///
+        /// // A 2 kg carriage on a vertical slide.
+        /// let cart = Inertial::new(2.0_f64, Vector3::zeros(), Matrix3::zeros());
+        /// let lift = TreeJoint::new(Joint::prismatic(Vector3::z()).with_inertial(cart), None);
+        /// let tree = DynTree::new(vec![lift], vec![TreeFrame::new(Some(0), Se3::identity())])?;
+        /// let g = Vector3::new(0.0, 0.0, -9.81);
+        /// let m = tree.try_mass_matrix(&[0.3])?;
+        /// assert_eq!(m[(0, 0)], 2.0);
+        /// # Ok::<(), Box<dyn std::error::Error>>(())
+        /// ```
         pub fn try_mass_matrix(&self, theta: &[T]) -> Result<DMatrix<T>, ThetaLengthError> {
             ThetaLengthError::check(theta, self.dof())?;
             Ok(self.mass_matrix(theta))
@@ -282,6 +426,22 @@ mod dynamic {
         /// # Panics
         ///
         /// If `theta` is not [`DynTree::dof`] long.
+        ///
+        /// # Example
+        ///
+        /// ```
+        /// use screwgen::{DynTree, Inertial, Joint, Se3, TreeFrame, TreeJoint};
+        /// use screwgen::nalgebra::{Matrix3, Vector3};
+        ///
+        /// // A 2 kg carriage on a vertical slide.
+        /// let cart = Inertial::new(2.0_f64, Vector3::zeros(), Matrix3::zeros());
+        /// let lift = TreeJoint::new(Joint::prismatic(Vector3::z()).with_inertial(cart), None);
+        /// let tree = DynTree::new(vec![lift], vec![TreeFrame::new(Some(0), Se3::identity())])?;
+        /// let g = Vector3::new(0.0, 0.0, -9.81);
+        /// let hold = tree.gravity_torques(&[0.3], &g);
+        /// assert!((hold[0] - 2.0 * 9.81).abs() < 1e-12);
+        /// # Ok::<(), Box<dyn std::error::Error>>(())
+        /// ```
         #[track_caller]
         pub fn gravity_torques(&self, theta: &[T], gravity: &Vector3<T>) -> DVector<T> {
             ThetaLengthError::assert(theta, self.dof());
@@ -305,6 +465,22 @@ mod dynamic {
         /// # Errors
         ///
         /// [`ThetaLengthError`] with both lengths.
+        ///
+        /// # Example
+        ///
+        /// ```
+        /// use screwgen::{DynTree, Inertial, Joint, Se3, TreeFrame, TreeJoint};
+        /// use screwgen::nalgebra::{Matrix3, Vector3};
+        ///
+        /// // A 2 kg carriage on a vertical slide.
+        /// let cart = Inertial::new(2.0_f64, Vector3::zeros(), Matrix3::zeros());
+        /// let lift = TreeJoint::new(Joint::prismatic(Vector3::z()).with_inertial(cart), None);
+        /// let tree = DynTree::new(vec![lift], vec![TreeFrame::new(Some(0), Se3::identity())])?;
+        /// let g = Vector3::new(0.0, 0.0, -9.81);
+        /// let long = tree.try_gravity_torques(&[0.0, 0.0], &g);
+        /// assert!(long.is_err());
+        /// # Ok::<(), Box<dyn std::error::Error>>(())
+        /// ```
         pub fn try_gravity_torques(
             &self,
             theta: &[T],
@@ -319,6 +495,22 @@ mod dynamic {
         /// # Panics
         ///
         /// If a slice is not [`DynTree::dof`] long.
+        ///
+        /// # Example
+        ///
+        /// ```
+        /// use screwgen::{DynTree, Inertial, Joint, Se3, TreeFrame, TreeJoint};
+        /// use screwgen::nalgebra::{Matrix3, Vector3};
+        ///
+        /// // A 2 kg carriage on a vertical slide.
+        /// let cart = Inertial::new(2.0_f64, Vector3::zeros(), Matrix3::zeros());
+        /// let lift = TreeJoint::new(Joint::prismatic(Vector3::z()).with_inertial(cart), None);
+        /// let tree = DynTree::new(vec![lift], vec![TreeFrame::new(Some(0), Se3::identity())])?;
+        /// let g = Vector3::new(0.0, 0.0, -9.81);
+        /// let bias = tree.bias_torques(&[0.3], &[1.0], &g);
+        /// assert!((bias[0] - 2.0 * 9.81).abs() < 1e-12);
+        /// # Ok::<(), Box<dyn std::error::Error>>(())
+        /// ```
         #[track_caller]
         pub fn bias_torques(
             &self,
@@ -350,6 +542,22 @@ mod dynamic {
         /// # Errors
         ///
         /// [`ThetaLengthError`] with both lengths.
+        ///
+        /// # Example
+        ///
+        /// ```
+        /// use screwgen::{DynTree, Inertial, Joint, Se3, TreeFrame, TreeJoint};
+        /// use screwgen::nalgebra::{Matrix3, Vector3};
+        ///
+        /// // A 2 kg carriage on a vertical slide.
+        /// let cart = Inertial::new(2.0_f64, Vector3::zeros(), Matrix3::zeros());
+        /// let lift = TreeJoint::new(Joint::prismatic(Vector3::z()).with_inertial(cart), None);
+        /// let tree = DynTree::new(vec![lift], vec![TreeFrame::new(Some(0), Se3::identity())])?;
+        /// let g = Vector3::new(0.0, 0.0, -9.81);
+        /// let bias = tree.try_bias_torques(&[0.3], &[0.0], &g)?;
+        /// assert!((bias[0] - 2.0 * 9.81).abs() < 1e-12);
+        /// # Ok::<(), Box<dyn std::error::Error>>(())
+        /// ```
         pub fn try_bias_torques(
             &self,
             theta: &[T],
@@ -371,6 +579,22 @@ mod dynamic {
         /// # Panics
         ///
         /// If a slice is not [`DynTree::dof`] long.
+        ///
+        /// # Example
+        ///
+        /// ```
+        /// use screwgen::{DynTree, Inertial, Joint, Se3, TreeFrame, TreeJoint};
+        /// use screwgen::nalgebra::{Matrix3, Vector3};
+        ///
+        /// // A 2 kg carriage on a vertical slide.
+        /// let cart = Inertial::new(2.0_f64, Vector3::zeros(), Matrix3::zeros());
+        /// let lift = TreeJoint::new(Joint::prismatic(Vector3::z()).with_inertial(cart), None);
+        /// let tree = DynTree::new(vec![lift], vec![TreeFrame::new(Some(0), Se3::identity())])?;
+        /// let g = Vector3::new(0.0, 0.0, -9.81);
+        /// let fall = tree.forward_dynamics(&[0.3], &[0.0], &[0.0], &g)?;
+        /// assert!((fall[0] + 9.81).abs() < 1e-12);
+        /// # Ok::<(), Box<dyn std::error::Error>>(())
+        /// ```
         #[track_caller]
         pub fn forward_dynamics(
             &self,
