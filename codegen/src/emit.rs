@@ -111,11 +111,17 @@ pub fn render_body(
         numbers,
     };
     renderer.flip_differences(&live, outputs);
-    let mut statements = TokenStream::new();
+    // Every name is declared by one `let` and assigned after it: a `let`
+    // per name nests a scope per name, and LLVM's debug-info writer recurses
+    // once per nested scope (a 200-joint chain overflowed rustc's stack in
+    // the dev profile).
+    let mut declared = Vec::new();
+    let mut assignments = TokenStream::new();
     if numbers == Numbers::Lanes {
-        statements.extend(renderer.lane_constants(&live));
+        assignments.extend(renderer.lane_constants(&live, &mut declared));
     }
-    statements.extend(renderer.angles(&live));
+    let (theta, angles) = renderer.angles(&live, &mut declared);
+    assignments.extend(angles);
     for id in live_ids(graph, &live) {
         if renderer.is_bound(id) {
             let name = renderer.temporary_name(id);
@@ -125,9 +131,15 @@ pub fn render_body(
                     .expect("only differences flip"),
                 false => renderer.expression(id),
             };
-            statements.extend(quote!(let #name = #value;));
+            assignments.extend(quote!(#name = #value;));
+            declared.push(name);
         }
     }
+    let mut statements = theta;
+    if !declared.is_empty() {
+        statements.extend(quote!(let (#(#declared,)*);));
+    }
+    statements.extend(assignments);
     let reads_rates = graph.reads_rates(outputs);
     let outputs = outputs.iter().map(|&id| renderer.operand(id).0).collect();
     FunctionBody {
@@ -274,7 +286,9 @@ impl Renderer<'_> {
 
     /// `let [th1, _, ..] = *theta;` and one `sin_cos` per joint whose sine
     /// or cosine is used.
-    fn angles(&self, live: &[bool]) -> TokenStream {
+    /// The `let` that reads θ, and the assignments of the sines and cosines
+    /// (and mimic angles), whose names go to `declared`.
+    fn angles(&self, live: &[bool], declared: &mut Vec<Ident>) -> (TokenStream, TokenStream) {
         let dof = self.signature.dof;
         let slots = dof + self.signature.mimic_angles.len();
         let mut angle_used = vec![false; dof];
@@ -293,7 +307,7 @@ impl Renderer<'_> {
             }
         }
         let used: Vec<bool> = (0..dof).map(|j| angle_used[j] || trig_used[j]).collect();
-        let mut statements = if used.contains(&true) {
+        let theta = if used.contains(&true) {
             let bindings = used.iter().enumerate().map(|(j, &used)| {
                 let name = angle_name(j);
                 if used {
@@ -306,6 +320,7 @@ impl Renderer<'_> {
         } else {
             quote!(let _ = theta;)
         };
+        let mut statements = TokenStream::new();
         for j in (0..slots).filter(|&j| trig_used[j]) {
             let (angle, sin, cos) = (self.angle_name(j), self.sin_name(j), self.cos_name(j));
             if let Some(mimic) = j.checked_sub(dof).map(|k| self.signature.mimic_angles[k]) {
@@ -329,19 +344,22 @@ impl Renderer<'_> {
                         false => quote!(#value + #offset),
                     };
                 }
-                statements.extend(quote!(let #angle = #value;));
+                statements.extend(quote!(#angle = #value;));
+                declared.push(angle.clone());
             }
             statements.extend(match self.numbers {
-                Numbers::Scalar => quote!(let (#sin, #cos) = sg::Real::sin_cos_of(#angle);),
-                Numbers::Lanes => quote!(let (#sin, #cos) = sg::SimdReal::simd_sin_cos_of(#angle);),
+                Numbers::Scalar => quote!((#sin, #cos) = sg::Real::sin_cos_of(#angle);),
+                Numbers::Lanes => quote!((#sin, #cos) = sg::SimdReal::simd_sin_cos_of(#angle);),
             });
+            declared.extend([sin, cos]);
         }
-        statements
+        (theta, statements)
     }
 
-    /// `let k…: T = …;` for every live constant and `let p_…` for every live
-    /// field, so that the lane code converts each number once.
-    fn lane_constants(&self, live: &[bool]) -> TokenStream {
+    /// `k… = …;` for every live constant and `p_… = …;` for every live
+    /// field (their names to `declared`), so that the lane code converts
+    /// each number once.
+    fn lane_constants(&self, live: &[bool], declared: &mut Vec<Ident>) -> TokenStream {
         let mut statements = TokenStream::new();
         for id in live_ids(self.graph, live) {
             match self.graph.node(id) {
@@ -357,7 +375,8 @@ impl Renderer<'_> {
                             quote!(sg::convert::<f64, T>(#literal))
                         }
                     };
-                    statements.extend(quote!(let #name: T = #value;));
+                    statements.extend(quote!(#name = #value;));
+                    declared.push(name);
                 }
                 Node::Parameter(p) => {
                     let name = parameter_name(self.signature.parameters, p);
@@ -366,7 +385,8 @@ impl Renderer<'_> {
                         ScalarType::F64 => quote!(self.#field),
                         ScalarType::F32 => quote!(f64::from(self.#field)),
                     };
-                    statements.extend(quote!(let #name: T = sg::convert::<f64, T>(#value);));
+                    statements.extend(quote!(#name = sg::convert::<f64, T>(#value);));
+                    declared.push(name);
                 }
                 _ => {}
             }

@@ -64,40 +64,81 @@ const _: () = {
                 &self,
                 theta: &[T; 6],
             ) -> sg::LanePose<T> {
-                let p_d1: T = sg::convert::<f64, T>(self.d1);
-                let k0: T = sg::convert::<f64, T>(-0.7);
-                let k1: T = sg::convert::<f64, T>(0.45);
-                let k2: T = sg::convert::<f64, T>(0.1);
                 let [th1, th2, th3, th4, th5, th6] = *theta;
-                let (s1, c1) = sg::SimdReal::simd_sin_cos_of(th1);
-                let (s2, c2) = sg::SimdReal::simd_sin_cos_of(th2);
-                let (s3, c3) = sg::SimdReal::simd_sin_cos_of(th3);
-                let (s4, c4) = sg::SimdReal::simd_sin_cos_of(th4);
-                let (s5, c5) = sg::SimdReal::simd_sin_cos_of(th5);
-                let (s6, c6) = sg::SimdReal::simd_sin_cos_of(th6);
-                let t0 = c1 * c2;
-                let t1 = c1 * s2;
-                let t2 = s1 * c2;
-                let t3 = s1 * s2;
-                let t4 = sg::SimdReal::lane_neg_mul_add(s3, t1, s1 * c3);
-                let t5 = sg::SimdReal::lane_mul_add(c3, t1, s1 * s3);
-                let t6 = sg::SimdReal::lane_mul_add(s3, t3, c1 * c3);
-                let t7 = sg::SimdReal::lane_neg_mul_add(c3, t3, c1 * s3);
-                let t8 = c2 * s3;
-                let t9 = c2 * c3;
-                let t10 = sg::SimdReal::lane_neg_mul_add(s4, t5, c4 * t0);
-                let t11 = sg::SimdReal::lane_mul_add(c4, t5, s4 * t0);
-                let t12 = sg::SimdReal::lane_mul_add(s4, t7, c4 * t2);
-                let t13 = sg::SimdReal::lane_neg_mul_add(c4, t7, s4 * t2);
-                let t14 = sg::SimdReal::lane_mul_add(s4, t9, s2 * c4);
-                let t15 = sg::SimdReal::lane_neg_mul_add(c4, t9, s2 * s4);
-                let t16 = sg::SimdReal::lane_neg_mul_add(s5, t4, c5 * t10);
-                let t17 = sg::SimdReal::lane_mul_add(c5, t4, s5 * t10);
-                let t18 = sg::SimdReal::lane_mul_add(s5, t6, c5 * t12);
-                let t19 = sg::SimdReal::lane_neg_mul_add(c5, t6, s5 * t12);
-                let t20 = sg::SimdReal::lane_neg_mul_add(s5, t8, c5 * t14);
-                let t21 = sg::SimdReal::lane_mul_add(c5, t8, s5 * t14);
-                let t22 = p_d1 + k0;
+                let (
+                    p_d1,
+                    k0,
+                    k1,
+                    k2,
+                    s1,
+                    c1,
+                    s2,
+                    c2,
+                    s3,
+                    c3,
+                    s4,
+                    c4,
+                    s5,
+                    c5,
+                    s6,
+                    c6,
+                    t0,
+                    t1,
+                    t2,
+                    t3,
+                    t4,
+                    t5,
+                    t6,
+                    t7,
+                    t8,
+                    t9,
+                    t10,
+                    t11,
+                    t12,
+                    t13,
+                    t14,
+                    t15,
+                    t16,
+                    t17,
+                    t18,
+                    t19,
+                    t20,
+                    t21,
+                    t22,
+                );
+                p_d1 = sg::convert::<f64, T>(self.d1);
+                k0 = sg::convert::<f64, T>(-0.7);
+                k1 = sg::convert::<f64, T>(0.45);
+                k2 = sg::convert::<f64, T>(0.1);
+                (s1, c1) = sg::SimdReal::simd_sin_cos_of(th1);
+                (s2, c2) = sg::SimdReal::simd_sin_cos_of(th2);
+                (s3, c3) = sg::SimdReal::simd_sin_cos_of(th3);
+                (s4, c4) = sg::SimdReal::simd_sin_cos_of(th4);
+                (s5, c5) = sg::SimdReal::simd_sin_cos_of(th5);
+                (s6, c6) = sg::SimdReal::simd_sin_cos_of(th6);
+                t0 = c1 * c2;
+                t1 = c1 * s2;
+                t2 = s1 * c2;
+                t3 = s1 * s2;
+                t4 = sg::SimdReal::lane_neg_mul_add(s3, t1, s1 * c3);
+                t5 = sg::SimdReal::lane_mul_add(c3, t1, s1 * s3);
+                t6 = sg::SimdReal::lane_mul_add(s3, t3, c1 * c3);
+                t7 = sg::SimdReal::lane_neg_mul_add(c3, t3, c1 * s3);
+                t8 = c2 * s3;
+                t9 = c2 * c3;
+                t10 = sg::SimdReal::lane_neg_mul_add(s4, t5, c4 * t0);
+                t11 = sg::SimdReal::lane_mul_add(c4, t5, s4 * t0);
+                t12 = sg::SimdReal::lane_mul_add(s4, t7, c4 * t2);
+                t13 = sg::SimdReal::lane_neg_mul_add(c4, t7, s4 * t2);
+                t14 = sg::SimdReal::lane_mul_add(s4, t9, s2 * c4);
+                t15 = sg::SimdReal::lane_neg_mul_add(c4, t9, s2 * s4);
+                t16 = sg::SimdReal::lane_neg_mul_add(s5, t4, c5 * t10);
+                t17 = sg::SimdReal::lane_mul_add(c5, t4, s5 * t10);
+                t18 = sg::SimdReal::lane_mul_add(s5, t6, c5 * t12);
+                t19 = sg::SimdReal::lane_neg_mul_add(c5, t6, s5 * t12);
+                t20 = sg::SimdReal::lane_neg_mul_add(s5, t8, c5 * t14);
+                t21 = sg::SimdReal::lane_mul_add(c5, t8, s5 * t14);
+                t22 = p_d1 + k0;
                 sg::LanePose {
                     rotation: sg::Matrix3::new(
                         sg::SimdReal::lane_neg_mul_add(s6, t11, c6 * t16),
@@ -138,52 +179,92 @@ const _: () = {
                 &self,
                 theta: &[T; 6],
             ) -> sg::SMatrix<T, 6, 6> {
-                let p_d1: T = sg::convert::<f64, T>(self.d1);
-                let k0: T = T::zero();
-                let k1: T = T::one();
-                let k2: T = sg::convert::<f64, T>(-0.7);
-                let k3: T = sg::convert::<f64, T>(0.45);
                 let [th1, th2, th3, th4, th5, _] = *theta;
-                let (s1, c1) = sg::SimdReal::simd_sin_cos_of(th1);
-                let (s2, c2) = sg::SimdReal::simd_sin_cos_of(th2);
-                let (s3, c3) = sg::SimdReal::simd_sin_cos_of(th3);
-                let (s4, c4) = sg::SimdReal::simd_sin_cos_of(th4);
-                let (s5, c5) = sg::SimdReal::simd_sin_cos_of(th5);
-                let t0 = c1 * c2;
-                let t1 = c1 * s2;
-                let t2 = s1 * c2;
-                let t3 = s1 * s2;
-                let t4 = sg::SimdReal::lane_neg_mul_add(s3, t1, s1 * c3);
-                let t5 = sg::SimdReal::lane_mul_add(c3, t1, s1 * s3);
-                let t6 = sg::SimdReal::lane_mul_add(s3, t3, c1 * c3);
-                let t7 = sg::SimdReal::lane_neg_mul_add(c3, t3, c1 * s3);
-                let t8 = c2 * s3;
-                let t9 = c2 * c3;
-                let t10 = sg::SimdReal::lane_mul_add(c4, t5, s4 * t0);
-                let t11 = sg::SimdReal::lane_neg_mul_add(c4, t7, s4 * t2);
-                let t12 = sg::SimdReal::lane_neg_mul_add(c4, t9, s2 * s4);
-                let t13 = sg::SimdReal::lane_mul_add(
+                let (
+                    p_d1,
+                    k0,
+                    k1,
+                    k2,
+                    k3,
+                    s1,
+                    c1,
+                    s2,
+                    c2,
+                    s3,
+                    c3,
+                    s4,
+                    c4,
+                    s5,
+                    c5,
+                    t0,
+                    t1,
+                    t2,
+                    t3,
+                    t4,
+                    t5,
+                    t6,
+                    t7,
+                    t8,
+                    t9,
+                    t10,
+                    t11,
+                    t12,
+                    t13,
+                    t14,
+                    t15,
+                    t16,
+                    t17,
+                    t18,
+                    t19,
+                    t20,
+                    t21,
+                    t22,
+                );
+                p_d1 = sg::convert::<f64, T>(self.d1);
+                k0 = T::zero();
+                k1 = T::one();
+                k2 = sg::convert::<f64, T>(-0.7);
+                k3 = sg::convert::<f64, T>(0.45);
+                (s1, c1) = sg::SimdReal::simd_sin_cos_of(th1);
+                (s2, c2) = sg::SimdReal::simd_sin_cos_of(th2);
+                (s3, c3) = sg::SimdReal::simd_sin_cos_of(th3);
+                (s4, c4) = sg::SimdReal::simd_sin_cos_of(th4);
+                (s5, c5) = sg::SimdReal::simd_sin_cos_of(th5);
+                t0 = c1 * c2;
+                t1 = c1 * s2;
+                t2 = s1 * c2;
+                t3 = s1 * s2;
+                t4 = sg::SimdReal::lane_neg_mul_add(s3, t1, s1 * c3);
+                t5 = sg::SimdReal::lane_mul_add(c3, t1, s1 * s3);
+                t6 = sg::SimdReal::lane_mul_add(s3, t3, c1 * c3);
+                t7 = sg::SimdReal::lane_neg_mul_add(c3, t3, c1 * s3);
+                t8 = c2 * s3;
+                t9 = c2 * c3;
+                t10 = sg::SimdReal::lane_mul_add(c4, t5, s4 * t0);
+                t11 = sg::SimdReal::lane_neg_mul_add(c4, t7, s4 * t2);
+                t12 = sg::SimdReal::lane_neg_mul_add(c4, t9, s2 * s4);
+                t13 = sg::SimdReal::lane_mul_add(
                     c5,
                     t4,
                     s5 * sg::SimdReal::lane_neg_mul_add(s4, t5, c4 * t0),
                 );
-                let t14 = sg::SimdReal::lane_neg_mul_add(
+                t14 = sg::SimdReal::lane_neg_mul_add(
                     c5,
                     t6,
                     s5 * sg::SimdReal::lane_mul_add(s4, t7, c4 * t2),
                 );
-                let t15 = sg::SimdReal::lane_mul_add(
+                t15 = sg::SimdReal::lane_mul_add(
                     c5,
                     t8,
                     s5 * sg::SimdReal::lane_mul_add(s4, t9, s2 * c4),
                 );
-                let t16 = p_d1 + k2;
-                let t17 = t1 * t16;
-                let t18 = t3 * t16;
-                let t19 = sg::SimdReal::lane_neg_mul_add(c2, t16, p_d1);
-                let t20 = sg::SimdReal::lane_mul_add(t4, k3, t17);
-                let t21 = sg::SimdReal::lane_neg_mul_add(t6, k3, t18);
-                let t22 = sg::SimdReal::lane_mul_add(t8, k3, t19);
+                t16 = p_d1 + k2;
+                t17 = t1 * t16;
+                t18 = t3 * t16;
+                t19 = sg::SimdReal::lane_neg_mul_add(c2, t16, p_d1);
+                t20 = sg::SimdReal::lane_mul_add(t4, k3, t17);
+                t21 = sg::SimdReal::lane_neg_mul_add(t6, k3, t18);
+                t22 = sg::SimdReal::lane_mul_add(t8, k3, t19);
                 sg::SMatrix::from_array_storage(
                     sg::ArrayStorage([
                         [k0, k0, k0, k0, k0, k1],
@@ -228,48 +309,96 @@ const _: () = {
                 &self,
                 theta: &[T; 6],
             ) -> sg::SMatrix<T, 6, 6> {
-                let p_d1: T = sg::convert::<f64, T>(self.d1);
-                let k0: T = T::zero();
-                let k1: T = T::one();
-                let k2: T = sg::convert::<f64, T>(-0.7);
-                let k3: T = sg::convert::<f64, T>(0.45);
-                let k4: T = sg::convert::<f64, T>(0.1);
-                let k5: T = sg::convert::<f64, T>(-0.1);
                 let [_, th2, th3, th4, th5, th6] = *theta;
-                let (s2, c2) = sg::SimdReal::simd_sin_cos_of(th2);
-                let (s3, c3) = sg::SimdReal::simd_sin_cos_of(th3);
-                let (s4, c4) = sg::SimdReal::simd_sin_cos_of(th4);
-                let (s5, c5) = sg::SimdReal::simd_sin_cos_of(th5);
-                let (s6, c6) = sg::SimdReal::simd_sin_cos_of(th6);
-                let t0 = p_d1 + k2;
-                let t1 = c5 * c6;
-                let t2 = c5 * s6;
-                let t3 = s5 * c6;
-                let t4 = s5 * s6;
-                let t5 = sg::SimdReal::lane_neg_mul_add(s4, s6, c4 * t1);
-                let t6 = c4 * s5;
-                let t7 = sg::SimdReal::lane_mul_add(s4, c6, c4 * t2);
-                let t8 = sg::SimdReal::lane_mul_add(c4, s6, s4 * t1);
-                let t9 = s4 * s5;
-                let t10 = sg::SimdReal::lane_neg_mul_add(c4, c6, s4 * t2);
-                let t11 = sg::SimdReal::lane_mul_add(s3, t8, c3 * t3);
-                let t12 = sg::SimdReal::lane_neg_mul_add(s3, t9, c3 * c5);
-                let t13 = sg::SimdReal::lane_mul_add(s3, t10, c3 * t4);
-                let t14 = sg::SimdReal::lane_neg_mul_add(c3, t8, s3 * t3);
-                let t15 = sg::SimdReal::lane_mul_add(c3, t9, s3 * c5);
-                let t16 = sg::SimdReal::lane_neg_mul_add(c3, t10, s3 * t4);
-                let t17 = sg::SimdReal::lane_neg_mul_add(c2, t14, s2 * t5);
-                let t18 = sg::SimdReal::lane_mul_add(c2, t15, s2 * t6);
-                let t19 = sg::SimdReal::lane_neg_mul_add(c2, t16, s2 * t7);
-                let t20 = k3 * t3;
-                let t21 = k3 * t4;
-                let t22 = sg::SimdReal::lane_neg_mul_add(c5, k3, k5);
-                let t23 = sg::SimdReal::lane_neg_mul_add(t0, t14, t20);
-                let t24 = sg::SimdReal::lane_mul_add(t0, t15, t22);
-                let t25 = sg::SimdReal::lane_neg_mul_add(t0, t16, t21);
-                let t26 = sg::SimdReal::lane_neg_mul_add(p_d1, t17, t23);
-                let t27 = sg::SimdReal::lane_neg_mul_add(p_d1, t18, t24);
-                let t28 = sg::SimdReal::lane_neg_mul_add(p_d1, t19, t25);
+                let (
+                    p_d1,
+                    k0,
+                    k1,
+                    k2,
+                    k3,
+                    k4,
+                    k5,
+                    s2,
+                    c2,
+                    s3,
+                    c3,
+                    s4,
+                    c4,
+                    s5,
+                    c5,
+                    s6,
+                    c6,
+                    t0,
+                    t1,
+                    t2,
+                    t3,
+                    t4,
+                    t5,
+                    t6,
+                    t7,
+                    t8,
+                    t9,
+                    t10,
+                    t11,
+                    t12,
+                    t13,
+                    t14,
+                    t15,
+                    t16,
+                    t17,
+                    t18,
+                    t19,
+                    t20,
+                    t21,
+                    t22,
+                    t23,
+                    t24,
+                    t25,
+                    t26,
+                    t27,
+                    t28,
+                );
+                p_d1 = sg::convert::<f64, T>(self.d1);
+                k0 = T::zero();
+                k1 = T::one();
+                k2 = sg::convert::<f64, T>(-0.7);
+                k3 = sg::convert::<f64, T>(0.45);
+                k4 = sg::convert::<f64, T>(0.1);
+                k5 = sg::convert::<f64, T>(-0.1);
+                (s2, c2) = sg::SimdReal::simd_sin_cos_of(th2);
+                (s3, c3) = sg::SimdReal::simd_sin_cos_of(th3);
+                (s4, c4) = sg::SimdReal::simd_sin_cos_of(th4);
+                (s5, c5) = sg::SimdReal::simd_sin_cos_of(th5);
+                (s6, c6) = sg::SimdReal::simd_sin_cos_of(th6);
+                t0 = p_d1 + k2;
+                t1 = c5 * c6;
+                t2 = c5 * s6;
+                t3 = s5 * c6;
+                t4 = s5 * s6;
+                t5 = sg::SimdReal::lane_neg_mul_add(s4, s6, c4 * t1);
+                t6 = c4 * s5;
+                t7 = sg::SimdReal::lane_mul_add(s4, c6, c4 * t2);
+                t8 = sg::SimdReal::lane_mul_add(c4, s6, s4 * t1);
+                t9 = s4 * s5;
+                t10 = sg::SimdReal::lane_neg_mul_add(c4, c6, s4 * t2);
+                t11 = sg::SimdReal::lane_mul_add(s3, t8, c3 * t3);
+                t12 = sg::SimdReal::lane_neg_mul_add(s3, t9, c3 * c5);
+                t13 = sg::SimdReal::lane_mul_add(s3, t10, c3 * t4);
+                t14 = sg::SimdReal::lane_neg_mul_add(c3, t8, s3 * t3);
+                t15 = sg::SimdReal::lane_mul_add(c3, t9, s3 * c5);
+                t16 = sg::SimdReal::lane_neg_mul_add(c3, t10, s3 * t4);
+                t17 = sg::SimdReal::lane_neg_mul_add(c2, t14, s2 * t5);
+                t18 = sg::SimdReal::lane_mul_add(c2, t15, s2 * t6);
+                t19 = sg::SimdReal::lane_neg_mul_add(c2, t16, s2 * t7);
+                t20 = k3 * t3;
+                t21 = k3 * t4;
+                t22 = sg::SimdReal::lane_neg_mul_add(c5, k3, k5);
+                t23 = sg::SimdReal::lane_neg_mul_add(t0, t14, t20);
+                t24 = sg::SimdReal::lane_mul_add(t0, t15, t22);
+                t25 = sg::SimdReal::lane_neg_mul_add(t0, t16, t21);
+                t26 = sg::SimdReal::lane_neg_mul_add(p_d1, t17, t23);
+                t27 = sg::SimdReal::lane_neg_mul_add(p_d1, t18, t24);
+                t28 = sg::SimdReal::lane_neg_mul_add(p_d1, t19, t25);
                 sg::SMatrix::from_array_storage(
                     sg::ArrayStorage([
                         [
@@ -320,35 +449,72 @@ const _: () = {
         #[inline]
         fn forward_kinematics(&self, theta: &[f64; 6]) -> sg::Se3<f64> {
             let [th1, th2, th3, th4, th5, th6] = *theta;
-            let (s1, c1) = sg::Real::sin_cos_of(th1);
-            let (s2, c2) = sg::Real::sin_cos_of(th2);
-            let (s3, c3) = sg::Real::sin_cos_of(th3);
-            let (s4, c4) = sg::Real::sin_cos_of(th4);
-            let (s5, c5) = sg::Real::sin_cos_of(th5);
-            let (s6, c6) = sg::Real::sin_cos_of(th6);
-            let t0 = c1 * c2;
-            let t1 = c1 * s2;
-            let t2 = s1 * c2;
-            let t3 = s1 * s2;
-            let t4 = s1 * c3 - s3 * t1;
-            let t5 = s1 * s3 + c3 * t1;
-            let t6 = c1 * c3 + s3 * t3;
-            let t7 = c1 * s3 - c3 * t3;
-            let t8 = c2 * s3;
-            let t9 = c2 * c3;
-            let t10 = c4 * t0 - s4 * t5;
-            let t11 = s4 * t0 + c4 * t5;
-            let t12 = c4 * t2 + s4 * t7;
-            let t13 = s4 * t2 - c4 * t7;
-            let t14 = s2 * c4 + s4 * t9;
-            let t15 = s2 * s4 - c4 * t9;
-            let t16 = c5 * t10 - s5 * t4;
-            let t17 = s5 * t10 + c5 * t4;
-            let t18 = c5 * t12 + s5 * t6;
-            let t19 = s5 * t12 - c5 * t6;
-            let t20 = c5 * t14 - s5 * t8;
-            let t21 = s5 * t14 + c5 * t8;
-            let t22 = self.d1 - 0.7;
+            let (
+                s1,
+                c1,
+                s2,
+                c2,
+                s3,
+                c3,
+                s4,
+                c4,
+                s5,
+                c5,
+                s6,
+                c6,
+                t0,
+                t1,
+                t2,
+                t3,
+                t4,
+                t5,
+                t6,
+                t7,
+                t8,
+                t9,
+                t10,
+                t11,
+                t12,
+                t13,
+                t14,
+                t15,
+                t16,
+                t17,
+                t18,
+                t19,
+                t20,
+                t21,
+                t22,
+            );
+            (s1, c1) = sg::Real::sin_cos_of(th1);
+            (s2, c2) = sg::Real::sin_cos_of(th2);
+            (s3, c3) = sg::Real::sin_cos_of(th3);
+            (s4, c4) = sg::Real::sin_cos_of(th4);
+            (s5, c5) = sg::Real::sin_cos_of(th5);
+            (s6, c6) = sg::Real::sin_cos_of(th6);
+            t0 = c1 * c2;
+            t1 = c1 * s2;
+            t2 = s1 * c2;
+            t3 = s1 * s2;
+            t4 = s1 * c3 - s3 * t1;
+            t5 = s1 * s3 + c3 * t1;
+            t6 = c1 * c3 + s3 * t3;
+            t7 = c1 * s3 - c3 * t3;
+            t8 = c2 * s3;
+            t9 = c2 * c3;
+            t10 = c4 * t0 - s4 * t5;
+            t11 = s4 * t0 + c4 * t5;
+            t12 = c4 * t2 + s4 * t7;
+            t13 = s4 * t2 - c4 * t7;
+            t14 = s2 * c4 + s4 * t9;
+            t15 = s2 * s4 - c4 * t9;
+            t16 = c5 * t10 - s5 * t4;
+            t17 = s5 * t10 + c5 * t4;
+            t18 = c5 * t12 + s5 * t6;
+            t19 = s5 * t12 - c5 * t6;
+            t20 = c5 * t14 - s5 * t8;
+            t21 = s5 * t14 + c5 * t8;
+            t22 = self.d1 - 0.7;
             sg::Se3::from_parts(
                 sg::Matrix3::new(
                     c6 * t16 - s6 * t11,
@@ -372,34 +538,69 @@ const _: () = {
         #[inline]
         fn spatial_jacobian(&self, theta: &[f64; 6]) -> sg::SMatrix<f64, 6, 6> {
             let [th1, th2, th3, th4, th5, _] = *theta;
-            let (s1, c1) = sg::Real::sin_cos_of(th1);
-            let (s2, c2) = sg::Real::sin_cos_of(th2);
-            let (s3, c3) = sg::Real::sin_cos_of(th3);
-            let (s4, c4) = sg::Real::sin_cos_of(th4);
-            let (s5, c5) = sg::Real::sin_cos_of(th5);
-            let t0 = c1 * c2;
-            let t1 = c1 * s2;
-            let t2 = s1 * c2;
-            let t3 = s1 * s2;
-            let t4 = s1 * c3 - s3 * t1;
-            let t5 = s1 * s3 + c3 * t1;
-            let t6 = c1 * c3 + s3 * t3;
-            let t7 = c1 * s3 - c3 * t3;
-            let t8 = c2 * s3;
-            let t9 = c2 * c3;
-            let t10 = s4 * t0 + c4 * t5;
-            let t11 = s4 * t2 - c4 * t7;
-            let t12 = s2 * s4 - c4 * t9;
-            let t13 = s5 * (c4 * t0 - s4 * t5) + c5 * t4;
-            let t14 = s5 * (c4 * t2 + s4 * t7) - c5 * t6;
-            let t15 = s5 * (s2 * c4 + s4 * t9) + c5 * t8;
-            let t16 = self.d1 - 0.7;
-            let t17 = t1 * t16;
-            let t18 = t3 * t16;
-            let t19 = self.d1 - c2 * t16;
-            let t20 = t17 + t4 * 0.45;
-            let t21 = t18 - t6 * 0.45;
-            let t22 = t19 + t8 * 0.45;
+            let (
+                s1,
+                c1,
+                s2,
+                c2,
+                s3,
+                c3,
+                s4,
+                c4,
+                s5,
+                c5,
+                t0,
+                t1,
+                t2,
+                t3,
+                t4,
+                t5,
+                t6,
+                t7,
+                t8,
+                t9,
+                t10,
+                t11,
+                t12,
+                t13,
+                t14,
+                t15,
+                t16,
+                t17,
+                t18,
+                t19,
+                t20,
+                t21,
+                t22,
+            );
+            (s1, c1) = sg::Real::sin_cos_of(th1);
+            (s2, c2) = sg::Real::sin_cos_of(th2);
+            (s3, c3) = sg::Real::sin_cos_of(th3);
+            (s4, c4) = sg::Real::sin_cos_of(th4);
+            (s5, c5) = sg::Real::sin_cos_of(th5);
+            t0 = c1 * c2;
+            t1 = c1 * s2;
+            t2 = s1 * c2;
+            t3 = s1 * s2;
+            t4 = s1 * c3 - s3 * t1;
+            t5 = s1 * s3 + c3 * t1;
+            t6 = c1 * c3 + s3 * t3;
+            t7 = c1 * s3 - c3 * t3;
+            t8 = c2 * s3;
+            t9 = c2 * c3;
+            t10 = s4 * t0 + c4 * t5;
+            t11 = s4 * t2 - c4 * t7;
+            t12 = s2 * s4 - c4 * t9;
+            t13 = s5 * (c4 * t0 - s4 * t5) + c5 * t4;
+            t14 = s5 * (c4 * t2 + s4 * t7) - c5 * t6;
+            t15 = s5 * (s2 * c4 + s4 * t9) + c5 * t8;
+            t16 = self.d1 - 0.7;
+            t17 = t1 * t16;
+            t18 = t3 * t16;
+            t19 = self.d1 - c2 * t16;
+            t20 = t17 + t4 * 0.45;
+            t21 = t18 - t6 * 0.45;
+            t22 = t19 + t8 * 0.45;
             sg::SMatrix::from_array_storage(
                 sg::ArrayStorage([
                     [0.0, 0.0, 0.0, 0.0, 0.0, 1.0],
@@ -443,40 +644,81 @@ const _: () = {
         #[inline]
         fn body_jacobian(&self, theta: &[f64; 6]) -> sg::SMatrix<f64, 6, 6> {
             let [_, th2, th3, th4, th5, th6] = *theta;
-            let (s2, c2) = sg::Real::sin_cos_of(th2);
-            let (s3, c3) = sg::Real::sin_cos_of(th3);
-            let (s4, c4) = sg::Real::sin_cos_of(th4);
-            let (s5, c5) = sg::Real::sin_cos_of(th5);
-            let (s6, c6) = sg::Real::sin_cos_of(th6);
-            let t0 = self.d1 - 0.7;
-            let t1 = c5 * c6;
-            let t2 = c5 * s6;
-            let t3 = s5 * c6;
-            let t4 = s5 * s6;
-            let t5 = c4 * t1 - s4 * s6;
-            let t6 = c4 * s5;
-            let t7 = c4 * t2 + s4 * c6;
-            let t8 = s4 * t1 + c4 * s6;
-            let t9 = s4 * s5;
-            let t10 = s4 * t2 - c4 * c6;
-            let t11 = c3 * t3 + s3 * t8;
-            let t12 = c3 * c5 - s3 * t9;
-            let t13 = c3 * t4 + s3 * t10;
-            let t14 = s3 * t3 - c3 * t8;
-            let t15 = s3 * c5 + c3 * t9;
-            let t16 = s3 * t4 - c3 * t10;
-            let t17 = s2 * t5 - c2 * t14;
-            let t18 = s2 * t6 + c2 * t15;
-            let t19 = s2 * t7 - c2 * t16;
-            let t20 = 0.45 * t3;
-            let t21 = 0.45 * t4;
-            let t22 = -0.1 - c5 * 0.45;
-            let t23 = t20 - t0 * t14;
-            let t24 = t22 + t0 * t15;
-            let t25 = t21 - t0 * t16;
-            let t26 = t23 - self.d1 * t17;
-            let t27 = t24 - self.d1 * t18;
-            let t28 = t25 - self.d1 * t19;
+            let (
+                s2,
+                c2,
+                s3,
+                c3,
+                s4,
+                c4,
+                s5,
+                c5,
+                s6,
+                c6,
+                t0,
+                t1,
+                t2,
+                t3,
+                t4,
+                t5,
+                t6,
+                t7,
+                t8,
+                t9,
+                t10,
+                t11,
+                t12,
+                t13,
+                t14,
+                t15,
+                t16,
+                t17,
+                t18,
+                t19,
+                t20,
+                t21,
+                t22,
+                t23,
+                t24,
+                t25,
+                t26,
+                t27,
+                t28,
+            );
+            (s2, c2) = sg::Real::sin_cos_of(th2);
+            (s3, c3) = sg::Real::sin_cos_of(th3);
+            (s4, c4) = sg::Real::sin_cos_of(th4);
+            (s5, c5) = sg::Real::sin_cos_of(th5);
+            (s6, c6) = sg::Real::sin_cos_of(th6);
+            t0 = self.d1 - 0.7;
+            t1 = c5 * c6;
+            t2 = c5 * s6;
+            t3 = s5 * c6;
+            t4 = s5 * s6;
+            t5 = c4 * t1 - s4 * s6;
+            t6 = c4 * s5;
+            t7 = c4 * t2 + s4 * c6;
+            t8 = s4 * t1 + c4 * s6;
+            t9 = s4 * s5;
+            t10 = s4 * t2 - c4 * c6;
+            t11 = c3 * t3 + s3 * t8;
+            t12 = c3 * c5 - s3 * t9;
+            t13 = c3 * t4 + s3 * t10;
+            t14 = s3 * t3 - c3 * t8;
+            t15 = s3 * c5 + c3 * t9;
+            t16 = s3 * t4 - c3 * t10;
+            t17 = s2 * t5 - c2 * t14;
+            t18 = s2 * t6 + c2 * t15;
+            t19 = s2 * t7 - c2 * t16;
+            t20 = 0.45 * t3;
+            t21 = 0.45 * t4;
+            t22 = -0.1 - c5 * 0.45;
+            t23 = t20 - t0 * t14;
+            t24 = t22 + t0 * t15;
+            t25 = t21 - t0 * t16;
+            t26 = t23 - self.d1 * t17;
+            t27 = t24 - self.d1 * t18;
+            t28 = t25 - self.d1 * t19;
             sg::SMatrix::from_array_storage(
                 sg::ArrayStorage([
                     [
@@ -524,57 +766,110 @@ const _: () = {
             point: &sg::Vector3<f64>,
         ) -> sg::SMatrix<f64, 6, 6> {
             let [th1, th2, th3, th4, th5, th6] = *theta;
-            let (s1, c1) = sg::Real::sin_cos_of(th1);
-            let (s2, c2) = sg::Real::sin_cos_of(th2);
-            let (s3, c3) = sg::Real::sin_cos_of(th3);
-            let (s4, c4) = sg::Real::sin_cos_of(th4);
-            let (s5, c5) = sg::Real::sin_cos_of(th5);
-            let (s6, c6) = sg::Real::sin_cos_of(th6);
-            let t0 = c1 * c2;
-            let t1 = c1 * s2;
-            let t2 = s1 * c2;
-            let t3 = s1 * s2;
-            let t4 = s1 * c3 - s3 * t1;
-            let t5 = s1 * s3 + c3 * t1;
-            let t6 = c1 * c3 + s3 * t3;
-            let t7 = c1 * s3 - c3 * t3;
-            let t8 = c2 * s3;
-            let t9 = c2 * c3;
-            let t10 = c4 * t0 - s4 * t5;
-            let t11 = s4 * t0 + c4 * t5;
-            let t12 = c4 * t2 + s4 * t7;
-            let t13 = s4 * t2 - c4 * t7;
-            let t14 = s2 * c4 + s4 * t9;
-            let t15 = s2 * s4 - c4 * t9;
-            let t16 = c5 * t10 - s5 * t4;
-            let t17 = s5 * t10 + c5 * t4;
-            let t18 = c5 * t12 + s5 * t6;
-            let t19 = s5 * t12 - c5 * t6;
-            let t20 = c5 * t14 - s5 * t8;
-            let t21 = s5 * t14 + c5 * t8;
-            let t22 = self.d1 - 0.7;
-            let t23 = t1 * t22;
-            let t24 = t3 * t22;
-            let t25 = self.d1 - c2 * t22;
-            let t26 = t23 + t4 * 0.45;
-            let t27 = t24 - t6 * 0.45;
-            let t28 = t25 + t8 * 0.45;
-            let t29 = t26 + t17 * 0.1
+            let (
+                s1,
+                c1,
+                s2,
+                c2,
+                s3,
+                c3,
+                s4,
+                c4,
+                s5,
+                c5,
+                s6,
+                c6,
+                t0,
+                t1,
+                t2,
+                t3,
+                t4,
+                t5,
+                t6,
+                t7,
+                t8,
+                t9,
+                t10,
+                t11,
+                t12,
+                t13,
+                t14,
+                t15,
+                t16,
+                t17,
+                t18,
+                t19,
+                t20,
+                t21,
+                t22,
+                t23,
+                t24,
+                t25,
+                t26,
+                t27,
+                t28,
+                t29,
+                t30,
+                t31,
+                t32,
+                t33,
+                t34,
+                t35,
+                t36,
+                t37,
+                t38,
+            );
+            (s1, c1) = sg::Real::sin_cos_of(th1);
+            (s2, c2) = sg::Real::sin_cos_of(th2);
+            (s3, c3) = sg::Real::sin_cos_of(th3);
+            (s4, c4) = sg::Real::sin_cos_of(th4);
+            (s5, c5) = sg::Real::sin_cos_of(th5);
+            (s6, c6) = sg::Real::sin_cos_of(th6);
+            t0 = c1 * c2;
+            t1 = c1 * s2;
+            t2 = s1 * c2;
+            t3 = s1 * s2;
+            t4 = s1 * c3 - s3 * t1;
+            t5 = s1 * s3 + c3 * t1;
+            t6 = c1 * c3 + s3 * t3;
+            t7 = c1 * s3 - c3 * t3;
+            t8 = c2 * s3;
+            t9 = c2 * c3;
+            t10 = c4 * t0 - s4 * t5;
+            t11 = s4 * t0 + c4 * t5;
+            t12 = c4 * t2 + s4 * t7;
+            t13 = s4 * t2 - c4 * t7;
+            t14 = s2 * c4 + s4 * t9;
+            t15 = s2 * s4 - c4 * t9;
+            t16 = c5 * t10 - s5 * t4;
+            t17 = s5 * t10 + c5 * t4;
+            t18 = c5 * t12 + s5 * t6;
+            t19 = s5 * t12 - c5 * t6;
+            t20 = c5 * t14 - s5 * t8;
+            t21 = s5 * t14 + c5 * t8;
+            t22 = self.d1 - 0.7;
+            t23 = t1 * t22;
+            t24 = t3 * t22;
+            t25 = self.d1 - c2 * t22;
+            t26 = t23 + t4 * 0.45;
+            t27 = t24 - t6 * 0.45;
+            t28 = t25 + t8 * 0.45;
+            t29 = t26 + t17 * 0.1
                 - ((c6 * t16 - s6 * t11) * point.x - t17 * point.y
                     + (s6 * t16 + c6 * t11) * point.z);
-            let t30 = t27 + t19 * 0.1
+            t30 = t27 + t19 * 0.1
                 - ((c6 * t18 - s6 * t13) * point.x - t19 * point.y
                     + (s6 * t18 + c6 * t13) * point.z);
-            let t31 = t28 + t21 * 0.1
+            t31 = t28 + t21 * 0.1
                 - ((c6 * t20 - s6 * t15) * point.x - t21 * point.y
                     + (s6 * t20 + c6 * t15) * point.z);
-            let t32 = self.d1 - t31;
-            let t33 = t23 - t29;
-            let t34 = t24 - t30;
-            let t35 = t25 - t31;
-            let t36 = t26 - t29;
-            let t37 = t27 - t30;
-            let t38 = t28 - t31;
+            t32 = self.d1 - t31;
+            t33 = t23 - t29;
+            t34 = t24 - t30;
+            t35 = t25 - t31;
+            t36 = t26 - t29;
+            t37 = t27 - t30;
+            t38 = t28 - t31;
             sg::SMatrix::from_array_storage(
                 sg::ArrayStorage([
                     [t30, -t29, 0.0, 0.0, 0.0, 1.0],
@@ -638,64 +933,130 @@ const _: () = {
         #[inline]
         fn kinematics(&self, theta: &[f64; 6]) -> sg::PoseAndJacobians<f64, 6> {
             let [th1, th2, th3, th4, th5, th6] = *theta;
-            let (s1, c1) = sg::Real::sin_cos_of(th1);
-            let (s2, c2) = sg::Real::sin_cos_of(th2);
-            let (s3, c3) = sg::Real::sin_cos_of(th3);
-            let (s4, c4) = sg::Real::sin_cos_of(th4);
-            let (s5, c5) = sg::Real::sin_cos_of(th5);
-            let (s6, c6) = sg::Real::sin_cos_of(th6);
-            let t0 = c1 * c2;
-            let t1 = c1 * s2;
-            let t2 = s1 * c2;
-            let t3 = s1 * s2;
-            let t4 = s1 * c3 - s3 * t1;
-            let t5 = s1 * s3 + c3 * t1;
-            let t6 = c1 * c3 + s3 * t3;
-            let t7 = c1 * s3 - c3 * t3;
-            let t8 = c2 * s3;
-            let t9 = c2 * c3;
-            let t10 = s4 * t0 + c4 * t5;
-            let t11 = s4 * t2 - c4 * t7;
-            let t12 = s2 * s4 - c4 * t9;
-            let t13 = s5 * (c4 * t0 - s4 * t5) + c5 * t4;
-            let t14 = s5 * (c4 * t2 + s4 * t7) - c5 * t6;
-            let t15 = s5 * (s2 * c4 + s4 * t9) + c5 * t8;
-            let t16 = self.d1 - 0.7;
-            let t17 = t1 * t16;
-            let t18 = t3 * t16;
-            let t19 = self.d1 - c2 * t16;
-            let t20 = t17 + t4 * 0.45;
-            let t21 = t18 - t6 * 0.45;
-            let t22 = t19 + t8 * 0.45;
-            let t23 = c5 * c6;
-            let t24 = c5 * s6;
-            let t25 = s5 * c6;
-            let t26 = s5 * s6;
-            let t27 = s5 * 0.1;
-            let t28 = 0.45 + c5 * 0.1;
-            let t29 = c4 * t23 - s4 * s6;
-            let t30 = c4 * s5;
-            let t31 = c4 * t24 + s4 * c6;
-            let t32 = s4 * t23 + c4 * s6;
-            let t33 = s4 * s5;
-            let t34 = s4 * t24 - c4 * c6;
-            let t35 = c4 * t27;
-            let t36 = s4 * t27;
-            let t37 = c3 * t25 + s3 * t32;
-            let t38 = c3 * c5 - s3 * t33;
-            let t39 = c3 * t26 + s3 * t34;
-            let t40 = s3 * t25 - c3 * t32;
-            let t41 = s3 * c5 + c3 * t33;
-            let t42 = s3 * t26 - c3 * t34;
-            let t43 = c3 * t28 - s3 * t36;
-            let t44 = t16 - (s3 * t28 + c3 * t36);
-            let t45 = c2 * t29 + s2 * t40;
-            let t46 = c2 * t30 - s2 * t41;
-            let t47 = c2 * t31 + s2 * t42;
-            let t48 = c2 * t40 - s2 * t29;
-            let t49 = s2 * t30 + c2 * t41;
-            let t50 = c2 * t42 - s2 * t31;
-            let t51 = c2 * t35 + s2 * t44;
+            let (
+                s1,
+                c1,
+                s2,
+                c2,
+                s3,
+                c3,
+                s4,
+                c4,
+                s5,
+                c5,
+                s6,
+                c6,
+                t0,
+                t1,
+                t2,
+                t3,
+                t4,
+                t5,
+                t6,
+                t7,
+                t8,
+                t9,
+                t10,
+                t11,
+                t12,
+                t13,
+                t14,
+                t15,
+                t16,
+                t17,
+                t18,
+                t19,
+                t20,
+                t21,
+                t22,
+                t23,
+                t24,
+                t25,
+                t26,
+                t27,
+                t28,
+                t29,
+                t30,
+                t31,
+                t32,
+                t33,
+                t34,
+                t35,
+                t36,
+                t37,
+                t38,
+                t39,
+                t40,
+                t41,
+                t42,
+                t43,
+                t44,
+                t45,
+                t46,
+                t47,
+                t48,
+                t49,
+                t50,
+                t51,
+            );
+            (s1, c1) = sg::Real::sin_cos_of(th1);
+            (s2, c2) = sg::Real::sin_cos_of(th2);
+            (s3, c3) = sg::Real::sin_cos_of(th3);
+            (s4, c4) = sg::Real::sin_cos_of(th4);
+            (s5, c5) = sg::Real::sin_cos_of(th5);
+            (s6, c6) = sg::Real::sin_cos_of(th6);
+            t0 = c1 * c2;
+            t1 = c1 * s2;
+            t2 = s1 * c2;
+            t3 = s1 * s2;
+            t4 = s1 * c3 - s3 * t1;
+            t5 = s1 * s3 + c3 * t1;
+            t6 = c1 * c3 + s3 * t3;
+            t7 = c1 * s3 - c3 * t3;
+            t8 = c2 * s3;
+            t9 = c2 * c3;
+            t10 = s4 * t0 + c4 * t5;
+            t11 = s4 * t2 - c4 * t7;
+            t12 = s2 * s4 - c4 * t9;
+            t13 = s5 * (c4 * t0 - s4 * t5) + c5 * t4;
+            t14 = s5 * (c4 * t2 + s4 * t7) - c5 * t6;
+            t15 = s5 * (s2 * c4 + s4 * t9) + c5 * t8;
+            t16 = self.d1 - 0.7;
+            t17 = t1 * t16;
+            t18 = t3 * t16;
+            t19 = self.d1 - c2 * t16;
+            t20 = t17 + t4 * 0.45;
+            t21 = t18 - t6 * 0.45;
+            t22 = t19 + t8 * 0.45;
+            t23 = c5 * c6;
+            t24 = c5 * s6;
+            t25 = s5 * c6;
+            t26 = s5 * s6;
+            t27 = s5 * 0.1;
+            t28 = 0.45 + c5 * 0.1;
+            t29 = c4 * t23 - s4 * s6;
+            t30 = c4 * s5;
+            t31 = c4 * t24 + s4 * c6;
+            t32 = s4 * t23 + c4 * s6;
+            t33 = s4 * s5;
+            t34 = s4 * t24 - c4 * c6;
+            t35 = c4 * t27;
+            t36 = s4 * t27;
+            t37 = c3 * t25 + s3 * t32;
+            t38 = c3 * c5 - s3 * t33;
+            t39 = c3 * t26 + s3 * t34;
+            t40 = s3 * t25 - c3 * t32;
+            t41 = s3 * c5 + c3 * t33;
+            t42 = s3 * t26 - c3 * t34;
+            t43 = c3 * t28 - s3 * t36;
+            t44 = t16 - (s3 * t28 + c3 * t36);
+            t45 = c2 * t29 + s2 * t40;
+            t46 = c2 * t30 - s2 * t41;
+            t47 = c2 * t31 + s2 * t42;
+            t48 = c2 * t40 - s2 * t29;
+            t49 = s2 * t30 + c2 * t41;
+            t50 = c2 * t42 - s2 * t31;
+            t51 = c2 * t35 + s2 * t44;
             sg::PoseAndJacobians {
                 pose: sg::Se3::from_parts(
                     sg::Matrix3::new(
@@ -794,70 +1155,141 @@ const _: () = {
             theta_dot: &[f64; 6],
         ) -> sg::SMatrix<f64, 6, 6> {
             let [th1, th2, th3, th4, th5, _] = *theta;
-            let (s1, c1) = sg::Real::sin_cos_of(th1);
-            let (s2, c2) = sg::Real::sin_cos_of(th2);
-            let (s3, c3) = sg::Real::sin_cos_of(th3);
-            let (s4, c4) = sg::Real::sin_cos_of(th4);
-            let (s5, c5) = sg::Real::sin_cos_of(th5);
-            let t0 = c1 * c2;
-            let t1 = c1 * s2;
-            let t2 = s1 * c2;
-            let t3 = s1 * s2;
-            let t4 = s1 * c3 - s3 * t1;
-            let t5 = s1 * s3 + c3 * t1;
-            let t6 = c1 * c3 + s3 * t3;
-            let t7 = c1 * s3 - c3 * t3;
-            let t8 = c2 * s3;
-            let t9 = c2 * c3;
-            let t10 = s4 * t0 + c4 * t5;
-            let t11 = s4 * t2 - c4 * t7;
-            let t12 = s2 * s4 - c4 * t9;
-            let t13 = s5 * (c4 * t0 - s4 * t5) + c5 * t4;
-            let t14 = s5 * (c4 * t2 + s4 * t7) - c5 * t6;
-            let t15 = s5 * (s2 * c4 + s4 * t9) + c5 * t8;
-            let t16 = self.d1 - 0.7;
-            let t17 = t1 * t16;
-            let t18 = t3 * t16;
-            let t19 = self.d1 - c2 * t16;
-            let t20 = t17 + t4 * 0.45;
-            let t21 = t18 - t6 * 0.45;
-            let t22 = t19 + t8 * 0.45;
-            let t23 = self.d1 * c1;
-            let t24 = self.d1 * s1;
-            let t25 = s2 * t18 - t2 * t19;
-            let t26 = t0 * t19 - s2 * t17;
-            let t27 = t2 * t17 - t0 * t18;
-            let t28 = t8 * t18 + t6 * t19;
-            let t29 = t4 * t19 - t8 * t17;
-            let t30 = t6 * t17 + t4 * t18;
-            let t31 = t12 * t21 - t11 * t22;
-            let t32 = t10 * t22 - t12 * t20;
-            let t33 = t11 * t20 - t10 * t21;
-            let t34 = t15 * t21 - t14 * t22;
-            let t35 = t13 * t22 - t15 * t20;
-            let t36 = t14 * t20 - t13 * t21;
-            let t37 = t23 * theta_dot[1];
-            let t38 = t24 * theta_dot[1];
-            let t39 = s1 * theta_dot[1];
-            let t40 = c1 * theta_dot[1];
-            let t41 = t27 * theta_dot[2];
-            let t42 = t37 - t25 * theta_dot[2];
-            let t43 = t38 - t26 * theta_dot[2];
-            let t44 = t39 - t0 * theta_dot[2];
-            let t45 = t40 + t2 * theta_dot[2];
-            let t46 = theta_dot[0] - s2 * theta_dot[2];
-            let t47 = t42 + t28 * theta_dot[3];
-            let t48 = t43 + t29 * theta_dot[3];
-            let t49 = t41 + t30 * theta_dot[3];
-            let t50 = t44 + t4 * theta_dot[3];
-            let t51 = t45 + t6 * theta_dot[3];
-            let t52 = t46 + t8 * theta_dot[3];
-            let t53 = t47 - t31 * theta_dot[4];
-            let t54 = t48 - t32 * theta_dot[4];
-            let t55 = t49 + t33 * theta_dot[4];
-            let t56 = t50 - t10 * theta_dot[4];
-            let t57 = t51 + t11 * theta_dot[4];
-            let t58 = t52 - t12 * theta_dot[4];
+            let (
+                s1,
+                c1,
+                s2,
+                c2,
+                s3,
+                c3,
+                s4,
+                c4,
+                s5,
+                c5,
+                t0,
+                t1,
+                t2,
+                t3,
+                t4,
+                t5,
+                t6,
+                t7,
+                t8,
+                t9,
+                t10,
+                t11,
+                t12,
+                t13,
+                t14,
+                t15,
+                t16,
+                t17,
+                t18,
+                t19,
+                t20,
+                t21,
+                t22,
+                t23,
+                t24,
+                t25,
+                t26,
+                t27,
+                t28,
+                t29,
+                t30,
+                t31,
+                t32,
+                t33,
+                t34,
+                t35,
+                t36,
+                t37,
+                t38,
+                t39,
+                t40,
+                t41,
+                t42,
+                t43,
+                t44,
+                t45,
+                t46,
+                t47,
+                t48,
+                t49,
+                t50,
+                t51,
+                t52,
+                t53,
+                t54,
+                t55,
+                t56,
+                t57,
+                t58,
+            );
+            (s1, c1) = sg::Real::sin_cos_of(th1);
+            (s2, c2) = sg::Real::sin_cos_of(th2);
+            (s3, c3) = sg::Real::sin_cos_of(th3);
+            (s4, c4) = sg::Real::sin_cos_of(th4);
+            (s5, c5) = sg::Real::sin_cos_of(th5);
+            t0 = c1 * c2;
+            t1 = c1 * s2;
+            t2 = s1 * c2;
+            t3 = s1 * s2;
+            t4 = s1 * c3 - s3 * t1;
+            t5 = s1 * s3 + c3 * t1;
+            t6 = c1 * c3 + s3 * t3;
+            t7 = c1 * s3 - c3 * t3;
+            t8 = c2 * s3;
+            t9 = c2 * c3;
+            t10 = s4 * t0 + c4 * t5;
+            t11 = s4 * t2 - c4 * t7;
+            t12 = s2 * s4 - c4 * t9;
+            t13 = s5 * (c4 * t0 - s4 * t5) + c5 * t4;
+            t14 = s5 * (c4 * t2 + s4 * t7) - c5 * t6;
+            t15 = s5 * (s2 * c4 + s4 * t9) + c5 * t8;
+            t16 = self.d1 - 0.7;
+            t17 = t1 * t16;
+            t18 = t3 * t16;
+            t19 = self.d1 - c2 * t16;
+            t20 = t17 + t4 * 0.45;
+            t21 = t18 - t6 * 0.45;
+            t22 = t19 + t8 * 0.45;
+            t23 = self.d1 * c1;
+            t24 = self.d1 * s1;
+            t25 = s2 * t18 - t2 * t19;
+            t26 = t0 * t19 - s2 * t17;
+            t27 = t2 * t17 - t0 * t18;
+            t28 = t8 * t18 + t6 * t19;
+            t29 = t4 * t19 - t8 * t17;
+            t30 = t6 * t17 + t4 * t18;
+            t31 = t12 * t21 - t11 * t22;
+            t32 = t10 * t22 - t12 * t20;
+            t33 = t11 * t20 - t10 * t21;
+            t34 = t15 * t21 - t14 * t22;
+            t35 = t13 * t22 - t15 * t20;
+            t36 = t14 * t20 - t13 * t21;
+            t37 = t23 * theta_dot[1];
+            t38 = t24 * theta_dot[1];
+            t39 = s1 * theta_dot[1];
+            t40 = c1 * theta_dot[1];
+            t41 = t27 * theta_dot[2];
+            t42 = t37 - t25 * theta_dot[2];
+            t43 = t38 - t26 * theta_dot[2];
+            t44 = t39 - t0 * theta_dot[2];
+            t45 = t40 + t2 * theta_dot[2];
+            t46 = theta_dot[0] - s2 * theta_dot[2];
+            t47 = t42 + t28 * theta_dot[3];
+            t48 = t43 + t29 * theta_dot[3];
+            t49 = t41 + t30 * theta_dot[3];
+            t50 = t44 + t4 * theta_dot[3];
+            t51 = t45 + t6 * theta_dot[3];
+            t52 = t46 + t8 * theta_dot[3];
+            t53 = t47 - t31 * theta_dot[4];
+            t54 = t48 - t32 * theta_dot[4];
+            t55 = t49 + t33 * theta_dot[4];
+            t56 = t50 - t10 * theta_dot[4];
+            t57 = t51 + t11 * theta_dot[4];
+            t58 = t52 - t12 * theta_dot[4];
             sg::SMatrix::from_array_storage(
                 sg::ArrayStorage([
                     [0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
@@ -912,70 +1344,141 @@ const _: () = {
             theta_dot: &[f64; 6],
         ) -> (sg::SMatrix<f64, 6, 6>, sg::SMatrix<f64, 6, 6>) {
             let [th1, th2, th3, th4, th5, _] = *theta;
-            let (s1, c1) = sg::Real::sin_cos_of(th1);
-            let (s2, c2) = sg::Real::sin_cos_of(th2);
-            let (s3, c3) = sg::Real::sin_cos_of(th3);
-            let (s4, c4) = sg::Real::sin_cos_of(th4);
-            let (s5, c5) = sg::Real::sin_cos_of(th5);
-            let t0 = c1 * c2;
-            let t1 = c1 * s2;
-            let t2 = s1 * c2;
-            let t3 = s1 * s2;
-            let t4 = s1 * c3 - s3 * t1;
-            let t5 = s1 * s3 + c3 * t1;
-            let t6 = c1 * c3 + s3 * t3;
-            let t7 = c1 * s3 - c3 * t3;
-            let t8 = c2 * s3;
-            let t9 = c2 * c3;
-            let t10 = s4 * t0 + c4 * t5;
-            let t11 = s4 * t2 - c4 * t7;
-            let t12 = s2 * s4 - c4 * t9;
-            let t13 = s5 * (c4 * t0 - s4 * t5) + c5 * t4;
-            let t14 = s5 * (c4 * t2 + s4 * t7) - c5 * t6;
-            let t15 = s5 * (s2 * c4 + s4 * t9) + c5 * t8;
-            let t16 = self.d1 - 0.7;
-            let t17 = t1 * t16;
-            let t18 = t3 * t16;
-            let t19 = self.d1 - c2 * t16;
-            let t20 = t17 + t4 * 0.45;
-            let t21 = t18 - t6 * 0.45;
-            let t22 = t19 + t8 * 0.45;
-            let t23 = self.d1 * c1;
-            let t24 = self.d1 * s1;
-            let t25 = s2 * t18 - t2 * t19;
-            let t26 = t0 * t19 - s2 * t17;
-            let t27 = t2 * t17 - t0 * t18;
-            let t28 = t8 * t18 + t6 * t19;
-            let t29 = t4 * t19 - t8 * t17;
-            let t30 = t6 * t17 + t4 * t18;
-            let t31 = t12 * t21 - t11 * t22;
-            let t32 = t10 * t22 - t12 * t20;
-            let t33 = t11 * t20 - t10 * t21;
-            let t34 = t15 * t21 - t14 * t22;
-            let t35 = t13 * t22 - t15 * t20;
-            let t36 = t14 * t20 - t13 * t21;
-            let t37 = t23 * theta_dot[1];
-            let t38 = t24 * theta_dot[1];
-            let t39 = s1 * theta_dot[1];
-            let t40 = c1 * theta_dot[1];
-            let t41 = t27 * theta_dot[2];
-            let t42 = t37 - t25 * theta_dot[2];
-            let t43 = t38 - t26 * theta_dot[2];
-            let t44 = t39 - t0 * theta_dot[2];
-            let t45 = t40 + t2 * theta_dot[2];
-            let t46 = theta_dot[0] - s2 * theta_dot[2];
-            let t47 = t42 + t28 * theta_dot[3];
-            let t48 = t43 + t29 * theta_dot[3];
-            let t49 = t41 + t30 * theta_dot[3];
-            let t50 = t44 + t4 * theta_dot[3];
-            let t51 = t45 + t6 * theta_dot[3];
-            let t52 = t46 + t8 * theta_dot[3];
-            let t53 = t47 - t31 * theta_dot[4];
-            let t54 = t48 - t32 * theta_dot[4];
-            let t55 = t49 + t33 * theta_dot[4];
-            let t56 = t50 - t10 * theta_dot[4];
-            let t57 = t51 + t11 * theta_dot[4];
-            let t58 = t52 - t12 * theta_dot[4];
+            let (
+                s1,
+                c1,
+                s2,
+                c2,
+                s3,
+                c3,
+                s4,
+                c4,
+                s5,
+                c5,
+                t0,
+                t1,
+                t2,
+                t3,
+                t4,
+                t5,
+                t6,
+                t7,
+                t8,
+                t9,
+                t10,
+                t11,
+                t12,
+                t13,
+                t14,
+                t15,
+                t16,
+                t17,
+                t18,
+                t19,
+                t20,
+                t21,
+                t22,
+                t23,
+                t24,
+                t25,
+                t26,
+                t27,
+                t28,
+                t29,
+                t30,
+                t31,
+                t32,
+                t33,
+                t34,
+                t35,
+                t36,
+                t37,
+                t38,
+                t39,
+                t40,
+                t41,
+                t42,
+                t43,
+                t44,
+                t45,
+                t46,
+                t47,
+                t48,
+                t49,
+                t50,
+                t51,
+                t52,
+                t53,
+                t54,
+                t55,
+                t56,
+                t57,
+                t58,
+            );
+            (s1, c1) = sg::Real::sin_cos_of(th1);
+            (s2, c2) = sg::Real::sin_cos_of(th2);
+            (s3, c3) = sg::Real::sin_cos_of(th3);
+            (s4, c4) = sg::Real::sin_cos_of(th4);
+            (s5, c5) = sg::Real::sin_cos_of(th5);
+            t0 = c1 * c2;
+            t1 = c1 * s2;
+            t2 = s1 * c2;
+            t3 = s1 * s2;
+            t4 = s1 * c3 - s3 * t1;
+            t5 = s1 * s3 + c3 * t1;
+            t6 = c1 * c3 + s3 * t3;
+            t7 = c1 * s3 - c3 * t3;
+            t8 = c2 * s3;
+            t9 = c2 * c3;
+            t10 = s4 * t0 + c4 * t5;
+            t11 = s4 * t2 - c4 * t7;
+            t12 = s2 * s4 - c4 * t9;
+            t13 = s5 * (c4 * t0 - s4 * t5) + c5 * t4;
+            t14 = s5 * (c4 * t2 + s4 * t7) - c5 * t6;
+            t15 = s5 * (s2 * c4 + s4 * t9) + c5 * t8;
+            t16 = self.d1 - 0.7;
+            t17 = t1 * t16;
+            t18 = t3 * t16;
+            t19 = self.d1 - c2 * t16;
+            t20 = t17 + t4 * 0.45;
+            t21 = t18 - t6 * 0.45;
+            t22 = t19 + t8 * 0.45;
+            t23 = self.d1 * c1;
+            t24 = self.d1 * s1;
+            t25 = s2 * t18 - t2 * t19;
+            t26 = t0 * t19 - s2 * t17;
+            t27 = t2 * t17 - t0 * t18;
+            t28 = t8 * t18 + t6 * t19;
+            t29 = t4 * t19 - t8 * t17;
+            t30 = t6 * t17 + t4 * t18;
+            t31 = t12 * t21 - t11 * t22;
+            t32 = t10 * t22 - t12 * t20;
+            t33 = t11 * t20 - t10 * t21;
+            t34 = t15 * t21 - t14 * t22;
+            t35 = t13 * t22 - t15 * t20;
+            t36 = t14 * t20 - t13 * t21;
+            t37 = t23 * theta_dot[1];
+            t38 = t24 * theta_dot[1];
+            t39 = s1 * theta_dot[1];
+            t40 = c1 * theta_dot[1];
+            t41 = t27 * theta_dot[2];
+            t42 = t37 - t25 * theta_dot[2];
+            t43 = t38 - t26 * theta_dot[2];
+            t44 = t39 - t0 * theta_dot[2];
+            t45 = t40 + t2 * theta_dot[2];
+            t46 = theta_dot[0] - s2 * theta_dot[2];
+            t47 = t42 + t28 * theta_dot[3];
+            t48 = t43 + t29 * theta_dot[3];
+            t49 = t41 + t30 * theta_dot[3];
+            t50 = t44 + t4 * theta_dot[3];
+            t51 = t45 + t6 * theta_dot[3];
+            t52 = t46 + t8 * theta_dot[3];
+            t53 = t47 - t31 * theta_dot[4];
+            t54 = t48 - t32 * theta_dot[4];
+            t55 = t49 + t33 * theta_dot[4];
+            t56 = t50 - t10 * theta_dot[4];
+            t57 = t51 + t11 * theta_dot[4];
+            t58 = t52 - t12 * theta_dot[4];
             (
                 sg::SMatrix::from_array_storage(
                     sg::ArrayStorage([
@@ -1042,71 +1545,143 @@ const _: () = {
             theta_dot: &[f64; 6],
         ) -> sg::SMatrix<f64, 6, 6> {
             let [_, th2, th3, th4, th5, th6] = *theta;
-            let (s2, c2) = sg::Real::sin_cos_of(th2);
-            let (s3, c3) = sg::Real::sin_cos_of(th3);
-            let (s4, c4) = sg::Real::sin_cos_of(th4);
-            let (s5, c5) = sg::Real::sin_cos_of(th5);
-            let (s6, c6) = sg::Real::sin_cos_of(th6);
-            let t0 = c6 * 0.1;
-            let t1 = s6 * 0.1;
-            let t2 = c5 * c6;
-            let t3 = c5 * s6;
-            let t4 = s5 * c6;
-            let t5 = s5 * s6;
-            let t6 = s5 * 0.1;
-            let t7 = 0.45 + c5 * 0.1;
-            let t8 = s6 * t6;
-            let t9 = c6 * t6;
-            let t10 = c4 * t2 - s4 * s6;
-            let t11 = c4 * s5;
-            let t12 = c4 * t3 + s4 * c6;
-            let t13 = s4 * t2 + c4 * s6;
-            let t14 = s4 * s5;
-            let t15 = s4 * t3 - c4 * c6;
-            let t16 = c4 * t6;
-            let t17 = s4 * t6;
-            let t18 = t4 * t17 + t7 * t13;
-            let t19 = c5 * t17 - t7 * t14;
-            let t20 = t5 * t17 + t7 * t15;
-            let t21 = c3 * t4 + s3 * t13;
-            let t22 = c3 * c5 - s3 * t14;
-            let t23 = c3 * t5 + s3 * t15;
-            let t24 = s3 * t4 - c3 * t13;
-            let t25 = s3 * c5 + c3 * t14;
-            let t26 = s3 * t5 - c3 * t15;
-            let t27 = c3 * t7 - s3 * t17;
-            let t28 = self.d1 - 0.7 - (s3 * t7 + c3 * t17);
-            let t29 = t10 * t28 - t16 * t24;
-            let t30 = t11 * t28 + t16 * t25;
-            let t31 = t12 * t28 - t16 * t26;
-            let t32 = s2 * t10 - c2 * t24;
-            let t33 = s2 * t11 + c2 * t25;
-            let t34 = s2 * t12 - c2 * t26;
-            let t35 = c2 * t16 + s2 * t28;
-            let t36 = t27 * (c2 * t10 + s2 * t24) + t21 * t35;
-            let t37 = t27 * (c2 * t11 - s2 * t25) - t22 * t35;
-            let t38 = t27 * (c2 * t12 + s2 * t26) + t23 * t35;
-            let t39 = t0 * theta_dot[4];
-            let t40 = t1 * theta_dot[4];
-            let t41 = s6 * theta_dot[4];
-            let t42 = c6 * theta_dot[4];
-            let t43 = t39 + t8 * theta_dot[3];
-            let t44 = t40 - t9 * theta_dot[3];
-            let t45 = t41 - t4 * theta_dot[3];
-            let t46 = theta_dot[5] + c5 * theta_dot[3];
-            let t47 = t42 + t5 * theta_dot[3];
-            let t48 = t19 * theta_dot[2];
-            let t49 = t43 + t18 * theta_dot[2];
-            let t50 = t44 + t20 * theta_dot[2];
-            let t51 = t45 - t10 * theta_dot[2];
-            let t52 = t46 - t11 * theta_dot[2];
-            let t53 = t47 + t12 * theta_dot[2];
-            let t54 = t49 + t29 * theta_dot[1];
-            let t55 = t48 - t30 * theta_dot[1];
-            let t56 = t50 + t31 * theta_dot[1];
-            let t57 = t51 - t21 * theta_dot[1];
-            let t58 = t52 + t22 * theta_dot[1];
-            let t59 = t53 + t23 * theta_dot[1];
+            let (
+                s2,
+                c2,
+                s3,
+                c3,
+                s4,
+                c4,
+                s5,
+                c5,
+                s6,
+                c6,
+                t0,
+                t1,
+                t2,
+                t3,
+                t4,
+                t5,
+                t6,
+                t7,
+                t8,
+                t9,
+                t10,
+                t11,
+                t12,
+                t13,
+                t14,
+                t15,
+                t16,
+                t17,
+                t18,
+                t19,
+                t20,
+                t21,
+                t22,
+                t23,
+                t24,
+                t25,
+                t26,
+                t27,
+                t28,
+                t29,
+                t30,
+                t31,
+                t32,
+                t33,
+                t34,
+                t35,
+                t36,
+                t37,
+                t38,
+                t39,
+                t40,
+                t41,
+                t42,
+                t43,
+                t44,
+                t45,
+                t46,
+                t47,
+                t48,
+                t49,
+                t50,
+                t51,
+                t52,
+                t53,
+                t54,
+                t55,
+                t56,
+                t57,
+                t58,
+                t59,
+            );
+            (s2, c2) = sg::Real::sin_cos_of(th2);
+            (s3, c3) = sg::Real::sin_cos_of(th3);
+            (s4, c4) = sg::Real::sin_cos_of(th4);
+            (s5, c5) = sg::Real::sin_cos_of(th5);
+            (s6, c6) = sg::Real::sin_cos_of(th6);
+            t0 = c6 * 0.1;
+            t1 = s6 * 0.1;
+            t2 = c5 * c6;
+            t3 = c5 * s6;
+            t4 = s5 * c6;
+            t5 = s5 * s6;
+            t6 = s5 * 0.1;
+            t7 = 0.45 + c5 * 0.1;
+            t8 = s6 * t6;
+            t9 = c6 * t6;
+            t10 = c4 * t2 - s4 * s6;
+            t11 = c4 * s5;
+            t12 = c4 * t3 + s4 * c6;
+            t13 = s4 * t2 + c4 * s6;
+            t14 = s4 * s5;
+            t15 = s4 * t3 - c4 * c6;
+            t16 = c4 * t6;
+            t17 = s4 * t6;
+            t18 = t4 * t17 + t7 * t13;
+            t19 = c5 * t17 - t7 * t14;
+            t20 = t5 * t17 + t7 * t15;
+            t21 = c3 * t4 + s3 * t13;
+            t22 = c3 * c5 - s3 * t14;
+            t23 = c3 * t5 + s3 * t15;
+            t24 = s3 * t4 - c3 * t13;
+            t25 = s3 * c5 + c3 * t14;
+            t26 = s3 * t5 - c3 * t15;
+            t27 = c3 * t7 - s3 * t17;
+            t28 = self.d1 - 0.7 - (s3 * t7 + c3 * t17);
+            t29 = t10 * t28 - t16 * t24;
+            t30 = t11 * t28 + t16 * t25;
+            t31 = t12 * t28 - t16 * t26;
+            t32 = s2 * t10 - c2 * t24;
+            t33 = s2 * t11 + c2 * t25;
+            t34 = s2 * t12 - c2 * t26;
+            t35 = c2 * t16 + s2 * t28;
+            t36 = t27 * (c2 * t10 + s2 * t24) + t21 * t35;
+            t37 = t27 * (c2 * t11 - s2 * t25) - t22 * t35;
+            t38 = t27 * (c2 * t12 + s2 * t26) + t23 * t35;
+            t39 = t0 * theta_dot[4];
+            t40 = t1 * theta_dot[4];
+            t41 = s6 * theta_dot[4];
+            t42 = c6 * theta_dot[4];
+            t43 = t39 + t8 * theta_dot[3];
+            t44 = t40 - t9 * theta_dot[3];
+            t45 = t41 - t4 * theta_dot[3];
+            t46 = theta_dot[5] + c5 * theta_dot[3];
+            t47 = t42 + t5 * theta_dot[3];
+            t48 = t19 * theta_dot[2];
+            t49 = t43 + t18 * theta_dot[2];
+            t50 = t44 + t20 * theta_dot[2];
+            t51 = t45 - t10 * theta_dot[2];
+            t52 = t46 - t11 * theta_dot[2];
+            t53 = t47 + t12 * theta_dot[2];
+            t54 = t49 + t29 * theta_dot[1];
+            t55 = t48 - t30 * theta_dot[1];
+            t56 = t50 + t31 * theta_dot[1];
+            t57 = t51 - t21 * theta_dot[1];
+            t58 = t52 + t22 * theta_dot[1];
+            t59 = t53 + t23 * theta_dot[1];
             sg::SMatrix::from_array_storage(
                 sg::ArrayStorage([
                     [
@@ -1162,98 +1737,192 @@ const _: () = {
             point: &sg::Vector3<f64>,
         ) -> sg::SMatrix<f64, 6, 6> {
             let [th1, th2, th3, th4, th5, th6] = *theta;
-            let (s1, c1) = sg::Real::sin_cos_of(th1);
-            let (s2, c2) = sg::Real::sin_cos_of(th2);
-            let (s3, c3) = sg::Real::sin_cos_of(th3);
-            let (s4, c4) = sg::Real::sin_cos_of(th4);
-            let (s5, c5) = sg::Real::sin_cos_of(th5);
-            let (s6, c6) = sg::Real::sin_cos_of(th6);
-            let t0 = c1 * c2;
-            let t1 = c1 * s2;
-            let t2 = s1 * c2;
-            let t3 = s1 * s2;
-            let t4 = s1 * c3 - s3 * t1;
-            let t5 = s1 * s3 + c3 * t1;
-            let t6 = c1 * c3 + s3 * t3;
-            let t7 = c1 * s3 - c3 * t3;
-            let t8 = c2 * s3;
-            let t9 = c2 * c3;
-            let t10 = c4 * t0 - s4 * t5;
-            let t11 = s4 * t0 + c4 * t5;
-            let t12 = c4 * t2 + s4 * t7;
-            let t13 = s4 * t2 - c4 * t7;
-            let t14 = s2 * c4 + s4 * t9;
-            let t15 = s2 * s4 - c4 * t9;
-            let t16 = c5 * t10 - s5 * t4;
-            let t17 = s5 * t10 + c5 * t4;
-            let t18 = c5 * t12 + s5 * t6;
-            let t19 = s5 * t12 - c5 * t6;
-            let t20 = c5 * t14 - s5 * t8;
-            let t21 = s5 * t14 + c5 * t8;
-            let t22 = self.d1 - 0.7;
-            let t23 = t1 * t22;
-            let t24 = t3 * t22;
-            let t25 = self.d1 - c2 * t22;
-            let t26 = t23 + t4 * 0.45;
-            let t27 = t24 - t6 * 0.45;
-            let t28 = t25 + t8 * 0.45;
-            let t29 = t26 + t17 * 0.1
+            let (
+                s1,
+                c1,
+                s2,
+                c2,
+                s3,
+                c3,
+                s4,
+                c4,
+                s5,
+                c5,
+                s6,
+                c6,
+                t0,
+                t1,
+                t2,
+                t3,
+                t4,
+                t5,
+                t6,
+                t7,
+                t8,
+                t9,
+                t10,
+                t11,
+                t12,
+                t13,
+                t14,
+                t15,
+                t16,
+                t17,
+                t18,
+                t19,
+                t20,
+                t21,
+                t22,
+                t23,
+                t24,
+                t25,
+                t26,
+                t27,
+                t28,
+                t29,
+                t30,
+                t31,
+                t32,
+                t33,
+                t34,
+                t35,
+                t36,
+                t37,
+                t38,
+                t39,
+                t40,
+                t41,
+                t42,
+                t43,
+                t44,
+                t45,
+                t46,
+                t47,
+                t48,
+                t49,
+                t50,
+                t51,
+                t52,
+                t53,
+                t54,
+                t55,
+                t56,
+                t57,
+                t58,
+                t59,
+                t60,
+                t61,
+                t62,
+                t63,
+                t64,
+                t65,
+                t66,
+                t67,
+                t68,
+                t69,
+                t70,
+                t71,
+                t72,
+                t73,
+                t74,
+                t75,
+                t76,
+                t77,
+                t78,
+                t79,
+            );
+            (s1, c1) = sg::Real::sin_cos_of(th1);
+            (s2, c2) = sg::Real::sin_cos_of(th2);
+            (s3, c3) = sg::Real::sin_cos_of(th3);
+            (s4, c4) = sg::Real::sin_cos_of(th4);
+            (s5, c5) = sg::Real::sin_cos_of(th5);
+            (s6, c6) = sg::Real::sin_cos_of(th6);
+            t0 = c1 * c2;
+            t1 = c1 * s2;
+            t2 = s1 * c2;
+            t3 = s1 * s2;
+            t4 = s1 * c3 - s3 * t1;
+            t5 = s1 * s3 + c3 * t1;
+            t6 = c1 * c3 + s3 * t3;
+            t7 = c1 * s3 - c3 * t3;
+            t8 = c2 * s3;
+            t9 = c2 * c3;
+            t10 = c4 * t0 - s4 * t5;
+            t11 = s4 * t0 + c4 * t5;
+            t12 = c4 * t2 + s4 * t7;
+            t13 = s4 * t2 - c4 * t7;
+            t14 = s2 * c4 + s4 * t9;
+            t15 = s2 * s4 - c4 * t9;
+            t16 = c5 * t10 - s5 * t4;
+            t17 = s5 * t10 + c5 * t4;
+            t18 = c5 * t12 + s5 * t6;
+            t19 = s5 * t12 - c5 * t6;
+            t20 = c5 * t14 - s5 * t8;
+            t21 = s5 * t14 + c5 * t8;
+            t22 = self.d1 - 0.7;
+            t23 = t1 * t22;
+            t24 = t3 * t22;
+            t25 = self.d1 - c2 * t22;
+            t26 = t23 + t4 * 0.45;
+            t27 = t24 - t6 * 0.45;
+            t28 = t25 + t8 * 0.45;
+            t29 = t26 + t17 * 0.1
                 - ((c6 * t16 - s6 * t11) * point.x - t17 * point.y
                     + (s6 * t16 + c6 * t11) * point.z);
-            let t30 = t27 + t19 * 0.1
+            t30 = t27 + t19 * 0.1
                 - ((c6 * t18 - s6 * t13) * point.x - t19 * point.y
                     + (s6 * t18 + c6 * t13) * point.z);
-            let t31 = t28 + t21 * 0.1
+            t31 = t28 + t21 * 0.1
                 - ((c6 * t20 - s6 * t15) * point.x - t21 * point.y
                     + (s6 * t20 + c6 * t15) * point.z);
-            let t32 = self.d1 - t31;
-            let t33 = c1 * t32;
-            let t34 = s1 * t32;
-            let t35 = s1 * t30 + c1 * t29;
-            let t36 = t23 - t29;
-            let t37 = t24 - t30;
-            let t38 = t25 - t31;
-            let t39 = t2 * t38 - s2 * t37;
-            let t40 = s2 * t36 - t0 * t38;
-            let t41 = t0 * t37 - t2 * t36;
-            let t42 = t6 * t38 + t8 * t37;
-            let t43 = t8 * t36 - t4 * t38;
-            let t44 = t4 * t37 + t6 * t36;
-            let t45 = t26 - t29;
-            let t46 = t27 - t30;
-            let t47 = t28 - t31;
-            let t48 = t13 * t47 - t15 * t46;
-            let t49 = t15 * t45 - t11 * t47;
-            let t50 = t11 * t46 - t13 * t45;
-            let t51 = t19 * t47 - t21 * t46;
-            let t52 = t21 * t45 - t17 * t47;
-            let t53 = t17 * t46 - t19 * t45;
-            let t54 = s1 * theta_dot[1];
-            let t55 = c1 * theta_dot[1];
-            let t56 = t54 - t0 * theta_dot[2];
-            let t57 = t55 + t2 * theta_dot[2];
-            let t58 = theta_dot[0] - s2 * theta_dot[2];
-            let t59 = t56 + t4 * theta_dot[3];
-            let t60 = t57 + t6 * theta_dot[3];
-            let t61 = t58 + t8 * theta_dot[3];
-            let t62 = t59 - t11 * theta_dot[4];
-            let t63 = t60 + t13 * theta_dot[4];
-            let t64 = t61 - t15 * theta_dot[4];
-            let t65 = t62 + t17 * theta_dot[5];
-            let t66 = t63 - t19 * theta_dot[5];
-            let t67 = t64 + t21 * theta_dot[5];
-            let t68 = t51 * theta_dot[5];
-            let t69 = t52 * theta_dot[5];
-            let t70 = t53 * theta_dot[5];
-            let t71 = t68 - t48 * theta_dot[4];
-            let t72 = t69 - t49 * theta_dot[4];
-            let t73 = t70 - t50 * theta_dot[4];
-            let t74 = t71 - t42 * theta_dot[3];
-            let t75 = t72 + t43 * theta_dot[3];
-            let t76 = t73 + t44 * theta_dot[3];
-            let t77 = t74 - t39 * theta_dot[2];
-            let t78 = t75 - t40 * theta_dot[2];
-            let t79 = t76 - t41 * theta_dot[2];
+            t32 = self.d1 - t31;
+            t33 = c1 * t32;
+            t34 = s1 * t32;
+            t35 = s1 * t30 + c1 * t29;
+            t36 = t23 - t29;
+            t37 = t24 - t30;
+            t38 = t25 - t31;
+            t39 = t2 * t38 - s2 * t37;
+            t40 = s2 * t36 - t0 * t38;
+            t41 = t0 * t37 - t2 * t36;
+            t42 = t6 * t38 + t8 * t37;
+            t43 = t8 * t36 - t4 * t38;
+            t44 = t4 * t37 + t6 * t36;
+            t45 = t26 - t29;
+            t46 = t27 - t30;
+            t47 = t28 - t31;
+            t48 = t13 * t47 - t15 * t46;
+            t49 = t15 * t45 - t11 * t47;
+            t50 = t11 * t46 - t13 * t45;
+            t51 = t19 * t47 - t21 * t46;
+            t52 = t21 * t45 - t17 * t47;
+            t53 = t17 * t46 - t19 * t45;
+            t54 = s1 * theta_dot[1];
+            t55 = c1 * theta_dot[1];
+            t56 = t54 - t0 * theta_dot[2];
+            t57 = t55 + t2 * theta_dot[2];
+            t58 = theta_dot[0] - s2 * theta_dot[2];
+            t59 = t56 + t4 * theta_dot[3];
+            t60 = t57 + t6 * theta_dot[3];
+            t61 = t58 + t8 * theta_dot[3];
+            t62 = t59 - t11 * theta_dot[4];
+            t63 = t60 + t13 * theta_dot[4];
+            t64 = t61 - t15 * theta_dot[4];
+            t65 = t62 + t17 * theta_dot[5];
+            t66 = t63 - t19 * theta_dot[5];
+            t67 = t64 + t21 * theta_dot[5];
+            t68 = t51 * theta_dot[5];
+            t69 = t52 * theta_dot[5];
+            t70 = t53 * theta_dot[5];
+            t71 = t68 - t48 * theta_dot[4];
+            t72 = t69 - t49 * theta_dot[4];
+            t73 = t70 - t50 * theta_dot[4];
+            t74 = t71 - t42 * theta_dot[3];
+            t75 = t72 + t43 * theta_dot[3];
+            t76 = t73 + t44 * theta_dot[3];
+            t77 = t74 - t39 * theta_dot[2];
+            t78 = t75 - t40 * theta_dot[2];
+            t79 = t76 - t41 * theta_dot[2];
             sg::SMatrix::from_array_storage(
                 sg::ArrayStorage([
                     [
@@ -1315,70 +1984,141 @@ const _: () = {
             theta_dot: &[f64; 6],
         ) -> sg::Twist<f64> {
             let [th1, th2, th3, th4, th5, _] = *theta;
-            let (s1, c1) = sg::Real::sin_cos_of(th1);
-            let (s2, c2) = sg::Real::sin_cos_of(th2);
-            let (s3, c3) = sg::Real::sin_cos_of(th3);
-            let (s4, c4) = sg::Real::sin_cos_of(th4);
-            let (s5, c5) = sg::Real::sin_cos_of(th5);
-            let t0 = c1 * c2;
-            let t1 = c1 * s2;
-            let t2 = s1 * c2;
-            let t3 = s1 * s2;
-            let t4 = s1 * c3 - s3 * t1;
-            let t5 = s1 * s3 + c3 * t1;
-            let t6 = c1 * c3 + s3 * t3;
-            let t7 = c1 * s3 - c3 * t3;
-            let t8 = c2 * s3;
-            let t9 = c2 * c3;
-            let t10 = s4 * t0 + c4 * t5;
-            let t11 = s4 * t2 - c4 * t7;
-            let t12 = s2 * s4 - c4 * t9;
-            let t13 = s5 * (c4 * t0 - s4 * t5) + c5 * t4;
-            let t14 = s5 * (c4 * t2 + s4 * t7) - c5 * t6;
-            let t15 = s5 * (s2 * c4 + s4 * t9) + c5 * t8;
-            let t16 = self.d1 - 0.7;
-            let t17 = t1 * t16;
-            let t18 = t3 * t16;
-            let t19 = self.d1 - c2 * t16;
-            let t20 = t17 + t4 * 0.45;
-            let t21 = t18 - t6 * 0.45;
-            let t22 = t19 + t8 * 0.45;
-            let t23 = self.d1 * c1;
-            let t24 = self.d1 * s1;
-            let t25 = s2 * t18 - t2 * t19;
-            let t26 = t0 * t19 - s2 * t17;
-            let t27 = t2 * t17 - t0 * t18;
-            let t28 = t8 * t18 + t6 * t19;
-            let t29 = t4 * t19 - t8 * t17;
-            let t30 = t6 * t17 + t4 * t18;
-            let t31 = t12 * t21 - t11 * t22;
-            let t32 = t10 * t22 - t12 * t20;
-            let t33 = t11 * t20 - t10 * t21;
-            let t34 = t15 * t21 - t14 * t22;
-            let t35 = t13 * t22 - t15 * t20;
-            let t36 = t14 * t20 - t13 * t21;
-            let t37 = t23 * theta_dot[1];
-            let t38 = t24 * theta_dot[1];
-            let t39 = s1 * theta_dot[1];
-            let t40 = c1 * theta_dot[1];
-            let t41 = t27 * theta_dot[2];
-            let t42 = t37 - t25 * theta_dot[2];
-            let t43 = t38 - t26 * theta_dot[2];
-            let t44 = t39 - t0 * theta_dot[2];
-            let t45 = t40 + t2 * theta_dot[2];
-            let t46 = theta_dot[0] - s2 * theta_dot[2];
-            let t47 = t42 + t28 * theta_dot[3];
-            let t48 = t43 + t29 * theta_dot[3];
-            let t49 = t41 + t30 * theta_dot[3];
-            let t50 = t44 + t4 * theta_dot[3];
-            let t51 = t45 + t6 * theta_dot[3];
-            let t52 = t46 + t8 * theta_dot[3];
-            let t53 = t47 - t31 * theta_dot[4];
-            let t54 = t48 - t32 * theta_dot[4];
-            let t55 = t49 + t33 * theta_dot[4];
-            let t56 = t50 - t10 * theta_dot[4];
-            let t57 = t51 + t11 * theta_dot[4];
-            let t58 = t52 - t12 * theta_dot[4];
+            let (
+                s1,
+                c1,
+                s2,
+                c2,
+                s3,
+                c3,
+                s4,
+                c4,
+                s5,
+                c5,
+                t0,
+                t1,
+                t2,
+                t3,
+                t4,
+                t5,
+                t6,
+                t7,
+                t8,
+                t9,
+                t10,
+                t11,
+                t12,
+                t13,
+                t14,
+                t15,
+                t16,
+                t17,
+                t18,
+                t19,
+                t20,
+                t21,
+                t22,
+                t23,
+                t24,
+                t25,
+                t26,
+                t27,
+                t28,
+                t29,
+                t30,
+                t31,
+                t32,
+                t33,
+                t34,
+                t35,
+                t36,
+                t37,
+                t38,
+                t39,
+                t40,
+                t41,
+                t42,
+                t43,
+                t44,
+                t45,
+                t46,
+                t47,
+                t48,
+                t49,
+                t50,
+                t51,
+                t52,
+                t53,
+                t54,
+                t55,
+                t56,
+                t57,
+                t58,
+            );
+            (s1, c1) = sg::Real::sin_cos_of(th1);
+            (s2, c2) = sg::Real::sin_cos_of(th2);
+            (s3, c3) = sg::Real::sin_cos_of(th3);
+            (s4, c4) = sg::Real::sin_cos_of(th4);
+            (s5, c5) = sg::Real::sin_cos_of(th5);
+            t0 = c1 * c2;
+            t1 = c1 * s2;
+            t2 = s1 * c2;
+            t3 = s1 * s2;
+            t4 = s1 * c3 - s3 * t1;
+            t5 = s1 * s3 + c3 * t1;
+            t6 = c1 * c3 + s3 * t3;
+            t7 = c1 * s3 - c3 * t3;
+            t8 = c2 * s3;
+            t9 = c2 * c3;
+            t10 = s4 * t0 + c4 * t5;
+            t11 = s4 * t2 - c4 * t7;
+            t12 = s2 * s4 - c4 * t9;
+            t13 = s5 * (c4 * t0 - s4 * t5) + c5 * t4;
+            t14 = s5 * (c4 * t2 + s4 * t7) - c5 * t6;
+            t15 = s5 * (s2 * c4 + s4 * t9) + c5 * t8;
+            t16 = self.d1 - 0.7;
+            t17 = t1 * t16;
+            t18 = t3 * t16;
+            t19 = self.d1 - c2 * t16;
+            t20 = t17 + t4 * 0.45;
+            t21 = t18 - t6 * 0.45;
+            t22 = t19 + t8 * 0.45;
+            t23 = self.d1 * c1;
+            t24 = self.d1 * s1;
+            t25 = s2 * t18 - t2 * t19;
+            t26 = t0 * t19 - s2 * t17;
+            t27 = t2 * t17 - t0 * t18;
+            t28 = t8 * t18 + t6 * t19;
+            t29 = t4 * t19 - t8 * t17;
+            t30 = t6 * t17 + t4 * t18;
+            t31 = t12 * t21 - t11 * t22;
+            t32 = t10 * t22 - t12 * t20;
+            t33 = t11 * t20 - t10 * t21;
+            t34 = t15 * t21 - t14 * t22;
+            t35 = t13 * t22 - t15 * t20;
+            t36 = t14 * t20 - t13 * t21;
+            t37 = t23 * theta_dot[1];
+            t38 = t24 * theta_dot[1];
+            t39 = s1 * theta_dot[1];
+            t40 = c1 * theta_dot[1];
+            t41 = t27 * theta_dot[2];
+            t42 = t37 - t25 * theta_dot[2];
+            t43 = t38 - t26 * theta_dot[2];
+            t44 = t39 - t0 * theta_dot[2];
+            t45 = t40 + t2 * theta_dot[2];
+            t46 = theta_dot[0] - s2 * theta_dot[2];
+            t47 = t42 + t28 * theta_dot[3];
+            t48 = t43 + t29 * theta_dot[3];
+            t49 = t41 + t30 * theta_dot[3];
+            t50 = t44 + t4 * theta_dot[3];
+            t51 = t45 + t6 * theta_dot[3];
+            t52 = t46 + t8 * theta_dot[3];
+            t53 = t47 - t31 * theta_dot[4];
+            t54 = t48 - t32 * theta_dot[4];
+            t55 = t49 + t33 * theta_dot[4];
+            t56 = t50 - t10 * theta_dot[4];
+            t57 = t51 + t11 * theta_dot[4];
+            t58 = t52 - t12 * theta_dot[4];
             sg::Twist::new(
                 t24 * theta_dot[0] * theta_dot[1]
                     - (t27 * t40 + t26 * theta_dot[0] - s2 * t38) * theta_dot[2]
@@ -1419,71 +2159,143 @@ const _: () = {
             theta_dot: &[f64; 6],
         ) -> sg::Twist<f64> {
             let [_, th2, th3, th4, th5, th6] = *theta;
-            let (s2, c2) = sg::Real::sin_cos_of(th2);
-            let (s3, c3) = sg::Real::sin_cos_of(th3);
-            let (s4, c4) = sg::Real::sin_cos_of(th4);
-            let (s5, c5) = sg::Real::sin_cos_of(th5);
-            let (s6, c6) = sg::Real::sin_cos_of(th6);
-            let t0 = c6 * 0.1;
-            let t1 = s6 * 0.1;
-            let t2 = c5 * c6;
-            let t3 = c5 * s6;
-            let t4 = s5 * c6;
-            let t5 = s5 * s6;
-            let t6 = s5 * 0.1;
-            let t7 = 0.45 + c5 * 0.1;
-            let t8 = s6 * t6;
-            let t9 = c6 * t6;
-            let t10 = c4 * t2 - s4 * s6;
-            let t11 = c4 * s5;
-            let t12 = c4 * t3 + s4 * c6;
-            let t13 = s4 * t2 + c4 * s6;
-            let t14 = s4 * s5;
-            let t15 = s4 * t3 - c4 * c6;
-            let t16 = c4 * t6;
-            let t17 = s4 * t6;
-            let t18 = t4 * t17 + t7 * t13;
-            let t19 = c5 * t17 - t7 * t14;
-            let t20 = t5 * t17 + t7 * t15;
-            let t21 = c3 * t4 + s3 * t13;
-            let t22 = c3 * c5 - s3 * t14;
-            let t23 = c3 * t5 + s3 * t15;
-            let t24 = s3 * t4 - c3 * t13;
-            let t25 = s3 * c5 + c3 * t14;
-            let t26 = s3 * t5 - c3 * t15;
-            let t27 = c3 * t7 - s3 * t17;
-            let t28 = self.d1 - 0.7 - (s3 * t7 + c3 * t17);
-            let t29 = t10 * t28 - t16 * t24;
-            let t30 = t11 * t28 + t16 * t25;
-            let t31 = t12 * t28 - t16 * t26;
-            let t32 = s2 * t10 - c2 * t24;
-            let t33 = s2 * t11 + c2 * t25;
-            let t34 = s2 * t12 - c2 * t26;
-            let t35 = c2 * t16 + s2 * t28;
-            let t36 = t27 * (c2 * t10 + s2 * t24) + t21 * t35;
-            let t37 = t27 * (c2 * t11 - s2 * t25) - t22 * t35;
-            let t38 = t27 * (c2 * t12 + s2 * t26) + t23 * t35;
-            let t39 = t0 * theta_dot[4];
-            let t40 = t1 * theta_dot[4];
-            let t41 = s6 * theta_dot[4];
-            let t42 = c6 * theta_dot[4];
-            let t43 = t39 + t8 * theta_dot[3];
-            let t44 = t40 - t9 * theta_dot[3];
-            let t45 = t41 - t4 * theta_dot[3];
-            let t46 = theta_dot[5] + c5 * theta_dot[3];
-            let t47 = t42 + t5 * theta_dot[3];
-            let t48 = t19 * theta_dot[2];
-            let t49 = t43 + t18 * theta_dot[2];
-            let t50 = t44 + t20 * theta_dot[2];
-            let t51 = t45 - t10 * theta_dot[2];
-            let t52 = t46 - t11 * theta_dot[2];
-            let t53 = t47 + t12 * theta_dot[2];
-            let t54 = t49 + t29 * theta_dot[1];
-            let t55 = t48 - t30 * theta_dot[1];
-            let t56 = t50 + t31 * theta_dot[1];
-            let t57 = t51 - t21 * theta_dot[1];
-            let t58 = t52 + t22 * theta_dot[1];
-            let t59 = t53 + t23 * theta_dot[1];
+            let (
+                s2,
+                c2,
+                s3,
+                c3,
+                s4,
+                c4,
+                s5,
+                c5,
+                s6,
+                c6,
+                t0,
+                t1,
+                t2,
+                t3,
+                t4,
+                t5,
+                t6,
+                t7,
+                t8,
+                t9,
+                t10,
+                t11,
+                t12,
+                t13,
+                t14,
+                t15,
+                t16,
+                t17,
+                t18,
+                t19,
+                t20,
+                t21,
+                t22,
+                t23,
+                t24,
+                t25,
+                t26,
+                t27,
+                t28,
+                t29,
+                t30,
+                t31,
+                t32,
+                t33,
+                t34,
+                t35,
+                t36,
+                t37,
+                t38,
+                t39,
+                t40,
+                t41,
+                t42,
+                t43,
+                t44,
+                t45,
+                t46,
+                t47,
+                t48,
+                t49,
+                t50,
+                t51,
+                t52,
+                t53,
+                t54,
+                t55,
+                t56,
+                t57,
+                t58,
+                t59,
+            );
+            (s2, c2) = sg::Real::sin_cos_of(th2);
+            (s3, c3) = sg::Real::sin_cos_of(th3);
+            (s4, c4) = sg::Real::sin_cos_of(th4);
+            (s5, c5) = sg::Real::sin_cos_of(th5);
+            (s6, c6) = sg::Real::sin_cos_of(th6);
+            t0 = c6 * 0.1;
+            t1 = s6 * 0.1;
+            t2 = c5 * c6;
+            t3 = c5 * s6;
+            t4 = s5 * c6;
+            t5 = s5 * s6;
+            t6 = s5 * 0.1;
+            t7 = 0.45 + c5 * 0.1;
+            t8 = s6 * t6;
+            t9 = c6 * t6;
+            t10 = c4 * t2 - s4 * s6;
+            t11 = c4 * s5;
+            t12 = c4 * t3 + s4 * c6;
+            t13 = s4 * t2 + c4 * s6;
+            t14 = s4 * s5;
+            t15 = s4 * t3 - c4 * c6;
+            t16 = c4 * t6;
+            t17 = s4 * t6;
+            t18 = t4 * t17 + t7 * t13;
+            t19 = c5 * t17 - t7 * t14;
+            t20 = t5 * t17 + t7 * t15;
+            t21 = c3 * t4 + s3 * t13;
+            t22 = c3 * c5 - s3 * t14;
+            t23 = c3 * t5 + s3 * t15;
+            t24 = s3 * t4 - c3 * t13;
+            t25 = s3 * c5 + c3 * t14;
+            t26 = s3 * t5 - c3 * t15;
+            t27 = c3 * t7 - s3 * t17;
+            t28 = self.d1 - 0.7 - (s3 * t7 + c3 * t17);
+            t29 = t10 * t28 - t16 * t24;
+            t30 = t11 * t28 + t16 * t25;
+            t31 = t12 * t28 - t16 * t26;
+            t32 = s2 * t10 - c2 * t24;
+            t33 = s2 * t11 + c2 * t25;
+            t34 = s2 * t12 - c2 * t26;
+            t35 = c2 * t16 + s2 * t28;
+            t36 = t27 * (c2 * t10 + s2 * t24) + t21 * t35;
+            t37 = t27 * (c2 * t11 - s2 * t25) - t22 * t35;
+            t38 = t27 * (c2 * t12 + s2 * t26) + t23 * t35;
+            t39 = t0 * theta_dot[4];
+            t40 = t1 * theta_dot[4];
+            t41 = s6 * theta_dot[4];
+            t42 = c6 * theta_dot[4];
+            t43 = t39 + t8 * theta_dot[3];
+            t44 = t40 - t9 * theta_dot[3];
+            t45 = t41 - t4 * theta_dot[3];
+            t46 = theta_dot[5] + c5 * theta_dot[3];
+            t47 = t42 + t5 * theta_dot[3];
+            t48 = t19 * theta_dot[2];
+            t49 = t43 + t18 * theta_dot[2];
+            t50 = t44 + t20 * theta_dot[2];
+            t51 = t45 - t10 * theta_dot[2];
+            t52 = t46 - t11 * theta_dot[2];
+            t53 = t47 + t12 * theta_dot[2];
+            t54 = t49 + t29 * theta_dot[1];
+            t55 = t48 - t30 * theta_dot[1];
+            t56 = t50 + t31 * theta_dot[1];
+            t57 = t51 - t21 * theta_dot[1];
+            t58 = t52 + t22 * theta_dot[1];
+            t59 = t53 + t23 * theta_dot[1];
             sg::Twist::new(
                 theta_dot[4] * (t1 * theta_dot[5])
                     - theta_dot[3] * (c5 * t40 + t9 * theta_dot[5])
@@ -1525,48 +2337,97 @@ const _: () = {
             theta: &[f64; 6],
         ) -> [sg::SMatrix<f64, 6, 6>; 6] {
             let [th1, th2, th3, th4, th5, _] = *theta;
-            let (s1, c1) = sg::Real::sin_cos_of(th1);
-            let (s2, c2) = sg::Real::sin_cos_of(th2);
-            let (s3, c3) = sg::Real::sin_cos_of(th3);
-            let (s4, c4) = sg::Real::sin_cos_of(th4);
-            let (s5, c5) = sg::Real::sin_cos_of(th5);
-            let t0 = c1 * c2;
-            let t1 = c1 * s2;
-            let t2 = s1 * c2;
-            let t3 = s1 * s2;
-            let t4 = s1 * c3 - s3 * t1;
-            let t5 = s1 * s3 + c3 * t1;
-            let t6 = c1 * c3 + s3 * t3;
-            let t7 = c1 * s3 - c3 * t3;
-            let t8 = c2 * s3;
-            let t9 = c2 * c3;
-            let t10 = s4 * t0 + c4 * t5;
-            let t11 = s4 * t2 - c4 * t7;
-            let t12 = s2 * s4 - c4 * t9;
-            let t13 = s5 * (c4 * t0 - s4 * t5) + c5 * t4;
-            let t14 = s5 * (c4 * t2 + s4 * t7) - c5 * t6;
-            let t15 = s5 * (s2 * c4 + s4 * t9) + c5 * t8;
-            let t16 = self.d1 - 0.7;
-            let t17 = t1 * t16;
-            let t18 = t3 * t16;
-            let t19 = self.d1 - c2 * t16;
-            let t20 = t17 + t4 * 0.45;
-            let t21 = t18 - t6 * 0.45;
-            let t22 = t19 + t8 * 0.45;
-            let t23 = self.d1 * c1;
-            let t24 = self.d1 * s1;
-            let t25 = s2 * t18 - t2 * t19;
-            let t26 = t0 * t19 - s2 * t17;
-            let t27 = t2 * t17 - t0 * t18;
-            let t28 = t8 * t18 + t6 * t19;
-            let t29 = t4 * t19 - t8 * t17;
-            let t30 = t6 * t17 + t4 * t18;
-            let t31 = t12 * t21 - t11 * t22;
-            let t32 = t10 * t22 - t12 * t20;
-            let t33 = t11 * t20 - t10 * t21;
-            let t34 = t15 * t21 - t14 * t22;
-            let t35 = t13 * t22 - t15 * t20;
-            let t36 = t14 * t20 - t13 * t21;
+            let (
+                s1,
+                c1,
+                s2,
+                c2,
+                s3,
+                c3,
+                s4,
+                c4,
+                s5,
+                c5,
+                t0,
+                t1,
+                t2,
+                t3,
+                t4,
+                t5,
+                t6,
+                t7,
+                t8,
+                t9,
+                t10,
+                t11,
+                t12,
+                t13,
+                t14,
+                t15,
+                t16,
+                t17,
+                t18,
+                t19,
+                t20,
+                t21,
+                t22,
+                t23,
+                t24,
+                t25,
+                t26,
+                t27,
+                t28,
+                t29,
+                t30,
+                t31,
+                t32,
+                t33,
+                t34,
+                t35,
+                t36,
+            );
+            (s1, c1) = sg::Real::sin_cos_of(th1);
+            (s2, c2) = sg::Real::sin_cos_of(th2);
+            (s3, c3) = sg::Real::sin_cos_of(th3);
+            (s4, c4) = sg::Real::sin_cos_of(th4);
+            (s5, c5) = sg::Real::sin_cos_of(th5);
+            t0 = c1 * c2;
+            t1 = c1 * s2;
+            t2 = s1 * c2;
+            t3 = s1 * s2;
+            t4 = s1 * c3 - s3 * t1;
+            t5 = s1 * s3 + c3 * t1;
+            t6 = c1 * c3 + s3 * t3;
+            t7 = c1 * s3 - c3 * t3;
+            t8 = c2 * s3;
+            t9 = c2 * c3;
+            t10 = s4 * t0 + c4 * t5;
+            t11 = s4 * t2 - c4 * t7;
+            t12 = s2 * s4 - c4 * t9;
+            t13 = s5 * (c4 * t0 - s4 * t5) + c5 * t4;
+            t14 = s5 * (c4 * t2 + s4 * t7) - c5 * t6;
+            t15 = s5 * (s2 * c4 + s4 * t9) + c5 * t8;
+            t16 = self.d1 - 0.7;
+            t17 = t1 * t16;
+            t18 = t3 * t16;
+            t19 = self.d1 - c2 * t16;
+            t20 = t17 + t4 * 0.45;
+            t21 = t18 - t6 * 0.45;
+            t22 = t19 + t8 * 0.45;
+            t23 = self.d1 * c1;
+            t24 = self.d1 * s1;
+            t25 = s2 * t18 - t2 * t19;
+            t26 = t0 * t19 - s2 * t17;
+            t27 = t2 * t17 - t0 * t18;
+            t28 = t8 * t18 + t6 * t19;
+            t29 = t4 * t19 - t8 * t17;
+            t30 = t6 * t17 + t4 * t18;
+            t31 = t12 * t21 - t11 * t22;
+            t32 = t10 * t22 - t12 * t20;
+            t33 = t11 * t20 - t10 * t21;
+            t34 = t15 * t21 - t14 * t22;
+            t35 = t13 * t22 - t15 * t20;
+            t36 = t14 * t20 - t13 * t21;
             [
                 sg::SMatrix::from_array_storage(
                     sg::ArrayStorage([
@@ -1707,50 +2568,101 @@ const _: () = {
             theta: &[f64; 6],
         ) -> [sg::SMatrix<f64, 6, 6>; 6] {
             let [_, th2, th3, th4, th5, th6] = *theta;
-            let (s2, c2) = sg::Real::sin_cos_of(th2);
-            let (s3, c3) = sg::Real::sin_cos_of(th3);
-            let (s4, c4) = sg::Real::sin_cos_of(th4);
-            let (s5, c5) = sg::Real::sin_cos_of(th5);
-            let (s6, c6) = sg::Real::sin_cos_of(th6);
-            let t0 = c6 * 0.1;
-            let t1 = s6 * 0.1;
-            let t2 = c5 * c6;
-            let t3 = c5 * s6;
-            let t4 = s5 * c6;
-            let t5 = s5 * s6;
-            let t6 = s5 * 0.1;
-            let t7 = 0.45 + c5 * 0.1;
-            let t8 = s6 * t6;
-            let t9 = c6 * t6;
-            let t10 = c4 * t2 - s4 * s6;
-            let t11 = c4 * s5;
-            let t12 = c4 * t3 + s4 * c6;
-            let t13 = s4 * t2 + c4 * s6;
-            let t14 = s4 * s5;
-            let t15 = s4 * t3 - c4 * c6;
-            let t16 = c4 * t6;
-            let t17 = s4 * t6;
-            let t18 = t4 * t17 + t7 * t13;
-            let t19 = c5 * t17 - t7 * t14;
-            let t20 = t5 * t17 + t7 * t15;
-            let t21 = c3 * t4 + s3 * t13;
-            let t22 = c3 * c5 - s3 * t14;
-            let t23 = c3 * t5 + s3 * t15;
-            let t24 = s3 * t4 - c3 * t13;
-            let t25 = s3 * c5 + c3 * t14;
-            let t26 = s3 * t5 - c3 * t15;
-            let t27 = c3 * t7 - s3 * t17;
-            let t28 = self.d1 - 0.7 - (s3 * t7 + c3 * t17);
-            let t29 = t10 * t28 - t16 * t24;
-            let t30 = t11 * t28 + t16 * t25;
-            let t31 = t12 * t28 - t16 * t26;
-            let t32 = s2 * t10 - c2 * t24;
-            let t33 = s2 * t11 + c2 * t25;
-            let t34 = s2 * t12 - c2 * t26;
-            let t35 = c2 * t16 + s2 * t28;
-            let t36 = t27 * (c2 * t10 + s2 * t24) + t21 * t35;
-            let t37 = t27 * (c2 * t11 - s2 * t25) - t22 * t35;
-            let t38 = t27 * (c2 * t12 + s2 * t26) + t23 * t35;
+            let (
+                s2,
+                c2,
+                s3,
+                c3,
+                s4,
+                c4,
+                s5,
+                c5,
+                s6,
+                c6,
+                t0,
+                t1,
+                t2,
+                t3,
+                t4,
+                t5,
+                t6,
+                t7,
+                t8,
+                t9,
+                t10,
+                t11,
+                t12,
+                t13,
+                t14,
+                t15,
+                t16,
+                t17,
+                t18,
+                t19,
+                t20,
+                t21,
+                t22,
+                t23,
+                t24,
+                t25,
+                t26,
+                t27,
+                t28,
+                t29,
+                t30,
+                t31,
+                t32,
+                t33,
+                t34,
+                t35,
+                t36,
+                t37,
+                t38,
+            );
+            (s2, c2) = sg::Real::sin_cos_of(th2);
+            (s3, c3) = sg::Real::sin_cos_of(th3);
+            (s4, c4) = sg::Real::sin_cos_of(th4);
+            (s5, c5) = sg::Real::sin_cos_of(th5);
+            (s6, c6) = sg::Real::sin_cos_of(th6);
+            t0 = c6 * 0.1;
+            t1 = s6 * 0.1;
+            t2 = c5 * c6;
+            t3 = c5 * s6;
+            t4 = s5 * c6;
+            t5 = s5 * s6;
+            t6 = s5 * 0.1;
+            t7 = 0.45 + c5 * 0.1;
+            t8 = s6 * t6;
+            t9 = c6 * t6;
+            t10 = c4 * t2 - s4 * s6;
+            t11 = c4 * s5;
+            t12 = c4 * t3 + s4 * c6;
+            t13 = s4 * t2 + c4 * s6;
+            t14 = s4 * s5;
+            t15 = s4 * t3 - c4 * c6;
+            t16 = c4 * t6;
+            t17 = s4 * t6;
+            t18 = t4 * t17 + t7 * t13;
+            t19 = c5 * t17 - t7 * t14;
+            t20 = t5 * t17 + t7 * t15;
+            t21 = c3 * t4 + s3 * t13;
+            t22 = c3 * c5 - s3 * t14;
+            t23 = c3 * t5 + s3 * t15;
+            t24 = s3 * t4 - c3 * t13;
+            t25 = s3 * c5 + c3 * t14;
+            t26 = s3 * t5 - c3 * t15;
+            t27 = c3 * t7 - s3 * t17;
+            t28 = self.d1 - 0.7 - (s3 * t7 + c3 * t17);
+            t29 = t10 * t28 - t16 * t24;
+            t30 = t11 * t28 + t16 * t25;
+            t31 = t12 * t28 - t16 * t26;
+            t32 = s2 * t10 - c2 * t24;
+            t33 = s2 * t11 + c2 * t25;
+            t34 = s2 * t12 - c2 * t26;
+            t35 = c2 * t16 + s2 * t28;
+            t36 = t27 * (c2 * t10 + s2 * t24) + t21 * t35;
+            t37 = t27 * (c2 * t11 - s2 * t25) - t22 * t35;
+            t38 = t27 * (c2 * t12 + s2 * t26) + t23 * t35;
             [
                 sg::SMatrix::from_array_storage(
                     sg::ArrayStorage([

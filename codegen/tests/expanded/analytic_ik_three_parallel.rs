@@ -64,38 +64,77 @@ const _: () = {
                 &self,
                 theta: &[T; 6],
             ) -> sg::LanePose<T> {
-                let k0: T = sg::convert::<f64, T>(0.1);
-                let k1: T = sg::convert::<f64, T>(0.4);
-                let k2: T = sg::convert::<f64, T>(0.08);
                 let [th1, th2, th3, th4, th5, th6] = *theta;
-                let (s1, c1) = sg::SimdReal::simd_sin_cos_of(th1);
-                let (s2, c2) = sg::SimdReal::simd_sin_cos_of(th2);
-                let (s3, c3) = sg::SimdReal::simd_sin_cos_of(th3);
-                let (s4, c4) = sg::SimdReal::simd_sin_cos_of(th4);
-                let (s5, c5) = sg::SimdReal::simd_sin_cos_of(th5);
-                let (s6, c6) = sg::SimdReal::simd_sin_cos_of(th6);
-                let t0 = c1 * c2;
-                let t1 = c1 * s2;
-                let t2 = s1 * c2;
-                let t3 = s1 * s2;
-                let t4 = sg::SimdReal::lane_neg_mul_add(s3, t1, c3 * t0);
-                let t5 = sg::SimdReal::lane_mul_add(c3, t1, s3 * t0);
-                let t6 = sg::SimdReal::lane_neg_mul_add(s3, t3, c3 * t2);
-                let t7 = sg::SimdReal::lane_mul_add(c3, t3, s3 * t2);
-                let t8 = sg::SimdReal::lane_mul_add(c2, s3, s2 * c3);
-                let t9 = sg::SimdReal::lane_neg_mul_add(c2, c3, s2 * s3);
-                let t10 = sg::SimdReal::lane_neg_mul_add(s4, t5, c4 * t4);
-                let t11 = sg::SimdReal::lane_mul_add(c4, t5, s4 * t4);
-                let t12 = sg::SimdReal::lane_neg_mul_add(s4, t7, c4 * t6);
-                let t13 = sg::SimdReal::lane_mul_add(c4, t7, s4 * t6);
-                let t14 = sg::SimdReal::lane_neg_mul_add(s4, t9, c4 * t8);
-                let t15 = sg::SimdReal::lane_mul_add(c4, t9, s4 * t8);
-                let t16 = sg::SimdReal::lane_mul_add(s1, s5, c5 * t10);
-                let t17 = sg::SimdReal::lane_neg_mul_add(s1, c5, s5 * t10);
-                let t18 = sg::SimdReal::lane_neg_mul_add(c1, s5, c5 * t12);
-                let t19 = sg::SimdReal::lane_mul_add(c1, c5, s5 * t12);
-                let t20 = c5 * t14;
-                let t21 = s5 * t14;
+                let (
+                    k0,
+                    k1,
+                    k2,
+                    s1,
+                    c1,
+                    s2,
+                    c2,
+                    s3,
+                    c3,
+                    s4,
+                    c4,
+                    s5,
+                    c5,
+                    s6,
+                    c6,
+                    t0,
+                    t1,
+                    t2,
+                    t3,
+                    t4,
+                    t5,
+                    t6,
+                    t7,
+                    t8,
+                    t9,
+                    t10,
+                    t11,
+                    t12,
+                    t13,
+                    t14,
+                    t15,
+                    t16,
+                    t17,
+                    t18,
+                    t19,
+                    t20,
+                    t21,
+                );
+                k0 = sg::convert::<f64, T>(0.1);
+                k1 = sg::convert::<f64, T>(0.4);
+                k2 = sg::convert::<f64, T>(0.08);
+                (s1, c1) = sg::SimdReal::simd_sin_cos_of(th1);
+                (s2, c2) = sg::SimdReal::simd_sin_cos_of(th2);
+                (s3, c3) = sg::SimdReal::simd_sin_cos_of(th3);
+                (s4, c4) = sg::SimdReal::simd_sin_cos_of(th4);
+                (s5, c5) = sg::SimdReal::simd_sin_cos_of(th5);
+                (s6, c6) = sg::SimdReal::simd_sin_cos_of(th6);
+                t0 = c1 * c2;
+                t1 = c1 * s2;
+                t2 = s1 * c2;
+                t3 = s1 * s2;
+                t4 = sg::SimdReal::lane_neg_mul_add(s3, t1, c3 * t0);
+                t5 = sg::SimdReal::lane_mul_add(c3, t1, s3 * t0);
+                t6 = sg::SimdReal::lane_neg_mul_add(s3, t3, c3 * t2);
+                t7 = sg::SimdReal::lane_mul_add(c3, t3, s3 * t2);
+                t8 = sg::SimdReal::lane_mul_add(c2, s3, s2 * c3);
+                t9 = sg::SimdReal::lane_neg_mul_add(c2, c3, s2 * s3);
+                t10 = sg::SimdReal::lane_neg_mul_add(s4, t5, c4 * t4);
+                t11 = sg::SimdReal::lane_mul_add(c4, t5, s4 * t4);
+                t12 = sg::SimdReal::lane_neg_mul_add(s4, t7, c4 * t6);
+                t13 = sg::SimdReal::lane_mul_add(c4, t7, s4 * t6);
+                t14 = sg::SimdReal::lane_neg_mul_add(s4, t9, c4 * t8);
+                t15 = sg::SimdReal::lane_mul_add(c4, t9, s4 * t8);
+                t16 = sg::SimdReal::lane_mul_add(s1, s5, c5 * t10);
+                t17 = sg::SimdReal::lane_neg_mul_add(s1, c5, s5 * t10);
+                t18 = sg::SimdReal::lane_neg_mul_add(c1, s5, c5 * t12);
+                t19 = sg::SimdReal::lane_mul_add(c1, c5, s5 * t12);
+                t20 = c5 * t14;
+                t21 = s5 * t14;
                 sg::LanePose {
                     rotation: sg::Matrix3::new(
                         sg::SimdReal::lane_neg_mul_add(s6, t11, c6 * t16),
@@ -156,54 +195,100 @@ const _: () = {
                 &self,
                 theta: &[T; 6],
             ) -> sg::SMatrix<T, 6, 6> {
-                let k0: T = T::zero();
-                let k1: T = T::one();
-                let k2: T = sg::convert::<f64, T>(0.1);
-                let k3: T = sg::convert::<f64, T>(0.4);
-                let k4: T = sg::convert::<f64, T>(0.08);
                 let [th1, th2, th3, th4, th5, _] = *theta;
-                let (s1, c1) = sg::SimdReal::simd_sin_cos_of(th1);
-                let (s2, c2) = sg::SimdReal::simd_sin_cos_of(th2);
-                let (s3, c3) = sg::SimdReal::simd_sin_cos_of(th3);
-                let (s4, c4) = sg::SimdReal::simd_sin_cos_of(th4);
-                let (s5, c5) = sg::SimdReal::simd_sin_cos_of(th5);
-                let t0 = c1 * c2;
-                let t1 = c1 * s2;
-                let t2 = s1 * c2;
-                let t3 = s1 * s2;
-                let t4 = sg::SimdReal::lane_neg_mul_add(s3, t1, c3 * t0);
-                let t5 = sg::SimdReal::lane_mul_add(c3, t1, s3 * t0);
-                let t6 = sg::SimdReal::lane_neg_mul_add(s3, t3, c3 * t2);
-                let t7 = sg::SimdReal::lane_mul_add(c3, t3, s3 * t2);
-                let t8 = sg::SimdReal::lane_mul_add(c2, s3, s2 * c3);
-                let t9 = sg::SimdReal::lane_neg_mul_add(c2, c3, s2 * s3);
-                let t10 = sg::SimdReal::lane_mul_add(c4, t5, s4 * t4);
-                let t11 = sg::SimdReal::lane_mul_add(c4, t7, s4 * t6);
-                let t12 = sg::SimdReal::lane_mul_add(c4, t9, s4 * t8);
-                let t13 = sg::SimdReal::lane_neg_mul_add(
+                let (
+                    k0,
+                    k1,
+                    k2,
+                    k3,
+                    k4,
+                    s1,
+                    c1,
+                    s2,
+                    c2,
+                    s3,
+                    c3,
+                    s4,
+                    c4,
+                    s5,
+                    c5,
+                    t0,
+                    t1,
+                    t2,
+                    t3,
+                    t4,
+                    t5,
+                    t6,
+                    t7,
+                    t8,
+                    t9,
+                    t10,
+                    t11,
+                    t12,
+                    t13,
+                    t14,
+                    t15,
+                    t16,
+                    t17,
+                    t18,
+                    t19,
+                    t20,
+                    t21,
+                    t22,
+                    t23,
+                    t24,
+                    t25,
+                    t26,
+                    t27,
+                    t28,
+                );
+                k0 = T::zero();
+                k1 = T::one();
+                k2 = sg::convert::<f64, T>(0.1);
+                k3 = sg::convert::<f64, T>(0.4);
+                k4 = sg::convert::<f64, T>(0.08);
+                (s1, c1) = sg::SimdReal::simd_sin_cos_of(th1);
+                (s2, c2) = sg::SimdReal::simd_sin_cos_of(th2);
+                (s3, c3) = sg::SimdReal::simd_sin_cos_of(th3);
+                (s4, c4) = sg::SimdReal::simd_sin_cos_of(th4);
+                (s5, c5) = sg::SimdReal::simd_sin_cos_of(th5);
+                t0 = c1 * c2;
+                t1 = c1 * s2;
+                t2 = s1 * c2;
+                t3 = s1 * s2;
+                t4 = sg::SimdReal::lane_neg_mul_add(s3, t1, c3 * t0);
+                t5 = sg::SimdReal::lane_mul_add(c3, t1, s3 * t0);
+                t6 = sg::SimdReal::lane_neg_mul_add(s3, t3, c3 * t2);
+                t7 = sg::SimdReal::lane_mul_add(c3, t3, s3 * t2);
+                t8 = sg::SimdReal::lane_mul_add(c2, s3, s2 * c3);
+                t9 = sg::SimdReal::lane_neg_mul_add(c2, c3, s2 * s3);
+                t10 = sg::SimdReal::lane_mul_add(c4, t5, s4 * t4);
+                t11 = sg::SimdReal::lane_mul_add(c4, t7, s4 * t6);
+                t12 = sg::SimdReal::lane_mul_add(c4, t9, s4 * t8);
+                t13 = sg::SimdReal::lane_neg_mul_add(
                     s1,
                     c5,
                     s5 * sg::SimdReal::lane_neg_mul_add(s4, t5, c4 * t4),
                 );
-                let t14 = sg::SimdReal::lane_mul_add(
+                t14 = sg::SimdReal::lane_mul_add(
                     c1,
                     c5,
                     s5 * sg::SimdReal::lane_neg_mul_add(s4, t7, c4 * t6),
                 );
-                let t15 = s5 * sg::SimdReal::lane_neg_mul_add(s4, t9, c4 * t8);
-                let t16 = t0 * k3;
-                let t17 = t2 * k3;
-                let t18 = sg::SimdReal::lane_neg_mul_add(s2, k3, k2);
-                let t19 = sg::SimdReal::lane_mul_add(t4, k3, t16);
-                let t20 = sg::SimdReal::lane_mul_add(t6, k3, t17);
-                let t21 = sg::SimdReal::lane_neg_mul_add(t8, k3, t18);
-                let t22 = s1 * k2;
-                let t23 = c1 * k2;
-                let t24 = t19 - t22;
-                let t25 = t20 + t23;
-                let t26 = sg::SimdReal::lane_neg_mul_add(t10, k4, t24);
-                let t27 = sg::SimdReal::lane_neg_mul_add(t11, k4, t25);
-                let t28 = sg::SimdReal::lane_mul_add(t12, k4, t21);
+                t15 = s5 * sg::SimdReal::lane_neg_mul_add(s4, t9, c4 * t8);
+                t16 = t0 * k3;
+                t17 = t2 * k3;
+                t18 = sg::SimdReal::lane_neg_mul_add(s2, k3, k2);
+                t19 = sg::SimdReal::lane_mul_add(t4, k3, t16);
+                t20 = sg::SimdReal::lane_mul_add(t6, k3, t17);
+                t21 = sg::SimdReal::lane_neg_mul_add(t8, k3, t18);
+                t22 = s1 * k2;
+                t23 = c1 * k2;
+                t24 = t19 - t22;
+                t25 = t20 + t23;
+                t26 = sg::SimdReal::lane_neg_mul_add(t10, k4, t24);
+                t27 = sg::SimdReal::lane_neg_mul_add(t11, k4, t25);
+                t28 = sg::SimdReal::lane_mul_add(t12, k4, t21);
                 sg::SMatrix::from_array_storage(
                     sg::ArrayStorage([
                         [k0, k0, k0, k0, k0, k1],
@@ -248,40 +333,80 @@ const _: () = {
                 &self,
                 theta: &[T; 6],
             ) -> sg::SMatrix<T, 6, 6> {
-                let k0: T = T::zero();
-                let k1: T = T::one();
-                let k2: T = sg::convert::<f64, T>(0.1);
-                let k3: T = sg::convert::<f64, T>(0.4);
-                let k4: T = sg::convert::<f64, T>(0.08);
                 let [_, th2, th3, th4, th5, th6] = *theta;
-                let (s2, c2) = sg::SimdReal::simd_sin_cos_of(th2);
-                let (s3, c3) = sg::SimdReal::simd_sin_cos_of(th3);
-                let (s4, c4) = sg::SimdReal::simd_sin_cos_of(th4);
-                let (s5, c5) = sg::SimdReal::simd_sin_cos_of(th5);
-                let (s6, c6) = sg::SimdReal::simd_sin_cos_of(th6);
-                let t0 = c5 * c6;
-                let t1 = c5 * s6;
-                let t2 = s5 * c6;
-                let t3 = s5 * s6;
-                let t4 = s5 * k2;
-                let t5 = sg::SimdReal::lane_mul_add(c5, k2, k2);
-                let t6 = sg::SimdReal::lane_neg_mul_add(s4, s6, c4 * t0);
-                let t7 = c4 * s5;
-                let t8 = sg::SimdReal::lane_mul_add(s4, c6, c4 * t1);
-                let t9 = sg::SimdReal::lane_mul_add(c4, s6, s4 * t0);
-                let t10 = s4 * s5;
-                let t11 = sg::SimdReal::lane_neg_mul_add(c4, c6, s4 * t1);
-                let t12 = sg::SimdReal::lane_mul_add(c4, k4, s4 * t4);
-                let t13 = k3 + sg::SimdReal::lane_neg_mul_add(s4, k4, c4 * t4);
-                let t14 = sg::SimdReal::lane_neg_mul_add(s3, t9, c3 * t6);
-                let t15 = sg::SimdReal::lane_neg_mul_add(s3, t10, c3 * t7);
-                let t16 = sg::SimdReal::lane_neg_mul_add(s3, t11, c3 * t8);
-                let t17 = sg::SimdReal::lane_mul_add(c3, t9, s3 * t6);
-                let t18 = sg::SimdReal::lane_mul_add(c3, t10, s3 * t7);
-                let t19 = sg::SimdReal::lane_mul_add(c3, t11, s3 * t8);
-                let t20 = sg::SimdReal::lane_mul_add(c3, t12, s3 * t13);
-                let t21 = k3 + sg::SimdReal::lane_neg_mul_add(s3, t12, c3 * t13);
-                let t22 = sg::SimdReal::lane_neg_mul_add(s2, t20, c2 * t21);
+                let (
+                    k0,
+                    k1,
+                    k2,
+                    k3,
+                    k4,
+                    s2,
+                    c2,
+                    s3,
+                    c3,
+                    s4,
+                    c4,
+                    s5,
+                    c5,
+                    s6,
+                    c6,
+                    t0,
+                    t1,
+                    t2,
+                    t3,
+                    t4,
+                    t5,
+                    t6,
+                    t7,
+                    t8,
+                    t9,
+                    t10,
+                    t11,
+                    t12,
+                    t13,
+                    t14,
+                    t15,
+                    t16,
+                    t17,
+                    t18,
+                    t19,
+                    t20,
+                    t21,
+                    t22,
+                );
+                k0 = T::zero();
+                k1 = T::one();
+                k2 = sg::convert::<f64, T>(0.1);
+                k3 = sg::convert::<f64, T>(0.4);
+                k4 = sg::convert::<f64, T>(0.08);
+                (s2, c2) = sg::SimdReal::simd_sin_cos_of(th2);
+                (s3, c3) = sg::SimdReal::simd_sin_cos_of(th3);
+                (s4, c4) = sg::SimdReal::simd_sin_cos_of(th4);
+                (s5, c5) = sg::SimdReal::simd_sin_cos_of(th5);
+                (s6, c6) = sg::SimdReal::simd_sin_cos_of(th6);
+                t0 = c5 * c6;
+                t1 = c5 * s6;
+                t2 = s5 * c6;
+                t3 = s5 * s6;
+                t4 = s5 * k2;
+                t5 = sg::SimdReal::lane_mul_add(c5, k2, k2);
+                t6 = sg::SimdReal::lane_neg_mul_add(s4, s6, c4 * t0);
+                t7 = c4 * s5;
+                t8 = sg::SimdReal::lane_mul_add(s4, c6, c4 * t1);
+                t9 = sg::SimdReal::lane_mul_add(c4, s6, s4 * t0);
+                t10 = s4 * s5;
+                t11 = sg::SimdReal::lane_neg_mul_add(c4, c6, s4 * t1);
+                t12 = sg::SimdReal::lane_mul_add(c4, k4, s4 * t4);
+                t13 = k3 + sg::SimdReal::lane_neg_mul_add(s4, k4, c4 * t4);
+                t14 = sg::SimdReal::lane_neg_mul_add(s3, t9, c3 * t6);
+                t15 = sg::SimdReal::lane_neg_mul_add(s3, t10, c3 * t7);
+                t16 = sg::SimdReal::lane_neg_mul_add(s3, t11, c3 * t8);
+                t17 = sg::SimdReal::lane_mul_add(c3, t9, s3 * t6);
+                t18 = sg::SimdReal::lane_mul_add(c3, t10, s3 * t7);
+                t19 = sg::SimdReal::lane_mul_add(c3, t11, s3 * t8);
+                t20 = sg::SimdReal::lane_mul_add(c3, t12, s3 * t13);
+                t21 = k3 + sg::SimdReal::lane_neg_mul_add(s3, t12, c3 * t13);
+                t22 = sg::SimdReal::lane_neg_mul_add(s2, t20, c2 * t21);
                 sg::SMatrix::from_array_storage(
                     sg::ArrayStorage([
                         [
@@ -340,34 +465,70 @@ const _: () = {
         #[inline]
         fn forward_kinematics(&self, theta: &[f64; 6]) -> sg::Se3<f64> {
             let [th1, th2, th3, th4, th5, th6] = *theta;
-            let (s1, c1) = sg::Real::sin_cos_of(th1);
-            let (s2, c2) = sg::Real::sin_cos_of(th2);
-            let (s3, c3) = sg::Real::sin_cos_of(th3);
-            let (s4, c4) = sg::Real::sin_cos_of(th4);
-            let (s5, c5) = sg::Real::sin_cos_of(th5);
-            let (s6, c6) = sg::Real::sin_cos_of(th6);
-            let t0 = c1 * c2;
-            let t1 = c1 * s2;
-            let t2 = s1 * c2;
-            let t3 = s1 * s2;
-            let t4 = c3 * t0 - s3 * t1;
-            let t5 = s3 * t0 + c3 * t1;
-            let t6 = c3 * t2 - s3 * t3;
-            let t7 = s3 * t2 + c3 * t3;
-            let t8 = s2 * c3 + c2 * s3;
-            let t9 = s2 * s3 - c2 * c3;
-            let t10 = c4 * t4 - s4 * t5;
-            let t11 = s4 * t4 + c4 * t5;
-            let t12 = c4 * t6 - s4 * t7;
-            let t13 = s4 * t6 + c4 * t7;
-            let t14 = c4 * t8 - s4 * t9;
-            let t15 = s4 * t8 + c4 * t9;
-            let t16 = c5 * t10 + s1 * s5;
-            let t17 = s5 * t10 - s1 * c5;
-            let t18 = c5 * t12 - c1 * s5;
-            let t19 = s5 * t12 + c1 * c5;
-            let t20 = c5 * t14;
-            let t21 = s5 * t14;
+            let (
+                s1,
+                c1,
+                s2,
+                c2,
+                s3,
+                c3,
+                s4,
+                c4,
+                s5,
+                c5,
+                s6,
+                c6,
+                t0,
+                t1,
+                t2,
+                t3,
+                t4,
+                t5,
+                t6,
+                t7,
+                t8,
+                t9,
+                t10,
+                t11,
+                t12,
+                t13,
+                t14,
+                t15,
+                t16,
+                t17,
+                t18,
+                t19,
+                t20,
+                t21,
+            );
+            (s1, c1) = sg::Real::sin_cos_of(th1);
+            (s2, c2) = sg::Real::sin_cos_of(th2);
+            (s3, c3) = sg::Real::sin_cos_of(th3);
+            (s4, c4) = sg::Real::sin_cos_of(th4);
+            (s5, c5) = sg::Real::sin_cos_of(th5);
+            (s6, c6) = sg::Real::sin_cos_of(th6);
+            t0 = c1 * c2;
+            t1 = c1 * s2;
+            t2 = s1 * c2;
+            t3 = s1 * s2;
+            t4 = c3 * t0 - s3 * t1;
+            t5 = s3 * t0 + c3 * t1;
+            t6 = c3 * t2 - s3 * t3;
+            t7 = s3 * t2 + c3 * t3;
+            t8 = s2 * c3 + c2 * s3;
+            t9 = s2 * s3 - c2 * c3;
+            t10 = c4 * t4 - s4 * t5;
+            t11 = s4 * t4 + c4 * t5;
+            t12 = c4 * t6 - s4 * t7;
+            t13 = s4 * t6 + c4 * t7;
+            t14 = c4 * t8 - s4 * t9;
+            t15 = s4 * t8 + c4 * t9;
+            t16 = c5 * t10 + s1 * s5;
+            t17 = s5 * t10 - s1 * c5;
+            t18 = c5 * t12 - c1 * s5;
+            t19 = s5 * t12 + c1 * c5;
+            t20 = c5 * t14;
+            t21 = s5 * t14;
             sg::Se3::from_parts(
                 sg::Matrix3::new(
                     c6 * t16 - s6 * t11,
@@ -391,40 +552,81 @@ const _: () = {
         #[inline]
         fn spatial_jacobian(&self, theta: &[f64; 6]) -> sg::SMatrix<f64, 6, 6> {
             let [th1, th2, th3, th4, th5, _] = *theta;
-            let (s1, c1) = sg::Real::sin_cos_of(th1);
-            let (s2, c2) = sg::Real::sin_cos_of(th2);
-            let (s3, c3) = sg::Real::sin_cos_of(th3);
-            let (s4, c4) = sg::Real::sin_cos_of(th4);
-            let (s5, c5) = sg::Real::sin_cos_of(th5);
-            let t0 = c1 * c2;
-            let t1 = c1 * s2;
-            let t2 = s1 * c2;
-            let t3 = s1 * s2;
-            let t4 = c3 * t0 - s3 * t1;
-            let t5 = s3 * t0 + c3 * t1;
-            let t6 = c3 * t2 - s3 * t3;
-            let t7 = s3 * t2 + c3 * t3;
-            let t8 = s2 * c3 + c2 * s3;
-            let t9 = s2 * s3 - c2 * c3;
-            let t10 = s4 * t4 + c4 * t5;
-            let t11 = s4 * t6 + c4 * t7;
-            let t12 = s4 * t8 + c4 * t9;
-            let t13 = s5 * (c4 * t4 - s4 * t5) - s1 * c5;
-            let t14 = s5 * (c4 * t6 - s4 * t7) + c1 * c5;
-            let t15 = s5 * (c4 * t8 - s4 * t9);
-            let t16 = t0 * 0.4;
-            let t17 = t2 * 0.4;
-            let t18 = 0.1 - s2 * 0.4;
-            let t19 = t16 + t4 * 0.4;
-            let t20 = t17 + t6 * 0.4;
-            let t21 = t18 - t8 * 0.4;
-            let t22 = s1 * 0.1;
-            let t23 = c1 * 0.1;
-            let t24 = t19 - t22;
-            let t25 = t20 + t23;
-            let t26 = t24 - t10 * 0.08;
-            let t27 = t25 - t11 * 0.08;
-            let t28 = t21 + t12 * 0.08;
+            let (
+                s1,
+                c1,
+                s2,
+                c2,
+                s3,
+                c3,
+                s4,
+                c4,
+                s5,
+                c5,
+                t0,
+                t1,
+                t2,
+                t3,
+                t4,
+                t5,
+                t6,
+                t7,
+                t8,
+                t9,
+                t10,
+                t11,
+                t12,
+                t13,
+                t14,
+                t15,
+                t16,
+                t17,
+                t18,
+                t19,
+                t20,
+                t21,
+                t22,
+                t23,
+                t24,
+                t25,
+                t26,
+                t27,
+                t28,
+            );
+            (s1, c1) = sg::Real::sin_cos_of(th1);
+            (s2, c2) = sg::Real::sin_cos_of(th2);
+            (s3, c3) = sg::Real::sin_cos_of(th3);
+            (s4, c4) = sg::Real::sin_cos_of(th4);
+            (s5, c5) = sg::Real::sin_cos_of(th5);
+            t0 = c1 * c2;
+            t1 = c1 * s2;
+            t2 = s1 * c2;
+            t3 = s1 * s2;
+            t4 = c3 * t0 - s3 * t1;
+            t5 = s3 * t0 + c3 * t1;
+            t6 = c3 * t2 - s3 * t3;
+            t7 = s3 * t2 + c3 * t3;
+            t8 = s2 * c3 + c2 * s3;
+            t9 = s2 * s3 - c2 * c3;
+            t10 = s4 * t4 + c4 * t5;
+            t11 = s4 * t6 + c4 * t7;
+            t12 = s4 * t8 + c4 * t9;
+            t13 = s5 * (c4 * t4 - s4 * t5) - s1 * c5;
+            t14 = s5 * (c4 * t6 - s4 * t7) + c1 * c5;
+            t15 = s5 * (c4 * t8 - s4 * t9);
+            t16 = t0 * 0.4;
+            t17 = t2 * 0.4;
+            t18 = 0.1 - s2 * 0.4;
+            t19 = t16 + t4 * 0.4;
+            t20 = t17 + t6 * 0.4;
+            t21 = t18 - t8 * 0.4;
+            t22 = s1 * 0.1;
+            t23 = c1 * 0.1;
+            t24 = t19 - t22;
+            t25 = t20 + t23;
+            t26 = t24 - t10 * 0.08;
+            t27 = t25 - t11 * 0.08;
+            t28 = t21 + t12 * 0.08;
             sg::SMatrix::from_array_storage(
                 sg::ArrayStorage([
                     [0.0, 0.0, 0.0, 0.0, 0.0, 1.0],
@@ -454,34 +656,69 @@ const _: () = {
         #[inline]
         fn body_jacobian(&self, theta: &[f64; 6]) -> sg::SMatrix<f64, 6, 6> {
             let [_, th2, th3, th4, th5, th6] = *theta;
-            let (s2, c2) = sg::Real::sin_cos_of(th2);
-            let (s3, c3) = sg::Real::sin_cos_of(th3);
-            let (s4, c4) = sg::Real::sin_cos_of(th4);
-            let (s5, c5) = sg::Real::sin_cos_of(th5);
-            let (s6, c6) = sg::Real::sin_cos_of(th6);
-            let t0 = c5 * c6;
-            let t1 = c5 * s6;
-            let t2 = s5 * c6;
-            let t3 = s5 * s6;
-            let t4 = s5 * 0.1;
-            let t5 = 0.1 + c5 * 0.1;
-            let t6 = c4 * t0 - s4 * s6;
-            let t7 = c4 * s5;
-            let t8 = c4 * t1 + s4 * c6;
-            let t9 = s4 * t0 + c4 * s6;
-            let t10 = s4 * s5;
-            let t11 = s4 * t1 - c4 * c6;
-            let t12 = s4 * t4 + c4 * 0.08;
-            let t13 = 0.4 + (c4 * t4 - s4 * 0.08);
-            let t14 = c3 * t6 - s3 * t9;
-            let t15 = c3 * t7 - s3 * t10;
-            let t16 = c3 * t8 - s3 * t11;
-            let t17 = s3 * t6 + c3 * t9;
-            let t18 = s3 * t7 + c3 * t10;
-            let t19 = s3 * t8 + c3 * t11;
-            let t20 = s3 * t13 + c3 * t12;
-            let t21 = 0.4 + (c3 * t13 - s3 * t12);
-            let t22 = c2 * t21 - s2 * t20;
+            let (
+                s2,
+                c2,
+                s3,
+                c3,
+                s4,
+                c4,
+                s5,
+                c5,
+                s6,
+                c6,
+                t0,
+                t1,
+                t2,
+                t3,
+                t4,
+                t5,
+                t6,
+                t7,
+                t8,
+                t9,
+                t10,
+                t11,
+                t12,
+                t13,
+                t14,
+                t15,
+                t16,
+                t17,
+                t18,
+                t19,
+                t20,
+                t21,
+                t22,
+            );
+            (s2, c2) = sg::Real::sin_cos_of(th2);
+            (s3, c3) = sg::Real::sin_cos_of(th3);
+            (s4, c4) = sg::Real::sin_cos_of(th4);
+            (s5, c5) = sg::Real::sin_cos_of(th5);
+            (s6, c6) = sg::Real::sin_cos_of(th6);
+            t0 = c5 * c6;
+            t1 = c5 * s6;
+            t2 = s5 * c6;
+            t3 = s5 * s6;
+            t4 = s5 * 0.1;
+            t5 = 0.1 + c5 * 0.1;
+            t6 = c4 * t0 - s4 * s6;
+            t7 = c4 * s5;
+            t8 = c4 * t1 + s4 * c6;
+            t9 = s4 * t0 + c4 * s6;
+            t10 = s4 * s5;
+            t11 = s4 * t1 - c4 * c6;
+            t12 = s4 * t4 + c4 * 0.08;
+            t13 = 0.4 + (c4 * t4 - s4 * 0.08);
+            t14 = c3 * t6 - s3 * t9;
+            t15 = c3 * t7 - s3 * t10;
+            t16 = c3 * t8 - s3 * t11;
+            t17 = s3 * t6 + c3 * t9;
+            t18 = s3 * t7 + c3 * t10;
+            t19 = s3 * t8 + c3 * t11;
+            t20 = s3 * t13 + c3 * t12;
+            t21 = 0.4 + (c3 * t13 - s3 * t12);
+            t22 = c2 * t21 - s2 * t20;
             sg::SMatrix::from_array_storage(
                 sg::ArrayStorage([
                     [
@@ -529,62 +766,120 @@ const _: () = {
             point: &sg::Vector3<f64>,
         ) -> sg::SMatrix<f64, 6, 6> {
             let [th1, th2, th3, th4, th5, th6] = *theta;
-            let (s1, c1) = sg::Real::sin_cos_of(th1);
-            let (s2, c2) = sg::Real::sin_cos_of(th2);
-            let (s3, c3) = sg::Real::sin_cos_of(th3);
-            let (s4, c4) = sg::Real::sin_cos_of(th4);
-            let (s5, c5) = sg::Real::sin_cos_of(th5);
-            let (s6, c6) = sg::Real::sin_cos_of(th6);
-            let t0 = c1 * c2;
-            let t1 = c1 * s2;
-            let t2 = s1 * c2;
-            let t3 = s1 * s2;
-            let t4 = c3 * t0 - s3 * t1;
-            let t5 = s3 * t0 + c3 * t1;
-            let t6 = c3 * t2 - s3 * t3;
-            let t7 = s3 * t2 + c3 * t3;
-            let t8 = s2 * c3 + c2 * s3;
-            let t9 = s2 * s3 - c2 * c3;
-            let t10 = c4 * t4 - s4 * t5;
-            let t11 = s4 * t4 + c4 * t5;
-            let t12 = c4 * t6 - s4 * t7;
-            let t13 = s4 * t6 + c4 * t7;
-            let t14 = c4 * t8 - s4 * t9;
-            let t15 = s4 * t8 + c4 * t9;
-            let t16 = c5 * t10 + s1 * s5;
-            let t17 = s5 * t10 - s1 * c5;
-            let t18 = c5 * t12 - c1 * s5;
-            let t19 = s5 * t12 + c1 * c5;
-            let t20 = c5 * t14;
-            let t21 = s5 * t14;
-            let t22 = t0 * 0.4;
-            let t23 = t2 * 0.4;
-            let t24 = 0.1 - s2 * 0.4;
-            let t25 = t22 + t4 * 0.4;
-            let t26 = t23 + t6 * 0.4;
-            let t27 = t24 - t8 * 0.4;
-            let t28 = t25 - s1 * 0.1;
-            let t29 = t26 + c1 * 0.1;
-            let t30 = t28 - t11 * 0.08;
-            let t31 = t29 - t13 * 0.08;
-            let t32 = t27 + t15 * 0.08;
-            let t33 = t30 + t17 * 0.1
+            let (
+                s1,
+                c1,
+                s2,
+                c2,
+                s3,
+                c3,
+                s4,
+                c4,
+                s5,
+                c5,
+                s6,
+                c6,
+                t0,
+                t1,
+                t2,
+                t3,
+                t4,
+                t5,
+                t6,
+                t7,
+                t8,
+                t9,
+                t10,
+                t11,
+                t12,
+                t13,
+                t14,
+                t15,
+                t16,
+                t17,
+                t18,
+                t19,
+                t20,
+                t21,
+                t22,
+                t23,
+                t24,
+                t25,
+                t26,
+                t27,
+                t28,
+                t29,
+                t30,
+                t31,
+                t32,
+                t33,
+                t34,
+                t35,
+                t36,
+                t37,
+                t38,
+                t39,
+                t40,
+                t41,
+                t42,
+                t43,
+            );
+            (s1, c1) = sg::Real::sin_cos_of(th1);
+            (s2, c2) = sg::Real::sin_cos_of(th2);
+            (s3, c3) = sg::Real::sin_cos_of(th3);
+            (s4, c4) = sg::Real::sin_cos_of(th4);
+            (s5, c5) = sg::Real::sin_cos_of(th5);
+            (s6, c6) = sg::Real::sin_cos_of(th6);
+            t0 = c1 * c2;
+            t1 = c1 * s2;
+            t2 = s1 * c2;
+            t3 = s1 * s2;
+            t4 = c3 * t0 - s3 * t1;
+            t5 = s3 * t0 + c3 * t1;
+            t6 = c3 * t2 - s3 * t3;
+            t7 = s3 * t2 + c3 * t3;
+            t8 = s2 * c3 + c2 * s3;
+            t9 = s2 * s3 - c2 * c3;
+            t10 = c4 * t4 - s4 * t5;
+            t11 = s4 * t4 + c4 * t5;
+            t12 = c4 * t6 - s4 * t7;
+            t13 = s4 * t6 + c4 * t7;
+            t14 = c4 * t8 - s4 * t9;
+            t15 = s4 * t8 + c4 * t9;
+            t16 = c5 * t10 + s1 * s5;
+            t17 = s5 * t10 - s1 * c5;
+            t18 = c5 * t12 - c1 * s5;
+            t19 = s5 * t12 + c1 * c5;
+            t20 = c5 * t14;
+            t21 = s5 * t14;
+            t22 = t0 * 0.4;
+            t23 = t2 * 0.4;
+            t24 = 0.1 - s2 * 0.4;
+            t25 = t22 + t4 * 0.4;
+            t26 = t23 + t6 * 0.4;
+            t27 = t24 - t8 * 0.4;
+            t28 = t25 - s1 * 0.1;
+            t29 = t26 + c1 * 0.1;
+            t30 = t28 - t11 * 0.08;
+            t31 = t29 - t13 * 0.08;
+            t32 = t27 + t15 * 0.08;
+            t33 = t30 + t17 * 0.1
                 + ((c6 * t16 - s6 * t11) * point.x + t17 * point.y
                     + (s6 * t16 + c6 * t11) * point.z);
-            let t34 = t31 + t19 * 0.1
+            t34 = t31 + t19 * 0.1
                 + ((c6 * t18 - s6 * t13) * point.x + t19 * point.y
                     + (s6 * t18 + c6 * t13) * point.z);
-            let t35 = t32 - t21 * 0.1
+            t35 = t32 - t21 * 0.1
                 - ((c6 * t20 - s6 * t15) * point.x + t21 * point.y
                     + (s6 * t20 + c6 * t15) * point.z);
-            let t36 = t35 - 0.1;
-            let t37 = t24 - t35;
-            let t38 = t27 - t35;
-            let t39 = t28 - t33;
-            let t40 = t29 - t34;
-            let t41 = t30 - t33;
-            let t42 = t31 - t34;
-            let t43 = t32 - t35;
+            t36 = t35 - 0.1;
+            t37 = t24 - t35;
+            t38 = t27 - t35;
+            t39 = t28 - t33;
+            t40 = t29 - t34;
+            t41 = t30 - t33;
+            t42 = t31 - t34;
+            t43 = t32 - t35;
             sg::SMatrix::from_array_storage(
                 sg::ArrayStorage([
                     [-t34, t33, 0.0, 0.0, 0.0, 1.0],
@@ -648,72 +943,146 @@ const _: () = {
         #[inline]
         fn kinematics(&self, theta: &[f64; 6]) -> sg::PoseAndJacobians<f64, 6> {
             let [th1, th2, th3, th4, th5, th6] = *theta;
-            let (s1, c1) = sg::Real::sin_cos_of(th1);
-            let (s2, c2) = sg::Real::sin_cos_of(th2);
-            let (s3, c3) = sg::Real::sin_cos_of(th3);
-            let (s4, c4) = sg::Real::sin_cos_of(th4);
-            let (s5, c5) = sg::Real::sin_cos_of(th5);
-            let (s6, c6) = sg::Real::sin_cos_of(th6);
-            let t0 = c1 * c2;
-            let t1 = c1 * s2;
-            let t2 = s1 * c2;
-            let t3 = s1 * s2;
-            let t4 = c3 * t0 - s3 * t1;
-            let t5 = s3 * t0 + c3 * t1;
-            let t6 = c3 * t2 - s3 * t3;
-            let t7 = s3 * t2 + c3 * t3;
-            let t8 = s2 * c3 + c2 * s3;
-            let t9 = s2 * s3 - c2 * c3;
-            let t10 = s4 * t4 + c4 * t5;
-            let t11 = s4 * t6 + c4 * t7;
-            let t12 = s4 * t8 + c4 * t9;
-            let t13 = s1 * c5;
-            let t14 = s5 * (c4 * t4 - s4 * t5) - t13;
-            let t15 = c1 * c5;
-            let t16 = s5 * (c4 * t6 - s4 * t7) + t15;
-            let t17 = s5 * (c4 * t8 - s4 * t9);
-            let t18 = t0 * 0.4;
-            let t19 = t2 * 0.4;
-            let t20 = 0.1 - s2 * 0.4;
-            let t21 = t18 + t4 * 0.4;
-            let t22 = t19 + t6 * 0.4;
-            let t23 = t20 - t8 * 0.4;
-            let t24 = s1 * 0.1;
-            let t25 = c1 * 0.1;
-            let t26 = t21 - t24;
-            let t27 = t22 + t25;
-            let t28 = t26 - t10 * 0.08;
-            let t29 = t27 - t11 * 0.08;
-            let t30 = t23 + t12 * 0.08;
-            let t31 = c5 * c6;
-            let t32 = c5 * s6;
-            let t33 = s5 * c6;
-            let t34 = s5 * s6;
-            let t35 = s5 * 0.1;
-            let t36 = 0.1 + c5 * 0.1;
-            let t37 = c4 * t31 - s4 * s6;
-            let t38 = c4 * s5;
-            let t39 = c4 * t32 + s4 * c6;
-            let t40 = s4 * t31 + c4 * s6;
-            let t41 = s4 * s5;
-            let t42 = s4 * t32 - c4 * c6;
-            let t43 = s4 * t35 + c4 * 0.08;
-            let t44 = 0.4 + (c4 * t35 - s4 * 0.08);
-            let t45 = c3 * t37 - s3 * t40;
-            let t46 = c3 * t38 - s3 * t41;
-            let t47 = c3 * t39 - s3 * t42;
-            let t48 = s3 * t37 + c3 * t40;
-            let t49 = s3 * t38 + c3 * t41;
-            let t50 = s3 * t39 + c3 * t42;
-            let t51 = s3 * t44 + c3 * t43;
-            let t52 = 0.4 + (c3 * t44 - s3 * t43);
-            let t53 = c2 * t45 - s2 * t48;
-            let t54 = c2 * t46 - s2 * t49;
-            let t55 = c2 * t47 - s2 * t50;
-            let t56 = s2 * t45 + c2 * t48;
-            let t57 = s2 * t46 + c2 * t49;
-            let t58 = s2 * t47 + c2 * t50;
-            let t59 = c2 * t52 - s2 * t51;
+            let (
+                s1,
+                c1,
+                s2,
+                c2,
+                s3,
+                c3,
+                s4,
+                c4,
+                s5,
+                c5,
+                s6,
+                c6,
+                t0,
+                t1,
+                t2,
+                t3,
+                t4,
+                t5,
+                t6,
+                t7,
+                t8,
+                t9,
+                t10,
+                t11,
+                t12,
+                t13,
+                t14,
+                t15,
+                t16,
+                t17,
+                t18,
+                t19,
+                t20,
+                t21,
+                t22,
+                t23,
+                t24,
+                t25,
+                t26,
+                t27,
+                t28,
+                t29,
+                t30,
+                t31,
+                t32,
+                t33,
+                t34,
+                t35,
+                t36,
+                t37,
+                t38,
+                t39,
+                t40,
+                t41,
+                t42,
+                t43,
+                t44,
+                t45,
+                t46,
+                t47,
+                t48,
+                t49,
+                t50,
+                t51,
+                t52,
+                t53,
+                t54,
+                t55,
+                t56,
+                t57,
+                t58,
+                t59,
+            );
+            (s1, c1) = sg::Real::sin_cos_of(th1);
+            (s2, c2) = sg::Real::sin_cos_of(th2);
+            (s3, c3) = sg::Real::sin_cos_of(th3);
+            (s4, c4) = sg::Real::sin_cos_of(th4);
+            (s5, c5) = sg::Real::sin_cos_of(th5);
+            (s6, c6) = sg::Real::sin_cos_of(th6);
+            t0 = c1 * c2;
+            t1 = c1 * s2;
+            t2 = s1 * c2;
+            t3 = s1 * s2;
+            t4 = c3 * t0 - s3 * t1;
+            t5 = s3 * t0 + c3 * t1;
+            t6 = c3 * t2 - s3 * t3;
+            t7 = s3 * t2 + c3 * t3;
+            t8 = s2 * c3 + c2 * s3;
+            t9 = s2 * s3 - c2 * c3;
+            t10 = s4 * t4 + c4 * t5;
+            t11 = s4 * t6 + c4 * t7;
+            t12 = s4 * t8 + c4 * t9;
+            t13 = s1 * c5;
+            t14 = s5 * (c4 * t4 - s4 * t5) - t13;
+            t15 = c1 * c5;
+            t16 = s5 * (c4 * t6 - s4 * t7) + t15;
+            t17 = s5 * (c4 * t8 - s4 * t9);
+            t18 = t0 * 0.4;
+            t19 = t2 * 0.4;
+            t20 = 0.1 - s2 * 0.4;
+            t21 = t18 + t4 * 0.4;
+            t22 = t19 + t6 * 0.4;
+            t23 = t20 - t8 * 0.4;
+            t24 = s1 * 0.1;
+            t25 = c1 * 0.1;
+            t26 = t21 - t24;
+            t27 = t22 + t25;
+            t28 = t26 - t10 * 0.08;
+            t29 = t27 - t11 * 0.08;
+            t30 = t23 + t12 * 0.08;
+            t31 = c5 * c6;
+            t32 = c5 * s6;
+            t33 = s5 * c6;
+            t34 = s5 * s6;
+            t35 = s5 * 0.1;
+            t36 = 0.1 + c5 * 0.1;
+            t37 = c4 * t31 - s4 * s6;
+            t38 = c4 * s5;
+            t39 = c4 * t32 + s4 * c6;
+            t40 = s4 * t31 + c4 * s6;
+            t41 = s4 * s5;
+            t42 = s4 * t32 - c4 * c6;
+            t43 = s4 * t35 + c4 * 0.08;
+            t44 = 0.4 + (c4 * t35 - s4 * 0.08);
+            t45 = c3 * t37 - s3 * t40;
+            t46 = c3 * t38 - s3 * t41;
+            t47 = c3 * t39 - s3 * t42;
+            t48 = s3 * t37 + c3 * t40;
+            t49 = s3 * t38 + c3 * t41;
+            t50 = s3 * t39 + c3 * t42;
+            t51 = s3 * t44 + c3 * t43;
+            t52 = 0.4 + (c3 * t44 - s3 * t43);
+            t53 = c2 * t45 - s2 * t48;
+            t54 = c2 * t46 - s2 * t49;
+            t55 = c2 * t47 - s2 * t50;
+            t56 = s2 * t45 + c2 * t48;
+            t57 = s2 * t46 + c2 * t49;
+            t58 = s2 * t47 + c2 * t50;
+            t59 = c2 * t52 - s2 * t51;
             sg::PoseAndJacobians {
                 pose: sg::Se3::from_parts(
                     sg::Matrix3::new(
@@ -805,74 +1174,149 @@ const _: () = {
             theta_dot: &[f64; 6],
         ) -> sg::SMatrix<f64, 6, 6> {
             let [th1, th2, th3, th4, th5, _] = *theta;
-            let (s1, c1) = sg::Real::sin_cos_of(th1);
-            let (s2, c2) = sg::Real::sin_cos_of(th2);
-            let (s3, c3) = sg::Real::sin_cos_of(th3);
-            let (s4, c4) = sg::Real::sin_cos_of(th4);
-            let (s5, c5) = sg::Real::sin_cos_of(th5);
-            let t0 = c1 * c2;
-            let t1 = c1 * s2;
-            let t2 = s1 * c2;
-            let t3 = s1 * s2;
-            let t4 = c3 * t0 - s3 * t1;
-            let t5 = s3 * t0 + c3 * t1;
-            let t6 = c3 * t2 - s3 * t3;
-            let t7 = s3 * t2 + c3 * t3;
-            let t8 = s2 * c3 + c2 * s3;
-            let t9 = s2 * s3 - c2 * c3;
-            let t10 = s4 * t4 + c4 * t5;
-            let t11 = s4 * t6 + c4 * t7;
-            let t12 = s4 * t8 + c4 * t9;
-            let t13 = s5 * (c4 * t4 - s4 * t5) - s1 * c5;
-            let t14 = s5 * (c4 * t6 - s4 * t7) + c1 * c5;
-            let t15 = s5 * (c4 * t8 - s4 * t9);
-            let t16 = t0 * 0.4;
-            let t17 = t2 * 0.4;
-            let t18 = 0.1 - s2 * 0.4;
-            let t19 = t16 + t4 * 0.4;
-            let t20 = t17 + t6 * 0.4;
-            let t21 = t18 - t8 * 0.4;
-            let t22 = s1 * 0.1;
-            let t23 = c1 * 0.1;
-            let t24 = t19 - t22;
-            let t25 = t20 + t23;
-            let t26 = t24 - t10 * 0.08;
-            let t27 = t25 - t11 * 0.08;
-            let t28 = t21 + t12 * 0.08;
-            let t29 = c1 * t18;
-            let t30 = s1 * t18;
-            let t31 = c1 * t16 + s1 * t17;
-            let t32 = c1 * t21;
-            let t33 = s1 * t21;
-            let t34 = c1 * t19 + s1 * t20;
-            let t35 = t12 * t25 + t11 * t21;
-            let t36 = t10 * t21 + t12 * t24;
-            let t37 = t11 * t24 - t10 * t25;
-            let t38 = t15 * t27 + t14 * t28;
-            let t39 = t13 * t28 + t15 * t26;
-            let t40 = t14 * t26 - t13 * t27;
-            let t41 = c1 * theta_dot[0];
-            let t42 = s1 * theta_dot[0];
-            let t43 = t23 * theta_dot[1];
-            let t44 = t22 * theta_dot[1];
-            let t45 = s1 * theta_dot[1];
-            let t46 = c1 * theta_dot[1];
-            let t47 = t31 * theta_dot[2];
-            let t48 = t43 + t29 * theta_dot[2];
-            let t49 = t44 + t30 * theta_dot[2];
-            let t50 = t45 + s1 * theta_dot[2];
-            let t51 = t46 + c1 * theta_dot[2];
-            let t52 = t48 + t32 * theta_dot[3];
-            let t53 = t49 + t33 * theta_dot[3];
-            let t54 = t47 + t34 * theta_dot[3];
-            let t55 = t50 + s1 * theta_dot[3];
-            let t56 = t51 + c1 * theta_dot[3];
-            let t57 = t52 - t35 * theta_dot[4];
-            let t58 = t53 + t36 * theta_dot[4];
-            let t59 = t54 - t37 * theta_dot[4];
-            let t60 = t55 + t10 * theta_dot[4];
-            let t61 = t56 - t11 * theta_dot[4];
-            let t62 = theta_dot[0] + t12 * theta_dot[4];
+            let (
+                s1,
+                c1,
+                s2,
+                c2,
+                s3,
+                c3,
+                s4,
+                c4,
+                s5,
+                c5,
+                t0,
+                t1,
+                t2,
+                t3,
+                t4,
+                t5,
+                t6,
+                t7,
+                t8,
+                t9,
+                t10,
+                t11,
+                t12,
+                t13,
+                t14,
+                t15,
+                t16,
+                t17,
+                t18,
+                t19,
+                t20,
+                t21,
+                t22,
+                t23,
+                t24,
+                t25,
+                t26,
+                t27,
+                t28,
+                t29,
+                t30,
+                t31,
+                t32,
+                t33,
+                t34,
+                t35,
+                t36,
+                t37,
+                t38,
+                t39,
+                t40,
+                t41,
+                t42,
+                t43,
+                t44,
+                t45,
+                t46,
+                t47,
+                t48,
+                t49,
+                t50,
+                t51,
+                t52,
+                t53,
+                t54,
+                t55,
+                t56,
+                t57,
+                t58,
+                t59,
+                t60,
+                t61,
+                t62,
+            );
+            (s1, c1) = sg::Real::sin_cos_of(th1);
+            (s2, c2) = sg::Real::sin_cos_of(th2);
+            (s3, c3) = sg::Real::sin_cos_of(th3);
+            (s4, c4) = sg::Real::sin_cos_of(th4);
+            (s5, c5) = sg::Real::sin_cos_of(th5);
+            t0 = c1 * c2;
+            t1 = c1 * s2;
+            t2 = s1 * c2;
+            t3 = s1 * s2;
+            t4 = c3 * t0 - s3 * t1;
+            t5 = s3 * t0 + c3 * t1;
+            t6 = c3 * t2 - s3 * t3;
+            t7 = s3 * t2 + c3 * t3;
+            t8 = s2 * c3 + c2 * s3;
+            t9 = s2 * s3 - c2 * c3;
+            t10 = s4 * t4 + c4 * t5;
+            t11 = s4 * t6 + c4 * t7;
+            t12 = s4 * t8 + c4 * t9;
+            t13 = s5 * (c4 * t4 - s4 * t5) - s1 * c5;
+            t14 = s5 * (c4 * t6 - s4 * t7) + c1 * c5;
+            t15 = s5 * (c4 * t8 - s4 * t9);
+            t16 = t0 * 0.4;
+            t17 = t2 * 0.4;
+            t18 = 0.1 - s2 * 0.4;
+            t19 = t16 + t4 * 0.4;
+            t20 = t17 + t6 * 0.4;
+            t21 = t18 - t8 * 0.4;
+            t22 = s1 * 0.1;
+            t23 = c1 * 0.1;
+            t24 = t19 - t22;
+            t25 = t20 + t23;
+            t26 = t24 - t10 * 0.08;
+            t27 = t25 - t11 * 0.08;
+            t28 = t21 + t12 * 0.08;
+            t29 = c1 * t18;
+            t30 = s1 * t18;
+            t31 = c1 * t16 + s1 * t17;
+            t32 = c1 * t21;
+            t33 = s1 * t21;
+            t34 = c1 * t19 + s1 * t20;
+            t35 = t12 * t25 + t11 * t21;
+            t36 = t10 * t21 + t12 * t24;
+            t37 = t11 * t24 - t10 * t25;
+            t38 = t15 * t27 + t14 * t28;
+            t39 = t13 * t28 + t15 * t26;
+            t40 = t14 * t26 - t13 * t27;
+            t41 = c1 * theta_dot[0];
+            t42 = s1 * theta_dot[0];
+            t43 = t23 * theta_dot[1];
+            t44 = t22 * theta_dot[1];
+            t45 = s1 * theta_dot[1];
+            t46 = c1 * theta_dot[1];
+            t47 = t31 * theta_dot[2];
+            t48 = t43 + t29 * theta_dot[2];
+            t49 = t44 + t30 * theta_dot[2];
+            t50 = t45 + s1 * theta_dot[2];
+            t51 = t46 + c1 * theta_dot[2];
+            t52 = t48 + t32 * theta_dot[3];
+            t53 = t49 + t33 * theta_dot[3];
+            t54 = t47 + t34 * theta_dot[3];
+            t55 = t50 + s1 * theta_dot[3];
+            t56 = t51 + c1 * theta_dot[3];
+            t57 = t52 - t35 * theta_dot[4];
+            t58 = t53 + t36 * theta_dot[4];
+            t59 = t54 - t37 * theta_dot[4];
+            t60 = t55 + t10 * theta_dot[4];
+            t61 = t56 - t11 * theta_dot[4];
+            t62 = theta_dot[0] + t12 * theta_dot[4];
             sg::SMatrix::from_array_storage(
                 sg::ArrayStorage([
                     [0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
@@ -920,74 +1364,149 @@ const _: () = {
             theta_dot: &[f64; 6],
         ) -> (sg::SMatrix<f64, 6, 6>, sg::SMatrix<f64, 6, 6>) {
             let [th1, th2, th3, th4, th5, _] = *theta;
-            let (s1, c1) = sg::Real::sin_cos_of(th1);
-            let (s2, c2) = sg::Real::sin_cos_of(th2);
-            let (s3, c3) = sg::Real::sin_cos_of(th3);
-            let (s4, c4) = sg::Real::sin_cos_of(th4);
-            let (s5, c5) = sg::Real::sin_cos_of(th5);
-            let t0 = c1 * c2;
-            let t1 = c1 * s2;
-            let t2 = s1 * c2;
-            let t3 = s1 * s2;
-            let t4 = c3 * t0 - s3 * t1;
-            let t5 = s3 * t0 + c3 * t1;
-            let t6 = c3 * t2 - s3 * t3;
-            let t7 = s3 * t2 + c3 * t3;
-            let t8 = s2 * c3 + c2 * s3;
-            let t9 = s2 * s3 - c2 * c3;
-            let t10 = s4 * t4 + c4 * t5;
-            let t11 = s4 * t6 + c4 * t7;
-            let t12 = s4 * t8 + c4 * t9;
-            let t13 = s5 * (c4 * t4 - s4 * t5) - s1 * c5;
-            let t14 = s5 * (c4 * t6 - s4 * t7) + c1 * c5;
-            let t15 = s5 * (c4 * t8 - s4 * t9);
-            let t16 = t0 * 0.4;
-            let t17 = t2 * 0.4;
-            let t18 = 0.1 - s2 * 0.4;
-            let t19 = t16 + t4 * 0.4;
-            let t20 = t17 + t6 * 0.4;
-            let t21 = t18 - t8 * 0.4;
-            let t22 = s1 * 0.1;
-            let t23 = c1 * 0.1;
-            let t24 = t19 - t22;
-            let t25 = t20 + t23;
-            let t26 = t24 - t10 * 0.08;
-            let t27 = t25 - t11 * 0.08;
-            let t28 = t21 + t12 * 0.08;
-            let t29 = c1 * t18;
-            let t30 = s1 * t18;
-            let t31 = c1 * t16 + s1 * t17;
-            let t32 = c1 * t21;
-            let t33 = s1 * t21;
-            let t34 = c1 * t19 + s1 * t20;
-            let t35 = t12 * t25 + t11 * t21;
-            let t36 = t10 * t21 + t12 * t24;
-            let t37 = t11 * t24 - t10 * t25;
-            let t38 = t15 * t27 + t14 * t28;
-            let t39 = t13 * t28 + t15 * t26;
-            let t40 = t14 * t26 - t13 * t27;
-            let t41 = c1 * theta_dot[0];
-            let t42 = s1 * theta_dot[0];
-            let t43 = t23 * theta_dot[1];
-            let t44 = t22 * theta_dot[1];
-            let t45 = s1 * theta_dot[1];
-            let t46 = c1 * theta_dot[1];
-            let t47 = t31 * theta_dot[2];
-            let t48 = t43 + t29 * theta_dot[2];
-            let t49 = t44 + t30 * theta_dot[2];
-            let t50 = t45 + s1 * theta_dot[2];
-            let t51 = t46 + c1 * theta_dot[2];
-            let t52 = t48 + t32 * theta_dot[3];
-            let t53 = t49 + t33 * theta_dot[3];
-            let t54 = t47 + t34 * theta_dot[3];
-            let t55 = t50 + s1 * theta_dot[3];
-            let t56 = t51 + c1 * theta_dot[3];
-            let t57 = t52 - t35 * theta_dot[4];
-            let t58 = t53 + t36 * theta_dot[4];
-            let t59 = t54 - t37 * theta_dot[4];
-            let t60 = t55 + t10 * theta_dot[4];
-            let t61 = t56 - t11 * theta_dot[4];
-            let t62 = theta_dot[0] + t12 * theta_dot[4];
+            let (
+                s1,
+                c1,
+                s2,
+                c2,
+                s3,
+                c3,
+                s4,
+                c4,
+                s5,
+                c5,
+                t0,
+                t1,
+                t2,
+                t3,
+                t4,
+                t5,
+                t6,
+                t7,
+                t8,
+                t9,
+                t10,
+                t11,
+                t12,
+                t13,
+                t14,
+                t15,
+                t16,
+                t17,
+                t18,
+                t19,
+                t20,
+                t21,
+                t22,
+                t23,
+                t24,
+                t25,
+                t26,
+                t27,
+                t28,
+                t29,
+                t30,
+                t31,
+                t32,
+                t33,
+                t34,
+                t35,
+                t36,
+                t37,
+                t38,
+                t39,
+                t40,
+                t41,
+                t42,
+                t43,
+                t44,
+                t45,
+                t46,
+                t47,
+                t48,
+                t49,
+                t50,
+                t51,
+                t52,
+                t53,
+                t54,
+                t55,
+                t56,
+                t57,
+                t58,
+                t59,
+                t60,
+                t61,
+                t62,
+            );
+            (s1, c1) = sg::Real::sin_cos_of(th1);
+            (s2, c2) = sg::Real::sin_cos_of(th2);
+            (s3, c3) = sg::Real::sin_cos_of(th3);
+            (s4, c4) = sg::Real::sin_cos_of(th4);
+            (s5, c5) = sg::Real::sin_cos_of(th5);
+            t0 = c1 * c2;
+            t1 = c1 * s2;
+            t2 = s1 * c2;
+            t3 = s1 * s2;
+            t4 = c3 * t0 - s3 * t1;
+            t5 = s3 * t0 + c3 * t1;
+            t6 = c3 * t2 - s3 * t3;
+            t7 = s3 * t2 + c3 * t3;
+            t8 = s2 * c3 + c2 * s3;
+            t9 = s2 * s3 - c2 * c3;
+            t10 = s4 * t4 + c4 * t5;
+            t11 = s4 * t6 + c4 * t7;
+            t12 = s4 * t8 + c4 * t9;
+            t13 = s5 * (c4 * t4 - s4 * t5) - s1 * c5;
+            t14 = s5 * (c4 * t6 - s4 * t7) + c1 * c5;
+            t15 = s5 * (c4 * t8 - s4 * t9);
+            t16 = t0 * 0.4;
+            t17 = t2 * 0.4;
+            t18 = 0.1 - s2 * 0.4;
+            t19 = t16 + t4 * 0.4;
+            t20 = t17 + t6 * 0.4;
+            t21 = t18 - t8 * 0.4;
+            t22 = s1 * 0.1;
+            t23 = c1 * 0.1;
+            t24 = t19 - t22;
+            t25 = t20 + t23;
+            t26 = t24 - t10 * 0.08;
+            t27 = t25 - t11 * 0.08;
+            t28 = t21 + t12 * 0.08;
+            t29 = c1 * t18;
+            t30 = s1 * t18;
+            t31 = c1 * t16 + s1 * t17;
+            t32 = c1 * t21;
+            t33 = s1 * t21;
+            t34 = c1 * t19 + s1 * t20;
+            t35 = t12 * t25 + t11 * t21;
+            t36 = t10 * t21 + t12 * t24;
+            t37 = t11 * t24 - t10 * t25;
+            t38 = t15 * t27 + t14 * t28;
+            t39 = t13 * t28 + t15 * t26;
+            t40 = t14 * t26 - t13 * t27;
+            t41 = c1 * theta_dot[0];
+            t42 = s1 * theta_dot[0];
+            t43 = t23 * theta_dot[1];
+            t44 = t22 * theta_dot[1];
+            t45 = s1 * theta_dot[1];
+            t46 = c1 * theta_dot[1];
+            t47 = t31 * theta_dot[2];
+            t48 = t43 + t29 * theta_dot[2];
+            t49 = t44 + t30 * theta_dot[2];
+            t50 = t45 + s1 * theta_dot[2];
+            t51 = t46 + c1 * theta_dot[2];
+            t52 = t48 + t32 * theta_dot[3];
+            t53 = t49 + t33 * theta_dot[3];
+            t54 = t47 + t34 * theta_dot[3];
+            t55 = t50 + s1 * theta_dot[3];
+            t56 = t51 + c1 * theta_dot[3];
+            t57 = t52 - t35 * theta_dot[4];
+            t58 = t53 + t36 * theta_dot[4];
+            t59 = t54 - t37 * theta_dot[4];
+            t60 = t55 + t10 * theta_dot[4];
+            t61 = t56 - t11 * theta_dot[4];
+            t62 = theta_dot[0] + t12 * theta_dot[4];
             (
                 sg::SMatrix::from_array_storage(
                     sg::ArrayStorage([
@@ -1054,73 +1573,147 @@ const _: () = {
             theta_dot: &[f64; 6],
         ) -> sg::SMatrix<f64, 6, 6> {
             let [_, th2, th3, th4, th5, th6] = *theta;
-            let (s2, c2) = sg::Real::sin_cos_of(th2);
-            let (s3, c3) = sg::Real::sin_cos_of(th3);
-            let (s4, c4) = sg::Real::sin_cos_of(th4);
-            let (s5, c5) = sg::Real::sin_cos_of(th5);
-            let (s6, c6) = sg::Real::sin_cos_of(th6);
-            let t0 = c6 * 0.1;
-            let t1 = s6 * 0.1;
-            let t2 = c5 * c6;
-            let t3 = c5 * s6;
-            let t4 = s5 * c6;
-            let t5 = s5 * s6;
-            let t6 = s5 * 0.1;
-            let t7 = 0.1 + c5 * 0.1;
-            let t8 = 0.08 * t2 - s6 * t6;
-            let t9 = s5 * 0.08;
-            let t10 = 0.08 * t3 + c6 * t6;
-            let t11 = c4 * t2 - s4 * s6;
-            let t12 = c4 * s5;
-            let t13 = c4 * t3 + s4 * c6;
-            let t14 = s4 * t2 + c4 * s6;
-            let t15 = s4 * s5;
-            let t16 = s4 * t3 - c4 * c6;
-            let t17 = s4 * t6 + c4 * 0.08;
-            let t18 = 0.4 + (c4 * t6 - s4 * 0.08);
-            let t19 = t11 * t17 - t14 * t18;
-            let t20 = t12 * t17 - t15 * t18;
-            let t21 = t13 * t17 - t16 * t18;
-            let t22 = c3 * t11 - s3 * t14;
-            let t23 = c3 * t12 - s3 * t15;
-            let t24 = c3 * t13 - s3 * t16;
-            let t25 = s3 * t11 + c3 * t14;
-            let t26 = s3 * t12 + c3 * t15;
-            let t27 = s3 * t13 + c3 * t16;
-            let t28 = s3 * t18 + c3 * t17;
-            let t29 = 0.4 + (c3 * t18 - s3 * t17);
-            let t30 = t22 * t28 - t25 * t29;
-            let t31 = t23 * t28 - t26 * t29;
-            let t32 = t24 * t28 - t27 * t29;
-            let t33 = s2 * t22 + c2 * t25;
-            let t34 = s2 * t23 + c2 * t26;
-            let t35 = s2 * t24 + c2 * t27;
-            let t36 = c2 * t29 - s2 * t28;
-            let t37 = t7 * (c2 * t22 - s2 * t25) + t4 * t36;
-            let t38 = t7 * (c2 * t23 - s2 * t26) - c5 * t36;
-            let t39 = t7 * (c2 * t24 - s2 * t27) + t5 * t36;
-            let t40 = t0 * theta_dot[4];
-            let t41 = t1 * theta_dot[4];
-            let t42 = s6 * theta_dot[4];
-            let t43 = c6 * theta_dot[4];
-            let t44 = t9 * theta_dot[3];
-            let t45 = t40 - t8 * theta_dot[3];
-            let t46 = t41 - t10 * theta_dot[3];
-            let t47 = t42 - t4 * theta_dot[3];
-            let t48 = theta_dot[5] + c5 * theta_dot[3];
-            let t49 = t43 + t5 * theta_dot[3];
-            let t50 = t45 - t19 * theta_dot[2];
-            let t51 = t44 + t20 * theta_dot[2];
-            let t52 = t46 - t21 * theta_dot[2];
-            let t53 = t47 - t4 * theta_dot[2];
-            let t54 = t48 + c5 * theta_dot[2];
-            let t55 = t49 + t5 * theta_dot[2];
-            let t56 = t50 - t30 * theta_dot[1];
-            let t57 = t51 + t31 * theta_dot[1];
-            let t58 = t52 - t32 * theta_dot[1];
-            let t59 = t53 - t4 * theta_dot[1];
-            let t60 = t54 + c5 * theta_dot[1];
-            let t61 = t55 + t5 * theta_dot[1];
+            let (
+                s2,
+                c2,
+                s3,
+                c3,
+                s4,
+                c4,
+                s5,
+                c5,
+                s6,
+                c6,
+                t0,
+                t1,
+                t2,
+                t3,
+                t4,
+                t5,
+                t6,
+                t7,
+                t8,
+                t9,
+                t10,
+                t11,
+                t12,
+                t13,
+                t14,
+                t15,
+                t16,
+                t17,
+                t18,
+                t19,
+                t20,
+                t21,
+                t22,
+                t23,
+                t24,
+                t25,
+                t26,
+                t27,
+                t28,
+                t29,
+                t30,
+                t31,
+                t32,
+                t33,
+                t34,
+                t35,
+                t36,
+                t37,
+                t38,
+                t39,
+                t40,
+                t41,
+                t42,
+                t43,
+                t44,
+                t45,
+                t46,
+                t47,
+                t48,
+                t49,
+                t50,
+                t51,
+                t52,
+                t53,
+                t54,
+                t55,
+                t56,
+                t57,
+                t58,
+                t59,
+                t60,
+                t61,
+            );
+            (s2, c2) = sg::Real::sin_cos_of(th2);
+            (s3, c3) = sg::Real::sin_cos_of(th3);
+            (s4, c4) = sg::Real::sin_cos_of(th4);
+            (s5, c5) = sg::Real::sin_cos_of(th5);
+            (s6, c6) = sg::Real::sin_cos_of(th6);
+            t0 = c6 * 0.1;
+            t1 = s6 * 0.1;
+            t2 = c5 * c6;
+            t3 = c5 * s6;
+            t4 = s5 * c6;
+            t5 = s5 * s6;
+            t6 = s5 * 0.1;
+            t7 = 0.1 + c5 * 0.1;
+            t8 = 0.08 * t2 - s6 * t6;
+            t9 = s5 * 0.08;
+            t10 = 0.08 * t3 + c6 * t6;
+            t11 = c4 * t2 - s4 * s6;
+            t12 = c4 * s5;
+            t13 = c4 * t3 + s4 * c6;
+            t14 = s4 * t2 + c4 * s6;
+            t15 = s4 * s5;
+            t16 = s4 * t3 - c4 * c6;
+            t17 = s4 * t6 + c4 * 0.08;
+            t18 = 0.4 + (c4 * t6 - s4 * 0.08);
+            t19 = t11 * t17 - t14 * t18;
+            t20 = t12 * t17 - t15 * t18;
+            t21 = t13 * t17 - t16 * t18;
+            t22 = c3 * t11 - s3 * t14;
+            t23 = c3 * t12 - s3 * t15;
+            t24 = c3 * t13 - s3 * t16;
+            t25 = s3 * t11 + c3 * t14;
+            t26 = s3 * t12 + c3 * t15;
+            t27 = s3 * t13 + c3 * t16;
+            t28 = s3 * t18 + c3 * t17;
+            t29 = 0.4 + (c3 * t18 - s3 * t17);
+            t30 = t22 * t28 - t25 * t29;
+            t31 = t23 * t28 - t26 * t29;
+            t32 = t24 * t28 - t27 * t29;
+            t33 = s2 * t22 + c2 * t25;
+            t34 = s2 * t23 + c2 * t26;
+            t35 = s2 * t24 + c2 * t27;
+            t36 = c2 * t29 - s2 * t28;
+            t37 = t7 * (c2 * t22 - s2 * t25) + t4 * t36;
+            t38 = t7 * (c2 * t23 - s2 * t26) - c5 * t36;
+            t39 = t7 * (c2 * t24 - s2 * t27) + t5 * t36;
+            t40 = t0 * theta_dot[4];
+            t41 = t1 * theta_dot[4];
+            t42 = s6 * theta_dot[4];
+            t43 = c6 * theta_dot[4];
+            t44 = t9 * theta_dot[3];
+            t45 = t40 - t8 * theta_dot[3];
+            t46 = t41 - t10 * theta_dot[3];
+            t47 = t42 - t4 * theta_dot[3];
+            t48 = theta_dot[5] + c5 * theta_dot[3];
+            t49 = t43 + t5 * theta_dot[3];
+            t50 = t45 - t19 * theta_dot[2];
+            t51 = t44 + t20 * theta_dot[2];
+            t52 = t46 - t21 * theta_dot[2];
+            t53 = t47 - t4 * theta_dot[2];
+            t54 = t48 + c5 * theta_dot[2];
+            t55 = t49 + t5 * theta_dot[2];
+            t56 = t50 - t30 * theta_dot[1];
+            t57 = t51 + t31 * theta_dot[1];
+            t58 = t52 - t32 * theta_dot[1];
+            t59 = t53 - t4 * theta_dot[1];
+            t60 = t54 + c5 * theta_dot[1];
+            t61 = t55 + t5 * theta_dot[1];
             sg::SMatrix::from_array_storage(
                 sg::ArrayStorage([
                     [
@@ -1176,103 +1769,202 @@ const _: () = {
             point: &sg::Vector3<f64>,
         ) -> sg::SMatrix<f64, 6, 6> {
             let [th1, th2, th3, th4, th5, th6] = *theta;
-            let (s1, c1) = sg::Real::sin_cos_of(th1);
-            let (s2, c2) = sg::Real::sin_cos_of(th2);
-            let (s3, c3) = sg::Real::sin_cos_of(th3);
-            let (s4, c4) = sg::Real::sin_cos_of(th4);
-            let (s5, c5) = sg::Real::sin_cos_of(th5);
-            let (s6, c6) = sg::Real::sin_cos_of(th6);
-            let t0 = c1 * c2;
-            let t1 = c1 * s2;
-            let t2 = s1 * c2;
-            let t3 = s1 * s2;
-            let t4 = c3 * t0 - s3 * t1;
-            let t5 = s3 * t0 + c3 * t1;
-            let t6 = c3 * t2 - s3 * t3;
-            let t7 = s3 * t2 + c3 * t3;
-            let t8 = s2 * c3 + c2 * s3;
-            let t9 = s2 * s3 - c2 * c3;
-            let t10 = c4 * t4 - s4 * t5;
-            let t11 = s4 * t4 + c4 * t5;
-            let t12 = c4 * t6 - s4 * t7;
-            let t13 = s4 * t6 + c4 * t7;
-            let t14 = c4 * t8 - s4 * t9;
-            let t15 = s4 * t8 + c4 * t9;
-            let t16 = c5 * t10 + s1 * s5;
-            let t17 = s5 * t10 - s1 * c5;
-            let t18 = c5 * t12 - c1 * s5;
-            let t19 = s5 * t12 + c1 * c5;
-            let t20 = c5 * t14;
-            let t21 = s5 * t14;
-            let t22 = t0 * 0.4;
-            let t23 = t2 * 0.4;
-            let t24 = 0.1 - s2 * 0.4;
-            let t25 = t22 + t4 * 0.4;
-            let t26 = t23 + t6 * 0.4;
-            let t27 = t24 - t8 * 0.4;
-            let t28 = t25 - s1 * 0.1;
-            let t29 = t26 + c1 * 0.1;
-            let t30 = t28 - t11 * 0.08;
-            let t31 = t29 - t13 * 0.08;
-            let t32 = t27 + t15 * 0.08;
-            let t33 = t30 + t17 * 0.1
+            let (
+                s1,
+                c1,
+                s2,
+                c2,
+                s3,
+                c3,
+                s4,
+                c4,
+                s5,
+                c5,
+                s6,
+                c6,
+                t0,
+                t1,
+                t2,
+                t3,
+                t4,
+                t5,
+                t6,
+                t7,
+                t8,
+                t9,
+                t10,
+                t11,
+                t12,
+                t13,
+                t14,
+                t15,
+                t16,
+                t17,
+                t18,
+                t19,
+                t20,
+                t21,
+                t22,
+                t23,
+                t24,
+                t25,
+                t26,
+                t27,
+                t28,
+                t29,
+                t30,
+                t31,
+                t32,
+                t33,
+                t34,
+                t35,
+                t36,
+                t37,
+                t38,
+                t39,
+                t40,
+                t41,
+                t42,
+                t43,
+                t44,
+                t45,
+                t46,
+                t47,
+                t48,
+                t49,
+                t50,
+                t51,
+                t52,
+                t53,
+                t54,
+                t55,
+                t56,
+                t57,
+                t58,
+                t59,
+                t60,
+                t61,
+                t62,
+                t63,
+                t64,
+                t65,
+                t66,
+                t67,
+                t68,
+                t69,
+                t70,
+                t71,
+                t72,
+                t73,
+                t74,
+                t75,
+                t76,
+                t77,
+                t78,
+                t79,
+                t80,
+                t81,
+                t82,
+                t83,
+                t84,
+            );
+            (s1, c1) = sg::Real::sin_cos_of(th1);
+            (s2, c2) = sg::Real::sin_cos_of(th2);
+            (s3, c3) = sg::Real::sin_cos_of(th3);
+            (s4, c4) = sg::Real::sin_cos_of(th4);
+            (s5, c5) = sg::Real::sin_cos_of(th5);
+            (s6, c6) = sg::Real::sin_cos_of(th6);
+            t0 = c1 * c2;
+            t1 = c1 * s2;
+            t2 = s1 * c2;
+            t3 = s1 * s2;
+            t4 = c3 * t0 - s3 * t1;
+            t5 = s3 * t0 + c3 * t1;
+            t6 = c3 * t2 - s3 * t3;
+            t7 = s3 * t2 + c3 * t3;
+            t8 = s2 * c3 + c2 * s3;
+            t9 = s2 * s3 - c2 * c3;
+            t10 = c4 * t4 - s4 * t5;
+            t11 = s4 * t4 + c4 * t5;
+            t12 = c4 * t6 - s4 * t7;
+            t13 = s4 * t6 + c4 * t7;
+            t14 = c4 * t8 - s4 * t9;
+            t15 = s4 * t8 + c4 * t9;
+            t16 = c5 * t10 + s1 * s5;
+            t17 = s5 * t10 - s1 * c5;
+            t18 = c5 * t12 - c1 * s5;
+            t19 = s5 * t12 + c1 * c5;
+            t20 = c5 * t14;
+            t21 = s5 * t14;
+            t22 = t0 * 0.4;
+            t23 = t2 * 0.4;
+            t24 = 0.1 - s2 * 0.4;
+            t25 = t22 + t4 * 0.4;
+            t26 = t23 + t6 * 0.4;
+            t27 = t24 - t8 * 0.4;
+            t28 = t25 - s1 * 0.1;
+            t29 = t26 + c1 * 0.1;
+            t30 = t28 - t11 * 0.08;
+            t31 = t29 - t13 * 0.08;
+            t32 = t27 + t15 * 0.08;
+            t33 = t30 + t17 * 0.1
                 + ((c6 * t16 - s6 * t11) * point.x + t17 * point.y
                     + (s6 * t16 + c6 * t11) * point.z);
-            let t34 = t31 + t19 * 0.1
+            t34 = t31 + t19 * 0.1
                 + ((c6 * t18 - s6 * t13) * point.x + t19 * point.y
                     + (s6 * t18 + c6 * t13) * point.z);
-            let t35 = t32 - t21 * 0.1
+            t35 = t32 - t21 * 0.1
                 - ((c6 * t20 - s6 * t15) * point.x + t21 * point.y
                     + (s6 * t20 + c6 * t15) * point.z);
-            let t36 = t35 - 0.1;
-            let t37 = c1 * t36;
-            let t38 = s1 * t36;
-            let t39 = s1 * t34 + c1 * t33;
-            let t40 = t24 - t35;
-            let t41 = c1 * t40;
-            let t42 = s1 * t40;
-            let t43 = s1 * (t23 - t34) + c1 * (t22 - t33);
-            let t44 = t27 - t35;
-            let t45 = c1 * t44;
-            let t46 = s1 * t44;
-            let t47 = s1 * (t26 - t34) + c1 * (t25 - t33);
-            let t48 = t28 - t33;
-            let t49 = t29 - t34;
-            let t50 = t13 * t44 + t15 * t49;
-            let t51 = t15 * t48 + t11 * t44;
-            let t52 = t11 * t49 - t13 * t48;
-            let t53 = t30 - t33;
-            let t54 = t31 - t34;
-            let t55 = t32 - t35;
-            let t56 = t19 * t55 + t21 * t54;
-            let t57 = t21 * t53 + t17 * t55;
-            let t58 = t17 * t54 - t19 * t53;
-            let t59 = c1 * theta_dot[0];
-            let t60 = s1 * theta_dot[0];
-            let t61 = s1 * theta_dot[1];
-            let t62 = c1 * theta_dot[1];
-            let t63 = t61 + s1 * theta_dot[2];
-            let t64 = t62 + c1 * theta_dot[2];
-            let t65 = t63 + s1 * theta_dot[3];
-            let t66 = t64 + c1 * theta_dot[3];
-            let t67 = t65 + t11 * theta_dot[4];
-            let t68 = t66 - t13 * theta_dot[4];
-            let t69 = theta_dot[0] + t15 * theta_dot[4];
-            let t70 = t67 - t17 * theta_dot[5];
-            let t71 = t68 + t19 * theta_dot[5];
-            let t72 = t69 - t21 * theta_dot[5];
-            let t73 = t56 * theta_dot[5];
-            let t74 = t57 * theta_dot[5];
-            let t75 = t58 * theta_dot[5];
-            let t76 = t73 - t50 * theta_dot[4];
-            let t77 = t74 - t51 * theta_dot[4];
-            let t78 = t75 - t52 * theta_dot[4];
-            let t79 = t76 + t45 * theta_dot[3];
-            let t80 = t77 - t46 * theta_dot[3];
-            let t81 = t78 - t47 * theta_dot[3];
-            let t82 = t79 + t41 * theta_dot[2];
-            let t83 = t80 - t42 * theta_dot[2];
-            let t84 = t81 - t43 * theta_dot[2];
+            t36 = t35 - 0.1;
+            t37 = c1 * t36;
+            t38 = s1 * t36;
+            t39 = s1 * t34 + c1 * t33;
+            t40 = t24 - t35;
+            t41 = c1 * t40;
+            t42 = s1 * t40;
+            t43 = s1 * (t23 - t34) + c1 * (t22 - t33);
+            t44 = t27 - t35;
+            t45 = c1 * t44;
+            t46 = s1 * t44;
+            t47 = s1 * (t26 - t34) + c1 * (t25 - t33);
+            t48 = t28 - t33;
+            t49 = t29 - t34;
+            t50 = t13 * t44 + t15 * t49;
+            t51 = t15 * t48 + t11 * t44;
+            t52 = t11 * t49 - t13 * t48;
+            t53 = t30 - t33;
+            t54 = t31 - t34;
+            t55 = t32 - t35;
+            t56 = t19 * t55 + t21 * t54;
+            t57 = t21 * t53 + t17 * t55;
+            t58 = t17 * t54 - t19 * t53;
+            t59 = c1 * theta_dot[0];
+            t60 = s1 * theta_dot[0];
+            t61 = s1 * theta_dot[1];
+            t62 = c1 * theta_dot[1];
+            t63 = t61 + s1 * theta_dot[2];
+            t64 = t62 + c1 * theta_dot[2];
+            t65 = t63 + s1 * theta_dot[3];
+            t66 = t64 + c1 * theta_dot[3];
+            t67 = t65 + t11 * theta_dot[4];
+            t68 = t66 - t13 * theta_dot[4];
+            t69 = theta_dot[0] + t15 * theta_dot[4];
+            t70 = t67 - t17 * theta_dot[5];
+            t71 = t68 + t19 * theta_dot[5];
+            t72 = t69 - t21 * theta_dot[5];
+            t73 = t56 * theta_dot[5];
+            t74 = t57 * theta_dot[5];
+            t75 = t58 * theta_dot[5];
+            t76 = t73 - t50 * theta_dot[4];
+            t77 = t74 - t51 * theta_dot[4];
+            t78 = t75 - t52 * theta_dot[4];
+            t79 = t76 + t45 * theta_dot[3];
+            t80 = t77 - t46 * theta_dot[3];
+            t81 = t78 - t47 * theta_dot[3];
+            t82 = t79 + t41 * theta_dot[2];
+            t83 = t80 - t42 * theta_dot[2];
+            t84 = t81 - t43 * theta_dot[2];
             sg::SMatrix::from_array_storage(
                 sg::ArrayStorage([
                     [
@@ -1334,74 +2026,149 @@ const _: () = {
             theta_dot: &[f64; 6],
         ) -> sg::Twist<f64> {
             let [th1, th2, th3, th4, th5, _] = *theta;
-            let (s1, c1) = sg::Real::sin_cos_of(th1);
-            let (s2, c2) = sg::Real::sin_cos_of(th2);
-            let (s3, c3) = sg::Real::sin_cos_of(th3);
-            let (s4, c4) = sg::Real::sin_cos_of(th4);
-            let (s5, c5) = sg::Real::sin_cos_of(th5);
-            let t0 = c1 * c2;
-            let t1 = c1 * s2;
-            let t2 = s1 * c2;
-            let t3 = s1 * s2;
-            let t4 = c3 * t0 - s3 * t1;
-            let t5 = s3 * t0 + c3 * t1;
-            let t6 = c3 * t2 - s3 * t3;
-            let t7 = s3 * t2 + c3 * t3;
-            let t8 = s2 * c3 + c2 * s3;
-            let t9 = s2 * s3 - c2 * c3;
-            let t10 = s4 * t4 + c4 * t5;
-            let t11 = s4 * t6 + c4 * t7;
-            let t12 = s4 * t8 + c4 * t9;
-            let t13 = s5 * (c4 * t4 - s4 * t5) - s1 * c5;
-            let t14 = s5 * (c4 * t6 - s4 * t7) + c1 * c5;
-            let t15 = s5 * (c4 * t8 - s4 * t9);
-            let t16 = t0 * 0.4;
-            let t17 = t2 * 0.4;
-            let t18 = 0.1 - s2 * 0.4;
-            let t19 = t16 + t4 * 0.4;
-            let t20 = t17 + t6 * 0.4;
-            let t21 = t18 - t8 * 0.4;
-            let t22 = s1 * 0.1;
-            let t23 = c1 * 0.1;
-            let t24 = t19 - t22;
-            let t25 = t20 + t23;
-            let t26 = t24 - t10 * 0.08;
-            let t27 = t25 - t11 * 0.08;
-            let t28 = t21 + t12 * 0.08;
-            let t29 = c1 * t18;
-            let t30 = s1 * t18;
-            let t31 = c1 * t16 + s1 * t17;
-            let t32 = c1 * t21;
-            let t33 = s1 * t21;
-            let t34 = c1 * t19 + s1 * t20;
-            let t35 = t12 * t25 + t11 * t21;
-            let t36 = t10 * t21 + t12 * t24;
-            let t37 = t11 * t24 - t10 * t25;
-            let t38 = t15 * t27 + t14 * t28;
-            let t39 = t13 * t28 + t15 * t26;
-            let t40 = t14 * t26 - t13 * t27;
-            let t41 = c1 * theta_dot[0];
-            let t42 = s1 * theta_dot[0];
-            let t43 = t23 * theta_dot[1];
-            let t44 = t22 * theta_dot[1];
-            let t45 = s1 * theta_dot[1];
-            let t46 = c1 * theta_dot[1];
-            let t47 = t31 * theta_dot[2];
-            let t48 = t43 + t29 * theta_dot[2];
-            let t49 = t44 + t30 * theta_dot[2];
-            let t50 = t45 + s1 * theta_dot[2];
-            let t51 = t46 + c1 * theta_dot[2];
-            let t52 = t48 + t32 * theta_dot[3];
-            let t53 = t49 + t33 * theta_dot[3];
-            let t54 = t47 + t34 * theta_dot[3];
-            let t55 = t50 + s1 * theta_dot[3];
-            let t56 = t51 + c1 * theta_dot[3];
-            let t57 = t52 - t35 * theta_dot[4];
-            let t58 = t53 + t36 * theta_dot[4];
-            let t59 = t54 - t37 * theta_dot[4];
-            let t60 = t55 + t10 * theta_dot[4];
-            let t61 = t56 - t11 * theta_dot[4];
-            let t62 = theta_dot[0] + t12 * theta_dot[4];
+            let (
+                s1,
+                c1,
+                s2,
+                c2,
+                s3,
+                c3,
+                s4,
+                c4,
+                s5,
+                c5,
+                t0,
+                t1,
+                t2,
+                t3,
+                t4,
+                t5,
+                t6,
+                t7,
+                t8,
+                t9,
+                t10,
+                t11,
+                t12,
+                t13,
+                t14,
+                t15,
+                t16,
+                t17,
+                t18,
+                t19,
+                t20,
+                t21,
+                t22,
+                t23,
+                t24,
+                t25,
+                t26,
+                t27,
+                t28,
+                t29,
+                t30,
+                t31,
+                t32,
+                t33,
+                t34,
+                t35,
+                t36,
+                t37,
+                t38,
+                t39,
+                t40,
+                t41,
+                t42,
+                t43,
+                t44,
+                t45,
+                t46,
+                t47,
+                t48,
+                t49,
+                t50,
+                t51,
+                t52,
+                t53,
+                t54,
+                t55,
+                t56,
+                t57,
+                t58,
+                t59,
+                t60,
+                t61,
+                t62,
+            );
+            (s1, c1) = sg::Real::sin_cos_of(th1);
+            (s2, c2) = sg::Real::sin_cos_of(th2);
+            (s3, c3) = sg::Real::sin_cos_of(th3);
+            (s4, c4) = sg::Real::sin_cos_of(th4);
+            (s5, c5) = sg::Real::sin_cos_of(th5);
+            t0 = c1 * c2;
+            t1 = c1 * s2;
+            t2 = s1 * c2;
+            t3 = s1 * s2;
+            t4 = c3 * t0 - s3 * t1;
+            t5 = s3 * t0 + c3 * t1;
+            t6 = c3 * t2 - s3 * t3;
+            t7 = s3 * t2 + c3 * t3;
+            t8 = s2 * c3 + c2 * s3;
+            t9 = s2 * s3 - c2 * c3;
+            t10 = s4 * t4 + c4 * t5;
+            t11 = s4 * t6 + c4 * t7;
+            t12 = s4 * t8 + c4 * t9;
+            t13 = s5 * (c4 * t4 - s4 * t5) - s1 * c5;
+            t14 = s5 * (c4 * t6 - s4 * t7) + c1 * c5;
+            t15 = s5 * (c4 * t8 - s4 * t9);
+            t16 = t0 * 0.4;
+            t17 = t2 * 0.4;
+            t18 = 0.1 - s2 * 0.4;
+            t19 = t16 + t4 * 0.4;
+            t20 = t17 + t6 * 0.4;
+            t21 = t18 - t8 * 0.4;
+            t22 = s1 * 0.1;
+            t23 = c1 * 0.1;
+            t24 = t19 - t22;
+            t25 = t20 + t23;
+            t26 = t24 - t10 * 0.08;
+            t27 = t25 - t11 * 0.08;
+            t28 = t21 + t12 * 0.08;
+            t29 = c1 * t18;
+            t30 = s1 * t18;
+            t31 = c1 * t16 + s1 * t17;
+            t32 = c1 * t21;
+            t33 = s1 * t21;
+            t34 = c1 * t19 + s1 * t20;
+            t35 = t12 * t25 + t11 * t21;
+            t36 = t10 * t21 + t12 * t24;
+            t37 = t11 * t24 - t10 * t25;
+            t38 = t15 * t27 + t14 * t28;
+            t39 = t13 * t28 + t15 * t26;
+            t40 = t14 * t26 - t13 * t27;
+            t41 = c1 * theta_dot[0];
+            t42 = s1 * theta_dot[0];
+            t43 = t23 * theta_dot[1];
+            t44 = t22 * theta_dot[1];
+            t45 = s1 * theta_dot[1];
+            t46 = c1 * theta_dot[1];
+            t47 = t31 * theta_dot[2];
+            t48 = t43 + t29 * theta_dot[2];
+            t49 = t44 + t30 * theta_dot[2];
+            t50 = t45 + s1 * theta_dot[2];
+            t51 = t46 + c1 * theta_dot[2];
+            t52 = t48 + t32 * theta_dot[3];
+            t53 = t49 + t33 * theta_dot[3];
+            t54 = t47 + t34 * theta_dot[3];
+            t55 = t50 + s1 * theta_dot[3];
+            t56 = t51 + c1 * theta_dot[3];
+            t57 = t52 - t35 * theta_dot[4];
+            t58 = t53 + t36 * theta_dot[4];
+            t59 = t54 - t37 * theta_dot[4];
+            t60 = t55 + t10 * theta_dot[4];
+            t61 = t56 - t11 * theta_dot[4];
+            t62 = theta_dot[0] + t12 * theta_dot[4];
             sg::Twist::new(
                 t22 * theta_dot[0] * theta_dot[1]
                     + (t31 * t46 + t30 * theta_dot[0]) * theta_dot[2]
@@ -1439,73 +2206,147 @@ const _: () = {
             theta_dot: &[f64; 6],
         ) -> sg::Twist<f64> {
             let [_, th2, th3, th4, th5, th6] = *theta;
-            let (s2, c2) = sg::Real::sin_cos_of(th2);
-            let (s3, c3) = sg::Real::sin_cos_of(th3);
-            let (s4, c4) = sg::Real::sin_cos_of(th4);
-            let (s5, c5) = sg::Real::sin_cos_of(th5);
-            let (s6, c6) = sg::Real::sin_cos_of(th6);
-            let t0 = c6 * 0.1;
-            let t1 = s6 * 0.1;
-            let t2 = c5 * c6;
-            let t3 = c5 * s6;
-            let t4 = s5 * c6;
-            let t5 = s5 * s6;
-            let t6 = s5 * 0.1;
-            let t7 = 0.1 + c5 * 0.1;
-            let t8 = 0.08 * t2 - s6 * t6;
-            let t9 = s5 * 0.08;
-            let t10 = 0.08 * t3 + c6 * t6;
-            let t11 = c4 * t2 - s4 * s6;
-            let t12 = c4 * s5;
-            let t13 = c4 * t3 + s4 * c6;
-            let t14 = s4 * t2 + c4 * s6;
-            let t15 = s4 * s5;
-            let t16 = s4 * t3 - c4 * c6;
-            let t17 = s4 * t6 + c4 * 0.08;
-            let t18 = 0.4 + (c4 * t6 - s4 * 0.08);
-            let t19 = t11 * t17 - t14 * t18;
-            let t20 = t12 * t17 - t15 * t18;
-            let t21 = t13 * t17 - t16 * t18;
-            let t22 = c3 * t11 - s3 * t14;
-            let t23 = c3 * t12 - s3 * t15;
-            let t24 = c3 * t13 - s3 * t16;
-            let t25 = s3 * t11 + c3 * t14;
-            let t26 = s3 * t12 + c3 * t15;
-            let t27 = s3 * t13 + c3 * t16;
-            let t28 = s3 * t18 + c3 * t17;
-            let t29 = 0.4 + (c3 * t18 - s3 * t17);
-            let t30 = t22 * t28 - t25 * t29;
-            let t31 = t23 * t28 - t26 * t29;
-            let t32 = t24 * t28 - t27 * t29;
-            let t33 = s2 * t22 + c2 * t25;
-            let t34 = s2 * t23 + c2 * t26;
-            let t35 = s2 * t24 + c2 * t27;
-            let t36 = c2 * t29 - s2 * t28;
-            let t37 = t7 * (c2 * t22 - s2 * t25) + t4 * t36;
-            let t38 = t7 * (c2 * t23 - s2 * t26) - c5 * t36;
-            let t39 = t7 * (c2 * t24 - s2 * t27) + t5 * t36;
-            let t40 = t0 * theta_dot[4];
-            let t41 = t1 * theta_dot[4];
-            let t42 = s6 * theta_dot[4];
-            let t43 = c6 * theta_dot[4];
-            let t44 = t9 * theta_dot[3];
-            let t45 = t40 - t8 * theta_dot[3];
-            let t46 = t41 - t10 * theta_dot[3];
-            let t47 = t42 - t4 * theta_dot[3];
-            let t48 = theta_dot[5] + c5 * theta_dot[3];
-            let t49 = t43 + t5 * theta_dot[3];
-            let t50 = t45 - t19 * theta_dot[2];
-            let t51 = t44 + t20 * theta_dot[2];
-            let t52 = t46 - t21 * theta_dot[2];
-            let t53 = t47 - t4 * theta_dot[2];
-            let t54 = t48 + c5 * theta_dot[2];
-            let t55 = t49 + t5 * theta_dot[2];
-            let t56 = t50 - t30 * theta_dot[1];
-            let t57 = t51 + t31 * theta_dot[1];
-            let t58 = t52 - t32 * theta_dot[1];
-            let t59 = t53 - t4 * theta_dot[1];
-            let t60 = t54 + c5 * theta_dot[1];
-            let t61 = t55 + t5 * theta_dot[1];
+            let (
+                s2,
+                c2,
+                s3,
+                c3,
+                s4,
+                c4,
+                s5,
+                c5,
+                s6,
+                c6,
+                t0,
+                t1,
+                t2,
+                t3,
+                t4,
+                t5,
+                t6,
+                t7,
+                t8,
+                t9,
+                t10,
+                t11,
+                t12,
+                t13,
+                t14,
+                t15,
+                t16,
+                t17,
+                t18,
+                t19,
+                t20,
+                t21,
+                t22,
+                t23,
+                t24,
+                t25,
+                t26,
+                t27,
+                t28,
+                t29,
+                t30,
+                t31,
+                t32,
+                t33,
+                t34,
+                t35,
+                t36,
+                t37,
+                t38,
+                t39,
+                t40,
+                t41,
+                t42,
+                t43,
+                t44,
+                t45,
+                t46,
+                t47,
+                t48,
+                t49,
+                t50,
+                t51,
+                t52,
+                t53,
+                t54,
+                t55,
+                t56,
+                t57,
+                t58,
+                t59,
+                t60,
+                t61,
+            );
+            (s2, c2) = sg::Real::sin_cos_of(th2);
+            (s3, c3) = sg::Real::sin_cos_of(th3);
+            (s4, c4) = sg::Real::sin_cos_of(th4);
+            (s5, c5) = sg::Real::sin_cos_of(th5);
+            (s6, c6) = sg::Real::sin_cos_of(th6);
+            t0 = c6 * 0.1;
+            t1 = s6 * 0.1;
+            t2 = c5 * c6;
+            t3 = c5 * s6;
+            t4 = s5 * c6;
+            t5 = s5 * s6;
+            t6 = s5 * 0.1;
+            t7 = 0.1 + c5 * 0.1;
+            t8 = 0.08 * t2 - s6 * t6;
+            t9 = s5 * 0.08;
+            t10 = 0.08 * t3 + c6 * t6;
+            t11 = c4 * t2 - s4 * s6;
+            t12 = c4 * s5;
+            t13 = c4 * t3 + s4 * c6;
+            t14 = s4 * t2 + c4 * s6;
+            t15 = s4 * s5;
+            t16 = s4 * t3 - c4 * c6;
+            t17 = s4 * t6 + c4 * 0.08;
+            t18 = 0.4 + (c4 * t6 - s4 * 0.08);
+            t19 = t11 * t17 - t14 * t18;
+            t20 = t12 * t17 - t15 * t18;
+            t21 = t13 * t17 - t16 * t18;
+            t22 = c3 * t11 - s3 * t14;
+            t23 = c3 * t12 - s3 * t15;
+            t24 = c3 * t13 - s3 * t16;
+            t25 = s3 * t11 + c3 * t14;
+            t26 = s3 * t12 + c3 * t15;
+            t27 = s3 * t13 + c3 * t16;
+            t28 = s3 * t18 + c3 * t17;
+            t29 = 0.4 + (c3 * t18 - s3 * t17);
+            t30 = t22 * t28 - t25 * t29;
+            t31 = t23 * t28 - t26 * t29;
+            t32 = t24 * t28 - t27 * t29;
+            t33 = s2 * t22 + c2 * t25;
+            t34 = s2 * t23 + c2 * t26;
+            t35 = s2 * t24 + c2 * t27;
+            t36 = c2 * t29 - s2 * t28;
+            t37 = t7 * (c2 * t22 - s2 * t25) + t4 * t36;
+            t38 = t7 * (c2 * t23 - s2 * t26) - c5 * t36;
+            t39 = t7 * (c2 * t24 - s2 * t27) + t5 * t36;
+            t40 = t0 * theta_dot[4];
+            t41 = t1 * theta_dot[4];
+            t42 = s6 * theta_dot[4];
+            t43 = c6 * theta_dot[4];
+            t44 = t9 * theta_dot[3];
+            t45 = t40 - t8 * theta_dot[3];
+            t46 = t41 - t10 * theta_dot[3];
+            t47 = t42 - t4 * theta_dot[3];
+            t48 = theta_dot[5] + c5 * theta_dot[3];
+            t49 = t43 + t5 * theta_dot[3];
+            t50 = t45 - t19 * theta_dot[2];
+            t51 = t44 + t20 * theta_dot[2];
+            t52 = t46 - t21 * theta_dot[2];
+            t53 = t47 - t4 * theta_dot[2];
+            t54 = t48 + c5 * theta_dot[2];
+            t55 = t49 + t5 * theta_dot[2];
+            t56 = t50 - t30 * theta_dot[1];
+            t57 = t51 + t31 * theta_dot[1];
+            t58 = t52 - t32 * theta_dot[1];
+            t59 = t53 - t4 * theta_dot[1];
+            t60 = t54 + c5 * theta_dot[1];
+            t61 = t55 + t5 * theta_dot[1];
             sg::Twist::new(
                 -(theta_dot[4] * (t1 * theta_dot[5])
                     - theta_dot[3] * (c5 * t41 + (t9 * t43 + t10 * theta_dot[5]))
@@ -1544,71 +2385,143 @@ const _: () = {
             theta: &[f64; 6],
         ) -> [sg::SMatrix<f64, 6, 6>; 6] {
             let [th1, th2, th3, th4, th5, _] = *theta;
-            let (s1, c1) = sg::Real::sin_cos_of(th1);
-            let (s2, c2) = sg::Real::sin_cos_of(th2);
-            let (s3, c3) = sg::Real::sin_cos_of(th3);
-            let (s4, c4) = sg::Real::sin_cos_of(th4);
-            let (s5, c5) = sg::Real::sin_cos_of(th5);
-            let t0 = c1 * c2;
-            let t1 = c1 * s2;
-            let t2 = s1 * c2;
-            let t3 = s1 * s2;
-            let t4 = c3 * t0 - s3 * t1;
-            let t5 = s3 * t0 + c3 * t1;
-            let t6 = c3 * t2 - s3 * t3;
-            let t7 = s3 * t2 + c3 * t3;
-            let t8 = s2 * c3 + c2 * s3;
-            let t9 = s2 * s3 - c2 * c3;
-            let t10 = s4 * t4 + c4 * t5;
-            let t11 = s4 * t6 + c4 * t7;
-            let t12 = s4 * t8 + c4 * t9;
-            let t13 = s5 * (c4 * t4 - s4 * t5) - s1 * c5;
-            let t14 = s5 * (c4 * t6 - s4 * t7) + c1 * c5;
-            let t15 = s5 * (c4 * t8 - s4 * t9);
-            let t16 = t0 * 0.4;
-            let t17 = t2 * 0.4;
-            let t18 = 0.1 - s2 * 0.4;
-            let t19 = t16 + t4 * 0.4;
-            let t20 = t17 + t6 * 0.4;
-            let t21 = t18 - t8 * 0.4;
-            let t22 = s1 * 0.1;
-            let t23 = c1 * 0.1;
-            let t24 = t19 - t22;
-            let t25 = t20 + t23;
-            let t26 = t24 - t10 * 0.08;
-            let t27 = t25 - t11 * 0.08;
-            let t28 = t21 + t12 * 0.08;
-            let t29 = c1 * t18;
-            let t30 = s1 * t18;
-            let t31 = c1 * t16 + s1 * t17;
-            let t32 = c1 * t21;
-            let t33 = s1 * t21;
-            let t34 = c1 * t19 + s1 * t20;
-            let t35 = t12 * t25 + t11 * t21;
-            let t36 = t10 * t21 + t12 * t24;
-            let t37 = t11 * t24 - t10 * t25;
-            let t38 = t15 * t27 + t14 * t28;
-            let t39 = t13 * t28 + t15 * t26;
-            let t40 = t14 * t26 - t13 * t27;
-            let t41 = c1 * t31;
-            let t42 = s1 * t31;
-            let t43 = s1 * t30 + c1 * t29;
-            let t44 = c1 * t23 + s1 * t22;
-            let t45 = c1 * t34;
-            let t46 = s1 * t34;
-            let t47 = s1 * t33 + c1 * t32;
-            let t48 = c1 * t37;
-            let t49 = s1 * t37;
-            let t50 = s1 * t36 - c1 * t35;
-            let t51 = c1 * t12;
-            let t52 = s1 * t12;
-            let t53 = s1 * t11 + c1 * t10;
-            let t54 = c1 * t40;
-            let t55 = s1 * t40;
-            let t56 = s1 * t39 - c1 * t38;
-            let t57 = c1 * t15;
-            let t58 = s1 * t15;
-            let t59 = s1 * t14 + c1 * t13;
+            let (
+                s1,
+                c1,
+                s2,
+                c2,
+                s3,
+                c3,
+                s4,
+                c4,
+                s5,
+                c5,
+                t0,
+                t1,
+                t2,
+                t3,
+                t4,
+                t5,
+                t6,
+                t7,
+                t8,
+                t9,
+                t10,
+                t11,
+                t12,
+                t13,
+                t14,
+                t15,
+                t16,
+                t17,
+                t18,
+                t19,
+                t20,
+                t21,
+                t22,
+                t23,
+                t24,
+                t25,
+                t26,
+                t27,
+                t28,
+                t29,
+                t30,
+                t31,
+                t32,
+                t33,
+                t34,
+                t35,
+                t36,
+                t37,
+                t38,
+                t39,
+                t40,
+                t41,
+                t42,
+                t43,
+                t44,
+                t45,
+                t46,
+                t47,
+                t48,
+                t49,
+                t50,
+                t51,
+                t52,
+                t53,
+                t54,
+                t55,
+                t56,
+                t57,
+                t58,
+                t59,
+            );
+            (s1, c1) = sg::Real::sin_cos_of(th1);
+            (s2, c2) = sg::Real::sin_cos_of(th2);
+            (s3, c3) = sg::Real::sin_cos_of(th3);
+            (s4, c4) = sg::Real::sin_cos_of(th4);
+            (s5, c5) = sg::Real::sin_cos_of(th5);
+            t0 = c1 * c2;
+            t1 = c1 * s2;
+            t2 = s1 * c2;
+            t3 = s1 * s2;
+            t4 = c3 * t0 - s3 * t1;
+            t5 = s3 * t0 + c3 * t1;
+            t6 = c3 * t2 - s3 * t3;
+            t7 = s3 * t2 + c3 * t3;
+            t8 = s2 * c3 + c2 * s3;
+            t9 = s2 * s3 - c2 * c3;
+            t10 = s4 * t4 + c4 * t5;
+            t11 = s4 * t6 + c4 * t7;
+            t12 = s4 * t8 + c4 * t9;
+            t13 = s5 * (c4 * t4 - s4 * t5) - s1 * c5;
+            t14 = s5 * (c4 * t6 - s4 * t7) + c1 * c5;
+            t15 = s5 * (c4 * t8 - s4 * t9);
+            t16 = t0 * 0.4;
+            t17 = t2 * 0.4;
+            t18 = 0.1 - s2 * 0.4;
+            t19 = t16 + t4 * 0.4;
+            t20 = t17 + t6 * 0.4;
+            t21 = t18 - t8 * 0.4;
+            t22 = s1 * 0.1;
+            t23 = c1 * 0.1;
+            t24 = t19 - t22;
+            t25 = t20 + t23;
+            t26 = t24 - t10 * 0.08;
+            t27 = t25 - t11 * 0.08;
+            t28 = t21 + t12 * 0.08;
+            t29 = c1 * t18;
+            t30 = s1 * t18;
+            t31 = c1 * t16 + s1 * t17;
+            t32 = c1 * t21;
+            t33 = s1 * t21;
+            t34 = c1 * t19 + s1 * t20;
+            t35 = t12 * t25 + t11 * t21;
+            t36 = t10 * t21 + t12 * t24;
+            t37 = t11 * t24 - t10 * t25;
+            t38 = t15 * t27 + t14 * t28;
+            t39 = t13 * t28 + t15 * t26;
+            t40 = t14 * t26 - t13 * t27;
+            t41 = c1 * t31;
+            t42 = s1 * t31;
+            t43 = s1 * t30 + c1 * t29;
+            t44 = c1 * t23 + s1 * t22;
+            t45 = c1 * t34;
+            t46 = s1 * t34;
+            t47 = s1 * t33 + c1 * t32;
+            t48 = c1 * t37;
+            t49 = s1 * t37;
+            t50 = s1 * t36 - c1 * t35;
+            t51 = c1 * t12;
+            t52 = s1 * t12;
+            t53 = s1 * t11 + c1 * t10;
+            t54 = c1 * t40;
+            t55 = s1 * t40;
+            t56 = s1 * t39 - c1 * t38;
+            t57 = c1 * t15;
+            t58 = s1 * t15;
+            t59 = s1 * t14 + c1 * t13;
             [
                 sg::SMatrix::from_array_storage(
                     sg::ArrayStorage([
@@ -1728,70 +2641,141 @@ const _: () = {
             theta: &[f64; 6],
         ) -> [sg::SMatrix<f64, 6, 6>; 6] {
             let [_, th2, th3, th4, th5, th6] = *theta;
-            let (s2, c2) = sg::Real::sin_cos_of(th2);
-            let (s3, c3) = sg::Real::sin_cos_of(th3);
-            let (s4, c4) = sg::Real::sin_cos_of(th4);
-            let (s5, c5) = sg::Real::sin_cos_of(th5);
-            let (s6, c6) = sg::Real::sin_cos_of(th6);
-            let t0 = c6 * 0.1;
-            let t1 = s6 * 0.1;
-            let t2 = c5 * c6;
-            let t3 = c5 * s6;
-            let t4 = s5 * c6;
-            let t5 = s5 * s6;
-            let t6 = s5 * 0.1;
-            let t7 = 0.1 + c5 * 0.1;
-            let t8 = 0.08 * t2 - s6 * t6;
-            let t9 = s5 * 0.08;
-            let t10 = 0.08 * t3 + c6 * t6;
-            let t11 = c4 * t2 - s4 * s6;
-            let t12 = c4 * s5;
-            let t13 = c4 * t3 + s4 * c6;
-            let t14 = s4 * t2 + c4 * s6;
-            let t15 = s4 * s5;
-            let t16 = s4 * t3 - c4 * c6;
-            let t17 = s4 * t6 + c4 * 0.08;
-            let t18 = 0.4 + (c4 * t6 - s4 * 0.08);
-            let t19 = t11 * t17 - t14 * t18;
-            let t20 = t12 * t17 - t15 * t18;
-            let t21 = t13 * t17 - t16 * t18;
-            let t22 = c3 * t11 - s3 * t14;
-            let t23 = c3 * t12 - s3 * t15;
-            let t24 = c3 * t13 - s3 * t16;
-            let t25 = s3 * t11 + c3 * t14;
-            let t26 = s3 * t12 + c3 * t15;
-            let t27 = s3 * t13 + c3 * t16;
-            let t28 = s3 * t18 + c3 * t17;
-            let t29 = 0.4 + (c3 * t18 - s3 * t17);
-            let t30 = t22 * t28 - t25 * t29;
-            let t31 = t23 * t28 - t26 * t29;
-            let t32 = t24 * t28 - t27 * t29;
-            let t33 = s2 * t22 + c2 * t25;
-            let t34 = s2 * t23 + c2 * t26;
-            let t35 = s2 * t24 + c2 * t27;
-            let t36 = c2 * t29 - s2 * t28;
-            let t37 = t7 * (c2 * t22 - s2 * t25) + t4 * t36;
-            let t38 = t7 * (c2 * t23 - s2 * t26) - c5 * t36;
-            let t39 = t7 * (c2 * t24 - s2 * t27) + t5 * t36;
-            let t40 = t5 * t38 + c5 * t39;
-            let t41 = t4 * t39 - t5 * t37;
-            let t42 = c5 * t37 + t4 * t38;
-            let t43 = t5 * t34 + c5 * t35;
-            let t44 = t4 * t35 - t5 * t33;
-            let t45 = c5 * t33 + t4 * t34;
-            let t46 = c5 * t21 + t5 * t20;
-            let t47 = t5 * t19 - t4 * t21;
-            let t48 = t4 * t20 + c5 * t19;
-            let t49 = t5 * t31 + c5 * t32;
-            let t50 = t4 * t32 - t5 * t30;
-            let t51 = c5 * t30 + t4 * t31;
-            let t52 = c5 * t10 + t5 * t9;
-            let t53 = t5 * t8 - t4 * t10;
-            let t54 = t4 * t9 + c5 * t8;
-            let t55 = c5 * t1;
-            let t56 = t0 * t5 - t1 * t4;
-            let t57 = c5 * t0;
-            let t58 = s6 * t5 + c6 * t4;
+            let (
+                s2,
+                c2,
+                s3,
+                c3,
+                s4,
+                c4,
+                s5,
+                c5,
+                s6,
+                c6,
+                t0,
+                t1,
+                t2,
+                t3,
+                t4,
+                t5,
+                t6,
+                t7,
+                t8,
+                t9,
+                t10,
+                t11,
+                t12,
+                t13,
+                t14,
+                t15,
+                t16,
+                t17,
+                t18,
+                t19,
+                t20,
+                t21,
+                t22,
+                t23,
+                t24,
+                t25,
+                t26,
+                t27,
+                t28,
+                t29,
+                t30,
+                t31,
+                t32,
+                t33,
+                t34,
+                t35,
+                t36,
+                t37,
+                t38,
+                t39,
+                t40,
+                t41,
+                t42,
+                t43,
+                t44,
+                t45,
+                t46,
+                t47,
+                t48,
+                t49,
+                t50,
+                t51,
+                t52,
+                t53,
+                t54,
+                t55,
+                t56,
+                t57,
+                t58,
+            );
+            (s2, c2) = sg::Real::sin_cos_of(th2);
+            (s3, c3) = sg::Real::sin_cos_of(th3);
+            (s4, c4) = sg::Real::sin_cos_of(th4);
+            (s5, c5) = sg::Real::sin_cos_of(th5);
+            (s6, c6) = sg::Real::sin_cos_of(th6);
+            t0 = c6 * 0.1;
+            t1 = s6 * 0.1;
+            t2 = c5 * c6;
+            t3 = c5 * s6;
+            t4 = s5 * c6;
+            t5 = s5 * s6;
+            t6 = s5 * 0.1;
+            t7 = 0.1 + c5 * 0.1;
+            t8 = 0.08 * t2 - s6 * t6;
+            t9 = s5 * 0.08;
+            t10 = 0.08 * t3 + c6 * t6;
+            t11 = c4 * t2 - s4 * s6;
+            t12 = c4 * s5;
+            t13 = c4 * t3 + s4 * c6;
+            t14 = s4 * t2 + c4 * s6;
+            t15 = s4 * s5;
+            t16 = s4 * t3 - c4 * c6;
+            t17 = s4 * t6 + c4 * 0.08;
+            t18 = 0.4 + (c4 * t6 - s4 * 0.08);
+            t19 = t11 * t17 - t14 * t18;
+            t20 = t12 * t17 - t15 * t18;
+            t21 = t13 * t17 - t16 * t18;
+            t22 = c3 * t11 - s3 * t14;
+            t23 = c3 * t12 - s3 * t15;
+            t24 = c3 * t13 - s3 * t16;
+            t25 = s3 * t11 + c3 * t14;
+            t26 = s3 * t12 + c3 * t15;
+            t27 = s3 * t13 + c3 * t16;
+            t28 = s3 * t18 + c3 * t17;
+            t29 = 0.4 + (c3 * t18 - s3 * t17);
+            t30 = t22 * t28 - t25 * t29;
+            t31 = t23 * t28 - t26 * t29;
+            t32 = t24 * t28 - t27 * t29;
+            t33 = s2 * t22 + c2 * t25;
+            t34 = s2 * t23 + c2 * t26;
+            t35 = s2 * t24 + c2 * t27;
+            t36 = c2 * t29 - s2 * t28;
+            t37 = t7 * (c2 * t22 - s2 * t25) + t4 * t36;
+            t38 = t7 * (c2 * t23 - s2 * t26) - c5 * t36;
+            t39 = t7 * (c2 * t24 - s2 * t27) + t5 * t36;
+            t40 = t5 * t38 + c5 * t39;
+            t41 = t4 * t39 - t5 * t37;
+            t42 = c5 * t37 + t4 * t38;
+            t43 = t5 * t34 + c5 * t35;
+            t44 = t4 * t35 - t5 * t33;
+            t45 = c5 * t33 + t4 * t34;
+            t46 = c5 * t21 + t5 * t20;
+            t47 = t5 * t19 - t4 * t21;
+            t48 = t4 * t20 + c5 * t19;
+            t49 = t5 * t31 + c5 * t32;
+            t50 = t4 * t32 - t5 * t30;
+            t51 = c5 * t30 + t4 * t31;
+            t52 = c5 * t10 + t5 * t9;
+            t53 = t5 * t8 - t4 * t10;
+            t54 = t4 * t9 + c5 * t8;
+            t55 = c5 * t1;
+            t56 = t0 * t5 - t1 * t4;
+            t57 = c5 * t0;
+            t58 = s6 * t5 + c6 * t4;
             [
                 sg::SMatrix::from_array_storage(
                     sg::ArrayStorage([

@@ -46,39 +46,76 @@ const _: () = {
                 &self,
                 theta: &[T; 3],
             ) -> sg::LanePose<T> {
-                let p_h: T = sg::convert::<f64, T>(self.h);
-                let k0: T = T::one();
-                let k1: T = sg::convert::<f64, T>(0.999999999993);
-                let k2: T = sg::convert::<f64, T>(0.00000367);
-                let k3: T = sg::convert::<f64, T>(0.9999999999860001);
-                let k4: T = sg::convert::<f64, T>(0.000000000013999912340523224);
-                let k5: T = sg::convert::<f64, T>(0.0000036699999999743104);
-                let k6: T = sg::convert::<f64, T>(0.0000000000134689);
-                let k7: T = sg::convert::<f64, T>(0.9999999999865311);
-                let k8: T = sg::convert::<f64, T>(0.2);
-                let k9: T = sg::convert::<f64, T>(-0.2);
-                let k10: T = sg::convert::<f64, T>(0.3);
-                let k11: T = sg::convert::<f64, T>(0.2999999999979);
-                let k12: T = sg::convert::<f64, T>(0.000001100999999992293);
                 let [th1, th2, th3] = *theta;
-                let (s1, c1) = sg::SimdReal::simd_sin_cos_of(th1);
-                let (s2, c2) = sg::SimdReal::simd_sin_cos_of(th2);
-                let (s3, c3) = sg::SimdReal::simd_sin_cos_of(th3);
-                let t0 = k0 - c3;
-                let t1 = s3 * k2;
-                let t2 = k1 * s3;
-                let t3 = sg::SimdReal::lane_mul_add(c3, k4, k3);
-                let t4 = t0 * k5;
-                let t5 = sg::SimdReal::lane_mul_add(c3, k7, k6);
-                let t6 = c2 * t2;
-                let t7 = s2 * t2;
-                let t8 = sg::SimdReal::lane_neg_mul_add(s3, k11, k9);
-                let t9 = sg::SimdReal::lane_neg_mul_add(t5, k10, k10);
-                let t10 = sg::SimdReal::lane_neg_mul_add(c2, c3, t7);
-                let t11 = sg::SimdReal::lane_mul_add(s2, t5, t6);
-                let t12 = sg::SimdReal::lane_neg_mul_add(s2, t4, c2 * t1);
-                let t13 = sg::SimdReal::lane_mul_add(t0, k12, p_h * th2);
-                let t14 = k8 + sg::SimdReal::lane_mul_add(s2, t9, c2 * t8);
+                let (
+                    p_h,
+                    k0,
+                    k1,
+                    k2,
+                    k3,
+                    k4,
+                    k5,
+                    k6,
+                    k7,
+                    k8,
+                    k9,
+                    k10,
+                    k11,
+                    k12,
+                    s1,
+                    c1,
+                    s2,
+                    c2,
+                    s3,
+                    c3,
+                    t0,
+                    t1,
+                    t2,
+                    t3,
+                    t4,
+                    t5,
+                    t6,
+                    t7,
+                    t8,
+                    t9,
+                    t10,
+                    t11,
+                    t12,
+                    t13,
+                    t14,
+                );
+                p_h = sg::convert::<f64, T>(self.h);
+                k0 = T::one();
+                k1 = sg::convert::<f64, T>(0.999999999993);
+                k2 = sg::convert::<f64, T>(0.00000367);
+                k3 = sg::convert::<f64, T>(0.9999999999860001);
+                k4 = sg::convert::<f64, T>(0.000000000013999912340523224);
+                k5 = sg::convert::<f64, T>(0.0000036699999999743104);
+                k6 = sg::convert::<f64, T>(0.0000000000134689);
+                k7 = sg::convert::<f64, T>(0.9999999999865311);
+                k8 = sg::convert::<f64, T>(0.2);
+                k9 = sg::convert::<f64, T>(-0.2);
+                k10 = sg::convert::<f64, T>(0.3);
+                k11 = sg::convert::<f64, T>(0.2999999999979);
+                k12 = sg::convert::<f64, T>(0.000001100999999992293);
+                (s1, c1) = sg::SimdReal::simd_sin_cos_of(th1);
+                (s2, c2) = sg::SimdReal::simd_sin_cos_of(th2);
+                (s3, c3) = sg::SimdReal::simd_sin_cos_of(th3);
+                t0 = k0 - c3;
+                t1 = s3 * k2;
+                t2 = k1 * s3;
+                t3 = sg::SimdReal::lane_mul_add(c3, k4, k3);
+                t4 = t0 * k5;
+                t5 = sg::SimdReal::lane_mul_add(c3, k7, k6);
+                t6 = c2 * t2;
+                t7 = s2 * t2;
+                t8 = sg::SimdReal::lane_neg_mul_add(s3, k11, k9);
+                t9 = sg::SimdReal::lane_neg_mul_add(t5, k10, k10);
+                t10 = sg::SimdReal::lane_neg_mul_add(c2, c3, t7);
+                t11 = sg::SimdReal::lane_mul_add(s2, t5, t6);
+                t12 = sg::SimdReal::lane_neg_mul_add(s2, t4, c2 * t1);
+                t13 = sg::SimdReal::lane_mul_add(t0, k12, p_h * th2);
+                t14 = k8 + sg::SimdReal::lane_mul_add(s2, t9, c2 * t8);
                 sg::LanePose {
                     rotation: sg::Matrix3::new(
                         sg::SimdReal::lane_neg_mul_add(c1, t10, s1 * t1),
@@ -103,29 +140,53 @@ const _: () = {
                 &self,
                 theta: &[T; 3],
             ) -> sg::SMatrix<T, 6, 3> {
-                let p_h: T = sg::convert::<f64, T>(self.h);
-                let k0: T = T::zero();
-                let k1: T = T::one();
-                let k2: T = sg::convert::<f64, T>(0.999999999993);
-                let k3: T = sg::convert::<f64, T>(0.00000367);
-                let k4: T = sg::convert::<f64, T>(0.2);
-                let k5: T = sg::convert::<f64, T>(0.3);
                 let [th1, th2, _] = *theta;
-                let (s1, c1) = sg::SimdReal::simd_sin_cos_of(th1);
-                let (s2, c2) = sg::SimdReal::simd_sin_cos_of(th2);
-                let t0 = p_h * th2;
-                let t1 = c1 * s2;
-                let t2 = s1 * s2;
-                let t3 = c1 * k4;
-                let t4 = s1 * k4;
-                let t5 = sg::SimdReal::lane_mul_add(c2, k5, s2 * k4);
-                let t6 = sg::SimdReal::lane_neg_mul_add(s1, t0, t3)
+                let (
+                    p_h,
+                    k0,
+                    k1,
+                    k2,
+                    k3,
+                    k4,
+                    k5,
+                    s1,
+                    c1,
+                    s2,
+                    c2,
+                    t0,
+                    t1,
+                    t2,
+                    t3,
+                    t4,
+                    t5,
+                    t6,
+                    t7,
+                    t8,
+                    t9,
+                    t10,
+                );
+                p_h = sg::convert::<f64, T>(self.h);
+                k0 = T::zero();
+                k1 = T::one();
+                k2 = sg::convert::<f64, T>(0.999999999993);
+                k3 = sg::convert::<f64, T>(0.00000367);
+                k4 = sg::convert::<f64, T>(0.2);
+                k5 = sg::convert::<f64, T>(0.3);
+                (s1, c1) = sg::SimdReal::simd_sin_cos_of(th1);
+                (s2, c2) = sg::SimdReal::simd_sin_cos_of(th2);
+                t0 = p_h * th2;
+                t1 = c1 * s2;
+                t2 = s1 * s2;
+                t3 = c1 * k4;
+                t4 = s1 * k4;
+                t5 = sg::SimdReal::lane_mul_add(c2, k5, s2 * k4);
+                t6 = sg::SimdReal::lane_neg_mul_add(s1, t0, t3)
                     - sg::SimdReal::lane_neg_mul_add(t1, k5, c1 * c2 * k4);
-                let t7 = sg::SimdReal::lane_mul_add(c1, t0, t4)
+                t7 = sg::SimdReal::lane_mul_add(c1, t0, t4)
                     - sg::SimdReal::lane_neg_mul_add(t2, k5, s1 * c2 * k4);
-                let t8 = sg::SimdReal::lane_mul_add(k3, t1, s1 * k2);
-                let t9 = sg::SimdReal::lane_neg_mul_add(k3, t2, c1 * k2);
-                let t10 = c2 * k3;
+                t8 = sg::SimdReal::lane_mul_add(k3, t1, s1 * k2);
+                t9 = sg::SimdReal::lane_neg_mul_add(k3, t2, c1 * k2);
+                t10 = c2 * k3;
                 sg::SMatrix::from_array_storage(
                     sg::ArrayStorage([
                         [k0, k0, k0, k0, k0, k1],
@@ -153,39 +214,75 @@ const _: () = {
                 &self,
                 theta: &[T; 3],
             ) -> sg::SMatrix<T, 6, 3> {
-                let p_h: T = sg::convert::<f64, T>(self.h);
-                let k0: T = T::zero();
-                let k1: T = T::one();
-                let k2: T = sg::convert::<f64, T>(0.999999999993);
-                let k3: T = sg::convert::<f64, T>(-0.00000367);
-                let k4: T = sg::convert::<f64, T>(0.00000367);
-                let k5: T = sg::convert::<f64, T>(0.9999999999860001);
-                let k6: T = sg::convert::<f64, T>(0.000000000013999912340523224);
-                let k7: T = sg::convert::<f64, T>(0.0000036699999999743104);
-                let k8: T = sg::convert::<f64, T>(-0.999999999993);
-                let k9: T = sg::convert::<f64, T>(0.0000000000134689);
-                let k10: T = sg::convert::<f64, T>(0.9999999999865311);
-                let k11: T = sg::convert::<f64, T>(0.2);
-                let k12: T = sg::convert::<f64, T>(-0.2);
-                let k13: T = sg::convert::<f64, T>(0.3);
-                let k14: T = sg::convert::<f64, T>(-0.2999999999979);
-                let k15: T = sg::convert::<f64, T>(0.2999999999979);
-                let k16: T = sg::convert::<f64, T>(0.000001100999999992293);
                 let [_, th2, th3] = *theta;
-                let (s2, c2) = sg::SimdReal::simd_sin_cos_of(th2);
-                let (s3, c3) = sg::SimdReal::simd_sin_cos_of(th3);
-                let t0 = k1 - c3;
-                let t1 = s3 * k4;
-                let t2 = k2 * s3;
-                let t3 = sg::SimdReal::lane_mul_add(c3, k6, k5);
-                let t4 = t0 * k7;
-                let t5 = sg::SimdReal::lane_mul_add(c3, k10, k9);
-                let t6 = c2 * t2;
-                let t7 = s2 * t2;
-                let t8 = sg::SimdReal::lane_neg_mul_add(s3, k15, k12);
-                let t9 = sg::SimdReal::lane_neg_mul_add(t5, k13, k13);
-                let t10 = sg::SimdReal::lane_mul_add(t0, k16, p_h * th2);
-                let t11 = k11 + sg::SimdReal::lane_mul_add(s2, t9, c2 * t8);
+                let (
+                    p_h,
+                    k0,
+                    k1,
+                    k2,
+                    k3,
+                    k4,
+                    k5,
+                    k6,
+                    k7,
+                    k8,
+                    k9,
+                    k10,
+                    k11,
+                    k12,
+                    k13,
+                    k14,
+                    k15,
+                    k16,
+                    s2,
+                    c2,
+                    s3,
+                    c3,
+                    t0,
+                    t1,
+                    t2,
+                    t3,
+                    t4,
+                    t5,
+                    t6,
+                    t7,
+                    t8,
+                    t9,
+                    t10,
+                    t11,
+                );
+                p_h = sg::convert::<f64, T>(self.h);
+                k0 = T::zero();
+                k1 = T::one();
+                k2 = sg::convert::<f64, T>(0.999999999993);
+                k3 = sg::convert::<f64, T>(-0.00000367);
+                k4 = sg::convert::<f64, T>(0.00000367);
+                k5 = sg::convert::<f64, T>(0.9999999999860001);
+                k6 = sg::convert::<f64, T>(0.000000000013999912340523224);
+                k7 = sg::convert::<f64, T>(0.0000036699999999743104);
+                k8 = sg::convert::<f64, T>(-0.999999999993);
+                k9 = sg::convert::<f64, T>(0.0000000000134689);
+                k10 = sg::convert::<f64, T>(0.9999999999865311);
+                k11 = sg::convert::<f64, T>(0.2);
+                k12 = sg::convert::<f64, T>(-0.2);
+                k13 = sg::convert::<f64, T>(0.3);
+                k14 = sg::convert::<f64, T>(-0.2999999999979);
+                k15 = sg::convert::<f64, T>(0.2999999999979);
+                k16 = sg::convert::<f64, T>(0.000001100999999992293);
+                (s2, c2) = sg::SimdReal::simd_sin_cos_of(th2);
+                (s3, c3) = sg::SimdReal::simd_sin_cos_of(th3);
+                t0 = k1 - c3;
+                t1 = s3 * k4;
+                t2 = k2 * s3;
+                t3 = sg::SimdReal::lane_mul_add(c3, k6, k5);
+                t4 = t0 * k7;
+                t5 = sg::SimdReal::lane_mul_add(c3, k10, k9);
+                t6 = c2 * t2;
+                t7 = s2 * t2;
+                t8 = sg::SimdReal::lane_neg_mul_add(s3, k15, k12);
+                t9 = sg::SimdReal::lane_neg_mul_add(t5, k13, k13);
+                t10 = sg::SimdReal::lane_mul_add(t0, k16, p_h * th2);
+                t11 = k11 + sg::SimdReal::lane_mul_add(s2, t9, c2 * t8);
                 sg::SMatrix::from_array_storage(
                     sg::ArrayStorage([
                         [
@@ -243,24 +340,47 @@ const _: () = {
         #[inline]
         fn forward_kinematics(&self, theta: &[f64; 3]) -> sg::Se3<f64> {
             let [th1, th2, th3] = *theta;
-            let (s1, c1) = sg::Real::sin_cos_of(th1);
-            let (s2, c2) = sg::Real::sin_cos_of(th2);
-            let (s3, c3) = sg::Real::sin_cos_of(th3);
-            let t0 = 1.0 - c3;
-            let t1 = s3 * 0.00000367;
-            let t2 = 0.999999999993 * s3;
-            let t3 = 0.9999999999860001 + c3 * 0.000000000013999912340523224;
-            let t4 = t0 * 0.0000036699999999743104;
-            let t5 = 0.0000000000134689 + c3 * 0.9999999999865311;
-            let t6 = c2 * t2;
-            let t7 = s2 * t2;
-            let t8 = -0.2 - s3 * 0.2999999999979;
-            let t9 = 0.3 - t5 * 0.3;
-            let t10 = t7 - c2 * c3;
-            let t11 = t6 + s2 * t5;
-            let t12 = c2 * t1 - s2 * t4;
-            let t13 = self.h * th2 + t0 * 0.000001100999999992293;
-            let t14 = 0.2 + (c2 * t8 + s2 * t9);
+            let (
+                s1,
+                c1,
+                s2,
+                c2,
+                s3,
+                c3,
+                t0,
+                t1,
+                t2,
+                t3,
+                t4,
+                t5,
+                t6,
+                t7,
+                t8,
+                t9,
+                t10,
+                t11,
+                t12,
+                t13,
+                t14,
+            );
+            (s1, c1) = sg::Real::sin_cos_of(th1);
+            (s2, c2) = sg::Real::sin_cos_of(th2);
+            (s3, c3) = sg::Real::sin_cos_of(th3);
+            t0 = 1.0 - c3;
+            t1 = s3 * 0.00000367;
+            t2 = 0.999999999993 * s3;
+            t3 = 0.9999999999860001 + c3 * 0.000000000013999912340523224;
+            t4 = t0 * 0.0000036699999999743104;
+            t5 = 0.0000000000134689 + c3 * 0.9999999999865311;
+            t6 = c2 * t2;
+            t7 = s2 * t2;
+            t8 = -0.2 - s3 * 0.2999999999979;
+            t9 = 0.3 - t5 * 0.3;
+            t10 = t7 - c2 * c3;
+            t11 = t6 + s2 * t5;
+            t12 = c2 * t1 - s2 * t4;
+            t13 = self.h * th2 + t0 * 0.000001100999999992293;
+            t14 = 0.2 + (c2 * t8 + s2 * t9);
             sg::Se3::from_parts(
                 sg::Matrix3::new(
                     s1 * t1 - c1 * t10,
@@ -284,19 +404,20 @@ const _: () = {
         #[inline]
         fn spatial_jacobian(&self, theta: &[f64; 3]) -> sg::SMatrix<f64, 6, 3> {
             let [th1, th2, _] = *theta;
-            let (s1, c1) = sg::Real::sin_cos_of(th1);
-            let (s2, c2) = sg::Real::sin_cos_of(th2);
-            let t0 = self.h * th2;
-            let t1 = c1 * s2;
-            let t2 = s1 * s2;
-            let t3 = c1 * 0.2;
-            let t4 = s1 * 0.2;
-            let t5 = s2 * 0.2 + c2 * 0.3;
-            let t6 = t3 - s1 * t0 - (c1 * c2 * 0.2 - t1 * 0.3);
-            let t7 = t4 + c1 * t0 - (s1 * c2 * 0.2 - t2 * 0.3);
-            let t8 = s1 * 0.999999999993 + 0.00000367 * t1;
-            let t9 = c1 * 0.999999999993 - 0.00000367 * t2;
-            let t10 = c2 * 0.00000367;
+            let (s1, c1, s2, c2, t0, t1, t2, t3, t4, t5, t6, t7, t8, t9, t10);
+            (s1, c1) = sg::Real::sin_cos_of(th1);
+            (s2, c2) = sg::Real::sin_cos_of(th2);
+            t0 = self.h * th2;
+            t1 = c1 * s2;
+            t2 = s1 * s2;
+            t3 = c1 * 0.2;
+            t4 = s1 * 0.2;
+            t5 = s2 * 0.2 + c2 * 0.3;
+            t6 = t3 - s1 * t0 - (c1 * c2 * 0.2 - t1 * 0.3);
+            t7 = t4 + c1 * t0 - (s1 * c2 * 0.2 - t2 * 0.3);
+            t8 = s1 * 0.999999999993 + 0.00000367 * t1;
+            t9 = c1 * 0.999999999993 - 0.00000367 * t2;
+            t10 = c2 * 0.00000367;
             sg::SMatrix::from_array_storage(
                 sg::ArrayStorage([
                     [0.0, 0.0, 0.0, 0.0, 0.0, 1.0],
@@ -316,20 +437,21 @@ const _: () = {
         #[inline]
         fn body_jacobian(&self, theta: &[f64; 3]) -> sg::SMatrix<f64, 6, 3> {
             let [_, th2, th3] = *theta;
-            let (s2, c2) = sg::Real::sin_cos_of(th2);
-            let (s3, c3) = sg::Real::sin_cos_of(th3);
-            let t0 = 1.0 - c3;
-            let t1 = s3 * 0.00000367;
-            let t2 = 0.999999999993 * s3;
-            let t3 = 0.9999999999860001 + c3 * 0.000000000013999912340523224;
-            let t4 = t0 * 0.0000036699999999743104;
-            let t5 = 0.0000000000134689 + c3 * 0.9999999999865311;
-            let t6 = c2 * t2;
-            let t7 = s2 * t2;
-            let t8 = -0.2 - s3 * 0.2999999999979;
-            let t9 = 0.3 - t5 * 0.3;
-            let t10 = self.h * th2 + t0 * 0.000001100999999992293;
-            let t11 = 0.2 + (c2 * t8 + s2 * t9);
+            let (s2, c2, s3, c3, t0, t1, t2, t3, t4, t5, t6, t7, t8, t9, t10, t11);
+            (s2, c2) = sg::Real::sin_cos_of(th2);
+            (s3, c3) = sg::Real::sin_cos_of(th3);
+            t0 = 1.0 - c3;
+            t1 = s3 * 0.00000367;
+            t2 = 0.999999999993 * s3;
+            t3 = 0.9999999999860001 + c3 * 0.000000000013999912340523224;
+            t4 = t0 * 0.0000036699999999743104;
+            t5 = 0.0000000000134689 + c3 * 0.9999999999865311;
+            t6 = c2 * t2;
+            t7 = s2 * t2;
+            t8 = -0.2 - s3 * 0.2999999999979;
+            t9 = 0.3 - t5 * 0.3;
+            t10 = self.h * th2 + t0 * 0.000001100999999992293;
+            t11 = 0.2 + (c2 * t8 + s2 * t9);
             sg::SMatrix::from_array_storage(
                 sg::ArrayStorage([
                     [
@@ -360,42 +482,77 @@ const _: () = {
             point: &sg::Vector3<f64>,
         ) -> sg::SMatrix<f64, 6, 3> {
             let [th1, th2, th3] = *theta;
-            let (s1, c1) = sg::Real::sin_cos_of(th1);
-            let (s2, c2) = sg::Real::sin_cos_of(th2);
-            let (s3, c3) = sg::Real::sin_cos_of(th3);
-            let t0 = self.h * th2;
-            let t1 = s3 * 0.00000367;
-            let t2 = 0.999999999993 * s3;
-            let t3 = 0.9999999999860001 + c3 * 0.000000000013999912340523224;
-            let t4 = (1.0 - c3) * 0.0000036699999999743104;
-            let t5 = 0.0000000000134689 + c3 * 0.9999999999865311;
-            let t6 = c1 * c2;
-            let t7 = c1 * s2;
-            let t8 = s1 * c2;
-            let t9 = s1 * s2;
-            let t10 = t2 * t6 + s1 * t4 + t5 * t7;
-            let t11 = t2 * t8 - c1 * t4 + t5 * t9;
-            let t12 = s2 * t2 - c2 * t5;
-            let t13 = c1 * 0.2;
-            let t14 = s1 * 0.2;
-            let t15 = s2 * 0.2 + c2 * 0.3;
-            let t16 = t13 - s1 * t0 - (t6 * 0.2 - t7 * 0.3);
-            let t17 = t14 + c1 * t0 - (t8 * 0.2 - t9 * 0.3);
-            let t18 = s1 * 0.999999999993 + 0.00000367 * t7;
-            let t19 = c1 * 0.999999999993 - 0.00000367 * t9;
-            let t20 = c2 * 0.00000367;
-            let t21 = t16 - t10 * 0.3
+            let (
+                s1,
+                c1,
+                s2,
+                c2,
+                s3,
+                c3,
+                t0,
+                t1,
+                t2,
+                t3,
+                t4,
+                t5,
+                t6,
+                t7,
+                t8,
+                t9,
+                t10,
+                t11,
+                t12,
+                t13,
+                t14,
+                t15,
+                t16,
+                t17,
+                t18,
+                t19,
+                t20,
+                t21,
+                t22,
+                t23,
+                t24,
+                t25,
+                t26,
+            );
+            (s1, c1) = sg::Real::sin_cos_of(th1);
+            (s2, c2) = sg::Real::sin_cos_of(th2);
+            (s3, c3) = sg::Real::sin_cos_of(th3);
+            t0 = self.h * th2;
+            t1 = s3 * 0.00000367;
+            t2 = 0.999999999993 * s3;
+            t3 = 0.9999999999860001 + c3 * 0.000000000013999912340523224;
+            t4 = (1.0 - c3) * 0.0000036699999999743104;
+            t5 = 0.0000000000134689 + c3 * 0.9999999999865311;
+            t6 = c1 * c2;
+            t7 = c1 * s2;
+            t8 = s1 * c2;
+            t9 = s1 * s2;
+            t10 = t2 * t6 + s1 * t4 + t5 * t7;
+            t11 = t2 * t8 - c1 * t4 + t5 * t9;
+            t12 = s2 * t2 - c2 * t5;
+            t13 = c1 * 0.2;
+            t14 = s1 * 0.2;
+            t15 = s2 * 0.2 + c2 * 0.3;
+            t16 = t13 - s1 * t0 - (t6 * 0.2 - t7 * 0.3);
+            t17 = t14 + c1 * t0 - (t8 * 0.2 - t9 * 0.3);
+            t18 = s1 * 0.999999999993 + 0.00000367 * t7;
+            t19 = c1 * 0.999999999993 - 0.00000367 * t9;
+            t20 = c2 * 0.00000367;
+            t21 = t16 - t10 * 0.3
                 + ((c3 * t6 + s1 * t1 - t2 * t7) * point.x + t10 * point.y
                     - (t1 * t6 - s1 * t3 - t4 * t7) * point.z);
-            let t22 = t17 - t11 * 0.3
+            t22 = t17 - t11 * 0.3
                 + ((c3 * t8 - c1 * t1 - t2 * t9) * point.x + t11 * point.y
                     - (t1 * t8 + c1 * t3 - t4 * t9) * point.z);
-            let t23 = t15 + t12 * 0.3
+            t23 = t15 + t12 * 0.3
                 - ((s2 * c3 + c2 * t2) * point.x + t12 * point.y
                     - (s2 * t1 + c2 * t4) * point.z);
-            let t24 = t16 - t21;
-            let t25 = t17 - t22;
-            let t26 = t15 - t23;
+            t24 = t16 - t21;
+            t25 = t17 - t22;
+            t26 = t15 - t23;
             sg::SMatrix::from_array_storage(
                 sg::ArrayStorage([
                     [-t22, t21, 0.0, 0.0, 0.0, 1.0],
@@ -439,38 +596,75 @@ const _: () = {
         #[inline]
         fn kinematics(&self, theta: &[f64; 3]) -> sg::PoseAndJacobians<f64, 3> {
             let [th1, th2, th3] = *theta;
-            let (s1, c1) = sg::Real::sin_cos_of(th1);
-            let (s2, c2) = sg::Real::sin_cos_of(th2);
-            let (s3, c3) = sg::Real::sin_cos_of(th3);
-            let t0 = self.h * th2;
-            let t1 = 1.0 - c3;
-            let t2 = s3 * 0.00000367;
-            let t3 = 0.999999999993 * s3;
-            let t4 = 0.9999999999860001 + c3 * 0.000000000013999912340523224;
-            let t5 = t1 * 0.0000036699999999743104;
-            let t6 = 0.0000000000134689 + c3 * 0.9999999999865311;
-            let t7 = c1 * s2;
-            let t8 = s1 * s2;
-            let t9 = c2 * t3;
-            let t10 = s2 * c3 + t9;
-            let t11 = s2 * t2 + c2 * t5;
-            let t12 = s2 * t3;
-            let t13 = c2 * t6 - t12;
-            let t14 = c1 * 0.2;
-            let t15 = s1 * 0.2;
-            let t16 = s2 * 0.2 + c2 * 0.3;
-            let t17 = t14 - s1 * t0 - (c1 * c2 * 0.2 - t7 * 0.3);
-            let t18 = t15 + c1 * t0 - (s1 * c2 * 0.2 - t8 * 0.3);
-            let t19 = s1 * 0.999999999993 + 0.00000367 * t7;
-            let t20 = c1 * 0.999999999993 - 0.00000367 * t8;
-            let t21 = c2 * 0.00000367;
-            let t22 = -0.2 - s3 * 0.2999999999979;
-            let t23 = 0.3 - t6 * 0.3;
-            let t24 = t12 - c2 * c3;
-            let t25 = t9 + s2 * t6;
-            let t26 = c2 * t2 - s2 * t5;
-            let t27 = t0 + t1 * 0.000001100999999992293;
-            let t28 = 0.2 + (c2 * t22 + s2 * t23);
+            let (
+                s1,
+                c1,
+                s2,
+                c2,
+                s3,
+                c3,
+                t0,
+                t1,
+                t2,
+                t3,
+                t4,
+                t5,
+                t6,
+                t7,
+                t8,
+                t9,
+                t10,
+                t11,
+                t12,
+                t13,
+                t14,
+                t15,
+                t16,
+                t17,
+                t18,
+                t19,
+                t20,
+                t21,
+                t22,
+                t23,
+                t24,
+                t25,
+                t26,
+                t27,
+                t28,
+            );
+            (s1, c1) = sg::Real::sin_cos_of(th1);
+            (s2, c2) = sg::Real::sin_cos_of(th2);
+            (s3, c3) = sg::Real::sin_cos_of(th3);
+            t0 = self.h * th2;
+            t1 = 1.0 - c3;
+            t2 = s3 * 0.00000367;
+            t3 = 0.999999999993 * s3;
+            t4 = 0.9999999999860001 + c3 * 0.000000000013999912340523224;
+            t5 = t1 * 0.0000036699999999743104;
+            t6 = 0.0000000000134689 + c3 * 0.9999999999865311;
+            t7 = c1 * s2;
+            t8 = s1 * s2;
+            t9 = c2 * t3;
+            t10 = s2 * c3 + t9;
+            t11 = s2 * t2 + c2 * t5;
+            t12 = s2 * t3;
+            t13 = c2 * t6 - t12;
+            t14 = c1 * 0.2;
+            t15 = s1 * 0.2;
+            t16 = s2 * 0.2 + c2 * 0.3;
+            t17 = t14 - s1 * t0 - (c1 * c2 * 0.2 - t7 * 0.3);
+            t18 = t15 + c1 * t0 - (s1 * c2 * 0.2 - t8 * 0.3);
+            t19 = s1 * 0.999999999993 + 0.00000367 * t7;
+            t20 = c1 * 0.999999999993 - 0.00000367 * t8;
+            t21 = c2 * 0.00000367;
+            t22 = -0.2 - s3 * 0.2999999999979;
+            t23 = 0.3 - t6 * 0.3;
+            t24 = t12 - c2 * c3;
+            t25 = t9 + s2 * t6;
+            t26 = c2 * t2 - s2 * t5;
+            t27 = t0 + t1 * 0.000001100999999992293;
+            t28 = 0.2 + (c2 * t22 + s2 * t23);
             sg::PoseAndJacobians {
                 pose: sg::Se3::from_parts(
                     sg::Matrix3::new(
@@ -535,29 +729,56 @@ const _: () = {
             theta_dot: &[f64; 3],
         ) -> sg::SMatrix<f64, 6, 3> {
             let [th1, th2, _] = *theta;
-            let (s1, c1) = sg::Real::sin_cos_of(th1);
-            let (s2, c2) = sg::Real::sin_cos_of(th2);
-            let t0 = self.h * th2;
-            let t1 = c1 * s2;
-            let t2 = s1 * s2;
-            let t3 = c1 * 0.2;
-            let t4 = s1 * 0.2;
-            let t5 = s2 * 0.2 + c2 * 0.3;
-            let t6 = t3 - s1 * t0 - (c1 * c2 * 0.2 - t1 * 0.3);
-            let t7 = t4 + c1 * t0 - (s1 * c2 * 0.2 - t2 * 0.3);
-            let t8 = self.h * s1;
-            let t9 = self.h * c1;
-            let t10 = s1 * 0.999999999993 + 0.00000367 * t1;
-            let t11 = c1 * 0.999999999993 - 0.00000367 * t2;
-            let t12 = c2 * 0.00000367;
-            let t13 = t7 * t12 + t5 * t11;
-            let t14 = t5 * t10 - t6 * t12;
-            let t15 = t6 * t11 + t7 * t10;
-            let t16 = t8 * theta_dot[1];
-            let t17 = t9 * theta_dot[1];
-            let t18 = (c1 * t3 + s1 * t4) * theta_dot[1];
-            let t19 = s1 * theta_dot[1];
-            let t20 = c1 * theta_dot[1];
+            let (
+                s1,
+                c1,
+                s2,
+                c2,
+                t0,
+                t1,
+                t2,
+                t3,
+                t4,
+                t5,
+                t6,
+                t7,
+                t8,
+                t9,
+                t10,
+                t11,
+                t12,
+                t13,
+                t14,
+                t15,
+                t16,
+                t17,
+                t18,
+                t19,
+                t20,
+            );
+            (s1, c1) = sg::Real::sin_cos_of(th1);
+            (s2, c2) = sg::Real::sin_cos_of(th2);
+            t0 = self.h * th2;
+            t1 = c1 * s2;
+            t2 = s1 * s2;
+            t3 = c1 * 0.2;
+            t4 = s1 * 0.2;
+            t5 = s2 * 0.2 + c2 * 0.3;
+            t6 = t3 - s1 * t0 - (c1 * c2 * 0.2 - t1 * 0.3);
+            t7 = t4 + c1 * t0 - (s1 * c2 * 0.2 - t2 * 0.3);
+            t8 = self.h * s1;
+            t9 = self.h * c1;
+            t10 = s1 * 0.999999999993 + 0.00000367 * t1;
+            t11 = c1 * 0.999999999993 - 0.00000367 * t2;
+            t12 = c2 * 0.00000367;
+            t13 = t7 * t12 + t5 * t11;
+            t14 = t5 * t10 - t6 * t12;
+            t15 = t6 * t11 + t7 * t10;
+            t16 = t8 * theta_dot[1];
+            t17 = t9 * theta_dot[1];
+            t18 = (c1 * t3 + s1 * t4) * theta_dot[1];
+            t19 = s1 * theta_dot[1];
+            t20 = c1 * theta_dot[1];
             sg::SMatrix::from_array_storage(
                 sg::ArrayStorage([
                     [0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
@@ -588,30 +809,58 @@ const _: () = {
             theta_dot: &[f64; 3],
         ) -> (sg::SMatrix<f64, 6, 3>, sg::SMatrix<f64, 6, 3>) {
             let [th1, th2, _] = *theta;
-            let (s1, c1) = sg::Real::sin_cos_of(th1);
-            let (s2, c2) = sg::Real::sin_cos_of(th2);
-            let t0 = self.h * th2;
-            let t1 = c1 * s2;
-            let t2 = s1 * s2;
-            let t3 = c1 * 0.2;
-            let t4 = s1 * 0.2;
-            let t5 = s2 * 0.2 + c2 * 0.3;
-            let t6 = t3 - s1 * t0 - (c1 * c2 * 0.2 - t1 * 0.3);
-            let t7 = t4 + c1 * t0 - (s1 * c2 * 0.2 - t2 * 0.3);
-            let t8 = c1 * t3 + s1 * t4;
-            let t9 = self.h * s1;
-            let t10 = self.h * c1;
-            let t11 = s1 * 0.999999999993 + 0.00000367 * t1;
-            let t12 = c1 * 0.999999999993 - 0.00000367 * t2;
-            let t13 = c2 * 0.00000367;
-            let t14 = t7 * t13 + t5 * t12;
-            let t15 = t5 * t11 - t6 * t13;
-            let t16 = t6 * t12 + t7 * t11;
-            let t17 = t9 * theta_dot[1];
-            let t18 = t10 * theta_dot[1];
-            let t19 = t8 * theta_dot[1];
-            let t20 = s1 * theta_dot[1];
-            let t21 = c1 * theta_dot[1];
+            let (
+                s1,
+                c1,
+                s2,
+                c2,
+                t0,
+                t1,
+                t2,
+                t3,
+                t4,
+                t5,
+                t6,
+                t7,
+                t8,
+                t9,
+                t10,
+                t11,
+                t12,
+                t13,
+                t14,
+                t15,
+                t16,
+                t17,
+                t18,
+                t19,
+                t20,
+                t21,
+            );
+            (s1, c1) = sg::Real::sin_cos_of(th1);
+            (s2, c2) = sg::Real::sin_cos_of(th2);
+            t0 = self.h * th2;
+            t1 = c1 * s2;
+            t2 = s1 * s2;
+            t3 = c1 * 0.2;
+            t4 = s1 * 0.2;
+            t5 = s2 * 0.2 + c2 * 0.3;
+            t6 = t3 - s1 * t0 - (c1 * c2 * 0.2 - t1 * 0.3);
+            t7 = t4 + c1 * t0 - (s1 * c2 * 0.2 - t2 * 0.3);
+            t8 = c1 * t3 + s1 * t4;
+            t9 = self.h * s1;
+            t10 = self.h * c1;
+            t11 = s1 * 0.999999999993 + 0.00000367 * t1;
+            t12 = c1 * 0.999999999993 - 0.00000367 * t2;
+            t13 = c2 * 0.00000367;
+            t14 = t7 * t13 + t5 * t12;
+            t15 = t5 * t11 - t6 * t13;
+            t16 = t6 * t12 + t7 * t11;
+            t17 = t9 * theta_dot[1];
+            t18 = t10 * theta_dot[1];
+            t19 = t8 * theta_dot[1];
+            t20 = s1 * theta_dot[1];
+            t21 = c1 * theta_dot[1];
             (
                 sg::SMatrix::from_array_storage(
                     sg::ArrayStorage([
@@ -651,38 +900,74 @@ const _: () = {
             theta_dot: &[f64; 3],
         ) -> sg::SMatrix<f64, 6, 3> {
             let [_, th2, th3] = *theta;
-            let (s2, c2) = sg::Real::sin_cos_of(th2);
-            let (s3, c3) = sg::Real::sin_cos_of(th3);
-            let t0 = 1.0 - c3;
-            let t1 = s3 * 0.00000367;
-            let t2 = 0.999999999993 * s3;
-            let t3 = 0.9999999999860001 + c3 * 0.000000000013999912340523224;
-            let t4 = t0 * 0.0000036699999999743104;
-            let t5 = 0.0000000000134689 + c3 * 0.9999999999865311;
-            let t6 = c2 * t2;
-            let t7 = s2 * c3 + t6;
-            let t8 = s2 * t1 + c2 * t4;
-            let t9 = s2 * t2;
-            let t10 = t9 - c2 * t5;
-            let t11 = -0.2 - s3 * 0.2999999999979;
-            let t12 = 0.3 - t5 * 0.3;
-            let t13 = c3 * t12 + t2 * t11 - self.h * t1;
-            let t14 = t2 * t12 - t5 * t11 - self.h * t4;
-            let t15 = t1 * t12 + t4 * t11 + self.h * t3;
-            let t16 = self.h * th2 + t0 * 0.000001100999999992293;
-            let t17 = 0.2 + (c2 * t11 + s2 * t12);
-            let t18 = (t9 - c2 * c3) * t16 - t1 * t17;
-            let t19 = (t6 + s2 * t5) * t16 + t4 * t17;
-            let t20 = (c2 * t1 - s2 * t4) * t16 - t3 * t17;
-            let t21 = 0.2999999999979 * theta_dot[2];
-            let t22 = 0.00000367 * theta_dot[2];
-            let t23 = 0.999999999993 * theta_dot[2];
-            let t24 = t14 * theta_dot[1];
-            let t25 = t15 * theta_dot[1];
-            let t26 = t1 * theta_dot[1];
-            let t27 = t21 - t13 * theta_dot[1];
-            let t28 = t22 + t4 * theta_dot[1];
-            let t29 = t23 + t3 * theta_dot[1];
+            let (
+                s2,
+                c2,
+                s3,
+                c3,
+                t0,
+                t1,
+                t2,
+                t3,
+                t4,
+                t5,
+                t6,
+                t7,
+                t8,
+                t9,
+                t10,
+                t11,
+                t12,
+                t13,
+                t14,
+                t15,
+                t16,
+                t17,
+                t18,
+                t19,
+                t20,
+                t21,
+                t22,
+                t23,
+                t24,
+                t25,
+                t26,
+                t27,
+                t28,
+                t29,
+            );
+            (s2, c2) = sg::Real::sin_cos_of(th2);
+            (s3, c3) = sg::Real::sin_cos_of(th3);
+            t0 = 1.0 - c3;
+            t1 = s3 * 0.00000367;
+            t2 = 0.999999999993 * s3;
+            t3 = 0.9999999999860001 + c3 * 0.000000000013999912340523224;
+            t4 = t0 * 0.0000036699999999743104;
+            t5 = 0.0000000000134689 + c3 * 0.9999999999865311;
+            t6 = c2 * t2;
+            t7 = s2 * c3 + t6;
+            t8 = s2 * t1 + c2 * t4;
+            t9 = s2 * t2;
+            t10 = t9 - c2 * t5;
+            t11 = -0.2 - s3 * 0.2999999999979;
+            t12 = 0.3 - t5 * 0.3;
+            t13 = c3 * t12 + t2 * t11 - self.h * t1;
+            t14 = t2 * t12 - t5 * t11 - self.h * t4;
+            t15 = t1 * t12 + t4 * t11 + self.h * t3;
+            t16 = self.h * th2 + t0 * 0.000001100999999992293;
+            t17 = 0.2 + (c2 * t11 + s2 * t12);
+            t18 = (t9 - c2 * c3) * t16 - t1 * t17;
+            t19 = (t6 + s2 * t5) * t16 + t4 * t17;
+            t20 = (c2 * t1 - s2 * t4) * t16 - t3 * t17;
+            t21 = 0.2999999999979 * theta_dot[2];
+            t22 = 0.00000367 * theta_dot[2];
+            t23 = 0.999999999993 * theta_dot[2];
+            t24 = t14 * theta_dot[1];
+            t25 = t15 * theta_dot[1];
+            t26 = t1 * theta_dot[1];
+            t27 = t21 - t13 * theta_dot[1];
+            t28 = t22 + t4 * theta_dot[1];
+            t29 = t23 + t3 * theta_dot[1];
             sg::SMatrix::from_array_storage(
                 sg::ArrayStorage([
                     [
@@ -714,56 +999,105 @@ const _: () = {
             point: &sg::Vector3<f64>,
         ) -> sg::SMatrix<f64, 6, 3> {
             let [th1, th2, th3] = *theta;
-            let (s1, c1) = sg::Real::sin_cos_of(th1);
-            let (s2, c2) = sg::Real::sin_cos_of(th2);
-            let (s3, c3) = sg::Real::sin_cos_of(th3);
-            let t0 = self.h * th2;
-            let t1 = s3 * 0.00000367;
-            let t2 = 0.999999999993 * s3;
-            let t3 = 0.9999999999860001 + c3 * 0.000000000013999912340523224;
-            let t4 = (1.0 - c3) * 0.0000036699999999743104;
-            let t5 = 0.0000000000134689 + c3 * 0.9999999999865311;
-            let t6 = c1 * c2;
-            let t7 = c1 * s2;
-            let t8 = s1 * c2;
-            let t9 = s1 * s2;
-            let t10 = t2 * t6 + s1 * t4 + t5 * t7;
-            let t11 = t2 * t8 - c1 * t4 + t5 * t9;
-            let t12 = s2 * t2 - c2 * t5;
-            let t13 = c1 * 0.2;
-            let t14 = s1 * 0.2;
-            let t15 = s2 * 0.2 + c2 * 0.3;
-            let t16 = t13 - s1 * t0 - (t6 * 0.2 - t7 * 0.3);
-            let t17 = t14 + c1 * t0 - (t8 * 0.2 - t9 * 0.3);
-            let t18 = s1 * 0.999999999993 + 0.00000367 * t7;
-            let t19 = c1 * 0.999999999993 - 0.00000367 * t9;
-            let t20 = c2 * 0.00000367;
-            let t21 = t16 - t10 * 0.3
+            let (
+                s1,
+                c1,
+                s2,
+                c2,
+                s3,
+                c3,
+                t0,
+                t1,
+                t2,
+                t3,
+                t4,
+                t5,
+                t6,
+                t7,
+                t8,
+                t9,
+                t10,
+                t11,
+                t12,
+                t13,
+                t14,
+                t15,
+                t16,
+                t17,
+                t18,
+                t19,
+                t20,
+                t21,
+                t22,
+                t23,
+                t24,
+                t25,
+                t26,
+                t27,
+                t28,
+                t29,
+                t30,
+                t31,
+                t32,
+                t33,
+                t34,
+                t35,
+                t36,
+                t37,
+                t38,
+                t39,
+                t40,
+            );
+            (s1, c1) = sg::Real::sin_cos_of(th1);
+            (s2, c2) = sg::Real::sin_cos_of(th2);
+            (s3, c3) = sg::Real::sin_cos_of(th3);
+            t0 = self.h * th2;
+            t1 = s3 * 0.00000367;
+            t2 = 0.999999999993 * s3;
+            t3 = 0.9999999999860001 + c3 * 0.000000000013999912340523224;
+            t4 = (1.0 - c3) * 0.0000036699999999743104;
+            t5 = 0.0000000000134689 + c3 * 0.9999999999865311;
+            t6 = c1 * c2;
+            t7 = c1 * s2;
+            t8 = s1 * c2;
+            t9 = s1 * s2;
+            t10 = t2 * t6 + s1 * t4 + t5 * t7;
+            t11 = t2 * t8 - c1 * t4 + t5 * t9;
+            t12 = s2 * t2 - c2 * t5;
+            t13 = c1 * 0.2;
+            t14 = s1 * 0.2;
+            t15 = s2 * 0.2 + c2 * 0.3;
+            t16 = t13 - s1 * t0 - (t6 * 0.2 - t7 * 0.3);
+            t17 = t14 + c1 * t0 - (t8 * 0.2 - t9 * 0.3);
+            t18 = s1 * 0.999999999993 + 0.00000367 * t7;
+            t19 = c1 * 0.999999999993 - 0.00000367 * t9;
+            t20 = c2 * 0.00000367;
+            t21 = t16 - t10 * 0.3
                 + ((c3 * t6 + s1 * t1 - t2 * t7) * point.x + t10 * point.y
                     - (t1 * t6 - s1 * t3 - t4 * t7) * point.z);
-            let t22 = t17 - t11 * 0.3
+            t22 = t17 - t11 * 0.3
                 + ((c3 * t8 - c1 * t1 - t2 * t9) * point.x + t11 * point.y
                     - (t1 * t8 + c1 * t3 - t4 * t9) * point.z);
-            let t23 = t15 + t12 * 0.3
+            t23 = t15 + t12 * 0.3
                 - ((s2 * c3 + c2 * t2) * point.x + t12 * point.y
                     - (s2 * t1 + c2 * t4) * point.z);
-            let t24 = s1 * (t14 - t22) + c1 * (t13 - t21);
-            let t25 = self.h * s1 - c1 * t23;
-            let t26 = self.h * c1 + s1 * t23;
-            let t27 = t16 - t21;
-            let t28 = t17 - t22;
-            let t29 = t15 - t23;
-            let t30 = t19 * t29 + t20 * t28;
-            let t31 = t20 * t27 - t18 * t29;
-            let t32 = t18 * t28 + t19 * t27;
-            let t33 = s1 * theta_dot[1];
-            let t34 = c1 * theta_dot[1];
-            let t35 = t33 + t18 * theta_dot[2];
-            let t36 = t34 + t19 * theta_dot[2];
-            let t37 = theta_dot[0] - t20 * theta_dot[2];
-            let t38 = t30 * theta_dot[2];
-            let t39 = t31 * theta_dot[2];
-            let t40 = t32 * theta_dot[2];
+            t24 = s1 * (t14 - t22) + c1 * (t13 - t21);
+            t25 = self.h * s1 - c1 * t23;
+            t26 = self.h * c1 + s1 * t23;
+            t27 = t16 - t21;
+            t28 = t17 - t22;
+            t29 = t15 - t23;
+            t30 = t19 * t29 + t20 * t28;
+            t31 = t20 * t27 - t18 * t29;
+            t32 = t18 * t28 + t19 * t27;
+            t33 = s1 * theta_dot[1];
+            t34 = c1 * theta_dot[1];
+            t35 = t33 + t18 * theta_dot[2];
+            t36 = t34 + t19 * theta_dot[2];
+            t37 = theta_dot[0] - t20 * theta_dot[2];
+            t38 = t30 * theta_dot[2];
+            t39 = t31 * theta_dot[2];
+            t40 = t32 * theta_dot[2];
             sg::SMatrix::from_array_storage(
                 sg::ArrayStorage([
                     [
@@ -801,29 +1135,56 @@ const _: () = {
             theta_dot: &[f64; 3],
         ) -> sg::Twist<f64> {
             let [th1, th2, _] = *theta;
-            let (s1, c1) = sg::Real::sin_cos_of(th1);
-            let (s2, c2) = sg::Real::sin_cos_of(th2);
-            let t0 = self.h * th2;
-            let t1 = c1 * s2;
-            let t2 = s1 * s2;
-            let t3 = c1 * 0.2;
-            let t4 = s1 * 0.2;
-            let t5 = s2 * 0.2 + c2 * 0.3;
-            let t6 = t3 - s1 * t0 - (c1 * c2 * 0.2 - t1 * 0.3);
-            let t7 = t4 + c1 * t0 - (s1 * c2 * 0.2 - t2 * 0.3);
-            let t8 = self.h * s1;
-            let t9 = self.h * c1;
-            let t10 = s1 * 0.999999999993 + 0.00000367 * t1;
-            let t11 = c1 * 0.999999999993 - 0.00000367 * t2;
-            let t12 = c2 * 0.00000367;
-            let t13 = t7 * t12 + t5 * t11;
-            let t14 = t5 * t10 - t6 * t12;
-            let t15 = t6 * t11 + t7 * t10;
-            let t16 = t8 * theta_dot[1];
-            let t17 = t9 * theta_dot[1];
-            let t18 = (c1 * t3 + s1 * t4) * theta_dot[1];
-            let t19 = s1 * theta_dot[1];
-            let t20 = c1 * theta_dot[1];
+            let (
+                s1,
+                c1,
+                s2,
+                c2,
+                t0,
+                t1,
+                t2,
+                t3,
+                t4,
+                t5,
+                t6,
+                t7,
+                t8,
+                t9,
+                t10,
+                t11,
+                t12,
+                t13,
+                t14,
+                t15,
+                t16,
+                t17,
+                t18,
+                t19,
+                t20,
+            );
+            (s1, c1) = sg::Real::sin_cos_of(th1);
+            (s2, c2) = sg::Real::sin_cos_of(th2);
+            t0 = self.h * th2;
+            t1 = c1 * s2;
+            t2 = s1 * s2;
+            t3 = c1 * 0.2;
+            t4 = s1 * 0.2;
+            t5 = s2 * 0.2 + c2 * 0.3;
+            t6 = t3 - s1 * t0 - (c1 * c2 * 0.2 - t1 * 0.3);
+            t7 = t4 + c1 * t0 - (s1 * c2 * 0.2 - t2 * 0.3);
+            t8 = self.h * s1;
+            t9 = self.h * c1;
+            t10 = s1 * 0.999999999993 + 0.00000367 * t1;
+            t11 = c1 * 0.999999999993 - 0.00000367 * t2;
+            t12 = c2 * 0.00000367;
+            t13 = t7 * t12 + t5 * t11;
+            t14 = t5 * t10 - t6 * t12;
+            t15 = t6 * t11 + t7 * t10;
+            t16 = t8 * theta_dot[1];
+            t17 = t9 * theta_dot[1];
+            t18 = (c1 * t3 + s1 * t4) * theta_dot[1];
+            t19 = s1 * theta_dot[1];
+            t20 = c1 * theta_dot[1];
             sg::Twist::new(
                 (t15 * t20 + t14 * theta_dot[0] - (t12 * t17 + t11 * t18)) * theta_dot[2]
                     - t9 * theta_dot[0] * theta_dot[1],
@@ -846,38 +1207,74 @@ const _: () = {
             theta_dot: &[f64; 3],
         ) -> sg::Twist<f64> {
             let [_, th2, th3] = *theta;
-            let (s2, c2) = sg::Real::sin_cos_of(th2);
-            let (s3, c3) = sg::Real::sin_cos_of(th3);
-            let t0 = 1.0 - c3;
-            let t1 = s3 * 0.00000367;
-            let t2 = 0.999999999993 * s3;
-            let t3 = 0.9999999999860001 + c3 * 0.000000000013999912340523224;
-            let t4 = t0 * 0.0000036699999999743104;
-            let t5 = 0.0000000000134689 + c3 * 0.9999999999865311;
-            let t6 = c2 * t2;
-            let t7 = s2 * c3 + t6;
-            let t8 = s2 * t1 + c2 * t4;
-            let t9 = s2 * t2;
-            let t10 = t9 - c2 * t5;
-            let t11 = -0.2 - s3 * 0.2999999999979;
-            let t12 = 0.3 - t5 * 0.3;
-            let t13 = c3 * t12 + t2 * t11 - self.h * t1;
-            let t14 = t2 * t12 - t5 * t11 - self.h * t4;
-            let t15 = t1 * t12 + t4 * t11 + self.h * t3;
-            let t16 = self.h * th2 + t0 * 0.000001100999999992293;
-            let t17 = 0.2 + (c2 * t11 + s2 * t12);
-            let t18 = (t9 - c2 * c3) * t16 - t1 * t17;
-            let t19 = (t6 + s2 * t5) * t16 + t4 * t17;
-            let t20 = (c2 * t1 - s2 * t4) * t16 - t3 * t17;
-            let t21 = 0.2999999999979 * theta_dot[2];
-            let t22 = 0.00000367 * theta_dot[2];
-            let t23 = 0.999999999993 * theta_dot[2];
-            let t24 = t14 * theta_dot[1];
-            let t25 = t15 * theta_dot[1];
-            let t26 = t1 * theta_dot[1];
-            let t27 = t21 - t13 * theta_dot[1];
-            let t28 = t22 + t4 * theta_dot[1];
-            let t29 = t23 + t3 * theta_dot[1];
+            let (
+                s2,
+                c2,
+                s3,
+                c3,
+                t0,
+                t1,
+                t2,
+                t3,
+                t4,
+                t5,
+                t6,
+                t7,
+                t8,
+                t9,
+                t10,
+                t11,
+                t12,
+                t13,
+                t14,
+                t15,
+                t16,
+                t17,
+                t18,
+                t19,
+                t20,
+                t21,
+                t22,
+                t23,
+                t24,
+                t25,
+                t26,
+                t27,
+                t28,
+                t29,
+            );
+            (s2, c2) = sg::Real::sin_cos_of(th2);
+            (s3, c3) = sg::Real::sin_cos_of(th3);
+            t0 = 1.0 - c3;
+            t1 = s3 * 0.00000367;
+            t2 = 0.999999999993 * s3;
+            t3 = 0.9999999999860001 + c3 * 0.000000000013999912340523224;
+            t4 = t0 * 0.0000036699999999743104;
+            t5 = 0.0000000000134689 + c3 * 0.9999999999865311;
+            t6 = c2 * t2;
+            t7 = s2 * c3 + t6;
+            t8 = s2 * t1 + c2 * t4;
+            t9 = s2 * t2;
+            t10 = t9 - c2 * t5;
+            t11 = -0.2 - s3 * 0.2999999999979;
+            t12 = 0.3 - t5 * 0.3;
+            t13 = c3 * t12 + t2 * t11 - self.h * t1;
+            t14 = t2 * t12 - t5 * t11 - self.h * t4;
+            t15 = t1 * t12 + t4 * t11 + self.h * t3;
+            t16 = self.h * th2 + t0 * 0.000001100999999992293;
+            t17 = 0.2 + (c2 * t11 + s2 * t12);
+            t18 = (t9 - c2 * c3) * t16 - t1 * t17;
+            t19 = (t6 + s2 * t5) * t16 + t4 * t17;
+            t20 = (c2 * t1 - s2 * t4) * t16 - t3 * t17;
+            t21 = 0.2999999999979 * theta_dot[2];
+            t22 = 0.00000367 * theta_dot[2];
+            t23 = 0.999999999993 * theta_dot[2];
+            t24 = t14 * theta_dot[1];
+            t25 = t15 * theta_dot[1];
+            t26 = t1 * theta_dot[1];
+            t27 = t21 - t13 * theta_dot[1];
+            t28 = t22 + t4 * theta_dot[1];
+            t29 = t23 + t3 * theta_dot[1];
             sg::Twist::new(
                 theta_dot[0] * (t10 * t25 - t8 * t24 + (t19 * t29 + t20 * t28))
                     - theta_dot[1] * (t14 * t23 + t15 * t22),
@@ -898,25 +1295,48 @@ const _: () = {
             theta: &[f64; 3],
         ) -> [sg::SMatrix<f64, 6, 3>; 3] {
             let [th1, th2, _] = *theta;
-            let (s1, c1) = sg::Real::sin_cos_of(th1);
-            let (s2, c2) = sg::Real::sin_cos_of(th2);
-            let t0 = self.h * th2;
-            let t1 = c1 * s2;
-            let t2 = s1 * s2;
-            let t3 = c1 * 0.2;
-            let t4 = s1 * 0.2;
-            let t5 = s2 * 0.2 + c2 * 0.3;
-            let t6 = t3 - s1 * t0 - (c1 * c2 * 0.2 - t1 * 0.3);
-            let t7 = t4 + c1 * t0 - (s1 * c2 * 0.2 - t2 * 0.3);
-            let t8 = c1 * t3 + s1 * t4;
-            let t9 = self.h * s1;
-            let t10 = self.h * c1;
-            let t11 = s1 * 0.999999999993 + 0.00000367 * t1;
-            let t12 = c1 * 0.999999999993 - 0.00000367 * t2;
-            let t13 = c2 * 0.00000367;
-            let t14 = t7 * t13 + t5 * t12;
-            let t15 = t5 * t11 - t6 * t13;
-            let t16 = t6 * t12 + t7 * t11;
+            let (
+                s1,
+                c1,
+                s2,
+                c2,
+                t0,
+                t1,
+                t2,
+                t3,
+                t4,
+                t5,
+                t6,
+                t7,
+                t8,
+                t9,
+                t10,
+                t11,
+                t12,
+                t13,
+                t14,
+                t15,
+                t16,
+            );
+            (s1, c1) = sg::Real::sin_cos_of(th1);
+            (s2, c2) = sg::Real::sin_cos_of(th2);
+            t0 = self.h * th2;
+            t1 = c1 * s2;
+            t2 = s1 * s2;
+            t3 = c1 * 0.2;
+            t4 = s1 * 0.2;
+            t5 = s2 * 0.2 + c2 * 0.3;
+            t6 = t3 - s1 * t0 - (c1 * c2 * 0.2 - t1 * 0.3);
+            t7 = t4 + c1 * t0 - (s1 * c2 * 0.2 - t2 * 0.3);
+            t8 = c1 * t3 + s1 * t4;
+            t9 = self.h * s1;
+            t10 = self.h * c1;
+            t11 = s1 * 0.999999999993 + 0.00000367 * t1;
+            t12 = c1 * 0.999999999993 - 0.00000367 * t2;
+            t13 = c2 * 0.00000367;
+            t14 = t7 * t13 + t5 * t12;
+            t15 = t5 * t11 - t6 * t13;
+            t16 = t6 * t12 + t7 * t11;
             [
                 sg::SMatrix::from_array_storage(
                     sg::ArrayStorage([
@@ -955,29 +1375,56 @@ const _: () = {
             theta: &[f64; 3],
         ) -> [sg::SMatrix<f64, 6, 3>; 3] {
             let [_, th2, th3] = *theta;
-            let (s2, c2) = sg::Real::sin_cos_of(th2);
-            let (s3, c3) = sg::Real::sin_cos_of(th3);
-            let t0 = 1.0 - c3;
-            let t1 = s3 * 0.00000367;
-            let t2 = 0.999999999993 * s3;
-            let t3 = 0.9999999999860001 + c3 * 0.000000000013999912340523224;
-            let t4 = t0 * 0.0000036699999999743104;
-            let t5 = 0.0000000000134689 + c3 * 0.9999999999865311;
-            let t6 = c2 * t2;
-            let t7 = s2 * c3 + t6;
-            let t8 = s2 * t1 + c2 * t4;
-            let t9 = s2 * t2;
-            let t10 = t9 - c2 * t5;
-            let t11 = -0.2 - s3 * 0.2999999999979;
-            let t12 = 0.3 - t5 * 0.3;
-            let t13 = c3 * t12 + t2 * t11 - self.h * t1;
-            let t14 = t2 * t12 - t5 * t11 - self.h * t4;
-            let t15 = t1 * t12 + t4 * t11 + self.h * t3;
-            let t16 = self.h * th2 + t0 * 0.000001100999999992293;
-            let t17 = 0.2 + (c2 * t11 + s2 * t12);
-            let t18 = (t9 - c2 * c3) * t16 - t1 * t17;
-            let t19 = (t6 + s2 * t5) * t16 + t4 * t17;
-            let t20 = (c2 * t1 - s2 * t4) * t16 - t3 * t17;
+            let (
+                s2,
+                c2,
+                s3,
+                c3,
+                t0,
+                t1,
+                t2,
+                t3,
+                t4,
+                t5,
+                t6,
+                t7,
+                t8,
+                t9,
+                t10,
+                t11,
+                t12,
+                t13,
+                t14,
+                t15,
+                t16,
+                t17,
+                t18,
+                t19,
+                t20,
+            );
+            (s2, c2) = sg::Real::sin_cos_of(th2);
+            (s3, c3) = sg::Real::sin_cos_of(th3);
+            t0 = 1.0 - c3;
+            t1 = s3 * 0.00000367;
+            t2 = 0.999999999993 * s3;
+            t3 = 0.9999999999860001 + c3 * 0.000000000013999912340523224;
+            t4 = t0 * 0.0000036699999999743104;
+            t5 = 0.0000000000134689 + c3 * 0.9999999999865311;
+            t6 = c2 * t2;
+            t7 = s2 * c3 + t6;
+            t8 = s2 * t1 + c2 * t4;
+            t9 = s2 * t2;
+            t10 = t9 - c2 * t5;
+            t11 = -0.2 - s3 * 0.2999999999979;
+            t12 = 0.3 - t5 * 0.3;
+            t13 = c3 * t12 + t2 * t11 - self.h * t1;
+            t14 = t2 * t12 - t5 * t11 - self.h * t4;
+            t15 = t1 * t12 + t4 * t11 + self.h * t3;
+            t16 = self.h * th2 + t0 * 0.000001100999999992293;
+            t17 = 0.2 + (c2 * t11 + s2 * t12);
+            t18 = (t9 - c2 * c3) * t16 - t1 * t17;
+            t19 = (t6 + s2 * t5) * t16 + t4 * t17;
+            t20 = (c2 * t1 - s2 * t4) * t16 - t3 * t17;
             [
                 sg::SMatrix::from_array_storage(
                     sg::ArrayStorage([

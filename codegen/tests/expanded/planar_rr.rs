@@ -41,15 +41,16 @@ const _: () = {
                 &self,
                 theta: &[T; 2],
             ) -> sg::LanePose<T> {
-                let p_l1: T = sg::convert::<f64, T>(self.l1);
-                let p_l2: T = sg::convert::<f64, T>(self.l2);
-                let k0: T = T::zero();
-                let k1: T = T::one();
                 let [th1, th2] = *theta;
-                let (s1, c1) = sg::SimdReal::simd_sin_cos_of(th1);
-                let (s2, c2) = sg::SimdReal::simd_sin_cos_of(th2);
-                let t0 = sg::SimdReal::lane_neg_mul_add(s1, s2, c1 * c2);
-                let t1 = sg::SimdReal::lane_mul_add(s1, c2, c1 * s2);
+                let (p_l1, p_l2, k0, k1, s1, c1, s2, c2, t0, t1);
+                p_l1 = sg::convert::<f64, T>(self.l1);
+                p_l2 = sg::convert::<f64, T>(self.l2);
+                k0 = T::zero();
+                k1 = T::one();
+                (s1, c1) = sg::SimdReal::simd_sin_cos_of(th1);
+                (s2, c2) = sg::SimdReal::simd_sin_cos_of(th2);
+                t0 = sg::SimdReal::lane_neg_mul_add(s1, s2, c1 * c2);
+                t1 = sg::SimdReal::lane_mul_add(s1, c2, c1 * s2);
                 sg::LanePose {
                     rotation: sg::Matrix3::new(t0, -t1, k0, t1, t0, k0, k0, k0, k1),
                     translation: sg::Vector3::new(
@@ -64,11 +65,12 @@ const _: () = {
                 &self,
                 theta: &[T; 2],
             ) -> sg::SMatrix<T, 6, 2> {
-                let p_l1: T = sg::convert::<f64, T>(self.l1);
-                let k0: T = T::zero();
-                let k1: T = T::one();
                 let [th1, _] = *theta;
-                let (s1, c1) = sg::SimdReal::simd_sin_cos_of(th1);
+                let (p_l1, k0, k1, s1, c1);
+                p_l1 = sg::convert::<f64, T>(self.l1);
+                k0 = T::zero();
+                k1 = T::one();
+                (s1, c1) = sg::SimdReal::simd_sin_cos_of(th1);
                 sg::SMatrix::from_array_storage(
                     sg::ArrayStorage([
                         [k0, k0, k0, k0, k0, k1],
@@ -81,12 +83,13 @@ const _: () = {
                 &self,
                 theta: &[T; 2],
             ) -> sg::SMatrix<T, 6, 2> {
-                let p_l1: T = sg::convert::<f64, T>(self.l1);
-                let p_l2: T = sg::convert::<f64, T>(self.l2);
-                let k0: T = T::zero();
-                let k1: T = T::one();
                 let [_, th2] = *theta;
-                let (s2, c2) = sg::SimdReal::simd_sin_cos_of(th2);
+                let (p_l1, p_l2, k0, k1, s2, c2);
+                p_l1 = sg::convert::<f64, T>(self.l1);
+                p_l2 = sg::convert::<f64, T>(self.l2);
+                k0 = T::zero();
+                k1 = T::one();
+                (s2, c2) = sg::SimdReal::simd_sin_cos_of(th2);
                 sg::SMatrix::from_array_storage(
                     sg::ArrayStorage([
                         [p_l1 * s2, sg::SimdReal::lane_mul_add(p_l1, c2, p_l2), k0, k0, k0, k1],
@@ -105,10 +108,11 @@ const _: () = {
         #[inline]
         fn forward_kinematics(&self, theta: &[f64; 2]) -> sg::Se3<f64> {
             let [th1, th2] = *theta;
-            let (s1, c1) = sg::Real::sin_cos_of(th1);
-            let (s2, c2) = sg::Real::sin_cos_of(th2);
-            let t0 = c1 * c2 - s1 * s2;
-            let t1 = c1 * s2 + s1 * c2;
+            let (s1, c1, s2, c2, t0, t1);
+            (s1, c1) = sg::Real::sin_cos_of(th1);
+            (s2, c2) = sg::Real::sin_cos_of(th2);
+            t0 = c1 * c2 - s1 * s2;
+            t1 = c1 * s2 + s1 * c2;
             sg::Se3::from_parts(
                 sg::Matrix3::new(t0, -t1, 0.0, t1, t0, 0.0, 0.0, 0.0, 1.0),
                 sg::Vector3::new(
@@ -122,7 +126,8 @@ const _: () = {
         #[inline]
         fn spatial_jacobian(&self, theta: &[f64; 2]) -> sg::SMatrix<f64, 6, 2> {
             let [th1, _] = *theta;
-            let (s1, c1) = sg::Real::sin_cos_of(th1);
+            let (s1, c1);
+            (s1, c1) = sg::Real::sin_cos_of(th1);
             sg::SMatrix::from_array_storage(
                 sg::ArrayStorage([
                     [0.0, 0.0, 0.0, 0.0, 0.0, 1.0],
@@ -134,7 +139,8 @@ const _: () = {
         #[inline]
         fn body_jacobian(&self, theta: &[f64; 2]) -> sg::SMatrix<f64, 6, 2> {
             let [_, th2] = *theta;
-            let (s2, c2) = sg::Real::sin_cos_of(th2);
+            let (s2, c2);
+            (s2, c2) = sg::Real::sin_cos_of(th2);
             sg::SMatrix::from_array_storage(
                 sg::ArrayStorage([
                     [self.l1 * s2, self.l2 + self.l1 * c2, 0.0, 0.0, 0.0, 1.0],
@@ -150,14 +156,15 @@ const _: () = {
             point: &sg::Vector3<f64>,
         ) -> sg::SMatrix<f64, 6, 2> {
             let [th1, th2] = *theta;
-            let (s1, c1) = sg::Real::sin_cos_of(th1);
-            let (s2, c2) = sg::Real::sin_cos_of(th2);
-            let t0 = c1 * c2 - s1 * s2;
-            let t1 = c1 * s2 + s1 * c2;
-            let t2 = self.l1 * c1;
-            let t3 = self.l1 * s1;
-            let t4 = t2 + self.l2 * t0 + (t0 * point.x - t1 * point.y);
-            let t5 = t3 + self.l2 * t1 + (t1 * point.x + t0 * point.y);
+            let (s1, c1, s2, c2, t0, t1, t2, t3, t4, t5);
+            (s1, c1) = sg::Real::sin_cos_of(th1);
+            (s2, c2) = sg::Real::sin_cos_of(th2);
+            t0 = c1 * c2 - s1 * s2;
+            t1 = c1 * s2 + s1 * c2;
+            t2 = self.l1 * c1;
+            t3 = self.l1 * s1;
+            t4 = t2 + self.l2 * t0 + (t0 * point.x - t1 * point.y);
+            t5 = t3 + self.l2 * t1 + (t1 * point.x + t0 * point.y);
             sg::SMatrix::from_array_storage(
                 sg::ArrayStorage([
                     [-t5, t4, 0.0, 0.0, 0.0, 1.0],
@@ -182,12 +189,13 @@ const _: () = {
         #[inline]
         fn kinematics(&self, theta: &[f64; 2]) -> sg::PoseAndJacobians<f64, 2> {
             let [th1, th2] = *theta;
-            let (s1, c1) = sg::Real::sin_cos_of(th1);
-            let (s2, c2) = sg::Real::sin_cos_of(th2);
-            let t0 = c1 * c2 - s1 * s2;
-            let t1 = c1 * s2 + s1 * c2;
-            let t2 = self.l1 * c1;
-            let t3 = self.l1 * s1;
+            let (s1, c1, s2, c2, t0, t1, t2, t3);
+            (s1, c1) = sg::Real::sin_cos_of(th1);
+            (s2, c2) = sg::Real::sin_cos_of(th2);
+            t0 = c1 * c2 - s1 * s2;
+            t1 = c1 * s2 + s1 * c2;
+            t2 = self.l1 * c1;
+            t3 = self.l1 * s1;
             sg::PoseAndJacobians {
                 pose: sg::Se3::from_parts(
                     sg::Matrix3::new(t0, -t1, 0.0, t1, t0, 0.0, 0.0, 0.0, 1.0),
@@ -215,7 +223,8 @@ const _: () = {
             theta_dot: &[f64; 2],
         ) -> sg::SMatrix<f64, 6, 2> {
             let [th1, _] = *theta;
-            let (s1, c1) = sg::Real::sin_cos_of(th1);
+            let (s1, c1);
+            (s1, c1) = sg::Real::sin_cos_of(th1);
             sg::SMatrix::from_array_storage(
                 sg::ArrayStorage([
                     [0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
@@ -238,9 +247,10 @@ const _: () = {
             theta_dot: &[f64; 2],
         ) -> (sg::SMatrix<f64, 6, 2>, sg::SMatrix<f64, 6, 2>) {
             let [th1, _] = *theta;
-            let (s1, c1) = sg::Real::sin_cos_of(th1);
-            let t0 = self.l1 * c1;
-            let t1 = self.l1 * s1;
+            let (s1, c1, t0, t1);
+            (s1, c1) = sg::Real::sin_cos_of(th1);
+            t0 = self.l1 * c1;
+            t1 = self.l1 * s1;
             (
                 sg::SMatrix::from_array_storage(
                     sg::ArrayStorage([
@@ -264,7 +274,8 @@ const _: () = {
             theta_dot: &[f64; 2],
         ) -> sg::SMatrix<f64, 6, 2> {
             let [_, th2] = *theta;
-            let (s2, c2) = sg::Real::sin_cos_of(th2);
+            let (s2, c2);
+            (s2, c2) = sg::Real::sin_cos_of(th2);
             sg::SMatrix::from_array_storage(
                 sg::ArrayStorage([
                     [
@@ -288,17 +299,18 @@ const _: () = {
             point: &sg::Vector3<f64>,
         ) -> sg::SMatrix<f64, 6, 2> {
             let [th1, th2] = *theta;
-            let (s1, c1) = sg::Real::sin_cos_of(th1);
-            let (s2, c2) = sg::Real::sin_cos_of(th2);
-            let t0 = c1 * c2 - s1 * s2;
-            let t1 = c1 * s2 + s1 * c2;
-            let t2 = self.l1 * c1;
-            let t3 = self.l1 * s1;
-            let t4 = t2 + self.l2 * t0 + (t0 * point.x - t1 * point.y);
-            let t5 = t3 + self.l2 * t1 + (t1 * point.x + t0 * point.y);
-            let t6 = t2 - t4;
-            let t7 = t3 - t5;
-            let t8 = theta_dot[0] + theta_dot[1];
+            let (s1, c1, s2, c2, t0, t1, t2, t3, t4, t5, t6, t7, t8);
+            (s1, c1) = sg::Real::sin_cos_of(th1);
+            (s2, c2) = sg::Real::sin_cos_of(th2);
+            t0 = c1 * c2 - s1 * s2;
+            t1 = c1 * s2 + s1 * c2;
+            t2 = self.l1 * c1;
+            t3 = self.l1 * s1;
+            t4 = t2 + self.l2 * t0 + (t0 * point.x - t1 * point.y);
+            t5 = t3 + self.l2 * t1 + (t1 * point.x + t0 * point.y);
+            t6 = t2 - t4;
+            t7 = t3 - t5;
+            t8 = theta_dot[0] + theta_dot[1];
             sg::SMatrix::from_array_storage(
                 sg::ArrayStorage([
                     [
@@ -321,7 +333,8 @@ const _: () = {
             theta_dot: &[f64; 2],
         ) -> sg::Twist<f64> {
             let [th1, _] = *theta;
-            let (s1, c1) = sg::Real::sin_cos_of(th1);
+            let (s1, c1);
+            (s1, c1) = sg::Real::sin_cos_of(th1);
             sg::Twist::new(
                 self.l1 * c1 * theta_dot[0] * theta_dot[1],
                 self.l1 * s1 * theta_dot[0] * theta_dot[1],
@@ -339,7 +352,8 @@ const _: () = {
             theta_dot: &[f64; 2],
         ) -> sg::Twist<f64> {
             let [_, th2] = *theta;
-            let (s2, c2) = sg::Real::sin_cos_of(th2);
+            let (s2, c2);
+            (s2, c2) = sg::Real::sin_cos_of(th2);
             sg::Twist::new(
                 -(theta_dot[0]
                     * (self.l2 * theta_dot[1]
@@ -358,7 +372,8 @@ const _: () = {
             theta: &[f64; 2],
         ) -> [sg::SMatrix<f64, 6, 2>; 2] {
             let [th1, _] = *theta;
-            let (s1, c1) = sg::Real::sin_cos_of(th1);
+            let (s1, c1);
+            (s1, c1) = sg::Real::sin_cos_of(th1);
             [
                 sg::SMatrix::from_array_storage(
                     sg::ArrayStorage([
@@ -381,7 +396,8 @@ const _: () = {
             theta: &[f64; 2],
         ) -> [sg::SMatrix<f64, 6, 2>; 2] {
             let [_, th2] = *theta;
-            let (s2, c2) = sg::Real::sin_cos_of(th2);
+            let (s2, c2);
+            (s2, c2) = sg::Real::sin_cos_of(th2);
             [
                 sg::SMatrix::from_array_storage(
                     sg::ArrayStorage([

@@ -49,18 +49,19 @@ const _: () = {
                 &self,
                 theta: &[T; 4],
             ) -> sg::LanePose<T> {
-                let k0: T = T::zero();
-                let k1: T = -T::one();
-                let k2: T = sg::convert::<f64, T>(0.325);
-                let k3: T = sg::convert::<f64, T>(0.275);
                 let [th1, th2, th3, th4] = *theta;
-                let (s1, c1) = sg::SimdReal::simd_sin_cos_of(th1);
-                let (s2, c2) = sg::SimdReal::simd_sin_cos_of(th2);
-                let (s4, c4) = sg::SimdReal::simd_sin_cos_of(th4);
-                let t0 = sg::SimdReal::lane_neg_mul_add(s1, s2, c1 * c2);
-                let t1 = sg::SimdReal::lane_mul_add(s1, c2, c1 * s2);
-                let t2 = sg::SimdReal::lane_mul_add(s4, t1, c4 * t0);
-                let t3 = c4 * t1 - s4 * t0;
+                let (k0, k1, k2, k3, s1, c1, s2, c2, s4, c4, t0, t1, t2, t3);
+                k0 = T::zero();
+                k1 = -T::one();
+                k2 = sg::convert::<f64, T>(0.325);
+                k3 = sg::convert::<f64, T>(0.275);
+                (s1, c1) = sg::SimdReal::simd_sin_cos_of(th1);
+                (s2, c2) = sg::SimdReal::simd_sin_cos_of(th2);
+                (s4, c4) = sg::SimdReal::simd_sin_cos_of(th4);
+                t0 = sg::SimdReal::lane_neg_mul_add(s1, s2, c1 * c2);
+                t1 = sg::SimdReal::lane_mul_add(s1, c2, c1 * s2);
+                t2 = sg::SimdReal::lane_mul_add(s4, t1, c4 * t0);
+                t3 = c4 * t1 - s4 * t0;
                 sg::LanePose {
                     rotation: sg::Matrix3::new(t2, t3, k0, t3, -t2, k0, k0, k0, k1),
                     translation: sg::Vector3::new(
@@ -75,16 +76,17 @@ const _: () = {
                 &self,
                 theta: &[T; 4],
             ) -> sg::SMatrix<T, 6, 4> {
-                let k0: T = T::zero();
-                let k1: T = T::one();
-                let k2: T = -T::one();
-                let k3: T = sg::convert::<f64, T>(0.325);
-                let k4: T = sg::convert::<f64, T>(0.275);
                 let [th1, th2, _, _] = *theta;
-                let (s1, c1) = sg::SimdReal::simd_sin_cos_of(th1);
-                let (s2, c2) = sg::SimdReal::simd_sin_cos_of(th2);
-                let t0 = c1 * k3;
-                let t1 = s1 * k3;
+                let (k0, k1, k2, k3, k4, s1, c1, s2, c2, t0, t1);
+                k0 = T::zero();
+                k1 = T::one();
+                k2 = -T::one();
+                k3 = sg::convert::<f64, T>(0.325);
+                k4 = sg::convert::<f64, T>(0.275);
+                (s1, c1) = sg::SimdReal::simd_sin_cos_of(th1);
+                (s2, c2) = sg::SimdReal::simd_sin_cos_of(th2);
+                t0 = c1 * k3;
+                t1 = s1 * k3;
                 sg::SMatrix::from_array_storage(
                     sg::ArrayStorage([
                         [k0, k0, k0, k0, k0, k1],
@@ -114,16 +116,17 @@ const _: () = {
                 &self,
                 theta: &[T; 4],
             ) -> sg::SMatrix<T, 6, 4> {
-                let k0: T = T::zero();
-                let k1: T = T::one();
-                let k2: T = -T::one();
-                let k3: T = sg::convert::<f64, T>(0.325);
-                let k4: T = sg::convert::<f64, T>(0.275);
                 let [_, th2, _, th4] = *theta;
-                let (s2, c2) = sg::SimdReal::simd_sin_cos_of(th2);
-                let (s4, c4) = sg::SimdReal::simd_sin_cos_of(th4);
-                let t0 = s4 * k4;
-                let t1 = c4 * k4;
+                let (k0, k1, k2, k3, k4, s2, c2, s4, c4, t0, t1);
+                k0 = T::zero();
+                k1 = T::one();
+                k2 = -T::one();
+                k3 = sg::convert::<f64, T>(0.325);
+                k4 = sg::convert::<f64, T>(0.275);
+                (s2, c2) = sg::SimdReal::simd_sin_cos_of(th2);
+                (s4, c4) = sg::SimdReal::simd_sin_cos_of(th4);
+                t0 = s4 * k4;
+                t1 = c4 * k4;
                 sg::SMatrix::from_array_storage(
                     sg::ArrayStorage([
                         [
@@ -159,13 +162,14 @@ const _: () = {
         #[inline]
         fn forward_kinematics(&self, theta: &[f32; 4]) -> sg::Se3<f32> {
             let [th1, th2, th3, th4] = *theta;
-            let (s1, c1) = sg::Real::sin_cos_of(th1);
-            let (s2, c2) = sg::Real::sin_cos_of(th2);
-            let (s4, c4) = sg::Real::sin_cos_of(th4);
-            let t0 = c1 * c2 - s1 * s2;
-            let t1 = c1 * s2 + s1 * c2;
-            let t2 = c4 * t0 + s4 * t1;
-            let t3 = c4 * t1 - s4 * t0;
+            let (s1, c1, s2, c2, s4, c4, t0, t1, t2, t3);
+            (s1, c1) = sg::Real::sin_cos_of(th1);
+            (s2, c2) = sg::Real::sin_cos_of(th2);
+            (s4, c4) = sg::Real::sin_cos_of(th4);
+            t0 = c1 * c2 - s1 * s2;
+            t1 = c1 * s2 + s1 * c2;
+            t2 = c4 * t0 + s4 * t1;
+            t3 = c4 * t1 - s4 * t0;
             sg::Se3::from_parts(
                 sg::Matrix3::new(t2, t3, 0.0, t3, -t2, 0.0, 0.0, 0.0, -1.0),
                 sg::Vector3::new(c1 * 0.325 + t0 * 0.275, s1 * 0.325 + t1 * 0.275, -th3),
@@ -175,10 +179,11 @@ const _: () = {
         #[inline]
         fn spatial_jacobian(&self, theta: &[f32; 4]) -> sg::SMatrix<f32, 6, 4> {
             let [th1, th2, _, _] = *theta;
-            let (s1, c1) = sg::Real::sin_cos_of(th1);
-            let (s2, c2) = sg::Real::sin_cos_of(th2);
-            let t0 = c1 * 0.325;
-            let t1 = s1 * 0.325;
+            let (s1, c1, s2, c2, t0, t1);
+            (s1, c1) = sg::Real::sin_cos_of(th1);
+            (s2, c2) = sg::Real::sin_cos_of(th2);
+            t0 = c1 * 0.325;
+            t1 = s1 * 0.325;
             sg::SMatrix::from_array_storage(
                 sg::ArrayStorage([
                     [0.0, 0.0, 0.0, 0.0, 0.0, 1.0],
@@ -199,10 +204,11 @@ const _: () = {
         #[inline]
         fn body_jacobian(&self, theta: &[f32; 4]) -> sg::SMatrix<f32, 6, 4> {
             let [_, th2, _, th4] = *theta;
-            let (s2, c2) = sg::Real::sin_cos_of(th2);
-            let (s4, c4) = sg::Real::sin_cos_of(th4);
-            let t0 = s4 * 0.275;
-            let t1 = c4 * 0.275;
+            let (s2, c2, s4, c4, t0, t1);
+            (s2, c2) = sg::Real::sin_cos_of(th2);
+            (s4, c4) = sg::Real::sin_cos_of(th4);
+            t0 = s4 * 0.275;
+            t1 = c4 * 0.275;
             sg::SMatrix::from_array_storage(
                 sg::ArrayStorage([
                     [
@@ -227,19 +233,20 @@ const _: () = {
             point: &sg::Vector3<f32>,
         ) -> sg::SMatrix<f32, 6, 4> {
             let [th1, th2, _, th4] = *theta;
-            let (s1, c1) = sg::Real::sin_cos_of(th1);
-            let (s2, c2) = sg::Real::sin_cos_of(th2);
-            let (s4, c4) = sg::Real::sin_cos_of(th4);
-            let t0 = c1 * c2 - s1 * s2;
-            let t1 = c1 * s2 + s1 * c2;
-            let t2 = c4 * t0 + s4 * t1;
-            let t3 = s4 * t0 - c4 * t1;
-            let t4 = c1 * 0.325;
-            let t5 = s1 * 0.325;
-            let t6 = t4 + t0 * 0.275;
-            let t7 = t5 + t1 * 0.275;
-            let t8 = t6 + (t2 * point.x - t3 * point.y);
-            let t9 = t7 - (t3 * point.x + t2 * point.y);
+            let (s1, c1, s2, c2, s4, c4, t0, t1, t2, t3, t4, t5, t6, t7, t8, t9);
+            (s1, c1) = sg::Real::sin_cos_of(th1);
+            (s2, c2) = sg::Real::sin_cos_of(th2);
+            (s4, c4) = sg::Real::sin_cos_of(th4);
+            t0 = c1 * c2 - s1 * s2;
+            t1 = c1 * s2 + s1 * c2;
+            t2 = c4 * t0 + s4 * t1;
+            t3 = s4 * t0 - c4 * t1;
+            t4 = c1 * 0.325;
+            t5 = s1 * 0.325;
+            t6 = t4 + t0 * 0.275;
+            t7 = t5 + t1 * 0.275;
+            t8 = t6 + (t2 * point.x - t3 * point.y);
+            t9 = t7 - (t3 * point.x + t2 * point.y);
             sg::SMatrix::from_array_storage(
                 sg::ArrayStorage([
                     [-t9, t8, 0.0, 0.0, 0.0, 1.0],
@@ -271,19 +278,20 @@ const _: () = {
         #[inline]
         fn kinematics(&self, theta: &[f32; 4]) -> sg::PoseAndJacobians<f32, 4> {
             let [th1, th2, th3, th4] = *theta;
-            let (s1, c1) = sg::Real::sin_cos_of(th1);
-            let (s2, c2) = sg::Real::sin_cos_of(th2);
-            let (s4, c4) = sg::Real::sin_cos_of(th4);
-            let t0 = c1 * c2 - s1 * s2;
-            let t1 = c1 * s2 + s1 * c2;
-            let t2 = c4 * t0 + s4 * t1;
-            let t3 = c4 * t1 - s4 * t0;
-            let t4 = c1 * 0.325;
-            let t5 = s1 * 0.325;
-            let t6 = t4 + t0 * 0.275;
-            let t7 = t5 + t1 * 0.275;
-            let t8 = s4 * 0.275;
-            let t9 = c4 * 0.275;
+            let (s1, c1, s2, c2, s4, c4, t0, t1, t2, t3, t4, t5, t6, t7, t8, t9);
+            (s1, c1) = sg::Real::sin_cos_of(th1);
+            (s2, c2) = sg::Real::sin_cos_of(th2);
+            (s4, c4) = sg::Real::sin_cos_of(th4);
+            t0 = c1 * c2 - s1 * s2;
+            t1 = c1 * s2 + s1 * c2;
+            t2 = c4 * t0 + s4 * t1;
+            t3 = c4 * t1 - s4 * t0;
+            t4 = c1 * 0.325;
+            t5 = s1 * 0.325;
+            t6 = t4 + t0 * 0.275;
+            t7 = t5 + t1 * 0.275;
+            t8 = s4 * 0.275;
+            t9 = c4 * 0.275;
             sg::PoseAndJacobians {
                 pose: sg::Se3::from_parts(
                     sg::Matrix3::new(t2, t3, 0.0, t3, -t2, 0.0, 0.0, 0.0, -1.0),
@@ -322,11 +330,12 @@ const _: () = {
             theta_dot: &[f32; 4],
         ) -> sg::SMatrix<f32, 6, 4> {
             let [th1, th2, _, _] = *theta;
-            let (s1, c1) = sg::Real::sin_cos_of(th1);
-            let (s2, c2) = sg::Real::sin_cos_of(th2);
-            let t0 = c1 * 0.325;
-            let t1 = s1 * 0.325;
-            let t2 = theta_dot[0] + theta_dot[1];
+            let (s1, c1, s2, c2, t0, t1, t2);
+            (s1, c1) = sg::Real::sin_cos_of(th1);
+            (s2, c2) = sg::Real::sin_cos_of(th2);
+            t0 = c1 * 0.325;
+            t1 = s1 * 0.325;
+            t2 = theta_dot[0] + theta_dot[1];
             sg::SMatrix::from_array_storage(
                 sg::ArrayStorage([
                     [0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
@@ -351,13 +360,14 @@ const _: () = {
             theta_dot: &[f32; 4],
         ) -> (sg::SMatrix<f32, 6, 4>, sg::SMatrix<f32, 6, 4>) {
             let [th1, th2, _, _] = *theta;
-            let (s1, c1) = sg::Real::sin_cos_of(th1);
-            let (s2, c2) = sg::Real::sin_cos_of(th2);
-            let t0 = c1 * 0.325;
-            let t1 = s1 * 0.325;
-            let t2 = t0 + (c1 * c2 - s1 * s2) * 0.275;
-            let t3 = t1 + (c1 * s2 + s1 * c2) * 0.275;
-            let t4 = theta_dot[0] + theta_dot[1];
+            let (s1, c1, s2, c2, t0, t1, t2, t3, t4);
+            (s1, c1) = sg::Real::sin_cos_of(th1);
+            (s2, c2) = sg::Real::sin_cos_of(th2);
+            t0 = c1 * 0.325;
+            t1 = s1 * 0.325;
+            t2 = t0 + (c1 * c2 - s1 * s2) * 0.275;
+            t3 = t1 + (c1 * s2 + s1 * c2) * 0.275;
+            t4 = theta_dot[0] + theta_dot[1];
             (
                 sg::SMatrix::from_array_storage(
                     sg::ArrayStorage([
@@ -392,11 +402,12 @@ const _: () = {
             theta_dot: &[f32; 4],
         ) -> sg::SMatrix<f32, 6, 4> {
             let [_, th2, _, th4] = *theta;
-            let (s2, c2) = sg::Real::sin_cos_of(th2);
-            let (s4, c4) = sg::Real::sin_cos_of(th4);
-            let t0 = s4 * 0.275;
-            let t1 = c4 * 0.275;
-            let t2 = theta_dot[1] - theta_dot[3];
+            let (s2, c2, s4, c4, t0, t1, t2);
+            (s2, c2) = sg::Real::sin_cos_of(th2);
+            (s4, c4) = sg::Real::sin_cos_of(th4);
+            t0 = s4 * 0.275;
+            t1 = c4 * 0.275;
+            t2 = theta_dot[1] - theta_dot[3];
             sg::SMatrix::from_array_storage(
                 sg::ArrayStorage([
                     [
@@ -422,27 +433,53 @@ const _: () = {
             point: &sg::Vector3<f32>,
         ) -> sg::SMatrix<f32, 6, 4> {
             let [th1, th2, _, th4] = *theta;
-            let (s1, c1) = sg::Real::sin_cos_of(th1);
-            let (s2, c2) = sg::Real::sin_cos_of(th2);
-            let (s4, c4) = sg::Real::sin_cos_of(th4);
-            let t0 = c1 * c2 - s1 * s2;
-            let t1 = c1 * s2 + s1 * c2;
-            let t2 = c4 * t0 + s4 * t1;
-            let t3 = s4 * t0 - c4 * t1;
-            let t4 = c1 * 0.325;
-            let t5 = s1 * 0.325;
-            let t6 = t4 + t0 * 0.275;
-            let t7 = t5 + t1 * 0.275;
-            let t8 = t6 + (t2 * point.x - t3 * point.y);
-            let t9 = t7 - (t3 * point.x + t2 * point.y);
-            let t10 = t4 - t8;
-            let t11 = t5 - t9;
-            let t12 = t6 - t8;
-            let t13 = t7 - t9;
-            let t14 = theta_dot[0] + theta_dot[1];
-            let t15 = t14 - theta_dot[3];
-            let t16 = t13 * theta_dot[3];
-            let t17 = t12 * theta_dot[3];
+            let (
+                s1,
+                c1,
+                s2,
+                c2,
+                s4,
+                c4,
+                t0,
+                t1,
+                t2,
+                t3,
+                t4,
+                t5,
+                t6,
+                t7,
+                t8,
+                t9,
+                t10,
+                t11,
+                t12,
+                t13,
+                t14,
+                t15,
+                t16,
+                t17,
+            );
+            (s1, c1) = sg::Real::sin_cos_of(th1);
+            (s2, c2) = sg::Real::sin_cos_of(th2);
+            (s4, c4) = sg::Real::sin_cos_of(th4);
+            t0 = c1 * c2 - s1 * s2;
+            t1 = c1 * s2 + s1 * c2;
+            t2 = c4 * t0 + s4 * t1;
+            t3 = s4 * t0 - c4 * t1;
+            t4 = c1 * 0.325;
+            t5 = s1 * 0.325;
+            t6 = t4 + t0 * 0.275;
+            t7 = t5 + t1 * 0.275;
+            t8 = t6 + (t2 * point.x - t3 * point.y);
+            t9 = t7 - (t3 * point.x + t2 * point.y);
+            t10 = t4 - t8;
+            t11 = t5 - t9;
+            t12 = t6 - t8;
+            t13 = t7 - t9;
+            t14 = theta_dot[0] + theta_dot[1];
+            t15 = t14 - theta_dot[3];
+            t16 = t13 * theta_dot[3];
+            t17 = t12 * theta_dot[3];
             sg::SMatrix::from_array_storage(
                 sg::ArrayStorage([
                     [
@@ -467,11 +504,12 @@ const _: () = {
             theta_dot: &[f32; 4],
         ) -> sg::Twist<f32> {
             let [th1, th2, _, _] = *theta;
-            let (s1, c1) = sg::Real::sin_cos_of(th1);
-            let (s2, c2) = sg::Real::sin_cos_of(th2);
-            let t0 = c1 * 0.325;
-            let t1 = s1 * 0.325;
-            let t2 = theta_dot[0] + theta_dot[1];
+            let (s1, c1, s2, c2, t0, t1, t2);
+            (s1, c1) = sg::Real::sin_cos_of(th1);
+            (s2, c2) = sg::Real::sin_cos_of(th2);
+            t0 = c1 * 0.325;
+            t1 = s1 * 0.325;
+            t2 = theta_dot[0] + theta_dot[1];
             sg::Twist::new(
                 t0 * theta_dot[0] * theta_dot[1]
                     + (t0 * theta_dot[1] - (t0 + (c1 * c2 - s1 * s2) * 0.275) * t2)
@@ -493,11 +531,12 @@ const _: () = {
             theta_dot: &[f32; 4],
         ) -> sg::Twist<f32> {
             let [_, th2, _, th4] = *theta;
-            let (s2, c2) = sg::Real::sin_cos_of(th2);
-            let (s4, c4) = sg::Real::sin_cos_of(th4);
-            let t0 = s4 * 0.275;
-            let t1 = c4 * 0.275;
-            let t2 = theta_dot[1] - theta_dot[3];
+            let (s2, c2, s4, c4, t0, t1, t2);
+            (s2, c2) = sg::Real::sin_cos_of(th2);
+            (s4, c4) = sg::Real::sin_cos_of(th4);
+            t0 = s4 * 0.275;
+            t1 = c4 * 0.275;
+            t2 = theta_dot[1] - theta_dot[3];
             sg::Twist::new(
                 -(theta_dot[1] * (t1 * theta_dot[3])
                     + theta_dot[0]
@@ -518,12 +557,13 @@ const _: () = {
             theta: &[f32; 4],
         ) -> [sg::SMatrix<f32, 6, 4>; 4] {
             let [th1, th2, _, _] = *theta;
-            let (s1, c1) = sg::Real::sin_cos_of(th1);
-            let (s2, c2) = sg::Real::sin_cos_of(th2);
-            let t0 = c1 * 0.325;
-            let t1 = s1 * 0.325;
-            let t2 = t0 + (c1 * c2 - s1 * s2) * 0.275;
-            let t3 = t1 + (c1 * s2 + s1 * c2) * 0.275;
+            let (s1, c1, s2, c2, t0, t1, t2, t3);
+            (s1, c1) = sg::Real::sin_cos_of(th1);
+            (s2, c2) = sg::Real::sin_cos_of(th2);
+            t0 = c1 * 0.325;
+            t1 = s1 * 0.325;
+            t2 = t0 + (c1 * c2 - s1 * s2) * 0.275;
+            t3 = t1 + (c1 * s2 + s1 * c2) * 0.275;
             [
                 sg::SMatrix::from_array_storage(
                     sg::ArrayStorage([
@@ -566,12 +606,13 @@ const _: () = {
             theta: &[f32; 4],
         ) -> [sg::SMatrix<f32, 6, 4>; 4] {
             let [_, th2, _, th4] = *theta;
-            let (s2, c2) = sg::Real::sin_cos_of(th2);
-            let (s4, c4) = sg::Real::sin_cos_of(th4);
-            let t0 = s4 * 0.275;
-            let t1 = c4 * 0.275;
-            let t2 = t1 + 0.325 * (c2 * c4 + s2 * s4);
-            let t3 = t0 + 0.325 * (c2 * s4 - s2 * c4);
+            let (s2, c2, s4, c4, t0, t1, t2, t3);
+            (s2, c2) = sg::Real::sin_cos_of(th2);
+            (s4, c4) = sg::Real::sin_cos_of(th4);
+            t0 = s4 * 0.275;
+            t1 = c4 * 0.275;
+            t2 = t1 + 0.325 * (c2 * c4 + s2 * s4);
+            t3 = t0 + 0.325 * (c2 * s4 - s2 * c4);
             [
                 sg::SMatrix::from_array_storage(
                     sg::ArrayStorage([

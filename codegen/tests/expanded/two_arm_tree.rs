@@ -88,10 +88,11 @@ const _: () = {
         #[inline]
         fn frame_poses(&self, theta: &[f64; 3]) -> [sg::Se3<f64>; 2] {
             let [th1, th2, th3] = *theta;
-            let (s1, c1) = sg::Real::sin_cos_of(th1);
-            let (s2, c2) = sg::Real::sin_cos_of(th2);
-            let t0 = c1 * c2;
-            let t1 = s1 * c2;
+            let (s1, c1, s2, c2, t0, t1);
+            (s1, c1) = sg::Real::sin_cos_of(th1);
+            (s2, c2) = sg::Real::sin_cos_of(th2);
+            t0 = c1 * c2;
+            t1 = s1 * c2;
             [
                 sg::Se3::from_parts(
                     sg::Matrix3::new(t0, -s1, c1 * s2, t1, c1, s1 * s2, -s2, 0.0, c2),
@@ -114,7 +115,8 @@ const _: () = {
             theta: &[f64; 3],
         ) -> [sg::SMatrix<f64, 6, 3>; 2] {
             let [th1, _, _] = *theta;
-            let (s1, c1) = sg::Real::sin_cos_of(th1);
+            let (s1, c1);
+            (s1, c1) = sg::Real::sin_cos_of(th1);
             [
                 sg::SMatrix::from_array_storage(
                     sg::ArrayStorage([
@@ -139,10 +141,11 @@ const _: () = {
             theta: &[f64; 3],
         ) -> ([sg::Se3<f64>; 2], [sg::SMatrix<f64, 6, 3>; 2]) {
             let [th1, th2, th3] = *theta;
-            let (s1, c1) = sg::Real::sin_cos_of(th1);
-            let (s2, c2) = sg::Real::sin_cos_of(th2);
-            let t0 = c1 * c2;
-            let t1 = s1 * c2;
+            let (s1, c1, s2, c2, t0, t1);
+            (s1, c1) = sg::Real::sin_cos_of(th1);
+            (s2, c2) = sg::Real::sin_cos_of(th2);
+            t0 = c1 * c2;
+            t1 = s1 * c2;
             (
                 [
                     sg::Se3::from_parts(
@@ -190,20 +193,21 @@ const _: () = {
         #[inline]
         fn frame_body_jacobians(&self, theta: &[f64; 3]) -> [sg::SMatrix<f64, 6, 3>; 2] {
             let [th1, th2, th3] = *theta;
-            let (s1, c1) = sg::Real::sin_cos_of(th1);
-            let (s2, c2) = sg::Real::sin_cos_of(th2);
-            let t0 = c1 * c2;
-            let t1 = c1 * s2;
-            let t2 = s1 * c2;
-            let t3 = s1 * s2;
-            let t4 = c1 * th3;
-            let t5 = s1 * th3;
-            let t6 = self.length * t0 - s1 * 0.2;
-            let t7 = self.length * t2 + c1 * 0.2;
-            let t8 = 1.0 - self.length * s2;
-            let t9 = s1 * t7 + c1 * t6;
-            let t10 = c1 - c1 * t8;
-            let t11 = s1 - s1 * t8;
+            let (s1, c1, s2, c2, t0, t1, t2, t3, t4, t5, t6, t7, t8, t9, t10, t11);
+            (s1, c1) = sg::Real::sin_cos_of(th1);
+            (s2, c2) = sg::Real::sin_cos_of(th2);
+            t0 = c1 * c2;
+            t1 = c1 * s2;
+            t2 = s1 * c2;
+            t3 = s1 * s2;
+            t4 = c1 * th3;
+            t5 = s1 * th3;
+            t6 = self.length * t0 - s1 * 0.2;
+            t7 = self.length * t2 + c1 * 0.2;
+            t8 = 1.0 - self.length * s2;
+            t9 = s1 * t7 + c1 * t6;
+            t10 = c1 - c1 * t8;
+            t11 = s1 - s1 * t8;
             [
                 sg::SMatrix::from_array_storage(
                     sg::ArrayStorage([
@@ -235,20 +239,21 @@ const _: () = {
             theta: &[f64; 3],
         ) -> [sg::PoseAndJacobians<f64, 3>; 2] {
             let [th1, th2, th3] = *theta;
-            let (s1, c1) = sg::Real::sin_cos_of(th1);
-            let (s2, c2) = sg::Real::sin_cos_of(th2);
-            let t0 = c1 * c2;
-            let t1 = c1 * s2;
-            let t2 = s1 * c2;
-            let t3 = s1 * s2;
-            let t4 = c1 * th3;
-            let t5 = s1 * th3;
-            let t6 = self.length * t0 - s1 * 0.2;
-            let t7 = self.length * t2 + c1 * 0.2;
-            let t8 = 1.0 - self.length * s2;
-            let t9 = s1 * t7 + c1 * t6;
-            let t10 = c1 - c1 * t8;
-            let t11 = s1 - s1 * t8;
+            let (s1, c1, s2, c2, t0, t1, t2, t3, t4, t5, t6, t7, t8, t9, t10, t11);
+            (s1, c1) = sg::Real::sin_cos_of(th1);
+            (s2, c2) = sg::Real::sin_cos_of(th2);
+            t0 = c1 * c2;
+            t1 = c1 * s2;
+            t2 = s1 * c2;
+            t3 = s1 * s2;
+            t4 = c1 * th3;
+            t5 = s1 * th3;
+            t6 = self.length * t0 - s1 * 0.2;
+            t7 = self.length * t2 + c1 * 0.2;
+            t8 = 1.0 - self.length * s2;
+            t9 = s1 * t7 + c1 * t6;
+            t10 = c1 - c1 * t8;
+            t11 = s1 - s1 * t8;
             [
                 sg::PoseAndJacobians {
                     pose: sg::Se3::from_parts(
@@ -317,15 +322,16 @@ const _: () = {
                 &self,
                 theta: &[T; 3],
             ) -> [sg::LanePose<T>; 2] {
-                let p_length: T = sg::convert::<f64, T>(self.length);
-                let k0: T = T::zero();
-                let k1: T = T::one();
-                let k2: T = sg::convert::<f64, T>(0.2);
                 let [th1, th2, th3] = *theta;
-                let (s1, c1) = sg::SimdReal::simd_sin_cos_of(th1);
-                let (s2, c2) = sg::SimdReal::simd_sin_cos_of(th2);
-                let t0 = c1 * c2;
-                let t1 = s1 * c2;
+                let (p_length, k0, k1, k2, s1, c1, s2, c2, t0, t1);
+                p_length = sg::convert::<f64, T>(self.length);
+                k0 = T::zero();
+                k1 = T::one();
+                k2 = sg::convert::<f64, T>(0.2);
+                (s1, c1) = sg::SimdReal::simd_sin_cos_of(th1);
+                (s2, c2) = sg::SimdReal::simd_sin_cos_of(th2);
+                t0 = c1 * c2;
+                t1 = s1 * c2;
                 [
                     sg::LanePose {
                         rotation: sg::Matrix3::new(
@@ -356,10 +362,11 @@ const _: () = {
                 &self,
                 theta: &[T; 3],
             ) -> [sg::SMatrix<T, 6, 3>; 2] {
-                let k0: T = T::zero();
-                let k1: T = T::one();
                 let [th1, _, _] = *theta;
-                let (s1, c1) = sg::SimdReal::simd_sin_cos_of(th1);
+                let (k0, k1, s1, c1);
+                k0 = T::zero();
+                k1 = T::one();
+                (s1, c1) = sg::SimdReal::simd_sin_cos_of(th1);
                 [
                     sg::SMatrix::from_array_storage(
                         sg::ArrayStorage([

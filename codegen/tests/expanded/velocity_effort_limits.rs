@@ -42,12 +42,13 @@ const _: () = {
                 &self,
                 theta: &[T; 2],
             ) -> sg::LanePose<T> {
-                let k0: T = T::zero();
-                let k1: T = T::one();
-                let k2: T = sg::convert::<f64, T>(0.5);
                 let [th1, th2] = *theta;
-                let (s1, c1) = sg::SimdReal::simd_sin_cos_of(th1);
-                let t0 = th2 + k2;
+                let (k0, k1, k2, s1, c1, t0);
+                k0 = T::zero();
+                k1 = T::one();
+                k2 = sg::convert::<f64, T>(0.5);
+                (s1, c1) = sg::SimdReal::simd_sin_cos_of(th1);
+                t0 = th2 + k2;
                 sg::LanePose {
                     rotation: sg::Matrix3::new(c1, -s1, k0, s1, c1, k0, k0, k0, k1),
                     translation: sg::Vector3::new(c1 * t0, s1 * t0, k0),
@@ -58,10 +59,11 @@ const _: () = {
                 &self,
                 theta: &[T; 2],
             ) -> sg::SMatrix<T, 6, 2> {
-                let k0: T = T::zero();
-                let k1: T = T::one();
                 let [th1, _] = *theta;
-                let (s1, c1) = sg::SimdReal::simd_sin_cos_of(th1);
+                let (k0, k1, s1, c1);
+                k0 = T::zero();
+                k1 = T::one();
+                (s1, c1) = sg::SimdReal::simd_sin_cos_of(th1);
                 sg::SMatrix::from_array_storage(
                     sg::ArrayStorage([[k0, k0, k0, k0, k0, k1], [c1, s1, k0, k0, k0, k0]]),
                 )
@@ -71,10 +73,11 @@ const _: () = {
                 &self,
                 theta: &[T; 2],
             ) -> sg::SMatrix<T, 6, 2> {
-                let k0: T = T::zero();
-                let k1: T = T::one();
-                let k2: T = sg::convert::<f64, T>(0.5);
                 let [_, th2] = *theta;
+                let (k0, k1, k2);
+                k0 = T::zero();
+                k1 = T::one();
+                k2 = sg::convert::<f64, T>(0.5);
                 sg::SMatrix::from_array_storage(
                     sg::ArrayStorage([[k0, th2 + k2, k0, k0, k0, k1], [k1, k0, k0, k0, k0, k0]]),
                 )
@@ -90,8 +93,9 @@ const _: () = {
         #[inline]
         fn forward_kinematics(&self, theta: &[f64; 2]) -> sg::Se3<f64> {
             let [th1, th2] = *theta;
-            let (s1, c1) = sg::Real::sin_cos_of(th1);
-            let t0 = th2 + 0.5;
+            let (s1, c1, t0);
+            (s1, c1) = sg::Real::sin_cos_of(th1);
+            t0 = th2 + 0.5;
             sg::Se3::from_parts(
                 sg::Matrix3::new(c1, -s1, 0.0, s1, c1, 0.0, 0.0, 0.0, 1.0),
                 sg::Vector3::new(c1 * t0, s1 * t0, 0.0),
@@ -101,7 +105,8 @@ const _: () = {
         #[inline]
         fn spatial_jacobian(&self, theta: &[f64; 2]) -> sg::SMatrix<f64, 6, 2> {
             let [th1, _] = *theta;
-            let (s1, c1) = sg::Real::sin_cos_of(th1);
+            let (s1, c1);
+            (s1, c1) = sg::Real::sin_cos_of(th1);
             sg::SMatrix::from_array_storage(
                 sg::ArrayStorage([
                     [0.0, 0.0, 0.0, 0.0, 0.0, 1.0],
@@ -128,7 +133,8 @@ const _: () = {
             point: &sg::Vector3<f64>,
         ) -> sg::SMatrix<f64, 6, 2> {
             let [th1, th2] = *theta;
-            let (s1, c1) = sg::Real::sin_cos_of(th1);
+            let (s1, c1);
+            (s1, c1) = sg::Real::sin_cos_of(th1);
             sg::SMatrix::from_array_storage(
                 sg::ArrayStorage([
                     [
@@ -171,8 +177,9 @@ const _: () = {
         #[inline]
         fn kinematics(&self, theta: &[f64; 2]) -> sg::PoseAndJacobians<f64, 2> {
             let [th1, th2] = *theta;
-            let (s1, c1) = sg::Real::sin_cos_of(th1);
-            let t0 = th2 + 0.5;
+            let (s1, c1, t0);
+            (s1, c1) = sg::Real::sin_cos_of(th1);
+            t0 = th2 + 0.5;
             sg::PoseAndJacobians {
                 pose: sg::Se3::from_parts(
                     sg::Matrix3::new(c1, -s1, 0.0, s1, c1, 0.0, 0.0, 0.0, 1.0),
@@ -200,7 +207,8 @@ const _: () = {
             theta_dot: &[f64; 2],
         ) -> sg::SMatrix<f64, 6, 2> {
             let [th1, _] = *theta;
-            let (s1, c1) = sg::Real::sin_cos_of(th1);
+            let (s1, c1);
+            (s1, c1) = sg::Real::sin_cos_of(th1);
             sg::SMatrix::from_array_storage(
                 sg::ArrayStorage([
                     [0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
@@ -216,7 +224,8 @@ const _: () = {
             theta_dot: &[f64; 2],
         ) -> (sg::SMatrix<f64, 6, 2>, sg::SMatrix<f64, 6, 2>) {
             let [th1, _] = *theta;
-            let (s1, c1) = sg::Real::sin_cos_of(th1);
+            let (s1, c1);
+            (s1, c1) = sg::Real::sin_cos_of(th1);
             (
                 sg::SMatrix::from_array_storage(
                     sg::ArrayStorage([
@@ -256,7 +265,8 @@ const _: () = {
             point: &sg::Vector3<f64>,
         ) -> sg::SMatrix<f64, 6, 2> {
             let [th1, th2] = *theta;
-            let (s1, c1) = sg::Real::sin_cos_of(th1);
+            let (s1, c1);
+            (s1, c1) = sg::Real::sin_cos_of(th1);
             sg::SMatrix::from_array_storage(
                 sg::ArrayStorage([
                     [
@@ -283,7 +293,8 @@ const _: () = {
             theta_dot: &[f64; 2],
         ) -> sg::Twist<f64> {
             let [th1, _] = *theta;
-            let (s1, c1) = sg::Real::sin_cos_of(th1);
+            let (s1, c1);
+            (s1, c1) = sg::Real::sin_cos_of(th1);
             sg::Twist::new(
                 -(s1 * theta_dot[0] * theta_dot[1]),
                 c1 * theta_dot[0] * theta_dot[1],
@@ -310,7 +321,8 @@ const _: () = {
             theta: &[f64; 2],
         ) -> [sg::SMatrix<f64, 6, 2>; 2] {
             let [th1, _] = *theta;
-            let (s1, c1) = sg::Real::sin_cos_of(th1);
+            let (s1, c1);
+            (s1, c1) = sg::Real::sin_cos_of(th1);
             [
                 sg::SMatrix::from_array_storage(
                     sg::ArrayStorage([
