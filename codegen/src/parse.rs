@@ -363,7 +363,9 @@ fn parse_joint(
                     ),
                 );
             } else {
-                unknown(ctxt, &key, "joint key", &expected);
+                // `parent` is read above (a tree's joints have it).
+                let listed: Vec<&str> = expected.iter().copied().chain([attr::PARENT]).collect();
+                unknown(ctxt, &key, "joint key", &listed);
             }
             joint.has_unknown_keys = true;
             return skip(&key_meta);

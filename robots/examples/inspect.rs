@@ -47,10 +47,12 @@ fn main() -> ExitCode {
     if name.ends_with(".urdf") {
         return report(inspect_urdf(name, &args[1..]));
     }
-    let values: Result<Vec<f64>, _> = args.iter().skip(1).map(|a| a.parse::<f64>()).collect();
-    let Ok(values) = values else {
-        eprintln!("joint values must be numbers, found {:?}", &args[1..]);
-        return ExitCode::FAILURE;
+    let values = match joint_values(args.iter().skip(1)) {
+        Ok(values) => values,
+        Err(message) => {
+            eprintln!("{message}");
+            return ExitCode::FAILURE;
+        }
     };
     let result = match name {
         "planar" => {
@@ -223,13 +225,7 @@ fn urdf_arguments(args: &[String]) -> Result<UrdfArguments, String> {
                 );
             }
             "--" => {
-                parsed.values = args
-                    .by_ref()
-                    .map(|v| {
-                        v.parse::<f64>()
-                            .map_err(|_| format!("joint values must be numbers, found `{v}`"))
-                    })
-                    .collect::<Result<_, _>>()?;
+                parsed.values = joint_values(args.by_ref())?;
             }
             other => return Err(format!("unexpected argument `{other}`; {URDF_USAGE}")),
         }
@@ -237,9 +233,21 @@ fn urdf_arguments(args: &[String]) -> Result<UrdfArguments, String> {
     Ok(parsed)
 }
 
+/// The joint values on the command line: finite numbers (a NaN or ±∞ θ
+/// would print NaN poses and checks that pass as `NaN`).
+fn joint_values<'a>(args: impl Iterator<Item = &'a String>) -> Result<Vec<f64>, String> {
+    args.map(|v| match v.parse::<f64>() {
+        Ok(value) if value.is_finite() => Ok(value),
+        Ok(_) => Err(format!("joint values must be finite numbers, found `{v}`")),
+        Err(_) => Err(format!("joint values must be numbers, found `{v}`")),
+    })
+    .collect()
+}
+
 fn inspect_urdf(path: &str, args: &[String]) -> Result<(), String> {
     let arguments = urdf_arguments(args)?;
-    let text = std::fs::read_to_string(path).map_err(|e| format!("{path}: {e}"))?;
+    let text = screwgen_urdf::read_file(path.as_ref())
+        .map_err(|e| format!("cannot read `{path}`: {e}"))?;
     let in_file = |e: screwgen::UrdfError| e.with_file(path).to_string();
     let base = match arguments.base {
         Some(base) => base,
@@ -381,5 +389,31 @@ impl<'a, I: Iterator<Item = &'a f64> + Clone> std::fmt::Display for Row<I> {
             std::fmt::Display::fmt(value, f)?;
         }
         Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::joint_values;
+
+    #[test]
+    fn joint_values_are_finite_numbers() {
+        let args = |list: &[&str]| list.iter().map(|s| s.to_string()).collect::<Vec<_>>();
+        assert_eq!(
+            joint_values(args(&["0.5", "-1e-3"]).iter()),
+            Ok(vec![0.5, -1e-3])
+        );
+        for bad in ["NaN", "nan", "inf", "-inf", "1e400"] {
+            assert_eq!(
+                joint_values(args(&["0", bad]).iter()),
+                Err(format!(
+                    "joint values must be finite numbers, found `{bad}`"
+                ))
+            );
+        }
+        assert_eq!(
+            joint_values(args(&["zero"]).iter()),
+            Err("joint values must be numbers, found `zero`".to_string())
+        );
     }
 }

@@ -199,9 +199,21 @@ pub fn rotation_problem(matrix: &[[f64; 3]; 3]) -> Option<String> {
 pub fn limits_problem(label: &str, lower: f64, upper: f64) -> Option<String> {
     (lower > upper).then(|| {
         format!(
-            "{label}: limits must be `[lower, upper]` with lower ≤ upper, found [{lower}, {upper}]"
+            "{label}: limits must be `[lower, upper]` with lower ≤ upper, found [{}, {}]",
+            number(lower),
+            number(upper)
         )
     })
+}
+
+/// `x` as a message shows it: as Rust prints it, except that very large
+/// and very small magnitudes are in exponent form (`1e308`, not 309 digits).
+pub(crate) fn number(x: f64) -> String {
+    if x != 0.0 && x.is_finite() && !(1e-4..1e15).contains(&x.abs()) {
+        format!("{x:e}")
+    } else {
+        format!("{x}")
+    }
 }
 
 /// The relative tolerance of the inertia rules ([`inertia_problem`]):

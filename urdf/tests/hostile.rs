@@ -253,6 +253,22 @@ fn empty_documents_and_frame_lists_say_so() {
 }
 
 #[test]
+fn huge_numbers_print_short() {
+    let text = chain_urdf(1, "").replace(
+        "lower=\"-1\" upper=\"1\"",
+        "lower=\"1e308\" upper=\"-2.5e-300\"",
+    );
+    let error = read_chain(&text, "l0", "l1")
+        .unwrap()
+        .checked(Rules::default())
+        .unwrap_err();
+    assert_eq!(
+        error.message(),
+        "joint 1 (`j0`): limits must be `[lower, upper]` with lower ≤ upper, found [1e308, -2.5e-300]"
+    );
+}
+
+#[test]
 fn files_are_read_bounded() {
     #[cfg(unix)]
     {

@@ -82,6 +82,14 @@ pub enum JacobianError {
         /// The value found.
         value: f64,
     },
+    /// A parameter that must be positive (a velocity limit) is 0, negative
+    /// or NaN.
+    NotPositive {
+        /// Its name.
+        name: &'static str,
+        /// The value found.
+        value: f64,
+    },
     /// The result has an entry beyond the largest finite value of the
     /// scalar (finite input, as a twist of 1e308 through a Jacobian with
     /// entries above 1): the solves scale internally, so this is reported
@@ -133,6 +141,9 @@ impl fmt::Display for JacobianError {
             ),
             JacobianError::InvalidParameter { name, value } => {
                 write!(f, "{name} must be finite and not negative, found {value}")
+            }
+            JacobianError::NotPositive { name, value } => {
+                write!(f, "{name} must be positive, found {value}")
             }
             JacobianError::NotRepresentable { name, index } => write!(
                 f,

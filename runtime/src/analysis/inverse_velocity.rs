@@ -390,8 +390,9 @@ impl<T: Real, const N: usize> Copy for LimitedVelocity<T, N> {}
 /// (a URDF's `<limit velocity>`).
 ///
 /// Errors: [`JacobianError::NotFiniteInput`] for a non-finite rate (named
-/// `"joint velocity"`); [`JacobianError::InvalidParameter`] for a limit that
-/// is not positive (named `"velocity limit"`; +∞ is unbounded);
+/// `"joint velocity"`); [`JacobianError::NotPositive`] for a limit that
+/// is 0, negative or NaN (named `"velocity limit"`; +∞, like `None`, is
+/// unbounded);
 /// [`JacobianError::WrongLength`] if `limits` has not one entry per joint
 /// (only possible for sizes known at run time: an array `&[Option<T>; N]`
 /// for an `SVector<T, N>` always has).
@@ -441,7 +442,7 @@ where
         let Some(limit) = *limit else { continue };
         // Not greater than zero, NaN included.
         if limit.partial_cmp(&T::zero()) != Some(core::cmp::Ordering::Greater) {
-            return Err(JacobianError::InvalidParameter {
+            return Err(JacobianError::NotPositive {
                 name: "velocity limit",
                 value: to_f64(limit),
             });
@@ -525,13 +526,19 @@ mod tests {
             Err(JacobianError::NotFiniteInput { index: 1, .. })
         ));
         for bad in [0.0, -1.0, f64::NAN] {
+            let error = scale_to_velocity_limits(&Vector2::new(1.0, 1.0), &[Some(1.0), Some(bad)]);
             assert!(matches!(
-                scale_to_velocity_limits(&Vector2::new(1.0, 1.0), &[Some(1.0), Some(bad)]),
-                Err(JacobianError::InvalidParameter {
+                error,
+                Err(JacobianError::NotPositive {
                     name: "velocity limit",
                     ..
                 })
             ));
+            let message = error.unwrap_err().to_string();
+            assert_eq!(
+                message,
+                format!("velocity limit must be positive, found {bad}")
+            );
         }
         // +∞ is unbounded; tiny and huge rates stay finite.
         let limited = scale_to_velocity_limits(

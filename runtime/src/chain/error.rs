@@ -185,7 +185,8 @@ impl From<PoseError> for ChainError {
 ///
 /// `index` is a joint's index in the tree's `joints` array (every physical
 /// joint, mimic ones included) and `frame` a frame's index in `frames`, both
-/// from 0; messages number them from 1, as [`ChainError`] does.
+/// from 0; messages number the joint or frame itself from 1, as
+/// [`ChainError`] does, and print the parent or master index as given.
 ///
 /// # Example
 ///
@@ -199,7 +200,10 @@ impl From<PoseError> for ChainError {
 /// let frames = [TreeFrame::new(Some(0), Se3::identity())];
 /// let error = PoeTree::<f64, 2, 1>::new(joints, frames).unwrap_err();
 /// assert_eq!(error, TreeError::ParentNotBefore { index: 0, parent: 1 });
-/// assert_eq!(error.to_string(), "joint 1: parent joint 2 must come before it");
+/// assert_eq!(
+///     error.to_string(),
+///     "joint 1: parent 1 (an index from 0) must be an earlier joint"
+/// );
 /// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
 #[non_exhaustive]
@@ -277,15 +281,14 @@ impl fmt::Display for TreeError {
             TreeError::Joint(error) => error.fmt(f),
             TreeError::ParentNotBefore { index, parent } => write!(
                 f,
-                "joint {}: parent joint {} must come before it",
-                index + 1,
-                parent + 1
+                "joint {}: parent {parent} (an index from 0) must be an earlier joint",
+                index + 1
             ),
             TreeError::MimicMaster { index, master } => write!(
                 f,
-                "joint {}: mimic master joint {} is not another joint of the tree",
-                index + 1,
-                master + 1
+                "joint {}: mimic master {master} (an index from 0) is not another joint of \
+                 the tree",
+                index + 1
             ),
             TreeError::MimicLoop { index } => write!(
                 f,
@@ -314,9 +317,8 @@ impl fmt::Display for TreeError {
             ),
             TreeError::FrameParent { frame, parent } => write!(
                 f,
-                "frame {}: parent joint {} is not a joint of the tree",
-                frame + 1,
-                parent + 1
+                "frame {}: parent {parent} (an index from 0) is not a joint of the tree",
+                frame + 1
             ),
             TreeError::FrameHomePose { frame, error } => {
                 write!(f, "frame {}: g0: {error}", frame + 1)

@@ -1108,7 +1108,7 @@ mod tests {
                     index: 1,
                     master: 1,
                 },
-                "joint 2: mimic master joint 2 is not another joint of the tree",
+                "joint 2: mimic master 1 (an index from 0) is not another joint of the tree",
             ),
             (
                 TreeError::MimicLoop { index: 0 },
@@ -1134,7 +1134,7 @@ mod tests {
                     frame: 0,
                     parent: 4,
                 },
-                "frame 1: parent joint 5 is not a joint of the tree",
+                "frame 1: parent 4 (an index from 0) is not a joint of the tree",
             ),
             (
                 TreeError::FrameHomePose {

@@ -475,7 +475,7 @@ mod tests {
                 std::format!(
                     r#"{{ "joints": [{slide}, {{ "type": "prismatic", "v": [1, 0, 0], "parent": 1 }}], "frames": [{{}}] }}"#
                 ),
-                "joint 2: parent joint 2 must come before it",
+                "joint 2: parent 1 (an index from 0) must be an earlier joint",
             ),
             (
                 std::format!(
@@ -493,7 +493,7 @@ mod tests {
                 std::format!(
                     r#"{{ "joints": [{slide}, {slide}], "frames": [{{ "parent": 5 }}] }}"#
                 ),
-                "frame 1: parent joint 6 is not a joint of the tree",
+                "frame 1: parent 5 (an index from 0) is not a joint of the tree",
             ),
             (
                 std::format!(
