@@ -32,14 +32,14 @@ fn short_vectors_name_their_key_and_counts() {
 #[test]
 fn unknown_joint_keys_list_parent_too() {
     let input: syn::DeriveInput = syn::parse_quote! {
-        #[chain(revolute(omega = [0, 0, 1], q = [0, 0, 0], mimic = "j1"), g0())]
+        #[chain(revolute(omega = [0, 0, 1], q = [0, 0, 0], mimic = "j1"))]
         struct Arm;
     };
     let expanded = screwgen_codegen::derive_kinematics(&input).to_string();
     assert!(
         expanded.contains(
             "unknown joint key `mimic`; expected `omega`, `q`, `name`, `limits`, \
-             `velocity_limit`, `effort_limit` or `parent`"
+             `velocity_limit`, `effort_limit`, `mass`, `com`, `inertia`, `armature` or `parent`"
         ),
         "{expanded}"
     );

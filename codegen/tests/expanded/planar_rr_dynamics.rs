@@ -77,15 +77,16 @@ const _: () = {
                 &self,
                 theta: &[T; 2],
             ) -> sg::LanePose<T> {
-                let p_l1: T = sg::convert::<f64, T>(self.l1);
-                let k0: T = T::zero();
-                let k1: T = T::one();
-                let k2: T = sg::convert::<f64, T>(0.45);
                 let [th1, th2] = *theta;
-                let (s1, c1) = sg::SimdReal::simd_sin_cos_of(th1);
-                let (s2, c2) = sg::SimdReal::simd_sin_cos_of(th2);
-                let t0 = sg::SimdReal::lane_neg_mul_add(s1, s2, c1 * c2);
-                let t1 = sg::SimdReal::lane_mul_add(s1, c2, c1 * s2);
+                let (p_l1, k0, k1, k2, s1, c1, s2, c2, t0, t1);
+                p_l1 = sg::convert::<f64, T>(self.l1);
+                k0 = T::zero();
+                k1 = T::one();
+                k2 = sg::convert::<f64, T>(0.45);
+                (s1, c1) = sg::SimdReal::simd_sin_cos_of(th1);
+                (s2, c2) = sg::SimdReal::simd_sin_cos_of(th2);
+                t0 = sg::SimdReal::lane_neg_mul_add(s1, s2, c1 * c2);
+                t1 = sg::SimdReal::lane_mul_add(s1, c2, c1 * s2);
                 sg::LanePose {
                     rotation: sg::Matrix3::new(t0, k0, t1, k0, k1, k0, -t1, k0, t0),
                     translation: sg::Vector3::new(
@@ -100,11 +101,12 @@ const _: () = {
                 &self,
                 theta: &[T; 2],
             ) -> sg::SMatrix<T, 6, 2> {
-                let p_l1: T = sg::convert::<f64, T>(self.l1);
-                let k0: T = T::zero();
-                let k1: T = T::one();
                 let [th1, _] = *theta;
-                let (s1, c1) = sg::SimdReal::simd_sin_cos_of(th1);
+                let (p_l1, k0, k1, s1, c1);
+                p_l1 = sg::convert::<f64, T>(self.l1);
+                k0 = T::zero();
+                k1 = T::one();
+                (s1, c1) = sg::SimdReal::simd_sin_cos_of(th1);
                 sg::SMatrix::from_array_storage(
                     sg::ArrayStorage([
                         [k0, k0, k0, k0, k1, k0],
@@ -117,12 +119,13 @@ const _: () = {
                 &self,
                 theta: &[T; 2],
             ) -> sg::SMatrix<T, 6, 2> {
-                let p_l1: T = sg::convert::<f64, T>(self.l1);
-                let k0: T = T::zero();
-                let k1: T = T::one();
-                let k2: T = sg::convert::<f64, T>(-0.45);
                 let [_, th2] = *theta;
-                let (s2, c2) = sg::SimdReal::simd_sin_cos_of(th2);
+                let (p_l1, k0, k1, k2, s2, c2);
+                p_l1 = sg::convert::<f64, T>(self.l1);
+                k0 = T::zero();
+                k1 = T::one();
+                k2 = sg::convert::<f64, T>(-0.45);
+                (s2, c2) = sg::SimdReal::simd_sin_cos_of(th2);
                 sg::SMatrix::from_array_storage(
                     sg::ArrayStorage([
                         [
@@ -148,10 +151,11 @@ const _: () = {
         #[inline]
         fn forward_kinematics(&self, theta: &[f64; 2]) -> sg::Se3<f64> {
             let [th1, th2] = *theta;
-            let (s1, c1) = sg::Real::sin_cos_of(th1);
-            let (s2, c2) = sg::Real::sin_cos_of(th2);
-            let t0 = c1 * c2 - s1 * s2;
-            let t1 = c1 * s2 + s1 * c2;
+            let (s1, c1, s2, c2, t0, t1);
+            (s1, c1) = sg::Real::sin_cos_of(th1);
+            (s2, c2) = sg::Real::sin_cos_of(th2);
+            t0 = c1 * c2 - s1 * s2;
+            t1 = c1 * s2 + s1 * c2;
             sg::Se3::from_parts(
                 sg::Matrix3::new(t0, 0.0, t1, 0.0, 1.0, 0.0, -t1, 0.0, t0),
                 sg::Vector3::new(
@@ -165,7 +169,8 @@ const _: () = {
         #[inline]
         fn spatial_jacobian(&self, theta: &[f64; 2]) -> sg::SMatrix<f64, 6, 2> {
             let [th1, _] = *theta;
-            let (s1, c1) = sg::Real::sin_cos_of(th1);
+            let (s1, c1);
+            (s1, c1) = sg::Real::sin_cos_of(th1);
             sg::SMatrix::from_array_storage(
                 sg::ArrayStorage([
                     [0.0, 0.0, 0.0, 0.0, 1.0, 0.0],
@@ -177,7 +182,8 @@ const _: () = {
         #[inline]
         fn body_jacobian(&self, theta: &[f64; 2]) -> sg::SMatrix<f64, 6, 2> {
             let [_, th2] = *theta;
-            let (s2, c2) = sg::Real::sin_cos_of(th2);
+            let (s2, c2);
+            (s2, c2) = sg::Real::sin_cos_of(th2);
             sg::SMatrix::from_array_storage(
                 sg::ArrayStorage([
                     [self.l1 * s2, 0.0, -0.45 - self.l1 * c2, 0.0, 1.0, 0.0],
@@ -193,14 +199,15 @@ const _: () = {
             point: &sg::Vector3<f64>,
         ) -> sg::SMatrix<f64, 6, 2> {
             let [th1, th2] = *theta;
-            let (s1, c1) = sg::Real::sin_cos_of(th1);
-            let (s2, c2) = sg::Real::sin_cos_of(th2);
-            let t0 = c1 * c2 - s1 * s2;
-            let t1 = c1 * s2 + s1 * c2;
-            let t2 = self.l1 * c1;
-            let t3 = self.l1 * s1;
-            let t4 = t2 + t0 * 0.45 + (t0 * point.x + t1 * point.z);
-            let t5 = t3 + t1 * 0.45 + (t1 * point.x - t0 * point.z);
+            let (s1, c1, s2, c2, t0, t1, t2, t3, t4, t5);
+            (s1, c1) = sg::Real::sin_cos_of(th1);
+            (s2, c2) = sg::Real::sin_cos_of(th2);
+            t0 = c1 * c2 - s1 * s2;
+            t1 = c1 * s2 + s1 * c2;
+            t2 = self.l1 * c1;
+            t3 = self.l1 * s1;
+            t4 = t2 + t0 * 0.45 + (t0 * point.x + t1 * point.z);
+            t5 = t3 + t1 * 0.45 + (t1 * point.x - t0 * point.z);
             sg::SMatrix::from_array_storage(
                 sg::ArrayStorage([
                     [-t5, 0.0, -t4, 0.0, 1.0, 0.0],
@@ -225,12 +232,13 @@ const _: () = {
         #[inline]
         fn kinematics(&self, theta: &[f64; 2]) -> sg::PoseAndJacobians<f64, 2> {
             let [th1, th2] = *theta;
-            let (s1, c1) = sg::Real::sin_cos_of(th1);
-            let (s2, c2) = sg::Real::sin_cos_of(th2);
-            let t0 = c1 * c2 - s1 * s2;
-            let t1 = c1 * s2 + s1 * c2;
-            let t2 = self.l1 * c1;
-            let t3 = self.l1 * s1;
+            let (s1, c1, s2, c2, t0, t1, t2, t3);
+            (s1, c1) = sg::Real::sin_cos_of(th1);
+            (s2, c2) = sg::Real::sin_cos_of(th2);
+            t0 = c1 * c2 - s1 * s2;
+            t1 = c1 * s2 + s1 * c2;
+            t2 = self.l1 * c1;
+            t3 = self.l1 * s1;
             sg::PoseAndJacobians {
                 pose: sg::Se3::from_parts(
                     sg::Matrix3::new(t0, 0.0, t1, 0.0, 1.0, 0.0, -t1, 0.0, t0),
@@ -258,7 +266,8 @@ const _: () = {
             theta_dot: &[f64; 2],
         ) -> sg::SMatrix<f64, 6, 2> {
             let [th1, _] = *theta;
-            let (s1, c1) = sg::Real::sin_cos_of(th1);
+            let (s1, c1);
+            (s1, c1) = sg::Real::sin_cos_of(th1);
             sg::SMatrix::from_array_storage(
                 sg::ArrayStorage([
                     [0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
@@ -281,9 +290,10 @@ const _: () = {
             theta_dot: &[f64; 2],
         ) -> (sg::SMatrix<f64, 6, 2>, sg::SMatrix<f64, 6, 2>) {
             let [th1, _] = *theta;
-            let (s1, c1) = sg::Real::sin_cos_of(th1);
-            let t0 = self.l1 * c1;
-            let t1 = self.l1 * s1;
+            let (s1, c1, t0, t1);
+            (s1, c1) = sg::Real::sin_cos_of(th1);
+            t0 = self.l1 * c1;
+            t1 = self.l1 * s1;
             (
                 sg::SMatrix::from_array_storage(
                     sg::ArrayStorage([
@@ -307,7 +317,8 @@ const _: () = {
             theta_dot: &[f64; 2],
         ) -> sg::SMatrix<f64, 6, 2> {
             let [_, th2] = *theta;
-            let (s2, c2) = sg::Real::sin_cos_of(th2);
+            let (s2, c2);
+            (s2, c2) = sg::Real::sin_cos_of(th2);
             sg::SMatrix::from_array_storage(
                 sg::ArrayStorage([
                     [
@@ -331,17 +342,18 @@ const _: () = {
             point: &sg::Vector3<f64>,
         ) -> sg::SMatrix<f64, 6, 2> {
             let [th1, th2] = *theta;
-            let (s1, c1) = sg::Real::sin_cos_of(th1);
-            let (s2, c2) = sg::Real::sin_cos_of(th2);
-            let t0 = c1 * c2 - s1 * s2;
-            let t1 = c1 * s2 + s1 * c2;
-            let t2 = self.l1 * c1;
-            let t3 = self.l1 * s1;
-            let t4 = t2 + t0 * 0.45 + (t0 * point.x + t1 * point.z);
-            let t5 = t3 + t1 * 0.45 + (t1 * point.x - t0 * point.z);
-            let t6 = t2 - t4;
-            let t7 = t3 - t5;
-            let t8 = theta_dot[0] + theta_dot[1];
+            let (s1, c1, s2, c2, t0, t1, t2, t3, t4, t5, t6, t7, t8);
+            (s1, c1) = sg::Real::sin_cos_of(th1);
+            (s2, c2) = sg::Real::sin_cos_of(th2);
+            t0 = c1 * c2 - s1 * s2;
+            t1 = c1 * s2 + s1 * c2;
+            t2 = self.l1 * c1;
+            t3 = self.l1 * s1;
+            t4 = t2 + t0 * 0.45 + (t0 * point.x + t1 * point.z);
+            t5 = t3 + t1 * 0.45 + (t1 * point.x - t0 * point.z);
+            t6 = t2 - t4;
+            t7 = t3 - t5;
+            t8 = theta_dot[0] + theta_dot[1];
             sg::SMatrix::from_array_storage(
                 sg::ArrayStorage([
                     [
@@ -364,7 +376,8 @@ const _: () = {
             theta_dot: &[f64; 2],
         ) -> sg::Twist<f64> {
             let [th1, _] = *theta;
-            let (s1, c1) = sg::Real::sin_cos_of(th1);
+            let (s1, c1);
+            (s1, c1) = sg::Real::sin_cos_of(th1);
             sg::Twist::new(
                 self.l1 * c1 * theta_dot[0] * theta_dot[1],
                 0.0,
@@ -382,7 +395,8 @@ const _: () = {
             theta_dot: &[f64; 2],
         ) -> sg::Twist<f64> {
             let [_, th2] = *theta;
-            let (s2, c2) = sg::Real::sin_cos_of(th2);
+            let (s2, c2);
+            (s2, c2) = sg::Real::sin_cos_of(th2);
             sg::Twist::new(
                 -(theta_dot[0]
                     * (0.45 * theta_dot[1] + (-0.45 - self.l1 * c2) * theta_dot[1])),
@@ -400,7 +414,8 @@ const _: () = {
             theta: &[f64; 2],
         ) -> [sg::SMatrix<f64, 6, 2>; 2] {
             let [th1, _] = *theta;
-            let (s1, c1) = sg::Real::sin_cos_of(th1);
+            let (s1, c1);
+            (s1, c1) = sg::Real::sin_cos_of(th1);
             [
                 sg::SMatrix::from_array_storage(
                     sg::ArrayStorage([
@@ -423,7 +438,8 @@ const _: () = {
             theta: &[f64; 2],
         ) -> [sg::SMatrix<f64, 6, 2>; 2] {
             let [_, th2] = *theta;
-            let (s2, c2) = sg::Real::sin_cos_of(th2);
+            let (s2, c2);
+            (s2, c2) = sg::Real::sin_cos_of(th2);
             [
                 sg::SMatrix::from_array_storage(
                     sg::ArrayStorage([
@@ -461,17 +477,18 @@ const _: () = {
             gravity: &sg::Vector3<f64>,
         ) -> sg::SMatrix<f64, 2, 1> {
             let [th1, th2] = *theta;
-            let (s1, c1) = sg::Real::sin_cos_of(th1);
-            let (s2, c2) = sg::Real::sin_cos_of(th2);
-            let t0 = self.payload * 0.2;
-            let t1 = s1 * gravity.x + c1 * gravity.z;
-            let t2 = t1 + self.l1 * theta_ddot[0];
-            let t3 = c1 * gravity.x - s1 * gravity.z
+            let (s1, c1, s2, c2, t0, t1, t2, t3, t4, t5, t6, t7);
+            (s1, c1) = sg::Real::sin_cos_of(th1);
+            (s2, c2) = sg::Real::sin_cos_of(th2);
+            t0 = self.payload * 0.2;
+            t1 = s1 * gravity.x + c1 * gravity.z;
+            t2 = t1 + self.l1 * theta_ddot[0];
+            t3 = c1 * gravity.x - s1 * gravity.z
                 + theta_dot[0] * (self.l1 * theta_dot[0]);
-            let t4 = s2 * t3 + c2 * t2;
-            let t5 = theta_dot[0] + theta_dot[1];
-            let t6 = theta_ddot[0] + theta_ddot[1];
-            let t7 = self.payload * 0.04000000000000001 * t6 + t0 * t4;
+            t4 = s2 * t3 + c2 * t2;
+            t5 = theta_dot[0] + theta_dot[1];
+            t6 = theta_ddot[0] + theta_ddot[1];
+            t7 = self.payload * 0.04000000000000001 * t6 + t0 * t4;
             sg::SMatrix::from_array_storage(
                 sg::ArrayStorage([
                     [
@@ -491,10 +508,11 @@ const _: () = {
         #[inline]
         fn mass_matrix(&self, theta: &[f64; 2]) -> sg::SMatrix<f64, 2, 2> {
             let [_, th2] = *theta;
-            let (s2, c2) = sg::Real::sin_cos_of(th2);
-            let t0 = self.payload * 0.04000000000000001;
-            let t1 = self.l1 * (c2 * (self.payload * 0.2));
-            let t2 = t0 + t1;
+            let (s2, c2, t0, t1, t2);
+            (s2, c2) = sg::Real::sin_cos_of(th2);
+            t0 = self.payload * 0.04000000000000001;
+            t1 = self.l1 * (c2 * (self.payload * 0.2));
+            t2 = t0 + t1;
             sg::SMatrix::from_array_storage(
                 sg::ArrayStorage([
                     [
@@ -514,11 +532,12 @@ const _: () = {
             gravity: &sg::Vector3<f64>,
         ) -> sg::SMatrix<f64, 2, 1> {
             let [th1, th2] = *theta;
-            let (s1, c1) = sg::Real::sin_cos_of(th1);
-            let (s2, c2) = sg::Real::sin_cos_of(th2);
-            let t0 = self.payload * 0.2;
-            let t1 = c1 * gravity.x - s1 * gravity.z;
-            let t2 = s1 * gravity.x + c1 * gravity.z;
+            let (s1, c1, s2, c2, t0, t1, t2);
+            (s1, c1) = sg::Real::sin_cos_of(th1);
+            (s2, c2) = sg::Real::sin_cos_of(th2);
+            t0 = self.payload * 0.2;
+            t1 = c1 * gravity.x - s1 * gravity.z;
+            t2 = s1 * gravity.x + c1 * gravity.z;
             sg::SMatrix::from_array_storage(
                 sg::ArrayStorage([
                     [
@@ -537,15 +556,16 @@ const _: () = {
             gravity: &sg::Vector3<f64>,
         ) -> sg::SMatrix<f64, 2, 1> {
             let [th1, th2] = *theta;
-            let (s1, c1) = sg::Real::sin_cos_of(th1);
-            let (s2, c2) = sg::Real::sin_cos_of(th2);
-            let t0 = self.payload * 0.2;
-            let t1 = s1 * gravity.x + c1 * gravity.z;
-            let t2 = c1 * gravity.x - s1 * gravity.z
+            let (s1, c1, s2, c2, t0, t1, t2, t3, t4, t5);
+            (s1, c1) = sg::Real::sin_cos_of(th1);
+            (s2, c2) = sg::Real::sin_cos_of(th2);
+            t0 = self.payload * 0.2;
+            t1 = s1 * gravity.x + c1 * gravity.z;
+            t2 = c1 * gravity.x - s1 * gravity.z
                 + theta_dot[0] * (self.l1 * theta_dot[0]);
-            let t3 = theta_dot[0] + theta_dot[1];
-            let t4 = c2 * t1 + s2 * t2;
-            let t5 = t0 * t4;
+            t3 = theta_dot[0] + theta_dot[1];
+            t4 = c2 * t1 + s2 * t2;
+            t5 = t0 * t4;
             sg::SMatrix::from_array_storage(
                 sg::ArrayStorage([
                     [
@@ -571,30 +591,51 @@ const _: () = {
             gravity: &sg::Vector3<f64>,
         ) -> ::core::result::Result<sg::SMatrix<f64, 2, 1>, sg::DynamicsError> {
             let [th1, th2] = *theta;
-            let (s1, c1) = sg::Real::sin_cos_of(th1);
-            let (s2, c2) = sg::Real::sin_cos_of(th2);
-            let t0 = self.payload * 0.2;
-            let t1 = self.payload * 0.04000000000000001;
-            let t2 = s1 * gravity.x + c1 * gravity.z;
-            let t3 = c1 * gravity.x - s1 * gravity.z
+            let (
+                s1,
+                c1,
+                s2,
+                c2,
+                t0,
+                t1,
+                t2,
+                t3,
+                t4,
+                t5,
+                t6,
+                t7,
+                t8,
+                t9,
+                t10,
+                t11,
+                t12,
+                t13,
+                t14,
+            );
+            (s1, c1) = sg::Real::sin_cos_of(th1);
+            (s2, c2) = sg::Real::sin_cos_of(th2);
+            t0 = self.payload * 0.2;
+            t1 = self.payload * 0.04000000000000001;
+            t2 = s1 * gravity.x + c1 * gravity.z;
+            t3 = c1 * gravity.x - s1 * gravity.z
                 + theta_dot[0] * (self.l1 * theta_dot[0]);
-            let t4 = theta_dot[0] + theta_dot[1];
-            let t5 = c2 * t2 + s2 * t3;
-            let t6 = t0 * t5;
-            let t7 = self.l1 * (c2 * t0);
-            let t8 = t1 + t7;
-            let t9 = 2.0 * t7 + (t1 + self.payload * (self.l1 * self.l1))
+            t4 = theta_dot[0] + theta_dot[1];
+            t5 = c2 * t2 + s2 * t3;
+            t6 = t0 * t5;
+            t7 = self.l1 * (c2 * t0);
+            t8 = t1 + t7;
+            t9 = 2.0 * t7 + (t1 + self.payload * (self.l1 * self.l1))
                 + 0.37499999999999994;
-            let t10 = 1.0 / t9;
-            let t11 = t8 * t10;
-            let t12 = t1 - t8 * t11;
-            let t13 = tau[0]
+            t10 = 1.0 / t9;
+            t11 = t8 * t10;
+            t12 = t1 - t8 * t11;
+            t13 = tau[0]
                 - (0.7 * t2
                     + (t6
                         - self.l1
                             * (s2 * (t4 * (t0 * t4) - self.payload * (s2 * t2 - c2 * t3))
                                 - c2 * (self.payload * t5))));
-            let t14 = 1.0 / t12 * (tau[1] - t6 - t11 * t13);
+            t14 = 1.0 / t12 * (tau[1] - t6 - t11 * t13);
             let largest = t9;
             let largest = largest.max(t1);
             let tolerance = 0.0000000000000017763568394002505 * largest;
