@@ -465,3 +465,53 @@ fn parallel_blocks_match_the_serial_blocks() {
     screwgen::frame_spatial_jacobians_blocks_par(&tree, &blocks, &mut parallel).unwrap();
     assert_eq!(serial, parallel);
 }
+
+/// `screwgen::batch::Batch`'s J^b, the one operation with no free function,
+/// at every level, in both layouts and over threads, against the evaluator
+/// (to 1e-12) and the serial blocks (bit for bit).
+#[test]
+fn the_batch_builder_gives_body_jacobians_at_every_level() {
+    use screwgen::batch::{Batch, JacobianBlock};
+    let evaluator = Ur5.to_poe_chain().unwrap();
+    for level in levels() {
+        for count in LENGTHS.into_iter().chain([1100]) {
+            let thetas = configurations(&evaluator, count);
+            let mut body = vec![SMatrix::<f64, 6, 6>::zeros(); count];
+            let mut parallel = body.clone();
+            let batch = Batch::new().level(level);
+            batch.body_jacobian(&Ur5, &thetas, &mut body).unwrap();
+            batch
+                .parallel()
+                .body_jacobian(&Ur5, &thetas, &mut parallel)
+                .unwrap();
+            assert_eq!(body, parallel, "{} ({count})", level.name());
+            for (k, theta) in thetas.iter().enumerate() {
+                let error = (body[k] - evaluator.body_jacobian(theta)).amax();
+                assert!(error < 1e-12, "{} #{k}: J^b off by {error:e}", level.name());
+            }
+            let blocks = theta_blocks(&thetas);
+            let mut body_blocks = vec![JacobianBlock::<6>::ZERO; blocks.len()];
+            let mut parallel_blocks = body_blocks.clone();
+            batch
+                .body_jacobian_blocks(&Ur5, &blocks, &mut body_blocks)
+                .unwrap();
+            batch
+                .parallel()
+                .body_jacobian_blocks(&Ur5, &blocks, &mut parallel_blocks)
+                .unwrap();
+            assert_eq!(body_blocks, parallel_blocks, "{}", level.name());
+            for (k, theta) in thetas.iter().enumerate() {
+                let error =
+                    (body_blocks[k / 8].jacobian(k % 8) - evaluator.body_jacobian(theta)).amax();
+                assert!(
+                    error < 1e-12,
+                    "{} block #{k}: J^b off by {error:e}",
+                    level.name()
+                );
+            }
+            assert!(batch
+                .body_jacobian(&Ur5, &thetas, &mut vec![SMatrix::zeros(); count + 1])
+                .is_err());
+        }
+    }
+}

@@ -73,7 +73,7 @@ extern crate self as screwgen;
 pub use nalgebra;
 
 mod analysis;
-mod batch;
+pub mod batch;
 mod chain;
 mod dynamics;
 mod geometry;

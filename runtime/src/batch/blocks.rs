@@ -337,6 +337,25 @@ impl<C: LaneChain<N> + ?Sized, const N: usize> BlockJob<N> for ChainJacobianBloc
     }
 }
 
+/// J^b of a chain.
+pub(crate) struct ChainBodyJacobianBlocks<'a, C: ?Sized>(pub(crate) &'a C);
+
+impl<C: LaneChain<N> + ?Sized, const N: usize> BlockJob<N> for ChainBodyJacobianBlocks<'_, C> {
+    type Output = JacobianBlock<N>;
+    #[inline(always)]
+    unsafe fn run<T: BatchLanes>(
+        &self,
+        theta: &ThetaBlock<N>,
+        offset: usize,
+        out: &mut JacobianBlock<N>,
+    ) {
+        let lanes: [T; N] = crate::chain::lanes::lane_tree::inlined_array(T::zero(), |j| {
+            load(&theta.joints[j], offset)
+        });
+        store_jacobian(&self.0.body_jacobian_lanes(&lanes), out, offset);
+    }
+}
+
 /// Every frame's pose of a tree.
 pub(crate) struct TreePoseBlocks<'a, R: ?Sized, const F: usize>(pub(crate) &'a R);
 
@@ -501,7 +520,7 @@ pub fn forward_kinematics_blocks_with<C: LaneChain<N> + ?Sized, const N: usize>(
     thetas: &[ThetaBlock<N>],
     poses: &mut [PoseBlock],
 ) -> Result<(), BatchLengthError> {
-    dispatch_blocks(level, &ChainPoseBlocks(chain), thetas, poses)
+    crate::batch::Batch::at_level(level).forward_kinematics_blocks(chain, thetas, poses)
 }
 
 /// J^s of every configuration in blocks of eight, lanes in and lanes out:
@@ -561,7 +580,7 @@ pub fn spatial_jacobian_blocks_with<C: LaneChain<N> + ?Sized, const N: usize>(
     thetas: &[ThetaBlock<N>],
     jacobians: &mut [JacobianBlock<N>],
 ) -> Result<(), BatchLengthError> {
-    dispatch_blocks(level, &ChainJacobianBlocks(chain), thetas, jacobians)
+    crate::batch::Batch::at_level(level).spatial_jacobian_blocks(chain, thetas, jacobians)
 }
 
 /// Every frame's pose in blocks of eight configurations, lanes in and lanes
@@ -629,7 +648,7 @@ pub fn frame_poses_blocks_with<R: LaneTree<N, F> + ?Sized, const N: usize, const
     thetas: &[ThetaBlock<N>],
     poses: &mut [[PoseBlock; F]],
 ) -> Result<(), BatchLengthError> {
-    dispatch_blocks(level, &TreePoseBlocks(tree), thetas, poses)
+    crate::batch::Batch::at_level(level).frame_poses_blocks(tree, thetas, poses)
 }
 
 /// Every frame's J^s in blocks of eight configurations, lanes in and lanes
@@ -697,5 +716,5 @@ pub fn frame_spatial_jacobians_blocks_with<
     thetas: &[ThetaBlock<N>],
     jacobians: &mut [[JacobianBlock<N>; F]],
 ) -> Result<(), BatchLengthError> {
-    dispatch_blocks(level, &TreeJacobianBlocks(tree), thetas, jacobians)
+    crate::batch::Batch::at_level(level).frame_spatial_jacobians_blocks(tree, thetas, jacobians)
 }

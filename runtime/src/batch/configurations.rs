@@ -397,6 +397,21 @@ impl<C: LaneChain<N> + ?Sized, const N: usize> Job<N> for ChainJacobians<'_, C> 
     }
 }
 
+/// J^b of a chain.
+pub(crate) struct ChainBodyJacobians<'a, C: ?Sized>(pub(crate) &'a C);
+
+impl<C: LaneChain<N> + ?Sized, const N: usize> Job<N> for ChainBodyJacobians<'_, C> {
+    type Output = SMatrix<f64, 6, N>;
+    #[inline(always)]
+    unsafe fn run<T: BatchLanes>(&self, chunk: &[[f64; N]], outputs: &mut [SMatrix<f64, 6, N>]) {
+        // SAFETY: the caller's CPU runs `T`'s instructions.
+        let lanes = self.0.body_jacobian_lanes(&unsafe { pack::<T, N>(chunk) });
+        unpack(lanes.as_slice(), outputs, |jacobian| {
+            jacobian.as_mut_slice()
+        });
+    }
+}
+
 /// Every frame's pose of a tree.
 pub(crate) struct TreePoses<'a, R: ?Sized, const F: usize>(pub(crate) &'a R);
 
@@ -645,7 +660,7 @@ pub fn forward_kinematics_batch_with<C: LaneChain<N> + ?Sized, const N: usize>(
     thetas: &[[f64; N]],
     poses: &mut [Se3<f64>],
 ) -> Result<(), BatchLengthError> {
-    dispatch(level, &ChainPoses(chain), thetas, poses)
+    crate::batch::Batch::at_level(level).forward_kinematics(chain, thetas, poses)
 }
 
 /// J^s of every configuration, in lanes of the widest instruction set this
@@ -707,7 +722,7 @@ pub fn spatial_jacobian_batch_with<C: LaneChain<N> + ?Sized, const N: usize>(
     thetas: &[[f64; N]],
     jacobians: &mut [SMatrix<f64, 6, N>],
 ) -> Result<(), BatchLengthError> {
-    dispatch(level, &ChainJacobians(chain), thetas, jacobians)
+    crate::batch::Batch::at_level(level).spatial_jacobian(chain, thetas, jacobians)
 }
 
 /// Every frame's pose g_k for every configuration, `poses[c][k]` =
@@ -774,7 +789,7 @@ pub fn frame_poses_batch_with<R: LaneTree<N, F> + ?Sized, const N: usize, const 
     thetas: &[[f64; N]],
     poses: &mut [[Se3<f64>; F]],
 ) -> Result<(), BatchLengthError> {
-    dispatch(level, &TreePoses(tree), thetas, poses)
+    crate::batch::Batch::at_level(level).frame_poses(tree, thetas, poses)
 }
 
 /// Every frame's J^s_k for every configuration, `jacobians[c][k]` =
@@ -842,5 +857,5 @@ pub fn frame_spatial_jacobians_batch_with<
     thetas: &[[f64; N]],
     jacobians: &mut [[SMatrix<f64, 6, N>; F]],
 ) -> Result<(), BatchLengthError> {
-    dispatch(level, &TreeJacobians(tree), thetas, jacobians)
+    crate::batch::Batch::at_level(level).frame_spatial_jacobians(tree, thetas, jacobians)
 }

@@ -5,12 +5,9 @@ use nalgebra::SMatrix;
 use rayon::prelude::*;
 
 use crate::batch::blocks::{
-    dispatch_blocks, BlockJob, ChainJacobianBlocks, ChainPoseBlocks, JacobianBlock, PoseBlock,
-    ThetaBlock, TreeJacobianBlocks, TreePoseBlocks, BLOCK_LANES,
+    dispatch_blocks, BlockJob, JacobianBlock, PoseBlock, ThetaBlock, BLOCK_LANES,
 };
-use crate::batch::configurations::{
-    dispatch, ChainJacobians, ChainPoses, Job, TreeJacobians, TreePoses,
-};
+use crate::batch::configurations::{dispatch, Job};
 use crate::chain::error::BatchLengthError;
 use crate::chain::lanes::lane_chain::LaneChain;
 use crate::chain::lanes::lane_tree::LaneTree;
@@ -21,8 +18,10 @@ use crate::scalar::simd_level::SimdLevel;
 /// a task (tens of microseconds) outweighs rayon's scheduling.
 const BLOCK: usize = 512;
 
-/// `job` over blocks of `BLOCK` configurations on rayon's pool.
-fn dispatch_parallel<J, const N: usize>(
+/// `job` over blocks of `BLOCK` configurations on rayon's pool, in lanes of
+/// `level`.
+pub(crate) fn dispatch_parallel<J, const N: usize>(
+    level: SimdLevel,
     job: &J,
     thetas: &[[f64; N]],
     outputs: &mut [J::Output],
@@ -32,7 +31,6 @@ where
     J::Output: Send,
 {
     crate::batch::configurations::check(thetas.len(), outputs.len())?;
-    let level = SimdLevel::detect();
     thetas
         .par_chunks(BLOCK)
         .zip(outputs.par_chunks_mut(BLOCK))
@@ -67,7 +65,9 @@ pub fn forward_kinematics_batch_par<C: LaneChain<N> + Sync + ?Sized, const N: us
     thetas: &[[f64; N]],
     poses: &mut [Se3<f64>],
 ) -> Result<(), BatchLengthError> {
-    dispatch_parallel(&ChainPoses(chain), thetas, poses)
+    crate::batch::Batch::new()
+        .parallel()
+        .forward_kinematics(chain, thetas, poses)
 }
 
 /// [`spatial_jacobian_batch`](crate::spatial_jacobian_batch) over rayon's
@@ -97,7 +97,9 @@ pub fn spatial_jacobian_batch_par<C: LaneChain<N> + Sync + ?Sized, const N: usiz
     thetas: &[[f64; N]],
     jacobians: &mut [SMatrix<f64, 6, N>],
 ) -> Result<(), BatchLengthError> {
-    dispatch_parallel(&ChainJacobians(chain), thetas, jacobians)
+    crate::batch::Batch::new()
+        .parallel()
+        .spatial_jacobian(chain, thetas, jacobians)
 }
 
 /// [`frame_poses_batch`](crate::frame_poses_batch) over rayon's threads,
@@ -130,7 +132,9 @@ pub fn frame_poses_batch_par<R, const N: usize, const F: usize>(
 where
     R: LaneTree<N, F> + Sync + ?Sized,
 {
-    dispatch_parallel(&TreePoses(tree), thetas, poses)
+    crate::batch::Batch::new()
+        .parallel()
+        .frame_poses(tree, thetas, poses)
 }
 
 /// [`frame_spatial_jacobians_batch`](crate::frame_spatial_jacobians_batch)
@@ -163,11 +167,15 @@ pub fn frame_spatial_jacobians_batch_par<R, const N: usize, const F: usize>(
 where
     R: LaneTree<N, F> + Sync + ?Sized,
 {
-    dispatch_parallel(&TreeJacobians(tree), thetas, jacobians)
+    crate::batch::Batch::new()
+        .parallel()
+        .frame_spatial_jacobians(tree, thetas, jacobians)
 }
 
-/// `job` over tasks of `BLOCK / BLOCK_LANES` blocks on rayon's pool.
-fn dispatch_blocks_parallel<J, const N: usize>(
+/// `job` over tasks of `BLOCK / BLOCK_LANES` blocks on rayon's pool, in
+/// lanes of `level`.
+pub(crate) fn dispatch_blocks_parallel<J, const N: usize>(
+    level: SimdLevel,
     job: &J,
     thetas: &[ThetaBlock<N>],
     outputs: &mut [J::Output],
@@ -177,7 +185,6 @@ where
     J::Output: Send,
 {
     crate::batch::configurations::check(thetas.len(), outputs.len())?;
-    let level = SimdLevel::detect();
     thetas
         .par_chunks(BLOCK / BLOCK_LANES)
         .zip(outputs.par_chunks_mut(BLOCK / BLOCK_LANES))
@@ -213,7 +220,9 @@ pub fn forward_kinematics_blocks_par<C: LaneChain<N> + Sync + ?Sized, const N: u
     thetas: &[ThetaBlock<N>],
     poses: &mut [PoseBlock],
 ) -> Result<(), BatchLengthError> {
-    dispatch_blocks_parallel(&ChainPoseBlocks(chain), thetas, poses)
+    crate::batch::Batch::new()
+        .parallel()
+        .forward_kinematics_blocks(chain, thetas, poses)
 }
 
 /// [`spatial_jacobian_blocks`](crate::spatial_jacobian_blocks) over rayon's
@@ -242,7 +251,9 @@ pub fn spatial_jacobian_blocks_par<C: LaneChain<N> + Sync + ?Sized, const N: usi
     thetas: &[ThetaBlock<N>],
     jacobians: &mut [JacobianBlock<N>],
 ) -> Result<(), BatchLengthError> {
-    dispatch_blocks_parallel(&ChainJacobianBlocks(chain), thetas, jacobians)
+    crate::batch::Batch::new()
+        .parallel()
+        .spatial_jacobian_blocks(chain, thetas, jacobians)
 }
 
 /// [`frame_poses_blocks`](crate::frame_poses_blocks) over rayon's threads,
@@ -275,7 +286,9 @@ pub fn frame_poses_blocks_par<R, const N: usize, const F: usize>(
 where
     R: LaneTree<N, F> + Sync + ?Sized,
 {
-    dispatch_blocks_parallel(&TreePoseBlocks(tree), thetas, poses)
+    crate::batch::Batch::new()
+        .parallel()
+        .frame_poses_blocks(tree, thetas, poses)
 }
 
 /// [`frame_spatial_jacobians_blocks`](crate::frame_spatial_jacobians_blocks)
@@ -308,5 +321,7 @@ pub fn frame_spatial_jacobians_blocks_par<R, const N: usize, const F: usize>(
 where
     R: LaneTree<N, F> + Sync + ?Sized,
 {
-    dispatch_blocks_parallel(&TreeJacobianBlocks(tree), thetas, jacobians)
+    crate::batch::Batch::new()
+        .parallel()
+        .frame_spatial_jacobians_blocks(tree, thetas, jacobians)
 }
