@@ -182,6 +182,9 @@ pub fn try_derive(input: &DeriveInput, manifest_dir: &Path) -> Result<TokenStrea
              a tree's dynamics is not supported yet",
         );
     }
+    if is_tree {
+        no_analytic_ik_on_trees(&ctxt, &raw);
+    }
     // The scalar for the stub items, on a scratch context (validation
     // reports the errors of the settings).
     let scalar = validate::settings(&Ctxt::new(), &raw).scalar;
@@ -205,10 +208,26 @@ pub fn try_derive(input: &DeriveInput, manifest_dir: &Path) -> Result<TokenStrea
         Err(message) => Err(message.as_str()),
     });
     let toml_tree = matches!(&toml, Some(Ok((_, file))) if file.is_tree());
+    if toml_tree && !is_tree {
+        no_analytic_ik_on_trees(&ctxt, &raw);
+    }
     if raw.frames.is_some() || toml_tree {
         return derive_tree_from_file(&target, ctxt, &raw, manifest_dir, toml, scalar);
     }
     derive_chain(&target, ctxt, &raw, &fields, manifest_dir, toml, scalar)
+}
+
+/// `analytic_ik` on a tree: an error at the key (else only a call of the
+/// missing `analytic_ik` method would fail, far from the cause).
+fn no_analytic_ik_on_trees(ctxt: &Ctxt, raw: &parse::RawChain) {
+    if let Some(request) = &raw.analytic_ik {
+        ctxt.error_spanned_by(
+            &request.key,
+            "`analytic_ik` is generated for serial chains only (base to `tip`); a tree \
+             (`frames`) has no closed-form inverse kinematics: derive the chain to one \
+             frame's link with `tip = \"..\"` for it",
+        );
+    }
 }
 
 /// The expansion of a tree read from a file (`urdf = "..", frames = [..]`

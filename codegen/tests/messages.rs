@@ -1,5 +1,7 @@
-//! The compile-time TOML readers word a wrong vector length as the run-time
-//! schema does, naming the key and both counts (issue 27).
+//! Messages of the derive (issue 27): the compile-time TOML readers word a
+//! wrong vector length as the run-time schema does, naming the key and both
+//! counts; the unknown-key list is complete; `analytic_ik` on a tree is an
+//! error at the key.
 
 use screwgen_codegen::description::{from_toml, tree_from_toml};
 
@@ -43,4 +45,24 @@ fn unknown_joint_keys_list_parent_too() {
         ),
         "{expanded}"
     );
+}
+
+/// `analytic_ik` on a tree: an error at the key, not only at a call site.
+#[test]
+fn analytic_ik_on_a_tree_is_an_error_at_the_key() {
+    let input: syn::DeriveInput = syn::parse_quote! {
+        #[chain(
+            revolute(omega = [0, 0, 1], q = [0, 0, 0], name = "j1"),
+            frame(name = "tool", parent = "j1", g0(translation = [1, 0, 0])),
+            analytic_ik,
+        )]
+        struct Tree;
+    };
+    let expanded = screwgen_codegen::derive_kinematics(&input).to_string();
+    assert!(
+        expanded.contains("`analytic_ik` is generated for serial chains only (base to `tip`)"),
+        "{expanded}"
+    );
+    let errors = expanded.matches("compile_error").count();
+    assert_eq!(errors, 1, "{expanded}");
 }
