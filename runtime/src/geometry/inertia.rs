@@ -171,7 +171,7 @@ impl<T: Real> Inertial<T> {
             (self.inertia + self.inertia.transpose()) * crate::scalar::real::constant::<T>(0.5);
         let values = symmetric.symmetric_eigenvalues();
         let mut moments = [values[0], values[1], values[2]];
-        moments.sort_by(|a, b| a.partial_cmp(b).unwrap_or(core::cmp::Ordering::Equal));
+        moments.sort_unstable_by(|a, b| a.partial_cmp(b).unwrap_or(core::cmp::Ordering::Equal));
         moments
     }
 }
