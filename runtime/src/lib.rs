@@ -70,7 +70,7 @@ extern crate self as screwgen;
 pub use nalgebra;
 
 mod analysis;
-mod batch;
+pub mod batch;
 mod chain;
 mod dynamics;
 mod geometry;
