@@ -409,9 +409,12 @@ impl<C: LaneChain<N> + ?Sized, const N: usize> Job<N> for ChainBodyJacobians<'_,
     unsafe fn run<T: BatchLanes>(&self, chunk: &[[f64; N]], outputs: &mut [SMatrix<f64, 6, N>]) {
         // SAFETY: the caller's CPU runs `T`'s instructions.
         let lanes = self.0.body_jacobian_lanes(&unsafe { pack::<T, N>(chunk) });
-        unpack(lanes.as_slice(), outputs, |jacobian| {
-            jacobian.as_mut_slice()
-        });
+        // SAFETY: the caller's CPU runs `T`'s instructions.
+        unsafe {
+            unpack(lanes.as_slice(), outputs, |jacobian| {
+                jacobian.as_mut_slice()
+            })
+        };
     }
 }
 
