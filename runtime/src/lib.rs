@@ -132,6 +132,9 @@ pub use chain::poe_tree::{Mimic, PoeTree, TreeFrame, TreeJoint};
 pub use chain::point_jacobian::{hybrid_jacobian_from_spatial, point_jacobian_from_spatial};
 pub use chain::tree_trait::{FrameChain, Tree};
 pub use dynamics::error::DynamicsError;
+#[cfg(feature = "std")]
+pub use dynamics::identification::BaseParameters;
+pub use dynamics::regressor::{armature_regressor, Regressor};
 pub use dynamics::traits::Dynamics;
 pub use geometry::bracket::{se3_ad, se3_bracket};
 pub use geometry::error::PoseError;
@@ -174,6 +177,7 @@ pub mod __private {
     pub use crate::chain::poe_tree::{Mimic, PoeTree, TreeFrame, TreeJoint};
     pub use crate::chain::tree_trait::{FrameChain, Tree};
     pub use crate::dynamics::error::DynamicsError;
+    pub use crate::dynamics::regressor::Regressor;
     pub use crate::dynamics::traits::Dynamics;
     pub use crate::geometry::inertia::Inertial;
     pub use crate::geometry::se3::Se3;

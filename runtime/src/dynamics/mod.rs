@@ -11,10 +11,15 @@ pub(crate) mod bodies;
 pub(crate) mod chain;
 pub(crate) mod cholesky;
 pub(crate) mod error;
+#[cfg(feature = "std")]
+pub(crate) mod identification;
 pub(crate) mod mass_matrix;
 pub(crate) mod newton_euler;
+pub(crate) mod regressor;
 pub(crate) mod traits;
 pub(crate) mod tree;
 
+#[cfg(all(test, feature = "std"))]
+mod regressor_tests;
 #[cfg(all(test, feature = "std"))]
 mod tests;

@@ -176,6 +176,86 @@ impl<T: Real> Inertial<T> {
     }
 }
 
+/// The ten inertial parameters of a body, in the order of the columns of
+/// [`Regressor`](crate::Regressor):
+///
+/// ```text
+/// π = [m, m c_x, m c_y, m c_z, I_xx, I_xy, I_yy, I_xz, I_yz, I_zz]
+/// ```
+///
+/// the mass, the first moment h = m c and the inertia I_O about the base
+/// origin (base frame at θ = 0), I_O = I_c + m (|c|² 1 − c cᵀ). The body's
+/// inverse dynamics is linear in them (its spatial inertia is
+/// `[m 1, −ĥ; ĥ, I_O]`).
+impl<T: Real> Inertial<T> {
+    /// π of this body (see above): [m, m c, I_O by the lower triangle
+    /// xx, xy, yy, xz, yz, zz].
+    ///
+    /// # Example
+    ///
+    /// ```
+    /// use screwgen::Inertial;
+    /// use screwgen::nalgebra::{Matrix3, Vector3};
+    ///
+    /// // 2 kg at x = 0.5: h = (1, 0, 0), I_O adds m x² = 0.5 to I_yy and I_zz.
+    /// let body = Inertial::new(2.0_f64, Vector3::new(0.5, 0.0, 0.0), Matrix3::identity() * 0.1);
+    /// let pi = body.to_parameters();
+    /// assert_eq!(pi, [2.0, 1.0, 0.0, 0.0, 0.1, 0.0, 0.6, 0.0, 0.0, 0.6]);
+    /// let back = Inertial::from_parameters(&pi);
+    /// assert_eq!(back.center_of_mass, body.center_of_mass);
+    /// assert!((back.inertia - body.inertia).norm() < 1e-15);
+    /// ```
+    pub fn to_parameters(&self) -> [T; 10] {
+        let (m, c) = (self.mass, self.center_of_mass);
+        let h = c * m;
+        let about_origin =
+            self.inertia + (Matrix3::identity() * c.norm_squared() - c * c.transpose()) * m;
+        let i = |r: usize, k: usize| {
+            (about_origin[(r, k)] + about_origin[(k, r)]) * crate::scalar::real::constant::<T>(0.5)
+        };
+        [
+            m,
+            h.x,
+            h.y,
+            h.z,
+            i(0, 0),
+            i(0, 1),
+            i(1, 1),
+            i(0, 2),
+            i(1, 2),
+            i(2, 2),
+        ]
+    }
+
+    /// The body of the parameters π (the inverse of
+    /// [`to_parameters`](Self::to_parameters)): c = h / m and
+    /// I_c = I_O − m (|c|² 1 − c cᵀ). Where m = 0, c = 0 and I_c = I_O (a
+    /// first moment without mass is not a body: it is dropped). Unchecked
+    /// here: identified parameters need not be physical, and the chains
+    /// check an inertial when they are built.
+    ///
+    /// # Example
+    ///
+    /// ```
+    /// use screwgen::Inertial;
+    ///
+    /// let body = Inertial::from_parameters(&[4.0_f64, 0.0, 0.0, 2.0, 1.0, 0.0, 1.0, 0.0, 0.0, 0.0]);
+    /// assert_eq!(body.center_of_mass.z, 0.5);
+    /// // m z² = 1 of I_O's x and y moments is the offset.
+    /// assert_eq!(body.inertia[(0, 0)], 0.0);
+    /// ```
+    pub fn from_parameters(parameters: &[T; 10]) -> Self {
+        let [m, hx, hy, hz, xx, xy, yy, xz, yz, zz] = *parameters;
+        let about_origin = Matrix3::new(xx, xy, xz, xy, yy, yz, xz, yz, zz);
+        if m == T::zero() {
+            return Self::new(m, Vector3::zeros(), about_origin);
+        }
+        let c = Vector3::new(hx, hy, hz) / m;
+        let offset = (Matrix3::identity() * c.norm_squared() - c * c.transpose()) * m;
+        Self::new(m, c, about_origin - offset)
+    }
+}
+
 impl<T: Real> Default for Inertial<T> {
     fn default() -> Self {
         Self::massless()
