@@ -29,6 +29,8 @@ pub(crate) struct ChainShape {
     pub dof: Option<usize>,
     /// Whether the attribute asks for `analytic_ik`.
     pub analytic_ik: bool,
+    /// Whether the attribute asks for `dynamics`.
+    pub dynamics: bool,
 }
 
 impl ChainShape {
@@ -38,6 +40,7 @@ impl ChainShape {
             scalar,
             dof: (!raw.has_unknown_items).then_some(raw.joints.len()),
             analytic_ik: raw.analytic_ik.is_some(),
+            dynamics: raw.dynamics.is_some(),
         }
     }
 }
@@ -55,7 +58,8 @@ pub(crate) fn with_errors(
             let chain = stub_impl(target, shape);
             let inherent = stub_inherent_items(target, shape);
             let analytic_ik = analytic_ik_stub(target, shape);
-            quote!(#chain #inherent #analytic_ik)
+            let dynamics = shape.dynamics.then(|| dynamics_stub(target, shape));
+            quote!(#chain #inherent #analytic_ik #dynamics)
         }
     });
     quote! {
@@ -340,6 +344,58 @@ fn tree_stub(target: &Target, shape: &TreeShape) -> TokenStream {
             #frame_names
             #dof_const
             pub fn to_poe_tree #method_generics(&self) -> ::core::result::Result<#private::PoeTree<#scalar, #dof, #frames, #joints>, #private::TreeError> {
+                ::core::unreachable!()
+            }
+        }
+    }
+}
+
+/// `impl Dynamics<M>` for every `M` (or the known N) next to the errors of
+/// a bad chain with `dynamics`, so that the user's calls type-check.
+fn dynamics_stub(target: &Target, shape: &ChainShape) -> TokenStream {
+    let ident = target.ident;
+    let scalar = scalar_type(shape.scalar);
+    let (generics, dof) = stub_generics(target, shape.dof);
+    let (impl_generics, _, _) = generics.split_for_impl();
+    let (_, type_generics, where_clause) = target.generics.split_for_impl();
+    let private = quote!(::screwgen::__private);
+    quote! {
+        #[automatically_derived]
+        impl #impl_generics #private::Dynamics<#dof> for #ident #type_generics #where_clause {
+            fn inverse_dynamics(
+                &self,
+                _: &[#scalar; #dof],
+                _: &[#scalar; #dof],
+                _: &[#scalar; #dof],
+                _: &#private::Vector3<#scalar>,
+            ) -> #private::SMatrix<#scalar, #dof, 1> {
+                ::core::unreachable!()
+            }
+            fn mass_matrix(&self, _: &[#scalar; #dof]) -> #private::SMatrix<#scalar, #dof, #dof> {
+                ::core::unreachable!()
+            }
+            fn gravity_torques(
+                &self,
+                _: &[#scalar; #dof],
+                _: &#private::Vector3<#scalar>,
+            ) -> #private::SMatrix<#scalar, #dof, 1> {
+                ::core::unreachable!()
+            }
+            fn bias_torques(
+                &self,
+                _: &[#scalar; #dof],
+                _: &[#scalar; #dof],
+                _: &#private::Vector3<#scalar>,
+            ) -> #private::SMatrix<#scalar, #dof, 1> {
+                ::core::unreachable!()
+            }
+            fn forward_dynamics(
+                &self,
+                _: &[#scalar; #dof],
+                _: &[#scalar; #dof],
+                _: &[#scalar; #dof],
+                _: &#private::Vector3<#scalar>,
+            ) -> ::core::result::Result<#private::SMatrix<#scalar, #dof, 1>, #private::DynamicsError> {
                 ::core::unreachable!()
             }
         }

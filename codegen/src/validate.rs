@@ -13,6 +13,7 @@ use crate::ctxt::Ctxt;
 use crate::model::{Chain, HomePose, Joint, Motion, Parameter, ScalarType, Term, TermVector};
 use crate::parse::{JointKind, KeyValue, RawChain, RawHomePose, RawJoint};
 
+pub mod dynamics;
 pub mod file;
 pub mod tree;
 
@@ -205,6 +206,8 @@ impl Validator<'_, '_> {
                 complete &= bound.is_some();
                 bound
             });
+        let body = self.body(&label, joint);
+        complete &= body.is_some();
         let motion = match joint.kind {
             JointKind::Revolute => Motion::Revolute {
                 axis: axis?,
@@ -225,6 +228,7 @@ impl Validator<'_, '_> {
             limits,
             velocity_limit,
             effort_limit,
+            body: body.unwrap_or_default(),
         })
     }
 
