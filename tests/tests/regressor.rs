@@ -66,8 +66,10 @@ fn chain() -> impl Strategy<Value = DynChain<f64>> {
     })
 }
 
-/// A chain and a configuration (θ, θ̇, θ̈) of its length, and gravity.
-fn case() -> impl Strategy<Value = (DynChain<f64>, Vec<f64>, Vec<f64>, Vec<f64>, Vector3<f64>)> {
+/// A chain, a configuration (θ, θ̇, θ̈) of its length, and gravity.
+type Case = (DynChain<f64>, Vec<f64>, Vec<f64>, Vec<f64>, Vector3<f64>);
+
+fn case() -> impl Strategy<Value = Case> {
     chain().prop_flat_map(|chain| {
         let n = chain.dof();
         (

@@ -19,7 +19,7 @@ use std::vec::Vec;
 
 use nalgebra::{DMatrix, DVector, Vector3};
 
-use crate::chain::dyn_chain::DynChain;
+use crate::chain::serial::dyn_chain::DynChain;
 use crate::scalar::real::{constant, Real};
 
 /// A minimal identifiable set of inertial parameters and the map from π:
@@ -155,7 +155,9 @@ fn pivoted_qr<T: Real>(mut w: DMatrix<T>, tolerance: T) -> (Vec<usize>, DMatrix<
         if k == 0 {
             first = largest;
         }
-        if !(largest > tolerance * first) || largest == T::zero() {
+        // NaN stops too.
+        let independent = largest > tolerance * first && largest > T::zero();
+        if !independent {
             break;
         }
         w.swap_columns(k, pivot);

@@ -18,8 +18,8 @@
 
 use nalgebra::{SMatrix, SVector, Vector3};
 
-use crate::chain::chain_trait::Chain;
-use crate::chain::poe::PoeChain;
+use crate::chain::serial::chain_trait::Chain;
+use crate::chain::serial::poe::PoeChain;
 use crate::dynamics::bodies::{base_acceleration, place, Bodies, Work};
 use crate::geometry::bracket::se3_bracket;
 use crate::geometry::se3::Se3;
@@ -341,8 +341,8 @@ mod dynamic {
     use nalgebra::{DMatrix, DVector, Vector3};
 
     use super::{joint_torque_regressor, motion, payload_regressor};
-    use crate::chain::dyn_chain::DynChain;
     use crate::chain::error::ThetaLengthError;
+    use crate::chain::serial::dyn_chain::DynChain;
     use crate::dynamics::bodies::Work;
     use crate::scalar::real::Real;
 

@@ -6,7 +6,7 @@
 use nalgebra::{Matrix3, Matrix6, SMatrix, SVector, Vector3};
 
 use crate::chain::joint::Joint;
-use crate::chain::poe::PoeChain;
+use crate::chain::serial::poe::PoeChain;
 use crate::dynamics::bodies::Work;
 use crate::dynamics::newton_euler::inverse_dynamics;
 use crate::dynamics::regressor::{armature_regressor, body_regressor, Regressor};
@@ -184,7 +184,7 @@ fn dyn_chain_computes_what_poe_chain_does() {
     let mut rng = Lcg::new(77);
     let chain = random_chain::<5>(&mut rng, &[Kind::Any]);
     let chain = with_bodies(&mut rng, chain);
-    let dynamic = crate::chain::dyn_chain::DynChain::from(chain);
+    let dynamic = crate::chain::serial::dyn_chain::DynChain::from(chain);
     let (q, qd, qdd) = (
         random_vector::<5>(&mut rng, 3.0),
         random_vector::<5>(&mut rng, 2.0),
