@@ -19,7 +19,7 @@ use std::time::Duration;
 
 use criterion::{Criterion, Throughput};
 use screwgen::nalgebra::Vector3;
-use screwgen::{Chain, Dynamics, Kinematics};
+use screwgen::{Dynamics, Kinematics};
 
 #[path = "support/median.rs"]
 mod median;
