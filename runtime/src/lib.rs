@@ -73,7 +73,7 @@ extern crate self as screwgen;
 pub use nalgebra;
 
 mod analysis;
-mod batch;
+pub mod batch;
 mod chain;
 mod dynamics;
 mod geometry;
@@ -142,6 +142,9 @@ pub use chain::tree::dyn_tree::DynTree;
 pub use chain::tree::poe_tree::{Mimic, PoeTree, TreeFrame, TreeJoint};
 pub use chain::tree::tree_trait::{FrameChain, Tree};
 pub use dynamics::error::DynamicsError;
+#[cfg(feature = "std")]
+pub use dynamics::identification::BaseParameters;
+pub use dynamics::regressor::{armature_regressor, Regressor};
 pub use dynamics::traits::Dynamics;
 pub use geometry::bracket::{se3_ad, se3_bracket};
 pub use geometry::error::PoseError;
@@ -184,6 +187,7 @@ pub mod __private {
     pub use crate::chain::tree::poe_tree::{Mimic, PoeTree, TreeFrame, TreeJoint};
     pub use crate::chain::tree::tree_trait::{FrameChain, Tree};
     pub use crate::dynamics::error::DynamicsError;
+    pub use crate::dynamics::regressor::Regressor;
     pub use crate::dynamics::traits::Dynamics;
     pub use crate::geometry::inertia::Inertial;
     pub use crate::geometry::se3::Se3;
