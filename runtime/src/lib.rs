@@ -55,17 +55,14 @@
 //! ```
 #![cfg_attr(not(feature = "std"), no_std)]
 #![warn(missing_docs)]
+// Nested `if let`s, as in the workspace's edition-2021 crates (this crate is
+// 2024 for its merged doctests, where clippy would ask for let chains).
+#![allow(clippy::collapsible_if)]
 
 #[cfg(not(any(feature = "std", feature = "libm")))]
 compile_error!(
     "screwgen needs sin/cos: enable the `std` feature (on by default) or, without std, the `libm` feature"
 );
-
-/// The guide's dynamics chapter (docs/guide/dynamics.md), run as doctests
-/// (its URDF examples need the `urdf` feature).
-#[cfg(all(doctest, feature = "urdf"))]
-#[doc = include_str!("../../docs/guide/dynamics.md")]
-struct GuideDynamicsDoctests;
 
 // Lets the derive's `::screwgen::...` paths resolve inside this crate's own tests and doctests.
 extern crate self as screwgen;
@@ -163,6 +160,10 @@ pub use screwgen_urdf::UrdfError;
 
 #[cfg(feature = "derive")]
 pub use screwgen_macros::Kinematics;
+
+/// The guide's chapters, each example a doctest (`docs/guide/`).
+#[doc(hidden)]
+pub mod guide;
 
 /// Items the generated code names. Not public API: no stability promise.
 #[doc(hidden)]
