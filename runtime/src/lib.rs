@@ -70,6 +70,7 @@ extern crate self as screwgen;
 pub use nalgebra;
 
 mod analysis;
+#[cfg(feature = "simd")]
 pub mod batch;
 mod chain;
 mod dynamics;
