@@ -21,6 +21,39 @@ use crate::geometry::bracket::{se3_ad, se3_bracket};
 use crate::scalar::real::Real;
 use nalgebra::Vector3;
 
+/// Each body's twist V_j and acceleration A_j (the base accelerating at
+/// −g) into `work`, after [`place`]: the outward pass, with θ̇ = 0 or
+/// θ̈ = 0 where `theta_dot` or `theta_ddot` is `None`.
+pub(crate) fn motion<T: Real, B: Bodies<T> + ?Sized>(
+    bodies: &B,
+    work: &mut [Work<T>],
+    theta: &[T],
+    theta_dot: Option<&[T]>,
+    theta_ddot: Option<&[T]>,
+    gravity: &Vector3<T>,
+) {
+    place(bodies, theta, work);
+    let base = base_acceleration(gravity);
+    for j in 0..bodies.count() {
+        let (velocity, acceleration) = match bodies.parent(j) {
+            Some(p) => (work[p].velocity, work[p].acceleration),
+            None => (nalgebra::zero(), base),
+        };
+        let axis = work[j].axis;
+        let (speed, accel) = (rate(bodies, theta_dot, j), rate(bodies, theta_ddot, j));
+        let velocity = velocity + axis * speed;
+        work[j].acceleration = acceleration + se3_bracket(&velocity, &axis) * speed + axis * accel;
+        work[j].velocity = velocity;
+    }
+}
+
+/// Body j's rate (θ̇_j or θ̈_j, a mimic's through its multiplier), 0 for
+/// `None`.
+fn rate<T: Real, B: Bodies<T> + ?Sized>(bodies: &B, values: Option<&[T]>, j: usize) -> T {
+    let (coordinate, multiplier, _) = bodies.coupling(j);
+    values.map_or(T::zero(), |values| multiplier * values[coordinate])
+}
+
 /// τ = M(θ) θ̈ + C(θ, θ̇) θ̇ + g(θ) into `tau` (zeroed here), with
 /// θ̇ = 0 or θ̈ = 0 where `theta_dot` or `theta_ddot` is `None`; `work`
 /// and the slices as long as the bodies and θ.
@@ -33,26 +66,11 @@ pub(crate) fn inverse_dynamics<T: Real, B: Bodies<T> + ?Sized>(
     gravity: &Vector3<T>,
     tau: &mut [T],
 ) {
-    place(bodies, theta, work);
-    let base = base_acceleration(gravity);
-    let rate = |values: Option<&[T]>, j: usize| {
-        let (coordinate, multiplier, _) = bodies.coupling(j);
-        values.map_or(T::zero(), |values| multiplier * values[coordinate])
-    };
-    for j in 0..bodies.count() {
-        let (velocity, acceleration) = match bodies.parent(j) {
-            Some(p) => (work[p].velocity, work[p].acceleration),
-            None => (nalgebra::zero(), base),
-        };
-        let axis = work[j].axis;
-        let (speed, accel) = (rate(theta_dot, j), rate(theta_ddot, j));
-        let velocity = velocity + axis * speed;
-        let acceleration = acceleration + se3_bracket(&velocity, &axis) * speed + axis * accel;
-        let inertia = &work[j].inertia;
-        let momentum = inertia * velocity;
-        work[j].velocity = velocity;
-        work[j].acceleration = acceleration;
-        work[j].force = inertia * acceleration - se3_ad(&velocity).transpose() * momentum;
+    motion(bodies, work, theta, theta_dot, theta_ddot, gravity);
+    for work in work.iter_mut().take(bodies.count()) {
+        let momentum = work.inertia * work.velocity;
+        work.force =
+            work.inertia * work.acceleration - se3_ad(&work.velocity).transpose() * momentum;
     }
     for j in (0..bodies.count()).rev() {
         if let Some(p) = bodies.parent(j) {
@@ -64,7 +82,7 @@ pub(crate) fn inverse_dynamics<T: Real, B: Bodies<T> + ?Sized>(
     for (j, work) in work.iter().enumerate().take(bodies.count()) {
         let (coordinate, multiplier, _) = bodies.coupling(j);
         let joint_torque =
-            work.axis.dot(&work.force) + bodies.joint(j).armature * rate(theta_ddot, j);
+            work.axis.dot(&work.force) + bodies.joint(j).armature * rate(bodies, theta_ddot, j);
         tau[coordinate] += multiplier * joint_torque;
     }
 }

@@ -20,8 +20,8 @@ use nalgebra::{SMatrix, SVector, Vector3};
 
 use crate::chain::serial::chain_trait::Chain;
 use crate::chain::serial::poe::PoeChain;
-use crate::dynamics::bodies::{base_acceleration, place, Bodies, Work};
-use crate::geometry::bracket::se3_bracket;
+use crate::dynamics::bodies::{Bodies, Work};
+use crate::dynamics::newton_euler::motion;
 use crate::geometry::se3::Se3;
 use crate::geometry::so3::so3_hat;
 use crate::geometry::twist::{angular, linear, Twist};
@@ -122,35 +122,6 @@ fn inertia_map<T: Real>(x: &Vector3<T>) -> SMatrix<T, 3, 6> {
         o, o, o, x.x, x.y, x.z,
     ]);
     map
-}
-
-/// Each body's twist V_j and acceleration A_j (the base accelerating at
-/// −g) into `work`, after [`place`]: the outward pass of Newton–Euler.
-pub(crate) fn motion<T: Real, B: Bodies<T> + ?Sized>(
-    bodies: &B,
-    work: &mut [Work<T>],
-    theta: &[T],
-    theta_dot: &[T],
-    theta_ddot: &[T],
-    gravity: &Vector3<T>,
-) {
-    place(bodies, theta, work);
-    let base = base_acceleration(gravity);
-    for j in 0..bodies.count() {
-        let (velocity, acceleration) = match bodies.parent(j) {
-            Some(p) => (work[p].velocity, work[p].acceleration),
-            None => (nalgebra::zero(), base),
-        };
-        let (coordinate, multiplier, _) = bodies.coupling(j);
-        let (speed, accel) = (
-            multiplier * theta_dot[coordinate],
-            multiplier * theta_ddot[coordinate],
-        );
-        let axis = work[j].axis;
-        let velocity = velocity + axis * speed;
-        work[j].acceleration = acceleration + se3_bracket(&velocity, &axis) * speed + axis * accel;
-        work[j].velocity = velocity;
-    }
 }
 
 /// The ten columns of a body riding on joint j whose parameters are
@@ -274,7 +245,14 @@ impl<T: Real, const N: usize, const P: usize> Regressor<N, P> for PoeChain<T, N>
         let () = TenPerBody::<N, P>::HOLDS;
         let mut work = [Work::new(); N];
         let joints = &self.joints()[..];
-        motion(joints, &mut work, theta, theta_dot, theta_ddot, gravity);
+        motion(
+            joints,
+            &mut work,
+            theta,
+            Some(&theta_dot[..]),
+            Some(&theta_ddot[..]),
+            gravity,
+        );
         let mut y = SMatrix::<T, N, P>::zeros();
         joint_torque_regressor(joints, &work, y.as_mut_slice(), N);
         y
@@ -327,7 +305,14 @@ impl<T: Real, const N: usize> PoeChain<T, N> {
     ) -> SMatrix<T, N, 10> {
         let mut work = [Work::new(); N];
         let joints = &self.joints()[..];
-        motion(joints, &mut work, theta, theta_dot, theta_ddot, gravity);
+        motion(
+            joints,
+            &mut work,
+            theta,
+            Some(&theta_dot[..]),
+            Some(&theta_ddot[..]),
+            gravity,
+        );
         let mut y = SMatrix::<T, N, 10>::zeros();
         payload_regressor(joints, &work, self.home_pose(), y.as_mut_slice(), N);
         y
@@ -394,8 +379,8 @@ mod dynamic {
                 self.joints(),
                 &mut work,
                 theta,
-                theta_dot,
-                theta_ddot,
+                Some(theta_dot),
+                Some(theta_ddot),
                 gravity,
             );
             let mut y = DMatrix::zeros(n, 10 * n);
@@ -498,8 +483,8 @@ mod dynamic {
                 self.joints(),
                 &mut work,
                 theta,
-                theta_dot,
-                theta_ddot,
+                Some(theta_dot),
+                Some(theta_ddot),
                 gravity,
             );
             let mut y = DMatrix::zeros(n, 10);
