@@ -121,7 +121,7 @@ fn main() {
 
     // The generator as a library, as a user's build.rs calls it (the files'
     // `cargo:rerun-if-changed` lines are printed by `write_to`).
-    // `tests/build_rs_generation.rs` includes the results.
+    // `tests/suite/build_rs_generation.rs` includes the results.
     screwgen_codegen::Builder::from_urdf("../robots/urdf/panda.urdf", "panda_link0", "panda_link8")
         .struct_name("PandaFromBuildRs")
         .write_to(out_dir.join("panda_from_build_rs.rs"))

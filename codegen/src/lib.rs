@@ -2,7 +2,7 @@
 //!
 //! `#[derive(Kinematics)]` (crate `screwgen-macros`) is a thin wrapper around
 //! [`derive_kinematics`]. The pipeline has four stages, each a pure function
-//! of the one before (the modules form no cycle; `tests/modules.rs` keeps it
+//! of the one before (the modules form no cycle; `tests/suite/modules.rs` keeps it
 //! so):
 //!
 //! 1. `parse`: the `#[chain(...)]` attribute into a raw model with spans;

@@ -51,7 +51,7 @@
 //! UR5 by `toml/ur5.toml` in the chain schema (the run-time evaluator's
 //! serde format). The derive reads them at compile time; the tests check
 //! that each gives the hand-written chain, and the URDFs against the `k`
-//! crate's forward kinematics (`tests/description_files.rs`):
+//! crate's forward kinematics (`tests/suite/description_files.rs`):
 //!
 //! ```
 //! use screwgen::{Chain, Kinematics};

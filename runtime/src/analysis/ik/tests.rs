@@ -12,7 +12,7 @@ use nalgebra::{Matrix3, SMatrix, Vector3};
 
 /// The chain of Modern Robotics' `IKinBody` / `IKinSpace` examples (Lynch
 /// and Park, `modern_robotics/core.py`, docstrings). MR writes screws
-/// (ω; v); converted by hand as in `tests/tests/modern_robotics.rs`:
+/// (ω; v); converted by hand as in `tests/tests/suite/modern_robotics.rs`:
 /// Slist (0,0,1; 4,0,0), (0,0,0; 0,1,0), (0,0,-1; -6,0,-0.1) is a revolute
 /// joint about z through (0, 4, 0), a slide along y and a helical joint
 /// about -z through (0, 6, 0) with pitch 0.1; M is g0. The example's Blist

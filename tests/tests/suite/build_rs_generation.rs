@@ -2,9 +2,7 @@
 //! URDF, and a TOML file in `f32`), included from OUT_DIR as a user's crate
 //! would, against the catalog's hand-written chains.
 
-mod common;
-
-use common::Rng;
+use crate::common::Rng;
 use screwgen::Chain;
 use screwgen_robots::{Panda, Ur5};
 

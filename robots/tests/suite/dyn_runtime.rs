@@ -6,8 +6,7 @@ use screwgen::nalgebra::{DMatrix, SMatrix};
 use screwgen::{Chain, DynChain, DynTree, PoeChain, Tree};
 use screwgen_robots::{LbrIiwa14R820, Panda, Ur10, Ur5, G1};
 
-mod support;
-use support::Sampler;
+use crate::support::Sampler;
 
 fn matches<const N: usize>(dynamic: &DMatrix<f64>, fixed: &SMatrix<f64, 6, N>) -> f64 {
     assert_eq!(dynamic.shape(), (6, N));

@@ -8,11 +8,9 @@
 //! when ω = 0. The published matrices are compared row-swapped to the
 //! published digits.
 
-mod common;
-
 use std::f64::consts::PI;
 
-use common::assert_close;
+use crate::common::assert_close;
 use nalgebra::{Matrix3, Matrix4, SMatrix, Vector3};
 use screwgen::{Chain, Kinematics};
 

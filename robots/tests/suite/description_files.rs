@@ -17,9 +17,7 @@
 use screwgen::{Chain, Kinematics, PoeChain};
 use screwgen_robots::{CobraS600, LbrIiwa14R820, Panda, Ur10, Ur5};
 
-#[path = "support/mod.rs"]
-mod support;
-use support::Sampler;
+use crate::support::Sampler;
 
 #[derive(Kinematics)]
 #[chain(urdf = "urdf/ur5.urdf", base = "base_link", tip = "tool0")]
@@ -302,7 +300,7 @@ fn ur5_toml_matches_the_hand_written_chain() {
 
 #[test]
 fn the_run_time_evaluator_reads_the_same_toml_file() {
-    let text = include_str!("../toml/ur5.toml");
+    let text = include_str!("../../toml/ur5.toml");
     let read: PoeChain<f64, 6> = toml::from_str(text).expect("the schema");
     let hand = Ur5.to_poe_chain().unwrap();
     let mut rng = Sampler::new(0x7275_6e74);

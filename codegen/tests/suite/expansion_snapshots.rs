@@ -1,7 +1,7 @@
 //! The generated code of a few chains, formatted and compared with the files
 //! in `tests/expanded/`, so that every change to the generator shows in review
 //! as a diff of the code users get. A stale snapshot fails; regenerate with
-//! `SCREWGEN_BLESS=1 cargo test -p screwgen-codegen --test expansion_snapshots`.
+//! `SCREWGEN_BLESS=1 cargo test -p screwgen-codegen --test suite expansion_snapshots`.
 #![cfg(feature = "builder")]
 
 use std::path::PathBuf;

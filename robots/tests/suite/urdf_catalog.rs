@@ -10,9 +10,7 @@ use core::f64::consts::PI;
 use screwgen::nalgebra::SMatrix;
 use screwgen::{Chain, DynChain, DynTree, Joint, Kinematics, PoeChain, PoeTree, Se3, Tree};
 
-#[path = "support/mod.rs"]
-mod support;
-use support::Sampler;
+use crate::support::Sampler;
 
 const CONFIGURATIONS: usize = 100;
 const TOLERANCE: f64 = 1e-12;

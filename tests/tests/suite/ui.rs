@@ -1,6 +1,6 @@
 //! Compile errors of bad chains, pinned with their `.stderr`; and a good chain
 //! that compiles under `#![deny(warnings)]`.
-//! Regenerate the snapshots with `TRYBUILD=overwrite cargo test -p screwgen-tests --test ui`.
+//! Regenerate the snapshots with `TRYBUILD=overwrite cargo test -p screwgen-tests --test suite ui::`.
 
 use std::path::Path;
 

@@ -8,11 +8,9 @@
 //! Seed arms: the derive's pose and spatial Jacobian equal the closed forms of
 //! the lecture notes, as corrected by `ERRATA.md`.
 
-mod common;
-
 use std::f64::consts::PI;
 
-use common::{
+use crate::common::{
     assert_close, cobra_s600_table, iiwa14_table, panda_table, rot_x, rot_y, rot_z, skew,
     ur10_table, ur5_table, DhTable, Rng,
 };

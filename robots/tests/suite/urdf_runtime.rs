@@ -7,8 +7,7 @@ use screwgen::nalgebra::{DMatrix, SMatrix};
 use screwgen::{Chain, DynChain, DynTree, Kinematics, Tree};
 use screwgen_robots::{Baxter, PandaLinks, Robotiq2f85, G1};
 
-mod support;
-use support::Sampler;
+use crate::support::Sampler;
 
 const CONFIGURATIONS: usize = 100;
 
@@ -159,7 +158,7 @@ fn urdf_trees_load_at_run_time_as_they_are_derived() {
     );
     // The generated Baxter re-snaps each axis in its parent joint's frame
     // (its file writes π/2 as 1.57079632679 on tilted joints): 1e-11 apart
-    // from its own run-time evaluator, as `tests/baxter.rs` explains.
+    // from its own run-time evaluator, as `tests/suite/baxter.rs` explains.
     tree_agrees(
         &Baxter,
         (&Baxter::JOINT_NAMES, &Baxter::FRAME_NAMES),

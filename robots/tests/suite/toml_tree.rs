@@ -10,7 +10,7 @@ struct TwoArms;
 
 #[test]
 fn the_derive_and_the_run_time_reader_read_one_schema() {
-    let text = include_str!("../toml/waist_two_arms.toml");
+    let text = include_str!("../../toml/waist_two_arms.toml");
     let tree: PoeTree<f64, 4, 3, 5> = toml::from_str(text).expect("the run-time schema");
     assert_eq!(
         TwoArms::JOINT_NAMES,

@@ -6,11 +6,11 @@
 //! joints, parameters drawn by proptest).
 
 use proptest::prelude::*;
-use screwgen::nalgebra::{Matrix3, SMatrix, SVector, Vector3};
-use screwgen::{Chain, Joint, Kinematics, PoeChain, Se3};
+use screwgen::nalgebra::{SMatrix, SVector, Vector3};
+use screwgen::{Chain, Kinematics, PoeChain};
 use screwgen_robots::{CobraS600, LbrIiwa14R820, Panda, PlanarRR, StanfordArm, Ur10, Ur5};
 
-include!(concat!(env!("OUT_DIR"), "/random_chains.rs"));
+use crate::random::*;
 
 /// The central-difference step along θ̇: truncation h² |J'''| / 6 and
 /// rounding ε |J| / h are both about 1e-10 for arms of a metre or so.

@@ -13,9 +13,7 @@ use screwgen::{
 };
 use screwgen_robots::{LbrIiwa14R820, Panda, PlanarRR, StanfordArm, Ur5};
 
-#[path = "support/mod.rs"]
-mod support;
-use support::Sampler;
+use crate::support::Sampler;
 
 const ARM: PlanarRR = PlanarRR { l1: 1.0, l2: 0.5 };
 

@@ -6,9 +6,7 @@
 use screwgen::{solve_ik, AnalyticIk, Chain, IkOptions, JacobianSvd, Se3};
 use screwgen_robots::{LbrIiwa14R820, StanfordArm, Ur10, Ur5};
 
-#[path = "support/mod.rs"]
-mod support;
-use support::Sampler;
+use crate::support::Sampler;
 
 const STANFORD: StanfordArm = StanfordArm { l0: 1.0, l1: 0.5 };
 

@@ -5,8 +5,7 @@
 use screwgen::{so3_log, solve_ik, Chain, DynChain, IkMethod, IkOptions, PoeChain};
 use screwgen_robots::{CobraS600, LbrIiwa14R820, Panda, PlanarRR, StanfordArm, Ur10, Ur5};
 
-mod support;
-use support::Sampler;
+use crate::support::Sampler;
 
 /// For each method, 20 targets (poses of configurations within the limits)
 /// each from another such guess, and 5 with a budget too small to converge:

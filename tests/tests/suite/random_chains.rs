@@ -4,13 +4,12 @@
 //! proptest.
 
 use proptest::prelude::*;
-use screwgen::nalgebra::{Matrix3, Vector3};
+use screwgen::nalgebra::Vector3;
 use screwgen::{
-    forward_kinematics_batch_with, spatial_jacobian_batch_with, Chain, Joint, Kinematics, PoeChain,
-    Se3, SimdLevel,
+    forward_kinematics_batch_with, spatial_jacobian_batch_with, Chain, PoeChain, Se3, SimdLevel,
 };
 
-include!(concat!(env!("OUT_DIR"), "/random_chains.rs"));
+use crate::random::*;
 
 fn assert_same<const N: usize>(
     name: &str,

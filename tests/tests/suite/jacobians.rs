@@ -9,11 +9,9 @@
 //! - the generated code equals the run-time evaluator built from the same
 //!   description (`to_poe_chain()`): pose, J^s, J^b and `kinematics()`.
 
-mod common;
-
 use std::f64::consts::PI;
 
-use common::{
+use crate::common::{
     adjoint, assert_close, cobra_s600_table, iiwa14_table, panda_table, rigid_inverse, ur10_table,
     ur5_table, vee, Rng,
 };

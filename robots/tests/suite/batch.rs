@@ -4,18 +4,14 @@
 //! generated code) on configurations within the joint limits, for batch
 //! lengths that leave every possible remainder.
 
-#[path = "support/lanes.rs"]
-mod lanes;
-mod support;
-
-use lanes::levels;
+use crate::lanes::levels;
+use crate::support::Sampler;
 use screwgen::nalgebra::SMatrix;
 use screwgen::{
     forward_kinematics_batch, forward_kinematics_batch_with, spatial_jacobian_batch,
     spatial_jacobian_batch_with, Chain, LaneChain, PoeChain, Se3, SimdLevel,
 };
 use screwgen_robots::{CobraS600, LbrIiwa14R820, Panda, StanfordArm, Ur10, Ur5};
-use support::Sampler;
 
 /// Lengths with every remainder modulo 4 and 8, and an empty batch.
 const LENGTHS: [usize; 9] = [0, 1, 3, 4, 5, 7, 8, 9, 203];
@@ -163,7 +159,7 @@ fn f32_lanes_agree_with_the_evaluator() {
 #[test]
 fn tree_batches_agree_at_every_level() {
     let chain = Panda.to_poe_chain().unwrap();
-    let tree: screwgen::PoeTree<f64, 7, 8> = lanes::link_frames(&chain);
+    let tree: screwgen::PoeTree<f64, 7, 8> = crate::lanes::link_frames(&chain);
     for level in levels() {
         for count in LENGTHS {
             let thetas = configurations(&chain, count);
@@ -414,7 +410,8 @@ fn tree_blocks_agree_at_every_level() {
     );
     // The run-time tree's own lane code against its scalar evaluator (and
     // itself as the reference).
-    let tree: screwgen::PoeTree<f64, 7, 8> = lanes::link_frames(&Panda.to_poe_chain().unwrap());
+    let tree: screwgen::PoeTree<f64, 7, 8> =
+        crate::lanes::link_frames(&Panda.to_poe_chain().unwrap());
     tree_blocks_agree("Panda PoeTree", &tree, &tree);
 }
 

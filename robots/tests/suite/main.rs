@@ -1,0 +1,26 @@
+//! The catalog's integration tests, one module a former test file, in one
+//! binary: each integration test binary links the whole dependency graph
+//! and instantiates its generics again, so one binary for the lot builds
+//! and links once (see CONTRIBUTING.md, CI). Run one module with
+//! `cargo test -p screwgen-robots --test suite batch::`.
+//!
+//! A new test file can go here as a module (`mod name;` below) or stand
+//! on its own in `robots/tests/`.
+
+#[path = "../support/lanes.rs"]
+mod lanes;
+#[path = "../support/mod.rs"]
+mod support;
+
+mod analysis;
+mod analytic_ik;
+mod batch;
+mod baxter;
+mod description_files;
+mod dyn_ik;
+mod dyn_runtime;
+mod g1_tree;
+mod link_frames;
+mod toml_tree;
+mod urdf_catalog;
+mod urdf_runtime;
