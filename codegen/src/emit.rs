@@ -189,12 +189,14 @@ fn is_bound(graph: &Graph, uses: &[usize], id: NodeId) -> bool {
 }
 
 /// The number in the name of each named node, in the order the names are
-/// bound: temporaries `t0, t1, ..` and, in lane code, constants `k0, k1, ..`.
+/// bound: temporaries `t0, t1, ..` and, in lane code, the constants other
+/// than 0 and ±1 (which are named) `k0, k1, ..`.
 fn number_names(graph: &Graph, live: &[bool], uses: &[usize], numbers: Numbers) -> Vec<u32> {
     let (mut temporaries, mut constants) = (0, 0);
     let mut names = vec![u32::MAX; graph.len()];
     for id in live_ids(graph, live) {
         let counter = match graph.node(id) {
+            Node::Const(_) if special_constant(graph, id).is_some() => continue,
             Node::Const(_) if numbers == Numbers::Lanes => &mut constants,
             _ if is_bound(graph, uses, id) => &mut temporaries,
             _ => continue,
@@ -203,6 +205,17 @@ fn number_names(graph: &Graph, live: &[bool], uses: &[usize], numbers: Numbers) 
         *counter += 1;
     }
     names
+}
+
+/// The name of the constant `id` in lane code if it is 0, 1 or −1 (one
+/// node each: the graph interns its constants, −0 as 0).
+fn special_constant(graph: &Graph, id: NodeId) -> Option<&'static str> {
+    match graph.as_constant(id)? {
+        0.0 => Some("zero"),
+        1.0 => Some("one"),
+        -1.0 => Some("minus_one"),
+        _ => None,
+    }
 }
 
 struct Renderer<'a> {
@@ -280,8 +293,13 @@ impl Renderer<'_> {
         format_ident!("t{}", self.names[id.index()])
     }
 
+    /// `zero`, `one` and `minus_one` for those values, `k0, k1, ..` for the
+    /// other constants of lane code.
     fn constant_name(&self, id: NodeId) -> Ident {
-        format_ident!("k{}", self.names[id.index()])
+        match special_constant(self.graph, id) {
+            Some(name) => Ident::new(name, Span::call_site()),
+            None => format_ident!("k{}", self.names[id.index()]),
+        }
     }
 
     /// `let [th1, _, ..] = *theta;` and one `sin_cos` per joint whose sine
@@ -328,7 +346,7 @@ impl Renderer<'_> {
                 let number = |value: f64| match self.numbers {
                     Numbers::Scalar => self.literal(value),
                     Numbers::Lanes => {
-                        let literal = Literal::f64_unsuffixed(value);
+                        let literal = f64_literal(value);
                         quote!(sg::convert::<f64, T>(#literal))
                     }
                 };
@@ -349,7 +367,7 @@ impl Renderer<'_> {
             }
             statements.extend(match self.numbers {
                 Numbers::Scalar => quote!((#sin, #cos) = sg::Real::sin_cos_of(#angle);),
-                Numbers::Lanes => quote!((#sin, #cos) = sg::SimdReal::simd_sin_cos_of(#angle);),
+                Numbers::Lanes => quote!((#sin, #cos) = #angle.simd_sin_cos_of();),
             });
             declared.extend([sin, cos]);
         }
@@ -371,7 +389,7 @@ impl Renderer<'_> {
                         1.0 => quote!(T::one()),
                         -1.0 => quote!(-T::one()),
                         _ => {
-                            let literal = Literal::f64_unsuffixed(value);
+                            let literal = f64_literal(value);
                             quote!(sg::convert::<f64, T>(#literal))
                         }
                     };
@@ -499,8 +517,8 @@ impl Renderer<'_> {
     }
 
     /// In lane code, a sum with a product read once as one of its terms:
-    /// x · y + c as `lane_mul_add(x, y, c)` and c − x · y as
-    /// `lane_neg_mul_add(x, y, c)`, one FMA instruction in the batch API's
+    /// x · y + c as `x.lane_mul_add(y, c)` and c − x · y as
+    /// `x.lane_neg_mul_add(y, c)`, one FMA instruction in the batch API's
     /// AVX2 and AVX-512 kernels (a rounding fewer than the scalar code's
     /// product and sum, well within 1e-12 of it).
     fn fused(&self, a: NodeId, b: NodeId) -> Option<(TokenStream, Precedence)> {
@@ -527,13 +545,13 @@ impl Renderer<'_> {
             (None, Some(product)) => (product, b),
             (None, None) => return None,
         };
-        let (x, y) = (self.operand(x).0, self.operand(y).0);
-        let c = self.operand(addend).0;
-        let function = match negated {
-            false => quote!(sg::SimdReal::lane_mul_add),
-            true => quote!(sg::SimdReal::lane_neg_mul_add),
+        let x = self.wrapped(x, Precedence::Atom);
+        let (y, c) = (self.operand(y).0, self.operand(addend).0);
+        let method = match negated {
+            false => quote!(lane_mul_add),
+            true => quote!(lane_neg_mul_add),
         };
-        Some((quote!(#function(#x, #y, #c)), Precedence::Atom))
+        Some((quote!(#x.#method(#y, #c)), Precedence::Atom))
     }
 
     /// `id` as an operand, parenthesized unless it binds at least as tightly as `at_least`.
@@ -607,10 +625,29 @@ fn input_tokens(index: usize, dof: usize) -> TokenStream {
 /// shortest round-trip form (`0.425`; the type is known where it is used).
 pub(crate) fn unsigned_literal(scalar: ScalarType, magnitude: f64) -> TokenStream {
     let literal = match scalar {
-        ScalarType::F64 => Literal::f64_unsuffixed(magnitude),
-        ScalarType::F32 => Literal::f32_unsuffixed(magnitude as f32),
+        ScalarType::F64 => f64_literal(magnitude),
+        ScalarType::F32 => float_literal(format!("{:?}", magnitude as f32)),
     };
     quote!(#literal)
+}
+
+/// `value` as an unsuffixed float literal: the shortest digits that read
+/// back as the same `f64` (std's `{:?}`), in exponent form below 1e-4 and
+/// from 1e16 up (`1.3999912340523224e-11`, not `0.0000000000139…`). A
+/// constant folded at compile time shows what the `f64` is
+/// (`-0.10915000000000001` is the nearest `f64` to the sum it came from).
+pub(crate) fn f64_literal(value: f64) -> Literal {
+    float_literal(format!("{value:?}"))
+}
+
+/// The finite `{:?}` text of a float as a literal token.
+fn float_literal(text: String) -> Literal {
+    assert!(
+        !text.contains(['N', 'i']),
+        "a generated constant is finite, not {text}"
+    );
+    text.parse()
+        .expect("a finite float's `{:?}` is a float literal")
 }
 
 fn parenthesize(

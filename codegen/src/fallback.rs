@@ -62,6 +62,14 @@ pub(crate) fn with_errors(
             quote!(#chain #inherent #analytic_ik #dynamics)
         }
     });
+    let stub = stub.map(|stub| {
+        quote! {
+            const _: () = {
+                use ::screwgen::__private as sg;
+                #stub
+            };
+        }
+    });
     quote! {
         #(#errors)*
         #stub
@@ -75,33 +83,32 @@ fn stub_impl(target: &Target, shape: &ChainShape) -> TokenStream {
     let (generics, dof) = stub_generics(target, shape.dof);
     let (impl_generics, _, _) = generics.split_for_impl();
     let (_, type_generics, where_clause) = target.generics.split_for_impl();
-    let private = quote!(::screwgen::__private);
     let scalar = scalar_type(shape.scalar);
     quote! {
         #[automatically_derived]
-        impl #impl_generics #private::Chain<#dof> for #ident #type_generics #where_clause {
+        impl #impl_generics sg::Chain<#dof> for #ident #type_generics #where_clause {
             type Scalar = #scalar;
-            fn forward_kinematics(&self, _: &[#scalar; #dof]) -> #private::Se3<#scalar> {
+            fn forward_kinematics(&self, _: &[#scalar; #dof]) -> sg::Se3<#scalar> {
                 ::core::unreachable!()
             }
-            fn spatial_jacobian(&self, _: &[#scalar; #dof]) -> #private::SMatrix<#scalar, 6, #dof> {
+            fn spatial_jacobian(&self, _: &[#scalar; #dof]) -> sg::SMatrix<#scalar, 6, #dof> {
                 ::core::unreachable!()
             }
-            fn body_jacobian(&self, _: &[#scalar; #dof]) -> #private::SMatrix<#scalar, 6, #dof> {
+            fn body_jacobian(&self, _: &[#scalar; #dof]) -> sg::SMatrix<#scalar, 6, #dof> {
                 ::core::unreachable!()
             }
         }
 
-        #private::simd_lanes! {
+        sg::simd_lanes! {
             #[automatically_derived]
-            impl #impl_generics #private::LaneChain<#dof> for #ident #type_generics #where_clause {
-                fn forward_kinematics_lanes<T: #private::SimdReal>(&self, _: &[T; #dof]) -> #private::LanePose<T> {
+            impl #impl_generics sg::LaneChain<#dof> for #ident #type_generics #where_clause {
+                fn forward_kinematics_lanes<T: sg::SimdReal>(&self, _: &[T; #dof]) -> sg::LanePose<T> {
                     ::core::unreachable!()
                 }
-                fn spatial_jacobian_lanes<T: #private::SimdReal>(&self, _: &[T; #dof]) -> #private::SMatrix<T, 6, #dof> {
+                fn spatial_jacobian_lanes<T: sg::SimdReal>(&self, _: &[T; #dof]) -> sg::SMatrix<T, 6, #dof> {
                     ::core::unreachable!()
                 }
-                fn body_jacobian_lanes<T: #private::SimdReal>(&self, _: &[T; #dof]) -> #private::SMatrix<T, 6, #dof> {
+                fn body_jacobian_lanes<T: sg::SimdReal>(&self, _: &[T; #dof]) -> sg::SMatrix<T, 6, #dof> {
                     ::core::unreachable!()
                 }
             }
@@ -116,9 +123,8 @@ fn stub_impl(target: &Target, shape: &ChainShape) -> TokenStream {
 fn stub_inherent_items(target: &Target, shape: &ChainShape) -> TokenStream {
     let ident = target.ident;
     let (impl_generics, type_generics, where_clause) = target.generics.split_for_impl();
-    let private = quote!(::screwgen::__private);
     let scalar = scalar_type(shape.scalar);
-    let result = |dof: &TokenStream| quote!(::core::result::Result<#private::PoeChain<#scalar, #dof>, #private::ChainError>);
+    let result = |dof: &TokenStream| quote!(::core::result::Result<sg::PoeChain<#scalar, #dof>, sg::ChainError>);
     let (names, dof, to_poe_chain) = match shape.dof {
         Some(count) => {
             let dof = Literal::usize_unsuffixed(count);
@@ -171,12 +177,12 @@ fn analytic_ik_stub(target: &Target, shape: &ChainShape) -> TokenStream {
     let scalar = scalar_type(shape.scalar);
     quote! {
         #[automatically_derived]
-        impl #impl_generics ::screwgen::__private::AnalyticIk<#dof> for #ident #type_generics #where_clause {
+        impl #impl_generics sg::AnalyticIk<#dof> for #ident #type_generics #where_clause {
             fn analytic_ik(
                 &self,
-                _: &::screwgen::__private::Se3<#scalar>,
+                _: &sg::Se3<#scalar>,
                 _: &[#scalar],
-            ) -> ::screwgen::__private::IkSolutions<#scalar, #dof> {
+            ) -> sg::IkSolutions<#scalar, #dof> {
                 ::core::unreachable!()
             }
         }
@@ -237,7 +243,6 @@ impl TreeShape {
 /// else generic over them (so that calls type-check whatever they pass).
 fn tree_stub(target: &Target, shape: &TreeShape) -> TokenStream {
     let ident = target.ident;
-    let private = quote!(::screwgen::__private);
     let scalar = scalar_type(shape.scalar);
     let (dof, joints) = match shape.joints {
         Some((dof, joints)) => {
@@ -272,26 +277,26 @@ fn tree_stub(target: &Target, shape: &TreeShape) -> TokenStream {
     let (inherent_generics, _, _) = target.generics.split_for_impl();
     let tree_impl = quote! {
         #[automatically_derived]
-        impl #impl_generics #private::Tree<#dof, #frames> for #ident #type_generics #where_clause {
+        impl #impl_generics sg::Tree<#dof, #frames> for #ident #type_generics #where_clause {
             type Scalar = #scalar;
-            fn frame_poses(&self, _: &[#scalar; #dof]) -> [#private::Se3<#scalar>; #frames] {
+            fn frame_poses(&self, _: &[#scalar; #dof]) -> [sg::Se3<#scalar>; #frames] {
                 ::core::unreachable!()
             }
-            fn frame_spatial_jacobians(&self, _: &[#scalar; #dof]) -> [#private::SMatrix<#scalar, 6, #dof>; #frames] {
+            fn frame_spatial_jacobians(&self, _: &[#scalar; #dof]) -> [sg::SMatrix<#scalar, 6, #dof>; #frames] {
                 ::core::unreachable!()
             }
-            fn frame_body_jacobians(&self, _: &[#scalar; #dof]) -> [#private::SMatrix<#scalar, 6, #dof>; #frames] {
+            fn frame_body_jacobians(&self, _: &[#scalar; #dof]) -> [sg::SMatrix<#scalar, 6, #dof>; #frames] {
                 ::core::unreachable!()
             }
         }
 
-        #private::simd_lanes! {
+        sg::simd_lanes! {
             #[automatically_derived]
-            impl #impl_generics #private::LaneTree<#dof, #frames> for #ident #type_generics #where_clause {
-                fn frame_poses_lanes<T: #private::SimdReal>(&self, _: &[T; #dof]) -> [#private::LanePose<T>; #frames] {
+            impl #impl_generics sg::LaneTree<#dof, #frames> for #ident #type_generics #where_clause {
+                fn frame_poses_lanes<T: sg::SimdReal>(&self, _: &[T; #dof]) -> [sg::LanePose<T>; #frames] {
                     ::core::unreachable!()
                 }
-                fn frame_spatial_jacobians_lanes<T: #private::SimdReal>(&self, _: &[T; #dof]) -> [#private::SMatrix<T, 6, #dof>; #frames] {
+                fn frame_spatial_jacobians_lanes<T: sg::SimdReal>(&self, _: &[T; #dof]) -> [sg::SMatrix<T, 6, #dof>; #frames] {
                     ::core::unreachable!()
                 }
             }
@@ -343,7 +348,7 @@ fn tree_stub(target: &Target, shape: &TreeShape) -> TokenStream {
             #joint_names
             #frame_names
             #dof_const
-            pub fn to_poe_tree #method_generics(&self) -> ::core::result::Result<#private::PoeTree<#scalar, #dof, #frames, #joints>, #private::TreeError> {
+            pub fn to_poe_tree #method_generics(&self) -> ::core::result::Result<sg::PoeTree<#scalar, #dof, #frames, #joints>, sg::TreeError> {
                 ::core::unreachable!()
             }
         }
@@ -358,35 +363,34 @@ fn dynamics_stub(target: &Target, shape: &ChainShape) -> TokenStream {
     let (generics, dof) = stub_generics(target, shape.dof);
     let (impl_generics, _, _) = generics.split_for_impl();
     let (_, type_generics, where_clause) = target.generics.split_for_impl();
-    let private = quote!(::screwgen::__private);
     quote! {
         #[automatically_derived]
-        impl #impl_generics #private::Dynamics<#dof> for #ident #type_generics #where_clause {
+        impl #impl_generics sg::Dynamics<#dof> for #ident #type_generics #where_clause {
             fn inverse_dynamics(
                 &self,
                 _: &[#scalar; #dof],
                 _: &[#scalar; #dof],
                 _: &[#scalar; #dof],
-                _: &#private::Vector3<#scalar>,
-            ) -> #private::SMatrix<#scalar, #dof, 1> {
+                _: &sg::Vector3<#scalar>,
+            ) -> sg::SMatrix<#scalar, #dof, 1> {
                 ::core::unreachable!()
             }
-            fn mass_matrix(&self, _: &[#scalar; #dof]) -> #private::SMatrix<#scalar, #dof, #dof> {
+            fn mass_matrix(&self, _: &[#scalar; #dof]) -> sg::SMatrix<#scalar, #dof, #dof> {
                 ::core::unreachable!()
             }
             fn gravity_torques(
                 &self,
                 _: &[#scalar; #dof],
-                _: &#private::Vector3<#scalar>,
-            ) -> #private::SMatrix<#scalar, #dof, 1> {
+                _: &sg::Vector3<#scalar>,
+            ) -> sg::SMatrix<#scalar, #dof, 1> {
                 ::core::unreachable!()
             }
             fn bias_torques(
                 &self,
                 _: &[#scalar; #dof],
                 _: &[#scalar; #dof],
-                _: &#private::Vector3<#scalar>,
-            ) -> #private::SMatrix<#scalar, #dof, 1> {
+                _: &sg::Vector3<#scalar>,
+            ) -> sg::SMatrix<#scalar, #dof, 1> {
                 ::core::unreachable!()
             }
             fn forward_dynamics(
@@ -394,8 +398,8 @@ fn dynamics_stub(target: &Target, shape: &ChainShape) -> TokenStream {
                 _: &[#scalar; #dof],
                 _: &[#scalar; #dof],
                 _: &[#scalar; #dof],
-                _: &#private::Vector3<#scalar>,
-            ) -> ::core::result::Result<#private::SMatrix<#scalar, #dof, 1>, #private::DynamicsError> {
+                _: &sg::Vector3<#scalar>,
+            ) -> ::core::result::Result<sg::SMatrix<#scalar, #dof, 1>, sg::DynamicsError> {
                 ::core::unreachable!()
             }
         }

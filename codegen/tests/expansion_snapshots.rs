@@ -30,8 +30,97 @@ fn check_text(name: &str, expanded: &str) {
     assert!(
         committed == expanded,
         "the expansion of `{name}` changed; review it and regenerate with SCREWGEN_BLESS=1\n\
-         --- new expansion ---\n{expanded}"
+         --- tests/expanded/{name}.rs\n+++ the new expansion\n{}",
+        line_diff(&committed, expanded)
     );
+}
+
+/// Lines within this many of a change are shown with it.
+const CONTEXT: usize = 3;
+
+/// The changed lines of `old` → `new` (`-` removed, `+` added), each run of
+/// changes with `CONTEXT` lines around it under `@@ line n @@` (n in `old`):
+/// a longest common subsequence of the lines between the common head and
+/// tail.
+fn line_diff(old: &str, new: &str) -> String {
+    let (a, b): (Vec<&str>, Vec<&str>) = (old.lines().collect(), new.lines().collect());
+    let head = a.iter().zip(&b).take_while(|(x, y)| x == y).count();
+    let tail = a[head..]
+        .iter()
+        .rev()
+        .zip(b[head..].iter().rev())
+        .take_while(|(x, y)| x == y)
+        .count();
+    let (a_mid, b_mid) = (&a[head..a.len() - tail], &b[head..b.len() - tail]);
+    // common[i][j]: the longest common subsequence of a_mid[i..], b_mid[j..].
+    let width = b_mid.len() + 1;
+    let mut common = vec![0u32; (a_mid.len() + 1) * width];
+    for i in (0..a_mid.len()).rev() {
+        for j in (0..b_mid.len()).rev() {
+            common[i * width + j] = if a_mid[i] == b_mid[j] {
+                common[(i + 1) * width + j + 1] + 1
+            } else {
+                common[(i + 1) * width + j].max(common[i * width + j + 1])
+            };
+        }
+    }
+    // Each line as (its mark, its number in `old`, its text).
+    let mut lines: Vec<(char, usize, &str)> = a[..head]
+        .iter()
+        .enumerate()
+        .map(|(i, l)| (' ', i, *l))
+        .collect();
+    let (mut i, mut j) = (0, 0);
+    while i < a_mid.len() || j < b_mid.len() {
+        let at = head + i;
+        if i < a_mid.len() && j < b_mid.len() && a_mid[i] == b_mid[j] {
+            lines.push((' ', at, a_mid[i]));
+            (i, j) = (i + 1, j + 1);
+        } else if i < a_mid.len()
+            && (j == b_mid.len() || common[(i + 1) * width + j] >= common[i * width + j + 1])
+        {
+            lines.push(('-', at, a_mid[i]));
+            i += 1;
+        } else {
+            lines.push(('+', at, b_mid[j]));
+            j += 1;
+        }
+    }
+    let rest = a.len() - tail;
+    lines.extend(
+        a[rest..]
+            .iter()
+            .enumerate()
+            .map(|(k, l)| (' ', rest + k, *l)),
+    );
+    let changed: Vec<usize> = (0..lines.len()).filter(|&k| lines[k].0 != ' ').collect();
+    let shown = |k: usize| changed.iter().any(|&c| c.abs_diff(k) <= CONTEXT);
+    let mut diff = String::new();
+    let mut previous_shown = false;
+    for (k, &(mark, at, text)) in lines.iter().enumerate() {
+        let show = shown(k);
+        if show && !previous_shown {
+            diff.push_str(&format!("@@ line {} @@\n", at + 1));
+        }
+        if show {
+            diff.push_str(&format!("{mark}{text}\n"));
+        }
+        previous_shown = show;
+    }
+    diff
+}
+
+/// The diff shows only the changed lines and their context.
+#[test]
+fn line_diff_shows_the_change_and_its_context() {
+    let old = "a\nb\nc\nd\ne\nf\ng\nh\ni\nj\n";
+    let new = "a\nb\nc\nd\ne\nF\ng\nh\ni\nj\nk\n";
+    assert_eq!(
+        line_diff(old, new),
+        "@@ line 3 @@\n c\n d\n e\n-f\n+F\n g\n h\n i\n j\n+k\n"
+    );
+    assert_eq!(line_diff("x\n", "x\n"), "");
+    assert_eq!(line_diff("", "x\n"), "@@ line 1 @@\n+x\n");
 }
 
 #[test]

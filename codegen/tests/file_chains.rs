@@ -140,7 +140,7 @@ fn scalar_and_snap_apply_to_file_chains() {
     assert!(tokens.contains("type Scalar = f32"));
     // Unsnapped, the residue of 1.57079632679 stays in g0.
     assert!(
-        tokens.contains("48965888"),
+        tokens.contains("4.8965888e-12"),
         "the rounded π/2 residue is kept with snap = 0"
     );
 }

@@ -110,67 +110,51 @@ const _: () = {
                 k0 = sg::convert::<f64, T>(-0.7);
                 k1 = sg::convert::<f64, T>(0.45);
                 k2 = sg::convert::<f64, T>(0.1);
-                (s1, c1) = sg::SimdReal::simd_sin_cos_of(th1);
-                (s2, c2) = sg::SimdReal::simd_sin_cos_of(th2);
-                (s3, c3) = sg::SimdReal::simd_sin_cos_of(th3);
-                (s4, c4) = sg::SimdReal::simd_sin_cos_of(th4);
-                (s5, c5) = sg::SimdReal::simd_sin_cos_of(th5);
-                (s6, c6) = sg::SimdReal::simd_sin_cos_of(th6);
+                (s1, c1) = th1.simd_sin_cos_of();
+                (s2, c2) = th2.simd_sin_cos_of();
+                (s3, c3) = th3.simd_sin_cos_of();
+                (s4, c4) = th4.simd_sin_cos_of();
+                (s5, c5) = th5.simd_sin_cos_of();
+                (s6, c6) = th6.simd_sin_cos_of();
                 t0 = c1 * c2;
                 t1 = c1 * s2;
                 t2 = s1 * c2;
                 t3 = s1 * s2;
-                t4 = sg::SimdReal::lane_neg_mul_add(s3, t1, s1 * c3);
-                t5 = sg::SimdReal::lane_mul_add(c3, t1, s1 * s3);
-                t6 = sg::SimdReal::lane_mul_add(s3, t3, c1 * c3);
-                t7 = sg::SimdReal::lane_neg_mul_add(c3, t3, c1 * s3);
+                t4 = s3.lane_neg_mul_add(t1, s1 * c3);
+                t5 = c3.lane_mul_add(t1, s1 * s3);
+                t6 = s3.lane_mul_add(t3, c1 * c3);
+                t7 = c3.lane_neg_mul_add(t3, c1 * s3);
                 t8 = c2 * s3;
                 t9 = c2 * c3;
-                t10 = sg::SimdReal::lane_neg_mul_add(s4, t5, c4 * t0);
-                t11 = sg::SimdReal::lane_mul_add(c4, t5, s4 * t0);
-                t12 = sg::SimdReal::lane_mul_add(s4, t7, c4 * t2);
-                t13 = sg::SimdReal::lane_neg_mul_add(c4, t7, s4 * t2);
-                t14 = sg::SimdReal::lane_mul_add(s4, t9, s2 * c4);
-                t15 = sg::SimdReal::lane_neg_mul_add(c4, t9, s2 * s4);
-                t16 = sg::SimdReal::lane_neg_mul_add(s5, t4, c5 * t10);
-                t17 = sg::SimdReal::lane_mul_add(c5, t4, s5 * t10);
-                t18 = sg::SimdReal::lane_mul_add(s5, t6, c5 * t12);
-                t19 = sg::SimdReal::lane_neg_mul_add(c5, t6, s5 * t12);
-                t20 = sg::SimdReal::lane_neg_mul_add(s5, t8, c5 * t14);
-                t21 = sg::SimdReal::lane_mul_add(c5, t8, s5 * t14);
+                t10 = s4.lane_neg_mul_add(t5, c4 * t0);
+                t11 = c4.lane_mul_add(t5, s4 * t0);
+                t12 = s4.lane_mul_add(t7, c4 * t2);
+                t13 = c4.lane_neg_mul_add(t7, s4 * t2);
+                t14 = s4.lane_mul_add(t9, s2 * c4);
+                t15 = c4.lane_neg_mul_add(t9, s2 * s4);
+                t16 = s5.lane_neg_mul_add(t4, c5 * t10);
+                t17 = c5.lane_mul_add(t4, s5 * t10);
+                t18 = s5.lane_mul_add(t6, c5 * t12);
+                t19 = c5.lane_neg_mul_add(t6, s5 * t12);
+                t20 = s5.lane_neg_mul_add(t8, c5 * t14);
+                t21 = c5.lane_mul_add(t8, s5 * t14);
                 t22 = p_d1 + k0;
                 sg::LanePose {
                     rotation: sg::Matrix3::new(
-                        sg::SimdReal::lane_neg_mul_add(s6, t11, c6 * t16),
+                        s6.lane_neg_mul_add(t11, c6 * t16),
                         -t17,
-                        sg::SimdReal::lane_mul_add(c6, t11, s6 * t16),
-                        sg::SimdReal::lane_neg_mul_add(s6, t13, c6 * t18),
+                        c6.lane_mul_add(t11, s6 * t16),
+                        s6.lane_neg_mul_add(t13, c6 * t18),
                         -t19,
-                        sg::SimdReal::lane_mul_add(c6, t13, s6 * t18),
+                        c6.lane_mul_add(t13, s6 * t18),
                         s6 * t15 - c6 * t20,
                         t21,
-                        -sg::SimdReal::lane_mul_add(c6, t15, s6 * t20),
+                        -c6.lane_mul_add(t15, s6 * t20),
                     ),
                     translation: sg::Vector3::new(
-                        -sg::SimdReal::lane_mul_add(
-                            t17,
-                            k2,
-                            sg::SimdReal::lane_mul_add(t4, k1, t1 * t22),
-                        ),
-                        -sg::SimdReal::lane_mul_add(
-                            t19,
-                            k2,
-                            sg::SimdReal::lane_neg_mul_add(t6, k1, t3 * t22),
-                        ),
-                        sg::SimdReal::lane_mul_add(
-                            t21,
-                            k2,
-                            sg::SimdReal::lane_mul_add(
-                                t8,
-                                k1,
-                                sg::SimdReal::lane_neg_mul_add(c2, t22, p_d1),
-                            ),
-                        ),
+                        -t17.lane_mul_add(k2, t4.lane_mul_add(k1, t1 * t22)),
+                        -t19.lane_mul_add(k2, t6.lane_neg_mul_add(k1, t3 * t22)),
+                        t21.lane_mul_add(k2, t8.lane_mul_add(k1, c2.lane_neg_mul_add(t22, p_d1))),
                     ),
                 }
             }
@@ -182,10 +166,10 @@ const _: () = {
                 let [th1, th2, th3, th4, th5, _] = *theta;
                 let (
                     p_d1,
+                    zero,
+                    one,
                     k0,
                     k1,
-                    k2,
-                    k3,
                     s1,
                     c1,
                     s2,
@@ -221,73 +205,61 @@ const _: () = {
                     t22,
                 );
                 p_d1 = sg::convert::<f64, T>(self.d1);
-                k0 = T::zero();
-                k1 = T::one();
-                k2 = sg::convert::<f64, T>(-0.7);
-                k3 = sg::convert::<f64, T>(0.45);
-                (s1, c1) = sg::SimdReal::simd_sin_cos_of(th1);
-                (s2, c2) = sg::SimdReal::simd_sin_cos_of(th2);
-                (s3, c3) = sg::SimdReal::simd_sin_cos_of(th3);
-                (s4, c4) = sg::SimdReal::simd_sin_cos_of(th4);
-                (s5, c5) = sg::SimdReal::simd_sin_cos_of(th5);
+                zero = T::zero();
+                one = T::one();
+                k0 = sg::convert::<f64, T>(-0.7);
+                k1 = sg::convert::<f64, T>(0.45);
+                (s1, c1) = th1.simd_sin_cos_of();
+                (s2, c2) = th2.simd_sin_cos_of();
+                (s3, c3) = th3.simd_sin_cos_of();
+                (s4, c4) = th4.simd_sin_cos_of();
+                (s5, c5) = th5.simd_sin_cos_of();
                 t0 = c1 * c2;
                 t1 = c1 * s2;
                 t2 = s1 * c2;
                 t3 = s1 * s2;
-                t4 = sg::SimdReal::lane_neg_mul_add(s3, t1, s1 * c3);
-                t5 = sg::SimdReal::lane_mul_add(c3, t1, s1 * s3);
-                t6 = sg::SimdReal::lane_mul_add(s3, t3, c1 * c3);
-                t7 = sg::SimdReal::lane_neg_mul_add(c3, t3, c1 * s3);
+                t4 = s3.lane_neg_mul_add(t1, s1 * c3);
+                t5 = c3.lane_mul_add(t1, s1 * s3);
+                t6 = s3.lane_mul_add(t3, c1 * c3);
+                t7 = c3.lane_neg_mul_add(t3, c1 * s3);
                 t8 = c2 * s3;
                 t9 = c2 * c3;
-                t10 = sg::SimdReal::lane_mul_add(c4, t5, s4 * t0);
-                t11 = sg::SimdReal::lane_neg_mul_add(c4, t7, s4 * t2);
-                t12 = sg::SimdReal::lane_neg_mul_add(c4, t9, s2 * s4);
-                t13 = sg::SimdReal::lane_mul_add(
-                    c5,
-                    t4,
-                    s5 * sg::SimdReal::lane_neg_mul_add(s4, t5, c4 * t0),
-                );
-                t14 = sg::SimdReal::lane_neg_mul_add(
-                    c5,
-                    t6,
-                    s5 * sg::SimdReal::lane_mul_add(s4, t7, c4 * t2),
-                );
-                t15 = sg::SimdReal::lane_mul_add(
-                    c5,
-                    t8,
-                    s5 * sg::SimdReal::lane_mul_add(s4, t9, s2 * c4),
-                );
-                t16 = p_d1 + k2;
+                t10 = c4.lane_mul_add(t5, s4 * t0);
+                t11 = c4.lane_neg_mul_add(t7, s4 * t2);
+                t12 = c4.lane_neg_mul_add(t9, s2 * s4);
+                t13 = c5.lane_mul_add(t4, s5 * s4.lane_neg_mul_add(t5, c4 * t0));
+                t14 = c5.lane_neg_mul_add(t6, s5 * s4.lane_mul_add(t7, c4 * t2));
+                t15 = c5.lane_mul_add(t8, s5 * s4.lane_mul_add(t9, s2 * c4));
+                t16 = p_d1 + k0;
                 t17 = t1 * t16;
                 t18 = t3 * t16;
-                t19 = sg::SimdReal::lane_neg_mul_add(c2, t16, p_d1);
-                t20 = sg::SimdReal::lane_mul_add(t4, k3, t17);
-                t21 = sg::SimdReal::lane_neg_mul_add(t6, k3, t18);
-                t22 = sg::SimdReal::lane_mul_add(t8, k3, t19);
+                t19 = c2.lane_neg_mul_add(t16, p_d1);
+                t20 = t4.lane_mul_add(k1, t17);
+                t21 = t6.lane_neg_mul_add(k1, t18);
+                t22 = t8.lane_mul_add(k1, t19);
                 sg::SMatrix::from_array_storage(
                     sg::ArrayStorage([
-                        [k0, k0, k0, k0, k0, k1],
-                        [-(p_d1 * c1), -(p_d1 * s1), k0, -s1, c1, k0],
+                        [zero, zero, zero, zero, zero, one],
+                        [-(p_d1 * c1), -(p_d1 * s1), zero, -s1, c1, zero],
                         [
-                            sg::SimdReal::lane_neg_mul_add(t2, t19, s2 * t18),
-                            sg::SimdReal::lane_neg_mul_add(s2, t17, t0 * t19),
+                            t2.lane_neg_mul_add(t19, s2 * t18),
+                            s2.lane_neg_mul_add(t17, t0 * t19),
                             t0 * t18 - t2 * t17,
                             t0,
                             t2,
                             -s2,
                         ],
                         [
-                            -sg::SimdReal::lane_mul_add(t6, t19, t8 * t18),
+                            -t6.lane_mul_add(t19, t8 * t18),
                             t8 * t17 - t4 * t19,
-                            -sg::SimdReal::lane_mul_add(t4, t18, t6 * t17),
+                            -t4.lane_mul_add(t18, t6 * t17),
                             -t4,
                             t6,
                             t8,
                         ],
                         [
-                            sg::SimdReal::lane_neg_mul_add(t11, t22, t12 * t21),
-                            sg::SimdReal::lane_neg_mul_add(t12, t20, t10 * t22),
+                            t11.lane_neg_mul_add(t22, t12 * t21),
+                            t12.lane_neg_mul_add(t20, t10 * t22),
                             t10 * t21 - t11 * t20,
                             t10,
                             t11,
@@ -296,7 +268,7 @@ const _: () = {
                         [
                             t14 * t22 - t15 * t21,
                             t15 * t20 - t13 * t22,
-                            sg::SimdReal::lane_neg_mul_add(t13, t21, t14 * t20),
+                            t13.lane_neg_mul_add(t21, t14 * t20),
                             -t13,
                             -t14,
                             t15,
@@ -312,12 +284,12 @@ const _: () = {
                 let [_, th2, th3, th4, th5, th6] = *theta;
                 let (
                     p_d1,
+                    zero,
+                    one,
                     k0,
                     k1,
                     k2,
                     k3,
-                    k4,
-                    k5,
                     s2,
                     c2,
                     s3,
@@ -359,82 +331,82 @@ const _: () = {
                     t28,
                 );
                 p_d1 = sg::convert::<f64, T>(self.d1);
-                k0 = T::zero();
-                k1 = T::one();
-                k2 = sg::convert::<f64, T>(-0.7);
-                k3 = sg::convert::<f64, T>(0.45);
-                k4 = sg::convert::<f64, T>(0.1);
-                k5 = sg::convert::<f64, T>(-0.1);
-                (s2, c2) = sg::SimdReal::simd_sin_cos_of(th2);
-                (s3, c3) = sg::SimdReal::simd_sin_cos_of(th3);
-                (s4, c4) = sg::SimdReal::simd_sin_cos_of(th4);
-                (s5, c5) = sg::SimdReal::simd_sin_cos_of(th5);
-                (s6, c6) = sg::SimdReal::simd_sin_cos_of(th6);
-                t0 = p_d1 + k2;
+                zero = T::zero();
+                one = T::one();
+                k0 = sg::convert::<f64, T>(-0.7);
+                k1 = sg::convert::<f64, T>(0.45);
+                k2 = sg::convert::<f64, T>(0.1);
+                k3 = sg::convert::<f64, T>(-0.1);
+                (s2, c2) = th2.simd_sin_cos_of();
+                (s3, c3) = th3.simd_sin_cos_of();
+                (s4, c4) = th4.simd_sin_cos_of();
+                (s5, c5) = th5.simd_sin_cos_of();
+                (s6, c6) = th6.simd_sin_cos_of();
+                t0 = p_d1 + k0;
                 t1 = c5 * c6;
                 t2 = c5 * s6;
                 t3 = s5 * c6;
                 t4 = s5 * s6;
-                t5 = sg::SimdReal::lane_neg_mul_add(s4, s6, c4 * t1);
+                t5 = s4.lane_neg_mul_add(s6, c4 * t1);
                 t6 = c4 * s5;
-                t7 = sg::SimdReal::lane_mul_add(s4, c6, c4 * t2);
-                t8 = sg::SimdReal::lane_mul_add(c4, s6, s4 * t1);
+                t7 = s4.lane_mul_add(c6, c4 * t2);
+                t8 = c4.lane_mul_add(s6, s4 * t1);
                 t9 = s4 * s5;
-                t10 = sg::SimdReal::lane_neg_mul_add(c4, c6, s4 * t2);
-                t11 = sg::SimdReal::lane_mul_add(s3, t8, c3 * t3);
-                t12 = sg::SimdReal::lane_neg_mul_add(s3, t9, c3 * c5);
-                t13 = sg::SimdReal::lane_mul_add(s3, t10, c3 * t4);
-                t14 = sg::SimdReal::lane_neg_mul_add(c3, t8, s3 * t3);
-                t15 = sg::SimdReal::lane_mul_add(c3, t9, s3 * c5);
-                t16 = sg::SimdReal::lane_neg_mul_add(c3, t10, s3 * t4);
-                t17 = sg::SimdReal::lane_neg_mul_add(c2, t14, s2 * t5);
-                t18 = sg::SimdReal::lane_mul_add(c2, t15, s2 * t6);
-                t19 = sg::SimdReal::lane_neg_mul_add(c2, t16, s2 * t7);
-                t20 = k3 * t3;
-                t21 = k3 * t4;
-                t22 = sg::SimdReal::lane_neg_mul_add(c5, k3, k5);
-                t23 = sg::SimdReal::lane_neg_mul_add(t0, t14, t20);
-                t24 = sg::SimdReal::lane_mul_add(t0, t15, t22);
-                t25 = sg::SimdReal::lane_neg_mul_add(t0, t16, t21);
-                t26 = sg::SimdReal::lane_neg_mul_add(p_d1, t17, t23);
-                t27 = sg::SimdReal::lane_neg_mul_add(p_d1, t18, t24);
-                t28 = sg::SimdReal::lane_neg_mul_add(p_d1, t19, t25);
+                t10 = c4.lane_neg_mul_add(c6, s4 * t2);
+                t11 = s3.lane_mul_add(t8, c3 * t3);
+                t12 = s3.lane_neg_mul_add(t9, c3 * c5);
+                t13 = s3.lane_mul_add(t10, c3 * t4);
+                t14 = c3.lane_neg_mul_add(t8, s3 * t3);
+                t15 = c3.lane_mul_add(t9, s3 * c5);
+                t16 = c3.lane_neg_mul_add(t10, s3 * t4);
+                t17 = c2.lane_neg_mul_add(t14, s2 * t5);
+                t18 = c2.lane_mul_add(t15, s2 * t6);
+                t19 = c2.lane_neg_mul_add(t16, s2 * t7);
+                t20 = k1 * t3;
+                t21 = k1 * t4;
+                t22 = c5.lane_neg_mul_add(k1, k3);
+                t23 = t0.lane_neg_mul_add(t14, t20);
+                t24 = t0.lane_mul_add(t15, t22);
+                t25 = t0.lane_neg_mul_add(t16, t21);
+                t26 = p_d1.lane_neg_mul_add(t17, t23);
+                t27 = p_d1.lane_neg_mul_add(t18, t24);
+                t28 = p_d1.lane_neg_mul_add(t19, t25);
                 sg::SMatrix::from_array_storage(
                     sg::ArrayStorage([
                         [
                             t18 * t28 - t19 * t27,
-                            sg::SimdReal::lane_neg_mul_add(t19, t26, t17 * t28),
+                            t19.lane_neg_mul_add(t26, t17 * t28),
                             t17 * t27 - t18 * t26,
                             -t17,
                             t18,
                             -t19,
                         ],
                         [
-                            sg::SimdReal::lane_mul_add(t12, t25, t13 * t24),
+                            t12.lane_mul_add(t25, t13 * t24),
                             t13 * t23 - t11 * t25,
-                            -sg::SimdReal::lane_mul_add(t11, t24, t12 * t23),
+                            -t11.lane_mul_add(t24, t12 * t23),
                             t11,
                             t12,
                             t13,
                         ],
                         [
-                            sg::SimdReal::lane_neg_mul_add(t6, t21, t7 * t22),
+                            t6.lane_neg_mul_add(t21, t7 * t22),
                             t7 * t20 - t5 * t21,
-                            sg::SimdReal::lane_neg_mul_add(t5, t22, t6 * t20),
+                            t5.lane_neg_mul_add(t22, t6 * t20),
                             t5,
                             -t6,
                             t7,
                         ],
                         [
-                            sg::SimdReal::lane_mul_add(c5, t21, t4 * t22),
+                            c5.lane_mul_add(t21, t4 * t22),
                             t4 * t20 - t3 * t21,
-                            -sg::SimdReal::lane_mul_add(t3, t22, c5 * t20),
+                            -t3.lane_mul_add(t22, c5 * t20),
                             t3,
                             c5,
                             t4,
                         ],
-                        [-(c6 * k4), k0, -(s6 * k4), -s6, k0, c6],
-                        [k0, k0, k0, k0, k1, k0],
+                        [-(c6 * k2), zero, -(s6 * k2), -s6, zero, c6],
+                        [zero, zero, zero, zero, one, zero],
                     ]),
                 )
             }
@@ -2797,7 +2769,15 @@ const _: () = {
             ]
         }
     }
-    /// Closed-form inverse kinematics generated by screwgen. Class: a spherical wrist (axes 4, 5, 6 meet) after intersecting axes 1 and 2, revolute joint 3; up to 8 solutions. Classified at compile time (parallel and intersecting within 1e-8); the class constants computed at run time (from the struct's fields or the held joint's value), then solved by the class's straight-line kernel. Singular where: wrist: axes 4 and 6 aligned; elbow: the wrist centre, axis 3 and the shoulder point in one plane (arm stretched or folded); shoulder: the wrist centre on axis 1;
+    /// Closed-form inverse kinematics generated by screwgen.
+    ///
+    /// - Class: a spherical wrist (axes 4, 5, 6 meet) after intersecting axes 1 and 2, revolute joint 3; up to 8 solutions.
+    /// - Classified at compile time (parallel and intersecting within 1e-8).
+    /// - The class constants computed at run time (from the struct's fields or the held joint's value), then solved by the class's straight-line kernel.
+    /// - Singular where:
+    ///   - wrist: axes 4 and 6 aligned
+    ///   - elbow: the wrist centre, axis 3 and the shoulder point in one plane (arm stretched or folded)
+    ///   - shoulder: the wrist centre on axis 1
     #[allow(clippy::approx_constant, clippy::excessive_precision)]
     #[automatically_derived]
     impl sg::AnalyticIk<6> for Arm {

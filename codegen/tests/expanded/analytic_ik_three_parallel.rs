@@ -107,86 +107,74 @@ const _: () = {
                 k0 = sg::convert::<f64, T>(0.1);
                 k1 = sg::convert::<f64, T>(0.4);
                 k2 = sg::convert::<f64, T>(0.08);
-                (s1, c1) = sg::SimdReal::simd_sin_cos_of(th1);
-                (s2, c2) = sg::SimdReal::simd_sin_cos_of(th2);
-                (s3, c3) = sg::SimdReal::simd_sin_cos_of(th3);
-                (s4, c4) = sg::SimdReal::simd_sin_cos_of(th4);
-                (s5, c5) = sg::SimdReal::simd_sin_cos_of(th5);
-                (s6, c6) = sg::SimdReal::simd_sin_cos_of(th6);
+                (s1, c1) = th1.simd_sin_cos_of();
+                (s2, c2) = th2.simd_sin_cos_of();
+                (s3, c3) = th3.simd_sin_cos_of();
+                (s4, c4) = th4.simd_sin_cos_of();
+                (s5, c5) = th5.simd_sin_cos_of();
+                (s6, c6) = th6.simd_sin_cos_of();
                 t0 = c1 * c2;
                 t1 = c1 * s2;
                 t2 = s1 * c2;
                 t3 = s1 * s2;
-                t4 = sg::SimdReal::lane_neg_mul_add(s3, t1, c3 * t0);
-                t5 = sg::SimdReal::lane_mul_add(c3, t1, s3 * t0);
-                t6 = sg::SimdReal::lane_neg_mul_add(s3, t3, c3 * t2);
-                t7 = sg::SimdReal::lane_mul_add(c3, t3, s3 * t2);
-                t8 = sg::SimdReal::lane_mul_add(c2, s3, s2 * c3);
-                t9 = sg::SimdReal::lane_neg_mul_add(c2, c3, s2 * s3);
-                t10 = sg::SimdReal::lane_neg_mul_add(s4, t5, c4 * t4);
-                t11 = sg::SimdReal::lane_mul_add(c4, t5, s4 * t4);
-                t12 = sg::SimdReal::lane_neg_mul_add(s4, t7, c4 * t6);
-                t13 = sg::SimdReal::lane_mul_add(c4, t7, s4 * t6);
-                t14 = sg::SimdReal::lane_neg_mul_add(s4, t9, c4 * t8);
-                t15 = sg::SimdReal::lane_mul_add(c4, t9, s4 * t8);
-                t16 = sg::SimdReal::lane_mul_add(s1, s5, c5 * t10);
-                t17 = sg::SimdReal::lane_neg_mul_add(s1, c5, s5 * t10);
-                t18 = sg::SimdReal::lane_neg_mul_add(c1, s5, c5 * t12);
-                t19 = sg::SimdReal::lane_mul_add(c1, c5, s5 * t12);
+                t4 = s3.lane_neg_mul_add(t1, c3 * t0);
+                t5 = c3.lane_mul_add(t1, s3 * t0);
+                t6 = s3.lane_neg_mul_add(t3, c3 * t2);
+                t7 = c3.lane_mul_add(t3, s3 * t2);
+                t8 = c2.lane_mul_add(s3, s2 * c3);
+                t9 = c2.lane_neg_mul_add(c3, s2 * s3);
+                t10 = s4.lane_neg_mul_add(t5, c4 * t4);
+                t11 = c4.lane_mul_add(t5, s4 * t4);
+                t12 = s4.lane_neg_mul_add(t7, c4 * t6);
+                t13 = c4.lane_mul_add(t7, s4 * t6);
+                t14 = s4.lane_neg_mul_add(t9, c4 * t8);
+                t15 = c4.lane_mul_add(t9, s4 * t8);
+                t16 = s1.lane_mul_add(s5, c5 * t10);
+                t17 = s1.lane_neg_mul_add(c5, s5 * t10);
+                t18 = c1.lane_neg_mul_add(s5, c5 * t12);
+                t19 = c1.lane_mul_add(c5, s5 * t12);
                 t20 = c5 * t14;
                 t21 = s5 * t14;
                 sg::LanePose {
                     rotation: sg::Matrix3::new(
-                        sg::SimdReal::lane_neg_mul_add(s6, t11, c6 * t16),
+                        s6.lane_neg_mul_add(t11, c6 * t16),
                         t17,
-                        sg::SimdReal::lane_mul_add(c6, t11, s6 * t16),
-                        sg::SimdReal::lane_neg_mul_add(s6, t13, c6 * t18),
+                        c6.lane_mul_add(t11, s6 * t16),
+                        s6.lane_neg_mul_add(t13, c6 * t18),
                         t19,
-                        sg::SimdReal::lane_mul_add(c6, t13, s6 * t18),
+                        c6.lane_mul_add(t13, s6 * t18),
                         s6 * t15 - c6 * t20,
                         -t21,
-                        -sg::SimdReal::lane_mul_add(c6, t15, s6 * t20),
+                        -c6.lane_mul_add(t15, s6 * t20),
                     ),
                     translation: sg::Vector3::new(
-                        sg::SimdReal::lane_mul_add(
-                            t17,
-                            k0,
-                            sg::SimdReal::lane_neg_mul_add(
-                                t11,
-                                k2,
-                                sg::SimdReal::lane_neg_mul_add(
-                                    s1,
-                                    k0,
-                                    sg::SimdReal::lane_mul_add(t4, k1, t0 * k1),
-                                ),
+                        t17
+                            .lane_mul_add(
+                                k0,
+                                t11
+                                    .lane_neg_mul_add(
+                                        k2,
+                                        s1.lane_neg_mul_add(k0, t4.lane_mul_add(k1, t0 * k1)),
+                                    ),
                             ),
-                        ),
-                        sg::SimdReal::lane_mul_add(
-                            t19,
-                            k0,
-                            sg::SimdReal::lane_neg_mul_add(
-                                t13,
-                                k2,
-                                sg::SimdReal::lane_mul_add(
-                                    c1,
-                                    k0,
-                                    sg::SimdReal::lane_mul_add(t6, k1, t2 * k1),
-                                ),
+                        t19
+                            .lane_mul_add(
+                                k0,
+                                t13
+                                    .lane_neg_mul_add(
+                                        k2,
+                                        c1.lane_mul_add(k0, t6.lane_mul_add(k1, t2 * k1)),
+                                    ),
                             ),
-                        ),
-                        sg::SimdReal::lane_neg_mul_add(
-                            t21,
-                            k0,
-                            sg::SimdReal::lane_mul_add(
-                                t15,
-                                k2,
-                                sg::SimdReal::lane_neg_mul_add(
-                                    t8,
-                                    k1,
-                                    sg::SimdReal::lane_neg_mul_add(s2, k1, k0),
-                                ),
+                        t21
+                            .lane_neg_mul_add(
+                                k0,
+                                t15
+                                    .lane_mul_add(
+                                        k2,
+                                        t8.lane_neg_mul_add(k1, s2.lane_neg_mul_add(k1, k0)),
+                                    ),
                             ),
-                        ),
                     ),
                 }
             }
@@ -197,11 +185,11 @@ const _: () = {
             ) -> sg::SMatrix<T, 6, 6> {
                 let [th1, th2, th3, th4, th5, _] = *theta;
                 let (
+                    zero,
+                    one,
                     k0,
                     k1,
                     k2,
-                    k3,
-                    k4,
                     s1,
                     c1,
                     s2,
@@ -242,85 +230,77 @@ const _: () = {
                     t27,
                     t28,
                 );
-                k0 = T::zero();
-                k1 = T::one();
-                k2 = sg::convert::<f64, T>(0.1);
-                k3 = sg::convert::<f64, T>(0.4);
-                k4 = sg::convert::<f64, T>(0.08);
-                (s1, c1) = sg::SimdReal::simd_sin_cos_of(th1);
-                (s2, c2) = sg::SimdReal::simd_sin_cos_of(th2);
-                (s3, c3) = sg::SimdReal::simd_sin_cos_of(th3);
-                (s4, c4) = sg::SimdReal::simd_sin_cos_of(th4);
-                (s5, c5) = sg::SimdReal::simd_sin_cos_of(th5);
+                zero = T::zero();
+                one = T::one();
+                k0 = sg::convert::<f64, T>(0.1);
+                k1 = sg::convert::<f64, T>(0.4);
+                k2 = sg::convert::<f64, T>(0.08);
+                (s1, c1) = th1.simd_sin_cos_of();
+                (s2, c2) = th2.simd_sin_cos_of();
+                (s3, c3) = th3.simd_sin_cos_of();
+                (s4, c4) = th4.simd_sin_cos_of();
+                (s5, c5) = th5.simd_sin_cos_of();
                 t0 = c1 * c2;
                 t1 = c1 * s2;
                 t2 = s1 * c2;
                 t3 = s1 * s2;
-                t4 = sg::SimdReal::lane_neg_mul_add(s3, t1, c3 * t0);
-                t5 = sg::SimdReal::lane_mul_add(c3, t1, s3 * t0);
-                t6 = sg::SimdReal::lane_neg_mul_add(s3, t3, c3 * t2);
-                t7 = sg::SimdReal::lane_mul_add(c3, t3, s3 * t2);
-                t8 = sg::SimdReal::lane_mul_add(c2, s3, s2 * c3);
-                t9 = sg::SimdReal::lane_neg_mul_add(c2, c3, s2 * s3);
-                t10 = sg::SimdReal::lane_mul_add(c4, t5, s4 * t4);
-                t11 = sg::SimdReal::lane_mul_add(c4, t7, s4 * t6);
-                t12 = sg::SimdReal::lane_mul_add(c4, t9, s4 * t8);
-                t13 = sg::SimdReal::lane_neg_mul_add(
-                    s1,
-                    c5,
-                    s5 * sg::SimdReal::lane_neg_mul_add(s4, t5, c4 * t4),
-                );
-                t14 = sg::SimdReal::lane_mul_add(
-                    c1,
-                    c5,
-                    s5 * sg::SimdReal::lane_neg_mul_add(s4, t7, c4 * t6),
-                );
-                t15 = s5 * sg::SimdReal::lane_neg_mul_add(s4, t9, c4 * t8);
-                t16 = t0 * k3;
-                t17 = t2 * k3;
-                t18 = sg::SimdReal::lane_neg_mul_add(s2, k3, k2);
-                t19 = sg::SimdReal::lane_mul_add(t4, k3, t16);
-                t20 = sg::SimdReal::lane_mul_add(t6, k3, t17);
-                t21 = sg::SimdReal::lane_neg_mul_add(t8, k3, t18);
-                t22 = s1 * k2;
-                t23 = c1 * k2;
+                t4 = s3.lane_neg_mul_add(t1, c3 * t0);
+                t5 = c3.lane_mul_add(t1, s3 * t0);
+                t6 = s3.lane_neg_mul_add(t3, c3 * t2);
+                t7 = c3.lane_mul_add(t3, s3 * t2);
+                t8 = c2.lane_mul_add(s3, s2 * c3);
+                t9 = c2.lane_neg_mul_add(c3, s2 * s3);
+                t10 = c4.lane_mul_add(t5, s4 * t4);
+                t11 = c4.lane_mul_add(t7, s4 * t6);
+                t12 = c4.lane_mul_add(t9, s4 * t8);
+                t13 = s1.lane_neg_mul_add(c5, s5 * s4.lane_neg_mul_add(t5, c4 * t4));
+                t14 = c1.lane_mul_add(c5, s5 * s4.lane_neg_mul_add(t7, c4 * t6));
+                t15 = s5 * s4.lane_neg_mul_add(t9, c4 * t8);
+                t16 = t0 * k1;
+                t17 = t2 * k1;
+                t18 = s2.lane_neg_mul_add(k1, k0);
+                t19 = t4.lane_mul_add(k1, t16);
+                t20 = t6.lane_mul_add(k1, t17);
+                t21 = t8.lane_neg_mul_add(k1, t18);
+                t22 = s1 * k0;
+                t23 = c1 * k0;
                 t24 = t19 - t22;
                 t25 = t20 + t23;
-                t26 = sg::SimdReal::lane_neg_mul_add(t10, k4, t24);
-                t27 = sg::SimdReal::lane_neg_mul_add(t11, k4, t25);
-                t28 = sg::SimdReal::lane_mul_add(t12, k4, t21);
+                t26 = t10.lane_neg_mul_add(k2, t24);
+                t27 = t11.lane_neg_mul_add(k2, t25);
+                t28 = t12.lane_mul_add(k2, t21);
                 sg::SMatrix::from_array_storage(
                     sg::ArrayStorage([
-                        [k0, k0, k0, k0, k0, k1],
-                        [-t23, -t22, k0, -s1, c1, k0],
+                        [zero, zero, zero, zero, zero, one],
+                        [-t23, -t22, zero, -s1, c1, zero],
                         [
                             -(c1 * t18),
                             -(s1 * t18),
-                            sg::SimdReal::lane_mul_add(s1, t17, c1 * t16),
+                            s1.lane_mul_add(t17, c1 * t16),
                             -s1,
                             c1,
-                            k0,
+                            zero,
                         ],
                         [
                             -(c1 * t21),
                             -(s1 * t21),
-                            sg::SimdReal::lane_mul_add(s1, t20, c1 * t19),
+                            s1.lane_mul_add(t20, c1 * t19),
                             -s1,
                             c1,
-                            k0,
+                            zero,
                         ],
                         [
-                            sg::SimdReal::lane_mul_add(t11, t21, t12 * t25),
-                            -sg::SimdReal::lane_mul_add(t12, t24, t10 * t21),
+                            t11.lane_mul_add(t21, t12 * t25),
+                            -t12.lane_mul_add(t24, t10 * t21),
                             t10 * t25 - t11 * t24,
                             -t10,
                             -t11,
                             t12,
                         ],
                         [
-                            -sg::SimdReal::lane_mul_add(t14, t28, t15 * t27),
-                            sg::SimdReal::lane_mul_add(t15, t26, t13 * t28),
-                            sg::SimdReal::lane_neg_mul_add(t13, t27, t14 * t26),
+                            -t14.lane_mul_add(t28, t15 * t27),
+                            t15.lane_mul_add(t26, t13 * t28),
+                            t13.lane_neg_mul_add(t27, t14 * t26),
                             t13,
                             t14,
                             -t15,
@@ -335,11 +315,11 @@ const _: () = {
             ) -> sg::SMatrix<T, 6, 6> {
                 let [_, th2, th3, th4, th5, th6] = *theta;
                 let (
+                    zero,
+                    one,
                     k0,
                     k1,
                     k2,
-                    k3,
-                    k4,
                     s2,
                     c2,
                     s3,
@@ -374,56 +354,48 @@ const _: () = {
                     t21,
                     t22,
                 );
-                k0 = T::zero();
-                k1 = T::one();
-                k2 = sg::convert::<f64, T>(0.1);
-                k3 = sg::convert::<f64, T>(0.4);
-                k4 = sg::convert::<f64, T>(0.08);
-                (s2, c2) = sg::SimdReal::simd_sin_cos_of(th2);
-                (s3, c3) = sg::SimdReal::simd_sin_cos_of(th3);
-                (s4, c4) = sg::SimdReal::simd_sin_cos_of(th4);
-                (s5, c5) = sg::SimdReal::simd_sin_cos_of(th5);
-                (s6, c6) = sg::SimdReal::simd_sin_cos_of(th6);
+                zero = T::zero();
+                one = T::one();
+                k0 = sg::convert::<f64, T>(0.1);
+                k1 = sg::convert::<f64, T>(0.4);
+                k2 = sg::convert::<f64, T>(0.08);
+                (s2, c2) = th2.simd_sin_cos_of();
+                (s3, c3) = th3.simd_sin_cos_of();
+                (s4, c4) = th4.simd_sin_cos_of();
+                (s5, c5) = th5.simd_sin_cos_of();
+                (s6, c6) = th6.simd_sin_cos_of();
                 t0 = c5 * c6;
                 t1 = c5 * s6;
                 t2 = s5 * c6;
                 t3 = s5 * s6;
-                t4 = s5 * k2;
-                t5 = sg::SimdReal::lane_mul_add(c5, k2, k2);
-                t6 = sg::SimdReal::lane_neg_mul_add(s4, s6, c4 * t0);
+                t4 = s5 * k0;
+                t5 = c5.lane_mul_add(k0, k0);
+                t6 = s4.lane_neg_mul_add(s6, c4 * t0);
                 t7 = c4 * s5;
-                t8 = sg::SimdReal::lane_mul_add(s4, c6, c4 * t1);
-                t9 = sg::SimdReal::lane_mul_add(c4, s6, s4 * t0);
+                t8 = s4.lane_mul_add(c6, c4 * t1);
+                t9 = c4.lane_mul_add(s6, s4 * t0);
                 t10 = s4 * s5;
-                t11 = sg::SimdReal::lane_neg_mul_add(c4, c6, s4 * t1);
-                t12 = sg::SimdReal::lane_mul_add(c4, k4, s4 * t4);
-                t13 = k3 + sg::SimdReal::lane_neg_mul_add(s4, k4, c4 * t4);
-                t14 = sg::SimdReal::lane_neg_mul_add(s3, t9, c3 * t6);
-                t15 = sg::SimdReal::lane_neg_mul_add(s3, t10, c3 * t7);
-                t16 = sg::SimdReal::lane_neg_mul_add(s3, t11, c3 * t8);
-                t17 = sg::SimdReal::lane_mul_add(c3, t9, s3 * t6);
-                t18 = sg::SimdReal::lane_mul_add(c3, t10, s3 * t7);
-                t19 = sg::SimdReal::lane_mul_add(c3, t11, s3 * t8);
-                t20 = sg::SimdReal::lane_mul_add(c3, t12, s3 * t13);
-                t21 = k3 + sg::SimdReal::lane_neg_mul_add(s3, t12, c3 * t13);
-                t22 = sg::SimdReal::lane_neg_mul_add(s2, t20, c2 * t21);
+                t11 = c4.lane_neg_mul_add(c6, s4 * t1);
+                t12 = c4.lane_mul_add(k2, s4 * t4);
+                t13 = k1 + s4.lane_neg_mul_add(k2, c4 * t4);
+                t14 = s3.lane_neg_mul_add(t9, c3 * t6);
+                t15 = s3.lane_neg_mul_add(t10, c3 * t7);
+                t16 = s3.lane_neg_mul_add(t11, c3 * t8);
+                t17 = c3.lane_mul_add(t9, s3 * t6);
+                t18 = c3.lane_mul_add(t10, s3 * t7);
+                t19 = c3.lane_mul_add(t11, s3 * t8);
+                t20 = c3.lane_mul_add(t12, s3 * t13);
+                t21 = k1 + s3.lane_neg_mul_add(t12, c3 * t13);
+                t22 = s2.lane_neg_mul_add(t20, c2 * t21);
                 sg::SMatrix::from_array_storage(
                     sg::ArrayStorage([
                         [
-                            -sg::SimdReal::lane_mul_add(
-                                t2,
-                                t22,
-                                t5 * sg::SimdReal::lane_neg_mul_add(s2, t17, c2 * t14),
-                            ),
-                            c5 * t22 - t5 * sg::SimdReal::lane_neg_mul_add(s2, t18, c2 * t15),
-                            -sg::SimdReal::lane_mul_add(
-                                t3,
-                                t22,
-                                t5 * sg::SimdReal::lane_neg_mul_add(s2, t19, c2 * t16),
-                            ),
-                            -sg::SimdReal::lane_mul_add(c2, t17, s2 * t14),
-                            -sg::SimdReal::lane_mul_add(c2, t18, s2 * t15),
-                            -sg::SimdReal::lane_mul_add(c2, t19, s2 * t16),
+                            -t2.lane_mul_add(t22, t5 * s2.lane_neg_mul_add(t17, c2 * t14)),
+                            c5 * t22 - t5 * s2.lane_neg_mul_add(t18, c2 * t15),
+                            -t3.lane_mul_add(t22, t5 * s2.lane_neg_mul_add(t19, c2 * t16)),
+                            -c2.lane_mul_add(t17, s2 * t14),
+                            -c2.lane_mul_add(t18, s2 * t15),
+                            -c2.lane_mul_add(t19, s2 * t16),
                         ],
                         [
                             t17 * t21 - t14 * t20,
@@ -442,15 +414,15 @@ const _: () = {
                             -t3,
                         ],
                         [
-                            s6 * t4 - k4 * t0,
-                            -(s5 * k4),
-                            -sg::SimdReal::lane_mul_add(c6, t4, k4 * t1),
+                            s6 * t4 - k2 * t0,
+                            -(s5 * k2),
+                            -c6.lane_mul_add(t4, k2 * t1),
                             -t2,
                             c5,
                             -t3,
                         ],
-                        [c6 * k2, k0, s6 * k2, s6, k0, -c6],
-                        [k0, k0, k0, k0, k1, k0],
+                        [c6 * k0, zero, s6 * k0, s6, zero, -c6],
+                        [zero, zero, zero, zero, one, zero],
                     ]),
                 )
             }
@@ -2889,7 +2861,15 @@ const _: () = {
             ]
         }
     }
-    /// Closed-form inverse kinematics generated by screwgen. Class: three parallel axes (2, 3, 4) and two intersecting ones (5, 6), the UR family; up to 8 solutions. Classified at compile time (parallel and intersecting within 1e-8); the class constants computed at compile time, written below as literals, and solved by the class's straight-line kernel. Singular where: wrist: axis 6 parallel to axes 2-4, θ5 = 0.000000 or 3.141593; elbow: axes 2, 3, 4 in one plane (arm stretched or folded), θ3 = 0.000000 or 3.141593; shoulder: the point where axes 5 and 6 meet at distance 0.100000 m from axis 1, its least (the offset along the parallel axes);
+    /// Closed-form inverse kinematics generated by screwgen.
+    ///
+    /// - Class: three parallel axes (2, 3, 4) and two intersecting ones (5, 6), the UR family; up to 8 solutions.
+    /// - Classified at compile time (parallel and intersecting within 1e-8).
+    /// - The class constants computed at compile time, written below as literals, and solved by the class's straight-line kernel.
+    /// - Singular where:
+    ///   - wrist: axis 6 parallel to axes 2-4, θ5 = 0.000000 or 3.141593
+    ///   - elbow: axes 2, 3, 4 in one plane (arm stretched or folded), θ3 = 0.000000 or 3.141593
+    ///   - shoulder: the point where axes 5 and 6 meet at distance 0.100000 m from axis 1, its least (the offset along the parallel axes)
     #[allow(clippy::approx_constant, clippy::excessive_precision)]
     #[automatically_derived]
     impl sg::AnalyticIk<6> for Arm {

@@ -26,7 +26,7 @@ const _: () = {
                         self.h,
                     ),
                     sg::Joint::revolute(
-                        sg::Vector3::new(0.0, 0.999999999993, -0.00000367),
+                        sg::Vector3::new(0.0, 0.999999999993, -3.67e-6),
                         sg::Vector3::new(0.0, 0.0, 0.3),
                     ),
                 ],
@@ -49,6 +49,7 @@ const _: () = {
                 let [th1, th2, th3] = *theta;
                 let (
                     p_h,
+                    one,
                     k0,
                     k1,
                     k2,
@@ -61,7 +62,6 @@ const _: () = {
                     k9,
                     k10,
                     k11,
-                    k12,
                     s1,
                     c1,
                     s2,
@@ -85,52 +85,52 @@ const _: () = {
                     t14,
                 );
                 p_h = sg::convert::<f64, T>(self.h);
-                k0 = T::one();
-                k1 = sg::convert::<f64, T>(0.999999999993);
-                k2 = sg::convert::<f64, T>(0.00000367);
-                k3 = sg::convert::<f64, T>(0.9999999999860001);
-                k4 = sg::convert::<f64, T>(0.000000000013999912340523224);
-                k5 = sg::convert::<f64, T>(0.0000036699999999743104);
-                k6 = sg::convert::<f64, T>(0.0000000000134689);
-                k7 = sg::convert::<f64, T>(0.9999999999865311);
-                k8 = sg::convert::<f64, T>(0.2);
-                k9 = sg::convert::<f64, T>(-0.2);
-                k10 = sg::convert::<f64, T>(0.3);
-                k11 = sg::convert::<f64, T>(0.2999999999979);
-                k12 = sg::convert::<f64, T>(0.000001100999999992293);
-                (s1, c1) = sg::SimdReal::simd_sin_cos_of(th1);
-                (s2, c2) = sg::SimdReal::simd_sin_cos_of(th2);
-                (s3, c3) = sg::SimdReal::simd_sin_cos_of(th3);
-                t0 = k0 - c3;
-                t1 = s3 * k2;
-                t2 = k1 * s3;
-                t3 = sg::SimdReal::lane_mul_add(c3, k4, k3);
-                t4 = t0 * k5;
-                t5 = sg::SimdReal::lane_mul_add(c3, k7, k6);
+                one = T::one();
+                k0 = sg::convert::<f64, T>(0.999999999993);
+                k1 = sg::convert::<f64, T>(3.67e-6);
+                k2 = sg::convert::<f64, T>(0.9999999999860001);
+                k3 = sg::convert::<f64, T>(1.3999912340523224e-11);
+                k4 = sg::convert::<f64, T>(3.6699999999743104e-6);
+                k5 = sg::convert::<f64, T>(1.34689e-11);
+                k6 = sg::convert::<f64, T>(0.9999999999865311);
+                k7 = sg::convert::<f64, T>(0.2);
+                k8 = sg::convert::<f64, T>(-0.2);
+                k9 = sg::convert::<f64, T>(0.3);
+                k10 = sg::convert::<f64, T>(0.2999999999979);
+                k11 = sg::convert::<f64, T>(1.100999999992293e-6);
+                (s1, c1) = th1.simd_sin_cos_of();
+                (s2, c2) = th2.simd_sin_cos_of();
+                (s3, c3) = th3.simd_sin_cos_of();
+                t0 = one - c3;
+                t1 = s3 * k1;
+                t2 = k0 * s3;
+                t3 = c3.lane_mul_add(k3, k2);
+                t4 = t0 * k4;
+                t5 = c3.lane_mul_add(k6, k5);
                 t6 = c2 * t2;
                 t7 = s2 * t2;
-                t8 = sg::SimdReal::lane_neg_mul_add(s3, k11, k9);
-                t9 = sg::SimdReal::lane_neg_mul_add(t5, k10, k10);
-                t10 = sg::SimdReal::lane_neg_mul_add(c2, c3, t7);
-                t11 = sg::SimdReal::lane_mul_add(s2, t5, t6);
-                t12 = sg::SimdReal::lane_neg_mul_add(s2, t4, c2 * t1);
-                t13 = sg::SimdReal::lane_mul_add(t0, k12, p_h * th2);
-                t14 = k8 + sg::SimdReal::lane_mul_add(s2, t9, c2 * t8);
+                t8 = s3.lane_neg_mul_add(k10, k8);
+                t9 = t5.lane_neg_mul_add(k9, k9);
+                t10 = c2.lane_neg_mul_add(c3, t7);
+                t11 = s2.lane_mul_add(t5, t6);
+                t12 = s2.lane_neg_mul_add(t4, c2 * t1);
+                t13 = t0.lane_mul_add(k11, p_h * th2);
+                t14 = k7 + s2.lane_mul_add(t9, c2 * t8);
                 sg::LanePose {
                     rotation: sg::Matrix3::new(
-                        sg::SimdReal::lane_neg_mul_add(c1, t10, s1 * t1),
-                        sg::SimdReal::lane_mul_add(c1, t11, s1 * t4),
-                        sg::SimdReal::lane_neg_mul_add(c1, t12, s1 * t3),
-                        -sg::SimdReal::lane_mul_add(s1, t10, c1 * t1),
+                        c1.lane_neg_mul_add(t10, s1 * t1),
+                        c1.lane_mul_add(t11, s1 * t4),
+                        c1.lane_neg_mul_add(t12, s1 * t3),
+                        -s1.lane_mul_add(t10, c1 * t1),
                         s1 * t11 - c1 * t4,
-                        -sg::SimdReal::lane_mul_add(s1, t12, c1 * t3),
-                        -sg::SimdReal::lane_mul_add(s2, c3, t6),
+                        -s1.lane_mul_add(t12, c1 * t3),
+                        -s2.lane_mul_add(c3, t6),
                         c2 * t5 - t7,
-                        sg::SimdReal::lane_mul_add(c2, t4, s2 * t1),
+                        c2.lane_mul_add(t4, s2 * t1),
                     ),
                     translation: sg::Vector3::new(
-                        sg::SimdReal::lane_neg_mul_add(s1, t13, c1 * t14),
-                        sg::SimdReal::lane_mul_add(c1, t13, s1 * t14),
+                        s1.lane_neg_mul_add(t13, c1 * t14),
+                        c1.lane_mul_add(t13, s1 * t14),
                         c2 * t9 - s2 * t8,
                     ),
                 }
@@ -143,12 +143,12 @@ const _: () = {
                 let [th1, th2, _] = *theta;
                 let (
                     p_h,
+                    zero,
+                    one,
                     k0,
                     k1,
                     k2,
                     k3,
-                    k4,
-                    k5,
                     s1,
                     c1,
                     s2,
@@ -166,42 +166,33 @@ const _: () = {
                     t10,
                 );
                 p_h = sg::convert::<f64, T>(self.h);
-                k0 = T::zero();
-                k1 = T::one();
-                k2 = sg::convert::<f64, T>(0.999999999993);
-                k3 = sg::convert::<f64, T>(0.00000367);
-                k4 = sg::convert::<f64, T>(0.2);
-                k5 = sg::convert::<f64, T>(0.3);
-                (s1, c1) = sg::SimdReal::simd_sin_cos_of(th1);
-                (s2, c2) = sg::SimdReal::simd_sin_cos_of(th2);
+                zero = T::zero();
+                one = T::one();
+                k0 = sg::convert::<f64, T>(0.999999999993);
+                k1 = sg::convert::<f64, T>(3.67e-6);
+                k2 = sg::convert::<f64, T>(0.2);
+                k3 = sg::convert::<f64, T>(0.3);
+                (s1, c1) = th1.simd_sin_cos_of();
+                (s2, c2) = th2.simd_sin_cos_of();
                 t0 = p_h * th2;
                 t1 = c1 * s2;
                 t2 = s1 * s2;
-                t3 = c1 * k4;
-                t4 = s1 * k4;
-                t5 = sg::SimdReal::lane_mul_add(c2, k5, s2 * k4);
-                t6 = sg::SimdReal::lane_neg_mul_add(s1, t0, t3)
-                    - sg::SimdReal::lane_neg_mul_add(t1, k5, c1 * c2 * k4);
-                t7 = sg::SimdReal::lane_mul_add(c1, t0, t4)
-                    - sg::SimdReal::lane_neg_mul_add(t2, k5, s1 * c2 * k4);
-                t8 = sg::SimdReal::lane_mul_add(k3, t1, s1 * k2);
-                t9 = sg::SimdReal::lane_neg_mul_add(k3, t2, c1 * k2);
-                t10 = c2 * k3;
+                t3 = c1 * k2;
+                t4 = s1 * k2;
+                t5 = c2.lane_mul_add(k3, s2 * k2);
+                t6 = s1.lane_neg_mul_add(t0, t3) - t1.lane_neg_mul_add(k3, c1 * c2 * k2);
+                t7 = c1.lane_mul_add(t0, t4) - t2.lane_neg_mul_add(k3, s1 * c2 * k2);
+                t8 = k1.lane_mul_add(t1, s1 * k0);
+                t9 = k1.lane_neg_mul_add(t2, c1 * k0);
+                t10 = c2 * k1;
                 sg::SMatrix::from_array_storage(
                     sg::ArrayStorage([
-                        [k0, k0, k0, k0, k0, k1],
+                        [zero, zero, zero, zero, zero, one],
+                        [-(p_h * s1), p_h * c1, s1.lane_mul_add(t4, c1 * t3), -s1, c1, zero],
                         [
-                            -(p_h * s1),
-                            p_h * c1,
-                            sg::SimdReal::lane_mul_add(s1, t4, c1 * t3),
-                            -s1,
-                            c1,
-                            k0,
-                        ],
-                        [
-                            -sg::SimdReal::lane_mul_add(t5, t9, t7 * t10),
+                            -t5.lane_mul_add(t9, t7 * t10),
                             t6 * t10 - t5 * t8,
-                            sg::SimdReal::lane_mul_add(t7, t8, t6 * t9),
+                            t7.lane_mul_add(t8, t6 * t9),
                             -t8,
                             t9,
                             -t10,
@@ -217,6 +208,8 @@ const _: () = {
                 let [_, th2, th3] = *theta;
                 let (
                     p_h,
+                    zero,
+                    one,
                     k0,
                     k1,
                     k2,
@@ -232,8 +225,6 @@ const _: () = {
                     k12,
                     k13,
                     k14,
-                    k15,
-                    k16,
                     s2,
                     c2,
                     s3,
@@ -252,80 +243,56 @@ const _: () = {
                     t11,
                 );
                 p_h = sg::convert::<f64, T>(self.h);
-                k0 = T::zero();
-                k1 = T::one();
-                k2 = sg::convert::<f64, T>(0.999999999993);
-                k3 = sg::convert::<f64, T>(-0.00000367);
-                k4 = sg::convert::<f64, T>(0.00000367);
-                k5 = sg::convert::<f64, T>(0.9999999999860001);
-                k6 = sg::convert::<f64, T>(0.000000000013999912340523224);
-                k7 = sg::convert::<f64, T>(0.0000036699999999743104);
-                k8 = sg::convert::<f64, T>(-0.999999999993);
-                k9 = sg::convert::<f64, T>(0.0000000000134689);
-                k10 = sg::convert::<f64, T>(0.9999999999865311);
-                k11 = sg::convert::<f64, T>(0.2);
-                k12 = sg::convert::<f64, T>(-0.2);
-                k13 = sg::convert::<f64, T>(0.3);
-                k14 = sg::convert::<f64, T>(-0.2999999999979);
-                k15 = sg::convert::<f64, T>(0.2999999999979);
-                k16 = sg::convert::<f64, T>(0.000001100999999992293);
-                (s2, c2) = sg::SimdReal::simd_sin_cos_of(th2);
-                (s3, c3) = sg::SimdReal::simd_sin_cos_of(th3);
-                t0 = k1 - c3;
-                t1 = s3 * k4;
-                t2 = k2 * s3;
-                t3 = sg::SimdReal::lane_mul_add(c3, k6, k5);
-                t4 = t0 * k7;
-                t5 = sg::SimdReal::lane_mul_add(c3, k10, k9);
+                zero = T::zero();
+                one = T::one();
+                k0 = sg::convert::<f64, T>(0.999999999993);
+                k1 = sg::convert::<f64, T>(-3.67e-6);
+                k2 = sg::convert::<f64, T>(3.67e-6);
+                k3 = sg::convert::<f64, T>(0.9999999999860001);
+                k4 = sg::convert::<f64, T>(1.3999912340523224e-11);
+                k5 = sg::convert::<f64, T>(3.6699999999743104e-6);
+                k6 = sg::convert::<f64, T>(-0.999999999993);
+                k7 = sg::convert::<f64, T>(1.34689e-11);
+                k8 = sg::convert::<f64, T>(0.9999999999865311);
+                k9 = sg::convert::<f64, T>(0.2);
+                k10 = sg::convert::<f64, T>(-0.2);
+                k11 = sg::convert::<f64, T>(0.3);
+                k12 = sg::convert::<f64, T>(-0.2999999999979);
+                k13 = sg::convert::<f64, T>(0.2999999999979);
+                k14 = sg::convert::<f64, T>(1.100999999992293e-6);
+                (s2, c2) = th2.simd_sin_cos_of();
+                (s3, c3) = th3.simd_sin_cos_of();
+                t0 = one - c3;
+                t1 = s3 * k2;
+                t2 = k0 * s3;
+                t3 = c3.lane_mul_add(k4, k3);
+                t4 = t0 * k5;
+                t5 = c3.lane_mul_add(k8, k7);
                 t6 = c2 * t2;
                 t7 = s2 * t2;
-                t8 = sg::SimdReal::lane_neg_mul_add(s3, k15, k12);
-                t9 = sg::SimdReal::lane_neg_mul_add(t5, k13, k13);
-                t10 = sg::SimdReal::lane_mul_add(t0, k16, p_h * th2);
-                t11 = k11 + sg::SimdReal::lane_mul_add(s2, t9, c2 * t8);
+                t8 = s3.lane_neg_mul_add(k13, k10);
+                t9 = t5.lane_neg_mul_add(k11, k11);
+                t10 = t0.lane_mul_add(k14, p_h * th2);
+                t11 = k9 + s2.lane_mul_add(t9, c2 * t8);
                 sg::SMatrix::from_array_storage(
                     sg::ArrayStorage([
                         [
-                            sg::SimdReal::lane_neg_mul_add(
-                                t1,
-                                t11,
-                                sg::SimdReal::lane_neg_mul_add(c2, c3, t7) * t10,
-                            ),
-                            -sg::SimdReal::lane_mul_add(
-                                t4,
-                                t11,
-                                sg::SimdReal::lane_mul_add(s2, t5, t6) * t10,
-                            ),
-                            sg::SimdReal::lane_neg_mul_add(
-                                t3,
-                                t11,
-                                sg::SimdReal::lane_neg_mul_add(s2, t4, c2 * t1) * t10,
-                            ),
-                            -sg::SimdReal::lane_mul_add(s2, c3, t6),
+                            t1.lane_neg_mul_add(t11, c2.lane_neg_mul_add(c3, t7) * t10),
+                            -t4.lane_mul_add(t11, s2.lane_mul_add(t5, t6) * t10),
+                            t3.lane_neg_mul_add(t11, s2.lane_neg_mul_add(t4, c2 * t1) * t10),
+                            -s2.lane_mul_add(c3, t6),
                             c2 * t5 - t7,
-                            sg::SimdReal::lane_mul_add(c2, t4, s2 * t1),
+                            c2.lane_mul_add(t4, s2 * t1),
                         ],
                         [
-                            sg::SimdReal::lane_neg_mul_add(
-                                p_h,
-                                t1,
-                                sg::SimdReal::lane_mul_add(t2, t8, c3 * t9),
-                            ),
-                            sg::SimdReal::lane_neg_mul_add(
-                                p_h,
-                                t4,
-                                sg::SimdReal::lane_neg_mul_add(t5, t8, t2 * t9),
-                            ),
-                            -sg::SimdReal::lane_mul_add(
-                                p_h,
-                                t3,
-                                sg::SimdReal::lane_mul_add(t4, t8, t1 * t9),
-                            ),
+                            p_h.lane_neg_mul_add(t1, t2.lane_mul_add(t8, c3 * t9)),
+                            p_h.lane_neg_mul_add(t4, t5.lane_neg_mul_add(t8, t2 * t9)),
+                            -p_h.lane_mul_add(t3, t4.lane_mul_add(t8, t1 * t9)),
                             -t1,
                             -t4,
                             -t3,
                         ],
-                        [k14, k0, k0, k0, k3, k8],
+                        [k12, zero, zero, zero, k1, k6],
                     ]),
                 )
             }
@@ -367,11 +334,11 @@ const _: () = {
             (s2, c2) = sg::Real::sin_cos_of(th2);
             (s3, c3) = sg::Real::sin_cos_of(th3);
             t0 = 1.0 - c3;
-            t1 = s3 * 0.00000367;
+            t1 = s3 * 3.67e-6;
             t2 = 0.999999999993 * s3;
-            t3 = 0.9999999999860001 + c3 * 0.000000000013999912340523224;
-            t4 = t0 * 0.0000036699999999743104;
-            t5 = 0.0000000000134689 + c3 * 0.9999999999865311;
+            t3 = 0.9999999999860001 + c3 * 1.3999912340523224e-11;
+            t4 = t0 * 3.6699999999743104e-6;
+            t5 = 1.34689e-11 + c3 * 0.9999999999865311;
             t6 = c2 * t2;
             t7 = s2 * t2;
             t8 = -0.2 - s3 * 0.2999999999979;
@@ -379,7 +346,7 @@ const _: () = {
             t10 = t7 - c2 * c3;
             t11 = t6 + s2 * t5;
             t12 = c2 * t1 - s2 * t4;
-            t13 = self.h * th2 + t0 * 0.000001100999999992293;
+            t13 = self.h * th2 + t0 * 1.100999999992293e-6;
             t14 = 0.2 + (c2 * t8 + s2 * t9);
             sg::Se3::from_parts(
                 sg::Matrix3::new(
@@ -415,9 +382,9 @@ const _: () = {
             t5 = s2 * 0.2 + c2 * 0.3;
             t6 = t3 - s1 * t0 - (c1 * c2 * 0.2 - t1 * 0.3);
             t7 = t4 + c1 * t0 - (s1 * c2 * 0.2 - t2 * 0.3);
-            t8 = s1 * 0.999999999993 + 0.00000367 * t1;
-            t9 = c1 * 0.999999999993 - 0.00000367 * t2;
-            t10 = c2 * 0.00000367;
+            t8 = s1 * 0.999999999993 + 3.67e-6 * t1;
+            t9 = c1 * 0.999999999993 - 3.67e-6 * t2;
+            t10 = c2 * 3.67e-6;
             sg::SMatrix::from_array_storage(
                 sg::ArrayStorage([
                     [0.0, 0.0, 0.0, 0.0, 0.0, 1.0],
@@ -441,16 +408,16 @@ const _: () = {
             (s2, c2) = sg::Real::sin_cos_of(th2);
             (s3, c3) = sg::Real::sin_cos_of(th3);
             t0 = 1.0 - c3;
-            t1 = s3 * 0.00000367;
+            t1 = s3 * 3.67e-6;
             t2 = 0.999999999993 * s3;
-            t3 = 0.9999999999860001 + c3 * 0.000000000013999912340523224;
-            t4 = t0 * 0.0000036699999999743104;
-            t5 = 0.0000000000134689 + c3 * 0.9999999999865311;
+            t3 = 0.9999999999860001 + c3 * 1.3999912340523224e-11;
+            t4 = t0 * 3.6699999999743104e-6;
+            t5 = 1.34689e-11 + c3 * 0.9999999999865311;
             t6 = c2 * t2;
             t7 = s2 * t2;
             t8 = -0.2 - s3 * 0.2999999999979;
             t9 = 0.3 - t5 * 0.3;
-            t10 = self.h * th2 + t0 * 0.000001100999999992293;
+            t10 = self.h * th2 + t0 * 1.100999999992293e-6;
             t11 = 0.2 + (c2 * t8 + s2 * t9);
             sg::SMatrix::from_array_storage(
                 sg::ArrayStorage([
@@ -470,7 +437,7 @@ const _: () = {
                         -t4,
                         -t3,
                     ],
-                    [-0.2999999999979, 0.0, 0.0, 0.0, -0.00000367, -0.999999999993],
+                    [-0.2999999999979, 0.0, 0.0, 0.0, -3.67e-6, -0.999999999993],
                 ]),
             )
         }
@@ -521,11 +488,11 @@ const _: () = {
             (s2, c2) = sg::Real::sin_cos_of(th2);
             (s3, c3) = sg::Real::sin_cos_of(th3);
             t0 = self.h * th2;
-            t1 = s3 * 0.00000367;
+            t1 = s3 * 3.67e-6;
             t2 = 0.999999999993 * s3;
-            t3 = 0.9999999999860001 + c3 * 0.000000000013999912340523224;
-            t4 = (1.0 - c3) * 0.0000036699999999743104;
-            t5 = 0.0000000000134689 + c3 * 0.9999999999865311;
+            t3 = 0.9999999999860001 + c3 * 1.3999912340523224e-11;
+            t4 = (1.0 - c3) * 3.6699999999743104e-6;
+            t5 = 1.34689e-11 + c3 * 0.9999999999865311;
             t6 = c1 * c2;
             t7 = c1 * s2;
             t8 = s1 * c2;
@@ -538,9 +505,9 @@ const _: () = {
             t15 = s2 * 0.2 + c2 * 0.3;
             t16 = t13 - s1 * t0 - (t6 * 0.2 - t7 * 0.3);
             t17 = t14 + c1 * t0 - (t8 * 0.2 - t9 * 0.3);
-            t18 = s1 * 0.999999999993 + 0.00000367 * t7;
-            t19 = c1 * 0.999999999993 - 0.00000367 * t9;
-            t20 = c2 * 0.00000367;
+            t18 = s1 * 0.999999999993 + 3.67e-6 * t7;
+            t19 = c1 * 0.999999999993 - 3.67e-6 * t9;
+            t20 = c2 * 3.67e-6;
             t21 = t16 - t10 * 0.3
                 + ((c3 * t6 + s1 * t1 - t2 * t7) * point.x + t10 * point.y
                     - (t1 * t6 - s1 * t3 - t4 * t7) * point.z);
@@ -638,11 +605,11 @@ const _: () = {
             (s3, c3) = sg::Real::sin_cos_of(th3);
             t0 = self.h * th2;
             t1 = 1.0 - c3;
-            t2 = s3 * 0.00000367;
+            t2 = s3 * 3.67e-6;
             t3 = 0.999999999993 * s3;
-            t4 = 0.9999999999860001 + c3 * 0.000000000013999912340523224;
-            t5 = t1 * 0.0000036699999999743104;
-            t6 = 0.0000000000134689 + c3 * 0.9999999999865311;
+            t4 = 0.9999999999860001 + c3 * 1.3999912340523224e-11;
+            t5 = t1 * 3.6699999999743104e-6;
+            t6 = 1.34689e-11 + c3 * 0.9999999999865311;
             t7 = c1 * s2;
             t8 = s1 * s2;
             t9 = c2 * t3;
@@ -655,15 +622,15 @@ const _: () = {
             t16 = s2 * 0.2 + c2 * 0.3;
             t17 = t14 - s1 * t0 - (c1 * c2 * 0.2 - t7 * 0.3);
             t18 = t15 + c1 * t0 - (s1 * c2 * 0.2 - t8 * 0.3);
-            t19 = s1 * 0.999999999993 + 0.00000367 * t7;
-            t20 = c1 * 0.999999999993 - 0.00000367 * t8;
-            t21 = c2 * 0.00000367;
+            t19 = s1 * 0.999999999993 + 3.67e-6 * t7;
+            t20 = c1 * 0.999999999993 - 3.67e-6 * t8;
+            t21 = c2 * 3.67e-6;
             t22 = -0.2 - s3 * 0.2999999999979;
             t23 = 0.3 - t6 * 0.3;
             t24 = t12 - c2 * c3;
             t25 = t9 + s2 * t6;
             t26 = c2 * t2 - s2 * t5;
-            t27 = t0 + t1 * 0.000001100999999992293;
+            t27 = t0 + t1 * 1.100999999992293e-6;
             t28 = 0.2 + (c2 * t22 + s2 * t23);
             sg::PoseAndJacobians {
                 pose: sg::Se3::from_parts(
@@ -716,7 +683,7 @@ const _: () = {
                             -t5,
                             -t4,
                         ],
-                        [-0.2999999999979, 0.0, 0.0, 0.0, -0.00000367, -0.999999999993],
+                        [-0.2999999999979, 0.0, 0.0, 0.0, -3.67e-6, -0.999999999993],
                     ]),
                 ),
             }
@@ -768,9 +735,9 @@ const _: () = {
             t7 = t4 + c1 * t0 - (s1 * c2 * 0.2 - t2 * 0.3);
             t8 = self.h * s1;
             t9 = self.h * c1;
-            t10 = s1 * 0.999999999993 + 0.00000367 * t1;
-            t11 = c1 * 0.999999999993 - 0.00000367 * t2;
-            t12 = c2 * 0.00000367;
+            t10 = s1 * 0.999999999993 + 3.67e-6 * t1;
+            t11 = c1 * 0.999999999993 - 3.67e-6 * t2;
+            t12 = c2 * 3.67e-6;
             t13 = t7 * t12 + t5 * t11;
             t14 = t5 * t10 - t6 * t12;
             t15 = t6 * t11 + t7 * t10;
@@ -850,9 +817,9 @@ const _: () = {
             t8 = c1 * t3 + s1 * t4;
             t9 = self.h * s1;
             t10 = self.h * c1;
-            t11 = s1 * 0.999999999993 + 0.00000367 * t1;
-            t12 = c1 * 0.999999999993 - 0.00000367 * t2;
-            t13 = c2 * 0.00000367;
+            t11 = s1 * 0.999999999993 + 3.67e-6 * t1;
+            t12 = c1 * 0.999999999993 - 3.67e-6 * t2;
+            t13 = c2 * 3.67e-6;
             t14 = t7 * t13 + t5 * t12;
             t15 = t5 * t11 - t6 * t13;
             t16 = t6 * t12 + t7 * t11;
@@ -939,11 +906,11 @@ const _: () = {
             (s2, c2) = sg::Real::sin_cos_of(th2);
             (s3, c3) = sg::Real::sin_cos_of(th3);
             t0 = 1.0 - c3;
-            t1 = s3 * 0.00000367;
+            t1 = s3 * 3.67e-6;
             t2 = 0.999999999993 * s3;
-            t3 = 0.9999999999860001 + c3 * 0.000000000013999912340523224;
-            t4 = t0 * 0.0000036699999999743104;
-            t5 = 0.0000000000134689 + c3 * 0.9999999999865311;
+            t3 = 0.9999999999860001 + c3 * 1.3999912340523224e-11;
+            t4 = t0 * 3.6699999999743104e-6;
+            t5 = 1.34689e-11 + c3 * 0.9999999999865311;
             t6 = c2 * t2;
             t7 = s2 * c3 + t6;
             t8 = s2 * t1 + c2 * t4;
@@ -954,13 +921,13 @@ const _: () = {
             t13 = c3 * t12 + t2 * t11 - self.h * t1;
             t14 = t2 * t12 - t5 * t11 - self.h * t4;
             t15 = t1 * t12 + t4 * t11 + self.h * t3;
-            t16 = self.h * th2 + t0 * 0.000001100999999992293;
+            t16 = self.h * th2 + t0 * 1.100999999992293e-6;
             t17 = 0.2 + (c2 * t11 + s2 * t12);
             t18 = (t9 - c2 * c3) * t16 - t1 * t17;
             t19 = (t6 + s2 * t5) * t16 + t4 * t17;
             t20 = (c2 * t1 - s2 * t4) * t16 - t3 * t17;
             t21 = 0.2999999999979 * theta_dot[2];
-            t22 = 0.00000367 * theta_dot[2];
+            t22 = 3.67e-6 * theta_dot[2];
             t23 = 0.999999999993 * theta_dot[2];
             t24 = t14 * theta_dot[1];
             t25 = t15 * theta_dot[1];
@@ -1052,11 +1019,11 @@ const _: () = {
             (s2, c2) = sg::Real::sin_cos_of(th2);
             (s3, c3) = sg::Real::sin_cos_of(th3);
             t0 = self.h * th2;
-            t1 = s3 * 0.00000367;
+            t1 = s3 * 3.67e-6;
             t2 = 0.999999999993 * s3;
-            t3 = 0.9999999999860001 + c3 * 0.000000000013999912340523224;
-            t4 = (1.0 - c3) * 0.0000036699999999743104;
-            t5 = 0.0000000000134689 + c3 * 0.9999999999865311;
+            t3 = 0.9999999999860001 + c3 * 1.3999912340523224e-11;
+            t4 = (1.0 - c3) * 3.6699999999743104e-6;
+            t5 = 1.34689e-11 + c3 * 0.9999999999865311;
             t6 = c1 * c2;
             t7 = c1 * s2;
             t8 = s1 * c2;
@@ -1069,9 +1036,9 @@ const _: () = {
             t15 = s2 * 0.2 + c2 * 0.3;
             t16 = t13 - s1 * t0 - (t6 * 0.2 - t7 * 0.3);
             t17 = t14 + c1 * t0 - (t8 * 0.2 - t9 * 0.3);
-            t18 = s1 * 0.999999999993 + 0.00000367 * t7;
-            t19 = c1 * 0.999999999993 - 0.00000367 * t9;
-            t20 = c2 * 0.00000367;
+            t18 = s1 * 0.999999999993 + 3.67e-6 * t7;
+            t19 = c1 * 0.999999999993 - 3.67e-6 * t9;
+            t20 = c2 * 3.67e-6;
             t21 = t16 - t10 * 0.3
                 + ((c3 * t6 + s1 * t1 - t2 * t7) * point.x + t10 * point.y
                     - (t1 * t6 - s1 * t3 - t4 * t7) * point.z);
@@ -1174,9 +1141,9 @@ const _: () = {
             t7 = t4 + c1 * t0 - (s1 * c2 * 0.2 - t2 * 0.3);
             t8 = self.h * s1;
             t9 = self.h * c1;
-            t10 = s1 * 0.999999999993 + 0.00000367 * t1;
-            t11 = c1 * 0.999999999993 - 0.00000367 * t2;
-            t12 = c2 * 0.00000367;
+            t10 = s1 * 0.999999999993 + 3.67e-6 * t1;
+            t11 = c1 * 0.999999999993 - 3.67e-6 * t2;
+            t12 = c2 * 3.67e-6;
             t13 = t7 * t12 + t5 * t11;
             t14 = t5 * t10 - t6 * t12;
             t15 = t6 * t11 + t7 * t10;
@@ -1246,11 +1213,11 @@ const _: () = {
             (s2, c2) = sg::Real::sin_cos_of(th2);
             (s3, c3) = sg::Real::sin_cos_of(th3);
             t0 = 1.0 - c3;
-            t1 = s3 * 0.00000367;
+            t1 = s3 * 3.67e-6;
             t2 = 0.999999999993 * s3;
-            t3 = 0.9999999999860001 + c3 * 0.000000000013999912340523224;
-            t4 = t0 * 0.0000036699999999743104;
-            t5 = 0.0000000000134689 + c3 * 0.9999999999865311;
+            t3 = 0.9999999999860001 + c3 * 1.3999912340523224e-11;
+            t4 = t0 * 3.6699999999743104e-6;
+            t5 = 1.34689e-11 + c3 * 0.9999999999865311;
             t6 = c2 * t2;
             t7 = s2 * c3 + t6;
             t8 = s2 * t1 + c2 * t4;
@@ -1261,13 +1228,13 @@ const _: () = {
             t13 = c3 * t12 + t2 * t11 - self.h * t1;
             t14 = t2 * t12 - t5 * t11 - self.h * t4;
             t15 = t1 * t12 + t4 * t11 + self.h * t3;
-            t16 = self.h * th2 + t0 * 0.000001100999999992293;
+            t16 = self.h * th2 + t0 * 1.100999999992293e-6;
             t17 = 0.2 + (c2 * t11 + s2 * t12);
             t18 = (t9 - c2 * c3) * t16 - t1 * t17;
             t19 = (t6 + s2 * t5) * t16 + t4 * t17;
             t20 = (c2 * t1 - s2 * t4) * t16 - t3 * t17;
             t21 = 0.2999999999979 * theta_dot[2];
-            t22 = 0.00000367 * theta_dot[2];
+            t22 = 3.67e-6 * theta_dot[2];
             t23 = 0.999999999993 * theta_dot[2];
             t24 = t14 * theta_dot[1];
             t25 = t15 * theta_dot[1];
@@ -1331,9 +1298,9 @@ const _: () = {
             t8 = c1 * t3 + s1 * t4;
             t9 = self.h * s1;
             t10 = self.h * c1;
-            t11 = s1 * 0.999999999993 + 0.00000367 * t1;
-            t12 = c1 * 0.999999999993 - 0.00000367 * t2;
-            t13 = c2 * 0.00000367;
+            t11 = s1 * 0.999999999993 + 3.67e-6 * t1;
+            t12 = c1 * 0.999999999993 - 3.67e-6 * t2;
+            t13 = c2 * 3.67e-6;
             t14 = t7 * t13 + t5 * t12;
             t15 = t5 * t11 - t6 * t13;
             t16 = t6 * t12 + t7 * t11;
@@ -1405,11 +1372,11 @@ const _: () = {
             (s2, c2) = sg::Real::sin_cos_of(th2);
             (s3, c3) = sg::Real::sin_cos_of(th3);
             t0 = 1.0 - c3;
-            t1 = s3 * 0.00000367;
+            t1 = s3 * 3.67e-6;
             t2 = 0.999999999993 * s3;
-            t3 = 0.9999999999860001 + c3 * 0.000000000013999912340523224;
-            t4 = t0 * 0.0000036699999999743104;
-            t5 = 0.0000000000134689 + c3 * 0.9999999999865311;
+            t3 = 0.9999999999860001 + c3 * 1.3999912340523224e-11;
+            t4 = t0 * 3.6699999999743104e-6;
+            t5 = 1.34689e-11 + c3 * 0.9999999999865311;
             t6 = c2 * t2;
             t7 = s2 * c3 + t6;
             t8 = s2 * t1 + c2 * t4;
@@ -1420,7 +1387,7 @@ const _: () = {
             t13 = c3 * t12 + t2 * t11 - self.h * t1;
             t14 = t2 * t12 - t5 * t11 - self.h * t4;
             t15 = t1 * t12 + t4 * t11 + self.h * t3;
-            t16 = self.h * th2 + t0 * 0.000001100999999992293;
+            t16 = self.h * th2 + t0 * 1.100999999992293e-6;
             t17 = 0.2 + (c2 * t11 + s2 * t12);
             t18 = (t9 - c2 * c3) * t16 - t1 * t17;
             t19 = (t6 + s2 * t5) * t16 + t4 * t17;
@@ -1450,20 +1417,20 @@ const _: () = {
                 sg::SMatrix::from_array_storage(
                     sg::ArrayStorage([
                         [
-                            0.999999999993 * t19 + 0.00000367 * t20,
+                            0.999999999993 * t19 + 3.67e-6 * t20,
                             0.999999999993 * t18 - t8 * 0.2999999999979,
-                            -(t10 * 0.2999999999979 + 0.00000367 * t18),
-                            0.999999999993 * t10 + 0.00000367 * t8,
+                            -(t10 * 0.2999999999979 + 3.67e-6 * t18),
+                            0.999999999993 * t10 + 3.67e-6 * t8,
                             -(0.999999999993 * t7),
-                            0.00000367 * t7,
+                            3.67e-6 * t7,
                         ],
                         [
-                            -(0.999999999993 * t14 + 0.00000367 * t15),
+                            -(0.999999999993 * t14 + 3.67e-6 * t15),
                             t3 * 0.2999999999979 + 0.999999999993 * t13,
-                            -(t0 * 0.000001100999999984586 + 0.00000367 * t13),
-                            t0 * 0.0000036699999999486207 - 0.00000367 * t3,
-                            -(s3 * 0.0000036699999999743104),
-                            s3 * 0.0000000000134689,
+                            -(t0 * 1.100999999984586e-6 + 3.67e-6 * t13),
+                            t0 * 3.6699999999486207e-6 - 3.67e-6 * t3,
+                            -(s3 * 3.6699999999743104e-6),
+                            s3 * 1.34689e-11,
                         ],
                         [0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
                     ]),

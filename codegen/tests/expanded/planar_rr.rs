@@ -42,21 +42,21 @@ const _: () = {
                 theta: &[T; 2],
             ) -> sg::LanePose<T> {
                 let [th1, th2] = *theta;
-                let (p_l1, p_l2, k0, k1, s1, c1, s2, c2, t0, t1);
+                let (p_l1, p_l2, zero, one, s1, c1, s2, c2, t0, t1);
                 p_l1 = sg::convert::<f64, T>(self.l1);
                 p_l2 = sg::convert::<f64, T>(self.l2);
-                k0 = T::zero();
-                k1 = T::one();
-                (s1, c1) = sg::SimdReal::simd_sin_cos_of(th1);
-                (s2, c2) = sg::SimdReal::simd_sin_cos_of(th2);
-                t0 = sg::SimdReal::lane_neg_mul_add(s1, s2, c1 * c2);
-                t1 = sg::SimdReal::lane_mul_add(s1, c2, c1 * s2);
+                zero = T::zero();
+                one = T::one();
+                (s1, c1) = th1.simd_sin_cos_of();
+                (s2, c2) = th2.simd_sin_cos_of();
+                t0 = s1.lane_neg_mul_add(s2, c1 * c2);
+                t1 = s1.lane_mul_add(c2, c1 * s2);
                 sg::LanePose {
-                    rotation: sg::Matrix3::new(t0, -t1, k0, t1, t0, k0, k0, k0, k1),
+                    rotation: sg::Matrix3::new(t0, -t1, zero, t1, t0, zero, zero, zero, one),
                     translation: sg::Vector3::new(
-                        sg::SimdReal::lane_mul_add(p_l2, t0, p_l1 * c1),
-                        sg::SimdReal::lane_mul_add(p_l2, t1, p_l1 * s1),
-                        k0,
+                        p_l2.lane_mul_add(t0, p_l1 * c1),
+                        p_l2.lane_mul_add(t1, p_l1 * s1),
+                        zero,
                     ),
                 }
             }
@@ -66,15 +66,15 @@ const _: () = {
                 theta: &[T; 2],
             ) -> sg::SMatrix<T, 6, 2> {
                 let [th1, _] = *theta;
-                let (p_l1, k0, k1, s1, c1);
+                let (p_l1, zero, one, s1, c1);
                 p_l1 = sg::convert::<f64, T>(self.l1);
-                k0 = T::zero();
-                k1 = T::one();
-                (s1, c1) = sg::SimdReal::simd_sin_cos_of(th1);
+                zero = T::zero();
+                one = T::one();
+                (s1, c1) = th1.simd_sin_cos_of();
                 sg::SMatrix::from_array_storage(
                     sg::ArrayStorage([
-                        [k0, k0, k0, k0, k0, k1],
-                        [p_l1 * s1, -(p_l1 * c1), k0, k0, k0, k1],
+                        [zero, zero, zero, zero, zero, one],
+                        [p_l1 * s1, -(p_l1 * c1), zero, zero, zero, one],
                     ]),
                 )
             }
@@ -84,16 +84,16 @@ const _: () = {
                 theta: &[T; 2],
             ) -> sg::SMatrix<T, 6, 2> {
                 let [_, th2] = *theta;
-                let (p_l1, p_l2, k0, k1, s2, c2);
+                let (p_l1, p_l2, zero, one, s2, c2);
                 p_l1 = sg::convert::<f64, T>(self.l1);
                 p_l2 = sg::convert::<f64, T>(self.l2);
-                k0 = T::zero();
-                k1 = T::one();
-                (s2, c2) = sg::SimdReal::simd_sin_cos_of(th2);
+                zero = T::zero();
+                one = T::one();
+                (s2, c2) = th2.simd_sin_cos_of();
                 sg::SMatrix::from_array_storage(
                     sg::ArrayStorage([
-                        [p_l1 * s2, sg::SimdReal::lane_mul_add(p_l1, c2, p_l2), k0, k0, k0, k1],
-                        [k0, p_l2, k0, k0, k0, k1],
+                        [p_l1 * s2, p_l1.lane_mul_add(c2, p_l2), zero, zero, zero, one],
+                        [zero, p_l2, zero, zero, zero, one],
                     ]),
                 )
             }

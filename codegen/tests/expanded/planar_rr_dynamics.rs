@@ -78,21 +78,21 @@ const _: () = {
                 theta: &[T; 2],
             ) -> sg::LanePose<T> {
                 let [th1, th2] = *theta;
-                let (p_l1, k0, k1, k2, s1, c1, s2, c2, t0, t1);
+                let (p_l1, zero, one, k0, s1, c1, s2, c2, t0, t1);
                 p_l1 = sg::convert::<f64, T>(self.l1);
-                k0 = T::zero();
-                k1 = T::one();
-                k2 = sg::convert::<f64, T>(0.45);
-                (s1, c1) = sg::SimdReal::simd_sin_cos_of(th1);
-                (s2, c2) = sg::SimdReal::simd_sin_cos_of(th2);
-                t0 = sg::SimdReal::lane_neg_mul_add(s1, s2, c1 * c2);
-                t1 = sg::SimdReal::lane_mul_add(s1, c2, c1 * s2);
+                zero = T::zero();
+                one = T::one();
+                k0 = sg::convert::<f64, T>(0.45);
+                (s1, c1) = th1.simd_sin_cos_of();
+                (s2, c2) = th2.simd_sin_cos_of();
+                t0 = s1.lane_neg_mul_add(s2, c1 * c2);
+                t1 = s1.lane_mul_add(c2, c1 * s2);
                 sg::LanePose {
-                    rotation: sg::Matrix3::new(t0, k0, t1, k0, k1, k0, -t1, k0, t0),
+                    rotation: sg::Matrix3::new(t0, zero, t1, zero, one, zero, -t1, zero, t0),
                     translation: sg::Vector3::new(
-                        sg::SimdReal::lane_mul_add(t0, k2, p_l1 * c1),
-                        k0,
-                        -sg::SimdReal::lane_mul_add(t1, k2, p_l1 * s1),
+                        t0.lane_mul_add(k0, p_l1 * c1),
+                        zero,
+                        -t1.lane_mul_add(k0, p_l1 * s1),
                     ),
                 }
             }
@@ -102,15 +102,15 @@ const _: () = {
                 theta: &[T; 2],
             ) -> sg::SMatrix<T, 6, 2> {
                 let [th1, _] = *theta;
-                let (p_l1, k0, k1, s1, c1);
+                let (p_l1, zero, one, s1, c1);
                 p_l1 = sg::convert::<f64, T>(self.l1);
-                k0 = T::zero();
-                k1 = T::one();
-                (s1, c1) = sg::SimdReal::simd_sin_cos_of(th1);
+                zero = T::zero();
+                one = T::one();
+                (s1, c1) = th1.simd_sin_cos_of();
                 sg::SMatrix::from_array_storage(
                     sg::ArrayStorage([
-                        [k0, k0, k0, k0, k1, k0],
-                        [p_l1 * s1, k0, p_l1 * c1, k0, k1, k0],
+                        [zero, zero, zero, zero, one, zero],
+                        [p_l1 * s1, zero, p_l1 * c1, zero, one, zero],
                     ]),
                 )
             }
@@ -120,23 +120,16 @@ const _: () = {
                 theta: &[T; 2],
             ) -> sg::SMatrix<T, 6, 2> {
                 let [_, th2] = *theta;
-                let (p_l1, k0, k1, k2, s2, c2);
+                let (p_l1, zero, one, k0, s2, c2);
                 p_l1 = sg::convert::<f64, T>(self.l1);
-                k0 = T::zero();
-                k1 = T::one();
-                k2 = sg::convert::<f64, T>(-0.45);
-                (s2, c2) = sg::SimdReal::simd_sin_cos_of(th2);
+                zero = T::zero();
+                one = T::one();
+                k0 = sg::convert::<f64, T>(-0.45);
+                (s2, c2) = th2.simd_sin_cos_of();
                 sg::SMatrix::from_array_storage(
                     sg::ArrayStorage([
-                        [
-                            p_l1 * s2,
-                            k0,
-                            sg::SimdReal::lane_neg_mul_add(p_l1, c2, k2),
-                            k0,
-                            k1,
-                            k0,
-                        ],
-                        [k0, k0, k2, k0, k1, k0],
+                        [p_l1 * s2, zero, p_l1.lane_neg_mul_add(c2, k0), zero, one, zero],
+                        [zero, zero, k0, zero, one, zero],
                     ]),
                 )
             }
@@ -638,7 +631,7 @@ const _: () = {
             t14 = 1.0 / t12 * (tau[1] - t6 - t11 * t13);
             let largest = t9;
             let largest = largest.max(t1);
-            let tolerance = 0.0000000000000017763568394002505 * largest;
+            let tolerance = 1.7763568394002505e-15 * largest;
             if !(t9 > tolerance) {
                 return ::core::result::Result::Err(sg::DynamicsError::SingularMassMatrix {
                     index: 0,

@@ -50,23 +50,33 @@ const _: () = {
                 theta: &[T; 4],
             ) -> sg::LanePose<T> {
                 let [th1, th2, th3, th4] = *theta;
-                let (k0, k1, k2, k3, s1, c1, s2, c2, s4, c4, t0, t1, t2, t3);
-                k0 = T::zero();
-                k1 = -T::one();
-                k2 = sg::convert::<f64, T>(0.325);
-                k3 = sg::convert::<f64, T>(0.275);
-                (s1, c1) = sg::SimdReal::simd_sin_cos_of(th1);
-                (s2, c2) = sg::SimdReal::simd_sin_cos_of(th2);
-                (s4, c4) = sg::SimdReal::simd_sin_cos_of(th4);
-                t0 = sg::SimdReal::lane_neg_mul_add(s1, s2, c1 * c2);
-                t1 = sg::SimdReal::lane_mul_add(s1, c2, c1 * s2);
-                t2 = sg::SimdReal::lane_mul_add(s4, t1, c4 * t0);
+                let (zero, minus_one, k0, k1, s1, c1, s2, c2, s4, c4, t0, t1, t2, t3);
+                zero = T::zero();
+                minus_one = -T::one();
+                k0 = sg::convert::<f64, T>(0.325);
+                k1 = sg::convert::<f64, T>(0.275);
+                (s1, c1) = th1.simd_sin_cos_of();
+                (s2, c2) = th2.simd_sin_cos_of();
+                (s4, c4) = th4.simd_sin_cos_of();
+                t0 = s1.lane_neg_mul_add(s2, c1 * c2);
+                t1 = s1.lane_mul_add(c2, c1 * s2);
+                t2 = s4.lane_mul_add(t1, c4 * t0);
                 t3 = c4 * t1 - s4 * t0;
                 sg::LanePose {
-                    rotation: sg::Matrix3::new(t2, t3, k0, t3, -t2, k0, k0, k0, k1),
+                    rotation: sg::Matrix3::new(
+                        t2,
+                        t3,
+                        zero,
+                        t3,
+                        -t2,
+                        zero,
+                        zero,
+                        zero,
+                        minus_one,
+                    ),
                     translation: sg::Vector3::new(
-                        sg::SimdReal::lane_mul_add(t0, k3, c1 * k2),
-                        sg::SimdReal::lane_mul_add(t1, k3, s1 * k2),
+                        t0.lane_mul_add(k1, c1 * k0),
+                        t1.lane_mul_add(k1, s1 * k0),
                         -th3,
                     ),
                 }
@@ -77,36 +87,28 @@ const _: () = {
                 theta: &[T; 4],
             ) -> sg::SMatrix<T, 6, 4> {
                 let [th1, th2, _, _] = *theta;
-                let (k0, k1, k2, k3, k4, s1, c1, s2, c2, t0, t1);
-                k0 = T::zero();
-                k1 = T::one();
-                k2 = -T::one();
-                k3 = sg::convert::<f64, T>(0.325);
-                k4 = sg::convert::<f64, T>(0.275);
-                (s1, c1) = sg::SimdReal::simd_sin_cos_of(th1);
-                (s2, c2) = sg::SimdReal::simd_sin_cos_of(th2);
-                t0 = c1 * k3;
-                t1 = s1 * k3;
+                let (zero, one, minus_one, k0, k1, s1, c1, s2, c2, t0, t1);
+                zero = T::zero();
+                one = T::one();
+                minus_one = -T::one();
+                k0 = sg::convert::<f64, T>(0.325);
+                k1 = sg::convert::<f64, T>(0.275);
+                (s1, c1) = th1.simd_sin_cos_of();
+                (s2, c2) = th2.simd_sin_cos_of();
+                t0 = c1 * k0;
+                t1 = s1 * k0;
                 sg::SMatrix::from_array_storage(
                     sg::ArrayStorage([
-                        [k0, k0, k0, k0, k0, k1],
-                        [t1, -t0, k0, k0, k0, k1],
-                        [k0, k0, k2, k0, k0, k0],
+                        [zero, zero, zero, zero, zero, one],
+                        [t1, -t0, zero, zero, zero, one],
+                        [zero, zero, minus_one, zero, zero, zero],
                         [
-                            -sg::SimdReal::lane_mul_add(
-                                sg::SimdReal::lane_mul_add(s1, c2, c1 * s2),
-                                k4,
-                                t1,
-                            ),
-                            sg::SimdReal::lane_mul_add(
-                                sg::SimdReal::lane_neg_mul_add(s1, s2, c1 * c2),
-                                k4,
-                                t0,
-                            ),
-                            k0,
-                            k0,
-                            k0,
-                            k2,
+                            -s1.lane_mul_add(c2, c1 * s2).lane_mul_add(k1, t1),
+                            s1.lane_neg_mul_add(s2, c1 * c2).lane_mul_add(k1, t0),
+                            zero,
+                            zero,
+                            zero,
+                            minus_one,
                         ],
                     ]),
                 )
@@ -117,37 +119,29 @@ const _: () = {
                 theta: &[T; 4],
             ) -> sg::SMatrix<T, 6, 4> {
                 let [_, th2, _, th4] = *theta;
-                let (k0, k1, k2, k3, k4, s2, c2, s4, c4, t0, t1);
-                k0 = T::zero();
-                k1 = T::one();
-                k2 = -T::one();
-                k3 = sg::convert::<f64, T>(0.325);
-                k4 = sg::convert::<f64, T>(0.275);
-                (s2, c2) = sg::SimdReal::simd_sin_cos_of(th2);
-                (s4, c4) = sg::SimdReal::simd_sin_cos_of(th4);
-                t0 = s4 * k4;
-                t1 = c4 * k4;
+                let (zero, one, minus_one, k0, k1, s2, c2, s4, c4, t0, t1);
+                zero = T::zero();
+                one = T::one();
+                minus_one = -T::one();
+                k0 = sg::convert::<f64, T>(0.325);
+                k1 = sg::convert::<f64, T>(0.275);
+                (s2, c2) = th2.simd_sin_cos_of();
+                (s4, c4) = th4.simd_sin_cos_of();
+                t0 = s4 * k1;
+                t1 = c4 * k1;
                 sg::SMatrix::from_array_storage(
                     sg::ArrayStorage([
                         [
-                            -sg::SimdReal::lane_mul_add(
-                                k3,
-                                sg::SimdReal::lane_neg_mul_add(s2, c4, c2 * s4),
-                                t0,
-                            ),
-                            -sg::SimdReal::lane_mul_add(
-                                k3,
-                                sg::SimdReal::lane_mul_add(s2, s4, c2 * c4),
-                                t1,
-                            ),
-                            k0,
-                            k0,
-                            k0,
-                            k2,
+                            -k0.lane_mul_add(s2.lane_neg_mul_add(c4, c2 * s4), t0),
+                            -k0.lane_mul_add(s2.lane_mul_add(s4, c2 * c4), t1),
+                            zero,
+                            zero,
+                            zero,
+                            minus_one,
                         ],
-                        [-t0, -t1, k0, k0, k0, k2],
-                        [k0, k0, k1, k0, k0, k0],
-                        [k0, k0, k0, k0, k0, k1],
+                        [-t0, -t1, zero, zero, zero, minus_one],
+                        [zero, zero, one, zero, zero, zero],
+                        [zero, zero, zero, zero, zero, one],
                     ]),
                 )
             }

@@ -323,13 +323,13 @@ const _: () = {
                 theta: &[T; 3],
             ) -> [sg::LanePose<T>; 2] {
                 let [th1, th2, th3] = *theta;
-                let (p_length, k0, k1, k2, s1, c1, s2, c2, t0, t1);
+                let (p_length, zero, one, k0, s1, c1, s2, c2, t0, t1);
                 p_length = sg::convert::<f64, T>(self.length);
-                k0 = T::zero();
-                k1 = T::one();
-                k2 = sg::convert::<f64, T>(0.2);
-                (s1, c1) = sg::SimdReal::simd_sin_cos_of(th1);
-                (s2, c2) = sg::SimdReal::simd_sin_cos_of(th2);
+                zero = T::zero();
+                one = T::one();
+                k0 = sg::convert::<f64, T>(0.2);
+                (s1, c1) = th1.simd_sin_cos_of();
+                (s2, c2) = th2.simd_sin_cos_of();
                 t0 = c1 * c2;
                 t1 = s1 * c2;
                 [
@@ -342,18 +342,18 @@ const _: () = {
                             c1,
                             s1 * s2,
                             -s2,
-                            k0,
+                            zero,
                             c2,
                         ),
                         translation: sg::Vector3::new(
-                            sg::SimdReal::lane_neg_mul_add(s1, k2, p_length * t0),
-                            sg::SimdReal::lane_mul_add(c1, k2, p_length * t1),
-                            sg::SimdReal::lane_neg_mul_add(p_length, s2, k1),
+                            s1.lane_neg_mul_add(k0, p_length * t0),
+                            c1.lane_mul_add(k0, p_length * t1),
+                            p_length.lane_neg_mul_add(s2, one),
                         ),
                     },
                     sg::LanePose {
-                        rotation: sg::Matrix3::new(c1, -s1, k0, s1, c1, k0, k0, k0, k1),
-                        translation: sg::Vector3::new(c1 * th3, s1 * th3, k1),
+                        rotation: sg::Matrix3::new(c1, -s1, zero, s1, c1, zero, zero, zero, one),
+                        translation: sg::Vector3::new(c1 * th3, s1 * th3, one),
                     },
                 ]
             }
@@ -363,23 +363,23 @@ const _: () = {
                 theta: &[T; 3],
             ) -> [sg::SMatrix<T, 6, 3>; 2] {
                 let [th1, _, _] = *theta;
-                let (k0, k1, s1, c1);
-                k0 = T::zero();
-                k1 = T::one();
-                (s1, c1) = sg::SimdReal::simd_sin_cos_of(th1);
+                let (zero, one, s1, c1);
+                zero = T::zero();
+                one = T::one();
+                (s1, c1) = th1.simd_sin_cos_of();
                 [
                     sg::SMatrix::from_array_storage(
                         sg::ArrayStorage([
-                            [k0, k0, k0, k0, k0, k1],
-                            [-c1, -s1, k0, -s1, c1, k0],
-                            [k0, k0, k0, k0, k0, k0],
+                            [zero, zero, zero, zero, zero, one],
+                            [-c1, -s1, zero, -s1, c1, zero],
+                            [zero, zero, zero, zero, zero, zero],
                         ]),
                     ),
                     sg::SMatrix::from_array_storage(
                         sg::ArrayStorage([
-                            [k0, k0, k0, k0, k0, k1],
-                            [k0, k0, k0, k0, k0, k0],
-                            [c1, s1, k0, k0, k0, k0],
+                            [zero, zero, zero, zero, zero, one],
+                            [zero, zero, zero, zero, zero, zero],
+                            [c1, s1, zero, zero, zero, zero],
                         ]),
                     ),
                 ]

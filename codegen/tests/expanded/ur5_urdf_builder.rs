@@ -143,86 +143,74 @@ const _: () = {
                 k3 = sg::convert::<f64, T>(0.10915);
                 k4 = sg::convert::<f64, T>(0.09465);
                 k5 = sg::convert::<f64, T>(0.0823);
-                (s1, c1) = sg::SimdReal::simd_sin_cos_of(th1);
-                (s2, c2) = sg::SimdReal::simd_sin_cos_of(th2);
-                (s3, c3) = sg::SimdReal::simd_sin_cos_of(th3);
-                (s4, c4) = sg::SimdReal::simd_sin_cos_of(th4);
-                (s5, c5) = sg::SimdReal::simd_sin_cos_of(th5);
-                (s6, c6) = sg::SimdReal::simd_sin_cos_of(th6);
+                (s1, c1) = th1.simd_sin_cos_of();
+                (s2, c2) = th2.simd_sin_cos_of();
+                (s3, c3) = th3.simd_sin_cos_of();
+                (s4, c4) = th4.simd_sin_cos_of();
+                (s5, c5) = th5.simd_sin_cos_of();
+                (s6, c6) = th6.simd_sin_cos_of();
                 t0 = c1 * c2;
                 t1 = c1 * s2;
                 t2 = s1 * c2;
                 t3 = s1 * s2;
-                t4 = sg::SimdReal::lane_neg_mul_add(s3, t1, c3 * t0);
-                t5 = sg::SimdReal::lane_mul_add(c3, t1, s3 * t0);
-                t6 = sg::SimdReal::lane_neg_mul_add(s3, t3, c3 * t2);
-                t7 = sg::SimdReal::lane_mul_add(c3, t3, s3 * t2);
-                t8 = sg::SimdReal::lane_mul_add(c2, s3, s2 * c3);
-                t9 = sg::SimdReal::lane_neg_mul_add(c2, c3, s2 * s3);
-                t10 = sg::SimdReal::lane_neg_mul_add(s4, t5, c4 * t4);
-                t11 = sg::SimdReal::lane_mul_add(c4, t5, s4 * t4);
-                t12 = sg::SimdReal::lane_neg_mul_add(s4, t7, c4 * t6);
-                t13 = sg::SimdReal::lane_mul_add(c4, t7, s4 * t6);
-                t14 = sg::SimdReal::lane_neg_mul_add(s4, t9, c4 * t8);
-                t15 = sg::SimdReal::lane_mul_add(c4, t9, s4 * t8);
-                t16 = sg::SimdReal::lane_mul_add(s1, s5, c5 * t10);
-                t17 = sg::SimdReal::lane_neg_mul_add(s1, c5, s5 * t10);
-                t18 = sg::SimdReal::lane_neg_mul_add(c1, s5, c5 * t12);
-                t19 = sg::SimdReal::lane_mul_add(c1, c5, s5 * t12);
+                t4 = s3.lane_neg_mul_add(t1, c3 * t0);
+                t5 = c3.lane_mul_add(t1, s3 * t0);
+                t6 = s3.lane_neg_mul_add(t3, c3 * t2);
+                t7 = c3.lane_mul_add(t3, s3 * t2);
+                t8 = c2.lane_mul_add(s3, s2 * c3);
+                t9 = c2.lane_neg_mul_add(c3, s2 * s3);
+                t10 = s4.lane_neg_mul_add(t5, c4 * t4);
+                t11 = c4.lane_mul_add(t5, s4 * t4);
+                t12 = s4.lane_neg_mul_add(t7, c4 * t6);
+                t13 = c4.lane_mul_add(t7, s4 * t6);
+                t14 = s4.lane_neg_mul_add(t9, c4 * t8);
+                t15 = c4.lane_mul_add(t9, s4 * t8);
+                t16 = s1.lane_mul_add(s5, c5 * t10);
+                t17 = s1.lane_neg_mul_add(c5, s5 * t10);
+                t18 = c1.lane_neg_mul_add(s5, c5 * t12);
+                t19 = c1.lane_mul_add(c5, s5 * t12);
                 t20 = c5 * t14;
                 t21 = s5 * t14;
                 sg::LanePose {
                     rotation: sg::Matrix3::new(
-                        sg::SimdReal::lane_neg_mul_add(s6, t11, c6 * t16),
-                        -sg::SimdReal::lane_mul_add(c6, t11, s6 * t16),
+                        s6.lane_neg_mul_add(t11, c6 * t16),
+                        -c6.lane_mul_add(t11, s6 * t16),
                         -t17,
-                        sg::SimdReal::lane_neg_mul_add(s6, t13, c6 * t18),
-                        -sg::SimdReal::lane_mul_add(c6, t13, s6 * t18),
+                        s6.lane_neg_mul_add(t13, c6 * t18),
+                        -c6.lane_mul_add(t13, s6 * t18),
                         -t19,
-                        sg::SimdReal::lane_neg_mul_add(s6, t15, c6 * t20),
-                        -sg::SimdReal::lane_mul_add(c6, t15, s6 * t20),
+                        s6.lane_neg_mul_add(t15, c6 * t20),
+                        -c6.lane_mul_add(t15, s6 * t20),
                         -t21,
                     ),
                     translation: sg::Vector3::new(
-                        -sg::SimdReal::lane_mul_add(
-                            t17,
-                            k5,
-                            sg::SimdReal::lane_neg_mul_add(
-                                t11,
-                                k4,
-                                sg::SimdReal::lane_neg_mul_add(
-                                    s1,
-                                    k3,
-                                    sg::SimdReal::lane_mul_add(t4, k2, t0 * k1),
-                                ),
+                        -t17
+                            .lane_mul_add(
+                                k5,
+                                t11
+                                    .lane_neg_mul_add(
+                                        k4,
+                                        s1.lane_neg_mul_add(k3, t4.lane_mul_add(k2, t0 * k1)),
+                                    ),
                             ),
-                        ),
-                        -sg::SimdReal::lane_mul_add(
-                            t19,
-                            k5,
-                            sg::SimdReal::lane_neg_mul_add(
-                                t13,
-                                k4,
-                                sg::SimdReal::lane_mul_add(
-                                    c1,
-                                    k3,
-                                    sg::SimdReal::lane_mul_add(t6, k2, t2 * k1),
-                                ),
+                        -t19
+                            .lane_mul_add(
+                                k5,
+                                t13
+                                    .lane_neg_mul_add(
+                                        k4,
+                                        c1.lane_mul_add(k3, t6.lane_mul_add(k2, t2 * k1)),
+                                    ),
                             ),
-                        ),
-                        sg::SimdReal::lane_neg_mul_add(
-                            t21,
-                            k5,
-                            sg::SimdReal::lane_mul_add(
-                                t15,
-                                k4,
-                                sg::SimdReal::lane_neg_mul_add(
-                                    t8,
-                                    k2,
-                                    sg::SimdReal::lane_neg_mul_add(s2, k1, k0),
-                                ),
+                        t21
+                            .lane_neg_mul_add(
+                                k5,
+                                t15
+                                    .lane_mul_add(
+                                        k4,
+                                        t8.lane_neg_mul_add(k2, s2.lane_neg_mul_add(k1, k0)),
+                                    ),
                             ),
-                        ),
                     ),
                 }
             }
@@ -233,13 +221,13 @@ const _: () = {
             ) -> sg::SMatrix<T, 6, 6> {
                 let [th1, th2, th3, th4, th5, _] = *theta;
                 let (
+                    zero,
+                    one,
                     k0,
                     k1,
                     k2,
                     k3,
                     k4,
-                    k5,
-                    k6,
                     s1,
                     c1,
                     s2,
@@ -278,85 +266,63 @@ const _: () = {
                     t25,
                     t26,
                 );
-                k0 = T::zero();
-                k1 = T::one();
-                k2 = sg::convert::<f64, T>(0.089159);
-                k3 = sg::convert::<f64, T>(0.425);
-                k4 = sg::convert::<f64, T>(0.39225);
-                k5 = sg::convert::<f64, T>(0.10915);
-                k6 = sg::convert::<f64, T>(0.09465);
-                (s1, c1) = sg::SimdReal::simd_sin_cos_of(th1);
-                (s2, c2) = sg::SimdReal::simd_sin_cos_of(th2);
-                (s3, c3) = sg::SimdReal::simd_sin_cos_of(th3);
-                (s4, c4) = sg::SimdReal::simd_sin_cos_of(th4);
-                (s5, c5) = sg::SimdReal::simd_sin_cos_of(th5);
+                zero = T::zero();
+                one = T::one();
+                k0 = sg::convert::<f64, T>(0.089159);
+                k1 = sg::convert::<f64, T>(0.425);
+                k2 = sg::convert::<f64, T>(0.39225);
+                k3 = sg::convert::<f64, T>(0.10915);
+                k4 = sg::convert::<f64, T>(0.09465);
+                (s1, c1) = th1.simd_sin_cos_of();
+                (s2, c2) = th2.simd_sin_cos_of();
+                (s3, c3) = th3.simd_sin_cos_of();
+                (s4, c4) = th4.simd_sin_cos_of();
+                (s5, c5) = th5.simd_sin_cos_of();
                 t0 = c1 * c2;
                 t1 = c1 * s2;
                 t2 = s1 * c2;
                 t3 = s1 * s2;
-                t4 = sg::SimdReal::lane_neg_mul_add(s3, t1, c3 * t0);
-                t5 = sg::SimdReal::lane_mul_add(c3, t1, s3 * t0);
-                t6 = sg::SimdReal::lane_neg_mul_add(s3, t3, c3 * t2);
-                t7 = sg::SimdReal::lane_mul_add(c3, t3, s3 * t2);
-                t8 = sg::SimdReal::lane_mul_add(c2, s3, s2 * c3);
-                t9 = sg::SimdReal::lane_neg_mul_add(c2, c3, s2 * s3);
-                t10 = sg::SimdReal::lane_mul_add(c4, t5, s4 * t4);
-                t11 = sg::SimdReal::lane_mul_add(c4, t7, s4 * t6);
-                t12 = sg::SimdReal::lane_mul_add(c4, t9, s4 * t8);
-                t13 = sg::SimdReal::lane_neg_mul_add(
-                    s1,
-                    c5,
-                    s5 * sg::SimdReal::lane_neg_mul_add(s4, t5, c4 * t4),
-                );
-                t14 = sg::SimdReal::lane_mul_add(
-                    c1,
-                    c5,
-                    s5 * sg::SimdReal::lane_neg_mul_add(s4, t7, c4 * t6),
-                );
-                t15 = s5 * sg::SimdReal::lane_neg_mul_add(s4, t9, c4 * t8);
-                t16 = t0 * k3;
-                t17 = t2 * k3;
-                t18 = sg::SimdReal::lane_neg_mul_add(s2, k3, k2);
-                t19 = sg::SimdReal::lane_mul_add(t4, k4, t16);
-                t20 = sg::SimdReal::lane_mul_add(t6, k4, t17);
-                t21 = sg::SimdReal::lane_neg_mul_add(t8, k4, t18);
-                t22 = sg::SimdReal::lane_neg_mul_add(s1, k5, t19);
-                t23 = sg::SimdReal::lane_mul_add(c1, k5, t20);
-                t24 = sg::SimdReal::lane_neg_mul_add(t10, k6, t22);
-                t25 = sg::SimdReal::lane_neg_mul_add(t11, k6, t23);
-                t26 = sg::SimdReal::lane_mul_add(t12, k6, t21);
+                t4 = s3.lane_neg_mul_add(t1, c3 * t0);
+                t5 = c3.lane_mul_add(t1, s3 * t0);
+                t6 = s3.lane_neg_mul_add(t3, c3 * t2);
+                t7 = c3.lane_mul_add(t3, s3 * t2);
+                t8 = c2.lane_mul_add(s3, s2 * c3);
+                t9 = c2.lane_neg_mul_add(c3, s2 * s3);
+                t10 = c4.lane_mul_add(t5, s4 * t4);
+                t11 = c4.lane_mul_add(t7, s4 * t6);
+                t12 = c4.lane_mul_add(t9, s4 * t8);
+                t13 = s1.lane_neg_mul_add(c5, s5 * s4.lane_neg_mul_add(t5, c4 * t4));
+                t14 = c1.lane_mul_add(c5, s5 * s4.lane_neg_mul_add(t7, c4 * t6));
+                t15 = s5 * s4.lane_neg_mul_add(t9, c4 * t8);
+                t16 = t0 * k1;
+                t17 = t2 * k1;
+                t18 = s2.lane_neg_mul_add(k1, k0);
+                t19 = t4.lane_mul_add(k2, t16);
+                t20 = t6.lane_mul_add(k2, t17);
+                t21 = t8.lane_neg_mul_add(k2, t18);
+                t22 = s1.lane_neg_mul_add(k3, t19);
+                t23 = c1.lane_mul_add(k3, t20);
+                t24 = t10.lane_neg_mul_add(k4, t22);
+                t25 = t11.lane_neg_mul_add(k4, t23);
+                t26 = t12.lane_mul_add(k4, t21);
                 sg::SMatrix::from_array_storage(
                     sg::ArrayStorage([
-                        [k0, k0, k0, k0, k0, k1],
-                        [c1 * k2, s1 * k2, k0, s1, -c1, k0],
+                        [zero, zero, zero, zero, zero, one],
+                        [c1 * k0, s1 * k0, zero, s1, -c1, zero],
+                        [c1 * t18, s1 * t18, s1.lane_mul_add(t17, c1 * t16), s1, -c1, zero],
+                        [c1 * t21, s1 * t21, s1.lane_mul_add(t20, c1 * t19), s1, -c1, zero],
                         [
-                            c1 * t18,
-                            s1 * t18,
-                            sg::SimdReal::lane_mul_add(s1, t17, c1 * t16),
-                            s1,
-                            -c1,
-                            k0,
-                        ],
-                        [
-                            c1 * t21,
-                            s1 * t21,
-                            sg::SimdReal::lane_mul_add(s1, t20, c1 * t19),
-                            s1,
-                            -c1,
-                            k0,
-                        ],
-                        [
-                            -sg::SimdReal::lane_mul_add(t11, t21, t12 * t23),
-                            sg::SimdReal::lane_mul_add(t12, t22, t10 * t21),
+                            -t11.lane_mul_add(t21, t12 * t23),
+                            t12.lane_mul_add(t22, t10 * t21),
                             t10 * t23 - t11 * t22,
                             t10,
                             t11,
                             t12,
                         ],
                         [
-                            sg::SimdReal::lane_mul_add(t14, t26, t15 * t25),
-                            -sg::SimdReal::lane_mul_add(t15, t24, t13 * t26),
-                            sg::SimdReal::lane_neg_mul_add(t13, t25, t14 * t24),
+                            t14.lane_mul_add(t26, t15 * t25),
+                            -t15.lane_mul_add(t24, t13 * t26),
+                            t13.lane_neg_mul_add(t25, t14 * t24),
                             -t13,
                             -t14,
                             -t15,
@@ -371,13 +337,13 @@ const _: () = {
             ) -> sg::SMatrix<T, 6, 6> {
                 let [_, th2, th3, th4, th5, th6] = *theta;
                 let (
+                    zero,
+                    one,
                     k0,
                     k1,
                     k2,
                     k3,
                     k4,
-                    k5,
-                    k6,
                     s2,
                     c2,
                     s3,
@@ -412,89 +378,77 @@ const _: () = {
                     t21,
                     t22,
                 );
-                k0 = T::zero();
-                k1 = T::one();
-                k2 = sg::convert::<f64, T>(-0.425);
-                k3 = sg::convert::<f64, T>(-0.39225);
-                k4 = sg::convert::<f64, T>(-0.10915);
-                k5 = sg::convert::<f64, T>(0.09465);
-                k6 = sg::convert::<f64, T>(0.0823);
-                (s2, c2) = sg::SimdReal::simd_sin_cos_of(th2);
-                (s3, c3) = sg::SimdReal::simd_sin_cos_of(th3);
-                (s4, c4) = sg::SimdReal::simd_sin_cos_of(th4);
-                (s5, c5) = sg::SimdReal::simd_sin_cos_of(th5);
-                (s6, c6) = sg::SimdReal::simd_sin_cos_of(th6);
+                zero = T::zero();
+                one = T::one();
+                k0 = sg::convert::<f64, T>(-0.425);
+                k1 = sg::convert::<f64, T>(-0.39225);
+                k2 = sg::convert::<f64, T>(-0.10915);
+                k3 = sg::convert::<f64, T>(0.09465);
+                k4 = sg::convert::<f64, T>(0.0823);
+                (s2, c2) = th2.simd_sin_cos_of();
+                (s3, c3) = th3.simd_sin_cos_of();
+                (s4, c4) = th4.simd_sin_cos_of();
+                (s5, c5) = th5.simd_sin_cos_of();
+                (s6, c6) = th6.simd_sin_cos_of();
                 t0 = c5 * c6;
                 t1 = c5 * s6;
                 t2 = s5 * c6;
                 t3 = s5 * s6;
-                t4 = s5 * k6;
-                t5 = sg::SimdReal::lane_neg_mul_add(c5, k6, k4);
-                t6 = sg::SimdReal::lane_neg_mul_add(s4, s6, c4 * t0);
-                t7 = sg::SimdReal::lane_mul_add(s4, c6, c4 * t1);
+                t4 = s5 * k4;
+                t5 = c5.lane_neg_mul_add(k4, k2);
+                t6 = s4.lane_neg_mul_add(s6, c4 * t0);
+                t7 = s4.lane_mul_add(c6, c4 * t1);
                 t8 = c4 * s5;
-                t9 = sg::SimdReal::lane_mul_add(c4, s6, s4 * t0);
-                t10 = sg::SimdReal::lane_neg_mul_add(c4, c6, s4 * t1);
+                t9 = c4.lane_mul_add(s6, s4 * t0);
+                t10 = c4.lane_neg_mul_add(c6, s4 * t1);
                 t11 = s4 * s5;
-                t12 = sg::SimdReal::lane_mul_add(c4, k5, s4 * t4);
-                t13 = k3 - sg::SimdReal::lane_neg_mul_add(s4, k5, c4 * t4);
-                t14 = sg::SimdReal::lane_neg_mul_add(s3, t9, c3 * t6);
-                t15 = sg::SimdReal::lane_neg_mul_add(s3, t10, c3 * t7);
-                t16 = sg::SimdReal::lane_neg_mul_add(s3, t11, c3 * t8);
-                t17 = sg::SimdReal::lane_mul_add(c3, t9, s3 * t6);
-                t18 = sg::SimdReal::lane_mul_add(c3, t10, s3 * t7);
-                t19 = sg::SimdReal::lane_mul_add(c3, t11, s3 * t8);
-                t20 = sg::SimdReal::lane_neg_mul_add(c3, t12, s3 * t13);
-                t21 = k2 + sg::SimdReal::lane_mul_add(s3, t12, c3 * t13);
-                t22 = sg::SimdReal::lane_neg_mul_add(s2, t20, c2 * t21);
+                t12 = c4.lane_mul_add(k3, s4 * t4);
+                t13 = k1 - s4.lane_neg_mul_add(k3, c4 * t4);
+                t14 = s3.lane_neg_mul_add(t9, c3 * t6);
+                t15 = s3.lane_neg_mul_add(t10, c3 * t7);
+                t16 = s3.lane_neg_mul_add(t11, c3 * t8);
+                t17 = c3.lane_mul_add(t9, s3 * t6);
+                t18 = c3.lane_mul_add(t10, s3 * t7);
+                t19 = c3.lane_mul_add(t11, s3 * t8);
+                t20 = c3.lane_neg_mul_add(t12, s3 * t13);
+                t21 = k0 + s3.lane_mul_add(t12, c3 * t13);
+                t22 = s2.lane_neg_mul_add(t20, c2 * t21);
                 sg::SMatrix::from_array_storage(
                     sg::ArrayStorage([
                         [
-                            -sg::SimdReal::lane_mul_add(
-                                t2,
-                                t22,
-                                t5 * sg::SimdReal::lane_neg_mul_add(s2, t17, c2 * t14),
-                            ),
-                            sg::SimdReal::lane_mul_add(
-                                t3,
-                                t22,
-                                t5 * sg::SimdReal::lane_neg_mul_add(s2, t18, c2 * t15),
-                            ),
-                            sg::SimdReal::lane_neg_mul_add(
-                                c5,
-                                t22,
-                                t5 * sg::SimdReal::lane_neg_mul_add(s2, t19, c2 * t16),
-                            ),
-                            sg::SimdReal::lane_mul_add(c2, t17, s2 * t14),
-                            -sg::SimdReal::lane_mul_add(c2, t18, s2 * t15),
-                            -sg::SimdReal::lane_mul_add(c2, t19, s2 * t16),
+                            -t2.lane_mul_add(t22, t5 * s2.lane_neg_mul_add(t17, c2 * t14)),
+                            t3.lane_mul_add(t22, t5 * s2.lane_neg_mul_add(t18, c2 * t15)),
+                            c5.lane_neg_mul_add(t22, t5 * s2.lane_neg_mul_add(t19, c2 * t16)),
+                            c2.lane_mul_add(t17, s2 * t14),
+                            -c2.lane_mul_add(t18, s2 * t15),
+                            -c2.lane_mul_add(t19, s2 * t16),
                         ],
                         [
                             t17 * t21 - t14 * t20,
-                            sg::SimdReal::lane_neg_mul_add(t18, t21, t15 * t20),
-                            sg::SimdReal::lane_neg_mul_add(t19, t21, t16 * t20),
+                            t18.lane_neg_mul_add(t21, t15 * t20),
+                            t19.lane_neg_mul_add(t21, t16 * t20),
                             t2,
                             -t3,
                             c5,
                         ],
                         [
-                            sg::SimdReal::lane_mul_add(t9, t13, t6 * t12),
-                            -sg::SimdReal::lane_mul_add(t10, t13, t7 * t12),
-                            -sg::SimdReal::lane_mul_add(t11, t13, t8 * t12),
+                            t9.lane_mul_add(t13, t6 * t12),
+                            -t10.lane_mul_add(t13, t7 * t12),
+                            -t11.lane_mul_add(t13, t8 * t12),
                             t2,
                             -t3,
                             c5,
                         ],
                         [
-                            sg::SimdReal::lane_neg_mul_add(s6, t4, k5 * t0),
-                            -sg::SimdReal::lane_mul_add(c6, t4, k5 * t1),
-                            -(s5 * k5),
+                            s6.lane_neg_mul_add(t4, k3 * t0),
+                            -c6.lane_mul_add(t4, k3 * t1),
+                            -(s5 * k3),
                             t2,
                             -t3,
                             c5,
                         ],
-                        [-(c6 * k6), s6 * k6, k0, -s6, -c6, k0],
-                        [k0, k0, k0, k0, k0, k1],
+                        [-(c6 * k4), s6 * k4, zero, -s6, -c6, zero],
+                        [zero, zero, zero, zero, zero, one],
                     ]),
                 )
             }

@@ -43,15 +43,15 @@ const _: () = {
                 theta: &[T; 2],
             ) -> sg::LanePose<T> {
                 let [th1, th2] = *theta;
-                let (k0, k1, k2, s1, c1, t0);
-                k0 = T::zero();
-                k1 = T::one();
-                k2 = sg::convert::<f64, T>(0.5);
-                (s1, c1) = sg::SimdReal::simd_sin_cos_of(th1);
-                t0 = th2 + k2;
+                let (zero, one, k0, s1, c1, t0);
+                zero = T::zero();
+                one = T::one();
+                k0 = sg::convert::<f64, T>(0.5);
+                (s1, c1) = th1.simd_sin_cos_of();
+                t0 = th2 + k0;
                 sg::LanePose {
-                    rotation: sg::Matrix3::new(c1, -s1, k0, s1, c1, k0, k0, k0, k1),
-                    translation: sg::Vector3::new(c1 * t0, s1 * t0, k0),
+                    rotation: sg::Matrix3::new(c1, -s1, zero, s1, c1, zero, zero, zero, one),
+                    translation: sg::Vector3::new(c1 * t0, s1 * t0, zero),
                 }
             }
             #[inline(always)]
@@ -60,12 +60,15 @@ const _: () = {
                 theta: &[T; 2],
             ) -> sg::SMatrix<T, 6, 2> {
                 let [th1, _] = *theta;
-                let (k0, k1, s1, c1);
-                k0 = T::zero();
-                k1 = T::one();
-                (s1, c1) = sg::SimdReal::simd_sin_cos_of(th1);
+                let (zero, one, s1, c1);
+                zero = T::zero();
+                one = T::one();
+                (s1, c1) = th1.simd_sin_cos_of();
                 sg::SMatrix::from_array_storage(
-                    sg::ArrayStorage([[k0, k0, k0, k0, k0, k1], [c1, s1, k0, k0, k0, k0]]),
+                    sg::ArrayStorage([
+                        [zero, zero, zero, zero, zero, one],
+                        [c1, s1, zero, zero, zero, zero],
+                    ]),
                 )
             }
             #[inline(always)]
@@ -74,12 +77,15 @@ const _: () = {
                 theta: &[T; 2],
             ) -> sg::SMatrix<T, 6, 2> {
                 let [_, th2] = *theta;
-                let (k0, k1, k2);
-                k0 = T::zero();
-                k1 = T::one();
-                k2 = sg::convert::<f64, T>(0.5);
+                let (zero, one, k0);
+                zero = T::zero();
+                one = T::one();
+                k0 = sg::convert::<f64, T>(0.5);
                 sg::SMatrix::from_array_storage(
-                    sg::ArrayStorage([[k0, th2 + k2, k0, k0, k0, k1], [k1, k0, k0, k0, k0, k0]]),
+                    sg::ArrayStorage([
+                        [zero, th2 + k0, zero, zero, zero, one],
+                        [one, zero, zero, zero, zero, zero],
+                    ]),
                 )
             }
         }
