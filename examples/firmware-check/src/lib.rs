@@ -7,9 +7,13 @@
 //! with both evaluations at the same (f32-representable) θ, so only the f32
 //! arithmetic and sin/cos are measured. The closed-form UR5 IK's bound comes
 //! from [`measure_analytic`]: every `f32` solution of 10⁴ targets against the
-//! `f64` one of its branch.
+//! `f64` one of its branch. The UR5's dynamics' bound comes from
+//! [`measure_dynamics`]: g(θ) and τ over 10⁴ random states.
 
-use screwgen::{AnalyticIk, Branch, Chain, IkSolutionEntry, Kinematics, PoseAndJacobians, Se3};
+use screwgen::nalgebra::{SVector, Vector3};
+use screwgen::{
+    AnalyticIk, Branch, Chain, Dynamics, IkSolutionEntry, Kinematics, PoseAndJacobians, Se3,
+};
 
 /// The catalog's seeded configuration sampler, shared with its tests,
 /// benchmarks and examples.
@@ -17,14 +21,16 @@ use screwgen::{AnalyticIk, Branch, Chain, IkSolutionEntry, Kinematics, PoseAndJa
 mod support;
 use support::Sampler;
 
-/// The catalog's UR5 URDF in `f64`, with its closed-form inverse
-/// kinematics: the oracle.
+/// The firmware's UR5 URDF (the catalog's kinematics, the inertials of
+/// `robots/tests/data/dynamics/ur5.urdf`) in `f64`, with its closed-form
+/// inverse kinematics and its dynamics: the oracle.
 #[derive(Kinematics)]
 #[chain(
-    urdf = "../../robots/urdf/ur5.urdf",
+    urdf = "../../robots/tests/data/dynamics/ur5.urdf",
     base = "base_link",
     tip = "tool0",
-    analytic_ik
+    analytic_ik,
+    dynamics
 )]
 pub struct Ur5;
 
@@ -51,6 +57,12 @@ pub const POSE_BOUND: f64 = 1.0e-6;
 /// per radian, angular rows dimensionless): about three times the largest
 /// deviation [`measure`] finds (2.9e−7, Panda).
 pub const JACOBIAN_BOUND: f64 = 1.0e-6;
+
+/// Bound on |f32 − f64| of each entry of the UR5's gravity torques g(θ) and
+/// inverse dynamics τ (N·m), over the states of [`measure_dynamics`]
+/// (|τ| up to 193 N·m): about 3.5 times the largest deviation it finds,
+/// 5.6e−5 N·m, a relative 3e−7 (docs/guide/firmware.md has the table).
+pub const TORQUE_BOUND: f64 = 2.0e-4;
 
 /// `IkOptions::<f32>::default()`'s position and orientation tolerance.
 pub const IK_TOLERANCE: f64 = 1.0e-4;
@@ -199,6 +211,114 @@ pub fn measure<const N: usize>(
         ));
     }
     largest
+}
+
+/// The largest |f32 − f64| of the entries of the UR5's g(θ) and τ (N·m).
+///
+/// # Example
+///
+/// ```
+/// use screwgen_firmware_check::{TorqueDeviation, TORQUE_BOUND};
+///
+/// let a = TorqueDeviation { gravity: 1e-6, inverse: 3e-6 };
+/// assert!(a.is_within_bounds());
+/// assert!(!TorqueDeviation { inverse: 2.0 * TORQUE_BOUND, ..a }.is_within_bounds());
+/// assert!(!TorqueDeviation { gravity: f64::NAN, ..a }.is_within_bounds());
+/// ```
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct TorqueDeviation {
+    /// Over the N entries of g(θ).
+    pub gravity: f64,
+    /// Over the N entries of τ.
+    pub inverse: f64,
+}
+
+impl TorqueDeviation {
+    /// The entry-wise larger of the two (NaN wins).
+    pub fn max(self, other: TorqueDeviation) -> TorqueDeviation {
+        TorqueDeviation {
+            gravity: larger(self.gravity, other.gravity),
+            inverse: larger(self.inverse, other.inverse),
+        }
+    }
+
+    /// Whether both are within [`TORQUE_BOUND`] (false for NaN).
+    pub fn is_within_bounds(&self) -> bool {
+        self.gravity <= TORQUE_BOUND && self.inverse <= TORQUE_BOUND
+    }
+}
+
+/// What [`measure_dynamics`] found.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct DynamicsMeasurement {
+    /// The largest deviation.
+    pub deviation: TorqueDeviation,
+    /// The largest |τ| (and |g(θ)|) entry in `f64` over the states (N·m):
+    /// the scale the deviation is relative to.
+    pub largest_torque: f64,
+}
+
+/// The UR5's g(θ) and τ at one state in `f32` (`single::Ur5`) against
+/// `f64` ([`Ur5`]), the `f64` state the `f32` one widened.
+fn dynamics_deviation(
+    theta: &[f32; 6],
+    theta_dot: &[f32; 6],
+    theta_ddot: &[f32; 6],
+    gravity: &[f32; 3],
+) -> (TorqueDeviation, f64) {
+    let widen = |v: &[f32; 6]| v.map(f64::from);
+    let g32 = Vector3::from(*gravity);
+    let g64 = g32.cast::<f64>();
+    let hold = Ur5.gravity_torques(&widen(theta), &g64);
+    let tau = Ur5.inverse_dynamics(&widen(theta), &widen(theta_dot), &widen(theta_ddot), &g64);
+    let entries = |v: SVector<f32, 6>| v.iter().map(|&x| f64::from(x)).collect::<Vec<_>>();
+    let deviation = TorqueDeviation {
+        gravity: largest_difference(
+            &entries(single::Ur5.gravity_torques(theta, &g32)),
+            hold.iter().copied(),
+        ),
+        inverse: largest_difference(
+            &entries(single::Ur5.inverse_dynamics(theta, theta_dot, theta_ddot, &g32)),
+            tau.iter().copied(),
+        ),
+    };
+    (deviation, hold.amax().max(tau.amax()))
+}
+
+/// The largest deviation of the `f32` UR5's gravity torques and inverse
+/// dynamics from the `f64` ones over `samples` states (seeded): θ within
+/// the limits, θ̇ uniform within ±3.15 rad/s (the UR5's velocity limit),
+/// θ̈ within ±10 rad/s², gravity of 9.81 m/s² in a uniformly random
+/// direction; each drawn in `f64` and rounded to `f32`, both evaluations at
+/// the same numbers.
+///
+/// # Example
+///
+/// ```
+/// use screwgen_firmware_check::measure_dynamics;
+///
+/// let found = measure_dynamics(100, 3);
+/// assert!(found.deviation.is_within_bounds());
+/// assert!(found.deviation.inverse > 0.0); // f32 is not f64
+/// ```
+pub fn measure_dynamics(samples: usize, seed: u64) -> DynamicsMeasurement {
+    let mut rng = Sampler::new(seed);
+    let limits = Ur5.joint_limits();
+    let mut found = DynamicsMeasurement::default();
+    for _ in 0..samples {
+        let theta = rng.within(&limits).map(|angle| angle as f32);
+        let theta_dot: [f32; 6] = core::array::from_fn(|_| rng.uniform(-3.15, 3.15) as f32);
+        let theta_ddot: [f32; 6] = core::array::from_fn(|_| rng.uniform(-10.0, 10.0) as f32);
+        // A uniform direction: z uniform in [−1, 1], the azimuth uniform.
+        let z = rng.uniform(-1.0, 1.0);
+        let azimuth = rng.uniform(0.0, core::f64::consts::TAU);
+        let r = (1.0 - z * z).sqrt();
+        let gravity = [r * azimuth.cos(), r * azimuth.sin(), z].map(|c| (9.81 * c) as f32);
+        let (deviation, largest) = dynamics_deviation(&theta, &theta_dot, &theta_ddot, &gravity);
+        found.deviation = found.deviation.max(deviation);
+        found.largest_torque = found.largest_torque.max(largest);
+    }
+    found
 }
 
 /// The angle of the rotation between the orientations of `a` and `b` and the
@@ -496,6 +616,10 @@ pub struct Report {
     pub analytic: (usize, usize),
     /// The largest deviation of their solutions from the `f64` ones.
     pub analytic_deviation: AnalyticDeviation,
+    /// `dynamics` lines checked.
+    pub dynamics: usize,
+    /// The largest deviation of their g(θ) and τ from the `f64` ones.
+    pub torque_deviation: TorqueDeviation,
 }
 
 /// One `analytic` target as printed: its line, its pose numbers, the count
@@ -565,6 +689,49 @@ fn parse_numbers(text: &str) -> Result<Vec<f64>, String> {
         .collect()
 }
 
+/// One printed `dynamics` line's sections, `θ | θ̇ | θ̈ | gravity | g(θ) | τ`,
+/// against the `f64` UR5 at the same state.
+fn check_dynamics(sections: &[&str]) -> Result<TorqueDeviation, String> {
+    let [theta, theta_dot, theta_ddot, gravity, hold, tau] = sections else {
+        return Err("expected `θ | θ̇ | θ̈ | gravity | g(θ) | τ`".into());
+    };
+    let six = |text: &str| -> Result<[f32; 6], String> {
+        let values = parse_numbers(text)?;
+        let found = values.len();
+        let values: Vec<f32> = values.into_iter().map(|v| v as f32).collect();
+        values
+            .try_into()
+            .map_err(|_| format!("expected 6 values, found {found}"))
+    };
+    let gravity: [f32; 3] = parse_numbers(gravity)?
+        .into_iter()
+        .map(|v| v as f32)
+        .collect::<Vec<_>>()
+        .try_into()
+        .map_err(|_| "expected 3 gravity components".to_string())?;
+    let (theta, theta_dot, theta_ddot) = (six(theta)?, six(theta_dot)?, six(theta_ddot)?);
+    let (hold, tau) = (six(hold)?.map(f64::from), six(tau)?.map(f64::from));
+    let g64 = Vector3::from(gravity).cast::<f64>();
+    let widen = |v: &[f32; 6]| v.map(f64::from);
+    Ok(TorqueDeviation {
+        gravity: largest_difference(
+            &hold,
+            Ur5.gravity_torques(&widen(&theta), &g64).iter().copied(),
+        ),
+        inverse: largest_difference(
+            &tau,
+            Ur5.inverse_dynamics(
+                &widen(&theta),
+                &widen(&theta_dot),
+                &widen(&theta_ddot),
+                &g64,
+            )
+            .iter()
+            .copied(),
+        ),
+    })
+}
+
 fn check_kinematics<const N: usize>(
     arm: &impl Chain<N, Scalar = f64>,
     theta: &[f64],
@@ -585,7 +752,9 @@ fn check_kinematics<const N: usize>(
 }
 
 /// Checks the firmware's output: every `kinematics` line within the bounds
-/// of the `f64` oracle at the same θ, at least one line per arm, the `ik`
+/// of the `f64` oracle at the same θ, at least one line per arm, every
+/// `dynamics` line's g(θ) and τ within [`TORQUE_BOUND`] of the `f64` UR5's
+/// at the same state (at least one line), the `ik`
 /// line converged with its solution's f64 pose within the solver's
 /// tolerance (plus the f32 error) of the target's, every `analytic` target's
 /// `solution` lines matched to the `f64` closed form of the same pose
@@ -631,6 +800,20 @@ pub fn check_output(output: &str) -> Result<Report, String> {
                     )));
                 }
                 report.deviation = report.deviation.max(found);
+            }
+            ["dynamics", "ur5", "6", theta @ ..] => {
+                let mut all = vec![theta.join(" ")];
+                all.extend(sections[1..].iter().map(|s| s.to_string()));
+                let all: Vec<&str> = all.iter().map(String::as_str).collect();
+                let found = check_dynamics(&all).map_err(context)?;
+                if !found.is_within_bounds() {
+                    return Err(context(format!(
+                        "f32 torques deviate from f64 by {:e} (g) and {:e} (τ) N·m, bound {TORQUE_BOUND:e}",
+                        found.gravity, found.inverse
+                    )));
+                }
+                report.torque_deviation = report.torque_deviation.max(found);
+                report.dynamics += 1;
             }
             ["ik", "ur5", "6", converged, _iterations] => {
                 if *converged != "true" {
@@ -713,6 +896,9 @@ pub fn check_output(output: &str) -> Result<Report, String> {
             "expected exact and least-squares analytic solutions, found {} in all, {least_squares} least-squares",
             report.analytic.1
         ));
+    }
+    if report.dynamics == 0 {
+        return Err("no `dynamics` line".into());
     }
     if !ik_checked {
         return Err("no `ik` line".into());

@@ -1,15 +1,16 @@
 //! `screwgen-firmware-check < qemu-output.txt`: checks the firmware's output
 //! against the f64 oracle (exit status 1 if it is off).
 //! `screwgen-firmware-check measure`: the f32 error over 10⁴ random
-//! configurations per arm and of the closed-form UR5 IK over 10⁴ targets, as
+//! configurations per arm, of the UR5's dynamics over 10⁴ states and of the
+//! closed-form UR5 IK over 10⁴ targets, as
 //! in docs/guide/firmware.md.
 
 use std::io::Read;
 use std::process::ExitCode;
 
 use screwgen_firmware_check::{
-    check_output, measure, measure_analytic, single, Panda, Ur5, ANALYTIC_ANGLE_SCALE,
-    ANALYTIC_POSE_BOUND, JACOBIAN_BOUND, POSE_BOUND,
+    check_output, measure, measure_analytic, measure_dynamics, single, Panda, Ur5,
+    ANALYTIC_ANGLE_SCALE, ANALYTIC_POSE_BOUND, JACOBIAN_BOUND, POSE_BOUND, TORQUE_BOUND,
 };
 
 /// Configurations per arm for `measure`.
@@ -29,6 +30,11 @@ fn main() -> ExitCode {
             panda.pose, panda.jacobian
         );
         println!("bounds: g_e {POSE_BOUND:e}, Jacobians {JACOBIAN_BOUND:e}");
+        let dynamics = measure_dynamics(SAMPLES, 3);
+        println!(
+            "UR5 dynamics over {SAMPLES} random states (|τ| up to {:.1} N·m): g(θ) {:.2e}, τ {:.2e} N·m; bound {TORQUE_BOUND:e}",
+            dynamics.largest_torque, dynamics.deviation.gravity, dynamics.deviation.inverse
+        );
         let analytic = measure_analytic(SAMPLES, 15);
         println!(
             "UR5 analytic_ik over {} targets ({} solutions; {} targets with unmatched sets):",
@@ -84,6 +90,11 @@ fn main() -> ExitCode {
                 report.analytic_deviation.angle,
                 report.analytic_deviation.scaled_angle,
                 report.analytic_deviation.pose,
+            );
+            println!(
+                "firmware check: {} UR5 dynamics states within the bound (largest |f32 - f64|: \
+                 g(θ) {:.2e}, τ {:.2e} <= {TORQUE_BOUND:e} N·m)",
+                report.dynamics, report.torque_deviation.gravity, report.torque_deviation.inverse,
             );
             ExitCode::SUCCESS
         }

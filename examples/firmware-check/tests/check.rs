@@ -1,10 +1,10 @@
-//! The f32 bounds (kinematics and closed-form IK) against a fresh
+//! The f32 bounds (kinematics, the UR5's dynamics and closed-form IK) against a fresh
 //! measurement, and the output check against a real QEMU run of the firmware
 //! (`tests/data/qemu-output.txt`), unchanged and corrupted.
 
 use screwgen_firmware_check::{
-    check_output, measure, measure_analytic, single, Panda, Ur5, ANALYTIC_ANGLE_SCALE,
-    ANALYTIC_POSE_BOUND, JACOBIAN_BOUND, POSE_BOUND,
+    check_output, measure, measure_analytic, measure_dynamics, single, Panda, Ur5,
+    ANALYTIC_ANGLE_SCALE, ANALYTIC_POSE_BOUND, JACOBIAN_BOUND, POSE_BOUND, TORQUE_BOUND,
 };
 
 const RECORDED: &str = include_str!("data/qemu-output.txt");
@@ -25,6 +25,19 @@ fn f32_error_over_random_configurations_is_within_the_stated_bounds() {
             "{name}: {deviation:?}"
         );
     }
+}
+
+#[test]
+fn f32_dynamics_over_random_states_is_within_the_stated_bound() {
+    let found = measure_dynamics(10_000, 3);
+    assert!(found.deviation.is_within_bounds(), "{found:?}");
+    // Real f32 rounding of torques up to about 200 N·m, and the bound not
+    // more than 10x loose.
+    assert!(found.largest_torque > 100.0, "{found:?}");
+    assert!(
+        found.deviation.inverse.max(found.deviation.gravity) > 0.1 * TORQUE_BOUND,
+        "{found:?}"
+    );
 }
 
 #[test]
@@ -58,6 +71,36 @@ fn the_recorded_firmware_output_passes() {
     // least-squares ones.
     assert_eq!(report.analytic, (4, 28));
     assert!(report.analytic_deviation.is_within_bounds());
+    assert_eq!(report.dynamics, 4);
+    assert!(report.torque_deviation.is_within_bounds());
+    assert!(report.torque_deviation.inverse > 0.0);
+}
+
+#[test]
+fn a_torque_off_by_a_millinewton_metre_or_missing_fails() {
+    // The upright UR5 at θ = 0: its shoulder holds −86.68273 N·m (g(θ), then τ).
+    let error = check_output(&corrupted("-86.68273", "-86.68373")).unwrap_err();
+    assert!(error.contains("f32 torques deviate"), "{error}");
+    let line = RECORDED
+        .lines()
+        .find(|l| l.starts_with("dynamics ur5 6 0.1"))
+        .unwrap();
+    let error = check_output(&corrupted(line, &line.replace(" -1.0040133", ""))).unwrap_err();
+    assert!(error.contains("expected 6 values, found 5"), "{error}");
+    let error = check_output(&corrupted(
+        line,
+        &line.replace("| 0 0 -9.81 |", "| 0 -9.81 |"),
+    ))
+    .unwrap_err();
+    assert!(error.contains("3 gravity components"), "{error}");
+    let without: String = RECORDED
+        .lines()
+        .filter(|l| !l.starts_with("dynamics"))
+        .map(|l| format!("{l}\n"))
+        .collect();
+    assert!(check_output(&without)
+        .unwrap_err()
+        .contains("no `dynamics` line"));
 }
 
 #[test]

@@ -5,15 +5,20 @@
 
 use screwgen::Kinematics;
 
-/// The catalog's UR5 (`robots/urdf/ur5.urdf`), base flange to tool flange, in
-/// `f32`, with its closed-form inverse kinematics (`screwgen::AnalyticIk`).
+/// The catalog's UR5, base flange to tool flange, in `f32`, with its
+/// closed-form inverse kinematics (`screwgen::AnalyticIk`) and its dynamics
+/// (`screwgen::Dynamics`). The URDF is `robots/tests/data/dynamics/ur5.urdf`:
+/// the catalog's `robots/urdf/ur5.urdf` (kinematics only) with the
+/// inertials the dynamics tests check against Pinocchio 4.1 (the same
+/// joints, so the same kinematics).
 #[derive(Kinematics)]
 #[chain(
-    urdf = "../../robots/urdf/ur5.urdf",
+    urdf = "../../robots/tests/data/dynamics/ur5.urdf",
     base = "base_link",
     tip = "tool0",
     scalar = f32,
-    analytic_ik
+    analytic_ik,
+    dynamics
 )]
 pub struct Ur5;
 

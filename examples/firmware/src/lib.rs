@@ -1,12 +1,14 @@
 //! The arms of the firmware example and the entry points whose code size the
-//! performance page (docs/performance.md) reports: `f32` UR5 and Panda generated from the catalog's URDFs.
+//! performance page (docs/performance.md) reports: `f32` UR5 and Panda generated from the catalog's URDFs,
+//! the UR5 with its dynamics.
 //!
 //! `#![no_std]`, no allocator; sin/cos through `libm` (one `sincosf` per joint).
 #![no_std]
 
 use core::f32::consts::{FRAC_PI_2, PI};
 
-use screwgen::{AnalyticIk, Chain, IkSolutions, PoseAndJacobians, Se3};
+use screwgen::nalgebra::{SVector, Vector3};
+use screwgen::{AnalyticIk, Chain, Dynamics, IkSolutions, PoseAndJacobians, Se3};
 
 mod arms;
 
@@ -33,6 +35,26 @@ pub fn panda_kinematics(theta: &[f32; 7]) -> PoseAndJacobians<f32, 7> {
 #[no_mangle]
 pub fn ur5_analytic_ik(target: &Se3<f32>) -> IkSolutions<f32, 6> {
     Ur5.analytic_ik(target, &[])
+}
+
+/// `Ur5.gravity_torques(theta, gravity)` (g(θ), N·m) behind a symbol of its own.
+#[inline(never)]
+#[no_mangle]
+pub fn ur5_gravity_torques(theta: &[f32; 6], gravity: &Vector3<f32>) -> SVector<f32, 6> {
+    Ur5.gravity_torques(theta, gravity)
+}
+
+/// `Ur5.inverse_dynamics(theta, theta_dot, theta_ddot, gravity)`
+/// (τ = M θ̈ + C θ̇ + g, N·m) behind a symbol of its own.
+#[inline(never)]
+#[no_mangle]
+pub fn ur5_inverse_dynamics(
+    theta: &[f32; 6],
+    theta_dot: &[f32; 6],
+    theta_ddot: &[f32; 6],
+    gravity: &Vector3<f32>,
+) -> SVector<f32, 6> {
+    Ur5.inverse_dynamics(theta, theta_dot, theta_ddot, gravity)
 }
 
 /// The UR5 configurations the example evaluates (radians).
@@ -65,3 +87,30 @@ pub const ANALYTIC_IK_CONFIGURATIONS: [[f32; 6]; 3] =
 /// pose at this position (metres; 1.28 m from the shoulder, whose reach is
 /// about 0.95 m), whose solutions are least-squares ones.
 pub const ANALYTIC_IK_OUT_OF_REACH: [f32; 3] = [1.1, 0.4, 0.6];
+
+/// The joint velocities (rad/s, within the UR5's 3.15 rad/s) the example's
+/// inverse dynamics uses at `UR5_CONFIGURATIONS[k]`.
+pub const UR5_VELOCITIES: [[f32; 6]; 4] = [
+    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+    [0.5, -1.2, 2.0, 0.3, -0.7, 3.1],
+    [-3.0, 2.5, -1.5, 1.0, 2.2, -0.4],
+    [1.0, 1.0, 1.0, 1.0, 1.0, 1.0],
+];
+
+/// The joint accelerations (rad/s²) at `UR5_CONFIGURATIONS[k]`.
+pub const UR5_ACCELERATIONS: [[f32; 6]; 4] = [
+    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+    [2.0, -4.0, 6.0, -1.0, 3.0, -8.0],
+    [-9.0, 5.0, 7.5, -3.0, 10.0, 1.0],
+    [-1.0, 2.0, -3.0, 4.0, -5.0, 6.0],
+];
+
+/// The acceleration of gravity in the UR5's base frame (m/s²) at
+/// `UR5_CONFIGURATIONS[k]`: upright three times, then mounted on a wall
+/// (its base z axis horizontal).
+pub const UR5_GRAVITIES: [[f32; 3]; 4] = [
+    [0.0, 0.0, -9.81],
+    [0.0, 0.0, -9.81],
+    [0.0, 0.0, -9.81],
+    [-9.81, 0.0, 0.0],
+];

@@ -1,5 +1,5 @@
 //! screwgen on an emulated Cortex-M4F: `f32` kinematics of the catalog's UR5
-//! and Panda, one `solve_ik`, and every closed-form (`analytic_ik`) UR5
+//! and Panda, the UR5's gravity torques and inverse dynamics, one `solve_ik`, and every closed-form (`analytic_ik`) UR5
 //! solution of four targets, printed over semihosting for the host to
 //! check against `f64` (`examples/firmware-check`), then a semihosting exit
 //! with the status.
@@ -14,8 +14,9 @@ use cortex_m_rt::entry;
 use cortex_m_semihosting::{debug, hio};
 use screwgen::{solve_ik, Chain, IkOptions, PoseAndJacobians, Se3};
 use screwgen_firmware::{
-    panda_kinematics, ur5_analytic_ik, ur5_kinematics, Ur5, ANALYTIC_IK_CONFIGURATIONS,
-    ANALYTIC_IK_OUT_OF_REACH, IK_START, IK_TARGET, PANDA_CONFIGURATIONS, UR5_CONFIGURATIONS,
+    panda_kinematics, ur5_analytic_ik, ur5_gravity_torques, ur5_inverse_dynamics, ur5_kinematics,
+    Ur5, ANALYTIC_IK_CONFIGURATIONS, ANALYTIC_IK_OUT_OF_REACH, IK_START, IK_TARGET,
+    PANDA_CONFIGURATIONS, UR5_ACCELERATIONS, UR5_CONFIGURATIONS, UR5_GRAVITIES, UR5_VELOCITIES,
 };
 
 /// A panic prints where, then exits with failure: CI sees a non-zero status.
@@ -57,6 +58,32 @@ fn report<const N: usize>(
     writeln!(out)
 }
 
+/// One line per UR5 state: `dynamics ur5 <N> θ | θ̇ | θ̈ | gravity | g(θ) | τ`,
+/// g(θ) the gravity torques, τ the inverse dynamics.
+fn report_dynamics(
+    out: &mut impl Write,
+    theta: &[f32; 6],
+    theta_dot: &[f32; 6],
+    theta_ddot: &[f32; 6],
+    gravity: &[f32; 3],
+) -> core::fmt::Result {
+    let g = (*gravity).into();
+    write!(out, "dynamics ur5 6")?;
+    for values in [&theta[..], &theta_dot[..], &theta_ddot[..], &gravity[..]] {
+        numbers(out, values.iter().copied())?;
+        write!(out, " |")?;
+    }
+    numbers(out, ur5_gravity_torques(theta, &g).iter().copied())?;
+    write!(out, " |")?;
+    numbers(
+        out,
+        ur5_inverse_dynamics(theta, theta_dot, theta_ddot, &g)
+            .iter()
+            .copied(),
+    )?;
+    writeln!(out)
+}
+
 /// R by rows, then p.
 fn pose_numbers(pose: &Se3<f32>) -> impl Iterator<Item = f32> + '_ {
     (0..9)
@@ -92,6 +119,15 @@ fn run(out: &mut impl Write) -> Result<bool, core::fmt::Error> {
     }
     for theta in &PANDA_CONFIGURATIONS {
         report(out, "panda", theta, &panda_kinematics(theta))?;
+    }
+    for k in 0..UR5_CONFIGURATIONS.len() {
+        report_dynamics(
+            out,
+            &UR5_CONFIGURATIONS[k],
+            &UR5_VELOCITIES[k],
+            &UR5_ACCELERATIONS[k],
+            &UR5_GRAVITIES[k],
+        )?;
     }
     let target = Ur5.forward_kinematics(&IK_TARGET);
     let converged = match solve_ik(&Ur5, &target, &IK_START, &IkOptions::default()) {

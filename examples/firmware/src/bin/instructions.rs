@@ -16,8 +16,9 @@ use cortex_m_rt::entry;
 use cortex_m_semihosting::{debug, hio};
 use screwgen::{Chain, Real};
 use screwgen_firmware::{
-    panda_kinematics, ur5_analytic_ik, ur5_kinematics, Ur5, ANALYTIC_IK_CONFIGURATIONS,
-    PANDA_CONFIGURATIONS, UR5_CONFIGURATIONS,
+    panda_kinematics, ur5_analytic_ik, ur5_gravity_torques, ur5_inverse_dynamics, ur5_kinematics,
+    Ur5, ANALYTIC_IK_CONFIGURATIONS, PANDA_CONFIGURATIONS, UR5_ACCELERATIONS, UR5_CONFIGURATIONS,
+    UR5_GRAVITIES, UR5_VELOCITIES,
 };
 
 #[panic_handler]
@@ -83,6 +84,21 @@ fn main() -> ! {
     let ur5 = per_call(instructions_per_tick, || {
         black_box(ur5_kinematics(&black_box(UR5_CONFIGURATIONS[1])));
     });
+    let gravity = UR5_GRAVITIES[1].into();
+    let ur5_gravity = per_call(instructions_per_tick, || {
+        black_box(ur5_gravity_torques(
+            &black_box(UR5_CONFIGURATIONS[1]),
+            &black_box(gravity),
+        ));
+    });
+    let ur5_inverse = per_call(instructions_per_tick, || {
+        black_box(ur5_inverse_dynamics(
+            &black_box(UR5_CONFIGURATIONS[1]),
+            &black_box(UR5_VELOCITIES[1]),
+            &black_box(UR5_ACCELERATIONS[1]),
+            &black_box(gravity),
+        ));
+    });
     let panda = per_call(instructions_per_tick, || {
         black_box(panda_kinematics(&black_box(PANDA_CONFIGURATIONS[1])));
     });
@@ -112,6 +128,8 @@ fn main() -> ! {
             "instructions per call (QEMU -icount shift=0; {instructions_per_tick} per SysTick tick):"
         );
         let _ = writeln!(out, "UR5 kinematics() {ur5:.0}");
+        let _ = writeln!(out, "UR5 gravity_torques() {ur5_gravity:.0}");
+        let _ = writeln!(out, "UR5 inverse_dynamics() {ur5_inverse:.0}");
         let _ = writeln!(out, "Panda kinematics() {panda:.0}");
         let _ = writeln!(out, "UR5 analytic_ik() {analytic:.0} (8 solutions)");
         let _ = writeln!(

@@ -1,9 +1,11 @@
-//! The link-time proof that the generated kinematics have no panic path.
+//! The link-time proof that the generated kinematics and dynamics have no
+//! panic path.
 //!
 //! The panic handler calls `screwgen_kinematics_panic_path_survived`, a
 //! function that exists nowhere. This image calls only the generated
 //! `kinematics`, `forward_kinematics`, `spatial_jacobian` and `body_jacobian`
-//! of the f32 UR5 and Panda and the UR5's closed-form `analytic_ik` (and
+//! of the f32 UR5 and Panda, the UR5's closed-form `analytic_ik` and its
+//! generated `gravity_torques` and `inverse_dynamics` (and
 //! `sincosf`, `atan2f` and `sqrtf` through them) on inputs the optimiser
 //! cannot see (`black_box`), so if any panic (an index out of
 //! bounds, an overflow check, an `unwrap`) survives optimisation in them, the
@@ -27,8 +29,12 @@
 use core::hint::black_box;
 
 use cortex_m_rt::entry;
-use screwgen::{AnalyticIk, Chain};
-use screwgen_firmware::{Panda, Ur5, PANDA_CONFIGURATIONS, UR5_CONFIGURATIONS};
+use screwgen::nalgebra::Vector3;
+use screwgen::{AnalyticIk, Chain, Dynamics};
+use screwgen_firmware::{
+    Panda, Ur5, PANDA_CONFIGURATIONS, UR5_ACCELERATIONS, UR5_CONFIGURATIONS, UR5_GRAVITIES,
+    UR5_VELOCITIES,
+};
 
 extern "C" {
     /// Defined nowhere: referencing it from a reachable place fails the link.
@@ -53,6 +59,11 @@ fn main() -> ! {
         // `free` as a literal: a slice of the wrong length is a documented
         // panic of the interface (`AnalyticIk::analytic_ik`), not of the kernel.
         black_box(Ur5.analytic_ik(&target, &[]));
+        let gravity: Vector3<f32> = black_box(UR5_GRAVITIES[3]).into();
+        black_box(Ur5.gravity_torques(&theta, &gravity));
+        let theta_dot = black_box(UR5_VELOCITIES[1]);
+        let theta_ddot = black_box(UR5_ACCELERATIONS[1]);
+        black_box(Ur5.inverse_dynamics(&theta, &theta_dot, &theta_ddot, &gravity));
         let theta = black_box(PANDA_CONFIGURATIONS[1]);
         black_box(Panda.kinematics(&theta));
         black_box(Panda.forward_kinematics(&theta));
