@@ -119,7 +119,7 @@ impl Builder {
     }
 
     /// The chain in the TOML file at `path`, in the run-time evaluator's
-    /// schema ([`crate::description`]).
+    /// schema.
     pub fn from_toml(path: impl AsRef<Path>) -> Self {
         Builder::new(path.as_ref(), Format::Toml)
     }

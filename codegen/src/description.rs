@@ -364,7 +364,7 @@ const JOINT_TYPES: &[&str] = &[attr::REVOLUTE, attr::PRISMATIC, attr::HELICAL];
 /// # Example
 ///
 /// ```
-/// use screwgen_codegen::description::{from_toml, MotionDescription};
+/// use screwgen_codegen::__private::description::{from_toml, MotionDescription};
 ///
 /// let chain = from_toml(
 ///     r#"
@@ -567,7 +567,7 @@ fn toml_joint(
 /// as a chain or, when it has `frames`, as a tree.
 ///
 /// ```
-/// use screwgen_codegen::description::TomlFile;
+/// use screwgen_codegen::__private::description::TomlFile;
 ///
 /// let file = TomlFile::parse("[[joints]]\ntype = \"prismatic\"\nv = [1, 0, 0]\n");
 /// assert!(!file.is_tree());
@@ -737,7 +737,7 @@ struct FrameTable {
 /// # Example
 ///
 /// ```
-/// use screwgen_codegen::description::tree_from_toml;
+/// use screwgen_codegen::__private::description::tree_from_toml;
 ///
 /// let tree = tree_from_toml(
 ///     r#"

@@ -36,27 +36,55 @@ mod attr;
 #[cfg(feature = "builder")]
 mod builder;
 mod ctxt;
-#[doc(hidden)]
-pub mod description;
+mod description;
 mod emit;
-#[doc(hidden)]
-pub mod expand;
+mod expand;
 mod fallback;
-#[doc(hidden)]
-pub mod model;
+mod model;
 mod parse;
-#[doc(hidden)]
-pub mod source;
-#[doc(hidden)]
-pub mod symbolic;
-#[doc(hidden)]
-pub mod urdf;
-#[doc(hidden)]
-pub mod validate;
+mod source;
+mod symbolic;
+mod urdf;
+mod validate;
 
 #[cfg(feature = "builder")]
 pub use builder::{unparse, Builder, Error};
 pub use model::ScalarType;
+
+/// What codegen's stage tests (`codegen/tests`), the fuzz targets and the
+/// `screwgen-expand` command reach inside the generator, module by module.
+/// Not an API: no stability, no docs; users call [`derive_kinematics`],
+/// [`try_derive`] and [`Builder`].
+#[doc(hidden)]
+pub mod __private {
+    pub mod description {
+        pub use crate::description::{
+            from_toml, tree_from_toml, Diagnostic, MotionDescription, TomlFile,
+        };
+    }
+    pub mod expand {
+        pub use crate::expand::{chain_impl, Target};
+    }
+    pub mod model {
+        pub use crate::model::{
+            Body, Chain, Coupling, HomePose, Joint, Motion, Parameter, ScalarType, Term,
+        };
+    }
+    pub mod source {
+        pub use crate::source::{chain_from_text, tree_from_text, Format};
+    }
+    pub mod symbolic {
+        pub use crate::symbolic::{
+            BodyJacobianRoute, Graph, Kinematics, NodeId, PoseRoute, MAX_HESSIAN_JOINTS,
+        };
+    }
+    pub mod urdf {
+        pub use crate::urdf::{from_urdf, from_urdf_tree, links, links_hint};
+    }
+    pub mod validate {
+        pub use crate::validate::{validate_tree_description, Settings};
+    }
+}
 
 use std::path::Path;
 

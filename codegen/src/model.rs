@@ -205,7 +205,7 @@ impl Chain {
 /// How a mimic joint follows an independent one: θ = multiplier · θ_master + offset.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Coupling {
-    /// The index in [`Tree::joints`] of the independent joint it follows
+    /// The index in `Tree::joints` of the independent joint it follows
     /// (a mimic of a mimic is resolved to the root master when read).
     pub master: usize,
     /// The factor on the master's θ.
@@ -428,11 +428,6 @@ impl Term {
     pub fn minus(&self, other: &Term) -> Term {
         Term::Sub(Box::new(self.clone()), Box::new(other.clone())).simplified()
     }
-}
-
-/// a − b component-wise, simplified.
-pub fn vector_difference(a: &TermVector, b: &TermVector) -> TermVector {
-    [a[0].minus(&b[0]), a[1].minus(&b[1]), a[2].minus(&b[2])]
 }
 
 /// The link vector `to − from` between two points of a chain, simplified,

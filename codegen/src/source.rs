@@ -21,7 +21,7 @@ pub enum Format {
         /// The link the chain ends at (the tool frame).
         tip: String,
     },
-    /// The chain schema ([`crate::description`]) as TOML.
+    /// The chain schema (`description`) as TOML.
     Toml,
 }
 

@@ -30,7 +30,7 @@ pub use tree::from_urdf_tree;
 /// # Example
 ///
 /// ```
-/// use screwgen_codegen::urdf::links;
+/// use screwgen_codegen::__private::urdf::links;
 ///
 /// let urdf = r#"<robot name="r"><link name="base"/><link name="tool"/></robot>"#;
 /// assert_eq!(links(urdf).unwrap(), ["base", "tool"]);
@@ -45,7 +45,7 @@ pub fn links(text: &str) -> Result<Vec<String>, Vec<Diagnostic>> {
 /// # Example
 ///
 /// ```
-/// use screwgen_codegen::urdf::links_hint;
+/// use screwgen_codegen::__private::urdf::links_hint;
 ///
 /// let urdf = r#"<robot name="r"><link name="base"/></robot>"#;
 /// assert_eq!(links_hint(urdf), "; its links are `base`");
@@ -65,7 +65,7 @@ pub fn links_hint(text: &str) -> String {
 /// # Example
 ///
 /// ```
-/// use screwgen_codegen::urdf::from_urdf;
+/// use screwgen_codegen::__private::urdf::from_urdf;
 ///
 /// let urdf = r#"<robot name="rr">
 ///   <link name="base"/> <link name="upper"/> <link name="tool"/>

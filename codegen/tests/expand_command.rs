@@ -93,7 +93,7 @@ fn long_chain(n: usize) -> std::path::PathBuf {
 /// function is still generated.
 #[test]
 fn hessians_are_generated_up_to_sixteen_joints() {
-    use screwgen_codegen::symbolic::MAX_HESSIAN_JOINTS;
+    use screwgen_codegen::__private::symbolic::MAX_HESSIAN_JOINTS;
     assert_eq!(MAX_HESSIAN_JOINTS, 16);
     for (n, generated) in [(16, true), (17, false)] {
         let code = screwgen_codegen::Builder::from_toml(long_chain(n))

@@ -5,9 +5,9 @@
 use std::path::{Path, PathBuf};
 
 use quote::ToTokens;
-use screwgen_codegen::description::MotionDescription;
-use screwgen_codegen::source::{chain_from_text, Format};
-use screwgen_codegen::validate::Settings;
+use screwgen_codegen::__private::description::MotionDescription;
+use screwgen_codegen::__private::source::{chain_from_text, Format};
+use screwgen_codegen::__private::validate::Settings;
 
 /// A fresh directory with `files` in it, as a crate's manifest directory.
 fn crate_dir(name: &str, files: &[(&str, &str)]) -> PathBuf {
@@ -176,11 +176,12 @@ fn snapping_keeps_real_geometry() {
         tip: "b".into(),
     };
     let chain = chain_from_text(urdf, &format, Settings::default()).unwrap();
-    let screwgen_codegen::model::Motion::Revolute { axis, .. } = &chain.joints[0].motion else {
+    let screwgen_codegen::__private::model::Motion::Revolute { axis, .. } = &chain.joints[0].motion
+    else {
         panic!("revolute");
     };
     assert_eq!(*axis, [0.0, 0.999999999993, -3.67e-6]);
-    let description = screwgen_codegen::urdf::from_urdf(urdf, "a", "b").unwrap();
+    let description = screwgen_codegen::__private::urdf::from_urdf(urdf, "a", "b").unwrap();
     assert!(matches!(
         description.joints[0].motion,
         MotionDescription::Revolute { .. }

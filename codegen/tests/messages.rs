@@ -3,9 +3,11 @@
 //! counts; the unknown-key list is complete; `analytic_ik` on a tree is an
 //! error at the key.
 
-use screwgen_codegen::description::{from_toml, tree_from_toml};
+use screwgen_codegen::__private::description::{from_toml, tree_from_toml};
 
-fn messages<T>(result: Result<T, Vec<screwgen_codegen::description::Diagnostic>>) -> Vec<String> {
+fn messages<T>(
+    result: Result<T, Vec<screwgen_codegen::__private::description::Diagnostic>>,
+) -> Vec<String> {
     match result {
         Ok(_) => panic!("an error"),
         Err(diagnostics) => diagnostics.iter().map(|d| d.render("f.toml")).collect(),

@@ -7,8 +7,10 @@
 
 use rand_xoshiro::rand_core::{Rng as _, SeedableRng};
 use rand_xoshiro::Xoshiro256PlusPlus;
-use screwgen_codegen::model::{Chain, HomePose, Joint, Motion, Parameter, ScalarType, Term};
-use screwgen_codegen::symbolic::{BodyJacobianRoute, Graph, Kinematics, PoseRoute};
+use screwgen_codegen::__private::model::{
+    Chain, HomePose, Joint, Motion, Parameter, ScalarType, Term,
+};
+use screwgen_codegen::__private::symbolic::{BodyJacobianRoute, Graph, Kinematics, PoseRoute};
 
 type M4 = [[f64; 4]; 4];
 
@@ -210,7 +212,7 @@ fn random_chain(rng: &mut Rng, dof: usize) -> Chain {
                 limits: None,
                 velocity_limit: None,
                 effort_limit: None,
-                body: screwgen_codegen::model::Body::massless(),
+                body: screwgen_codegen::__private::model::Body::massless(),
             }
         })
         .collect();
@@ -249,7 +251,7 @@ fn every_route_matches_the_matrix_exponential_product() {
         let mut graph = Graph::new();
         let kinematics = Kinematics::build(&mut graph, &chain);
         let values = graph.evaluate_all(&parameters, &theta);
-        let value = |id: screwgen_codegen::symbolic::NodeId| values[id.index()];
+        let value = |id: screwgen_codegen::__private::symbolic::NodeId| values[id.index()];
 
         let g = forward(&chain, &parameters, &theta);
         for route in [PoseRoute::Prefix, PoseRoute::Suffix] {

@@ -1,8 +1,8 @@
 //! Shared by the file targets: what a chain read from a file must satisfy.
 
-use screwgen_codegen::description::Diagnostic;
-use screwgen_codegen::expand::{chain_impl, Target};
-use screwgen_codegen::model::Chain;
+use screwgen_codegen::__private::description::Diagnostic;
+use screwgen_codegen::__private::expand::{chain_impl, Target};
+use screwgen_codegen::__private::model::Chain;
 
 /// A failure has at least one diagnostic, each renders; a chain that reads
 /// has joints, finite unit axes, and expands to Rust items.

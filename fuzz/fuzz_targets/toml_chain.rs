@@ -3,8 +3,8 @@
 #![no_main]
 
 use libfuzzer_sys::fuzz_target;
-use screwgen_codegen::source::{chain_from_text, Format};
-use screwgen_codegen::validate::Settings;
+use screwgen_codegen::__private::source::{chain_from_text, Format};
+use screwgen_codegen::__private::validate::Settings;
 
 #[path = "file_chain.rs"]
 mod file_chain;

@@ -4,8 +4,8 @@
 #![no_main]
 
 use libfuzzer_sys::fuzz_target;
-use screwgen_codegen::description::{tree_from_toml, Diagnostic};
-use screwgen_codegen::validate::{validate_tree_description, Settings};
+use screwgen_codegen::__private::description::{tree_from_toml, Diagnostic};
+use screwgen_codegen::__private::validate::{validate_tree_description, Settings};
 
 fn check_places(text: &str, diagnostics: &[Diagnostic]) {
     assert!(!diagnostics.is_empty());

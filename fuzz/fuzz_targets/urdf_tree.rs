@@ -6,9 +6,9 @@
 #![no_main]
 
 use libfuzzer_sys::fuzz_target;
-use screwgen_codegen::model::{Motion, Term};
-use screwgen_codegen::source::tree_from_text;
-use screwgen_codegen::validate::Settings;
+use screwgen_codegen::__private::model::{Motion, Term};
+use screwgen_codegen::__private::source::tree_from_text;
+use screwgen_codegen::__private::validate::Settings;
 use screwgen_urdf::{read_tree, Rules};
 
 fuzz_target!(|data: &[u8]| {
@@ -48,7 +48,7 @@ fuzz_target!(|data: &[u8]| {
                 let limits = model.joint.limits.as_ref().map(|l| l.each_ref().map(constant));
                 assert_eq!(read.joint.limits, limits);
                 assert_eq!(read.parent, model.parent);
-                let coupling = |m: &screwgen_codegen::model::Coupling| (m.master, m.multiplier, m.offset);
+                let coupling = |m: &screwgen_codegen::__private::model::Coupling| (m.master, m.multiplier, m.offset);
                 let mimic = read.mimic.as_ref().map(|m| (m.master, m.multiplier, m.offset));
                 assert_eq!(mimic, model.mimic.as_ref().map(coupling));
             }

@@ -91,13 +91,15 @@ pub use analysis::inverse_velocity::{
     scale_to_velocity_limits, DampedVelocity, DampedVelocityOf, Damping, LimitedVelocity,
     LimitedVelocityOf,
 };
+#[cfg(feature = "std")]
+pub use analysis::inverse_velocity::{DynDampedVelocity, DynLimitedVelocity};
 pub use analysis::orientation::{
     analytic_jacobian, quaternion_jacobian, AnalyticJacobian, OrientationCoordinates,
     QuaternionJacobian,
 };
 pub use analysis::statics::{joint_torques, wrench_from_joint_torques};
 #[cfg(feature = "std")]
-pub use analysis::svd::DynJacobianSvd;
+pub use analysis::svd::{DynJacobianSvd, DynLostDirections};
 pub use analysis::svd::{JacobianSvd, JacobianSvdOf, LostDirections, LostDirectionsOf};
 pub use analysis::velocity::{body_twist_from_poses, point_velocity, spatial_twist_from_poses};
 #[cfg(feature = "simd")]

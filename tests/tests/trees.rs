@@ -157,7 +157,7 @@ proptest! {
             }
             // The frame view is the same chain.
             let view = tree.frame(k);
-            prop_assert_eq!(view.forward_kinematics(&theta), tree.pose_of(k, &theta));
+            prop_assert_eq!(view.forward_kinematics(&theta), tree.frame_pose(k, &theta));
             prop_assert!((view.spatial_jacobian(&theta) - spatial).amax() < 1e-11);
         }
     }

@@ -148,7 +148,7 @@ fn run(arguments: &Arguments) -> Result<String, Vec<String>> {
             (Some(base), Some(tip)) => Builder::from_urdf(file, base, tip),
             _ => {
                 let links = std::fs::read_to_string(file)
-                    .map(|text| screwgen_codegen::urdf::links_hint(&text))
+                    .map(|text| screwgen_urdf::links_hint(&text))
                     .unwrap_or_default();
                 return Err(vec![format!(
                     "a URDF needs `--base <LINK>` and `--tip <LINK>`{links}"

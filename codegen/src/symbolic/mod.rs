@@ -11,9 +11,7 @@ pub mod kinematics;
 pub mod lie;
 pub mod tree;
 
-pub use derivatives::{
-    column_nodes, Derivatives, Hessians, BODY_ROUTES, FIRST_RATE, MAX_HESSIAN_JOINTS,
-};
+pub use derivatives::{column_nodes, Derivatives, MAX_HESSIAN_JOINTS};
 pub use dynamics::{input_slot, Dynamics, InputSlot};
 pub use graph::{Graph, Node, NodeId, OpCount};
 pub use kinematics::{BodyJacobianRoute, Kinematics, PoseRoute};

@@ -26,7 +26,7 @@ use crate::description::{
 /// # Example
 ///
 /// ```
-/// use screwgen_codegen::urdf::from_urdf_tree;
+/// use screwgen_codegen::__private::urdf::from_urdf_tree;
 ///
 /// let urdf = r#"<robot name="gripper">
 ///   <link name="palm"/> <link name="left"/> <link name="right"/>

@@ -182,6 +182,26 @@ impl<T: Real> Damping<T> {
 /// ```
 pub type DampedVelocity<T, const N: usize> = DampedVelocityOf<T, Const<N>>;
 
+/// [`DampedVelocity`] of a Jacobian whose sizes are known only at run time
+/// (a [`DynChain`](crate::DynChain)'s, feature `std`): θ̇ a `DVector`.
+///
+/// # Example
+///
+/// ```
+/// use screwgen::{damped_inverse_velocity, Damping, DynDampedVelocity};
+/// use screwgen::nalgebra::{DMatrix, DVector};
+///
+/// let jacobian = DMatrix::from_row_slice(2, 2, &[1.0, 0.0, 0.0, 2.0]);
+/// let twist = DVector::from_row_slice(&[1.0, 1.0]);
+/// let solution: DynDampedVelocity<f64> =
+///     damped_inverse_velocity(&jacobian, &twist, &Damping::default())?;
+/// assert_eq!(solution.damping, 0.0);
+/// assert!((solution.joint_velocity - DVector::from_row_slice(&[1.0, 0.5])).amax() < 1e-15);
+/// # Ok::<(), screwgen::JacobianError>(())
+/// ```
+#[cfg(feature = "std")]
+pub type DynDampedVelocity<T> = DampedVelocityOf<T, nalgebra::Dyn>;
+
 /// [`DampedVelocity`] for N of any nalgebra dimension (`Dyn` for a
 /// [`DynChain`](crate::DynChain)'s Jacobians, with `std`).
 ///
@@ -348,6 +368,23 @@ where
 /// # Ok::<(), screwgen::JacobianError>(())
 /// ```
 pub type LimitedVelocity<T, const N: usize> = LimitedVelocityOf<T, Const<N>>;
+
+/// [`LimitedVelocity`] of joint rates whose count is known only at run time
+/// (a [`DynChain`](crate::DynChain)'s, feature `std`): θ̇ a `DVector`.
+///
+/// # Example
+///
+/// ```
+/// use screwgen::{scale_to_velocity_limits, DynLimitedVelocity};
+/// use screwgen::nalgebra::DVector;
+///
+/// let rates = DVector::from_row_slice(&[4.0, 1.0]);
+/// let limited: DynLimitedVelocity<f64> = scale_to_velocity_limits(&rates, &[Some(2.0), None])?;
+/// assert_eq!(limited.scale, 0.5);
+/// # Ok::<(), screwgen::JacobianError>(())
+/// ```
+#[cfg(feature = "std")]
+pub type DynLimitedVelocity<T> = LimitedVelocityOf<T, nalgebra::Dyn>;
 
 /// [`LimitedVelocity`] for N of any nalgebra dimension (`Dyn` for a
 /// [`DynChain`](crate::DynChain)'s joint rates, with `std`).

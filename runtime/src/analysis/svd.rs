@@ -886,6 +886,24 @@ pub(crate) fn check_finite_input<T: Real, D: Dim, S: RawStorage<T, D>>(
 pub type LostDirections<'a, T, const M: usize, const N: usize> =
     LostDirectionsOf<'a, T, Const<M>, Const<N>>;
 
+/// The directions the tool cannot move in, from
+/// [`DynJacobianSvd::lost_directions`](JacobianSvdOf::lost_directions):
+/// `DVector`s, smallest singular value last (feature `std`).
+///
+/// # Example
+///
+/// ```
+/// use screwgen::{DynJacobianSvd, DynLostDirections};
+/// use screwgen::nalgebra::DMatrix;
+///
+/// let svd = DynJacobianSvd::new(&DMatrix::from_row_slice(2, 2, &[1.0, 0.0, 0.0, 0.0]))?;
+/// let lost: DynLostDirections<'_, f64> = svd.lost_directions(1e-12);
+/// assert_eq!(lost.count(), 1);
+/// # Ok::<(), screwgen::JacobianError>(())
+/// ```
+#[cfg(feature = "std")]
+pub type DynLostDirections<'a, T> = LostDirectionsOf<'a, T, Dyn, Dyn>;
+
 /// [`LostDirections`] for a [`JacobianSvdOf`] of any dimensions (a
 /// [`DynJacobianSvd`]'s yields `DVector`s).
 ///

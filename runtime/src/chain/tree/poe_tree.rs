@@ -467,7 +467,7 @@ impl<T: Real, const N: usize, const F: usize, const J: usize> Tree<N, F> for Poe
     }
 
     /// The product along the frame's path only.
-    fn pose_of(&self, frame: usize, theta: &[T; N]) -> Se3<T> {
+    fn frame_pose(&self, frame: usize, theta: &[T; N]) -> Se3<T> {
         let frame = &self.frames[frame];
         let angles = self.joint_angles(theta);
         let (length, path) = self.path(frame.parent);
@@ -479,18 +479,18 @@ impl<T: Real, const N: usize, const F: usize, const J: usize> Tree<N, F> for Poe
     }
 
     /// The prefix products along the frame's path only.
-    fn spatial_jacobian_of(&self, frame: usize, theta: &[T; N]) -> SMatrix<T, 6, N> {
-        self.kinematics_of(frame, theta).spatial_jacobian
+    fn frame_spatial_jacobian(&self, frame: usize, theta: &[T; N]) -> SMatrix<T, 6, N> {
+        self.frame_pose_and_jacobians(frame, theta).spatial_jacobian
     }
 
     /// The suffix products along the frame's path only.
-    fn body_jacobian_of(&self, frame: usize, theta: &[T; N]) -> SMatrix<T, 6, N> {
+    fn frame_body_jacobian(&self, frame: usize, theta: &[T; N]) -> SMatrix<T, 6, N> {
         let frame = &self.frames[frame];
         self.body_columns(&self.joint_angles(theta), frame.parent, &frame.home_pose)
     }
 
     /// The prefix products along the frame's path, then J^b = Ad⁻¹_{g_k} J^s.
-    fn kinematics_of(&self, frame: usize, theta: &[T; N]) -> PoseAndJacobians<T, N> {
+    fn frame_pose_and_jacobians(&self, frame: usize, theta: &[T; N]) -> PoseAndJacobians<T, N> {
         let frame = &self.frames[frame];
         let angles = self.joint_angles(theta);
         let (length, path) = self.path(frame.parent);
@@ -934,10 +934,10 @@ mod tests {
                 assert_eq!(all[k].pose, poses[k]);
                 assert_eq!(all[k].spatial_jacobian, spatial[k]);
                 assert!((all[k].body_jacobian - body[k]).amax() < 1e-10);
-                assert!((tree.pose_of(k, &theta).to_homogeneous() - g).amax() < 1e-10);
-                assert!((tree.spatial_jacobian_of(k, &theta) - spatial[k]).amax() < 1e-10);
-                assert_eq!(tree.body_jacobian_of(k, &theta), body[k]);
-                let one = tree.kinematics_of(k, &theta);
+                assert!((tree.frame_pose(k, &theta).to_homogeneous() - g).amax() < 1e-10);
+                assert!((tree.frame_spatial_jacobian(k, &theta) - spatial[k]).amax() < 1e-10);
+                assert_eq!(tree.frame_body_jacobian(k, &theta), body[k]);
+                let one = tree.frame_pose_and_jacobians(k, &theta);
                 assert!((one.body_jacobian - body[k]).amax() < 1e-10);
             }
         }

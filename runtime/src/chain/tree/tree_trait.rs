@@ -253,10 +253,10 @@ pub trait Tree<const N: usize, const F: usize> {
     ///     [TreeJoint::new(Joint::prismatic(Vector3::z()), None)],
     ///     [TreeFrame::new(Some(0), Se3::identity())],
     /// )?;
-    /// assert_eq!(tree.pose_of(0, &[0.25]).translation, Vector3::new(0.0, 0.0, 0.25));
+    /// assert_eq!(tree.frame_pose(0, &[0.25]).translation, Vector3::new(0.0, 0.0, 0.25));
     /// # Ok::<(), screwgen::TreeError>(())
     /// ```
-    fn pose_of(&self, frame: usize, theta: &[Self::Scalar; N]) -> Se3<Self::Scalar> {
+    fn frame_pose(&self, frame: usize, theta: &[Self::Scalar; N]) -> Se3<Self::Scalar> {
         self.frame_poses(theta)[frame]
     }
 
@@ -277,10 +277,10 @@ pub trait Tree<const N: usize, const F: usize> {
     ///     [TreeJoint::new(Joint::prismatic(Vector3::z()), None)],
     ///     [TreeFrame::new(Some(0), Se3::identity())],
     /// )?;
-    /// assert_eq!(tree.spatial_jacobian_of(0, &[0.25]).column(0).as_slice(), &[0.0, 0.0, 1.0, 0.0, 0.0, 0.0]);
+    /// assert_eq!(tree.frame_spatial_jacobian(0, &[0.25]).column(0).as_slice(), &[0.0, 0.0, 1.0, 0.0, 0.0, 0.0]);
     /// # Ok::<(), screwgen::TreeError>(())
     /// ```
-    fn spatial_jacobian_of(
+    fn frame_spatial_jacobian(
         &self,
         frame: usize,
         theta: &[Self::Scalar; N],
@@ -305,10 +305,10 @@ pub trait Tree<const N: usize, const F: usize> {
     ///     [TreeJoint::new(Joint::prismatic(Vector3::z()), None)],
     ///     [TreeFrame::new(Some(0), Se3::identity())],
     /// )?;
-    /// assert_eq!(tree.body_jacobian_of(0, &[0.25]).column(0).as_slice(), &[0.0, 0.0, 1.0, 0.0, 0.0, 0.0]);
+    /// assert_eq!(tree.frame_body_jacobian(0, &[0.25]).column(0).as_slice(), &[0.0, 0.0, 1.0, 0.0, 0.0, 0.0]);
     /// # Ok::<(), screwgen::TreeError>(())
     /// ```
-    fn body_jacobian_of(
+    fn frame_body_jacobian(
         &self,
         frame: usize,
         theta: &[Self::Scalar; N],
@@ -333,16 +333,52 @@ pub trait Tree<const N: usize, const F: usize> {
     ///     [TreeJoint::new(Joint::prismatic(Vector3::z()), None)],
     ///     [TreeFrame::new(Some(0), Se3::identity())],
     /// )?;
-    /// let all = tree.kinematics_of(0, &[0.25]);
-    /// assert_eq!(all.pose, tree.pose_of(0, &[0.25]));
+    /// let all = tree.frame_pose_and_jacobians(0, &[0.25]);
+    /// assert_eq!(all.pose, tree.frame_pose(0, &[0.25]));
     /// # Ok::<(), screwgen::TreeError>(())
     /// ```
-    fn kinematics_of(
+    fn frame_pose_and_jacobians(
         &self,
         frame: usize,
         theta: &[Self::Scalar; N],
     ) -> PoseAndJacobians<Self::Scalar, N> {
         self.frame_kinematics(theta)[frame]
+    }
+
+    /// The old name of [`Tree::frame_pose`].
+    #[deprecated(note = "renamed `frame_pose`: one frame's, beside `frame_poses`")]
+    fn pose_of(&self, frame: usize, theta: &[Self::Scalar; N]) -> Se3<Self::Scalar> {
+        self.frame_pose(frame, theta)
+    }
+
+    /// The old name of [`Tree::frame_spatial_jacobian`].
+    #[deprecated(note = "renamed `frame_spatial_jacobian`")]
+    fn spatial_jacobian_of(
+        &self,
+        frame: usize,
+        theta: &[Self::Scalar; N],
+    ) -> SMatrix<Self::Scalar, 6, N> {
+        self.frame_spatial_jacobian(frame, theta)
+    }
+
+    /// The old name of [`Tree::frame_body_jacobian`].
+    #[deprecated(note = "renamed `frame_body_jacobian`")]
+    fn body_jacobian_of(
+        &self,
+        frame: usize,
+        theta: &[Self::Scalar; N],
+    ) -> SMatrix<Self::Scalar, 6, N> {
+        self.frame_body_jacobian(frame, theta)
+    }
+
+    /// The old name of [`Tree::frame_pose_and_jacobians`].
+    #[deprecated(note = "renamed `frame_pose_and_jacobians`")]
+    fn kinematics_of(
+        &self,
+        frame: usize,
+        theta: &[Self::Scalar; N],
+    ) -> PoseAndJacobians<Self::Scalar, N> {
+        self.frame_pose_and_jacobians(frame, theta)
     }
 
     /// The limits `[lower, upper]` of each independent joint's θ, `None`
@@ -542,19 +578,19 @@ impl<R: Tree<N, F>, const N: usize, const F: usize> Chain<N> for FrameChain<'_, 
     type Scalar = R::Scalar;
 
     fn forward_kinematics(&self, theta: &[R::Scalar; N]) -> Se3<R::Scalar> {
-        self.tree.pose_of(self.frame, theta)
+        self.tree.frame_pose(self.frame, theta)
     }
 
     fn spatial_jacobian(&self, theta: &[R::Scalar; N]) -> SMatrix<R::Scalar, 6, N> {
-        self.tree.spatial_jacobian_of(self.frame, theta)
+        self.tree.frame_spatial_jacobian(self.frame, theta)
     }
 
     fn body_jacobian(&self, theta: &[R::Scalar; N]) -> SMatrix<R::Scalar, 6, N> {
-        self.tree.body_jacobian_of(self.frame, theta)
+        self.tree.frame_body_jacobian(self.frame, theta)
     }
 
     fn kinematics(&self, theta: &[R::Scalar; N]) -> PoseAndJacobians<R::Scalar, N> {
-        self.tree.kinematics_of(self.frame, theta)
+        self.tree.frame_pose_and_jacobians(self.frame, theta)
     }
 
     fn joint_limits(&self) -> [Option<[R::Scalar; 2]>; N] {
