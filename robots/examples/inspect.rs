@@ -24,17 +24,30 @@
 //! `--base` defaults to the URDF's root link and `--frames` (comma-separated
 //! links) to its leaf links; the joint values after `--` are θ in
 //! [`DynTree::joint_names`] order, missing ones 0.
+//!
+//! `--svg OUT.svg`, in either form, also draws the robot at θ (four views,
+//! each joint's axis, the frames and their manipulability ellipses; see
+//! `inspect/drawing.rs`) and changes nothing that is printed:
+//!
+//! ```text
+//! cargo run --release -p screwgen-robots --example inspect -- ur5 --svg ur5.svg 0.1 -0.5 0.9 0.2 1.1 -0.3
+//! ```
 
 use std::hint::black_box;
 use std::process::ExitCode;
 use std::time::Instant;
 
-use screwgen::nalgebra::DMatrix;
-use screwgen::{se3_vee, Chain, DynTree, PoeChain};
+use screwgen::nalgebra::{DMatrix, Vector3};
+use screwgen::{se3_vee, Chain, DynTree, JointKind, PoeChain, TreeFrame, TreeJoint};
 use screwgen_robots::{CobraS600, LbrIiwa14R820, Panda, PlanarRR, StanfordArm, Ur10, Ur5};
 
+// The drawing of `--svg`, in the example's own folder.
+#[path = "inspect/drawing.rs"]
+mod drawing;
 #[path = "../tests/support/mod.rs"]
 mod support;
+#[path = "inspect/svg.rs"]
+mod svg;
 use support::Sampler;
 
 /// The benchmark's batch: its size and seed (`benches/kinematics.rs`).
@@ -47,46 +60,66 @@ fn main() -> ExitCode {
     if name.ends_with(".urdf") {
         return report(inspect_urdf(name, &args[1..]));
     }
-    let values = match joint_values(args.iter().skip(1)) {
-        Ok(values) => values,
+    let (svg, values) = match catalog_arguments(&args[1.min(args.len())..]) {
+        Ok(parsed) => parsed,
         Err(message) => {
             eprintln!("{message}");
             return ExitCode::FAILURE;
         }
     };
+    let named = |title: &'static str, names: &'static [&'static str]| Catalog {
+        title,
+        names,
+        values: &values,
+        svg: svg.as_deref(),
+    };
     let result = match name {
         "planar" => {
             let arm = PlanarRR { l1: 0.7, l2: 0.45 };
             inspect(
-                "planar RR example (l1 = 0.7, l2 = 0.45)",
+                named(
+                    "planar RR example (l1 = 0.7, l2 = 0.45)",
+                    &PlanarRR::JOINT_NAMES,
+                ),
                 &arm,
                 arm.to_poe_chain(),
-                &values,
             )
         }
         "stanford" => {
             let arm = StanfordArm { l0: 0.5, l1: 0.3 };
             inspect(
-                "Stanford arm example, RRPRRR (l0 = 0.5, l1 = 0.3)",
+                named(
+                    "Stanford arm example, RRPRRR (l0 = 0.5, l1 = 0.3)",
+                    &StanfordArm::JOINT_NAMES,
+                ),
                 &arm,
                 arm.to_poe_chain(),
-                &values,
             )
         }
-        "ur5" => inspect("Universal Robots UR5", &Ur5, Ur5.to_poe_chain(), &values),
-        "ur10" => inspect("Universal Robots UR10", &Ur10, Ur10.to_poe_chain(), &values),
-        "panda" => inspect("Franka Emika Panda", &Panda, Panda.to_poe_chain(), &values),
+        "ur5" => inspect(
+            named("Universal Robots UR5", &Ur5::JOINT_NAMES),
+            &Ur5,
+            Ur5.to_poe_chain(),
+        ),
+        "ur10" => inspect(
+            named("Universal Robots UR10", &Ur10::JOINT_NAMES),
+            &Ur10,
+            Ur10.to_poe_chain(),
+        ),
+        "panda" => inspect(
+            named("Franka Emika Panda", &Panda::JOINT_NAMES),
+            &Panda,
+            Panda.to_poe_chain(),
+        ),
         "iiwa" => inspect(
-            "KUKA LBR iiwa 14 R820",
+            named("KUKA LBR iiwa 14 R820", &LbrIiwa14R820::JOINT_NAMES),
             &LbrIiwa14R820,
             LbrIiwa14R820.to_poe_chain(),
-            &values,
         ),
         "cobra" => inspect(
-            "Omron Adept Cobra s600",
+            named("Omron Adept Cobra s600", &CobraS600::JOINT_NAMES),
             &CobraS600,
             CobraS600.to_poe_chain(),
-            &values,
         ),
         other => Err(format!(
             "unknown arm `{other}`; expected planar, stanford, ur5, ur10, panda, iiwa, cobra \
@@ -106,12 +139,45 @@ fn report(result: Result<(), String>) -> ExitCode {
     }
 }
 
+/// A catalog arm's command line and names.
+struct Catalog<'a> {
+    title: &'static str,
+    names: &'static [&'static str],
+    values: &'a [f64],
+    svg: Option<&'a str>,
+}
+
+/// What follows a catalog arm's name: `--svg PATH` anywhere, the joint
+/// values.
+fn catalog_arguments(args: &[String]) -> Result<(Option<String>, Vec<f64>), String> {
+    let mut svg = None;
+    let mut values = Vec::new();
+    let mut args = args.iter();
+    while let Some(arg) = args.next() {
+        if arg == "--svg" {
+            svg = Some(
+                args.next()
+                    .cloned()
+                    .ok_or("`--svg` needs the path of the SVG to write")?,
+            );
+        } else {
+            values.push(arg);
+        }
+    }
+    Ok((svg, joint_values(values.into_iter())?))
+}
+
 fn inspect<const N: usize>(
-    title: &str,
+    catalog: Catalog,
     arm: &impl Chain<N, Scalar = f64>,
     evaluator: Result<PoeChain<f64, N>, screwgen::ChainError>,
-    values: &[f64],
 ) -> Result<(), String> {
+    let Catalog {
+        title,
+        names,
+        values,
+        svg,
+    } = catalog;
     let evaluator = evaluator.map_err(|e| e.to_string())?;
     let theta: [f64; N] = if values.is_empty() {
         core::array::from_fn(|i| 0.3 - 0.17 * i as f64)
@@ -135,6 +201,10 @@ fn inspect<const N: usize>(
         .max((reference.body_jacobian - all.body_jacobian).amax())
         .max((reference.pose.to_homogeneous() - all.pose.to_homogeneous()).amax());
     println!("check: max |generated − run-time evaluator| = {difference:.2e}\n");
+    if let Some(path) = svg {
+        let robot = catalog_robot(title, names, &evaluator)?;
+        write_svg(path, &drawing::draw(&robot, &theta))?;
+    }
 
     let mut rng = Sampler::new(BENCH_SEED);
     let limits = arm.joint_limits();
@@ -195,15 +265,18 @@ fn median_ns<B, T>(batch: &[B], mut f: impl FnMut(&B) -> T) -> f64 {
 struct UrdfArguments {
     base: Option<String>,
     frames: Vec<String>,
+    svg: Option<String>,
     values: Vec<f64>,
 }
 
-const URDF_USAGE: &str = "usage: inspect ROBOT.urdf [--base LINK] [--frames LINK,LINK,..] [-- θ..]";
+const URDF_USAGE: &str =
+    "usage: inspect ROBOT.urdf [--base LINK] [--frames LINK,LINK,..] [--svg OUT.svg] [-- θ..]";
 
 fn urdf_arguments(args: &[String]) -> Result<UrdfArguments, String> {
     let mut parsed = UrdfArguments {
         base: None,
         frames: Vec::new(),
+        svg: None,
         values: Vec::new(),
     };
     let mut args = args.iter();
@@ -215,6 +288,7 @@ fn urdf_arguments(args: &[String]) -> Result<UrdfArguments, String> {
         };
         match arg.as_str() {
             "--base" => parsed.base = Some(value("--base")?),
+            "--svg" => parsed.svg = Some(value("--svg")?),
             "--frames" => {
                 let frames = value("--frames")?;
                 parsed.frames.extend(
@@ -312,6 +386,10 @@ fn inspect_urdf(path: &str, args: &[String]) -> Result<(), String> {
         println!("check: max |J^s − central differences of g(θ)| = {finite:.2e}");
         worst = worst.max(adjoint).max(finite / 1e3);
     }
+    if let Some(svg) = &arguments.svg {
+        let robot = urdf_robot(path, &text, &base, &frame_refs, tree.clone())?;
+        write_svg(svg, &drawing::draw(&robot, &theta))?;
+    }
 
     let mut rng = Sampler::new(BENCH_SEED);
     let limits = tree.joint_limits();
@@ -347,6 +425,79 @@ fn inspect_urdf(path: &str, args: &[String]) -> Result<(), String> {
         return Err("a check failed".into());
     }
     Ok(())
+}
+
+/// The drawing's model of a catalog arm: its chain as a tree of one
+/// branch, the tool flange its one frame, each joint drawn at the point of
+/// its axis nearest the joint before (the product of exponentials knows a
+/// revolute axis only as a line; a prismatic joint is drawn where the
+/// joint before it is).
+fn catalog_robot<const N: usize>(
+    title: &str,
+    names: &[&str],
+    chain: &PoeChain<f64, N>,
+) -> Result<drawing::Robot, String> {
+    let mut points = Vec::with_capacity(N);
+    let mut previous = Vector3::zeros();
+    for joint in chain.joints() {
+        let point = match joint.kind {
+            JointKind::Prismatic => previous,
+            _ => {
+                let offset = previous - joint.point;
+                joint.point + joint.axis * joint.axis.dot(&offset)
+            }
+        };
+        points.push(point);
+        previous = point;
+    }
+    let joints = (chain.joints().iter().enumerate())
+        .map(|(index, joint)| TreeJoint::new(*joint, index.checked_sub(1)))
+        .collect();
+    let frames = vec![TreeFrame::new(N.checked_sub(1), *chain.home_pose())];
+    let tree = DynTree::new(joints, frames)
+        .map_err(|e| e.to_string())?
+        .with_joint_names(names.iter().map(|name| name.to_string()).collect())
+        .with_frame_names(vec!["tool".to_string()]);
+    Ok(drawing::Robot {
+        title: format!("{title} (screwgen_robots catalog)"),
+        base: "base".to_string(),
+        tree,
+        joint_names: names.iter().map(|name| name.to_string()).collect(),
+        joint_points: points,
+    })
+}
+
+/// The drawing's model of a URDF's tree: the tree, every joint's name and
+/// its origin at θ = 0 (what the file says, also for a prismatic joint,
+/// whose twist does not keep it).
+fn urdf_robot(
+    path: &str,
+    text: &str,
+    base: &str,
+    frames: &[&str],
+    tree: DynTree<f64>,
+) -> Result<drawing::Robot, String> {
+    let read = screwgen_urdf::read_tree(text, base, frames)
+        .and_then(|read| read.checked(screwgen_urdf::Rules::default()))
+        .map_err(|e| e.with_file(path).to_string())?;
+    let title = std::path::Path::new(path)
+        .file_name()
+        .map_or(path.to_string(), |name| name.to_string_lossy().into_owned());
+    Ok(drawing::Robot {
+        title,
+        base: base.to_string(),
+        tree,
+        joint_names: read.joints.iter().map(|j| j.joint.name.clone()).collect(),
+        joint_points: read
+            .joints
+            .iter()
+            .map(|j| Vector3::from(j.joint.point))
+            .collect(),
+    })
+}
+
+fn write_svg(path: &str, svg: &str) -> Result<(), String> {
+    std::fs::write(path, svg).map_err(|e| format!("cannot write `{path}`: {e}"))
 }
 
 /// Each frame's J^s from central differences of its pose: column i is
@@ -394,7 +545,35 @@ impl<'a, I: Iterator<Item = &'a f64> + Clone> std::fmt::Display for Row<I> {
 
 #[cfg(test)]
 mod tests {
-    use super::joint_values;
+    use super::{catalog_arguments, joint_values, urdf_arguments};
+
+    fn strings(list: &[&str]) -> Vec<String> {
+        list.iter().map(|s| s.to_string()).collect()
+    }
+
+    #[test]
+    fn svg_takes_a_path_in_both_forms() {
+        assert_eq!(
+            catalog_arguments(&strings(&["--svg", "out.svg", "0.1", "-0.5"])),
+            Ok((Some("out.svg".to_string()), vec![0.1, -0.5]))
+        );
+        assert_eq!(
+            catalog_arguments(&strings(&["0.1", "--svg", "-0.5.svg"])),
+            Ok((Some("-0.5.svg".to_string()), vec![0.1]))
+        );
+        assert_eq!(catalog_arguments(&strings(&["0.1"])), Ok((None, vec![0.1])));
+        assert!(catalog_arguments(&strings(&["0.1", "--svg"])).is_err());
+        let parsed = urdf_arguments(&strings(&[
+            "--base", "pelvis", "--svg", "g1.svg", "--frames", "a,b", "--", "0.5",
+        ]))
+        .unwrap();
+        assert_eq!(parsed.svg.as_deref(), Some("g1.svg"));
+        assert_eq!(
+            (parsed.frames, parsed.values),
+            (strings(&["a", "b"]), vec![0.5])
+        );
+        assert!(urdf_arguments(&strings(&["--svg"])).is_err());
+    }
 
     #[test]
     fn joint_values_are_finite_numbers() {
