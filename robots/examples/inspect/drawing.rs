@@ -93,7 +93,7 @@ pub fn views() -> [View; 4] {
 /// kept free of the robot (for its symbols and labels).
 const CELL: [f64; 2] = [620.0, 560.0];
 const CELL_TITLE: f64 = 22.0;
-const INSET: f64 = 36.0;
+const INSET: f64 = 44.0;
 const BOTTOM: f64 = 16.0;
 /// The legend's width, right of the views.
 const LEGEND: f64 = 480.0;
@@ -648,10 +648,10 @@ fn legend(
         };
         let value = match joint.mimic {
             Some(mimic) => format!(
-                "{:.4} = {}·θ of {}{}",
+                "{:.4} = {}·θ{}{}",
                 scene.angles[index],
                 trimmed(mimic.multiplier),
-                mimic.master + 1,
+                subscript(mimic.master + 1),
                 if mimic.offset != 0.0 {
                     format!(" + {}", trimmed(mimic.offset))
                 } else {
@@ -692,13 +692,7 @@ fn legend(
         svg.open("g", attrs!["class" => "caption", "data-frame" => name]);
         svg.text(
             attrs!["x" => num(x), "y" => num(y), "font-size" => 12, "font-weight" => "bold"],
-            &format!(
-                "{}  at ({:.3}, {:.3}, {:.3})",
-                shortened(name, 40),
-                p.x,
-                p.y,
-                p.z
-            ),
+            &format!("{}  at {}", shortened(name, 40), triple(&p)),
         );
         y += ROW;
         let moving = (0..tree.dof())
@@ -729,7 +723,7 @@ fn legend(
                     "class" => "lost", "x" => num(x + 14.0), "y" => num(y),
                     "font-size" => 12, "fill" => LOST_COLOR,
                 ],
-                &format!("{why} ({:.3}, {:.3}, {:.3})", lost.x, lost.y, lost.z),
+                &format!("{why} {}", triple(&lost)),
             );
             y += ROW;
         }
@@ -1156,7 +1150,15 @@ fn draw_view(svg: &mut Svg, robot: &Robot, scene: &Scene, view: &Placed, ellipse
             .collect(),
         view.at(&(scene.points().sum::<Vector3<f64>>() / scene.points().count() as f64)),
     );
-    svg.open("g", attrs!["class" => "labels"]);
+    // The labels' font, and a white halo that keeps them legible over lines.
+    svg.open(
+        "g",
+        attrs![
+            "class" => "labels",
+            "font-family" => "DejaVu Sans Mono, Menlo, Consolas, monospace", "font-size" => FONT,
+            "stroke" => "white", "stroke-width" => 3, "stroke-opacity" => 0.85, "paint-order" => "stroke",
+        ],
+    );
     let mut labels: Vec<(Vector2<f64>, String, &str, &str, String)> = vec![(
         view.at(&Vector3::zeros()),
         robot.base.clone(),
@@ -1198,9 +1200,7 @@ fn draw_view(svg: &mut Svg, robot: &Robot, scene: &Scene, view: &Placed, ellipse
             attrs![
                 "class" => "label", "data-kind" => class, "data-for" => subject,
                 "x" => num(placed.rect.x0 + 1.0), "y" => num(placed.rect.y1 - 3.0),
-                "font-family" => "DejaVu Sans Mono, Menlo, Consolas, monospace", "font-size" => FONT,
                 "fill" => color, "font-weight" => if class == "joint" { "bold" } else { "normal" },
-                "stroke" => "white", "stroke-width" => 3, "stroke-opacity" => 0.85, "paint-order" => "stroke",
             ],
             &text,
         );
@@ -1369,6 +1369,28 @@ fn nearest(rect: &Rect, point: Vector2<f64>) -> Vector2<f64> {
         point.x.clamp(rect.x0, rect.x1),
         point.y.clamp(rect.y0, rect.y1),
     )
+}
+
+/// A vector as `(x, y, z)` to a millimetre (or a thousandth), never `-0.000`.
+fn triple(v: &Vector3<f64>) -> String {
+    let one = |value: f64| {
+        let text = format!("{value:.3}");
+        if text == "-0.000" {
+            "0.000".to_string()
+        } else {
+            text
+        }
+    };
+    format!("({}, {}, {})", one(v.x), one(v.y), one(v.z))
+}
+
+/// A joint's number as a subscript (θ₁₂: joint 12's θ).
+fn subscript(number: usize) -> String {
+    number
+        .to_string()
+        .chars()
+        .map(|digit| char::from_u32(0x2080 + digit.to_digit(10).unwrap_or(0)).unwrap_or(digit))
+        .collect()
 }
 
 /// A number without trailing zeros (0.5, 2, 0.02).
