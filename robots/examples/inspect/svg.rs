@@ -1,11 +1,11 @@
 //! A small SVG writer of the example's own.
 //!
-//! The drawing needs seven element types (`svg`, `g`, `rect`, `line`,
+//! The drawing needs eight element types (`svg`, `g`, `rect`, `line`,
 //! `path`, `circle`, `ellipse`, `text`) with plain attributes: the only
-//! rules to get right are escaping text and attribute values and writing
-//! numbers the same way every run. Thirty lines do that, which is less to
-//! read and to trust than an SVG crate's document model, and keeps the
-//! example's dependencies to the workspace's own.
+//! rules to get right are escaping text and attribute values, closing what
+//! is opened and writing numbers the same way every run. A hundred lines do
+//! that, which is less to read and to trust than an SVG crate's document
+//! model, and keeps the example's dependencies to the workspace's own.
 
 use std::fmt::Write;
 
