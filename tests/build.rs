@@ -116,6 +116,11 @@ fn main() {
     );
     let out_dir = std::path::PathBuf::from(std::env::var("OUT_DIR").unwrap());
     std::fs::write(out_dir.join("random_chains.rs"), out).unwrap();
+    std::fs::write(
+        out_dir.join("random_dynamic_chains.rs"),
+        random_dynamic_chains(),
+    )
+    .unwrap();
     println!("cargo:rerun-if-changed=build.rs");
     println!("cargo:rerun-if-changed=tests/common/rng.rs");
 
@@ -131,4 +136,108 @@ fn main() {
         .scalar(screwgen_codegen::ScalarType::F32)
         .write_to(out_dir.join("ur5_f32_from_build_rs.rs"))
         .unwrap_or_else(|error| panic!("{error}"));
+}
+
+/// A body as attribute keys: a random mass (the field `m` on one joint in
+/// three), centre of mass (coordinates possibly the fields `a`, `b`) and the
+/// inertia of a box of random sides about it, turned by a random rotation.
+fn body(rng: &mut Rng) -> String {
+    let mass = rng.uniform(0.3, 4.0);
+    let mass_attr = match rng.pick(3) {
+        0 => "m".to_string(),
+        _ => format!("{mass:?}"),
+    };
+    let com: Vec<String> = (0..3).map(|_| coordinate(rng).0).collect();
+    let sides = [(); 3].map(|_| rng.uniform(0.02, 0.5));
+    let s2 = sides.map(|x| x * x);
+    let principal = [
+        mass * (s2[1] + s2[2]) / 12.0,
+        mass * (s2[0] + s2[2]) / 12.0,
+        mass * (s2[0] + s2[1]) / 12.0,
+    ];
+    // R = exp(k̂ φ) for a random unit k: I = R diag(principal) Rᵀ.
+    let k = rng.unit_vector();
+    let (s, c) = rng.uniform(-3.0, 3.0).sin_cos();
+    let hat = [[0.0, -k[2], k[1]], [k[2], 0.0, -k[0]], [-k[1], k[0], 0.0]];
+    let r: Vec<Vec<f64>> = (0..3)
+        .map(|i| {
+            (0..3)
+                .map(|j| {
+                    let k2: f64 = (0..3).map(|l| hat[i][l] * hat[l][j]).sum();
+                    f64::from(u8::from(i == j)) + s * hat[i][j] + (1.0 - c) * k2
+                })
+                .collect()
+        })
+        .collect();
+    let entry =
+        |i: usize, j: usize| -> f64 { (0..3).map(|l| r[i][l] * principal[l] * r[j][l]).sum() };
+    let inertia: Vec<String> = (0..3)
+        .map(|i| {
+            let row: Vec<String> = (0..3)
+                .map(|j| {
+                    let (lo, hi) = (i.min(j), i.max(j));
+                    format!("{:?}", entry(lo, hi))
+                })
+                .collect();
+            format!("[{}]", row.join(", "))
+        })
+        .collect();
+    let armature = match rng.pick(2) {
+        0 => format!(", armature = {:?}", rng.uniform(0.0, 0.2)),
+        _ => String::new(),
+    };
+    format!(
+        "mass = {mass_attr}, com = [{}], inertia = [{}]{armature}",
+        com.join(", "),
+        inertia.join(", ")
+    )
+}
+
+/// Seeded random chains with `dynamics`: revolute, prismatic and helical
+/// joints with random bodies, fields in anchors, pitches, masses and
+/// centres of mass. The tests compare them with their own `to_poe_chain()`.
+fn random_dynamic_chains() -> String {
+    let mut rng = Rng::new(0x5851_f42d_4c95_7f2d);
+    let mut out = String::new();
+    let mut list = String::new();
+    let mut kinds = [0usize; 3];
+    for (index, dof) in [1, 2, 3, 3, 4, 5, 6, 7].into_iter().enumerate() {
+        let mut attribute = Vec::new();
+        for _ in 0..dof {
+            let q: Vec<String> = (0..3).map(|_| coordinate(&mut rng).0).collect();
+            let q = q.join(", ");
+            let kind = rng.pick(3);
+            kinds[kind] += 1;
+            let motion = match kind {
+                0 => format!("prismatic(v = {}", vector(rng.unit_vector())),
+                1 => format!(
+                    "helical(omega = {}, q = [{q}], pitch = b * 0.2",
+                    vector(rng.unit_vector())
+                ),
+                _ => format!("revolute(omega = {}, q = [{q}]", vector(rng.unit_vector())),
+            };
+            attribute.push(format!("{motion}, {})", body(&mut rng)));
+        }
+        let p: Vec<String> = (0..3).map(|_| coordinate(&mut rng).0).collect();
+        attribute.push(format!("g0(translation = [{}])", p.join(", ")));
+        attribute.push("dynamics".into());
+        let name = format!("RandomDynamicChain{index}");
+        writeln!(
+            out,
+            "/// Random chain {index} with dynamics ({dof} joints).\n#[derive(Kinematics)]\n#[chain(\n    {}\n)]\n#[allow(dead_code)] // a chain may read no field\npub struct {name} {{ pub a: f64, pub b: f64, pub m: f64 }}\n",
+            attribute.join(",\n    ")
+        )
+        .unwrap();
+        writeln!(list, "        $check!({name}, {dof});").unwrap();
+    }
+    writeln!(
+        out,
+        "/// Calls `$check!(Type, dof)` for every random chain with dynamics.\nmacro_rules! for_each_random_dynamic_chain {{\n    ($check:ident) => {{\n{list}    }};\n}}"
+    )
+    .unwrap();
+    assert!(
+        kinds.iter().all(|&count| count >= 4),
+        "the random chains with dynamics must mix revolute, prismatic and helical joints, drew {kinds:?}"
+    );
+    out
 }

@@ -90,6 +90,18 @@ pub fn function_body(
     render_body(graph, Signature::of_chain(chain), outputs, numbers)
 }
 
+/// Renders nodes that read no joint variable (the chain's constants and
+/// fields) into the body of a function without `theta`.
+pub fn constant_body(graph: &Graph, chain: &Chain, outputs: &[NodeId]) -> FunctionBody {
+    render(
+        graph,
+        Signature::of_chain(chain),
+        outputs,
+        Numbers::Scalar,
+        false,
+    )
+}
+
 /// Renders the nodes `outputs` need into one function body, for the model
 /// described by `signature`.
 pub fn render_body(
@@ -97,6 +109,17 @@ pub fn render_body(
     signature: Signature,
     outputs: &[NodeId],
     numbers: Numbers,
+) -> FunctionBody {
+    render(graph, signature, outputs, numbers, true)
+}
+
+/// [`render_body`], binding `theta` (or ignoring it) only if `reads_theta`.
+fn render(
+    graph: &Graph,
+    signature: Signature,
+    outputs: &[NodeId],
+    numbers: Numbers,
+    reads_theta: bool,
 ) -> FunctionBody {
     let live = graph.live(outputs.iter().copied());
     let cost = graph.cost(&live);
@@ -120,7 +143,11 @@ pub fn render_body(
     if numbers == Numbers::Lanes {
         assignments.extend(renderer.lane_constants(&live, &mut declared));
     }
-    let (theta, angles) = renderer.angles(&live, &mut declared);
+    let (mut theta, angles) = renderer.angles(&live, &mut declared);
+    if !reads_theta {
+        assert!(angles.is_empty(), "a constant body reads no angle");
+        theta = TokenStream::new();
+    }
     assignments.extend(angles);
     for id in live_ids(graph, &live) {
         if renderer.is_bound(id) {

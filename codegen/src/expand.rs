@@ -4,9 +4,11 @@ use proc_macro2::{Literal, TokenStream};
 use quote::quote;
 
 mod dynamics;
+mod regressor;
 mod tree;
 
 pub use dynamics::{dynamics_impl, DynamicsFunctions};
+pub use regressor::{regressor_impl, RegressorFunctions};
 pub use tree::tree_impl;
 
 use crate::emit::{function_body, unsigned_literal, FunctionBody, Numbers};

@@ -58,8 +58,11 @@ pub(crate) fn with_errors(
             let chain = stub_impl(target, shape);
             let inherent = stub_inherent_items(target, shape);
             let analytic_ik = analytic_ik_stub(target, shape);
-            let dynamics = shape.dynamics.then(|| dynamics_stub(target, shape));
-            quote!(#chain #inherent #analytic_ik #dynamics)
+            let dynamics = shape
+                .dynamics
+                .then(|| [dynamics_stub(target, shape), regressor_stub(target, shape)]);
+            let dynamics = dynamics.into_iter().flatten();
+            quote!(#chain #inherent #analytic_ik #(#dynamics)*)
         }
     });
     quote! {
@@ -396,6 +399,46 @@ fn dynamics_stub(target: &Target, shape: &ChainShape) -> TokenStream {
                 _: &[#scalar; #dof],
                 _: &#private::Vector3<#scalar>,
             ) -> ::core::result::Result<#private::SMatrix<#scalar, #dof, 1>, #private::DynamicsError> {
+                ::core::unreachable!()
+            }
+        }
+    }
+}
+
+/// `impl Regressor<N, 10 N>` (or `Regressor<M, P>` for every M and P where
+/// N is unknown) next to the errors of a bad chain with `dynamics`.
+fn regressor_stub(target: &Target, shape: &ChainShape) -> TokenStream {
+    let ident = target.ident;
+    let scalar = scalar_type(shape.scalar);
+    let (mut generics, dof) = stub_generics(target, shape.dof);
+    let columns = match shape.dof {
+        Some(count) => {
+            let columns = proc_macro2::Literal::usize_unsuffixed(10 * count);
+            quote!(#columns)
+        }
+        None => {
+            generics
+                .params
+                .push(syn::parse_quote!(const __SCREWGEN_PARAMETERS: usize));
+            quote!(__SCREWGEN_PARAMETERS)
+        }
+    };
+    let (impl_generics, _, _) = generics.split_for_impl();
+    let (_, type_generics, where_clause) = target.generics.split_for_impl();
+    let private = quote!(::screwgen::__private);
+    quote! {
+        #[automatically_derived]
+        impl #impl_generics #private::Regressor<#dof, #columns> for #ident #type_generics #where_clause {
+            fn joint_torque_regressor(
+                &self,
+                _: &[#scalar; #dof],
+                _: &[#scalar; #dof],
+                _: &[#scalar; #dof],
+                _: &#private::Vector3<#scalar>,
+            ) -> #private::SMatrix<#scalar, #dof, #columns> {
+                ::core::unreachable!()
+            }
+            fn inertial_parameters(&self) -> #private::SMatrix<#scalar, #columns, 1> {
                 ::core::unreachable!()
             }
         }

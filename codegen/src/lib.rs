@@ -296,6 +296,7 @@ fn derive_chain(
             let mut tokens = expand::chain_impl(target, &chain);
             if raw.dynamics.is_some() {
                 tokens.extend(expand::dynamics_impl(target, &chain));
+                tokens.extend(expand::regressor_impl(target, &chain));
             }
             if let Some(request) = &raw.analytic_ik {
                 match analytic_ik::expand(target, &chain, request) {

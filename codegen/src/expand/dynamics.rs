@@ -68,7 +68,7 @@ impl DynamicsFunctions {
 }
 
 /// Of the named run-time inputs, those no live node of `outputs` reads.
-fn unused_inputs(
+pub(super) fn unused_inputs(
     graph: &Graph,
     dof: usize,
     outputs: &[NodeId],
@@ -96,7 +96,7 @@ fn unused_inputs(
 
 /// `let _ = name;` for each input a body does not read (a chain without
 /// mass in some direction, or with no velocity-dependent terms).
-fn ignore(names: &[&'static str]) -> TokenStream {
+pub(super) fn ignore(names: &[&'static str]) -> TokenStream {
     let names = names
         .iter()
         .map(|name| proc_macro2::Ident::new(name, proc_macro2::Span::call_site()));
@@ -146,8 +146,10 @@ pub fn dynamics_impl(target: &Target, chain: &Chain) -> TokenStream {
     let factor = crate::emit::unsigned_literal(chain.scalar, functions.tolerance_factor);
     let first = &diagonal[0];
     let others = &diagonal[1..];
+    // Typed: M's diagonal can be all constants (a chain of slides), and
+    // `{float}.max(..)` does not compile.
     let largest = quote! {
-        let largest = #first;
+        let largest: #scalar = #first;
         #(let largest = largest.max(#others);)*
     };
     let checks = pivots.iter().enumerate().map(|(index, pivot)| {

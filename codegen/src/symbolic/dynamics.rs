@@ -134,15 +134,15 @@ pub struct Forward {
 }
 
 /// One body in its frame, and how its frame hangs on the previous one.
-struct Link {
+pub(super) struct Link {
     /// R_i (frame i to frame i−1).
-    rotation: Matrix,
+    pub(super) rotation: Matrix,
     /// p_i, the origin of frame i in frame i−1.
-    offset: Vector,
+    pub(super) offset: Vector,
     /// ω_i (zero for a prismatic joint).
-    axis: Vector,
+    pub(super) axis: Vector,
     /// u_i: the joint's translation per unit θ (v or h ω), if any.
-    slide: Option<Vector>,
+    pub(super) slide: Option<Vector>,
     /// m_i.
     mass: NodeId,
     /// h_i = m_i (c_i − a_i).
@@ -154,11 +154,19 @@ struct Link {
 }
 
 /// The run-time inputs of a Newton–Euler pass.
-struct Motion<'a> {
-    rates: &'a [NodeId],
-    accelerations: &'a [NodeId],
+pub(super) struct Motion<'a> {
+    pub(super) rates: &'a [NodeId],
+    pub(super) accelerations: &'a [NodeId],
     /// a_0: −g, or zero.
-    base_acceleration: Vector,
+    pub(super) base_acceleration: Vector,
+}
+
+/// A body's motion in its own frame: w_i, ẇ_i and a_i (its origin's
+/// linear acceleration, gravity included as the base's).
+pub(super) struct BodyMotion {
+    pub(super) angular: Vector,
+    pub(super) angular_acceleration: Vector,
+    pub(super) linear_acceleration: Vector,
 }
 
 impl Dynamics {
@@ -229,7 +237,7 @@ fn lower(graph: &mut Graph, lowering: &Lowering, term: &Term) -> NodeId {
 }
 
 /// Each body in its frame (see the module's docs).
-fn links(graph: &mut Graph, chain: &Chain) -> Vec<Link> {
+pub(super) fn links(graph: &mut Graph, chain: &Chain) -> Vec<Link> {
     let lowering = Lowering::new(graph, chain);
     let joints: Vec<JointNodes> = joint_nodes(graph, chain, &lowering.parameters);
     let mut previous_anchor = zero_vector();
@@ -275,7 +283,7 @@ fn links(graph: &mut Graph, chain: &Chain) -> Vec<Link> {
 
 /// A symmetric matrix from its upper triangle (`entry(i, j)`, i ≤ j).
 #[allow(clippy::needless_range_loop)]
-fn symmetric(mut entry: impl FnMut(usize, usize) -> NodeId) -> Matrix {
+pub(super) fn symmetric(mut entry: impl FnMut(usize, usize) -> NodeId) -> Matrix {
     let mut m = [[None; 3]; 3];
     for i in 0..3 {
         for j in i..3 {
@@ -288,7 +296,7 @@ fn symmetric(mut entry: impl FnMut(usize, usize) -> NodeId) -> Matrix {
 }
 
 /// m (|r|² 1 − r rᵀ): the inertia of a point mass m at r about the origin.
-fn point_inertia(graph: &mut Graph, mass: NodeId, r: Vector) -> Matrix {
+pub(super) fn point_inertia(graph: &mut Graph, mass: NodeId, r: Vector) -> Matrix {
     let squares = r.map(|x| graph.mul(x, x));
     symmetric(|i, j| {
         let entry = if i == j {
@@ -323,12 +331,16 @@ fn project(graph: &mut Graph, link: &Link, force: Vector, moment: Vector) -> Nod
     value
 }
 
-/// τ by Newton–Euler (the module's docs), armature included.
-fn newton_euler(graph: &mut Graph, links: &[Link], motion: &Motion) -> Vec<NodeId> {
-    let n = links.len();
+/// The outward pass of Newton–Euler (the module's docs): each body's
+/// motion in its frame, handed to `each` in order as soon as it is known.
+pub(super) fn outward(
+    graph: &mut Graph,
+    links: &[Link],
+    motion: &Motion,
+    mut each: impl FnMut(&mut Graph, &Link, &BodyMotion),
+) {
     let zero = graph.constant_vector([0.0; 3]);
     let (mut w, mut dw, mut a) = (zero, zero, motion.base_acceleration);
-    let mut wrenches = Vec::with_capacity(n);
     for (i, link) in links.iter().enumerate() {
         let (rate, acceleration) = (motion.rates[i], motion.accelerations[i]);
         // The acceleration of origin i, in frame i−1, then in frame i.
@@ -357,6 +369,25 @@ fn newton_euler(graph: &mut Graph, links: &[Link], motion: &Motion) -> Vec<NodeI
             linear = graph.add_vectors(linear, driven);
         }
         (w, dw, a) = (new_w, new_dw, linear);
+        let body = BodyMotion {
+            angular: w,
+            angular_acceleration: dw,
+            linear_acceleration: a,
+        };
+        each(graph, link, &body);
+    }
+}
+
+/// τ by Newton–Euler (the module's docs), armature included.
+fn newton_euler(graph: &mut Graph, links: &[Link], motion: &Motion) -> Vec<NodeId> {
+    let n = links.len();
+    let mut wrenches = Vec::with_capacity(n);
+    outward(graph, links, motion, |graph, link, body| {
+        let (w, dw, a) = (
+            body.angular,
+            body.angular_acceleration,
+            body.linear_acceleration,
+        );
         // The body's wrench about its origin.
         let ma = graph.scale(link.mass, a);
         let dw_h = graph.cross(dw, link.moment);
@@ -371,7 +402,8 @@ fn newton_euler(graph: &mut Graph, links: &[Link], motion: &Motion) -> Vec<NodeI
         let moment = graph.add_vectors(i_dw, gyroscopic);
         let moment = graph.add_vectors(moment, h_a);
         wrenches.push((force, moment));
-    }
+    });
+    let zero = graph.constant_vector([0.0; 3]);
     let mut torques = vec![graph.zero(); n];
     let (mut force, mut moment) = (zero, zero);
     for i in (0..n).rev() {

@@ -9,6 +9,7 @@ pub mod dynamics;
 pub mod graph;
 pub mod kinematics;
 pub mod lie;
+pub mod regressor;
 pub mod tree;
 
 pub use derivatives::{
@@ -17,4 +18,5 @@ pub use derivatives::{
 pub use dynamics::{input_slot, Dynamics, InputSlot};
 pub use graph::{Graph, Node, NodeId, OpCount};
 pub use kinematics::{BodyJacobianRoute, Kinematics, PoseRoute};
+pub use regressor::Regressor;
 pub use tree::{MimicAngle, TreeKinematics};
