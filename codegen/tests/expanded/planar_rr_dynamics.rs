@@ -636,7 +636,7 @@ const _: () = {
                             * (s2 * (t4 * (t0 * t4) - self.payload * (s2 * t2 - c2 * t3))
                                 - c2 * (self.payload * t5))));
             t14 = 1.0 / t12 * (tau[1] - t6 - t11 * t13);
-            let largest = t9;
+            let largest: f64 = t9;
             let largest = largest.max(t1);
             let tolerance = 0.0000000000000017763568394002505 * largest;
             if !(t9 > tolerance) {
