@@ -208,9 +208,9 @@ fn base_columns(graph: &mut Graph, local: &[Wrench; 10], a: Vector) -> [Wrench; 
             };
         };
     let squares = a.map(|x| graph.mul(x, x));
-    for k in 0..3 {
+    for (k, &a_k) in a.iter().enumerate() {
         // h_local = h − m a.
-        let minus = graph.neg(a[k]);
+        let minus = graph.neg(a_k);
         gain(graph, &mut base, 0, 1 + k, minus);
     }
     for (e, &(r, c)) in INERTIA_ENTRIES.iter().enumerate() {
