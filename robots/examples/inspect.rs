@@ -429,26 +429,22 @@ fn inspect_urdf(path: &str, args: &[String]) -> Result<(), String> {
 
 /// The drawing's model of a catalog arm: its chain as a tree of one
 /// branch, the tool flange its one frame, each joint drawn at the point of
-/// its axis nearest the joint before (the product of exponentials knows a
-/// revolute axis only as a line; a prismatic joint is drawn where the
-/// joint before it is).
+/// its axis nearest the joint after it (the last: nearest the tool at
+/// θ = 0). The product of exponentials knows a revolute axis only as a
+/// line; a prismatic joint is drawn where the joint after it is.
 fn catalog_robot<const N: usize>(
     title: &str,
     names: &[&str],
     chain: &PoeChain<f64, N>,
 ) -> Result<drawing::Robot, String> {
-    let mut points = Vec::with_capacity(N);
-    let mut previous = Vector3::zeros();
-    for joint in chain.joints() {
-        let point = match joint.kind {
-            JointKind::Prismatic => previous,
-            _ => {
-                let offset = previous - joint.point;
-                joint.point + joint.axis * joint.axis.dot(&offset)
-            }
+    let mut points = vec![Vector3::zeros(); N];
+    let mut next = chain.home_pose().translation;
+    for (point, joint) in points.iter_mut().zip(chain.joints()).rev() {
+        *point = match joint.kind {
+            JointKind::Prismatic => next,
+            _ => joint.point + joint.axis * joint.axis.dot(&(next - joint.point)),
         };
-        points.push(point);
-        previous = point;
+        next = *point;
     }
     let joints = (chain.joints().iter().enumerate())
         .map(|(index, joint)| TreeJoint::new(*joint, index.checked_sub(1)))

@@ -1786,14 +1786,30 @@ mod tests {
         let svg = check(&robot, &theta);
         let document = Document::parse(&svg).unwrap();
         let views: Vec<Node> = with_class(document.root_element(), "view").collect();
-        // Each joint's marker on its axis: g_{i-1}(θ) q_i, and joint 1 at
-        // the base origin.
-        let marker = with_class(views[0], "joint").next().unwrap();
-        close(
-            Vector2::new(number(marker, "cx"), number(marker, "cy")),
-            pixel(views[0], &Vector3::zeros()),
-            "shoulder_pan",
-        );
+        // Each joint's marker on its axis at θ, the line g_{i-1}(θ) (q_i + t ω_i)
+        // of the catalog's q_i and ω_i: on its projection in every view.
+        let chain = Ur5.to_poe_chain().unwrap();
+        let mut before = Se3::identity();
+        for (index, joint) in chain.joints().iter().enumerate() {
+            let on_axis = |t: f64| {
+                let point = joint.point + joint.axis * t;
+                before.rotation * point + before.translation
+            };
+            for view in &views {
+                let axis = with_class(*view, "axis").nth(index).unwrap();
+                let marker = with_class(axis, "joint").last().unwrap();
+                let drawn = Vector2::new(number(marker, "cx"), number(marker, "cy"));
+                let (a, b) = (pixel(*view, &on_axis(0.0)), pixel(*view, &on_axis(1.0)));
+                let line = b - a;
+                let off = if line.norm() < 1e-6 {
+                    (drawn - a).norm()
+                } else {
+                    ((drawn - a).perp(&line) / line.norm()).abs()
+                };
+                assert!(off < 0.02, "joint {} is {off} px off its axis", index + 1);
+            }
+            before = before * joint.exp(theta[index]);
+        }
         assert_eq!(with_class(document.root_element(), "caption").count(), 1);
     }
 
