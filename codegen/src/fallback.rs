@@ -245,25 +245,52 @@ impl TreeShape {
 /// `Tree<N, F>` and the inherent items of a tree, with the counts known,
 /// else generic over them (so that calls type-check whatever they pass).
 fn tree_stub(target: &Target, shape: &TreeShape) -> TokenStream {
+    let counts = TreeCounts::of(shape);
+    let traits = tree_trait_stubs(target, shape, &counts);
+    let inherent = tree_inherent_stub(target, shape, &counts);
+    quote!(#traits #inherent)
+}
+
+/// N, F and the number of joints as tokens: the literals when known, else
+/// the names of const generic parameters.
+struct TreeCounts {
+    dof: TokenStream,
+    frames: TokenStream,
+    joints: TokenStream,
+}
+
+impl TreeCounts {
+    fn of(shape: &TreeShape) -> Self {
+        let (dof, joints) = match shape.joints {
+            Some((dof, joints)) => {
+                let (dof, joints) = (
+                    Literal::usize_unsuffixed(dof),
+                    Literal::usize_unsuffixed(joints),
+                );
+                (quote!(#dof), quote!(#joints))
+            }
+            None => (quote!(__SCREWGEN_DOF), quote!(__SCREWGEN_JOINTS)),
+        };
+        let frames = match &shape.frames {
+            Some(names) => {
+                let count = Literal::usize_unsuffixed(names.len());
+                quote!(#count)
+            }
+            None => quote!(__SCREWGEN_FRAMES),
+        };
+        Self {
+            dof,
+            frames,
+            joints,
+        }
+    }
+}
+
+/// `Tree<N, F>` and `LaneTree<N, F>`, generic over the counts not known.
+fn tree_trait_stubs(target: &Target, shape: &TreeShape, counts: &TreeCounts) -> TokenStream {
     let ident = target.ident;
     let scalar = scalar_type(shape.scalar);
-    let (dof, joints) = match shape.joints {
-        Some((dof, joints)) => {
-            let (dof, joints) = (
-                Literal::usize_unsuffixed(dof),
-                Literal::usize_unsuffixed(joints),
-            );
-            (quote!(#dof), quote!(#joints))
-        }
-        None => (quote!(__SCREWGEN_DOF), quote!(__SCREWGEN_JOINTS)),
-    };
-    let frames = match &shape.frames {
-        Some(names) => {
-            let count = Literal::usize_unsuffixed(names.len());
-            quote!(#count)
-        }
-        None => quote!(__SCREWGEN_FRAMES),
-    };
+    let TreeCounts { dof, frames, .. } = counts;
     let mut trait_generics = target.generics.clone();
     if shape.joints.is_none() {
         trait_generics
@@ -277,8 +304,7 @@ fn tree_stub(target: &Target, shape: &TreeShape) -> TokenStream {
     }
     let (impl_generics, _, _) = trait_generics.split_for_impl();
     let (_, type_generics, where_clause) = target.generics.split_for_impl();
-    let (inherent_generics, _, _) = target.generics.split_for_impl();
-    let tree_impl = quote! {
+    quote! {
         #[automatically_derived]
         impl #impl_generics sg::Tree<#dof, #frames> for #ident #type_generics #where_clause {
             type Scalar = #scalar;
@@ -304,7 +330,20 @@ fn tree_stub(target: &Target, shape: &TreeShape) -> TokenStream {
                 }
             }
         }
-    };
+    }
+}
+
+/// `JOINT_NAMES`, `FRAME_NAMES`, `DOF` and `to_poe_tree` (generic over
+/// whatever is not known).
+fn tree_inherent_stub(target: &Target, shape: &TreeShape, counts: &TreeCounts) -> TokenStream {
+    let ident = target.ident;
+    let scalar = scalar_type(shape.scalar);
+    let TreeCounts {
+        dof,
+        frames,
+        joints,
+    } = counts;
+    let (inherent_generics, type_generics, where_clause) = target.generics.split_for_impl();
     let frame_names = match &shape.frames {
         Some(names) => quote!(pub const FRAME_NAMES: [&'static str; #frames] = [#(#names),*];),
         None => quote!(
@@ -343,8 +382,6 @@ fn tree_stub(target: &Target, shape: &TreeShape) -> TokenStream {
         quote!(<#(#method_params),*>)
     };
     quote! {
-        #tree_impl
-
         #[automatically_derived]
         #[allow(dead_code)]
         impl #inherent_generics #ident #type_generics #where_clause {

@@ -304,123 +304,138 @@ pub(super) fn joint_label(chain: &Chain, index: usize) -> String {
 /// The singular conditions of the class, in words and, where the class
 /// fixes them, in joint angles (at the first parameter sample).
 pub fn singular_conditions(class: Class, lines: &[Line; 6]) -> Vec<String> {
-    let angles = |roots: Vec<f64>| {
-        roots
-            .iter()
-            .map(|r| format!("{:.6}", r + 0.0)) // no "-0.000000"
-            .collect::<Vec<_>>()
-            .join(" or ")
-    };
-    // θ with d · rotate(k, θ, p) = ±1: a unit vector turned onto ±d.
-    let aligned = |k: Vector, p: Vector, d: Vector| {
-        let perpendicular = sub(p, scaled(k, dot(k, p)));
-        let (a, b, c) = (
-            dot(d, perpendicular),
-            dot(d, cross(k, perpendicular)),
-            dot(d, sub(p, perpendicular)),
-        );
-        let amplitude = a.hypot(b);
-        let centre = b.atan2(a);
-        let mut roots = Vec::new();
-        for target in [1.0, -1.0] {
-            let cosine = (target - c) / amplitude;
-            if amplitude > TOLERANCE && cosine.abs() <= 1.0 + 1e-12 {
-                let half = cosine.clamp(-1.0, 1.0).acos();
-                for root in [centre + half, centre - half] {
-                    let wrapped = std::f64::consts::PI
-                        - (std::f64::consts::PI - root).rem_euclid(std::f64::consts::TAU);
-                    if !roots.iter().any(|r: &f64| (r - wrapped).abs() < 1e-9) {
-                        roots.push(wrapped);
-                    }
+    match class {
+        Class::ThreeParallel => three_parallel_conditions(lines),
+        Class::SphericalWristIntersecting | Class::SphericalWristParallel => {
+            spherical_wrist_conditions(class, lines)
+        }
+    }
+}
+
+/// Angles for a message: `0.000000 or 3.141593`.
+fn angle_list(roots: Vec<f64>) -> String {
+    roots
+        .iter()
+        .map(|r| format!("{:.6}", r + 0.0)) // no "-0.000000"
+        .collect::<Vec<_>>()
+        .join(" or ")
+}
+
+/// θ with d · rotate(k, θ, p) = ±1: a unit vector turned onto ±d.
+fn aligned_roots(k: Vector, p: Vector, d: Vector) -> Vec<f64> {
+    let perpendicular = sub(p, scaled(k, dot(k, p)));
+    let (a, b, c) = (
+        dot(d, perpendicular),
+        dot(d, cross(k, perpendicular)),
+        dot(d, sub(p, perpendicular)),
+    );
+    let amplitude = a.hypot(b);
+    let centre = b.atan2(a);
+    let mut roots = Vec::new();
+    for target in [1.0, -1.0] {
+        let cosine = (target - c) / amplitude;
+        if amplitude > TOLERANCE && cosine.abs() <= 1.0 + 1e-12 {
+            let half = cosine.clamp(-1.0, 1.0).acos();
+            for root in [centre + half, centre - half] {
+                let wrapped = std::f64::consts::PI
+                    - (std::f64::consts::PI - root).rem_euclid(std::f64::consts::TAU);
+                if !roots.iter().any(|r: &f64| (r - wrapped).abs() < 1e-9) {
+                    roots.push(wrapped);
                 }
             }
         }
-        roots.sort_by(f64::total_cmp);
-        roots
-    };
-    // θ3 where the point p of the link after joint 3 and the point c are
-    // farthest and nearest (a double root of the distance subproblem).
-    let stretched = |p: Vector, c: Vector| {
-        let k = lines[2].direction;
-        let q = lines[2].point;
-        let (p, c) = (sub(p, q), sub(c, q));
-        let (p, c) = (sub(p, scaled(k, dot(k, p))), sub(c, scaled(k, dot(k, c))));
-        let centre = dot(k, cross(p, c)).atan2(dot(p, c));
-        let opposite = if centre > 0.0 {
-            centre - std::f64::consts::PI
-        } else {
-            centre + std::f64::consts::PI
-        };
-        let mut roots = vec![centre, opposite];
-        roots.sort_by(f64::total_cmp);
-        roots
-    };
-    match class {
-        Class::ThreeParallel => {
-            let wrist = aligned(lines[4].direction, lines[5].direction, lines[1].direction);
-            let elbow = stretched(lines[3].point, lines[1].point);
-            let centre = meeting_point(&lines[4], &lines[5]);
-            vec![
-                format!("wrist: axis 6 parallel to axes 2-4, θ5 = {}", angles(wrist)),
-                format!(
-                    "elbow: axes 2, 3, 4 in one plane (arm stretched or folded), θ3 = {}",
-                    angles(elbow)
-                ),
-                format!(
-                    "shoulder: the point where axes 5 and 6 meet at distance {:.6} m from axis 1, \
-                     its least (the offset along the parallel axes)",
-                    dot(lines[1].direction, sub(centre, lines[0].point)).abs()
-                ),
-            ]
-        }
-        Class::SphericalWristIntersecting | Class::SphericalWristParallel => {
-            let wrist = aligned(lines[4].direction, lines[5].direction, lines[3].direction);
-            let centre = meeting_point(&lines[3], &lines[4]);
-            let shoulder_point = if class == Class::SphericalWristIntersecting {
-                meeting_point(&lines[0], &lines[1])
-            } else {
-                lines[1].point
-            };
-            let elbow = if lines[2].revolute {
-                format!(
-                    "elbow: the wrist centre, axis 3 and {} in one plane (arm stretched or folded), θ3 = {}",
-                    if class == Class::SphericalWristIntersecting {
-                        "the shoulder point"
-                    } else {
-                        "axis 2"
-                    },
-                    angles(stretched(centre, shoulder_point))
-                )
-            } else {
-                let slide = lines[2].direction;
-                let line = Line {
-                    revolute: false,
-                    direction: slide,
-                    point: centre,
-                };
-                if distance_to_line(&line, shoulder_point) <= TOLERANCE {
-                    format!(
-                        "elbow: the wrist centre at the shoulder point, θ3 = {:.6} m",
-                        dot(slide, sub(shoulder_point, centre))
-                    )
-                } else {
-                    "elbow: none (the slide never takes the wrist centre to the shoulder point)"
-                        .to_string()
-                }
-            };
-            let shoulder = if class == Class::SphericalWristIntersecting {
-                "shoulder: the wrist centre on axis 1".to_string()
-            } else {
-                format!(
-                    "shoulder: the wrist centre at distance {:.6} m from axis 1",
-                    dot(lines[1].direction, sub(centre, lines[0].point)).abs()
-                )
-            };
-            vec![
-                format!("wrist: axes 4 and 6 aligned, θ5 = {}", angles(wrist)),
-                elbow,
-                shoulder,
-            ]
-        }
     }
+    roots.sort_by(f64::total_cmp);
+    roots
+}
+
+/// θ3 where the point p of the link after joint 3 and the point c are
+/// farthest and nearest (a double root of the distance subproblem).
+fn stretched_roots(lines: &[Line; 6], p: Vector, c: Vector) -> Vec<f64> {
+    let k = lines[2].direction;
+    let q = lines[2].point;
+    let (p, c) = (sub(p, q), sub(c, q));
+    let (p, c) = (sub(p, scaled(k, dot(k, p))), sub(c, scaled(k, dot(k, c))));
+    let centre = dot(k, cross(p, c)).atan2(dot(p, c));
+    let opposite = if centre > 0.0 {
+        centre - std::f64::consts::PI
+    } else {
+        centre + std::f64::consts::PI
+    };
+    let mut roots = vec![centre, opposite];
+    roots.sort_by(f64::total_cmp);
+    roots
+}
+
+/// The wrist, elbow and shoulder singularities of three parallel axes.
+fn three_parallel_conditions(lines: &[Line; 6]) -> Vec<String> {
+    let wrist = aligned_roots(lines[4].direction, lines[5].direction, lines[1].direction);
+    let elbow = stretched_roots(lines, lines[3].point, lines[1].point);
+    let centre = meeting_point(&lines[4], &lines[5]);
+    vec![
+        format!(
+            "wrist: axis 6 parallel to axes 2-4, θ5 = {}",
+            angle_list(wrist)
+        ),
+        format!(
+            "elbow: axes 2, 3, 4 in one plane (arm stretched or folded), θ3 = {}",
+            angle_list(elbow)
+        ),
+        format!(
+            "shoulder: the point where axes 5 and 6 meet at distance {:.6} m from axis 1, \
+             its least (the offset along the parallel axes)",
+            dot(lines[1].direction, sub(centre, lines[0].point)).abs()
+        ),
+    ]
+}
+
+/// The wrist, elbow and shoulder singularities of a spherical wrist.
+fn spherical_wrist_conditions(class: Class, lines: &[Line; 6]) -> Vec<String> {
+    let intersecting = class == Class::SphericalWristIntersecting;
+    let wrist = aligned_roots(lines[4].direction, lines[5].direction, lines[3].direction);
+    let centre = meeting_point(&lines[3], &lines[4]);
+    let shoulder_point = if intersecting {
+        meeting_point(&lines[0], &lines[1])
+    } else {
+        lines[1].point
+    };
+    let elbow = if lines[2].revolute {
+        format!(
+            "elbow: the wrist centre, axis 3 and {} in one plane (arm stretched or folded), θ3 = {}",
+            if intersecting {
+                "the shoulder point"
+            } else {
+                "axis 2"
+            },
+            angle_list(stretched_roots(lines, centre, shoulder_point))
+        )
+    } else {
+        let slide = lines[2].direction;
+        let line = Line {
+            revolute: false,
+            direction: slide,
+            point: centre,
+        };
+        if distance_to_line(&line, shoulder_point) <= TOLERANCE {
+            format!(
+                "elbow: the wrist centre at the shoulder point, θ3 = {:.6} m",
+                dot(slide, sub(shoulder_point, centre))
+            )
+        } else {
+            "elbow: none (the slide never takes the wrist centre to the shoulder point)".to_string()
+        }
+    };
+    let shoulder = if intersecting {
+        "shoulder: the wrist centre on axis 1".to_string()
+    } else {
+        format!(
+            "shoulder: the wrist centre at distance {:.6} m from axis 1",
+            dot(lines[1].direction, sub(centre, lines[0].point)).abs()
+        )
+    };
+    vec![
+        format!("wrist: axes 4 and 6 aligned, θ5 = {}", angle_list(wrist)),
+        elbow,
+        shoulder,
+    ]
 }

@@ -16,6 +16,7 @@ fn vector_tokens(value: [TokenStream; 3]) -> TokenStream {
     quote!(sg::Vector3::new(#x, #y, #z))
 }
 
+/// The `impl AnalyticIk<N>`: its docs and the body of `analytic_ik`.
 pub(super) fn emit(
     target: &Target,
     chain: &Chain,
@@ -27,7 +28,30 @@ pub(super) fn emit(
     let dof = Literal::usize_unsuffixed(chain.dof());
     let ident = target.ident;
     let (impl_generics, type_generics, where_clause) = target.generics.split_for_impl();
-    let constant = |value: f64| term_tokens(chain, &crate::model::Term::Const(value));
+    let doc = doc_lines(chain, class, lines, held);
+    let body = solve_body(chain, class, lines, held);
+    quote! {
+        #(#[doc = #doc])*
+        #[allow(clippy::approx_constant, clippy::excessive_precision)]
+        #[automatically_derived]
+        impl #impl_generics sg::AnalyticIk<#dof> for #ident #type_generics #where_clause {
+            #[inline]
+            fn analytic_ik(&self, target: &sg::Se3<#scalar>, free: &[#scalar]) -> sg::IkSolutions<#scalar, #dof> {
+                #body
+            }
+        }
+    }
+}
+
+/// The chain's numbers (or fields) as tokens of its scalar.
+fn constant_tokens(chain: &Chain, value: f64) -> TokenStream {
+    term_tokens(chain, &crate::model::Term::Const(value))
+}
+
+/// `let joints = [..]; let home_pose = ..;`: the chain as the runtime's
+/// `Joint`s and g0.
+fn screws(chain: &Chain) -> TokenStream {
+    let constant = |value: f64| constant_tokens(chain, value);
     let joints = chain.joints.iter().map(|joint| match &joint.motion {
         Motion::Revolute { axis, point } => {
             let axis = vector_tokens(axis.map(constant));
@@ -53,9 +77,16 @@ pub(super) fn emit(
             .clone()
             .map(|t| term_tokens(chain, &t)),
     );
-    // The class constants computed at run time (a chain with fields, or
-    // with a held joint).
-    let constants = |joints: TokenStream, home: TokenStream| match class {
+    quote! {
+        let joints = [#(#joints),*];
+        let home_pose = sg::Se3::from_parts(sg::Matrix3::new(#(#rotation),*), #translation);
+    }
+}
+
+/// The class constants computed at run time from `joints` and `home` (a
+/// chain with fields, or with a held joint).
+fn runtime_constants(class: Class, joints: TokenStream, home: TokenStream) -> TokenStream {
+    match class {
         Class::ThreeParallel => quote!(sg::ThreeParallelConstants::new(&#joints, &#home)),
         Class::SphericalWristIntersecting => quote!(sg::SphericalWristConstants::new(
             &#joints,
@@ -67,35 +98,40 @@ pub(super) fn emit(
             &#home,
             sg::Shoulder::ParallelElbow
         )),
+    }
+}
+
+/// The class constants of a chain of numbers, computed here and written as
+/// a struct literal.
+fn literal_constants(chain: &Chain, class: Class, lines: &[Line; 6]) -> TokenStream {
+    let constant = |value: f64| constant_tokens(chain, value);
+    let writer = constants::Writer {
+        constant: &constant,
     };
-    let screws = quote! {
-        let joints = [#(#joints),*];
-        let home_pose = sg::Se3::from_parts(sg::Matrix3::new(#(#rotation),*), #translation);
-    };
-    let body = match held {
+    let home_translation = chain.home_pose.translation.clone().map(|t| t.evaluate(&[]));
+    match class {
+        Class::ThreeParallel => {
+            constants::three_parallel(&writer, lines, &chain.home_pose.rotation, home_translation)
+        }
+        Class::SphericalWristIntersecting | Class::SphericalWristParallel => {
+            constants::spherical_wrist(
+                &writer,
+                lines,
+                &chain.home_pose.rotation,
+                home_translation,
+                class == Class::SphericalWristIntersecting,
+            )
+        }
+    }
+}
+
+/// The body of `analytic_ik`: the constants (literals, or computed from the
+/// joints, or from the six joints left by the held one) and the kernel call.
+fn solve_body(chain: &Chain, class: Class, lines: &[Line; 6], held: Option<usize>) -> TokenStream {
+    match held {
         // A chain of numbers: the class constants as literals.
         None if chain.parameters.is_empty() => {
-            let writer = constants::Writer {
-                constant: &constant,
-            };
-            let home_translation = chain.home_pose.translation.clone().map(|t| t.evaluate(&[]));
-            let constants = match class {
-                Class::ThreeParallel => constants::three_parallel(
-                    &writer,
-                    lines,
-                    &chain.home_pose.rotation,
-                    home_translation,
-                ),
-                Class::SphericalWristIntersecting | Class::SphericalWristParallel => {
-                    constants::spherical_wrist(
-                        &writer,
-                        lines,
-                        &chain.home_pose.rotation,
-                        home_translation,
-                        class == Class::SphericalWristIntersecting,
-                    )
-                }
-            };
+            let constants = literal_constants(chain, class, lines);
             quote! {
                 ::core::assert!(free.is_empty(), "this chain has no free joint");
                 let constants = #constants;
@@ -103,7 +139,8 @@ pub(super) fn emit(
             }
         }
         None => {
-            let constants = constants(quote!(joints), quote!(home_pose));
+            let screws = screws(chain);
+            let constants = runtime_constants(class, quote!(joints), quote!(home_pose));
             quote! {
                 ::core::assert!(free.is_empty(), "this chain has no free joint");
                 #screws
@@ -111,9 +148,10 @@ pub(super) fn emit(
             }
         }
         Some(index) => {
+            let screws = screws(chain);
             let revolute = matches!(chain.joints[index].motion, Motion::Revolute { .. });
             let index = Literal::usize_unsuffixed(index);
-            let constants = constants(quote!(reduced), quote!(reduced_home));
+            let constants = runtime_constants(class, quote!(reduced), quote!(reduced_home));
             quote! {
                 ::core::assert!(free.len() == 1, "one value for the free joint");
                 #screws
@@ -122,7 +160,12 @@ pub(super) fn emit(
                 #constants.solve_holding(target, ::core::option::Option::Some(sg::HeldJoint::new(#index, free[0], #revolute)))
             }
         }
-    };
+    }
+}
+
+/// The impl's docs, a line each: the class, how it was classified, where
+/// the constants come from, and the singular conditions.
+fn doc_lines(chain: &Chain, class: Class, lines: &[Line; 6], held: Option<usize>) -> Vec<String> {
     let mut doc = vec![
         " Closed-form inverse kinematics generated by screwgen.".to_string(),
         String::new(),
@@ -168,15 +211,5 @@ pub(super) fn emit(
                 .to_string(),
         );
     }
-    quote! {
-        #(#[doc = #doc])*
-        #[allow(clippy::approx_constant, clippy::excessive_precision)]
-        #[automatically_derived]
-        impl #impl_generics sg::AnalyticIk<#dof> for #ident #type_generics #where_clause {
-            #[inline]
-            fn analytic_ik(&self, target: &sg::Se3<#scalar>, free: &[#scalar]) -> sg::IkSolutions<#scalar, #dof> {
-                #body
-            }
-        }
-    }
+    doc
 }
