@@ -165,34 +165,8 @@ pub fn try_derive(input: &DeriveInput, manifest_dir: &Path) -> Result<TokenStrea
         ident: &input.ident,
         generics: &input.generics,
     };
-    let fields: Vec<Field> = match &input.data {
-        Data::Struct(data) => match &data.fields {
-            Fields::Named(named) => named
-                .named
-                .iter()
-                .filter_map(|f| {
-                    Some(Field {
-                        ident: f.ident.as_ref()?,
-                        ty: &f.ty,
-                    })
-                })
-                .collect(),
-            Fields::Unnamed(_) | Fields::Unit => Vec::new(),
-        },
-        Data::Enum(data) => {
-            ctxt.error_spanned_by(
-                data.enum_token,
-                "#[derive(Kinematics)] works on structs, not enums: a robot is a struct whose fields are its parameters",
-            );
-            return Err(Failure::new(ctxt, None));
-        }
-        Data::Union(data) => {
-            ctxt.error_spanned_by(
-                data.union_token,
-                "#[derive(Kinematics)] works on structs, not unions: a robot is a struct whose fields are its parameters",
-            );
-            return Err(Failure::new(ctxt, None));
-        }
+    let Some(fields) = struct_fields(&ctxt, input) else {
+        return Err(Failure::new(ctxt, None));
     };
     let raw = parse::parse_chain(&ctxt, &input.attrs);
     if raw.span.is_none() && !ctxt.has_errors() {
@@ -243,6 +217,39 @@ pub fn try_derive(input: &DeriveInput, manifest_dir: &Path) -> Result<TokenStrea
         return derive_tree_from_file(&target, ctxt, &raw, manifest_dir, toml, scalar);
     }
     derive_chain(&target, ctxt, &raw, &fields, manifest_dir, toml, scalar)
+}
+
+/// The struct's named fields (none for a tuple or unit struct), or `None`
+/// with the error for an enum or a union.
+fn struct_fields<'a>(ctxt: &Ctxt, input: &'a DeriveInput) -> Option<Vec<Field<'a>>> {
+    use quote::ToTokens;
+    let (token, kind) = match &input.data {
+        Data::Struct(data) => {
+            return Some(match &data.fields {
+                Fields::Named(named) => named
+                    .named
+                    .iter()
+                    .filter_map(|f| {
+                        Some(Field {
+                            ident: f.ident.as_ref()?,
+                            ty: &f.ty,
+                        })
+                    })
+                    .collect(),
+                Fields::Unnamed(_) | Fields::Unit => Vec::new(),
+            });
+        }
+        Data::Enum(data) => (data.enum_token.to_token_stream(), "enums"),
+        Data::Union(data) => (data.union_token.to_token_stream(), "unions"),
+    };
+    ctxt.error_spanned_by(
+        token,
+        format!(
+            "#[derive(Kinematics)] works on structs, not {kind}: a robot is a struct whose \
+             fields are its parameters"
+        ),
+    );
+    None
 }
 
 /// `analytic_ik` on a tree: an error at the key (else only a call of the

@@ -249,48 +249,9 @@ fn parse_item(ctxt: &Ctxt, chain: &mut RawChain, meta: ParseNestedMeta) -> syn::
             chain.tree_frames.push(frame);
         }
         _ if kind.is_some() || name == attr::G0 => {
-            if !meta.input.peek(syn::token::Paren) {
-                ctxt.error_spanned_by(&ident, format!("expected `{name}(...)` with its keys"));
-                return skip(&meta);
-            }
-            match kind {
-                Some(kind) => {
-                    let joint = parse_joint(ctxt, kind, &ident, &meta)?;
-                    chain.joints.push(joint);
-                }
-                None => {
-                    let home_pose = parse_home_pose(ctxt, &ident, &meta)?;
-                    if chain.home_pose.is_some() {
-                        ctxt.error_spanned_by(&ident, "duplicate `g0`");
-                    } else {
-                        chain.home_pose = Some(home_pose);
-                    }
-                }
-            }
+            parse_joint_or_g0(ctxt, chain, kind, ident, &meta)?
         }
-        attr::NORMALIZE_AXES | attr::DYNAMICS => {
-            if meta.input.peek(syn::Token![=]) || meta.input.peek(syn::token::Paren) {
-                ctxt.error_spanned_by(
-                    &ident,
-                    format!("`{name}` is a flag: write `{name}` alone, without a value"),
-                );
-                // The stub `impl Dynamics` still follows, so that the
-                // user's calls type-check.
-                if name == attr::DYNAMICS {
-                    chain.dynamics = Some(ident);
-                }
-                return skip(&meta);
-            }
-            let slot = match name.as_str() {
-                attr::DYNAMICS => &mut chain.dynamics,
-                _ => &mut chain.normalize_axes,
-            };
-            if slot.is_some() {
-                ctxt.error_spanned_by(&ident, format!("duplicate `{name}`"));
-            } else {
-                *slot = Some(ident);
-            }
-        }
+        attr::NORMALIZE_AXES | attr::DYNAMICS => parse_flag(ctxt, chain, ident, &meta)?,
         attr::ANALYTIC_IK => {
             let request = parse_analytic_ik(ctxt, ident, &meta)?;
             if chain.analytic_ik.is_some() {
@@ -305,29 +266,102 @@ fn parse_item(ctxt: &Ctxt, chain: &mut RawChain, meta: ParseNestedMeta) -> syn::
         | attr::BASE
         | attr::TIP
         | attr::FRAMES
-        | attr::FILE => {
-            if !meta.input.peek(syn::Token![=]) {
-                ctxt.error_spanned_by(&ident, format!("expected `{name} = ...`"));
-                return skip(&meta);
-            }
-            let value: Expr = meta.value()?.parse()?;
-            let slot = match name.as_str() {
-                attr::SCALAR => &mut chain.scalar,
-                attr::SNAP => &mut chain.snap,
-                attr::URDF => &mut chain.urdf,
-                attr::BASE => &mut chain.base,
-                attr::TIP => &mut chain.tip,
-                attr::FRAMES => &mut chain.frames,
-                _ => &mut chain.file,
-            };
-            set_once(ctxt, slot, ident, value);
-        }
+        | attr::FILE => parse_key_value(ctxt, chain, ident, &meta)?,
         _ => {
             unknown(ctxt, &ident, "chain item", attr::CHAIN_ITEMS);
             chain.has_unknown_items = true;
             skip(&meta)?;
         }
     }
+    Ok(())
+}
+
+/// A joint (`revolute(..)`, `prismatic(..)`, `helical(..)`; `kind`) or
+/// `g0(..)` (no `kind`).
+fn parse_joint_or_g0(
+    ctxt: &Ctxt,
+    chain: &mut RawChain,
+    kind: Option<JointKind>,
+    ident: syn::Ident,
+    meta: &ParseNestedMeta,
+) -> syn::Result<()> {
+    let name = ident.to_string();
+    if !meta.input.peek(syn::token::Paren) {
+        ctxt.error_spanned_by(&ident, format!("expected `{name}(...)` with its keys"));
+        return skip(meta);
+    }
+    match kind {
+        Some(kind) => {
+            let joint = parse_joint(ctxt, kind, &ident, meta)?;
+            chain.joints.push(joint);
+        }
+        None => {
+            let home_pose = parse_home_pose(ctxt, &ident, meta)?;
+            if chain.home_pose.is_some() {
+                ctxt.error_spanned_by(&ident, "duplicate `g0`");
+            } else {
+                chain.home_pose = Some(home_pose);
+            }
+        }
+    }
+    Ok(())
+}
+
+/// `normalize_axes` or `dynamics`: a flag, once.
+fn parse_flag(
+    ctxt: &Ctxt,
+    chain: &mut RawChain,
+    ident: syn::Ident,
+    meta: &ParseNestedMeta,
+) -> syn::Result<()> {
+    let name = ident.to_string();
+    if meta.input.peek(syn::Token![=]) || meta.input.peek(syn::token::Paren) {
+        ctxt.error_spanned_by(
+            &ident,
+            format!("`{name}` is a flag: write `{name}` alone, without a value"),
+        );
+        // The stub `impl Dynamics` still follows, so that the
+        // user's calls type-check.
+        if name == attr::DYNAMICS {
+            chain.dynamics = Some(ident);
+        }
+        return skip(meta);
+    }
+    let slot = match name.as_str() {
+        attr::DYNAMICS => &mut chain.dynamics,
+        _ => &mut chain.normalize_axes,
+    };
+    if slot.is_some() {
+        ctxt.error_spanned_by(&ident, format!("duplicate `{name}`"));
+    } else {
+        *slot = Some(ident);
+    }
+    Ok(())
+}
+
+/// `key = value` of the chain (`scalar`, `snap`, the file keys), once.
+fn parse_key_value(
+    ctxt: &Ctxt,
+    chain: &mut RawChain,
+    ident: syn::Ident,
+    meta: &ParseNestedMeta,
+) -> syn::Result<()> {
+    let name = ident.to_string();
+    if !meta.input.peek(syn::Token![=]) {
+        ctxt.error_spanned_by(&ident, format!("expected `{name} = ...`"));
+        return skip(meta);
+    }
+    let value: Expr = meta.value()?.parse()?;
+    let slot = match name.as_str() {
+        attr::SCALAR => &mut chain.scalar,
+        attr::SNAP => &mut chain.snap,
+        attr::URDF => &mut chain.urdf,
+        attr::BASE => &mut chain.base,
+        attr::TIP => &mut chain.tip,
+        attr::FRAMES => &mut chain.frames,
+        _ => &mut chain.file,
+    };
+    set_once(ctxt, slot, ident, value);
     Ok(())
 }
 

@@ -734,66 +734,14 @@ pub enum FileSource<'a> {
 /// `None` when the attribute names no file or is wrong (the reasons are in
 /// `ctxt`).
 pub fn check_file_source<'a>(ctxt: &Ctxt, raw: &'a RawChain) -> Option<FileSource<'a>> {
-    let string = |kv: &'a Option<KeyValue<Expr>>| -> Option<Option<&'a syn::LitStr>> {
-        let Some(kv) = kv else {
-            return Some(None);
-        };
-        match &kv.value {
-            Expr::Lit(syn::ExprLit {
-                lit: Lit::Str(lit), ..
-            }) => Some(Some(lit)),
-            other => {
-                ctxt.error_spanned_by(
-                    other,
-                    format!(
-                        "`{}` must be a string literal, e.g. `{} = {}`",
-                        kv.key,
-                        kv.key,
-                        match kv.key.to_string().as_str() {
-                            attr::URDF => "\"urdf/arm.urdf\"",
-                            attr::FILE => "\"arm.toml\"",
-                            attr::BASE => "\"base_link\"",
-                            _ => "\"tool0\"",
-                        }
-                    ),
-                );
-                None
-            }
-        }
-    };
     let (urdf, file, base, tip) = (
-        string(&raw.urdf),
-        string(&raw.file),
-        string(&raw.base),
-        string(&raw.tip),
+        file_key_string(ctxt, &raw.urdf),
+        file_key_string(ctxt, &raw.file),
+        file_key_string(ctxt, &raw.base),
+        file_key_string(ctxt, &raw.tip),
     );
     let frames = raw.frames.as_ref().map(|kv| check_frames(ctxt, kv));
-    let mut ok = true;
-    if let (Some(_), Some(frames)) = (&raw.tip, &raw.frames) {
-        ctxt.error_spanned_by(
-            &frames.key,
-            "`frames` and `tip` both name where the chain ends; keep `tip` for one serial \
-             chain, or `frames` for a tree of frames",
-        );
-        ok = false;
-    }
-    if raw.urdf.is_none() {
-        for kv in [&raw.base, &raw.tip, &raw.frames].into_iter().flatten() {
-            ctxt.error_spanned_by(
-                &kv.key,
-                format!(
-                    "`{}` names {} of a URDF; it needs `urdf = \"...\"`",
-                    kv.key,
-                    if kv.key == attr::FRAMES {
-                        "links"
-                    } else {
-                        "a link"
-                    }
-                ),
-            );
-            ok = false;
-        }
-    }
+    let mut ok = urdf_keys_fit(ctxt, raw);
     let named = raw.urdf.as_ref().or(raw.file.as_ref())?;
     if let (Some(_), Some(file)) = (&raw.urdf, &raw.file) {
         ctxt.error_spanned_by(
@@ -829,6 +777,71 @@ pub fn check_file_source<'a>(ctxt: &Ctxt, raw: &'a RawChain) -> Option<FileSourc
         (None, Some(path)) => Some(FileSource::Toml { path }),
         (None, None) => None,
     }
+}
+
+/// The string literal of the file key `kv`: `Some(None)` without the key,
+/// `None` (with the error) when it is no string literal.
+fn file_key_string<'a>(
+    ctxt: &Ctxt,
+    kv: &'a Option<KeyValue<Expr>>,
+) -> Option<Option<&'a syn::LitStr>> {
+    let Some(kv) = kv else {
+        return Some(None);
+    };
+    match &kv.value {
+        Expr::Lit(syn::ExprLit {
+            lit: Lit::Str(lit), ..
+        }) => Some(Some(lit)),
+        other => {
+            ctxt.error_spanned_by(
+                other,
+                format!(
+                    "`{}` must be a string literal, e.g. `{} = {}`",
+                    kv.key,
+                    kv.key,
+                    match kv.key.to_string().as_str() {
+                        attr::URDF => "\"urdf/arm.urdf\"",
+                        attr::FILE => "\"arm.toml\"",
+                        attr::BASE => "\"base_link\"",
+                        _ => "\"tool0\"",
+                    }
+                ),
+            );
+            None
+        }
+    }
+}
+
+/// `tip` and `frames` not both, and `base`, `tip`, `frames` only with a
+/// URDF (false, with the errors, otherwise).
+fn urdf_keys_fit(ctxt: &Ctxt, raw: &RawChain) -> bool {
+    let mut ok = true;
+    if let (Some(_), Some(frames)) = (&raw.tip, &raw.frames) {
+        ctxt.error_spanned_by(
+            &frames.key,
+            "`frames` and `tip` both name where the chain ends; keep `tip` for one serial \
+             chain, or `frames` for a tree of frames",
+        );
+        ok = false;
+    }
+    if raw.urdf.is_none() {
+        for kv in [&raw.base, &raw.tip, &raw.frames].into_iter().flatten() {
+            ctxt.error_spanned_by(
+                &kv.key,
+                format!(
+                    "`{}` names {} of a URDF; it needs `urdf = \"...\"`",
+                    kv.key,
+                    if kv.key == attr::FRAMES {
+                        "links"
+                    } else {
+                        "a link"
+                    }
+                ),
+            );
+            ok = false;
+        }
+    }
+    ok
 }
 
 #[cfg(test)]
