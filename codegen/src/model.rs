@@ -287,6 +287,62 @@ impl Tree {
         }
     }
 
+    /// The tree with its numbers snapped in its joint frames, as the
+    /// generated code computes them
+    /// ([`snap_in_joint_frames`](screwgen_urdf::rules::snap_in_joint_frames)),
+    /// so that `to_poe_tree`, a run-time tree loaded from the same file and
+    /// the generated code agree to rounding. A tree with a parameter in its
+    /// points is kept as it is (its numbers are not known here).
+    pub fn snapped_in_joint_frames(mut self) -> Tree {
+        use screwgen_urdf::rules::{snap_in_joint_frames, TreeAxis, TreeFramePose};
+        let constant = |v: &TermVector| -> Option<[f64; 3]> {
+            Some([v[0].constant()?, v[1].constant()?, v[2].constant()?])
+        };
+        let mut axes = Vec::with_capacity(self.joints.len());
+        for joint in &self.joints {
+            let (axis, point) = match &joint.joint.motion {
+                Motion::Revolute { axis, point } | Motion::Helical { axis, point, .. } => {
+                    let Some(point) = constant(point) else {
+                        return self;
+                    };
+                    (*axis, Some(point))
+                }
+                Motion::Prismatic { direction } => (*direction, None),
+            };
+            axes.push(TreeAxis {
+                parent: joint.parent,
+                axis,
+                point,
+            });
+        }
+        let mut poses = Vec::with_capacity(self.frames.len());
+        for frame in &self.frames {
+            let Some(translation) = constant(&frame.home_pose.translation) else {
+                return self;
+            };
+            poses.push(TreeFramePose {
+                parent: frame.parent,
+                rotation: frame.home_pose.rotation,
+                translation,
+            });
+        }
+        snap_in_joint_frames(&mut axes, &mut poses, self.snap);
+        for (joint, snapped) in self.joints.iter_mut().zip(&axes) {
+            match &mut joint.joint.motion {
+                Motion::Revolute { axis, point } | Motion::Helical { axis, point, .. } => {
+                    *axis = snapped.axis;
+                    *point = snapped.point.expect("a point was given").map(Term::Const);
+                }
+                Motion::Prismatic { direction } => *direction = snapped.axis,
+            }
+        }
+        for (frame, snapped) in self.frames.iter_mut().zip(&poses) {
+            frame.home_pose.rotation = snapped.rotation;
+            frame.home_pose.translation = snapped.translation.map(Term::Const);
+        }
+        self
+    }
+
     /// The number of independent joints, N (the length of θ).
     pub fn dof(&self) -> usize {
         self.joints.iter().filter(|j| j.mimic.is_none()).count()

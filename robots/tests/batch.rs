@@ -195,9 +195,9 @@ fn tree_batches_agree_at_every_level() {
 /// Every frame of a generated tree in lanes, at every level, against the
 /// same tree's generated scalar code (to 1e-12: the same expressions, other
 /// instructions and the lane sin/cos) and against the run-time `PoeTree` the
-/// derive also builds (`to_poe_tree`: the loop evaluator, to 1e-10: its
-/// products run in another order, which a 15-joint Baxter arm of 1.2 m
-/// shows at 1e-11); `theta` drawn in ±π.
+/// derive also builds (`to_poe_tree`: the loop evaluator, to 1e-12: its
+/// products run in another order, and its numbers are snapped in the joint
+/// frames as the generated code's are); `theta` drawn in ±π.
 fn generated_tree_agrees<R, const N: usize, const F: usize, const J: usize>(
     name: &str,
     tree: &R,
@@ -236,7 +236,7 @@ fn generated_tree_agrees<R, const N: usize, const F: usize, const J: usize>(
                         (jacobians[c][k] - independent[k].spatial_jacobian).amax(),
                     ];
                     assert!(
-                        errors.iter().all(|&e| e < 1e-10),
+                        errors.iter().all(|&e| e < 1e-12),
                         "{name} at {}, frame {k}: off the PoeTree by {errors:?}",
                         level.name()
                     );
@@ -344,7 +344,7 @@ fn every_level_agrees_in_blocks() {
 
 /// Every frame of a tree in blocks, at every level, against the tree's
 /// scalar code to 1e-12 (and, for the generated `PandaLinks`, its run-time
-/// `PoeTree` to 1e-10, as in `generated_tree_agrees`), the padding lanes
+/// `PoeTree` to 1e-12, as in `generated_tree_agrees`), the padding lanes
 /// too.
 fn tree_blocks_agree<R, const N: usize, const F: usize, const J: usize>(
     name: &str,
@@ -389,7 +389,7 @@ fn tree_blocks_agree<R, const N: usize, const F: usize, const J: usize>(
                         (jacobian - independent[k].spatial_jacobian).amax(),
                     ];
                     assert!(
-                        errors.iter().all(|&e| e < 1e-10),
+                        errors.iter().all(|&e| e < 1e-12),
                         "{name} blocks at {}, #{c} frame {k}: off the PoeTree by {errors:?}",
                         level.name()
                     );

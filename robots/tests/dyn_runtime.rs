@@ -114,11 +114,11 @@ fn a_dyn_tree_agrees_with_the_generated_g1() {
         assert_eq!((poses.len(), spatial.len(), body.len()), (5, 5, 5));
         for (k, frame) in expected.iter().enumerate() {
             let error = (poses[k].to_homogeneous() - frame.pose.to_homogeneous()).amax();
-            assert!(error < 1e-10, "frame {k}: pose off by {error}");
+            assert!(error < 1e-12, "frame {k}: pose off by {error}");
             let error = matches(&spatial[k], &frame.spatial_jacobian);
-            assert!(error < 1e-10, "frame {k}: J^s off by {error}");
+            assert!(error < 1e-12, "frame {k}: J^s off by {error}");
             let error = matches(&body[k], &frame.body_jacobian);
-            assert!(error < 1e-10, "frame {k}: J^b off by {error}");
+            assert!(error < 1e-12, "frame {k}: J^b off by {error}");
         }
     }
 }
@@ -146,7 +146,7 @@ fn a_catalog_chain_written_as_json_loads_at_run_time() {
         .iter()
         .zip(G1.frame_poses(&theta))
     {
-        assert!((found.to_homogeneous() - expected.to_homogeneous()).amax() < 1e-10);
+        assert!((found.to_homogeneous() - expected.to_homogeneous()).amax() < 1e-12);
     }
 }
 

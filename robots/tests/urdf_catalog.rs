@@ -361,13 +361,12 @@ fn every_catalog_tree_loads_as_it_is_derived() {
         TOLERANCE
     );
     // Baxter's URDF writes π/2 as 1.57079632679 on tilted joints: the
-    // loaded numbers are exactly the derive's (its `to_poe_tree`, checked
-    // above), but the generated code also snaps each axis and g0 in its
-    // parent joint's frame (codegen's symbolic tree), where those residues
-    // are 4.9e-12 entries; over seven joints the generated poses differ from
-    // the derive's own PoeTree by up to 1e-11 (screwgen-robots' baxter test
-    // allows 1e-10 against k for the same reason).
-    tree!(Baxter, "../robots/urdf/baxter.urdf", "base", 1e-10);
+    // residues are alone (and snap) only in the joints' own frames. The
+    // generated code composes each joint in its frame; the loader and the
+    // derive's own PoeTree snap there too
+    // (`screwgen_urdf::rules::snap_in_joint_frames`), so all three agree to
+    // rounding (1e-11 apart before they did).
+    tree!(Baxter, "../robots/urdf/baxter.urdf", "base", TOLERANCE);
 }
 
 #[test]

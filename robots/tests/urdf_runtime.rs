@@ -157,14 +157,14 @@ fn urdf_trees_load_at_run_time_as_they_are_derived() {
         ("robotiq_2f_85.urdf", "base_link"),
         1e-12,
     );
-    // The generated Baxter re-snaps each axis in its parent joint's frame
-    // (its file writes π/2 as 1.57079632679 on tilted joints): 1e-11 apart
-    // from its own run-time evaluator, as `tests/baxter.rs` explains.
+    // Its file writes π/2 as 1.57079632679 on tilted joints: the residues
+    // snap only in the joints' own frames, which both front ends do
+    // (`screwgen_urdf::rules::snap_in_joint_frames`); 1e-11 apart before.
     tree_agrees(
         &Baxter,
         (&Baxter::JOINT_NAMES, &Baxter::FRAME_NAMES),
         ("baxter.urdf", "base"),
-        1e-10,
+        1e-12,
     );
 }
 

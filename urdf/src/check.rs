@@ -6,7 +6,8 @@ use crate::error::{Diagnostic, Position, UrdfError};
 use crate::model::{Pose, UrdfChain, UrdfInertial, UrdfJoint, UrdfTree};
 use crate::rules::{
     finite_problem, inertia_problem, joint_label, limits_problem, mass_problem, rotation_problem,
-    snap_constant, snap_rotation, snap_unit_vector, unit_axis, DEFAULT_SNAP,
+    snap_constant, snap_in_joint_frames, snap_rotation, snap_unit_vector, unit_axis, TreeAxis,
+    TreeFramePose, DEFAULT_SNAP,
 };
 
 /// How the numbers of a file are checked and snapped: the snapping
@@ -216,7 +217,10 @@ impl UrdfTree {
     /// The tree checked and snapped with `rules`, as the derive does: each
     /// joint as by [`UrdfChain::checked`], each mimic's multiplier and
     /// offset finite (the offset snapped), each frame's g0 a proper
-    /// rotation, snapped.
+    /// rotation, snapped; then every axis, point and g0 snapped once more
+    /// in its joint's frame
+    /// ([`snap_in_joint_frames`](crate::rules::snap_in_joint_frames)), as
+    /// the derive's generated code has them.
     ///
     /// # Errors
     ///
@@ -254,6 +258,49 @@ impl UrdfTree {
                 frame.home_pose = pose;
             }
         }
+        if checker.diagnostics.is_empty() {
+            snap_tree_in_joint_frames(&mut tree, rules.snap);
+        }
         checker.finish(tree)
+    }
+}
+
+/// The checked `tree`'s numbers snapped in its joint frames, as the derive's
+/// generated code has them ([`snap_in_joint_frames`]).
+fn snap_tree_in_joint_frames(tree: &mut UrdfTree, snap: f64) {
+    let mut axes: Vec<TreeAxis> = tree
+        .joints
+        .iter()
+        .map(|tree_joint| TreeAxis {
+            parent: tree_joint.parent,
+            axis: tree_joint.joint.axis,
+            point: tree_joint
+                .joint
+                .kind
+                .is_revolute()
+                .then_some(tree_joint.joint.point),
+        })
+        .collect();
+    let mut poses: Vec<TreeFramePose> = tree
+        .frames
+        .iter()
+        .map(|frame| TreeFramePose {
+            parent: frame.parent,
+            rotation: frame.home_pose.rotation,
+            translation: frame.home_pose.translation,
+        })
+        .collect();
+    snap_in_joint_frames(&mut axes, &mut poses, snap);
+    for (tree_joint, snapped) in tree.joints.iter_mut().zip(&axes) {
+        tree_joint.joint.axis = snapped.axis;
+        if let Some(point) = snapped.point {
+            tree_joint.joint.point = point;
+        }
+    }
+    for (frame, snapped) in tree.frames.iter_mut().zip(&poses) {
+        frame.home_pose = Pose {
+            rotation: snapped.rotation,
+            translation: snapped.translation,
+        };
     }
 }

@@ -607,3 +607,255 @@ pub fn list<S: AsRef<str>>(items: &[S], last: &str) -> String {
         Some((final_item, init)) => format!("{}{last}{final_item}", init.join(", ")),
     }
 }
+
+/// The frame of a joint of a kinematic tree at θ = 0 ([`joint_frames`]).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct JointFrame {
+    /// C_j, by rows: the rotation taking the coordinate axis e_k
+    /// (k = [`axis`](Self::axis)) to the joint's axis (or direction) in the
+    /// base frame.
+    pub frame: [[f64; 3]; 3],
+    /// L_j = C_{p(j)}ᵀ C_j (C of the base is the identity): the identity or
+    /// a half turn when the axis is a coordinate axis of the parent's
+    /// frame, else the shortest rotation from e_k to it.
+    pub local: [[f64; 3]; 3],
+    /// k: the coordinate axis of the joint's own frame it turns about (or
+    /// slides along).
+    pub axis: usize,
+    /// u_j = L_j e_k: the axis in the parent joint's frame, snapped with
+    /// [`snap_unit_vector`].
+    pub direction: [f64; 3],
+}
+
+/// Each joint's frame at θ = 0 for a tree whose joint `j` has the parent
+/// `joints[j].0` (an earlier index, `None` on the base) and the unit axis
+/// (or direction) `joints[j].1` in the base frame.
+///
+/// The axis is seen in the parent's frame, u = snap(C_pᵀ ω) with `snap`
+/// ([`snap_unit_vector`]), and C_j = C_p L_j with L_j taking e_k to u (k the
+/// largest component of u): the identity or a half turn when u = ±e_k (most
+/// URDF joints), otherwise the shortest rotation (from −e_k when u_k < 0).
+/// Then exp(ω̂ θ) = C_j Rot_k(θ) C_jᵀ: the generated code composes rotations
+/// about coordinate axes, and [`snap_in_joint_frames`] gives the numbers it
+/// stands for.
+///
+/// # Example
+///
+/// ```
+/// use screwgen_urdf::rules::joint_frames;
+///
+/// // A shoulder about z, an elbow about y seen from the shoulder.
+/// let frames = joint_frames(&[(None, [0.0, 0.0, 1.0]), (Some(0), [0.0, -1.0, 0.0])], 1e-9);
+/// assert_eq!((frames[0].axis, frames[1].axis), (2, 1));
+/// assert_eq!(frames[1].direction, [0.0, -1.0, 0.0]);
+/// assert_eq!(frames[1].local, [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]]);
+/// ```
+pub fn joint_frames(joints: &[(Option<usize>, [f64; 3])], snap: f64) -> Vec<JointFrame> {
+    const IDENTITY: Rotation = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]];
+    let mut frames: Vec<JointFrame> = Vec::with_capacity(joints.len());
+    for &(parent, direction) in joints {
+        // A parent that is not an earlier joint (a model built by hand) is the base.
+        let above = parent
+            .and_then(|p| frames.get(p))
+            .map_or(IDENTITY, |f| f.frame);
+        let u = snap_unit_vector(transpose_times(&above, direction), snap);
+        let k = (0..3)
+            .max_by(|&a, &b| u[a].abs().total_cmp(&u[b].abs()))
+            .expect("three components");
+        // A half turn about the next axis: e_k → −e_k.
+        let half_turn = {
+            let mut flip = IDENTITY;
+            flip[k][k] = -1.0;
+            flip[(k + 1) % 3][(k + 1) % 3] = -1.0;
+            flip
+        };
+        let local = if u[k].abs() == 1.0 && u.iter().filter(|x| **x != 0.0).count() == 1 {
+            if u[k] < 0.0 {
+                half_turn
+            } else {
+                IDENTITY
+            }
+        } else if u[k] < 0.0 {
+            // Tilt from −e_k (well conditioned): F S e_k = F (F u) = u.
+            let flipped = core::array::from_fn(|i| half_turn[i][i] * u[i]);
+            product(&half_turn, &shortest_rotation(k, flipped))
+        } else {
+            shortest_rotation(k, u)
+        };
+        frames.push(JointFrame {
+            frame: product(&above, &local),
+            local,
+            axis: k,
+            direction: u,
+        });
+    }
+    frames
+}
+
+/// A joint of a tree, for [`snap_in_joint_frames`]: its parent (an earlier
+/// index, `None` on the base), its unit axis ω (or direction v) and, for a
+/// revolute or helical joint, a point q on the axis, in the base frame.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct TreeAxis {
+    /// The index of its parent joint, `None` on the base.
+    pub parent: Option<usize>,
+    /// ω or v, a unit vector.
+    pub axis: [f64; 3],
+    /// q (`None`: a prismatic joint).
+    pub point: Option<[f64; 3]>,
+}
+
+/// A frame of a tree, for [`snap_in_joint_frames`]: the joint it is fixed
+/// behind (`None` on the base) and its pose g0 at θ = 0 in the base frame.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct TreeFramePose {
+    /// The index of its joint, `None` on the base.
+    pub parent: Option<usize>,
+    /// R0, by rows.
+    pub rotation: [[f64; 3]; 3],
+    /// p0.
+    pub translation: [f64; 3],
+}
+
+/// The numbers of a tree snapped in its joint frames ([`joint_frames`]),
+/// written back in the base frame: what the generated code computes, so
+/// that a run-time evaluator given these numbers agrees with it to
+/// rounding.
+///
+/// Snapped (with `snap`, as by [`snap_unit_vector`], [`snap_constant`] and
+/// [`snap_rotation`]):
+/// - each axis in its parent joint's frame: ω ← C_p u;
+/// - each anchor a_j, the point of the axis nearest its parent's along a
+///   coordinate axis (q itself otherwise), from its parent's:
+///   o_j = o_p + C_p snap(C_pᵀ snap(a_j − a_p)), and q ← q + (o_j − a_j);
+/// - each frame's g0 in its joint's frame: p0 ← o_j + C_j snap(C_jᵀ
+///   snap(p0 − a_j)), R0 ← C_j snap(C_jᵀ R0).
+///
+/// A file that writes π/2 as 1.57079632679 leaves 4.9e−12 where a 0
+/// belongs; in the base frame of a tilted branch (Baxter's arms) such a
+/// residue is mixed into entries that do not snap, in the joint's frame it
+/// is alone and does. Snapped twice, the numbers stay (to rounding).
+///
+/// # Example
+///
+/// ```
+/// use screwgen_urdf::rules::{snap_in_joint_frames, TreeAxis, TreeFramePose};
+///
+/// // An arm mounted at 45° about z, its elbow about the arm's y axis as a
+/// // file with 1.57079632679 for π/2 gives it: 4.9e-12 off.
+/// let (s, c) = std::f64::consts::FRAC_PI_4.sin_cos();
+/// let e = 4.9e-12;
+/// let mut joints = [
+///     TreeAxis { parent: None, axis: [c, s, 0.0], point: Some([0.0; 3]) },
+///     TreeAxis { parent: Some(0), axis: [-s * (1.0 - e * e / 2.0), c, e], point: Some([0.0; 3]) },
+/// ];
+/// let mut frames: [TreeFramePose; 0] = [];
+/// snap_in_joint_frames(&mut joints, &mut frames, 1e-9);
+/// assert_eq!(joints[1].axis[2], 0.0);
+/// assert!((joints[1].axis[0] + s).abs() < 1e-15 && (joints[1].axis[1] - c).abs() < 1e-15);
+/// ```
+pub fn snap_in_joint_frames(joints: &mut [TreeAxis], frames: &mut [TreeFramePose], snap: f64) {
+    let axes: Vec<(Option<usize>, [f64; 3])> = joints.iter().map(|j| (j.parent, j.axis)).collect();
+    let frame_of = joint_frames(&axes, snap);
+    // a_j (the anchor chosen from the numbers given) and o_j (snapped).
+    let mut anchors: Vec<[f64; 3]> = Vec::with_capacity(joints.len());
+    let mut snapped: Vec<[f64; 3]> = Vec::with_capacity(joints.len());
+    let snap_vector = |v: [f64; 3]| v.map(|x| snap_constant(x, snap));
+    for (index, joint) in joints.iter_mut().enumerate() {
+        // A parent that is not an earlier joint is the base, as in [`joint_frames`].
+        let parent = joint.parent.filter(|&p| p < index);
+        let (previous, moved) = match parent {
+            Some(p) => (anchors[p], snapped[p]),
+            None => ([0.0; 3], [0.0; 3]),
+        };
+        let anchor = match joint.point {
+            None => previous,
+            Some(point) => {
+                let along: Vec<usize> = (0..3).filter(|&i| joint.axis[i] != 0.0).collect();
+                let mut anchor = point;
+                if let [k] = along[..] {
+                    anchor[k] = previous[k];
+                }
+                anchor
+            }
+        };
+        let origin = match parent {
+            None => anchor,
+            Some(p) => {
+                let link = snap_vector(sub(anchor, previous));
+                let local = snap_vector(transpose_times(&frame_of[p].frame, link));
+                add(moved, times(&frame_of[p].frame, local))
+            }
+        };
+        let above = parent.map_or(
+            [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]],
+            |p| frame_of[p].frame,
+        );
+        joint.axis = times(&above, frame_of[index].direction);
+        if let Some(point) = &mut joint.point {
+            *point = add(*point, sub(origin, anchor));
+        }
+        anchors.push(anchor);
+        snapped.push(origin);
+    }
+    for frame in frames {
+        let Some(j) = frame.parent.filter(|&j| j < frame_of.len()) else {
+            continue;
+        };
+        let c = &frame_of[j].frame;
+        let link = snap_vector(sub(frame.translation, anchors[j]));
+        let local = snap_vector(transpose_times(c, link));
+        frame.translation = add(snapped[j], times(c, local));
+        let seen = product(&transpose(c), &frame.rotation);
+        frame.rotation = product(c, &snap_rotation(seen, snap));
+    }
+}
+
+type Rotation = [[f64; 3]; 3];
+
+fn transpose(m: &Rotation) -> Rotation {
+    core::array::from_fn(|i| core::array::from_fn(|j| m[j][i]))
+}
+
+fn product(a: &Rotation, b: &Rotation) -> Rotation {
+    core::array::from_fn(|i| core::array::from_fn(|j| (0..3).map(|k| a[i][k] * b[k][j]).sum()))
+}
+
+/// M v.
+fn times(m: &Rotation, v: [f64; 3]) -> [f64; 3] {
+    core::array::from_fn(|i| (0..3).map(|k| m[i][k] * v[k]).sum())
+}
+
+/// Mᵀ v.
+fn transpose_times(m: &Rotation, v: [f64; 3]) -> [f64; 3] {
+    core::array::from_fn(|i| (0..3).map(|k| m[k][i] * v[k]).sum())
+}
+
+fn add(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
+    core::array::from_fn(|i| a[i] + b[i])
+}
+
+fn sub(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
+    core::array::from_fn(|i| a[i] - b[i])
+}
+
+/// The shortest rotation taking e_k to the unit vector u (u ≠ −e_k):
+/// R = I + [v]× + [v]×² / (1 + c) with v = e_k × u, c = u_k.
+fn shortest_rotation(k: usize, u: [f64; 3]) -> Rotation {
+    let mut e = [0.0; 3];
+    e[k] = 1.0;
+    let v = [
+        e[1] * u[2] - e[2] * u[1],
+        e[2] * u[0] - e[0] * u[2],
+        e[0] * u[1] - e[1] * u[0],
+    ];
+    let hat = [[0.0, -v[2], v[1]], [v[2], 0.0, -v[0]], [-v[1], v[0], 0.0]];
+    let square = product(&hat, &hat);
+    let c = u[k];
+    core::array::from_fn(|i| {
+        core::array::from_fn(|j| {
+            let identity = if i == j { 1.0 } else { 0.0 };
+            identity + hat[i][j] + square[i][j] / (1.0 + c)
+        })
+    })
+}

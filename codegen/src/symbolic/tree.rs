@@ -386,7 +386,9 @@ fn product(a: &Rotation, b: &Rotation) -> Rotation {
 /// frame, chosen so that C_j = C_{p(j)} L_j with L_j (`local[j]`) the
 /// identity or a sign flip whenever the axis is a coordinate axis of the
 /// parent's frame (most URDF joints), otherwise the shortest rotation that
-/// tilts it there. Then exp(ω̂_j θ) = C_j Rot_k(θ) C_jᵀ, and composing
+/// tilts it there ([`screwgen_urdf::rules::joint_frames`], which the
+/// validation used to snap the tree's numbers the same way). Then
+/// exp(ω̂_j θ) = C_j Rot_k(θ) C_jᵀ, and composing
 /// M_j = R̄_j C_j = M_{p(j)} L_j Rot_k(θ) costs a rotation about a
 /// coordinate axis (12 multiplications) instead of a product of two
 /// general rotations (27).
@@ -398,50 +400,22 @@ struct JointFrames {
 
 impl JointFrames {
     fn of(tree: &Tree) -> Self {
-        let identity = crate::model::IDENTITY;
-        let (mut frames, mut local, mut axis) = (Vec::new(), Vec::new(), Vec::new());
-        for joint in &tree.joints {
-            let parent = joint.parent.map_or(identity, |p| frames[p]);
-            let direction = match &joint.joint.motion {
-                Motion::Revolute { axis, .. } | Motion::Helical { axis, .. } => *axis,
-                Motion::Prismatic { direction } => *direction,
-            };
-            let seen = transpose(&parent);
-            let u = screwgen_urdf::rules::snap_unit_vector(
-                core::array::from_fn(|i| (0..3).map(|k| seen[i][k] * direction[k]).sum()),
-                tree.snap,
-            );
-            let k = (0..3)
-                .max_by(|&a, &b| u[a].abs().total_cmp(&u[b].abs()))
-                .expect("three components");
-            let turn = if u[k].abs() == 1.0 && u.iter().filter(|x| **x != 0.0).count() == 1 {
-                let mut flip = identity;
-                if u[k] < 0.0 {
-                    // A half turn about the next axis: e_k → −e_k.
-                    let m = (k + 1) % 3;
-                    flip[k][k] = -1.0;
-                    flip[m][m] = -1.0;
-                }
-                flip
-            } else if u[k] < 0.0 {
-                // Tilt from −e_k (well conditioned): F S e_k = F (F u) = u.
-                let m = (k + 1) % 3;
-                let mut flip = identity;
-                flip[k][k] = -1.0;
-                flip[m][m] = -1.0;
-                let flipped = core::array::from_fn(|i| flip[i][i] * u[i]);
-                product(&flip, &shortest_rotation(k, flipped))
-            } else {
-                shortest_rotation(k, u)
-            };
-            frames.push(product(&parent, &turn));
-            local.push(turn);
-            axis.push(k);
-        }
+        let axes: Vec<(Option<usize>, [f64; 3])> = tree
+            .joints
+            .iter()
+            .map(|joint| {
+                let direction = match &joint.joint.motion {
+                    Motion::Revolute { axis, .. } | Motion::Helical { axis, .. } => *axis,
+                    Motion::Prismatic { direction } => *direction,
+                };
+                (joint.parent, direction)
+            })
+            .collect();
+        let frames = screwgen_urdf::rules::joint_frames(&axes, tree.snap);
         Self {
-            frames,
-            local,
-            axis,
+            frames: frames.iter().map(|f| f.frame).collect(),
+            local: frames.iter().map(|f| f.local).collect(),
+            axis: frames.iter().map(|f| f.axis).collect(),
         }
     }
 
@@ -462,25 +436,4 @@ impl JointFrames {
             snap,
         )
     }
-}
-
-/// The shortest rotation taking e_k to the unit vector u (u ≠ −e_k):
-/// R = I + [v]× + [v]×² / (1 + c) with v = e_k × u, c = u_k.
-fn shortest_rotation(k: usize, u: [f64; 3]) -> Rotation {
-    let mut e = [0.0; 3];
-    e[k] = 1.0;
-    let v = [
-        e[1] * u[2] - e[2] * u[1],
-        e[2] * u[0] - e[0] * u[2],
-        e[0] * u[1] - e[1] * u[0],
-    ];
-    let hat = [[0.0, -v[2], v[1]], [v[2], 0.0, -v[0]], [-v[1], v[0], 0.0]];
-    let square = product(&hat, &hat);
-    let c = u[k];
-    core::array::from_fn(|i| {
-        core::array::from_fn(|j| {
-            let identity = if i == j { 1.0 } else { 0.0 };
-            identity + hat[i][j] + square[i][j] / (1.0 + c)
-        })
-    })
 }

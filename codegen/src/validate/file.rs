@@ -135,7 +135,8 @@ pub fn validate_tree_description(
         frames: frames.into_iter().flatten().collect(),
         parameters: Vec::new(),
         snap: settings.snap,
-    })
+    }
+    .snapped_in_joint_frames())
 }
 
 /// The velocity and effort limits of `joint`, each with its key and where

@@ -113,7 +113,7 @@ pub fn validate_tree(
         snap: validator.snap,
     };
     check_every_joint_moves_a_frame(ctxt, raw, &tree);
-    (!ctxt.has_errors()).then_some(tree)
+    (!ctxt.has_errors()).then(|| tree.snapped_in_joint_frames())
 }
 
 /// In a tree each frame has its own g0: a top-level one would be ambiguous.
