@@ -827,56 +827,7 @@ fn tree_from_table(text: &str, table: TreeTable) -> Result<TreeDescription, Vec<
             });
         }
     }
-    // Mimics resolved to their root master, the couplings composed.
-    let mut mimics = Vec::with_capacity(couplings.len());
-    for (index, coupling) in couplings.iter().enumerate() {
-        let Some((_, _, _, location)) = coupling else {
-            mimics.push(None);
-            continue;
-        };
-        let (mut multiplier, mut offset) = (1.0, 0.0);
-        let mut at_joint = index;
-        let mut seen = vec![index];
-        let root = loop {
-            let Some((master, a, b, _)) = couplings[at_joint] else {
-                break Some(at_joint);
-            };
-            offset += multiplier * b;
-            multiplier *= a;
-            if master >= count {
-                diagnostics.push(Diagnostic::in_file(
-                    *location,
-                    format!(
-                        "joint {}: mimic joint {master} is not a joint (indices from 0, {joints_text})",
-                        at_joint + 1
-                    ),
-                ));
-                break None;
-            }
-            if seen.contains(&master) {
-                // One error per loop: at its first joint.
-                let first = seen.iter().copied().min() == Some(index);
-                if master == index && first {
-                    diagnostics.push(Diagnostic::in_file(
-                        *location,
-                        format!(
-                            "joint {}: its mimic masters loop back to it; a mimic follows a joint that is not one",
-                            index + 1
-                        ),
-                    ));
-                }
-                break None;
-            }
-            seen.push(master);
-            at_joint = master;
-        };
-        mimics.push(root.map(|master| MimicDescription {
-            master,
-            multiplier,
-            offset,
-            location: *location,
-        }));
-    }
+    let mimics = resolve_mimics(&couplings, &joints_text, &mut diagnostics);
     let mut frames = Vec::new();
     for (index, spanned) in table.frames.into_iter().enumerate() {
         let location = at(spanned.span());
@@ -928,6 +879,131 @@ fn tree_from_table(text: &str, table: TreeTable) -> Result<TreeDescription, Vec<
         joint.mimic = mimic;
     }
     Ok(TreeDescription { joints, frames })
+}
+
+/// A joint's coupling as written: θ = a θ_master + b, and where.
+type Written = Option<(usize, f64, f64, Option<Location>)>;
+
+/// How far the resolution of a joint's mimic has got.
+#[derive(Clone, Copy)]
+enum Resolution {
+    Unknown,
+    /// On the walk being resolved: met again, it closes a loop.
+    OnWalk,
+    Failed,
+    /// θ_joint = multiplier · θ_root + offset (a joint that mimics nothing
+    /// is its own root: 1, 0).
+    Resolved {
+        root: usize,
+        multiplier: f64,
+        offset: f64,
+    },
+}
+
+/// The `couplings` of a tree's joints as written, each resolved to its root
+/// master with the couplings composed (θ = a θ_m and θ_m = m θ_r + o give
+/// θ = a m θ_r + (a o + b), as the URDF reader composes them). Each joint is
+/// resolved once, from its master's resolution: linear in the joints, for
+/// a chain of thousands of mimics too. A master that is not a joint is
+/// reported once, at the joint that names it; a loop once, at its first
+/// joint; the joints whose masters lead to either get no mimic and no
+/// message of their own.
+fn resolve_mimics(
+    couplings: &[Written],
+    joints_text: &str,
+    diagnostics: &mut Vec<Diagnostic>,
+) -> Vec<Option<MimicDescription>> {
+    let count = couplings.len();
+    let mut resolution = vec![Resolution::Unknown; count];
+    // The joints walked, each with its coupling θ = a θ_next + b.
+    let mut walk: Vec<(usize, f64, f64, usize)> = Vec::new();
+    for index in 0..count {
+        walk.clear();
+        let mut at = index;
+        let failed = loop {
+            match resolution[at] {
+                Resolution::Unknown => {}
+                Resolution::OnWalk => {
+                    // The loop: the joints walked from `at` on.
+                    let start = walk.iter().position(|&(joint, ..)| joint == at);
+                    let looped = &walk[start.unwrap_or(0)..];
+                    let first = looped.iter().map(|&(joint, ..)| joint).min();
+                    if let Some(first) = first {
+                        diagnostics.push(Diagnostic::in_file(
+                            couplings[first].and_then(|(.., location)| location),
+                            format!(
+                                "joint {}: its mimic masters loop back to it; a mimic follows a joint that is not one",
+                                first + 1
+                            ),
+                        ));
+                    }
+                    break true;
+                }
+                Resolution::Failed => break true,
+                Resolution::Resolved { .. } => break false,
+            }
+            let Some((master, a, b, location)) = couplings[at] else {
+                resolution[at] = Resolution::Resolved {
+                    root: at,
+                    multiplier: 1.0,
+                    offset: 0.0,
+                };
+                break false;
+            };
+            if master >= count {
+                diagnostics.push(Diagnostic::in_file(
+                    location,
+                    format!(
+                        "joint {}: mimic joint {master} is not a joint (indices from 0, {joints_text})",
+                        at + 1
+                    ),
+                ));
+                resolution[at] = Resolution::Failed;
+                break true;
+            }
+            resolution[at] = Resolution::OnWalk;
+            walk.push((at, a, b, master));
+            at = master;
+        };
+        // Composed from the root master down.
+        for &(joint, a, b, next) in walk.iter().rev() {
+            resolution[joint] = match (failed, resolution[next]) {
+                (
+                    false,
+                    Resolution::Resolved {
+                        root,
+                        multiplier,
+                        offset,
+                    },
+                ) => Resolution::Resolved {
+                    root,
+                    multiplier: a * multiplier,
+                    offset: a * offset + b,
+                },
+                _ => Resolution::Failed,
+            };
+        }
+    }
+    couplings
+        .iter()
+        .zip(&resolution)
+        .map(|(coupling, resolution)| match (coupling, *resolution) {
+            (
+                Some((.., location)),
+                Resolution::Resolved {
+                    root,
+                    multiplier,
+                    offset,
+                },
+            ) => Some(MimicDescription {
+                master: root,
+                multiplier,
+                offset,
+                location: *location,
+            }),
+            _ => None,
+        })
+        .collect()
 }
 
 #[cfg(test)]
