@@ -17,7 +17,6 @@ use screwgen_codegen::validate::{validate_tree_description, Settings};
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::cell::Cell;
 
-
 /// What the reading thread allocated.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 struct Work {
@@ -157,8 +156,12 @@ fn chain_toml(n: usize, mimic: bool) -> String {
         if i > 0 {
             writeln!(text, "parent = {}", i - 1).unwrap();
             if mimic {
-                writeln!(text, "mimic = {{ joint = {}, multiplier = 1, offset = 0.001 }}", i - 1)
-                    .unwrap();
+                writeln!(
+                    text,
+                    "mimic = {{ joint = {}, multiplier = 1, offset = 0.001 }}",
+                    i - 1
+                )
+                .unwrap();
             }
         }
         text.push('\n');
@@ -174,32 +177,51 @@ fn joints(text: &str) -> usize {
 #[test]
 fn urdf_trees_are_derived_in_linear_work() {
     let settings = Settings::default();
-    linear("a chain, every link a frame", 500, |n| chain_urdf(n, ""), |text| {
-        let names: Vec<String> = (1..=joints(text)).map(|i| format!("l{i}")).collect();
-        let names: Vec<&str> = names.iter().map(String::as_str).collect();
-        tree_from_text(text, "l0", &names, settings).unwrap()
-    });
+    linear(
+        "a chain, every link a frame",
+        500,
+        |n| chain_urdf(n, ""),
+        |text| {
+            let names: Vec<String> = (1..=joints(text)).map(|i| format!("l{i}")).collect();
+            let names: Vec<&str> = names.iter().map(String::as_str).collect();
+            tree_from_text(text, "l0", &names, settings).unwrap()
+        },
+    );
     let mimic = "<mimic joint=\"PREV\" multiplier=\"1\" offset=\"0.001\"/>";
-    linear("a mimic chain", 500, |n| chain_urdf(n, mimic), |text| {
-        let tree = tree_from_text(text, "l0", &[&format!("l{}", joints(text))], settings).unwrap();
-        assert!(tree.joints[1..].iter().all(|joint| joint.mimic.is_some()));
-        tree
-    });
+    linear(
+        "a mimic chain",
+        500,
+        |n| chain_urdf(n, mimic),
+        |text| {
+            let tree =
+                tree_from_text(text, "l0", &[&format!("l{}", joints(text))], settings).unwrap();
+            assert!(tree.joints[1..].iter().all(|joint| joint.mimic.is_some()));
+            tree
+        },
+    );
 }
 
 #[test]
 fn toml_trees_are_read_in_linear_work() {
     let settings = Settings::default();
-    linear("a TOML chain", 500, |n| chain_toml(n, false), |text| {
-        validate_tree_description(&tree_from_toml(text).unwrap(), settings).unwrap()
-    });
-    linear("a TOML mimic chain", 500, |n| chain_toml(n, true), |text| {
-        let tree = tree_from_toml(text).unwrap();
-        let last = tree.joints.last().unwrap().mimic.as_ref().unwrap();
-        assert_eq!((last.master, last.multiplier), (0, 1.0));
-        assert!((last.offset - 0.001 * (tree.joints.len() - 1) as f64).abs() < 1e-9);
-        validate_tree_description(&tree, settings).unwrap()
-    });
+    linear(
+        "a TOML chain",
+        500,
+        |n| chain_toml(n, false),
+        |text| validate_tree_description(&tree_from_toml(text).unwrap(), settings).unwrap(),
+    );
+    linear(
+        "a TOML mimic chain",
+        500,
+        |n| chain_toml(n, true),
+        |text| {
+            let tree = tree_from_toml(text).unwrap();
+            let last = tree.joints.last().unwrap().mimic.as_ref().unwrap();
+            assert_eq!((last.master, last.multiplier), (0, 1.0));
+            assert!((last.offset - 0.001 * (tree.joints.len() - 1) as f64).abs() < 1e-9);
+            validate_tree_description(&tree, settings).unwrap()
+        },
+    );
     // The first joint mimics the last: one loop through every joint, one
     // message.
     let looped = |n: usize| {

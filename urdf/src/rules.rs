@@ -787,10 +787,9 @@ pub fn snap_in_joint_frames(joints: &mut [TreeAxis], frames: &mut [TreeFramePose
                 add(moved, times(&frame_of[p].frame, local))
             }
         };
-        let above = parent.map_or(
-            [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]],
-            |p| frame_of[p].frame,
-        );
+        let above = parent.map_or([[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]], |p| {
+            frame_of[p].frame
+        });
         joint.axis = times(&above, frame_of[index].direction);
         if let Some(point) = &mut joint.point {
             *point = add(*point, sub(origin, anchor));

@@ -196,10 +196,15 @@ fn long_chains_are_read_in_linear_work() {
         // by a budget (see `long_names_are_read_in_linear_work`).
         read_chain(text, "l0", "l_nowhere").unwrap_err()
     });
-    linear("a long chain, the tip above the base", 1_000, input, |text| {
-        let base = format!("l{}", text.matches("<joint").count());
-        read_chain(text, &base, "l3").unwrap_err()
-    });
+    linear(
+        "a long chain, the tip above the base",
+        1_000,
+        input,
+        |text| {
+            let base = format!("l{}", text.matches("<joint").count());
+            read_chain(text, &base, "l3").unwrap_err()
+        },
+    );
     // Every frame not below the base: one message each, each short.
     linear("a long chain, frames not below", 1_000, input, |text| {
         let count = text.matches("<joint").count();
@@ -321,7 +326,9 @@ fn inertials_are_merged_in_linear_work() {
         assert!(tree.joints[0].joint.inertial.mass > 0.0);
         tree
     });
-    let tree = move |n: usize| chain_urdf(n, "").replace("\"/>\n<link", &format!("\">{inertial}</link>\n<link"));
+    let tree = move |n: usize| {
+        chain_urdf(n, "").replace("\"/>\n<link", &format!("\">{inertial}</link>\n<link"))
+    };
     linear("a chain with inertials", 1_000, tree, |text| {
         let names = frames(text.matches("<joint").count());
         let names: Vec<&str> = names.iter().map(String::as_str).collect();
