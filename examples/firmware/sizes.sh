@@ -6,7 +6,7 @@
 # `ur5_analytic_ik`; without libm's `sqrtf` and `atan2f`), of its
 # `gravity_torques()` and `inverse_dynamics()` (`ur5_gravity_torques`,
 # `ur5_inverse_dynamics`), of libm's `sincosf`, and of the whole
-# example image and the kinematics-only `no_panic` image, at opt-level `s`
+# example image and the `no_panic` image, at opt-level `s`
 # (the crate's release profile) and `3`, for thumbv7em-none-eabihf.
 # Needs arm-none-eabi-nm and arm-none-eabi-size (binutils-arm-none-eabi).
 set -euo pipefail
@@ -36,4 +36,4 @@ echo "| UR5 \`gravity_torques()\` (g(θ)) | ${size[ur5_gravity_torques,s]} | ${s
 echo "| UR5 \`inverse_dynamics()\` (τ, recursive Newton–Euler) | ${size[ur5_inverse_dynamics,s]} | ${size[ur5_inverse_dynamics,3]} |"
 echo "| libm \`sincosf\` (shared by both) | ${size[sincosf,s]} | ${size[sincosf,3]} |"
 echo "| the whole example image (\`screwgen-firmware\`: both arms, \`solve_ik\`, \`analytic_ik\`, float printing) | ${size[image,s]} | ${size[image,3]} |"
-echo "| the kinematics-only image (\`no_panic\`: both arms' four functions, the UR5's \`analytic_ik\`, \`gravity_torques\` and \`inverse_dynamics\`, no printing) | ${size[no_panic,s]} | ${size[no_panic,3]} |"
+echo "| the no-panic image (\`no_panic\`: both arms' four functions, the UR5's \`analytic_ik\`, \`gravity_torques\`, \`inverse_dynamics\` and \`solve_ik\`, no printing) | ${size[no_panic,s]} | ${size[no_panic,3]} |"

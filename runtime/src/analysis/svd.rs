@@ -211,30 +211,36 @@ where
             }
         }
         // Jᵀ U = B with orthogonal columns b_j = σ_j v_j: J = U Σ Vᵀ.
+        // From here on on slices, with no index that can be out of bounds:
+        // `solve_ik` runs this inside the firmware's no-panic link proof.
         let mut norms = OVector::<T, R>::zeros_generic(r, U1);
-        for j in 0..m {
-            norms[j] = scaled_norm(&columns, j);
+        for (j, norm) in norms.iter_mut().enumerate() {
+            *norm = scaled_norm(column_slice(columns.as_slice(), n, j));
         }
         // Sort descending (selection sort: M ≤ 6 in practice).
         for i in 0..m {
-            let mut largest = i;
-            for j in i + 1..m {
-                if norms[j] > norms[largest] {
-                    largest = j;
-                }
-            }
+            let largest = index_of_largest(norms.as_slice(), i);
             if largest != i {
-                norms.swap_rows(i, largest);
-                columns.swap_columns(i, largest);
-                left.swap_columns(i, largest);
+                swap_columns(norms.as_mut_slice(), 1, i, largest);
+                swap_columns(columns.as_mut_slice(), n, i, largest);
+                swap_columns(left.as_mut_slice(), m, i, largest);
             }
         }
         let mut singular_values = OVector::<T, R>::zeros_generic(r, U1);
         let mut right = OMatrix::<T, C, R>::zeros_generic(c, r);
-        for i in 0..m.min(n) {
-            if norms[i] > negligible {
-                singular_values[i] = norms[i] * scale;
-                right.set_column(i, &(columns.column(i) / norms[i]));
+        for (i, (sigma, &norm)) in singular_values
+            .iter_mut()
+            .zip(norms.iter())
+            .enumerate()
+            .take(m.min(n))
+        {
+            if norm > negligible {
+                *sigma = norm * scale;
+                let source = column_slice(columns.as_slice(), n, i);
+                let target = column_slice_mut(right.as_mut_slice(), n, i);
+                for (to, &from) in target.iter_mut().zip(source) {
+                    *to = from / norm;
+                }
             }
         }
         // Finite entries near the top of the range can have a σ beyond it
@@ -531,12 +537,24 @@ where
     /// # Ok::<(), screwgen::JacobianError>(())
     /// ```
     pub fn solve_truncated(&self, b: &OVector<T, R>, tolerance: T) -> OVector<T, C> {
+        // On slices, with no index that can be out of bounds: `solve_ik`'s
+        // Newton steps run this inside the firmware's no-panic link proof.
         let (scale, b) = scaled(b);
         let mut x = self.joint_zeros();
-        for i in 0..self.rank_bound() {
-            if self.singular_values[i] > tolerance {
-                let coefficient = self.left.column(i).dot(&b) / self.singular_values[i];
-                x += self.right.column(i) * coefficient;
+        let (m, n) = (self.rows(), self.columns());
+        for (i, &sigma) in self
+            .singular_values
+            .iter()
+            .enumerate()
+            .take(self.rank_bound())
+        {
+            if sigma > tolerance {
+                let u = column_slice(self.left.as_slice(), m, i);
+                let coefficient = dot(u, b.as_slice()) / sigma;
+                let v = column_slice(self.right.as_slice(), n, i);
+                for (entry, &component) in x.iter_mut().zip(v) {
+                    *entry += component * coefficient;
+                }
             }
         }
         x * scale
@@ -717,10 +735,14 @@ where
         // A column so small that its squares underflow (entries below
         // ~1e-154 in f64): the same quantities from the columns scaled by
         // their largest entries.
-        let (scale_p, scale_q) = (column_amax(columns, p), column_amax(columns, q));
+        let (column_p, column_q) = (
+            column_slice(columns.as_slice(), n, p),
+            column_slice(columns.as_slice(), n, q),
+        );
+        let (scale_p, scale_q) = (column_amax(column_p), column_amax(column_q));
         let (norm_p, norm_q) = (
-            scaled_norm(columns, p) / scale_p,
-            scaled_norm(columns, q) / scale_q,
+            scaled_norm(column_p) / scale_p,
+            scaled_norm(column_q) / scale_q,
         );
         if norm_p * scale_p <= negligible || norm_q * scale_q <= negligible {
             return false;
@@ -778,7 +800,7 @@ pub(crate) fn scaled<T: Real, D: Dim>(vector: &OVector<T, D>) -> (T, OVector<T, 
 where
     DefaultAllocator: Allocator<D>,
 {
-    let largest = column_amax(vector, 0);
+    let largest = column_amax(vector.as_slice());
     if largest == T::zero() || !largest.is_finite() {
         return (T::one(), vector.clone());
     }
@@ -801,31 +823,73 @@ where
     }
 }
 
-/// The largest |entry| of column `j`.
-fn column_amax<T: Real, R: Dim, C: Dim, S: RawStorage<T, R, C>>(
-    matrix: &Matrix<T, R, C, S>,
-    j: usize,
-) -> T {
-    matrix
-        .column(j)
+/// The largest |entry| of `values` (0 for none).
+fn column_amax<T: Real>(values: &[T]) -> T {
+    values
         .iter()
         .fold(T::zero(), |largest, value| largest.max(value.abs()))
 }
 
-/// ‖column j‖ without underflow or overflow: scaled by its largest entry
-/// before squaring.
-fn scaled_norm<T: Real, R: Dim, C: Dim, S: RawStorage<T, R, C>>(
-    matrix: &Matrix<T, R, C, S>,
-    j: usize,
-) -> T {
-    let largest = column_amax(matrix, j);
+/// ‖values‖ without overflow or underflow in the squares: scaled by the
+/// largest |entry| first.
+fn scaled_norm<T: Real>(values: &[T]) -> T {
+    let largest = column_amax(values);
     if largest == T::zero() {
         return largest;
     }
-    let sum = matrix.column(j).iter().fold(T::zero(), |sum, &value| {
+    let sum = values.iter().fold(T::zero(), |sum, &value| {
         sum + (value / largest) * (value / largest)
     });
     sum.sqrt() * largest
+}
+
+/// Σ a_i b_i, summed in order from zero (nalgebra's `dot` for vectors of
+/// fewer than 8 entries, other than 4, sums in the same order), over the
+/// shorter of the two.
+fn dot<T: Real>(a: &[T], b: &[T]) -> T {
+    a.iter().zip(b).fold(T::zero(), |sum, (&x, &y)| sum + x * y)
+}
+
+/// Column `j` of the column-major `data` of a matrix with `rows` rows;
+/// empty where there is none. Never panics (nor do the helpers below):
+/// `solve_ik`, inside the firmware's no-panic link proof, runs the SVD.
+fn column_slice<T>(data: &[T], rows: usize, j: usize) -> &[T] {
+    let start = j.saturating_mul(rows);
+    data.get(start..start.saturating_add(rows))
+        .unwrap_or_default()
+}
+
+/// [`column_slice`], mutable.
+fn column_slice_mut<T>(data: &mut [T], rows: usize, j: usize) -> &mut [T] {
+    let start = j.saturating_mul(rows);
+    data.get_mut(start..start.saturating_add(rows))
+        .unwrap_or_default()
+}
+
+/// Swaps columns `a` and `b` of the column-major `data` of a matrix with
+/// `rows` rows (a vector: `rows` 1); entries that do not exist are left.
+fn swap_columns<T>(data: &mut [T], rows: usize, a: usize, b: usize) {
+    for r in 0..rows {
+        let x = a.saturating_mul(rows).saturating_add(r);
+        let y = b.saturating_mul(rows).saturating_add(r);
+        if x < data.len() && y < data.len() {
+            data.swap(x, y);
+        }
+    }
+}
+
+/// The index of the largest of `values[from..]` (the first of equals;
+/// `from` itself if that is empty or NaN wins nothing).
+fn index_of_largest<T: Real>(values: &[T], from: usize) -> usize {
+    let mut largest = from;
+    let mut best = values.get(from).copied();
+    for (j, &value) in values.iter().enumerate().skip(from.saturating_add(1)) {
+        if best.is_some_and(|best| value > best) {
+            largest = j;
+            best = Some(value);
+        }
+    }
+    largest
 }
 
 /// The largest power of two ≤ `value` (> 0, finite), so that dividing by
@@ -1200,6 +1264,49 @@ mod tests {
         let cosine = row[2] / row.norm();
         let expected = 4.778_309_726_736_481e-299 * (1.0 - cosine * cosine).sqrt();
         assert!((svd.singular_values()[1] / expected - 1.0).abs() < 1e-12);
+    }
+
+    #[test]
+    fn the_slice_helpers_do_not_panic_out_of_range() {
+        // A 2 x 3 matrix, column-major.
+        let mut data = [1.0, 2.0, 3.0, 4.0, 5.0, 6.0];
+        assert_eq!(column_slice(&data, 2, 1), &[3.0, 4.0]);
+        assert!(column_slice(&data, 2, 3).is_empty());
+        assert!(column_slice(&data, usize::MAX, 2).is_empty());
+        assert!(column_slice(&data, 0, 0).is_empty());
+        assert!(column_slice_mut(&mut data, 2, 5).is_empty());
+        swap_columns(&mut data, 2, 0, 2);
+        assert_eq!(data, [5.0, 6.0, 3.0, 4.0, 1.0, 2.0]);
+        // A column that does not exist: nothing moves.
+        swap_columns(&mut data, 2, 0, 7);
+        swap_columns(&mut data, usize::MAX, 0, 1);
+        assert_eq!(data, [5.0, 6.0, 3.0, 4.0, 1.0, 2.0]);
+        assert_eq!(index_of_largest(&data, 0), 1);
+        assert_eq!(index_of_largest(&data, 2), 3);
+        assert_eq!(index_of_largest(&data, 9), 9);
+        // The first of equals, and NaN never wins.
+        assert_eq!(index_of_largest(&[1.0, 3.0, 3.0], 0), 1);
+        assert_eq!(index_of_largest(&[1.0, f64::NAN, 2.0], 0), 2);
+        assert_eq!(dot(&[1.0, 2.0, 3.0], &[4.0, 5.0]), 14.0);
+    }
+
+    #[test]
+    fn solve_truncated_is_the_pseudo_inverse() {
+        // Against V Σ⁺ Uᵀ b built by nalgebra's products.
+        let mut rng = Lcg::new(11);
+        for _ in 0..20 {
+            let jacobian = random::<6, 7>(&mut rng);
+            let svd = JacobianSvd::new(&jacobian).unwrap();
+            let b = SVector::<f64, 6>::from_fn(|_, _| rng.uniform(-1.0, 1.0));
+            let inverse =
+                SMatrix::<f64, 6, 6>::from_diagonal(&svd.singular_values().map(|s| 1.0 / s));
+            let expected = svd.right_singular_vectors()
+                * inverse
+                * svd.left_singular_vectors().transpose()
+                * b;
+            let x = svd.solve_truncated(&b, svd.default_tolerance());
+            assert!((x - expected).amax() < 1e-12, "{x} {expected}");
+        }
     }
 
     #[test]

@@ -120,18 +120,24 @@ pub fn so3_log<T: Real>(rotation: &Matrix3<T>) -> Vector3<T> {
     // θ in (π/2, π]: k kᵀ = (½ (R + Rᵀ) − cos θ I) / (1 − cos θ); take the
     // column with the largest diagonal entry.
     let symmetric = (rotation + rotation.transpose()) * half - Matrix3::identity() * cos;
-    let mut column = 0;
-    for j in 1..3 {
-        if symmetric[(j, j)] > symmetric[(column, column)] {
-            column = j;
-        }
+    // The column by its fields, not an index (no bounds check: `solve_ik`
+    // runs this inside the firmware's no-panic link proof).
+    let s = &*symmetric;
+    let mut picked = (s.m11, Vector3::new(s.m11, s.m21, s.m31));
+    if s.m22 > picked.0 {
+        picked = (s.m22, Vector3::new(s.m12, s.m22, s.m32));
     }
-    let scale = (symmetric[(column, column)] * (one - cos)).sqrt();
-    let mut axis: Vector3<T> = symmetric.column(column) / scale;
+    if s.m33 > picked.0 {
+        picked = (s.m33, Vector3::new(s.m13, s.m23, s.m33));
+    }
+    let (diagonal, column) = picked;
+    let scale = (diagonal * (one - cos)).sqrt();
+    let mut axis: Vector3<T> = column / scale;
     // sin θ ≥ 0, so k points along sin θ k; at θ = π (to rounding) that
-    // part is noise and the largest component (at `column`) is made positive.
+    // part is noise and the largest component (the picked column's
+    // diagonal entry) is made positive.
     let flip = if sin <= epsilon::<T>() * constant(16.0) {
-        axis[column] < T::zero()
+        diagonal / scale < T::zero()
     } else {
         axis.dot(&sin_axis) < T::zero()
     };

@@ -1,12 +1,13 @@
-//! The link-time proof that the generated kinematics and dynamics have no
-//! panic path.
+//! The link-time proof that the generated kinematics and dynamics and the
+//! run-time `solve_ik` have no panic path.
 //!
 //! The panic handler calls `screwgen_kinematics_panic_path_survived`, a
 //! function that exists nowhere. This image calls only the generated
 //! `kinematics`, `forward_kinematics`, `spatial_jacobian` and `body_jacobian`
 //! of the f32 UR5 and Panda, the UR5's closed-form `analytic_ik` and its
-//! generated `gravity_torques` and `inverse_dynamics` (and
-//! `sincosf`, `atan2f` and `sqrtf` through them) on inputs the optimiser
+//! generated `gravity_torques` and `inverse_dynamics`, and `solve_ik` on the
+//! UR5 with options of any method (and `sincosf`, `atan2f` and `sqrtf`
+//! through them) on inputs the optimiser
 //! cannot see (`black_box`), so if any panic (an index out of
 //! bounds, an overflow check, an `unwrap`) survives optimisation in them, the
 //! handler is reachable, the linker must resolve that symbol, and the build
@@ -30,10 +31,10 @@ use core::hint::black_box;
 
 use cortex_m_rt::entry;
 use screwgen::nalgebra::Vector3;
-use screwgen::{AnalyticIk, Chain, Dynamics};
+use screwgen::{solve_ik, AnalyticIk, Chain, Dynamics, IkMethod, IkOptions};
 use screwgen_firmware::{
-    Panda, Ur5, PANDA_CONFIGURATIONS, UR5_ACCELERATIONS, UR5_CONFIGURATIONS, UR5_GRAVITIES,
-    UR5_VELOCITIES,
+    Panda, Ur5, IK_START, PANDA_CONFIGURATIONS, UR5_ACCELERATIONS, UR5_CONFIGURATIONS,
+    UR5_GRAVITIES, UR5_VELOCITIES,
 };
 
 extern "C" {
@@ -64,6 +65,13 @@ fn main() -> ! {
         let theta_dot = black_box(UR5_VELOCITIES[1]);
         let theta_ddot = black_box(UR5_ACCELERATIONS[1]);
         black_box(Ur5.inverse_dynamics(&theta, &theta_dot, &theta_ddot, &gravity));
+        // The iterative solver with every option unseen: each method, any
+        // tolerance, limit and seed (invalid ones are an `Err`, not a panic).
+        let options = black_box(IkOptions {
+            method: black_box(IkMethod::LevenbergMarquardt),
+            ..IkOptions::default()
+        });
+        black_box(solve_ik(&Ur5, &target, &black_box(IK_START), &options).ok());
         let theta = black_box(PANDA_CONFIGURATIONS[1]);
         black_box(Panda.kinematics(&theta));
         black_box(Panda.forward_kinematics(&theta));

@@ -44,8 +44,10 @@ fn point_velocity<T: Real, S: Storage<T, U6>>(
     column: &Matrix<T, U6, U1, S>,
     point: &Vector3<T>,
 ) -> Vector3<T> {
-    let v: Vector3<T> = column.fixed_rows::<3>(0).into_owned();
-    let omega: Vector3<T> = column.fixed_rows::<3>(3).into_owned();
+    // Entry by entry (constant indices into 6 rows: no bounds check left;
+    // `solve_ik` runs this inside the firmware's no-panic link proof).
+    let v = Vector3::new(column[0], column[1], column[2]);
+    let omega = Vector3::new(column[3], column[4], column[5]);
     v + omega.cross(point)
 }
 
