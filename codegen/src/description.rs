@@ -924,19 +924,7 @@ fn resolve_mimics(
             match resolution[at] {
                 Resolution::Unknown => {}
                 Resolution::OnWalk => {
-                    // The loop: the joints walked from `at` on.
-                    let start = walk.iter().position(|&(joint, ..)| joint == at);
-                    let looped = &walk[start.unwrap_or(0)..];
-                    let first = looped.iter().map(|&(joint, ..)| joint).min();
-                    if let Some(first) = first {
-                        diagnostics.push(Diagnostic::in_file(
-                            couplings[first].and_then(|(.., location)| location),
-                            format!(
-                                "joint {}: its mimic masters loop back to it; a mimic follows a joint that is not one",
-                                first + 1
-                            ),
-                        ));
-                    }
+                    report_loop(couplings, &walk, at, diagnostics);
                     break true;
                 }
                 Resolution::Failed => break true,
@@ -984,9 +972,35 @@ fn resolve_mimics(
             };
         }
     }
+    resolved(couplings, &resolution)
+}
+
+/// The loop the walk `walk` closed at joint `at` (the joints walked from
+/// `at` on), reported once: at its first joint.
+fn report_loop(
+    couplings: &[Written],
+    walk: &[(usize, f64, f64, usize)],
+    at: usize,
+    diagnostics: &mut Vec<Diagnostic>,
+) {
+    let start = walk.iter().position(|&(joint, ..)| joint == at);
+    let looped = &walk[start.unwrap_or(0)..];
+    if let Some(first) = looped.iter().map(|&(joint, ..)| joint).min() {
+        diagnostics.push(Diagnostic::in_file(
+            couplings[first].and_then(|(.., location)| location),
+            format!(
+                "joint {}: its mimic masters loop back to it; a mimic follows a joint that is not one",
+                first + 1
+            ),
+        ));
+    }
+}
+
+/// The mimic of each joint that has a coupling and was resolved.
+fn resolved(couplings: &[Written], resolution: &[Resolution]) -> Vec<Option<MimicDescription>> {
     couplings
         .iter()
-        .zip(&resolution)
+        .zip(resolution)
         .map(|(coupling, resolution)| match (coupling, *resolution) {
             (
                 Some((.., location)),

@@ -10,9 +10,9 @@
 
 use std::fmt::Write;
 
-use screwgen_codegen::description::tree_from_toml;
-use screwgen_codegen::source::tree_from_text;
-use screwgen_codegen::validate::{validate_tree_description, Settings};
+use screwgen_codegen::__private::description::tree_from_toml;
+use screwgen_codegen::__private::source::tree_from_text;
+use screwgen_codegen::__private::validate::{validate_tree_description, Settings};
 
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::cell::Cell;
