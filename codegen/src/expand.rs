@@ -6,7 +6,7 @@ use quote::quote;
 mod dynamics;
 mod tree;
 
-pub use dynamics::{dynamics_impl, DynamicsFunctions};
+pub use dynamics::{dynamics_impl, tree_dynamics_impl, DynamicsFunctions};
 pub use tree::tree_impl;
 
 use crate::emit::{function_body, unsigned_literal, FunctionBody, Numbers};

@@ -53,7 +53,11 @@ pub(crate) fn with_errors(
 ) -> TokenStream {
     let errors = errors.into_iter().map(|error| error.to_compile_error());
     let stub = shape.map(|shape| match shape {
-        Shape::Tree(shape) => tree_stub(target, shape),
+        Shape::Tree(shape) => {
+            let tree = tree_stub(target, shape);
+            let dynamics = shape.dynamics.then(|| tree_dynamics_stub(target, shape));
+            quote!(#tree #dynamics)
+        }
         Shape::Chain(shape) => {
             let chain = stub_impl(target, shape);
             let inherent = stub_inherent_items(target, shape);
@@ -190,6 +194,8 @@ pub(crate) struct TreeShape {
     pub scalar: ScalarType,
     pub frames: Option<Vec<String>>,
     pub joints: Option<(usize, usize)>,
+    /// Whether the attribute asks for `dynamics`.
+    pub dynamics: bool,
 }
 
 impl TreeShape {
@@ -211,6 +217,7 @@ impl TreeShape {
             scalar,
             frames: Some(names),
             joints,
+            dynamics: raw.dynamics.is_some(),
         }
     }
 
@@ -396,6 +403,56 @@ fn dynamics_stub(target: &Target, shape: &ChainShape) -> TokenStream {
                 _: &[#scalar; #dof],
                 _: &#private::Vector3<#scalar>,
             ) -> ::core::result::Result<#private::SMatrix<#scalar, #dof, 1>, #private::DynamicsError> {
+                ::core::unreachable!()
+            }
+        }
+    }
+}
+
+/// The five inherent dynamics methods next to the errors of a bad tree with
+/// `dynamics` (for the known N, else generic over it), so that the user's
+/// calls type-check.
+fn tree_dynamics_stub(target: &Target, shape: &TreeShape) -> TokenStream {
+    let ident = target.ident;
+    let scalar = scalar_type(shape.scalar);
+    let (impl_generics, type_generics, where_clause) = target.generics.split_for_impl();
+    let private = quote!(::screwgen::__private);
+    let (dof, generics) = match shape.joints {
+        Some((dof, _)) => {
+            let dof = Literal::usize_unsuffixed(dof);
+            (quote!(#dof), quote!())
+        }
+        None => (
+            quote!(__SCREWGEN_DOF),
+            quote!(<const __SCREWGEN_DOF: usize>),
+        ),
+    };
+    let vector = quote!(#private::SMatrix<#scalar, #dof, 1>);
+    let theta = quote!(&[#scalar; #dof]);
+    let gravity = quote!(&#private::Vector3<#scalar>);
+    quote! {
+        #[automatically_derived]
+        #[allow(dead_code)]
+        impl #impl_generics #ident #type_generics #where_clause {
+            pub fn inverse_dynamics #generics(&self, _: #theta, _: #theta, _: #theta, _: #gravity) -> #vector {
+                ::core::unreachable!()
+            }
+            pub fn mass_matrix #generics(&self, _: #theta) -> #private::SMatrix<#scalar, #dof, #dof> {
+                ::core::unreachable!()
+            }
+            pub fn gravity_torques #generics(&self, _: #theta, _: #gravity) -> #vector {
+                ::core::unreachable!()
+            }
+            pub fn bias_torques #generics(&self, _: #theta, _: #theta, _: #gravity) -> #vector {
+                ::core::unreachable!()
+            }
+            pub fn forward_dynamics #generics(
+                &self,
+                _: #theta,
+                _: #theta,
+                _: #theta,
+                _: #gravity,
+            ) -> ::core::result::Result<#vector, #private::DynamicsError> {
                 ::core::unreachable!()
             }
         }

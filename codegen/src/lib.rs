@@ -175,13 +175,6 @@ pub fn try_derive(input: &DeriveInput, manifest_dir: &Path) -> Result<TokenStrea
         );
     }
     let is_tree = !raw.tree_frames.is_empty() || raw.frames.is_some();
-    if let (true, Some(key)) = (is_tree, &raw.dynamics) {
-        ctxt.error_spanned_by(
-            key,
-            "`dynamics` is generated for serial chains only (base to `tip`); \
-             a tree's dynamics is not supported yet",
-        );
-    }
     if is_tree {
         no_analytic_ik_on_trees(&ctxt, &raw);
     }
@@ -190,9 +183,13 @@ pub fn try_derive(input: &DeriveInput, manifest_dir: &Path) -> Result<TokenStrea
     let scalar = validate::settings(&Ctxt::new(), &raw).scalar;
     if !raw.tree_frames.is_empty() && !raw.is_from_file() {
         let call_site = proc_macro2::Span::call_site();
-        return match validate::validate_tree(&ctxt, &raw, &fields, call_site) {
+        let tree = validate::validate_tree(&ctxt, &raw, &fields, call_site);
+        if let Some(tree) = &tree {
+            validate::dynamics::check_tree_has_mass(&ctxt, &raw, tree);
+        }
+        return match tree {
             Some(tree) if !ctxt.has_errors() => {
-                let tokens = expand::tree_impl(&target, &tree);
+                let tokens = tree_tokens(&target, &raw, &tree);
                 Ok(quote::quote!(const _: () = { #tokens };))
             }
             _ => {
@@ -242,9 +239,13 @@ fn derive_tree_from_file(
 ) -> Result<TokenStream, Failure> {
     let is_toml = toml.is_some();
     let mut file = source::FileTree::default();
-    match source::tree_from_attribute(&ctxt, raw, manifest_dir, toml, &mut file) {
+    let read = source::tree_from_attribute(&ctxt, raw, manifest_dir, toml, &mut file);
+    if let Some((tree, _)) = &read {
+        validate::dynamics::check_tree_has_mass(&ctxt, raw, tree);
+    }
+    match read {
         Some((tree, path)) if !ctxt.has_errors() => {
-            let tokens = expand::tree_impl(target, &tree);
+            let tokens = tree_tokens(target, raw, &tree);
             let tracked = tracked_file(Some(path));
             Ok(quote::quote!(const _: () = { #tracked #tokens };))
         }
@@ -258,10 +259,20 @@ fn derive_tree_from_file(
                 scalar,
                 frames,
                 joints: file.joints,
+                dynamics: raw.dynamics.is_some(),
             };
             Err(Failure::new(ctxt, Some(fallback::Shape::Tree(shape))))
         }
     }
+}
+
+/// A tree's items, and its dynamics if `dynamics` asks for them.
+fn tree_tokens(target: &Target, raw: &parse::RawChain, tree: &model::Tree) -> TokenStream {
+    let mut tokens = expand::tree_impl(target, tree);
+    if raw.dynamics.is_some() {
+        tokens.extend(expand::tree_dynamics_impl(target, tree));
+    }
+    tokens
 }
 
 /// The expansion of a serial chain, written in the attribute or read from

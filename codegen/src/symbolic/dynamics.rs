@@ -51,12 +51,24 @@
 //! at or below 4 N ε max_i M_ii (ε the scalar's machine epsilon, the
 //! run-time Cholesky's rule) means M is singular there; the emitted code
 //! checks the pivots in order.
+//!
+//! **Trees** ([`Dynamics::build_tree`]). The same recursions with p(i),
+//! joint i's parent, in place of i − 1: frame i hangs on frame p(i)
+//! (p_i = a_i − a_{p(i)} + d_i), the outward pass starts each joint from
+//! its parent's (w, ẇ, a), and the inward passes add every child's wrench,
+//! composite or column into its parent's; a column of M is carried to the
+//! joint's ancestors only, so joints on different branches do not couple.
+//! Every joint moves its own body, mimic joints too: a mimic joint j
+//! (θ_j = m θ_k + b) moves with θ̇_j = m θ̇_k and θ̈_j = m θ̈_k, and its torque
+//! counts m times on its master's (τ_k += m τ_j), so M = Pᵀ M_joints P and
+//! τ = Pᵀ τ_joints with P the coupling, as the run-time `PoeTree` does.
 
 use super::derivatives::FIRST_RATE;
 use super::graph::{Graph, NodeId};
 use super::kinematics::{joint_nodes, JointNodes, Lowering, TwistKind};
 use super::lie::{Matrix, Vector};
-use crate::model::{zero_vector, Chain, ScalarType, Term};
+use super::tree::{MimicAngle, TreeJoints};
+use crate::model::{zero_vector, Body, Chain, ScalarType, Term, TermVector, Tree};
 
 /// Which run-time input an `Input` node of a dynamics function is.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -153,7 +165,8 @@ struct Link {
     armature: NodeId,
 }
 
-/// The run-time inputs of a Newton–Euler pass.
+/// The run-time inputs of a Newton–Euler pass, per joint (a mimic's
+/// scaled from its master's).
 struct Motion<'a> {
     rates: &'a [NodeId],
     accelerations: &'a [NodeId],
@@ -161,11 +174,94 @@ struct Motion<'a> {
     base_acceleration: Vector,
 }
 
+/// How the bodies hang together and follow θ: joint i's parent p(i), the
+/// coordinate of θ it follows and the multiplier m_i (1 unless a mimic).
+struct Topology {
+    parents: Vec<Option<usize>>,
+    coordinates: Vec<usize>,
+    multipliers: Vec<f64>,
+    /// N, the length of θ.
+    dof: usize,
+}
+
+impl Topology {
+    /// A serial chain of `n` joints: p(i) = i − 1, no mimics.
+    fn chain(n: usize) -> Self {
+        Self {
+            parents: (0..n).map(|i| i.checked_sub(1)).collect(),
+            coordinates: (0..n).collect(),
+            multipliers: vec![1.0; n],
+            dof: n,
+        }
+    }
+
+    fn of_tree(tree: &Tree) -> Self {
+        Self {
+            parents: tree.joints.iter().map(|joint| joint.parent).collect(),
+            coordinates: tree.coordinates(),
+            multipliers: (tree.joints.iter())
+                .map(|joint| joint.mimic.as_ref().map_or(1.0, |c| c.multiplier))
+                .collect(),
+            dof: tree.dof(),
+        }
+    }
+
+    /// Joint i's share m_i x_{c(i)} of the values `x` of θ's coordinates.
+    fn per_joint(&self, graph: &mut Graph, values: &[NodeId]) -> Vec<NodeId> {
+        (self.coordinates.iter().zip(&self.multipliers))
+            .map(|(&c, &m)| {
+                let m = graph.constant(m);
+                graph.mul(m, values[c])
+            })
+            .collect()
+    }
+
+    /// τ = Pᵀ τ_joints: τ_c = Σ_{i follows c} m_i τ_i.
+    fn gather(&self, graph: &mut Graph, joint_torques: &[NodeId]) -> Vec<NodeId> {
+        let mut torques = vec![graph.zero(); self.dof];
+        for (i, &torque) in joint_torques.iter().enumerate() {
+            let m = graph.constant(self.multipliers[i]);
+            let share = graph.mul(m, torque);
+            let c = self.coordinates[i];
+            torques[c] = graph.add(torques[c], share);
+        }
+        torques
+    }
+}
+
 impl Dynamics {
     /// Works out the dynamics of `chain` in `graph`.
     pub fn build(graph: &mut Graph, chain: &Chain) -> Self {
-        let n = chain.dof();
         let links = links(graph, chain);
+        Self::of_links(graph, &links, &Topology::chain(chain.dof()), chain.scalar)
+    }
+
+    /// Works out the dynamics of `tree` (a fixed base) in `graph`, and the
+    /// angle slots beyond θ its mimic joints need (see
+    /// [`super::tree`]).
+    pub fn build_tree(graph: &mut Graph, tree: &Tree) -> (Self, Vec<MimicAngle>) {
+        let lowering = Lowering::with(graph, tree.parameters.len(), tree.snap);
+        let joints = TreeJoints::of(graph, &lowering, tree);
+        let links = (tree.joints.iter().zip(&joints.nodes))
+            .map(|(tree_joint, nodes)| {
+                let previous = tree_joint
+                    .parent
+                    .map_or_else(zero_vector, |p| joints.nodes[p].anchor.clone());
+                link(graph, &lowering, nodes, &previous, &tree_joint.joint.body)
+            })
+            .collect::<Vec<_>>();
+        let topology = Topology::of_tree(tree);
+        let dynamics = Self::of_links(graph, &links, &topology, tree.scalar);
+        (dynamics, joints.mimic_angles)
+    }
+
+    fn of_links(
+        graph: &mut Graph,
+        links: &[Link],
+        topology: &Topology,
+        scalar: ScalarType,
+    ) -> Self {
+        let n = topology.dof;
         let input = |graph: &mut Graph, slot| graph.input(input_index(slot, n));
         let rates: Vec<NodeId> = (0..n).map(|j| input(graph, InputSlot::Rate(j))).collect();
         let accelerations: Vec<NodeId> = (0..n)
@@ -173,18 +269,22 @@ impl Dynamics {
             .collect();
         let gravity_vector = [0, 1, 2].map(|k| input(graph, InputSlot::Gravity(k)));
         let torques: Vec<NodeId> = (0..n).map(|j| input(graph, InputSlot::Torque(j))).collect();
-        let zeros = vec![graph.zero(); n];
+        let rates = topology.per_joint(graph, &rates);
+        let accelerations = topology.per_joint(graph, &accelerations);
+        let zeros = vec![graph.zero(); links.len()];
         let minus_gravity = gravity_vector.map(|g| graph.neg(g));
         let zero_vector = graph.constant_vector([0.0; 3]);
 
-        let gravity = gravity_torques(graph, &links, gravity_vector);
+        let gravity = gravity_torques(graph, links, &topology.parents, gravity_vector);
+        let gravity = topology.gather(graph, &gravity);
         let with_gravity = |graph: &mut Graph, accelerations: &[NodeId]| {
             let motion = Motion {
                 rates: &rates,
                 accelerations,
                 base_acceleration: minus_gravity,
             };
-            newton_euler(graph, &links, &motion)
+            let torques = newton_euler(graph, links, &topology.parents, &motion);
+            topology.gather(graph, &torques)
         };
         let inverse = with_gravity(graph, &accelerations);
         let bias = with_gravity(graph, &zeros);
@@ -194,14 +294,15 @@ impl Dynamics {
                 accelerations,
                 base_acceleration: zero_vector,
             };
-            let moving = newton_euler(graph, &links, &motion);
+            let moving = newton_euler(graph, links, &topology.parents, &motion);
+            let moving = topology.gather(graph, &moving);
             (0..n)
                 .map(|i| graph.add(moving[i], gravity[i]))
                 .collect::<Vec<_>>()
         };
         let inverse_split = split(graph, &accelerations);
         let bias_split = split(graph, &zeros);
-        let mass_matrix = mass_matrix(graph, &links);
+        let mass_matrix = mass_matrix(graph, links, topology);
         let cost = |graph: &Graph, outputs: &[NodeId]| {
             let mut all = outputs.to_vec();
             all.extend(&mass_matrix);
@@ -211,7 +312,7 @@ impl Dynamics {
             true => bias_split.clone(),
             false => bias.clone(),
         };
-        let forward = forward_dynamics(graph, chain.scalar, &mass_matrix, &cheaper_bias, &torques);
+        let forward = forward_dynamics(graph, scalar, &mass_matrix, &cheaper_bias, &torques);
         Self {
             inverse,
             inverse_split,
@@ -235,42 +336,53 @@ fn links(graph: &mut Graph, chain: &Chain) -> Vec<Link> {
     let mut previous_anchor = zero_vector();
     let mut links = Vec::with_capacity(joints.len());
     for (joint, model) in joints.iter().zip(&chain.joints) {
-        let mut offset = lowering.link(graph, &joint.anchor, &previous_anchor);
-        if let Some(d) = joint.displacement {
-            offset = graph.add_vectors(offset, d);
-        }
+        links.push(link(graph, &lowering, joint, &previous_anchor, &model.body));
         previous_anchor = joint.anchor.clone();
-        let slide = match joint.kind {
-            TwistKind::Revolute => None,
-            TwistKind::Prismatic(direction) => Some(direction),
-            TwistKind::Helical(pitch) => Some(graph.scale(pitch, joint.axis)),
-        };
-        let body = &model.body;
-        let mass = lower(graph, &lowering, &body.mass);
-        let lever = lowering.link(graph, &body.center_of_mass, &joint.anchor);
-        let moment = graph.scale(mass, lever);
-        let about_com = body
-            .inertia
-            .clone()
-            .map(|row| row.map(|entry| lower(graph, &lowering, &entry)));
-        // I about the origin = I_c + m (|r|² 1 − r rᵀ), symmetric by construction.
-        let shift = point_inertia(graph, mass, lever);
-        let inertia = symmetric(|i, j| {
-            let c = about_com[i][j];
-            graph.add(c, shift[i][j])
-        });
-        links.push(Link {
-            rotation: joint.rotation,
-            offset,
-            axis: joint.axis,
-            slide,
-            mass,
-            moment,
-            inertia,
-            armature: lower(graph, &lowering, &body.armature),
-        });
     }
     links
+}
+
+/// The body `body` of `joint` in its frame, which hangs on the frame at
+/// `previous_anchor` (the parent joint's anchor, or the base origin).
+fn link(
+    graph: &mut Graph,
+    lowering: &Lowering,
+    joint: &JointNodes,
+    previous_anchor: &TermVector,
+    body: &Body,
+) -> Link {
+    let mut offset = lowering.link(graph, &joint.anchor, previous_anchor);
+    if let Some(d) = joint.displacement {
+        offset = graph.add_vectors(offset, d);
+    }
+    let slide = match joint.kind {
+        TwistKind::Revolute => None,
+        TwistKind::Prismatic(direction) => Some(direction),
+        TwistKind::Helical(pitch) => Some(graph.scale(pitch, joint.axis)),
+    };
+    let mass = lower(graph, lowering, &body.mass);
+    let lever = lowering.link(graph, &body.center_of_mass, &joint.anchor);
+    let moment = graph.scale(mass, lever);
+    let about_com = body
+        .inertia
+        .clone()
+        .map(|row| row.map(|entry| lower(graph, lowering, &entry)));
+    // I about the origin = I_c + m (|r|² 1 − r rᵀ), symmetric by construction.
+    let shift = point_inertia(graph, mass, lever);
+    let inertia = symmetric(|i, j| {
+        let c = about_com[i][j];
+        graph.add(c, shift[i][j])
+    });
+    Link {
+        rotation: joint.rotation,
+        offset,
+        axis: joint.axis,
+        slide,
+        mass,
+        moment,
+        inertia,
+        armature: lower(graph, lowering, &body.armature),
+    }
 }
 
 /// A symmetric matrix from its upper triangle (`entry(i, j)`, i ≤ j).
@@ -323,15 +435,42 @@ fn project(graph: &mut Graph, link: &Link, force: Vector, moment: Vector) -> Nod
     value
 }
 
-/// τ by Newton–Euler (the module's docs), armature included.
-fn newton_euler(graph: &mut Graph, links: &[Link], motion: &Motion) -> Vec<NodeId> {
+/// Frame i's wrench (F, N) seen in its parent's frame:
+/// (R_i F, R_i N + p_i × R_i F).
+fn to_parent(graph: &mut Graph, link: &Link, force: Vector, moment: Vector) -> (Vector, Vector) {
+    let f = graph.mat_vec(&link.rotation, force);
+    let m = graph.mat_vec(&link.rotation, moment);
+    let lever = graph.cross(link.offset, f);
+    (f, graph.add_vectors(m, lever))
+}
+
+/// Adds `value` into `sum`, which starts empty.
+fn accumulate(graph: &mut Graph, sum: &mut Option<(Vector, Vector)>, value: (Vector, Vector)) {
+    *sum = Some(match *sum {
+        None => value,
+        Some((f, m)) => (graph.add_vectors(f, value.0), graph.add_vectors(m, value.1)),
+    });
+}
+
+/// Each joint's τ by Newton–Euler (the module's docs), armature included,
+/// before the mimics' torques move to their masters.
+fn newton_euler(
+    graph: &mut Graph,
+    links: &[Link],
+    parents: &[Option<usize>],
+    motion: &Motion,
+) -> Vec<NodeId> {
     let n = links.len();
     let zero = graph.constant_vector([0.0; 3]);
-    let (mut w, mut dw, mut a) = (zero, zero, motion.base_acceleration);
+    let mut states: Vec<(Vector, Vector, Vector)> = Vec::with_capacity(n);
     let mut wrenches = Vec::with_capacity(n);
     for (i, link) in links.iter().enumerate() {
+        let (w, dw, a) = match parents[i] {
+            Some(p) => states[p],
+            None => (zero, zero, motion.base_acceleration),
+        };
         let (rate, acceleration) = (motion.rates[i], motion.accelerations[i]);
-        // The acceleration of origin i, in frame i−1, then in frame i.
+        // The acceleration of origin i, in frame p(i), then in frame i.
         let p = link.offset;
         let tangential = graph.cross(dw, p);
         let w_p = graph.cross(w, p);
@@ -356,7 +495,8 @@ fn newton_euler(graph: &mut Graph, links: &[Link], motion: &Motion) -> Vec<NodeI
             linear = graph.add_vectors(linear, coriolis);
             linear = graph.add_vectors(linear, driven);
         }
-        (w, dw, a) = (new_w, new_dw, linear);
+        let (w, dw, a) = (new_w, new_dw, linear);
+        states.push((w, dw, a));
         // The body's wrench about its origin.
         let ma = graph.scale(link.mass, a);
         let dw_h = graph.cross(dw, link.moment);
@@ -373,94 +513,99 @@ fn newton_euler(graph: &mut Graph, links: &[Link], motion: &Motion) -> Vec<NodeI
         wrenches.push((force, moment));
     }
     let mut torques = vec![graph.zero(); n];
-    let (mut force, mut moment) = (zero, zero);
+    // The children's wrenches, each in its parent's frame, summed.
+    let mut carried: Vec<Option<(Vector, Vector)>> = vec![None; n];
     for i in (0..n).rev() {
         let link = &links[i];
-        if let Some(next) = links.get(i + 1) {
-            let f = graph.mat_vec(&next.rotation, force);
-            let m = graph.mat_vec(&next.rotation, moment);
-            let lever = graph.cross(next.offset, f);
-            force = f;
-            moment = graph.add_vectors(m, lever);
+        let (mut force, mut moment) = wrenches[i];
+        if let Some((f, m)) = carried[i] {
+            force = graph.add_vectors(force, f);
+            moment = graph.add_vectors(moment, m);
         }
-        force = graph.add_vectors(wrenches[i].0, force);
-        moment = graph.add_vectors(wrenches[i].1, moment);
         let mut tau = project(graph, link, force, moment);
         let rotor = graph.mul(link.armature, motion.accelerations[i]);
         tau = graph.add(tau, rotor);
         torques[i] = tau;
+        if let Some(p) = parents[i] {
+            let seen = to_parent(graph, link, force, moment);
+            accumulate(graph, &mut carried[p], seen);
+        }
     }
     torques
 }
 
-/// g(θ) from the composite masses and first moments (the module's docs).
-fn gravity_torques(graph: &mut Graph, links: &[Link], gravity: Vector) -> Vec<NodeId> {
+/// Each joint's g(θ) from the composite masses and first moments (the
+/// module's docs), before the mimics' torques move to their masters.
+fn gravity_torques(
+    graph: &mut Graph,
+    links: &[Link],
+    parents: &[Option<usize>],
+    gravity: Vector,
+) -> Vec<NodeId> {
     let n = links.len();
-    let mut directions = Vec::with_capacity(n);
-    let mut gamma = gravity;
-    for link in links {
-        gamma = graph.mat_t_vec(&link.rotation, gamma);
+    let mut directions: Vec<Vector> = Vec::with_capacity(n);
+    for (i, link) in links.iter().enumerate() {
+        let above = parents[i].map_or(gravity, |p| directions[p]);
+        let gamma = graph.mat_t_vec(&link.rotation, above);
         directions.push(gamma);
     }
     let mut torques = vec![graph.zero(); n];
     let zero = graph.zero();
-    let (mut mass, mut moment) = (zero, graph.constant_vector([0.0; 3]));
+    // Each joint's composite (mass, first moment), its children's added as
+    // they are seen from its frame.
+    let mut composites: Vec<(NodeId, Vector)> = vec![(zero, graph.constant_vector([0.0; 3])); n];
     for i in (0..n).rev() {
         let link = &links[i];
-        if let Some(next) = links.get(i + 1) {
-            let turned = graph.mat_vec(&next.rotation, moment);
-            let carried = graph.scale(mass, next.offset);
-            moment = graph.add_vectors(turned, carried);
-        }
-        mass = graph.add(mass, link.mass);
-        moment = graph.add_vectors(link.moment, moment);
+        let (mass, moment) = composites[i];
+        let mass = graph.add(mass, link.mass);
+        let moment = graph.add_vectors(link.moment, moment);
         let torque = graph.cross(moment, directions[i]);
         let force = graph.scale(mass, directions[i]);
         let held = project(graph, link, force, torque);
         torques[i] = graph.neg(held);
+        if let Some(p) = parents[i] {
+            let turned = graph.mat_vec(&link.rotation, moment);
+            let carried = graph.scale(mass, link.offset);
+            let seen = graph.add_vectors(turned, carried);
+            let (sum_mass, sum_moment) = composites[p];
+            composites[p] = (
+                graph.add(sum_mass, mass),
+                graph.add_vectors(sum_moment, seen),
+            );
+        }
     }
     torques
 }
 
-/// M by composite rigid bodies (the module's docs), by rows.
-fn mass_matrix(graph: &mut Graph, links: &[Link]) -> Vec<NodeId> {
-    let n = links.len();
+/// One composite rigid body about its frame's origin: mass, first moment
+/// and inertia.
+#[derive(Clone, Copy)]
+struct Composite {
+    mass: NodeId,
+    moment: Vector,
+    inertia: Matrix,
+}
+
+/// M by composite rigid bodies (the module's docs), by rows, in θ's
+/// coordinates.
+fn mass_matrix(graph: &mut Graph, links: &[Link], topology: &Topology) -> Vec<NodeId> {
+    let (joints, n) = (links.len(), topology.dof);
+    let parents = &topology.parents;
     let mut m = vec![graph.zero(); n * n];
     let zero = graph.zero();
-    let (mut mass, mut moment) = (zero, graph.constant_vector([0.0; 3]));
-    let mut inertia = [[zero; 3]; 3];
-    for i in (0..n).rev() {
+    let empty = Composite {
+        mass: zero,
+        moment: graph.constant_vector([0.0; 3]),
+        inertia: [[zero; 3]; 3],
+    };
+    // The children's composites, each seen from its parent's frame, summed.
+    let mut composites = vec![empty; joints];
+    for i in (0..joints).rev() {
         let link = &links[i];
-        if let Some(next) = links.get(i + 1) {
-            // The composite of i + 1 seen from frame i: turned, then shifted by p.
-            let turned_moment = graph.mat_vec(&next.rotation, moment);
-            let turned = congruence(graph, &next.rotation, &inertia);
-            let p = next.offset;
-            let shift = point_inertia(graph, mass, p);
-            let p_h = graph.dot(p, turned_moment);
-            let two_p_h = {
-                let two = graph.constant(2.0);
-                graph.mul(two, p_h)
-            };
-            inertia = symmetric(|r, c| {
-                let mut entry = graph.add(turned[r][c], shift[r][c]);
-                let cross_terms = {
-                    let a = graph.mul(p[r], turned_moment[c]);
-                    let b = graph.mul(turned_moment[r], p[c]);
-                    graph.add(a, b)
-                };
-                entry = graph.sub(entry, cross_terms);
-                if r == c {
-                    entry = graph.add(entry, two_p_h);
-                }
-                entry
-            });
-            let carried = graph.scale(mass, p);
-            moment = graph.add_vectors(turned_moment, carried);
-        }
-        mass = graph.add(mass, link.mass);
-        moment = graph.add_vectors(link.moment, moment);
-        inertia = symmetric(|r, c| graph.add(link.inertia[r][c], inertia[r][c]));
+        let children = composites[i];
+        let mass = graph.add(children.mass, link.mass);
+        let moment = graph.add_vectors(link.moment, children.moment);
+        let inertia = symmetric(|r, c| graph.add(link.inertia[r][c], children.inertia[r][c]));
         // Column i: the composite's spatial force for a unit rate of joint i.
         let mut force = graph.cross(link.axis, moment);
         let mut torque = sym_vec(graph, &inertia, link.axis);
@@ -471,18 +616,61 @@ fn mass_matrix(graph: &mut Graph, links: &[Link]) -> Vec<NodeId> {
             torque = graph.add_vectors(torque, lever);
         }
         let diagonal = project(graph, link, force, torque);
-        m[i * n + i] = graph.add(diagonal, link.armature);
-        for j in (0..i).rev() {
-            let next = &links[j + 1];
-            let f = graph.mat_vec(&next.rotation, force);
-            let t = graph.mat_vec(&next.rotation, torque);
-            let lever = graph.cross(next.offset, f);
-            force = f;
-            torque = graph.add_vectors(t, lever);
+        let diagonal = graph.add(diagonal, link.armature);
+        // M = Pᵀ M_joints P: entry (j, i) of the joints counts m_j m_i
+        // times at (c(j), c(i)) and at (c(i), c(j)).
+        let mut add_entry = |graph: &mut Graph, j: usize, entry: NodeId, twice: bool| {
+            let scale = topology.multipliers[i] * topology.multipliers[j];
+            let scale = graph.constant(scale);
+            let entry = graph.mul(scale, entry);
+            let (row, column) = (topology.coordinates[j], topology.coordinates[i]);
+            m[row * n + column] = graph.add(m[row * n + column], entry);
+            if twice {
+                m[column * n + row] = graph.add(m[column * n + row], entry);
+            }
+        };
+        add_entry(graph, i, diagonal, false);
+        let mut below = i;
+        while let Some(j) = parents[below] {
+            (force, torque) = to_parent(graph, &links[below], force, torque);
             let entry = project(graph, &links[j], force, torque);
-            m[j * n + i] = entry;
-            m[i * n + j] = entry;
+            add_entry(graph, j, entry, true);
+            below = j;
         }
+        let Some(p) = parents[i] else {
+            continue;
+        };
+        // The composite of i seen from frame p(i): turned, then shifted by p_i.
+        let turned_moment = graph.mat_vec(&link.rotation, moment);
+        let turned = congruence(graph, &link.rotation, &inertia);
+        let offset = link.offset;
+        let shift = point_inertia(graph, mass, offset);
+        let p_h = graph.dot(offset, turned_moment);
+        let two_p_h = {
+            let two = graph.constant(2.0);
+            graph.mul(two, p_h)
+        };
+        let seen = symmetric(|r, c| {
+            let mut entry = graph.add(turned[r][c], shift[r][c]);
+            let cross_terms = {
+                let a = graph.mul(offset[r], turned_moment[c]);
+                let b = graph.mul(turned_moment[r], offset[c]);
+                graph.add(a, b)
+            };
+            entry = graph.sub(entry, cross_terms);
+            if r == c {
+                entry = graph.add(entry, two_p_h);
+            }
+            entry
+        });
+        let carried = graph.scale(mass, offset);
+        let seen_moment = graph.add_vectors(turned_moment, carried);
+        let sum = composites[p];
+        composites[p] = Composite {
+            mass: graph.add(sum.mass, mass),
+            moment: graph.add_vectors(sum.moment, seen_moment),
+            inertia: symmetric(|r, c| graph.add(sum.inertia[r][c], seen[r][c])),
+        };
     }
     m
 }

@@ -56,30 +56,11 @@ impl TreeKinematics {
         let lowering = Lowering::with(graph, tree.parameters.len(), tree.snap);
         let coordinates = tree.coordinates();
         let dof = tree.dof();
-        let mut mimic_angles = Vec::new();
-        let mut nodes: Vec<JointNodes> = Vec::with_capacity(tree.joints.len());
-        let mut angles: Vec<JointAngle> = Vec::with_capacity(tree.joints.len());
-        for (index, tree_joint) in tree.joints.iter().enumerate() {
-            let angle = JointAngle::of(
-                graph,
-                tree,
-                index,
-                coordinates[index],
-                dof,
-                &mut mimic_angles,
-            );
-            let previous = tree_joint
-                .parent
-                .map_or_else(zero_vector, |parent| nodes[parent].anchor.clone());
-            nodes.push(joint_nodes(
-                graph,
-                &lowering,
-                &tree_joint.joint.motion,
-                &angle,
-                &previous,
-            ));
-            angles.push(angle);
-        }
+        let TreeJoints {
+            nodes,
+            angles,
+            mimic_angles,
+        } = TreeJoints::of(graph, &lowering, tree);
         let frames_at_zero = JointFrames::of(tree);
 
         // M_j = M_{p(j)} L_j Rot_k(θ_j), the current axis ω'_j (column k of
@@ -235,6 +216,53 @@ impl TreeKinematics {
             .flatten()
             .flat_map(Twist::entries)
             .collect()
+    }
+}
+
+/// Every joint of a tree as nodes, each anchor chosen against its parent's.
+pub(super) struct TreeJoints {
+    /// Each joint's nodes, in the tree's order.
+    pub(super) nodes: Vec<JointNodes>,
+    /// Each joint's angle (a mimic's from its master's).
+    angles: Vec<JointAngle>,
+    /// The angle slots beyond θ, in order.
+    pub(super) mimic_angles: Vec<MimicAngle>,
+}
+
+impl TreeJoints {
+    /// The joints of `tree`, their terms lowered by `lowering`.
+    pub(super) fn of(graph: &mut Graph, lowering: &Lowering, tree: &Tree) -> Self {
+        let coordinates = tree.coordinates();
+        let dof = tree.dof();
+        let mut mimic_angles = Vec::new();
+        let mut nodes: Vec<JointNodes> = Vec::with_capacity(tree.joints.len());
+        let mut angles: Vec<JointAngle> = Vec::with_capacity(tree.joints.len());
+        for (index, tree_joint) in tree.joints.iter().enumerate() {
+            let angle = JointAngle::of(
+                graph,
+                tree,
+                index,
+                coordinates[index],
+                dof,
+                &mut mimic_angles,
+            );
+            let previous = tree_joint
+                .parent
+                .map_or_else(zero_vector, |parent| nodes[parent].anchor.clone());
+            nodes.push(joint_nodes(
+                graph,
+                lowering,
+                &tree_joint.joint.motion,
+                &angle,
+                &previous,
+            ));
+            angles.push(angle);
+        }
+        Self {
+            nodes,
+            angles,
+            mimic_angles,
+        }
     }
 }
 

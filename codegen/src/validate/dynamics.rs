@@ -17,7 +17,7 @@ use screwgen_urdf::rules::{inertia_problem, mass_problem};
 use super::{as_array, fold, Validator};
 use crate::attr;
 use crate::ctxt::Ctxt;
-use crate::model::{Body, Chain, Term, TermVector};
+use crate::model::{Body, Chain, Joint, Term, TermVector, Tree};
 use crate::parse::{KeyValue, RawChain, RawJoint};
 
 impl Validator<'_, '_> {
@@ -148,10 +148,20 @@ pub fn armature_problem(label: &str, armature: f64) -> Option<String> {
 /// zero torques and a forward dynamics that always fails: it is refused, at
 /// the `dynamics` key.
 pub fn check_has_mass(ctxt: &Ctxt, raw: &RawChain, chain: &Chain) {
+    no_mass_error(ctxt, raw, chain.joints.iter());
+}
+
+/// The same for a tree: some joint's body (mimic joints included) must
+/// have mass or armature.
+pub fn check_tree_has_mass(ctxt: &Ctxt, raw: &RawChain, tree: &Tree) {
+    no_mass_error(ctxt, raw, tree.joints.iter().map(|joint| &joint.joint));
+}
+
+fn no_mass_error<'a>(ctxt: &Ctxt, raw: &RawChain, mut joints: impl Iterator<Item = &'a Joint>) {
     let Some(key) = &raw.dynamics else {
         return;
     };
-    if chain.joints.iter().all(|joint| joint.body.is_massless()) {
+    if joints.all(|joint| joint.body.is_massless()) {
         ctxt.error_spanned_by(
             key,
             format!(
