@@ -40,8 +40,9 @@ pub const NORMALIZE_AXES: &str = "normalize_axes";
 /// `analytic_ik` or `analytic_ik(free = ["joint", ..])`: generate the
 /// closed-form inverse kinematics (`impl AnalyticIk`).
 pub const ANALYTIC_IK: &str = "analytic_ik";
-/// `dynamics`: generate the rigid-body dynamics (`impl Dynamics`) from the
-/// joints' inertials.
+/// `dynamics`: generate the rigid-body dynamics (`impl Dynamics` on a
+/// chain, the same five as inherent methods on a tree) from the joints'
+/// inertials.
 pub const DYNAMICS: &str = "dynamics";
 /// `free = ["joint", ..]` inside `analytic_ik(..)`: the joints held at given values.
 pub const FREE: &str = "free";

@@ -60,18 +60,22 @@ struct Mimics;
 )]
 struct MasslessTip;
 
-/// The five functions of any evaluator, in f64 vectors.
+type Theta<const N: usize> = [f64; N];
+type Inverse<'a, const N: usize> =
+    dyn Fn(&Theta<N>, &Theta<N>, &Theta<N>, &Vector3<f64>) -> SVector<f64, N> + 'a;
+type Mass<'a, const N: usize> = dyn Fn(&Theta<N>) -> SMatrix<f64, N, N> + 'a;
+type Gravity<'a, const N: usize> = dyn Fn(&Theta<N>, &Vector3<f64>) -> SVector<f64, N> + 'a;
+type Bias<'a, const N: usize> = dyn Fn(&Theta<N>, &Theta<N>, &Vector3<f64>) -> SVector<f64, N> + 'a;
+type Forward<'a, const N: usize> = dyn Fn(&Theta<N>, &Theta<N>, &Theta<N>, &Vector3<f64>) -> Result<SVector<f64, N>, DynamicsError>
+    + 'a;
+
+/// The five functions of an evaluator, fixed sizes.
 struct Functions<'a, const N: usize> {
-    inverse: &'a dyn Fn(&[f64; N], &[f64; N], &[f64; N], &Vector3<f64>) -> SVector<f64, N>,
-    mass: &'a dyn Fn(&[f64; N]) -> SMatrix<f64, N, N>,
-    gravity: &'a dyn Fn(&[f64; N], &Vector3<f64>) -> SVector<f64, N>,
-    bias: &'a dyn Fn(&[f64; N], &[f64; N], &Vector3<f64>) -> SVector<f64, N>,
-    forward: &'a dyn Fn(
-        &[f64; N],
-        &[f64; N],
-        &[f64; N],
-        &Vector3<f64>,
-    ) -> Result<SVector<f64, N>, DynamicsError>,
+    inverse: &'a Inverse<'a, N>,
+    mass: &'a Mass<'a, N>,
+    gravity: &'a Gravity<'a, N>,
+    bias: &'a Bias<'a, N>,
+    forward: &'a Forward<'a, N>,
 }
 
 macro_rules! functions {

@@ -202,8 +202,9 @@ fn methods(
     let factor = crate::emit::unsigned_literal(scalar_kind, functions.tolerance_factor);
     let first = &diagonal[0];
     let others = &diagonal[1..];
+    // Typed: a diagonal entry can be a constant (a branch's first joint).
     let largest = quote! {
-        let largest = #first;
+        let largest: #scalar = #first;
         #(let largest = largest.max(#others);)*
     };
     let checks = pivots.iter().enumerate().map(|(index, pivot)| {

@@ -161,21 +161,29 @@ fn no_mass_error<'a>(ctxt: &Ctxt, raw: &RawChain, mut joints: impl Iterator<Item
     let Some(key) = &raw.dynamics else {
         return;
     };
-    if joints.all(|joint| joint.body.is_massless()) {
-        ctxt.error_spanned_by(
-            key,
-            format!(
-                "`{}` needs inertials, but no joint's body has mass or armature; \
-                 give joints `{}`, `{}`, `{}` (and `{}`), or remove `{}`",
-                attr::DYNAMICS,
-                attr::MASS,
-                attr::COM,
-                attr::INERTIA,
-                attr::ARMATURE,
-                attr::DYNAMICS,
-            ),
-        );
+    if !joints.all(|joint| joint.body.is_massless()) {
+        return;
     }
+    let message = match raw.urdf {
+        // A link without `<inertial>` is massless.
+        Some(_) => format!(
+            "`{}` needs inertials, but no link the joints move has an `<inertial>` \
+             (a link without one is massless); give the links `<inertial>`s, or remove `{}`",
+            attr::DYNAMICS,
+            attr::DYNAMICS,
+        ),
+        None => format!(
+            "`{}` needs inertials, but no joint's body has mass or armature; \
+             give joints `{}`, `{}`, `{}` (and `{}`), or remove `{}`",
+            attr::DYNAMICS,
+            attr::MASS,
+            attr::COM,
+            attr::INERTIA,
+            attr::ARMATURE,
+            attr::DYNAMICS,
+        ),
+    };
+    ctxt.error_spanned_by(key, message);
 }
 
 #[cfg(test)]
