@@ -574,6 +574,10 @@ const _: () = {
             )
         }
         /// θ̈ = M⁻¹ (τ − C θ̇ − g) by M = L D Lᵀ, a pivot at or below 4 N ε max M_ii an error, generated: 2 sin_cos, 32 multiplications, 19 additions, 2 divisions.
+        ///
+        /// # Errors
+        /// `DynamicsError::SingularMassMatrix` at the first pivot that
+        /// vanishes (M singular: massless bodies).
         #[inline]
         #[allow(clippy::neg_cmp_op_on_partial_ord)]
         fn forward_dynamics(
@@ -629,7 +633,7 @@ const _: () = {
                             * (s2 * (t4 * (t0 * t4) - self.payload * (s2 * t2 - c2 * t3))
                                 - c2 * (self.payload * t5))));
             t14 = 1.0 / t12 * (tau[1] - t6 - t11 * t13);
-            let largest = t9;
+            let largest: f64 = t9;
             let largest = largest.max(t1);
             let tolerance = 1.7763568394002505e-15 * largest;
             if !(t9 > tolerance) {
