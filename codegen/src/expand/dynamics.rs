@@ -80,7 +80,7 @@ impl DynamicsFunctions {
 }
 
 /// Of the named run-time inputs, those no live node of `outputs` reads.
-fn unused_inputs(
+pub(super) fn unused_inputs(
     graph: &Graph,
     dof: usize,
     outputs: &[NodeId],
@@ -108,7 +108,7 @@ fn unused_inputs(
 
 /// `let _ = name;` for each input a body does not read (a chain without
 /// mass in some direction, or with no velocity-dependent terms).
-fn ignore(names: &[&'static str]) -> TokenStream {
+pub(super) fn ignore(names: &[&'static str]) -> TokenStream {
     let names = names
         .iter()
         .map(|name| proc_macro2::Ident::new(name, proc_macro2::Span::call_site()));
@@ -202,7 +202,8 @@ fn methods(
     let factor = crate::emit::unsigned_literal(scalar_kind, functions.tolerance_factor);
     let first = &diagonal[0];
     let others = &diagonal[1..];
-    // Typed: a diagonal entry can be a constant (a branch's first joint).
+    // Typed: M's diagonal can be constants (a chain of slides, a branch's
+    // first joint), and `{float}.max(..)` does not compile.
     let largest = quote! {
         let largest: #scalar = #first;
         #(let largest = largest.max(#others);)*
