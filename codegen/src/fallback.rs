@@ -53,13 +53,28 @@ pub(crate) fn with_errors(
 ) -> TokenStream {
     let errors = errors.into_iter().map(|error| error.to_compile_error());
     let stub = shape.map(|shape| match shape {
-        Shape::Tree(shape) => tree_stub(target, shape),
+        Shape::Tree(shape) => {
+            let tree = tree_stub(target, shape);
+            let dynamics = shape.dynamics.then(|| tree_dynamics_stub(target, shape));
+            quote!(#tree #dynamics)
+        }
         Shape::Chain(shape) => {
             let chain = stub_impl(target, shape);
             let inherent = stub_inherent_items(target, shape);
             let analytic_ik = analytic_ik_stub(target, shape);
-            let dynamics = shape.dynamics.then(|| dynamics_stub(target, shape));
-            quote!(#chain #inherent #analytic_ik #dynamics)
+            let dynamics = shape
+                .dynamics
+                .then(|| [dynamics_stub(target, shape), regressor_stub(target, shape)]);
+            let dynamics = dynamics.into_iter().flatten();
+            quote!(#chain #inherent #analytic_ik #(#dynamics)*)
+        }
+    });
+    let stub = stub.map(|stub| {
+        quote! {
+            const _: () = {
+                use ::screwgen::__private as sg;
+                #stub
+            };
         }
     });
     quote! {
@@ -75,33 +90,32 @@ fn stub_impl(target: &Target, shape: &ChainShape) -> TokenStream {
     let (generics, dof) = stub_generics(target, shape.dof);
     let (impl_generics, _, _) = generics.split_for_impl();
     let (_, type_generics, where_clause) = target.generics.split_for_impl();
-    let private = quote!(::screwgen::__private);
     let scalar = scalar_type(shape.scalar);
     quote! {
         #[automatically_derived]
-        impl #impl_generics #private::Chain<#dof> for #ident #type_generics #where_clause {
+        impl #impl_generics sg::Chain<#dof> for #ident #type_generics #where_clause {
             type Scalar = #scalar;
-            fn forward_kinematics(&self, _: &[#scalar; #dof]) -> #private::Se3<#scalar> {
+            fn forward_kinematics(&self, _: &[#scalar; #dof]) -> sg::Se3<#scalar> {
                 ::core::unreachable!()
             }
-            fn spatial_jacobian(&self, _: &[#scalar; #dof]) -> #private::SMatrix<#scalar, 6, #dof> {
+            fn spatial_jacobian(&self, _: &[#scalar; #dof]) -> sg::SMatrix<#scalar, 6, #dof> {
                 ::core::unreachable!()
             }
-            fn body_jacobian(&self, _: &[#scalar; #dof]) -> #private::SMatrix<#scalar, 6, #dof> {
+            fn body_jacobian(&self, _: &[#scalar; #dof]) -> sg::SMatrix<#scalar, 6, #dof> {
                 ::core::unreachable!()
             }
         }
 
-        #private::simd_lanes! {
+        sg::simd_lanes! {
             #[automatically_derived]
-            impl #impl_generics #private::LaneChain<#dof> for #ident #type_generics #where_clause {
-                fn forward_kinematics_lanes<T: #private::SimdReal>(&self, _: &[T; #dof]) -> #private::LanePose<T> {
+            impl #impl_generics sg::LaneChain<#dof> for #ident #type_generics #where_clause {
+                fn forward_kinematics_lanes<T: sg::SimdReal>(&self, _: &[T; #dof]) -> sg::LanePose<T> {
                     ::core::unreachable!()
                 }
-                fn spatial_jacobian_lanes<T: #private::SimdReal>(&self, _: &[T; #dof]) -> #private::SMatrix<T, 6, #dof> {
+                fn spatial_jacobian_lanes<T: sg::SimdReal>(&self, _: &[T; #dof]) -> sg::SMatrix<T, 6, #dof> {
                     ::core::unreachable!()
                 }
-                fn body_jacobian_lanes<T: #private::SimdReal>(&self, _: &[T; #dof]) -> #private::SMatrix<T, 6, #dof> {
+                fn body_jacobian_lanes<T: sg::SimdReal>(&self, _: &[T; #dof]) -> sg::SMatrix<T, 6, #dof> {
                     ::core::unreachable!()
                 }
             }
@@ -116,9 +130,8 @@ fn stub_impl(target: &Target, shape: &ChainShape) -> TokenStream {
 fn stub_inherent_items(target: &Target, shape: &ChainShape) -> TokenStream {
     let ident = target.ident;
     let (impl_generics, type_generics, where_clause) = target.generics.split_for_impl();
-    let private = quote!(::screwgen::__private);
     let scalar = scalar_type(shape.scalar);
-    let result = |dof: &TokenStream| quote!(::core::result::Result<#private::PoeChain<#scalar, #dof>, #private::ChainError>);
+    let result = |dof: &TokenStream| quote!(::core::result::Result<sg::PoeChain<#scalar, #dof>, sg::ChainError>);
     let (names, dof, to_poe_chain) = match shape.dof {
         Some(count) => {
             let dof = Literal::usize_unsuffixed(count);
@@ -171,12 +184,12 @@ fn analytic_ik_stub(target: &Target, shape: &ChainShape) -> TokenStream {
     let scalar = scalar_type(shape.scalar);
     quote! {
         #[automatically_derived]
-        impl #impl_generics ::screwgen::__private::AnalyticIk<#dof> for #ident #type_generics #where_clause {
+        impl #impl_generics sg::AnalyticIk<#dof> for #ident #type_generics #where_clause {
             fn analytic_ik(
                 &self,
-                _: &::screwgen::__private::Se3<#scalar>,
+                _: &sg::Se3<#scalar>,
                 _: &[#scalar],
-            ) -> ::screwgen::__private::IkSolutions<#scalar, #dof> {
+            ) -> sg::IkSolutions<#scalar, #dof> {
                 ::core::unreachable!()
             }
         }
@@ -190,6 +203,8 @@ pub(crate) struct TreeShape {
     pub scalar: ScalarType,
     pub frames: Option<Vec<String>>,
     pub joints: Option<(usize, usize)>,
+    /// Whether the attribute asks for `dynamics`.
+    pub dynamics: bool,
 }
 
 impl TreeShape {
@@ -211,6 +226,7 @@ impl TreeShape {
             scalar,
             frames: Some(names),
             joints,
+            dynamics: raw.dynamics.is_some(),
         }
     }
 
@@ -236,26 +252,52 @@ impl TreeShape {
 /// `Tree<N, F>` and the inherent items of a tree, with the counts known,
 /// else generic over them (so that calls type-check whatever they pass).
 fn tree_stub(target: &Target, shape: &TreeShape) -> TokenStream {
+    let counts = TreeCounts::of(shape);
+    let traits = tree_trait_stubs(target, shape, &counts);
+    let inherent = tree_inherent_stub(target, shape, &counts);
+    quote!(#traits #inherent)
+}
+
+/// N, F and the number of joints as tokens: the literals when known, else
+/// the names of const generic parameters.
+struct TreeCounts {
+    dof: TokenStream,
+    frames: TokenStream,
+    joints: TokenStream,
+}
+
+impl TreeCounts {
+    fn of(shape: &TreeShape) -> Self {
+        let (dof, joints) = match shape.joints {
+            Some((dof, joints)) => {
+                let (dof, joints) = (
+                    Literal::usize_unsuffixed(dof),
+                    Literal::usize_unsuffixed(joints),
+                );
+                (quote!(#dof), quote!(#joints))
+            }
+            None => (quote!(__SCREWGEN_DOF), quote!(__SCREWGEN_JOINTS)),
+        };
+        let frames = match &shape.frames {
+            Some(names) => {
+                let count = Literal::usize_unsuffixed(names.len());
+                quote!(#count)
+            }
+            None => quote!(__SCREWGEN_FRAMES),
+        };
+        Self {
+            dof,
+            frames,
+            joints,
+        }
+    }
+}
+
+/// `Tree<N, F>` and `LaneTree<N, F>`, generic over the counts not known.
+fn tree_trait_stubs(target: &Target, shape: &TreeShape, counts: &TreeCounts) -> TokenStream {
     let ident = target.ident;
-    let private = quote!(::screwgen::__private);
     let scalar = scalar_type(shape.scalar);
-    let (dof, joints) = match shape.joints {
-        Some((dof, joints)) => {
-            let (dof, joints) = (
-                Literal::usize_unsuffixed(dof),
-                Literal::usize_unsuffixed(joints),
-            );
-            (quote!(#dof), quote!(#joints))
-        }
-        None => (quote!(__SCREWGEN_DOF), quote!(__SCREWGEN_JOINTS)),
-    };
-    let frames = match &shape.frames {
-        Some(names) => {
-            let count = Literal::usize_unsuffixed(names.len());
-            quote!(#count)
-        }
-        None => quote!(__SCREWGEN_FRAMES),
-    };
+    let TreeCounts { dof, frames, .. } = counts;
     let mut trait_generics = target.generics.clone();
     if shape.joints.is_none() {
         trait_generics
@@ -269,34 +311,46 @@ fn tree_stub(target: &Target, shape: &TreeShape) -> TokenStream {
     }
     let (impl_generics, _, _) = trait_generics.split_for_impl();
     let (_, type_generics, where_clause) = target.generics.split_for_impl();
-    let (inherent_generics, _, _) = target.generics.split_for_impl();
-    let tree_impl = quote! {
+    quote! {
         #[automatically_derived]
-        impl #impl_generics #private::Tree<#dof, #frames> for #ident #type_generics #where_clause {
+        impl #impl_generics sg::Tree<#dof, #frames> for #ident #type_generics #where_clause {
             type Scalar = #scalar;
-            fn frame_poses(&self, _: &[#scalar; #dof]) -> [#private::Se3<#scalar>; #frames] {
+            fn frame_poses(&self, _: &[#scalar; #dof]) -> [sg::Se3<#scalar>; #frames] {
                 ::core::unreachable!()
             }
-            fn frame_spatial_jacobians(&self, _: &[#scalar; #dof]) -> [#private::SMatrix<#scalar, 6, #dof>; #frames] {
+            fn frame_spatial_jacobians(&self, _: &[#scalar; #dof]) -> [sg::SMatrix<#scalar, 6, #dof>; #frames] {
                 ::core::unreachable!()
             }
-            fn frame_body_jacobians(&self, _: &[#scalar; #dof]) -> [#private::SMatrix<#scalar, 6, #dof>; #frames] {
+            fn frame_body_jacobians(&self, _: &[#scalar; #dof]) -> [sg::SMatrix<#scalar, 6, #dof>; #frames] {
                 ::core::unreachable!()
             }
         }
 
-        #private::simd_lanes! {
+        sg::simd_lanes! {
             #[automatically_derived]
-            impl #impl_generics #private::LaneTree<#dof, #frames> for #ident #type_generics #where_clause {
-                fn frame_poses_lanes<T: #private::SimdReal>(&self, _: &[T; #dof]) -> [#private::LanePose<T>; #frames] {
+            impl #impl_generics sg::LaneTree<#dof, #frames> for #ident #type_generics #where_clause {
+                fn frame_poses_lanes<T: sg::SimdReal>(&self, _: &[T; #dof]) -> [sg::LanePose<T>; #frames] {
                     ::core::unreachable!()
                 }
-                fn frame_spatial_jacobians_lanes<T: #private::SimdReal>(&self, _: &[T; #dof]) -> [#private::SMatrix<T, 6, #dof>; #frames] {
+                fn frame_spatial_jacobians_lanes<T: sg::SimdReal>(&self, _: &[T; #dof]) -> [sg::SMatrix<T, 6, #dof>; #frames] {
                     ::core::unreachable!()
                 }
             }
         }
-    };
+    }
+}
+
+/// `JOINT_NAMES`, `FRAME_NAMES`, `DOF` and `to_poe_tree` (generic over
+/// whatever is not known).
+fn tree_inherent_stub(target: &Target, shape: &TreeShape, counts: &TreeCounts) -> TokenStream {
+    let ident = target.ident;
+    let scalar = scalar_type(shape.scalar);
+    let TreeCounts {
+        dof,
+        frames,
+        joints,
+    } = counts;
+    let (inherent_generics, type_generics, where_clause) = target.generics.split_for_impl();
     let frame_names = match &shape.frames {
         Some(names) => quote!(pub const FRAME_NAMES: [&'static str; #frames] = [#(#names),*];),
         None => quote!(
@@ -335,15 +389,13 @@ fn tree_stub(target: &Target, shape: &TreeShape) -> TokenStream {
         quote!(<#(#method_params),*>)
     };
     quote! {
-        #tree_impl
-
         #[automatically_derived]
         #[allow(dead_code)]
         impl #inherent_generics #ident #type_generics #where_clause {
             #joint_names
             #frame_names
             #dof_const
-            pub fn to_poe_tree #method_generics(&self) -> ::core::result::Result<#private::PoeTree<#scalar, #dof, #frames, #joints>, #private::TreeError> {
+            pub fn to_poe_tree #method_generics(&self) -> ::core::result::Result<sg::PoeTree<#scalar, #dof, #frames, #joints>, sg::TreeError> {
                 ::core::unreachable!()
             }
         }
@@ -358,35 +410,34 @@ fn dynamics_stub(target: &Target, shape: &ChainShape) -> TokenStream {
     let (generics, dof) = stub_generics(target, shape.dof);
     let (impl_generics, _, _) = generics.split_for_impl();
     let (_, type_generics, where_clause) = target.generics.split_for_impl();
-    let private = quote!(::screwgen::__private);
     quote! {
         #[automatically_derived]
-        impl #impl_generics #private::Dynamics<#dof> for #ident #type_generics #where_clause {
+        impl #impl_generics sg::Dynamics<#dof> for #ident #type_generics #where_clause {
             fn inverse_dynamics(
                 &self,
                 _: &[#scalar; #dof],
                 _: &[#scalar; #dof],
                 _: &[#scalar; #dof],
-                _: &#private::Vector3<#scalar>,
-            ) -> #private::SMatrix<#scalar, #dof, 1> {
+                _: &sg::Vector3<#scalar>,
+            ) -> sg::SMatrix<#scalar, #dof, 1> {
                 ::core::unreachable!()
             }
-            fn mass_matrix(&self, _: &[#scalar; #dof]) -> #private::SMatrix<#scalar, #dof, #dof> {
+            fn mass_matrix(&self, _: &[#scalar; #dof]) -> sg::SMatrix<#scalar, #dof, #dof> {
                 ::core::unreachable!()
             }
             fn gravity_torques(
                 &self,
                 _: &[#scalar; #dof],
-                _: &#private::Vector3<#scalar>,
-            ) -> #private::SMatrix<#scalar, #dof, 1> {
+                _: &sg::Vector3<#scalar>,
+            ) -> sg::SMatrix<#scalar, #dof, 1> {
                 ::core::unreachable!()
             }
             fn bias_torques(
                 &self,
                 _: &[#scalar; #dof],
                 _: &[#scalar; #dof],
-                _: &#private::Vector3<#scalar>,
-            ) -> #private::SMatrix<#scalar, #dof, 1> {
+                _: &sg::Vector3<#scalar>,
+            ) -> sg::SMatrix<#scalar, #dof, 1> {
                 ::core::unreachable!()
             }
             fn forward_dynamics(
@@ -394,8 +445,98 @@ fn dynamics_stub(target: &Target, shape: &ChainShape) -> TokenStream {
                 _: &[#scalar; #dof],
                 _: &[#scalar; #dof],
                 _: &[#scalar; #dof],
+                _: &sg::Vector3<#scalar>,
+            ) -> ::core::result::Result<sg::SMatrix<#scalar, #dof, 1>, sg::DynamicsError> {
+                ::core::unreachable!()
+            }
+        }
+    }
+}
+
+/// The five inherent dynamics methods next to the errors of a bad tree with
+/// `dynamics` (for the known N, else generic over it), so that the user's
+/// calls type-check.
+fn tree_dynamics_stub(target: &Target, shape: &TreeShape) -> TokenStream {
+    let ident = target.ident;
+    let scalar = scalar_type(shape.scalar);
+    let (impl_generics, type_generics, where_clause) = target.generics.split_for_impl();
+    let private = quote!(::screwgen::__private);
+    let (dof, generics) = match shape.joints {
+        Some((dof, _)) => {
+            let dof = Literal::usize_unsuffixed(dof);
+            (quote!(#dof), quote!())
+        }
+        None => (
+            quote!(__SCREWGEN_DOF),
+            quote!(<const __SCREWGEN_DOF: usize>),
+        ),
+    };
+    let vector = quote!(#private::SMatrix<#scalar, #dof, 1>);
+    let theta = quote!(&[#scalar; #dof]);
+    let gravity = quote!(&#private::Vector3<#scalar>);
+    quote! {
+        #[automatically_derived]
+        #[allow(dead_code)]
+        impl #impl_generics #ident #type_generics #where_clause {
+            pub fn inverse_dynamics #generics(&self, _: #theta, _: #theta, _: #theta, _: #gravity) -> #vector {
+                ::core::unreachable!()
+            }
+            pub fn mass_matrix #generics(&self, _: #theta) -> #private::SMatrix<#scalar, #dof, #dof> {
+                ::core::unreachable!()
+            }
+            pub fn gravity_torques #generics(&self, _: #theta, _: #gravity) -> #vector {
+                ::core::unreachable!()
+            }
+            pub fn bias_torques #generics(&self, _: #theta, _: #theta, _: #gravity) -> #vector {
+                ::core::unreachable!()
+            }
+            pub fn forward_dynamics #generics(
+                &self,
+                _: #theta,
+                _: #theta,
+                _: #theta,
+                _: #gravity,
+            ) -> ::core::result::Result<#vector, #private::DynamicsError> {
+                ::core::unreachable!()
+            }
+        }
+    }
+}
+
+/// `impl Regressor<N, 10 N>` (or `Regressor<M, P>` for every M and P where
+/// N is unknown) next to the errors of a bad chain with `dynamics`.
+fn regressor_stub(target: &Target, shape: &ChainShape) -> TokenStream {
+    let ident = target.ident;
+    let scalar = scalar_type(shape.scalar);
+    let (mut generics, dof) = stub_generics(target, shape.dof);
+    let columns = match shape.dof {
+        Some(count) => {
+            let columns = proc_macro2::Literal::usize_unsuffixed(10 * count);
+            quote!(#columns)
+        }
+        None => {
+            generics
+                .params
+                .push(syn::parse_quote!(const __SCREWGEN_PARAMETERS: usize));
+            quote!(__SCREWGEN_PARAMETERS)
+        }
+    };
+    let (impl_generics, _, _) = generics.split_for_impl();
+    let (_, type_generics, where_clause) = target.generics.split_for_impl();
+    let private = quote!(::screwgen::__private);
+    quote! {
+        #[automatically_derived]
+        impl #impl_generics #private::Regressor<#dof, #columns> for #ident #type_generics #where_clause {
+            fn joint_torque_regressor(
+                &self,
+                _: &[#scalar; #dof],
+                _: &[#scalar; #dof],
+                _: &[#scalar; #dof],
                 _: &#private::Vector3<#scalar>,
-            ) -> ::core::result::Result<#private::SMatrix<#scalar, #dof, 1>, #private::DynamicsError> {
+            ) -> #private::SMatrix<#scalar, #dof, #columns> {
+                ::core::unreachable!()
+            }
+            fn inertial_parameters(&self) -> #private::SMatrix<#scalar, #columns, 1> {
                 ::core::unreachable!()
             }
         }

@@ -78,21 +78,21 @@ const _: () = {
                 theta: &[T; 2],
             ) -> sg::LanePose<T> {
                 let [th1, th2] = *theta;
-                let (p_l1, k0, k1, k2, s1, c1, s2, c2, t0, t1);
+                let (p_l1, zero, one, k0, s1, c1, s2, c2, t0, t1);
                 p_l1 = sg::convert::<f64, T>(self.l1);
-                k0 = T::zero();
-                k1 = T::one();
-                k2 = sg::convert::<f64, T>(0.45);
-                (s1, c1) = sg::SimdReal::simd_sin_cos_of(th1);
-                (s2, c2) = sg::SimdReal::simd_sin_cos_of(th2);
-                t0 = sg::SimdReal::lane_neg_mul_add(s1, s2, c1 * c2);
-                t1 = sg::SimdReal::lane_mul_add(s1, c2, c1 * s2);
+                zero = T::zero();
+                one = T::one();
+                k0 = sg::convert::<f64, T>(0.45);
+                (s1, c1) = th1.simd_sin_cos_of();
+                (s2, c2) = th2.simd_sin_cos_of();
+                t0 = s1.lane_neg_mul_add(s2, c1 * c2);
+                t1 = s1.lane_mul_add(c2, c1 * s2);
                 sg::LanePose {
-                    rotation: sg::Matrix3::new(t0, k0, t1, k0, k1, k0, -t1, k0, t0),
+                    rotation: sg::Matrix3::new(t0, zero, t1, zero, one, zero, -t1, zero, t0),
                     translation: sg::Vector3::new(
-                        sg::SimdReal::lane_mul_add(t0, k2, p_l1 * c1),
-                        k0,
-                        -sg::SimdReal::lane_mul_add(t1, k2, p_l1 * s1),
+                        t0.lane_mul_add(k0, p_l1 * c1),
+                        zero,
+                        -t1.lane_mul_add(k0, p_l1 * s1),
                     ),
                 }
             }
@@ -102,15 +102,15 @@ const _: () = {
                 theta: &[T; 2],
             ) -> sg::SMatrix<T, 6, 2> {
                 let [th1, _] = *theta;
-                let (p_l1, k0, k1, s1, c1);
+                let (p_l1, zero, one, s1, c1);
                 p_l1 = sg::convert::<f64, T>(self.l1);
-                k0 = T::zero();
-                k1 = T::one();
-                (s1, c1) = sg::SimdReal::simd_sin_cos_of(th1);
+                zero = T::zero();
+                one = T::one();
+                (s1, c1) = th1.simd_sin_cos_of();
                 sg::SMatrix::from_array_storage(
                     sg::ArrayStorage([
-                        [k0, k0, k0, k0, k1, k0],
-                        [p_l1 * s1, k0, p_l1 * c1, k0, k1, k0],
+                        [zero, zero, zero, zero, one, zero],
+                        [p_l1 * s1, zero, p_l1 * c1, zero, one, zero],
                     ]),
                 )
             }
@@ -120,23 +120,16 @@ const _: () = {
                 theta: &[T; 2],
             ) -> sg::SMatrix<T, 6, 2> {
                 let [_, th2] = *theta;
-                let (p_l1, k0, k1, k2, s2, c2);
+                let (p_l1, zero, one, k0, s2, c2);
                 p_l1 = sg::convert::<f64, T>(self.l1);
-                k0 = T::zero();
-                k1 = T::one();
-                k2 = sg::convert::<f64, T>(-0.45);
-                (s2, c2) = sg::SimdReal::simd_sin_cos_of(th2);
+                zero = T::zero();
+                one = T::one();
+                k0 = sg::convert::<f64, T>(-0.45);
+                (s2, c2) = th2.simd_sin_cos_of();
                 sg::SMatrix::from_array_storage(
                     sg::ArrayStorage([
-                        [
-                            p_l1 * s2,
-                            k0,
-                            sg::SimdReal::lane_neg_mul_add(p_l1, c2, k2),
-                            k0,
-                            k1,
-                            k0,
-                        ],
-                        [k0, k0, k2, k0, k1, k0],
+                        [p_l1 * s2, zero, p_l1.lane_neg_mul_add(c2, k0), zero, one, zero],
+                        [zero, zero, k0, zero, one, zero],
                     ]),
                 )
             }
@@ -581,6 +574,10 @@ const _: () = {
             )
         }
         /// θ̈ = M⁻¹ (τ − C θ̇ − g) by M = L D Lᵀ, a pivot at or below 4 N ε max M_ii an error, generated: 2 sin_cos, 32 multiplications, 19 additions, 2 divisions.
+        ///
+        /// # Errors
+        /// `DynamicsError::SingularMassMatrix` at the first pivot that
+        /// vanishes (M singular: massless bodies).
         #[inline]
         #[allow(clippy::neg_cmp_op_on_partial_ord)]
         fn forward_dynamics(
@@ -636,9 +633,9 @@ const _: () = {
                             * (s2 * (t4 * (t0 * t4) - self.payload * (s2 * t2 - c2 * t3))
                                 - c2 * (self.payload * t5))));
             t14 = 1.0 / t12 * (tau[1] - t6 - t11 * t13);
-            let largest = t9;
+            let largest: f64 = t9;
             let largest = largest.max(t1);
-            let tolerance = 0.0000000000000017763568394002505 * largest;
+            let tolerance = 1.7763568394002505e-15 * largest;
             if !(t9 > tolerance) {
                 return ::core::result::Result::Err(sg::DynamicsError::SingularMassMatrix {
                     index: 0,
@@ -653,6 +650,98 @@ const _: () = {
                 sg::SMatrix::from_array_storage(
                     sg::ArrayStorage([[t10 * t13 - t11 * t14, t14]]),
                 ),
+            )
+        }
+    }
+    /// Generated by `#[derive(Kinematics)]` with `dynamics`: τ = Y π + diag(θ̈) a, π per body [m, m c, I_xx, I_xy, I_yy, I_xz, I_yz, I_zz] about the base origin in the base frame at θ = 0 (2 bodies, 20 parameters).
+    #[allow(clippy::approx_constant, clippy::excessive_precision)]
+    #[automatically_derived]
+    impl sg::Regressor<2, 20> for PlanarRR {
+        /// Y(θ, θ̇, θ̈, g), 2 × 20: the bodies' wrenches linear in their parameters, seen by each joint, generated: 2 sin_cos, 27 multiplications, 18 additions.
+        #[inline]
+        fn joint_torque_regressor(
+            &self,
+            theta: &[f64; 2],
+            theta_dot: &[f64; 2],
+            theta_ddot: &[f64; 2],
+            gravity: &sg::Vector3<f64>,
+        ) -> sg::SMatrix<f64, 2, 20> {
+            let [th1, th2] = *theta;
+            let (s1, c1, s2, c2, t0, t1, t2, t3, t4, t5, t6, t7, t8, t9, t10, t11, t12);
+            (s1, c1) = sg::Real::sin_cos_of(th1);
+            (s2, c2) = sg::Real::sin_cos_of(th2);
+            t0 = c1 * gravity.x - s1 * gravity.z;
+            t1 = s1 * gravity.x + c1 * gravity.z;
+            t2 = t1 + self.l1 * theta_ddot[0];
+            t3 = t0 + theta_dot[0] * (self.l1 * theta_dot[0]);
+            t4 = c2 * t3 - s2 * t2;
+            t5 = s2 * t3 + c2 * t2;
+            t6 = theta_dot[0] + theta_dot[1];
+            t7 = theta_ddot[0] + theta_ddot[1];
+            t8 = t6 * t6;
+            t9 = self.l1 * t5 - t7 * (self.l1 * self.l1);
+            t10 = t5 - t7 * (self.l1 * 2.0);
+            t11 = self.l1 * s2;
+            t12 = self.l1 * c2;
+            sg::SMatrix::from_array_storage(
+                sg::ArrayStorage([
+                    [0.0, 0.0],
+                    [t1, 0.0],
+                    [0.0, 0.0],
+                    [-t0, 0.0],
+                    [0.0, 0.0],
+                    [0.0, 0.0],
+                    [theta_ddot[0], 0.0],
+                    [0.0, 0.0],
+                    [0.0, 0.0],
+                    [0.0, 0.0],
+                    [
+                        -(t9 + ((t4 - self.l1 * t8) * t11 - (t5 - self.l1 * t7) * t12)),
+                        -t9,
+                    ],
+                    [t10 - (t8 * t11 - t7 * t12), t10],
+                    [0.0, 0.0],
+                    [t7 * t11 + t8 * t12 - t4, -t4],
+                    [0.0, 0.0],
+                    [0.0, 0.0],
+                    [t7, t7],
+                    [0.0, 0.0],
+                    [0.0, 0.0],
+                    [0.0, 0.0],
+                ]),
+            )
+        }
+        /// π of the chain's own inertials (its fields read now), in the order of Y's columns.
+        #[inline]
+        fn inertial_parameters(&self) -> sg::SMatrix<f64, 20, 1> {
+            let (t0, t1);
+            t0 = self.l1 + 0.2;
+            t1 = self.payload * (t0 * t0);
+            sg::SMatrix::from_array_storage(
+                sg::ArrayStorage([
+                    [
+                        2.0,
+                        0.7,
+                        0.0,
+                        0.0,
+                        0.001,
+                        0.0,
+                        0.32499999999999996,
+                        0.0,
+                        0.0,
+                        0.32499999999999996,
+                        self.payload,
+                        self.payload * t0,
+                        0.0,
+                        0.0,
+                        0.0,
+                        0.0,
+                        t1,
+                        0.0,
+                        0.0,
+                        t1,
+                    ],
+                ]),
             )
         }
     }
