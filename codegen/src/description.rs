@@ -23,6 +23,10 @@
 //! limits = [-3.14, 3.14]     # optional: [lower, upper]
 //! velocity_limit = 3.15      # optional: largest |θ̇|, rad/s (m/s if prismatic)
 //! effort_limit = 150         # optional: largest |τ|, N·m (N if prismatic)
+//! mass = 3.7                 # optional: the body it moves, kg (0)
+//! com = [0, 0.1, 0.05]       # optional: its centre of mass (zero)
+//! inertia = [[0.01, 0, 0], [0, 0.01, 0], [0, 0, 0.006]]  # optional: about the COM, by rows (zero)
+//! armature = 0.02            # optional: reflected rotor inertia on M's diagonal (0)
 //!
 //! [[joints]]
 //! type = "prismatic"
@@ -39,6 +43,13 @@
 //! translation = [0.5, 0, 0.2]                     # optional (zero)
 //! ```
 //!
+//! The body keys (`mass`, `com`, `inertia`, `armature`) are those of the
+//! run-time serde schema, in the base frame at θ = 0; `#[chain(file = ..,
+//! dynamics)]` generates the dynamics from them. A bad one (a negative or
+//! non-finite mass, an inertia that is not symmetric positive semi-definite,
+//! breaks the triangle inequality or sits on a massless body, a negative
+//! armature) is an error at its key, by the rules of an URDF `<inertial>`.
+//!
 //! Every other key is an error, and so is a key that does not belong to the
 //! joint's type. Numbers are constants (a file has no struct fields); the
 //! scalar type and the snapping threshold are chosen where the file is used
@@ -48,6 +59,8 @@ use std::ops::Range;
 
 use serde::Deserialize;
 use toml::Spanned;
+
+use screwgen_urdf::rules::{finite_problem, inertia_problem, mass_problem};
 
 use crate::attr;
 use crate::model::IDENTITY;
@@ -316,6 +329,14 @@ struct JointTable {
     velocity_limit: Option<Spanned<f64>>,
     #[serde(default)]
     effort_limit: Option<Spanned<f64>>,
+    #[serde(default)]
+    mass: Option<Spanned<f64>>,
+    #[serde(default)]
+    com: Option<Spanned<Vec<f64>>>,
+    #[serde(default)]
+    inertia: Option<Spanned<Vec<Spanned<Vec<f64>>>>>,
+    #[serde(default)]
+    armature: Option<Spanned<f64>>,
 }
 
 #[derive(Deserialize)]
@@ -434,11 +455,23 @@ fn rotation_rows(
     rows: &Spanned<Vec<Spanned<Vec<f64>>>>,
     diagnostics: &mut Vec<Diagnostic>,
 ) -> Option<[[f64; 3]; 3]> {
+    matrix_rows(text, "g0: ", "rotation", rows, diagnostics)
+}
+
+/// A 3 × 3 matrix written under `key` by rows, or an error at the matrix
+/// (or at the row) naming the key and the count.
+fn matrix_rows(
+    text: &str,
+    label: &str,
+    key: &str,
+    rows: &Spanned<Vec<Spanned<Vec<f64>>>>,
+    diagnostics: &mut Vec<Diagnostic>,
+) -> Option<[[f64; 3]; 3]> {
     let Ok(rows) = <&[Spanned<Vec<f64>>; 3]>::try_from(rows.get_ref().as_slice()) else {
         diagnostics.push(Diagnostic::in_file(
             Some(Location::of(text, rows.span().start)),
             format!(
-                "g0: `rotation` needs 3 rows, found {}",
+                "{label}`{key}` needs 3 rows, found {}",
                 rows.get_ref().len()
             ),
         ));
@@ -447,13 +480,102 @@ fn rotation_rows(
     let mut matrix = IDENTITY;
     let mut complete = true;
     for (index, row) in rows.iter().enumerate() {
-        let label = format!("g0: row {} of ", index + 1);
-        match components(text, &label, "rotation", row, diagnostics) {
+        let label = format!("{label}row {} of ", index + 1);
+        match components(text, &label, key, row, diagnostics) {
             Some(row) => matrix[index] = row,
             None => complete = false,
         }
     }
     complete.then_some(matrix)
+}
+
+/// The body of a joint from its `mass`, `com`, `inertia` (about the centre
+/// of mass, by rows) and `armature` keys, each defaulting to 0, checked by
+/// the URDF reader's rules ([`mass_problem`], [`inertia_problem`], a finite
+/// centre of mass, a finite non-negative armature) with each problem at its
+/// key. `Some(None)` when the joint has none of the keys (massless);
+/// `None` when one is wrong (the problems recorded).
+fn toml_body(
+    text: &str,
+    label: &str,
+    joint: &JointTable,
+    diagnostics: &mut Vec<Diagnostic>,
+) -> Option<Option<BodyDescription>> {
+    let at = |span: Range<usize>| Some(Location::of(text, span.start));
+    if joint.mass.is_none()
+        && joint.com.is_none()
+        && joint.inertia.is_none()
+        && joint.armature.is_none()
+    {
+        return Some(None);
+    }
+    let mut ok = true;
+    let problem = |diagnostics: &mut Vec<Diagnostic>,
+                   span: Range<usize>,
+                   message: Option<String>,
+                   ok: &mut bool| {
+        if let Some(message) = message {
+            diagnostics.push(Diagnostic::in_file(at(span), message));
+            *ok = false;
+        }
+    };
+    let mass = joint.mass.as_ref().map_or(0.0, |m| *m.get_ref());
+    if let Some(written) = &joint.mass {
+        problem(
+            diagnostics,
+            written.span(),
+            mass_problem(label, mass),
+            &mut ok,
+        );
+    }
+    let armature = joint.armature.as_ref().map_or(0.0, |a| *a.get_ref());
+    if let Some(written) = &joint.armature {
+        let message = crate::validate::dynamics::armature_problem(label, armature);
+        problem(diagnostics, written.span(), message, &mut ok);
+    }
+    let prefix = format!("{label}: ");
+    let mut center_of_mass = [0.0; 3];
+    if let Some(written) = &joint.com {
+        match components::<3>(text, &prefix, attr::COM, written, diagnostics) {
+            Some(com) => {
+                let message = finite_problem(label, attr::COM, &com);
+                problem(diagnostics, written.span(), message, &mut ok);
+                center_of_mass = com;
+            }
+            None => ok = false,
+        }
+    }
+    let mut inertia = [[0.0; 3]; 3];
+    if let Some(written) = &joint.inertia {
+        match matrix_rows(text, &prefix, attr::INERTIA, written, diagnostics) {
+            // Its rules need a valid mass.
+            Some(matrix) if ok || joint.mass.is_none() => {
+                let message = inertia_problem(label, mass, &matrix);
+                problem(diagnostics, written.span(), message, &mut ok);
+                inertia = matrix;
+            }
+            Some(_) => {}
+            None => ok = false,
+        }
+    }
+    let location = (joint.inertia.as_ref().map(Spanned::span))
+        .or(joint.mass.as_ref().map(Spanned::span))
+        .and_then(at);
+    ok.then(|| {
+        Some(BodyDescription {
+            mass,
+            center_of_mass,
+            inertia,
+            armature,
+            parts: vec![InertialDescription {
+                label: label.to_string(),
+                mass,
+                center_of_mass,
+                inertia,
+                location,
+            }],
+        })
+    })
 }
 
 fn toml_joint(
@@ -513,6 +635,7 @@ fn toml_joint(
             _ => {}
         }
     }
+    let body = toml_body(text, &label, &joint, diagnostics);
     let label = format!("{label}: ");
     let mut vector = |key: &str, value: &Option<Spanned<Vec<f64>>>| {
         value.as_ref().map_or(Some([0.0; 3]), |value| {
@@ -528,7 +651,8 @@ fn toml_joint(
         Some(limits) => components::<2>(text, &label, "limits", limits, diagnostics).map(Some),
         None => Some(None),
     };
-    let (Some(omega), Some(q), Some(v), Some(limits), true) = (omega, q, v, limits, complete)
+    let (Some(omega), Some(q), Some(v), Some(limits), Some(body), true) =
+        (omega, q, v, limits, body, complete)
     else {
         return None;
     };
@@ -557,7 +681,7 @@ fn toml_joint(
         effort_limit: joint.effort_limit.map(Spanned::into_inner),
         location,
         axis_location,
-        body: None,
+        body,
     })
 }
 
@@ -698,6 +822,14 @@ struct TreeJointTable {
     #[serde(default)]
     effort_limit: Option<Spanned<f64>>,
     #[serde(default)]
+    mass: Option<Spanned<f64>>,
+    #[serde(default)]
+    com: Option<Spanned<Vec<f64>>>,
+    #[serde(default)]
+    inertia: Option<Spanned<Vec<Spanned<Vec<f64>>>>>,
+    #[serde(default)]
+    armature: Option<Spanned<f64>>,
+    #[serde(default)]
     parent: Option<Spanned<usize>>,
     #[serde(default)]
     mimic: Option<Spanned<MimicTable>>,
@@ -818,6 +950,10 @@ fn tree_from_table(text: &str, table: TreeTable) -> Result<TreeDescription, Vec<
             limits: tree_joint.limits,
             velocity_limit: tree_joint.velocity_limit,
             effort_limit: tree_joint.effort_limit,
+            mass: tree_joint.mass,
+            com: tree_joint.com,
+            inertia: tree_joint.inertia,
+            armature: tree_joint.armature,
         };
         if let Some(joint) = toml_joint(text, index, location, joint, &mut diagnostics) {
             joints.push(TreeJointDescription {
@@ -1024,6 +1160,107 @@ fn resolved(couplings: &[Written], resolution: &[Resolution]) -> Vec<Option<Mimi
 mod tests {
     use super::*;
 
+    const BODIES: &str = r#"
+[[joints]]
+type = "revolute"
+name = "shoulder"
+omega = [0, 0, 1]
+q = [0, 0, 0]
+mass = 3.5
+com = [0.1, 0, 0.2]
+inertia = [[0.02, 0.001, 0], [0.001, 0.03, 0], [0, 0, 0.02]]
+armature = 0.05
+
+[[joints]]
+type = "prismatic"
+v = [1, 0, 0]
+armature = 0.2
+
+[[joints]]
+type = "revolute"
+omega = [0, 1, 0]
+q = [0.5, 0, 0]
+"#;
+
+    #[test]
+    fn a_joint_carries_the_body_it_moves() {
+        let chain = from_toml(BODIES).unwrap();
+        let body = chain.joints[0].body.as_ref().unwrap();
+        assert_eq!(body.mass, 3.5);
+        assert_eq!(body.center_of_mass, [0.1, 0.0, 0.2]);
+        assert_eq!(body.inertia[0], [0.02, 0.001, 0.0]);
+        assert_eq!(body.inertia[2], [0.0, 0.0, 0.02]);
+        assert_eq!(body.armature, 0.05);
+        assert_eq!(body.parts[0].location.unwrap().line, 9);
+        // Only an armature: a massless body with a rotor.
+        let rotor = chain.joints[1].body.as_ref().unwrap();
+        assert_eq!((rotor.mass, rotor.armature), (0.0, 0.2));
+        assert_eq!(rotor.inertia, [[0.0; 3]; 3]);
+        assert_eq!(chain.joints[2].body, None);
+        // A tree's joints read the same keys.
+        let tree = tree_from_toml(&format!(
+            "{BODIES}\n[[frames]]\nname = \"tool\"\nparent = 2\n"
+        ))
+        .unwrap();
+        assert_eq!(tree.joints[0].joint.body, chain.joints[0].body);
+    }
+
+    #[test]
+    fn a_bad_body_value_is_reported_at_its_key() {
+        let bad = |from: &str, to: &str| {
+            assert!(BODIES.contains(from));
+            from_toml(&BODIES.replace(from, to))
+                .unwrap_err()
+                .iter()
+                .map(|d| d.render("arm.toml"))
+                .collect::<Vec<_>>()
+        };
+        assert_eq!(
+            bad("mass = 3.5", "mass = -1"),
+            ["arm.toml:7:8: joint 1 (`shoulder`): mass must be ≥ 0 kg, found -1"]
+        );
+        assert_eq!(
+            bad("mass = 3.5", "mass = nan"),
+            ["arm.toml:7:8: joint 1 (`shoulder`): mass must be finite, found NaN"]
+        );
+        let asymmetric = bad("[0.001, 0.03, 0]", "[0.002, 0.03, 0]");
+        assert_eq!(asymmetric.len(), 1);
+        assert!(
+            asymmetric[0].starts_with("arm.toml:9:11: joint 1 (`shoulder`): inertia"),
+            "{asymmetric:?}"
+        );
+        assert!(asymmetric[0].contains("symmetric"), "{asymmetric:?}");
+        let triangle = bad("[0, 0, 0.02]]", "[0, 0, 0.07]]");
+        assert!(triangle[0].contains("triangle"), "{triangle:?}");
+        assert_eq!(
+            bad("armature = 0.2", "armature = -0.2"),
+            ["arm.toml:15:12: joint 2: armature must be finite and ≥ 0, found -0.2"]
+        );
+        assert_eq!(
+            bad("com = [0.1, 0, 0.2]", "com = [0.1, 0]"),
+            ["arm.toml:8:7: joint 1 (`shoulder`): `com` needs 3 components, found 2"]
+        );
+        assert_eq!(
+            bad("[0, 0, 0.02]]", "[0, 0.02]]"),
+            ["arm.toml:9:48: joint 1 (`shoulder`): row 3 of `inertia` needs 3 components, found 2"]
+        );
+        // An inertia on a massless body: one mistake, one message.
+        let massless = bad("mass = 3.5\n", "");
+        assert_eq!(massless.len(), 1);
+        assert!(
+            massless[0].contains("massless") || massless[0].contains("mass 0"),
+            "{massless:?}"
+        );
+        // Two mistakes, two messages.
+        let two = from_toml(
+            &BODIES
+                .replace("mass = 3.5", "mass = -3.5")
+                .replace("armature = 0.2", "armature = -1"),
+        )
+        .unwrap_err();
+        assert_eq!(two.len(), 2);
+    }
+
     #[test]
     fn locations_count_lines_and_characters_from_one() {
         let text = "ab\nçd\n";
@@ -1091,7 +1328,7 @@ mod tests {
     fn names_the_line_and_what_is_wrong() {
         assert_eq!(
             errors("[[joints]]\ntype = \"revolute\"\nomega = [0, 0, 1]\nq = [0, 0, 0]\nlimit = [0, 1]\n"),
-            ["arm.toml:5:1: unknown field `limit`, expected one of `type`, `name`, `omega`, `q`, `v`, `pitch`, `limits`, `velocity_limit`, `effort_limit`"]
+            ["arm.toml:5:1: unknown field `limit`, expected one of `type`, `name`, `omega`, `q`, `v`, `pitch`, `limits`, `velocity_limit`, `effort_limit`, `mass`, `com`, `inertia`, `armature`"]
         );
         assert_eq!(
             errors("[[joints]]\ntype = \"revolute\"\nomega = [0, 1]\nq = [0, 0, 0]\n"),
