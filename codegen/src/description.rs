@@ -60,7 +60,7 @@ use std::ops::Range;
 use serde::Deserialize;
 use toml::Spanned;
 
-use screwgen_urdf::rules::{finite_problem, inertia_problem, mass_problem};
+use screwgen_urdf::rules::{armature_problem, finite_problem, inertia_problem, mass_problem};
 
 use crate::attr;
 use crate::model::IDENTITY;
@@ -530,7 +530,7 @@ fn toml_body(
     }
     let armature = joint.armature.as_ref().map_or(0.0, |a| *a.get_ref());
     if let Some(written) = &joint.armature {
-        let message = crate::validate::dynamics::armature_problem(label, armature);
+        let message = armature_problem(label, armature);
         problem(diagnostics, written.span(), message, &mut ok);
     }
     let prefix = format!("{label}: ");

@@ -234,6 +234,29 @@ pub(crate) fn number(x: f64) -> String {
 /// ```
 pub const INERTIA_TOLERANCE: f64 = 1e-6;
 
+/// A joint's armature (the reflected inertia of its rotor, added to M's
+/// diagonal) must be finite and not negative, like a mass: a negative one
+/// can make M indefinite. `None` when it is, else the message for the
+/// joint `label`. (A URDF has no armature; the derive's attribute and TOML
+/// files do.)
+///
+/// # Example
+///
+/// ```
+/// use screwgen_urdf::rules::armature_problem;
+///
+/// assert_eq!(armature_problem("joint 1", 0.02), None);
+/// assert_eq!(
+///     armature_problem("joint 1", -0.1).unwrap(),
+///     "joint 1: armature must be finite and ≥ 0, found -0.1"
+/// );
+/// assert!(armature_problem("joint 1", f64::INFINITY).is_some());
+/// ```
+pub fn armature_problem(label: &str, armature: f64) -> Option<String> {
+    (!armature.is_finite() || armature < 0.0)
+        .then(|| format!("{label}: armature must be finite and ≥ 0, found {armature}"))
+}
+
 /// A body's mass must be finite and not negative (0 is a massless body).
 /// `None` when it is, else the message for the body `label`.
 ///

@@ -139,10 +139,7 @@ impl Validator<'_, '_> {
 
 /// An armature (reflected rotor inertia) is a finite non-negative number,
 /// like a mass: a negative one makes M indefinite.
-pub fn armature_problem(label: &str, armature: f64) -> Option<String> {
-    (!armature.is_finite() || armature < 0.0)
-        .then(|| format!("{label}: armature must be finite and ≥ 0, found {armature}"))
-}
+pub use screwgen_urdf::rules::armature_problem;
 
 /// `dynamics` on a chain where nothing has mass or armature would generate
 /// zero torques and a forward dynamics that always fails: it is refused, at
