@@ -1,0 +1,171 @@
+//! Instruction counts of the generated dynamics, for callgrind (times on a
+//! loaded machine mean little; instructions are deterministic):
+//!
+//! ```sh
+//! cargo build --release -p screwgen-robots --example dynamics_instructions
+//! for robot in ur5 panda iiwa14; do
+//!   for what in none floor inverse mass gravity bias forward; do
+//!     echo "$robot $what $(valgrind --tool=callgrind --callgrind-out-file=/dev/null \
+//!       target/release/examples/dynamics_instructions $robot $what 2>&1 | grep Collected)"
+//!   done
+//! done
+//! ```
+//!
+//! Each run evaluates `what` on the same 1000 states; (its count − the count
+//! of `none`) / 1000 is the cost of one call. `print` prints every output on
+//! those states, to compare two versions of the generator; `time` prints the
+//! least time per call of each function over short runs, and its ratio to
+//! the floor's (the least is what an uninterrupted run takes). The chains are the benchmark's
+//! (`benches/generated_dynamics.rs`), on the inertials of
+//! `tests/data/dynamics/`.
+
+use std::hint::black_box;
+
+use screwgen::nalgebra::Vector3;
+use screwgen::Dynamics;
+
+#[derive(screwgen::Kinematics)]
+#[chain(
+    urdf = "tests/data/dynamics/ur5.urdf",
+    base = "base_link",
+    tip = "tool0",
+    dynamics
+)]
+struct Ur5;
+
+#[derive(screwgen::Kinematics)]
+#[chain(
+    urdf = "tests/data/dynamics/panda.urdf",
+    base = "panda_link0",
+    tip = "panda_link8",
+    dynamics
+)]
+struct Panda;
+
+#[derive(screwgen::Kinematics)]
+#[chain(
+    urdf = "tests/data/dynamics/iiwa14.urdf",
+    base = "iiwa_link_0",
+    tip = "iiwa_link_ee",
+    dynamics
+)]
+struct Iiwa14;
+
+const CALLS: usize = 1000;
+
+fn inputs<const N: usize>(seed: usize) -> Vec<[f64; N]> {
+    (0..CALLS)
+        .map(|call| core::array::from_fn(|i| ((call * 31 + i * 7 + seed) as f64 * 0.013).sin()))
+        .collect()
+}
+
+fn run<const N: usize, R: Dynamics<N, Scalar = f64>>(robot: &R, what: &str) {
+    let (theta, rate, acceleration) = (inputs::<N>(0), inputs::<N>(3), inputs::<N>(5));
+    let gravity = Vector3::new(0.3, -0.2, -9.8);
+    for ((q, v), a) in theta.iter().zip(&rate).zip(&acceleration) {
+        let (q, v, a, g) = (
+            black_box(q),
+            black_box(v),
+            black_box(a),
+            black_box(&gravity),
+        );
+        match what {
+            "none" => {}
+            "floor" => {
+                for &angle in q {
+                    black_box(angle.sin_cos());
+                }
+            }
+            "inverse" => drop(black_box(robot.inverse_dynamics(q, v, a, g))),
+            "mass" => drop(black_box(robot.mass_matrix(q))),
+            "gravity" => drop(black_box(robot.gravity_torques(q, g))),
+            "bias" => drop(black_box(robot.bias_torques(q, v, g))),
+            "forward" => drop(black_box(robot.forward_dynamics(q, v, a, g))),
+            // Every output, to compare two versions of the generator.
+            "print" => {
+                let m = robot.mass_matrix(q);
+                let outputs = [
+                    robot.inverse_dynamics(q, v, a, g).as_slice().to_vec(),
+                    m.as_slice().to_vec(),
+                    robot.gravity_torques(q, g).as_slice().to_vec(),
+                    robot.bias_torques(q, v, g).as_slice().to_vec(),
+                    (robot.forward_dynamics(q, v, a, g))
+                        .map_or_else(|_| Vec::new(), |x| x.as_slice().to_vec()),
+                ];
+                for values in outputs {
+                    let text: Vec<String> = values.iter().map(|x| format!("{x:e}")).collect();
+                    println!("{}", text.join(" "));
+                }
+            }
+            other => panic!("unknown function {other}"),
+        }
+    }
+}
+
+/// The least time per call of each function over many short runs of 64
+/// calls: on a loaded machine the fastest run is the one nobody
+/// interrupted, so its time is robust where a median is not.
+fn least_times<const N: usize, R: Dynamics<N, Scalar = f64>>(robot: &R) {
+    const RUN: usize = 64;
+    let theta = inputs::<N>(0)
+        .into_iter()
+        .map(|q| q.map(|x| 3.0 * x))
+        .collect::<Vec<_>>();
+    let (rate, acceleration) = (inputs::<N>(3), inputs::<N>(5));
+    let gravity = Vector3::new(0.3, -0.2, -9.8);
+    let mut floor = 0.0;
+    for what in ["floor", "inverse", "mass", "gravity", "bias", "forward"] {
+        let mut least = f64::INFINITY;
+        for trial in 0..20_000 {
+            let start = (trial * RUN) % (CALLS - RUN);
+            let clock = std::time::Instant::now();
+            for call in start..start + RUN {
+                let (q, v, a, g) = (
+                    black_box(&theta[call]),
+                    black_box(&rate[call]),
+                    black_box(&acceleration[call]),
+                    black_box(&gravity),
+                );
+                match what {
+                    "floor" => {
+                        for &angle in q {
+                            black_box(angle.sin_cos());
+                        }
+                    }
+                    "inverse" => drop(black_box(robot.inverse_dynamics(q, v, a, g))),
+                    "mass" => drop(black_box(robot.mass_matrix(q))),
+                    "gravity" => drop(black_box(robot.gravity_torques(q, g))),
+                    "bias" => drop(black_box(robot.bias_torques(q, v, g))),
+                    _ => drop(black_box(robot.forward_dynamics(q, v, a, g))),
+                }
+            }
+            least = least.min(clock.elapsed().as_secs_f64() * 1e9 / RUN as f64);
+        }
+        if what == "floor" {
+            floor = least;
+        }
+        print!("{what} {least:.1} ns ({:.2}x)  ", least / floor);
+    }
+    println!();
+}
+
+fn main() {
+    let mut args = std::env::args().skip(1);
+    let robot = args.next().unwrap_or_else(|| "ur5".to_string());
+    let what = args.next().unwrap_or_else(|| "none".to_string());
+    match (robot.as_str(), what.as_str()) {
+        ("ur5", "time") => least_times(&Ur5),
+        ("panda", "time") => least_times(&Panda),
+        ("iiwa14", "time") => least_times(&Iiwa14),
+        _ => {}
+    }
+    if what == "time" {
+        return;
+    }
+    match robot.as_str() {
+        "ur5" => run(&Ur5, &what),
+        "panda" => run(&Panda, &what),
+        "iiwa14" => run(&Iiwa14, &what),
+        other => panic!("unknown robot {other}"),
+    }
+}
