@@ -1,40 +1,37 @@
 //! The inertial-parameter regressor of a chain over the graph:
 //! τ = Y(θ, θ̇, θ̈, g) π (armature aside), Y N × 10 N.
 //!
-//! **Local parameters.** In its own frame (the frames of
-//! [`super::dynamics`]: frame j at joint j's anchor a_j, the base frame
-//! moved there at θ = 0) body j's wrench about the frame's origin is linear
-//! in its local parameters λ_j = [m, h, ι] (h = m (c − a_j), ι the six
-//! entries [I_xx, I_xy, I_yy, I_xz, I_yz, I_zz] of the inertia about a_j):
+//! **A body.** In its own frame (the frames of [`super::dynamics`]: frame
+//! j at joint j's anchor a_j, the base frame moved there at θ = 0) body j's
+//! wrench about a point r of the body is linear in its parameters about r,
+//! [m, h, ι] (h = m (c − r), ι the six entries [I_xx, I_xy, I_yy, I_xz,
+//! I_yz, I_zz] of the inertia about r):
 //!
 //! ```text
-//! f = m a + ẇ × h + w × (w × h)
-//! n = h × a + I ẇ + w × (I w)          (f; n) = K_j λ_j, K_j 6 × 10
+//! f = m a_r + ẇ × h + w × (w × h)
+//! n = h × a_r + I ẇ + w × (I w)          (f; n) = K_j [m, h, ι], K_j 6 × 10
 //! ```
 //!
-//! with w_j, ẇ_j, a_j the outward Newton–Euler pass of the dynamics
-//! (gravity as the base's acceleration).
+//! with w_j, ẇ_j from the outward Newton–Euler pass of the dynamics
+//! (gravity as the base's acceleration) and a_r the acceleration of r.
 //!
 //! **Base parameters.** π_j = [m, m c, ι_O] is in the base frame at θ = 0,
-//! the inertia about the base origin; λ_j = T_j π_j with the constant
-//! (or field-dependent) 10 × 10 map of a = a_j:
-//!
-//! ```text
-//! h_local = h − m a
-//! I_a = I_O + (m |a|² − 2 a · h) 1 − m a aᵀ + a hᵀ + h aᵀ
-//! ```
-//!
-//! so body j's wrench is (K_j T_j) π_j, the product folded in the graph
-//! (zeros and ones of T_j vanish; T_j = 1 where a_j = 0).
+//! the inertia about the base origin. Frame j at θ = 0 is the base frame
+//! moved to a_j, so about body j's point r_j = −a_j (in frame j; the point
+//! that was at the base origin at θ = 0) its parameters are π_j itself: the
+//! constant local-from-base map is folded by taking that point as the
+//! reference, K_j(w, ẇ, a_r) with a_r = a + ẇ × r_j + w × (w × r_j), the
+//! acceleration of the point. (Folding the 10 × 10 map into K_j instead,
+//! K_j T_j, costs more: 1264 flops against 1081 for the UR5's Y.)
 //!
 //! **Joints.** Joint i carries body j ≥ i: its share is s_{ij} · (f; n),
-//! s_{ij} = (σ, ρ) joint i's unit twist seen from frame j (its point of
-//! application frame j's origin). It starts as (u_i, ω_i) in frame i and
-//! moves outwards like the bodies' velocities:
+//! s_{ij} = (σ, ρ) joint i's unit twist seen from frame j. It starts as
+//! (u_i, ω_i) at frame i's origin and moves outwards like the bodies'
+//! velocities, and is read at r_j:
 //!
 //! ```text
 //! ρ ← R_jᵀ ρ,   σ ← R_jᵀ (σ + ρ × p_j)
-//! Y[i, 10 j + k] = s_{ij} · (K_j T_j)[:, k]   (j ≥ i; zero for j < i)
+//! Y[i, 10 j + k] = (σ + ρ × r_j, ρ) · K_j[:, k]   (j ≥ i; zero for j < i)
 //! ```
 //!
 //! One 6-vector per pair moves outwards (N (N − 1) / 2 moves), instead of
@@ -87,17 +84,16 @@ impl Regressor {
             accelerations: &accelerations,
             base_acceleration: gravity.map(|g| graph.neg(g)),
         };
-        // K_j T_j of each body, in its frame.
+        // K_j of each body about its point at the base origin, in frame j.
         let mut blocks: Vec<[Wrench; 10]> = Vec::with_capacity(n);
         outward(graph, &links, &motion, |graph, _, body| {
-            let local = body_columns(graph, body);
-            let anchor = anchors[blocks.len()];
-            blocks.push(base_columns(graph, &local, anchor));
+            let origin = anchors[blocks.len()].map(|x| graph.neg(x));
+            blocks.push(body_columns(graph, body, origin));
         });
         let zero = graph.zero();
         let mut torques = vec![zero; n * 10 * n];
         for (i, link) in links.iter().enumerate() {
-            // Joint i's unit twist, in frame i, then outwards.
+            // Joint i's unit twist at frame i's origin, in frame i, then outwards.
             let mut sigma = link
                 .slide
                 .unwrap_or_else(|| graph.constant_vector([0.0; 3]));
@@ -110,8 +106,12 @@ impl Regressor {
                     sigma = graph.mat_t_vec(&next.rotation, moved);
                     rho = graph.mat_t_vec(&next.rotation, rho);
                 }
+                // The same twist at body j's point r_j = −a_j.
+                let origin = anchors[j].map(|x| graph.neg(x));
+                let lever = graph.cross(rho, origin);
+                let at_origin = graph.add_vectors(sigma, lever);
                 for (k, column) in blocks[j].iter().enumerate() {
-                    let push = graph.dot(sigma, column.force);
+                    let push = graph.dot(at_origin, column.force);
                     let turn = graph.dot(rho, column.moment);
                     torques[(10 * j + k) * n + i] = graph.add(push, turn);
                 }
@@ -142,14 +142,17 @@ impl Regressor {
     }
 }
 
-/// K_j: the wrench of each local parameter [m, h_x, h_y, h_z, ι] at unit
-/// value (the module's docs).
-fn body_columns(graph: &mut Graph, body: &BodyMotion) -> [Wrench; 10] {
-    let (w, dw, a) = (
-        body.angular,
-        body.angular_acceleration,
-        body.linear_acceleration,
-    );
+/// K_j: the wrench about the body's point r = `origin` (frame j) of each
+/// of its parameters about r, [m, h_x, h_y, h_z, ι], at unit value (the
+/// module's docs).
+fn body_columns(graph: &mut Graph, body: &BodyMotion, origin: Vector) -> [Wrench; 10] {
+    let (w, dw) = (body.angular, body.angular_acceleration);
+    // The acceleration of the body's point at r = `origin` (frame j).
+    let tangential = graph.cross(dw, origin);
+    let w_r = graph.cross(w, origin);
+    let centripetal = graph.cross(w, w_r);
+    let a = graph.add_vectors(body.linear_acceleration, tangential);
+    let a = graph.add_vectors(a, centripetal);
     let zero = graph.constant_vector([0.0; 3]);
     let unit = |graph: &mut Graph, k: usize| {
         let mut e = [0.0; 3];
@@ -191,51 +194,6 @@ fn body_columns(graph: &mut Graph, body: &BodyMotion) -> [Wrench; 10] {
         };
     }
     columns
-}
-
-/// K_j T_j: the local columns recombined for the base-frame parameters of
-/// a body whose frame sits at `a` at θ = 0 (the module's docs).
-fn base_columns(graph: &mut Graph, local: &[Wrench; 10], a: Vector) -> [Wrench; 10] {
-    // T as the sum over its nonzero entries: local[row] gains into base[column].
-    let mut base = *local;
-    let gain =
-        |graph: &mut Graph, base: &mut [Wrench; 10], column: usize, row: usize, t: NodeId| {
-            let force = graph.scale(t, local[row].force);
-            let moment = graph.scale(t, local[row].moment);
-            base[column] = Wrench {
-                force: graph.add_vectors(base[column].force, force),
-                moment: graph.add_vectors(base[column].moment, moment),
-            };
-        };
-    let squares = a.map(|x| graph.mul(x, x));
-    for (k, &a_k) in a.iter().enumerate() {
-        // h_local = h − m a.
-        let minus = graph.neg(a_k);
-        gain(graph, &mut base, 0, 1 + k, minus);
-    }
-    for (e, &(r, c)) in INERTIA_ENTRIES.iter().enumerate() {
-        let row = 4 + e;
-        if r == c {
-            // (m |a|² − 2 a · h) − m a_r² + 2 a_r h_r.
-            let (p, q) = ((r + 1) % 3, (r + 2) % 3);
-            let others = graph.add(squares[p], squares[q]);
-            gain(graph, &mut base, 0, row, others);
-            let two = graph.constant(2.0);
-            for k in [p, q] {
-                let twice = graph.mul(two, a[k]);
-                let minus = graph.neg(twice);
-                gain(graph, &mut base, 1 + k, row, minus);
-            }
-        } else {
-            // −m a_r a_c + a_r h_c + a_c h_r.
-            let product = graph.mul(a[r], a[c]);
-            let minus = graph.neg(product);
-            gain(graph, &mut base, 0, row, minus);
-            gain(graph, &mut base, 1 + c, row, a[r]);
-            gain(graph, &mut base, 1 + r, row, a[c]);
-        }
-    }
-    base
 }
 
 #[cfg(test)]

@@ -653,7 +653,7 @@ const _: () = {
     #[allow(clippy::approx_constant, clippy::excessive_precision)]
     #[automatically_derived]
     impl sg::Regressor<2, 20> for PlanarRR {
-        /// Y(θ, θ̇, θ̈, g), 2 × 20: the bodies' wrenches linear in their parameters, seen by each joint, generated: 2 sin_cos, 27 multiplications, 18 additions.
+        /// Y(θ, θ̇, θ̈, g), 2 × 20: the bodies' wrenches linear in their parameters, seen by each joint, generated: 2 sin_cos, 25 multiplications, 18 additions.
         #[inline]
         fn joint_torque_regressor(
             &self,
@@ -663,22 +663,21 @@ const _: () = {
             gravity: &sg::Vector3<f64>,
         ) -> sg::SMatrix<f64, 2, 20> {
             let [th1, th2] = *theta;
-            let (s1, c1, s2, c2, t0, t1, t2, t3, t4, t5, t6, t7, t8, t9, t10, t11, t12);
+            let (s1, c1, s2, c2, t0, t1, t2, t3, t4, t5, t6, t7, t8, t9, t10, t11);
             (s1, c1) = sg::Real::sin_cos_of(th1);
             (s2, c2) = sg::Real::sin_cos_of(th2);
             t0 = c1 * gravity.x - s1 * gravity.z;
             t1 = s1 * gravity.x + c1 * gravity.z;
             t2 = t1 + self.l1 * theta_ddot[0];
             t3 = t0 + theta_dot[0] * (self.l1 * theta_dot[0]);
-            t4 = c2 * t3 - s2 * t2;
-            t5 = s2 * t3 + c2 * t2;
-            t6 = theta_dot[0] + theta_dot[1];
-            t7 = theta_ddot[0] + theta_ddot[1];
-            t8 = t6 * t6;
-            t9 = self.l1 * t5 - t7 * (self.l1 * self.l1);
-            t10 = t5 - t7 * (self.l1 * 2.0);
-            t11 = self.l1 * s2;
-            t12 = self.l1 * c2;
+            t4 = theta_dot[0] + theta_dot[1];
+            t5 = theta_ddot[0] + theta_ddot[1];
+            t6 = self.l1 * t5;
+            t7 = s2 * t3 + c2 * t2 - t6;
+            t8 = c2 * t3 - s2 * t2 - t4 * (self.l1 * t4);
+            t9 = t4 * t4;
+            t10 = self.l1 * s2;
+            t11 = self.l1 - self.l1 * c2;
             sg::SMatrix::from_array_storage(
                 sg::ArrayStorage([
                     [0.0, 0.0],
@@ -691,16 +690,13 @@ const _: () = {
                     [0.0, 0.0],
                     [0.0, 0.0],
                     [0.0, 0.0],
-                    [
-                        -(t9 + ((t4 - self.l1 * t8) * t11 - (t5 - self.l1 * t7) * t12)),
-                        -t9,
-                    ],
-                    [t10 - (t8 * t11 - t7 * t12), t10],
+                    [-(t8 * t10 + t7 * t11), -(self.l1 * t7)],
+                    [t7 - (t9 * t10 + t5 * t11), t7 - t6],
                     [0.0, 0.0],
-                    [t7 * t11 + t8 * t12 - t4, -t4],
+                    [t5 * t10 - t9 * t11 - t8, -(t8 + self.l1 * t9)],
                     [0.0, 0.0],
                     [0.0, 0.0],
-                    [t7, t7],
+                    [t5, t5],
                     [0.0, 0.0],
                     [0.0, 0.0],
                     [0.0, 0.0],
