@@ -7,8 +7,8 @@ mod dynamics;
 mod regressor;
 mod tree;
 
-pub use dynamics::{dynamics_impl, DynamicsFunctions};
-pub use regressor::{regressor_impl, RegressorFunctions};
+pub use dynamics::dynamics_impl;
+pub use regressor::regressor_impl;
 pub use tree::tree_impl;
 
 use crate::emit::{function_body, unsigned_literal, FunctionBody, Numbers};
