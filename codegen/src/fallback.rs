@@ -53,7 +53,11 @@ pub(crate) fn with_errors(
 ) -> TokenStream {
     let errors = errors.into_iter().map(|error| error.to_compile_error());
     let stub = shape.map(|shape| match shape {
-        Shape::Tree(shape) => tree_stub(target, shape),
+        Shape::Tree(shape) => {
+            let tree = tree_stub(target, shape);
+            let dynamics = shape.dynamics.then(|| tree_dynamics_stub(target, shape));
+            quote!(#tree #dynamics)
+        }
         Shape::Chain(shape) => {
             let chain = stub_impl(target, shape);
             let inherent = stub_inherent_items(target, shape);
@@ -199,6 +203,8 @@ pub(crate) struct TreeShape {
     pub scalar: ScalarType,
     pub frames: Option<Vec<String>>,
     pub joints: Option<(usize, usize)>,
+    /// Whether the attribute asks for `dynamics`.
+    pub dynamics: bool,
 }
 
 impl TreeShape {
@@ -220,6 +226,7 @@ impl TreeShape {
             scalar,
             frames: Some(names),
             joints,
+            dynamics: raw.dynamics.is_some(),
         }
     }
 
@@ -245,25 +252,52 @@ impl TreeShape {
 /// `Tree<N, F>` and the inherent items of a tree, with the counts known,
 /// else generic over them (so that calls type-check whatever they pass).
 fn tree_stub(target: &Target, shape: &TreeShape) -> TokenStream {
+    let counts = TreeCounts::of(shape);
+    let traits = tree_trait_stubs(target, shape, &counts);
+    let inherent = tree_inherent_stub(target, shape, &counts);
+    quote!(#traits #inherent)
+}
+
+/// N, F and the number of joints as tokens: the literals when known, else
+/// the names of const generic parameters.
+struct TreeCounts {
+    dof: TokenStream,
+    frames: TokenStream,
+    joints: TokenStream,
+}
+
+impl TreeCounts {
+    fn of(shape: &TreeShape) -> Self {
+        let (dof, joints) = match shape.joints {
+            Some((dof, joints)) => {
+                let (dof, joints) = (
+                    Literal::usize_unsuffixed(dof),
+                    Literal::usize_unsuffixed(joints),
+                );
+                (quote!(#dof), quote!(#joints))
+            }
+            None => (quote!(__SCREWGEN_DOF), quote!(__SCREWGEN_JOINTS)),
+        };
+        let frames = match &shape.frames {
+            Some(names) => {
+                let count = Literal::usize_unsuffixed(names.len());
+                quote!(#count)
+            }
+            None => quote!(__SCREWGEN_FRAMES),
+        };
+        Self {
+            dof,
+            frames,
+            joints,
+        }
+    }
+}
+
+/// `Tree<N, F>` and `LaneTree<N, F>`, generic over the counts not known.
+fn tree_trait_stubs(target: &Target, shape: &TreeShape, counts: &TreeCounts) -> TokenStream {
     let ident = target.ident;
     let scalar = scalar_type(shape.scalar);
-    let (dof, joints) = match shape.joints {
-        Some((dof, joints)) => {
-            let (dof, joints) = (
-                Literal::usize_unsuffixed(dof),
-                Literal::usize_unsuffixed(joints),
-            );
-            (quote!(#dof), quote!(#joints))
-        }
-        None => (quote!(__SCREWGEN_DOF), quote!(__SCREWGEN_JOINTS)),
-    };
-    let frames = match &shape.frames {
-        Some(names) => {
-            let count = Literal::usize_unsuffixed(names.len());
-            quote!(#count)
-        }
-        None => quote!(__SCREWGEN_FRAMES),
-    };
+    let TreeCounts { dof, frames, .. } = counts;
     let mut trait_generics = target.generics.clone();
     if shape.joints.is_none() {
         trait_generics
@@ -277,8 +311,7 @@ fn tree_stub(target: &Target, shape: &TreeShape) -> TokenStream {
     }
     let (impl_generics, _, _) = trait_generics.split_for_impl();
     let (_, type_generics, where_clause) = target.generics.split_for_impl();
-    let (inherent_generics, _, _) = target.generics.split_for_impl();
-    let tree_impl = quote! {
+    quote! {
         #[automatically_derived]
         impl #impl_generics sg::Tree<#dof, #frames> for #ident #type_generics #where_clause {
             type Scalar = #scalar;
@@ -304,7 +337,20 @@ fn tree_stub(target: &Target, shape: &TreeShape) -> TokenStream {
                 }
             }
         }
-    };
+    }
+}
+
+/// `JOINT_NAMES`, `FRAME_NAMES`, `DOF` and `to_poe_tree` (generic over
+/// whatever is not known).
+fn tree_inherent_stub(target: &Target, shape: &TreeShape, counts: &TreeCounts) -> TokenStream {
+    let ident = target.ident;
+    let scalar = scalar_type(shape.scalar);
+    let TreeCounts {
+        dof,
+        frames,
+        joints,
+    } = counts;
+    let (inherent_generics, type_generics, where_clause) = target.generics.split_for_impl();
     let frame_names = match &shape.frames {
         Some(names) => quote!(pub const FRAME_NAMES: [&'static str; #frames] = [#(#names),*];),
         None => quote!(
@@ -343,8 +389,6 @@ fn tree_stub(target: &Target, shape: &TreeShape) -> TokenStream {
         quote!(<#(#method_params),*>)
     };
     quote! {
-        #tree_impl
-
         #[automatically_derived]
         #[allow(dead_code)]
         impl #inherent_generics #ident #type_generics #where_clause {
@@ -403,6 +447,56 @@ fn dynamics_stub(target: &Target, shape: &ChainShape) -> TokenStream {
                 _: &[#scalar; #dof],
                 _: &sg::Vector3<#scalar>,
             ) -> ::core::result::Result<sg::SMatrix<#scalar, #dof, 1>, sg::DynamicsError> {
+                ::core::unreachable!()
+            }
+        }
+    }
+}
+
+/// The five inherent dynamics methods next to the errors of a bad tree with
+/// `dynamics` (for the known N, else generic over it), so that the user's
+/// calls type-check.
+fn tree_dynamics_stub(target: &Target, shape: &TreeShape) -> TokenStream {
+    let ident = target.ident;
+    let scalar = scalar_type(shape.scalar);
+    let (impl_generics, type_generics, where_clause) = target.generics.split_for_impl();
+    let private = quote!(::screwgen::__private);
+    let (dof, generics) = match shape.joints {
+        Some((dof, _)) => {
+            let dof = Literal::usize_unsuffixed(dof);
+            (quote!(#dof), quote!())
+        }
+        None => (
+            quote!(__SCREWGEN_DOF),
+            quote!(<const __SCREWGEN_DOF: usize>),
+        ),
+    };
+    let vector = quote!(#private::SMatrix<#scalar, #dof, 1>);
+    let theta = quote!(&[#scalar; #dof]);
+    let gravity = quote!(&#private::Vector3<#scalar>);
+    quote! {
+        #[automatically_derived]
+        #[allow(dead_code)]
+        impl #impl_generics #ident #type_generics #where_clause {
+            pub fn inverse_dynamics #generics(&self, _: #theta, _: #theta, _: #theta, _: #gravity) -> #vector {
+                ::core::unreachable!()
+            }
+            pub fn mass_matrix #generics(&self, _: #theta) -> #private::SMatrix<#scalar, #dof, #dof> {
+                ::core::unreachable!()
+            }
+            pub fn gravity_torques #generics(&self, _: #theta, _: #gravity) -> #vector {
+                ::core::unreachable!()
+            }
+            pub fn bias_torques #generics(&self, _: #theta, _: #theta, _: #gravity) -> #vector {
+                ::core::unreachable!()
+            }
+            pub fn forward_dynamics #generics(
+                &self,
+                _: #theta,
+                _: #theta,
+                _: #theta,
+                _: #gravity,
+            ) -> ::core::result::Result<#vector, #private::DynamicsError> {
                 ::core::unreachable!()
             }
         }

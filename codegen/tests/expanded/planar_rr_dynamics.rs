@@ -574,6 +574,10 @@ const _: () = {
             )
         }
         /// θ̈ = M⁻¹ (τ − C θ̇ − g) by M = L D Lᵀ, a pivot at or below 4 N ε max M_ii an error, generated: 2 sin_cos, 32 multiplications, 19 additions, 2 divisions.
+        ///
+        /// # Errors
+        /// `DynamicsError::SingularMassMatrix` at the first pivot that
+        /// vanishes (M singular: massless bodies).
         #[inline]
         #[allow(clippy::neg_cmp_op_on_partial_ord)]
         fn forward_dynamics(
