@@ -6,7 +6,8 @@
 //! - UR5 and Panda: g_e and J^s from the generated code, the `PoeChain`
 //!   and the `DynChain` of the same robot;
 //! - G1 (29 joints, five frames): every frame's pose from the generated
-//!   code, the `PoeTree` and the `DynTree`;
+//!   code, the `PoeTree` and the `DynTree` (allocating, and `_into` the
+//!   caller's buffers);
 //! - UR5 and Panda: pose IK (`solve_ik` on the `PoeChain`,
 //!   `DynChain::solve_ik`; the same solver, the same answers) on 64 of those
 //!   configurations' poses, each solved from the next configuration.
@@ -139,6 +140,17 @@ fn g1(c: &mut Criterion) {
         b.iter(|| {
             for theta in &inputs {
                 black_box(dynamic.frame_poses(black_box(theta)));
+            }
+        })
+    });
+    // Into the caller's buffers: nothing allocated per call.
+    let mut scratch = dynamic.scratch();
+    let mut poses = vec![screwgen::Se3::identity(); 5];
+    group.bench_function("DynTree/frame_poses_into", |b| {
+        b.iter(|| {
+            for theta in &inputs {
+                dynamic.frame_poses_into(black_box(theta), &mut scratch, &mut poses);
+                black_box(&poses);
             }
         })
     });

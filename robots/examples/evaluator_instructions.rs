@@ -5,6 +5,7 @@
 //! cargo build --release -p screwgen-robots --example evaluator_instructions
 //! for what in none chain-fk chain-js chain-jb chain-all tree-poses tree-spatial tree-body tree-all \
 //!     dyn-chain-fk dyn-chain-js dyn-chain-jb dyn-tree-poses dyn-tree-spatial dyn-tree-body \
+//!     dyn-tree-poses-into dyn-tree-spatial-into dyn-tree-body-into dyn-tree-all-into \
 //!     svd damped torques; do
 //!   valgrind --tool=callgrind --callgrind-out-file=/dev/null \
 //!     target/release/examples/evaluator_instructions $what 2>&1 | grep "Collected"
@@ -13,7 +14,8 @@
 //!
 //! Each run evaluates `what` on the same 1000 configurations (the Panda's
 //! [`PoeChain`] for `chain-*`, the G1's [`PoeTree`] for `tree-*`, the same
-//! robots as [`DynChain`] and [`DynTree`] for `dyn-*`); (its count − the
+//! robots as [`DynChain`] and [`DynTree`] for `dyn-*`, `*-into` into buffers
+//! made once); (its count − the
 //! count of `none`) / 1000 is the cost of one call. `svd`, `damped` and
 //! `torques` are the analysis on the Panda's J^s at θ = 0 (computed once):
 //! the decomposition, damped inverse velocity and Jᵀ F.
@@ -47,6 +49,10 @@ fn main() {
     let jacobian = chain.spatial_jacobian(&[0.0; 7]);
     let twist = Vector6::new(0.1, -0.2, 0.3, 0.01, 0.02, -0.03);
     let dyn_tree = DynTree::from(tree);
+    let mut scratch = dyn_tree.scratch();
+    let mut poses = vec![screwgen::Se3::identity(); 5];
+    let mut spatial = vec![screwgen::nalgebra::DMatrix::zeros(6, 29); 5];
+    let mut body = spatial.clone();
     for (theta, panda) in g1_inputs.iter().zip(&panda_inputs) {
         let theta = black_box(theta);
         let panda = black_box(panda);
@@ -66,6 +72,28 @@ fn main() {
             "dyn-tree-poses" => drop(black_box(dyn_tree.frame_poses(theta))),
             "dyn-tree-spatial" => drop(black_box(dyn_tree.frame_spatial_jacobians(theta))),
             "dyn-tree-body" => drop(black_box(dyn_tree.frame_body_jacobians(theta))),
+            "dyn-tree-poses-into" => {
+                dyn_tree.frame_poses_into(theta, &mut scratch, &mut poses);
+                black_box(&poses);
+            }
+            "dyn-tree-spatial-into" => {
+                dyn_tree.frame_spatial_jacobians_into(theta, &mut scratch, &mut spatial);
+                black_box(&spatial);
+            }
+            "dyn-tree-body-into" => {
+                dyn_tree.frame_body_jacobians_into(theta, &mut body);
+                black_box(&body);
+            }
+            "dyn-tree-all-into" => {
+                dyn_tree.frame_kinematics_into(
+                    theta,
+                    &mut scratch,
+                    &mut poses,
+                    &mut spatial,
+                    &mut body,
+                );
+                black_box((&poses, &spatial, &body));
+            }
             "svd" => drop(black_box(JacobianSvd::new(black_box(&jacobian)))),
             "damped" => drop(black_box(damped_inverse_velocity(
                 black_box(&jacobian),

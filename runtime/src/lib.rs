@@ -138,7 +138,7 @@ pub use chain::serial::point_jacobian::{
     hybrid_jacobian_from_spatial, point_jacobian_from_spatial,
 };
 #[cfg(feature = "std")]
-pub use chain::tree::dyn_tree::DynTree;
+pub use chain::tree::dyn_tree::{DynTree, DynTreeScratch};
 pub use chain::tree::poe_tree::{Mimic, PoeTree, TreeFrame, TreeJoint};
 pub use chain::tree::tree_trait::{FrameChain, Tree};
 pub use dynamics::error::DynamicsError;

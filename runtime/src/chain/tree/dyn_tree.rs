@@ -599,6 +599,284 @@ impl<T: Real> DynTree<T> {
         Ok(self.frame_body_jacobians(theta))
     }
 
+    /// Scratch space for the `_into` methods of this tree, allocated once:
+    /// one prefix product and one current twist per joint. A scratch of
+    /// [`DynTreeScratch::default`] works too; it grows on its first use.
+    ///
+    /// # Example
+    ///
+    /// ```
+    /// use screwgen::{DynTree, Joint, Se3, TreeFrame, TreeJoint};
+    /// use screwgen::nalgebra::Vector3;
+    ///
+    /// let slide = TreeJoint::new(Joint::prismatic(Vector3::x()), None);
+    /// let tree = DynTree::new(vec![slide], vec![TreeFrame::new(Some(0), Se3::identity())])?;
+    /// let mut scratch = tree.scratch();
+    /// let mut poses = [Se3::identity()];
+    /// tree.frame_poses_into(&[0.5], &mut scratch, &mut poses);
+    /// assert_eq!(poses[0].translation, Vector3::new(0.5, 0.0, 0.0));
+    /// # Ok::<(), screwgen::TreeError>(())
+    /// ```
+    pub fn scratch(&self) -> DynTreeScratch<T> {
+        DynTreeScratch {
+            prefixes: vec![Se3::identity(); self.joints.len()],
+            twists: vec![Twist::zeros(); self.joints.len()],
+        }
+    }
+
+    /// [`DynTree::frame_poses`] into `poses` (one per frame, in the order of
+    /// the frames): g_k(θ), each in the base frame. Allocates nothing once
+    /// `scratch` has grown to the tree ([`DynTree::scratch`]): the form for
+    /// a control loop. The same numbers as `frame_poses`, bit for bit.
+    ///
+    /// # Panics
+    ///
+    /// If `theta.len()` is not [`DynTree::dof`] or `poses.len()` is not the
+    /// number of frames, with a message giving both lengths.
+    ///
+    /// # Example
+    ///
+    /// ```
+    /// use screwgen::{DynTree, Joint, Se3, TreeFrame, TreeJoint};
+    /// use screwgen::nalgebra::Vector3;
+    ///
+    /// let turn = TreeJoint::new(Joint::revolute(Vector3::z(), Vector3::zeros()), None);
+    /// let tip = Se3::from_parts(Default::default(), Vector3::x());
+    /// let tree = DynTree::new(vec![turn], vec![TreeFrame::new(Some(0), tip)])?;
+    /// let (mut scratch, mut poses) = (tree.scratch(), vec![Se3::identity(); 1]);
+    /// for theta in [0.1, 0.2, 0.3] {
+    ///     tree.frame_poses_into(&[theta], &mut scratch, &mut poses);
+    ///     assert_eq!(poses, tree.frame_poses(&[theta]));
+    /// }
+    /// # Ok::<(), screwgen::TreeError>(())
+    /// ```
+    #[track_caller]
+    pub fn frame_poses_into(
+        &self,
+        theta: &[T],
+        scratch: &mut DynTreeScratch<T>,
+        poses: &mut [Se3<T>],
+    ) {
+        ThetaLengthError::assert(theta, self.dof);
+        self.assert_outputs("poses", poses.len());
+        let prefixes = self.fill_scratch(theta, scratch, false);
+        for (pose, frame) in poses.iter_mut().zip(&self.frames) {
+            *pose = parent_prefix(prefixes, frame.parent) * frame.home_pose;
+        }
+    }
+
+    /// [`DynTree::frame_spatial_jacobians`] into `jacobians` (one 6 x n
+    /// matrix per frame, rows [v; ω], overwritten): J^s_k(θ), the column of
+    /// a joint that does not move frame k exactly zero. Allocates nothing
+    /// once `scratch` has grown to the tree ([`DynTree::scratch`]); the same
+    /// numbers as `frame_spatial_jacobians`, bit for bit.
+    ///
+    /// # Panics
+    ///
+    /// If `theta.len()` is not [`DynTree::dof`], `jacobians.len()` is not
+    /// the number of frames or a matrix is not 6 x n, with a message giving
+    /// both.
+    ///
+    /// # Example
+    ///
+    /// ```
+    /// use screwgen::{DynTree, Joint, Se3, TreeFrame, TreeJoint};
+    /// use screwgen::nalgebra::{DMatrix, Vector3};
+    ///
+    /// let slide = TreeJoint::new(Joint::prismatic(Vector3::y()), None);
+    /// let tree = DynTree::new(vec![slide], vec![TreeFrame::new(Some(0), Se3::identity())])?;
+    /// let (mut scratch, mut jacobians) = (tree.scratch(), vec![DMatrix::zeros(6, 1)]);
+    /// tree.frame_spatial_jacobians_into(&[0.3], &mut scratch, &mut jacobians);
+    /// assert_eq!(jacobians[0].as_slice(), &[0.0, 1.0, 0.0, 0.0, 0.0, 0.0]);
+    /// # Ok::<(), screwgen::TreeError>(())
+    /// ```
+    #[track_caller]
+    pub fn frame_spatial_jacobians_into(
+        &self,
+        theta: &[T],
+        scratch: &mut DynTreeScratch<T>,
+        jacobians: &mut [DMatrix<T>],
+    ) {
+        ThetaLengthError::assert(theta, self.dof);
+        self.assert_jacobians("jacobians", jacobians);
+        self.fill_scratch(theta, scratch, true);
+        let twists = &scratch.twists;
+        for (jacobian, frame) in jacobians.iter_mut().zip(&self.frames) {
+            self.path_columns_into(frame.parent, jacobian, |j| twists[j]);
+        }
+    }
+
+    /// [`DynTree::frame_body_jacobians`] into `jacobians` (one 6 x n matrix
+    /// per frame, rows [v; ω], in frame k's own axes, overwritten): J^b_k(θ)
+    /// from each frame's suffix products. Allocates nothing (it needs no
+    /// scratch); the same numbers as `frame_body_jacobians`, bit for bit.
+    ///
+    /// # Panics
+    ///
+    /// If `theta.len()` is not [`DynTree::dof`], `jacobians.len()` is not
+    /// the number of frames or a matrix is not 6 x n, with a message giving
+    /// both.
+    ///
+    /// # Example
+    ///
+    /// ```
+    /// use screwgen::{DynTree, Joint, Se3, TreeFrame, TreeJoint};
+    /// use screwgen::nalgebra::{DMatrix, Matrix3, Vector3};
+    ///
+    /// // A link of length 1 about z: in its own frame the tip moves along y.
+    /// let tree = DynTree::new(
+    ///     vec![TreeJoint::new(Joint::revolute(Vector3::z(), Vector3::zeros()), None)],
+    ///     vec![TreeFrame::new(Some(0), Se3::from_parts(Matrix3::identity(), Vector3::x()))],
+    /// )?;
+    /// let mut body = vec![DMatrix::zeros(6, 1)];
+    /// tree.frame_body_jacobians_into(&[0.7], &mut body);
+    /// assert_eq!(body, tree.frame_body_jacobians(&[0.7]));
+    /// # Ok::<(), screwgen::TreeError>(())
+    /// ```
+    #[track_caller]
+    pub fn frame_body_jacobians_into(&self, theta: &[T], jacobians: &mut [DMatrix<T>]) {
+        ThetaLengthError::assert(theta, self.dof);
+        self.assert_jacobians("jacobians", jacobians);
+        self.body_jacobians_into(theta, jacobians);
+    }
+
+    /// Every frame's pose g_k, J^s_k and J^b_k at once, into `poses`,
+    /// `spatial` and `body` (one per frame; each Jacobian 6 x n, rows
+    /// [v; ω], overwritten), sharing the prefix products of the poses and
+    /// J^s: what [`Tree::frame_kinematics`](crate::Tree::frame_kinematics)
+    /// gives for a generated or fixed-size tree, without allocating once
+    /// `scratch` has grown to the tree. The same numbers as
+    /// [`DynTree::frame_poses`], [`DynTree::frame_spatial_jacobians`] and
+    /// [`DynTree::frame_body_jacobians`], bit for bit.
+    ///
+    /// # Panics
+    ///
+    /// If `theta.len()` is not [`DynTree::dof`], an output's length is not
+    /// the number of frames or a matrix is not 6 x n, with a message giving
+    /// both.
+    ///
+    /// # Example
+    ///
+    /// ```
+    /// use screwgen::{DynTree, Joint, Se3, TreeFrame, TreeJoint};
+    /// use screwgen::nalgebra::{DMatrix, Matrix3, Vector3};
+    ///
+    /// let turn = TreeJoint::new(Joint::revolute(Vector3::z(), Vector3::zeros()), None);
+    /// let tip = Se3::from_parts(Matrix3::identity(), Vector3::x());
+    /// let tree = DynTree::new(vec![turn], vec![TreeFrame::new(Some(0), tip)])?;
+    /// let mut scratch = tree.scratch();
+    /// let mut poses = vec![Se3::identity()];
+    /// let (mut spatial, mut body) = (vec![DMatrix::zeros(6, 1)], vec![DMatrix::zeros(6, 1)]);
+    /// tree.frame_kinematics_into(&[0.4], &mut scratch, &mut poses, &mut spatial, &mut body);
+    /// // J^s = Ad_g J^b.
+    /// assert!((&spatial[0] - poses[0].adjoint() * &body[0]).amax() < 1e-15);
+    /// # Ok::<(), screwgen::TreeError>(())
+    /// ```
+    #[track_caller]
+    pub fn frame_kinematics_into(
+        &self,
+        theta: &[T],
+        scratch: &mut DynTreeScratch<T>,
+        poses: &mut [Se3<T>],
+        spatial: &mut [DMatrix<T>],
+        body: &mut [DMatrix<T>],
+    ) {
+        ThetaLengthError::assert(theta, self.dof);
+        self.assert_outputs("poses", poses.len());
+        self.assert_jacobians("spatial", spatial);
+        self.assert_jacobians("body", body);
+        let prefixes = self.fill_scratch(theta, scratch, true);
+        for (pose, frame) in poses.iter_mut().zip(&self.frames) {
+            *pose = parent_prefix(prefixes, frame.parent) * frame.home_pose;
+        }
+        let twists = &scratch.twists;
+        for (jacobian, frame) in spatial.iter_mut().zip(&self.frames) {
+            self.path_columns_into(frame.parent, jacobian, |j| twists[j]);
+        }
+        self.body_jacobians_into(theta, body);
+    }
+
+    /// The prefix products (and, with `twists`, the current twists) of
+    /// every joint in `scratch`, grown to the tree if it is not.
+    fn fill_scratch<'s>(
+        &self,
+        theta: &[T],
+        scratch: &'s mut DynTreeScratch<T>,
+        twists: bool,
+    ) -> &'s [Se3<T>] {
+        let count = self.joints.len();
+        scratch.prefixes.resize(count, Se3::identity());
+        scratch.twists.resize(count, Twist::zeros());
+        let couplings = &self.couplings;
+        fill_prefixes(
+            &self.joints,
+            |j| couplings[j].angle(theta),
+            &mut scratch.prefixes,
+            twists.then_some(scratch.twists.as_mut_slice()),
+        );
+        &scratch.prefixes
+    }
+
+    /// J^b of every frame into `jacobians`, as `frame_body_jacobians`
+    /// computes it (the suffix products of `body_jacobian`).
+    fn body_jacobians_into(&self, theta: &[T], jacobians: &mut [DMatrix<T>]) {
+        let couplings = &self.couplings;
+        for (jacobian, frame) in jacobians.iter_mut().zip(&self.frames) {
+            let mut suffix = frame.home_pose;
+            self.path_columns_into(frame.parent, jacobian, |j| {
+                let joint = &self.joints[j].joint;
+                suffix = joint.exp(couplings[j].angle(theta)) * suffix;
+                suffix.inverse_adjoint_apply(&joint.twist())
+            });
+        }
+    }
+
+    #[track_caller]
+    fn assert_outputs(&self, what: &str, found: usize) {
+        let expected = self.frames.len();
+        assert!(
+            found == expected,
+            "{what}: expected one per frame ({expected}), found {found}"
+        );
+    }
+
+    #[track_caller]
+    fn assert_jacobians(&self, what: &str, jacobians: &[DMatrix<T>]) {
+        self.assert_outputs(what, jacobians.len());
+        for (k, jacobian) in jacobians.iter().enumerate() {
+            assert!(
+                jacobian.shape() == (6, self.dof),
+                "{what}: expected 6 x {} matrices, found {} x {} for frame {k}",
+                self.dof,
+                jacobian.nrows(),
+                jacobian.ncols()
+            );
+        }
+    }
+
+    /// [`DynTree::path_columns`] into `jacobian` (6 x n), overwritten: the
+    /// same additions in the same order as `path_jacobian`.
+    fn path_columns_into(
+        &self,
+        parent: Option<usize>,
+        jacobian: &mut DMatrix<T>,
+        mut twist_of: impl FnMut(usize) -> Twist<T>,
+    ) {
+        jacobian.fill(T::zero());
+        let mut current = parent;
+        while let Some(j) = current {
+            let coupling = &self.couplings[j];
+            let twist = twist_of(j);
+            let mut column = jacobian.column_mut(coupling.coordinate);
+            if coupling.mimic {
+                column += twist * coupling.multiplier;
+            } else {
+                column += twist;
+            }
+            current = self.joints[j].parent;
+        }
+    }
+
     /// The 6 x n Jacobian of the joints on the path from `parent` to the
     /// base, `twist_of(j)` times joint j's multiplier in its coordinate's
     /// column.
@@ -611,6 +889,33 @@ impl<T: Real> DynTree<T> {
         path_jacobian(&self.joints, &self.couplings, parent, columns, twist_of)
             .reshape_generic(Dyn(6), columns)
     }
+}
+
+/// Scratch space for the `_into` methods of a [`DynTree`]
+/// ([`DynTree::frame_poses_into`], [`DynTree::frame_spatial_jacobians_into`],
+/// [`DynTree::frame_kinematics_into`]): one prefix product and one current
+/// twist per joint. Made once by [`DynTree::scratch`] (or empty by
+/// `Default`, grown on first use), reused for every θ: a control loop
+/// then allocates nothing.
+///
+/// # Example
+///
+/// ```
+/// use screwgen::{DynTree, DynTreeScratch, Joint, Se3, TreeFrame, TreeJoint};
+/// use screwgen::nalgebra::Vector3;
+///
+/// let slide = TreeJoint::new(Joint::prismatic(Vector3::x()), None);
+/// let tree = DynTree::new(vec![slide], vec![TreeFrame::new(Some(0), Se3::identity())])?;
+/// let mut scratch = DynTreeScratch::default();
+/// let mut poses = [Se3::identity()];
+/// tree.frame_poses_into(&[0.25], &mut scratch, &mut poses);
+/// assert_eq!(poses[0].translation.x, 0.25);
+/// # Ok::<(), screwgen::TreeError>(())
+/// ```
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct DynTreeScratch<T: Real> {
+    prefixes: Vec<Se3<T>>,
+    twists: Vec<Twist<T>>,
 }
 
 /// The same tree with n = N independent joints and the default names.
@@ -718,6 +1023,66 @@ mod tests {
             .map(|j| TreeFrame::new(Some(j), rng.pose()))
             .collect();
         DynTree::new(joints, frames).unwrap()
+    }
+
+    #[test]
+    fn the_into_forms_give_the_same_bits() {
+        let mut rng = Lcg::new(105);
+        // One scratch for trees of several sizes: it grows, and is reused.
+        let mut scratch = DynTreeScratch::default();
+        for count in [1, 7, 30, 12] {
+            let tree = random_dyn_tree(&mut rng, count);
+            let (n, f) = (tree.dof(), tree.frames().len());
+            let theta: Vec<f64> = (0..n).map(|_| rng.uniform(-2.0, 2.0)).collect();
+            let mut poses = vec![Se3::identity(); f];
+            let mut spatial = vec![DMatrix::from_element(6, n, f64::NAN); f];
+            let mut body = vec![DMatrix::from_element(6, n, f64::NAN); f];
+            tree.frame_poses_into(&theta, &mut scratch, &mut poses);
+            assert_eq!(poses, tree.frame_poses(&theta));
+            tree.frame_spatial_jacobians_into(&theta, &mut scratch, &mut spatial);
+            assert_eq!(spatial, tree.frame_spatial_jacobians(&theta));
+            tree.frame_body_jacobians_into(&theta, &mut body);
+            assert_eq!(body, tree.frame_body_jacobians(&theta));
+            let mut all = (
+                vec![Se3::identity(); f],
+                vec![DMatrix::from_element(6, n, f64::NAN); f],
+                vec![DMatrix::from_element(6, n, f64::NAN); f],
+            );
+            let mut fresh = tree.scratch();
+            tree.frame_kinematics_into(&theta, &mut fresh, &mut all.0, &mut all.1, &mut all.2);
+            assert_eq!(all, (poses, spatial, body));
+        }
+    }
+
+    #[test]
+    fn the_into_forms_check_their_buffers() {
+        let mut rng = Lcg::new(106);
+        let tree = random_dyn_tree(&mut rng, 4);
+        let theta = vec![0.1; tree.dof()];
+        let mut scratch = tree.scratch();
+        let message = |f: &mut dyn FnMut()| {
+            let panic = std::panic::catch_unwind(std::panic::AssertUnwindSafe(f)).unwrap_err();
+            panic.downcast_ref::<String>().cloned().unwrap()
+        };
+        let mut poses = vec![Se3::identity(); 3];
+        assert_eq!(
+            message(&mut || tree.frame_poses_into(&theta, &mut scratch, &mut poses)),
+            "poses: expected one per frame (4), found 3"
+        );
+        let mut wide = vec![DMatrix::zeros(6, 4); 4];
+        assert_eq!(
+            message(&mut || tree.frame_body_jacobians_into(&theta, &mut wide)),
+            "jacobians: expected 6 x 3 matrices, found 6 x 4 for frame 0"
+        );
+        let mut poses = vec![Se3::identity(); 4];
+        assert_eq!(
+            message(&mut || tree.frame_poses_into(&[0.0], &mut scratch, &mut poses)),
+            ThetaLengthError {
+                expected: 3,
+                found: 1
+            }
+            .to_string()
+        );
     }
 
     #[test]
