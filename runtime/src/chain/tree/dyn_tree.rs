@@ -5,7 +5,7 @@ use std::string::String;
 use std::vec;
 use std::vec::Vec;
 
-use nalgebra::{DMatrix, Dyn};
+use nalgebra::{DMatrix, Dyn, U6};
 
 use crate::chain::error::{ThetaLengthError, TreeError};
 use crate::chain::serial::dyn_chain::{assert_names, default_names};
@@ -35,7 +35,11 @@ use crate::scalar::real::Real;
 /// programmer error: the methods panic with a message giving both lengths,
 /// and each has a `try_` form that returns a [`ThetaLengthError`] instead.
 /// Evaluating allocates its result and a scratch array of J prefix
-/// products (twists too, for J^s), never per joint.
+/// products (twists too, for J^s), never per joint; the `_into` forms
+/// ([`DynTree::frame_poses_into`], [`DynTree::frame_spatial_jacobians_into`],
+/// [`DynTree::frame_body_jacobians_into`], [`DynTree::frame_kinematics_into`])
+/// write into the caller's buffers and a [`DynTreeScratch`] made once, and
+/// allocate nothing: the forms for a control loop.
 ///
 /// Names, as given to [`DynTree::with_joint_names`] and
 /// [`DynTree::with_frame_names`] or by default `joint_1` … `joint_n` (the
@@ -862,7 +866,13 @@ impl<T: Real> DynTree<T> {
         jacobian: &mut DMatrix<T>,
         mut twist_of: impl FnMut(usize) -> Twist<T>,
     ) {
-        jacobian.fill(T::zero());
+        // Six rows known at compile time: fixed-size columns, as the
+        // allocating form's `OMatrix<T, U6, Dyn>` has.
+        // Zeroed as one slice (a `memset`; the strided view's `fill` was a
+        // third of the G1's J^s, in instructions).
+        jacobian.as_mut_slice().fill(T::zero());
+        let columns = Dyn(jacobian.ncols());
+        let mut jacobian = jacobian.generic_view_mut((0, 0), (U6, columns));
         let mut current = parent;
         while let Some(j) = current {
             let coupling = &self.couplings[j];
