@@ -642,10 +642,10 @@ impl<T: Real> DynTree<T> {
     ///
     /// ```
     /// use screwgen::{DynTree, Joint, Se3, TreeFrame, TreeJoint};
-    /// use screwgen::nalgebra::Vector3;
+    /// use screwgen::nalgebra::{Matrix3, Vector3};
     ///
     /// let turn = TreeJoint::new(Joint::revolute(Vector3::z(), Vector3::zeros()), None);
-    /// let tip = Se3::from_parts(Default::default(), Vector3::x());
+    /// let tip = Se3::from_parts(Matrix3::identity(), Vector3::x());
     /// let tree = DynTree::new(vec![turn], vec![TreeFrame::new(Some(0), tip)])?;
     /// let (mut scratch, mut poses) = (tree.scratch(), vec![Se3::identity(); 1]);
     /// for theta in [0.1, 0.2, 0.3] {
