@@ -7,7 +7,7 @@ mod dynamics;
 mod regressor;
 mod tree;
 
-pub use dynamics::dynamics_impl;
+pub use dynamics::{dynamics_impl, tree_dynamics_impl};
 pub use regressor::regressor_impl;
 pub use tree::tree_impl;
 

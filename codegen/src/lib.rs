@@ -165,34 +165,8 @@ pub fn try_derive(input: &DeriveInput, manifest_dir: &Path) -> Result<TokenStrea
         ident: &input.ident,
         generics: &input.generics,
     };
-    let fields: Vec<Field> = match &input.data {
-        Data::Struct(data) => match &data.fields {
-            Fields::Named(named) => named
-                .named
-                .iter()
-                .filter_map(|f| {
-                    Some(Field {
-                        ident: f.ident.as_ref()?,
-                        ty: &f.ty,
-                    })
-                })
-                .collect(),
-            Fields::Unnamed(_) | Fields::Unit => Vec::new(),
-        },
-        Data::Enum(data) => {
-            ctxt.error_spanned_by(
-                data.enum_token,
-                "#[derive(Kinematics)] works on structs, not enums: a robot is a struct whose fields are its parameters",
-            );
-            return Err(Failure::new(ctxt, None));
-        }
-        Data::Union(data) => {
-            ctxt.error_spanned_by(
-                data.union_token,
-                "#[derive(Kinematics)] works on structs, not unions: a robot is a struct whose fields are its parameters",
-            );
-            return Err(Failure::new(ctxt, None));
-        }
+    let Some(fields) = struct_fields(&ctxt, input) else {
+        return Err(Failure::new(ctxt, None));
     };
     let raw = parse::parse_chain(&ctxt, &input.attrs);
     if raw.span.is_none() && !ctxt.has_errors() {
@@ -203,13 +177,6 @@ pub fn try_derive(input: &DeriveInput, manifest_dir: &Path) -> Result<TokenStrea
         );
     }
     let is_tree = !raw.tree_frames.is_empty() || raw.frames.is_some();
-    if let (true, Some(key)) = (is_tree, &raw.dynamics) {
-        ctxt.error_spanned_by(
-            key,
-            "`dynamics` is generated for serial chains only (base to `tip`); \
-             a tree's dynamics is not supported yet",
-        );
-    }
     if is_tree {
         no_analytic_ik_on_trees(&ctxt, &raw);
     }
@@ -218,9 +185,13 @@ pub fn try_derive(input: &DeriveInput, manifest_dir: &Path) -> Result<TokenStrea
     let scalar = validate::settings(&Ctxt::new(), &raw).scalar;
     if !raw.tree_frames.is_empty() && !raw.is_from_file() {
         let call_site = proc_macro2::Span::call_site();
-        return match validate::validate_tree(&ctxt, &raw, &fields, call_site) {
+        let tree = validate::validate_tree(&ctxt, &raw, &fields, call_site);
+        if let Some(tree) = &tree {
+            validate::dynamics::check_tree_has_mass(&ctxt, &raw, tree);
+        }
+        return match tree {
             Some(tree) if !ctxt.has_errors() => {
-                let tokens = expand::tree_impl(&target, &tree);
+                let tokens = tree_tokens(&target, &raw, &tree);
                 Ok(quote::quote!(const _: () = { #tokens };))
             }
             _ => {
@@ -243,6 +214,39 @@ pub fn try_derive(input: &DeriveInput, manifest_dir: &Path) -> Result<TokenStrea
         return derive_tree_from_file(&target, ctxt, &raw, manifest_dir, toml, scalar);
     }
     derive_chain(&target, ctxt, &raw, &fields, manifest_dir, toml, scalar)
+}
+
+/// The struct's named fields (none for a tuple or unit struct), or `None`
+/// with the error for an enum or a union.
+fn struct_fields<'a>(ctxt: &Ctxt, input: &'a DeriveInput) -> Option<Vec<Field<'a>>> {
+    use quote::ToTokens;
+    let (token, kind) = match &input.data {
+        Data::Struct(data) => {
+            return Some(match &data.fields {
+                Fields::Named(named) => named
+                    .named
+                    .iter()
+                    .filter_map(|f| {
+                        Some(Field {
+                            ident: f.ident.as_ref()?,
+                            ty: &f.ty,
+                        })
+                    })
+                    .collect(),
+                Fields::Unnamed(_) | Fields::Unit => Vec::new(),
+            });
+        }
+        Data::Enum(data) => (data.enum_token.to_token_stream(), "enums"),
+        Data::Union(data) => (data.union_token.to_token_stream(), "unions"),
+    };
+    ctxt.error_spanned_by(
+        token,
+        format!(
+            "#[derive(Kinematics)] works on structs, not {kind}: a robot is a struct whose \
+             fields are its parameters"
+        ),
+    );
+    None
 }
 
 /// `analytic_ik` on a tree: an error at the key (else only a call of the
@@ -270,9 +274,13 @@ fn derive_tree_from_file(
 ) -> Result<TokenStream, Failure> {
     let is_toml = toml.is_some();
     let mut file = source::FileTree::default();
-    match source::tree_from_attribute(&ctxt, raw, manifest_dir, toml, &mut file) {
+    let read = source::tree_from_attribute(&ctxt, raw, manifest_dir, toml, &mut file);
+    if let Some((tree, _)) = &read {
+        validate::dynamics::check_tree_has_mass(&ctxt, raw, tree);
+    }
+    match read {
         Some((tree, path)) if !ctxt.has_errors() => {
-            let tokens = expand::tree_impl(target, &tree);
+            let tokens = tree_tokens(target, raw, &tree);
             let tracked = tracked_file(Some(path));
             Ok(quote::quote!(const _: () = { #tracked #tokens };))
         }
@@ -286,10 +294,20 @@ fn derive_tree_from_file(
                 scalar,
                 frames,
                 joints: file.joints,
+                dynamics: raw.dynamics.is_some(),
             };
             Err(Failure::new(ctxt, Some(fallback::Shape::Tree(shape))))
         }
     }
+}
+
+/// A tree's items, and its dynamics if `dynamics` asks for them.
+fn tree_tokens(target: &Target, raw: &parse::RawChain, tree: &model::Tree) -> TokenStream {
+    let mut tokens = expand::tree_impl(target, tree);
+    if raw.dynamics.is_some() {
+        tokens.extend(expand::tree_dynamics_impl(target, tree));
+    }
+    tokens
 }
 
 /// The expansion of a serial chain, written in the attribute or read from

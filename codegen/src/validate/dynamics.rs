@@ -17,7 +17,7 @@ use screwgen_urdf::rules::{inertia_problem, mass_problem};
 use super::{as_array, fold, Validator};
 use crate::attr;
 use crate::ctxt::Ctxt;
-use crate::model::{Body, Chain, Term, TermVector};
+use crate::model::{Body, Chain, Joint, Term, TermVector, Tree};
 use crate::parse::{KeyValue, RawChain, RawJoint};
 
 impl Validator<'_, '_> {
@@ -148,24 +148,42 @@ pub fn armature_problem(label: &str, armature: f64) -> Option<String> {
 /// zero torques and a forward dynamics that always fails: it is refused, at
 /// the `dynamics` key.
 pub fn check_has_mass(ctxt: &Ctxt, raw: &RawChain, chain: &Chain) {
+    no_mass_error(ctxt, raw, chain.joints.iter());
+}
+
+/// The same for a tree: some joint's body (mimic joints included) must
+/// have mass or armature.
+pub fn check_tree_has_mass(ctxt: &Ctxt, raw: &RawChain, tree: &Tree) {
+    no_mass_error(ctxt, raw, tree.joints.iter().map(|joint| &joint.joint));
+}
+
+fn no_mass_error<'a>(ctxt: &Ctxt, raw: &RawChain, mut joints: impl Iterator<Item = &'a Joint>) {
     let Some(key) = &raw.dynamics else {
         return;
     };
-    if chain.joints.iter().all(|joint| joint.body.is_massless()) {
-        ctxt.error_spanned_by(
-            key,
-            format!(
-                "`{}` needs inertials, but no joint's body has mass or armature; \
-                 give joints `{}`, `{}`, `{}` (and `{}`), or remove `{}`",
-                attr::DYNAMICS,
-                attr::MASS,
-                attr::COM,
-                attr::INERTIA,
-                attr::ARMATURE,
-                attr::DYNAMICS,
-            ),
-        );
+    if !joints.all(|joint| joint.body.is_massless()) {
+        return;
     }
+    let message = match raw.urdf {
+        // A link without `<inertial>` is massless.
+        Some(_) => format!(
+            "`{}` needs inertials, but no link the joints move has an `<inertial>` \
+             (a link without one is massless); give the links `<inertial>`s, or remove `{}`",
+            attr::DYNAMICS,
+            attr::DYNAMICS,
+        ),
+        None => format!(
+            "`{}` needs inertials, but no joint's body has mass or armature; \
+             give joints `{}`, `{}`, `{}` (and `{}`), or remove `{}`",
+            attr::DYNAMICS,
+            attr::MASS,
+            attr::COM,
+            attr::INERTIA,
+            attr::ARMATURE,
+            attr::DYNAMICS,
+        ),
+    };
+    ctxt.error_spanned_by(key, message);
 }
 
 #[cfg(test)]
