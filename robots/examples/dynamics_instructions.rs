@@ -4,7 +4,7 @@
 //! ```sh
 //! cargo build --release -p screwgen-robots --example dynamics_instructions
 //! for robot in ur5 panda iiwa14; do
-//!   for what in none floor inverse mass gravity bias forward; do
+//!   for what in none floor inverse mass gravity bias forward regressor; do
 //!     echo "$robot $what $(valgrind --tool=callgrind --callgrind-out-file=/dev/null \
 //!       target/release/examples/dynamics_instructions $robot $what 2>&1 | grep Collected)"
 //!   done
@@ -22,7 +22,7 @@
 use std::hint::black_box;
 
 use screwgen::nalgebra::Vector3;
-use screwgen::Dynamics;
+use screwgen::{Dynamics, Regressor};
 
 #[derive(screwgen::Kinematics)]
 #[chain(
@@ -59,7 +59,10 @@ fn inputs<const N: usize>(seed: usize) -> Vec<[f64; N]> {
         .collect()
 }
 
-fn run<const N: usize, R: Dynamics<N, Scalar = f64>>(robot: &R, what: &str) {
+fn run<const N: usize, const P: usize, R>(robot: &R, what: &str)
+where
+    R: Dynamics<N, Scalar = f64> + Regressor<N, P, Scalar = f64>,
+{
     let (theta, rate, acceleration) = (inputs::<N>(0), inputs::<N>(3), inputs::<N>(5));
     let gravity = Vector3::new(0.3, -0.2, -9.8);
     for ((q, v), a) in theta.iter().zip(&rate).zip(&acceleration) {
@@ -81,6 +84,7 @@ fn run<const N: usize, R: Dynamics<N, Scalar = f64>>(robot: &R, what: &str) {
             "gravity" => drop(black_box(robot.gravity_torques(q, g))),
             "bias" => drop(black_box(robot.bias_torques(q, v, g))),
             "forward" => drop(black_box(robot.forward_dynamics(q, v, a, g))),
+            "regressor" => drop(black_box(robot.joint_torque_regressor(q, v, a, g))),
             // Every output, to compare two versions of the generator.
             "print" => {
                 let m = robot.mass_matrix(q);
@@ -105,7 +109,10 @@ fn run<const N: usize, R: Dynamics<N, Scalar = f64>>(robot: &R, what: &str) {
 /// The least time per call of each function over many short runs of 64
 /// calls: on a loaded machine the fastest run is the one nobody
 /// interrupted, so its time is robust where a median is not.
-fn least_times<const N: usize, R: Dynamics<N, Scalar = f64>>(robot: &R) {
+fn least_times<const N: usize, const P: usize, R>(robot: &R)
+where
+    R: Dynamics<N, Scalar = f64> + Regressor<N, P, Scalar = f64>,
+{
     const RUN: usize = 64;
     let theta = inputs::<N>(0)
         .into_iter()
@@ -114,7 +121,15 @@ fn least_times<const N: usize, R: Dynamics<N, Scalar = f64>>(robot: &R) {
     let (rate, acceleration) = (inputs::<N>(3), inputs::<N>(5));
     let gravity = Vector3::new(0.3, -0.2, -9.8);
     let mut floor = 0.0;
-    for what in ["floor", "inverse", "mass", "gravity", "bias", "forward"] {
+    for what in [
+        "floor",
+        "inverse",
+        "mass",
+        "gravity",
+        "bias",
+        "forward",
+        "regressor",
+    ] {
         let mut least = f64::INFINITY;
         for trial in 0..20_000 {
             let start = (trial * RUN) % (CALLS - RUN);
@@ -136,7 +151,8 @@ fn least_times<const N: usize, R: Dynamics<N, Scalar = f64>>(robot: &R) {
                     "mass" => drop(black_box(robot.mass_matrix(q))),
                     "gravity" => drop(black_box(robot.gravity_torques(q, g))),
                     "bias" => drop(black_box(robot.bias_torques(q, v, g))),
-                    _ => drop(black_box(robot.forward_dynamics(q, v, a, g))),
+                    "forward" => drop(black_box(robot.forward_dynamics(q, v, a, g))),
+                    _ => drop(black_box(robot.joint_torque_regressor(q, v, a, g))),
                 }
             }
             least = least.min(clock.elapsed().as_secs_f64() * 1e9 / RUN as f64);
@@ -154,18 +170,18 @@ fn main() {
     let robot = args.next().unwrap_or_else(|| "ur5".to_string());
     let what = args.next().unwrap_or_else(|| "none".to_string());
     match (robot.as_str(), what.as_str()) {
-        ("ur5", "time") => least_times(&Ur5),
-        ("panda", "time") => least_times(&Panda),
-        ("iiwa14", "time") => least_times(&Iiwa14),
+        ("ur5", "time") => least_times::<6, 60, _>(&Ur5),
+        ("panda", "time") => least_times::<7, 70, _>(&Panda),
+        ("iiwa14", "time") => least_times::<7, 70, _>(&Iiwa14),
         _ => {}
     }
     if what == "time" {
         return;
     }
     match robot.as_str() {
-        "ur5" => run(&Ur5, &what),
-        "panda" => run(&Panda, &what),
-        "iiwa14" => run(&Iiwa14, &what),
+        "ur5" => run::<6, 60, _>(&Ur5, &what),
+        "panda" => run::<7, 70, _>(&Panda, &what),
+        "iiwa14" => run::<7, 70, _>(&Iiwa14, &what),
         other => panic!("unknown robot {other}"),
     }
 }

@@ -67,10 +67,13 @@ fn the_generated_file_is_formatted_and_says_where_it_comes_from() {
     let code = source
         .lines()
         .filter(|line| !line.trim_start().starts_with("//"));
-    assert!(
-        code.clone().all(|line| line.len() <= 100),
-        "prettyplease wraps lines"
-    );
+    // prettyplease wraps at 100 columns, but an atom it cannot break (a
+    // nested lane call deep inside an `impl`) may end past the margin, so the
+    // width is counted from the line's indentation: an unformatted body (one
+    // line of hundreds of characters) still fails.
+    if let Some(line) = code.clone().find(|line| line.trim_start().len() > 100) {
+        panic!("prettyplease wraps lines; this one is not wrapped:\n{line}");
+    }
     assert!(code
         .clone()
         .any(|line| line.starts_with("        fn forward_kinematics(")));
