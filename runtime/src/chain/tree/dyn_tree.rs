@@ -10,9 +10,8 @@ use nalgebra::{DMatrix, Dyn, U6};
 use crate::chain::error::{ThetaLengthError, TreeError};
 use crate::chain::serial::dyn_chain::{assert_names, default_names};
 use crate::chain::tree::poe_tree::{
-    body_jacobian, check_frames, check_joints, fill_effort_limits, fill_joint_limits,
-    fill_prefixes, fill_velocity_limits, parent_prefix, path_jacobian, Coupling, PoeTree,
-    TreeFrame, TreeJoint,
+    check_frames, check_joints, fill_effort_limits, fill_joint_limits, fill_prefixes,
+    fill_velocity_limits, parent_prefix, Coupling, PoeTree, TreeFrame, TreeJoint,
 };
 use crate::geometry::se3::Se3;
 use crate::geometry::twist::Twist;
@@ -396,19 +395,6 @@ impl<T: Real> DynTree<T> {
             .all(|(joint, coupling)| joint.joint.within_limits(coupling.angle(theta)))
     }
 
-    /// Every joint's prefix product, and its current twist if asked.
-    fn prefixes(&self, theta: &[T], twists: Option<&mut [Twist<T>]>) -> Vec<Se3<T>> {
-        let mut prefixes = vec![Se3::identity(); self.joints.len()];
-        let couplings = &self.couplings;
-        fill_prefixes(
-            &self.joints,
-            |j| couplings[j].angle(theta),
-            &mut prefixes,
-            twists,
-        );
-        prefixes
-    }
-
     /// g_k(θ) for every frame k, in the order of the frames, each in the
     /// base frame.
     ///
@@ -435,12 +421,9 @@ impl<T: Real> DynTree<T> {
     /// ```
     #[track_caller]
     pub fn frame_poses(&self, theta: &[T]) -> Vec<Se3<T>> {
-        ThetaLengthError::assert(theta, self.dof);
-        let prefixes = self.prefixes(theta, None);
-        self.frames
-            .iter()
-            .map(|frame| parent_prefix(&prefixes, frame.parent) * frame.home_pose)
-            .collect()
+        let mut poses = vec![Se3::identity(); self.frames.len()];
+        self.frame_poses_into(theta, &mut self.scratch(), &mut poses);
+        poses
     }
 
     /// [`DynTree::frame_poses`], or the error if `theta.len()` is not
@@ -497,13 +480,9 @@ impl<T: Real> DynTree<T> {
     /// ```
     #[track_caller]
     pub fn frame_spatial_jacobians(&self, theta: &[T]) -> Vec<DMatrix<T>> {
-        ThetaLengthError::assert(theta, self.dof);
-        let mut twists = vec![Twist::zeros(); self.joints.len()];
-        self.prefixes(theta, Some(&mut twists));
-        self.frames
-            .iter()
-            .map(|frame| self.path_columns(frame.parent, |j| twists[j]))
-            .collect()
+        let mut jacobians = self.jacobian_buffers();
+        self.frame_spatial_jacobians_into(theta, &mut self.scratch(), &mut jacobians);
+        jacobians
     }
 
     /// [`DynTree::frame_spatial_jacobians`], or the error if `theta.len()`
@@ -560,18 +539,14 @@ impl<T: Real> DynTree<T> {
     /// ```
     #[track_caller]
     pub fn frame_body_jacobians(&self, theta: &[T]) -> Vec<DMatrix<T>> {
-        ThetaLengthError::assert(theta, self.dof);
-        let couplings = &self.couplings;
-        self.frames
-            .iter()
-            .map(|frame| {
-                let angle = |j: usize| couplings[j].angle(theta);
-                let (parent, home) = (frame.parent, &frame.home_pose);
-                let jacobian =
-                    body_jacobian(&self.joints, couplings, angle, parent, home, Dyn(self.dof));
-                jacobian.reshape_generic(Dyn(6), Dyn(self.dof))
-            })
-            .collect()
+        let mut jacobians = self.jacobian_buffers();
+        self.frame_body_jacobians_into(theta, &mut jacobians);
+        jacobians
+    }
+
+    /// One zero 6 × n matrix per frame, the allocating forms' outputs.
+    fn jacobian_buffers(&self) -> Vec<DMatrix<T>> {
+        vec![DMatrix::zeros(6, self.dof); self.frames.len()]
     }
 
     /// [`DynTree::frame_body_jacobians`], or the error if `theta.len()` is
@@ -885,19 +860,6 @@ impl<T: Real> DynTree<T> {
             }
             current = self.joints[j].parent;
         }
-    }
-
-    /// The 6 x n Jacobian of the joints on the path from `parent` to the
-    /// base, `twist_of(j)` times joint j's multiplier in its coordinate's
-    /// column.
-    fn path_columns(
-        &self,
-        parent: Option<usize>,
-        twist_of: impl FnMut(usize) -> Twist<T>,
-    ) -> DMatrix<T> {
-        let columns = Dyn(self.dof);
-        path_jacobian(&self.joints, &self.couplings, parent, columns, twist_of)
-            .reshape_generic(Dyn(6), columns)
     }
 }
 
