@@ -113,6 +113,18 @@ pub fn render_body(
     render(graph, signature, outputs, numbers, true)
 }
 
+/// [`render_body`] for the scalar body of an `f64` tree, generic over its
+/// sines and cosines: every angle's at once, by
+/// `Trig::sin_cos_many(&[th1, ..])` (`Trig: sg::SinCosMany`, the body's type
+/// parameter), instead of one `sin_cos` per joint.
+pub fn render_body_sin_cos_many(
+    graph: &Graph,
+    signature: Signature,
+    outputs: &[NodeId],
+) -> FunctionBody {
+    render_with(graph, signature, outputs, Numbers::Scalar, true, true)
+}
+
 /// [`render_body`], binding `theta` (or ignoring it) only if `reads_theta`.
 fn render(
     graph: &Graph,
@@ -120,6 +132,18 @@ fn render(
     outputs: &[NodeId],
     numbers: Numbers,
     reads_theta: bool,
+) -> FunctionBody {
+    render_with(graph, signature, outputs, numbers, reads_theta, false)
+}
+
+/// [`render`], the sines and cosines by one `Trig::sin_cos_many` if `many`.
+fn render_with(
+    graph: &Graph,
+    signature: Signature,
+    outputs: &[NodeId],
+    numbers: Numbers,
+    reads_theta: bool,
+    many: bool,
 ) -> FunctionBody {
     let live = graph.live(outputs.iter().copied());
     let cost = graph.cost(&live);
@@ -132,6 +156,7 @@ fn render(
         names: &names,
         flipped: vec![false; graph.len()],
         numbers,
+        many,
     };
     renderer.flip_differences(&live, outputs);
     // Every name is declared by one `let` and assigned after it: a `let`
@@ -254,6 +279,8 @@ struct Renderer<'a> {
     /// read of them is a negation, which then costs nothing.
     flipped: Vec<bool>,
     numbers: Numbers,
+    /// Whether the sines and cosines come from one `Trig::sin_cos_many`.
+    many: bool,
 }
 
 impl Renderer<'_> {
@@ -366,6 +393,7 @@ impl Renderer<'_> {
             quote!(let _ = theta;)
         };
         let mut statements = TokenStream::new();
+        let (mut angles, mut sines, mut cosines) = (Vec::new(), Vec::new(), Vec::new());
         for j in (0..slots).filter(|&j| trig_used[j]) {
             let (angle, sin, cos) = (self.angle_name(j), self.sin_name(j), self.cos_name(j));
             if let Some(mimic) = j.checked_sub(dof).map(|k| self.signature.mimic_angles[k]) {
@@ -392,11 +420,23 @@ impl Renderer<'_> {
                 statements.extend(quote!(#angle = #value;));
                 declared.push(angle.clone());
             }
+            if self.many {
+                angles.push(angle);
+                sines.push(sin.clone());
+                cosines.push(cos.clone());
+                declared.extend([sin, cos]);
+                continue;
+            }
             statements.extend(match self.numbers {
                 Numbers::Scalar => quote!((#sin, #cos) = sg::Real::sin_cos_of(#angle);),
                 Numbers::Lanes => quote!((#sin, #cos) = #angle.simd_sin_cos_of();),
             });
             declared.extend([sin, cos]);
+        }
+        if !angles.is_empty() {
+            statements.extend(quote! {
+                ([#(#sines),*], [#(#cosines),*]) = Trig::sin_cos_many(&[#(#angles),*]);
+            });
         }
         (theta, statements)
     }

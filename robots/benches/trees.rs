@@ -11,7 +11,12 @@
 //!   computing all three;
 //! - Panda: all eight link frames' poses (`PandaLinks::frame_poses`) against
 //!   the tool pose alone (the serial chain of the same URDF to
-//!   `panda_link8`), and the floor of 7 `sin_cos`.
+//!   `panda_link8`), and the floor of 7 `sin_cos`;
+//! - G1, Panda's eight links and Baxter (15 joints, three frames):
+//!   `frame_poses_and_spatial_jacobians` as the `Tree` method runs it (its
+//!   sines and cosines in AVX2 lanes where the CPU has AVX2 and FMA, see
+//!   `screwgen::Tree`) and its scalar path (`scalar path/..`, one `sin_cos`
+//!   per joint, what every other CPU and no_std builds run), beside the floor.
 //!
 //! Times on a loaded machine are not final: compare instruction counts
 //! (`examples/tree_instructions.rs` under callgrind) or op counts (the
@@ -20,8 +25,10 @@
 use std::hint::black_box;
 
 use criterion::{Criterion, Throughput};
+use screwgen::__private::one_configuration::TreeBodies;
+use screwgen::__private::ScalarTrig;
 use screwgen::{Chain, Kinematics, PoeTree, Tree};
-use screwgen_robots::{PandaLinks, G1};
+use screwgen_robots::{Baxter, PandaLinks, G1};
 
 #[path = "../tests/support/mod.rs"]
 mod support;
@@ -67,13 +74,7 @@ fn g1(c: &mut Criterion) {
             }
         })
     });
-    group.bench_function("generated/frame_poses_and_spatial_jacobians", |b| {
-        b.iter(|| {
-            for theta in &inputs {
-                black_box(G1.frame_poses_and_spatial_jacobians(black_box(theta)));
-            }
-        })
-    });
+    poses_and_spatial(&mut group, &G1, &inputs);
     group.bench_function("generated/frame_poses + frame_spatial_jacobians", |b| {
         b.iter(|| {
             for theta in &inputs {
@@ -118,12 +119,48 @@ fn panda(c: &mut Criterion) {
             }
         })
     });
+    poses_and_spatial(&mut group, &PandaLinks, &inputs);
     group.finish();
+}
+
+fn baxter(c: &mut Criterion) {
+    let inputs = configurations(&Tree::joint_limits(&Baxter));
+    let mut group = c.benchmark_group("Baxter");
+    group.throughput(Throughput::Elements(BATCH as u64));
+    group.bench_function("floor", |b| b.iter(|| floor(&inputs)));
+    poses_and_spatial(&mut group, &Baxter, &inputs);
+    group.finish();
+}
+
+/// `frame_poses_and_spatial_jacobians` as the `Tree` method runs it, and its
+/// scalar path.
+fn poses_and_spatial<T, const N: usize, const F: usize>(
+    group: &mut criterion::BenchmarkGroup<criterion::measurement::WallTime>,
+    tree: &T,
+    inputs: &[[f64; N]],
+) where
+    T: Tree<N, F, Scalar = f64> + TreeBodies<N, F>,
+{
+    group.bench_function("generated/frame_poses_and_spatial_jacobians", |b| {
+        b.iter(|| {
+            for theta in inputs {
+                black_box(tree.frame_poses_and_spatial_jacobians(black_box(theta)));
+            }
+        })
+    });
+    group.bench_function("scalar path/frame_poses_and_spatial_jacobians", |b| {
+        b.iter(|| {
+            for theta in inputs {
+                black_box(tree.poses_and_spatial_body::<ScalarTrig>(black_box(theta)));
+            }
+        })
+    });
 }
 
 fn main() {
     let mut criterion = Criterion::default().configure_from_args();
     g1(&mut criterion);
     panda(&mut criterion);
+    baxter(&mut criterion);
     criterion.final_summary();
 }

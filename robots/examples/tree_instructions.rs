@@ -3,26 +3,124 @@
 //!
 //! ```sh
 //! cargo build --release -p screwgen-robots --example tree_instructions
-//! for what in none floor poses spatial poses-and-spatial poses+spatial all evaluator panda-tool panda-links; do
+//! for what in none floor poses spatial poses-and-spatial poses+spatial all evaluator panda-tool panda-links \
+//!     scalar-poses-and-spatial panda-floor panda-poses-and-spatial panda-scalar-poses-and-spatial \
+//!     baxter-floor baxter-poses-and-spatial baxter-scalar-poses-and-spatial; do
 //!   valgrind --tool=callgrind --callgrind-out-file=/dev/null \
 //!     target/release/examples/tree_instructions $what 2>&1 | grep "Collected"
 //! done
 //! ```
 //!
 //! Each run evaluates `what` on the same 1000 configurations; (its count −
-//! the count of `none`) / 1000 is the cost of one call.
+//! the count of `none`) / 1000 is the cost of one call. `scalar-*` is the
+//! generated scalar path (one `sin_cos` per joint), which the `Tree` methods
+//! take on a CPU without AVX2 and FMA; the `Tree` methods themselves take the
+//! lane path where valgrind's CPU has them (it reports AVX2, not AVX-512).
+//!
+//! `tree_instructions times` instead prints least times: for the G1, the
+//! Panda's eight links and Baxter, `frame_poses_and_spatial_jacobians` (the
+//! `Tree` method and the scalar path) beside the floor of N `f64::sin_cos`,
+//! ns per configuration, the least of 15 batches of 1024 configurations
+//! within the joint limits, each method warmed up and its batches run back
+//! to back:
+//!
+//! ```sh
+//! cargo run --release -p screwgen-robots --example tree_instructions -- times
+//! ```
 
 use std::hint::black_box;
 
+use screwgen::__private::one_configuration::TreeBodies;
+use screwgen::__private::ScalarTrig;
 use screwgen::{Chain, Kinematics, PoeTree, Tree};
-use screwgen_robots::{PandaLinks, G1};
+use screwgen_robots::{Baxter, PandaLinks, G1};
 
 /// The Panda's tool pose alone, from the same URDF as `PandaLinks`.
 #[derive(Kinematics)]
 #[chain(urdf = "urdf/panda.urdf", base = "panda_link0", tip = "panda_link8")]
 struct PandaTool;
 
+#[path = "../tests/support/mod.rs"]
+mod support;
+
 const CALLS: usize = 1000;
+
+/// The least ns per configuration of `run` over 15 batches, after a warm-up.
+fn least(inputs_len: usize, mut run: impl FnMut()) -> f64 {
+    let start = std::time::Instant::now();
+    while start.elapsed().as_secs_f64() < 0.2 {
+        run();
+    }
+    (0..15)
+        .map(|_| {
+            let start = std::time::Instant::now();
+            run();
+            start.elapsed().as_secs_f64() * 1e9 / inputs_len as f64
+        })
+        .fold(f64::INFINITY, f64::min)
+}
+
+/// `frame_poses_and_spatial_jacobians` with the whole body compiled for
+/// AVX2 and FMA.
+///
+/// # Safety
+/// The CPU has AVX2 and FMA.
+#[target_feature(enable = "avx2,fma")]
+#[allow(clippy::type_complexity)]
+unsafe fn whole_body_avx2<T: TreeBodies<N, F>, const N: usize, const F: usize>(
+    tree: &T,
+    theta: &[f64; N],
+) -> (
+    [screwgen::Se3<f64>; F],
+    [screwgen::nalgebra::SMatrix<f64, 6, N>; F],
+) {
+    tree.poses_and_spatial_body::<screwgen::__private::LaneTrig>(theta)
+}
+
+/// The floor, the `Tree` method and the scalar path of one robot, on 1024
+/// configurations within its limits.
+fn times<T, const N: usize, const F: usize>(name: &str, tree: &T)
+where
+    T: Tree<N, F, Scalar = f64> + TreeBodies<N, F>,
+{
+    let mut rng = support::Sampler::new(0x2545_f491_4f6c_dd1d);
+    let limits = Tree::joint_limits(tree);
+    let inputs: Vec<[f64; N]> = (0..1024).map(|_| rng.within(&limits)).collect();
+    let floor = least(inputs.len(), || {
+        for theta in &inputs {
+            for &angle in black_box(theta) {
+                black_box(angle.sin_cos());
+            }
+        }
+    });
+    let method = least(inputs.len(), || {
+        for theta in &inputs {
+            black_box(tree.frame_poses_and_spatial_jacobians(black_box(theta)));
+        }
+    });
+    let scalar = least(inputs.len(), || {
+        for theta in &inputs {
+            black_box(tree.poses_and_spatial_body::<ScalarTrig>(black_box(theta)));
+        }
+    });
+    // The alternative measured and not taken: the whole body compiled for
+    // AVX2 and FMA, its sines and cosines in lanes.
+    let call = match screwgen::SimdLevel::avx2() {
+        Some(_) => least(inputs.len(), || {
+            for theta in &inputs {
+                // SAFETY: the CPU has AVX2 and FMA.
+                black_box(unsafe { whole_body_avx2(tree, black_box(theta)) });
+            }
+        }),
+        None => f64::NAN,
+    };
+    println!(
+        "{name}: floor ({N} sin_cos) {floor:.1} ns; frame_poses_and_spatial_jacobians {method:.1} ns ({:.2}x); scalar path {scalar:.1} ns ({:.2}x); whole body in AVX2 {call:.1} ({:.2}x)",
+        method / floor,
+        scalar / floor,
+        call / floor,
+    );
+}
 
 fn inputs<const N: usize>() -> Vec<[f64; N]> {
     (0..CALLS)
@@ -34,12 +132,33 @@ fn main() {
     let what = std::env::args()
         .nth(1)
         .unwrap_or_else(|| "none".to_string());
+    if what == "times" {
+        println!(
+            "lanes in one configuration: {}",
+            screwgen::__private::lanes_in_one_configuration()
+        );
+        // An optional second argument picks one robot (g1, panda, baxter).
+        let only = std::env::args().nth(2);
+        let wanted = |name: &str| only.as_deref().is_none_or(|only| only == name);
+        if wanted("g1") {
+            times("G1, 5 frames", &G1);
+        }
+        if wanted("panda") {
+            times("Panda, 8 link frames", &PandaLinks);
+        }
+        if wanted("baxter") {
+            times("Baxter, 3 frames", &Baxter);
+        }
+        return;
+    }
     let g1_inputs = inputs::<29>();
     let panda_inputs = inputs::<7>();
+    let baxter_inputs = inputs::<15>();
     let evaluator: PoeTree<f64, 29, 5> = G1.to_poe_tree().expect("a valid tree");
-    for (theta, panda) in g1_inputs.iter().zip(&panda_inputs) {
+    for ((theta, panda), baxter) in g1_inputs.iter().zip(&panda_inputs).zip(&baxter_inputs) {
         let theta = black_box(theta);
         let panda = black_box(panda);
+        let baxter = black_box(baxter);
         match what.as_str() {
             "none" => {}
             "floor" => {
@@ -58,6 +177,31 @@ fn main() {
             "evaluator" => drop(black_box(evaluator.frame_kinematics(theta))),
             "panda-tool" => drop(black_box(PandaTool.forward_kinematics(panda))),
             "panda-links" => drop(black_box(PandaLinks.frame_poses(panda))),
+            "scalar-poses-and-spatial" => {
+                black_box(G1.poses_and_spatial_body::<ScalarTrig>(theta));
+            }
+            "panda-floor" => {
+                for &angle in panda {
+                    black_box(angle.sin_cos());
+                }
+            }
+            "panda-poses-and-spatial" => {
+                black_box(PandaLinks.frame_poses_and_spatial_jacobians(panda));
+            }
+            "panda-scalar-poses-and-spatial" => {
+                black_box(PandaLinks.poses_and_spatial_body::<ScalarTrig>(panda));
+            }
+            "baxter-floor" => {
+                for &angle in baxter {
+                    black_box(angle.sin_cos());
+                }
+            }
+            "baxter-poses-and-spatial" => {
+                black_box(Baxter.frame_poses_and_spatial_jacobians(baxter));
+            }
+            "baxter-scalar-poses-and-spatial" => {
+                black_box(Baxter.poses_and_spatial_body::<ScalarTrig>(baxter));
+            }
             other => panic!("unknown `{other}`"),
         }
     }

@@ -190,6 +190,14 @@ pub mod __private {
     pub use crate::chain::serial::poe::PoeChain;
     pub use crate::chain::tree::poe_tree::{Mimic, PoeTree, TreeFrame, TreeJoint};
     pub use crate::chain::tree::tree_trait::{FrameChain, Tree};
+    /// A generated `f64` tree's `Tree` methods: the dispatchers of
+    /// `chain/tree/one_configuration.rs`.
+    pub mod one_configuration {
+        pub use crate::chain::tree::one_configuration::{
+            frame_body_jacobians, frame_kinematics, frame_poses, frame_poses_and_spatial_jacobians,
+            frame_spatial_jacobians, TreeBodies,
+        };
+    }
     pub use crate::dynamics::error::DynamicsError;
     pub use crate::dynamics::regressor::Regressor;
     pub use crate::dynamics::traits::Dynamics;
@@ -198,6 +206,11 @@ pub mod __private {
     pub use crate::geometry::twist::Twist;
     pub use crate::scalar::real::Real;
     pub use crate::scalar::simd_real::SimdReal;
+    #[cfg(all(feature = "simd", any(target_arch = "x86", target_arch = "x86_64")))]
+    pub use crate::scalar::sin_cos_many::LaneTrig;
+    pub use crate::scalar::sin_cos_many::{
+        lanes_in_one_configuration, DetectedTrig, ScalarTrig, SinCosMany,
+    };
     pub use nalgebra::convert;
     pub use nalgebra::{ArrayStorage, Matrix3, Matrix6, SMatrix, Vector3, Vector6};
 }

@@ -7,8 +7,8 @@ use super::{
     bounds_method, constant_tokens, matrix_tokens, poe_joint_tokens, scalar_type, terms_tokens,
     vector_tokens, Target,
 };
-use crate::emit::{render_body, FunctionBody, Numbers, Signature};
-use crate::model::{HomePose, Term, Tree};
+use crate::emit::{render_body, render_body_sin_cos_many, FunctionBody, Numbers, Signature};
+use crate::model::{HomePose, ScalarType, Term, Tree};
 use crate::symbolic::{Graph, TreeKinematics};
 
 /// The four generated function bodies of a tree.
@@ -35,8 +35,11 @@ impl TreeFunctions {
         let body = kinematics.body_outputs();
         let poses_and_spatial = [poses.as_slice(), &spatial].concat();
         let all = [poses.as_slice(), &spatial, &body].concat();
-        let render = |outputs: &[crate::symbolic::NodeId]| {
-            render_body(&graph, signature, outputs, Numbers::Scalar)
+        // An `f64` tree's bodies take every sine and cosine at once (in SIMD
+        // lanes where the CPU has AVX2: `sg::one_configuration`).
+        let render = |outputs: &[crate::symbolic::NodeId]| match tree.scalar {
+            ScalarType::F64 => render_body_sin_cos_many(&graph, signature, outputs),
+            ScalarType::F32 => render_body(&graph, signature, outputs, Numbers::Scalar),
         };
         let lanes = |outputs: &[crate::symbolic::NodeId]| {
             render_body(&graph, signature, outputs, Numbers::Lanes)
@@ -79,6 +82,39 @@ pub fn tree_impl(target: &Target, tree: &Tree) -> TokenStream {
     let jacobians = |outputs: &[TokenStream]| -> Vec<TokenStream> {
         outputs.chunks(6 * n).map(|c| matrix_tokens(6, c)).collect()
     };
+    // An `f64` tree's Jacobians: every matrix zero first, then only the
+    // columns that are not the constant 0 assigned (a frame's Jacobian is
+    // zero in the columns of the joints off its path). Written entry by entry
+    // the zero columns became 48-byte copies from the stack, which in the
+    // AVX2 body read back overlapping 32-byte stores (store-forwarding
+    // stalls: the Panda's eight links ran 2x slower than the scalar path).
+    let is_zero = |output: &TokenStream| output.to_string() == "0.0";
+    let jacobian_columns = |outputs: &[TokenStream], place: &dyn Fn(usize) -> TokenStream| {
+        let mut assignments = Vec::new();
+        for (k, matrix) in outputs.chunks(6 * n).enumerate() {
+            let place = place(k);
+            for (c, column) in matrix.chunks(6).enumerate() {
+                if column.iter().all(is_zero) {
+                    continue;
+                }
+                let c = Literal::usize_unsuffixed(c);
+                assignments.push(quote!(#place.data.0[#c] = [#(#column),*];));
+            }
+        }
+        assignments
+    };
+    let zero_jacobian = quote!(sg::SMatrix::<f64, 6, #dof>::zeros());
+    let jacobian_array = |outputs: &[TokenStream]| -> TokenStream {
+        let assignments = jacobian_columns(outputs, &|k| {
+            let k = Literal::usize_unsuffixed(k);
+            quote!(matrices[#k])
+        });
+        quote! {{
+            let mut matrices = [#zero_jacobian; #frames];
+            #(#assignments)*
+            matrices
+        }}
+    };
     let poses_body = &functions.poses.statements;
     let poses_value = poses(&functions.poses.outputs);
     let spatial_body = &functions.spatial.statements;
@@ -104,6 +140,35 @@ pub fn tree_impl(target: &Target, tree: &Tree) -> TokenStream {
                 }
             }
         });
+    // The `f64` bodies' outputs.
+    let f64_spatial_value = jacobian_array(&functions.spatial.outputs);
+    let f64_both_spatial = jacobian_array(functions.poses_and_spatial.outputs.split_at(12 * f).1);
+    let f64_body_value = jacobian_array(&functions.body.outputs);
+    let f64_all_value = {
+        let poses = poses(all_poses).into_iter().enumerate().map(|(k, pose)| {
+            let k = Literal::usize_unsuffixed(k);
+            quote!(all[#k].pose = #pose;)
+        });
+        let spatial = jacobian_columns(all_spatial, &|k| {
+            let k = Literal::usize_unsuffixed(k);
+            quote!(all[#k].spatial_jacobian)
+        });
+        let body = jacobian_columns(all_body_jacobians, &|k| {
+            let k = Literal::usize_unsuffixed(k);
+            quote!(all[#k].body_jacobian)
+        });
+        quote! {{
+            let mut all = [sg::PoseAndJacobians {
+                pose: sg::Se3::identity(),
+                spatial_jacobian: #zero_jacobian,
+                body_jacobian: #zero_jacobian,
+            }; #frames];
+            #(#poses)*
+            #(#spatial)*
+            #(#body)*
+            all
+        }}
+    };
     let limits = tree
         .independent_joints()
         .map(|(_, joint)| match &joint.joint.limits {
@@ -160,6 +225,15 @@ pub fn tree_impl(target: &Target, tree: &Tree) -> TokenStream {
         functions.body.cost,
         functions.all.cost
     );
+    let impl_doc = match tree.scalar {
+        ScalarType::F64 => format!(
+            "{impl_doc} With screwgen's `simd` and `std` features, on an x86 CPU with AVX2 \
+             and FMA, every method computes the sines and cosines of all the joints in \
+             SIMD lanes, four at a time (within a few ulp of the scalar kernel's; the \
+             arithmetic is the same), and the scalar path elsewhere."
+        ),
+        ScalarType::F32 => impl_doc,
+    };
     let inherent = inherent_items(target, tree);
     let poses_lanes_body = &functions.poses_lanes.statements;
     let poses_lanes_value = functions.poses_lanes.outputs.chunks(12).map(|outputs| {
@@ -194,64 +268,151 @@ pub fn tree_impl(target: &Target, tree: &Tree) -> TokenStream {
             }
         }
     };
+    let limits_method = quote! {
+        #[inline]
+        fn joint_limits(&self) -> [::core::option::Option<[#scalar; 2]>; #dof] {
+            [#(#limits),*]
+        }
+
+        #velocity_limits
+
+        #effort_limits
+    };
+    let poses_type = quote!([sg::Se3<#scalar>; #frames]);
+    let jacobians_type = quote!([sg::SMatrix<#scalar, 6, #dof>; #frames]);
+    let both_type = quote!((#poses_type, #jacobians_type));
+    let all_type = quote!([sg::PoseAndJacobians<#scalar, #dof>; #frames]);
+    let tree_impl = match tree.scalar {
+        // The bodies once, generic over the sines and cosines
+        // (`sg::one_configuration::TreeBodies`); the `Tree` methods dispatch
+        // to the lane path or the scalar one.
+        ScalarType::F64 => quote! {
+            #[doc(hidden)]
+            #[allow(clippy::approx_constant, clippy::excessive_precision)]
+            #[automatically_derived]
+            impl #impl_generics sg::one_configuration::TreeBodies<#dof, #frames> for #ident #type_generics #where_clause {
+                #[inline(always)]
+                fn poses_body<Trig: sg::SinCosMany>(&self, theta: &[f64; #dof]) -> #poses_type {
+                    #poses_body
+                    [#(#poses_value),*]
+                }
+
+                #[inline(always)]
+                fn spatial_body<Trig: sg::SinCosMany>(&self, theta: &[f64; #dof]) -> #jacobians_type {
+                    #spatial_body
+                    #f64_spatial_value
+                }
+
+                #[inline(always)]
+                fn poses_and_spatial_body<Trig: sg::SinCosMany>(&self, theta: &[f64; #dof]) -> #both_type {
+                    #both_body
+                    ([#(#both_poses),*], #f64_both_spatial)
+                }
+
+                #[inline(always)]
+                fn body_jacobians_body<Trig: sg::SinCosMany>(&self, theta: &[f64; #dof]) -> #jacobians_type {
+                    #body_body
+                    #f64_body_value
+                }
+
+                #[inline(always)]
+                fn kinematics_body<Trig: sg::SinCosMany>(&self, theta: &[f64; #dof]) -> #all_type {
+                    #all_body
+                    #f64_all_value
+                }
+            }
+
+            #[doc = #impl_doc]
+            #[allow(clippy::approx_constant, clippy::excessive_precision)]
+            #[automatically_derived]
+            impl #impl_generics sg::Tree<#dof, #frames> for #ident #type_generics #where_clause {
+                type Scalar = f64;
+
+                #[doc = #poses_doc]
+                #[inline]
+                fn frame_poses(&self, theta: &[f64; #dof]) -> #poses_type {
+                    sg::one_configuration::frame_poses(self, theta)
+                }
+
+                #[doc = #spatial_doc]
+                #[inline]
+                fn frame_spatial_jacobians(&self, theta: &[f64; #dof]) -> #jacobians_type {
+                    sg::one_configuration::frame_spatial_jacobians(self, theta)
+                }
+
+                #[doc = #both_doc]
+                #[inline]
+                fn frame_poses_and_spatial_jacobians(&self, theta: &[f64; #dof]) -> #both_type {
+                    sg::one_configuration::frame_poses_and_spatial_jacobians(self, theta)
+                }
+
+                #[doc = #body_doc]
+                #[inline]
+                fn frame_body_jacobians(&self, theta: &[f64; #dof]) -> #jacobians_type {
+                    sg::one_configuration::frame_body_jacobians(self, theta)
+                }
+
+                #[doc = #all_doc]
+                #[inline]
+                fn frame_kinematics(&self, theta: &[f64; #dof]) -> #all_type {
+                    sg::one_configuration::frame_kinematics(self, theta)
+                }
+
+                #limits_method
+            }
+        },
+        ScalarType::F32 => quote! {
+            #[doc = #impl_doc]
+            #[allow(clippy::approx_constant, clippy::excessive_precision)]
+            #[automatically_derived]
+            impl #impl_generics sg::Tree<#dof, #frames> for #ident #type_generics #where_clause {
+                type Scalar = #scalar;
+
+                #[doc = #poses_doc]
+                #[inline]
+                fn frame_poses(&self, theta: &[#scalar; #dof]) -> #poses_type {
+                    #poses_body
+                    [#(#poses_value),*]
+                }
+
+                #[doc = #spatial_doc]
+                #[inline]
+                fn frame_spatial_jacobians(&self, theta: &[#scalar; #dof]) -> #jacobians_type {
+                    #spatial_body
+                    [#(#spatial_value),*]
+                }
+
+                #[doc = #both_doc]
+                #[inline]
+                fn frame_poses_and_spatial_jacobians(&self, theta: &[#scalar; #dof]) -> #both_type {
+                    #both_body
+                    ([#(#both_poses),*], [#(#both_spatial),*])
+                }
+
+                #[doc = #body_doc]
+                #[inline]
+                fn frame_body_jacobians(&self, theta: &[#scalar; #dof]) -> #jacobians_type {
+                    #body_body
+                    [#(#body_value),*]
+                }
+
+                #[doc = #all_doc]
+                #[inline]
+                fn frame_kinematics(&self, theta: &[#scalar; #dof]) -> #all_type {
+                    #all_body
+                    [#(#all_values),*]
+                }
+
+                #limits_method
+            }
+        },
+    };
     quote! {
         use ::screwgen::__private as sg;
 
         #inherent
 
-        #[doc = #impl_doc]
-        #[allow(clippy::approx_constant, clippy::excessive_precision)]
-        #[automatically_derived]
-        impl #impl_generics sg::Tree<#dof, #frames> for #ident #type_generics #where_clause {
-            type Scalar = #scalar;
-
-            #[doc = #poses_doc]
-            #[inline]
-            fn frame_poses(&self, theta: &[#scalar; #dof]) -> [sg::Se3<#scalar>; #frames] {
-                #poses_body
-                [#(#poses_value),*]
-            }
-
-            #[doc = #spatial_doc]
-            #[inline]
-            fn frame_spatial_jacobians(&self, theta: &[#scalar; #dof]) -> [sg::SMatrix<#scalar, 6, #dof>; #frames] {
-                #spatial_body
-                [#(#spatial_value),*]
-            }
-
-            #[doc = #both_doc]
-            #[inline]
-            fn frame_poses_and_spatial_jacobians(
-                &self,
-                theta: &[#scalar; #dof],
-            ) -> ([sg::Se3<#scalar>; #frames], [sg::SMatrix<#scalar, 6, #dof>; #frames]) {
-                #both_body
-                ([#(#both_poses),*], [#(#both_spatial),*])
-            }
-
-            #[doc = #body_doc]
-            #[inline]
-            fn frame_body_jacobians(&self, theta: &[#scalar; #dof]) -> [sg::SMatrix<#scalar, 6, #dof>; #frames] {
-                #body_body
-                [#(#body_value),*]
-            }
-
-            #[doc = #all_doc]
-            #[inline]
-            fn frame_kinematics(&self, theta: &[#scalar; #dof]) -> [sg::PoseAndJacobians<#scalar, #dof>; #frames] {
-                #all_body
-                [#(#all_values),*]
-            }
-
-            #[inline]
-            fn joint_limits(&self) -> [::core::option::Option<[#scalar; 2]>; #dof] {
-                [#(#limits),*]
-            }
-
-            #velocity_limits
-
-            #effort_limits
-        }
+        #tree_impl
 
         #lanes
     }

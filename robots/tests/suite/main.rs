@@ -21,6 +21,7 @@ mod dyn_ik;
 mod dyn_runtime;
 mod g1_tree;
 mod link_frames;
+mod one_configuration;
 mod toml_tree;
 mod urdf_catalog;
 mod urdf_runtime;

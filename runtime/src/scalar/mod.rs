@@ -9,4 +9,5 @@ pub(crate) mod real;
 #[cfg(feature = "simd")]
 pub(crate) mod simd_level;
 pub(crate) mod simd_real;
+pub(crate) mod sin_cos_many;
 pub(crate) mod trig;

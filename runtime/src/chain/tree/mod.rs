@@ -4,5 +4,6 @@
 
 #[cfg(feature = "std")]
 pub(crate) mod dyn_tree;
+pub(crate) mod one_configuration;
 pub(crate) mod poe_tree;
 pub(crate) mod tree_trait;

@@ -31,6 +31,20 @@ use crate::scalar::real::Real;
 /// [`Tree::frame`] views one frame as a [`Chain<N>`], so `solve_ik`,
 /// statics, `JacobianSvd` and inverse velocity work on it unchanged.
 ///
+/// # Big robots: the sines and cosines in SIMD lanes
+///
+/// A generated `f64` tree computes the sine and cosine of every joint first.
+/// With screwgen's `simd` and `std` features on an x86 CPU with AVX2 and FMA
+/// (asked once, then cached, as the batch API does) its methods compute them
+/// four at a time in SIMD lanes (a 29-joint humanoid: 8 lane evaluations
+/// instead of 29 scalar ones) and run the rest of the unrolled code, the same
+/// operations in the same order, compiled for AVX2. The lane kernel is
+/// within 2 ulp of `f64::sin_cos`, as the scalar one is, so the results
+/// agree with the scalar path to about 1e-15 (tested to 1e-12 on the
+/// catalog's trees). Everywhere else (other CPUs, no `simd`, no_std and
+/// `f32` builds) the methods take the scalar path, one `sin_cos` per joint,
+/// as before. Nothing to call: the `Tree` methods choose.
+///
 /// # Several frames at once: stacked Jacobians
 ///
 /// To move two hands together, stack their Jacobians: with e_k the error

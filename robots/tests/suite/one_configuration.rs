@@ -1,0 +1,159 @@
+//! One configuration with its sines and cosines in SIMD lanes: the `Tree`
+//! methods of the G1, the Panda's eight links and Baxter (the lane path
+//! where this CPU has AVX2 and FMA) against their scalar path (one
+//! `sin_cos` per joint, what no_std builds and other CPUs run) and against
+//! the run-time evaluator, on random configurations within the limits and
+//! beyond them.
+
+use screwgen::__private::one_configuration::TreeBodies;
+use screwgen::__private::{lanes_in_one_configuration, ScalarTrig};
+use screwgen::{PoeTree, SimdLevel, Tree};
+use screwgen_robots::{Baxter, PandaLinks, Robotiq2f85, G1};
+
+use crate::support::Sampler;
+
+/// The largest entry-wise difference of two slices.
+fn worst(a: &[f64], b: &[f64]) -> f64 {
+    assert_eq!(a.len(), b.len());
+    a.iter()
+        .zip(b)
+        .map(|(x, y)| (x - y).abs())
+        .fold(0.0, f64::max)
+}
+
+/// Every method of `tree` against its scalar path and `evaluator`, and
+/// the worst difference to the scalar path.
+fn check<T, const N: usize, const F: usize, const J: usize>(
+    tree: &T,
+    evaluator: &PoeTree<f64, N, F, J>,
+    seed: u64,
+) -> f64
+where
+    T: Tree<N, F, Scalar = f64> + TreeBodies<N, F>,
+{
+    let limits = Tree::joint_limits(tree);
+    let mut rng = Sampler::new(seed);
+    let mut largest: f64 = 0.0;
+    for round in 0..200 {
+        let theta: [f64; N] = match round % 2 {
+            0 => rng.within(&limits),
+            // Beyond the limits: every quadrant of the lane kernel.
+            _ => core::array::from_fn(|_| rng.uniform(-12.0, 12.0)),
+        };
+        let all = tree.frame_kinematics(&theta);
+        let scalar = tree.kinematics_body::<ScalarTrig>(&theta);
+        let oracle = evaluator.frame_kinematics(&theta);
+        let (poses, spatial) = tree.frame_poses_and_spatial_jacobians(&theta);
+        let (scalar_poses, scalar_spatial) = tree.poses_and_spatial_body::<ScalarTrig>(&theta);
+        let lone_poses = tree.frame_poses(&theta);
+        let lone_spatial = tree.frame_spatial_jacobians(&theta);
+        let lone_body = tree.frame_body_jacobians(&theta);
+        for k in 0..F {
+            let pose = all[k].pose.to_homogeneous();
+            let differences = [
+                worst(pose.as_slice(), scalar[k].pose.to_homogeneous().as_slice()),
+                worst(
+                    all[k].spatial_jacobian.as_slice(),
+                    scalar[k].spatial_jacobian.as_slice(),
+                ),
+                worst(
+                    all[k].body_jacobian.as_slice(),
+                    scalar[k].body_jacobian.as_slice(),
+                ),
+                worst(
+                    poses[k].to_homogeneous().as_slice(),
+                    scalar_poses[k].to_homogeneous().as_slice(),
+                ),
+                worst(spatial[k].as_slice(), scalar_spatial[k].as_slice()),
+                worst(
+                    lone_poses[k].to_homogeneous().as_slice(),
+                    scalar_poses[k].to_homogeneous().as_slice(),
+                ),
+                worst(lone_spatial[k].as_slice(), scalar_spatial[k].as_slice()),
+                worst(lone_body[k].as_slice(), scalar[k].body_jacobian.as_slice()),
+            ];
+            for difference in differences {
+                assert!(
+                    difference <= 1e-12,
+                    "frame {k}: {difference:e} at {theta:?}"
+                );
+                largest = largest.max(difference);
+            }
+            let against_oracle = [
+                worst(pose.as_slice(), oracle[k].pose.to_homogeneous().as_slice()),
+                worst(
+                    all[k].spatial_jacobian.as_slice(),
+                    oracle[k].spatial_jacobian.as_slice(),
+                ),
+                worst(
+                    all[k].body_jacobian.as_slice(),
+                    oracle[k].body_jacobian.as_slice(),
+                ),
+            ];
+            for difference in against_oracle {
+                assert!(
+                    difference <= 1e-12,
+                    "frame {k}: {difference:e} at {theta:?}"
+                );
+            }
+            // A column the frame does not depend on is exactly zero on both paths.
+            for i in 0..N {
+                let zero = scalar[k].spatial_jacobian.column(i).amax() == 0.0;
+                assert_eq!(all[k].spatial_jacobian.column(i).amax() == 0.0, zero);
+            }
+        }
+    }
+    largest
+}
+
+/// On a CPU with AVX2 and FMA the lane path is the one taken (else the test
+/// compares the scalar path with itself, which proves nothing about lanes).
+#[test]
+fn the_lane_path_is_taken_where_the_cpu_has_avx2() {
+    let avx2 = SimdLevel::avx2().is_some();
+    assert_eq!(lanes_in_one_configuration(), avx2);
+    if !avx2 {
+        return;
+    }
+    // The lane kernel's sines differ from the scalar kernel's in the last
+    // bits: some entry of some configuration shows it.
+    let mut rng = Sampler::new(7);
+    let differs = (0..50).any(|_| {
+        let theta: [f64; 29] = core::array::from_fn(|_| rng.uniform(-3.0, 3.0));
+        G1.frame_poses(&theta) != G1.poses_body::<ScalarTrig>(&theta)
+    });
+    assert!(
+        differs,
+        "the lane path gave the scalar path's bits every time"
+    );
+}
+
+#[test]
+fn g1_lanes_agree_with_the_scalar_path_and_the_evaluator() {
+    let evaluator = G1.to_poe_tree().expect("a valid tree");
+    let largest = check(&G1, &evaluator, 0x51d);
+    println!("G1: largest difference to the scalar path {largest:e}");
+}
+
+#[test]
+fn panda_links_lanes_agree_with_the_scalar_path_and_the_evaluator() {
+    let evaluator = PandaLinks.to_poe_tree().expect("a valid tree");
+    let largest = check(&PandaLinks, &evaluator, 0x9a4d);
+    println!("Panda links: largest difference to the scalar path {largest:e}");
+}
+
+#[test]
+fn baxter_lanes_agree_with_the_scalar_path_and_the_evaluator() {
+    let evaluator = Baxter.to_poe_tree().expect("a valid tree");
+    let largest = check(&Baxter, &evaluator, 0xba7);
+    println!("Baxter: largest difference to the scalar path {largest:e}");
+}
+
+/// Mimic joints: their own angle slots (a multiplier other than ±1) go
+/// through the lanes with the independent joints'.
+#[test]
+fn robotiq_mimics_lanes_agree_with_the_scalar_path_and_the_evaluator() {
+    let evaluator = Robotiq2f85.to_poe_tree().expect("a valid tree");
+    let largest = check(&Robotiq2f85, &evaluator, 0x2f85);
+    println!("Robotiq 2F-85: largest difference to the scalar path {largest:e}");
+}
