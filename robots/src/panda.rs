@@ -52,6 +52,20 @@ use screwgen::Kinematics;
 /// assert_eq!(Panda.joint_velocity_limits()[4], Some(2.61));
 /// assert_eq!(Panda.joint_effort_limits()[0], Some(87.0));
 /// ```
+///
+/// Closed-form inverse kinematics with joint 7 held (`analytic_ik(free =
+/// ["joint7"])`): axes 1, 2, 3 meet at the shoulder and axes 5 and 6 meet,
+/// so read from the tool the arm is a spherical wrist after two
+/// intersecting axes, up to 8 solutions for each value of θ7:
+///
+/// ```
+/// use screwgen::{AnalyticIk, Chain};
+/// use screwgen_robots::Panda;
+///
+/// let theta = [0.3, -0.6, 0.2, -1.7, -0.4, 1.9, 0.5];
+/// let solutions = Panda.analytic_ik(&Panda.forward_kinematics(&theta), &[theta[6]]);
+/// assert!(solutions.iter().any(|s| s.iter().zip(&theta).all(|(a, b)| (a - b).abs() < 1e-9)));
+/// ```
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash, Kinematics)]
 #[chain(
     revolute(
@@ -114,5 +128,6 @@ use screwgen::Kinematics;
         rotation = [[1, 0, 0], [0, -1, 0], [0, 0, -1]],
         translation = [0.088, 0, 0.333 + 0.316 + 0.384 - 0.107],
     ),
+    analytic_ik(free = ["joint7"]),
 )]
 pub struct Panda;

@@ -26,6 +26,10 @@
   about the joint's z axis (as in Franka's own description). pi/2 is written as
   1.5707963267948966, the double nearest to it (what xacro's ${pi/2} writes); its
   cosine, 6.1e-17, snaps to 0.
+
+  panda_hand is the Franka Hand's frame on the flange, turned by -pi/4 about the flange's
+  z axis, as in Franka's franka_description (hand.xacro: the hand joint's origin
+  rpy="0 0 ${-pi/4}"); no gripper joints.
 -->
 <robot name="panda">
   <link name="panda_link0"/>
@@ -37,6 +41,7 @@
   <link name="panda_link6"/>
   <link name="panda_link7"/>
   <link name="panda_link8"/>
+  <link name="panda_hand"/>
 
   <joint name="panda_joint1" type="revolute">
     <parent link="panda_link0"/>
@@ -91,5 +96,10 @@
     <parent link="panda_link7"/>
     <child link="panda_link8"/>
     <origin xyz="0 0 0.107" rpy="0 0 0"/>
+  </joint>
+  <joint name="panda_hand_joint" type="fixed">
+    <parent link="panda_link8"/>
+    <child link="panda_hand"/>
+    <origin xyz="0 0 0" rpy="0 0 -0.7853981633974483"/>
   </joint>
 </robot>

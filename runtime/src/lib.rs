@@ -179,6 +179,7 @@ pub mod __private {
         DistanceConstants, ElbowConstants, HeightConstants, ShoulderConstants,
         SphericalWristConstants, ThreeParallelConstants, Turned,
     };
+    pub use crate::analysis::analytic_ik::reversed::{reversed_chain, reversed_solutions};
     pub use crate::analysis::analytic_ik::solutions::{HeldJoint, IkSolutions};
     pub use crate::analysis::analytic_ik::AnalyticIk;
     pub use crate::chain::error::{ChainError, TreeError};

@@ -140,6 +140,83 @@ impl Class {
     }
 }
 
+/// A chain's class as found: the class, whether it reads the chain from the
+/// tool (the chain reversed: joint k of the class is joint 7 − k of the six,
+/// its axis negated, as `reversed_lines` gives them), and the six lines in
+/// the class's reading (at the first held value and field sample).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Classified {
+    /// The class.
+    pub class: Class,
+    /// Read from the tool.
+    pub reversed: bool,
+    /// The lines in the class's reading.
+    pub lines: [Line; 6],
+}
+
+impl Classified {
+    /// The joint of the six that the class's joint `k` (1-based) is, 1-based.
+    pub(super) fn label(&self, k: usize) -> usize {
+        if self.reversed {
+            7 - k
+        } else {
+            k
+        }
+    }
+
+    /// The six lines in the chain's own order.
+    pub(super) fn forward_lines(&self) -> [Line; 6] {
+        if self.reversed {
+            reversed_lines(&self.lines)
+        } else {
+            self.lines
+        }
+    }
+
+    /// The class in words, in the chain's joint numbers.
+    pub(super) fn describe(&self) -> String {
+        if !self.reversed {
+            return self.class.describe(&self.lines);
+        }
+        let tool = "read from the tool (the chain reversed)";
+        match self.class {
+            Class::ThreeParallel => format!(
+                "three parallel axes (3, 4, 5) and two intersecting ones (1, 2): {tool}, the UR family"
+            ),
+            Class::SphericalWristIntersecting => format!(
+                "a spherical shoulder (axes 1, 2, 3 meet) and intersecting axes 5 and 6, {} joint 4: \
+                 {tool}, a spherical wrist after intersecting axes",
+                if self.lines[2].revolute { "revolute" } else { "prismatic" }
+            ),
+            Class::SphericalWristParallel => format!(
+                "a spherical shoulder (axes 1, 2, 3 meet) and parallel axes 4 and 5: {tool}, \
+                 a spherical wrist after parallel axes"
+            ),
+        }
+    }
+}
+
+/// The chain read from the tool: the lines in reverse order, directions
+/// negated (the twists of the inverse, −ξ_{7−k}; the relations are those of
+/// the lines, so classifying in the base frame is classifying in the tool's).
+pub(super) fn reversed_lines(lines: &[Line; 6]) -> [Line; 6] {
+    core::array::from_fn(|k| {
+        let line = lines[5 - k];
+        Line {
+            direction: scaled(line.direction, -1.0),
+            ..line
+        }
+    })
+}
+
+/// The class of six joints read from the base or, failing that, from the
+/// tool (reversed), if they have one.
+pub fn classify_either(lines: &[Line; 6]) -> Option<(Class, bool)> {
+    classify(lines)
+        .map(|class| (class, false))
+        .or_else(|| classify(&reversed_lines(lines)).map(|class| (class, true)))
+}
+
 /// The class of six joints, if they have one.
 pub fn classify(lines: &[Line; 6]) -> Option<Class> {
     use Relation::{Intersecting, Parallel};
@@ -239,7 +316,8 @@ pub(super) fn relations_found(lines: &[Line; 6]) -> String {
 
 const CLASSES_NEEDED: &str = "axes 2, 3, 4 parallel and 5, 6 intersecting (three parallel, the UR \
      family), or axes 4, 5, 6 meeting in one point after axes 1, 2 intersecting or 2, 3 parallel \
-     (spherical wrist)";
+     (spherical wrist), read from the base or from the tool (axes 1, 2, 3 meeting after axes 5, 6 \
+     intersecting or 4, 5 parallel)";
 
 /// Field values to classify a chain with parameters at: two unrelated sets.
 pub(super) fn parameter_samples(chain: &Chain) -> [Vec<f64>; 2] {
@@ -252,8 +330,8 @@ pub(super) fn parameter_samples(chain: &Chain) -> [Vec<f64>; 2] {
 
 /// The chain's class with the `held` joints held, or the message saying why
 /// there is none (without the key).
-pub fn classify_chain(chain: &Chain, held: Option<usize>) -> Result<(Class, [Line; 6]), String> {
-    let mut found: Option<(Class, [Line; 6])> = None;
+pub fn classify_chain(chain: &Chain, held: Option<usize>) -> Result<Classified, String> {
+    let mut found: Option<Classified> = None;
     let held_values: &[f64] = match held {
         Some(_) => &[0.0, 0.8, 2.1, -1.3],
         None => &[0.0],
@@ -270,7 +348,7 @@ pub fn classify_chain(chain: &Chain, held: Option<usize>) -> Result<(Class, [Lin
                 Some(index) => holding(&all, index, value),
                 None => core::array::from_fn(|i| all[i]),
             };
-            let class = classify(&lines);
+            let class = classify_either(&lines);
             match (class, &found) {
                 (None, _) => {
                     return Err(format!(
@@ -278,15 +356,36 @@ pub fn classify_chain(chain: &Chain, held: Option<usize>) -> Result<(Class, [Lin
                         relations_found(&lines)
                     ));
                 }
-                (Some(class), Some((first, _))) if class != *first => {
+                (Some((class, reversed)), Some(first))
+                    if class != first.class || reversed != first.reversed =>
+                {
+                    let now = Classified {
+                        class,
+                        reversed,
+                        lines: if reversed {
+                            reversed_lines(&lines)
+                        } else {
+                            lines
+                        },
+                    };
                     return Err(format!(
                         "`analytic_ik`: the axis relations{held_note} change with the held joint \
                          or the struct's fields ({} at first, {} later); it needs one class throughout",
-                        first.describe(&lines),
-                        class.describe(&lines)
+                        first.describe(),
+                        now.describe()
                     ));
                 }
-                (Some(class), None) => found = Some((class, lines)),
+                (Some((class, reversed)), None) => {
+                    found = Some(Classified {
+                        class,
+                        reversed,
+                        lines: if reversed {
+                            reversed_lines(&lines)
+                        } else {
+                            lines
+                        },
+                    });
+                }
                 (Some(_), Some(_)) => {}
             }
         }
@@ -303,12 +402,24 @@ pub(super) fn joint_label(chain: &Chain, index: usize) -> String {
 
 /// The singular conditions of the class, in words and, where the class
 /// fixes them, in joint angles (at the first parameter sample).
-pub fn singular_conditions(class: Class, lines: &[Line; 6]) -> Vec<String> {
-    match class {
-        Class::ThreeParallel => three_parallel_conditions(lines),
+/// Joints are named in the chain's numbers (a class read from the tool
+/// computes them on its reversed lines and names them back).
+pub fn singular_conditions(found: &Classified) -> Vec<String> {
+    let label = |k: usize| found.label(k);
+    match found.class {
+        Class::ThreeParallel => three_parallel_conditions(&found.lines, &label, found.reversed),
         Class::SphericalWristIntersecting | Class::SphericalWristParallel => {
-            spherical_wrist_conditions(class, lines)
+            spherical_wrist_conditions(found.class, &found.lines, &label, found.reversed)
         }
+    }
+}
+
+/// The stage words of a reading: the base's stages are the tool's read backwards.
+fn stages(reversed: bool) -> (&'static str, &'static str) {
+    if reversed {
+        ("shoulder", "wrist")
+    } else {
+        ("wrist", "shoulder")
     }
 }
 
@@ -368,29 +479,48 @@ fn stretched_roots(lines: &[Line; 6], p: Vector, c: Vector) -> Vec<f64> {
 }
 
 /// The wrist, elbow and shoulder singularities of three parallel axes.
-fn three_parallel_conditions(lines: &[Line; 6]) -> Vec<String> {
+fn three_parallel_conditions(
+    lines: &[Line; 6],
+    label: &dyn Fn(usize) -> usize,
+    reversed: bool,
+) -> Vec<String> {
+    let (wrist_stage, shoulder_stage) = stages(reversed);
     let wrist = aligned_roots(lines[4].direction, lines[5].direction, lines[1].direction);
     let elbow = stretched_roots(lines, lines[3].point, lines[1].point);
     let centre = meeting_point(&lines[4], &lines[5]);
+    let (low, high) = (label(2).min(label(4)), label(2).max(label(4)));
     vec![
         format!(
-            "wrist: axis 6 parallel to axes 2-4, θ5 = {}",
+            "{wrist_stage}: axis {} parallel to axes {low}-{high}, θ{} = {}",
+            label(6),
+            label(5),
             angle_list(wrist)
         ),
         format!(
-            "elbow: axes 2, 3, 4 in one plane (arm stretched or folded), θ3 = {}",
+            "elbow: axes {low}, {}, {high} in one plane (arm stretched or folded), θ{} = {}",
+            label(3),
+            label(3),
             angle_list(elbow)
         ),
         format!(
-            "shoulder: the point where axes 5 and 6 meet at distance {:.6} m from axis 1, \
+            "{shoulder_stage}: the point where axes {} and {} meet at distance {:.6} m from axis {}, \
              its least (the offset along the parallel axes)",
-            dot(lines[1].direction, sub(centre, lines[0].point)).abs()
+            label(5).min(label(6)),
+            label(5).max(label(6)),
+            dot(lines[1].direction, sub(centre, lines[0].point)).abs(),
+            label(1)
         ),
     ]
 }
 
 /// The wrist, elbow and shoulder singularities of a spherical wrist.
-fn spherical_wrist_conditions(class: Class, lines: &[Line; 6]) -> Vec<String> {
+fn spherical_wrist_conditions(
+    class: Class,
+    lines: &[Line; 6],
+    label: &dyn Fn(usize) -> usize,
+    reversed: bool,
+) -> Vec<String> {
+    let (wrist_stage, shoulder_stage) = stages(reversed);
     let intersecting = class == Class::SphericalWristIntersecting;
     let wrist = aligned_roots(lines[4].direction, lines[5].direction, lines[3].direction);
     let centre = meeting_point(&lines[3], &lines[4]);
@@ -399,14 +529,34 @@ fn spherical_wrist_conditions(class: Class, lines: &[Line; 6]) -> Vec<String> {
     } else {
         lines[1].point
     };
+    let (centre_words, point_words) = if reversed {
+        (
+            "the shoulder centre".to_string(),
+            if intersecting {
+                format!(
+                    "the point where axes {} and {} meet",
+                    label(2).min(label(1)),
+                    label(2).max(label(1))
+                )
+            } else {
+                format!("axis {}", label(2))
+            },
+        )
+    } else {
+        (
+            "the wrist centre".to_string(),
+            if intersecting {
+                "the shoulder point".to_string()
+            } else {
+                "axis 2".to_string()
+            },
+        )
+    };
     let elbow = if lines[2].revolute {
         format!(
-            "elbow: the wrist centre, axis 3 and {} in one plane (arm stretched or folded), θ3 = {}",
-            if intersecting {
-                "the shoulder point"
-            } else {
-                "axis 2"
-            },
+            "elbow: {centre_words}, axis {} and {point_words} in one plane (arm stretched or folded), θ{} = {}",
+            label(3),
+            label(3),
             angle_list(stretched_roots(lines, centre, shoulder_point))
         )
     } else {
@@ -418,23 +568,31 @@ fn spherical_wrist_conditions(class: Class, lines: &[Line; 6]) -> Vec<String> {
         };
         if distance_to_line(&line, shoulder_point) <= TOLERANCE {
             format!(
-                "elbow: the wrist centre at the shoulder point, θ3 = {:.6} m",
+                "elbow: {centre_words} at {point_words}, θ{} = {:.6} m",
+                label(3),
                 dot(slide, sub(shoulder_point, centre))
             )
         } else {
-            "elbow: none (the slide never takes the wrist centre to the shoulder point)".to_string()
+            format!("elbow: none (the slide never takes {centre_words} to {point_words})")
         }
     };
     let shoulder = if intersecting {
-        "shoulder: the wrist centre on axis 1".to_string()
+        format!("{shoulder_stage}: {centre_words} on axis {}", label(1))
     } else {
         format!(
-            "shoulder: the wrist centre at distance {:.6} m from axis 1",
-            dot(lines[1].direction, sub(centre, lines[0].point)).abs()
+            "{shoulder_stage}: {centre_words} at distance {:.6} m from axis {}",
+            dot(lines[1].direction, sub(centre, lines[0].point)).abs(),
+            label(1)
         )
     };
     vec![
-        format!("wrist: axes 4 and 6 aligned, θ5 = {}", angle_list(wrist)),
+        format!(
+            "{wrist_stage}: axes {} and {} aligned, θ{} = {}",
+            label(4).min(label(6)),
+            label(4).max(label(6)),
+            label(5),
+            angle_list(wrist)
+        ),
         elbow,
         shoulder,
     ]

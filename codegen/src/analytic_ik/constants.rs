@@ -23,6 +23,41 @@ fn transposed(m: &Matrix) -> Matrix {
 
 const IDENTITY: Matrix = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]];
 
+/// A line in the tool frame of the home pose (R0, p0): direction R0ᵀ d,
+/// point R0ᵀ (p − p0) (a prismatic joint's point is unused).
+pub fn to_tool_frame(line: &Line, rotation: &Matrix, translation: Vector) -> Line {
+    let to_tool = transposed(rotation);
+    Line {
+        direction: apply(&to_tool, line.direction),
+        point: if line.revolute {
+            apply(&to_tool, sub(line.point, translation))
+        } else {
+            line.point
+        },
+        ..*line
+    }
+}
+
+/// The six lines read from the tool and their home pose (the runtime's
+/// `reversed_chain`, in f64): joint k is line 7 − k in the tool frame with
+/// its direction negated, and the home pose is g0⁻¹ = (R0ᵀ, −R0ᵀ p0).
+pub fn tool_reversed(
+    lines: &[Line; 6],
+    rotation: &Matrix,
+    translation: Vector,
+) -> ([Line; 6], Matrix, Vector) {
+    let to_tool = transposed(rotation);
+    let reversed = core::array::from_fn(|k| {
+        let line = to_tool_frame(&lines[5 - k], rotation, translation);
+        Line {
+            direction: scaled(line.direction, -1.0),
+            ..line
+        }
+    });
+    let origin = scaled(apply(&to_tool, translation), -1.0);
+    (reversed, to_tool, origin)
+}
+
 /// Writes f64 values as tokens of the chain's scalar.
 pub struct Writer<'a> {
     pub constant: &'a dyn Fn(f64) -> TokenStream,

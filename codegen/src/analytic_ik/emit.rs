@@ -8,7 +8,7 @@ use quote::quote;
 use crate::expand::{scalar_type, term_tokens, Target};
 use crate::model::{Chain, Motion};
 
-use super::classify::{joint_label, singular_conditions, Class, Line};
+use super::classify::{joint_label, lines_of, singular_conditions, Class, Classified, Line};
 use super::{constants, TOLERANCE};
 
 fn vector_tokens(value: [TokenStream; 3]) -> TokenStream {
@@ -20,16 +20,19 @@ fn vector_tokens(value: [TokenStream; 3]) -> TokenStream {
 pub(super) fn emit(
     target: &Target,
     chain: &Chain,
-    class: Class,
-    lines: &[Line; 6],
+    found: &Classified,
     held: Option<usize>,
 ) -> TokenStream {
     let scalar = scalar_type(chain.scalar);
     let dof = Literal::usize_unsuffixed(chain.dof());
     let ident = target.ident;
     let (impl_generics, type_generics, where_clause) = target.generics.split_for_impl();
-    let doc = doc_lines(chain, class, lines, held);
-    let body = solve_body(chain, class, lines, held);
+    let doc = doc_lines(chain, found, held);
+    let body = if found.reversed {
+        reversed_body(chain, found, held)
+    } else {
+        solve_body(chain, found.class, &found.lines, held)
+    };
     quote! {
         #(#[doc = #doc])*
         #[allow(clippy::approx_constant, clippy::excessive_precision)]
@@ -104,24 +107,142 @@ fn runtime_constants(class: Class, joints: TokenStream, home: TokenStream) -> To
 /// The class constants of a chain of numbers, computed here and written as
 /// a struct literal.
 fn literal_constants(chain: &Chain, class: Class, lines: &[Line; 6]) -> TokenStream {
+    let home_translation = chain.home_pose.translation.clone().map(|t| t.evaluate(&[]));
+    literal_constants_at(
+        chain,
+        class,
+        lines,
+        &chain.home_pose.rotation,
+        home_translation,
+    )
+}
+
+/// The class constants of six lines and a home pose of numbers, as a struct literal.
+fn literal_constants_at(
+    chain: &Chain,
+    class: Class,
+    lines: &[Line; 6],
+    rotation: &constants::Matrix,
+    translation: [f64; 3],
+) -> TokenStream {
     let constant = |value: f64| constant_tokens(chain, value);
     let writer = constants::Writer {
         constant: &constant,
     };
-    let home_translation = chain.home_pose.translation.clone().map(|t| t.evaluate(&[]));
     match class {
-        Class::ThreeParallel => {
-            constants::three_parallel(&writer, lines, &chain.home_pose.rotation, home_translation)
-        }
+        Class::ThreeParallel => constants::three_parallel(&writer, lines, rotation, translation),
         Class::SphericalWristIntersecting | Class::SphericalWristParallel => {
             constants::spherical_wrist(
                 &writer,
                 lines,
-                &chain.home_pose.rotation,
-                home_translation,
+                rotation,
+                translation,
                 class == Class::SphericalWristIntersecting,
             )
         }
+    }
+}
+
+/// Whether the reversed class's constants are literals: a chain of numbers
+/// with no joint held, or one held at an end (its motion then goes to the
+/// target's side, and the six lines do not move with it).
+fn reversed_literal(chain: &Chain, held: Option<usize>) -> bool {
+    chain.parameters.is_empty() && held.is_none_or(|index| index == 0 || index + 1 == chain.dof())
+}
+
+/// `sg::Joint::revolute(..)` or `sg::Joint::prismatic(..)` of a line of numbers.
+fn joint_tokens(chain: &Chain, line: &Line) -> TokenStream {
+    let constant = |value: f64| constant_tokens(chain, value);
+    let direction = vector_tokens(line.direction.map(constant));
+    if line.revolute {
+        let point = vector_tokens(line.point.map(constant));
+        quote!(sg::Joint::revolute(#direction, #point))
+    } else {
+        quote!(sg::Joint::prismatic(#direction))
+    }
+}
+
+/// The body of `analytic_ik` for a class read from the tool: the kernel
+/// solves the reversed chain (joint k is joint 7 − k of the six, in the
+/// tool frame, negated) for g_d⁻¹, and `reversed_solutions` puts each
+/// solution back in order with the held value.
+///
+/// A chain of numbers with no joint held or one held at an end gets the
+/// reversed chain's constants as literals: joint 7 held moves the target to
+/// exp(ζ_7 θ_7) g_d⁻¹ (ζ_7 its twist in the tool frame), joint 1 held to
+/// g_d⁻¹ exp(ξ_1 θ_1). Otherwise the reversed chain is formed at run time
+/// (`holding_joint`, then `reversed_chain`).
+fn reversed_body(chain: &Chain, found: &Classified, held: Option<usize>) -> TokenStream {
+    let free_check = match held {
+        None => quote!(::core::assert!(free.is_empty(), "this chain has no free joint");),
+        Some(_) => quote!(::core::assert!(free.len() == 1, "one value for the free joint");),
+    };
+    let held_tokens = match held {
+        None => quote!(let held = ::core::option::Option::None;),
+        Some(index) => {
+            let revolute = matches!(chain.joints[index].motion, Motion::Revolute { .. });
+            let index = Literal::usize_unsuffixed(index);
+            quote!(let held = ::core::option::Option::Some(sg::HeldJoint::new(#index, free[0], #revolute));)
+        }
+    };
+    if !reversed_literal(chain, held) {
+        let screws = screws(chain);
+        let reduce = held.map(|index| {
+            let index = Literal::usize_unsuffixed(index);
+            quote!(let (joints, home_pose) = sg::holding_joint(&joints, &home_pose, #index, free[0]);)
+        });
+        let constants = runtime_constants(found.class, quote!(joints), quote!(home_pose));
+        return quote! {
+            #free_check
+            #screws
+            #reduce
+            let (joints, home_pose) = sg::reversed_chain(&joints, &home_pose);
+            #held_tokens
+            sg::reversed_solutions(&#constants.solve(&target.inverse()), &held)
+        };
+    }
+    let home_translation = chain.home_pose.translation.clone().map(|t| t.evaluate(&[]));
+    let (lines, rotation, translation) = constants::tool_reversed(
+        &found.forward_lines(),
+        &chain.home_pose.rotation,
+        home_translation,
+    );
+    let constants = literal_constants_at(chain, found.class, &lines, &rotation, translation);
+    let moved_target = match held {
+        None => quote!(target.inverse()),
+        Some(index) => {
+            let all = lines_of(chain, &[]).expect("classified: no helical joint");
+            if index == 0 {
+                let joint = joint_tokens(chain, &all[0]);
+                quote!(target.inverse().compose(&#joint.exp(value.value)))
+            } else {
+                let tool = constants::to_tool_frame(
+                    &all[index],
+                    &chain.home_pose.rotation,
+                    home_translation,
+                );
+                let joint = joint_tokens(chain, &tool);
+                quote!(#joint.exp(value.value).compose(&target.inverse()))
+            }
+        }
+    };
+    let held_tokens = match held {
+        None => held_tokens,
+        Some(index) => {
+            let revolute = matches!(chain.joints[index].motion, Motion::Revolute { .. });
+            let index = Literal::usize_unsuffixed(index);
+            quote! {
+                let value = sg::HeldJoint::new(#index, free[0], #revolute);
+                let held = ::core::option::Option::Some(value);
+            }
+        }
+    };
+    quote! {
+        #free_check
+        let constants = #constants;
+        #held_tokens
+        let target = #moved_target;
+        sg::reversed_solutions(&constants.solve(&target), &held)
     }
 }
 
@@ -165,7 +286,12 @@ fn solve_body(chain: &Chain, class: Class, lines: &[Line; 6], held: Option<usize
 
 /// The impl's docs, a line each: the class, how it was classified, where
 /// the constants come from, and the singular conditions.
-fn doc_lines(chain: &Chain, class: Class, lines: &[Line; 6], held: Option<usize>) -> Vec<String> {
+fn doc_lines(chain: &Chain, found: &Classified, held: Option<usize>) -> Vec<String> {
+    let literal = if found.reversed {
+        reversed_literal(chain, held)
+    } else {
+        held.is_none() && chain.parameters.is_empty()
+    };
     let mut doc = vec![
         " Closed-form inverse kinematics generated by screwgen.".to_string(),
         String::new(),
@@ -175,10 +301,13 @@ fn doc_lines(chain: &Chain, class: Class, lines: &[Line; 6], held: Option<usize>
                 " with joint {} held",
                 joint_label(chain, i)
             )),
-            class.describe(lines),
+            found.describe(),
         ),
         format!(" - Classified at compile time (parallel and intersecting within {TOLERANCE:e})."),
-        if held.is_none() && chain.parameters.is_empty() {
+        if literal && held.is_some() {
+            " - The class constants computed at compile time, written below as literals (the \
+             held joint's motion moves the target), and solved by the class's straight-line kernel."
+        } else if literal {
             " - The class constants computed at compile time, written below as literals, \
              and solved by the class's straight-line kernel."
         } else {
@@ -188,7 +317,7 @@ fn doc_lines(chain: &Chain, class: Class, lines: &[Line; 6], held: Option<usize>
         .to_string(),
         " - Singular where:".to_string(),
     ];
-    for condition in singular_conditions(class, lines) {
+    for condition in singular_conditions(found) {
         // The values hold for the constants; with fields they would be those
         // of the sample values the chain was classified at: words only.
         let condition = match condition.split_once(", θ") {

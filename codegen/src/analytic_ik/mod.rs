@@ -85,15 +85,9 @@ pub fn expand(
         };
         return Err(syn::Error::new(request.key.span(), message));
     }
-    let (class, lines) = classify_chain(chain, held.first().copied())
+    let found = classify_chain(chain, held.first().copied())
         .map_err(|message| syn::Error::new(request.key.span(), message))?;
-    Ok(emit::emit(
-        target,
-        chain,
-        class,
-        &lines,
-        held.first().copied(),
-    ))
+    Ok(emit::emit(target, chain, &found, held.first().copied()))
 }
 
 #[cfg(test)]
@@ -125,26 +119,50 @@ mod tests {
     #[test]
     fn the_catalogs_urdfs_classify() {
         let ur5 = urdf_chain("ur5.urdf", "base_link", "tool0");
-        assert_eq!(classify_chain(&ur5, None).unwrap().0, Class::ThreeParallel);
+        assert_eq!(
+            classify_chain(&ur5, None).unwrap().class,
+            Class::ThreeParallel
+        );
         let iiwa = urdf_chain("iiwa14.urdf", "iiwa_link_0", "iiwa_link_ee");
         assert_eq!(
-            classify_chain(&iiwa, Some(2)).unwrap().0,
+            classify_chain(&iiwa, Some(2)).unwrap().class,
             Class::SphericalWristIntersecting
         );
         // Holding joint 1 leaves 2-3 meeting and the spherical wrist 5-6-7.
         assert_eq!(
-            classify_chain(&iiwa, Some(0)).unwrap().0,
+            classify_chain(&iiwa, Some(0)).unwrap().class,
             Class::SphericalWristIntersecting
         );
     }
 
     /// The Panda has no spherical wrist (axis 7 is 88 mm off axes 5 and 6) and
-    /// no three parallel axes: no joint held leaves a closed-form class.
+    /// no three parallel axes; with joint 7 held, read from the tool, its
+    /// shoulder (axes 1, 2, 3 meet) is a spherical wrist after intersecting
+    /// axes 6 and 5, joint 4 the elbow. No other joint held leaves a class.
     #[test]
-    fn no_panda_joint_held_gives_a_closed_form() {
+    fn the_panda_with_joint_7_held_is_a_spherical_wrist_read_from_the_tool() {
         let panda = urdf_chain("panda.urdf", "panda_link0", "panda_link8");
         assert_eq!(panda.dof(), 7);
-        for held in 0..7 {
+        let found = classify_chain(&panda, Some(6)).unwrap();
+        assert_eq!(found.class, Class::SphericalWristIntersecting);
+        assert!(found.reversed);
+        assert!(
+            found
+                .describe()
+                .contains("spherical shoulder (axes 1, 2, 3 meet)"),
+            "{}",
+            found.describe()
+        );
+        let conditions = singular_conditions(&found);
+        // Axes 1 and 3 line up at θ2 = 0 (the shoulder's singularity).
+        assert!(
+            conditions[0].starts_with("shoulder: axes 1 and 3 aligned, θ2 = 0.000000 or 3.141593"),
+            "{}",
+            conditions[0]
+        );
+        assert!(conditions[1].contains("axis 4"), "{}", conditions[1]);
+        assert_eq!(conditions[2], "wrist: the shoulder centre on axis 6");
+        for held in 0..6 {
             let message = classify_chain(&panda, Some(held)).unwrap_err();
             assert!(
                 message.contains("found no closed form"),
@@ -183,8 +201,9 @@ mod tests {
     #[test]
     fn the_ur5_singular_conditions_are_its_known_ones() {
         let ur5 = urdf_chain("ur5.urdf", "base_link", "tool0");
-        let (class, lines) = classify_chain(&ur5, None).unwrap();
-        let conditions = singular_conditions(class, &lines);
+        let found = classify_chain(&ur5, None).unwrap();
+        assert!(!found.reversed);
+        let conditions = singular_conditions(&found);
         assert!(
             conditions[0].contains("θ5 = 0.000000 or 3.141593"),
             "{}",

@@ -15,6 +15,11 @@
 //! intersecting axes: ik-geo's spherical-two-intersecting solver on the
 //! reduced chain; ours solves the 7-joint chain with the held value, and the
 //! reduced chain written as a 6-joint arm of numbers, `IiwaSix`).
+//! And the Panda with joint 7 held at 0: ours reads it from the tool (a
+//! spherical wrist after two intersecting axes, axes 1, 2, 3 meeting at the
+//! shoulder), ik-geo solves joints 1 to 6 by its 1D search
+//! (`two_intersecting`: axes 5 and 6 meet, θ4 searched). ik-geo's 1D search
+//! may miss solutions: the counts of exact solutions are printed.
 //! It also prints how often `solve_ik` (from θ = 0) lands on one of the
 //! closed-form solutions.
 //!
@@ -35,7 +40,7 @@ use ik_geo::inverse_kinematics::auxiliary::Matrix3x7;
 use ik_geo::nalgebra as ng;
 use ik_geo::robot::IKSolver;
 use screwgen::{solve_ik, AnalyticIk, Chain, IkOptions, Joint, Se3};
-use screwgen_robots::{LbrIiwa14R820, StanfordArm, Ur5};
+use screwgen_robots::{LbrIiwa14R820, Panda, StanfordArm, Ur5};
 
 #[path = "../../tests/support/mod.rs"]
 mod support;
@@ -292,6 +297,12 @@ fn bench(c: &mut Criterion) {
         let industrial_targets = draw(&|t| Industrial.forward_kinematics(t), [(-3.1, 3.1); 6]);
         count_screwgen_stanford(&stanford, &stanford_targets);
         count_screwgen_industrial(&industrial_targets);
+    }
+
+    let panda = panda_case(&mut rng);
+    if counting {
+        count_screwgen_panda(&panda.targets);
+        count_ik_geo_panda(&panda.robot, &panda.ik_geo_targets);
         std::process::exit(0);
     }
 
@@ -319,6 +330,99 @@ fn bench(c: &mut Criterion) {
         },
     );
     group.finish();
+
+    let mut group = c.benchmark_group("analytic_ik/panda a7 held");
+    group.bench_function("screwgen analytic_ik (all solutions)", |b| {
+        b.iter(|| {
+            next = (next + 1) % TARGETS;
+            black_box(Panda.analytic_ik(black_box(&panda.targets[next]), &[0.0]))
+        })
+    });
+    group.bench_function("ik-geo 0.1.2 two_intersecting (1D search)", |b| {
+        b.iter(|| {
+            next = (next + 1) % TARGETS;
+            let (rotation, translation) = panda.ik_geo_targets[next];
+            black_box(panda.robot.ik(black_box(rotation), black_box(translation)))
+        })
+    });
+    group.finish();
+}
+
+/// The Panda with joint 7 held at 0: the targets, ik-geo's arm (joints 1 to
+/// 6, the flange at θ7 = 0 as its tool) and its targets.
+struct PandaCase {
+    targets: Vec<Se3<f64>>,
+    robot: ik_geo::robot::Robot,
+    ik_geo_targets: Vec<(ng::Matrix3<f64>, ng::Vector3<f64>)>,
+}
+
+/// The Panda's targets and ik-geo's arm; every solution ik-geo calls exact
+/// is checked against our forward kinematics, and the exact counts printed.
+fn panda_case(rng: &mut Sampler) -> PandaCase {
+    let chain = Panda.to_poe_chain().expect("the Panda is a valid chain");
+    let robot = ik_geo_robot(
+        &chain.joints()[..6],
+        chain.home_pose(),
+        ik_geo::robot::two_intersecting,
+    );
+    let targets: Vec<Se3<f64>> = (0..TARGETS)
+        .map(|_| {
+            let mut theta = rng.within(&Panda.joint_limits());
+            theta[6] = 0.0;
+            Panda.forward_kinematics(&theta)
+        })
+        .collect();
+    let ik_geo_targets: Vec<_> = targets
+        .iter()
+        .map(|t| ik_geo_target(t, chain.home_pose()))
+        .collect();
+    let (mut ours, mut theirs, mut theirs_reaching) = (0, 0, 0);
+    for (target, (rotation, translation)) in targets.iter().zip(&ik_geo_targets) {
+        let solutions = Panda.analytic_ik(target, &[0.0]);
+        ours += solutions.exact_count();
+        for entry in solutions.entries().iter().filter(|e| e.exact) {
+            let error = pose_error(&Panda.forward_kinematics(&entry.theta), target);
+            assert!(error < 1e-10, "our solution misses by {error:e}");
+        }
+        for (q, least_squares) in robot.ik(*rotation, *translation) {
+            if !least_squares {
+                theirs += 1;
+                let theta = [q[0], q[1], q[2], q[3], q[4], q[5], 0.0];
+                let error = pose_error(&Panda.forward_kinematics(&theta), target);
+                if error < 1e-6 {
+                    theirs_reaching += 1;
+                }
+            }
+        }
+    }
+    println!(
+        "Panda (a7 = 0), {TARGETS} targets: {ours} exact solutions from analytic_ik, {theirs} \
+         called exact by ik-geo's 1D search, {theirs_reaching} of them within 1e-6 of the target"
+    );
+    PandaCase {
+        targets,
+        robot,
+        ik_geo_targets,
+    }
+}
+
+#[inline(never)]
+fn count_screwgen_panda(targets: &[Se3<f64>]) {
+    for target in targets {
+        black_box(Panda.analytic_ik(black_box(target), &[0.0]));
+    }
+}
+
+#[inline(never)]
+fn count_ik_geo_panda(
+    robot: &ik_geo::robot::Robot,
+    targets: &[(ng::Matrix3<f64>, ng::Vector3<f64>)],
+) {
+    // Every other target (the 1D search is slow under callgrind); in the
+    // other order than the UR5's, so that the linker folds nothing.
+    for (rotation, translation) in targets.iter().rev().step_by(2) {
+        black_box(robot.ik(black_box(*rotation), black_box(*translation)));
+    }
 }
 
 #[inline(never)]

@@ -4,7 +4,7 @@
 //! configurations the generated docs name.
 
 use screwgen::{solve_ik, AnalyticIk, Chain, IkOptions, JacobianSvd, Se3};
-use screwgen_robots::{LbrIiwa14R820, StanfordArm, Ur10, Ur5};
+use screwgen_robots::{LbrIiwa14R820, Panda, StanfordArm, Ur10, Ur5};
 
 use crate::support::Sampler;
 
@@ -372,6 +372,7 @@ fn same_sets<const N: usize>(
     generated: &screwgen::IkSolutions<f64, N>,
     generic: &screwgen::IkSolutions<f64, N>,
     revolute: &[bool; N],
+    tolerance: f64,
 ) -> bool {
     generated.len() == generic.len()
         && generated.exact_count() == generic.exact_count()
@@ -382,8 +383,9 @@ fn same_sets<const N: usize>(
             .all(|(a, b)| {
                 a.branch == b.branch
                     && a.exact == b.exact
-                    && (0..N)
-                        .all(|i| joint_difference(a.theta[i], b.theta[i], revolute[i]).abs() < 1e-9)
+                    && (0..N).all(|i| {
+                        joint_difference(a.theta[i], b.theta[i], revolute[i]).abs() < tolerance
+                    })
             })
 }
 
@@ -394,6 +396,17 @@ fn agrees_with<C: AnalyticIk<N, Scalar = f64>, const N: usize>(
     arm: &C,
     free: &[usize],
     revolute: [bool; N],
+    generic: impl Fn(&Se3<f64>, &[f64]) -> screwgen::IkSolutions<f64, N>,
+) -> usize {
+    agrees_within(arm, free, revolute, 1e-9, generic)
+}
+
+/// [`agrees_with`], the angles compared to `tolerance`.
+fn agrees_within<C: AnalyticIk<N, Scalar = f64>, const N: usize>(
+    arm: &C,
+    free: &[usize],
+    revolute: [bool; N],
+    tolerance: f64,
     generic: impl Fn(&Se3<f64>, &[f64]) -> screwgen::IkSolutions<f64, N>,
 ) -> usize {
     let mut rng = Sampler::new(4242);
@@ -413,7 +426,7 @@ fn agrees_with<C: AnalyticIk<N, Scalar = f64>, const N: usize>(
         let held: Vec<f64> = free.iter().map(|&j| theta[j]).collect();
         let (generated, expected) = (arm.analytic_ik(&target, &held), generic(&target, &held));
         assert!(
-            same_sets(&generated, &expected, &revolute),
+            same_sets(&generated, &expected, &revolute, tolerance),
             "{theta:?}\n{generated:?}\n{expected:?}"
         );
         compared += generated.exact_count();
@@ -519,4 +532,142 @@ fn garbage_targets_get_no_solution() {
     let held_nan = iiwa.analytic_ik(&pose, &[f64::NAN]);
     assert_eq!((held_nan.len(), held_nan.nearest(&theta7)), (0, None));
     assert!(iiwa.analytic_ik(&pose, &[f64::INFINITY]).is_empty());
+}
+
+/// The Franka Emika Panda from the catalog's URDF, base to hand, with
+/// joint 7 held: read from the tool, a spherical wrist (axes 1, 2, 3 meet
+/// at the shoulder) after the intersecting axes 6 and 5, joint 4 the elbow.
+/// Its class constants are literals (joint 7's motion moves the target).
+#[derive(screwgen::Kinematics)]
+#[chain(
+    urdf = "urdf/panda.urdf",
+    base = "panda_link0",
+    tip = "panda_hand",
+    analytic_ik(free = ["panda_joint7"])
+)]
+struct PandaHand;
+
+/// 1000 configurations within the Panda's limits, q7 held at the source's
+/// value: every exact solution reaches the target to 1e-10 by the generated
+/// forward kinematics and by the run-time evaluator, the source is among
+/// the solutions, every solution holds q7.
+#[test]
+fn panda_with_joint_7_held_reaches_the_target_and_includes_the_source() {
+    let evaluator = PandaHand.to_poe_chain().unwrap();
+    let mut rng = Sampler::new(2021);
+    let mut counts = [0usize; 17];
+    for _ in 0..1000 {
+        let theta = rng.within(&PandaHand.joint_limits());
+        let target = PandaHand.forward_kinematics(&theta);
+        let solutions = PandaHand.analytic_ik(&target, &[theta[6]]);
+        counts[solutions.exact_count()] += 1;
+        for entry in solutions.entries() {
+            assert_eq!(entry.theta[6], theta[6]);
+            if entry.exact {
+                let error = pose_error(&PandaHand.forward_kinematics(&entry.theta), &target);
+                assert!(error < 1e-10, "{theta:?} -> {:?}: {error:e}", entry.theta);
+                let error = pose_error(&evaluator.forward_kinematics(&entry.theta), &target);
+                assert!(error < 1e-10, "{theta:?} -> {:?}: {error:e}", entry.theta);
+            }
+        }
+        assert!(
+            contains(&solutions, &theta, &[true; 7]),
+            "{theta:?} not among {solutions:?}"
+        );
+    }
+    // The shoulder and wrist flips always, both elbows where the other
+    // elbow reaches: 4 or 8.
+    assert_eq!(counts[4] + counts[8], 1000, "{counts:?}");
+    assert!(counts[8] > 300, "{counts:?}");
+}
+
+/// The same written as the catalog's hand-written `Panda` (tool at the
+/// flange): the same closed form, and the generic runtime solver on the
+/// reversed chain (`reversed_chain`, `spherical_wrist`) gives the same sets,
+/// order, flags and branches, held values beyond the limits included. The
+/// angles agree to 1e-8: near the folded elbow (θ4 = 2.67, beyond the
+/// limits) the two solvers' differently written elbow distance amplifies
+/// rounding to about 2e-9.
+#[test]
+fn panda_solutions_are_the_generic_solvers_ones() {
+    use screwgen::__private::{
+        holding_joint, reversed_chain, reversed_solutions, spherical_wrist, HeldJoint, Shoulder,
+    };
+    fn generic(
+        chain: &screwgen::PoeChain<f64, 7>,
+        t: &Se3<f64>,
+        value: f64,
+    ) -> screwgen::IkSolutions<f64, 7> {
+        let joints: [screwgen::Joint<f64>; 7] = core::array::from_fn(|i| chain.joints()[i]);
+        let (reduced, reduced_home) = holding_joint(&joints, chain.home_pose(), 6, value);
+        let (reversed, reversed_home) = reversed_chain(&reduced, &reduced_home);
+        let solved = spherical_wrist(
+            &reversed,
+            &reversed_home,
+            &t.inverse(),
+            Shoulder::Intersecting,
+        );
+        reversed_solutions(&solved, &Some(HeldJoint::new(6, value, true)))
+    }
+    let hand = PandaHand.to_poe_chain().unwrap();
+    let compared = agrees_within(&PandaHand, &[6], [true; 7], 1e-8, |t, free| {
+        generic(&hand, t, free[0])
+    });
+    assert!(compared > 3000, "{compared}");
+    let flange = Panda.to_poe_chain().unwrap();
+    let compared = agrees_within(&Panda, &[6], [true; 7], 1e-8, |t, free| {
+        generic(&flange, t, free[0])
+    });
+    assert!(compared > 3000, "{compared}");
+}
+
+/// The Panda's singularities as the generated docs name them (the shoulder:
+/// axes 1 and 3 aligned at θ2 = 0; the elbow: the shoulder centre, axis 4
+/// and the wrist point in one plane, at the θ4 the docs give): within 1e-7
+/// of each, the solutions next to the source are flagged least squares, and
+/// `JacobianSvd` of joints 1 to 6 (q7 held) confirms it.
+#[test]
+fn panda_near_singularities_the_solver_says_so() {
+    // The elbow: joint 4 (about −y through (0.0825, 0, 0.649) m) turns the
+    // wrist point (0, 0, 1.033) m; the shoulder centre is (0, 0, 0.333) m.
+    // The distance between them is largest and least where the wrist
+    // point's lever is antiparallel and parallel to the shoulder's (angles
+    // in the x-z plane, which a turn about −y by θ4 lowers by θ4).
+    let lever = (-0.0825f64).atan2(1.033 - 0.649);
+    let shoulder = (-0.0825f64).atan2(0.333 - 0.649);
+    let folded = lever - shoulder;
+    let stretched = folded - core::f64::consts::PI;
+    let base = [0.3, -0.6, 0.2, -1.7, -0.4, 1.9, 0.5];
+    for (joint, value) in [
+        (1, 0.0),
+        (1, core::f64::consts::PI),
+        (3, stretched),
+        (3, folded),
+    ] {
+        let mut theta = base;
+        theta[joint] = value + 1e-7;
+        let jacobian = PandaHand.spatial_jacobian(&theta);
+        let six: screwgen::nalgebra::SMatrix<f64, 6, 6> = jacobian.fixed_columns::<6>(0).into();
+        let svd = JacobianSvd::new(&six).unwrap();
+        assert!(svd.smallest_singular_value() < 1e-6, "joint {joint}");
+        let target = PandaHand.forward_kinematics(&theta);
+        let solutions = PandaHand.analytic_ik(&target, &[theta[6]]);
+        let near: Vec<_> = solutions
+            .entries()
+            .iter()
+            .filter(|e| (0..7).all(|i| joint_difference(e.theta[i], theta[i], true).abs() < 1e-3))
+            .collect();
+        assert!(!near.is_empty(), "joint {joint}: {solutions:?}");
+        assert!(near.iter().all(|e| !e.exact), "joint {joint}: {near:?}");
+        for entry in solutions.entries().iter().filter(|e| e.exact) {
+            let error = pose_error(&PandaHand.forward_kinematics(&entry.theta), &target);
+            assert!(error < 1e-10);
+        }
+    }
+    // Away from them (θ2 = 0.01): exact, and the source among the solutions.
+    let mut theta = base;
+    theta[1] = 0.01;
+    let solutions = PandaHand.analytic_ik(&PandaHand.forward_kinematics(&theta), &[theta[6]]);
+    assert_eq!(solutions.exact_count(), solutions.len());
+    assert!(contains(&solutions, &theta, &[true; 7]));
 }

@@ -1,6 +1,8 @@
-//! A Panda-like 7-joint arm with its last joint held: no spherical wrist,
-//! no three parallel axes. The error names the relations found, and the
-//! stub impl keeps the call site free of follow-on errors.
+//! A Panda-like 7-joint arm with its first joint held: no spherical wrist
+//! and no three parallel axes, read from the base or from the tool (with
+//! joint 7 held it has one: axes 1, 2, 3 meet). The error names the
+//! relations found, and the stub impl keeps the call site free of
+//! follow-on errors.
 use screwgen::{AnalyticIk, Chain, Kinematics};
 
 #[derive(Kinematics)]
@@ -12,7 +14,7 @@ use screwgen::{AnalyticIk, Chain, Kinematics};
     revolute(omega = [0, 0, 1], q = [0, 0, 0], name = "joint5"),
     revolute(omega = [0, -1, 0], q = [0, 0, 1.033], name = "joint6"),
     revolute(omega = [0, 0, -1], q = [0.088, 0, 0], name = "joint7"),
-    analytic_ik(free = ["joint7"]),
+    analytic_ik(free = ["joint1"]),
 )]
 struct Panda;
 

@@ -180,6 +180,12 @@ impl<T: Real, const N: usize> IkSolutions<T, N> {
         }
     }
 
+    /// Which joints are revolute.
+    #[inline(always)]
+    pub(crate) fn revolute_joints(&self) -> [bool; N] {
+        self.revolute
+    }
+
     /// An empty set for six solved joints of kinds `solved` and, for N = 7,
     /// the `held` one inserted at its place.
     #[inline(always)]

@@ -1,0 +1,1 @@
+../../robots/urdf/panda.urdf
