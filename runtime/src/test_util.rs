@@ -5,6 +5,7 @@ use nalgebra::{Matrix3, Matrix4, Quaternion, SMatrix, UnitQuaternion, Vector3};
 use crate::chain::joint::Joint;
 use crate::chain::serial::poe::PoeChain;
 use crate::chain::tree::poe_tree::{Mimic, PoeTree, TreeFrame, TreeJoint};
+use crate::geometry::inertia::Inertial;
 use crate::geometry::se3::Se3;
 use crate::geometry::twist::Twist;
 
@@ -111,6 +112,42 @@ pub(crate) fn random_joint(rng: &mut Lcg, kind: Kind) -> Joint<f64> {
 pub(crate) fn random_chain<const N: usize>(rng: &mut Lcg, pattern: &[Kind]) -> PoeChain<f64, N> {
     let joints = core::array::from_fn(|i| random_joint(rng, pattern[i % pattern.len()]));
     PoeChain::new(joints, rng.pose()).unwrap()
+}
+
+/// A physical body: three point masses around a random centre, plus a
+/// small solid sphere's inertia (never a triangle-inequality edge case by
+/// accident, always a rigid body).
+pub(crate) fn random_body(rng: &mut Lcg) -> Inertial<f64> {
+    let centre = rng.vector3(1.0);
+    let points: [(f64, Vector3<f64>); 3] =
+        core::array::from_fn(|_| (rng.uniform(0.1, 2.0), centre + rng.vector3(0.3)));
+    let mass: f64 = points.iter().map(|(m, _)| m).sum();
+    let com = points.iter().map(|(m, p)| p * *m).sum::<Vector3<f64>>() / mass;
+    let mut inertia = Matrix3::identity() * (0.01 * mass);
+    for (m, p) in &points {
+        let d = p - com;
+        inertia += (Matrix3::identity() * d.norm_squared() - d * d.transpose()) * *m;
+    }
+    Inertial::new(mass, com, inertia)
+}
+
+/// `chain` with a [`random_body`] and a random armature in [0, 0.1) on
+/// each joint.
+pub(crate) fn with_bodies<const N: usize>(
+    rng: &mut Lcg,
+    chain: PoeChain<f64, N>,
+) -> PoeChain<f64, N> {
+    let joints = chain.joints().map(|joint| {
+        joint
+            .with_inertial(random_body(rng))
+            .with_armature(rng.uniform(0.0, 0.1))
+    });
+    PoeChain::new(joints, *chain.home_pose()).unwrap()
+}
+
+/// N values uniform in [−scale, scale).
+pub(crate) fn random_vector<const N: usize>(rng: &mut Lcg, scale: f64) -> [f64; N] {
+    core::array::from_fn(|_| rng.uniform(-scale, scale))
 }
 
 /// A random tree: joint j hangs on the base or on a random earlier

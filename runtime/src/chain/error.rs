@@ -415,6 +415,24 @@ impl ThetaLengthError {
             panic!("{error}");
         }
     }
+
+    /// `Ok` if each of `slices` (θ, θ̇, ...) has `expected` values, else the
+    /// first wrong one's error.
+    #[inline]
+    pub(crate) fn check_each<T>(slices: &[&[T]], expected: usize) -> Result<(), Self> {
+        slices
+            .iter()
+            .try_for_each(|values| Self::check(values, expected))
+    }
+
+    /// [`ThetaLengthError::assert`] on each of `slices`, in order.
+    #[inline]
+    #[track_caller]
+    pub(crate) fn assert_each<T>(slices: &[&[T]], expected: usize) {
+        for values in slices {
+            Self::assert(values, expected);
+        }
+    }
 }
 
 #[cfg(feature = "std")]

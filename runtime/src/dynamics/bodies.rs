@@ -50,6 +50,13 @@ pub(crate) struct TreeBodies<'a, T: Real> {
     pub(crate) couplings: &'a [Coupling<T>],
 }
 
+impl<'a, T: Real> TreeBodies<'a, T> {
+    /// The bodies of a tree's `joints`, moved as `couplings` say.
+    pub(crate) fn new(joints: &'a [TreeJoint<T>], couplings: &'a [Coupling<T>]) -> Self {
+        Self { joints, couplings }
+    }
+}
+
 impl<T: Real> Bodies<T> for TreeBodies<'_, T> {
     fn count(&self) -> usize {
         self.joints.len()

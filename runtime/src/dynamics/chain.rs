@@ -2,14 +2,12 @@
 //! heap: the work arrays are on the stack) and the same five methods on
 //! [`DynChain`], `&[T]` in and `DVector` / `DMatrix` out.
 
-use nalgebra::{SMatrix, SVector, Vector3};
+use nalgebra::{Const, SMatrix, SVector, Vector3};
 
 use crate::chain::serial::poe::PoeChain;
 use crate::dynamics::bodies::Work;
-use crate::dynamics::cholesky::cholesky_solve;
 use crate::dynamics::error::DynamicsError;
-use crate::dynamics::mass_matrix::mass_matrix;
-use crate::dynamics::newton_euler::inverse_dynamics;
+use crate::dynamics::outputs::{forward, mass, torques};
 use crate::dynamics::traits::Dynamics;
 use crate::scalar::real::Real;
 
@@ -50,41 +48,18 @@ impl<T: Real, const N: usize> Dynamics<N> for PoeChain<T, N> {
         theta_ddot: &[T; N],
         gravity: &Vector3<T>,
     ) -> SVector<T, N> {
-        let mut work = [Work::new(); N];
-        let mut tau = SVector::<T, N>::zeros();
-        inverse_dynamics(
-            &self.joints()[..],
-            &mut work,
-            theta,
-            Some(theta_dot),
-            Some(theta_ddot),
-            gravity,
-            tau.as_mut_slice(),
-        );
-        tau
+        let (joints, work) = (&self.joints()[..], &mut [Work::new(); N]);
+        let (rates, accelerations) = (Some(&theta_dot[..]), Some(&theta_ddot[..]));
+        torques(joints, work, Const, theta, rates, accelerations, gravity)
     }
 
     fn mass_matrix(&self, theta: &[T; N]) -> SMatrix<T, N, N> {
-        let mut work = [Work::new(); N];
-        let mut mass = SMatrix::<T, N, N>::zeros();
-        mass_matrix(&self.joints()[..], &mut work, theta, mass.as_mut_slice());
-        mass
+        mass(&self.joints()[..], &mut [Work::new(); N], Const, theta)
     }
 
     fn gravity_torques(&self, theta: &[T; N], gravity: &Vector3<T>) -> SVector<T, N> {
-        let mut work = [Work::new(); N];
-        let mut tau = SVector::<T, N>::zeros();
-        let joints = &self.joints()[..];
-        inverse_dynamics(
-            joints,
-            &mut work,
-            theta,
-            None,
-            None,
-            gravity,
-            tau.as_mut_slice(),
-        );
-        tau
+        let (joints, work) = (&self.joints()[..], &mut [Work::new(); N]);
+        torques(joints, work, Const, theta, None, None, gravity)
     }
 
     fn bias_torques(
@@ -93,20 +68,16 @@ impl<T: Real, const N: usize> Dynamics<N> for PoeChain<T, N> {
         theta_dot: &[T; N],
         gravity: &Vector3<T>,
     ) -> SVector<T, N> {
-        let mut work = [Work::new(); N];
-        let mut tau = SVector::<T, N>::zeros();
-        let joints = &self.joints()[..];
-        let rates = Some(&theta_dot[..]);
-        inverse_dynamics(
+        let (joints, work) = (&self.joints()[..], &mut [Work::new(); N]);
+        torques(
             joints,
-            &mut work,
+            work,
+            Const,
             theta,
-            rates,
+            Some(&theta_dot[..]),
             None,
             gravity,
-            tau.as_mut_slice(),
-        );
-        tau
+        )
     }
 
     /// θ̈ = M⁻¹ (τ − C θ̇ − g), M factored by Cholesky.
@@ -117,11 +88,8 @@ impl<T: Real, const N: usize> Dynamics<N> for PoeChain<T, N> {
         tau: &[T; N],
         gravity: &Vector3<T>,
     ) -> Result<SVector<T, N>, DynamicsError> {
-        let mut mass = self.mass_matrix(theta);
-        let bias = self.bias_torques(theta, theta_dot, gravity);
-        let mut rhs = SVector::from(*tau) - bias;
-        cholesky_solve(mass.as_mut_slice(), rhs.as_mut_slice())?;
-        Ok(rhs)
+        let mass = self.mass_matrix(theta);
+        forward(mass, self.bias_torques(theta, theta_dot, gravity), tau)
     }
 }
 
@@ -129,15 +97,13 @@ impl<T: Real, const N: usize> Dynamics<N> for PoeChain<T, N> {
 mod dynamic {
     use std::vec;
 
-    use nalgebra::{DMatrix, DVector, Vector3};
+    use nalgebra::{DMatrix, DVector, Dyn, Vector3};
 
     use crate::chain::error::ThetaLengthError;
     use crate::chain::serial::dyn_chain::DynChain;
     use crate::dynamics::bodies::Work;
-    use crate::dynamics::cholesky::cholesky_solve;
     use crate::dynamics::error::DynamicsError;
-    use crate::dynamics::mass_matrix::mass_matrix;
-    use crate::dynamics::newton_euler::inverse_dynamics;
+    use crate::dynamics::outputs::{forward, mass, torques};
     use crate::scalar::real::Real;
 
     /// The dynamics of a chain known at run time: the five methods of
@@ -176,21 +142,18 @@ mod dynamic {
             theta_ddot: &[T],
             gravity: &Vector3<T>,
         ) -> DVector<T> {
-            for values in [theta, theta_dot, theta_ddot] {
-                ThetaLengthError::assert(values, self.dof());
-            }
-            let mut work = vec![Work::new(); self.dof()];
-            let mut tau = DVector::zeros(self.dof());
-            inverse_dynamics(
+            ThetaLengthError::assert_each(&[theta, theta_dot, theta_ddot], self.dof());
+            let (rates, accelerations) = (Some(theta_dot), Some(theta_ddot));
+            let (dof, work) = (Dyn(self.dof()), &mut self.work());
+            torques(
                 self.joints(),
-                &mut work,
+                work,
+                dof,
                 theta,
-                Some(theta_dot),
-                Some(theta_ddot),
+                rates,
+                accelerations,
                 gravity,
-                tau.as_mut_slice(),
-            );
-            tau
+            )
         }
 
         /// [`DynChain::inverse_dynamics`], or the error of the first slice
@@ -221,9 +184,7 @@ mod dynamic {
             theta_ddot: &[T],
             gravity: &Vector3<T>,
         ) -> Result<DVector<T>, ThetaLengthError> {
-            for values in [theta, theta_dot, theta_ddot] {
-                ThetaLengthError::check(values, self.dof())?;
-            }
+            ThetaLengthError::check_each(&[theta, theta_dot, theta_ddot], self.dof())?;
             Ok(self.inverse_dynamics(theta, theta_dot, theta_ddot, gravity))
         }
 
@@ -252,10 +213,7 @@ mod dynamic {
         #[track_caller]
         pub fn mass_matrix(&self, theta: &[T]) -> DMatrix<T> {
             ThetaLengthError::assert(theta, self.dof());
-            let mut work = vec![Work::new(); self.dof()];
-            let mut mass = DMatrix::zeros(self.dof(), self.dof());
-            mass_matrix(self.joints(), &mut work, theta, mass.as_mut_slice());
-            mass
+            mass(self.joints(), &mut self.work(), Dyn(self.dof()), theta)
         }
 
         /// [`DynChain::mass_matrix`], or the error if `theta` is not
@@ -303,19 +261,8 @@ mod dynamic {
         #[track_caller]
         pub fn gravity_torques(&self, theta: &[T], gravity: &Vector3<T>) -> DVector<T> {
             ThetaLengthError::assert(theta, self.dof());
-            let mut work = vec![Work::new(); self.dof()];
-            let mut tau = DVector::zeros(self.dof());
-            let joints = self.joints();
-            inverse_dynamics(
-                joints,
-                &mut work,
-                theta,
-                None,
-                None,
-                gravity,
-                tau.as_mut_slice(),
-            );
-            tau
+            let (dof, work) = (Dyn(self.dof()), &mut self.work());
+            torques(self.joints(), work, dof, theta, None, None, gravity)
         }
 
         /// [`DynChain::gravity_torques`], or the error if `theta` is not
@@ -371,22 +318,17 @@ mod dynamic {
             theta_dot: &[T],
             gravity: &Vector3<T>,
         ) -> DVector<T> {
-            for values in [theta, theta_dot] {
-                ThetaLengthError::assert(values, self.dof());
-            }
-            let mut work = vec![Work::new(); self.dof()];
-            let mut tau = DVector::zeros(self.dof());
-            let (joints, rates) = (self.joints(), Some(theta_dot));
-            inverse_dynamics(
-                joints,
-                &mut work,
+            ThetaLengthError::assert_each(&[theta, theta_dot], self.dof());
+            let (dof, work) = (Dyn(self.dof()), &mut self.work());
+            torques(
+                self.joints(),
+                work,
+                dof,
                 theta,
-                rates,
+                Some(theta_dot),
                 None,
                 gravity,
-                tau.as_mut_slice(),
-            );
-            tau
+            )
         }
 
         /// [`DynChain::bias_torques`], or the error of the first slice
@@ -412,9 +354,7 @@ mod dynamic {
             theta_dot: &[T],
             gravity: &Vector3<T>,
         ) -> Result<DVector<T>, ThetaLengthError> {
-            for values in [theta, theta_dot] {
-                ThetaLengthError::check(values, self.dof())?;
-            }
+            ThetaLengthError::check_each(&[theta, theta_dot], self.dof())?;
             Ok(self.bias_torques(theta, theta_dot, gravity))
         }
 
@@ -456,11 +396,13 @@ mod dynamic {
             gravity: &Vector3<T>,
         ) -> Result<DVector<T>, DynamicsError> {
             ThetaLengthError::assert(tau, self.dof());
-            let mut mass = self.mass_matrix(theta);
-            let bias = self.bias_torques(theta, theta_dot, gravity);
-            let mut rhs = DVector::from_column_slice(tau) - bias;
-            cholesky_solve(mass.as_mut_slice(), rhs.as_mut_slice())?;
-            Ok(rhs)
+            let mass = self.mass_matrix(theta);
+            forward(mass, self.bias_torques(theta, theta_dot, gravity), tau)
+        }
+
+        /// The recursions' work array, one entry per joint.
+        pub(crate) fn work(&self) -> std::vec::Vec<Work<T>> {
+            vec![Work::new(); self.dof()]
         }
     }
 }

@@ -3,7 +3,9 @@
 //! and bias torques, forward dynamics), its error, and the run-time
 //! algorithms behind the evaluators' implementations (one concept per
 //! file: `bodies` the chain or tree as bodies, `newton_euler`,
-//! `mass_matrix`, `cholesky`; `chain` and `tree` the implementations).
+//! `mass_matrix`, `cholesky`; `outputs` the five computations into fresh
+//! vectors and matrices of either size; `chain` and `tree` the
+//! implementations).
 //!
 //! Imports from `scalar`, `geometry` and `chain`, never from `analysis`.
 
@@ -15,6 +17,7 @@ pub(crate) mod error;
 pub(crate) mod identification;
 pub(crate) mod mass_matrix;
 pub(crate) mod newton_euler;
+pub(crate) mod outputs;
 pub(crate) mod regressor;
 pub(crate) mod traits;
 pub(crate) mod tree;

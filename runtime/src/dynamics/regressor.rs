@@ -16,8 +16,10 @@
 //! and every other block is zero. The armature is not in Y: it adds
 //! a_i θ̈_i to τ_i on its own (an N-column term, diag(θ̈)).
 
-use nalgebra::{SMatrix, SVector, Vector3};
+use nalgebra::allocator::Allocator;
+use nalgebra::{Const, DefaultAllocator, Dim, OMatrix, SMatrix, SVector, Vector3};
 
+use crate::chain::joint::Joint;
 use crate::chain::serial::chain_trait::Chain;
 use crate::chain::serial::poe::PoeChain;
 use crate::dynamics::bodies::{Bodies, Work};
@@ -184,6 +186,34 @@ pub(crate) fn payload_regressor<T: Real, B: Bodies<T> + ?Sized>(
     }
 }
 
+/// A regressor of the chain `joints` at (θ, θ̇, θ̈) = `state` and
+/// `gravity`, in a fresh matrix of `shape`: each body's motion into `work`
+/// ([`motion`]), then `fill` writes the columns (column-major).
+fn regressor_at<T: Real, R: Dim, C: Dim>(
+    joints: &[Joint<T>],
+    work: &mut [Work<T>],
+    shape: (R, C),
+    state: [&[T]; 3],
+    gravity: &Vector3<T>,
+    fill: impl FnOnce(&[Work<T>], &mut [T]),
+) -> OMatrix<T, R, C>
+where
+    DefaultAllocator: Allocator<R, C>,
+{
+    let [theta, theta_dot, theta_ddot] = state;
+    motion(
+        joints,
+        work,
+        theta,
+        Some(theta_dot),
+        Some(theta_ddot),
+        gravity,
+    );
+    let mut y = OMatrix::<T, R, C>::zeros_generic(shape.0, shape.1);
+    fill(work, y.as_mut_slice());
+    y
+}
+
 /// The armature's columns: τ gains diag(θ̈) a for the joints' armatures
 /// a (N × N, diagonal). Y π + diag(θ̈) a is the whole of
 /// [`inverse_dynamics`](crate::Dynamics::inverse_dynamics).
@@ -243,19 +273,11 @@ impl<T: Real, const N: usize, const P: usize> Regressor<N, P> for PoeChain<T, N>
         gravity: &Vector3<T>,
     ) -> SMatrix<T, N, P> {
         let () = TenPerBody::<N, P>::HOLDS;
-        let mut work = [Work::new(); N];
-        let joints = &self.joints()[..];
-        motion(
-            joints,
-            &mut work,
-            theta,
-            Some(&theta_dot[..]),
-            Some(&theta_ddot[..]),
-            gravity,
-        );
-        let mut y = SMatrix::<T, N, P>::zeros();
-        joint_torque_regressor(joints, &work, y.as_mut_slice(), N);
-        y
+        let (joints, work) = (&self.joints()[..], &mut [Work::new(); N]);
+        let state = [&theta[..], &theta_dot[..], &theta_ddot[..]];
+        regressor_at(joints, work, (Const, Const), state, gravity, |work, y| {
+            joint_torque_regressor(joints, work, y, N)
+        })
     }
 
     fn inertial_parameters(&self) -> SVector<T, P> {
@@ -303,32 +325,21 @@ impl<T: Real, const N: usize> PoeChain<T, N> {
         theta_ddot: &[T; N],
         gravity: &Vector3<T>,
     ) -> SMatrix<T, N, 10> {
-        let mut work = [Work::new(); N];
-        let joints = &self.joints()[..];
-        motion(
-            joints,
-            &mut work,
-            theta,
-            Some(&theta_dot[..]),
-            Some(&theta_ddot[..]),
-            gravity,
-        );
-        let mut y = SMatrix::<T, N, 10>::zeros();
-        payload_regressor(joints, &work, self.home_pose(), y.as_mut_slice(), N);
-        y
+        let (joints, work) = (&self.joints()[..], &mut [Work::new(); N]);
+        let state = [&theta[..], &theta_dot[..], &theta_ddot[..]];
+        regressor_at(joints, work, (Const, Const), state, gravity, |work, y| {
+            payload_regressor(joints, work, self.home_pose(), y, N)
+        })
     }
 }
 
 #[cfg(feature = "std")]
 mod dynamic {
-    use std::vec;
+    use nalgebra::{DMatrix, DVector, Dyn, Vector3};
 
-    use nalgebra::{DMatrix, DVector, Vector3};
-
-    use super::{joint_torque_regressor, motion, payload_regressor};
+    use super::{joint_torque_regressor, payload_regressor, regressor_at};
     use crate::chain::error::ThetaLengthError;
     use crate::chain::serial::dyn_chain::DynChain;
-    use crate::dynamics::bodies::Work;
     use crate::scalar::real::Real;
 
     /// The inertial-parameter regressor of a chain known at run time, as
@@ -370,22 +381,17 @@ mod dynamic {
             theta_ddot: &[T],
             gravity: &Vector3<T>,
         ) -> DMatrix<T> {
-            for values in [theta, theta_dot, theta_ddot] {
-                ThetaLengthError::assert(values, self.dof());
-            }
-            let n = self.dof();
-            let mut work = vec![Work::new(); n];
-            motion(
-                self.joints(),
-                &mut work,
-                theta,
-                Some(theta_dot),
-                Some(theta_ddot),
+            let state = [theta, theta_dot, theta_ddot];
+            ThetaLengthError::assert_each(&state, self.dof());
+            let (joints, n) = (self.joints(), self.dof());
+            regressor_at(
+                joints,
+                &mut self.work(),
+                (Dyn(n), Dyn(10 * n)),
+                state,
                 gravity,
-            );
-            let mut y = DMatrix::zeros(n, 10 * n);
-            joint_torque_regressor(self.joints(), &work, y.as_mut_slice(), n);
-            y
+                |work, y| joint_torque_regressor(joints, work, y, n),
+            )
         }
 
         /// [`DynChain::joint_torque_regressor`], or the error of the first
@@ -416,9 +422,7 @@ mod dynamic {
             theta_ddot: &[T],
             gravity: &Vector3<T>,
         ) -> Result<DMatrix<T>, ThetaLengthError> {
-            for values in [theta, theta_dot, theta_ddot] {
-                ThetaLengthError::check(values, self.dof())?;
-            }
+            ThetaLengthError::check_each(&[theta, theta_dot, theta_ddot], self.dof())?;
             Ok(self.joint_torque_regressor(theta, theta_dot, theta_ddot, gravity))
         }
 
@@ -474,22 +478,17 @@ mod dynamic {
             theta_ddot: &[T],
             gravity: &Vector3<T>,
         ) -> DMatrix<T> {
-            for values in [theta, theta_dot, theta_ddot] {
-                ThetaLengthError::assert(values, self.dof());
-            }
-            let n = self.dof();
-            let mut work = vec![Work::new(); n];
-            motion(
-                self.joints(),
-                &mut work,
-                theta,
-                Some(theta_dot),
-                Some(theta_ddot),
+            let state = [theta, theta_dot, theta_ddot];
+            ThetaLengthError::assert_each(&state, self.dof());
+            let (joints, n) = (self.joints(), self.dof());
+            regressor_at(
+                joints,
+                &mut self.work(),
+                (Dyn(n), Dyn(10)),
+                state,
                 gravity,
-            );
-            let mut y = DMatrix::zeros(n, 10);
-            payload_regressor(self.joints(), &work, self.home_pose(), y.as_mut_slice(), n);
-            y
+                |work, y| payload_regressor(joints, work, self.home_pose(), y, n),
+            )
         }
     }
 }

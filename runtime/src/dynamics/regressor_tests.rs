@@ -6,7 +6,6 @@
 use nalgebra::{Matrix3, Matrix6, SMatrix, SVector, Vector3};
 
 use crate::chain::joint::Joint;
-use crate::chain::serial::poe::PoeChain;
 use crate::dynamics::bodies::Work;
 use crate::dynamics::newton_euler::inverse_dynamics;
 use crate::dynamics::regressor::{armature_regressor, body_regressor, Regressor};
@@ -14,35 +13,7 @@ use crate::dynamics::traits::Dynamics;
 use crate::geometry::bracket::se3_ad;
 use crate::geometry::inertia::Inertial;
 use crate::geometry::so3::so3_hat;
-use crate::test_util::{random_chain, Kind, Lcg};
-
-/// A physical body (three point masses and a small sphere).
-fn random_body(rng: &mut Lcg) -> Inertial<f64> {
-    let centre = rng.vector3(1.0);
-    let points: [(f64, Vector3<f64>); 3] =
-        core::array::from_fn(|_| (rng.uniform(0.1, 2.0), centre + rng.vector3(0.3)));
-    let mass: f64 = points.iter().map(|(m, _)| m).sum();
-    let com = points.iter().map(|(m, p)| p * *m).sum::<Vector3<f64>>() / mass;
-    let mut inertia = Matrix3::identity() * (0.01 * mass);
-    for (m, p) in &points {
-        let d = p - com;
-        inertia += (Matrix3::identity() * d.norm_squared() - d * d.transpose()) * *m;
-    }
-    Inertial::new(mass, com, inertia)
-}
-
-fn with_bodies<const N: usize>(rng: &mut Lcg, chain: PoeChain<f64, N>) -> PoeChain<f64, N> {
-    let joints = chain.joints().map(|joint| {
-        joint
-            .with_inertial(random_body(rng))
-            .with_armature(rng.uniform(0.0, 0.1))
-    });
-    PoeChain::new(joints, *chain.home_pose()).unwrap()
-}
-
-fn random_vector<const N: usize>(rng: &mut Lcg, scale: f64) -> [f64; N] {
-    core::array::from_fn(|_| rng.uniform(-scale, scale))
-}
+use crate::test_util::{random_body, random_chain, random_vector, with_bodies, Kind, Lcg};
 
 /// τ by Newton–Euler over joints as given (unchecked: a parameter moved
 /// by one need not be a physical body), without armature.

@@ -13,33 +13,9 @@ use crate::dynamics::error::DynamicsError;
 use crate::dynamics::traits::Dynamics;
 use crate::geometry::inertia::Inertial;
 use crate::geometry::se3::Se3;
-use crate::test_util::{random_chain, random_tree, Kind, Lcg};
-
-/// A physical body: three point masses around a random centre, plus a
-/// small solid sphere's inertia (never a triangle-inequality edge case by
-/// accident, always a rigid body).
-fn random_body(rng: &mut Lcg) -> Inertial<f64> {
-    let centre = rng.vector3(1.0);
-    let points: [(f64, Vector3<f64>); 3] =
-        core::array::from_fn(|_| (rng.uniform(0.1, 2.0), centre + rng.vector3(0.3)));
-    let mass: f64 = points.iter().map(|(m, _)| m).sum();
-    let com = points.iter().map(|(m, p)| p * *m).sum::<Vector3<f64>>() / mass;
-    let mut inertia = Matrix3::identity() * (0.01 * mass);
-    for (m, p) in &points {
-        let d = p - com;
-        inertia += (Matrix3::identity() * d.norm_squared() - d * d.transpose()) * *m;
-    }
-    Inertial::new(mass, com, inertia)
-}
-
-fn with_bodies<const N: usize>(rng: &mut Lcg, chain: PoeChain<f64, N>) -> PoeChain<f64, N> {
-    let joints = chain.joints().map(|joint| {
-        joint
-            .with_inertial(random_body(rng))
-            .with_armature(rng.uniform(0.0, 0.1))
-    });
-    PoeChain::new(joints, *chain.home_pose()).unwrap()
-}
+use crate::test_util::{
+    random_body, random_chain, random_tree, random_vector, with_bodies, Kind, Lcg,
+};
 
 fn tree_with_bodies<const N: usize, const F: usize, const J: usize>(
     rng: &mut Lcg,
@@ -53,10 +29,6 @@ fn tree_with_bodies<const N: usize, const F: usize, const J: usize>(
         ..tree_joint
     });
     PoeTree::new(joints, *tree.frames()).unwrap()
-}
-
-fn random_vector<const N: usize>(rng: &mut Lcg, scale: f64) -> [f64; N] {
-    core::array::from_fn(|_| rng.uniform(-scale, scale))
 }
 
 /// The five methods of a chain or tree, and its bodies' poses, for the
@@ -81,34 +53,42 @@ trait Model<const N: usize> {
     fn armature_energy(&self, qd: &[f64; N]) -> f64;
 }
 
+/// [`Model`]'s five dynamics methods, forwarded to the type's own (the
+/// `Dynamics` trait's for a chain, the inherent ones for a tree).
+macro_rules! forward_to_dynamics {
+    () => {
+        fn tau(
+            &self,
+            q: &[f64; N],
+            qd: &[f64; N],
+            qdd: &[f64; N],
+            g: &Vector3<f64>,
+        ) -> SVector<f64, N> {
+            self.inverse_dynamics(q, qd, qdd, g)
+        }
+        fn mass(&self, q: &[f64; N]) -> SMatrix<f64, N, N> {
+            self.mass_matrix(q)
+        }
+        fn gravity(&self, q: &[f64; N], g: &Vector3<f64>) -> SVector<f64, N> {
+            self.gravity_torques(q, g)
+        }
+        fn bias(&self, q: &[f64; N], qd: &[f64; N], g: &Vector3<f64>) -> SVector<f64, N> {
+            self.bias_torques(q, qd, g)
+        }
+        fn forward(
+            &self,
+            q: &[f64; N],
+            qd: &[f64; N],
+            tau: &[f64; N],
+            g: &Vector3<f64>,
+        ) -> Result<SVector<f64, N>, DynamicsError> {
+            self.forward_dynamics(q, qd, tau, g)
+        }
+    };
+}
+
 impl<const N: usize> Model<N> for PoeChain<f64, N> {
-    fn tau(
-        &self,
-        q: &[f64; N],
-        qd: &[f64; N],
-        qdd: &[f64; N],
-        g: &Vector3<f64>,
-    ) -> SVector<f64, N> {
-        self.inverse_dynamics(q, qd, qdd, g)
-    }
-    fn mass(&self, q: &[f64; N]) -> SMatrix<f64, N, N> {
-        self.mass_matrix(q)
-    }
-    fn gravity(&self, q: &[f64; N], g: &Vector3<f64>) -> SVector<f64, N> {
-        self.gravity_torques(q, g)
-    }
-    fn bias(&self, q: &[f64; N], qd: &[f64; N], g: &Vector3<f64>) -> SVector<f64, N> {
-        self.bias_torques(q, qd, g)
-    }
-    fn forward(
-        &self,
-        q: &[f64; N],
-        qd: &[f64; N],
-        tau: &[f64; N],
-        g: &Vector3<f64>,
-    ) -> Result<SVector<f64, N>, DynamicsError> {
-        self.forward_dynamics(q, qd, tau, g)
-    }
+    forward_to_dynamics!();
     fn bodies(&self, q: &[f64; N]) -> std::vec::Vec<(Inertial<f64>, Se3<f64>)> {
         let mut prefix = Se3::identity();
         (self.joints().iter().zip(q))
@@ -126,33 +106,7 @@ impl<const N: usize> Model<N> for PoeChain<f64, N> {
 }
 
 impl<const N: usize, const F: usize, const J: usize> Model<N> for PoeTree<f64, N, F, J> {
-    fn tau(
-        &self,
-        q: &[f64; N],
-        qd: &[f64; N],
-        qdd: &[f64; N],
-        g: &Vector3<f64>,
-    ) -> SVector<f64, N> {
-        self.inverse_dynamics(q, qd, qdd, g)
-    }
-    fn mass(&self, q: &[f64; N]) -> SMatrix<f64, N, N> {
-        self.mass_matrix(q)
-    }
-    fn gravity(&self, q: &[f64; N], g: &Vector3<f64>) -> SVector<f64, N> {
-        self.gravity_torques(q, g)
-    }
-    fn bias(&self, q: &[f64; N], qd: &[f64; N], g: &Vector3<f64>) -> SVector<f64, N> {
-        self.bias_torques(q, qd, g)
-    }
-    fn forward(
-        &self,
-        q: &[f64; N],
-        qd: &[f64; N],
-        tau: &[f64; N],
-        g: &Vector3<f64>,
-    ) -> Result<SVector<f64, N>, DynamicsError> {
-        self.forward_dynamics(q, qd, tau, g)
-    }
+    forward_to_dynamics!();
     fn bodies(&self, q: &[f64; N]) -> std::vec::Vec<(Inertial<f64>, Se3<f64>)> {
         let angles = self.joint_angles(q);
         let mut prefixes: std::vec::Vec<Se3<f64>> = std::vec::Vec::new();

@@ -7,14 +7,12 @@
 //! θ̇_j = m θ̇_k, and its torque counts m times on its master's, so
 //! M = Pᵀ M_joints P and τ = Pᵀ τ_joints with P the coupling.
 
-use nalgebra::{SMatrix, SVector, Vector3};
+use nalgebra::{Const, SMatrix, SVector, Vector3};
 
 use crate::chain::tree::poe_tree::PoeTree;
 use crate::dynamics::bodies::{TreeBodies, Work};
-use crate::dynamics::cholesky::cholesky_solve;
 use crate::dynamics::error::DynamicsError;
-use crate::dynamics::mass_matrix::mass_matrix;
-use crate::dynamics::newton_euler::inverse_dynamics;
+use crate::dynamics::outputs::{forward, mass, torques};
 use crate::scalar::real::Real;
 
 /// The dynamics of a tree with a fixed base: the signatures of
@@ -48,10 +46,7 @@ use crate::scalar::real::Real;
 /// ```
 impl<T: Real, const N: usize, const F: usize, const J: usize> PoeTree<T, N, F, J> {
     fn bodies(&self) -> TreeBodies<'_, T> {
-        TreeBodies {
-            joints: self.joints(),
-            couplings: self.couplings(),
-        }
+        TreeBodies::new(self.joints(), self.couplings())
     }
 
     /// τ = M(θ) θ̈ + C(θ, θ̇) θ̇ + g(θ) by recursive Newton–Euler, over
@@ -79,20 +74,9 @@ impl<T: Real, const N: usize, const F: usize, const J: usize> PoeTree<T, N, F, J
         theta_ddot: &[T; N],
         gravity: &Vector3<T>,
     ) -> SVector<T, N> {
-        let mut work = [Work::new(); J];
-        let mut tau = SVector::<T, N>::zeros();
+        let (bodies, work) = (&self.bodies(), &mut [Work::new(); J]);
         let (rates, accelerations) = (Some(&theta_dot[..]), Some(&theta_ddot[..]));
-        let bodies = self.bodies();
-        inverse_dynamics(
-            &bodies,
-            &mut work,
-            theta,
-            rates,
-            accelerations,
-            gravity,
-            tau.as_mut_slice(),
-        );
-        tau
+        torques(bodies, work, Const, theta, rates, accelerations, gravity)
     }
 
     /// M(θ), N × N, symmetric, by the composite-rigid-body algorithm
@@ -115,10 +99,7 @@ impl<T: Real, const N: usize, const F: usize, const J: usize> PoeTree<T, N, F, J
     /// # Ok::<(), Box<dyn std::error::Error>>(())
     /// ```
     pub fn mass_matrix(&self, theta: &[T; N]) -> SMatrix<T, N, N> {
-        let mut work = [Work::new(); J];
-        let mut mass = SMatrix::<T, N, N>::zeros();
-        mass_matrix(&self.bodies(), &mut work, theta, mass.as_mut_slice());
-        mass
+        mass(&self.bodies(), &mut [Work::new(); J], Const, theta)
     }
 
     /// g(θ): the torques that hold the tree still against `gravity`.
@@ -139,18 +120,8 @@ impl<T: Real, const N: usize, const F: usize, const J: usize> PoeTree<T, N, F, J
     /// # Ok::<(), Box<dyn std::error::Error>>(())
     /// ```
     pub fn gravity_torques(&self, theta: &[T; N], gravity: &Vector3<T>) -> SVector<T, N> {
-        let mut work = [Work::new(); J];
-        let mut tau = SVector::<T, N>::zeros();
-        inverse_dynamics(
-            &self.bodies(),
-            &mut work,
-            theta,
-            None,
-            None,
-            gravity,
-            tau.as_mut_slice(),
-        );
-        tau
+        let (bodies, work) = (&self.bodies(), &mut [Work::new(); J]);
+        torques(bodies, work, Const, theta, None, None, gravity)
     }
 
     /// C(θ, θ̇) θ̇ + g(θ).
@@ -176,19 +147,16 @@ impl<T: Real, const N: usize, const F: usize, const J: usize> PoeTree<T, N, F, J
         theta_dot: &[T; N],
         gravity: &Vector3<T>,
     ) -> SVector<T, N> {
-        let mut work = [Work::new(); J];
-        let mut tau = SVector::<T, N>::zeros();
-        let rates = Some(&theta_dot[..]);
-        inverse_dynamics(
-            &self.bodies(),
-            &mut work,
+        let (bodies, work) = (&self.bodies(), &mut [Work::new(); J]);
+        torques(
+            bodies,
+            work,
+            Const,
             theta,
-            rates,
+            Some(&theta_dot[..]),
             None,
             gravity,
-            tau.as_mut_slice(),
-        );
-        tau
+        )
     }
 
     /// θ̈ = M⁻¹ (τ − C θ̇ − g), M factored by Cholesky.
@@ -219,10 +187,8 @@ impl<T: Real, const N: usize, const F: usize, const J: usize> PoeTree<T, N, F, J
         tau: &[T; N],
         gravity: &Vector3<T>,
     ) -> Result<SVector<T, N>, DynamicsError> {
-        let mut mass = self.mass_matrix(theta);
-        let mut rhs = SVector::from(*tau) - self.bias_torques(theta, theta_dot, gravity);
-        cholesky_solve(mass.as_mut_slice(), rhs.as_mut_slice())?;
-        Ok(rhs)
+        let mass = self.mass_matrix(theta);
+        forward(mass, self.bias_torques(theta, theta_dot, gravity), tau)
     }
 }
 
@@ -230,15 +196,13 @@ impl<T: Real, const N: usize, const F: usize, const J: usize> PoeTree<T, N, F, J
 mod dynamic {
     use std::vec;
 
-    use nalgebra::{DMatrix, DVector, Vector3};
+    use nalgebra::{DMatrix, DVector, Dyn, Vector3};
 
     use crate::chain::error::ThetaLengthError;
     use crate::chain::tree::dyn_tree::DynTree;
     use crate::dynamics::bodies::{TreeBodies, Work};
-    use crate::dynamics::cholesky::cholesky_solve;
     use crate::dynamics::error::DynamicsError;
-    use crate::dynamics::mass_matrix::mass_matrix;
-    use crate::dynamics::newton_euler::inverse_dynamics;
+    use crate::dynamics::outputs::{forward, mass, torques};
     use crate::scalar::real::Real;
 
     /// The dynamics of a tree known at run time (fixed base), as
@@ -273,10 +237,7 @@ mod dynamic {
     /// ```
     impl<T: Real> DynTree<T> {
         fn bodies(&self) -> TreeBodies<'_, T> {
-            TreeBodies {
-                joints: self.joints(),
-                couplings: self.couplings(),
-            }
+            TreeBodies::new(self.joints(), self.couplings())
         }
 
         fn work(&self) -> std::vec::Vec<Work<T>> {
@@ -312,22 +273,10 @@ mod dynamic {
             theta_ddot: &[T],
             gravity: &Vector3<T>,
         ) -> DVector<T> {
-            for values in [theta, theta_dot, theta_ddot] {
-                ThetaLengthError::assert(values, self.dof());
-            }
-            let mut tau = DVector::zeros(self.dof());
+            ThetaLengthError::assert_each(&[theta, theta_dot, theta_ddot], self.dof());
             let (rates, accelerations) = (Some(theta_dot), Some(theta_ddot));
-            let (bodies, mut work) = (self.bodies(), self.work());
-            inverse_dynamics(
-                &bodies,
-                &mut work,
-                theta,
-                rates,
-                accelerations,
-                gravity,
-                tau.as_mut_slice(),
-            );
-            tau
+            let (bodies, work, dof) = (&self.bodies(), &mut self.work(), Dyn(self.dof()));
+            torques(bodies, work, dof, theta, rates, accelerations, gravity)
         }
 
         /// [`DynTree::inverse_dynamics`], or the error of the first slice
@@ -359,9 +308,7 @@ mod dynamic {
             theta_ddot: &[T],
             gravity: &Vector3<T>,
         ) -> Result<DVector<T>, ThetaLengthError> {
-            for values in [theta, theta_dot, theta_ddot] {
-                ThetaLengthError::check(values, self.dof())?;
-            }
+            ThetaLengthError::check_each(&[theta, theta_dot, theta_ddot], self.dof())?;
             Ok(self.inverse_dynamics(theta, theta_dot, theta_ddot, gravity))
         }
 
@@ -389,9 +336,7 @@ mod dynamic {
         #[track_caller]
         pub fn mass_matrix(&self, theta: &[T]) -> DMatrix<T> {
             ThetaLengthError::assert(theta, self.dof());
-            let mut mass = DMatrix::zeros(self.dof(), self.dof());
-            mass_matrix(&self.bodies(), &mut self.work(), theta, mass.as_mut_slice());
-            mass
+            mass(&self.bodies(), &mut self.work(), Dyn(self.dof()), theta)
         }
 
         /// [`DynTree::mass_matrix`], or the error if `theta` is not
@@ -445,18 +390,8 @@ mod dynamic {
         #[track_caller]
         pub fn gravity_torques(&self, theta: &[T], gravity: &Vector3<T>) -> DVector<T> {
             ThetaLengthError::assert(theta, self.dof());
-            let mut tau = DVector::zeros(self.dof());
-            let (bodies, mut work) = (self.bodies(), self.work());
-            inverse_dynamics(
-                &bodies,
-                &mut work,
-                theta,
-                None,
-                None,
-                gravity,
-                tau.as_mut_slice(),
-            );
-            tau
+            let (bodies, work, dof) = (&self.bodies(), &mut self.work(), Dyn(self.dof()));
+            torques(bodies, work, dof, theta, None, None, gravity)
         }
 
         /// [`DynTree::gravity_torques`], or the error if `theta` is not
@@ -518,22 +453,9 @@ mod dynamic {
             theta_dot: &[T],
             gravity: &Vector3<T>,
         ) -> DVector<T> {
-            for values in [theta, theta_dot] {
-                ThetaLengthError::assert(values, self.dof());
-            }
-            let mut tau = DVector::zeros(self.dof());
-            let (bodies, mut work) = (self.bodies(), self.work());
-            let rates = Some(theta_dot);
-            inverse_dynamics(
-                &bodies,
-                &mut work,
-                theta,
-                rates,
-                None,
-                gravity,
-                tau.as_mut_slice(),
-            );
-            tau
+            ThetaLengthError::assert_each(&[theta, theta_dot], self.dof());
+            let (bodies, work, dof) = (&self.bodies(), &mut self.work(), Dyn(self.dof()));
+            torques(bodies, work, dof, theta, Some(theta_dot), None, gravity)
         }
 
         /// [`DynTree::bias_torques`], or the error of the first slice that
@@ -564,9 +486,7 @@ mod dynamic {
             theta_dot: &[T],
             gravity: &Vector3<T>,
         ) -> Result<DVector<T>, ThetaLengthError> {
-            for values in [theta, theta_dot] {
-                ThetaLengthError::check(values, self.dof())?;
-            }
+            ThetaLengthError::check_each(&[theta, theta_dot], self.dof())?;
             Ok(self.bias_torques(theta, theta_dot, gravity))
         }
 
@@ -604,11 +524,8 @@ mod dynamic {
             gravity: &Vector3<T>,
         ) -> Result<DVector<T>, DynamicsError> {
             ThetaLengthError::assert(tau, self.dof());
-            let mut mass = self.mass_matrix(theta);
-            let bias = self.bias_torques(theta, theta_dot, gravity);
-            let mut rhs = DVector::from_column_slice(tau) - bias;
-            cholesky_solve(mass.as_mut_slice(), rhs.as_mut_slice())?;
-            Ok(rhs)
+            let mass = self.mass_matrix(theta);
+            forward(mass, self.bias_torques(theta, theta_dot, gravity), tau)
         }
     }
 }

@@ -198,7 +198,7 @@ mod tests {
     use crate::chain::serial::chain_trait::Chain;
     use crate::chain::serial::poe::PoeChain;
     use crate::geometry::bracket::se3_ad;
-    use crate::test_util::{random_chain, Kind, Lcg};
+    use crate::test_util::{random_chain, random_vector, Kind, Lcg};
     use nalgebra::{SMatrix, SVector, Vector3};
 
     /// The central-difference step: its truncation error (h² |J'''| / 6) and
@@ -206,10 +206,6 @@ mod tests {
     const STEP: f64 = 1e-6;
     /// What the finite differences are checked to.
     const TOLERANCE: f64 = 1e-7;
-
-    fn random_vector<const N: usize>(rng: &mut Lcg, scale: f64) -> [f64; N] {
-        core::array::from_fn(|_| rng.uniform(-scale, scale))
-    }
 
     /// f(θ + h θ̇) − f(θ − h θ̇) over 2h: d/dt f(θ(t)) at θ̇.
     fn along<const N: usize, const R: usize>(
