@@ -16,29 +16,23 @@ use crate::chain::tree::poe_tree::{Mimic, PoeTree, TreeFrame, TreeJoint};
 use crate::geometry::se3::Se3;
 use crate::io::serialization::chain::{
     joint_entries, read_joint, serialize_joint_entries, set_once, Key, Name, UncheckedPose,
+    JOINT_FIELDS,
 };
 use crate::scalar::real::Real;
 
 /// The keys of a tree map.
 const TREE_FIELDS: &[&str] = &["joints", "frames"];
 /// Every key a tree joint map may have: a chain joint's, `parent`, `mimic`.
-const TREE_JOINT_FIELDS: &[&str] = &[
-    "type",
-    "name",
-    "omega",
-    "q",
-    "v",
-    "pitch",
-    "limits",
-    "velocity_limit",
-    "effort_limit",
-    "mass",
-    "com",
-    "inertia",
-    "armature",
-    "parent",
-    "mimic",
-];
+const TREE_JOINT_FIELDS: &[&str] = &{
+    let mut keys = ["parent"; JOINT_FIELDS.len() + 2];
+    let mut i = 0;
+    while i < JOINT_FIELDS.len() {
+        keys[i] = JOINT_FIELDS[i];
+        i += 1;
+    }
+    keys[JOINT_FIELDS.len() + 1] = "mimic";
+    keys
+};
 /// The keys of a mimic map.
 const MIMIC_FIELDS: &[&str] = &["joint", "multiplier", "offset"];
 /// The keys of a frame map.
