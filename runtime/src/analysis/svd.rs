@@ -163,20 +163,7 @@ where
         let (r, c) = jacobian.shape_generic();
         let (m, n) = (r.value(), c.value());
         let zero = T::zero();
-        let mut scale = zero;
-        for column in 0..n {
-            for row in 0..m {
-                let value = jacobian[(row, column)];
-                if !value.is_finite() {
-                    return Err(JacobianError::NotFinite {
-                        row,
-                        column,
-                        value: to_f64(value),
-                    });
-                }
-                scale = scale.max(value.abs());
-            }
-        }
+        let scale = largest_entry(jacobian)?;
         // a_j, the columns of Jᵀ (the rows of J), scaled exactly (by a
         // power of two) so the largest entry is in [1, 2): no overflow in
         // the dot products. Columns far smaller than the largest are
@@ -191,24 +178,7 @@ where
         let mut left = OMatrix::<T, R, R>::identity_generic(r, r);
         if scale > zero {
             columns /= scale;
-            let eps = epsilon::<T>();
-            let orthogonal = eps * constant::<T>(m.max(n) as f64);
-            let mut converged = false;
-            for _ in 0..MAX_SWEEPS {
-                let mut rotated = false;
-                for p in 0..m {
-                    for q in p + 1..m {
-                        rotated |= rotate(&mut columns, &mut left, p, q, orthogonal, negligible);
-                    }
-                }
-                if !rotated {
-                    converged = true;
-                    break;
-                }
-            }
-            if !converged {
-                return Err(JacobianError::NoConvergence { sweeps: MAX_SWEEPS });
-            }
+            orthogonalize(&mut columns, &mut left, negligible)?;
         }
         // Jᵀ U = B with orthogonal columns b_j = σ_j v_j: J = U Σ Vᵀ.
         // From here on on slices, with no index that can be out of bounds:
@@ -700,6 +670,58 @@ where
     }
 }
 
+/// The largest |entry| of `jacobian`, or the first entry (column by
+/// column) that is not finite.
+fn largest_entry<T: Real, R: Dim, C: Dim>(jacobian: &OMatrix<T, R, C>) -> Result<T, JacobianError>
+where
+    DefaultAllocator: Allocator<R, C>,
+{
+    let (m, n) = jacobian.shape();
+    let mut scale = T::zero();
+    for column in 0..n {
+        for row in 0..m {
+            let value = jacobian[(row, column)];
+            if !value.is_finite() {
+                return Err(JacobianError::NotFinite {
+                    row,
+                    column,
+                    value: to_f64(value),
+                });
+            }
+            scale = scale.max(value.abs());
+        }
+    }
+    Ok(scale)
+}
+
+/// One-sided Jacobi sweeps over the columns of `columns` (Jᵀ, scaled),
+/// each rotation applied to `left` too, until a sweep rotates none, at
+/// most [`MAX_SWEEPS`].
+fn orthogonalize<T: Real, R: Dim, C: Dim>(
+    columns: &mut OMatrix<T, C, R>,
+    left: &mut OMatrix<T, R, R>,
+    negligible: T,
+) -> Result<(), JacobianError>
+where
+    DefaultAllocator: Allocator<C, R> + Allocator<R, R>,
+{
+    let (n, m) = columns.shape();
+    let eps = epsilon::<T>();
+    let orthogonal = eps * constant::<T>(m.max(n) as f64);
+    for _ in 0..MAX_SWEEPS {
+        let mut rotated = false;
+        for p in 0..m {
+            for q in p + 1..m {
+                rotated |= rotate(columns, left, p, q, orthogonal, negligible);
+            }
+        }
+        if !rotated {
+            return Ok(());
+        }
+    }
+    Err(JacobianError::NoConvergence { sweeps: MAX_SWEEPS })
+}
+
 /// One Jacobi rotation of columns `p` and `q` of `columns` (and of `left`)
 /// that makes them orthogonal; `false` if they already were.
 fn rotate<T: Real, R: Dim, C: Dim>(
@@ -715,54 +737,9 @@ where
 {
     let one = T::one();
     let (n, m) = (columns.nrows(), left.nrows());
-    let (mut alpha, mut beta, mut gamma) = (T::zero(), T::zero(), T::zero());
-    for r in 0..n {
-        let (a, b) = (columns[(r, p)], columns[(r, q)]);
-        alpha += a * a;
-        beta += b * b;
-        gamma += a * b;
-    }
-    // ζ = (‖b‖² − ‖a‖²) / (2 a·b) = (ρ − 1/ρ) / (2 cos), ρ = ‖b‖ / ‖a‖.
-    // Squares of this size are normal numbers with room to spare.
-    let normal_squares = smallest_normal::<T>() / epsilon::<T>();
-    let zeta = if alpha >= normal_squares && beta >= normal_squares {
-        let (norm_p, norm_q) = (alpha.sqrt(), beta.sqrt());
-        if gamma.abs() <= orthogonal * norm_p * norm_q {
-            return false;
-        }
-        (beta - alpha) / (gamma + gamma)
-    } else {
-        // A column so small that its squares underflow (entries below
-        // ~1e-154 in f64): the same quantities from the columns scaled by
-        // their largest entries.
-        let (column_p, column_q) = (
-            column_slice(columns.as_slice(), n, p),
-            column_slice(columns.as_slice(), n, q),
-        );
-        let (scale_p, scale_q) = (column_amax(column_p), column_amax(column_q));
-        let (norm_p, norm_q) = (
-            scaled_norm(column_p) / scale_p,
-            scaled_norm(column_q) / scale_q,
-        );
-        if norm_p * scale_p <= negligible || norm_q * scale_q <= negligible {
-            return false;
-        }
-        let mut dot = T::zero();
-        for r in 0..n {
-            dot += (columns[(r, p)] / scale_p) * (columns[(r, q)] / scale_q);
-        }
-        let cosine = dot / (norm_p * norm_q);
-        if cosine.abs() <= orthogonal {
-            return false;
-        }
-        let ratio = (norm_q * scale_q) / (norm_p * scale_p);
-        (ratio - one / ratio) / (cosine + cosine)
-    };
-    if !zeta.is_finite() {
-        // The columns differ in norm by more than the range of T: the
-        // rotation that orthogonalizes them is the identity in T.
+    let Some(zeta) = rotation_zeta(columns, p, q, orthogonal, negligible) else {
         return false;
-    }
+    };
     // tan of the rotation angle: the smaller root of t² + 2ζt − 1 = 0.
     let magnitude = zeta.abs();
     let sign = if zeta < T::zero() { -one } else { one };
@@ -791,6 +768,72 @@ where
         left[(r, q)] = s * a + c * b;
     }
     true
+}
+
+/// ζ = (‖b‖² − ‖a‖²) / (2 a·b) of columns a = `p` and b = `q` of
+/// `columns`, or `None` where they need no rotation: orthogonal to
+/// `orthogonal`, one of them `negligible`, or norms too far apart for T.
+fn rotation_zeta<T: Real, R: Dim, C: Dim>(
+    columns: &OMatrix<T, C, R>,
+    p: usize,
+    q: usize,
+    orthogonal: T,
+    negligible: T,
+) -> Option<T>
+where
+    DefaultAllocator: Allocator<C, R>,
+{
+    let one = T::one();
+    let n = columns.nrows();
+    let (mut alpha, mut beta, mut gamma) = (T::zero(), T::zero(), T::zero());
+    for r in 0..n {
+        let (a, b) = (columns[(r, p)], columns[(r, q)]);
+        alpha += a * a;
+        beta += b * b;
+        gamma += a * b;
+    }
+    // ζ = (‖b‖² − ‖a‖²) / (2 a·b) = (ρ − 1/ρ) / (2 cos), ρ = ‖b‖ / ‖a‖.
+    // Squares of this size are normal numbers with room to spare.
+    let normal_squares = smallest_normal::<T>() / epsilon::<T>();
+    let zeta = if alpha >= normal_squares && beta >= normal_squares {
+        let (norm_p, norm_q) = (alpha.sqrt(), beta.sqrt());
+        if gamma.abs() <= orthogonal * norm_p * norm_q {
+            return None;
+        }
+        (beta - alpha) / (gamma + gamma)
+    } else {
+        // A column so small that its squares underflow (entries below
+        // ~1e-154 in f64): the same quantities from the columns scaled by
+        // their largest entries.
+        let (column_p, column_q) = (
+            column_slice(columns.as_slice(), n, p),
+            column_slice(columns.as_slice(), n, q),
+        );
+        let (scale_p, scale_q) = (column_amax(column_p), column_amax(column_q));
+        let (norm_p, norm_q) = (
+            scaled_norm(column_p) / scale_p,
+            scaled_norm(column_q) / scale_q,
+        );
+        if norm_p * scale_p <= negligible || norm_q * scale_q <= negligible {
+            return None;
+        }
+        let mut dot = T::zero();
+        for r in 0..n {
+            dot += (columns[(r, p)] / scale_p) * (columns[(r, q)] / scale_q);
+        }
+        let cosine = dot / (norm_p * norm_q);
+        if cosine.abs() <= orthogonal {
+            return None;
+        }
+        let ratio = (norm_q * scale_q) / (norm_p * scale_p);
+        (ratio - one / ratio) / (cosine + cosine)
+    };
+    if !zeta.is_finite() {
+        // The columns differ in norm by more than the range of T: the
+        // rotation that orthogonalizes them is the identity in T.
+        return None;
+    }
+    Some(zeta)
 }
 
 /// `vector` = scale · scaled, scale a power of two (exact) and the scaled

@@ -619,6 +619,20 @@ pub(crate) fn check_joints<T: Real>(
             }
         }
     }
+    compose_mimics(joints, couplings)?;
+    Ok(found)
+}
+
+/// Each mimic joint's coupling composed down its masters to an
+/// independent joint's coordinate (θ_j = a θ_m + b and θ_m = m θ_r + o give
+/// θ_j = a m θ_r + (a o + b)), into `couplings`, whose independent joints
+/// [`check_joints`] has filled; a loop or a composed coupling that
+/// overflows is an error.
+fn compose_mimics<T: Real>(
+    joints: &[TreeJoint<T>],
+    couplings: &mut [Coupling<T>],
+) -> Result<(), TreeError> {
+    let count = joints.len();
     // Compose θ_j = a θ_m + b down the masters, each joint once (linear in
     // J, without a heap): `coordinate` marks a mimic joint not yet resolved
     // (UNRESOLVED) or on the walk being resolved (count + the joint the walk
@@ -675,7 +689,7 @@ pub(crate) fn check_joints<T: Real>(
             at = from;
         }
     }
-    Ok(found)
+    Ok(())
 }
 
 /// The checks of [`PoeTree::new`] on the frames: each parent one of the
