@@ -303,39 +303,71 @@ struct ChainTable {
     g0: Option<Spanned<PoseTable>>,
 }
 
-/// One joint: a flat table whose `type` says which keys belong, checked
-/// after reading (as the run-time evaluator does).
-#[derive(Deserialize)]
-#[serde(deny_unknown_fields)]
-struct JointTable {
-    #[serde(rename = "type")]
-    kind: Spanned<String>,
-    #[serde(default)]
+/// The two joint tables, with the chain schema's keys written once:
+/// `JointTable` (a chain's joint: a flat table whose `type` says which keys
+/// belong, checked after reading, as the run-time evaluator does) and
+/// `TreeJointTable`, the same keys plus `parent` and `mimic` (a table of
+/// its own, not `JointTable` with two more optional keys, and not a
+/// `#[serde(flatten)]` of it, which serde does not combine with
+/// `deny_unknown_fields`: a chain's joint must reject them with serde's
+/// list of the keys it has), with `TreeJointTable::split` back into the
+/// chain joint and the two.
+macro_rules! joint_tables {
+    ($($key:ident: $type:ty,)*) => {
+        #[derive(Deserialize)]
+        #[serde(deny_unknown_fields)]
+        struct JointTable {
+            #[serde(rename = "type")]
+            kind: Spanned<String>,
+            $(
+                #[serde(default)]
+                $key: $type,
+            )*
+        }
+
+        #[derive(Deserialize)]
+        #[serde(deny_unknown_fields)]
+        struct TreeJointTable {
+            #[serde(rename = "type")]
+            kind: Spanned<String>,
+            $(
+                #[serde(default)]
+                $key: $type,
+            )*
+            #[serde(default)]
+            parent: Option<Spanned<usize>>,
+            #[serde(default)]
+            mimic: Option<Spanned<MimicTable>>,
+        }
+
+        impl TreeJointTable {
+            /// The chain joint, its parent and its mimic.
+            fn split(self) -> (JointTable, Option<Spanned<usize>>, Option<Spanned<MimicTable>>) {
+                let joint = JointTable {
+                    kind: self.kind,
+                    $($key: self.$key,)*
+                };
+                (joint, self.parent, self.mimic)
+            }
+        }
+    };
+}
+
+// Vectors are read at any length and counted afterwards, so that a wrong
+// length names its key and the count (serde's fixed-size arrays would say
+// "invalid length 2, expected an array of length 3").
+joint_tables! {
     name: Option<String>,
-    // Vectors are read at any length and counted afterwards, so that a
-    // wrong length names its key and the count (serde's fixed-size arrays
-    // would say "invalid length 2, expected an array of length 3").
-    #[serde(default)]
     omega: Option<Spanned<Vec<f64>>>,
-    #[serde(default)]
     q: Option<Spanned<Vec<f64>>>,
-    #[serde(default)]
     v: Option<Spanned<Vec<f64>>>,
-    #[serde(default)]
     pitch: Option<Spanned<f64>>,
-    #[serde(default)]
     limits: Option<Spanned<Vec<f64>>>,
-    #[serde(default)]
     velocity_limit: Option<Spanned<f64>>,
-    #[serde(default)]
     effort_limit: Option<Spanned<f64>>,
-    #[serde(default)]
     mass: Option<Spanned<f64>>,
-    #[serde(default)]
     com: Option<Spanned<Vec<f64>>>,
-    #[serde(default)]
     inertia: Option<Spanned<Vec<Spanned<Vec<f64>>>>>,
-    #[serde(default)]
     armature: Option<Spanned<f64>>,
 }
 
@@ -521,12 +553,8 @@ fn toml_body(
     };
     let mass = joint.mass.as_ref().map_or(0.0, |m| *m.get_ref());
     if let Some(written) = &joint.mass {
-        problem(
-            diagnostics,
-            written.span(),
-            mass_problem(label, mass),
-            &mut ok,
-        );
+        let message = mass_problem(label, mass);
+        problem(diagnostics, written.span(), message, &mut ok);
     }
     let armature = joint.armature.as_ref().map_or(0.0, |a| *a.get_ref());
     if let Some(written) = &joint.armature {
@@ -578,30 +606,18 @@ fn toml_body(
     })
 }
 
-fn toml_joint(
+/// Whether the `kind` joint `joint` has the motion keys of its kind (its
+/// `required` ones, and none of another kind's); each problem into
+/// `diagnostics`, a missing key at the joint's `location`.
+fn check_joint_keys(
     text: &str,
-    index: usize,
+    label: &str,
+    kind: &str,
+    joint: &JointTable,
     location: Option<Location>,
-    joint: JointTable,
     diagnostics: &mut Vec<Diagnostic>,
-) -> Option<JointDescription> {
+) -> bool {
     let at = |span: Range<usize>| Some(Location::of(text, span.start));
-    let label = match &joint.name {
-        Some(name) => format!("joint {} (`{name}`)", index + 1),
-        None => format!("joint {}", index + 1),
-    };
-    let kind = joint.kind.get_ref().as_str();
-    if !JOINT_TYPES.contains(&kind) {
-        let message = match attr::suggest(kind, JOINT_TYPES) {
-            Some(meant) => format!("{label}: unknown joint type `{kind}`; did you mean `{meant}`?"),
-            None => format!(
-                "{label}: unknown joint type `{kind}`; expected {}",
-                attr::list(JOINT_TYPES, " or ")
-            ),
-        };
-        diagnostics.push(Diagnostic::in_file(at(joint.kind.span()), message));
-        return None;
-    }
     let (required, optional) = attr::joint_keys(kind);
     let mut expected = vec!["type"];
     expected.extend(required.iter().chain(optional));
@@ -635,6 +651,34 @@ fn toml_joint(
             _ => {}
         }
     }
+    complete
+}
+
+fn toml_joint(
+    text: &str,
+    index: usize,
+    location: Option<Location>,
+    joint: JointTable,
+    diagnostics: &mut Vec<Diagnostic>,
+) -> Option<JointDescription> {
+    let at = |span: Range<usize>| Some(Location::of(text, span.start));
+    let label = match &joint.name {
+        Some(name) => format!("joint {} (`{name}`)", index + 1),
+        None => format!("joint {}", index + 1),
+    };
+    let kind = joint.kind.get_ref().as_str();
+    if !JOINT_TYPES.contains(&kind) {
+        let message = match attr::suggest(kind, JOINT_TYPES) {
+            Some(meant) => format!("{label}: unknown joint type `{kind}`; did you mean `{meant}`?"),
+            None => format!(
+                "{label}: unknown joint type `{kind}`; expected {}",
+                attr::list(JOINT_TYPES, " or ")
+            ),
+        };
+        diagnostics.push(Diagnostic::in_file(at(joint.kind.span()), message));
+        return None;
+    }
+    let complete = check_joint_keys(text, &label, kind, &joint, location, diagnostics);
     let body = toml_body(text, &label, &joint, diagnostics);
     let label = format!("{label}: ");
     let mut vector = |key: &str, value: &Option<Spanned<Vec<f64>>>| {
@@ -797,44 +841,6 @@ struct TreeTable {
     frames: Vec<Spanned<FrameTable>>,
 }
 
-/// A chain joint's keys plus `parent` and `mimic` (a table of its own, not
-/// `JointTable` with two more optional keys: a chain's joint must reject
-/// them with serde's list of the keys it has).
-#[derive(Deserialize)]
-#[serde(deny_unknown_fields)]
-struct TreeJointTable {
-    #[serde(rename = "type")]
-    kind: Spanned<String>,
-    #[serde(default)]
-    name: Option<String>,
-    #[serde(default)]
-    omega: Option<Spanned<Vec<f64>>>,
-    #[serde(default)]
-    q: Option<Spanned<Vec<f64>>>,
-    #[serde(default)]
-    v: Option<Spanned<Vec<f64>>>,
-    #[serde(default)]
-    pitch: Option<Spanned<f64>>,
-    #[serde(default)]
-    limits: Option<Spanned<Vec<f64>>>,
-    #[serde(default)]
-    velocity_limit: Option<Spanned<f64>>,
-    #[serde(default)]
-    effort_limit: Option<Spanned<f64>>,
-    #[serde(default)]
-    mass: Option<Spanned<f64>>,
-    #[serde(default)]
-    com: Option<Spanned<Vec<f64>>>,
-    #[serde(default)]
-    inertia: Option<Spanned<Vec<Spanned<Vec<f64>>>>>,
-    #[serde(default)]
-    armature: Option<Spanned<f64>>,
-    #[serde(default)]
-    parent: Option<Spanned<usize>>,
-    #[serde(default)]
-    mimic: Option<Spanned<MimicTable>>,
-}
-
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
 struct MimicTable {
@@ -910,12 +916,12 @@ fn tree_from_table(text: &str, table: TreeTable) -> Result<TreeDescription, Vec<
     let mut couplings = Vec::new();
     for (index, spanned) in table.joints.into_iter().enumerate() {
         let location = at(spanned.span());
-        let tree_joint = spanned.into_inner();
-        let label = match &tree_joint.name {
+        let (joint, parent, mimic) = spanned.into_inner().split();
+        let label = match &joint.name {
             Some(name) => format!("joint {} (`{name}`)", index + 1),
             None => format!("joint {}", index + 1),
         };
-        let parent = match tree_joint.parent {
+        let parent = match parent {
             Some(parent) if *parent.get_ref() >= index => {
                 diagnostics.push(Diagnostic::in_file(
                     at(parent.span()),
@@ -930,7 +936,7 @@ fn tree_from_table(text: &str, table: TreeTable) -> Result<TreeDescription, Vec<
             Some(parent) => Some(parent.into_inner()),
             None => None,
         };
-        couplings.push(tree_joint.mimic.map(|mimic| {
+        couplings.push(mimic.map(|mimic| {
             let location = at(mimic.span());
             let mimic = mimic.into_inner();
             (
@@ -940,21 +946,6 @@ fn tree_from_table(text: &str, table: TreeTable) -> Result<TreeDescription, Vec<
                 location,
             )
         }));
-        let joint = JointTable {
-            kind: tree_joint.kind,
-            name: tree_joint.name,
-            omega: tree_joint.omega,
-            q: tree_joint.q,
-            v: tree_joint.v,
-            pitch: tree_joint.pitch,
-            limits: tree_joint.limits,
-            velocity_limit: tree_joint.velocity_limit,
-            effort_limit: tree_joint.effort_limit,
-            mass: tree_joint.mass,
-            com: tree_joint.com,
-            inertia: tree_joint.inertia,
-            armature: tree_joint.armature,
-        };
         if let Some(joint) = toml_joint(text, index, location, joint, &mut diagnostics) {
             joints.push(TreeJointDescription {
                 joint,
@@ -964,8 +955,35 @@ fn tree_from_table(text: &str, table: TreeTable) -> Result<TreeDescription, Vec<
         }
     }
     let mimics = resolve_mimics(&couplings, &joints_text, &mut diagnostics);
+    let frames = toml_frames(text, table.frames, &joints_text, count, &mut diagnostics);
+    if frames.is_empty() {
+        diagnostics.push(Diagnostic::in_file(
+            None,
+            "the tree has no frames; list them under `[[frames]]`".to_string(),
+        ));
+    }
+    if !diagnostics.is_empty() {
+        return Err(diagnostics);
+    }
+    for (joint, mimic) in joints.iter_mut().zip(mimics) {
+        joint.mimic = mimic;
+    }
+    Ok(TreeDescription { joints, frames })
+}
+
+/// The frames of a TOML tree of `count` joints (`joints_text` says how
+/// many, for messages): each with its name (`frame_k` where it has none),
+/// its parent joint and its pose; the problems into `diagnostics`.
+fn toml_frames(
+    text: &str,
+    table: Vec<Spanned<FrameTable>>,
+    joints_text: &str,
+    count: usize,
+    diagnostics: &mut Vec<Diagnostic>,
+) -> Vec<FrameDescription> {
+    let at = |span: Range<usize>| Some(Location::of(text, span.start));
     let mut frames = Vec::new();
-    for (index, spanned) in table.frames.into_iter().enumerate() {
+    for (index, spanned) in table.into_iter().enumerate() {
         let location = at(spanned.span());
         let frame = spanned.into_inner();
         let name = frame.name.unwrap_or_else(|| format!("frame_{}", index + 1));
@@ -988,11 +1006,10 @@ fn tree_from_table(text: &str, table: TreeTable) -> Result<TreeDescription, Vec<
         });
         let label = format!("frame `{name}`: ");
         let rotation = pose.rotation.map_or(IDENTITY, |rows| {
-            rotation_rows(text, &rows, &mut diagnostics).unwrap_or(IDENTITY)
+            rotation_rows(text, &rows, diagnostics).unwrap_or(IDENTITY)
         });
         let translation = pose.translation.map_or([0.0; 3], |translation| {
-            components(text, &label, "translation", &translation, &mut diagnostics)
-                .unwrap_or([0.0; 3])
+            components(text, &label, "translation", &translation, diagnostics).unwrap_or([0.0; 3])
         });
         frames.push(FrameDescription {
             name,
@@ -1002,19 +1019,7 @@ fn tree_from_table(text: &str, table: TreeTable) -> Result<TreeDescription, Vec<
             location,
         });
     }
-    if frames.is_empty() {
-        diagnostics.push(Diagnostic::in_file(
-            None,
-            "the tree has no frames; list them under `[[frames]]`".to_string(),
-        ));
-    }
-    if !diagnostics.is_empty() {
-        return Err(diagnostics);
-    }
-    for (joint, mimic) in joints.iter_mut().zip(mimics) {
-        joint.mimic = mimic;
-    }
-    Ok(TreeDescription { joints, frames })
+    frames
 }
 
 /// A joint's coupling as written: θ = a θ_master + b, and where.

@@ -390,149 +390,170 @@ fn bounds_method(
     }
 }
 
-/// The generated derivative methods of `Chain<N>`.
+/// The generated derivative methods of `Chain<N>`: the six of θ and θ̇
+/// ([`rate_method`] each) and, for short chains, the two Hessians.
 fn derivative_items(chain: &Chain, functions: &DerivativeFunctions) -> TokenStream {
     let dof = dof_literal(chain);
     let scalar = scalar_type(chain.scalar);
     let n = chain.dof();
     let jacobian = |outputs: &[TokenStream]| matrix_tokens(6, outputs);
-    let hessian = |outputs: &[TokenStream]| {
-        let entries = outputs.chunks(6 * n).map(jacobian);
-        quote!([#(#entries),*])
-    };
     let twist = |outputs: &[TokenStream]| quote!(sg::Twist::new(#(#outputs),*));
-    let doc = |what: &str, body: &FunctionBody| format!(" {what}, generated: {}.", body.cost);
-    // `let _ = theta_dot;` where no output reads a rate (a one-joint chain's J̇^s).
-    let rates = |body: &FunctionBody| {
-        if body.reads_rates {
-            quote!()
-        } else {
-            quote!(let _ = theta_dot;)
-        }
+    let jacobian_type = quote!(sg::SMatrix<#scalar, 6, #dof>);
+    let twist_type = quote!(sg::Twist<#scalar>);
+    let method = |name: &str, what: &str, body: &FunctionBody, returns: &TokenStream, value| {
+        let signature = RateSignature {
+            name,
+            doc: doc(what, body),
+            point: false,
+            returns,
+        };
+        rate_method(chain, signature, body, value)
     };
-
-    let spatial_doc = doc("d/dt J^s at θ̇", &functions.spatial);
-    let (spatial_body, spatial_rates) = (&functions.spatial.statements, rates(&functions.spatial));
-    let spatial_value = jacobian(&functions.spatial.outputs);
     let both = &functions.spatial_and_derivative;
-    let both_doc = doc("J^s and d/dt J^s together", both);
-    let (both_body, both_rates) = (&both.statements, rates(both));
     let (both_spatial, both_derivative) = both.outputs.split_at(6 * n);
     let (both_spatial, both_derivative) = (jacobian(both_spatial), jacobian(both_derivative));
-    let body_doc = doc("d/dt J^b at θ̇", &functions.body);
-    let (body_body, body_rates) = (&functions.body.statements, rates(&functions.body));
-    let body_value = jacobian(&functions.body.outputs);
-    let hybrid_doc = doc(
-        "d/dt of the hybrid Jacobian of the tool point at θ̇",
-        &functions.hybrid,
-    );
-    let (hybrid_body, hybrid_rates) = (&functions.hybrid.statements, rates(&functions.hybrid));
-    let hybrid_value = jacobian(&functions.hybrid.outputs);
-    let spatial_bias_doc = doc("J̇^s θ̇", &functions.spatial_bias);
-    let spatial_bias_body = &functions.spatial_bias.statements;
-    let spatial_bias_rates = rates(&functions.spatial_bias);
-    let spatial_bias_value = twist(&functions.spatial_bias.outputs);
-    let body_bias_doc = doc("J̇^b θ̇", &functions.body_bias);
-    let (body_bias_body, body_bias_rates) =
-        (&functions.body_bias.statements, rates(&functions.body_bias));
-    let body_bias_value = twist(&functions.body_bias.outputs);
+    let hybrid = RateSignature {
+        name: "hybrid_jacobian_derivative",
+        doc: doc(
+            "d/dt of the hybrid Jacobian of the tool point at θ̇",
+            &functions.hybrid,
+        ),
+        point: true,
+        returns: &jacobian_type,
+    };
+    let items = [
+        method(
+            "spatial_jacobian_derivative",
+            "d/dt J^s at θ̇",
+            &functions.spatial,
+            &jacobian_type,
+            jacobian(&functions.spatial.outputs),
+        ),
+        method(
+            "spatial_jacobian_and_derivative",
+            "J^s and d/dt J^s together",
+            both,
+            &quote!((#jacobian_type, #jacobian_type)),
+            quote!((#both_spatial, #both_derivative)),
+        ),
+        method(
+            "body_jacobian_derivative",
+            "d/dt J^b at θ̇",
+            &functions.body,
+            &jacobian_type,
+            jacobian(&functions.body.outputs),
+        ),
+        rate_method(
+            chain,
+            hybrid,
+            &functions.hybrid,
+            jacobian(&functions.hybrid.outputs),
+        ),
+        method(
+            "spatial_acceleration_bias",
+            "J̇^s θ̇",
+            &functions.spatial_bias,
+            &twist_type,
+            twist(&functions.spatial_bias.outputs),
+        ),
+        method(
+            "body_acceleration_bias",
+            "J̇^b θ̇",
+            &functions.body_bias,
+            &twist_type,
+            twist(&functions.body_bias.outputs),
+        ),
+    ];
     // Longer chains keep the trait's default Hessians (see `MAX_HESSIAN_JOINTS`).
-    let hessian_items = functions.hessians.as_ref().map(|(spatial, body)| {
-        let spatial_doc = doc("∂J^s/∂θ_k for every k", spatial);
-        let (spatial_body, spatial_value) = (&spatial.statements, hessian(&spatial.outputs));
-        let body_doc = doc("∂J^b/∂θ_k for every k", body);
-        let (body_body, body_value) = (&body.statements, hessian(&body.outputs));
-        quote! {
-            #[doc = #spatial_doc]
-            #[inline]
-            fn spatial_jacobian_hessian(&self, theta: &[#scalar; #dof]) -> [sg::SMatrix<#scalar, 6, #dof>; #dof] {
-                #spatial_body
-                #spatial_value
-            }
-
-            #[doc = #body_doc]
-            #[inline]
-            fn body_jacobian_hessian(&self, theta: &[#scalar; #dof]) -> [sg::SMatrix<#scalar, 6, #dof>; #dof] {
-                #body_body
-                #body_value
-            }
-        }
-    });
+    let hessian_items =
+        (functions.hessians.as_ref()).map(|(spatial, body)| hessian_methods(chain, spatial, body));
     quote! {
-        #[doc = #spatial_doc]
+        #(#items)*
+
+        #hessian_items
+    }
+}
+
+/// A generated method's doc line: what it computes and its cost.
+fn doc(what: &str, body: &FunctionBody) -> String {
+    format!(" {what}, generated: {}.", body.cost)
+}
+
+/// The signature of a method of θ and θ̇ ([`rate_method`]).
+struct RateSignature<'a> {
+    name: &'a str,
+    doc: String,
+    /// Whether a `point: &Vector3` follows θ̇.
+    point: bool,
+    returns: &'a TokenStream,
+}
+
+/// `fn name(&self, theta, theta_dot[, point]) -> returns`, its statements
+/// `body` and its `value`; `let _ = theta_dot;` first where no output reads
+/// a rate (a one-joint chain's J̇^s).
+fn rate_method(
+    chain: &Chain,
+    signature: RateSignature,
+    body: &FunctionBody,
+    value: TokenStream,
+) -> TokenStream {
+    let dof = dof_literal(chain);
+    let scalar = scalar_type(chain.scalar);
+    let name = proc_macro2::Ident::new(signature.name, proc_macro2::Span::call_site());
+    let (doc, returns) = (signature.doc, signature.returns);
+    let point = match signature.point {
+        true => quote!(point: &sg::Vector3<#scalar>,),
+        false => quote!(),
+    };
+    let rates = match body.reads_rates {
+        true => quote!(),
+        false => quote!(let _ = theta_dot;),
+    };
+    let statements = &body.statements;
+    quote! {
+        #[doc = #doc]
         #[inline]
-        fn spatial_jacobian_derivative(
+        fn #name(
             &self,
             theta: &[#scalar; #dof],
             theta_dot: &[#scalar; #dof],
-        ) -> sg::SMatrix<#scalar, 6, #dof> {
-            #spatial_rates
+            #point
+        ) -> #returns {
+            #rates
+            #statements
+            #value
+        }
+    }
+}
+
+/// `spatial_jacobian_hessian` and `body_jacobian_hessian`: ∂J/∂θ_k for
+/// every k, N Jacobians one after the other in `outputs`.
+fn hessian_methods(chain: &Chain, spatial: &FunctionBody, body: &FunctionBody) -> TokenStream {
+    let dof = dof_literal(chain);
+    let scalar = scalar_type(chain.scalar);
+    let n = chain.dof();
+    let hessian = |outputs: &[TokenStream]| {
+        let entries = outputs.chunks(6 * n).map(|c| matrix_tokens(6, c));
+        quote!([#(#entries),*])
+    };
+    let spatial_doc = doc("∂J^s/∂θ_k for every k", spatial);
+    let (spatial_body, spatial_value) = (&spatial.statements, hessian(&spatial.outputs));
+    let body_doc = doc("∂J^b/∂θ_k for every k", body);
+    let (body_body, body_value) = (&body.statements, hessian(&body.outputs));
+    quote! {
+        #[doc = #spatial_doc]
+        #[inline]
+        fn spatial_jacobian_hessian(&self, theta: &[#scalar; #dof]) -> [sg::SMatrix<#scalar, 6, #dof>; #dof] {
             #spatial_body
             #spatial_value
         }
 
-        #[doc = #both_doc]
-        #[inline]
-        fn spatial_jacobian_and_derivative(
-            &self,
-            theta: &[#scalar; #dof],
-            theta_dot: &[#scalar; #dof],
-        ) -> (sg::SMatrix<#scalar, 6, #dof>, sg::SMatrix<#scalar, 6, #dof>) {
-            #both_rates
-            #both_body
-            (#both_spatial, #both_derivative)
-        }
-
         #[doc = #body_doc]
         #[inline]
-        fn body_jacobian_derivative(
-            &self,
-            theta: &[#scalar; #dof],
-            theta_dot: &[#scalar; #dof],
-        ) -> sg::SMatrix<#scalar, 6, #dof> {
-            #body_rates
+        fn body_jacobian_hessian(&self, theta: &[#scalar; #dof]) -> [sg::SMatrix<#scalar, 6, #dof>; #dof] {
             #body_body
             #body_value
         }
-
-        #[doc = #hybrid_doc]
-        #[inline]
-        fn hybrid_jacobian_derivative(
-            &self,
-            theta: &[#scalar; #dof],
-            theta_dot: &[#scalar; #dof],
-            point: &sg::Vector3<#scalar>,
-        ) -> sg::SMatrix<#scalar, 6, #dof> {
-            #hybrid_rates
-            #hybrid_body
-            #hybrid_value
-        }
-
-        #[doc = #spatial_bias_doc]
-        #[inline]
-        fn spatial_acceleration_bias(
-            &self,
-            theta: &[#scalar; #dof],
-            theta_dot: &[#scalar; #dof],
-        ) -> sg::Twist<#scalar> {
-            #spatial_bias_rates
-            #spatial_bias_body
-            #spatial_bias_value
-        }
-
-        #[doc = #body_bias_doc]
-        #[inline]
-        fn body_acceleration_bias(
-            &self,
-            theta: &[#scalar; #dof],
-            theta_dot: &[#scalar; #dof],
-        ) -> sg::Twist<#scalar> {
-            #body_bias_rates
-            #body_bias_body
-            #body_bias_value
-        }
-
-        #hessian_items
     }
 }
 

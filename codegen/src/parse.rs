@@ -81,6 +81,30 @@ pub struct RawJoint {
     pub has_unknown_keys: bool,
 }
 
+impl RawJoint {
+    /// A joint of `kind` (its keyword at `span`) with no keys yet.
+    fn empty(kind: JointKind, span: Span) -> Self {
+        RawJoint {
+            kind,
+            span,
+            omega: None,
+            q: None,
+            v: None,
+            pitch: None,
+            name: None,
+            limits: None,
+            velocity_limit: None,
+            effort_limit: None,
+            parent: None,
+            mass: None,
+            com: None,
+            inertia: None,
+            armature: None,
+            has_unknown_keys: false,
+        }
+    }
+}
+
 /// `frame(...)` as written: a frame of a tree.
 #[derive(Clone)]
 pub struct RawFrame {
@@ -371,24 +395,7 @@ fn parse_joint(
     ident: &syn::Ident,
     meta: &ParseNestedMeta,
 ) -> syn::Result<RawJoint> {
-    let mut joint = RawJoint {
-        kind,
-        span: ident.span(),
-        omega: None,
-        q: None,
-        v: None,
-        pitch: None,
-        name: None,
-        limits: None,
-        velocity_limit: None,
-        effort_limit: None,
-        parent: None,
-        mass: None,
-        com: None,
-        inertia: None,
-        armature: None,
-        has_unknown_keys: false,
-    };
+    let mut joint = RawJoint::empty(kind, ident.span());
     let (required, optional) = attr::joint_keys(kind.keyword());
     let expected: Vec<&str> = required
         .iter()
@@ -405,30 +412,7 @@ fn parse_joint(
             return Ok(());
         }
         if !expected.contains(&key_name.as_str()) {
-            let found = key_name.as_str();
-            let is_other_kinds_key = [attr::OMEGA, attr::Q, attr::V, attr::PITCH].contains(&found);
-            if is_other_kinds_key {
-                ctxt.error_spanned_by(
-                    &key,
-                    format!(
-                        "a {} joint has no key `{found}`; expected {}",
-                        kind.keyword(),
-                        attr::list(&expected, " or ")
-                    ),
-                );
-            } else if let Some(meant) = attr::synonym(found).filter(|k| expected.contains(k)) {
-                ctxt.error_spanned_by(
-                    &key,
-                    format!(
-                        "unknown joint key `{found}`; the {} is `{meant}`",
-                        attr::describe(meant)
-                    ),
-                );
-            } else {
-                // `parent` is read above (a tree's joints have it).
-                let listed: Vec<&str> = expected.iter().copied().chain([attr::PARENT]).collect();
-                unknown(ctxt, &key, "joint key", &listed);
-            }
+            report_unknown_joint_key(ctxt, kind, &key, &expected);
             joint.has_unknown_keys = true;
             return skip(&key_meta);
         }
@@ -463,6 +447,37 @@ fn parse_joint(
         Ok(())
     })?;
     Ok(joint)
+}
+
+/// The error for `key`, which a joint of `kind` does not have (its keys
+/// are `expected`): another kind's key, a synonym of one of its own, or
+/// unknown (listed with `parent`, which a tree's joints have).
+fn report_unknown_joint_key(ctxt: &Ctxt, kind: JointKind, key: &syn::Ident, expected: &[&str]) {
+    let key_name = key.to_string();
+    let found = key_name.as_str();
+    let is_other_kinds_key = [attr::OMEGA, attr::Q, attr::V, attr::PITCH].contains(&found);
+    if is_other_kinds_key {
+        ctxt.error_spanned_by(
+            key,
+            format!(
+                "a {} joint has no key `{found}`; expected {}",
+                kind.keyword(),
+                attr::list(expected, " or ")
+            ),
+        );
+    } else if let Some(meant) = attr::synonym(found).filter(|k| expected.contains(k)) {
+        ctxt.error_spanned_by(
+            key,
+            format!(
+                "unknown joint key `{found}`; the {} is `{meant}`",
+                attr::describe(meant)
+            ),
+        );
+    } else {
+        // `parent` is read by `parse_joint` first (a tree's joints have it).
+        let listed: Vec<&str> = expected.iter().copied().chain([attr::PARENT]).collect();
+        unknown(ctxt, key, "joint key", &listed);
+    }
 }
 
 fn parse_home_pose(

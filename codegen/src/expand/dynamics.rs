@@ -158,7 +158,8 @@ pub fn tree_dynamics_impl(target: &Target, tree: &Tree) -> TokenStream {
     }
 }
 
-/// The five methods, `vis` before each `fn` (nothing in a trait impl).
+/// The five methods, `vis` before each `fn` (nothing in a trait impl): the
+/// three torques here, [`mass_method`] and [`forward_method`].
 fn methods(
     functions: &DynamicsFunctions,
     scalar_kind: ScalarType,
@@ -168,8 +169,10 @@ fn methods(
     let dof = Literal::usize_unsuffixed(n);
     let scalar = scalar_type(scalar_kind);
     let vector = |outputs: &[TokenStream]| super::matrix_tokens(n, outputs);
-    let [unused_inverse, _, unused_gravity, unused_bias, unused_forward] =
+    let [unused_inverse, _, unused_gravity, unused_bias, _] =
         functions.unused.each_ref().map(|names| ignore(names));
+    let mass = mass_method(functions, scalar_kind, n, vis);
+    let forward = forward_method(functions, scalar_kind, n, vis);
 
     let inverse_body = &functions.inverse.statements;
     let inverse_value = vector(&functions.inverse.outputs);
@@ -177,12 +180,6 @@ fn methods(
         " τ = M(θ) θ̈ + C(θ, θ̇) θ̇ + g(θ) by Newton–Euler in the bodies' own frames, \
          generated: {}.",
         functions.inverse.cost
-    );
-    let mass_body = &functions.mass_matrix.statements;
-    let mass_value = super::matrix_tokens(n, &functions.mass_matrix.outputs);
-    let mass_doc = format!(
-        " M(θ) by composite rigid bodies (symmetric, armature on the diagonal), generated: {}.",
-        functions.mass_matrix.cost
     );
     let gravity_body = &functions.gravity.statements;
     let gravity_value = vector(&functions.gravity.outputs);
@@ -196,6 +193,89 @@ fn methods(
         " C(θ, θ̇) θ̇ + g(θ): Newton–Euler with θ̈ = 0, generated: {}.",
         functions.bias.cost
     );
+    quote! {
+        #[doc = #inverse_doc]
+        #[inline]
+        #vis fn inverse_dynamics(
+            &self,
+            theta: &[#scalar; #dof],
+            theta_dot: &[#scalar; #dof],
+            theta_ddot: &[#scalar; #dof],
+            gravity: &sg::Vector3<#scalar>,
+        ) -> sg::SMatrix<#scalar, #dof, 1> {
+            #unused_inverse
+            #inverse_body
+            #inverse_value
+        }
+
+        #mass
+
+        #[doc = #gravity_doc]
+        #[inline]
+        #vis fn gravity_torques(
+            &self,
+            theta: &[#scalar; #dof],
+            gravity: &sg::Vector3<#scalar>,
+        ) -> sg::SMatrix<#scalar, #dof, 1> {
+            #unused_gravity
+            #gravity_body
+            #gravity_value
+        }
+
+        #[doc = #bias_doc]
+        #[inline]
+        #vis fn bias_torques(
+            &self,
+            theta: &[#scalar; #dof],
+            theta_dot: &[#scalar; #dof],
+            gravity: &sg::Vector3<#scalar>,
+        ) -> sg::SMatrix<#scalar, #dof, 1> {
+            #unused_bias
+            #bias_body
+            #bias_value
+        }
+
+        #forward
+    }
+}
+
+/// `mass_matrix`, `vis` before its `fn`.
+fn mass_method(
+    functions: &DynamicsFunctions,
+    scalar_kind: ScalarType,
+    n: usize,
+    vis: &TokenStream,
+) -> TokenStream {
+    let dof = Literal::usize_unsuffixed(n);
+    let scalar = scalar_type(scalar_kind);
+    let mass_body = &functions.mass_matrix.statements;
+    let mass_value = super::matrix_tokens(n, &functions.mass_matrix.outputs);
+    let mass_doc = format!(
+        " M(θ) by composite rigid bodies (symmetric, armature on the diagonal), generated: {}.",
+        functions.mass_matrix.cost
+    );
+    quote! {
+        #[doc = #mass_doc]
+        #[inline]
+        #vis fn mass_matrix(&self, theta: &[#scalar; #dof]) -> sg::SMatrix<#scalar, #dof, #dof> {
+            #mass_body
+            #mass_value
+        }
+    }
+}
+
+/// `forward_dynamics` (θ̈ by M = L D Lᵀ, each pivot checked), `vis` before
+/// its `fn`.
+fn forward_method(
+    functions: &DynamicsFunctions,
+    scalar_kind: ScalarType,
+    n: usize,
+    vis: &TokenStream,
+) -> TokenStream {
+    let dof = Literal::usize_unsuffixed(n);
+    let scalar = scalar_type(scalar_kind);
+    let vector = |outputs: &[TokenStream]| super::matrix_tokens(n, outputs);
+    let unused_forward = ignore(&functions.unused[4]);
     let forward_body = &functions.forward.statements;
     let (diagonal, rest) = functions.forward.outputs.split_at(n);
     let (pivots, acceleration) = rest.split_at(n);
@@ -223,52 +303,6 @@ fn methods(
         functions.forward.cost
     );
     quote! {
-        #[doc = #inverse_doc]
-        #[inline]
-        #vis fn inverse_dynamics(
-            &self,
-            theta: &[#scalar; #dof],
-            theta_dot: &[#scalar; #dof],
-            theta_ddot: &[#scalar; #dof],
-            gravity: &sg::Vector3<#scalar>,
-        ) -> sg::SMatrix<#scalar, #dof, 1> {
-            #unused_inverse
-            #inverse_body
-            #inverse_value
-        }
-
-        #[doc = #mass_doc]
-        #[inline]
-        #vis fn mass_matrix(&self, theta: &[#scalar; #dof]) -> sg::SMatrix<#scalar, #dof, #dof> {
-            #mass_body
-            #mass_value
-        }
-
-        #[doc = #gravity_doc]
-        #[inline]
-        #vis fn gravity_torques(
-            &self,
-            theta: &[#scalar; #dof],
-            gravity: &sg::Vector3<#scalar>,
-        ) -> sg::SMatrix<#scalar, #dof, 1> {
-            #unused_gravity
-            #gravity_body
-            #gravity_value
-        }
-
-        #[doc = #bias_doc]
-        #[inline]
-        #vis fn bias_torques(
-            &self,
-            theta: &[#scalar; #dof],
-            theta_dot: &[#scalar; #dof],
-            gravity: &sg::Vector3<#scalar>,
-        ) -> sg::SMatrix<#scalar, #dof, 1> {
-            #unused_bias
-            #bias_body
-            #bias_value
-        }
-
         #[doc = #forward_doc]
         ///
         /// # Errors

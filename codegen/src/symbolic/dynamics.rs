@@ -683,39 +683,63 @@ fn mass_matrix(graph: &mut Graph, links: &[Link], topology: &Topology) -> Vec<No
         let Some(p) = parents[i] else {
             continue;
         };
-        // The composite of i seen from frame p(i): turned, then shifted by p_i.
-        let turned_moment = graph.mat_vec(&link.rotation, moment);
-        let turned = congruence(graph, &link.rotation, &inertia);
-        let offset = link.offset;
-        let shift = point_inertia(graph, mass, offset);
-        let p_h = graph.dot(offset, turned_moment);
-        let two_p_h = {
-            let two = graph.constant(2.0);
-            graph.mul(two, p_h)
-        };
-        let seen = symmetric(|r, c| {
-            let mut entry = graph.add(turned[r][c], shift[r][c]);
-            let cross_terms = {
-                let a = graph.mul(offset[r], turned_moment[c]);
-                let b = graph.mul(turned_moment[r], offset[c]);
-                graph.add(a, b)
-            };
-            entry = graph.sub(entry, cross_terms);
-            if r == c {
-                entry = graph.add(entry, two_p_h);
-            }
-            entry
-        });
-        let carried = graph.scale(mass, offset);
-        let seen_moment = graph.add_vectors(turned_moment, carried);
+        let seen = seen_from_parent(
+            graph,
+            link,
+            Composite {
+                mass,
+                moment,
+                inertia,
+            },
+        );
         let sum = composites[p];
         composites[p] = Composite {
-            mass: graph.add(sum.mass, mass),
-            moment: graph.add_vectors(sum.moment, seen_moment),
-            inertia: symmetric(|r, c| graph.add(sum.inertia[r][c], seen[r][c])),
+            mass: graph.add(sum.mass, seen.mass),
+            moment: graph.add_vectors(sum.moment, seen.moment),
+            inertia: symmetric(|r, c| graph.add(sum.inertia[r][c], seen.inertia[r][c])),
         };
     }
     m
+}
+
+/// The composite `body` of link i seen from its parent's frame: turned by
+/// R_i, then shifted by p_i (the parallel-axis terms of the offset and of
+/// the first moment).
+fn seen_from_parent(graph: &mut Graph, link: &Link, body: Composite) -> Composite {
+    let Composite {
+        mass,
+        moment,
+        inertia,
+    } = body;
+    let turned_moment = graph.mat_vec(&link.rotation, moment);
+    let turned = congruence(graph, &link.rotation, &inertia);
+    let offset = link.offset;
+    let shift = point_inertia(graph, mass, offset);
+    let p_h = graph.dot(offset, turned_moment);
+    let two_p_h = {
+        let two = graph.constant(2.0);
+        graph.mul(two, p_h)
+    };
+    let seen = symmetric(|r, c| {
+        let mut entry = graph.add(turned[r][c], shift[r][c]);
+        let cross_terms = {
+            let a = graph.mul(offset[r], turned_moment[c]);
+            let b = graph.mul(turned_moment[r], offset[c]);
+            graph.add(a, b)
+        };
+        entry = graph.sub(entry, cross_terms);
+        if r == c {
+            entry = graph.add(entry, two_p_h);
+        }
+        entry
+    });
+    let carried = graph.scale(mass, offset);
+    let seen_moment = graph.add_vectors(turned_moment, carried);
+    Composite {
+        mass,
+        moment: seen_moment,
+        inertia: seen,
+    }
 }
 
 /// θ̈ = M⁻¹ (τ − bias) by M = L D Lᵀ (the module's docs).

@@ -23,7 +23,7 @@ use super::kinematics::{
     anchor_on_axis, joint_column, lower_term, rotation_about, JointNodes, Lowering, TwistKind,
 };
 use super::lie::{Matrix, Pose, Twist, Vector};
-use crate::model::{zero_vector, Motion, Tree};
+use crate::model::{zero_vector, Frame, Motion, Tree};
 
 /// The angle of a mimic joint that has its own `sin_cos`: slot N + k of the
 /// graph's angles holds multiplier · θ_master + offset.
@@ -51,92 +51,17 @@ pub struct TreeKinematics {
 }
 
 impl TreeKinematics {
-    /// Works out every frame of `tree` in `graph`.
+    /// Works out every frame of `tree` in `graph`: the joints placed
+    /// ([`Placed::of`]), each joint's spatial column once
+    /// ([`Placed::columns`]), then each frame's pose and Jacobians
+    /// ([`Placed::frame`]).
     pub fn build(graph: &mut Graph, tree: &Tree) -> Self {
         let lowering = Lowering::with(graph, tree.parameters.len(), tree.snap);
-        let coordinates = tree.coordinates();
-        let dof = tree.dof();
-        let TreeJoints {
-            nodes,
-            angles,
-            mimic_angles,
-        } = TreeJoints::of(graph, &lowering, tree);
+        let joints = TreeJoints::of(graph, &lowering, tree);
         let frames_at_zero = JointFrames::of(tree);
-
-        // M_j = M_{p(j)} L_j Rot_k(θ_j), the current axis ω'_j (column k of
-        // M_{p(j)} L_j), the anchors o_j and b_j = o_j + R̄_{p(j)} d_j.
-        let identity = graph.identity_pose().rotation;
-        let mut rotations: Vec<Matrix> = Vec::with_capacity(nodes.len());
-        let mut axes: Vec<Vector> = Vec::with_capacity(nodes.len());
-        let mut anchors: Vec<Vector> = Vec::with_capacity(nodes.len());
-        let mut moved: Vec<Vector> = Vec::with_capacity(nodes.len());
-        for (index, joint) in nodes.iter().enumerate() {
-            let parent = tree.joints[index].parent;
-            let above = parent.map_or(identity, |p| rotations[p]);
-            let local = graph.constant_matrix(frames_at_zero.local[index]);
-            let turned = graph.mat_mat(&above, &local);
-            let k = frames_at_zero.axis[index];
-            let axis = [turned[0][k], turned[1][k], turned[2][k]];
-            let anchor = match parent {
-                None => lowering.point(graph, &joint.anchor),
-                Some(p) => {
-                    let link = lowering.link(graph, &joint.anchor, &nodes[p].anchor);
-                    let link = frames_at_zero.to_local(graph, p, link, tree.snap);
-                    let link = graph.mat_vec(&rotations[p], link);
-                    graph.add_vectors(moved[p], link)
-                }
-            };
-            let after = match displacement(
-                graph,
-                &lowering,
-                &tree.joints[index].joint.motion,
-                &angles[index],
-            ) {
-                Some(distance) => {
-                    let d = graph.scale(distance, axis);
-                    graph.add_vectors(anchor, d)
-                }
-                None => anchor,
-            };
-            let rotation = match tree.joints[index].joint.motion {
-                Motion::Prismatic { .. } => turned,
-                _ => {
-                    let mut unit = [0.0; 3];
-                    unit[k] = 1.0;
-                    let about = rotation_about(graph, angles[index].sin, angles[index].cos, unit);
-                    graph.mat_mat(&turned, &about)
-                }
-            };
-            rotations.push(rotation);
-            axes.push(axis);
-            anchors.push(anchor);
-            moved.push(after);
-        }
-
-        // Each joint's spatial column, once, scaled for a mimic.
-        let columns: Vec<Twist> = nodes
-            .iter()
-            .enumerate()
-            .map(|(index, joint)| {
-                let column = joint_column(
-                    graph,
-                    joint,
-                    |_, _| axes[index],
-                    |graph, angular| graph.cross(anchors[index], angular),
-                );
-                match &tree.joints[index].mimic {
-                    Some(coupling) => {
-                        let factor = graph.constant(coupling.multiplier);
-                        Twist {
-                            linear: graph.scale(factor, column.linear),
-                            angular: graph.scale(factor, column.angular),
-                        }
-                    }
-                    None => column,
-                }
-            })
-            .collect();
-
+        let placed = Placed::of(graph, &lowering, tree, &joints, &frames_at_zero);
+        let columns = placed.columns(graph, tree, &joints.nodes);
+        let coordinates = tree.coordinates();
         let zero = graph.constant_vector([0.0; 3]);
         let zero_twist = Twist {
             linear: zero,
@@ -146,36 +71,15 @@ impl TreeKinematics {
         let mut spatial = Vec::with_capacity(tree.frames.len());
         let mut body = Vec::with_capacity(tree.frames.len());
         for frame in &tree.frames {
-            let pose = match frame.parent {
-                None => Pose {
-                    rotation: graph.constant_matrix(frame.home_pose.rotation),
-                    translation: lowering.point(graph, &frame.home_pose.translation),
-                },
-                Some(j) => {
-                    let link = lowering.link(graph, &frame.home_pose.translation, &nodes[j].anchor);
-                    let link = frames_at_zero.to_local(graph, j, link, tree.snap);
-                    let link = graph.mat_vec(&rotations[j], link);
-                    let local =
-                        frames_at_zero.rotation_to_local(j, &frame.home_pose.rotation, tree.snap);
-                    let local = graph.constant_matrix(local);
-                    Pose {
-                        rotation: graph.mat_mat(&rotations[j], &local),
-                        translation: graph.add_vectors(moved[j], link),
-                    }
-                }
+            let site = FrameSite {
+                lowering: &lowering,
+                tree,
+                coordinates: &coordinates,
+                nodes: &joints.nodes,
+                frames_at_zero: &frames_at_zero,
             };
-            let mut frame_columns = vec![zero_twist; dof];
-            for joint in tree.path_to(frame.parent) {
-                let sum = &mut frame_columns[coordinates[joint]];
-                *sum = Twist {
-                    linear: graph.add_vectors(sum.linear, columns[joint].linear),
-                    angular: graph.add_vectors(sum.angular, columns[joint].angular),
-                };
-            }
-            let frame_body = frame_columns
-                .iter()
-                .map(|column| graph.inverse_adjoint(&pose, column))
-                .collect();
+            let (pose, frame_columns, frame_body) =
+                placed.frame(graph, site, frame, &columns, zero_twist);
             poses.push(pose);
             spatial.push(frame_columns);
             body.push(frame_body);
@@ -184,7 +88,7 @@ impl TreeKinematics {
             poses,
             spatial,
             body,
-            mimic_angles,
+            mimic_angles: joints.mimic_angles,
         }
     }
 
@@ -216,6 +120,171 @@ impl TreeKinematics {
             .flatten()
             .flat_map(Twist::entries)
             .collect()
+    }
+}
+
+/// Each joint of a tree placed at θ: M_j, its current axis ω'_j, its
+/// anchor o_j and b_j (where its own motion leaves the anchor).
+struct Placed {
+    rotations: Vec<Matrix>,
+    axes: Vec<Vector>,
+    anchors: Vec<Vector>,
+    moved: Vec<Vector>,
+}
+
+/// What [`Placed::frame`] reads besides the placed joints.
+#[derive(Clone, Copy)]
+struct FrameSite<'a> {
+    lowering: &'a Lowering,
+    tree: &'a Tree,
+    /// Each joint's index in θ.
+    coordinates: &'a [usize],
+    nodes: &'a [JointNodes],
+    frames_at_zero: &'a JointFrames,
+}
+
+impl Placed {
+    /// Every joint of `tree` placed, parents first.
+    fn of(
+        graph: &mut Graph,
+        lowering: &Lowering,
+        tree: &Tree,
+        joints: &TreeJoints,
+        frames_at_zero: &JointFrames,
+    ) -> Self {
+        // M_j = M_{p(j)} L_j Rot_k(θ_j), the current axis ω'_j (column k of
+        // M_{p(j)} L_j), the anchors o_j and b_j = o_j + R̄_{p(j)} d_j.
+        let TreeJoints { nodes, angles, .. } = joints;
+        let identity = graph.identity_pose().rotation;
+        let mut rotations: Vec<Matrix> = Vec::with_capacity(nodes.len());
+        let mut axes: Vec<Vector> = Vec::with_capacity(nodes.len());
+        let mut anchors: Vec<Vector> = Vec::with_capacity(nodes.len());
+        let mut moved: Vec<Vector> = Vec::with_capacity(nodes.len());
+        for (index, joint) in nodes.iter().enumerate() {
+            let parent = tree.joints[index].parent;
+            let above = parent.map_or(identity, |p| rotations[p]);
+            let local = graph.constant_matrix(frames_at_zero.local[index]);
+            let turned = graph.mat_mat(&above, &local);
+            let k = frames_at_zero.axis[index];
+            let axis = [turned[0][k], turned[1][k], turned[2][k]];
+            let anchor = match parent {
+                None => lowering.point(graph, &joint.anchor),
+                Some(p) => {
+                    let link = lowering.link(graph, &joint.anchor, &nodes[p].anchor);
+                    let link = frames_at_zero.to_local(graph, p, link, tree.snap);
+                    let link = graph.mat_vec(&rotations[p], link);
+                    graph.add_vectors(moved[p], link)
+                }
+            };
+            let after = match displacement(
+                graph,
+                lowering,
+                &tree.joints[index].joint.motion,
+                &angles[index],
+            ) {
+                Some(distance) => {
+                    let d = graph.scale(distance, axis);
+                    graph.add_vectors(anchor, d)
+                }
+                None => anchor,
+            };
+            let rotation = match tree.joints[index].joint.motion {
+                Motion::Prismatic { .. } => turned,
+                _ => {
+                    let mut unit = [0.0; 3];
+                    unit[k] = 1.0;
+                    let about = rotation_about(graph, angles[index].sin, angles[index].cos, unit);
+                    graph.mat_mat(&turned, &about)
+                }
+            };
+            rotations.push(rotation);
+            axes.push(axis);
+            anchors.push(anchor);
+            moved.push(after);
+        }
+        Self {
+            rotations,
+            axes,
+            anchors,
+            moved,
+        }
+    }
+
+    /// Each joint's spatial column, once, scaled for a mimic.
+    fn columns(&self, graph: &mut Graph, tree: &Tree, nodes: &[JointNodes]) -> Vec<Twist> {
+        nodes
+            .iter()
+            .enumerate()
+            .map(|(index, joint)| {
+                let column = joint_column(
+                    graph,
+                    joint,
+                    |_, _| self.axes[index],
+                    |graph, angular| graph.cross(self.anchors[index], angular),
+                );
+                match &tree.joints[index].mimic {
+                    Some(coupling) => {
+                        let factor = graph.constant(coupling.multiplier);
+                        Twist {
+                            linear: graph.scale(factor, column.linear),
+                            angular: graph.scale(factor, column.angular),
+                        }
+                    }
+                    None => column,
+                }
+            })
+            .collect()
+    }
+
+    /// The pose of `frame`, its spatial Jacobian (the columns of the joints
+    /// on its path, added per coordinate; the others `zero_twist`) and its
+    /// body Jacobian.
+    fn frame(
+        &self,
+        graph: &mut Graph,
+        site: FrameSite,
+        frame: &Frame,
+        columns: &[Twist],
+        zero_twist: Twist,
+    ) -> (Pose, Vec<Twist>, Vec<Twist>) {
+        let FrameSite {
+            lowering,
+            tree,
+            coordinates,
+            nodes,
+            frames_at_zero,
+        } = site;
+        let pose = match frame.parent {
+            None => Pose {
+                rotation: graph.constant_matrix(frame.home_pose.rotation),
+                translation: lowering.point(graph, &frame.home_pose.translation),
+            },
+            Some(j) => {
+                let link = lowering.link(graph, &frame.home_pose.translation, &nodes[j].anchor);
+                let link = frames_at_zero.to_local(graph, j, link, tree.snap);
+                let link = graph.mat_vec(&self.rotations[j], link);
+                let local =
+                    frames_at_zero.rotation_to_local(j, &frame.home_pose.rotation, tree.snap);
+                let local = graph.constant_matrix(local);
+                Pose {
+                    rotation: graph.mat_mat(&self.rotations[j], &local),
+                    translation: graph.add_vectors(self.moved[j], link),
+                }
+            }
+        };
+        let mut frame_columns = vec![zero_twist; tree.dof()];
+        for joint in tree.path_to(frame.parent) {
+            let sum = &mut frame_columns[coordinates[joint]];
+            *sum = Twist {
+                linear: graph.add_vectors(sum.linear, columns[joint].linear),
+                angular: graph.add_vectors(sum.angular, columns[joint].angular),
+            };
+        }
+        let frame_body = frame_columns
+            .iter()
+            .map(|column| graph.inverse_adjoint(&pose, column))
+            .collect();
+        (pose, frame_columns, frame_body)
     }
 }
 

@@ -76,8 +76,16 @@ impl Validator<'_, '_> {
     /// `[x, y, z]` of terms, folded, not snapped.
     fn unsnapped_vector(&mut self, label: &str, kv: &KeyValue<Expr>) -> Option<TermVector> {
         let array = self.three_components(label, kv)?;
-        let terms: Vec<Option<Term>> = array
-            .elems
+        self.unsnapped_terms(&array.elems)
+    }
+
+    /// Three entries as terms, each folded and checked in range, not
+    /// snapped; `None` if any is wrong (each reported).
+    fn unsnapped_terms(
+        &mut self,
+        entries: &syn::punctuated::Punctuated<Expr, syn::Token![,]>,
+    ) -> Option<TermVector> {
+        let terms: Vec<Option<Term>> = entries
             .iter()
             .map(|e| {
                 let term = fold(self.raw_term(e)?);
@@ -110,16 +118,7 @@ impl Validator<'_, '_> {
                 self.ctxt.error_spanned_by(row, &shape_error);
                 return None;
             };
-            let entries: Vec<Option<Term>> = row
-                .elems
-                .iter()
-                .map(|e| {
-                    let term = fold(self.raw_term(e)?);
-                    self.check_in_range(e, &term).then_some(term)
-                })
-                .collect();
-            let [a, b, c]: [Option<Term>; 3] = entries.try_into().ok()?;
-            matrix.push([a?, b?, c?]);
+            matrix.push(self.unsnapped_terms(&row.elems)?);
         }
         let [r0, r1, r2]: [TermVector; 3] = matrix.try_into().ok()?;
         let inertia = [r0, r1, r2];

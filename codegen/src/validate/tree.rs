@@ -50,37 +50,7 @@ pub fn validate_tree(
             resolve_joint_parent(ctxt, &raw.joints, &names, index, joint.parent.as_ref())
         })
         .collect();
-    let mut frames = Vec::with_capacity(raw.tree_frames.len());
-    for frame in &raw.tree_frames {
-        let name = match &frame.name {
-            Some(kv) => Some(kv.value.value()),
-            None => {
-                ctxt.error_at(
-                    frame.span,
-                    "a frame needs `name = \"...\"`, its name in FRAME_NAMES",
-                );
-                None
-            }
-        };
-        let parent = match &frame.parent {
-            Some(kv) => {
-                let label = match &name {
-                    Some(name) => format!("frame `{name}`: parent"),
-                    None => "frame: parent".to_string(),
-                };
-                find_joint(ctxt, &names, kv, &label)
-            }
-            None => Some(None),
-        };
-        let home_pose = match &frame.home_pose {
-            Some(home_pose) => validator.home_pose(home_pose),
-            None => Some(HomePose {
-                rotation: crate::model::IDENTITY,
-                translation: [Term::Const(0.0), Term::Const(0.0), Term::Const(0.0)],
-            }),
-        };
-        frames.push((name, parent, home_pose));
-    }
+    let frames = validator.frames(raw, &names);
     if ctxt.has_errors() {
         return None;
     }
@@ -114,6 +84,49 @@ pub fn validate_tree(
     };
     check_every_joint_moves_a_frame(ctxt, raw, &tree);
     (!ctxt.has_errors()).then(|| tree.snapped_in_joint_frames())
+}
+
+/// A frame as checked: its name, its parent (`Some(None)` on the base) and
+/// its home pose, each `None` where it is wrong.
+type CheckedFrame = (Option<String>, Option<Option<usize>>, Option<HomePose>);
+
+impl Validator<'_, '_> {
+    /// Each `frame(..)` of `raw` checked: a name, a parent among the joints
+    /// `names`, a home pose.
+    fn frames(&mut self, raw: &RawChain, names: &[Option<String>]) -> Vec<CheckedFrame> {
+        let mut frames = Vec::with_capacity(raw.tree_frames.len());
+        for frame in &raw.tree_frames {
+            let name = match &frame.name {
+                Some(kv) => Some(kv.value.value()),
+                None => {
+                    self.ctxt.error_at(
+                        frame.span,
+                        "a frame needs `name = \"...\"`, its name in FRAME_NAMES",
+                    );
+                    None
+                }
+            };
+            let parent = match &frame.parent {
+                Some(kv) => {
+                    let label = match &name {
+                        Some(name) => format!("frame `{name}`: parent"),
+                        None => "frame: parent".to_string(),
+                    };
+                    find_joint(self.ctxt, names, kv, &label)
+                }
+                None => Some(None),
+            };
+            let home_pose = match &frame.home_pose {
+                Some(home_pose) => self.home_pose(home_pose),
+                None => Some(HomePose {
+                    rotation: crate::model::IDENTITY,
+                    translation: [Term::Const(0.0), Term::Const(0.0), Term::Const(0.0)],
+                }),
+            };
+            frames.push((name, parent, home_pose));
+        }
+        frames
+    }
 }
 
 /// In a tree each frame has its own g0: a top-level one would be ambiguous.
