@@ -676,6 +676,28 @@ pub(crate) fn clipped(name: &str) -> std::borrow::Cow<'_, str> {
 /// Linear in the number of links and joints.
 pub(crate) fn read_robot<'a, 'input>(reader: &mut Reader<'a, 'input>) -> Option<Robot<'a, 'input>> {
     let robot = reader.document.root_element();
+    let (link_names, link_set) = read_links(reader, robot);
+    let (joints, joint_index) = read_joints(reader, robot);
+    if !reader.diagnostics.is_empty() {
+        return None;
+    }
+    let parent_joint = parent_joints(reader, &joints)?;
+    check_no_cycle(reader, &joints, &parent_joint)?;
+    Some(Robot {
+        link_names,
+        link_set,
+        joints,
+        joint_index,
+        parent_joint,
+    })
+}
+
+/// The names of the `<link>`s of `robot`, in the order written and as a
+/// set; a name written twice is reported.
+fn read_links<'a, 'input>(
+    reader: &mut Reader<'a, 'input>,
+    robot: Node<'a, 'input>,
+) -> (Vec<&'a str>, HashSet<&'a str>) {
     let mut link_names: Vec<&str> = Vec::new();
     let mut link_set: HashSet<&str> = HashSet::new();
     for link in robot
@@ -692,6 +714,16 @@ pub(crate) fn read_robot<'a, 'input>(reader: &mut Reader<'a, 'input>) -> Option<
             link_names.push(name);
         }
     }
+    (link_names, link_set)
+}
+
+/// The `<joint>`s of `robot` with their name, type, parent and child, and
+/// the index of each by name; a missing attribute or a name written twice
+/// is reported.
+fn read_joints<'a, 'input>(
+    reader: &mut Reader<'a, 'input>,
+    robot: Node<'a, 'input>,
+) -> (Vec<JointNode<'a, 'input>>, HashMap<&'a str, usize>) {
     let mut joints: Vec<JointNode> = Vec::new();
     let mut joint_index: HashMap<&str, usize> = HashMap::new();
     for node in robot
@@ -721,10 +753,15 @@ pub(crate) fn read_robot<'a, 'input>(reader: &mut Reader<'a, 'input>) -> Option<
             });
         }
     }
-    if !reader.diagnostics.is_empty() {
-        return None;
-    }
-    // The joint above each link; a link with two is not a tree.
+    (joints, joint_index)
+}
+
+/// The joint above each link, or `None` with the problem reported where a
+/// link is the child of two joints (a URDF is a tree).
+fn parent_joints<'a>(
+    reader: &mut Reader<'a, '_>,
+    joints: &[JointNode<'a, '_>],
+) -> Option<HashMap<&'a str, usize>> {
     let mut parent_joint: HashMap<&str, usize> = HashMap::new();
     for (index, joint) in joints.iter().enumerate() {
         if let Some(&other) = parent_joint.get(joint.child) {
@@ -737,6 +774,16 @@ pub(crate) fn read_robot<'a, 'input>(reader: &mut Reader<'a, 'input>) -> Option<
         }
         parent_joint.insert(joint.child, index);
     }
+    Some(parent_joint)
+}
+
+/// `None` with the cycle reported where the joints form one (the cycle
+/// with the first joint in file order, from it).
+fn check_no_cycle(
+    reader: &mut Reader,
+    joints: &[JointNode],
+    parent_joint: &HashMap<&str, usize>,
+) -> Option<()> {
     // Each joint has at most one joint above it, so the joints that never
     // reach a root are cycles (and the joints leading into them). One walk
     // up per joint, stopping at a joint already walked: linear. The cycle
@@ -793,13 +840,7 @@ pub(crate) fn read_robot<'a, 'input>(reader: &mut Reader<'a, 'input>) -> Option<
         reader.error(joints[first].node.range(), message);
         return None;
     }
-    Some(Robot {
-        link_names,
-        link_set,
-        joints,
-        joint_index,
-        parent_joint,
-    })
+    Some(())
 }
 
 /// Where the walk up from a joint stands.

@@ -373,44 +373,15 @@ impl<'a, 'input> Builder<'_, 'a, 'input> {
                 Resolution::Failed => break true,
                 Resolution::Root | Resolution::Follows { .. } => break false,
             }
-            let Some(mimic) = child(joints[at].node, "mimic") else {
+            let master = self.master(at);
+            if let Master::Root = master {
                 self.resolution[at] = Resolution::Root;
                 break false;
-            };
-            self.resolution[at] = Resolution::OnWalk;
-            let what = format!("joint `{}`: mimic", joints[at].name);
-            let Some(name) = self.reader.required(mimic, "joint", &what) else {
-                break true;
-            };
-            let (Some(a), Some(b)) = (
-                self.reader.number_or(mimic, "multiplier", 1.0, &what),
-                self.reader.number_or(mimic, "offset", 0.0, &what),
-            ) else {
-                break true;
-            };
-            let Some(&next) = self.robot.joint_index.get(name) else {
-                let names: Vec<&str> = joints.iter().map(|j| j.name).collect();
-                let suggestion = self
-                    .reader
-                    .suggest(name, &names)
-                    .map(|meant| format!(" (did you mean `{meant}`?)"))
-                    .unwrap_or_default();
-                let message = format!(
-                    "joint `{}` mimics `{}`, which is not a joint of the URDF{suggestion}",
-                    clipped(joints[at].name),
-                    clipped(name)
-                );
-                self.reader.error(mimic.range(), message);
-                break true;
-            };
-            if joints[next].kind == "fixed" {
-                let message = format!(
-                    "joint `{}` mimics `{name}`, a fixed joint; a mimic follows a moving joint",
-                    joints[at].name
-                );
-                self.reader.error(mimic.range(), message);
-                break true;
             }
+            self.resolution[at] = Resolution::OnWalk;
+            let Master::Follows(a, b, next) = master else {
+                break true;
+            };
             walk.push((at, a, b, next));
             at = next;
         };
@@ -464,6 +435,51 @@ impl<'a, 'input> Builder<'_, 'a, 'input> {
         }
     }
 
+    /// What the walk finds at URDF joint `at`: no `<mimic>` (a root
+    /// master), a mimic of joint `next` with θ_at = a θ_next + b, or a
+    /// problem with its `<mimic>` (reported here): a missing or malformed
+    /// attribute, a master that is not a joint or is fixed.
+    fn master(&mut self, at: usize) -> Master {
+        let joints = &self.robot.joints;
+        let Some(mimic) = child(joints[at].node, "mimic") else {
+            return Master::Root;
+        };
+        let what = format!("joint `{}`: mimic", joints[at].name);
+        let Some(name) = self.reader.required(mimic, "joint", &what) else {
+            return Master::Failed;
+        };
+        let (Some(a), Some(b)) = (
+            self.reader.number_or(mimic, "multiplier", 1.0, &what),
+            self.reader.number_or(mimic, "offset", 0.0, &what),
+        ) else {
+            return Master::Failed;
+        };
+        let Some(&next) = self.robot.joint_index.get(name) else {
+            let names: Vec<&str> = joints.iter().map(|j| j.name).collect();
+            let suggestion = self
+                .reader
+                .suggest(name, &names)
+                .map(|meant| format!(" (did you mean `{meant}`?)"))
+                .unwrap_or_default();
+            let message = format!(
+                "joint `{}` mimics `{}`, which is not a joint of the URDF{suggestion}",
+                clipped(joints[at].name),
+                clipped(name)
+            );
+            self.reader.error(mimic.range(), message);
+            return Master::Failed;
+        };
+        if joints[next].kind == "fixed" {
+            let message = format!(
+                "joint `{}` mimics `{name}`, a fixed joint; a mimic follows a moving joint",
+                joints[at].name
+            );
+            self.reader.error(mimic.range(), message);
+            return Master::Failed;
+        }
+        Master::Follows(a, b, next)
+    }
+
     /// Reports the loop the walk from `index` (the joints `walk`) closed at
     /// joint `at`: once per loop, at the first of its joints on the tree,
     /// or at `index` (which leads into it) when none is.
@@ -500,6 +516,16 @@ impl<'a, 'input> Builder<'_, 'a, 'input> {
             self.reader.error(mimic.range(), message);
         }
     }
+}
+
+/// What the walk of `Builder::resolve` finds at a joint.
+enum Master {
+    /// No `<mimic>`: a root master.
+    Root,
+    /// θ = a θ_next + b: (a, b, next).
+    Follows(f64, f64, usize),
+    /// A problem with its `<mimic>`, reported.
+    Failed,
 }
 
 /// How far the mimic of a URDF joint is resolved.
