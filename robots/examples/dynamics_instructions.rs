@@ -51,12 +51,51 @@ struct Panda;
 )]
 struct Iiwa14;
 
-const CALLS: usize = 1000;
+mod instructions;
+use instructions::{inputs, CALLS};
 
-fn inputs<const N: usize>(seed: usize) -> Vec<[f64; N]> {
-    (0..CALLS)
-        .map(|call| core::array::from_fn(|i| ((call * 31 + i * 7 + seed) as f64 * 0.013).sin()))
-        .collect()
+/// Evaluates the function `what` once at (θ, θ̇, θ̈, g) = (q, v, a, g),
+/// `floor` the sin/cos floor and `none` nothing; false for another name.
+fn evaluate<const N: usize, const P: usize, R>(
+    robot: &R,
+    what: &str,
+    (q, v, a, g): (&[f64; N], &[f64; N], &[f64; N], &Vector3<f64>),
+) -> bool
+where
+    R: Dynamics<N, Scalar = f64> + Regressor<N, P, Scalar = f64>,
+{
+    match what {
+        "none" => {}
+        "floor" => instructions::floor(q),
+        "inverse" => drop(black_box(robot.inverse_dynamics(q, v, a, g))),
+        "mass" => drop(black_box(robot.mass_matrix(q))),
+        "gravity" => drop(black_box(robot.gravity_torques(q, g))),
+        "bias" => drop(black_box(robot.bias_torques(q, v, g))),
+        "forward" => drop(black_box(robot.forward_dynamics(q, v, a, g))),
+        "regressor" => drop(black_box(robot.joint_torque_regressor(q, v, a, g))),
+        _ => return false,
+    }
+    true
+}
+
+/// Every output at (q, v, a, g), one line each, to compare two versions
+/// of the generator.
+fn print<const N: usize, R: Dynamics<N, Scalar = f64>>(
+    robot: &R,
+    (q, v, a, g): (&[f64; N], &[f64; N], &[f64; N], &Vector3<f64>),
+) {
+    let m = robot.mass_matrix(q);
+    let outputs = [
+        robot.inverse_dynamics(q, v, a, g).as_slice().to_vec(),
+        m.as_slice().to_vec(),
+        robot.gravity_torques(q, g).as_slice().to_vec(),
+        robot.bias_torques(q, v, g).as_slice().to_vec(),
+        (robot.forward_dynamics(q, v, a, g)).map_or_else(|_| Vec::new(), |x| x.as_slice().to_vec()),
+    ];
+    for values in outputs {
+        let text: Vec<String> = values.iter().map(|x| format!("{x:e}")).collect();
+        println!("{}", text.join(" "));
+    }
 }
 
 fn run<const N: usize, const P: usize, R>(robot: &R, what: &str)
@@ -66,42 +105,16 @@ where
     let (theta, rate, acceleration) = (inputs::<N>(0), inputs::<N>(3), inputs::<N>(5));
     let gravity = Vector3::new(0.3, -0.2, -9.8);
     for ((q, v), a) in theta.iter().zip(&rate).zip(&acceleration) {
-        let (q, v, a, g) = (
+        let state = (
             black_box(q),
             black_box(v),
             black_box(a),
             black_box(&gravity),
         );
-        match what {
-            "none" => {}
-            "floor" => {
-                for &angle in q {
-                    black_box(angle.sin_cos());
-                }
-            }
-            "inverse" => drop(black_box(robot.inverse_dynamics(q, v, a, g))),
-            "mass" => drop(black_box(robot.mass_matrix(q))),
-            "gravity" => drop(black_box(robot.gravity_torques(q, g))),
-            "bias" => drop(black_box(robot.bias_torques(q, v, g))),
-            "forward" => drop(black_box(robot.forward_dynamics(q, v, a, g))),
-            "regressor" => drop(black_box(robot.joint_torque_regressor(q, v, a, g))),
-            // Every output, to compare two versions of the generator.
-            "print" => {
-                let m = robot.mass_matrix(q);
-                let outputs = [
-                    robot.inverse_dynamics(q, v, a, g).as_slice().to_vec(),
-                    m.as_slice().to_vec(),
-                    robot.gravity_torques(q, g).as_slice().to_vec(),
-                    robot.bias_torques(q, v, g).as_slice().to_vec(),
-                    (robot.forward_dynamics(q, v, a, g))
-                        .map_or_else(|_| Vec::new(), |x| x.as_slice().to_vec()),
-                ];
-                for values in outputs {
-                    let text: Vec<String> = values.iter().map(|x| format!("{x:e}")).collect();
-                    println!("{}", text.join(" "));
-                }
-            }
-            other => panic!("unknown function {other}"),
+        if what == "print" {
+            print(robot, state);
+        } else if !evaluate::<N, P, R>(robot, what, state) {
+            panic!("unknown function {what}");
         }
     }
 }
@@ -135,25 +148,13 @@ where
             let start = (trial * RUN) % (CALLS - RUN);
             let clock = std::time::Instant::now();
             for call in start..start + RUN {
-                let (q, v, a, g) = (
+                let state = (
                     black_box(&theta[call]),
                     black_box(&rate[call]),
                     black_box(&acceleration[call]),
                     black_box(&gravity),
                 );
-                match what {
-                    "floor" => {
-                        for &angle in q {
-                            black_box(angle.sin_cos());
-                        }
-                    }
-                    "inverse" => drop(black_box(robot.inverse_dynamics(q, v, a, g))),
-                    "mass" => drop(black_box(robot.mass_matrix(q))),
-                    "gravity" => drop(black_box(robot.gravity_torques(q, g))),
-                    "bias" => drop(black_box(robot.bias_torques(q, v, g))),
-                    "forward" => drop(black_box(robot.forward_dynamics(q, v, a, g))),
-                    _ => drop(black_box(robot.joint_torque_regressor(q, v, a, g))),
-                }
+                evaluate::<N, P, R>(robot, what, state);
             }
             least = least.min(clock.elapsed().as_secs_f64() * 1e9 / RUN as f64);
         }

@@ -29,20 +29,12 @@ use screwgen::{
 };
 use screwgen_robots::{Panda, G1};
 
-const CALLS: usize = 1000;
-
-fn inputs<const N: usize>() -> Vec<[f64; N]> {
-    (0..CALLS)
-        .map(|call| core::array::from_fn(|i| ((call * 31 + i * 7) as f64 * 0.013).sin()))
-        .collect()
-}
+mod instructions;
 
 fn main() {
-    let what = std::env::args()
-        .nth(1)
-        .unwrap_or_else(|| "none".to_string());
-    let g1_inputs = inputs::<29>();
-    let panda_inputs = inputs::<7>();
+    let what = instructions::argument(1, "none");
+    let g1_inputs = instructions::inputs::<29>(0);
+    let panda_inputs = instructions::inputs::<7>(0);
     let chain: PoeChain<f64, 7> = Panda.to_poe_chain().expect("a valid chain");
     let tree: PoeTree<f64, 29, 5> = G1.to_poe_tree().expect("a valid tree");
     let dyn_chain = DynChain::from(chain);

@@ -22,11 +22,10 @@ use std::hint::black_box;
 use screwgen::{solve_ik, Chain, DynChain, IkOptions, PoeChain, Se3};
 use screwgen_robots::{Panda, Ur5};
 
-const TARGETS: usize = 100;
+mod instructions;
+use instructions::configuration;
 
-fn configuration<const N: usize>(call: usize, offset: usize) -> [f64; N] {
-    core::array::from_fn(|i| ((call * 31 + i * 7 + offset) as f64 * 0.013).sin())
-}
+const TARGETS: usize = 100;
 
 /// The answer's bits, folded into the number printed (a change of any
 /// answer changes it).
@@ -55,9 +54,7 @@ fn run<const N: usize>(
 }
 
 fn main() {
-    let what = std::env::args()
-        .nth(1)
-        .unwrap_or_else(|| "none".to_string());
+    let what = instructions::argument(1, "none");
     let panda: PoeChain<f64, 7> = Panda.to_poe_chain().expect("a valid chain");
     let ur5: PoeChain<f64, 6> = Ur5.to_poe_chain().expect("a valid chain");
     let (dyn_panda, dyn_ur5) = (DynChain::from(panda), DynChain::from(ur5));

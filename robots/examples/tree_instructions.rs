@@ -22,31 +22,19 @@ use screwgen_robots::{PandaLinks, G1};
 #[chain(urdf = "urdf/panda.urdf", base = "panda_link0", tip = "panda_link8")]
 struct PandaTool;
 
-const CALLS: usize = 1000;
-
-fn inputs<const N: usize>() -> Vec<[f64; N]> {
-    (0..CALLS)
-        .map(|call| core::array::from_fn(|i| ((call * 31 + i * 7) as f64 * 0.013).sin()))
-        .collect()
-}
+mod instructions;
 
 fn main() {
-    let what = std::env::args()
-        .nth(1)
-        .unwrap_or_else(|| "none".to_string());
-    let g1_inputs = inputs::<29>();
-    let panda_inputs = inputs::<7>();
+    let what = instructions::argument(1, "none");
+    let g1_inputs = instructions::inputs::<29>(0);
+    let panda_inputs = instructions::inputs::<7>(0);
     let evaluator: PoeTree<f64, 29, 5> = G1.to_poe_tree().expect("a valid tree");
     for (theta, panda) in g1_inputs.iter().zip(&panda_inputs) {
         let theta = black_box(theta);
         let panda = black_box(panda);
         match what.as_str() {
             "none" => {}
-            "floor" => {
-                for &angle in theta {
-                    black_box(angle.sin_cos());
-                }
-            }
+            "floor" => instructions::floor(theta),
             "poses" => drop(black_box(G1.frame_poses(theta))),
             "spatial" => drop(black_box(G1.frame_spatial_jacobians(theta))),
             "poses+spatial" => {

@@ -10,6 +10,8 @@ use core::f64::consts::PI;
 use screwgen::nalgebra::SMatrix;
 use screwgen::{Chain, DynChain, DynTree, Joint, Kinematics, PoeChain, PoeTree, Se3, Tree};
 
+use screwgen_robots::{Baxter, PandaLinks, Robotiq2f85, G1};
+
 use crate::support::Sampler;
 
 const CONFIGURATIONS: usize = 100;
@@ -67,21 +69,8 @@ struct G1LeftArm;
 )]
 struct BaxterLeftArm;
 
-// The catalog's trees (screwgen-robots' `trees.rs`), with the same attributes.
-
-#[derive(Kinematics)]
-#[chain(
-    urdf = "../robots/urdf/g1_29dof.urdf",
-    base = "pelvis",
-    frames = [
-        "left_rubber_hand",
-        "right_rubber_hand",
-        "left_ankle_roll_link",
-        "right_ankle_roll_link",
-        "head_link"
-    ]
-)]
-struct G1;
+// The catalog's trees are screwgen-robots' own (`trees.rs`); the runtime
+// crate's copy of the G1's URDF read with other frames.
 
 #[derive(Kinematics)]
 #[chain(
@@ -90,44 +79,6 @@ struct G1;
     frames = ["left_rubber_hand", "right_ankle_roll_link", "head_link"]
 )]
 struct RuntimeG1;
-
-#[derive(Kinematics)]
-#[chain(
-    urdf = "../robots/urdf/panda.urdf",
-    base = "panda_link0",
-    frames = [
-        "panda_link1",
-        "panda_link2",
-        "panda_link3",
-        "panda_link4",
-        "panda_link5",
-        "panda_link6",
-        "panda_link7",
-        "panda_link8"
-    ]
-)]
-struct PandaLinks;
-
-#[derive(Kinematics)]
-#[chain(
-    urdf = "../robots/urdf/robotiq_2f_85.urdf",
-    base = "base_link",
-    frames = [
-        "robotiq_2f_85_right_pad",
-        "robotiq_2f_85_left_pad",
-        "robotiq_2f_85_right_spring_link",
-        "robotiq_2f_85_left_spring_link"
-    ]
-)]
-struct Robotiq2f85;
-
-#[derive(Kinematics)]
-#[chain(
-    urdf = "../robots/urdf/baxter.urdf",
-    base = "base",
-    frames = ["right_gripper", "left_gripper", "head"]
-)]
-struct Baxter;
 
 fn read(path: &str) -> String {
     let path = format!("{}/{path}", env!("CARGO_MANIFEST_DIR"));
