@@ -400,31 +400,18 @@ fn derivative_items(chain: &Chain, functions: &DerivativeFunctions) -> TokenStre
     let twist = |outputs: &[TokenStream]| quote!(sg::Twist::new(#(#outputs),*));
     let jacobian_type = quote!(sg::SMatrix<#scalar, 6, #dof>);
     let twist_type = quote!(sg::Twist<#scalar>);
-    let method = |name: &str, what: &str, body: &FunctionBody, returns: &TokenStream, value| {
-        let signature = RateSignature {
-            name,
-            doc: doc(what, body),
-            point: false,
-            returns,
-        };
-        rate_method(chain, signature, body, value)
+    // `point`: whether a `point: &Vector3` follows θ̇.
+    let method = |name, what, point, body: &FunctionBody, returns: &TokenStream, value| {
+        rate_method(chain, (name, doc(what, body)), point, returns, body, value)
     };
     let both = &functions.spatial_and_derivative;
     let (both_spatial, both_derivative) = both.outputs.split_at(6 * n);
     let (both_spatial, both_derivative) = (jacobian(both_spatial), jacobian(both_derivative));
-    let hybrid = RateSignature {
-        name: "hybrid_jacobian_derivative",
-        doc: doc(
-            "d/dt of the hybrid Jacobian of the tool point at θ̇",
-            &functions.hybrid,
-        ),
-        point: true,
-        returns: &jacobian_type,
-    };
     let items = [
         method(
             "spatial_jacobian_derivative",
             "d/dt J^s at θ̇",
+            false,
             &functions.spatial,
             &jacobian_type,
             jacobian(&functions.spatial.outputs),
@@ -432,6 +419,7 @@ fn derivative_items(chain: &Chain, functions: &DerivativeFunctions) -> TokenStre
         method(
             "spatial_jacobian_and_derivative",
             "J^s and d/dt J^s together",
+            false,
             both,
             &quote!((#jacobian_type, #jacobian_type)),
             quote!((#both_spatial, #both_derivative)),
@@ -439,19 +427,23 @@ fn derivative_items(chain: &Chain, functions: &DerivativeFunctions) -> TokenStre
         method(
             "body_jacobian_derivative",
             "d/dt J^b at θ̇",
+            false,
             &functions.body,
             &jacobian_type,
             jacobian(&functions.body.outputs),
         ),
-        rate_method(
-            chain,
-            hybrid,
+        method(
+            "hybrid_jacobian_derivative",
+            "d/dt of the hybrid Jacobian of the tool point at θ̇",
+            true,
             &functions.hybrid,
+            &jacobian_type,
             jacobian(&functions.hybrid.outputs),
         ),
         method(
             "spatial_acceleration_bias",
             "J̇^s θ̇",
+            false,
             &functions.spatial_bias,
             &twist_type,
             twist(&functions.spatial_bias.outputs),
@@ -459,6 +451,7 @@ fn derivative_items(chain: &Chain, functions: &DerivativeFunctions) -> TokenStre
         method(
             "body_acceleration_bias",
             "J̇^b θ̇",
+            false,
             &functions.body_bias,
             &twist_type,
             twist(&functions.body_bias.outputs),
@@ -479,29 +472,22 @@ fn doc(what: &str, body: &FunctionBody) -> String {
     format!(" {what}, generated: {}.", body.cost)
 }
 
-/// The signature of a method of θ and θ̇ ([`rate_method`]).
-struct RateSignature<'a> {
-    name: &'a str,
-    doc: String,
-    /// Whether a `point: &Vector3` follows θ̇.
-    point: bool,
-    returns: &'a TokenStream,
-}
-
-/// `fn name(&self, theta, theta_dot[, point]) -> returns`, its statements
-/// `body` and its `value`; `let _ = theta_dot;` first where no output reads
-/// a rate (a one-joint chain's J̇^s).
+/// `fn name(&self, theta, theta_dot[, point]) -> returns` (`point: &Vector3`
+/// where `point`) with the doc line `doc`, its statements `body` and its
+/// `value`; `let _ = theta_dot;` first where no output reads a rate (a
+/// one-joint chain's J̇^s).
 fn rate_method(
     chain: &Chain,
-    signature: RateSignature,
+    (name, doc): (&str, String),
+    point: bool,
+    returns: &TokenStream,
     body: &FunctionBody,
     value: TokenStream,
 ) -> TokenStream {
     let dof = dof_literal(chain);
     let scalar = scalar_type(chain.scalar);
-    let name = proc_macro2::Ident::new(signature.name, proc_macro2::Span::call_site());
-    let (doc, returns) = (signature.doc, signature.returns);
-    let point = match signature.point {
+    let name = proc_macro2::Ident::new(name, proc_macro2::Span::call_site());
+    let point = match point {
         true => quote!(point: &sg::Vector3<#scalar>,),
         false => quote!(),
     };

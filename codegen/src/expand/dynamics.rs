@@ -159,83 +159,103 @@ pub fn tree_dynamics_impl(target: &Target, tree: &Tree) -> TokenStream {
 }
 
 /// The five methods, `vis` before each `fn` (nothing in a trait impl): the
-/// three torques here, [`mass_method`] and [`forward_method`].
+/// three torques ([`torque_method`] each), [`mass_method`] and
+/// [`forward_method`].
 fn methods(
     functions: &DynamicsFunctions,
     scalar_kind: ScalarType,
     n: usize,
     vis: &TokenStream,
 ) -> TokenStream {
-    let dof = Literal::usize_unsuffixed(n);
     let scalar = scalar_type(scalar_kind);
-    let vector = |outputs: &[TokenStream]| super::matrix_tokens(n, outputs);
-    let [unused_inverse, _, unused_gravity, unused_bias, _] =
-        functions.unused.each_ref().map(|names| ignore(names));
+    let [unused_inverse, _, unused_gravity, unused_bias, _] = &functions.unused;
+    let dof = Literal::usize_unsuffixed(n);
+    let rate = quote!(&[#scalar; #dof]);
+    let torques = |name: &str, what: &str, rates: TokenStream, unused, body| {
+        let method = TorqueMethod {
+            name,
+            what,
+            rates,
+            unused,
+            body,
+        };
+        torque_method(method, scalar_kind, n, vis)
+    };
+    let inverse = torques(
+        "inverse_dynamics",
+        "τ = M(θ) θ̈ + C(θ, θ̇) θ̇ + g(θ) by Newton–Euler in the bodies' own frames",
+        quote!(theta_dot: #rate, theta_ddot: #rate,),
+        unused_inverse,
+        &functions.inverse,
+    );
     let mass = mass_method(functions, scalar_kind, n, vis);
+    let gravity = torques(
+        "gravity_torques",
+        "g(θ) from the composite masses and first moments",
+        quote!(),
+        unused_gravity,
+        &functions.gravity,
+    );
+    let bias = torques(
+        "bias_torques",
+        "C(θ, θ̇) θ̇ + g(θ): Newton–Euler with θ̈ = 0",
+        quote!(theta_dot: #rate,),
+        unused_bias,
+        &functions.bias,
+    );
     let forward = forward_method(functions, scalar_kind, n, vis);
-
-    let inverse_body = &functions.inverse.statements;
-    let inverse_value = vector(&functions.inverse.outputs);
-    let inverse_doc = format!(
-        " τ = M(θ) θ̈ + C(θ, θ̇) θ̇ + g(θ) by Newton–Euler in the bodies' own frames, \
-         generated: {}.",
-        functions.inverse.cost
-    );
-    let gravity_body = &functions.gravity.statements;
-    let gravity_value = vector(&functions.gravity.outputs);
-    let gravity_doc = format!(
-        " g(θ) from the composite masses and first moments, generated: {}.",
-        functions.gravity.cost
-    );
-    let bias_body = &functions.bias.statements;
-    let bias_value = vector(&functions.bias.outputs);
-    let bias_doc = format!(
-        " C(θ, θ̇) θ̇ + g(θ): Newton–Euler with θ̈ = 0, generated: {}.",
-        functions.bias.cost
-    );
     quote! {
-        #[doc = #inverse_doc]
-        #[inline]
-        #vis fn inverse_dynamics(
-            &self,
-            theta: &[#scalar; #dof],
-            theta_dot: &[#scalar; #dof],
-            theta_ddot: &[#scalar; #dof],
-            gravity: &sg::Vector3<#scalar>,
-        ) -> sg::SMatrix<#scalar, #dof, 1> {
-            #unused_inverse
-            #inverse_body
-            #inverse_value
-        }
+        #inverse
 
         #mass
 
-        #[doc = #gravity_doc]
-        #[inline]
-        #vis fn gravity_torques(
-            &self,
-            theta: &[#scalar; #dof],
-            gravity: &sg::Vector3<#scalar>,
-        ) -> sg::SMatrix<#scalar, #dof, 1> {
-            #unused_gravity
-            #gravity_body
-            #gravity_value
-        }
+        #gravity
 
-        #[doc = #bias_doc]
-        #[inline]
-        #vis fn bias_torques(
-            &self,
-            theta: &[#scalar; #dof],
-            theta_dot: &[#scalar; #dof],
-            gravity: &sg::Vector3<#scalar>,
-        ) -> sg::SMatrix<#scalar, #dof, 1> {
-            #unused_bias
-            #bias_body
-            #bias_value
-        }
+        #bias
 
         #forward
+    }
+}
+
+/// One of the three torque methods: its name, what its doc says, its
+/// parameters between θ and `gravity` (each with its comma), the inputs
+/// its body does not read, and the body.
+struct TorqueMethod<'a> {
+    name: &'a str,
+    what: &'a str,
+    rates: TokenStream,
+    unused: &'a [&'static str],
+    body: &'a FunctionBody,
+}
+
+/// `#vis fn name(&self, theta, <rates> gravity) -> SMatrix<N, 1>`, its doc
+/// line with the body's cost.
+fn torque_method(
+    method: TorqueMethod,
+    scalar_kind: ScalarType,
+    n: usize,
+    vis: &TokenStream,
+) -> TokenStream {
+    let dof = Literal::usize_unsuffixed(n);
+    let scalar = scalar_type(scalar_kind);
+    let name = proc_macro2::Ident::new(method.name, proc_macro2::Span::call_site());
+    let doc = format!(" {}, generated: {}.", method.what, method.body.cost);
+    let (rates, unused) = (method.rates, ignore(method.unused));
+    let statements = &method.body.statements;
+    let value = super::matrix_tokens(n, &method.body.outputs);
+    quote! {
+        #[doc = #doc]
+        #[inline]
+        #vis fn #name(
+            &self,
+            theta: &[#scalar; #dof],
+            #rates
+            gravity: &sg::Vector3<#scalar>,
+        ) -> sg::SMatrix<#scalar, #dof, 1> {
+            #unused
+            #statements
+            #value
+        }
     }
 }
 

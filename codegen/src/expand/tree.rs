@@ -4,8 +4,8 @@ use proc_macro2::{Literal, TokenStream};
 use quote::quote;
 
 use super::{
-    bounds_method, constant_tokens, matrix_tokens, poe_joint_tokens, scalar_type, terms_tokens,
-    vector_tokens, Target,
+    bounds_method, constant_tokens, matrix_tokens, poe_joint_tokens, pose_tokens, scalar_type,
+    terms_tokens, vector_tokens, Target,
 };
 use crate::emit::{render_body, FunctionBody, Numbers, Signature};
 use crate::model::{HomePose, Term, Tree};
@@ -88,21 +88,9 @@ pub fn tree_impl(target: &Target, tree: &Tree) -> TokenStream {
     }
 }
 
-/// `sg::Se3::from_parts(..)` of one frame's 12 outputs (rotation row by
-/// row, then translation).
-fn pose_value(outputs: &[TokenStream]) -> TokenStream {
-    let (rotation, translation) = outputs.split_at(9);
-    quote! {
-        sg::Se3::from_parts(
-            sg::Matrix3::new(#(#rotation),*),
-            sg::Vector3::new(#(#translation),*),
-        )
-    }
-}
-
 /// The poses of the frames, 12 outputs each.
 fn pose_values(outputs: &[TokenStream]) -> Vec<TokenStream> {
-    outputs.chunks(12).map(pose_value).collect()
+    outputs.chunks(12).map(pose_tokens).collect()
 }
 
 /// The 6 × `dof` Jacobians of the frames, 6 `dof` outputs each.
@@ -110,6 +98,27 @@ fn jacobian_values(outputs: &[TokenStream], dof: usize) -> Vec<TokenStream> {
     outputs
         .chunks(6 * dof)
         .map(|c| matrix_tokens(6, c))
+        .collect()
+}
+
+/// `sg::PoseAndJacobians` of each of the `frames` frames from the outputs
+/// of `frame_kinematics`: every pose, then every J^s, then every J^b.
+fn frame_kinematics_values(outputs: &[TokenStream], dof: usize, frames: usize) -> Vec<TokenStream> {
+    let (poses, jacobians) = outputs.split_at(12 * frames);
+    let (spatial, body) = jacobians.split_at(6 * dof * frames);
+    pose_values(poses)
+        .into_iter()
+        .zip(jacobian_values(spatial, dof))
+        .zip(jacobian_values(body, dof))
+        .map(|((pose, spatial), body)| {
+            quote! {
+                sg::PoseAndJacobians {
+                    pose: #pose,
+                    spatial_jacobian: #spatial,
+                    body_jacobian: #body,
+                }
+            }
+        })
         .collect()
 }
 
@@ -150,33 +159,21 @@ fn kinematics_methods(tree: &Tree, functions: &TreeFunctions) -> TokenStream {
     let body_body = &functions.body.statements;
     let body_value = jacobians(&functions.body.outputs);
     let all_body = &functions.all.statements;
-    let (all_poses, all_jacobians) = functions.all.outputs.split_at(12 * f);
-    let (all_spatial, all_body_jacobians) = all_jacobians.split_at(6 * n * f);
-    let all_values = pose_values(all_poses)
-        .into_iter()
-        .zip(jacobians(all_spatial))
-        .zip(jacobians(all_body_jacobians))
-        .map(|((pose, spatial), body)| {
-            quote! {
-                sg::PoseAndJacobians {
-                    pose: #pose,
-                    spatial_jacobian: #spatial,
-                    body_jacobian: #body,
-                }
-            }
-        });
-    let doc = |what: &str, body: &FunctionBody| format!(" {what}, generated: {}.", body.cost);
-    let poses_doc = doc("g_k(θ) of every frame", &functions.poses);
-    let spatial_doc = doc("J^s_k(θ) of every frame", &functions.spatial);
-    let both_doc = doc(
-        "g_k(θ) and J^s_k(θ) of every frame together",
-        &functions.poses_and_spatial,
-    );
-    let body_doc = doc("J^b_k(θ) of every frame", &functions.body);
-    let all_doc = doc(
-        "g_k, J^s_k and J^b_k of every frame together",
-        &functions.all,
-    );
+    let all_values = frame_kinematics_values(&functions.all.outputs, n, f);
+    let [poses_doc, spatial_doc, both_doc, body_doc, all_doc] = [
+        ("g_k(θ) of every frame", &functions.poses),
+        ("J^s_k(θ) of every frame", &functions.spatial),
+        (
+            "g_k(θ) and J^s_k(θ) of every frame together",
+            &functions.poses_and_spatial,
+        ),
+        ("J^b_k(θ) of every frame", &functions.body),
+        (
+            "g_k, J^s_k and J^b_k of every frame together",
+            &functions.all,
+        ),
+    ]
+    .map(|(what, body)| format!(" {what}, generated: {}.", body.cost));
     quote! {
         #[doc = #poses_doc]
         #[inline]

@@ -106,16 +106,7 @@ impl<T: Real> Joint<T> {
     /// assert_eq!(joint.twist(), Twist::new(0.0, 1.0, 0.0, 1.0, 0.0, 0.0));
     /// ```
     pub fn revolute(axis: Vector3<T>, point: Vector3<T>) -> Self {
-        Self {
-            kind: JointKind::Revolute,
-            axis,
-            point,
-            limits: None,
-            velocity_limit: None,
-            effort_limit: None,
-            inertial: Inertial::massless(),
-            armature: T::zero(),
-        }
+        Self::of_kind(JointKind::Revolute, axis, point)
     }
 
     /// A prismatic joint: translation along the unit `direction` v,
@@ -131,16 +122,7 @@ impl<T: Real> Joint<T> {
     /// assert_eq!(slide.twist(), Twist::new(0.0, 1.0, 0.0, 0.0, 0.0, 0.0));
     /// ```
     pub fn prismatic(direction: Vector3<T>) -> Self {
-        Self {
-            kind: JointKind::Prismatic,
-            axis: direction,
-            point: Vector3::zeros(),
-            limits: None,
-            velocity_limit: None,
-            effort_limit: None,
-            inertial: Inertial::massless(),
-            armature: T::zero(),
-        }
+        Self::of_kind(JointKind::Prismatic, direction, Vector3::zeros())
     }
 
     /// A helical (screw) joint: rotation about the unit `axis` ω through
@@ -157,8 +139,14 @@ impl<T: Real> Joint<T> {
     /// assert_eq!(screw.twist(), Twist::new(0.0, 0.0, 0.002, 0.0, 0.0, 1.0));
     /// ```
     pub fn helical(axis: Vector3<T>, point: Vector3<T>, pitch: T) -> Self {
+        Self::of_kind(JointKind::Helical { pitch }, axis, point)
+    }
+
+    /// A joint of `kind` about or along `axis` through `point`, without
+    /// limits, body or armature.
+    fn of_kind(kind: JointKind<T>, axis: Vector3<T>, point: Vector3<T>) -> Self {
         Self {
-            kind: JointKind::Helical { pitch },
+            kind,
             axis,
             point,
             limits: None,

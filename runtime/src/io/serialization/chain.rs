@@ -460,8 +460,7 @@ impl<'de, T: Real + Deserialize<'de>> Visitor<'de> for JointVisitor<T> {
 /// Reads a joint map whose keys are `fields`: a chain joint's, and any
 /// others (a tree joint's `parent`, `mimic`) handed to `extra` with the map
 /// positioned at their value. Returns the joint and its name, if it has one.
-// Long: one binding and one match arm per key of the joint schema, then the
-// checks that need them all; split, the thirteen bindings would travel between the parts.
+// Long: a binding and a match arm per key of the joint schema, then the checks on them all.
 pub(crate) fn read_joint<'de, T, A, X>(
     mut map: A,
     fields: &'static [&'static str],
