@@ -99,6 +99,30 @@ pub fn constant_body(graph: &Graph, chain: &Chain, outputs: &[NodeId]) -> Functi
         outputs,
         Numbers::Scalar,
         false,
+        None,
+    )
+}
+
+/// Renders the nodes `outputs` need into one function body that writes
+/// output k to the place `place(k)` (`y[3][1]`) as soon as its value is
+/// computed, in the graph's order, instead of returning expressions: a
+/// large output built in pieces (the regressor's blocks) then keeps only
+/// the piece being built live, not every operand until the end. Outputs
+/// that are the constant 0 are not written: the place starts zeroed. The
+/// body's `outputs` are empty.
+pub fn storing_body(
+    graph: &Graph,
+    chain: &Chain,
+    outputs: &[NodeId],
+    place: &dyn Fn(usize) -> TokenStream,
+) -> FunctionBody {
+    render(
+        graph,
+        Signature::of_chain(chain),
+        outputs,
+        Numbers::Scalar,
+        true,
+        Some(place),
     )
 }
 
@@ -110,16 +134,18 @@ pub fn render_body(
     outputs: &[NodeId],
     numbers: Numbers,
 ) -> FunctionBody {
-    render(graph, signature, outputs, numbers, true)
+    render(graph, signature, outputs, numbers, true, None)
 }
 
-/// [`render_body`], binding `theta` (or ignoring it) only if `reads_theta`.
+/// [`render_body`], binding `theta` (or ignoring it) only if `reads_theta`,
+/// and writing the outputs to `places` ([`storing_body`]) if given.
 fn render(
     graph: &Graph,
     signature: Signature,
     outputs: &[NodeId],
     numbers: Numbers,
     reads_theta: bool,
+    places: Option<&dyn Fn(usize) -> TokenStream>,
 ) -> FunctionBody {
     let live = graph.live(outputs.iter().copied());
     let cost = graph.cost(&live);
@@ -149,6 +175,15 @@ fn render(
         theta = TokenStream::new();
     }
     assignments.extend(angles);
+    // With places, each output's store follows its node's computation.
+    let mut stored_at: Vec<Vec<usize>> = vec![Vec::new(); graph.len()];
+    if places.is_some() {
+        for (k, id) in outputs.iter().enumerate() {
+            if graph.as_constant(*id) != Some(0.0) {
+                stored_at[id.index()].push(k);
+            }
+        }
+    }
     for id in live_ids(graph, &live) {
         if renderer.is_bound(id) {
             let name = renderer.temporary_name(id);
@@ -161,6 +196,12 @@ fn render(
             assignments.extend(quote!(#name = #value;));
             declared.push(name);
         }
+        if let Some(place) = places {
+            for &k in &stored_at[id.index()] {
+                let (place, value) = (place(k), renderer.operand(id).0);
+                assignments.extend(quote!(#place = #value;));
+            }
+        }
     }
     let mut statements = theta;
     if !declared.is_empty() {
@@ -168,7 +209,10 @@ fn render(
     }
     statements.extend(assignments);
     let reads_rates = graph.reads_rates(outputs);
-    let outputs = outputs.iter().map(|&id| renderer.operand(id).0).collect();
+    let outputs = match places {
+        Some(_) => Vec::new(),
+        None => outputs.iter().map(|&id| renderer.operand(id).0).collect(),
+    };
     FunctionBody {
         statements,
         outputs,

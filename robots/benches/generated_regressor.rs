@@ -105,12 +105,11 @@ fn bench_robot<R, const N: usize, const P: usize>(
         b.iter(|| {
             for s in &inputs {
                 let s = black_box(s);
-                black_box(robot.joint_torque_regressor(
-                    &s.theta,
-                    &s.rate,
-                    &s.acceleration,
-                    &s.gravity,
-                ));
+                // By reference: moving Y into `black_box` copies its
+                // N × 10 N entries, a cost of the harness, not of Y.
+                let y =
+                    robot.joint_torque_regressor(&s.theta, &s.rate, &s.acceleration, &s.gravity);
+                black_box(&y);
             }
         })
     });
@@ -128,7 +127,7 @@ fn bench_robot<R, const N: usize, const P: usize>(
                 let s = black_box(s);
                 let y: screwgen::nalgebra::SMatrix<f64, N, P> =
                     poe.joint_torque_regressor(&s.theta, &s.rate, &s.acceleration, &s.gravity);
-                black_box(y);
+                black_box(&y);
             }
         })
     });

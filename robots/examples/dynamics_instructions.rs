@@ -84,7 +84,8 @@ where
             "gravity" => drop(black_box(robot.gravity_torques(q, g))),
             "bias" => drop(black_box(robot.bias_torques(q, v, g))),
             "forward" => drop(black_box(robot.forward_dynamics(q, v, a, g))),
-            "regressor" => drop(black_box(robot.joint_torque_regressor(q, v, a, g))),
+            // By reference: moving Y (N × 10 N) into `black_box` would copy it.
+            "regressor" => drop(black_box(&robot.joint_torque_regressor(q, v, a, g))),
             // Every output, to compare two versions of the generator.
             "print" => {
                 let m = robot.mass_matrix(q);
@@ -152,7 +153,7 @@ where
                     "gravity" => drop(black_box(robot.gravity_torques(q, g))),
                     "bias" => drop(black_box(robot.bias_torques(q, v, g))),
                     "forward" => drop(black_box(robot.forward_dynamics(q, v, a, g))),
-                    _ => drop(black_box(robot.joint_torque_regressor(q, v, a, g))),
+                    _ => drop(black_box(&robot.joint_torque_regressor(q, v, a, g))),
                 }
             }
             least = least.min(clock.elapsed().as_secs_f64() * 1e9 / RUN as f64);

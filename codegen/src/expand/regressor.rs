@@ -6,13 +6,15 @@ use quote::quote;
 
 use super::dynamics::{ignore, unused_inputs};
 use super::{dof_literal, scalar_type, Target};
-use crate::emit::{constant_body, function_body, FunctionBody, Numbers};
+use crate::emit::{constant_body, storing_body, FunctionBody};
 use crate::model::Chain;
 use crate::symbolic::{Graph, Regressor};
 
 /// The generated regressor bodies.
 pub struct RegressorFunctions {
-    /// `joint_torque_regressor`: Y by columns.
+    /// `joint_torque_regressor`: stores into `y`, Y by columns, each
+    /// entry written as soon as it is computed (its structural zeros are
+    /// `y`'s initial zeros).
     pub torques: FunctionBody,
     /// `inertial_parameters`: π.
     pub parameters: FunctionBody,
@@ -25,8 +27,16 @@ impl RegressorFunctions {
     pub fn of(chain: &Chain) -> Self {
         let mut graph = Graph::new();
         let regressor = Regressor::build(&mut graph, chain);
+        let rows = chain.dof();
+        let place = |k: usize| {
+            let (column, row) = (
+                Literal::usize_unsuffixed(k / rows),
+                Literal::usize_unsuffixed(k % rows),
+            );
+            quote!(y.data.0[#column][#row])
+        };
         Self {
-            torques: function_body(&graph, chain, &regressor.torques, Numbers::Scalar),
+            torques: storing_body(&graph, chain, &regressor.torques, &place),
             parameters: constant_body(&graph, chain, &regressor.parameters),
             unused: unused_inputs(
                 &graph,
@@ -49,7 +59,6 @@ pub fn regressor_impl(target: &Target, chain: &Chain) -> TokenStream {
     let scalar = scalar_type(chain.scalar);
     let unused = ignore(&functions.unused);
     let torques_body = &functions.torques.statements;
-    let torques_value = super::matrix_tokens(n, &functions.torques.outputs);
     let torques_doc = format!(
         " Y(θ, θ̇, θ̈, g), {n} × {}: the bodies' wrenches linear in their parameters, \
          seen by each joint, generated: {}.",
@@ -79,8 +88,9 @@ pub fn regressor_impl(target: &Target, chain: &Chain) -> TokenStream {
                 gravity: &sg::Vector3<#scalar>,
             ) -> sg::SMatrix<#scalar, #dof, #columns> {
                 #unused
+                let mut y = sg::SMatrix::<#scalar, #dof, #columns>::zeros();
                 #torques_body
-                #torques_value
+                y
             }
 
             /// π of the chain's own inertials (its fields read now), in the order of Y's columns.

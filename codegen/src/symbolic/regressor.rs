@@ -36,6 +36,13 @@
 //!
 //! One 6-vector per pair moves outwards (N (N − 1) / 2 moves), instead of
 //! ten wrench columns per pair inwards.
+//!
+//! **Order.** The graph is built body by body: body j's motion, the twists
+//! moved into frame j, K_j, then body j's ten columns (rows i ≤ j), so that
+//! the emitted code (which writes each entry of Y as soon as it is
+//! computed, `emit::storing_body`) keeps only body j's K_j and the
+//! N twists live, not every body's K until the end (the Panda's Y, built
+//! joint by joint, held ~490 values: 5.4× the sin/cos floor against 3.9×).
 
 use super::dynamics::{input_index, links, outward, point_inertia, BodyMotion, InputSlot, Motion};
 use super::graph::{Graph, NodeId};
@@ -84,39 +91,37 @@ impl Regressor {
             accelerations: &accelerations,
             base_acceleration: gravity.map(|g| graph.neg(g)),
         };
-        // K_j of each body about its point at the base origin, in frame j.
-        let mut blocks: Vec<[Wrench; 10]> = Vec::with_capacity(n);
-        outward(graph, &links, &motion, |graph, _, body| {
-            let origin = anchors[blocks.len()].map(|x| graph.neg(x));
-            blocks.push(body_columns(graph, body, origin));
-        });
+        // Body by body, outwards: the joints' unit twists (σ, ρ) so far move
+        // into frame j, joint j's starts there, and body j's ten columns are
+        // finished at once (so each K_j and each moved twist lives briefly).
         let zero = graph.zero();
         let mut torques = vec![zero; n * 10 * n];
-        for (i, link) in links.iter().enumerate() {
-            // Joint i's unit twist at frame i's origin, in frame i, then outwards.
-            let mut sigma = link
+        let mut twists: Vec<(Vector, Vector)> = Vec::with_capacity(n);
+        outward(graph, &links, &motion, |graph, link, body| {
+            let j = twists.len();
+            for (sigma, rho) in &mut twists {
+                let lever = graph.cross(*rho, link.offset);
+                let moved = graph.add_vectors(*sigma, lever);
+                *sigma = graph.mat_t_vec(&link.rotation, moved);
+                *rho = graph.mat_t_vec(&link.rotation, *rho);
+            }
+            let slide = link
                 .slide
                 .unwrap_or_else(|| graph.constant_vector([0.0; 3]));
-            let mut rho = link.axis;
-            for j in i..n {
-                if j > i {
-                    let next = &links[j];
-                    let lever = graph.cross(rho, next.offset);
-                    let moved = graph.add_vectors(sigma, lever);
-                    sigma = graph.mat_t_vec(&next.rotation, moved);
-                    rho = graph.mat_t_vec(&next.rotation, rho);
-                }
-                // The same twist at body j's point r_j = −a_j.
-                let origin = anchors[j].map(|x| graph.neg(x));
+            twists.push((slide, link.axis));
+            // K_j about body j's point r_j = −a_j, and each twist read there.
+            let origin = anchors[j].map(|x| graph.neg(x));
+            let block = body_columns(graph, body, origin);
+            for (i, &(sigma, rho)) in twists.iter().enumerate() {
                 let lever = graph.cross(rho, origin);
                 let at_origin = graph.add_vectors(sigma, lever);
-                for (k, column) in blocks[j].iter().enumerate() {
+                for (k, column) in block.iter().enumerate() {
                     let push = graph.dot(at_origin, column.force);
                     let turn = graph.dot(rho, column.moment);
                     torques[(10 * j + k) * n + i] = graph.add(push, turn);
                 }
             }
-        }
+        });
         let parameters = chain
             .joints
             .iter()

@@ -666,46 +666,35 @@ const _: () = {
             theta_ddot: &[f64; 2],
             gravity: &sg::Vector3<f64>,
         ) -> sg::SMatrix<f64, 2, 20> {
+            let mut y = sg::SMatrix::<f64, 2, 20>::zeros();
             let [th1, th2] = *theta;
             let (s1, c1, s2, c2, t0, t1, t2, t3, t4, t5, t6, t7, t8, t9, t10, t11);
             (s1, c1) = sg::Real::sin_cos_of(th1);
             (s2, c2) = sg::Real::sin_cos_of(th2);
+            y.data.0[6][0] = theta_ddot[0];
             t0 = c1 * gravity.x - s1 * gravity.z;
+            y.data.0[3][0] = -t0;
             t1 = s1 * gravity.x + c1 * gravity.z;
+            y.data.0[1][0] = t1;
             t2 = t1 + self.l1 * theta_ddot[0];
             t3 = t0 + theta_dot[0] * (self.l1 * theta_dot[0]);
             t4 = theta_dot[0] + theta_dot[1];
             t5 = theta_ddot[0] + theta_ddot[1];
-            t6 = self.l1 * t5;
-            t7 = s2 * t3 + c2 * t2 - t6;
-            t8 = c2 * t3 - s2 * t2 - t4 * (self.l1 * t4);
-            t9 = t4 * t4;
-            t10 = self.l1 * s2;
+            y.data.0[16][0] = t5;
+            y.data.0[16][1] = t5;
+            t6 = self.l1 * s2;
+            t7 = self.l1 * t5;
+            t8 = s2 * t3 + c2 * t2 - t7;
+            t9 = c2 * t3 - s2 * t2 - t4 * (self.l1 * t4);
+            t10 = t4 * t4;
             t11 = self.l1 - self.l1 * c2;
-            sg::SMatrix::from_array_storage(
-                sg::ArrayStorage([
-                    [0.0, 0.0],
-                    [t1, 0.0],
-                    [0.0, 0.0],
-                    [-t0, 0.0],
-                    [0.0, 0.0],
-                    [0.0, 0.0],
-                    [theta_ddot[0], 0.0],
-                    [0.0, 0.0],
-                    [0.0, 0.0],
-                    [0.0, 0.0],
-                    [-(t8 * t10 + t7 * t11), -(self.l1 * t7)],
-                    [t7 - (t9 * t10 + t5 * t11), t7 - t6],
-                    [0.0, 0.0],
-                    [t5 * t10 - t9 * t11 - t8, -(t8 + self.l1 * t9)],
-                    [0.0, 0.0],
-                    [0.0, 0.0],
-                    [t5, t5],
-                    [0.0, 0.0],
-                    [0.0, 0.0],
-                    [0.0, 0.0],
-                ]),
-            )
+            y.data.0[10][0] = -(t6 * t9 + t8 * t11);
+            y.data.0[11][0] = t8 - (t6 * t10 + t5 * t11);
+            y.data.0[13][0] = t5 * t6 - t10 * t11 - t9;
+            y.data.0[10][1] = -(self.l1 * t8);
+            y.data.0[11][1] = t8 - t7;
+            y.data.0[13][1] = -(t9 + self.l1 * t10);
+            y
         }
         /// π of the chain's own inertials (its fields read now), in the order of Y's columns.
         #[inline]
