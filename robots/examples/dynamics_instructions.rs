@@ -72,7 +72,8 @@ where
         "gravity" => drop(black_box(robot.gravity_torques(q, g))),
         "bias" => drop(black_box(robot.bias_torques(q, v, g))),
         "forward" => drop(black_box(robot.forward_dynamics(q, v, a, g))),
-        "regressor" => drop(black_box(robot.joint_torque_regressor(q, v, a, g))),
+        // By reference: moving Y (N × 10 N) into `black_box` would copy it.
+        "regressor" => drop(black_box(&robot.joint_torque_regressor(q, v, a, g))),
         _ => return false,
     }
     true
