@@ -99,6 +99,32 @@ pub fn constant_body(graph: &Graph, chain: &Chain, outputs: &[NodeId]) -> Functi
         outputs,
         Numbers::Scalar,
         false,
+        None,
+        false,
+    )
+}
+
+/// Renders the nodes `outputs` need into one function body that writes
+/// output k to the place `place(k)` (`y[3][1]`) as soon as its value is
+/// computed, in the graph's order, instead of returning expressions: a
+/// large output built in pieces (the regressor's blocks) then keeps only
+/// the piece being built live, not every operand until the end. Outputs
+/// that are the constant 0 are not written: the place starts zeroed. The
+/// body's `outputs` are empty.
+pub fn storing_body(
+    graph: &Graph,
+    chain: &Chain,
+    outputs: &[NodeId],
+    place: &dyn Fn(usize) -> TokenStream,
+) -> FunctionBody {
+    render(
+        graph,
+        Signature::of_chain(chain),
+        outputs,
+        Numbers::Scalar,
+        true,
+        Some(place),
+        false,
     )
 }
 
@@ -110,7 +136,7 @@ pub fn render_body(
     outputs: &[NodeId],
     numbers: Numbers,
 ) -> FunctionBody {
-    render(graph, signature, outputs, numbers, true)
+    render(graph, signature, outputs, numbers, true, None, false)
 }
 
 /// [`render_body`] for the scalar body of an `f64` tree, generic over its
@@ -122,27 +148,19 @@ pub fn render_body_sin_cos_many(
     signature: Signature,
     outputs: &[NodeId],
 ) -> FunctionBody {
-    render_with(graph, signature, outputs, Numbers::Scalar, true, true)
+    render(graph, signature, outputs, Numbers::Scalar, true, None, true)
 }
 
-/// [`render_body`], binding `theta` (or ignoring it) only if `reads_theta`.
+/// [`render_body`], binding `theta` (or ignoring it) only if `reads_theta`,
+/// writing the outputs to `places` ([`storing_body`]) if given, and the
+/// sines and cosines by one `Trig::sin_cos_many` if `many`.
 fn render(
     graph: &Graph,
     signature: Signature,
     outputs: &[NodeId],
     numbers: Numbers,
     reads_theta: bool,
-) -> FunctionBody {
-    render_with(graph, signature, outputs, numbers, reads_theta, false)
-}
-
-/// [`render`], the sines and cosines by one `Trig::sin_cos_many` if `many`.
-fn render_with(
-    graph: &Graph,
-    signature: Signature,
-    outputs: &[NodeId],
-    numbers: Numbers,
-    reads_theta: bool,
+    places: Option<&dyn Fn(usize) -> TokenStream>,
     many: bool,
 ) -> FunctionBody {
     let live = graph.live(outputs.iter().copied());
@@ -174,6 +192,15 @@ fn render_with(
         theta = TokenStream::new();
     }
     assignments.extend(angles);
+    // With places, each output's store follows its node's computation.
+    let mut stored_at: Vec<Vec<usize>> = vec![Vec::new(); graph.len()];
+    if places.is_some() {
+        for (k, id) in outputs.iter().enumerate() {
+            if graph.as_constant(*id) != Some(0.0) {
+                stored_at[id.index()].push(k);
+            }
+        }
+    }
     for id in live_ids(graph, &live) {
         if renderer.is_bound(id) {
             let name = renderer.temporary_name(id);
@@ -186,6 +213,12 @@ fn render_with(
             assignments.extend(quote!(#name = #value;));
             declared.push(name);
         }
+        if let Some(place) = places {
+            for &k in &stored_at[id.index()] {
+                let (place, value) = (place(k), renderer.operand(id).0);
+                assignments.extend(quote!(#place = #value;));
+            }
+        }
     }
     let mut statements = theta;
     if !declared.is_empty() {
@@ -193,7 +226,10 @@ fn render_with(
     }
     statements.extend(assignments);
     let reads_rates = graph.reads_rates(outputs);
-    let outputs = outputs.iter().map(|&id| renderer.operand(id).0).collect();
+    let outputs = match places {
+        Some(_) => Vec::new(),
+        None => outputs.iter().map(|&id| renderer.operand(id).0).collect(),
+    };
     FunctionBody {
         statements,
         outputs,

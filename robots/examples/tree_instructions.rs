@@ -40,10 +40,10 @@ use screwgen_robots::{Baxter, PandaLinks, G1};
 #[chain(urdf = "urdf/panda.urdf", base = "panda_link0", tip = "panda_link8")]
 struct PandaTool;
 
+mod instructions;
+
 #[path = "../tests/support/mod.rs"]
 mod support;
-
-const CALLS: usize = 1000;
 
 /// The least ns per configuration of `run` over 15 batches, after a warm-up.
 fn least(inputs_len: usize, mut run: impl FnMut()) -> f64 {
@@ -129,9 +129,7 @@ fn inputs<const N: usize>() -> Vec<[f64; N]> {
 }
 
 fn main() {
-    let what = std::env::args()
-        .nth(1)
-        .unwrap_or_else(|| "none".to_string());
+    let what = instructions::argument(1, "none");
     if what == "times" {
         println!(
             "lanes in one configuration: {}",
@@ -151,9 +149,9 @@ fn main() {
         }
         return;
     }
-    let g1_inputs = inputs::<29>();
-    let panda_inputs = inputs::<7>();
-    let baxter_inputs = inputs::<15>();
+    let g1_inputs = instructions::inputs::<29>(0);
+    let panda_inputs = instructions::inputs::<7>(0);
+    let baxter_inputs = instructions::inputs::<15>(0);
     let evaluator: PoeTree<f64, 29, 5> = G1.to_poe_tree().expect("a valid tree");
     for ((theta, panda), baxter) in g1_inputs.iter().zip(&panda_inputs).zip(&baxter_inputs) {
         let theta = black_box(theta);
@@ -161,11 +159,7 @@ fn main() {
         let baxter = black_box(baxter);
         match what.as_str() {
             "none" => {}
-            "floor" => {
-                for &angle in theta {
-                    black_box(angle.sin_cos());
-                }
-            }
+            "floor" => instructions::floor(theta),
             "poses" => drop(black_box(G1.frame_poses(theta))),
             "spatial" => drop(black_box(G1.frame_spatial_jacobians(theta))),
             "poses+spatial" => {
@@ -180,22 +174,14 @@ fn main() {
             "scalar-poses-and-spatial" => {
                 black_box(G1.poses_and_spatial_body::<ScalarTrig>(theta));
             }
-            "panda-floor" => {
-                for &angle in panda {
-                    black_box(angle.sin_cos());
-                }
-            }
+            "panda-floor" => instructions::floor(panda),
             "panda-poses-and-spatial" => {
                 black_box(PandaLinks.frame_poses_and_spatial_jacobians(panda));
             }
             "panda-scalar-poses-and-spatial" => {
                 black_box(PandaLinks.poses_and_spatial_body::<ScalarTrig>(panda));
             }
-            "baxter-floor" => {
-                for &angle in baxter {
-                    black_box(angle.sin_cos());
-                }
-            }
+            "baxter-floor" => instructions::floor(baxter),
             "baxter-poses-and-spatial" => {
                 black_box(Baxter.frame_poses_and_spatial_jacobians(baxter));
             }

@@ -4,8 +4,8 @@ use proc_macro2::{Literal, TokenStream};
 use quote::quote;
 
 use super::{
-    bounds_method, constant_tokens, matrix_tokens, poe_joint_tokens, scalar_type, terms_tokens,
-    vector_tokens, Target,
+    bounds_method, constant_tokens, matrix_tokens, poe_joint_tokens, pose_tokens, scalar_type,
+    terms_tokens, vector_tokens, Target,
 };
 use crate::emit::{render_body, render_body_sin_cos_many, FunctionBody, Numbers, Signature};
 use crate::model::{HomePose, ScalarType, Term, Tree};
@@ -63,74 +63,67 @@ pub fn tree_impl(target: &Target, tree: &Tree) -> TokenStream {
     let functions = TreeFunctions::of(tree);
     let ident = target.ident;
     let (impl_generics, type_generics, where_clause) = target.generics.split_for_impl();
-    let (n, f) = (tree.dof(), tree.frame_count());
-    let dof = Literal::usize_unsuffixed(n);
-    let frames = Literal::usize_unsuffixed(f);
+    let dof = Literal::usize_unsuffixed(tree.dof());
+    let frames = Literal::usize_unsuffixed(tree.frame_count());
     let scalar = scalar_type(tree.scalar);
+    let impl_doc = impl_doc(tree, &functions);
+    let limits = limit_methods(tree);
+    let inherent = inherent_items(target, tree);
+    let lanes = lanes_impl(target, tree, &functions);
+    // An `f64` tree: the bodies once, generic over the sines and cosines
+    // (`sg::one_configuration::TreeBodies`), and `Tree` methods that run
+    // them with the detected ones (AVX2 lanes or the scalar kernel).
+    let (bodies, kinematics) = match tree.scalar {
+        ScalarType::F64 => (
+            tree_bodies(target, tree, &functions),
+            dispatching_methods(tree, &functions),
+        ),
+        ScalarType::F32 => (TokenStream::new(), kinematics_methods(tree, &functions)),
+    };
+    quote! {
+        use ::screwgen::__private as sg;
 
-    let pose = |outputs: &[TokenStream]| {
-        let (rotation, translation) = outputs.split_at(9);
-        quote! {
-            sg::Se3::from_parts(
-                sg::Matrix3::new(#(#rotation),*),
-                sg::Vector3::new(#(#translation),*),
-            )
+        #inherent
+
+        #bodies
+
+        #[doc = #impl_doc]
+        #[allow(clippy::approx_constant, clippy::excessive_precision)]
+        #[automatically_derived]
+        impl #impl_generics sg::Tree<#dof, #frames> for #ident #type_generics #where_clause {
+            type Scalar = #scalar;
+
+            #kinematics
+
+            #limits
         }
-    };
-    let poses =
-        |outputs: &[TokenStream]| -> Vec<TokenStream> { outputs.chunks(12).map(pose).collect() };
-    let jacobians = |outputs: &[TokenStream]| -> Vec<TokenStream> {
-        outputs.chunks(6 * n).map(|c| matrix_tokens(6, c)).collect()
-    };
-    // An `f64` tree's Jacobians: every matrix zero first, then only the
-    // columns that are not the constant 0 assigned (a frame's Jacobian is
-    // zero in the columns of the joints off its path). Written entry by entry
-    // the zero columns became 48-byte copies from the stack, which in the
-    // AVX2 body read back overlapping 32-byte stores (store-forwarding
-    // stalls: the Panda's eight links ran 2x slower than the scalar path).
-    let is_zero = |output: &TokenStream| output.to_string() == "0.0";
-    let jacobian_columns = |outputs: &[TokenStream], place: &dyn Fn(usize) -> TokenStream| {
-        let mut assignments = Vec::new();
-        for (k, matrix) in outputs.chunks(6 * n).enumerate() {
-            let place = place(k);
-            for (c, column) in matrix.chunks(6).enumerate() {
-                if column.iter().all(is_zero) {
-                    continue;
-                }
-                let c = Literal::usize_unsuffixed(c);
-                assignments.push(quote!(#place.data.0[#c] = [#(#column),*];));
-            }
-        }
-        assignments
-    };
-    let zero_jacobian = quote!(sg::SMatrix::<f64, 6, #dof>::zeros());
-    let jacobian_array = |outputs: &[TokenStream]| -> TokenStream {
-        let assignments = jacobian_columns(outputs, &|k| {
-            let k = Literal::usize_unsuffixed(k);
-            quote!(matrices[#k])
-        });
-        quote! {{
-            let mut matrices = [#zero_jacobian; #frames];
-            #(#assignments)*
-            matrices
-        }}
-    };
-    let poses_body = &functions.poses.statements;
-    let poses_value = poses(&functions.poses.outputs);
-    let spatial_body = &functions.spatial.statements;
-    let spatial_value = jacobians(&functions.spatial.outputs);
-    let both_body = &functions.poses_and_spatial.statements;
-    let (both_poses, both_spatial) = functions.poses_and_spatial.outputs.split_at(12 * f);
-    let (both_poses, both_spatial) = (poses(both_poses), jacobians(both_spatial));
-    let body_body = &functions.body.statements;
-    let body_value = jacobians(&functions.body.outputs);
-    let all_body = &functions.all.statements;
-    let (all_poses, all_jacobians) = functions.all.outputs.split_at(12 * f);
-    let (all_spatial, all_body_jacobians) = all_jacobians.split_at(6 * n * f);
-    let all_values = poses(all_poses)
+
+        #lanes
+    }
+}
+
+/// The poses of the frames, 12 outputs each.
+fn pose_values(outputs: &[TokenStream]) -> Vec<TokenStream> {
+    outputs.chunks(12).map(pose_tokens).collect()
+}
+
+/// The 6 × `dof` Jacobians of the frames, 6 `dof` outputs each.
+fn jacobian_values(outputs: &[TokenStream], dof: usize) -> Vec<TokenStream> {
+    outputs
+        .chunks(6 * dof)
+        .map(|c| matrix_tokens(6, c))
+        .collect()
+}
+
+/// `sg::PoseAndJacobians` of each of the `frames` frames from the outputs
+/// of `frame_kinematics`: every pose, then every J^s, then every J^b.
+fn frame_kinematics_values(outputs: &[TokenStream], dof: usize, frames: usize) -> Vec<TokenStream> {
+    let (poses, jacobians) = outputs.split_at(12 * frames);
+    let (spatial, body) = jacobians.split_at(6 * dof * frames);
+    pose_values(poses)
         .into_iter()
-        .zip(jacobians(all_spatial))
-        .zip(jacobians(all_body_jacobians))
+        .zip(jacobian_values(spatial, dof))
+        .zip(jacobian_values(body, dof))
         .map(|((pose, spatial), body)| {
             quote! {
                 sg::PoseAndJacobians {
@@ -139,47 +132,318 @@ pub fn tree_impl(target: &Target, tree: &Tree) -> TokenStream {
                     body_jacobian: #body,
                 }
             }
-        });
-    // The `f64` bodies' outputs.
-    let f64_spatial_value = jacobian_array(&functions.spatial.outputs);
-    let f64_both_spatial = jacobian_array(functions.poses_and_spatial.outputs.split_at(12 * f).1);
-    let f64_body_value = jacobian_array(&functions.body.outputs);
-    let f64_all_value = {
-        let poses = poses(all_poses).into_iter().enumerate().map(|(k, pose)| {
-            let k = Literal::usize_unsuffixed(k);
-            quote!(all[#k].pose = #pose;)
-        });
-        let spatial = jacobian_columns(all_spatial, &|k| {
-            let k = Literal::usize_unsuffixed(k);
-            quote!(all[#k].spatial_jacobian)
-        });
-        let body = jacobian_columns(all_body_jacobians, &|k| {
-            let k = Literal::usize_unsuffixed(k);
-            quote!(all[#k].body_jacobian)
-        });
-        quote! {{
-            let mut all = [sg::PoseAndJacobians {
-                pose: sg::Se3::identity(),
-                spatial_jacobian: #zero_jacobian,
-                body_jacobian: #zero_jacobian,
-            }; #frames];
-            #(#poses)*
-            #(#spatial)*
-            #(#body)*
-            all
-        }}
+        })
+        .collect()
+}
+
+/// The impl's doc line: the tree's size and each function's operations.
+fn impl_doc(tree: &Tree, functions: &TreeFunctions) -> String {
+    let lanes = match tree.scalar {
+        ScalarType::F64 => {
+            " With screwgen's `simd` and `std` features, on an x86 CPU with AVX2 and FMA, \
+             every method computes the sines and cosines of all the joints in SIMD lanes, \
+             four at a time (within a few ulp of the scalar kernel's; the arithmetic is the \
+             same), and takes the scalar path elsewhere."
+        }
+        ScalarType::F32 => "",
     };
+    format!(
+        " Generated by screwgen from a product-of-exponentials tree of {} joints ({} \
+         independent) and {} frames. Operation counts: frame_poses {}; \
+         frame_spatial_jacobians {}; frame_poses_and_spatial_jacobians {}; \
+         frame_body_jacobians {}; frame_kinematics {}.{lanes}",
+        tree.joints.len(),
+        tree.dof(),
+        tree.frame_count(),
+        functions.poses.cost,
+        functions.spatial.cost,
+        functions.poses_and_spatial.cost,
+        functions.body.cost,
+        functions.all.cost
+    )
+}
+
+/// The five kinematics methods of `Tree`: `frame_poses`,
+/// `frame_spatial_jacobians`, `frame_poses_and_spatial_jacobians`,
+/// `frame_body_jacobians`, `frame_kinematics`.
+fn kinematics_methods(tree: &Tree, functions: &TreeFunctions) -> TokenStream {
+    let (n, f) = (tree.dof(), tree.frame_count());
+    let dof = Literal::usize_unsuffixed(n);
+    let frames = Literal::usize_unsuffixed(f);
+    let scalar = scalar_type(tree.scalar);
+    let jacobians = |outputs: &[TokenStream]| jacobian_values(outputs, n);
+    let poses_body = &functions.poses.statements;
+    let poses_value = pose_values(&functions.poses.outputs);
+    let spatial_body = &functions.spatial.statements;
+    let spatial_value = jacobians(&functions.spatial.outputs);
+    let both_body = &functions.poses_and_spatial.statements;
+    let (both_poses, both_spatial) = functions.poses_and_spatial.outputs.split_at(12 * f);
+    let (both_poses, both_spatial) = (pose_values(both_poses), jacobians(both_spatial));
+    let body_body = &functions.body.statements;
+    let body_value = jacobians(&functions.body.outputs);
+    let all_body = &functions.all.statements;
+    let all_values = frame_kinematics_values(&functions.all.outputs, n, f);
+    let [poses_doc, spatial_doc, both_doc, body_doc, all_doc] = method_docs(functions);
+    quote! {
+        #[doc = #poses_doc]
+        #[inline]
+        fn frame_poses(&self, theta: &[#scalar; #dof]) -> [sg::Se3<#scalar>; #frames] {
+            #poses_body
+            [#(#poses_value),*]
+        }
+
+        #[doc = #spatial_doc]
+        #[inline]
+        fn frame_spatial_jacobians(&self, theta: &[#scalar; #dof]) -> [sg::SMatrix<#scalar, 6, #dof>; #frames] {
+            #spatial_body
+            [#(#spatial_value),*]
+        }
+
+        #[doc = #both_doc]
+        #[inline]
+        fn frame_poses_and_spatial_jacobians(
+            &self,
+            theta: &[#scalar; #dof],
+        ) -> ([sg::Se3<#scalar>; #frames], [sg::SMatrix<#scalar, 6, #dof>; #frames]) {
+            #both_body
+            ([#(#both_poses),*], [#(#both_spatial),*])
+        }
+
+        #[doc = #body_doc]
+        #[inline]
+        fn frame_body_jacobians(&self, theta: &[#scalar; #dof]) -> [sg::SMatrix<#scalar, 6, #dof>; #frames] {
+            #body_body
+            [#(#body_value),*]
+        }
+
+        #[doc = #all_doc]
+        #[inline]
+        fn frame_kinematics(&self, theta: &[#scalar; #dof]) -> [sg::PoseAndJacobians<#scalar, #dof>; #frames] {
+            #all_body
+            [#(#all_values),*]
+        }
+    }
+}
+
+/// An `f64` tree's Jacobians as one array expression: every matrix zero
+/// first, then only the columns that are not the constant 0 assigned to
+/// `place(k)` (a frame's Jacobian is zero in the columns of the joints off
+/// its path). Written entry by entry, the zero columns became 48-byte
+/// copies from the stack, which in code compiled for AVX2 read back
+/// overlapping 32-byte stores (store-forwarding stalls).
+fn jacobian_columns(
+    outputs: &[TokenStream],
+    dof: usize,
+    place: &dyn Fn(usize) -> TokenStream,
+) -> Vec<TokenStream> {
+    let is_zero = |output: &TokenStream| output.to_string() == "0.0";
+    let mut assignments = Vec::new();
+    for (k, matrix) in outputs.chunks(6 * dof).enumerate() {
+        let place = place(k);
+        for (c, column) in matrix.chunks(6).enumerate() {
+            if column.iter().all(is_zero) {
+                continue;
+            }
+            let c = Literal::usize_unsuffixed(c);
+            assignments.push(quote!(#place.data.0[#c] = [#(#column),*];));
+        }
+    }
+    assignments
+}
+
+/// The frames' Jacobians of an `f64` body: zeros, then the live columns.
+fn zeroed_jacobians(outputs: &[TokenStream], dof: usize, frames: usize) -> TokenStream {
+    let assignments = jacobian_columns(outputs, dof, &|k| {
+        let k = Literal::usize_unsuffixed(k);
+        quote!(matrices[#k])
+    });
+    let (n, f) = (
+        Literal::usize_unsuffixed(dof),
+        Literal::usize_unsuffixed(frames),
+    );
+    quote! {{
+        let mut matrices = [sg::SMatrix::<f64, 6, #n>::zeros(); #f];
+        #(#assignments)*
+        matrices
+    }}
+}
+
+/// `frame_kinematics`' value of an `f64` body: every frame's pose, J^s and
+/// J^b assigned into an array of identities and zeros (the live columns
+/// only).
+fn zeroed_frame_kinematics(outputs: &[TokenStream], dof: usize, frames: usize) -> TokenStream {
+    let (poses, jacobians) = outputs.split_at(12 * frames);
+    let (spatial, body) = jacobians.split_at(6 * dof * frames);
+    let at = |k: usize| Literal::usize_unsuffixed(k);
+    let poses = pose_values(poses).into_iter().enumerate().map(|(k, pose)| {
+        let k = at(k);
+        quote!(all[#k].pose = #pose;)
+    });
+    let spatial = jacobian_columns(spatial, dof, &|k| {
+        let k = at(k);
+        quote!(all[#k].spatial_jacobian)
+    });
+    let body = jacobian_columns(body, dof, &|k| {
+        let k = at(k);
+        quote!(all[#k].body_jacobian)
+    });
+    let (n, f) = (at(dof), at(frames));
+    quote! {{
+        let mut all = [sg::PoseAndJacobians {
+            pose: sg::Se3::identity(),
+            spatial_jacobian: sg::SMatrix::<f64, 6, #n>::zeros(),
+            body_jacobian: sg::SMatrix::<f64, 6, #n>::zeros(),
+        }; #f];
+        #(#poses)*
+        #(#spatial)*
+        #(#body)*
+        all
+    }}
+}
+
+/// The hidden `impl TreeBodies` of an `f64` tree: the five bodies, generic
+/// over `Trig: sg::SinCosMany`, `inline(always)` so that each `Tree` method
+/// compiles its own.
+fn tree_bodies(target: &Target, tree: &Tree, functions: &TreeFunctions) -> TokenStream {
+    let ident = target.ident;
+    let (impl_generics, type_generics, where_clause) = target.generics.split_for_impl();
+    let (n, f) = (tree.dof(), tree.frame_count());
+    let (dof, frames) = (Literal::usize_unsuffixed(n), Literal::usize_unsuffixed(f));
+    let jacobians_type = quote!([sg::SMatrix<f64, 6, #dof>; #frames]);
+    let poses_body = &functions.poses.statements;
+    let poses_value = pose_values(&functions.poses.outputs);
+    let spatial_body = &functions.spatial.statements;
+    let spatial_value = zeroed_jacobians(&functions.spatial.outputs, n, f);
+    let both_body = &functions.poses_and_spatial.statements;
+    let (both_poses, both_spatial) = functions.poses_and_spatial.outputs.split_at(12 * f);
+    let both_poses = pose_values(both_poses);
+    let both_spatial = zeroed_jacobians(both_spatial, n, f);
+    let body_body = &functions.body.statements;
+    let body_value = zeroed_jacobians(&functions.body.outputs, n, f);
+    let all_body = &functions.all.statements;
+    let all_value = zeroed_frame_kinematics(&functions.all.outputs, n, f);
+    quote! {
+        #[doc(hidden)]
+        #[allow(clippy::approx_constant, clippy::excessive_precision)]
+        #[automatically_derived]
+        impl #impl_generics sg::one_configuration::TreeBodies<#dof, #frames> for #ident #type_generics #where_clause {
+            #[inline(always)]
+            fn poses_body<Trig: sg::SinCosMany>(&self, theta: &[f64; #dof]) -> [sg::Se3<f64>; #frames] {
+                #poses_body
+                [#(#poses_value),*]
+            }
+
+            #[inline(always)]
+            fn spatial_body<Trig: sg::SinCosMany>(&self, theta: &[f64; #dof]) -> #jacobians_type {
+                #spatial_body
+                #spatial_value
+            }
+
+            #[inline(always)]
+            fn poses_and_spatial_body<Trig: sg::SinCosMany>(
+                &self,
+                theta: &[f64; #dof],
+            ) -> ([sg::Se3<f64>; #frames], #jacobians_type) {
+                #both_body
+                ([#(#both_poses),*], #both_spatial)
+            }
+
+            #[inline(always)]
+            fn body_jacobians_body<Trig: sg::SinCosMany>(&self, theta: &[f64; #dof]) -> #jacobians_type {
+                #body_body
+                #body_value
+            }
+
+            #[inline(always)]
+            fn kinematics_body<Trig: sg::SinCosMany>(
+                &self,
+                theta: &[f64; #dof],
+            ) -> [sg::PoseAndJacobians<f64, #dof>; #frames] {
+                #all_body
+                #all_value
+            }
+        }
+    }
+}
+
+/// The five kinematics methods of an `f64` tree's `Tree`: each runs its
+/// body through `sg::one_configuration` (the sines and cosines in AVX2
+/// lanes where detected, the scalar kernel otherwise).
+fn dispatching_methods(tree: &Tree, functions: &TreeFunctions) -> TokenStream {
+    let dof = Literal::usize_unsuffixed(tree.dof());
+    let frames = Literal::usize_unsuffixed(tree.frame_count());
+    let jacobians_type = quote!([sg::SMatrix<f64, 6, #dof>; #frames]);
+    let [poses_doc, spatial_doc, both_doc, body_doc, all_doc] = method_docs(functions);
+    quote! {
+        #[doc = #poses_doc]
+        #[inline]
+        fn frame_poses(&self, theta: &[f64; #dof]) -> [sg::Se3<f64>; #frames] {
+            sg::one_configuration::frame_poses(self, theta)
+        }
+
+        #[doc = #spatial_doc]
+        #[inline]
+        fn frame_spatial_jacobians(&self, theta: &[f64; #dof]) -> #jacobians_type {
+            sg::one_configuration::frame_spatial_jacobians(self, theta)
+        }
+
+        #[doc = #both_doc]
+        #[inline]
+        fn frame_poses_and_spatial_jacobians(
+            &self,
+            theta: &[f64; #dof],
+        ) -> ([sg::Se3<f64>; #frames], #jacobians_type) {
+            sg::one_configuration::frame_poses_and_spatial_jacobians(self, theta)
+        }
+
+        #[doc = #body_doc]
+        #[inline]
+        fn frame_body_jacobians(&self, theta: &[f64; #dof]) -> #jacobians_type {
+            sg::one_configuration::frame_body_jacobians(self, theta)
+        }
+
+        #[doc = #all_doc]
+        #[inline]
+        fn frame_kinematics(&self, theta: &[f64; #dof]) -> [sg::PoseAndJacobians<f64, #dof>; #frames] {
+            sg::one_configuration::frame_kinematics(self, theta)
+        }
+    }
+}
+
+/// The docs of the five kinematics methods: what each gives and its cost.
+fn method_docs(functions: &TreeFunctions) -> [String; 5] {
+    [
+        ("g_k(θ) of every frame", &functions.poses),
+        ("J^s_k(θ) of every frame", &functions.spatial),
+        (
+            "g_k(θ) and J^s_k(θ) of every frame together",
+            &functions.poses_and_spatial,
+        ),
+        ("J^b_k(θ) of every frame", &functions.body),
+        (
+            "g_k, J^s_k and J^b_k of every frame together",
+            &functions.all,
+        ),
+    ]
+    .map(|(what, body)| format!(" {what}, generated: {}.", body.cost))
+}
+
+/// `joint_limits`, `joint_velocity_limits` and `joint_effort_limits` of
+/// the independent joints (a mimic's velocity limit folded into its
+/// master's: [`velocity_bounds`]).
+fn limit_methods(tree: &Tree) -> TokenStream {
+    let dof = Literal::usize_unsuffixed(tree.dof());
+    let scalar = scalar_type(tree.scalar);
+    let term = |term: &Term| terms_tokens(tree.scalar, &tree.parameters, term);
     let limits = tree
         .independent_joints()
         .map(|(_, joint)| match &joint.joint.limits {
             Some([lower, upper]) => {
-                let lower = terms_tokens(tree.scalar, &tree.parameters, lower);
-                let upper = terms_tokens(tree.scalar, &tree.parameters, upper);
+                let (lower, upper) = (term(lower), term(upper));
                 quote!(::core::option::Option::Some([#lower, #upper]))
             }
             None => quote!(::core::option::Option::None),
         });
-    let term = |term: &Term| terms_tokens(tree.scalar, &tree.parameters, term);
     let velocity_limits = bounds_method(
         "joint_velocity_limits",
         tree.scalar,
@@ -193,48 +457,26 @@ pub fn tree_impl(target: &Target, tree: &Tree) -> TokenStream {
         tree.independent_joints()
             .map(|(_, joint)| joint.joint.effort_limit.as_ref().map(term)),
     );
-    let poses_doc = format!(
-        " g_k(θ) of every frame, generated: {}.",
-        functions.poses.cost
-    );
-    let spatial_doc = format!(
-        " J^s_k(θ) of every frame, generated: {}.",
-        functions.spatial.cost
-    );
-    let both_doc = format!(
-        " g_k(θ) and J^s_k(θ) of every frame together, generated: {}.",
-        functions.poses_and_spatial.cost
-    );
-    let body_doc = format!(
-        " J^b_k(θ) of every frame, generated: {}.",
-        functions.body.cost
-    );
-    let all_doc = format!(
-        " g_k, J^s_k and J^b_k of every frame together, generated: {}.",
-        functions.all.cost
-    );
-    let impl_doc = format!(
-        " Generated by screwgen from a product-of-exponentials tree of {} joints ({n} \
-         independent) and {f} frames. Operation counts: frame_poses {}; \
-         frame_spatial_jacobians {}; frame_poses_and_spatial_jacobians {}; \
-         frame_body_jacobians {}; frame_kinematics {}.",
-        tree.joints.len(),
-        functions.poses.cost,
-        functions.spatial.cost,
-        functions.poses_and_spatial.cost,
-        functions.body.cost,
-        functions.all.cost
-    );
-    let impl_doc = match tree.scalar {
-        ScalarType::F64 => format!(
-            "{impl_doc} With screwgen's `simd` and `std` features, on an x86 CPU with AVX2 \
-             and FMA, every method computes the sines and cosines of all the joints in \
-             SIMD lanes, four at a time (within a few ulp of the scalar kernel's; the \
-             arithmetic is the same), and the scalar path elsewhere."
-        ),
-        ScalarType::F32 => impl_doc,
-    };
-    let inherent = inherent_items(target, tree);
+    quote! {
+        #[inline]
+        fn joint_limits(&self) -> [::core::option::Option<[#scalar; 2]>; #dof] {
+            [#(#limits),*]
+        }
+
+        #velocity_limits
+
+        #effort_limits
+    }
+}
+
+/// `impl LaneTree` (`frame_poses_lanes`, `frame_spatial_jacobians_lanes`),
+/// kept only when screwgen has `simd`; `inline(always)` so that each batch
+/// kernel compiles them for its own instructions (AVX2, AVX-512).
+fn lanes_impl(target: &Target, tree: &Tree, functions: &TreeFunctions) -> TokenStream {
+    let ident = target.ident;
+    let (impl_generics, type_generics, where_clause) = target.generics.split_for_impl();
+    let dof = Literal::usize_unsuffixed(tree.dof());
+    let frames = Literal::usize_unsuffixed(tree.frame_count());
     let poses_lanes_body = &functions.poses_lanes.statements;
     let poses_lanes_value = functions.poses_lanes.outputs.chunks(12).map(|outputs| {
         let (rotation, translation) = outputs.split_at(9);
@@ -246,10 +488,8 @@ pub fn tree_impl(target: &Target, tree: &Tree) -> TokenStream {
         }
     });
     let spatial_lanes_body = &functions.spatial_lanes.statements;
-    let spatial_lanes_value = jacobians(&functions.spatial_lanes.outputs);
-    // Kept only when screwgen has `simd`; `inline(always)` so that each
-    // batch kernel compiles them for its own instructions (AVX2, AVX-512).
-    let lanes = quote! {
+    let spatial_lanes_value = jacobian_values(&functions.spatial_lanes.outputs, tree.dof());
+    quote! {
         sg::simd_lanes! {
             #[allow(clippy::approx_constant, clippy::excessive_precision)]
             #[automatically_derived]
@@ -267,154 +507,6 @@ pub fn tree_impl(target: &Target, tree: &Tree) -> TokenStream {
                 }
             }
         }
-    };
-    let limits_method = quote! {
-        #[inline]
-        fn joint_limits(&self) -> [::core::option::Option<[#scalar; 2]>; #dof] {
-            [#(#limits),*]
-        }
-
-        #velocity_limits
-
-        #effort_limits
-    };
-    let poses_type = quote!([sg::Se3<#scalar>; #frames]);
-    let jacobians_type = quote!([sg::SMatrix<#scalar, 6, #dof>; #frames]);
-    let both_type = quote!((#poses_type, #jacobians_type));
-    let all_type = quote!([sg::PoseAndJacobians<#scalar, #dof>; #frames]);
-    let tree_impl = match tree.scalar {
-        // The bodies once, generic over the sines and cosines
-        // (`sg::one_configuration::TreeBodies`); the `Tree` methods dispatch
-        // to the lane path or the scalar one.
-        ScalarType::F64 => quote! {
-            #[doc(hidden)]
-            #[allow(clippy::approx_constant, clippy::excessive_precision)]
-            #[automatically_derived]
-            impl #impl_generics sg::one_configuration::TreeBodies<#dof, #frames> for #ident #type_generics #where_clause {
-                #[inline(always)]
-                fn poses_body<Trig: sg::SinCosMany>(&self, theta: &[f64; #dof]) -> #poses_type {
-                    #poses_body
-                    [#(#poses_value),*]
-                }
-
-                #[inline(always)]
-                fn spatial_body<Trig: sg::SinCosMany>(&self, theta: &[f64; #dof]) -> #jacobians_type {
-                    #spatial_body
-                    #f64_spatial_value
-                }
-
-                #[inline(always)]
-                fn poses_and_spatial_body<Trig: sg::SinCosMany>(&self, theta: &[f64; #dof]) -> #both_type {
-                    #both_body
-                    ([#(#both_poses),*], #f64_both_spatial)
-                }
-
-                #[inline(always)]
-                fn body_jacobians_body<Trig: sg::SinCosMany>(&self, theta: &[f64; #dof]) -> #jacobians_type {
-                    #body_body
-                    #f64_body_value
-                }
-
-                #[inline(always)]
-                fn kinematics_body<Trig: sg::SinCosMany>(&self, theta: &[f64; #dof]) -> #all_type {
-                    #all_body
-                    #f64_all_value
-                }
-            }
-
-            #[doc = #impl_doc]
-            #[allow(clippy::approx_constant, clippy::excessive_precision)]
-            #[automatically_derived]
-            impl #impl_generics sg::Tree<#dof, #frames> for #ident #type_generics #where_clause {
-                type Scalar = f64;
-
-                #[doc = #poses_doc]
-                #[inline]
-                fn frame_poses(&self, theta: &[f64; #dof]) -> #poses_type {
-                    sg::one_configuration::frame_poses(self, theta)
-                }
-
-                #[doc = #spatial_doc]
-                #[inline]
-                fn frame_spatial_jacobians(&self, theta: &[f64; #dof]) -> #jacobians_type {
-                    sg::one_configuration::frame_spatial_jacobians(self, theta)
-                }
-
-                #[doc = #both_doc]
-                #[inline]
-                fn frame_poses_and_spatial_jacobians(&self, theta: &[f64; #dof]) -> #both_type {
-                    sg::one_configuration::frame_poses_and_spatial_jacobians(self, theta)
-                }
-
-                #[doc = #body_doc]
-                #[inline]
-                fn frame_body_jacobians(&self, theta: &[f64; #dof]) -> #jacobians_type {
-                    sg::one_configuration::frame_body_jacobians(self, theta)
-                }
-
-                #[doc = #all_doc]
-                #[inline]
-                fn frame_kinematics(&self, theta: &[f64; #dof]) -> #all_type {
-                    sg::one_configuration::frame_kinematics(self, theta)
-                }
-
-                #limits_method
-            }
-        },
-        ScalarType::F32 => quote! {
-            #[doc = #impl_doc]
-            #[allow(clippy::approx_constant, clippy::excessive_precision)]
-            #[automatically_derived]
-            impl #impl_generics sg::Tree<#dof, #frames> for #ident #type_generics #where_clause {
-                type Scalar = #scalar;
-
-                #[doc = #poses_doc]
-                #[inline]
-                fn frame_poses(&self, theta: &[#scalar; #dof]) -> #poses_type {
-                    #poses_body
-                    [#(#poses_value),*]
-                }
-
-                #[doc = #spatial_doc]
-                #[inline]
-                fn frame_spatial_jacobians(&self, theta: &[#scalar; #dof]) -> #jacobians_type {
-                    #spatial_body
-                    [#(#spatial_value),*]
-                }
-
-                #[doc = #both_doc]
-                #[inline]
-                fn frame_poses_and_spatial_jacobians(&self, theta: &[#scalar; #dof]) -> #both_type {
-                    #both_body
-                    ([#(#both_poses),*], [#(#both_spatial),*])
-                }
-
-                #[doc = #body_doc]
-                #[inline]
-                fn frame_body_jacobians(&self, theta: &[#scalar; #dof]) -> #jacobians_type {
-                    #body_body
-                    [#(#body_value),*]
-                }
-
-                #[doc = #all_doc]
-                #[inline]
-                fn frame_kinematics(&self, theta: &[#scalar; #dof]) -> #all_type {
-                    #all_body
-                    [#(#all_values),*]
-                }
-
-                #limits_method
-            }
-        },
-    };
-    quote! {
-        use ::screwgen::__private as sg;
-
-        #inherent
-
-        #tree_impl
-
-        #lanes
     }
 }
 
