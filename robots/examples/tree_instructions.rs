@@ -122,12 +122,6 @@ where
     );
 }
 
-fn inputs<const N: usize>() -> Vec<[f64; N]> {
-    (0..CALLS)
-        .map(|call| core::array::from_fn(|i| ((call * 31 + i * 7) as f64 * 0.013).sin()))
-        .collect()
-}
-
 fn main() {
     let what = instructions::argument(1, "none");
     if what == "times" {
