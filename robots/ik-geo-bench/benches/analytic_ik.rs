@@ -103,14 +103,34 @@ fn ik_geo_robot(
     home_pose: &Se3<f64>,
     build: fn(ng::Matrix3x6<f64>, Matrix3x7<f64>) -> ik_geo::robot::Robot,
 ) -> ik_geo::robot::Robot {
+    ik_geo_robot_meeting_from(joints, home_pose, build, 0)
+}
+
+/// [`ik_geo_robot`] with meeting points only from joint `first` (0-based)
+/// on: the Panda's two_intersecting needs only axes 5 and 6's, and its
+/// subproblem 5 degenerates on the zero link vectors of axes 1, 2, 3
+/// meeting (it called none of its solutions exact), so joints 1 to 4 keep
+/// points off the meeting point (joint 2's moved 0.1 m along its axis).
+fn ik_geo_robot_meeting_from(
+    joints: &[Joint<f64>],
+    home_pose: &Se3<f64>,
+    build: fn(ng::Matrix3x6<f64>, Matrix3x7<f64>) -> ik_geo::robot::Robot,
+    first: usize,
+) -> ik_geo::robot::Robot {
     let h = ng::Matrix3x6::from_fn(|r, c| joints[c].axis[r]);
     let mut points: Vec<[f64; 3]> = vec![[0.0; 3]];
     for (i, joint) in joints.iter().enumerate() {
+        let own = if first > 0 && i == 1 {
+            joint.point + joint.axis * 0.1
+        } else {
+            joint.point
+        };
         let point = [joints.get(i + 1), i.checked_sub(1).map(|p| &joints[p])]
             .into_iter()
             .flatten()
+            .filter(|_| i >= first)
             .find_map(|other| meeting(joint, other))
-            .unwrap_or(joint.point);
+            .unwrap_or(own);
         points.push([point.x, point.y, point.z]);
     }
     let t = home_pose.translation;
@@ -360,10 +380,11 @@ struct PandaCase {
 /// is checked against our forward kinematics, and the exact counts printed.
 fn panda_case(rng: &mut Sampler) -> PandaCase {
     let chain = Panda.to_poe_chain().expect("the Panda is a valid chain");
-    let robot = ik_geo_robot(
+    let robot = ik_geo_robot_meeting_from(
         &chain.joints()[..6],
         chain.home_pose(),
         ik_geo::robot::two_intersecting,
+        4,
     );
     let targets: Vec<Se3<f64>> = (0..TARGETS)
         .map(|_| {
@@ -376,7 +397,7 @@ fn panda_case(rng: &mut Sampler) -> PandaCase {
         .iter()
         .map(|t| ik_geo_target(t, chain.home_pose()))
         .collect();
-    let (mut ours, mut theirs, mut theirs_reaching) = (0, 0, 0);
+    let (mut ours, mut theirs, mut theirs_exact, mut theirs_reaching) = (0, 0, 0, 0);
     for (target, (rotation, translation)) in targets.iter().zip(&ik_geo_targets) {
         let solutions = Panda.analytic_ik(target, &[0.0]);
         ours += solutions.exact_count();
@@ -385,19 +406,19 @@ fn panda_case(rng: &mut Sampler) -> PandaCase {
             assert!(error < 1e-10, "our solution misses by {error:e}");
         }
         for (q, least_squares) in robot.ik(*rotation, *translation) {
-            if !least_squares {
-                theirs += 1;
-                let theta = [q[0], q[1], q[2], q[3], q[4], q[5], 0.0];
-                let error = pose_error(&Panda.forward_kinematics(&theta), target);
-                if error < 1e-6 {
-                    theirs_reaching += 1;
-                }
+            theirs_exact += usize::from(!least_squares);
+            theirs += 1;
+            let theta = [q[0], q[1], q[2], q[3], q[4], q[5], 0.0];
+            let error = pose_error(&Panda.forward_kinematics(&theta), target);
+            if error < 1e-6 {
+                theirs_reaching += 1;
             }
         }
     }
     println!(
-        "Panda (a7 = 0), {TARGETS} targets: {ours} exact solutions from analytic_ik, {theirs} \
-         called exact by ik-geo's 1D search, {theirs_reaching} of them within 1e-6 of the target"
+        "Panda (a7 = 0), {TARGETS} targets: {ours} exact solutions from analytic_ik; ik-geo's 1D \
+         search returned {theirs} ({theirs_exact} called exact), {theirs_reaching} of them within \
+         1e-6 of the target"
     );
     PandaCase {
         targets,

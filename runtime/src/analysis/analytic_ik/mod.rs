@@ -22,8 +22,11 @@ use crate::geometry::se3::Se3;
 /// - a spherical wrist (axes 4, 5, 6 meeting) after two meeting axes (1, 2;
 ///   joint 3 revolute or prismatic, as in the Stanford arm) or after two
 ///   parallel ones (2, 3): industrial arms, up to 8 solutions;
+/// - any of those read from the tool (the chain reversed: axes 1, 2, 3
+///   meeting at the base), when the chain read from the base has no class;
 /// - a 7-joint chain that is one of those with one joint held at a value
-///   given in `free` (the KUKA iiwa with joint 3 held).
+///   given in `free` (the KUKA iiwa with joint 3 held, the Franka Panda
+///   with joint 7 held).
 ///
 /// The target is the tool pose g_d in the base frame. The solutions θ satisfy
 /// g_e(θ) = g_d; see [`IkSolutions`] for the order, the wrapping and the
