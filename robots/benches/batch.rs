@@ -7,6 +7,8 @@
 //!   at a time (`scalar`), and `forward_kinematics_batch_with` /
 //!   `spatial_jacobian_batch_with` at every `SimdLevel` this CPU runs
 //!   (`portable`: `wide`'s f64x4 as compiled, `avx2`, `avx512`);
+//! - the Panda read from its URDF at run time (`DynChain::from_urdf_file`,
+//!   then a `PoeChain` of seven joints: its lane loops), the same rows;
 //! - Panda's seven link frames and flange, as a run-time `PoeTree` and as
 //!   the generated `PandaLinks` (`panda_link1` to `panda_link8`):
 //!   `Tree::frame_poses` one configuration at a time and `frame_poses_batch_with`
@@ -32,7 +34,7 @@ use screwgen::{
     frame_poses_blocks_par, frame_poses_blocks_with, spatial_jacobian_batch,
     spatial_jacobian_batch_par, spatial_jacobian_batch_with, spatial_jacobian_blocks,
     spatial_jacobian_blocks_par, spatial_jacobian_blocks_with, Chain, JacobianBlock, LaneChain,
-    PoeTree, PoseBlock, Se3, ThetaBlock, Tree,
+    PoeChain, PoeTree, PoseBlock, Se3, ThetaBlock, Tree,
 };
 use screwgen_robots::{Panda, Ur5};
 
@@ -265,6 +267,8 @@ fn print_table() {
         ("UR5", "J^s"),
         ("Panda", "g_e"),
         ("Panda", "J^s"),
+        ("Panda PoeChain", "g_e"),
+        ("Panda PoeChain", "J^s"),
         ("Panda frames", "frames"),
         ("PandaLinks frames", "frames"),
     ] {
@@ -319,6 +323,13 @@ fn main() {
         lanes::link_frames(&Panda.to_poe_chain().expect("Panda is a valid chain"));
     bench_chain(&mut criterion, "UR5", &Ur5);
     bench_chain(&mut criterion, "Panda", &Panda);
+    // The Panda read from its URDF at run time, as a `PoeChain` (its lane
+    // loops): the batch of a chain known only at run time.
+    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/urdf/panda.urdf");
+    let read = screwgen::DynChain::from_urdf_file(path, "panda_link0", "panda_link8")
+        .expect("the catalog's Panda");
+    let poe = PoeChain::<f64, 7>::try_from(&read).expect("seven joints");
+    bench_chain(&mut criterion, "Panda PoeChain", &poe);
     bench_frames(&mut criterion, "Panda frames", &tree);
     bench_frames(
         &mut criterion,

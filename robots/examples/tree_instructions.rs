@@ -24,6 +24,15 @@ struct PandaTool;
 
 const CALLS: usize = 1000;
 
+/// Keeps a result alive in memory without moving it: `black_box(value)`
+/// copies it into the call's argument, and glibc copies large values
+/// (`frame_kinematics`' 14.4 KB) with `rep movsb`, which callgrind counts
+/// once per byte: 14 400 "instructions" a call that were the harness's,
+/// not the function's.
+fn consume<T>(value: &T) {
+    black_box(value);
+}
+
 fn inputs<const N: usize>() -> Vec<[f64; N]> {
     (0..CALLS)
         .map(|call| core::array::from_fn(|i| ((call * 31 + i * 7) as f64 * 0.013).sin()))
@@ -47,17 +56,17 @@ fn main() {
                     black_box(angle.sin_cos());
                 }
             }
-            "poses" => drop(black_box(G1.frame_poses(theta))),
-            "spatial" => drop(black_box(G1.frame_spatial_jacobians(theta))),
+            "poses" => consume(&G1.frame_poses(theta)),
+            "spatial" => consume(&G1.frame_spatial_jacobians(theta)),
             "poses+spatial" => {
-                black_box(G1.frame_poses(theta));
-                black_box(G1.frame_spatial_jacobians(theta));
+                consume(&G1.frame_poses(theta));
+                consume(&G1.frame_spatial_jacobians(theta));
             }
-            "poses-and-spatial" => drop(black_box(G1.frame_poses_and_spatial_jacobians(theta))),
-            "all" => drop(black_box(G1.frame_kinematics(theta))),
-            "evaluator" => drop(black_box(evaluator.frame_kinematics(theta))),
-            "panda-tool" => drop(black_box(PandaTool.forward_kinematics(panda))),
-            "panda-links" => drop(black_box(PandaLinks.frame_poses(panda))),
+            "poses-and-spatial" => consume(&G1.frame_poses_and_spatial_jacobians(theta)),
+            "all" => consume(&G1.frame_kinematics(theta)),
+            "evaluator" => consume(&evaluator.frame_kinematics(theta)),
+            "panda-tool" => consume(&PandaTool.forward_kinematics(panda)),
+            "panda-links" => consume(&PandaLinks.frame_poses(panda)),
             other => panic!("unknown `{other}`"),
         }
     }

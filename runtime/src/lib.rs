@@ -124,7 +124,7 @@ pub use batch::parallel::{
 #[cfg(feature = "simd")]
 pub use chain::error::BatchLengthError;
 #[cfg(feature = "std")]
-pub use chain::error::ThetaLengthError;
+pub use chain::error::{DofError, ThetaLengthError};
 pub use chain::error::{ChainError, TreeError};
 pub use chain::joint::{Joint, JointKind};
 pub use chain::lanes::lane_chain::{LaneChain, LanePose};

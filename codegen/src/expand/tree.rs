@@ -32,9 +32,13 @@ impl TreeFunctions {
         let signature = Signature::of_tree(tree, &kinematics.mimic_angles);
         let poses = kinematics.pose_outputs();
         let spatial = kinematics.spatial_outputs();
-        let body = kinematics.body_outputs();
+        // J^b's columns split between Ad⁻¹_{g_k} J^s_k and the route from
+        // the frame back where that costs least, alone and beside the poses
+        // and J^s.
+        let body = kinematics.cheapest_body(&mut graph, &[]);
         let poses_and_spatial = [poses.as_slice(), &spatial].concat();
-        let all = [poses.as_slice(), &spatial, &body].concat();
+        let all_body = kinematics.cheapest_body(&mut graph, &poses_and_spatial);
+        let all = [poses_and_spatial.as_slice(), &all_body].concat();
         let render = |outputs: &[crate::symbolic::NodeId]| {
             render_body(&graph, signature, outputs, Numbers::Scalar)
         };
@@ -425,6 +429,56 @@ mod tests {
             render(vec![scaled, Term::Const(0.5)]).as_deref(),
             Some("(self . v_max / 4.0) . min (0.5)")
         );
+    }
+
+    /// J^b by the suffix route, and split between the routes as
+    /// `cheapest_body` splits it, equal Ad⁻¹_{g_k} J^s_k in the graph's own
+    /// numbers (a mimic gripper: multipliers ±1 and others; the G1: deep
+    /// branches), and cost less.
+    #[test]
+    fn the_suffix_route_agrees_with_the_adjoint() {
+        const GRIPPER: &str = include_str!("../../../robots/urdf/robotiq_2f_85.urdf");
+        let gripper_frames = [
+            "robotiq_2f_85_right_pad",
+            "robotiq_2f_85_left_pad",
+            "robotiq_2f_85_right_spring_link",
+            "robotiq_2f_85_left_spring_link",
+        ];
+        let trees = [
+            tree_from_text(G1, "pelvis", &FRAMES, Settings::default()).unwrap(),
+            tree_from_text(GRIPPER, "base_link", &gripper_frames, Settings::default()).unwrap(),
+        ];
+        for tree in &trees {
+            let mut graph = Graph::new();
+            graph.fold_pythagorean();
+            let kinematics = TreeKinematics::build(&mut graph, tree);
+            let adjoint = kinematics.body_outputs();
+            let suffix = kinematics.body_from_suffix_outputs();
+            let mixed = kinematics.cheapest_body(&mut graph, &kinematics.spatial_outputs());
+            let alone = kinematics.cheapest_body(&mut graph, &[]);
+            let cost = |outputs: &[crate::symbolic::NodeId]| {
+                graph.cost(&graph.live(outputs.iter().copied())).flops()
+            };
+            assert!(cost(&alone) < cost(&adjoint));
+            let mut state = 0x2545_f491_4f6c_dd1du64;
+            for _ in 0..20 {
+                // The angle slots past θ (mimic joints with their own
+                // sin_cos) are drawn too: each output reads its slots alike.
+                let theta: Vec<f64> = (0..tree.dof() + kinematics.mimic_angles.len())
+                    .map(|_| {
+                        state = state.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+                        ((state >> 11) as f64 / (1u64 << 53) as f64) * 6.0 - 3.0
+                    })
+                    .collect();
+                let values = graph.evaluate_all(&[], &theta);
+                for other in [&suffix, &mixed, &alone] {
+                    for (a, b) in adjoint.iter().zip(other.iter()) {
+                        let (a, b) = (values[a.index()], values[b.index()]);
+                        assert!((a - b).abs() < 1e-12, "{a} against {b}");
+                    }
+                }
+            }
+        }
     }
 
     #[test]

@@ -44,8 +44,15 @@ pub struct TreeKinematics {
     pub poses: Vec<Pose>,
     /// The N columns of J^s_k of each frame.
     pub spatial: Vec<Vec<Twist>>,
-    /// The N columns of J^b_k of each frame.
+    /// The N columns of J^b_k of each frame, as Ad⁻¹_{g_k} J^s_k.
     pub body: Vec<Vec<Twist>>,
+    /// The same columns from the frame back to the base, in joint frames
+    /// ([`TreeKinematics::build`]): near a frame its columns are constants
+    /// and sparse products, where Ad⁻¹_{g_k} multiplies dense ones.
+    pub body_from_suffix: Vec<Vec<Twist>>,
+    /// Each frame's joints from the frame back to the base, with their
+    /// columns of J^b_k by either route, for [`TreeKinematics::cheapest_body`].
+    paths: Vec<Vec<PathColumn>>,
     /// The angle slots beyond θ, in order.
     pub mimic_angles: Vec<MimicAngle>,
 }
@@ -70,6 +77,11 @@ impl TreeKinematics {
         let mut axes: Vec<Vector> = Vec::with_capacity(nodes.len());
         let mut anchors: Vec<Vector> = Vec::with_capacity(nodes.len());
         let mut moved: Vec<Vector> = Vec::with_capacity(nodes.len());
+        // For the suffix route: S_j = L_j Rot_k(θ_j) (M_j = M_{p(j)} S_j),
+        // the link C_{p(j)}ᵀ (a_j − a_{p(j)}) and the displacement's length.
+        let mut steps: Vec<Matrix> = Vec::with_capacity(nodes.len());
+        let mut links: Vec<Vector> = Vec::with_capacity(nodes.len());
+        let mut distances: Vec<Option<NodeId>> = Vec::with_capacity(nodes.len());
         for (index, joint) in nodes.iter().enumerate() {
             let parent = tree.joints[index].parent;
             let above = parent.map_or(identity, |p| rotations[p]);
@@ -78,35 +90,42 @@ impl TreeKinematics {
             let k = frames_at_zero.axis[index];
             let axis = [turned[0][k], turned[1][k], turned[2][k]];
             let anchor = match parent {
-                None => lowering.point(graph, &joint.anchor),
+                None => {
+                    links.push(zero_link(graph));
+                    lowering.point(graph, &joint.anchor)
+                }
                 Some(p) => {
                     let link = lowering.link(graph, &joint.anchor, &nodes[p].anchor);
                     let link = frames_at_zero.to_local(graph, p, link, tree.snap);
+                    links.push(link);
                     let link = graph.mat_vec(&rotations[p], link);
                     graph.add_vectors(moved[p], link)
                 }
             };
-            let after = match displacement(
+            let distance = displacement(
                 graph,
                 &lowering,
                 &tree.joints[index].joint.motion,
                 &angles[index],
-            ) {
+            );
+            distances.push(distance);
+            let after = match distance {
                 Some(distance) => {
                     let d = graph.scale(distance, axis);
                     graph.add_vectors(anchor, d)
                 }
                 None => anchor,
             };
-            let rotation = match tree.joints[index].joint.motion {
-                Motion::Prismatic { .. } => turned,
+            let (rotation, step) = match tree.joints[index].joint.motion {
+                Motion::Prismatic { .. } => (turned, local),
                 _ => {
                     let mut unit = [0.0; 3];
                     unit[k] = 1.0;
                     let about = rotation_about(graph, angles[index].sin, angles[index].cos, unit);
-                    graph.mat_mat(&turned, &about)
+                    (graph.mat_mat(&turned, &about), graph.mat_mat(&local, &about))
                 }
             };
+            steps.push(step);
             rotations.push(rotation);
             axes.push(axis);
             anchors.push(anchor);
@@ -145,7 +164,16 @@ impl TreeKinematics {
         let mut poses = Vec::with_capacity(tree.frames.len());
         let mut spatial = Vec::with_capacity(tree.frames.len());
         let mut body = Vec::with_capacity(tree.frames.len());
+        let mut body_from_suffix = Vec::with_capacity(tree.frames.len());
+        let suffix = Suffix {
+            steps: &steps,
+            links: &links,
+            distances: &distances,
+            axis: &frames_at_zero.axis,
+        };
+        let mut paths = Vec::with_capacity(tree.frames.len());
         for frame in &tree.frames {
+            let mut from_frame = Vec::new();
             let pose = match frame.parent {
                 None => Pose {
                     rotation: graph.constant_matrix(frame.home_pose.rotation),
@@ -154,10 +182,11 @@ impl TreeKinematics {
                 Some(j) => {
                     let link = lowering.link(graph, &frame.home_pose.translation, &nodes[j].anchor);
                     let link = frames_at_zero.to_local(graph, j, link, tree.snap);
-                    let link = graph.mat_vec(&rotations[j], link);
                     let local =
                         frames_at_zero.rotation_to_local(j, &frame.home_pose.rotation, tree.snap);
                     let local = graph.constant_matrix(local);
+                    from_frame = suffix.columns(graph, tree, &nodes, j, (local, link));
+                    let link = graph.mat_vec(&rotations[j], link);
                     Pose {
                         rotation: graph.mat_mat(&rotations[j], &local),
                         translation: graph.add_vectors(moved[j], link),
@@ -176,16 +205,68 @@ impl TreeKinematics {
                 .iter()
                 .map(|column| graph.inverse_adjoint(&pose, column))
                 .collect();
+            let path: Vec<PathColumn> = from_frame
+                .into_iter()
+                .map(|(joint, suffix)| PathColumn {
+                    coordinate: coordinates[joint],
+                    suffix,
+                    adjoint: graph.inverse_adjoint(&pose, &columns[joint]),
+                })
+                .collect();
             poses.push(pose);
             spatial.push(frame_columns);
             body.push(frame_body);
+            body_from_suffix.push(sum_columns(graph, dof, &path, path.len()));
+            paths.push(path);
         }
         Self {
             poses,
             spatial,
             body,
+            body_from_suffix,
+            paths,
             mimic_angles,
         }
+    }
+
+    /// The nodes of every frame's J^b (as [`TreeKinematics::body_outputs`])
+    /// with each frame's columns split between the routes where that costs
+    /// least beside `shared` (outputs computed anyway: the poses and J^s, or
+    /// none): the `cut` joints nearest the frame from the suffix route, the
+    /// rest as Ad⁻¹_{g_k} of their J^s columns. Near its frame a column is
+    /// constants and sparse products by the suffix route; near the base the
+    /// adjoint reuses the prefix products J^s already has. Each frame's cut
+    /// is chosen with the others held (frames share little), twice over.
+    pub fn cheapest_body(&self, graph: &mut Graph, shared: &[NodeId]) -> Vec<NodeId> {
+        let dof = self.spatial.first().map_or(0, Vec::len);
+        let mut cuts: Vec<usize> = self.paths.iter().map(Vec::len).collect();
+        let outputs = |graph: &mut Graph, cuts: &[usize]| -> Vec<NodeId> {
+            let mut outputs = shared.to_vec();
+            for (path, &cut) in self.paths.iter().zip(cuts) {
+                let columns = sum_columns(graph, dof, path, cut);
+                outputs.extend(columns.iter().flat_map(Twist::entries));
+            }
+            outputs
+        };
+        let cost = |graph: &mut Graph, cuts: &[usize]| {
+            let outputs = outputs(graph, cuts);
+            graph.cost(&graph.live(outputs.iter().copied())).flops()
+        };
+        let mut best = cost(graph, &cuts);
+        for _ in 0..2 {
+            for frame in 0..cuts.len() {
+                for cut in 0..=self.paths[frame].len() {
+                    let mut trial = cuts.clone();
+                    trial[frame] = cut;
+                    let trial_cost = cost(graph, &trial);
+                    if trial_cost < best {
+                        best = trial_cost;
+                        cuts = trial;
+                    }
+                }
+            }
+        }
+        outputs(graph, &cuts)[shared.len()..].to_vec()
     }
 
     /// The nodes of every frame's pose: R by rows, then p, frame after frame.
@@ -216,6 +297,142 @@ impl TreeKinematics {
             .flatten()
             .flat_map(Twist::entries)
             .collect()
+    }
+
+    /// [`TreeKinematics::body_outputs`] by the suffix route.
+    pub fn body_from_suffix_outputs(&self) -> Vec<NodeId> {
+        self.body_from_suffix
+            .iter()
+            .flatten()
+            .flat_map(Twist::entries)
+            .collect()
+    }
+}
+
+/// One joint's column of a frame's J^b by both routes.
+#[derive(Clone, Debug)]
+struct PathColumn {
+    /// The column it adds to (its master's for a mimic).
+    coordinate: usize,
+    /// From the frame back ([`Suffix`]).
+    suffix: Twist,
+    /// Ad⁻¹_{g_k} of its J^s column.
+    adjoint: Twist,
+}
+
+/// The N columns of J^b_k from `path` (frame to base): the first `cut`
+/// joints' by the suffix route, the others' by the adjoint.
+fn sum_columns(graph: &mut Graph, dof: usize, path: &[PathColumn], cut: usize) -> Vec<Twist> {
+    let zero = graph.constant_vector([0.0; 3]);
+    let mut columns = vec![
+        Twist {
+            linear: zero,
+            angular: zero,
+        };
+        dof
+    ];
+    for (depth, joint) in path.iter().enumerate() {
+        let part = if depth < cut {
+            joint.suffix
+        } else {
+            joint.adjoint
+        };
+        let sum = &mut columns[joint.coordinate];
+        *sum = Twist {
+            linear: graph.add_vectors(sum.linear, part.linear),
+            angular: graph.add_vectors(sum.angular, part.angular),
+        };
+    }
+    columns
+}
+
+/// A zero link vector (a root joint has no parent to link to).
+fn zero_link(graph: &mut Graph) -> Vector {
+    graph.constant_vector([0.0; 3])
+}
+
+/// What the suffix route reads of each joint j: S_j = L_j Rot_k(θ_j), so
+/// that M_j = M_{p(j)} S_j; the constant link ℓ_j = C_{p(j)}ᵀ (a_j − a_{p(j)});
+/// the distance its own motion moves its anchor along its axis; its axis k.
+///
+/// With T_m = M_mᵀ R_k (frame k's rotation seen from joint m's frame) and
+/// w_m = M_mᵀ (p_k − o_m) (the frame's origin from joint m's anchor, in
+/// joint m's frame), joint m's column of J^b_k = Ad⁻¹_{g_k} J^s_k is
+/// [T_mᵀ (e_k × w_m) + h T_mᵀ e_k; T_mᵀ e_k] (or [T_mᵀ e_k; 0] for a slide):
+/// the axis is e_k in its own frame, so ω^b is a row of T_m. At the frame's
+/// joint j, T_j is the constant C_jᵀ R0_k and w_j = C_jᵀ (p0_k − a_j) + d_j e_k;
+/// towards the base, T_{p(c)} = S_c T_c and w_{p(c)} = S_c w_c + ℓ_c + d_{p(c)} e_k.
+struct Suffix<'a> {
+    steps: &'a [Matrix],
+    links: &'a [Vector],
+    distances: &'a [Option<NodeId>],
+    axis: &'a [usize],
+}
+
+impl Suffix<'_> {
+    /// The column of every joint on the path from joint `j` (the frame's)
+    /// to the base, in that order, each with its joint, given
+    /// (C_jᵀ R0_k, C_jᵀ (p0_k − a_j)).
+    fn columns(
+        &self,
+        graph: &mut Graph,
+        tree: &Tree,
+        nodes: &[JointNodes],
+        j: usize,
+        (rotation, link): (Matrix, Vector),
+    ) -> Vec<(usize, Twist)> {
+        let mut columns = Vec::new();
+        let mut seen = rotation;
+        let mut lever = self.displaced(graph, j, link);
+        let mut current = j;
+        loop {
+            let k = self.axis[current];
+            let angular = seen[k];
+            let mut column = match nodes[current].kind {
+                TwistKind::Prismatic(_) => Twist {
+                    linear: angular,
+                    angular: graph.constant_vector([0.0; 3]),
+                },
+                kind => {
+                    let mut unit = [0.0; 3];
+                    unit[k] = 1.0;
+                    let unit = graph.constant_vector(unit);
+                    let moment = graph.cross(unit, lever);
+                    let mut linear = graph.mat_t_vec(&seen, moment);
+                    if let TwistKind::Helical(pitch) = kind {
+                        let screw = graph.scale(pitch, angular);
+                        linear = graph.add_vectors(linear, screw);
+                    }
+                    Twist { linear, angular }
+                }
+            };
+            if let Some(coupling) = &tree.joints[current].mimic {
+                let factor = graph.constant(coupling.multiplier);
+                column = Twist {
+                    linear: graph.scale(factor, column.linear),
+                    angular: graph.scale(factor, column.angular),
+                };
+            }
+            columns.push((current, column));
+            let Some(parent) = tree.joints[current].parent else {
+                return columns;
+            };
+            let step = self.steps[current];
+            seen = graph.mat_mat(&step, &seen);
+            let turned = graph.mat_vec(&step, lever);
+            let linked = graph.add_vectors(turned, self.links[current]);
+            lever = self.displaced(graph, parent, linked);
+            current = parent;
+        }
+    }
+
+    /// `v` + d_j e_k: the joint's own displacement along its axis added.
+    fn displaced(&self, graph: &mut Graph, j: usize, mut v: Vector) -> Vector {
+        if let Some(distance) = self.distances[j] {
+            let k = self.axis[j];
+            v[k] = graph.add(v[k], distance);
+        }
+        v
     }
 }
 

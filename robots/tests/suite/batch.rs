@@ -512,3 +512,65 @@ fn the_batch_builder_gives_body_jacobians_at_every_level() {
         }
     }
 }
+
+/// A chain read from a URDF at run time (`DynChain::from_urdf_file`, turned
+/// into a `PoeChain` of its joint count) batched at every level: g_e, J^s
+/// and J^b of every configuration against the `DynChain`'s own scalar loops
+/// to 1e-12, for every remainder of the batch length, in both layouts.
+#[test]
+fn a_chain_read_at_run_time_batches_at_every_level() {
+    fn check<const N: usize>(file: &str, base: &str, tip: &str) {
+        let path = format!("{}/urdf/{file}", env!("CARGO_MANIFEST_DIR"));
+        let dynamic = screwgen::DynChain::from_urdf_file(&path, base, tip).expect("a catalog URDF");
+        let chain = PoeChain::<f64, N>::try_from(&dynamic).expect("N joints");
+        assert!(PoeChain::<f64, 3>::try_from(&dynamic).is_err());
+        for level in levels() {
+            let batch = screwgen::batch::Batch::new().level(level);
+            for count in LENGTHS {
+                let thetas = configurations(&chain, count);
+                let mut poses = vec![Se3::identity(); count];
+                let mut spatial = vec![SMatrix::<f64, 6, N>::zeros(); count];
+                let mut body = vec![SMatrix::<f64, 6, N>::zeros(); count];
+                batch.forward_kinematics(&chain, &thetas, &mut poses).unwrap();
+                batch.spatial_jacobian(&chain, &thetas, &mut spatial).unwrap();
+                batch.body_jacobian(&chain, &thetas, &mut body).unwrap();
+                let blocks: Vec<screwgen::ThetaBlock<N>> = thetas
+                    .chunks(8)
+                    .map(screwgen::ThetaBlock::from_configurations)
+                    .collect();
+                let mut pose_blocks = vec![screwgen::PoseBlock::default(); blocks.len()];
+                let mut body_blocks = vec![screwgen::JacobianBlock::<N>::ZERO; blocks.len()];
+                batch
+                    .forward_kinematics_blocks(&chain, &blocks, &mut pose_blocks)
+                    .unwrap();
+                batch
+                    .body_jacobian_blocks(&chain, &blocks, &mut body_blocks)
+                    .unwrap();
+                for (k, theta) in thetas.iter().enumerate() {
+                    let pose = dynamic.forward_kinematics(theta);
+                    let js = dynamic.spatial_jacobian(theta);
+                    let jb = dynamic.body_jacobian(theta);
+                    let errors = [
+                        (poses[k].to_homogeneous() - pose.to_homogeneous()).amax(),
+                        (SMatrix::<f64, 6, N>::from_column_slice(js.as_slice()) - spatial[k])
+                            .amax(),
+                        (SMatrix::<f64, 6, N>::from_column_slice(jb.as_slice()) - body[k]).amax(),
+                        (pose_blocks[k / 8].pose(k % 8).to_homogeneous() - pose.to_homogeneous())
+                            .amax(),
+                        (SMatrix::<f64, 6, N>::from_column_slice(jb.as_slice())
+                            - body_blocks[k / 8].jacobian(k % 8))
+                        .amax(),
+                    ];
+                    assert!(
+                        errors.iter().all(|&e| e < 1e-12),
+                        "{file} at {} ({count} configurations, #{k}): {errors:e?}",
+                        level.name()
+                    );
+                }
+            }
+        }
+    }
+    check::<7>("panda.urdf", "panda_link0", "panda_link8");
+    check::<6>("ur5.urdf", "base_link", "tool0");
+    check::<7>("iiwa14.urdf", "iiwa_link_0", "iiwa_link_ee");
+}

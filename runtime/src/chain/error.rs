@@ -490,3 +490,42 @@ mod tests {
         .is_none());
     }
 }
+
+/// A [`DynChain`](crate::DynChain) converted to a
+/// [`PoeChain`](crate::PoeChain)`<T, N>` whose `N` is not its number of
+/// joints.
+///
+/// # Example
+///
+/// ```
+/// use screwgen::{DofError, DynChain, Joint, PoeChain, Se3};
+/// use screwgen::nalgebra::Vector3;
+///
+/// let chain = DynChain::new(vec![Joint::prismatic(Vector3::<f64>::x()); 3], Se3::identity())?;
+/// let error = PoeChain::<f64, 2>::try_from(&chain).unwrap_err();
+/// assert_eq!(error, DofError { expected: 2, found: 3 });
+/// assert_eq!(error.to_string(), "the chain has 3 joints, expected 2");
+/// # Ok::<(), screwgen::ChainError>(())
+/// ```
+#[cfg(feature = "std")]
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct DofError {
+    /// The `N` asked for.
+    pub expected: usize,
+    /// The chain's joints.
+    pub found: usize,
+}
+
+#[cfg(feature = "std")]
+impl fmt::Display for DofError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(
+            f,
+            "the chain has {} joints, expected {}",
+            self.found, self.expected
+        )
+    }
+}
+
+#[cfg(feature = "std")]
+impl core::error::Error for DofError {}

@@ -3,11 +3,9 @@
 
 use nalgebra::{Matrix3, SMatrix, Vector3};
 
-use crate::chain::joint::JointKind;
-use crate::chain::lanes::lane_chain::LanePose;
+use crate::chain::lanes::lane_chain::{compose, joint_exp, splat, splat_pose, LanePose};
 use crate::chain::tree::poe_tree::PoeTree;
-use crate::geometry::se3::Se3;
-use crate::scalar::real::{to_f64, Real};
+use crate::scalar::real::Real;
 use crate::scalar::simd_real::SimdReal;
 
 /// A tree that evaluates in SIMD lanes, one configuration per lane: the
@@ -68,12 +66,6 @@ pub trait LaneTree<const N: usize, const F: usize> {
     fn frame_spatial_jacobians_lanes<T: SimdReal>(&self, theta: &[T; N]) -> [SMatrix<T, 6, N>; F];
 }
 
-/// `value` in lanes (every lane the same).
-#[inline(always)]
-fn splat<S: Real, T: SimdReal>(value: S) -> T {
-    nalgebra::convert(to_f64(value))
-}
-
 /// `[f(0), f(1), ..]` built with a loop that is always inlined: unlike
 /// `core::array::from_fn`, whose closure the compiler may keep out of line,
 /// compiled without the `#[target_feature]`s of the batch kernel it is
@@ -88,49 +80,6 @@ pub(crate) fn inlined_array<E: Copy, const M: usize>(
         *slot = f(index);
     }
     array
-}
-
-/// a · b of two poses in lanes: (R_a R_b, R_a p_b + p_a), written out entry
-/// by entry with [`SimdReal::lane_mul_add`] (nalgebra's `from_fn` may stay
-/// out of line, compiled without the batch kernel's `#[target_feature]`s).
-#[inline(always)]
-fn compose<T: SimdReal>(a: &LanePose<T>, b: &LanePose<T>) -> LanePose<T> {
-    let (ra, rb, pb) = (&a.rotation, &b.rotation, &b.translation);
-    // The sums in the order of the scalar code, as `lane_mul_add`s (fused in
-    // the batch kernels' lane types).
-    let r = |i: usize, j: usize| {
-        let first = ra[(i, 0)] * rb[(0, j)];
-        let second = ra[(i, 1)].lane_mul_add(rb[(1, j)], first);
-        ra[(i, 2)].lane_mul_add(rb[(2, j)], second)
-    };
-    let p = |i: usize| {
-        let first = ra[(i, 0)] * pb[0];
-        let second = ra[(i, 1)].lane_mul_add(pb[1], first);
-        ra[(i, 2)].lane_mul_add(pb[2], second) + a.translation[i]
-    };
-    LanePose {
-        rotation: Matrix3::new(
-            r(0, 0),
-            r(0, 1),
-            r(0, 2),
-            r(1, 0),
-            r(1, 1),
-            r(1, 2),
-            r(2, 0),
-            r(2, 1),
-            r(2, 2),
-        ),
-        translation: Vector3::new(p(0), p(1), p(2)),
-    }
-}
-
-/// A pose given in `S` as lanes.
-#[inline(always)]
-fn splat_pose<S: Real, T: SimdReal>(pose: &Se3<S>) -> LanePose<T> {
-    LanePose {
-        rotation: pose.rotation.map(splat),
-        translation: pose.translation.map(splat),
-    }
 }
 
 impl<S: Real, const N: usize, const F: usize, const J: usize> PoeTree<S, N, F, J> {
@@ -149,53 +98,10 @@ impl<S: Real, const N: usize, const F: usize, const J: usize> PoeTree<S, N, F, J
         })
     }
 
-    /// Joint j's motion exp(ξ_j θ_j) in lanes, as [`Joint::exp`](crate::Joint::exp):
-    /// R = I + sin θ ω^ + (1 − cos θ) ω^², p = q − R q (+ h θ ω);
-    /// (I, θ v) for a prismatic joint.
+    /// Joint j's motion exp(ξ_j θ_j) in lanes ([`joint_exp`]).
     #[inline(always)]
     fn lane_exp<T: SimdReal>(&self, j: usize, angle: T) -> LanePose<T> {
-        let joint = &self.joints()[j].joint;
-        let axis: Vector3<T> = joint.axis.map(splat);
-        let pitch = match joint.kind {
-            JointKind::Prismatic => {
-                return LanePose {
-                    rotation: Matrix3::identity(),
-                    translation: axis * angle,
-                };
-            }
-            JointKind::Revolute => None,
-            JointKind::Helical { pitch } => Some(pitch),
-        };
-        let (sin, cos) = angle.simd_sin_cos_of();
-        let versine = T::one() - cos;
-        let hat = crate::geometry::so3::so3_hat(&joint.axis);
-        let hat_squared = hat * hat;
-        let entry = |r: usize, c: usize| {
-            let identity: T = if r == c { T::one() } else { T::zero() };
-            identity
-                + splat::<S, T>(hat[(r, c)]) * sin
-                + splat::<S, T>(hat_squared[(r, c)]) * versine
-        };
-        let rotation = Matrix3::new(
-            entry(0, 0),
-            entry(0, 1),
-            entry(0, 2),
-            entry(1, 0),
-            entry(1, 1),
-            entry(1, 2),
-            entry(2, 0),
-            entry(2, 1),
-            entry(2, 2),
-        );
-        let point: Vector3<T> = joint.point.map(splat);
-        let mut translation = point - rotation * point;
-        if let Some(pitch) = pitch {
-            translation += axis * (angle * splat(pitch));
-        }
-        LanePose {
-            rotation,
-            translation,
-        }
+        joint_exp(&self.joints()[j].joint, angle)
     }
 
     /// Every joint's prefix product P_j = P_parent(j) exp(ξ_j θ_j) in lanes.
@@ -283,6 +189,7 @@ impl<S: Real, const N: usize, const F: usize, const J: usize> LaneTree<N, F>
 mod tests {
     use super::*;
     use crate::chain::joint::Joint;
+    use crate::geometry::se3::Se3;
     use crate::chain::tree::poe_tree::{Mimic, TreeFrame, TreeJoint};
     use crate::chain::tree::tree_trait::Tree;
     use crate::test_util::Lcg;

@@ -7,7 +7,7 @@ use std::vec::Vec;
 
 use nalgebra::{DMatrix, Dyn, Matrix6xX};
 
-use crate::chain::error::{ChainError, ThetaLengthError};
+use crate::chain::error::{ChainError, DofError, ThetaLengthError};
 use crate::chain::joint::Joint;
 use crate::chain::serial::poe::{
     body_columns, check_chain, product_of_exponentials, spatial_columns, PoeChain,
@@ -517,6 +517,44 @@ impl<T: Real, const N: usize> From<PoeChain<T, N>> for DynChain<T> {
             home_pose: *chain.home_pose(),
             joint_names: default_names("joint", N),
         }
+    }
+}
+
+/// The chain as a [`PoeChain`] of `N` joints (no heap, and in lanes: the
+/// batch API takes it), the joints and g0 as they are.
+///
+/// # Errors
+/// [`DofError`] when the chain does not have `N` joints.
+///
+/// # Example
+///
+/// A chain read at run time, batched:
+///
+/// ```
+/// use screwgen::{Chain, DynChain, Joint, PoeChain, Se3};
+/// use screwgen::nalgebra::Vector3;
+///
+/// let dynamic = DynChain::new(vec![Joint::revolute(Vector3::z(), Vector3::x()); 2], Se3::identity())?;
+/// let fixed = PoeChain::<f64, 2>::try_from(&dynamic)?;
+/// assert_eq!(fixed.forward_kinematics(&[0.1, 0.2]), dynamic.forward_kinematics(&[0.1, 0.2]));
+/// # #[cfg(feature = "simd")]
+/// # {
+/// let thetas = vec![[0.1, 0.2]; 9];
+/// let mut poses = vec![Se3::identity(); 9];
+/// screwgen::batch::Batch::new().forward_kinematics(&fixed, &thetas, &mut poses).unwrap();
+/// assert!((poses[8].translation - dynamic.forward_kinematics(&[0.1, 0.2]).translation).norm() < 1e-12);
+/// # }
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
+impl<T: Real, const N: usize> TryFrom<&DynChain<T>> for PoeChain<T, N> {
+    type Error = DofError;
+
+    fn try_from(chain: &DynChain<T>) -> Result<Self, DofError> {
+        let joints: [Joint<T>; N] = chain.joints.as_slice().try_into().map_err(|_| DofError {
+            expected: N,
+            found: chain.joints.len(),
+        })?;
+        Ok(PoeChain::from_checked(joints, chain.home_pose))
     }
 }
 

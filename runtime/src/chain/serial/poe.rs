@@ -134,6 +134,13 @@ impl<T: Real, const N: usize> PoeChain<T, N> {
         Ok(Self { joints, home_pose })
     }
 
+    /// A chain of joints and g0 already checked by [`PoeChain::new`]'s
+    /// checks (a [`DynChain`](crate::DynChain)'s).
+    #[cfg(feature = "std")]
+    pub(crate) fn from_checked(joints: [Joint<T>; N], home_pose: Se3<T>) -> Self {
+        Self { joints, home_pose }
+    }
+
     /// The joints, base to tool.
     ///
     /// # Example
