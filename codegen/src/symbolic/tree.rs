@@ -11,7 +11,10 @@
 //!   (or [R̄_{p(i)} v_i; 0]), is the same for every frame behind it: J^s_k
 //!   gathers the columns of the joints on k's path, a mimic's column times
 //!   its multiplier added to its master's; the others stay the constant 0;
-//! - J^b_k = Ad⁻¹_{g_k} J^s_k column by column (a zero column stays 0).
+//! - J^b_k = Ad⁻¹_{g_k} J^s_k column by column (a zero column stays 0), or
+//!   from the frame back in joint frames ([`Suffix`]), each frame's columns
+//!   split between the two where that costs least
+//!   ([`TreeKinematics::cheapest_body`]).
 //!
 //! A mimic joint turns by θ = a θ_m + b: with a = ±1 its sine and cosine
 //! follow from the master's by the angle-sum formulas (no `sin_cos` of its
@@ -23,7 +26,7 @@ use super::kinematics::{
     anchor_on_axis, joint_column, lower_term, rotation_about, JointNodes, Lowering, TwistKind,
 };
 use super::lie::{Matrix, Pose, Twist, Vector};
-use crate::model::{zero_vector, Motion, Tree};
+use crate::model::{zero_vector, Frame, Motion, Tree};
 
 /// The angle of a mimic joint that has its own `sin_cos`: slot N + k of the
 /// graph's angles holds multiplier · θ_master + offset.
@@ -44,118 +47,28 @@ pub struct TreeKinematics {
     pub poses: Vec<Pose>,
     /// The N columns of J^s_k of each frame.
     pub spatial: Vec<Vec<Twist>>,
-    /// The N columns of J^b_k of each frame, as Ad⁻¹_{g_k} J^s_k.
-    pub body: Vec<Vec<Twist>>,
-    /// The same columns from the frame back to the base, in joint frames
-    /// ([`TreeKinematics::build`]): near a frame its columns are constants
-    /// and sparse products, where Ad⁻¹_{g_k} multiplies dense ones.
-    pub body_from_suffix: Vec<Vec<Twist>>,
     /// Each frame's joints from the frame back to the base, with their
-    /// columns of J^b_k by either route, for [`TreeKinematics::cheapest_body`].
+    /// columns of J^b_k by either route: as Ad⁻¹_{g_k} of their J^s
+    /// columns, and from the frame back in joint frames ([`Suffix`]; near a
+    /// frame its columns are constants and sparse products, where Ad⁻¹_{g_k}
+    /// multiplies dense ones). [`TreeKinematics::body_outputs`] picks.
     paths: Vec<Vec<PathColumn>>,
     /// The angle slots beyond θ, in order.
     pub mimic_angles: Vec<MimicAngle>,
 }
 
 impl TreeKinematics {
-    /// Works out every frame of `tree` in `graph`.
+    /// Works out every frame of `tree` in `graph`: the joints placed
+    /// ([`Placed::of`]), each joint's spatial column once
+    /// ([`Placed::columns`]), then each frame's pose and Jacobians
+    /// ([`Placed::frame`]).
     pub fn build(graph: &mut Graph, tree: &Tree) -> Self {
         let lowering = Lowering::with(graph, tree.parameters.len(), tree.snap);
-        let coordinates = tree.coordinates();
-        let dof = tree.dof();
-        let TreeJoints {
-            nodes,
-            angles,
-            mimic_angles,
-        } = TreeJoints::of(graph, &lowering, tree);
+        let joints = TreeJoints::of(graph, &lowering, tree);
         let frames_at_zero = JointFrames::of(tree);
-
-        // M_j = M_{p(j)} L_j Rot_k(θ_j), the current axis ω'_j (column k of
-        // M_{p(j)} L_j), the anchors o_j and b_j = o_j + R̄_{p(j)} d_j.
-        let identity = graph.identity_pose().rotation;
-        let mut rotations: Vec<Matrix> = Vec::with_capacity(nodes.len());
-        let mut axes: Vec<Vector> = Vec::with_capacity(nodes.len());
-        let mut anchors: Vec<Vector> = Vec::with_capacity(nodes.len());
-        let mut moved: Vec<Vector> = Vec::with_capacity(nodes.len());
-        // For the suffix route: S_j = L_j Rot_k(θ_j) (M_j = M_{p(j)} S_j),
-        // the link C_{p(j)}ᵀ (a_j − a_{p(j)}) and the displacement's length.
-        let mut steps: Vec<Matrix> = Vec::with_capacity(nodes.len());
-        let mut links: Vec<Vector> = Vec::with_capacity(nodes.len());
-        let mut distances: Vec<Option<NodeId>> = Vec::with_capacity(nodes.len());
-        for (index, joint) in nodes.iter().enumerate() {
-            let parent = tree.joints[index].parent;
-            let above = parent.map_or(identity, |p| rotations[p]);
-            let local = graph.constant_matrix(frames_at_zero.local[index]);
-            let turned = graph.mat_mat(&above, &local);
-            let k = frames_at_zero.axis[index];
-            let axis = [turned[0][k], turned[1][k], turned[2][k]];
-            let anchor = match parent {
-                None => {
-                    links.push(zero_link(graph));
-                    lowering.point(graph, &joint.anchor)
-                }
-                Some(p) => {
-                    let link = lowering.link(graph, &joint.anchor, &nodes[p].anchor);
-                    let link = frames_at_zero.to_local(graph, p, link, tree.snap);
-                    links.push(link);
-                    let link = graph.mat_vec(&rotations[p], link);
-                    graph.add_vectors(moved[p], link)
-                }
-            };
-            let distance = displacement(
-                graph,
-                &lowering,
-                &tree.joints[index].joint.motion,
-                &angles[index],
-            );
-            distances.push(distance);
-            let after = match distance {
-                Some(distance) => {
-                    let d = graph.scale(distance, axis);
-                    graph.add_vectors(anchor, d)
-                }
-                None => anchor,
-            };
-            let (rotation, step) = match tree.joints[index].joint.motion {
-                Motion::Prismatic { .. } => (turned, local),
-                _ => {
-                    let mut unit = [0.0; 3];
-                    unit[k] = 1.0;
-                    let about = rotation_about(graph, angles[index].sin, angles[index].cos, unit);
-                    (graph.mat_mat(&turned, &about), graph.mat_mat(&local, &about))
-                }
-            };
-            steps.push(step);
-            rotations.push(rotation);
-            axes.push(axis);
-            anchors.push(anchor);
-            moved.push(after);
-        }
-
-        // Each joint's spatial column, once, scaled for a mimic.
-        let columns: Vec<Twist> = nodes
-            .iter()
-            .enumerate()
-            .map(|(index, joint)| {
-                let column = joint_column(
-                    graph,
-                    joint,
-                    |_, _| axes[index],
-                    |graph, angular| graph.cross(anchors[index], angular),
-                );
-                match &tree.joints[index].mimic {
-                    Some(coupling) => {
-                        let factor = graph.constant(coupling.multiplier);
-                        Twist {
-                            linear: graph.scale(factor, column.linear),
-                            angular: graph.scale(factor, column.angular),
-                        }
-                    }
-                    None => column,
-                }
-            })
-            .collect();
-
+        let placed = Placed::of(graph, &lowering, tree, &joints, &frames_at_zero);
+        let columns = placed.columns(graph, tree, &joints.nodes);
+        let coordinates = tree.coordinates();
         let zero = graph.constant_vector([0.0; 3]);
         let zero_twist = Twist {
             linear: zero,
@@ -163,69 +76,36 @@ impl TreeKinematics {
         };
         let mut poses = Vec::with_capacity(tree.frames.len());
         let mut spatial = Vec::with_capacity(tree.frames.len());
-        let mut body = Vec::with_capacity(tree.frames.len());
-        let mut body_from_suffix = Vec::with_capacity(tree.frames.len());
-        let suffix = Suffix {
-            steps: &steps,
-            links: &links,
-            distances: &distances,
-            axis: &frames_at_zero.axis,
-        };
         let mut paths = Vec::with_capacity(tree.frames.len());
         for frame in &tree.frames {
-            let mut from_frame = Vec::new();
-            let pose = match frame.parent {
-                None => Pose {
-                    rotation: graph.constant_matrix(frame.home_pose.rotation),
-                    translation: lowering.point(graph, &frame.home_pose.translation),
-                },
-                Some(j) => {
-                    let link = lowering.link(graph, &frame.home_pose.translation, &nodes[j].anchor);
-                    let link = frames_at_zero.to_local(graph, j, link, tree.snap);
-                    let local =
-                        frames_at_zero.rotation_to_local(j, &frame.home_pose.rotation, tree.snap);
-                    let local = graph.constant_matrix(local);
-                    from_frame = suffix.columns(graph, tree, &nodes, j, (local, link));
-                    let link = graph.mat_vec(&rotations[j], link);
-                    Pose {
-                        rotation: graph.mat_mat(&rotations[j], &local),
-                        translation: graph.add_vectors(moved[j], link),
-                    }
-                }
+            let site = FrameSite {
+                lowering: &lowering,
+                tree,
+                coordinates: &coordinates,
+                nodes: &joints.nodes,
+                frames_at_zero: &frames_at_zero,
             };
-            let mut frame_columns = vec![zero_twist; dof];
-            for joint in tree.path_to(frame.parent) {
-                let sum = &mut frame_columns[coordinates[joint]];
-                *sum = Twist {
-                    linear: graph.add_vectors(sum.linear, columns[joint].linear),
-                    angular: graph.add_vectors(sum.angular, columns[joint].angular),
-                };
+            let (pose, frame_columns) = placed.frame(graph, site, frame, &columns, zero_twist);
+            let path: Vec<PathColumn> = match frame.parent {
+                None => Vec::new(),
+                Some(j) => placed.suffix_columns(graph, site, frame, j),
             }
-            let frame_body = frame_columns
-                .iter()
-                .map(|column| graph.inverse_adjoint(&pose, column))
-                .collect();
-            let path: Vec<PathColumn> = from_frame
-                .into_iter()
-                .map(|(joint, suffix)| PathColumn {
-                    coordinate: coordinates[joint],
-                    suffix,
-                    adjoint: graph.inverse_adjoint(&pose, &columns[joint]),
-                })
-                .collect();
+            .into_iter()
+            .map(|(joint, suffix)| PathColumn {
+                coordinate: coordinates[joint],
+                suffix,
+                adjoint: graph.inverse_adjoint(&pose, &columns[joint]),
+            })
+            .collect();
             poses.push(pose);
             spatial.push(frame_columns);
-            body.push(frame_body);
-            body_from_suffix.push(sum_columns(graph, dof, &path, path.len()));
             paths.push(path);
         }
         Self {
             poses,
             spatial,
-            body,
-            body_from_suffix,
             paths,
-            mimic_angles,
+            mimic_angles: joints.mimic_angles,
         }
     }
 
@@ -238,18 +118,10 @@ impl TreeKinematics {
     /// adjoint reuses the prefix products J^s already has. Each frame's cut
     /// is chosen with the others held (frames share little), twice over.
     pub fn cheapest_body(&self, graph: &mut Graph, shared: &[NodeId]) -> Vec<NodeId> {
-        let dof = self.spatial.first().map_or(0, Vec::len);
         let mut cuts: Vec<usize> = self.paths.iter().map(Vec::len).collect();
-        let outputs = |graph: &mut Graph, cuts: &[usize]| -> Vec<NodeId> {
-            let mut outputs = shared.to_vec();
-            for (path, &cut) in self.paths.iter().zip(cuts) {
-                let columns = sum_columns(graph, dof, path, cut);
-                outputs.extend(columns.iter().flat_map(Twist::entries));
-            }
-            outputs
-        };
         let cost = |graph: &mut Graph, cuts: &[usize]| {
-            let outputs = outputs(graph, cuts);
+            let mut outputs = shared.to_vec();
+            outputs.extend(self.body_outputs(graph, cuts));
             graph.cost(&graph.live(outputs.iter().copied())).flops()
         };
         let mut best = cost(graph, &cuts);
@@ -266,7 +138,7 @@ impl TreeKinematics {
                 }
             }
         }
-        outputs(graph, &cuts)[shared.len()..].to_vec()
+        self.body_outputs(graph, &cuts)
     }
 
     /// The nodes of every frame's pose: R by rows, then p, frame after frame.
@@ -290,22 +162,19 @@ impl TreeKinematics {
             .collect()
     }
 
-    /// The nodes of every frame's J^b, column by column, frame after frame.
-    pub fn body_outputs(&self) -> Vec<NodeId> {
-        self.body
-            .iter()
-            .flatten()
-            .flat_map(Twist::entries)
-            .collect()
-    }
-
-    /// [`TreeKinematics::body_outputs`] by the suffix route.
-    pub fn body_from_suffix_outputs(&self) -> Vec<NodeId> {
-        self.body_from_suffix
-            .iter()
-            .flatten()
-            .flat_map(Twist::entries)
-            .collect()
+    /// The nodes of every frame's J^b, column by column, frame after
+    /// frame: of each frame's path (frame to base) the first `cuts[k]`
+    /// joints' columns by the suffix route, the others' as Ad⁻¹_{g_k} of
+    /// their J^s columns (`cuts` all 0: J^b_k = Ad⁻¹_{g_k} J^s_k; a cut past
+    /// the path's end: the suffix route alone).
+    pub fn body_outputs(&self, graph: &mut Graph, cuts: &[usize]) -> Vec<NodeId> {
+        let dof = self.spatial.first().map_or(0, Vec::len);
+        let mut outputs = Vec::new();
+        for (path, &cut) in self.paths.iter().zip(cuts) {
+            let columns = sum_columns(graph, dof, path, cut);
+            outputs.extend(columns.iter().flat_map(Twist::entries));
+        }
+        outputs
     }
 }
 
@@ -346,9 +215,203 @@ fn sum_columns(graph: &mut Graph, dof: usize, path: &[PathColumn], cut: usize) -
     columns
 }
 
-/// A zero link vector (a root joint has no parent to link to).
-fn zero_link(graph: &mut Graph) -> Vector {
-    graph.constant_vector([0.0; 3])
+/// Each joint of a tree placed at θ: M_j, its current axis ω'_j, its
+/// anchor o_j and b_j (where its own motion leaves the anchor).
+struct Placed {
+    rotations: Vec<Matrix>,
+    axes: Vec<Vector>,
+    anchors: Vec<Vector>,
+    moved: Vec<Vector>,
+    /// What the suffix route reads of each joint.
+    suffix: Suffix,
+}
+
+/// What [`Placed::frame`] reads besides the placed joints.
+#[derive(Clone, Copy)]
+struct FrameSite<'a> {
+    lowering: &'a Lowering,
+    tree: &'a Tree,
+    /// Each joint's index in θ.
+    coordinates: &'a [usize],
+    nodes: &'a [JointNodes],
+    frames_at_zero: &'a JointFrames,
+}
+
+impl Placed {
+    /// Every joint of `tree` placed, parents first.
+    fn of(
+        graph: &mut Graph,
+        lowering: &Lowering,
+        tree: &Tree,
+        joints: &TreeJoints,
+        frames_at_zero: &JointFrames,
+    ) -> Self {
+        // M_j = M_{p(j)} L_j Rot_k(θ_j), the current axis ω'_j (column k of
+        // M_{p(j)} L_j), the anchors o_j and b_j = o_j + R̄_{p(j)} d_j.
+        let TreeJoints { nodes, angles, .. } = joints;
+        let identity = graph.identity_pose().rotation;
+        let mut rotations: Vec<Matrix> = Vec::with_capacity(nodes.len());
+        let mut axes: Vec<Vector> = Vec::with_capacity(nodes.len());
+        let mut anchors: Vec<Vector> = Vec::with_capacity(nodes.len());
+        let mut moved: Vec<Vector> = Vec::with_capacity(nodes.len());
+        let mut suffix = Suffix::default();
+        for (index, joint) in nodes.iter().enumerate() {
+            let parent = tree.joints[index].parent;
+            let above = parent.map_or(identity, |p| rotations[p]);
+            let local = graph.constant_matrix(frames_at_zero.local[index]);
+            let turned = graph.mat_mat(&above, &local);
+            let k = frames_at_zero.axis[index];
+            let axis = [turned[0][k], turned[1][k], turned[2][k]];
+            let anchor = match parent {
+                None => {
+                    suffix.links.push(graph.constant_vector([0.0; 3]));
+                    lowering.point(graph, &joint.anchor)
+                }
+                Some(p) => {
+                    let link = lowering.link(graph, &joint.anchor, &nodes[p].anchor);
+                    let link = frames_at_zero.to_local(graph, p, link, tree.snap);
+                    suffix.links.push(link);
+                    let link = graph.mat_vec(&rotations[p], link);
+                    graph.add_vectors(moved[p], link)
+                }
+            };
+            let distance = displacement(
+                graph,
+                lowering,
+                &tree.joints[index].joint.motion,
+                &angles[index],
+            );
+            suffix.distances.push(distance);
+            suffix.axis.push(k);
+            let after = match distance {
+                Some(distance) => {
+                    let d = graph.scale(distance, axis);
+                    graph.add_vectors(anchor, d)
+                }
+                None => anchor,
+            };
+            let (rotation, step) = match tree.joints[index].joint.motion {
+                Motion::Prismatic { .. } => (turned, local),
+                _ => {
+                    let mut unit = [0.0; 3];
+                    unit[k] = 1.0;
+                    let about = rotation_about(graph, angles[index].sin, angles[index].cos, unit);
+                    (
+                        graph.mat_mat(&turned, &about),
+                        graph.mat_mat(&local, &about),
+                    )
+                }
+            };
+            suffix.steps.push(step);
+            rotations.push(rotation);
+            axes.push(axis);
+            anchors.push(anchor);
+            moved.push(after);
+        }
+        Self {
+            rotations,
+            axes,
+            anchors,
+            moved,
+            suffix,
+        }
+    }
+
+    /// The column of J^b_k of every joint on the path from joint `j`
+    /// (`frame`'s) to the base, in that order, each with its joint, by the
+    /// suffix route.
+    fn suffix_columns(
+        &self,
+        graph: &mut Graph,
+        site: FrameSite,
+        frame: &Frame,
+        j: usize,
+    ) -> Vec<(usize, Twist)> {
+        let FrameSite {
+            lowering,
+            tree,
+            nodes,
+            frames_at_zero,
+            ..
+        } = site;
+        let link = lowering.link(graph, &frame.home_pose.translation, &nodes[j].anchor);
+        let link = frames_at_zero.to_local(graph, j, link, tree.snap);
+        let local = frames_at_zero.rotation_to_local(j, &frame.home_pose.rotation, tree.snap);
+        let local = graph.constant_matrix(local);
+        self.suffix.columns(graph, tree, nodes, j, (local, link))
+    }
+
+    /// Each joint's spatial column, once, scaled for a mimic.
+    fn columns(&self, graph: &mut Graph, tree: &Tree, nodes: &[JointNodes]) -> Vec<Twist> {
+        nodes
+            .iter()
+            .enumerate()
+            .map(|(index, joint)| {
+                let column = joint_column(
+                    graph,
+                    joint,
+                    |_, _| self.axes[index],
+                    |graph, angular| graph.cross(self.anchors[index], angular),
+                );
+                match &tree.joints[index].mimic {
+                    Some(coupling) => {
+                        let factor = graph.constant(coupling.multiplier);
+                        Twist {
+                            linear: graph.scale(factor, column.linear),
+                            angular: graph.scale(factor, column.angular),
+                        }
+                    }
+                    None => column,
+                }
+            })
+            .collect()
+    }
+
+    /// The pose of `frame` and its spatial Jacobian (the columns of the
+    /// joints on its path, added per coordinate; the others `zero_twist`).
+    fn frame(
+        &self,
+        graph: &mut Graph,
+        site: FrameSite,
+        frame: &Frame,
+        columns: &[Twist],
+        zero_twist: Twist,
+    ) -> (Pose, Vec<Twist>) {
+        let FrameSite {
+            lowering,
+            tree,
+            coordinates,
+            nodes,
+            frames_at_zero,
+        } = site;
+        let pose = match frame.parent {
+            None => Pose {
+                rotation: graph.constant_matrix(frame.home_pose.rotation),
+                translation: lowering.point(graph, &frame.home_pose.translation),
+            },
+            Some(j) => {
+                let link = lowering.link(graph, &frame.home_pose.translation, &nodes[j].anchor);
+                let link = frames_at_zero.to_local(graph, j, link, tree.snap);
+                let link = graph.mat_vec(&self.rotations[j], link);
+                let local =
+                    frames_at_zero.rotation_to_local(j, &frame.home_pose.rotation, tree.snap);
+                let local = graph.constant_matrix(local);
+                Pose {
+                    rotation: graph.mat_mat(&self.rotations[j], &local),
+                    translation: graph.add_vectors(self.moved[j], link),
+                }
+            }
+        };
+        let mut frame_columns = vec![zero_twist; tree.dof()];
+        for joint in tree.path_to(frame.parent) {
+            let sum = &mut frame_columns[coordinates[joint]];
+            *sum = Twist {
+                linear: graph.add_vectors(sum.linear, columns[joint].linear),
+                angular: graph.add_vectors(sum.angular, columns[joint].angular),
+            };
+        }
+        (pose, frame_columns)
+    }
 }
 
 /// What the suffix route reads of each joint j: S_j = L_j Rot_k(θ_j), so
@@ -362,14 +425,15 @@ fn zero_link(graph: &mut Graph) -> Vector {
 /// the axis is e_k in its own frame, so ω^b is a row of T_m. At the frame's
 /// joint j, T_j is the constant C_jᵀ R0_k and w_j = C_jᵀ (p0_k − a_j) + d_j e_k;
 /// towards the base, T_{p(c)} = S_c T_c and w_{p(c)} = S_c w_c + ℓ_c + d_{p(c)} e_k.
-struct Suffix<'a> {
-    steps: &'a [Matrix],
-    links: &'a [Vector],
-    distances: &'a [Option<NodeId>],
-    axis: &'a [usize],
+#[derive(Default)]
+struct Suffix {
+    steps: Vec<Matrix>,
+    links: Vec<Vector>,
+    distances: Vec<Option<NodeId>>,
+    axis: Vec<usize>,
 }
 
-impl Suffix<'_> {
+impl Suffix {
     /// The column of every joint on the path from joint `j` (the frame's)
     /// to the base, in that order, each with its joint, given
     /// (C_jᵀ R0_k, C_jᵀ (p0_k − a_j)).

@@ -531,8 +531,12 @@ fn a_chain_read_at_run_time_batches_at_every_level() {
                 let mut poses = vec![Se3::identity(); count];
                 let mut spatial = vec![SMatrix::<f64, 6, N>::zeros(); count];
                 let mut body = vec![SMatrix::<f64, 6, N>::zeros(); count];
-                batch.forward_kinematics(&chain, &thetas, &mut poses).unwrap();
-                batch.spatial_jacobian(&chain, &thetas, &mut spatial).unwrap();
+                batch
+                    .forward_kinematics(&chain, &thetas, &mut poses)
+                    .unwrap();
+                batch
+                    .spatial_jacobian(&chain, &thetas, &mut spatial)
+                    .unwrap();
                 batch.body_jacobian(&chain, &thetas, &mut body).unwrap();
                 let blocks: Vec<screwgen::ThetaBlock<N>> = thetas
                     .chunks(8)

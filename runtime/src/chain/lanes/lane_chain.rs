@@ -240,9 +240,7 @@ pub(crate) fn joint_exp<S: Real, T: SimdReal>(joint: &Joint<S>, angle: T) -> Lan
     let hat_squared = hat * hat;
     let entry = |r: usize, c: usize| {
         let identity: T = if r == c { T::one() } else { T::zero() };
-        identity
-            + splat::<S, T>(hat[(r, c)]) * sin
-            + splat::<S, T>(hat_squared[(r, c)]) * versine
+        identity + splat::<S, T>(hat[(r, c)]) * sin + splat::<S, T>(hat_squared[(r, c)]) * versine
     };
     let rotation = Matrix3::new(
         entry(0, 0),
@@ -315,7 +313,6 @@ pub(crate) fn splat_pose<S: Real, T: SimdReal>(pose: &Se3<S>) -> LanePose<T> {
     }
 }
 
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -340,7 +337,10 @@ mod tests {
             assert!((body - chain.body_jacobian(&theta)).amax() < 1e-12);
         }
         let empty = PoeChain::<f64, 0>::new([], Se3::identity()).unwrap();
-        assert_eq!(empty.forward_kinematics_lanes::<f64>(&[]).rotation, Matrix3::identity());
+        assert_eq!(
+            empty.forward_kinematics_lanes::<f64>(&[]).rotation,
+            Matrix3::identity()
+        );
     }
 
     /// In `wide`'s four lanes, each lane is its own configuration.
@@ -368,7 +368,11 @@ mod tests {
                     .rotation
                     .iter()
                     .zip(expected.pose.rotation.iter())
-                    .chain(pose.translation.iter().zip(expected.pose.translation.iter()))
+                    .chain(
+                        pose.translation
+                            .iter()
+                            .zip(expected.pose.translation.iter()),
+                    )
                     .chain(spatial.iter().zip(expected.spatial_jacobian.iter()))
                     .chain(body.iter().zip(expected_body.iter()));
                 for (found, want) in pairs {

@@ -189,9 +189,9 @@ impl<S: Real, const N: usize, const F: usize, const J: usize> LaneTree<N, F>
 mod tests {
     use super::*;
     use crate::chain::joint::Joint;
-    use crate::geometry::se3::Se3;
     use crate::chain::tree::poe_tree::{Mimic, TreeFrame, TreeJoint};
     use crate::chain::tree::tree_trait::Tree;
+    use crate::geometry::se3::Se3;
     use crate::test_util::Lcg;
 
     /// A branched tree with every joint kind, a mimic joint and a frame on
