@@ -567,7 +567,7 @@ fn a_chain_read_at_run_time_batches_at_every_level() {
                     ];
                     assert!(
                         errors.iter().all(|&e| e < 1e-12),
-                        "{file} at {} ({count} configurations, #{k}): {errors:e?}",
+                        "{file} at {} ({count} configurations, #{k}): {errors:?}",
                         level.name()
                     );
                 }
