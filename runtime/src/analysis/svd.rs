@@ -696,7 +696,10 @@ where
 
 /// One-sided Jacobi sweeps over the columns of `columns` (Jᵀ, scaled),
 /// each rotation applied to `left` too, until a sweep rotates none, at
-/// most [`MAX_SWEEPS`].
+/// most [`MAX_SWEEPS`]. Inlined always, as [`rotation_zeta`]: their code
+/// was `new`'s and `rotate`'s own, and the firmware's no-panic proof (which
+/// runs `solve_ik`) and the instruction counts are of that code.
+#[inline(always)]
 fn orthogonalize<T: Real, R: Dim, C: Dim>(
     columns: &mut OMatrix<T, C, R>,
     left: &mut OMatrix<T, R, R>,
@@ -773,6 +776,7 @@ where
 /// ζ = (‖b‖² − ‖a‖²) / (2 a·b) of columns a = `p` and b = `q` of
 /// `columns`, or `None` where they need no rotation: orthogonal to
 /// `orthogonal`, one of them `negligible`, or norms too far apart for T.
+#[inline(always)]
 fn rotation_zeta<T: Real, R: Dim, C: Dim>(
     columns: &OMatrix<T, C, R>,
     p: usize,
