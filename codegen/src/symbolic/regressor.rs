@@ -25,13 +25,16 @@
 //! K_j T_j, costs more: 1264 flops against 1081 for the UR5's Y.)
 //!
 //! **Joints.** Joint i carries body j ≥ i: its share is s_{ij} · (f; n),
-//! s_{ij} = (σ, ρ) joint i's unit twist seen from frame j. It starts as
-//! (u_i, ω_i) at frame i's origin and moves outwards like the bodies'
-//! velocities, and is read at r_j:
+//! s_{ij} = (σ, ρ) joint i's unit twist seen from frame j with its linear
+//! part at r_j. Frame j moved to r_j, frame j′, is the base frame itself at
+//! θ = 0; there joint j's twist is the constant (u_j + a_j × ω_j, ω_j), and
+//! frame j′ hangs on frame (j−1)′ at (R_j, t_j), t_j = (I − R_j) a_j + d_j
+//! (zero for a revolute axis through the base origin, whatever its anchor),
+//! so the twists move outwards already at the bodies' points:
 //!
 //! ```text
-//! ρ ← R_jᵀ ρ,   σ ← R_jᵀ (σ + ρ × p_j)
-//! Y[i, 10 j + k] = (σ + ρ × r_j, ρ) · K_j[:, k]   (j ≥ i; zero for j < i)
+//! ρ ← R_jᵀ ρ,   σ ← R_jᵀ (σ + ρ × t_j)
+//! Y[i, 10 j + k] = (σ, ρ) · K_j[:, k]   (j ≥ i; zero for j < i)
 //! ```
 //!
 //! One 6-vector per pair moves outwards (N (N − 1) / 2 moves), instead of
@@ -76,9 +79,10 @@ impl Regressor {
         let n = chain.dof();
         let links = links(graph, chain);
         let lowering = Lowering::new(graph, chain);
-        let anchors: Vec<Vector> = joint_nodes(graph, chain, &lowering.parameters)
+        // Each joint's anchor a_j and displacement d_j.
+        let points: Vec<(Vector, Option<Vector>)> = joint_nodes(graph, chain, &lowering.parameters)
             .iter()
-            .map(|joint| lowering.point(graph, &joint.anchor))
+            .map(|joint| (lowering.point(graph, &joint.anchor), joint.displacement))
             .collect();
         let input = |graph: &mut Graph, slot| graph.input(input_index(slot, n));
         let rates: Vec<NodeId> = (0..n).map(|j| input(graph, InputSlot::Rate(j))).collect();
@@ -92,31 +96,40 @@ impl Regressor {
             base_acceleration: gravity.map(|g| graph.neg(g)),
         };
         // Body by body, outwards: the joints' unit twists (σ, ρ) so far move
-        // into frame j, joint j's starts there, and body j's ten columns are
+        // into frame j′, joint j's starts there, and body j's ten columns are
         // finished at once (so each K_j and each moved twist lives briefly).
         let zero = graph.zero();
         let mut torques = vec![zero; n * 10 * n];
         let mut twists: Vec<(Vector, Vector)> = Vec::with_capacity(n);
         outward(graph, &links, &motion, |graph, link, body| {
             let j = twists.len();
-            for (sigma, rho) in &mut twists {
-                let lever = graph.cross(*rho, link.offset);
-                let moved = graph.add_vectors(*sigma, lever);
-                *sigma = graph.mat_t_vec(&link.rotation, moved);
-                *rho = graph.mat_t_vec(&link.rotation, *rho);
+            let (anchor, displacement) = points[j];
+            if j > 0 {
+                // t_j = (I − R_j) a_j + d_j.
+                let turned = graph.mat_vec(&link.rotation, anchor);
+                let mut shift = graph.sub_vectors(anchor, turned);
+                if let Some(d) = displacement {
+                    shift = graph.add_vectors(shift, d);
+                }
+                for (sigma, rho) in &mut twists {
+                    let lever = graph.cross(*rho, shift);
+                    let moved = graph.add_vectors(*sigma, lever);
+                    *sigma = graph.mat_t_vec(&link.rotation, moved);
+                    *rho = graph.mat_t_vec(&link.rotation, *rho);
+                }
             }
-            let slide = link
-                .slide
-                .unwrap_or_else(|| graph.constant_vector([0.0; 3]));
-            twists.push((slide, link.axis));
-            // K_j about body j's point r_j = −a_j, and each twist read there.
-            let origin = anchors[j].map(|x| graph.neg(x));
+            let moment = graph.cross(anchor, link.axis);
+            let sigma = match link.slide {
+                Some(slide) => graph.add_vectors(slide, moment),
+                None => moment,
+            };
+            twists.push((sigma, link.axis));
+            // K_j about body j's point r_j = −a_j (frame j′'s origin).
+            let origin = anchor.map(|x| graph.neg(x));
             let block = body_columns(graph, body, origin);
             for (i, &(sigma, rho)) in twists.iter().enumerate() {
-                let lever = graph.cross(rho, origin);
-                let at_origin = graph.add_vectors(sigma, lever);
                 for (k, column) in block.iter().enumerate() {
-                    let push = graph.dot(at_origin, column.force);
+                    let push = graph.dot(sigma, column.force);
                     let turn = graph.dot(rho, column.moment);
                     torques[(10 * j + k) * n + i] = graph.add(push, turn);
                 }

@@ -657,7 +657,7 @@ const _: () = {
     #[allow(clippy::approx_constant, clippy::excessive_precision)]
     #[automatically_derived]
     impl sg::Regressor<2, 20> for PlanarRR {
-        /// Y(θ, θ̇, θ̈, g), 2 × 20: the bodies' wrenches linear in their parameters, seen by each joint, generated: 2 sin_cos, 25 multiplications, 18 additions.
+        /// Y(θ, θ̇, θ̈, g), 2 × 20: the bodies' wrenches linear in their parameters, seen by each joint, generated: 2 sin_cos, 29 multiplications, 20 additions.
         #[inline]
         fn joint_torque_regressor(
             &self,
@@ -668,7 +668,26 @@ const _: () = {
         ) -> sg::SMatrix<f64, 2, 20> {
             let mut y = sg::SMatrix::<f64, 2, 20>::zeros();
             let [th1, th2] = *theta;
-            let (s1, c1, s2, c2, t0, t1, t2, t3, t4, t5, t6, t7, t8, t9, t10, t11);
+            let (
+                s1,
+                c1,
+                s2,
+                c2,
+                t0,
+                t1,
+                t2,
+                t3,
+                t4,
+                t5,
+                t6,
+                t7,
+                t8,
+                t9,
+                t10,
+                t11,
+                t12,
+                t13,
+            );
             (s1, c1) = sg::Real::sin_cos_of(th1);
             (s2, c2) = sg::Real::sin_cos_of(th2);
             y.data.0[6][0] = theta_ddot[0];
@@ -683,17 +702,19 @@ const _: () = {
             y.data.0[16][0] = t5;
             y.data.0[16][1] = t5;
             t6 = self.l1 * s2;
-            t7 = self.l1 * t5;
-            t8 = s2 * t3 + c2 * t2 - t7;
-            t9 = c2 * t3 - s2 * t2 - t4 * (self.l1 * t4);
-            t10 = t4 * t4;
-            t11 = self.l1 - self.l1 * c2;
-            y.data.0[10][0] = -(t6 * t9 + t8 * t11);
-            y.data.0[11][0] = t8 - (t6 * t10 + t5 * t11);
-            y.data.0[13][0] = t5 * t6 - t10 * t11 - t9;
-            y.data.0[10][1] = -(self.l1 * t8);
-            y.data.0[11][1] = t8 - t7;
-            y.data.0[13][1] = -(t9 + self.l1 * t10);
+            t7 = self.l1 - self.l1 * c2;
+            t8 = c2 * t6 + s2 * t7;
+            t9 = s2 * t6 - c2 * t7;
+            t10 = self.l1 * t5;
+            t11 = s2 * t3 + c2 * t2 - t10;
+            t12 = c2 * t3 - s2 * t2 - t4 * (self.l1 * t4);
+            t13 = t4 * t4;
+            y.data.0[10][0] = -(t8 * t12 + t9 * t11);
+            y.data.0[11][0] = t11 - (t8 * t13 + t5 * t9);
+            y.data.0[13][0] = t5 * t8 - t9 * t13 - t12;
+            y.data.0[10][1] = -(self.l1 * t11);
+            y.data.0[11][1] = t11 - t10;
+            y.data.0[13][1] = -(t12 + self.l1 * t13);
             y
         }
         /// π of the chain's own inertials (its fields read now), in the order of Y's columns.
