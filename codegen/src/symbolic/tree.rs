@@ -11,7 +11,10 @@
 //!   (or [R̄_{p(i)} v_i; 0]), is the same for every frame behind it: J^s_k
 //!   gathers the columns of the joints on k's path, a mimic's column times
 //!   its multiplier added to its master's; the others stay the constant 0;
-//! - J^b_k = Ad⁻¹_{g_k} J^s_k column by column (a zero column stays 0).
+//! - J^b_k = Ad⁻¹_{g_k} J^s_k column by column (a zero column stays 0), or
+//!   from the frame back in joint frames ([`Suffix`]), each frame's columns
+//!   split between the two where that costs least
+//!   ([`TreeKinematics::cheapest_body`]).
 //!
 //! A mimic joint turns by θ = a θ_m + b: with a = ±1 its sine and cosine
 //! follow from the master's by the angle-sum formulas (no `sin_cos` of its
@@ -44,8 +47,12 @@ pub struct TreeKinematics {
     pub poses: Vec<Pose>,
     /// The N columns of J^s_k of each frame.
     pub spatial: Vec<Vec<Twist>>,
-    /// The N columns of J^b_k of each frame.
-    pub body: Vec<Vec<Twist>>,
+    /// Each frame's joints from the frame back to the base, with their
+    /// columns of J^b_k by either route: as Ad⁻¹_{g_k} of their J^s
+    /// columns, and from the frame back in joint frames ([`Suffix`]; near a
+    /// frame its columns are constants and sparse products, where Ad⁻¹_{g_k}
+    /// multiplies dense ones). [`TreeKinematics::body_outputs`] picks.
+    paths: Vec<Vec<PathColumn>>,
     /// The angle slots beyond θ, in order.
     pub mimic_angles: Vec<MimicAngle>,
 }
@@ -69,7 +76,7 @@ impl TreeKinematics {
         };
         let mut poses = Vec::with_capacity(tree.frames.len());
         let mut spatial = Vec::with_capacity(tree.frames.len());
-        let mut body = Vec::with_capacity(tree.frames.len());
+        let mut paths = Vec::with_capacity(tree.frames.len());
         for frame in &tree.frames {
             let site = FrameSite {
                 lowering: &lowering,
@@ -78,18 +85,60 @@ impl TreeKinematics {
                 nodes: &joints.nodes,
                 frames_at_zero: &frames_at_zero,
             };
-            let (pose, frame_columns, frame_body) =
-                placed.frame(graph, site, frame, &columns, zero_twist);
+            let (pose, frame_columns) = placed.frame(graph, site, frame, &columns, zero_twist);
+            let path: Vec<PathColumn> = match frame.parent {
+                None => Vec::new(),
+                Some(j) => placed.suffix_columns(graph, site, frame, j),
+            }
+            .into_iter()
+            .map(|(joint, suffix)| PathColumn {
+                coordinate: coordinates[joint],
+                suffix,
+                adjoint: graph.inverse_adjoint(&pose, &columns[joint]),
+            })
+            .collect();
             poses.push(pose);
             spatial.push(frame_columns);
-            body.push(frame_body);
+            paths.push(path);
         }
         Self {
             poses,
             spatial,
-            body,
+            paths,
             mimic_angles: joints.mimic_angles,
         }
+    }
+
+    /// The nodes of every frame's J^b (as [`TreeKinematics::body_outputs`])
+    /// with each frame's columns split between the routes where that costs
+    /// least beside `shared` (outputs computed anyway: the poses and J^s, or
+    /// none): the `cut` joints nearest the frame from the suffix route, the
+    /// rest as Ad⁻¹_{g_k} of their J^s columns. Near its frame a column is
+    /// constants and sparse products by the suffix route; near the base the
+    /// adjoint reuses the prefix products J^s already has. Each frame's cut
+    /// is chosen with the others held (frames share little), twice over.
+    pub fn cheapest_body(&self, graph: &mut Graph, shared: &[NodeId]) -> Vec<NodeId> {
+        let mut cuts: Vec<usize> = self.paths.iter().map(Vec::len).collect();
+        let cost = |graph: &mut Graph, cuts: &[usize]| {
+            let mut outputs = shared.to_vec();
+            outputs.extend(self.body_outputs(graph, cuts));
+            graph.cost(&graph.live(outputs.iter().copied())).flops()
+        };
+        let mut best = cost(graph, &cuts);
+        for _ in 0..2 {
+            for frame in 0..cuts.len() {
+                for cut in 0..=self.paths[frame].len() {
+                    let mut trial = cuts.clone();
+                    trial[frame] = cut;
+                    let trial_cost = cost(graph, &trial);
+                    if trial_cost < best {
+                        best = trial_cost;
+                        cuts = trial;
+                    }
+                }
+            }
+        }
+        self.body_outputs(graph, &cuts)
     }
 
     /// The nodes of every frame's pose: R by rows, then p, frame after frame.
@@ -113,14 +162,57 @@ impl TreeKinematics {
             .collect()
     }
 
-    /// The nodes of every frame's J^b, column by column, frame after frame.
-    pub fn body_outputs(&self) -> Vec<NodeId> {
-        self.body
-            .iter()
-            .flatten()
-            .flat_map(Twist::entries)
-            .collect()
+    /// The nodes of every frame's J^b, column by column, frame after
+    /// frame: of each frame's path (frame to base) the first `cuts[k]`
+    /// joints' columns by the suffix route, the others' as Ad⁻¹_{g_k} of
+    /// their J^s columns (`cuts` all 0: J^b_k = Ad⁻¹_{g_k} J^s_k; a cut past
+    /// the path's end: the suffix route alone).
+    pub fn body_outputs(&self, graph: &mut Graph, cuts: &[usize]) -> Vec<NodeId> {
+        let dof = self.spatial.first().map_or(0, Vec::len);
+        let mut outputs = Vec::new();
+        for (path, &cut) in self.paths.iter().zip(cuts) {
+            let columns = sum_columns(graph, dof, path, cut);
+            outputs.extend(columns.iter().flat_map(Twist::entries));
+        }
+        outputs
     }
+}
+
+/// One joint's column of a frame's J^b by both routes.
+#[derive(Clone, Debug)]
+struct PathColumn {
+    /// The column it adds to (its master's for a mimic).
+    coordinate: usize,
+    /// From the frame back ([`Suffix`]).
+    suffix: Twist,
+    /// Ad⁻¹_{g_k} of its J^s column.
+    adjoint: Twist,
+}
+
+/// The N columns of J^b_k from `path` (frame to base): the first `cut`
+/// joints' by the suffix route, the others' by the adjoint.
+fn sum_columns(graph: &mut Graph, dof: usize, path: &[PathColumn], cut: usize) -> Vec<Twist> {
+    let zero = graph.constant_vector([0.0; 3]);
+    let mut columns = vec![
+        Twist {
+            linear: zero,
+            angular: zero,
+        };
+        dof
+    ];
+    for (depth, joint) in path.iter().enumerate() {
+        let part = if depth < cut {
+            joint.suffix
+        } else {
+            joint.adjoint
+        };
+        let sum = &mut columns[joint.coordinate];
+        *sum = Twist {
+            linear: graph.add_vectors(sum.linear, part.linear),
+            angular: graph.add_vectors(sum.angular, part.angular),
+        };
+    }
+    columns
 }
 
 /// Each joint of a tree placed at θ: M_j, its current axis ω'_j, its
@@ -130,6 +222,8 @@ struct Placed {
     axes: Vec<Vector>,
     anchors: Vec<Vector>,
     moved: Vec<Vector>,
+    /// What the suffix route reads of each joint.
+    suffix: Suffix,
 }
 
 /// What [`Placed::frame`] reads besides the placed joints.
@@ -160,6 +254,7 @@ impl Placed {
         let mut axes: Vec<Vector> = Vec::with_capacity(nodes.len());
         let mut anchors: Vec<Vector> = Vec::with_capacity(nodes.len());
         let mut moved: Vec<Vector> = Vec::with_capacity(nodes.len());
+        let mut suffix = Suffix::default();
         for (index, joint) in nodes.iter().enumerate() {
             let parent = tree.joints[index].parent;
             let above = parent.map_or(identity, |p| rotations[p]);
@@ -168,35 +263,46 @@ impl Placed {
             let k = frames_at_zero.axis[index];
             let axis = [turned[0][k], turned[1][k], turned[2][k]];
             let anchor = match parent {
-                None => lowering.point(graph, &joint.anchor),
+                None => {
+                    suffix.links.push(graph.constant_vector([0.0; 3]));
+                    lowering.point(graph, &joint.anchor)
+                }
                 Some(p) => {
                     let link = lowering.link(graph, &joint.anchor, &nodes[p].anchor);
                     let link = frames_at_zero.to_local(graph, p, link, tree.snap);
+                    suffix.links.push(link);
                     let link = graph.mat_vec(&rotations[p], link);
                     graph.add_vectors(moved[p], link)
                 }
             };
-            let after = match displacement(
+            let distance = displacement(
                 graph,
                 lowering,
                 &tree.joints[index].joint.motion,
                 &angles[index],
-            ) {
+            );
+            suffix.distances.push(distance);
+            suffix.axis.push(k);
+            let after = match distance {
                 Some(distance) => {
                     let d = graph.scale(distance, axis);
                     graph.add_vectors(anchor, d)
                 }
                 None => anchor,
             };
-            let rotation = match tree.joints[index].joint.motion {
-                Motion::Prismatic { .. } => turned,
+            let (rotation, step) = match tree.joints[index].joint.motion {
+                Motion::Prismatic { .. } => (turned, local),
                 _ => {
                     let mut unit = [0.0; 3];
                     unit[k] = 1.0;
                     let about = rotation_about(graph, angles[index].sin, angles[index].cos, unit);
-                    graph.mat_mat(&turned, &about)
+                    (
+                        graph.mat_mat(&turned, &about),
+                        graph.mat_mat(&local, &about),
+                    )
                 }
             };
+            suffix.steps.push(step);
             rotations.push(rotation);
             axes.push(axis);
             anchors.push(anchor);
@@ -207,7 +313,32 @@ impl Placed {
             axes,
             anchors,
             moved,
+            suffix,
         }
+    }
+
+    /// The column of J^b_k of every joint on the path from joint `j`
+    /// (`frame`'s) to the base, in that order, each with its joint, by the
+    /// suffix route.
+    fn suffix_columns(
+        &self,
+        graph: &mut Graph,
+        site: FrameSite,
+        frame: &Frame,
+        j: usize,
+    ) -> Vec<(usize, Twist)> {
+        let FrameSite {
+            lowering,
+            tree,
+            nodes,
+            frames_at_zero,
+            ..
+        } = site;
+        let link = lowering.link(graph, &frame.home_pose.translation, &nodes[j].anchor);
+        let link = frames_at_zero.to_local(graph, j, link, tree.snap);
+        let local = frames_at_zero.rotation_to_local(j, &frame.home_pose.rotation, tree.snap);
+        let local = graph.constant_matrix(local);
+        self.suffix.columns(graph, tree, nodes, j, (local, link))
     }
 
     /// Each joint's spatial column, once, scaled for a mimic.
@@ -236,9 +367,8 @@ impl Placed {
             .collect()
     }
 
-    /// The pose of `frame`, its spatial Jacobian (the columns of the joints
-    /// on its path, added per coordinate; the others `zero_twist`) and its
-    /// body Jacobian.
+    /// The pose of `frame` and its spatial Jacobian (the columns of the
+    /// joints on its path, added per coordinate; the others `zero_twist`).
     fn frame(
         &self,
         graph: &mut Graph,
@@ -246,7 +376,7 @@ impl Placed {
         frame: &Frame,
         columns: &[Twist],
         zero_twist: Twist,
-    ) -> (Pose, Vec<Twist>, Vec<Twist>) {
+    ) -> (Pose, Vec<Twist>) {
         let FrameSite {
             lowering,
             tree,
@@ -280,11 +410,93 @@ impl Placed {
                 angular: graph.add_vectors(sum.angular, columns[joint].angular),
             };
         }
-        let frame_body = frame_columns
-            .iter()
-            .map(|column| graph.inverse_adjoint(&pose, column))
-            .collect();
-        (pose, frame_columns, frame_body)
+        (pose, frame_columns)
+    }
+}
+
+/// What the suffix route reads of each joint j: S_j = L_j Rot_k(θ_j), so
+/// that M_j = M_{p(j)} S_j; the constant link ℓ_j = C_{p(j)}ᵀ (a_j − a_{p(j)});
+/// the distance its own motion moves its anchor along its axis; its axis k.
+///
+/// With T_m = M_mᵀ R_k (frame k's rotation seen from joint m's frame) and
+/// w_m = M_mᵀ (p_k − o_m) (the frame's origin from joint m's anchor, in
+/// joint m's frame), joint m's column of J^b_k = Ad⁻¹_{g_k} J^s_k is
+/// [T_mᵀ (e_k × w_m) + h T_mᵀ e_k; T_mᵀ e_k] (or [T_mᵀ e_k; 0] for a slide):
+/// the axis is e_k in its own frame, so ω^b is a row of T_m. At the frame's
+/// joint j, T_j is the constant C_jᵀ R0_k and w_j = C_jᵀ (p0_k − a_j) + d_j e_k;
+/// towards the base, T_{p(c)} = S_c T_c and w_{p(c)} = S_c w_c + ℓ_c + d_{p(c)} e_k.
+#[derive(Default)]
+struct Suffix {
+    steps: Vec<Matrix>,
+    links: Vec<Vector>,
+    distances: Vec<Option<NodeId>>,
+    axis: Vec<usize>,
+}
+
+impl Suffix {
+    /// The column of every joint on the path from joint `j` (the frame's)
+    /// to the base, in that order, each with its joint, given
+    /// (C_jᵀ R0_k, C_jᵀ (p0_k − a_j)).
+    fn columns(
+        &self,
+        graph: &mut Graph,
+        tree: &Tree,
+        nodes: &[JointNodes],
+        j: usize,
+        (rotation, link): (Matrix, Vector),
+    ) -> Vec<(usize, Twist)> {
+        let mut columns = Vec::new();
+        let mut seen = rotation;
+        let mut lever = self.displaced(graph, j, link);
+        let mut current = j;
+        loop {
+            let k = self.axis[current];
+            let angular = seen[k];
+            let mut column = match nodes[current].kind {
+                TwistKind::Prismatic(_) => Twist {
+                    linear: angular,
+                    angular: graph.constant_vector([0.0; 3]),
+                },
+                kind => {
+                    let mut unit = [0.0; 3];
+                    unit[k] = 1.0;
+                    let unit = graph.constant_vector(unit);
+                    let moment = graph.cross(unit, lever);
+                    let mut linear = graph.mat_t_vec(&seen, moment);
+                    if let TwistKind::Helical(pitch) = kind {
+                        let screw = graph.scale(pitch, angular);
+                        linear = graph.add_vectors(linear, screw);
+                    }
+                    Twist { linear, angular }
+                }
+            };
+            if let Some(coupling) = &tree.joints[current].mimic {
+                let factor = graph.constant(coupling.multiplier);
+                column = Twist {
+                    linear: graph.scale(factor, column.linear),
+                    angular: graph.scale(factor, column.angular),
+                };
+            }
+            columns.push((current, column));
+            let Some(parent) = tree.joints[current].parent else {
+                return columns;
+            };
+            let step = self.steps[current];
+            seen = graph.mat_mat(&step, &seen);
+            let turned = graph.mat_vec(&step, lever);
+            let linked = graph.add_vectors(turned, self.links[current]);
+            lever = self.displaced(graph, parent, linked);
+            current = parent;
+        }
+    }
+
+    /// `v` + d_j e_k: the joint's own displacement along its axis added.
+    fn displaced(&self, graph: &mut Graph, j: usize, mut v: Vector) -> Vector {
+        if let Some(distance) = self.distances[j] {
+            let k = self.axis[j];
+            v[k] = graph.add(v[k], distance);
+        }
+        v
     }
 }
 
