@@ -123,9 +123,9 @@ pub use batch::parallel::{
 };
 #[cfg(feature = "simd")]
 pub use chain::error::BatchLengthError;
-#[cfg(feature = "std")]
-pub use chain::error::ThetaLengthError;
 pub use chain::error::{ChainError, TreeError};
+#[cfg(feature = "std")]
+pub use chain::error::{DofError, ThetaLengthError};
 pub use chain::joint::{Joint, JointKind};
 pub use chain::lanes::lane_chain::{LaneChain, LanePose};
 pub use chain::lanes::lane_tree::LaneTree;
