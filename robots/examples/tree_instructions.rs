@@ -122,6 +122,15 @@ where
     );
 }
 
+/// Keeps a result alive in memory without moving it: `black_box(value)`
+/// copies it into the call's argument, and glibc copies large values
+/// (`frame_kinematics`' 14.4 KB) with `rep movsb`, which callgrind counts
+/// once per byte: 14 400 "instructions" a call that were the harness's,
+/// not the function's.
+fn consume<T>(value: &T) {
+    black_box(value);
+}
+
 fn main() {
     let what = instructions::argument(1, "none");
     if what == "times" {
@@ -154,33 +163,31 @@ fn main() {
         match what.as_str() {
             "none" => {}
             "floor" => instructions::floor(theta),
-            "poses" => drop(black_box(G1.frame_poses(theta))),
-            "spatial" => drop(black_box(G1.frame_spatial_jacobians(theta))),
+            "poses" => consume(&G1.frame_poses(theta)),
+            "spatial" => consume(&G1.frame_spatial_jacobians(theta)),
             "poses+spatial" => {
-                black_box(G1.frame_poses(theta));
-                black_box(G1.frame_spatial_jacobians(theta));
+                consume(&G1.frame_poses(theta));
+                consume(&G1.frame_spatial_jacobians(theta));
             }
-            "poses-and-spatial" => drop(black_box(G1.frame_poses_and_spatial_jacobians(theta))),
-            "all" => drop(black_box(G1.frame_kinematics(theta))),
-            "evaluator" => drop(black_box(evaluator.frame_kinematics(theta))),
-            "panda-tool" => drop(black_box(PandaTool.forward_kinematics(panda))),
-            "panda-links" => drop(black_box(PandaLinks.frame_poses(panda))),
-            "scalar-poses-and-spatial" => {
-                black_box(G1.poses_and_spatial_body::<ScalarTrig>(theta));
-            }
+            "poses-and-spatial" => consume(&G1.frame_poses_and_spatial_jacobians(theta)),
+            "all" => consume(&G1.frame_kinematics(theta)),
+            "evaluator" => consume(&evaluator.frame_kinematics(theta)),
+            "panda-tool" => consume(&PandaTool.forward_kinematics(panda)),
+            "panda-links" => consume(&PandaLinks.frame_poses(panda)),
+            "scalar-poses-and-spatial" => consume(&G1.poses_and_spatial_body::<ScalarTrig>(theta)),
             "panda-floor" => instructions::floor(panda),
             "panda-poses-and-spatial" => {
-                black_box(PandaLinks.frame_poses_and_spatial_jacobians(panda));
+                consume(&PandaLinks.frame_poses_and_spatial_jacobians(panda))
             }
             "panda-scalar-poses-and-spatial" => {
-                black_box(PandaLinks.poses_and_spatial_body::<ScalarTrig>(panda));
+                consume(&PandaLinks.poses_and_spatial_body::<ScalarTrig>(panda))
             }
             "baxter-floor" => instructions::floor(baxter),
             "baxter-poses-and-spatial" => {
-                black_box(Baxter.frame_poses_and_spatial_jacobians(baxter));
+                consume(&Baxter.frame_poses_and_spatial_jacobians(baxter))
             }
             "baxter-scalar-poses-and-spatial" => {
-                black_box(Baxter.poses_and_spatial_body::<ScalarTrig>(baxter));
+                consume(&Baxter.poses_and_spatial_body::<ScalarTrig>(baxter))
             }
             other => panic!("unknown `{other}`"),
         }

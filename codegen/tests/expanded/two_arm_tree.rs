@@ -175,47 +175,21 @@ const _: () = {
             &self,
             theta: &[f64; 3],
         ) -> [sg::SMatrix<f64, 6, 3>; 2] {
-            let [th1, th2, th3] = *theta;
-            let (s1, c1, s2, c2, t0, t1, t2, t3, t4, t5, t6, t7, t8, t9, t10, t11);
-            ([s1, s2], [c1, c2]) = Trig::sin_cos_many(&[th1, th2]);
-            t0 = c1 * c2;
-            t1 = c1 * s2;
-            t2 = s1 * c2;
-            t3 = s1 * s2;
-            t4 = c1 * th3;
-            t5 = s1 * th3;
-            t6 = self.length * t0 - s1 * 0.2;
-            t7 = self.length * t2 + c1 * 0.2;
-            t8 = 1.0 - self.length * s2;
-            t9 = s1 * t7 + c1 * t6;
-            t10 = c1 - c1 * t8;
-            t11 = s1 - s1 * t8;
+            let [_, th2, th3] = *theta;
+            let (s2, c2);
+            ([s2], [c2]) = Trig::sin_cos_many(&[th2]);
             {
                 let mut matrices = [sg::SMatrix::<f64, 6, 3>::zeros(); 2];
                 matrices[0].data.0[0] = [
-                    t2 * t6 - t0 * t7,
-                    t9,
-                    t3 * t6 - t1 * t7,
+                    -(c2 * 0.2),
+                    self.length * c2,
+                    -(s2 * 0.2),
                     -s2,
                     0.0,
                     c2,
                 ];
-                matrices[0].data.0[1] = [
-                    s2 * t9 - (t0 * t10 + t2 * t11),
-                    s1 * t10 - c1 * t11,
-                    -(t1 * t10 + t3 * t11 + c2 * t9),
-                    c1 * t2 - s1 * t0,
-                    1.0,
-                    c1 * t3 - s1 * t1,
-                ];
-                matrices[1].data.0[0] = [
-                    s1 * t4 - c1 * t5,
-                    s1 * t5 + c1 * t4,
-                    0.0,
-                    0.0,
-                    0.0,
-                    1.0,
-                ];
+                matrices[0].data.0[1] = [0.0, 0.0, -self.length, 0.0, 1.0, 0.0];
+                matrices[1].data.0[0] = [0.0, th3, 0.0, 0.0, 0.0, 1.0];
                 matrices[1].data.0[2] = [1.0, 0.0, 0.0, 0.0, 0.0, 0.0];
                 matrices
             }
@@ -226,20 +200,10 @@ const _: () = {
             theta: &[f64; 3],
         ) -> [sg::PoseAndJacobians<f64, 3>; 2] {
             let [th1, th2, th3] = *theta;
-            let (s1, c1, s2, c2, t0, t1, t2, t3, t4, t5, t6, t7, t8, t9, t10, t11);
+            let (s1, c1, s2, c2, t0, t1);
             ([s1, s2], [c1, c2]) = Trig::sin_cos_many(&[th1, th2]);
             t0 = c1 * c2;
-            t1 = c1 * s2;
-            t2 = s1 * c2;
-            t3 = s1 * s2;
-            t4 = c1 * th3;
-            t5 = s1 * th3;
-            t6 = self.length * t0 - s1 * 0.2;
-            t7 = self.length * t2 + c1 * 0.2;
-            t8 = 1.0 - self.length * s2;
-            t9 = s1 * t7 + c1 * t6;
-            t10 = c1 - c1 * t8;
-            t11 = s1 - s1 * t8;
+            t1 = s1 * c2;
             {
                 let mut all = [sg::PoseAndJacobians {
                     pose: sg::Se3::identity(),
@@ -247,47 +211,37 @@ const _: () = {
                     body_jacobian: sg::SMatrix::<f64, 6, 3>::zeros(),
                 }; 2];
                 all[0].pose = sg::Se3::from_parts(
-                    sg::Matrix3::new(t0, -s1, t1, t2, c1, t3, -s2, 0.0, c2),
-                    sg::Vector3::new(t6, t7, t8),
+                    sg::Matrix3::new(t0, -s1, c1 * s2, t1, c1, s1 * s2, -s2, 0.0, c2),
+                    sg::Vector3::new(
+                        self.length * t0 - s1 * 0.2,
+                        self.length * t1 + c1 * 0.2,
+                        1.0 - self.length * s2,
+                    ),
                 );
                 all[1].pose = sg::Se3::from_parts(
                     sg::Matrix3::new(c1, -s1, 0.0, s1, c1, 0.0, 0.0, 0.0, 1.0),
-                    sg::Vector3::new(t4, t5, 1.0),
+                    sg::Vector3::new(c1 * th3, s1 * th3, 1.0),
                 );
                 all[0].spatial_jacobian.data.0[0] = [0.0, 0.0, 0.0, 0.0, 0.0, 1.0];
                 all[0].spatial_jacobian.data.0[1] = [-c1, -s1, 0.0, -s1, c1, 0.0];
                 all[1].spatial_jacobian.data.0[0] = [0.0, 0.0, 0.0, 0.0, 0.0, 1.0];
                 all[1].spatial_jacobian.data.0[2] = [c1, s1, 0.0, 0.0, 0.0, 0.0];
                 all[0].body_jacobian.data.0[0] = [
-                    t2 * t6 - t0 * t7,
-                    t9,
-                    t3 * t6 - t1 * t7,
+                    -(c2 * 0.2),
+                    self.length * c2,
+                    -(s2 * 0.2),
                     -s2,
                     0.0,
                     c2,
                 ];
-                all[0].body_jacobian.data.0[1] = [
-                    s2 * t9 - (t0 * t10 + t2 * t11),
-                    s1 * t10 - c1 * t11,
-                    -(t1 * t10 + t3 * t11 + c2 * t9),
-                    c1 * t2 - s1 * t0,
-                    1.0,
-                    c1 * t3 - s1 * t1,
-                ];
-                all[1].body_jacobian.data.0[0] = [
-                    s1 * t4 - c1 * t5,
-                    s1 * t5 + c1 * t4,
-                    0.0,
-                    0.0,
-                    0.0,
-                    1.0,
-                ];
+                all[0].body_jacobian.data.0[1] = [0.0, 0.0, -self.length, 0.0, 1.0, 0.0];
+                all[1].body_jacobian.data.0[0] = [0.0, th3, 0.0, 0.0, 0.0, 1.0];
                 all[1].body_jacobian.data.0[2] = [1.0, 0.0, 0.0, 0.0, 0.0, 0.0];
                 all
             }
         }
     }
-    /// Generated by screwgen from a product-of-exponentials tree of 3 joints (3 independent) and 2 frames. Operation counts: frame_poses 2 sin_cos, 11 multiplications, 3 additions; frame_spatial_jacobians 1 sin_cos, 0 multiplications, 0 additions; frame_poses_and_spatial_jacobians 2 sin_cos, 11 multiplications, 3 additions; frame_body_jacobians 2 sin_cos, 35 multiplications, 17 additions; frame_kinematics 2 sin_cos, 35 multiplications, 17 additions. With screwgen's `simd` and `std` features, on an x86 CPU with AVX2 and FMA, every method computes the sines and cosines of all the joints in SIMD lanes, four at a time (within a few ulp of the scalar kernel's; the arithmetic is the same), and takes the scalar path elsewhere.
+    /// Generated by screwgen from a product-of-exponentials tree of 3 joints (3 independent) and 2 frames. Operation counts: frame_poses 2 sin_cos, 11 multiplications, 3 additions; frame_spatial_jacobians 1 sin_cos, 0 multiplications, 0 additions; frame_poses_and_spatial_jacobians 2 sin_cos, 11 multiplications, 3 additions; frame_body_jacobians 1 sin_cos, 3 multiplications, 0 additions; frame_kinematics 2 sin_cos, 14 multiplications, 3 additions. With screwgen's `simd` and `std` features, on an x86 CPU with AVX2 and FMA, every method computes the sines and cosines of all the joints in SIMD lanes, four at a time (within a few ulp of the scalar kernel's; the arithmetic is the same), and takes the scalar path elsewhere.
     #[allow(clippy::approx_constant, clippy::excessive_precision)]
     #[automatically_derived]
     impl sg::Tree<3, 2> for TwoArms {
@@ -313,12 +267,12 @@ const _: () = {
         ) -> ([sg::Se3<f64>; 2], [sg::SMatrix<f64, 6, 3>; 2]) {
             sg::one_configuration::frame_poses_and_spatial_jacobians(self, theta)
         }
-        /// J^b_k(θ) of every frame, generated: 2 sin_cos, 35 multiplications, 17 additions.
+        /// J^b_k(θ) of every frame, generated: 1 sin_cos, 3 multiplications, 0 additions.
         #[inline]
         fn frame_body_jacobians(&self, theta: &[f64; 3]) -> [sg::SMatrix<f64, 6, 3>; 2] {
             sg::one_configuration::frame_body_jacobians(self, theta)
         }
-        /// g_k, J^s_k and J^b_k of every frame together, generated: 2 sin_cos, 35 multiplications, 17 additions.
+        /// g_k, J^s_k and J^b_k of every frame together, generated: 2 sin_cos, 14 multiplications, 3 additions.
         #[inline]
         fn frame_kinematics(
             &self,
