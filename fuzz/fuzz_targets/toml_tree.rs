@@ -3,34 +3,4 @@
 //! and every problem placed inside the text.
 #![no_main]
 
-use libfuzzer_sys::fuzz_target;
-use screwgen_codegen::__private::description::{tree_from_toml, Diagnostic};
-use screwgen_codegen::__private::validate::{validate_tree_description, Settings};
-
-fn check_places(text: &str, diagnostics: &[Diagnostic]) {
-    assert!(!diagnostics.is_empty());
-    let lines = text.split('\n').count();
-    for diagnostic in diagnostics {
-        assert!(!diagnostic.message.is_empty());
-        if let Some(at) = diagnostic.location {
-            assert!(at.line >= 1 && at.line <= lines, "{at:?} of {lines} lines");
-            assert!(at.column >= 1);
-        }
-    }
-}
-
-fuzz_target!(|data: &[u8]| {
-    let Ok(text) = std::str::from_utf8(data) else {
-        return;
-    };
-    match tree_from_toml(text) {
-        Err(diagnostics) => check_places(text, &diagnostics),
-        Ok(description) => match validate_tree_description(&description, Settings::default()) {
-            Err(diagnostics) => check_places(text, &diagnostics),
-            Ok(tree) => {
-                assert_eq!(tree.joints.len(), description.joints.len());
-                assert_eq!(tree.frames.len(), description.frames.len());
-            }
-        },
-    }
-});
+libfuzzer_sys::fuzz_target!(|data: &[u8]| screwgen_fuzz::toml_tree::run(data));

@@ -3,22 +3,4 @@
 //! is expanded too (symbolic kinematics and emission).
 #![no_main]
 
-use libfuzzer_sys::fuzz_target;
-use screwgen_codegen::__private::source::{chain_from_text, Format};
-use screwgen_codegen::__private::validate::Settings;
-
-#[path = "file_chain.rs"]
-mod file_chain;
-
-fuzz_target!(|data: &[u8]| {
-    let Ok(text) = std::str::from_utf8(data) else {
-        return;
-    };
-    let (names, urdf) = text.split_once('\n').unwrap_or(("base tool", text));
-    let (base, tip) = names.split_once(' ').unwrap_or((names, "tool"));
-    let format = Format::Urdf {
-        base: base.to_string(),
-        tip: tip.to_string(),
-    };
-    file_chain::check(chain_from_text(urdf, &format, Settings::default()));
-});
+libfuzzer_sys::fuzz_target!(|data: &[u8]| screwgen_fuzz::urdf::run(data));

@@ -25,6 +25,7 @@ mod analytic_ik;
 mod attribute_trees;
 mod build_rs_generation;
 mod catalog_dh;
+mod fuzz_corpus;
 mod jacobian_derivatives;
 mod jacobians;
 mod modern_robotics;

@@ -3,14 +3,15 @@
 
 use std::path::{Path, PathBuf};
 
-/// `tests/ui`, so that the ui tests' `fixtures/arm.urdf` resolve.
+/// `tests/ui`, so that the ui tests' `fixtures/arm.urdf` resolve (from the
+/// fuzz crate's directory, `fuzz/`, and from the corpus replay's, `tests/`,
+/// alike).
 pub fn fixtures_dir() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("../tests/ui")
 }
 
 /// Paths a fuzzer could name that are not description files (endless or
 /// huge): the targets skip them, a user would not write them.
-#[allow(dead_code)] // not every target reads paths
 pub fn names_a_special_file(text: &str) -> bool {
     ["/dev", "/proc", "/sys", "..", "~"]
         .iter()
