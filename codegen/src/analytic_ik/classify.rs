@@ -36,9 +36,18 @@ pub(super) fn norm(a: Vector) -> f64 {
     dot(a, a).sqrt()
 }
 
-/// p turned by θ about the unit `axis` (Rodrigues).
+/// p turned by θ about the unit `axis` (Rodrigues). Quarter and half turns
+/// are exact (sin π/2 = 1, cos π/2 = 0, sin π = 0), so that the held
+/// constants fitted at 0, π/2 and π take exact samples.
 pub(super) fn rotate(axis: Vector, angle: f64, p: Vector) -> Vector {
-    let (sin, cos) = angle.sin_cos();
+    use std::f64::consts::{FRAC_PI_2, PI};
+    let (sin, cos) = if angle == FRAC_PI_2 {
+        (1.0, 0.0)
+    } else if angle == PI {
+        (0.0, -1.0)
+    } else {
+        angle.sin_cos()
+    };
     add(
         add(scaled(p, cos), scaled(cross(axis, p), sin)),
         scaled(axis, dot(axis, p) * (1.0 - cos)),
@@ -219,6 +228,33 @@ pub(super) fn holding(lines: &[Line], held: usize, value: f64) -> [Line; 6] {
         .map(|i| if i > held { moved(&lines[i]) } else { lines[i] })
         .collect();
     core::array::from_fn(|i| rest[i])
+}
+
+/// The home pose (rows of its rotation, and its translation) moved by the
+/// held joint's `axis` at `value`, as [`holding`] moves the lines after it.
+pub(super) fn holding_pose(
+    axis: &Line,
+    value: f64,
+    rotation: &[[f64; 3]; 3],
+    translation: Vector,
+) -> ([[f64; 3]; 3], Vector) {
+    if !axis.revolute {
+        return (*rotation, add(translation, scaled(axis.direction, value)));
+    }
+    let columns: [Vector; 3] = core::array::from_fn(|c| {
+        rotate(
+            axis.direction,
+            value,
+            [rotation[0][c], rotation[1][c], rotation[2][c]],
+        )
+    });
+    (
+        core::array::from_fn(|r| core::array::from_fn(|c| columns[c][r])),
+        add(
+            axis.point,
+            rotate(axis.direction, value, sub(translation, axis.point)),
+        ),
+    )
 }
 
 /// The relations the classes look at, as `1-2 intersecting, ...`.

@@ -23,15 +23,26 @@ fn transposed(m: &Matrix) -> Matrix {
 
 const IDENTITY: Matrix = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]];
 
-/// Writes f64 values as tokens of the chain's scalar.
+/// A derived constant with its residue below 1e-15 written as 0 (and no −0).
+pub fn snapped(value: f64) -> f64 {
+    if value.abs() < 1e-15 {
+        0.0
+    } else {
+        value + 0.0
+    }
+}
+
+/// Writes f64 values as tokens of the chain's scalar: literals ([`snapped`]
+/// by the caller), or, for a held joint, expressions of its value. The
+/// constants' functions below call `constant` once per scalar, in the same
+/// order for every chain of a class and shape.
 pub struct Writer<'a> {
     pub constant: &'a dyn Fn(f64) -> TokenStream,
 }
 
 impl Writer<'_> {
     fn scalar(&self, value: f64) -> TokenStream {
-        let value = if value.abs() < 1e-15 { 0.0 } else { value };
-        (self.constant)(value + 0.0)
+        (self.constant)(value)
     }
 
     fn vector(&self, v: Vector) -> TokenStream {
@@ -184,6 +195,8 @@ pub fn three_parallel(
     let direction_tokens = w.vector(direction);
     let sign3 = w.scalar(dot(direction, l3.direction).signum());
     let sign4 = w.scalar(dot(direction, l4.direction).signum());
+    let symmetric =
+        dot(l5.direction, direction).abs() < 1e-12 && dot(l5.direction, l6.direction).abs() < 1e-12;
     quote! {
         sg::ThreeParallelConstants {
             shoulder: #shoulder,
@@ -202,6 +215,7 @@ pub fn three_parallel(
             direction: #direction_tokens,
             sign3: #sign3,
             sign4: #sign4,
+            symmetric: #symmetric,
         }
     }
 }

@@ -1,6 +1,7 @@
 //! The `impl AnalyticIk<N>` of a classified chain: its joints and home
-//! pose, the class constants (literals for a chain of numbers, computed at
-//! run time otherwise) and one call of the class's kernel.
+//! pose, the class constants (literals for a chain of numbers, literals and
+//! functions of the held value for one with a held joint, computed at run
+//! time otherwise) and one call of the class's kernel.
 
 use proc_macro2::{Literal, TokenStream};
 use quote::quote;
@@ -8,7 +9,11 @@ use quote::quote;
 use crate::expand::{scalar_type, term_tokens, Target};
 use crate::model::{Chain, Motion};
 
-use super::classify::{joint_label, singular_conditions, Class, Line};
+use core::cell::{Cell, RefCell};
+
+use super::classify::{
+    classify, holding, holding_pose, joint_label, lines_of, singular_conditions, Class, Line,
+};
 use super::{constants, TOLERANCE};
 
 fn vector_tokens(value: [TokenStream; 3]) -> TokenStream {
@@ -28,8 +33,12 @@ pub(super) fn emit(
     let dof = Literal::usize_unsuffixed(chain.dof());
     let ident = target.ident;
     let (impl_generics, type_generics, where_clause) = target.generics.split_for_impl();
-    let doc = doc_lines(chain, class, lines, held);
-    let body = solve_body(chain, class, lines, held);
+    let held_constants = match held {
+        Some(index) if chain.parameters.is_empty() => held_constants(chain, class, index),
+        _ => None,
+    };
+    let doc = doc_lines(chain, class, lines, held, held_constants.is_some());
+    let body = solve_body(chain, class, lines, held, held_constants);
     quote! {
         #(#[doc = #doc])*
         #[allow(clippy::approx_constant, clippy::excessive_precision)]
@@ -101,33 +110,191 @@ fn runtime_constants(class: Class, joints: TokenStream, home: TokenStream) -> To
     }
 }
 
-/// The class constants of a chain of numbers, computed here and written as
-/// a struct literal.
-fn literal_constants(chain: &Chain, class: Class, lines: &[Line; 6]) -> TokenStream {
-    let constant = |value: f64| constant_tokens(chain, value);
-    let writer = constants::Writer {
-        constant: &constant,
-    };
-    let home_translation = chain.home_pose.translation.clone().map(|t| t.evaluate(&[]));
+/// The class constants of six lines and a home pose, each scalar written by
+/// `writer`.
+fn class_constants(
+    writer: &constants::Writer,
+    class: Class,
+    lines: &[Line; 6],
+    rotation: &constants::Matrix,
+    translation: [f64; 3],
+) -> TokenStream {
     match class {
-        Class::ThreeParallel => {
-            constants::three_parallel(&writer, lines, &chain.home_pose.rotation, home_translation)
-        }
+        Class::ThreeParallel => constants::three_parallel(writer, lines, rotation, translation),
         Class::SphericalWristIntersecting | Class::SphericalWristParallel => {
             constants::spherical_wrist(
-                &writer,
+                writer,
                 lines,
-                &chain.home_pose.rotation,
-                home_translation,
+                rotation,
+                translation,
                 class == Class::SphericalWristIntersecting,
             )
         }
     }
 }
 
+/// The class constants of a chain of numbers, computed here and written as
+/// a struct literal.
+fn literal_constants(chain: &Chain, class: Class, lines: &[Line; 6]) -> TokenStream {
+    let constant = |value: f64| constant_tokens(chain, constants::snapped(value));
+    let writer = constants::Writer {
+        constant: &constant,
+    };
+    let home_translation = chain.home_pose.translation.clone().map(|t| t.evaluate(&[]));
+    class_constants(
+        &writer,
+        class,
+        lines,
+        &chain.home_pose.rotation,
+        home_translation,
+    )
+}
+
+/// The held values a chain's constants are sampled at: the first three fit
+/// a + b cos v + c sin v (revolute: at 0, π/2 and π) or a + b v (prismatic:
+/// at 0 and 1), the rest check the fit.
+fn held_samples(revolute: bool) -> &'static [f64] {
+    use core::f64::consts::{FRAC_PI_2, PI};
+    if revolute {
+        &[0.0, FRAC_PI_2, PI, 0.8, -1.3, 2.1, -2.7]
+    } else {
+        &[0.0, 1.0, 0.8, -1.3, 2.1, -0.35]
+    }
+}
+
+/// One class constant as a function of the held value: (a, b, c) of
+/// a + b cos v + c sin v for a revolute held joint, (a, b, 0) of a + b v for
+/// a prismatic one, from its values at [`held_samples`]; `None` if the other
+/// samples are off the fit (then it depends on the value otherwise).
+fn fit(samples: &[f64], revolute: bool) -> Option<[f64; 3]> {
+    let scale = samples.iter().fold(1.0f64, |m, v| m.max(v.abs()));
+    let (a, b, c) = if revolute {
+        let a = (samples[0] + samples[2]) / 2.0;
+        (a, (samples[0] - samples[2]) / 2.0, samples[1] - a)
+    } else {
+        (samples[0], samples[1] - samples[0], 0.0)
+    };
+    let at = |v: f64| {
+        if revolute {
+            a + b * v.cos() + c * v.sin()
+        } else {
+            a + b * v
+        }
+    };
+    let fits = held_samples(revolute)
+        .iter()
+        .zip(samples)
+        .all(|(&v, &sample)| (at(v) - sample).abs() <= 1e-11 * scale);
+    // A coefficient at the residue of the samples' rounding is a zero.
+    let small = |x: f64| if x.abs() <= 1e-14 * scale { 0.0 } else { x };
+    fits.then(|| [constants::snapped(a), small(b), small(c)])
+}
+
+/// The class constants of a chain of numbers with joint `index` held at the
+/// run-time value `free[0]`, computed here: each scalar is a literal where
+/// it does not depend on the held value, else `a + b * held_cos + c *
+/// held_sin` (revolute) or `a + b * held_value` (prismatic) with literal
+/// coefficients (the axes and points after the held joint turn with it, the
+/// tool-frame vectors and the subproblems' radii and centres do not), and
+/// the bindings of `held_sin`, `held_cos` or `held_value`. `None` when a
+/// constant depends on the value otherwise (or the constants' shape does):
+/// the chain then computes them at run time.
+fn held_constants(chain: &Chain, class: Class, index: usize) -> Option<(TokenStream, TokenStream)> {
+    let all = lines_of(chain, &[])?;
+    let revolute = all[index].revolute;
+    let translation = chain.home_pose.translation.clone().map(|t| t.evaluate(&[]));
+    let mut shape: Option<String> = None;
+    let mut samples: Vec<Vec<f64>> = Vec::new();
+    for &value in held_samples(revolute) {
+        let lines = holding(&all, index, value);
+        if classify(&lines) != Some(class) {
+            return None;
+        }
+        let (rotation, translation) =
+            holding_pose(&all[index], value, &chain.home_pose.rotation, translation);
+        let recorded = RefCell::new(Vec::new());
+        let record = |x: f64| {
+            recorded.borrow_mut().push(x);
+            quote!(_)
+        };
+        let writer = constants::Writer { constant: &record };
+        let tokens = class_constants(&writer, class, &lines, &rotation, translation).to_string();
+        if *shape.get_or_insert_with(|| tokens.clone()) != tokens {
+            return None;
+        }
+        let recorded = recorded.into_inner();
+        if samples.is_empty() {
+            samples = vec![Vec::new(); recorded.len()];
+        }
+        for (leaf, x) in samples.iter_mut().zip(recorded) {
+            leaf.push(x);
+        }
+    }
+    let fits: Vec<[f64; 3]> = samples
+        .iter()
+        .map(|leaf| fit(leaf, revolute))
+        .collect::<Option<_>>()?;
+    // The constants at the held value, leaf by leaf in the writer's order.
+    let next = Cell::new(0);
+    let (cosine, sine) = if revolute {
+        (quote!(held_cos), quote!(held_sin))
+    } else {
+        (quote!(held_value), quote!(held_value))
+    };
+    let leaf = |_: f64| {
+        let [a, b, c] = fits[next.get()];
+        next.set(next.get() + 1);
+        let mut expression = (a != 0.0).then(|| constant_tokens(chain, a));
+        for (coefficient, variable) in [(b, &cosine), (c, &sine)] {
+            if coefficient == 0.0 {
+                continue;
+            }
+            let magnitude = coefficient.abs();
+            let product = if magnitude == 1.0 {
+                variable.clone()
+            } else {
+                let literal = constant_tokens(chain, magnitude);
+                quote!(#literal * #variable)
+            };
+            expression = Some(match (expression, coefficient < 0.0) {
+                (None, false) => product,
+                (None, true) => quote!(-#product),
+                (Some(e), false) => quote!(#e + #product),
+                (Some(e), true) => quote!(#e - #product),
+            });
+        }
+        // A whole argument or field value, never an operand: no parentheses.
+        expression.unwrap_or_else(|| constant_tokens(chain, 0.0))
+    };
+    let writer = constants::Writer { constant: &leaf };
+    let (rotation, translation) =
+        holding_pose(&all[index], 0.0, &chain.home_pose.rotation, translation);
+    let lines = holding(&all, index, 0.0);
+    let constants = class_constants(&writer, class, &lines, &rotation, translation);
+    let bindings = if revolute {
+        quote! {
+            #[allow(unused_variables)]
+            let (held_sin, held_cos) = sg::Real::sin_cos_of(free[0]);
+        }
+    } else {
+        quote! {
+            #[allow(unused_variables)]
+            let held_value = free[0];
+        }
+    };
+    Some((bindings, constants))
+}
+
 /// The body of `analytic_ik`: the constants (literals, or computed from the
-/// joints, or from the six joints left by the held one) and the kernel call.
-fn solve_body(chain: &Chain, class: Class, lines: &[Line; 6], held: Option<usize>) -> TokenStream {
+/// joints, or from the six joints left by the held one, or `held` ones:
+/// literals and functions of the held value) and the kernel call.
+fn solve_body(
+    chain: &Chain,
+    class: Class,
+    lines: &[Line; 6],
+    held: Option<usize>,
+    held_constants: Option<(TokenStream, TokenStream)>,
+) -> TokenStream {
     match held {
         // A chain of numbers: the class constants as literals.
         None if chain.parameters.is_empty() => {
@@ -148,16 +315,25 @@ fn solve_body(chain: &Chain, class: Class, lines: &[Line; 6], held: Option<usize
             }
         }
         Some(index) => {
-            let screws = screws(chain);
             let revolute = matches!(chain.joints[index].motion, Motion::Revolute { .. });
             let index = Literal::usize_unsuffixed(index);
+            let held = quote!(::core::option::Option::Some(sg::HeldJoint::new(#index, free[0], #revolute)));
+            if let Some((bindings, constants)) = held_constants {
+                return quote! {
+                    ::core::assert!(free.len() == 1, "one value for the free joint");
+                    #bindings
+                    let constants = #constants;
+                    constants.solve_holding(target, #held)
+                };
+            }
+            let screws = screws(chain);
             let constants = runtime_constants(class, quote!(reduced), quote!(reduced_home));
             quote! {
                 ::core::assert!(free.len() == 1, "one value for the free joint");
                 #screws
                 // The six other joints, those after the held one moved by its motion.
                 let (reduced, reduced_home) = sg::holding_joint(&joints, &home_pose, #index, free[0]);
-                #constants.solve_holding(target, ::core::option::Option::Some(sg::HeldJoint::new(#index, free[0], #revolute)))
+                #constants.solve_holding(target, #held)
             }
         }
     }
@@ -165,7 +341,13 @@ fn solve_body(chain: &Chain, class: Class, lines: &[Line; 6], held: Option<usize
 
 /// The impl's docs, a line each: the class, how it was classified, where
 /// the constants come from, and the singular conditions.
-fn doc_lines(chain: &Chain, class: Class, lines: &[Line; 6], held: Option<usize>) -> Vec<String> {
+fn doc_lines(
+    chain: &Chain,
+    class: Class,
+    lines: &[Line; 6],
+    held: Option<usize>,
+    held_at_compile_time: bool,
+) -> Vec<String> {
     let mut doc = vec![
         " Closed-form inverse kinematics generated by screwgen.".to_string(),
         String::new(),
@@ -181,6 +363,11 @@ fn doc_lines(chain: &Chain, class: Class, lines: &[Line; 6], held: Option<usize>
         if held.is_none() && chain.parameters.is_empty() {
             " - The class constants computed at compile time, written below as literals, \
              and solved by the class's straight-line kernel."
+        } else if held_at_compile_time {
+            " - The class constants computed at compile time as functions of the held \
+             value (literals, and a + b cos θ + c sin θ of the held angle, or a + b θ of \
+             a held slide, where they move with it), then solved by the class's \
+             straight-line kernel."
         } else {
             " - The class constants computed at run time (from the struct's fields or the \
              held joint's value), then solved by the class's straight-line kernel."

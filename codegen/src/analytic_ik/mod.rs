@@ -2,9 +2,11 @@
 //! its axes and points, and the `impl AnalyticIk<N>`: the class's constants
 //! (axes, points, the home pose folded into tool-frame vectors, the fixed
 //! radii, centre angles and height coefficients of the subproblems),
-//! computed here in f64 and written as literals for a chain of numbers, or
-//! computed at run time for a chain with fields or a held joint, and one
-//! call of the class's straight-line kernel on them
+//! computed here in f64 and written as literals for a chain of numbers, as
+//! literals and functions of the held value (a + b cos θ + c sin θ, fitted
+//! here) for a chain of numbers with a held joint, or computed at run time
+//! for a chain with fields, and one call of the class's straight-line
+//! kernel on them
 //! (`runtime/src/analysis/analytic_ik/kernels.rs`).
 //!
 //! Why literal constants and a kernel rather than fully expanded code: the

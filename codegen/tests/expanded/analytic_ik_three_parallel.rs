@@ -2938,6 +2938,7 @@ const _: () = {
                 direction: sg::Vector3::new(0.0, 1.0, 0.0),
                 sign3: 1.0,
                 sign4: 1.0,
+                symmetric: true,
             };
             constants.solve(target)
         }

@@ -256,6 +256,31 @@ fn analytic_ik_constants() {
     );
 }
 
+/// `analytic_ik` of a 7-joint chain of numbers with a held joint: the class
+/// constants computed at compile time as functions of the held angle,
+/// literals where they do not move with it and `a + b cos + c sin` of it
+/// where they do (the axes and points after the held joint).
+#[test]
+fn analytic_ik_held_constants() {
+    check(
+        "analytic_ik_held",
+        syn::parse_quote! {
+            #[chain(
+                revolute(omega = [0, 0, 1], q = [0, 0, 0]),
+                revolute(omega = [0, 1, 0], q = [0, 0, 0.3]),
+                revolute(omega = [0, 0, 1], q = [0, 0, 0], name = "turn"),
+                revolute(omega = [0, 1, 0], q = [0, 0, 0.7]),
+                revolute(omega = [0, 0, 1], q = [0, 0, 0]),
+                revolute(omega = [0, 1, 0], q = [0, 0, 1.1]),
+                revolute(omega = [0, 0, 1], q = [0, 0, 0]),
+                g0(rotation = [[1, 0, 0], [0, 1, 0], [0, 0, 1]], translation = [0, 0, 1.2]),
+                analytic_ik(free = ["turn"]),
+            )]
+            pub struct Arm;
+        },
+    );
+}
+
 #[test]
 fn planar_rr_dynamics() {
     // `dynamics`: the five functions of `impl Dynamics<2>`, and

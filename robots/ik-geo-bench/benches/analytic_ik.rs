@@ -295,6 +295,8 @@ fn bench(c: &mut Criterion) {
         std::process::exit(0);
     }
 
+    parts(c, &mut rng);
+
     let mut group = c.benchmark_group("analytic_ik/iiwa a3 held");
     group.bench_function("screwgen analytic_ik (all solutions)", |b| {
         b.iter(|| {
@@ -318,6 +320,52 @@ fn bench(c: &mut Criterion) {
             })
         },
     );
+    group.finish();
+}
+
+/// The parts of a solve whose cost may differ between CPUs, on 256
+/// argument sets: 24 atan2 (screwgen's table kernel and std's; a UR5 solve
+/// of 8 solutions takes 20), 24 square roots (it takes 19), and the
+/// solution set's 16 zeroed entries returned by value (its initialisation
+/// and copy).
+fn parts(c: &mut Criterion, rng: &mut Sampler) {
+    use screwgen::{Branch, IkSolutionEntry, Real};
+    let arguments: Vec<[(f64, f64); 24]> = (0..TARGETS)
+        .map(|_| core::array::from_fn(|_| (rng.uniform(-1.0, 1.0), rng.uniform(-1.0, 1.0))))
+        .collect();
+    let mut next = 0;
+    let mut group = c.benchmark_group("analytic_ik/parts of a UR5 solve");
+    group.bench_function("24 atan2, screwgen's table", |b| {
+        b.iter(|| {
+            next = (next + 1) % TARGETS;
+            let pairs = black_box(&arguments[next]);
+            pairs.iter().fold(0.0, |sum, (y, x)| sum + y.atan2_of(*x))
+        })
+    });
+    group.bench_function("24 atan2, std", |b| {
+        b.iter(|| {
+            next = (next + 1) % TARGETS;
+            let pairs = black_box(&arguments[next]);
+            pairs.iter().fold(0.0, |sum, (y, x)| sum + y.atan2(*x))
+        })
+    });
+    group.bench_function("24 sqrt", |b| {
+        b.iter(|| {
+            next = (next + 1) % TARGETS;
+            let pairs = black_box(&arguments[next]);
+            pairs.iter().fold(0.0, |sum, (y, x)| sum + (y * y + x * x).sqrt())
+        })
+    });
+    group.bench_function("16 zeroed entries returned (the solution set)", |b| {
+        b.iter(|| {
+            let blank = IkSolutionEntry {
+                theta: [0.0f64; 6],
+                exact: false,
+                branch: Branch::default(),
+            };
+            black_box([black_box(blank); 16])
+        })
+    });
     group.finish();
 }
 

@@ -7,9 +7,11 @@
 //! tool-frame vectors, and the parts of the subproblems that are fixed by the
 //! geometry (radii, centre angles and their sines and cosines, the
 //! coefficients of the height equations). The derive computes them at compile
-//! time for a chain of constants and writes them as literals; for a chain
-//! with fields, or with a held joint, `new` computes them at run time from
-//! the joints. The kernels then take the target only.
+//! time for a chain of constants and writes them as literals (for a held
+//! joint, as functions of its value: literals where they do not move with
+//! it, a + b cos θ + c sin θ of its angle where they do); for a chain with
+//! fields `new` computes them at run time from the joints. The kernels then
+//! take the target only.
 //!
 //! Why a kernel over literal constants rather than fully expanded code: the
 //! closed form has loops over the branch roots and tests that decide
@@ -28,7 +30,12 @@
 //!   is formed: a vector is turned by Rodrigues with the known sine and
 //!   cosine;
 //! - a root pair centre ± δ costs one atan2, and centres fixed by the
-//!   geometry (the wrist's, the elbow's) cost none; for `f64` the atan2 is
+//!   geometry (the wrist's, the elbow's) cost none; where the wrist's axes
+//!   allow it (ω4 and ω6 ⊥ ω5 for a spherical wrist; k and ω6 ⊥ ω5 for the
+//!   UR family), the second wrist root's other angles are the first's plus
+//!   π, with no subproblem;
+//! - subproblem 1 takes one square root (its exactness tests on squares),
+//!   where the generic solver takes four; for `f64` the atan2 is
 //!   screwgen's table kernel ([`Real::atan2_of`], within 2 ulp), about 60
 //!   instructions against glibc's 140;
 //! - a held joint's value is inserted by the kernel as it pushes each
@@ -244,7 +251,10 @@ fn cosine_roots<T: Real>(
 }
 
 /// Subproblem 1, θ with rotate(k, θ, p) = q: (θ, sin θ, cos θ, exact), with
-/// the generic solver's tests.
+/// the generic solver's tests on squares: |p⊥| > s · scale as |p⊥|² > s²
+/// scale², | |p⊥| − |q⊥| | ≤ r · scale as (|p⊥|² − |q⊥|²)² ≤ r² scale²
+/// (|p⊥| + |q⊥|)², with |p⊥| |q⊥| = hypot(x, y) (the length sin θ and cos θ
+/// are divided by), so one square root where the generic solver takes four.
 #[inline(always)]
 fn rotation_to_point<T: Real>(
     axis: &Vector3<T>,
@@ -256,12 +266,15 @@ fn rotation_to_point<T: Real>(
     let (p_perp, q_perp) = (p - axis * p_along, q - axis * q_along);
     let y = axis.dot(&p_perp.cross(&q_perp));
     let x = p_perp.dot(&q_perp);
-    let scale = p.norm_squared().max(q.norm_squared()).sqrt();
-    let (p_radius, q_radius) = (p_perp.norm(), q_perp.norm());
-    let exact = p_radius > tolerances.singular * scale
-        && (p_radius - q_radius).abs() <= tolerances.reach * scale
-        && (p_along - q_along).abs() <= tolerances.reach * scale;
+    let scale_squared = p.norm_squared().max(q.norm_squared());
+    let (p_squared, q_squared) = (p_perp.norm_squared(), q_perp.norm_squared());
     let length = (x * x + y * y).sqrt();
+    let (singular, reach) = (tolerances.singular, tolerances.reach);
+    let (radii, along) = (p_squared - q_squared, p_along - q_along);
+    let two: T = constant(2.0);
+    let exact = p_squared > singular * singular * scale_squared
+        && radii * radii <= reach * reach * scale_squared * (p_squared + q_squared + two * length)
+        && along * along <= reach * reach * scale_squared;
     let (sin, cos) = if length > T::zero() {
         (y / length, x / length)
     } else {
@@ -365,8 +378,9 @@ impl<T: Real> DistanceConstants<T> {
     /// `rotation_to_distance`).
     #[inline(always)]
     fn roots(&self, distance_squared: T, tolerances: &Tolerances<T>) -> Roots<T> {
-        let scale = self.length.max(distance_squared.sqrt());
-        if self.radii <= tolerances.singular * scale * scale {
+        // scale² = max(|p|, |q|, d)², without the square root of d².
+        let scale_squared = (self.length * self.length).max(distance_squared);
+        if self.radii <= tolerances.singular * scale_squared {
             return Roots::one(T::zero(), T::zero(), T::one(), false);
         }
         let two: T = constant(2.0);
@@ -417,11 +431,13 @@ impl<T: Real> ShoulderConstants<T> {
     fn roots(&self, target_point: &Vector3<T>, tolerances: &Tolerances<T>) -> Roots<T> {
         let v = target_point - self.point;
         let (cosine, sine) = (self.cosine.dot(&v), self.sine.dot(&v));
-        let amplitude = (cosine * cosine + sine * sine).sqrt();
-        let scale = v.norm().max(self.height.abs());
-        if amplitude <= tolerances.singular * scale {
+        let amplitude_squared = cosine * cosine + sine * sine;
+        // amplitude ≤ s · max(|v|, |height|), on squares.
+        let scale_squared = v.norm_squared().max(self.height * self.height);
+        if amplitude_squared <= tolerances.singular * tolerances.singular * scale_squared {
             return Roots::one(T::zero(), T::zero(), T::one(), false);
         }
+        let amplitude = amplitude_squared.sqrt();
         let fixed = self.tilt * self.axis.dot(&v);
         let (centre_sin, centre_cos) = (sine / amplitude, cosine / amplitude);
         cosine_roots(
@@ -473,6 +489,9 @@ pub struct ThreeParallelConstants<T: Real> {
     pub sign3: T,
     /// k · ω4 (±1).
     pub sign4: T,
+    /// k and ω6 both ⊥ ω5 (to 1e-12): the second wrist root's θ6 and
+    /// θ2 + θ3 + θ4 are the first's plus π.
+    pub symmetric: bool,
 }
 
 impl<T: Real> ThreeParallelConstants<T> {
@@ -516,6 +535,8 @@ impl<T: Real> ThreeParallelConstants<T> {
             direction,
             sign3: direction.dot(&j3.axis).signum(),
             sign4: direction.dot(&j4.axis).signum(),
+            symmetric: j5.axis.dot(&direction).abs() < constant(1e-12)
+                && j5.axis.dot(&j6.axis).abs() < constant(1e-12),
         }
     }
 
@@ -551,24 +572,55 @@ impl<T: Real> ThreeParallelConstants<T> {
             let wrists = self.wrist.roots(lifted.dot(&last_axis), &tolerances);
             // R_dᵀ R1 k: the direction θ6 turns onto R0ᵀ R5ᵀ k.
             let tool_lifted = rotation.tr_mul(&lifted);
+            // The first wrist root's θ6 (with its sine, cosine and flag)
+            // and θ2 + θ3 + θ4 (with its flag).
+            let mut first_wrist: Option<FirstWrist<T>> = None;
             for i5 in wrists.indices() {
                 let (theta5, sin5, cos5, wrist) = wrists.get(i5);
-                let (theta6, sin6, cos6, exact6) = rotation_to_point(
-                    &self.tool_last_axis,
-                    &tool_lifted,
-                    &self.tool_back_direction.at(sin5, cos5),
-                    &tolerances,
-                );
+                let ((theta6, sin6, cos6, exact6), (theta234, exact234)) = match first_wrist {
+                    // k, ω6 ⊥ ω5: Rot(k, π) Rot(ω5, θ5) Rot(ω6, π) = Rot(ω5, 2c − θ5)
+                    // with 2c − θ5 the other root of the height, so
+                    // (θ234 + π, θ5', θ6 + π) is its solution of the rotation.
+                    Some(((theta6, sin6, cos6, exact6), (theta234, exact234)))
+                        if self.symmetric =>
+                    {
+                        (
+                            (half_turned(theta6), -sin6, -cos6, exact6),
+                            (half_turned(theta234), exact234),
+                        )
+                    }
+                    _ => {
+                        let sixth = rotation_to_point(
+                            &self.tool_last_axis,
+                            &tool_lifted,
+                            &self.tool_back_direction.at(sin5, cos5),
+                            &tolerances,
+                        );
+                        let (_, sin6, cos6, _) = sixth;
+                        // R1ᵀ R R6ᵀ R5ᵀ probe: θ2 + θ3 + θ4 turns the probe onto it.
+                        let turned_probe = turn(
+                            first_axis,
+                            -sin1,
+                            cos1,
+                            &(rotation
+                                * turn(
+                                    &self.tool_last_axis,
+                                    -sin6,
+                                    cos6,
+                                    &self.tool_back_probe.at(sin5, cos5),
+                                )),
+                        );
+                        let (theta234, _, _, exact234) = rotation_to_point(
+                            &self.direction,
+                            &self.probe,
+                            &turned_probe,
+                            &tolerances,
+                        );
+                        (sixth, (theta234, exact234))
+                    }
+                };
+                first_wrist = Some(((theta6, sin6, cos6, exact6), (theta234, exact234)));
                 let back = |v: Vector3<T>| turn(&self.tool_last_axis, -sin6, cos6, &v);
-                // R1ᵀ R R6ᵀ R5ᵀ probe: θ2 + θ3 + θ4 turns the probe onto it.
-                let turned_probe = turn(
-                    first_axis,
-                    -sin1,
-                    cos1,
-                    &(rotation * back(self.tool_back_probe.at(sin5, cos5))),
-                );
-                let (theta234, _, _, exact234) =
-                    rotation_to_point(&self.direction, &self.probe, &turned_probe, &tolerances);
                 // Where exp(ξ2 θ2) exp(ξ3 θ3) puts the point q4 of axis 4, from q2.
                 let placed = self.first_to_second
                     + turn(
@@ -612,6 +664,10 @@ impl<T: Real> ThreeParallelConstants<T> {
         solutions
     }
 }
+
+/// The first wrist root's (θ6, sin θ6, cos θ6, exact) and (θ2 + θ3 + θ4,
+/// exact) in the three-parallel kernel.
+type FirstWrist<T> = ((T, T, T, bool), (T, bool));
 
 /// How joint 3 of a spherical-wrist arm moves the wrist centre.
 #[derive(Clone, Copy, Debug, PartialEq)]
