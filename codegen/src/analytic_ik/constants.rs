@@ -23,15 +23,61 @@ fn transposed(m: &Matrix) -> Matrix {
 
 const IDENTITY: Matrix = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]];
 
-/// Writes f64 values as tokens of the chain's scalar.
+/// A line in the tool frame of the home pose (R0, p0): direction R0ᵀ d,
+/// point R0ᵀ (p − p0) (a prismatic joint's point is unused).
+pub fn to_tool_frame(line: &Line, rotation: &Matrix, translation: Vector) -> Line {
+    let to_tool = transposed(rotation);
+    Line {
+        direction: apply(&to_tool, line.direction),
+        point: if line.revolute {
+            apply(&to_tool, sub(line.point, translation))
+        } else {
+            line.point
+        },
+        ..*line
+    }
+}
+
+/// The six lines read from the tool and their home pose (the runtime's
+/// `reversed_chain`, in f64): joint k is line 7 − k in the tool frame with
+/// its direction negated, and the home pose is g0⁻¹ = (R0ᵀ, −R0ᵀ p0).
+pub fn tool_reversed(
+    lines: &[Line; 6],
+    rotation: &Matrix,
+    translation: Vector,
+) -> ([Line; 6], Matrix, Vector) {
+    let to_tool = transposed(rotation);
+    let reversed = core::array::from_fn(|k| {
+        let line = to_tool_frame(&lines[5 - k], rotation, translation);
+        Line {
+            direction: scaled(line.direction, -1.0),
+            ..line
+        }
+    });
+    let origin = scaled(apply(&to_tool, translation), -1.0);
+    (reversed, to_tool, origin)
+}
+
+/// A derived constant with its residue below 1e-15 written as 0 (and no −0).
+pub fn snapped(value: f64) -> f64 {
+    if value.abs() < 1e-15 {
+        0.0
+    } else {
+        value + 0.0
+    }
+}
+
+/// Writes f64 values as tokens of the chain's scalar: literals ([`snapped`]
+/// by the caller), or, for a held joint, expressions of its value. The
+/// constants' functions below call `constant` once per scalar, in the same
+/// order for every chain of a class and shape.
 pub struct Writer<'a> {
     pub constant: &'a dyn Fn(f64) -> TokenStream,
 }
 
 impl Writer<'_> {
     fn scalar(&self, value: f64) -> TokenStream {
-        let value = if value.abs() < 1e-15 { 0.0 } else { value };
-        (self.constant)(value + 0.0)
+        (self.constant)(value)
     }
 
     fn vector(&self, v: Vector) -> TokenStream {
@@ -184,6 +230,8 @@ pub fn three_parallel(
     let direction_tokens = w.vector(direction);
     let sign3 = w.scalar(dot(direction, l3.direction).signum());
     let sign4 = w.scalar(dot(direction, l4.direction).signum());
+    let symmetric =
+        dot(l5.direction, direction).abs() < 1e-12 && dot(l5.direction, l6.direction).abs() < 1e-12;
     quote! {
         sg::ThreeParallelConstants {
             shoulder: #shoulder,
@@ -202,6 +250,7 @@ pub fn three_parallel(
             direction: #direction_tokens,
             sign3: #sign3,
             sign4: #sign4,
+            symmetric: #symmetric,
         }
     }
 }
