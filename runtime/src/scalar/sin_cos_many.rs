@@ -3,13 +3,13 @@
 //! A tree's generated code needs sin θ_j and cos θ_j of every joint before
 //! its arithmetic. One at a time that is N scalar kernels; in AVX2 lanes it
 //! is ⌈N / 4⌉ evaluations of the lane kernel (`lane_trig.rs`), 8 instead of
-//! 29 for a humanoid. [`SinCosMany`] is what the generated bodies are
-//! generic over: [`ScalarTrig`] (every build, the scalar kernel one angle at
+//! 29 for a humanoid. `SinCosMany` is what the generated bodies are
+//! generic over: `ScalarTrig` (every build, the scalar kernel one angle at
 //! a time, exactly the values of `Real::sin_cos_of`) and, with `simd` on
-//! x86, [`LaneTrig`] (four angles per evaluation; compiled as AVX2 and FMA
-//! when inlined into a function with those features), and [`DetectedTrig`],
-//! what the `Tree` methods use: [`LaneTrig`] inside such a function where
-//! [`lanes_in_one_configuration`] says yes, [`ScalarTrig`] otherwise.
+//! x86, `LaneTrig` (four angles per evaluation; compiled as AVX2 and FMA
+//! when inlined into a function with those features), and `DetectedTrig`,
+//! what the `Tree` methods use: `LaneTrig` inside such a function where
+//! `lanes_in_one_configuration` says yes, `ScalarTrig` otherwise.
 
 #[cfg(all(feature = "simd", any(target_arch = "x86", target_arch = "x86_64")))]
 use simba::simd::AutoF64x4;
@@ -20,7 +20,7 @@ use crate::scalar::simd_real::SimdReal;
 
 /// sin and cos of an array of angles: the sines, then the cosines.
 pub trait SinCosMany {
-    /// (sin angles[i], cos angles[i]) for every i.
+    /// `(sin angles[i], cos angles[i])` for every `i`.
     fn sin_cos_many<const M: usize>(angles: &[f64; M]) -> ([f64; M], [f64; M]);
 }
 
@@ -43,7 +43,7 @@ impl SinCosMany for ScalarTrig {
 /// Four angles per evaluation of the lane kernel (`AutoF64x4`: AVX2 and FMA
 /// instructions when inlined into a function compiled with them, correct but
 /// slower anywhere else). Within 2 ulp of `f64::sin_cos`, as the scalar
-/// kernel is, so within 4 ulp of [`ScalarTrig`]. The last four angles are
+/// kernel is, so within 4 ulp of `ScalarTrig`. The last four angles are
 /// evaluated together even when they overlap the four before (no padding),
 /// fewer than four are padded with zeros.
 #[cfg(all(feature = "simd", any(target_arch = "x86", target_arch = "x86_64")))]
@@ -79,10 +79,10 @@ impl SinCosMany for LaneTrig {
 }
 
 /// What the `Tree` methods of a generated `f64` tree compute their sines and
-/// cosines with: [`LaneTrig`] in a function of its own compiled for AVX2 and
-/// FMA where [`lanes_in_one_configuration`] says so (the body around it
-/// compiled as the caller is), [`ScalarTrig`] otherwise, and always
-/// [`ScalarTrig`] without `simd` and `std` or off x86.
+/// cosines with: `LaneTrig` in a function of its own compiled for AVX2 and
+/// FMA where `lanes_in_one_configuration` says so (the body around it
+/// compiled as the caller is), `ScalarTrig` otherwise, and always
+/// `ScalarTrig` without `simd` and `std` or off x86.
 #[derive(Clone, Copy, Debug)]
 pub struct DetectedTrig;
 

@@ -1,9 +1,9 @@
 //! One configuration of an `f64` tree, its sines and cosines in SIMD lanes.
 //!
 //! The derive writes each of a tree's five bodies once, generic over how the
-//! sines and cosines of the joints are computed ([`SinCosMany`]), as an
+//! sines and cosines of the joints are computed (`SinCosMany`), as an
 //! `impl TreeBodies` of the user's type; its `impl Tree` methods call the
-//! functions here, which run the bodies with [`DetectedTrig`]: with `simd`
+//! functions here, which run the bodies with `DetectedTrig`: with `simd`
 //! and `std` on an x86 CPU with AVX2 and FMA (detected once, then cached)
 //! every sine and cosine in one call of a function compiled for AVX2 and
 //! FMA, four per lane evaluation, the body's arithmetic as compiled (the same
@@ -38,7 +38,7 @@ pub trait TreeBodies<const N: usize, const F: usize> {
     fn kinematics_body<Trig: SinCosMany>(&self, theta: &[f64; N]) -> [PoseAndJacobians<f64, N>; F];
 }
 
-/// One function per body: the body with [`DetectedTrig`].
+/// One function per body: the body with `DetectedTrig`.
 macro_rules! dispatchers {
     ($($(#[$doc:meta])* $name:ident, $body:ident -> $output:ty;)*) => {$(
         $(#[$doc])*
