@@ -478,7 +478,9 @@ fn parts(c: &mut Criterion, rng: &mut Sampler) {
         b.iter(|| {
             next = (next + 1) % TARGETS;
             let pairs = black_box(&arguments[next]);
-            pairs.iter().fold(0.0, |sum, (y, x)| sum + (y * y + x * x).sqrt())
+            pairs
+                .iter()
+                .fold(0.0, |sum, (y, x)| sum + (y * y + x * x).sqrt())
         })
     });
     group.bench_function("16 zeroed entries returned (the solution set)", |b| {
