@@ -164,6 +164,20 @@ pub struct Classified {
 }
 
 impl Classified {
+    /// The class with the base-to-tool `lines` put in its reading.
+    fn read(class: Class, reversed: bool, lines: [Line; 6]) -> Self {
+        let lines = if reversed {
+            reversed_lines(&lines)
+        } else {
+            lines
+        };
+        Classified {
+            class,
+            reversed,
+            lines,
+        }
+    }
+
     /// The joint of the six that the class's joint `k` (1-based) is, 1-based.
     pub(super) fn label(&self, k: usize) -> usize {
         if self.reversed {
@@ -395,15 +409,7 @@ pub fn classify_chain(chain: &Chain, held: Option<usize>) -> Result<Classified, 
                 (Some((class, reversed)), Some(first))
                     if class != first.class || reversed != first.reversed =>
                 {
-                    let now = Classified {
-                        class,
-                        reversed,
-                        lines: if reversed {
-                            reversed_lines(&lines)
-                        } else {
-                            lines
-                        },
-                    };
+                    let now = Classified::read(class, reversed, lines);
                     return Err(format!(
                         "`analytic_ik`: the axis relations{held_note} change with the held joint \
                          or the struct's fields ({} at first, {} later); it needs one class throughout",
@@ -412,15 +418,7 @@ pub fn classify_chain(chain: &Chain, held: Option<usize>) -> Result<Classified, 
                     ));
                 }
                 (Some((class, reversed)), None) => {
-                    found = Some(Classified {
-                        class,
-                        reversed,
-                        lines: if reversed {
-                            reversed_lines(&lines)
-                        } else {
-                            lines
-                        },
-                    });
+                    found = Some(Classified::read(class, reversed, lines));
                 }
                 (Some(_), Some(_)) => {}
             }
