@@ -46,6 +46,16 @@ pub const ANALYTIC_IK: &str = "analytic_ik";
 pub const DYNAMICS: &str = "dynamics";
 /// `free = ["joint", ..]` inside `analytic_ik(..)`: the joints held at given values.
 pub const FREE: &str = "free";
+/// `angle_tolerance = 1e-4` inside `analytic_ik(..)`: two axes count as
+/// parallel when the angle between them is at most this (radians; default
+/// 1e-8), for calibrated descriptions whose axes are a hair off.
+pub const ANGLE_TOLERANCE: &str = "angle_tolerance";
+/// `distance_tolerance = 1e-5` inside `analytic_ik(..)`: two axes count as
+/// meeting when their common perpendicular is at most this long (the
+/// chain's unit of length; default 1e-8).
+pub const DISTANCE_TOLERANCE: &str = "distance_tolerance";
+/// The keys inside `analytic_ik(..)`.
+pub const ANALYTIC_IK_KEYS: &[&str] = &[FREE, ANGLE_TOLERANCE, DISTANCE_TOLERANCE];
 
 /// The unit axis ω of a revolute or helical joint.
 pub const OMEGA: &str = "omega";

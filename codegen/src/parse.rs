@@ -171,6 +171,10 @@ pub struct RawAnalyticIk {
     pub key: syn::Ident,
     /// The names listed in `free = [..]`, in order.
     pub free: Vec<LitStr>,
+    /// `angle_tolerance = ..`: how far from parallel (radians) two axes may be.
+    pub angle_tolerance: Option<KeyValue<Expr>>,
+    /// `distance_tolerance = ..`: how far apart two meeting axes may pass.
+    pub distance_tolerance: Option<KeyValue<Expr>>,
 }
 
 impl RawChain {
@@ -511,7 +515,8 @@ fn parse_home_pose(
     Ok(home_pose)
 }
 
-/// Reads `analytic_ik` or `analytic_ik(free = ["joint", ..])`.
+/// Reads `analytic_ik` or `analytic_ik(free = ["joint", ..], angle_tolerance
+/// = .., distance_tolerance = ..)` (each key optional).
 ///
 /// # Errors
 /// A syntax error syn cannot recover from.
@@ -523,6 +528,8 @@ fn parse_analytic_ik(
     let mut request = RawAnalyticIk {
         key,
         free: Vec::new(),
+        angle_tolerance: None,
+        distance_tolerance: None,
     };
     if meta.input.peek(syn::Token![=]) {
         ctxt.error_spanned_by(
@@ -536,8 +543,31 @@ fn parse_analytic_ik(
         return Ok(request);
     }
     meta.parse_nested_meta(|inner| {
+        let tolerance = if inner.path.is_ident(attr::ANGLE_TOLERANCE) {
+            Some(&mut request.angle_tolerance)
+        } else if inner.path.is_ident(attr::DISTANCE_TOLERANCE) {
+            Some(&mut request.distance_tolerance)
+        } else {
+            None
+        };
+        if let Some(slot) = tolerance {
+            let key = ident_of(&inner)?;
+            if !inner.input.peek(syn::Token![=]) {
+                ctxt.error_spanned_by(&key, format!("expected `{key} = ..` with a number"));
+                return Ok(());
+            }
+            let value: Expr = inner.value()?.parse()?;
+            set_once(ctxt, slot, key, value);
+            return Ok(());
+        }
         if !inner.path.is_ident(attr::FREE) {
-            ctxt.error_spanned_by(&inner.path, "unknown `analytic_ik` key; expected `free`");
+            ctxt.error_spanned_by(
+                &inner.path,
+                format!(
+                    "unknown `analytic_ik` key; expected {}",
+                    attr::list(attr::ANALYTIC_IK_KEYS, " or ")
+                ),
+            );
             if inner.input.peek(syn::Token![=]) {
                 inner.value()?.parse::<syn::Expr>()?;
             }

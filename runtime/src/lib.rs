@@ -80,6 +80,7 @@ mod scalar;
 #[cfg(test)]
 mod test_util;
 
+pub use analysis::analytic_ik::refine::{refined, NearKind, NearRelation, REFINE_STEPS};
 pub use analysis::analytic_ik::solutions::{Branch, IkSolutionEntry, IkSolutions, MAX_SOLUTIONS};
 pub use analysis::analytic_ik::AnalyticIk;
 pub use analysis::error::{IkError, JacobianError, RepresentationSingularity};
@@ -179,6 +180,7 @@ pub mod __private {
         DistanceConstants, ElbowConstants, HeightConstants, ShoulderConstants,
         SphericalWristConstants, ThreeParallelConstants, Turned,
     };
+    pub use crate::analysis::analytic_ik::refine::{refined, NearKind, NearRelation};
     pub use crate::analysis::analytic_ik::reversed::{reversed_chain, reversed_solutions};
     pub use crate::analysis::analytic_ik::solutions::{HeldJoint, IkSolutions};
     pub use crate::analysis::analytic_ik::AnalyticIk;

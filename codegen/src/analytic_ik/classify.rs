@@ -1,10 +1,30 @@
 //! The chain's closed-form class, from the relations of its joints' lines
-//! (parallel, intersecting or neither, within [`TOLERANCE`]), and the
-//! class's singular conditions.
+//! (parallel, intersecting or neither, within a [`Tolerance`]: [`TOLERANCE`]
+//! unless the attribute loosens it), the relations accepted only within the
+//! loosened one, and the class's singular conditions.
 
 use crate::model::{Chain, Motion};
 
 use super::TOLERANCE;
+
+/// How far from parallel (an angle, radians) and from meeting (a distance,
+/// the chain's unit of length) two axes may be and still count as parallel
+/// or meeting.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Tolerance {
+    /// Radians.
+    pub angle: f64,
+    /// Metres, or the chain's unit.
+    pub distance: f64,
+}
+
+impl Tolerance {
+    /// [`TOLERANCE`] for both: exact geometry up to rounding.
+    pub const DEFAULT: Tolerance = Tolerance {
+        angle: TOLERANCE,
+        distance: TOLERANCE,
+    };
+}
 
 pub(super) type Vector = [f64; 3];
 
@@ -86,18 +106,32 @@ impl Relation {
     }
 }
 
-/// The relation of two axes, with [`TOLERANCE`].
-pub fn relation(a: &Line, b: &Line) -> Relation {
-    let normal = cross(a.direction, b.direction);
-    let sine = norm(normal);
-    if sine <= TOLERANCE {
+/// The relation of two axes within `tolerance`: parallel when the angle
+/// between their lines is at most `tolerance.angle`, meeting when they are
+/// not parallel and their common perpendicular is at most
+/// `tolerance.distance` long.
+pub fn relation(a: &Line, b: &Line, tolerance: &Tolerance) -> Relation {
+    if angle_between(a, b) <= tolerance.angle {
         return Relation::Parallel;
     }
-    if a.revolute && b.revolute && dot(sub(a.point, b.point), normal).abs() / sine <= TOLERANCE {
+    if a.revolute && b.revolute && gap(a, b) <= tolerance.distance {
         Relation::Intersecting
     } else {
         Relation::Neither
     }
+}
+
+/// The angle between two lines (not directions: 0 for opposite ones),
+/// within [0, π/2].
+pub(super) fn angle_between(a: &Line, b: &Line) -> f64 {
+    norm(cross(a.direction, b.direction)).atan2(dot(a.direction, b.direction).abs())
+}
+
+/// The length of the common perpendicular of two lines that are not
+/// parallel.
+pub(super) fn gap(a: &Line, b: &Line) -> f64 {
+    let normal = cross(a.direction, b.direction);
+    dot(sub(a.point, b.point), normal).abs() / norm(normal)
 }
 
 /// The distance of `point` from the line.
@@ -219,6 +253,83 @@ impl Classified {
     }
 }
 
+/// A relation a class needs, as it holds on a chain's lines.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Needed {
+    /// The axes, 1-based in the class's reading: two (parallel or meeting)
+    /// or three (the third through the point where the first two meet).
+    pub axes: Vec<usize>,
+    /// Parallel (measured by an angle) rather than meeting (by a distance).
+    pub parallel: bool,
+    /// How far from exact: the angle between the lines (radians), or the
+    /// common perpendicular's length, or the third axis's distance from the
+    /// first two's meeting point.
+    pub deviation: f64,
+}
+
+impl Needed {
+    /// `axes 2 and 3 parallel within 1.2e-5 rad`, the axes named by `label`.
+    pub(super) fn describe(&self, label: &dyn Fn(usize) -> String) -> String {
+        let names: Vec<String> = self.axes.iter().map(|&k| label(k)).collect();
+        if self.parallel {
+            format!(
+                "axes {} and {} parallel within {:.1e} rad",
+                names[0], names[1], self.deviation
+            )
+        } else if names.len() == 2 {
+            format!(
+                "axes {} and {} meeting within {:.1e}",
+                names[0], names[1], self.deviation
+            )
+        } else {
+            format!(
+                "axis {} through the point where axes {} and {} meet within {:.1e}",
+                names[2], names[0], names[1], self.deviation
+            )
+        }
+    }
+}
+
+/// The relations `class` needs of the six `lines` (in its reading), each
+/// with its deviation: what the classification accepted.
+pub fn needed_relations(class: Class, lines: &[Line; 6]) -> Vec<Needed> {
+    let parallel = |i: usize, j: usize| Needed {
+        axes: vec![i, j],
+        parallel: true,
+        deviation: angle_between(&lines[i - 1], &lines[j - 1]),
+    };
+    let meeting = |i: usize, j: usize| Needed {
+        axes: vec![i, j],
+        parallel: false,
+        deviation: gap(&lines[i - 1], &lines[j - 1]),
+    };
+    match class {
+        Class::ThreeParallel => vec![parallel(2, 3), parallel(3, 4), meeting(5, 6)],
+        Class::SphericalWristIntersecting | Class::SphericalWristParallel => {
+            let shoulder = if class == Class::SphericalWristIntersecting {
+                meeting(1, 2)
+            } else {
+                parallel(2, 3)
+            };
+            let through = Needed {
+                axes: vec![4, 5, 6],
+                parallel: false,
+                deviation: distance_to_line(&lines[5], meeting_point(&lines[3], &lines[4])),
+            };
+            vec![shoulder, meeting(4, 5), meeting(5, 6), through]
+        }
+    }
+}
+
+/// The relations of `found` that hold within its tolerance but not within
+/// [`Tolerance::DEFAULT`]: those only the attribute's tolerance accepted.
+pub fn near_relations(found: &Classified) -> Vec<Needed> {
+    needed_relations(found.class, &found.lines)
+        .into_iter()
+        .filter(|needed| needed.deviation > TOLERANCE)
+        .collect()
+}
+
 /// The chain read from the tool: the lines in reverse order, directions
 /// negated (the twists of the inverse, −ξ_{7−k}; the relations are those of
 /// the lines, so classifying in the base frame is classifying in the tool's).
@@ -234,16 +345,16 @@ pub(super) fn reversed_lines(lines: &[Line; 6]) -> [Line; 6] {
 
 /// The class of six joints read from the base or, failing that, from the
 /// tool (reversed), if they have one.
-pub fn classify_either(lines: &[Line; 6]) -> Option<(Class, bool)> {
-    classify(lines)
+pub fn classify_either(lines: &[Line; 6], tolerance: &Tolerance) -> Option<(Class, bool)> {
+    classify(lines, tolerance)
         .map(|class| (class, false))
-        .or_else(|| classify(&reversed_lines(lines)).map(|class| (class, true)))
+        .or_else(|| classify(&reversed_lines(lines), tolerance).map(|class| (class, true)))
 }
 
 /// The class of six joints, if they have one.
-pub fn classify(lines: &[Line; 6]) -> Option<Class> {
+pub fn classify(lines: &[Line; 6], tolerance: &Tolerance) -> Option<Class> {
     use Relation::{Intersecting, Parallel};
-    let rel = |i: usize, j: usize| relation(&lines[i], &lines[j]);
+    let rel = |i: usize, j: usize| relation(&lines[i], &lines[j], tolerance);
     let revolute = |range: core::ops::Range<usize>| range.into_iter().all(|i| lines[i].revolute);
     if revolute(0..6)
         && rel(1, 2) == Parallel
@@ -257,14 +368,14 @@ pub fn classify(lines: &[Line; 6]) -> Option<Class> {
     let wrist = revolute(3..6)
         && rel(3, 4) == Intersecting
         && rel(4, 5) == Intersecting
-        && distance_to_line(&lines[5], meeting_point(&lines[3], &lines[4])) <= TOLERANCE;
+        && distance_to_line(&lines[5], meeting_point(&lines[3], &lines[4])) <= tolerance.distance;
     if !wrist || !revolute(0..2) {
         return None;
     }
     if rel(0, 1) == Intersecting {
         let centre = meeting_point(&lines[0], &lines[1]);
         let third_moves_the_wrist =
-            !lines[2].revolute || distance_to_line(&lines[2], centre) > TOLERANCE;
+            !lines[2].revolute || distance_to_line(&lines[2], centre) > tolerance.distance;
         return third_moves_the_wrist.then_some(Class::SphericalWristIntersecting);
     }
     (lines[2].revolute && rel(1, 2) == Parallel && rel(0, 1) != Parallel)
@@ -349,7 +460,7 @@ pub(super) fn holding_pose(
 }
 
 /// The relations the classes look at, as `1-2 intersecting, ...`.
-pub(super) fn relations_found(lines: &[Line; 6]) -> String {
+pub(super) fn relations_found(lines: &[Line; 6], tolerance: &Tolerance) -> String {
     [(0, 1), (1, 2), (2, 3), (3, 4), (4, 5), (3, 5), (1, 3)]
         .iter()
         .map(|&(i, j)| {
@@ -357,7 +468,7 @@ pub(super) fn relations_found(lines: &[Line; 6]) -> String {
                 "{}-{} {}",
                 i + 1,
                 j + 1,
-                relation(&lines[i], &lines[j]).word()
+                relation(&lines[i], &lines[j], tolerance).word()
             )
         })
         .collect::<Vec<_>>()
@@ -378,9 +489,13 @@ pub(super) fn parameter_samples(chain: &Chain) -> [Vec<f64>; 2] {
     ]
 }
 
-/// The chain's class with the `held` joints held, or the message saying why
-/// there is none (without the key).
-pub fn classify_chain(chain: &Chain, held: Option<usize>) -> Result<Classified, String> {
+/// The chain's class with the `held` joints held and relations within
+/// `tolerance`, or the message saying why there is none (without the key).
+pub fn classify_chain(
+    chain: &Chain,
+    held: Option<usize>,
+    tolerance: &Tolerance,
+) -> Result<Classified, String> {
     let mut found: Option<Classified> = None;
     let held_values: &[f64] = match held {
         Some(_) => &[0.0, 0.8, 2.1, -1.3],
@@ -398,12 +513,12 @@ pub fn classify_chain(chain: &Chain, held: Option<usize>) -> Result<Classified, 
                 Some(index) => holding(&all, index, value),
                 None => core::array::from_fn(|i| all[i]),
             };
-            let class = classify_either(&lines);
+            let class = classify_either(&lines, tolerance);
             match (class, &found) {
                 (None, _) => {
                     return Err(format!(
                         "`analytic_ik` found no closed form for these axes{held_note}: {}; it needs {CLASSES_NEEDED}",
-                        relations_found(&lines)
+                        relations_found(&lines, tolerance)
                     ));
                 }
                 (Some((class, reversed)), Some(first))
@@ -558,12 +673,39 @@ fn spherical_wrist_conditions(
     let intersecting = class == Class::SphericalWristIntersecting;
     let wrist = aligned_roots(lines[4].direction, lines[5].direction, lines[3].direction);
     let centre = meeting_point(&lines[3], &lines[4]);
-    let shoulder_point = if intersecting {
-        meeting_point(&lines[0], &lines[1])
+    let (centre_words, point_words) = centre_and_point_words(intersecting, label, reversed);
+    let elbow = spherical_elbow_condition(intersecting, lines, label, &centre_words, &point_words);
+    let shoulder = if intersecting {
+        format!("{shoulder_stage}: {centre_words} on axis {}", label(1))
     } else {
-        lines[1].point
+        format!(
+            "{shoulder_stage}: {centre_words} at distance {:.6} m from axis {}",
+            dot(lines[1].direction, sub(centre, lines[0].point)).abs(),
+            label(1)
+        )
     };
-    let (centre_words, point_words) = if reversed {
+    vec![
+        format!(
+            "{wrist_stage}: axes {} and {} aligned, θ{} = {}",
+            label(4).min(label(6)),
+            label(4).max(label(6)),
+            label(5),
+            angle_list(wrist)
+        ),
+        elbow,
+        shoulder,
+    ]
+}
+
+/// The words for the wrist centre and for the shoulder point (where axes 1
+/// and 2 meet, or axis 2 of a parallel shoulder) in a spherical-wrist
+/// class's reading.
+fn centre_and_point_words(
+    intersecting: bool,
+    label: &dyn Fn(usize) -> usize,
+    reversed: bool,
+) -> (String, String) {
+    if reversed {
         (
             "the shoulder centre".to_string(),
             if intersecting {
@@ -585,49 +727,46 @@ fn spherical_wrist_conditions(
                 "axis 2".to_string()
             },
         )
+    }
+}
+
+/// The elbow singularity of a spherical-wrist class: a revolute joint 3
+/// stretched or folded, or a slide taking the centre onto the shoulder
+/// point (or never).
+fn spherical_elbow_condition(
+    intersecting: bool,
+    lines: &[Line; 6],
+    label: &dyn Fn(usize) -> usize,
+    centre_words: &str,
+    point_words: &str,
+) -> String {
+    let centre = meeting_point(&lines[3], &lines[4]);
+    let shoulder_point = if intersecting {
+        meeting_point(&lines[0], &lines[1])
+    } else {
+        lines[1].point
     };
-    let elbow = if lines[2].revolute {
-        format!(
+    if lines[2].revolute {
+        return format!(
             "elbow: {centre_words}, axis {} and {point_words} in one plane (arm stretched or folded), θ{} = {}",
             label(3),
             label(3),
             angle_list(stretched_roots(lines, centre, shoulder_point))
+        );
+    }
+    let slide = lines[2].direction;
+    let line = Line {
+        revolute: false,
+        direction: slide,
+        point: centre,
+    };
+    if distance_to_line(&line, shoulder_point) <= TOLERANCE {
+        format!(
+            "elbow: {centre_words} at {point_words}, θ{} = {:.6} m",
+            label(3),
+            dot(slide, sub(shoulder_point, centre))
         )
     } else {
-        let slide = lines[2].direction;
-        let line = Line {
-            revolute: false,
-            direction: slide,
-            point: centre,
-        };
-        if distance_to_line(&line, shoulder_point) <= TOLERANCE {
-            format!(
-                "elbow: {centre_words} at {point_words}, θ{} = {:.6} m",
-                label(3),
-                dot(slide, sub(shoulder_point, centre))
-            )
-        } else {
-            format!("elbow: none (the slide never takes {centre_words} to {point_words})")
-        }
-    };
-    let shoulder = if intersecting {
-        format!("{shoulder_stage}: {centre_words} on axis {}", label(1))
-    } else {
-        format!(
-            "{shoulder_stage}: {centre_words} at distance {:.6} m from axis {}",
-            dot(lines[1].direction, sub(centre, lines[0].point)).abs(),
-            label(1)
-        )
-    };
-    vec![
-        format!(
-            "{wrist_stage}: axes {} and {} aligned, θ{} = {}",
-            label(4).min(label(6)),
-            label(4).max(label(6)),
-            label(5),
-            angle_list(wrist)
-        ),
-        elbow,
-        shoulder,
-    ]
+        format!("elbow: none (the slide never takes {centre_words} to {point_words})")
+    }
 }

@@ -12,10 +12,10 @@ use crate::model::{Chain, Motion};
 use core::cell::{Cell, RefCell};
 
 use super::classify::{
-    classify, holding, holding_pose, joint_label, lines_of, singular_conditions, Class, Classified,
-    Line,
+    classify, holding, holding_pose, joint_label, lines_of, near_relations, singular_conditions,
+    Class, Classified, Line, Tolerance,
 };
-use super::{constants, TOLERANCE};
+use super::{chain_joint, constants};
 
 fn vector_tokens(value: [TokenStream; 3]) -> TokenStream {
     let [x, y, z] = value;
@@ -28,6 +28,7 @@ pub(super) fn emit(
     chain: &Chain,
     found: &Classified,
     held: Option<usize>,
+    tolerance: &Tolerance,
 ) -> TokenStream {
     let scalar = scalar_type(chain.scalar);
     let dof = Literal::usize_unsuffixed(chain.dof());
@@ -35,15 +36,49 @@ pub(super) fn emit(
     let (impl_generics, type_generics, where_clause) = target.generics.split_for_impl();
     let held_constants = match held {
         Some(index) if !found.reversed && chain.parameters.is_empty() => {
-            held_constants(chain, found.class, index)
+            held_constants(chain, found.class, index, tolerance)
         }
         _ => None,
     };
-    let doc = doc_lines(chain, found, held, held_constants.is_some());
+    let mut doc = doc_lines(chain, found, held, held_constants.is_some(), tolerance);
     let body = if found.reversed {
         reversed_body(chain, found, held)
     } else {
         solve_body(chain, found.class, &found.lines, held, held_constants)
+    };
+    let near = near_relations(found);
+    if near.is_empty() {
+        return quote! {
+            #(#[doc = #doc])*
+            #[allow(clippy::approx_constant, clippy::excessive_precision)]
+            #[automatically_derived]
+            impl #impl_generics sg::AnalyticIk<#dof> for #ident #type_generics #where_clause {
+                #[inline]
+                fn analytic_ik(&self, target: &sg::Se3<#scalar>, free: &[#scalar]) -> sg::IkSolutions<#scalar, #dof> {
+                    #body
+                }
+            }
+        };
+    }
+    doc.extend(near_doc_lines(chain, found, held, &near));
+    let relations = near.iter().map(|needed| {
+        let joints = needed.axes.iter().map(|&k| chain_joint(found, held, k));
+        let deviation = Literal::f64_suffixed(needed.deviation);
+        let kind = if needed.parallel {
+            quote!(sg::NearKind::Parallel)
+        } else if needed.axes.len() == 2 {
+            quote!(sg::NearKind::Meeting)
+        } else {
+            quote!(sg::NearKind::Through)
+        };
+        quote!(sg::NearRelation { joints: &[#(#joints),*], kind: #kind, deviation: #deviation })
+    });
+    let held_index = match held {
+        Some(index) => {
+            let index = Literal::usize_unsuffixed(index);
+            quote!(::core::option::Option::Some(#index))
+        }
+        None => quote!(::core::option::Option::None),
     };
     quote! {
         #(#[doc = #doc])*
@@ -52,10 +87,41 @@ pub(super) fn emit(
         impl #impl_generics sg::AnalyticIk<#dof> for #ident #type_generics #where_clause {
             #[inline]
             fn analytic_ik(&self, target: &sg::Se3<#scalar>, free: &[#scalar]) -> sg::IkSolutions<#scalar, #dof> {
-                #body
+                // The closed form of the idealised chain, then Newton steps on this one.
+                let idealised = { #body };
+                sg::refined(self, target, &idealised, #held_index)
+            }
+
+            fn near_relations(&self) -> &'static [sg::NearRelation] {
+                &[#(#relations),*]
             }
         }
     }
+}
+
+/// The docs' lines on the relations accepted only within the attribute's
+/// tolerance, and on the refinement they ask for.
+fn near_doc_lines(
+    chain: &Chain,
+    found: &Classified,
+    held: Option<usize>,
+    near: &[super::classify::Needed],
+) -> Vec<String> {
+    let label = |k: usize| joint_label(chain, chain_joint(found, held, k) - 1);
+    let mut doc = vec![
+        String::new(),
+        " Accepted only within the attribute's tolerance (the chain as written is near          the class, not in it):"
+            .to_string(),
+    ];
+    for needed in near {
+        doc.push(format!("   - {}", needed.describe(&label)));
+    }
+    doc.push(String::new());
+    doc.push(
+        " So the class constants are those of the lines as written, the closed form is          exact for the idealised chain only, and each of its solutions is refined by          Newton steps on this chain's own forward kinematics (`refined`): a solution is          exact when they bring it within 1e-10 of the target (1e-4 in `f32`)."
+            .to_string(),
+    );
+    doc
 }
 
 /// The chain's numbers (or fields) as tokens of its scalar.
@@ -207,24 +273,23 @@ fn fit(samples: &[f64], revolute: bool) -> Option<[f64; 3]> {
     fits.then(|| [constants::snapped(a), small(b), small(c)])
 }
 
-/// The class constants of a chain of numbers with joint `index` held at the
-/// run-time value `free[0]`, computed here: each scalar is a literal where
-/// it does not depend on the held value, else `a + b * held_cos + c *
-/// held_sin` (revolute) or `a + b * held_value` (prismatic) with literal
-/// coefficients (the axes and points after the held joint turn with it, the
-/// tool-frame vectors and the subproblems' radii and centres do not), and
-/// the bindings of `held_sin`, `held_cos` or `held_value`. `None` when a
-/// constant depends on the value otherwise (or the constants' shape does):
-/// the chain then computes them at run time.
-fn held_constants(chain: &Chain, class: Class, index: usize) -> Option<(TokenStream, TokenStream)> {
+/// The class constants' scalars (the leaves the writer is called on, in its
+/// order) at each of [`held_samples`] with joint `index` held there: one
+/// vector of samples per leaf. `None` when the class or the constants'
+/// shape changes with the held value.
+fn held_leaf_samples(
+    chain: &Chain,
+    class: Class,
+    index: usize,
+    tolerance: &Tolerance,
+) -> Option<Vec<Vec<f64>>> {
     let all = lines_of(chain, &[])?;
-    let revolute = all[index].revolute;
     let translation = chain.home_pose.translation.clone().map(|t| t.evaluate(&[]));
     let mut shape: Option<String> = None;
     let mut samples: Vec<Vec<f64>> = Vec::new();
-    for &value in held_samples(revolute) {
+    for &value in held_samples(all[index].revolute) {
         let lines = holding(&all, index, value);
-        if classify(&lines) != Some(class) {
+        if classify(&lines, tolerance) != Some(class) {
             return None;
         }
         let (rotation, translation) =
@@ -247,7 +312,59 @@ fn held_constants(chain: &Chain, class: Class, index: usize) -> Option<(TokenStr
             leaf.push(x);
         }
     }
-    let fits: Vec<[f64; 3]> = samples
+    Some(samples)
+}
+
+/// `a + b * cosine + c * sine` of the fitted coefficients, without the zero
+/// terms and unit factors: a whole argument or field value, never an
+/// operand, so without parentheses.
+fn fitted_tokens(
+    chain: &Chain,
+    [a, b, c]: [f64; 3],
+    cosine: &TokenStream,
+    sine: &TokenStream,
+) -> TokenStream {
+    let mut expression = (a != 0.0).then(|| constant_tokens(chain, a));
+    for (coefficient, variable) in [(b, cosine), (c, sine)] {
+        if coefficient == 0.0 {
+            continue;
+        }
+        let magnitude = coefficient.abs();
+        let product = if magnitude == 1.0 {
+            variable.clone()
+        } else {
+            let literal = constant_tokens(chain, magnitude);
+            quote!(#literal * #variable)
+        };
+        expression = Some(match (expression, coefficient < 0.0) {
+            (None, false) => product,
+            (None, true) => quote!(-#product),
+            (Some(e), false) => quote!(#e + #product),
+            (Some(e), true) => quote!(#e - #product),
+        });
+    }
+    expression.unwrap_or_else(|| constant_tokens(chain, 0.0))
+}
+
+/// The class constants of a chain of numbers with joint `index` held at the
+/// run-time value `free[0]`, computed here: each scalar is a literal where
+/// it does not depend on the held value, else `a + b * held_cos + c *
+/// held_sin` (revolute) or `a + b * held_value` (prismatic) with literal
+/// coefficients (the axes and points after the held joint turn with it, the
+/// tool-frame vectors and the subproblems' radii and centres do not), and
+/// the bindings of `held_sin`, `held_cos` or `held_value`. `None` when a
+/// constant depends on the value otherwise (or the constants' shape does):
+/// the chain then computes them at run time.
+fn held_constants(
+    chain: &Chain,
+    class: Class,
+    index: usize,
+    tolerance: &Tolerance,
+) -> Option<(TokenStream, TokenStream)> {
+    let all = lines_of(chain, &[])?;
+    let revolute = all[index].revolute;
+    let translation = chain.home_pose.translation.clone().map(|t| t.evaluate(&[]));
+    let fits: Vec<[f64; 3]> = held_leaf_samples(chain, class, index, tolerance)?
         .iter()
         .map(|leaf| fit(leaf, revolute))
         .collect::<Option<_>>()?;
@@ -259,29 +376,9 @@ fn held_constants(chain: &Chain, class: Class, index: usize) -> Option<(TokenStr
         (quote!(held_value), quote!(held_value))
     };
     let leaf = |_: f64| {
-        let [a, b, c] = fits[next.get()];
+        let coefficients = fits[next.get()];
         next.set(next.get() + 1);
-        let mut expression = (a != 0.0).then(|| constant_tokens(chain, a));
-        for (coefficient, variable) in [(b, &cosine), (c, &sine)] {
-            if coefficient == 0.0 {
-                continue;
-            }
-            let magnitude = coefficient.abs();
-            let product = if magnitude == 1.0 {
-                variable.clone()
-            } else {
-                let literal = constant_tokens(chain, magnitude);
-                quote!(#literal * #variable)
-            };
-            expression = Some(match (expression, coefficient < 0.0) {
-                (None, false) => product,
-                (None, true) => quote!(-#product),
-                (Some(e), false) => quote!(#e + #product),
-                (Some(e), true) => quote!(#e - #product),
-            });
-        }
-        // A whole argument or field value, never an operand: no parentheses.
-        expression.unwrap_or_else(|| constant_tokens(chain, 0.0))
+        fitted_tokens(chain, coefficients, &cosine, &sine)
     };
     let writer = constants::Writer { constant: &leaf };
     let (rotation, translation) =
@@ -466,6 +563,7 @@ fn doc_lines(
     found: &Classified,
     held: Option<usize>,
     held_at_compile_time: bool,
+    tolerance: &Tolerance,
 ) -> Vec<String> {
     let literal = if found.reversed {
         reversed_literal(chain, held)
@@ -483,7 +581,17 @@ fn doc_lines(
             )),
             found.describe(),
         ),
-        format!(" - Classified at compile time (parallel and intersecting within {TOLERANCE:e})."),
+        if tolerance.angle == tolerance.distance {
+            format!(
+                " - Classified at compile time (parallel and intersecting within {:e}).",
+                tolerance.angle
+            )
+        } else {
+            format!(
+                " - Classified at compile time (parallel within {:e} rad, intersecting within {:e}).",
+                tolerance.angle, tolerance.distance
+            )
+        },
         if literal && held.is_some() {
             " - The class constants computed at compile time, written below as literals (the \
              held joint's motion moves the target), and solved by the class's straight-line kernel."

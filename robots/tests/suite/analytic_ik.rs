@@ -671,3 +671,121 @@ fn panda_near_singularities_the_solver_says_so() {
     assert_eq!(solutions.exact_count(), solutions.len());
     assert!(contains(&solutions, &theta, &[true; 7]));
 }
+
+/// The catalog's UR10 with a made-up calibration of the usual size
+/// (`urdf/ur10_calibrated.urdf`: origins moved by about 1e-5 rad and 1e-6
+/// m), so that axes 2, 3, 4 are a hair off parallel and axes 5 and 6 a hair
+/// off meeting: in the UR family only within the tolerance.
+#[derive(screwgen::Kinematics)]
+#[chain(
+    urdf = "urdf/ur10_calibrated.urdf",
+    base = "base_link",
+    tip = "tool0",
+    analytic_ik(angle_tolerance = 1e-4, distance_tolerance = 1e-5)
+)]
+struct Ur10Calibrated;
+
+/// The relations accepted within the tolerance are the near ones, at the
+/// deviations the calibration put in.
+#[test]
+fn calibrated_ur10_records_the_relations_it_accepted() {
+    use screwgen::NearKind;
+    let near = Ur10Calibrated.near_relations();
+    let kinds: Vec<(&[usize], NearKind)> = near.iter().map(|r| (r.joints, r.kind)).collect();
+    assert_eq!(
+        kinds,
+        [
+            (&[2, 3][..], NearKind::Parallel),
+            (&[3, 4][..], NearKind::Parallel),
+            (&[5, 6][..], NearKind::Meeting),
+        ],
+        "{near:?}"
+    );
+    for relation in near {
+        let (low, high) = match relation.kind {
+            NearKind::Parallel => (3e-6, 3e-5),
+            _ => (1e-7, 5e-6),
+        };
+        assert!(
+            relation.deviation > low && relation.deviation < high,
+            "{relation}"
+        );
+    }
+    // The exact UR10 accepts nothing.
+    assert!(Ur10.near_relations().is_empty());
+}
+
+/// 1000 random configurations of the calibrated UR10 within its limits:
+/// every exact solution within 1e-10 of the target by the chain's own
+/// forward kinematics, exact ones first, and the source among the solutions
+/// to 1e-8 except next to a singularity (the smallest singular value of
+/// J^s at the source under 0.02), where the idealised chain can have fewer
+/// roots than the chain (two shoulder or elbow roots a few milliradians
+/// apart, where the idealised chain's pair has merged into one least-squares
+/// root). The residuals are printed: the idealised closed form's (its
+/// solution nearest the source: what a solver ignoring the calibration
+/// would return) and the refined ones.
+#[test]
+fn calibrated_ur10_solutions_reach_the_target_and_include_the_source() {
+    let (joints, home) = six_joints(Ur10Calibrated.to_poe_chain().unwrap());
+    let idealised = screwgen::__private::ThreeParallelConstants::new(&joints, &home);
+    let mut rng = Sampler::new(1515);
+    let (mut worst, mut before) = (0.0f64, 0.0f64);
+    let (mut eight, mut found, mut misses) = (0, 0, Vec::new());
+    for _ in 0..1000 {
+        let theta = rng.within(&Ur10Calibrated.joint_limits());
+        let target = Ur10Calibrated.forward_kinematics(&theta);
+        let distance = |s: &[f64; 6]| {
+            (0..6)
+                .map(|i| joint_difference(s[i], theta[i], true).abs())
+                .fold(0.0, f64::max)
+        };
+        let nearest = |solutions: &screwgen::IkSolutions<f64, 6>| {
+            solutions
+                .iter()
+                .min_by(|a, b| distance(a).total_cmp(&distance(b)))
+                .copied()
+        };
+        if let Some(closest) = nearest(&idealised.solve(&target)) {
+            let reached = Ur10Calibrated.forward_kinematics(&closest);
+            before = before.max(pose_error(&reached, &target));
+        }
+        let solutions = Ur10Calibrated.analytic_ik(&target, &[]);
+        if solutions.exact_count() == 8 {
+            eight += 1;
+        }
+        for entry in solutions.entries().iter().filter(|e| e.exact) {
+            let reached = Ur10Calibrated.forward_kinematics(&entry.theta);
+            let error = pose_error(&reached, &target);
+            assert!(error < 1e-10, "{theta:?} -> {:?}: {error:e}", entry.theta);
+            worst = worst.max(error);
+        }
+        let flags: Vec<bool> = solutions.entries().iter().map(|e| e.exact).collect();
+        assert!(flags.windows(2).all(|w| w[0] || !w[1]), "{flags:?}");
+        let off = nearest(&solutions).map_or(f64::INFINITY, |s| distance(&s));
+        if off < 1e-8 {
+            found += 1;
+        } else {
+            let jacobian = Ur10Calibrated.spatial_jacobian(&theta);
+            let smallest = JacobianSvd::new(&jacobian)
+                .unwrap()
+                .smallest_singular_value();
+            misses.push((smallest, off));
+        }
+    }
+    println!(
+        "calibrated UR10, 1000 targets: the source among the solutions for {found} \
+         (the others {misses:?}: smallest singular value at the source, distance to \
+         the nearest solution); 8 exact solutions for {eight}; largest residual of an \
+         exact solution {worst:e}, of the idealised closed form's {before:e}"
+    );
+    assert!(worst < 1e-10);
+    assert!(eight > 700, "{eight}");
+    assert!(found >= 990, "{found}");
+    assert!(
+        misses.iter().all(|&(smallest, _)| smallest < 0.02),
+        "{misses:?}"
+    );
+    // The steps matter: the closed form alone misses by the calibration's size.
+    assert!(before > 1e-7, "{before:e}");
+}

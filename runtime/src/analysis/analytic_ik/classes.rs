@@ -240,74 +240,14 @@ pub fn spherical_wrist<T: Real>(
     let [j1, j2, j3, ..] = joints;
     let wrist_point = meeting_point(&joints[3], &joints[4]);
     let target_point = g.rotation * wrist_point + g.translation;
-    // (θ1, θ2, θ3, exact, shoulder branch, elbow branch), up to four.
-    let mut positions = [(T::zero(), T::zero(), T::zero(), false, 0i8, 0i8); 4];
-    let mut count = 0;
-    match shoulder {
+    let (positions, count) = match shoulder {
         Shoulder::Intersecting => {
-            let centre = meeting_point(j1, j2);
-            let distance = (target_point - centre).norm();
-            let elbows: Roots<T> = if is_revolute(j3) {
-                rotation_to_distance(
-                    &j3.axis,
-                    &(wrist_point - j3.point),
-                    &(centre - j3.point),
-                    distance,
-                    &tolerances,
-                )
-            } else {
-                slide_to_distance(&j3.axis, &wrist_point, &centre, distance, &tolerances)
-            };
-            for (theta3, elbow) in elbows.iter() {
-                let moved = move_point(j3, theta3, &wrist_point);
-                let (pairs, pair_count, exact) = two_rotations(
-                    &j1.axis,
-                    &j2.axis,
-                    &(moved - centre),
-                    &(target_point - centre),
-                    &tolerances,
-                );
-                for (theta1, theta2, branch) in &pairs[..pair_count] {
-                    positions[count] = (
-                        *theta1,
-                        *theta2,
-                        theta3,
-                        exact && elbows.exact,
-                        *branch,
-                        elbow,
-                    );
-                    count += 1;
-                }
-            }
+            intersecting_positions(joints, &wrist_point, &target_point, &tolerances)
         }
         Shoulder::ParallelElbow => {
-            let direction = j2.axis;
-            let shoulders =
-                shoulder_roots(j1, &direction, &wrist_point, &target_point, &tolerances);
-            for (theta1, branch) in shoulders.iter() {
-                let placed = move_point(j1, -theta1, &target_point);
-                let elbows = rotation_to_distance(
-                    &j3.axis,
-                    &(wrist_point - j3.point),
-                    &(j2.point - j3.point),
-                    (placed - j2.point).norm(),
-                    &tolerances,
-                );
-                for (theta3, elbow) in elbows.iter() {
-                    let moved = move_point(j3, theta3, &wrist_point);
-                    let (theta2, exact2) = rotation_to_point(
-                        &j2.axis,
-                        &(moved - j2.point),
-                        &(placed - j2.point),
-                        &tolerances,
-                    );
-                    let exact = shoulders.exact && elbows.exact && exact2;
-                    positions[count] = (theta1, theta2, theta3, exact, branch, elbow);
-                    count += 1;
-                }
-            }
+            parallel_positions(joints, &wrist_point, &target_point, &tolerances)
         }
-    }
+    };
     for (theta1, theta2, theta3, position_exact, shoulder, elbow) in &positions[..count] {
         let arm = rotation(j1, *theta1) * rotation(j2, *theta2) * rotation(j3, *theta3);
         let wrist = arm.transpose() * g.rotation;
@@ -325,6 +265,98 @@ pub fn spherical_wrist<T: Real>(
         }
     }
     solutions
+}
+
+/// The placements of a spherical wrist's centre by joints 1 to 3: up to
+/// four (θ1, θ2, θ3, exact, shoulder branch, elbow branch), and how many.
+type Positions<T> = ([(T, T, T, bool, i8, i8); 4], usize);
+
+/// [`Positions`] of a shoulder whose axes 1 and 2 meet: θ3 from the
+/// distance of the wrist centre from the meeting point (a turn or a slide),
+/// then θ1, θ2 by subproblem 2.
+fn intersecting_positions<T: Real>(
+    joints: &[Joint<T>; 6],
+    wrist_point: &Vector3<T>,
+    target_point: &Vector3<T>,
+    tolerances: &Tolerances<T>,
+) -> Positions<T> {
+    let [j1, j2, j3, ..] = joints;
+    let mut positions = [(T::zero(), T::zero(), T::zero(), false, 0i8, 0i8); 4];
+    let mut count = 0;
+    let centre = meeting_point(j1, j2);
+    let distance = (target_point - centre).norm();
+    let elbows: Roots<T> = if is_revolute(j3) {
+        rotation_to_distance(
+            &j3.axis,
+            &(wrist_point - j3.point),
+            &(centre - j3.point),
+            distance,
+            tolerances,
+        )
+    } else {
+        slide_to_distance(&j3.axis, wrist_point, &centre, distance, tolerances)
+    };
+    for (theta3, elbow) in elbows.iter() {
+        let moved = move_point(j3, theta3, wrist_point);
+        let (pairs, pair_count, exact) = two_rotations(
+            &j1.axis,
+            &j2.axis,
+            &(moved - centre),
+            &(target_point - centre),
+            tolerances,
+        );
+        for (theta1, theta2, branch) in &pairs[..pair_count] {
+            positions[count] = (
+                *theta1,
+                *theta2,
+                theta3,
+                exact && elbows.exact,
+                *branch,
+                elbow,
+            );
+            count += 1;
+        }
+    }
+    (positions, count)
+}
+
+/// [`Positions`] of a shoulder whose axes 2 and 3 are parallel: θ1 by
+/// subproblem 4 (the height along axis 2), θ3 by the distance subproblem,
+/// θ2 by subproblem 1.
+fn parallel_positions<T: Real>(
+    joints: &[Joint<T>; 6],
+    wrist_point: &Vector3<T>,
+    target_point: &Vector3<T>,
+    tolerances: &Tolerances<T>,
+) -> Positions<T> {
+    let [j1, j2, j3, ..] = joints;
+    let mut positions = [(T::zero(), T::zero(), T::zero(), false, 0i8, 0i8); 4];
+    let mut count = 0;
+    let direction = j2.axis;
+    let shoulders = shoulder_roots(j1, &direction, wrist_point, target_point, tolerances);
+    for (theta1, branch) in shoulders.iter() {
+        let placed = move_point(j1, -theta1, target_point);
+        let elbows = rotation_to_distance(
+            &j3.axis,
+            &(wrist_point - j3.point),
+            &(j2.point - j3.point),
+            (placed - j2.point).norm(),
+            tolerances,
+        );
+        for (theta3, elbow) in elbows.iter() {
+            let moved = move_point(j3, theta3, wrist_point);
+            let (theta2, exact2) = rotation_to_point(
+                &j2.axis,
+                &(moved - j2.point),
+                &(placed - j2.point),
+                tolerances,
+            );
+            let exact = shoulders.exact && elbows.exact && exact2;
+            positions[count] = (theta1, theta2, theta3, exact, branch, elbow);
+            count += 1;
+        }
+    }
+    (positions, count)
 }
 
 /// The joints and home pose of a 7-joint chain with joint `index` held at

@@ -540,6 +540,67 @@ impl<T: Real> ThreeParallelConstants<T> {
         }
     }
 
+    /// The first wrist root's θ6 (with its sine, cosine and flag), from
+    /// R_dᵀ R1 k (`tool_lifted`) turned onto R0ᵀ R5ᵀ k, and θ2 + θ3 + θ4
+    /// (with its flag), from the probe turned onto R1ᵀ R R6ᵀ R5ᵀ probe; θ1
+    /// and θ5 given by their sines and cosines.
+    #[inline(always)]
+    fn wrist_rotation(
+        &self,
+        rotation: &Matrix3<T>,
+        tool_lifted: &Vector3<T>,
+        (sin1, cos1): (T, T),
+        (sin5, cos5): (T, T),
+        tolerances: &Tolerances<T>,
+    ) -> FirstWrist<T> {
+        let sixth = rotation_to_point(
+            &self.tool_last_axis,
+            tool_lifted,
+            &self.tool_back_direction.at(sin5, cos5),
+            tolerances,
+        );
+        let (_, sin6, cos6, _) = sixth;
+        // R1ᵀ R R6ᵀ R5ᵀ probe: θ2 + θ3 + θ4 turns the probe onto it.
+        let turned_probe = turn(
+            &self.shoulder.axis,
+            -sin1,
+            cos1,
+            &(rotation
+                * turn(
+                    &self.tool_last_axis,
+                    -sin6,
+                    cos6,
+                    &self.tool_back_probe.at(sin5, cos5),
+                )),
+        );
+        let (theta234, _, _, exact234) =
+            rotation_to_point(&self.direction, &self.probe, &turned_probe, tolerances);
+        (sixth, (theta234, exact234))
+    }
+
+    /// Where exp(ξ2 θ2) exp(ξ3 θ3) puts the point q4 of axis 4, from q2,
+    /// for θ1, θ5 and θ6 given by their sines and cosines.
+    #[inline(always)]
+    fn placed(
+        &self,
+        target: &Se3<T>,
+        (sin1, cos1): (T, T),
+        (sin5, cos5): (T, T),
+        (sin6, cos6): (T, T),
+    ) -> Vector3<T> {
+        let back = |v: Vector3<T>| turn(&self.tool_last_axis, -sin6, cos6, &v);
+        self.first_to_second
+            + turn(
+                &self.shoulder.axis,
+                -sin1,
+                cos1,
+                &(target.rotation
+                    * (self.tool_last_point + back(self.tool_back_elbow.at(sin5, cos5)))
+                    + target.translation
+                    - self.shoulder.point),
+            )
+    }
+
     /// Every solution for the tool pose `target` (the same set, order,
     /// flags and labels as [`three_parallel`](super::classes::three_parallel)).
     #[inline]
@@ -564,7 +625,6 @@ impl<T: Real> ThreeParallelConstants<T> {
         let (rotation, translation) = (&target.rotation, &target.translation);
         let target_point = rotation * self.tool_wrist_point + translation;
         let last_axis = rotation * self.tool_last_axis;
-        let first_axis = &self.shoulder.axis;
         let shoulders = self.shoulder.roots(&target_point, &tolerances);
         for i1 in shoulders.indices() {
             let (theta1, sin1, cos1, shoulder) = shoulders.get(i1);
@@ -589,49 +649,16 @@ impl<T: Real> ThreeParallelConstants<T> {
                             (half_turned(theta234), exact234),
                         )
                     }
-                    _ => {
-                        let sixth = rotation_to_point(
-                            &self.tool_last_axis,
-                            &tool_lifted,
-                            &self.tool_back_direction.at(sin5, cos5),
-                            &tolerances,
-                        );
-                        let (_, sin6, cos6, _) = sixth;
-                        // R1ᵀ R R6ᵀ R5ᵀ probe: θ2 + θ3 + θ4 turns the probe onto it.
-                        let turned_probe = turn(
-                            first_axis,
-                            -sin1,
-                            cos1,
-                            &(rotation
-                                * turn(
-                                    &self.tool_last_axis,
-                                    -sin6,
-                                    cos6,
-                                    &self.tool_back_probe.at(sin5, cos5),
-                                )),
-                        );
-                        let (theta234, _, _, exact234) = rotation_to_point(
-                            &self.direction,
-                            &self.probe,
-                            &turned_probe,
-                            &tolerances,
-                        );
-                        (sixth, (theta234, exact234))
-                    }
+                    _ => self.wrist_rotation(
+                        rotation,
+                        &tool_lifted,
+                        (sin1, cos1),
+                        (sin5, cos5),
+                        &tolerances,
+                    ),
                 };
                 first_wrist = Some(((theta6, sin6, cos6, exact6), (theta234, exact234)));
-                let back = |v: Vector3<T>| turn(&self.tool_last_axis, -sin6, cos6, &v);
-                // Where exp(ξ2 θ2) exp(ξ3 θ3) puts the point q4 of axis 4, from q2.
-                let placed = self.first_to_second
-                    + turn(
-                        first_axis,
-                        -sin1,
-                        cos1,
-                        &(rotation
-                            * (self.tool_last_point + back(self.tool_back_elbow.at(sin5, cos5)))
-                            + translation
-                            - self.shoulder.point),
-                    );
+                let placed = self.placed(target, (sin1, cos1), (sin5, cos5), (sin6, cos6));
                 let elbows = self.elbow.roots(placed.norm_squared(), &tolerances);
                 for i3 in elbows.indices() {
                     let (theta3, sin3, cos3, elbow) = elbows.get(i3);
@@ -831,6 +858,139 @@ impl<T: Real> SphericalWristConstants<T> {
         self.solve_holding(target, None)
     }
 
+    /// The placements of the wrist centre: up to four (θ1, θ2, θ3, their
+    /// sines and cosines, exact, shoulder, elbow), and how many.
+    #[inline(always)]
+    fn positions(
+        &self,
+        target_point: &Vector3<T>,
+        tolerances: &Tolerances<T>,
+    ) -> ([Position<T>; 4], usize) {
+        let [axis1, axis2, ..] = &self.axes;
+        let zero = T::zero();
+        let mut positions = [([zero; 3], [zero; 3], [zero; 3], false, 0i8, 0i8); 4];
+        let mut count = 0;
+        match &self.shoulder {
+            None => {
+                let reach = target_point - self.shoulder_point;
+                let elbows = self.elbows(reach.norm_squared(), tolerances);
+                for i3 in elbows.indices() {
+                    let (theta3, sin3, cos3, elbow) = elbows.get(i3);
+                    let moved = self.moved(theta3, sin3, cos3);
+                    let (pairs, pair_count, exact) =
+                        two_rotations(axis1, axis2, &moved, &reach, tolerances);
+                    for (first, second, branch) in &pairs[..pair_count] {
+                        positions[count] = (
+                            [first.0, second.0, theta3],
+                            [first.1, second.1, sin3],
+                            [first.2, second.2, cos3],
+                            exact && elbows.exact,
+                            *branch,
+                            elbow,
+                        );
+                        count += 1;
+                    }
+                }
+            }
+            Some(shoulder) => {
+                let shoulders = shoulder.roots(target_point, tolerances);
+                for i1 in shoulders.indices() {
+                    let (theta1, sin1, cos1, branch) = shoulders.get(i1);
+                    let placed = shoulder.point
+                        + turn(axis1, -sin1, cos1, &(target_point - shoulder.point))
+                        - self.shoulder_point;
+                    let elbows = self.elbows(placed.norm_squared(), tolerances);
+                    for i3 in elbows.indices() {
+                        let (theta3, sin3, cos3, elbow) = elbows.get(i3);
+                        let moved = self.moved(theta3, sin3, cos3);
+                        let (theta2, sin2, cos2, exact2) =
+                            rotation_to_point(axis2, &moved, &placed, tolerances);
+                        positions[count] = (
+                            [theta1, theta2, theta3],
+                            [sin1, sin2, sin3],
+                            [cos1, cos2, cos3],
+                            shoulders.exact && elbows.exact && exact2,
+                            branch,
+                            elbow,
+                        );
+                        count += 1;
+                    }
+                }
+            }
+        }
+        (positions, count)
+    }
+
+    /// The wrist's (θ4, θ5, θ6) for a placement of joints 1 to 3 (their
+    /// sines and cosines), up to two, and whether exact: θ5 from the height
+    /// of R_w ω6 along ω4 (R4 keeps ω4); then θ4 turns R5 ω6 onto R_w ω6
+    /// and θ6 turns R0ᵀ R_wᵀ ω4 onto R0ᵀ R5ᵀ ω4 (subproblem 1 on the parts ⊥
+    /// the axis, formed before any product, for the angles near the
+    /// singularity), both with their heights equal by θ5, so that only the
+    /// radius (the wrist's singularity) decides exactness.
+    #[inline(always)]
+    fn wrists(
+        &self,
+        rotation: &Matrix3<T>,
+        last_axis: &Vector3<T>,
+        (sin, cos): (&[T; 3], &[T; 3]),
+        tolerances: &Tolerances<T>,
+    ) -> ([(T, T, T); 2], usize, bool) {
+        let [axis1, axis2, axis3, axis4, _, _] = &self.axes;
+        // R_w ω6 = (R1 R2 R3)ᵀ R ω6, and R0ᵀ R_wᵀ ω4 = R_dᵀ R1 R2 R3 ω4.
+        let wrist_axis = {
+            let v = turn(axis1, -sin[0], cos[0], last_axis);
+            let v = turn(axis2, -sin[1], cos[1], &v);
+            if self.revolute3 {
+                turn(axis3, -sin[2], cos[2], &v)
+            } else {
+                v
+            }
+        };
+        let tool_fourth = {
+            let v = if self.revolute3 {
+                turn(axis3, sin[2], cos[2], axis4)
+            } else {
+                *axis4
+            };
+            let v = turn(axis2, sin[1], cos[1], &v);
+            rotation.tr_mul(&turn(axis1, sin[0], cos[0], &v))
+        };
+        let height = axis4.dot(&wrist_axis);
+        let fifths = self.wrist.roots(height, tolerances);
+        let wrist_across = wrist_axis - axis4 * height;
+        let wrist_exact =
+            fifths.exact && wrist_across.norm_squared() > tolerances.singular * tolerances.singular;
+        let tool_last = &self.tool_last_axis;
+        let fourth_across = tool_fourth - tool_last * tool_last.dot(&tool_fourth);
+        // Subproblem 2's branch + (first) is the root c − δ of the height.
+        let first = fifths.count - 1;
+        let zero = T::zero();
+        let mut triples = [(zero, zero, zero); 2];
+        for i in 0..fifths.count {
+            let (theta5, sin5, cos5, _) = fifths.get(first - i);
+            triples[i] = if i == 1 && self.symmetric {
+                // ω4, ω6 ⊥ ω5: Rot(ω4, π) Rot(ω6, π) = Rot(ω5, 2c), so
+                // (θ4 + π, 2c − θ5, θ6 + π) is the other root.
+                let (theta4, _, theta6) = triples[0];
+                (half_turned(theta4), theta5, half_turned(theta6))
+            } else {
+                let p = self.fifth_last.at(sin5, cos5);
+                let q = self.tool_back_fourth.at(sin5, cos5);
+                (
+                    axis4
+                        .dot(&p.cross(&wrist_across))
+                        .atan2_of(p.dot(&wrist_across)),
+                    theta5,
+                    tool_last
+                        .dot(&fourth_across.cross(&q))
+                        .atan2_of(fourth_across.dot(&q)),
+                )
+            };
+        }
+        (triples, fifths.count, wrist_exact)
+    }
+
     /// [`solve`](Self::solve) for the six joints left by a `held` one of a
     /// 7-joint chain (N = 7; the constants are those of the six, moved by
     /// the held joint), the held value inserted in each solution.
@@ -848,124 +1008,14 @@ impl<T: Real> SphericalWristConstants<T> {
             return solutions;
         }
         let (rotation, translation) = (&target.rotation, &target.translation);
-        let [axis1, axis2, axis3, axis4, _, _] = &self.axes;
         let target_point = rotation * self.tool_wrist_point + translation;
-        // (θ1, θ2, θ3, their sines and cosines, exact, shoulder, elbow), up to four.
-        let zero = T::zero();
-        let mut positions = [([zero; 3], [zero; 3], [zero; 3], false, 0i8, 0i8); 4];
-        let mut count = 0;
-        match &self.shoulder {
-            None => {
-                let reach = target_point - self.shoulder_point;
-                let elbows = self.elbows(reach.norm_squared(), &tolerances);
-                for i3 in elbows.indices() {
-                    let (theta3, sin3, cos3, elbow) = elbows.get(i3);
-                    let moved = self.moved(theta3, sin3, cos3);
-                    let (pairs, pair_count, exact) =
-                        two_rotations(axis1, axis2, &moved, &reach, &tolerances);
-                    for (first, second, branch) in &pairs[..pair_count] {
-                        positions[count] = (
-                            [first.0, second.0, theta3],
-                            [first.1, second.1, sin3],
-                            [first.2, second.2, cos3],
-                            exact && elbows.exact,
-                            *branch,
-                            elbow,
-                        );
-                        count += 1;
-                    }
-                }
-            }
-            Some(shoulder) => {
-                let shoulders = shoulder.roots(&target_point, &tolerances);
-                for i1 in shoulders.indices() {
-                    let (theta1, sin1, cos1, branch) = shoulders.get(i1);
-                    let placed = shoulder.point
-                        + turn(axis1, -sin1, cos1, &(target_point - shoulder.point))
-                        - self.shoulder_point;
-                    let elbows = self.elbows(placed.norm_squared(), &tolerances);
-                    for i3 in elbows.indices() {
-                        let (theta3, sin3, cos3, elbow) = elbows.get(i3);
-                        let moved = self.moved(theta3, sin3, cos3);
-                        let (theta2, sin2, cos2, exact2) =
-                            rotation_to_point(axis2, &moved, &placed, &tolerances);
-                        positions[count] = (
-                            [theta1, theta2, theta3],
-                            [sin1, sin2, sin3],
-                            [cos1, cos2, cos3],
-                            shoulders.exact && elbows.exact && exact2,
-                            branch,
-                            elbow,
-                        );
-                        count += 1;
-                    }
-                }
-            }
-        }
+        let (positions, count) = self.positions(&target_point, &tolerances);
         let last_axis = rotation * self.tool_last_axis;
         for (theta, sin, cos, position_exact, shoulder, elbow) in &positions[..count] {
-            // R_w ω6 = (R1 R2 R3)ᵀ R ω6, and R0ᵀ R_wᵀ ω4 = R_dᵀ R1 R2 R3 ω4.
-            let wrist_axis = {
-                let v = turn(axis1, -sin[0], cos[0], &last_axis);
-                let v = turn(axis2, -sin[1], cos[1], &v);
-                if self.revolute3 {
-                    turn(axis3, -sin[2], cos[2], &v)
-                } else {
-                    v
-                }
-            };
-            let tool_fourth = {
-                let v = if self.revolute3 {
-                    turn(axis3, sin[2], cos[2], axis4)
-                } else {
-                    *axis4
-                };
-                let v = turn(axis2, sin[1], cos[1], &v);
-                rotation.tr_mul(&turn(axis1, sin[0], cos[0], &v))
-            };
-            // θ5 from the height of R_w ω6 along ω4 (R4 keeps ω4); then θ4
-            // turns R5 ω6 onto R_w ω6 and θ6 turns R0ᵀ R_wᵀ ω4 onto
-            // R0ᵀ R5ᵀ ω4 (subproblem 1 on the parts ⊥ the axis, formed
-            // before any product, for the angles near the singularity),
-            // both with their heights equal by θ5, so that only the radius
-            // (the wrist's singularity) decides exactness.
-            let height = axis4.dot(&wrist_axis);
-            let fifths = self.wrist.roots(height, &tolerances);
-            let wrist_across = wrist_axis - axis4 * height;
-            let wrist_exact = fifths.exact
-                && wrist_across.norm_squared() > tolerances.singular * tolerances.singular;
-            let tool_last = &self.tool_last_axis;
-            let fourth_across = tool_fourth - tool_last * tool_last.dot(&tool_fourth);
-            // Subproblem 2's branch + (first) is the root c − δ of the height.
-            let first = fifths.count - 1;
-            let mut triples = [(zero, zero, zero); 2];
-            for i in 0..fifths.count {
-                let (theta5, sin5, cos5, _) = fifths.get(first - i);
-                triples[i] = if i == 1 && self.symmetric {
-                    // ω4, ω6 ⊥ ω5: Rot(ω4, π) Rot(ω6, π) = Rot(ω5, 2c), so
-                    // (θ4 + π, 2c − θ5, θ6 + π) is the other root.
-                    let (theta4, _, theta6) = triples[0];
-                    (half_turned(theta4), theta5, half_turned(theta6))
-                } else {
-                    let p = self.fifth_last.at(sin5, cos5);
-                    let q = self.tool_back_fourth.at(sin5, cos5);
-                    (
-                        axis4
-                            .dot(&p.cross(&wrist_across))
-                            .atan2_of(p.dot(&wrist_across)),
-                        theta5,
-                        tool_last
-                            .dot(&fourth_across.cross(&q))
-                            .atan2_of(fourth_across.dot(&q)),
-                    )
-                };
-            }
-            for (i, (theta4, theta5, theta6)) in triples.iter().enumerate().take(fifths.count) {
-                let wrist = if fifths.count == 2 {
-                    1 - 2 * i as i8
-                } else {
-                    0
-                };
+            let (triples, wrist_count, wrist_exact) =
+                self.wrists(rotation, &last_axis, (sin, cos), &tolerances);
+            for (i, (theta4, theta5, theta6)) in triples.iter().enumerate().take(wrist_count) {
+                let wrist = if wrist_count == 2 { 1 - 2 * i as i8 } else { 0 };
                 solutions.push_holding(
                     [theta[0], theta[1], theta[2], *theta4, *theta5, *theta6],
                     *position_exact && wrist_exact,
@@ -981,6 +1031,10 @@ impl<T: Real> SphericalWristConstants<T> {
         solutions
     }
 }
+
+/// A placement of a spherical wrist's joints 1 to 3: (θ, sin θ, cos θ of
+/// each, exact, shoulder branch, elbow branch).
+type Position<T> = ([T; 3], [T; 3], [T; 3], bool, i8, i8);
 
 /// (θ, sin θ, cos θ) of one angle.
 type Angle<T> = (T, T, T);

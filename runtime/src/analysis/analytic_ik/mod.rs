@@ -5,10 +5,12 @@
 
 pub(crate) mod classes;
 pub(crate) mod kernels;
+pub(crate) mod refine;
 pub(crate) mod reversed;
 pub(crate) mod solutions;
 pub(crate) mod subproblems;
 
+use crate::analysis::analytic_ik::refine::NearRelation;
 use crate::analysis::analytic_ik::solutions::IkSolutions;
 use crate::chain::serial::chain_trait::Chain;
 use crate::geometry::se3::Se3;
@@ -96,4 +98,38 @@ pub trait AnalyticIk<const N: usize>: Chain<N> {
         target: &Se3<Self::Scalar>,
         free: &[Self::Scalar],
     ) -> IkSolutions<Self::Scalar, N>;
+
+    /// The relations of the chain's axes that the derive accepted only
+    /// within the attribute's `angle_tolerance` or `distance_tolerance`
+    /// (empty for a chain in its class to 1e-8): a chain with any is solved
+    /// by the closed form of its idealised class, each solution then refined
+    /// on the chain itself (see [`refined`](crate::refined)). The impl's
+    /// docs list the same.
+    ///
+    /// # Example
+    ///
+    /// ```
+    /// use screwgen::{AnalyticIk, Kinematics};
+    ///
+    /// #[derive(Kinematics)]
+    /// #[chain(
+    ///     revolute(omega = [0, 0, 1], q = [0, 0, 0]),
+    ///     revolute(omega = [0, 1, 0], q = [0, 0, 0.1]),
+    ///     revolute(omega = [0, 1, 0], q = [0.4, 0, 0.1]),
+    ///     revolute(omega = [0, 1, 0], q = [0.8, 0, 0.1]),
+    ///     revolute(omega = [0, 0, -1], q = [0.8, 0.1, 0.000003]),
+    ///     revolute(omega = [0, 1, 0], q = [0.8, 0, 0.02]),
+    ///     g0(rotation = [[1, 0, 0], [0, 1, 0], [0, 0, 1]], translation = [0.8, 0.2, 0.02]),
+    ///     analytic_ik(distance_tolerance = 1e-5),
+    /// )]
+    /// struct Arm;
+    ///
+    /// let near = Arm.near_relations();
+    /// assert_eq!(near.len(), 1);
+    /// assert_eq!(near[0].joints, &[5, 6]);
+    /// assert!((near[0].deviation - 3e-6).abs() < 1e-12);
+    /// ```
+    fn near_relations(&self) -> &'static [NearRelation] {
+        &[]
+    }
 }

@@ -1,0 +1,1 @@
+../../robots/urdf/ur10_calibrated.urdf
