@@ -117,7 +117,7 @@ pub trait AnalyticIk<const N: usize>: Chain<N> {
     ///     revolute(omega = [0, 1, 0], q = [0, 0, 0.1]),
     ///     revolute(omega = [0, 1, 0], q = [0.4, 0, 0.1]),
     ///     revolute(omega = [0, 1, 0], q = [0.8, 0, 0.1]),
-    ///     revolute(omega = [0, 0, -1], q = [0.8, 0.1, 0.000003]),
+    ///     revolute(omega = [0, 0, -1], q = [0.800003, 0.1, 0]),
     ///     revolute(omega = [0, 1, 0], q = [0.8, 0, 0.02]),
     ///     g0(rotation = [[1, 0, 0], [0, 1, 0], [0, 0, 1]], translation = [0.8, 0.2, 0.02]),
     ///     analytic_ik(distance_tolerance = 1e-5),
