@@ -9,12 +9,7 @@
 
 use std::fmt::Write as _;
 
-// The tests' generator (one per crate).
-#[path = "tests/common/rng.rs"]
-#[allow(dead_code)]
-mod rng;
-
-use rng::Rng;
+use screwgen_testkit::Rng;
 
 /// A coordinate: 0, a constant, or an expression of the fields `a` and `b`.
 /// Returns (attribute syntax, Rust expression over the struct value `s`).
@@ -122,7 +117,6 @@ fn main() {
     )
     .unwrap();
     println!("cargo:rerun-if-changed=build.rs");
-    println!("cargo:rerun-if-changed=tests/common/rng.rs");
 
     // The generator as a library, as a user's build.rs calls it (the files'
     // `cargo:rerun-if-changed` lines are printed by `write_to`).

@@ -38,18 +38,21 @@ use screwgen::{
 };
 use screwgen_robots::{Panda, Ur5};
 
+// `#[path]`: helpers over screwgen's types shared by one package's test,
+// bench and example (targets of one package share no module otherwise);
+// the test kit, which the runtime's own tests use, depends on no screwgen.
 #[path = "../tests/support/lanes.rs"]
 mod lanes;
+// `#[path]`: the benches' own helper (reads Criterion's estimates with
+// serde_json), shared by four benches of this package only.
 #[path = "support/median.rs"]
 mod median;
-#[path = "../tests/support/mod.rs"]
-mod support;
 
 const BATCH: usize = 1024;
 const LARGE: usize = 65536;
 
 fn configurations<const N: usize>(limits: &[Option<[f64; 2]>; N], count: usize) -> Vec<[f64; N]> {
-    let mut rng = support::Sampler::new(0x2545_f491_4f6c_dd1d);
+    let mut rng = screwgen_testkit::Rng::new(0x2545_f491_4f6c_dd1d);
     (0..count).map(|_| rng.within(limits)).collect()
 }
 

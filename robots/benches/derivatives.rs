@@ -21,15 +21,13 @@ use criterion::{Criterion, Throughput};
 use screwgen::{Chain, PoeChain};
 use screwgen_robots::{Panda, Ur5};
 
-#[path = "../tests/support/mod.rs"]
-mod support;
-use support::Sampler;
+use screwgen_testkit::Rng;
 
 const BATCH: usize = 1024;
 
 /// (θ, θ̇) pairs: θ within the joint limits, θ̇ in [−1, 1] (fixed seed).
 fn inputs<const N: usize>(chain: &PoeChain<f64, N>) -> Vec<([f64; N], [f64; N])> {
-    let mut rng = Sampler::new(0x2545_f491_4f6c_dd1d);
+    let mut rng = Rng::new(0x2545_f491_4f6c_dd1d);
     let limits = chain.joint_limits();
     let unit = [Some([-1.0, 1.0]); N];
     (0..BATCH)

@@ -21,9 +21,7 @@ use criterion::{Criterion, Throughput};
 use screwgen::{solve_ik, Chain, DynChain, DynTree, IkOptions, PoeChain, PoeTree, Tree};
 use screwgen_robots::{Panda, Ur5, G1};
 
-#[path = "../tests/support/mod.rs"]
-mod support;
-use support::Sampler;
+use screwgen_testkit::Rng;
 
 const BATCH: usize = 1024;
 
@@ -31,7 +29,7 @@ const BATCH: usize = 1024;
 const IK_TARGETS: usize = 64;
 
 fn configurations<const N: usize>(limits: &[Option<[f64; 2]>; N]) -> Vec<[f64; N]> {
-    let mut rng = Sampler::new(0x2545_f491_4f6c_dd1d);
+    let mut rng = Rng::new(0x2545_f491_4f6c_dd1d);
     (0..BATCH).map(|_| rng.within(limits)).collect()
 }
 

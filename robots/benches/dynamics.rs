@@ -21,9 +21,7 @@ use criterion::{Criterion, Throughput};
 use screwgen::nalgebra::Vector3;
 use screwgen::{Chain, DynChain, Dynamics, Joint, PoeChain};
 
-#[path = "../tests/support/mod.rs"]
-mod support;
-use support::Sampler;
+use screwgen_testkit::Rng;
 
 const BATCH: usize = 1024;
 
@@ -39,7 +37,7 @@ fn load<const N: usize>(file: &str, base: &str, tip: &str) -> (PoeChain<f64, N>,
 
 /// (θ, θ̇, θ̈): θ within the joint limits, the rates in [−1, 1] (fixed seed).
 fn inputs<const N: usize>(chain: &PoeChain<f64, N>) -> Vec<([f64; N], [f64; N], [f64; N])> {
-    let mut rng = Sampler::new(0x2545_f491_4f6c_dd1d);
+    let mut rng = Rng::new(0x2545_f491_4f6c_dd1d);
     let limits = chain.joint_limits();
     let unit = [Some([-1.0, 1.0]); N];
     (0..BATCH)

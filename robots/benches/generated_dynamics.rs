@@ -21,11 +21,11 @@ use criterion::{Criterion, Throughput};
 use screwgen::nalgebra::Vector3;
 use screwgen::{Dynamics, Kinematics};
 
+// `#[path]`: the benches' own helper (reads Criterion's estimates with
+// serde_json), shared by four benches of this package only.
 #[path = "support/median.rs"]
 mod median;
-#[path = "../tests/support/mod.rs"]
-mod support;
-use support::Sampler;
+use screwgen_testkit::Rng;
 
 const BATCH: usize = 1024;
 
@@ -65,7 +65,7 @@ struct State<const N: usize> {
 }
 
 fn states<const N: usize>(limits: &[Option<[f64; 2]>; N]) -> Vec<State<N>> {
-    let mut rng = Sampler::new(0x2545_f491_4f6c_dd1d);
+    let mut rng = Rng::new(0x2545_f491_4f6c_dd1d);
     let unbounded = [Some([-2.0, 2.0]); N];
     (0..BATCH)
         .map(|_| {

@@ -21,9 +21,7 @@ use criterion::{criterion_group, criterion_main, Criterion};
 use screwgen::{solve_ik, Chain, IkMethod, IkOptions, Se3};
 use screwgen_robots::{Panda, Ur5};
 
-#[path = "../tests/support/mod.rs"]
-mod support;
-use support::Sampler;
+use screwgen_testkit::Rng;
 
 const PROBLEMS: usize = 256;
 
@@ -57,7 +55,7 @@ fn problems<const N: usize>(
     k_arm: &k::SerialChain<f64>,
 ) -> Vec<Problem<N>> {
     let limits = arm.joint_limits();
-    let mut rng = Sampler::new(0xbe0c_0000 + N as u64);
+    let mut rng = Rng::new(0xbe0c_0000 + N as u64);
     (0..PROBLEMS)
         .map(|_| {
             let truth = rng.within(&limits);

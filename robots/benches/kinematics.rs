@@ -25,17 +25,17 @@ use screwgen::nalgebra::SMatrix;
 use screwgen::{forward_kinematics_batch, spatial_jacobian_batch, Chain, LaneChain, PoeChain, Se3};
 use screwgen_robots::{LbrIiwa14R820, Panda, Ur5};
 
+// `#[path]`: the benches' own helper (reads Criterion's estimates with
+// serde_json), shared by four benches of this package only.
 #[path = "support/median.rs"]
 mod median;
-#[path = "../tests/support/mod.rs"]
-mod support;
-use support::Sampler;
+use screwgen_testkit::Rng;
 
 const BATCH: usize = 1024;
 
 /// Configurations uniformly within the joint limits (fixed seed).
 fn configurations<const N: usize>(chain: &PoeChain<f64, N>) -> Vec<[f64; N]> {
-    let mut rng = Sampler::new(0x2545_f491_4f6c_dd1d);
+    let mut rng = Rng::new(0x2545_f491_4f6c_dd1d);
     let limits = chain.joint_limits();
     (0..BATCH).map(|_| rng.within(&limits)).collect()
 }

@@ -30,9 +30,7 @@ use screwgen::__private::ScalarTrig;
 use screwgen::{Chain, Kinematics, PoeTree, Tree};
 use screwgen_robots::{Baxter, PandaLinks, G1};
 
-#[path = "../tests/support/mod.rs"]
-mod support;
-use support::Sampler;
+use screwgen_testkit::Rng;
 
 const BATCH: usize = 1024;
 
@@ -42,7 +40,7 @@ const BATCH: usize = 1024;
 struct PandaTool;
 
 fn configurations<const N: usize>(limits: &[Option<[f64; 2]>; N]) -> Vec<[f64; N]> {
-    let mut rng = Sampler::new(0x2545_f491_4f6c_dd1d);
+    let mut rng = Rng::new(0x2545_f491_4f6c_dd1d);
     (0..BATCH).map(|_| rng.within(limits)).collect()
 }
 

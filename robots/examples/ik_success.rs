@@ -19,9 +19,7 @@ use screwgen::nalgebra as na;
 use screwgen::{so3_log, solve_ik, Chain, IkOptions, Se3};
 use screwgen_robots::{Panda, Ur5};
 
-#[path = "../tests/support/mod.rs"]
-mod support;
-use support::Sampler;
+use screwgen_testkit::Rng;
 
 const POSITION: f64 = 1e-6;
 const ORIENTATION: f64 = 1e-6;
@@ -131,7 +129,7 @@ fn run<const N: usize, C: Chain<N, Scalar = f64>>(
     count: usize,
 ) -> (Tally, Tally) {
     let limits = arm.joint_limits();
-    let mut rng = Sampler::new(0x5eed_0000 + N as u64);
+    let mut rng = Rng::new(0x5eed_0000 + N as u64);
 
     // k's forward kinematics must agree with ours before its IK is timed.
     let mut worst: f64 = 0.0;

@@ -42,9 +42,6 @@ struct PandaTool;
 
 mod instructions;
 
-#[path = "../tests/support/mod.rs"]
-mod support;
-
 /// The least ns per configuration of `run` over 15 batches, after a warm-up.
 fn least(inputs_len: usize, mut run: impl FnMut()) -> f64 {
     let start = std::time::Instant::now();
@@ -83,7 +80,7 @@ fn times<T, const N: usize, const F: usize>(name: &str, tree: &T)
 where
     T: Tree<N, F, Scalar = f64> + TreeBodies<N, F>,
 {
-    let mut rng = support::Sampler::new(0x2545_f491_4f6c_dd1d);
+    let mut rng = screwgen_testkit::Rng::new(0x2545_f491_4f6c_dd1d);
     let limits = Tree::joint_limits(tree);
     let inputs: Vec<[f64; N]> = (0..1024).map(|_| rng.within(&limits)).collect();
     let floor = least(inputs.len(), || {

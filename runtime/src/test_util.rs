@@ -1,6 +1,6 @@
 //! Independent oracles and random inputs for the unit tests.
 
-use nalgebra::{Matrix3, Matrix4, Quaternion, SMatrix, UnitQuaternion, Vector3};
+use nalgebra::{Matrix3, Matrix4, Vector3};
 
 use crate::chain::joint::Joint;
 use crate::chain::serial::poe::PoeChain;
@@ -9,36 +9,21 @@ use crate::geometry::inertia::Inertial;
 use crate::geometry::se3::Se3;
 use crate::geometry::twist::Twist;
 
-/// A small deterministic generator (Knuth's MMIX LCG), so tests need no crate.
-pub(crate) struct Lcg(u64);
+/// The workspace's seeded generator (`screwgen_testkit::Rng`: uniform
+/// numbers, `vector3`, `rotation`, ...) with the runtime's own types on
+/// top: the kit depends on no screwgen crate.
+pub(crate) struct Rng(screwgen_testkit::Rng);
 
-impl Lcg {
+/// The generator's former name (an LCG before the kit), still used by the
+/// lanes' and the closed-form IK's tests.
+pub(crate) type Lcg = Rng;
+
+impl Rng {
     pub(crate) fn new(seed: u64) -> Self {
-        Lcg(seed.wrapping_mul(0x9E37_79B9_7F4A_7C15) ^ 0xD1B5_4A32_D192_ED03)
+        Rng(screwgen_testkit::Rng::new(seed))
     }
 
-    /// Uniform in [0, 1).
-    pub(crate) fn next_f64(&mut self) -> f64 {
-        self.0 = self
-            .0
-            .wrapping_mul(6_364_136_223_846_793_005)
-            .wrapping_add(1_442_695_040_888_963_407);
-        (self.0 >> 11) as f64 / (1u64 << 53) as f64
-    }
-
-    pub(crate) fn uniform(&mut self, low: f64, high: f64) -> f64 {
-        low + (high - low) * self.next_f64()
-    }
-
-    /// Uniform in the cube [−scale, scale]³.
-    pub(crate) fn vector3(&mut self, scale: f64) -> Vector3<f64> {
-        Vector3::new(
-            self.uniform(-scale, scale),
-            self.uniform(-scale, scale),
-            self.uniform(-scale, scale),
-        )
-    }
-
+    /// A twist with both parts uniform in [−scale, scale)³.
     pub(crate) fn twist(&mut self, scale: f64) -> Twist<f64> {
         let v = self.vector3(scale);
         let w = self.vector3(scale);
@@ -51,26 +36,23 @@ impl Lcg {
         let rotation = self.rotation();
         Se3::from_parts(rotation, self.vector3(2.0))
     }
+}
 
-    pub(crate) fn rotation(&mut self) -> Matrix3<f64> {
-        loop {
-            let q = Quaternion::new(
-                self.uniform(-1.0, 1.0),
-                self.uniform(-1.0, 1.0),
-                self.uniform(-1.0, 1.0),
-                self.uniform(-1.0, 1.0),
-            );
-            if q.norm() > 0.1 {
-                return UnitQuaternion::from_quaternion(q)
-                    .to_rotation_matrix()
-                    .into_inner();
-            }
-        }
+impl core::ops::Deref for Rng {
+    type Target = screwgen_testkit::Rng;
+    fn deref(&self) -> &Self::Target {
+        &self.0
+    }
+}
+
+impl core::ops::DerefMut for Rng {
+    fn deref_mut(&mut self) -> &mut Self::Target {
+        &mut self.0
     }
 }
 
 /// A random unit vector.
-pub(crate) fn random_unit(rng: &mut Lcg) -> Vector3<f64> {
+pub(crate) fn random_unit(rng: &mut Rng) -> Vector3<f64> {
     loop {
         let v = rng.vector3(1.0);
         if v.norm() > 0.1 {
@@ -91,13 +73,13 @@ pub(crate) enum Kind {
 
 /// A random joint of `kind`: a random unit axis (or direction), a point on
 /// it in [−1, 1]³, a pitch in [−0.3, 0.3].
-pub(crate) fn random_joint(rng: &mut Lcg, kind: Kind) -> Joint<f64> {
+pub(crate) fn random_joint(rng: &mut Rng, kind: Kind) -> Joint<f64> {
     match kind {
         Kind::Revolute => Joint::revolute(random_unit(rng), rng.vector3(1.0)),
         Kind::Prismatic => Joint::prismatic(random_unit(rng)),
         Kind::Helical => Joint::helical(random_unit(rng), rng.vector3(1.0), rng.uniform(-0.3, 0.3)),
         Kind::Any => {
-            let kind = match (rng.next_f64() * 3.0) as u32 {
+            let kind = match (rng.unit() * 3.0) as u32 {
                 0 => Kind::Revolute,
                 1 => Kind::Prismatic,
                 _ => Kind::Helical,
@@ -109,7 +91,7 @@ pub(crate) fn random_joint(rng: &mut Lcg, kind: Kind) -> Joint<f64> {
 
 /// A random chain with a random home pose; joint i is of kind
 /// `pattern[i % pattern.len()]`.
-pub(crate) fn random_chain<const N: usize>(rng: &mut Lcg, pattern: &[Kind]) -> PoeChain<f64, N> {
+pub(crate) fn random_chain<const N: usize>(rng: &mut Rng, pattern: &[Kind]) -> PoeChain<f64, N> {
     let joints = core::array::from_fn(|i| random_joint(rng, pattern[i % pattern.len()]));
     PoeChain::new(joints, rng.pose()).unwrap()
 }
@@ -117,7 +99,7 @@ pub(crate) fn random_chain<const N: usize>(rng: &mut Lcg, pattern: &[Kind]) -> P
 /// A physical body: three point masses around a random centre, plus a
 /// small solid sphere's inertia (never a triangle-inequality edge case by
 /// accident, always a rigid body).
-pub(crate) fn random_body(rng: &mut Lcg) -> Inertial<f64> {
+pub(crate) fn random_body(rng: &mut Rng) -> Inertial<f64> {
     let centre = rng.vector3(1.0);
     let points: [(f64, Vector3<f64>); 3] =
         core::array::from_fn(|_| (rng.uniform(0.1, 2.0), centre + rng.vector3(0.3)));
@@ -134,7 +116,7 @@ pub(crate) fn random_body(rng: &mut Lcg) -> Inertial<f64> {
 /// `chain` with a [`random_body`] and a random armature in [0, 0.1) on
 /// each joint.
 pub(crate) fn with_bodies<const N: usize>(
-    rng: &mut Lcg,
+    rng: &mut Rng,
     chain: PoeChain<f64, N>,
 ) -> PoeChain<f64, N> {
     let joints = chain.joints().map(|joint| {
@@ -146,8 +128,27 @@ pub(crate) fn with_bodies<const N: usize>(
 }
 
 /// N values uniform in [−scale, scale).
-pub(crate) fn random_vector<const N: usize>(rng: &mut Lcg, scale: f64) -> [f64; N] {
+pub(crate) fn random_vector<const N: usize>(rng: &mut Rng, scale: f64) -> [f64; N] {
     core::array::from_fn(|_| rng.uniform(-scale, scale))
+}
+
+/// Joint j of a random tree: a random joint on the base or a random
+/// earlier joint, and if `mimic`, the mimic of a random earlier joint
+/// (multiplier in [−2, 2), offset in [−0.5, 0.5)).
+pub(crate) fn random_tree_joint(rng: &mut Rng, j: usize, mimic: bool) -> TreeJoint<f64> {
+    let pick = rng.unit() * (j + 1) as f64;
+    let parent = (pick as usize).checked_sub(1);
+    let joint = TreeJoint::new(random_joint(rng, Kind::Any), parent);
+    if mimic {
+        let master = (rng.unit() * j as f64) as usize;
+        joint.mimicking(Mimic::new(
+            master,
+            rng.uniform(-2.0, 2.0),
+            rng.uniform(-0.5, 0.5),
+        ))
+    } else {
+        joint
+    }
 }
 
 /// A random tree: joint j hangs on the base or on a random earlier
@@ -155,76 +156,34 @@ pub(crate) fn random_vector<const N: usize>(rng: &mut Lcg, scale: f64) -> [f64; 
 /// joints of a random earlier joint (itself perhaps a mimic); frames sit
 /// on random joints or the base, at random poses.
 pub(crate) fn random_tree<const N: usize, const F: usize, const J: usize>(
-    rng: &mut Lcg,
+    rng: &mut Rng,
 ) -> PoeTree<f64, N, F, J> {
     let mut mimic = [false; J];
     let mut left = J - N;
     while left > 0 {
-        let j = 1 + (rng.next_f64() * (J - 1) as f64) as usize;
+        let j = 1 + (rng.unit() * (J - 1) as f64) as usize;
         if !mimic[j] {
             mimic[j] = true;
             left -= 1;
         }
     }
-    let joints = core::array::from_fn(|j| {
-        let pick = rng.next_f64() * (j + 1) as f64;
-        let parent = (pick as usize).checked_sub(1);
-        let joint = TreeJoint::new(random_joint(rng, Kind::Any), parent);
-        if mimic[j] {
-            let master = (rng.next_f64() * j as f64) as usize;
-            joint.mimicking(Mimic::new(
-                master,
-                rng.uniform(-2.0, 2.0),
-                rng.uniform(-0.5, 0.5),
-            ))
-        } else {
-            joint
-        }
-    });
+    let joints = core::array::from_fn(|j| random_tree_joint(rng, j, mimic[j]));
     let frames = core::array::from_fn(|_| {
-        let pick = (rng.next_f64() * (J + 1) as f64) as usize;
+        let pick = (rng.unit() * (J + 1) as f64) as usize;
         TreeFrame::new(pick.checked_sub(1), rng.pose())
     });
     PoeTree::new(joints, frames).unwrap()
 }
 
-/// The matrix exponential by its Taylor series Σ Mᵏ/k!, truncated at 30
-/// terms, with scaling and squaring so the series is taken for ‖M‖ ≤ 1/2.
-fn expm<const D: usize>(matrix: &SMatrix<f64, D, D>) -> SMatrix<f64, D, D> {
-    let mut squarings = 0;
-    let mut scaled = *matrix;
-    while scaled.amax() * D as f64 > 0.5 {
-        scaled /= 2.0;
-        squarings += 1;
-    }
-    let mut sum = SMatrix::<f64, D, D>::identity();
-    let mut term = SMatrix::<f64, D, D>::identity();
-    for k in 1..30 {
-        term = term * scaled / k as f64;
-        sum += term;
-    }
-    for _ in 0..squarings {
-        sum = sum * sum;
-    }
-    sum
-}
-
 pub(crate) fn expm3(matrix: &Matrix3<f64>) -> Matrix3<f64> {
-    expm(matrix)
+    screwgen_testkit::se3::expm(matrix)
 }
 
 pub(crate) fn expm4(matrix: &Matrix4<f64>) -> Matrix4<f64> {
-    expm(matrix)
+    screwgen_testkit::se3::expm(matrix)
 }
 
-/// |a − b| in units in the last place of `b`.
-pub(crate) fn ulps(a: f64, b: f64) -> f64 {
-    if a == b {
-        return 0.0;
-    }
-    let ulp = f64::from_bits(b.abs().to_bits() + 1) - b.abs();
-    ((a - b) / ulp).abs()
-}
+pub(crate) use screwgen_testkit::ulps;
 
 /// A fixed-capacity string, to test `Display` without the heap.
 pub(crate) struct Buffer {

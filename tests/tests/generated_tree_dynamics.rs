@@ -8,10 +8,9 @@
 //! helical and prismatic joints, fields and armatures.
 #![deny(warnings)]
 
-use rand_xoshiro::rand_core::{Rng as _, SeedableRng};
-use rand_xoshiro::Xoshiro256PlusPlus;
 use screwgen::nalgebra::{DVector, SMatrix, SVector, Vector3};
 use screwgen::{DynTree, DynamicsError, Kinematics, PoeTree};
+use screwgen_testkit::Rng;
 
 /// A waist with two arms and a head in the attribute syntax: a helical
 /// joint on a tilted axis, a prismatic one, a payload mass and an arm length
@@ -112,35 +111,29 @@ fn fixed<const N: usize>(v: DVector<f64>) -> SVector<f64, N> {
     SVector::from_column_slice(v.as_slice())
 }
 
-struct Random(Xoshiro256PlusPlus);
+/// The kit's generator with the draws this test makes.
+struct Random(Rng);
 
 impl Random {
     fn new(seed: u64) -> Self {
-        Self(Xoshiro256PlusPlus::seed_from_u64(seed))
-    }
-    fn uniform(&mut self, scale: f64) -> f64 {
-        let unit = (self.0.next_u64() >> 11) as f64 / (1u64 << 53) as f64;
-        scale * (2.0 * unit - 1.0)
+        Self(Rng::new(seed))
     }
     fn array<const N: usize>(&mut self, scale: f64) -> [f64; N] {
-        core::array::from_fn(|_| self.uniform(scale))
+        self.0.array(-scale, scale)
     }
     fn gravity(&mut self) -> Vector3<f64> {
-        Vector3::new(self.uniform(1.0), self.uniform(1.0), self.uniform(1.0)).normalize() * 9.81
+        Vector3::from(self.0.array::<3>(-1.0, 1.0)).normalize() * 9.81
     }
 }
 
+/// Equal to 1e-12 of the larger of 1 and the reference's largest entry.
+#[track_caller]
 fn assert_close<const R: usize, const C: usize>(
     found: &SMatrix<f64, R, C>,
     expected: &SMatrix<f64, R, C>,
     what: &str,
 ) {
-    let scale = expected.amax().max(1.0);
-    let error = (found - expected).amax();
-    assert!(
-        error <= 1e-12 * scale,
-        "{what}: generated {found}, run-time {expected} (error {error:e})"
-    );
+    screwgen_testkit::assert_relative(found, expected, 1e-12, what);
 }
 
 /// `generated` equals `reference` at random inputs, and its identities hold.

@@ -5,10 +5,9 @@
 //! file's bodies); both to 1e-12 at random inputs.
 #![deny(warnings)]
 
-use rand_xoshiro::rand_core::{Rng as _, SeedableRng};
-use rand_xoshiro::Xoshiro256PlusPlus;
 use screwgen::nalgebra::Vector3;
 use screwgen::{Dynamics, Kinematics};
+use screwgen_testkit::Rng;
 
 #[derive(Kinematics)]
 #[chain(file = "fixtures/dynamics_arm.toml", dynamics)]
@@ -33,26 +32,17 @@ struct FromAttribute;
 #[chain(file = "fixtures/dynamics_tree.toml", dynamics)]
 struct TomlTree;
 
-fn uniform(random: &mut Xoshiro256PlusPlus, scale: f64) -> f64 {
-    let unit = (random.next_u64() >> 11) as f64 / (1u64 << 53) as f64;
-    scale * (2.0 * unit - 1.0)
-}
-
+/// Equal to 1e-12 of the larger of 1 and the reference's largest entry.
+#[track_caller]
 fn close(found: &[f64], expected: &[f64], what: &str) {
-    let scale = expected.iter().fold(1.0f64, |s, x| s.max(x.abs()));
-    for (x, y) in found.iter().zip(expected) {
-        assert!(
-            (x - y).abs() <= 1e-12 * scale,
-            "{what}: {found:?} vs {expected:?}"
-        );
-    }
+    screwgen_testkit::assert_relative(found, expected, 1e-12, what);
 }
 
 #[test]
 fn a_toml_chain_carries_its_bodies() {
-    let mut random = Xoshiro256PlusPlus::seed_from_u64(7);
+    let mut random = Rng::new(7);
     for _ in 0..20 {
-        let mut draw = |scale| core::array::from_fn::<f64, 4, _>(|_| uniform(&mut random, scale));
+        let mut draw = |scale: f64| random.array::<4>(-scale, scale);
         let (th, thd, thdd) = (draw(2.0), draw(2.0), draw(3.0));
         let g = Vector3::new(0.3, -0.4, -9.8);
         close(
@@ -86,9 +76,9 @@ fn a_toml_tree_carries_its_bodies() {
         ["waist", "left_shoulder", "right_slide"]
     );
     let reference = TomlTree.to_poe_tree().unwrap();
-    let mut random = Xoshiro256PlusPlus::seed_from_u64(8);
+    let mut random = Rng::new(8);
     for _ in 0..20 {
-        let mut draw = |scale| core::array::from_fn::<f64, 3, _>(|_| uniform(&mut random, scale));
+        let mut draw = |scale: f64| random.array::<3>(-scale, scale);
         let (th, thd, thdd, tau) = (draw(2.0), draw(2.0), draw(3.0), draw(10.0));
         let g = Vector3::new(0.0, 0.5, -9.8);
         close(

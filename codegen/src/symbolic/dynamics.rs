@@ -816,5 +816,7 @@ fn forward_dynamics(
 }
 
 #[cfg(test)]
+// `#[path]`: the tests in a file beside this one, as a child module (they
+// read its private items).
 #[path = "dynamics_tests.rs"]
 mod tests;

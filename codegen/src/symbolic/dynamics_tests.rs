@@ -7,8 +7,7 @@
 // Matrix code reads best indexed.
 #![allow(clippy::needless_range_loop)]
 
-use rand_xoshiro::rand_core::{Rng as _, SeedableRng};
-use rand_xoshiro::Xoshiro256PlusPlus;
+use screwgen_testkit::Rng;
 
 use super::*;
 use crate::model::{Body, HomePose, Joint, Motion, Parameter, TermVector};
@@ -202,7 +201,7 @@ fn oracle_coriolis(joints: &[Plain], theta: &[f64], rate: &[f64]) -> Vec<f64> {
     out
 }
 
-fn unit(rng: &mut Xoshiro256PlusPlus, aligned: bool) -> V3 {
+fn unit(rng: &mut Rng, aligned: bool) -> V3 {
     if aligned {
         let mut v = [0.0; 3];
         let k = (rng.next_u32() % 3) as usize;
@@ -213,28 +212,23 @@ fn unit(rng: &mut Xoshiro256PlusPlus, aligned: bool) -> V3 {
         };
         return v;
     }
-    let v = [0; 3].map(|_| uniform(rng, -1.0, 1.0));
+    let v = [0; 3].map(|_| rng.uniform(-1.0, 1.0));
     let norm = dot(v, v).sqrt();
     v.map(|x| x / norm)
 }
 
-fn uniform(rng: &mut Xoshiro256PlusPlus, lo: f64, hi: f64) -> f64 {
-    let u = (rng.next_u64() >> 11) as f64 / (1u64 << 53) as f64;
-    lo + (hi - lo) * u
-}
-
 /// A random valid body: a box of random sides, turned at random.
-fn random_body(rng: &mut Xoshiro256PlusPlus) -> (f64, V3, M3) {
-    let mass = uniform(rng, 0.3, 4.0);
-    let com = [0; 3].map(|_| uniform(rng, -0.4, 0.4));
-    let sides = [0; 3].map(|_| uniform(rng, 0.02, 0.5));
+fn random_body(rng: &mut Rng) -> (f64, V3, M3) {
+    let mass = rng.uniform(0.3, 4.0);
+    let com = [0; 3].map(|_| rng.uniform(-0.4, 0.4));
+    let sides = [0; 3].map(|_| rng.uniform(0.02, 0.5));
     let s2 = sides.map(|x| x * x);
     let principal = [
         mass * (s2[1] + s2[2]) / 12.0,
         mass * (s2[0] + s2[2]) / 12.0,
         mass * (s2[0] + s2[1]) / 12.0,
     ];
-    let r = rodrigues(unit(rng, false), uniform(rng, -3.0, 3.0));
+    let r = rodrigues(unit(rng, false), rng.uniform(-3.0, 3.0));
     let diagonal = [0, 1, 2].map(|i| [0, 1, 2].map(|j| if i == j { principal[i] } else { 0.0 }));
     let inertia = mat_mat(&mat_mat(&r, &diagonal), &transpose(&r));
     // Exactly symmetric, as written in an attribute.
@@ -242,21 +236,21 @@ fn random_body(rng: &mut Xoshiro256PlusPlus) -> (f64, V3, M3) {
     (mass, com, inertia)
 }
 
-fn random_chain(rng: &mut Xoshiro256PlusPlus, n: usize) -> (Vec<Plain>, Chain, Vec<f64>) {
+fn random_chain(rng: &mut Rng, n: usize) -> (Vec<Plain>, Chain, Vec<f64>) {
     let mut plain = Vec::new();
     let mut joints = Vec::new();
     // The last body's mass and the first joint's point x are fields.
-    let parameters = vec![uniform(rng, 0.5, 2.0), uniform(rng, -0.3, 0.3)];
+    let parameters = vec![rng.uniform(0.5, 2.0), rng.uniform(-0.3, 0.3)];
     let constant = |v: V3| -> TermVector { v.map(Term::Const) };
     for index in 0..n {
         let kind = match rng.next_u32() % 5 {
             0 => Kind::Prismatic,
-            1 => Kind::Helical(uniform(rng, -0.1, 0.1)),
+            1 => Kind::Helical(rng.uniform(-0.1, 0.1)),
             _ => Kind::Revolute,
         };
         let aligned = !rng.next_u32().is_multiple_of(3);
         let axis = unit(rng, aligned);
-        let mut point = [0; 3].map(|_| uniform(rng, -0.5, 0.5));
+        let mut point = [0; 3].map(|_| rng.uniform(-0.5, 0.5));
         let mut point_terms = constant(point);
         if index == 0 {
             point[0] = parameters[1];
@@ -276,7 +270,7 @@ fn random_chain(rng: &mut Xoshiro256PlusPlus, n: usize) -> (Vec<Plain>, Chain, V
             inertia
         };
         let armature = if rng.next_u32().is_multiple_of(2) {
-            uniform(rng, 0.0, 0.2)
+            rng.uniform(0.0, 0.2)
         } else {
             0.0
         };
@@ -366,7 +360,7 @@ fn tolerance(forward: &Forward, values: &[f64]) -> f64 {
 
 #[test]
 fn every_route_matches_the_lagrangian() {
-    let mut rng = Xoshiro256PlusPlus::seed_from_u64(22);
+    let mut rng = Rng::new(22);
     for trial in 0..40 {
         let n = 1 + trial % 7;
         let (plain, chain, parameters) = random_chain(&mut rng, n);
@@ -377,14 +371,14 @@ fn every_route_matches_the_lagrangian() {
             InputSlot::Torque(n - 1)
         );
         for _ in 0..3 {
-            let random = |rng: &mut Xoshiro256PlusPlus, s: f64| -> Vec<f64> {
-                (0..n).map(|_| uniform(rng, -s, s)).collect()
+            let random = |rng: &mut Rng, s: f64| -> Vec<f64> {
+                (0..n).map(|_| rng.uniform(-s, s)).collect()
             };
             let sample = Sample {
                 theta: random(&mut rng, 3.0),
                 rate: random(&mut rng, 2.0),
                 acceleration: random(&mut rng, 2.0),
-                gravity: [0; 3].map(|_| uniform(&mut rng, -10.0, 10.0)),
+                gravity: [0; 3].map(|_| rng.uniform(-10.0, 10.0)),
                 torque: random(&mut rng, 5.0),
             };
             let values =
@@ -455,7 +449,7 @@ fn every_route_matches_the_lagrangian() {
 
 #[test]
 fn a_massless_tip_joint_has_a_vanishing_pivot() {
-    let mut rng = Xoshiro256PlusPlus::seed_from_u64(7);
+    let mut rng = Rng::new(7);
     let (_, mut chain, parameters) = random_chain(&mut rng, 3);
     // The last joint moves nothing: no mass, no armature.
     chain.joints[2].body = Body::massless();

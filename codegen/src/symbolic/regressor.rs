@@ -50,7 +50,7 @@
 use super::dynamics::{input_index, links, outward, point_inertia, BodyMotion, InputSlot, Motion};
 use super::graph::{Graph, NodeId};
 use super::kinematics::{joint_nodes, lower_term, Lowering};
-use super::lie::Vector;
+use super::lie::{Matrix, Vector};
 use crate::model::Chain;
 
 /// The index pairs (row, column) of ι = [I_xx, I_xy, I_yy, I_xz, I_yz, I_zz].
@@ -105,18 +105,7 @@ impl Regressor {
             let j = twists.len();
             let (anchor, displacement) = points[j];
             if j > 0 {
-                // t_j = (I − R_j) a_j + d_j.
-                let turned = graph.mat_vec(&link.rotation, anchor);
-                let mut shift = graph.sub_vectors(anchor, turned);
-                if let Some(d) = displacement {
-                    shift = graph.add_vectors(shift, d);
-                }
-                for (sigma, rho) in &mut twists {
-                    let lever = graph.cross(*rho, shift);
-                    let moved = graph.add_vectors(*sigma, lever);
-                    *sigma = graph.mat_t_vec(&link.rotation, moved);
-                    *rho = graph.mat_t_vec(&link.rotation, *rho);
-                }
+                move_twists(graph, &mut twists, &link.rotation, anchor, displacement);
             }
             let moment = graph.cross(anchor, link.axis);
             let sigma = match link.slide {
@@ -135,29 +124,59 @@ impl Regressor {
                 }
             }
         });
-        let parameters = chain
-            .joints
-            .iter()
-            .flat_map(|joint| {
-                let body = &joint.body;
-                let mass = lower_term(graph, &lowering.parameters, &body.mass);
-                let center = lowering.point(graph, &body.center_of_mass);
-                let moment = graph.scale(mass, center);
-                let shift = point_inertia(graph, mass, center);
-                let mut pi = vec![mass];
-                pi.extend(moment);
-                pi.extend(INERTIA_ENTRIES.map(|(r, c)| {
-                    let about_com = lower_term(graph, &lowering.parameters, &body.inertia[r][c]);
-                    graph.add(about_com, shift[r][c])
-                }));
-                pi
-            })
-            .collect();
+        let parameters = base_parameters(graph, chain, &lowering);
         Self {
             torques,
             parameters,
         }
     }
+}
+
+/// The twists (σ, ρ) of the joints before j, at frame (j−1)′, moved into
+/// frame j′, which hangs at (R_j, t_j), t_j = (I − R_j) a_j + d_j:
+/// ρ ← R_jᵀ ρ, σ ← R_jᵀ (σ + ρ × t_j).
+fn move_twists(
+    graph: &mut Graph,
+    twists: &mut [(Vector, Vector)],
+    rotation: &Matrix,
+    anchor: Vector,
+    displacement: Option<Vector>,
+) {
+    let turned = graph.mat_vec(rotation, anchor);
+    let mut shift = graph.sub_vectors(anchor, turned);
+    if let Some(d) = displacement {
+        shift = graph.add_vectors(shift, d);
+    }
+    for (sigma, rho) in twists {
+        let lever = graph.cross(*rho, shift);
+        let moved = graph.add_vectors(*sigma, lever);
+        *sigma = graph.mat_t_vec(rotation, moved);
+        *rho = graph.mat_t_vec(rotation, *rho);
+    }
+}
+
+/// π: each body's [m, m c, ι_O] in the base frame at θ = 0 (ι_O the
+/// inertia about the base origin: about the center of mass plus the
+/// point-mass term).
+fn base_parameters(graph: &mut Graph, chain: &Chain, lowering: &Lowering) -> Vec<NodeId> {
+    chain
+        .joints
+        .iter()
+        .flat_map(|joint| {
+            let body = &joint.body;
+            let mass = lower_term(graph, &lowering.parameters, &body.mass);
+            let center = lowering.point(graph, &body.center_of_mass);
+            let moment = graph.scale(mass, center);
+            let shift = point_inertia(graph, mass, center);
+            let mut pi = vec![mass];
+            pi.extend(moment);
+            pi.extend(INERTIA_ENTRIES.map(|(r, c)| {
+                let about_com = lower_term(graph, &lowering.parameters, &body.inertia[r][c]);
+                graph.add(about_com, shift[r][c])
+            }));
+            pi
+        })
+        .collect()
 }
 
 /// K_j: the wrench about the body's point r = `origin` (frame j) of each
@@ -215,5 +234,7 @@ fn body_columns(graph: &mut Graph, body: &BodyMotion, origin: Vector) -> [Wrench
 }
 
 #[cfg(test)]
+// `#[path]`: the tests in a file beside this one, as a child module (they
+// read its private items).
 #[path = "regressor_tests.rs"]
 mod tests;

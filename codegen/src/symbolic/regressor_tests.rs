@@ -3,17 +3,11 @@
 //! prismatic joint off the origin (so that every T_j is not the identity)
 //! and a field mass and anchor.
 
-use rand_xoshiro::rand_core::{Rng as _, SeedableRng};
-use rand_xoshiro::Xoshiro256PlusPlus;
+use screwgen_testkit::Rng;
 
 use super::super::dynamics::{input_index, Dynamics, InputSlot};
 use super::*;
 use crate::model::{Body, HomePose, Joint, Motion, Parameter, ScalarType, Term, TermVector};
-
-fn uniform(rng: &mut Xoshiro256PlusPlus, lo: f64, hi: f64) -> f64 {
-    let u = (rng.next_u64() >> 11) as f64 / (1u64 << 53) as f64;
-    lo + (hi - lo) * u
-}
 
 fn body(mass: Term, com: [f64; 3], inertia: [[f64; 3]; 3]) -> Body {
     Body {
@@ -109,17 +103,17 @@ fn y_pi_is_newton_euler() {
         2,
         "the prismatic joint turns nothing"
     );
-    let mut rng = Xoshiro256PlusPlus::seed_from_u64(23);
+    let mut rng = Rng::new(23);
     for _ in 0..20 {
-        let parameters = [uniform(&mut rng, 0.5, 2.0), uniform(&mut rng, -0.3, 0.3)];
-        let theta: Vec<f64> = (0..n).map(|_| uniform(&mut rng, -3.0, 3.0)).collect();
+        let parameters = [rng.uniform(0.5, 2.0), rng.uniform(-0.3, 0.3)];
+        let theta: Vec<f64> = (0..n).map(|_| rng.uniform(-3.0, 3.0)).collect();
         let mut inputs = vec![0.0; input_index(InputSlot::Torque(n - 1), n) + 1];
         for j in 0..n {
-            inputs[input_index(InputSlot::Rate(j), n)] = uniform(&mut rng, -2.0, 2.0);
-            inputs[input_index(InputSlot::Acceleration(j), n)] = uniform(&mut rng, -2.0, 2.0);
+            inputs[input_index(InputSlot::Rate(j), n)] = rng.uniform(-2.0, 2.0);
+            inputs[input_index(InputSlot::Acceleration(j), n)] = rng.uniform(-2.0, 2.0);
         }
         for k in 0..3 {
-            inputs[input_index(InputSlot::Gravity(k), n)] = uniform(&mut rng, -10.0, 10.0);
+            inputs[input_index(InputSlot::Gravity(k), n)] = rng.uniform(-10.0, 10.0);
         }
         let values = graph.evaluate_all_with_inputs(&parameters, &theta, &inputs);
         let value = |id: NodeId| values[id.index()];

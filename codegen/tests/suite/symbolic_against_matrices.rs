@@ -5,12 +5,11 @@
 // Matrix code reads best indexed.
 #![allow(clippy::needless_range_loop)]
 
-use rand_xoshiro::rand_core::{Rng as _, SeedableRng};
-use rand_xoshiro::Xoshiro256PlusPlus;
 use screwgen_codegen::__private::model::{
     Chain, HomePose, Joint, Motion, Parameter, ScalarType, Term,
 };
 use screwgen_codegen::__private::symbolic::{BodyJacobianRoute, Graph, Kinematics, PoseRoute};
+use screwgen_testkit::Rng;
 
 type M4 = [[f64; 4]; 4];
 
@@ -150,41 +149,18 @@ fn jacobians_by_differences(
     (spatial, body)
 }
 
-/// Seeded random numbers, so every run checks the same chains.
-struct Rng(Xoshiro256PlusPlus);
+/// The kit's seeded generator, with the chains' terms.
+trait Terms {
+    fn term(&mut self) -> Term;
+}
 
-impl Rng {
-    fn new(seed: u64) -> Self {
-        Self(Xoshiro256PlusPlus::seed_from_u64(seed))
-    }
-    /// Uniform in [0, 1).
-    fn next(&mut self) -> f64 {
-        (self.0.next_u64() >> 11) as f64 / (1u64 << 53) as f64
-    }
-    fn range(&mut self, lo: f64, hi: f64) -> f64 {
-        lo + (hi - lo) * self.next()
-    }
-    fn unit(&mut self) -> [f64; 3] {
-        // Half the time axis-aligned, to exercise the structural zeros.
-        if self.next() < 0.5 {
-            let mut v = [0.0; 3];
-            v[(self.next() * 3.0) as usize % 3] = if self.next() < 0.5 { -1.0 } else { 1.0 };
-            return v;
-        }
-        let v = [
-            self.range(-1.0, 1.0),
-            self.range(-1.0, 1.0),
-            self.range(-1.0, 1.0),
-        ];
-        let n = (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt();
-        v.map(|x| x / n)
-    }
+impl Terms for Rng {
     fn term(&mut self) -> Term {
-        match (self.next() * 4.0) as usize {
+        match self.pick(4) {
             0 => Term::Const(0.0),
             1 => Term::Parameter(0),
             2 => Term::Add(Box::new(Term::Parameter(1)), Box::new(Term::Const(0.25))),
-            _ => Term::Const(self.range(-1.0, 1.0)),
+            _ => Term::Const(self.uniform(-1.0, 1.0)),
         }
     }
 }
@@ -192,17 +168,17 @@ impl Rng {
 fn random_chain(rng: &mut Rng, dof: usize) -> Chain {
     let joints = (0..dof)
         .map(|_| {
-            let motion = match (rng.next() * 3.0) as usize {
+            let motion = match rng.pick(3) {
                 0 => Motion::Prismatic {
-                    direction: rng.unit(),
+                    direction: rng.unit_vector(),
                 },
                 1 => Motion::Helical {
-                    axis: rng.unit(),
+                    axis: rng.unit_vector(),
                     point: [rng.term(), rng.term(), rng.term()],
                     pitch: Term::Mul(Box::new(Term::Parameter(1)), Box::new(Term::Const(0.3))),
                 },
                 _ => Motion::Revolute {
-                    axis: rng.unit(),
+                    axis: rng.unit_vector(),
                     point: [rng.term(), rng.term(), rng.term()],
                 },
             };
@@ -216,7 +192,7 @@ fn random_chain(rng: &mut Rng, dof: usize) -> Chain {
             }
         })
         .collect();
-    let (s, c) = rng.range(-3.0, 3.0).sin_cos();
+    let (s, c) = rng.uniform(-3.0, 3.0).sin_cos();
     Chain {
         scalar: ScalarType::F64,
         joints,
@@ -245,8 +221,8 @@ fn every_route_matches_the_matrix_exponential_product() {
     for case in 0..60 {
         let dof = 1 + case % 7;
         let chain = random_chain(&mut rng, dof);
-        let parameters = [rng.range(0.1, 1.0), rng.range(0.1, 1.0)];
-        let theta: Vec<f64> = (0..dof).map(|_| rng.range(-3.0, 3.0)).collect();
+        let parameters = [rng.uniform(0.1, 1.0), rng.uniform(0.1, 1.0)];
+        let theta: Vec<f64> = (0..dof).map(|_| rng.uniform(-3.0, 3.0)).collect();
 
         let mut graph = Graph::new();
         let kinematics = Kinematics::build(&mut graph, &chain);

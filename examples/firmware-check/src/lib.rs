@@ -15,11 +15,8 @@ use screwgen::{
     AnalyticIk, Branch, Chain, Dynamics, IkSolutionEntry, Kinematics, PoseAndJacobians, Se3,
 };
 
-/// The catalog's seeded configuration sampler, shared with its tests,
-/// benchmarks and examples.
-#[path = "../../../robots/tests/support/mod.rs"]
-mod support;
-use support::Sampler;
+// The workspace's seeded generator (configurations within the limits).
+use screwgen_testkit::Rng;
 
 /// The firmware's UR5 URDF (the catalog's kinematics, the inertials of
 /// `robots/tests/data/dynamics/ur5.urdf`) in `f64`, with its closed-form
@@ -45,6 +42,8 @@ pub struct Panda;
 
 /// The firmware's own `f32` arms (`examples/firmware/src/arms.rs`, the same
 /// file): `single::Ur5` and `single::Panda`.
+// `#[path]`: the firmware is a workspace of its own, built for a Cortex-M
+// target, so its arms cannot be a dependency; both builds read one file.
 #[path = "../../firmware/src/arms.rs"]
 pub mod single;
 
@@ -199,7 +198,7 @@ pub fn measure<const N: usize>(
     samples: usize,
     seed: u64,
 ) -> Deviation {
-    let mut rng = Sampler::new(seed);
+    let mut rng = Rng::new(seed);
     let limits = reference.joint_limits();
     let mut largest = Deviation::default();
     for _ in 0..samples {
@@ -302,7 +301,7 @@ fn dynamics_deviation(
 /// assert!(found.deviation.inverse > 0.0); // f32 is not f64
 /// ```
 pub fn measure_dynamics(samples: usize, seed: u64) -> DynamicsMeasurement {
-    let mut rng = Sampler::new(seed);
+    let mut rng = Rng::new(seed);
     let limits = Ur5.joint_limits();
     let mut found = DynamicsMeasurement::default();
     for _ in 0..samples {
@@ -556,7 +555,7 @@ pub struct AnalyticMeasurement {
 /// assert!(found.deviation.pose > 0.0); // f32 is not f64
 /// ```
 pub fn measure_analytic(samples: usize, seed: u64) -> AnalyticMeasurement {
-    let mut rng = Sampler::new(seed);
+    let mut rng = Rng::new(seed);
     let limits = Ur5.joint_limits();
     let mut found = AnalyticMeasurement::default();
     let mut angles = Vec::new();

@@ -42,9 +42,7 @@ use ik_geo::robot::IKSolver;
 use screwgen::{solve_ik, AnalyticIk, Chain, IkOptions, Joint, Se3};
 use screwgen_robots::{LbrIiwa14R820, Panda, StanfordArm, Ur5};
 
-#[path = "../../tests/support/mod.rs"]
-mod support;
-use support::Sampler;
+use screwgen_testkit::Rng;
 
 const TARGETS: usize = 256;
 
@@ -158,7 +156,7 @@ fn pose_error(a: &Se3<f64>, b: &Se3<f64>) -> f64 {
 }
 
 fn bench(c: &mut Criterion) {
-    let mut rng = Sampler::new(0x1515);
+    let mut rng = Rng::new(0x1515);
 
     // UR5.
     let ur5 = Ur5.to_poe_chain().expect("the UR5 is a valid chain");
@@ -380,7 +378,7 @@ struct PandaCase {
 
 /// The Panda's targets and ik-geo's arm; every solution ik-geo calls exact
 /// is checked against our forward kinematics, and the exact counts printed.
-fn panda_case(rng: &mut Sampler) -> PandaCase {
+fn panda_case(rng: &mut Rng) -> PandaCase {
     let chain = Panda.to_poe_chain().expect("the Panda is a valid chain");
     let robot = ik_geo_robot_meeting_from(
         &chain.joints()[..6],
@@ -453,7 +451,7 @@ fn count_ik_geo_panda(
 /// of 8 solutions takes 20), 24 square roots (it takes 19), and the
 /// solution set's 16 zeroed entries returned by value (its initialisation
 /// and copy).
-fn parts(c: &mut Criterion, rng: &mut Sampler) {
+fn parts(c: &mut Criterion, rng: &mut Rng) {
     use screwgen::{Branch, IkSolutionEntry, Real};
     let arguments: Vec<[(f64, f64); 24]> = (0..TARGETS)
         .map(|_| core::array::from_fn(|_| (rng.uniform(-1.0, 1.0), rng.uniform(-1.0, 1.0))))

@@ -13,7 +13,7 @@ use screwgen::{
 };
 use screwgen_robots::{LbrIiwa14R820, Panda, PlanarRR, StanfordArm, Ur5};
 
-use crate::support::Sampler;
+use screwgen_testkit::Rng;
 
 const ARM: PlanarRR = PlanarRR { l1: 1.0, l2: 0.5 };
 
@@ -26,7 +26,7 @@ fn coordinate_jacobian(t1: f64, t2: f64) -> Matrix2<f64> {
 
 #[test]
 fn planar_point_jacobian_is_the_examples_coordinate_jacobian() {
-    let mut rng = Sampler::new(1);
+    let mut rng = Rng::new(1);
     for _ in 0..100 {
         let (t1, t2) = (rng.uniform(-4.0, 4.0), rng.uniform(-4.0, 4.0));
         let point = ARM.point_jacobian(&[t1, t2], &Vector3::zeros());
@@ -48,7 +48,7 @@ fn planar_arm_is_singular_exactly_at_theta2_zero_and_pi() {
     // Jacobian has rank 2 everywhere but there, with manipulability
     // l1 l2 |sin θ2| (the closed form of |det| of the example's Jacobian).
     let pi = std::f64::consts::PI;
-    let mut rng = Sampler::new(2);
+    let mut rng = Rng::new(2);
     let specials = [0.0, pi, -pi, 2.0 * pi, -2.0 * pi];
     let scan = (0..=4000).map(|k| -2.0 * pi + 4.0 * pi * f64::from(k) / 4000.0);
     for t2 in scan.chain(specials) {
@@ -90,7 +90,7 @@ fn planar_arm_is_singular_exactly_at_theta2_zero_and_pi() {
 #[test]
 fn planar_tip_velocity_matches_the_examples_corrected_formula() {
     // Erratum 1: ṗ = J θ̇ with the coordinate Jacobian, from (J^s θ̇)^ p.
-    let mut rng = Sampler::new(3);
+    let mut rng = Rng::new(3);
     for _ in 0..50 {
         let theta = [rng.uniform(-3.0, 3.0), rng.uniform(-3.0, 3.0)];
         let rate = SVector::<f64, 2>::new(rng.uniform(-1.0, 1.0), rng.uniform(-1.0, 1.0));
@@ -108,7 +108,7 @@ fn planar_statics_with_the_2x2_coordinate_jacobian() {
     // about the elbow. f = J^{-T} τ from the closed-form 2 x 2 inverse
     // (the errata's J^{-T}), det J = l1 l2 sin θ2.
     let (l1, l2) = (ARM.l1, ARM.l2);
-    let mut rng = Sampler::new(14);
+    let mut rng = Rng::new(14);
     for _ in 0..100 {
         let (t1, t2) = (rng.uniform(-3.0, 3.0), rng.uniform(0.2, 2.9));
         let point = ARM.point_jacobian(&[t1, t2], &Vector3::zeros());
@@ -158,7 +158,7 @@ fn stanford_determinant(theta: &[f64; 6]) -> f64 {
 
 #[test]
 fn stanford_determinant_is_the_closed_form() {
-    let mut rng = Sampler::new(15);
+    let mut rng = Rng::new(15);
     for _ in 0..200 {
         let theta: [f64; 6] = core::array::from_fn(|i| {
             if i == 2 {
@@ -272,7 +272,7 @@ fn ur5_determinant_closed_form(theta: &[f64; 6]) -> f64 {
 
 #[test]
 fn ur5_manipulability_is_the_closed_form_determinant() {
-    let mut rng = Sampler::new(4);
+    let mut rng = Rng::new(4);
     let limits = Ur5.joint_limits();
     for _ in 0..200 {
         let theta = rng.within(&limits);
@@ -327,7 +327,7 @@ fn ur5_elbow_wrist_and_shoulder_singularities() {
 
 #[test]
 fn redundant_manipulability_is_the_square_root_of_det_j_jt() {
-    let mut rng = Sampler::new(5);
+    let mut rng = Rng::new(5);
     for _ in 0..100 {
         let theta = rng.within(&Panda.joint_limits());
         let jacobian = Panda.body_jacobian(&theta);
@@ -355,7 +355,7 @@ fn k_jacobian<const N: usize>(urdf: &str, tip: &str, theta: &[f64; N]) -> SMatri
 
 #[test]
 fn hybrid_jacobian_is_what_k_returns() {
-    let mut rng = Sampler::new(6);
+    let mut rng = Rng::new(6);
     for _ in 0..20 {
         let theta = rng.within(&Ur5.joint_limits());
         let theirs = k_jacobian("ur5.urdf", "tool0", &theta);
@@ -377,7 +377,7 @@ fn hybrid_jacobian_is_what_k_returns() {
 #[test]
 fn ur5_exact_inverse_velocity_moves_the_tool_with_the_twist() {
     // θ̇ = J^s⁻¹ ξ, then the finite-difference twist of the motion is ξ.
-    let mut rng = Sampler::new(7);
+    let mut rng = Rng::new(7);
     for _ in 0..50 {
         let theta = rng.within(&Ur5.joint_limits());
         let wanted = Twist::from_fn(|_, _| rng.uniform(-0.5, 0.5));
@@ -424,7 +424,7 @@ fn damped_least_squares_through_the_ur5_wrist_singularity() {
 
 #[test]
 fn panda_null_space_motion_keeps_the_tool_still() {
-    let mut rng = Sampler::new(8);
+    let mut rng = Rng::new(8);
     let damping = Damping::default();
     for _ in 0..50 {
         let theta = rng.within(&Panda.joint_limits());
@@ -450,7 +450,7 @@ fn panda_null_space_motion_keeps_the_tool_still() {
 
 #[test]
 fn statics_on_the_ur5() {
-    let mut rng = Sampler::new(9);
+    let mut rng = Rng::new(9);
     for _ in 0..50 {
         let theta = rng.within(&Ur5.joint_limits());
         let all = Ur5.kinematics(&theta);
@@ -486,7 +486,7 @@ fn pose_error(reached: &Se3<f64>, target: &Se3<f64>) -> (f64, f64) {
 }
 
 fn round_trips<const N: usize, C: Chain<N, Scalar = f64>>(arm: &C, seed: u64, count: usize) {
-    let mut rng = Sampler::new(seed);
+    let mut rng = Rng::new(seed);
     let limits = arm.joint_limits();
     for _ in 0..count {
         let truth = rng.within(&limits);
@@ -512,7 +512,7 @@ fn ik_round_trips_on_ur5_and_panda() {
 
 #[test]
 fn newton_raphson_converges_from_nearby_initial_guesses() {
-    let mut rng = Sampler::new(13);
+    let mut rng = Rng::new(13);
     for method in [IkMethod::NewtonRaphsonBody, IkMethod::NewtonRaphsonSpace] {
         for _ in 0..50 {
             // Regular configurations (away from the elbow and wrist

@@ -6,7 +6,7 @@
 use screwgen::{solve_ik, AnalyticIk, Chain, IkOptions, JacobianSvd, Se3};
 use screwgen_robots::{LbrIiwa14R820, Panda, StanfordArm, Ur10, Ur5};
 
-use crate::support::Sampler;
+use screwgen_testkit::Rng;
 
 const STANFORD: StanfordArm = StanfordArm { l0: 1.0, l1: 0.5 };
 
@@ -42,12 +42,12 @@ fn check<C, const N: usize>(
     arm: &C,
     free: &[usize],
     revolute: [bool; N],
-    mut draw: impl FnMut(&mut Sampler, bool) -> [f64; N],
+    mut draw: impl FnMut(&mut Rng, bool) -> [f64; N],
 ) -> [usize; 17]
 where
     C: AnalyticIk<N, Scalar = f64>,
 {
-    let mut rng = Sampler::new(1515);
+    let mut rng = Rng::new(1515);
     let mut counts = [0; 17];
     for sample in 0..1000 {
         let theta = draw(&mut rng, sample % 2 == 0);
@@ -79,7 +79,7 @@ where
 
 fn draw_revolute<const N: usize>(
     limits: [Option<[f64; 2]>; N],
-) -> impl FnMut(&mut Sampler, bool) -> [f64; N] {
+) -> impl FnMut(&mut Rng, bool) -> [f64; N] {
     move |rng, within| {
         if within {
             rng.within(&limits)
@@ -268,7 +268,7 @@ fn ur5_shoulder_singularity_is_where_the_docs_say() {
 /// residual over the smallest singular value), every time.
 #[test]
 fn solve_ik_answers_are_closed_form_solutions() {
-    let mut rng = Sampler::new(77);
+    let mut rng = Rng::new(77);
     let (mut matched, mut converged) = (0, 0);
     for _ in 0..200 {
         let theta = rng.within(&Ur5.joint_limits());
@@ -317,7 +317,7 @@ fn f32_solutions_reach_the_target_within_the_stated_bound() {
     )]
     struct Ur5f32;
 
-    let mut rng = Sampler::new(32);
+    let mut rng = Rng::new(32);
     let mut worst = 0.0f32;
     let mut exact = 0;
     for _ in 0..1000 {
@@ -409,7 +409,7 @@ fn agrees_within<C: AnalyticIk<N, Scalar = f64>, const N: usize>(
     tolerance: f64,
     generic: impl Fn(&Se3<f64>, &[f64]) -> screwgen::IkSolutions<f64, N>,
 ) -> usize {
-    let mut rng = Sampler::new(4242);
+    let mut rng = Rng::new(4242);
     let mut compared = 0;
     for i in 0..1000 {
         let theta: [f64; N] = core::array::from_fn(|j| {
@@ -554,7 +554,7 @@ struct PandaHand;
 #[test]
 fn panda_with_joint_7_held_reaches_the_target_and_includes_the_source() {
     let evaluator = PandaHand.to_poe_chain().unwrap();
-    let mut rng = Sampler::new(2021);
+    let mut rng = Rng::new(2021);
     let mut counts = [0usize; 17];
     for _ in 0..1000 {
         let theta = rng.within(&PandaHand.joint_limits());

@@ -5,19 +5,19 @@
 //! lengths that leave every possible remainder.
 
 use crate::lanes::levels;
-use crate::support::Sampler;
 use screwgen::nalgebra::SMatrix;
 use screwgen::{
     forward_kinematics_batch, forward_kinematics_batch_with, spatial_jacobian_batch,
     spatial_jacobian_batch_with, Chain, LaneChain, PoeChain, Se3, SimdLevel,
 };
 use screwgen_robots::{CobraS600, LbrIiwa14R820, Panda, StanfordArm, Ur10, Ur5};
+use screwgen_testkit::Rng;
 
 /// Lengths with every remainder modulo 4 and 8, and an empty batch.
 const LENGTHS: [usize; 9] = [0, 1, 3, 4, 5, 7, 8, 9, 203];
 
 fn configurations<const N: usize>(evaluator: &PoeChain<f64, N>, count: usize) -> Vec<[f64; N]> {
-    let mut rng = Sampler::new(0x9e37_79b9_7f4a_7c15 ^ count as u64);
+    let mut rng = Rng::new(0x9e37_79b9_7f4a_7c15 ^ count as u64);
     let limits = evaluator.joint_limits();
     (0..count).map(|_| rng.within(&limits)).collect()
 }
@@ -201,7 +201,7 @@ fn generated_tree_agrees<R, const N: usize, const F: usize, const J: usize>(
 ) where
     R: screwgen::LaneTree<N, F> + screwgen::Tree<N, F, Scalar = f64>,
 {
-    let mut rng = Sampler::new(0x9e37_79b9);
+    let mut rng = Rng::new(0x9e37_79b9);
     let pi = std::f64::consts::PI;
     for level in levels() {
         for count in LENGTHS {
@@ -350,7 +350,7 @@ fn tree_blocks_agree<R, const N: usize, const F: usize, const J: usize>(
     R: screwgen::LaneTree<N, F> + screwgen::Tree<N, F, Scalar = f64>,
 {
     use screwgen::{JacobianBlock, PoseBlock, BLOCK_LANES};
-    let mut rng = Sampler::new(0x51_7cc1);
+    let mut rng = Rng::new(0x51_7cc1);
     let pi = std::f64::consts::PI;
     for level in levels() {
         for count in LENGTHS {

@@ -17,7 +17,7 @@
 use screwgen::{Chain, Kinematics, PoeChain};
 use screwgen_robots::{CobraS600, LbrIiwa14R820, Panda, Ur10, Ur5};
 
-use crate::support::Sampler;
+use screwgen_testkit::Rng;
 
 #[derive(Kinematics)]
 #[chain(urdf = "urdf/ur5.urdf", base = "base_link", tip = "tool0")]
@@ -97,7 +97,7 @@ fn check<const N: usize, U, H>(
     let limits = hand.joint_limits();
     assert_eq!(from_urdf.joint_limits(), limits, "{name}: limits");
     let urdf = format!("{}/{urdf}", env!("CARGO_MANIFEST_DIR"));
-    let mut rng = Sampler::new(seed);
+    let mut rng = Rng::new(seed);
     for _ in 0..CONFIGURATIONS {
         let theta = rng.within(&limits);
         let ours = pose(from_urdf, &theta);
@@ -254,7 +254,7 @@ fn cobra_s600_urdf_matches_the_hand_written_chain_and_k() {
 
 #[test]
 fn a_urdf_chain_in_f32_follows_the_f64_one() {
-    let mut rng = Sampler::new(0x6633_3200);
+    let mut rng = Rng::new(0x6633_3200);
     let limits = Ur5.joint_limits();
     for _ in 0..50 {
         let theta = rng.within(&limits);
@@ -276,7 +276,7 @@ fn a_urdf_chain_in_f32_follows_the_f64_one() {
 fn ur5_toml_matches_the_hand_written_chain() {
     assert_eq!(Ur5FromToml::JOINT_NAMES, Ur5::JOINT_NAMES);
     assert_eq!(Ur5FromToml.joint_limits(), Ur5.joint_limits());
-    let mut rng = Sampler::new(0x746f_6d6c);
+    let mut rng = Rng::new(0x746f_6d6c);
     let limits = Ur5.joint_limits();
     for _ in 0..CONFIGURATIONS {
         let theta = rng.within(&limits);
@@ -303,7 +303,7 @@ fn the_run_time_evaluator_reads_the_same_toml_file() {
     let text = include_str!("../../toml/ur5.toml");
     let read: PoeChain<f64, 6> = toml::from_str(text).expect("the schema");
     let hand = Ur5.to_poe_chain().unwrap();
-    let mut rng = Sampler::new(0x7275_6e74);
+    let mut rng = Rng::new(0x7275_6e74);
     for _ in 0..CONFIGURATIONS {
         let theta = rng.within(&hand.joint_limits());
         let difference = max_diff(pose(&read, &theta), pose(&Ur5, &theta));

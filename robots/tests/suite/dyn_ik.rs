@@ -5,7 +5,7 @@
 use screwgen::{so3_log, solve_ik, Chain, DynChain, IkMethod, IkOptions, PoeChain};
 use screwgen_robots::{CobraS600, LbrIiwa14R820, Panda, PlanarRR, StanfordArm, Ur10, Ur5};
 
-use crate::support::Sampler;
+use screwgen_testkit::Rng;
 
 /// For each method, 20 targets (poses of configurations within the limits)
 /// each from another such guess, and 5 with a budget too small to converge:
@@ -14,7 +14,7 @@ use crate::support::Sampler;
 fn dyn_ik_agrees<const N: usize>(name: &str, fixed: PoeChain<f64, N>) {
     let dynamic = DynChain::from(fixed);
     let limits = fixed.joint_limits();
-    let mut rng = Sampler::new(0x1c);
+    let mut rng = Rng::new(0x1c);
     for method in [
         IkMethod::LevenbergMarquardt,
         IkMethod::NewtonRaphsonBody,

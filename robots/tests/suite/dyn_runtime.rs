@@ -6,7 +6,7 @@ use screwgen::nalgebra::{DMatrix, SMatrix};
 use screwgen::{Chain, DynChain, DynTree, PoeChain, Tree};
 use screwgen_robots::{LbrIiwa14R820, Panda, Ur10, Ur5, G1};
 
-use crate::support::Sampler;
+use screwgen_testkit::Rng;
 
 fn matches<const N: usize>(dynamic: &DMatrix<f64>, fixed: &SMatrix<f64, 6, N>) -> f64 {
     assert_eq!(dynamic.shape(), (6, N));
@@ -36,7 +36,7 @@ fn chain_agrees<C: Chain<N, Scalar = f64>, const N: usize>(
         generated.joint_effort_limits(),
         "{name}"
     );
-    let mut rng = Sampler::new(0x51ab);
+    let mut rng = Rng::new(0x51ab);
     for _ in 0..100 {
         let theta = rng.within(&generated.joint_limits());
         let expected = generated.kinematics(&theta);
@@ -103,7 +103,7 @@ fn a_dyn_tree_agrees_with_the_generated_g1() {
         dynamic.joint_effort_limits(),
         Tree::joint_effort_limits(&G1)
     );
-    let mut rng = Sampler::new(0x61);
+    let mut rng = Rng::new(0x61);
     for _ in 0..50 {
         let theta = rng.within(&Tree::joint_limits(&G1));
         let expected = G1.frame_kinematics(&theta);
@@ -129,7 +129,7 @@ fn a_catalog_chain_written_as_json_loads_at_run_time() {
     let dynamic: DynChain<f64> = serde_json::from_str(&json).unwrap();
     let back: PoeChain<f64, 7> =
         serde_json::from_str(&serde_json::to_string(&dynamic).unwrap()).unwrap();
-    let mut rng = Sampler::new(0x71);
+    let mut rng = Rng::new(0x71);
     for _ in 0..20 {
         let theta = rng.within(&Panda.joint_limits());
         let expected = Panda.forward_kinematics(&theta).to_homogeneous();
@@ -171,7 +171,7 @@ fn the_analysis_on_run_time_sizes_is_the_fixed_size_analysis() {
         Some(0.1),
         Some(0.05),
     ];
-    let mut rng = Sampler::new(0x81);
+    let mut rng = Rng::new(0x81);
     for _ in 0..20 {
         let theta = rng.within(&Panda.joint_limits());
         let (j, dj) = (

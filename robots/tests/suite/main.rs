@@ -7,10 +7,11 @@
 //! A new test file can go here as a module (`mod name;` below) or stand
 //! on its own in `robots/tests/`.
 
+// `#[path]`: helpers over screwgen's types shared by one package's test,
+// bench and example (targets of one package share no module otherwise);
+// the test kit, which the runtime's own tests use, depends on no screwgen.
 #[path = "../support/lanes.rs"]
 mod lanes;
-#[path = "../support/mod.rs"]
-mod support;
 
 mod analysis;
 mod analytic_ik;

@@ -10,7 +10,7 @@ use screwgen::__private::{lanes_in_one_configuration, ScalarTrig};
 use screwgen::{PoeTree, SimdLevel, Tree};
 use screwgen_robots::{Baxter, PandaLinks, Robotiq2f85, G1};
 
-use crate::support::Sampler;
+use screwgen_testkit::Rng;
 
 /// The largest entry-wise difference of two slices.
 fn worst(a: &[f64], b: &[f64]) -> f64 {
@@ -32,7 +32,7 @@ where
     T: Tree<N, F, Scalar = f64> + TreeBodies<N, F>,
 {
     let limits = Tree::joint_limits(tree);
-    let mut rng = Sampler::new(seed);
+    let mut rng = Rng::new(seed);
     let mut largest: f64 = 0.0;
     for round in 0..200 {
         let theta: [f64; N] = match round % 2 {
@@ -117,7 +117,7 @@ fn the_lane_path_is_taken_where_the_cpu_has_avx2() {
     }
     // The lane kernel's sines differ from the scalar kernel's in the last
     // bits: some entry of some configuration shows it.
-    let mut rng = Sampler::new(7);
+    let mut rng = Rng::new(7);
     let differs = (0..50).any(|_| {
         let theta: [f64; 29] = core::array::from_fn(|_| rng.uniform(-3.0, 3.0));
         G1.frame_poses(&theta) != G1.poses_body::<ScalarTrig>(&theta)

@@ -12,7 +12,7 @@ use screwgen::{Chain, DynChain, DynTree, Joint, Kinematics, PoeChain, PoeTree, S
 
 use screwgen_robots::{Baxter, PandaLinks, Robotiq2f85, G1};
 
-use crate::support::Sampler;
+use screwgen_testkit::Rng;
 
 const CONFIGURATIONS: usize = 100;
 const TOLERANCE: f64 = 1e-12;
@@ -109,7 +109,7 @@ fn geometry(joint: &Joint<f64>) -> impl PartialEq + core::fmt::Debug + use<> {
 }
 
 /// Random θ in [−π, π] (kinematics needs no limits).
-fn configuration<const N: usize>(random: &mut Sampler) -> [f64; N] {
+fn configuration<const N: usize>(random: &mut Rng) -> [f64; N] {
     core::array::from_fn(|_| random.uniform(-PI, PI))
 }
 
@@ -144,7 +144,7 @@ fn compare_chain<const N: usize>(
         derived.joint_effort_limits(),
         "{path}"
     );
-    let mut random = Sampler::new(N as u64 + path.len() as u64);
+    let mut random = Rng::new(N as u64 + path.len() as u64);
     for _ in 0..CONFIGURATIONS {
         let theta = configuration::<N>(&mut random);
         let (got, want) = (loaded.kinematics(&theta), derived.kinematics(&theta));
@@ -201,7 +201,7 @@ fn compare_tree<const N: usize, const F: usize, const J: usize>(
         derived.joint_effort_limits(),
         "{path}"
     );
-    let mut random = Sampler::new(J as u64 + path.len() as u64);
+    let mut random = Rng::new(J as u64 + path.len() as u64);
     for _ in 0..CONFIGURATIONS {
         let theta = configuration::<N>(&mut random);
         let poses = loaded

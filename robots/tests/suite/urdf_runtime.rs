@@ -7,7 +7,7 @@ use screwgen::nalgebra::{DMatrix, SMatrix};
 use screwgen::{Chain, DynChain, DynTree, Kinematics, Tree};
 use screwgen_robots::{Baxter, PandaLinks, Robotiq2f85, G1};
 
-use crate::support::Sampler;
+use screwgen_testkit::Rng;
 
 const CONFIGURATIONS: usize = 100;
 
@@ -59,7 +59,7 @@ fn chain_agrees<const N: usize>(
         derived.joint_effort_limits(),
         "{file}"
     );
-    let mut rng = Sampler::new(N as u64);
+    let mut rng = Rng::new(N as u64);
     for _ in 0..CONFIGURATIONS {
         let theta = rng.within(&derived.joint_limits());
         let want = derived.kinematics(&theta);
@@ -91,7 +91,7 @@ fn tree_agrees<const N: usize, const F: usize>(
         derived.joint_velocity_limits(),
         "{file}"
     );
-    let mut rng = Sampler::new(N as u64 + F as u64);
+    let mut rng = Rng::new(N as u64 + F as u64);
     for _ in 0..CONFIGURATIONS {
         let theta = rng.within(&derived.joint_limits());
         let want = derived.frame_kinematics(&theta);

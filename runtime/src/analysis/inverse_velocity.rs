@@ -500,7 +500,7 @@ where
 mod tests {
     use super::*;
     use crate::chain::serial::chain_trait::Chain;
-    use crate::test_util::{random_chain, Kind, Lcg};
+    use crate::test_util::{random_chain, Kind, Rng};
     use nalgebra::{Matrix2, SVector, Vector2};
 
     /// The planar arm's coordinate Jacobian (the example's closed form).
@@ -511,7 +511,7 @@ mod tests {
 
     #[test]
     fn velocity_limits_scale_every_joint_alike() {
-        let mut rng = Lcg::new(17);
+        let mut rng = Rng::new(17);
         for _ in 0..500 {
             let rates = nalgebra::SVector::<f64, 4>::from_fn(|_, _| rng.uniform(-10.0, 10.0));
             let limits: [Option<f64>; 4] = core::array::from_fn(|_| {
@@ -652,7 +652,7 @@ mod tests {
     #[test]
     fn damped_solution_solves_the_regularized_normal_equations() {
         // (Jᵀ J + λ² I) θ̇ = Jᵀ ξ, solved by nalgebra's Cholesky: independent.
-        let mut rng = Lcg::new(41);
+        let mut rng = Rng::new(41);
         for _ in 0..20 {
             let chain = random_chain::<7>(&mut rng, &[Kind::Revolute]);
             let theta: [f64; 7] = core::array::from_fn(|_| rng.uniform(-2.0, 2.0));
@@ -693,7 +693,7 @@ mod tests {
 
     #[test]
     fn null_space_term_does_not_move_the_tool() {
-        let mut rng = Lcg::new(42);
+        let mut rng = Rng::new(42);
         for _ in 0..20 {
             let chain = random_chain::<7>(&mut rng, &[Kind::Revolute]);
             let theta: [f64; 7] = core::array::from_fn(|_| rng.uniform(-2.0, 2.0));

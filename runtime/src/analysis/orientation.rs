@@ -291,7 +291,7 @@ pub fn quaternion_jacobian<C: Chain<N>, const N: usize>(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::test_util::{random_chain, Kind, Lcg};
+    use crate::test_util::{random_chain, Kind, Rng};
 
     const ALL: [OrientationCoordinates; 4] = [
         OrientationCoordinates::RollPitchYaw,
@@ -305,7 +305,7 @@ mod tests {
     /// angles' ±π wrap.
     #[test]
     fn analytic_jacobians_match_differences_of_the_representation() {
-        let mut rng = Lcg::new(21);
+        let mut rng = Rng::new(21);
         let mut checked = [0usize; 4];
         for _ in 0..60 {
             let chain: crate::chain::serial::poe::PoeChain<f64, 5> =
@@ -344,7 +344,7 @@ mod tests {
 
     #[test]
     fn quaternion_jacobian_matches_differences() {
-        let mut rng = Lcg::new(22);
+        let mut rng = Rng::new(22);
         for _ in 0..20 {
             let chain: crate::chain::serial::poe::PoeChain<f64, 6> =
                 random_chain(&mut rng, &[Kind::Any]);

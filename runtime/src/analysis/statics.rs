@@ -148,7 +148,7 @@ mod tests {
     use crate::chain::serial::poe::PoeChain;
     use crate::geometry::se3::Se3;
     use crate::geometry::twist::Twist;
-    use crate::test_util::{random_chain, Kind, Lcg};
+    use crate::test_util::{random_chain, Kind, Rng};
 
     /// Every fourth joint from the second a slide, the others revolute.
     const PATTERN: [Kind; 4] = [
@@ -162,7 +162,7 @@ mod tests {
     #[test]
     fn spatial_and_body_wrenches_give_the_same_torques() {
         // The same physical wrench in two frames: F^s = Ad_{g⁻¹}ᵀ F^b.
-        let mut rng = Lcg::new(31);
+        let mut rng = Rng::new(31);
         for _ in 0..20 {
             let chain = random_chain::<5>(&mut rng, &PATTERN);
             let theta: [f64; 5] = core::array::from_fn(|_| rng.uniform(-2.0, 2.0));
@@ -178,7 +178,7 @@ mod tests {
     #[test]
     fn torques_do_the_work_of_the_wrench() {
         // Virtual work against finite differences of the poses: τᵀ θ̇ = Fᵀ ξ.
-        let mut rng = Lcg::new(32);
+        let mut rng = Rng::new(32);
         let chain = random_chain::<4>(&mut rng, &PATTERN);
         let theta: [f64; 4] = core::array::from_fn(|_| rng.uniform(-2.0, 2.0));
         let rate: [f64; 4] = core::array::from_fn(|_| rng.uniform(-1.0, 1.0));
@@ -194,7 +194,7 @@ mod tests {
 
     #[test]
     fn square_jacobian_inverts_with_the_transpose() {
-        let mut rng = Lcg::new(33);
+        let mut rng = Rng::new(33);
         for _ in 0..20 {
             let chain = random_chain::<6>(&mut rng, &PATTERN);
             let theta: [f64; 6] = core::array::from_fn(|_| rng.uniform(-2.0, 2.0));
@@ -213,7 +213,7 @@ mod tests {
 
     #[test]
     fn redundant_and_deficient_arms_use_least_squares() {
-        let mut rng = Lcg::new(34);
+        let mut rng = Rng::new(34);
         let chain = random_chain::<7>(&mut rng, &PATTERN);
         let theta: [f64; 7] = core::array::from_fn(|_| rng.uniform(-2.0, 2.0));
         let js = chain.spatial_jacobian(&theta);
@@ -257,7 +257,7 @@ mod tests {
         // the moment of the tip force about the shoulder, τ2 about the elbow.
         // f = J^{-T} τ from the 2 x 2 inverse, adj / det with det = l1 l2 sin θ2.
         let (l1, l2) = (1.0, 0.5);
-        let mut rng = Lcg::new(35);
+        let mut rng = Rng::new(35);
         for _ in 0..50 {
             let (t1, t2) = (rng.uniform(-3.0, 3.0), rng.uniform(0.2, 2.9));
             let (s1, c1, s12, c12) = (t1.sin(), t1.cos(), (t1 + t2).sin(), (t1 + t2).cos());

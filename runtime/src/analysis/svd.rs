@@ -1069,10 +1069,10 @@ impl<T: Real, R: Dim, C: Dim> ExactSizeIterator for LostDirectionsOf<'_, T, R, C
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::test_util::Lcg;
+    use crate::test_util::Rng;
     use nalgebra::{Matrix2, Matrix6, SMatrix, SVector};
 
-    fn random<const M: usize, const N: usize>(rng: &mut Lcg) -> SMatrix<f64, M, N> {
+    fn random<const M: usize, const N: usize>(rng: &mut Rng) -> SMatrix<f64, M, N> {
         SMatrix::from_fn(|_, _| rng.uniform(-1.0, 1.0))
     }
 
@@ -1104,7 +1104,7 @@ mod tests {
 
     #[test]
     fn decomposes_random_matrices_of_every_shape() {
-        let mut rng = Lcg::new(7);
+        let mut rng = Rng::new(7);
         for _ in 0..50 {
             check_decomposition(&random::<6, 6>(&mut rng));
             check_decomposition(&random::<6, 7>(&mut rng));
@@ -1117,7 +1117,7 @@ mod tests {
     #[test]
     fn agrees_with_nalgebra_golub_kahan() {
         // nalgebra's bidiagonalization + QR SVD is an independent algorithm.
-        let mut rng = Lcg::new(11);
+        let mut rng = Rng::new(11);
         for _ in 0..50 {
             let jacobian = random::<6, 6>(&mut rng);
             let ours = JacobianSvd::new(&jacobian).unwrap();
@@ -1138,7 +1138,7 @@ mod tests {
 
     #[test]
     fn rank_deficient_matrices_have_zero_singular_values() {
-        let mut rng = Lcg::new(3);
+        let mut rng = Rng::new(3);
         for _ in 0..20 {
             // A 6 x 6 matrix of rank 4: product of 6 x 4 and 4 x 6.
             let a = random::<6, 4>(&mut rng);
@@ -1221,7 +1221,7 @@ mod tests {
         }
         // Random matrices scaled by 1e±300 against nalgebra's SVD of the
         // unscaled matrix (an independent algorithm, accurate at scale 1).
-        let mut rng = Lcg::new(13);
+        let mut rng = Rng::new(13);
         for _ in 0..20 {
             let a = random::<6, 6>(&mut rng);
             let mut expected = a.svd(false, false).singular_values;
@@ -1278,7 +1278,7 @@ mod tests {
     /// oracle), and each row of J is reconstructed to its own scale.
     #[test]
     fn graded_rows_keep_relative_accuracy() {
-        let mut rng = Lcg::new(17);
+        let mut rng = Rng::new(17);
         let grades = [1e150, 1e90, 1e30, 1e-30, 1e-90, 1e-150];
         for _ in 0..20 {
             let a = random::<6, 6>(&mut rng) + Matrix6::identity() * 3.0;
@@ -1358,7 +1358,7 @@ mod tests {
     #[test]
     fn solve_truncated_is_the_pseudo_inverse() {
         // Against V Σ⁺ Uᵀ b built by nalgebra's products.
-        let mut rng = Lcg::new(11);
+        let mut rng = Rng::new(11);
         for _ in 0..20 {
             let jacobian = random::<6, 7>(&mut rng);
             let svd = JacobianSvd::new(&jacobian).unwrap();

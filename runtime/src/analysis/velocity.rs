@@ -112,7 +112,7 @@ pub fn body_twist_from_poses<T: Real>(before: &Se3<T>, after: &Se3<T>, dt: T) ->
 mod tests {
     use super::*;
     use crate::chain::serial::chain_trait::Chain;
-    use crate::test_util::{random_chain, Kind, Lcg};
+    use crate::test_util::{random_chain, Kind, Rng};
 
     /// Every joint kind in turn.
     const PATTERN: [Kind; 3] = [Kind::Revolute, Kind::Prismatic, Kind::Helical];
@@ -121,7 +121,7 @@ mod tests {
     #[test]
     fn point_jacobian_is_the_derivative_of_the_point() {
         // Central differences of p(θ) = g_e(θ) p^b, an independent route.
-        let mut rng = Lcg::new(21);
+        let mut rng = Rng::new(21);
         for _ in 0..20 {
             let chain = random_chain::<5>(&mut rng, &PATTERN);
             let theta: [f64; 5] = core::array::from_fn(|_| rng.uniform(-2.0, 2.0));
@@ -144,7 +144,7 @@ mod tests {
 
     #[test]
     fn hybrid_jacobian_gives_point_velocity_and_angular_velocity() {
-        let mut rng = Lcg::new(22);
+        let mut rng = Rng::new(22);
         for _ in 0..20 {
             let chain = random_chain::<5>(&mut rng, &PATTERN);
             let theta: [f64; 5] = core::array::from_fn(|_| rng.uniform(-2.0, 2.0));
@@ -172,7 +172,7 @@ mod tests {
 
     #[test]
     fn body_twist_from_poses_matches_the_body_jacobian() {
-        let mut rng = Lcg::new(23);
+        let mut rng = Rng::new(23);
         let chain = random_chain::<5>(&mut rng, &PATTERN);
         let theta: [f64; 5] = core::array::from_fn(|_| rng.uniform(-2.0, 2.0));
         let rate = SVector::<f64, 5>::from_fn(|_, _| rng.uniform(-1.0, 1.0));

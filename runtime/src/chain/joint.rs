@@ -476,9 +476,9 @@ fn inertia_problem<T: Real>(body: &Inertial<T>) -> Option<&'static str> {
 mod tests {
     use super::*;
     use crate::geometry::twist::se3_hat;
-    use crate::test_util::{expm4, random_unit, Lcg};
+    use crate::test_util::{expm4, random_unit, Rng};
 
-    fn joints(rng: &mut Lcg) -> [Joint<f64>; 3] {
+    fn joints(rng: &mut Rng) -> [Joint<f64>; 3] {
         [
             Joint::revolute(random_unit(rng), rng.vector3(2.0)),
             Joint::prismatic(random_unit(rng)),
@@ -512,7 +512,7 @@ mod tests {
 
     #[test]
     fn exp_matches_matrix_exponential_series() {
-        let mut rng = Lcg::new(30);
+        let mut rng = Rng::new(30);
         for _ in 0..10 {
             for joint in joints(&mut rng) {
                 let theta = rng.uniform(-3.0, 3.0);
@@ -525,7 +525,7 @@ mod tests {
 
     #[test]
     fn exp_at_zero_is_identity() {
-        let mut rng = Lcg::new(31);
+        let mut rng = Rng::new(31);
         for joint in joints(&mut rng) {
             let g = joint.exp(0.0);
             assert_eq!(g.rotation, Matrix3::identity());

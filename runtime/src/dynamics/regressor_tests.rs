@@ -13,7 +13,7 @@ use crate::dynamics::traits::Dynamics;
 use crate::geometry::bracket::se3_ad;
 use crate::geometry::inertia::Inertial;
 use crate::geometry::so3::so3_hat;
-use crate::test_util::{random_body, random_chain, random_vector, with_bodies, Kind, Lcg};
+use crate::test_util::{random_body, random_chain, random_vector, with_bodies, Kind, Rng};
 
 /// τ by Newton–Euler over joints as given (unchecked: a parameter moved
 /// by one need not be a physical body), without armature.
@@ -45,7 +45,7 @@ fn scale<const N: usize>(tau: &SVector<f64, N>) -> f64 {
 
 #[test]
 fn the_body_regressor_is_the_newton_euler_wrench() {
-    let mut rng = Lcg::new(23);
+    let mut rng = Rng::new(23);
     for _ in 0..50 {
         // Any ten numbers: the map is linear, physical or not.
         let pi: [f64; 10] = random_vector(&mut rng, 2.0);
@@ -68,7 +68,7 @@ fn the_body_regressor_is_the_newton_euler_wrench() {
 
 #[test]
 fn parameters_round_trip_and_give_the_spatial_inertia() {
-    let mut rng = Lcg::new(5);
+    let mut rng = Rng::new(5);
     for _ in 0..20 {
         let body = random_body(&mut rng);
         let pi = body.to_parameters();
@@ -89,7 +89,7 @@ fn parameters_round_trip_and_give_the_spatial_inertia() {
     );
 }
 
-fn check_chain<const N: usize, const P: usize>(rng: &mut Lcg, pattern: &[Kind]) {
+fn check_chain<const N: usize, const P: usize>(rng: &mut Rng, pattern: &[Kind]) {
     let chain = random_chain::<N>(rng, pattern);
     let chain = with_bodies(rng, chain);
     let pi: SVector<f64, P> = chain.inertial_parameters();
@@ -140,7 +140,7 @@ fn check_chain<const N: usize, const P: usize>(rng: &mut Lcg, pattern: &[Kind]) 
 
 #[test]
 fn y_pi_is_inverse_dynamics_on_random_chains() {
-    let mut rng = Lcg::new(2023);
+    let mut rng = Rng::new(2023);
     for _ in 0..5 {
         check_chain::<1, 10>(&mut rng, &[Kind::Any]);
         check_chain::<2, 20>(&mut rng, &[Kind::Revolute, Kind::Prismatic]);
@@ -152,7 +152,7 @@ fn y_pi_is_inverse_dynamics_on_random_chains() {
 
 #[test]
 fn dyn_chain_computes_what_poe_chain_does() {
-    let mut rng = Lcg::new(77);
+    let mut rng = Rng::new(77);
     let chain = random_chain::<5>(&mut rng, &[Kind::Any]);
     let chain = with_bodies(&mut rng, chain);
     let dynamic = crate::chain::serial::dyn_chain::DynChain::from(chain);

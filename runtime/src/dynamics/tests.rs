@@ -14,11 +14,11 @@ use crate::dynamics::traits::Dynamics;
 use crate::geometry::inertia::Inertial;
 use crate::geometry::se3::Se3;
 use crate::test_util::{
-    random_body, random_chain, random_tree, random_vector, with_bodies, Kind, Lcg,
+    random_body, random_chain, random_tree, random_vector, with_bodies, Kind, Rng,
 };
 
 fn tree_with_bodies<const N: usize, const F: usize, const J: usize>(
-    rng: &mut Lcg,
+    rng: &mut Rng,
     tree: PoeTree<f64, N, F, J>,
 ) -> PoeTree<f64, N, F, J> {
     let joints = tree.joints().map(|tree_joint| TreeJoint {
@@ -170,7 +170,7 @@ fn kinetic_energy<const N: usize>(model: &impl Model<N>, q: &[f64; N], qd: &[f64
     energy
 }
 
-fn check_identities<const N: usize>(model: &impl Model<N>, rng: &mut Lcg, what: &str) {
+fn check_identities<const N: usize>(model: &impl Model<N>, rng: &mut Rng, what: &str) {
     for _ in 0..4 {
         let q: [f64; N] = random_vector(rng, 2.0);
         let qd: [f64; N] = random_vector(rng, 1.5);
@@ -247,7 +247,7 @@ fn check_identities<const N: usize>(model: &impl Model<N>, rng: &mut Lcg, what: 
 
 #[test]
 fn identities_hold_on_random_chains() {
-    let mut rng = Lcg::new(2201);
+    let mut rng = Rng::new(2201);
     for round in 0..6 {
         let chain: PoeChain<f64, 6> = random_chain(&mut rng, &[Kind::Any]);
         let chain = with_bodies(&mut rng, chain);
@@ -262,7 +262,7 @@ fn identities_hold_on_random_chains() {
 
 #[test]
 fn identities_hold_on_random_trees_with_mimic_joints() {
-    let mut rng = Lcg::new(2202);
+    let mut rng = Rng::new(2202);
     for round in 0..6 {
         let tree: PoeTree<f64, 5, 2, 7> = random_tree(&mut rng);
         let tree = tree_with_bodies(&mut rng, tree);
@@ -272,7 +272,7 @@ fn identities_hold_on_random_trees_with_mimic_joints() {
 
 #[test]
 fn a_tree_that_is_a_chain_has_the_chains_dynamics() {
-    let mut rng = Lcg::new(2203);
+    let mut rng = Rng::new(2203);
     let chain: PoeChain<f64, 4> = {
         let bare = random_chain(&mut rng, &[Kind::Any]);
         with_bodies(&mut rng, bare)
@@ -298,7 +298,7 @@ fn a_tree_that_is_a_chain_has_the_chains_dynamics() {
 
 #[test]
 fn dyn_chain_and_dyn_tree_compute_what_the_fixed_size_ones_do() {
-    let mut rng = Lcg::new(2204);
+    let mut rng = Rng::new(2204);
     let chain: PoeChain<f64, 5> = {
         let bare = random_chain(&mut rng, &[Kind::Any]);
         with_bodies(&mut rng, bare)
@@ -363,7 +363,7 @@ fn dyn_chain_and_dyn_tree_compute_what_the_fixed_size_ones_do() {
 
 #[test]
 fn a_joint_that_moves_no_mass_makes_m_singular() {
-    let mut rng = Lcg::new(2205);
+    let mut rng = Rng::new(2205);
     let chain: PoeChain<f64, 3> = {
         let bare = random_chain(&mut rng, &[Kind::Revolute]);
         with_bodies(&mut rng, bare)
@@ -394,7 +394,7 @@ fn a_joint_that_moves_no_mass_makes_m_singular() {
 
 #[test]
 fn f32_follows_f64() {
-    let mut rng = Lcg::new(2206);
+    let mut rng = Rng::new(2206);
     let chain: PoeChain<f64, 6> = {
         let bare = random_chain(&mut rng, &[Kind::Revolute]);
         with_bodies(&mut rng, bare)

@@ -146,11 +146,11 @@ impl<T: Real> Se3<T> {
 #[cfg(test)]
 mod tests {
     use crate::geometry::twist::se3_hat;
-    use crate::test_util::Lcg;
+    use crate::test_util::Rng;
 
     #[test]
     fn adjoint_of_product_is_product_of_adjoints() {
-        let mut rng = Lcg::new(20);
+        let mut rng = Rng::new(20);
         for _ in 0..20 {
             let g = rng.pose();
             let h = rng.pose();
@@ -161,7 +161,7 @@ mod tests {
 
     #[test]
     fn adjoint_of_inverse_is_inverse_of_adjoint() {
-        let mut rng = Lcg::new(21);
+        let mut rng = Rng::new(21);
         for _ in 0..20 {
             let g = rng.pose();
             // Inverted numerically (LU), not by the formula.
@@ -173,7 +173,7 @@ mod tests {
 
     #[test]
     fn adjoint_conjugates_the_hat() {
-        let mut rng = Lcg::new(22);
+        let mut rng = Rng::new(22);
         for _ in 0..20 {
             let g = rng.pose();
             let xi = rng.twist(2.0);
@@ -189,7 +189,7 @@ mod tests {
 
     #[test]
     fn wrench_transform_preserves_power() {
-        let mut rng = Lcg::new(23);
+        let mut rng = Rng::new(23);
         for _ in 0..20 {
             let g = rng.pose();
             let xi = rng.twist(2.0);

@@ -471,7 +471,7 @@ impl<T: Real> approx::UlpsEq for Se3<T> {
 mod tests {
     use super::*;
     use crate::geometry::twist::se3_hat;
-    use crate::test_util::{expm4, random_unit, Lcg};
+    use crate::test_util::{expm4, random_unit, Rng};
     use approx::assert_relative_eq;
     use core::f64::consts::PI;
 
@@ -481,7 +481,7 @@ mod tests {
 
     #[test]
     fn exp_matches_matrix_exponential_series() {
-        let mut rng = Lcg::new(40);
+        let mut rng = Rng::new(40);
         let angles = [
             0.0,
             1e-9,
@@ -519,7 +519,7 @@ mod tests {
 
     #[test]
     fn log_inverts_exp() {
-        let mut rng = Lcg::new(41);
+        let mut rng = Rng::new(41);
         let angles = [
             0.0,
             1e-12,
@@ -549,7 +549,7 @@ mod tests {
 
     #[test]
     fn exp_inverts_log_including_half_turns() {
-        let mut rng = Lcg::new(42);
+        let mut rng = Rng::new(42);
         for _ in 0..50 {
             let g = rng.pose();
             assert_relative_eq!(Se3::exp(&g.log()), g, epsilon = 1e-12);
@@ -585,7 +585,7 @@ mod tests {
     #[test]
     #[allow(clippy::op_ref)] // The `Mul` impls for references are under test.
     fn inverse_and_composition_are_matrix_operations() {
-        let mut rng = Lcg::new(43);
+        let mut rng = Rng::new(43);
         for _ in 0..20 {
             let g = rng.pose();
             let h = rng.pose();
@@ -601,7 +601,7 @@ mod tests {
 
     #[test]
     fn transforms_points_and_vectors_homogeneously() {
-        let mut rng = Lcg::new(44);
+        let mut rng = Rng::new(44);
         for _ in 0..20 {
             let g = rng.pose();
             let x = rng.vector3(3.0);
@@ -615,7 +615,7 @@ mod tests {
 
     #[test]
     fn from_homogeneous_accepts_poses() {
-        let mut rng = Lcg::new(45);
+        let mut rng = Rng::new(45);
         for _ in 0..20 {
             let g = rng.pose();
             assert_eq!(Se3::from_homogeneous(&g.to_homogeneous()), Ok(g));
@@ -695,7 +695,7 @@ mod tests {
 
     #[test]
     fn isometry_round_trip() {
-        let mut rng = Lcg::new(46);
+        let mut rng = Rng::new(46);
         for _ in 0..20 {
             let g = rng.pose();
             let isometry = Isometry3::from(g);

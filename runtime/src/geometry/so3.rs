@@ -212,7 +212,7 @@ pub(crate) fn polynomial<T: Real>(x: T, coefficients: &[f64]) -> T {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::test_util::{expm3, random_unit, Lcg};
+    use crate::test_util::{expm3, random_unit, Rng};
     use nalgebra::Vector3;
 
     fn is_rotation(r: &Matrix3<f64>, tol: f64) -> bool {
@@ -221,7 +221,7 @@ mod tests {
 
     #[test]
     fn hat_is_cross_product_and_skew() {
-        let mut rng = Lcg::new(1);
+        let mut rng = Rng::new(1);
         for _ in 0..20 {
             let w = rng.vector3(3.0);
             let x = rng.vector3(3.0);
@@ -241,7 +241,7 @@ mod tests {
 
     #[test]
     fn exp_matches_matrix_exponential_series() {
-        let mut rng = Lcg::new(2);
+        let mut rng = Rng::new(2);
         let mut cases = [Vector3::zeros(); 40];
         for (i, case) in cases.iter_mut().enumerate() {
             // Angles from 1e-9 to 3.1, both sides of the series switch at 0.1.
@@ -268,7 +268,7 @@ mod tests {
 
     #[test]
     fn log_inverts_exp_over_the_whole_range() {
-        let mut rng = Lcg::new(3);
+        let mut rng = Rng::new(3);
         let pi = core::f64::consts::PI;
         let angles = [
             0.0,
@@ -298,7 +298,7 @@ mod tests {
     #[test]
     fn log_at_pi_gives_a_valid_logarithm() {
         let pi = core::f64::consts::PI;
-        let mut rng = Lcg::new(4);
+        let mut rng = Rng::new(4);
         let mut axes = [
             Vector3::x(),
             Vector3::y(),

@@ -111,12 +111,12 @@ pub(crate) fn from_parts<T: Real>(v: &Vector3<T>, omega: &Vector3<T>) -> Twist<T
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::test_util::Lcg;
+    use crate::test_util::Rng;
     use nalgebra::Vector4;
 
     #[test]
     fn hat_gives_point_velocity() {
-        let mut rng = Lcg::new(10);
+        let mut rng = Rng::new(10);
         for _ in 0..20 {
             let xi = rng.twist(2.0);
             let x = rng.vector3(2.0);
@@ -133,7 +133,7 @@ mod tests {
 
     #[test]
     fn vee_inverts_hat() {
-        let mut rng = Lcg::new(11);
+        let mut rng = Rng::new(11);
         for _ in 0..20 {
             let xi = rng.twist(5.0);
             assert_eq!(se3_vee(&se3_hat(&xi)), xi);

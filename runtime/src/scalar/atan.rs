@@ -144,7 +144,7 @@ fn platform_atan2(y: f64, x: f64) -> f64 {
 #[cfg(all(test, feature = "std"))]
 mod tests {
     use super::atan2;
-    use crate::test_util::Lcg;
+    use crate::test_util::Rng;
 
     fn ulps(a: f64, b: f64) -> u64 {
         if a == b {
@@ -158,7 +158,7 @@ mod tests {
 
     #[test]
     fn within_two_ulp_of_std_over_all_octants_and_scales() {
-        let mut rng = Lcg::new(2026);
+        let mut rng = Rng::new(2026);
         let mut worst = 0;
         for _ in 0..2_000_000 {
             let scale = 10f64.powf(rng.uniform(-6.0, 6.0));

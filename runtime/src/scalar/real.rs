@@ -151,7 +151,7 @@ mod tests {
             assert!(error <= 1.0, "x = {x:e}: {error} ulp");
             worst = worst.max(error);
         };
-        let mut rng = crate::test_util::Lcg::new(9);
+        let mut rng = crate::test_util::Rng::new(9);
         for range in [1.0, 10.0, 1e4, 1e8, 1e30, f64::from(f32::MAX)] {
             for _ in 0..200_000 {
                 check(rng.uniform(-range, range) as f32);

@@ -2,9 +2,9 @@
 //! URDF, and a TOML file in `f32`), included from OUT_DIR as a user's crate
 //! would, against the catalog's hand-written chains.
 
-use crate::common::Rng;
 use screwgen::Chain;
 use screwgen_robots::{Panda, Ur5};
+use screwgen_testkit::Rng;
 
 mod generated {
     include!(concat!(env!("OUT_DIR"), "/panda_from_build_rs.rs"));

@@ -2,7 +2,7 @@
 //!
 //! Real arms: the derive's forward kinematics equals an independently coded
 //! Denavit–Hartenberg forward kinematics (plain `Matrix4` products of the
-//! manufacturer's table, `common::DhTable`) at seeded random configurations
+//! manufacturer's table, `dh::DhTable`) at seeded random configurations
 //! within the joint limits.
 //!
 //! Seed arms: the derive's pose and spatial Jacobian equal the closed forms of
@@ -10,15 +10,14 @@
 
 use std::f64::consts::PI;
 
-use crate::common::{
-    assert_close, cobra_s600_table, iiwa14_table, panda_table, rot_x, rot_y, rot_z, skew,
-    ur10_table, ur5_table, DhTable, Rng,
-};
+use crate::dh::{cobra_s600_table, iiwa14_table, panda_table, ur10_table, ur5_table, DhTable};
 use nalgebra::{Matrix2, Matrix3, SMatrix, Vector2, Vector3, Vector6};
 use proptest::prelude::*;
 use proptest::test_runner::{Config as ProptestConfig, RngSeed};
 use screwgen::{Chain, PoeChain};
 use screwgen_robots::{CobraS600, LbrIiwa14R820, Panda, PlanarRR, StanfordArm, Ur10, Ur5};
+use screwgen_testkit::se3::{rot_x, rot_y, rot_z, skew};
+use screwgen_testkit::{assert_close, Rng};
 
 const CONFIGURATIONS: usize = 200;
 const TOLERANCE: f64 = 1e-12;

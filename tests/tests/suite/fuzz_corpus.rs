@@ -10,6 +10,9 @@ use std::path::{Path, PathBuf};
 
 use arbitrary::{Arbitrary, Unstructured};
 
+// `#[path]`: fuzz/ is a workspace of its own (cargo-fuzz, nightly), so its
+// targets' bodies cannot be a dependency; the replay and the fuzzer read
+// one file.
 #[path = "../../../fuzz/src/lib.rs"]
 mod targets;
 

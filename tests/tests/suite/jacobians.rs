@@ -11,13 +11,12 @@
 
 use std::f64::consts::PI;
 
-use crate::common::{
-    adjoint, assert_close, cobra_s600_table, iiwa14_table, panda_table, rigid_inverse, ur10_table,
-    ur5_table, vee, Rng,
-};
+use crate::dh::{cobra_s600_table, iiwa14_table, panda_table, ur10_table, ur5_table};
 use nalgebra::{Matrix4, SMatrix};
 use screwgen::Chain;
 use screwgen_robots::{CobraS600, LbrIiwa14R820, Panda, PlanarRR, StanfordArm, Ur10, Ur5};
+use screwgen_testkit::se3::{adjoint, rigid_inverse, vee};
+use screwgen_testkit::{assert_close, Rng};
 
 const CONFIGURATIONS: usize = 100;
 /// Central-difference step: truncation ~ h², round-off ~ ε / h.

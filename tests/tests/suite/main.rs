@@ -18,13 +18,11 @@ mod random {
     include!(concat!(env!("OUT_DIR"), "/random_chains.rs"));
 }
 
-#[path = "../common/mod.rs"]
-mod common;
-
 mod analytic_ik;
 mod attribute_trees;
 mod build_rs_generation;
 mod catalog_dh;
+mod dh;
 mod fuzz_corpus;
 mod jacobian_derivatives;
 mod jacobians;

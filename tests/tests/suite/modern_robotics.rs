@@ -10,9 +10,9 @@
 
 use std::f64::consts::PI;
 
-use crate::common::assert_close;
 use nalgebra::{Matrix3, Matrix4, SMatrix, Vector3};
 use screwgen::{Chain, Kinematics};
+use screwgen_testkit::assert_close;
 
 /// Published values carry eight decimals.
 const PUBLISHED: f64 = 1e-8;

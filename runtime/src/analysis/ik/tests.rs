@@ -7,7 +7,7 @@ use crate::chain::joint::Joint;
 use crate::chain::serial::poe::PoeChain;
 use crate::geometry::error::PoseError;
 use crate::geometry::so3::so3_log;
-use crate::test_util::{random_unit, Lcg};
+use crate::test_util::{random_unit, Rng};
 use nalgebra::{Matrix3, SMatrix, Vector3};
 
 /// The chain of Modern Robotics' `IKinBody` / `IKinSpace` examples (Lynch
@@ -120,7 +120,7 @@ fn modern_robotics_example_solved_tightly_by_every_method() {
     }
 }
 
-fn random_arm(rng: &mut Lcg, limits: Option<f64>) -> PoeChain<f64, 6> {
+fn random_arm(rng: &mut Rng, limits: Option<f64>) -> PoeChain<f64, 6> {
     let joints = core::array::from_fn(|_| {
         let joint = Joint::revolute(random_unit(rng), rng.vector3(0.5));
         match limits {
@@ -133,7 +133,7 @@ fn random_arm(rng: &mut Lcg, limits: Option<f64>) -> PoeChain<f64, 6> {
 
 #[test]
 fn round_trips_on_random_arms() {
-    let mut rng = Lcg::new(51);
+    let mut rng = Rng::new(51);
     for method in [
         IkMethod::LevenbergMarquardt,
         IkMethod::NewtonRaphsonBody,
@@ -169,7 +169,7 @@ fn limits_are_kept_inside_the_solver() {
     // Random arms with limits ±1.2 rad, targets from configurations
     // within them, initial guesses elsewhere within them: every answer is within
     // the limits and exact (a solution clamped after the fact would not be).
-    let mut rng = Lcg::new(52);
+    let mut rng = Rng::new(52);
     let mut solved = 0;
     for _ in 0..40 {
         let arm = random_arm(&mut rng, Some(1.2));
@@ -251,7 +251,7 @@ fn a_target_out_of_reach_is_singular() {
 
 #[test]
 fn the_iteration_cap_is_reported() {
-    let mut rng = Lcg::new(53);
+    let mut rng = Rng::new(53);
     let arm = random_arm(&mut rng, None);
     let target = arm.forward_kinematics(&[1.0, -1.0, 2.0, 0.5, -2.0, 1.5]);
     let options = IkOptions {
@@ -267,7 +267,7 @@ fn the_iteration_cap_is_reported() {
 
 #[test]
 fn restarts_are_reproducible() {
-    let mut rng = Lcg::new(54);
+    let mut rng = Rng::new(54);
     let arm = random_arm(&mut rng, Some(3.0));
     let target = arm.forward_kinematics(&[1.0, -1.0, 2.0, 0.5, -2.0, 1.5]);
     let options = IkOptions {
@@ -391,7 +391,7 @@ impl Chain<6> for Counting<'_> {
 /// poses) for every combination of options, counted by the chain itself.
 #[test]
 fn max_iterations_bounds_the_work_for_every_option() {
-    let mut rng = Lcg::new(57);
+    let mut rng = Rng::new(57);
     let free = random_arm(&mut rng, None);
     let limited = random_arm(&mut rng, Some(0.5));
     // Out of reach for both: no attempt converges, the budget is all spent.
@@ -452,7 +452,7 @@ fn max_iterations_bounds_the_work_for_every_option() {
 
 #[test]
 fn patience_zero_samples_restart_points_and_ends() {
-    let mut rng = Lcg::new(58);
+    let mut rng = Rng::new(58);
     let arm = random_arm(&mut rng, None);
     let far = Se3::from_parts(Matrix3::identity(), Vector3::new(50.0, 0.0, 0.0));
     let options = IkOptions {
@@ -536,7 +536,7 @@ mod dyn_chain {
 
     #[test]
     fn a_dyn_chain_solves_as_its_poe_chain_does() {
-        let mut rng = Lcg::new(61);
+        let mut rng = Rng::new(61);
         let mut statuses = Vec::new();
         for _ in 0..10 {
             // A random 6R arm with limits.
@@ -584,7 +584,7 @@ mod dyn_chain {
 
     #[test]
     fn a_30_joint_chain_reaches_reachable_targets() {
-        let mut rng = Lcg::new(62);
+        let mut rng = Rng::new(62);
         for round in 0..4 {
             let joints: Vec<Joint<f64>> = (0..30)
                 .map(|i| {

@@ -198,7 +198,7 @@ mod tests {
     use crate::chain::serial::chain_trait::Chain;
     use crate::chain::serial::poe::PoeChain;
     use crate::geometry::bracket::se3_ad;
-    use crate::test_util::{random_chain, random_vector, Kind, Lcg};
+    use crate::test_util::{random_chain, random_vector, Kind, Rng};
     use nalgebra::{SMatrix, SVector, Vector3};
 
     /// The central-difference step: its truncation error (h² |J'''| / 6) and
@@ -223,7 +223,7 @@ mod tests {
     }
 
     fn check<const N: usize>(seed: u64, kinds: &[Kind]) {
-        let mut rng = Lcg::new(seed);
+        let mut rng = Rng::new(seed);
         for _ in 0..8 {
             let chain: PoeChain<f64, N> = random_chain(&mut rng, kinds);
             let theta = random_vector::<N>(&mut rng, 3.0);
@@ -283,7 +283,7 @@ mod tests {
         chain: &PoeChain<f64, N>,
         theta: &[f64; N],
         rates: &[f64; N],
-        rng: &mut Lcg,
+        rng: &mut Rng,
         point: &Vector3<f64>,
     ) {
         let accelerations = random_vector::<N>(rng, 2.0);

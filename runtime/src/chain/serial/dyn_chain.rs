@@ -563,10 +563,10 @@ mod tests {
     use super::*;
     use crate::chain::serial::chain_trait::Chain;
     use crate::geometry::twist::{se3_hat, se3_vee};
-    use crate::test_util::{expm4, random_chain, random_joint, Kind, Lcg};
+    use crate::test_util::{expm4, random_chain, random_joint, Kind, Rng};
     use nalgebra::Matrix4;
 
-    fn random_dyn_chain(rng: &mut Lcg, joints: usize) -> DynChain<f64> {
+    fn random_dyn_chain(rng: &mut Rng, joints: usize) -> DynChain<f64> {
         let joints = (0..joints).map(|_| random_joint(rng, Kind::Any)).collect();
         DynChain::new(joints, rng.pose()).unwrap()
     }
@@ -582,7 +582,7 @@ mod tests {
 
     #[test]
     fn a_30_joint_chain_matches_matrix_exponentials_and_finite_differences() {
-        let mut rng = Lcg::new(90);
+        let mut rng = Rng::new(90);
         for _ in 0..3 {
             let chain = random_dyn_chain(&mut rng, 30);
             // Small angles keep the 30-fold product's rounding well below the tolerances.
@@ -612,7 +612,7 @@ mod tests {
 
     #[test]
     fn agrees_with_the_fixed_size_chain() {
-        let mut rng = Lcg::new(91);
+        let mut rng = Rng::new(91);
         for _ in 0..20 {
             let fixed = random_chain::<7>(&mut rng, &[Kind::Any]);
             let dynamic = DynChain::from(fixed);
@@ -636,7 +636,7 @@ mod tests {
 
     #[test]
     fn limits_and_names_are_carried() {
-        let mut rng = Lcg::new(92);
+        let mut rng = Rng::new(92);
         let joints = vec![
             random_joint(&mut rng, Kind::Revolute)
                 .with_limits(-1.0, 1.0)
@@ -673,7 +673,7 @@ mod tests {
 
     #[test]
     fn try_forms_return_both_lengths() {
-        let mut rng = Lcg::new(93);
+        let mut rng = Rng::new(93);
         let chain = random_dyn_chain(&mut rng, 4);
         let short = [0.0; 3];
         let expected = ThetaLengthError {
@@ -703,34 +703,34 @@ mod tests {
     #[test]
     #[should_panic(expected = "theta has 3 values, expected 4 (one per degree of freedom)")]
     fn forward_kinematics_panics_on_a_short_theta() {
-        let mut rng = Lcg::new(94);
+        let mut rng = Rng::new(94);
         random_dyn_chain(&mut rng, 4).forward_kinematics(&[0.0; 3]);
     }
 
     #[test]
     #[should_panic(expected = "theta has 5 values, expected 4 (one per degree of freedom)")]
     fn spatial_jacobian_panics_on_a_long_theta() {
-        let mut rng = Lcg::new(95);
+        let mut rng = Rng::new(95);
         random_dyn_chain(&mut rng, 4).spatial_jacobian(&[0.0; 5]);
     }
 
     #[test]
     #[should_panic(expected = "theta has 0 values, expected 4 (one per degree of freedom)")]
     fn body_jacobian_panics_on_an_empty_theta() {
-        let mut rng = Lcg::new(96);
+        let mut rng = Rng::new(96);
         random_dyn_chain(&mut rng, 4).body_jacobian(&[]);
     }
 
     #[test]
     #[should_panic(expected = "1 joint names given, expected 4")]
     fn names_must_match_the_joints() {
-        let mut rng = Lcg::new(97);
+        let mut rng = Rng::new(97);
         let _ = random_dyn_chain(&mut rng, 4).with_joint_names(vec!["one".into()]);
     }
 
     #[test]
     fn an_empty_chain_is_its_home_pose() {
-        let mut rng = Lcg::new(98);
+        let mut rng = Rng::new(98);
         let home = rng.pose();
         let chain = DynChain::new(vec![], home).unwrap();
         assert_eq!(chain.forward_kinematics(&[]), home);

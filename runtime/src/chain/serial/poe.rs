@@ -323,10 +323,10 @@ mod tests {
     use super::*;
     use crate::geometry::twist::se3_vee;
     use crate::geometry::twist::Twist;
-    use crate::test_util::{random_chain, Kind, Lcg};
+    use crate::test_util::{random_chain, Kind, Rng};
     use nalgebra::{Matrix3, Matrix4, Vector3};
 
-    fn random_theta<const N: usize>(rng: &mut Lcg) -> [f64; N] {
+    fn random_theta<const N: usize>(rng: &mut Rng) -> [f64; N] {
         let mut theta = [0.0; N];
         for angle in theta.iter_mut() {
             *angle = rng.uniform(-3.0, 3.0);
@@ -350,7 +350,7 @@ mod tests {
     }
 
     fn check_against_finite_differences<const N: usize>(seed: u64) {
-        let mut rng = Lcg::new(seed);
+        let mut rng = Rng::new(seed);
         for _ in 0..10 {
             let chain = random_chain::<N>(&mut rng, &[Kind::Any]);
             let theta = random_theta::<N>(&mut rng);
@@ -381,7 +381,7 @@ mod tests {
 
     #[test]
     fn spatial_is_adjoint_of_body() {
-        let mut rng = Lcg::new(54);
+        let mut rng = Rng::new(54);
         for _ in 0..20 {
             let chain = random_chain::<6>(&mut rng, &[Kind::Any]);
             let theta = random_theta::<6>(&mut rng);
@@ -394,7 +394,7 @@ mod tests {
 
     #[test]
     fn kinematics_agrees_with_the_separate_methods() {
-        let mut rng = Lcg::new(55);
+        let mut rng = Rng::new(55);
         for _ in 0..20 {
             let chain = random_chain::<5>(&mut rng, &[Kind::Any]);
             let theta = random_theta::<5>(&mut rng);
@@ -409,7 +409,7 @@ mod tests {
     fn forward_kinematics_is_the_product_of_matrix_exponentials() {
         use crate::geometry::twist::se3_hat;
         use crate::test_util::expm4;
-        let mut rng = Lcg::new(56);
+        let mut rng = Rng::new(56);
         for _ in 0..10 {
             let chain = random_chain::<4>(&mut rng, &[Kind::Any]);
             let theta = random_theta::<4>(&mut rng);
@@ -437,7 +437,7 @@ mod tests {
     fn planar_rr_example_in_closed_form() {
         let (l1, l2) = (0.7, 0.4);
         let arm = planar_rr(l1, l2);
-        let mut rng = Lcg::new(57);
+        let mut rng = Rng::new(57);
         for _ in 0..20 {
             let (t1, t2) = (rng.uniform(-3.0, 3.0), rng.uniform(-3.0, 3.0));
             let (s1, c1) = t1.sin_cos_of();
@@ -557,7 +557,7 @@ mod tests {
 
     #[test]
     fn f32_chain_agrees_with_f64() {
-        let mut rng = Lcg::new(58);
+        let mut rng = Rng::new(58);
         let chain = random_chain::<6>(&mut rng, &[Kind::Any]);
         let theta = random_theta::<6>(&mut rng);
         let joints32 = core::array::from_fn(|i| crate::test_util::joint_as_f32(&chain.joints()[i]));

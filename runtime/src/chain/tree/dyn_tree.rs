@@ -10,8 +10,8 @@ use nalgebra::{DMatrix, Dyn, U6};
 use crate::chain::error::{ThetaLengthError, TreeError};
 use crate::chain::serial::dyn_chain::{assert_names, default_names};
 use crate::chain::tree::poe_tree::{
-    check_frames, check_joints, fill_effort_limits, fill_joint_limits, fill_prefixes,
-    fill_velocity_limits, parent_prefix, Coupling, PoeTree, TreeFrame, TreeJoint,
+    add_path_columns, check_frames, check_joints, fill_effort_limits, fill_joint_limits,
+    fill_prefixes, fill_velocity_limits, parent_prefix, Coupling, PoeTree, TreeFrame, TreeJoint,
 };
 use crate::geometry::se3::Se3;
 use crate::geometry::twist::Twist;
@@ -834,12 +834,13 @@ impl<T: Real> DynTree<T> {
     }
 
     /// [`DynTree::path_columns`] into `jacobian` (6 x n), overwritten: the
-    /// same additions in the same order as `path_jacobian`.
+    /// same additions in the same order as `path_jacobian` (its loop,
+    /// `add_path_columns`).
     fn path_columns_into(
         &self,
         parent: Option<usize>,
         jacobian: &mut DMatrix<T>,
-        mut twist_of: impl FnMut(usize) -> Twist<T>,
+        twist_of: impl FnMut(usize) -> Twist<T>,
     ) {
         // Six rows known at compile time: fixed-size columns, as the
         // allocating form's `OMatrix<T, U6, Dyn>` has.
@@ -848,18 +849,13 @@ impl<T: Real> DynTree<T> {
         jacobian.as_mut_slice().fill(T::zero());
         let columns = Dyn(jacobian.ncols());
         let mut jacobian = jacobian.generic_view_mut((0, 0), (U6, columns));
-        let mut current = parent;
-        while let Some(j) = current {
-            let coupling = &self.couplings[j];
-            let twist = twist_of(j);
-            let mut column = jacobian.column_mut(coupling.coordinate);
-            if coupling.mimic {
-                column += twist * coupling.multiplier;
-            } else {
-                column += twist;
-            }
-            current = self.joints[j].parent;
-        }
+        add_path_columns(
+            &self.joints,
+            &self.couplings,
+            parent,
+            &mut jacobian,
+            twist_of,
+        );
     }
 }
 
@@ -928,10 +924,10 @@ mod tests {
     use crate::chain::tree::poe_tree::Mimic;
     use crate::chain::tree::tree_trait::Tree;
     use crate::geometry::twist::se3_vee;
-    use crate::test_util::{random_joint, random_tree, Kind, Lcg};
+    use crate::test_util::{random_tree, random_tree_joint, Rng};
 
     fn check_against_poe_tree<const N: usize, const F: usize, const J: usize>(seed: u64) {
-        let mut rng = Lcg::new(seed);
+        let mut rng = Rng::new(seed);
         for _ in 0..10 {
             let fixed = random_tree::<N, F, J>(&mut rng);
             let dynamic = DynTree::from(fixed);
@@ -974,22 +970,9 @@ mod tests {
 
     /// A tree of `count` joints, each on a random earlier one, every third
     /// a mimic of a random earlier joint, a frame on every joint.
-    fn random_dyn_tree(rng: &mut Lcg, count: usize) -> DynTree<f64> {
+    fn random_dyn_tree(rng: &mut Rng, count: usize) -> DynTree<f64> {
         let joints = (0..count)
-            .map(|j| {
-                let parent = ((rng.next_f64() * (j + 1) as f64) as usize).checked_sub(1);
-                let joint = TreeJoint::new(random_joint(rng, Kind::Any), parent);
-                if j % 3 == 2 {
-                    let master = (rng.next_f64() * j as f64) as usize;
-                    joint.mimicking(Mimic::new(
-                        master,
-                        rng.uniform(-2.0, 2.0),
-                        rng.uniform(-0.5, 0.5),
-                    ))
-                } else {
-                    joint
-                }
-            })
+            .map(|j| random_tree_joint(rng, j, j % 3 == 2))
             .collect();
         let frames = (0..count)
             .map(|j| TreeFrame::new(Some(j), rng.pose()))
@@ -999,7 +982,7 @@ mod tests {
 
     #[test]
     fn the_into_forms_give_the_same_bits() {
-        let mut rng = Lcg::new(105);
+        let mut rng = Rng::new(105);
         // One scratch for trees of several sizes: it grows, and is reused.
         let mut scratch = DynTreeScratch::default();
         for count in [1, 7, 30, 12] {
@@ -1028,7 +1011,7 @@ mod tests {
 
     #[test]
     fn the_into_forms_check_their_buffers() {
-        let mut rng = Lcg::new(106);
+        let mut rng = Rng::new(106);
         let tree = random_dyn_tree(&mut rng, 4);
         let theta = vec![0.1; tree.dof()];
         let mut scratch = tree.scratch();
@@ -1059,7 +1042,7 @@ mod tests {
 
     #[test]
     fn a_30_joint_tree_matches_finite_differences() {
-        let mut rng = Lcg::new(104);
+        let mut rng = Rng::new(104);
         let tree = random_dyn_tree(&mut rng, 30);
         assert_eq!(tree.dof(), 20);
         let theta: Vec<f64> = (0..20).map(|_| rng.uniform(-1.0, 1.0)).collect();
@@ -1106,7 +1089,7 @@ mod tests {
 
     #[test]
     fn try_forms_and_panics_give_both_lengths() {
-        let mut rng = Lcg::new(105);
+        let mut rng = Rng::new(105);
         let tree = random_dyn_tree(&mut rng, 6);
         let expected = ThetaLengthError {
             expected: 4,
@@ -1127,7 +1110,7 @@ mod tests {
 
     #[test]
     fn names_default_and_can_be_given() {
-        let mut rng = Lcg::new(106);
+        let mut rng = Rng::new(106);
         let tree = random_dyn_tree(&mut rng, 3);
         assert_eq!(tree.joint_names(), ["joint_1", "joint_2"]);
         assert_eq!(tree.frame_names(), ["frame_1", "frame_2", "frame_3"]);

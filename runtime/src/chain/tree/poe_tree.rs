@@ -2,7 +2,8 @@
 //! evaluated with loops.
 
 use nalgebra::allocator::Allocator;
-use nalgebra::{Const, DefaultAllocator, Dim, OMatrix, SMatrix, U6};
+use nalgebra::storage::StorageMut;
+use nalgebra::{Const, DefaultAllocator, Dim, Matrix, OMatrix, SMatrix, U6};
 
 use crate::chain::error::TreeError;
 use crate::chain::joint::Joint;
@@ -746,12 +747,29 @@ pub(crate) fn path_jacobian<T: Real, C: Dim>(
     couplings: &[Coupling<T>],
     parent: Option<usize>,
     columns: C,
-    mut twist_of: impl FnMut(usize) -> Twist<T>,
+    twist_of: impl FnMut(usize) -> Twist<T>,
 ) -> OMatrix<T, U6, C>
 where
     DefaultAllocator: Allocator<U6, C>,
 {
     let mut jacobian = OMatrix::<T, U6, C>::zeros_generic(U6, columns);
+    add_path_columns(joints, couplings, parent, &mut jacobian, twist_of);
+    jacobian
+}
+
+/// The loop of [`path_jacobian`] into any 6-row matrix or view (a
+/// [`DynTree`](crate::DynTree)'s `_into` forms write into the caller's):
+/// for every joint j on the path from `parent` to the base,
+/// `twist_of(j)` times its multiplier added to the column of its
+/// coordinate.
+#[inline(always)]
+pub(crate) fn add_path_columns<T: Real, C: Dim, S: StorageMut<T, U6, C>>(
+    joints: &[TreeJoint<T>],
+    couplings: &[Coupling<T>],
+    parent: Option<usize>,
+    jacobian: &mut Matrix<T, U6, C, S>,
+    mut twist_of: impl FnMut(usize) -> Twist<T>,
+) {
     let mut current = parent;
     while let Some(j) = current {
         let coupling = &couplings[j];
@@ -764,7 +782,6 @@ where
         }
         current = joints[j].parent;
     }
-    jacobian
 }
 
 /// The body Jacobian (6 x `columns`) of the frame behind `parent` with pose
@@ -848,10 +865,10 @@ mod tests {
     use crate::chain::serial::poe::PoeChain;
     use crate::geometry::error::PoseError;
     use crate::geometry::twist::{se3_hat, se3_vee};
-    use crate::test_util::{expm4, random_joint, random_tree, Kind, Lcg};
+    use crate::test_util::{expm4, random_joint, random_tree, Kind, Rng};
     use nalgebra::{Matrix3, Matrix4, Vector3};
 
-    fn random_theta<const N: usize>(rng: &mut Lcg) -> [f64; N] {
+    fn random_theta<const N: usize>(rng: &mut Rng) -> [f64; N] {
         core::array::from_fn(|_| rng.uniform(-3.0, 3.0))
     }
 
@@ -905,7 +922,7 @@ mod tests {
     }
 
     fn check_random_trees<const N: usize, const F: usize, const J: usize>(seed: u64) {
-        let mut rng = Lcg::new(seed);
+        let mut rng = Rng::new(seed);
         for _ in 0..10 {
             let tree = random_tree::<N, F, J>(&mut rng);
             let theta = random_theta::<N>(&mut rng);
@@ -967,7 +984,7 @@ mod tests {
 
     #[test]
     fn a_serial_tree_is_its_chain() {
-        let mut rng = Lcg::new(74);
+        let mut rng = Rng::new(74);
         for _ in 0..10 {
             let joints: [Joint<f64>; 6] =
                 core::array::from_fn(|_| random_joint(&mut rng, Kind::Any));
@@ -1165,7 +1182,7 @@ mod tests {
 
     #[test]
     fn f32_tree_agrees_with_f64() {
-        let mut rng = Lcg::new(75);
+        let mut rng = Rng::new(75);
         let tree = random_tree::<4, 3, 5>(&mut rng);
         let joints = tree.joints().map(|joint| {
             let mut cast =

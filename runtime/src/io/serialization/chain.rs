@@ -674,7 +674,7 @@ mod tests {
     use super::*;
     use crate::chain::error::ChainError;
     use crate::chain::serial::chain_trait::Chain;
-    use crate::test_util::Lcg;
+    use crate::test_util::Rng;
     use std::format;
     use std::string::{String, ToString};
 
@@ -684,7 +684,7 @@ mod tests {
 
     #[test]
     fn pose_round_trip_and_layout() {
-        let mut rng = Lcg::new(60);
+        let mut rng = Rng::new(60);
         let g = rng.pose();
         let json = serde_json::to_value(g).unwrap();
         let rows = json["rotation"].as_array().unwrap();

@@ -281,12 +281,12 @@ mod tests {
     use crate::chain::serial::poe::PoeChain;
     use crate::chain::tree::poe_tree::PoeTree;
     use crate::geometry::se3::Se3;
-    use crate::test_util::{random_chain, random_tree, Kind, Lcg};
+    use crate::test_util::{random_chain, random_tree, Kind, Rng};
     use std::string::ToString;
 
     #[test]
     fn chains_cross_between_fixed_and_run_time_sizes() {
-        let mut rng = Lcg::new(110);
+        let mut rng = Rng::new(110);
         for _ in 0..10 {
             // (serde_json parses floats to within an ulp: the oracle is the
             // same text read by the fixed-size schema.)
@@ -355,7 +355,7 @@ mod tests {
 
     #[test]
     fn trees_cross_between_fixed_and_run_time_sizes() {
-        let mut rng = Lcg::new(111);
+        let mut rng = Rng::new(111);
         for _ in 0..10 {
             let written = random_tree::<5, 4, 8>(&mut rng);
             let json = serde_json::to_string(&written).unwrap();

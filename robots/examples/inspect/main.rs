@@ -42,13 +42,9 @@ use screwgen::{se3_vee, Chain, DynTree, JointKind, PoeChain, TreeFrame, TreeJoin
 use screwgen_robots::{CobraS600, LbrIiwa14R820, Panda, PlanarRR, StanfordArm, Ur10, Ur5};
 
 // The drawing of `--svg`, in the example's own folder.
-#[path = "inspect/drawing.rs"]
 mod drawing;
-#[path = "../tests/support/mod.rs"]
-mod support;
-#[path = "inspect/svg.rs"]
 mod svg;
-use support::Sampler;
+use screwgen_testkit::Rng;
 
 /// The benchmark's batch: its size and seed (`benches/kinematics.rs`).
 const BATCH: usize = 1024;
@@ -206,7 +202,7 @@ fn inspect<const N: usize>(
         write_svg(path, &drawing::draw(&robot, &theta))?;
     }
 
-    let mut rng = Sampler::new(BENCH_SEED);
+    let mut rng = Rng::new(BENCH_SEED);
     let limits = arm.joint_limits();
     let batch: Vec<[f64; N]> = (0..BATCH).map(|_| rng.within(&limits)).collect();
     let generated = median_ns(&batch, |theta| black_box(arm.kinematics(black_box(theta))));
@@ -391,7 +387,7 @@ fn inspect_urdf(path: &str, args: &[String]) -> Result<(), String> {
         write_svg(svg, &drawing::draw(&robot, &theta))?;
     }
 
-    let mut rng = Sampler::new(BENCH_SEED);
+    let mut rng = Rng::new(BENCH_SEED);
     let limits = tree.joint_limits();
     let batch: Vec<Vec<f64>> = (0..BATCH).map(|_| rng.within_slice(&limits)).collect();
     let poses_ns = median_ns(&batch, |theta| {

@@ -1,124 +1,13 @@
-//! Test oracles shared by the integration tests, written from the
-//! definitions and independent of screwgen's own math: Denavit–Hartenberg
-//! forward kinematics (standard and modified), the se(3) hat and vee maps,
-//! the adjoint, the published DH tables of the catalog's real arms, and a
-//! seeded random number generator.
-//!
-//! Every test binary uses a different subset of this module.
-#![allow(dead_code)]
+//! Denavit–Hartenberg forward kinematics (standard and modified), written
+//! from the definitions and independent of screwgen's own math, and the
+//! published DH tables of the catalog's real arms: the oracles of
+//! `catalog_dh` and `jacobians`. (The seeded generator, the asserts and the
+//! se(3) oracles are the workspace's test kit, `screwgen_testkit`.)
 
 use std::f64::consts::{FRAC_PI_2, PI};
 
-use nalgebra::{Matrix3, Matrix4, Matrix6, SMatrix, Vector3, Vector6};
-
-mod rng;
-
-#[allow(unused_imports)] // not every test binary draws numbers
-pub use rng::Rng;
-
-// ---------------------------------------------------------------------------
-// Comparisons
-
-/// Largest absolute entry of `a - b`.
-pub fn max_abs_diff<const R: usize, const C: usize>(
-    a: &SMatrix<f64, R, C>,
-    b: &SMatrix<f64, R, C>,
-) -> f64 {
-    (a - b).amax()
-}
-
-#[track_caller]
-pub fn assert_close<const R: usize, const C: usize>(
-    actual: &SMatrix<f64, R, C>,
-    expected: &SMatrix<f64, R, C>,
-    tolerance: f64,
-    what: &str,
-) {
-    let error = max_abs_diff(actual, expected);
-    assert!(
-        error <= tolerance,
-        "{what}: max |difference| {error:e} > {tolerance:e}\nactual: {actual}\nexpected: {expected}"
-    );
-}
-
-// ---------------------------------------------------------------------------
-// Rigid-body helpers, from the definitions
-
-/// The skew-symmetric matrix w^ with w^ x = w × x.
-pub fn skew(w: &Vector3<f64>) -> Matrix3<f64> {
-    Matrix3::new(0.0, -w.z, w.y, w.z, 0.0, -w.x, -w.y, w.x, 0.0)
-}
-
-/// The 4 x 4 matrix of the twist [v; ω]: [[ω^, v], [0, 0]].
-pub fn hat(twist: &Vector6<f64>) -> Matrix4<f64> {
-    let v = Vector3::new(twist[0], twist[1], twist[2]);
-    let w = Vector3::new(twist[3], twist[4], twist[5]);
-    let mut m = Matrix4::zeros();
-    m.fixed_view_mut::<3, 3>(0, 0).copy_from(&skew(&w));
-    m.fixed_view_mut::<3, 1>(0, 3).copy_from(&v);
-    m
-}
-
-/// The inverse of `hat` on the se(3) part of a 4 x 4 matrix: [v; ω] with
-/// v the top-right column and ω = (m32, m13, m21). The skew part is
-/// symmetrized first, so a finite-difference estimate is read fairly.
-pub fn vee(m: &Matrix4<f64>) -> Vector6<f64> {
-    Vector6::new(
-        m[(0, 3)],
-        m[(1, 3)],
-        m[(2, 3)],
-        0.5 * (m[(2, 1)] - m[(1, 2)]),
-        0.5 * (m[(0, 2)] - m[(2, 0)]),
-        0.5 * (m[(1, 0)] - m[(0, 1)]),
-    )
-}
-
-pub fn rotation_of(g: &Matrix4<f64>) -> Matrix3<f64> {
-    g.fixed_view::<3, 3>(0, 0).into_owned()
-}
-
-pub fn translation_of(g: &Matrix4<f64>) -> Vector3<f64> {
-    g.fixed_view::<3, 1>(0, 3).into_owned()
-}
-
-pub fn homogeneous(rotation: &Matrix3<f64>, translation: &Vector3<f64>) -> Matrix4<f64> {
-    let mut g = Matrix4::identity();
-    g.fixed_view_mut::<3, 3>(0, 0).copy_from(rotation);
-    g.fixed_view_mut::<3, 1>(0, 3).copy_from(translation);
-    g
-}
-
-/// g^{-1} = [[R^T, -R^T p], [0, 1]] for a rigid motion g = [[R, p], [0, 1]].
-pub fn rigid_inverse(g: &Matrix4<f64>) -> Matrix4<f64> {
-    let rt = rotation_of(g).transpose();
-    homogeneous(&rt, &(-(rt * translation_of(g))))
-}
-
-/// Ad_g = [[R, p^ R], [0, R]] for twists ordered [v; ω].
-pub fn adjoint(g: &Matrix4<f64>) -> Matrix6<f64> {
-    let r = rotation_of(g);
-    let p = translation_of(g);
-    let mut ad = Matrix6::zeros();
-    ad.fixed_view_mut::<3, 3>(0, 0).copy_from(&r);
-    ad.fixed_view_mut::<3, 3>(0, 3).copy_from(&(skew(&p) * r));
-    ad.fixed_view_mut::<3, 3>(3, 3).copy_from(&r);
-    ad
-}
-
-pub fn rot_x(angle: f64) -> Matrix3<f64> {
-    let (s, c) = angle.sin_cos();
-    Matrix3::new(1.0, 0.0, 0.0, 0.0, c, -s, 0.0, s, c)
-}
-
-pub fn rot_y(angle: f64) -> Matrix3<f64> {
-    let (s, c) = angle.sin_cos();
-    Matrix3::new(c, 0.0, s, 0.0, 1.0, 0.0, -s, 0.0, c)
-}
-
-pub fn rot_z(angle: f64) -> Matrix3<f64> {
-    let (s, c) = angle.sin_cos();
-    Matrix3::new(c, -s, 0.0, s, c, 0.0, 0.0, 0.0, 1.0)
-}
+use nalgebra::{Matrix3, Matrix4, Vector3};
+use screwgen_testkit::se3::{homogeneous, rot_x, rot_z};
 
 // ---------------------------------------------------------------------------
 // Denavit–Hartenberg forward kinematics
