@@ -6,7 +6,7 @@
 //!   ranges or joint limits;
 //! - [`assert_close`] and [`assert_relative`]: the tolerance asserts, over
 //!   slices, arrays, vectors and (with `nalgebra`) matrices;
-//! - [`se3`] (with `nalgebra`): rigid-body oracles written from the
+//! - `se3` (with the `nalgebra` feature): rigid-body oracles written from the
 //!   definitions, independent of screwgen's own mathematics.
 //!
 //! The kit depends on no screwgen crate, so the runtime's own unit tests
