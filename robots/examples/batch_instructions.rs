@@ -11,7 +11,7 @@
 //!
 //! Workloads: `ur5-fk`, `ur5-js`, `panda-fk`, `panda-js`, `panda-frames`
 //! (Panda's link frames as a run-time `PoeTree`), `panda-links` (the
-//! generated `PandaLinks`); levels: `scalar` (the generated `Chain` code, or
+//! generated `PandaLinks`), `panda-links-js` (its frames' J^s); levels: `scalar` (the generated `Chain` code, or
 //! `Tree::frame_poses` for the frames, one configuration at a time),
 //! `portable`, `avx2`,
 //! `avx512` (valgrind does not run AVX-512, so under it `avx512` is refused),
@@ -19,14 +19,30 @@
 //! `blocks-avx2`, `blocks-avx512`: `forward_kinematics_blocks_with` ...).
 //! "Ir" in callgrind's summary divided by 1024 is instructions per
 //! configuration.
+//!
+//! `batch_instructions times` instead prints least times of the generated
+//! `PandaLinks`' batches (every frame's pose, and every frame's J^s) at every
+//! level this CPU runs, both layouts, against the scalar `Tree` methods on
+//! the same 1024 configurations: ns per configuration, the least of 15
+//! batches in each of 5 rounds, the levels taking turns within a round (so
+//! that the machine's load falls on all of them alike):
+//!
+//! ```text
+//! cargo run --release -p screwgen-robots --example batch_instructions -- times
+//! ```
+//!
+//! (`times 64` for batches of 64 configurations, whose outputs stay in the
+//! first-level cache.)
 
 use std::hint::black_box;
 
 use screwgen::nalgebra::SMatrix;
 use screwgen::{
     forward_kinematics_batch_with, forward_kinematics_blocks_with, frame_poses_batch_with,
-    frame_poses_blocks_with, spatial_jacobian_batch_with, spatial_jacobian_blocks_with, Chain,
-    JacobianBlock, LaneChain, LaneTree, PoeTree, PoseBlock, Se3, SimdLevel, ThetaBlock, Tree,
+    frame_poses_blocks_with, frame_spatial_jacobians_batch_with,
+    frame_spatial_jacobians_blocks_with, spatial_jacobian_batch_with, spatial_jacobian_blocks_with,
+    Chain, JacobianBlock, LaneChain, LaneTree, PoeTree, PoseBlock, Se3, SimdLevel, ThetaBlock,
+    Tree,
 };
 use screwgen_robots::{Panda, PandaLinks, Ur5};
 
@@ -35,11 +51,17 @@ mod lanes;
 #[path = "../tests/support/mod.rs"]
 mod support;
 
-const BATCH: usize = 1024;
+/// Configurations per batch: 1024, or the `times` mode's second argument.
+static BATCH: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(1024);
+
+/// The batch length.
+fn batch() -> usize {
+    BATCH.load(std::sync::atomic::Ordering::Relaxed)
+}
 
 fn configurations<const N: usize>(limits: &[Option<[f64; 2]>; N]) -> Vec<[f64; N]> {
     let mut rng = support::Sampler::new(0x2545_f491_4f6c_dd1d);
-    (0..BATCH).map(|_| rng.within(limits)).collect()
+    (0..batch()).map(|_| rng.within(limits)).collect()
 }
 
 /// The workload whose instructions are counted.
@@ -80,8 +102,8 @@ fn chain<'a, const N: usize>(
             }),
         };
     }
-    let mut poses = vec![Se3::identity(); BATCH];
-    let mut jacobians = vec![SMatrix::<f64, 6, N>::zeros(); BATCH];
+    let mut poses = vec![Se3::identity(); batch()];
+    let mut jacobians = vec![SMatrix::<f64, 6, N>::zeros(); batch()];
     match (what, level) {
         ("fk", None) => Box::new(move || {
             for (theta, pose) in thetas.iter().zip(&mut poses) {
@@ -120,7 +142,7 @@ where
             black_box(&poses);
         });
     }
-    let mut poses = vec![[Se3::identity(); 8]; BATCH];
+    let mut poses = vec![[Se3::identity(); 8]; batch()];
     match level {
         None => Box::new(move || {
             for (theta, all) in thetas.iter().zip(&mut poses) {
@@ -135,8 +157,101 @@ where
     }
 }
 
+/// The least ns per configuration of `run` over 15 batches of `count`
+/// configurations, after a warm-up of 50 ms.
+fn least(count: usize, run: &mut dyn FnMut()) -> f64 {
+    let start = std::time::Instant::now();
+    while start.elapsed().as_secs_f64() < 0.05 {
+        run();
+    }
+    (0..15)
+        .map(|_| {
+            let start = std::time::Instant::now();
+            run();
+            start.elapsed().as_secs_f64() * 1e9 / count as f64
+        })
+        .fold(f64::INFINITY, f64::min)
+}
+
+/// Every frame's J^s of the generated `PandaLinks`, one workload as in
+/// [`frames`].
+fn frame_jacobians(level: Option<SimdLevel>, in_blocks: bool) -> Box<dyn FnMut()> {
+    let tree = &PandaLinks;
+    let thetas = configurations(&tree.joint_limits());
+    if let (true, Some(level)) = (in_blocks, level) {
+        let thetas = blocks(&thetas);
+        let mut jacobians = vec![[JacobianBlock::<7>::ZERO; 8]; thetas.len()];
+        return Box::new(move || {
+            frame_spatial_jacobians_blocks_with(level, tree, black_box(&thetas), &mut jacobians)
+                .unwrap();
+            black_box(&jacobians);
+        });
+    }
+    let mut jacobians = vec![[SMatrix::<f64, 6, 7>::zeros(); 8]; batch()];
+    match level {
+        None => Box::new(move || {
+            for (theta, all) in thetas.iter().zip(&mut jacobians) {
+                *all = tree.frame_spatial_jacobians(black_box(theta));
+            }
+            black_box(&jacobians);
+        }),
+        Some(level) => Box::new(move || {
+            frame_spatial_jacobians_batch_with(level, tree, black_box(&thetas), &mut jacobians)
+                .unwrap();
+            black_box(&jacobians);
+        }),
+    }
+}
+
+/// The `times` mode: least times of `PandaLinks`' batches, see the module
+/// docs.
+fn times() {
+    let levels: Vec<(String, Option<SimdLevel>, bool)> =
+        std::iter::once(("scalar".into(), None, false))
+            .chain(lanes::levels().into_iter().flat_map(|level| {
+                [
+                    (level.name().to_string(), Some(level), false),
+                    (format!("blocks-{}", level.name()), Some(level), true),
+                ]
+            }))
+            .collect();
+    for (what, workload) in [
+        (
+            "poses",
+            &(|level, in_blocks| frames(&PandaLinks, level, in_blocks))
+                as &dyn Fn(Option<SimdLevel>, bool) -> Box<dyn FnMut()>,
+        ),
+        ("J^s", &frame_jacobians),
+    ] {
+        let mut runs: Vec<Box<dyn FnMut()>> = levels
+            .iter()
+            .map(|(_, level, in_blocks)| workload(*level, *in_blocks))
+            .collect();
+        let mut best = vec![f64::INFINITY; runs.len()];
+        for _ in 0..5 {
+            for (run, best) in runs.iter_mut().zip(&mut best) {
+                *best = best.min(least(batch(), &mut **run));
+            }
+        }
+        let cells: Vec<String> = levels
+            .iter()
+            .zip(&best)
+            .map(|((name, _, _), ns)| format!("{name} {ns:.1} ns ({:.2}x)", best[0] / ns))
+            .collect();
+        println!("PandaLinks {what}: {}", cells.join("; "));
+    }
+}
+
 fn main() {
     let args: Vec<String> = std::env::args().collect();
+    if args.get(1).map(String::as_str) == Some("times") {
+        if let Some(count) = args.get(2) {
+            let count = count.parse().expect("a batch length");
+            BATCH.store(count, std::sync::atomic::Ordering::Relaxed);
+        }
+        times();
+        return;
+    }
     let (workload, level) = match args.as_slice() {
         [_, workload, level] => (workload.as_str(), level.as_str()),
         _ => panic!("usage: batch_instructions <ur5-fk|ur5-js|panda-fk|panda-js|panda-frames|panda-links> <scalar|[blocks-]portable|[blocks-]avx2|[blocks-]avx512>"),
@@ -160,6 +275,7 @@ fn main() {
         "panda-js" => chain(&Panda, "js", level, in_blocks),
         "panda-frames" => frames(&tree, level, in_blocks),
         "panda-links" => frames(&PandaLinks, level, in_blocks),
+        "panda-links-js" => frame_jacobians(level, in_blocks),
         other => panic!("unknown workload {other}"),
     };
     // Once to warm up (the cached CPU check, first-touch of the outputs).

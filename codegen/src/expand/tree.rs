@@ -9,7 +9,7 @@ use super::{
 };
 use crate::emit::{render_body, render_body_sin_cos_many, FunctionBody, Numbers, Signature};
 use crate::model::{HomePose, ScalarType, Term, Tree};
-use crate::symbolic::{Graph, TreeKinematics};
+use crate::symbolic::{Graph, NodeId, TreeKinematics};
 
 /// The four generated function bodies of a tree.
 struct TreeFunctions {
@@ -22,6 +22,10 @@ struct TreeFunctions {
     /// `frame_poses_lanes` and `frame_spatial_jacobians_lanes` (`LaneTree`).
     poses_lanes: FunctionBody,
     spatial_lanes: FunctionBody,
+    /// `frame_spatial_jacobian_columns_lanes`: the distinct columns of J^s
+    /// over every frame (the body's outputs, six a column) and where each
+    /// goes.
+    spatial_columns_lanes: (FunctionBody, Vec<LaneColumn>),
 }
 
 impl TreeFunctions {
@@ -56,6 +60,10 @@ impl TreeFunctions {
             all: render(&all),
             poses_lanes: lanes(&poses),
             spatial_lanes: lanes(&spatial),
+            spatial_columns_lanes: {
+                let (columns, outputs) = lane_columns(&graph, &spatial, tree.dof());
+                (lanes(&outputs), columns)
+            },
         }
     }
 }
@@ -473,7 +481,49 @@ fn limit_methods(tree: &Tree) -> TokenStream {
     }
 }
 
-/// `impl LaneTree` (`frame_poses_lanes`, `frame_spatial_jacobians_lanes`),
+/// One column of J^s shared by some of a tree's frames: the same nodes in
+/// column `coordinate` of every frame in `frames`, or zero in all of them.
+struct LaneColumn {
+    frames: Vec<usize>,
+    coordinate: usize,
+    /// Which of the distinct columns it is (outputs `6 * index ..` of the
+    /// columns' body), `None` for a zero column.
+    index: Option<usize>,
+}
+
+/// The distinct columns of the J^s `spatial` (frame after frame, each
+/// column by column, six nodes a column), coordinate by coordinate, each
+/// with every frame that has it; and the nodes of the non-zero ones.
+fn lane_columns(graph: &Graph, spatial: &[NodeId], dof: usize) -> (Vec<LaneColumn>, Vec<NodeId>) {
+    let mut columns: Vec<LaneColumn> = Vec::new();
+    let mut outputs: Vec<NodeId> = Vec::new();
+    for coordinate in 0..dof {
+        // The columns of this coordinate, by their nodes.
+        let mut seen: Vec<(&[NodeId], usize)> = Vec::new();
+        for (frame, jacobian) in spatial.chunks(6 * dof).enumerate() {
+            let nodes = &jacobian[6 * coordinate..6 * coordinate + 6];
+            if let Some(&(_, at)) = seen.iter().find(|(other, _)| *other == nodes) {
+                columns[at].frames.push(frame);
+                continue;
+            }
+            let zero = nodes.iter().all(|&id| graph.as_constant(id) == Some(0.0));
+            let index = (!zero).then(|| {
+                outputs.extend_from_slice(nodes);
+                outputs.len() / 6 - 1
+            });
+            seen.push((nodes, columns.len()));
+            columns.push(LaneColumn {
+                frames: vec![frame],
+                coordinate,
+                index,
+            });
+        }
+    }
+    (columns, outputs)
+}
+
+/// `impl LaneTree` (`frame_poses_lanes`, `frame_spatial_jacobians_lanes`,
+/// `frame_spatial_jacobian_columns_lanes`),
 /// kept only when screwgen has `simd`; `inline(always)` so that each batch
 /// kernel compiles them for its own instructions (AVX2, AVX-512).
 fn lanes_impl(target: &Target, tree: &Tree, functions: &TreeFunctions) -> TokenStream {
@@ -493,6 +543,20 @@ fn lanes_impl(target: &Target, tree: &Tree, functions: &TreeFunctions) -> TokenS
     });
     let spatial_lanes_body = &functions.spatial_lanes.statements;
     let spatial_lanes_value = jacobian_values(&functions.spatial_lanes.outputs, tree.dof());
+    let (columns_body, columns) = &functions.spatial_columns_lanes;
+    let columns_lanes_body = &columns_body.statements;
+    let columns_lanes_calls = columns.iter().map(|column| {
+        let frames = column.frames.iter().map(|&k| Literal::usize_unsuffixed(k));
+        let coordinate = Literal::usize_unsuffixed(column.coordinate);
+        let values = match column.index {
+            Some(index) => {
+                let values = &columns_body.outputs[6 * index..6 * index + 6];
+                quote!(::core::option::Option::Some(&[#(#values),*]))
+            }
+            None => quote!(::core::option::Option::None),
+        };
+        quote!(sg::JacobianColumns::column(&mut columns, &[#(#frames),*], #coordinate, #values);)
+    });
     quote! {
         sg::simd_lanes! {
             #[allow(clippy::approx_constant, clippy::excessive_precision)]
@@ -508,6 +572,16 @@ fn lanes_impl(target: &Target, tree: &Tree, functions: &TreeFunctions) -> TokenS
                 fn frame_spatial_jacobians_lanes<T: sg::SimdReal>(&self, theta: &[T; #dof]) -> [sg::SMatrix<T, 6, #dof>; #frames] {
                     #spatial_lanes_body
                     [#(#spatial_lanes_value),*]
+                }
+
+                #[inline(always)]
+                fn frame_spatial_jacobian_columns_lanes<T: sg::SimdReal>(
+                    &self,
+                    theta: &[T; #dof],
+                    mut columns: impl sg::JacobianColumns<T>,
+                ) {
+                    #columns_lanes_body
+                    #(#columns_lanes_calls)*
                 }
             }
         }

@@ -25,7 +25,7 @@ use nalgebra::{Matrix3, SMatrix, Vector3};
 use crate::batch::configurations::{check, run_at_level, BatchLanes, InLanes};
 use crate::chain::error::BatchLengthError;
 use crate::chain::lanes::lane_chain::{LaneChain, LanePose};
-use crate::chain::lanes::lane_tree::LaneTree;
+use crate::chain::lanes::lane_tree::{JacobianColumns, LaneTree};
 use crate::geometry::se3::Se3;
 #[cfg(any(target_arch = "x86", target_arch = "x86_64"))]
 use crate::scalar::simd_level::SimdLevel;
@@ -397,9 +397,24 @@ impl<R: LaneTree<N, F> + ?Sized, const N: usize, const F: usize> BlockJob<N>
         let lanes: [T; N] = crate::chain::lanes::lane_tree::inlined_array(T::zero(), |j| {
             load(&theta.joints[j], offset)
         });
-        let jacobians = self.0.frame_spatial_jacobians_lanes(&lanes);
-        for (jacobian, block) in jacobians.iter().zip(out.iter_mut()) {
-            store_jacobian(jacobian, block, offset);
+        self.0
+            .frame_spatial_jacobian_columns_lanes(&lanes, ColumnBlocks(out, offset));
+    }
+}
+
+/// The columns of every frame's J^s in lanes into lanes `offset..` of the
+/// frames' blocks: each distinct column stored into every frame it belongs
+/// to.
+struct ColumnBlocks<'a, const N: usize, const F: usize>(&'a mut [JacobianBlock<N>; F], usize);
+
+impl<T: BatchLanes, const N: usize, const F: usize> JacobianColumns<T> for ColumnBlocks<'_, N, F> {
+    #[inline(always)]
+    fn column(&mut self, frames: &[usize], coordinate: usize, values: Option<&[T; 6]>) {
+        for &frame in frames {
+            let column = &mut self.0[frame].columns[coordinate];
+            for (row, lanes) in column.iter_mut().enumerate() {
+                store(values.map_or(T::zero(), |values| values[row]), lanes, self.1);
+            }
         }
     }
 }

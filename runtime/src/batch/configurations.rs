@@ -12,12 +12,14 @@
 //! for the function they are inlined into. [`SimdLevel::detect`] picks the
 //! kernel when the program runs.
 
+use core::marker::PhantomData;
+
 use nalgebra::SMatrix;
 use simba::simd::{SimdValue, WideF64x4};
 
 use crate::chain::error::BatchLengthError;
 use crate::chain::lanes::lane_chain::{LaneChain, LanePose};
-use crate::chain::lanes::lane_tree::{inlined_array, LaneTree};
+use crate::chain::lanes::lane_tree::{inlined_array, JacobianColumns, LaneTree};
 use crate::geometry::se3::Se3;
 #[cfg(any(target_arch = "x86", target_arch = "x86_64"))]
 use crate::scalar::simd_level::Level;
@@ -42,6 +44,20 @@ pub(crate) trait BatchLanes: SimdReal + SimdValue<Element = f64> {
     /// The CPU runs the instructions of this lane type's kernel: AVX for
     /// `AutoF64x4` and `AutoF64x8` (the AVX2 and AVX-512 kernels call it).
     unsafe fn transpose(block: [Self; 4], row: impl FnMut(usize, [f64; 4]));
+
+    /// Two entries of every lane: `row(k, [lane k of pair[0], lane k of
+    /// pair[1]])` for every lane k, with shuffles of whole registers where
+    /// the lane type has them.
+    ///
+    /// # Safety
+    /// As [`transpose`](Self::transpose).
+    #[inline(always)]
+    unsafe fn transpose_pair(pair: [Self; 2], mut row: impl FnMut(usize, [f64; 2])) {
+        for k in 0..Self::LANES {
+            // SAFETY: k < `LANES`.
+            row(k, unsafe { [pair[0].extract_unchecked(k), pair[1].extract_unchecked(k)] });
+        }
+    }
 
     /// The inverse of [`transpose`](Self::transpose): lane k of entry e is
     /// `row(k)[e]`.
@@ -70,6 +86,11 @@ impl BatchLanes for f64 {
     #[inline(always)]
     unsafe fn transpose(block: [Self; 4], mut row: impl FnMut(usize, [f64; 4])) {
         row(0, block);
+    }
+
+    #[inline(always)]
+    unsafe fn transpose_pair(pair: [Self; 2], mut row: impl FnMut(usize, [f64; 2])) {
+        row(0, pair);
     }
 
     #[inline(always)]
@@ -177,6 +198,53 @@ unsafe fn transpose_avx(block: [[f64; 4]; 4]) -> [[f64; 4]; 4] {
     [r0, r1, r2, r3].map(|lanes| unsafe { core::mem::transmute::<__m256d, [f64; 4]>(lanes) })
 }
 
+/// Two lanes of four `f64` interleaved in AVX registers: `[a0, b0, a2, b2]`
+/// and `[a1, b1, a3, b3]` (two unpacks), so that lane k's pair `[a_k, b_k]`
+/// is one half of one register. In `asm!` for the reason given at
+/// [`transpose_avx`].
+///
+/// # Safety
+/// The CPU has AVX.
+#[cfg(any(target_arch = "x86", target_arch = "x86_64"))]
+#[target_feature(enable = "avx")]
+#[inline]
+unsafe fn interleave_avx(a: [f64; 4], b: [f64; 4]) -> [[f64; 4]; 2] {
+    #[cfg(target_arch = "x86")]
+    use core::arch::x86::__m256d;
+    #[cfg(target_arch = "x86_64")]
+    use core::arch::x86_64::__m256d;
+    // SAFETY: `__m256d` and `[f64; 4]` have the same size and every bit
+    // pattern is valid for both.
+    let [a, b] = [a, b].map(|lanes| unsafe { core::mem::transmute::<[f64; 4], __m256d>(lanes) });
+    let (even, odd): (__m256d, __m256d);
+    // SAFETY: register-only AVX instructions (the caller's CPU has AVX), no
+    // memory, stack or flags.
+    unsafe {
+        core::arch::asm!(
+            "vunpcklpd {even}, {a}, {b}",
+            "vunpckhpd {odd}, {a}, {b}",
+            a = in(ymm_reg) a,
+            b = in(ymm_reg) b,
+            even = lateout(ymm_reg) even,
+            odd = lateout(ymm_reg) odd,
+            options(pure, nomem, nostack, preserves_flags),
+        );
+    }
+    // SAFETY: as above.
+    [even, odd].map(|lanes| unsafe { core::mem::transmute::<__m256d, [f64; 4]>(lanes) })
+}
+
+/// Lane k's pair `[a_k, b_k]` for the four lanes of [`interleave_avx`]'s
+/// two registers.
+#[cfg(any(target_arch = "x86", target_arch = "x86_64"))]
+#[inline(always)]
+fn interleaved_pairs([even, odd]: [[f64; 4]; 2], offset: usize, mut row: impl FnMut(usize, [f64; 2])) {
+    row(offset, [even[0], even[1]]);
+    row(offset + 1, [odd[0], odd[1]]);
+    row(offset + 2, [even[2], even[3]]);
+    row(offset + 3, [odd[2], odd[3]]);
+}
+
 #[cfg(any(target_arch = "x86", target_arch = "x86_64"))]
 impl BatchLanes for simba::simd::AutoF64x4 {
     #[inline(always)]
@@ -191,6 +259,12 @@ impl BatchLanes for simba::simd::AutoF64x4 {
         for (k, lanes) in rows.into_iter().enumerate() {
             row(k, lanes);
         }
+    }
+
+    #[inline(always)]
+    unsafe fn transpose_pair(pair: [Self; 2], row: impl FnMut(usize, [f64; 2])) {
+        // SAFETY: the caller's CPU has AVX.
+        interleaved_pairs(unsafe { interleave_avx(pair[0].0, pair[1].0) }, 0, row);
     }
 
     #[inline(always)]
@@ -235,6 +309,17 @@ impl BatchLanes for simba::simd::AutoF64x8 {
         let rows = unsafe { [transpose_avx(half(0)), transpose_avx(half(4))] };
         for (k, lanes) in rows.into_iter().flatten().enumerate() {
             row(k, lanes);
+        }
+    }
+
+    #[inline(always)]
+    unsafe fn transpose_pair(pair: [Self; 2], mut row: impl FnMut(usize, [f64; 2])) {
+        // Lanes 0..4 and 4..8 as two halves, as in `transpose`.
+        let half = |v: &Self, s: usize| [v.0[s], v.0[s + 1], v.0[s + 2], v.0[s + 3]];
+        for s in [0, 4] {
+            // SAFETY: the caller's CPU has AVX (AVX-512F implies it).
+            let pairs = unsafe { interleave_avx(half(&pair[0], s), half(&pair[1], s)) };
+            interleaved_pairs(pairs, s, &mut row);
         }
     }
 
@@ -448,16 +533,48 @@ impl<R: LaneTree<N, F> + ?Sized, const N: usize, const F: usize> Job<N>
         outputs: &mut [[SMatrix<f64, 6, N>; F]],
     ) {
         // SAFETY: the caller's CPU runs `T`'s instructions.
-        let lanes = self
-            .0
-            .frame_spatial_jacobians_lanes(&unsafe { pack::<T, N>(chunk) });
-        for (frame, jacobian) in lanes.iter().enumerate() {
-            // SAFETY: the caller's CPU runs `T`'s instructions.
-            unsafe {
-                unpack(jacobian.as_slice(), outputs, |all| {
-                    all[frame].as_mut_slice()
-                })
-            };
+        let theta = unsafe { pack::<T, N>(chunk) };
+        let outputs = &mut outputs[..T::LANES];
+        self.0
+            .frame_spatial_jacobian_columns_lanes(&theta, ColumnsOut::<T, N, F>(outputs, PhantomData));
+    }
+}
+
+/// The columns of every frame's J^s in lanes into the `T::LANES` outputs of
+/// a chunk: each distinct column transposed once (four rows and a pair) and
+/// stored into every frame it belongs to, a zero column stored as zeros.
+/// Its `column` runs only inside the batch kernels: the `T` of a value
+/// exists only where the CPU runs its instructions.
+struct ColumnsOut<'a, T, const N: usize, const F: usize>(
+    &'a mut [[SMatrix<f64, 6, N>; F]],
+    PhantomData<T>,
+);
+
+impl<T: BatchLanes, const N: usize, const F: usize> JacobianColumns<T> for ColumnsOut<'_, T, N, F> {
+    #[inline(always)]
+    fn column(&mut self, frames: &[usize], coordinate: usize, values: Option<&[T; 6]>) {
+        let (outputs, start) = (&mut *self.0, 6 * coordinate);
+        let Some(&[v0, v1, v2, v3, w0, w1]) = values else {
+            for all in outputs.iter_mut() {
+                for &frame in frames {
+                    all[frame].as_mut_slice()[start..start + 6].fill(0.0);
+                }
+            }
+            return;
+        };
+        // SAFETY: a value of `T` exists only inside the kernel of its lane
+        // type (`Job::run`), where the CPU runs its instructions.
+        unsafe {
+            T::transpose([v0, v1, v2, v3], |k, row| {
+                for &frame in frames {
+                    outputs[k][frame].as_mut_slice()[start..start + 4].copy_from_slice(&row);
+                }
+            });
+            T::transpose_pair([w0, w1], |k, pair| {
+                for &frame in frames {
+                    outputs[k][frame].as_mut_slice()[start + 4..start + 6].copy_from_slice(&pair);
+                }
+            });
         }
     }
 }

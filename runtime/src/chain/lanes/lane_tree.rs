@@ -64,6 +64,103 @@ pub trait LaneTree<const N: usize, const F: usize> {
     /// # Ok::<(), screwgen::TreeError>(())
     /// ```
     fn frame_spatial_jacobians_lanes<T: SimdReal>(&self, theta: &[T; N]) -> [SMatrix<T, 6, N>; F];
+
+    /// J^s_k(θ) of every frame in lanes, handed over column by column
+    /// instead of as F matrices: `column(frames, coordinate, values)` says
+    /// that column `coordinate` of J^s_k is `values` (rows [v; ω]) for every
+    /// frame k in `frames`, or zero when `values` is `None`. Every column of
+    /// every frame is named exactly once.
+    ///
+    /// This is what the batches write from: a tree's frames share the
+    /// columns of the joints they have in common, and the columns of the
+    /// joints off a frame's path are zero, so a generated tree names each
+    /// distinct column once with every frame it belongs to (the Panda's
+    /// eight link frames: 7 columns and 7 groups of zero columns, against
+    /// 56 columns), and the batch transposes and stores each once. The
+    /// default hands over the columns of
+    /// [`frame_spatial_jacobians_lanes`](Self::frame_spatial_jacobians_lanes)
+    /// one frame at a time.
+    ///
+    /// # Example
+    ///
+    /// ```
+    /// use screwgen::{Joint, LaneTree, PoeTree, Se3, Tree, TreeFrame, TreeJoint};
+    /// use screwgen::nalgebra::{SMatrix, Vector3, Vector6};
+    ///
+    /// let tree = PoeTree::<f64, 2, 2>::new(
+    ///     [
+    ///         TreeJoint::new(Joint::prismatic(Vector3::x()), None),
+    ///         TreeJoint::new(Joint::revolute(Vector3::z(), Vector3::y()), Some(0)),
+    ///     ],
+    ///     [TreeFrame::new(Some(0), Se3::identity()), TreeFrame::new(Some(1), Se3::identity())],
+    /// )?;
+    /// let theta = [0.2, -0.4];
+    /// let mut jacobians = [SMatrix::<f64, 6, 2>::from_element(f64::NAN); 2];
+    /// let columns = |frames: &[usize], coordinate: usize, values: Option<&[f64; 6]>| {
+    ///     for &k in frames {
+    ///         let column = values.copied().unwrap_or([0.0; 6]);
+    ///         jacobians[k].set_column(coordinate, &Vector6::from(column));
+    ///     }
+    /// };
+    /// tree.frame_spatial_jacobian_columns_lanes(&theta, columns);
+    /// assert_eq!(jacobians, tree.frame_spatial_jacobians(&theta));
+    /// # Ok::<(), screwgen::TreeError>(())
+    /// ```
+    #[inline(always)]
+    fn frame_spatial_jacobian_columns_lanes<T: SimdReal>(
+        &self,
+        theta: &[T; N],
+        mut columns: impl JacobianColumns<T>,
+    ) {
+        let jacobians = self.frame_spatial_jacobians_lanes(theta);
+        for (k, jacobian) in jacobians.iter().enumerate() {
+            for coordinate in 0..N {
+                let values = inlined_array(T::zero(), |row| jacobian[(row, coordinate)]);
+                columns.column(&[k], coordinate, Some(&values));
+            }
+        }
+    }
+}
+
+/// What [`LaneTree::frame_spatial_jacobian_columns_lanes`] hands the
+/// columns of J^s to: any `FnMut(&[usize], usize, Option<&[T; 6]>)`, or a
+/// type whose [`column`](Self::column) is `#[inline(always)]` (the batch
+/// kernels' writers: a closure's body is inlined only if the optimiser
+/// finds it small, and one left out of line is compiled without the
+/// kernel's instruction set).
+///
+/// # Example
+///
+/// ```
+/// use screwgen::JacobianColumns;
+///
+/// /// Counts the zero columns.
+/// struct Zeros(usize);
+///
+/// impl JacobianColumns<f64> for Zeros {
+///     #[inline(always)]
+///     fn column(&mut self, frames: &[usize], _: usize, values: Option<&[f64; 6]>) {
+///         if values.is_none() {
+///             self.0 += frames.len();
+///         }
+///     }
+/// }
+///
+/// let mut zeros = Zeros(0);
+/// zeros.column(&[0, 1], 3, None);
+/// assert_eq!(zeros.0, 2);
+/// ```
+pub trait JacobianColumns<T> {
+    /// Column `coordinate` of J^s_k is `values` (rows [v; ω]) for every
+    /// frame k in `frames`, zero when `values` is `None`.
+    fn column(&mut self, frames: &[usize], coordinate: usize, values: Option<&[T; 6]>);
+}
+
+impl<T, F: FnMut(&[usize], usize, Option<&[T; 6]>)> JacobianColumns<T> for F {
+    #[inline(always)]
+    fn column(&mut self, frames: &[usize], coordinate: usize, values: Option<&[T; 6]>) {
+        self(frames, coordinate, values);
+    }
 }
 
 /// `[f(0), f(1), ..]` built with a loop that is always inlined: unlike
