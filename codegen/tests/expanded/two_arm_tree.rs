@@ -360,6 +360,38 @@ const _: () = {
                     ),
                 ]
             }
+            #[inline(always)]
+            fn frame_spatial_jacobian_columns_lanes<T: sg::SimdReal>(
+                &self,
+                theta: &[T; 3],
+                mut columns: impl sg::JacobianColumns<T>,
+            ) {
+                let [th1, _, _] = *theta;
+                let (zero, one, s1, c1);
+                zero = T::zero();
+                one = T::one();
+                (s1, c1) = th1.simd_sin_cos_of();
+                sg::JacobianColumns::column(
+                    &mut columns,
+                    &[0, 1],
+                    0,
+                    ::core::option::Option::Some(&[zero, zero, zero, zero, zero, one]),
+                );
+                sg::JacobianColumns::column(
+                    &mut columns,
+                    &[0],
+                    1,
+                    ::core::option::Option::Some(&[-c1, -s1, zero, -s1, c1, zero]),
+                );
+                sg::JacobianColumns::column(&mut columns, &[1], 1, ::core::option::Option::None);
+                sg::JacobianColumns::column(&mut columns, &[0], 2, ::core::option::Option::None);
+                sg::JacobianColumns::column(
+                    &mut columns,
+                    &[1],
+                    2,
+                    ::core::option::Option::Some(&[c1, s1, zero, zero, zero, zero]),
+                );
+            }
         }
     }
 };

@@ -413,7 +413,11 @@ impl<T: BatchLanes, const N: usize, const F: usize> JacobianColumns<T> for Colum
         for &frame in frames {
             let column = &mut self.0[frame].columns[coordinate];
             for (row, lanes) in column.iter_mut().enumerate() {
-                store(values.map_or(T::zero(), |values| values[row]), lanes, self.1);
+                store(
+                    values.map_or(T::zero(), |values| values[row]),
+                    lanes,
+                    self.1,
+                );
             }
         }
     }

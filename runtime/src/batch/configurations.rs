@@ -55,7 +55,9 @@ pub(crate) trait BatchLanes: SimdReal + SimdValue<Element = f64> {
     unsafe fn transpose_pair(pair: [Self; 2], mut row: impl FnMut(usize, [f64; 2])) {
         for k in 0..Self::LANES {
             // SAFETY: k < `LANES`.
-            row(k, unsafe { [pair[0].extract_unchecked(k), pair[1].extract_unchecked(k)] });
+            row(k, unsafe {
+                [pair[0].extract_unchecked(k), pair[1].extract_unchecked(k)]
+            });
         }
     }
 
@@ -198,24 +200,30 @@ unsafe fn transpose_avx(block: [[f64; 4]; 4]) -> [[f64; 4]; 4] {
     [r0, r1, r2, r3].map(|lanes| unsafe { core::mem::transmute::<__m256d, [f64; 4]>(lanes) })
 }
 
-/// Two lanes of four `f64` interleaved in AVX registers: `[a0, b0, a2, b2]`
-/// and `[a1, b1, a3, b3]` (two unpacks), so that lane k's pair `[a_k, b_k]`
-/// is one half of one register. In `asm!` for the reason given at
-/// [`transpose_avx`].
+/// Lane k's pair `[a_k, b_k]` of two lanes of four `f64`, for the four
+/// lanes: two unpacks in AVX registers (`[a0, b0, a2, b2]` and `[a1, b1, a3,
+/// b3]`), each pair one half of one. In `asm!` for the reason given at
+/// [`transpose_avx`]; without closures or `map`, which may stay out of line
+/// (compiled without the kernel's instructions).
 ///
 /// # Safety
 /// The CPU has AVX.
 #[cfg(any(target_arch = "x86", target_arch = "x86_64"))]
 #[target_feature(enable = "avx")]
 #[inline]
-unsafe fn interleave_avx(a: [f64; 4], b: [f64; 4]) -> [[f64; 4]; 2] {
+unsafe fn pairs_avx(a: [f64; 4], b: [f64; 4]) -> [[f64; 2]; 4] {
     #[cfg(target_arch = "x86")]
     use core::arch::x86::__m256d;
     #[cfg(target_arch = "x86_64")]
     use core::arch::x86_64::__m256d;
     // SAFETY: `__m256d` and `[f64; 4]` have the same size and every bit
     // pattern is valid for both.
-    let [a, b] = [a, b].map(|lanes| unsafe { core::mem::transmute::<[f64; 4], __m256d>(lanes) });
+    let (a, b) = unsafe {
+        (
+            core::mem::transmute::<[f64; 4], __m256d>(a),
+            core::mem::transmute::<[f64; 4], __m256d>(b),
+        )
+    };
     let (even, odd): (__m256d, __m256d);
     // SAFETY: register-only AVX instructions (the caller's CPU has AVX), no
     // memory, stack or flags.
@@ -225,24 +233,25 @@ unsafe fn interleave_avx(a: [f64; 4], b: [f64; 4]) -> [[f64; 4]; 2] {
             "vunpckhpd {odd}, {a}, {b}",
             a = in(ymm_reg) a,
             b = in(ymm_reg) b,
-            even = lateout(ymm_reg) even,
+            // Written before `a` and `b` are read again: not one of theirs.
+            even = out(ymm_reg) even,
             odd = lateout(ymm_reg) odd,
             options(pure, nomem, nostack, preserves_flags),
         );
     }
     // SAFETY: as above.
-    [even, odd].map(|lanes| unsafe { core::mem::transmute::<__m256d, [f64; 4]>(lanes) })
-}
-
-/// Lane k's pair `[a_k, b_k]` for the four lanes of [`interleave_avx`]'s
-/// two registers.
-#[cfg(any(target_arch = "x86", target_arch = "x86_64"))]
-#[inline(always)]
-fn interleaved_pairs([even, odd]: [[f64; 4]; 2], offset: usize, mut row: impl FnMut(usize, [f64; 2])) {
-    row(offset, [even[0], even[1]]);
-    row(offset + 1, [odd[0], odd[1]]);
-    row(offset + 2, [even[2], even[3]]);
-    row(offset + 3, [odd[2], odd[3]]);
+    let (even, odd) = unsafe {
+        (
+            core::mem::transmute::<__m256d, [f64; 4]>(even),
+            core::mem::transmute::<__m256d, [f64; 4]>(odd),
+        )
+    };
+    [
+        [even[0], even[1]],
+        [odd[0], odd[1]],
+        [even[2], even[3]],
+        [odd[2], odd[3]],
+    ]
 }
 
 #[cfg(any(target_arch = "x86", target_arch = "x86_64"))]
@@ -262,9 +271,12 @@ impl BatchLanes for simba::simd::AutoF64x4 {
     }
 
     #[inline(always)]
-    unsafe fn transpose_pair(pair: [Self; 2], row: impl FnMut(usize, [f64; 2])) {
+    unsafe fn transpose_pair(pair: [Self; 2], mut row: impl FnMut(usize, [f64; 2])) {
         // SAFETY: the caller's CPU has AVX.
-        interleaved_pairs(unsafe { interleave_avx(pair[0].0, pair[1].0) }, 0, row);
+        let pairs = unsafe { pairs_avx(pair[0].0, pair[1].0) };
+        for (k, lanes) in pairs.into_iter().enumerate() {
+            row(k, lanes);
+        }
     }
 
     #[inline(always)]
@@ -315,11 +327,16 @@ impl BatchLanes for simba::simd::AutoF64x8 {
     #[inline(always)]
     unsafe fn transpose_pair(pair: [Self; 2], mut row: impl FnMut(usize, [f64; 2])) {
         // Lanes 0..4 and 4..8 as two halves, as in `transpose`.
-        let half = |v: &Self, s: usize| [v.0[s], v.0[s + 1], v.0[s + 2], v.0[s + 3]];
-        for s in [0, 4] {
-            // SAFETY: the caller's CPU has AVX (AVX-512F implies it).
-            let pairs = unsafe { interleave_avx(half(&pair[0], s), half(&pair[1], s)) };
-            interleaved_pairs(pairs, s, &mut row);
+        let [a, b] = [pair[0].0, pair[1].0];
+        // SAFETY: the caller's CPU has AVX (AVX-512F implies it).
+        let pairs = unsafe {
+            [
+                pairs_avx([a[0], a[1], a[2], a[3]], [b[0], b[1], b[2], b[3]]),
+                pairs_avx([a[4], a[5], a[6], a[7]], [b[4], b[5], b[6], b[7]]),
+            ]
+        };
+        for (k, lanes) in pairs.into_iter().flatten().enumerate() {
+            row(k, lanes);
         }
     }
 
@@ -535,8 +552,10 @@ impl<R: LaneTree<N, F> + ?Sized, const N: usize, const F: usize> Job<N>
         // SAFETY: the caller's CPU runs `T`'s instructions.
         let theta = unsafe { pack::<T, N>(chunk) };
         let outputs = &mut outputs[..T::LANES];
-        self.0
-            .frame_spatial_jacobian_columns_lanes(&theta, ColumnsOut::<T, N, F>(outputs, PhantomData));
+        self.0.frame_spatial_jacobian_columns_lanes(
+            &theta,
+            ColumnsOut::<T, N, F>(outputs, PhantomData),
+        );
     }
 }
 
