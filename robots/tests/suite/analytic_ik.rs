@@ -729,7 +729,7 @@ fn calibrated_ur10_records_the_relations_it_accepted() {
 fn calibrated_ur10_solutions_reach_the_target_and_include_the_source() {
     let (joints, home) = six_joints(Ur10Calibrated.to_poe_chain().unwrap());
     let idealised = screwgen::__private::ThreeParallelConstants::new(&joints, &home);
-    let mut rng = Sampler::new(1515);
+    let mut rng = Rng::new(1515);
     let (mut worst, mut before) = (0.0f64, 0.0f64);
     let (mut eight, mut found, mut misses) = (0, 0, Vec::new());
     for _ in 0..1000 {

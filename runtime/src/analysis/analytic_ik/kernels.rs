@@ -858,17 +858,18 @@ impl<T: Real> SphericalWristConstants<T> {
         self.solve_holding(target, None)
     }
 
-    /// The placements of the wrist centre: up to four (θ1, θ2, θ3, their
-    /// sines and cosines, exact, shoulder, elbow), and how many.
+    /// The placements of the wrist centre, written into `positions`: up to
+    /// four (θ1, θ2, θ3, their sines and cosines, exact, shoulder, elbow);
+    /// how many. (Into the caller's array: returned by value, the array was
+    /// copied, 64 instructions a solve.)
     #[inline(always)]
     fn positions(
         &self,
         target_point: &Vector3<T>,
         tolerances: &Tolerances<T>,
-    ) -> ([Position<T>; 4], usize) {
+        positions: &mut [Position<T>; 4],
+    ) -> usize {
         let [axis1, axis2, ..] = &self.axes;
-        let zero = T::zero();
-        let mut positions = [([zero; 3], [zero; 3], [zero; 3], false, 0i8, 0i8); 4];
         let mut count = 0;
         match &self.shoulder {
             None => {
@@ -918,7 +919,7 @@ impl<T: Real> SphericalWristConstants<T> {
                 }
             }
         }
-        (positions, count)
+        count
     }
 
     /// The wrist's (θ4, θ5, θ6) for a placement of joints 1 to 3 (their
@@ -1009,7 +1010,9 @@ impl<T: Real> SphericalWristConstants<T> {
         }
         let (rotation, translation) = (&target.rotation, &target.translation);
         let target_point = rotation * self.tool_wrist_point + translation;
-        let (positions, count) = self.positions(&target_point, &tolerances);
+        let zero = T::zero();
+        let mut positions = [([zero; 3], [zero; 3], [zero; 3], false, 0i8, 0i8); 4];
+        let count = self.positions(&target_point, &tolerances, &mut positions);
         let last_axis = rotation * self.tool_last_axis;
         for (theta, sin, cos, position_exact, shoulder, elbow) in &positions[..count] {
             let (triples, wrist_count, wrist_exact) =
