@@ -540,67 +540,6 @@ impl<T: Real> ThreeParallelConstants<T> {
         }
     }
 
-    /// The first wrist root's θ6 (with its sine, cosine and flag), from
-    /// R_dᵀ R1 k (`tool_lifted`) turned onto R0ᵀ R5ᵀ k, and θ2 + θ3 + θ4
-    /// (with its flag), from the probe turned onto R1ᵀ R R6ᵀ R5ᵀ probe; θ1
-    /// and θ5 given by their sines and cosines.
-    #[inline(always)]
-    fn wrist_rotation(
-        &self,
-        rotation: &Matrix3<T>,
-        tool_lifted: &Vector3<T>,
-        (sin1, cos1): (T, T),
-        (sin5, cos5): (T, T),
-        tolerances: &Tolerances<T>,
-    ) -> FirstWrist<T> {
-        let sixth = rotation_to_point(
-            &self.tool_last_axis,
-            tool_lifted,
-            &self.tool_back_direction.at(sin5, cos5),
-            tolerances,
-        );
-        let (_, sin6, cos6, _) = sixth;
-        // R1ᵀ R R6ᵀ R5ᵀ probe: θ2 + θ3 + θ4 turns the probe onto it.
-        let turned_probe = turn(
-            &self.shoulder.axis,
-            -sin1,
-            cos1,
-            &(rotation
-                * turn(
-                    &self.tool_last_axis,
-                    -sin6,
-                    cos6,
-                    &self.tool_back_probe.at(sin5, cos5),
-                )),
-        );
-        let (theta234, _, _, exact234) =
-            rotation_to_point(&self.direction, &self.probe, &turned_probe, tolerances);
-        (sixth, (theta234, exact234))
-    }
-
-    /// Where exp(ξ2 θ2) exp(ξ3 θ3) puts the point q4 of axis 4, from q2,
-    /// for θ1, θ5 and θ6 given by their sines and cosines.
-    #[inline(always)]
-    fn placed(
-        &self,
-        target: &Se3<T>,
-        (sin1, cos1): (T, T),
-        (sin5, cos5): (T, T),
-        (sin6, cos6): (T, T),
-    ) -> Vector3<T> {
-        let back = |v: Vector3<T>| turn(&self.tool_last_axis, -sin6, cos6, &v);
-        self.first_to_second
-            + turn(
-                &self.shoulder.axis,
-                -sin1,
-                cos1,
-                &(target.rotation
-                    * (self.tool_last_point + back(self.tool_back_elbow.at(sin5, cos5)))
-                    + target.translation
-                    - self.shoulder.point),
-            )
-    }
-
     /// Every solution for the tool pose `target` (the same set, order,
     /// flags and labels as [`three_parallel`](super::classes::three_parallel)).
     #[inline]
@@ -612,6 +551,11 @@ impl<T: Real> ThreeParallelConstants<T> {
     /// 7-joint chain (N = 7; the constants are those of the six, moved by
     /// the held joint), the held value inserted in each solution.
     #[inline]
+    // One pass over the shoulder, wrist and elbow roots. Split into the
+    // wrist's rotation and the elbow's placement (two `#[inline(always)]`
+    // methods) it read as well but took 5451 instructions a UR5 solve, not 5387
+    // (callgrind, the ik-geo bench's count mode).
+    // Long: its split cost instructions (above).
     pub fn solve_holding<const N: usize>(
         &self,
         target: &Se3<T>,
@@ -625,6 +569,7 @@ impl<T: Real> ThreeParallelConstants<T> {
         let (rotation, translation) = (&target.rotation, &target.translation);
         let target_point = rotation * self.tool_wrist_point + translation;
         let last_axis = rotation * self.tool_last_axis;
+        let first_axis = &self.shoulder.axis;
         let shoulders = self.shoulder.roots(&target_point, &tolerances);
         for i1 in shoulders.indices() {
             let (theta1, sin1, cos1, shoulder) = shoulders.get(i1);
@@ -649,16 +594,49 @@ impl<T: Real> ThreeParallelConstants<T> {
                             (half_turned(theta234), exact234),
                         )
                     }
-                    _ => self.wrist_rotation(
-                        rotation,
-                        &tool_lifted,
-                        (sin1, cos1),
-                        (sin5, cos5),
-                        &tolerances,
-                    ),
+                    _ => {
+                        let sixth = rotation_to_point(
+                            &self.tool_last_axis,
+                            &tool_lifted,
+                            &self.tool_back_direction.at(sin5, cos5),
+                            &tolerances,
+                        );
+                        let (_, sin6, cos6, _) = sixth;
+                        // R1ᵀ R R6ᵀ R5ᵀ probe: θ2 + θ3 + θ4 turns the probe onto it.
+                        let turned_probe = turn(
+                            first_axis,
+                            -sin1,
+                            cos1,
+                            &(rotation
+                                * turn(
+                                    &self.tool_last_axis,
+                                    -sin6,
+                                    cos6,
+                                    &self.tool_back_probe.at(sin5, cos5),
+                                )),
+                        );
+                        let (theta234, _, _, exact234) = rotation_to_point(
+                            &self.direction,
+                            &self.probe,
+                            &turned_probe,
+                            &tolerances,
+                        );
+                        (sixth, (theta234, exact234))
+                    }
                 };
                 first_wrist = Some(((theta6, sin6, cos6, exact6), (theta234, exact234)));
-                let placed = self.placed(target, (sin1, cos1), (sin5, cos5), (sin6, cos6));
+                let back = |v: Vector3<T>| turn(&self.tool_last_axis, -sin6, cos6, &v);
+                // Where exp(ξ2 θ2) exp(ξ3 θ3) puts the point q4 of axis 4, from q2.
+                let placed = self.first_to_second
+                    + turn(
+                        first_axis,
+                        -sin1,
+                        cos1,
+                        &(rotation
+                            * (self.tool_last_point + back(self.tool_back_elbow.at(sin5, cos5)))
+                            + translation
+                            - self.shoulder.point),
+                    );
                 let elbows = self.elbow.roots(placed.norm_squared(), &tolerances);
                 for i3 in elbows.indices() {
                     let (theta3, sin3, cos3, elbow) = elbows.get(i3);
@@ -923,7 +901,8 @@ impl<T: Real> SphericalWristConstants<T> {
     }
 
     /// The wrist's (θ4, θ5, θ6) for a placement of joints 1 to 3 (their
-    /// sines and cosines), up to two, and whether exact: θ5 from the height
+    /// sines and cosines), up to two, written into `triples`; how many, and
+    /// whether exact: θ5 from the height
     /// of R_w ω6 along ω4 (R4 keeps ω4); then θ4 turns R5 ω6 onto R_w ω6
     /// and θ6 turns R0ᵀ R_wᵀ ω4 onto R0ᵀ R5ᵀ ω4 (subproblem 1 on the parts ⊥
     /// the axis, formed before any product, for the angles near the
@@ -936,7 +915,8 @@ impl<T: Real> SphericalWristConstants<T> {
         last_axis: &Vector3<T>,
         (sin, cos): (&[T; 3], &[T; 3]),
         tolerances: &Tolerances<T>,
-    ) -> ([(T, T, T); 2], usize, bool) {
+        triples: &mut [(T, T, T); 2],
+    ) -> (usize, bool) {
         let [axis1, axis2, axis3, axis4, _, _] = &self.axes;
         // R_w ω6 = (R1 R2 R3)ᵀ R ω6, and R0ᵀ R_wᵀ ω4 = R_dᵀ R1 R2 R3 ω4.
         let wrist_axis = {
@@ -966,8 +946,6 @@ impl<T: Real> SphericalWristConstants<T> {
         let fourth_across = tool_fourth - tool_last * tool_last.dot(&tool_fourth);
         // Subproblem 2's branch + (first) is the root c − δ of the height.
         let first = fifths.count - 1;
-        let zero = T::zero();
-        let mut triples = [(zero, zero, zero); 2];
         for i in 0..fifths.count {
             let (theta5, sin5, cos5, _) = fifths.get(first - i);
             triples[i] = if i == 1 && self.symmetric {
@@ -989,7 +967,7 @@ impl<T: Real> SphericalWristConstants<T> {
                 )
             };
         }
-        (triples, fifths.count, wrist_exact)
+        (fifths.count, wrist_exact)
     }
 
     /// [`solve`](Self::solve) for the six joints left by a `held` one of a
@@ -1014,9 +992,10 @@ impl<T: Real> SphericalWristConstants<T> {
         let mut positions = [([zero; 3], [zero; 3], [zero; 3], false, 0i8, 0i8); 4];
         let count = self.positions(&target_point, &tolerances, &mut positions);
         let last_axis = rotation * self.tool_last_axis;
+        let mut triples = [(zero, zero, zero); 2];
         for (theta, sin, cos, position_exact, shoulder, elbow) in &positions[..count] {
-            let (triples, wrist_count, wrist_exact) =
-                self.wrists(rotation, &last_axis, (sin, cos), &tolerances);
+            let (wrist_count, wrist_exact) =
+                self.wrists(rotation, &last_axis, (sin, cos), &tolerances, &mut triples);
             for (i, (theta4, theta5, theta6)) in triples.iter().enumerate().take(wrist_count) {
                 let wrist = if wrist_count == 2 { 1 - 2 * i as i8 } else { 0 };
                 solutions.push_holding(
