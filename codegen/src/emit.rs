@@ -93,15 +93,27 @@ pub fn function_body(
 /// Renders nodes that read no joint variable (the chain's constants and
 /// fields) into the body of a function without `theta`.
 pub fn constant_body(graph: &Graph, chain: &Chain, outputs: &[NodeId]) -> FunctionBody {
-    render(
-        graph,
-        Signature::of_chain(chain),
-        outputs,
-        Numbers::Scalar,
-        false,
-        None,
-        false,
-    )
+    let style = Style {
+        reads_theta: false,
+        ..Style::returning(Numbers::Scalar)
+    };
+    render(graph, Signature::of_chain(chain), outputs, style)
+}
+
+/// Where a storing body writes its outputs: in groups (a matrix column,
+/// say), group g's outputs by one statement, `store(g, values)`, as soon as
+/// the last of them is computed. Output k is in group `group(k)` and its
+/// place holds `initial(k)` before the body runs: a group whose outputs
+/// are all those constants is not stored.
+#[derive(Clone, Copy)]
+pub struct Places<'a> {
+    /// The group of output k.
+    pub group: &'a dyn Fn(usize) -> usize,
+    /// The statement that stores group g, given its outputs' values in
+    /// the order of the outputs.
+    pub store: &'a dyn Fn(usize, &[TokenStream]) -> TokenStream,
+    /// The value the place of output k starts with.
+    pub initial: &'a dyn Fn(usize) -> f64,
 }
 
 /// Renders the nodes `outputs` need into one function body that writes
@@ -117,15 +129,19 @@ pub fn storing_body(
     outputs: &[NodeId],
     place: &dyn Fn(usize) -> TokenStream,
 ) -> FunctionBody {
-    render(
-        graph,
-        Signature::of_chain(chain),
-        outputs,
-        Numbers::Scalar,
-        true,
-        Some(place),
-        false,
-    )
+    let places = Places {
+        group: &|k| k,
+        store: &|k, values| {
+            let (place, value) = (place(k), &values[0]);
+            quote!(#place = #value;)
+        },
+        initial: &|_| 0.0,
+    };
+    let style = Style {
+        places: Some(places),
+        ..Style::returning(Numbers::Scalar)
+    };
+    render(graph, Signature::of_chain(chain), outputs, style)
 }
 
 /// Renders the nodes `outputs` need into one function body, for the model
@@ -136,45 +152,67 @@ pub fn render_body(
     outputs: &[NodeId],
     numbers: Numbers,
 ) -> FunctionBody {
-    render(graph, signature, outputs, numbers, true, None, false)
+    render(graph, signature, outputs, Style::returning(numbers))
 }
 
-/// [`render_body`] for the scalar body of an `f64` tree, generic over its
-/// sines and cosines: every angle's at once, by
-/// `Trig::sin_cos_many(&[th1, ..])` (`Trig: sg::SinCosMany`, the body's type
-/// parameter), instead of one `sin_cos` per joint.
-pub fn render_body_sin_cos_many(
+/// [`storing_body`] for the scalar body of an `f64` tree, its outputs
+/// stored in groups ([`Places`]), and generic over its sines and cosines:
+/// every angle's at once, by `Trig::sin_cos_many(&[th1, ..])` (`Trig:
+/// sg::SinCosMany`, the body's type parameter), instead of one `sin_cos`
+/// per joint.
+pub fn storing_body_sin_cos_many(
     graph: &Graph,
     signature: Signature,
     outputs: &[NodeId],
+    places: Places,
 ) -> FunctionBody {
-    render(graph, signature, outputs, Numbers::Scalar, true, None, true)
+    let style = Style {
+        places: Some(places),
+        many: true,
+        ..Style::returning(Numbers::Scalar)
+    };
+    render(graph, signature, outputs, style)
 }
 
-/// [`render_body`], binding `theta` (or ignoring it) only if `reads_theta`,
-/// writing the outputs to `places` ([`storing_body`]) if given, and the
-/// sines and cosines by one `Trig::sin_cos_many` if `many`.
-fn render(
-    graph: &Graph,
-    signature: Signature,
-    outputs: &[NodeId],
+/// How [`render`] writes a body.
+#[derive(Clone, Copy)]
+struct Style<'a> {
     numbers: Numbers,
+    /// Whether the body binds `theta` (a constant body ignores it).
     reads_theta: bool,
-    places: Option<&dyn Fn(usize) -> TokenStream>,
+    /// Where the outputs are stored as soon as they are computed, if they
+    /// are not returned as expressions.
+    places: Option<Places<'a>>,
+    /// Whether the sines and cosines come from one `Trig::sin_cos_many`.
     many: bool,
-) -> FunctionBody {
+}
+
+impl Style<'_> {
+    /// A body of `numbers` that binds `theta`, returns its outputs as
+    /// expressions and calls `sin_cos` per joint.
+    fn returning(numbers: Numbers) -> Self {
+        Style {
+            numbers,
+            reads_theta: true,
+            places: None,
+            many: false,
+        }
+    }
+}
+
+/// The body of `outputs` as `style` asks.
+fn render(graph: &Graph, signature: Signature, outputs: &[NodeId], style: Style) -> FunctionBody {
     let live = graph.live(outputs.iter().copied());
-    let cost = graph.cost(&live);
     let uses = count_uses(graph, &live, outputs);
-    let names = number_names(graph, &live, &uses, numbers);
+    let names = number_names(graph, &live, &uses, style.numbers);
     let mut renderer = Renderer {
         graph,
         signature,
         uses: &uses,
         names: &names,
         flipped: vec![false; graph.len()],
-        numbers,
-        many,
+        numbers: style.numbers,
+        many: style.many,
     };
     renderer.flip_differences(&live, outputs);
     // Every name is declared by one `let` and assigned after it: a `let`
@@ -183,58 +221,28 @@ fn render(
     // the dev profile).
     let mut declared = Vec::new();
     let mut assignments = TokenStream::new();
-    if numbers == Numbers::Lanes {
+    if style.numbers == Numbers::Lanes {
         assignments.extend(renderer.lane_constants(&live, &mut declared));
     }
-    let (mut theta, angles) = renderer.angles(&live, &mut declared);
-    if !reads_theta {
+    let (mut statements, angles) = renderer.angles(&live, &mut declared);
+    if !style.reads_theta {
         assert!(angles.is_empty(), "a constant body reads no angle");
-        theta = TokenStream::new();
+        statements = TokenStream::new();
     }
     assignments.extend(angles);
-    // With places, each output's store follows its node's computation.
-    let mut stored_at: Vec<Vec<usize>> = vec![Vec::new(); graph.len()];
-    if places.is_some() {
-        for (k, id) in outputs.iter().enumerate() {
-            if graph.as_constant(*id) != Some(0.0) {
-                stored_at[id.index()].push(k);
-            }
-        }
-    }
-    for id in live_ids(graph, &live) {
-        if renderer.is_bound(id) {
-            let name = renderer.temporary_name(id);
-            let (value, _) = match renderer.flipped[id.index()] {
-                true => renderer
-                    .reversed_difference(id)
-                    .expect("only differences flip"),
-                false => renderer.expression(id),
-            };
-            assignments.extend(quote!(#name = #value;));
-            declared.push(name);
-        }
-        if let Some(place) = places {
-            for &k in &stored_at[id.index()] {
-                let (place, value) = (place(k), renderer.operand(id).0);
-                assignments.extend(quote!(#place = #value;));
-            }
-        }
-    }
-    let mut statements = theta;
+    assignments.extend(renderer.computations(&live, outputs, style.places, &mut declared));
     if !declared.is_empty() {
         statements.extend(quote!(let (#(#declared,)*);));
     }
     statements.extend(assignments);
-    let reads_rates = graph.reads_rates(outputs);
-    let outputs = match places {
-        Some(_) => Vec::new(),
-        None => outputs.iter().map(|&id| renderer.operand(id).0).collect(),
-    };
     FunctionBody {
         statements,
-        outputs,
-        cost,
-        reads_rates,
+        outputs: match style.places {
+            Some(_) => Vec::new(),
+            None => outputs.iter().map(|&id| renderer.operand(id).0).collect(),
+        },
+        cost: graph.cost(&live),
+        reads_rates: graph.reads_rates(outputs),
     }
 }
 
@@ -322,6 +330,59 @@ struct Renderer<'a> {
 impl Renderer<'_> {
     fn is_bound(&self, id: NodeId) -> bool {
         is_bound(self.graph, self.uses, id)
+    }
+
+    /// The assignment of every bound node (its name to `declared`), in
+    /// creation order, and with `places` each group's store right after
+    /// the computation of the last node it reads.
+    fn computations(
+        &self,
+        live: &[bool],
+        outputs: &[NodeId],
+        places: Option<Places>,
+        declared: &mut Vec<Ident>,
+    ) -> TokenStream {
+        // Each group's outputs, stored after the newest of their nodes.
+        let mut groups: Vec<(usize, Vec<usize>)> = Vec::new();
+        let mut stored_at: Vec<Vec<usize>> = vec![Vec::new(); self.graph.len()];
+        if let Some(places) = places {
+            let mut members = std::collections::BTreeMap::<usize, Vec<usize>>::new();
+            for k in 0..outputs.len() {
+                members.entry((places.group)(k)).or_default().push(k);
+            }
+            for (group, members) in members {
+                let starts =
+                    |&k: &usize| self.graph.as_constant(outputs[k]) == Some((places.initial)(k));
+                if members.iter().all(starts) {
+                    continue;
+                }
+                let last = members.iter().map(|&k| outputs[k].index()).max();
+                stored_at[last.expect("a group has outputs")].push(groups.len());
+                groups.push((group, members));
+            }
+        }
+        let mut assignments = TokenStream::new();
+        for id in live_ids(self.graph, live) {
+            if self.is_bound(id) {
+                let name = self.temporary_name(id);
+                let (value, _) = match self.flipped[id.index()] {
+                    true => self.reversed_difference(id).expect("only differences flip"),
+                    false => self.expression(id),
+                };
+                assignments.extend(quote!(#name = #value;));
+                declared.push(name);
+            }
+            for &stored in &stored_at[id.index()] {
+                let (group, members) = &groups[stored];
+                let values: Vec<TokenStream> = members
+                    .iter()
+                    .map(|&k| self.operand(outputs[k]).0)
+                    .collect();
+                let places = places.expect("only places store");
+                assignments.extend((places.store)(*group, &values));
+            }
+        }
+        assignments
     }
 
     /// A bound difference t = x − y is flipped (its name holds y − x) when it

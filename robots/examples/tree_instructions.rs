@@ -19,7 +19,8 @@
 //!
 //! `tree_instructions times` instead prints least times: for the G1, the
 //! Panda's eight links and Baxter, `frame_poses_and_spatial_jacobians` (the
-//! `Tree` method and the scalar path) beside the floor of N `f64::sin_cos`,
+//! `Tree` method and the scalar path) and `frame_kinematics` (poses, J^s and
+//! J^b) beside the floor of N `f64::sin_cos`,
 //! ns per configuration, the least of 15 batches of 1024 configurations
 //! within the joint limits, each method warmed up and its batches run back
 //! to back:
@@ -98,6 +99,11 @@ where
             black_box(tree.frame_poses_and_spatial_jacobians(black_box(theta)));
         }
     });
+    let all = least(inputs.len(), || {
+        for theta in &inputs {
+            consume(&tree.frame_kinematics(black_box(theta)));
+        }
+    });
     let scalar = least(inputs.len(), || {
         for theta in &inputs {
             black_box(tree.poses_and_spatial_body::<ScalarTrig>(black_box(theta)));
@@ -115,8 +121,9 @@ where
         None => f64::NAN,
     };
     println!(
-        "{name}: floor ({N} sin_cos) {floor:.1} ns; frame_poses_and_spatial_jacobians {method:.1} ns ({:.2}x); scalar path {scalar:.1} ns ({:.2}x); whole body in AVX2 {call:.1} ({:.2}x)",
+        "{name}: floor ({N} sin_cos) {floor:.1} ns; frame_poses_and_spatial_jacobians {method:.1} ns ({:.2}x); frame_kinematics {all:.1} ns ({:.2}x); scalar path {scalar:.1} ns ({:.2}x); whole body in AVX2 {call:.1} ({:.2}x)",
         method / floor,
+        all / floor,
         scalar / floor,
         call / floor,
     );

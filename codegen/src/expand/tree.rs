@@ -7,9 +7,11 @@ use super::{
     bounds_method, constant_tokens, matrix_tokens, poe_joint_tokens, pose_tokens, scalar_type,
     terms_tokens, vector_tokens, Target,
 };
-use crate::emit::{render_body, render_body_sin_cos_many, FunctionBody, Numbers, Signature};
+use crate::emit::{
+    render_body, storing_body_sin_cos_many, FunctionBody, Numbers, Places, Signature,
+};
 use crate::model::{HomePose, ScalarType, Term, Tree};
-use crate::symbolic::{Graph, TreeKinematics};
+use crate::symbolic::{Graph, NodeId, TreeKinematics};
 
 /// The four generated function bodies of a tree.
 struct TreeFunctions {
@@ -38,24 +40,129 @@ impl TreeFunctions {
         let body = kinematics.cheapest_body(&mut graph, &[]);
         let poses_and_spatial = [poses.as_slice(), &spatial].concat();
         let all_body = kinematics.cheapest_body(&mut graph, &poses_and_spatial);
-        let all = [poses_and_spatial.as_slice(), &all_body].concat();
         // An `f64` tree's bodies take every sine and cosine at once (in SIMD
-        // lanes where the CPU has AVX2: `sg::one_configuration`).
-        let render = |outputs: &[crate::symbolic::NodeId]| match tree.scalar {
-            ScalarType::F64 => render_body_sin_cos_many(&graph, signature, outputs),
-            ScalarType::F32 => render_body(&graph, signature, outputs, Numbers::Scalar),
+        // lanes where the CPU has AVX2: `sg::one_configuration`) and store
+        // each output into the value they return as soon as it is computed.
+        let render = |runs: &[(&[NodeId], Run)]| {
+            let outputs: Vec<NodeId> = (runs.iter())
+                .flat_map(|&(outputs, _)| outputs.iter().copied())
+                .collect();
+            match tree.scalar {
+                ScalarType::F64 => {
+                    let runs: Vec<Run> = runs.iter().map(|&(_, run)| run).collect();
+                    let layout = Layout {
+                        dof: tree.dof(),
+                        frames: tree.frame_count(),
+                        runs: &runs,
+                    };
+                    let places = Places {
+                        group: &|k| layout.group(k),
+                        store: &|group, values| layout.store(group, values),
+                        initial: &|k| layout.initial(k),
+                    };
+                    storing_body_sin_cos_many(&graph, signature, &outputs, places)
+                }
+                ScalarType::F32 => render_body(&graph, signature, &outputs, Numbers::Scalar),
+            }
         };
-        let lanes = |outputs: &[crate::symbolic::NodeId]| {
-            render_body(&graph, signature, outputs, Numbers::Lanes)
-        };
+        let lanes = |outputs: &[NodeId]| render_body(&graph, signature, outputs, Numbers::Lanes);
+        let (pose, jacobian) = (Run::Poses, Run::Jacobians);
         Self {
-            poses: render(&poses),
-            spatial: render(&spatial),
-            poses_and_spatial: render(&poses_and_spatial),
-            body: render(&body),
-            all: render(&all),
+            poses: render(&[(&poses, pose("poses"))]),
+            spatial: render(&[(&spatial, jacobian("jacobians"))]),
+            poses_and_spatial: render(&[
+                (&poses, pose("poses")),
+                (&spatial, jacobian("jacobians")),
+            ]),
+            body: render(&[(&body, jacobian("jacobians"))]),
+            all: render(&[
+                (&poses, pose("all[k].pose")),
+                (&spatial, jacobian("all[k].spatial_jacobian")),
+                (&all_body, jacobian("all[k].body_jacobian")),
+            ]),
             poses_lanes: lanes(&poses),
             spatial_lanes: lanes(&spatial),
+        }
+    }
+}
+
+/// A run of an `f64` body's outputs: every frame's pose (12 outputs each,
+/// the rotation by rows, then the translation) or every frame's Jacobian
+/// (6 N each, by columns), frame k's stored under the path given: an array
+/// (`poses` for `poses[k]`) or, with `[k]`, a field of an array's element
+/// (`all[k].pose`).
+#[derive(Clone, Copy)]
+enum Run {
+    Poses(&'static str),
+    Jacobians(&'static str),
+}
+
+/// Where each output of an `f64` body goes: the outputs are `runs` one
+/// after the other, stored a pose or a Jacobian's column at a time, and
+/// each place starts as what the body's caller gives (poses the identity,
+/// Jacobians zeros).
+struct Layout<'a> {
+    dof: usize,
+    frames: usize,
+    runs: &'a [Run],
+}
+
+impl Layout<'_> {
+    /// The run of output `index`, its frame and its entry in the frame's
+    /// pose or Jacobian.
+    fn locate(&self, index: usize) -> (Run, usize, usize) {
+        let mut start = 0;
+        for &run in self.runs {
+            let size = match run {
+                Run::Poses(_) => 12,
+                Run::Jacobians(_) => 6 * self.dof,
+            };
+            if index < start + size * self.frames {
+                let offset = index - start;
+                return (run, offset / size, offset % size);
+            }
+            start += size * self.frames;
+        }
+        unreachable!("output {index} is past the layout's runs")
+    }
+
+    /// The group of output `index`, by its first output: its frame's pose,
+    /// or its column of a Jacobian.
+    fn group(&self, index: usize) -> usize {
+        match self.locate(index) {
+            (Run::Poses(_), _, entry) => index - entry,
+            (Run::Jacobians(_), _, entry) => index - entry % 6,
+        }
+    }
+
+    /// The statement that stores the group starting at output `first`:
+    /// `poses[2] = sg::Se3::from_parts(..);`,
+    /// `all[2].body_jacobian.data.0[5] = [..];`.
+    fn store(&self, first: usize, values: &[TokenStream]) -> TokenStream {
+        let (run, frame, entry) = self.locate(first);
+        let (Run::Poses(path) | Run::Jacobians(path)) = run;
+        let frame = match path.contains("[k]") {
+            true => path.replace("[k]", &format!("[{frame}]")),
+            false => format!("{path}[{frame}]"),
+        };
+        let frame: TokenStream = frame.parse().expect("a place is Rust");
+        match run {
+            Run::Poses(_) => {
+                let pose = pose_tokens(values);
+                quote!(#frame = #pose;)
+            }
+            Run::Jacobians(_) => {
+                let column = Literal::usize_unsuffixed(entry / 6);
+                quote!(#frame.data.0[#column] = [#(#values),*];)
+            }
+        }
+    }
+
+    /// 1 on a pose's rotation diagonal, 0 elsewhere.
+    fn initial(&self, index: usize) -> f64 {
+        match self.locate(index) {
+            (Run::Poses(_), _, 0 | 4 | 8) => 1.0,
+            _ => 0.0,
         }
     }
 }
@@ -229,103 +336,26 @@ fn kinematics_methods(tree: &Tree, functions: &TreeFunctions) -> TokenStream {
     }
 }
 
-/// An `f64` tree's Jacobians as one array expression: every matrix zero
-/// first, then only the columns that are not the constant 0 assigned to
-/// `place(k)` (a frame's Jacobian is zero in the columns of the joints off
-/// its path). Written entry by entry, the zero columns became 48-byte
-/// copies from the stack, which in code compiled for AVX2 read back
-/// overlapping 32-byte stores (store-forwarding stalls).
-fn jacobian_columns(
-    outputs: &[TokenStream],
-    dof: usize,
-    place: &dyn Fn(usize) -> TokenStream,
-) -> Vec<TokenStream> {
-    let is_zero = |output: &TokenStream| output.to_string() == "0.0";
-    let mut assignments = Vec::new();
-    for (k, matrix) in outputs.chunks(6 * dof).enumerate() {
-        let place = place(k);
-        for (c, column) in matrix.chunks(6).enumerate() {
-            if column.iter().all(is_zero) {
-                continue;
-            }
-            let c = Literal::usize_unsuffixed(c);
-            assignments.push(quote!(#place.data.0[#c] = [#(#column),*];));
-        }
-    }
-    assignments
-}
-
-/// The frames' Jacobians of an `f64` body: zeros, then the live columns.
-fn zeroed_jacobians(outputs: &[TokenStream], dof: usize, frames: usize) -> TokenStream {
-    let assignments = jacobian_columns(outputs, dof, &|k| {
-        let k = Literal::usize_unsuffixed(k);
-        quote!(matrices[#k])
-    });
-    let (n, f) = (
-        Literal::usize_unsuffixed(dof),
-        Literal::usize_unsuffixed(frames),
-    );
-    quote! {{
-        let mut matrices = [sg::SMatrix::<f64, 6, #n>::zeros(); #f];
-        #(#assignments)*
-        matrices
-    }}
-}
-
-/// `frame_kinematics`' value of an `f64` body: every frame's pose, J^s and
-/// J^b assigned into an array of identities and zeros (the live columns
-/// only).
-fn zeroed_frame_kinematics(outputs: &[TokenStream], dof: usize, frames: usize) -> TokenStream {
-    let (poses, jacobians) = outputs.split_at(12 * frames);
-    let (spatial, body) = jacobians.split_at(6 * dof * frames);
-    let at = |k: usize| Literal::usize_unsuffixed(k);
-    let poses = pose_values(poses).into_iter().enumerate().map(|(k, pose)| {
-        let k = at(k);
-        quote!(all[#k].pose = #pose;)
-    });
-    let spatial = jacobian_columns(spatial, dof, &|k| {
-        let k = at(k);
-        quote!(all[#k].spatial_jacobian)
-    });
-    let body = jacobian_columns(body, dof, &|k| {
-        let k = at(k);
-        quote!(all[#k].body_jacobian)
-    });
-    let (n, f) = (at(dof), at(frames));
-    quote! {{
-        let mut all = [sg::PoseAndJacobians {
-            pose: sg::Se3::identity(),
-            spatial_jacobian: sg::SMatrix::<f64, 6, #n>::zeros(),
-            body_jacobian: sg::SMatrix::<f64, 6, #n>::zeros(),
-        }; #f];
-        #(#poses)*
-        #(#spatial)*
-        #(#body)*
-        all
-    }}
-}
-
 /// The hidden `impl TreeBodies` of an `f64` tree: the five bodies, generic
 /// over `Trig: sg::SinCosMany`, `inline(always)` so that each `Tree` method
-/// compiles its own.
+/// compiles its own. Each body stores its outputs into the value it
+/// returns (poses that start as identities, Jacobians as zeros) as they are
+/// computed, skipping those equal to the start.
 fn tree_bodies(target: &Target, tree: &Tree, functions: &TreeFunctions) -> TokenStream {
     let ident = target.ident;
     let (impl_generics, type_generics, where_clause) = target.generics.split_for_impl();
-    let (n, f) = (tree.dof(), tree.frame_count());
-    let (dof, frames) = (Literal::usize_unsuffixed(n), Literal::usize_unsuffixed(f));
+    let (dof, frames) = (
+        Literal::usize_unsuffixed(tree.dof()),
+        Literal::usize_unsuffixed(tree.frame_count()),
+    );
     let jacobians_type = quote!([sg::SMatrix<f64, 6, #dof>; #frames]);
+    let poses = quote!(let mut poses = [sg::Se3::identity(); #frames];);
+    let jacobians = quote!(let mut jacobians = [sg::SMatrix::<f64, 6, #dof>::zeros(); #frames];);
     let poses_body = &functions.poses.statements;
-    let poses_value = pose_values(&functions.poses.outputs);
     let spatial_body = &functions.spatial.statements;
-    let spatial_value = zeroed_jacobians(&functions.spatial.outputs, n, f);
     let both_body = &functions.poses_and_spatial.statements;
-    let (both_poses, both_spatial) = functions.poses_and_spatial.outputs.split_at(12 * f);
-    let both_poses = pose_values(both_poses);
-    let both_spatial = zeroed_jacobians(both_spatial, n, f);
     let body_body = &functions.body.statements;
-    let body_value = zeroed_jacobians(&functions.body.outputs, n, f);
     let all_body = &functions.all.statements;
-    let all_value = zeroed_frame_kinematics(&functions.all.outputs, n, f);
     quote! {
         #[doc(hidden)]
         #[allow(clippy::approx_constant, clippy::excessive_precision)]
@@ -333,14 +363,16 @@ fn tree_bodies(target: &Target, tree: &Tree, functions: &TreeFunctions) -> Token
         impl #impl_generics sg::one_configuration::TreeBodies<#dof, #frames> for #ident #type_generics #where_clause {
             #[inline(always)]
             fn poses_body<Trig: sg::SinCosMany>(&self, theta: &[f64; #dof]) -> [sg::Se3<f64>; #frames] {
+                #poses
                 #poses_body
-                [#(#poses_value),*]
+                poses
             }
 
             #[inline(always)]
             fn spatial_body<Trig: sg::SinCosMany>(&self, theta: &[f64; #dof]) -> #jacobians_type {
+                #jacobians
                 #spatial_body
-                #spatial_value
+                jacobians
             }
 
             #[inline(always)]
@@ -348,14 +380,17 @@ fn tree_bodies(target: &Target, tree: &Tree, functions: &TreeFunctions) -> Token
                 &self,
                 theta: &[f64; #dof],
             ) -> ([sg::Se3<f64>; #frames], #jacobians_type) {
+                #poses
+                #jacobians
                 #both_body
-                ([#(#both_poses),*], #both_spatial)
+                (poses, jacobians)
             }
 
             #[inline(always)]
             fn body_jacobians_body<Trig: sg::SinCosMany>(&self, theta: &[f64; #dof]) -> #jacobians_type {
+                #jacobians
                 #body_body
-                #body_value
+                jacobians
             }
 
             #[inline(always)]
@@ -363,8 +398,13 @@ fn tree_bodies(target: &Target, tree: &Tree, functions: &TreeFunctions) -> Token
                 &self,
                 theta: &[f64; #dof],
             ) -> [sg::PoseAndJacobians<f64, #dof>; #frames] {
+                let mut all = [sg::PoseAndJacobians {
+                    pose: sg::Se3::identity(),
+                    spatial_jacobian: sg::SMatrix::<f64, 6, #dof>::zeros(),
+                    body_jacobian: sg::SMatrix::<f64, 6, #dof>::zeros(),
+                }; #frames];
                 #all_body
-                #all_value
+                all
             }
         }
     }

@@ -88,157 +88,136 @@ const _: () = {
             &self,
             theta: &[f64; 3],
         ) -> [sg::Se3<f64>; 2] {
+            let mut poses = [sg::Se3::identity(); 2];
             let [th1, th2, th3] = *theta;
             let (s1, c1, s2, c2, t0, t1);
             ([s1, s2], [c1, c2]) = Trig::sin_cos_many(&[th1, th2]);
             t0 = c1 * c2;
             t1 = s1 * c2;
-            [
-                sg::Se3::from_parts(
-                    sg::Matrix3::new(t0, -s1, c1 * s2, t1, c1, s1 * s2, -s2, 0.0, c2),
-                    sg::Vector3::new(
-                        self.length * t0 - s1 * 0.2,
-                        self.length * t1 + c1 * 0.2,
-                        1.0 - self.length * s2,
-                    ),
+            poses[1] = sg::Se3::from_parts(
+                sg::Matrix3::new(c1, -s1, 0.0, s1, c1, 0.0, 0.0, 0.0, 1.0),
+                sg::Vector3::new(c1 * th3, s1 * th3, 1.0),
+            );
+            poses[0] = sg::Se3::from_parts(
+                sg::Matrix3::new(t0, -s1, c1 * s2, t1, c1, s1 * s2, -s2, 0.0, c2),
+                sg::Vector3::new(
+                    self.length * t0 - s1 * 0.2,
+                    self.length * t1 + c1 * 0.2,
+                    1.0 - self.length * s2,
                 ),
-                sg::Se3::from_parts(
-                    sg::Matrix3::new(c1, -s1, 0.0, s1, c1, 0.0, 0.0, 0.0, 1.0),
-                    sg::Vector3::new(c1 * th3, s1 * th3, 1.0),
-                ),
-            ]
+            );
+            poses
         }
         #[inline(always)]
         fn spatial_body<Trig: sg::SinCosMany>(
             &self,
             theta: &[f64; 3],
         ) -> [sg::SMatrix<f64, 6, 3>; 2] {
+            let mut jacobians = [sg::SMatrix::<f64, 6, 3>::zeros(); 2];
             let [th1, _, _] = *theta;
             let (s1, c1);
             ([s1], [c1]) = Trig::sin_cos_many(&[th1]);
-            {
-                let mut matrices = [sg::SMatrix::<f64, 6, 3>::zeros(); 2];
-                matrices[0].data.0[0] = [0.0, 0.0, 0.0, 0.0, 0.0, 1.0];
-                matrices[0].data.0[1] = [-c1, -s1, 0.0, -s1, c1, 0.0];
-                matrices[1].data.0[0] = [0.0, 0.0, 0.0, 0.0, 0.0, 1.0];
-                matrices[1].data.0[2] = [c1, s1, 0.0, 0.0, 0.0, 0.0];
-                matrices
-            }
+            jacobians[1].data.0[2] = [c1, s1, 0.0, 0.0, 0.0, 0.0];
+            jacobians[0].data.0[0] = [0.0, 0.0, 0.0, 0.0, 0.0, 1.0];
+            jacobians[1].data.0[0] = [0.0, 0.0, 0.0, 0.0, 0.0, 1.0];
+            jacobians[0].data.0[1] = [-c1, -s1, 0.0, -s1, c1, 0.0];
+            jacobians
         }
         #[inline(always)]
         fn poses_and_spatial_body<Trig: sg::SinCosMany>(
             &self,
             theta: &[f64; 3],
         ) -> ([sg::Se3<f64>; 2], [sg::SMatrix<f64, 6, 3>; 2]) {
+            let mut poses = [sg::Se3::identity(); 2];
+            let mut jacobians = [sg::SMatrix::<f64, 6, 3>::zeros(); 2];
             let [th1, th2, th3] = *theta;
             let (s1, c1, s2, c2, t0, t1);
             ([s1, s2], [c1, c2]) = Trig::sin_cos_many(&[th1, th2]);
+            jacobians[1].data.0[2] = [c1, s1, 0.0, 0.0, 0.0, 0.0];
+            jacobians[0].data.0[0] = [0.0, 0.0, 0.0, 0.0, 0.0, 1.0];
+            jacobians[1].data.0[0] = [0.0, 0.0, 0.0, 0.0, 0.0, 1.0];
+            jacobians[0].data.0[1] = [-c1, -s1, 0.0, -s1, c1, 0.0];
             t0 = c1 * c2;
             t1 = s1 * c2;
-            (
-                [
-                    sg::Se3::from_parts(
-                        sg::Matrix3::new(
-                            t0,
-                            -s1,
-                            c1 * s2,
-                            t1,
-                            c1,
-                            s1 * s2,
-                            -s2,
-                            0.0,
-                            c2,
-                        ),
-                        sg::Vector3::new(
-                            self.length * t0 - s1 * 0.2,
-                            self.length * t1 + c1 * 0.2,
-                            1.0 - self.length * s2,
-                        ),
-                    ),
-                    sg::Se3::from_parts(
-                        sg::Matrix3::new(c1, -s1, 0.0, s1, c1, 0.0, 0.0, 0.0, 1.0),
-                        sg::Vector3::new(c1 * th3, s1 * th3, 1.0),
-                    ),
-                ],
-                {
-                    let mut matrices = [sg::SMatrix::<f64, 6, 3>::zeros(); 2];
-                    matrices[0].data.0[0] = [0.0, 0.0, 0.0, 0.0, 0.0, 1.0];
-                    matrices[0].data.0[1] = [-c1, -s1, 0.0, -s1, c1, 0.0];
-                    matrices[1].data.0[0] = [0.0, 0.0, 0.0, 0.0, 0.0, 1.0];
-                    matrices[1].data.0[2] = [c1, s1, 0.0, 0.0, 0.0, 0.0];
-                    matrices
-                },
-            )
+            poses[1] = sg::Se3::from_parts(
+                sg::Matrix3::new(c1, -s1, 0.0, s1, c1, 0.0, 0.0, 0.0, 1.0),
+                sg::Vector3::new(c1 * th3, s1 * th3, 1.0),
+            );
+            poses[0] = sg::Se3::from_parts(
+                sg::Matrix3::new(t0, -s1, c1 * s2, t1, c1, s1 * s2, -s2, 0.0, c2),
+                sg::Vector3::new(
+                    self.length * t0 - s1 * 0.2,
+                    self.length * t1 + c1 * 0.2,
+                    1.0 - self.length * s2,
+                ),
+            );
+            (poses, jacobians)
         }
         #[inline(always)]
         fn body_jacobians_body<Trig: sg::SinCosMany>(
             &self,
             theta: &[f64; 3],
         ) -> [sg::SMatrix<f64, 6, 3>; 2] {
+            let mut jacobians = [sg::SMatrix::<f64, 6, 3>::zeros(); 2];
             let [_, th2, th3] = *theta;
             let (s2, c2);
             ([s2], [c2]) = Trig::sin_cos_many(&[th2]);
-            {
-                let mut matrices = [sg::SMatrix::<f64, 6, 3>::zeros(); 2];
-                matrices[0].data.0[0] = [
-                    -(c2 * 0.2),
-                    self.length * c2,
-                    -(s2 * 0.2),
-                    -s2,
-                    0.0,
-                    c2,
-                ];
-                matrices[0].data.0[1] = [0.0, 0.0, -self.length, 0.0, 1.0, 0.0];
-                matrices[1].data.0[0] = [0.0, th3, 0.0, 0.0, 0.0, 1.0];
-                matrices[1].data.0[2] = [1.0, 0.0, 0.0, 0.0, 0.0, 0.0];
-                matrices
-            }
+            jacobians[1].data.0[2] = [1.0, 0.0, 0.0, 0.0, 0.0, 0.0];
+            jacobians[1].data.0[0] = [0.0, th3, 0.0, 0.0, 0.0, 1.0];
+            jacobians[0].data.0[1] = [0.0, 0.0, -self.length, 0.0, 1.0, 0.0];
+            jacobians[0].data.0[0] = [
+                -(c2 * 0.2),
+                self.length * c2,
+                -(s2 * 0.2),
+                -s2,
+                0.0,
+                c2,
+            ];
+            jacobians
         }
         #[inline(always)]
         fn kinematics_body<Trig: sg::SinCosMany>(
             &self,
             theta: &[f64; 3],
         ) -> [sg::PoseAndJacobians<f64, 3>; 2] {
+            let mut all = [sg::PoseAndJacobians {
+                pose: sg::Se3::identity(),
+                spatial_jacobian: sg::SMatrix::<f64, 6, 3>::zeros(),
+                body_jacobian: sg::SMatrix::<f64, 6, 3>::zeros(),
+            }; 2];
             let [th1, th2, th3] = *theta;
             let (s1, c1, s2, c2, t0, t1);
             ([s1, s2], [c1, c2]) = Trig::sin_cos_many(&[th1, th2]);
+            all[1].spatial_jacobian.data.0[2] = [c1, s1, 0.0, 0.0, 0.0, 0.0];
+            all[0].spatial_jacobian.data.0[0] = [0.0, 0.0, 0.0, 0.0, 0.0, 1.0];
+            all[1].spatial_jacobian.data.0[0] = [0.0, 0.0, 0.0, 0.0, 0.0, 1.0];
+            all[1].body_jacobian.data.0[2] = [1.0, 0.0, 0.0, 0.0, 0.0, 0.0];
+            all[0].spatial_jacobian.data.0[1] = [-c1, -s1, 0.0, -s1, c1, 0.0];
+            all[1].body_jacobian.data.0[0] = [0.0, th3, 0.0, 0.0, 0.0, 1.0];
             t0 = c1 * c2;
             t1 = s1 * c2;
-            {
-                let mut all = [sg::PoseAndJacobians {
-                    pose: sg::Se3::identity(),
-                    spatial_jacobian: sg::SMatrix::<f64, 6, 3>::zeros(),
-                    body_jacobian: sg::SMatrix::<f64, 6, 3>::zeros(),
-                }; 2];
-                all[0].pose = sg::Se3::from_parts(
-                    sg::Matrix3::new(t0, -s1, c1 * s2, t1, c1, s1 * s2, -s2, 0.0, c2),
-                    sg::Vector3::new(
-                        self.length * t0 - s1 * 0.2,
-                        self.length * t1 + c1 * 0.2,
-                        1.0 - self.length * s2,
-                    ),
-                );
-                all[1].pose = sg::Se3::from_parts(
-                    sg::Matrix3::new(c1, -s1, 0.0, s1, c1, 0.0, 0.0, 0.0, 1.0),
-                    sg::Vector3::new(c1 * th3, s1 * th3, 1.0),
-                );
-                all[0].spatial_jacobian.data.0[0] = [0.0, 0.0, 0.0, 0.0, 0.0, 1.0];
-                all[0].spatial_jacobian.data.0[1] = [-c1, -s1, 0.0, -s1, c1, 0.0];
-                all[1].spatial_jacobian.data.0[0] = [0.0, 0.0, 0.0, 0.0, 0.0, 1.0];
-                all[1].spatial_jacobian.data.0[2] = [c1, s1, 0.0, 0.0, 0.0, 0.0];
-                all[0].body_jacobian.data.0[0] = [
-                    -(c2 * 0.2),
-                    self.length * c2,
-                    -(s2 * 0.2),
-                    -s2,
-                    0.0,
-                    c2,
-                ];
-                all[0].body_jacobian.data.0[1] = [0.0, 0.0, -self.length, 0.0, 1.0, 0.0];
-                all[1].body_jacobian.data.0[0] = [0.0, th3, 0.0, 0.0, 0.0, 1.0];
-                all[1].body_jacobian.data.0[2] = [1.0, 0.0, 0.0, 0.0, 0.0, 0.0];
-                all
-            }
+            all[1].pose = sg::Se3::from_parts(
+                sg::Matrix3::new(c1, -s1, 0.0, s1, c1, 0.0, 0.0, 0.0, 1.0),
+                sg::Vector3::new(c1 * th3, s1 * th3, 1.0),
+            );
+            all[0].pose = sg::Se3::from_parts(
+                sg::Matrix3::new(t0, -s1, c1 * s2, t1, c1, s1 * s2, -s2, 0.0, c2),
+                sg::Vector3::new(
+                    self.length * t0 - s1 * 0.2,
+                    self.length * t1 + c1 * 0.2,
+                    1.0 - self.length * s2,
+                ),
+            );
+            all[0].body_jacobian.data.0[1] = [0.0, 0.0, -self.length, 0.0, 1.0, 0.0];
+            all[0].body_jacobian.data.0[0] = [
+                -(c2 * 0.2),
+                self.length * c2,
+                -(s2 * 0.2),
+                -s2,
+                0.0,
+                c2,
+            ];
+            all
         }
     }
     /// Generated by screwgen from a product-of-exponentials tree of 3 joints (3 independent) and 2 frames. Operation counts: frame_poses 2 sin_cos, 11 multiplications, 3 additions; frame_spatial_jacobians 1 sin_cos, 0 multiplications, 0 additions; frame_poses_and_spatial_jacobians 2 sin_cos, 11 multiplications, 3 additions; frame_body_jacobians 1 sin_cos, 3 multiplications, 0 additions; frame_kinematics 2 sin_cos, 14 multiplications, 3 additions. With screwgen's `simd` and `std` features, on an x86 CPU with AVX2 and FMA, every method computes the sines and cosines of all the joints in SIMD lanes, four at a time (within a few ulp of the scalar kernel's; the arithmetic is the same), and takes the scalar path elsewhere.
