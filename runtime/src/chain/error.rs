@@ -292,7 +292,8 @@ impl fmt::Display for TreeError {
             ),
             TreeError::MimicLoop { index } => write!(
                 f,
-                "joint {}: its mimic masters run in a loop",
+                "joint {}: its mimic masters loop back to it; a mimic follows a joint that is \
+                 not one",
                 index + 1
             ),
             TreeError::MimicNotFinite { index, key, value } => write!(

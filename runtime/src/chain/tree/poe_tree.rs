@@ -1143,7 +1143,7 @@ mod tests {
             ),
             (
                 TreeError::MimicLoop { index: 0 },
-                "joint 1: its mimic masters run in a loop",
+                "joint 1: its mimic masters loop back to it; a mimic follows a joint that is not one",
             ),
             (
                 TreeError::MimicNotFinite {
