@@ -2,87 +2,19 @@
 //! against a plain 4 x 4 matrix product of exponentials (the exponential by
 //! its power series, no Rodrigues), and J^s by finite differences of it.
 
-// Matrix code reads best indexed.
-#![allow(clippy::needless_range_loop)]
-
+use nalgebra::{Matrix4, Vector6};
 use screwgen_codegen::__private::model::{
     Chain, HomePose, Joint, Motion, Parameter, ScalarType, Term,
 };
 use screwgen_codegen::__private::symbolic::{BodyJacobianRoute, Graph, Kinematics, PoseRoute};
+use screwgen_testkit::se3::{expm, hat, rigid_inverse, vee};
 use screwgen_testkit::Rng;
 
-type M4 = [[f64; 4]; 4];
-
-fn mul(a: &M4, b: &M4) -> M4 {
-    let mut c = [[0.0; 4]; 4];
-    for i in 0..4 {
-        for j in 0..4 {
-            c[i][j] = (0..4).map(|k| a[i][k] * b[k][j]).sum();
-        }
-    }
-    c
-}
-
-fn identity() -> M4 {
-    let mut m = [[0.0; 4]; 4];
-    for (i, row) in m.iter_mut().enumerate() {
-        row[i] = 1.0;
-    }
-    m
-}
-
-/// exp of the 4 x 4 matrix `a` by scaling and squaring its Taylor series.
-fn expm(a: &M4) -> M4 {
-    let norm: f64 = a.iter().flatten().map(|x| x.abs()).sum();
-    let squarings = (norm.max(1.0).log2().ceil() as i32 + 4).max(0);
-    let scale = 0.5f64.powi(squarings);
-    let scaled: M4 = a.map(|row| row.map(|x| x * scale));
-    let mut sum = identity();
-    let mut term = identity();
-    for k in 1..30 {
-        term = mul(&term, &scaled).map(|row| row.map(|x| x / k as f64));
-        for i in 0..4 {
-            for j in 0..4 {
-                sum[i][j] += term[i][j];
-            }
-        }
-    }
-    for _ in 0..squarings {
-        sum = mul(&sum, &sum);
-    }
-    sum
-}
-
-fn twist_hat(xi: [f64; 6]) -> M4 {
-    let [v0, v1, v2, w0, w1, w2] = xi;
-    [
-        [0.0, -w2, w1, v0],
-        [w2, 0.0, -w0, v1],
-        [-w1, w0, 0.0, v2],
-        [0.0, 0.0, 0.0, 0.0],
-    ]
-}
-
-fn inverse(g: &M4) -> M4 {
-    let mut h = identity();
-    for i in 0..3 {
-        for j in 0..3 {
-            h[i][j] = g[j][i];
-        }
-        h[i][3] = -(0..3).map(|k| g[k][i] * g[k][3]).sum::<f64>();
-    }
-    h
-}
-
-fn vee(m: &M4) -> [f64; 6] {
-    [m[0][3], m[1][3], m[2][3], m[2][1], m[0][2], m[1][0]]
-}
-
-fn joint_twist(joint: &Joint, parameters: &[f64]) -> [f64; 6] {
+fn joint_twist(joint: &Joint, parameters: &[f64]) -> Vector6<f64> {
     let eval = |v: &[Term; 3]| v.clone().map(|t| t.evaluate(parameters));
     match &joint.motion {
         Motion::Prismatic { direction } => {
-            [direction[0], direction[1], direction[2], 0.0, 0.0, 0.0]
+            Vector6::new(direction[0], direction[1], direction[2], 0.0, 0.0, 0.0)
         }
         Motion::Revolute { axis, point } | Motion::Helical { axis, point, .. } => {
             let q = eval(point);
@@ -96,25 +28,26 @@ fn joint_twist(joint: &Joint, parameters: &[f64]) -> [f64; 6] {
                 -(w[2] * q[0] - w[0] * q[2]) + h * w[1],
                 -(w[0] * q[1] - w[1] * q[0]) + h * w[2],
             ];
-            [v[0], v[1], v[2], w[0], w[1], w[2]]
+            Vector6::new(v[0], v[1], v[2], w[0], w[1], w[2])
         }
     }
 }
 
-fn forward(chain: &Chain, parameters: &[f64], theta: &[f64]) -> M4 {
-    let mut g = identity();
+/// The product of the joints' 4 x 4 exponentials (the kit's power series,
+/// no Rodrigues) and the home pose.
+fn forward(chain: &Chain, parameters: &[f64], theta: &[f64]) -> Matrix4<f64> {
+    let mut g = Matrix4::<f64>::identity();
     for (joint, &angle) in chain.joints.iter().zip(theta) {
-        let xi = joint_twist(joint, parameters).map(|x| x * angle);
-        g = mul(&g, &expm(&twist_hat(xi)));
+        g *= expm(&hat(&(joint_twist(joint, parameters) * angle)));
     }
-    let mut home = identity();
+    let mut home = Matrix4::<f64>::identity();
     for i in 0..3 {
         for j in 0..3 {
-            home[i][j] = chain.home_pose.rotation[i][j];
+            home[(i, j)] = chain.home_pose.rotation[i][j];
         }
-        home[i][3] = chain.home_pose.translation[i].evaluate(parameters);
+        home[(i, 3)] = chain.home_pose.translation[i].evaluate(parameters);
     }
-    mul(&g, &home)
+    g * home
 }
 
 /// (∂g/∂θ_i g⁻¹)^∨ and (g⁻¹ ∂g/∂θ_i)^∨ by central differences.
@@ -122,10 +55,10 @@ fn jacobians_by_differences(
     chain: &Chain,
     parameters: &[f64],
     theta: &[f64],
-) -> (Vec<[f64; 6]>, Vec<[f64; 6]>) {
+) -> (Vec<Vector6<f64>>, Vec<Vector6<f64>>) {
     let step = 1e-6;
     let g = forward(chain, parameters, theta);
-    let g_inv = inverse(&g);
+    let g_inv = rigid_inverse(&g);
     let mut spatial = Vec::new();
     let mut body = Vec::new();
     for i in 0..theta.len() {
@@ -133,18 +66,10 @@ fn jacobians_by_differences(
         let mut minus = theta.to_vec();
         plus[i] += step;
         minus[i] -= step;
-        let (gp, gm) = (
-            forward(chain, parameters, &plus),
-            forward(chain, parameters, &minus),
-        );
-        let mut dg = [[0.0; 4]; 4];
-        for r in 0..4 {
-            for c in 0..4 {
-                dg[r][c] = (gp[r][c] - gm[r][c]) / (2.0 * step);
-            }
-        }
-        spatial.push(vee(&mul(&dg, &g_inv)));
-        body.push(vee(&mul(&g_inv, &dg)));
+        let dg =
+            (forward(chain, parameters, &plus) - forward(chain, parameters, &minus)) / (2.0 * step);
+        spatial.push(vee(&(dg * g_inv)));
+        body.push(vee(&(g_inv * dg)));
     }
     (spatial, body)
 }
@@ -237,14 +162,14 @@ fn every_route_matches_the_matrix_exponential_product() {
                     assert_close(
                         &format!("case {case} {route:?} R[{i}][{j}]"),
                         value(pose[3 * i + j]),
-                        g[i][j],
+                        g[(i, j)],
                         1e-10,
                     );
                 }
                 assert_close(
                     &format!("case {case} {route:?} p[{i}]"),
                     value(pose[9 + i]),
-                    g[i][3],
+                    g[(i, 3)],
                     1e-10,
                 );
             }
