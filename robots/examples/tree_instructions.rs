@@ -15,13 +15,15 @@
 //! the count of `none`) / 1000 is the cost of one call. `scalar-*` is the
 //! generated scalar path (one `sin_cos` per joint), which the `Tree` methods
 //! take on a CPU without AVX2 and FMA; the `Tree` methods themselves take the
-//! lane path where valgrind's CPU has them (it reports AVX2, not AVX-512).
+//! lane path where valgrind's CPU has them (it reports AVX2, not AVX-512, so
+//! callgrind never counts the whole-body AVX-512 path the methods take on
+//! a CPU with it).
 //!
 //! `tree_instructions times` instead prints least times: for the G1, the
-//! Panda's eight links and Baxter, `frame_poses_and_spatial_jacobians` (the
-//! `Tree` method and the scalar path) and `frame_kinematics` (poses, J^s and
-//! J^b) beside the floor of N `f64::sin_cos`,
-//! ns per configuration, the least of 15 batches of 1024 configurations
+//! Panda's eight links and Baxter, `frame_poses_and_spatial_jacobians` and
+//! `frame_kinematics` (poses, J^s and J^b; the `Tree` method, the body with
+//! its sines and cosines in AVX2 lanes alone, and the scalar path) beside
+//! the floor of N `f64::sin_cos`, ns per configuration, the least of 15 batches of 1024 configurations
 //! within the joint limits, each method warmed up and its batches run back
 //! to back:
 //!
@@ -32,7 +34,7 @@
 use std::hint::black_box;
 
 use screwgen::__private::one_configuration::TreeBodies;
-use screwgen::__private::ScalarTrig;
+use screwgen::__private::{DetectedTrig, ScalarTrig};
 use screwgen::{Chain, Kinematics, PoeTree, Tree};
 use screwgen_robots::{Baxter, PandaLinks, G1};
 
@@ -75,8 +77,11 @@ unsafe fn whole_body_avx2<T: TreeBodies<N, F>, const N: usize, const F: usize>(
     tree.poses_and_spatial_body::<screwgen::__private::LaneTrig>(theta)
 }
 
-/// The floor, the `Tree` method and the scalar path of one robot, on 1024
-/// configurations within its limits.
+/// The floor and, for `frame_poses_and_spatial_jacobians` and
+/// `frame_kinematics`, the `Tree` method, the body with `DetectedTrig`
+/// (the sines and cosines in AVX2 lanes, the rest compiled as the caller
+/// is: the method's path on a CPU without AVX-512) and the scalar path, of
+/// one robot on 1024 configurations within its limits.
 fn times<T, const N: usize, const F: usize>(name: &str, tree: &T)
 where
     T: Tree<N, F, Scalar = f64> + TreeBodies<N, F>,
@@ -84,45 +89,41 @@ where
     let mut rng = screwgen_testkit::Rng::new(0x2545_f491_4f6c_dd1d);
     let limits = Tree::joint_limits(tree);
     let inputs: Vec<[f64; N]> = (0..1024).map(|_| rng.within(&limits)).collect();
-    let floor = least(inputs.len(), || {
-        for theta in &inputs {
-            for &angle in black_box(theta) {
-                black_box(angle.sin_cos());
-            }
-        }
-    });
-    let method = least(inputs.len(), || {
-        for theta in &inputs {
-            black_box(tree.frame_poses_and_spatial_jacobians(black_box(theta)));
-        }
-    });
-    let all = least(inputs.len(), || {
-        for theta in &inputs {
-            consume(&tree.frame_kinematics(black_box(theta)));
-        }
-    });
-    let scalar = least(inputs.len(), || {
-        for theta in &inputs {
-            black_box(tree.poses_and_spatial_body::<ScalarTrig>(black_box(theta)));
-        }
-    });
-    // The alternative measured and not taken: the whole body compiled for
-    // AVX2 and FMA, its sines and cosines in lanes.
-    let call = match screwgen::SimdLevel::avx2() {
-        Some(_) => least(inputs.len(), || {
+    let time = |run: &dyn Fn(&[f64; N])| {
+        least(inputs.len(), || {
             for theta in &inputs {
-                // SAFETY: the CPU has AVX2 and FMA.
-                black_box(unsafe { whole_body_avx2(tree, black_box(theta)) });
+                run(black_box(theta));
             }
-        }),
+        })
+    };
+    let floor = time(&|theta| {
+        for &angle in theta {
+            black_box(angle.sin_cos());
+        }
+    });
+    let method = time(&|theta| consume(&tree.frame_poses_and_spatial_jacobians(theta)));
+    let lanes = time(&|theta| consume(&tree.poses_and_spatial_body::<DetectedTrig>(theta)));
+    let scalar = time(&|theta| consume(&tree.poses_and_spatial_body::<ScalarTrig>(theta)));
+    // The alternative measured and not taken: the whole body compiled for
+    // AVX2 and FMA (16 registers), its sines and cosines in lanes.
+    let avx2 = match screwgen::SimdLevel::avx2() {
+        // SAFETY: the CPU has AVX2 and FMA.
+        Some(_) => time(&|theta| consume(&unsafe { whole_body_avx2(tree, theta) })),
         None => f64::NAN,
     };
+    let all = time(&|theta| consume(&tree.frame_kinematics(theta)));
+    let all_lanes = time(&|theta| consume(&tree.kinematics_body::<DetectedTrig>(theta)));
+    let all_scalar = time(&|theta| consume(&tree.kinematics_body::<ScalarTrig>(theta)));
+    let ratio = |ns: f64| format!("{ns:.1} ns ({:.2}x)", ns / floor);
     println!(
-        "{name}: floor ({N} sin_cos) {floor:.1} ns; frame_poses_and_spatial_jacobians {method:.1} ns ({:.2}x); frame_kinematics {all:.1} ns ({:.2}x); scalar path {scalar:.1} ns ({:.2}x); whole body in AVX2 {call:.1} ({:.2}x)",
-        method / floor,
-        all / floor,
-        scalar / floor,
-        call / floor,
+        "{name}: floor ({N} sin_cos) {floor:.1} ns; poses and J^s: method {}, AVX2 lanes {}, scalar path {}, whole body in AVX2 {}; poses, J^s and J^b: method {}, AVX2 lanes {}, scalar path {}",
+        ratio(method),
+        ratio(lanes),
+        ratio(scalar),
+        ratio(avx2),
+        ratio(all),
+        ratio(all_lanes),
+        ratio(all_scalar),
     );
 }
 

@@ -210,7 +210,7 @@ pub mod __private {
     #[cfg(all(feature = "simd", any(target_arch = "x86", target_arch = "x86_64")))]
     pub use crate::scalar::sin_cos_many::LaneTrig;
     pub use crate::scalar::sin_cos_many::{
-        lanes_in_one_configuration, DetectedTrig, ScalarTrig, SinCosMany,
+        lanes_in_one_configuration, whole_body_in_avx512, DetectedTrig, ScalarTrig, SinCosMany,
     };
     pub use nalgebra::convert;
     pub use nalgebra::{ArrayStorage, Matrix3, Matrix6, SMatrix, Vector3, Vector6};

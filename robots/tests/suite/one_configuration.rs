@@ -1,12 +1,15 @@
 //! One configuration with its sines and cosines in SIMD lanes: the `Tree`
 //! methods of the G1, the Panda's eight links and Baxter (the lane path
-//! where this CPU has AVX2 and FMA) against their scalar path (one
-//! `sin_cos` per joint, what no_std builds and other CPUs run) and against
-//! the run-time evaluator, on random configurations within the limits and
-//! beyond them.
+//! where this CPU has AVX2 and FMA, the whole body compiled for AVX-512
+//! where it has that too) and their bodies with `DetectedTrig` (the AVX2
+//! lanes alone) against their scalar path (one `sin_cos` per joint, what
+//! no_std builds and other CPUs run) and against the run-time evaluator, on
+//! random configurations within the limits and beyond them.
 
 use screwgen::__private::one_configuration::TreeBodies;
-use screwgen::__private::{lanes_in_one_configuration, ScalarTrig};
+use screwgen::__private::{
+    lanes_in_one_configuration, whole_body_in_avx512, DetectedTrig, ScalarTrig,
+};
 use screwgen::{PoeTree, SimdLevel, Tree};
 use screwgen_robots::{Baxter, PandaLinks, Robotiq2f85, G1};
 
@@ -42,6 +45,7 @@ where
         };
         let all = tree.frame_kinematics(&theta);
         let scalar = tree.kinematics_body::<ScalarTrig>(&theta);
+        let detected = tree.kinematics_body::<DetectedTrig>(&theta);
         let oracle = evaluator.frame_kinematics(&theta);
         let (poses, spatial) = tree.frame_poses_and_spatial_jacobians(&theta);
         let (scalar_poses, scalar_spatial) = tree.poses_and_spatial_body::<ScalarTrig>(&theta);
@@ -71,6 +75,18 @@ where
                 ),
                 worst(lone_spatial[k].as_slice(), scalar_spatial[k].as_slice()),
                 worst(lone_body[k].as_slice(), scalar[k].body_jacobian.as_slice()),
+                worst(
+                    detected[k].pose.to_homogeneous().as_slice(),
+                    scalar[k].pose.to_homogeneous().as_slice(),
+                ),
+                worst(
+                    detected[k].spatial_jacobian.as_slice(),
+                    scalar[k].spatial_jacobian.as_slice(),
+                ),
+                worst(
+                    detected[k].body_jacobian.as_slice(),
+                    scalar[k].body_jacobian.as_slice(),
+                ),
             ];
             for difference in differences {
                 assert!(
@@ -112,6 +128,12 @@ where
 fn the_lane_path_is_taken_where_the_cpu_has_avx2() {
     let avx2 = SimdLevel::avx2().is_some();
     assert_eq!(lanes_in_one_configuration(), avx2);
+    #[cfg(any(target_arch = "x86", target_arch = "x86_64"))]
+    let vl = std::is_x86_feature_detected!("avx512vl");
+    #[cfg(not(any(target_arch = "x86", target_arch = "x86_64")))]
+    let vl = false;
+    let avx512 = SimdLevel::avx512().is_some() && vl;
+    assert_eq!(whole_body_in_avx512(), avx512);
     if !avx2 {
         return;
     }
@@ -121,6 +143,7 @@ fn the_lane_path_is_taken_where_the_cpu_has_avx2() {
     let differs = (0..50).any(|_| {
         let theta: [f64; 29] = core::array::from_fn(|_| rng.uniform(-3.0, 3.0));
         G1.frame_poses(&theta) != G1.poses_body::<ScalarTrig>(&theta)
+            && G1.poses_body::<DetectedTrig>(&theta) != G1.poses_body::<ScalarTrig>(&theta)
     });
     assert!(
         differs,

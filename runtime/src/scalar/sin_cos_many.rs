@@ -137,6 +137,32 @@ pub fn lanes_in_one_configuration() -> bool {
     }
 }
 
+/// Whether the generated code of one configuration should run whole in a
+/// function compiled for AVX-512 (`sg::one_configuration`): screwgen has
+/// `simd` and `std`, and this CPU has AVX-512 F and VL besides AVX2 and FMA
+/// (`SimdLevel::detect`, and VL asked of the CPU; both cached). `false`
+/// everywhere else.
+#[inline(always)]
+pub fn whole_body_in_avx512() -> bool {
+    #[cfg(all(
+        feature = "simd",
+        feature = "std",
+        any(target_arch = "x86", target_arch = "x86_64")
+    ))]
+    {
+        use crate::scalar::simd_level::{Level, SimdLevel};
+        SimdLevel::detect() == SimdLevel(Level::Avx512) && std::is_x86_feature_detected!("avx512vl")
+    }
+    #[cfg(not(all(
+        feature = "simd",
+        feature = "std",
+        any(target_arch = "x86", target_arch = "x86_64")
+    )))]
+    {
+        false
+    }
+}
+
 #[cfg(all(
     test,
     feature = "simd",
