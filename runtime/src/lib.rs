@@ -180,6 +180,7 @@ pub mod __private {
         SphericalWristConstants, ThreeParallelConstants, Turned,
     };
     pub use crate::analysis::analytic_ik::reversed::{reversed_chain, reversed_solutions};
+    pub use crate::analysis::analytic_ik::search::{held_solutions, two_intersecting_search};
     pub use crate::analysis::analytic_ik::solutions::{HeldJoint, IkSolutions};
     pub use crate::analysis::analytic_ik::AnalyticIk;
     pub use crate::chain::error::{ChainError, TreeError};

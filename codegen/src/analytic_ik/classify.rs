@@ -127,6 +127,12 @@ pub enum Class {
     SphericalWristIntersecting,
     /// Axes 4, 5, 6 meeting in one point after parallel axes 2 and 3.
     SphericalWristParallel,
+    /// No closed form: axes 5 and 6 meet, axes 1 and 2 meet, joint 4 moves
+    /// their meeting point; θ4 searched (IK-Geo's `two_intersecting`).
+    SearchIntersecting,
+    /// No closed form: axes 5 and 6 meet, axes 2 and 3 are parallel, joint
+    /// 4 moves their meeting point; θ4 searched.
+    SearchParallel,
 }
 
 impl Class {
@@ -145,7 +151,21 @@ impl Class {
             Class::SphericalWristParallel => {
                 "a spherical wrist (axes 4, 5, 6 meet) after parallel axes 2 and 3".to_string()
             }
+            Class::SearchIntersecting | Class::SearchParallel => format!(
+                "no closed form; a 1D search over θ4 (IK-Geo's `two_intersecting`): axes 5 and 6 \
+                 meet, joints 1 to 3 place their meeting point in closed form ({})",
+                if self == Class::SearchIntersecting {
+                    "axes 1 and 2 meet"
+                } else {
+                    "axes 2 and 3 parallel"
+                }
+            ),
         }
+    }
+
+    /// Whether the class solves by a 1D search rather than in closed form.
+    pub(super) fn is_search(self) -> bool {
+        matches!(self, Class::SearchIntersecting | Class::SearchParallel)
     }
 }
 
@@ -215,6 +235,15 @@ impl Classified {
                 "a spherical shoulder (axes 1, 2, 3 meet) and parallel axes 4 and 5: {tool}, \
                  a spherical wrist after parallel axes"
             ),
+            Class::SearchIntersecting | Class::SearchParallel => format!(
+                "no closed form; a 1D search over θ3 (IK-Geo's `two_intersecting`), {tool}: axes 1 \
+                 and 2 meet, joints 4 to 6 place their meeting point in closed form ({})",
+                if self.class == Class::SearchIntersecting {
+                    "axes 5 and 6 meet"
+                } else {
+                    "axes 4 and 5 parallel"
+                }
+            ),
         }
     }
 }
@@ -233,11 +262,38 @@ pub(super) fn reversed_lines(lines: &[Line; 6]) -> [Line; 6] {
 }
 
 /// The class of six joints read from the base or, failing that, from the
-/// tool (reversed), if they have one.
+/// tool (reversed), if they have one; a closed form before a search.
 pub fn classify_either(lines: &[Line; 6]) -> Option<(Class, bool)> {
+    let reversed = reversed_lines(lines);
     classify(lines)
         .map(|class| (class, false))
-        .or_else(|| classify(&reversed_lines(lines)).map(|class| (class, true)))
+        .or_else(|| classify(&reversed).map(|class| (class, true)))
+        .or_else(|| classify_search(lines).map(|class| (class, false)))
+        .or_else(|| classify_search(&reversed).map(|class| (class, true)))
+}
+
+/// The 1D-search class of six joints without a closed form: axes 5 and 6
+/// meet at a point joint 4 (revolute) moves, and joints 1 to 3 place a
+/// point in closed form (axes 1 and 2 meeting with joint 3 moving the point
+/// off their meeting point, or axes 2 and 3 parallel).
+pub fn classify_search(lines: &[Line; 6]) -> Option<Class> {
+    use Relation::{Intersecting, Parallel};
+    let rel = |i: usize, j: usize| relation(&lines[i], &lines[j]);
+    let revolute = |range: core::ops::Range<usize>| range.into_iter().all(|i| lines[i].revolute);
+    if !revolute(3..6) || rel(4, 5) != Intersecting || !revolute(0..2) {
+        return None;
+    }
+    let wrist_point = meeting_point(&lines[4], &lines[5]);
+    if distance_to_line(&lines[3], wrist_point) <= TOLERANCE {
+        return None;
+    }
+    if rel(0, 1) == Intersecting {
+        let centre = meeting_point(&lines[0], &lines[1]);
+        let third_moves = !lines[2].revolute || distance_to_line(&lines[2], centre) > TOLERANCE;
+        return third_moves.then_some(Class::SearchIntersecting);
+    }
+    (lines[2].revolute && rel(1, 2) == Parallel && rel(0, 1) != Parallel)
+        .then_some(Class::SearchParallel)
 }
 
 /// The class of six joints, if they have one.
@@ -367,7 +423,8 @@ pub(super) fn relations_found(lines: &[Line; 6]) -> String {
 const CLASSES_NEEDED: &str = "axes 2, 3, 4 parallel and 5, 6 intersecting (three parallel, the UR \
      family), or axes 4, 5, 6 meeting in one point after axes 1, 2 intersecting or 2, 3 parallel \
      (spherical wrist), read from the base or from the tool (axes 1, 2, 3 meeting after axes 5, 6 \
-     intersecting or 4, 5 parallel)";
+     intersecting or 4, 5 parallel); or, for a 1D search, axes 5, 6 intersecting after axes 1, 2 \
+     intersecting or 2, 3 parallel (or the same from the tool)";
 
 /// Field values to classify a chain with parameters at: two unrelated sets.
 pub(super) fn parameter_samples(chain: &Chain) -> [Vec<f64>; 2] {
@@ -445,6 +502,11 @@ pub fn singular_conditions(found: &Classified) -> Vec<String> {
         Class::SphericalWristIntersecting | Class::SphericalWristParallel => {
             spherical_wrist_conditions(found.class, &found.lines, &label, found.reversed)
         }
+        Class::SearchIntersecting | Class::SearchParallel => vec![format!(
+            "where two roots of the alignment error in θ{} merge (a double root) or a \
+             subproblem has a double root; such solutions are flagged least squares",
+            label(4)
+        )],
     }
 }
 

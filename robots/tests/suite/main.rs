@@ -14,6 +14,7 @@ mod support;
 
 mod analysis;
 mod analytic_ik;
+mod analytic_ik_search;
 mod batch;
 mod baxter;
 mod description_files;

@@ -6,6 +6,7 @@
 pub(crate) mod classes;
 pub(crate) mod kernels;
 pub(crate) mod reversed;
+pub(crate) mod search;
 pub(crate) mod solutions;
 pub(crate) mod subproblems;
 

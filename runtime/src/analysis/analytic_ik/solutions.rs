@@ -180,6 +180,14 @@ impl<T: Real, const N: usize> IkSolutions<T, N> {
         }
     }
 
+    /// Takes out solution `index` (the others keep their order).
+    pub(crate) fn remove(&mut self, index: usize) {
+        if index < self.count {
+            self.entries.copy_within(index + 1..self.count, index);
+            self.count -= 1;
+        }
+    }
+
     /// Which joints are revolute.
     #[inline(always)]
     pub(crate) fn revolute_joints(&self) -> [bool; N] {

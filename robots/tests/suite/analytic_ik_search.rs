@@ -1,0 +1,182 @@
+//! `analytic_ik` of chains with no closed form: the search classes, checked
+//! against the chains' generated forward kinematics and the run-time
+//! evaluator (`PoeChain`), neither of which the search calls.
+
+use screwgen::{AnalyticIk, Chain, IkSolutions, Se3};
+use screwgen_robots::Panda;
+
+use crate::support::Sampler;
+
+fn pose_error(a: &Se3<f64>, b: &Se3<f64>) -> f64 {
+    (a.to_homogeneous() - b.to_homogeneous()).amax()
+}
+
+/// a − b modulo 2π.
+fn angle_difference(a: f64, b: f64) -> f64 {
+    let turn = core::f64::consts::TAU;
+    (a - b) - turn * ((a - b) / turn).round()
+}
+
+/// Whether `theta` is among the solutions to `tolerance` (revolute joints).
+fn contains_within<const N: usize>(
+    solutions: &IkSolutions<f64, N>,
+    theta: &[f64; N],
+    tolerance: f64,
+) -> bool {
+    solutions
+        .iter()
+        .any(|s| (0..N).all(|i| angle_difference(s[i], theta[i]).abs() < tolerance))
+}
+
+/// The tallies of [`check`]: exact solutions, least-squares ones, and the
+/// times the source was flagged least squares.
+#[derive(Debug, Default)]
+struct Tally {
+    exact: usize,
+    least_squares: usize,
+    source_least_squares: usize,
+    source_missed: usize,
+}
+
+/// 1000 configurations from `draw`: every exact solution reaches the
+/// target to 1e-10 through the generated forward kinematics and the
+/// run-time evaluator, every solution holds the held value (joint `held`,
+/// if any); tallied: whether the source is among the solutions (to 1e-7),
+/// and flagged exact.
+fn check<C: AnalyticIk<N, Scalar = f64>, const N: usize>(
+    arm: &C,
+    evaluator: &screwgen::PoeChain<f64, N>,
+    held: Option<usize>,
+    draw: &mut dyn FnMut() -> [f64; N],
+) -> Tally {
+    let mut tally = Tally::default();
+    for _ in 0..1000 {
+        let theta = draw();
+        let target = arm.forward_kinematics(&theta);
+        let free: Vec<f64> = held.iter().map(|&i| theta[i]).collect();
+        let solutions = arm.analytic_ik(&target, &free);
+        for entry in solutions.entries() {
+            if let Some(i) = held {
+                assert_eq!(entry.theta[i], theta[i]);
+            }
+            if !entry.exact {
+                tally.least_squares += 1;
+                continue;
+            }
+            tally.exact += 1;
+            let error = pose_error(&arm.forward_kinematics(&entry.theta), &target);
+            assert!(error < 1e-10, "{theta:?} -> {:?}: {error:e}", entry.theta);
+            let error = pose_error(&evaluator.forward_kinematics(&entry.theta), &target);
+            assert!(error < 1e-10, "{theta:?} -> {:?}: {error:e}", entry.theta);
+        }
+        if !contains_within(&solutions, &theta, 1e-7) {
+            tally.source_missed += 1;
+            continue;
+        }
+        let source_exact = solutions.entries().iter().any(|e| {
+            e.exact && (0..N).all(|i| angle_difference(e.theta[i], theta[i]).abs() < 1e-7)
+        });
+        if !source_exact {
+            tally.source_least_squares += 1;
+        }
+    }
+    tally
+}
+
+/// The Panda with joints 3 and 5 moved 50 mm off the base axis (axes 1, 2,
+/// 3 no longer meet) and joint 7 held: no closed form either way; axes 1
+/// and 2 meet, axes 5 and 6 meet, so it is solved by the 1D search over θ4.
+#[derive(screwgen::Kinematics)]
+#[chain(
+    revolute(omega = [0, 0, 1], q = [0, 0, 0], name = "joint1"),
+    revolute(omega = [0, 1, 0], q = [0, 0, 0.333], name = "joint2"),
+    revolute(omega = [0, 0, 1], q = [0.05, 0, 0], name = "joint3"),
+    revolute(omega = [0, -1, 0], q = [0.1325, 0, 0.649], name = "joint4"),
+    revolute(omega = [0, 0, 1], q = [0.05, 0, 0], name = "joint5"),
+    revolute(omega = [0, -1, 0], q = [0.05, 0, 1.033], name = "joint6"),
+    revolute(omega = [0, 0, -1], q = [0.138, 0, 0], name = "joint7"),
+    g0(
+        rotation = [[1, 0, 0], [0, -1, 0], [0, 0, -1]],
+        translation = [0.138, 0, 0.926],
+    ),
+    analytic_ik(free = ["joint7"]),
+)]
+struct OffsetPanda;
+
+/// Axes 2 and 3 parallel, axes 5 and 6 meeting, nothing else (axes 1 and
+/// 2 miss by 50 mm): the 1D search after a parallel elbow.
+#[derive(screwgen::Kinematics)]
+#[chain(
+    revolute(omega = [0, 0, 1], q = [0, 0, 0]),
+    revolute(omega = [0, 1, 0], q = [0.05, 0, 0.3]),
+    revolute(omega = [0, 1, 0], q = [0.45, 0, 0.3]),
+    revolute(omega = [1, 0, 0], q = [0, 0.05, 0.35]),
+    revolute(omega = [0, 0, 1], q = [0.9, 0.1, 0]),
+    revolute(omega = [0, 1, 0], q = [0.9, 0, 0.5]),
+    g0(translation = [1.0, 0.1, 0.5]),
+    analytic_ik,
+)]
+struct ParallelElbow;
+
+/// Axes 1 and 2 meeting, axes 4 and 5 parallel, axes 5 and 6 missing by
+/// 0.1 m: no class from the base; read from the tool (the chain reversed),
+/// the 1D search after a parallel elbow.
+#[derive(screwgen::Kinematics)]
+#[chain(
+    revolute(omega = [0, 0, 1], q = [0, 0, 0]),
+    revolute(omega = [0, 1, 0], q = [0, 0, 0.3]),
+    revolute(omega = [1, 0, 0], q = [0, 0.05, 0.5]),
+    revolute(omega = [0, 1, 0], q = [0.5, 0, 0.6]),
+    revolute(omega = [0, 1, 0], q = [0.8, 0, 0.6]),
+    revolute(omega = [0, 0, 1], q = [0.9, 0.1, 0]),
+    g0(translation = [0.9, 0.1, 0.7]),
+    analytic_ik,
+)]
+struct FromTheTool;
+
+fn turn(rng: &mut Sampler) -> [f64; 6] {
+    core::array::from_fn(|_| rng.uniform(-3.1, 3.1))
+}
+
+#[test]
+fn the_offset_panda_is_searched_and_reaches_the_target() {
+    let mut rng = Sampler::new(606);
+    let limits = Panda.joint_limits();
+    let tally = check(
+        &OffsetPanda,
+        &OffsetPanda.to_poe_chain().unwrap(),
+        Some(6),
+        &mut || rng.within(&limits),
+    );
+    println!("offset Panda: {tally:?}");
+    assert!(tally.exact >= 4000, "{tally:?}");
+    assert!(tally.source_missed <= 10, "{tally:?}");
+}
+
+#[test]
+fn a_parallel_elbow_without_a_closed_form_is_searched() {
+    let mut rng = Sampler::new(607);
+    let tally = check(
+        &ParallelElbow,
+        &ParallelElbow.to_poe_chain().unwrap(),
+        None,
+        &mut || turn(&mut rng),
+    );
+    println!("parallel elbow: {tally:?}");
+    assert!(tally.exact >= 4000, "{tally:?}");
+    assert!(tally.source_missed <= 10, "{tally:?}");
+}
+
+#[test]
+fn a_search_read_from_the_tool_reaches_the_target() {
+    let mut rng = Sampler::new(608);
+    let tally = check(
+        &FromTheTool,
+        &FromTheTool.to_poe_chain().unwrap(),
+        None,
+        &mut || turn(&mut rng),
+    );
+    println!("from the tool: {tally:?}");
+    assert!(tally.exact >= 4000, "{tally:?}");
+    assert!(tally.source_missed <= 10, "{tally:?}");
+}

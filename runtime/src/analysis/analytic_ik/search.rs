@@ -1,0 +1,652 @@
+//! The 1D-search class, for 6-joint chains with no closed form whose axes 5
+//! and 6 meet at the wrist point p56 while joints 1 to 3 place a point in
+//! closed form (axes 1 and 2 meeting, or axes 2 and 3 parallel) and joint 4
+//! moves p56 off its axis: IK-Geo's `two_intersecting` idea, with the
+//! position of joints 1 to 3 in closed form.
+//!
+//! For each θ4, p56 turned by joint 4 must reach g p56 (g = g_d g0⁻¹):
+//! joints 1 to 3 place it as the spherical-wrist class places its wrist
+//! centre (subproblems 3 and 2, or 4, 3 and 1), up to four positions. What
+//! is left is the rotation R5 R6 = (R1 R2 R3 R4)ᵀ R, which exists exactly
+//! when the alignment error
+//!
+//! e(θ4) = ω5 · (R1 R2 R3 R4)ᵀ R ω6 − ω5 · ω6
+//!
+//! is zero (R5ᵀ keeps ω5, R6 keeps ω6). Each of the four positions (a root
+//! of each subproblem, the least-squares root where a subproblem has one)
+//! gives a function of θ4 continuous over the turn; its zeros are
+//! bracketed by sampling θ4 at [`SAMPLES`] points (sign changes between
+//! neighbours), refined by false position (Illinois) to a bracket of 1e-14
+//! rad, and a local minimum of |e| near zero between samples (a double
+//! root, where two solutions merge) is refined by golden sections and kept
+//! as least squares. Then θ5 and θ6 by subproblem 1 each.
+//!
+//! A solution is exact when every subproblem was (the subproblems'
+//! tolerances), |e| ≤ [`ALIGNMENT_TOLERANCE`] and the pose reached is the
+//! target within [`POSE_TOLERANCE`] (relative to the target's distance from
+//! the base, at least 1). A root whose pose misses by more than
+//! [`LEAST_SQUARES_REACH`] is dropped: a target out of reach gets no
+//! solution from the search, or only least-squares ones. What a search can
+//! miss: two zeros of one position's function within one sample interval
+//! (2π / [`SAMPLES`] in θ4) of each other that do not come near zero
+//! between them (they cancel as a sign change, and |e| keeps away from 0
+//! by more than the golden-section test takes): such a pair is a
+//! near-double root, next to a singularity.
+
+use nalgebra::{Matrix3, Vector3};
+
+use crate::analysis::analytic_ik::classes::{meeting_point, Shoulder};
+use crate::analysis::analytic_ik::kernels::solvable;
+use crate::analysis::analytic_ik::solutions::{wrap, Branch, HeldJoint, IkSolutions};
+use crate::analysis::analytic_ik::subproblems::{
+    rotate, rotation_to_distance, rotation_to_height, rotation_to_point, slide_to_distance,
+    two_rotations, Roots, Tolerances,
+};
+use crate::chain::joint::{Joint, JointKind};
+use crate::geometry::se3::Se3;
+use crate::scalar::real::{constant, is_double_precision, Real};
+
+/// Samples of the searched angle over a turn.
+pub const SAMPLES: usize = 256;
+
+/// The largest alignment error |e| of an exact solution (f64; 1e-5 for f32).
+pub const ALIGNMENT_TOLERANCE: f64 = 1e-10;
+
+/// The largest pose error of an exact solution (the largest entry of the
+/// difference of the homogeneous matrices, relative to max(1, |target
+/// translation|); f64, 1e-4 for f32).
+pub const POSE_TOLERANCE: f64 = 1e-9;
+
+/// The largest pose error of a least-squares solution kept (as
+/// [`POSE_TOLERANCE`]; f64, 1e-2 for f32).
+pub const LEAST_SQUARES_REACH: f64 = 1e-5;
+
+/// The tolerance `f64` or its `f32` counterpart.
+pub(crate) fn of_scalar<T: Real>(double: f64, single: f64) -> T {
+    constant(if is_double_precision::<T>() {
+        double
+    } else {
+        single
+    })
+}
+
+/// One of the four positions of joints 1 to 3 at a θ4.
+#[derive(Clone, Copy, Debug)]
+struct Position<T> {
+    theta: [T; 3],
+    exact: bool,
+    shoulder: i8,
+    elbow: i8,
+    error: T,
+}
+
+impl<T: Real> Position<T> {
+    fn blank() -> Self {
+        Self {
+            theta: [T::zero(); 3],
+            exact: false,
+            shoulder: 0,
+            elbow: 0,
+            error: T::zero(),
+        }
+    }
+}
+
+/// Root `index` (0 or 1) of a subproblem and its branch sign; the one root
+/// for both when there is one.
+fn root<T: Real>(roots: &Roots<T>, index: usize) -> (T, i8) {
+    if roots.count == 2 {
+        (roots.values[index], [1, -1][index])
+    } else {
+        (roots.values[0], 0)
+    }
+}
+
+fn is_revolute<T: Real>(joint: &Joint<T>) -> bool {
+    matches!(joint.kind, JointKind::Revolute)
+}
+
+/// exp(ξ θ) applied to a point.
+pub(crate) fn move_point<T: Real>(joint: &Joint<T>, theta: T, point: &Vector3<T>) -> Vector3<T> {
+    if is_revolute(joint) {
+        joint.point + rotate(&joint.axis, theta, &(point - joint.point))
+    } else {
+        point + joint.axis * theta
+    }
+}
+
+/// A direction turned by the joint (unchanged by a slide).
+pub(crate) fn turn<T: Real>(joint: &Joint<T>, theta: T, v: &Vector3<T>) -> Vector3<T> {
+    if is_revolute(joint) {
+        rotate(&joint.axis, theta, v)
+    } else {
+        *v
+    }
+}
+
+/// The problem of one target: the chain's joints and what the target fixes.
+struct Search<'a, T: Real> {
+    joints: &'a [Joint<T>; 6],
+    shoulder: Shoulder,
+    /// Where axes 1 and 2 meet (intersecting) or q2 (parallel).
+    centre: Vector3<T>,
+    wrist_point: Vector3<T>,
+    /// g p56: where the wrist point must go.
+    target_point: Vector3<T>,
+    /// R ω6: where axis 6 must point.
+    target_axis: Vector3<T>,
+    /// R, the rotation of g.
+    rotation: Matrix3<T>,
+    /// ω5 · ω6.
+    alignment: T,
+    tolerances: Tolerances<T>,
+}
+
+impl<T: Real> Search<'_, T> {
+    /// The alignment error of joints 1 to 3 at `theta` and joint 4 at θ4.
+    fn alignment_error(&self, theta: &[T; 3], theta4: T) -> T {
+        let [j1, j2, j3, j4, j5, _] = self.joints;
+        // (R1 R2 R3 R4)ᵀ R ω6, one joint at a time from the base.
+        let mut v = self.target_axis;
+        for (joint, angle) in [j1, j2, j3].into_iter().zip(*theta) {
+            v = turn(joint, -angle, &v);
+        }
+        j5.axis.dot(&turn(j4, -theta4, &v)) - self.alignment
+    }
+
+    /// The four positions at θ4 (slot 2 · elbow + shoulder), each with its
+    /// alignment error.
+    fn positions(&self, theta4: T) -> [Position<T>; 4] {
+        let wrist = move_point(&self.joints[3], theta4, &self.wrist_point);
+        let mut positions = [Position::blank(); 4];
+        let mut put = |slot: usize, theta: [T; 3], exact: bool, shoulder: i8, elbow: i8| {
+            let error = self.alignment_error(&theta, theta4);
+            positions[slot] = Position {
+                theta,
+                exact,
+                shoulder,
+                elbow,
+                error,
+            };
+        };
+        match self.shoulder {
+            Shoulder::Intersecting => self.intersecting(&wrist, &mut put),
+            Shoulder::ParallelElbow => self.parallel(&wrist, &mut put),
+        }
+        positions
+    }
+
+    /// Joints 1 to 3 of axes 1 and 2 meeting: θ3 from the distance to the
+    /// centre (subproblem 3 or a slide), θ1 and θ2 by subproblem 2.
+    fn intersecting(&self, wrist: &Vector3<T>, put: &mut dyn FnMut(usize, [T; 3], bool, i8, i8)) {
+        let [j1, j2, j3, ..] = self.joints;
+        let tolerances = &self.tolerances;
+        let reach = self.target_point - self.centre;
+        let distance = reach.norm();
+        let elbows = if is_revolute(j3) {
+            let (p, c) = (wrist - j3.point, self.centre - j3.point);
+            rotation_to_distance(&j3.axis, &p, &c, distance, tolerances)
+        } else {
+            slide_to_distance(&j3.axis, wrist, &self.centre, distance, tolerances)
+        };
+        for e in 0..2 {
+            let (theta3, elbow) = root(&elbows, e);
+            let moved = move_point(j3, theta3, wrist) - self.centre;
+            let (pairs, count, exact) =
+                two_rotations(&j1.axis, &j2.axis, &moved, &reach, tolerances);
+            for s in 0..2 {
+                let (theta1, theta2, shoulder) = pairs[s.min(count - 1)];
+                let exact = exact && elbows.exact;
+                put(2 * e + s, [theta1, theta2, theta3], exact, shoulder, elbow);
+            }
+        }
+    }
+
+    /// Joints 1 to 3 of axes 2 and 3 parallel: θ1 from the height along ω2
+    /// (subproblem 4), θ3 from the distance to axis 2 (subproblem 3), θ2
+    /// by subproblem 1.
+    fn parallel(&self, wrist: &Vector3<T>, put: &mut dyn FnMut(usize, [T; 3], bool, i8, i8)) {
+        let [j1, j2, j3, ..] = self.joints;
+        let tolerances = &self.tolerances;
+        let direction = j2.axis;
+        let mut shoulders = rotation_to_height(
+            &j1.axis,
+            &(self.target_point - j1.point),
+            &direction,
+            direction.dot(&(wrist - j1.point)),
+            tolerances,
+        );
+        shoulders.values = shoulders.values.map(|value| -value);
+        for s in 0..2 {
+            let (theta1, shoulder) = root(&shoulders, s);
+            let placed = move_point(j1, -theta1, &self.target_point);
+            let elbows = rotation_to_distance(
+                &j3.axis,
+                &(wrist - j3.point),
+                &(j2.point - j3.point),
+                (placed - j2.point).norm(),
+                tolerances,
+            );
+            for e in 0..2 {
+                let (theta3, elbow) = root(&elbows, e);
+                let moved = move_point(j3, theta3, wrist);
+                let (p, q) = (moved - j2.point, placed - j2.point);
+                let (theta2, exact2) = rotation_to_point(&j2.axis, &p, &q, tolerances);
+                let exact = shoulders.exact && elbows.exact && exact2;
+                put(2 * e + s, [theta1, theta2, theta3], exact, shoulder, elbow);
+            }
+        }
+    }
+
+    /// The error of slot `k` at θ4.
+    fn error(&self, theta4: T, k: usize) -> T {
+        self.positions(theta4)[k].error
+    }
+
+    /// The completed solution of slot `k` at θ4: θ5 and θ6 by subproblem 1.
+    fn complete(&self, theta4: T, k: usize) -> ([T; 6], bool, Branch) {
+        let position = self.positions(theta4)[k];
+        let [j1, j2, j3, j4, j5, j6] = self.joints;
+        let [theta1, theta2, theta3] = position.theta;
+        let angles = [theta1, theta2, theta3, theta4];
+        // v = (R1 R2 R3 R4)ᵀ R ω6 = R5 ω6; w = Rᵀ R1 R2 R3 R4 ω5 = R6ᵀ ω5.
+        let mut v = self.target_axis;
+        for (joint, angle) in [j1, j2, j3, j4].into_iter().zip(angles) {
+            v = turn(joint, -angle, &v);
+        }
+        let mut w = j5.axis;
+        for (joint, angle) in [j4, j3, j2, j1].into_iter().zip(angles.into_iter().rev()) {
+            w = turn(joint, angle, &w);
+        }
+        let (theta5, exact5) = rotation_to_point(&j5.axis, &j6.axis, &v, &self.tolerances);
+        let w = self.rotation.tr_mul(&w);
+        let (theta6, exact6) = rotation_to_point(&j6.axis, &w, &j5.axis, &self.tolerances);
+        let tolerance = of_scalar(ALIGNMENT_TOLERANCE, 1e-5);
+        let exact = position.exact && position.error.abs() <= tolerance && exact5 && exact6;
+        let slope = if self.error(theta4 + of_scalar(1e-7, 1e-3), k) > position.error {
+            1
+        } else {
+            -1
+        };
+        let branch = Branch {
+            shoulder: position.shoulder,
+            elbow: position.elbow,
+            wrist: slope,
+        };
+        (
+            [theta1, theta2, theta3, theta4, theta5, theta6],
+            exact,
+            branch,
+        )
+    }
+
+    /// A zero of slot `k`'s error in [a, b], where the signs differ:
+    /// false position with the Illinois step, to a bracket of 1e-14.
+    fn refine(&self, k: usize, mut a: T, mut fa: T, mut b: T, mut fb: T) -> T {
+        let width: T = of_scalar(1e-14, 1e-6);
+        let half: T = constant(0.5);
+        let mut side = 0i8;
+        for _ in 0..64 {
+            if (b - a).abs() <= width {
+                break;
+            }
+            let mut c = (a * fb - b * fa) / (fb - fa);
+            if !(c > a && c < b) {
+                c = (a + b) * half;
+            }
+            let fc = self.error(c, k);
+            if fc == T::zero() {
+                return c;
+            }
+            if (fc > T::zero()) == (fb > T::zero()) {
+                b = c;
+                fb = fc;
+                if side == 1 {
+                    fa *= half;
+                }
+                side = 1;
+            } else {
+                a = c;
+                fa = fc;
+                if side == -1 {
+                    fb *= half;
+                }
+                side = -1;
+            }
+        }
+        if fa.abs() < fb.abs() {
+            a
+        } else {
+            b
+        }
+    }
+
+    /// The roots between a sample interval's reach boundary (where a
+    /// subproblem's two roots merge and the errors change like the square
+    /// root of the distance to it) and its reachable end: the boundary by
+    /// bisection on `reachable`, then [`BOUNDARY_SAMPLES`] samples spaced
+    /// as the squares of 0, 1/n, ..., 1 (uniform in that square root), each
+    /// sign change refined. `a_reachable`: whether `a` is the reachable end.
+    fn near_boundary(
+        &self,
+        a: T,
+        b: T,
+        a_reachable: bool,
+        reachable: &dyn Fn(T) -> bool,
+        add: &mut dyn FnMut(T, usize, bool),
+    ) {
+        let half: T = constant(0.5);
+        let (mut inside, mut outside) = if a_reachable { (a, b) } else { (b, a) };
+        let end = inside;
+        for _ in 0..24 {
+            let middle = (inside + outside) * half;
+            if reachable(middle) {
+                inside = middle;
+            } else {
+                outside = middle;
+            }
+        }
+        let n: T = constant(BOUNDARY_SAMPLES as f64);
+        let at = |j: usize| {
+            let s: T = constant::<T>(j as f64) / n;
+            inside + (end - inside) * s * s
+        };
+        let mut before = (at(0), self.positions(at(0)).map(|p| p.error));
+        for j in 1..=BOUNDARY_SAMPLES {
+            let now = (at(j), self.positions(at(j)).map(|p| p.error));
+            for k in 0..4 {
+                let (fa, fb) = (before.1[k], now.1[k]);
+                if fa != T::zero() && fb != T::zero() && (fa > T::zero()) != (fb > T::zero()) {
+                    let root = if before.0 < now.0 {
+                        self.refine(k, before.0, fa, now.0, fb)
+                    } else {
+                        self.refine(k, now.0, fb, before.0, fa)
+                    };
+                    add(root, k, true);
+                }
+            }
+            before = now;
+        }
+    }
+
+    /// The least `sign` · e of slot `k` in [a, b] (golden sections), and
+    /// where.
+    fn least(&self, k: usize, sign: T, mut a: T, mut b: T) -> (T, T) {
+        let ratio: T = constant(0.618_033_988_749_894_9);
+        let mut c = b - (b - a) * ratio;
+        let mut d = a + (b - a) * ratio;
+        let value = |x: T| sign * self.error(x, k);
+        let (mut fc, mut fd) = (value(c), value(d));
+        for _ in 0..40 {
+            if fc <= T::zero() || fd <= T::zero() {
+                break;
+            }
+            if fc < fd {
+                b = d;
+                d = c;
+                fd = fc;
+                c = b - (b - a) * ratio;
+                fc = value(c);
+            } else {
+                a = c;
+                c = d;
+                fc = fd;
+                d = a + (b - a) * ratio;
+                fd = value(d);
+            }
+        }
+        if fc < fd {
+            (c, fc)
+        } else {
+            (d, fd)
+        }
+    }
+}
+
+/// Samples between a reach boundary and the sample next to it.
+pub const BOUNDARY_SAMPLES: usize = 8;
+
+/// Up to this many roots of the four functions are kept.
+const ROOTS: usize = 32;
+
+/// The roots (θ, slot, simple) of up to four functions of an angle sampled
+/// at [`SAMPLES`] points (`errors[i][k]` at `at(i)`): sign changes refined
+/// by `refine(k, a, fa, b, fb)`; at a sample nearer zero than its
+/// neighbours (within 0.05, all of one sign σ) the least σ e between the
+/// neighbours by `least(k, σ, a, b)`: two roots either side of it if it
+/// crosses zero, a double root (not simple) if it comes within `tolerance`.
+pub(crate) fn sampled_roots<T: Real, const K: usize>(
+    errors: &[[T; K]; SAMPLES],
+    at: &dyn Fn(usize) -> T,
+    refine: &dyn Fn(usize, T, T, T, T) -> T,
+    least: &dyn Fn(usize, T, T, T) -> (T, T),
+    tolerance: T,
+) -> ([(T, usize, bool); ROOTS], usize) {
+    let mut roots = [(T::zero(), 0, false); ROOTS];
+    let mut count = 0;
+    let step = at(1) - at(0);
+    let near: T = constant(0.05);
+    let mut push = |root: (T, usize, bool)| {
+        if count < ROOTS {
+            roots[count] = root;
+            count += 1;
+        }
+    };
+    for k in 0..K {
+        for i in 0..SAMPLES {
+            let before = errors[(i + SAMPLES - 1) % SAMPLES][k];
+            let now = errors[i][k];
+            let after = errors[(i + 1) % SAMPLES][k];
+            let (a, b) = (at(i), at(i) + step);
+            if now == T::zero() {
+                push((a, k, true));
+            } else if after != T::zero() && (now > T::zero()) != (after > T::zero()) {
+                push((refine(k, a, now, b, after), k, true));
+            } else if now.abs() <= before.abs()
+                && now.abs() <= after.abs()
+                && now.abs() < near
+                && (before > T::zero()) == (now > T::zero())
+                && (after > T::zero()) == (now > T::zero())
+            {
+                let sign = if now > T::zero() { T::one() } else { -T::one() };
+                let (x, value) = least(k, sign, a - step, b);
+                if value <= T::zero() {
+                    let fx = sign * value;
+                    push((refine(k, a - step, before, x, fx), k, true));
+                    push((refine(k, x, fx, b, after), k, true));
+                } else if value <= tolerance {
+                    push((x, k, false));
+                }
+            }
+        }
+    }
+    (roots, count)
+}
+
+/// The largest entry of the difference of two poses' homogeneous matrices,
+/// relative to max(1, |target translation|).
+pub(crate) fn pose_error<T: Real>(reached: &Se3<T>, target: &Se3<T>) -> T {
+    let scale = T::one().max(target.translation.norm());
+    let rotation = (reached.rotation - target.rotation).amax();
+    let translation = (reached.translation - target.translation).amax() / scale;
+    rotation.max(translation)
+}
+
+/// The pose of six joints at θ: exp(ξ1 θ1) ⋯ exp(ξ6 θ6) g0.
+pub(crate) fn pose_of<T: Real>(
+    joints: &[Joint<T>; 6],
+    home_pose: &Se3<T>,
+    theta: &[T; 6],
+) -> Se3<T> {
+    let mut pose = *home_pose;
+    for (joint, angle) in joints.iter().zip(theta).rev() {
+        pose = joint.exp(*angle).compose(&pose);
+    }
+    pose
+}
+
+/// Whether two solutions are one (revolute angles modulo 2π).
+pub(crate) fn same_solution<T: Real>(a: &[T; 6], b: &[T; 6], revolute: &[bool; 6]) -> bool {
+    let apart: T = of_scalar(1e-8, 1e-3);
+    (0..6).all(|i| {
+        let d = if revolute[i] {
+            wrap(a[i] - b[i])
+        } else {
+            a[i] - b[i]
+        };
+        d.abs() <= apart
+    })
+}
+
+/// Adds a found solution to the set: checked against the target through
+/// the joints' exponentials (exact only within [`POSE_TOLERANCE`], dropped
+/// beyond [`LEAST_SQUARES_REACH`]) and against the solutions already found.
+pub(crate) fn add_checked<T: Real>(
+    solutions: &mut IkSolutions<T, 6>,
+    joints: &[Joint<T>; 6],
+    home_pose: &Se3<T>,
+    target: &Se3<T>,
+    (theta, exact, branch): ([T; 6], bool, Branch),
+) {
+    let error = pose_error(&pose_of(joints, home_pose, &theta), target);
+    if !(error <= of_scalar(LEAST_SQUARES_REACH, 1e-2)) {
+        return;
+    }
+    let exact = exact && error <= of_scalar(POSE_TOLERANCE, 1e-4);
+    let revolute = solutions.revolute_joints();
+    let mut wrapped = theta;
+    for (value, r) in wrapped.iter_mut().zip(&revolute) {
+        if *r {
+            *value = wrap(*value);
+        }
+    }
+    if let Some(i) = (0..solutions.len())
+        .find(|&i| same_solution(&solutions.entries()[i].theta, &wrapped, &revolute))
+    {
+        if !exact || solutions.entries()[i].exact {
+            return;
+        }
+        solutions.remove(i);
+    }
+    solutions.push(wrapped, exact, branch);
+}
+
+/// Every solution of a 6-joint chain with axes 5 and 6 meeting and joints 1
+/// to 3 placing a point in closed form (`shoulder`), for the tool pose
+/// `target`: the θ4 roots of the alignment error (the module docs), each
+/// completed by subproblems. Exact solutions first; up to 16.
+///
+/// # Example
+///
+/// ```
+/// use screwgen::__private::{two_intersecting_search, Shoulder};
+/// use screwgen::nalgebra::{Matrix3, Vector3};
+/// use screwgen::{Chain, Joint, PoeChain, Se3};
+///
+/// // Axes 1 and 2 meet, axes 5 and 6 meet, nothing else: no closed form.
+/// let joints = [
+///     Joint::revolute(Vector3::z(), Vector3::zeros()),
+///     Joint::revolute(Vector3::y(), Vector3::new(0.0, 0.0, 0.3)),
+///     Joint::revolute(Vector3::z(), Vector3::new(0.05, 0.0, 0.0)),
+///     Joint::revolute(-Vector3::y(), Vector3::new(0.1, 0.0, 0.6)),
+///     Joint::revolute(Vector3::z(), Vector3::new(0.05, 0.0, 0.0)),
+///     Joint::revolute(-Vector3::y(), Vector3::new(0.05, 0.0, 1.0)),
+/// ];
+/// let home = Se3::from_parts(Matrix3::identity(), Vector3::new(0.1, 0.0, 1.1));
+/// let theta = [0.3, -0.5, 0.9, 1.2, -0.7, 0.4];
+/// let target = PoeChain::new(joints, home).unwrap().forward_kinematics(&theta);
+/// let solutions = two_intersecting_search(&joints, &home, &target, Shoulder::Intersecting);
+/// assert!(solutions.iter().any(|s| s.iter().zip(&theta).all(|(a, b)| (a - b).abs() < 1e-8)));
+/// ```
+pub fn two_intersecting_search<T: Real>(
+    joints: &[Joint<T>; 6],
+    home_pose: &Se3<T>,
+    target: &Se3<T>,
+    shoulder: Shoulder,
+) -> IkSolutions<T, 6> {
+    let revolute = core::array::from_fn(|i| !matches!(joints[i].kind, JointKind::Prismatic));
+    let mut solutions = IkSolutions::empty(revolute);
+    if !solvable(target, &None) {
+        return solutions;
+    }
+    let [j1, j2, _, _, j5, j6] = joints;
+    let g = target.compose(&home_pose.inverse());
+    let wrist_point = meeting_point(j5, j6);
+    let search = Search {
+        joints,
+        shoulder,
+        centre: match shoulder {
+            Shoulder::Intersecting => meeting_point(j1, j2),
+            Shoulder::ParallelElbow => j2.point,
+        },
+        wrist_point,
+        target_point: g.rotation * wrist_point + g.translation,
+        target_axis: g.rotation * j6.axis,
+        rotation: g.rotation,
+        alignment: j5.axis.dot(&j6.axis),
+        tolerances: Tolerances::of_scalar(),
+    };
+    let step: T = constant(core::f64::consts::TAU / SAMPLES as f64);
+    let at = |i: usize| -T::pi() + step * constant(i as f64);
+    let samples: [[Position<T>; 4]; SAMPLES] = core::array::from_fn(|i| search.positions(at(i)));
+    let errors = samples.map(|positions| positions.map(|p| p.error));
+    let mut add = |theta4: T, k: usize, simple: bool| {
+        let (theta, exact, branch) = search.complete(theta4, k);
+        let found = (theta, exact && simple, branch);
+        add_checked(&mut solutions, joints, home_pose, target, found);
+    };
+    for i in 0..SAMPLES {
+        let (now, after) = (&samples[i], &samples[(i + 1) % SAMPLES]);
+        if let Some(k) = (0..4).find(|&k| now[k].exact != after[k].exact) {
+            let reach = |x: T| search.positions(x)[k].exact;
+            search.near_boundary(at(i), at(i) + step, now[k].exact, &reach, &mut add);
+        }
+    }
+    let (roots, count) = sampled_roots(
+        &errors,
+        &at,
+        &|k, a, fa, b, fb| search.refine(k, a, fa, b, fb),
+        &|k, sign, a, b| search.least(k, sign, a, b),
+        of_scalar(ALIGNMENT_TOLERANCE, 1e-5),
+    );
+    for &(theta4, k, simple) in &roots[..count] {
+        add(theta4, k, simple);
+    }
+    solutions
+}
+
+/// The solutions of six joints with the `held` value inserted at its place
+/// (N = 6 without one, N = 7 with one), order, flags and branches kept.
+///
+/// # Example
+///
+/// ```
+/// use screwgen::__private::{held_solutions, two_intersecting_search, HeldJoint, Shoulder};
+/// use screwgen::nalgebra::{Matrix3, Vector3};
+/// use screwgen::{Chain, Joint, PoeChain, Se3};
+///
+/// let joints = [
+///     Joint::revolute(Vector3::z(), Vector3::zeros()),
+///     Joint::revolute(Vector3::y(), Vector3::new(0.0, 0.0, 0.3)),
+///     Joint::revolute(Vector3::z(), Vector3::new(0.05, 0.0, 0.0)),
+///     Joint::revolute(-Vector3::y(), Vector3::new(0.1, 0.0, 0.6)),
+///     Joint::revolute(Vector3::z(), Vector3::new(0.05, 0.0, 0.0)),
+///     Joint::revolute(-Vector3::y(), Vector3::new(0.05, 0.0, 1.0)),
+/// ];
+/// let home = Se3::from_parts(Matrix3::identity(), Vector3::new(0.1, 0.0, 1.1));
+/// let target = PoeChain::new(joints, home).unwrap().forward_kinematics(&[0.2; 6]);
+/// let six = two_intersecting_search(&joints, &home, &target, Shoulder::Intersecting);
+/// let seven = held_solutions::<f64, 7>(&six, &Some(HeldJoint::new(6, 0.5, true)));
+/// assert_eq!(seven.len(), six.len());
+/// assert!(seven.iter().all(|s| s[6] == 0.5));
+/// ```
+pub fn held_solutions<T: Real, const N: usize>(
+    solutions: &IkSolutions<T, 6>,
+    held: &Option<HeldJoint<T>>,
+) -> IkSolutions<T, N> {
+    let mut set = IkSolutions::empty_holding(solutions.revolute_joints(), held);
+    for entry in solutions.entries() {
+        set.push_holding(entry.theta, entry.exact, entry.branch, held);
+    }
+    set
+}
