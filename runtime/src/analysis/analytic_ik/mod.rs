@@ -25,6 +25,12 @@ use crate::geometry::se3::Se3;
 ///   parallel ones (2, 3): industrial arms, up to 8 solutions;
 /// - any of those read from the tool (the chain reversed: axes 1, 2, 3
 ///   meeting at the base), when the chain read from the base has no class;
+/// - with no closed form, a 6-joint revolute chain whose axes 5 and 6 meet
+///   after axes 1 and 2 meeting or axes 2 and 3 parallel (or the same read
+///   from the tool): a 1D search over θ4 (IK-Geo's `two_intersecting`
+///   idea), up to 16 solutions; exact when the alignment error is within
+///   1e-10 and the pose reached within 1e-9 of the target (the guide's
+///   closed-form chapter says what a search can miss);
 /// - a 7-joint chain that is one of those with one joint held at a value
 ///   given in `free` (the KUKA iiwa with joint 3 held, the Franka Panda
 ///   with joint 7 held).
