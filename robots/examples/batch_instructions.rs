@@ -46,10 +46,11 @@ use screwgen::{
 };
 use screwgen_robots::{Panda, PandaLinks, Ur5};
 
+// `#[path]`: helpers over screwgen's types shared by one package's test,
+// bench and example (targets of one package share no module otherwise);
+// the test kit, which the runtime's own tests use, depends on no screwgen.
 #[path = "../tests/support/lanes.rs"]
 mod lanes;
-#[path = "../tests/support/mod.rs"]
-mod support;
 
 /// Configurations per batch: 1024, or the `times` mode's second argument.
 static BATCH: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(1024);
@@ -60,7 +61,7 @@ fn batch() -> usize {
 }
 
 fn configurations<const N: usize>(limits: &[Option<[f64; 2]>; N]) -> Vec<[f64; N]> {
-    let mut rng = support::Sampler::new(0x2545_f491_4f6c_dd1d);
+    let mut rng = screwgen_testkit::Rng::new(0x2545_f491_4f6c_dd1d);
     (0..batch()).map(|_| rng.within(limits)).collect()
 }
 
