@@ -5,7 +5,7 @@
 use screwgen::{AnalyticIk, Chain, IkSolutions, Se3};
 use screwgen_robots::Panda;
 
-use crate::support::Sampler;
+use screwgen_testkit::Rng;
 
 fn pose_error(a: &Se3<f64>, b: &Se3<f64>) -> f64 {
     (a.to_homogeneous() - b.to_homogeneous()).amax()
@@ -134,13 +134,13 @@ struct ParallelElbow;
 )]
 struct FromTheTool;
 
-fn turn(rng: &mut Sampler) -> [f64; 6] {
+fn turn(rng: &mut Rng) -> [f64; 6] {
     core::array::from_fn(|_| rng.uniform(-3.1, 3.1))
 }
 
 #[test]
 fn the_offset_panda_is_searched_and_reaches_the_target() {
-    let mut rng = Sampler::new(606);
+    let mut rng = Rng::new(606);
     let limits = Panda.joint_limits();
     let tally = check(
         &OffsetPanda,
@@ -155,7 +155,7 @@ fn the_offset_panda_is_searched_and_reaches_the_target() {
 
 #[test]
 fn a_parallel_elbow_without_a_closed_form_is_searched() {
-    let mut rng = Sampler::new(607);
+    let mut rng = Rng::new(607);
     let tally = check(
         &ParallelElbow,
         &ParallelElbow.to_poe_chain().unwrap(),
@@ -169,7 +169,7 @@ fn a_parallel_elbow_without_a_closed_form_is_searched() {
 
 #[test]
 fn a_search_read_from_the_tool_reaches_the_target() {
-    let mut rng = Sampler::new(608);
+    let mut rng = Rng::new(608);
     let tally = check(
         &FromTheTool,
         &FromTheTool.to_poe_chain().unwrap(),

@@ -432,6 +432,8 @@ pub(crate) fn sampled_roots<T: Real, const K: usize>(
             count += 1;
         }
     };
+    // Slot k of three samples at once: an index loop reads plainest.
+    #[allow(clippy::needless_range_loop)]
     for k in 0..K {
         for i in 0..SAMPLES {
             let before = errors[(i + SAMPLES - 1) % SAMPLES][k];
@@ -509,7 +511,9 @@ pub(crate) fn add_checked<T: Real>(
     (theta, exact, branch): ([T; 6], bool, Branch),
 ) {
     let error = pose_error(&pose_of(joints, home_pose, &theta), target);
-    if !(error <= of_scalar(LEAST_SQUARES_REACH, 1e-2)) {
+    // NaN included: only a pose within reach is kept.
+    let within = error <= of_scalar(LEAST_SQUARES_REACH, 1e-2);
+    if !within {
         return;
     }
     let exact = exact && error <= of_scalar(POSE_TOLERANCE, 1e-4);
@@ -553,7 +557,7 @@ pub(crate) fn add_checked<T: Real>(
 ///     Joint::revolute(-Vector3::y(), Vector3::new(0.05, 0.0, 1.0)),
 /// ];
 /// let home = Se3::from_parts(Matrix3::identity(), Vector3::new(0.1, 0.0, 1.1));
-/// let theta = [0.3, -0.5, 0.9, 1.2, -0.7, 0.4];
+/// let theta: [f64; 6] = [0.3, -0.5, 0.9, 1.2, -0.7, 0.4];
 /// let target = PoeChain::new(joints, home).unwrap().forward_kinematics(&theta);
 /// let solutions = two_intersecting_search(&joints, &home, &target, Shoulder::Intersecting);
 /// assert!(solutions.iter().any(|s| s.iter().zip(&theta).all(|(a, b)| (a - b).abs() < 1e-8)));
