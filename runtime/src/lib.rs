@@ -128,7 +128,7 @@ pub use chain::error::{ChainError, TreeError};
 pub use chain::error::{DofError, ThetaLengthError};
 pub use chain::joint::{Joint, JointKind};
 pub use chain::lanes::lane_chain::{LaneChain, LanePose};
-pub use chain::lanes::lane_tree::{JacobianColumns, LaneTree};
+pub use chain::lanes::lane_tree::{FramePoses, JacobianColumns, LaneTree};
 pub use chain::serial::chain_trait::{Chain, PoseAndJacobians};
 pub use chain::serial::derivatives::PointAcceleration;
 #[cfg(feature = "std")]
@@ -185,7 +185,7 @@ pub mod __private {
     pub use crate::chain::error::{ChainError, TreeError};
     pub use crate::chain::joint::Joint;
     pub use crate::chain::lanes::lane_chain::{LaneChain, LanePose};
-    pub use crate::chain::lanes::lane_tree::{JacobianColumns, LaneTree};
+    pub use crate::chain::lanes::lane_tree::{FramePoses, JacobianColumns, LaneTree};
     pub use crate::chain::serial::chain_trait::{Chain, PoseAndJacobians};
     pub use crate::chain::serial::derivatives::PointAcceleration;
     pub use crate::chain::serial::poe::PoeChain;

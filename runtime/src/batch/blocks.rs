@@ -25,7 +25,7 @@ use nalgebra::{Matrix3, SMatrix, Vector3};
 use crate::batch::configurations::{check, run_at_level, BatchLanes, InLanes};
 use crate::chain::error::BatchLengthError;
 use crate::chain::lanes::lane_chain::{LaneChain, LanePose};
-use crate::chain::lanes::lane_tree::{JacobianColumns, LaneTree};
+use crate::chain::lanes::lane_tree::{FramePoses, JacobianColumns, LaneTree};
 use crate::geometry::se3::Se3;
 #[cfg(any(target_arch = "x86", target_arch = "x86_64"))]
 use crate::scalar::simd_level::SimdLevel;
@@ -373,10 +373,8 @@ impl<R: LaneTree<N, F> + ?Sized, const N: usize, const F: usize> BlockJob<N>
         let lanes: [T; N] = crate::chain::lanes::lane_tree::inlined_array(T::zero(), |j| {
             load(&theta.joints[j], offset)
         });
-        let poses = self.0.frame_poses_lanes(&lanes);
-        for (pose, block) in poses.iter().zip(out.iter_mut()) {
-            store_pose(pose, block, offset);
-        }
+        self.0
+            .frame_poses_lanes_each(&lanes, PoseBlocksOut(out, offset));
     }
 }
 
@@ -399,6 +397,17 @@ impl<R: LaneTree<N, F> + ?Sized, const N: usize, const F: usize> BlockJob<N>
         });
         self.0
             .frame_spatial_jacobian_columns_lanes(&lanes, ColumnBlocks(out, offset));
+    }
+}
+
+/// Every frame's pose in lanes into lanes `offset..` of its block, as it is
+/// handed over.
+struct PoseBlocksOut<'a, const F: usize>(&'a mut [PoseBlock; F], usize);
+
+impl<T: BatchLanes, const F: usize> FramePoses<T> for PoseBlocksOut<'_, F> {
+    #[inline(always)]
+    fn pose(&mut self, frame: usize, pose: &LanePose<T>) {
+        store_pose(pose, &mut self.0[frame], self.1);
     }
 }
 

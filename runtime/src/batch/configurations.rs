@@ -19,7 +19,7 @@ use simba::simd::{SimdValue, WideF64x4};
 
 use crate::chain::error::BatchLengthError;
 use crate::chain::lanes::lane_chain::{LaneChain, LanePose};
-use crate::chain::lanes::lane_tree::{inlined_array, JacobianColumns, LaneTree};
+use crate::chain::lanes::lane_tree::{inlined_array, FramePoses, JacobianColumns, LaneTree};
 use crate::geometry::se3::Se3;
 #[cfg(any(target_arch = "x86", target_arch = "x86_64"))]
 use crate::scalar::simd_level::Level;
@@ -528,11 +528,24 @@ impl<R: LaneTree<N, F> + ?Sized, const N: usize, const F: usize> Job<N> for Tree
     #[inline(always)]
     unsafe fn run<T: BatchLanes>(&self, chunk: &[[f64; N]], outputs: &mut [[Se3<f64>; F]]) {
         // SAFETY: the caller's CPU runs `T`'s instructions.
-        let lanes = self.0.frame_poses_lanes(&unsafe { pack::<T, N>(chunk) });
-        for (frame, lane_pose) in lanes.iter().enumerate() {
-            // SAFETY: the caller's CPU runs `T`'s instructions.
-            unsafe { unpack_pose(lane_pose, outputs, |poses| &mut poses[frame]) };
-        }
+        let theta = unsafe { pack::<T, N>(chunk) };
+        let outputs = &mut outputs[..T::LANES];
+        self.0
+            .frame_poses_lanes_each(&theta, PosesOut::<T, F>(outputs, PhantomData));
+    }
+}
+
+/// Every frame's pose in lanes into the `T::LANES` outputs of a chunk, each
+/// as it is handed over ([`unpack_pose`]). Its `pose` runs only inside the
+/// batch kernels, as [`ColumnsOut`]'s `column`.
+struct PosesOut<'a, T, const F: usize>(&'a mut [[Se3<f64>; F]], PhantomData<T>);
+
+impl<T: BatchLanes, const F: usize> FramePoses<T> for PosesOut<'_, T, F> {
+    #[inline(always)]
+    fn pose(&mut self, frame: usize, pose: &LanePose<T>) {
+        // SAFETY: a value of `T` exists only inside the kernel of its lane
+        // type (`Job::run`), where the CPU runs its instructions.
+        unsafe { unpack_pose(pose, self.0, |poses| &mut poses[frame]) };
     }
 }
 

@@ -1,7 +1,7 @@
 //! Trees evaluated in SIMD lanes: every frame of many configurations per
 //! call, and [`PoeTree`]'s lane evaluator.
 
-use nalgebra::{Matrix3, SMatrix, Vector3};
+use nalgebra::{Matrix3, SMatrix, Scalar, Vector3};
 
 use crate::chain::lanes::lane_chain::{compose, joint_exp, splat, splat_pose, LanePose};
 use crate::chain::tree::poe_tree::PoeTree;
@@ -39,6 +39,43 @@ use crate::scalar::simd_real::SimdReal;
 pub trait LaneTree<const N: usize, const F: usize> {
     /// g_k(θ) for every frame k in every lane, in the order of the frames.
     fn frame_poses_lanes<T: SimdReal>(&self, theta: &[T; N]) -> [LanePose<T>; F];
+
+    /// g_k(θ) of every frame in lanes handed over one frame at a time,
+    /// `poses.pose(k, &g_k)` ([`FramePoses`], which closures implement),
+    /// each frame exactly once, in no particular order.
+    ///
+    /// This is what the batches write from: a generated tree hands each
+    /// pose over as soon as its last entry is computed, so that it is
+    /// stored while the next frames are computed, instead of every pose
+    /// being kept (in registers, or spilled to the stack) until the last
+    /// is done. The default hands over the poses of
+    /// [`frame_poses_lanes`](Self::frame_poses_lanes) in order.
+    ///
+    /// # Example
+    ///
+    /// ```
+    /// use screwgen::{Joint, LanePose, LaneTree, PoeTree, Se3, Tree, TreeFrame, TreeJoint};
+    /// use screwgen::nalgebra::{Matrix3, Vector3};
+    ///
+    /// let tree = PoeTree::<f64, 1, 2>::new(
+    ///     [TreeJoint::new(Joint::revolute(Vector3::z(), Vector3::zeros()), None)],
+    ///     [
+    ///         TreeFrame::new(None, Se3::identity()),
+    ///         TreeFrame::new(Some(0), Se3::from_parts(Matrix3::identity(), Vector3::x())),
+    ///     ],
+    /// )?;
+    /// let mut tips = [Vector3::zeros(); 2];
+    /// let poses = |k: usize, pose: &LanePose<f64>| tips[k] = pose.translation;
+    /// tree.frame_poses_lanes_each(&[0.5], poses);
+    /// assert_eq!(tips[1], tree.frame_poses(&[0.5])[1].translation);
+    /// # Ok::<(), screwgen::TreeError>(())
+    /// ```
+    #[inline(always)]
+    fn frame_poses_lanes_each<T: SimdReal>(&self, theta: &[T; N], mut poses: impl FramePoses<T>) {
+        for (k, pose) in self.frame_poses_lanes(theta).iter().enumerate() {
+            poses.pose(k, pose);
+        }
+    }
 
     /// J^s_k(θ) for every frame k in every lane, each 6 x N with rows
     /// [v; ω]; the column of a joint that does not move frame k is zero.
@@ -119,6 +156,43 @@ pub trait LaneTree<const N: usize, const F: usize> {
                 columns.column(&[k], coordinate, Some(&values));
             }
         }
+    }
+}
+
+/// What [`LaneTree::frame_poses_lanes_each`] hands the poses to: any
+/// `FnMut(usize, &LanePose<T>)`, or a type whose [`pose`](Self::pose) is
+/// `#[inline(always)]` (as for [`JacobianColumns`]).
+///
+/// # Example
+///
+/// ```
+/// use screwgen::{FramePoses, LanePose};
+/// use screwgen::nalgebra::{Matrix3, Vector3};
+///
+/// /// The heights of the frames.
+/// struct Heights([f64; 2]);
+///
+/// impl FramePoses<f64> for Heights {
+///     #[inline(always)]
+///     fn pose(&mut self, frame: usize, pose: &LanePose<f64>) {
+///         self.0[frame] = pose.translation.z;
+///     }
+/// }
+///
+/// let mut heights = Heights([0.0; 2]);
+/// let up = LanePose { rotation: Matrix3::identity(), translation: Vector3::z() };
+/// heights.pose(1, &up);
+/// assert_eq!(heights.0, [0.0, 1.0]);
+/// ```
+pub trait FramePoses<T: Scalar> {
+    /// g_k of frame k = `frame` is `pose`.
+    fn pose(&mut self, frame: usize, pose: &LanePose<T>);
+}
+
+impl<T: Scalar, F: FnMut(usize, &LanePose<T>)> FramePoses<T> for F {
+    #[inline(always)]
+    fn pose(&mut self, frame: usize, pose: &LanePose<T>) {
+        self(frame, pose);
     }
 }
 
