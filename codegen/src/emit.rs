@@ -174,6 +174,23 @@ pub fn storing_body_sin_cos_many(
     render(graph, signature, outputs, style)
 }
 
+/// [`storing_body`] in lanes (`Numbers::Lanes`) for the model described by
+/// `signature`, its outputs stored in groups ([`Places`]): the batch
+/// writers of a tree's lanes get each pose or column as soon as it is
+/// computed.
+pub fn storing_lane_body(
+    graph: &Graph,
+    signature: Signature,
+    outputs: &[NodeId],
+    places: Places,
+) -> FunctionBody {
+    let style = Style {
+        places: Some(places),
+        ..Style::returning(Numbers::Lanes)
+    };
+    render(graph, signature, outputs, style)
+}
+
 /// How [`render`] writes a body.
 #[derive(Clone, Copy)]
 struct Style<'a> {

@@ -8,7 +8,8 @@ use super::{
     terms_tokens, vector_tokens, Target,
 };
 use crate::emit::{
-    render_body, storing_body_sin_cos_many, FunctionBody, Numbers, Places, Signature,
+    render_body, storing_body_sin_cos_many, storing_lane_body, FunctionBody, Numbers, Places,
+    Signature,
 };
 use crate::model::{HomePose, ScalarType, Term, Tree};
 use crate::symbolic::{Graph, NodeId, TreeKinematics};
@@ -24,9 +25,12 @@ struct TreeFunctions {
     /// `frame_poses_lanes` and `frame_spatial_jacobians_lanes` (`LaneTree`).
     poses_lanes: FunctionBody,
     spatial_lanes: FunctionBody,
-    /// `frame_spatial_jacobian_columns_lanes`: the distinct columns of J^s
-    /// over every frame (the body's outputs, six a column) and where each
-    /// goes.
+    /// `frame_poses_lanes_each`: each pose handed to the writer `poses` as
+    /// soon as it is computed.
+    poses_each_lanes: FunctionBody,
+    /// `frame_spatial_jacobian_columns_lanes`: each distinct column of J^s
+    /// over every frame handed to the writer `columns` as soon as it is
+    /// computed, and the zero ones.
     spatial_columns_lanes: (FunctionBody, Vec<LaneColumn>),
 }
 
@@ -86,10 +90,8 @@ impl TreeFunctions {
             ]),
             poses_lanes: lanes(&poses),
             spatial_lanes: lanes(&spatial),
-            spatial_columns_lanes: {
-                let (columns, outputs) = lane_columns(&graph, &spatial, tree.dof());
-                (lanes(&outputs), columns)
-            },
+            poses_each_lanes: poses_each_lanes(&graph, signature, &poses),
+            spatial_columns_lanes: spatial_columns_lanes(&graph, signature, &spatial, tree.dof()),
         }
     }
 }
@@ -562,8 +564,70 @@ fn lane_columns(graph: &Graph, spatial: &[NodeId], dof: usize) -> (Vec<LaneColum
     (columns, outputs)
 }
 
+/// The lane body of `frame_poses_lanes_each`: each frame's pose (`poses`,
+/// 12 outputs a frame) handed to `sg::FramePoses::pose(&mut poses, k, ..)`
+/// as soon as its last entry is computed.
+fn poses_each_lanes(graph: &Graph, signature: Signature, poses: &[NodeId]) -> FunctionBody {
+    let store = |frame: usize, values: &[TokenStream]| {
+        let frame = Literal::usize_unsuffixed(frame);
+        let (rotation, translation) = values.split_at(9);
+        quote! {
+            sg::FramePoses::pose(&mut poses, #frame, &sg::LanePose {
+                rotation: sg::Matrix3::new(#(#rotation),*),
+                translation: sg::Vector3::new(#(#translation),*),
+            });
+        }
+    };
+    let places = Places {
+        group: &|k| k / 12,
+        store: &store,
+        // Every pose is handed over.
+        initial: &|_| f64::NAN,
+    };
+    storing_lane_body(graph, signature, poses, places)
+}
+
+/// The lane body of `frame_spatial_jacobian_columns_lanes`: each distinct
+/// column of the J^s `spatial` ([`lane_columns`]) handed to
+/// `sg::JacobianColumns::column(&mut columns, frames, coordinate, ..)` as
+/// soon as it is computed, then the zero columns.
+fn spatial_columns_lanes(
+    graph: &Graph,
+    signature: Signature,
+    spatial: &[NodeId],
+    dof: usize,
+) -> (FunctionBody, Vec<LaneColumn>) {
+    let (columns, outputs) = lane_columns(graph, spatial, dof);
+    let call = |column: &LaneColumn, values: Option<&[TokenStream]>| {
+        let frames = column.frames.iter().map(|&k| Literal::usize_unsuffixed(k));
+        let coordinate = Literal::usize_unsuffixed(column.coordinate);
+        let values = match values {
+            Some(values) => quote!(::core::option::Option::Some(&[#(#values),*])),
+            None => quote!(::core::option::Option::None),
+        };
+        quote!(sg::JacobianColumns::column(&mut columns, &[#(#frames),*], #coordinate, #values);)
+    };
+    let store = |index: usize, values: &[TokenStream]| {
+        let column = (columns.iter())
+            .find(|column| column.index == Some(index))
+            .expect("every distinct column has an index");
+        call(column, Some(values))
+    };
+    let places = Places {
+        group: &|k| k / 6,
+        store: &store,
+        // Every distinct column is handed over.
+        initial: &|_| f64::NAN,
+    };
+    let mut body = storing_lane_body(graph, signature, &outputs, places);
+    for column in columns.iter().filter(|column| column.index.is_none()) {
+        body.statements.extend(call(column, None));
+    }
+    (body, columns)
+}
+
 /// `impl LaneTree` (`frame_poses_lanes`, `frame_spatial_jacobians_lanes`,
-/// `frame_spatial_jacobian_columns_lanes`),
+/// `frame_poses_lanes_each`, `frame_spatial_jacobian_columns_lanes`),
 /// kept only when screwgen has `simd`; `inline(always)` so that each batch
 /// kernel compiles them for its own instructions (AVX2, AVX-512).
 fn lanes_impl(target: &Target, tree: &Tree, functions: &TreeFunctions) -> TokenStream {
@@ -583,20 +647,8 @@ fn lanes_impl(target: &Target, tree: &Tree, functions: &TreeFunctions) -> TokenS
     });
     let spatial_lanes_body = &functions.spatial_lanes.statements;
     let spatial_lanes_value = jacobian_values(&functions.spatial_lanes.outputs, tree.dof());
-    let (columns_body, columns) = &functions.spatial_columns_lanes;
-    let columns_lanes_body = &columns_body.statements;
-    let columns_lanes_calls = columns.iter().map(|column| {
-        let frames = column.frames.iter().map(|&k| Literal::usize_unsuffixed(k));
-        let coordinate = Literal::usize_unsuffixed(column.coordinate);
-        let values = match column.index {
-            Some(index) => {
-                let values = &columns_body.outputs[6 * index..6 * index + 6];
-                quote!(::core::option::Option::Some(&[#(#values),*]))
-            }
-            None => quote!(::core::option::Option::None),
-        };
-        quote!(sg::JacobianColumns::column(&mut columns, &[#(#frames),*], #coordinate, #values);)
-    });
+    let poses_each_body = &functions.poses_each_lanes.statements;
+    let columns_lanes_body = &functions.spatial_columns_lanes.0.statements;
     quote! {
         sg::simd_lanes! {
             #[allow(clippy::approx_constant, clippy::excessive_precision)]
@@ -621,7 +673,15 @@ fn lanes_impl(target: &Target, tree: &Tree, functions: &TreeFunctions) -> TokenS
                     mut columns: impl sg::JacobianColumns<T>,
                 ) {
                     #columns_lanes_body
-                    #(#columns_lanes_calls)*
+                }
+
+                #[inline(always)]
+                fn frame_poses_lanes_each<T: sg::SimdReal>(
+                    &self,
+                    theta: &[T; #dof],
+                    mut poses: impl sg::FramePoses<T>,
+                ) {
+                    #poses_each_body
                 }
             }
         }
