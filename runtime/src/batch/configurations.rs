@@ -529,9 +529,18 @@ impl<R: LaneTree<N, F> + ?Sized, const N: usize, const F: usize> Job<N> for Tree
     unsafe fn run<T: BatchLanes>(&self, chunk: &[[f64; N]], outputs: &mut [[Se3<f64>; F]]) {
         // SAFETY: the caller's CPU runs `T`'s instructions.
         let theta = unsafe { pack::<T, N>(chunk) };
-        let outputs = &mut outputs[..T::LANES];
-        self.0
-            .frame_poses_lanes_each(&theta, PosesOut::<T, F>(outputs, PhantomData));
+        let mut outputs = PosesOut::<T, F>(&mut outputs[..T::LANES], PhantomData);
+        if T::LANES > 4 {
+            // Eight lanes (AVX-512F): each pose's transposes split it into
+            // halves of four, and interleaved with the arithmetic they made
+            // the `PandaLinks` batch slower (32 ns a configuration against
+            // 27 with every pose stored after the last, on an EPYC Zen 5).
+            for (frame, pose) in self.0.frame_poses_lanes(&theta).iter().enumerate() {
+                outputs.pose(frame, pose);
+            }
+        } else {
+            self.0.frame_poses_lanes_each(&theta, outputs);
+        }
     }
 }
 
