@@ -366,6 +366,192 @@ fn bench(c: &mut Criterion) {
         })
     });
     group.finish();
+
+    search_benches(c, &mut rng);
+}
+
+/// The Panda with joints 3 and 5 moved 50 mm off the base axis (axes 1, 2,
+/// 3 no longer meet) and joint 7 held: no closed form; axes 1, 2 meet and
+/// axes 5, 6 meet, so `analytic_ik` searches θ4, as ik-geo's
+/// `two_intersecting` does.
+#[derive(screwgen::Kinematics)]
+#[chain(
+    revolute(omega = [0, 0, 1], q = [0, 0, 0], name = "joint1"),
+    revolute(omega = [0, 1, 0], q = [0, 0, 0.333], name = "joint2"),
+    revolute(omega = [0, 0, 1], q = [0.05, 0, 0], name = "joint3"),
+    revolute(omega = [0, -1, 0], q = [0.1325, 0, 0.649], name = "joint4"),
+    revolute(omega = [0, 0, 1], q = [0.05, 0, 0], name = "joint5"),
+    revolute(omega = [0, -1, 0], q = [0.05, 0, 1.033], name = "joint6"),
+    revolute(omega = [0, 0, -1], q = [0.138, 0, 0], name = "joint7"),
+    g0(
+        rotation = [[1, 0, 0], [0, -1, 0], [0, 0, -1]],
+        translation = [0.138, 0, 0.926],
+    ),
+    analytic_ik(free = ["joint7"]),
+)]
+struct OffsetPanda;
+
+/// Axes 2 and 3 parallel, axes 5 and 6 meeting, nothing else: the 1D
+/// search after a parallel elbow (ik-geo: `two_parallel` and
+/// `two_intersecting` both apply).
+#[derive(screwgen::Kinematics)]
+#[chain(
+    revolute(omega = [0, 0, 1], q = [0, 0, 0]),
+    revolute(omega = [0, 1, 0], q = [0.05, 0, 0.3]),
+    revolute(omega = [0, 1, 0], q = [0.45, 0, 0.3]),
+    revolute(omega = [1, 0, 0], q = [0, 0.05, 0.35]),
+    revolute(omega = [0, 0, 1], q = [0.9, 0.1, 0]),
+    revolute(omega = [0, 1, 0], q = [0.9, 0, 0.5]),
+    g0(translation = [1.0, 0.1, 0.5]),
+    analytic_ik,
+)]
+struct ParallelElbow;
+
+/// ik-geo's form of targets: rotation and translation.
+type IkGeoTargets = Vec<(ng::Matrix3<f64>, ng::Vector3<f64>)>;
+
+/// A solver's answers as (θ with θ7 = 0 for a 6-joint arm, exact).
+type Answers<'a> = &'a dyn Fn(&Se3<f64>) -> Vec<([f64; 7], bool)>;
+
+/// One search chain's targets, ours and ik-geo's, and the exact counts of
+/// both (ik-geo's checked against our forward kinematics), printed.
+fn search_targets(
+    name: &str,
+    thetas: &[[f64; 7]],
+    fk: &dyn Fn(&[f64; 7]) -> Se3<f64>,
+    solve: Answers,
+    home_pose: &Se3<f64>,
+    robots: &[(&str, &ik_geo::robot::Robot)],
+) -> (Vec<Se3<f64>>, IkGeoTargets) {
+    let targets: Vec<Se3<f64>> = thetas.iter().map(fk).collect();
+    let ik_geo_targets: Vec<_> = targets
+        .iter()
+        .map(|t| ik_geo_target(t, home_pose))
+        .collect();
+    let ours: usize = targets
+        .iter()
+        .map(|t| solve(t).iter().filter(|(_, exact)| *exact).count())
+        .sum();
+    let mut line = format!("{name}, {TARGETS} targets: {ours} exact solutions from analytic_ik");
+    for (label, robot) in robots {
+        let (mut called_exact, mut reaching) = (0, 0);
+        for (target, (rotation, translation)) in targets.iter().zip(&ik_geo_targets) {
+            for (q, least_squares) in robot.ik(*rotation, *translation) {
+                let theta = [q[0], q[1], q[2], q[3], q[4], q[5], 0.0];
+                called_exact += usize::from(!least_squares);
+                reaching += usize::from(pose_error(&fk(&theta), target) < 1e-6);
+            }
+        }
+        line += &format!("; ik-geo {label}: {called_exact} called exact, {reaching} within 1e-6");
+    }
+    println!("{line}");
+    (targets, ik_geo_targets)
+}
+
+/// The 1D-search classes against ik-geo's on the same chains, one run.
+fn search_benches(c: &mut Criterion, rng: &mut Rng) {
+    let limits = Panda.joint_limits();
+    let thetas: Vec<[f64; 7]> = (0..TARGETS)
+        .map(|_| {
+            let mut theta = rng.within(&limits);
+            theta[6] = 0.0;
+            theta
+        })
+        .collect();
+    let chain = OffsetPanda.to_poe_chain().expect("a valid chain");
+    let home = *chain.home_pose();
+    let panda_geo = ik_geo_robot_meeting_from(
+        &chain.joints()[..6],
+        &home,
+        ik_geo::robot::two_intersecting,
+        4,
+    );
+    let (targets, geo_targets) = search_targets(
+        "offset Panda (a7 = 0)",
+        &thetas,
+        &|t| OffsetPanda.forward_kinematics(t),
+        &|t| {
+            let s = OffsetPanda.analytic_ik(t, &[0.0]);
+            s.entries().iter().map(|e| (e.theta, e.exact)).collect()
+        },
+        &home,
+        &[("two_intersecting", &panda_geo)],
+    );
+    let mut next = 0;
+    let mut group = c.benchmark_group("analytic_ik/offset panda a7 held (1D search)");
+    group.bench_function("screwgen analytic_ik (1D search, all solutions)", |b| {
+        b.iter(|| {
+            next = (next + 1) % TARGETS;
+            black_box(OffsetPanda.analytic_ik(black_box(&targets[next]), &[0.0]))
+        })
+    });
+    group.bench_function("ik-geo 0.1.2 two_intersecting (1D search)", |b| {
+        b.iter(|| {
+            next = (next + 1) % TARGETS;
+            let (rotation, translation) = geo_targets[next];
+            black_box(panda_geo.ik(black_box(rotation), black_box(translation)))
+        })
+    });
+    group.finish();
+    parallel_elbow_bench(c, rng);
+}
+
+/// [`search_benches`] on the parallel-elbow chain: ik-geo's `two_parallel`
+/// and `two_intersecting`.
+fn parallel_elbow_bench(c: &mut Criterion, rng: &mut Rng) {
+    let thetas: Vec<[f64; 7]> = (0..TARGETS)
+        .map(|_| {
+            let mut theta = [0.0; 7];
+            for value in &mut theta[..6] {
+                *value = rng.uniform(-3.1, 3.1);
+            }
+            theta
+        })
+        .collect();
+    let chain = ParallelElbow.to_poe_chain().expect("a valid chain");
+    let home = *chain.home_pose();
+    let parallel = ik_geo_robot(chain.joints(), &home, ik_geo::robot::two_parallel);
+    let intersecting = ik_geo_robot(chain.joints(), &home, ik_geo::robot::two_intersecting);
+    let six = |t: &[f64; 7]| -> [f64; 6] { core::array::from_fn(|i| t[i]) };
+    let (targets, geo_targets) = search_targets(
+        "parallel elbow",
+        &thetas,
+        &|t| ParallelElbow.forward_kinematics(&six(t)),
+        &|t| {
+            let s = ParallelElbow.analytic_ik(t, &[]);
+            let seven = |e: &[f64; 6]| core::array::from_fn(|i| if i < 6 { e[i] } else { 0.0 });
+            s.entries()
+                .iter()
+                .map(|e| (seven(&e.theta), e.exact))
+                .collect()
+        },
+        &home,
+        &[
+            ("two_parallel", &parallel),
+            ("two_intersecting", &intersecting),
+        ],
+    );
+    let mut next = 0;
+    let mut group = c.benchmark_group("analytic_ik/parallel elbow (1D search)");
+    group.bench_function("screwgen analytic_ik (1D search, all solutions)", |b| {
+        b.iter(|| {
+            next = (next + 1) % TARGETS;
+            black_box(ParallelElbow.analytic_ik(black_box(&targets[next]), &[]))
+        })
+    });
+    for (label, robot) in [
+        ("two_parallel", &parallel),
+        ("two_intersecting", &intersecting),
+    ] {
+        group.bench_function(format!("ik-geo 0.1.2 {label} (1D search)"), |b| {
+            b.iter(|| {
+                next = (next + 1) % TARGETS;
+                let (rotation, translation) = geo_targets[next];
+                black_box(robot.ik(black_box(rotation), black_box(translation)))
+            })
+        });
+    }
+    group.finish();
 }
 
 /// The Panda with joint 7 held at 0: the targets, ik-geo's arm (joints 1 to
