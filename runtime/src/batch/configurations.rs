@@ -792,7 +792,7 @@ pub(crate) fn dispatch<J: Job<N> + ?Sized, const N: usize>(
 /// assert!((poses[7].translation - expected.translation).norm() < 1e-15);
 /// # Ok::<(), screwgen::BatchLengthError>(())
 /// ```
-pub fn forward_kinematics_batch<C: LaneChain<N>, const N: usize>(
+pub fn forward_kinematics_batch<C: LaneChain<N> + ?Sized, const N: usize>(
     chain: &C,
     thetas: &[[f64; N]],
     poses: &mut [Se3<f64>],
@@ -853,7 +853,7 @@ pub fn forward_kinematics_batch_with<C: LaneChain<N> + ?Sized, const N: usize>(
 /// assert!((jacobians[2] - Planar.spatial_jacobian(&thetas[2])).amax() < 1e-15);
 /// # Ok::<(), screwgen::BatchLengthError>(())
 /// ```
-pub fn spatial_jacobian_batch<C: LaneChain<N>, const N: usize>(
+pub fn spatial_jacobian_batch<C: LaneChain<N> + ?Sized, const N: usize>(
     chain: &C,
     thetas: &[[f64; N]],
     jacobians: &mut [SMatrix<f64, 6, N>],
