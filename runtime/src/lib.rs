@@ -129,7 +129,7 @@ pub use chain::error::{ChainError, TreeError};
 pub use chain::error::{DofError, ThetaLengthError};
 pub use chain::joint::{Joint, JointKind};
 pub use chain::lanes::lane_chain::{LaneChain, LanePose};
-pub use chain::lanes::lane_tree::{JacobianColumns, LaneTree};
+pub use chain::lanes::lane_tree::{FramePoses, JacobianColumns, LaneTree};
 pub use chain::serial::chain_trait::{Chain, PoseAndJacobians};
 pub use chain::serial::derivatives::PointAcceleration;
 #[cfg(feature = "std")]
@@ -182,12 +182,13 @@ pub mod __private {
     };
     pub use crate::analysis::analytic_ik::refine::{refined, NearKind, NearRelation};
     pub use crate::analysis::analytic_ik::reversed::{reversed_chain, reversed_solutions};
+    pub use crate::analysis::analytic_ik::search::{held_solutions, two_intersecting_search};
     pub use crate::analysis::analytic_ik::solutions::{HeldJoint, IkSolutions};
     pub use crate::analysis::analytic_ik::AnalyticIk;
     pub use crate::chain::error::{ChainError, TreeError};
     pub use crate::chain::joint::Joint;
     pub use crate::chain::lanes::lane_chain::{LaneChain, LanePose};
-    pub use crate::chain::lanes::lane_tree::{JacobianColumns, LaneTree};
+    pub use crate::chain::lanes::lane_tree::{FramePoses, JacobianColumns, LaneTree};
     pub use crate::chain::serial::chain_trait::{Chain, PoseAndJacobians};
     pub use crate::chain::serial::derivatives::PointAcceleration;
     pub use crate::chain::serial::poe::PoeChain;
@@ -212,7 +213,7 @@ pub mod __private {
     #[cfg(all(feature = "simd", any(target_arch = "x86", target_arch = "x86_64")))]
     pub use crate::scalar::sin_cos_many::LaneTrig;
     pub use crate::scalar::sin_cos_many::{
-        lanes_in_one_configuration, DetectedTrig, ScalarTrig, SinCosMany,
+        lanes_in_one_configuration, whole_body_in_avx512, DetectedTrig, ScalarTrig, SinCosMany,
     };
     pub use nalgebra::convert;
     pub use nalgebra::{ArrayStorage, Matrix3, Matrix6, SMatrix, Vector3, Vector6};
