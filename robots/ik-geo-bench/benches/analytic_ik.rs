@@ -40,7 +40,7 @@ use ik_geo::inverse_kinematics::auxiliary::Matrix3x7;
 use ik_geo::nalgebra as ng;
 use ik_geo::robot::IKSolver;
 use screwgen::{solve_ik, AnalyticIk, Chain, IkOptions, Joint, Se3};
-use screwgen_robots::{LbrIiwa14R820, Panda, StanfordArm, Ur5};
+use screwgen_robots::{LbrIiwa14R820, OffsetPanda, Panda, ParallelElbow, StanfordArm, Ur5};
 
 use screwgen_testkit::Rng;
 
@@ -369,43 +369,6 @@ fn bench(c: &mut Criterion) {
 
     search_benches(c, &mut rng);
 }
-
-/// The Panda with joints 3 and 5 moved 50 mm off the base axis (axes 1, 2,
-/// 3 no longer meet) and joint 7 held: no closed form; axes 1, 2 meet and
-/// axes 5, 6 meet, so `analytic_ik` searches θ4, as ik-geo's
-/// `two_intersecting` does.
-#[derive(screwgen::Kinematics)]
-#[chain(
-    revolute(omega = [0, 0, 1], q = [0, 0, 0], name = "joint1"),
-    revolute(omega = [0, 1, 0], q = [0, 0, 0.333], name = "joint2"),
-    revolute(omega = [0, 0, 1], q = [0.05, 0, 0], name = "joint3"),
-    revolute(omega = [0, -1, 0], q = [0.1325, 0, 0.649], name = "joint4"),
-    revolute(omega = [0, 0, 1], q = [0.05, 0, 0], name = "joint5"),
-    revolute(omega = [0, -1, 0], q = [0.05, 0, 1.033], name = "joint6"),
-    revolute(omega = [0, 0, -1], q = [0.138, 0, 0], name = "joint7"),
-    g0(
-        rotation = [[1, 0, 0], [0, -1, 0], [0, 0, -1]],
-        translation = [0.138, 0, 0.926],
-    ),
-    analytic_ik(free = ["joint7"]),
-)]
-struct OffsetPanda;
-
-/// Axes 2 and 3 parallel, axes 5 and 6 meeting, nothing else: the 1D
-/// search after a parallel elbow (ik-geo: `two_parallel` and
-/// `two_intersecting` both apply).
-#[derive(screwgen::Kinematics)]
-#[chain(
-    revolute(omega = [0, 0, 1], q = [0, 0, 0]),
-    revolute(omega = [0, 1, 0], q = [0.05, 0, 0.3]),
-    revolute(omega = [0, 1, 0], q = [0.45, 0, 0.3]),
-    revolute(omega = [1, 0, 0], q = [0, 0.05, 0.35]),
-    revolute(omega = [0, 0, 1], q = [0.9, 0.1, 0]),
-    revolute(omega = [0, 1, 0], q = [0.9, 0, 0.5]),
-    g0(translation = [1.0, 0.1, 0.5]),
-    analytic_ik,
-)]
-struct ParallelElbow;
 
 /// ik-geo's form of targets: rotation and translation.
 type IkGeoTargets = Vec<(ng::Matrix3<f64>, ng::Vector3<f64>)>;

@@ -3,7 +3,7 @@
 //! evaluator (`PoeChain`), neither of which the search calls.
 
 use screwgen::{AnalyticIk, Chain, IkSolutions, Se3};
-use screwgen_robots::Panda;
+use screwgen_robots::{OffsetPanda, Panda, ParallelElbow};
 
 use screwgen_testkit::Rng;
 
@@ -82,41 +82,6 @@ fn check<C: AnalyticIk<N, Scalar = f64>, const N: usize>(
     }
     tally
 }
-
-/// The Panda with joints 3 and 5 moved 50 mm off the base axis (axes 1, 2,
-/// 3 no longer meet) and joint 7 held: no closed form either way; axes 1
-/// and 2 meet, axes 5 and 6 meet, so it is solved by the 1D search over θ4.
-#[derive(screwgen::Kinematics)]
-#[chain(
-    revolute(omega = [0, 0, 1], q = [0, 0, 0], name = "joint1"),
-    revolute(omega = [0, 1, 0], q = [0, 0, 0.333], name = "joint2"),
-    revolute(omega = [0, 0, 1], q = [0.05, 0, 0], name = "joint3"),
-    revolute(omega = [0, -1, 0], q = [0.1325, 0, 0.649], name = "joint4"),
-    revolute(omega = [0, 0, 1], q = [0.05, 0, 0], name = "joint5"),
-    revolute(omega = [0, -1, 0], q = [0.05, 0, 1.033], name = "joint6"),
-    revolute(omega = [0, 0, -1], q = [0.138, 0, 0], name = "joint7"),
-    g0(
-        rotation = [[1, 0, 0], [0, -1, 0], [0, 0, -1]],
-        translation = [0.138, 0, 0.926],
-    ),
-    analytic_ik(free = ["joint7"]),
-)]
-struct OffsetPanda;
-
-/// Axes 2 and 3 parallel, axes 5 and 6 meeting, nothing else (axes 1 and
-/// 2 miss by 50 mm): the 1D search after a parallel elbow.
-#[derive(screwgen::Kinematics)]
-#[chain(
-    revolute(omega = [0, 0, 1], q = [0, 0, 0]),
-    revolute(omega = [0, 1, 0], q = [0.05, 0, 0.3]),
-    revolute(omega = [0, 1, 0], q = [0.45, 0, 0.3]),
-    revolute(omega = [1, 0, 0], q = [0, 0.05, 0.35]),
-    revolute(omega = [0, 0, 1], q = [0.9, 0.1, 0]),
-    revolute(omega = [0, 1, 0], q = [0.9, 0, 0.5]),
-    g0(translation = [1.0, 0.1, 0.5]),
-    analytic_ik,
-)]
-struct ParallelElbow;
 
 /// Axes 1 and 2 meeting, axes 4 and 5 parallel, axes 5 and 6 missing by
 /// 0.1 m: no class from the base; read from the tool (the chain reversed),
