@@ -80,6 +80,7 @@
 #![warn(missing_docs)]
 
 mod cobra_s600;
+mod general_arms;
 mod lbr_iiwa_14_r820;
 mod panda;
 mod planar_rr;
@@ -90,6 +91,7 @@ mod ur10;
 mod ur5;
 
 pub use cobra_s600::CobraS600;
+pub use general_arms::{RandomSixR, SkewedUr5};
 pub use lbr_iiwa_14_r820::LbrIiwa14R820;
 pub use panda::Panda;
 pub use planar_rr::PlanarRR;

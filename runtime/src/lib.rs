@@ -176,6 +176,7 @@ pub mod __private {
     pub use crate::analysis::analytic_ik::classes::{
         holding_joint, spherical_wrist, three_parallel, with_held_joint, Shoulder,
     };
+    pub use crate::analysis::analytic_ik::general::general_search;
     pub use crate::analysis::analytic_ik::kernels::{
         DistanceConstants, ElbowConstants, HeightConstants, ShoulderConstants,
         SphericalWristConstants, ThreeParallelConstants, Turned,

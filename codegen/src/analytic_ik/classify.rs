@@ -167,6 +167,9 @@ pub enum Class {
     /// No closed form: axes 5 and 6 meet, axes 2 and 3 are parallel, joint
     /// 4 moves their meeting point; θ4 searched.
     SearchParallel,
+    /// No closed form and none of the pairs a 1D search needs: six revolute
+    /// joints, θ1 and θ2 searched (IK-Geo's `gen_six_dof`).
+    SearchGeneral,
 }
 
 impl Class {
@@ -194,12 +197,16 @@ impl Class {
                     "axes 2 and 3 parallel"
                 }
             ),
+            Class::SearchGeneral => GENERAL_WORDS.to_string(),
         }
     }
 
     /// Whether the class solves by a 1D search rather than in closed form.
     pub(super) fn is_search(self) -> bool {
-        matches!(self, Class::SearchIntersecting | Class::SearchParallel)
+        matches!(
+            self,
+            Class::SearchIntersecting | Class::SearchParallel | Class::SearchGeneral
+        )
     }
 }
 
@@ -278,6 +285,7 @@ impl Classified {
                     "axes 4 and 5 parallel"
                 }
             ),
+            Class::SearchGeneral => GENERAL_WORDS.to_string(),
         }
     }
 }
@@ -336,6 +344,7 @@ pub fn needed_relations(class: Class, lines: &[Line; 6]) -> Vec<Needed> {
         Class::ThreeParallel => vec![parallel(2, 3), parallel(3, 4), meeting(5, 6)],
         Class::SearchIntersecting => vec![meeting(1, 2), meeting(5, 6)],
         Class::SearchParallel => vec![parallel(2, 3), meeting(5, 6)],
+        Class::SearchGeneral => Vec::new(),
         Class::SphericalWristIntersecting | Class::SphericalWristParallel => {
             let shoulder = if class == Class::SphericalWristIntersecting {
                 meeting(1, 2)
@@ -534,11 +543,31 @@ pub(super) fn relations_found(lines: &[Line; 6], tolerance: &Tolerance) -> Strin
         .join(", ")
 }
 
+/// The general class in words.
+const GENERAL_WORDS: &str = "no closed form and no pair of axes for a 1D search; a 2D search \
+     over θ1 and θ2 (IK-Geo's `gen_six_dof`): joints 3 to 5 place a point of axis 6 in closed \
+     form (a quartic), θ6 by subproblem 1";
+
+/// The 2D-search class of six revolute joints (any that no other class
+/// takes), with its lines.
+pub fn general_class(chain: &Chain, held: Option<usize>) -> Option<Classified> {
+    let all = lines_of(chain, &parameter_samples(chain)[0])?;
+    let lines: [Line; 6] = match held {
+        Some(index) => holding(&all, index, 0.0),
+        None => core::array::from_fn(|i| all[i]),
+    };
+    lines
+        .iter()
+        .all(|line| line.revolute)
+        .then(|| Classified::read(Class::SearchGeneral, false, lines))
+}
+
 const CLASSES_NEEDED: &str = "axes 2, 3, 4 parallel and 5, 6 intersecting (three parallel, the UR \
      family), or axes 4, 5, 6 meeting in one point after axes 1, 2 intersecting or 2, 3 parallel \
      (spherical wrist), read from the base or from the tool (axes 1, 2, 3 meeting after axes 5, 6 \
      intersecting or 4, 5 parallel); or, for a 1D search, axes 5, 6 intersecting after axes 1, 2 \
-     intersecting or 2, 3 parallel (or the same from the tool)";
+     intersecting or 2, 3 parallel (or the same from the tool); six revolute joints get a 2D \
+     search";
 
 /// Field values to classify a chain with parameters at: two unrelated sets.
 pub(super) fn parameter_samples(chain: &Chain) -> [Vec<f64>; 2] {
@@ -625,6 +654,12 @@ pub fn singular_conditions(found: &Classified) -> Vec<String> {
              subproblem has a double root; such solutions are flagged least squares",
             label(4)
         )],
+        Class::SearchGeneral => vec![
+            "where two solutions merge (the residual's Jacobian in θ1, θ2 singular) or the \
+             position of joints 3 to 5 has a double root; such solutions are flagged least \
+             squares"
+                .to_string(),
+        ],
     }
 }
 

@@ -43,7 +43,7 @@ use crate::expand::Target;
 use crate::model::Chain;
 use crate::parse::{KeyValue, RawAnalyticIk};
 
-use classify::{classify_chain, near_relations, Classified, Tolerance};
+use classify::{classify_chain, general_class, near_relations, Classified, Tolerance};
 
 /// How far from parallel (radians) or from meeting (metres) two axes may be
 /// and still count as parallel or intersecting, unless the attribute says
@@ -227,10 +227,20 @@ pub fn expand(
     }
     let tolerance = requested_tolerance(request)?;
     let held = held.first().copied();
-    let found = classify_chain(chain, held, &tolerance).map_err(|message| {
-        let message = no_class_message(chain, held, &tolerance, message);
-        syn::Error::new(request.key.span(), message)
-    })?;
+    let found = match classify_chain(chain, held, &tolerance) {
+        Ok(found) => found,
+        Err(message) => {
+            let full = no_class_message(chain, held, &tolerance, message.clone());
+            // A chain near a faster class keeps the error naming the keys;
+            // any other six revolute joints get the 2D search.
+            match general_class(chain, held) {
+                Some(general) if full == message && message.contains("found no closed form") => {
+                    general
+                }
+                _ => return Err(syn::Error::new(request.key.span(), full)),
+            }
+        }
+    };
     Ok(emit::emit(target, chain, &found, held, &tolerance))
 }
 

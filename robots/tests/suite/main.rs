@@ -15,6 +15,7 @@ mod lanes;
 
 mod analysis;
 mod analytic_ik;
+mod analytic_ik_general;
 mod analytic_ik_search;
 mod batch;
 mod baxter;

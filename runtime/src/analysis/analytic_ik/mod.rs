@@ -4,6 +4,7 @@
 //! constants, literals for a chain of numbers), and the [`AnalyticIk`] trait.
 
 pub(crate) mod classes;
+pub(crate) mod general;
 pub(crate) mod kernels;
 pub(crate) mod refine;
 pub(crate) mod reversed;

@@ -1,0 +1,98 @@
+//! `analytic_ik` of general 6R chains (the 2D search, IK-Geo's
+//! `gen_six_dof` class), checked against the chains' generated forward
+//! kinematics and the run-time evaluator (`PoeChain`), neither of which
+//! the search calls.
+
+use screwgen::{AnalyticIk, Chain, IkSolutions, Se3};
+use screwgen_robots::{RandomSixR, SkewedUr5};
+
+use screwgen_testkit::Rng;
+
+fn pose_error(a: &Se3<f64>, b: &Se3<f64>) -> f64 {
+    (a.to_homogeneous() - b.to_homogeneous()).amax()
+}
+
+/// a − b modulo 2π.
+fn angle_difference(a: f64, b: f64) -> f64 {
+    let turn = core::f64::consts::TAU;
+    (a - b) - turn * ((a - b) / turn).round()
+}
+
+fn contains(solutions: &IkSolutions<f64, 6>, theta: &[f64; 6]) -> bool {
+    solutions
+        .iter()
+        .any(|s| (0..6).all(|i| angle_difference(s[i], theta[i]).abs() < 1e-7))
+}
+
+/// Exact and least-squares solutions found, and the sources missed.
+#[derive(Debug, Default)]
+struct Tally {
+    exact: usize,
+    least_squares: usize,
+    source_missed: usize,
+}
+
+/// `runs` configurations in (−3.1, 3.1): every exact solution reaches the
+/// target to 1e-10 through the generated forward kinematics and the
+/// run-time evaluator; tallied: whether the source is among the solutions.
+fn check<C: AnalyticIk<6, Scalar = f64>>(
+    arm: &C,
+    evaluator: &screwgen::PoeChain<f64, 6>,
+    seed: u64,
+    runs: usize,
+) -> Tally {
+    let mut rng = Rng::new(seed);
+    let mut tally = Tally::default();
+    for _ in 0..runs {
+        let theta: [f64; 6] = core::array::from_fn(|_| rng.uniform(-3.1, 3.1));
+        let target = arm.forward_kinematics(&theta);
+        let solutions = arm.analytic_ik(&target, &[]);
+        for entry in solutions.entries() {
+            if !entry.exact {
+                tally.least_squares += 1;
+                continue;
+            }
+            tally.exact += 1;
+            let error = pose_error(&arm.forward_kinematics(&entry.theta), &target);
+            assert!(error < 1e-10, "{theta:?} -> {:?}: {error:e}", entry.theta);
+            let error = pose_error(&evaluator.forward_kinematics(&entry.theta), &target);
+            assert!(error < 1e-10, "{theta:?} -> {:?}: {error:e}", entry.theta);
+        }
+        if !contains(&solutions, &theta) {
+            tally.source_missed += 1;
+        }
+    }
+    tally
+}
+
+#[test]
+fn a_random_6r_arm_is_searched_in_2d_and_reaches_the_target() {
+    let tally = check(&RandomSixR, &RandomSixR.to_poe_chain().unwrap(), 2501, 300);
+    println!("random 6R: {tally:?}");
+    assert!(tally.exact >= 600, "{tally:?}");
+    assert!(tally.source_missed <= 30, "{tally:?}");
+}
+
+#[test]
+fn a_skewed_ur5_is_searched_in_2d_and_reaches_the_target() {
+    let tally = check(&SkewedUr5, &SkewedUr5.to_poe_chain().unwrap(), 2502, 300);
+    println!("skewed UR5: {tally:?}");
+    assert!(tally.exact >= 600, "{tally:?}");
+    assert!(tally.source_missed <= 30, "{tally:?}");
+}
+
+/// The class is in the impl's docs, and so is the search's tolerance: the
+/// generated `analytic_ik` is the 2D search (it finds what the run-time
+/// search finds).
+#[test]
+fn the_generated_code_calls_the_2d_search() {
+    let arm = SkewedUr5;
+    let chain = arm.to_poe_chain().unwrap();
+    let theta = [0.3, -0.4, 0.7, 0.2, -0.5, 0.4];
+    let target = arm.forward_kinematics(&theta);
+    let generated = arm.analytic_ik(&target, &[]);
+    let joints: [screwgen::Joint<f64>; 6] = *chain.joints();
+    let runtime = screwgen::__private::general_search(&joints, chain.home_pose(), &target);
+    assert_eq!(generated.len(), runtime.len());
+    assert!(contains(&generated, &theta));
+}
