@@ -567,7 +567,7 @@ const CLASSES_NEEDED: &str = "axes 2, 3, 4 parallel and 5, 6 intersecting (three
      (spherical wrist), read from the base or from the tool (axes 1, 2, 3 meeting after axes 5, 6 \
      intersecting or 4, 5 parallel); or, for a 1D search, axes 5, 6 intersecting after axes 1, 2 \
      intersecting or 2, 3 parallel (or the same from the tool); six revolute joints get a 2D \
-     search";
+     search unless they are near one of those";
 
 /// Field values to classify a chain with parameters at: two unrelated sets.
 pub(super) fn parameter_samples(chain: &Chain) -> [Vec<f64>; 2] {

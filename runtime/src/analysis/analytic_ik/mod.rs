@@ -34,6 +34,11 @@ use crate::geometry::se3::Se3;
 ///   idea), up to 16 solutions; exact when the alignment error is within
 ///   1e-10 and the pose reached within 1e-9 of the target (the guide's
 ///   closed-form chapter says what a search can miss);
+/// - any other chain of six revolute joints (none of the pairs above): a 2D
+///   search over θ1 and θ2 (IK-Geo's `gen_six_dof` idea), joints 3 to 5 in
+///   closed form at each, up to 16 solutions, exact on the same tolerances
+///   (the guide says what it can miss); a chain within 1e-3 of one of the
+///   classes above is refused instead, with the tolerance keys that take it;
 /// - a 7-joint chain that is one of those with one joint held at a value
 ///   given in `free` (the KUKA iiwa with joint 3 held, the Franka Panda
 ///   with joint 7 held).
