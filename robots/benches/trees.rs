@@ -6,17 +6,21 @@
 //! - G1 (29 joints, five frames): `floor`, 29 `f64::sin_cos` calls; the
 //!   generated `frame_poses`, `frame_spatial_jacobians`,
 //!   `frame_poses_and_spatial_jacobians` (both in one pass),
-//!   `frame_poses + frame_spatial_jacobians` (two calls) and
-//!   `frame_kinematics` (poses, J^s and J^b); the run-time `PoeTree`
-//!   computing all three;
+//!   `frame_poses + frame_spatial_jacobians` (two calls); the run-time
+//!   `PoeTree` computing poses, J^s and J^b;
 //! - Panda: all eight link frames' poses (`PandaLinks::frame_poses`) against
 //!   the tool pose alone (the serial chain of the same URDF to
 //!   `panda_link8`), and the floor of 7 `sin_cos`;
 //! - G1, Panda's eight links and Baxter (15 joints, three frames):
 //!   `frame_poses_and_spatial_jacobians` as the `Tree` method runs it (its
 //!   sines and cosines in AVX2 lanes where the CPU has AVX2 and FMA, see
-//!   `screwgen::Tree`) and its scalar path (`scalar path/..`, one `sin_cos`
-//!   per joint, what every other CPU and no_std builds run), beside the floor.
+//!   `screwgen::Tree`, and whole in AVX-512 where the derive chose so), its
+//!   scalar path (`scalar path/..`, one `sin_cos` per joint, what every
+//!   other CPU and no_std builds run) and its AVX2-lanes body (`AVX2
+//!   lanes/..`, what a CPU with AVX2 but not AVX-512 runs), and the same
+//!   for `frame_kinematics` (poses, J^s and J^b) but the scalar path,
+//!   beside the floor. Results are kept by reference (`consume`), not
+//!   copied.
 //!
 //! Times on a loaded machine are not final: compare instruction counts
 //! (`examples/tree_instructions.rs` under callgrind) or op counts (the
@@ -25,7 +29,7 @@
 use std::hint::black_box;
 
 use criterion::{Criterion, Throughput};
-use screwgen::__private::one_configuration::TreeBodies;
+use screwgen::__private::one_configuration::{self as oc, Path, TreeBodies};
 use screwgen::__private::ScalarTrig;
 use screwgen::{Chain, Kinematics, PoeTree, Tree};
 use screwgen_robots::{Baxter, PandaLinks, G1};
@@ -61,14 +65,14 @@ fn g1(c: &mut Criterion) {
     group.bench_function("generated/frame_poses", |b| {
         b.iter(|| {
             for theta in &inputs {
-                black_box(G1.frame_poses(black_box(theta)));
+                consume(&G1.frame_poses(black_box(theta)));
             }
         })
     });
     group.bench_function("generated/frame_spatial_jacobians", |b| {
         b.iter(|| {
             for theta in &inputs {
-                black_box(G1.frame_spatial_jacobians(black_box(theta)));
+                consume(&G1.frame_spatial_jacobians(black_box(theta)));
             }
         })
     });
@@ -76,22 +80,15 @@ fn g1(c: &mut Criterion) {
     group.bench_function("generated/frame_poses + frame_spatial_jacobians", |b| {
         b.iter(|| {
             for theta in &inputs {
-                black_box(G1.frame_poses(black_box(theta)));
-                black_box(G1.frame_spatial_jacobians(black_box(theta)));
-            }
-        })
-    });
-    group.bench_function("generated/frame_kinematics", |b| {
-        b.iter(|| {
-            for theta in &inputs {
-                black_box(G1.frame_kinematics(black_box(theta)));
+                consume(&G1.frame_poses(black_box(theta)));
+                consume(&G1.frame_spatial_jacobians(black_box(theta)));
             }
         })
     });
     group.bench_function("evaluator/frame_kinematics", |b| {
         b.iter(|| {
             for theta in &inputs {
-                black_box(evaluator.frame_kinematics(black_box(theta)));
+                consume(&evaluator.frame_kinematics(black_box(theta)));
             }
         })
     });
@@ -106,14 +103,14 @@ fn panda(c: &mut Criterion) {
     group.bench_function("generated/tool pose", |b| {
         b.iter(|| {
             for theta in &inputs {
-                black_box(PandaTool.forward_kinematics(black_box(theta)));
+                consume(&PandaTool.forward_kinematics(black_box(theta)));
             }
         })
     });
     group.bench_function("generated/eight link poses", |b| {
         b.iter(|| {
             for theta in &inputs {
-                black_box(PandaLinks.frame_poses(black_box(theta)));
+                consume(&PandaLinks.frame_poses(black_box(theta)));
             }
         })
     });
@@ -130,8 +127,10 @@ fn baxter(c: &mut Criterion) {
     group.finish();
 }
 
-/// `frame_poses_and_spatial_jacobians` as the `Tree` method runs it, and its
-/// scalar path.
+/// `frame_poses_and_spatial_jacobians` as the `Tree` method runs it, its
+/// scalar path and its AVX2-lanes body (the method's path on a CPU without
+/// AVX-512, `Path::Lanes`), and `frame_kinematics` as the method runs it and
+/// in AVX2 lanes.
 fn poses_and_spatial<T, const N: usize, const F: usize>(
     group: &mut criterion::BenchmarkGroup<criterion::measurement::WallTime>,
     tree: &T,
@@ -142,17 +141,54 @@ fn poses_and_spatial<T, const N: usize, const F: usize>(
     group.bench_function("generated/frame_poses_and_spatial_jacobians", |b| {
         b.iter(|| {
             for theta in inputs {
-                black_box(tree.frame_poses_and_spatial_jacobians(black_box(theta)));
+                consume(&tree.frame_poses_and_spatial_jacobians(black_box(theta)));
             }
         })
     });
     group.bench_function("scalar path/frame_poses_and_spatial_jacobians", |b| {
         b.iter(|| {
             for theta in inputs {
-                black_box(tree.poses_and_spatial_body::<ScalarTrig>(black_box(theta)));
+                consume(&tree.poses_and_spatial_body::<ScalarTrig>(black_box(theta)));
             }
         })
     });
+    group.bench_function("AVX2 lanes/frame_poses_and_spatial_jacobians", |b| {
+        b.iter(|| {
+            for theta in inputs {
+                let theta = black_box(theta);
+                consume(&oc::frame_poses_and_spatial_jacobians_on(
+                    Path::Lanes,
+                    tree,
+                    theta,
+                ));
+            }
+        })
+    });
+    group.bench_function("generated/frame_kinematics", |b| {
+        b.iter(|| {
+            for theta in inputs {
+                consume(&tree.frame_kinematics(black_box(theta)));
+            }
+        })
+    });
+    group.bench_function("AVX2 lanes/frame_kinematics", |b| {
+        b.iter(|| {
+            for theta in inputs {
+                consume(&oc::frame_kinematics_on(
+                    Path::Lanes,
+                    tree,
+                    black_box(theta),
+                ));
+            }
+        })
+    });
+}
+
+/// Keeps a result alive in memory without copying it (`black_box(value)`
+/// would copy the G1's 7 to 14 KB into its argument each call: the
+/// harness's time, not the function's).
+fn consume<T>(value: &T) {
+    black_box(value);
 }
 
 fn main() {

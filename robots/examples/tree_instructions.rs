@@ -20,21 +20,25 @@
 //! a CPU with it).
 //!
 //! `tree_instructions times` instead prints least times: for the G1, the
-//! Panda's eight links and Baxter, `frame_poses_and_spatial_jacobians` and
-//! `frame_kinematics` (poses, J^s and J^b; the `Tree` method, the body with
-//! its sines and cosines in AVX2 lanes alone, and the scalar path) beside
-//! the floor of N `f64::sin_cos`, ns per configuration, the least of 15 batches of 1024 configurations
-//! within the joint limits, each method warmed up and its batches run back
-//! to back:
+//! Panda's eight links and Baxter, each of the five bodies (poses, J^s,
+//! poses and J^s, J^b, poses with J^s and J^b) as its `Tree` method runs it
+//! and on every path this CPU has (`one_configuration::Path`: the scalar
+//! path, the AVX2 lanes a CPU without AVX-512 takes, the whole body in
+//! AVX-512), beside the floor of N `f64::sin_cos`: ns per configuration,
+//! the least of 25 rounds that each run every candidate once on 1024
+//! configurations within the joint limits (interleaved, so that a slow
+//! moment costs all alike). Optional arguments pick a robot (`g1`, `panda`,
+//! `baxter`) and a body (`poses`, `spatial`, `ps`, `body`, `all`):
 //!
 //! ```sh
 //! cargo run --release -p screwgen-robots --example tree_instructions -- times
+//! cargo run --release -p screwgen-robots --example tree_instructions -- times panda ps
 //! ```
 
 use std::hint::black_box;
 
 use screwgen::__private::one_configuration::TreeBodies;
-use screwgen::__private::{DetectedTrig, ScalarTrig};
+use screwgen::__private::ScalarTrig;
 use screwgen::{Chain, Kinematics, PoeTree, Tree};
 use screwgen_robots::{Baxter, PandaLinks, G1};
 
@@ -45,19 +49,26 @@ struct PandaTool;
 
 mod instructions;
 
-/// The least ns per configuration of `run` over 15 batches, after a warm-up.
-fn least(inputs_len: usize, mut run: impl FnMut()) -> f64 {
-    let start = std::time::Instant::now();
-    while start.elapsed().as_secs_f64() < 0.2 {
-        run();
+/// The least ns per configuration of each of `runs` (one batch of
+/// `inputs_len` configurations each), over 25 rounds that run every one of
+/// them once in turn after a warm-up: interleaved, so that a slow moment of
+/// the machine costs every candidate alike.
+fn least_interleaved(inputs_len: usize, runs: &[&dyn Fn()]) -> Vec<f64> {
+    for run in runs {
+        let start = std::time::Instant::now();
+        while start.elapsed().as_secs_f64() < 0.05 {
+            run();
+        }
     }
-    (0..15)
-        .map(|_| {
+    let mut least = vec![f64::INFINITY; runs.len()];
+    for _ in 0..25 {
+        for (run, least) in runs.iter().zip(&mut least) {
             let start = std::time::Instant::now();
             run();
-            start.elapsed().as_secs_f64() * 1e9 / inputs_len as f64
-        })
-        .fold(f64::INFINITY, f64::min)
+            *least = least.min(start.elapsed().as_secs_f64() * 1e9 / inputs_len as f64);
+        }
+    }
+    least
 }
 
 /// `frame_poses_and_spatial_jacobians` with the whole body compiled for
@@ -77,54 +88,90 @@ unsafe fn whole_body_avx2<T: TreeBodies<N, F>, const N: usize, const F: usize>(
     tree.poses_and_spatial_body::<screwgen::__private::LaneTrig>(theta)
 }
 
-/// The floor and, for `frame_poses_and_spatial_jacobians` and
-/// `frame_kinematics`, the `Tree` method, the body with `DetectedTrig`
-/// (the sines and cosines in AVX2 lanes, the rest compiled as the caller
-/// is: the method's path on a CPU without AVX-512) and the scalar path, of
-/// one robot on 1024 configurations within its limits.
+/// The floor and each body of one robot on 1024 configurations within its
+/// limits, each as its `Tree` method runs it and on every path this CPU
+/// has (`Path`: the scalar path, the AVX2 lanes the methods take without
+/// AVX-512, the whole body in AVX-512), and for the poses with J^s also the
+/// whole body compiled for AVX2 (measured, not taken), in ns and × floor.
 fn times<T, const N: usize, const F: usize>(name: &str, tree: &T)
 where
     T: Tree<N, F, Scalar = f64> + TreeBodies<N, F>,
 {
+    use screwgen::__private::one_configuration::{self as oc, Path};
     let mut rng = screwgen_testkit::Rng::new(0x2545_f491_4f6c_dd1d);
     let limits = Tree::joint_limits(tree);
     let inputs: Vec<[f64; N]> = (0..1024).map(|_| rng.within(&limits)).collect();
-    let time = |run: &dyn Fn(&[f64; N])| {
-        least(inputs.len(), || {
-            for theta in &inputs {
-                run(black_box(theta));
+    let batch = |run: &dyn Fn(&[f64; N])| {
+        for theta in &inputs {
+            run(black_box(theta));
+        }
+    };
+    let floor = || {
+        batch(&|theta| {
+            for &angle in theta {
+                black_box(angle.sin_cos());
             }
         })
     };
-    let floor = time(&|theta| {
-        for &angle in theta {
-            black_box(angle.sin_cos());
-        }
-    });
-    let method = time(&|theta| consume(&tree.frame_poses_and_spatial_jacobians(theta)));
-    let lanes = time(&|theta| consume(&tree.poses_and_spatial_body::<DetectedTrig>(theta)));
-    let scalar = time(&|theta| consume(&tree.poses_and_spatial_body::<ScalarTrig>(theta)));
-    // The alternative measured and not taken: the whole body compiled for
-    // AVX2 and FMA (16 registers), its sines and cosines in lanes.
-    let avx2 = match screwgen::SimdLevel::avx2() {
-        // SAFETY: the CPU has AVX2 and FMA.
-        Some(_) => time(&|theta| consume(&unsafe { whole_body_avx2(tree, theta) })),
-        None => f64::NAN,
-    };
-    let all = time(&|theta| consume(&tree.frame_kinematics(theta)));
-    let all_lanes = time(&|theta| consume(&tree.kinematics_body::<DetectedTrig>(theta)));
-    let all_scalar = time(&|theta| consume(&tree.kinematics_body::<ScalarTrig>(theta)));
-    let ratio = |ns: f64| format!("{ns:.1} ns ({:.2}x)", ns / floor);
+    macro_rules! body {
+        ($label:expr, $method:ident, $on:ident) => {{
+            let method = || batch(&|theta| consume(&tree.$method(theta)));
+            let on = |path: Path| move || batch(&|theta| consume(&oc::$on(path, tree, theta)));
+            let (scalar, lanes, whole) = (on(Path::Scalar), on(Path::Lanes), on(Path::WholeInAvx512));
+            let ns = least_interleaved(inputs.len(), &[&floor, &method, &scalar, &lanes, &whole]);
+            let ratio = |i: usize, path: Path| match path.available() {
+                true => format!("{:.1} ns ({:.2}x)", ns[i], ns[i] / ns[0]),
+                false => "-".to_string(),
+            };
+            println!(
+                "  {:<19} method {:>17}  scalar {:>17}  AVX2 lanes {:>17}  whole AVX-512 {:>17}  (floor {:.1} ns)",
+                $label,
+                ratio(1, Path::Scalar),
+                ratio(2, Path::Scalar),
+                ratio(3, Path::Lanes),
+                ratio(4, Path::WholeInAvx512),
+                ns[0],
+            );
+        }};
+    }
     println!(
-        "{name}: floor ({N} sin_cos) {floor:.1} ns; poses and J^s: method {}, AVX2 lanes {}, scalar path {}, whole body in AVX2 {}; poses, J^s and J^b: method {}, AVX2 lanes {}, scalar path {}",
-        ratio(method),
-        ratio(lanes),
-        ratio(scalar),
-        ratio(avx2),
-        ratio(all),
-        ratio(all_lanes),
-        ratio(all_scalar),
+        "{name} (floor: {N} sin_cos; chosen whole in AVX-512: {:?})",
+        T::WHOLE_IN_AVX512
     );
+    let which = std::env::args().nth(3);
+    let wanted = |body: &str| which.as_deref().is_none_or(|which| which == body);
+    if wanted("poses") {
+        body!("poses", frame_poses, frame_poses_on);
+    }
+    if wanted("spatial") {
+        body!("J^s", frame_spatial_jacobians, frame_spatial_jacobians_on);
+    }
+    if wanted("ps") {
+        body!(
+            "poses and J^s",
+            frame_poses_and_spatial_jacobians,
+            frame_poses_and_spatial_jacobians_on
+        );
+        // The alternative measured and not taken: the whole body compiled
+        // for AVX2 and FMA (16 registers), its sines and cosines in lanes.
+        if screwgen::SimdLevel::avx2().is_some() {
+            // SAFETY: the CPU has AVX2 and FMA.
+            let avx2 = || batch(&|theta| consume(&unsafe { whole_body_avx2(tree, theta) }));
+            let ns = least_interleaved(inputs.len(), &[&floor, &avx2]);
+            println!(
+                "  {:<19} whole AVX2 {:.1} ns ({:.2}x)",
+                "poses and J^s",
+                ns[1],
+                ns[1] / ns[0]
+            );
+        }
+    }
+    if wanted("body") {
+        body!("J^b", frame_body_jacobians, frame_body_jacobians_on);
+    }
+    if wanted("all") {
+        body!("poses, J^s, J^b", frame_kinematics, frame_kinematics_on);
+    }
 }
 
 /// Keeps a result alive in memory without moving it: `black_box(value)`

@@ -367,11 +367,21 @@ fn tree_bodies(target: &Target, tree: &Tree, functions: &TreeFunctions) -> Token
     let both_body = &functions.poses_and_spatial.statements;
     let body_body = &functions.body.statements;
     let all_body = &functions.all.statements;
+    let ps_whole = whole_poses_and_spatial_in_avx512(tree);
     quote! {
         #[doc(hidden)]
         #[allow(clippy::approx_constant, clippy::excessive_precision)]
         #[automatically_derived]
         impl #impl_generics sg::one_configuration::TreeBodies<#dof, #frames> for #ident #type_generics #where_clause {
+            const WHOLE_IN_AVX512: sg::one_configuration::WholeInAvx512 =
+                sg::one_configuration::WholeInAvx512 {
+                    poses: true,
+                    spatial: true,
+                    poses_and_spatial: #ps_whole,
+                    body_jacobians: true,
+                    kinematics: true,
+                };
+
             #[inline(always)]
             fn poses_body<Trig: sg::SinCosMany>(&self, theta: &[f64; #dof]) -> [sg::Se3<f64>; #frames] {
                 #poses
@@ -419,6 +429,20 @@ fn tree_bodies(target: &Target, tree: &Tree, functions: &TreeFunctions) -> Token
             }
         }
     }
+}
+
+/// Whether `frame_poses_and_spatial_jacobians` runs whole in AVX-512 on a
+/// CPU with it (every other body does): for trees of up to 16 joints. A
+/// choice by measurement (Zen 5, `tree_instructions times`, least times
+/// over interleaved rounds, × floor, whole in AVX-512 against the AVX2-lanes
+/// body): the G1 (29 joints) 0.81-0.84 against 0.73-0.76 in three runs,
+/// Baxter (15) 0.70-0.73 against 0.79-0.83, the Panda's links (7) a tie;
+/// every other body of the three as fast or faster whole in AVX-512 (the
+/// G1's `frame_kinematics` 1.07-1.15 against 1.33-1.66). The G1's body
+/// compiled for AVX2 as a whole is as fast as its AVX2 lanes, so it is the
+/// AVX-512 code of that body (not its spills: it has fewer) that is slower.
+fn whole_poses_and_spatial_in_avx512(tree: &Tree) -> bool {
+    tree.dof() <= 16
 }
 
 /// The five kinematics methods of an `f64` tree's `Tree`: each runs its

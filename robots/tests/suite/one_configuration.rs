@@ -6,7 +6,7 @@
 //! no_std builds and other CPUs run) and against the run-time evaluator, on
 //! random configurations within the limits and beyond them.
 
-use screwgen::__private::one_configuration::TreeBodies;
+use screwgen::__private::one_configuration::{self as oc, Path, TreeBodies};
 use screwgen::__private::{
     lanes_in_one_configuration, whole_body_in_avx512, DetectedTrig, ScalarTrig,
 };
@@ -118,6 +118,52 @@ where
                 assert_eq!(all[k].spatial_jacobian.column(i).amax() == 0.0, zero);
             }
         }
+        // Every path this CPU runs (`Path`: the scalar path, the AVX2
+        // lanes, the whole body in AVX-512), each of the five bodies,
+        // whatever the method chooses.
+        for path in Path::ALL.into_iter().filter(|path| path.available()) {
+            let poses = oc::frame_poses_on(path, tree, &theta);
+            let spatial = oc::frame_spatial_jacobians_on(path, tree, &theta);
+            let (both_poses, both_spatial) =
+                oc::frame_poses_and_spatial_jacobians_on(path, tree, &theta);
+            let body = oc::frame_body_jacobians_on(path, tree, &theta);
+            let all = oc::frame_kinematics_on(path, tree, &theta);
+            for k in 0..F {
+                let scalar_pose = scalar[k].pose.to_homogeneous();
+                let differences = [
+                    worst(poses[k].to_homogeneous().as_slice(), scalar_pose.as_slice()),
+                    worst(
+                        both_poses[k].to_homogeneous().as_slice(),
+                        scalar_pose.as_slice(),
+                    ),
+                    worst(
+                        all[k].pose.to_homogeneous().as_slice(),
+                        scalar_pose.as_slice(),
+                    ),
+                    worst(spatial[k].as_slice(), scalar[k].spatial_jacobian.as_slice()),
+                    worst(
+                        both_spatial[k].as_slice(),
+                        scalar[k].spatial_jacobian.as_slice(),
+                    ),
+                    worst(
+                        all[k].spatial_jacobian.as_slice(),
+                        scalar[k].spatial_jacobian.as_slice(),
+                    ),
+                    worst(body[k].as_slice(), scalar[k].body_jacobian.as_slice()),
+                    worst(
+                        all[k].body_jacobian.as_slice(),
+                        scalar[k].body_jacobian.as_slice(),
+                    ),
+                ];
+                for difference in differences {
+                    assert!(
+                        difference <= 1e-12,
+                        "{path:?}, frame {k}: {difference:e} at {theta:?}"
+                    );
+                    largest = largest.max(difference);
+                }
+            }
+        }
     }
     largest
 }
@@ -134,6 +180,13 @@ fn the_lane_path_is_taken_where_the_cpu_has_avx2() {
     let vl = false;
     let avx512 = SimdLevel::avx512().is_some() && vl;
     assert_eq!(whole_body_in_avx512(), avx512);
+    assert_eq!(Path::Lanes.available(), avx2);
+    assert_eq!(Path::WholeInAvx512.available(), avx512);
+    assert!(Path::Scalar.available());
+    // The derive's choice of the bodies run whole in AVX-512: all but the
+    // poses with J^s of trees of more than 16 joints.
+    assert!(!G1::WHOLE_IN_AVX512.poses_and_spatial && G1::WHOLE_IN_AVX512.kinematics);
+    assert!(Baxter::WHOLE_IN_AVX512.poses_and_spatial);
     if !avx2 {
         return;
     }

@@ -9,7 +9,9 @@
 //! FMA, four per lane evaluation, the body's arithmetic as compiled (the same
 //! operations, the scalar path's roundings); everywhere else the scalar
 //! kernel per joint, as before. Where the CPU also has AVX-512 (F and VL)
-//! the whole body runs in one function compiled for it instead: the same
+//! the bodies the derive chose (`TreeBodies::WHOLE_IN_AVX512`: all but the
+//! poses with J^s of a tree of more than 16 joints, by measurement) run
+//! whole in one function compiled for it instead: the same
 //! operations and roundings (no contraction into FMA), in 32 vector
 //! registers instead of 16, so that far fewer values of a large body are
 //! spilled to the stack and read back. Compiling the whole body for AVX2
@@ -25,13 +27,47 @@ use crate::geometry::se3::Se3;
     feature = "std",
     any(target_arch = "x86", target_arch = "x86_64")
 ))]
-use crate::scalar::sin_cos_many::{whole_body_in_avx512, LaneTrig};
-use crate::scalar::sin_cos_many::{DetectedTrig, SinCosMany};
+use crate::scalar::sin_cos_many::LaneTrig;
+use crate::scalar::sin_cos_many::{
+    lanes_in_one_configuration, whole_body_in_avx512, DetectedTrig, ScalarTrig, SinCosMany,
+};
+
+/// Which of a tree's five bodies run whole in a function compiled for
+/// AVX-512 on a CPU with it (the derive's choice, from the size of each
+/// body: `TreeBodies::WHOLE_IN_AVX512`); the others run with `DetectedTrig`
+/// there as on a CPU with AVX2 alone. Not an API.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct WholeInAvx512 {
+    /// `Tree::frame_poses`.
+    pub poses: bool,
+    /// `Tree::frame_spatial_jacobians`.
+    pub spatial: bool,
+    /// `Tree::frame_poses_and_spatial_jacobians`.
+    pub poses_and_spatial: bool,
+    /// `Tree::frame_body_jacobians`.
+    pub body_jacobians: bool,
+    /// `Tree::frame_kinematics`.
+    pub kinematics: bool,
+}
+
+impl WholeInAvx512 {
+    /// Every body whole in AVX-512.
+    pub const ALL: WholeInAvx512 = WholeInAvx512 {
+        poses: true,
+        spatial: true,
+        poses_and_spatial: true,
+        body_jacobians: true,
+        kinematics: true,
+    };
+}
 
 /// The five bodies of a generated `f64` tree, generic over its sines and
 /// cosines. Implemented by the derive (`#[inline(always)]`, so that each
 /// dispatcher compiles them for its own instructions); not an API.
 pub trait TreeBodies<const N: usize, const F: usize> {
+    /// Which bodies the `Tree` methods run whole in AVX-512 where the CPU
+    /// has it.
+    const WHOLE_IN_AVX512: WholeInAvx512 = WholeInAvx512::ALL;
     /// `Tree::frame_poses`.
     fn poses_body<Trig: SinCosMany>(&self, theta: &[f64; N]) -> [Se3<f64>; F];
     /// `Tree::frame_spatial_jacobians`.
@@ -48,12 +84,58 @@ pub trait TreeBodies<const N: usize, const F: usize> {
     fn kinematics_body<Trig: SinCosMany>(&self, theta: &[f64; N]) -> [PoseAndJacobians<f64, N>; F];
 }
 
-/// One function per body: on a CPU with AVX-512 (F and VL) the whole body
-/// compiled for it, its sines and cosines in lanes; elsewhere the body with
-/// `DetectedTrig` (AVX2 lanes for the sines and cosines alone, or the
-/// scalar kernel).
+/// A way of running one of a tree's bodies, for tests and benchmarks of
+/// each (the `*_on` functions); the `Tree` methods choose one themselves.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Path {
+    /// `ScalarTrig`, the body compiled as the caller is: the path of no_std
+    /// builds and of CPUs without AVX2 and FMA.
+    Scalar,
+    /// `DetectedTrig`, the sines and cosines in AVX2 lanes, the body
+    /// compiled as the caller is: the methods' path on a CPU with AVX2 and
+    /// FMA but not AVX-512 (available where `lanes_in_one_configuration`).
+    Lanes,
+    /// The whole body in a function compiled for AVX-512, its sines and
+    /// cosines in lanes (available where `whole_body_in_avx512`).
+    WholeInAvx512,
+}
+
+impl Path {
+    /// Every path.
+    pub const ALL: [Path; 3] = [Path::Scalar, Path::Lanes, Path::WholeInAvx512];
+
+    /// Whether this CPU (and build) runs the path.
+    pub fn available(self) -> bool {
+        match self {
+            Path::Scalar => true,
+            Path::Lanes => lanes_in_one_configuration(),
+            Path::WholeInAvx512 => whole_body_in_avx512(),
+        }
+    }
+}
+
+/// One function per body, and its `_on` form: on a CPU with AVX-512 (F and
+/// VL) the whole body compiled for it where the derive chose that
+/// (`TreeBodies::WHOLE_IN_AVX512`), its sines and cosines in lanes;
+/// elsewhere the body with `DetectedTrig` (AVX2 lanes for the sines and
+/// cosines alone, or the scalar kernel).
 macro_rules! dispatchers {
-    ($($(#[$doc:meta])* $name:ident, $body:ident -> $output:ty;)*) => {$(
+    ($($(#[$doc:meta])* $name:ident, $on:ident, $whole:ident, $body:ident, $choice:ident -> $output:ty;)*) => {$(
+        /// # Safety
+        /// The CPU has AVX-512 F and VL, AVX2 and FMA.
+        #[cfg(all(
+            feature = "simd",
+            feature = "std",
+            any(target_arch = "x86", target_arch = "x86_64")
+        ))]
+        #[target_feature(enable = "avx512f,avx512vl,avx2,fma")]
+        unsafe fn $whole<B: TreeBodies<N, F>, const N: usize, const F: usize>(
+            tree: &B,
+            theta: &[f64; N],
+        ) -> $output {
+            tree.$body::<LaneTrig>(theta)
+        }
+
         $(#[$doc])*
         #[inline(always)]
         pub fn $name<B: TreeBodies<N, F>, const N: usize, const F: usize>(
@@ -65,36 +147,51 @@ macro_rules! dispatchers {
                 feature = "std",
                 any(target_arch = "x86", target_arch = "x86_64")
             ))]
-            {
-                /// # Safety
-                /// The CPU has AVX-512 F and VL, AVX2 and FMA.
-                #[target_feature(enable = "avx512f,avx512vl,avx2,fma")]
-                unsafe fn whole<B: TreeBodies<N, F>, const N: usize, const F: usize>(
-                    tree: &B,
-                    theta: &[f64; N],
-                ) -> $output {
-                    tree.$body::<LaneTrig>(theta)
-                }
-                if whole_body_in_avx512() {
-                    // SAFETY: the CPU has them (asked by `whole_body_in_avx512`).
-                    return unsafe { whole(tree, theta) };
-                }
+            if B::WHOLE_IN_AVX512.$choice && whole_body_in_avx512() {
+                // SAFETY: the CPU has them (asked by `whole_body_in_avx512`).
+                return unsafe { $whole(tree, theta) };
             }
             tree.$body::<DetectedTrig>(theta)
+        }
+
+        /// The same body on `path` (tests and benchmarks), on the scalar
+        /// path where this CPU or build does not run `path`
+        /// (`Path::available`).
+        #[inline(always)]
+        pub fn $on<B: TreeBodies<N, F>, const N: usize, const F: usize>(
+            path: Path,
+            tree: &B,
+            theta: &[f64; N],
+        ) -> $output {
+            match path {
+                #[cfg(all(
+                    feature = "simd",
+                    feature = "std",
+                    any(target_arch = "x86", target_arch = "x86_64")
+                ))]
+                // SAFETY: the CPU has them (asked by `whole_body_in_avx512`).
+                Path::WholeInAvx512 if whole_body_in_avx512() => unsafe { $whole(tree, theta) },
+                Path::Lanes if lanes_in_one_configuration() => tree.$body::<DetectedTrig>(theta),
+                _ => tree.$body::<ScalarTrig>(theta),
+            }
         }
     )*};
 }
 
 dispatchers! {
     /// `Tree::frame_poses` of a generated `f64` tree.
-    frame_poses, poses_body -> [Se3<f64>; F];
+    frame_poses, frame_poses_on, poses_whole, poses_body, poses -> [Se3<f64>; F];
     /// `Tree::frame_spatial_jacobians` of a generated `f64` tree.
-    frame_spatial_jacobians, spatial_body -> [SMatrix<f64, 6, N>; F];
+    frame_spatial_jacobians, frame_spatial_jacobians_on, spatial_whole, spatial_body, spatial
+        -> [SMatrix<f64, 6, N>; F];
     /// `Tree::frame_poses_and_spatial_jacobians` of a generated `f64` tree.
-    frame_poses_and_spatial_jacobians, poses_and_spatial_body
+    frame_poses_and_spatial_jacobians, frame_poses_and_spatial_jacobians_on,
+        poses_and_spatial_whole, poses_and_spatial_body, poses_and_spatial
         -> ([Se3<f64>; F], [SMatrix<f64, 6, N>; F]);
     /// `Tree::frame_body_jacobians` of a generated `f64` tree.
-    frame_body_jacobians, body_jacobians_body -> [SMatrix<f64, 6, N>; F];
+    frame_body_jacobians, frame_body_jacobians_on, body_jacobians_whole, body_jacobians_body,
+        body_jacobians -> [SMatrix<f64, 6, N>; F];
     /// `Tree::frame_kinematics` of a generated `f64` tree.
-    frame_kinematics, kinematics_body -> [PoseAndJacobians<f64, N>; F];
+    frame_kinematics, frame_kinematics_on, kinematics_whole, kinematics_body, kinematics
+        -> [PoseAndJacobians<f64, N>; F];
 }
