@@ -185,8 +185,8 @@ fn the_lane_path_is_taken_where_the_cpu_has_avx2() {
     assert!(Path::Scalar.available());
     // The derive's choice of the bodies run whole in AVX-512: all but the
     // poses with J^s of trees of more than 16 joints.
-    assert!(!G1::WHOLE_IN_AVX512.poses_and_spatial && G1::WHOLE_IN_AVX512.kinematics);
-    assert!(Baxter::WHOLE_IN_AVX512.poses_and_spatial);
+    const { assert!(!G1::WHOLE_IN_AVX512.poses_and_spatial && G1::WHOLE_IN_AVX512.kinematics) };
+    const { assert!(Baxter::WHOLE_IN_AVX512.poses_and_spatial) };
     if !avx2 {
         return;
     }
