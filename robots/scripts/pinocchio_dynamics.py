@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Reference dynamics from Pinocchio 4.1 for robots/tests/pinocchio_dynamics.rs.
+"""Reference dynamics from Pinocchio 4.1 for robots/tests/suite/pinocchio_dynamics.rs.
 
 The catalog's URDFs carry kinematics only, so every link is first given a
 random, physically valid <inertial> (a box of random size and mass, at a

@@ -28,7 +28,7 @@ use crate::scalar::real::{constant, Real};
 ///
 /// From [`DynChain::base_parameters`]. The UR5 (`robots/urdf/ur5.urdf`,
 /// base_link to tool0, gravity along −z) has **36** base parameters of its
-/// 60 (measured: `cargo test -p screwgen-robots --test regressor`).
+/// 60 (measured: `cargo test -p screwgen-robots --test suite regressor::`).
 ///
 /// # Example
 ///

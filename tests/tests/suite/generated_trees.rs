@@ -4,9 +4,7 @@
 //! applied by the derivative itself), J^s_k = Ad_{g_k} J^b_k per frame,
 //! exact zero columns, and the Robotiq 2F-85's mirror symmetry.
 
-mod common;
-
-use common::{adjoint, assert_close, vee};
+use crate::common::{adjoint, assert_close, vee};
 use nalgebra::{Matrix3, Matrix4, SMatrix, Vector3};
 use screwgen::{Chain, Joint, Kinematics, Mimic, PoeTree, Se3, Tree, TreeFrame, TreeJoint};
 
