@@ -19,7 +19,8 @@
 //!
 //! `tree_instructions times` instead prints least times: for the G1, the
 //! Panda's eight links and Baxter, `frame_poses_and_spatial_jacobians` (the
-//! `Tree` method and the scalar path) beside the floor of N `f64::sin_cos`,
+//! `Tree` method and the scalar path) and `frame_kinematics` (poses, J^s and
+//! J^b) beside the floor of N `f64::sin_cos`,
 //! ns per configuration, the least of 15 batches of 1024 configurations
 //! within the joint limits, each method warmed up and its batches run back
 //! to back:
@@ -41,9 +42,6 @@ use screwgen_robots::{Baxter, PandaLinks, G1};
 struct PandaTool;
 
 mod instructions;
-
-#[path = "../tests/support/mod.rs"]
-mod support;
 
 /// The least ns per configuration of `run` over 15 batches, after a warm-up.
 fn least(inputs_len: usize, mut run: impl FnMut()) -> f64 {
@@ -83,7 +81,7 @@ fn times<T, const N: usize, const F: usize>(name: &str, tree: &T)
 where
     T: Tree<N, F, Scalar = f64> + TreeBodies<N, F>,
 {
-    let mut rng = support::Sampler::new(0x2545_f491_4f6c_dd1d);
+    let mut rng = screwgen_testkit::Rng::new(0x2545_f491_4f6c_dd1d);
     let limits = Tree::joint_limits(tree);
     let inputs: Vec<[f64; N]> = (0..1024).map(|_| rng.within(&limits)).collect();
     let floor = least(inputs.len(), || {
@@ -96,6 +94,11 @@ where
     let method = least(inputs.len(), || {
         for theta in &inputs {
             black_box(tree.frame_poses_and_spatial_jacobians(black_box(theta)));
+        }
+    });
+    let all = least(inputs.len(), || {
+        for theta in &inputs {
+            consume(&tree.frame_kinematics(black_box(theta)));
         }
     });
     let scalar = least(inputs.len(), || {
@@ -115,8 +118,9 @@ where
         None => f64::NAN,
     };
     println!(
-        "{name}: floor ({N} sin_cos) {floor:.1} ns; frame_poses_and_spatial_jacobians {method:.1} ns ({:.2}x); scalar path {scalar:.1} ns ({:.2}x); whole body in AVX2 {call:.1} ({:.2}x)",
+        "{name}: floor ({N} sin_cos) {floor:.1} ns; frame_poses_and_spatial_jacobians {method:.1} ns ({:.2}x); frame_kinematics {all:.1} ns ({:.2}x); scalar path {scalar:.1} ns ({:.2}x); whole body in AVX2 {call:.1} ({:.2}x)",
         method / floor,
+        all / floor,
         scalar / floor,
         call / floor,
     );
