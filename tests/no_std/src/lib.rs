@@ -1,5 +1,5 @@
 //! A firmware-style consumer of screwgen: `#![no_std]`, no allocator, `f32`,
-//! sin/cos from `libm`. CI builds it for `thumbv7em-none-eabihf` (a Cortex-M4F).
+//! sin/cos from `libm`. CI checks it for `thumbv7em-none-eabihf` (a Cortex-M4F).
 #![no_std]
 #![deny(warnings)]
 
