@@ -80,6 +80,7 @@ mod scalar;
 #[cfg(test)]
 mod test_util;
 
+pub use analysis::analytic_ik::refine::{refined, NearKind, NearRelation, REFINE_STEPS};
 pub use analysis::analytic_ik::solutions::{Branch, IkSolutionEntry, IkSolutions, MAX_SOLUTIONS};
 pub use analysis::analytic_ik::AnalyticIk;
 pub use analysis::error::{IkError, JacobianError, RepresentationSingularity};
@@ -128,7 +129,7 @@ pub use chain::error::{ChainError, TreeError};
 pub use chain::error::{DofError, ThetaLengthError};
 pub use chain::joint::{Joint, JointKind};
 pub use chain::lanes::lane_chain::{LaneChain, LanePose};
-pub use chain::lanes::lane_tree::{JacobianColumns, LaneTree};
+pub use chain::lanes::lane_tree::{FramePoses, JacobianColumns, LaneTree};
 pub use chain::serial::chain_trait::{Chain, PoseAndJacobians};
 pub use chain::serial::derivatives::PointAcceleration;
 #[cfg(feature = "std")]
@@ -179,13 +180,15 @@ pub mod __private {
         DistanceConstants, ElbowConstants, HeightConstants, ShoulderConstants,
         SphericalWristConstants, ThreeParallelConstants, Turned,
     };
+    pub use crate::analysis::analytic_ik::refine::{refined, NearKind, NearRelation};
     pub use crate::analysis::analytic_ik::reversed::{reversed_chain, reversed_solutions};
+    pub use crate::analysis::analytic_ik::search::{held_solutions, two_intersecting_search};
     pub use crate::analysis::analytic_ik::solutions::{HeldJoint, IkSolutions};
     pub use crate::analysis::analytic_ik::AnalyticIk;
     pub use crate::chain::error::{ChainError, TreeError};
     pub use crate::chain::joint::Joint;
     pub use crate::chain::lanes::lane_chain::{LaneChain, LanePose};
-    pub use crate::chain::lanes::lane_tree::{JacobianColumns, LaneTree};
+    pub use crate::chain::lanes::lane_tree::{FramePoses, JacobianColumns, LaneTree};
     pub use crate::chain::serial::chain_trait::{Chain, PoseAndJacobians};
     pub use crate::chain::serial::derivatives::PointAcceleration;
     pub use crate::chain::serial::poe::PoeChain;
@@ -210,7 +213,7 @@ pub mod __private {
     #[cfg(all(feature = "simd", any(target_arch = "x86", target_arch = "x86_64")))]
     pub use crate::scalar::sin_cos_many::LaneTrig;
     pub use crate::scalar::sin_cos_many::{
-        lanes_in_one_configuration, DetectedTrig, ScalarTrig, SinCosMany,
+        lanes_in_one_configuration, whole_body_in_avx512, DetectedTrig, ScalarTrig, SinCosMany,
     };
     pub use nalgebra::convert;
     pub use nalgebra::{ArrayStorage, Matrix3, Matrix6, SMatrix, Vector3, Vector6};

@@ -1,10 +1,30 @@
 //! The chain's closed-form class, from the relations of its joints' lines
-//! (parallel, intersecting or neither, within [`TOLERANCE`]), and the
-//! class's singular conditions.
+//! (parallel, intersecting or neither, within a [`Tolerance`]: [`TOLERANCE`]
+//! unless the attribute loosens it), the relations accepted only within the
+//! loosened one, and the class's singular conditions.
 
 use crate::model::{Chain, Motion};
 
 use super::TOLERANCE;
+
+/// How far from parallel (an angle, radians) and from meeting (a distance,
+/// the chain's unit of length) two axes may be and still count as parallel
+/// or meeting.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Tolerance {
+    /// Radians.
+    pub angle: f64,
+    /// Metres, or the chain's unit.
+    pub distance: f64,
+}
+
+impl Tolerance {
+    /// [`TOLERANCE`] for both: exact geometry up to rounding.
+    pub const DEFAULT: Tolerance = Tolerance {
+        angle: TOLERANCE,
+        distance: TOLERANCE,
+    };
+}
 
 pub(super) type Vector = [f64; 3];
 
@@ -86,18 +106,32 @@ impl Relation {
     }
 }
 
-/// The relation of two axes, with [`TOLERANCE`].
-pub fn relation(a: &Line, b: &Line) -> Relation {
-    let normal = cross(a.direction, b.direction);
-    let sine = norm(normal);
-    if sine <= TOLERANCE {
+/// The relation of two axes within `tolerance`: parallel when the angle
+/// between their lines is at most `tolerance.angle`, meeting when they are
+/// not parallel and their common perpendicular is at most
+/// `tolerance.distance` long.
+pub fn relation(a: &Line, b: &Line, tolerance: &Tolerance) -> Relation {
+    if angle_between(a, b) <= tolerance.angle {
         return Relation::Parallel;
     }
-    if a.revolute && b.revolute && dot(sub(a.point, b.point), normal).abs() / sine <= TOLERANCE {
+    if a.revolute && b.revolute && gap(a, b) <= tolerance.distance {
         Relation::Intersecting
     } else {
         Relation::Neither
     }
+}
+
+/// The angle between two lines (not directions: 0 for opposite ones),
+/// within [0, π/2].
+pub(super) fn angle_between(a: &Line, b: &Line) -> f64 {
+    norm(cross(a.direction, b.direction)).atan2(dot(a.direction, b.direction).abs())
+}
+
+/// The length of the common perpendicular of two lines that are not
+/// parallel.
+pub(super) fn gap(a: &Line, b: &Line) -> f64 {
+    let normal = cross(a.direction, b.direction);
+    dot(sub(a.point, b.point), normal).abs() / norm(normal)
 }
 
 /// The distance of `point` from the line.
@@ -127,6 +161,12 @@ pub enum Class {
     SphericalWristIntersecting,
     /// Axes 4, 5, 6 meeting in one point after parallel axes 2 and 3.
     SphericalWristParallel,
+    /// No closed form: axes 5 and 6 meet, axes 1 and 2 meet, joint 4 moves
+    /// their meeting point; θ4 searched (IK-Geo's `two_intersecting`).
+    SearchIntersecting,
+    /// No closed form: axes 5 and 6 meet, axes 2 and 3 are parallel, joint
+    /// 4 moves their meeting point; θ4 searched.
+    SearchParallel,
 }
 
 impl Class {
@@ -145,7 +185,21 @@ impl Class {
             Class::SphericalWristParallel => {
                 "a spherical wrist (axes 4, 5, 6 meet) after parallel axes 2 and 3".to_string()
             }
+            Class::SearchIntersecting | Class::SearchParallel => format!(
+                "no closed form; a 1D search over θ4 (IK-Geo's `two_intersecting`): axes 5 and 6 \
+                 meet, joints 1 to 3 place their meeting point in closed form ({})",
+                if self == Class::SearchIntersecting {
+                    "axes 1 and 2 meet"
+                } else {
+                    "axes 2 and 3 parallel"
+                }
+            ),
         }
+    }
+
+    /// Whether the class solves by a 1D search rather than in closed form.
+    pub(super) fn is_search(self) -> bool {
+        matches!(self, Class::SearchIntersecting | Class::SearchParallel)
     }
 }
 
@@ -215,8 +269,96 @@ impl Classified {
                 "a spherical shoulder (axes 1, 2, 3 meet) and parallel axes 4 and 5: {tool}, \
                  a spherical wrist after parallel axes"
             ),
+            Class::SearchIntersecting | Class::SearchParallel => format!(
+                "no closed form; a 1D search over θ3 (IK-Geo's `two_intersecting`), {tool}: axes 1 \
+                 and 2 meet, joints 4 to 6 place their meeting point in closed form ({})",
+                if self.class == Class::SearchIntersecting {
+                    "axes 5 and 6 meet"
+                } else {
+                    "axes 4 and 5 parallel"
+                }
+            ),
         }
     }
+}
+
+/// A relation a class needs, as it holds on a chain's lines.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Needed {
+    /// The axes, 1-based in the class's reading: two (parallel or meeting)
+    /// or three (the third through the point where the first two meet).
+    pub axes: Vec<usize>,
+    /// Parallel (measured by an angle) rather than meeting (by a distance).
+    pub parallel: bool,
+    /// How far from exact: the angle between the lines (radians), or the
+    /// common perpendicular's length, or the third axis's distance from the
+    /// first two's meeting point.
+    pub deviation: f64,
+}
+
+impl Needed {
+    /// `axes 2 and 3 parallel within 1.2e-5 rad`, the axes named by `label`.
+    pub(super) fn describe(&self, label: &dyn Fn(usize) -> String) -> String {
+        let names: Vec<String> = self.axes.iter().map(|&k| label(k)).collect();
+        if self.parallel {
+            format!(
+                "axes {} and {} parallel within {:.1e} rad",
+                names[0], names[1], self.deviation
+            )
+        } else if names.len() == 2 {
+            format!(
+                "axes {} and {} meeting within {:.1e}",
+                names[0], names[1], self.deviation
+            )
+        } else {
+            format!(
+                "axis {} through the point where axes {} and {} meet within {:.1e}",
+                names[2], names[0], names[1], self.deviation
+            )
+        }
+    }
+}
+
+/// The relations `class` needs of the six `lines` (in its reading), each
+/// with its deviation: what the classification accepted.
+pub fn needed_relations(class: Class, lines: &[Line; 6]) -> Vec<Needed> {
+    let parallel = |i: usize, j: usize| Needed {
+        axes: vec![i, j],
+        parallel: true,
+        deviation: angle_between(&lines[i - 1], &lines[j - 1]),
+    };
+    let meeting = |i: usize, j: usize| Needed {
+        axes: vec![i, j],
+        parallel: false,
+        deviation: gap(&lines[i - 1], &lines[j - 1]),
+    };
+    match class {
+        Class::ThreeParallel => vec![parallel(2, 3), parallel(3, 4), meeting(5, 6)],
+        Class::SearchIntersecting => vec![meeting(1, 2), meeting(5, 6)],
+        Class::SearchParallel => vec![parallel(2, 3), meeting(5, 6)],
+        Class::SphericalWristIntersecting | Class::SphericalWristParallel => {
+            let shoulder = if class == Class::SphericalWristIntersecting {
+                meeting(1, 2)
+            } else {
+                parallel(2, 3)
+            };
+            let through = Needed {
+                axes: vec![4, 5, 6],
+                parallel: false,
+                deviation: distance_to_line(&lines[5], meeting_point(&lines[3], &lines[4])),
+            };
+            vec![shoulder, meeting(4, 5), meeting(5, 6), through]
+        }
+    }
+}
+
+/// The relations of `found` that hold within its tolerance but not within
+/// [`Tolerance::DEFAULT`]: those only the attribute's tolerance accepted.
+pub fn near_relations(found: &Classified) -> Vec<Needed> {
+    needed_relations(found.class, &found.lines)
+        .into_iter()
+        .filter(|needed| needed.deviation > TOLERANCE)
+        .collect()
 }
 
 /// The chain read from the tool: the lines in reverse order, directions
@@ -233,17 +375,45 @@ pub(super) fn reversed_lines(lines: &[Line; 6]) -> [Line; 6] {
 }
 
 /// The class of six joints read from the base or, failing that, from the
-/// tool (reversed), if they have one.
-pub fn classify_either(lines: &[Line; 6]) -> Option<(Class, bool)> {
-    classify(lines)
+/// tool (reversed), if they have one; a closed form before a search.
+pub fn classify_either(lines: &[Line; 6], tolerance: &Tolerance) -> Option<(Class, bool)> {
+    let reversed = reversed_lines(lines);
+    classify(lines, tolerance)
         .map(|class| (class, false))
-        .or_else(|| classify(&reversed_lines(lines)).map(|class| (class, true)))
+        .or_else(|| classify(&reversed, tolerance).map(|class| (class, true)))
+        .or_else(|| classify_search(lines, tolerance).map(|class| (class, false)))
+        .or_else(|| classify_search(&reversed, tolerance).map(|class| (class, true)))
+}
+
+/// The 1D-search class of six joints without a closed form: axes 5 and 6
+/// meet at a point joint 4 (revolute) moves, and joints 1 to 3 place a
+/// point in closed form (axes 1 and 2 meeting with joint 3 moving the point
+/// off their meeting point, or axes 2 and 3 parallel).
+pub fn classify_search(lines: &[Line; 6], tolerance: &Tolerance) -> Option<Class> {
+    use Relation::{Intersecting, Parallel};
+    let rel = |i: usize, j: usize| relation(&lines[i], &lines[j], tolerance);
+    let revolute = |range: core::ops::Range<usize>| range.into_iter().all(|i| lines[i].revolute);
+    if !revolute(3..6) || rel(4, 5) != Intersecting || !revolute(0..2) {
+        return None;
+    }
+    let wrist_point = meeting_point(&lines[4], &lines[5]);
+    if distance_to_line(&lines[3], wrist_point) <= tolerance.distance {
+        return None;
+    }
+    if rel(0, 1) == Intersecting {
+        let centre = meeting_point(&lines[0], &lines[1]);
+        let third_moves =
+            !lines[2].revolute || distance_to_line(&lines[2], centre) > tolerance.distance;
+        return third_moves.then_some(Class::SearchIntersecting);
+    }
+    (lines[2].revolute && rel(1, 2) == Parallel && rel(0, 1) != Parallel)
+        .then_some(Class::SearchParallel)
 }
 
 /// The class of six joints, if they have one.
-pub fn classify(lines: &[Line; 6]) -> Option<Class> {
+pub fn classify(lines: &[Line; 6], tolerance: &Tolerance) -> Option<Class> {
     use Relation::{Intersecting, Parallel};
-    let rel = |i: usize, j: usize| relation(&lines[i], &lines[j]);
+    let rel = |i: usize, j: usize| relation(&lines[i], &lines[j], tolerance);
     let revolute = |range: core::ops::Range<usize>| range.into_iter().all(|i| lines[i].revolute);
     if revolute(0..6)
         && rel(1, 2) == Parallel
@@ -257,14 +427,14 @@ pub fn classify(lines: &[Line; 6]) -> Option<Class> {
     let wrist = revolute(3..6)
         && rel(3, 4) == Intersecting
         && rel(4, 5) == Intersecting
-        && distance_to_line(&lines[5], meeting_point(&lines[3], &lines[4])) <= TOLERANCE;
+        && distance_to_line(&lines[5], meeting_point(&lines[3], &lines[4])) <= tolerance.distance;
     if !wrist || !revolute(0..2) {
         return None;
     }
     if rel(0, 1) == Intersecting {
         let centre = meeting_point(&lines[0], &lines[1]);
         let third_moves_the_wrist =
-            !lines[2].revolute || distance_to_line(&lines[2], centre) > TOLERANCE;
+            !lines[2].revolute || distance_to_line(&lines[2], centre) > tolerance.distance;
         return third_moves_the_wrist.then_some(Class::SphericalWristIntersecting);
     }
     (lines[2].revolute && rel(1, 2) == Parallel && rel(0, 1) != Parallel)
@@ -349,7 +519,7 @@ pub(super) fn holding_pose(
 }
 
 /// The relations the classes look at, as `1-2 intersecting, ...`.
-pub(super) fn relations_found(lines: &[Line; 6]) -> String {
+pub(super) fn relations_found(lines: &[Line; 6], tolerance: &Tolerance) -> String {
     [(0, 1), (1, 2), (2, 3), (3, 4), (4, 5), (3, 5), (1, 3)]
         .iter()
         .map(|&(i, j)| {
@@ -357,7 +527,7 @@ pub(super) fn relations_found(lines: &[Line; 6]) -> String {
                 "{}-{} {}",
                 i + 1,
                 j + 1,
-                relation(&lines[i], &lines[j]).word()
+                relation(&lines[i], &lines[j], tolerance).word()
             )
         })
         .collect::<Vec<_>>()
@@ -367,7 +537,8 @@ pub(super) fn relations_found(lines: &[Line; 6]) -> String {
 const CLASSES_NEEDED: &str = "axes 2, 3, 4 parallel and 5, 6 intersecting (three parallel, the UR \
      family), or axes 4, 5, 6 meeting in one point after axes 1, 2 intersecting or 2, 3 parallel \
      (spherical wrist), read from the base or from the tool (axes 1, 2, 3 meeting after axes 5, 6 \
-     intersecting or 4, 5 parallel)";
+     intersecting or 4, 5 parallel); or, for a 1D search, axes 5, 6 intersecting after axes 1, 2 \
+     intersecting or 2, 3 parallel (or the same from the tool)";
 
 /// Field values to classify a chain with parameters at: two unrelated sets.
 pub(super) fn parameter_samples(chain: &Chain) -> [Vec<f64>; 2] {
@@ -378,9 +549,13 @@ pub(super) fn parameter_samples(chain: &Chain) -> [Vec<f64>; 2] {
     ]
 }
 
-/// The chain's class with the `held` joints held, or the message saying why
-/// there is none (without the key).
-pub fn classify_chain(chain: &Chain, held: Option<usize>) -> Result<Classified, String> {
+/// The chain's class with the `held` joints held and relations within
+/// `tolerance`, or the message saying why there is none (without the key).
+pub fn classify_chain(
+    chain: &Chain,
+    held: Option<usize>,
+    tolerance: &Tolerance,
+) -> Result<Classified, String> {
     let mut found: Option<Classified> = None;
     let held_values: &[f64] = match held {
         Some(_) => &[0.0, 0.8, 2.1, -1.3],
@@ -398,12 +573,12 @@ pub fn classify_chain(chain: &Chain, held: Option<usize>) -> Result<Classified, 
                 Some(index) => holding(&all, index, value),
                 None => core::array::from_fn(|i| all[i]),
             };
-            let class = classify_either(&lines);
+            let class = classify_either(&lines, tolerance);
             match (class, &found) {
                 (None, _) => {
                     return Err(format!(
                         "`analytic_ik` found no closed form for these axes{held_note}: {}; it needs {CLASSES_NEEDED}",
-                        relations_found(&lines)
+                        relations_found(&lines, tolerance)
                     ));
                 }
                 (Some((class, reversed)), Some(first))
@@ -445,6 +620,11 @@ pub fn singular_conditions(found: &Classified) -> Vec<String> {
         Class::SphericalWristIntersecting | Class::SphericalWristParallel => {
             spherical_wrist_conditions(found.class, &found.lines, &label, found.reversed)
         }
+        Class::SearchIntersecting | Class::SearchParallel => vec![format!(
+            "where two roots of the alignment error in θ{} merge (a double root) or a \
+             subproblem has a double root; such solutions are flagged least squares",
+            label(4)
+        )],
     }
 }
 
@@ -558,12 +738,39 @@ fn spherical_wrist_conditions(
     let intersecting = class == Class::SphericalWristIntersecting;
     let wrist = aligned_roots(lines[4].direction, lines[5].direction, lines[3].direction);
     let centre = meeting_point(&lines[3], &lines[4]);
-    let shoulder_point = if intersecting {
-        meeting_point(&lines[0], &lines[1])
+    let (centre_words, point_words) = centre_and_point_words(intersecting, label, reversed);
+    let elbow = spherical_elbow_condition(intersecting, lines, label, &centre_words, &point_words);
+    let shoulder = if intersecting {
+        format!("{shoulder_stage}: {centre_words} on axis {}", label(1))
     } else {
-        lines[1].point
+        format!(
+            "{shoulder_stage}: {centre_words} at distance {:.6} m from axis {}",
+            dot(lines[1].direction, sub(centre, lines[0].point)).abs(),
+            label(1)
+        )
     };
-    let (centre_words, point_words) = if reversed {
+    vec![
+        format!(
+            "{wrist_stage}: axes {} and {} aligned, θ{} = {}",
+            label(4).min(label(6)),
+            label(4).max(label(6)),
+            label(5),
+            angle_list(wrist)
+        ),
+        elbow,
+        shoulder,
+    ]
+}
+
+/// The words for the wrist centre and for the shoulder point (where axes 1
+/// and 2 meet, or axis 2 of a parallel shoulder) in a spherical-wrist
+/// class's reading.
+fn centre_and_point_words(
+    intersecting: bool,
+    label: &dyn Fn(usize) -> usize,
+    reversed: bool,
+) -> (String, String) {
+    if reversed {
         (
             "the shoulder centre".to_string(),
             if intersecting {
@@ -585,49 +792,46 @@ fn spherical_wrist_conditions(
                 "axis 2".to_string()
             },
         )
+    }
+}
+
+/// The elbow singularity of a spherical-wrist class: a revolute joint 3
+/// stretched or folded, or a slide taking the centre onto the shoulder
+/// point (or never).
+fn spherical_elbow_condition(
+    intersecting: bool,
+    lines: &[Line; 6],
+    label: &dyn Fn(usize) -> usize,
+    centre_words: &str,
+    point_words: &str,
+) -> String {
+    let centre = meeting_point(&lines[3], &lines[4]);
+    let shoulder_point = if intersecting {
+        meeting_point(&lines[0], &lines[1])
+    } else {
+        lines[1].point
     };
-    let elbow = if lines[2].revolute {
-        format!(
+    if lines[2].revolute {
+        return format!(
             "elbow: {centre_words}, axis {} and {point_words} in one plane (arm stretched or folded), θ{} = {}",
             label(3),
             label(3),
             angle_list(stretched_roots(lines, centre, shoulder_point))
+        );
+    }
+    let slide = lines[2].direction;
+    let line = Line {
+        revolute: false,
+        direction: slide,
+        point: centre,
+    };
+    if distance_to_line(&line, shoulder_point) <= TOLERANCE {
+        format!(
+            "elbow: {centre_words} at {point_words}, θ{} = {:.6} m",
+            label(3),
+            dot(slide, sub(shoulder_point, centre))
         )
     } else {
-        let slide = lines[2].direction;
-        let line = Line {
-            revolute: false,
-            direction: slide,
-            point: centre,
-        };
-        if distance_to_line(&line, shoulder_point) <= TOLERANCE {
-            format!(
-                "elbow: {centre_words} at {point_words}, θ{} = {:.6} m",
-                label(3),
-                dot(slide, sub(shoulder_point, centre))
-            )
-        } else {
-            format!("elbow: none (the slide never takes {centre_words} to {point_words})")
-        }
-    };
-    let shoulder = if intersecting {
-        format!("{shoulder_stage}: {centre_words} on axis {}", label(1))
-    } else {
-        format!(
-            "{shoulder_stage}: {centre_words} at distance {:.6} m from axis {}",
-            dot(lines[1].direction, sub(centre, lines[0].point)).abs(),
-            label(1)
-        )
-    };
-    vec![
-        format!(
-            "{wrist_stage}: axes {} and {} aligned, θ{} = {}",
-            label(4).min(label(6)),
-            label(4).max(label(6)),
-            label(5),
-            angle_list(wrist)
-        ),
-        elbow,
-        shoulder,
-    ]
+        format!("elbow: none (the slide never takes {centre_words} to {point_words})")
+    }
 }

@@ -40,7 +40,7 @@ use ik_geo::inverse_kinematics::auxiliary::Matrix3x7;
 use ik_geo::nalgebra as ng;
 use ik_geo::robot::IKSolver;
 use screwgen::{solve_ik, AnalyticIk, Chain, IkOptions, Joint, Se3};
-use screwgen_robots::{LbrIiwa14R820, Panda, StanfordArm, Ur5};
+use screwgen_robots::{LbrIiwa14R820, OffsetPanda, Panda, ParallelElbow, StanfordArm, Ur5};
 
 use screwgen_testkit::Rng;
 
@@ -365,6 +365,155 @@ fn bench(c: &mut Criterion) {
             black_box(panda.robot.ik(black_box(rotation), black_box(translation)))
         })
     });
+    group.finish();
+
+    search_benches(c, &mut rng);
+}
+
+/// ik-geo's form of targets: rotation and translation.
+type IkGeoTargets = Vec<(ng::Matrix3<f64>, ng::Vector3<f64>)>;
+
+/// A solver's answers as (θ with θ7 = 0 for a 6-joint arm, exact).
+type Answers<'a> = &'a dyn Fn(&Se3<f64>) -> Vec<([f64; 7], bool)>;
+
+/// One search chain's targets, ours and ik-geo's, and the exact counts of
+/// both (ik-geo's checked against our forward kinematics), printed.
+fn search_targets(
+    name: &str,
+    thetas: &[[f64; 7]],
+    fk: &dyn Fn(&[f64; 7]) -> Se3<f64>,
+    solve: Answers,
+    home_pose: &Se3<f64>,
+    robots: &[(&str, &ik_geo::robot::Robot)],
+) -> (Vec<Se3<f64>>, IkGeoTargets) {
+    let targets: Vec<Se3<f64>> = thetas.iter().map(fk).collect();
+    let ik_geo_targets: Vec<_> = targets
+        .iter()
+        .map(|t| ik_geo_target(t, home_pose))
+        .collect();
+    let ours: usize = targets
+        .iter()
+        .map(|t| solve(t).iter().filter(|(_, exact)| *exact).count())
+        .sum();
+    let mut line = format!("{name}, {TARGETS} targets: {ours} exact solutions from analytic_ik");
+    for (label, robot) in robots {
+        let (mut called_exact, mut reaching) = (0, 0);
+        for (target, (rotation, translation)) in targets.iter().zip(&ik_geo_targets) {
+            for (q, least_squares) in robot.ik(*rotation, *translation) {
+                let theta = [q[0], q[1], q[2], q[3], q[4], q[5], 0.0];
+                called_exact += usize::from(!least_squares);
+                reaching += usize::from(pose_error(&fk(&theta), target) < 1e-6);
+            }
+        }
+        line += &format!("; ik-geo {label}: {called_exact} called exact, {reaching} within 1e-6");
+    }
+    println!("{line}");
+    (targets, ik_geo_targets)
+}
+
+/// The 1D-search classes against ik-geo's on the same chains, one run.
+fn search_benches(c: &mut Criterion, rng: &mut Rng) {
+    let limits = Panda.joint_limits();
+    let thetas: Vec<[f64; 7]> = (0..TARGETS)
+        .map(|_| {
+            let mut theta = rng.within(&limits);
+            theta[6] = 0.0;
+            theta
+        })
+        .collect();
+    let chain = OffsetPanda.to_poe_chain().expect("a valid chain");
+    let home = *chain.home_pose();
+    let panda_geo = ik_geo_robot_meeting_from(
+        &chain.joints()[..6],
+        &home,
+        ik_geo::robot::two_intersecting,
+        4,
+    );
+    let (targets, geo_targets) = search_targets(
+        "offset Panda (a7 = 0)",
+        &thetas,
+        &|t| OffsetPanda.forward_kinematics(t),
+        &|t| {
+            let s = OffsetPanda.analytic_ik(t, &[0.0]);
+            s.entries().iter().map(|e| (e.theta, e.exact)).collect()
+        },
+        &home,
+        &[("two_intersecting", &panda_geo)],
+    );
+    let mut next = 0;
+    let mut group = c.benchmark_group("analytic_ik/offset panda a7 held (1D search)");
+    group.bench_function("screwgen analytic_ik (1D search, all solutions)", |b| {
+        b.iter(|| {
+            next = (next + 1) % TARGETS;
+            black_box(OffsetPanda.analytic_ik(black_box(&targets[next]), &[0.0]))
+        })
+    });
+    group.bench_function("ik-geo 0.1.2 two_intersecting (1D search)", |b| {
+        b.iter(|| {
+            next = (next + 1) % TARGETS;
+            let (rotation, translation) = geo_targets[next];
+            black_box(panda_geo.ik(black_box(rotation), black_box(translation)))
+        })
+    });
+    group.finish();
+    parallel_elbow_bench(c, rng);
+}
+
+/// [`search_benches`] on the parallel-elbow chain: ik-geo's `two_parallel`
+/// and `two_intersecting`.
+fn parallel_elbow_bench(c: &mut Criterion, rng: &mut Rng) {
+    let thetas: Vec<[f64; 7]> = (0..TARGETS)
+        .map(|_| {
+            let mut theta = [0.0; 7];
+            for value in &mut theta[..6] {
+                *value = rng.uniform(-3.1, 3.1);
+            }
+            theta
+        })
+        .collect();
+    let chain = ParallelElbow.to_poe_chain().expect("a valid chain");
+    let home = *chain.home_pose();
+    let parallel = ik_geo_robot(chain.joints(), &home, ik_geo::robot::two_parallel);
+    let intersecting = ik_geo_robot(chain.joints(), &home, ik_geo::robot::two_intersecting);
+    let six = |t: &[f64; 7]| -> [f64; 6] { core::array::from_fn(|i| t[i]) };
+    let (targets, geo_targets) = search_targets(
+        "parallel elbow",
+        &thetas,
+        &|t| ParallelElbow.forward_kinematics(&six(t)),
+        &|t| {
+            let s = ParallelElbow.analytic_ik(t, &[]);
+            let seven = |e: &[f64; 6]| core::array::from_fn(|i| if i < 6 { e[i] } else { 0.0 });
+            s.entries()
+                .iter()
+                .map(|e| (seven(&e.theta), e.exact))
+                .collect()
+        },
+        &home,
+        &[
+            ("two_parallel", &parallel),
+            ("two_intersecting", &intersecting),
+        ],
+    );
+    let mut next = 0;
+    let mut group = c.benchmark_group("analytic_ik/parallel elbow (1D search)");
+    group.bench_function("screwgen analytic_ik (1D search, all solutions)", |b| {
+        b.iter(|| {
+            next = (next + 1) % TARGETS;
+            black_box(ParallelElbow.analytic_ik(black_box(&targets[next]), &[]))
+        })
+    });
+    for (label, robot) in [
+        ("two_parallel", &parallel),
+        ("two_intersecting", &intersecting),
+    ] {
+        group.bench_function(format!("ik-geo 0.1.2 {label} (1D search)"), |b| {
+            b.iter(|| {
+                next = (next + 1) % TARGETS;
+                let (rotation, translation) = geo_targets[next];
+                black_box(robot.ik(black_box(rotation), black_box(translation)))
+            })
+        });
+    }
     group.finish();
 }
 
