@@ -444,17 +444,18 @@ fn tree_bodies(target: &Target, tree: &Tree, functions: &TreeFunctions) -> Token
 }
 
 /// Whether `frame_poses_and_spatial_jacobians` runs whole in AVX-512 on a
-/// CPU with it (every other body does): for trees of up to 16 joints. A
-/// choice by measurement (Zen 5, `tree_instructions times`, least times
-/// over interleaved rounds, × floor, whole in AVX-512 against the AVX2-lanes
-/// body): the G1 (29 joints) 0.81-0.84 against 0.73-0.76 in three runs,
-/// Baxter (15) 0.70-0.73 against 0.79-0.83, the Panda's links (7) a tie;
-/// every other body of the three as fast or faster whole in AVX-512 (the
-/// G1's `frame_kinematics` 1.07-1.15 against 1.33-1.66). The G1's body
-/// compiled for AVX2 as a whole is as fast as its AVX2 lanes, so it is the
-/// AVX-512 code of that body (not its spills: it has fewer) that is slower.
-fn whole_poses_and_spatial_in_avx512(tree: &Tree) -> bool {
-    tree.dof() <= 16
+/// CPU with it (every other body does): yes, by measurement (Zen 5,
+/// `tree_instructions times`, least times over interleaved rounds, × floor,
+/// whole in AVX-512 against the AVX2-lanes body). With four lanes of sines
+/// and cosines in the AVX-512 body (`LaneTrig`) the G1's (29 joints) lost,
+/// 0.81-0.84 against 0.73-0.76 in three runs, while Baxter's (15) won,
+/// 0.70-0.73 against 0.79-0.83: the choice was then "up to 16 joints". With
+/// eight lanes (`WideTrig`: four evaluations for the G1 instead of eight)
+/// the G1's wins too, 0.61-0.71 against 0.62-0.79 in four runs, and so does
+/// every other body of the three robots. The choice per body stays, for a
+/// body a measurement finds faster in AVX2 lanes.
+fn whole_poses_and_spatial_in_avx512(_tree: &Tree) -> bool {
+    true
 }
 
 /// The five kinematics methods of an `f64` tree's `Tree`: each runs its

@@ -78,6 +78,46 @@ impl SinCosMany for LaneTrig {
     }
 }
 
+/// Eight angles per evaluation of the lane kernel (`AutoF64x8`, without
+/// FMA: AVX-512 instructions when inlined into a function compiled for it,
+/// which is where the `Tree` methods use it, a whole body in AVX-512).
+/// Within 2 ulp of `f64::sin_cos`, as `LaneTrig` is. The last eight angles
+/// are evaluated together even when they overlap the eight before, fewer
+/// than eight are padded with zeros: the Panda's 7 joints in one
+/// evaluation instead of two, the G1's 29 in four instead of eight.
+#[cfg(all(feature = "simd", any(target_arch = "x86", target_arch = "x86_64")))]
+#[derive(Clone, Copy, Debug)]
+pub struct WideTrig;
+
+#[cfg(all(feature = "simd", any(target_arch = "x86", target_arch = "x86_64")))]
+impl SinCosMany for WideTrig {
+    #[inline(always)]
+    fn sin_cos_many<const M: usize>(angles: &[f64; M]) -> ([f64; M], [f64; M]) {
+        use simba::simd::AutoF64x8;
+        let (mut sines, mut cosines) = ([0.0; M], [0.0; M]);
+        if M < 8 {
+            let mut x = [0.0; 8];
+            x[..M].copy_from_slice(angles);
+            let (s, c) = AutoF64x8::from(x).simd_sin_cos_of();
+            sines.copy_from_slice(&s.0[..M]);
+            cosines.copy_from_slice(&c.0[..M]);
+            return (sines, cosines);
+        }
+        let mut start = 0;
+        while start < M {
+            // The last chunk overlaps the one before when M is no multiple of 8.
+            let at = start.min(M - 8);
+            let mut x = [0.0; 8];
+            x.copy_from_slice(&angles[at..at + 8]);
+            let (s, c) = AutoF64x8::from(x).simd_sin_cos_of();
+            sines[at..at + 8].copy_from_slice(&s.0);
+            cosines[at..at + 8].copy_from_slice(&c.0);
+            start += 8;
+        }
+        (sines, cosines)
+    }
+}
+
 /// What the `Tree` methods of a generated `f64` tree compute their sines and
 /// cosines with: `LaneTrig` in a function of its own compiled for AVX2 and
 /// FMA where `lanes_in_one_configuration` says so (the body around it
@@ -174,6 +214,7 @@ mod tests {
 
     fn check<const M: usize>(angles: [f64; M]) {
         let (s, c) = LaneTrig::sin_cos_many(&angles);
+        let (ws, wc) = WideTrig::sin_cos_many(&angles);
         let (ss, sc) = ScalarTrig::sin_cos_many(&angles);
         for i in 0..M {
             let (bs, bc) = angles[i].sin_cos_of();
@@ -183,11 +224,17 @@ mod tests {
             );
             if angles[i].is_nan() {
                 assert!(s[i].is_nan() && c[i].is_nan());
+                assert!(ws[i].is_nan() && wc[i].is_nan());
                 continue;
             }
             let (es, ec) = angles[i].sin_cos();
             assert!(
                 ulps(s[i], es) <= 2.0 && ulps(c[i], ec) <= 2.0,
+                "{}",
+                angles[i]
+            );
+            assert!(
+                ulps(ws[i], es) <= 2.0 && ulps(wc[i], ec) <= 2.0,
                 "{}",
                 angles[i]
             );
@@ -201,6 +248,8 @@ mod tests {
         check::<3>(core::array::from_fn(angle));
         check::<4>(core::array::from_fn(angle));
         check::<7>(core::array::from_fn(angle));
+        check::<8>(core::array::from_fn(angle));
+        check::<9>(core::array::from_fn(angle));
         check::<15>(core::array::from_fn(angle));
         check::<29>(core::array::from_fn(angle));
         check::<32>(core::array::from_fn(angle));

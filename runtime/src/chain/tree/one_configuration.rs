@@ -9,9 +9,9 @@
 //! FMA, four per lane evaluation, the body's arithmetic as compiled (the same
 //! operations, the scalar path's roundings); everywhere else the scalar
 //! kernel per joint, as before. Where the CPU also has AVX-512 (F and VL)
-//! the bodies the derive chose (`TreeBodies::WHOLE_IN_AVX512`: all but the
-//! poses with J^s of a tree of more than 16 joints, by measurement) run
-//! whole in one function compiled for it instead: the same
+//! the bodies the derive chose (`TreeBodies::WHOLE_IN_AVX512`: all of them,
+//! by measurement) run whole in one function compiled for it instead, their
+//! sines and cosines eight at a time (`WideTrig`): the same
 //! operations and roundings (no contraction into FMA), in 32 vector
 //! registers instead of 16, so that far fewer values of a large body are
 //! spilled to the stack and read back. Compiling the whole body for AVX2
@@ -27,7 +27,7 @@ use crate::geometry::se3::Se3;
     feature = "std",
     any(target_arch = "x86", target_arch = "x86_64")
 ))]
-use crate::scalar::sin_cos_many::LaneTrig;
+use crate::scalar::sin_cos_many::WideTrig;
 use crate::scalar::sin_cos_many::{
     lanes_in_one_configuration, whole_body_in_avx512, DetectedTrig, ScalarTrig, SinCosMany,
 };
@@ -133,7 +133,7 @@ macro_rules! dispatchers {
             tree: &B,
             theta: &[f64; N],
         ) -> $output {
-            tree.$body::<LaneTrig>(theta)
+            tree.$body::<WideTrig>(theta)
         }
 
         $(#[$doc])*
