@@ -72,17 +72,26 @@ use crate::scalar::real::{constant, tolerance, Real};
 #[inline(always)]
 pub(crate) fn solvable<T: Real>(target: &Se3<T>, held: &Option<HeldJoint<T>>) -> bool {
     let rotation = &target.rotation;
-    let finite = rotation
-        .iter()
-        .chain(target.translation.iter())
-        .all(|x| x.is_finite())
+    // The rotation's entries need no test of their own: a NaN or an
+    // infinity among them makes a Gram entry NaN or infinite, which fails
+    // its comparison below.
+    let finite = target.translation.iter().all(|x| x.is_finite())
         && held.is_none_or(|held| held.value.is_finite());
     if !finite {
         return false;
     }
     let tolerance = tolerance::<T>();
-    let gram = rotation.tr_mul(rotation) - Matrix3::identity();
-    gram.iter().all(|x| x.abs() <= tolerance) && rotation.determinant() > T::zero()
+    let one = T::one();
+    let (x, y, z) = (rotation.column(0), rotation.column(1), rotation.column(2));
+    // The Gram matrix RᵀR − I is symmetric: its six distinct entries.
+    let near = |value: T| value.abs() <= tolerance;
+    near(x.dot(&x) - one)
+        && near(y.dot(&y) - one)
+        && near(z.dot(&z) - one)
+        && near(x.dot(&y))
+        && near(x.dot(&z))
+        && near(y.dot(&z))
+        && x.cross(&y).dot(&z) > T::zero()
 }
 
 /// A vector turned about a fixed axis by an angle θ, as
@@ -131,10 +140,99 @@ impl<T: Real> Turned<T> {
     }
 }
 
+/// The coordinate axis a unit axis lies along.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Along {
+    X,
+    Y,
+    Z,
+}
+
+/// Which coordinate axis `axis` is, with its sign (±1), if it is exactly
+/// ±x, ±y or ±z: most arms' axes at the zero configuration. For the
+/// literal constants of a chain of numbers the comparisons fold away and
+/// the turns, projections and products below take the few operations of a
+/// plane rotation: the general forms multiply by the zeros (a product with
+/// 0.0 is not folded, it may be NaN or −0), three times the work. For
+/// constants computed at run time they cost a few comparisons.
+#[inline(always)]
+fn along<T: Real>(axis: &Vector3<T>) -> Option<(Along, T)> {
+    let (zero, one) = (T::zero(), T::one());
+    if axis.x == zero && axis.y == zero && axis.z.abs() == one {
+        Some((Along::Z, axis.z))
+    } else if axis.x == zero && axis.z == zero && axis.y.abs() == one {
+        Some((Along::Y, axis.y))
+    } else if axis.y == zero && axis.z == zero && axis.x.abs() == one {
+        Some((Along::X, axis.x))
+    } else {
+        None
+    }
+}
+
 /// v turned about the unit `axis` by the angle whose sine and cosine are given.
 #[inline(always)]
 fn turn<T: Real>(axis: &Vector3<T>, sin: T, cos: T, v: &Vector3<T>) -> Vector3<T> {
-    v * cos + axis.cross(v) * sin + axis * (axis.dot(v) * (T::one() - cos))
+    match along(axis) {
+        Some((Along::Z, sign)) => {
+            let sin = sin * sign;
+            Vector3::new(v.x * cos - v.y * sin, v.y * cos + v.x * sin, v.z)
+        }
+        Some((Along::Y, sign)) => {
+            let sin = sin * sign;
+            Vector3::new(v.x * cos + v.z * sin, v.y, v.z * cos - v.x * sin)
+        }
+        Some((Along::X, sign)) => {
+            let sin = sin * sign;
+            Vector3::new(v.x, v.y * cos - v.z * sin, v.z * cos + v.y * sin)
+        }
+        None => v * cos + axis.cross(v) * sin + axis * (axis.dot(v) * (T::one() - cos)),
+    }
+}
+
+/// axis · v for a unit `axis`.
+#[inline(always)]
+fn axis_dot<T: Real>(axis: &Vector3<T>, v: &Vector3<T>) -> T {
+    match along(axis) {
+        Some((Along::Z, sign)) => v.z * sign,
+        Some((Along::Y, sign)) => v.y * sign,
+        Some((Along::X, sign)) => v.x * sign,
+        None => axis.dot(v),
+    }
+}
+
+/// The part of v ⊥ the unit `axis`, given axis · v.
+#[inline(always)]
+fn across<T: Real>(axis: &Vector3<T>, v: &Vector3<T>, along_axis: T) -> Vector3<T> {
+    let zero = T::zero();
+    match along(axis) {
+        Some((Along::Z, _)) => Vector3::new(v.x, v.y, zero),
+        Some((Along::Y, _)) => Vector3::new(v.x, zero, v.z),
+        Some((Along::X, _)) => Vector3::new(zero, v.y, v.z),
+        None => v - axis * along_axis,
+    }
+}
+
+/// axis · (a × b) for a unit `axis`.
+#[inline(always)]
+fn axis_triple<T: Real>(axis: &Vector3<T>, a: &Vector3<T>, b: &Vector3<T>) -> T {
+    match along(axis) {
+        Some((Along::Z, sign)) => (a.x * b.y - a.y * b.x) * sign,
+        Some((Along::Y, sign)) => (a.z * b.x - a.x * b.z) * sign,
+        Some((Along::X, sign)) => (a.y * b.z - a.z * b.y) * sign,
+        None => axis.dot(&a.cross(b)),
+    }
+}
+
+/// The larger of two finite values: `maxsd`, where `max` (which returns
+/// the other of a NaN) takes about ten instructions. The kernels' values
+/// are finite ([`solvable`] checked the target).
+#[inline(always)]
+fn larger<T: Real>(a: T, b: T) -> T {
+    if a > b {
+        a
+    } else {
+        b
+    }
 }
 
 /// An angle within (−3π, 3π] moved into (−π, π] (the generic wrap otherwise).
@@ -262,11 +360,11 @@ fn rotation_to_point<T: Real>(
     q: &Vector3<T>,
     tolerances: &Tolerances<T>,
 ) -> (T, T, T, bool) {
-    let (p_along, q_along) = (axis.dot(p), axis.dot(q));
-    let (p_perp, q_perp) = (p - axis * p_along, q - axis * q_along);
-    let y = axis.dot(&p_perp.cross(&q_perp));
+    let (p_along, q_along) = (axis_dot(axis, p), axis_dot(axis, q));
+    let (p_perp, q_perp) = (across(axis, p, p_along), across(axis, q, q_along));
+    let y = axis_triple(axis, &p_perp, &q_perp);
     let x = p_perp.dot(&q_perp);
-    let scale_squared = p.norm_squared().max(q.norm_squared());
+    let scale_squared = larger(p.norm_squared(), q.norm_squared());
     let (p_squared, q_squared) = (p_perp.norm_squared(), q_perp.norm_squared());
     let length = (x * x + y * y).sqrt();
     let (singular, reach) = (tolerances.singular, tolerances.reach);
@@ -319,7 +417,7 @@ impl<T: Real> HeightConstants<T> {
     /// θ with the height `height` (the generic `rotation_to_height`).
     #[inline(always)]
     fn roots(&self, height: T, tolerances: &Tolerances<T>) -> Roots<T> {
-        let scale = self.length.max(height.abs());
+        let scale = larger(self.length, height.abs());
         if self.amplitude <= tolerances.singular * scale {
             return Roots::one(T::zero(), T::zero(), T::one(), false);
         }
@@ -379,7 +477,7 @@ impl<T: Real> DistanceConstants<T> {
     #[inline(always)]
     fn roots(&self, distance_squared: T, tolerances: &Tolerances<T>) -> Roots<T> {
         // scale² = max(|p|, |q|, d)², without the square root of d².
-        let scale_squared = (self.length * self.length).max(distance_squared);
+        let scale_squared = larger(self.length * self.length, distance_squared);
         if self.radii <= tolerances.singular * scale_squared {
             return Roots::one(T::zero(), T::zero(), T::one(), false);
         }
@@ -433,12 +531,12 @@ impl<T: Real> ShoulderConstants<T> {
         let (cosine, sine) = (self.cosine.dot(&v), self.sine.dot(&v));
         let amplitude_squared = cosine * cosine + sine * sine;
         // amplitude ≤ s · max(|v|, |height|), on squares.
-        let scale_squared = v.norm_squared().max(self.height * self.height);
+        let scale_squared = larger(v.norm_squared(), self.height * self.height);
         if amplitude_squared <= tolerances.singular * tolerances.singular * scale_squared {
             return Roots::one(T::zero(), T::zero(), T::one(), false);
         }
         let amplitude = amplitude_squared.sqrt();
-        let fixed = self.tilt * self.axis.dot(&v);
+        let fixed = self.tilt * axis_dot(&self.axis, &v);
         let (centre_sin, centre_cos) = (sine / amplitude, cosine / amplitude);
         cosine_roots(
             sine.atan2_of(cosine),
@@ -937,13 +1035,13 @@ impl<T: Real> SphericalWristConstants<T> {
             let v = turn(axis2, sin[1], cos[1], &v);
             rotation.tr_mul(&turn(axis1, sin[0], cos[0], &v))
         };
-        let height = axis4.dot(&wrist_axis);
+        let height = axis_dot(axis4, &wrist_axis);
         let fifths = self.wrist.roots(height, tolerances);
-        let wrist_across = wrist_axis - axis4 * height;
+        let wrist_across = across(axis4, &wrist_axis, height);
         let wrist_exact =
             fifths.exact && wrist_across.norm_squared() > tolerances.singular * tolerances.singular;
         let tool_last = &self.tool_last_axis;
-        let fourth_across = tool_fourth - tool_last * tool_last.dot(&tool_fourth);
+        let fourth_across = across(tool_last, &tool_fourth, axis_dot(tool_last, &tool_fourth));
         // Subproblem 2's branch + (first) is the root c − δ of the height.
         let first = fifths.count - 1;
         for i in 0..fifths.count {
@@ -957,13 +1055,9 @@ impl<T: Real> SphericalWristConstants<T> {
                 let p = self.fifth_last.at(sin5, cos5);
                 let q = self.tool_back_fourth.at(sin5, cos5);
                 (
-                    axis4
-                        .dot(&p.cross(&wrist_across))
-                        .atan2_of(p.dot(&wrist_across)),
+                    axis_triple(axis4, &p, &wrist_across).atan2_of(p.dot(&wrist_across)),
                     theta5,
-                    tool_last
-                        .dot(&fourth_across.cross(&q))
-                        .atan2_of(fourth_across.dot(&q)),
+                    axis_triple(tool_last, &fourth_across, &q).atan2_of(fourth_across.dot(&q)),
                 )
             };
         }
@@ -1038,12 +1132,12 @@ fn two_rotations<T: Real>(
     let cross = first_axis.cross(second_axis);
     let cosine = first_axis.dot(second_axis);
     let sine_squared = cross.norm_squared();
-    let (along_first, along_second) = (first_axis.dot(q), second_axis.dot(p));
+    let (along_first, along_second) = (axis_dot(first_axis, q), axis_dot(second_axis, p));
     let alpha = (along_first - cosine * along_second) / sine_squared;
     let beta = (along_second - cosine * along_first) / sine_squared;
     let two: T = constant(2.0);
     let (p_norm, q_norm) = (p.norm(), q.norm());
-    let scale = p_norm.max(q_norm);
+    let scale = larger(p_norm, q_norm);
     let rest = p.norm_squared() - alpha * alpha - beta * beta - two * alpha * beta * cosine;
     let gamma_squared = rest / sine_squared;
     let mut exact = (p_norm - q_norm).abs() <= tolerances.reach * scale;
