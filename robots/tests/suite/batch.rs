@@ -513,6 +513,128 @@ fn the_batch_builder_gives_body_jacobians_at_every_level() {
     }
 }
 
+/// `Batch::kinematics` (g_e, J^s and J^b in one call) at every level, in
+/// both layouts and over threads: each configuration against the run-time
+/// evaluator's scalar `kinematics` (to 1e-12), J^s against Ad_{g_e} J^b of
+/// the batch's own outputs, and bit for bit the batch's one-operation
+/// methods and the serial run.
+#[test]
+fn the_kinematics_batch_agrees_with_one_configuration_at_a_time() {
+    use screwgen::batch::{Batch, JacobianBlock, PoseAndJacobiansBlock, PoseBlock};
+    use screwgen::PoseAndJacobians;
+    /// Each against the evaluator's one-configuration `kinematics`, and J^s
+    /// against Ad_{g_e} J^b, to 1e-12.
+    fn assert_near<const N: usize>(
+        got: &PoseAndJacobians<f64, N>,
+        expected: &PoseAndJacobians<f64, N>,
+        at: &str,
+    ) {
+        let errors = [
+            (got.pose.to_homogeneous() - expected.pose.to_homogeneous()).amax(),
+            (got.spatial_jacobian - expected.spatial_jacobian).amax(),
+            (got.body_jacobian - expected.body_jacobian).amax(),
+            (got.spatial_jacobian - got.pose.adjoint() * got.body_jacobian).amax(),
+        ];
+        assert!(
+            errors.iter().all(|&e| e < 1e-12),
+            "{at}: g_e, J^s, J^b, J^s − Ad J^b off by {errors:?}"
+        );
+    }
+    fn check<const N: usize>(
+        name: &str,
+        chain: &(impl LaneChain<N> + Sync),
+        evaluator: PoeChain<f64, N>,
+    ) {
+        for level in levels() {
+            let batch = Batch::new().level(level);
+            for count in LENGTHS.into_iter().chain([1100]) {
+                let at =
+                    |k: usize| format!("{name} at {} ({count} configurations, #{k})", level.name());
+                let thetas = configurations(&evaluator, count);
+                // One configuration a time.
+                let mut all = vec![PoseAndJacobians::default(); count];
+                batch.kinematics(chain, &thetas, &mut all).unwrap();
+                let mut parallel = vec![PoseAndJacobians::default(); count];
+                batch
+                    .parallel()
+                    .kinematics(chain, &thetas, &mut parallel)
+                    .unwrap();
+                assert_eq!(all, parallel, "{}", at(0));
+                let mut poses = vec![Se3::identity(); count];
+                let mut spatial = vec![SMatrix::<f64, 6, N>::zeros(); count];
+                let mut body = spatial.clone();
+                batch
+                    .forward_kinematics(chain, &thetas, &mut poses)
+                    .unwrap();
+                batch
+                    .spatial_jacobian(chain, &thetas, &mut spatial)
+                    .unwrap();
+                batch.body_jacobian(chain, &thetas, &mut body).unwrap();
+                for (k, got) in all.iter().enumerate() {
+                    let one_at_a_time = (poses[k], spatial[k], body[k]);
+                    assert_eq!(
+                        (got.pose, got.spatial_jacobian, got.body_jacobian),
+                        one_at_a_time,
+                        "{}",
+                        at(k)
+                    );
+                    assert_near(got, &evaluator.kinematics(&thetas[k]), &at(k));
+                }
+                // Blocks of eight.
+                let blocks = theta_blocks(&thetas);
+                let mut all_blocks = vec![PoseAndJacobiansBlock::<N>::default(); blocks.len()];
+                batch
+                    .kinematics_blocks(chain, &blocks, &mut all_blocks)
+                    .unwrap();
+                let mut parallel_blocks = all_blocks.clone();
+                batch
+                    .parallel()
+                    .kinematics_blocks(chain, &blocks, &mut parallel_blocks)
+                    .unwrap();
+                assert_eq!(all_blocks, parallel_blocks, "{} in blocks", at(0));
+                let mut pose_blocks = vec![PoseBlock::default(); blocks.len()];
+                let mut spatial_blocks = vec![JacobianBlock::<N>::ZERO; blocks.len()];
+                let mut body_blocks = spatial_blocks.clone();
+                batch
+                    .forward_kinematics_blocks(chain, &blocks, &mut pose_blocks)
+                    .unwrap();
+                batch
+                    .spatial_jacobian_blocks(chain, &blocks, &mut spatial_blocks)
+                    .unwrap();
+                batch
+                    .body_jacobian_blocks(chain, &blocks, &mut body_blocks)
+                    .unwrap();
+                for (b, got) in all_blocks.iter().enumerate() {
+                    let one_at_a_time = (pose_blocks[b], spatial_blocks[b], body_blocks[b]);
+                    assert_eq!(
+                        (got.pose, got.spatial_jacobian, got.body_jacobian),
+                        one_at_a_time,
+                        "{} block {b}",
+                        at(0)
+                    );
+                }
+                for (k, theta) in thetas.iter().enumerate() {
+                    let got = all_blocks[k / 8].pose_and_jacobians(k % 8);
+                    assert_near(
+                        &got,
+                        &evaluator.kinematics(theta),
+                        &format!("{} in blocks", at(k)),
+                    );
+                }
+            }
+            assert!(batch
+                .kinematics(chain, &[[0.0; N]; 3], &mut [PoseAndJacobians::default(); 2])
+                .is_err());
+            assert!(batch
+                .kinematics_blocks(chain, &[], &mut [PoseAndJacobiansBlock::default()])
+                .is_err());
+        }
+    }
+    check("UR5", &Ur5, Ur5.to_poe_chain().unwrap());
+    check("Panda", &Panda, Panda.to_poe_chain().unwrap());
+    check("Cobra", &CobraS600, CobraS600.to_poe_chain().unwrap());
+}
+
 /// A chain read from a URDF at run time (`DynChain::from_urdf_file`, turned
 /// into a `PoeChain` of its joint count) batched at every level: g_e, J^s
 /// and J^b of every configuration against the `DynChain`'s own scalar loops

@@ -26,6 +26,7 @@ use crate::batch::configurations::{check, run_at_level, BatchLanes, InLanes};
 use crate::chain::error::BatchLengthError;
 use crate::chain::lanes::lane_chain::{LaneChain, LanePose};
 use crate::chain::lanes::lane_tree::{FramePoses, JacobianColumns, LaneTree};
+use crate::chain::serial::chain_trait::PoseAndJacobians;
 use crate::geometry::se3::Se3;
 #[cfg(any(target_arch = "x86", target_arch = "x86_64"))]
 use crate::scalar::simd_level::SimdLevel;
@@ -245,6 +246,59 @@ impl<const N: usize> Default for JacobianBlock<N> {
     }
 }
 
+/// g_e, J^s and J^b (rows [v; ω]) of [`BLOCK_LANES`] configurations, each
+/// in its block layout: what
+/// [`Batch::kinematics_blocks`](crate::batch::Batch::kinematics_blocks)
+/// writes.
+///
+/// # Example
+///
+/// ```
+/// use screwgen::batch::PoseAndJacobiansBlock;
+/// use screwgen::Se3;
+///
+/// let mut block = PoseAndJacobiansBlock::<2>::default();
+/// block.pose.set_pose(4, &Se3::identity());
+/// block.body_jacobian.columns[1][5][4] = 1.0;
+/// let all = block.pose_and_jacobians(4);
+/// assert_eq!(all.pose, Se3::identity());
+/// assert_eq!(all.body_jacobian[(5, 1)], 1.0);
+/// assert_eq!(all.spatial_jacobian.amax(), 0.0);
+/// ```
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+#[repr(C)]
+pub struct PoseAndJacobiansBlock<const N: usize> {
+    /// g_e of every configuration of the block.
+    pub pose: PoseBlock,
+    /// J^s of every configuration of the block.
+    pub spatial_jacobian: JacobianBlock<N>,
+    /// J^b of every configuration of the block.
+    pub body_jacobian: JacobianBlock<N>,
+}
+
+impl<const N: usize> PoseAndJacobiansBlock<N> {
+    /// The three of lane `k`.
+    ///
+    /// # Panics
+    /// When `k >= BLOCK_LANES`.
+    ///
+    /// # Example
+    ///
+    /// ```
+    /// use screwgen::batch::PoseAndJacobiansBlock;
+    ///
+    /// let all = PoseAndJacobiansBlock::<3>::default().pose_and_jacobians(7);
+    /// assert_eq!(all.spatial_jacobian.amax(), 0.0);
+    /// ```
+    pub fn pose_and_jacobians(&self, k: usize) -> PoseAndJacobians<f64, N> {
+        PoseAndJacobians {
+            pose: self.pose.pose(k),
+            spatial_jacobian: self.spatial_jacobian.jacobian(k),
+            body_jacobian: self.body_jacobian.jacobian(k),
+        }
+    }
+}
+
 /// `lanes[offset..offset + T::LANES]` into one value.
 #[inline(always)]
 fn load<T: BatchLanes>(lanes: &[f64; BLOCK_LANES], offset: usize) -> T {
@@ -304,57 +358,70 @@ pub(crate) trait BlockJob<const N: usize> {
     );
 }
 
-/// g_e of a chain.
-pub(crate) struct ChainPoseBlocks<'a, C: ?Sized>(pub(crate) &'a C);
-
-impl<C: LaneChain<N> + ?Sized, const N: usize> BlockJob<N> for ChainPoseBlocks<'_, C> {
-    type Output = PoseBlock;
-    #[inline(always)]
-    unsafe fn run<T: BatchLanes>(&self, theta: &ThetaBlock<N>, offset: usize, out: &mut PoseBlock) {
-        let lanes: [T; N] = crate::chain::lanes::lane_tree::inlined_array(T::zero(), |j| {
-            load(&theta.joints[j], offset)
-        });
-        store_pose(&self.0.forward_kinematics_lanes(&lanes), out, offset);
-    }
+/// θ of the lanes `offset..offset + T::LANES` of a block: one vector load
+/// a joint.
+#[inline(always)]
+fn load_theta<T: BatchLanes, const N: usize>(theta: &ThetaBlock<N>, offset: usize) -> [T; N] {
+    crate::chain::lanes::lane_tree::inlined_array(T::zero(), |j| load(&theta.joints[j], offset))
 }
 
-/// J^s of a chain.
-pub(crate) struct ChainJacobianBlocks<'a, C: ?Sized>(pub(crate) &'a C);
+/// A block job of a chain: `$body` (`|chain, lanes, out, offset| ..`) gets
+/// the chain, the chunk's θ in lanes, the output block and the chunk's
+/// first lane.
+macro_rules! chain_block_job {
+    (
+        $(#[$doc:meta])* $name:ident, $output:ty,
+        |$chain:ident, $lanes:ident, $out:ident, $offset:ident| $body:expr
+    ) => {
+        $(#[$doc])*
+        pub(crate) struct $name<'a, C: ?Sized>(pub(crate) &'a C);
 
-impl<C: LaneChain<N> + ?Sized, const N: usize> BlockJob<N> for ChainJacobianBlocks<'_, C> {
-    type Output = JacobianBlock<N>;
-    #[inline(always)]
-    unsafe fn run<T: BatchLanes>(
-        &self,
-        theta: &ThetaBlock<N>,
-        offset: usize,
-        out: &mut JacobianBlock<N>,
-    ) {
-        let lanes: [T; N] = crate::chain::lanes::lane_tree::inlined_array(T::zero(), |j| {
-            load(&theta.joints[j], offset)
-        });
-        store_jacobian(&self.0.spatial_jacobian_lanes(&lanes), out, offset);
-    }
+        impl<C: LaneChain<N> + ?Sized, const N: usize> BlockJob<N> for $name<'_, C> {
+            type Output = $output;
+            #[inline(always)]
+            unsafe fn run<T: BatchLanes>(
+                &self,
+                theta: &ThetaBlock<N>,
+                $offset: usize,
+                $out: &mut $output,
+            ) {
+                let $chain = self.0;
+                let $lanes: [T; N] = load_theta(theta, $offset);
+                $body
+            }
+        }
+    };
 }
 
-/// J^b of a chain.
-pub(crate) struct ChainBodyJacobianBlocks<'a, C: ?Sized>(pub(crate) &'a C);
-
-impl<C: LaneChain<N> + ?Sized, const N: usize> BlockJob<N> for ChainBodyJacobianBlocks<'_, C> {
-    type Output = JacobianBlock<N>;
-    #[inline(always)]
-    unsafe fn run<T: BatchLanes>(
-        &self,
-        theta: &ThetaBlock<N>,
-        offset: usize,
-        out: &mut JacobianBlock<N>,
-    ) {
-        let lanes: [T; N] = crate::chain::lanes::lane_tree::inlined_array(T::zero(), |j| {
-            load(&theta.joints[j], offset)
-        });
-        store_jacobian(&self.0.body_jacobian_lanes(&lanes), out, offset);
+chain_block_job!(
+    /// g_e of a chain.
+    ChainPoseBlocks, PoseBlock, |chain, lanes, out, offset| {
+        store_pose(&chain.forward_kinematics_lanes(&lanes), out, offset)
     }
-}
+);
+
+chain_block_job!(
+    /// J^s of a chain.
+    ChainJacobianBlocks, JacobianBlock<N>, |chain, lanes, out, offset| {
+        store_jacobian(&chain.spatial_jacobian_lanes(&lanes), out, offset)
+    }
+);
+
+chain_block_job!(
+    /// J^b of a chain.
+    ChainBodyJacobianBlocks, JacobianBlock<N>, |chain, lanes, out, offset| {
+        store_jacobian(&chain.body_jacobian_lanes(&lanes), out, offset)
+    }
+);
+
+chain_block_job!(
+    /// g_e, J^s and J^b of a chain from one load of θ.
+    ChainKinematicsBlocks, PoseAndJacobiansBlock<N>, |chain, lanes, out, offset| {
+        store_pose(&chain.forward_kinematics_lanes(&lanes), &mut out.pose, offset);
+        store_jacobian(&chain.spatial_jacobian_lanes(&lanes), &mut out.spatial_jacobian, offset);
+        store_jacobian(&chain.body_jacobian_lanes(&lanes), &mut out.body_jacobian, offset);
+    }
+);
 
 /// Every frame's pose of a tree.
 pub(crate) struct TreePoseBlocks<'a, R: ?Sized, const F: usize>(pub(crate) &'a R);
@@ -370,9 +437,7 @@ impl<R: LaneTree<N, F> + ?Sized, const N: usize, const F: usize> BlockJob<N>
         offset: usize,
         out: &mut [PoseBlock; F],
     ) {
-        let lanes: [T; N] = crate::chain::lanes::lane_tree::inlined_array(T::zero(), |j| {
-            load(&theta.joints[j], offset)
-        });
+        let lanes: [T; N] = load_theta(theta, offset);
         self.0
             .frame_poses_lanes_each(&lanes, PoseBlocksOut(out, offset));
     }
@@ -392,9 +457,7 @@ impl<R: LaneTree<N, F> + ?Sized, const N: usize, const F: usize> BlockJob<N>
         offset: usize,
         out: &mut [JacobianBlock<N>; F],
     ) {
-        let lanes: [T; N] = crate::chain::lanes::lane_tree::inlined_array(T::zero(), |j| {
-            load(&theta.joints[j], offset)
-        });
+        let lanes: [T; N] = load_theta(theta, offset);
         self.0
             .frame_spatial_jacobian_columns_lanes(&lanes, ColumnBlocks(out, offset));
     }

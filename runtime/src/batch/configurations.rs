@@ -20,6 +20,7 @@ use simba::simd::{SimdValue, WideF64x4};
 use crate::chain::error::BatchLengthError;
 use crate::chain::lanes::lane_chain::{LaneChain, LanePose};
 use crate::chain::lanes::lane_tree::{inlined_array, FramePoses, JacobianColumns, LaneTree};
+use crate::chain::serial::chain_trait::PoseAndJacobians;
 use crate::geometry::se3::Se3;
 #[cfg(any(target_arch = "x86", target_arch = "x86_64"))]
 use crate::scalar::simd_level::Level;
@@ -466,59 +467,67 @@ pub(crate) trait Job<const N: usize> {
     unsafe fn run<T: BatchLanes>(&self, chunk: &[[f64; N]], outputs: &mut [Self::Output]);
 }
 
-/// g_e of a chain.
-pub(crate) struct ChainPoses<'a, C: ?Sized>(pub(crate) &'a C);
+/// A job of a chain that packs the chunk's θ once and hands the lanes to
+/// `$body` (`|chain, lanes, outputs| ..`, under the caller's safety
+/// contract) with the chain and the chunk's outputs.
+macro_rules! chain_job {
+    ($(#[$doc:meta])* $name:ident, $output:ty, |$chain:ident, $lanes:ident, $outputs:ident| $body:expr) => {
+        $(#[$doc])*
+        pub(crate) struct $name<'a, C: ?Sized>(pub(crate) &'a C);
 
-impl<C: LaneChain<N> + ?Sized, const N: usize> Job<N> for ChainPoses<'_, C> {
-    type Output = Se3<f64>;
-    #[inline(always)]
-    unsafe fn run<T: BatchLanes>(&self, chunk: &[[f64; N]], outputs: &mut [Se3<f64>]) {
-        // SAFETY: the caller's CPU runs `T`'s instructions.
-        let lanes = self
-            .0
-            .forward_kinematics_lanes(&unsafe { pack::<T, N>(chunk) });
-        // SAFETY: the caller's CPU runs `T`'s instructions.
-        unsafe { unpack_pose(&lanes, outputs, |pose| pose) };
-    }
+        impl<C: LaneChain<N> + ?Sized, const N: usize> Job<N> for $name<'_, C> {
+            type Output = $output;
+            #[inline(always)]
+            unsafe fn run<T: BatchLanes>(&self, chunk: &[[f64; N]], $outputs: &mut [$output]) {
+                let $chain = self.0;
+                // SAFETY: the caller's CPU runs `T`'s instructions.
+                let $lanes: [T; N] = unsafe { pack::<T, N>(chunk) };
+                $body
+            }
+        }
+    };
 }
 
-/// J^s of a chain.
-pub(crate) struct ChainJacobians<'a, C: ?Sized>(pub(crate) &'a C);
-
-impl<C: LaneChain<N> + ?Sized, const N: usize> Job<N> for ChainJacobians<'_, C> {
-    type Output = SMatrix<f64, 6, N>;
-    #[inline(always)]
-    unsafe fn run<T: BatchLanes>(&self, chunk: &[[f64; N]], outputs: &mut [SMatrix<f64, 6, N>]) {
+chain_job!(
+    /// g_e of a chain.
+    ChainPoses, Se3<f64>, |chain, lanes, outputs| {
         // SAFETY: the caller's CPU runs `T`'s instructions.
-        let lanes = self
-            .0
-            .spatial_jacobian_lanes(&unsafe { pack::<T, N>(chunk) });
+        unsafe { unpack_pose(&chain.forward_kinematics_lanes(&lanes), outputs, |pose| pose) }
+    }
+);
+
+chain_job!(
+    /// J^s of a chain.
+    ChainJacobians, SMatrix<f64, 6, N>, |chain, lanes, outputs| {
+        let jacobian = chain.spatial_jacobian_lanes(&lanes);
+        // SAFETY: the caller's CPU runs `T`'s instructions.
+        unsafe { unpack(jacobian.as_slice(), outputs, SMatrix::as_mut_slice) }
+    }
+);
+
+chain_job!(
+    /// J^b of a chain.
+    ChainBodyJacobians, SMatrix<f64, 6, N>, |chain, lanes, outputs| {
+        let jacobian = chain.body_jacobian_lanes(&lanes);
+        // SAFETY: the caller's CPU runs `T`'s instructions.
+        unsafe { unpack(jacobian.as_slice(), outputs, SMatrix::as_mut_slice) }
+    }
+);
+
+chain_job!(
+    /// g_e, J^s and J^b of a chain from one packing of θ.
+    ChainKinematics, PoseAndJacobians<f64, N>, |chain, lanes, outputs| {
+        let pose = chain.forward_kinematics_lanes(&lanes);
+        let spatial = chain.spatial_jacobian_lanes(&lanes);
+        let body = chain.body_jacobian_lanes(&lanes);
         // SAFETY: the caller's CPU runs `T`'s instructions.
         unsafe {
-            unpack(lanes.as_slice(), outputs, |jacobian| {
-                jacobian.as_mut_slice()
-            })
-        };
+            unpack_pose(&pose, outputs, |all| &mut all.pose);
+            unpack(spatial.as_slice(), outputs, |all| all.spatial_jacobian.as_mut_slice());
+            unpack(body.as_slice(), outputs, |all| all.body_jacobian.as_mut_slice());
+        }
     }
-}
-
-/// J^b of a chain.
-pub(crate) struct ChainBodyJacobians<'a, C: ?Sized>(pub(crate) &'a C);
-
-impl<C: LaneChain<N> + ?Sized, const N: usize> Job<N> for ChainBodyJacobians<'_, C> {
-    type Output = SMatrix<f64, 6, N>;
-    #[inline(always)]
-    unsafe fn run<T: BatchLanes>(&self, chunk: &[[f64; N]], outputs: &mut [SMatrix<f64, 6, N>]) {
-        // SAFETY: the caller's CPU runs `T`'s instructions.
-        let lanes = self.0.body_jacobian_lanes(&unsafe { pack::<T, N>(chunk) });
-        // SAFETY: the caller's CPU runs `T`'s instructions.
-        unsafe {
-            unpack(lanes.as_slice(), outputs, |jacobian| {
-                jacobian.as_mut_slice()
-            })
-        };
-    }
-}
+);
 
 /// Every frame's pose of a tree.
 pub(crate) struct TreePoses<'a, R: ?Sized, const F: usize>(pub(crate) &'a R);

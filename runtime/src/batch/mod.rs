@@ -5,7 +5,8 @@
 //! [`Batch`] is the one way to run them: a builder holding the level
 //! ([`Batch::level`], [`SimdLevel::detect`] unless set) and the threads
 //! ([`Batch::parallel`], feature `rayon`), with one method per operation
-//! (g_e, J^s, J^b of a chain; every frame's pose and J^s of a tree) over
+//! (g_e, J^s, J^b of a chain, and the three at once: [`Batch::kinematics`];
+//! every frame's pose and J^s of a tree) over
 //! either layout: a slice of configurations (array of structures, `thetas:
 //! &[[f64; N]]`) or blocks of [`BLOCK_LANES`] configurations with one lane
 //! per configuration (structure of arrays, [`ThetaBlock`], the methods'
@@ -31,18 +32,22 @@ mod builder {
     use nalgebra::SMatrix;
 
     use super::blocks::{
-        dispatch_blocks, ChainBodyJacobianBlocks, ChainJacobianBlocks, ChainPoseBlocks,
-        TreeJacobianBlocks, TreePoseBlocks,
+        dispatch_blocks, ChainBodyJacobianBlocks, ChainJacobianBlocks, ChainKinematicsBlocks,
+        ChainPoseBlocks, TreeJacobianBlocks, TreePoseBlocks,
     };
-    pub use super::blocks::{JacobianBlock, PoseBlock, ThetaBlock, BLOCK_LANES};
+    pub use super::blocks::{
+        JacobianBlock, PoseAndJacobiansBlock, PoseBlock, ThetaBlock, BLOCK_LANES,
+    };
     use super::configurations::{
-        dispatch, ChainBodyJacobians, ChainJacobians, ChainPoses, TreeJacobians, TreePoses,
+        dispatch, ChainBodyJacobians, ChainJacobians, ChainKinematics, ChainPoses, TreeJacobians,
+        TreePoses,
     };
     #[cfg(feature = "rayon")]
     use super::parallel::{dispatch_blocks_parallel, dispatch_parallel};
     pub use crate::chain::error::BatchLengthError;
     use crate::chain::lanes::lane_chain::LaneChain;
     use crate::chain::lanes::lane_tree::LaneTree;
+    use crate::chain::serial::chain_trait::PoseAndJacobians;
     use crate::geometry::se3::Se3;
     pub use crate::scalar::simd_level::SimdLevel;
 
@@ -183,311 +188,246 @@ mod builder {
         }
     }
 
-    /// On the calling thread.
-    impl Batch<Serial> {
-        /// G_e (the tool pose) of every configuration: `poses[i]` from `thetas[i]`.
-        ///
-        /// # Errors
-        /// When `thetas` and `poses` differ in length.
-        pub fn forward_kinematics<C: LaneChain<N> + ?Sized, const N: usize>(
-            &self,
-            chain: &C,
-            thetas: &[[f64; N]],
-            poses: &mut [Se3<f64>],
-        ) -> Result<(), BatchLengthError> {
-            dispatch(self.level, &ChainPoses(chain), thetas, poses)
-        }
-
-        /// G_e (the tool pose) in blocks of [`BLOCK_LANES`] configurations, lanes in
-        /// and lanes out: `poses[b]` lane k from `thetas[b]` lane k.
-        ///
-        /// # Errors
-        /// When `thetas` and `poses` differ in length (counted in blocks).
-        pub fn forward_kinematics_blocks<C: LaneChain<N> + ?Sized, const N: usize>(
-            &self,
-            chain: &C,
-            thetas: &[ThetaBlock<N>],
-            poses: &mut [PoseBlock],
-        ) -> Result<(), BatchLengthError> {
-            dispatch_blocks(self.level, &ChainPoseBlocks(chain), thetas, poses)
-        }
-
-        /// J^s (6 × N, rows [v; ω]) of every configuration: `jacobians[i]` from `thetas[i]`.
-        ///
-        /// # Errors
-        /// When `thetas` and `jacobians` differ in length.
-        pub fn spatial_jacobian<C: LaneChain<N> + ?Sized, const N: usize>(
-            &self,
-            chain: &C,
-            thetas: &[[f64; N]],
-            jacobians: &mut [SMatrix<f64, 6, N>],
-        ) -> Result<(), BatchLengthError> {
-            dispatch(self.level, &ChainJacobians(chain), thetas, jacobians)
-        }
-
-        /// J^s (6 × N, rows [v; ω]) in blocks of [`BLOCK_LANES`] configurations, lanes in
-        /// and lanes out: `jacobians[b]` lane k from `thetas[b]` lane k.
-        ///
-        /// # Errors
-        /// When `thetas` and `jacobians` differ in length (counted in blocks).
-        pub fn spatial_jacobian_blocks<C: LaneChain<N> + ?Sized, const N: usize>(
-            &self,
-            chain: &C,
-            thetas: &[ThetaBlock<N>],
-            jacobians: &mut [JacobianBlock<N>],
-        ) -> Result<(), BatchLengthError> {
-            dispatch_blocks(self.level, &ChainJacobianBlocks(chain), thetas, jacobians)
-        }
-
-        /// J^b (6 × N, rows [v; ω]) of every configuration: `jacobians[i]` from `thetas[i]`.
-        ///
-        /// # Errors
-        /// When `thetas` and `jacobians` differ in length.
-        pub fn body_jacobian<C: LaneChain<N> + ?Sized, const N: usize>(
-            &self,
-            chain: &C,
-            thetas: &[[f64; N]],
-            jacobians: &mut [SMatrix<f64, 6, N>],
-        ) -> Result<(), BatchLengthError> {
-            dispatch(self.level, &ChainBodyJacobians(chain), thetas, jacobians)
-        }
-
-        /// J^b (6 × N, rows [v; ω]) in blocks of [`BLOCK_LANES`] configurations, lanes in
-        /// and lanes out: `jacobians[b]` lane k from `thetas[b]` lane k.
-        ///
-        /// # Errors
-        /// When `thetas` and `jacobians` differ in length (counted in blocks).
-        pub fn body_jacobian_blocks<C: LaneChain<N> + ?Sized, const N: usize>(
-            &self,
-            chain: &C,
-            thetas: &[ThetaBlock<N>],
-            jacobians: &mut [JacobianBlock<N>],
-        ) -> Result<(), BatchLengthError> {
-            dispatch_blocks(
-                self.level,
-                &ChainBodyJacobianBlocks(chain),
-                thetas,
-                jacobians,
-            )
-        }
-
-        /// Every frame's pose of every configuration: `poses[i]` from `thetas[i]`.
-        ///
-        /// # Errors
-        /// When `thetas` and `poses` differ in length.
-        pub fn frame_poses<R: LaneTree<N, F> + ?Sized, const N: usize, const F: usize>(
-            &self,
-            tree: &R,
-            thetas: &[[f64; N]],
-            poses: &mut [[Se3<f64>; F]],
-        ) -> Result<(), BatchLengthError> {
-            dispatch(self.level, &TreePoses(tree), thetas, poses)
-        }
-
-        /// Every frame's pose in blocks of [`BLOCK_LANES`] configurations, lanes in
-        /// and lanes out: `poses[b]` lane k from `thetas[b]` lane k.
-        ///
-        /// # Errors
-        /// When `thetas` and `poses` differ in length (counted in blocks).
-        pub fn frame_poses_blocks<R: LaneTree<N, F> + ?Sized, const N: usize, const F: usize>(
-            &self,
-            tree: &R,
-            thetas: &[ThetaBlock<N>],
-            poses: &mut [[PoseBlock; F]],
-        ) -> Result<(), BatchLengthError> {
-            dispatch_blocks(self.level, &TreePoseBlocks(tree), thetas, poses)
-        }
-
-        /// Every frame's J^s (6 × N each) of every configuration: `jacobians[i]` from `thetas[i]`.
-        ///
-        /// # Errors
-        /// When `thetas` and `jacobians` differ in length.
-        pub fn frame_spatial_jacobians<
-            R: LaneTree<N, F> + ?Sized,
-            const N: usize,
-            const F: usize,
-        >(
-            &self,
-            tree: &R,
-            thetas: &[[f64; N]],
-            jacobians: &mut [[SMatrix<f64, 6, N>; F]],
-        ) -> Result<(), BatchLengthError> {
-            dispatch(self.level, &TreeJacobians(tree), thetas, jacobians)
-        }
-
-        /// Every frame's J^s (6 × N each) in blocks of [`BLOCK_LANES`] configurations, lanes in
-        /// and lanes out: `jacobians[b]` lane k from `thetas[b]` lane k.
-        ///
-        /// # Errors
-        /// When `thetas` and `jacobians` differ in length (counted in blocks).
-        pub fn frame_spatial_jacobians_blocks<
-            R: LaneTree<N, F> + ?Sized,
-            const N: usize,
-            const F: usize,
-        >(
-            &self,
-            tree: &R,
-            thetas: &[ThetaBlock<N>],
-            jacobians: &mut [[JacobianBlock<N>; F]],
-        ) -> Result<(), BatchLengthError> {
-            dispatch_blocks(self.level, &TreeJacobianBlocks(tree), thetas, jacobians)
-        }
+    /// One method of [`Batch`]: `$job` of the `chain` (a [`LaneChain`]) or
+    /// the `tree` (a [`LaneTree`]) over `thetas` into `$outputs`, dispatched
+    /// by `$run`; `$($bound)*` is what the chain or tree needs besides its
+    /// lane code.
+    macro_rules! batch_method {
+        (
+            $(#[$doc:meta])* [$($bound:tt)*] chain $name:ident($run:ident, $job:ident,
+            [$theta:ty] -> $outputs:ident: [$output:ty])
+        ) => {
+            $(#[$doc])*
+            pub fn $name<C: LaneChain<N> $($bound)* + ?Sized, const N: usize>(
+                &self,
+                chain: &C,
+                thetas: &[$theta],
+                $outputs: &mut [$output],
+            ) -> Result<(), BatchLengthError> {
+                $run(self.level, &$job(chain), thetas, $outputs)
+            }
+        };
+        (
+            $(#[$doc:meta])* [$($bound:tt)*] tree $name:ident($run:ident, $job:ident,
+            [$theta:ty] -> $outputs:ident: [$output:ty])
+        ) => {
+            $(#[$doc])*
+            pub fn $name<R: LaneTree<N, F> $($bound)* + ?Sized, const N: usize, const F: usize>(
+                &self,
+                tree: &R,
+                thetas: &[$theta],
+                $outputs: &mut [$output],
+            ) -> Result<(), BatchLengthError> {
+                $run(self.level, &$job(tree), thetas, $outputs)
+            }
+        };
     }
 
-    /// Over rayon's pool: the chain or tree is shared by the threads
-    /// (`Sync`).
-    #[cfg(feature = "rayon")]
-    impl Batch<Parallel> {
-        /// G_e (the tool pose) of every configuration: `poses[i]` from `thetas[i]`.
-        ///
-        /// # Errors
-        /// When `thetas` and `poses` differ in length.
-        pub fn forward_kinematics<C: LaneChain<N> + Sync + ?Sized, const N: usize>(
-            &self,
-            chain: &C,
-            thetas: &[[f64; N]],
-            poses: &mut [Se3<f64>],
-        ) -> Result<(), BatchLengthError> {
-            dispatch_parallel(self.level, &ChainPoses(chain), thetas, poses)
-        }
+    /// The methods of `Batch<$threads>`, written once for both: `$run` and
+    /// `$run_blocks` dispatch the configurations' and the blocks' layouts,
+    /// `$($bound)*` is what the chain or tree needs besides its lane code
+    /// (`+ Sync` to be shared by rayon's threads), `$batch` the builder the
+    /// doctests run.
+    macro_rules! batch_methods {
+        (
+            $(#[$attr:meta])*
+            impl Batch<$threads:ident>, [$($bound:tt)*], $run:ident, $run_blocks:ident, $batch:literal
+        ) => {
+            $(#[$attr])*
+            impl Batch<$threads> {
+                batch_methods!(@methods [$($bound)*], $run, $run_blocks, $batch);
+            }
+        };
+        (@methods [$($bound:tt)*], $run:ident, $run_blocks:ident, $batch:literal) => {
+            batch_method!(
+                /// G_e (the tool pose) of every configuration: `poses[i]` from `thetas[i]`.
+                ///
+                /// # Errors
+                /// When `thetas` and `poses` differ in length.
+                [$($bound)*] chain forward_kinematics(
+                    $run, ChainPoses, [[f64; N]] -> poses: [Se3<f64>]
+                )
+            );
 
-        /// G_e (the tool pose) in blocks of [`BLOCK_LANES`] configurations, lanes in
-        /// and lanes out: `poses[b]` lane k from `thetas[b]` lane k.
-        ///
-        /// # Errors
-        /// When `thetas` and `poses` differ in length (counted in blocks).
-        pub fn forward_kinematics_blocks<C: LaneChain<N> + Sync + ?Sized, const N: usize>(
-            &self,
-            chain: &C,
-            thetas: &[ThetaBlock<N>],
-            poses: &mut [PoseBlock],
-        ) -> Result<(), BatchLengthError> {
-            dispatch_blocks_parallel(self.level, &ChainPoseBlocks(chain), thetas, poses)
-        }
+            batch_method!(
+                /// G_e (the tool pose) in blocks of [`BLOCK_LANES`] configurations, lanes in
+                /// and lanes out: `poses[b]` lane k from `thetas[b]` lane k.
+                ///
+                /// # Errors
+                /// When `thetas` and `poses` differ in length (counted in blocks).
+                [$($bound)*] chain forward_kinematics_blocks(
+                    $run_blocks, ChainPoseBlocks, [ThetaBlock<N>] -> poses: [PoseBlock]
+                )
+            );
 
-        /// J^s (6 × N, rows [v; ω]) of every configuration: `jacobians[i]` from `thetas[i]`.
-        ///
-        /// # Errors
-        /// When `thetas` and `jacobians` differ in length.
-        pub fn spatial_jacobian<C: LaneChain<N> + Sync + ?Sized, const N: usize>(
-            &self,
-            chain: &C,
-            thetas: &[[f64; N]],
-            jacobians: &mut [SMatrix<f64, 6, N>],
-        ) -> Result<(), BatchLengthError> {
-            dispatch_parallel(self.level, &ChainJacobians(chain), thetas, jacobians)
-        }
+            batch_method!(
+                /// J^s (6 × N, rows [v; ω]) of every configuration: `jacobians[i]` from `thetas[i]`.
+                ///
+                /// # Errors
+                /// When `thetas` and `jacobians` differ in length.
+                [$($bound)*] chain spatial_jacobian(
+                    $run, ChainJacobians, [[f64; N]] -> jacobians: [SMatrix<f64, 6, N>]
+                )
+            );
 
-        /// J^s (6 × N, rows [v; ω]) in blocks of [`BLOCK_LANES`] configurations, lanes in
-        /// and lanes out: `jacobians[b]` lane k from `thetas[b]` lane k.
-        ///
-        /// # Errors
-        /// When `thetas` and `jacobians` differ in length (counted in blocks).
-        pub fn spatial_jacobian_blocks<C: LaneChain<N> + Sync + ?Sized, const N: usize>(
-            &self,
-            chain: &C,
-            thetas: &[ThetaBlock<N>],
-            jacobians: &mut [JacobianBlock<N>],
-        ) -> Result<(), BatchLengthError> {
-            dispatch_blocks_parallel(self.level, &ChainJacobianBlocks(chain), thetas, jacobians)
-        }
+            batch_method!(
+                /// J^s (6 × N, rows [v; ω]) in blocks of [`BLOCK_LANES`] configurations, lanes in
+                /// and lanes out: `jacobians[b]` lane k from `thetas[b]` lane k.
+                ///
+                /// # Errors
+                /// When `thetas` and `jacobians` differ in length (counted in blocks).
+                [$($bound)*] chain spatial_jacobian_blocks(
+                    $run_blocks, ChainJacobianBlocks, [ThetaBlock<N>] -> jacobians: [JacobianBlock<N>]
+                )
+            );
 
-        /// J^b (6 × N, rows [v; ω]) of every configuration: `jacobians[i]` from `thetas[i]`.
-        ///
-        /// # Errors
-        /// When `thetas` and `jacobians` differ in length.
-        pub fn body_jacobian<C: LaneChain<N> + Sync + ?Sized, const N: usize>(
-            &self,
-            chain: &C,
-            thetas: &[[f64; N]],
-            jacobians: &mut [SMatrix<f64, 6, N>],
-        ) -> Result<(), BatchLengthError> {
-            dispatch_parallel(self.level, &ChainBodyJacobians(chain), thetas, jacobians)
-        }
+            batch_method!(
+                /// J^b (6 × N, rows [v; ω]) of every configuration: `jacobians[i]` from `thetas[i]`.
+                ///
+                /// # Errors
+                /// When `thetas` and `jacobians` differ in length.
+                [$($bound)*] chain body_jacobian(
+                    $run, ChainBodyJacobians, [[f64; N]] -> jacobians: [SMatrix<f64, 6, N>]
+                )
+            );
 
-        /// J^b (6 × N, rows [v; ω]) in blocks of [`BLOCK_LANES`] configurations, lanes in
-        /// and lanes out: `jacobians[b]` lane k from `thetas[b]` lane k.
-        ///
-        /// # Errors
-        /// When `thetas` and `jacobians` differ in length (counted in blocks).
-        pub fn body_jacobian_blocks<C: LaneChain<N> + Sync + ?Sized, const N: usize>(
-            &self,
-            chain: &C,
-            thetas: &[ThetaBlock<N>],
-            jacobians: &mut [JacobianBlock<N>],
-        ) -> Result<(), BatchLengthError> {
-            dispatch_blocks_parallel(
-                self.level,
-                &ChainBodyJacobianBlocks(chain),
-                thetas,
-                jacobians,
-            )
-        }
+            batch_method!(
+                /// J^b (6 × N, rows [v; ω]) in blocks of [`BLOCK_LANES`] configurations, lanes in
+                /// and lanes out: `jacobians[b]` lane k from `thetas[b]` lane k.
+                ///
+                /// # Errors
+                /// When `thetas` and `jacobians` differ in length (counted in blocks).
+                [$($bound)*] chain body_jacobian_blocks(
+                    $run_blocks, ChainBodyJacobianBlocks, [ThetaBlock<N>] -> jacobians: [JacobianBlock<N>]
+                )
+            );
 
-        /// Every frame's pose of every configuration: `poses[i]` from `thetas[i]`.
-        ///
-        /// # Errors
-        /// When `thetas` and `poses` differ in length.
-        pub fn frame_poses<R: LaneTree<N, F> + Sync + ?Sized, const N: usize, const F: usize>(
-            &self,
-            tree: &R,
-            thetas: &[[f64; N]],
-            poses: &mut [[Se3<f64>; F]],
-        ) -> Result<(), BatchLengthError> {
-            dispatch_parallel(self.level, &TreePoses(tree), thetas, poses)
-        }
+            batch_method!(
+                /// g_e, J^s and J^b (rows [v; ω]) of every configuration in one
+                /// pass, θ moved into lanes once: `outputs[i]` from `thetas[i]`,
+                /// as [`Chain::kinematics`](crate::Chain::kinematics) gives them
+                /// one configuration at a time.
+                ///
+                /// # Errors
+                /// When `thetas` and `outputs` differ in length.
+                ///
+                /// # Example
+                ///
+                /// ```
+                /// use screwgen::batch::Batch;
+                /// use screwgen::{Chain, Kinematics, PoseAndJacobians};
+                ///
+                /// #[derive(Kinematics)]
+                /// #[chain(
+                ///     revolute(omega = [0, 0, 1], q = [0, 0, 0]),
+                ///     revolute(omega = [0, 1, 0], q = [1, 0, 0]),
+                ///     g0(translation = [2, 0, 0]),
+                /// )]
+                /// struct Arm;
+                ///
+                /// let thetas: Vec<[f64; 2]> = (0..20).map(|i| [0.1 * i as f64, -0.3]).collect();
+                /// let mut all = vec![PoseAndJacobians::default(); 20];
+                #[doc = concat!(" ", $batch, ".kinematics(&Arm, &thetas, &mut all)?;")]
+                /// let one = Arm.kinematics(&thetas[13]);
+                /// assert!((all[13].pose.translation - one.pose.translation).norm() < 1e-14);
+                /// assert!((all[13].spatial_jacobian - one.spatial_jacobian).amax() < 1e-14);
+                /// assert!((all[13].body_jacobian - one.body_jacobian).amax() < 1e-14);
+                /// # Ok::<(), screwgen::BatchLengthError>(())
+                /// ```
+                [$($bound)*] chain kinematics(
+                    $run, ChainKinematics, [[f64; N]] -> outputs: [PoseAndJacobians<f64, N>]
+                )
+            );
 
-        /// Every frame's pose in blocks of [`BLOCK_LANES`] configurations, lanes in
-        /// and lanes out: `poses[b]` lane k from `thetas[b]` lane k.
-        ///
-        /// # Errors
-        /// When `thetas` and `poses` differ in length (counted in blocks).
-        pub fn frame_poses_blocks<
-            R: LaneTree<N, F> + Sync + ?Sized,
-            const N: usize,
-            const F: usize,
-        >(
-            &self,
-            tree: &R,
-            thetas: &[ThetaBlock<N>],
-            poses: &mut [[PoseBlock; F]],
-        ) -> Result<(), BatchLengthError> {
-            dispatch_blocks_parallel(self.level, &TreePoseBlocks(tree), thetas, poses)
-        }
+            batch_method!(
+                /// g_e, J^s and J^b (rows [v; ω]) in blocks of [`BLOCK_LANES`]
+                /// configurations, lanes in and lanes out, in one pass:
+                /// `outputs[b]` lane k from `thetas[b]` lane k.
+                ///
+                /// # Errors
+                /// When `thetas` and `outputs` differ in length (counted in blocks).
+                ///
+                /// # Example
+                ///
+                /// ```
+                /// use screwgen::batch::{Batch, PoseAndJacobiansBlock, ThetaBlock};
+                /// use screwgen::{Chain, Kinematics};
+                ///
+                /// #[derive(Kinematics)]
+                /// #[chain(
+                ///     revolute(omega = [0, 0, 1], q = [0, 0, 0]),
+                ///     prismatic(v = [1, 0, 0]),
+                ///     g0(translation = [1, 0, 0]),
+                /// )]
+                /// struct Arm;
+                ///
+                /// let thetas: Vec<[f64; 2]> = (0..12).map(|i| [0.2 * i as f64, 0.05]).collect();
+                /// let blocks: Vec<ThetaBlock<2>> = thetas.chunks(8).map(ThetaBlock::from_configurations).collect();
+                /// let mut all = vec![PoseAndJacobiansBlock::default(); blocks.len()];
+                #[doc = concat!(" ", $batch, ".kinematics_blocks(&Arm, &blocks, &mut all)?;")]
+                /// let (lanes, one) = (all[1].pose_and_jacobians(2), Arm.kinematics(&thetas[10]));
+                /// assert!((lanes.pose.translation - one.pose.translation).norm() < 1e-14);
+                /// assert!((lanes.spatial_jacobian - one.spatial_jacobian).amax() < 1e-14);
+                /// assert!((lanes.body_jacobian - one.body_jacobian).amax() < 1e-14);
+                /// # Ok::<(), screwgen::BatchLengthError>(())
+                /// ```
+                [$($bound)*] chain kinematics_blocks(
+                    $run_blocks, ChainKinematicsBlocks, [ThetaBlock<N>] -> outputs: [PoseAndJacobiansBlock<N>]
+                )
+            );
 
-        /// Every frame's J^s (6 × N each) of every configuration: `jacobians[i]` from `thetas[i]`.
-        ///
-        /// # Errors
-        /// When `thetas` and `jacobians` differ in length.
-        pub fn frame_spatial_jacobians<
-            R: LaneTree<N, F> + Sync + ?Sized,
-            const N: usize,
-            const F: usize,
-        >(
-            &self,
-            tree: &R,
-            thetas: &[[f64; N]],
-            jacobians: &mut [[SMatrix<f64, 6, N>; F]],
-        ) -> Result<(), BatchLengthError> {
-            dispatch_parallel(self.level, &TreeJacobians(tree), thetas, jacobians)
-        }
+            batch_method!(
+                /// Every frame's pose of every configuration: `poses[i]` from `thetas[i]`.
+                ///
+                /// # Errors
+                /// When `thetas` and `poses` differ in length.
+                [$($bound)*] tree frame_poses($run, TreePoses, [[f64; N]] -> poses: [[Se3<f64>; F]])
+            );
 
-        /// Every frame's J^s (6 × N each) in blocks of [`BLOCK_LANES`] configurations, lanes in
-        /// and lanes out: `jacobians[b]` lane k from `thetas[b]` lane k.
-        ///
-        /// # Errors
-        /// When `thetas` and `jacobians` differ in length (counted in blocks).
-        pub fn frame_spatial_jacobians_blocks<
-            R: LaneTree<N, F> + Sync + ?Sized,
-            const N: usize,
-            const F: usize,
-        >(
-            &self,
-            tree: &R,
-            thetas: &[ThetaBlock<N>],
-            jacobians: &mut [[JacobianBlock<N>; F]],
-        ) -> Result<(), BatchLengthError> {
-            dispatch_blocks_parallel(self.level, &TreeJacobianBlocks(tree), thetas, jacobians)
-        }
+            batch_method!(
+                /// Every frame's pose in blocks of [`BLOCK_LANES`] configurations, lanes in
+                /// and lanes out: `poses[b]` lane k from `thetas[b]` lane k.
+                ///
+                /// # Errors
+                /// When `thetas` and `poses` differ in length (counted in blocks).
+                [$($bound)*] tree frame_poses_blocks(
+                    $run_blocks, TreePoseBlocks, [ThetaBlock<N>] -> poses: [[PoseBlock; F]]
+                )
+            );
+
+            batch_method!(
+                /// Every frame's J^s (6 × N each) of every configuration: `jacobians[i]` from `thetas[i]`.
+                ///
+                /// # Errors
+                /// When `thetas` and `jacobians` differ in length.
+                [$($bound)*] tree frame_spatial_jacobians(
+                    $run, TreeJacobians, [[f64; N]] -> jacobians: [[SMatrix<f64, 6, N>; F]]
+                )
+            );
+
+            batch_method!(
+                /// Every frame's J^s (6 × N each) in blocks of [`BLOCK_LANES`] configurations, lanes in
+                /// and lanes out: `jacobians[b]` lane k from `thetas[b]` lane k.
+                ///
+                /// # Errors
+                /// When `thetas` and `jacobians` differ in length (counted in blocks).
+                [$($bound)*] tree frame_spatial_jacobians_blocks(
+                    $run_blocks, TreeJacobianBlocks, [ThetaBlock<N>] -> jacobians: [[JacobianBlock<N>; F]]
+                )
+            );
+        };
     }
+
+    batch_methods!(
+        /// On the calling thread.
+        impl Batch<Serial>, [], dispatch, dispatch_blocks, "Batch::new()"
+    );
+
+    batch_methods!(
+        /// Over rayon's pool: the chain or tree is shared by the threads
+        /// (`Sync`).
+        #[cfg(feature = "rayon")]
+        impl Batch<Parallel>, [+ Sync], dispatch_parallel, dispatch_blocks_parallel,
+        "Batch::new().parallel()"
+    );
 }

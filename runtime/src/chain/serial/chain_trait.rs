@@ -45,6 +45,26 @@ pub struct PoseAndJacobians<T: Real, const N: usize> {
     pub body_jacobian: SMatrix<T, 6, N>,
 }
 
+/// The identity pose and zero Jacobians: the value to fill a batch's
+/// outputs with before `Batch::kinematics` (feature `simd`) writes them.
+///
+/// ```
+/// use screwgen::{PoseAndJacobians, Se3};
+///
+/// let all = PoseAndJacobians::<f64, 3>::default();
+/// assert_eq!(all.pose, Se3::identity());
+/// assert_eq!(all.spatial_jacobian.amax() + all.body_jacobian.amax(), 0.0);
+/// ```
+impl<T: Real, const N: usize> Default for PoseAndJacobians<T, N> {
+    fn default() -> Self {
+        Self {
+            pose: Se3::identity(),
+            spatial_jacobian: SMatrix::zeros(),
+            body_jacobian: SMatrix::zeros(),
+        }
+    }
+}
+
 impl<T: Real, const N: usize> PoseAndJacobians<T, N> {
     /// The three from g_e and J^s, with J^b = Ad⁻¹_{g_e} J^s column by
     /// column (the run-time evaluators' route).
