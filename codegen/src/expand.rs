@@ -305,29 +305,50 @@ fn hybrid_methods(chain: &Chain, functions: &Functions) -> TokenStream {
 /// `joint_limits`, and `joint_velocity_limits` / `joint_effort_limits`
 /// where the chain has such a limit.
 fn limits_methods(chain: &Chain) -> TokenStream {
-    let dof = dof_literal(chain);
-    let scalar = scalar_type(chain.scalar);
-    let limits = chain.joints.iter().map(|joint| match &joint.limits {
-        Some([lower, upper]) => {
-            let (lower, upper) = (term_tokens(chain, lower), term_tokens(chain, upper));
-            quote!(::core::option::Option::Some([#lower, #upper]))
-        }
-        None => quote!(::core::option::Option::None),
-    });
-    let term = |term: &Option<Term>| term.as_ref().map(|term| term_tokens(chain, term));
-    let velocity_limits = bounds_method(
-        "joint_velocity_limits",
+    let term = |term: &Term| term_tokens(chain, term);
+    limit_methods_of(
         chain.scalar,
-        chain.joints.iter().map(|joint| term(&joint.velocity_limit)),
-    );
-    let effort_limits = bounds_method(
-        "joint_effort_limits",
-        chain.scalar,
-        chain.joints.iter().map(|joint| term(&joint.effort_limit)),
-    );
+        chain.joints.iter().map(|joint| {
+            joint
+                .limits
+                .as_ref()
+                .map(|[lower, upper]| [term(lower), term(upper)])
+        }),
+        chain
+            .joints
+            .iter()
+            .map(|joint| joint.velocity_limit.as_ref().map(term)),
+        chain
+            .joints
+            .iter()
+            .map(|joint| joint.effort_limit.as_ref().map(term)),
+    )
+}
+
+/// `joint_limits` from each coordinate's `[lower, upper]` (`None` where
+/// unbounded), and `joint_velocity_limits` / `joint_effort_limits` where a
+/// coordinate has such a bound ([`bounds_method`]): the limit methods of a
+/// chain and of a tree.
+pub(crate) fn limit_methods_of(
+    scalar: ScalarType,
+    limits: impl IntoIterator<Item = Option<[TokenStream; 2]>>,
+    velocity: impl IntoIterator<Item = Option<TokenStream>>,
+    effort: impl IntoIterator<Item = Option<TokenStream>>,
+) -> TokenStream {
+    let limits: Vec<TokenStream> = limits
+        .into_iter()
+        .map(|limits| match limits {
+            Some([lower, upper]) => quote!(::core::option::Option::Some([#lower, #upper])),
+            None => quote!(::core::option::Option::None),
+        })
+        .collect();
+    let dof = Literal::usize_unsuffixed(limits.len());
+    let scalar_tokens = scalar_type(scalar);
+    let velocity_limits = bounds_method("joint_velocity_limits", scalar, velocity);
+    let effort_limits = bounds_method("joint_effort_limits", scalar, effort);
     quote! {
         #[inline]
-        fn joint_limits(&self) -> [::core::option::Option<[#scalar; 2]>; #dof] {
+        fn joint_limits(&self) -> [::core::option::Option<[#scalar_tokens; 2]>; #dof] {
             [#(#limits),*]
         }
 

@@ -85,20 +85,9 @@ impl Writer<'_> {
         quote!(sg::Vector3::new(#x, #y, #z))
     }
 
-    /// `Turned::of`: v turned by ±θ about `axis`, mapped by `map`, plus `offset`.
+    /// `Turned::of`: v turned by ±θ about `axis`, mapped by `map`, plus
+    /// `offset`; then `Turned::across` the unit `across` if given.
     fn turned(
-        &self,
-        axis: Vector,
-        v: Vector,
-        sign: f64,
-        map: &Matrix,
-        offset: Vector,
-    ) -> TokenStream {
-        self.turned_across(axis, v, sign, map, offset, None)
-    }
-
-    /// `Turned::of`, then `Turned::across` the unit `across` if given.
-    fn turned_across(
         &self,
         axis: Vector,
         v: Vector,
@@ -201,11 +190,11 @@ pub fn three_parallel(
     let shoulder = w.shoulder(l1, direction, wrist_point);
     let tool_wrist_point = w.vector(apply(&to_tool, sub(wrist_point, translation)));
     let tool_last_axis = w.vector(apply(&to_tool, l6.direction));
-    let lifted = w.turned(l1.direction, direction, 1.0, &IDENTITY, [0.0; 3]);
+    let lifted = w.turned(l1.direction, direction, 1.0, &IDENTITY, [0.0; 3], None);
     let wrist = w.height(l5.direction, l6.direction, direction);
-    let tool_back_direction = w.turned(l5.direction, direction, -1.0, &to_tool, [0.0; 3]);
+    let tool_back_direction = w.turned(l5.direction, direction, -1.0, &to_tool, [0.0; 3], None);
     let probe_tokens = w.vector(probe);
-    let tool_back_probe = w.turned(l5.direction, probe, -1.0, &to_tool, [0.0; 3]);
+    let tool_back_probe = w.turned(l5.direction, probe, -1.0, &to_tool, [0.0; 3], None);
     let tool_last_point = w.vector(apply(&to_tool, sub(l6.point, translation)));
     let tool_back_elbow = w.turned(
         l5.direction,
@@ -213,6 +202,7 @@ pub fn three_parallel(
         -1.0,
         &to_tool,
         apply(&to_tool, sub(l5.point, l6.point)),
+        None,
     );
     let first_to_second = w.vector(sub(l1.point, l2.point));
     let elbow = w.distance(
@@ -226,6 +216,7 @@ pub fn three_parallel(
         1.0,
         &IDENTITY,
         sub(l3.point, l2.point),
+        None,
     );
     let direction_tokens = w.vector(direction);
     let sign3 = w.scalar(dot(direction, l3.direction).signum());
@@ -284,6 +275,7 @@ pub fn spherical_wrist(
             1.0,
             &IDENTITY,
             sub(l3.point, shoulder_point),
+            None,
         );
         quote!(sg::ElbowConstants::Revolute { distance: #distance, moved: #moved })
     } else {
@@ -300,7 +292,7 @@ pub fn spherical_wrist(
     let shoulder_point = w.vector(shoulder_point);
     let tool_last_axis = w.vector(apply(&to_tool, l6.direction));
     let wrist = w.height(l5.direction, l6.direction, l4.direction);
-    let fifth_last = w.turned_across(
+    let fifth_last = w.turned(
         l5.direction,
         l6.direction,
         1.0,
@@ -310,7 +302,7 @@ pub fn spherical_wrist(
     );
     let symmetric = dot(l5.direction, l4.direction).abs() < 1e-12
         && dot(l5.direction, l6.direction).abs() < 1e-12;
-    let tool_back_fourth = w.turned_across(
+    let tool_back_fourth = w.turned(
         l5.direction,
         l4.direction,
         -1.0,

@@ -51,20 +51,35 @@ pub(super) fn emit(
         solve_body(chain, found.class, &found.lines, held, held_constants)
     };
     let near = near_relations(found);
-    if near.is_empty() {
-        return quote! {
-            #(#[doc = #doc])*
-            #[allow(clippy::approx_constant, clippy::excessive_precision)]
-            #[automatically_derived]
-            impl #impl_generics sg::AnalyticIk<#dof> for #ident #type_generics #where_clause {
-                #[inline]
-                fn analytic_ik(&self, target: &sg::Se3<#scalar>, free: &[#scalar]) -> sg::IkSolutions<#scalar, #dof> {
-                    #body
-                }
+    let (body, near_method) = if near.is_empty() {
+        (body, TokenStream::new())
+    } else {
+        doc.extend(near_doc_lines(chain, found, held, &near));
+        refined_items(found, held, &near, &body)
+    };
+    quote! {
+        #(#[doc = #doc])*
+        #[allow(clippy::approx_constant, clippy::excessive_precision)]
+        #[automatically_derived]
+        impl #impl_generics sg::AnalyticIk<#dof> for #ident #type_generics #where_clause {
+            #[inline]
+            fn analytic_ik(&self, target: &sg::Se3<#scalar>, free: &[#scalar]) -> sg::IkSolutions<#scalar, #dof> {
+                #body
             }
-        };
+            #near_method
+        }
     }
-    doc.extend(near_doc_lines(chain, found, held, &near));
+}
+
+/// For a chain accepted only within the tolerance (`near` not empty): the
+/// body of `analytic_ik` (the closed form `body` of the idealised chain,
+/// then Newton steps on this one) and the `near_relations` method.
+fn refined_items(
+    found: &Classified,
+    held: Option<usize>,
+    near: &[super::classify::Needed],
+    body: &TokenStream,
+) -> (TokenStream, TokenStream) {
     let relations = near.iter().map(|needed| {
         let joints = needed.axes.iter().map(|&k| chain_joint(found, held, k));
         let deviation = Literal::f64_suffixed(needed.deviation);
@@ -84,23 +99,18 @@ pub(super) fn emit(
         }
         None => quote!(::core::option::Option::None),
     };
-    quote! {
-        #(#[doc = #doc])*
-        #[allow(clippy::approx_constant, clippy::excessive_precision)]
-        #[automatically_derived]
-        impl #impl_generics sg::AnalyticIk<#dof> for #ident #type_generics #where_clause {
-            #[inline]
-            fn analytic_ik(&self, target: &sg::Se3<#scalar>, free: &[#scalar]) -> sg::IkSolutions<#scalar, #dof> {
-                // The closed form of the idealised chain, then Newton steps on this one.
-                let idealised = { #body };
-                sg::refined(self, target, &idealised, #held_index)
-            }
-
+    (
+        quote! {
+            // The closed form of the idealised chain, then Newton steps on this one.
+            let idealised = { #body };
+            sg::refined(self, target, &idealised, #held_index)
+        },
+        quote! {
             fn near_relations(&self) -> &'static [sg::NearRelation] {
                 &[#(#relations),*]
             }
-        }
-    }
+        },
+    )
 }
 
 /// The docs' lines on the relations accepted only within the attribute's

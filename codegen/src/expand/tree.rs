@@ -4,7 +4,7 @@ use proc_macro2::{Literal, TokenStream};
 use quote::quote;
 
 use super::{
-    bounds_method, constant_tokens, matrix_tokens, poe_joint_tokens, pose_tokens, scalar_type,
+    constant_tokens, limit_methods_of, matrix_tokens, poe_joint_tokens, pose_tokens, scalar_type,
     terms_tokens, vector_tokens, Target,
 };
 use crate::emit::{
@@ -523,41 +523,22 @@ fn method_docs(functions: &TreeFunctions) -> [String; 5] {
 /// the independent joints (a mimic's velocity limit folded into its
 /// master's: [`velocity_bounds`]).
 fn limit_methods(tree: &Tree) -> TokenStream {
-    let dof = Literal::usize_unsuffixed(tree.dof());
-    let scalar = scalar_type(tree.scalar);
     let term = |term: &Term| terms_tokens(tree.scalar, &tree.parameters, term);
-    let limits = tree
-        .independent_joints()
-        .map(|(_, joint)| match &joint.joint.limits {
-            Some([lower, upper]) => {
-                let (lower, upper) = (term(lower), term(upper));
-                quote!(::core::option::Option::Some([#lower, #upper]))
-            }
-            None => quote!(::core::option::Option::None),
-        });
-    let velocity_limits = bounds_method(
-        "joint_velocity_limits",
+    limit_methods_of(
         tree.scalar,
+        tree.independent_joints().map(|(_, joint)| {
+            joint
+                .joint
+                .limits
+                .as_ref()
+                .map(|[lower, upper]| [term(lower), term(upper)])
+        }),
         velocity_bounds(tree)
             .into_iter()
             .map(|bounds| smallest(bounds, &term)),
-    );
-    let effort_limits = bounds_method(
-        "joint_effort_limits",
-        tree.scalar,
         tree.independent_joints()
             .map(|(_, joint)| joint.joint.effort_limit.as_ref().map(term)),
-    );
-    quote! {
-        #[inline]
-        fn joint_limits(&self) -> [::core::option::Option<[#scalar; 2]>; #dof] {
-            [#(#limits),*]
-        }
-
-        #velocity_limits
-
-        #effort_limits
-    }
+    )
 }
 
 /// One column of J^s shared by some of a tree's frames: the same nodes in
