@@ -217,6 +217,24 @@ mod x86 {
         lanes_sin_cos(x, &REDUCTION_F64)
     }
 
+    /// `lane_mul_add` and `lane_neg_mul_add` of plain-array lanes, with
+    /// `std`: `lanewise_mul_add` (one `vfmadd` a lane in FMA code).
+    macro_rules! lanewise_fma {
+        () => {
+            #[cfg(feature = "std")]
+            #[inline(always)]
+            fn lane_mul_add(self, b: Self, c: Self) -> Self {
+                lanewise_mul_add(self, b, c)
+            }
+
+            #[cfg(feature = "std")]
+            #[inline(always)]
+            fn lane_neg_mul_add(self, b: Self, c: Self) -> Self {
+                lanewise_mul_add(-self, b, c)
+            }
+        };
+    }
+
     /// `impl SimdReal` for plain-array lanes with `$fused` as their FMA kernel.
     macro_rules! fused_or_not {
         ($($lanes:ty: $fused:ident),*) => {$(
@@ -231,17 +249,7 @@ mod x86 {
                     }
                 }
 
-                #[cfg(feature = "std")]
-                #[inline(always)]
-                fn lane_mul_add(self, b: Self, c: Self) -> Self {
-                    lanewise_mul_add(self, b, c)
-                }
-
-                #[cfg(feature = "std")]
-                #[inline(always)]
-                fn lane_neg_mul_add(self, b: Self, c: Self) -> Self {
-                    lanewise_mul_add(-self, b, c)
-                }
+                lanewise_fma!();
             }
         )*};
     }
@@ -256,17 +264,7 @@ mod x86 {
             lanes_sin_cos(self, &REDUCTION_F64)
         }
 
-        #[cfg(feature = "std")]
-        #[inline(always)]
-        fn lane_mul_add(self, b: Self, c: Self) -> Self {
-            lanewise_mul_add(self, b, c)
-        }
-
-        #[cfg(feature = "std")]
-        #[inline(always)]
-        fn lane_neg_mul_add(self, b: Self, c: Self) -> Self {
-            lanewise_mul_add(-self, b, c)
-        }
+        lanewise_fma!();
     }
 
     /// a · b + c lane by lane with `f64::mul_add`: inlined into the batch
