@@ -19,7 +19,9 @@
 //! spherical wrist after two intersecting axes, axes 1, 2, 3 meeting at the
 //! shoulder), ik-geo solves joints 1 to 6 by its 1D search
 //! (`two_intersecting`: axes 5 and 6 meet, θ4 searched). ik-geo's 1D search
-//! may miss solutions: the counts of exact solutions are printed.
+//! may miss solutions: the counts of exact solutions are printed. And the
+//! 2D search on two general 6R arms (`RandomSixR`, `SkewedUr5`) against
+//! ik-geo's `gen_six_dof`.
 //! It also prints how often `solve_ik` (from θ = 0) lands on one of the
 //! closed-form solutions.
 //!
@@ -40,7 +42,9 @@ use ik_geo::inverse_kinematics::auxiliary::Matrix3x7;
 use ik_geo::nalgebra as ng;
 use ik_geo::robot::IKSolver;
 use screwgen::{solve_ik, AnalyticIk, Chain, IkOptions, Joint, Se3};
-use screwgen_robots::{LbrIiwa14R820, OffsetPanda, Panda, ParallelElbow, StanfordArm, Ur5};
+use screwgen_robots::{
+    LbrIiwa14R820, OffsetPanda, Panda, ParallelElbow, RandomSixR, SkewedUr5, StanfordArm, Ur5,
+};
 
 use screwgen_testkit::Rng;
 
@@ -457,6 +461,7 @@ fn search_benches(c: &mut Criterion, rng: &mut Rng) {
     });
     group.finish();
     parallel_elbow_bench(c, rng);
+    general_benches(c, rng);
 }
 
 /// [`search_benches`] on the parallel-elbow chain: ik-geo's `two_parallel`
@@ -514,6 +519,78 @@ fn parallel_elbow_bench(c: &mut Criterion, rng: &mut Rng) {
             })
         });
     }
+    group.finish();
+}
+
+/// The 2D-search class against ik-geo's `gen_six_dof` on the same general
+/// 6R chains (a random arm, a skewed UR5), one run: 64 targets each (ik-geo
+/// takes milliseconds a solve), 10 samples.
+fn general_benches(c: &mut Criterion, rng: &mut Rng) {
+    general_bench(c, rng, "random 6R", &RandomSixR);
+    general_bench(c, rng, "skewed UR5", &SkewedUr5);
+}
+
+/// [`general_benches`] on one arm.
+fn general_bench<C: AnalyticIk<6, Scalar = f64>>(
+    c: &mut Criterion,
+    rng: &mut Rng,
+    name: &str,
+    arm: &C,
+) {
+    const GENERAL_TARGETS: usize = 64;
+    let thetas: Vec<[f64; 7]> = (0..GENERAL_TARGETS)
+        .map(|_| {
+            let mut theta = [0.0; 7];
+            for value in &mut theta[..6] {
+                *value = rng.uniform(-3.1, 3.1);
+            }
+            theta
+        })
+        .collect();
+    let chain = arm.to_poe_chain().expect("a valid chain");
+    let home = *chain.home_pose();
+    let robot = ik_geo_robot(chain.joints(), &home, ik_geo::robot::gen_six_dof);
+    let six = |t: &[f64; 7]| -> [f64; 6] { core::array::from_fn(|i| t[i]) };
+    let seven = |e: &[f64; 6]| core::array::from_fn(|i| if i < 6 { e[i] } else { 0.0 });
+    let targets: Vec<Se3<f64>> = thetas
+        .iter()
+        .map(|t| arm.forward_kinematics(&six(t)))
+        .collect();
+    let geo_targets: Vec<_> = targets.iter().map(|t| ik_geo_target(t, &home)).collect();
+    let ours: usize = targets
+        .iter()
+        .map(|t| arm.analytic_ik(t, &[]).exact_count())
+        .sum();
+    let (mut called_exact, mut reaching) = (0, 0);
+    for (target, (rotation, translation)) in targets.iter().zip(&geo_targets) {
+        for (q, least_squares) in robot.ik(*rotation, *translation) {
+            let theta: [f64; 7] = seven(&[q[0], q[1], q[2], q[3], q[4], q[5]]);
+            called_exact += usize::from(!least_squares);
+            reaching += usize::from(
+                pose_error(&arm.forward_kinematics(&six(&theta)), target) < 1e-6,
+            );
+        }
+    }
+    println!(
+        "{name}, {GENERAL_TARGETS} targets: {ours} exact solutions from analytic_ik; ik-geo \
+         gen_six_dof: {called_exact} called exact, {reaching} within 1e-6"
+    );
+    let mut next = 0;
+    let mut group = c.benchmark_group(format!("analytic_ik/{name} (2D search)"));
+    group.sample_size(10);
+    group.bench_function("screwgen analytic_ik (2D search, all solutions)", |b| {
+        b.iter(|| {
+            next = (next + 1) % GENERAL_TARGETS;
+            black_box(arm.analytic_ik(black_box(&targets[next]), &[]))
+        })
+    });
+    group.bench_function("ik-geo 0.1.2 gen_six_dof (2D search)", |b| {
+        b.iter(|| {
+            next = (next + 1) % GENERAL_TARGETS;
+            let (rotation, translation) = geo_targets[next];
+            black_box(robot.ik(black_box(rotation), black_box(translation)))
+        })
+    });
     group.finish();
 }
 
