@@ -340,6 +340,7 @@ mod dynamic {
     use super::{joint_torque_regressor, payload_regressor, regressor_at};
     use crate::chain::error::ThetaLengthError;
     use crate::chain::serial::dyn_chain::DynChain;
+    use crate::dynamics::bodies::Work;
     use crate::scalar::real::Real;
 
     /// The inertial-parameter regressor of a chain known at run time, as
@@ -381,16 +382,11 @@ mod dynamic {
             theta_ddot: &[T],
             gravity: &Vector3<T>,
         ) -> DMatrix<T> {
-            let state = [theta, theta_dot, theta_ddot];
-            ThetaLengthError::assert_each(&state, self.dof());
-            let (joints, n) = (self.joints(), self.dof());
-            regressor_at(
-                joints,
-                &mut self.work(),
-                (Dyn(n), Dyn(10 * n)),
-                state,
+            self.regressor_of(
+                [theta, theta_dot, theta_ddot],
                 gravity,
-                |work, y| joint_torque_regressor(joints, work, y, n),
+                10 * self.dof(),
+                |work, y| joint_torque_regressor(self.joints(), work, y, self.dof()),
             )
         }
 
@@ -478,17 +474,25 @@ mod dynamic {
             theta_ddot: &[T],
             gravity: &Vector3<T>,
         ) -> DMatrix<T> {
-            let state = [theta, theta_dot, theta_ddot];
+            self.regressor_of([theta, theta_dot, theta_ddot], gravity, 10, |work, y| {
+                payload_regressor(self.joints(), work, self.home_pose(), y, self.dof())
+            })
+        }
+
+        /// A regressor of `columns` columns (dof() rows) at `state`, after
+        /// checking that each slice is `dof()` long: `fill` writes it from
+        /// the bodies' motion.
+        #[track_caller]
+        fn regressor_of(
+            &self,
+            state: [&[T]; 3],
+            gravity: &Vector3<T>,
+            columns: usize,
+            fill: impl FnOnce(&[Work<T>], &mut [T]),
+        ) -> DMatrix<T> {
             ThetaLengthError::assert_each(&state, self.dof());
-            let (joints, n) = (self.joints(), self.dof());
-            regressor_at(
-                joints,
-                &mut self.work(),
-                (Dyn(n), Dyn(10)),
-                state,
-                gravity,
-                |work, y| payload_regressor(joints, work, self.home_pose(), y, n),
-            )
+            let shape = (Dyn(self.dof()), Dyn(columns));
+            regressor_at(self.joints(), &mut self.work(), shape, state, gravity, fill)
         }
     }
 }
