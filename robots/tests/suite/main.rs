@@ -4,8 +4,9 @@
 //! and links once (see CONTRIBUTING.md, CI). Run one module with
 //! `cargo test -p screwgen-robots --test suite batch::`.
 //!
-//! A new test file can go here as a module (`mod name;` below) or stand
-//! on its own in `robots/tests/`.
+//! A new test file goes here as a module (`mod name;` below, in
+//! alphabetical order); only one that needs a binary of its own (a global
+//! allocator, say) stands on its own in `robots/tests/`.
 
 // `#[path]`: helpers over screwgen's types shared by one package's test,
 // bench and example (targets of one package share no module otherwise);

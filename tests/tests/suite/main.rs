@@ -5,8 +5,9 @@
 //! modules that test them (see CONTRIBUTING.md, CI). Run one module with
 //! `cargo test -p screwgen-tests --test suite random_chains::`.
 //!
-//! A new test file can go here as a module (`mod name;` below) or stand
-//! on its own in `tests/tests/`.
+//! A new test file goes here as a module (`mod name;` below, in
+//! alphabetical order); only one that needs a binary of its own (a global
+//! allocator, say) stands on its own in `tests/tests/`.
 
 /// The seeded random chains of `build.rs` (`RandomChain0` ..., and
 /// `for_each_random_chain!`), first: the modules below use its macro.
