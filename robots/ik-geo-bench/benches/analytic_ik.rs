@@ -18,7 +18,10 @@
 //! And the Panda with joint 7 held at 0: ours reads it from the tool (a
 //! spherical wrist after two intersecting axes, axes 1, 2, 3 meeting at the
 //! shoulder), ik-geo solves joints 1 to 6 by its 1D search
-//! (`two_intersecting`: axes 5 and 6 meet, θ4 searched). ik-geo's 1D search
+//! (`two_intersecting`: axes 5 and 6 meet, θ4 searched; it finds nothing
+//! here, as axes 1, 2, 3 meet and the position alone fixes θ4) and by its
+//! closed form on the chain read from the tool (`spherical_two_intersecting`
+//! on joints 6 to 1, every exact solution checked). ik-geo's 1D search
 //! may miss solutions: the counts of exact solutions are printed.
 //! It also prints how often `solve_ik` (from θ = 0) lands on one of the
 //! closed-form solutions.
@@ -321,6 +324,7 @@ fn bench(c: &mut Criterion) {
     if counting {
         count_screwgen_panda(&panda.targets);
         count_ik_geo_panda(&panda.robot, &panda.ik_geo_targets);
+        count_ik_geo_panda_reversed(&panda.reversed, &panda.reversed_targets);
         std::process::exit(0);
     }
 
@@ -365,6 +369,20 @@ fn bench(c: &mut Criterion) {
             black_box(panda.robot.ik(black_box(rotation), black_box(translation)))
         })
     });
+    group.bench_function(
+        "ik-geo 0.1.2 spherical_two_intersecting, read from the tool (all solutions)",
+        |b| {
+            b.iter(|| {
+                next = (next + 1) % TARGETS;
+                let (rotation, translation) = panda.reversed_targets[next];
+                black_box(
+                    panda
+                        .reversed
+                        .ik(black_box(rotation), black_box(translation)),
+                )
+            })
+        },
+    );
     group.finish();
 
     search_benches(c, &mut rng);
@@ -523,6 +541,28 @@ struct PandaCase {
     targets: Vec<Se3<f64>>,
     robot: ik_geo::robot::Robot,
     ik_geo_targets: Vec<(ng::Matrix3<f64>, ng::Vector3<f64>)>,
+    /// ik-geo's closed form on the chain read from the tool (joints 6 to
+    /// 1: axes 6 and 5 meet, axes 3, 2, 1 meet at the shoulder, its
+    /// `spherical_two_intersecting`), and its targets (g_d⁻¹).
+    reversed: ik_geo::robot::Robot,
+    reversed_targets: Vec<(ng::Matrix3<f64>, ng::Vector3<f64>)>,
+}
+
+/// The chain read from the tool: joint k is joint 7 − k (1-based) with its
+/// axis and point in the home tool frame, the axis negated, and the home
+/// pose g0⁻¹, so that its forward kinematics at (θ6, …, θ1) is g(θ)⁻¹.
+fn reversed_chain(joints: &[Joint<f64>], home_pose: &Se3<f64>) -> (Vec<Joint<f64>>, Se3<f64>) {
+    let to_tool = home_pose.rotation.transpose();
+    let reversed = joints
+        .iter()
+        .rev()
+        .map(|joint| Joint {
+            axis: -(to_tool * joint.axis),
+            point: to_tool * (joint.point - home_pose.translation),
+            ..*joint
+        })
+        .collect();
+    (reversed, home_pose.inverse())
 }
 
 /// The Panda's targets and ik-geo's arm; every solution ik-geo calls exact
@@ -546,6 +586,26 @@ fn panda_case(rng: &mut Rng) -> PandaCase {
         .iter()
         .map(|t| ik_geo_target(t, chain.home_pose()))
         .collect();
+    let (joints, home) = reversed_chain(&chain.joints()[..6], chain.home_pose());
+    let reversed = ik_geo_robot(&joints, &home, ik_geo::robot::spherical_two_intersecting);
+    let reversed_targets: Vec<_> = targets
+        .iter()
+        .map(|t| ik_geo_target(&t.inverse(), &home))
+        .collect();
+    let mut reversed_exact = 0;
+    for (target, (rotation, translation)) in targets.iter().zip(&reversed_targets) {
+        for (q, least_squares) in reversed.ik(*rotation, *translation) {
+            if !least_squares {
+                reversed_exact += 1;
+                let theta = [q[5], q[4], q[3], q[2], q[1], q[0], 0.0];
+                let error = pose_error(&Panda.forward_kinematics(&theta), target);
+                assert!(
+                    error < 1e-8,
+                    "ik-geo's solution misses our target by {error:e}"
+                );
+            }
+        }
+    }
     let (mut ours, mut theirs, mut theirs_exact, mut theirs_reaching) = (0, 0, 0, 0);
     for (target, (rotation, translation)) in targets.iter().zip(&ik_geo_targets) {
         let solutions = Panda.analytic_ik(target, &[0.0]);
@@ -567,12 +627,15 @@ fn panda_case(rng: &mut Rng) -> PandaCase {
     println!(
         "Panda (a7 = 0), {TARGETS} targets: {ours} exact solutions from analytic_ik; ik-geo's 1D \
          search returned {theirs} ({theirs_exact} called exact), {theirs_reaching} of them within \
-         1e-6 of the target"
+         1e-6 of the target; ik-geo's spherical_two_intersecting on the chain read from the \
+         tool: {reversed_exact} exact"
     );
     PandaCase {
         targets,
         robot,
         ik_geo_targets,
+        reversed,
+        reversed_targets,
     }
 }
 
@@ -591,6 +654,18 @@ fn count_ik_geo_panda(
     // Every other target (the 1D search is slow under callgrind); in the
     // other order than the UR5's, so that the linker folds nothing.
     for (rotation, translation) in targets.iter().rev().step_by(2) {
+        black_box(robot.ik(black_box(*rotation), black_box(*translation)));
+    }
+}
+
+#[inline(never)]
+fn count_ik_geo_panda_reversed(
+    robot: &ik_geo::robot::Robot,
+    targets: &[(ng::Matrix3<f64>, ng::Vector3<f64>)],
+) {
+    // Every target, from the second, then the first: an order of its own,
+    // so that the linker folds nothing.
+    for (rotation, translation) in targets[1..].iter().chain(&targets[..1]) {
         black_box(robot.ik(black_box(*rotation), black_box(*translation)));
     }
 }
