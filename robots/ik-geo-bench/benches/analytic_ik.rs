@@ -544,8 +544,10 @@ fn parallel_elbow_bench(c: &mut Criterion, rng: &mut Rng) {
 /// 6R chains (a random arm, a skewed UR5), one run: 64 targets each (ik-geo
 /// takes milliseconds a solve), 10 samples.
 fn general_benches(c: &mut Criterion, rng: &mut Rng) {
-    general_bench(c, rng, "random 6R", &RandomSixR);
-    general_bench(c, rng, "skewed UR5", &SkewedUr5);
+    let random = RandomSixR.to_poe_chain().expect("a valid chain");
+    general_bench(c, rng, "random 6R", &RandomSixR, &random);
+    let skewed = SkewedUr5.to_poe_chain().expect("a valid chain");
+    general_bench(c, rng, "skewed UR5", &SkewedUr5, &skewed);
 }
 
 /// [`general_benches`] on one arm.
@@ -554,6 +556,7 @@ fn general_bench<C: AnalyticIk<6, Scalar = f64>>(
     rng: &mut Rng,
     name: &str,
     arm: &C,
+    chain: &screwgen::PoeChain<f64, 6>,
 ) {
     const GENERAL_TARGETS: usize = 64;
     let thetas: Vec<[f64; 7]> = (0..GENERAL_TARGETS)
@@ -565,7 +568,6 @@ fn general_bench<C: AnalyticIk<6, Scalar = f64>>(
             theta
         })
         .collect();
-    let chain = arm.to_poe_chain().expect("a valid chain");
     let home = *chain.home_pose();
     let robot = ik_geo_robot(chain.joints(), &home, ik_geo::robot::gen_six_dof);
     let six = |t: &[f64; 7]| -> [f64; 6] { core::array::from_fn(|i| t[i]) };
@@ -584,9 +586,8 @@ fn general_bench<C: AnalyticIk<6, Scalar = f64>>(
         for (q, least_squares) in robot.ik(*rotation, *translation) {
             let theta: [f64; 7] = seven(&[q[0], q[1], q[2], q[3], q[4], q[5]]);
             called_exact += usize::from(!least_squares);
-            reaching += usize::from(
-                pose_error(&arm.forward_kinematics(&six(&theta)), target) < 1e-6,
-            );
+            reaching +=
+                usize::from(pose_error(&arm.forward_kinematics(&six(&theta)), target) < 1e-6);
         }
     }
     println!(
