@@ -240,8 +240,8 @@ const _: () = {
     /// With screwgen's `simd` and `std` features, on an x86 CPU with AVX2 and FMA,
     /// every method computes the sines and cosines of all the joints in SIMD lanes,
     /// four at a time (within a few ulp of the scalar kernel's; the arithmetic is the
-    /// same), with AVX-512 too the whole method compiled for it (32 registers), and
-    /// takes the scalar path elsewhere.
+    /// same), with AVX-512 too the whole method compiled for it (32 registers, eight
+    /// at a time), and takes the scalar path elsewhere.
     #[allow(clippy::approx_constant, clippy::excessive_precision)]
     #[automatically_derived]
     impl sg::Tree<3, 2> for TwoArms {

@@ -7,7 +7,8 @@
 //! generic over: `ScalarTrig` (every build, the scalar kernel one angle at
 //! a time, exactly the values of `Real::sin_cos_of`) and, with `simd` on
 //! x86, `LaneTrig` (four angles per evaluation; compiled as AVX2 and FMA
-//! when inlined into a function with those features), and `DetectedTrig`,
+//! when inlined into a function with those features), `WideTrig` (eight
+//! per evaluation, for the whole bodies compiled for AVX-512), and `DetectedTrig`,
 //! what the `Tree` methods use: `LaneTrig` inside such a function where
 //! `lanes_in_one_configuration` says yes, `ScalarTrig` otherwise.
 

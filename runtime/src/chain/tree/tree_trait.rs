@@ -38,7 +38,8 @@ use crate::scalar::real::Real;
 /// (asked once, then cached, as the batch API does) its methods compute them
 /// four at a time in SIMD lanes (a 29-joint humanoid: 8 lane evaluations
 /// instead of 29 scalar ones) and run the rest of the unrolled code, the same
-/// operations in the same order, compiled for AVX2. The lane kernel is
+/// operations in the same order; with AVX-512 too, the whole method
+/// compiled for it, eight angles at a time. The lane kernel is
 /// within 2 ulp of `f64::sin_cos`, as the scalar one is, so the results
 /// agree with the scalar path to about 1e-15 (tested to 1e-12 on the
 /// catalog's trees). Everywhere else (other CPUs, no `simd`, no_std and
