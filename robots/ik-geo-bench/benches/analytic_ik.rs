@@ -18,8 +18,13 @@
 //! And the Panda with joint 7 held at 0: ours reads it from the tool (a
 //! spherical wrist after two intersecting axes, axes 1, 2, 3 meeting at the
 //! shoulder), ik-geo solves joints 1 to 6 by its 1D search
-//! (`two_intersecting`: axes 5 and 6 meet, θ4 searched). ik-geo's 1D search
-//! may miss solutions: the counts of exact solutions are printed.
+//! (`two_intersecting`: axes 5 and 6 meet, θ4 searched; it finds nothing
+//! here, as axes 1, 2, 3 meet and the position alone fixes θ4) and by its
+//! closed form on the chain read from the tool (`spherical_two_intersecting`
+//! on joints 6 to 1, every exact solution checked). ik-geo's 1D search
+//! may miss solutions: the counts of exact solutions are printed. And the
+//! 2D search on two general 6R arms (`RandomSixR`, `SkewedUr5`) against
+//! ik-geo's `gen_six_dof`.
 //! It also prints how often `solve_ik` (from θ = 0) lands on one of the
 //! closed-form solutions.
 //!
@@ -40,7 +45,9 @@ use ik_geo::inverse_kinematics::auxiliary::Matrix3x7;
 use ik_geo::nalgebra as ng;
 use ik_geo::robot::IKSolver;
 use screwgen::{solve_ik, AnalyticIk, Chain, IkOptions, Joint, Se3};
-use screwgen_robots::{LbrIiwa14R820, OffsetPanda, Panda, ParallelElbow, StanfordArm, Ur5};
+use screwgen_robots::{
+    LbrIiwa14R820, OffsetPanda, Panda, ParallelElbow, RandomSixR, SkewedUr5, StanfordArm, Ur5,
+};
 
 use screwgen_testkit::Rng;
 
@@ -321,6 +328,7 @@ fn bench(c: &mut Criterion) {
     if counting {
         count_screwgen_panda(&panda.targets);
         count_ik_geo_panda(&panda.robot, &panda.ik_geo_targets);
+        count_ik_geo_panda_reversed(&panda.reversed, &panda.reversed_targets);
         std::process::exit(0);
     }
 
@@ -365,6 +373,20 @@ fn bench(c: &mut Criterion) {
             black_box(panda.robot.ik(black_box(rotation), black_box(translation)))
         })
     });
+    group.bench_function(
+        "ik-geo 0.1.2 spherical_two_intersecting, read from the tool (all solutions)",
+        |b| {
+            b.iter(|| {
+                next = (next + 1) % TARGETS;
+                let (rotation, translation) = panda.reversed_targets[next];
+                black_box(
+                    panda
+                        .reversed
+                        .ik(black_box(rotation), black_box(translation)),
+                )
+            })
+        },
+    );
     group.finish();
 
     search_benches(c, &mut rng);
@@ -457,6 +479,7 @@ fn search_benches(c: &mut Criterion, rng: &mut Rng) {
     });
     group.finish();
     parallel_elbow_bench(c, rng);
+    general_benches(c, rng);
 }
 
 /// [`search_benches`] on the parallel-elbow chain: ik-geo's `two_parallel`
@@ -517,12 +540,107 @@ fn parallel_elbow_bench(c: &mut Criterion, rng: &mut Rng) {
     group.finish();
 }
 
+/// The 2D-search class against ik-geo's `gen_six_dof` on the same general
+/// 6R chains (a random arm, a skewed UR5), one run: 64 targets each (ik-geo
+/// takes milliseconds a solve), 10 samples.
+fn general_benches(c: &mut Criterion, rng: &mut Rng) {
+    let random = RandomSixR.to_poe_chain().expect("a valid chain");
+    general_bench(c, rng, "random 6R", &RandomSixR, &random);
+    let skewed = SkewedUr5.to_poe_chain().expect("a valid chain");
+    general_bench(c, rng, "skewed UR5", &SkewedUr5, &skewed);
+}
+
+/// [`general_benches`] on one arm.
+fn general_bench<C: AnalyticIk<6, Scalar = f64>>(
+    c: &mut Criterion,
+    rng: &mut Rng,
+    name: &str,
+    arm: &C,
+    chain: &screwgen::PoeChain<f64, 6>,
+) {
+    const GENERAL_TARGETS: usize = 64;
+    let thetas: Vec<[f64; 7]> = (0..GENERAL_TARGETS)
+        .map(|_| {
+            let mut theta = [0.0; 7];
+            for value in &mut theta[..6] {
+                *value = rng.uniform(-3.1, 3.1);
+            }
+            theta
+        })
+        .collect();
+    let home = *chain.home_pose();
+    let robot = ik_geo_robot(chain.joints(), &home, ik_geo::robot::gen_six_dof);
+    let six = |t: &[f64; 7]| -> [f64; 6] { core::array::from_fn(|i| t[i]) };
+    let seven = |e: &[f64; 6]| core::array::from_fn(|i| if i < 6 { e[i] } else { 0.0 });
+    let targets: Vec<Se3<f64>> = thetas
+        .iter()
+        .map(|t| arm.forward_kinematics(&six(t)))
+        .collect();
+    let geo_targets: Vec<_> = targets.iter().map(|t| ik_geo_target(t, &home)).collect();
+    let ours: usize = targets
+        .iter()
+        .map(|t| arm.analytic_ik(t, &[]).exact_count())
+        .sum();
+    let (mut called_exact, mut reaching) = (0, 0);
+    for (target, (rotation, translation)) in targets.iter().zip(&geo_targets) {
+        for (q, least_squares) in robot.ik(*rotation, *translation) {
+            let theta: [f64; 7] = seven(&[q[0], q[1], q[2], q[3], q[4], q[5]]);
+            called_exact += usize::from(!least_squares);
+            reaching +=
+                usize::from(pose_error(&arm.forward_kinematics(&six(&theta)), target) < 1e-6);
+        }
+    }
+    println!(
+        "{name}, {GENERAL_TARGETS} targets: {ours} exact solutions from analytic_ik; ik-geo \
+         gen_six_dof: {called_exact} called exact, {reaching} within 1e-6"
+    );
+    let mut next = 0;
+    let mut group = c.benchmark_group(format!("analytic_ik/{name} (2D search)"));
+    group.sample_size(10);
+    group.bench_function("screwgen analytic_ik (2D search, all solutions)", |b| {
+        b.iter(|| {
+            next = (next + 1) % GENERAL_TARGETS;
+            black_box(arm.analytic_ik(black_box(&targets[next]), &[]))
+        })
+    });
+    group.bench_function("ik-geo 0.1.2 gen_six_dof (2D search)", |b| {
+        b.iter(|| {
+            next = (next + 1) % GENERAL_TARGETS;
+            let (rotation, translation) = geo_targets[next];
+            black_box(robot.ik(black_box(rotation), black_box(translation)))
+        })
+    });
+    group.finish();
+}
+
 /// The Panda with joint 7 held at 0: the targets, ik-geo's arm (joints 1 to
 /// 6, the flange at θ7 = 0 as its tool) and its targets.
 struct PandaCase {
     targets: Vec<Se3<f64>>,
     robot: ik_geo::robot::Robot,
     ik_geo_targets: Vec<(ng::Matrix3<f64>, ng::Vector3<f64>)>,
+    /// ik-geo's closed form on the chain read from the tool (joints 6 to
+    /// 1: axes 6 and 5 meet, axes 3, 2, 1 meet at the shoulder, its
+    /// `spherical_two_intersecting`), and its targets (g_d⁻¹).
+    reversed: ik_geo::robot::Robot,
+    reversed_targets: Vec<(ng::Matrix3<f64>, ng::Vector3<f64>)>,
+}
+
+/// The chain read from the tool: joint k is joint 7 − k (1-based) with its
+/// axis and point in the home tool frame, the axis negated, and the home
+/// pose g0⁻¹, so that its forward kinematics at (θ6, …, θ1) is g(θ)⁻¹.
+fn reversed_chain(joints: &[Joint<f64>], home_pose: &Se3<f64>) -> (Vec<Joint<f64>>, Se3<f64>) {
+    let to_tool = home_pose.rotation.transpose();
+    let reversed = joints
+        .iter()
+        .rev()
+        .map(|joint| Joint {
+            axis: -(to_tool * joint.axis),
+            point: to_tool * (joint.point - home_pose.translation),
+            ..*joint
+        })
+        .collect();
+    (reversed, home_pose.inverse())
 }
 
 /// The Panda's targets and ik-geo's arm; every solution ik-geo calls exact
@@ -546,6 +664,26 @@ fn panda_case(rng: &mut Rng) -> PandaCase {
         .iter()
         .map(|t| ik_geo_target(t, chain.home_pose()))
         .collect();
+    let (joints, home) = reversed_chain(&chain.joints()[..6], chain.home_pose());
+    let reversed = ik_geo_robot(&joints, &home, ik_geo::robot::spherical_two_intersecting);
+    let reversed_targets: Vec<_> = targets
+        .iter()
+        .map(|t| ik_geo_target(&t.inverse(), &home))
+        .collect();
+    let mut reversed_exact = 0;
+    for (target, (rotation, translation)) in targets.iter().zip(&reversed_targets) {
+        for (q, least_squares) in reversed.ik(*rotation, *translation) {
+            if !least_squares {
+                reversed_exact += 1;
+                let theta = [q[5], q[4], q[3], q[2], q[1], q[0], 0.0];
+                let error = pose_error(&Panda.forward_kinematics(&theta), target);
+                assert!(
+                    error < 1e-8,
+                    "ik-geo's solution misses our target by {error:e}"
+                );
+            }
+        }
+    }
     let (mut ours, mut theirs, mut theirs_exact, mut theirs_reaching) = (0, 0, 0, 0);
     for (target, (rotation, translation)) in targets.iter().zip(&ik_geo_targets) {
         let solutions = Panda.analytic_ik(target, &[0.0]);
@@ -567,12 +705,15 @@ fn panda_case(rng: &mut Rng) -> PandaCase {
     println!(
         "Panda (a7 = 0), {TARGETS} targets: {ours} exact solutions from analytic_ik; ik-geo's 1D \
          search returned {theirs} ({theirs_exact} called exact), {theirs_reaching} of them within \
-         1e-6 of the target"
+         1e-6 of the target; ik-geo's spherical_two_intersecting on the chain read from the \
+         tool: {reversed_exact} exact"
     );
     PandaCase {
         targets,
         robot,
         ik_geo_targets,
+        reversed,
+        reversed_targets,
     }
 }
 
@@ -591,6 +732,18 @@ fn count_ik_geo_panda(
     // Every other target (the 1D search is slow under callgrind); in the
     // other order than the UR5's, so that the linker folds nothing.
     for (rotation, translation) in targets.iter().rev().step_by(2) {
+        black_box(robot.ik(black_box(*rotation), black_box(*translation)));
+    }
+}
+
+#[inline(never)]
+fn count_ik_geo_panda_reversed(
+    robot: &ik_geo::robot::Robot,
+    targets: &[(ng::Matrix3<f64>, ng::Vector3<f64>)],
+) {
+    // Every target, from the second, then the first: an order of its own,
+    // so that the linker folds nothing.
+    for (rotation, translation) in targets[1..].iter().chain(&targets[..1]) {
         black_box(robot.ik(black_box(*rotation), black_box(*translation)));
     }
 }

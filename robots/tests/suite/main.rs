@@ -16,6 +16,7 @@ mod lanes;
 
 mod analysis;
 mod analytic_ik;
+mod analytic_ik_general;
 mod analytic_ik_search;
 mod batch;
 mod baxter;
