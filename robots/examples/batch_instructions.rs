@@ -11,7 +11,8 @@
 //!
 //! Workloads: `ur5-fk`, `ur5-js`, `panda-fk`, `panda-js`, `panda-frames`
 //! (Panda's link frames as a run-time `PoeTree`), `panda-links` (the
-//! generated `PandaLinks`), `panda-links-js` (its frames' J^s); levels: `scalar` (the generated `Chain` code, or
+//! generated `PandaLinks`), `panda-links-js` (its frames' J^s), `panda-links-both` (poses and J^s
+//! at once); levels: `scalar` (the generated `Chain` code, or
 //! `Tree::frame_poses` for the frames, one configuration at a time),
 //! `portable`, `avx2`,
 //! `avx512` (valgrind does not run AVX-512, so under it `avx512` is refused),
@@ -21,7 +22,8 @@
 //! configuration.
 //!
 //! `batch_instructions times` instead prints least times of the generated
-//! `PandaLinks`' batches (every frame's pose, and every frame's J^s) at every
+//! `PandaLinks`' batches (every frame's pose, every frame's J^s, and both at
+//! once from one body: `Batch::frame_poses_and_spatial_jacobians`) at every
 //! level this CPU runs, both layouts, against the scalar `Tree` methods on
 //! the same 1024 configurations: ns per configuration, the least of 15
 //! batches in each of 5 rounds, the levels taking turns within a round (so
@@ -36,6 +38,7 @@
 
 use std::hint::black_box;
 
+use screwgen::batch::Batch;
 use screwgen::nalgebra::SMatrix;
 use screwgen::{
     forward_kinematics_batch_with, forward_kinematics_blocks_with, frame_poses_batch_with,
@@ -204,6 +207,44 @@ fn frame_jacobians(level: Option<SimdLevel>, in_blocks: bool) -> Box<dyn FnMut()
     }
 }
 
+/// Every frame's pose and J^s of the generated `PandaLinks` at once (the
+/// fused batch, `Tree::frame_poses_and_spatial_jacobians` one configuration
+/// at a time for `None`), one workload as in [`frames`].
+fn frame_poses_and_jacobians(level: Option<SimdLevel>, in_blocks: bool) -> Box<dyn FnMut()> {
+    let tree = &PandaLinks;
+    let thetas = configurations(&tree.joint_limits());
+    if let (true, Some(level)) = (in_blocks, level) {
+        let thetas = blocks(&thetas);
+        let mut outputs =
+            vec![([PoseBlock::default(); 8], [JacobianBlock::<7>::ZERO; 8]); thetas.len()];
+        let batch = Batch::new().level(level);
+        return Box::new(move || {
+            batch
+                .frame_poses_and_spatial_jacobians_blocks(tree, black_box(&thetas), &mut outputs)
+                .unwrap();
+            black_box(&outputs);
+        });
+    }
+    let mut outputs = vec![([Se3::identity(); 8], [SMatrix::<f64, 6, 7>::zeros(); 8]); batch()];
+    match level {
+        None => Box::new(move || {
+            for (theta, all) in thetas.iter().zip(&mut outputs) {
+                *all = tree.frame_poses_and_spatial_jacobians(black_box(theta));
+            }
+            black_box(&outputs);
+        }),
+        Some(level) => {
+            let batch = Batch::new().level(level);
+            Box::new(move || {
+                batch
+                    .frame_poses_and_spatial_jacobians(tree, black_box(&thetas), &mut outputs)
+                    .unwrap();
+                black_box(&outputs);
+            })
+        }
+    }
+}
+
 /// The `times` mode: least times of `PandaLinks`' batches, see the module
 /// docs.
 fn times() {
@@ -223,6 +264,7 @@ fn times() {
                 as &dyn Fn(Option<SimdLevel>, bool) -> Box<dyn FnMut()>,
         ),
         ("J^s", &frame_jacobians),
+        ("poses and J^s", &frame_poses_and_jacobians),
     ] {
         let mut runs: Vec<Box<dyn FnMut()>> = levels
             .iter()
@@ -255,7 +297,7 @@ fn main() {
     }
     let (workload, level) = match args.as_slice() {
         [_, workload, level] => (workload.as_str(), level.as_str()),
-        _ => panic!("usage: batch_instructions <ur5-fk|ur5-js|panda-fk|panda-js|panda-frames|panda-links> <scalar|[blocks-]portable|[blocks-]avx2|[blocks-]avx512>"),
+        _ => panic!("usage: batch_instructions <ur5-fk|ur5-js|panda-fk|panda-js|panda-frames|panda-links|panda-links-js|panda-links-both> <scalar|[blocks-]portable|[blocks-]avx2|[blocks-]avx512>"),
     };
     let (in_blocks, level) = match level.strip_prefix("blocks-") {
         Some(level) => (true, level),
@@ -277,6 +319,7 @@ fn main() {
         "panda-frames" => frames(&tree, level, in_blocks),
         "panda-links" => frames(&PandaLinks, level, in_blocks),
         "panda-links-js" => frame_jacobians(level, in_blocks),
+        "panda-links-both" => frame_poses_and_jacobians(level, in_blocks),
         other => panic!("unknown workload {other}"),
     };
     // Once to warm up (the cached CPU check, first-touch of the outputs).

@@ -32,6 +32,9 @@ struct TreeFunctions {
     /// over every frame handed to the writer `columns` as soon as it is
     /// computed, and the zero ones.
     spatial_columns_lanes: (FunctionBody, Vec<LaneColumn>),
+    /// `frame_poses_and_spatial_jacobian_columns_lanes`: the two above in
+    /// one body, both handed to the one writer `out`.
+    poses_and_columns_lanes: FunctionBody,
 }
 
 impl TreeFunctions {
@@ -92,6 +95,13 @@ impl TreeFunctions {
             spatial_lanes: lanes(&spatial),
             poses_each_lanes: poses_each_lanes(&graph, signature, &poses),
             spatial_columns_lanes: spatial_columns_lanes(&graph, signature, &spatial, tree.dof()),
+            poses_and_columns_lanes: poses_and_columns_lanes(
+                &graph,
+                signature,
+                &poses,
+                &spatial,
+                tree.dof(),
+            ),
         }
     }
 }
@@ -627,8 +637,67 @@ fn spatial_columns_lanes(
     (body, columns)
 }
 
+/// The lane body of `frame_poses_and_spatial_jacobian_columns_lanes`:
+/// [`poses_each_lanes`] and [`spatial_columns_lanes`] in one body over one
+/// graph (the products both need computed once), every pose and every
+/// distinct column handed to the writer `out` as soon as it is computed,
+/// then the zero columns.
+fn poses_and_columns_lanes(
+    graph: &Graph,
+    signature: Signature,
+    poses: &[NodeId],
+    spatial: &[NodeId],
+    dof: usize,
+) -> FunctionBody {
+    let (columns, column_outputs) = lane_columns(graph, spatial, dof);
+    let frames = poses.len() / 12;
+    let call = |column: &LaneColumn, values: Option<&[TokenStream]>| {
+        let frames = column.frames.iter().map(|&k| Literal::usize_unsuffixed(k));
+        let coordinate = Literal::usize_unsuffixed(column.coordinate);
+        let values = match values {
+            Some(values) => quote!(::core::option::Option::Some(&[#(#values),*])),
+            None => quote!(::core::option::Option::None),
+        };
+        quote!(sg::JacobianColumns::column(&mut *out, &[#(#frames),*], #coordinate, #values);)
+    };
+    // Groups 0..frames are the poses, frames.. the distinct columns.
+    let store = |group: usize, values: &[TokenStream]| {
+        if group < frames {
+            let frame = Literal::usize_unsuffixed(group);
+            let (rotation, translation) = values.split_at(9);
+            return quote! {
+                sg::FramePoses::pose(&mut *out, #frame, &sg::LanePose {
+                    rotation: sg::Matrix3::new(#(#rotation),*),
+                    translation: sg::Vector3::new(#(#translation),*),
+                });
+            };
+        }
+        let column = (columns.iter())
+            .find(|column| column.index == Some(group - frames))
+            .expect("every distinct column has an index");
+        call(column, Some(values))
+    };
+    let group = |k: usize| match k.checked_sub(poses.len()) {
+        None => k / 12,
+        Some(k) => frames + k / 6,
+    };
+    let places = Places {
+        group: &group,
+        store: &store,
+        // Every pose and every distinct column is handed over.
+        initial: &|_| f64::NAN,
+    };
+    let outputs = [poses, column_outputs.as_slice()].concat();
+    let mut body = storing_lane_body(graph, signature, &outputs, places);
+    for column in columns.iter().filter(|column| column.index.is_none()) {
+        body.statements.extend(call(column, None));
+    }
+    body
+}
+
 /// `impl LaneTree` (`frame_poses_lanes`, `frame_spatial_jacobians_lanes`,
-/// `frame_poses_lanes_each`, `frame_spatial_jacobian_columns_lanes`),
+/// `frame_poses_lanes_each`, `frame_spatial_jacobian_columns_lanes`,
+/// `frame_poses_and_spatial_jacobian_columns_lanes`),
 /// kept only when screwgen has `simd`; `inline(always)` so that each batch
 /// kernel compiles them for its own instructions (AVX2, AVX-512).
 fn lanes_impl(target: &Target, tree: &Tree, functions: &TreeFunctions) -> TokenStream {
@@ -650,6 +719,7 @@ fn lanes_impl(target: &Target, tree: &Tree, functions: &TreeFunctions) -> TokenS
     let spatial_lanes_value = jacobian_values(&functions.spatial_lanes.outputs, tree.dof());
     let poses_each_body = &functions.poses_each_lanes.statements;
     let columns_lanes_body = &functions.spatial_columns_lanes.0.statements;
+    let both_lanes_body = &functions.poses_and_columns_lanes.statements;
     quote! {
         sg::simd_lanes! {
             #[allow(clippy::approx_constant, clippy::excessive_precision)]
@@ -683,6 +753,15 @@ fn lanes_impl(target: &Target, tree: &Tree, functions: &TreeFunctions) -> TokenS
                     mut poses: impl sg::FramePoses<T>,
                 ) {
                     #poses_each_body
+                }
+
+                #[inline(always)]
+                fn frame_poses_and_spatial_jacobian_columns_lanes<T: sg::SimdReal>(
+                    &self,
+                    theta: &[T; #dof],
+                    out: &mut (impl sg::FramePoses<T> + sg::JacobianColumns<T>),
+                ) {
+                    #both_lanes_body
                 }
             }
         }

@@ -418,6 +418,73 @@ const _: () = {
                     },
                 );
             }
+            #[inline(always)]
+            fn frame_poses_and_spatial_jacobian_columns_lanes<T: sg::SimdReal>(
+                &self,
+                theta: &[T; 3],
+                out: &mut (impl sg::FramePoses<T> + sg::JacobianColumns<T>),
+            ) {
+                let [th1, th2, th3] = *theta;
+                let (p_length, zero, one, k0, s1, c1, s2, c2, t0, t1);
+                p_length = sg::convert::<f64, T>(self.length);
+                zero = T::zero();
+                one = T::one();
+                k0 = sg::convert::<f64, T>(0.2);
+                (s1, c1) = th1.simd_sin_cos_of();
+                (s2, c2) = th2.simd_sin_cos_of();
+                sg::JacobianColumns::column(
+                    &mut *out,
+                    &[1],
+                    2,
+                    ::core::option::Option::Some(&[c1, s1, zero, zero, zero, zero]),
+                );
+                sg::JacobianColumns::column(
+                    &mut *out,
+                    &[0, 1],
+                    0,
+                    ::core::option::Option::Some(&[zero, zero, zero, zero, zero, one]),
+                );
+                sg::JacobianColumns::column(
+                    &mut *out,
+                    &[0],
+                    1,
+                    ::core::option::Option::Some(&[-c1, -s1, zero, -s1, c1, zero]),
+                );
+                t0 = c1 * c2;
+                t1 = s1 * c2;
+                sg::FramePoses::pose(
+                    &mut *out,
+                    1,
+                    &sg::LanePose {
+                        rotation: sg::Matrix3::new(c1, -s1, zero, s1, c1, zero, zero, zero, one),
+                        translation: sg::Vector3::new(c1 * th3, s1 * th3, one),
+                    },
+                );
+                sg::FramePoses::pose(
+                    &mut *out,
+                    0,
+                    &sg::LanePose {
+                        rotation: sg::Matrix3::new(
+                            t0,
+                            -s1,
+                            c1 * s2,
+                            t1,
+                            c1,
+                            s1 * s2,
+                            -s2,
+                            zero,
+                            c2,
+                        ),
+                        translation: sg::Vector3::new(
+                            s1.lane_neg_mul_add(k0, p_length * t0),
+                            c1.lane_mul_add(k0, p_length * t1),
+                            p_length.lane_neg_mul_add(s2, one),
+                        ),
+                    },
+                );
+                sg::JacobianColumns::column(&mut *out, &[1], 1, ::core::option::Option::None);
+                sg::JacobianColumns::column(&mut *out, &[0], 2, ::core::option::Option::None);
+            }
         }
     }
 };

@@ -168,7 +168,15 @@ fn tree_batches_agree_at_every_level() {
             screwgen::frame_poses_batch_with(level, &tree, &thetas, &mut poses).unwrap();
             screwgen::frame_spatial_jacobians_batch_with(level, &tree, &thetas, &mut jacobians)
                 .unwrap();
+            let both = poses_and_jacobians_batch(level, &tree, &thetas);
             for (c, theta) in thetas.iter().enumerate() {
+                assert_same_frames(
+                    "Panda PoeTree",
+                    level,
+                    c,
+                    &both[c],
+                    (&poses[c], &jacobians[c]),
+                );
                 let expected = screwgen::Tree::frame_kinematics(&tree, theta);
                 for (k, frame) in expected.iter().enumerate() {
                     let pose_error =
@@ -199,7 +207,7 @@ fn generated_tree_agrees<R, const N: usize, const F: usize, const J: usize>(
     tree: &R,
     reference: &screwgen::PoeTree<f64, N, F, J>,
 ) where
-    R: screwgen::LaneTree<N, F> + screwgen::Tree<N, F, Scalar = f64>,
+    R: screwgen::LaneTree<N, F> + screwgen::Tree<N, F, Scalar = f64> + Sync,
 {
     let mut rng = Rng::new(0x9e37_79b9);
     let pi = std::f64::consts::PI;
@@ -213,8 +221,10 @@ fn generated_tree_agrees<R, const N: usize, const F: usize, const J: usize>(
             screwgen::frame_poses_batch_with(level, tree, &thetas, &mut poses).unwrap();
             screwgen::frame_spatial_jacobians_batch_with(level, tree, &thetas, &mut jacobians)
                 .unwrap();
+            let both = poses_and_jacobians_batch(level, tree, &thetas);
             for (c, theta) in thetas.iter().enumerate() {
                 let scalar = screwgen::Tree::frame_poses_and_spatial_jacobians(tree, theta);
+                assert_same_frames(name, level, c, &both[c], (&poses[c], &jacobians[c]));
                 let independent = screwgen::Tree::frame_kinematics(reference, theta);
                 for k in 0..F {
                     let pose = poses[c][k].to_homogeneous();
@@ -239,6 +249,70 @@ fn generated_tree_agrees<R, const N: usize, const F: usize, const J: usize>(
                 }
             }
         }
+    }
+}
+
+/// `Batch::frame_poses_and_spatial_jacobians` (both from one body) at
+/// `level`, after checking that it refuses outputs of another length and
+/// that over threads it gives the same bits.
+#[allow(clippy::type_complexity)]
+fn poses_and_jacobians_batch<R, const N: usize, const F: usize>(
+    level: screwgen::SimdLevel,
+    tree: &R,
+    thetas: &[[f64; N]],
+) -> Vec<([Se3<f64>; F], [SMatrix<f64, 6, N>; F])>
+where
+    R: screwgen::LaneTree<N, F> + Sync,
+{
+    let batch = screwgen::batch::Batch::new().level(level);
+    // NaN: every entry must be written.
+    let nan = (
+        [Se3::identity(); F],
+        [SMatrix::<f64, 6, N>::from_element(f64::NAN); F],
+    );
+    let mut both = vec![nan; thetas.len()];
+    let mut parallel = both.clone();
+    let mut longer = vec![nan; thetas.len() + 1];
+    let error = batch.frame_poses_and_spatial_jacobians(tree, thetas, &mut longer);
+    assert_eq!(
+        error.map_err(|e| (e.configurations, e.outputs)),
+        Err((thetas.len(), thetas.len() + 1))
+    );
+    batch
+        .frame_poses_and_spatial_jacobians(tree, thetas, &mut both)
+        .unwrap();
+    batch
+        .parallel()
+        .frame_poses_and_spatial_jacobians(tree, thetas, &mut parallel)
+        .unwrap();
+    assert!(both.iter().zip(&parallel).all(|(a, b)| a.1 == b.1
+        && a.0
+            .iter()
+            .zip(&b.0)
+            .all(|(p, q)| p.to_homogeneous() == q.to_homogeneous())));
+    both
+}
+
+/// One configuration's poses and J^s from the batch of both at once against
+/// those of the separate batches (checked against the scalar code), to
+/// 1e-12.
+fn assert_same_frames<const N: usize, const F: usize>(
+    name: &str,
+    level: screwgen::SimdLevel,
+    c: usize,
+    both: &([Se3<f64>; F], [SMatrix<f64, 6, N>; F]),
+    apart: (&[Se3<f64>; F], &[SMatrix<f64, 6, N>; F]),
+) {
+    for k in 0..F {
+        let errors = [
+            (both.0[k].to_homogeneous() - apart.0[k].to_homogeneous()).amax(),
+            (both.1[k] - apart.1[k]).amax(),
+        ];
+        assert!(
+            errors.iter().all(|&e| e < 1e-12),
+            "{name} poses and J^s at {}, #{c} frame {k}: off the separate batches by {errors:?}",
+            level.name()
+        );
     }
 }
 
@@ -338,6 +412,46 @@ fn every_level_agrees_in_blocks() {
     check("Cobra s600", &CobraS600, CobraS600.to_poe_chain());
 }
 
+/// `Batch::frame_poses_and_spatial_jacobians_blocks` at `level`, after
+/// checking that it refuses outputs of another length and that over
+/// threads it gives the same bits.
+#[allow(clippy::type_complexity)]
+fn poses_and_jacobian_blocks<R, const N: usize, const F: usize>(
+    level: screwgen::SimdLevel,
+    tree: &R,
+    blocks: &[screwgen::ThetaBlock<N>],
+) -> Vec<([screwgen::PoseBlock; F], [screwgen::JacobianBlock<N>; F])>
+where
+    R: screwgen::LaneTree<N, F> + Sync,
+{
+    use screwgen::{JacobianBlock, PoseBlock};
+    let batch = screwgen::batch::Batch::new().level(level);
+    let empty = ([PoseBlock::default(); F], [JacobianBlock::<N>::ZERO; F]);
+    let mut both = vec![empty; blocks.len()];
+    let mut parallel = both.clone();
+    let mut shorter = vec![empty; blocks.len().saturating_sub(1)];
+    if !blocks.is_empty() {
+        let error = batch.frame_poses_and_spatial_jacobians_blocks(tree, blocks, &mut shorter);
+        assert_eq!(
+            error.map_err(|e| (e.configurations, e.outputs)),
+            Err((blocks.len(), blocks.len() - 1))
+        );
+    }
+    batch
+        .frame_poses_and_spatial_jacobians_blocks(tree, blocks, &mut both)
+        .unwrap();
+    batch
+        .parallel()
+        .frame_poses_and_spatial_jacobians_blocks(tree, blocks, &mut parallel)
+        .unwrap();
+    assert!(
+        both == parallel,
+        "{} poses and J^s blocks over threads",
+        level.name()
+    );
+    both
+}
+
 /// Every frame of a tree in blocks, at every level, against the tree's
 /// scalar code to 1e-12 (and, for the generated `PandaLinks`, its run-time
 /// `PoeTree` to 1e-12, as in `generated_tree_agrees`), the padding lanes
@@ -347,7 +461,7 @@ fn tree_blocks_agree<R, const N: usize, const F: usize, const J: usize>(
     tree: &R,
     reference: &screwgen::PoeTree<f64, N, F, J>,
 ) where
-    R: screwgen::LaneTree<N, F> + screwgen::Tree<N, F, Scalar = f64>,
+    R: screwgen::LaneTree<N, F> + screwgen::Tree<N, F, Scalar = f64> + Sync,
 {
     use screwgen::{JacobianBlock, PoseBlock, BLOCK_LANES};
     let mut rng = Rng::new(0x51_7cc1);
@@ -363,8 +477,22 @@ fn tree_blocks_agree<R, const N: usize, const F: usize, const J: usize>(
             screwgen::frame_poses_blocks_with(level, tree, &blocks, &mut poses).unwrap();
             screwgen::frame_spatial_jacobians_blocks_with(level, tree, &blocks, &mut jacobians)
                 .unwrap();
+            let both = poses_and_jacobian_blocks(level, tree, &blocks);
             for c in 0..blocks.len() * BLOCK_LANES {
                 let (block, lane) = (c / BLOCK_LANES, c % BLOCK_LANES);
+                for k in 0..F {
+                    let apart = poses[block][k].pose(lane).to_homogeneous();
+                    let errors = [
+                        (both[block].0[k].pose(lane).to_homogeneous() - apart).amax(),
+                        (both[block].1[k].jacobian(lane) - jacobians[block][k].jacobian(lane))
+                            .amax(),
+                    ];
+                    assert!(
+                        errors.iter().all(|&e| e < 1e-12),
+                        "{name} poses and J^s blocks at {}, #{c} frame {k}: off by {errors:?}",
+                        level.name()
+                    );
+                }
                 let theta = padded(&thetas, c);
                 let scalar = screwgen::Tree::frame_poses_and_spatial_jacobians(tree, &theta);
                 let independent = screwgen::Tree::frame_kinematics(reference, &theta);

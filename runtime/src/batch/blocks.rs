@@ -400,6 +400,50 @@ impl<R: LaneTree<N, F> + ?Sized, const N: usize, const F: usize> BlockJob<N>
     }
 }
 
+/// Every frame's pose and J^s of a tree, from one body.
+pub(crate) struct TreePoseAndJacobianBlocks<'a, R: ?Sized, const F: usize>(pub(crate) &'a R);
+
+impl<R: LaneTree<N, F> + ?Sized, const N: usize, const F: usize> BlockJob<N>
+    for TreePoseAndJacobianBlocks<'_, R, F>
+{
+    type Output = ([PoseBlock; F], [JacobianBlock<N>; F]);
+    #[inline(always)]
+    unsafe fn run<T: BatchLanes>(
+        &self,
+        theta: &ThetaBlock<N>,
+        offset: usize,
+        out: &mut Self::Output,
+    ) {
+        let lanes: [T; N] = crate::chain::lanes::lane_tree::inlined_array(T::zero(), |j| {
+            load(&theta.joints[j], offset)
+        });
+        let (poses, jacobians) = out;
+        let mut out = BothBlocks(
+            PoseBlocksOut(poses, offset),
+            ColumnBlocks(jacobians, offset),
+        );
+        self.0
+            .frame_poses_and_spatial_jacobian_columns_lanes(&lanes, &mut out);
+    }
+}
+
+/// [`PoseBlocksOut`] and [`ColumnBlocks`] as one writer.
+struct BothBlocks<'a, const N: usize, const F: usize>(PoseBlocksOut<'a, F>, ColumnBlocks<'a, N, F>);
+
+impl<T: BatchLanes, const N: usize, const F: usize> FramePoses<T> for BothBlocks<'_, N, F> {
+    #[inline(always)]
+    fn pose(&mut self, frame: usize, pose: &LanePose<T>) {
+        self.0.pose(frame, pose);
+    }
+}
+
+impl<T: BatchLanes, const N: usize, const F: usize> JacobianColumns<T> for BothBlocks<'_, N, F> {
+    #[inline(always)]
+    fn column(&mut self, frames: &[usize], coordinate: usize, values: Option<&[T; 6]>) {
+        self.1.column(frames, coordinate, values);
+    }
+}
+
 /// Every frame's pose in lanes into lanes `offset..` of its block, as it is
 /// handed over.
 struct PoseBlocksOut<'a, const F: usize>(&'a mut [PoseBlock; F], usize);

@@ -594,29 +594,92 @@ struct ColumnsOut<'a, T, const N: usize, const F: usize>(
 impl<T: BatchLanes, const N: usize, const F: usize> JacobianColumns<T> for ColumnsOut<'_, T, N, F> {
     #[inline(always)]
     fn column(&mut self, frames: &[usize], coordinate: usize, values: Option<&[T; 6]>) {
-        let (outputs, start) = (&mut *self.0, 6 * coordinate);
-        let Some(&[v0, v1, v2, v3, w0, w1]) = values else {
-            for all in outputs.iter_mut() {
-                for &frame in frames {
-                    all[frame].as_mut_slice()[start..start + 6].fill(0.0);
-                }
-            }
-            return;
-        };
         // SAFETY: a value of `T` exists only inside the kernel of its lane
         // type (`Job::run`), where the CPU runs its instructions.
-        unsafe {
-            T::transpose([v0, v1, v2, v3], |k, row| {
-                for &frame in frames {
-                    outputs[k][frame].as_mut_slice()[start..start + 4].copy_from_slice(&row);
-                }
-            });
-            T::transpose_pair([w0, w1], |k, pair| {
-                for &frame in frames {
-                    outputs[k][frame].as_mut_slice()[start + 4..start + 6].copy_from_slice(&pair);
-                }
-            });
+        unsafe { unpack_column(values, self.0, |all| all, frames, coordinate) };
+    }
+}
+
+/// Every frame's pose and J^s of a tree: `Tree::frame_poses_and_spatial_jacobians`
+/// in lanes, from one body.
+pub(crate) struct TreePosesAndJacobians<'a, R: ?Sized, const F: usize>(pub(crate) &'a R);
+
+impl<R: LaneTree<N, F> + ?Sized, const N: usize, const F: usize> Job<N>
+    for TreePosesAndJacobians<'_, R, F>
+{
+    type Output = ([Se3<f64>; F], [SMatrix<f64, 6, N>; F]);
+    #[inline(always)]
+    unsafe fn run<T: BatchLanes>(&self, chunk: &[[f64; N]], outputs: &mut [Self::Output]) {
+        // SAFETY: the caller's CPU runs `T`'s instructions.
+        let theta = unsafe { pack::<T, N>(chunk) };
+        let mut out = BothOut::<T, N, F>(&mut outputs[..T::LANES], PhantomData);
+        self.0
+            .frame_poses_and_spatial_jacobian_columns_lanes(&theta, &mut out);
+    }
+}
+
+/// [`PosesOut`] and [`ColumnsOut`] in one writer, into the poses and the
+/// Jacobians of the `T::LANES` outputs of a chunk.
+struct BothOut<'a, T, const N: usize, const F: usize>(
+    &'a mut [([Se3<f64>; F], [SMatrix<f64, 6, N>; F])],
+    PhantomData<T>,
+);
+
+impl<T: BatchLanes, const N: usize, const F: usize> FramePoses<T> for BothOut<'_, T, N, F> {
+    #[inline(always)]
+    fn pose(&mut self, frame: usize, pose: &LanePose<T>) {
+        // SAFETY: as `PosesOut::pose`.
+        unsafe { unpack_pose(pose, self.0, |(poses, _)| &mut poses[frame]) };
+    }
+}
+
+impl<T: BatchLanes, const N: usize, const F: usize> JacobianColumns<T> for BothOut<'_, T, N, F> {
+    #[inline(always)]
+    fn column(&mut self, frames: &[usize], coordinate: usize, values: Option<&[T; 6]>) {
+        // SAFETY: as `ColumnsOut::column`.
+        unsafe { unpack_column(values, self.0, |(_, all)| all, frames, coordinate) };
+    }
+}
+
+/// Column `coordinate` of J^s in lanes into `jacobians(outputs[k])[frame]`
+/// for every frame in `frames` and the `T::LANES` outputs: transposed once
+/// (four rows and a pair) and stored into every frame, zeros when `values`
+/// is `None`.
+///
+/// # Safety
+/// As [`BatchLanes::transpose`]: the CPU runs `T`'s instructions.
+#[inline(always)]
+unsafe fn unpack_column<T: BatchLanes, O, const N: usize, const F: usize>(
+    values: Option<&[T; 6]>,
+    outputs: &mut [O],
+    jacobians: impl Fn(&mut O) -> &mut [SMatrix<f64, 6, N>; F],
+    frames: &[usize],
+    coordinate: usize,
+) {
+    let (outputs, start) = (&mut outputs[..T::LANES], 6 * coordinate);
+    let Some(&[v0, v1, v2, v3, w0, w1]) = values else {
+        for all in outputs.iter_mut() {
+            let all = jacobians(all);
+            for &frame in frames {
+                all[frame].as_mut_slice()[start..start + 6].fill(0.0);
+            }
         }
+        return;
+    };
+    // SAFETY: the caller's CPU runs `T`'s instructions.
+    unsafe {
+        T::transpose([v0, v1, v2, v3], |k, row| {
+            let all = jacobians(&mut outputs[k]);
+            for &frame in frames {
+                all[frame].as_mut_slice()[start..start + 4].copy_from_slice(&row);
+            }
+        });
+        T::transpose_pair([w0, w1], |k, pair| {
+            let all = jacobians(&mut outputs[k]);
+            for &frame in frames {
+                all[frame].as_mut_slice()[start + 4..start + 6].copy_from_slice(&pair);
+            }
+        });
     }
 }
 

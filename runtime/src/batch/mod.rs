@@ -32,11 +32,12 @@ mod builder {
 
     use super::blocks::{
         dispatch_blocks, ChainBodyJacobianBlocks, ChainJacobianBlocks, ChainPoseBlocks,
-        TreeJacobianBlocks, TreePoseBlocks,
+        TreeJacobianBlocks, TreePoseAndJacobianBlocks, TreePoseBlocks,
     };
     pub use super::blocks::{JacobianBlock, PoseBlock, ThetaBlock, BLOCK_LANES};
     use super::configurations::{
         dispatch, ChainBodyJacobians, ChainJacobians, ChainPoses, TreeJacobians, TreePoses,
+        TreePosesAndJacobians,
     };
     #[cfg(feature = "rayon")]
     use super::parallel::{dispatch_blocks_parallel, dispatch_parallel};
@@ -332,6 +333,52 @@ mod builder {
         ) -> Result<(), BatchLengthError> {
             dispatch_blocks(self.level, &TreeJacobianBlocks(tree), thetas, jacobians)
         }
+
+        /// Every frame's pose and J^s (6 × N each) of every configuration from one body,
+        /// as `Tree::frame_poses_and_spatial_jacobians` gives them: `outputs[i]` from
+        /// `thetas[i]`. Cheaper than [`frame_poses`](Self::frame_poses) and
+        /// [`frame_spatial_jacobians`](Self::frame_spatial_jacobians) apart: the products both
+        /// need are computed once.
+        ///
+        /// # Errors
+        /// When `thetas` and `outputs` differ in length.
+        #[allow(clippy::type_complexity)]
+        pub fn frame_poses_and_spatial_jacobians<
+            R: LaneTree<N, F> + ?Sized,
+            const N: usize,
+            const F: usize,
+        >(
+            &self,
+            tree: &R,
+            thetas: &[[f64; N]],
+            outputs: &mut [([Se3<f64>; F], [SMatrix<f64, 6, N>; F])],
+        ) -> Result<(), BatchLengthError> {
+            dispatch(self.level, &TreePosesAndJacobians(tree), thetas, outputs)
+        }
+
+        /// Every frame's pose and J^s in blocks of [`BLOCK_LANES`] configurations from one
+        /// body, lanes in and lanes out: `outputs[b]` lane k from `thetas[b]` lane k.
+        ///
+        /// # Errors
+        /// When `thetas` and `outputs` differ in length (counted in blocks).
+        #[allow(clippy::type_complexity)]
+        pub fn frame_poses_and_spatial_jacobians_blocks<
+            R: LaneTree<N, F> + ?Sized,
+            const N: usize,
+            const F: usize,
+        >(
+            &self,
+            tree: &R,
+            thetas: &[ThetaBlock<N>],
+            outputs: &mut [([PoseBlock; F], [JacobianBlock<N>; F])],
+        ) -> Result<(), BatchLengthError> {
+            dispatch_blocks(
+                self.level,
+                &TreePoseAndJacobianBlocks(tree),
+                thetas,
+                outputs,
+            )
+        }
     }
 
     /// Over rayon's pool: the chain or tree is shared by the threads
@@ -488,6 +535,52 @@ mod builder {
             jacobians: &mut [[JacobianBlock<N>; F]],
         ) -> Result<(), BatchLengthError> {
             dispatch_blocks_parallel(self.level, &TreeJacobianBlocks(tree), thetas, jacobians)
+        }
+
+        /// Every frame's pose and J^s (6 × N each) of every configuration from one body,
+        /// as `Tree::frame_poses_and_spatial_jacobians` gives them: `outputs[i]` from
+        /// `thetas[i]`. Cheaper than [`frame_poses`](Self::frame_poses) and
+        /// [`frame_spatial_jacobians`](Self::frame_spatial_jacobians) apart: the products both
+        /// need are computed once.
+        ///
+        /// # Errors
+        /// When `thetas` and `outputs` differ in length.
+        #[allow(clippy::type_complexity)]
+        pub fn frame_poses_and_spatial_jacobians<
+            R: LaneTree<N, F> + Sync + ?Sized,
+            const N: usize,
+            const F: usize,
+        >(
+            &self,
+            tree: &R,
+            thetas: &[[f64; N]],
+            outputs: &mut [([Se3<f64>; F], [SMatrix<f64, 6, N>; F])],
+        ) -> Result<(), BatchLengthError> {
+            dispatch_parallel(self.level, &TreePosesAndJacobians(tree), thetas, outputs)
+        }
+
+        /// Every frame's pose and J^s in blocks of [`BLOCK_LANES`] configurations from one
+        /// body, lanes in and lanes out: `outputs[b]` lane k from `thetas[b]` lane k.
+        ///
+        /// # Errors
+        /// When `thetas` and `outputs` differ in length (counted in blocks).
+        #[allow(clippy::type_complexity)]
+        pub fn frame_poses_and_spatial_jacobians_blocks<
+            R: LaneTree<N, F> + Sync + ?Sized,
+            const N: usize,
+            const F: usize,
+        >(
+            &self,
+            tree: &R,
+            thetas: &[ThetaBlock<N>],
+            outputs: &mut [([PoseBlock; F], [JacobianBlock<N>; F])],
+        ) -> Result<(), BatchLengthError> {
+            dispatch_blocks_parallel(
+                self.level,
+                &TreePoseAndJacobianBlocks(tree),
+                thetas,
+                outputs,
+            )
         }
     }
 }

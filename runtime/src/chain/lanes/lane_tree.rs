@@ -157,6 +157,75 @@ pub trait LaneTree<const N: usize, const F: usize> {
             }
         }
     }
+
+    /// [`frame_poses_lanes_each`](Self::frame_poses_lanes_each) and
+    /// [`frame_spatial_jacobian_columns_lanes`](Self::frame_spatial_jacobian_columns_lanes)
+    /// at once, both handed to the one writer `out`: every pose and every
+    /// column of J^s exactly once, in no particular order.
+    ///
+    /// This is what the batch of poses and J^s together writes from: a
+    /// generated tree computes the products both need once, and hands over
+    /// each pose and each distinct column as soon as it is computed. The
+    /// default hands over the poses of
+    /// [`frame_poses_lanes`](Self::frame_poses_lanes), then the columns of
+    /// [`frame_spatial_jacobians_lanes`](Self::frame_spatial_jacobians_lanes).
+    ///
+    /// # Example
+    ///
+    /// ```
+    /// use screwgen::{FramePoses, JacobianColumns, Joint, LanePose, LaneTree, PoeTree, Se3, Tree, TreeFrame, TreeJoint};
+    /// use screwgen::nalgebra::{SMatrix, Vector3, Vector6};
+    ///
+    /// /// Every frame's pose and J^s.
+    /// struct Both([Se3<f64>; 2], [SMatrix<f64, 6, 2>; 2]);
+    ///
+    /// impl FramePoses<f64> for Both {
+    ///     fn pose(&mut self, frame: usize, pose: &LanePose<f64>) {
+    ///         self.0[frame] = Se3::from_parts(pose.rotation, pose.translation);
+    ///     }
+    /// }
+    ///
+    /// impl JacobianColumns<f64> for Both {
+    ///     fn column(&mut self, frames: &[usize], coordinate: usize, values: Option<&[f64; 6]>) {
+    ///         for &k in frames {
+    ///             let column = Vector6::from(values.copied().unwrap_or([0.0; 6]));
+    ///             self.1[k].set_column(coordinate, &column);
+    ///         }
+    ///     }
+    /// }
+    ///
+    /// let tree = PoeTree::<f64, 2, 2>::new(
+    ///     [
+    ///         TreeJoint::new(Joint::prismatic(Vector3::x()), None),
+    ///         TreeJoint::new(Joint::revolute(Vector3::z(), Vector3::y()), Some(0)),
+    ///     ],
+    ///     [TreeFrame::new(Some(0), Se3::identity()), TreeFrame::new(Some(1), Se3::identity())],
+    /// )?;
+    /// let theta = [0.2, -0.4];
+    /// let mut both = Both([Se3::identity(); 2], [SMatrix::from_element(f64::NAN); 2]);
+    /// tree.frame_poses_and_spatial_jacobian_columns_lanes(&theta, &mut both);
+    /// let (poses, jacobians) = tree.frame_poses_and_spatial_jacobians(&theta);
+    /// assert_eq!(both.1, jacobians);
+    /// assert!((both.0[1].translation - poses[1].translation).norm() < 1e-15);
+    /// # Ok::<(), screwgen::TreeError>(())
+    /// ```
+    #[inline(always)]
+    fn frame_poses_and_spatial_jacobian_columns_lanes<T: SimdReal>(
+        &self,
+        theta: &[T; N],
+        out: &mut (impl FramePoses<T> + JacobianColumns<T>),
+    ) {
+        for (k, pose) in self.frame_poses_lanes(theta).iter().enumerate() {
+            out.pose(k, pose);
+        }
+        let jacobians = self.frame_spatial_jacobians_lanes(theta);
+        for (k, jacobian) in jacobians.iter().enumerate() {
+            for coordinate in 0..N {
+                let values = inlined_array(T::zero(), |row| jacobian[(row, coordinate)]);
+                out.column(&[k], coordinate, Some(&values));
+            }
+        }
+    }
 }
 
 /// What [`LaneTree::frame_poses_lanes_each`] hands the poses to: any
