@@ -600,6 +600,10 @@ impl<T: BatchLanes, const N: usize, const F: usize> JacobianColumns<T> for Colum
     }
 }
 
+/// One configuration's every frame pose and J^s, as
+/// `Tree::frame_poses_and_spatial_jacobians` returns them.
+type PosesAndJacobians<const N: usize, const F: usize> = ([Se3<f64>; F], [SMatrix<f64, 6, N>; F]);
+
 /// Every frame's pose and J^s of a tree: `Tree::frame_poses_and_spatial_jacobians`
 /// in lanes, from one body.
 pub(crate) struct TreePosesAndJacobians<'a, R: ?Sized, const F: usize>(pub(crate) &'a R);
@@ -607,7 +611,7 @@ pub(crate) struct TreePosesAndJacobians<'a, R: ?Sized, const F: usize>(pub(crate
 impl<R: LaneTree<N, F> + ?Sized, const N: usize, const F: usize> Job<N>
     for TreePosesAndJacobians<'_, R, F>
 {
-    type Output = ([Se3<f64>; F], [SMatrix<f64, 6, N>; F]);
+    type Output = PosesAndJacobians<N, F>;
     #[inline(always)]
     unsafe fn run<T: BatchLanes>(&self, chunk: &[[f64; N]], outputs: &mut [Self::Output]) {
         // SAFETY: the caller's CPU runs `T`'s instructions.
@@ -621,7 +625,7 @@ impl<R: LaneTree<N, F> + ?Sized, const N: usize, const F: usize> Job<N>
 /// [`PosesOut`] and [`ColumnsOut`] in one writer, into the poses and the
 /// Jacobians of the `T::LANES` outputs of a chunk.
 struct BothOut<'a, T, const N: usize, const F: usize>(
-    &'a mut [([Se3<f64>; F], [SMatrix<f64, 6, N>; F])],
+    &'a mut [PosesAndJacobians<N, F>],
     PhantomData<T>,
 );
 
