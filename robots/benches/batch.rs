@@ -12,7 +12,10 @@
 //! - Panda's seven link frames and flange, as a run-time `PoeTree` and as
 //!   the generated `PandaLinks` (`panda_link1` to `panda_link8`):
 //!   `Tree::frame_poses` one configuration at a time and `frame_poses_batch_with`
-//!   at every level;
+//!   at every level; and the generated `PandaLinks`' every frame J^s
+//!   (`J^s`) and every frame pose and J^s at once (`poses+J^s`,
+//!   `Batch::frame_poses_and_spatial_jacobians`), the `Tree` methods one
+//!   configuration at a time against the batches;
 //! - each of those batches also in structure-of-arrays blocks
 //!   (`forward_kinematics_blocks_with` ...: `ThetaBlock`s in, `PoseBlock`s /
 //!   `JacobianBlock`s out, no transposes), `blocks-<level>`;
@@ -247,6 +250,66 @@ where
     group.finish();
 }
 
+/// The generated `PandaLinks`' every frame J^s (`J^s`) and every frame pose
+/// and J^s at once (`poses+J^s`: `Batch::frame_poses_and_spatial_jacobians`,
+/// one body), against the `Tree` methods one configuration at a time
+/// (`scalar`), at every level and in blocks, in the group of its poses.
+fn bench_link_jacobians(c: &mut Criterion) {
+    use screwgen::batch::Batch;
+    let tree = &screwgen_robots::PandaLinks;
+    let thetas = configurations(&tree.joint_limits(), BATCH);
+    let theta_blocks = blocks(&thetas);
+    let mut group = c.benchmark_group("PandaLinks frames");
+    group.throughput(Throughput::Elements(BATCH as u64));
+    let mut jacobians = vec![[SMatrix::<f64, 6, 7>::zeros(); 8]; BATCH];
+    group.bench_function("J^s/scalar", |b| {
+        b.iter(|| {
+            for (theta, all) in thetas.iter().zip(&mut jacobians) {
+                *all = tree.frame_spatial_jacobians(black_box(theta));
+            }
+        })
+    });
+    let mut both = vec![([Se3::identity(); 8], [SMatrix::<f64, 6, 7>::zeros(); 8]); BATCH];
+    group.bench_function("poses+J^s/scalar", |b| {
+        b.iter(|| {
+            for (theta, all) in thetas.iter().zip(&mut both) {
+                *all = tree.frame_poses_and_spatial_jacobians(black_box(theta));
+            }
+        })
+    });
+    let mut jacobian_blocks = vec![[JacobianBlock::<7>::ZERO; 8]; theta_blocks.len()];
+    let mut both_blocks =
+        vec![([PoseBlock::default(); 8], [JacobianBlock::<7>::ZERO; 8]); theta_blocks.len()];
+    for level in lanes::levels() {
+        let batch = Batch::new().level(level);
+        group.bench_function(format!("J^s/{}", level.name()), |b| {
+            b.iter(|| batch.frame_spatial_jacobians(tree, black_box(&thetas), &mut jacobians))
+        });
+        group.bench_function(format!("poses+J^s/{}", level.name()), |b| {
+            b.iter(|| batch.frame_poses_and_spatial_jacobians(tree, black_box(&thetas), &mut both))
+        });
+        group.bench_function(format!("J^s/blocks-{}", level.name()), |b| {
+            b.iter(|| {
+                batch.frame_spatial_jacobians_blocks(
+                    tree,
+                    black_box(&theta_blocks),
+                    &mut jacobian_blocks,
+                )
+            })
+        });
+        group.bench_function(format!("poses+J^s/blocks-{}", level.name()), |b| {
+            b.iter(|| {
+                batch.frame_poses_and_spatial_jacobians_blocks(
+                    tree,
+                    black_box(&theta_blocks),
+                    &mut both_blocks,
+                )
+            })
+        });
+    }
+    group.finish();
+}
+
 /// The median of one benchmark, in ns per configuration.
 fn median_ns(group: &str, id: &str, count: usize) -> Option<f64> {
     Some(median::criterion_median_ns(group, id)? / count as f64)
@@ -274,6 +337,8 @@ fn print_table() {
         ("Panda PoeChain", "J^s"),
         ("Panda frames", "frames"),
         ("PandaLinks frames", "frames"),
+        ("PandaLinks frames", "J^s"),
+        ("PandaLinks frames", "poses+J^s"),
     ] {
         let scalar = median_ns(group, &format!("{what}/scalar"), BATCH);
         let cells: Vec<String> = LEVELS
@@ -339,6 +404,7 @@ fn main() {
         "PandaLinks frames",
         &screwgen_robots::PandaLinks,
     );
+    bench_link_jacobians(&mut criterion);
     criterion.final_summary();
     print_table();
 }
