@@ -33,14 +33,14 @@ mod builder {
 
     use super::blocks::{
         dispatch_blocks, ChainBodyJacobianBlocks, ChainJacobianBlocks, ChainKinematicsBlocks,
-        ChainPoseBlocks, TreeJacobianBlocks, TreePoseBlocks,
+        ChainPoseBlocks, TreeJacobianBlocks, TreePoseAndJacobianBlocks, TreePoseBlocks,
     };
     pub use super::blocks::{
         JacobianBlock, PoseAndJacobiansBlock, PoseBlock, ThetaBlock, BLOCK_LANES,
     };
     use super::configurations::{
         dispatch, ChainBodyJacobians, ChainJacobians, ChainKinematics, ChainPoses, TreeJacobians,
-        TreePoses,
+        TreePoses, TreePosesAndJacobians,
     };
     #[cfg(feature = "rayon")]
     use super::parallel::{dispatch_blocks_parallel, dispatch_parallel};
@@ -413,6 +413,60 @@ mod builder {
                 /// When `thetas` and `jacobians` differ in length (counted in blocks).
                 [$($bound)*] tree frame_spatial_jacobians_blocks(
                     $run_blocks, TreeJacobianBlocks, [ThetaBlock<N>] -> jacobians: [[JacobianBlock<N>; F]]
+                )
+            );
+
+            batch_method!(
+                /// Every frame's pose and J^s (6 × N each) of every configuration from one
+                /// body, as [`Tree::frame_poses_and_spatial_jacobians`](crate::Tree::frame_poses_and_spatial_jacobians)
+                /// gives them one configuration at a time: `outputs[i]` from `thetas[i]`.
+                /// Cheaper than [`frame_poses`](Self::frame_poses) and
+                /// [`frame_spatial_jacobians`](Self::frame_spatial_jacobians) apart: the
+                /// products both need are computed once.
+                ///
+                /// # Errors
+                /// When `thetas` and `outputs` differ in length.
+                ///
+                /// # Example
+                ///
+                /// ```
+                /// use screwgen::batch::Batch;
+                /// use screwgen::nalgebra::{SMatrix, Vector3};
+                /// use screwgen::{Joint, PoeTree, Se3, Tree, TreeFrame, TreeJoint};
+                ///
+                /// let tree = PoeTree::<f64, 2, 2>::new(
+                ///     [
+                ///         TreeJoint::new(Joint::revolute(Vector3::z(), Vector3::zeros()), None),
+                ///         TreeJoint::new(Joint::revolute(Vector3::y(), Vector3::x()), Some(0)),
+                ///     ],
+                ///     [TreeFrame::new(Some(0), Se3::identity()), TreeFrame::new(Some(1), Se3::identity())],
+                /// )?;
+                /// let thetas: Vec<[f64; 2]> = (0..9).map(|i| [0.1 * i as f64, -0.3]).collect();
+                /// let mut all = vec![([Se3::identity(); 2], [SMatrix::zeros(); 2]); 9];
+                #[doc = concat!(" ", $batch, ".frame_poses_and_spatial_jacobians(&tree, &thetas, &mut all)?;")]
+                /// let (poses, jacobians) = tree.frame_poses_and_spatial_jacobians(&thetas[7]);
+                /// assert!((all[7].0[1].translation - poses[1].translation).norm() < 1e-14);
+                /// assert!((all[7].1[1] - jacobians[1]).amax() < 1e-14);
+                /// # Ok::<(), Box<dyn std::error::Error>>(())
+                /// ```
+                #[allow(clippy::type_complexity)]
+                [$($bound)*] tree frame_poses_and_spatial_jacobians(
+                    $run, TreePosesAndJacobians,
+                    [[f64; N]] -> outputs: [([Se3<f64>; F], [SMatrix<f64, 6, N>; F])]
+                )
+            );
+
+            batch_method!(
+                /// Every frame's pose and J^s in blocks of [`BLOCK_LANES`] configurations
+                /// from one body, lanes in and lanes out: `outputs[b]` lane k from
+                /// `thetas[b]` lane k.
+                ///
+                /// # Errors
+                /// When `thetas` and `outputs` differ in length (counted in blocks).
+                #[allow(clippy::type_complexity)]
+                [$($bound)*] tree frame_poses_and_spatial_jacobians_blocks(
+                    $run_blocks, TreePoseAndJacobianBlocks,
+                    [ThetaBlock<N>] -> outputs: [([PoseBlock; F], [JacobianBlock<N>; F])]
                 )
             );
         };
