@@ -270,3 +270,15 @@ pub fn ulps(a: f64, b: f64) -> f64 {
     let ulp = f64::from_bits(b.abs().to_bits() + 1) - b.abs();
     ((a - b) / ulp).abs()
 }
+
+/// a − b for two angles, modulo 2π: within [−π, π], so a revolute joint's
+/// solution and its source compare equal a turn apart.
+///
+/// ```
+/// let d = screwgen_testkit::angle_difference(3.1, -3.1);
+/// assert!((d - (6.2 - core::f64::consts::TAU)).abs() < 1e-12);
+/// ```
+pub fn angle_difference(a: f64, b: f64) -> f64 {
+    let turn = core::f64::consts::TAU;
+    (a - b) - turn * ((a - b) / turn).round()
+}

@@ -17,8 +17,7 @@ fn pose_error(a: &Se3<f64>, b: &Se3<f64>) -> f64 {
 /// a − b for a revolute joint (modulo 2π) or a prismatic one.
 fn joint_difference(a: f64, b: f64, revolute: bool) -> f64 {
     if revolute {
-        let turn = core::f64::consts::TAU;
-        (a - b) - turn * ((a - b) / turn).round()
+        screwgen_testkit::angle_difference(a, b)
     } else {
         a - b
     }

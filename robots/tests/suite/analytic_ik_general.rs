@@ -6,16 +6,10 @@
 use screwgen::{AnalyticIk, Chain, IkSolutions, Se3};
 use screwgen_robots::{RandomSixR, SkewedUr5};
 
-use screwgen_testkit::Rng;
+use screwgen_testkit::{angle_difference, Rng};
 
 fn pose_error(a: &Se3<f64>, b: &Se3<f64>) -> f64 {
     (a.to_homogeneous() - b.to_homogeneous()).amax()
-}
-
-/// a − b modulo 2π.
-fn angle_difference(a: f64, b: f64) -> f64 {
-    let turn = core::f64::consts::TAU;
-    (a - b) - turn * ((a - b) / turn).round()
 }
 
 fn contains(solutions: &IkSolutions<f64, 6>, theta: &[f64; 6]) -> bool {

@@ -5,16 +5,10 @@
 use screwgen::{AnalyticIk, Chain, IkSolutions, Se3};
 use screwgen_robots::{OffsetPanda, Panda, ParallelElbow};
 
-use screwgen_testkit::Rng;
+use screwgen_testkit::{angle_difference, Rng};
 
 fn pose_error(a: &Se3<f64>, b: &Se3<f64>) -> f64 {
     (a.to_homogeneous() - b.to_homogeneous()).amax()
-}
-
-/// a − b modulo 2π.
-fn angle_difference(a: f64, b: f64) -> f64 {
-    let turn = core::f64::consts::TAU;
-    (a - b) - turn * ((a - b) / turn).round()
 }
 
 /// Whether `theta` is among the solutions to `tolerance` (revolute joints).

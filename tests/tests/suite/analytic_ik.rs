@@ -79,14 +79,12 @@ fn check<C: AnalyticIk<6, Scalar = f64>>(arm: &C, theta: &[f64; 6], revolute: [b
         let error = (reached.to_homogeneous() - target.to_homogeneous()).amax();
         assert!(error < 1e-9, "{theta:?} -> {:?}: {error:e}", entry.theta);
     }
-    let turn = core::f64::consts::TAU;
     let found = solutions.iter().any(|s| {
         (0..6).all(|i| {
-            let d = s[i] - theta[i];
             let d = if revolute[i] {
-                d - turn * (d / turn).round()
+                screwgen_testkit::angle_difference(s[i], theta[i])
             } else {
-                d
+                s[i] - theta[i]
             };
             d.abs() < 1e-6
         })

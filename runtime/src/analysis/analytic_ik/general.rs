@@ -39,7 +39,7 @@
 
 use nalgebra::{Matrix2, Matrix3, Vector2, Vector3};
 
-use crate::analysis::analytic_ik::kernels::solvable;
+use crate::analysis::analytic_ik::kernels::{solvable, turn};
 use crate::analysis::analytic_ik::search::{add_checked, of_scalar, ALIGNMENT_TOLERANCE};
 use crate::analysis::analytic_ik::solutions::{Branch, IkSolutions};
 use crate::analysis::analytic_ik::subproblems::Tolerances;
@@ -56,16 +56,12 @@ const NEWTON_STEPS: usize = 24;
 /// A cosine and a sine.
 type Turn<T> = Vector2<T>;
 
-/// v turned about the unit axis by the angle of (cos, sin) (Rodrigues).
-#[inline(always)]
-fn turn_by<T: Real>(axis: &Vector3<T>, cs: &Turn<T>, v: &Vector3<T>) -> Vector3<T> {
-    v * cs.x + axis.cross(v) * cs.y + axis * (axis.dot(v) * (T::one() - cs.x))
-}
-
-/// v turned back: by the opposite angle.
+/// v turned back about the unit axis: by the opposite of the angle of
+/// (cos, sin) (the kernels' [`turn`], Rodrigues with the coordinate-axis
+/// shortcut).
 #[inline(always)]
 fn turn_back<T: Real>(axis: &Vector3<T>, cs: &Turn<T>, v: &Vector3<T>) -> Vector3<T> {
-    turn_by(axis, &Turn::new(cs.x, -cs.y), v)
+    turn(axis, -cs.y, cs.x, v)
 }
 
 fn angle<T: Real>(cs: &Turn<T>) -> T {
@@ -828,15 +824,10 @@ mod tests {
     use super::*;
     use crate::chain::serial::chain_trait::Chain;
     use crate::chain::serial::poe::PoeChain;
-    use screwgen_testkit::Rng;
+    use screwgen_testkit::{angle_difference, Rng};
 
     fn unit(rng: &mut Rng) -> Vector3<f64> {
-        Vector3::new(
-            rng.uniform(-1.0, 1.0),
-            rng.uniform(-1.0, 1.0),
-            rng.uniform(-1.0, 1.0),
-        )
-        .normalize()
+        rng.direction().into()
     }
 
     /// A random arm: axes in random directions through points along a
@@ -849,11 +840,6 @@ mod tests {
             joint
         });
         (joints, Se3::from_parts(Matrix3::identity(), point))
-    }
-
-    fn angle_difference(a: f64, b: f64) -> f64 {
-        let turn = core::f64::consts::TAU;
-        (a - b) - turn * ((a - b) / turn).round()
     }
 
     #[test]

@@ -171,7 +171,7 @@ fn along<T: Real>(axis: &Vector3<T>) -> Option<(Along, T)> {
 
 /// v turned about the unit `axis` by the angle whose sine and cosine are given.
 #[inline(always)]
-fn turn<T: Real>(axis: &Vector3<T>, sin: T, cos: T, v: &Vector3<T>) -> Vector3<T> {
+pub(super) fn turn<T: Real>(axis: &Vector3<T>, sin: T, cos: T, v: &Vector3<T>) -> Vector3<T> {
     match along(axis) {
         Some((Along::Z, sign)) => {
             let sin = sin * sign;
