@@ -134,10 +134,7 @@ where
             );
         }};
     }
-    println!(
-        "{name} (floor: {N} sin_cos; chosen whole in AVX-512: {:?})",
-        T::WHOLE_IN_AVX512
-    );
+    println!("{name} (floor: {N} sin_cos)");
     let which = std::env::args().nth(3);
     let wanted = |body: &str| which.as_deref().is_none_or(|which| which == body);
     if wanted("poses") {

@@ -202,7 +202,6 @@ pub mod __private {
             frame_body_jacobians, frame_body_jacobians_on, frame_kinematics, frame_kinematics_on,
             frame_poses, frame_poses_and_spatial_jacobians, frame_poses_and_spatial_jacobians_on,
             frame_poses_on, frame_spatial_jacobians, frame_spatial_jacobians_on, Path, TreeBodies,
-            WholeInAvx512,
         };
     }
     pub use crate::dynamics::error::DynamicsError;

@@ -389,21 +389,11 @@ fn tree_bodies(target: &Target, tree: &Tree, functions: &TreeFunctions) -> Token
     let both_body = &functions.poses_and_spatial.statements;
     let body_body = &functions.body.statements;
     let all_body = &functions.all.statements;
-    let ps_whole = whole_poses_and_spatial_in_avx512(tree);
     quote! {
         #[doc(hidden)]
         #[allow(clippy::approx_constant, clippy::excessive_precision)]
         #[automatically_derived]
         impl #impl_generics sg::one_configuration::TreeBodies<#dof, #frames> for #ident #type_generics #where_clause {
-            const WHOLE_IN_AVX512: sg::one_configuration::WholeInAvx512 =
-                sg::one_configuration::WholeInAvx512 {
-                    poses: true,
-                    spatial: true,
-                    poses_and_spatial: #ps_whole,
-                    body_jacobians: true,
-                    kinematics: true,
-                };
-
             #[inline(always)]
             fn poses_body<Trig: sg::SinCosMany>(&self, theta: &[f64; #dof]) -> [sg::Se3<f64>; #frames] {
                 #poses
@@ -451,21 +441,6 @@ fn tree_bodies(target: &Target, tree: &Tree, functions: &TreeFunctions) -> Token
             }
         }
     }
-}
-
-/// Whether `frame_poses_and_spatial_jacobians` runs whole in AVX-512 on a
-/// CPU with it (every other body does): yes, by measurement (Zen 5,
-/// `tree_instructions times`, least times over interleaved rounds, × floor,
-/// whole in AVX-512 against the AVX2-lanes body). With four lanes of sines
-/// and cosines in the AVX-512 body (`LaneTrig`) the G1's (29 joints) lost,
-/// 0.81-0.84 against 0.73-0.76 in three runs, while Baxter's (15) won,
-/// 0.70-0.73 against 0.79-0.83: the choice was then "up to 16 joints". With
-/// eight lanes (`WideTrig`: four evaluations for the G1 instead of eight)
-/// the G1's wins too, 0.61-0.71 against 0.62-0.79 in four runs, and so does
-/// every other body of the three robots. The choice per body stays, for a
-/// body a measurement finds faster in AVX2 lanes.
-fn whole_poses_and_spatial_in_avx512(_tree: &Tree) -> bool {
-    true
 }
 
 /// The five kinematics methods of an `f64` tree's `Tree`: each runs its

@@ -83,13 +83,6 @@ const _: () = {
     #[allow(clippy::approx_constant, clippy::excessive_precision)]
     #[automatically_derived]
     impl sg::one_configuration::TreeBodies<3, 2> for TwoArms {
-        const WHOLE_IN_AVX512: sg::one_configuration::WholeInAvx512 = sg::one_configuration::WholeInAvx512 {
-            poses: true,
-            spatial: true,
-            poses_and_spatial: true,
-            body_jacobians: true,
-            kinematics: true,
-        };
         #[inline(always)]
         fn poses_body<Trig: sg::SinCosMany>(
             &self,

@@ -183,9 +183,6 @@ fn the_lane_path_is_taken_where_the_cpu_has_avx2() {
     assert_eq!(Path::Lanes.available(), avx2);
     assert_eq!(Path::WholeInAvx512.available(), avx512);
     assert!(Path::Scalar.available());
-    // The derive's choice of the bodies run whole in AVX-512: all of them
-    // (measured: codegen's `whole_poses_and_spatial_in_avx512`).
-    const { assert!(G1::WHOLE_IN_AVX512.poses_and_spatial && G1::WHOLE_IN_AVX512.kinematics) };
     if !avx2 {
         return;
     }

@@ -9,14 +9,18 @@
 //! FMA, four per lane evaluation, the body's arithmetic as compiled (the same
 //! operations, the scalar path's roundings); everywhere else the scalar
 //! kernel per joint, as before. Where the CPU also has AVX-512 (F and VL)
-//! the bodies the derive chose (`TreeBodies::WHOLE_IN_AVX512`: all of them,
-//! by measurement) run whole in one function compiled for it instead, their
+//! every body runs whole in one function compiled for it instead, their
 //! sines and cosines eight at a time (`WideTrig`): the same
 //! operations and roundings (no contraction into FMA), in 32 vector
 //! registers instead of 16, so that far fewer values of a large body are
 //! spilled to the stack and read back. Compiling the whole body for AVX2
 //! (16 registers) was measured and lost: the G1 0.9x against 0.75x of the
-//! floor, the Panda's eight links 1.9x against 1.4x.
+//! floor, the Panda's eight links 1.9x against 1.4x. Whole in AVX-512
+//! against the AVX2-lanes body, each of the five bodies of the G1, Baxter
+//! and the Panda's links was as fast or faster (Zen 5, `tree_instructions
+//! times`, least times over interleaved rounds; the G1's poses and J^s
+//! 0.61-0.71x of the floor against 0.62-0.79x in four runs), so there is no
+//! choice per body.
 
 use nalgebra::SMatrix;
 
@@ -32,42 +36,10 @@ use crate::scalar::sin_cos_many::{
     lanes_in_one_configuration, whole_body_in_avx512, DetectedTrig, ScalarTrig, SinCosMany,
 };
 
-/// Which of a tree's five bodies run whole in a function compiled for
-/// AVX-512 on a CPU with it (the derive's choice, from the size of each
-/// body: `TreeBodies::WHOLE_IN_AVX512`); the others run with `DetectedTrig`
-/// there as on a CPU with AVX2 alone. Not an API.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub struct WholeInAvx512 {
-    /// `Tree::frame_poses`.
-    pub poses: bool,
-    /// `Tree::frame_spatial_jacobians`.
-    pub spatial: bool,
-    /// `Tree::frame_poses_and_spatial_jacobians`.
-    pub poses_and_spatial: bool,
-    /// `Tree::frame_body_jacobians`.
-    pub body_jacobians: bool,
-    /// `Tree::frame_kinematics`.
-    pub kinematics: bool,
-}
-
-impl WholeInAvx512 {
-    /// Every body whole in AVX-512.
-    pub const ALL: WholeInAvx512 = WholeInAvx512 {
-        poses: true,
-        spatial: true,
-        poses_and_spatial: true,
-        body_jacobians: true,
-        kinematics: true,
-    };
-}
-
 /// The five bodies of a generated `f64` tree, generic over its sines and
 /// cosines. Implemented by the derive (`#[inline(always)]`, so that each
 /// dispatcher compiles them for its own instructions); not an API.
 pub trait TreeBodies<const N: usize, const F: usize> {
-    /// Which bodies the `Tree` methods run whole in AVX-512 where the CPU
-    /// has it.
-    const WHOLE_IN_AVX512: WholeInAvx512 = WholeInAvx512::ALL;
     /// `Tree::frame_poses`.
     fn poses_body<Trig: SinCosMany>(&self, theta: &[f64; N]) -> [Se3<f64>; F];
     /// `Tree::frame_spatial_jacobians`.
@@ -115,12 +87,11 @@ impl Path {
 }
 
 /// One function per body, and its `_on` form: on a CPU with AVX-512 (F and
-/// VL) the whole body compiled for it where the derive chose that
-/// (`TreeBodies::WHOLE_IN_AVX512`), its sines and cosines in lanes;
+/// VL) the whole body compiled for it, its sines and cosines in lanes;
 /// elsewhere the body with `DetectedTrig` (AVX2 lanes for the sines and
 /// cosines alone, or the scalar kernel).
 macro_rules! dispatchers {
-    ($($(#[$doc:meta])* $name:ident, $on:ident, $whole:ident, $body:ident, $choice:ident -> $output:ty;)*) => {$(
+    ($($(#[$doc:meta])* $name:ident, $on:ident, $whole:ident, $body:ident -> $output:ty;)*) => {$(
         /// # Safety
         /// The CPU has AVX-512 F and VL, AVX2 and FMA.
         #[cfg(all(
@@ -147,7 +118,7 @@ macro_rules! dispatchers {
                 feature = "std",
                 any(target_arch = "x86", target_arch = "x86_64")
             ))]
-            if B::WHOLE_IN_AVX512.$choice && whole_body_in_avx512() {
+            if whole_body_in_avx512() {
                 // SAFETY: the CPU has them (asked by `whole_body_in_avx512`).
                 return unsafe { $whole(tree, theta) };
             }
@@ -180,18 +151,18 @@ macro_rules! dispatchers {
 
 dispatchers! {
     /// `Tree::frame_poses` of a generated `f64` tree.
-    frame_poses, frame_poses_on, poses_whole, poses_body, poses -> [Se3<f64>; F];
+    frame_poses, frame_poses_on, poses_whole, poses_body -> [Se3<f64>; F];
     /// `Tree::frame_spatial_jacobians` of a generated `f64` tree.
-    frame_spatial_jacobians, frame_spatial_jacobians_on, spatial_whole, spatial_body, spatial
+    frame_spatial_jacobians, frame_spatial_jacobians_on, spatial_whole, spatial_body
         -> [SMatrix<f64, 6, N>; F];
     /// `Tree::frame_poses_and_spatial_jacobians` of a generated `f64` tree.
     frame_poses_and_spatial_jacobians, frame_poses_and_spatial_jacobians_on,
-        poses_and_spatial_whole, poses_and_spatial_body, poses_and_spatial
+        poses_and_spatial_whole, poses_and_spatial_body
         -> ([Se3<f64>; F], [SMatrix<f64, 6, N>; F]);
     /// `Tree::frame_body_jacobians` of a generated `f64` tree.
-    frame_body_jacobians, frame_body_jacobians_on, body_jacobians_whole, body_jacobians_body,
-        body_jacobians -> [SMatrix<f64, 6, N>; F];
+    frame_body_jacobians, frame_body_jacobians_on, body_jacobians_whole, body_jacobians_body
+        -> [SMatrix<f64, 6, N>; F];
     /// `Tree::frame_kinematics` of a generated `f64` tree.
-    frame_kinematics, frame_kinematics_on, kinematics_whole, kinematics_body, kinematics
+    frame_kinematics, frame_kinematics_on, kinematics_whole, kinematics_body
         -> [PoseAndJacobians<f64, N>; F];
 }
