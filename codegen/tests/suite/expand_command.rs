@@ -83,7 +83,9 @@ fn long_chain(n: usize) -> std::path::PathBuf {
             )
         })
         .collect();
-    let file = std::env::temp_dir().join(format!("screwgen-long-{n}-{}.toml", std::process::id()));
+    // Cargo's directory for the integration tests' scratch files (each run
+    // overwrites the last one's), not the system's temporary directory.
+    let file = std::path::Path::new(env!("CARGO_TARGET_TMPDIR")).join(format!("long-{n}.toml"));
     std::fs::write(&file, joints).unwrap();
     file
 }

@@ -9,12 +9,17 @@ use screwgen_codegen::__private::description::MotionDescription;
 use screwgen_codegen::__private::source::{chain_from_text, Format};
 use screwgen_codegen::__private::validate::Settings;
 
-/// A fresh directory with `files` in it, as a crate's manifest directory.
+/// A fresh directory with `files` in it, as a crate's manifest directory:
+/// `<target>/tmp/file-chains-{name}` (Cargo's directory for the integration
+/// tests' scratch files), emptied first, so each run replaces the last one's
+/// (kept until then: a failing test's files can be looked at) and nothing
+/// piles up in the system's temporary directory.
 fn crate_dir(name: &str, files: &[(&str, &str)]) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!(
-        "screwgen-file-chains-{name}-{}",
-        std::process::id()
-    ));
+    let dir = Path::new(env!("CARGO_TARGET_TMPDIR")).join(format!("file-chains-{name}"));
+    match std::fs::remove_dir_all(&dir) {
+        Err(error) if error.kind() != std::io::ErrorKind::NotFound => panic!("{error}"),
+        _ => {}
+    }
     std::fs::create_dir_all(&dir).unwrap();
     for (file, text) in files {
         std::fs::write(dir.join(file), text).unwrap();
