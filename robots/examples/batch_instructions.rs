@@ -34,7 +34,13 @@
 //! ```
 //!
 //! (`times 64` for batches of 64 configurations, whose outputs stay in the
-//! first-level cache.)
+//! first-level cache.) Two more rows stand next to the method: `scalar-path`,
+//! the same body on the scalar path (`Path::Scalar`: sines and cosines one at
+//! a time, the body compiled as the caller is), which the method ran before
+//! it ran every body whole in AVX-512 on CPUs that have it; and
+//! `stores-only`, a copy of one output into every configuration's (no
+//! kinematics): what writing the outputs alone costs, the floor under any
+//! batch in this layout.
 
 use std::hint::black_box;
 
@@ -245,11 +251,66 @@ fn frame_poses_and_jacobians(level: Option<SimdLevel>, in_blocks: bool) -> Box<d
     }
 }
 
+/// `PandaLinks`' body `what` ("poses", "J^s", "poses and J^s") on the
+/// scalar path one configuration at a time (`scalar-path` in [`times`]).
+fn scalar_path(what: &str) -> Box<dyn FnMut()> {
+    use screwgen::__private::one_configuration::{self as oc, Path};
+    let tree = &PandaLinks;
+    let thetas = configurations(&tree.joint_limits());
+    let mut poses = vec![[Se3::identity(); 8]; batch()];
+    let mut jacobians = vec![[SMatrix::<f64, 6, 7>::zeros(); 8]; batch()];
+    let mut both = vec![([Se3::identity(); 8], [SMatrix::<f64, 6, 7>::zeros(); 8]); batch()];
+    match what {
+        "poses" => Box::new(move || {
+            for (theta, all) in thetas.iter().zip(&mut poses) {
+                *all = oc::frame_poses_on(Path::Scalar, tree, black_box(theta));
+            }
+            black_box(&poses);
+        }),
+        "J^s" => Box::new(move || {
+            for (theta, all) in thetas.iter().zip(&mut jacobians) {
+                *all = oc::frame_spatial_jacobians_on(Path::Scalar, tree, black_box(theta));
+            }
+            black_box(&jacobians);
+        }),
+        _ => Box::new(move || {
+            for (theta, all) in thetas.iter().zip(&mut both) {
+                *all =
+                    oc::frame_poses_and_spatial_jacobians_on(Path::Scalar, tree, black_box(theta));
+            }
+            black_box(&both);
+        }),
+    }
+}
+
+/// One output copied into every configuration's, in the layout of the
+/// `Batch` methods (`stores-only` in [`times`]): what writing `what`'s
+/// outputs alone costs.
+fn stores_only(what: &str) -> Box<dyn FnMut()> {
+    fn copies<O: Copy + 'static>(output: O) -> Box<dyn FnMut()> {
+        let mut outputs = vec![output; batch()];
+        Box::new(move || {
+            let output = black_box(output);
+            for slot in outputs.iter_mut() {
+                *slot = output;
+            }
+            black_box(&outputs);
+        })
+    }
+    let tree = &PandaLinks;
+    let theta = [0.1; 7];
+    match what {
+        "poses" => copies(tree.frame_poses(&theta)),
+        "J^s" => copies(tree.frame_spatial_jacobians(&theta)),
+        _ => copies(tree.frame_poses_and_spatial_jacobians(&theta)),
+    }
+}
+
 /// The `times` mode: least times of `PandaLinks`' batches, see the module
 /// docs.
 fn times() {
     let levels: Vec<(String, Option<SimdLevel>, bool)> =
-        std::iter::once(("scalar".into(), None, false))
+        std::iter::once(("method".into(), None, false))
             .chain(lanes::levels().into_iter().flat_map(|level| {
                 [
                     (level.name().to_string(), Some(level), false),
@@ -270,6 +331,11 @@ fn times() {
             .iter()
             .map(|(_, level, in_blocks)| workload(*level, *in_blocks))
             .collect();
+        runs.insert(1, scalar_path(what));
+        runs.insert(2, stores_only(what));
+        let mut levels = levels.clone();
+        levels.insert(1, ("scalar-path".into(), None, false));
+        levels.insert(2, ("stores-only".into(), None, false));
         let mut best = vec![f64::INFINITY; runs.len()];
         for _ in 0..5 {
             for (run, best) in runs.iter_mut().zip(&mut best) {
