@@ -15,7 +15,10 @@
 //!   at every level; and the generated `PandaLinks`' every frame J^s
 //!   (`J^s`) and every frame pose and J^s at once (`poses+J^s`,
 //!   `Batch::frame_poses_and_spatial_jacobians`), the `Tree` methods one
-//!   configuration at a time against the batches;
+//!   configuration at a time against the batches, and for `PandaLinks` the
+//!   same bodies on the scalar path (`scalar-path`: `Path::Scalar`, inlined,
+//!   which the methods ran before they ran every body whole in AVX-512 out
+//!   of line on CPUs with it);
 //! - each of those batches also in structure-of-arrays blocks
 //!   (`forward_kinematics_blocks_with` ...: `ThetaBlock`s in, `PoseBlock`s /
 //!   `JacobianBlock`s out, no transposes), `blocks-<level>`;
@@ -277,6 +280,38 @@ fn bench_link_jacobians(c: &mut Criterion) {
             }
         })
     });
+    // The same bodies on the scalar path (`Path::Scalar`), inlined here: the
+    // methods run them whole in AVX-512 out of line where the CPU has it, and
+    // copy the result into the caller's slot.
+    {
+        use screwgen::__private::one_configuration::{self as oc, Path};
+        let mut poses = vec![[Se3::identity(); 8]; BATCH];
+        group.bench_function("frames/scalar-path", |b| {
+            b.iter(|| {
+                for (theta, all) in thetas.iter().zip(&mut poses) {
+                    *all = oc::frame_poses_on(Path::Scalar, tree, black_box(theta));
+                }
+            })
+        });
+        group.bench_function("J^s/scalar-path", |b| {
+            b.iter(|| {
+                for (theta, all) in thetas.iter().zip(&mut jacobians) {
+                    *all = oc::frame_spatial_jacobians_on(Path::Scalar, tree, black_box(theta));
+                }
+            })
+        });
+        group.bench_function("poses+J^s/scalar-path", |b| {
+            b.iter(|| {
+                for (theta, all) in thetas.iter().zip(&mut both) {
+                    *all = oc::frame_poses_and_spatial_jacobians_on(
+                        Path::Scalar,
+                        tree,
+                        black_box(theta),
+                    );
+                }
+            })
+        });
+    }
     let mut jacobian_blocks = vec![[JacobianBlock::<7>::ZERO; 8]; theta_blocks.len()];
     let mut both_blocks =
         vec![([PoseBlock::default(); 8], [JacobianBlock::<7>::ZERO; 8]); theta_blocks.len()];
@@ -316,8 +351,9 @@ fn median_ns(group: &str, id: &str, count: usize) -> Option<f64> {
 }
 
 fn print_table() {
-    const LEVELS: [&str; 7] = [
+    const LEVELS: [&str; 8] = [
         "scalar",
+        "scalar-path",
         "portable",
         "avx2",
         "avx512",
@@ -327,7 +363,7 @@ fn print_table() {
     ];
     println!("\nmedians, ns per configuration (throughput ratio to scalar)\n");
     println!("| what | {} |", LEVELS.join(" | "));
-    println!("|---|---|---|---|---|---|---|---|");
+    println!("|---|---|---|---|---|---|---|---|---|");
     for (group, what) in [
         ("UR5", "g_e"),
         ("UR5", "J^s"),
