@@ -37,11 +37,11 @@
 //! minimum for both, and solutions next to where a branch appears or
 //! vanishes (a double root of the quartic: a singular configuration).
 
-use nalgebra::{Matrix2, Matrix3, Vector2, Vector3};
+use nalgebra::{Matrix2, Matrix3, Matrix4, Vector2, Vector3, Vector4};
 
 use crate::analysis::analytic_ik::kernels::{solvable, turn};
-use crate::analysis::analytic_ik::search::{add_checked, of_scalar, ALIGNMENT_TOLERANCE};
-use crate::analysis::analytic_ik::solutions::{Branch, IkSolutions};
+use crate::analysis::analytic_ik::search::{add_checked, of_scalar};
+use crate::analysis::analytic_ik::solutions::{wrap, Branch, IkSolutions};
 use crate::analysis::analytic_ik::subproblems::Tolerances;
 use crate::chain::joint::{Joint, JointKind};
 use crate::geometry::se3::Se3;
@@ -52,6 +52,45 @@ pub const GRID: usize = 32;
 
 /// Newton steps from a grid minimum at most.
 const NEWTON_STEPS: usize = 24;
+
+/// Newton runs from each grid minimum after the first, each with the roots
+/// found from it deflated.
+const DEFLATIONS: usize = 1;
+
+/// The largest error of each of the two equations of joints 3 to 5 (scaled
+/// by the chain's size) and of the residual at an exact solution (f64; 1e-5
+/// for f32): Newton steps end near 1e-15 where they converge, and a root
+/// with a larger error reaches its pose only to about its error.
+pub const EQUATION_TOLERANCE: f64 = 1e-12;
+
+/// The margin around a grid cell within which a root of the interpolated
+/// residual counts as the cell's.
+const MARGIN: f64 = 0.1;
+const FOLLOW: f64 = 0.5;
+#[cfg(test)]
+fn near_double() -> f64 {
+    std::env::var("NEAR").ok().and_then(|s| s.parse().ok()).unwrap_or(0.25)
+}
+#[cfg(not(test))]
+fn near_double() -> f64 {
+    0.25
+}
+#[cfg(test)]
+fn knob(name: &str, default: f64) -> f64 {
+    std::env::var(name).ok().and_then(|s| s.parse().ok()).unwrap_or(default)
+}
+#[cfg(not(test))]
+fn knob(_: &str, default: f64) -> f64 {
+    default
+}
+#[cfg(test)]
+fn tau() -> f64 {
+    std::env::var("TAU").ok().and_then(|s| s.parse().ok()).unwrap_or(0.0)
+}
+#[cfg(not(test))]
+fn tau() -> f64 {
+    0.0
+}
 
 /// A cosine and a sine.
 type Turn<T> = Vector2<T>;
@@ -139,11 +178,13 @@ fn largest_cubic_root<T: Real>(a: T, b: T, c: T) -> T {
     m
 }
 
-/// The real roots of t⁴ + b t³ + c t² + d t + e (Ferrari), each polished by
-/// Newton steps; roots of a quadratic factor whose discriminant is a hair
-/// below zero are kept as its double root (a tangency).
-fn quartic_roots<T: Real>(b: T, c: T, d: T, e: T) -> ([T; 4], usize) {
-    let mut roots = [T::zero(); 4];
+/// The roots of t⁴ + b t³ + c t² + d t + e (Ferrari), each real one
+/// polished by Newton steps and flagged true; roots of a quadratic factor
+/// whose discriminant is a hair below zero are kept as its double root (a
+/// tangency); of a complex pair further off, the real part, flagged false
+/// (where a branch is about to appear: a start for the search).
+fn quartic_roots<T: Real>(b: T, c: T, d: T, e: T) -> ([(T, bool); 4], usize) {
+    let mut roots = [(T::zero(), false); 4];
     let mut count = 0;
     let (two, four, eight): (T, T, T) = (constant(2.0), constant(4.0), constant(8.0));
     let shift = b / four;
@@ -153,7 +194,7 @@ fn quartic_roots<T: Real>(b: T, c: T, d: T, e: T) -> ([T; 4], usize) {
     let r = e - b * d / four + b2 * c / constant(16.0) - constant::<T>(3.0 / 256.0) * b2 * b2;
     let scale = T::one() + p.abs() + q.abs().sqrt() + r.abs().sqrt().sqrt();
     let slack: T = constant(1e-9);
-    let push_quadratic = |bq: T, cq: T, roots: &mut [T; 4], count: &mut usize| {
+    let push_quadratic = |bq: T, cq: T, roots: &mut [(T, bool); 4], count: &mut usize| {
         let discriminant = bq * bq - four * cq;
         let size = bq * bq + four * cq.abs();
         if discriminant >= T::zero() {
@@ -164,33 +205,32 @@ fn quartic_roots<T: Real>(b: T, c: T, d: T, e: T) -> ([T; 4], usize) {
             } else {
                 (-bq + root) / two
             };
-            roots[*count] = big;
-            roots[*count + 1] = if big != T::zero() {
-                cq / big
-            } else {
-                T::zero()
-            };
+            roots[*count] = (big, true);
+            roots[*count + 1] = (if big != T::zero() { cq / big } else { T::zero() }, true);
             *count += 2;
-        } else if discriminant >= -slack * size {
-            roots[*count] = -bq / two;
+        } else {
+            roots[*count] = (-bq / two, discriminant >= -slack * size);
             *count += 1;
         }
     };
-    let mut depressed = [T::zero(); 4];
+    let mut depressed = [(T::zero(), false); 4];
     let mut found = 0;
     if q.abs() <= constant::<T>(1e-12) * scale * scale * scale {
         // Biquadratic: y² = z with z² + p z + r = 0.
-        let mut z = [T::zero(); 4];
+        let mut z = [(T::zero(), false); 4];
         let mut zc = 0;
         push_quadratic(p, r, &mut z, &mut zc);
-        for &z in &z[..zc] {
+        for &(z, real) in &z[..zc] {
+            if !real {
+                continue;
+            }
             if z >= T::zero() {
                 let y = z.sqrt();
-                depressed[found] = y;
-                depressed[found + 1] = -y;
+                depressed[found] = (y, true);
+                depressed[found + 1] = (-y, true);
                 found += 2;
-            } else if z >= -slack * scale * scale {
-                depressed[found] = T::zero();
+            } else {
+                depressed[found] = (T::zero(), z >= -slack * scale * scale);
                 found += 1;
             }
         }
@@ -203,9 +243,9 @@ fn quartic_roots<T: Real>(b: T, c: T, d: T, e: T) -> ([T; 4], usize) {
         push_quadratic(s, half - skew, &mut depressed, &mut found);
         push_quadratic(-s, half + skew, &mut depressed, &mut found);
     }
-    for &y in &depressed[..found] {
+    for &(y, real) in &depressed[..found] {
         let mut t = y - shift;
-        for _ in 0..3 {
+        for _ in 0..if real { 3 } else { 0 } {
             let value = (((t + b) * t + c) * t + d) * t + e;
             let slope = ((four * t + constant::<T>(3.0) * b) * t + two * c) * t + d;
             if slope == T::zero() {
@@ -217,7 +257,7 @@ fn quartic_roots<T: Real>(b: T, c: T, d: T, e: T) -> ([T; 4], usize) {
                 break;
             }
         }
-        roots[count] = t;
+        roots[count] = (t, real);
         count += 1;
     }
     (roots, count)
@@ -226,9 +266,10 @@ fn quartic_roots<T: Real>(b: T, c: T, d: T, e: T) -> ([T; 4], usize) {
 /// The roots (cos θ, sin θ) of g(θ) = c0 + c1 cos θ + c2 sin θ + c3 cos 2θ +
 /// c4 sin 2θ: a quartic in tan((θ − θ0)/2), θ0 + π a quarter turn where |g|
 /// is largest (the quartic's leading coefficient), so no root sits at
-/// infinity.
-fn trig_roots<T: Real>(c: [T; 5]) -> ([Turn<T>; 4], usize) {
-    let mut out = [Turn::zeros(); 4];
+/// infinity; flagged as [`quartic_roots`] flags them (false: the real part
+/// of a complex pair).
+fn trig_roots<T: Real>(c: [T; 5]) -> ([(Turn<T>, bool); 4], usize) {
+    let mut out = [(Turn::zeros(), false); 4];
     // g at 0, π/2, π, 3π/2.
     let values = [
         c[0] + c[1] + c[3],
@@ -268,12 +309,15 @@ fn trig_roots<T: Real>(c: [T; 5]) -> ([Turn<T>; 4], usize) {
         (two * c2 + four * c4) / a,
         (c[0] + c1 + c3) / a,
     );
-    for (slot, &t) in out.iter_mut().zip(&roots[..count]) {
+    for (slot, &(t, real)) in out.iter_mut().zip(&roots[..count]) {
         let t2 = t * t;
         let phi = Turn::new((one - t2) / (one + t2), two * t / (one + t2));
-        *slot = Turn::new(
-            base.x * phi.x - base.y * phi.y,
-            base.y * phi.x + base.x * phi.y,
+        *slot = (
+            Turn::new(
+                base.x * phi.x - base.y * phi.y,
+                base.y * phi.x + base.x * phi.y,
+            ),
+            real,
         );
     }
     (out, count)
@@ -287,6 +331,8 @@ struct Wrist<T> {
     residual: Vector2<T>,
     error: T,
     exact: bool,
+    /// How far from holding the two equations are (0 for a real root).
+    gap: T,
 }
 
 impl<T: Real> Wrist<T> {
@@ -296,14 +342,10 @@ impl<T: Real> Wrist<T> {
             residual: Vector2::zeros(),
             error: T::zero(),
             exact: false,
+            gap: T::zero(),
         }
     }
 
-    /// How far apart two branches are (their turns of joints 3 and 5).
-    fn distance(&self, other: &Self) -> T {
-        (self.turns[0] - other.turns[0]).norm_squared()
-            + (self.turns[2] - other.turns[2]).norm_squared()
-    }
 }
 
 /// A branch at a grid point: (cos θ3, sin θ3), (cos θ5, sin θ5) and its error.
@@ -311,7 +353,10 @@ impl<T: Real> Wrist<T> {
 struct Sample<T> {
     elbow: Turn<T>,
     wrist: Turn<T>,
+    residual: Vector2<T>,
     error: T,
+    /// How far from holding the two equations are (0 for a real root).
+    gap: T,
 }
 
 impl<T: Real> Sample<T> {
@@ -319,7 +364,9 @@ impl<T: Real> Sample<T> {
         Self {
             elbow: Turn::zeros(),
             wrist: Turn::zeros(),
+            residual: Vector2::zeros(),
             error: T::zero(),
+            gap: T::zero(),
         }
     }
 
@@ -327,7 +374,9 @@ impl<T: Real> Sample<T> {
         Self {
             elbow: wrist.turns[0],
             wrist: wrist.turns[2],
-            error: wrist.error,
+            residual: wrist.residual,
+            error: wrist.error + wrist.gap,
+            gap: wrist.gap,
         }
     }
 
@@ -335,13 +384,16 @@ impl<T: Real> Sample<T> {
         (self.elbow - other.elbow).norm_squared() + (self.wrist - other.wrist).norm_squared()
     }
 
-    /// A branch to follow from: its turns of joints 3 and 5.
-    fn wrist(&self) -> Wrist<T> {
-        Wrist {
-            turns: [self.elbow, Turn::zeros(), self.wrist],
-            ..Wrist::blank()
-        }
-    }
+}
+
+/// The circle of p's place turned back by joint 3 (y(θ3) − q4 = centre +
+/// cos θ3 a + sin θ3 b) and the θ3 part and right-hand side of the two
+/// equations: elbow_part (cos θ3, sin θ3) − wrist_part (cos θ5, sin θ5) =
+/// rhs.
+struct Reach<T: Real> {
+    circle: [Vector3<T>; 3],
+    elbow_part: Matrix2<T>,
+    rhs: Vector2<T>,
 }
 
 /// How joints 3 to 5 are solved: the θ5 part of the two equations inverted,
@@ -363,6 +415,9 @@ struct General<'a, T: Real> {
     /// |centre − q4|² + |a|².
     wrist_reach: T,
     elbow: Elbow<T>,
+    /// 1 / size and 1 / size² (size: the spread of the joints' points),
+    /// the scales of the two equations.
+    lengths: Vector2<T>,
     /// g p.
     target_point: Vector3<T>,
     /// R ω6.
@@ -373,8 +428,8 @@ struct General<'a, T: Real> {
 }
 
 impl<T: Real> General<'_, T> {
-    /// The branches at the turns of joints 1 and 2.
-    fn wrists(&self, first: &Turn<T>, second: &Turn<T>) -> ([Wrist<T>; 4], usize) {
+    /// p's place t and R ω6, both turned back by joints 1 and 2.
+    fn turned_back(&self, first: &Turn<T>, second: &Turn<T>) -> (Vector3<T>, Vector3<T>) {
         let [j1, j2, ..] = self.joints;
         let t = j1.point + turn_back(&j1.axis, first, &(self.target_point - j1.point));
         let t = j2.point + turn_back(&j2.axis, second, &(t - j2.point));
@@ -383,12 +438,13 @@ impl<T: Real> General<'_, T> {
             second,
             &turn_back(&j1.axis, first, &self.target_axis),
         );
-        self.wrists_at(&t, &axis)
+        (t, axis)
     }
 
-    /// The branches with p's place t and R ω6 turned back by joints 1 and 2.
-    fn wrists_at(&self, t: &Vector3<T>, axis: &Vector3<T>) -> ([Wrist<T>; 4], usize) {
-        let [_, _, j3, j4, j5, _] = self.joints;
+    /// The circle y(θ3) of t turned back by joint 3, and the θ3 part and
+    /// the right-hand side of the two equations.
+    fn reach(&self, t: &Vector3<T>) -> Reach<T> {
+        let [_, _, j3, j4, ..] = self.joints;
         let two: T = constant(2.0);
         let (k3, q3, k4, q4) = (&j3.axis, &j3.point, &j4.axis, &j4.point);
         // y(θ3) = cy + cos θ3 ay + sin θ3 by (t turned back by θ3).
@@ -403,13 +459,69 @@ impl<T: Real> General<'_, T> {
             two * dy.dot(&ay),
             two * dy.dot(&by),
         );
-        let [cx, ax, bx] = self.circle;
         let rhs = Vector2::new(
-            k4.dot(&(cx - cy)),
+            k4.dot(&(self.circle[0] - cy)),
             self.wrist_reach - dy.norm_squared() - ay.norm_squared(),
         );
+        Reach {
+            circle: [dy, ay, by],
+            elbow_part,
+            rhs,
+        }
+    }
+
+    /// The branch through (cos θ3, sin θ3) and (cos θ5, sin θ5): θ4 by
+    /// subproblem 1 (x − q4 turned onto y − q4 about axis 4) and the
+    /// residual.
+    fn wrist_of(
+        &self,
+        reach: &Reach<T>,
+        axis: &Vector3<T>,
+        (u3, u5): (Turn<T>, Turn<T>),
+        exact: bool,
+    ) -> Wrist<T> {
+        let [_, _, j3, j4, j5, j6] = self.joints;
+        let k4 = &j4.axis;
+        let [dy, ay, by] = reach.circle;
+        let [cx, ax, bx] = self.circle;
+        let y = dy + ay * u3.x + by * u3.y;
+        let x = cx - j4.point + ax * u5.x + bx * u5.y;
+        let (xp, yp) = (x - k4 * k4.dot(&x), y - k4 * k4.dot(&y));
+        let u4 = Turn::new(xp.dot(&yp), k4.dot(&xp.cross(&yp)));
+        let length = u4.norm();
+        let scale = x.norm().max(y.norm());
+        let exact4 = length > self.tolerances.singular * scale * scale
+            && (xp.norm() - yp.norm()).abs() <= self.tolerances.reach * scale
+            && k4.dot(&(x - y)).abs() <= self.tolerances.reach * scale;
+        let u4 = if length > T::zero() {
+            u4 / length
+        } else {
+            Turn::new(T::one(), T::zero())
+        };
+        let v = turn_back(
+            &j5.axis,
+            &u5,
+            &turn_back(k4, &u4, &turn_back(&j3.axis, &u3, axis)),
+        );
+        Wrist {
+            turns: [u3, u4, u5],
+            residual: Vector2::new(self.across[0].dot(&v), self.across[1].dot(&v)),
+            error: (v - j6.axis).norm(),
+            exact: exact && exact4,
+            gap: T::zero(),
+        }
+    }
+
+    /// The branches with p's place t and R ω6 turned back by joints 1 and
+    /// 2: the real ones, and where two are about to appear (the real part
+    /// of a complex pair of the quartic's roots), one more, not exact, its
+    /// error increased by how far it is from real.
+    fn wrists_at(&self, t: &Vector3<T>, axis: &Vector3<T>) -> ([Wrist<T>; 4], usize) {
+        let two: T = constant(2.0);
+        let reach = self.reach(t);
+        let (elbow_part, rhs) = (reach.elbow_part, reach.rhs);
         // wrist_part u5 = elbow_part u3 − rhs.
-        let mut pairs = [(Turn::zeros(), Turn::zeros(), false); 4];
+        let mut pairs = [(Turn::zeros(), Turn::zeros(), false, T::zero()); 4];
         let mut count = 0;
         match self.elbow {
             Elbow::Inverted(inverse) => {
@@ -425,11 +537,19 @@ impl<T: Real> General<'_, T> {
                     (s[(0, 0)] - s[(1, 1)]) * half,
                     s[(0, 1)],
                 ]);
-                for &u3 in &roots[..found] {
+                for &(u3, real) in &roots[..found] {
                     let u5 = w * u3 + w0;
                     let length = u5.norm();
-                    let exact = (length - T::one()).abs() <= self.tolerances.singular;
-                    pairs[count] = (u3, u5 / length, exact);
+                    let exact = real && (length - T::one()).abs() <= self.tolerances.singular;
+                    let u5 = u5 / length;
+                    // How far the two equations are from holding (scaled).
+                    let gap = if real {
+                        T::zero()
+                    } else {
+                        let e = elbow_part * u3 - self.wrist_part * u5 - rhs;
+                        Vector2::new(e.x * self.lengths.x, e.y * self.lengths.y).norm()
+                    };
+                    pairs[count] = (u3, u5, exact, gap);
                     count += 1;
                 }
             }
@@ -441,134 +561,178 @@ impl<T: Real> General<'_, T> {
                     let coefficients = self.wrist_part.row(row).transpose();
                     let (wrists, more, exact5) = linear_roots(&coefficients, z[row]);
                     for &u5 in &wrists[..more] {
-                        pairs[count] = (u3, u5, exact3 && exact5);
+                        pairs[count] = (u3, u5, exact3 && exact5, T::zero());
                         count += 1;
                     }
                 }
             }
         }
         let mut wrists = [Wrist::blank(); 4];
-        for (slot, &(u3, u5, exact)) in wrists.iter_mut().zip(&pairs[..count]) {
-            let (u3, u5) = self.polished(&elbow_part, &rhs, u3, u5);
-            let y = cy + ay * u3.x + by * u3.y - q4;
-            let x = cx + ax * u5.x + bx * u5.y - q4;
-            // θ4 by subproblem 1: x − q4 turned onto y − q4 about axis 4.
-            let (xp, yp) = (x - k4 * k4.dot(&x), y - k4 * k4.dot(&y));
-            let u4 = Turn::new(xp.dot(&yp), k4.dot(&xp.cross(&yp)));
-            let length = u4.norm();
-            let scale = x.norm().max(y.norm());
-            let exact4 = length > self.tolerances.singular * scale * scale
-                && (xp.norm() - yp.norm()).abs() <= self.tolerances.reach * scale
-                && k4.dot(&(x - y)).abs() <= self.tolerances.reach * scale;
-            let u4 = if length > T::zero() {
-                u4 / length
-            } else {
-                Turn::new(T::one(), T::zero())
-            };
-            let v = turn_back(
-                &j5.axis,
-                &u5,
-                &turn_back(k4, &u4, &turn_back(k3, &u3, axis)),
-            );
-            *slot = Wrist {
-                turns: [u3, u4, u5],
-                residual: Vector2::new(self.across[0].dot(&v), self.across[1].dot(&v)),
-                error: (v - self.joints[5].axis).norm(),
-                exact: exact && exact4,
-            };
+        for (slot, &(u3, u5, exact, gap)) in wrists.iter_mut().zip(&pairs[..count]) {
+            *slot = self.wrist_of(&reach, axis, (u3, u5), exact);
+            slot.gap = gap;
         }
         (wrists, count)
     }
 
-    /// (cos θ3, sin θ3) and (cos θ5, sin θ5) polished by Newton steps on the
-    /// two equations themselves (the quartic's roots lose digits where the
-    /// θ5 part is nearly singular).
-    fn polished(
-        &self,
-        elbow_part: &Matrix2<T>,
-        rhs: &Vector2<T>,
-        mut u3: Turn<T>,
-        mut u5: Turn<T>,
-    ) -> (Turn<T>, Turn<T>) {
-        let half: T = constant(0.5);
-        let small = |u: &Turn<T>, delta: T| {
-            let (c, s) = (T::one() - delta * delta * half, delta);
-            let turned = Turn::new(u.x * c - u.y * s, u.y * c + u.x * s);
-            turned / turned.norm()
+    /// The four equations at x = (θ1, θ2, θ3, θ5): the two of joints 3 and 5
+    /// (scaled by the chain's size) and the residual; and the branch there.
+    fn equations(&self, x: &Vector4<T>) -> (Vector4<T>, Wrist<T>) {
+        #[cfg(test)]
+        EVALS.fetch_add(1, core::sync::atomic::Ordering::Relaxed);
+        let (t, axis) = self.turned_back(&cos_sin(x[0]), &cos_sin(x[1]));
+        let reach = self.reach(&t);
+        let (u3, u5) = (cos_sin(x[2]), cos_sin(x[3]));
+        let e = reach.elbow_part * u3 - self.wrist_part * u5 - reach.rhs;
+        let e = Vector2::new(e.x * self.lengths.x, e.y * self.lengths.y);
+        let exact = e.norm() <= of_scalar(EQUATION_TOLERANCE, 1e-5);
+        let wrist = self.wrist_of(&reach, &axis, (u3, u5), exact);
+        (Vector4::new(e.x, e.y, wrist.residual.x, wrist.residual.y), wrist)
+    }
+
+    /// The Jacobian of [`equations`](Self::equations) at x (by the chain
+    /// rule: each joint's turn differentiated as ω × ·, θ4's angle between
+    /// the projections as (ω4 × y⊥)·dy/|y⊥|² − (ω4 × x⊥)·dx/|x⊥|²).
+    fn jacobian(&self, x: &Vector4<T>) -> Matrix4<T> {
+        let [j1, j2, j3, j4, j5, _] = self.joints;
+        let (u1, u2, u3, u5) = (cos_sin(x[0]), cos_sin(x[1]), cos_sin(x[2]), cos_sin(x[3]));
+        let (k3, k4, k5) = (&j3.axis, &j4.axis, &j5.axis);
+        let t1 = j1.point + turn_back(&j1.axis, &u1, &(self.target_point - j1.point));
+        let a1 = turn_back(&j1.axis, &u1, &self.target_axis);
+        let t = j2.point + turn_back(&j2.axis, &u2, &(t1 - j2.point));
+        let a = turn_back(&j2.axis, &u2, &a1);
+        let dt = [
+            turn_back(&j2.axis, &u2, &(-j1.axis.cross(&(t1 - j1.point)))),
+            -j2.axis.cross(&(t - j2.point)),
+        ];
+        let da = [
+            turn_back(&j2.axis, &u2, &(-j1.axis.cross(&a1))),
+            -j2.axis.cross(&a),
+        ];
+        let y = j3.point + turn_back(k3, &u3, &(t - j3.point));
+        let [centre, ax, bx] = self.circle;
+        let xa = centre + ax * u5.x + bx * u5.y;
+        let (yr, xr) = (y - j4.point, xa - j4.point);
+        let (xp, yp) = (xr - k4 * k4.dot(&xr), yr - k4 * k4.dot(&yr));
+        let u4 = Turn::new(xp.dot(&yp), k4.dot(&xp.cross(&yp)));
+        let length = u4.norm();
+        let u4 = if length > T::zero() {
+            u4 / length
+        } else {
+            Turn::new(T::one(), T::zero())
         };
-        for _ in 0..2 {
-            let error = elbow_part * u3 - self.wrist_part * u5 - rhs;
-            let jacobian = Matrix2::from_columns(&[
-                elbow_part * Turn::new(-u3.y, u3.x),
-                -(self.wrist_part * Turn::new(-u5.y, u5.x)),
-            ]);
-            let Some(inverse) = jacobian.try_inverse() else {
-                break;
-            };
-            let step = -(inverse * error);
-            let limit: T = constant(0.1);
-            if step.norm() > limit {
-                break;
-            }
-            u3 = small(&u3, step.x);
-            u5 = small(&u5, step.y);
-        }
-        (u3, u5)
+        let gy = k4.cross(&yp) / yp.norm_squared();
+        let gx = k4.cross(&xp) / xp.norm_squared();
+        let w3 = turn_back(k3, &u3, &a);
+        let w4 = turn_back(k4, &u4, &w3);
+        let v = turn_back(k5, &u5, &w4);
+        let dv4 = turn_back(k5, &u5, &(-k4.cross(&w4)));
+        let two: T = constant(2.0);
+        let column = |de: Vector2<T>, dv: Vector3<T>| {
+            Vector4::new(
+                de.x * self.lengths.x,
+                de.y * self.lengths.y,
+                self.across[0].dot(&dv),
+                self.across[1].dot(&dv),
+            )
+        };
+        let elbow = |dy: Vector3<T>, dv: Vector3<T>| {
+            column(
+                Vector2::new(k4.dot(&dy), two * yr.dot(&dy)),
+                dv + dv4 * gy.dot(&dy),
+            )
+        };
+        let back = |d: &Vector3<T>| turn_back(k5, &u5, &turn_back(k4, &u4, &turn_back(k3, &u3, d)));
+        let dx = k5.cross(&(xa - centre));
+        Matrix4::from_columns(&[
+            elbow(turn_back(k3, &u3, &dt[0]), back(&da[0])),
+            elbow(turn_back(k3, &u3, &dt[1]), back(&da[1])),
+            elbow(
+                -k3.cross(&(y - j3.point)),
+                turn_back(k5, &u5, &turn_back(k4, &u4, &(-k3.cross(&w3)))),
+            ),
+            column(
+                Vector2::new(-k4.dot(&dx), -two * xr.dot(&dx)),
+                -k5.cross(&v) - dv4 * gx.dot(&dx),
+            ),
+        ])
     }
 
-    /// The branch at (θ1, θ2) nearest `near`.
-    fn follow(&self, theta: &Vector2<T>, near: &Wrist<T>) -> Option<Wrist<T>> {
-        let (wrists, count) = self.wrists(&cos_sin(theta.x), &cos_sin(theta.y));
-        wrists[..count].iter().copied().reduce(|a, b| {
-            if b.distance(near) < a.distance(near) {
-                b
-            } else {
-                a
+    /// Newton steps on the four equations from `start` (the Jacobian by
+    /// forward differences, a halving line search), each equation
+    /// multiplied by Π (1 + 1/|x − r|²) over the roots r of `deflated`
+    /// (deflation: the roots found already repel); the root, its branch and
+    /// the sign of the Jacobian's determinant there.
+    fn newton(&self, start: &Vector4<T>, deflated: &[Vector4<T>]) -> (Vector4<T>, Wrist<T>, i8) {
+        let factor = |x: &Vector4<T>| {
+            deflated.iter().fold(T::one(), |f, r| {
+                let d = Vector4::from_fn(|i, _| wrap(x[i] - r[i])).norm_squared();
+                f * (T::one() + T::one() / d.max(T::default_epsilon()))
+            })
+        };
+        // The factor and its gradient over the factor: Σ −2δ / (d² (d² + 1)).
+        let deflation = |x: &Vector4<T>| {
+            let mut gradient = Vector4::zeros();
+            let mut f = T::one();
+            for r in deflated {
+                let delta = Vector4::from_fn(|i, _| wrap(x[i] - r[i]));
+                let d = delta.norm_squared().max(T::default_epsilon());
+                f *= T::one() + T::one() / d;
+                gradient -= delta * (constant::<T>(2.0) / (d * (d + T::one())));
             }
-        })
-    }
-
-    /// Newton steps on the residual from a grid minimum; the root, its
-    /// branch and the sign of the Jacobian's determinant there.
-    fn newton(&self, mut theta: Vector2<T>, near: &Wrist<T>) -> Option<(Vector2<T>, Wrist<T>, i8)> {
-        let mut wrist = self.follow(&theta, near)?;
+            (f, gradient)
+        };
+        let mut x = *start;
+        let (mut e, mut wrist) = self.equations(&x);
+        let mut merit = e * factor(&x);
         let h: T = of_scalar(1e-7, 1e-3);
         let mut sign = 0;
         let done: T = of_scalar(1e-15, 1e-7);
         let largest: T = constant(0.5);
-        for _ in 0..NEWTON_STEPS {
-            if wrist.residual.norm() <= done {
+        for iteration in 0..knob("STEPS", NEWTON_STEPS as f64) as usize {
+            if e.norm() <= done {
                 break;
             }
-            let (Some(dx), Some(dy)) = (
-                self.follow(&(theta + Vector2::new(h, T::zero())), &wrist),
-                self.follow(&(theta + Vector2::new(T::zero(), h)), &wrist),
-            ) else {
+            // Heading for v = −ω6 or not converging: given up.
+            if wrist.error > constant(knob("AWAY", 10.0))
+                || (iteration >= knob("LATE", 8.0) as usize && e.norm() > constant(knob("SLOW", 1e-3)))
+            {
+                break;
+            }
+            let jacobian = if knob("FD", 0.0) > 0.0 {
+                let mut jacobian = Matrix4::zeros();
+                for k in 0..4 {
+                    let mut moved = x;
+                    moved[k] += h;
+                    let column = (self.equations(&moved).0 * factor(&moved) - merit) / h;
+                    jacobian.set_column(k, &column);
+                }
+                jacobian
+            } else {
+                let (f, gradient) = deflation(&x);
+                self.jacobian(&x) * f + e * gradient.transpose() * f
+            };
+            let lu = jacobian.lu();
+            sign = if lu.determinant() > T::zero() { 1 } else { -1 };
+            let Some(mut step) = lu.solve(&(-merit)) else {
                 break;
             };
-            let jacobian = Matrix2::from_columns(&[
-                (dx.residual - wrist.residual) / h,
-                (dy.residual - wrist.residual) / h,
-            ]);
-            let determinant = jacobian.determinant();
-            sign = if determinant > T::zero() { 1 } else { -1 };
-            let Some(inverse) = jacobian.try_inverse() else {
-                break;
-            };
-            let mut step = -(inverse * wrist.residual);
             let length = step.norm();
+            if !(length > T::zero()) {
+                break;
+            }
             if length > largest {
                 step *= largest / length;
             }
             let mut accepted = false;
-            for _ in 0..6 {
-                if let Some(next) = self.follow(&(theta + step), &wrist) {
-                    if next.residual.norm() < wrist.residual.norm() {
-                        theta += step;
-                        wrist = next;
-                        accepted = true;
-                        break;
-                    }
+            for _ in 0..8 {
+                let next = x + step;
+                let (next_e, next_wrist) = self.equations(&next);
+                let next_merit = next_e * factor(&next);
+                if next_merit.norm() < merit.norm() {
+                    (x, e, wrist, merit) = (next, next_e, next_wrist, next_merit);
+                    accepted = true;
+                    break;
                 }
                 step *= constant::<T>(0.5);
             }
@@ -576,20 +740,15 @@ impl<T: Real> General<'_, T> {
                 break;
             }
         }
-        Some((theta, wrist, sign))
+        (x, wrist, sign)
     }
 
     /// The six angles of a root: θ6 by subproblem 1 (a direction ⊥ ω6
     /// turned onto R5ᵀ ⋯ R1ᵀ R of it).
-    fn complete(
-        &self,
-        theta: &Vector2<T>,
-        wrist: &Wrist<T>,
-        rotation: &Matrix3<T>,
-    ) -> ([T; 6], bool) {
+    fn complete(&self, x: &Vector4<T>, wrist: &Wrist<T>, rotation: &Matrix3<T>) -> ([T; 6], bool) {
         let [j1, j2, j3, j4, j5, j6] = self.joints;
         let [u3, u4, u5] = wrist.turns;
-        let (u1, u2) = (cos_sin(theta.x), cos_sin(theta.y));
+        let (u1, u2) = (cos_sin(x[0]), cos_sin(x[1]));
         let across = self.across[0];
         let mut w = rotation * across;
         for (joint, u) in [(j1, &u1), (j2, &u2), (j3, &u3), (j4, &u4), (j5, &u5)] {
@@ -598,16 +757,9 @@ impl<T: Real> General<'_, T> {
         let u6 = Turn::new(across.dot(&w), j6.axis.dot(&across.cross(&w)));
         let exact6 = (u6.norm() - T::one()).abs() <= self.tolerances.reach;
         let exact =
-            wrist.exact && exact6 && wrist.residual.norm() <= of_scalar(ALIGNMENT_TOLERANCE, 1e-5);
+            wrist.exact && exact6 && wrist.residual.norm() <= of_scalar(EQUATION_TOLERANCE, 1e-5);
         (
-            [
-                theta.x,
-                theta.y,
-                angle(&u3),
-                angle(&u4),
-                angle(&u5),
-                angle(&u6),
-            ],
+            [x[0], x[1], x[2], angle(&u4), x[3], angle(&u6)],
             exact,
         )
     }
@@ -696,12 +848,78 @@ fn problem<'a, T: Real>(
         wrist_part,
         wrist_reach: dx.norm_squared() + a.norm_squared(),
         elbow,
+        lengths: Vector2::new(T::one() / size, T::one() / (size * size)),
         target_point: g.rotation * p + g.translation,
         target_axis: g.rotation * j6.axis,
         across: across(&j6.axis),
         tolerances: Tolerances::of_scalar(),
     };
     (general, g)
+}
+
+#[cfg(test)]
+pub(crate) static RUNS: core::sync::atomic::AtomicUsize = core::sync::atomic::AtomicUsize::new(0);
+#[cfg(test)]
+pub(crate) static EVALS: core::sync::atomic::AtomicUsize = core::sync::atomic::AtomicUsize::new(0);
+#[cfg(test)]
+pub(crate) static WASTED: core::sync::atomic::AtomicUsize = core::sync::atomic::AtomicUsize::new(0);
+const MINIMA: bool = true;
+const BILINEAR: bool = true;
+const FOLD: bool = true;
+const DOUBLE: bool = true;
+
+/// The roots (u, v) in the unit square (a margin of [`MARGIN`] around it) of
+/// the bilinear interpolation of the corner values f00, f10, f01, f11 (two
+/// at most).
+fn bilinear_roots<T: Real>(
+    f00: &Vector2<T>,
+    f10: &Vector2<T>,
+    f01: &Vector2<T>,
+    f11: &Vector2<T>,
+) -> ([(T, T); 2], usize) {
+    let cross = |a: &Vector2<T>, b: &Vector2<T>| a.x * b.y - a.y * b.x;
+    // f = a + b u + c v + d u v; (a + b u) + (c + d u) v = 0.
+    let (a, b, c) = (*f00, f10 - f00, f01 - f00);
+    let d = f11 - f10 - f01 + f00;
+    let (qa, qb, qc) = (cross(&b, &d), cross(&a, &d) + cross(&b, &c), cross(&a, &c));
+    let margin: T = constant(MARGIN);
+    let (low, high) = (-margin, T::one() + margin);
+    let mut us = [T::zero(); 2];
+    let mut n = 0;
+    let size = qb.abs().max(qa.abs()).max(qc.abs());
+    if qa.abs() <= constant::<T>(1e-12) * size {
+        if qb != T::zero() {
+            us[0] = -qc / qb;
+            n = 1;
+        }
+    } else {
+        let discriminant = qb * qb - constant::<T>(4.0) * qa * qc;
+        if discriminant >= T::zero() {
+            let root = discriminant.sqrt();
+            let big = if qb > T::zero() { -qb - root } else { -qb + root } / constant(2.0);
+            us[0] = big / qa;
+            us[1] = if big != T::zero() { qc / big } else { T::zero() };
+            n = 2;
+        }
+    }
+    let mut out = [(T::zero(), T::zero()); 2];
+    let mut count = 0;
+    for &u in &us[..n] {
+        if !(u >= low && u <= high) {
+            continue;
+        }
+        let w = c + d * u;
+        let length = w.norm_squared();
+        if !(length > T::zero()) {
+            continue;
+        }
+        let v = -(a + b * u).dot(&w) / length;
+        if v >= low && v <= high {
+            out[count] = (u, v);
+            count += 1;
+        }
+    }
+    (out, count)
 }
 
 /// Every solution of a 6-joint revolute chain by the 2D search over θ1 and
@@ -746,6 +964,8 @@ pub fn general_search<T: Real>(
     let at = |i: usize| -T::pi() + step * constant(i as f64);
     let turns: [Turn<T>; GRID] = core::array::from_fn(|i| cos_sin(at(i)));
     let mut cells = [[([Sample::blank(); 4], 0usize); GRID]; GRID];
+    // |v − ω6| < √2: v · ω6 > 0 (the residual's other zero is v = −ω6).
+    let hemisphere: T = constant(core::f64::consts::SQRT_2);
     let [j1, j2, ..] = joints;
     for (i, first) in turns.iter().enumerate() {
         let t1 = j1.point + turn_back(&j1.axis, first, &(general.target_point - j1.point));
@@ -761,8 +981,35 @@ pub fn general_search<T: Real>(
             cell.1 = count;
         }
     }
+    let mut rough = IkSolutions::empty(revolute);
+    let mut run = |start: &Vector4<T>, deflations: usize| {
+        #[cfg(test)]
+        RUNS.fetch_add(1, core::sync::atomic::Ordering::Relaxed);
+        let mut roots = [Vector4::zeros(); DEFLATIONS + 1];
+        for k in 0..=deflations.min(knob("DEFL", 1.0) as usize) {
+            #[cfg(test)]
+            let before = EVALS.load(core::sync::atomic::Ordering::Relaxed);
+            let (x, wrist, sign) = general.newton(start, &roots[..k]);
+            #[cfg(test)]
+            if crate::scalar::real::to_f64(general.equations(&x).0.norm()) > 1e-8 || crate::scalar::real::to_f64(wrist.error) > 1.0 {
+                WASTED.fetch_add(EVALS.load(core::sync::atomic::Ordering::Relaxed) - before, core::sync::atomic::Ordering::Relaxed);
+            }
+            roots[k] = x;
+            let (angles, exact) = general.complete(&x, &wrist, &g.rotation);
+            let branch = Branch {
+                shoulder: 0,
+                elbow: 0,
+                wrist: sign,
+            };
+            // Least-squares ones aside: most are near an exact one.
+            let set = if exact { &mut solutions } else { &mut rough };
+            add_checked(set, joints, home_pose, target, (angles, exact, branch));
+        }
+    };
     let threshold: T = constant(0.75);
     let same: T = constant(0.25);
+    let follow: T = constant(FOLLOW);
+    let near_double: T = constant(near_double());
     for i in 0..GRID {
         for j in 0..GRID {
             let (samples, count) = &cells[i][j];
@@ -793,27 +1040,99 @@ pub fn general_search<T: Real>(
                             || (other.1 == sample.error && ni * GRID + nj > here)
                     })
                 });
-                if !minimum {
+                // Where branches appear: a complex pair's real part next to
+                // real branches.
+                let fold = FOLD
+                    && sample.gap > T::zero()
+                    && sample.error - sample.gap < threshold
+                    && [(1, 0), (GRID - 1, 0), (0, 1), (0, GRID - 1)].iter().any(|&(di, dj)| {
+                        let (others, n) = &cells[(i + di) % GRID][(j + dj) % GRID];
+                        others[..*n]
+                            .iter()
+                            .any(|o| o.gap == T::zero() && o.distance(sample) <= follow)
+                    });
+                // Near a double root: another branch here is near.
+                let double = DOUBLE
+                    && samples[..*count]
+                        .iter()
+                        .any(|o| !core::ptr::eq(o, sample) && o.distance(sample) <= near_double);
+                if (minimum && MINIMA) || sample.error < constant(tau()) || fold || double {
+                    let start =
+                        Vector4::new(at(i), at(j), angle(&sample.elbow), angle(&sample.wrist));
+                    run(&start, DEFLATIONS);
+                }
+                // The cell from (i, j) to (i + 1, j + 1): the branch at its
+                // other corners (the nearest, if near), and the roots of the
+                // residual interpolated bilinearly.
+                if !BILINEAR {
                     continue;
                 }
-                let start = Vector2::new(at(i), at(j));
-                let Some((theta, wrist, sign)) = general.newton(start, &sample.wrist()) else {
+                // The nearest of a corner's branches to `near`, if near.
+                let corner = |di: usize, dj: usize, near: &Sample<T>| {
+                    let (others, n) = &cells[(i + di) % GRID][(j + dj) % GRID];
+                    others[..*n]
+                        .iter()
+                        .copied()
+                        .filter(|o| o.error < hemisphere)
+                        .map(|o| (o.distance(near), o))
+                        .reduce(|a, b| if b.0 < a.0 { b } else { a })
+                        .filter(|o| o.0 <= follow)
+                        .map(|o| o.1)
+                };
+                if sample.error >= hemisphere {
+                    continue;
+                }
+                let (Some(s10), Some(s01)) = (corner(1, 0, sample), corner(0, 1, sample)) else {
                     continue;
                 };
-                let (angles, exact) = general.complete(&theta, &wrist, &g.rotation);
-                let branch = Branch {
-                    shoulder: 0,
-                    elbow: 0,
-                    wrist: sign,
+                // The far corner's nearest to the turns extrapolated.
+                let predicted = Sample {
+                    elbow: s10.elbow + s01.elbow - sample.elbow,
+                    wrist: s10.wrist + s01.wrist - sample.wrist,
+                    ..*sample
                 };
-                add_checked(
-                    &mut solutions,
-                    joints,
-                    home_pose,
-                    target,
-                    (angles, exact, branch),
+                let Some(s11) = corner(1, 1, &predicted) else {
+                    continue;
+                };
+                let (roots, found) = bilinear_roots(
+                    &sample.residual,
+                    &s10.residual,
+                    &s01.residual,
+                    &s11.residual,
                 );
+                for &(u, v) in &roots[..found] {
+                    let mix = |f: &dyn Fn(&Sample<T>) -> Turn<T>| {
+                        f(sample) * ((T::one() - u) * (T::one() - v))
+                            + f(&s10) * (u * (T::one() - v))
+                            + f(&s01) * ((T::one() - u) * v)
+                            + f(&s11) * (u * v)
+                    };
+                    let start = Vector4::new(
+                        at(i) + step * u,
+                        at(j) + step * v,
+                        angle(&mix(&|s| s.elbow)),
+                        angle(&mix(&|s| s.wrist)),
+                    );
+                    run(&start, 0);
+                }
             }
+        }
+    }
+    // The least-squares ones no exact one is near (within 1e-4 in every
+    // joint: the same solution, not polished).
+    let apart: T = of_scalar(1e-4, 1e-2);
+    for entry in rough.entries() {
+        let near = solutions
+            .iter()
+            .any(|s| (0..6).all(|i| wrap(s[i] - entry.theta[i]).abs() <= apart));
+        if !near {
+            add_checked(
+                &mut solutions,
+                joints,
+                home_pose,
+                target,
+                (entry.theta, false, entry.branch),
+            );
         }
     }
     solutions
@@ -872,5 +1191,175 @@ mod tests {
         }
         println!("random arms: {missed} of {total} sources missed, {exact} exact solutions");
         assert!(missed * 10 <= total, "{missed} of {total}");
+    }
+}
+
+#[cfg(test)]
+mod diagnose {
+    use super::*;
+    use crate::chain::serial::chain_trait::Chain;
+    use crate::chain::serial::poe::PoeChain;
+    use screwgen_testkit::{angle_difference, Rng};
+
+    fn arm(axes: [[f64; 3]; 6], points: [[f64; 3]; 6], tool: [f64; 3]) -> ([Joint<f64>; 6], Se3<f64>) {
+        let joints = core::array::from_fn(|i| {
+            Joint::revolute(Vector3::from(axes[i]).normalize(), Vector3::from(points[i]))
+        });
+        (joints, Se3::from_parts(Matrix3::identity(), Vector3::from(tool)))
+    }
+
+    fn arms() -> Vec<(&'static str, [Joint<f64>; 6], Se3<f64>, u64)> {
+        let (a, ah) = arm(
+            [
+                [-0.21913709750850846, 0.7601344681357691, 0.6116980651003384],
+                [0.8235194308433103, -0.4441758426354568, -0.35287897053039646],
+                [0.7480870477269357, 0.027738103689648443, 0.6630206381606077],
+                [-0.04954499811411044, -0.6410785637809433, 0.7658743814898341],
+                [-0.6730302567070243, -0.7347071525766811, -0.08506276217912635],
+                [0.5535069645795938, -0.6779000119781583, -0.4838198155531635],
+            ],
+            [
+                [0.0, 0.0, 0.0],
+                [-0.0928, 0.1206, 0.0443],
+                [-0.1482, 0.1853, -0.2301],
+                [-0.0896, 0.3378, -0.38],
+                [-0.0163, 0.1213, -0.3354],
+                [-0.1897, 0.1468, -0.3293],
+            ],
+            [0.0038, -0.0236, -0.3756],
+        );
+        let (b, bh) = arm(
+            [
+                [0.0, 0.0, 1.0],
+                [0.05986545392310671, 0.9977575653851118, 0.029932726961553354],
+                [0.0, 0.996815278536125, -0.07974522228289],
+                [0.04981602045910108, 0.9963204091820215, 0.06974242864274151],
+                [0.0895666500845517, -0.03980740003757854, -0.9951850009394633],
+                [0.0, 0.9950371902099893, 0.09950371902099893],
+            ],
+            [
+                [0.0, 0.0, 0.089159],
+                [0.0, 0.13585, 0.099159],
+                [0.425, 0.01615, 0.109159],
+                [0.81725, 0.01615, 0.074159],
+                [0.82925, 0.10915, 0.0],
+                [0.81725, 0.0, 0.014509],
+            ],
+            [0.81725, 0.19145, 0.014509],
+        );
+        vec![("random", a, ah, 2501), ("skewed", b, bh, 2502)]
+    }
+
+    #[test]
+    #[ignore]
+    fn misses() {
+        let runs: usize = std::env::var("RUNS").ok().and_then(|s| s.parse().ok()).unwrap_or(300);
+        for (name, joints, home, seed) in arms() {
+            let chain = PoeChain::new(joints, home).unwrap();
+            let mut rng = Rng::new(seed);
+            let (mut missed, mut exact, mut ls) = (0, 0, 0);
+            for run in 0..runs {
+                let theta: [f64; 6] = core::array::from_fn(|_| rng.uniform(-3.1, 3.1));
+                let target = chain.forward_kinematics(&theta);
+                let solutions = general_search(&joints, &home, &target);
+                for e in solutions.entries() {
+                    if e.exact {
+                        exact += 1;
+                        let reached = chain.forward_kinematics(&e.theta);
+                        let error = (reached.to_homogeneous() - target.to_homogeneous()).amax();
+                        assert!(error < 1e-10, "{error:e}");
+                    } else {
+                        ls += 1;
+                    }
+                }
+                let found = solutions
+                    .iter()
+                    .any(|s| (0..6).all(|i| angle_difference(s[i], theta[i]).abs() < 1e-7));
+                if !found {
+                    missed += 1;
+                    let (general, _) = problem(&joints, &home, &target);
+                    let x = Vector4::new(theta[0], theta[1], theta[2], theta[4]);
+                    let (e0, _) = general.equations(&x);
+                    let h = 1e-7;
+                    let mut jac = Matrix4::zeros();
+                    for k in 0..4 {
+                        let mut m = x;
+                        m[k] += h;
+                        jac.set_column(k, &((general.equations(&m).0 - e0) / h));
+                    }
+                    let sv = jac.singular_values();
+                    let nearest = solutions
+                        .iter()
+                        .map(|s| (0..6).map(|i| angle_difference(s[i], theta[i]).powi(2)).sum::<f64>().sqrt())
+                        .fold(f64::INFINITY, f64::min);
+                    let full = chain.body_jacobian(&theta);
+                    let fsv = full.singular_values();
+                    println!(
+                        "{name} run {run}: |e|={:.1e} σ4min={:.2e} σ6min={:.2e} found {} ({} exact) nearest {:.3} θ={theta:?}",
+                        e0.norm(),
+                        sv.min(),
+                        fsv.min(),
+                        solutions.len(),
+                        solutions.exact_count(),
+                        nearest
+                    );
+                    let step = core::f64::consts::TAU / GRID as f64;
+                    let i = ((theta[0] + core::f64::consts::PI) / step).round();
+                    let j = ((theta[1] + core::f64::consts::PI) / step).round();
+                    for (di, dj) in [(0.0, 0.0), (1.0, 0.0), (-1.0, 0.0), (0.0, 1.0), (0.0, -1.0)] {
+                        let (a1, a2) = (-core::f64::consts::PI + (i + di) * step, -core::f64::consts::PI + (j + dj) * step);
+                        let (t, axis) = general.turned_back(&cos_sin(a1), &cos_sin(a2));
+                        let (wrists, count) = general.wrists_at(&t, &axis);
+                        for w in &wrists[..count] {
+                            let start = Vector4::new(a1, a2, angle(&w.turns[0]), angle(&w.turns[2]));
+                            let (x, _, _) = general.newton(&start, &[]);
+                            let to_source = (x - Vector4::new(theta[0], theta[1], theta[2], theta[4])).map(wrap).norm();
+                            let (x2, _, _) = general.newton(&start, &[x]);
+                            println!("      deflated: {:.3} from source |e| {:.1e} gap {:.2e}", (x2 - Vector4::new(theta[0], theta[1], theta[2], theta[4])).map(wrap).norm(), general.equations(&x2).0.norm(), w.gap);
+                            println!(
+                                "   grid ({di},{dj}) branch θ3 {:.3} θ5 {:.3} error {:.3} exact {} -> root at {:.3} from source, |e| {:.1e}",
+                                angle(&w.turns[0]), angle(&w.turns[2]), w.error, w.exact, to_source, general.equations(&x).0.norm()
+                            );
+                        }
+                    }
+                }
+            }
+            println!("{name}: missed {missed} of {runs}, {exact} exact, {ls} least squares, {} newton runs, {} evals, {} wasted", RUNS.swap(0, core::sync::atomic::Ordering::Relaxed), EVALS.swap(0, core::sync::atomic::Ordering::Relaxed), WASTED.swap(0, core::sync::atomic::Ordering::Relaxed));
+        }
+    }
+}
+
+#[cfg(test)]
+mod jacobian {
+    use super::*;
+    use screwgen_testkit::Rng;
+
+    /// The analytic Jacobian of the four equations against central
+    /// differences, on random arms and points.
+    #[test]
+    fn the_jacobian_matches_finite_differences() {
+        let mut rng = Rng::new(77);
+        for _ in 0..20 {
+            let mut point = Vector3::zeros();
+            let joints: [Joint<f64>; 6] = core::array::from_fn(|_| {
+                let joint = Joint::revolute(rng.direction().into(), point);
+                point += Vector3::from(rng.direction()) * rng.uniform(0.1, 0.4);
+                joint
+            });
+            let home = Se3::from_parts(Matrix3::identity(), point);
+            let target = Se3::from_parts(Matrix3::identity(), point * 0.7);
+            let (general, _) = problem(&joints, &home, &target);
+            let x: Vector4<f64> = Vector4::from_fn(|_, _| rng.uniform(-3.0, 3.0));
+            let analytic = general.jacobian(&x);
+            let h = 1e-6;
+            for k in 0..4 {
+                let (mut plus, mut minus) = (x, x);
+                plus[k] += h;
+                minus[k] -= h;
+                let column = (general.equations(&plus).0 - general.equations(&minus).0) / (2.0 * h);
+                let error = (column - analytic.column(k)).amax();
+                assert!(error < 1e-6 * (1.0 + column.amax()), "column {k}: {error:e}");
+            }
+        }
     }
 }
