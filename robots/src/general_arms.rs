@@ -1,4 +1,4 @@
-//! Two made-up 6R arms with no closed form and none of the pairs a 1D search
+//! Three made-up 6R arms with no closed form and none of the pairs a 1D search
 //! needs, for the 2D-search class of `analytic_ik` (IK-Geo's `gen_six_dof`):
 //! the robots suite checks their solutions and the ik-geo benchmark times
 //! them against ik-geo's `gen_six_dof` on the same chains.
@@ -54,3 +54,29 @@ pub struct RandomSixR;
     analytic_ik,
 )]
 pub struct SkewedUr5;
+
+/// Six axes in random directions (seed 2026) through points on a random
+/// walk of 0.3 to 0.9 m steps: a general 6R arm three times the size of
+/// [`RandomSixR`], 2 m across.
+///
+/// ```
+/// use screwgen::{AnalyticIk, Chain};
+/// use screwgen_robots::LargeRandomSixR;
+///
+/// let theta = [0.3, -0.4, 0.2, -1.9, 0.1, 1.6];
+/// let target = LargeRandomSixR.forward_kinematics(&theta);
+/// let solutions = LargeRandomSixR.analytic_ik(&target, &[]);
+/// assert!(solutions.exact_count() > 0);
+/// ```
+#[derive(Kinematics)]
+#[chain(
+    revolute(omega = [0.3758642901362452, 0.3490688252457427, -0.8584153951566419], q = [0.0, 0.0, 0.0]),
+    revolute(omega = [-0.7022562141214881, -0.26062621647993145, -0.6625029698130496], q = [-0.039, 0.0601, 0.3544]),
+    revolute(omega = [0.04414710252397081, 0.6970905986054592, 0.7156226174979524], q = [-0.2971, 0.0647, -0.3613]),
+    revolute(omega = [-0.42892930022602566, -0.9025106074114225, -0.038655645350674145], q = [0.0524, 0.2428, -0.7746]),
+    revolute(omega = [-0.49998055625236737, -0.042788883719637134, -0.8649789331536352], q = [0.5442, 0.4813, -1.4354]),
+    revolute(omega = [-0.18384434487879375, -0.61792221867578, 0.7644431885515685], q = [0.7655, 0.0757, -1.3243]),
+    g0(translation = [0.8873, -0.369, -1.0879]),
+    analytic_ik,
+)]
+pub struct LargeRandomSixR;

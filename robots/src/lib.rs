@@ -91,7 +91,7 @@ mod ur10;
 mod ur5;
 
 pub use cobra_s600::CobraS600;
-pub use general_arms::{RandomSixR, SkewedUr5};
+pub use general_arms::{LargeRandomSixR, RandomSixR, SkewedUr5};
 pub use lbr_iiwa_14_r820::LbrIiwa14R820;
 pub use panda::Panda;
 pub use planar_rr::PlanarRR;

@@ -702,11 +702,11 @@ fn constants_line(
     if found.class == Class::SearchGeneral {
         " - No closed form: solved by a 2D search (the joints built at run time): the \
          orientation error of joints 1 to 5 sampled on a 32 × 32 grid of (θ1, θ2), joints 3 \
-         to 5 in closed form at each; Newton steps from each minimum; a solution is exact \
-         when every subproblem is, the residual is below 1e-10 and the pose reached is the \
-         target to 1e-9. It can miss two solutions within about a grid cell (2π/32) of each \
-         other in (θ1, θ2), next to a singularity, and those next to where a branch of \
-         joints 3 to 5 appears or vanishes."
+         to 5 in closed form at each; Newton steps on four equations in (θ1, θ2, θ3, θ5) \
+         from each minimum, each cell's interpolated root and each fold of the branches; \
+         a solution is exact when its equations hold to 1e-12, every subproblem is exact \
+         and the pose reached is the target to 1e-9. It can miss a solution where the \
+         equations are near-singular: two solutions merging at a singularity."
     } else if found.class.is_search() {
         " - No closed form: solved by a 1D search (the joints built at run time): the \
          alignment error of the searched angle sampled at 256 points, its roots refined to \

@@ -23,7 +23,8 @@
 //! closed form on the chain read from the tool (`spherical_two_intersecting`
 //! on joints 6 to 1, every exact solution checked). ik-geo's 1D search
 //! may miss solutions: the counts of exact solutions are printed. And the
-//! 2D search on two general 6R arms (`RandomSixR`, `SkewedUr5`) against
+//! 2D search on three general 6R arms (`RandomSixR`, `SkewedUr5`,
+//! `LargeRandomSixR`) against
 //! ik-geo's `gen_six_dof`.
 //! It also prints how often `solve_ik` (from θ = 0) lands on one of the
 //! closed-form solutions.
@@ -46,7 +47,8 @@ use ik_geo::nalgebra as ng;
 use ik_geo::robot::IKSolver;
 use screwgen::{solve_ik, AnalyticIk, Chain, IkOptions, Joint, Se3};
 use screwgen_robots::{
-    LbrIiwa14R820, OffsetPanda, Panda, ParallelElbow, RandomSixR, SkewedUr5, StanfordArm, Ur5,
+    LargeRandomSixR, LbrIiwa14R820, OffsetPanda, Panda, ParallelElbow, RandomSixR, SkewedUr5,
+    StanfordArm, Ur5,
 };
 
 use screwgen_testkit::Rng;
@@ -548,6 +550,8 @@ fn general_benches(c: &mut Criterion, rng: &mut Rng) {
     general_bench(c, rng, "random 6R", &RandomSixR, &random);
     let skewed = SkewedUr5.to_poe_chain().expect("a valid chain");
     general_bench(c, rng, "skewed UR5", &SkewedUr5, &skewed);
+    let large = LargeRandomSixR.to_poe_chain().expect("a valid chain");
+    general_bench(c, rng, "large random 6R", &LargeRandomSixR, &large);
 }
 
 /// [`general_benches`] on one arm.

@@ -4,7 +4,7 @@
 //! the search calls.
 
 use screwgen::{AnalyticIk, Chain, IkSolutions, Se3};
-use screwgen_robots::{RandomSixR, SkewedUr5};
+use screwgen_robots::{LargeRandomSixR, RandomSixR, SkewedUr5};
 
 use screwgen_testkit::{angle_difference, Rng};
 
@@ -18,17 +18,24 @@ fn contains(solutions: &IkSolutions<f64, 6>, theta: &[f64; 6]) -> bool {
         .any(|s| (0..6).all(|i| angle_difference(s[i], theta[i]).abs() < 1e-7))
 }
 
-/// Exact and least-squares solutions found, and the sources missed.
+/// The bound on the least singular value of the body Jacobian (rad and m)
+/// below which a configuration counts as singular: there two solutions
+/// merge, and the search may return one for both (the class's docs).
+const SINGULAR: f64 = 1e-3;
+
+/// Exact and least-squares solutions found, and the sources missed at
+/// singular configurations (σ_min of the body Jacobian below [`SINGULAR`]).
 #[derive(Debug, Default)]
 struct Tally {
     exact: usize,
     least_squares: usize,
-    source_missed: usize,
+    singular_missed: usize,
 }
 
 /// `runs` configurations in (−3.1, 3.1): every exact solution reaches the
 /// target to 1e-10 through the generated forward kinematics and the
-/// run-time evaluator; tallied: whether the source is among the solutions.
+/// run-time evaluator, and the source is among the solutions unless the
+/// configuration is singular (σ_min below [`SINGULAR`], tallied).
 fn check<C: AnalyticIk<6, Scalar = f64>>(
     arm: &C,
     evaluator: &screwgen::PoeChain<f64, 6>,
@@ -53,7 +60,13 @@ fn check<C: AnalyticIk<6, Scalar = f64>>(
             assert!(error < 1e-10, "{theta:?} -> {:?}: {error:e}", entry.theta);
         }
         if !contains(&solutions, &theta) {
-            tally.source_missed += 1;
+            let sigma = evaluator.body_jacobian(&theta).singular_values().min();
+            assert!(
+                sigma < SINGULAR,
+                "source {theta:?} missed at σ_min {sigma:e}: {:?}",
+                solutions.entries()
+            );
+            tally.singular_missed += 1;
         }
     }
     tally
@@ -64,7 +77,6 @@ fn a_random_6r_arm_is_searched_in_2d_and_reaches_the_target() {
     let tally = check(&RandomSixR, &RandomSixR.to_poe_chain().unwrap(), 2501, 300);
     println!("random 6R: {tally:?}");
     assert!(tally.exact >= 600, "{tally:?}");
-    assert!(tally.source_missed <= 30, "{tally:?}");
 }
 
 #[test]
@@ -72,7 +84,14 @@ fn a_skewed_ur5_is_searched_in_2d_and_reaches_the_target() {
     let tally = check(&SkewedUr5, &SkewedUr5.to_poe_chain().unwrap(), 2502, 300);
     println!("skewed UR5: {tally:?}");
     assert!(tally.exact >= 600, "{tally:?}");
-    assert!(tally.source_missed <= 30, "{tally:?}");
+}
+
+#[test]
+fn a_large_random_6r_arm_is_searched_in_2d_and_reaches_the_target() {
+    let arm = LargeRandomSixR;
+    let tally = check(&arm, &arm.to_poe_chain().unwrap(), 2503, 300);
+    println!("large random 6R: {tally:?}");
+    assert!(tally.exact >= 600, "{tally:?}");
 }
 
 /// The class is in the impl's docs, and so is the search's tolerance: the

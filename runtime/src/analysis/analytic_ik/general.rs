@@ -22,20 +22,56 @@
 //! ω6 (R6 keeps ω6), two conditions; its components along two directions
 //! ⊥ ω6 are the residual F(θ1, θ2) of each of the (up to four) branches.
 //!
-//! The search: |R5ᵀ ⋯ R1ᵀ R ω6 − ω6|, the least over the branches, sampled
-//! on a [`GRID`] × [`GRID`] grid over the torus; from each sample no larger
-//! than its eight neighbours, Newton steps on F (the Jacobian by forward
-//! differences, a halving line search, the branch followed by its nearest
-//! (cos θ3, sin θ3, cos θ5, sin θ5)); then θ6 by subproblem 1 and the pose
-//! checked through the joints' exponentials. A solution is exact when
-//! |F| ≤ [`ALIGNMENT_TOLERANCE`], the subproblems are exact and the pose
-//! reached is the target within [`POSE_TOLERANCE`](super::search::POSE_TOLERANCE); a root whose pose
+//! The search. The grid: every branch at each point of a [`GRID`] ×
+//! [`GRID`] grid over the torus of (θ1, θ2), and where the quartic has a
+//! complex pair, its real part (where two branches are about to appear),
+//! with its error |R5ᵀ ⋯ R1ᵀ R ω6 − ω6| (plus, for a complex pair, how far
+//! the two equations are from holding). Starts, each (θ1, θ2, θ3, θ5):
+//!
+//! - each branch's minima of the error over its eight neighbours (the
+//!   branch there the nearest in (cos, sin) of θ3 and θ5);
+//! - in each cell whose four corners carry the branch (matched the same
+//!   way, the far corner to the turns extrapolated), the roots of the
+//!   residual interpolated bilinearly (two solutions in one cell each get
+//!   a start);
+//! - every branch near a double root of the quartic, and every complex
+//!   pair's real part next to real branches: where branches appear or
+//!   merge (a fold of the branches over (θ1, θ2)), the minima say little.
+//!
+//! From each start, Newton steps on four equations in the four unknowns
+//! (θ1, θ2, θ3, θ5): the two of joints 3 to 5 above and the residual (θ4
+//! by subproblem 1 from θ3, θ5), with their Jacobian by the chain rule and
+//! a halving line search; a run still off by [`SLOW`] after [`SLOW_AFTER`]
+//! steps is given up. In these unknowns a fold is a regular point (no
+//! branch to follow: θ3 moves freely), so the search does not lose a
+//! solution where its branch appears, vanishes or merges with another.
+//! From each minimum a second run, with the root the first found deflated
+//! (its equations multiplied by 1 + 1/|x − r|², so that r repels), finds a
+//! second solution the same minimum stands for. Then θ6 by subproblem 1
+//! and the pose checked through the joints' exponentials.
+//!
+//! A solution is exact when its four equations hold to
+//! [`EQUATION_TOLERANCE`], subproblem 1 is exact for θ4 and θ6 and the
+//! pose reached is the target within
+//! [`POSE_TOLERANCE`](super::search::POSE_TOLERANCE); a root whose pose
 //! misses by more than
-//! [`LEAST_SQUARES_REACH`](super::search::LEAST_SQUARES_REACH) is dropped. What it can
-//! miss: two solutions whose (θ1, θ2) lie within about one grid cell
-//! (2π / [`GRID`]) of each other, where the sampled least shows one
-//! minimum for both, and solutions next to where a branch appears or
-//! vanishes (a double root of the quartic: a singular configuration).
+//! [`LEAST_SQUARES_REACH`](super::search::LEAST_SQUARES_REACH) is dropped,
+//! and a least-squares one within 1e-4 (every joint) of an exact one is the
+//! same solution, unpolished, and dropped too.
+//!
+//! Completeness: a search of a grid, not a proof. A solution is found when
+//! a start lies in its basin of Newton's convergence; basins are about a
+//! grid cell (2π / [`GRID`]) wide or more except where the four equations
+//! are near-singular: at a singular configuration of the arm (two
+//! solutions merge; one of them may be returned for both), and, rarely,
+//! where joint 4's subproblem is near its own singularity though the arm
+//! is not. Measured (the robots suite, 300 random configurations anywhere
+//! on each of three general arms): every source found, except at singular
+//! configurations (least singular value of the body Jacobian below 1e-3);
+//! on 600 configurations each, one source missed on the skewed UR5 (the
+//! four equations' least singular value 3.6e-3 there, the arm's 2.2e-2)
+//! and one at a singular configuration of the large random arm (σ 6.7e-4,
+//! two solutions 0.006 apart).
 
 use nalgebra::{Matrix2, Matrix3, Matrix4, Vector2, Vector3, Vector4};
 
@@ -66,31 +102,23 @@ pub const EQUATION_TOLERANCE: f64 = 1e-12;
 /// The margin around a grid cell within which a root of the interpolated
 /// residual counts as the cell's.
 const MARGIN: f64 = 0.1;
+
+/// How far (the squared distance of their (cos, sin) of joints 3 and 5) a
+/// branch at a neighbouring grid point may be from one here to be taken
+/// for the same.
 const FOLLOW: f64 = 0.5;
-#[cfg(test)]
-fn near_double() -> f64 {
-    std::env::var("NEAR").ok().and_then(|s| s.parse().ok()).unwrap_or(0.25)
-}
-#[cfg(not(test))]
-fn near_double() -> f64 {
-    0.25
-}
-#[cfg(test)]
-fn knob(name: &str, default: f64) -> f64 {
-    std::env::var(name).ok().and_then(|s| s.parse().ok()).unwrap_or(default)
-}
-#[cfg(not(test))]
-fn knob(_: &str, default: f64) -> f64 {
-    default
-}
-#[cfg(test)]
-fn tau() -> f64 {
-    std::env::var("TAU").ok().and_then(|s| s.parse().ok()).unwrap_or(0.0)
-}
-#[cfg(not(test))]
-fn tau() -> f64 {
-    0.0
-}
+
+/// Two branches at one grid point this near (as [`FOLLOW`]) are near a
+/// double root of the quartic (a fold: where branches appear): each is a
+/// start, not only the minima.
+const NEAR_DOUBLE: f64 = 0.25;
+
+/// Newton steps after which a run whose equations' error is still above
+/// [`SLOW`] is given up (it converges in about six where it converges).
+const SLOW_AFTER: usize = 8;
+
+/// See [`SLOW_AFTER`].
+const SLOW: f64 = 1e-3;
 
 /// A cosine and a sine.
 type Turn<T> = Vector2<T>;
@@ -206,7 +234,14 @@ fn quartic_roots<T: Real>(b: T, c: T, d: T, e: T) -> ([(T, bool); 4], usize) {
                 (-bq + root) / two
             };
             roots[*count] = (big, true);
-            roots[*count + 1] = (if big != T::zero() { cq / big } else { T::zero() }, true);
+            roots[*count + 1] = (
+                if big != T::zero() {
+                    cq / big
+                } else {
+                    T::zero()
+                },
+                true,
+            );
             *count += 2;
         } else {
             roots[*count] = (-bq / two, discriminant >= -slack * size);
@@ -345,7 +380,6 @@ impl<T: Real> Wrist<T> {
             gap: T::zero(),
         }
     }
-
 }
 
 /// A branch at a grid point: (cos θ3, sin θ3), (cos θ5, sin θ5) and its error.
@@ -383,7 +417,6 @@ impl<T: Real> Sample<T> {
     fn distance(&self, other: &Self) -> T {
         (self.elbow - other.elbow).norm_squared() + (self.wrist - other.wrist).norm_squared()
     }
-
 }
 
 /// The circle of p's place turned back by joint 3 (y(θ3) − q4 = centre +
@@ -578,8 +611,6 @@ impl<T: Real> General<'_, T> {
     /// The four equations at x = (θ1, θ2, θ3, θ5): the two of joints 3 and 5
     /// (scaled by the chain's size) and the residual; and the branch there.
     fn equations(&self, x: &Vector4<T>) -> (Vector4<T>, Wrist<T>) {
-        #[cfg(test)]
-        EVALS.fetch_add(1, core::sync::atomic::Ordering::Relaxed);
         let (t, axis) = self.turned_back(&cos_sin(x[0]), &cos_sin(x[1]));
         let reach = self.reach(&t);
         let (u3, u5) = (cos_sin(x[2]), cos_sin(x[3]));
@@ -587,7 +618,10 @@ impl<T: Real> General<'_, T> {
         let e = Vector2::new(e.x * self.lengths.x, e.y * self.lengths.y);
         let exact = e.norm() <= of_scalar(EQUATION_TOLERANCE, 1e-5);
         let wrist = self.wrist_of(&reach, &axis, (u3, u5), exact);
-        (Vector4::new(e.x, e.y, wrist.residual.x, wrist.residual.y), wrist)
+        (
+            Vector4::new(e.x, e.y, wrist.residual.x, wrist.residual.y),
+            wrist,
+        )
     }
 
     /// The Jacobian of [`equations`](Self::equations) at x (by the chain
@@ -685,30 +719,18 @@ impl<T: Real> General<'_, T> {
         let mut x = *start;
         let (mut e, mut wrist) = self.equations(&x);
         let mut merit = e * factor(&x);
-        let h: T = of_scalar(1e-7, 1e-3);
         let mut sign = 0;
         let done: T = of_scalar(1e-15, 1e-7);
         let largest: T = constant(0.5);
-        for iteration in 0..knob("STEPS", NEWTON_STEPS as f64) as usize {
+        for iteration in 0..NEWTON_STEPS {
             if e.norm() <= done {
                 break;
             }
-            // Heading for v = −ω6 or not converging: given up.
-            if wrist.error > constant(knob("AWAY", 10.0))
-                || (iteration >= knob("LATE", 8.0) as usize && e.norm() > constant(knob("SLOW", 1e-3)))
-            {
+            // Not converging: given up.
+            if iteration >= SLOW_AFTER && e.norm() > constant(SLOW) {
                 break;
             }
-            let jacobian = if knob("FD", 0.0) > 0.0 {
-                let mut jacobian = Matrix4::zeros();
-                for k in 0..4 {
-                    let mut moved = x;
-                    moved[k] += h;
-                    let column = (self.equations(&moved).0 * factor(&moved) - merit) / h;
-                    jacobian.set_column(k, &column);
-                }
-                jacobian
-            } else {
+            let jacobian = {
                 let (f, gradient) = deflation(&x);
                 self.jacobian(&x) * f + e * gradient.transpose() * f
             };
@@ -718,7 +740,7 @@ impl<T: Real> General<'_, T> {
                 break;
             };
             let length = step.norm();
-            if !(length > T::zero()) {
+            if length.partial_cmp(&T::zero()) != Some(core::cmp::Ordering::Greater) {
                 break;
             }
             if length > largest {
@@ -758,10 +780,7 @@ impl<T: Real> General<'_, T> {
         let exact6 = (u6.norm() - T::one()).abs() <= self.tolerances.reach;
         let exact =
             wrist.exact && exact6 && wrist.residual.norm() <= of_scalar(EQUATION_TOLERANCE, 1e-5);
-        (
-            [x[0], x[1], x[2], angle(&u4), x[3], angle(&u6)],
-            exact,
-        )
+        ([x[0], x[1], x[2], angle(&u4), x[3], angle(&u6)], exact)
     }
 }
 
@@ -857,17 +876,6 @@ fn problem<'a, T: Real>(
     (general, g)
 }
 
-#[cfg(test)]
-pub(crate) static RUNS: core::sync::atomic::AtomicUsize = core::sync::atomic::AtomicUsize::new(0);
-#[cfg(test)]
-pub(crate) static EVALS: core::sync::atomic::AtomicUsize = core::sync::atomic::AtomicUsize::new(0);
-#[cfg(test)]
-pub(crate) static WASTED: core::sync::atomic::AtomicUsize = core::sync::atomic::AtomicUsize::new(0);
-const MINIMA: bool = true;
-const BILINEAR: bool = true;
-const FOLD: bool = true;
-const DOUBLE: bool = true;
-
 /// The roots (u, v) in the unit square (a margin of [`MARGIN`] around it) of
 /// the bilinear interpolation of the corner values f00, f10, f01, f11 (two
 /// at most).
@@ -896,9 +904,17 @@ fn bilinear_roots<T: Real>(
         let discriminant = qb * qb - constant::<T>(4.0) * qa * qc;
         if discriminant >= T::zero() {
             let root = discriminant.sqrt();
-            let big = if qb > T::zero() { -qb - root } else { -qb + root } / constant(2.0);
+            let big = if qb > T::zero() {
+                -qb - root
+            } else {
+                -qb + root
+            } / constant(2.0);
             us[0] = big / qa;
-            us[1] = if big != T::zero() { qc / big } else { T::zero() };
+            us[1] = if big != T::zero() {
+                qc / big
+            } else {
+                T::zero()
+            };
             n = 2;
         }
     }
@@ -910,7 +926,7 @@ fn bilinear_roots<T: Real>(
         }
         let w = c + d * u;
         let length = w.norm_squared();
-        if !(length > T::zero()) {
+        if length.partial_cmp(&T::zero()) != Some(core::cmp::Ordering::Greater) {
             continue;
         }
         let v = -(a + b * u).dot(&w) / length;
@@ -983,17 +999,9 @@ pub fn general_search<T: Real>(
     }
     let mut rough = IkSolutions::empty(revolute);
     let mut run = |start: &Vector4<T>, deflations: usize| {
-        #[cfg(test)]
-        RUNS.fetch_add(1, core::sync::atomic::Ordering::Relaxed);
         let mut roots = [Vector4::zeros(); DEFLATIONS + 1];
-        for k in 0..=deflations.min(knob("DEFL", 1.0) as usize) {
-            #[cfg(test)]
-            let before = EVALS.load(core::sync::atomic::Ordering::Relaxed);
+        for k in 0..=deflations.min(DEFLATIONS) {
             let (x, wrist, sign) = general.newton(start, &roots[..k]);
-            #[cfg(test)]
-            if crate::scalar::real::to_f64(general.equations(&x).0.norm()) > 1e-8 || crate::scalar::real::to_f64(wrist.error) > 1.0 {
-                WASTED.fetch_add(EVALS.load(core::sync::atomic::Ordering::Relaxed) - before, core::sync::atomic::Ordering::Relaxed);
-            }
             roots[k] = x;
             let (angles, exact) = general.complete(&x, &wrist, &g.rotation);
             let branch = Branch {
@@ -1009,7 +1017,7 @@ pub fn general_search<T: Real>(
     let threshold: T = constant(0.75);
     let same: T = constant(0.25);
     let follow: T = constant(FOLLOW);
-    let near_double: T = constant(near_double());
+    let near_double: T = constant(NEAR_DOUBLE);
     for i in 0..GRID {
         for j in 0..GRID {
             let (samples, count) = &cells[i][j];
@@ -1042,21 +1050,21 @@ pub fn general_search<T: Real>(
                 });
                 // Where branches appear: a complex pair's real part next to
                 // real branches.
-                let fold = FOLD
-                    && sample.gap > T::zero()
+                let fold = sample.gap > T::zero()
                     && sample.error - sample.gap < threshold
-                    && [(1, 0), (GRID - 1, 0), (0, 1), (0, GRID - 1)].iter().any(|&(di, dj)| {
-                        let (others, n) = &cells[(i + di) % GRID][(j + dj) % GRID];
-                        others[..*n]
-                            .iter()
-                            .any(|o| o.gap == T::zero() && o.distance(sample) <= follow)
-                    });
-                // Near a double root: another branch here is near.
-                let double = DOUBLE
-                    && samples[..*count]
+                    && [(1, 0), (GRID - 1, 0), (0, 1), (0, GRID - 1)]
                         .iter()
-                        .any(|o| !core::ptr::eq(o, sample) && o.distance(sample) <= near_double);
-                if (minimum && MINIMA) || sample.error < constant(tau()) || fold || double {
+                        .any(|&(di, dj)| {
+                            let (others, n) = &cells[(i + di) % GRID][(j + dj) % GRID];
+                            others[..*n]
+                                .iter()
+                                .any(|o| o.gap == T::zero() && o.distance(sample) <= follow)
+                        });
+                // Near a double root: another branch here is near.
+                let double = samples[..*count]
+                    .iter()
+                    .any(|o| !core::ptr::eq(o, sample) && o.distance(sample) <= near_double);
+                if minimum || fold || double {
                     let start =
                         Vector4::new(at(i), at(j), angle(&sample.elbow), angle(&sample.wrist));
                     run(&start, DEFLATIONS);
@@ -1064,9 +1072,6 @@ pub fn general_search<T: Real>(
                 // The cell from (i, j) to (i + 1, j + 1): the branch at its
                 // other corners (the nearest, if near), and the roots of the
                 // residual interpolated bilinearly.
-                if !BILINEAR {
-                    continue;
-                }
                 // The nearest of a corner's branches to `near`, if near.
                 let corner = |di: usize, dj: usize, near: &Sample<T>| {
                     let (others, n) = &cells[(i + di) % GRID][(j + dj) % GRID];
@@ -1161,14 +1166,18 @@ mod tests {
         (joints, Se3::from_parts(Matrix3::identity(), point))
     }
 
+    /// 5 random arms × 40 configurations: every exact solution reaches the
+    /// target, and the source is among the solutions unless the chain is
+    /// within [`SINGULAR`] of a singularity there (the limit the module
+    /// docs state).
     #[test]
     fn random_arms_reach_their_targets() {
         let mut rng = Rng::new(2525);
-        let (mut missed, mut total, mut exact) = (0, 0, 0);
+        let (mut singular, mut total, mut exact) = (0, 0, 0);
         for _ in 0..5 {
             let (joints, home) = random_arm(&mut rng);
             let chain = PoeChain::new(joints, home).unwrap();
-            for _ in 0..10 {
+            for _ in 0..40 {
                 let theta: [f64; 6] = core::array::from_fn(|_| rng.uniform(-3.1, 3.1));
                 let target = chain.forward_kinematics(&theta);
                 let solutions = general_search(&joints, &home, &target);
@@ -1185,148 +1194,18 @@ mod tests {
                     .iter()
                     .any(|s| (0..6).all(|i| angle_difference(s[i], theta[i]).abs() < 1e-7));
                 if !found {
-                    missed += 1;
+                    let sigma = chain.body_jacobian(&theta).singular_values().min();
+                    assert!(sigma < SINGULAR, "{theta:?} missed, σ_min {sigma:e}");
+                    singular += 1;
                 }
             }
         }
-        println!("random arms: {missed} of {total} sources missed, {exact} exact solutions");
-        assert!(missed * 10 <= total, "{missed} of {total}");
-    }
-}
-
-#[cfg(test)]
-mod diagnose {
-    use super::*;
-    use crate::chain::serial::chain_trait::Chain;
-    use crate::chain::serial::poe::PoeChain;
-    use screwgen_testkit::{angle_difference, Rng};
-
-    fn arm(axes: [[f64; 3]; 6], points: [[f64; 3]; 6], tool: [f64; 3]) -> ([Joint<f64>; 6], Se3<f64>) {
-        let joints = core::array::from_fn(|i| {
-            Joint::revolute(Vector3::from(axes[i]).normalize(), Vector3::from(points[i]))
-        });
-        (joints, Se3::from_parts(Matrix3::identity(), Vector3::from(tool)))
+        println!("random arms: {total} configurations, {exact} exact solutions, {singular} near-singular sources missed");
     }
 
-    fn arms() -> Vec<(&'static str, [Joint<f64>; 6], Se3<f64>, u64)> {
-        let (a, ah) = arm(
-            [
-                [-0.21913709750850846, 0.7601344681357691, 0.6116980651003384],
-                [0.8235194308433103, -0.4441758426354568, -0.35287897053039646],
-                [0.7480870477269357, 0.027738103689648443, 0.6630206381606077],
-                [-0.04954499811411044, -0.6410785637809433, 0.7658743814898341],
-                [-0.6730302567070243, -0.7347071525766811, -0.08506276217912635],
-                [0.5535069645795938, -0.6779000119781583, -0.4838198155531635],
-            ],
-            [
-                [0.0, 0.0, 0.0],
-                [-0.0928, 0.1206, 0.0443],
-                [-0.1482, 0.1853, -0.2301],
-                [-0.0896, 0.3378, -0.38],
-                [-0.0163, 0.1213, -0.3354],
-                [-0.1897, 0.1468, -0.3293],
-            ],
-            [0.0038, -0.0236, -0.3756],
-        );
-        let (b, bh) = arm(
-            [
-                [0.0, 0.0, 1.0],
-                [0.05986545392310671, 0.9977575653851118, 0.029932726961553354],
-                [0.0, 0.996815278536125, -0.07974522228289],
-                [0.04981602045910108, 0.9963204091820215, 0.06974242864274151],
-                [0.0895666500845517, -0.03980740003757854, -0.9951850009394633],
-                [0.0, 0.9950371902099893, 0.09950371902099893],
-            ],
-            [
-                [0.0, 0.0, 0.089159],
-                [0.0, 0.13585, 0.099159],
-                [0.425, 0.01615, 0.109159],
-                [0.81725, 0.01615, 0.074159],
-                [0.82925, 0.10915, 0.0],
-                [0.81725, 0.0, 0.014509],
-            ],
-            [0.81725, 0.19145, 0.014509],
-        );
-        vec![("random", a, ah, 2501), ("skewed", b, bh, 2502)]
-    }
-
-    #[test]
-    #[ignore]
-    fn misses() {
-        let runs: usize = std::env::var("RUNS").ok().and_then(|s| s.parse().ok()).unwrap_or(300);
-        for (name, joints, home, seed) in arms() {
-            let chain = PoeChain::new(joints, home).unwrap();
-            let mut rng = Rng::new(seed);
-            let (mut missed, mut exact, mut ls) = (0, 0, 0);
-            for run in 0..runs {
-                let theta: [f64; 6] = core::array::from_fn(|_| rng.uniform(-3.1, 3.1));
-                let target = chain.forward_kinematics(&theta);
-                let solutions = general_search(&joints, &home, &target);
-                for e in solutions.entries() {
-                    if e.exact {
-                        exact += 1;
-                        let reached = chain.forward_kinematics(&e.theta);
-                        let error = (reached.to_homogeneous() - target.to_homogeneous()).amax();
-                        assert!(error < 1e-10, "{error:e}");
-                    } else {
-                        ls += 1;
-                    }
-                }
-                let found = solutions
-                    .iter()
-                    .any(|s| (0..6).all(|i| angle_difference(s[i], theta[i]).abs() < 1e-7));
-                if !found {
-                    missed += 1;
-                    let (general, _) = problem(&joints, &home, &target);
-                    let x = Vector4::new(theta[0], theta[1], theta[2], theta[4]);
-                    let (e0, _) = general.equations(&x);
-                    let h = 1e-7;
-                    let mut jac = Matrix4::zeros();
-                    for k in 0..4 {
-                        let mut m = x;
-                        m[k] += h;
-                        jac.set_column(k, &((general.equations(&m).0 - e0) / h));
-                    }
-                    let sv = jac.singular_values();
-                    let nearest = solutions
-                        .iter()
-                        .map(|s| (0..6).map(|i| angle_difference(s[i], theta[i]).powi(2)).sum::<f64>().sqrt())
-                        .fold(f64::INFINITY, f64::min);
-                    let full = chain.body_jacobian(&theta);
-                    let fsv = full.singular_values();
-                    println!(
-                        "{name} run {run}: |e|={:.1e} σ4min={:.2e} σ6min={:.2e} found {} ({} exact) nearest {:.3} θ={theta:?}",
-                        e0.norm(),
-                        sv.min(),
-                        fsv.min(),
-                        solutions.len(),
-                        solutions.exact_count(),
-                        nearest
-                    );
-                    let step = core::f64::consts::TAU / GRID as f64;
-                    let i = ((theta[0] + core::f64::consts::PI) / step).round();
-                    let j = ((theta[1] + core::f64::consts::PI) / step).round();
-                    for (di, dj) in [(0.0, 0.0), (1.0, 0.0), (-1.0, 0.0), (0.0, 1.0), (0.0, -1.0)] {
-                        let (a1, a2) = (-core::f64::consts::PI + (i + di) * step, -core::f64::consts::PI + (j + dj) * step);
-                        let (t, axis) = general.turned_back(&cos_sin(a1), &cos_sin(a2));
-                        let (wrists, count) = general.wrists_at(&t, &axis);
-                        for w in &wrists[..count] {
-                            let start = Vector4::new(a1, a2, angle(&w.turns[0]), angle(&w.turns[2]));
-                            let (x, _, _) = general.newton(&start, &[]);
-                            let to_source = (x - Vector4::new(theta[0], theta[1], theta[2], theta[4])).map(wrap).norm();
-                            let (x2, _, _) = general.newton(&start, &[x]);
-                            println!("      deflated: {:.3} from source |e| {:.1e} gap {:.2e}", (x2 - Vector4::new(theta[0], theta[1], theta[2], theta[4])).map(wrap).norm(), general.equations(&x2).0.norm(), w.gap);
-                            println!(
-                                "   grid ({di},{dj}) branch θ3 {:.3} θ5 {:.3} error {:.3} exact {} -> root at {:.3} from source, |e| {:.1e}",
-                                angle(&w.turns[0]), angle(&w.turns[2]), w.error, w.exact, to_source, general.equations(&x).0.norm()
-                            );
-                        }
-                    }
-                }
-            }
-            println!("{name}: missed {missed} of {runs}, {exact} exact, {ls} least squares, {} newton runs, {} evals, {} wasted", RUNS.swap(0, core::sync::atomic::Ordering::Relaxed), EVALS.swap(0, core::sync::atomic::Ordering::Relaxed), WASTED.swap(0, core::sync::atomic::Ordering::Relaxed));
-        }
-    }
+    /// The bound on the least singular value of the body Jacobian below
+    /// which a missed source counts as singular.
+    const SINGULAR: f64 = 1e-3;
 }
 
 #[cfg(test)]
@@ -1358,7 +1237,10 @@ mod jacobian {
                 minus[k] -= h;
                 let column = (general.equations(&plus).0 - general.equations(&minus).0) / (2.0 * h);
                 let error = (column - analytic.column(k)).amax();
-                assert!(error < 1e-6 * (1.0 + column.amax()), "column {k}: {error:e}");
+                assert!(
+                    error < 1e-6 * (1.0 + column.amax()),
+                    "column {k}: {error:e}"
+                );
             }
         }
     }
