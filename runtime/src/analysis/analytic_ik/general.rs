@@ -77,7 +77,7 @@ use nalgebra::{Matrix2, Matrix3, Matrix4, Vector2, Vector3, Vector4};
 
 use crate::analysis::analytic_ik::kernels::{solvable, turn};
 use crate::analysis::analytic_ik::search::{add_checked, of_scalar};
-use crate::analysis::analytic_ik::solutions::{wrap, Branch, IkSolutions};
+use crate::analysis::analytic_ik::solutions::{wrap, Branch, IkSolutions, MAX_SOLUTIONS};
 use crate::analysis::analytic_ik::subproblems::Tolerances;
 use crate::chain::joint::{Joint, JointKind};
 use crate::geometry::se3::Se3;
@@ -119,6 +119,10 @@ const SLOW_AFTER: usize = 8;
 
 /// See [`SLOW_AFTER`].
 const SLOW: f64 = 1e-3;
+
+/// A Newton run that comes this near (in (θ1, θ2, θ3, θ5)) a root found
+/// already stops: it would converge to it.
+const KNOWN: f64 = 1e-3;
 
 /// A cosine and a sine.
 type Turn<T> = Vector2<T>;
@@ -692,12 +696,18 @@ impl<T: Real> General<'_, T> {
         ])
     }
 
-    /// Newton steps on the four equations from `start` (the Jacobian by
-    /// forward differences, a halving line search), each equation
+    /// Newton steps on the four equations from `start` (the Jacobian
+    /// [`jacobian`](Self::jacobian), a halving line search), each equation
     /// multiplied by Π (1 + 1/|x − r|²) over the roots r of `deflated`
     /// (deflation: the roots found already repel); the root, its branch and
-    /// the sign of the Jacobian's determinant there.
-    fn newton(&self, start: &Vector4<T>, deflated: &[Vector4<T>]) -> (Vector4<T>, Wrist<T>, i8) {
+    /// the sign of the Jacobian's determinant there, or, when the steps come
+    /// within [`KNOWN`] of a root of `known`, that root's index.
+    fn newton(
+        &self,
+        start: &Vector4<T>,
+        deflated: &[Vector4<T>],
+        known: &[Vector4<T>],
+    ) -> Result<(Vector4<T>, Wrist<T>, i8), usize> {
         let factor = |x: &Vector4<T>| {
             deflated.iter().fold(T::one(), |f, r| {
                 let d = Vector4::from_fn(|i, _| wrap(x[i] - r[i])).norm_squared();
@@ -761,8 +771,15 @@ impl<T: Real> General<'_, T> {
             if !accepted || step.norm() <= of_scalar(1e-15, 1e-7) {
                 break;
             }
+            let near = constant::<T>(KNOWN * KNOWN);
+            if let Some(index) = known
+                .iter()
+                .position(|r| Vector4::from_fn(|i, _| wrap(x[i] - r[i])).norm_squared() <= near)
+            {
+                return Err(index);
+            }
         }
-        (x, wrist, sign)
+        Ok((x, wrist, sign))
     }
 
     /// The six angles of a root: θ6 by subproblem 1 (a direction ⊥ ω6
@@ -998,12 +1015,25 @@ pub fn general_search<T: Real>(
         }
     }
     let mut rough = IkSolutions::empty(revolute);
+    // The exact roots found (a run that comes near one stops).
+    let mut known = [Vector4::zeros(); MAX_SOLUTIONS];
+    let mut known_count = 0;
     let mut run = |start: &Vector4<T>, deflations: usize| {
         let mut roots = [Vector4::zeros(); DEFLATIONS + 1];
         for k in 0..=deflations.min(DEFLATIONS) {
-            let (x, wrist, sign) = general.newton(start, &roots[..k]);
+            let (x, wrist, sign) = match general.newton(start, &roots[..k], &known[..known_count]) {
+                Ok(found) => found,
+                Err(index) => {
+                    roots[k] = known[index];
+                    continue;
+                }
+            };
             roots[k] = x;
             let (angles, exact) = general.complete(&x, &wrist, &g.rotation);
+            if exact && known_count < MAX_SOLUTIONS {
+                known[known_count] = x;
+                known_count += 1;
+            }
             let branch = Branch {
                 shoulder: 0,
                 elbow: 0,
