@@ -2,6 +2,7 @@
 //! against the chains' generated forward kinematics and the run-time
 //! evaluator (`PoeChain`), neither of which the search calls.
 
+use screwgen::nalgebra::DMatrix;
 use screwgen::{AnalyticIk, Chain, IkSolutions, Se3};
 use screwgen_robots::{OffsetPanda, Panda, ParallelElbow};
 
@@ -22,21 +23,43 @@ fn contains_within<const N: usize>(
         .any(|s| (0..N).all(|i| angle_difference(s[i], theta[i]).abs() < tolerance))
 }
 
-/// The tallies of [`check`]: exact solutions, least-squares ones, and the
-/// times the source was flagged least squares.
+/// Below this smallest singular value of the solved joints' body Jacobian
+/// at the source, a configuration is classified singular: there two roots
+/// of the search merge or lie closer than the sampling resolves (the
+/// documented limit), and a miss of the source is tallied apart.
+const SINGULAR: f64 = 1e-2;
+
+/// The smallest singular value of the body Jacobian's columns of the
+/// solved joints (all but `held`) at `theta`.
+fn sigma_min<C: Chain<N, Scalar = f64>, const N: usize>(
+    arm: &C,
+    theta: &[f64; N],
+    held: Option<usize>,
+) -> f64 {
+    let jacobian = arm.body_jacobian(theta);
+    let solved: Vec<usize> = (0..N).filter(|&i| Some(i) != held).collect();
+    let columns = DMatrix::from_fn(6, solved.len(), |r, c| jacobian[(r, solved[c])]);
+    columns.singular_values().min()
+}
+
+/// The tallies of [`check`]: exact solutions, least-squares ones, the
+/// times the source was flagged least squares, and the sources missed
+/// (apart: those classified singular, σ_min < [`SINGULAR`]).
 #[derive(Debug, Default)]
 struct Tally {
     exact: usize,
     least_squares: usize,
     source_least_squares: usize,
     source_missed: usize,
+    singular_source_missed: usize,
 }
 
 /// 1000 configurations from `draw`: every exact solution reaches the
 /// target to 1e-10 through the generated forward kinematics and the
 /// run-time evaluator, every solution holds the held value (joint `held`,
 /// if any); tallied: whether the source is among the solutions (to 1e-7),
-/// and flagged exact.
+/// and flagged exact, and the source missed apart where the configuration
+/// is classified singular.
 fn check<C: AnalyticIk<N, Scalar = f64>, const N: usize>(
     arm: &C,
     evaluator: &screwgen::PoeChain<f64, N>,
@@ -64,7 +87,13 @@ fn check<C: AnalyticIk<N, Scalar = f64>, const N: usize>(
             assert!(error < 1e-10, "{theta:?} -> {:?}: {error:e}", entry.theta);
         }
         if !contains_within(&solutions, &theta, 1e-7) {
-            tally.source_missed += 1;
+            let sigma = sigma_min(arm, &theta, held);
+            if sigma < SINGULAR {
+                tally.singular_source_missed += 1;
+            } else {
+                println!("source missed at σ_min {sigma:.3e}: {theta:?}");
+                tally.source_missed += 1;
+            }
             continue;
         }
         let source_exact = solutions.entries().iter().any(|e| {
@@ -109,7 +138,12 @@ fn the_offset_panda_is_searched_and_reaches_the_target() {
     );
     println!("offset Panda: {tally:?}");
     assert!(tally.exact >= 4000, "{tally:?}");
-    assert!(tally.source_missed <= 10, "{tally:?}");
+    // Every source whose configuration is not classified singular is
+    // found; seed 606 has two singular ones (σ_min 1.6e-6 and 4.8e-4), both
+    // missed (a least-squares double root, and a near-double root within a
+    // sample interval).
+    assert_eq!(tally.source_missed, 0, "{tally:?}");
+    assert!(tally.singular_source_missed <= 2, "{tally:?}");
 }
 
 #[test]
@@ -123,7 +157,8 @@ fn a_parallel_elbow_without_a_closed_form_is_searched() {
     );
     println!("parallel elbow: {tally:?}");
     assert!(tally.exact >= 4000, "{tally:?}");
-    assert!(tally.source_missed <= 10, "{tally:?}");
+    assert_eq!(tally.source_missed, 0, "{tally:?}");
+    assert!(tally.singular_source_missed <= 10, "{tally:?}");
 }
 
 #[test]
@@ -137,5 +172,6 @@ fn a_search_read_from_the_tool_reaches_the_target() {
     );
     println!("from the tool: {tally:?}");
     assert!(tally.exact >= 4000, "{tally:?}");
-    assert!(tally.source_missed <= 10, "{tally:?}");
+    assert_eq!(tally.source_missed, 0, "{tally:?}");
+    assert!(tally.singular_source_missed <= 10, "{tally:?}");
 }

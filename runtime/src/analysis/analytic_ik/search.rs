@@ -21,6 +21,21 @@
 //! root, where two solutions merge) is refined by golden sections and kept
 //! as least squares. Then θ5 and θ6 by subproblem 1 each.
 //!
+//! Each position is exact only where its subproblems reach (a window of
+//! θ4, often a few samples wide: joint 3 off the shoulder by a few
+//! centimetres moves p56 little), and at a window's edge its two elbow
+//! roots merge and the errors change like the square root of the distance
+//! to the edge. So each position also carries a margin (the least of its
+//! subproblems' margins, `1 − |cos|` or a discriminant: continuous in θ4,
+//! positive exactly where it reaches). Where a position's exactness changes
+//! between samples, the edge is found by false position on the margin and
+//! sampled densely beside it; where three samples of one exactness have the
+//! margin at the middle one at an extreme that may cross zero within a
+//! sample (judged by twice its steps to the neighbours), golden sections on
+//! the margin look for a window (or a gap) narrower than a sample, whose
+//! edges are then treated the same, or for the near-tangency (margin near
+//! zero, errors changing fast), sampled densely on both sides.
+//!
 //! A solution is exact when every subproblem was (the subproblems'
 //! tolerances), |e| ≤ [`ALIGNMENT_TOLERANCE`] and the pose reached is the
 //! target within [`POSE_TOLERANCE`] (relative to the target's distance from
@@ -31,7 +46,10 @@
 //! (2π / [`SAMPLES`] in θ4) of each other that do not come near zero
 //! between them (they cancel as a sign change, and |e| keeps away from 0
 //! by more than the golden-section test takes): such a pair is a
-//! near-double root, next to a singularity.
+//! near-double root, next to a singularity (in the tests, the offset
+//! Panda's missed sources all have the smallest singular value of the
+//! six solved joints' body Jacobian below 0.01; the well-conditioned ones
+//! are all found).
 
 use nalgebra::{Matrix3, Vector3};
 
@@ -39,8 +57,8 @@ use crate::analysis::analytic_ik::classes::{meeting_point, Shoulder};
 use crate::analysis::analytic_ik::kernels::solvable;
 use crate::analysis::analytic_ik::solutions::{wrap, Branch, HeldJoint, IkSolutions};
 use crate::analysis::analytic_ik::subproblems::{
-    rotate, rotation_to_distance, rotation_to_height, rotation_to_point, slide_to_distance,
-    two_rotations, Roots, Tolerances,
+    rotate, rotation_to_distance_with_margin, rotation_to_height_with_margin, rotation_to_point,
+    slide_to_distance_with_margin, two_rotations_with_margin, Roots, Tolerances,
 };
 use crate::chain::joint::{Joint, JointKind};
 use crate::geometry::se3::Se3;
@@ -70,6 +88,19 @@ pub(crate) fn of_scalar<T: Real>(double: f64, single: f64) -> T {
     })
 }
 
+/// What a shoulder solver hands each position to: the slot, θ1 to θ3,
+/// whether exact, the (shoulder, elbow) branch signs and the margin.
+type Put<'a, T> = dyn FnMut(usize, [T; 3], bool, (i8, i8), T) + 'a;
+
+/// The lesser of two margins.
+fn lesser<T: Real>(a: T, b: T) -> T {
+    if a < b {
+        a
+    } else {
+        b
+    }
+}
+
 /// One of the four positions of joints 1 to 3 at a θ4.
 #[derive(Clone, Copy, Debug)]
 struct Position<T> {
@@ -78,6 +109,9 @@ struct Position<T> {
     shoulder: i8,
     elbow: i8,
     error: T,
+    /// How far inside the reach of its subproblems (the least of their
+    /// margins): positive where they are exact, continuous in θ4.
+    margin: T,
 }
 
 impl<T: Real> Position<T> {
@@ -88,6 +122,7 @@ impl<T: Real> Position<T> {
             shoulder: 0,
             elbow: 0,
             error: T::zero(),
+            margin: -T::one(),
         }
     }
 }
@@ -157,47 +192,60 @@ impl<T: Real> Search<'_, T> {
     /// The four positions at θ4 (slot 2 · elbow + shoulder), each with its
     /// alignment error.
     fn positions(&self, theta4: T) -> [Position<T>; 4] {
+        self.slots(theta4, [true; 4])
+    }
+
+    /// Position `k` at θ4 alone (the subproblems of the others skipped).
+    fn position(&self, theta4: T, k: usize) -> Position<T> {
+        self.slots(theta4, core::array::from_fn(|j| j == k))[k]
+    }
+
+    /// The `wanted` positions at θ4 (the others blank).
+    fn slots(&self, theta4: T, wanted: [bool; 4]) -> [Position<T>; 4] {
         let wrist = move_point(&self.joints[3], theta4, &self.wrist_point);
         let mut positions = [Position::blank(); 4];
-        let mut put = |slot: usize, theta: [T; 3], exact: bool, shoulder: i8, elbow: i8| {
+        let mut put = |slot: usize, theta: [T; 3], exact: bool, branch: (i8, i8), margin: T| {
             let error = self.alignment_error(&theta, theta4);
             positions[slot] = Position {
                 theta,
                 exact,
-                shoulder,
-                elbow,
+                shoulder: branch.0,
+                elbow: branch.1,
                 error,
+                margin,
             };
         };
         match self.shoulder {
-            Shoulder::Intersecting => self.intersecting(&wrist, &mut put),
-            Shoulder::ParallelElbow => self.parallel(&wrist, &mut put),
+            Shoulder::Intersecting => self.intersecting(&wrist, wanted, &mut put),
+            Shoulder::ParallelElbow => self.parallel(&wrist, wanted, &mut put),
         }
         positions
     }
 
     /// Joints 1 to 3 of axes 1 and 2 meeting: θ3 from the distance to the
     /// centre (subproblem 3 or a slide), θ1 and θ2 by subproblem 2.
-    fn intersecting(&self, wrist: &Vector3<T>, put: &mut dyn FnMut(usize, [T; 3], bool, i8, i8)) {
+    fn intersecting(&self, wrist: &Vector3<T>, wanted: [bool; 4], put: &mut Put<'_, T>) {
         let [j1, j2, j3, ..] = self.joints;
         let tolerances = &self.tolerances;
         let reach = self.target_point - self.centre;
         let distance = reach.norm();
-        let elbows = if is_revolute(j3) {
+        let (elbows, elbow_margin) = if is_revolute(j3) {
             let (p, c) = (wrist - j3.point, self.centre - j3.point);
-            rotation_to_distance(&j3.axis, &p, &c, distance, tolerances)
+            rotation_to_distance_with_margin(&j3.axis, &p, &c, distance, tolerances)
         } else {
-            slide_to_distance(&j3.axis, wrist, &self.centre, distance, tolerances)
+            slide_to_distance_with_margin(&j3.axis, wrist, &self.centre, distance, tolerances)
         };
-        for e in 0..2 {
+        for e in (0..2).filter(|e| wanted[2 * e] || wanted[2 * e + 1]) {
             let (theta3, elbow) = root(&elbows, e);
             let moved = move_point(j3, theta3, wrist) - self.centre;
-            let (pairs, count, exact) =
-                two_rotations(&j1.axis, &j2.axis, &moved, &reach, tolerances);
-            for s in 0..2 {
+            let (pairs, count, exact, shoulder_margin) =
+                two_rotations_with_margin(&j1.axis, &j2.axis, &moved, &reach, tolerances);
+            let margin = lesser(elbow_margin, shoulder_margin);
+            for s in (0..2).filter(|s| wanted[2 * e + s]) {
                 let (theta1, theta2, shoulder) = pairs[s.min(count - 1)];
                 let exact = exact && elbows.exact;
-                put(2 * e + s, [theta1, theta2, theta3], exact, shoulder, elbow);
+                let theta = [theta1, theta2, theta3];
+                put(2 * e + s, theta, exact, (shoulder, elbow), margin);
             }
         }
     }
@@ -205,11 +253,11 @@ impl<T: Real> Search<'_, T> {
     /// Joints 1 to 3 of axes 2 and 3 parallel: θ1 from the height along ω2
     /// (subproblem 4), θ3 from the distance to axis 2 (subproblem 3), θ2
     /// by subproblem 1.
-    fn parallel(&self, wrist: &Vector3<T>, put: &mut dyn FnMut(usize, [T; 3], bool, i8, i8)) {
+    fn parallel(&self, wrist: &Vector3<T>, wanted: [bool; 4], put: &mut Put<'_, T>) {
         let [j1, j2, j3, ..] = self.joints;
         let tolerances = &self.tolerances;
         let direction = j2.axis;
-        let mut shoulders = rotation_to_height(
+        let (mut shoulders, shoulder_margin) = rotation_to_height_with_margin(
             &j1.axis,
             &(self.target_point - j1.point),
             &direction,
@@ -217,35 +265,42 @@ impl<T: Real> Search<'_, T> {
             tolerances,
         );
         shoulders.values = shoulders.values.map(|value| -value);
-        for s in 0..2 {
+        for s in (0..2).filter(|s| wanted[*s] || wanted[2 + s]) {
             let (theta1, shoulder) = root(&shoulders, s);
             let placed = move_point(j1, -theta1, &self.target_point);
-            let elbows = rotation_to_distance(
+            let (elbows, elbow_margin) = rotation_to_distance_with_margin(
                 &j3.axis,
                 &(wrist - j3.point),
                 &(j2.point - j3.point),
                 (placed - j2.point).norm(),
                 tolerances,
             );
-            for e in 0..2 {
+            for e in (0..2).filter(|e| wanted[2 * e + s]) {
                 let (theta3, elbow) = root(&elbows, e);
                 let moved = move_point(j3, theta3, wrist);
                 let (p, q) = (moved - j2.point, placed - j2.point);
                 let (theta2, exact2) = rotation_to_point(&j2.axis, &p, &q, tolerances);
                 let exact = shoulders.exact && elbows.exact && exact2;
-                put(2 * e + s, [theta1, theta2, theta3], exact, shoulder, elbow);
+                let margin = lesser(shoulder_margin, elbow_margin);
+                put(
+                    2 * e + s,
+                    [theta1, theta2, theta3],
+                    exact,
+                    (shoulder, elbow),
+                    margin,
+                );
             }
         }
     }
 
     /// The error of slot `k` at θ4.
     fn error(&self, theta4: T, k: usize) -> T {
-        self.positions(theta4)[k].error
+        self.position(theta4, k).error
     }
 
     /// The completed solution of slot `k` at θ4: θ5 and θ6 by subproblem 1.
     fn complete(&self, theta4: T, k: usize) -> ([T; 6], bool, Branch) {
-        let position = self.positions(theta4)[k];
+        let position = self.position(theta4, k);
         let [j1, j2, j3, j4, j5, j6] = self.joints;
         let [theta1, theta2, theta3] = position.theta;
         let angles = [theta1, theta2, theta3, theta4];
@@ -321,35 +376,60 @@ impl<T: Real> Search<'_, T> {
         }
     }
 
-    /// The roots between a sample interval's reach boundary (where a
+    /// The roots between a reach boundary of slot `k` (where a
     /// subproblem's two roots merge and the errors change like the square
-    /// root of the distance to it) and its reachable end: the boundary by
-    /// bisection on `reachable`, then [`BOUNDARY_SAMPLES`] samples spaced
-    /// as the squares of 0, 1/n, ..., 1 (uniform in that square root), each
-    /// sign change refined. `a_reachable`: whether `a` is the reachable end.
+    /// root of the distance to it) and the reachable one of two angles
+    /// (`reachable`, and `other` beyond the boundary, each with slot `k`'s
+    /// margin there): the boundary by false position on the margin (the
+    /// Illinois step), keeping slot `k` exact at one end, to 2⁻²⁴ of the
+    /// bracket, then [`Search::fanned`] from it.
     fn near_boundary(
         &self,
-        a: T,
-        b: T,
-        a_reachable: bool,
-        reachable: &dyn Fn(T) -> bool,
+        k: usize,
+        reachable: (T, T),
+        other: (T, T),
         add: &mut dyn FnMut(T, usize, bool),
     ) {
         let half: T = constant(0.5);
-        let (mut inside, mut outside) = if a_reachable { (a, b) } else { (b, a) };
-        let end = inside;
+        let end = reachable.0;
+        let ((mut inside, mut m_in), (mut outside, mut m_out)) = (reachable, other);
+        let width = (outside - inside).abs() * constant(1.0 / (1u32 << 24) as f64);
+        let mut side = 0i8;
         for _ in 0..24 {
-            let middle = (inside + outside) * half;
-            if reachable(middle) {
-                inside = middle;
+            if (outside - inside).abs() <= width {
+                break;
+            }
+            let mut c = inside - m_in * (outside - inside) / (m_out - m_in);
+            let between = (c - inside) * (outside - c) > T::zero();
+            if !between {
+                c = (inside + outside) * half;
+            }
+            let position = self.position(c, k);
+            if position.exact {
+                (inside, m_in) = (c, position.margin);
+                if side == 1 {
+                    m_out *= half;
+                }
+                side = 1;
             } else {
-                outside = middle;
+                (outside, m_out) = (c, position.margin);
+                if side == -1 {
+                    m_in *= half;
+                }
+                side = -1;
             }
         }
+        self.fanned(inside, end, add);
+    }
+
+    /// The roots between `from` and `end`, sampled at [`BOUNDARY_SAMPLES`]
+    /// points spaced as the squares of 0, 1/n, ..., 1 (dense at `from`,
+    /// where the errors change fastest), each sign change refined.
+    fn fanned(&self, from: T, end: T, add: &mut dyn FnMut(T, usize, bool)) {
         let n: T = constant(BOUNDARY_SAMPLES as f64);
         let at = |j: usize| {
             let s: T = constant::<T>(j as f64) / n;
-            inside + (end - inside) * s * s
+            from + (end - from) * s * s
         };
         let mut before = (at(0), self.positions(at(0)).map(|p| p.error));
         for j in 1..=BOUNDARY_SAMPLES {
@@ -366,6 +446,45 @@ impl<T: Real> Search<'_, T> {
                 }
             }
             before = now;
+        }
+    }
+
+    /// The largest `sign` · margin of slot `k` in [a, b] by golden
+    /// sections, stopped early at a position `stop` accepts: where, and
+    /// the position there.
+    fn extreme_margin(
+        &self,
+        k: usize,
+        sign: T,
+        mut a: T,
+        mut b: T,
+        stop: &dyn Fn(&Position<T>) -> bool,
+    ) -> (T, Position<T>) {
+        let ratio: T = constant(0.618_033_988_749_894_9);
+        let width: T = of_scalar(1e-10, 1e-5);
+        let slot = |x: T| self.position(x, k);
+        let mut c = b - (b - a) * ratio;
+        let mut d = a + (b - a) * ratio;
+        let (mut pc, mut pd) = (slot(c), slot(d));
+        while b - a > width && !stop(&pc) && !stop(&pd) {
+            if sign * pc.margin > sign * pd.margin {
+                b = d;
+                d = c;
+                pd = pc;
+                c = b - (b - a) * ratio;
+                pc = slot(c);
+            } else {
+                a = c;
+                c = d;
+                pc = pd;
+                d = a + (b - a) * ratio;
+                pd = slot(d);
+            }
+        }
+        if stop(&pd) || (!stop(&pc) && sign * pd.margin > sign * pc.margin) {
+            (d, pd)
+        } else {
+            (c, pc)
         }
     }
 
@@ -599,11 +718,62 @@ pub fn two_intersecting_search<T: Real>(
         let found = (theta, exact && simple, branch);
         add_checked(&mut solutions, joints, home_pose, target, found);
     };
+    let two: T = constant(2.0);
     for i in 0..SAMPLES {
+        let before = &samples[(i + SAMPLES - 1) % SAMPLES];
         let (now, after) = (&samples[i], &samples[(i + 1) % SAMPLES]);
-        if let Some(k) = (0..4).find(|&k| now[k].exact != after[k].exact) {
-            let reach = |x: T| search.positions(x)[k].exact;
-            search.near_boundary(at(i), at(i) + step, now[k].exact, &reach, &mut add);
+        for k in 0..4 {
+            // A slot with the margins of an earlier one at these samples
+            // comes from the same subproblems: its boundaries are those.
+            let same = |j: usize| {
+                [before, now, after]
+                    .iter()
+                    .all(|s| s[j].margin == s[k].margin && s[j].exact == s[k].exact)
+            };
+            if (0..k).any(same) {
+                continue;
+            }
+            let (here, next) = ((at(i), now[k].margin), (at(i) + step, after[k].margin));
+            if now[k].exact != after[k].exact {
+                let (reachable, other) = if now[k].exact {
+                    (here, next)
+                } else {
+                    (next, here)
+                };
+                search.near_boundary(k, reachable, other, &mut add);
+                continue;
+            }
+            // Between three samples of one exactness, the margin at the
+            // middle one an extreme that, by twice the larger of its steps
+            // to the neighbours, may cross zero: a window of reach (or a
+            // gap) narrower than the samples, or a near-tangency where the
+            // errors change faster than the samples follow.
+            let (m0, m1, m2) = (before[k].margin, now[k].margin, after[k].margin);
+            let exact = now[k].exact;
+            if before[k].exact != exact || after[k].exact != exact {
+                continue;
+            }
+            let sign = if exact { -T::one() } else { T::one() };
+            let (d0, d2) = (sign * (m1 - m0), sign * (m1 - m2));
+            let rise = if d0 > d2 { d0 } else { d2 };
+            if d0 < T::zero() || d2 < T::zero() || sign * m1 + two * rise <= T::zero() {
+                continue;
+            }
+            let (a, b) = (at(i) - step, at(i) + step);
+            let (x, position) = search.extreme_margin(k, sign, a, b, &|p| p.exact != exact);
+            if position.exact != exact {
+                let (a, b, x) = ((a, m0), (b, m2), (x, position.margin));
+                let ((a, xa), (b, xb)) = if exact {
+                    ((a, x), (b, x))
+                } else {
+                    ((x, a), (x, b))
+                };
+                search.near_boundary(k, a, xa, &mut add);
+                search.near_boundary(k, b, xb, &mut add);
+            } else if exact {
+                search.fanned(x, a, &mut add);
+                search.fanned(x, b, &mut add);
+            }
         }
     }
     let (roots, count) = sampled_roots(

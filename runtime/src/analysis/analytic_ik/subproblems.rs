@@ -101,6 +101,13 @@ fn cosine_roots<T: Real>(centre: T, cosine: T, tolerances: &Tolerances<T>) -> Ro
     Roots::pair(centre, half_width, sine > tolerances.singular)
 }
 
+/// How far inside its reach a cosine is: 1 − |cosine|, positive where
+/// [`cosine_roots`] has two roots, negative out of reach.
+#[inline(always)]
+fn cosine_margin<T: Real>(cosine: T) -> T {
+    T::one() - cosine.abs()
+}
+
 /// Subproblem 1: θ with rotate(k, θ, p) = q. Least squares (the angle
 /// between the projections of p and q on the plane ⊥ k) when the
 /// components along k or the distances from the axis differ, or when p
@@ -132,19 +139,36 @@ pub(crate) fn rotation_to_distance<T: Real>(
     distance: T,
     tolerances: &Tolerances<T>,
 ) -> Roots<T> {
+    rotation_to_distance_with_margin(axis, p, q, distance, tolerances).0
+}
+
+/// [`rotation_to_distance`] and how far inside its reach the distance is:
+/// 1 − |cos(θ − centre)| (dimensionless, continuous in the data: positive
+/// with two roots, negative out of reach; −1 when θ is undetermined).
+#[inline(always)]
+pub(crate) fn rotation_to_distance_with_margin<T: Real>(
+    axis: &Vector3<T>,
+    p: &Vector3<T>,
+    q: &Vector3<T>,
+    distance: T,
+    tolerances: &Tolerances<T>,
+) -> (Roots<T>, T) {
     let (p_perp, q_perp) = (perpendicular(axis, p), perpendicular(axis, q));
     let along = axis.dot(&(p - q));
     let (p_radius, q_radius) = (p_perp.norm(), q_perp.norm());
     let scale = p.norm().max(q.norm()).max(distance);
     if p_radius * q_radius <= tolerances.singular * scale * scale {
-        return Roots::one(T::zero(), false);
+        return (Roots::one(T::zero(), false), -T::one());
     }
     let centre = axis.dot(&p_perp.cross(&q_perp)).atan2(p_perp.dot(&q_perp));
     let two: T = constant(2.0);
     let in_plane = distance * distance - along * along;
     let cosine =
         (p_radius * p_radius + q_radius * q_radius - in_plane) / (two * p_radius * q_radius);
-    cosine_roots(centre, cosine, tolerances)
+    (
+        cosine_roots(centre, cosine, tolerances),
+        cosine_margin(cosine),
+    )
 }
 
 /// Subproblem 4: θ with d · rotate(k, θ, p) = h for a unit direction d.
@@ -156,6 +180,19 @@ pub(crate) fn rotation_to_height<T: Real>(
     height: T,
     tolerances: &Tolerances<T>,
 ) -> Roots<T> {
+    rotation_to_height_with_margin(axis, p, direction, height, tolerances).0
+}
+
+/// [`rotation_to_height`] and how far inside its reach the height is, as
+/// [`rotation_to_distance_with_margin`]'s.
+#[inline(always)]
+pub(crate) fn rotation_to_height_with_margin<T: Real>(
+    axis: &Vector3<T>,
+    p: &Vector3<T>,
+    direction: &Vector3<T>,
+    height: T,
+    tolerances: &Tolerances<T>,
+) -> (Roots<T>, T) {
     let p_perp = perpendicular(axis, p);
     let cos_coefficient = direction.dot(&p_perp);
     let sin_coefficient = direction.dot(&axis.cross(&p_perp));
@@ -163,10 +200,14 @@ pub(crate) fn rotation_to_height<T: Real>(
     let amplitude = cos_coefficient.hypot(sin_coefficient);
     let scale = p.norm().max(height.abs());
     if amplitude <= tolerances.singular * scale {
-        return Roots::one(T::zero(), false);
+        return (Roots::one(T::zero(), false), -T::one());
     }
     let centre = sin_coefficient.atan2(cos_coefficient);
-    cosine_roots(centre, (height - fixed) / amplitude, tolerances)
+    let cosine = (height - fixed) / amplitude;
+    (
+        cosine_roots(centre, cosine, tolerances),
+        cosine_margin(cosine),
+    )
 }
 
 /// Subproblem 2: (θ1, θ2) with rotate(k1, θ1, rotate(k2, θ2, p)) = q for two
@@ -181,6 +222,22 @@ pub(crate) fn two_rotations<T: Real>(
     q: &Vector3<T>,
     tolerances: &Tolerances<T>,
 ) -> ([(T, T, i8); 2], usize, bool) {
+    let (pairs, count, exact, _) =
+        two_rotations_with_margin(first_axis, second_axis, p, q, tolerances);
+    (pairs, count, exact)
+}
+
+/// [`two_rotations`] and how far inside its reach q is: γ² |k1 × k2|² /
+/// max(|p|, |q|)² (positive with two pairs, negative with none), where γ
+/// is the pairs' component along k1 × k2.
+#[inline(always)]
+pub(crate) fn two_rotations_with_margin<T: Real>(
+    first_axis: &Vector3<T>,
+    second_axis: &Vector3<T>,
+    p: &Vector3<T>,
+    q: &Vector3<T>,
+    tolerances: &Tolerances<T>,
+) -> ([(T, T, i8); 2], usize, bool, T) {
     // c = rotate(k2, θ2, p) = rotate(k1, −θ1, q) = α k1 + β k2 + γ k1 × k2.
     let cross = first_axis.cross(second_axis);
     let cosine = first_axis.dot(second_axis);
@@ -213,7 +270,7 @@ pub(crate) fn two_rotations<T: Real>(
         let branch = if count == 2 { [1, -1][index] } else { 0 };
         pairs[index] = (first, second, branch);
     }
-    (pairs, count, exact)
+    (pairs, count, exact, rest / (scale * scale))
 }
 
 /// t with |p + t v − q| = d for a unit direction v: a slide to a distance.
@@ -225,15 +282,33 @@ pub(crate) fn slide_to_distance<T: Real>(
     distance: T,
     tolerances: &Tolerances<T>,
 ) -> Roots<T> {
+    slide_to_distance_with_margin(direction, p, q, distance, tolerances).0
+}
+
+/// [`slide_to_distance`] and how far inside its reach the distance is: the
+/// discriminant over the square of the lengths (positive with two roots,
+/// negative with none).
+#[inline(always)]
+pub(crate) fn slide_to_distance_with_margin<T: Real>(
+    direction: &Vector3<T>,
+    p: &Vector3<T>,
+    q: &Vector3<T>,
+    distance: T,
+    tolerances: &Tolerances<T>,
+) -> (Roots<T>, T) {
     let offset = p - q;
     let half_b = direction.dot(&offset);
     let discriminant = half_b * half_b - (offset.norm_squared() - distance * distance);
     let scale = offset.norm().max(distance);
+    let margin = discriminant / (scale * scale);
     if discriminant < T::zero() {
-        return Roots::one(-half_b, false);
+        return (Roots::one(-half_b, false), margin);
     }
     let root = discriminant.sqrt();
-    Roots::pair(-half_b, root, root > tolerances.singular * scale)
+    (
+        Roots::pair(-half_b, root, root > tolerances.singular * scale),
+        margin,
+    )
 }
 
 #[cfg(test)]
