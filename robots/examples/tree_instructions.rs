@@ -28,18 +28,22 @@
 //! the least of 25 rounds that each run every candidate once on 1024
 //! configurations within the joint limits (interleaved, so that a slow
 //! moment costs all alike). Optional arguments pick a robot (`g1`, `panda`,
-//! `baxter`) and a body (`poses`, `spatial`, `ps`, `body`, `all`):
+//! `baxter`) and a body (`poses`, `spatial`, `ps`, `body`, `all`, or `into`:
+//! `frame_poses_and_spatial_jacobians_into` and `frame_kinematics_into` into
+//! a buffer kept over the calls, beside the values on each path, and what
+//! J^b adds to the poses and J^s by value and into):
 //!
 //! ```sh
 //! cargo run --release -p screwgen-robots --example tree_instructions -- times
 //! cargo run --release -p screwgen-robots --example tree_instructions -- times panda ps
+//! cargo run --release -p screwgen-robots --example tree_instructions -- times g1 into
 //! ```
 
 use std::hint::black_box;
 
 use screwgen::__private::one_configuration::TreeBodies;
 use screwgen::__private::ScalarTrig;
-use screwgen::{Chain, Kinematics, PoeTree, Tree};
+use screwgen::{Chain, Kinematics, KinematicsBuffer, PoeTree, PosesAndSpatialBuffer, Tree};
 use screwgen_robots::{Baxter, PandaLinks, G1};
 
 /// The Panda's tool pose alone, from the same URDF as `PandaLinks`.
@@ -168,6 +172,46 @@ where
     }
     if wanted("all") {
         body!("poses, J^s, J^b", frame_kinematics, frame_kinematics_on);
+    }
+    if wanted("into") {
+        // The `_into` forms into a buffer kept over the calls (what a
+        // control loop does: only the entries that depend on θ written),
+        // beside the values on the same path, and what J^b adds to the
+        // poses and J^s, in floors, by value and into.
+        use std::cell::RefCell;
+        let kinematics = RefCell::new(KinematicsBuffer::<T, N, F>::new());
+        let both = RefCell::new(PosesAndSpatialBuffer::<T, N, F>::new());
+        for path in Path::ALL.into_iter().filter(|path| path.available()) {
+            let ps = || batch(&|theta| consume(&oc::frame_poses_and_spatial_jacobians_on(path, tree, theta)));
+            let all = || batch(&|theta| consume(&oc::frame_kinematics_on(path, tree, theta)));
+            let ps_into = || {
+                let mut out = both.borrow_mut();
+                batch(&|theta| {
+                    oc::frame_poses_and_spatial_jacobians_into_on(path, tree, theta, &mut out);
+                    consume(&*out);
+                })
+            };
+            let all_into = || {
+                let mut out = kinematics.borrow_mut();
+                batch(&|theta| {
+                    oc::frame_kinematics_into_on(path, tree, theta, &mut out);
+                    consume(&*out);
+                })
+            };
+            let ns = least_interleaved(inputs.len(), &[&floor, &ps, &all, &ps_into, &all_into]);
+            let x = |i: usize| format!("{:.1} ns ({:.2}x)", ns[i], ns[i] / ns[0]);
+            println!(
+                "  {:<19} ps {:>17}  all {:>17}  ps into {:>17}  all into {:>17}  J^b adds {:.2} / into {:.2} floor  (floor {:.1} ns)",
+                format!("{path:?}"),
+                x(1),
+                x(2),
+                x(3),
+                x(4),
+                (ns[2] - ns[1]) / ns[0],
+                (ns[4] - ns[3]) / ns[0],
+                ns[0],
+            );
+        }
     }
 }
 

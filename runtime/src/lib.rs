@@ -140,6 +140,7 @@ pub use chain::serial::point_jacobian::{
 };
 #[cfg(feature = "std")]
 pub use chain::tree::dyn_tree::{DynTree, DynTreeScratch};
+pub use chain::tree::buffer::{KinematicsBuffer, PosesAndSpatialBuffer, TreeBuffer};
 pub use chain::tree::poe_tree::{Mimic, PoeTree, TreeFrame, TreeJoint};
 pub use chain::tree::tree_trait::{FrameChain, Tree};
 pub use dynamics::error::DynamicsError;
@@ -194,13 +195,16 @@ pub mod __private {
     pub use crate::chain::serial::derivatives::PointAcceleration;
     pub use crate::chain::serial::poe::PoeChain;
     pub use crate::chain::tree::poe_tree::{Mimic, PoeTree, TreeFrame, TreeJoint};
+    pub use crate::chain::tree::buffer::{KinematicsBuffer, PosesAndSpatialBuffer};
     pub use crate::chain::tree::tree_trait::{FrameChain, Tree};
     /// A generated `f64` tree's `Tree` methods: the dispatchers of
     /// `chain/tree/one_configuration.rs`.
     pub mod one_configuration {
         pub use crate::chain::tree::one_configuration::{
-            frame_body_jacobians, frame_body_jacobians_on, frame_kinematics, frame_kinematics_on,
-            frame_poses, frame_poses_and_spatial_jacobians, frame_poses_and_spatial_jacobians_on,
+            frame_body_jacobians, frame_body_jacobians_on, frame_kinematics, frame_kinematics_into,
+            frame_kinematics_into_on, frame_kinematics_on, frame_poses,
+            frame_poses_and_spatial_jacobians, frame_poses_and_spatial_jacobians_into,
+            frame_poses_and_spatial_jacobians_into_on, frame_poses_and_spatial_jacobians_on,
             frame_poses_on, frame_spatial_jacobians, frame_spatial_jacobians_on, Path, TreeBodies,
         };
     }

@@ -415,8 +415,18 @@ fn tree_bodies(target: &Target, tree: &Tree, functions: &TreeFunctions) -> Token
             ) -> ([sg::Se3<f64>; #frames], #jacobians_type) {
                 #poses
                 #jacobians
-                #both_body
+                self.poses_and_spatial_into_body::<Trig>(theta, &mut poses, &mut jacobians);
                 (poses, jacobians)
+            }
+
+            #[inline(always)]
+            fn poses_and_spatial_into_body<Trig: sg::SinCosMany>(
+                &self,
+                theta: &[f64; #dof],
+                poses: &mut [sg::Se3<f64>; #frames],
+                jacobians: &mut #jacobians_type,
+            ) {
+                #both_body
             }
 
             #[inline(always)]
@@ -436,8 +446,17 @@ fn tree_bodies(target: &Target, tree: &Tree, functions: &TreeFunctions) -> Token
                     spatial_jacobian: sg::SMatrix::<f64, 6, #dof>::zeros(),
                     body_jacobian: sg::SMatrix::<f64, 6, #dof>::zeros(),
                 }; #frames];
-                #all_body
+                self.kinematics_into_body::<Trig>(theta, &mut all);
                 all
+            }
+
+            #[inline(always)]
+            fn kinematics_into_body<Trig: sg::SinCosMany>(
+                &self,
+                theta: &[f64; #dof],
+                all: &mut [sg::PoseAndJacobians<f64, #dof>; #frames],
+            ) {
+                #all_body
             }
         }
     }
@@ -483,6 +502,26 @@ fn dispatching_methods(tree: &Tree, functions: &TreeFunctions) -> TokenStream {
         #[inline]
         fn frame_kinematics(&self, theta: &[f64; #dof]) -> [sg::PoseAndJacobians<f64, #dof>; #frames] {
             sg::one_configuration::frame_kinematics(self, theta)
+        }
+
+        #[doc = " `frame_poses_and_spatial_jacobians` into `out`, writing only what depends on θ."]
+        #[inline]
+        fn frame_poses_and_spatial_jacobians_into(
+            &self,
+            theta: &[f64; #dof],
+            out: &mut sg::PosesAndSpatialBuffer<Self, #dof, #frames>,
+        ) {
+            sg::one_configuration::frame_poses_and_spatial_jacobians_into(self, theta, out)
+        }
+
+        #[doc = " `frame_kinematics` into `out`, writing only what depends on θ."]
+        #[inline]
+        fn frame_kinematics_into(
+            &self,
+            theta: &[f64; #dof],
+            out: &mut sg::KinematicsBuffer<Self, #dof, #frames>,
+        ) {
+            sg::one_configuration::frame_kinematics_into(self, theta, out)
         }
     }
 }

@@ -10,17 +10,26 @@ use screwgen::__private::one_configuration::{self as oc, Path, TreeBodies};
 use screwgen::__private::{
     lanes_in_one_configuration, whole_body_in_avx512, DetectedTrig, ScalarTrig,
 };
-use screwgen::{PoeTree, SimdLevel, Tree};
+use screwgen::nalgebra::SMatrix;
+use screwgen::{
+    KinematicsBuffer, PoeTree, PoseAndJacobians, PosesAndSpatialBuffer, Se3, SimdLevel, Tree,
+    TreeBuffer,
+};
 use screwgen_robots::{Baxter, PandaLinks, Robotiq2f85, G1};
 
 use screwgen_testkit::Rng;
 
-/// The largest entry-wise difference of two slices.
+/// The largest entry-wise difference of two slices (infinite where one
+/// entry is NaN and the other not, which `f64::max` would skip).
 fn worst(a: &[f64], b: &[f64]) -> f64 {
     assert_eq!(a.len(), b.len());
     a.iter()
         .zip(b)
-        .map(|(x, y)| (x - y).abs())
+        .map(|(x, y)| match (x.is_nan(), y.is_nan()) {
+            (false, false) => (x - y).abs(),
+            (true, true) => 0.0,
+            _ => f64::INFINITY,
+        })
         .fold(0.0, f64::max)
 }
 
@@ -37,14 +46,39 @@ where
     let limits = Tree::joint_limits(tree);
     let mut rng = Rng::new(seed);
     let mut largest: f64 = 0.0;
+    // The `_into` buffers, kept over the rounds as a control loop keeps
+    // them (the method's, and one per path), filled with garbage by hand
+    // every third round.
+    let mut method_buffers = (
+        KinematicsBuffer::<T, N, F>::new(),
+        PosesAndSpatialBuffer::<T, N, F>::new(),
+    );
+    let mut path_buffers = Path::ALL.map(|_| {
+        (
+            KinematicsBuffer::<T, N, F>::new(),
+            PosesAndSpatialBuffer::<T, N, F>::new(),
+        )
+    });
+    let mut oracle_buffer = KinematicsBuffer::<PoeTree<f64, N, F, J>, N, F>::new();
     for round in 0..200 {
         let theta: [f64; N] = match round % 2 {
             0 => rng.within(&limits),
             // Beyond the limits: every quadrant of the lane kernel.
             _ => core::array::from_fn(|_| rng.uniform(-12.0, 12.0)),
         };
+        if round % 3 == 2 {
+            garbage(&mut method_buffers, round);
+            garbage(&mut oracle_buffer, round);
+            for buffers in &mut path_buffers {
+                garbage(buffers, round);
+            }
+        }
         let all = tree.frame_kinematics(&theta);
         let scalar = tree.kinematics_body::<ScalarTrig>(&theta);
+        evaluator.frame_kinematics_into(&theta, &mut oracle_buffer);
+        tree.frame_kinematics_into(&theta, &mut method_buffers.0);
+        tree.frame_poses_and_spatial_jacobians_into(&theta, &mut method_buffers.1);
+        let mut into = vec![("method".to_string(), &*method_buffers.0, &*method_buffers.1)];
         let detected = tree.kinematics_body::<DetectedTrig>(&theta);
         let oracle = evaluator.frame_kinematics(&theta);
         let (poses, spatial) = tree.frame_poses_and_spatial_jacobians(&theta);
@@ -121,6 +155,57 @@ where
         // Every path this CPU runs (`Path`: the scalar path, the AVX2
         // lanes, the whole body in AVX-512), each of the five bodies,
         // whatever the method chooses.
+        for (path, buffers) in Path::ALL.into_iter().zip(&mut path_buffers) {
+            oc::frame_kinematics_into_on(path, tree, &theta, &mut buffers.0);
+            oc::frame_poses_and_spatial_jacobians_into_on(path, tree, &theta, &mut buffers.1);
+            into.push((format!("{path:?}"), &*buffers.0, &*buffers.1));
+        }
+        // The `_into` methods and bodies, after any earlier round and any
+        // garbage, against the scalar path and the run-time evaluator (and
+        // its own `_into`, the trait's default).
+        for (name, all, (poses, spatial)) in into {
+            for k in 0..F {
+                let scalar_pose = scalar[k].pose.to_homogeneous();
+                let pose = all[k].pose.to_homogeneous();
+                let differences = [
+                    worst(pose.as_slice(), scalar_pose.as_slice()),
+                    worst(poses[k].to_homogeneous().as_slice(), scalar_pose.as_slice()),
+                    worst(
+                        all[k].spatial_jacobian.as_slice(),
+                        scalar[k].spatial_jacobian.as_slice(),
+                    ),
+                    worst(spatial[k].as_slice(), scalar[k].spatial_jacobian.as_slice()),
+                    worst(
+                        all[k].body_jacobian.as_slice(),
+                        scalar[k].body_jacobian.as_slice(),
+                    ),
+                    worst(pose.as_slice(), oracle[k].pose.to_homogeneous().as_slice()),
+                    worst(
+                        spatial[k].as_slice(),
+                        oracle[k].spatial_jacobian.as_slice(),
+                    ),
+                    worst(
+                        all[k].body_jacobian.as_slice(),
+                        oracle[k].body_jacobian.as_slice(),
+                    ),
+                    worst(
+                        all[k].body_jacobian.as_slice(),
+                        oracle_buffer[k].body_jacobian.as_slice(),
+                    ),
+                    worst(
+                        all[k].spatial_jacobian.as_slice(),
+                        oracle_buffer[k].spatial_jacobian.as_slice(),
+                    ),
+                ];
+                for difference in differences {
+                    assert!(
+                        difference <= 1e-12,
+                        "{name} _into, round {round}, frame {k}: {difference:e} at {theta:?}"
+                    );
+                    largest = largest.max(difference);
+                }
+            }
+        }
         for path in Path::ALL.into_iter().filter(|path| path.available()) {
             let poses = oc::frame_poses_on(path, tree, &theta);
             let spatial = oc::frame_spatial_jacobians_on(path, tree, &theta);
@@ -166,6 +251,56 @@ where
         }
     }
     largest
+}
+
+/// Garbage in every entry of an `_into` buffer, written by hand as a caller
+/// may (`TreeBuffer::value_mut`): NaN, or a number that is no entry's.
+fn garbage<B: GarbageIn>(buffer: &mut B, round: usize) {
+    let value = match round % 2 {
+        0 => f64::NAN,
+        _ => 1234.5,
+    };
+    buffer.fill(value);
+}
+
+/// A buffer (or pair of buffers) `garbage` fills.
+trait GarbageIn {
+    fn fill(&mut self, value: f64);
+}
+
+impl<R, const N: usize, const F: usize> GarbageIn
+    for TreeBuffer<R, [PoseAndJacobians<f64, N>; F]>
+{
+    fn fill(&mut self, value: f64) {
+        for frame in self.value_mut() {
+            frame.pose.rotation.fill(value);
+            frame.pose.translation.fill(value);
+            frame.spatial_jacobian.fill(value);
+            frame.body_jacobian.fill(value);
+        }
+    }
+}
+
+impl<R, const N: usize, const F: usize> GarbageIn
+    for TreeBuffer<R, ([Se3<f64>; F], [SMatrix<f64, 6, N>; F])>
+{
+    fn fill(&mut self, value: f64) {
+        let (poses, spatial) = self.value_mut();
+        for pose in poses {
+            pose.rotation.fill(value);
+            pose.translation.fill(value);
+        }
+        for jacobian in spatial {
+            jacobian.fill(value);
+        }
+    }
+}
+
+impl<A: GarbageIn, B: GarbageIn> GarbageIn for (A, B) {
+    fn fill(&mut self, value: f64) {
+        self.0.fill(value);
+        self.1.fill(value);
+    }
 }
 
 /// On a CPU with AVX2 and FMA the lane path is the one taken (else the test

@@ -25,6 +25,8 @@
 use nalgebra::SMatrix;
 
 use crate::chain::serial::chain_trait::PoseAndJacobians;
+use crate::chain::tree::buffer::{KinematicsBuffer, PosesAndSpatialBuffer};
+use crate::chain::tree::tree_trait::Tree;
 use crate::geometry::se3::Se3;
 #[cfg(all(
     feature = "simd",
@@ -54,6 +56,22 @@ pub trait TreeBodies<const N: usize, const F: usize> {
     fn body_jacobians_body<Trig: SinCosMany>(&self, theta: &[f64; N]) -> [SMatrix<f64, 6, N>; F];
     /// `Tree::frame_kinematics`.
     fn kinematics_body<Trig: SinCosMany>(&self, theta: &[f64; N]) -> [PoseAndJacobians<f64, N>; F];
+    /// `Tree::frame_poses_and_spatial_jacobians_into`: writes only the
+    /// entries that depend on θ (the rest stay as `poses` and `jacobians`
+    /// hold them: identities and zeros, or an earlier call's).
+    fn poses_and_spatial_into_body<Trig: SinCosMany>(
+        &self,
+        theta: &[f64; N],
+        poses: &mut [Se3<f64>; F],
+        jacobians: &mut [SMatrix<f64, 6, N>; F],
+    );
+    /// `Tree::frame_kinematics_into`: writes only the entries that depend
+    /// on θ, as `poses_and_spatial_into_body`.
+    fn kinematics_into_body<Trig: SinCosMany>(
+        &self,
+        theta: &[f64; N],
+        all: &mut [PoseAndJacobians<f64, N>; F],
+    );
 }
 
 /// A way of running one of a tree's bodies, for tests and benchmarks of
@@ -165,4 +183,95 @@ dispatchers! {
     /// `Tree::frame_kinematics` of a generated `f64` tree.
     frame_kinematics, frame_kinematics_on, kinematics_whole, kinematics_body
         -> [PoseAndJacobians<f64, N>; F];
+}
+
+/// The `_into` dispatchers: as the others, into the caller's buffer, which
+/// is first put back at its start where it was changed by hand
+/// (`TreeBuffer::value_mut`), so that the body need not write the entries
+/// that do not depend on θ.
+macro_rules! into_dispatchers {
+    ($($(#[$doc:meta])* $name:ident, $on:ident, $whole:ident, $body:ident,
+        $buffer:ident, |$value:ident| ($($place:expr),*);)*) => {$(
+        /// # Safety
+        /// The CPU has AVX-512 F and VL, AVX2 and FMA.
+        #[cfg(all(
+            feature = "simd",
+            feature = "std",
+            any(target_arch = "x86", target_arch = "x86_64")
+        ))]
+        #[target_feature(enable = "avx512f,avx512vl,avx2,fma")]
+        unsafe fn $whole<B, const N: usize, const F: usize>(
+            tree: &B,
+            theta: &[f64; N],
+            out: &mut $buffer<B, N, F>,
+        ) where
+            B: TreeBodies<N, F> + Tree<N, F, Scalar = f64>,
+        {
+            let $value = out.for_writing($buffer::<B, N, F>::start);
+            tree.$body::<WideTrig>(theta, $($place),*)
+        }
+
+        $(#[$doc])*
+        #[inline(always)]
+        pub fn $name<B, const N: usize, const F: usize>(
+            tree: &B,
+            theta: &[f64; N],
+            out: &mut $buffer<B, N, F>,
+        ) where
+            B: TreeBodies<N, F> + Tree<N, F, Scalar = f64>,
+        {
+            #[cfg(all(
+                feature = "simd",
+                feature = "std",
+                any(target_arch = "x86", target_arch = "x86_64")
+            ))]
+            if whole_body_in_avx512() {
+                // SAFETY: the CPU has them (asked by `whole_body_in_avx512`).
+                return unsafe { $whole(tree, theta, out) };
+            }
+            let $value = out.for_writing($buffer::<B, N, F>::start);
+            tree.$body::<DetectedTrig>(theta, $($place),*)
+        }
+
+        /// The same body on `path` (tests and benchmarks), on the scalar
+        /// path where this CPU or build does not run `path`
+        /// (`Path::available`).
+        #[inline(always)]
+        pub fn $on<B, const N: usize, const F: usize>(
+            path: Path,
+            tree: &B,
+            theta: &[f64; N],
+            out: &mut $buffer<B, N, F>,
+        ) where
+            B: TreeBodies<N, F> + Tree<N, F, Scalar = f64>,
+        {
+            #[cfg(all(
+                feature = "simd",
+                feature = "std",
+                any(target_arch = "x86", target_arch = "x86_64")
+            ))]
+            if path == Path::WholeInAvx512 && whole_body_in_avx512() {
+                // SAFETY: the CPU has them (asked by `whole_body_in_avx512`).
+                return unsafe { $whole(tree, theta, out) };
+            }
+            let $value = out.for_writing($buffer::<B, N, F>::start);
+            match path {
+                Path::Lanes if lanes_in_one_configuration() => {
+                    tree.$body::<DetectedTrig>(theta, $($place),*)
+                }
+                _ => tree.$body::<ScalarTrig>(theta, $($place),*),
+            }
+        }
+    )*};
+}
+
+into_dispatchers! {
+    /// `Tree::frame_poses_and_spatial_jacobians_into` of a generated `f64`
+    /// tree.
+    frame_poses_and_spatial_jacobians_into, frame_poses_and_spatial_jacobians_into_on,
+        poses_and_spatial_into_whole, poses_and_spatial_into_body, PosesAndSpatialBuffer,
+        |value| (&mut value.0, &mut value.1);
+    /// `Tree::frame_kinematics_into` of a generated `f64` tree.
+    frame_kinematics_into, frame_kinematics_into_on, kinematics_into_whole,
+        kinematics_into_body, KinematicsBuffer, |value| (value);
 }

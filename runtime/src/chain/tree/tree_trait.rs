@@ -4,6 +4,7 @@
 use nalgebra::SMatrix;
 
 use crate::chain::serial::chain_trait::{Chain, PoseAndJacobians};
+use crate::chain::tree::buffer::{KinematicsBuffer, PosesAndSpatialBuffer};
 use crate::geometry::se3::Se3;
 use crate::scalar::real::Real;
 
@@ -249,6 +250,66 @@ pub trait Tree<const N: usize, const F: usize> {
         theta: &[Self::Scalar; N],
     ) -> ([Se3<Self::Scalar>; F], [SMatrix<Self::Scalar, 6, N>; F]) {
         (self.frame_poses(theta), self.frame_spatial_jacobians(theta))
+    }
+
+    /// [`Tree::frame_kinematics`] written into `out`, a buffer kept from
+    /// call to call: a control loop allocates and copies nothing. A
+    /// generated `f64` tree writes only the entries that depend on θ, and
+    /// leaves its structurally zero Jacobian columns and constant entries
+    /// as the buffer holds them (zero and constant since the buffer's first
+    /// call; [`TreeBuffer`](crate::TreeBuffer) says why that cannot go wrong); the default
+    /// writes the whole value of [`Tree::frame_kinematics`].
+    ///
+    /// # Example
+    ///
+    /// ```
+    /// use screwgen::{Joint, KinematicsBuffer, PoeTree, Se3, Tree, TreeFrame, TreeJoint};
+    /// use screwgen::nalgebra::Vector3;
+    ///
+    /// let tree = PoeTree::<f64, 1, 2>::new(
+    ///     [TreeJoint::new(Joint::revolute(Vector3::z(), Vector3::x()), None)],
+    ///     [TreeFrame::new(Some(0), Se3::identity()), TreeFrame::new(None, Se3::identity())],
+    /// )?;
+    /// let mut out = KinematicsBuffer::<_, 1, 2>::new();
+    /// tree.frame_kinematics_into(&[0.3], &mut out);
+    /// assert_eq!(*out, tree.frame_kinematics(&[0.3]));
+    /// # Ok::<(), screwgen::TreeError>(())
+    /// ```
+    fn frame_kinematics_into(&self, theta: &[Self::Scalar; N], out: &mut KinematicsBuffer<Self, N, F>)
+    where
+        Self: Sized,
+    {
+        *out.value_mut() = self.frame_kinematics(theta);
+    }
+
+    /// [`Tree::frame_poses_and_spatial_jacobians`] written into `out`, a
+    /// buffer kept from call to call, as [`Tree::frame_kinematics_into`]
+    /// does: a generated `f64` tree writes only the entries that depend on
+    /// θ; the default the whole value.
+    ///
+    /// # Example
+    ///
+    /// ```
+    /// use screwgen::{Joint, PoeTree, PosesAndSpatialBuffer, Se3, Tree, TreeFrame, TreeJoint};
+    /// use screwgen::nalgebra::Vector3;
+    ///
+    /// let tree = PoeTree::<f64, 1, 2>::new(
+    ///     [TreeJoint::new(Joint::revolute(Vector3::z(), Vector3::x()), None)],
+    ///     [TreeFrame::new(Some(0), Se3::identity()), TreeFrame::new(None, Se3::identity())],
+    /// )?;
+    /// let mut out = PosesAndSpatialBuffer::<_, 1, 2>::new();
+    /// tree.frame_poses_and_spatial_jacobians_into(&[0.3], &mut out);
+    /// assert_eq!(*out, tree.frame_poses_and_spatial_jacobians(&[0.3]));
+    /// # Ok::<(), screwgen::TreeError>(())
+    /// ```
+    fn frame_poses_and_spatial_jacobians_into(
+        &self,
+        theta: &[Self::Scalar; N],
+        out: &mut PosesAndSpatialBuffer<Self, N, F>,
+    ) where
+        Self: Sized,
+    {
+        *out.value_mut() = self.frame_poses_and_spatial_jacobians(theta);
     }
 
     /// g_k(θ) of frame `frame` alone. The default takes it from
