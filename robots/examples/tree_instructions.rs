@@ -186,17 +186,17 @@ where
             let all = || batch(&|theta| consume(&oc::frame_kinematics_on(path, tree, theta)));
             let ps_into = || {
                 let mut out = both.borrow_mut();
-                batch(&|theta| {
-                    oc::frame_poses_and_spatial_jacobians_into_on(path, tree, theta, &mut out);
+                for theta in &inputs {
+                    oc::frame_poses_and_spatial_jacobians_into_on(path, tree, black_box(theta), &mut out);
                     consume(&*out);
-                })
+                }
             };
             let all_into = || {
                 let mut out = kinematics.borrow_mut();
-                batch(&|theta| {
-                    oc::frame_kinematics_into_on(path, tree, theta, &mut out);
+                for theta in &inputs {
+                    oc::frame_kinematics_into_on(path, tree, black_box(theta), &mut out);
                     consume(&*out);
-                })
+                }
             };
             let ns = least_interleaved(inputs.len(), &[&floor, &ps, &all, &ps_into, &all_into]);
             let x = |i: usize| format!("{:.1} ns ({:.2}x)", ns[i], ns[i] / ns[0]);

@@ -33,7 +33,7 @@ use crate::geometry::se3::Se3;
     feature = "std",
     any(target_arch = "x86", target_arch = "x86_64")
 ))]
-use crate::scalar::sin_cos_many::WideTrig;
+use crate::scalar::sin_cos_many::{LaneTrig, WideTrig};
 use crate::scalar::sin_cos_many::{
     lanes_in_one_configuration, whole_body_in_avx512, DetectedTrig, ScalarTrig, SinCosMany,
 };
@@ -81,9 +81,10 @@ pub enum Path {
     /// `ScalarTrig`, the body compiled as the caller is: the path of no_std
     /// builds and of CPUs without AVX2 and FMA.
     Scalar,
-    /// `DetectedTrig`, the sines and cosines in AVX2 lanes, the body
-    /// compiled as the caller is: the methods' path on a CPU with AVX2 and
-    /// FMA but not AVX-512 (available where `lanes_in_one_configuration`).
+    /// The methods' path on a CPU with AVX2 and FMA but not AVX-512
+    /// (available where `lanes_in_one_configuration`): `DetectedTrig`, the
+    /// sines and cosines in AVX2 lanes, the body compiled as the caller is;
+    /// for the `_into` bodies the whole body compiled for AVX2 and FMA.
     Lanes,
     /// The whole body in a function compiled for AVX-512, its sines and
     /// cosines in lanes (available where `whole_body_in_avx512`).
@@ -188,10 +189,37 @@ dispatchers! {
 /// The `_into` dispatchers: as the others, into the caller's buffer, which
 /// is first put back at its start where it was changed by hand
 /// (`TreeBuffer::value_mut`), so that the body need not write the entries
-/// that do not depend on θ.
+/// that do not depend on θ; and on a CPU with AVX2 and FMA but not AVX-512
+/// the whole body compiled for AVX2 and FMA (`Path::Lanes`), not only its
+/// sines and cosines: the same operations (Rust contracts nothing into
+/// FMA), in VEX three-operand instructions. Measured on Zen 5 through
+/// `Path::Lanes` (`tree_instructions times g1 into`, two runs, × floor): the
+/// G1's `frame_kinematics_into` 0.79× whole in AVX2 against 1.56–1.61× with
+/// the sines and cosines alone in lanes (J^b then adds 0.26 of a floor to
+/// the poses and J^s instead of 1.00–1.05), its poses and J^s into 0.54×
+/// against 0.56×; the Panda's links and Baxter as fast or faster too.
 macro_rules! into_dispatchers {
-    ($($(#[$doc:meta])* $name:ident, $on:ident, $whole:ident, $body:ident,
+    ($($(#[$doc:meta])* $name:ident, $on:ident, $whole:ident, $whole_avx2:ident, $body:ident,
         $buffer:ident, |$value:ident| ($($place:expr),*);)*) => {$(
+        /// # Safety
+        /// The CPU has AVX2 and FMA.
+        #[cfg(all(
+            feature = "simd",
+            feature = "std",
+            any(target_arch = "x86", target_arch = "x86_64")
+        ))]
+        #[target_feature(enable = "avx2,fma")]
+        unsafe fn $whole_avx2<B, const N: usize, const F: usize>(
+            tree: &B,
+            theta: &[f64; N],
+            out: &mut $buffer<B, N, F>,
+        ) where
+            B: TreeBodies<N, F> + Tree<N, F, Scalar = f64>,
+        {
+            let $value = out.for_writing($buffer::<B, N, F>::start);
+            tree.$body::<LaneTrig>(theta, $($place),*)
+        }
+
         /// # Safety
         /// The CPU has AVX-512 F and VL, AVX2 and FMA.
         #[cfg(all(
@@ -225,12 +253,19 @@ macro_rules! into_dispatchers {
                 feature = "std",
                 any(target_arch = "x86", target_arch = "x86_64")
             ))]
-            if whole_body_in_avx512() {
-                // SAFETY: the CPU has them (asked by `whole_body_in_avx512`).
-                return unsafe { $whole(tree, theta, out) };
+            {
+                if whole_body_in_avx512() {
+                    // SAFETY: the CPU has them (asked by `whole_body_in_avx512`).
+                    return unsafe { $whole(tree, theta, out) };
+                }
+                if lanes_in_one_configuration() {
+                    // SAFETY: the CPU has AVX2 and FMA (asked by
+                    // `lanes_in_one_configuration`).
+                    return unsafe { $whole_avx2(tree, theta, out) };
+                }
             }
             let $value = out.for_writing($buffer::<B, N, F>::start);
-            tree.$body::<DetectedTrig>(theta, $($place),*)
+            tree.$body::<ScalarTrig>(theta, $($place),*)
         }
 
         /// The same body on `path` (tests and benchmarks), on the scalar
@@ -250,17 +285,31 @@ macro_rules! into_dispatchers {
                 feature = "std",
                 any(target_arch = "x86", target_arch = "x86_64")
             ))]
-            if path == Path::WholeInAvx512 && whole_body_in_avx512() {
-                // SAFETY: the CPU has them (asked by `whole_body_in_avx512`).
-                return unsafe { $whole(tree, theta, out) };
-            }
-            let $value = out.for_writing($buffer::<B, N, F>::start);
+            #[cfg(all(
+                feature = "simd",
+                feature = "std",
+                any(target_arch = "x86", target_arch = "x86_64")
+            ))]
             match path {
-                Path::Lanes if lanes_in_one_configuration() => {
-                    tree.$body::<DetectedTrig>(theta, $($place),*)
+                // SAFETY: the CPU has them (asked by `whole_body_in_avx512`).
+                Path::WholeInAvx512 if whole_body_in_avx512() => {
+                    return unsafe { $whole(tree, theta, out) };
                 }
-                _ => tree.$body::<ScalarTrig>(theta, $($place),*),
+                // SAFETY: the CPU has AVX2 and FMA (asked by
+                // `lanes_in_one_configuration`).
+                Path::Lanes if lanes_in_one_configuration() => {
+                    return unsafe { $whole_avx2(tree, theta, out) };
+                }
+                _ => {}
             }
+            #[cfg(not(all(
+                feature = "simd",
+                feature = "std",
+                any(target_arch = "x86", target_arch = "x86_64")
+            )))]
+            let _ = path;
+            let $value = out.for_writing($buffer::<B, N, F>::start);
+            tree.$body::<ScalarTrig>(theta, $($place),*)
         }
     )*};
 }
@@ -269,9 +318,10 @@ into_dispatchers! {
     /// `Tree::frame_poses_and_spatial_jacobians_into` of a generated `f64`
     /// tree.
     frame_poses_and_spatial_jacobians_into, frame_poses_and_spatial_jacobians_into_on,
-        poses_and_spatial_into_whole, poses_and_spatial_into_body, PosesAndSpatialBuffer,
+        poses_and_spatial_into_whole, poses_and_spatial_into_avx2, poses_and_spatial_into_body,
+        PosesAndSpatialBuffer,
         |value| (&mut value.0, &mut value.1);
     /// `Tree::frame_kinematics_into` of a generated `f64` tree.
-    frame_kinematics_into, frame_kinematics_into_on, kinematics_into_whole,
+    frame_kinematics_into, frame_kinematics_into_on, kinematics_into_whole, kinematics_into_avx2,
         kinematics_into_body, KinematicsBuffer, |value| (value);
 }
