@@ -19,8 +19,10 @@
 //!   other CPU and no_std builds run) and its AVX2-lanes body (`AVX2
 //!   lanes/..`, what a CPU with AVX2 but not AVX-512 runs), and the same
 //!   for `frame_kinematics` (poses, J^s and J^b) but the scalar path,
-//!   beside the floor. Results are kept by reference (`consume`), not
-//!   copied.
+//!   beside the floor; and `frame_poses_and_spatial_jacobians_into` and
+//!   `frame_kinematics_into` into a buffer kept over the calls, as the
+//!   method runs them and on the AVX2 path. Results are kept by reference
+//!   (`consume`), not copied.
 //!
 //! Times on a loaded machine are not final: compare instruction counts
 //! (`examples/tree_instructions.rs` under callgrind) or op counts (the
@@ -31,7 +33,7 @@ use std::hint::black_box;
 use criterion::{Criterion, Throughput};
 use screwgen::__private::one_configuration::{self as oc, Path, TreeBodies};
 use screwgen::__private::ScalarTrig;
-use screwgen::{Chain, Kinematics, PoeTree, Tree};
+use screwgen::{Chain, Kinematics, KinematicsBuffer, PoeTree, PosesAndSpatialBuffer, Tree};
 use screwgen_robots::{Baxter, PandaLinks, G1};
 
 use screwgen_testkit::Rng;
@@ -182,6 +184,38 @@ fn poses_and_spatial<T, const N: usize, const F: usize>(
             }
         })
     });
+    // The `_into` forms into a buffer kept over the calls, as a control
+    // loop keeps it: only the entries that depend on θ written.
+    let mut both = PosesAndSpatialBuffer::<T, N, F>::new();
+    let mut all = KinematicsBuffer::<T, N, F>::new();
+    for (name, path) in [("generated", None), ("AVX2 lanes", Some(Path::Lanes))] {
+        group.bench_function(format!("{name}/frame_poses_and_spatial_jacobians_into"), |b| {
+            b.iter(|| {
+                for theta in inputs {
+                    let theta = black_box(theta);
+                    match path {
+                        None => tree.frame_poses_and_spatial_jacobians_into(theta, &mut both),
+                        Some(path) => {
+                            oc::frame_poses_and_spatial_jacobians_into_on(path, tree, theta, &mut both)
+                        }
+                    }
+                    consume(&both);
+                }
+            })
+        });
+        group.bench_function(format!("{name}/frame_kinematics_into"), |b| {
+            b.iter(|| {
+                for theta in inputs {
+                    let theta = black_box(theta);
+                    match path {
+                        None => tree.frame_kinematics_into(theta, &mut all),
+                        Some(path) => oc::frame_kinematics_into_on(path, tree, theta, &mut all),
+                    }
+                    consume(&all);
+                }
+            })
+        });
+    }
 }
 
 /// Keeps a result alive in memory without copying it (`black_box(value)`
