@@ -189,20 +189,23 @@ fn poses_and_spatial<T, const N: usize, const F: usize>(
     let mut both = PosesAndSpatialBuffer::<T, N, F>::new();
     let mut all = KinematicsBuffer::<T, N, F>::new();
     for (name, path) in [("generated", None), ("AVX2 lanes", Some(Path::Lanes))] {
-        group.bench_function(format!("{name}/frame_poses_and_spatial_jacobians_into"), |b| {
-            b.iter(|| {
-                for theta in inputs {
-                    let theta = black_box(theta);
-                    match path {
-                        None => tree.frame_poses_and_spatial_jacobians_into(theta, &mut both),
-                        Some(path) => {
-                            oc::frame_poses_and_spatial_jacobians_into_on(path, tree, theta, &mut both)
+        group.bench_function(
+            format!("{name}/frame_poses_and_spatial_jacobians_into"),
+            |b| {
+                b.iter(|| {
+                    for theta in inputs {
+                        let theta = black_box(theta);
+                        match path {
+                            None => tree.frame_poses_and_spatial_jacobians_into(theta, &mut both),
+                            Some(path) => oc::frame_poses_and_spatial_jacobians_into_on(
+                                path, tree, theta, &mut both,
+                            ),
                         }
+                        consume(&both);
                     }
-                    consume(&both);
-                }
-            })
-        });
+                })
+            },
+        );
         group.bench_function(format!("{name}/frame_kinematics_into"), |b| {
             b.iter(|| {
                 for theta in inputs {

@@ -182,12 +182,21 @@ where
         let kinematics = RefCell::new(KinematicsBuffer::<T, N, F>::new());
         let both = RefCell::new(PosesAndSpatialBuffer::<T, N, F>::new());
         for path in Path::ALL.into_iter().filter(|path| path.available()) {
-            let ps = || batch(&|theta| consume(&oc::frame_poses_and_spatial_jacobians_on(path, tree, theta)));
+            let ps = || {
+                batch(&|theta| {
+                    consume(&oc::frame_poses_and_spatial_jacobians_on(path, tree, theta))
+                })
+            };
             let all = || batch(&|theta| consume(&oc::frame_kinematics_on(path, tree, theta)));
             let ps_into = || {
                 let mut out = both.borrow_mut();
                 for theta in &inputs {
-                    oc::frame_poses_and_spatial_jacobians_into_on(path, tree, black_box(theta), &mut out);
+                    oc::frame_poses_and_spatial_jacobians_into_on(
+                        path,
+                        tree,
+                        black_box(theta),
+                        &mut out,
+                    );
                     consume(&*out);
                 }
             };

@@ -138,9 +138,9 @@ pub use chain::serial::poe::PoeChain;
 pub use chain::serial::point_jacobian::{
     hybrid_jacobian_from_spatial, point_jacobian_from_spatial,
 };
+pub use chain::tree::buffer::{KinematicsBuffer, PosesAndSpatialBuffer, TreeBuffer};
 #[cfg(feature = "std")]
 pub use chain::tree::dyn_tree::{DynTree, DynTreeScratch};
-pub use chain::tree::buffer::{KinematicsBuffer, PosesAndSpatialBuffer, TreeBuffer};
 pub use chain::tree::poe_tree::{Mimic, PoeTree, TreeFrame, TreeJoint};
 pub use chain::tree::tree_trait::{FrameChain, Tree};
 pub use dynamics::error::DynamicsError;
@@ -194,8 +194,8 @@ pub mod __private {
     pub use crate::chain::serial::chain_trait::{Chain, PoseAndJacobians};
     pub use crate::chain::serial::derivatives::PointAcceleration;
     pub use crate::chain::serial::poe::PoeChain;
-    pub use crate::chain::tree::poe_tree::{Mimic, PoeTree, TreeFrame, TreeJoint};
     pub use crate::chain::tree::buffer::{KinematicsBuffer, PosesAndSpatialBuffer};
+    pub use crate::chain::tree::poe_tree::{Mimic, PoeTree, TreeFrame, TreeJoint};
     pub use crate::chain::tree::tree_trait::{FrameChain, Tree};
     /// A generated `f64` tree's `Tree` methods: the dispatchers of
     /// `chain/tree/one_configuration.rs`.

@@ -180,10 +180,7 @@ where
                         scalar[k].body_jacobian.as_slice(),
                     ),
                     worst(pose.as_slice(), oracle[k].pose.to_homogeneous().as_slice()),
-                    worst(
-                        spatial[k].as_slice(),
-                        oracle[k].spatial_jacobian.as_slice(),
-                    ),
+                    worst(spatial[k].as_slice(), oracle[k].spatial_jacobian.as_slice()),
                     worst(
                         all[k].body_jacobian.as_slice(),
                         oracle[k].body_jacobian.as_slice(),
@@ -268,9 +265,7 @@ trait GarbageIn {
     fn fill(&mut self, value: f64);
 }
 
-impl<R, const N: usize, const F: usize> GarbageIn
-    for TreeBuffer<R, [PoseAndJacobians<f64, N>; F]>
-{
+impl<R, const N: usize, const F: usize> GarbageIn for TreeBuffer<R, [PoseAndJacobians<f64, N>; F]> {
     fn fill(&mut self, value: f64) {
         for frame in self.value_mut() {
             frame.pose.rotation.fill(value);

@@ -28,15 +28,15 @@ use crate::chain::serial::chain_trait::PoseAndJacobians;
 use crate::chain::tree::buffer::{KinematicsBuffer, PosesAndSpatialBuffer};
 use crate::chain::tree::tree_trait::Tree;
 use crate::geometry::se3::Se3;
+use crate::scalar::sin_cos_many::{
+    lanes_in_one_configuration, whole_body_in_avx512, DetectedTrig, ScalarTrig, SinCosMany,
+};
 #[cfg(all(
     feature = "simd",
     feature = "std",
     any(target_arch = "x86", target_arch = "x86_64")
 ))]
 use crate::scalar::sin_cos_many::{LaneTrig, WideTrig};
-use crate::scalar::sin_cos_many::{
-    lanes_in_one_configuration, whole_body_in_avx512, DetectedTrig, ScalarTrig, SinCosMany,
-};
 
 /// The five bodies of a generated `f64` tree, generic over its sines and
 /// cosines. Implemented by the derive (`#[inline(always)]`, so that each

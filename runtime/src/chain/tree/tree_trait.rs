@@ -275,8 +275,11 @@ pub trait Tree<const N: usize, const F: usize> {
     /// assert_eq!(*out, tree.frame_kinematics(&[0.3]));
     /// # Ok::<(), screwgen::TreeError>(())
     /// ```
-    fn frame_kinematics_into(&self, theta: &[Self::Scalar; N], out: &mut KinematicsBuffer<Self, N, F>)
-    where
+    fn frame_kinematics_into(
+        &self,
+        theta: &[Self::Scalar; N],
+        out: &mut KinematicsBuffer<Self, N, F>,
+    ) where
         Self: Sized,
     {
         *out.value_mut() = self.frame_kinematics(theta);
