@@ -25,16 +25,18 @@
 use nalgebra::SMatrix;
 
 use crate::chain::serial::chain_trait::PoseAndJacobians;
+use crate::chain::tree::buffer::{KinematicsBuffer, PosesAndSpatialBuffer};
+use crate::chain::tree::tree_trait::Tree;
 use crate::geometry::se3::Se3;
+use crate::scalar::sin_cos_many::{
+    lanes_in_one_configuration, whole_body_in_avx512, DetectedTrig, ScalarTrig, SinCosMany,
+};
 #[cfg(all(
     feature = "simd",
     feature = "std",
     any(target_arch = "x86", target_arch = "x86_64")
 ))]
-use crate::scalar::sin_cos_many::WideTrig;
-use crate::scalar::sin_cos_many::{
-    lanes_in_one_configuration, whole_body_in_avx512, DetectedTrig, ScalarTrig, SinCosMany,
-};
+use crate::scalar::sin_cos_many::{LaneTrig, WideTrig};
 
 /// The five bodies of a generated `f64` tree, generic over its sines and
 /// cosines. Implemented by the derive (`#[inline(always)]`, so that each
@@ -54,6 +56,22 @@ pub trait TreeBodies<const N: usize, const F: usize> {
     fn body_jacobians_body<Trig: SinCosMany>(&self, theta: &[f64; N]) -> [SMatrix<f64, 6, N>; F];
     /// `Tree::frame_kinematics`.
     fn kinematics_body<Trig: SinCosMany>(&self, theta: &[f64; N]) -> [PoseAndJacobians<f64, N>; F];
+    /// `Tree::frame_poses_and_spatial_jacobians_into`: writes only the
+    /// entries that depend on θ (the rest stay as `poses` and `jacobians`
+    /// hold them: identities and zeros, or an earlier call's).
+    fn poses_and_spatial_into_body<Trig: SinCosMany>(
+        &self,
+        theta: &[f64; N],
+        poses: &mut [Se3<f64>; F],
+        jacobians: &mut [SMatrix<f64, 6, N>; F],
+    );
+    /// `Tree::frame_kinematics_into`: writes only the entries that depend
+    /// on θ, as `poses_and_spatial_into_body`.
+    fn kinematics_into_body<Trig: SinCosMany>(
+        &self,
+        theta: &[f64; N],
+        all: &mut [PoseAndJacobians<f64, N>; F],
+    );
 }
 
 /// A way of running one of a tree's bodies, for tests and benchmarks of
@@ -63,9 +81,10 @@ pub enum Path {
     /// `ScalarTrig`, the body compiled as the caller is: the path of no_std
     /// builds and of CPUs without AVX2 and FMA.
     Scalar,
-    /// `DetectedTrig`, the sines and cosines in AVX2 lanes, the body
-    /// compiled as the caller is: the methods' path on a CPU with AVX2 and
-    /// FMA but not AVX-512 (available where `lanes_in_one_configuration`).
+    /// The methods' path on a CPU with AVX2 and FMA but not AVX-512
+    /// (available where `lanes_in_one_configuration`): `DetectedTrig`, the
+    /// sines and cosines in AVX2 lanes, the body compiled as the caller is;
+    /// for the `_into` bodies the whole body compiled for AVX2 and FMA.
     Lanes,
     /// The whole body in a function compiled for AVX-512, its sines and
     /// cosines in lanes (available where `whole_body_in_avx512`).
@@ -165,4 +184,144 @@ dispatchers! {
     /// `Tree::frame_kinematics` of a generated `f64` tree.
     frame_kinematics, frame_kinematics_on, kinematics_whole, kinematics_body
         -> [PoseAndJacobians<f64, N>; F];
+}
+
+/// The `_into` dispatchers: as the others, into the caller's buffer, which
+/// is first put back at its start where it was changed by hand
+/// (`TreeBuffer::value_mut`), so that the body need not write the entries
+/// that do not depend on θ; and on a CPU with AVX2 and FMA but not AVX-512
+/// the whole body compiled for AVX2 and FMA (`Path::Lanes`), not only its
+/// sines and cosines: the same operations (Rust contracts nothing into
+/// FMA), in VEX three-operand instructions. Measured on Zen 5 through
+/// `Path::Lanes` (`tree_instructions times g1 into`, two runs, × floor): the
+/// G1's `frame_kinematics_into` 0.79× whole in AVX2 against 1.56–1.61× with
+/// the sines and cosines alone in lanes (J^b then adds 0.26 of a floor to
+/// the poses and J^s instead of 1.00–1.05), its poses and J^s into 0.54×
+/// against 0.56×; the Panda's links and Baxter as fast or faster too.
+macro_rules! into_dispatchers {
+    ($($(#[$doc:meta])* $name:ident, $on:ident, $whole:ident, $whole_avx2:ident, $body:ident,
+        $buffer:ident, |$value:ident| ($($place:expr),*);)*) => {$(
+        /// # Safety
+        /// The CPU has AVX2 and FMA.
+        #[cfg(all(
+            feature = "simd",
+            feature = "std",
+            any(target_arch = "x86", target_arch = "x86_64")
+        ))]
+        #[target_feature(enable = "avx2,fma")]
+        unsafe fn $whole_avx2<B, const N: usize, const F: usize>(
+            tree: &B,
+            theta: &[f64; N],
+            out: &mut $buffer<B, N, F>,
+        ) where
+            B: TreeBodies<N, F> + Tree<N, F, Scalar = f64>,
+        {
+            let $value = out.for_writing($buffer::<B, N, F>::start);
+            tree.$body::<LaneTrig>(theta, $($place),*)
+        }
+
+        /// # Safety
+        /// The CPU has AVX-512 F and VL, AVX2 and FMA.
+        #[cfg(all(
+            feature = "simd",
+            feature = "std",
+            any(target_arch = "x86", target_arch = "x86_64")
+        ))]
+        #[target_feature(enable = "avx512f,avx512vl,avx2,fma")]
+        unsafe fn $whole<B, const N: usize, const F: usize>(
+            tree: &B,
+            theta: &[f64; N],
+            out: &mut $buffer<B, N, F>,
+        ) where
+            B: TreeBodies<N, F> + Tree<N, F, Scalar = f64>,
+        {
+            let $value = out.for_writing($buffer::<B, N, F>::start);
+            tree.$body::<WideTrig>(theta, $($place),*)
+        }
+
+        $(#[$doc])*
+        #[inline(always)]
+        pub fn $name<B, const N: usize, const F: usize>(
+            tree: &B,
+            theta: &[f64; N],
+            out: &mut $buffer<B, N, F>,
+        ) where
+            B: TreeBodies<N, F> + Tree<N, F, Scalar = f64>,
+        {
+            #[cfg(all(
+                feature = "simd",
+                feature = "std",
+                any(target_arch = "x86", target_arch = "x86_64")
+            ))]
+            {
+                if whole_body_in_avx512() {
+                    // SAFETY: the CPU has them (asked by `whole_body_in_avx512`).
+                    return unsafe { $whole(tree, theta, out) };
+                }
+                if lanes_in_one_configuration() {
+                    // SAFETY: the CPU has AVX2 and FMA (asked by
+                    // `lanes_in_one_configuration`).
+                    return unsafe { $whole_avx2(tree, theta, out) };
+                }
+            }
+            let $value = out.for_writing($buffer::<B, N, F>::start);
+            tree.$body::<ScalarTrig>(theta, $($place),*)
+        }
+
+        /// The same body on `path` (tests and benchmarks), on the scalar
+        /// path where this CPU or build does not run `path`
+        /// (`Path::available`).
+        #[inline(always)]
+        pub fn $on<B, const N: usize, const F: usize>(
+            path: Path,
+            tree: &B,
+            theta: &[f64; N],
+            out: &mut $buffer<B, N, F>,
+        ) where
+            B: TreeBodies<N, F> + Tree<N, F, Scalar = f64>,
+        {
+            #[cfg(all(
+                feature = "simd",
+                feature = "std",
+                any(target_arch = "x86", target_arch = "x86_64")
+            ))]
+            #[cfg(all(
+                feature = "simd",
+                feature = "std",
+                any(target_arch = "x86", target_arch = "x86_64")
+            ))]
+            match path {
+                // SAFETY: the CPU has them (asked by `whole_body_in_avx512`).
+                Path::WholeInAvx512 if whole_body_in_avx512() => {
+                    return unsafe { $whole(tree, theta, out) };
+                }
+                // SAFETY: the CPU has AVX2 and FMA (asked by
+                // `lanes_in_one_configuration`).
+                Path::Lanes if lanes_in_one_configuration() => {
+                    return unsafe { $whole_avx2(tree, theta, out) };
+                }
+                _ => {}
+            }
+            #[cfg(not(all(
+                feature = "simd",
+                feature = "std",
+                any(target_arch = "x86", target_arch = "x86_64")
+            )))]
+            let _ = path;
+            let $value = out.for_writing($buffer::<B, N, F>::start);
+            tree.$body::<ScalarTrig>(theta, $($place),*)
+        }
+    )*};
+}
+
+into_dispatchers! {
+    /// `Tree::frame_poses_and_spatial_jacobians_into` of a generated `f64`
+    /// tree.
+    frame_poses_and_spatial_jacobians_into, frame_poses_and_spatial_jacobians_into_on,
+        poses_and_spatial_into_whole, poses_and_spatial_into_avx2, poses_and_spatial_into_body,
+        PosesAndSpatialBuffer,
+        |value| (&mut value.0, &mut value.1);
+    /// `Tree::frame_kinematics_into` of a generated `f64` tree.
+    frame_kinematics_into, frame_kinematics_into_on, kinematics_into_whole, kinematics_into_avx2,
+        kinematics_into_body, KinematicsBuffer, |value| (value);
 }
