@@ -73,7 +73,15 @@ fn composed_overflow_is_refused_on_every_path() {
         matches!(error, TreeError::MimicOverflow { index: 2, .. }),
         "{error}"
     );
-    // Through serde.
+    // Through serde (the `serde` feature, on in `cargo test --workspace`).
+    #[cfg(feature = "serde")]
+    through_serde(expected);
+}
+
+/// The overflowing composition refused by both deserializers, with the
+/// same message as the constructors'.
+#[cfg(feature = "serde")]
+fn through_serde(expected: &str) {
     let json = r#"{ "joints": [
         { "type": "prismatic", "v": [1, 0, 0] },
         { "type": "prismatic", "v": [1, 0, 0], "mimic": { "joint": 0, "multiplier": 1e200 } },
