@@ -41,5 +41,4 @@ mod regressor;
 mod runtime_dynamics;
 mod toml_dynamics;
 mod trees;
-mod ui;
 mod velocity_effort_limits;
