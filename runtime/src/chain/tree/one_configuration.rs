@@ -285,11 +285,6 @@ macro_rules! into_dispatchers {
                 feature = "std",
                 any(target_arch = "x86", target_arch = "x86_64")
             ))]
-            #[cfg(all(
-                feature = "simd",
-                feature = "std",
-                any(target_arch = "x86", target_arch = "x86_64")
-            ))]
             match path {
                 // SAFETY: the CPU has them (asked by `whole_body_in_avx512`).
                 Path::WholeInAvx512 if whole_body_in_avx512() => {
