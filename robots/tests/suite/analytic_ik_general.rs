@@ -3,20 +3,12 @@
 //! kinematics and the run-time evaluator (`PoeChain`), neither of which
 //! the search calls.
 
-use screwgen::{AnalyticIk, Chain, IkSolutions, Se3};
+use screwgen::{AnalyticIk, Chain};
 use screwgen_robots::{LargeRandomSixR, RandomSixR, SkewedUr5};
 
-use screwgen_testkit::{angle_difference, Rng};
+use screwgen_testkit::Rng;
 
-fn pose_error(a: &Se3<f64>, b: &Se3<f64>) -> f64 {
-    (a.to_homogeneous() - b.to_homogeneous()).amax()
-}
-
-fn contains(solutions: &IkSolutions<f64, 6>, theta: &[f64; 6]) -> bool {
-    solutions
-        .iter()
-        .any(|s| (0..6).all(|i| angle_difference(s[i], theta[i]).abs() < 1e-7))
-}
+use super::analytic_ik_search::{contains_within, exact_entries_reach, sigma_min};
 
 /// The bound on the least singular value of the body Jacobian (rad and m)
 /// below which a configuration counts as singular: there two solutions
@@ -48,19 +40,12 @@ fn check<C: AnalyticIk<6, Scalar = f64>>(
         let theta: [f64; 6] = core::array::from_fn(|_| rng.uniform(-3.1, 3.1));
         let target = arm.forward_kinematics(&theta);
         let solutions = arm.analytic_ik(&target, &[]);
-        for entry in solutions.entries() {
-            if !entry.exact {
-                tally.least_squares += 1;
-                continue;
-            }
-            tally.exact += 1;
-            let error = pose_error(&arm.forward_kinematics(&entry.theta), &target);
-            assert!(error < 1e-10, "{theta:?} -> {:?}: {error:e}", entry.theta);
-            let error = pose_error(&evaluator.forward_kinematics(&entry.theta), &target);
-            assert!(error < 1e-10, "{theta:?} -> {:?}: {error:e}", entry.theta);
-        }
-        if !contains(&solutions, &theta) {
-            let sigma = evaluator.body_jacobian(&theta).singular_values().min();
+        let (exact, least_squares) =
+            exact_entries_reach(arm, evaluator, &theta, &target, &solutions);
+        tally.exact += exact;
+        tally.least_squares += least_squares;
+        if !contains_within(&solutions, &theta, 1e-7) {
+            let sigma = sigma_min(evaluator, &theta, None);
             assert!(
                 sigma < SINGULAR,
                 "source {theta:?} missed at σ_min {sigma:e}: {:?}",
@@ -107,5 +92,5 @@ fn the_generated_code_calls_the_2d_search() {
     let joints: [screwgen::Joint<f64>; 6] = *chain.joints();
     let runtime = screwgen::__private::general_search(&joints, chain.home_pose(), &target);
     assert_eq!(generated.len(), runtime.len());
-    assert!(contains(&generated, &theta));
+    assert!(contains_within(&generated, &theta, 1e-7));
 }

@@ -13,7 +13,7 @@ fn pose_error(a: &Se3<f64>, b: &Se3<f64>) -> f64 {
 }
 
 /// Whether `theta` is among the solutions to `tolerance` (revolute joints).
-fn contains_within<const N: usize>(
+pub(super) fn contains_within<const N: usize>(
     solutions: &IkSolutions<f64, N>,
     theta: &[f64; N],
     tolerance: f64,
@@ -31,7 +31,7 @@ const SINGULAR: f64 = 1e-2;
 
 /// The smallest singular value of the body Jacobian's columns of the
 /// solved joints (all but `held`) at `theta`.
-fn sigma_min<C: Chain<N, Scalar = f64>, const N: usize>(
+pub(super) fn sigma_min<C: Chain<N, Scalar = f64>, const N: usize>(
     arm: &C,
     theta: &[f64; N],
     held: Option<usize>,
@@ -40,6 +40,27 @@ fn sigma_min<C: Chain<N, Scalar = f64>, const N: usize>(
     let solved: Vec<usize> = (0..N).filter(|&i| Some(i) != held).collect();
     let columns = DMatrix::from_fn(6, solved.len(), |r, c| jacobian[(r, solved[c])]);
     columns.singular_values().min()
+}
+
+/// Every exact entry of `solutions` of `target` (the pose of `source`)
+/// reaches it to 1e-10 through the generated forward kinematics (`arm`) and the run-time
+/// evaluator; how many entries are exact and how many least squares.
+pub(super) fn exact_entries_reach<C: Chain<N, Scalar = f64>, const N: usize>(
+    arm: &C,
+    evaluator: &screwgen::PoeChain<f64, N>,
+    source: &[f64; N],
+    target: &Se3<f64>,
+    solutions: &IkSolutions<f64, N>,
+) -> (usize, usize) {
+    let mut exact = 0;
+    for entry in solutions.entries().iter().filter(|entry| entry.exact) {
+        exact += 1;
+        let error = pose_error(&arm.forward_kinematics(&entry.theta), target);
+        assert!(error < 1e-10, "{source:?} -> {:?}: {error:e}", entry.theta);
+        let error = pose_error(&evaluator.forward_kinematics(&entry.theta), target);
+        assert!(error < 1e-10, "{source:?} -> {:?}: {error:e}", entry.theta);
+    }
+    (exact, solutions.entries().len() - exact)
 }
 
 /// The tallies of [`check`]: exact solutions, least-squares ones, the
@@ -72,20 +93,15 @@ fn check<C: AnalyticIk<N, Scalar = f64>, const N: usize>(
         let target = arm.forward_kinematics(&theta);
         let free: Vec<f64> = held.iter().map(|&i| theta[i]).collect();
         let solutions = arm.analytic_ik(&target, &free);
-        for entry in solutions.entries() {
-            if let Some(i) = held {
+        if let Some(i) = held {
+            for entry in solutions.entries() {
                 assert_eq!(entry.theta[i], theta[i]);
             }
-            if !entry.exact {
-                tally.least_squares += 1;
-                continue;
-            }
-            tally.exact += 1;
-            let error = pose_error(&arm.forward_kinematics(&entry.theta), &target);
-            assert!(error < 1e-10, "{theta:?} -> {:?}: {error:e}", entry.theta);
-            let error = pose_error(&evaluator.forward_kinematics(&entry.theta), &target);
-            assert!(error < 1e-10, "{theta:?} -> {:?}: {error:e}", entry.theta);
         }
+        let (exact, least_squares) =
+            exact_entries_reach(arm, evaluator, &theta, &target, &solutions);
+        tally.exact += exact;
+        tally.least_squares += least_squares;
         if !contains_within(&solutions, &theta, 1e-7) {
             let sigma = sigma_min(arm, &theta, held);
             if sigma < SINGULAR {
