@@ -3,7 +3,7 @@
 //! shared machine):
 //!
 //! ```text
-//! cargo build --release -p screwgen-robots --example batch_instructions
+//! cargo build --release -p screwgen-robots --features instructions --example batch_instructions
 //! valgrind --tool=callgrind --callgrind-out-file=/dev/null \
 //!     --toggle-collect='batch_instructions::measured' \
 //!     target/release/examples/batch_instructions ur5-fk avx2
@@ -30,7 +30,7 @@
 //! that the machine's load falls on all of them alike):
 //!
 //! ```text
-//! cargo run --release -p screwgen-robots --example batch_instructions -- times
+//! cargo run --release -p screwgen-robots --features instructions --example batch_instructions -- times
 //! ```
 //!
 //! (`times 64` for batches of 64 configurations, whose outputs stay in the

@@ -2,7 +2,7 @@
 //! loaded machine mean little; instructions are deterministic):
 //!
 //! ```sh
-//! cargo build --release -p screwgen-robots --example dynamics_instructions
+//! cargo build --release -p screwgen-robots --features instructions --example dynamics_instructions
 //! for robot in ur5 panda iiwa14; do
 //!   for what in none floor inverse mass gravity bias forward regressor; do
 //!     echo "$robot $what $(valgrind --tool=callgrind --callgrind-out-file=/dev/null \

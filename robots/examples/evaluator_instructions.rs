@@ -2,7 +2,7 @@
 //! loaded machine mean little; instructions are deterministic):
 //!
 //! ```sh
-//! cargo build --release -p screwgen-robots --example evaluator_instructions
+//! cargo build --release -p screwgen-robots --features instructions --example evaluator_instructions
 //! for what in none chain-fk chain-js chain-jb chain-all tree-poses tree-spatial tree-body tree-all \
 //!     dyn-chain-fk dyn-chain-js dyn-chain-jb dyn-tree-poses dyn-tree-spatial dyn-tree-body \
 //!     dyn-tree-poses-into dyn-tree-spatial-into dyn-tree-body-into dyn-tree-all-into \

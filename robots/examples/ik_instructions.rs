@@ -2,7 +2,7 @@
 //! on a loaded machine mean little; instructions are deterministic):
 //!
 //! ```sh
-//! cargo build --release -p screwgen-robots --example ik_instructions
+//! cargo build --release -p screwgen-robots --features instructions --example ik_instructions
 //! for what in none ik dyn-ik; do
 //!   valgrind --tool=callgrind --callgrind-out-file=/dev/null \
 //!     target/release/examples/ik_instructions $what 2>&1 | grep "Collected"

@@ -2,7 +2,7 @@
 //! a loaded machine mean little; instructions are deterministic):
 //!
 //! ```sh
-//! cargo build --release -p screwgen-robots --example tree_instructions
+//! cargo build --release -p screwgen-robots --features instructions --example tree_instructions
 //! for what in none floor poses spatial poses-and-spatial poses+spatial all evaluator panda-tool panda-links \
 //!     scalar-poses-and-spatial panda-floor panda-poses-and-spatial panda-scalar-poses-and-spatial \
 //!     baxter-floor baxter-poses-and-spatial baxter-scalar-poses-and-spatial; do
@@ -34,9 +34,9 @@
 //! J^b adds to the poses and J^s by value and into):
 //!
 //! ```sh
-//! cargo run --release -p screwgen-robots --example tree_instructions -- times
-//! cargo run --release -p screwgen-robots --example tree_instructions -- times panda ps
-//! cargo run --release -p screwgen-robots --example tree_instructions -- times g1 into
+//! cargo run --release -p screwgen-robots --features instructions --example tree_instructions -- times
+//! cargo run --release -p screwgen-robots --features instructions --example tree_instructions -- times panda ps
+//! cargo run --release -p screwgen-robots --features instructions --example tree_instructions -- times g1 into
 //! ```
 
 use std::hint::black_box;
