@@ -456,69 +456,78 @@ impl<T: Real> Search<'_, T> {
         &self,
         k: usize,
         sign: T,
-        mut a: T,
-        mut b: T,
+        a: T,
+        b: T,
         stop: &dyn Fn(&Position<T>) -> bool,
     ) -> (T, Position<T>) {
-        let ratio: T = constant(0.618_033_988_749_894_9);
-        let width: T = of_scalar(1e-10, 1e-5);
-        let slot = |x: T| self.position(x, k);
-        let mut c = b - (b - a) * ratio;
-        let mut d = a + (b - a) * ratio;
-        let (mut pc, mut pd) = (slot(c), slot(d));
-        while b - a > width && !stop(&pc) && !stop(&pd) {
-            if sign * pc.margin > sign * pd.margin {
-                b = d;
-                d = c;
-                pd = pc;
-                c = b - (b - a) * ratio;
-                pc = slot(c);
-            } else {
-                a = c;
-                c = d;
-                pc = pd;
-                d = a + (b - a) * ratio;
-                pd = slot(d);
-            }
-        }
-        if stop(&pd) || (!stop(&pc) && sign * pd.margin > sign * pc.margin) {
-            (d, pd)
-        } else {
-            (c, pc)
-        }
+        golden(
+            (a, b),
+            of_scalar(1e-10, 1e-5),
+            usize::MAX,
+            |x| self.position(x, k),
+            |p| -(sign * p.margin),
+            stop,
+        )
     }
 
     /// The least `sign` · e of slot `k` in [a, b] (golden sections), and
     /// where.
-    fn least(&self, k: usize, sign: T, mut a: T, mut b: T) -> (T, T) {
-        let ratio: T = constant(0.618_033_988_749_894_9);
-        let mut c = b - (b - a) * ratio;
-        let mut d = a + (b - a) * ratio;
-        let value = |x: T| sign * self.error(x, k);
-        let (mut fc, mut fd) = (value(c), value(d));
-        for _ in 0..40 {
-            if fc <= T::zero() || fd <= T::zero() {
-                break;
-            }
-            if fc < fd {
-                b = d;
-                d = c;
-                fd = fc;
-                c = b - (b - a) * ratio;
-                fc = value(c);
-            } else {
-                a = c;
-                c = d;
-                fc = fd;
-                d = a + (b - a) * ratio;
-                fd = value(d);
-            }
+    fn least(&self, k: usize, sign: T, a: T, b: T) -> (T, T) {
+        golden(
+            (a, b),
+            T::zero(),
+            40,
+            |x| sign * self.error(x, k),
+            |&e| e,
+            |&e| e <= T::zero(),
+        )
+    }
+}
+
+/// The least `key` of `value` on [a, b] by golden sections: at most
+/// `steps` of them, stopped once the bracket is `width` or narrower or a
+/// point is `done`. Of the last two points, the one `done` (the right one
+/// when both are), otherwise the one with the lesser key (the right one
+/// on a tie): where, and its value.
+fn golden<T: Real, V>(
+    (mut a, mut b): (T, T),
+    width: T,
+    steps: usize,
+    value: impl Fn(T) -> V,
+    key: impl Fn(&V) -> T,
+    done: impl Fn(&V) -> bool,
+) -> (T, V) {
+    let ratio: T = constant(0.618_033_988_749_894_9);
+    let mut c = b - (b - a) * ratio;
+    let mut d = a + (b - a) * ratio;
+    let (mut vc, mut vd) = (value(c), value(d));
+    for _ in 0..steps {
+        if b - a <= width || done(&vc) || done(&vd) {
+            break;
         }
-        if fc < fd {
-            (c, fc)
+        if key(&vc) < key(&vd) {
+            b = d;
+            d = c;
+            vd = vc;
+            c = b - (b - a) * ratio;
+            vc = value(c);
         } else {
-            (d, fd)
+            a = c;
+            c = d;
+            vc = vd;
+            d = a + (b - a) * ratio;
+            vd = value(d);
         }
+    }
+    let right = if done(&vc) == done(&vd) {
+        key(&vd) <= key(&vc)
+    } else {
+        done(&vd)
+    };
+    if right {
+        (d, vd)
+    } else {
+        (c, vc)
     }
 }
 
