@@ -8,30 +8,12 @@ use screwgen_robots::{LbrIiwa14R820, Panda, StanfordArm, Ur10, Ur5};
 
 use screwgen_testkit::Rng;
 
+use super::analytic_ik_search::{contains_joints, contains_within, joint_difference};
+
 const STANFORD: StanfordArm = StanfordArm { l0: 1.0, l1: 0.5 };
 
 fn pose_error(a: &Se3<f64>, b: &Se3<f64>) -> f64 {
     (a.to_homogeneous() - b.to_homogeneous()).amax()
-}
-
-/// a − b for a revolute joint (modulo 2π) or a prismatic one.
-fn joint_difference(a: f64, b: f64, revolute: bool) -> f64 {
-    if revolute {
-        screwgen_testkit::angle_difference(a, b)
-    } else {
-        a - b
-    }
-}
-
-/// Whether `theta` is among the solutions (to 1e-8, modulo 2π for revolute joints).
-fn contains<const N: usize>(
-    solutions: &screwgen::IkSolutions<f64, N>,
-    theta: &[f64; N],
-    revolute: &[bool; N],
-) -> bool {
-    solutions
-        .iter()
-        .any(|s| (0..N).all(|i| joint_difference(s[i], theta[i], revolute[i]).abs() < 1e-8))
 }
 
 /// 1000 configurations, half within the limits and half beyond (±2π, or
@@ -69,7 +51,7 @@ where
         let flags: Vec<bool> = solutions.entries().iter().map(|e| e.exact).collect();
         assert!(flags.windows(2).all(|w| w[0] || !w[1]), "{flags:?}");
         assert!(
-            contains(&solutions, &theta, &revolute),
+            contains_joints(&solutions, &theta, &revolute, 1e-8),
             "{theta:?} not among {solutions:?}"
         );
     }
@@ -570,7 +552,7 @@ fn panda_with_joint_7_held_reaches_the_target_and_includes_the_source() {
             }
         }
         assert!(
-            contains(&solutions, &theta, &[true; 7]),
+            contains_within(&solutions, &theta, 1e-8),
             "{theta:?} not among {solutions:?}"
         );
     }
@@ -668,7 +650,7 @@ fn panda_near_singularities_the_solver_says_so() {
     theta[1] = 0.01;
     let solutions = PandaHand.analytic_ik(&PandaHand.forward_kinematics(&theta), &[theta[6]]);
     assert_eq!(solutions.exact_count(), solutions.len());
-    assert!(contains(&solutions, &theta, &[true; 7]));
+    assert!(contains_within(&solutions, &theta, 1e-8));
 }
 
 /// The catalog's UR10 with a made-up calibration of the usual size

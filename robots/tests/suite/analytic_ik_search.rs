@@ -18,9 +18,29 @@ pub(super) fn contains_within<const N: usize>(
     theta: &[f64; N],
     tolerance: f64,
 ) -> bool {
+    contains_joints(solutions, theta, &[true; N], tolerance)
+}
+
+/// [`contains_within`] with the joints `revolute` does not mark compared
+/// as lengths (a − b, not modulo 2π).
+pub(super) fn contains_joints<const N: usize>(
+    solutions: &IkSolutions<f64, N>,
+    theta: &[f64; N],
+    revolute: &[bool; N],
+    tolerance: f64,
+) -> bool {
     solutions
         .iter()
-        .any(|s| (0..N).all(|i| angle_difference(s[i], theta[i]).abs() < tolerance))
+        .any(|s| (0..N).all(|i| joint_difference(s[i], theta[i], revolute[i]).abs() < tolerance))
+}
+
+/// a − b for a revolute joint (modulo 2π) or a prismatic one.
+pub(super) fn joint_difference(a: f64, b: f64, revolute: bool) -> f64 {
+    if revolute {
+        angle_difference(a, b)
+    } else {
+        a - b
+    }
 }
 
 /// Below this smallest singular value of the solved joints' body Jacobian

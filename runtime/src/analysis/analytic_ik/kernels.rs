@@ -1119,8 +1119,12 @@ type Angle<T> = (T, T, T);
 /// whether exact.
 type AnglePairs<T> = ([(Angle<T>, Angle<T>, i8); 2], usize, bool);
 
-/// Subproblem 2 (the generic `two_rotations`): (θ1, θ2) with
-/// rotate(k1, θ1, rotate(k2, θ2, p)) = q, each angle with its sine and cosine.
+/// Up to two (first, second, branch) pairs of subproblem 2 with angles of
+/// type `A`, how many, whether exact, and the margin.
+type PairsWithMargin<A, T> = ([(A, A, i8); 2], usize, bool, T);
+
+/// Subproblem 2 with each angle's sine and cosine: [`two_rotations_by`]
+/// with the kernels' subproblem 1.
 #[inline(always)]
 fn two_rotations<T: Real>(
     first_axis: &Vector3<T>,
@@ -1129,6 +1133,71 @@ fn two_rotations<T: Real>(
     q: &Vector3<T>,
     tolerances: &Tolerances<T>,
 ) -> AnglePairs<T> {
+    let (pairs, count, exact, _) =
+        two_rotations_by::<T, WithSinCos>(first_axis, second_axis, p, q, tolerances);
+    (pairs, count, exact)
+}
+
+/// Subproblem 1 as [`two_rotations_by`] takes it, the angle in the form
+/// its caller keeps. A trait rather than a closure or a function passed
+/// as `impl Fn`: its `#[inline(always)]` holds, where LLVM left the
+/// `Fn::call` of a function outlined (17 % more instructions a solve of
+/// the spherical wrist).
+pub(super) trait Subproblem1<T: Real> {
+    /// The angle: θ alone, or θ with its sine and cosine.
+    type Angle: Copy;
+    /// What fills the unused pair.
+    fn none() -> Self::Angle;
+    /// θ with rotate(k, θ, p) = q, and whether exact.
+    fn angle(
+        axis: &Vector3<T>,
+        p: &Vector3<T>,
+        q: &Vector3<T>,
+        tolerances: &Tolerances<T>,
+    ) -> (Self::Angle, bool);
+}
+
+/// The kernels' subproblem 1, [`rotation_to_point`]: θ, sin θ, cos θ.
+struct WithSinCos;
+
+impl<T: Real> Subproblem1<T> for WithSinCos {
+    type Angle = Angle<T>;
+
+    #[inline(always)]
+    fn none() -> Angle<T> {
+        (T::zero(), T::zero(), T::one())
+    }
+
+    #[inline(always)]
+    fn angle(
+        axis: &Vector3<T>,
+        p: &Vector3<T>,
+        q: &Vector3<T>,
+        tolerances: &Tolerances<T>,
+    ) -> (Angle<T>, bool) {
+        let (theta, sin, cos, exact) = rotation_to_point(axis, p, q, tolerances);
+        ((theta, sin, cos), exact)
+    }
+}
+
+/// Subproblem 2: (θ1, θ2) with rotate(k1, θ1, rotate(k2, θ2, p)) = q for
+/// two axes through one point (not parallel), subproblem 1 by `S`. The one implementation of the generic
+/// [`two_rotations`](super::subproblems::two_rotations) (angle only) and
+/// of the kernels' (with sine and cosine). Up to two pairs, `+` first,
+/// how many, whether exact (false when
+/// there is no exact pair and the least-squares one is returned, at a
+/// double root, or when an angle is undetermined), and how far inside its
+/// reach q is: γ² |k1 × k2|² / max(|p|, |q|)² (positive with two pairs,
+/// negative with none), γ the pairs' component along k1 × k2.
+#[inline(always)]
+pub(super) fn two_rotations_by<T: Real, S: Subproblem1<T>>(
+    first_axis: &Vector3<T>,
+    second_axis: &Vector3<T>,
+    p: &Vector3<T>,
+    q: &Vector3<T>,
+    tolerances: &Tolerances<T>,
+) -> PairsWithMargin<S::Angle, T> {
+    // c = rotate(k2, θ2, p) = rotate(k1, −θ1, q) = α k1 + β k2 + γ k1 × k2.
     let cross = first_axis.cross(second_axis);
     let cosine = first_axis.dot(second_axis);
     let sine_squared = cross.norm_squared();
@@ -1151,16 +1220,15 @@ fn two_rotations<T: Real>(
         exact = false;
     }
     let in_plane = first_axis * alpha + second_axis * beta;
-    let zero = (T::zero(), T::zero(), T::one());
-    let mut pairs = [(zero, zero, 0i8); 2];
+    let mut pairs = [(S::none(), S::none(), 0i8); 2];
     let count = if gamma > T::zero() { 2 } else { 1 };
     for (index, sign) in [(0usize, T::one()), (1, -T::one())].into_iter().take(count) {
         let c = in_plane + cross * (sign * gamma);
-        let (second, sin2, cos2, second_exact) = rotation_to_point(second_axis, p, &c, tolerances);
-        let (first, sin1, cos1, first_exact) = rotation_to_point(first_axis, &c, q, tolerances);
+        let (second, second_exact) = S::angle(second_axis, p, &c, tolerances);
+        let (first, first_exact) = S::angle(first_axis, &c, q, tolerances);
         exact &= second_exact && first_exact;
         let branch = if count == 2 { [1, -1][index] } else { 0 };
-        pairs[index] = ((first, sin1, cos1), (second, sin2, cos2), branch);
+        pairs[index] = (first, second, branch);
     }
-    (pairs, count, exact)
+    (pairs, count, exact, rest / (scale * scale))
 }

@@ -7,6 +7,7 @@
 
 use nalgebra::Vector3;
 
+use crate::analysis::analytic_ik::kernels::{two_rotations_by, Subproblem1};
 use crate::scalar::real::{constant, is_double_precision, Real};
 
 /// The tolerances the subproblems judge exactness with, relative to the
@@ -229,7 +230,8 @@ pub(crate) fn two_rotations<T: Real>(
 
 /// [`two_rotations`] and how far inside its reach q is: γ² |k1 × k2|² /
 /// max(|p|, |q|)² (positive with two pairs, negative with none), where γ
-/// is the pairs' component along k1 × k2.
+/// is the pairs' component along k1 × k2 ([`two_rotations_by`], which the
+/// kernels share, with this module's subproblem 1).
 #[inline(always)]
 pub(crate) fn two_rotations_with_margin<T: Real>(
     first_axis: &Vector3<T>,
@@ -238,39 +240,30 @@ pub(crate) fn two_rotations_with_margin<T: Real>(
     q: &Vector3<T>,
     tolerances: &Tolerances<T>,
 ) -> ([(T, T, i8); 2], usize, bool, T) {
-    // c = rotate(k2, θ2, p) = rotate(k1, −θ1, q) = α k1 + β k2 + γ k1 × k2.
-    let cross = first_axis.cross(second_axis);
-    let cosine = first_axis.dot(second_axis);
-    let sine_squared = cross.norm_squared();
-    let (along_first, along_second) = (first_axis.dot(q), second_axis.dot(p));
-    let alpha = (along_first - cosine * along_second) / sine_squared;
-    let beta = (along_second - cosine * along_first) / sine_squared;
-    let two: T = constant(2.0);
-    let scale = p.norm().max(q.norm());
-    let rest = p.norm_squared() - alpha * alpha - beta * beta - two * alpha * beta * cosine;
-    let gamma_squared = rest / sine_squared;
-    let mut exact = (p.norm() - q.norm()).abs() <= tolerances.reach * scale;
-    let gamma = if gamma_squared >= T::zero() {
-        gamma_squared.sqrt()
-    } else {
-        exact = false;
+    two_rotations_by::<T, AngleOnly>(first_axis, second_axis, p, q, tolerances)
+}
+
+/// This module's subproblem 1, [`rotation_to_point`] (the angle alone),
+/// for [`two_rotations_by`].
+struct AngleOnly;
+
+impl<T: Real> Subproblem1<T> for AngleOnly {
+    type Angle = T;
+
+    #[inline(always)]
+    fn none() -> T {
         T::zero()
-    };
-    if gamma * sine_squared.sqrt() <= tolerances.singular * scale {
-        exact = false;
     }
-    let in_plane = first_axis * alpha + second_axis * beta;
-    let mut pairs = [(T::zero(), T::zero(), 0i8); 2];
-    let count = if gamma > T::zero() { 2 } else { 1 };
-    for (index, sign) in [(0usize, T::one()), (1, -T::one())].into_iter().take(count) {
-        let c = in_plane + cross * (sign * gamma);
-        let (second, second_exact) = rotation_to_point(second_axis, p, &c, tolerances);
-        let (first, first_exact) = rotation_to_point(first_axis, &c, q, tolerances);
-        exact &= second_exact && first_exact;
-        let branch = if count == 2 { [1, -1][index] } else { 0 };
-        pairs[index] = (first, second, branch);
+
+    #[inline(always)]
+    fn angle(
+        axis: &Vector3<T>,
+        p: &Vector3<T>,
+        q: &Vector3<T>,
+        tolerances: &Tolerances<T>,
+    ) -> (T, bool) {
+        rotation_to_point(axis, p, q, tolerances)
     }
-    (pairs, count, exact, rest / (scale * scale))
 }
 
 /// t with |p + t v − q| = d for a unit direction v: a slide to a distance.
