@@ -29,7 +29,7 @@ pub struct Small;
 /// `sin_cos`), a fixed joint with a leftover mimic, and a frame on the base.
 #[derive(Kinematics)]
 #[chain(
-    urdf = "fixtures/tree.urdf",
+    urdf = "ui/fixtures/tree.urdf",
     base = "base",
     frames = ["pad", "right", "follower", "side", "base"]
 )]
@@ -49,7 +49,8 @@ pub struct Slider {
     pub reach: f32,
 }
 
-fn main() {
+/// Every struct and the methods a user calls first, used (the test calls it).
+pub fn run() {
     let _ = Fixture.frame_kinematics(&[0.1, 0.2, 0.3]);
     let _ = Fixture.frame_poses(&[0.1, 0.2, 0.3]);
     let _ = Fixture::FRAME_NAMES;
@@ -57,7 +58,10 @@ fn main() {
     let _ = Slider { reach: 0.5 }.frame_kinematics(&[0.1, 0.2]);
     let _ = Tree::joint_velocity_limits(&Slider { reach: 0.5 });
     let _ = Tree::joint_effort_limits(&Slider { reach: 0.5 });
-    let arm = Arm { d1: 0.089, a2: 0.425 };
+    let arm = Arm {
+        d1: 0.089,
+        a2: 0.425,
+    };
     let theta = [0.1, 0.2, 0.3, 0.4, 0.5];
     let _ = arm.kinematics(&theta);
     let _ = arm.forward_kinematics(&theta);

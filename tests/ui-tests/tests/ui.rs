@@ -1,5 +1,7 @@
-//! Compile errors of bad chains, pinned with their `.stderr`; and a good chain
-//! that compiles under `#![deny(warnings)]`.
+//! Compile errors of bad chains, pinned with their `.stderr` (the cases that
+//! must compile are tests/pass.rs: with no `pass` case, trybuild checks the
+//! cases with one `cargo check` of them all, and checks its dependencies
+//! rather than building them).
 //! Regenerate the snapshots with `TRYBUILD=overwrite cargo test -p screwgen-ui-tests --test ui`.
 
 use std::path::Path;
@@ -27,5 +29,4 @@ fn ui() {
     copy_fixtures();
     let t = trybuild::TestCases::new();
     t.compile_fail("ui/*/*.rs");
-    t.pass("pass/*.rs");
 }
