@@ -9,7 +9,15 @@
 
 use std::fmt::Write as _;
 
-use screwgen_testkit::Rng;
+// The test kit's generator, its file included rather than the kit as a
+// build-dependency: cargo gives the kit's host build the `nalgebra` feature
+// (the generator's tests ask for it), and so built nalgebra, simba and wide
+// for the host too (testkit/src/rng.rs).
+#[allow(dead_code)] // the methods this script does not call
+#[path = "../testkit/src/rng.rs"]
+mod rng;
+
+use rng::Rng;
 
 /// A coordinate: 0, a constant, or an expression of the fields `a` and `b`.
 /// Returns (attribute syntax, Rust expression over the struct value `s`).
