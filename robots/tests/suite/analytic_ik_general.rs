@@ -79,6 +79,96 @@ fn a_large_random_6r_arm_is_searched_in_2d_and_reaches_the_target() {
     assert!(tally.exact >= 600, "{tally:?}");
 }
 
+/// The six configurations of the skewed UR5 (of 2000, seed 2502) whose
+/// source the search used to miss though none is singular (σ_min of the
+/// body Jacobian 8.7e-3 to 8.4e-2): four where the θ5 part is so
+/// ill-conditioned (axes 4 and 5 12 mm from meeting) that its inversion
+/// spoilt the branches' θ5 (the θ3 part is inverted instead there), two
+/// next to a fold of the branches (found by bisecting the grid edges).
+#[test]
+fn the_skewed_ur5s_hard_sources_are_found() {
+    let arm = SkewedUr5;
+    let evaluator = arm.to_poe_chain().unwrap();
+    let hard: [[f64; 6]; 6] = [
+        [
+            -1.3222280379388553,
+            -2.990872031352549,
+            -0.3466766509955206,
+            0.5000816015133425,
+            -0.028642385007761728,
+            -0.823049071550507,
+        ],
+        [
+            -2.0171830907709962,
+            1.8220092653111082,
+            -0.21961889449842298,
+            -0.4649985795499947,
+            -3.062212144725982,
+            -2.7751008217473094,
+        ],
+        [
+            -2.9016688845834477,
+            0.6610032066383349,
+            -0.977251047479283,
+            -2.1925813532492056,
+            0.17116211474311038,
+            2.4635624902583966,
+        ],
+        [
+            2.8086501718271717,
+            1.7751696204087302,
+            1.2489477429612603,
+            -2.756767511530033,
+            0.07831208273295287,
+            1.7057714354987836,
+        ],
+        [
+            -1.628607021968271,
+            -2.602754073941329,
+            -0.46230560176911695,
+            -2.9815914691221224,
+            0.20526430131153495,
+            -1.2403460272081928,
+        ],
+        [
+            2.9809077437572156,
+            0.8155941309977957,
+            -0.35533598104471276,
+            -2.523737415635628,
+            3.0613635262139227,
+            -1.4534828519951557,
+        ],
+    ];
+    let missed: Vec<usize> = (0..hard.len())
+        .filter(|&k| {
+            let theta = hard[k];
+            let target = arm.forward_kinematics(&theta);
+            let solutions = arm.analytic_ik(&target, &[]);
+            exact_entries_reach(&arm, &evaluator, &theta, &target, &solutions);
+            assert!(sigma_min(&evaluator, &theta, None) > 5e-3);
+            !contains_within(&solutions, &theta, 1e-7)
+        })
+        .collect();
+    assert!(missed.is_empty(), "missed {missed:?}");
+}
+
+/// 2000 configurations of each general arm (scratch, not in CI: about a
+/// minute in the test profile): `cargo test -p screwgen-robots --test suite
+/// two_thousand -- --ignored --nocapture`.
+#[test]
+#[ignore]
+fn two_thousand_configurations_of_each_general_arm() {
+    let random = check(&RandomSixR, &RandomSixR.to_poe_chain().unwrap(), 2501, 2000);
+    let skewed = check(&SkewedUr5, &SkewedUr5.to_poe_chain().unwrap(), 2502, 2000);
+    let large = check(
+        &LargeRandomSixR,
+        &LargeRandomSixR.to_poe_chain().unwrap(),
+        2503,
+        2000,
+    );
+    println!("2000 each: random 6R {random:?}, skewed UR5 {skewed:?}, large random 6R {large:?}");
+}
+
 /// The class is in the impl's docs, and so is the search's tolerance: the
 /// generated `analytic_ik` is the 2D search (it finds what the run-time
 /// search finds).

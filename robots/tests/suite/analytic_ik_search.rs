@@ -155,11 +155,80 @@ fn the_offset_panda_is_searched_and_reaches_the_target() {
     println!("offset Panda: {tally:?}");
     assert!(tally.exact >= 4000, "{tally:?}");
     // Every source whose configuration is not classified singular is
-    // found; seed 606 has two singular ones (σ_min 1.6e-6 and 4.8e-4), both
-    // missed (a least-squares double root, and a near-double root within a
-    // sample interval).
+    // found; seed 606 has one singular one missed (σ_min 1.6e-6: the double
+    // root kept as least squares 6 mrad away; #188, σ_min 4.8e-4, is found
+    // since stop 34).
     assert_eq!(tally.source_missed, 0, "{tally:?}");
-    assert!(tally.singular_source_missed <= 2, "{tally:?}");
+    assert!(tally.singular_source_missed <= 1, "{tally:?}");
+}
+
+/// Five sources of the offset Panda (seed 606 #188, seed 2 #939, seed 3
+/// #32, #493, #994) the search used to miss, all near-singular (σ_min
+/// 2.3e-5 to 4.7e-3): two roots of one position within the first sample
+/// interval inside a window of reach, no sign change between them and the
+/// sample on the window's edge of the other exactness (the test of a dip
+/// needs neighbours of one exactness); now the least |e| between the edge's
+/// sample and the next is searched for by golden sections.
+#[test]
+fn the_offset_pandas_roots_just_inside_a_window_are_found() {
+    let hard: [[f64; 7]; 5] = [
+        [
+            0.029219875490247293,
+            -0.028711810959954454,
+            1.5211381685821173,
+            -0.5839972409759175,
+            1.972973363124186,
+            2.476084006541766,
+            2.8797154561253238,
+        ],
+        [
+            1.8354685950189755,
+            0.12728710638986174,
+            -0.20062869381357906,
+            -1.0009156503408887,
+            -1.713765930638471,
+            0.7107304193927998,
+            1.6168502602693562,
+        ],
+        [
+            0.35605004057144507,
+            0.4125134144592022,
+            -0.14377042367704673,
+            -1.6186473726244825,
+            -1.6558012879551525,
+            1.01338883257846,
+            -1.5123766933200835,
+        ],
+        [
+            1.006029421605274,
+            -0.10943693580925773,
+            -0.14015529569453777,
+            -0.24556534971122224,
+            2.1014725722913252,
+            3.372690664482857,
+            -1.7497629843089675,
+        ],
+        [
+            -0.16579348517240655,
+            0.8993226088532458,
+            2.573928223524938,
+            -2.280443355402774,
+            1.6678008098351422,
+            1.6664342244707449,
+            1.4011963385118622,
+        ],
+    ];
+    let evaluator = OffsetPanda.to_poe_chain().unwrap();
+    let missed: Vec<usize> = (0..hard.len())
+        .filter(|&k| {
+            let theta = hard[k];
+            let target = OffsetPanda.forward_kinematics(&theta);
+            let solutions = OffsetPanda.analytic_ik(&target, &[theta[6]]);
+            exact_entries_reach(&OffsetPanda, &evaluator, &theta, &target, &solutions);
+            !contains_within(&solutions, &theta, 1e-7)
+        })
+        .collect();
+    assert!(missed.is_empty(), "missed {missed:?}");
 }
 
 #[test]

@@ -16,7 +16,13 @@
 //! gives (cos θ5, sin θ5) as an affine function of (cos θ3, sin θ3), and
 //! cos² θ5 + sin² θ5 = 1 is a trigonometric polynomial of degree 2 in θ3:
 //! a quartic in tan(θ3/2), up to four roots (solved by Ferrari and polished
-//! by Newton). Otherwise one combination of the two equations holds θ3
+//! by Newton). Where the θ5 part is ill-conditioned (axes 4 and 5 near
+//! meeting or parallel: its normalised determinant below 0.1, 2e-4 on a
+//! UR5 with tilted axes) the affine map amplifies every error of θ3, so at
+//! each (θ1, θ2) whose θ3 part is better conditioned that part is inverted
+//! instead: (cos θ3, sin θ3) affine in (cos θ5, sin θ5), a quartic in
+//! tan(θ5/2). When the θ5 part is singular (normalised determinant ≤ 1e-9)
+//! one combination of the two equations holds θ3
 //! alone and the other θ5 (each a cos + b sin = c, two roots). θ4 then by
 //! subproblem 1. What is left is the orientation: R5ᵀ R4ᵀ ⋯ R1ᵀ R ω6 must be
 //! ω6 (R6 keeps ω6), two conditions; its components along two directions
@@ -36,7 +42,16 @@
 //!   a start);
 //! - every branch near a double root of the quartic, and every complex
 //!   pair's real part next to real branches: where branches appear or
-//!   merge (a fold of the branches over (θ1, θ2)), the minima say little.
+//!   merge (a fold of the branches over (θ1, θ2)), the minima say little;
+//! - where the θ5 part is ill-conditioned, instead of the complex pairs'
+//!   real parts (poor starts there: the normalised affine map of a
+//!   complex root): each grid edge along which the number of real
+//!   branches changes and a branch at an end has an error ≤ 0.5 is
+//!   bisected [`FOLD_BISECTIONS`] times towards the fold, and the two
+//!   nearest branches at the last point with them (their mean) are a
+//!   start. Near a fold the branches move fast (as the square root of the
+//!   distance to it): a solution less than a cell from the fold has no
+//!   grid point on its side close enough.
 //!
 //! From each start, Newton steps on four equations in the four unknowns
 //! (θ1, θ2, θ3, θ5): the two of joints 3 to 5 above and the residual (θ4
@@ -63,15 +78,17 @@
 //! a start lies in its basin of Newton's convergence; basins are about a
 //! grid cell (2π / [`GRID`]) wide or more except where the four equations
 //! are near-singular: at a singular configuration of the arm (two
-//! solutions merge; one of them may be returned for both), and, rarely,
-//! where joint 4's subproblem is near its own singularity though the arm
-//! is not. Measured (the robots suite, 300 random configurations anywhere
-//! on each of three general arms): every source found, except at singular
-//! configurations (least singular value of the body Jacobian below 1e-3);
-//! on 600 configurations each, one source missed on the skewed UR5 (the
-//! four equations' least singular value 3.6e-3 there, the arm's 2.2e-2)
-//! and one at a singular configuration of the large random arm (σ 6.7e-4,
-//! two solutions 0.006 apart).
+//! solutions merge; one of them may be returned for both), and next to a
+//! fold (the starts above). Measured (scratch runs of 2000 random
+//! configurations anywhere on each of the three general arms of the robots
+//! suite, the suite's seeds; CI runs 300): every source found except at
+//! singular configurations (least singular value of the body Jacobian
+//! below 1e-3: one on the random arm, σ 3.0e-4; two on the large one,
+//! σ 6.7e-4 and 7.4e-5, two solutions 4e-3 and 6e-4 apart). Before the
+//! θ3-part inversion and the fold bisection the skewed UR5 missed six of
+//! 2000 that are not singular (σ 8.7e-3 to 8.4e-2): four had their
+//! branches' θ5 spoilt by the ill-conditioned θ5 part, two lay next to a
+//! fold (one 0.08 of a cell from it).
 
 use nalgebra::{Matrix2, Matrix3, Matrix4, Vector2, Vector3, Vector4};
 
@@ -123,6 +140,22 @@ const SLOW: f64 = 1e-3;
 /// A Newton run that comes this near (in (θ1, θ2, θ3, θ5)) a root found
 /// already stops: it would converge to it.
 const KNOWN: f64 = 1e-3;
+
+/// Below this normalised determinant of the θ5 part (axes 4 and 5 near
+/// meeting or parallel), the θ3 part is inverted instead wherever its own
+/// is larger (a quartic in θ5).
+const REVERSE_BELOW: f64 = 0.1;
+
+/// Bisections of a grid edge to the fold where two branches merge.
+const FOLD_BISECTIONS: usize = 4;
+
+/// A grid edge is bisected for a fold when the error of a branch at one of
+/// its ends is at most this.
+const FOLD_ERROR: f64 = 0.5;
+
+/// The merging pair at a fold is a start when the error of one of them is
+/// at most this.
+const FOLD_START: f64 = 0.4;
 
 /// A cosine and a sine.
 type Turn<T> = Vector2<T>;
@@ -438,8 +471,16 @@ struct Reach<T: Real> {
 /// row that holds θ5 (`row`).
 #[derive(Clone, Copy, Debug)]
 enum Elbow<T> {
-    Inverted(Matrix2<T>),
-    Singular { null: Vector2<T>, row: usize },
+    /// The θ5 part's inverse, and its determinant over its rows' largest
+    /// sizes (1 for perpendicular rows of full size).
+    Inverted {
+        inverse: Matrix2<T>,
+        condition: T,
+    },
+    Singular {
+        null: Vector2<T>,
+        row: usize,
+    },
 }
 
 /// The problem of one target.
@@ -561,9 +602,29 @@ impl<T: Real> General<'_, T> {
         let mut pairs = [(Turn::zeros(), Turn::zeros(), false, T::zero()); 4];
         let mut count = 0;
         match self.elbow {
-            Elbow::Inverted(inverse) => {
-                let w = inverse * elbow_part;
-                let w0 = -(inverse * rhs);
+            Elbow::Inverted { inverse, condition } => {
+                // The better conditioned of the two parts inverted: the θ5
+                // part (u5 affine in u3, a quartic in θ3) or, where the θ5
+                // part is ill-conditioned (axes 4 and 5 near meeting or
+                // parallel) and the θ3 part here is better, the θ3 part
+                // (u3 affine in u5, a quartic in θ5).
+                let reversed = if condition < constant(REVERSE_BELOW) {
+                    let radius = reach.circle[1].norm_squared();
+                    let spread = reach.circle[0].norm().max(radius.sqrt());
+                    let here = elbow_part.determinant() / (radius * two * spread);
+                    if here.abs() > condition {
+                        elbow_part.try_inverse()
+                    } else {
+                        None
+                    }
+                } else {
+                    None
+                };
+                // other = w u + w0 on the unit circle.
+                let (w, w0) = match reversed {
+                    Some(elbow_inverse) => (elbow_inverse * self.wrist_part, elbow_inverse * rhs),
+                    None => (inverse * elbow_part, -(inverse * rhs)),
+                };
                 let s = w.transpose() * w;
                 let wt0 = w.transpose() * w0;
                 let half: T = constant(0.5);
@@ -574,11 +635,16 @@ impl<T: Real> General<'_, T> {
                     (s[(0, 0)] - s[(1, 1)]) * half,
                     s[(0, 1)],
                 ]);
-                for &(u3, real) in &roots[..found] {
-                    let u5 = w * u3 + w0;
-                    let length = u5.norm();
+                for &(u, real) in &roots[..found] {
+                    let other = w * u + w0;
+                    let length = other.norm();
                     let exact = real && (length - T::one()).abs() <= self.tolerances.singular;
-                    let u5 = u5 / length;
+                    let other = other / length;
+                    let (u3, u5) = if reversed.is_some() {
+                        (other, u)
+                    } else {
+                        (u, other)
+                    };
                     // How far the two equations are from holding (scaled).
                     let gap = if real {
                         T::zero()
@@ -862,7 +928,10 @@ fn problem<'a, T: Real>(
     let (r, reach) = (a.norm(), dx.norm().max(a.norm()));
     let normalised = wrist_part.determinant() / (r * r * two * reach);
     let elbow = if normalised.abs() > of_scalar(1e-9, 1e-5) {
-        Elbow::Inverted(wrist_part.try_inverse().unwrap_or(Matrix2::zeros()))
+        Elbow::Inverted {
+            inverse: wrist_part.try_inverse().unwrap_or(Matrix2::zeros()),
+            condition: normalised.abs(),
+        }
     } else {
         let height = wrist_part.row(0).transpose();
         let distance = wrist_part.row(1).transpose() / (two * reach);
@@ -1044,6 +1113,7 @@ pub fn general_search<T: Real>(
             add_checked(set, joints, home_pose, target, (angles, exact, branch));
         }
     };
+    let bisect_folds = matches!(general.elbow, Elbow::Inverted { condition, .. } if condition < constant(REVERSE_BELOW));
     let threshold: T = constant(0.75);
     let same: T = constant(0.25);
     let follow: T = constant(FOLLOW);
@@ -1080,7 +1150,8 @@ pub fn general_search<T: Real>(
                 });
                 // Where branches appear: a complex pair's real part next to
                 // real branches.
-                let fold = sample.gap > T::zero()
+                let fold = !bisect_folds
+                    && sample.gap > T::zero()
                     && sample.error - sample.gap < threshold
                     && [(1, 0), (GRID - 1, 0), (0, 1), (0, GRID - 1)]
                         .iter()
@@ -1149,6 +1220,99 @@ pub fn general_search<T: Real>(
                         angle(&mix(&|s| s.wrist)),
                     );
                     run(&start, 0);
+                }
+            }
+        }
+    }
+    // Folds: where the number of real branches changes along a grid edge,
+    // a pair of branches merges; next to a fold they move fast, so a
+    // solution there may have no start above. Where the θ5 part is
+    // ill-conditioned (folds sharp), the edge is bisected towards the fold
+    // and the merging pair (the nearest two) is a start.
+    let real = |cell: &([Sample<T>; 4], usize)| {
+        cell.0[..cell.1]
+            .iter()
+            .filter(|s| s.gap == T::zero())
+            .count()
+    };
+    let lowest = |cell: &([Sample<T>; 4], usize)| {
+        cell.0[..cell.1]
+            .iter()
+            .map(|s| s.error)
+            .fold(constant::<T>(16.0), |a, b| a.min(b))
+    };
+    let half: T = constant(0.5);
+    let (fold_error, fold_start): (T, T) = (constant(FOLD_ERROR), constant(FOLD_START));
+    for i in 0..if bisect_folds { GRID } else { 0 } {
+        for j in 0..GRID {
+            for (di, dj) in [(1, 0), (0, 1)] {
+                let (here, there) = (&cells[i][j], &cells[(i + di) % GRID][(j + dj) % GRID]);
+                let (count_here, count_there) = (real(here), real(there));
+                if count_here == count_there || lowest(here).min(lowest(there)) > fold_error {
+                    continue;
+                }
+                let (di, dj): (T, T) = (constant(di as f64), constant(dj as f64));
+                let along = |s: T| {
+                    let (t, axis) = general.turned_back(
+                        &cos_sin(at(i) + step * s * di),
+                        &cos_sin(at(j) + step * s * dj),
+                    );
+                    let (wrists, count) = general.wrists_at(&t, &axis);
+                    let mut cell = ([Sample::blank(); 4], count);
+                    for (slot, wrist) in cell.0.iter_mut().zip(&wrists[..count]) {
+                        *slot = Sample::of(wrist);
+                    }
+                    cell
+                };
+                let few = count_here.min(count_there);
+                // From the end with more real branches.
+                let ((mut from, mut from_cell), (to, to_cell)) = if count_here > count_there {
+                    ((T::zero(), *here), (T::one(), *there))
+                } else {
+                    ((T::one(), *there), (T::zero(), *here))
+                };
+                // Two folds on one edge at most (four branches to none).
+                for _ in 0..2 {
+                    let more = real(&from_cell);
+                    if more <= few {
+                        break;
+                    }
+                    let ((mut lo, mut lo_cell), (mut hi, mut hi_cell)) =
+                        ((from, from_cell), (to, to_cell));
+                    for _ in 0..FOLD_BISECTIONS {
+                        let mid = (lo + hi) * half;
+                        let cell = along(mid);
+                        if real(&cell) == more {
+                            (lo, lo_cell) = (mid, cell);
+                        } else {
+                            (hi, hi_cell) = (mid, cell);
+                        }
+                    }
+                    let branches = &lo_cell.0[..lo_cell.1];
+                    let mut pair = None;
+                    let mut nearest: T = constant(16.0);
+                    for (a, first) in branches.iter().enumerate() {
+                        for second in &branches[a + 1..] {
+                            let d = first.distance(second);
+                            if first.gap == T::zero() && second.gap == T::zero() && d < nearest {
+                                nearest = d;
+                                pair = Some((first, second));
+                            }
+                        }
+                    }
+                    if let Some((a, b)) = pair.filter(|(a, b)| a.error.min(b.error) <= fold_start) {
+                        let start = Vector4::new(
+                            at(i) + step * lo * di,
+                            at(j) + step * lo * dj,
+                            angle(&(a.elbow + b.elbow)),
+                            angle(&(a.wrist + b.wrist)),
+                        );
+                        run(&start, 0);
+                    }
+                    if real(&hi_cell) >= more {
+                        break;
+                    }
+                    (from, from_cell) = (hi, hi_cell);
                 }
             }
         }

@@ -41,15 +41,31 @@
 //! target within [`POSE_TOLERANCE`] (relative to the target's distance from
 //! the base, at least 1). A root whose pose misses by more than
 //! [`LEAST_SQUARES_REACH`] is dropped: a target out of reach gets no
-//! solution from the search, or only least-squares ones. What a search can
-//! miss: two zeros of one position's function within one sample interval
-//! (2π / [`SAMPLES`] in θ4) of each other that do not come near zero
-//! between them (they cancel as a sign change, and |e| keeps away from 0
-//! by more than the golden-section test takes): such a pair is a
-//! near-double root, next to a singularity (in the tests, the offset
-//! Panda's missed sources all have the smallest singular value of the
-//! six solved joints' body Jacobian below 0.01; the well-conditioned ones
-//! are all found).
+//! solution from the search, or only least-squares ones.
+//!
+//! Next to a window's edge, two roots of a position may lie in the first
+//! sample interval inside the window: no sign change between the samples,
+//! and the sample on the edge's side is of the other exactness, so the test
+//! of a dip (three samples of one sign) does not see them. Where |e| at the
+//! edge's reachable sample is below its value at the next sample and may
+//! dip to zero before it (within twice its step), the least |e| between
+//! them is found by golden sections (stopped once the parabola through the
+//! three least points keeps above half the least found), and a dip through
+//! zero gives both roots.
+//!
+//! Completeness: what a search can still miss is two zeros of one
+//! position's function within one sample interval (2π / [`SAMPLES`] in θ4)
+//! of each other whose dip is not seen: |e| at the sample between them
+//! above 0.05 (the test of a dip among the samples), or next to a
+//! window's edge with |e| rising less than the test above asks. Such a
+//! pair is a near-double root, next to a singularity. Measured on the
+//! offset Panda (1000 configurations within the limits for each of seeds
+//! 606, 1, 2, 3): the sources missed are 1, 4, 0 and 2 (2, 4, 1 and 5
+//! before stop 34), every one with the smallest singular value of the six
+//! solved joints' body Jacobian below 0.01 (the largest 7.1e-3); only the
+//! first (σ 1.6e-6) is flagged, by a least-squares double root 6 mrad away:
+//! the others return other solutions or none, and the set does not say
+//! that the target is near a singularity.
 
 use nalgebra::{Matrix3, Vector3};
 
@@ -388,6 +404,7 @@ impl<T: Real> Search<'_, T> {
         k: usize,
         reachable: (T, T),
         other: (T, T),
+        beyond: Option<(T, &[Position<T>; 4])>,
         add: &mut dyn FnMut(T, usize, bool),
     ) {
         let half: T = constant(0.5);
@@ -420,6 +437,43 @@ impl<T: Real> Search<'_, T> {
             }
         }
         self.fanned(inside, end, add);
+        // A pair of roots in the sample interval after `end` (inside the
+        // window) shows no sign change, and the dip of |e| between them
+        // has no neighbour of its exactness on the boundary's side for
+        // [`sampled_roots`]' test: where |e| at `end` is below its value
+        // at the next sample and may dip to zero before it (by twice its
+        // step), the least |e| between them by golden sections.
+        if let Some((next, further)) = beyond {
+            let ends = self.positions(end);
+            let two: T = constant(2.0);
+            // Every slot of the same subproblems (the same margin) as `k`.
+            for j in (0..4).filter(|&j| ends[j].margin == ends[k].margin) {
+                let (f_end, f_next) = (ends[j].error, further[j].error);
+                let (low, high) = (f_end.abs(), f_next.abs());
+                let dips = (f_end > T::zero()) == (f_next > T::zero())
+                    && low < high
+                    && low <= two * (high - low);
+                if !(ends[j].exact && further[j].exact && dips) {
+                    continue;
+                }
+                let sign = if f_end > T::zero() {
+                    T::one()
+                } else {
+                    -T::one()
+                };
+                let (a, fa, b, fb) = if end < next {
+                    (end, f_end, next, f_next)
+                } else {
+                    (next, f_next, end, f_end)
+                };
+                let (x, value) = self.least(j, sign, a, sign * fa, b, sign * fb);
+                if value <= T::zero() {
+                    let fx = sign * value;
+                    add(self.refine(j, a, fa, x, fx), j, true);
+                    add(self.refine(j, x, fx, b, fb), j, true);
+                }
+            }
+        }
     }
 
     /// The roots between `from` and `end`, sampled at [`BOUNDARY_SAMPLES`]
@@ -488,26 +542,45 @@ impl<T: Real> Search<'_, T> {
         }
     }
 
-    /// The least `sign` · e of slot `k` in [a, b] (golden sections), and
-    /// where.
-    fn least(&self, k: usize, sign: T, mut a: T, mut b: T) -> (T, T) {
+    /// The least `sign` · e of slot `k` in [a, b] (golden sections; `fa`
+    /// and `fb` its values at the ends), and where: stopped where it is at
+    /// most zero, or where the parabola through the three least points
+    /// found keeps its least value above half the least found (the dip does
+    /// not reach zero).
+    fn least(&self, k: usize, sign: T, mut a: T, mut fa: T, mut b: T, mut fb: T) -> (T, T) {
         let ratio: T = constant(0.618_033_988_749_894_9);
+        let half: T = constant(0.5);
         let mut c = b - (b - a) * ratio;
         let mut d = a + (b - a) * ratio;
         let value = |x: T| sign * self.error(x, k);
         let (mut fc, mut fd) = (value(c), value(d));
-        for _ in 0..40 {
+        for iteration in 0..40 {
             if fc <= T::zero() || fd <= T::zero() {
                 break;
             }
+            // The parabola through the least point and its neighbours.
+            let ((x0, f0), (x1, f1), (x2, f2)) = if fc < fd {
+                ((a, fa), (c, fc), (d, fd))
+            } else {
+                ((c, fc), (d, fd), (b, fb))
+            };
+            let (s0, s2) = ((f1 - f0) / (x1 - x0), (f2 - f1) / (x2 - x1));
+            let curvature = (s2 - s0) / (x2 - x0);
+            if iteration >= PARABOLA_AFTER && curvature > T::zero() {
+                let slope = s0 + curvature * (x1 - x0);
+                let lowest = f1 - slope * slope / (constant::<T>(4.0) * curvature);
+                if lowest > f1 * half {
+                    break;
+                }
+            }
             if fc < fd {
-                b = d;
+                (b, fb) = (d, fd);
                 d = c;
                 fd = fc;
                 c = b - (b - a) * ratio;
                 fc = value(c);
             } else {
-                a = c;
+                (a, fa) = (c, fc);
                 c = d;
                 fc = fd;
                 d = a + (b - a) * ratio;
@@ -522,6 +595,11 @@ impl<T: Real> Search<'_, T> {
     }
 }
 
+/// Golden-section steps of a dip of |e| after which the parabola through
+/// its three least points may stop it (the bracket is then 0.3% of the
+/// first, where the dip is near enough a parabola).
+const PARABOLA_AFTER: usize = 12;
+
 /// Samples between a reach boundary and the sample next to it.
 pub const BOUNDARY_SAMPLES: usize = 8;
 
@@ -532,13 +610,14 @@ const ROOTS: usize = 32;
 /// at [`SAMPLES`] points (`errors[i][k]` at `at(i)`): sign changes refined
 /// by `refine(k, a, fa, b, fb)`; at a sample nearer zero than its
 /// neighbours (within 0.05, all of one sign σ) the least σ e between the
-/// neighbours by `least(k, σ, a, b)`: two roots either side of it if it
-/// crosses zero, a double root (not simple) if it comes within `tolerance`.
+/// neighbours by `least(k, σ, a, σ fa, b, σ fb)`: two roots either side of
+/// it if it crosses zero, a double root (not simple) if it comes within
+/// `tolerance`.
 pub(crate) fn sampled_roots<T: Real, const K: usize>(
     errors: &[[T; K]; SAMPLES],
     at: &dyn Fn(usize) -> T,
     refine: &dyn Fn(usize, T, T, T, T) -> T,
-    least: &dyn Fn(usize, T, T, T) -> (T, T),
+    least: &dyn Fn(usize, T, T, T, T, T) -> (T, T),
     tolerance: T,
 ) -> ([(T, usize, bool); ROOTS], usize) {
     let mut roots = [(T::zero(), 0, false); ROOTS];
@@ -570,7 +649,7 @@ pub(crate) fn sampled_roots<T: Real, const K: usize>(
                 && (after > T::zero()) == (now > T::zero())
             {
                 let sign = if now > T::zero() { T::one() } else { -T::one() };
-                let (x, value) = least(k, sign, a - step, b);
+                let (x, value) = least(k, sign, a - step, sign * before, b, sign * after);
                 if value <= T::zero() {
                     let fx = sign * value;
                     push((refine(k, a - step, before, x, fx), k, true));
@@ -735,12 +814,17 @@ pub fn two_intersecting_search<T: Real>(
             }
             let (here, next) = ((at(i), now[k].margin), (at(i) + step, after[k].margin));
             if now[k].exact != after[k].exact {
-                let (reachable, other) = if now[k].exact {
-                    (here, next)
+                // The sample after the reachable one, away from the edge.
+                let (reachable, other, beyond) = if now[k].exact {
+                    (here, next, (at(i) - step, before))
                 } else {
-                    (next, here)
+                    (
+                        next,
+                        here,
+                        (at(i) + two * step, &samples[(i + 2) % SAMPLES]),
+                    )
                 };
-                search.near_boundary(k, reachable, other, &mut add);
+                search.near_boundary(k, reachable, other, Some(beyond), &mut add);
                 continue;
             }
             // Between three samples of one exactness, the margin at the
@@ -768,8 +852,8 @@ pub fn two_intersecting_search<T: Real>(
                 } else {
                     ((x, a), (x, b))
                 };
-                search.near_boundary(k, a, xa, &mut add);
-                search.near_boundary(k, b, xb, &mut add);
+                search.near_boundary(k, a, xa, None, &mut add);
+                search.near_boundary(k, b, xb, None, &mut add);
             } else if exact {
                 search.fanned(x, a, &mut add);
                 search.fanned(x, b, &mut add);
@@ -780,7 +864,7 @@ pub fn two_intersecting_search<T: Real>(
         &errors,
         &at,
         &|k, a, fa, b, fb| search.refine(k, a, fa, b, fb),
-        &|k, sign, a, b| search.least(k, sign, a, b),
+        &|k, sign, a, fa, b, fb| search.least(k, sign, a, fa, b, fb),
         of_scalar(ALIGNMENT_TOLERANCE, 1e-5),
     );
     for &(theta4, k, simple) in &roots[..count] {
