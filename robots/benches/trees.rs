@@ -16,7 +16,7 @@
 //!   sines and cosines in AVX2 lanes where the CPU has AVX2 and FMA, see
 //!   `screwgen::Tree`, and whole in AVX-512 where the derive chose so), its
 //!   scalar path (`scalar path/..`, one `sin_cos` per joint, what every
-//!   other CPU and no_std builds run) and its AVX2-lanes body (`AVX2
+//!   other CPU and no_std builds run) and its AVX2 path (`AVX2
 //!   lanes/..`, what a CPU with AVX2 but not AVX-512 runs), and the same
 //!   for `frame_kinematics` (poses, J^s and J^b) but the scalar path,
 //!   beside the floor; and `frame_poses_and_spatial_jacobians_into` and
@@ -32,7 +32,6 @@ use std::hint::black_box;
 
 use criterion::{Criterion, Throughput};
 use screwgen::__private::one_configuration::{self as oc, Path, TreeBodies};
-use screwgen::__private::ScalarTrig;
 use screwgen::{Chain, Kinematics, KinematicsBuffer, PoeTree, PosesAndSpatialBuffer, Tree};
 use screwgen_robots::{Baxter, PandaLinks, G1};
 
@@ -150,7 +149,11 @@ fn poses_and_spatial<T, const N: usize, const F: usize>(
     group.bench_function("scalar path/frame_poses_and_spatial_jacobians", |b| {
         b.iter(|| {
             for theta in inputs {
-                consume(&tree.poses_and_spatial_body::<ScalarTrig>(black_box(theta)));
+                consume(&oc::frame_poses_and_spatial_jacobians_on(
+                    Path::Scalar,
+                    tree,
+                    black_box(theta),
+                ));
             }
         })
     });

@@ -42,7 +42,6 @@
 use std::hint::black_box;
 
 use screwgen::__private::one_configuration::TreeBodies;
-use screwgen::__private::ScalarTrig;
 use screwgen::{Chain, Kinematics, KinematicsBuffer, PoeTree, PosesAndSpatialBuffer, Tree};
 use screwgen_robots::{Baxter, PandaLinks, G1};
 
@@ -75,28 +74,10 @@ fn least_interleaved(inputs_len: usize, runs: &[&dyn Fn()]) -> Vec<f64> {
     least
 }
 
-/// `frame_poses_and_spatial_jacobians` with the whole body compiled for
-/// AVX2 and FMA.
-///
-/// # Safety
-/// The CPU has AVX2 and FMA.
-#[target_feature(enable = "avx2,fma")]
-#[allow(clippy::type_complexity)]
-unsafe fn whole_body_avx2<T: TreeBodies<N, F>, const N: usize, const F: usize>(
-    tree: &T,
-    theta: &[f64; N],
-) -> (
-    [screwgen::Se3<f64>; F],
-    [screwgen::nalgebra::SMatrix<f64, 6, N>; F],
-) {
-    tree.poses_and_spatial_body::<screwgen::__private::LaneTrig>(theta)
-}
-
 /// The floor and each body of one robot on 1024 configurations within its
 /// limits, each as its `Tree` method runs it and on every path this CPU
-/// has (`Path`: the scalar path, the AVX2 lanes the methods take without
-/// AVX-512, the whole body in AVX-512), and for the poses with J^s also the
-/// whole body compiled for AVX2 (measured, not taken), in ns and × floor.
+/// has (`Path`: the scalar path, the path the methods take without
+/// AVX-512, the whole body in AVX-512), in ns and × floor.
 fn times<T, const N: usize, const F: usize>(name: &str, tree: &T)
 where
     T: Tree<N, F, Scalar = f64> + TreeBodies<N, F>,
@@ -153,19 +134,6 @@ where
             frame_poses_and_spatial_jacobians,
             frame_poses_and_spatial_jacobians_on
         );
-        // The alternative measured and not taken: the whole body compiled
-        // for AVX2 and FMA (16 registers), its sines and cosines in lanes.
-        if screwgen::SimdLevel::avx2().is_some() {
-            // SAFETY: the CPU has AVX2 and FMA.
-            let avx2 = || batch(&|theta| consume(&unsafe { whole_body_avx2(tree, theta) }));
-            let ns = least_interleaved(inputs.len(), &[&floor, &avx2]);
-            println!(
-                "  {:<19} whole AVX2 {:.1} ns ({:.2}x)",
-                "poses and J^s",
-                ns[1],
-                ns[1] / ns[0]
-            );
-        }
     }
     if wanted("body") {
         body!("J^b", frame_body_jacobians, frame_body_jacobians_on);
@@ -224,6 +192,20 @@ where
     }
 }
 
+/// The scalar path of `frame_poses_and_spatial_jacobians` (one `sin_cos`
+/// per joint), which the methods take on a CPU without AVX2 and FMA.
+#[allow(clippy::type_complexity)]
+fn scalar_poses_and_spatial<T: TreeBodies<N, F>, const N: usize, const F: usize>(
+    tree: &T,
+    theta: &[f64; N],
+) -> (
+    [screwgen::Se3<f64>; F],
+    [screwgen::nalgebra::SMatrix<f64, 6, N>; F],
+) {
+    use screwgen::__private::one_configuration::{self as oc, Path};
+    oc::frame_poses_and_spatial_jacobians_on(Path::Scalar, tree, theta)
+}
+
 /// Keeps a result alive in memory without moving it: `black_box(value)`
 /// copies it into the call's argument, and glibc copies large values
 /// (`frame_kinematics`' 14.4 KB) with `rep movsb`, which callgrind counts
@@ -276,20 +258,20 @@ fn main() {
             "evaluator" => consume(&evaluator.frame_kinematics(theta)),
             "panda-tool" => consume(&PandaTool.forward_kinematics(panda)),
             "panda-links" => consume(&PandaLinks.frame_poses(panda)),
-            "scalar-poses-and-spatial" => consume(&G1.poses_and_spatial_body::<ScalarTrig>(theta)),
+            "scalar-poses-and-spatial" => consume(&scalar_poses_and_spatial(&G1, theta)),
             "panda-floor" => instructions::floor(panda),
             "panda-poses-and-spatial" => {
                 consume(&PandaLinks.frame_poses_and_spatial_jacobians(panda))
             }
             "panda-scalar-poses-and-spatial" => {
-                consume(&PandaLinks.poses_and_spatial_body::<ScalarTrig>(panda))
+                consume(&scalar_poses_and_spatial(&PandaLinks, panda))
             }
             "baxter-floor" => instructions::floor(baxter),
             "baxter-poses-and-spatial" => {
                 consume(&Baxter.frame_poses_and_spatial_jacobians(baxter))
             }
             "baxter-scalar-poses-and-spatial" => {
-                consume(&Baxter.poses_and_spatial_body::<ScalarTrig>(baxter))
+                consume(&scalar_poses_and_spatial(&Baxter, baxter))
             }
             other => panic!("unknown `{other}`"),
         }

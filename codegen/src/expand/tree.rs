@@ -22,6 +22,11 @@ struct TreeFunctions {
     poses_and_spatial: FunctionBody,
     body: FunctionBody,
     all: FunctionBody,
+    /// The stores of what `poses_and_spatial` and `all` leave as they
+    /// start (an `f64` tree's; empty for an `f32` tree's), through raw
+    /// pointers: `start_statements`.
+    poses_and_spatial_start: TokenStream,
+    all_start: TokenStream,
     /// `frame_poses_lanes` and `frame_spatial_jacobians_lanes` (`LaneTree`).
     poses_lanes: FunctionBody,
     spatial_lanes: FunctionBody,
@@ -76,9 +81,33 @@ impl TreeFunctions {
                 ScalarType::F32 => render_body(&graph, signature, &outputs, Numbers::Scalar),
             }
         };
+        let start = |runs: &[(&[NodeId], Run)]| {
+            let outputs: Vec<NodeId> = (runs.iter())
+                .flat_map(|&(outputs, _)| outputs.iter().copied())
+                .collect();
+            let runs: Vec<Run> = runs.iter().map(|&(_, run)| run).collect();
+            let layout = Layout {
+                dof: tree.dof(),
+                frames: tree.frame_count(),
+                runs: &runs,
+            };
+            match tree.scalar {
+                ScalarType::F64 => start_statements(&graph, &outputs, &layout),
+                ScalarType::F32 => TokenStream::new(),
+            }
+        };
         let lanes = |outputs: &[NodeId]| render_body(&graph, signature, outputs, Numbers::Lanes);
         let (pose, jacobian) = (Run::Poses, Run::Jacobians);
         Self {
+            poses_and_spatial_start: start(&[
+                (&poses, pose("poses")),
+                (&spatial, jacobian("jacobians")),
+            ]),
+            all_start: start(&[
+                (&poses, pose("all[k].pose")),
+                (&spatial, jacobian("all[k].spatial_jacobian")),
+                (&all_body, jacobian("all[k].body_jacobian")),
+            ]),
             poses: render(&[(&poses, pose("poses"))]),
             spatial: render(&[(&spatial, jacobian("jacobians"))]),
             poses_and_spatial: render(&[
@@ -185,6 +214,87 @@ impl Layout<'_> {
             _ => 0.0,
         }
     }
+}
+
+/// The stores of the groups (poses, Jacobian columns) that a storing body
+/// with `layout` leaves because they are their start (identity poses, zero
+/// columns: `Places::initial`), written through raw pointers (`(*poses)[3]`,
+/// `(*all)[1].body_jacobian`) so that they may start a value that holds
+/// nothing yet: with the body they write every entry once. A frame's zero
+/// columns are one loop over their indices.
+fn start_statements(graph: &Graph, outputs: &[NodeId], layout: &Layout) -> TokenStream {
+    let place = |run: Run, frame: usize| -> TokenStream {
+        let (Run::Poses(path) | Run::Jacobians(path)) = run;
+        let place = match path.split_once("[k]") {
+            Some((array, field)) => format!("(*{array})[{frame}]{field}"),
+            None => format!("(*{path})[{frame}]"),
+        };
+        place.parse().expect("a place is Rust")
+    };
+    let mut groups = std::collections::BTreeMap::<usize, Vec<usize>>::new();
+    for k in 0..outputs.len() {
+        groups.entry(layout.group(k)).or_default().push(k);
+    }
+    // Each pose, and each frame's zero columns, in the order of the outputs.
+    let mut statements = TokenStream::new();
+    let mut columns: Vec<(TokenStream, Vec<usize>)> = Vec::new();
+    for (first, members) in groups {
+        let starts = |&k: &usize| graph.as_constant(outputs[k]) == Some(layout.initial(k));
+        if !members.iter().all(starts) {
+            continue;
+        }
+        match layout.locate(first) {
+            (run @ Run::Poses(_), frame, _) => {
+                let pose = place(run, frame);
+                statements.extend(quote!(#pose = sg::Se3::identity();));
+            }
+            (run @ Run::Jacobians(_), frame, entry) => {
+                let jacobian = place(run, frame);
+                match columns.last_mut() {
+                    Some((last, indices)) if last.to_string() == jacobian.to_string() => {
+                        indices.push(entry / 6)
+                    }
+                    _ => columns.push((jacobian, vec![entry / 6])),
+                }
+            }
+        }
+    }
+    for (jacobian, indices) in columns {
+        let indices: Vec<Literal> = indices.into_iter().map(Literal::usize_unsuffixed).collect();
+        statements.extend(match indices.as_slice() {
+            [index] => quote!(#jacobian.data.0[#index] = [0.0; 6];),
+            _ => quote! {
+                for i in [#(#indices),*] {
+                    #jacobian.data.0[i] = [0.0; 6];
+                }
+            },
+        });
+    }
+    statements
+}
+
+/// The body of a `*_start` function: `stores` in an `unsafe` block, and
+/// the pointers it does not write to named as unused.
+fn unsafe_stores(stores: &TokenStream, pointers: &[&str]) -> TokenStream {
+    let text = stores.to_string().replace(' ', "");
+    let unused: Vec<proc_macro2::Ident> = (pointers.iter())
+        .filter(|pointer| !text.contains(&format!("(*{pointer})")))
+        .map(|pointer| proc_macro2::Ident::new(pointer, proc_macro2::Span::call_site()))
+        .collect();
+    let unused = match unused.as_slice() {
+        [] => TokenStream::new(),
+        [pointer] => quote!(let _ = #pointer;),
+        _ => quote!(let _ = (#(#unused),*);),
+    };
+    let stores = match stores.is_empty() {
+        true => TokenStream::new(),
+        false => quote! {
+            // SAFETY: valid for writes (the caller's promise); each store is
+            // to a place of plain numbers, so nothing is read or dropped.
+            unsafe { #stores }
+        },
+    };
+    quote!(#unused #stores)
 }
 
 /// `impl Tree<N, F>` and the inherent items (`JOINT_NAMES`, `FRAME_NAMES`,
@@ -373,7 +483,9 @@ fn kinematics_methods(tree: &Tree, functions: &TreeFunctions) -> TokenStream {
 /// over `Trig: sg::SinCosMany`, `inline(always)` so that each `Tree` method
 /// compiles its own. Each body stores its outputs into the value it
 /// returns (poses that start as identities, Jacobians as zeros) as they are
-/// computed, skipping those equal to the start.
+/// computed, skipping those equal to the start. Poses and J^s, and all
+/// three, are only `_into` bodies: the by-value methods run them on a fresh
+/// value (`sg::one_configuration`), so each is compiled once per path.
 fn tree_bodies(target: &Target, tree: &Tree, functions: &TreeFunctions) -> TokenStream {
     let ident = target.ident;
     let (impl_generics, type_generics, where_clause) = target.generics.split_for_impl();
@@ -389,6 +501,8 @@ fn tree_bodies(target: &Target, tree: &Tree, functions: &TreeFunctions) -> Token
     let both_body = &functions.poses_and_spatial.statements;
     let body_body = &functions.body.statements;
     let all_body = &functions.all.statements;
+    let both_start = unsafe_stores(&functions.poses_and_spatial_start, &["poses", "jacobians"]);
+    let all_start = unsafe_stores(&functions.all_start, &["all"]);
     quote! {
         #[doc(hidden)]
         #[allow(clippy::approx_constant, clippy::excessive_precision)]
@@ -409,14 +523,11 @@ fn tree_bodies(target: &Target, tree: &Tree, functions: &TreeFunctions) -> Token
             }
 
             #[inline(always)]
-            fn poses_and_spatial_body<Trig: sg::SinCosMany>(
-                &self,
-                theta: &[f64; #dof],
-            ) -> ([sg::Se3<f64>; #frames], #jacobians_type) {
-                #poses
-                #jacobians
-                self.poses_and_spatial_into_body::<Trig>(theta, &mut poses, &mut jacobians);
-                (poses, jacobians)
+            unsafe fn poses_and_spatial_start(
+                poses: *mut [sg::Se3<f64>; #frames],
+                jacobians: *mut #jacobians_type,
+            ) {
+                #both_start
             }
 
             #[inline(always)]
@@ -437,17 +548,8 @@ fn tree_bodies(target: &Target, tree: &Tree, functions: &TreeFunctions) -> Token
             }
 
             #[inline(always)]
-            fn kinematics_body<Trig: sg::SinCosMany>(
-                &self,
-                theta: &[f64; #dof],
-            ) -> [sg::PoseAndJacobians<f64, #dof>; #frames] {
-                let mut all = [sg::PoseAndJacobians {
-                    pose: sg::Se3::identity(),
-                    spatial_jacobian: sg::SMatrix::<f64, 6, #dof>::zeros(),
-                    body_jacobian: sg::SMatrix::<f64, 6, #dof>::zeros(),
-                }; #frames];
-                self.kinematics_into_body::<Trig>(theta, &mut all);
-                all
+            unsafe fn kinematics_start(all: *mut [sg::PoseAndJacobians<f64, #dof>; #frames]) {
+                #all_start
             }
 
             #[inline(always)]

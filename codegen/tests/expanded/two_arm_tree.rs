@@ -124,14 +124,15 @@ const _: () = {
             jacobians
         }
         #[inline(always)]
-        fn poses_and_spatial_body<Trig: sg::SinCosMany>(
-            &self,
-            theta: &[f64; 3],
-        ) -> ([sg::Se3<f64>; 2], [sg::SMatrix<f64, 6, 3>; 2]) {
-            let mut poses = [sg::Se3::identity(); 2];
-            let mut jacobians = [sg::SMatrix::<f64, 6, 3>::zeros(); 2];
-            self.poses_and_spatial_into_body::<Trig>(theta, &mut poses, &mut jacobians);
-            (poses, jacobians)
+        unsafe fn poses_and_spatial_start(
+            poses: *mut [sg::Se3<f64>; 2],
+            jacobians: *mut [sg::SMatrix<f64, 6, 3>; 2],
+        ) {
+            let _ = poses;
+            unsafe {
+                (*jacobians)[0].data.0[2] = [0.0; 6];
+                (*jacobians)[1].data.0[1] = [0.0; 6];
+            }
         }
         #[inline(always)]
         fn poses_and_spatial_into_body<Trig: sg::SinCosMany>(
@@ -185,17 +186,13 @@ const _: () = {
             jacobians
         }
         #[inline(always)]
-        fn kinematics_body<Trig: sg::SinCosMany>(
-            &self,
-            theta: &[f64; 3],
-        ) -> [sg::PoseAndJacobians<f64, 3>; 2] {
-            let mut all = [sg::PoseAndJacobians {
-                pose: sg::Se3::identity(),
-                spatial_jacobian: sg::SMatrix::<f64, 6, 3>::zeros(),
-                body_jacobian: sg::SMatrix::<f64, 6, 3>::zeros(),
-            }; 2];
-            self.kinematics_into_body::<Trig>(theta, &mut all);
-            all
+        unsafe fn kinematics_start(all: *mut [sg::PoseAndJacobians<f64, 3>; 2]) {
+            unsafe {
+                (*all)[0].spatial_jacobian.data.0[2] = [0.0; 6];
+                (*all)[1].spatial_jacobian.data.0[1] = [0.0; 6];
+                (*all)[0].body_jacobian.data.0[2] = [0.0; 6];
+                (*all)[1].body_jacobian.data.0[1] = [0.0; 6];
+            }
         }
         #[inline(always)]
         fn kinematics_into_body<Trig: sg::SinCosMany>(

@@ -74,15 +74,15 @@ where
             }
         }
         let all = tree.frame_kinematics(&theta);
-        let scalar = tree.kinematics_body::<ScalarTrig>(&theta);
+        let scalar = oc::frame_kinematics_on(Path::Scalar, tree, &theta);
         evaluator.frame_kinematics_into(&theta, &mut oracle_buffer);
         tree.frame_kinematics_into(&theta, &mut method_buffers.0);
         tree.frame_poses_and_spatial_jacobians_into(&theta, &mut method_buffers.1);
         let mut into = vec![("method".to_string(), &*method_buffers.0, &*method_buffers.1)];
-        let detected = tree.kinematics_body::<DetectedTrig>(&theta);
         let oracle = evaluator.frame_kinematics(&theta);
         let (poses, spatial) = tree.frame_poses_and_spatial_jacobians(&theta);
-        let (scalar_poses, scalar_spatial) = tree.poses_and_spatial_body::<ScalarTrig>(&theta);
+        let (scalar_poses, scalar_spatial) =
+            oc::frame_poses_and_spatial_jacobians_on(Path::Scalar, tree, &theta);
         let lone_poses = tree.frame_poses(&theta);
         let lone_spatial = tree.frame_spatial_jacobians(&theta);
         let lone_body = tree.frame_body_jacobians(&theta);
@@ -109,18 +109,6 @@ where
                 ),
                 worst(lone_spatial[k].as_slice(), scalar_spatial[k].as_slice()),
                 worst(lone_body[k].as_slice(), scalar[k].body_jacobian.as_slice()),
-                worst(
-                    detected[k].pose.to_homogeneous().as_slice(),
-                    scalar[k].pose.to_homogeneous().as_slice(),
-                ),
-                worst(
-                    detected[k].spatial_jacobian.as_slice(),
-                    scalar[k].spatial_jacobian.as_slice(),
-                ),
-                worst(
-                    detected[k].body_jacobian.as_slice(),
-                    scalar[k].body_jacobian.as_slice(),
-                ),
             ];
             for difference in differences {
                 assert!(

@@ -121,14 +121,14 @@ impl<R, V> TreeBuffer<R, V> {
         self.value
     }
 
-    /// The value for an `_into` body that writes only what depends on θ:
-    /// first back at `start` where the buffer was changed by hand.
-    pub(crate) fn for_writing(&mut self, start: impl FnOnce() -> V) -> &mut V {
-        if !self.intact {
-            self.value = start();
-            self.intact = true;
-        }
-        &mut self.value
+    /// The value for an `_into` body that writes only what depends on θ,
+    /// and whether it must first be put back at its start (it was changed
+    /// by hand); the buffer counts as intact from now on, as it will be
+    /// once the body has run.
+    pub(crate) fn for_writing(&mut self) -> (*mut V, bool) {
+        let changed = !self.intact;
+        self.intact = true;
+        (&mut self.value, changed)
     }
 }
 

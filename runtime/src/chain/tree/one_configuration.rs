@@ -13,20 +13,24 @@
 //! sines and cosines eight at a time (`WideTrig`): the same
 //! operations and roundings (no contraction into FMA), in 32 vector
 //! registers instead of 16, so that far fewer values of a large body are
-//! spilled to the stack and read back. Compiling the whole body for AVX2
-//! (16 registers) was measured and lost: the G1 0.9x against 0.75x of the
-//! floor, the Panda's eight links 1.9x against 1.4x. Whole in AVX-512
+//! spilled to the stack and read back. Compiling the whole body of the
+//! poses, J^s or J^b alone for AVX2 (16 registers) was measured and lost:
+//! the G1 0.9x against 0.75x of the floor, the Panda's eight links 1.9x
+//! against 1.4x. The two bodies that write into a value (poses and J^s,
+//! and all three: `into_dispatchers!`) run whole for AVX2 on such a CPU,
+//! by value and into a kept buffer alike. Whole in AVX-512
 //! against the AVX2-lanes body, each of the five bodies of the G1, Baxter
 //! and the Panda's links was as fast or faster (Zen 5, `tree_instructions
 //! times`, least times over interleaved rounds; the G1's poses and J^s
 //! 0.61-0.71x of the floor against 0.62-0.79x in four runs), so there is no
 //! choice per body.
 
+use core::mem::MaybeUninit;
+
 use nalgebra::SMatrix;
 
 use crate::chain::serial::chain_trait::PoseAndJacobians;
-use crate::chain::tree::buffer::{KinematicsBuffer, PosesAndSpatialBuffer};
-use crate::chain::tree::tree_trait::Tree;
+use crate::chain::tree::buffer::TreeBuffer;
 use crate::geometry::se3::Se3;
 use crate::scalar::sin_cos_many::{
     lanes_in_one_configuration, whole_body_in_avx512, DetectedTrig, ScalarTrig, SinCosMany,
@@ -39,34 +43,49 @@ use crate::scalar::sin_cos_many::{
 use crate::scalar::sin_cos_many::{LaneTrig, WideTrig};
 
 /// The five bodies of a generated `f64` tree, generic over its sines and
-/// cosines. Implemented by the derive (`#[inline(always)]`, so that each
-/// dispatcher compiles them for its own instructions); not an API.
+/// cosines: poses and J^s, and all three, are written once each, as `_into`
+/// bodies that the by-value methods run on a fresh value. Implemented by
+/// the derive (`#[inline(always)]`, so that each dispatcher compiles them
+/// for its own instructions); not an API.
 pub trait TreeBodies<const N: usize, const F: usize> {
     /// `Tree::frame_poses`.
     fn poses_body<Trig: SinCosMany>(&self, theta: &[f64; N]) -> [Se3<f64>; F];
     /// `Tree::frame_spatial_jacobians`.
     fn spatial_body<Trig: SinCosMany>(&self, theta: &[f64; N]) -> [SMatrix<f64, 6, N>; F];
-    /// `Tree::frame_poses_and_spatial_jacobians`.
-    #[allow(clippy::type_complexity)]
-    fn poses_and_spatial_body<Trig: SinCosMany>(
-        &self,
-        theta: &[f64; N],
-    ) -> ([Se3<f64>; F], [SMatrix<f64, 6, N>; F]);
     /// `Tree::frame_body_jacobians`.
     fn body_jacobians_body<Trig: SinCosMany>(&self, theta: &[f64; N]) -> [SMatrix<f64, 6, N>; F];
-    /// `Tree::frame_kinematics`.
-    fn kinematics_body<Trig: SinCosMany>(&self, theta: &[f64; N]) -> [PoseAndJacobians<f64, N>; F];
-    /// `Tree::frame_poses_and_spatial_jacobians_into`: writes only the
-    /// entries that depend on θ (the rest stay as `poses` and `jacobians`
-    /// hold them: identities and zeros, or an earlier call's).
+    /// Writes what `poses_and_spatial_into_body` leaves (the identity poses
+    /// and zero columns that do not depend on θ), so that with it every
+    /// entry is written once: the start of a fresh value, or of a buffer
+    /// changed by hand.
+    ///
+    /// # Safety
+    /// `poses` and `jacobians` are valid for writes (they need hold nothing
+    /// yet).
+    unsafe fn poses_and_spatial_start(
+        poses: *mut [Se3<f64>; F],
+        jacobians: *mut [SMatrix<f64, 6, N>; F],
+    );
+    /// `Tree::frame_poses_and_spatial_jacobians_into` and (after
+    /// `poses_and_spatial_start`, on a fresh value)
+    /// `Tree::frame_poses_and_spatial_jacobians`: writes only the entries
+    /// that depend on θ (the rest stay as `poses` and `jacobians` hold
+    /// them: an earlier call's, or the start's).
     fn poses_and_spatial_into_body<Trig: SinCosMany>(
         &self,
         theta: &[f64; N],
         poses: &mut [Se3<f64>; F],
         jacobians: &mut [SMatrix<f64, 6, N>; F],
     );
-    /// `Tree::frame_kinematics_into`: writes only the entries that depend
-    /// on θ, as `poses_and_spatial_into_body`.
+    /// Writes what `kinematics_into_body` leaves, as
+    /// `poses_and_spatial_start`.
+    ///
+    /// # Safety
+    /// `all` is valid for writes (it need hold nothing yet).
+    unsafe fn kinematics_start(all: *mut [PoseAndJacobians<f64, N>; F]);
+    /// `Tree::frame_kinematics_into` and (after `kinematics_start`, on a
+    /// fresh value) `Tree::frame_kinematics`: writes only the entries that
+    /// depend on θ, as `poses_and_spatial_into_body`.
     fn kinematics_into_body<Trig: SinCosMany>(
         &self,
         theta: &[f64; N],
@@ -84,7 +103,8 @@ pub enum Path {
     /// The methods' path on a CPU with AVX2 and FMA but not AVX-512
     /// (available where `lanes_in_one_configuration`): `DetectedTrig`, the
     /// sines and cosines in AVX2 lanes, the body compiled as the caller is;
-    /// for the `_into` bodies the whole body compiled for AVX2 and FMA.
+    /// for poses and J^s, and all three (by value and into), the whole
+    /// body compiled for AVX2 and FMA.
     Lanes,
     /// The whole body in a function compiled for AVX-512, its sines and
     /// cosines in lanes (available where `whole_body_in_avx512`).
@@ -105,10 +125,11 @@ impl Path {
     }
 }
 
-/// One function per body, and its `_on` form: on a CPU with AVX-512 (F and
-/// VL) the whole body compiled for it, its sines and cosines in lanes;
-/// elsewhere the body with `DetectedTrig` (AVX2 lanes for the sines and
-/// cosines alone, or the scalar kernel).
+/// One function per body that returns its value (poses, J^s, J^b), and
+/// its `_on` form: on a CPU with AVX-512 (F and VL) the whole body compiled
+/// for it, its sines and cosines in lanes; elsewhere the body with
+/// `DetectedTrig` (AVX2 lanes for the sines and cosines alone, or the
+/// scalar kernel).
 macro_rules! dispatchers {
     ($($(#[$doc:meta])* $name:ident, $on:ident, $whole:ident, $body:ident -> $output:ty;)*) => {$(
         /// # Safety
@@ -174,80 +195,140 @@ dispatchers! {
     /// `Tree::frame_spatial_jacobians` of a generated `f64` tree.
     frame_spatial_jacobians, frame_spatial_jacobians_on, spatial_whole, spatial_body
         -> [SMatrix<f64, 6, N>; F];
-    /// `Tree::frame_poses_and_spatial_jacobians` of a generated `f64` tree.
-    frame_poses_and_spatial_jacobians, frame_poses_and_spatial_jacobians_on,
-        poses_and_spatial_whole, poses_and_spatial_body
-        -> ([Se3<f64>; F], [SMatrix<f64, 6, N>; F]);
     /// `Tree::frame_body_jacobians` of a generated `f64` tree.
     frame_body_jacobians, frame_body_jacobians_on, body_jacobians_whole, body_jacobians_body
         -> [SMatrix<f64, 6, N>; F];
-    /// `Tree::frame_kinematics` of a generated `f64` tree.
-    frame_kinematics, frame_kinematics_on, kinematics_whole, kinematics_body
-        -> [PoseAndJacobians<f64, N>; F];
 }
 
-/// The `_into` dispatchers: as the others, into the caller's buffer, which
-/// is first put back at its start where it was changed by hand
-/// (`TreeBuffer::value_mut`), so that the body need not write the entries
-/// that do not depend on θ; and on a CPU with AVX2 and FMA but not AVX-512
+/// A value written by `write`, which is given where to write it (valid for
+/// writes, holding nothing yet).
+///
+/// Each path of a by-value method calls it with its own `write`, so that
+/// the value is written where the caller keeps it: one `MaybeUninit`
+/// filled by either of three calls and then moved out was a copy of the
+/// whole value (`memcpy`, the Panda's links' 3.4 KB: about 100 ns, its
+/// loads reading back the body's narrower stores).
+///
+/// # Safety
+/// `write` leaves a value there.
+#[inline(always)]
+unsafe fn fresh<V>(write: impl FnOnce(*mut V)) -> V {
+    let mut value = MaybeUninit::<V>::uninit();
+    write(value.as_mut_ptr());
+    // SAFETY: `write` left a value (the caller's promise).
+    unsafe { value.assume_init() }
+}
+
+/// The two bodies that write into a value (`_into`), each run by two
+/// methods: into the caller's buffer, whose entries that do not depend on
+/// θ the body need not write (they hold an earlier call's), but which is
+/// first put back at its start where it was changed by hand
+/// (`TreeBuffer::value_mut`); and by value, into a fresh value that holds
+/// nothing yet. The start is the generated `*_start` function, which writes
+/// only what the body leaves (its identity poses and zero columns), so
+/// that a fresh value's entries are each written once, as the body that
+/// returned its own value wrote them (zeroing the whole value first cost
+/// the Panda's links about 30 ns of a 90 ns call).
+/// Both methods call the same three functions, each the body compiled once:
+/// on a CPU with AVX-512 (F and VL) the whole body compiled for it, its
+/// sines and cosines in lanes; on a CPU with AVX2 and FMA but not AVX-512
 /// the whole body compiled for AVX2 and FMA (`Path::Lanes`), not only its
 /// sines and cosines: the same operations (Rust contracts nothing into
-/// FMA), in VEX three-operand instructions. Measured on Zen 5 through
-/// `Path::Lanes` (`tree_instructions times g1 into`, two runs, × floor): the
-/// G1's `frame_kinematics_into` 0.79× whole in AVX2 against 1.56–1.61× with
-/// the sines and cosines alone in lanes (J^b then adds 0.26 of a floor to
-/// the poses and J^s instead of 1.00–1.05), its poses and J^s into 0.54×
-/// against 0.56×; the Panda's links and Baxter as fast or faster too.
+/// FMA), in VEX three-operand instructions; elsewhere the scalar path.
+/// Measured on Zen 5 through `Path::Lanes` (`tree_instructions times g1
+/// into`, two runs, × floor): the G1's `frame_kinematics_into` 0.79× whole
+/// in AVX2 against 1.56–1.61× with the sines and cosines alone in lanes
+/// (J^b then adds 0.26 of a floor to the poses and J^s instead of
+/// 1.00–1.05), its poses and J^s into 0.54× against 0.56×; the Panda's
+/// links and Baxter as fast or faster too. One body for both methods halves
+/// the code these two bodies compile to (a by-value body of its own per
+/// path was as large again).
 macro_rules! into_dispatchers {
-    ($($(#[$doc:meta])* $name:ident, $on:ident, $whole:ident, $whole_avx2:ident, $body:ident,
-        $buffer:ident, |$value:ident| ($($place:expr),*);)*) => {$(
+    ($($(#[$doc:meta])* $name:ident, $on:ident, $(#[$into_doc:meta])* $into:ident, $into_on:ident,
+        $scalar:ident, $whole:ident, $whole_avx2:ident, $run:ident, $run_on:ident, $ready:ident, $body:ident
+        -> $output:ty, |$value:ident| ($($place:expr),*), $start:ident($($start_place:expr),*);)*) => {$(
+        /// `*out` for the body: first its start where `fresh`.
+        ///
         /// # Safety
-        /// The CPU has AVX2 and FMA.
+        /// `out` is valid for writes, and holds a value unless `fresh`.
+        #[inline(always)]
+        unsafe fn $ready<'a, B: TreeBodies<N, F>, const N: usize, const F: usize>(
+            out: *mut $output,
+            fresh: bool,
+        ) -> &'a mut $output {
+            if fresh {
+                let $value = out;
+                // SAFETY: valid for writes (the caller's promise).
+                unsafe { B::$start($($start_place),*) };
+            }
+            // SAFETY: valid, and it holds a value now.
+            unsafe { &mut *out }
+        }
+
+        /// # Safety
+        /// `out` is valid for writes, and holds a value unless `fresh`.
+        unsafe fn $scalar<B: TreeBodies<N, F>, const N: usize, const F: usize>(
+            tree: &B,
+            theta: &[f64; N],
+            out: *mut $output,
+            fresh: bool,
+        ) {
+            // SAFETY: as the caller promises.
+            let $value = unsafe { $ready::<B, N, F>(out, fresh) };
+            tree.$body::<ScalarTrig>(theta, $($place),*)
+        }
+
+        /// # Safety
+        /// The CPU has AVX2 and FMA; `out` is valid for writes, and holds a
+        /// value unless `fresh`.
         #[cfg(all(
             feature = "simd",
             feature = "std",
             any(target_arch = "x86", target_arch = "x86_64")
         ))]
         #[target_feature(enable = "avx2,fma")]
-        unsafe fn $whole_avx2<B, const N: usize, const F: usize>(
+        unsafe fn $whole_avx2<B: TreeBodies<N, F>, const N: usize, const F: usize>(
             tree: &B,
             theta: &[f64; N],
-            out: &mut $buffer<B, N, F>,
-        ) where
-            B: TreeBodies<N, F> + Tree<N, F, Scalar = f64>,
-        {
-            let $value = out.for_writing($buffer::<B, N, F>::start);
+            out: *mut $output,
+            fresh: bool,
+        ) {
+            // SAFETY: as the caller promises.
+            let $value = unsafe { $ready::<B, N, F>(out, fresh) };
             tree.$body::<LaneTrig>(theta, $($place),*)
         }
 
         /// # Safety
-        /// The CPU has AVX-512 F and VL, AVX2 and FMA.
+        /// The CPU has AVX-512 F and VL, AVX2 and FMA; `out` is valid for
+        /// writes, and holds a value unless `fresh`.
         #[cfg(all(
             feature = "simd",
             feature = "std",
             any(target_arch = "x86", target_arch = "x86_64")
         ))]
         #[target_feature(enable = "avx512f,avx512vl,avx2,fma")]
-        unsafe fn $whole<B, const N: usize, const F: usize>(
+        unsafe fn $whole<B: TreeBodies<N, F>, const N: usize, const F: usize>(
             tree: &B,
             theta: &[f64; N],
-            out: &mut $buffer<B, N, F>,
-        ) where
-            B: TreeBodies<N, F> + Tree<N, F, Scalar = f64>,
-        {
-            let $value = out.for_writing($buffer::<B, N, F>::start);
+            out: *mut $output,
+            fresh: bool,
+        ) {
+            // SAFETY: as the caller promises.
+            let $value = unsafe { $ready::<B, N, F>(out, fresh) };
             tree.$body::<WideTrig>(theta, $($place),*)
         }
 
-        $(#[$doc])*
+        /// The body on the methods' path for this CPU.
+        ///
+        /// # Safety
+        /// `out` is valid for writes, and holds a value unless `fresh`.
         #[inline(always)]
-        pub fn $name<B, const N: usize, const F: usize>(
+        unsafe fn $run<B: TreeBodies<N, F>, const N: usize, const F: usize>(
             tree: &B,
             theta: &[f64; N],
-            out: &mut $buffer<B, N, F>,
-        ) where
-            B: TreeBodies<N, F> + Tree<N, F, Scalar = f64>,
-        {
+            out: *mut $output,
+            fresh: bool,
+        ) {
             #[cfg(all(
                 feature = "simd",
                 feature = "std",
@@ -255,45 +336,48 @@ macro_rules! into_dispatchers {
             ))]
             {
                 if whole_body_in_avx512() {
-                    // SAFETY: the CPU has them (asked by `whole_body_in_avx512`).
-                    return unsafe { $whole(tree, theta, out) };
+                    // SAFETY: the CPU has them (asked by `whole_body_in_avx512`);
+                    // `out` as the caller promises.
+                    return unsafe { $whole(tree, theta, out, fresh) };
                 }
                 if lanes_in_one_configuration() {
                     // SAFETY: the CPU has AVX2 and FMA (asked by
-                    // `lanes_in_one_configuration`).
-                    return unsafe { $whole_avx2(tree, theta, out) };
+                    // `lanes_in_one_configuration`); `out` as the caller promises.
+                    return unsafe { $whole_avx2(tree, theta, out, fresh) };
                 }
             }
-            let $value = out.for_writing($buffer::<B, N, F>::start);
-            tree.$body::<ScalarTrig>(theta, $($place),*)
+            // SAFETY: as the caller promises.
+            unsafe { $scalar(tree, theta, out, fresh) }
         }
 
-        /// The same body on `path` (tests and benchmarks), on the scalar
-        /// path where this CPU or build does not run `path`
-        /// (`Path::available`).
+        /// The body on `path`, on the scalar path where this CPU or build
+        /// does not run `path` (`Path::available`).
+        ///
+        /// # Safety
+        /// `out` is valid for writes, and holds a value unless `fresh`.
         #[inline(always)]
-        pub fn $on<B, const N: usize, const F: usize>(
+        unsafe fn $run_on<B: TreeBodies<N, F>, const N: usize, const F: usize>(
             path: Path,
             tree: &B,
             theta: &[f64; N],
-            out: &mut $buffer<B, N, F>,
-        ) where
-            B: TreeBodies<N, F> + Tree<N, F, Scalar = f64>,
-        {
+            out: *mut $output,
+            fresh: bool,
+        ) {
             #[cfg(all(
                 feature = "simd",
                 feature = "std",
                 any(target_arch = "x86", target_arch = "x86_64")
             ))]
             match path {
-                // SAFETY: the CPU has them (asked by `whole_body_in_avx512`).
+                // SAFETY: the CPU has them (asked by `whole_body_in_avx512`);
+                // `out` as the caller promises.
                 Path::WholeInAvx512 if whole_body_in_avx512() => {
-                    return unsafe { $whole(tree, theta, out) };
+                    return unsafe { $whole(tree, theta, out, fresh) };
                 }
                 // SAFETY: the CPU has AVX2 and FMA (asked by
-                // `lanes_in_one_configuration`).
+                // `lanes_in_one_configuration`); `out` as the caller promises.
                 Path::Lanes if lanes_in_one_configuration() => {
-                    return unsafe { $whole_avx2(tree, theta, out) };
+                    return unsafe { $whole_avx2(tree, theta, out, fresh) };
                 }
                 _ => {}
             }
@@ -303,20 +387,117 @@ macro_rules! into_dispatchers {
                 any(target_arch = "x86", target_arch = "x86_64")
             )))]
             let _ = path;
-            let $value = out.for_writing($buffer::<B, N, F>::start);
-            tree.$body::<ScalarTrig>(theta, $($place),*)
+            // SAFETY: as the caller promises.
+            unsafe { $scalar(tree, theta, out, fresh) }
+        }
+
+        $(#[$doc])*
+        #[inline(always)]
+        pub fn $name<B: TreeBodies<N, F>, const N: usize, const F: usize>(
+            tree: &B,
+            theta: &[f64; N],
+        ) -> $output {
+            #[cfg(all(
+                feature = "simd",
+                feature = "std",
+                any(target_arch = "x86", target_arch = "x86_64")
+            ))]
+            {
+                if whole_body_in_avx512() {
+                    // SAFETY: the CPU has them (asked by `whole_body_in_avx512`).
+                    return unsafe { fresh(|out| $whole(tree, theta, out, true)) };
+                }
+                if lanes_in_one_configuration() {
+                    // SAFETY: the CPU has AVX2 and FMA (asked by
+                    // `lanes_in_one_configuration`).
+                    return unsafe { fresh(|out| $whole_avx2(tree, theta, out, true)) };
+                }
+            }
+            // SAFETY: nothing asked of the CPU.
+            unsafe { fresh(|out| $scalar(tree, theta, out, true)) }
+        }
+
+        /// The same body on `path` (tests and benchmarks), on the scalar
+        /// path where this CPU or build does not run `path`
+        /// (`Path::available`).
+        #[inline(always)]
+        pub fn $on<B: TreeBodies<N, F>, const N: usize, const F: usize>(
+            path: Path,
+            tree: &B,
+            theta: &[f64; N],
+        ) -> $output {
+            #[cfg(all(
+                feature = "simd",
+                feature = "std",
+                any(target_arch = "x86", target_arch = "x86_64")
+            ))]
+            match path {
+                // SAFETY: the CPU has them (asked by `whole_body_in_avx512`).
+                Path::WholeInAvx512 if whole_body_in_avx512() => {
+                    return unsafe { fresh(|out| $whole(tree, theta, out, true)) };
+                }
+                // SAFETY: the CPU has AVX2 and FMA (asked by
+                // `lanes_in_one_configuration`).
+                Path::Lanes if lanes_in_one_configuration() => {
+                    return unsafe { fresh(|out| $whole_avx2(tree, theta, out, true)) };
+                }
+                _ => {}
+            }
+            #[cfg(not(all(
+                feature = "simd",
+                feature = "std",
+                any(target_arch = "x86", target_arch = "x86_64")
+            )))]
+            let _ = path;
+            // SAFETY: nothing asked of the CPU.
+            unsafe { fresh(|out| $scalar(tree, theta, out, true)) }
+        }
+
+        $(#[$into_doc])*
+        #[inline(always)]
+        pub fn $into<B: TreeBodies<N, F>, const N: usize, const F: usize>(
+            tree: &B,
+            theta: &[f64; N],
+            out: &mut TreeBuffer<B, $output>,
+        ) {
+            let (value, fresh) = out.for_writing();
+            // SAFETY: `value` is the buffer's, which holds a value.
+            unsafe { $run(tree, theta, value, fresh) }
+        }
+
+        /// The same body on `path` (tests and benchmarks), on the scalar
+        /// path where this CPU or build does not run `path`
+        /// (`Path::available`).
+        #[inline(always)]
+        pub fn $into_on<B: TreeBodies<N, F>, const N: usize, const F: usize>(
+            path: Path,
+            tree: &B,
+            theta: &[f64; N],
+            out: &mut TreeBuffer<B, $output>,
+        ) {
+            let (value, fresh) = out.for_writing();
+            // SAFETY: `value` is the buffer's, which holds a value.
+            unsafe { $run_on(path, tree, theta, value, fresh) }
         }
     )*};
 }
 
 into_dispatchers! {
+    /// `Tree::frame_poses_and_spatial_jacobians` of a generated `f64` tree.
+    frame_poses_and_spatial_jacobians, frame_poses_and_spatial_jacobians_on,
     /// `Tree::frame_poses_and_spatial_jacobians_into` of a generated `f64`
     /// tree.
     frame_poses_and_spatial_jacobians_into, frame_poses_and_spatial_jacobians_into_on,
-        poses_and_spatial_into_whole, poses_and_spatial_into_avx2, poses_and_spatial_into_body,
-        PosesAndSpatialBuffer,
-        |value| (&mut value.0, &mut value.1);
+        poses_and_spatial_scalar, poses_and_spatial_whole, poses_and_spatial_avx2,
+        poses_and_spatial_run, poses_and_spatial_run_on, poses_and_spatial_ready,
+        poses_and_spatial_into_body
+        -> ([Se3<f64>; F], [SMatrix<f64, 6, N>; F]),
+        |value| (&mut value.0, &mut value.1),
+        poses_and_spatial_start(&raw mut (*value).0, &raw mut (*value).1);
+    /// `Tree::frame_kinematics` of a generated `f64` tree.
+    frame_kinematics, frame_kinematics_on,
     /// `Tree::frame_kinematics_into` of a generated `f64` tree.
-    frame_kinematics_into, frame_kinematics_into_on, kinematics_into_whole, kinematics_into_avx2,
-        kinematics_into_body, KinematicsBuffer, |value| (value);
+    frame_kinematics_into, frame_kinematics_into_on, kinematics_scalar, kinematics_whole,
+        kinematics_avx2, kinematics_run, kinematics_run_on, kinematics_ready, kinematics_into_body
+        -> [PoseAndJacobians<f64, N>; F], |value| (value), kinematics_start(value);
 }
