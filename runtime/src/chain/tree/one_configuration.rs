@@ -261,7 +261,12 @@ macro_rules! into_dispatchers {
                 // SAFETY: valid for writes (the caller's promise).
                 unsafe { B::$start($($start_place),*) };
             }
-            // SAFETY: valid, and it holds a value now.
+            // SAFETY: valid and aligned (the caller's promise). A fresh value
+            // holds only the start's entries yet: the reference is given to
+            // the body alone, which writes every other entry (the start and
+            // the body are generated as complements: `start_statements` in
+            // the generator) before it reads any of them; its entries are
+            // plain `f64`s, so nothing is dropped.
             unsafe { &mut *out }
         }
 
