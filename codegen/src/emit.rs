@@ -116,6 +116,26 @@ pub struct Places<'a> {
     pub initial: &'a dyn Fn(usize) -> f64,
 }
 
+impl Places<'_> {
+    /// The groups of `outputs` in order, each with its outputs and whether
+    /// the body leaves it (every output the constant its place starts
+    /// with): the one rule by which a storing body skips a group, and by
+    /// which a tree's `*_start` writes exactly the groups skipped.
+    pub fn groups(&self, graph: &Graph, outputs: &[NodeId]) -> Vec<(usize, Vec<usize>, bool)> {
+        let mut members = std::collections::BTreeMap::<usize, Vec<usize>>::new();
+        for k in 0..outputs.len() {
+            members.entry((self.group)(k)).or_default().push(k);
+        }
+        (members.into_iter())
+            .map(|(group, members)| {
+                let starts = |&k: &usize| graph.as_constant(outputs[k]) == Some((self.initial)(k));
+                let left = members.iter().all(starts);
+                (group, members, left)
+            })
+            .collect()
+    }
+}
+
 /// Renders the nodes `outputs` need into one function body that writes
 /// output k to the place `place(k)` (`y[3][1]`) as soon as its value is
 /// computed, in the graph's order, instead of returning expressions: a
@@ -363,14 +383,8 @@ impl Renderer<'_> {
         let mut groups: Vec<(usize, Vec<usize>)> = Vec::new();
         let mut stored_at: Vec<Vec<usize>> = vec![Vec::new(); self.graph.len()];
         if let Some(places) = places {
-            let mut members = std::collections::BTreeMap::<usize, Vec<usize>>::new();
-            for k in 0..outputs.len() {
-                members.entry((places.group)(k)).or_default().push(k);
-            }
-            for (group, members) in members {
-                let starts =
-                    |&k: &usize| self.graph.as_constant(outputs[k]) == Some((places.initial)(k));
-                if members.iter().all(starts) {
+            for (group, members, left) in places.groups(self.graph, outputs) {
+                if left {
                     continue;
                 }
                 let last = members.iter().map(|&k| outputs[k].index()).max();

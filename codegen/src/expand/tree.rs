@@ -59,42 +59,21 @@ impl TreeFunctions {
         // An `f64` tree's bodies take every sine and cosine at once (in SIMD
         // lanes where the CPU has AVX2: `sg::one_configuration`) and store
         // each output into the value they return as soon as it is computed.
-        let render = |runs: &[(&[NodeId], Run)]| {
-            let outputs: Vec<NodeId> = (runs.iter())
-                .flat_map(|&(outputs, _)| outputs.iter().copied())
-                .collect();
-            match tree.scalar {
-                ScalarType::F64 => {
-                    let runs: Vec<Run> = runs.iter().map(|&(_, run)| run).collect();
-                    let layout = Layout {
-                        dof: tree.dof(),
-                        frames: tree.frame_count(),
-                        runs: &runs,
-                    };
-                    let places = Places {
-                        group: &|k| layout.group(k),
-                        store: &|group, values| layout.store(group, values),
-                        initial: &|k| layout.initial(k),
-                    };
-                    storing_body_sin_cos_many(&graph, signature, &outputs, places)
-                }
-                ScalarType::F32 => render_body(&graph, signature, &outputs, Numbers::Scalar),
+        let render = |runs: &[(&[NodeId], Run)]| match tree.scalar {
+            ScalarType::F64 => laid_out(tree, runs, |outputs, _, places| {
+                storing_body_sin_cos_many(&graph, signature, outputs, places)
+            }),
+            ScalarType::F32 => {
+                let outputs: Vec<NodeId> =
+                    runs.iter().flat_map(|&(o, _)| o.iter().copied()).collect();
+                render_body(&graph, signature, &outputs, Numbers::Scalar)
             }
         };
-        let start = |runs: &[(&[NodeId], Run)]| {
-            let outputs: Vec<NodeId> = (runs.iter())
-                .flat_map(|&(outputs, _)| outputs.iter().copied())
-                .collect();
-            let runs: Vec<Run> = runs.iter().map(|&(_, run)| run).collect();
-            let layout = Layout {
-                dof: tree.dof(),
-                frames: tree.frame_count(),
-                runs: &runs,
-            };
-            match tree.scalar {
-                ScalarType::F64 => start_statements(&graph, &outputs, &layout),
-                ScalarType::F32 => TokenStream::new(),
-            }
+        let start = |runs: &[(&[NodeId], Run)]| match tree.scalar {
+            ScalarType::F64 => laid_out(tree, runs, |outputs, layout, places| {
+                start_statements(&graph, outputs, layout, places)
+            }),
+            ScalarType::F32 => TokenStream::new(),
         };
         let lanes = |outputs: &[NodeId]| render_body(&graph, signature, outputs, Numbers::Lanes);
         let (pose, jacobian) = (Run::Poses, Run::Jacobians);
@@ -144,6 +123,30 @@ impl TreeFunctions {
 enum Run {
     Poses(&'static str),
     Jacobians(&'static str),
+}
+
+/// `emit` given the outputs of `runs` one after the other, where each goes
+/// (`Layout`) and the storing body's `Places` for it.
+fn laid_out<R>(
+    tree: &Tree,
+    runs: &[(&[NodeId], Run)],
+    emit: impl FnOnce(&[NodeId], &Layout, Places) -> R,
+) -> R {
+    let outputs: Vec<NodeId> = (runs.iter())
+        .flat_map(|&(outputs, _)| outputs.iter().copied())
+        .collect();
+    let runs: Vec<Run> = runs.iter().map(|&(_, run)| run).collect();
+    let layout = Layout {
+        dof: tree.dof(),
+        frames: tree.frame_count(),
+        runs: &runs,
+    };
+    let places = Places {
+        group: &|k| layout.group(k),
+        store: &|group, values| layout.store(group, values),
+        initial: &|k| layout.initial(k),
+    };
+    emit(&outputs, &layout, places)
 }
 
 /// Where each output of an `f64` body goes: the outputs are `runs` one
@@ -222,7 +225,12 @@ impl Layout<'_> {
 /// `(*all)[1].body_jacobian`) so that they may start a value that holds
 /// nothing yet: with the body they write every entry once. A frame's zero
 /// columns are one loop over their indices.
-fn start_statements(graph: &Graph, outputs: &[NodeId], layout: &Layout) -> TokenStream {
+fn start_statements(
+    graph: &Graph,
+    outputs: &[NodeId],
+    layout: &Layout,
+    places: Places,
+) -> TokenStream {
     let place = |run: Run, frame: usize| -> TokenStream {
         let (Run::Poses(path) | Run::Jacobians(path)) = run;
         let place = match path.split_once("[k]") {
@@ -231,16 +239,11 @@ fn start_statements(graph: &Graph, outputs: &[NodeId], layout: &Layout) -> Token
         };
         place.parse().expect("a place is Rust")
     };
-    let mut groups = std::collections::BTreeMap::<usize, Vec<usize>>::new();
-    for k in 0..outputs.len() {
-        groups.entry(layout.group(k)).or_default().push(k);
-    }
     // Each pose, and each frame's zero columns, in the order of the outputs.
     let mut statements = TokenStream::new();
     let mut columns: Vec<(TokenStream, Vec<usize>)> = Vec::new();
-    for (first, members) in groups {
-        let starts = |&k: &usize| graph.as_constant(outputs[k]) == Some(layout.initial(k));
-        if !members.iter().all(starts) {
+    for (first, _, left) in places.groups(graph, outputs) {
+        if !left {
             continue;
         }
         match layout.locate(first) {
