@@ -27,7 +27,8 @@ struct Tally {
 /// `runs` configurations in (−3.1, 3.1): every exact solution reaches the
 /// target to 1e-10 through the generated forward kinematics and the
 /// run-time evaluator, and the source is among the solutions unless the
-/// configuration is singular (σ_min below [`SINGULAR`], tallied).
+/// configuration is singular (σ_min below [`SINGULAR`], tallied), where
+/// the set is marked `near_singularity`.
 fn check<C: AnalyticIk<6, Scalar = f64>>(
     arm: &C,
     evaluator: &screwgen::PoeChain<f64, 6>,
@@ -50,6 +51,12 @@ fn check<C: AnalyticIk<6, Scalar = f64>>(
                 sigma < SINGULAR,
                 "source {theta:?} missed at σ_min {sigma:e}: {:?}",
                 solutions.entries()
+            );
+            // Two solutions merging, one perhaps returned for both: the
+            // set says it is near a singularity.
+            assert!(
+                solutions.near_singularity(),
+                "source {theta:?} missed unmarked at σ_min {sigma:e}"
             );
             tally.singular_missed += 1;
         }

@@ -84,8 +84,10 @@ pub(super) fn exact_entries_reach<C: Chain<N, Scalar = f64>, const N: usize>(
 }
 
 /// The tallies of [`check`]: exact solutions, least-squares ones, the
-/// times the source was flagged least squares, and the sources missed
-/// (apart: those classified singular, σ_min < [`SINGULAR`]).
+/// times the source was flagged least squares, the sources missed (apart:
+/// those classified singular, σ_min < [`SINGULAR`]), the sources missed
+/// whose set is not marked `near_singularity`, and the sets marked though
+/// the source is not classified singular.
 #[derive(Debug, Default)]
 struct Tally {
     exact: usize,
@@ -93,14 +95,16 @@ struct Tally {
     source_least_squares: usize,
     source_missed: usize,
     singular_source_missed: usize,
+    missed_unmarked: usize,
+    marked_clear: usize,
 }
 
 /// 1000 configurations from `draw`: every exact solution reaches the
 /// target to 1e-10 through the generated forward kinematics and the
 /// run-time evaluator, every solution holds the held value (joint `held`,
 /// if any); tallied: whether the source is among the solutions (to 1e-7),
-/// and flagged exact, and the source missed apart where the configuration
-/// is classified singular.
+/// and flagged exact, the source missed apart where the configuration is
+/// classified singular, and the set's `near_singularity` mark.
 fn check<C: AnalyticIk<N, Scalar = f64>, const N: usize>(
     arm: &C,
     evaluator: &screwgen::PoeChain<f64, N>,
@@ -122,8 +126,16 @@ fn check<C: AnalyticIk<N, Scalar = f64>, const N: usize>(
             exact_entries_reach(arm, evaluator, &theta, &target, &solutions);
         tally.exact += exact;
         tally.least_squares += least_squares;
+        let marked = solutions.near_singularity();
+        if marked && sigma_min(arm, &theta, held) >= SINGULAR {
+            tally.marked_clear += 1;
+        }
         if !contains_within(&solutions, &theta, 1e-7) {
             let sigma = sigma_min(arm, &theta, held);
+            if !marked {
+                println!("source missed unmarked at σ_min {sigma:.3e}: {theta:?}");
+                tally.missed_unmarked += 1;
+            }
             if sigma < SINGULAR {
                 tally.singular_source_missed += 1;
             } else {
@@ -180,6 +192,10 @@ fn the_offset_panda_is_searched_and_reaches_the_target() {
     // since stop 34).
     assert_eq!(tally.source_missed, 0, "{tally:?}");
     assert!(tally.singular_source_missed <= 1, "{tally:?}");
+    // A source missed is one the set says is near a singularity; of the
+    // 771 clear of one (σ_min ≥ 0.01), none is marked.
+    assert_eq!(tally.missed_unmarked, 0, "{tally:?}");
+    assert!(tally.marked_clear <= 2, "{tally:?}");
 }
 
 /// Five sources of the offset Panda (seed 606 #188, seed 2 #939, seed 3
@@ -251,6 +267,109 @@ fn the_offset_pandas_roots_just_inside_a_window_are_found() {
     assert!(missed.is_empty(), "missed {missed:?}");
 }
 
+/// Five more sources of the offset Panda the search used to miss (seed 1
+/// #157, #471, #870, seed 3 #689, #833; σ_min 4.7e-5 to 7.1e-3): two roots
+/// of one position within a sample of the dense samples beside a window's
+/// edge, or within the first sample interval inside a window with |e| at
+/// the edge's sample too far from zero for the old test of a dip (the
+/// searches of those dips are new); and one still missed (seed 1 #611,
+/// σ_min 1.8e-6: three roots all but merged, the flattest with slope 0.0027)
+/// that the set marks `near_singularity`.
+#[test]
+fn the_offset_pandas_near_merging_roots_are_found_or_marked() {
+    let found: [[f64; 7]; 5] = [
+        [
+            2.8023370713366655,
+            0.18269665962732407,
+            -1.9394660118258913,
+            -2.032996864964809,
+            1.494113328522206,
+            2.845376457745732,
+            2.5227897065200424,
+        ],
+        [
+            -2.8610492672848507,
+            0.5594056836019989,
+            -0.05948910133835916,
+            -0.8269059900090077,
+            -1.6098129370342007,
+            1.014829679325396,
+            -2.046077926970187,
+        ],
+        [
+            -1.816350966701327,
+            -0.7362143466775266,
+            0.18373703855121626,
+            -1.5141214444219533,
+            -1.565119400910519,
+            1.87214417334186,
+            0.550152056667506,
+        ],
+        [
+            2.8385740931645604,
+            -0.09471250447906154,
+            0.1179929802799764,
+            -0.8760085689917125,
+            1.9801217186810747,
+            1.3278292772901674,
+            -0.1885237512132969,
+        ],
+        [
+            2.207089073855848,
+            -1.6920056031778399,
+            2.78270142017525,
+            -1.9243779501030778,
+            1.5842918905464907,
+            3.1726750568299225,
+            1.2125391530130556,
+        ],
+    ];
+    let evaluator = OffsetPanda.to_poe_chain().unwrap();
+    let solve = |theta: &[f64; 7]| {
+        let target = OffsetPanda.forward_kinematics(theta);
+        let solutions = OffsetPanda.analytic_ik(&target, &[theta[6]]);
+        exact_entries_reach(&OffsetPanda, &evaluator, theta, &target, &solutions);
+        solutions
+    };
+    let missed: Vec<usize> = (0..found.len())
+        .filter(|&k| !contains_within(&solve(&found[k]), &found[k], 1e-7))
+        .collect();
+    assert!(missed.is_empty(), "missed {missed:?}");
+    let merged = [
+        -0.2681551083131324,
+        -1.3270056503462042,
+        1.4897237785561859,
+        -0.2883454296406036,
+        -2.2053160254758986,
+        0.4804192618265952,
+        1.6110628809932668,
+    ];
+    let solutions = solve(&merged);
+    assert!(solutions.near_singularity(), "{solutions:?}");
+    assert!(sigma_min(&OffsetPanda, &merged, Some(6)) < 1e-5);
+}
+
+/// 4000 configurations of the offset Panda within the limits (seeds 606,
+/// 1, 2, 3; CI runs seed 606's thousand above): every source not
+/// classified singular found, and every source missed marked
+/// `near_singularity` (`cargo test -p screwgen-robots --test suite
+/// four_thousand -- --ignored --nocapture`).
+#[test]
+#[ignore = "4000 configurations, ~30 s in the tests' profile"]
+fn four_thousand_offset_panda_configurations_are_found_or_marked() {
+    let limits = Panda.joint_limits();
+    let evaluator = OffsetPanda.to_poe_chain().unwrap();
+    for seed in [606, 1, 2, 3] {
+        let mut rng = Rng::new(seed);
+        let tally = check(&OffsetPanda, &evaluator, Some(6), &mut || {
+            rng.within(&limits)
+        });
+        println!("offset Panda, seed {seed}: {tally:?}");
+        assert_eq!(tally.source_missed, 0, "{tally:?}");
+        assert_eq!(tally.missed_unmarked, 0, "{tally:?}");
+    }
+}
+
 #[test]
 fn a_parallel_elbow_without_a_closed_form_is_searched() {
     let mut rng = Rng::new(607);
@@ -264,6 +383,7 @@ fn a_parallel_elbow_without_a_closed_form_is_searched() {
     assert!(tally.exact >= 4000, "{tally:?}");
     assert_eq!(tally.source_missed, 0, "{tally:?}");
     assert!(tally.singular_source_missed <= 10, "{tally:?}");
+    assert_eq!(tally.missed_unmarked, 0, "{tally:?}");
 }
 
 #[test]
@@ -279,4 +399,5 @@ fn a_search_read_from_the_tool_reaches_the_target() {
     assert!(tally.exact >= 4000, "{tally:?}");
     assert_eq!(tally.source_missed, 0, "{tally:?}");
     assert!(tally.singular_source_missed <= 10, "{tally:?}");
+    assert_eq!(tally.missed_unmarked, 0, "{tally:?}");
 }

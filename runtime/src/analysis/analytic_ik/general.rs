@@ -89,6 +89,16 @@
 //! 2000 that are not singular (σ 8.7e-3 to 8.4e-2): four had their
 //! branches' θ5 spoilt by the ill-conditioned θ5 part, two lay next to a
 //! fold (one 0.08 of a cell from it).
+//!
+//! Where two solutions merge the four equations' Jacobian is singular at
+//! them, so a root found where it is ill-conditioned (|det J| over the
+//! product of its columns' lengths below [`ILL_CONDITIONED`]), or a
+//! least-squares solution kept, marks the set
+//! [`near_singularity`](IkSolutions::near_singularity). In the same 6000
+//! configurations the three sources missed are all marked; marked are all
+//! 9 below σ_min 1e-4, 34 of 69 between 1e-4 and 1e-3, 23 of 591 between
+//! 1e-3 and 1e-2 and 4 of the 5331 above 0.01 (on the skewed UR5, whose θ5
+//! part is ill-conditioned everywhere).
 
 use nalgebra::{Matrix2, Matrix3, Matrix4, Vector2, Vector3, Vector4};
 
@@ -156,6 +166,21 @@ const FOLD_ERROR: f64 = 0.5;
 /// The merging pair at a fold is a start when the error of one of them is
 /// at most this.
 const FOLD_START: f64 = 0.4;
+
+/// Below this conditioning of the four equations' Jacobian at an exact
+/// root (|det J| over the product of its columns' lengths, 1 for
+/// orthogonal columns) the search marks its set
+/// [`near_singularity`](IkSolutions::near_singularity): there two
+/// solutions merge (the arm's Jacobian is singular with it), and the
+/// search may return one for both. Measured on the robots suite's three
+/// general arms (2000 configurations each): the three sources missed
+/// (least singular values of the body Jacobian 3.0e-4, 6.7e-4, 7.4e-5)
+/// have a root beside them at 3.4e-4, 1.2e-4 and 6.4e-5; of the 5331
+/// configurations whose least singular value is above 0.01, the least
+/// reads 7.6e-4 on the random arm and 1.5e-3 on the large one, and on the
+/// skewed UR5 (whose θ5 part is ill-conditioned everywhere) 1 % read below
+/// 1.9e-3.
+const ILL_CONDITIONED: f64 = 5e-4;
 
 /// A cosine and a sine.
 type Turn<T> = Vector2<T>;
@@ -867,6 +892,19 @@ impl<T: Real> General<'_, T> {
     }
 }
 
+/// |det J| over the product of the lengths of J's columns (Hadamard's
+/// ratio): in [0, 1], 1 for orthogonal columns, 0 for a singular J.
+fn conditioning<T: Real>(jacobian: &Matrix4<T>) -> T {
+    let lengths = jacobian
+        .column_iter()
+        .fold(T::one(), |product, column| product * column.norm());
+    if lengths > T::zero() {
+        jacobian.determinant().abs() / lengths
+    } else {
+        T::zero()
+    }
+}
+
 /// A point on axis 6 off axis 5: the point of axis 6 nearest axis 5, moved
 /// along axis 6 by `length` when axes 5 and 6 (nearly) meet.
 fn point_on_axis_6<T: Real>(j5: &Joint<T>, j6: &Joint<T>, length: T) -> Vector3<T> {
@@ -1099,6 +1137,9 @@ pub fn general_search<T: Real>(
             };
             roots[k] = x;
             let (angles, exact) = general.complete(&x, &wrist, &g.rotation);
+            if exact && conditioning(&general.jacobian(&x)) < constant(ILL_CONDITIONED) {
+                solutions.mark_near_singularity();
+            }
             if exact && known_count < MAX_SOLUTIONS {
                 known[known_count] = x;
                 known_count += 1;

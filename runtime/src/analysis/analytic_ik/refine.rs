@@ -245,5 +245,6 @@ where
         let (theta, size) = newton(chain, target, entry.theta, held);
         refined.push(theta, size <= exact_within, entry.branch);
     }
+    refined.keep_mark(solutions);
     refined
 }

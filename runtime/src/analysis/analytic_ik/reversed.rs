@@ -121,6 +121,7 @@ pub fn reversed_solutions<T: Real, const N: usize>(
         };
         reordered.push_holding(theta, entry.exact, branch, held);
     }
+    reordered.keep_mark(solutions);
     reordered
 }
 

@@ -53,19 +53,29 @@
 //! three least points keeps above half the least found), and a dip through
 //! zero gives both roots.
 //!
-//! Completeness: what a search can still miss is two zeros of one
-//! position's function within one sample interval (2π / [`SAMPLES`] in θ4)
-//! of each other whose dip is not seen: |e| at the sample between them
-//! above 0.05 (the test of a dip among the samples), or next to a
-//! window's edge with |e| rising less than the test above asks. Such a
-//! pair is a near-double root, next to a singularity. Measured on the
+//! The dense samples beside an edge are searched for dips too (a sample
+//! nearer zero than its two neighbours of its sign: two roots closer than
+//! those samples), and the first interval inside a window is searched
+//! whenever |e| at the edge's sample is below [`EDGE_DIP`], whatever its
+//! rise (the errors there change like the square root of the distance to
+//! the edge, so two roots may leave both samples of one sign far from
+//! zero).
+//!
+//! Completeness: what a search can still miss is two or three zeros of one
+//! position's function within one sample interval of each other whose dip
+//! is not seen (|e| at the samples around them above the tests' bounds).
+//! Such roots are nearly merged, next to a singularity, where the slope of
+//! e at them goes to zero with the least singular value of the six
+//! joints' Jacobian: a root found with |de/dθ4| below [`FLAT_ROOT`], or a
+//! least-squares solution kept (a double root), marks the set
+//! [`near_singularity`](IkSolutions::near_singularity). Measured on the
 //! offset Panda (1000 configurations within the limits for each of seeds
-//! 606, 1, 2, 3): the sources missed are 1, 4, 0 and 2 (2, 4, 1 and 5
-//! before stop 34), every one with the smallest singular value of the six
-//! solved joints' body Jacobian below 0.01 (the largest 7.1e-3); only the
-//! first (σ 1.6e-6) is flagged, by a least-squares double root 6 mrad away:
-//! the others return other solutions or none, and the set does not say
-//! that the target is near a singularity.
+//! 606, 1, 2, 3): the sources missed are 1, 1, 0 and 0 (2, 4, 1, 5 before
+//! stop 34, 1, 4, 0, 2 before stop 35), both at σ_min below 2e-6 (a double
+//! root kept as least squares 6 mrad away; three roots all but merged),
+//! and both sets are marked; of the 3045 configurations with σ_min above
+//! 0.01, 2 are marked (each with a least-squares solution); of the 21
+//! below 1e-4, 15 (all 4 below 1e-5).
 
 use nalgebra::{Matrix3, Vector3};
 
@@ -114,6 +124,15 @@ fn lesser<T: Real>(a: T, b: T) -> T {
         a
     } else {
         b
+    }
+}
+
+/// Two (angle, value) pairs, the lesser angle first.
+fn ordered<T: Real>(a: (T, T), b: (T, T)) -> ((T, T), (T, T)) {
+    if a.0 < b.0 {
+        (a, b)
+    } else {
+        (b, a)
     }
 }
 
@@ -314,8 +333,10 @@ impl<T: Real> Search<'_, T> {
         self.position(theta4, k).error
     }
 
-    /// The completed solution of slot `k` at θ4: θ5 and θ6 by subproblem 1.
-    fn complete(&self, theta4: T, k: usize) -> ([T; 6], bool, Branch) {
+    /// The completed solution of slot `k` at θ4 (θ5 and θ6 by subproblem
+    /// 1), and the slope of the error there (de/dθ4, by a forward
+    /// difference).
+    fn complete(&self, theta4: T, k: usize) -> (([T; 6], bool, Branch), T) {
         let position = self.position(theta4, k);
         let [j1, j2, j3, j4, j5, j6] = self.joints;
         let [theta1, theta2, theta3] = position.theta;
@@ -334,21 +355,19 @@ impl<T: Real> Search<'_, T> {
         let (theta6, exact6) = rotation_to_point(&j6.axis, &w, &j5.axis, &self.tolerances);
         let tolerance = of_scalar(ALIGNMENT_TOLERANCE, 1e-5);
         let exact = position.exact && position.error.abs() <= tolerance && exact5 && exact6;
-        let slope = if self.error(theta4 + of_scalar(1e-7, 1e-3), k) > position.error {
-            1
-        } else {
-            -1
-        };
+        let h: T = of_scalar(1e-7, 1e-3);
+        let slope = (self.error(theta4 + h, k) - position.error) / h;
         let branch = Branch {
             shoulder: position.shoulder,
             elbow: position.elbow,
-            wrist: slope,
+            wrist: if slope > T::zero() { 1 } else { -1 },
         };
-        (
+        let solution = (
             [theta1, theta2, theta3, theta4, theta5, theta6],
             exact,
             branch,
-        )
+        );
+        (solution, slope)
     }
 
     /// A zero of slot `k`'s error in [a, b], where the signs differ:
@@ -451,55 +470,66 @@ impl<T: Real> Search<'_, T> {
                 let (f_end, f_next) = (ends[j].error, further[j].error);
                 let (low, high) = (f_end.abs(), f_next.abs());
                 let dips = (f_end > T::zero()) == (f_next > T::zero())
-                    && low < high
-                    && low <= two * (high - low);
+                    && (low < high && low <= two * (high - low) || low < constant(EDGE_DIP));
                 if !(ends[j].exact && further[j].exact && dips) {
                     continue;
                 }
-                let sign = if f_end > T::zero() {
-                    T::one()
-                } else {
-                    -T::one()
-                };
-                let (a, fa, b, fb) = if end < next {
-                    (end, f_end, next, f_next)
-                } else {
-                    (next, f_next, end, f_end)
-                };
-                let (x, value) = self.least(j, sign, a, sign * fa, b, sign * fb);
-                if value <= T::zero() {
-                    let fx = sign * value;
-                    add(self.refine(j, a, fa, x, fx), j, true);
-                    add(self.refine(j, x, fx, b, fb), j, true);
-                }
+                self.dip(j, (end, f_end), (next, f_next), add);
             }
         }
     }
 
     /// The roots between `from` and `end`, sampled at [`BOUNDARY_SAMPLES`]
     /// points spaced as the squares of 0, 1/n, ..., 1 (dense at `from`,
-    /// where the errors change fastest), each sign change refined.
+    /// where the errors change fastest): each sign change refined, and each
+    /// sample nearer zero than its two neighbours of its sign (two roots
+    /// closer than the samples) a [`Search::dip`] between them.
     fn fanned(&self, from: T, end: T, add: &mut dyn FnMut(T, usize, bool)) {
         let n: T = constant(BOUNDARY_SAMPLES as f64);
-        let at = |j: usize| {
+        let at: [T; BOUNDARY_SAMPLES + 1] = core::array::from_fn(|j| {
             let s: T = constant::<T>(j as f64) / n;
             from + (end - from) * s * s
-        };
-        let mut before = (at(0), self.positions(at(0)).map(|p| p.error));
-        for j in 1..=BOUNDARY_SAMPLES {
-            let now = (at(j), self.positions(at(j)).map(|p| p.error));
-            for k in 0..4 {
-                let (fa, fb) = (before.1[k], now.1[k]);
+        });
+        let errors = at.map(|x| self.positions(x).map(|p| p.error));
+        // Slot k of neighbouring samples at once: an index loop reads plainest.
+        #[allow(clippy::needless_range_loop)]
+        for k in 0..4 {
+            for j in 0..BOUNDARY_SAMPLES {
+                let (fa, fb) = (errors[j][k], errors[j + 1][k]);
                 if fa != T::zero() && fb != T::zero() && (fa > T::zero()) != (fb > T::zero()) {
-                    let root = if before.0 < now.0 {
-                        self.refine(k, before.0, fa, now.0, fb)
-                    } else {
-                        self.refine(k, now.0, fb, before.0, fa)
-                    };
-                    add(root, k, true);
+                    let ((a, fa), (b, fb)) = ordered((at[j], fa), (at[j + 1], fb));
+                    add(self.refine(k, a, fa, b, fb), k, true);
                 }
             }
-            before = now;
+            for j in 1..BOUNDARY_SAMPLES {
+                let (before, now, after) = (errors[j - 1][k], errors[j][k], errors[j + 1][k]);
+                let sign = if now > T::zero() { T::one() } else { -T::one() };
+                if sign * before > T::zero()
+                    && sign * after > T::zero()
+                    && sign * now < sign * before
+                    && sign * now <= sign * after
+                {
+                    self.dip(k, (at[j - 1], before), (at[j + 1], after), add);
+                }
+            }
+        }
+    }
+
+    /// The roots of slot `k` in a dip of |e| between `a` and `b` (each with
+    /// its error there, both of one sign): the least |e| between them by
+    /// [`Search::least`]; a root either side of it where it crosses zero,
+    /// a double root (not simple: two solutions merged, kept as least
+    /// squares) where it comes within [`ALIGNMENT_TOLERANCE`].
+    fn dip(&self, k: usize, a: (T, T), b: (T, T), add: &mut dyn FnMut(T, usize, bool)) {
+        let ((a, fa), (b, fb)) = ordered(a, b);
+        let sign = if fa > T::zero() { T::one() } else { -T::one() };
+        let (x, value) = self.least(k, sign, a, sign * fa, b, sign * fb);
+        if value <= T::zero() {
+            let fx = sign * value;
+            add(self.refine(k, a, fa, x, fx), k, true);
+            add(self.refine(k, x, fx, b, fb), k, true);
+        } else if value <= of_scalar(ALIGNMENT_TOLERANCE, 1e-5) {
+            add(x, k, false);
         }
     }
 
@@ -522,6 +552,42 @@ impl<T: Real> Search<'_, T> {
             |p| -(sign * p.margin),
             stop,
         )
+    }
+
+    /// The roots of the four positions' errors sampled at [`SAMPLES`]
+    /// points over the turn (`errors[i]` at `at(i)`, a step apart): each
+    /// sign change refined, and each sample nearer zero than both its
+    /// neighbours, all three of one sign and within [`DIP`] of zero, a
+    /// [`Search::dip`] between the neighbours.
+    fn sampled(
+        &self,
+        errors: &[[T; 4]; SAMPLES],
+        at: &dyn Fn(usize) -> T,
+        add: &mut dyn FnMut(T, usize, bool),
+    ) {
+        let step = at(1) - at(0);
+        // Slot k of three samples at once: an index loop reads plainest.
+        #[allow(clippy::needless_range_loop)]
+        for k in 0..4 {
+            for i in 0..SAMPLES {
+                let before = errors[(i + SAMPLES - 1) % SAMPLES][k];
+                let now = errors[i][k];
+                let after = errors[(i + 1) % SAMPLES][k];
+                let (a, b) = (at(i), at(i) + step);
+                if now == T::zero() {
+                    add(a, k, true);
+                } else if after != T::zero() && (now > T::zero()) != (after > T::zero()) {
+                    add(self.refine(k, a, now, b, after), k, true);
+                } else if now.abs() <= before.abs()
+                    && now.abs() <= after.abs()
+                    && now.abs() < constant(DIP)
+                    && (before > T::zero()) == (now > T::zero())
+                    && (after > T::zero()) == (now > T::zero())
+                {
+                    self.dip(k, (a - step, before), (b, after), add);
+                }
+            }
+        }
     }
 
     /// The least `sign` · e of slot `k` in [a, b] (golden sections; `fa`
@@ -629,68 +695,29 @@ fn golden<T: Real, V>(
 /// first, where the dip is near enough a parabola).
 const PARABOLA_AFTER: usize = 12;
 
+/// The largest |e| of a sample at which [`Search::sampled`] looks for a
+/// dip between its neighbours.
+const DIP: f64 = 0.05;
+
+/// The largest |e| of the reachable sample next to a window's edge at
+/// which [`Search::near_boundary`] looks for a dip towards the next sample
+/// whatever their difference: next to the edge the errors change like the
+/// square root of the distance to it, so two roots in that first interval
+/// may leave both samples of one sign and far apart from zero.
+const EDGE_DIP: f64 = 0.1;
+
+/// Below this slope |de/dθ4| at a root the search marks its set
+/// [`near_singularity`](IkSolutions::near_singularity): where two or three
+/// roots merge the slope goes to zero (the six joints' Jacobian is
+/// singular there), and roots that close may lie within one sample and be
+/// missed. Measured on the offset Panda (4000 configurations within the
+/// limits): no source whose least singular value is above 0.01 has a root
+/// this flat (the least slope there 0.012), and the one source missed with
+/// exact roots found beside it (σ 1.8e-6, a triple root) has 0.0027.
+const FLAT_ROOT: f64 = 0.01;
+
 /// Samples between a reach boundary and the sample next to it.
 pub const BOUNDARY_SAMPLES: usize = 8;
-
-/// Up to this many roots of the four functions are kept.
-const ROOTS: usize = 32;
-
-/// The roots (θ, slot, simple) of up to four functions of an angle sampled
-/// at [`SAMPLES`] points (`errors[i][k]` at `at(i)`): sign changes refined
-/// by `refine(k, a, fa, b, fb)`; at a sample nearer zero than its
-/// neighbours (within 0.05, all of one sign σ) the least σ e between the
-/// neighbours by `least(k, σ, a, σ fa, b, σ fb)`: two roots either side of
-/// it if it crosses zero, a double root (not simple) if it comes within
-/// `tolerance`.
-pub(crate) fn sampled_roots<T: Real, const K: usize>(
-    errors: &[[T; K]; SAMPLES],
-    at: &dyn Fn(usize) -> T,
-    refine: &dyn Fn(usize, T, T, T, T) -> T,
-    least: &dyn Fn(usize, T, T, T, T, T) -> (T, T),
-    tolerance: T,
-) -> ([(T, usize, bool); ROOTS], usize) {
-    let mut roots = [(T::zero(), 0, false); ROOTS];
-    let mut count = 0;
-    let step = at(1) - at(0);
-    let near: T = constant(0.05);
-    let mut push = |root: (T, usize, bool)| {
-        if count < ROOTS {
-            roots[count] = root;
-            count += 1;
-        }
-    };
-    // Slot k of three samples at once: an index loop reads plainest.
-    #[allow(clippy::needless_range_loop)]
-    for k in 0..K {
-        for i in 0..SAMPLES {
-            let before = errors[(i + SAMPLES - 1) % SAMPLES][k];
-            let now = errors[i][k];
-            let after = errors[(i + 1) % SAMPLES][k];
-            let (a, b) = (at(i), at(i) + step);
-            if now == T::zero() {
-                push((a, k, true));
-            } else if after != T::zero() && (now > T::zero()) != (after > T::zero()) {
-                push((refine(k, a, now, b, after), k, true));
-            } else if now.abs() <= before.abs()
-                && now.abs() <= after.abs()
-                && now.abs() < near
-                && (before > T::zero()) == (now > T::zero())
-                && (after > T::zero()) == (now > T::zero())
-            {
-                let sign = if now > T::zero() { T::one() } else { -T::one() };
-                let (x, value) = least(k, sign, a - step, sign * before, b, sign * after);
-                if value <= T::zero() {
-                    let fx = sign * value;
-                    push((refine(k, a - step, before, x, fx), k, true));
-                    push((refine(k, x, fx, b, after), k, true));
-                } else if value <= tolerance {
-                    push((x, k, false));
-                }
-            }
-        }
-    }
-    (roots, count)
-}
 
 /// The largest entry of the difference of two poses' homogeneous matrices,
 /// relative to max(1, |target translation|).
@@ -759,6 +786,10 @@ pub(crate) fn add_checked<T: Real>(
         }
         solutions.remove(i);
     }
+    if !exact {
+        // Within reach but not exact: two roots merged (or nearly).
+        solutions.mark_near_singularity();
+    }
     solutions.push(wrapped, exact, branch);
 }
 
@@ -822,7 +853,10 @@ pub fn two_intersecting_search<T: Real>(
     let samples: [[Position<T>; 4]; SAMPLES] = core::array::from_fn(|i| search.positions(at(i)));
     let errors = samples.map(|positions| positions.map(|p| p.error));
     let mut add = |theta4: T, k: usize, simple: bool| {
-        let (theta, exact, branch) = search.complete(theta4, k);
+        let ((theta, exact, branch), slope) = search.complete(theta4, k);
+        if exact && simple && slope.abs() < constant(FLAT_ROOT) {
+            solutions.mark_near_singularity();
+        }
         let found = (theta, exact && simple, branch);
         add_checked(&mut solutions, joints, home_pose, target, found);
     };
@@ -889,16 +923,7 @@ pub fn two_intersecting_search<T: Real>(
             }
         }
     }
-    let (roots, count) = sampled_roots(
-        &errors,
-        &at,
-        &|k, a, fa, b, fb| search.refine(k, a, fa, b, fb),
-        &|k, sign, a, fa, b, fb| search.least(k, sign, a, fa, b, fb),
-        of_scalar(ALIGNMENT_TOLERANCE, 1e-5),
-    );
-    for &(theta4, k, simple) in &roots[..count] {
-        add(theta4, k, simple);
-    }
+    search.sampled(&errors, &at, &mut add);
     solutions
 }
 
@@ -935,5 +960,6 @@ pub fn held_solutions<T: Real, const N: usize>(
     for entry in solutions.entries() {
         set.push_holding(entry.theta, entry.exact, entry.branch, held);
     }
+    set.keep_mark(solutions);
     set
 }

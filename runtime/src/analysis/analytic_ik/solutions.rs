@@ -124,6 +124,9 @@ pub struct IkSolutions<T, const N: usize> {
     entries: [IkSolutionEntry<T, N>; MAX_SOLUTIONS],
     count: usize,
     revolute: [bool; N],
+    /// Set by a search class that met the target near a singularity (see
+    /// [`IkSolutions::near_singularity`]).
+    near: bool,
 }
 
 impl<T: Real, const N: usize> IkSolutions<T, N> {
@@ -139,7 +142,18 @@ impl<T: Real, const N: usize> IkSolutions<T, N> {
             entries: [blank; MAX_SOLUTIONS],
             count: 0,
             revolute,
+            near: false,
         }
+    }
+
+    /// Marks the set near a singularity (a search's near-double root).
+    pub(crate) fn mark_near_singularity(&mut self) {
+        self.near = true;
+    }
+
+    /// Keeps the search's mark of `other`, a set this one is made from.
+    pub(crate) fn keep_mark<const M: usize>(&mut self, other: &IkSolutions<T, M>) {
+        self.near |= other.near;
     }
 
     /// Adds a solution, wrapping its revolute angles; exact solutions are
@@ -332,6 +346,61 @@ impl<T: Real, const N: usize> IkSolutions<T, N> {
             .count()
     }
 
+    /// Whether a search class met the target near a singularity, where two
+    /// of its solutions merge: a root where the search's equations are
+    /// ill-conditioned (the 1D search's error with a slope below 0.01, the
+    /// 2D search's Jacobian near singular), or a least-squares solution
+    /// (two roots merged into one, kept within 1e-5 of the target). Next to
+    /// a singularity two solutions lie closer together than a search's
+    /// sampling resolves, so one of them may be missing or returned for
+    /// both; where the flag is down, the searches were tested to find every
+    /// source configuration (4000 random ones of the 1D search's offset
+    /// Panda, 6000 of the 2D search's arms: every source missed was
+    /// flagged).
+    ///
+    /// Only the searches (the chains with no closed form) set it: a closed
+    /// form finds every solution whatever the target, and marks those at a
+    /// singularity least squares (`exact: false` in
+    /// [`entries`](Self::entries)). Kept by
+    /// [`within_limits`](Self::within_limits).
+    ///
+    /// # Example
+    ///
+    /// ```
+    /// use screwgen::{AnalyticIk, Chain, Kinematics};
+    ///
+    /// // The Panda with joints 3 and 5 off the base axis and joint 7 held:
+    /// // no closed form, the 1D search.
+    /// #[derive(Kinematics)]
+    /// #[chain(
+    ///     revolute(omega = [0, 0, 1], q = [0, 0, 0]),
+    ///     revolute(omega = [0, 1, 0], q = [0, 0, 0.333]),
+    ///     revolute(omega = [0, 0, 1], q = [0.05, 0, 0]),
+    ///     revolute(omega = [0, -1, 0], q = [0.1325, 0, 0.649]),
+    ///     revolute(omega = [0, 0, 1], q = [0.05, 0, 0]),
+    ///     revolute(omega = [0, -1, 0], q = [0.05, 0, 1.033]),
+    ///     revolute(omega = [0, 0, -1], q = [0.138, 0, 0], name = "joint7"),
+    ///     g0(rotation = [[1, 0, 0], [0, -1, 0], [0, 0, -1]], translation = [0.138, 0, 0.926]),
+    ///     analytic_ik(free = ["joint7"]),
+    /// )]
+    /// struct OffsetPanda;
+    ///
+    /// let clear = [0.3, -0.4, 0.2, -1.9, 0.1, 1.6, 0.0];
+    /// let solutions = OffsetPanda.analytic_ik(&OffsetPanda.forward_kinematics(&clear), &[0.0]);
+    /// assert!(!solutions.near_singularity());
+    /// // Three roots of the search all but merged (the body Jacobian's least
+    /// // singular value 1.8e-6): flagged.
+    /// let merged = [
+    ///     -0.2681551083131324, -1.3270056503462042, 1.4897237785561859, -0.2883454296406036,
+    ///     -2.2053160254758986, 0.4804192618265952, 1.6110628809932668,
+    /// ];
+    /// let solutions = OffsetPanda.analytic_ik(&OffsetPanda.forward_kinematics(&merged), &[merged[6]]);
+    /// assert!(solutions.near_singularity());
+    /// ```
+    pub fn near_singularity(&self) -> bool {
+        self.near
+    }
+
     /// The joint values of each solution, exact ones first.
     ///
     /// # Example
@@ -443,6 +512,7 @@ impl<T: Real, const N: usize> IkSolutions<T, N> {
             kept.entries[kept.count] = IkSolutionEntry { theta, ..*entry };
             kept.count += 1;
         }
+        kept.near = self.near;
         kept
     }
 
@@ -530,6 +600,7 @@ impl<T: Real, const N: usize> IkSolutions<T, N> {
             }
             expanded.push_wrapped(theta, entry.exact, entry.branch);
         }
+        expanded.keep_mark(self);
         expanded
     }
 }
