@@ -712,7 +712,7 @@ fn calibrated_ur10_solutions_reach_the_target_and_include_the_source() {
     let idealised = screwgen::__private::ThreeParallelConstants::new(&joints, &home);
     let mut rng = Rng::new(1515);
     let (mut worst, mut before) = (0.0f64, 0.0f64);
-    let (mut eight, mut found, mut misses) = (0, 0, Vec::new());
+    let (mut eight, mut found, mut marked, mut misses) = (0, 0, 0, Vec::new());
     for _ in 0..1000 {
         let theta = rng.within(&Ur10Calibrated.joint_limits());
         let target = Ur10Calibrated.forward_kinematics(&theta);
@@ -751,22 +751,30 @@ fn calibrated_ur10_solutions_reach_the_target_and_include_the_source() {
             let smallest = JacobianSvd::new(&jacobian)
                 .unwrap()
                 .smallest_singular_value();
-            misses.push((smallest, off));
+            misses.push((smallest, off, solutions.near_singularity()));
+        }
+        if solutions.near_singularity() {
+            marked += 1;
         }
     }
     println!(
         "calibrated UR10, 1000 targets: the source among the solutions for {found} \
          (the others {misses:?}: smallest singular value at the source, distance to \
-         the nearest solution); 8 exact solutions for {eight}; largest residual of an \
+         the nearest solution, marked); 8 exact solutions for {eight}; largest residual of an \
          exact solution {worst:e}, of the idealised closed form's {before:e}"
     );
     assert!(worst < 1e-10);
     assert!(eight > 700, "{eight}");
     assert!(found >= 990, "{found}");
     assert!(
-        misses.iter().all(|&(smallest, _)| smallest < 0.02),
+        misses.iter().all(|&(smallest, _, _)| smallest < 0.02),
         "{misses:?}"
     );
+    // Each miss is one the set says is near a singularity, and few others
+    // are (two in 1000: σ_min 1.5e-4 and 4.1e-4).
+    assert!(misses.iter().all(|&(_, _, near)| near), "{misses:?}");
+    println!("marked near a singularity: {marked}");
+    assert!(marked <= 5, "{marked}");
     // The steps matter: the closed form alone misses by the calibration's size.
     assert!(before > 1e-7, "{before:e}");
 }

@@ -13,6 +13,7 @@
 
 use nalgebra::{Matrix6, SMatrix, Vector6};
 
+use crate::analysis::analytic_ik::search::{of_scalar, LEAST_SQUARES_REACH};
 use crate::analysis::analytic_ik::solutions::IkSolutions;
 use crate::chain::serial::chain_trait::Chain;
 use crate::geometry::se3::Se3;
@@ -240,10 +241,22 @@ where
     } else {
         1e-4
     });
+    let near_within: T = of_scalar(LEAST_SQUARES_REACH, 1e-2);
     let mut refined = IkSolutions::empty(solutions.revolute_joints());
     for entry in solutions.entries() {
         let (theta, size) = newton(chain, target, entry.theta, held);
-        refined.push(theta, size <= exact_within, entry.branch);
+        let exact = size <= exact_within;
+        // A root left least squares within reach of the target (as the
+        // searches keep theirs): the idealised chain's pair of roots merged
+        // into one where the chain's lie a few milliradians apart, next to
+        // a singularity; one of them may be missing. (Not a least-squares
+        // root of the idealised chain refined to an exact one: the
+        // idealised subproblems miss the chain's targets by the deviation,
+        // so most of its roots are least squares before the steps.)
+        if !exact && size <= near_within {
+            refined.mark_near_singularity();
+        }
+        refined.push(theta, exact, entry.branch);
     }
     refined.keep_mark(solutions);
     refined

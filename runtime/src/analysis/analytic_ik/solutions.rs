@@ -358,11 +358,16 @@ impl<T: Real, const N: usize> IkSolutions<T, N> {
     /// Panda, 6000 of the 2D search's arms: every source missed was
     /// flagged).
     ///
-    /// Only the searches (the chains with no closed form) set it: a closed
-    /// form finds every solution whatever the target, and marks those at a
-    /// singularity least squares (`exact: false` in
-    /// [`entries`](Self::entries)). Kept by
-    /// [`within_limits`](Self::within_limits).
+    /// The searches (the chains with no closed form) set it, and so does
+    /// the Newton refinement of a chain accepted within a tolerance (a
+    /// calibrated one, solved by its idealised chain's closed form), where
+    /// a root stays least squares within 1e-5 of the target: the idealised
+    /// pair merged where the chain's two roots lie a few milliradians apart
+    /// (tested on a calibrated UR10: its one source missed in 1000 is
+    /// marked). The closed form of an exact chain never sets it: it finds
+    /// every solution whatever the target, and marks those at a singularity
+    /// least squares (`exact: false` in [`entries`](Self::entries)). Kept
+    /// by [`within_limits`](Self::within_limits).
     ///
     /// # Example
     ///
