@@ -2,7 +2,8 @@
 //! joints' screw data. The derive calls the straight-line kernels of
 //! [`kernels`](super::kernels) instead (the same decomposition over
 //! precomputed constants); these stay as the independent implementation the
-//! tests compare them with.
+//! tests compare them with. The spherical wrist's two shoulder solvers also
+//! place the 1D search's wrist point ([`search`](super::search)).
 //!
 //! With g = g_d g0⁻¹ = exp(ξ_1 θ_1) ... exp(ξ_6 θ_6), each class splits g
 //! into subproblems:
@@ -26,8 +27,9 @@ use nalgebra::{Matrix3, Vector3};
 
 use crate::analysis::analytic_ik::solutions::{Branch, IkSolutions};
 use crate::analysis::analytic_ik::subproblems::{
-    rotate, rotation_to_distance, rotation_to_height, rotation_to_point, slide_to_distance,
-    two_rotations, Roots, Tolerances,
+    rotate, rotation_to_distance, rotation_to_distance_with_margin, rotation_to_height,
+    rotation_to_height_with_margin, rotation_to_point, slide_to_distance_with_margin,
+    two_rotations, two_rotations_with_margin, Roots, Tolerances,
 };
 use crate::chain::joint::{Joint, JointKind};
 use crate::geometry::se3::Se3;
@@ -64,7 +66,7 @@ fn axis_rotation<T: Real>(axis: &Vector3<T>, theta: T) -> Matrix3<T> {
 }
 
 /// exp(ξ θ) applied to a point.
-fn move_point<T: Real>(joint: &Joint<T>, theta: T, point: &Vector3<T>) -> Vector3<T> {
+pub(super) fn move_point<T: Real>(joint: &Joint<T>, theta: T, point: &Vector3<T>) -> Vector3<T> {
     if is_revolute(joint) {
         joint.point + rotate(&joint.axis, theta, &(point - joint.point))
     } else {
@@ -99,15 +101,16 @@ pub(super) fn perpendicular_to<T: Real>(axis: &Vector3<T>) -> Vector3<T> {
 
 /// θ1 placing `point` (which joints 2, 3, ... turn about axes parallel to
 /// `direction`) at `target`: ω2 · exp(−ξ1 θ1) target = ω2 · point
-/// (subproblem 4 in −θ1).
+/// (subproblem 4 in −θ1), and the subproblem's margin.
+#[inline]
 fn shoulder_roots<T: Real>(
     first: &Joint<T>,
     direction: &Vector3<T>,
     point: &Vector3<T>,
     target: &Vector3<T>,
     tolerances: &Tolerances<T>,
-) -> Roots<T> {
-    let mut roots = rotation_to_height(
+) -> (Roots<T>, T) {
+    let (mut roots, margin) = rotation_to_height_with_margin(
         &first.axis,
         &(target - first.point),
         direction,
@@ -115,7 +118,7 @@ fn shoulder_roots<T: Real>(
         tolerances,
     );
     roots.values = roots.values.map(|value| -value);
-    roots
+    (roots, margin)
 }
 
 /// Up to two (θ4, θ5, θ6, branch) triples, how many, and whether exact.
@@ -160,7 +163,7 @@ pub fn three_parallel<T: Real>(
     let sign4 = direction.dot(&j4.axis).signum();
     let wrist_point = meeting_point(j5, j6);
     let target_point = g.rotation * wrist_point + g.translation;
-    let shoulders = shoulder_roots(j1, &direction, &wrist_point, &target_point, &tolerances);
+    let (shoulders, _) = shoulder_roots(j1, &direction, &wrist_point, &target_point, &tolerances);
     for (theta1, shoulder) in shoulders.iter() {
         let rotation1 = rotation(j1, theta1);
         let reduced = rotation1.transpose() * g.rotation;
@@ -240,14 +243,22 @@ pub fn spherical_wrist<T: Real>(
     let [j1, j2, j3, ..] = joints;
     let wrist_point = meeting_point(&joints[3], &joints[4]);
     let target_point = g.rotation * wrist_point + g.translation;
-    let (positions, count) = match shoulder {
+    let mut positions = [(T::zero(), T::zero(), T::zero(), false, 0i8, 0i8); 4];
+    let mut count = 0;
+    let mut put = |_: usize, theta: [T; 3], exact: bool, branch: (i8, i8), _: T| {
+        positions[count] = (theta[0], theta[1], theta[2], exact, branch.0, branch.1);
+        count += 1;
+    };
+    let (point, target, slots) = (&wrist_point, &target_point, Slots::DISTINCT);
+    match shoulder {
         Shoulder::Intersecting => {
-            intersecting_positions(joints, &wrist_point, &target_point, &tolerances)
+            let centre = meeting_point(j1, j2);
+            intersecting_shoulder(joints, &centre, point, target, slots, &tolerances, &mut put)
         }
         Shoulder::ParallelElbow => {
-            parallel_positions(joints, &wrist_point, &target_point, &tolerances)
+            parallel_shoulder(joints, point, target, slots, &tolerances, &mut put)
         }
-    };
+    }
     for (theta1, theta2, theta3, position_exact, shoulder, elbow) in &positions[..count] {
         let arm = rotation(j1, *theta1) * rotation(j2, *theta2) * rotation(j3, *theta3);
         let wrist = arm.transpose() * g.rotation;
@@ -267,96 +278,153 @@ pub fn spherical_wrist<T: Real>(
     solutions
 }
 
-/// The placements of a spherical wrist's centre by joints 1 to 3: up to
-/// four (θ1, θ2, θ3, exact, shoulder branch, elbow branch), and how many.
-type Positions<T> = ([(T, T, T, bool, i8, i8); 4], usize);
-
-/// [`Positions`] of a shoulder whose axes 1 and 2 meet: θ3 from the
-/// distance of the wrist centre from the meeting point (a turn or a slide),
-/// then θ1, θ2 by subproblem 2.
-fn intersecting_positions<T: Real>(
-    joints: &[Joint<T>; 6],
-    wrist_point: &Vector3<T>,
-    target_point: &Vector3<T>,
-    tolerances: &Tolerances<T>,
-) -> Positions<T> {
-    let [j1, j2, j3, ..] = joints;
-    let mut positions = [(T::zero(), T::zero(), T::zero(), false, 0i8, 0i8); 4];
-    let mut count = 0;
-    let centre = meeting_point(j1, j2);
-    let distance = (target_point - centre).norm();
-    let elbows: Roots<T> = if is_revolute(j3) {
-        rotation_to_distance(
-            &j3.axis,
-            &(wrist_point - j3.point),
-            &(centre - j3.point),
-            distance,
-            tolerances,
-        )
-    } else {
-        slide_to_distance(&j3.axis, wrist_point, &centre, distance, tolerances)
-    };
-    for (theta3, elbow) in elbows.iter() {
-        let moved = move_point(j3, theta3, wrist_point);
-        let (pairs, pair_count, exact) = two_rotations(
-            &j1.axis,
-            &j2.axis,
-            &(moved - centre),
-            &(target_point - centre),
-            tolerances,
-        );
-        for (theta1, theta2, branch) in &pairs[..pair_count] {
-            positions[count] = (
-                *theta1,
-                *theta2,
-                theta3,
-                exact && elbows.exact,
-                *branch,
-                elbow,
-            );
-            count += 1;
-        }
-    }
-    (positions, count)
+/// Which placements of the wrist centre a shoulder solver hands on: of the
+/// four slots 2 · elbow root + shoulder root, the `wanted` ones; with
+/// `every`, a subproblem's single root fills both of its slots (the 1D
+/// search's four functions of θ4), else it is handed on once (the closed
+/// form's distinct solutions, in the order of the roots).
+#[derive(Clone, Copy, Debug)]
+pub(super) struct Slots {
+    wanted: [bool; 4],
+    every: bool,
 }
 
-/// [`Positions`] of a shoulder whose axes 2 and 3 are parallel: θ1 by
-/// subproblem 4 (the height along axis 2), θ3 by the distance subproblem,
-/// θ2 by subproblem 1.
-fn parallel_positions<T: Real>(
+impl Slots {
+    /// Each distinct placement once.
+    pub(super) const DISTINCT: Self = Self {
+        wanted: [true; 4],
+        every: false,
+    };
+
+    /// The `wanted` slots, each filled.
+    #[inline(always)]
+    pub(super) fn wanted(wanted: [bool; 4]) -> Self {
+        Self {
+            wanted,
+            every: true,
+        }
+    }
+
+    /// How many of a subproblem's `count` roots to take.
+    #[inline(always)]
+    fn roots(self, count: usize) -> usize {
+        if self.every {
+            2
+        } else {
+            count
+        }
+    }
+
+    /// Whether slot `k` is wanted.
+    #[inline(always)]
+    fn wants(self, k: usize) -> bool {
+        self.wanted[k]
+    }
+}
+
+/// Root `index` (0 or 1) of a subproblem and its branch sign; the one root
+/// for both when there is one.
+#[inline(always)]
+fn root<T: Real>(roots: &Roots<T>, index: usize) -> (T, i8) {
+    if roots.count == 2 {
+        (roots.values[index], [1, -1][index])
+    } else {
+        (roots.values[0], 0)
+    }
+}
+
+/// The lesser of two margins.
+#[inline(always)]
+fn lesser<T: Real>(a: T, b: T) -> T {
+    if a < b {
+        a
+    } else {
+        b
+    }
+}
+
+/// The placements of the wrist centre from `wrist` (where joints 1 to 3
+/// find it at zero) to `target` by a shoulder whose axes 1 and 2 meet at
+/// `centre`: θ3 from the distance of the target from the centre (a turn or
+/// a slide), then θ1 and θ2 by subproblem 2, the elbow's roots outer. Each
+/// goes to `put` with its slot (2 · elbow root + shoulder root), θ1 to θ3,
+/// whether exact, its (shoulder, elbow) branch signs and its margin (the
+/// lesser of its subproblems' margins: positive where they reach,
+/// continuous in the data). The closed form and the 1D search share it.
+#[inline]
+pub(super) fn intersecting_shoulder<T: Real>(
     joints: &[Joint<T>; 6],
-    wrist_point: &Vector3<T>,
-    target_point: &Vector3<T>,
+    centre: &Vector3<T>,
+    wrist: &Vector3<T>,
+    target: &Vector3<T>,
+    slots: Slots,
     tolerances: &Tolerances<T>,
-) -> Positions<T> {
+    put: &mut impl FnMut(usize, [T; 3], bool, (i8, i8), T),
+) {
     let [j1, j2, j3, ..] = joints;
-    let mut positions = [(T::zero(), T::zero(), T::zero(), false, 0i8, 0i8); 4];
-    let mut count = 0;
+    let reach = target - centre;
+    let distance = reach.norm();
+    let (elbows, elbow_margin) = if is_revolute(j3) {
+        let (p, c) = (wrist - j3.point, centre - j3.point);
+        rotation_to_distance_with_margin(&j3.axis, &p, &c, distance, tolerances)
+    } else {
+        slide_to_distance_with_margin(&j3.axis, wrist, centre, distance, tolerances)
+    };
+    let wants = |e: usize| slots.wants(2 * e) || slots.wants(2 * e + 1);
+    for e in (0..slots.roots(elbows.count)).filter(|&e| wants(e)) {
+        let (theta3, elbow) = root(&elbows, e);
+        let moved = move_point(j3, theta3, wrist) - centre;
+        let (pairs, count, exact, shoulder_margin) =
+            two_rotations_with_margin(&j1.axis, &j2.axis, &moved, &reach, tolerances);
+        let margin = lesser(elbow_margin, shoulder_margin);
+        for s in (0..slots.roots(count)).filter(|s| slots.wants(2 * e + s)) {
+            let (theta1, theta2, shoulder) = pairs[s.min(count - 1)];
+            let exact = exact && elbows.exact;
+            let theta = [theta1, theta2, theta3];
+            put(2 * e + s, theta, exact, (shoulder, elbow), margin);
+        }
+    }
+}
+
+/// The placements of the wrist centre from `wrist` to `target` by a
+/// shoulder whose axes 2 and 3 are parallel: θ1 from the height along ω2
+/// (subproblem 4), θ3 from the distance to axis 2 (subproblem 3), θ2 by
+/// subproblem 1, the shoulder's roots outer; each to `put` as
+/// [`intersecting_shoulder`]'s.
+#[inline]
+pub(super) fn parallel_shoulder<T: Real>(
+    joints: &[Joint<T>; 6],
+    wrist: &Vector3<T>,
+    target: &Vector3<T>,
+    slots: Slots,
+    tolerances: &Tolerances<T>,
+    put: &mut impl FnMut(usize, [T; 3], bool, (i8, i8), T),
+) {
+    let [j1, j2, j3, ..] = joints;
     let direction = j2.axis;
-    let shoulders = shoulder_roots(j1, &direction, wrist_point, target_point, tolerances);
-    for (theta1, branch) in shoulders.iter() {
-        let placed = move_point(j1, -theta1, target_point);
-        let elbows = rotation_to_distance(
+    let (shoulders, shoulder_margin) = shoulder_roots(j1, &direction, wrist, target, tolerances);
+    let wants = |s: usize| slots.wants(s) || slots.wants(2 + s);
+    for s in (0..slots.roots(shoulders.count)).filter(|&s| wants(s)) {
+        let (theta1, shoulder) = root(&shoulders, s);
+        let placed = move_point(j1, -theta1, target);
+        let (elbows, elbow_margin) = rotation_to_distance_with_margin(
             &j3.axis,
-            &(wrist_point - j3.point),
+            &(wrist - j3.point),
             &(j2.point - j3.point),
             (placed - j2.point).norm(),
             tolerances,
         );
-        for (theta3, elbow) in elbows.iter() {
-            let moved = move_point(j3, theta3, wrist_point);
-            let (theta2, exact2) = rotation_to_point(
-                &j2.axis,
-                &(moved - j2.point),
-                &(placed - j2.point),
-                tolerances,
-            );
+        for e in (0..slots.roots(elbows.count)).filter(|e| slots.wants(2 * e + s)) {
+            let (theta3, elbow) = root(&elbows, e);
+            let moved = move_point(j3, theta3, wrist);
+            let (p, q) = (moved - j2.point, placed - j2.point);
+            let (theta2, exact2) = rotation_to_point(&j2.axis, &p, &q, tolerances);
             let exact = shoulders.exact && elbows.exact && exact2;
-            positions[count] = (theta1, theta2, theta3, exact, branch, elbow);
-            count += 1;
+            let margin = lesser(shoulder_margin, elbow_margin);
+            let theta = [theta1, theta2, theta3];
+            put(2 * e + s, theta, exact, (shoulder, elbow), margin);
         }
     }
-    (positions, count)
 }
 
 /// The joints and home pose of a 7-joint chain with joint `index` held at

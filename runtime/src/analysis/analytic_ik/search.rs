@@ -6,9 +6,10 @@
 //!
 //! For each θ4, p56 turned by joint 4 must reach g p56 (g = g_d g0⁻¹):
 //! joints 1 to 3 place it as the spherical-wrist class places its wrist
-//! centre (subproblems 3 and 2, or 4, 3 and 1), up to four positions. What
-//! is left is the rotation R5 R6 = (R1 R2 R3 R4)ᵀ R, which exists exactly
-//! when the alignment error
+//! centre (subproblems 3 and 2, or 4, 3 and 1: the class's own shoulder
+//! solvers, a single root in both of its slots), up to four positions.
+//! What is left is the rotation R5 R6 = (R1 R2 R3 R4)ᵀ R, which exists
+//! exactly when the alignment error
 //!
 //! e(θ4) = ω5 · (R1 R2 R3 R4)ᵀ R ω6 − ω5 · ω6
 //!
@@ -79,13 +80,12 @@
 
 use nalgebra::{Matrix3, Vector3};
 
-use crate::analysis::analytic_ik::classes::{meeting_point, Shoulder};
+use crate::analysis::analytic_ik::classes::{
+    intersecting_shoulder, meeting_point, move_point, parallel_shoulder, Shoulder, Slots,
+};
 use crate::analysis::analytic_ik::kernels::solvable;
 use crate::analysis::analytic_ik::solutions::{wrap, Branch, HeldJoint, IkSolutions};
-use crate::analysis::analytic_ik::subproblems::{
-    rotate, rotation_to_distance_with_margin, rotation_to_height_with_margin, rotation_to_point,
-    slide_to_distance_with_margin, two_rotations_with_margin, Roots, Tolerances,
-};
+use crate::analysis::analytic_ik::subproblems::{rotate, rotation_to_point, Tolerances};
 use crate::chain::joint::{Joint, JointKind};
 use crate::geometry::se3::Se3;
 use crate::scalar::real::{constant, is_double_precision, Real};
@@ -112,19 +112,6 @@ pub(crate) fn of_scalar<T: Real>(double: f64, single: f64) -> T {
     } else {
         single
     })
-}
-
-/// What a shoulder solver hands each position to: the slot, θ1 to θ3,
-/// whether exact, the (shoulder, elbow) branch signs and the margin.
-type Put<'a, T> = dyn FnMut(usize, [T; 3], bool, (i8, i8), T) + 'a;
-
-/// The lesser of two margins.
-fn lesser<T: Real>(a: T, b: T) -> T {
-    if a < b {
-        a
-    } else {
-        b
-    }
 }
 
 /// Two (angle, value) pairs, the lesser angle first.
@@ -162,27 +149,8 @@ impl<T: Real> Position<T> {
     }
 }
 
-/// Root `index` (0 or 1) of a subproblem and its branch sign; the one root
-/// for both when there is one.
-fn root<T: Real>(roots: &Roots<T>, index: usize) -> (T, i8) {
-    if roots.count == 2 {
-        (roots.values[index], [1, -1][index])
-    } else {
-        (roots.values[0], 0)
-    }
-}
-
 fn is_revolute<T: Real>(joint: &Joint<T>) -> bool {
     matches!(joint.kind, JointKind::Revolute)
-}
-
-/// exp(ξ θ) applied to a point.
-pub(crate) fn move_point<T: Real>(joint: &Joint<T>, theta: T, point: &Vector3<T>) -> Vector3<T> {
-    if is_revolute(joint) {
-        joint.point + rotate(&joint.axis, theta, &(point - joint.point))
-    } else {
-        point + joint.axis * theta
-    }
 }
 
 /// A direction turned by the joint (unchanged by a slide).
@@ -250,82 +218,23 @@ impl<T: Real> Search<'_, T> {
                 margin,
             };
         };
+        let (joints, target, slots) = (self.joints, &self.target_point, Slots::wanted(wanted));
+        let tolerances = &self.tolerances;
         match self.shoulder {
-            Shoulder::Intersecting => self.intersecting(&wrist, wanted, &mut put),
-            Shoulder::ParallelElbow => self.parallel(&wrist, wanted, &mut put),
+            Shoulder::Intersecting => intersecting_shoulder(
+                joints,
+                &self.centre,
+                &wrist,
+                target,
+                slots,
+                tolerances,
+                &mut put,
+            ),
+            Shoulder::ParallelElbow => {
+                parallel_shoulder(joints, &wrist, target, slots, tolerances, &mut put)
+            }
         }
         positions
-    }
-
-    /// Joints 1 to 3 of axes 1 and 2 meeting: θ3 from the distance to the
-    /// centre (subproblem 3 or a slide), θ1 and θ2 by subproblem 2.
-    fn intersecting(&self, wrist: &Vector3<T>, wanted: [bool; 4], put: &mut Put<'_, T>) {
-        let [j1, j2, j3, ..] = self.joints;
-        let tolerances = &self.tolerances;
-        let reach = self.target_point - self.centre;
-        let distance = reach.norm();
-        let (elbows, elbow_margin) = if is_revolute(j3) {
-            let (p, c) = (wrist - j3.point, self.centre - j3.point);
-            rotation_to_distance_with_margin(&j3.axis, &p, &c, distance, tolerances)
-        } else {
-            slide_to_distance_with_margin(&j3.axis, wrist, &self.centre, distance, tolerances)
-        };
-        for e in (0..2).filter(|e| wanted[2 * e] || wanted[2 * e + 1]) {
-            let (theta3, elbow) = root(&elbows, e);
-            let moved = move_point(j3, theta3, wrist) - self.centre;
-            let (pairs, count, exact, shoulder_margin) =
-                two_rotations_with_margin(&j1.axis, &j2.axis, &moved, &reach, tolerances);
-            let margin = lesser(elbow_margin, shoulder_margin);
-            for s in (0..2).filter(|s| wanted[2 * e + s]) {
-                let (theta1, theta2, shoulder) = pairs[s.min(count - 1)];
-                let exact = exact && elbows.exact;
-                let theta = [theta1, theta2, theta3];
-                put(2 * e + s, theta, exact, (shoulder, elbow), margin);
-            }
-        }
-    }
-
-    /// Joints 1 to 3 of axes 2 and 3 parallel: θ1 from the height along ω2
-    /// (subproblem 4), θ3 from the distance to axis 2 (subproblem 3), θ2
-    /// by subproblem 1.
-    fn parallel(&self, wrist: &Vector3<T>, wanted: [bool; 4], put: &mut Put<'_, T>) {
-        let [j1, j2, j3, ..] = self.joints;
-        let tolerances = &self.tolerances;
-        let direction = j2.axis;
-        let (mut shoulders, shoulder_margin) = rotation_to_height_with_margin(
-            &j1.axis,
-            &(self.target_point - j1.point),
-            &direction,
-            direction.dot(&(wrist - j1.point)),
-            tolerances,
-        );
-        shoulders.values = shoulders.values.map(|value| -value);
-        for s in (0..2).filter(|s| wanted[*s] || wanted[2 + s]) {
-            let (theta1, shoulder) = root(&shoulders, s);
-            let placed = move_point(j1, -theta1, &self.target_point);
-            let (elbows, elbow_margin) = rotation_to_distance_with_margin(
-                &j3.axis,
-                &(wrist - j3.point),
-                &(j2.point - j3.point),
-                (placed - j2.point).norm(),
-                tolerances,
-            );
-            for e in (0..2).filter(|e| wanted[2 * e + s]) {
-                let (theta3, elbow) = root(&elbows, e);
-                let moved = move_point(j3, theta3, wrist);
-                let (p, q) = (moved - j2.point, placed - j2.point);
-                let (theta2, exact2) = rotation_to_point(&j2.axis, &p, &q, tolerances);
-                let exact = shoulders.exact && elbows.exact && exact2;
-                let margin = lesser(shoulder_margin, elbow_margin);
-                put(
-                    2 * e + s,
-                    [theta1, theta2, theta3],
-                    exact,
-                    (shoulder, elbow),
-                    margin,
-                );
-            }
-        }
     }
 
     /// The error of slot `k` at θ4.

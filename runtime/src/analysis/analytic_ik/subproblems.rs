@@ -266,21 +266,9 @@ impl<T: Real> Subproblem1<T> for AngleOnly {
     }
 }
 
-/// t with |p + t v − q| = d for a unit direction v: a slide to a distance.
-#[inline(always)]
-pub(crate) fn slide_to_distance<T: Real>(
-    direction: &Vector3<T>,
-    p: &Vector3<T>,
-    q: &Vector3<T>,
-    distance: T,
-    tolerances: &Tolerances<T>,
-) -> Roots<T> {
-    slide_to_distance_with_margin(direction, p, q, distance, tolerances).0
-}
-
-/// [`slide_to_distance`] and how far inside its reach the distance is: the
-/// discriminant over the square of the lengths (positive with two roots,
-/// negative with none).
+/// t with |p + t v − q| = d for a unit direction v: a slide to a distance,
+/// and how far inside its reach the distance is: the discriminant over the
+/// square of the lengths (positive with two roots, negative with none).
 #[inline(always)]
 pub(crate) fn slide_to_distance_with_margin<T: Real>(
     direction: &Vector3<T>,
@@ -448,7 +436,7 @@ mod tests {
                 rng.uniform(-2.0, 2.0),
             );
             let distance = (p + v * t - q).norm();
-            let roots = slide_to_distance(&v, &p, &q, distance, &tol());
+            let (roots, _) = slide_to_distance_with_margin(&v, &p, &q, distance, &tol());
             for (root, _) in roots.iter() {
                 assert!(((p + v * root - q).norm() - distance).abs() < 1e-10);
             }
