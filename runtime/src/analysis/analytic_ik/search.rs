@@ -504,14 +504,19 @@ impl<T: Real> Search<'_, T> {
     /// most zero, or where the parabola through the three least points
     /// found keeps its least value above half the least found (the dip does
     /// not reach zero).
-    fn least(&self, k: usize, sign: T, mut a: T, mut fa: T, mut b: T, mut fb: T) -> (T, T) {
-        let ratio: T = constant(0.618_033_988_749_894_9);
+    ///
+    /// Its loop is not [`golden`]'s: the parabola's stop reads the values
+    /// at the bracket's ends, which this caller has (the samples) and
+    /// [`Search::extreme_margin`] has not (carrying them in `golden` would
+    /// cost that two more positions a call, or a placeholder value); both
+    /// narrow the bracket by [`Sections::cut`].
+    fn least(&self, k: usize, sign: T, a: T, mut fa: T, b: T, mut fb: T) -> (T, T) {
         let half: T = constant(0.5);
-        let mut c = b - (b - a) * ratio;
-        let mut d = a + (b - a) * ratio;
         let value = |x: T| sign * self.error(x, k);
-        let (mut fc, mut fd) = (value(c), value(d));
+        let mut sections = Sections::new((a, b), &value);
         for iteration in 0..40 {
+            let Sections { a, c, d, b, .. } = sections;
+            let (fc, fd) = (sections.vc, sections.vd);
             if fc <= T::zero() || fd <= T::zero() {
                 break;
             }
@@ -530,24 +535,18 @@ impl<T: Real> Search<'_, T> {
                     break;
                 }
             }
-            if fc < fd {
-                (b, fb) = (d, fd);
-                d = c;
-                fd = fc;
-                c = b - (b - a) * ratio;
-                fc = value(c);
+            let left = fc < fd;
+            let end = sections.cut(left, &value);
+            if left {
+                fb = end;
             } else {
-                (a, fa) = (c, fc);
-                c = d;
-                fc = fd;
-                d = a + (b - a) * ratio;
-                fd = value(d);
+                fa = end;
             }
         }
-        if fc < fd {
-            (c, fc)
+        if sections.vc < sections.vd {
+            (sections.c, sections.vc)
         } else {
-            (d, fd)
+            (sections.d, sections.vd)
         }
     }
 }
@@ -558,35 +557,23 @@ impl<T: Real> Search<'_, T> {
 /// when both are), otherwise the one with the lesser key (the right one
 /// on a tie): where, and its value.
 fn golden<T: Real, V>(
-    (mut a, mut b): (T, T),
+    bracket: (T, T),
     width: T,
     steps: usize,
     value: impl Fn(T) -> V,
     key: impl Fn(&V) -> T,
     done: impl Fn(&V) -> bool,
 ) -> (T, V) {
-    let ratio: T = constant(0.618_033_988_749_894_9);
-    let mut c = b - (b - a) * ratio;
-    let mut d = a + (b - a) * ratio;
-    let (mut vc, mut vd) = (value(c), value(d));
+    let mut sections = Sections::new(bracket, &value);
     for _ in 0..steps {
-        if b - a <= width || done(&vc) || done(&vd) {
+        let (vc, vd) = (&sections.vc, &sections.vd);
+        if sections.b - sections.a <= width || done(vc) || done(vd) {
             break;
         }
-        if key(&vc) < key(&vd) {
-            b = d;
-            d = c;
-            vd = vc;
-            c = b - (b - a) * ratio;
-            vc = value(c);
-        } else {
-            a = c;
-            c = d;
-            vc = vd;
-            d = a + (b - a) * ratio;
-            vd = value(d);
-        }
+        let left = key(vc) < key(vd);
+        sections.cut(left, &value);
     }
+    let Sections { c, d, vc, vd, .. } = sections;
     let right = if done(&vc) == done(&vd) {
         key(&vd) <= key(&vc)
     } else {
@@ -596,6 +583,52 @@ fn golden<T: Real, V>(
         (d, vd)
     } else {
         (c, vc)
+    }
+}
+
+/// A bracket [a, b] narrowed by golden sections: its inner points c < d,
+/// each (1 − φ⁻¹)(b − a) from an end, and their values (the one section
+/// step of [`golden`] and [`Search::least`]).
+struct Sections<T, V> {
+    a: T,
+    c: T,
+    d: T,
+    b: T,
+    vc: V,
+    vd: V,
+}
+
+impl<T: Real, V> Sections<T, V> {
+    /// φ⁻¹, the golden ratio's inverse.
+    const RATIO: f64 = 0.618_033_988_749_894_9;
+
+    /// The bracket [a, b] and its inner points' values.
+    fn new((a, b): (T, T), value: &impl Fn(T) -> V) -> Self {
+        let ratio: T = constant(Self::RATIO);
+        let c = b - (b - a) * ratio;
+        let d = a + (b - a) * ratio;
+        let (vc, vd) = (value(c), value(d));
+        Self { a, c, d, b, vc, vd }
+    }
+
+    /// One section: the bracket cut to [a, d] if `left` (c the better
+    /// point, d the new end), else to [c, b]; the new inner point's value
+    /// by `value`. Returns the value of the inner point that became an end.
+    fn cut(&mut self, left: bool, value: &impl Fn(T) -> V) -> V {
+        let ratio: T = constant(Self::RATIO);
+        if left {
+            self.b = self.d;
+            self.d = self.c;
+            self.c = self.b - (self.b - self.a) * ratio;
+            let inner = core::mem::replace(&mut self.vc, value(self.c));
+            core::mem::replace(&mut self.vd, inner)
+        } else {
+            self.a = self.c;
+            self.c = self.d;
+            self.d = self.a + (self.b - self.a) * ratio;
+            let inner = core::mem::replace(&mut self.vd, value(self.d));
+            core::mem::replace(&mut self.vc, inner)
+        }
     }
 }
 
