@@ -124,7 +124,8 @@ pub struct IkSolutions<T, const N: usize> {
     entries: [IkSolutionEntry<T, N>; MAX_SOLUTIONS],
     count: usize,
     revolute: [bool; N],
-    /// Set by a search class that met the target near a singularity (see
+    /// Set by a search class, or the refinement of a calibrated chain,
+    /// that met the target near a singularity (see
     /// [`IkSolutions::near_singularity`]).
     near: bool,
 }
@@ -146,7 +147,8 @@ impl<T: Real, const N: usize> IkSolutions<T, N> {
         }
     }
 
-    /// Marks the set near a singularity (a search's near-double root).
+    /// Marks the set near a singularity (two roots merged or all but
+    /// merged).
     pub(crate) fn mark_near_singularity(&mut self) {
         self.near = true;
     }
@@ -346,8 +348,8 @@ impl<T: Real, const N: usize> IkSolutions<T, N> {
             .count()
     }
 
-    /// Whether a search class met the target near a singularity, where two
-    /// of its solutions merge: a root where the search's equations are
+    /// Whether the solver met the target near a singularity, where two of
+    /// its solutions merge: a root where a search's equations are
     /// ill-conditioned (the 1D search's error with a slope below 0.01, the
     /// 2D search's Jacobian near singular), or a least-squares solution
     /// (two roots merged into one, kept within 1e-5 of the target). Next to
