@@ -203,11 +203,15 @@ dispatchers! {
 /// A value written by `write`, which is given where to write it (valid for
 /// writes, holding nothing yet).
 ///
-/// Each path of a by-value method calls it with its own `write`, so that
-/// the value is written where the caller keeps it: one `MaybeUninit`
-/// filled by either of three calls and then moved out was a copy of the
-/// whole value (`memcpy`, the Panda's links' 3.4 KB: about 100 ns, its
-/// loads reading back the body's narrower stores).
+/// A by-value method calls it in each branch of its path's selection
+/// (`*_run`, the path's body handed to a callback), so that the value is
+/// written where the caller keeps it. One `MaybeUninit` filled by either of
+/// three calls and then moved out was a copy of the whole value (`memcpy`,
+/// the Panda's links' 3.4 KB: about 100 ns); so was, on the scalar and AVX2
+/// paths, `fresh` called in the branches of a copy of the selection written
+/// out in the method (callgrind, `tree_instructions all`: the G1's
+/// `frame_kinematics` 19.3 k instructions a call, 14.4 k of them a `memcpy`
+/// of its 14 KB value; through the callback 4.9 k, no copy).
 ///
 /// # Safety
 /// `write` leaves a value there.
@@ -218,6 +222,10 @@ unsafe fn fresh<V>(write: impl FnOnce(*mut V)) -> V {
     // SAFETY: `write` left a value (the caller's promise).
     unsafe { value.assume_init() }
 }
+
+/// A body compiled for one path, writing into `out` (valid for writes; it
+/// first writes the start where `fresh`, else `out` holds a value).
+type Body<B, V, const N: usize> = unsafe fn(&B, &[f64; N], *mut V, bool);
 
 /// The two bodies that write into a value (`_into`), each run by two
 /// methods: into the caller's buffer, whose entries that do not depend on
@@ -323,17 +331,18 @@ macro_rules! into_dispatchers {
             tree.$body::<WideTrig>(theta, $($place),*)
         }
 
-        /// The body on the methods' path for this CPU.
+        /// `each` given the body on the methods' path for this CPU, a
+        /// constant in each branch (inlined: each branch calls its body
+        /// directly, and a by-value method fills a fresh value of its own
+        /// per branch, with no copy: `fresh`).
         ///
         /// # Safety
-        /// `out` is valid for writes, and holds a value unless `fresh`.
+        /// `each` gives the body an `out` valid for writes, which holds a
+        /// value unless `fresh`.
         #[inline(always)]
-        unsafe fn $run<B: TreeBodies<N, F>, const N: usize, const F: usize>(
-            tree: &B,
-            theta: &[f64; N],
-            out: *mut $output,
-            fresh: bool,
-        ) {
+        unsafe fn $run<B: TreeBodies<N, F>, const N: usize, const F: usize, R>(
+            each: impl FnOnce(Body<B, $output, N>) -> R,
+        ) -> R {
             #[cfg(all(
                 feature = "simd",
                 feature = "std",
@@ -341,48 +350,42 @@ macro_rules! into_dispatchers {
             ))]
             {
                 if whole_body_in_avx512() {
-                    // SAFETY: the CPU has them (asked by `whole_body_in_avx512`);
-                    // `out` as the caller promises.
-                    return unsafe { $whole(tree, theta, out, fresh) };
+                    // The CPU has them (asked by `whole_body_in_avx512`).
+                    return each($whole::<B, N, F>);
                 }
                 if lanes_in_one_configuration() {
-                    // SAFETY: the CPU has AVX2 and FMA (asked by
-                    // `lanes_in_one_configuration`); `out` as the caller promises.
-                    return unsafe { $whole_avx2(tree, theta, out, fresh) };
+                    // The CPU has AVX2 and FMA (asked by
+                    // `lanes_in_one_configuration`).
+                    return each($whole_avx2::<B, N, F>);
                 }
             }
-            // SAFETY: as the caller promises.
-            unsafe { $scalar(tree, theta, out, fresh) }
+            each($scalar::<B, N, F>)
         }
 
-        /// The body on `path`, on the scalar path where this CPU or build
+        /// The same on `path`, on the scalar path where this CPU or build
         /// does not run `path` (`Path::available`).
         ///
         /// # Safety
-        /// `out` is valid for writes, and holds a value unless `fresh`.
+        /// As the methods' path's.
         #[inline(always)]
-        unsafe fn $run_on<B: TreeBodies<N, F>, const N: usize, const F: usize>(
+        unsafe fn $run_on<B: TreeBodies<N, F>, const N: usize, const F: usize, R>(
             path: Path,
-            tree: &B,
-            theta: &[f64; N],
-            out: *mut $output,
-            fresh: bool,
-        ) {
+            each: impl FnOnce(Body<B, $output, N>) -> R,
+        ) -> R {
             #[cfg(all(
                 feature = "simd",
                 feature = "std",
                 any(target_arch = "x86", target_arch = "x86_64")
             ))]
             match path {
-                // SAFETY: the CPU has them (asked by `whole_body_in_avx512`);
-                // `out` as the caller promises.
+                // The CPU has them (asked by `whole_body_in_avx512`).
                 Path::WholeInAvx512 if whole_body_in_avx512() => {
-                    return unsafe { $whole(tree, theta, out, fresh) };
+                    return each($whole::<B, N, F>);
                 }
-                // SAFETY: the CPU has AVX2 and FMA (asked by
-                // `lanes_in_one_configuration`); `out` as the caller promises.
+                // The CPU has AVX2 and FMA (asked by
+                // `lanes_in_one_configuration`).
                 Path::Lanes if lanes_in_one_configuration() => {
-                    return unsafe { $whole_avx2(tree, theta, out, fresh) };
+                    return each($whole_avx2::<B, N, F>);
                 }
                 _ => {}
             }
@@ -392,8 +395,7 @@ macro_rules! into_dispatchers {
                 any(target_arch = "x86", target_arch = "x86_64")
             )))]
             let _ = path;
-            // SAFETY: as the caller promises.
-            unsafe { $scalar(tree, theta, out, fresh) }
+            each($scalar::<B, N, F>)
         }
 
         $(#[$doc])*
@@ -402,24 +404,9 @@ macro_rules! into_dispatchers {
             tree: &B,
             theta: &[f64; N],
         ) -> $output {
-            #[cfg(all(
-                feature = "simd",
-                feature = "std",
-                any(target_arch = "x86", target_arch = "x86_64")
-            ))]
-            {
-                if whole_body_in_avx512() {
-                    // SAFETY: the CPU has them (asked by `whole_body_in_avx512`).
-                    return unsafe { fresh(|out| $whole(tree, theta, out, true)) };
-                }
-                if lanes_in_one_configuration() {
-                    // SAFETY: the CPU has AVX2 and FMA (asked by
-                    // `lanes_in_one_configuration`).
-                    return unsafe { fresh(|out| $whole_avx2(tree, theta, out, true)) };
-                }
-            }
-            // SAFETY: nothing asked of the CPU.
-            unsafe { fresh(|out| $scalar(tree, theta, out, true)) }
+            // SAFETY: the body is one this CPU runs; `fresh` gives it a
+            // place valid for writes, which it starts (`true`).
+            unsafe { $run(|body| fresh(|out| body(tree, theta, out, true))) }
         }
 
         /// The same body on `path` (tests and benchmarks), on the scalar
@@ -431,31 +418,8 @@ macro_rules! into_dispatchers {
             tree: &B,
             theta: &[f64; N],
         ) -> $output {
-            #[cfg(all(
-                feature = "simd",
-                feature = "std",
-                any(target_arch = "x86", target_arch = "x86_64")
-            ))]
-            match path {
-                // SAFETY: the CPU has them (asked by `whole_body_in_avx512`).
-                Path::WholeInAvx512 if whole_body_in_avx512() => {
-                    return unsafe { fresh(|out| $whole(tree, theta, out, true)) };
-                }
-                // SAFETY: the CPU has AVX2 and FMA (asked by
-                // `lanes_in_one_configuration`).
-                Path::Lanes if lanes_in_one_configuration() => {
-                    return unsafe { fresh(|out| $whole_avx2(tree, theta, out, true)) };
-                }
-                _ => {}
-            }
-            #[cfg(not(all(
-                feature = "simd",
-                feature = "std",
-                any(target_arch = "x86", target_arch = "x86_64")
-            )))]
-            let _ = path;
-            // SAFETY: nothing asked of the CPU.
-            unsafe { fresh(|out| $scalar(tree, theta, out, true)) }
+            // SAFETY: as in the method's.
+            unsafe { $run_on(path, |body| fresh(|out| body(tree, theta, out, true))) }
         }
 
         $(#[$into_doc])*
@@ -466,8 +430,9 @@ macro_rules! into_dispatchers {
             out: &mut TreeBuffer<B, $output>,
         ) {
             let (value, fresh) = out.for_writing();
-            // SAFETY: `value` is the buffer's, which holds a value.
-            unsafe { $run(tree, theta, value, fresh) }
+            // SAFETY: the body is one this CPU runs; `value` is the
+            // buffer's, which holds a value.
+            unsafe { $run(|body| body(tree, theta, value, fresh)) }
         }
 
         /// The same body on `path` (tests and benchmarks), on the scalar
@@ -481,8 +446,8 @@ macro_rules! into_dispatchers {
             out: &mut TreeBuffer<B, $output>,
         ) {
             let (value, fresh) = out.for_writing();
-            // SAFETY: `value` is the buffer's, which holds a value.
-            unsafe { $run_on(path, tree, theta, value, fresh) }
+            // SAFETY: as in the method's.
+            unsafe { $run_on(path, |body| body(tree, theta, value, fresh)) }
         }
     )*};
 }
