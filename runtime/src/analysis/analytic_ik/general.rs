@@ -615,6 +615,17 @@ impl<T: Real> General<'_, T> {
         }
     }
 
+    /// The branches at (t, axis) as grid samples ([`Self::wrists_at`]),
+    /// and how many.
+    fn samples_at(&self, t: &Vector3<T>, axis: &Vector3<T>) -> ([Sample<T>; 4], usize) {
+        let (wrists, count) = self.wrists_at(t, axis);
+        let mut samples = [Sample::blank(); 4];
+        for (slot, wrist) in samples.iter_mut().zip(&wrists[..count]) {
+            *slot = Sample::of(wrist);
+        }
+        (samples, count)
+    }
+
     /// The branches with p's place t and R ω6 turned back by joints 1 and
     /// 2: the real ones, and where two are about to appear (the real part
     /// of a complex pair of the quartic's roots), one more, not exact, its
@@ -1113,12 +1124,7 @@ pub fn general_search<T: Real>(
         for (j, second) in turns.iter().enumerate() {
             let t = j2.point + turn_back(&j2.axis, second, &(t1 - j2.point));
             let axis = turn_back(&j2.axis, second, &axis1);
-            let (wrists, count) = general.wrists_at(&t, &axis);
-            let cell = &mut cells[i][j];
-            for (slot, wrist) in cell.0.iter_mut().zip(&wrists[..count]) {
-                *slot = Sample::of(wrist);
-            }
-            cell.1 = count;
+            cells[i][j] = general.samples_at(&t, &axis);
         }
     }
     let mut rough = IkSolutions::empty(revolute);
@@ -1298,12 +1304,7 @@ pub fn general_search<T: Real>(
                         &cos_sin(at(i) + step * s * di),
                         &cos_sin(at(j) + step * s * dj),
                     );
-                    let (wrists, count) = general.wrists_at(&t, &axis);
-                    let mut cell = ([Sample::blank(); 4], count);
-                    for (slot, wrist) in cell.0.iter_mut().zip(&wrists[..count]) {
-                        *slot = Sample::of(wrist);
-                    }
-                    cell
+                    general.samples_at(&t, &axis)
                 };
                 let few = count_here.min(count_there);
                 // From the end with more real branches.

@@ -519,7 +519,7 @@ impl<T: Real, const N: usize> IkSolutions<T, N> {
             kept.entries[kept.count] = IkSolutionEntry { theta, ..*entry };
             kept.count += 1;
         }
-        kept.near = self.near;
+        kept.keep_mark(self);
         kept
     }
 
