@@ -8,7 +8,7 @@ use screwgen_robots::{LargeRandomSixR, RandomSixR, SkewedUr5};
 
 use screwgen_testkit::Rng;
 
-use super::analytic_ik_search::{contains_within, exact_entries_reach, sigma_min};
+use super::analytic_ik_search::{contains_within, missed_sources, sigma_min, solve_source};
 
 /// The bound on the least singular value of the body Jacobian (rad and m)
 /// below which a configuration counts as singular: there two solutions
@@ -39,10 +39,7 @@ fn check<C: AnalyticIk<6, Scalar = f64>>(
     let mut tally = Tally::default();
     for _ in 0..runs {
         let theta: [f64; 6] = core::array::from_fn(|_| rng.uniform(-3.1, 3.1));
-        let target = arm.forward_kinematics(&theta);
-        let solutions = arm.analytic_ik(&target, &[]);
-        let (exact, least_squares) =
-            exact_entries_reach(arm, evaluator, &theta, &target, &solutions);
+        let (solutions, (exact, least_squares)) = solve_source(arm, evaluator, None, &theta);
         tally.exact += exact;
         tally.least_squares += least_squares;
         if !contains_within(&solutions, &theta, 1e-7) {
@@ -146,16 +143,10 @@ fn the_skewed_ur5s_hard_sources_are_found() {
             -1.4534828519951557,
         ],
     ];
-    let missed: Vec<usize> = (0..hard.len())
-        .filter(|&k| {
-            let theta = hard[k];
-            let target = arm.forward_kinematics(&theta);
-            let solutions = arm.analytic_ik(&target, &[]);
-            exact_entries_reach(&arm, &evaluator, &theta, &target, &solutions);
-            assert!(sigma_min(&evaluator, &theta, None) > 5e-3);
-            !contains_within(&solutions, &theta, 1e-7)
-        })
-        .collect();
+    for theta in &hard {
+        assert!(sigma_min(&evaluator, theta, None) > 5e-3);
+    }
+    let missed = missed_sources(&arm, &evaluator, None, &hard);
     assert!(missed.is_empty(), "missed {missed:?}");
 }
 

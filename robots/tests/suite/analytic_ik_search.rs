@@ -65,7 +65,7 @@ pub(super) fn sigma_min<C: Chain<N, Scalar = f64>, const N: usize>(
 /// Every exact entry of `solutions` of `target` (the pose of `source`)
 /// reaches it to 1e-10 through the generated forward kinematics (`arm`) and the run-time
 /// evaluator; how many entries are exact and how many least squares.
-pub(super) fn exact_entries_reach<C: Chain<N, Scalar = f64>, const N: usize>(
+fn exact_entries_reach<C: Chain<N, Scalar = f64>, const N: usize>(
     arm: &C,
     evaluator: &screwgen::PoeChain<f64, N>,
     source: &[f64; N],
@@ -81,6 +81,38 @@ pub(super) fn exact_entries_reach<C: Chain<N, Scalar = f64>, const N: usize>(
         assert!(error < 1e-10, "{source:?} -> {:?}: {error:e}", entry.theta);
     }
     (exact, solutions.entries().len() - exact)
+}
+
+/// The solutions of the pose of `source` (joint `held`, if any, held at
+/// its value there), every exact one checked by [`exact_entries_reach`],
+/// and how many are exact and how many least squares.
+pub(super) fn solve_source<C: AnalyticIk<N, Scalar = f64>, const N: usize>(
+    arm: &C,
+    evaluator: &screwgen::PoeChain<f64, N>,
+    held: Option<usize>,
+    source: &[f64; N],
+) -> (IkSolutions<f64, N>, (usize, usize)) {
+    let target = arm.forward_kinematics(source);
+    let free: Vec<f64> = held.iter().map(|&i| source[i]).collect();
+    let solutions = arm.analytic_ik(&target, &free);
+    let counts = exact_entries_reach(arm, evaluator, source, &target, &solutions);
+    (solutions, counts)
+}
+
+/// Which of `sources` are not among their own solutions (to 1e-7),
+/// [`solve_source`] checking each set.
+pub(super) fn missed_sources<C: AnalyticIk<N, Scalar = f64>, const N: usize>(
+    arm: &C,
+    evaluator: &screwgen::PoeChain<f64, N>,
+    held: Option<usize>,
+    sources: &[[f64; N]],
+) -> Vec<usize> {
+    (0..sources.len())
+        .filter(|&k| {
+            let (solutions, _) = solve_source(arm, evaluator, held, &sources[k]);
+            !contains_within(&solutions, &sources[k], 1e-7)
+        })
+        .collect()
 }
 
 /// The tallies of [`check`]: exact solutions, least-squares ones, the
@@ -114,16 +146,12 @@ fn check<C: AnalyticIk<N, Scalar = f64>, const N: usize>(
     let mut tally = Tally::default();
     for _ in 0..1000 {
         let theta = draw();
-        let target = arm.forward_kinematics(&theta);
-        let free: Vec<f64> = held.iter().map(|&i| theta[i]).collect();
-        let solutions = arm.analytic_ik(&target, &free);
+        let (solutions, (exact, least_squares)) = solve_source(arm, evaluator, held, &theta);
         if let Some(i) = held {
             for entry in solutions.entries() {
                 assert_eq!(entry.theta[i], theta[i]);
             }
         }
-        let (exact, least_squares) =
-            exact_entries_reach(arm, evaluator, &theta, &target, &solutions);
         tally.exact += exact;
         tally.least_squares += least_squares;
         let marked = solutions.near_singularity();
@@ -255,15 +283,7 @@ fn the_offset_pandas_roots_just_inside_a_window_are_found() {
         ],
     ];
     let evaluator = OffsetPanda.to_poe_chain().unwrap();
-    let missed: Vec<usize> = (0..hard.len())
-        .filter(|&k| {
-            let theta = hard[k];
-            let target = OffsetPanda.forward_kinematics(&theta);
-            let solutions = OffsetPanda.analytic_ik(&target, &[theta[6]]);
-            exact_entries_reach(&OffsetPanda, &evaluator, &theta, &target, &solutions);
-            !contains_within(&solutions, &theta, 1e-7)
-        })
-        .collect();
+    let missed = missed_sources(&OffsetPanda, &evaluator, Some(6), &hard);
     assert!(missed.is_empty(), "missed {missed:?}");
 }
 
@@ -325,15 +345,7 @@ fn the_offset_pandas_near_merging_roots_are_found_or_marked() {
         ],
     ];
     let evaluator = OffsetPanda.to_poe_chain().unwrap();
-    let solve = |theta: &[f64; 7]| {
-        let target = OffsetPanda.forward_kinematics(theta);
-        let solutions = OffsetPanda.analytic_ik(&target, &[theta[6]]);
-        exact_entries_reach(&OffsetPanda, &evaluator, theta, &target, &solutions);
-        solutions
-    };
-    let missed: Vec<usize> = (0..found.len())
-        .filter(|&k| !contains_within(&solve(&found[k]), &found[k], 1e-7))
-        .collect();
+    let missed = missed_sources(&OffsetPanda, &evaluator, Some(6), &found);
     assert!(missed.is_empty(), "missed {missed:?}");
     let merged = [
         -0.2681551083131324,
@@ -344,7 +356,7 @@ fn the_offset_pandas_near_merging_roots_are_found_or_marked() {
         0.4804192618265952,
         1.6110628809932668,
     ];
-    let solutions = solve(&merged);
+    let (solutions, _) = solve_source(&OffsetPanda, &evaluator, Some(6), &merged);
     assert!(solutions.near_singularity(), "{solutions:?}");
     assert!(sigma_min(&OffsetPanda, &merged, Some(6)) < 1e-5);
 }
