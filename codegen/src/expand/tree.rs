@@ -23,10 +23,10 @@ struct TreeFunctions {
     body: FunctionBody,
     all: FunctionBody,
     /// The stores of what `poses_and_spatial` and `all` leave as they
-    /// start (an `f64` tree's; empty for an `f32` tree's), through raw
+    /// start (an `f64` tree's; none for an `f32` tree's), through raw
     /// pointers: `start_statements`.
-    poses_and_spatial_start: TokenStream,
-    all_start: TokenStream,
+    poses_and_spatial_start: Start,
+    all_start: Start,
     /// `frame_poses_lanes` and `frame_spatial_jacobians_lanes` (`LaneTree`).
     poses_lanes: FunctionBody,
     spatial_lanes: FunctionBody,
@@ -73,7 +73,7 @@ impl TreeFunctions {
             ScalarType::F64 => laid_out(tree, runs, |outputs, layout, places| {
                 start_statements(&graph, outputs, layout, places)
             }),
-            ScalarType::F32 => TokenStream::new(),
+            ScalarType::F32 => Start::default(),
         };
         let lanes = |outputs: &[NodeId]| render_body(&graph, signature, outputs, Numbers::Lanes);
         let (pose, jacobian) = (Run::Poses, Run::Jacobians);
@@ -225,23 +225,23 @@ impl Layout<'_> {
 /// `(*all)[1].body_jacobian`) so that they may start a value that holds
 /// nothing yet: with the body they write every entry once. A frame's zero
 /// columns are one loop over their indices.
-fn start_statements(
-    graph: &Graph,
-    outputs: &[NodeId],
-    layout: &Layout,
-    places: Places,
-) -> TokenStream {
-    let place = |run: Run, frame: usize| -> TokenStream {
+fn start_statements(graph: &Graph, outputs: &[NodeId], layout: &Layout, places: Places) -> Start {
+    let mut written: Vec<&'static str> = Vec::new();
+    let mut place = |run: Run, frame: usize| -> TokenStream {
         let (Run::Poses(path) | Run::Jacobians(path)) = run;
-        let place = match path.split_once("[k]") {
-            Some((array, field)) => format!("(*{array})[{frame}]{field}"),
-            None => format!("(*{path})[{frame}]"),
+        let (array, place) = match path.split_once("[k]") {
+            Some((array, field)) => (array, format!("(*{array})[{frame}]{field}")),
+            None => (path, format!("(*{path})[{frame}]")),
         };
+        if !written.contains(&array) {
+            written.push(array);
+        }
         place.parse().expect("a place is Rust")
     };
     // Each pose, and each frame's zero columns, in the order of the outputs.
     let mut statements = TokenStream::new();
-    let mut columns: Vec<(TokenStream, Vec<usize>)> = Vec::new();
+    // Each frame's zero columns: (its run's path and frame, its place, the columns).
+    let mut columns: Vec<((&str, usize), TokenStream, Vec<usize>)> = Vec::new();
     for (first, _, left) in places.groups(graph, outputs) {
         if !left {
             continue;
@@ -251,18 +251,13 @@ fn start_statements(
                 let pose = place(run, frame);
                 statements.extend(quote!(#pose = sg::Se3::identity();));
             }
-            (run @ Run::Jacobians(_), frame, entry) => {
-                let jacobian = place(run, frame);
-                match columns.last_mut() {
-                    Some((last, indices)) if last.to_string() == jacobian.to_string() => {
-                        indices.push(entry / 6)
-                    }
-                    _ => columns.push((jacobian, vec![entry / 6])),
-                }
-            }
+            (run @ Run::Jacobians(path), frame, entry) => match columns.last_mut() {
+                Some((key, _, indices)) if *key == (path, frame) => indices.push(entry / 6),
+                _ => columns.push(((path, frame), place(run, frame), vec![entry / 6])),
+            },
         }
     }
-    for (jacobian, indices) in columns {
+    for (_, jacobian, indices) in columns {
         let indices: Vec<Literal> = indices.into_iter().map(Literal::usize_unsuffixed).collect();
         statements.extend(match indices.as_slice() {
             [index] => quote!(#jacobian.data.0[#index] = [0.0; 6];),
@@ -273,17 +268,28 @@ fn start_statements(
             },
         });
     }
-    statements
+    Start {
+        stores: statements,
+        written,
+    }
 }
 
-/// The body of a `*_start` function: `stores` in an `unsafe` block, and
-/// the pointers it does not write to named as unused.
-fn unsafe_stores(stores: &TokenStream, pointers: &[&str]) -> TokenStream {
-    let text = stores.to_string().replace(' ', "");
+/// What a `*_start` function stores, and the arrays (`poses`, `all`) it
+/// stores into.
+#[derive(Default)]
+struct Start {
+    stores: TokenStream,
+    written: Vec<&'static str>,
+}
+
+/// The body of a `*_start` function: its stores in an `unsafe` block, and
+/// the pointers they do not write to named as unused.
+fn unsafe_stores(start: &Start, pointers: &[&str]) -> TokenStream {
     let unused: Vec<proc_macro2::Ident> = (pointers.iter())
-        .filter(|pointer| !text.contains(&format!("(*{pointer})")))
+        .filter(|pointer| !start.written.contains(pointer))
         .map(|pointer| proc_macro2::Ident::new(pointer, proc_macro2::Span::call_site()))
         .collect();
+    let stores = &start.stores;
     let unused = match unused.as_slice() {
         [] => TokenStream::new(),
         [pointer] => quote!(let _ = #pointer;),
